@@ -1,0 +1,33 @@
+# IMC — Immersive Mesh Creator. Root build: options, dependencies, components.
+cmake_minimum_required(VERSION 3.20)
+project(imc VERSION 0.1.0 LANGUAGES C CXX)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ImcOptions)       # options, flags (the one place -ffp-contract=off lives)
+include(ImcDependencies)  # find_package / pkg-config for every Debian dependency
+include(ImcTargets)       # imc_library / imc_program / imc_test helpers
+
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/imc/version.h @ONLY)
+
+enable_testing()
+
+# Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
+foreach(component config app mesh protocol replica master render replay)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
+
+# Programs come after every library, so any program may link any library that exists.
+foreach(component mesh protocol replica master render replay)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/cli/CMakeLists.txt)
+    add_subdirectory(${component}/cli)
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()
+if(IMC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,113 @@
+# Layering check (DESIGN.md §2), run as `cmake -DROOT=<tree> -P check_layers.cmake`.
+#
+# Every source file under a component folder is classified by its path:
+#   <component>/cli/...   program mains      may include anything of ours
+#   <component>/net/...   Asio/spdlog edge   the component's core rules + Boost, spdlog, protocol/net
+#   <component>/gui/...   master GUI         the component's core rules + GL, ImGui, render/
+#   <component>/...       core               the rules below
+# Each #include is checked: "ours" = its first path segment is a component folder.
+# Exits with FATAL_ERROR listing every violation as `file:line: reason`.
+
+if(NOT ROOT)
+  message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_layers.cmake")
+endif()
+
+set(components config app mesh protocol replica master render replay)
+
+# Which of our components each core may include (itself is always allowed).
+set(allow_mesh     "")
+set(allow_protocol "")
+set(allow_config   "")
+set(allow_app      "config")
+set(allow_replica  "mesh;protocol;config")
+set(allow_master   "replica;mesh;protocol;config")
+set(allow_render   "replica;mesh;config")
+set(allow_replay   "master;replica;mesh;protocol;config")
+
+# System headers that only some places may see.
+set(re_gl      "^(GL/|GLES|GLFW/|epoxy/|imgui|AL/|stb_image|stb/stb_image)")
+set(re_net     "^(boost/|spdlog/|fmt/)")
+set(re_apponly "^(CLI/|toml\\+\\+/)")
+set(re_zlib    "^zlib\\.h$")
+set(mesh_system_ok "^(glm/|xxhash\\.h$|[a-z_0-9]+$|[a-z_0-9]+\\.h$)")
+
+set(violations "")
+set(checked 0)
+foreach(component ${components})
+  if(NOT IS_DIRECTORY ${ROOT}/${component})
+    continue()
+  endif()
+  file(GLOB_RECURSE sources RELATIVE ${ROOT}
+       ${ROOT}/${component}/*.h ${ROOT}/${component}/*.hpp
+       ${ROOT}/${component}/*.cpp ${ROOT}/${component}/*.cc)
+  foreach(rel ${sources})
+    math(EXPR checked "${checked} + 1")
+    set(kind core)
+    if(rel MATCHES "^[^/]+/cli/")
+      set(kind cli)
+    elseif(rel MATCHES "^[^/]+/net/")
+      set(kind net)
+    elseif(rel MATCHES "^[^/]+/gui/")
+      set(kind gui)
+    endif()
+    file(STRINGS ${ROOT}/${rel} lines)
+    set(lineno 0)
+    foreach(line IN LISTS lines)
+      math(EXPR lineno "${lineno} + 1")
+      if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"]")
+        continue()
+      endif()
+      set(inc "${CMAKE_MATCH_1}")
+      set(where "${rel}:${lineno}")
+      if(kind STREQUAL "cli")
+        continue()
+      endif()
+      string(REGEX MATCH "^[^/]+" first "${inc}")
+      list(FIND components "${first}" idx)
+      if(idx GREATER -1 AND inc MATCHES "/")
+        # One of ours.
+        if(first STREQUAL component)
+          if(inc MATCHES "^[^/]+/cli/")
+            list(APPEND violations "${where}: ${component} includes program code ${inc}")
+          elseif(inc MATCHES "^[^/]+/(net|gui)/" AND kind STREQUAL "core")
+            list(APPEND violations "${where}: ${component} core includes its edge ${inc}")
+          endif()
+          continue()
+        endif()
+        set(allowed ${allow_${component}})
+        if(kind STREQUAL "gui")
+          list(APPEND allowed render)
+        endif()
+        list(FIND allowed "${first}" ok)
+        if(ok EQUAL -1)
+          list(APPEND violations "${where}: ${component} must not depend on ${first} (includes ${inc})")
+        elseif(inc MATCHES "^[^/]+/(net|cli|gui)/" AND NOT (kind STREQUAL "net" AND inc MATCHES "^protocol/net/"))
+          list(APPEND violations "${where}: ${component} ${kind} must not include ${inc}")
+        endif()
+        continue()
+      endif()
+      # A system header.
+      if(inc MATCHES "${re_gl}" AND NOT (component STREQUAL "render" OR kind STREQUAL "gui"))
+        list(APPEND violations "${where}: GL/GUI/audio header ${inc} outside render/ (headless target)")
+      endif()
+      if(inc MATCHES "${re_net}" AND NOT kind STREQUAL "net")
+        if(NOT (component STREQUAL "render" AND inc MATCHES "^(spdlog/|fmt/)") AND NOT component STREQUAL "app")
+          list(APPEND violations "${where}: ${inc} in the ${component} core (Boost/spdlog only in */net/, */cli/)")
+        endif()
+      endif()
+      if(inc MATCHES "${re_apponly}" AND NOT component MATCHES "^(app|config)$")
+        list(APPEND violations "${where}: ${inc} outside app/, config/ and programs")
+      endif()
+      if(component STREQUAL "mesh" AND NOT inc MATCHES "${mesh_system_ok}")
+        list(APPEND violations "${where}: mesh/ depends on GLM and xxHash only, not ${inc}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(violations)
+  list(LENGTH violations n)
+  string(REPLACE ";" "\n  " text "${violations}")
+  message(FATAL_ERROR "layering: ${n} forbidden include(s) in ${checked} files:\n  ${text}")
+endif()
+message(STATUS "layering: ${checked} files checked, no forbidden include")

@@ -1,0 +1,182 @@
+// TOML -> Config. Every key is optional; a present key of the wrong type or range is
+// an error naming the file, the key and what was expected.
+#define TOML_EXCEPTIONS 0
+#include <toml++/toml.h>
+
+#include <fstream>
+
+#include <charconv>
+#include <sstream>
+
+#include "config/config.h"
+
+namespace imc::config {
+namespace {
+
+struct Reader {
+  std::string source;
+  std::string error;
+
+  template <typename T>
+  void read(const toml::node_view<const toml::node>& node, const std::string& key, T& out) {
+    if (!error.empty() || !node) return;
+    if constexpr (std::is_same_v<T, bool>) {
+      if (auto v = node.value<bool>()) { out = *v; return; }
+      fail(key, "a boolean");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (auto v = node.value<std::string>()) { out = *v; return; }
+      fail(key, "a string");
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (auto v = node.value<double>()) { out = static_cast<T>(*v); return; }
+      fail(key, "a number");
+    } else {
+      if (auto v = node.value<std::int64_t>()) {
+        if (*v >= 0 || std::is_signed_v<T>) { out = static_cast<T>(*v); return; }
+      }
+      fail(key, "a non-negative integer");
+    }
+  }
+
+  void read_vec3(const toml::node_view<const toml::node>& node, const std::string& key, Vec3& out) {
+    if (!error.empty() || !node) return;
+    const auto* array = node.as_array();
+    if (!array || array->size() != 3) return fail(key, "an array of 3 numbers");
+    for (std::size_t i = 0; i < 3; ++i) {
+      auto v = (*array)[i].value<double>();
+      if (!v) return fail(key, "an array of 3 numbers");
+      out[i] = *v;
+    }
+  }
+
+  void read_endpoint(const toml::node_view<const toml::node>& node, const std::string& key, Endpoint& out) {
+    if (!error.empty() || !node) return;
+    auto text = node.value<std::string>();
+    auto parsed = text ? parse_endpoint(*text) : std::nullopt;
+    if (!parsed) return fail(key, "\"host:port\"");
+    out = *parsed;
+  }
+
+  void fail(const std::string& key, const std::string& expected) {
+    if (error.empty()) error = source + ": " + key + ": expected " + expected;
+  }
+};
+
+Config parse(const toml::table& root, Reader& r) {
+  Config c;
+  const toml::node_view<const toml::node> top{root};
+  r.read(top["room"]["eye_separation_m"], "room.eye_separation_m", c.eye_separation_m);
+  if (const auto* screens = top["room"]["screens"].as_array()) {
+    for (std::size_t i = 0; i < screens->size(); ++i) {
+      const std::string prefix = "room.screens[" + std::to_string(i) + "]";
+      const auto* t = (*screens)[i].as_table();
+      if (!t) { r.fail(prefix, "a table"); break; }
+      const toml::node_view<const toml::node> s{*t};
+      Screen screen;
+      r.read(s["name"], prefix + ".name", screen.name);
+      r.read_vec3(s["lower_left"], prefix + ".lower_left", screen.lower_left);
+      r.read_vec3(s["lower_right"], prefix + ".lower_right", screen.lower_right);
+      r.read_vec3(s["upper_left"], prefix + ".upper_left", screen.upper_left);
+      r.read(s["width_px"], prefix + ".width_px", screen.width_px);
+      r.read(s["height_px"], prefix + ".height_px", screen.height_px);
+      if (screen.name.empty()) r.fail(prefix + ".name", "a non-empty string");
+      c.screens.push_back(screen);
+    }
+  }
+  if (const auto* replicas = top["room"]["replicas"].as_array()) {
+    for (std::size_t i = 0; i < replicas->size(); ++i) {
+      const std::string prefix = "room.replicas[" + std::to_string(i) + "]";
+      auto text = (*replicas)[i].value<std::string>();  // "front:left"
+      const auto colon = text ? text->find(':') : std::string::npos;
+      if (colon == std::string::npos) { r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\""); break; }
+      ReplicaView view{text->substr(0, colon), Eye::left};
+      const std::string eye = text->substr(colon + 1);
+      if (eye == "right") view.eye = Eye::right;
+      else if (eye != "left") { r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\""); break; }
+      if (!c.find_screen(view.screen)) { r.fail(prefix, "the name of a screen in room.screens"); break; }
+      c.replicas.push_back(view);
+    }
+  }
+  r.read_endpoint(top["network"]["master_listen"], "network.master_listen", c.master_listen);
+  r.read_endpoint(top["network"]["sync_udp"], "network.sync_udp", c.sync_udp);
+  if (const auto* extra = top["network"]["sync_unicast"].as_array()) {
+    for (std::size_t i = 0; i < extra->size(); ++i) {
+      Endpoint e;
+      r.read_endpoint(toml::node_view<const toml::node>{(*extra)[i]},
+                      "network.sync_unicast[" + std::to_string(i) + "]", e);
+      c.sync_unicast.push_back(e);
+    }
+  }
+  r.read(top["network"]["sync_interval_ms"], "network.sync_interval_ms", c.sync_interval_ms);
+  r.read(top["network"]["replica_queue_limit_bytes"], "network.replica_queue_limit_bytes",
+         c.replica_queue_limit_bytes);
+  r.read_endpoint(top["tracking"]["server"], "tracking.server", c.tracking);
+  r.read(top["tracking"]["rate_hz"], "tracking.rate_hz", c.tracking_rate_hz);
+  r.read(top["modeller"]["quality_edge_length_m"], "modeller.quality_edge_length_m",
+         c.quality_edge_length_m);
+  r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
+  r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
+
+  if (r.error.empty()) {
+    if (!(c.quality_edge_length_m > 0.001 && c.quality_edge_length_m < 10.0))
+      r.fail("modeller.quality_edge_length_m", "a length in (0.001, 10) metres");
+    else if (c.sync_interval_ms <= 0 || c.sync_interval_ms > 1000)
+      r.fail("network.sync_interval_ms", "1..1000");
+    else if (c.tracking_rate_hz <= 0 || c.tracking_rate_hz > 1000)
+      r.fail("tracking.rate_hz", "1..1000");
+  }
+  return c;
+}
+
+}  // namespace
+
+const Screen* Config::find_screen(const std::string& name) const {
+  for (const auto& s : screens)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::optional<Endpoint> parse_endpoint(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 >= text.size()) return std::nullopt;
+  unsigned port = 0;
+  const char* first = text.data() + colon + 1;
+  const char* last = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(first, last, port);
+  if (ec != std::errc{} || ptr != last || port > 65535) return std::nullopt;
+  return Endpoint{text.substr(0, colon), static_cast<std::uint16_t>(port)};
+}
+
+Loaded<Config> load_string(const std::string& toml_text, const std::string& source_name) {
+  Loaded<Config> out;
+  toml::parse_result parsed = toml::parse(toml_text, source_name);
+  if (!parsed) {
+    const auto& err = parsed.error();
+    std::ostringstream msg;
+    msg << source_name << ":" << err.source().begin.line << ":" << err.source().begin.column << ": "
+        << err.description();
+    out.error = msg.str();
+    return out;
+  }
+  Reader reader{source_name, {}};
+  Config c = parse(parsed.table(), reader);
+  if (!reader.error.empty()) {
+    out.error = reader.error;
+    return out;
+  }
+  out.value = std::move(c);
+  return out;
+}
+
+Loaded<Config> load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Loaded<Config> out;
+    out.error = path + ": cannot open file";
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_string(text.str(), path);
+}
+
+}  // namespace imc::config

@@ -1,0 +1,15 @@
+# imc_render: GLFW + OpenGL 3.3 views, mesh drawing, environment, offscreen rendering,
+# OpenAL Soft audio. Reads a Scene; never touches sockets. Not built when headless.
+if(NOT IMC_HEADLESS)
+  imc_glob(render_sources ${CMAKE_CURRENT_SOURCE_DIR})
+  if(render_sources)
+    set(render_deps imc_mesh imc_config glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb)
+    if(TARGET imc_replica)
+      list(APPEND render_deps imc_replica)
+    endif()
+    if(TARGET spdlog::spdlog)
+      list(APPEND render_deps spdlog::spdlog)
+    endif()
+    imc_library(imc_render SOURCES ${render_sources} DEPS ${render_deps})
+  endif()
+endif()

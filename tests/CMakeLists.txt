@@ -1,0 +1,25 @@
+# One doctest binary per component (tests/<component>/), plus the layering check.
+if(IMC_BUILD_TESTS)
+  foreach(component config app mesh protocol replica master render replay e2e)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+      add_subdirectory(${component})
+    endif()
+  endforeach()
+endif()
+
+# DESIGN.md §2 dependency directions, checked over the real tree ...
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+# ... and shown to fail: each fixture tree holds exactly one forbidden include.
+file(GLOB layering_fixtures LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/layering/*)
+foreach(fixture ${layering_fixtures})
+  if(IS_DIRECTORY ${fixture})
+    get_filename_component(fixture_name ${fixture} NAME)
+    file(READ ${fixture}/EXPECTED expected)
+    string(STRIP "${expected}" expected)
+    add_test(NAME layering_rejects_${fixture_name}
+             COMMAND ${CMAKE_COMMAND} -DROOT=${fixture} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+    set_tests_properties(layering_rejects_${fixture_name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "${expected}")
+  endif()
+endforeach()

@@ -1,0 +1,49 @@
+#include <doctest/doctest.h>
+
+#include "config/config.h"
+
+using namespace imc::config;
+
+TEST_CASE("the bundled default config describes the DAVE") {
+  auto loaded = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error);
+  const Config& c = *loaded.value;
+  CHECK(c.screens.size() == 4);
+  CHECK(c.replicas.size() == 8);
+  REQUIRE(c.find_screen("front") != nullptr);
+  CHECK(c.find_screen("front")->lower_left[2] == doctest::Approx(-1.65));
+  CHECK(c.master_listen.port == 7000);
+  CHECK(c.tracking_rate_hz == 50);
+  CHECK(c.sync_interval_ms == 10);
+}
+
+TEST_CASE("a key of the wrong type is named with what was expected") {
+  auto loaded = load_string("[modeller]\nquality_edge_length_m = \"big\"\n", "room.toml");
+  CHECK_FALSE(loaded.ok());
+  CHECK(loaded.error == "room.toml: modeller.quality_edge_length_m: expected a number");
+}
+
+TEST_CASE("an out-of-range quality parameter is refused") {
+  auto loaded = load_string("[modeller]\nquality_edge_length_m = 0.0\n", "room.toml");
+  CHECK(loaded.error == "room.toml: modeller.quality_edge_length_m: expected a length in (0.001, 10) metres");
+}
+
+TEST_CASE("a replica naming an unknown screen is refused") {
+  auto loaded = load_string("[room]\nreplicas = [\"ceiling:left\"]\n", "room.toml");
+  CHECK(loaded.error == "room.toml: room.replicas[0]: expected the name of a screen in room.screens");
+}
+
+TEST_CASE("TOML syntax errors carry line and column") {
+  auto loaded = load_string("[room\n", "bad.toml");
+  CHECK_FALSE(loaded.ok());
+  CHECK(loaded.error.rfind("bad.toml:1:", 0) == 0);
+}
+
+TEST_CASE("endpoints parse host:port and refuse garbage") {
+  CHECK(parse_endpoint("127.0.0.1:7000")->port == 7000);
+  CHECK(parse_endpoint("localhost:65535")->host == "localhost");
+  CHECK_FALSE(parse_endpoint("localhost"));
+  CHECK_FALSE(parse_endpoint("host:70000"));
+  CHECK_FALSE(parse_endpoint(":80"));
+  CHECK_FALSE(parse_endpoint("host:8x"));
+}
