@@ -1,9 +1,16 @@
 # imc_render: GLFW + OpenGL 3.3 views, mesh drawing, environment, offscreen rendering,
 # OpenAL Soft audio. Reads a Scene; never touches sockets. Not built when headless.
+# render/mesh_*.cpp read imc::mesh::Mesh; they join only once imc_mesh exists, so the
+# mesh-independent parts (projection, GL, environment, audio) build without it.
 if(NOT IMC_HEADLESS)
   imc_glob(render_sources ${CMAKE_CURRENT_SOURCE_DIR})
+  set(render_deps imc_config imc::glm glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb)
+  if(TARGET imc_mesh)
+    list(APPEND render_deps imc_mesh)
+  else()
+    list(FILTER render_sources EXCLUDE REGEX "/mesh_[^/]*\\.cpp$")
+  endif()
   if(render_sources)
-    set(render_deps imc_mesh imc_config glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb)
     if(TARGET imc_replica)
       list(APPEND render_deps imc_replica)
     endif()

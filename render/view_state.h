@@ -1,0 +1,84 @@
+// Plain values the renderer draws from: the tracked poses, the cursor, the tool shelf,
+// the info screen and the switches of thesis §3.3.2. The programs fill them from the
+// Scene and the sync buffer each frame; render reads them and never keeps them.
+// No ownership, no threads. Not on the replicated path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace imc::render {
+
+// A tracked rigid body in room coordinates (metres; origin at the floor centre,
+// +y up, +x right, -z towards the front wall). Identity orientation looks along -z.
+struct Pose {
+  glm::vec3 position{0.0f};
+  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // w, x, y, z
+};
+
+struct CursorState {
+  bool visible = false;
+  glm::vec3 position{0.0f};
+  float radius_m = 0.1f;
+  bool dragging = false;  // an action is running: the disk gets more transparent
+};
+
+struct ViewState {
+  Pose head;  // the shutter glasses
+  Pose wand;  // the joystick
+  CursorState cursor;
+};
+
+enum class ShelfSide { left, right };
+
+// One selectable tool model on a shelf (thesis §2.3.3, Figure 2.11).
+enum class ToolModel { sphere, cube, cylinder, brush, pipe, landscape, plus, minus, disk };
+
+struct ShelfTool {
+  std::string name;
+  ToolModel model = ToolModel::cube;
+  ShelfSide side = ShelfSide::left;
+  int slot = 0;  // 0 = front-most
+  bool selected = false;
+};
+
+struct ToolShelfState {
+  std::vector<ShelfTool> tools;
+};
+
+// The message area on the front wall (thesis §2.3.2): at most three lines, with an
+// optional image on the left or the right, or an image only; `opacity` carries the
+// fade-out (1 = fully shown, 0 = gone).
+enum class InfoLayout { text_only, image_left, image_right, image_only };
+
+struct InfoImage {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgba;  // width * height * 4 bytes, top row first
+};
+
+struct InfoLine {
+  std::string text;
+  glm::vec3 color{1.0f};
+};
+
+struct InfoScreenState {
+  InfoLayout layout = InfoLayout::text_only;
+  std::vector<InfoLine> lines;  // only the first three are drawn
+  InfoImage image;
+  float opacity = 1.0f;
+};
+
+// Features that slow machines can switch off (thesis §3.3.2), plus the debug view.
+struct RenderOptions {
+  bool draw_environment = true;
+  bool draw_shadows = true;
+  bool use_shaders = true;  // off: per-vertex lighting, vertex colours only, no textures
+  bool debug_mesh = false;  // edges and vertices drawn over the surface
+  bool multi_texture = false;  // vertex RGBA read as sand/grass/rock/snow weights
+};
+
+}  // namespace imc::render
