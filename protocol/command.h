@@ -1,0 +1,313 @@
+// The command model of the TCP stream (thesis §3.6.2.3): header (Category) + subheader
+// (command id) + parameters, one plain struct per command, all in the Command variant.
+// Every replicated command (SYSTEM, MODELLER, TOOL_SELECTOR, INFO_SCREEN) carries its
+// sequence number `seq` as its first field. Plain values, no threads. The structs are
+// the input of the replicated path (Scene::apply); the codec itself is not. The byte
+// layout is defined once in command.cpp and specified in docs/wire/commands.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "protocol/error.h"
+#include "protocol/limits.h"
+
+namespace imc::protocol {
+
+using Bytes = std::vector<std::uint8_t>;
+using Vec3 = std::array<float, 3>;   // metres, room frame (DESIGN.md §6)
+using Quat = std::array<float, 4>;   // unit quaternion, w first: (w, x, y, z)
+using Rgba = std::array<float, 4>;   // linear colour, each 0..1
+
+// Header byte. SEPARATOR is never a command; it marks sender boundaries (frame.h).
+enum class Category : std::uint8_t {
+  separator = 0,
+  system = 1,
+  modeller = 2,
+  tool_selector = 3,
+  info_screen = 4,
+  session = 5,
+};
+
+// Subheader bytes, one enum per category.
+enum class SystemCommand : std::uint8_t { server_shutdown = 1, toggle_debug_mesh = 2 };
+enum class ModellerCommand : std::uint8_t {
+  create = 1,
+  action = 2,
+  set_edit_mode = 3,
+  set_selected_piece = 4,
+  set_dragging = 5,
+  set_dragging_params = 6,
+  set_in_use = 7,
+  set_color = 8,
+  load_mesh = 9,
+  set_quality = 10,
+  reset = 11,
+  set_cursor_radius = 12,
+};
+enum class ToolSelectorCommand : std::uint8_t { mode = 1, select = 2, highlight = 3 };
+enum class InfoScreenCommand : std::uint8_t { message = 1, texture = 2, fixed = 3 };
+enum class SessionCommand : std::uint8_t {
+  hello = 1,
+  welcome = 2,
+  reject = 3,
+  snapshot_request = 4,
+  snapshot = 5,
+  status = 6,
+  divergence_report = 7,
+};
+
+// Header + subheader of one command, e.g. for logs and divergence reports.
+struct CommandId {
+  Category category = Category::system;
+  std::uint8_t command = 0;
+  bool operator==(const CommandId&) const = default;
+};
+
+enum class ModellerKind : std::uint8_t { pipes = 0, landscape = 1, blob = 2 };
+enum class BlobShape : std::uint8_t {
+  none = 0,  // pipes and landscape have no shape
+  sphere = 1,
+  cube = 2,
+  cylinder = 3,
+  cone = 4,
+  pyramid = 5,
+  imported = 6,  // mesh_bytes inline, or mesh_reference naming a bundled mesh
+};
+enum class MeshFormat : std::uint8_t { none = 0, obj = 1, ply = 2 };
+enum class EditMode : std::uint8_t { drag = 0, sculpt = 1, paint = 2 };
+enum class DragPhase : std::uint8_t { none = 0, begin = 1, move = 2, end = 3 };  // move = continue
+// Sculpt mode's fixed displacement: outward (pull out) or inward (push in).
+enum class SculptDirection : std::uint8_t { none = 0, outward = 1, inward = 2 };
+
+// ---- SYSTEM -------------------------------------------------------------------
+struct ServerShutdown {
+  std::uint64_t seq = 0;
+  bool operator==(const ServerShutdown&) const = default;
+};
+struct ToggleDebugMesh {
+  std::uint64_t seq = 0;
+  bool operator==(const ToggleDebugMesh&) const = default;
+};
+
+// ---- MODELLER ------------------------------------------------------------------
+// Replaces the scene with a new modeller (thesis: switching tools erases the scene).
+struct Create {
+  std::uint64_t seq = 0;
+  ModellerKind kind = ModellerKind::blob;
+  BlobShape shape = BlobShape::none;
+  Vec3 centre{};               // where the initial shape sits
+  float size_m = 0;            // radius / half extent of the initial shape (0 = default)
+  MeshFormat mesh_format = MeshFormat::none;  // imported only
+  Bytes mesh_bytes;            // imported: the file's bytes inline (preferred) ...
+  std::string mesh_reference;  // ... or the name of a mesh every instance ships
+  bool operator==(const Create&) const = default;
+};
+
+// One modelling step with the master's check data (DESIGN.md §5, thesis "extended
+// action"). vertex_position holds the exact float bits of the master's pre-state vertex.
+struct Action {
+  std::uint64_t seq = 0;
+  std::uint8_t button = 0;       // joystick button (DESIGN.md §6 numbering), 0 = none
+  Vec3 position{};               // cursor (display) position
+  Quat rotation{1, 0, 0, 0};     // cursor rotation
+  float radius = 0;              // cursor radius, metres
+  std::uint32_t vertex_id = 0;   // selected vertex on the master's pre-state
+  Vec3 vertex_position{};        // its position, bit-exact
+  std::uint32_t vertex_degree = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command
+  std::uint32_t piece_id = 0;        // pipes: which pipe; others 0
+  DragPhase phase = DragPhase::none;
+  Vec3 drag_start{};              // cursor position when the drag began
+  Vec3 drag_displacement{};       // position - drag_start, as the master computed it
+  SculptDirection sculpt = SculptDirection::none;
+  float strength = 0;             // sculpt step or paint opacity, as the mode reads it
+  Rgba color{};                   // paint colour (paint mode)
+  bool operator==(const Action&) const = default;
+};
+
+struct SetEditMode {
+  std::uint64_t seq = 0;
+  EditMode mode = EditMode::drag;
+  bool operator==(const SetEditMode&) const = default;
+};
+struct SetSelectedPiece {
+  std::uint64_t seq = 0;
+  std::uint32_t piece_id = 0;
+  bool operator==(const SetSelectedPiece&) const = default;
+};
+struct SetDragging {
+  std::uint64_t seq = 0;
+  bool dragging = false;
+  bool operator==(const SetDragging&) const = default;
+};
+// Drag constraints: landscapes drag along a fixed direction (2.5D heightmap).
+struct SetDraggingParams {
+  std::uint64_t seq = 0;
+  Vec3 direction{0, 1, 0};      // unit; used when constrained
+  bool constrained = false;     // true: displacement projected onto direction
+  float falloff_m = 0;          // Gaussian falloff width of the selection (0 = radius)
+  bool operator==(const SetDraggingParams&) const = default;
+};
+struct SetInUse {
+  std::uint64_t seq = 0;
+  bool in_use = false;
+  bool operator==(const SetInUse&) const = default;
+};
+struct SetColor {
+  std::uint64_t seq = 0;
+  Rgba color{};
+  bool operator==(const SetColor&) const = default;
+};
+struct LoadMesh {
+  std::uint64_t seq = 0;
+  MeshFormat format = MeshFormat::ply;
+  std::string name;  // for logs and the info screen only
+  Bytes bytes;       // the whole file, inline
+  bool operator==(const LoadMesh&) const = default;
+};
+struct SetQuality {
+  std::uint64_t seq = 0;
+  float edge_length_m = 0;  // target edge length of dynamic tessellation
+  bool operator==(const SetQuality&) const = default;
+};
+struct Reset {
+  std::uint64_t seq = 0;
+  bool operator==(const Reset&) const = default;
+};
+struct SetCursorRadius {
+  std::uint64_t seq = 0;
+  float radius_m = 0;
+  bool operator==(const SetCursorRadius&) const = default;
+};
+
+// ---- TOOL_SELECTOR -------------------------------------------------------------
+struct ToolMode {
+  std::uint64_t seq = 0;
+  std::uint32_t tool_set = 0;  // which set of tools is shown
+  bool operator==(const ToolMode&) const = default;
+};
+struct ToolSelect {
+  std::uint64_t seq = 0;
+  std::uint32_t tool_id = 0;  // enlarged and rotated
+  bool operator==(const ToolSelect&) const = default;
+};
+struct ToolHighlight {
+  std::uint64_t seq = 0;
+  std::uint32_t tool_id = 0;
+  bool highlighted = false;
+  Rgba color{};  // e.g. the current colour on the colour tool
+  bool operator==(const ToolHighlight&) const = default;
+};
+
+// ---- INFO_SCREEN ---------------------------------------------------------------
+struct InfoMessage {
+  std::uint64_t seq = 0;
+  std::string text;  // UTF-8
+  Rgba color{1, 1, 1, 1};
+  std::uint32_t duration_ms = 0;  // 0 = until replaced
+  bool operator==(const InfoMessage&) const = default;
+};
+struct InfoTexture {
+  std::uint64_t seq = 0;
+  std::uint32_t image_id = 0;  // a bundled image when image_bytes is empty
+  Bytes image_bytes;           // or an encoded image (PNG) inline
+  bool operator==(const InfoTexture&) const = default;
+};
+struct InfoFixed {
+  std::uint64_t seq = 0;
+  bool fixed = false;
+  bool operator==(const InfoFixed&) const = default;
+};
+
+// ---- SESSION (not replicated, no seq of their own) ------------------------------
+struct Hello {  // client -> server, first message
+  std::uint32_t application_id = 0;
+  std::uint16_t protocol_version = 0;
+  std::string build_id;
+  bool operator==(const Hello&) const = default;
+};
+struct Welcome {  // server -> client
+  std::uint32_t application_id = 0;
+  std::uint16_t protocol_version = 0;
+  std::string build_id;
+  std::uint32_t client_id = 0;  // the sender id the server uses for this client
+  bool operator==(const Welcome&) const = default;
+};
+struct Reject {  // server -> client, then the server closes
+  std::uint16_t protocol_version = 0;  // the version the server speaks
+  std::string reason;
+  bool operator==(const Reject&) const = default;
+};
+struct SnapshotRequest {  // client -> server
+  std::uint64_t last_applied_seq = 0;
+  bool operator==(const SnapshotRequest&) const = default;
+};
+struct Snapshot {  // server -> client; blob per snapshot_blob.h (seq and hash inside)
+  Bytes blob;
+  bool operator==(const Snapshot&) const = default;
+};
+struct ReplicaStatus {  // client -> server
+  std::uint64_t applied_seq = 0;
+  std::uint64_t state_hash = 0;
+  bool operator==(const ReplicaStatus&) const = default;
+};
+struct Difference {
+  std::string field;
+  std::string expected;
+  std::string found;
+  bool operator==(const Difference&) const = default;
+};
+struct DivergenceReport {  // client -> server
+  std::uint64_t seq = 0;          // the rejected command's sequence number
+  CommandId command;              // and its header + subheader
+  std::vector<Difference> differences;
+  bool operator==(const DivergenceReport&) const = default;
+};
+
+using Command = std::variant<ServerShutdown, ToggleDebugMesh,                      //
+                             Create, Action, SetEditMode, SetSelectedPiece,        //
+                             SetDragging, SetDraggingParams, SetInUse, SetColor,   //
+                             LoadMesh, SetQuality, Reset, SetCursorRadius,         //
+                             ToolMode, ToolSelect, ToolHighlight,                  //
+                             InfoMessage, InfoTexture, InfoFixed,                  //
+                             Hello, Welcome, Reject, SnapshotRequest, Snapshot,    //
+                             ReplicaStatus, DivergenceReport>;
+
+// Who sent the bytes being decoded; a client may not send server-only commands.
+enum class Peer : std::uint8_t { server, client };
+
+[[nodiscard]] CommandId command_id(const Command& c);
+// Upper-case wire name, e.g. "ACTION", "SERVER_SHUTDOWN", "HELLO".
+[[nodiscard]] std::string_view command_name(const Command& c);
+// Name of any (category, command) pair; "unknown" when there is none.
+[[nodiscard]] std::string_view command_name(CommandId id);
+[[nodiscard]] std::string_view category_name(Category c);
+// Master -> replica only. Everything replicated, plus WELCOME, REJECT and SNAPSHOT.
+// HELLO, SNAPSHOT_REQUEST, STATUS and DIVERGENCE_REPORT are client -> server.
+[[nodiscard]] bool is_server_only(const Command& c);
+// Replicated commands go through the command log and Scene::apply.
+[[nodiscard]] bool is_replicated(const Command& c);
+// The sequence number of a replicated command; 0 for session commands.
+[[nodiscard]] std::uint64_t sequence_number(const Command& c);
+
+// Encoded command: category byte, command byte, the fields (docs/wire/commands.md).
+[[nodiscard]] Bytes encode(const Command& c);
+void encode_into(const Command& c, Bytes& out);  // appends
+
+struct DecodeOptions {
+  Limits limits{};
+  Peer sender = Peer::server;      // client: server-only commands are an error
+  std::uint64_t base_offset = 0;   // stream offset of bytes[0], for error messages
+};
+// One whole command; trailing bytes, unknown ids and out-of-range values are errors.
+[[nodiscard]] Result<Command> decode(std::span<const std::uint8_t> bytes,
+                                     const DecodeOptions& options);
+[[nodiscard]] Result<Command> decode(std::span<const std::uint8_t> bytes, const Limits& limits);
+
+}  // namespace imc::protocol
