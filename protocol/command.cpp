@@ -19,10 +19,17 @@ void quat(S& s, const char* field, Quat& v) {
   for (float& x : v) s.f32(field, x);
 }
 
-template <class S> void fields(S& s, ServerShutdown& c) { s.u64("seq", c.seq); }
-template <class S> void fields(S& s, ToggleDebugMesh& c) { s.u64("seq", c.seq); }
+template <class S> void fields(S& s, ServerShutdown& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+}
+template <class S> void fields(S& s, ToggleDebugMesh& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+}
 template <class S> void fields(S& s, Create& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("kind", c.kind, ModellerKind::blob);
   s.enumeration("shape", c.shape, BlobShape::imported);
   vec3(s, "centre", c.centre);
@@ -51,72 +58,90 @@ template <class S> void fields(S& s, Action& c) {
 }
 template <class S> void fields(S& s, SetEditMode& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("mode", c.mode, EditMode::paint);
 }
 template <class S> void fields(S& s, SetSelectedPiece& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("piece_id", c.piece_id);
 }
 template <class S> void fields(S& s, SetDragging& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("dragging", c.dragging);
 }
 template <class S> void fields(S& s, SetDraggingParams& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   vec3(s, "direction", c.direction);
   s.boolean("constrained", c.constrained);
   s.f32("falloff_m", c.falloff_m);
 }
 template <class S> void fields(S& s, SetInUse& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("in_use", c.in_use);
 }
 template <class S> void fields(S& s, SetColor& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   quat(s, "color", c.color);
 }
 template <class S> void fields(S& s, LoadMesh& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("format", c.format, MeshFormat::ply);
   s.string("name", c.name);
   s.blob("bytes", c.bytes);
 }
 template <class S> void fields(S& s, SetQuality& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.f32("edge_length_m", c.edge_length_m);
 }
-template <class S> void fields(S& s, Reset& c) { s.u64("seq", c.seq); }
+template <class S> void fields(S& s, Reset& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+}
 template <class S> void fields(S& s, SetCursorRadius& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.f32("radius_m", c.radius_m);
 }
 template <class S> void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_set", c.tool_set);
 }
 template <class S> void fields(S& s, ToolSelect& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_id", c.tool_id);
 }
 template <class S> void fields(S& s, ToolHighlight& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_id", c.tool_id);
   s.boolean("highlighted", c.highlighted);
   quat(s, "color", c.color);
 }
 template <class S> void fields(S& s, InfoMessage& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.string("text", c.text);
   quat(s, "color", c.color);
   s.u32("duration_ms", c.duration_ms);
 }
 template <class S> void fields(S& s, InfoTexture& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("image_id", c.image_id);
   s.blob("image_bytes", c.image_bytes);
 }
 template <class S> void fields(S& s, InfoFixed& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("fixed", c.fixed);
 }
 template <class S> void fields(S& s, Hello& c) {
@@ -255,6 +280,23 @@ std::uint64_t sequence_number(const Command& c) {
   if (!is_replicated(c)) return 0;
   return std::visit([](const auto& v) -> std::uint64_t {
     if constexpr (requires { v.seq; }) return v.seq; else return 0;
+  }, c);
+}
+
+std::uint64_t pre_state_hash(const Command& c) {
+  if (!is_replicated(c)) return 0;
+  return std::visit([](const auto& v) -> std::uint64_t {
+    if constexpr (requires { v.pre_state_hash; }) return v.pre_state_hash; else return 0;
+  }, c);
+}
+
+void set_check_data(Command& c, std::uint64_t seq, std::uint64_t pre_state_hash) {
+  if (!is_replicated(c)) return;
+  std::visit([&](auto& v) {
+    if constexpr (requires { v.seq; v.pre_state_hash; }) {
+      v.seq = seq;
+      v.pre_state_hash = pre_state_hash;
+    }
   }, c);
 }
 

@@ -1,7 +1,7 @@
 // The command model of the TCP stream (thesis §3.6.2.3): header (Category) + subheader
 // (command id) + parameters, one plain struct per command, all in the Command variant.
 // Every replicated command (SYSTEM, MODELLER, TOOL_SELECTOR, INFO_SCREEN) carries its
-// sequence number `seq` as its first field. Plain values, no threads. The structs are
+// sequence number `seq` as its first field and the master's pre-state hash. Plain values, no threads. The structs are
 // the input of the replicated path (Scene::apply); the codec itself is not. The byte
 // layout is defined once in command.cpp and specified in docs/wire/commands.md.
 #pragma once
@@ -88,10 +88,12 @@ enum class SculptDirection : std::uint8_t { none = 0, outward = 1, inward = 2 };
 // ---- SYSTEM -------------------------------------------------------------------
 struct ServerShutdown {
   std::uint64_t seq = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ServerShutdown&) const = default;
 };
 struct ToggleDebugMesh {
   std::uint64_t seq = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToggleDebugMesh&) const = default;
 };
 
@@ -106,6 +108,7 @@ struct Create {
   MeshFormat mesh_format = MeshFormat::none;  // imported only
   Bytes mesh_bytes;            // imported: the file's bytes inline (preferred) ...
   std::string mesh_reference;  // ... or the name of a mesh every instance ships
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const Create&) const = default;
 };
 
@@ -134,16 +137,19 @@ struct Action {
 struct SetEditMode {
   std::uint64_t seq = 0;
   EditMode mode = EditMode::drag;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetEditMode&) const = default;
 };
 struct SetSelectedPiece {
   std::uint64_t seq = 0;
   std::uint32_t piece_id = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetSelectedPiece&) const = default;
 };
 struct SetDragging {
   std::uint64_t seq = 0;
   bool dragging = false;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetDragging&) const = default;
 };
 // Drag constraints: landscapes drag along a fixed direction (2.5D heightmap).
@@ -152,16 +158,19 @@ struct SetDraggingParams {
   Vec3 direction{0, 1, 0};      // unit; used when constrained
   bool constrained = false;     // true: displacement projected onto direction
   float falloff_m = 0;          // Gaussian falloff width of the selection (0 = radius)
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetDraggingParams&) const = default;
 };
 struct SetInUse {
   std::uint64_t seq = 0;
   bool in_use = false;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetInUse&) const = default;
 };
 struct SetColor {
   std::uint64_t seq = 0;
   Rgba color{};
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetColor&) const = default;
 };
 struct LoadMesh {
@@ -169,20 +178,24 @@ struct LoadMesh {
   MeshFormat format = MeshFormat::ply;
   std::string name;  // for logs and the info screen only
   Bytes bytes;       // the whole file, inline
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const LoadMesh&) const = default;
 };
 struct SetQuality {
   std::uint64_t seq = 0;
   float edge_length_m = 0;  // target edge length of dynamic tessellation
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetQuality&) const = default;
 };
 struct Reset {
   std::uint64_t seq = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const Reset&) const = default;
 };
 struct SetCursorRadius {
   std::uint64_t seq = 0;
   float radius_m = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetCursorRadius&) const = default;
 };
 
@@ -190,11 +203,13 @@ struct SetCursorRadius {
 struct ToolMode {
   std::uint64_t seq = 0;
   std::uint32_t tool_set = 0;  // which set of tools is shown
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolMode&) const = default;
 };
 struct ToolSelect {
   std::uint64_t seq = 0;
   std::uint32_t tool_id = 0;  // enlarged and rotated
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolSelect&) const = default;
 };
 struct ToolHighlight {
@@ -202,6 +217,7 @@ struct ToolHighlight {
   std::uint32_t tool_id = 0;
   bool highlighted = false;
   Rgba color{};  // e.g. the current colour on the colour tool
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolHighlight&) const = default;
 };
 
@@ -211,17 +227,20 @@ struct InfoMessage {
   std::string text;  // UTF-8
   Rgba color{1, 1, 1, 1};
   std::uint32_t duration_ms = 0;  // 0 = until replaced
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoMessage&) const = default;
 };
 struct InfoTexture {
   std::uint64_t seq = 0;
   std::uint32_t image_id = 0;  // a bundled image when image_bytes is empty
   Bytes image_bytes;           // or an encoded image (PNG) inline
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoTexture&) const = default;
 };
 struct InfoFixed {
   std::uint64_t seq = 0;
   bool fixed = false;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoFixed&) const = default;
 };
 
@@ -295,6 +314,11 @@ enum class Peer : std::uint8_t { server, client };
 [[nodiscard]] bool is_replicated(const Command& c);
 // The sequence number of a replicated command; 0 for session commands.
 [[nodiscard]] std::uint64_t sequence_number(const Command& c);
+// The master's Scene hash before a replicated command (every replicated command
+// carries it, so a replica detects a divergence at the very next command); 0 for
+// session commands. set_check_data fills seq and pre_state_hash of a replicated one.
+[[nodiscard]] std::uint64_t pre_state_hash(const Command& c);
+void set_check_data(Command& c, std::uint64_t seq, std::uint64_t pre_state_hash);
 
 // Encoded command: category byte, command byte, the fields (docs/wire/commands.md).
 [[nodiscard]] Bytes encode(const Command& c);

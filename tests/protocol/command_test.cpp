@@ -135,14 +135,14 @@ TEST_CASE("string, blob and list lengths over their limits, before allocating") 
   Limits limits;
   limits.max_string_bytes = 8;
   CHECK(decode_error(encode(InfoMessage{1, "twelve chars", {}, 0}), {limits, Peer::server, 0}) ==
-        "MESSAGE at offset 10: text length 12 exceeds max 8");
+        "MESSAGE at offset 18: text length 12 exceeds max 8");
   // A declared length larger than the bytes present is truncation, not an allocation.
-  Bytes huge{2, 9, 0, 0, 0, 0, 0, 0, 0, 0, 2, 100, 0, 0, 0};
-  CHECK(decode_error(huge) == "LOAD_MESH at offset 15: truncated body: need 100 bytes for name, 0 left");
+  Bytes huge{2, 9, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 100, 0, 0, 0};
+  CHECK(decode_error(huge) == "LOAD_MESH at offset 23: truncated body: need 100 bytes for name, 0 left");
   Bytes blob = encode(LoadMesh{1, MeshFormat::ply, "m", {}});
   blob.resize(blob.size() - 4);
   for (std::uint8_t b : {0x00, 0x00, 0x00, 0x10}) blob.push_back(b);  // 256 MiB
-  CHECK(decode_error(blob) == "LOAD_MESH at offset 16: bytes length 268435456 exceeds max 50331648");
+  CHECK(decode_error(blob) == "LOAD_MESH at offset 24: bytes length 268435456 exceeds max 50331648");
   limits = Limits{};
   limits.max_list_items = 1;
   CHECK(decode_error(encode(DivergenceReport{1, {}, {{"a", "b", "c"}, {"d", "e", "f"}}}),
@@ -150,12 +150,30 @@ TEST_CASE("string, blob and list lengths over their limits, before allocating") 
         "DIVERGENCE_REPORT at offset 12: differences count 2 exceeds max 1");
 }
 
+TEST_CASE("every replicated command carries seq and the pre-state hash right after the header") {
+  Command c = SetColor{0, {0.5f, 0.25f, 0.125f, 1.0f}};
+  set_check_data(c, 42, 0x1122334455667788ull);
+  CHECK(sequence_number(c) == 42);
+  CHECK(pre_state_hash(c) == 0x1122334455667788ull);
+  const Bytes bytes = encode(c);
+  REQUIRE(bytes.size() >= 18);
+  CHECK(bytes[2] == 42);
+  CHECK(bytes[10] == 0x88);
+  CHECK(bytes[17] == 0x11);
+  auto back = decode(bytes, Limits{});
+  REQUIRE(back.ok());
+  CHECK(pre_state_hash(back.value()) == 0x1122334455667788ull);
+  Command hello = Hello{1, 1, "x"};
+  set_check_data(hello, 5, 6);  // session commands carry no check data
+  CHECK(pre_state_hash(hello) == 0);
+}
+
 TEST_CASE("bad enum and bool values, trailing bytes") {
-  CHECK(decode_error(Bytes{2, 3, 1, 0, 0, 0, 0, 0, 0, 0, 7}) ==
-        "SET_EDIT_MODE at offset 10: mode: expected 0..2, got 7");
-  CHECK(decode_error(Bytes{2, 5, 1, 0, 0, 0, 0, 0, 0, 0, 2}) ==
-        "SET_DRAGGING at offset 10: dragging: expected 0 or 1, got 2");
+  CHECK(decode_error(Bytes{2, 3, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 7}) ==
+        "SET_EDIT_MODE at offset 18: mode: expected 0..2, got 7");
+  CHECK(decode_error(Bytes{2, 5, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2}) ==
+        "SET_DRAGGING at offset 18: dragging: expected 0 or 1, got 2");
   Bytes bytes = encode(Reset{3});
   bytes.push_back(0);
-  CHECK(decode_error(bytes) == "RESET at offset 10: 1 trailing bytes after body");
+  CHECK(decode_error(bytes) == "RESET at offset 18: 1 trailing bytes after body");
 }
