@@ -90,6 +90,7 @@ VertexId Mesh::new_vertex() {
   if (!free_vertices_.empty()) {
     v = free_vertices_.back();
     free_vertices_.pop_back();
+    mark_chunk(hash_cache_.free_vertices, static_cast<std::uint32_t>(free_vertices_.size()));
     vertices_[v.idx] = VertexRec{};
   } else {
     v = VertexId(static_cast<std::uint32_t>(vertices_.size()));
@@ -104,6 +105,7 @@ HalfEdgeId Mesh::new_halfedge() {
   if (!free_halfedges_.empty()) {
     h = free_halfedges_.back();
     free_halfedges_.pop_back();
+    mark_chunk(hash_cache_.free_halfedges, static_cast<std::uint32_t>(free_halfedges_.size()));
     halfedges_[h.idx] = HalfEdgeRec{};
     normals_[h.idx] = glm::vec3(0.0f);
   } else {
@@ -120,6 +122,7 @@ FaceId Mesh::new_face() {
   if (!free_faces_.empty()) {
     f = free_faces_.back();
     free_faces_.pop_back();
+    mark_chunk(hash_cache_.free_faces, static_cast<std::uint32_t>(free_faces_.size()));
     faces_[f.idx] = FaceRec{};
   } else {
     f = FaceId(static_cast<std::uint32_t>(faces_.size()));
@@ -134,6 +137,7 @@ void Mesh::delete_vertex(VertexId v) {
   vertices_[v.idx] = VertexRec{};
   vertices_[v.idx].deleted = true;
   free_vertices_.push_back(v);
+  mark_chunk(hash_cache_.free_vertices, static_cast<std::uint32_t>(free_vertices_.size() - 1));
 }
 
 void Mesh::delete_halfedge(HalfEdgeId h) {
@@ -142,6 +146,7 @@ void Mesh::delete_halfedge(HalfEdgeId h) {
   halfedges_[h.idx].deleted = true;
   normals_[h.idx] = glm::vec3(0.0f);
   free_halfedges_.push_back(h);
+  mark_chunk(hash_cache_.free_halfedges, static_cast<std::uint32_t>(free_halfedges_.size() - 1));
 }
 
 void Mesh::delete_face(FaceId f) {
@@ -149,6 +154,7 @@ void Mesh::delete_face(FaceId f) {
   faces_[f.idx] = FaceRec{};
   faces_[f.idx].deleted = true;
   free_faces_.push_back(f);
+  mark_chunk(hash_cache_.free_faces, static_cast<std::uint32_t>(free_faces_.size() - 1));
 }
 
 // ---- raw setters -------------------------------------------------------------------

@@ -244,7 +244,8 @@ class Mesh {
     std::vector<std::uint8_t> dirty;
   };
   struct HashCache {
-    ChunkHashes vertices, halfedges, faces;
+    ChunkHashes vertices, halfedges, faces;                 // record arrays
+    ChunkHashes free_vertices, free_halfedges, free_faces;  // free lists
   };
   HashCache& hash_cache() const { return hash_cache_; }
 

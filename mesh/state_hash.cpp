@@ -1,0 +1,126 @@
+// Chunked XXH3 state hash (see state_hash.h and docs/mesh_format.md §4).
+#include "mesh/state_hash.h"
+
+#include <array>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <xxhash.h>
+
+#include "mesh/serialize.h"
+
+namespace imc::mesh {
+
+namespace {
+
+constexpr std::uint32_t kChunk = Mesh::kHashChunk;
+
+void put_u64(std::uint8_t* p, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+// Hash of chunk `c` of a record array, encoding at most kChunk records into a buffer.
+template <class Rec, class Enc>
+std::uint64_t hash_chunk(std::span<const Rec> recs, std::size_t c, std::size_t rec_bytes, Enc enc) {
+  std::array<std::uint8_t, kChunk * kVertexBytes> buf;  // the largest record
+  const std::size_t begin = c * kChunk;
+  const std::size_t end = std::min(recs.size(), begin + kChunk);
+  std::uint8_t* p = buf.data();
+  for (std::size_t i = begin; i < end; ++i, p += rec_bytes) enc(recs[i], p);
+  return XXH3_64bits(buf.data(), static_cast<std::size_t>(p - buf.data()));
+}
+
+template <class IdT>
+void encode_id(const IdT& id, std::uint8_t* p) {
+  p[0] = static_cast<std::uint8_t>(id.idx);
+  p[1] = static_cast<std::uint8_t>(id.idx >> 8);
+  p[2] = static_cast<std::uint8_t>(id.idx >> 16);
+  p[3] = static_cast<std::uint8_t>(id.idx >> 24);
+}
+
+std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
+
+// Brings one cache up to date and appends its chunk hashes to the manifest.
+template <class Rec, class Enc>
+void refresh(Mesh::ChunkHashes& cache, std::span<const Rec> recs, std::size_t rec_bytes, Enc enc,
+             std::vector<std::uint8_t>& manifest, bool use_cache) {
+  const std::size_t n = chunks(recs.size());
+  if (!use_cache) {
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t at = manifest.size();
+      manifest.resize(at + 8);
+      put_u64(manifest.data() + at, hash_chunk(recs, c, rec_bytes, enc));
+    }
+    return;
+  }
+  cache.hash.resize(n, 0);
+  cache.dirty.resize(n, 1);
+  const std::size_t at = manifest.size();
+  manifest.resize(at + 8 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (cache.dirty[c]) {
+      cache.hash[c] = hash_chunk(recs, c, rec_bytes, enc);
+      cache.dirty[c] = 0;
+    }
+    put_u64(manifest.data() + at + 8 * c, cache.hash[c]);
+  }
+}
+
+std::uint64_t compute(const Mesh& m, bool use_cache) {
+  Mesh::HashCache& cache = m.hash_cache();
+  std::vector<std::uint8_t> manifest(kHeaderBytes);
+  encode_header(m, manifest.data());
+  manifest.reserve(kHeaderBytes + 8 * (chunks(m.vertex_slots()) + chunks(m.halfedge_slots()) +
+                                       chunks(m.face_slots()) + 3));
+  refresh(cache.vertices, m.vertex_records(), kVertexBytes, encode_vertex, manifest, use_cache);
+  refresh(cache.halfedges, m.halfedge_records(), kHalfEdgeBytes, encode_halfedge, manifest, use_cache);
+  refresh(cache.faces, m.face_records(), kFaceBytes, encode_face, manifest, use_cache);
+  refresh(cache.free_vertices, m.free_vertices(), kIdBytes, encode_id<VertexId>, manifest, use_cache);
+  refresh(cache.free_halfedges, m.free_halfedges(), kIdBytes, encode_id<HalfEdgeId>, manifest, use_cache);
+  refresh(cache.free_faces, m.free_faces(), kIdBytes, encode_id<FaceId>, manifest, use_cache);
+  return XXH3_64bits(manifest.data(), manifest.size());
+}
+
+std::uint32_t get_u32(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
+         (std::uint32_t{p[3]} << 24);
+}
+
+}  // namespace
+
+std::uint64_t state_hash(const Mesh& mesh) { return compute(mesh, true); }
+
+std::uint64_t full_state_hash(const Mesh& mesh) { return compute(mesh, false); }
+
+Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
+  using R = Result<std::uint64_t>;
+  if (bytes.size() < kHeaderBytes) {
+    return R::failure("mesh bytes: offset 0: header: truncated, need 56 bytes, got " + std::to_string(bytes.size()));
+  }
+  const std::uint64_t counts[6] = {get_u32(bytes.data() + 32), get_u32(bytes.data() + 36),
+                                   get_u32(bytes.data() + 40), get_u32(bytes.data() + 44),
+                                   get_u32(bytes.data() + 48), get_u32(bytes.data() + 52)};
+  const std::uint64_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes, kIdBytes, kIdBytes, kIdBytes};
+  std::uint64_t total = kHeaderBytes;
+  for (int s = 0; s < 6; ++s) total += counts[s] * sizes[s];
+  if (total != bytes.size()) {
+    return R::failure("mesh bytes: offset 32: counts: describe " + std::to_string(total) + " bytes, got " +
+                      std::to_string(bytes.size()));
+  }
+  std::vector<std::uint8_t> manifest(bytes.begin(), bytes.begin() + kHeaderBytes);
+  std::size_t o = kHeaderBytes;
+  for (int s = 0; s < 6; ++s) {
+    for (std::uint64_t begin = 0; begin < counts[s]; begin += kChunk) {
+      const std::uint64_t n = std::min<std::uint64_t>(kChunk, counts[s] - begin);
+      const std::size_t len = static_cast<std::size_t>(n * sizes[s]);
+      const std::size_t at = manifest.size();
+      manifest.resize(at + 8);
+      put_u64(manifest.data() + at, XXH3_64bits(bytes.data() + o, len));
+      o += len;
+    }
+  }
+  return XXH3_64bits(manifest.data(), manifest.size());
+}
+
+}  // namespace imc::mesh
