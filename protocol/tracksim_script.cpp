@@ -1,0 +1,224 @@
+#include "protocol/tracksim_script.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <system_error>
+
+namespace imc::protocol {
+
+// ---------------------------------------------------------------- deterministic math
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+// sin and cos of `deg` degrees: reduce to [-45, 45] by whole quadrants (exact), then
+// Taylor polynomials to x^16 / x^17, whose error on |x| <= pi/4 is below 1 ulp-ish.
+void sin_cos_degrees(double deg, double& s, double& c) {
+  const double k = std::floor(deg / 90.0 + 0.5);
+  const double r = deg - k * 90.0;
+  const double x = r * kDegToRad;
+  const double x2 = x * x;
+  const double sn =
+      x * (1.0 + x2 * (-1.0 / 6.0 +
+                       x2 * (1.0 / 120.0 +
+                             x2 * (-1.0 / 5040.0 +
+                                   x2 * (1.0 / 362880.0 +
+                                         x2 * (-1.0 / 39916800.0 +
+                                               x2 * (1.0 / 6227020800.0 + x2 * (-1.0 / 1307674368000.0))))))));
+  const double cs =
+      1.0 + x2 * (-1.0 / 2.0 +
+                  x2 * (1.0 / 24.0 +
+                        x2 * (-1.0 / 720.0 +
+                              x2 * (1.0 / 40320.0 +
+                                    x2 * (-1.0 / 3628800.0 +
+                                          x2 * (1.0 / 479001600.0 + x2 * (-1.0 / 87178291200.0)))))));
+  double q = std::fmod(k, 4.0);
+  if (q < 0) q += 4.0;
+  switch (static_cast<int>(q)) {
+    case 0: s = sn; c = cs; break;
+    case 1: s = cs; c = -sn; break;
+    case 2: s = -sn; c = -cs; break;
+    default: s = -cs; c = sn; break;
+  }
+  s += 0.0;  // no negative zeros in the output
+  c += 0.0;
+}
+
+using Quat = std::array<double, 4>;
+
+Quat multiply(const Quat& a, const Quat& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
+// a*(1-u) + b*u: exactly a at u = 0 and exactly b at u = 1.
+double mix(double a, double b, double u) { return a * (1.0 - u) + b * u; }
+
+double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
+
+Quat nlerp(const Quat& a, const Quat& b_in, double u) {
+  if (u <= 0.0) return a;
+  if (u >= 1.0) return b_in;
+  Quat b = b_in;
+  const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  if (d < 0.0)
+    for (double& v : b) v = -v;  // the shorter arc
+  Quat q;
+  for (int i = 0; i < 4; ++i) q[i] = mix(a[i], b[i], u);
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (n == 0.0) return a;
+  for (double& v : q) v = v / n;
+  return q;
+}
+
+TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
+  if (t <= path.front().time_s) return path.front().pose;
+  if (t >= path.back().time_s) return path.back().pose;
+  const auto next = std::upper_bound(path.begin(), path.end(), t,
+                                     [](double value, const Waypoint& w) { return value < w.time_s; });
+  const Waypoint& b = *next;
+  const Waypoint& a = *(next - 1);
+  double u = (t - a.time_s) / (b.time_s - a.time_s);
+  if (b.arrive == Interpolation::smooth) u = smoothstep(u);
+  TrackedPose p;
+  for (int i = 0; i < 3; ++i) p.position[i] = mix(a.pose.position[i], b.pose.position[i], u);
+  p.rotation = nlerp(a.pose.rotation, b.pose.rotation, u);
+  return p;
+}
+
+// splitmix64: the project's own seeded generator, here used as a hash of (seed, salt, key).
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+double hash_unit(std::uint64_t seed, std::uint64_t salt, std::uint64_t key) {
+  const std::uint64_t h = splitmix(seed ^ splitmix(salt ^ splitmix(key)));
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
+}
+double hash_signed(std::uint64_t seed, std::uint64_t salt, std::uint64_t key) {
+  return 2.0 * hash_unit(seed, salt, key) - 1.0;
+}
+std::uint64_t bits_of(double t) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &t, sizeof b);
+  return b;
+}
+
+constexpr double kTremorPeriodS = 0.125;
+
+// Smooth value noise in [-1, 1]: hashed values on a 0.125 s lattice, smoothstep between.
+double tremor(std::uint64_t seed, std::uint64_t axis, double t) {
+  const double cell = std::floor(t / kTremorPeriodS);
+  const double u = smoothstep(t / kTremorPeriodS - cell);
+  const auto i = static_cast<std::uint64_t>(static_cast<std::int64_t>(cell));
+  return mix(hash_signed(seed, 0x200 + axis, i), hash_signed(seed, 0x200 + axis, i + 1), u);
+}
+
+void append_time(std::string& out, double t) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed);
+  if (ec == std::errc()) out.append(buf, end);
+}
+
+}  // namespace
+
+std::array<double, 4> ypr_degrees_to_quaternion(double yaw_deg, double pitch_deg, double roll_deg) {
+  double sy, cy, sp, cp, sr, cr;
+  sin_cos_degrees(yaw_deg / 2.0, sy, cy);
+  sin_cos_degrees(pitch_deg / 2.0, sp, cp);
+  sin_cos_degrees(roll_deg / 2.0, sr, cr);
+  return multiply(multiply({cy, 0.0, sy, 0.0}, {cp, sp, 0.0, 0.0}), {cr, 0.0, 0.0, sr});
+}
+
+// ---------------------------------------------------------------- evaluation
+
+double TrackSimScript::duration_s() const {
+  if (loop_s_ > 0.0) return loop_s_;
+  double end = 0.0;
+  for (const auto& w : glasses_) end = std::max(end, w.time_s);
+  for (const auto& w : joystick_) end = std::max(end, w.time_s);
+  for (const auto& e : buttons_) end = std::max(end, e.time_s);
+  for (const auto& k : trigger_) end = std::max(end, k.time_s);
+  for (const auto& h : hidden_) end = std::max(end, h.to_s);
+  return end;
+}
+
+SimSample TrackSimScript::sample(double time_s) const {
+  const double t = time_s >= 0.0 ? time_s : 0.0;  // also maps NaN to 0
+  const double local = loop_s_ > 0.0 ? std::fmod(t, loop_s_) : t;
+  const std::uint64_t key = bits_of(t);
+  SimSample out;
+  bool hide[3] = {false, false, false};
+  for (const auto& h : hidden_)
+    if (local >= h.from_s && local < h.to_s) hide[static_cast<int>(h.what)] = true;
+  for (const auto& d : dropouts_)
+    if (hash_unit(seed_, 0x300 + static_cast<std::uint64_t>(d.what), key) < d.probability)
+      hide[static_cast<int>(d.what)] = true;
+  out.skip_reply = hide[static_cast<int>(DropTarget::reply)];
+
+  const double noise_m = tracking_noise_mm_ / 1000.0;
+  const double tremor_m = tremor_mm_ / 1000.0;
+  if (!glasses_.empty() && !hide[static_cast<int>(DropTarget::glasses)]) {
+    TrackedPose p = evaluate(glasses_, local);
+    if (noise_m > 0.0)
+      for (int i = 0; i < 3; ++i) p.position[i] += noise_m * hash_signed(seed_, 0x100 + i, key);
+    out.frame.glasses = p;
+  }
+  if (!joystick_.empty() && !hide[static_cast<int>(DropTarget::joystick)]) {
+    TrackedPose p = evaluate(joystick_, local);
+    for (int i = 0; i < 3; ++i) {
+      if (noise_m > 0.0) p.position[i] += noise_m * hash_signed(seed_, 0x108 + i, key);
+      if (tremor_m > 0.0) p.position[i] += tremor_m * tremor(seed_, static_cast<std::uint64_t>(i), t);
+    }
+    out.frame.joystick = p;
+  }
+  if (!joystick_.empty() || !buttons_.empty() || !trigger_.empty()) {
+    JoystickButtons b;
+    bool state[4] = {false, false, false, false};
+    for (const auto& e : buttons_)
+      if (e.time_s <= local) state[e.button] = e.pressed;  // events are in time order
+    b.pull_out = state[0];
+    b.cursor_up = state[1];
+    b.push_in = state[2];
+    b.cursor_down = state[3];
+    if (!trigger_.empty()) {
+      if (local <= trigger_.front().time_s) {
+        b.trigger = trigger_.front().value;
+      } else if (local >= trigger_.back().time_s) {
+        b.trigger = trigger_.back().value;
+      } else {
+        const auto next = std::upper_bound(trigger_.begin(), trigger_.end(), local,
+                                           [](double v, const TriggerKey& k) { return v < k.time_s; });
+        const TriggerKey& k1 = *next;
+        const TriggerKey& k0 = *(next - 1);
+        b.trigger = mix(k0.value, k1.value, (local - k0.time_s) / (k1.time_s - k0.time_s));
+      }
+    }
+    out.frame.buttons = b;
+  }
+  return out;
+}
+
+std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks) {
+  std::string out;
+  for (std::uint64_t i = 0; i < ticks; ++i) {
+    const double t = static_cast<double>(i) / rate_hz;
+    const SimSample s = script.sample(t);
+    if (s.skip_reply) continue;
+    auto line = write_reply(s.frame);
+    if (!line.ok()) continue;  // the script only produces finite numbers and fixed names
+    append_time(out, t);
+    out += ' ';
+    out += *line.value;
+  }
+  return out;
+}
+
+}  // namespace imc::protocol

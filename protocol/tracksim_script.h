@@ -1,0 +1,109 @@
+// imc-tracksim's motion script (docs/tracksim_script.md): waypoints for the glasses
+// and the joystick, button presses, the analog trigger, seeded noise and simulated
+// dropouts, parsed from text and evaluated into tracking frames at any time.
+// Immutable after parsing; sample() is a pure function of the time (no state, no
+// clock, no libm transcendentals: only + - * / sqrt floor fmod), so a script gives
+// the same replies bit for bit on every build. Not on the replicated path itself.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "protocol/tracking.h"
+
+namespace imc::protocol {
+
+enum class Interpolation { linear, smooth };  // smooth: smoothstep in time, C1 at waypoints
+
+struct Waypoint {
+  double time_s = 0.0;
+  TrackedPose pose;
+  Interpolation arrive = Interpolation::linear;  // shapes the segment that ends here
+};
+
+struct ButtonEvent {
+  double time_s = 0.0;
+  int button = 0;  // 0 pull_out, 1 cursor_up, 2 push_in, 3 cursor_down
+  bool pressed = false;
+};
+
+struct TriggerKey {
+  double time_s = 0.0;
+  double value = 0.0;  // 0..1, linear between keys
+};
+
+enum class DropTarget { glasses, joystick, reply };
+
+struct Dropout {
+  DropTarget what = DropTarget::glasses;
+  double probability = 0.0;  // per sample, from the seeded hash of (seed, time)
+};
+
+struct HiddenSpan {
+  DropTarget what = DropTarget::glasses;
+  double from_s = 0.0;  // hidden in [from_s, to_s)
+  double to_s = 0.0;
+};
+
+// What the simulator answers at one instant.
+struct SimSample {
+  TrackingFrame frame;       // no id: the server copies the request's id in
+  bool skip_reply = false;   // a dropped reply: the request gets no answer
+};
+
+struct ScriptLimits {
+  std::size_t max_bytes = 1u << 20;
+  std::size_t max_entries = 100000;  // waypoints + events + keys
+};
+
+struct ScriptResult;
+
+class TrackSimScript {
+ public:
+  static ScriptResult parse(std::string_view text, std::string_view source_name, const ScriptLimits& limits = {});
+
+  // The frame at `time_s` seconds since the start (>= 0). Before the first waypoint a
+  // target holds its first pose, after the last its last pose (or time wraps with loop).
+  SimSample sample(double time_s) const;
+
+  // The latest time of any waypoint, event or key (the loop period when loop is set).
+  double duration_s() const;
+
+  const std::vector<Waypoint>& glasses() const { return glasses_; }
+  const std::vector<Waypoint>& joystick() const { return joystick_; }
+
+ private:
+  friend class ScriptParser;
+  TrackSimScript() = default;
+
+  std::vector<Waypoint> glasses_;
+  std::vector<Waypoint> joystick_;
+  std::vector<ButtonEvent> buttons_;
+  std::vector<TriggerKey> trigger_;
+  std::vector<Dropout> dropouts_;
+  std::vector<HiddenSpan> hidden_;
+  std::uint64_t seed_ = 1;
+  double tremor_mm_ = 0.0;
+  double tracking_noise_mm_ = 0.0;
+  double loop_s_ = 0.0;  // 0: no loop
+};
+
+struct ScriptResult {
+  std::optional<TrackSimScript> value;
+  std::string error;  // "<source>:<line>: <reason>", or "<source>: <reason>" for the whole text
+  bool ok() const { return value.has_value(); }
+};
+
+// Yaw (about +y), pitch (about +x), roll (about +z) in degrees to a unit quaternion
+// q = yaw * pitch * roll, computed with basic operations only (bit-identical everywhere).
+std::array<double, 4> ypr_degrees_to_quaternion(double yaw_deg, double pitch_deg, double roll_deg);
+
+// The lines `imc-tracksim --dump` prints: "<t> <reply>" for each tick i at t = i / rate_hz,
+// i = 0 .. ticks-1; a tick whose reply is dropped prints nothing.
+std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks);
+
+}  // namespace imc::protocol
