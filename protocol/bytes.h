@@ -19,6 +19,8 @@
 
 namespace imc::protocol {
 
+using Bytes = std::vector<std::uint8_t>;  // same alias as command.h
+
 void put_u16(std::vector<std::uint8_t>& out, std::uint16_t v);
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v);
 void put_u64(std::vector<std::uint8_t>& out, std::uint64_t v);

@@ -1,0 +1,56 @@
+#include "protocol/zlib_codec.h"
+
+#include <zlib.h>
+
+namespace imc::protocol {
+
+std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw, int level) {
+  uLongf bound = compressBound(static_cast<uLong>(raw.size()));
+  std::vector<std::uint8_t> out(bound);
+  // compress2 only fails on bad level or a too-small buffer; neither can happen here.
+  const int rc = compress2(out.data(), &bound, raw.data(), static_cast<uLong>(raw.size()), level);
+  out.resize(rc == Z_OK ? bound : 0);
+  return out;
+}
+
+Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> compressed,
+                                                std::uint32_t expected_size, const ZlibSite& site) {
+  auto corrupt = [&](std::string why) {
+    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "", std::move(why)};
+  };
+  std::vector<std::uint8_t> out(expected_size);
+  std::uint8_t probe = 0;  // one byte past the declared size, to detect "more"
+  z_stream zs{};
+  if (inflateInit(&zs) != Z_OK) return corrupt("inflateInit failed");
+  zs.next_in = const_cast<Bytef*>(compressed.data());
+  zs.avail_in = static_cast<uInt>(compressed.size());
+  zs.next_out = out.data();
+  zs.avail_out = expected_size;
+  int rc = inflate(&zs, Z_FINISH);
+  if (rc == Z_BUF_ERROR && zs.avail_out == 0 && zs.avail_in > 0) {
+    zs.next_out = &probe;  // output full but input left: does the stream hold more?
+    zs.avail_out = 1;
+    rc = inflate(&zs, Z_FINISH);
+    if (zs.avail_out == 0) {
+      inflateEnd(&zs);
+      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
+                   std::to_string(expected_size), "more than " + std::to_string(expected_size)};
+    }
+  }
+  const std::uint64_t produced = zs.total_out;
+  const uInt left_in = zs.avail_in;
+  const std::string msg = zs.msg != nullptr ? zs.msg : "";
+  inflateEnd(&zs);
+  if (rc == Z_STREAM_END) {
+    if (left_in != 0) return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
+    if (produced != expected_size) {
+      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
+                   std::to_string(expected_size), std::to_string(produced)};
+    }
+    return out;
+  }
+  if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT) return corrupt(msg.empty() ? "data error" : msg);
+  return corrupt("stream ends early after " + std::to_string(produced) + " bytes");
+}
+
+}  // namespace imc::protocol

@@ -1,0 +1,29 @@
+// zlib helpers shared by frames and snapshot blobs. Inflate is capped: the caller
+// states the exact decompressed size (already checked against Limits), the output is
+// allocated once at that size, and any stream that would produce more, less, or is
+// corrupt yields an Error instead. Pure functions, thread-safe. Not replicated.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "protocol/error.h"
+
+namespace imc::protocol {
+
+// Where a compressed region sits, for error messages.
+struct ZlibSite {
+  std::string context;        // "frame", "snapshot"
+  std::uint64_t offset = 0;   // offset of the compressed bytes
+  std::string field;          // "payload", "data"
+};
+
+[[nodiscard]] std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw,
+                                                      int level = 6);
+// Exactly `expected_size` bytes out of one complete zlib stream that fills `compressed`.
+[[nodiscard]] Result<std::vector<std::uint8_t>> inflate_exact(
+    std::span<const std::uint8_t> compressed, std::uint32_t expected_size, const ZlibSite& site);
+
+}  // namespace imc::protocol
