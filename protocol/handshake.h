@@ -1,0 +1,36 @@
+// The connection handshake (thesis §3.6.2.3): the client opens with HELLO (application
+// id, protocol version, build id); the server answers WELCOME or REJECT with a reason
+// both sides log, and only identical applications speaking this protocol version are
+// admitted. Pure functions over the SESSION command structs. Not replicated.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include "protocol/command.h"
+#include "protocol/error.h"
+
+namespace imc::protocol {
+
+inline constexpr std::uint32_t kApplicationId = 0x494d4331;  // "IMC1"
+inline constexpr std::uint16_t kProtocolVersion = 1;
+
+struct HandshakePolicy {
+  std::uint32_t application_id = kApplicationId;
+  std::uint16_t protocol_version = kProtocolVersion;
+  std::string build_id;             // this program's build (version + compiler)
+  bool require_same_build = false;  // also refuse other builds of the same version
+};
+
+[[nodiscard]] Hello make_hello(const HandshakePolicy& self);
+// Why `hello` is refused, or Ok. The message of the error is the REJECT reason.
+[[nodiscard]] Status check_hello(const Hello& hello, const HandshakePolicy& server);
+// WELCOME (carrying `client_id`) or REJECT for a client's HELLO.
+[[nodiscard]] std::variant<Welcome, Reject> answer_hello(const Hello& hello,
+                                                          const HandshakePolicy& server,
+                                                          std::uint32_t client_id);
+// The client's check of the server's WELCOME (the same rules, the other way round).
+[[nodiscard]] Status check_welcome(const Welcome& welcome, const HandshakePolicy& client);
+
+}  // namespace imc::protocol
