@@ -1,0 +1,203 @@
+#include "render/environment.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#include <stb_easy_font.h>
+#pragma GCC diagnostic pop
+
+namespace imc::render {
+
+namespace {
+constexpr float kFontCell = 12.0f;  // stb_easy_font line advance in font units
+
+glm::mat4 at(glm::vec3 p, glm::vec3 size) {
+  return glm::scale(glm::translate(glm::mat4(1.0f), p), size);
+}
+
+void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::vec4 color) {
+  const glm::vec4 metal(0.75f, 0.75f, 0.78f, 1.0f);
+  switch (model) {
+    case ToolModel::sphere: add_sphere(out, at(c, glm::vec3(s)), color); break;
+    case ToolModel::cube: add_box(out, at(c, glm::vec3(s * 0.85f)), color); break;
+    case ToolModel::cylinder: add_cylinder(out, at(c, glm::vec3(s * 0.8f, s, s * 0.8f)), color); break;
+    case ToolModel::brush:
+      add_cylinder(out, at(c - glm::vec3(0, s * 0.15f, 0), glm::vec3(s * 0.18f, s * 0.8f, s * 0.18f)), metal);
+      add_box(out, at(c + glm::vec3(0, s * 0.38f, 0), glm::vec3(s * 0.35f, s * 0.3f, s * 0.12f)), color);
+      break;
+    case ToolModel::pipe:
+      add_cylinder(out, at(c - glm::vec3(s * 0.25f, 0, 0), glm::vec3(s * 0.25f, s, s * 0.25f)), color);
+      add_cylinder(out,
+                   glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c + glm::vec3(0.05f * s, s * 0.38f, 0)),
+                                          glm::radians(90.0f), glm::vec3(0, 0, 1)),
+                              glm::vec3(s * 0.25f, s * 0.6f, s * 0.25f)),
+                   color);
+      break;
+    case ToolModel::landscape:
+      add_box(out, at(c - glm::vec3(0, s * 0.35f, 0), glm::vec3(s, s * 0.3f, s)), glm::vec4(0.45f, 0.33f, 0.2f, 1));
+      add_sphere(out, at(c + glm::vec3(-s * 0.2f, -s * 0.15f, 0), glm::vec3(s * 0.6f, s * 0.5f, s * 0.6f)), color);
+      add_sphere(out, at(c + glm::vec3(s * 0.25f, -s * 0.2f, s * 0.1f), glm::vec3(s * 0.4f, s * 0.3f, s * 0.4f)), color);
+      break;
+    case ToolModel::plus:
+      add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color);
+      add_box(out, at(c, glm::vec3(s * 0.25f, s, s * 0.25f)), color);
+      break;
+    case ToolModel::minus: add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color); break;
+    case ToolModel::disk:
+      add_box(out, at(c, glm::vec3(s, s, s * 0.15f)), color);
+      add_box(out, at(c + glm::vec3(0, s * 0.25f, s * 0.06f), glm::vec3(s * 0.6f, s * 0.35f, s * 0.06f)), metal);
+      break;
+  }
+}
+
+glm::vec4 tool_color(ToolModel model) {
+  switch (model) {
+    case ToolModel::sphere: return {0.85f, 0.25f, 0.2f, 1};
+    case ToolModel::cube: return {0.25f, 0.45f, 0.85f, 1};
+    case ToolModel::cylinder: return {0.9f, 0.6f, 0.15f, 1};
+    case ToolModel::brush: return {0.8f, 0.2f, 0.7f, 1};
+    case ToolModel::pipe: return {0.55f, 0.55f, 0.6f, 1};
+    case ToolModel::landscape: return {0.3f, 0.65f, 0.25f, 1};
+    case ToolModel::plus: return {0.2f, 0.75f, 0.3f, 1};
+    case ToolModel::minus: return {0.8f, 0.3f, 0.25f, 1};
+    case ToolModel::disk: return {0.2f, 0.25f, 0.35f, 1};
+  }
+  return glm::vec4(1.0f);
+}
+}  // namespace
+
+Triangles build_floor(const EnvironmentLayout& l) {
+  Triangles out;
+  const float h = l.room_half_m;
+  // Counter-clockwise seen from above: +z then +x edges.
+  add_quad(out, {-h, 0.0f, h}, {2 * h, 0, 0}, {0, 0, -2 * h}, glm::vec4(1.0f), glm::vec2(2 * h / 1.1f));
+  return out;
+}
+
+Triangles build_ground(const EnvironmentLayout& l) {
+  Triangles out;
+  const float far = 80.0f, h = l.room_half_m;
+  const glm::vec4 grass(0.36f, 0.52f, 0.27f, 1.0f);
+  const float y = -0.004f;  // below the walkable floor
+  // Four strips around the room so the two never overlap.
+  add_quad(out, {-far, y, far}, {2 * far, 0, 0}, {0, 0, -(far - h)}, grass, glm::vec2(40.0f));
+  add_quad(out, {-far, y, -h}, {2 * far, 0, 0}, {0, 0, -(far - h)}, grass, glm::vec2(40.0f));
+  add_quad(out, {-far, y, h}, {far - h, 0, 0}, {0, 0, -2 * h}, grass, glm::vec2(20.0f, 2.0f));
+  add_quad(out, {h, y, h}, {far - h, 0, 0}, {0, 0, -2 * h}, grass, glm::vec2(20.0f, 2.0f));
+  return out;
+}
+
+Triangles build_shelves(const EnvironmentLayout& l) {
+  Triangles out;
+  const glm::vec4 wood(0.55f, 0.38f, 0.22f, 1.0f);
+  const float z0 = l.shelf_front_z_m - 0.3f, z1 = l.shelf_front_z_m + 4.0f * l.slot_spacing_m + 0.3f;
+  for (float side : {-1.0f, 1.0f}) {
+    const float x = side * l.shelf_x_m;
+    const float depth = 0.34f, board = 0.04f;
+    add_box(out, at({x, l.shelf_top_m - board * 0.5f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
+    add_box(out, at({x, 0.35f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
+    for (float z : {z0 + 0.03f, z1 - 0.03f}) {
+      add_box(out, at({x, 0.5f * l.shelf_top_m, z}, {depth, l.shelf_top_m, 0.05f}), wood * 0.8f);
+    }
+  }
+  return out;
+}
+
+glm::vec3 tool_position(const EnvironmentLayout& l, const ShelfTool& t) {
+  const float side = t.side == ShelfSide::left ? -1.0f : 1.0f;
+  return {side * l.shelf_x_m, l.shelf_top_m + l.tool_size_m * 0.75f,
+          l.shelf_front_z_m + static_cast<float>(t.slot) * l.slot_spacing_m};
+}
+
+Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
+  Triangles out;
+  for (const ShelfTool& t : shelf.tools) {
+    const glm::vec3 c = tool_position(l, t);
+    float s = l.tool_size_m;
+    glm::vec4 color = tool_color(t.model);
+    if (t.selected) {
+      s *= l.selected_scale;
+      color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f, 0.95f, 0.6f), 0.45f), 1.0f);
+      // A glowing plate under the selected tool.
+      add_cylinder(out, at({c.x, l.shelf_top_m + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}), {1.0f, 0.9f, 0.3f, 1.0f});
+    }
+    add_tool_model(out, t.model, c, s, color);
+  }
+  return out;
+}
+
+void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right, glm::vec3 down,
+              float line_height_m, float max_width_m, glm::vec4 color, int* cut) {
+  const float scale = line_height_m / kFontCell;
+  std::string shown;
+  for (char ch : text) {
+    std::string attempt = shown + ch;
+    if (ch < 32 || ch > 126) continue;
+    if (static_cast<float>(stb_easy_font_width(attempt.data())) * scale > max_width_m) {
+      if (cut != nullptr) *cut += 1;
+      continue;
+    }
+    shown = std::move(attempt);
+  }
+  if (shown.empty()) return;
+  // 4 vertices of 16 bytes per quad; about 30 quads per glyph at most.
+  std::vector<char> buffer(shown.size() * 30 * 64 + 64);
+  const int quads = stb_easy_font_print(0.0f, 0.0f, shown.data(), nullptr, buffer.data(),
+                                        static_cast<int>(buffer.size()));
+  const glm::vec3 normal = glm::normalize(glm::cross(right, -down));
+  for (int q = 0; q < quads; ++q) {
+    Vertex v[4];
+    for (int k = 0; k < 4; ++k) {
+      const float* f = reinterpret_cast<const float*>(buffer.data() + (q * 4 + k) * 16);
+      v[k] = {origin + right * (f[0] * scale) + down * (f[1] * scale), normal, color, {0, 0}};
+    }
+    out.insert(out.end(), {v[0], v[1], v[2], v[0], v[2], v[3]});
+  }
+}
+
+InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScreenState& info) {
+  InfoScreenGeometry g;
+  const float opacity = std::clamp(info.opacity, 0.0f, 1.0f);
+  const glm::vec3 right(1, 0, 0), down(0, -1, 0);
+  const float w = l.info_right_m - l.info_left_m, h = l.info_top_m - l.info_bottom_m;
+  add_quad(g.panel, {l.info_left_m, l.info_bottom_m, l.info_z_m}, {w, 0, 0}, {0, h, 0},
+           {0.06f, 0.07f, 0.1f, 0.85f});
+  const float margin = 0.06f;
+  const float image_side = h - 2 * margin;
+  float text_left = l.info_left_m + margin, text_right = l.info_right_m - margin;
+  const bool has_image = info.layout != InfoLayout::text_only && info.image.width > 0 && info.image.height > 0;
+  if (has_image) {
+    float x0 = info.layout == InfoLayout::image_left    ? l.info_left_m + margin
+               : info.layout == InfoLayout::image_right ? l.info_right_m - margin - image_side
+                                                        : 0.5f * (l.info_left_m + l.info_right_m) - 0.5f * image_side;
+    // Flip v: the image's top row is first, uv (0,0) is the quad's lower left.
+    Triangles quad;
+    add_quad(quad, {x0, l.info_bottom_m + margin, l.info_z_m + 0.002f}, {image_side, 0, 0}, {0, image_side, 0},
+             {1, 1, 1, opacity});
+    for (Vertex& v : quad) v.uv.y = 1.0f - v.uv.y;
+    g.image_quad = std::move(quad);
+    if (info.layout == InfoLayout::image_left) text_left = x0 + image_side + margin;
+    if (info.layout == InfoLayout::image_right) text_right = x0 - margin;
+  }
+  if (info.layout == InfoLayout::image_only) return g;
+  const int lines = static_cast<int>(std::min<std::size_t>(info.lines.size(), 3));
+  const float line_h = (h - 2 * margin) / 3.0f;
+  // Centre the block of lines vertically.
+  const float block = line_h * static_cast<float>(lines);
+  const float top = l.info_bottom_m + 0.5f * h + 0.5f * block;
+  for (int i = 0; i < lines; ++i) {
+    const InfoLine& line = info.lines[static_cast<std::size_t>(i)];
+    const glm::vec3 origin(text_left, top - line_h * static_cast<float>(i) - line_h * 0.2f, l.info_z_m + 0.002f);
+    add_text(g.text, line.text, origin, right, down, line_h * 0.8f, text_right - text_left,
+             glm::vec4(line.color, opacity), &g.chars_cut);
+    ++g.lines_drawn;
+  }
+  return g;
+}
+
+}  // namespace imc::render

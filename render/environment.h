@@ -1,0 +1,54 @@
+// The virtual surroundings of thesis §2.3.1 as CPU geometry in room coordinates: the
+// walkable floor that coincides with the real one, the outdoor ground, the two tool
+// shelves with their models (selected: enlarged and highlighted), and the info screen
+// on the front wall (§2.3.2: text, text with an image left/right, image only; at most
+// three lines). Pure functions of plain values. Not on the replicated path.
+#pragma once
+
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "render/geometry.h"
+#include "render/view_state.h"
+
+namespace imc::render {
+
+struct EnvironmentLayout {
+  float room_half_m = 1.65f;         // the walkable floor is [-h, h]^2
+  float shelf_x_m = 1.35f;           // shelf centre line, |x|
+  float shelf_top_m = 0.95f;
+  float shelf_front_z_m = -1.05f;    // slot 0
+  float slot_spacing_m = 0.45f;
+  float tool_size_m = 0.16f;
+  float selected_scale = 1.35f;
+  // Info screen rectangle on the front wall (just in front of it).
+  float info_z_m = -1.62f;
+  float info_left_m = -1.3f, info_right_m = 1.3f;
+  float info_bottom_m = 1.55f, info_top_m = 2.35f;
+};
+
+Triangles build_floor(const EnvironmentLayout& layout);   // uv in tiles
+Triangles build_ground(const EnvironmentLayout& layout);  // outdoor grass around the room
+Triangles build_shelves(const EnvironmentLayout& layout);
+
+// Where a tool model stands (its centre).
+glm::vec3 tool_position(const EnvironmentLayout& layout, const ShelfTool& tool);
+Triangles build_tools(const EnvironmentLayout& layout, const ToolShelfState& shelf);
+
+struct InfoScreenGeometry {
+  Triangles panel;       // the dark board
+  Triangles text;        // glyph quads, colour per line, alpha = opacity
+  Triangles image_quad;  // uv 0..1 over the image; empty when the layout has none
+  int lines_drawn = 0;
+  int chars_cut = 0;     // characters dropped because a line was too long
+};
+InfoScreenGeometry build_info_screen(const EnvironmentLayout& layout, const InfoScreenState& info);
+
+// Text lines in a plane: `origin` is the top-left corner, `right`/`down` unit axes,
+// `line_height_m` the advance between lines. Characters past `max_width_m` are dropped
+// (counted in *cut when given). Uses stb_easy_font glyphs (printable ASCII).
+void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right, glm::vec3 down,
+              float line_height_m, float max_width_m, glm::vec4 color, int* cut = nullptr);
+
+}  // namespace imc::render

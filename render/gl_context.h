@@ -1,0 +1,49 @@
+// A GLFW window with an OpenGL 3.3 core context (functions through libepoxy): hidden
+// for offscreen work (tests, thumbnails, headless screenshots) or shown, undecorated
+// and placed for the DAVE views. Owns the window; use it from the thread that made it.
+// Not on the replicated path.
+#pragma once
+
+#include <memory>
+#include <string>
+
+struct GLFWwindow;
+
+namespace imc::render {
+
+struct WindowOptions {
+  int width = 64;
+  int height = 64;
+  bool visible = false;
+  bool decorated = true;
+  int x = -1;  // placement when >= 0
+  int y = -1;
+  std::string title = "IMC";
+};
+
+class GlContext {
+ public:
+  struct Created {
+    std::unique_ptr<GlContext> context;
+    std::string error;  // "GLFW: ..." / "OpenGL: ..." when context is null
+  };
+  static Created create(const WindowOptions& options);
+
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  void make_current();
+  GLFWwindow* window() const { return window_; }
+  // "4.5 (Core Profile) Mesa 22.3.6", "llvmpipe (LLVM 15.0.6, 256 bits)".
+  const std::string& version() const { return version_; }
+  const std::string& renderer() const { return renderer_; }
+
+ private:
+  explicit GlContext(GLFWwindow* w) : window_(w) {}
+  GLFWwindow* window_ = nullptr;
+  std::string version_;
+  std::string renderer_;
+};
+
+}  // namespace imc::render

@@ -1,0 +1,89 @@
+#include "render/gl_program.h"
+
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace imc::render {
+
+namespace {
+std::string compile(GLuint shader, const char* src) {
+  glShaderSource(shader, 1, &src, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return {};
+  GLint len = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+  std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+  glGetShaderInfoLog(shader, len, nullptr, log.data());
+  return log.data();
+}
+}  // namespace
+
+GlProgram::Built GlProgram::build(const std::string& name, const char* vertex_src,
+                                  const char* fragment_src) {
+  Built out;
+  const std::string where = "program '" + name + "': ";
+  GLuint vs = glCreateShader(GL_VERTEX_SHADER);
+  GLuint fs = glCreateShader(GL_FRAGMENT_SHADER);
+  std::string err = compile(vs, vertex_src);
+  if (!err.empty()) err = where + "vertex shader: " + err;
+  if (err.empty()) {
+    err = compile(fs, fragment_src);
+    if (!err.empty()) err = where + "fragment shader: " + err;
+  }
+  std::unique_ptr<GlProgram> p(new GlProgram());
+  if (err.empty()) {
+    p->id_ = glCreateProgram();
+    glAttachShader(p->id_, vs);
+    glAttachShader(p->id_, fs);
+    glLinkProgram(p->id_);
+    GLint ok = 0;
+    glGetProgramiv(p->id_, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+      GLint len = 0;
+      glGetProgramiv(p->id_, GL_INFO_LOG_LENGTH, &len);
+      std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+      glGetProgramInfoLog(p->id_, len, nullptr, log.data());
+      err = where + "link: " + log.data();
+    }
+  }
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  if (!err.empty()) {
+    out.error = err;
+    return out;
+  }
+  out.program = std::move(p);
+  return out;
+}
+
+GlProgram::~GlProgram() {
+  if (id_ != 0) glDeleteProgram(id_);
+}
+
+void GlProgram::use() { glUseProgram(id_); }
+
+int GlProgram::location(const char* uniform) {
+  auto it = locations_.find(uniform);
+  if (it != locations_.end()) return it->second;
+  const int loc = glGetUniformLocation(id_, uniform);
+  locations_.emplace(uniform, loc);
+  return loc;
+}
+
+void GlProgram::set(const char* u, float v) { glUniform1f(location(u), v); }
+void GlProgram::set(const char* u, int v) { glUniform1i(location(u), v); }
+void GlProgram::set(const char* u, glm::vec2 v) { glUniform2fv(location(u), 1, glm::value_ptr(v)); }
+void GlProgram::set(const char* u, glm::vec3 v) { glUniform3fv(location(u), 1, glm::value_ptr(v)); }
+void GlProgram::set(const char* u, glm::vec4 v) { glUniform4fv(location(u), 1, glm::value_ptr(v)); }
+void GlProgram::set(const char* u, const glm::mat4& m) {
+  glUniformMatrix4fv(location(u), 1, GL_FALSE, glm::value_ptr(m));
+}
+void GlProgram::set(const char* u, const glm::mat3& m) {
+  glUniformMatrix3fv(location(u), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+}  // namespace imc::render

@@ -1,0 +1,44 @@
+// Offscreen rendering of DAVE views: a hidden GL 3.3 context, a framebuffer sized to
+// each screen's pixels, and a ViewRenderer; turns (screen, eye, frame) into an Image.
+// Used by tests, thumbnails and headless screenshots. Owns the context; one thread.
+// Not on the replicated path.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "render/framebuffer.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/off_axis.h"
+#include "render/view_renderer.h"
+
+namespace imc::render {
+
+class Offscreen {
+ public:
+  struct Created {
+    std::unique_ptr<Offscreen> offscreen;
+    std::string error;
+  };
+  static Created create(const EnvironmentLayout& layout = {});
+
+  ViewRenderer& renderer() { return *renderer_; }
+  GlContext& context() { return *context_; }
+
+  struct Rendered {
+    Image image;
+    std::string error;  // eye behind the screen, framebuffer failure
+  };
+  // Fills frame.view_projection and frame.eye from the screen and eye, renders at the
+  // screen's resolution and reads the pixels back.
+  Rendered render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame);
+
+ private:
+  Offscreen() = default;
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<Framebuffer> framebuffer_;
+  std::unique_ptr<ViewRenderer> renderer_;
+};
+
+}  // namespace imc::render

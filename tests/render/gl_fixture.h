@@ -1,0 +1,58 @@
+// One hidden GL context per test binary (creating contexts is slow on llvmpipe), the
+// output folder for screenshots, and the golden-image check with its tolerance.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "render/image.h"
+#include "render/offscreen.h"
+
+namespace imc::render::test {
+
+inline Offscreen& offscreen() {
+  static Offscreen::Created created = Offscreen::create();
+  REQUIRE_MESSAGE(created.offscreen != nullptr, created.error);
+  return *created.offscreen;
+}
+
+inline std::string output_dir() {
+  const std::string dir = std::string(IMC_BINARY_DIR) + "/render_out";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Golden tolerance: every channel's mean absolute difference <= 2 (of 255), and at most
+// 0.5% of the pixels with a channel differing by more than 32.
+constexpr double kMaxMeanAbs = 2.0;
+constexpr double kMaxFractionOver = 0.005;
+
+// Writes `image` to render_out/NAME.png, then compares it with tests/render/golden/
+// NAME.png, or replaces the golden when IMC_UPDATE_GOLDEN=1.
+inline void check_golden(const Image& image, const std::string& name) {
+  const std::string out = output_dir() + "/" + name + ".png";
+  CHECK(write_png(image, out).empty());
+  const std::string golden = std::string(IMC_SOURCE_DIR) + "/tests/render/golden/" + name + ".png";
+  const char* update = std::getenv("IMC_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    CHECK(write_png(image, golden).empty());
+    MESSAGE("golden updated: " << golden);
+    return;
+  }
+  const ImageLoad expected = read_png(golden);
+  REQUIRE_MESSAGE(expected.error.empty(), expected.error << " (IMC_UPDATE_GOLDEN=1 writes it)");
+  const ImageDiff d = compare(image, expected.image);
+  CAPTURE(name);
+  CAPTURE(d.mean_abs[0]);
+  CAPTURE(d.mean_abs[1]);
+  CAPTURE(d.mean_abs[2]);
+  CAPTURE(d.fraction_over);
+  REQUIRE(d.same_size);
+  CHECK(d.max_mean_abs <= kMaxMeanAbs);
+  CHECK(d.fraction_over <= kMaxFractionOver);
+}
+
+}  // namespace imc::render::test

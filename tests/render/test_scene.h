@@ -1,0 +1,99 @@
+// Test scenes for the render tests: procedural surfaces written straight into
+// SurfaceArrays (corner layout, 3 per face), the default room, and the view state the
+// golden images are rendered with. Test-only helpers; deterministic.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "render/off_axis.h"
+#include "render/surface_buffers.h"
+#include "render/view_state.h"
+
+namespace imc::render::test {
+
+inline std::vector<config::Screen> default_screens(int width_px, int height_px) {
+  return {{"front", {-1.65, 0.0, -1.65}, {1.65, 0.0, -1.65}, {-1.65, 2.475, -1.65}, width_px, height_px},
+          {"left", {-1.65, 0.0, 1.65}, {-1.65, 0.0, -1.65}, {-1.65, 2.475, 1.65}, width_px, height_px},
+          {"right", {1.65, 0.0, -1.65}, {1.65, 0.0, 1.65}, {1.65, 2.475, -1.65}, width_px, height_px},
+          {"floor", {-1.65, 0.0, 0.825}, {1.65, 0.0, 0.825}, {-1.65, 0.0, -1.65}, width_px, height_px}};
+}
+
+inline ScreenGeometry screen(const config::Screen& s) { return *screen_from_config(s).value; }
+
+// A height field z -> y over [x0,x1] x [z0,z1] with n x n quads, smooth normals,
+// colours from `color(x, z)`.
+template <class Height, class Color>
+SurfaceArrays grid(float x0, float x1, float z0, float z1, int n, Height height, Color color) {
+  SurfaceArrays a;
+  auto pos = [&](int i, int j) {
+    const float x = x0 + (x1 - x0) * float(i) / float(n), z = z0 + (z1 - z0) * float(j) / float(n);
+    return glm::vec3(x, height(x, z), z);
+  };
+  auto normal = [&](int i, int j) {
+    const glm::vec3 dx = pos(i + 1, j) - pos(i - 1, j), dz = pos(i, j + 1) - pos(i, j - 1);
+    return glm::normalize(glm::cross(dz, dx));
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int corners[6][2] = {{i, j}, {i, j + 1}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i + 1, j}};
+      for (const auto& c : corners) {
+        const glm::vec3 p = pos(c[0], c[1]);
+        a.positions.push_back(p);
+        a.normals.push_back(normal(c[0], c[1]));
+        a.colors.push_back(color(p.x, p.z));
+        a.uvs.push_back(glm::vec2(p.x, p.z) * 2.0f);
+      }
+    }
+  }
+  return a;
+}
+
+// A bumpy hill in the middle of the room, coloured from green to sand.
+inline SurfaceArrays hill(int n = 48) {
+  return grid(-0.9f, 0.9f, -0.9f, 0.9f, n,
+              [](float x, float z) {
+                const float r2 = x * x + z * z;
+                return 0.55f + 0.45f * std::exp(-r2 * 3.0f) + 0.04f * std::sin(x * 9.0f) * std::cos(z * 7.0f);
+              },
+              [](float x, float z) {
+                const float t = 0.5f + 0.5f * std::sin(x * 2.0f + z);
+                return glm::vec4(0.35f + 0.5f * t, 0.6f, 0.3f + 0.2f * (1.0f - t), 1.0f);
+              });
+}
+
+inline ViewState golden_view() {
+  ViewState v;
+  v.head.position = {0.25f, 1.65f, 0.6f};
+  v.cursor.visible = true;
+  v.cursor.position = {0.0f, 1.0f, 0.0f};
+  v.cursor.radius_m = 0.25f;
+  return v;
+}
+
+inline ToolShelfState golden_tools() {
+  ToolShelfState s;
+  s.tools = {{"bigger", ToolModel::plus, ShelfSide::left, 0, false},
+             {"sculpt", ToolModel::sphere, ShelfSide::left, 1, true},
+             {"paint", ToolModel::brush, ShelfSide::left, 2, false},
+             {"save", ToolModel::disk, ShelfSide::left, 3, false},
+             {"smaller", ToolModel::minus, ShelfSide::left, 4, false},
+             {"pipes", ToolModel::pipe, ShelfSide::right, 0, false},
+             {"landscape", ToolModel::landscape, ShelfSide::right, 1, false},
+             {"cube", ToolModel::cube, ShelfSide::right, 2, false},
+             {"sphere", ToolModel::sphere, ShelfSide::right, 3, false},
+             {"cylinder", ToolModel::cylinder, ShelfSide::right, 4, false}};
+  return s;
+}
+
+inline InfoScreenState golden_info() {
+  InfoScreenState s;
+  s.layout = InfoLayout::text_only;
+  s.lines = {{"Sculpt mode", {1.0f, 0.9f, 0.3f}}, {"Pull the trigger to drag", {1, 1, 1}},
+             {"Radius 25 cm", {0.6f, 0.9f, 1.0f}}};
+  return s;
+}
+
+}  // namespace imc::render::test
