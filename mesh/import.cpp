@@ -1,0 +1,444 @@
+// build_mesh and the file helpers shared by OBJ and PLY (see import.h and
+// docs/mesh_files.md for the repair rules).
+#include "mesh/import.h"
+
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "mesh/det_math.h"
+#include "mesh/io_obj.h"
+#include "mesh/io_ply.h"
+
+namespace imc::mesh {
+namespace {
+
+using R = Result<Imported>;
+
+struct Context {
+  const MeshData& d;
+  std::string_view name;
+  const ImportOptions& opt;
+  ImportReport& report;
+
+  // Prefix naming where a file face came from (its source value, see MeshData).
+  std::string at_source(std::uint32_t s) const {
+    return d.sources_are_lines ? std::string(name) + ":" + std::to_string(s) + ": "
+                               : std::string(name) + ": face " + std::to_string(s) + ": ";
+  }
+  std::uint32_t source_of(std::size_t file_triangle) const {
+    return file_triangle < d.triangle_sources.size() ? d.triangle_sources[file_triangle]
+                                                     : static_cast<std::uint32_t>(file_triangle);
+  }
+  std::string vertex_name(std::uint32_t v) const { return "vertex " + std::to_string(v + d.index_base); }
+  // Repairs are warnings; without `repair` the first one is the error.
+  bool problem(std::string text) {
+    if (!opt.repair) {
+      error = std::move(text);
+      return false;
+    }
+    report.warnings.push_back(std::move(text) + " (repaired)");
+    return true;
+  }
+  std::string error;
+};
+
+// Representative (lowest index) of each position's merge group.
+std::vector<std::uint32_t> merge_positions(const std::vector<glm::vec3>& p, float distance) {
+  const auto n = static_cast<std::uint32_t>(p.size());
+  std::vector<std::uint32_t> rep(n);
+  std::iota(rep.begin(), rep.end(), 0u);
+  if (distance <= 0.0f) {
+    // Equal positions (by value, so -0 == +0): sort by (x, y, z, index), groups are runs.
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    auto less = [&](std::uint32_t a, std::uint32_t b) {
+      if (p[a].x != p[b].x) return p[a].x < p[b].x;
+      if (p[a].y != p[b].y) return p[a].y < p[b].y;
+      if (p[a].z != p[b].z) return p[a].z < p[b].z;
+      return a < b;
+    };
+    std::sort(order.begin(), order.end(), less);
+    for (std::uint32_t k = 1; k < n; ++k) {
+      if (p[order[k]] == p[order[k - 1]]) rep[order[k]] = rep[order[k - 1]];
+    }
+    return rep;
+  }
+  // Within `distance`: cells of that size; each vertex, in index order, joins the
+  // lowest-index earlier representative within reach, else becomes one itself.
+  struct Key {
+    long long x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return static_cast<std::size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+    }
+  };
+  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> cells;
+  const double cell = distance;
+  const double d2 = static_cast<double>(distance) * distance;
+  auto key_of = [&](glm::vec3 q) {
+    return Key{static_cast<long long>(std::floor(q.x / cell)), static_cast<long long>(std::floor(q.y / cell)),
+               static_cast<long long>(std::floor(q.z / cell))};
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Key k = key_of(p[i]);
+    std::uint32_t best = i;
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(Key{k.x + dx, k.y + dy, k.z + dz});
+          if (it == cells.end()) continue;
+          for (const std::uint32_t j : it->second) {
+            const glm::dvec3 e = glm::dvec3(p[i]) - glm::dvec3(p[j]);
+            if (j < best && glm::dot(e, e) <= d2) best = j;
+          }
+        }
+      }
+    }
+    rep[i] = best;
+    if (best == i) cells[k].push_back(i);
+  }
+  return rep;
+}
+
+// Keeps each triangle whose edges stay manifold and consistently oriented, trying it
+// flipped when as-is conflicts; drops the rest. File order decides who wins.
+bool filter_edges(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::uint32_t>& src) {
+  std::unordered_set<std::uint64_t> directed;
+  std::unordered_map<std::uint64_t, std::uint8_t> uses;
+  auto dkey = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
+  auto ukey = [&](std::uint32_t a, std::uint32_t b) { return a < b ? dkey(a, b) : dkey(b, a); };
+  auto fits = [&](std::uint32_t a, std::uint32_t b, std::uint32_t e, std::string& why) {
+    const std::uint32_t v[3] = {a, b, e};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t x = v[k];
+      const std::uint32_t y = v[(k + 1) % 3];
+      const auto u = uses.find(ukey(x, y));
+      const std::string edge = "edge " + std::to_string(std::min(x, y) + c.d.index_base) + "-" +
+                               std::to_string(std::max(x, y) + c.d.index_base);
+      if (u != uses.end() && u->second >= 2) {
+        why = edge + " already has 2 faces (non-manifold edge)";
+        return false;
+      }
+      if (directed.count(dkey(x, y)) != 0) {
+        why = edge + " runs the same way in a neighbouring face (inconsistent orientation)";
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<std::uint32_t> out;
+  std::vector<std::uint32_t> out_src;
+  out.reserve(tris.size());
+  for (std::size_t t = 0; t * 3 < tris.size(); ++t) {
+    std::uint32_t a = tris[3 * t], b = tris[3 * t + 1], e = tris[3 * t + 2];
+    std::string why;
+    if (!fits(a, b, e, why)) {
+      std::string why_flipped;
+      if (fits(a, e, b, why_flipped)) {
+        if (!c.problem(c.at_source(src[t]) + why + "; face flipped")) return false;
+        std::swap(b, e);
+        ++c.report.flipped_faces;
+      } else {
+        if (!c.problem(c.at_source(src[t]) + why + "; face dropped")) return false;
+        ++c.report.dropped_faces;
+        continue;
+      }
+    }
+    const std::uint32_t v[3] = {a, b, e};
+    for (int k = 0; k < 3; ++k) {
+      directed.insert(dkey(v[k], v[(k + 1) % 3]));
+      ++uses[ukey(v[k], v[(k + 1) % 3])];
+    }
+    out.insert(out.end(), {a, b, e});
+    out_src.push_back(src[t]);
+  }
+  tris = std::move(out);
+  src = std::move(out_src);
+  return true;
+}
+
+// Gives each extra fan of a non-manifold vertex its own copy of the vertex.
+bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::uint32_t>& origin,
+                std::uint32_t vertex_count) {
+  const std::size_t nt = tris.size() / 3;
+  std::vector<std::uint32_t> start(vertex_count + 1, 0);
+  for (const std::uint32_t v : tris) ++start[v + 1];
+  for (std::uint32_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> incident(tris.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) incident[fill[tris[3 * t + k]]++] = static_cast<std::uint32_t>(t);
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (other vertex, local tri)
+  std::vector<std::uint32_t> parent;
+  for (std::uint32_t v = 0; v < vertex_count; ++v) {
+    const std::uint32_t n = start[v + 1] - start[v];
+    if (n < 2) continue;
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    pairs.clear();
+    for (std::uint32_t l = 0; l < n; ++l) {
+      const std::uint32_t t = incident[start[v] + l];
+      for (int k = 0; k < 3; ++k) {
+        if (tris[3 * t + k] != v) pairs.emplace_back(tris[3 * t + k], l);
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for (std::size_t k = 1; k < pairs.size(); ++k) {
+      if (pairs[k].first == pairs[k - 1].first) {
+        const std::uint32_t a = find(pairs[k].second), b = find(pairs[k - 1].second);
+        parent[std::max(a, b)] = std::min(a, b);  // root = lowest local index
+      }
+    }
+    std::vector<std::uint32_t> copy_of_root(n, 0xFFFFFFFFu);
+    std::uint32_t fans = 0;
+    for (std::uint32_t l = 0; l < n; ++l) {
+      const std::uint32_t root = find(l);
+      if (root == 0) continue;  // the first fan keeps the vertex
+      if (copy_of_root[root] == 0xFFFFFFFFu) {
+        copy_of_root[root] = static_cast<std::uint32_t>(origin.size());
+        origin.push_back(origin[v]);
+        ++fans;
+      }
+      const std::uint32_t t = incident[start[v] + l];
+      for (int k = 0; k < 3; ++k) {
+        if (tris[3 * t + k] == v) tris[3 * t + k] = copy_of_root[root];
+      }
+    }
+    if (fans > 0) {
+      const std::uint32_t src_v = origin[v];
+      std::string where = c.d.sources_are_lines && src_v < c.d.vertex_sources.size()
+                              ? std::string(c.name) + ":" + std::to_string(c.d.vertex_sources[src_v]) + ": "
+                              : std::string(c.name) + ": ";
+      if (!c.problem(where + c.vertex_name(src_v) + " joins " + std::to_string(fans + 1) +
+                     " separate fans (non-manifold vertex); split into " + std::to_string(fans + 1) + " vertices")) {
+        return false;
+      }
+      c.report.split_vertices += fans;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<Imported> build_mesh(const MeshData& d, std::string_view name, const ImportOptions& opt) {
+  const std::size_t n = d.positions.size();
+  if (d.triangles.size() % 3 != 0) return R::failure(std::string(name) + ": triangle list length is not a multiple of 3");
+  if ((!d.colors.empty() && d.colors.size() != n) || (!d.uvs.empty() && d.uvs.size() != n)) {
+    return R::failure(std::string(name) + ": attribute arrays do not match the vertex count");
+  }
+  if (n >= 0x7FFFFFFFu) return R::failure(std::string(name) + ": too many vertices");
+  Imported result;
+  ImportReport& report = result.report;
+  report.warnings = d.warnings;
+  Context c{d, name, opt, report, {}};
+  if (d.triangles.empty()) return R::failure(std::string(name) + ": no faces");
+  for (const std::uint32_t v : d.triangles) {
+    if (v >= n) return R::failure(std::string(name) + ": triangle index " + std::to_string(v) + " out of range");
+  }
+
+  // 1. Merge coinciding positions.
+  const std::vector<std::uint32_t> rep = merge_positions(d.positions, opt.merge_distance);
+  for (std::uint32_t i = 0; i < n; ++i) report.merged_vertices += rep[i] != i ? 1 : 0;
+  // 2. Remap, drop faces that degenerate to an edge or a point. `src` keeps each
+  //    triangle's file source for messages.
+  std::vector<std::uint32_t> tris;
+  std::vector<std::uint32_t> src;
+  tris.reserve(d.triangles.size());
+  for (std::size_t t = 0; t < d.triangle_count(); ++t) {
+    const std::uint32_t a = rep[d.triangles[3 * t]], b = rep[d.triangles[3 * t + 1]], e = rep[d.triangles[3 * t + 2]];
+    if (a == b || b == e || a == e) {
+      if (!c.problem(c.at_source(c.source_of(t)) + "face has a repeated vertex; face dropped")) return R::failure(c.error);
+      ++report.dropped_faces;
+      continue;
+    }
+    tris.insert(tris.end(), {a, b, e});
+    src.push_back(c.source_of(t));
+  }
+  // 3. Manifold edges with consistent orientation.
+  if (!filter_edges(c, tris, src)) return R::failure(c.error);
+  if (tris.empty()) return R::failure(std::string(name) + ": no faces left after repair");
+  // 4. Non-manifold vertices; `origin` maps new vertex -> file vertex.
+  std::vector<std::uint32_t> origin(n);
+  std::iota(origin.begin(), origin.end(), 0u);
+  if (!split_fans(c, tris, origin, static_cast<std::uint32_t>(n))) return R::failure(c.error);
+  // 5. Compact: drop vertices no face uses (merged ones and isolated ones).
+  std::vector<std::uint32_t> new_index(origin.size(), 0xFFFFFFFFu);
+  for (const std::uint32_t v : tris) new_index[v] = 0;
+  std::uint32_t next = 0;
+  std::uint32_t unused_file_vertices = 0;
+  for (std::uint32_t v = 0; v < origin.size(); ++v) {
+    if (new_index[v] == 0) new_index[v] = next++;
+    else if (v < n && rep[v] == v) ++unused_file_vertices;
+  }
+  report.removed_vertices = unused_file_vertices;
+  if (unused_file_vertices > 0) {
+    report.warnings.push_back(std::string(name) + ": " + std::to_string(unused_file_vertices) +
+                              " vertices not used by any face removed");
+  }
+  std::vector<glm::vec3> positions(next);
+  std::vector<std::uint32_t> file_vertex(next);
+  for (std::uint32_t v = 0; v < origin.size(); ++v) {
+    if (new_index[v] == 0xFFFFFFFFu) continue;
+    file_vertex[new_index[v]] = origin[v];
+    positions[new_index[v]] = d.positions[origin[v]];
+  }
+  for (std::uint32_t& v : tris) v = new_index[v];
+  // 6. Standard size: centre of the bounding box to the origin, farthest vertex at R.
+  if (opt.target_radius > 0.0f) {
+    glm::dvec3 lo(positions[0]), hi(positions[0]);
+    for (const glm::vec3& p : positions) {
+      lo = glm::min(lo, glm::dvec3(p));
+      hi = glm::max(hi, glm::dvec3(p));
+    }
+    const glm::dvec3 centre = (lo + hi) * 0.5;
+    double r2 = 0.0;
+    for (const glm::vec3& p : positions) {
+      const glm::dvec3 e = glm::dvec3(p) - centre;
+      r2 = std::max(r2, glm::dot(e, e));
+    }
+    const double scale = r2 > 0.0 ? static_cast<double>(opt.target_radius) / det::sqrt(r2) : 1.0;
+    for (glm::vec3& p : positions) p = glm::vec3((glm::dvec3(p) - centre) * scale);
+    report.scale = scale;
+    report.centre = centre;
+  }
+  // 7. Build the half-edge mesh.
+  Result<Mesh> built = Mesh::from_triangles(positions, tris, opt.params);
+  if (!built) return R::failure(std::string(name) + ": " + built.error());
+  result.mesh = std::move(built.value());
+  for (std::uint32_t v = 0; v < next; ++v) {
+    if (!d.colors.empty()) result.mesh.set_color(VertexId(v), d.colors[file_vertex[v]]);
+    if (!d.uvs.empty()) result.mesh.set_uv(VertexId(v), d.uvs[file_vertex[v]]);
+  }
+  // 8. Sharp edges.
+  report.sharp_edges = detect_sharp_edges(result.mesh, opt.sharp_angle_deg);
+  return result;
+}
+
+std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
+  const double cos_limit = det::cos(static_cast<double>(angle_deg) * (det::kPi / 180.0));
+  auto face_normal = [&](FaceId f) {
+    const auto v = mesh.face_vertices(f);
+    const glm::dvec3 a(mesh.position(v[0])), b(mesh.position(v[1])), e(mesh.position(v[2]));
+    const glm::dvec3 nrm = glm::cross(b - a, e - a);
+    const double len2 = glm::dot(nrm, nrm);
+    return len2 > 0.0 ? nrm / det::sqrt(len2) : glm::dvec3(0.0);
+  };
+  std::uint32_t count = 0;
+  for (std::uint32_t i = 0; i < mesh.halfedge_slots(); ++i) {
+    const HalfEdgeId h(i);
+    if (mesh.is_deleted(h)) continue;
+    const HalfEdgeId m = mesh.mate(h);
+    bool sharp = false;
+    if (m.is_valid()) {
+      if (m.idx < i) continue;  // each edge once, from its lower half-edge
+      const glm::dvec3 n0 = face_normal(mesh.face(h));
+      const glm::dvec3 n1 = face_normal(mesh.face(m));
+      const bool degenerate = glm::dot(n0, n0) == 0.0 || glm::dot(n1, n1) == 0.0;
+      sharp = !degenerate && glm::dot(n0, n1) < cos_limit;
+    }
+    if (mesh.is_sharp(h) != sharp) mesh.set_sharp(h, sharp);
+    count += sharp ? 1 : 0;
+  }
+  return count;
+}
+
+MeshData mesh_to_data(const Mesh& mesh) {
+  MeshData d;
+  std::vector<std::uint32_t> index(mesh.vertex_slots(), 0xFFFFFFFFu);
+  bool any_color = false;
+  bool any_uv = false;
+  for (std::uint32_t i = 0; i < mesh.vertex_slots(); ++i) {
+    const VertexId v(i);
+    if (mesh.is_deleted(v)) continue;
+    index[i] = static_cast<std::uint32_t>(d.positions.size());
+    d.positions.push_back(mesh.position(v));
+    d.colors.push_back(mesh.color(v));
+    d.uvs.push_back(mesh.uv(v));
+    any_color = any_color || mesh.color(v) != Mesh::kDefaultColor;
+    any_uv = any_uv || mesh.uv(v) != glm::vec2(0.0f);
+  }
+  if (!any_color) d.colors.clear();
+  if (!any_uv) d.uvs.clear();
+  for (std::uint32_t f = 0; f < mesh.face_slots(); ++f) {
+    if (mesh.is_deleted(FaceId(f))) continue;
+    for (const VertexId v : mesh.face_vertices(FaceId(f))) d.triangles.push_back(index[v.idx]);
+    d.triangle_sources.push_back(f);
+  }
+  d.sources_are_lines = false;
+  return d;
+}
+
+// ---- files ---------------------------------------------------------------------------
+namespace {
+constexpr std::size_t kMaxFileBytes = std::size_t{1} << 31;
+
+std::string extension_of(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+  std::string ext = path.substr(dot + 1);
+  for (char& ch : ext) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+  return ext;
+}
+}  // namespace
+
+Result<FileFormat> format_for_path(const std::string& path) {
+  const std::string ext = extension_of(path);
+  if (ext == "obj") return FileFormat::obj;
+  if (ext == "ply") return FileFormat::ply_binary;
+  return Result<FileFormat>::failure(path + ": unknown mesh file extension '" + ext + "' (expected .obj or .ply)");
+}
+
+Result<MeshData> read_mesh_data(const std::string& path) {
+  Result<FileFormat> format = format_for_path(path);
+  if (!format) return Result<MeshData>::failure(format.error());
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Result<MeshData>::failure(path + ": cannot open file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0 || static_cast<std::size_t>(size) > kMaxFileBytes) {
+    return Result<MeshData>::failure(path + ": file too large (limit 2 GiB)");
+  }
+  in.seekg(0, std::ios::beg);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (!in.read(bytes.data(), size)) return Result<MeshData>::failure(path + ": read error");
+  return *format == FileFormat::obj ? parse_obj(bytes, path) : parse_ply(bytes, path);
+}
+
+Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& options) {
+  Result<MeshData> data = read_mesh_data(path);
+  if (!data) return R::failure(data.error());
+  return build_mesh(*data, path, options);
+}
+
+Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path, FileFormat format) {
+  std::string bytes;
+  if (format == FileFormat::obj) bytes = write_obj(data);
+  else {
+    PlyWriteOptions o;
+    o.encoding = format == FileFormat::ply_ascii ? PlyEncoding::ascii : PlyEncoding::binary_little_endian;
+    bytes = write_ply(data, o);
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return Result<std::size_t>::failure(path + ": cannot create file");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) return Result<std::size_t>::failure(path + ": write error");
+  return bytes.size();
+}
+
+Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path, FileFormat format) {
+  return write_mesh_data(mesh_to_data(mesh), path, format);
+}
+
+}  // namespace imc::mesh
