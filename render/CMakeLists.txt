@@ -11,9 +11,8 @@ if(NOT IMC_HEADLESS)
     list(FILTER render_sources EXCLUDE REGEX "/mesh_[^/]*\\.cpp$")
   endif()
   if(render_sources)
-    if(TARGET imc_replica)
-      list(APPEND render_deps imc_replica)
-    endif()
+    # imc_replica joins once render reads the Scene itself; today the programs copy
+    # what render needs into the plain structs of render/view_state.h.
     if(TARGET spdlog::spdlog)
       list(APPEND render_deps spdlog::spdlog)
     endif()

@@ -80,6 +80,20 @@ void SurfaceBuffers::draw() const {
   glBindVertexArray(0);
 }
 
+std::vector<float> SurfaceBuffers::read_back(SurfaceAttribute attribute) const {
+  int index = 0, width = 3;
+  switch (attribute) {
+    case SurfaceAttribute::position: index = 0; width = 3; break;
+    case SurfaceAttribute::normal: index = 1; width = 3; break;
+    case SurfaceAttribute::color: index = 2; width = 4; break;
+    case SurfaceAttribute::uv: index = 3; width = 2; break;
+  }
+  std::vector<float> out(corners_ * static_cast<std::size_t>(width));
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_[index]);
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)), out.data());
+  return out;
+}
+
 std::vector<CornerRange> face_ranges(std::vector<std::uint32_t> faces) {
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());

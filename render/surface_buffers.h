@@ -54,6 +54,8 @@ class SurfaceBuffers {
 
   void draw() const;
   std::size_t corners() const { return corners_; }
+  // The GPU copy of one attribute as floats (glGetBufferSubData), for tests.
+  std::vector<float> read_back(SurfaceAttribute attribute) const;
   const UploadStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }
 
