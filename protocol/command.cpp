@@ -40,6 +40,7 @@ template <class S> void fields(S& s, Create& c) {
 }
 template <class S> void fields(S& s, Action& c) {
   s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);  // wire: after seq, as in every replicated command
   s.u8("button", c.button);
   vec3(s, "position", c.position);
   quat(s, "rotation", c.rotation);
@@ -47,7 +48,6 @@ template <class S> void fields(S& s, Action& c) {
   s.u32("vertex_id", c.vertex_id);
   vec3(s, "vertex_position", c.vertex_position);
   s.u32("vertex_degree", c.vertex_degree);
-  s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("piece_id", c.piece_id);
   s.enumeration("phase", c.phase, DragPhase::end);
   vec3(s, "drag_start", c.drag_start);

@@ -123,7 +123,7 @@ struct Action {
   std::uint32_t vertex_id = 0;   // selected vertex on the master's pre-state
   Vec3 vertex_position{};        // its position, bit-exact
   std::uint32_t vertex_degree = 0;
-  std::uint64_t pre_state_hash = 0;  // Scene hash before this command
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   std::uint32_t piece_id = 0;        // pipes: which pipe; others 0
   DragPhase phase = DragPhase::none;
   Vec3 drag_start{};              // cursor position when the drag began

@@ -78,14 +78,16 @@ TEST_CASE("ACTION keeps the exact float bits of the master's vertex, negative ze
     CHECK(std::bit_cast<std::uint32_t>(b.vertex_position[i]) ==
           std::bit_cast<std::uint32_t>(a.vertex_position[i]));
   }
-  // Layout: category, command, seq (u64 LE), button, position.x bits (LE)...
+  // Layout: category, command, seq (u64 LE), pre_state_hash, button, position.x bits...
   REQUIRE(bytes.size() == 2 + 119);
   CHECK(bytes[0] == 2);
   CHECK(bytes[1] == 2);
   CHECK(bytes[2] == 42);
-  CHECK(bytes[10] == 1);
+  CHECK(bytes[10] == 0xef);
+  CHECK(bytes[17] == 0x01);
+  CHECK(bytes[18] == 1);
   std::uint32_t x = 0;
-  std::memcpy(&x, &bytes[11], 4);  // test host is little-endian
+  std::memcpy(&x, &bytes[19], 4);  // test host is little-endian
   CHECK(x == std::bit_cast<std::uint32_t>(0.25f));
 }
 
@@ -111,10 +113,10 @@ TEST_CASE("truncated header") {
 
 TEST_CASE("truncated body names the command, the field and the bytes left") {
   Bytes bytes = encode(sample_action());
-  // Cut inside vertex_degree: it starts at 2 + 8+1+12+16+4+4+12 = 59.
-  bytes.resize(61);
+  // Cut inside vertex_degree: it starts at 2 + 8+8+1+12+16+4+4+12 = 67.
+  bytes.resize(69);
   CHECK(decode_error(bytes, {Limits{}, Peer::server, 1000}) ==
-        "ACTION at offset 1059: truncated body: need 4 bytes for vertex_degree, 2 left");
+        "ACTION at offset 1067: truncated body: need 4 bytes for vertex_degree, 2 left");
 }
 
 TEST_CASE("unknown category and unknown command") {
