@@ -1,0 +1,120 @@
+// The environment geometry (pure CPU): info screen layouts, line limit, fade-out and
+// cut-off text; tool shelves with the selected tool enlarged; floor and ground.
+#include "render/environment.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <doctest/doctest.h>
+
+namespace imc::render {
+namespace {
+
+struct Box {
+  glm::vec3 lo{std::numeric_limits<float>::max()};
+  glm::vec3 hi{-std::numeric_limits<float>::max()};
+};
+
+Box bounds(const Triangles& t) {
+  Box b;
+  for (const Vertex& v : t) {
+    b.lo = glm::min(b.lo, v.position);
+    b.hi = glm::max(b.hi, v.position);
+  }
+  return b;
+}
+
+InfoScreenState with_image(InfoLayout layout) {
+  InfoScreenState s;
+  s.layout = layout;
+  s.lines = {{"Saved", glm::vec3(1.0f)}};
+  s.image.width = 2;
+  s.image.height = 2;
+  s.image.rgba.assign(16, 255);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the info screen draws at most three lines") {
+  const EnvironmentLayout l;
+  InfoScreenState s;
+  for (int i = 0; i < 5; ++i) s.lines.push_back({"line " + std::to_string(i), glm::vec3(1.0f)});
+  const InfoScreenGeometry g = build_info_screen(l, s);
+  CHECK(g.lines_drawn == 3);
+  CHECK(g.image_quad.empty());
+  const Box text = bounds(g.text);
+  CHECK(text.lo.x >= l.info_left_m);
+  CHECK(text.hi.x <= l.info_right_m);
+  CHECK(text.lo.y >= l.info_bottom_m);
+  CHECK(text.hi.y <= l.info_top_m);
+}
+
+TEST_CASE("text too long for the board is cut and counted, never drawn outside") {
+  const EnvironmentLayout l;
+  InfoScreenState s;
+  s.lines = {{std::string(200, 'W'), glm::vec3(1.0f)}};
+  const InfoScreenGeometry g = build_info_screen(l, s);
+  CHECK(g.chars_cut > 100);
+  CHECK(bounds(g.text).hi.x <= l.info_right_m);
+}
+
+TEST_CASE("the image sits left, right or alone, and the text makes room for it") {
+  const EnvironmentLayout l;
+  const float mid = 0.5f * (l.info_left_m + l.info_right_m);
+  const InfoScreenGeometry left = build_info_screen(l, with_image(InfoLayout::image_left));
+  const InfoScreenGeometry right = build_info_screen(l, with_image(InfoLayout::image_right));
+  const InfoScreenGeometry only = build_info_screen(l, with_image(InfoLayout::image_only));
+  REQUIRE_FALSE(left.image_quad.empty());
+  CHECK(bounds(left.image_quad).hi.x < mid);
+  CHECK(bounds(left.text).lo.x > bounds(left.image_quad).hi.x);
+  CHECK(bounds(right.image_quad).lo.x > mid);
+  CHECK(bounds(right.text).hi.x < bounds(right.image_quad).lo.x);
+  CHECK(only.text.empty());
+  CHECK(bounds(only.image_quad).lo.x < mid);
+  CHECK(bounds(only.image_quad).hi.x > mid);
+  // An image layout without image data falls back to text only.
+  InfoScreenState broken = with_image(InfoLayout::image_left);
+  broken.image = {};
+  CHECK(build_info_screen(l, broken).image_quad.empty());
+}
+
+TEST_CASE("the fade-out lowers the alpha of text and image") {
+  InfoScreenState s = with_image(InfoLayout::image_left);
+  s.opacity = 0.25f;
+  const InfoScreenGeometry g = build_info_screen({}, s);
+  REQUIRE_FALSE(g.text.empty());
+  CHECK(g.text.front().color.a == doctest::Approx(0.25f));
+  CHECK(g.image_quad.front().color.a == doctest::Approx(0.25f));
+}
+
+TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
+  const EnvironmentLayout l;
+  ShelfTool t{"sculpt", ToolModel::cube, ShelfSide::right, 2, false};
+  const glm::vec3 p = tool_position(l, t);
+  CHECK(p.x == doctest::Approx(l.shelf_x_m));
+  CHECK(p.z == doctest::Approx(l.shelf_front_z_m + 2 * l.slot_spacing_m));
+  CHECK(p.y > l.shelf_top_m);
+  const Box plain = bounds(build_tools(l, ToolShelfState{{t}}));
+  t.selected = true;
+  const Triangles selected_tris = build_tools(l, ToolShelfState{{t}});
+  // The model without the glow plate (which lies on the shelf): its top is higher.
+  const Box selected = bounds(selected_tris);
+  CHECK(selected.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.selected_scale).epsilon(0.01));
+  t.side = ShelfSide::left;
+  CHECK(tool_position(l, t).x == doctest::Approx(-l.shelf_x_m));
+}
+
+TEST_CASE("the walkable floor covers exactly the room and faces up") {
+  const EnvironmentLayout l;
+  const Triangles floor = build_floor(l);
+  const Box b = bounds(floor);
+  CHECK(b.lo.x == doctest::Approx(-l.room_half_m));
+  CHECK(b.hi.z == doctest::Approx(l.room_half_m));
+  CHECK(b.hi.y == 0.0f);
+  for (const Vertex& v : floor) CHECK(v.normal.y == doctest::Approx(1.0f));
+  // The outdoor ground stays below the floor and outside the room.
+  for (const Vertex& v : build_ground(l)) CHECK(v.position.y < 0.0f);
+}
+
+}  // namespace imc::render
