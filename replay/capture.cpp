@@ -1,0 +1,207 @@
+#include "replay/capture.h"
+
+#include "protocol/bytes.h"
+
+namespace imc::replay {
+
+using protocol::ErrorKind;
+
+namespace {
+
+constexpr std::uint32_t kMinEventBytes = 9;  // u64 time + u8 kind
+
+protocol::Limits payload_limits() {
+  protocol::Limits l;
+  l.max_string_bytes = kMaxChunkBytes;
+  l.max_blob_bytes = kMaxChunkBytes;
+  l.max_list_items = kMaxChunkBytes / kMinEventBytes;
+  return l;
+}
+
+void write_event(protocol::Writer& w, const InputEvent& e) {
+  w.u64("time_us", e.time_us);
+  w.u8("kind", static_cast<std::uint8_t>(e.kind));
+  switch (e.kind) {
+    case EventKind::tracking_reply: w.string("reply", e.reply); break;
+    case EventKind::tracking_timeout: break;
+    case EventKind::joystick:
+      w.u8("device", e.joystick.device);
+      w.u8("button", e.joystick.button);
+      w.f32("value", e.joystick.value);
+      break;
+  }
+}
+
+bool read_event(protocol::Reader& r, InputEvent& e) {
+  r.u64("time_us", e.time_us);
+  const std::uint64_t at = r.offset();
+  std::uint8_t kind = 0;
+  if (!r.u8("kind", kind)) return false;
+  if (kind < 1 || kind > 3) return r.fail_at(at, ErrorKind::bad_value, "kind", "1..3", std::to_string(kind));
+  e.kind = static_cast<EventKind>(kind);
+  switch (e.kind) {
+    case EventKind::tracking_reply: return r.string("reply", e.reply);
+    case EventKind::tracking_timeout: return true;
+    case EventKind::joystick:
+      r.u8("device", e.joystick.device);
+      r.u8("button", e.joystick.button);
+      return r.f32("value", e.joystick.value);
+  }
+  return false;
+}
+
+}  // namespace
+
+CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
+                             std::uint32_t events_per_chunk)
+    : chunks_(kCaptureMagic, kCaptureVersion), events_per_chunk_(events_per_chunk ? events_per_chunk : 1) {
+  Bytes payload;
+  protocol::Writer w(payload);
+  w.u32("tracking_rate_hz", info.tracking_rate_hz);
+  w.f32("quality_edge_length_m", info.quality_edge_length_m);
+  w.string("session_name", info.session_name);
+  w.string("source", info.source);
+  w.string("config_toml", info.config_toml);
+  chunks_.add(kInfoChunk, payload);
+  chunks_.add(kSceneChunk, initial_scene);
+  protocol::put_u32(pending_, 0);  // event count, patched in flush()
+}
+
+protocol::Status CaptureWriter::add(const InputEvent& event) {
+  auto refuse = [&](std::string field, std::string expected, std::string got) {
+    return protocol::Error{ErrorKind::bad_value, "capture event " + std::to_string(event_count_), 0,
+                           std::move(field), std::move(expected), std::move(got)};
+  };
+  if (finished_) return refuse("state", "an open capture", "add() after finish()");
+  if (event.time_us < last_time_us_) {
+    return refuse("time_us", ">= " + std::to_string(last_time_us_), std::to_string(event.time_us));
+  }
+  const auto kind = static_cast<std::uint8_t>(event.kind);
+  if (kind < 1 || kind > 3) return refuse("kind", "1..3", std::to_string(kind));
+  if (event.kind == EventKind::tracking_reply && (event.reply.empty() || event.reply.back() != '\n')) {
+    return refuse("reply", "a line ending in '\\n'", std::to_string(event.reply.size()) + " bytes without it");
+  }
+  protocol::Writer w(pending_);
+  write_event(w, event);
+  last_time_us_ = event.time_us;
+  ++event_count_;
+  if (++pending_count_ == events_per_chunk_) flush();
+  return protocol::Ok{};
+}
+
+void CaptureWriter::flush() {
+  if (pending_count_ == 0) return;
+  pending_[0] = static_cast<std::uint8_t>(pending_count_);
+  pending_[1] = static_cast<std::uint8_t>(pending_count_ >> 8);
+  pending_[2] = static_cast<std::uint8_t>(pending_count_ >> 16);
+  pending_[3] = static_cast<std::uint8_t>(pending_count_ >> 24);
+  chunks_.add(kEventsChunk, pending_);
+  ++event_chunks_;
+  pending_.clear();
+  protocol::put_u32(pending_, 0);
+  pending_count_ = 0;
+}
+
+void CaptureWriter::finish() {
+  if (finished_) return;
+  flush();
+  Bytes payload;
+  protocol::put_u64(payload, event_count_);
+  protocol::put_u64(payload, last_time_us_);
+  protocol::put_u32(payload, event_chunks_);
+  chunks_.add(kEndChunk, payload);
+  finished_ = true;
+}
+
+Bytes encode_capture(const Capture& capture, std::uint32_t events_per_chunk) {
+  CaptureWriter w(capture.info, capture.initial_scene, events_per_chunk);
+  for (const InputEvent& e : capture.events) {
+    // Unwritable events are a caller bug; encode_capture is for well-formed values.
+    if (!w.add(e)) break;
+  }
+  w.finish();
+  return w.take_bytes();
+}
+
+CaptureRead read_capture(std::span<const std::uint8_t> file) {
+  CaptureRead out;
+  ChunkReader chunks(file, kCaptureMagic, kCaptureVersion, "capture");
+  std::uint32_t event_chunks = 0;
+  bool ended = false;
+  auto stop = [&](Error e) { out.error = std::move(e); return out; };
+  while (true) {
+    auto next = chunks.next();
+    if (!next) return stop(next.error());
+    if (!next.value()) break;
+    const Chunk& c = *next.value();
+    const std::string where = "capture chunk " + std::to_string(c.index);
+    auto wrong = [&](std::string field, std::string expected, std::string got) {
+      return chunk_error("capture", c.index, c.offset, ErrorKind::bad_value, std::move(field),
+                         std::move(expected), std::move(got));
+    };
+    const std::uint32_t expected_type = c.index == 0 ? kInfoChunk : c.index == 1 ? kSceneChunk : 0;
+    if (ended) return stop(wrong("type", "the end of the file", chunk_type_name(c.type)));
+    if (expected_type && c.type != expected_type) {
+      return stop(wrong("type", chunk_type_name(expected_type), chunk_type_name(c.type)));
+    }
+    if (!expected_type && c.type != kEventsChunk && c.type != kEndChunk) {
+      return stop(wrong("type", chunk_type_name(kEventsChunk) + " or " + chunk_type_name(kEndChunk),
+                        chunk_type_name(c.type)));
+    }
+    protocol::Reader r(c.payload, where + " payload", 0, payload_limits());
+    if (c.type == kInfoChunk) {
+      CaptureInfo& info = out.capture.info;
+      r.u32("tracking_rate_hz", info.tracking_rate_hz);
+      r.f32("quality_edge_length_m", info.quality_edge_length_m);
+      r.string("session_name", info.session_name);
+      r.string("source", info.source);
+      r.string("config_toml", info.config_toml);
+    } else if (c.type == kSceneChunk) {
+      out.capture.initial_scene = c.payload;
+      out.has_header = true;
+    } else if (c.type == kEventsChunk) {
+      std::uint32_t n = 0;
+      r.count("events", n, kMinEventBytes);
+      std::vector<InputEvent> events(r.ok() ? n : 0);
+      std::uint64_t last = out.capture.events.empty() ? 0 : out.capture.events.back().time_us;
+      for (std::uint32_t i = 0; i < n && r.ok(); ++i) {
+        const std::uint64_t at = r.offset();
+        if (read_event(r, events[i]) && events[i].time_us < last) {
+          r.fail_at(at, ErrorKind::bad_value, "event " + std::to_string(i) + " time_us",
+                    ">= " + std::to_string(last), std::to_string(events[i].time_us));
+        }
+        last = events[i].time_us;
+      }
+      if (r.ok() && r.expect_end("events")) {
+        out.capture.events.insert(out.capture.events.end(), std::make_move_iterator(events.begin()),
+                                  std::make_move_iterator(events.end()));
+        ++event_chunks;
+      }
+    } else {
+      std::uint64_t count = 0, duration = 0;
+      std::uint32_t nchunks = 0;
+      r.u64("event_count", count);
+      r.u64("duration_us", duration);
+      r.u32("event_chunks", nchunks);
+      if (r.ok() && r.expect_end("end chunk")) {
+        const std::uint64_t have = out.capture.events.size();
+        const std::uint64_t last = have ? out.capture.events.back().time_us : 0;
+        if (count != have) return stop(wrong("event_count", std::to_string(have), std::to_string(count)));
+        if (duration != last) return stop(wrong("duration_us", std::to_string(last), std::to_string(duration)));
+        if (nchunks != event_chunks) {
+          return stop(wrong("event_chunks", std::to_string(event_chunks), std::to_string(nchunks)));
+        }
+        ended = true;
+      }
+    }
+    if (!r.ok()) return stop(r.error());
+    out.intact_chunks = c.index + 1;
+  }
+  if (!ended) {
+    return stop(chunk_error("capture", chunks.chunks_read(), chunks.offset(), ErrorKind::truncated_header,
+                            "chunk header", std::to_string(kChunkHeaderBytes), "0"));
+  }
+  return out;
+}
+
+}  // namespace imc::replay

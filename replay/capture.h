@@ -1,0 +1,103 @@
+// Captures (docs/capture_format.md): everything the master received in a session — the
+// room configuration and quality parameter, the initial scene, and the timestamped raw
+// tracking replies and joystick events — in the chunked container of chunk_file.h.
+// CaptureWriter is fed live (imc-master --record) and hands out bytes to stream; the
+// reader keeps every event up to the last intact chunk and names what stopped it.
+// Plain values, single-threaded, no I/O; not on the replicated path (its input side).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "replay/chunk_file.h"
+
+namespace imc::replay {
+
+inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
+inline constexpr std::uint32_t kCaptureVersion = 1;
+inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
+inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
+inline constexpr std::uint32_t kEventsChunk = chunk_type("EVTS");
+
+struct CaptureInfo {
+  std::string session_name;
+  std::string source;              // how it was made, e.g. "imc-tracksim captures/blob.track"
+  std::string config_toml;         // the room configuration, verbatim
+  float quality_edge_length_m = 0.04f;
+  std::uint32_t tracking_rate_hz = 50;
+  bool operator==(const CaptureInfo&) const = default;
+};
+
+enum class EventKind : std::uint8_t {
+  tracking_reply = 1,    // one raw reply line as received, including its '\n'
+  tracking_timeout = 2,  // a request that got no reply within its period
+  joystick = 3,          // a button or axis of a real joystick changed
+};
+
+struct JoystickEvent {
+  std::uint8_t device = 0;  // which connected joystick (DESIGN.md §6: several may be)
+  std::uint8_t button = 0;  // DESIGN.md §6 numbering: 1 trigger (axis), 2 pull out, ...
+  float value = 0;          // trigger 0..1; buttons 0 released, 1 pressed
+  bool operator==(const JoystickEvent&) const = default;
+};
+
+struct InputEvent {
+  std::uint64_t time_us = 0;  // capture time since the session start, non-decreasing
+  EventKind kind = EventKind::tracking_reply;
+  std::string reply;           // tracking_reply only
+  JoystickEvent joystick;      // joystick only
+  bool operator==(const InputEvent&) const = default;
+};
+
+struct Capture {
+  CaptureInfo info;
+  Bytes initial_scene;  // canonical Scene bytes; empty = the master's default start scene
+  std::vector<InputEvent> events;
+  bool operator==(const Capture&) const = default;
+};
+
+// Chunks of at most events_per_chunk events (50 = one second at 50 Hz), so damage
+// loses at most that much of the session.
+class CaptureWriter {
+ public:
+  CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
+                std::uint32_t events_per_chunk = 50);
+  // Fails, recording nothing, on a time before the previous event's, a reply without
+  // its final '\n', or an unknown kind.
+  protocol::Status add(const InputEvent& event);
+  // Writes the pending events and the end chunk; add() fails afterwards.
+  void finish();
+  [[nodiscard]] const Bytes& bytes() const { return chunks_.bytes(); }
+  // The bytes written since the last call (for streaming to a file).
+  Bytes take_bytes() { return chunks_.take_bytes(); }
+
+ private:
+  void flush();
+
+  ChunkWriter chunks_;
+  std::uint32_t events_per_chunk_;
+  std::vector<std::uint8_t> pending_;
+  std::uint32_t pending_count_ = 0;
+  std::uint32_t event_chunks_ = 0;
+  std::uint64_t event_count_ = 0;
+  std::uint64_t last_time_us_ = 0;
+  bool finished_ = false;
+};
+
+[[nodiscard]] Bytes encode_capture(const Capture& capture, std::uint32_t events_per_chunk = 50);
+
+// What a read produced: every event of the intact chunks, and the error that stopped
+// the read (none when the end chunk was reached and agreed with the content).
+struct CaptureRead {
+  Capture capture;
+  bool has_header = false;   // INFO and SCEN were intact (without them nothing replays)
+  std::optional<Error> error;
+  std::uint32_t intact_chunks = 0;
+  [[nodiscard]] bool complete() const { return !error.has_value(); }
+};
+[[nodiscard]] CaptureRead read_capture(std::span<const std::uint8_t> file);
+
+}  // namespace imc::replay

@@ -1,0 +1,89 @@
+// Command logs (docs/command_log_format.md): the master's output as a hash chain —
+// every replicated command with its sequence number and the post-apply state hash —
+// plus keyframes (seq, hash, canonical Scene bytes) so a replay can start at any
+// point: restore the last keyframe at or before it and apply the commands after it.
+// The reader checks the chain (consecutive seqs; each command's pre-state hash equals
+// the previous post-state hash; keyframes agree). Plain values, no I/O, single-threaded.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "protocol/command.h"
+#include "replay/chunk_file.h"
+
+namespace imc::replay {
+
+inline constexpr Magic kCommandLogMagic = {'I', 'M', 'C', '-', 'C', 'L', 'O', 'G'};
+inline constexpr std::uint32_t kCommandLogVersion = 1;
+inline constexpr std::uint32_t kLogHeaderChunk = chunk_type("LOGH");
+inline constexpr std::uint32_t kCommandsChunk = chunk_type("CMDS");
+inline constexpr std::uint32_t kKeyframeChunk = chunk_type("SNAP");
+
+struct LogEntry {
+  std::uint64_t seq = 0;
+  std::uint64_t post_hash = 0;  // Scene hash after applying the command
+  protocol::Command command;    // carries seq and the pre-state hash itself
+  bool operator==(const LogEntry&) const = default;
+};
+
+struct Keyframe {
+  std::uint64_t seq = 0;   // the state after command `seq` (0 = the initial scene)
+  std::uint64_t hash = 0;  // its Scene hash
+  Bytes scene;             // canonical Scene bytes
+  bool operator==(const Keyframe&) const = default;
+};
+
+struct CommandLog {
+  std::string session_name;
+  std::uint64_t initial_hash = 0;  // Scene hash before seq 1
+  std::vector<LogEntry> entries;   // seq 1, 2, 3, ...
+  std::vector<Keyframe> keyframes; // increasing seq; the first is seq 0
+  bool operator==(const CommandLog&) const = default;
+};
+
+class CommandLogWriter {
+ public:
+  explicit CommandLogWriter(std::string session_name, std::uint64_t initial_hash,
+                            std::uint32_t commands_per_chunk = 64);
+  // Fails, recording nothing, unless seq is the next one and the command's own seq
+  // and pre-state hash continue the chain.
+  protocol::Status add(const protocol::Command& command, std::uint64_t post_hash);
+  // A keyframe of the state after the last added command.
+  protocol::Status add_keyframe(std::uint64_t hash, std::span<const std::uint8_t> scene);
+  void finish();
+  [[nodiscard]] const Bytes& bytes() const { return chunks_.bytes(); }
+  Bytes take_bytes() { return chunks_.take_bytes(); }
+  [[nodiscard]] std::uint64_t last_seq() const { return last_seq_; }
+  [[nodiscard]] std::uint64_t last_hash() const { return last_hash_; }
+
+ private:
+  void flush();
+
+  ChunkWriter chunks_;
+  std::uint32_t commands_per_chunk_;
+  Bytes pending_;
+  std::uint32_t pending_count_ = 0;
+  std::uint64_t last_seq_ = 0;
+  std::uint64_t last_hash_;
+  bool finished_ = false;
+};
+
+[[nodiscard]] Bytes encode_command_log(const CommandLog& log);
+
+struct CommandLogRead {
+  CommandLog log;
+  bool has_header = false;
+  std::optional<Error> error;
+  [[nodiscard]] bool complete() const { return !error.has_value(); }
+};
+[[nodiscard]] CommandLogRead read_command_log(std::span<const std::uint8_t> file);
+
+// The keyframe to start a replay of command `seq` from: the last one with seq < `seq`
+// (nullptr when there is none).
+[[nodiscard]] const Keyframe* keyframe_before(const CommandLog& log, std::uint64_t seq);
+
+}  // namespace imc::replay

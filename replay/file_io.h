@@ -1,0 +1,22 @@
+// Whole-file reading and writing for captures and command logs, at the edge of the
+// replay library (the codecs themselves own no I/O). A read is bounded by max_bytes so
+// a wrong path (a device, a huge file) cannot make it allocate without bound.
+// Errors name the path and the reason. Single-threaded; not on the replicated path.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "replay/chunk_file.h"
+
+namespace imc::replay {
+
+inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
+
+// Result errors: context = the path, field = what failed ("open", "size", "read").
+[[nodiscard]] Result<Bytes> read_file(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
+// Writes to path + ".tmp" and renames, so a reader never sees half a file.
+[[nodiscard]] protocol::Status write_file(const std::string& path, std::span<const std::uint8_t> bytes);
+
+}  // namespace imc::replay

@@ -1,0 +1,175 @@
+// Captures: round trip, streaming writer = one-shot encoder, and replay up to the last
+// intact chunk with an exact message for each kind of damage.
+#include <doctest/doctest.h>
+
+#include "protocol/bytes.h"
+#include "replay/capture.h"
+
+using namespace imc::replay;
+
+namespace {
+
+Capture sample_capture(std::uint32_t replies) {
+  Capture c;
+  c.info.session_name = "test";
+  c.info.source = "capture_test";
+  c.info.config_toml = "[modeller]\nquality_edge_length_m = 0.04\n";
+  c.info.quality_edge_length_m = 0.04f;
+  c.info.tracking_rate_hz = 50;
+  c.initial_scene = {9, 8, 7};
+  for (std::uint32_t i = 0; i < replies; ++i) {
+    InputEvent e;
+    e.time_us = i * 20000ull;
+    e.reply = "57 Target glasses [0,1.7," + std::to_string(i) + "][1,0,0,0] MarkerPos joy0 [0,0,0]\n";
+    if (i % 7 == 3) {
+      e.kind = EventKind::tracking_timeout;
+      e.reply.clear();
+    }
+    c.events.push_back(e);
+    if (i % 11 == 5) {
+      InputEvent j;
+      j.time_us = e.time_us + 5;
+      j.kind = EventKind::joystick;
+      j.joystick = {1, 2, 1.0f};
+      c.events.push_back(j);
+    }
+  }
+  return c;
+}
+
+// Offsets of every chunk header in a well-formed file.
+std::vector<std::size_t> chunk_offsets(const Bytes& file) {
+  std::vector<std::size_t> at;
+  for (std::size_t p = kFileHeaderBytes; p < file.size();
+       p += kChunkHeaderBytes + imc::protocol::load_u32(file.data() + p + 8)) {
+    at.push_back(p);
+  }
+  return at;
+}
+
+}  // namespace
+
+TEST_CASE("capture: encode and read give back every field and event") {
+  const Capture c = sample_capture(180);
+  const Bytes file = encode_capture(c, 50);
+  const CaptureRead r = read_capture(file);
+  REQUIRE(r.complete());
+  CHECK(r.has_header);
+  CHECK(r.capture == c);
+  // INFO, SCEN, ceil(events / 50) EVTS, END.
+  CHECK(r.intact_chunks == 2 + (c.events.size() + 49) / 50 + 1);
+}
+
+TEST_CASE("capture: the streaming writer produces the same bytes as the one-shot encoder") {
+  const Capture c = sample_capture(120);
+  CaptureWriter w(c.info, c.initial_scene, 50);
+  Bytes streamed = w.take_bytes();
+  for (const InputEvent& e : c.events) {
+    REQUIRE(w.add(e).ok());
+    const Bytes more = w.take_bytes();
+    streamed.insert(streamed.end(), more.begin(), more.end());
+  }
+  w.finish();
+  const Bytes more = w.take_bytes();
+  streamed.insert(streamed.end(), more.begin(), more.end());
+  CHECK(streamed == encode_capture(c, 50));
+}
+
+TEST_CASE("capture: the writer refuses events it could not replay") {
+  CaptureWriter w({}, {}, 50);
+  InputEvent e;
+  e.time_us = 100;
+  e.reply = "0 \n";
+  REQUIRE(w.add(e).ok());
+  e.time_us = 99;
+  CHECK(w.add(e).error().message() == "capture event 1 at offset 0: time_us: expected >= 100, got 99");
+  e.time_us = 100;
+  e.reply = "no newline";
+  CHECK(w.add(e).error().message() ==
+        "capture event 1 at offset 0: reply: expected a line ending in '\\n', got 10 bytes without it");
+  w.finish();
+  e.reply = "0 \n";
+  CHECK(w.add(e).error().message() ==
+        "capture event 1 at offset 0: state: expected an open capture, got add() after finish()");
+}
+
+TEST_CASE("capture: truncated mid-chunk replays every event before that chunk") {
+  const Capture c = sample_capture(200);
+  const Bytes file = encode_capture(c, 50);
+  const auto at = chunk_offsets(file);
+  REQUIRE(at.size() >= 6);
+  // Cut inside the payload of the fourth chunk (the second EVTS).
+  Bytes cut(file.begin(), file.begin() + static_cast<long>(at[3] + kChunkHeaderBytes + 20));
+  const std::uint32_t stored = imc::protocol::load_u32(file.data() + at[3] + 8);
+  const CaptureRead r = read_capture(cut);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() == "capture chunk 3 at offset " + std::to_string(at[3]) + ": truncated body: need " +
+                                  std::to_string(stored) + " bytes for payload, 20 left");
+  CHECK(r.has_header);
+  CHECK(r.intact_chunks == 3);
+  REQUIRE(r.capture.events.size() == 50);
+  CHECK(std::equal(r.capture.events.begin(), r.capture.events.end(), c.events.begin()));
+}
+
+TEST_CASE("capture: a missing end chunk is a truncation at the chunk boundary") {
+  const Bytes file = encode_capture(sample_capture(60), 50);
+  const auto at = chunk_offsets(file);
+  const Bytes cut(file.begin(), file.begin() + static_cast<long>(at.back()));
+  const CaptureRead r = read_capture(cut);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() == "capture chunk " + std::to_string(at.size() - 1) + " at offset " +
+                                  std::to_string(at.back()) + ": truncated header: need 24 bytes for chunk header, 0 left");
+  CHECK(r.capture.events.size() == sample_capture(60).events.size());
+}
+
+TEST_CASE("capture: a corrupt checksum stops the replay at that chunk") {
+  const Capture c = sample_capture(200);
+  Bytes file = encode_capture(c, 50);
+  const auto at = chunk_offsets(file);
+  file[at[4] + kChunkHeaderBytes + 5] ^= 0x01;
+  const CaptureRead r = read_capture(file);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message().rfind("capture chunk 4 at offset " + std::to_string(at[4]) + ": bad checksum: stored 0x", 0) == 0);
+  CHECK(r.capture.events.size() == 100);
+}
+
+TEST_CASE("capture: bad magic and bad version name the field") {
+  Bytes file = encode_capture(sample_capture(3), 50);
+  Bytes bad = file;
+  bad[5] = 'L';
+  CHECK(read_capture(bad).error->message() == "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
+  CHECK_FALSE(read_capture(bad).has_header);
+  bad = file;
+  bad[8] = 2;
+  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1, got 2");
+}
+
+TEST_CASE("capture: a command log is not a capture") {
+  ChunkWriter w(Magic{'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'}, kCaptureVersion);
+  w.add(kSceneChunk, Bytes{});
+  const CaptureRead r = read_capture(w.bytes());
+  CHECK(r.error->message() == "capture chunk 0 at offset 16: type: expected \"INFO\", got \"SCEN\"");
+}
+
+TEST_CASE("capture: an event kind outside the format is named with its payload offset") {
+  ChunkWriter w(kCaptureMagic, kCaptureVersion);
+  Bytes info;
+  imc::protocol::Writer iw(info);
+  iw.u32("rate", 50);
+  iw.f32("q", 0.04f);
+  iw.string("a", "");
+  iw.string("b", "");
+  iw.string("c", "");
+  w.add(kInfoChunk, info);
+  w.add(kSceneChunk, Bytes{});
+  Bytes events;
+  imc::protocol::put_u32(events, 2);
+  imc::protocol::put_u64(events, 10);
+  events.push_back(2);  // a timeout: no body
+  imc::protocol::put_u64(events, 20);
+  events.push_back(9);  // offset 4 + 9 + 8 = 21
+  w.add(kEventsChunk, events);
+  const CaptureRead r = read_capture(w.bytes());
+  CHECK(r.error->message() == "capture chunk 2 payload at offset 21: kind: expected 1..3, got 9");
+  CHECK(r.capture.events.empty());  // a chunk counts whole or not at all
+}

@@ -1,0 +1,109 @@
+// Command logs: round trip, keyframe lookup, and the hash chain the reader enforces.
+#include <doctest/doctest.h>
+
+#include "protocol/bytes.h"
+#include "replay/command_log.h"
+
+using namespace imc::replay;
+namespace p = imc::protocol;
+
+namespace {
+
+// A chain of n commands whose "state hash" is a simple function of seq (the format
+// does not care how hashes are made).
+CommandLog sample_log(std::uint64_t n) {
+  CommandLog log;
+  log.session_name = "test";
+  log.initial_hash = 0x1000;
+  log.keyframes.push_back({0, 0x1000, Bytes{1, 2, 3}});
+  std::uint64_t hash = log.initial_hash;
+  for (std::uint64_t seq = 1; seq <= n; ++seq) {
+    p::Command c;
+    if (seq % 2) {
+      c = p::SetCursorRadius{seq, 0.01f * static_cast<float>(seq), hash};
+    } else {
+      c = p::SetColor{seq, {0.5f, 0.25f, 0.125f, 1.0f}, hash};
+    }
+    hash = hash * 31 + seq;
+    log.entries.push_back({seq, hash, c});
+    if (seq % 100 == 0) log.keyframes.push_back({seq, hash, Bytes(seq / 10, 7)});
+  }
+  return log;
+}
+
+}  // namespace
+
+TEST_CASE("command log: encode and read give back the chain and the keyframes") {
+  const CommandLog log = sample_log(250);
+  const CommandLogRead r = read_command_log(encode_command_log(log));
+  REQUIRE(r.complete());
+  CHECK(r.log == log);
+  CHECK(r.log.keyframes.size() == 3);
+}
+
+TEST_CASE("command log: a replay of seq N starts from the last keyframe before it") {
+  const CommandLog log = sample_log(250);
+  CHECK(keyframe_before(log, 1)->seq == 0);
+  CHECK(keyframe_before(log, 100)->seq == 0);
+  CHECK(keyframe_before(log, 101)->seq == 100);
+  CHECK(keyframe_before(log, 250)->seq == 200);
+  CHECK(keyframe_before(log, 0) == nullptr);
+}
+
+TEST_CASE("command log: the writer refuses a broken chain") {
+  CommandLogWriter w("x", 0x10);
+  CHECK(w.add(p::Reset{2, 0x10}, 0x11).error().message() == "command log seq 1 at offset 0: seq: expected 1, got 2");
+  CHECK(w.add(p::Reset{1, 0x99}, 0x11).error().message() ==
+        "command log seq 1 at offset 0: pre_state_hash: expected 0x0000000000000010, got 0x0000000000000099");
+  CHECK(w.add(p::SnapshotRequest{}, 0x11).error().message() ==
+        "command log seq 1 at offset 0: command: expected a replicated command, got SNAPSHOT_REQUEST");
+  REQUIRE(w.add(p::Reset{1, 0x10}, 0x11).ok());
+  CHECK(w.add_keyframe(0x12, Bytes{}).error().message() ==
+        "command log seq 1 at offset 0: keyframe hash: expected 0x0000000000000011, got 0x0000000000000012");
+}
+
+TEST_CASE("command log: a chunk whose chain does not continue is an error naming the entry") {
+  // Written through the raw format: the second command's pre-state hash is not the
+  // first one's post-state hash.
+  ChunkWriter raw(kCommandLogMagic, kCommandLogVersion);
+  Bytes header;
+  p::Writer hw(header);
+  hw.string("session_name", "x");
+  hw.u64("initial_hash", 0x10);
+  raw.add(kLogHeaderChunk, header);
+  Bytes cmds;
+  p::put_u32(cmds, 2);
+  for (auto [seq, pre, post] : {std::array<std::uint64_t, 3>{1, 0x10, 0x11}, {2, 0x12, 0x13}}) {
+    p::put_u64(cmds, seq);
+    p::put_u64(cmds, post);
+    const Bytes enc = p::encode(p::Reset{seq, pre});
+    p::put_u32(cmds, static_cast<std::uint32_t>(enc.size()));
+    cmds.insert(cmds.end(), enc.begin(), enc.end());
+  }
+  raw.add(kCommandsChunk, cmds);
+  const CommandLogRead r = read_command_log(raw.bytes());
+  REQUIRE(r.error.has_value());
+  const std::size_t second_entry = 4 + 20 + p::encode(p::Reset{1, 0x10}).size();
+  CHECK(r.error->message() == "command log chunk 1 payload at offset " + std::to_string(second_entry) +
+                                  ": entry 1 pre_state_hash: expected 0x0000000000000011, got 0x0000000000000012");
+  REQUIRE(r.log.entries.size() == 1);
+  CHECK(r.log.entries[0].post_hash == 0x11);
+}
+
+TEST_CASE("command log: truncation keeps the entries of the intact chunks") {
+  const CommandLog log = sample_log(250);
+  CommandLogWriter w(log.session_name, log.initial_hash, 64);
+  for (const LogEntry& e : log.entries) REQUIRE(w.add(e.command, e.post_hash).ok());
+  w.finish();
+  Bytes file = w.take_bytes();
+  // Chunks: 0 LOGH, 1..4 CMDS (64, 64, 64, 58 entries), 5 END. Cut inside chunk 4.
+  std::size_t at = kFileHeaderBytes;
+  for (int i = 0; i < 4; ++i) at += kChunkHeaderBytes + p::load_u32(file.data() + at + 8);
+  file.resize(at + kChunkHeaderBytes + 2);
+  const CommandLogRead r = read_command_log(file);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() == "command log chunk 4 at offset " + std::to_string(at) + ": truncated body: need " +
+                                  std::to_string(p::load_u32(file.data() + at + 8)) + " bytes for payload, 2 left");
+  CHECK(r.log.entries.size() == 192);
+  CHECK(r.log.entries.back().post_hash == log.entries[191].post_hash);
+}
