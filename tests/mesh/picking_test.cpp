@@ -1,0 +1,178 @@
+// Picking: the spotlight rule of thesis §3.5.7 (figure 3.14), grid search equal to
+// brute force on random meshes, and ray-triangle intersection / surface points.
+#include "mesh/picking.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/import.h"
+
+using namespace imc::mesh;
+
+namespace {
+
+struct Rng {
+  std::uint64_t s;
+  std::uint32_t next() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::uint32_t>(s >> 33);
+  }
+  float uniform(float lo, float hi) { return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f; }
+  glm::vec3 point(float r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
+};
+
+Mesh cloud(const std::vector<glm::vec3>& points) {
+  Mesh m;
+  for (const glm::vec3& p : points) m.add_vertex(p);
+  return m;
+}
+
+// A bumpy sheet of n x n vertices with spacing h, jittered.
+Mesh sheet(int n, float h, Rng& rng) {
+  std::vector<glm::vec3> pos;
+  std::vector<std::uint32_t> tris;
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      pos.emplace_back(x * h + rng.uniform(-0.3f, 0.3f) * h, y * h + rng.uniform(-0.3f, 0.3f) * h,
+                       rng.uniform(-1.0f, 1.0f) * h);
+    }
+  }
+  const auto un = static_cast<std::uint32_t>(n);
+  for (std::uint32_t y = 0; y + 1 < un; ++y) {
+    for (std::uint32_t x = 0; x + 1 < un; ++x) {
+      const std::uint32_t a = y * un + x;
+      tris.insert(tris.end(), {a, a + 1, a + un + 1, a, a + un + 1, a + un});
+    }
+  }
+  Result<Mesh> m = Mesh::from_triangles(pos, tris);
+  REQUIRE(m.ok());
+  return std::move(m.value());
+}
+
+SpatialGrid grid_of(const Mesh& m, float cell) {
+  SpatialGrid g(cell);
+  g.rebuild(m);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("spotlight: thesis figure 3.14 - the nearer vertex beats the one on the ray until the wand comes closer") {
+  // Wand at the origin pointing along -z. Vertex 0 ("vertex 1" in the figure) is near
+  // but off the ray; vertex 1 ("vertex 3") lies on the ray, farther away.
+  const Mesh m = cloud({{0.06f, 0.0f, -0.2f}, {0.0f, 0.0f, -0.5f}, {0.3f, 0.0f, -0.3f}});
+  const SpatialGrid g = grid_of(m, 0.1f);
+  Spotlight s;
+  s.origin = glm::vec3(0.0f);
+  s.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+  CHECK(pick_spotlight(g, s).vertex == VertexId(0));
+  const SpotlightRating rate(s);
+  CHECK(rate({0.06f, 0.0f, -0.2f}) == doctest::Approx(std::sqrt(0.06 * 0.06 + 0.04) + 0.06));
+  CHECK(rate({0.0f, 0.0f, -0.5f}) == doctest::Approx(0.5));
+  // Vertex 2 is outside the 15 degree cone (0.3 off the ray at 0.3 along it).
+  CHECK(rate({0.3f, 0.0f, -0.3f}) == std::numeric_limits<double>::infinity());
+  // Walking towards "vertex 3" along the ray makes it the pick.
+  s.origin = glm::vec3(0.0f, 0.0f, -0.4f);
+  CHECK(pick_spotlight(g, s).vertex == VertexId(1));
+  // Weighting the ray distance more picks it from where we started.
+  s.origin = glm::vec3(0.0f);
+  s.ray_weight = 5.0f;
+  CHECK(pick_spotlight(g, s).vertex == VertexId(1));
+}
+
+TEST_CASE("spotlight: behind the wand only the near radius counts; max distance limits the reach") {
+  const Mesh m = cloud({{0.0f, 0.0f, 0.3f}, {0.0f, 0.0f, 0.04f}, {0.0f, 0.0f, -2.0f}});
+  const SpatialGrid g = grid_of(m, 0.05f);
+  Spotlight s;
+  s.near_radius = 0.05f;
+  s.max_distance = 1.0f;
+  CHECK(pick_spotlight(g, s).vertex == VertexId(1));  // 4 cm behind: within the near radius
+  s.near_radius = 0.03f;
+  CHECK_FALSE(pick_spotlight(g, s).vertex.is_valid());  // vertex 2 on the ray is 2 m away
+  s.max_distance = 3.0f;
+  CHECK(pick_spotlight(g, s).vertex == VertexId(2));
+  s.direction = glm::vec3(0.0f);  // no ray: only the near sphere
+  CHECK_FALSE(pick_spotlight(g, s).vertex.is_valid());
+}
+
+TEST_CASE("spotlight and nearest: grid search equals brute force on random meshes") {
+  Rng rng{2024};
+  int picked = 0;
+  int queries = 0;
+  for (const int n : {8, 40}) {
+    const float h = 0.03f;
+    const Mesh m = sheet(n, h, rng);
+    for (const float cell : {SpatialGrid::cell_size_for(h), 0.5f * h, 7.0f * h}) {
+      const SpatialGrid g = grid_of(m, cell);
+      const glm::vec3 centre(0.5f * n * h, 0.5f * n * h, 0.0f);
+      for (int q = 0; q < 300; ++q) {
+        Spotlight s;
+        s.origin = centre + rng.point(0.7f * n * h);
+        s.direction = centre + rng.point(0.3f * n * h) - s.origin;
+        s.cone_half_angle_deg = rng.uniform(1.0f, 40.0f);
+        s.near_radius = rng.uniform(0.0f, 3.0f * h);
+        s.ray_weight = q % 5 == 0 ? 0.0f : rng.uniform(0.0f, 4.0f);
+        s.max_distance = q % 3 == 0 ? 0.2f : 10.0f;
+        const VertexPick a = pick_spotlight(g, s);
+        const VertexPick b = pick_spotlight_brute(m, s);
+        REQUIRE(a.vertex == b.vertex);
+        REQUIRE(a.rating == b.rating);
+        picked += a.vertex.is_valid() ? 1 : 0;
+        ++queries;
+        const VertexPick c = nearest_vertex(g, s.origin);
+        const VertexPick d = nearest_vertex_brute(m, s.origin);
+        REQUIRE(c.vertex == d.vertex);
+        REQUIRE(c.rating == d.rating);
+      }
+    }
+  }
+  CHECK(picked > queries / 4);  // the comparison is not dominated by empty results
+  CHECK(picked < queries);
+}
+
+TEST_CASE("ray-triangle: hit, barycentrics, both sides, misses") {
+  const glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  double t = 0, u = 0, v = 0;
+  REQUIRE(intersect_triangle({0.25, 0.5, 2.0}, {0, 0, -1}, a, b, c, t, u, v));
+  CHECK(t == 2.0);
+  CHECK(u == 0.25);
+  CHECK(v == 0.5);
+  REQUIRE(intersect_triangle({0.25, 0.5, -2.0}, {0, 0, 2}, a, b, c, t, u, v));  // from behind
+  CHECK(t == 1.0);
+  CHECK_FALSE(intersect_triangle({0.75, 0.5, 2.0}, {0, 0, -1}, a, b, c, t, u, v));  // outside u+v<=1
+  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {0, 0, 1}, a, b, c, t, u, v));   // pointing away
+  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {1, 0, 0}, a, b, c, t, u, v));   // parallel
+  CHECK_FALSE(intersect_triangle({0, 0, 1}, {0, 0, -1}, a, a, c, t, u, v));          // degenerate
+}
+
+TEST_CASE("raycast: the first face along the ray and the interpolated surface point and colour") {
+  ImportOptions o;
+  o.target_radius = 0.0f;
+  Result<Imported> cube = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", o);
+  REQUIRE(cube.ok());
+  Mesh& m = cube->mesh;
+  const RayHit hit = raycast(m, {0.2f, 0.3f, 5.0f}, {0.0f, 0.0f, -1.0f});
+  REQUIRE(hit.face.is_valid());
+  CHECK(hit.t == doctest::Approx(4.0));
+  CHECK(hit.position.x == doctest::Approx(0.2f));
+  CHECK(hit.position.y == doctest::Approx(0.3f));
+  CHECK(hit.position.z == 1.0f);
+  CHECK_FALSE(raycast(m, {0.2f, 0.3f, 5.0f}, {0.0f, 0.0f, -1.0f}, 3.9).face.is_valid());
+  CHECK_FALSE(raycast(m, {3.0f, 0.3f, 5.0f}, {0.0f, 0.0f, -1.0f}).face.is_valid());
+  // From inside, the ray meets the far side.
+  const RayHit inside = raycast(m, {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f});
+  CHECK(inside.t == doctest::Approx(1.0));
+  CHECK(inside.position.x == 1.0f);
+  // Colour interpolation at the barycentric of the hit.
+  const auto corners = m.face_vertices(hit.face);
+  m.set_color(corners[0], {1, 0, 0, 1});
+  m.set_color(corners[1], {0, 1, 0, 1});
+  m.set_color(corners[2], {0, 0, 1, 1});
+  const glm::vec4 col = surface_color(m, hit.face, hit.u, hit.v);
+  CHECK(col.r == doctest::Approx(1.0 - hit.u - hit.v));
+  CHECK(col.g == doctest::Approx(hit.u));
+  CHECK(col.b == doctest::Approx(hit.v));
+  CHECK(col.a == doctest::Approx(1.0));
+}
