@@ -45,9 +45,10 @@ inline constexpr std::uint32_t kMaxPrimitiveFaces = 4u << 20;
                                           const TessellationParams& params);
 
 // A flat rectangular grid in the y = centre.y plane (normal +y), width along x and
-// depth along z, with a border all round; triangles nearly equilateral (rows offset
-// by half a step) with edges close to L. uv = (x, z) in metres relative to the
-// corner at minimum x and z, for the repeating detail texture.
+// depth along z, with a border all round: squares of side close to 0.87 L, each cut
+// by the same diagonal (valence 6 inside), so the sides and diagonals both lie in
+// [0.8 L, 4/3 L]. uv = (x, z) in metres relative to the corner at minimum x and z,
+// for the repeating detail texture.
 [[nodiscard]] Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
                                           const TessellationParams& params);
 
