@@ -1,0 +1,121 @@
+// MasterCore: the master's input-to-command logic (thesis §2.3-2.4, §4.1) around its own
+// Scene and CommandLog. Every command it makes, from input frames or submitted by the
+// GUI/program, gets its check data from the master's pre-state (seq, Scene hash, and
+// for ACTION the picked vertex's id, position bits and degree), is applied through the
+// same Scene::apply the replicas run, logged with its post hash, then returned for
+// sending. Deterministic given the input stream: time comes only from InputFrame
+// timestamps, dates and files are passed in. Single-threaded, no I/O.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "master/command_log.h"
+#include "master/input_frame.h"
+#include "master/tool_layout.h"
+#include "protocol/command.h"
+#include "protocol/error.h"
+#include "replica/scene.h"
+
+namespace imc::master {
+
+enum class CursorMode : std::uint8_t {
+  eye_line,           // the line from the eyes through the joystick (thesis Figure 2.12)
+  joystick_rotation,  // the line from the joystick along its rotation (Figure 2.13)
+};
+
+struct MasterOptions {
+  float quality_edge_length_m = 0.04f;  // config [modeller]
+  float initial_radius_m = 0.15f;
+  float min_radius_m = 0.03f;           // landscapes keep several vertices selected (§4.1.2)
+  float max_radius_m = 0.6f;
+  float radius_step = 1.25f;            // cursor up multiplies, cursor down divides
+  double sculpt_rate_m_per_s = 0.05;    // pull out / push in speed at full strength
+  double paint_rate_per_s = 4.0;        // paint opacity per second
+  double drag_gain = 1.0;               // joystick motion -> drag displacement
+  CursorMode cursor_mode = CursorMode::eye_line;
+  // What the master shows on the info screen at start (a fixed message when the
+  // program still waits for the user to pick a joystick).
+  std::string welcome_text = "Welcome to IMC";
+};
+
+// A saved mesh the program offers for loading (the five most recent).
+struct SavedMesh {
+  std::string name;            // file name, shown in messages
+  protocol::MeshFormat format = protocol::MeshFormat::ply;
+  protocol::Bytes bytes;       // the whole file
+};
+
+// The user asked to save: the program writes `ply_bytes` to save_file_name(date, tool).
+struct SaveRequest {
+  std::string tool;            // "blob", "landscape", "pipes"
+  std::string ply_bytes;       // binary little-endian PLY of the live mesh
+};
+
+// "imc-YYYYMMDD-HHMMSS-<tool>.ply" (fields zero-padded); the date is the caller's.
+struct CivilTime {
+  int year = 1970, month = 1, day = 1, hour = 0, minute = 0, second = 0;
+};
+[[nodiscard]] std::string save_file_name(const CivilTime& when, const std::string& tool);
+
+class MasterCore {
+ public:
+  explicit MasterCore(MasterOptions options = {});
+
+  // The start commands: quality, the default landscape, cursor radius, welcome message.
+  std::vector<protocol::Command> start();
+  // One input frame -> the commands it causes (already applied and logged).
+  std::vector<protocol::Command> on_input(const InputFrame& frame);
+  // A GUI / programmatic command (modeller switch, reset, chat message, load...):
+  // check data filled, applied, logged, returned. A command the master's own Scene
+  // rejects (cannot happen for well-formed input) or a session command is an error.
+  protocol::Result<protocol::Command> submit(protocol::Command command);
+
+  // The program's list of recent saves (at most five are offered, newest first).
+  void set_recent_saves(std::vector<SavedMesh> saves);
+  [[nodiscard]] std::vector<SaveRequest> take_save_requests();
+
+  [[nodiscard]] const replica::Scene& scene() const { return scene_; }
+  [[nodiscard]] const CommandLog& log() const { return log_; }
+  [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
+  // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late joiners.
+  [[nodiscard]] protocol::Bytes snapshot() const;
+
+  // View-only values for the sync buffer and the GUI.
+  [[nodiscard]] const protocol::Vec3& cursor_position() const { return cursor_; }
+  [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
+  [[nodiscard]] std::optional<ToolId> highlighted_tool() const { return highlighted_; }
+
+ private:
+  struct Emitter;
+  void emit(protocol::Command command, std::vector<protocol::Command>& out);
+  void update_cursor(const InputFrame& frame);
+  void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
+  void activate_tool(ToolId id, std::vector<protocol::Command>& out);
+  void handle_modelling(const InputFrame& frame, std::vector<protocol::Command>& out);
+  protocol::Action make_action(std::uint8_t button) const;
+  void create(protocol::ModellerKind kind, protocol::BlobShape shape, std::vector<protocol::Command>& out);
+  void message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out);
+
+  MasterOptions options_;
+  replica::Scene scene_;
+  CommandLog log_;
+  std::vector<SavedMesh> saves_;
+  std::vector<SaveRequest> save_requests_;
+
+  // Input-side state (not replicated; a function of the input stream).
+  bool started_ = false;
+  bool have_previous_ = false;
+  InputFrame previous_;
+  protocol::Vec3 cursor_{};
+  std::uint32_t picked_ = replica::kNoVertex;
+  std::optional<ToolId> highlighted_;
+  bool trigger_on_tool_ = false;       // the trigger press went to a tool, not the mesh
+  bool dragging_ = false;
+  protocol::Vec3 drag_start_{};        // cursor position at drag begin
+  DVec3 drag_hand_start_{};            // joystick position at drag begin
+};
+
+}  // namespace imc::master

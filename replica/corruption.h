@@ -1,0 +1,37 @@
+// Test-only deliberate divergences: corrupts a Scene in one named way, deterministically
+// (same Scene + kind + salt -> same corruption), so the detection and resync path can be
+// exercised from outside (imc-replica --corrupt-at SEQ:WHAT, replay fuzzing). Never
+// called on a normal run. Single-threaded; writes replicated state on purpose.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "protocol/error.h"
+#include "replica/scene.h"
+
+namespace imc::replica {
+
+enum class CorruptionKind : std::uint8_t {
+  vertex,      // one bit of a vertex position near the last edited region
+  colour,      // one vertex colour channel
+  freelist,    // one free-list entry (a free slot is added when the list is empty)
+  radius,      // the cursor radius
+  far_vertex,  // a position bit of the vertex farthest from the last edit: only the hash sees it
+  edit_mode,   // modeller state: the edit mode
+  drag,        // modeller state: the dragging flag
+  info,        // modeller state: the info screen text
+};
+
+[[nodiscard]] std::string_view corruption_name(CorruptionKind kind);
+// "vertex", "colour" (or "color"), "freelist", "radius", "far-vertex", "edit-mode",
+// "drag", "info".
+[[nodiscard]] std::optional<CorruptionKind> parse_corruption(std::string_view name);
+
+// Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the
+// Scene has nothing of that kind to corrupt (e.g. vertex on an empty mesh).
+protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt = 0);
+
+}  // namespace imc::replica

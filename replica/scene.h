@@ -1,0 +1,85 @@
+// Scene: the replicated state of one instance (the mesh plus the modeller state) and
+// Scene::apply, the only function that changes it (DESIGN.md §1). apply is pure and
+// deterministic: validation, then the whole command including its tessellation
+// clean-up. A Scene is a plain value owned by one thread (master core, replica core,
+// harness); no I/O, no clocks. Canonical bytes and hash: docs/scene_format.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "protocol/command.h"
+#include "protocol/error.h"
+#include "replica/scene_state.h"
+#include "replica/validation.h"
+
+namespace imc::replica {
+
+inline constexpr std::uint8_t kSceneMagic[4] = {'I', 'M', 'S', 'C'};
+inline constexpr std::uint32_t kSceneFormatVersion = 1;
+inline constexpr std::size_t kSceneHeaderBytes = 28;
+
+// What apply did: nothing (rejected, with the report), or the command whole.
+class ApplyResult {
+ public:
+  ApplyResult() = default;
+  explicit ApplyResult(Rejection r) : rejection_(std::move(r)) {}
+  [[nodiscard]] bool ok() const { return !rejection_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  [[nodiscard]] const Rejection& rejection() const { return *rejection_; }
+
+ private:
+  std::optional<Rejection> rejection_;
+};
+
+class Scene {
+ public:
+  // The state every instance starts from: an empty mesh, default modeller state,
+  // seq 0. The master's first commands (quality, landscape) build the start scene.
+  Scene() = default;
+
+  // Validates (validate_command) and, when valid, applies the command whole.
+  // Session commands are never applied (rejected with field "command").
+  ApplyResult apply(const protocol::Command& command);
+
+  [[nodiscard]] const mesh::Mesh& mesh() const { return mesh_; }
+  [[nodiscard]] const ModellerState& state() const { return state_; }
+  [[nodiscard]] const CreationRecord& creation() const { return creation_; }
+  [[nodiscard]] std::uint64_t last_seq() const { return last_seq_; }
+  [[nodiscard]] bool is_shut_down() const { return shut_down_; }
+
+  // XXH3-64 over the manifest of docs/scene_format.md §3; cheap per action (the mesh
+  // hash is incremental, the creation record's hash is cached).
+  [[nodiscard]] std::uint64_t hash() const;
+  // The same value recomputed from scratch (no caches), for tests and checks.
+  [[nodiscard]] std::uint64_t full_hash() const;
+
+  [[nodiscard]] std::vector<std::uint8_t> to_bytes() const;
+  // Snapshot restore. Any malformed input gives an error naming the offset and field;
+  // never a crash or a half-built Scene.
+  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes);
+  // Hash of canonical bytes without building a Scene (equals from_bytes(b).hash()).
+  [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
+
+  // Test-only access for replica/corruption.cpp (deliberate divergences).
+  mesh::Mesh& mutable_mesh_for_corruption() { return mesh_; }
+  ModellerState& mutable_state_for_corruption() { return state_; }
+
+ private:
+  friend struct SceneCodec;
+  friend struct SceneApplier;
+  std::uint64_t creation_hash() const;
+
+  mesh::Mesh mesh_;
+  ModellerState state_;
+  CreationRecord creation_;
+  std::uint64_t last_seq_ = 0;
+  bool shut_down_ = false;
+  mutable std::optional<std::uint64_t> creation_hash_;  // cache, not state
+};
+
+}  // namespace imc::replica

@@ -1,0 +1,133 @@
+// Scene::apply: validation, then one handler per replicated command (DESIGN.md §1, §4).
+// The modelling commands that build or edit the mesh live in scene_modelling.cpp.
+#include <type_traits>
+
+#include "replica/scene.h"
+#include "replica/scene_modelling.h"
+
+namespace imc::replica {
+
+struct SceneApplier {
+  static void run(Scene& s, const protocol::Command& command) {
+    std::visit([&](const auto& c) { handle(s, c); }, command);
+    s.last_seq_ = protocol::sequence_number(command);
+  }
+
+  template <class C>
+  static void handle(Scene& s, const C& c) {
+    using namespace protocol;
+    ModellerState& m = s.state_;
+    if constexpr (std::is_same_v<C, ServerShutdown>) {
+      s.shut_down_ = true;
+    } else if constexpr (std::is_same_v<C, ToggleDebugMesh>) {
+      m.debug_mesh = !m.debug_mesh;
+    } else if constexpr (std::is_same_v<C, Create>) {
+      CreationRecord rec;
+      rec.kind = c.kind;
+      rec.shape = c.kind == ModellerKind::blob ? c.shape : BlobShape::none;
+      rec.centre = c.centre;
+      rec.size_m = c.size_m;
+      rec.mesh_format = c.mesh_format;
+      rec.mesh_bytes = c.mesh_bytes;
+      rec.mesh_name = c.mesh_reference;
+      rebuild(s, std::move(rec));
+    } else if constexpr (std::is_same_v<C, LoadMesh>) {
+      CreationRecord rec;
+      rec.kind = ModellerKind::blob;
+      rec.shape = BlobShape::imported;
+      rec.mesh_format = c.format;
+      rec.mesh_bytes = c.bytes;
+      rec.mesh_name = c.name;
+      rebuild(s, std::move(rec));
+    } else if constexpr (std::is_same_v<C, Reset>) {
+      CreationRecord rec = s.creation_;
+      rebuild(s, std::move(rec));
+    } else if constexpr (std::is_same_v<C, Action>) {
+      apply_action(s.mesh_, m, s.creation_.kind, c);
+    } else if constexpr (std::is_same_v<C, SetEditMode>) {
+      m.edit_mode = c.mode;
+    } else if constexpr (std::is_same_v<C, SetSelectedPiece>) {
+      m.selected_piece = c.piece_id;
+    } else if constexpr (std::is_same_v<C, SetDragging>) {
+      m.drag.dragging = c.dragging;
+      if (!c.dragging) finish_drag(s.mesh_, m);
+    } else if constexpr (std::is_same_v<C, SetDraggingParams>) {
+      m.drag.direction = c.direction;
+      m.drag.constrained = c.constrained;
+      m.drag.falloff_m = c.falloff_m;
+    } else if constexpr (std::is_same_v<C, SetInUse>) {
+      m.in_use = c.in_use;
+    } else if constexpr (std::is_same_v<C, SetColor>) {
+      m.color = c.color;
+    } else if constexpr (std::is_same_v<C, SetQuality>) {
+      m.quality_edge_length_m = c.edge_length_m;
+      set_quality(s.mesh_, c.edge_length_m);
+    } else if constexpr (std::is_same_v<C, SetCursorRadius>) {
+      m.cursor_radius_m = c.radius_m;
+    } else if constexpr (std::is_same_v<C, ToolMode>) {
+      m.tools.tool_set = c.tool_set;
+    } else if constexpr (std::is_same_v<C, ToolSelect>) {
+      m.tools.selected = c.tool_id;
+    } else if constexpr (std::is_same_v<C, ToolHighlight>) {
+      if (c.highlighted) {
+        m.tools.highlighted = c.tool_id;
+        m.tools.highlight_color = c.color;
+      } else if (m.tools.highlighted == c.tool_id) {
+        m.tools.highlighted = kNoTool;
+        m.tools.highlight_color = Rgba{};
+      }
+    } else if constexpr (std::is_same_v<C, InfoMessage>) {
+      if (!m.info.fixed) show_message(m.info, c.text, c.color, c.duration_ms, c.seq);
+    } else if constexpr (std::is_same_v<C, InfoTexture>) {
+      if (!m.info.fixed) {
+        m.info.texture_id = c.image_id;
+        m.info.texture_bytes = c.image_bytes;
+      }
+    } else if constexpr (std::is_same_v<C, InfoFixed>) {
+      m.info.fixed = c.fixed;
+    }
+    // Session commands never get here: validate_command rejects them.
+  }
+
+  // CREATE, LOAD_MESH and RESET: a new modeller from `rec` (the scene is replaced,
+  // thesis: switching tools erases it). Colour, radius, quality, tools and the info
+  // screen stay; a mesh that cannot be built leaves the mesh empty and says why.
+  static void rebuild(Scene& s, CreationRecord rec) {
+    ModellerState& m = s.state_;
+    end_drag(m);
+    m.drag.dragging = false;
+    m.pipes = PipeState{};
+    m.selected_piece = 0;
+    m.in_use = false;
+    const bool landscape = rec.kind == protocol::ModellerKind::landscape;
+    m.drag.constrained = landscape;
+    m.drag.direction = {0, 1, 0};
+    m.drag.falloff_m = 0;
+    auto built = build_modeller_mesh(rec, m.quality_edge_length_m);
+    if (built) {
+      s.mesh_ = std::move(built.value());
+    } else {
+      s.mesh_ = mesh::Mesh{};
+      set_quality(s.mesh_, m.quality_edge_length_m);
+      if (!m.info.fixed) show_message(m.info, built.error(), Rgba{1, 0.3f, 0.3f, 1}, 5000, s.last_seq_ + 1);
+    }
+    s.creation_ = std::move(rec);
+    s.creation_hash_.reset();
+  }
+
+  static void show_message(InfoScreenState& info, const std::string& text, const Rgba& color,
+                           std::uint32_t duration_ms, std::uint64_t seq) {
+    info.text = text;
+    info.color = color;
+    info.duration_ms = duration_ms;
+    info.message_seq = seq;
+  }
+};
+
+ApplyResult Scene::apply(const protocol::Command& command) {
+  if (auto rejection = validate_command(*this, command)) return ApplyResult(std::move(*rejection));
+  SceneApplier::run(*this, command);
+  return ApplyResult();
+}
+
+}  // namespace imc::replica

@@ -1,0 +1,200 @@
+// Mesh building and ACTION handling of Scene::apply (see scene_modelling.h).
+#include "replica/scene_modelling.h"
+
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "mesh/import.h"
+#include "mesh/io_obj.h"
+#include "mesh/io_ply.h"
+#include "mesh/modelling.h"
+#include "mesh/pipes.h"
+#include "mesh/primitives.h"
+#include "mesh/remesh.h"
+
+namespace imc::replica {
+namespace {
+
+using protocol::Action;
+using protocol::DragPhase;
+using protocol::EditMode;
+using protocol::ModellerKind;
+using protocol::SculptDirection;
+
+glm::vec3 to_glm(const protocol::Vec3& v) { return {v[0], v[1], v[2]}; }
+glm::vec4 to_glm(const protocol::Rgba& v) { return {v[0], v[1], v[2], v[3]}; }
+
+mesh::TessellationParams params_for(float edge_length_m) {
+  mesh::TessellationParams p;
+  if (std::isfinite(edge_length_m) && edge_length_m > 0) p.edge_length = edge_length_m;
+  return p;
+}
+
+// The tessellation clean-up after a geometry edit (mesh/remesh). It reports no
+// VertexEvents, so tools whose selection outlives the command (drag) run it once over
+// the selection when the drag ends instead of after every step; a slot freed by a
+// collapse and reused by a split must never be moved as if it were still selected.
+mesh::LocalTessellation cleanup() {
+  return [](mesh::Mesh& m, std::span<const mesh::VertexId> region, std::vector<mesh::VertexEvent>&) {
+    (void)mesh::tessellate(m, region);
+  };
+}
+
+mesh::Result<mesh::Mesh> import_bytes(const CreationRecord& rec, const mesh::TessellationParams& params) {
+  using R = mesh::Result<mesh::Mesh>;
+  const std::string name = rec.mesh_name.empty() ? "imported mesh" : rec.mesh_name;
+  if (rec.mesh_bytes.empty()) {
+    return R::failure(name + ": no mesh bytes inline (bundled references are not shipped with every instance)");
+  }
+  const std::string_view text(reinterpret_cast<const char*>(rec.mesh_bytes.data()), rec.mesh_bytes.size());
+  mesh::Result<mesh::MeshData> data = rec.mesh_format == protocol::MeshFormat::obj
+                                          ? mesh::parse_obj(text, name)
+                                          : mesh::Result<mesh::MeshData>::failure("");
+  if (rec.mesh_format == protocol::MeshFormat::ply) data = mesh::parse_ply(text, name);
+  if (rec.mesh_format == protocol::MeshFormat::none) return R::failure(name + ": mesh_format is none");
+  if (!data) return R::failure(data.error());
+  mesh::ImportOptions options;
+  options.params = params;
+  auto imported = mesh::build_mesh(data.value(), name, options);
+  if (!imported) return R::failure(imported.error());
+  return std::move(imported.value().mesh);
+}
+
+}  // namespace
+
+void set_quality(mesh::Mesh& mesh, float edge_length_m) {
+  mesh::TessellationParams p = mesh.params();
+  if (std::isfinite(edge_length_m) && edge_length_m > 0) p.edge_length = edge_length_m;
+  mesh.set_params(p);
+}
+
+mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float edge_length_m) {
+  using R = mesh::Result<mesh::Mesh>;
+  const mesh::TessellationParams params = params_for(edge_length_m);
+  const glm::vec3 centre = to_glm(rec.centre);
+  switch (rec.kind) {
+    case ModellerKind::pipes: {
+      mesh::Mesh m;
+      m.set_params(params);
+      return m;
+    }
+    case ModellerKind::landscape: {
+      const float half = rec.size_m > 0 ? rec.size_m : kDefaultLandscapeHalfExtentM;
+      return mesh::make_landscape(2 * half, 2 * half, centre, params);
+    }
+    case ModellerKind::blob:
+      break;
+  }
+  const float r = rec.size_m > 0 ? rec.size_m : kDefaultBlobRadiusM;
+  switch (rec.shape) {
+    case protocol::BlobShape::sphere: return mesh::make_primitive(mesh::Shape::sphere, r, centre, params);
+    case protocol::BlobShape::cube: return mesh::make_primitive(mesh::Shape::cube, r, centre, params);
+    case protocol::BlobShape::cylinder: return mesh::make_primitive(mesh::Shape::cylinder, r, centre, params);
+    case protocol::BlobShape::cone: return mesh::make_primitive(mesh::Shape::cone, r, centre, params);
+    case protocol::BlobShape::pyramid: return mesh::make_primitive(mesh::Shape::pyramid, r, centre, params);
+    case protocol::BlobShape::imported: return import_bytes(rec, params);
+    case protocol::BlobShape::none: break;
+  }
+  return R::failure("blob modeller: shape none");
+}
+
+void end_drag(ModellerState& state) {
+  state.drag.has_selection = false;
+  state.drag.selection = mesh::DragSelection{};
+}
+
+void finish_drag(mesh::Mesh& mesh, ModellerState& state) {
+  if (state.drag.has_selection) {
+    std::vector<mesh::VertexId> region;
+    for (mesh::VertexId v : state.drag.selection.vertices) {
+      if (mesh.is_live(v)) region.push_back(v);
+    }
+    (void)mesh::tessellate(mesh, region);
+  }
+  end_drag(state);
+}
+
+namespace {
+
+// The displacement a drag applies: along `direction` only when constrained.
+glm::vec3 drag_vector(const DragState& d, const Action& a) {
+  const glm::vec3 disp = to_glm(a.drag_displacement);
+  if (!d.constrained) return disp;
+  glm::vec3 dir = to_glm(d.direction);
+  const float len = glm::length(dir);
+  if (!(len > 0) || !std::isfinite(len)) return glm::vec3(0.0f);
+  dir = dir / len;
+  return dir * glm::dot(disp, dir);
+}
+
+void drag(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, const Action& a) {
+  DragState& d = state.drag;
+  if (a.phase == DragPhase::begin) {
+    end_drag(state);
+    if (a.vertex_id == kNoVertex) return;
+    const float radius = d.falloff_m > 0 ? d.falloff_m : a.radius;
+    const auto metric = kind == ModellerKind::landscape ? mesh::DistanceMetric::horizontal
+                                                        : mesh::DistanceMetric::euclidean;
+    auto sel = mesh::select_for_drag(mesh, mesh::VertexId(a.vertex_id), radius, metric);
+    if (!sel) return;
+    d.selection = std::move(sel.value());
+    d.has_selection = true;
+    d.dragging = true;
+    return;
+  }
+  if (!d.has_selection) return;
+  (void)mesh::drag_to(mesh, d.selection, drag_vector(d, a));
+  if (a.phase == DragPhase::end) {
+    finish_drag(mesh, state);
+    d.dragging = false;
+  }
+}
+
+void sculpt(mesh::Mesh& mesh, ModellerKind kind, const Action& a) {
+  if (a.vertex_id == kNoVertex) return;
+  const float amount = a.sculpt == SculptDirection::outward ? a.strength : -a.strength;
+  const mesh::VertexId v(a.vertex_id);
+  if (kind == ModellerKind::landscape) {
+    (void)mesh::raise_landscape(mesh, v, a.radius, amount, cleanup());
+  } else {
+    (void)mesh::sculpt(mesh, v, a.radius, amount, cleanup());
+  }
+}
+
+void pipes(mesh::Mesh& mesh, ModellerState& state, const Action& a) {
+  PipeState& p = state.pipes;
+  const glm::vec3 point = to_glm(a.position);
+  if (a.phase == DragPhase::begin) {
+    auto end = mesh::begin_stroke(p.set, point, a.radius, to_glm(state.color), p.params);
+    p.drawing = end.ok();
+    if (end) p.active = end.value();
+    return;
+  }
+  if (!p.drawing) return;
+  (void)mesh::extend_pipe(p.set, mesh, p.active, point, p.params);
+  if (a.phase == DragPhase::end) p.drawing = false;
+}
+
+}  // namespace
+
+void apply_action(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, const Action& a) {
+  if (a.sculpt != SculptDirection::none) {
+    if (kind != ModellerKind::pipes) sculpt(mesh, kind, a);
+    return;
+  }
+  if (state.edit_mode == EditMode::paint && a.phase == DragPhase::none) {
+    if (a.vertex_id != kNoVertex) {
+      (void)mesh::paint(mesh, mesh::VertexId(a.vertex_id), a.radius, to_glm(a.color), a.strength);
+    }
+    return;
+  }
+  if (a.phase == DragPhase::none) return;
+  if (kind == ModellerKind::pipes) {
+    pipes(mesh, state, a);
+  } else {
+    drag(mesh, state, kind, a);
+  }
+}
+
+}  // namespace imc::replica

@@ -1,0 +1,33 @@
+// The mesh-building and mesh-editing parts of Scene::apply: the initial mesh of a
+// modeller (primitives, landscape plane, imported file bytes) and ACTION for each
+// modeller and edit mode (drag, sculpt, landscape, paint, pipes), each followed by the
+// local tessellation clean-up inside the same command. Internal to replica/; on the
+// replicated path (pure functions of their arguments, single-threaded).
+#pragma once
+
+#include "mesh/mesh.h"
+#include "protocol/command.h"
+#include "protocol/error.h"
+#include "replica/scene_state.h"
+
+namespace imc::replica {
+
+// Default sizes when CREATE's size_m is 0 (metres).
+inline constexpr float kDefaultBlobRadiusM = 0.3f;
+inline constexpr float kDefaultLandscapeHalfExtentM = 1.2f;
+
+// The mesh `rec` describes at the preferred edge length; the error names the shape
+// or the file and what was wrong (e.g. "cube.ply:3: ...").
+[[nodiscard]] mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec,
+                                                           float edge_length_m);
+// Sets the preferred edge length L (other tessellation parameters keep their defaults).
+void set_quality(mesh::Mesh& mesh, float edge_length_m);
+// Forgets the current drag selection (the mesh keeps where the drag left it).
+void end_drag(ModellerState& state);
+// Ends a drag: the tessellation clean-up over the selection, then end_drag.
+void finish_drag(mesh::Mesh& mesh, ModellerState& state);
+// One ACTION on the current modeller.
+void apply_action(mesh::Mesh& mesh, ModellerState& state, protocol::ModellerKind kind,
+                  const protocol::Action& action);
+
+}  // namespace imc::replica

@@ -1,0 +1,94 @@
+// The modeller state of a Scene: everything besides the mesh that later commands read
+// (active modeller and how it was created, edit mode, colour, cursor radius, drag
+// selection, pipes, tool selector, info screen, flags). Plain values, single-threaded.
+// Replicated state: all of it is in the Scene's canonical bytes and hash
+// (docs/scene_format.md); change it only through Scene::apply.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesh/modelling.h"
+#include "mesh/pipes.h"
+#include "protocol/command.h"
+
+namespace imc::replica {
+
+using protocol::Rgba;
+using protocol::Vec3;
+
+inline constexpr std::uint32_t kNoTool = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;  // ACTION without a vertex check
+
+// How the current modeller was created: what RESET rebuilds. Kept apart from the rest
+// of the modeller state because an imported mesh's file bytes can be large; its hash
+// is cached and only recomputed by CREATE / LOAD_MESH.
+struct CreationRecord {
+  protocol::ModellerKind kind = protocol::ModellerKind::landscape;
+  protocol::BlobShape shape = protocol::BlobShape::none;
+  Vec3 centre{};
+  float size_m = 0;
+  protocol::MeshFormat mesh_format = protocol::MeshFormat::none;
+  protocol::Bytes mesh_bytes;  // imported / loaded file, inline
+  std::string mesh_name;       // LOAD_MESH name or CREATE mesh_reference
+  bool operator==(const CreationRecord&) const = default;
+};
+
+struct DragState {
+  bool dragging = false;              // SET_DRAGGING / a drag between begin and end
+  Vec3 direction{0, 1, 0};            // SET_DRAGGING_PARAMS
+  bool constrained = false;           // landscapes: displacement along `direction` only
+  float falloff_m = 0;                // 0 = the cursor radius
+  bool has_selection = false;         // between ACTION begin and end
+  mesh::DragSelection selection;      // mesh/modelling.h, replicated field by field
+  bool operator==(const DragState&) const = default;
+};
+
+// The pipe modeller (mesh/pipes.h): the pipes, the tool parameters, and the end a
+// stroke is drawing from (between ACTION begin and end).
+struct PipeState {
+  mesh::PipeSet set;
+  mesh::PipeParams params;
+  bool drawing = false;
+  mesh::PipeEndRef active;
+  bool operator==(const PipeState&) const = default;
+};
+
+struct ToolSelectorState {
+  std::uint32_t tool_set = 0;
+  std::uint32_t selected = kNoTool;
+  std::uint32_t highlighted = kNoTool;
+  Rgba highlight_color{};
+  bool operator==(const ToolSelectorState&) const = default;
+};
+
+// The renderer fades a message by its own clock from when it first shows `message_seq`;
+// the state only holds the duration (DESIGN.md §4: no wall time in apply).
+struct InfoScreenState {
+  std::string text;
+  Rgba color{1, 1, 1, 1};
+  std::uint32_t duration_ms = 0;  // 0 = until replaced
+  std::uint64_t message_seq = 0;  // seq of the command that set the message
+  std::uint32_t texture_id = 0;
+  protocol::Bytes texture_bytes;
+  bool fixed = false;             // while fixed, MESSAGE and TEXTURE do not replace it
+  bool operator==(const InfoScreenState&) const = default;
+};
+
+struct ModellerState {
+  protocol::EditMode edit_mode = protocol::EditMode::drag;
+  Rgba color{0.8f, 0.8f, 0.8f, 1.0f};
+  float cursor_radius_m = 0.15f;
+  float quality_edge_length_m = 0.04f;
+  std::uint32_t selected_piece = 0;
+  bool in_use = false;
+  bool debug_mesh = false;
+  DragState drag;
+  PipeState pipes;
+  ToolSelectorState tools;
+  InfoScreenState info;
+  bool operator==(const ModellerState&) const = default;
+};
+
+}  // namespace imc::replica

@@ -1,0 +1,91 @@
+// Command validation before apply (DESIGN.md §5); see validation.h.
+#include "replica/validation.h"
+
+#include <bit>
+#include <cstdio>
+
+#include "protocol/bytes.h"
+#include "replica/scene.h"
+
+namespace imc::replica {
+namespace {
+
+std::string float_bits(float f) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", static_cast<double>(f), std::bit_cast<std::uint32_t>(f));
+  return buf;
+}
+
+std::string vec_bits(const protocol::Vec3& v) {
+  std::string out;
+  out.append("(").append(float_bits(v[0])).append(", ").append(float_bits(v[1]));
+  out.append(", ").append(float_bits(v[2])).append(")");
+  return out;
+}
+
+}  // namespace
+
+std::string Rejection::message() const {
+  std::string out = "seq ";
+  out.append(std::to_string(seq)).append(" ").append(protocol::command_name(command)).append(" rejected: ");
+  for (std::size_t i = 0; i < differences.size(); ++i) {
+    const protocol::Difference& d = differences[i];
+    if (i > 0) out.append("; ");
+    out.append(d.field).append(" expected ").append(d.expected).append(" found ").append(d.found);
+  }
+  return out;
+}
+
+protocol::DivergenceReport Rejection::to_report() const {
+  return protocol::DivergenceReport{seq, command, differences};
+}
+
+std::optional<Rejection> validate_command(const Scene& scene, const protocol::Command& command) {
+  Rejection r;
+  r.command = protocol::command_id(command);
+  r.seq = protocol::sequence_number(command);
+  auto differ = [&](std::string field, std::string expected, std::string found) {
+    r.differences.push_back({std::move(field), std::move(expected), std::move(found)});
+  };
+  if (!protocol::is_replicated(command)) {
+    differ("command", "a replicated command", std::string(protocol::command_name(command)));
+    return r;
+  }
+  if (scene.is_shut_down()) {
+    differ("state", "running", "shut down");
+    return r;
+  }
+  const std::uint64_t next = scene.last_seq() + 1;
+  if (r.seq != next) differ("seq", std::to_string(next), std::to_string(r.seq));
+  const std::uint64_t own = scene.hash();
+  const std::uint64_t theirs = protocol::pre_state_hash(command);
+  if (own != theirs) differ("pre_state_hash", protocol::hex64(theirs), protocol::hex64(own));
+  if (const auto* a = std::get_if<protocol::Action>(&command); a != nullptr && a->vertex_id != kNoVertex) {
+    const mesh::Mesh& m = scene.mesh();
+    const mesh::VertexId v(a->vertex_id);
+    if (!m.is_live(v)) {
+      std::string found = "deleted";
+      if (a->vertex_id >= m.vertex_slots()) {
+        found = "absent (";
+        found.append(std::to_string(m.vertex_slots())).append(" slots)");
+      }
+      differ("vertex_id", std::to_string(a->vertex_id).append(" live"), found);
+    } else {
+      const glm::vec3 p = m.position(v);
+      const protocol::Vec3 found{p.x, p.y, p.z};
+      bool same = true;
+      for (int i = 0; i < 3; ++i) {
+        same = same && std::bit_cast<std::uint32_t>(found[i]) == std::bit_cast<std::uint32_t>(a->vertex_position[i]);
+      }
+      if (!same) differ("vertex_position", vec_bits(a->vertex_position), vec_bits(found));
+      const std::uint32_t degree = m.degree(v);
+      if (degree != a->vertex_degree) {
+        differ("vertex_degree", std::to_string(a->vertex_degree), std::to_string(degree));
+      }
+    }
+  }
+  if (r.differences.empty()) return std::nullopt;
+  return r;
+}
+
+}  // namespace imc::replica
