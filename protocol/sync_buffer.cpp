@@ -44,7 +44,7 @@ Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
     return Error{k, "sync buffer", at, std::move(field), std::move(expected), std::move(got)};
   };
   if (d.size() != kSyncBufferBytes) {
-    return err(ErrorKind::size_mismatch, 0, "datagram size", std::to_string(kSyncBufferBytes),
+    return err(ErrorKind::bad_value, 0, "datagram size", std::to_string(kSyncBufferBytes),
                std::to_string(d.size()));
   }
   if (load_u32(d.data()) != load_u32(kSyncMagic)) {

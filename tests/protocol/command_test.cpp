@@ -179,3 +179,22 @@ TEST_CASE("bad enum and bool values, trailing bytes") {
   bytes.push_back(0);
   CHECK(decode_error(bytes) == "RESET at offset 18: 1 trailing bytes after body");
 }
+
+TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
+  const std::vector<std::pair<Command, std::size_t>> sizes = {
+      {ServerShutdown{}, 18}, {ToggleDebugMesh{}, 18}, {Action{}, 121}, {SetEditMode{}, 19},
+      {SetSelectedPiece{}, 22}, {SetDragging{}, 19}, {SetDraggingParams{}, 35}, {SetInUse{}, 19},
+      {SetColor{}, 34}, {SetQuality{}, 22}, {Reset{}, 18}, {SetCursorRadius{}, 22},
+      {ToolMode{}, 22}, {ToolSelect{}, 22}, {ToolHighlight{}, 39}, {InfoFixed{}, 19},
+      {SnapshotRequest{}, 10}, {ReplicaStatus{}, 18}};
+  for (const auto& [c, n] : sizes) {
+    CAPTURE(command_name(c));
+    CHECK(encode(c).size() == n);
+  }
+  // Variable parts: CREATE's mesh blob length at 37, TEXTURE's at 22, HELLO's string at 8.
+  Create create;
+  create.mesh_bytes = Bytes(3, 9);
+  CHECK(encode(create)[37] == 3);
+  CHECK(encode(InfoTexture{0, 0, Bytes(5, 1)})[22] == 5);
+  CHECK(encode(Hello{0, 0, "abcd"})[8] == 4);
+}

@@ -40,7 +40,7 @@ TEST_CASE("sync buffer round-trips in exactly 128 bytes") {
 TEST_CASE("garbled datagrams: size, magic, checksum, version") {
   const Bytes d = encode_sync_buffer(pose(1));
   CHECK(decode_sync_buffer({d.data(), 100}).error().message() ==
-        "sync buffer at offset 0: datagram size mismatch: header says 128, data gives 100");
+        "sync buffer at offset 0: datagram size: expected 128, got 100");
   Bytes b = d;
   b[1] = 'X';
   CHECK(decode_sync_buffer(b).error().message() ==
