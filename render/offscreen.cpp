@@ -24,24 +24,29 @@ Offscreen::Created Offscreen::create(const EnvironmentLayout& layout) {
 }
 
 Offscreen::Rendered Offscreen::render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame) {
-  Rendered out;
-  context_->make_current();
   const auto vp = off_axis(screen, eye);
   if (!vp) {
+    Rendered out;
     out.error = "screen '" + screen.name + "': the eye is not in front of it";
     return out;
   }
-  if (!framebuffer_ || framebuffer_->width() != screen.width_px || framebuffer_->height() != screen.height_px) {
+  frame.view_projection = *vp;
+  frame.eye = eye;
+  return render(screen.width_px, screen.height_px, std::move(frame));
+}
+
+Offscreen::Rendered Offscreen::render(int width, int height, FrameInput frame) {
+  Rendered out;
+  context_->make_current();
+  if (!framebuffer_ || framebuffer_->width() != width || framebuffer_->height() != height) {
     framebuffer_.reset();
-    Framebuffer::Created fb = Framebuffer::create(screen.width_px, screen.height_px);
+    Framebuffer::Created fb = Framebuffer::create(width, height);
     if (!fb.framebuffer) {
       out.error = fb.error;
       return out;
     }
     framebuffer_ = std::move(fb.framebuffer);
   }
-  frame.view_projection = *vp;
-  frame.eye = eye;
   framebuffer_->bind();
   renderer_->draw(frame);
   glFinish();

@@ -33,6 +33,8 @@ class Offscreen {
   // Fills frame.view_projection and frame.eye from the screen and eye, renders at the
   // screen's resolution and reads the pixels back.
   Rendered render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame);
+  // Renders `frame` as given (its view_projection and eye already set) at width x height.
+  Rendered render(int width, int height, FrameInput frame);
 
  private:
   Offscreen() = default;
