@@ -1,0 +1,9 @@
+# imc-replay: captures and command logs: record, info, chain, verify, run, fuzz.
+# CLI11 directly and plain stderr logging (no imc_app), so the core-only and mingw-w64
+# builds of the determinism matrix have it too.
+imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
+if(replay_cli AND TARGET imc_replay)
+  imc_program(imc-replay SOURCES ${replay_cli} DEPS imc_replay imc_config imc::cli11)
+  target_compile_definitions(imc-replay PRIVATE
+    IMC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/default.toml")
+endif()

@@ -1,0 +1,41 @@
+// The subcommands of imc-replay, one function each, called by main.cpp after CLI11
+// parsed the options. Each returns the process exit status: 0 success, 1 a check
+// failed (hash mismatch, divergence), 2 usage or I/O error, 3 a damaged input file.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace imc::replay::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitMismatch = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitDamaged = 3;
+
+struct RecordOptions {
+  std::string script_path;
+  std::string out_path;
+  std::string config_path;  // empty: the bundled default
+  std::string name;         // empty: the script's file name
+  double seconds = 60.0;
+};
+int record_script(const RecordOptions& o);
+
+int info(const std::string& path, bool json);
+
+struct ChainOptions {
+  std::string path;
+  bool input = false;  // the input chain of a capture even when the master is built
+  bool json = false;
+};
+int chain(const ChainOptions& o);
+
+struct VerifyOptions {
+  std::string capture_path;
+  std::string hash_path;  // empty: the capture's path with .capture replaced by .hash
+  bool write = false;     // write the hash file instead of comparing
+};
+int verify(const VerifyOptions& o);
+
+}  // namespace imc::replay::cli
