@@ -2,6 +2,8 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+
 namespace imc::protocol {
 
 std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw, int level) {
@@ -18,24 +20,38 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
   auto corrupt = [&](std::string why) {
     return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "", std::move(why)};
   };
-  std::vector<std::uint8_t> out(expected_size);
-  std::uint8_t probe = 0;  // one byte past the declared size, to detect "more"
+  // The output grows with what the stream really produces (deflate expands at most
+  // ~1032:1), never past expected_size, so a tiny frame claiming a huge size costs
+  // little before it is found out.
+  const std::uint64_t first = std::max<std::uint64_t>(4096, std::uint64_t{compressed.size()} * 8);
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, first)));
   z_stream zs{};
   if (inflateInit(&zs) != Z_OK) return corrupt("inflateInit failed");
   zs.next_in = const_cast<Bytef*>(compressed.data());
   zs.avail_in = static_cast<uInt>(compressed.size());
-  zs.next_out = out.data();
-  zs.avail_out = expected_size;
-  int rc = inflate(&zs, Z_FINISH);
-  if (rc == Z_BUF_ERROR && zs.avail_out == 0 && zs.avail_in > 0) {
-    zs.next_out = &probe;  // output full but input left: does the stream hold more?
-    zs.avail_out = 1;
+  std::uint8_t none = 0;  // zlib refuses a null next_out, which an empty vector may give
+  zs.next_out = out.empty() ? &none : out.data();
+  zs.avail_out = static_cast<uInt>(out.size());
+  int rc = Z_OK;
+  for (;;) {
     rc = inflate(&zs, Z_FINISH);
-    if (zs.avail_out == 0) {
-      inflateEnd(&zs);
-      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
-                   std::to_string(expected_size), "more than " + std::to_string(expected_size)};
+    if (rc != Z_BUF_ERROR || zs.avail_out != 0 || zs.avail_in == 0) break;
+    if (out.size() == expected_size) {
+      std::uint8_t probe = 0;  // output full, input left: would the stream give more?
+      zs.next_out = &probe;
+      zs.avail_out = 1;
+      rc = inflate(&zs, Z_FINISH);
+      if (zs.avail_out == 0) {
+        inflateEnd(&zs);
+        return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
+                     std::to_string(expected_size), "more than " + std::to_string(expected_size)};
+      }
+      break;
     }
+    const std::size_t used = out.size();
+    out.resize(static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, std::uint64_t{used} * 2)));
+    zs.next_out = out.data() + used;
+    zs.avail_out = static_cast<uInt>(out.size() - used);
   }
   const std::uint64_t produced = zs.total_out;
   const uInt left_in = zs.avail_in;

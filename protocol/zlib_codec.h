@@ -1,7 +1,7 @@
 // zlib helpers shared by frames and snapshot blobs. Inflate is capped: the caller
-// states the exact decompressed size (already checked against Limits), the output is
-// allocated once at that size, and any stream that would produce more, less, or is
-// corrupt yields an Error instead. Pure functions, thread-safe. Not replicated.
+// states the exact decompressed size (already checked against Limits), the output
+// grows with what the stream produces but never past that size, and any stream that
+// would produce more, less, or is corrupt yields an Error instead. Pure functions, thread-safe. Not replicated.
 #pragma once
 
 #include <cstdint>

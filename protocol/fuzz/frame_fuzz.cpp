@@ -11,9 +11,9 @@ namespace {
 
 Limits fuzz_limits() {
   Limits limits;
-  limits.max_frame_bytes = 1u << 20;
-  limits.max_decompressed_bytes = 4u << 20;
-  limits.max_blob_bytes = 1u << 20;
+  limits.max_frame_bytes = 64u << 10;  // small limits keep each run fast
+  limits.max_decompressed_bytes = 256u << 10;
+  limits.max_blob_bytes = 256u << 10;
   limits.max_senders = 8;
   return limits;
 }

@@ -46,6 +46,13 @@ TEST_CASE("snapshot of 3 MB round-trips with hash verification") {
   CHECK(back.value() == s);
 }
 
+TEST_CASE("an empty state is a valid snapshot") {
+  const SnapshotContents s = sample(0);
+  Result<SnapshotContents> back = decode_snapshot(encode_snapshot(s), Limits{}, xxh);
+  REQUIRE(back.ok());
+  CHECK(back.value() == s);
+}
+
 TEST_CASE("snapshot header checks: truncated, magic, version, flags") {
   const Bytes blob = encode_snapshot(sample(100));
   CHECK(error_of(Bytes(blob.begin(), blob.begin() + 39)) ==
