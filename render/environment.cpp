@@ -160,6 +160,29 @@ void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::ve
   }
 }
 
+GalleryGeometry build_gallery(const EnvironmentLayout& l, std::size_t thumbnails) {
+  GalleryGeometry g;
+  const std::size_t n = std::min(thumbnails, kGallerySlots);
+  const float step = l.gallery_size_m + l.gallery_gap_m;
+  const float x0 = -0.5f * (float(kGallerySlots) * step - l.gallery_gap_m);
+  const float z = l.info_z_m;
+  const float border = 0.025f;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = x0 + float(i) * step;
+    add_box(g.frames,
+            glm::scale(glm::translate(glm::mat4(1.0f), {x + 0.5f * l.gallery_size_m,
+                                                        l.gallery_bottom_m + 0.5f * l.gallery_size_m, z - 0.01f}),
+                       {l.gallery_size_m + 2 * border, l.gallery_size_m + 2 * border, 0.02f}),
+            {0.35f, 0.25f, 0.15f, 1.0f});
+    Triangles pic;
+    add_quad(pic, {x, l.gallery_bottom_m, z + 0.002f}, {l.gallery_size_m, 0, 0}, {0, l.gallery_size_m, 0},
+             glm::vec4(1.0f));
+    for (Vertex& v : pic) v.uv.y = 1.0f - v.uv.y;
+    g.pictures.push_back(std::move(pic));
+  }
+  return g;
+}
+
 InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScreenState& info) {
   InfoScreenGeometry g;
   const float opacity = std::clamp(info.opacity, 0.0f, 1.0f);

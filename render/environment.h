@@ -5,6 +5,7 @@
 // three lines). Pure functions of plain values. Not on the replicated path.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -26,7 +27,19 @@ struct EnvironmentLayout {
   float info_z_m = -1.62f;
   float info_left_m = -1.3f, info_right_m = 1.3f;
   float info_bottom_m = 1.55f, info_top_m = 2.35f;
+  // Gallery row on the front wall, below the info screen.
+  float gallery_bottom_m = 1.12f;
+  float gallery_size_m = 0.32f;
+  float gallery_gap_m = 0.12f;
 };
+
+// The gallery's frames and, per thumbnail, a picture quad (uv 0..1, top row first).
+inline constexpr std::size_t kGallerySlots = 5;
+struct GalleryGeometry {
+  Triangles frames;
+  std::vector<Triangles> pictures;
+};
+GalleryGeometry build_gallery(const EnvironmentLayout& layout, std::size_t thumbnails);
 
 Triangles build_floor(const EnvironmentLayout& layout);   // uv in tiles
 Triangles build_ground(const EnvironmentLayout& layout);  // outdoor grass around the room

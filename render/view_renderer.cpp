@@ -62,7 +62,7 @@ ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
   r->floor_tex_ = std::make_unique<GlTexture>(make_texture(Material::floor_tiles));
   r->info_image_ = std::make_unique<GlTexture>(Image());
   for (auto* b : {&r->sky_box_, &r->ground_, &r->floor_, &r->shelves_, &r->tools_, &r->info_panel_, &r->info_text_,
-                  &r->info_quad_, &r->ring_}) {
+                  &r->info_quad_, &r->ring_, &r->gallery_frames_}) {
     *b = std::make_unique<GpuBatch>();
   }
   Triangles box;
@@ -100,6 +100,21 @@ void ViewRenderer::set_info_screen(const InfoScreenState& info) {
   }
 }
 
+void ViewRenderer::set_gallery(const GalleryState& gallery) {
+  const GalleryGeometry g = build_gallery(layout_, gallery.thumbnails.size());
+  gallery_frames_->upload(g.frames, Primitive::triangles);
+  gallery_pictures_.clear();
+  gallery_textures_.clear();
+  for (std::size_t i = 0; i < g.pictures.size(); ++i) {
+    const InfoImage& t = gallery.thumbnails[i];
+    Image img(t.width, t.height);
+    if (t.width > 0 && t.height > 0 && t.rgba.size() == img.rgba.size()) img.rgba = t.rgba;
+    gallery_textures_.push_back(std::make_unique<GlTexture>(img));
+    gallery_pictures_.push_back(std::make_unique<GpuBatch>());
+    gallery_pictures_.back()->upload(g.pictures[i], Primitive::triangles);
+  }
+}
+
 void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale) {
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, glm::mat4(1.0f));
@@ -128,6 +143,7 @@ void ViewRenderer::draw_environment(const FrameInput& f) {
   draw_lit(*floor_, f, floor_tex_.get(), 1.0f);
   draw_lit(*shelves_, f, detail_.get(), 1.0f);
   draw_lit(*tools_, f, nullptr, 1.0f);
+  draw_lit(*gallery_frames_, f, detail_.get(), 1.0f);
   // Info screen: translucent board, image and text.
   set_common(*unlit_, f, glm::mat4(1.0f));
   unlit_->set("u_use_attribute_color", 1);
@@ -141,6 +157,10 @@ void ViewRenderer::draw_environment(const FrameInput& f) {
   unlit_->set("u_image", 0);
   info_image_->bind(0);
   info_quad_->draw();
+  for (std::size_t i = 0; i < gallery_pictures_.size(); ++i) {
+    gallery_textures_[i]->bind(0);
+    gallery_pictures_[i]->draw();
+  }
   unlit_->set("u_use_texture", 0);
   info_text_->draw();
   glDisable(GL_BLEND);

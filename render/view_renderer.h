@@ -53,6 +53,7 @@ class ViewRenderer {
 
   void set_tools(const ToolShelfState& shelf);
   void set_info_screen(const InfoScreenState& info);
+  void set_gallery(const GalleryState& gallery);
   const EnvironmentLayout& layout() const { return layout_; }
   // Unit vector towards the (directional) light; shadows fall along its opposite.
   glm::vec3 light_direction() const { return light_dir_; }
@@ -72,7 +73,9 @@ class ViewRenderer {
   std::unique_ptr<GlProgram> lit_, simple_, unlit_, sky_;
   std::unique_ptr<GlTexture> detail_, sand_, grass_, rock_, snow_, floor_tex_, info_image_;
   std::unique_ptr<GpuBatch> sky_box_, ground_, floor_, shelves_, tools_, info_panel_, info_text_, info_quad_,
-      ring_;
+      ring_, gallery_frames_;
+  std::vector<std::unique_ptr<GpuBatch>> gallery_pictures_;
+  std::vector<std::unique_ptr<GlTexture>> gallery_textures_;
 };
 
 // The planar projection onto y = height along -light (light.y > 0).

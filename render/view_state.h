@@ -72,6 +72,12 @@ struct InfoScreenState {
   float opacity = 1.0f;
 };
 
+// The gallery of the last saved meshes: their thumbnails, most recent first; the
+// first five are drawn on the front wall below the info screen.
+struct GalleryState {
+  std::vector<InfoImage> thumbnails;
+};
+
 // Features that slow machines can switch off (thesis §3.3.2), plus the debug view.
 struct RenderOptions {
   bool draw_environment = true;

@@ -105,6 +105,22 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   CHECK(tool_position(l, t).x == doctest::Approx(-l.shelf_x_m));
 }
 
+TEST_CASE("the gallery shows at most the last five thumbnails, in a row on the front wall") {
+  const EnvironmentLayout l;
+  const GalleryGeometry seven = build_gallery(l, 7);
+  CHECK(seven.pictures.size() == 5);
+  CHECK(build_gallery(l, 2).pictures.size() == 2);
+  CHECK(build_gallery(l, 0).frames.empty());
+  float last_x = -10.0f;
+  for (const Triangles& p : seven.pictures) {
+    const Box b = bounds(p);
+    CHECK(b.lo.x > last_x);  // left to right, most recent first
+    last_x = b.hi.x;
+    CHECK(b.hi.y < l.info_bottom_m);
+    CHECK(b.lo.z == doctest::Approx(l.info_z_m + 0.002f));
+  }
+}
+
 TEST_CASE("the walkable floor covers exactly the room and faces up") {
   const EnvironmentLayout l;
   const Triangles floor = build_floor(l);

@@ -10,6 +10,7 @@
 #include "config/config.h"
 #include "render/off_axis.h"
 #include "render/surface_buffers.h"
+#include "render/textures.h"
 #include "render/view_state.h"
 
 namespace imc::render::test {
@@ -86,6 +87,16 @@ inline ToolShelfState golden_tools() {
              {"sphere", ToolModel::sphere, ShelfSide::right, 3, false},
              {"cylinder", ToolModel::cylinder, ShelfSide::right, 4, false}};
   return s;
+}
+
+// Three "saved mesh" thumbnails: the procedural sand, grass and rock textures.
+inline GalleryState golden_gallery() {
+  GalleryState g;
+  for (Material m : {Material::sand, Material::grass, Material::rock}) {
+    const Image img = make_texture(m, 64);
+    g.thumbnails.push_back({img.width, img.height, img.rgba});
+  }
+  return g;
 }
 
 inline InfoScreenState golden_info() {

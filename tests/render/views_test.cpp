@@ -36,6 +36,7 @@ TEST_CASE("the eight views of the test scene match their golden images") {
   Offscreen& o = test::offscreen();
   o.renderer().set_tools(test::golden_tools());
   o.renderer().set_info_screen(test::golden_info());
+  o.renderer().set_gallery(test::golden_gallery());
   Scene scene;
   const ViewState view = test::golden_view();
   for (const config::Screen& s : test::default_screens(kWidth, kHeight)) {
