@@ -91,13 +91,27 @@ Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displa
 Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
                                     const LocalTessellation& tessellate = {});
 
-// Keeps a selection valid across topology edits (`displacement` unchanged):
+// Keeps a selection valid across topology edits (`displacement` unchanged). Events
+// are taken in order; positions are read after all of them (p below):
 //   split:    the new vertex joins when a or b is selected; its distance is the mean
 //             of the selected ends' distances, and its start is chosen so that the
 //             current step maps it to where it is now (start = p - w(d) * displacement),
 //             so the surface never jumps;
-//   collapse: the removed vertex drops out (a keeps its own entry, if any).
+//   collapse: the removed vertex drops out; if a is selected it is re-based the same
+//             way, since the collapse moved it, taking the smaller distance of the two
+//             when both were selected (so the picked vertex's weight 1 survives).
+// Vertices never touched by an event keep their entries bit for bit, so a drag without
+// topology changes returns exactly to the start positions at displacement 0.
 void follow_topology(DragSelection& selection, const Mesh& mesh, std::span<const VertexEvent> events);
+
+// The per-step clean-up of a drag, reporting VertexEvents: splits edges longer than
+// split_ratio L (longest first) and collapses edges shorter than collapse_ratio L
+// (shortest first, never creating an edge above split_ratio L; border and sharp
+// edges kept) around the region and the vertices it creates, within the mesh's
+// max_passes / max_operations. No flips and no relaxation, so vertices it does not
+// split or merge stay where the drag put them. Run mesh/remesh.h tessellate() over the
+// selection when the drag ends for flips and relaxation.
+[[nodiscard]] LocalTessellation drag_step_cleanup();
 
 // Sculpt step: selects again around `centre` (the selection follows the tool), then
 // moves each selected vertex by gaussian_falloff(d, r) * amount_m along its

@@ -1,0 +1,349 @@
+// Modelling operations: region selection by breadth-first search, drag with stored
+// start positions, selection following topology events, sculpt, landscape raise,
+// paint, and the event-reporting split/collapse clean-up of a drag step.
+// Determinism: the search visits neighbours in the mesh's ccw fan order from a fixed
+// start, results are sorted by id, all weights come from det::gaussian_falloff, and
+// membership sets are only looked up, never iterated.
+#include "mesh/modelling.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_set>
+
+#include "mesh/det_math.h"
+#include "mesh/operations.h"
+
+namespace imc::mesh {
+namespace {
+
+std::string num(float x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+float distance(glm::vec3 p, glm::vec3 c, DistanceMetric metric) {
+  if (metric == DistanceMetric::horizontal) return glm::length(glm::vec2(p.x - c.x, p.z - c.z));
+  return glm::length(p - c);
+}
+
+Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric,
+                         const char* who) {
+  if (!mesh.is_live(centre))
+    return Result<Selection>::failure(std::string(who) + ": vertex " + std::to_string(centre.idx) + " is not live");
+  if (!std::isfinite(radius_m) || !(radius_m > 0.0f))
+    return Result<Selection>::failure(std::string(who) + ": radius_m must be finite and > 0, got " + num(radius_m));
+  const glm::vec3 c = mesh.position(centre);
+  std::vector<std::pair<VertexId, float>> found{{centre, 0.0f}};
+  std::unordered_set<std::uint32_t> seen{centre.idx};
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    mesh.for_each_neighbor(found[i].first, [&](VertexId n) {
+      if (!seen.insert(n.idx).second) return;
+      const float d = distance(mesh.position(n), c, metric);
+      if (d < radius_m) found.emplace_back(n, d);
+    });
+  }
+  std::sort(found.begin(), found.end());
+  Selection s;
+  s.vertices.reserve(found.size());
+  s.distances.reserve(found.size());
+  for (const auto& [v, d] : found) {
+    s.vertices.push_back(v);
+    s.distances.push_back(d);
+  }
+  return s;
+}
+
+// Index of v in the sorted selection, or npos.
+std::size_t find(const DragSelection& s, VertexId v) {
+  const auto it = std::lower_bound(s.vertices.begin(), s.vertices.end(), v);
+  return it != s.vertices.end() && *it == v ? static_cast<std::size_t>(it - s.vertices.begin()) : SIZE_MAX;
+}
+
+void erase_at(DragSelection& s, std::size_t i) {
+  const auto k = static_cast<std::ptrdiff_t>(i);
+  s.vertices.erase(s.vertices.begin() + k);
+  s.distances.erase(s.distances.begin() + k);
+  s.start.erase(s.start.begin() + k);
+}
+
+// Where the current step maps a vertex at p with distance d from: p - w(d) * D.
+glm::vec3 rebased_start(const DragSelection& s, glm::vec3 p, float d) {
+  return p - det::gaussian_falloff(d, s.radius_m) * s.displacement;
+}
+
+void put(DragSelection& s, const Mesh& mesh, VertexId v, float d) {
+  const glm::vec3 start = rebased_start(s, mesh.position(v), d);
+  const auto it = std::lower_bound(s.vertices.begin(), s.vertices.end(), v);
+  const auto k = it - s.vertices.begin();
+  if (it != s.vertices.end() && *it == v) {
+    s.distances[static_cast<std::size_t>(k)] = d;
+    s.start[static_cast<std::size_t>(k)] = start;
+    return;
+  }
+  s.vertices.insert(it, v);
+  s.distances.insert(s.distances.begin() + k, d);
+  s.start.insert(s.start.begin() + k, start);
+}
+
+std::vector<VertexId> live_of(const Mesh& mesh, std::span<const VertexId> vs) {
+  std::vector<VertexId> out;
+  out.reserve(vs.size());
+  for (VertexId v : vs)
+    if (mesh.is_live(v)) out.push_back(v);
+  return out;
+}
+
+std::uint32_t run_tessellation(Mesh& mesh, std::span<const VertexId> region, const LocalTessellation& tessellate,
+                               std::vector<VertexEvent>& events) {
+  if (!tessellate || region.empty()) return 0;
+  const std::vector<VertexId> live = live_of(mesh, region);
+  tessellate(mesh, live, events);
+  return static_cast<std::uint32_t>(events.size());
+}
+
+// Moves each selected vertex by w(d) * amount along a direction (per vertex).
+template <class Direction>
+Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float amount_m, Direction dir,
+                           const LocalTessellation& tessellate) {
+  std::vector<glm::vec3> dirs(s.vertices.size());
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) dirs[i] = dir(s.vertices[i]);
+  ToolStats st;
+  st.selected = static_cast<std::uint32_t>(s.vertices.size());
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+    const float w = det::gaussian_falloff(s.distances[i], radius_m);
+    const glm::vec3 p = mesh.position(s.vertices[i]) + (w * amount_m) * dirs[i];
+    if (p != mesh.position(s.vertices[i])) {
+      mesh.set_position(s.vertices[i], p);
+      ++st.moved;
+    }
+  }
+  std::vector<VertexEvent> events;
+  st.events = run_tessellation(mesh, s.vertices, tessellate, events);
+  return st;
+}
+
+}  // namespace
+
+Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric) {
+  return select(mesh, centre, radius_m, metric, "select");
+}
+
+Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric) {
+  auto s = select(mesh, centre, radius_m, metric, "drag");
+  if (!s) return Result<DragSelection>::failure(s.error());
+  DragSelection d;
+  d.centre = centre;
+  d.radius_m = radius_m;
+  d.metric = metric;
+  d.vertices = std::move(s->vertices);
+  d.distances = std::move(s->distances);
+  d.start.reserve(d.vertices.size());
+  for (VertexId v : d.vertices) d.start.push_back(mesh.position(v));
+  return d;
+}
+
+Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displacement,
+                          const LocalTessellation& tessellate) {
+  if (!finite(displacement)) return Result<ToolStats>::failure("drag: displacement must be finite");
+  selection.displacement = displacement;
+  ToolStats st;
+  st.selected = static_cast<std::uint32_t>(selection.vertices.size());
+  for (std::size_t i = 0; i < selection.vertices.size(); ++i) {
+    const VertexId v = selection.vertices[i];
+    if (!mesh.is_live(v)) continue;
+    const float w = det::gaussian_falloff(selection.distances[i], selection.radius_m);
+    const glm::vec3 p = selection.start[i] + w * displacement;
+    if (p != mesh.position(v)) {
+      mesh.set_position(v, p);
+      ++st.moved;
+    }
+  }
+  std::vector<VertexEvent> events;
+  st.events = run_tessellation(mesh, selection.vertices, tessellate, events);
+  follow_topology(selection, mesh, events);
+  return st;
+}
+
+Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
+                                    const LocalTessellation& tessellate) {
+  if (!std::isfinite(height_m)) return Result<ToolStats>::failure("drag: height_m must be finite, got " + num(height_m));
+  return drag_to(mesh, selection, glm::vec3(0.0f, height_m, 0.0f), tessellate);
+}
+
+void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexEvent> events) {
+  // Apply membership changes in order, remembering which entries need a new start.
+  std::vector<VertexId> rebase;
+  for (const VertexEvent& e : events) {
+    if (e.kind == VertexEvent::Kind::split) {
+      const std::size_t ia = find(s, e.a), ib = find(s, e.b);
+      if (ia == SIZE_MAX && ib == SIZE_MAX) continue;
+      const float d = ia != SIZE_MAX && ib != SIZE_MAX ? 0.5f * (s.distances[ia] + s.distances[ib])
+                      : ia != SIZE_MAX                 ? s.distances[ia]
+                                                       : s.distances[ib];
+      put(s, mesh, e.vertex, d);  // start fixed below, once positions are final
+      rebase.push_back(e.vertex);
+    } else {
+      const std::size_t iv = find(s, e.vertex);
+      const float dv = iv != SIZE_MAX ? s.distances[iv] : 0.0f;
+      if (iv != SIZE_MAX) erase_at(s, iv);
+      const std::size_t ia = find(s, e.a);
+      if (ia == SIZE_MAX) continue;
+      if (iv != SIZE_MAX) s.distances[ia] = std::min(s.distances[ia], dv);
+      rebase.push_back(e.a);
+    }
+  }
+  for (VertexId v : rebase) {
+    const std::size_t i = find(s, v);
+    if (i != SIZE_MAX && mesh.is_live(v)) s.start[i] = rebased_start(s, mesh.position(v), s.distances[i]);
+  }
+  // Entries whose vertex died without an event (a foreign clean-up) drop out.
+  for (std::size_t i = s.vertices.size(); i-- > 0;)
+    if (!mesh.is_live(s.vertices[i])) erase_at(s, i);
+}
+
+Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                         const LocalTessellation& tessellate) {
+  if (!std::isfinite(amount_m)) return Result<ToolStats>::failure("sculpt: amount_m must be finite, got " + num(amount_m));
+  auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "sculpt");
+  if (!s) return Result<ToolStats>::failure(s.error());
+  return displace(mesh, *s, radius_m, amount_m, [&](VertexId v) { return vertex_normal(mesh, v); }, tessellate);
+}
+
+Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                                  const LocalTessellation& tessellate) {
+  if (!std::isfinite(amount_m))
+    return Result<ToolStats>::failure("landscape: amount_m must be finite, got " + num(amount_m));
+  auto s = select(mesh, centre, radius_m, DistanceMetric::horizontal, "landscape");
+  if (!s) return Result<ToolStats>::failure(s.error());
+  return displace(mesh, *s, radius_m, amount_m, [](VertexId) { return glm::vec3(0.0f, 1.0f, 0.0f); }, tessellate);
+}
+
+Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba, float strength) {
+  if (!(strength >= 0.0f && strength <= 1.0f))
+    return Result<ToolStats>::failure("paint: strength must be in [0, 1], got " + num(strength));
+  if (!(std::isfinite(rgba.r) && std::isfinite(rgba.g) && std::isfinite(rgba.b) && std::isfinite(rgba.a)))
+    return Result<ToolStats>::failure("paint: rgba must be finite");
+  auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "paint");
+  if (!s) return Result<ToolStats>::failure(s.error());
+  ToolStats st;
+  st.selected = static_cast<std::uint32_t>(s->vertices.size());
+  for (std::size_t i = 0; i < s->vertices.size(); ++i) {
+    const VertexId v = s->vertices[i];
+    const float w = strength * det::gaussian_falloff(s->distances[i], radius_m);
+    const glm::vec4 old = mesh.color(v);
+    const glm::vec4 c = glm::clamp(old + (rgba - old) * w, glm::vec4(0.0f), glm::vec4(1.0f));
+    if (c != old) {
+      mesh.set_color(v, c);
+      ++st.moved;
+    }
+  }
+  return st;
+}
+
+// ---- drag-step clean-up ------------------------------------------------------------
+namespace {
+
+HalfEdgeId edge_rep(const Mesh& m, HalfEdgeId h) {
+  const HalfEdgeId mt = m.mate(h);
+  return mt.is_valid() && mt < h ? mt : h;
+}
+
+float length2(const Mesh& m, HalfEdgeId h) {
+  const glm::vec3 e = m.position(m.target(h)) - m.position(m.origin(h));
+  return glm::dot(e, e);
+}
+
+// One half-edge per edge touching a live vertex of `scope`, ascending.
+void edges_of(const Mesh& m, std::vector<VertexId>& scope, std::vector<HalfEdgeId>& out) {
+  std::sort(scope.begin(), scope.end());
+  scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
+  out.clear();
+  for (VertexId v : scope) {
+    if (!m.is_live(v)) continue;
+    m.for_each_outgoing(v, [&](HalfEdgeId h) {
+      out.push_back(edge_rep(m, h));
+      if (m.is_border(m.prev(h))) out.push_back(m.prev(h));
+    });
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+struct Cand {
+  float len2;
+  HalfEdgeId h;
+};
+
+void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<VertexEvent>& events) {
+  const TessellationParams& p = m.params();
+  const float hi = p.split_ratio * p.edge_length, lo = p.collapse_ratio * p.edge_length;
+  const float hi2 = hi * hi, lo2 = lo * lo;
+  std::uint32_t budget = p.max_operations;
+  std::vector<VertexId> scope(region.begin(), region.end());
+  std::vector<HalfEdgeId> edges;
+  std::vector<Cand> cands;
+  for (std::uint32_t pass = 0; pass < p.max_passes && budget > 0; ++pass) {
+    bool changed = false;
+    edges_of(m, scope, edges);
+    cands.clear();
+    for (HalfEdgeId h : edges)
+      if (const float l2 = length2(m, h); l2 > hi2) cands.push_back({l2, h});
+    std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
+      return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
+    });
+    for (const Cand& c : cands) {
+      if (budget == 0) break;
+      if (!m.is_live(c.h) || length2(m, c.h) <= hi2) continue;
+      const VertexId a = m.origin(c.h), b = m.target(c.h);
+      const VertexId v = split_edge(m, c.h);
+      events.push_back({VertexEvent::Kind::split, v, a, b});
+      scope.push_back(v);
+      --budget;
+      changed = true;
+    }
+    edges_of(m, scope, edges);
+    cands.clear();
+    for (HalfEdgeId h : edges)
+      if (const float l2 = length2(m, h); l2 < lo2 && !m.is_border(h) && !m.is_sharp(h)) cands.push_back({l2, h});
+    std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
+      return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
+    });
+    CollapseOptions opt;
+    opt.max_edge_length = hi;
+    for (const Cand& c : cands) {
+      if (budget == 0) break;
+      const HalfEdgeId h = c.h;
+      if (!m.is_live(h) || m.is_border(h) || m.is_sharp(h) || length2(m, h) >= lo2) continue;
+      const VertexId a = m.origin(h), b = m.target(h);
+      const bool fa = is_feature(m, a), fb = is_feature(m, b);
+      if (fa && fb) continue;
+      // Features stay put; otherwise the smaller id survives at the midpoint.
+      const HalfEdgeId dir = fa ? m.mate(h) : fb ? h : (a < b ? m.mate(h) : h);
+      const glm::vec3 pos = fa ? m.position(a) : fb ? m.position(b) : (m.position(a) + m.position(b)) * 0.5f;
+      if (can_collapse(m, dir, pos, opt) != OpStatus::ok) continue;
+      const VertexId removed = m.origin(dir), kept = m.target(dir);
+      if (collapse_edge(m, dir, pos, opt) != OpStatus::ok) continue;
+      events.push_back({VertexEvent::Kind::collapse, removed, kept, VertexId()});
+      scope.push_back(kept);
+      --budget;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace
+
+LocalTessellation drag_step_cleanup() {
+  return [](Mesh& mesh, std::span<const VertexId> region, std::vector<VertexEvent>& events) {
+    split_collapse(mesh, region, events);
+  };
+}
+
+}  // namespace imc::mesh
