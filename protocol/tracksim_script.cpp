@@ -206,14 +206,14 @@ SimSample TrackSimScript::sample(double time_s) const {
   return out;
 }
 
-std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks) {
+std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick, std::uint64_t ticks) {
   std::string out;
-  for (std::uint64_t i = 0; i < ticks; ++i) {
+  for (std::uint64_t i = first_tick; i < first_tick + ticks; ++i) {
     const double t = static_cast<double>(i) / rate_hz;
-    const SimSample s = script.sample(t);
+    const SimSample s = source(t);
     if (s.skip_reply) continue;
     auto line = write_reply(s.frame);
-    if (!line.ok()) continue;  // the script only produces finite numbers and fixed names
+    if (!line.ok()) continue;  // sources only produce finite numbers and valid names
     append_time(out, t);
     out += ' ';
     out += *line.value;

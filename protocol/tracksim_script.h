@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -102,8 +103,15 @@ struct ScriptResult {
 // q = yaw * pitch * roll, computed with basic operations only (bit-identical everywhere).
 std::array<double, 4> ypr_degrees_to_quaternion(double yaw_deg, double pitch_deg, double roll_deg);
 
+// Any motion source (script, recording): the sample at t seconds since the start.
+using SampleSource = std::function<SimSample(double time_s)>;
+
 // The lines `imc-tracksim --dump` prints: "<t> <reply>" for each tick i at t = i / rate_hz,
-// i = 0 .. ticks-1; a tick whose reply is dropped prints nothing.
-std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks);
+// i = first_tick .. first_tick+ticks-1; a tick whose reply is dropped prints nothing.
+// Times and numbers in shortest round-trip fixed notation, so a dump replays exactly.
+std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick, std::uint64_t ticks);
+inline std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks) {
+  return dump_lines([&script](double t) { return script.sample(t); }, rate_hz, 0, ticks);
+}
 
 }  // namespace imc::protocol

@@ -20,7 +20,7 @@
 
 namespace imc::protocol::net {
 
-using FrameSource = std::function<SimSample(double time_s)>;
+using FrameSource = SampleSource;  // protocol/tracksim_script.h
 
 struct TrackingServerStats {
   std::uint64_t requests = 0;       // well-formed GET lines

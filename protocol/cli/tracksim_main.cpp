@@ -1,0 +1,166 @@
+// imc-tracksim: a tracking server speaking the ASCII protocol (DESIGN.md §6) to any
+// number of clients, playing a motion script (docs/tracksim_script.md; the bundled
+// default when none is given) or a recorded stream. `--dump` prints the replies it
+// would send at each tick instead of serving. One io_context thread; SIGINT/SIGTERM
+// and --exit-after end it cleanly (exit code 0).
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "app/program.h"
+#include "protocol/net/clock.h"
+#include "protocol/net/tracking_server.h"
+#include "protocol/tracksim_recording.h"
+#include "protocol/tracksim_script.h"
+
+namespace {
+
+// The bundled default script, compiled in (protocol/scripts/default.track).
+constexpr const char* kDefaultScript =
+#include "default_track.inc"
+    ;
+
+constexpr std::size_t kMaxInputBytes = 64u << 20;
+
+std::optional<std::string> read_file(const std::string& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = path + ": cannot open";
+    return std::nullopt;
+  }
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes) {
+      error = path + ": larger than " + std::to_string(kMaxInputBytes) + " bytes";
+      return std::nullopt;
+    }
+  }
+  return text;
+}
+
+struct Options {
+  imc::app::CommonOptions common;
+  int port = -1;  // -1: the configuration's tracking port
+  std::string bind;
+  std::string script_path;
+  std::string recording_path;
+  double exit_after_s = 0.0;
+  bool dump = false;
+  double rate_hz = 0.0;  // 0: the configuration's rate
+  double duration_s = -1.0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace imc::protocol;
+  CLI::App cli{"imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md §6)"};
+  Options o;
+  imc::app::add_common_options(cli, o.common);
+  cli.add_option("--port", o.port, "TCP port to serve (0: a free port; default: [tracking] server in the config)")
+      ->check(CLI::Range(0, 65535));
+  cli.add_option("--bind", o.bind, "address to listen on (default: the host of [tracking] server)");
+  auto* script_opt = cli.add_option("--script", o.script_path, "motion script (default: the bundled one)");
+  cli.add_option("--recording", o.recording_path, "recorded stream of '<t> <reply>' lines (the --dump format)")
+      ->excludes(script_opt);
+  cli.add_option("--exit-after", o.exit_after_s, "stop serving after this many seconds (0: run until a signal)")
+      ->check(CLI::Range(0.0, 1e7));
+  cli.add_flag("--dump", o.dump, "print the replies of each tick ('<t> <reply>') instead of serving");
+  cli.add_option("--rate", o.rate_hz, "ticks per second for --dump (default: [tracking] rate_hz)")->check(CLI::Range(0.001, 100000.0));
+  cli.add_option("--duration", o.duration_s, "seconds to dump (default: the script's or recording's length)")
+      ->check(CLI::Range(0.0, 1e6));
+  CLI11_PARSE(cli, argc, argv);
+  if (!imc::app::init_logging(o.common)) return 2;
+  const auto config = imc::app::load_config_or_report(o.common);
+  if (!config) return 2;
+
+  // The motion source.
+  SampleSource source;
+  double length_s = 0.0;
+  std::string error;
+  auto die = [](const std::string& why) {
+    std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
+    return 2;
+  };
+  if (!o.recording_path.empty()) {
+    const auto text = read_file(o.recording_path, error);
+    if (!text) return die(error);
+    auto rec = TrackingRecording::parse(*text, o.recording_path);
+    if (!rec.ok()) return die(rec.error);
+    length_s = rec.value->duration_s();
+    source = [r = std::move(*rec.value)](double t) { return r.sample(t); };
+  } else {
+    std::string text = kDefaultScript;
+    std::string name = "default.track";
+    if (!o.script_path.empty()) {
+      const auto file = read_file(o.script_path, error);
+      if (!file) return die(error);
+      text = *file;
+      name = o.script_path;
+    }
+    auto script = TrackSimScript::parse(text, name);
+    if (!script.ok()) return die(script.error);
+    length_s = script.value->duration_s();
+    source = [s = std::move(*script.value)](double t) { return s.sample(t); };
+  }
+
+  if (o.dump) {
+    const double rate = o.rate_hz > 0.0 ? o.rate_hz : static_cast<double>(config->tracking_rate_hz);
+    const double duration = o.duration_s >= 0.0 ? o.duration_s : length_s;
+    const auto ticks = static_cast<std::uint64_t>(std::floor(duration * rate + 0.5));
+    constexpr std::uint64_t kBatch = 1000;  // bounded memory for long dumps
+    for (std::uint64_t first = 0; first < ticks; first += kBatch) {
+      const std::string lines = dump_lines(source, rate, first, std::min(kBatch, ticks - first));
+      std::fwrite(lines.data(), 1, lines.size(), stdout);
+    }
+    return std::fflush(stdout) == 0 ? 0 : 1;
+  }
+
+  boost::asio::io_context io;
+  imc::protocol::net::SteadyClock clock;
+  imc::protocol::net::TrackingServer server(io, clock, source);
+  const std::string bind = o.bind.empty() ? config->tracking.host : o.bind;
+  const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
+  if (const auto failed = server.start(bind, port)) {
+    std::fprintf(stderr, "imc-tracksim: %s\n", failed->c_str());
+    return 1;
+  }
+  // The one line on stdout: scripts and tests read the port from it (useful with --port 0).
+  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(server.port()));
+  std::fflush(stdout);
+  spdlog::info("imc-tracksim: serving {} ({} s of motion)",
+               o.recording_path.empty() ? (o.script_path.empty() ? "the default script" : o.script_path) : o.recording_path,
+               length_s);
+
+  auto shutdown = [&](const char* why) {
+    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} skipped, {} bad", why, server.stats().requests,
+                 server.stats().replies, server.stats().skipped, server.stats().bad_requests);
+    server.close();
+    io.stop();
+  };
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
+  });
+  boost::asio::steady_timer exit_timer(io);
+  if (o.exit_after_s > 0.0) {
+    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(o.exit_after_s)));
+    exit_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (!ec) shutdown("--exit-after");
+    });
+  }
+  io.run();
+  return 0;
+}
