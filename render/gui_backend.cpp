@@ -1,0 +1,60 @@
+#include "render/gui_backend.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+namespace imc::render {
+
+GuiBackend::Created GuiBackend::create(GLFWwindow* window, bool install_callbacks) {
+  Created out;
+  if (window == nullptr) {
+    out.error = "ImGui: no window";
+    return out;
+  }
+  std::unique_ptr<GuiBackend> b(new GuiBackend());
+  b->context_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(b->context_);
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini written next to the program
+  ImGui::StyleColorsDark();
+  if (!ImGui_ImplGlfw_InitForOpenGL(window, install_callbacks)) {
+    out.error = "ImGui: GLFW backend failed";
+    ImGui::DestroyContext(b->context_);
+    b->context_ = nullptr;
+    return out;
+  }
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    out.error = "ImGui: OpenGL 3 backend failed";
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(b->context_);
+    b->context_ = nullptr;
+    return out;
+  }
+  out.backend = std::move(b);
+  return out;
+}
+
+GuiBackend::~GuiBackend() {
+  if (context_ == nullptr) return;
+  ImGui::SetCurrentContext(context_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(context_);
+}
+
+void GuiBackend::begin_frame() {
+  ImGui::SetCurrentContext(context_);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+}
+
+void GuiBackend::end_frame() {
+  ImGui::SetCurrentContext(context_);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace imc::render
