@@ -30,9 +30,19 @@ struct TrackingServerStats {
   std::uint64_t sessions = 0;       // accepted so far
 };
 
+// Defaults for a tracking server: a client that stops reading its replies is dropped
+// after 1 MiB (a few thousand replies) instead of the command stream's 64 MiB.
+inline ServerOptions tracking_server_options() {
+  ServerOptions o;
+  o.write_queue_limit_bytes = 1u << 20;
+  o.read_chunk_bytes = 4096;
+  return o;
+}
+
 class TrackingServer {
  public:
-  TrackingServer(boost::asio::io_context& io, const Clock& clock, FrameSource source, ServerOptions options = {});
+  TrackingServer(boost::asio::io_context& io, const Clock& clock, FrameSource source,
+                 ServerOptions options = tracking_server_options());
 
   // Listens and sets time zero to now.
   std::optional<std::string> start(const std::string& address, std::uint16_t port);

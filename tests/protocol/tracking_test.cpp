@@ -241,3 +241,50 @@ TEST_CASE("tracking line reader: an overlong line is dropped once, then reading 
   CHECK(reader.dropped_lines() == 1);
   CHECK(reader.stream_offset() == 30);
 }
+
+TEST_CASE("tracking reply: seeded mutations never crash and every error names an offset inside the line") {
+  TrackingFrame f;
+  f.id = 99;
+  f.glasses = TrackedPose{{0.125, 1.75, -0.5}, {0.5, 0.5, 0.5, 0.5}};
+  f.joystick = TrackedPose{{0.25, 1.25, -0.75}, {1, 0, 0, 0}};
+  f.buttons = JoystickButtons{0.5, true, false, false, true};
+  f.other_markers.push_back({"m", {1, 2, 3}});
+  const std::string good = *write_reply(f).value;
+  const std::string alphabet = "0123456789.,-+[]# eE\n\rTargetMarkerPosjoy0glasses\t\x01\xff";
+  std::uint64_t state = 12345;
+  auto next = [&state] {  // splitmix64
+    state += 0x9e3779b97f4a7c15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  int parsed = 0, rejected = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string line = good;
+    const int edits = 1 + static_cast<int>(next() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = next() % (line.size() + 1);
+      const char c = alphabet[next() % alphabet.size()];
+      switch (next() % 3) {
+        case 0: if (at < line.size()) line[at] = c; break;
+        case 1: line.insert(line.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+        default: if (at < line.size()) line.erase(at, 1); break;
+      }
+    }
+    auto r = parse_reply(line);
+    if (r.ok()) {
+      ++parsed;
+      // Whatever parsed writes back to a line that parses to the same frame.
+      auto again = parse_reply(*write_reply(*r.value).value);
+      REQUIRE(again.ok());
+      CHECK(*again.value == *r.value);
+    } else {
+      ++rejected;
+      CHECK(r.error.offset <= line.size());
+      CHECK(r.error.message.rfind("tracking reply", 0) == 0);
+    }
+  }
+  CHECK(parsed > 0);  // length-preserving digit swaps still parse
+  CHECK(rejected > 10000);
+}
