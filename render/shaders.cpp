@@ -40,6 +40,7 @@ uniform sampler2D u_material2; // rock  (weight b)
 uniform sampler2D u_material3; // snow  (weight a)
 uniform vec3 u_emissive;
 uniform float u_alpha;
+uniform vec3 u_tint;           // multiplies the vertex colour (overlays)
 uniform int u_cursor_on;
 uniform vec3 u_cursor_pos;
 uniform float u_cursor_radius;
@@ -49,7 +50,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec2 uv = v_uv * u_uv_scale;
-  vec3 base = v_color.rgb;
+  vec3 base = v_color.rgb * u_tint;
   float alpha = v_color.a;
   if (u_texture_mode == 1) {
     base *= texture(u_detail, uv).rgb;
@@ -93,11 +94,12 @@ uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform vec3 u_light_dir;
 uniform vec3 u_emissive;
+uniform vec3 u_tint;
 out vec4 v_color;
 void main() {
   vec3 n = normalize(u_normal_matrix * a_normal);
   float diffuse = abs(dot(n, normalize(u_light_dir)));
-  v_color = vec4(a_color.rgb * (0.35 + 0.65 * diffuse) + u_emissive, a_color.a);
+  v_color = vec4(a_color.rgb * u_tint * (0.35 + 0.65 * diffuse) + u_emissive, a_color.a);
   gl_Position = u_view_proj * (u_model * vec4(a_position, 1.0));
 }
 )";

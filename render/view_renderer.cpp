@@ -123,6 +123,7 @@ void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const Gl
   p.set("u_eye", f.eye);
   p.set("u_emissive", glm::vec3(0.0f));
   p.set("u_alpha", 1.0f);
+  p.set("u_tint", glm::vec3(1.0f));
   p.set("u_cursor_on", 0);
   p.set("u_texture_mode", detail != nullptr ? 1 : 0);
   p.set("u_uv_scale", uv_scale);
@@ -193,6 +194,7 @@ void ViewRenderer::draw_mesh(const FrameInput& f) {
   p.set("u_eye", f.eye);
   p.set("u_emissive", glm::vec3(0.0f));
   p.set("u_alpha", 1.0f);
+  p.set("u_tint", glm::vec3(1.0f));
   p.set("u_texture_mode", f.options.multi_texture ? 2 : 1);
   p.set("u_uv_scale", 1.0f);
   p.set("u_cursor_on", cursor.visible ? 1 : 0);
@@ -279,6 +281,7 @@ void ViewRenderer::draw(const FrameInput& f) {
       p.set("u_eye", f.eye);
       p.set("u_emissive", glm::vec3(0.0f));
       p.set("u_alpha", o.color.a);
+      p.set("u_tint", glm::vec3(o.color));
       p.set("u_texture_mode", 0);
       p.set("u_cursor_on", 0);
     } else {
