@@ -8,9 +8,11 @@
 // index n) owns one ring of `sides` vertices per point, ring i at c_i perpendicular to
 // the pipe, vertex j at angle 2*pi*j/sides from the ring's frame vector x towards
 // cross(t, x) (t = direction of increasing index). Between rings i and i+1 lie 2*sides
-// triangles (a_j, a_j+1, b_j+1), (a_j, b_j+1, b_j), outward-facing. The tube is open:
-// its two end rings are border loops, and PipeEnd keeps their vertex ids so a stroke
-// can continue from either end. Interior rings are not tracked (they are just mesh).
+// triangles (a_j, a_j+1, b_j+1), (a_j, b_j+1, b_j), outward-facing. Each end ring is
+// closed by a fan around a cap vertex at the end point, so a pipe is a closed
+// 2-manifold; PipeEnd keeps the end ring and cap ids. Extending an end deletes its cap
+// (3 * sides half-edges, sides faces, the cap vertex, in fan order), adds the rings and
+// caps the new end. Interior rings are not tracked (they are just mesh).
 #pragma once
 
 #include <cstdint>
@@ -37,10 +39,11 @@ struct PipeParams {
 
 enum class PipeSide : std::uint8_t { front, back };
 
-// One end ring: vertex ids in angle order, and the frame vector x of that ring.
-// Empty while the pipe has a single point.
+// One end: its ring's vertex ids in angle order, the cap vertex closing it, and the
+// frame vector x of that ring. Empty while the pipe has a single point.
 struct PipeEnd {
   std::vector<VertexId> ring;
+  VertexId cap;
   glm::vec3 frame_x{0.0f};
   bool operator==(const PipeEnd&) const = default;
 };
@@ -84,9 +87,10 @@ Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m, g
 // least one segment length away (at most max_segments_per_step): each segment heads
 // for the target but turns by at most max_turn_rad from the previous one, so bends
 // stay smooth. Adds the rings and triangles to the mesh (colour = the pipe's) and
-// returns the number of segments added. If the end ring is no longer an intact
-// border loop (a tool or the tessellation changed it), the new part starts with a
-// fresh ring at the end point. Errors: bad pipe index, non-finite target or params.
+// returns the number of segments added (the mesh is untouched when 0). If the end's
+// ring and cap are no longer intact (a tool or the tessellation changed them), the new
+// part starts as a separate closed piece at the end point. Errors: bad pipe index,
+// non-finite target or params.
 Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm::vec3 target,
                                   const PipeParams& params);
 
