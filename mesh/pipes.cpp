@@ -128,21 +128,30 @@ Result<VertexId> add_cap(Mesh& mesh, const Pipe& pipe, const std::vector<VertexI
   return cap;
 }
 
-// Whether an end is still the ring and cap this file made.
-bool end_intact(const Mesh& mesh, const PipeEnd& end, PipeSide side) {
-  if (end.ring.size() < 3 || !mesh.is_live(end.cap) || mesh.degree(end.cap) != end.ring.size()) return false;
+// The cap of an end if it is still the ring and cap this file made, else invalid.
+VertexId intact_cap(const Mesh& mesh, const PipeEnd& end, PipeSide side) {
+  const std::size_t n = end.ring.size();
+  if (n < 3) return {};
   for (VertexId v : end.ring)
-    if (!mesh.is_live(v)) return false;
-  for (std::size_t j = 0; j < end.ring.size(); ++j) {
-    const VertexId p = end.ring[j], q = end.ring[(j + 1) % end.ring.size()];
-    const HalfEdgeId h = side == PipeSide::front ? mesh.find_halfedge(q, p) : mesh.find_halfedge(p, q);
-    if (!h.is_valid() || mesh.is_border(h) || mesh.target(mesh.next(h)) != end.cap) return false;
+    if (!mesh.is_live(v)) return {};
+  // The cap-side half-edge of ring edge j: r_j+1 -> r_j at the front, r_j -> r_j+1 at the back.
+  auto cap_side = [&](std::size_t j) {
+    const VertexId p = end.ring[j], q = end.ring[(j + 1) % n];
+    return side == PipeSide::front ? mesh.find_halfedge(q, p) : mesh.find_halfedge(p, q);
+  };
+  const HalfEdgeId h0 = cap_side(0);
+  if (!h0.is_valid()) return {};
+  const VertexId cap = mesh.target(mesh.next(h0));
+  if (mesh.degree(cap) != n) return {};
+  for (std::size_t j = 0; j < n; ++j) {
+    const HalfEdgeId h = cap_side(j);
+    if (!h.is_valid() || mesh.is_border(h) || mesh.target(mesh.next(h)) != cap) return {};
   }
-  return true;
+  return cap;
 }
 
 // Deletes an intact end's cap, leaving its ring a border loop.
-void remove_cap(Mesh& mesh, const PipeEnd& end, PipeSide side) {
+void remove_cap(Mesh& mesh, const PipeEnd& end, VertexId cap, PipeSide side) {
   const std::size_t n = end.ring.size();
   std::vector<HalfEdgeId> border(n);  // the ring's outgoing half-edge that becomes border
   for (std::size_t j = 0; j < n; ++j) {
@@ -150,14 +159,14 @@ void remove_cap(Mesh& mesh, const PipeEnd& end, PipeSide side) {
     border[j] = side == PipeSide::front ? mesh.find_halfedge(p, q) : mesh.find_halfedge(p, o);
   }
   std::vector<FaceId> faces;
-  mesh.for_each_outgoing(end.cap, [&](HalfEdgeId h) { faces.push_back(mesh.face(h)); });
+  mesh.for_each_outgoing(cap, [&](HalfEdgeId h) { faces.push_back(mesh.face(h)); });
   for (FaceId f : faces) {
     for (HalfEdgeId h : mesh.face_halfedges(f))
-      if (mesh.origin(h) != end.cap && mesh.target(h) != end.cap) mesh.set_mate(mesh.mate(h), HalfEdgeId());
+      if (mesh.origin(h) != cap && mesh.target(h) != cap) mesh.set_mate(mesh.mate(h), HalfEdgeId());
     for (HalfEdgeId h : mesh.face_halfedges(f)) mesh.delete_halfedge(h);
     mesh.delete_face(f);
   }
-  mesh.delete_vertex(end.cap);
+  mesh.delete_vertex(cap);
   for (std::size_t j = 0; j < n; ++j) mesh.adjust_outgoing(end.ring[j], border[j]);
 }
 
@@ -175,6 +184,10 @@ glm::vec3 end_direction(const Pipe& pipe, PipeSide side) {
                                               : pipe.centreline[n - 1] - pipe.centreline[n - 2];
   const float len = glm::length(d);
   return len > 0.0f ? d / len : glm::vec3(0.0f);
+}
+
+VertexId end_cap(const Mesh& mesh, const Pipe& pipe, PipeSide side) {
+  return intact_cap(mesh, side == PipeSide::front ? pipe.front : pipe.back, side);
 }
 
 std::optional<PipeEndRef> nearest_end(const PipeSet& set, glm::vec3 point, float threshold_m) {
@@ -252,14 +265,15 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
     const glm::vec3 t = back ? dir : -dir;  // ring tangent: direction of increasing index
     if (added == 0) {
       // Open the end: a new (or broken) end starts as a capped ring at the end point.
-      if (pipe.centreline.size() > 1 && end_intact(mesh, pe, end.side)) {
-        remove_cap(mesh, pe, end.side);
+      const VertexId cap = pipe.centreline.size() > 1 ? intact_cap(mesh, pe, end.side) : VertexId();
+      if (cap.is_valid()) {
+        remove_cap(mesh, pe, cap, end.side);
       } else {
         const glm::vec3 x = pipe.centreline.size() == 1 ? any_perpendicular(t) : transport(pe.frame_x, t);
         std::vector<VertexId> ring = make_ring(mesh, pipe, e, x, t, e_index(), seg);
-        auto cap = add_cap(mesh, pipe, ring, e, other);
-        if (!cap) return R::failure(cap.error());
-        pe = PipeEnd{std::move(ring), *cap, x};
+        auto start_cap = add_cap(mesh, pipe, ring, e, other);
+        if (!start_cap) return R::failure(start_cap.error());
+        pe = PipeEnd{std::move(ring), x};
         if (pipe.centreline.size() == 1) (back ? pipe.front : pipe.back) = pe;
       }
     }
@@ -273,12 +287,11 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
       pipe.centreline.insert(pipe.centreline.begin(), q);
       --pipe.front_index;
     }
-    pe = PipeEnd{std::move(ring), VertexId(), x};
+    pe = PipeEnd{std::move(ring), x};
     ++added;
   }
   auto cap = add_cap(mesh, pipe, pe.ring, end_point(pipe, end.side), end.side);
   if (!cap) return R::failure(cap.error());
-  pe.cap = *cap;
   return added;
 }
 

@@ -10,7 +10,8 @@
 // cross(t, x) (t = direction of increasing index). Between rings i and i+1 lie 2*sides
 // triangles (a_j, a_j+1, b_j+1), (a_j, b_j+1, b_j), outward-facing. Each end ring is
 // closed by a fan around a cap vertex at the end point, so a pipe is a closed
-// 2-manifold; PipeEnd keeps the end ring and cap ids. Extending an end deletes its cap
+// 2-manifold; PipeEnd keeps the end ring's ids (the cap is found from the mesh: the
+// third vertex of the face on the ring's first edge, see end_cap). Extending an end deletes its cap
 // (3 * sides half-edges, sides faces, the cap vertex, in fan order), adds the rings and
 // caps the new end. Interior rings are not tracked (they are just mesh).
 #pragma once
@@ -39,11 +40,10 @@ struct PipeParams {
 
 enum class PipeSide : std::uint8_t { front, back };
 
-// One end: its ring's vertex ids in angle order, the cap vertex closing it, and the
-// frame vector x of that ring. Empty while the pipe has a single point.
+// One end: its ring's vertex ids in angle order and the frame vector x of that ring.
+// Empty while the pipe has a single point.
 struct PipeEnd {
   std::vector<VertexId> ring;
-  VertexId cap;
   glm::vec3 frame_x{0.0f};
   bool operator==(const PipeEnd&) const = default;
 };
@@ -97,5 +97,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
 // The end's point and its outward unit direction (0 for a single-point pipe).
 [[nodiscard]] glm::vec3 end_point(const Pipe& pipe, PipeSide side);
 [[nodiscard]] glm::vec3 end_direction(const Pipe& pipe, PipeSide side);
+// The cap vertex closing that end, or invalid when the end's ring and cap are not
+// intact (then the next extension starts a separate piece).
+[[nodiscard]] VertexId end_cap(const Mesh& mesh, const Pipe& pipe, PipeSide side);
 
 }  // namespace imc::mesh

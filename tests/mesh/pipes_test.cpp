@@ -86,9 +86,12 @@ TEST_CASE("pipes: a straight pipe is an open tube of rings, outward, coloured") 
   const auto report = validate(m);
   CHECK_MESSAGE(report.ok(), report.text());
   CHECK(m.border_loops().empty());  // closed
-  CHECK(m.position(p.front.cap) == p.centreline.front());
-  CHECK(m.position(p.back.cap) == p.centreline.back());
-  CHECK(m.degree(p.back.cap) == 6);
+  const VertexId front_cap = end_cap(m, p, PipeSide::front), back_cap = end_cap(m, p, PipeSide::back);
+  REQUIRE(front_cap.is_valid());
+  REQUIRE(back_cap.is_valid());
+  CHECK(m.position(front_cap) == p.centreline.front());
+  CHECK(m.position(back_cap) == p.centreline.back());
+  CHECK(m.degree(back_cap) == 6);
   CHECK(p.front.ring.size() == 6);
   CHECK(p.back.ring.size() == 6);
   for (std::size_t j = 0; j < 6; ++j) {
@@ -97,14 +100,14 @@ TEST_CASE("pipes: a straight pipe is an open tube of rings, outward, coloured") 
   }
   for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {
     CHECK(m.color(VertexId(v)) == kRed);
-    if (VertexId(v) != p.front.cap && VertexId(v) != p.back.cap)
+    if (VertexId(v) != front_cap && VertexId(v) != back_cap)
       CHECK(to_centreline(p, m.position(VertexId(v))) == doctest::Approx(0.05f).epsilon(1e-4));
   }
   double volume = 0.0;
   for (std::uint32_t f = 0; f < m.face_slots(); ++f) {  // normals point away from the axis
     const auto t = m.face_vertices(FaceId(f));
     volume += glm::dot(m.position(t[0]), glm::cross(m.position(t[1]), m.position(t[2]))) / 6.0;
-    if (t[0] == p.front.cap || t[0] == p.back.cap) continue;
+    if (t[0] == front_cap || t[0] == back_cap) continue;
     const glm::vec3 a = m.position(t[0]), b = m.position(t[1]), c = m.position(t[2]);
     const glm::vec3 centroid = (a + b + c) / 3.0f;
     const glm::vec3 radial = centroid - glm::vec3(centroid.x, 1, 0);
@@ -201,6 +204,8 @@ TEST_CASE("pipes: a broken end continues as a separate closed piece at the end p
   CollapseOptions opt;
   opt.min_normal_cos = -1.0f;
   REQUIRE(collapse_edge(m, h, m.position(ring[0]), opt) == OpStatus::ok);
+  CHECK_FALSE(end_cap(m, set.pipes[0], PipeSide::back).is_valid());
+  CHECK(end_cap(m, set.pipes[0], PipeSide::front).is_valid());
   const std::uint32_t faces = m.face_count();
   REQUIRE(*extend_pipe(set, m, *end, {0.4f, 0, 0}, pp) == 4);
   const auto report = validate(m);
