@@ -25,28 +25,71 @@ struct Candidate {
   HalfEdgeId h;
 };
 
-// The set of vertices a clean-up works on: everything (global) or a sorted list.
+// Membership-only set of vertex ids (open addressing). Never iterated, so its layout
+// cannot leak into any order; cost is O(region), not O(mesh).
+class IdSet {
+ public:
+  bool insert(std::uint32_t id) {
+    if ((count_ + 1) * 2 > slots_.size()) grow();
+    std::size_t i = probe(id);
+    if (slots_[i] == id) return false;
+    slots_[i] = id;
+    ++count_;
+    return true;
+  }
+  [[nodiscard]] bool contains(std::uint32_t id) const {
+    if (slots_.empty()) return false;
+    return slots_[probe(id)] == id;
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  [[nodiscard]] std::size_t probe(std::uint32_t id) const {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = (id * 0x9E3779B1u) & mask;
+    while (slots_[i] != kEmpty && slots_[i] != id) i = (i + 1) & mask;
+    return i;
+  }
+  void grow() {
+    std::vector<std::uint32_t> old = std::move(slots_);
+    slots_.assign(old.empty() ? 64 : old.size() * 2, kEmpty);
+    count_ = 0;
+    for (std::uint32_t id : old)
+      if (id != kEmpty) insert(id);
+  }
+  std::vector<std::uint32_t> slots_;
+  std::size_t count_ = 0;
+};
+
+// The vertices a clean-up works on: everything (global) or the seeds in id order
+// followed by the vertices the clean-up created, in creation order.
 class Scope {
  public:
   explicit Scope(bool global) : global_(global) {}
-  void add(VertexId v) { verts_.push_back(v); }
-  void normalise() {
-    std::sort(verts_.begin(), verts_.end());
-    verts_.erase(std::unique(verts_.begin(), verts_.end()), verts_.end());
+  void add(VertexId v) {
+    if (!global_ && set_.insert(v.idx)) verts_.push_back(v);
   }
-  // Live vertices in id order.
-  void vertices(const Mesh& m, std::vector<VertexId>& out) {
+  void add_seeds(std::span<const VertexId> seeds, const Mesh& m) {
+    std::vector<VertexId> sorted;
+    for (VertexId v : seeds)
+      if (m.is_live(v)) sorted.push_back(v);
+    std::sort(sorted.begin(), sorted.end());
+    for (VertexId v : sorted) add(v);
+  }
+  // Live vertices, in scope order.
+  void vertices(const Mesh& m, std::vector<VertexId>& out) const {
     out.clear();
     if (global_) {
       for (std::uint32_t i = 0; i < m.vertex_slots(); ++i)
         if (m.is_live(VertexId(i))) out.push_back(VertexId(i));
       return;
     }
-    normalise();
     for (VertexId v : verts_)
       if (m.is_live(v)) out.push_back(v);
   }
-  // One half-edge per edge touching the scope, in id order.
+  // One half-edge per edge touching the scope, each edge once: in id order (global),
+  // or by scope vertex then ccw around it; an edge between two scope vertices is
+  // listed at the one that comes first in the scope.
   void edges(const Mesh& m, std::vector<HalfEdgeId>& out) {
     out.clear();
     if (global_) {
@@ -56,24 +99,28 @@ class Scope {
       }
       return;
     }
-    normalise();
+    done_ = IdSet{};
     for (VertexId v : verts_) {
       if (!m.is_live(v)) continue;
       HalfEdgeId last;
       m.for_each_outgoing(v, [&](HalfEdgeId h) {
-        out.push_back(edge_rep(m, h));
+        if (!done_.contains(m.target(h).idx)) out.push_back(edge_rep(m, h));
         last = h;
       });
-      if (last.is_valid() && m.is_border(m.halfedge(v))) out.push_back(m.prev(last));
+      if (last.is_valid() && m.is_border(m.halfedge(v))) {
+        const HalfEdgeId in = m.prev(last);
+        if (!done_.contains(m.origin(in).idx)) out.push_back(in);
+      }
+      done_.insert(v.idx);
     }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
   [[nodiscard]] bool global() const { return global_; }
 
  private:
   bool global_;
   std::vector<VertexId> verts_;
+  IdSet set_;
+  IdSet done_;
 };
 
 class Tessellator {
@@ -138,6 +185,7 @@ class Tessellator {
         if (!spend()) return;
         const VertexId v = split_edge(m_, c.h);
         scope_.add(v);
+        if (!scope_.global()) fresh_.insert(v.idx);
         touched_.push_back(v);
         ++stats.splits;
       }
@@ -158,6 +206,10 @@ class Tessellator {
       const HalfEdgeId h = c.h;
       if (!m_.is_live(h) || m_.is_border(h) || m_.is_sharp(h) || length2(m_, h) >= lo2_) continue;
       const VertexId a = m_.origin(h), b = m_.target(h);
+      // A local clean-up never undoes its own splits (halves of a 4/3 L edge are
+      // 2/3 L): edges at a vertex it created collapse only when below half the
+      // collapse length. This is what lets a local clean-up converge.
+      if ((fresh_.contains(a.idx) || fresh_.contains(b.idx)) && length2(m_, h) >= 0.25f * lo2_) continue;
       const bool fa = is_feature(m_, a), fb = is_feature(m_, b);
       if (fa && fb) continue;
       HalfEdgeId dir;
@@ -220,14 +272,14 @@ class Tessellator {
   std::vector<Candidate> cands_;
   std::vector<VertexId> verts_;
   std::vector<VertexId> touched_;
+  IdSet fresh_;  // vertices created by this clean-up's splits (local only)
 };
 
 }  // namespace
 
 TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds) {
   Scope scope(false);
-  for (VertexId v : seeds)
-    if (mesh.is_live(v)) scope.add(v);
+  scope.add_seeds(seeds, mesh);
   Tessellator t(mesh, scope, mesh.params().max_operations);
   const std::uint32_t passes = mesh.params().max_passes;
   for (std::uint32_t i = 0; i < passes; ++i) {
