@@ -15,6 +15,7 @@
 #include "master/command_log.h"
 #include "master/input_frame.h"
 #include "master/tool_layout.h"
+#include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/error.h"
 #include "replica/scene.h"
@@ -39,6 +40,9 @@ struct MasterOptions {
   // What the master shows on the info screen at start (a fixed message when the
   // program still waits for the user to pick a joystick).
   std::string welcome_text = "Welcome to IMC";
+  // Show a fixed "press a button" message and ignore input until a button is pressed
+  // (thesis Figure 4.7; the program sets it when a real joystick must be adopted).
+  bool await_button = false;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -89,15 +93,17 @@ class MasterCore {
   [[nodiscard]] std::optional<ToolId> highlighted_tool() const { return highlighted_; }
 
  private:
-  struct Emitter;
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
   void update_cursor(const InputFrame& frame);
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
   void activate_tool(ToolId id, std::vector<protocol::Command>& out);
-  void handle_modelling(const InputFrame& frame, std::vector<protocol::Command>& out);
-  protocol::Action make_action(std::uint8_t button) const;
+  void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
+  void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
+  [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
   void create(protocol::ModellerKind kind, protocol::BlobShape shape, std::vector<protocol::Command>& out);
   void message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out);
+  void set_radius(float radius_m, std::vector<protocol::Command>& out);
+  void fill_vertex_check(protocol::Action& action) const;
 
   MasterOptions options_;
   replica::Scene scene_;
@@ -106,16 +112,19 @@ class MasterCore {
   std::vector<SaveRequest> save_requests_;
 
   // Input-side state (not replicated; a function of the input stream).
+  mesh::SpatialGrid grid_;
+  mesh::ChangeCursor grid_cursor_;
   bool started_ = false;
+  bool awaiting_button_ = false;
   bool have_previous_ = false;
   InputFrame previous_;
   protocol::Vec3 cursor_{};
   std::uint32_t picked_ = replica::kNoVertex;
   std::optional<ToolId> highlighted_;
-  bool trigger_on_tool_ = false;       // the trigger press went to a tool, not the mesh
-  bool dragging_ = false;
-  protocol::Vec3 drag_start_{};        // cursor position at drag begin
+  bool trigger_on_tool_ = false;       // this trigger press went to a tool, not the mesh
+  bool stroke_ = false;                // a drag or pipe stroke is in progress
   DVec3 drag_hand_start_{};            // joystick position at drag begin
+  protocol::Vec3 drag_start_{};        // cursor position at drag begin
 };
 
 }  // namespace imc::master

@@ -31,10 +31,9 @@ mesh::TessellationParams params_for(float edge_length_m) {
   return p;
 }
 
-// The tessellation clean-up after a geometry edit (mesh/remesh). It reports no
-// VertexEvents, so tools whose selection outlives the command (drag) run it once over
-// the selection when the drag ends instead of after every step; a slot freed by a
-// collapse and reused by a split must never be moved as if it were still selected.
+// The tessellation clean-up after a sculpt step (mesh/remesh). It reports no
+// VertexEvents, so a drag, whose selection outlives the command, uses the event-
+// reporting drag_step_cleanup() per step and this full clean-up once when it ends.
 mesh::LocalTessellation cleanup() {
   return [](mesh::Mesh& m, std::span<const mesh::VertexId> region, std::vector<mesh::VertexEvent>&) {
     (void)mesh::tessellate(m, region);
@@ -144,7 +143,7 @@ void drag(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, const Actio
     return;
   }
   if (!d.has_selection) return;
-  (void)mesh::drag_to(mesh, d.selection, drag_vector(d, a));
+  (void)mesh::drag_to(mesh, d.selection, drag_vector(d, a), mesh::drag_step_cleanup());
   if (a.phase == DragPhase::end) {
     finish_drag(mesh, state);
     d.dragging = false;

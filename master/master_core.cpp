@@ -1,0 +1,372 @@
+// The master's input-to-command logic (see master_core.h).
+#include "master/master_core.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "mesh/import.h"
+#include "mesh/io_ply.h"
+#include "mesh/picking.h"
+#include "protocol/snapshot_blob.h"
+
+namespace imc::master {
+namespace {
+
+using protocol::Action;
+using protocol::DragPhase;
+using protocol::EditMode;
+using protocol::ModellerKind;
+
+// Where CREATE puts the shapes (room frame): within reach, between the shelves.
+constexpr protocol::Vec3 kBlobCentre{0.0f, 1.1f, -0.3f};
+constexpr protocol::Vec3 kLandscapeCentre{0.0f, 0.8f, -0.2f};
+constexpr float kLandscapeHalfExtentM = 0.9f;
+constexpr std::uint32_t kToolMessageMs = 3000;
+
+constexpr std::uint8_t kButtonTrigger = 1, kButtonPullOut = 2, kButtonPushIn = 4;
+
+DVec3 sub(const DVec3& a, const DVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+DVec3 normalized(const DVec3& v) {
+  const double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (!(len2 > 0.0)) return {0.0, 0.0, 0.0};
+  const double len = std::sqrt(len2);  // correctly rounded everywhere (DESIGN.md §4)
+  return {v[0] / len, v[1] / len, v[2] / len};
+}
+
+// q * (0, v) * conj(q) for a unit quaternion (w, x, y, z): products and sums only.
+DVec3 rotate(const DQuat& q, const DVec3& v) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const DVec3 u{x, y, z};
+  const DVec3 t{2.0 * (u[1] * v[2] - u[2] * v[1]), 2.0 * (u[2] * v[0] - u[0] * v[2]),
+                2.0 * (u[0] * v[1] - u[1] * v[0])};
+  return {v[0] + w * t[0] + (u[1] * t[2] - u[2] * t[1]), v[1] + w * t[1] + (u[2] * t[0] - u[0] * t[2]),
+          v[2] + w * t[2] + (u[0] * t[1] - u[1] * t[0])};
+}
+
+protocol::Vec3 to_vec3(const DVec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+bool pressed(bool now, bool before) { return now && !before; }
+
+std::string tool_word(ModellerKind k) {
+  switch (k) {
+    case ModellerKind::pipes: return "pipes";
+    case ModellerKind::landscape: return "landscape";
+    case ModellerKind::blob: return "blob";
+  }
+  return "blob";
+}
+
+}  // namespace
+
+std::string save_file_name(const CivilTime& t, const std::string& tool) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "imc-%04d%02d%02d-%02d%02d%02d-", t.year, t.month, t.day, t.hour, t.minute,
+                t.second);
+  return std::string(buf).append(tool).append(".ply");
+}
+
+MasterCore::MasterCore(MasterOptions options)
+    : options_(std::move(options)),
+      grid_(mesh::SpatialGrid::cell_size_for(options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m
+                                                                                : 0.04f)) {}
+
+std::vector<protocol::Command> MasterCore::start() {
+  std::vector<protocol::Command> out;
+  if (started_) return out;
+  started_ = true;
+  emit(protocol::SetQuality{.edge_length_m = options_.quality_edge_length_m}, out);
+  set_radius(options_.initial_radius_m, out);
+  emit(protocol::SetColor{.color = tool(static_cast<ToolId>(15)).color}, out);  // grass
+  create(ModellerKind::landscape, protocol::BlobShape::none, out);
+  if (options_.await_button) {
+    message("Press a button on the joystick", 0, out);
+    emit(protocol::InfoFixed{.fixed = true}, out);
+    awaiting_button_ = true;
+  } else {
+    message(options_.welcome_text, 5000, out);
+  }
+  return out;
+}
+
+void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>& out) {
+  protocol::set_check_data(command, scene_.last_seq() + 1, scene_.hash());
+  if (auto* a = std::get_if<Action>(&command)) fill_vertex_check(*a);
+  const bool rebuilds = std::holds_alternative<protocol::Create>(command) ||
+                        std::holds_alternative<protocol::LoadMesh>(command) ||
+                        std::holds_alternative<protocol::Reset>(command);
+  if (!scene_.apply(command)) return;  // cannot happen: the check data is the master's own
+  log_.append(command, scene_.hash());
+  if (rebuilds) {
+    grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
+    grid_cursor_ = mesh::ChangeCursor{};
+  }
+  out.push_back(std::move(command));
+}
+
+void MasterCore::fill_vertex_check(Action& a) const {
+  const mesh::Mesh& m = scene_.mesh();
+  const mesh::VertexId v(a.vertex_id);
+  if (a.vertex_id == replica::kNoVertex || !m.is_live(v)) {
+    a.vertex_id = replica::kNoVertex;
+    a.vertex_position = {};
+    a.vertex_degree = 0;
+    return;
+  }
+  const glm::vec3 p = m.position(v);
+  a.vertex_position = {p.x, p.y, p.z};
+  a.vertex_degree = m.degree(v);
+}
+
+protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command) {
+  if (!protocol::is_replicated(command)) {
+    return protocol::Error{protocol::ErrorKind::bad_value, "submit", 0, "command", "a replicated command",
+                           std::string(protocol::command_name(command))};
+  }
+  std::vector<protocol::Command> out;
+  const std::uint64_t before = scene_.last_seq();
+  emit(std::move(command), out);
+  if (out.empty() || scene_.last_seq() == before) {
+    return protocol::Error{protocol::ErrorKind::bad_value, "submit", 0, "command", "applicable to the master's scene",
+                           "rejected"};
+  }
+  return std::move(out.back());
+}
+
+void MasterCore::set_recent_saves(std::vector<SavedMesh> saves) {
+  if (saves.size() > kLoadSlots) saves.resize(kLoadSlots);
+  saves_ = std::move(saves);
+}
+
+std::vector<SaveRequest> MasterCore::take_save_requests() { return std::exchange(save_requests_, {}); }
+
+protocol::Bytes MasterCore::snapshot() const {
+  return protocol::encode_snapshot(protocol::SnapshotContents{scene_.last_seq(), scene_.hash(), scene_.to_bytes()});
+}
+
+std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {
+  std::vector<protocol::Command> out = start();
+  const double dt_s = have_previous_ && frame.timestamp_us > previous_.timestamp_us
+                          ? static_cast<double>(frame.timestamp_us - previous_.timestamp_us) * 1e-6
+                          : 0.0;
+  const bool any_now = frame.buttons.trigger_pressed() || frame.buttons.pull_out || frame.buttons.push_in ||
+                       frame.buttons.cursor_up || frame.buttons.cursor_down;
+  if (awaiting_button_) {
+    if (any_now) {
+      awaiting_button_ = false;
+      emit(protocol::InfoFixed{.fixed = false}, out);
+      message(options_.welcome_text, 5000, out);
+    }
+    // The adopting press is not an action: wait until everything is released.
+    previous_ = frame;
+    previous_.buttons = any_now ? frame.buttons : Buttons{};
+    have_previous_ = true;
+    return out;
+  }
+  update_cursor(frame);
+  handle_tools(frame, out);
+  handle_cursor_size(frame, out);
+  handle_modelling(frame, dt_s, out);
+  previous_ = frame;
+  have_previous_ = true;
+  return out;
+}
+
+void MasterCore::update_cursor(const InputFrame& frame) {
+  const mesh::Mesh& m = scene_.mesh();
+  grid_.update(m, grid_cursor_);
+  const DVec3 hand = frame.joystick.position;
+  const DVec3 dir = options_.cursor_mode == CursorMode::eye_line
+                        ? normalized(sub(hand, frame.glasses.position))
+                        : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
+  picked_ = replica::kNoVertex;
+  cursor_ = to_vec3(hand);
+  if (scene_.creation().kind == ModellerKind::pipes && scene_.state().edit_mode != EditMode::paint) return;
+  // While dragging, the selection is fixed: the cursor stays on the drag centre.
+  if (scene_.state().drag.has_selection) {
+    const mesh::VertexId c = scene_.state().drag.selection.centre;
+    if (m.is_live(c)) {
+      picked_ = c.idx;
+      const glm::vec3 p = m.position(c);
+      cursor_ = {p.x, p.y, p.z};
+    }
+    return;
+  }
+  mesh::Spotlight s;
+  s.origin = glm::vec3(to_vec3(hand)[0], to_vec3(hand)[1], to_vec3(hand)[2]);
+  s.direction = glm::vec3(static_cast<float>(dir[0]), static_cast<float>(dir[1]), static_cast<float>(dir[2]));
+  s.max_distance = 1.5f;
+  const mesh::VertexPick pick = mesh::pick_spotlight(grid_, s);
+  if (pick.vertex.is_valid() && m.is_live(pick.vertex)) {
+    picked_ = pick.vertex.idx;
+    const glm::vec3 p = m.position(pick.vertex);
+    cursor_ = {p.x, p.y, p.z};
+  }
+}
+
+void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
+  const std::optional<ToolId> near = stroke_ ? std::nullopt : tool_near(frame.joystick.position);
+  if (near != highlighted_) {
+    if (highlighted_) emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_), .highlighted = false}, out);
+    if (near) {
+      emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*near), .highlighted = true,
+                                   .color = tool(*near).color},
+           out);
+    }
+    highlighted_ = near;
+  }
+  const bool trigger = frame.buttons.trigger_pressed();
+  const bool was = have_previous_ && previous_.buttons.trigger_pressed();
+  if (pressed(trigger, was) && highlighted_) {
+    trigger_on_tool_ = true;  // tools have priority over the object (thesis §2.3.3)
+    activate_tool(*highlighted_, out);
+  }
+  if (!trigger) trigger_on_tool_ = false;
+}
+
+void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
+  const auto raw = static_cast<std::uint32_t>(id);
+  auto select = [&] { emit(protocol::ToolSelect{.tool_id = raw}, out); };
+  auto mode = [&](EditMode m, const char* text) {
+    emit(protocol::SetEditMode{.mode = m}, out);
+    select();
+    message(text, kToolMessageMs, out);
+  };
+  switch (id) {
+    case ToolId::cursor_bigger: set_radius(scene_.state().cursor_radius_m * options_.radius_step, out); return;
+    case ToolId::cursor_smaller: set_radius(scene_.state().cursor_radius_m / options_.radius_step, out); return;
+    case ToolId::sculpt_mode: return mode(EditMode::sculpt, "Sculpt mode");
+    case ToolId::paint_mode: return mode(EditMode::paint, "Paint mode");
+    case ToolId::drag_mode: return mode(EditMode::drag, "Drag mode");
+    case ToolId::save: {
+      SaveRequest r;
+      r.tool = tool_word(scene_.creation().kind);
+      r.ply_bytes = mesh::write_ply(mesh::mesh_to_data(scene_.mesh()));
+      save_requests_.push_back(std::move(r));
+      return message("Mesh saved", kToolMessageMs, out);
+    }
+    case ToolId::pipes: select(); return create(ModellerKind::pipes, protocol::BlobShape::none, out);
+    case ToolId::landscape: select(); return create(ModellerKind::landscape, protocol::BlobShape::none, out);
+    case ToolId::blob_cube: select(); return create(ModellerKind::blob, protocol::BlobShape::cube, out);
+    case ToolId::blob_sphere: select(); return create(ModellerKind::blob, protocol::BlobShape::sphere, out);
+    case ToolId::blob_cylinder: select(); return create(ModellerKind::blob, protocol::BlobShape::cylinder, out);
+    case ToolId::blob_cone: select(); return create(ModellerKind::blob, protocol::BlobShape::cone, out);
+    case ToolId::blob_pyramid: select(); return create(ModellerKind::blob, protocol::BlobShape::pyramid, out);
+    case ToolId::reset:
+      emit(protocol::Reset{}, out);
+      return message("Reset", kToolMessageMs, out);
+    case ToolId::count: return;
+    default: break;
+  }
+  if (raw >= static_cast<std::uint32_t>(ToolId::load_0)) {
+    const std::size_t slot = raw - static_cast<std::uint32_t>(ToolId::load_0);
+    if (slot >= saves_.size()) return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
+    const SavedMesh& s = saves_[slot];
+    emit(protocol::LoadMesh{.format = s.format, .name = s.name, .bytes = s.bytes}, out);
+    select();
+    return message("Loaded " + s.name, kToolMessageMs, out);
+  }
+  // A palette colour: current colour, and painting is what it is for (thesis Figure 4.9).
+  emit(protocol::SetColor{.color = tool(id).color}, out);
+  emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
+  select();
+}
+
+void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out) {
+  const Buttons& b = frame.buttons;
+  const Buttons p = have_previous_ ? previous_.buttons : Buttons{};
+  if (pressed(b.cursor_up, p.cursor_up)) set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
+  if (pressed(b.cursor_down, p.cursor_down)) set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
+}
+
+void MasterCore::set_radius(float radius_m, std::vector<protocol::Command>& out) {
+  const float r = std::clamp(radius_m, options_.min_radius_m, options_.max_radius_m);
+  if (r == scene_.state().cursor_radius_m && scene_.last_seq() > 0) return;
+  emit(protocol::SetCursorRadius{.radius_m = r}, out);
+}
+
+Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) const {
+  Action a;
+  a.button = button;
+  a.position = cursor_;
+  a.rotation = {static_cast<float>(frame.joystick.rotation[0]), static_cast<float>(frame.joystick.rotation[1]),
+                static_cast<float>(frame.joystick.rotation[2]), static_cast<float>(frame.joystick.rotation[3])};
+  a.radius = scene_.state().cursor_radius_m;
+  a.vertex_id = picked_;
+  a.piece_id = scene_.state().selected_piece;
+  a.color = scene_.state().color;
+  return a;
+}
+
+void MasterCore::handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out) {
+  const bool trigger = frame.buttons.trigger_pressed() && !trigger_on_tool_;
+  const bool pipes = scene_.creation().kind == ModellerKind::pipes;
+  const EditMode mode = scene_.state().edit_mode;
+  const bool stroke_mode = pipes ? mode != EditMode::paint : mode == EditMode::drag;
+  if (stroke_mode && (trigger || stroke_)) {
+    Action a = make_action(kButtonTrigger, frame);
+    if (!stroke_) {
+      if (!pipes && picked_ == replica::kNoVertex) return;  // nothing under the cursor to grab
+      stroke_ = true;
+      drag_hand_start_ = frame.joystick.position;
+      drag_start_ = cursor_;
+      emit(protocol::SetInUse{.in_use = true}, out);
+      a.phase = DragPhase::begin;
+    } else {
+      a.phase = trigger ? DragPhase::move : DragPhase::end;
+    }
+    a.drag_start = drag_start_;
+    const DVec3 moved = sub(frame.joystick.position, drag_hand_start_);
+    a.drag_displacement = to_vec3({moved[0] * options_.drag_gain, moved[1] * options_.drag_gain,
+                                   moved[2] * options_.drag_gain});
+    if (pipes) a.position = to_vec3(frame.joystick.position);
+    emit(a, out);
+    if (a.phase == DragPhase::end) {
+      stroke_ = false;
+      emit(protocol::SetInUse{.in_use = false}, out);
+    }
+    return;
+  }
+  if (dt_s <= 0.0 || picked_ == replica::kNoVertex || (pipes && mode != EditMode::paint)) return;
+  if (trigger && mode == EditMode::paint) {
+    Action a = make_action(kButtonTrigger, frame);
+    a.strength = static_cast<float>(std::min(1.0, options_.paint_rate_per_s * dt_s * frame.buttons.trigger));
+    return emit(a, out);
+  }
+  const bool outward = frame.buttons.pull_out || (trigger && mode == EditMode::sculpt);
+  const bool inward = frame.buttons.push_in && !outward;
+  if (outward || inward) {
+    Action a = make_action(outward ? kButtonPullOut : kButtonPushIn, frame);
+    a.sculpt = outward ? protocol::SculptDirection::outward : protocol::SculptDirection::inward;
+    a.strength = static_cast<float>(options_.sculpt_rate_m_per_s * dt_s);
+    emit(a, out);
+  }
+}
+
+void MasterCore::create(ModellerKind kind, protocol::BlobShape shape, std::vector<protocol::Command>& out) {
+  protocol::Create c;
+  c.kind = kind;
+  c.shape = shape;
+  if (kind == ModellerKind::landscape) {
+    c.centre = kLandscapeCentre;
+    c.size_m = kLandscapeHalfExtentM;
+  } else if (kind == ModellerKind::blob) {
+    c.centre = kBlobCentre;
+    c.size_m = 0.3f;
+  }
+  emit(std::move(c), out);
+  if (scene_.state().edit_mode != EditMode::drag) emit(protocol::SetEditMode{.mode = EditMode::drag}, out);
+  stroke_ = false;
+  message(kind == ModellerKind::pipes ? "Pipe modeller" : kind == ModellerKind::landscape ? "Landscape modeller"
+                                                                                            : "Blob modeller",
+          kToolMessageMs, out);
+}
+
+void MasterCore::message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out) {
+  emit(protocol::InfoMessage{.text = std::move(text), .color = {1, 1, 1, 1}, .duration_ms = duration_ms}, out);
+}
+
+}  // namespace imc::master

@@ -1,0 +1,233 @@
+// Scene: canonical bytes, hash (incremental == full == from bytes), apply of every
+// replicated command, validation reports, and from_bytes on corrupt input.
+#include "replica/scene.h"
+
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include "mesh/serialize.h"
+#include "mesh/validate.h"
+#include "protocol/bytes.h"
+#include "tests/replica/scene_fixture.h"
+
+namespace imc::replica {
+namespace {
+
+using namespace protocol;
+using testing::make_create;
+using testing::stamp;
+
+void check_hashes(const Scene& s) {
+  const auto bytes = s.to_bytes();
+  const auto from_bytes = Scene::hash_of_bytes(bytes);
+  REQUIRE(from_bytes.ok());
+  CHECK(s.hash() == s.full_hash());
+  CHECK(s.hash() == from_bytes.value());
+  auto back = Scene::from_bytes(bytes);
+  REQUIRE_MESSAGE(back.ok(), (back.ok() ? std::string() : back.error().message()));
+  CHECK(back.value().hash() == s.hash());
+  CHECK(back.value().to_bytes() == bytes);
+}
+
+TEST_CASE("scene: the empty scene round-trips and its three hashes agree") {
+  Scene s;
+  check_hashes(s);
+  const auto bytes = s.to_bytes();
+  CHECK(bytes.size() > kSceneHeaderBytes);
+  CHECK(std::equal(kSceneMagic, kSceneMagic + 4, bytes.begin()));
+}
+
+TEST_CASE("scene: every non-mesh command changes the state it names, and the hash") {
+  Scene master;
+  std::uint64_t previous = master.hash();
+  auto apply = [&](Command c) {
+    stamp(master, std::move(c));
+    check_hashes(master);
+    CHECK(master.hash() != previous);
+    previous = master.hash();
+  };
+  apply(SetQuality{.edge_length_m = 0.05f});
+  CHECK(master.state().quality_edge_length_m == 0.05f);
+  CHECK(master.mesh().params().edge_length == 0.05f);
+  apply(SetCursorRadius{.radius_m = 0.2f});
+  CHECK(master.state().cursor_radius_m == 0.2f);
+  apply(SetColor{.color = {0.1f, 0.2f, 0.3f, 1}});
+  CHECK(master.state().color == Rgba{0.1f, 0.2f, 0.3f, 1});
+  apply(SetEditMode{.mode = EditMode::paint});
+  CHECK(master.state().edit_mode == EditMode::paint);
+  apply(SetSelectedPiece{.piece_id = 3});
+  CHECK(master.state().selected_piece == 3);
+  apply(SetInUse{.in_use = true});
+  CHECK(master.state().in_use);
+  apply(SetDraggingParams{.direction = {1, 0, 0}, .constrained = true, .falloff_m = 0.3f});
+  CHECK(master.state().drag.constrained);
+  CHECK(master.state().drag.falloff_m == 0.3f);
+  apply(SetDragging{.dragging = true});
+  CHECK(master.state().drag.dragging);
+  apply(ToolMode{.tool_set = 2});
+  apply(ToolSelect{.tool_id = 7});
+  apply(ToolHighlight{.tool_id = 9, .highlighted = true, .color = {1, 0, 0, 1}});
+  CHECK(master.state().tools.highlighted == 9);
+  apply(ToolHighlight{.tool_id = 9, .highlighted = false});
+  CHECK(master.state().tools.highlighted == kNoTool);
+  apply(InfoMessage{.text = "hello", .duration_ms = 1500});
+  CHECK(master.state().info.text == "hello");
+  CHECK(master.state().info.duration_ms == 1500);
+  CHECK(master.state().info.message_seq == master.last_seq());
+  apply(InfoFixed{.fixed = true});
+  apply(InfoMessage{.text = "ignored while fixed"});  // only the seq changes
+  CHECK(master.state().info.text == "hello");
+  apply(InfoTexture{.image_id = 4, .image_bytes = {1, 2, 3}});
+  CHECK(master.state().info.texture_id == 0);
+  apply(InfoFixed{.fixed = false});
+  apply(InfoTexture{.image_id = 4, .image_bytes = {1, 2, 3}});
+  CHECK(master.state().info.texture_bytes == Bytes{1, 2, 3});
+  apply(ToggleDebugMesh{});
+  CHECK(master.state().debug_mesh);
+  apply(ServerShutdown{});
+  CHECK(master.is_shut_down());
+  CHECK(master.last_seq() == 20);
+}
+
+TEST_CASE("scene: validation names the seq, the command and each differing field") {
+  Scene master, replica;
+  Command c = stamp(master, SetColor{.color = {1, 0, 0, 1}});
+  // Wrong seq and wrong hash at once.
+  Command late = c;
+  set_check_data(late, 5, 0x1234);
+  const ApplyResult r = replica.apply(late);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.rejection().message() == "seq 5 SET_COLOR rejected: seq expected 1 found 5; pre_state_hash expected "
+                                   "0x0000000000001234 found " + hex64(replica.hash()));
+  CHECK(replica.last_seq() == 0);
+  CHECK(replica.apply(c).ok());
+  CHECK(replica.hash() == master.hash());
+  // A session command is never applied.
+  const ApplyResult s = replica.apply(Hello{});
+  REQUIRE_FALSE(s.ok());
+  CHECK(s.rejection().message() == "seq 0 HELLO rejected: command expected a replicated command found HELLO");
+}
+
+TEST_CASE("scene: ACTION checks the vertex id, position bits and degree") {
+  Scene master;
+  stamp(master, SetQuality{.edge_length_m = 0.08f});
+  stamp(master, make_create(ModellerKind::blob, BlobShape::sphere, {0, 1, 0}, 0.3f));
+  Scene replica = Scene::from_bytes(master.to_bytes()).value();
+  Action a{.button = 2, .radius = 0.1f, .vertex_id = 3, .sculpt = SculptDirection::outward, .strength = 0.01f};
+  a.seq = master.last_seq() + 1;
+  a.pre_state_hash = master.hash();
+  testing::fill_vertex(master, a);
+  const std::uint32_t degree = master.mesh().degree(mesh::VertexId(3));
+  Action bad = a;
+  bad.vertex_degree = degree + 1;
+  bad.vertex_position[1] = std::bit_cast<float>(std::bit_cast<std::uint32_t>(a.vertex_position[1]) ^ 1u);
+  const ApplyResult r = replica.apply(bad);
+  REQUIRE_FALSE(r.ok());
+  const std::string msg = r.rejection().message();
+  CHECK(msg.find("seq 3 ACTION rejected: vertex_position expected (") == 0);
+  CHECK(msg.find("; vertex_degree expected " + std::to_string(degree + 1) + " found " + std::to_string(degree)) !=
+        std::string::npos);
+  REQUIRE(r.rejection().differences.size() == 2);
+  CHECK(r.rejection().differences[0].field == "vertex_position");
+  Action missing = a;
+  missing.vertex_id = 1u << 30;
+  const ApplyResult m = replica.apply(missing);
+  REQUIRE_FALSE(m.ok());
+  CHECK(m.rejection().message() == "seq 3 ACTION rejected: vertex_id expected 1073741824 live found absent (" +
+                                       std::to_string(replica.mesh().vertex_slots()) + " slots)");
+  CHECK(replica.apply(a).ok());
+  CHECK(master.apply(a).ok());
+  CHECK(replica.hash() == master.hash());
+}
+
+TEST_CASE("scene: a modelling session keeps the mesh valid and every hash equal to the recomputation") {
+  Scene master;
+  const auto commands = testing::scripted_session(master);
+  Scene replica;
+  for (const Command& c : commands) {
+    const ApplyResult r = replica.apply(c);
+    REQUIRE_MESSAGE(r.ok(), (r.ok() ? std::string() : r.rejection().message()));
+    CHECK(replica.hash() == replica.full_hash());
+  }
+  CHECK(replica.hash() == master.hash());
+  CHECK(replica.to_bytes() == master.to_bytes());
+  CHECK(mesh::validate(replica.mesh()).ok());
+  check_hashes(replica);
+  CHECK(replica.creation().kind == ModellerKind::landscape);
+}
+
+TEST_CASE("scene: RESET rebuilds the current modeller, CREATE of pipes empties the mesh") {
+  Scene master;
+  stamp(master, SetQuality{.edge_length_m = 0.08f});
+  stamp(master, make_create(ModellerKind::blob, BlobShape::cube, {0, 1, 0}, 0.25f));
+  const auto fresh = mesh::serialize(master.mesh());
+  stamp(master, Action{.button = 2, .radius = 0.2f, .vertex_id = 5, .sculpt = SculptDirection::outward, .strength = 0.05f});
+  CHECK(mesh::serialize(master.mesh()) != fresh);
+  stamp(master, Reset{});
+  CHECK(mesh::serialize(master.mesh()) == fresh);
+  stamp(master, make_create(ModellerKind::pipes, BlobShape::none, {}, 0));
+  CHECK(master.mesh().vertex_count() == 0);
+  check_hashes(master);
+}
+
+TEST_CASE("scene: from_bytes names what is wrong and where") {
+  Scene master;
+  testing::scripted_session(master);
+  const auto good = master.to_bytes();
+  auto error_of = [](std::vector<std::uint8_t> b) {
+    auto r = Scene::from_bytes(b);
+    REQUIRE_FALSE(r.ok());
+    return r.error().message();
+  };
+  CHECK(error_of({1, 2, 3}) == "scene at offset 0: truncated header: need 28 bytes for scene header, 3 left");
+  auto b = good;
+  b[0] = 'X';
+  CHECK(error_of(b).find("scene at offset 0: magic: expected IMSC, got ") == 0);
+  b = good;
+  b[4] = 9;
+  CHECK(error_of(b) == "scene at offset 4: unsupported scene format version: expected 1, got 9");
+  b = good;
+  b[16] = 2;
+  CHECK(error_of(b) == "scene at offset 16: flags: expected 0 or 1, got 2");
+  b = good;
+  b[20] = 0xFF;
+  b[21] = 0xFF;
+  b[22] = 0xFF;
+  CHECK(error_of(b).find("scene at offset 20: section sizes mismatch") == 0);
+  // Creation section: kind is its first byte.
+  b = good;
+  b[28] = 7;
+  CHECK(error_of(b) == "scene at offset 28: kind: expected 0..2, got 7");
+  // The mesh's own checks are reported with the scene offset of the mesh bytes.
+  b = good;
+  b.resize(b.size() - 1);
+  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes:") != std::string::npos);
+}
+
+TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
+  Scene master;
+  testing::scripted_session(master);
+  const auto good = master.to_bytes();
+  for (std::size_t n = 0; n < good.size(); n += 1 + n / 64) {
+    CHECK_FALSE(Scene::from_bytes(std::span(good).first(n)).ok());
+  }
+  std::mt19937_64 rng(42);
+  int accepted = 0;
+  for (int i = 0; i < 300; ++i) {
+    auto b = good;
+    const std::size_t at = rng() % b.size();
+    b[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+    auto r = Scene::from_bytes(b);
+    if (r.ok()) {
+      ++accepted;
+      // A flip that decodes is a different state: the hash sees it.
+      CHECK(r.value().hash() != master.hash());
+      CHECK(r.value().hash() == Scene::hash_of_bytes(b).value());
+    }
+  }
+  CHECK(accepted > 0);  // most flips land in float payloads, which stay decodable
+}
+
+}  // namespace
+}  // namespace imc::replica
