@@ -43,6 +43,14 @@ std::optional<std::string> UdpSender::open(const std::vector<UdpTarget>& targets
     impl_->socket.set_option(asio::ip::multicast::hops(options.multicast_ttl), ec);
     if (!ec) impl_->socket.set_option(asio::ip::multicast::enable_loopback(options.multicast_loopback), ec);
     if (ec) return "udp sender: multicast options: " + ec.message();
+    if (!options.multicast_interface.empty()) {
+      std::string error;
+      const auto iface = parse_address(options.multicast_interface, error);
+      if (!iface) return "udp sender: multicast interface: " + error;
+      if (!iface->is_v4() || !e.address().is_v4()) return "udp sender: a multicast interface needs IPv4";
+      impl_->socket.set_option(asio::ip::multicast::outbound_interface(iface->to_v4()), ec);
+      if (ec) return "udp sender: multicast interface: " + ec.message();
+    }
     break;
   }
   impl_->targets = std::move(endpoints);
@@ -87,7 +95,7 @@ UdpReceiver::UdpReceiver(asio::io_context& io, Handler handler) : impl_(std::mak
 UdpReceiver::~UdpReceiver() { close(); }
 
 std::optional<std::string> UdpReceiver::open(const std::string& address, std::uint16_t port,
-                                             const std::optional<std::string>& group) {
+                                             const std::optional<std::string>& group, const std::string& interface) {
   std::string error;
   auto ip = parse_address(address, error);
   if (!ip) return "udp receiver: " + error;
@@ -96,6 +104,13 @@ std::optional<std::string> UdpReceiver::open(const std::string& address, std::ui
     group_ip = parse_address(*group, error);
     if (!group_ip) return "udp receiver: " + error;
     if (!group_ip->is_multicast()) return "udp receiver: '" + *group + "' is not a multicast group";
+  }
+  std::optional<asio::ip::address> iface;
+  if (!interface.empty()) {
+    iface = parse_address(interface, error);
+    if (!iface) return "udp receiver: multicast interface: " + error;
+    if (!iface->is_v4() || !group_ip || !group_ip->is_v4())
+      return "udp receiver: a multicast interface needs an IPv4 group and address";
   }
   const udp::endpoint endpoint(*ip, port);
   boost::system::error_code ec;
@@ -111,7 +126,10 @@ std::optional<std::string> UdpReceiver::open(const std::string& address, std::ui
   impl_->socket.bind(endpoint, ec);
   if (ec) return fail("bind");
   if (group_ip) {
-    impl_->socket.set_option(asio::ip::multicast::join_group(*group_ip), ec);
+    if (iface)
+      impl_->socket.set_option(asio::ip::multicast::join_group(group_ip->to_v4(), iface->to_v4()), ec);
+    else
+      impl_->socket.set_option(asio::ip::multicast::join_group(*group_ip), ec);
     if (ec) return fail("join multicast group");
   }
   impl_->open = true;

@@ -30,6 +30,7 @@ struct UdpTarget {
 struct UdpSenderOptions {
   int multicast_ttl = 1;          // stay on the room's LAN
   bool multicast_loopback = true; // local simulations receive their own datagrams
+  std::string multicast_interface;  // IPv4 address of the outgoing interface; "": the OS's choice
 };
 
 class UdpSender {
@@ -61,9 +62,11 @@ class UdpReceiver {
   UdpReceiver& operator=(const UdpReceiver&) = delete;
 
   // Binds address:port (port 0: a free port) and, when `group` is given (a multicast
-  // address), joins it; bind "0.0.0.0" or the group itself to receive the group's datagrams.
+  // address), joins it on `interface` (an IPv4 address; "": the OS's choice); bind
+  // "0.0.0.0" or the group itself to receive the group's datagrams.
   std::optional<std::string> open(const std::string& address, std::uint16_t port,
-                                  const std::optional<std::string>& group = std::nullopt);
+                                  const std::optional<std::string>& group = std::nullopt,
+                                  const std::string& interface = "");
   std::uint16_t port() const;
   void close();
 

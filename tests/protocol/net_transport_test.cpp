@@ -250,6 +250,23 @@ TEST_CASE("udp: datagrams to a list of unicast targets") {
   CHECK(tx.send_errors() == 0);
 }
 
+TEST_CASE("udp: a multicast group on the loopback interface") {
+  boost::asio::io_context io;
+  std::vector<std::string> got;
+  UdpReceiver rx(io, [&](std::span<const std::uint8_t> d, const std::string&) { got.emplace_back(as_text(d)); });
+  // Bound to the group itself and joined on 127.0.0.1: nothing leaves the host.
+  REQUIRE_FALSE(rx.open("239.255.77.1", 0, std::string("239.255.77.1"), "127.0.0.1"));
+  UdpSender tx(io);
+  UdpSenderOptions options;
+  options.multicast_ttl = 0;
+  options.multicast_interface = "127.0.0.1";
+  REQUIRE_FALSE(tx.open({{"239.255.77.1", rx.port()}}, options));
+  CHECK(tx.send(make_shared_bytes("sync 1")));
+  CHECK(tx.send(make_shared_bytes("sync 2")));
+  REQUIRE(run_until(io, [&] { return got.size() == 2; }));
+  CHECK(got == std::vector<std::string>{"sync 1", "sync 2"});
+}
+
 TEST_CASE("udp: open errors are values") {
   boost::asio::io_context io;
   UdpSender tx(io);
