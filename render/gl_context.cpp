@@ -66,4 +66,15 @@ GlContext::~GlContext() {
 
 void GlContext::make_current() { glfwMakeContextCurrent(window_); }
 
+void GlContext::bind_window_framebuffer() {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+}
+
+void GlContext::swap_buffers() { glfwSwapBuffers(window_); }
+void GlContext::poll_events() { glfwPollEvents(); }
+bool GlContext::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+
 }  // namespace imc::render

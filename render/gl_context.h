@@ -35,6 +35,12 @@ class GlContext {
 
   void make_current();
   GLFWwindow* window() const { return window_; }
+  // For shown windows: draw into the window itself (framebuffer 0, full viewport),
+  // present, and the window system's events.
+  void bind_window_framebuffer();
+  void swap_buffers();
+  void poll_events();
+  bool should_close() const;
   // "4.5 (Core Profile) Mesa 22.3.6", "llvmpipe (LLVM 15.0.6, 256 bits)".
   const std::string& version() const { return version_; }
   const std::string& renderer() const { return renderer_; }

@@ -1,6 +1,7 @@
 // The eight DAVE views (4 screens x 2 eyes) of a test scene against golden images,
 // and the switches of thesis §3.3.2 changing what is drawn.
 #include <doctest/doctest.h>
+#include <epoxy/gl.h>
 
 #include "gl_fixture.h"
 #include "render/off_axis.h"
@@ -48,6 +49,32 @@ TEST_CASE("the eight views of the test scene match their golden images") {
       test::check_golden(r.image, "view_" + s.name + (eye == config::Eye::left ? "_left" : "_right"));
     }
   }
+}
+
+}  // namespace imc::render
+
+namespace imc::render {
+
+TEST_CASE("a shown, undecorated, placed window draws a view into itself") {
+  GlContext::Created w = GlContext::create({200, 150, true, false, 30, 40, "front:left"});
+  REQUIRE_MESSAGE(w.context != nullptr, w.error);
+  ViewRenderer::Created r = ViewRenderer::create();
+  REQUIRE_MESSAGE(r.renderer != nullptr, r.error);
+  const ScreenGeometry front = test::screen(test::default_screens(200, 150)[0]);
+  FrameInput f;
+  f.eye = {0.0f, 1.6f, 0.5f};
+  f.view_projection = *off_axis(front, f.eye);
+  w.context->bind_window_framebuffer();
+  r.renderer->draw(f);
+  std::uint8_t sky[4] = {0, 0, 0, 0};
+  glReadPixels(100, 145, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sky);  // near the top: sky
+  CHECK(int(sky[2]) > 150);
+  w.context->swap_buffers();
+  w.context->poll_events();
+  CHECK_FALSE(w.context->should_close());
+  r.renderer.reset();  // its GL objects belong to this window's context, still current
+  w.context.reset();
+  test::offscreen().context().make_current();  // leave the shared fixture current
 }
 
 }  // namespace imc::render
