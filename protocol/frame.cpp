@@ -32,7 +32,9 @@ void encode_frame_into(std::span<const std::uint8_t> payload, const FrameOptions
 
 std::vector<std::uint8_t> encode_frame(const Command& c, const FrameOptions& options) {
   std::vector<std::uint8_t> out;
-  encode_frame_into(encode(c), options, out);
+  FrameOptions o = options;
+  if (std::holds_alternative<Snapshot>(c)) o.compress_threshold = 0;  // blob is zlib already
+  encode_frame_into(encode(c), o, out);
   return out;
 }
 

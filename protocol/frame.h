@@ -27,7 +27,8 @@ struct FrameOptions {
   int zlib_level = 6;
 };
 
-// Appends one frame carrying `payload` (normally one encoded command).
+// Appends one frame carrying `payload` (normally one encoded command). encode_frame
+// never deflates a SNAPSHOT command again: its blob is compressed already.
 void encode_frame_into(std::span<const std::uint8_t> payload, const FrameOptions& options,
                        std::vector<std::uint8_t>& out);
 [[nodiscard]] std::vector<std::uint8_t> encode_frame(const Command& c,

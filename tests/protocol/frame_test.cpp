@@ -86,6 +86,12 @@ TEST_CASE("payloads at or above the threshold are deflated, smaller ones are not
   CHECK(load_u32(big.data() + 5) == 2 + 16 + 1 + 4 + 4 + 5000);  // raw size
 }
 
+TEST_CASE("SNAPSHOT commands are not deflated twice") {
+  const Bytes f = encode_frame(Snapshot{Bytes(5000, 1)});
+  CHECK(f[4] == 0);
+  CHECK(f.size() == kFrameHeaderBytes + 2 + 4 + 5000);
+}
+
 TEST_CASE("frame length over the limit is reported as soon as the header is complete") {
   Bytes s;
   encode_frame_into(Bytes(1827, 1), FrameOptions{0, false, 6}, s);  // one 1832-byte frame
@@ -146,6 +152,10 @@ TEST_CASE("corrupt zlib, decompressed size mismatch and zip bombs") {
         "frame at offset 9: decompressed size mismatch: header says 3000, data gives more than 3000");
   CHECK(first_error(frame(5000, z)) ==
         "frame at offset 9: decompressed size mismatch: header says 5000, data gives 4000");
+  Bytes tail = z;
+  tail.push_back(0);
+  CHECK(first_error(frame(4000, tail)) ==
+        "frame at offset 9: corrupt zlib data in payload: 1 bytes after the end of the stream");
   Bytes cut(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2));
   CHECK(first_error(frame(4000, cut)).starts_with("frame at offset 9: corrupt zlib data in payload: stream ends early after "));
   // A bomb declares a modest size but inflates to far more: stopped at the cap.
