@@ -1,9 +1,9 @@
 // The command model of the TCP stream (thesis §3.6.2.3): header (Category) + subheader
 // (command id) + parameters, one plain struct per command, all in the Command variant.
 // Every replicated command (SYSTEM, MODELLER, TOOL_SELECTOR, INFO_SCREEN) carries its
-// sequence number `seq` as its first field and the master's pre-state hash. Plain values, no threads. The structs are
-// the input of the replicated path (Scene::apply); the codec itself is not. The byte
-// layout is defined once in command.cpp and specified in docs/wire/commands.md.
+// sequence number `seq` and the master's pre-state hash (wire offsets 2 and 10). Plain
+// values, no threads. The structs are the input of the replicated path (Scene::apply);
+// the codec is not. Layout: command.cpp, specified in docs/wire/commands.md.
 #pragma once
 
 #include <array>
