@@ -77,9 +77,8 @@ double SpotlightRating::box_bound(glm::dvec3 lo, glm::dvec3 hi) const {
 
 VertexPick pick_spotlight(const SpatialGrid& grid, const Spotlight& spotlight) {
   const SpotlightRating rate(spotlight);
-  const SpatialGrid::Best b = grid.search(
-      rate.origin(), rate.max_distance(), 1.0, rate,
-      [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); });
+  const SpatialGrid::Best b =
+      grid.search(rate, [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); });
   return {b.vertex, b.rating};
 }
 
@@ -87,12 +86,15 @@ VertexPick nearest_vertex(const SpatialGrid& grid, glm::vec3 p, float max_distan
   const glm::dvec3 o(p);
   const double max = max_distance;
   const SpatialGrid::Best b = grid.search(
-      o, max, 1.0,
       [&](glm::vec3 q) {
         const double d = length(glm::dvec3(q) - o);
         return d <= max ? d : kInf;
       },
-      [&](glm::dvec3 lo, glm::dvec3 hi) { return box_distance(o, lo, hi); });
+      [&](glm::dvec3 lo, glm::dvec3 hi) {
+        const double d = box_distance(o, lo, hi);
+        return d <= max ? d : kInf;
+      },
+      o, 1.0);
   return {b.vertex, b.rating};
 }
 

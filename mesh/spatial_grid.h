@@ -6,7 +6,9 @@
 // Single-threaded.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -20,8 +22,13 @@ namespace imc::mesh {
 
 class SpatialGrid {
  public:
-  // Cubes of twice the preferred edge length hold a handful of surface vertices each.
-  static float cell_size_for(float edge_length_m) { return 2.0f * edge_length_m; }
+  // Cubes of six preferred edge lengths: ~50 surface vertices each. Measured at 1M
+  // vertices (bench/mesh_picking_bench.cpp) against 2L and 4L: fastest for near, far
+  // and spotlight queries alike, because lookups, not vertex tests, dominate.
+  static float cell_size_for(float edge_length_m) { return 6.0f * edge_length_m; }
+  // Levels of coarser cells above the vertex cells (each 2x per axis): an implicit
+  // octree of vertex counts that the search descends (thesis §3.5.7 suggests one).
+  static constexpr int kLevels = 10;
 
   explicit SpatialGrid(float cell_size);
 
@@ -36,7 +43,7 @@ class SpatialGrid {
   void move(VertexId v, glm::vec3 p) { insert(v, p); }
   // No-op when v is absent.
   void remove(VertexId v);
-  // All live vertices of `mesh` (non-isolated or not).
+  // All live vertices of `mesh` (isolated ones too).
   void rebuild(const Mesh& mesh);
   // Applies what changed since `cursor` (see Mesh::changes_since): live vertices are
   // inserted or moved, deleted ones removed; `everything` rebuilds.
@@ -47,33 +54,90 @@ class SpatialGrid {
     double rating = std::numeric_limits<double>::infinity();
   };
 
-  // Best-first search from `origin`: rate(p) returns a rating (smaller is better) or
-  // +inf to reject, and must be >= distance(p, origin) * lower_weight; box_bound(lo,
-  // hi) returns a lower bound of rate over a cell's box (or +inf to skip it). Cells are
-  // visited in shells of growing Chebyshev distance until no unvisited cell can beat
-  // the best; when that would touch more cells than exist, all cells are scanned.
+  // Best-first search: rate(p) returns a rating (smaller is better) or +inf to reject;
+  // box_bound(lo, hi) returns a lower bound of rate over a box, or +inf when no point
+  // in it qualifies. Cells are expanded from the coarsest level down in order of their
+  // bound until no cell can beat the best; ties go to the lower vertex id, so the
+  // result is that of a brute-force scan. When rate(p) >= |p - hint| * hint_weight
+  // for every p (hint_weight > 0), the 27 cells around `hint` are scanned first and
+  // the search ends there if nothing outside them can do better.
   template <class Rate, class BoxBound>
-  Best search(glm::dvec3 origin, double max_distance, double lower_weight, Rate&& rate, BoxBound&& box_bound) const;
+  Best search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint = glm::dvec3(0.0), double hint_weight = 0.0) const;
 
  private:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kOutlier = 0xFFFFFFFEu;  // in outliers_
+  static constexpr int kCoordLimit = 1 << 20;              // cells per axis and side
   struct Entry {
     glm::vec3 p;
     std::uint32_t id;
   };
+  // A cell's vertices: the first kInline stored in place, so a query touches one
+  // cache line pair per cell instead of chasing a heap pointer.
+  class EntryList {
+   public:
+    static constexpr std::uint32_t kInline = 6;
+    [[nodiscard]] std::uint32_t size() const { return size_; }
+    Entry& operator[](std::uint32_t i) { return i < kInline ? inline_[i] : more_[i - kInline]; }
+    const Entry& operator[](std::uint32_t i) const { return i < kInline ? inline_[i] : more_[i - kInline]; }
+    void push_back(const Entry& e) {
+      if (size_ < kInline) inline_[size_] = e;
+      else more_.push_back(e);
+      ++size_;
+    }
+    // Swap-removes the entry of vertex `id` (order inside a cell is irrelevant).
+    void erase_id(std::uint32_t id) {
+      for (std::uint32_t k = 0; k < size_; ++k) {
+        if ((*this)[k].id != id) continue;
+        (*this)[k] = (*this)[size_ - 1];
+        if (size_ > kInline) more_.pop_back();
+        --size_;
+        return;
+      }
+    }
+
+   private:
+    std::uint32_t size_ = 0;
+    Entry inline_[kInline]{};
+    std::vector<Entry> more_;
+  };
   struct Cell {
     glm::ivec3 coord;
-    std::vector<Entry> entries;
+    EntryList entries;
+  };
+  // Coordinates -> index, open addressing (index + 1 in the table, 0 = empty).
+  struct CoordTable {
+    struct Slot {
+      glm::ivec3 coord;
+      std::uint32_t index_plus_1;  // 0 = empty
+    };
+    std::vector<glm::ivec3> coords;
+    std::vector<Slot> slots;  // the coordinate beside the index: one cache line per probe
+    [[nodiscard]] std::uint32_t find(glm::ivec3 c) const;
+    std::uint32_t find_or_add(glm::ivec3 c);
+    void reset();
+  };
+  struct Level {
+    CoordTable table;
+    std::vector<std::uint32_t> counts;  // vertices below each coarse cell
+  };
+  struct Node {
+    double bound;
+    int level;  // 0: a vertex cell
+    glm::ivec3 coord;
+    bool operator>(const Node& o) const { return bound > o.bound; }
   };
 
-  [[nodiscard]] glm::ivec3 coord_of(glm::dvec3 p) const;
-  [[nodiscard]] std::uint32_t find_cell(glm::ivec3 c) const;  // kNone when absent
-  std::uint32_t find_or_add_cell(glm::ivec3 c);
-  void grow_table();
+  // False for non-finite positions and those beyond kCoordLimit cells (outliers).
+  [[nodiscard]] bool coord_of(glm::vec3 p, glm::ivec3& c) const;
+  // Vertices below the cell (level 0: in it).
+  [[nodiscard]] std::uint32_t count_at(int level, glm::ivec3 c, std::uint32_t* cell_index) const;
+  void add_counts(glm::ivec3 c, int from_level, int delta);
 
   template <class Rate>
   void scan_cell(const Cell& cell, Rate& rate, Best& best) const {
-    for (const Entry& e : cell.entries) {
+    for (std::uint32_t k = 0; k < cell.entries.size(); ++k) {
+      const Entry& e = cell.entries[k];
       const double r = rate(e.p);
       if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() && e.id < best.vertex.idx)) {
         best.rating = r;
@@ -85,45 +149,76 @@ class SpatialGrid {
   float cell_;
   double inv_cell_;
   std::size_t count_ = 0;
+  CoordTable cell_table_;
   std::vector<Cell> cells_;
-  std::vector<std::uint32_t> table_;  // open addressing: cell index + 1, 0 = empty
-  std::vector<std::uint32_t> where_;  // vertex id -> cell index or kNone
+  Level levels_[kLevels];             // levels_[k - 1] holds cells of size cell_ * 2^k
+  std::vector<std::uint32_t> where_;  // vertex id -> cell index, kOutlier or kNone
+  std::vector<Entry> outliers_;       // rated on every search (normally empty)
 };
 
 template <class Rate, class BoxBound>
-SpatialGrid::Best SpatialGrid::search(glm::dvec3 origin, double max_distance, double lower_weight, Rate&& rate,
-                                      BoxBound&& box_bound) const {
+SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint, double hint_weight) const {
   Best best;
   if (count_ == 0) return best;
-  const double h = cell_;
-  auto visit = [&](const Cell& cell) {
-    const glm::dvec3 lo = glm::dvec3(cell.coord) * h;
-    if (box_bound(lo, lo + h) > best.rating) return;
-    scan_cell(cell, rate, best);
-  };
-  const glm::ivec3 c0 = coord_of(origin);
-  // Cells in shell s: 1 for s = 0, else (2s+1)^3 - (2s-1)^3.
-  std::size_t visited = 0;
-  const std::size_t budget = cells_.size();
-  for (long long s = 0;; ++s) {
-    // Every point of a cell in shell s >= 1 is at least (s - 1) * h from origin.
-    const double shell_min = s >= 1 ? static_cast<double>(s - 1) * h : 0.0;
-    if (shell_min > max_distance || shell_min * lower_weight > best.rating) return best;
-    const std::size_t shell_cells = s == 0 ? 1 : static_cast<std::size_t>(24 * s * s + 2);
-    if (visited + shell_cells > budget) break;  // cheaper to scan every cell
-    visited += shell_cells;
-    const int si = static_cast<int>(s);
-    for (int dx = -si; dx <= si; ++dx) {
-      for (int dy = -si; dy <= si; ++dy) {
-        const bool face = dx == -si || dx == si || dy == -si || dy == si;
-        for (int dz = -si; dz <= si; dz += (face || si == 0) ? 1 : 2 * si) {
-          const std::uint32_t c = find_cell(c0 + glm::ivec3(dx, dy, dz));
-          if (c != kNone) visit(cells_[c]);
+  for (const Entry& e : outliers_) {
+    const double r = rate(e.p);
+    if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() && e.id < best.vertex.idx)) {
+      best = {VertexId(e.id), r};
+    }
+  }
+  glm::ivec3 c0;
+  if (hint_weight > 0.0 && coord_of(glm::vec3(hint), c0)) {
+    // The hint's own cell first, then only the neighbours that could still win.
+    std::uint32_t cell = kNone;
+    if (count_at(0, c0, &cell) != 0) scan_cell(cells_[cell], rate, best);
+    const double h = cell_;
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const glm::ivec3 c = c0 + glm::ivec3(dx, dy, dz);
+          if ((dx | dy | dz) == 0) continue;
+          const glm::dvec3 lo = glm::dvec3(c) * h;
+          const double b = box_bound(lo, lo + h);
+          if (b == std::numeric_limits<double>::infinity() || b > best.rating) continue;
+          if (count_at(0, c, &cell) != 0) scan_cell(cells_[cell], rate, best);
         }
       }
     }
+    // Every point outside the 3x3x3 block is at least `gap` from the hint.
+    const glm::dvec3 lo = glm::dvec3(c0 - 1) * static_cast<double>(cell_);
+    const glm::dvec3 hi = glm::dvec3(c0 + 2) * static_cast<double>(cell_);
+    const glm::dvec3 g = glm::min(hint - lo, hi - hint);
+    const double gap = std::min(g.x, std::min(g.y, g.z));
+    if (best.rating < gap * hint_weight) return best;
   }
-  for (const Cell& cell : cells_) visit(cell);
+  std::vector<Node> heap;  // min-heap on bound
+  auto push = [&](int level, glm::ivec3 c) {
+    const double size = static_cast<double>(cell_) * static_cast<double>(1 << level);
+    const glm::dvec3 lo = glm::dvec3(c) * size;
+    const double b = box_bound(lo, lo + size);
+    if (b == std::numeric_limits<double>::infinity() || b > best.rating) return;
+    heap.push_back({b, level, c});
+    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+  };
+  const Level& top = levels_[kLevels - 1];
+  for (std::size_t k = 0; k < top.counts.size(); ++k) {
+    if (top.counts[k] != 0) push(kLevels, top.table.coords[k]);
+  }
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    const Node n = heap.back();
+    heap.pop_back();
+    if (n.bound > best.rating) break;
+    if (n.level == 0) {
+      std::uint32_t cell = kNone;
+      if (count_at(0, n.coord, &cell) != 0) scan_cell(cells_[cell], rate, best);
+      continue;
+    }
+    for (int child = 0; child < 8; ++child) {
+      const glm::ivec3 c = n.coord * 2 + glm::ivec3(child & 1, (child >> 1) & 1, (child >> 2) & 1);
+      if (count_at(n.level - 1, c, nullptr) != 0) push(n.level - 1, c);
+    }
+  }
   return best;
 }
 
