@@ -53,17 +53,15 @@ SurfaceArrays grid(float x0, float x1, float z0, float z1, int n, Height height,
 }
 
 // A bumpy hill in the middle of the room, coloured from green to sand.
-inline SurfaceArrays hill(int n = 48) {
-  return grid(-0.9f, 0.9f, -0.9f, 0.9f, n,
-              [](float x, float z) {
-                const float r2 = x * x + z * z;
-                return 0.55f + 0.45f * std::exp(-r2 * 3.0f) + 0.04f * std::sin(x * 9.0f) * std::cos(z * 7.0f);
-              },
-              [](float x, float z) {
-                const float t = 0.5f + 0.5f * std::sin(x * 2.0f + z);
-                return glm::vec4(0.35f + 0.5f * t, 0.6f, 0.3f + 0.2f * (1.0f - t), 1.0f);
-              });
+inline float hill_height(float x, float z) {
+  const float r2 = x * x + z * z;
+  return 0.55f + 0.45f * std::exp(-r2 * 3.0f) + 0.04f * std::sin(x * 9.0f) * std::cos(z * 7.0f);
 }
+inline glm::vec4 hill_color(float x, float z) {
+  const float t = 0.5f + 0.5f * std::sin(x * 2.0f + z);
+  return glm::vec4(0.35f + 0.5f * t, 0.6f, 0.3f + 0.2f * (1.0f - t), 1.0f);
+}
+inline SurfaceArrays hill(int n = 48) { return grid(-0.9f, 0.9f, -0.9f, 0.9f, n, hill_height, hill_color); }
 
 inline ViewState golden_view() {
   ViewState v;
