@@ -1,18 +1,24 @@
 // Modelling operations (mesh/modelling.h): selection, exact drags, falloff, the
 // selection following topology events, sculpt / landscape directions, paint blending.
-// The long seeded random run is in modelling_fuzz_test.cpp.
+// Seeded random sessions (all tools, pipes included) at the end of the file.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "mesh/det_math.h"
 #include "mesh/modelling.h"
+#include "mesh/normals.h"
 #include "mesh/operations.h"
+#include "mesh/pipes.h"
 #include "mesh/primitives.h"
+#include "mesh/remesh.h"
+#include "mesh/serialize.h"
 #include "mesh/state_hash.h"
 #include "mesh/validate.h"
+#include "tests/mesh/core_fixtures.h"
 
 using namespace imc::mesh;
 
@@ -254,4 +260,124 @@ TEST_CASE("modelling: paint blends towards the colour with falloff, clamped") {
   CHECK(glm::length(m.color(c) - sand) < 1e-6f);
   const glm::vec4 far = m.color(nearest(m, {0, 0.3f, 0}));
   CHECK(far == Mesh::kDefaultColor);
+}
+
+// ---- seeded random tool sessions ---------------------------------------------------
+namespace {
+
+struct Session {
+  Mesh mesh;
+  PipeSet pipes;
+};
+
+// Between operations, `interleave` exercises everything a frame may do that is not
+// state: the incremental hash, the normals, the journal, a snapshot round trip.
+// `remesh` = false leaves out mesh/remesh tessellate (the golden hash below then
+// depends only on this file's tools and mesh/operations).
+void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interleave, bool check_valid,
+                 bool remesh = true) {
+  fixtures::Rng rng(seed);
+  ChangeCursor cursor;
+  const float l = s.mesh.params().edge_length;
+  auto any_vertex = [&]() {
+    for (int tries = 0; tries < 64; ++tries) {
+      const VertexId v(rng.below(s.mesh.vertex_slots()));
+      if (s.mesh.is_live(v) && !s.mesh.is_isolated(v)) return v;
+    }
+    for (std::uint32_t i = 0; i < s.mesh.vertex_slots(); ++i)
+      if (s.mesh.is_live(VertexId(i)) && !s.mesh.is_isolated(VertexId(i))) return VertexId(i);
+    return VertexId();
+  };
+  auto signed_unit = [&] { return 2.0f * rng.unit() - 1.0f; };
+  const LocalTessellation remesh_region = [remesh](Mesh& m, std::span<const VertexId> region,
+                                                   std::vector<VertexEvent>&) {
+    if (remesh) (void)tessellate(m, region);
+  };
+  PipeParams pp;
+  pp.segment_length_m = l;
+  pp.max_segments_per_step = 4;
+  for (std::uint32_t op = 0; op < ops; ++op) {
+    const VertexId v = any_vertex();
+    REQUIRE(v.is_valid());
+    const float radius = l * (1.5f + 3.0f * rng.unit());
+    switch (rng.below(11) / 2) {  // each tool 2 draws in 11, pipes (5) one
+      case 0: {  // a drag of a few steps, cleaned up each step, tessellated at the end
+        auto sel = select_for_drag(s.mesh, v, radius, rng.below(2) ? DistanceMetric::euclidean : DistanceMetric::horizontal);
+        REQUIRE(sel.ok());
+        const glm::vec3 d(signed_unit(), signed_unit(), signed_unit());
+        const std::uint32_t steps = 1 + rng.below(4);
+        for (std::uint32_t k = 1; k <= steps; ++k)
+          REQUIRE(drag_to(s.mesh, *sel, d * (l * static_cast<float>(k)), drag_step_cleanup()).ok());
+        if (remesh) (void)tessellate(s.mesh, sel->vertices);
+        break;
+      }
+      case 1: REQUIRE(sculpt(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
+      case 2: REQUIRE(raise_landscape(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
+      case 3: REQUIRE(paint(s.mesh, v, radius, {rng.unit(), rng.unit(), rng.unit(), rng.unit()}, rng.unit()).ok()); break;
+      case 4: {
+        auto sel = select_for_drag(s.mesh, v, radius);
+        REQUIRE(sel.ok());
+        REQUIRE(drag_landscape_to(s.mesh, *sel, l * signed_unit(), drag_step_cleanup()).ok());
+        break;
+      }
+      default: {  // a pipe stroke from somewhere around the sphere
+        const glm::vec3 start(0.5f * signed_unit(), 0.5f * signed_unit(), 0.5f * signed_unit());
+        auto end = begin_stroke(s.pipes, start, l * (0.2f + 0.6f * rng.unit()), {1, 0, 0, 1}, pp);
+        REQUIRE(end.ok());
+        const glm::vec3 target = start + 0.3f * glm::vec3(signed_unit(), signed_unit(), signed_unit());
+        REQUIRE(extend_pipe(s.pipes, s.mesh, *end, target, pp).ok());
+        break;
+      }
+    }
+    if (interleave) {
+      (void)state_hash(s.mesh);
+      (void)update_normals(s.mesh, cursor);
+      if (op % 97 == 0) {
+        auto restored = deserialize(serialize(s.mesh));
+        REQUIRE(restored.ok());
+        s.mesh = std::move(restored.value());
+        cursor = ChangeCursor{};  // a cursor belongs to one mesh's journal
+      }
+    }
+    if (check_valid && (op % 2000 == 1999 || op + 1 == ops)) {
+      const auto report = validate(s.mesh);
+      REQUIRE_MESSAGE(report.ok(), "after op " << op << ": " << report.text());
+    }
+  }
+}
+
+std::uint32_t session_ops() {
+  if (const char* env = std::getenv("IMC_MESH_FUZZ_OPS")) return static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
+  return 20000;
+}
+
+}  // namespace
+
+TEST_CASE("modelling: tens of thousands of seeded random tool operations keep the mesh valid") {
+  Session a{sphere(), {}};
+  run_session(a, 42, session_ops(), false, true);
+  CHECK(state_hash(a.mesh) == full_state_hash(a.mesh));
+  CHECK(a.mesh.face_count() > 980);
+}
+
+TEST_CASE("modelling: the same operations give the same bits, batched or interleaved with reads") {
+  const std::uint32_t ops = 1500;
+  Session a{sphere(), {}}, b{sphere(), {}}, c{sphere(), {}};
+  run_session(a, 7, ops, false, false);
+  run_session(b, 7, ops, false, false);
+  run_session(c, 7, ops, true, false);
+  CHECK(full_state_hash(a.mesh) == full_state_hash(b.mesh));
+  CHECK(serialize(a.mesh) == serialize(c.mesh));
+  CHECK(a.pipes == b.pipes);
+  CHECK(a.pipes == c.pipes);
+  Session d{sphere(), {}};
+  run_session(d, 8, 200, false, false);
+  CHECK(full_state_hash(d.mesh) != full_state_hash(a.mesh));
+}
+
+TEST_CASE("modelling: golden hash of a fixed tool script") {
+  Session s{sphere(), {}};
+  run_session(s, 2024, 1000, false, true, false);
+  CHECK(s.mesh.vertex_count() == 2365);
+  CHECK(full_state_hash(s.mesh) == 0xc542e46f9cb7ac26ull);
 }
