@@ -98,7 +98,11 @@ void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>&
   const bool rebuilds = std::holds_alternative<protocol::Create>(command) ||
                         std::holds_alternative<protocol::LoadMesh>(command) ||
                         std::holds_alternative<protocol::Reset>(command);
-  if (!scene_.apply(command)) return;  // cannot happen: the check data is the master's own
+  const replica::ApplyResult applied = scene_.apply(command);
+  if (!applied) {  // a bug: the check data is the master's own; logged for the program
+    log_lines_.push_back("master rejected its own command: " + applied.rejection().message());
+    return;
+  }
   log_.append(command, scene_.hash());
   if (rebuilds) {
     grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
@@ -140,6 +144,8 @@ void MasterCore::set_recent_saves(std::vector<SavedMesh> saves) {
   if (saves.size() > kLoadSlots) saves.resize(kLoadSlots);
   saves_ = std::move(saves);
 }
+
+std::vector<std::string> MasterCore::take_log() { return std::exchange(log_lines_, {}); }
 
 std::vector<SaveRequest> MasterCore::take_save_requests() { return std::exchange(save_requests_, {}); }
 

@@ -80,6 +80,8 @@ class MasterCore {
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
   [[nodiscard]] std::vector<SaveRequest> take_save_requests();
+  // Lines for the program's log (e.g. a command its own Scene refused: a bug).
+  [[nodiscard]] std::vector<std::string> take_log();
 
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
   [[nodiscard]] const CommandLog& log() const { return log_; }
@@ -110,6 +112,7 @@ class MasterCore {
   CommandLog log_;
   std::vector<SavedMesh> saves_;
   std::vector<SaveRequest> save_requests_;
+  std::vector<std::string> log_lines_;
 
   // Input-side state (not replicated; a function of the input stream).
   mesh::SpatialGrid grid_;

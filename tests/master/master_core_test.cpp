@@ -1,0 +1,241 @@
+// MasterCore: the scripted session end to end (eight replicas with random batching
+// and byte splits end identical), determinism of the command log, corruption of each
+// kind caught at the next command and resynced from MasterCore::snapshot().
+#include "master/master_core.h"
+
+#include <doctest/doctest.h>
+
+#include <map>
+#include <random>
+
+#include "mesh/validate.h"
+#include "protocol/frame.h"
+#include "replica/corruption.h"
+#include "replica/replica_core.h"
+#include "tests/master/input_script.h"
+
+namespace imc::master {
+namespace {
+
+using namespace protocol;
+
+struct Run {
+  MasterCore master;
+  std::vector<Command> sent;
+  Run() {
+    for (const InputFrame& f : testing::scripted_session()) {
+      for (Command& c : master.on_input(f)) sent.push_back(std::move(c));
+      for (const std::string& line : master.take_log()) MESSAGE(line);
+    }
+  }
+};
+
+const Run& run() {
+  static const Run r;
+  return r;
+}
+
+std::map<std::string, int> count_commands(const std::vector<Command>& commands) {
+  std::map<std::string, int> n;
+  for (const Command& c : commands) {
+    std::string name(command_name(c));
+    if (const auto* a = std::get_if<Action>(&c)) {
+      name += a->sculpt != SculptDirection::none ? ":sculpt" : a->phase == DragPhase::none ? ":paint" : ":stroke";
+    }
+    ++n[name];
+  }
+  return n;
+}
+
+TEST_CASE("master core: the scripted session makes every kind of command, logged as a hash chain") {
+  const Run& r = run();
+  const auto n = count_commands(r.sent);
+  CHECK(n.at("CREATE") == 3 + 1);  // landscape at start, sphere, landscape, pipes
+  CHECK(n.at("ACTION:stroke") > 20);
+  CHECK(n.at("ACTION:sculpt") > 20);
+  CHECK(n.at("ACTION:paint") > 5);
+  CHECK(n.at("SET_EDIT_MODE") >= 2);
+  CHECK(n.at("HIGHLIGHT") >= 8);
+  CHECK(n.at("SELECT") == 4);
+  CHECK(n.at("SET_CURSOR_RADIUS") == 3);  // the start radius is the default: not sent
+  CHECK(n.at("MESSAGE") >= 5);
+  const CommandLog& log = r.master.log();
+  CHECK(log.size() == r.sent.size());
+  CHECK(log.last_seq() == r.sent.size());
+  CHECK(log.last_hash() == r.master.scene().hash());
+  CHECK_FALSE(log.check_chain(replica::Scene{}.hash()).has_value());
+  // Pipe 1 was extended by the second stroke, pipe 2 is new.
+  const auto& pipes = r.master.scene().state().pipes.set.pipes;
+  REQUIRE(pipes.size() == 2);
+  CHECK(pipes[0].centreline.size() > 8);
+  CHECK(pipes[1].centreline.size() > 3);
+  CHECK(mesh::validate(r.master.scene().mesh()).ok());
+  CHECK(r.master.scene().hash() == r.master.scene().full_hash());
+}
+
+TEST_CASE("master core: the same input frames give the identical command log") {
+  const Run& a = run();
+  Run b;
+  const auto ea = a.master.log().entries(), eb = b.master.log().entries();
+  for (std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i) {
+    if (!(ea[i] == eb[i])) {
+      FAIL_CHECK("first difference at entry " << i << " " << command_name(ea[i].command));
+      break;
+    }
+  }
+  CHECK(b.master.log() == a.master.log());
+  CHECK(b.master.scene().hash() == a.master.scene().hash());
+}
+
+TEST_CASE("master core: eight replicas fed random batches and random byte splits end identical") {
+  const Run& r = run();
+  Bytes stream;
+  for (const Command& c : r.sent) {
+    const Bytes f = encode_frame(c);
+    stream.insert(stream.end(), f.begin(), f.end());
+  }
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    replica::ReplicaCore replica;
+    std::size_t at = 0;
+    while (at < stream.size()) {
+      const std::size_t n = std::min<std::size_t>(stream.size() - at, rng() % 400);
+      REQUIRE(replica.receive_bytes(std::span(stream).subspan(at, n)).ok());
+      at += n;
+      if (rng() % 3 == 0) replica.drain();
+    }
+    replica.drain();
+    for (const std::string& line : replica.take_log()) MESSAGE(line);
+    CHECK(replica.counters().applied == r.sent.size());
+    CHECK(replica.counters().rejected == 0);
+    CHECK(replica.scene().hash() == r.master.scene().hash());
+  }
+}
+
+TEST_CASE("master core: a corrupted replica rejects the very next command and resyncs from the master's snapshot") {
+  const Run& r = run();
+  const std::vector<replica::CorruptionKind> kinds = {
+      replica::CorruptionKind::vertex,     replica::CorruptionKind::colour, replica::CorruptionKind::freelist,
+      replica::CorruptionKind::radius,     replica::CorruptionKind::far_vertex,
+      replica::CorruptionKind::edit_mode,  replica::CorruptionKind::drag,  replica::CorruptionKind::info};
+  std::mt19937_64 rng(99);
+  for (replica::CorruptionKind kind : kinds) {
+    CAPTURE(replica::corruption_name(kind));
+    // A point in the blob session (mesh exists) chosen by the seeded generator.
+    const std::uint64_t at = 40 + rng() % 200;
+    CAPTURE(at);
+    // The master replays its log; the replica lags behind by up to three commands.
+    MasterCore master;
+    replica::ReplicaCore replica;
+    std::optional<replica::Rejection> first;
+    const auto frames = testing::scripted_session();
+    for (const InputFrame& f : frames) {
+      for (const Command& c : master.on_input(f)) {
+        replica.receive(c);
+        replica.drain();
+        if (sequence_number(c) == at) {
+          REQUIRE(replica::corrupt(replica.mutable_scene_for_corruption(), kind, at).ok());
+        }
+        if (auto rej = replica.take_last_rejection(); rej && !first) first = rej;
+        for (const Command& m : replica.take_outbox()) {
+          if (std::holds_alternative<SnapshotRequest>(m)) replica.receive(Snapshot{master.snapshot()});
+        }
+      }
+    }
+    replica.drain();
+    REQUIRE(first.has_value());
+    CHECK(first->seq == at + 1);
+    CHECK(replica.counters().rejected == 1);
+    CHECK(replica.counters().resyncs == 1);
+    CHECK(replica.scene().hash() == r.master.scene().hash());
+  }
+}
+
+TEST_CASE("master core: submit applies GUI commands through the same path and refuses session commands") {
+  MasterCore m;
+  m.start();
+  const std::uint64_t seq = m.last_seq();
+  auto c = m.submit(Reset{});
+  REQUIRE(c.ok());
+  CHECK(sequence_number(c.value()) == seq + 1);
+  CHECK(m.log().last_hash() == m.scene().hash());
+  auto chat = m.submit(InfoMessage{.text = "hi from the GUI", .color = {1, 1, 1, 1}, .duration_ms = 1000});
+  REQUIRE(chat.ok());
+  CHECK(m.scene().state().info.text == "hi from the GUI");
+  auto bad = m.submit(Hello{});
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message() == "submit at offset 0: command: expected a replicated command, got HELLO");
+}
+
+TEST_CASE("master core: saving and loading one of the recent saves") {
+  MasterCore m;
+  m.start();
+  testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
+  s.click_tool(ToolId::blob_cube, {0.0, 1.3, 0.3}).click_tool(ToolId::save, {0.0, 1.3, 0.3});
+  for (const InputFrame& f : s.frames()) m.on_input(f);
+  auto saves = m.take_save_requests();
+  REQUIRE(saves.size() == 1);
+  CHECK(saves[0].tool == "blob");
+  CHECK(saves[0].ply_bytes.rfind("ply\n", 0) == 0);
+  CHECK(save_file_name({2026, 12, 12, 7, 5, 9}, saves[0].tool) == "imc-20261212-070509-blob.ply");
+  const std::uint32_t faces = m.scene().mesh().face_count();
+  m.set_recent_saves({SavedMesh{"imc-20261212-070509-blob.ply", MeshFormat::ply,
+                                Bytes(saves[0].ply_bytes.begin(), saves[0].ply_bytes.end())}});
+  testing::InputScript l({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
+  l.click_tool(ToolId::landscape, {0.0, 1.3, 0.3}).click_tool(static_cast<ToolId>(19), {0.0, 1.3, 0.3});
+  std::vector<Command> sent;
+  for (InputFrame f : l.frames()) {
+    f.timestamp_us += 60'000'000;
+    for (Command& c : m.on_input(f)) sent.push_back(std::move(c));
+  }
+  const auto load = std::find_if(sent.begin(), sent.end(), [](const Command& c) { return std::holds_alternative<LoadMesh>(c); });
+  REQUIRE(load != sent.end());
+  CHECK(std::get<LoadMesh>(*load).name == "imc-20261212-070509-blob.ply");
+  CHECK(m.scene().creation().shape == BlobShape::imported);
+  CHECK(m.scene().mesh().face_count() == faces);
+}
+
+TEST_CASE("input: the last good pose is held through tracking gaps; joystick markers become buttons") {
+  InputAssembler in;
+  TrackingFrame f;
+  f.glasses = TrackedPose{{0.1, 1.6, 0.5}, {1, 0, 0, 0}};
+  f.joystick = TrackedPose{{0.2, 1.2, 0.1}, {1, 0, 0, 0}};
+  f.buttons = JoystickButtons{0.8, true, false, false, true};
+  const InputFrame a = in.from_tracking(f, 1000);
+  CHECK(a.timestamp_us == 1000);
+  CHECK(a.glasses_tracked);
+  CHECK(a.buttons.trigger_pressed());
+  CHECK(a.buttons.cursor_down);
+  TrackingFrame gap;
+  gap.glasses = TrackedPose{{0.0, 1.7, 0.5}, {1, 0, 0, 0}};
+  const InputFrame b = in.from_tracking(gap, 1020);
+  CHECK(b.joystick.position == a.joystick.position);
+  CHECK_FALSE(b.joystick_tracked);
+  CHECK(b.glasses.position == DVec3{0.0, 1.7, 0.5});
+  CHECK_FALSE(b.buttons.trigger_pressed());  // absent markers read as released
+  in.set_joystick(JoystickSample{Buttons{1.0, false, true, false, false}});
+  const InputFrame c = in.from_tracking(f, 1040);
+  CHECK(c.buttons.cursor_up);
+  CHECK_FALSE(c.buttons.pull_out);  // the real joystick replaces the markers
+}
+
+TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
+  const auto tools = tool_layout();
+  REQUIRE(tools.size() == static_cast<std::size_t>(ToolId::count));
+  for (std::size_t i = 0; i < tools.size(); ++i) {
+    CHECK(static_cast<std::size_t>(tools[i].id) == i);
+    CHECK(tool_near(tools[i].position) == tools[i].id);
+    for (std::size_t j = i + 1; j < tools.size(); ++j) {
+      const DVec3 a = tools[i].position, b = tools[j].position;
+      const double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+      CHECK(d2 > 4 * kToolPickRadiusM * kToolPickRadiusM);
+    }
+    // Editing tools on the left wall, modelling tools on the right (thesis Figure 2.11).
+  }
+  CHECK(tool(ToolId::sculpt_mode).position[0] < 0);
+  CHECK(tool(ToolId::blob_sphere).position[0] > 0);
+  CHECK_FALSE(tool_near({0.0, 1.2, 0.0}).has_value());
+}
+
+}  // namespace
+}  // namespace imc::master
