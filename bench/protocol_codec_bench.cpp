@@ -92,14 +92,15 @@ void BM_SnapshotEncode(benchmark::State& state) {
   SnapshotContents s{1, 2, scene_like(static_cast<std::size_t>(state.range(0)) << 20)};
   std::size_t blob = 0;
   for (auto _ : state) {
-    Bytes b = encode_snapshot(s);
+    Bytes b = encode_snapshot(s, static_cast<int>(state.range(1)));
     blob = b.size();
     benchmark::DoNotOptimize(b.data());
   }
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(s.raw.size()));
   state.counters["blob_bytes"] = static_cast<double>(blob);
 }
-BENCHMARK(BM_SnapshotEncode)->Arg(4)->Unit(benchmark::kMillisecond);
+// Args: MiB of state, zlib level.
+BENCHMARK(BM_SnapshotEncode)->Args({4, 1})->Args({4, 6})->Unit(benchmark::kMillisecond);
 
 void BM_SnapshotDecode(benchmark::State& state) {
   SnapshotContents s{1, 0, scene_like(static_cast<std::size_t>(state.range(0)) << 20)};

@@ -30,8 +30,10 @@ struct SnapshotContents {
 // Hash of the raw bytes as the caller defines it (the Scene hash).
 using SnapshotHasher = std::function<std::uint64_t(std::span<const std::uint8_t>)>;
 
+// zlib level 1 by default: 7x faster than level 6 on mesh-like data and within 1% of
+// its size (bench/protocol_codec_bench.cpp, BM_SnapshotEncode).
 [[nodiscard]] std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s,
-                                                        int zlib_level = 6);
+                                                        int zlib_level = 1);
 // Checks magic, version, flags, sizes (raw size against max_decompressed_bytes before
 // allocating), inflates exactly raw size, and when `hasher` is set checks the hash.
 [[nodiscard]] Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,
