@@ -1,6 +1,7 @@
 #include "protocol/net/tcp_server.h"
 
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/write.hpp>
 
 #include <deque>
@@ -22,13 +23,14 @@ class Session;
 
 struct TcpServer::Core : std::enable_shared_from_this<TcpServer::Core> {
   Core(asio::io_context& io, ServerOptions o, ServerHandlers h)
-      : io(io), acceptor(io), options(std::move(o)), handlers(std::move(h)) {}
+      : io(io), acceptor(io), retry_timer(io), options(std::move(o)), handlers(std::move(h)) {}
 
   void accept();
   void drop(SessionId id, const std::string& reason, bool notify);
 
   asio::io_context& io;
   tcp::acceptor acceptor;
+  asio::steady_timer retry_timer;  // after an accept error (e.g. out of descriptors)
   ServerOptions options;
   ServerHandlers handlers;
   std::map<SessionId, std::shared_ptr<Session>> sessions;
@@ -121,7 +123,12 @@ void TcpServer::Core::accept() {
     if (!self->open) return;
     if (ec) {
       if (ec == asio::error::operation_aborted) return;
-      self->accept();  // e.g. too many open files: keep serving the sessions we have
+      // E.g. too many open files: keep serving the sessions we have, try again shortly
+      // (at once would spin while the condition lasts).
+      self->retry_timer.expires_after(std::chrono::milliseconds(100));
+      self->retry_timer.async_wait([self](boost::system::error_code timer_ec) {
+        if (!timer_ec && self->open) self->accept();
+      });
       return;
     }
     if (self->sessions.size() >= self->options.max_sessions) {
@@ -160,6 +167,7 @@ TcpServer::TcpServer(asio::io_context& io, ServerOptions options, ServerHandlers
 
 TcpServer::~TcpServer() {
   core_->open = false;
+  core_->retry_timer.cancel();
   boost::system::error_code ignored;
   core_->acceptor.close(ignored);
   for (auto& [id, session] : core_->sessions) session->close();
@@ -227,6 +235,7 @@ void TcpServer::disconnect(SessionId id, const std::string& reason) { core_->dro
 
 void TcpServer::close() {
   core_->open = false;
+  core_->retry_timer.cancel();
   boost::system::error_code ignored;
   core_->acceptor.close(ignored);
   std::vector<SessionId> ids;
