@@ -1,5 +1,5 @@
 // Writes the fuzzers' seed corpora from real encoded messages:
-//   imc-fuzz-seeds OUT_DIR  ->  OUT_DIR/{command,frame,snapshot,sync_buffer}/seed-NNN
+//   imc-fuzz-seeds OUT_DIR -> OUT_DIR/{command,frame,snapshot,sync_buffer,tracking}/seed-NNN
 // Run by ctest before the fuzzers (protocol/fuzz/CMakeLists.txt). Not replicated.
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include "protocol/separator.h"
 #include "protocol/snapshot_blob.h"
 #include "protocol/sync_buffer.h"
+#include "protocol/tracking.h"
 
 using namespace imc::protocol;
 
@@ -96,5 +97,18 @@ int main(int argc, char** argv) {
     run.insert(run.end(), d.begin(), d.end());
   }
   write(out / "sync_buffer", 999, run);
+
+  TrackingFrame t;
+  t.id = 17;
+  t.glasses = TrackedPose{{0.1, 1.7, 0.2}, {1, 0, 0, 0}};
+  t.joystick = TrackedPose{{0.3, 1.2, -0.4}, {0.7071, 0, 0.7071, 0}};
+  t.buttons = JoystickButtons{0.5, true, false, false, true};
+  t.other_markers.push_back({"extra_1", {1, 2, 3}});
+  std::string lines = "\x03GET\nGET 42\n";
+  if (TrackingResult<std::string> r = write_reply(t); r.ok()) lines += *r.value;
+  t.id.reset();
+  t.buttons.reset();
+  if (TrackingResult<std::string> r = write_reply(t); r.ok()) lines += *r.value;
+  write(out / "tracking", 0, Bytes(lines.begin(), lines.end()));
   return 0;
 }
