@@ -134,15 +134,21 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
 void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right, glm::vec3 down,
               float line_height_m, float max_width_m, glm::vec4 color, int* cut) {
   const float scale = line_height_m / kFontCell;
+  // Widths only grow as characters are added, so the first one that does not fit ends
+  // the line; the rest are counted, not measured (a long text costs linear time).
   std::string shown;
-  for (char ch : text) {
-    std::string attempt = shown + ch;
+  std::size_t i = 0;
+  for (; i < text.size(); ++i) {
+    const char ch = text[i];
     if (ch < 32 || ch > 126) continue;
-    if (static_cast<float>(stb_easy_font_width(attempt.data())) * scale > max_width_m) {
-      if (cut != nullptr) *cut += 1;
-      continue;
+    shown.push_back(ch);
+    if (static_cast<float>(stb_easy_font_width(shown.data())) * scale > max_width_m) {
+      shown.pop_back();
+      break;
     }
-    shown = std::move(attempt);
+  }
+  for (; i < text.size(); ++i) {
+    if (cut != nullptr && text[i] >= 32 && text[i] <= 126) *cut += 1;
   }
   if (shown.empty()) return;
   // 4 vertices of 16 bytes per quad; about 30 quads per glyph at most.
@@ -193,7 +199,7 @@ InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScree
   const float margin = 0.06f;
   const float image_side = h - 2 * margin;
   float text_left = l.info_left_m + margin, text_right = l.info_right_m - margin;
-  const bool has_image = info.layout != InfoLayout::text_only && info.image.width > 0 && info.image.height > 0;
+  const bool has_image = info.layout != InfoLayout::text_only && is_drawable(info.image);
   if (has_image) {
     float x0 = info.layout == InfoLayout::image_left    ? l.info_left_m + margin
                : info.layout == InfoLayout::image_right ? l.info_right_m - margin - image_side

@@ -93,9 +93,11 @@ void ViewRenderer::set_info_screen(const InfoScreenState& info) {
   info_panel_->upload(g.panel, Primitive::triangles);
   info_text_->upload(g.text, Primitive::triangles);
   info_quad_->upload(g.image_quad, Primitive::triangles);
-  if (!g.image_quad.empty()) {
-    Image img(info.image.width, info.image.height);
-    if (info.image.rgba.size() == img.rgba.size()) img.rgba = info.image.rgba;
+  if (!g.image_quad.empty()) {  // only for a drawable image (environment.cpp)
+    Image img;
+    img.width = info.image.width;
+    img.height = info.image.height;
+    img.rgba = info.image.rgba;
     info_image_->replace(img);
   }
 }
@@ -107,8 +109,12 @@ void ViewRenderer::set_gallery(const GalleryState& gallery) {
   gallery_textures_.clear();
   for (std::size_t i = 0; i < g.pictures.size(); ++i) {
     const InfoImage& t = gallery.thumbnails[i];
-    Image img(t.width, t.height);
-    if (t.width > 0 && t.height > 0 && t.rgba.size() == img.rgba.size()) img.rgba = t.rgba;
+    Image img;  // an undrawable thumbnail shows as a white picture
+    if (is_drawable(t)) {
+      img.width = t.width;
+      img.height = t.height;
+      img.rgba = t.rgba;
+    }
     gallery_textures_.push_back(std::make_unique<GlTexture>(img));
     gallery_pictures_.push_back(std::make_unique<GpuBatch>());
     gallery_pictures_.back()->upload(g.pictures[i], Primitive::triangles);

@@ -4,6 +4,7 @@
 // No ownership, no threads. Not on the replicated path.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,13 @@ struct InfoImage {
   int height = 0;
   std::vector<unsigned char> rgba;  // width * height * 4 bytes, top row first
 };
+
+// An image is drawn only when it is 1..4096 pixels each way and holds exactly
+// width * height * 4 bytes; anything else is ignored (never allocated from).
+inline bool is_drawable(const InfoImage& image) {
+  if (image.width <= 0 || image.height <= 0 || image.width > 4096 || image.height > 4096) return false;
+  return image.rgba.size() == static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u;
+}
 
 struct InfoLine {
   std::string text;

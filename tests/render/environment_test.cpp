@@ -53,9 +53,9 @@ TEST_CASE("the info screen draws at most three lines") {
 TEST_CASE("text too long for the board is cut and counted, never drawn outside") {
   const EnvironmentLayout l;
   InfoScreenState s;
-  s.lines = {{std::string(200, 'W'), glm::vec3(1.0f)}};
-  const InfoScreenGeometry g = build_info_screen(l, s);
-  CHECK(g.chars_cut > 100);
+  s.lines = {{std::string(200, 'W'), glm::vec3(1.0f)}, {std::string(1000000, 'x'), glm::vec3(1.0f)}};
+  const InfoScreenGeometry g = build_info_screen(l, s);  // a million characters: linear time
+  CHECK(g.chars_cut > 100 + 999000);
   CHECK(bounds(g.text).hi.x <= l.info_right_m);
 }
 
@@ -73,9 +73,15 @@ TEST_CASE("the image sits left, right or alone, and the text makes room for it")
   CHECK(only.text.empty());
   CHECK(bounds(only.image_quad).lo.x < mid);
   CHECK(bounds(only.image_quad).hi.x > mid);
-  // An image layout without image data falls back to text only.
+  // An image layout without (consistent) image data falls back to text only.
   InfoScreenState broken = with_image(InfoLayout::image_left);
   broken.image = {};
+  CHECK(build_info_screen(l, broken).image_quad.empty());
+  broken.image.width = 100000;  // claims 40 GB, holds nothing: ignored, not allocated
+  broken.image.height = 100000;
+  CHECK(build_info_screen(l, broken).image_quad.empty());
+  broken.image = with_image(InfoLayout::image_left).image;
+  broken.image.rgba.pop_back();
   CHECK(build_info_screen(l, broken).image_quad.empty());
 }
 
