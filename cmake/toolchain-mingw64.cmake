@@ -21,5 +21,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # libz-mingw-w64-dev ships both libz.a and libz.dll.a: take the static one.
 set(ZLIB_USE_STATIC_LIBS ON)
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-static -static-libgcc -static-libstdc++")
-# Tests run binaries through wine.
-set(CMAKE_CROSSCOMPILING_EMULATOR wine64)
+# Tests and try_run go through wine (Debian keeps the loader off PATH).
+find_program(IMC_WINE64 NAMES wine64 PATHS /usr/lib/wine NO_DEFAULT_PATH)
+find_program(IMC_WINE64 NAMES wine64)
+if(IMC_WINE64)
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${IMC_WINE64})
+endif()

@@ -1,7 +1,10 @@
 # imc-replay: captures and command logs: record, info, chain, verify, run, fuzz.
 # CLI11 directly and plain stderr logging (no imc_app), so the core-only and mingw-w64
-# builds of the determinism matrix have it too.
+# builds of the determinism matrix have it too. run / fuzz need the engine (imc_master).
 imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
+if(NOT TARGET imc_master)
+  list(FILTER replay_cli EXCLUDE REGEX "/engine_commands\\.cpp$")
+endif()
 if(replay_cli AND TARGET imc_replay)
   imc_program(imc-replay SOURCES ${replay_cli} DEPS imc_replay imc_config imc::cli11)
   target_compile_definitions(imc-replay PRIVATE

@@ -1,5 +1,31 @@
-# imc_replay_tests: every tests/replay/*_test.cpp in one doctest binary.
+# imc_replay_tests: every tests/replay/*_test.cpp in one doctest binary, plus the
+# program-level checks CI runs: verify of every bundled capture, fuzzing, the matrix.
 file(GLOB replay_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET imc_master)
+  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay)_test\\.cpp$")
+endif()
 if(replay_tests AND TARGET imc_replay)
   imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay)
+endif()
+
+if(NOT TARGET imc-replay)
+  return()
+endif()
+
+# Every capture replays to the hashes stored beside it.
+file(GLOB bundled_captures ${PROJECT_SOURCE_DIR}/captures/*.capture)
+foreach(capture ${bundled_captures})
+  get_filename_component(name ${capture} NAME_WE)
+  add_test(NAME replay_verify_${name} COMMAND imc-replay verify ${capture})
+  set_tests_properties(replay_verify_${name} PROPERTIES LABELS replay TIMEOUT 300)
+endforeach()
+
+# The determinism matrix: four builds of the core (one under wine), every capture's
+# chain compared. Its build dirs live under this build and are reused incrementally;
+# the first run builds four times and starts wine, hence the generous timeout.
+find_program(IMC_BASH bash)
+if(IMC_BASH AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME replay_matrix
+           COMMAND ${IMC_BASH} ${PROJECT_SOURCE_DIR}/scripts/matrix --build-prefix ${CMAKE_BINARY_DIR}/matrix/build)
+  set_tests_properties(replay_matrix PROPERTIES LABELS "matrix" TIMEOUT 2700 RUN_SERIAL TRUE)
 endif()
