@@ -2,7 +2,7 @@
 // sin, cos, sincos, exp, atan, atan2, asin, acos and sqrt built only from IEEE + - * /
 // and sqrt (no libm, no fma), so every compiler, libc and -O level gives the same bits.
 // Pure functions, no state, thread-safe. On the replicated path.
-// Accuracy (asserted in tests/mesh/det_math_test.cpp): see docs/mesh_files.md §det_math.
+// Accuracy (asserted in tests/mesh/det_math_test.cpp): see docs/mesh_files.md §1.
 #pragma once
 
 #include <cmath>

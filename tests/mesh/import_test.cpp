@@ -201,3 +201,49 @@ TEST_CASE("import: file helpers report unknown extensions and missing files") {
   CHECK(read_mesh_data("/nonexistent/x.obj").error() == "/nonexistent/x.obj: cannot open file");
   CHECK(format_for_path("A.PLY").value() == FileFormat::ply_binary);
 }
+
+TEST_CASE("import: seeded byte mutations of OBJ, ascii PLY and binary PLY never crash or half-build") {
+  Result<MeshData> cube = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
+  REQUIRE(cube.ok());
+  const std::string seeds[] = {write_obj(*cube), write_ply(*cube, {PlyEncoding::ascii, true}),
+                               write_ply(*cube, {PlyEncoding::binary_little_endian, false})};
+  const char* names[] = {"m.obj", "m.ply", "m.ply"};
+  std::uint64_t state = 77;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::uint32_t>(state >> 33);
+  };
+  int parsed = 0;
+  int built = 0;
+  for (int k = 0; k < 3; ++k) {
+    for (int round = 0; round < 1500; ++round) {
+      std::string bytes = seeds[k];
+      const int edits = 1 + static_cast<int>(next() % 4);
+      for (int e = 0; e < edits && !bytes.empty(); ++e) {
+        const std::size_t at = next() % bytes.size();
+        switch (next() % 4) {
+          case 0: bytes[at] = static_cast<char>(next()); break;
+          case 1: bytes.insert(at, 1, "0123456789 -./\n#ef"[next() % 18]); break;
+          case 2: bytes.erase(at, 1 + next() % 8); break;
+          default: bytes.resize(at); break;
+        }
+      }
+      const bool obj = k == 0;
+      Result<MeshData> d = obj ? parse_obj(bytes, names[k]) : parse_ply(bytes, names[k]);
+      if (!d) {
+        REQUIRE(d.error().rfind(names[k], 0) == 0);  // every message names the file
+        continue;
+      }
+      ++parsed;
+      Result<Imported> m = build_mesh(*d, names[k], {});
+      if (!m) {
+        REQUIRE(m.error().rfind(names[k], 0) == 0);
+        continue;
+      }
+      ++built;
+      REQUIRE(validate(m->mesh).ok());
+    }
+  }
+  CHECK(parsed > 100);
+  CHECK(built > 100);
+}
