@@ -65,9 +65,16 @@ class Scene {
   // Hash of canonical bytes without building a Scene (equals from_bytes(b).hash()).
   [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
 
-  // Test-only access for replica/corruption.cpp (deliberate divergences).
-  mesh::Mesh& mutable_mesh_for_corruption() { return mesh_; }
-  ModellerState& mutable_state_for_corruption() { return state_; }
+  // Test-only access for replica/corruption.cpp (deliberate divergences). Each call
+  // drops the cached hash: mutate right away, before the next hash().
+  mesh::Mesh& mutable_mesh_for_corruption() {
+    hash_cache_.reset();
+    return mesh_;
+  }
+  ModellerState& mutable_state_for_corruption() {
+    hash_cache_.reset();
+    return state_;
+  }
 
  private:
   friend struct SceneCodec;
@@ -80,6 +87,10 @@ class Scene {
   std::uint64_t last_seq_ = 0;
   bool shut_down_ = false;
   mutable std::optional<std::uint64_t> creation_hash_;  // cache, not state
+  // hash() of the state at mesh revision hash_revision_ (cache, not state): apply
+  // and the corruption accessors drop it, a mesh mutation changes the revision.
+  mutable std::optional<std::uint64_t> hash_cache_;
+  mutable std::uint64_t hash_revision_ = 0;
 };
 
 }  // namespace imc::replica

@@ -126,7 +126,9 @@ struct SceneApplier {
 
 ApplyResult Scene::apply(const protocol::Command& command) {
   if (auto rejection = validate_command(*this, command)) return ApplyResult(std::move(*rejection));
+  hash_cache_.reset();
   SceneApplier::run(*this, command);
+  hash_cache_.reset();
   return ApplyResult();
 }
 

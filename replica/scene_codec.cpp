@@ -279,7 +279,13 @@ std::uint64_t Scene::creation_hash() const {
   return *creation_hash_;
 }
 
-std::uint64_t Scene::hash() const { return SceneCodec::hash(*this, true); }
+std::uint64_t Scene::hash() const {
+  if (!hash_cache_ || hash_revision_ != mesh_.revision()) {
+    hash_cache_ = SceneCodec::hash(*this, true);
+    hash_revision_ = mesh_.revision();
+  }
+  return *hash_cache_;
+}
 std::uint64_t Scene::full_hash() const { return SceneCodec::hash(*this, false); }
 
 std::vector<std::uint8_t> Scene::to_bytes() const {
