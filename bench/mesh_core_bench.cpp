@@ -87,6 +87,7 @@ class Dragger {
 
 void BM_DragEdit(benchmark::State& state) {
   const std::int64_t faces = state.range(0);
+  const float step_share = static_cast<float>(state.range(1)) / 100.0f;  // of L
   Mesh m = fixtures::icosphere(level_for_faces(faces));
   TessellationParams p = m.params();
   p.edge_length = static_cast<float>(mean_edge_length(m));
@@ -95,7 +96,7 @@ void BM_DragEdit(benchmark::State& state) {
   (void)state_hash(m);
   // A cap of ~2,000 faces on the unit sphere: area share r^2/4 of the faces.
   const float radius = std::sqrt(4.0f * 2000.0f / static_cast<float>(m.face_count()));
-  const float step = 0.4f * p.edge_length;
+  const float step = step_share * p.edge_length;
   Dragger dragger;
   std::vector<double> times_us, cpu_times_us;
   std::uint64_t touched = 0, ops = 0;
@@ -133,7 +134,13 @@ void BM_DragEdit(benchmark::State& state) {
   state.counters["cpu_p50_us"] = pct_of(cpu_times_us, 0.50);
   state.counters["cpu_p99_us"] = pct_of(cpu_times_us, 0.99);
 }
-BENCHMARK(BM_DragEdit)->Arg(20000)->Arg(80000)->Arg(320000)->Unit(benchmark::kMicrosecond)->Iterations(400);
+// Args: faces, step of the drag in % of L (40: a slow drag with no topology change;
+// 150: a fast one; 1000: a violent one where every edit splits on the way out and
+// collapses on the way back).
+BENCHMARK(BM_DragEdit)
+    ->ArgsProduct({{20000, 80000, 320000}, {40, 150, 1000}})
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(400);
 
 void BM_GlobalRemesh(benchmark::State& state) {
   const float l = static_cast<float>(state.range(0)) * 1e-5f;

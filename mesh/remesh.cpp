@@ -29,6 +29,12 @@ struct Candidate {
 // cannot leak into any order; cost is O(region), not O(mesh).
 class IdSet {
  public:
+  IdSet() = default;
+  explicit IdSet(std::size_t expected) {
+    std::size_t n = 64;
+    while (n < 2 * expected + 2) n *= 2;
+    slots_.assign(n, kEmpty);
+  }
   bool insert(std::uint32_t id) {
     if ((count_ + 1) * 2 > slots_.size()) grow();
     std::size_t i = probe(id);
@@ -61,22 +67,29 @@ class IdSet {
   std::size_t count_ = 0;
 };
 
-// The vertices a clean-up works on: everything (global) or the seeds in id order
-// followed by the vertices the clean-up created, in creation order.
+// The vertices a pass works on: everything (global), or an ordered "active" list
+// (local): the seeds in id order for the first pass, then the vertices the previous
+// pass touched, in the order it touched them.
 class Scope {
  public:
   explicit Scope(bool global) : global_(global) {}
-  void add(VertexId v) {
-    if (!global_ && set_.insert(v.idx)) verts_.push_back(v);
-  }
-  void add_seeds(std::span<const VertexId> seeds, const Mesh& m) {
-    std::vector<VertexId> sorted;
+  [[nodiscard]] bool global() const { return global_; }
+  void set_seeds(std::span<const VertexId> seeds, const Mesh& m) {
+    active_.clear();
     for (VertexId v : seeds)
-      if (m.is_live(v)) sorted.push_back(v);
-    std::sort(sorted.begin(), sorted.end());
-    for (VertexId v : sorted) add(v);
+      if (m.is_live(v)) active_.push_back(v);
+    std::sort(active_.begin(), active_.end());
+    active_.erase(std::unique(active_.begin(), active_.end()), active_.end());
   }
-  // Live vertices, in scope order.
+  // Next pass works on `touched` (deduplicated, first occurrence kept).
+  void set_active(const std::vector<VertexId>& touched, const Mesh& m) {
+    active_.clear();
+    IdSet seen(touched.size());
+    for (VertexId v : touched)
+      if (m.is_live(v) && seen.insert(v.idx)) active_.push_back(v);
+  }
+  [[nodiscard]] bool empty() const { return !global_ && active_.empty(); }
+  // Live vertices of the pass.
   void vertices(const Mesh& m, std::vector<VertexId>& out) const {
     out.clear();
     if (global_) {
@@ -84,43 +97,42 @@ class Scope {
         if (m.is_live(VertexId(i))) out.push_back(VertexId(i));
       return;
     }
-    for (VertexId v : verts_)
+    for (VertexId v : active_)
       if (m.is_live(v)) out.push_back(v);
   }
-  // One half-edge per edge touching the scope, each edge once: in id order (global),
-  // or by scope vertex then ccw around it; an edge between two scope vertices is
-  // listed at the one that comes first in the scope.
-  void edges(const Mesh& m, std::vector<HalfEdgeId>& out) {
-    out.clear();
+  void edges(const Mesh& m, std::vector<HalfEdgeId>& out) const {
     if (global_) {
+      out.clear();
       for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) {
         const HalfEdgeId h(i);
         if (m.is_live(h) && edge_rep(m, h) == h) out.push_back(h);
       }
       return;
     }
-    done_ = IdSet{};
-    for (VertexId v : verts_) {
-      if (!m.is_live(v)) continue;
+    edges_around(m, active_, out);
+  }
+  // One half-edge per edge touching `verts`, each edge once, by vertex then ccw
+  // around it; an edge between two listed vertices appears at the first one.
+  static void edges_around(const Mesh& m, const std::vector<VertexId>& verts, std::vector<HalfEdgeId>& out) {
+    out.clear();
+    IdSet done(verts.size());
+    for (VertexId v : verts) {
+      if (!m.is_live(v) || !done.insert(v.idx)) continue;
       HalfEdgeId last;
       m.for_each_outgoing(v, [&](HalfEdgeId h) {
-        if (!done_.contains(m.target(h).idx)) out.push_back(edge_rep(m, h));
+        if (!done.contains(m.target(h).idx)) out.push_back(edge_rep(m, h));
         last = h;
       });
       if (last.is_valid() && m.is_border(m.halfedge(v))) {
         const HalfEdgeId in = m.prev(last);
-        if (!done_.contains(m.origin(in).idx)) out.push_back(in);
+        if (!done.contains(m.origin(in).idx)) out.push_back(in);
       }
-      done_.insert(v.idx);
     }
   }
-  [[nodiscard]] bool global() const { return global_; }
 
  private:
   bool global_;
-  std::vector<VertexId> verts_;
-  IdSet set_;
-  IdSet done_;
+  std::vector<VertexId> active_;
 };
 
 class Tessellator {
@@ -135,16 +147,15 @@ class Tessellator {
     relax_ = p.relax_weight;
   }
 
-  // One pass; returns the number of topology edits.
-  std::uint64_t pass(bool relax_all) {
+  // One pass; returns the vertices it touched (created, merged, flipped around, moved).
+  const std::vector<VertexId>& pass(bool relax_all) {
     touched_.clear();
-    const std::uint64_t before = ops_;
     split_long();
     collapse_short();
     flip_valence();
     relax(relax_all);
     ++stats.passes;
-    return ops_ - before;
+    return touched_;
   }
   [[nodiscard]] bool out_of_budget() const { return ops_ >= max_ops_; }
 
@@ -170,32 +181,50 @@ class Tessellator {
     });
   }
 
+  // Round 1 looks at the pass's edges; later rounds only at the edges of the vertices
+  // the previous round created (no other edge got longer).
   void split_long() {
+    scope_.edges(m_, pass_edges_);
+    edges_ = pass_edges_;
     for (int round = 0; round < 8; ++round) {
-      scope_.edges(m_, edges_);
       cands_.clear();
       for (HalfEdgeId h : edges_) {
+        if (!m_.is_live(h)) continue;
         const float l2 = length2(m_, h);
         if (l2 > hi2_) cands_.push_back({l2, h});
       }
       if (cands_.empty()) return;
       sort_candidates(cands_, true);
+      created_.clear();
       for (const Candidate& c : cands_) {
         if (!m_.is_live(c.h) || length2(m_, c.h) <= hi2_) continue;
         if (!spend()) return;
         const VertexId v = split_edge(m_, c.h);
-        scope_.add(v);
         if (!scope_.global()) fresh_.insert(v.idx);
+        created_.push_back(v);
         touched_.push_back(v);
         ++stats.splits;
       }
+      Scope::edges_around(m_, created_, edges_);
     }
   }
 
+  // The pass's edges (ids stay valid through splits: a split edge keeps its id for
+  // one half) plus the edges at the vertices the splits created.
   void collapse_short() {
-    scope_.edges(m_, edges_);
+    if (scope_.global()) {
+      scope_.edges(m_, edges_);
+    } else {
+      edges_ = pass_edges_;
+    }
+    if (!scope_.global() && !touched_.empty()) {
+      // Also the edges at the vertices this pass's splits created.
+      Scope::edges_around(m_, touched_, extra_);
+      edges_.insert(edges_.end(), extra_.begin(), extra_.end());
+    }
     cands_.clear();
     for (HalfEdgeId h : edges_) {
+      if (!m_.is_live(h)) continue;
       const float l2 = length2(m_, h);
       if (l2 < lo2_ && !m_.is_border(h) && !m_.is_sharp(h)) cands_.push_back({l2, h});
     }
@@ -233,8 +262,14 @@ class Tessellator {
     }
   }
 
+  // Valence depends on connectivity only, so a local pass looks at the edges around
+  // this pass's splits and collapses (a pure displacement changes no valence).
   void flip_valence() {
-    scope_.edges(m_, edges_);
+    if (scope_.global()) {
+      scope_.edges(m_, edges_);
+    } else {
+      Scope::edges_around(m_, touched_, edges_);
+    }
     for (HalfEdgeId h : edges_) {
       if (!m_.is_live(h) || m_.is_border(h) || m_.is_sharp(h)) continue;
       if (!flip_improves_valence(m_, h)) continue;
@@ -248,13 +283,16 @@ class Tessellator {
     }
   }
 
+  // Global: every vertex. Local: only vertices whose connectivity changed, so the
+  // sculpted shape is kept; moved vertices join the next pass.
   void relax(bool all) {
     if (all) {
       scope_.vertices(m_, verts_);
     } else {
-      verts_ = touched_;
-      std::sort(verts_.begin(), verts_.end());
-      verts_.erase(std::unique(verts_.begin(), verts_.end()), verts_.end());
+      verts_.clear();
+      IdSet seen(touched_.size());
+      for (VertexId v : touched_)
+        if (seen.insert(v.idx)) verts_.push_back(v);
     }
     for (VertexId v : verts_) {
       if (!m_.is_live(v) || m_.is_isolated(v)) continue;
@@ -268,9 +306,9 @@ class Tessellator {
   std::uint64_t max_ops_;
   std::uint64_t ops_ = 0;
   float hi_ = 0, lo_ = 0, hi2_ = 0, lo2_ = 0, relax_ = 0;
-  std::vector<HalfEdgeId> edges_;
+  std::vector<HalfEdgeId> pass_edges_, edges_, extra_;
   std::vector<Candidate> cands_;
-  std::vector<VertexId> verts_;
+  std::vector<VertexId> verts_, created_;
   std::vector<VertexId> touched_;
   IdSet fresh_;  // vertices created by this clean-up's splits (local only)
 };
@@ -279,15 +317,17 @@ class Tessellator {
 
 TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds) {
   Scope scope(false);
-  scope.add_seeds(seeds, mesh);
+  scope.set_seeds(seeds, mesh);
   Tessellator t(mesh, scope, mesh.params().max_operations);
   const std::uint32_t passes = mesh.params().max_passes;
-  for (std::uint32_t i = 0; i < passes; ++i) {
-    if (t.pass(false) == 0) return t.stats;
+  for (std::uint32_t i = 0; i < passes && !scope.empty(); ++i) {
+    const std::vector<VertexId>& touched = t.pass(false);
+    if (touched.empty()) return t.stats;
     if (t.out_of_budget()) break;
+    scope.set_active(touched, mesh);
   }
   // Still changing after the last allowed pass (or out of operations).
-  t.stats.capped = true;
+  t.stats.capped = scope.empty() ? t.stats.capped : true;
   return t.stats;
 }
 
