@@ -2,6 +2,7 @@
 #include "replica/corruption.h"
 
 #include <bit>
+#include <charconv>
 #include <cstring>
 
 namespace imc::replica {
@@ -85,6 +86,28 @@ std::optional<CorruptionKind> parse_corruption(std::string_view name) {
     if (n.name == name) return n.kind;
   }
   return std::nullopt;
+}
+
+protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
+  auto error = [&](std::uint64_t at, const char* field, std::string expected, std::string_view got) {
+    return protocol::Error{protocol::ErrorKind::bad_value, "corrupt-at", at, field, std::move(expected), std::string(got)};
+  };
+  const std::size_t colon = text.find(':');
+  if (colon == std::string_view::npos) return error(0, "SEQ:WHAT", "a ':'", text);
+  const std::string_view seq_text = text.substr(0, colon);
+  std::uint64_t seq = 0;
+  const auto [end, ec] = std::from_chars(seq_text.data(), seq_text.data() + seq_text.size(), seq);
+  if (ec != std::errc() || end != seq_text.data() + seq_text.size() || seq == 0) {
+    return error(0, "seq", "a sequence number >= 1", seq_text);
+  }
+  const std::string_view what = text.substr(colon + 1);
+  const auto kind = parse_corruption(what);
+  if (!kind) {
+    std::string names;
+    for (const Named& n : kNames) names.append(names.empty() ? "" : "|").append(n.name);
+    return error(colon + 1, "kind", names, what);
+  }
+  return CorruptAt{seq, *kind};
 }
 
 protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) {

@@ -30,6 +30,16 @@ enum class CorruptionKind : std::uint8_t {
 // "drag", "info".
 [[nodiscard]] std::optional<CorruptionKind> parse_corruption(std::string_view name);
 
+// `imc-replica --corrupt-at SEQ:WHAT`: corrupt right after applying SEQ.
+struct CorruptAt {
+  std::uint64_t seq = 0;
+  CorruptionKind kind = CorruptionKind::vertex;
+  bool operator==(const CorruptAt&) const = default;
+};
+// "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault, e.g.
+// "corrupt-at at offset 5: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info, got bits".
+[[nodiscard]] protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text);
+
 // Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the
 // Scene has nothing of that kind to corrupt (e.g. vertex on an empty mesh).
 protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt = 0);
