@@ -80,10 +80,11 @@ std::vector<std::uint32_t> merge_positions(const std::vector<glm::vec3>& p, floa
   std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> cells;
   const double cell = distance;
   const double d2 = static_cast<double>(distance) * distance;
-  auto key_of = [&](glm::vec3 q) {
-    return Key{static_cast<long long>(std::floor(q.x / cell)), static_cast<long long>(std::floor(q.y / cell)),
-               static_cast<long long>(std::floor(q.z / cell))};
+  auto axis = [&](float v) {  // clamped so the conversion is defined; far cells just share
+    const double c = std::floor(static_cast<double>(v) / cell);
+    return static_cast<long long>(c < -1e15 ? -1e15 : c > 1e15 ? 1e15 : c);
   };
+  auto key_of = [&](glm::vec3 q) { return Key{axis(q.x), axis(q.y), axis(q.z)}; };
   for (std::uint32_t i = 0; i < n; ++i) {
     const Key k = key_of(p[i]);
     std::uint32_t best = i;

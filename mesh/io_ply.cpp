@@ -420,6 +420,11 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
         }
         poly.clear();
         for (const double idx : list) {
+          if (idx >= 0 && idx < nv && idx != static_cast<double>(static_cast<std::uint32_t>(idx))) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.9g", idx);
+            return R::failure(r.where() + "face index " + text + " is not an integer");
+          }
           if (!(idx >= 0 && idx < nv)) {
             return R::failure(r.where() + "face index " + std::to_string(static_cast<long long>(idx)) +
                               " out of range (" + std::to_string(nv) + " vertices)");

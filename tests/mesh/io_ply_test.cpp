@@ -127,6 +127,13 @@ TEST_CASE("PLY malformed: face index out of range, too few or too many corners, 
   CHECK(error_of(big_count + kAsciiVertices + "3 0 1 2\n-1 0 2\n") == "bunny.ply:15: face 1: negative list length");
 }
 
+TEST_CASE("PLY malformed: float face indices must be whole numbers") {
+  std::string text = kAsciiHead;
+  text.replace(text.find("list uchar int"), 14, "list uchar float");
+  CHECK(error_of(text + kAsciiVertices + "3 0 1 2\n3 0 2 1.5\n") == "bunny.ply:15: face index 1.5 is not an integer");
+  CHECK(parse_ply(text + kAsciiVertices + "3 0 1 2\n3 0 2 3\n", "f.ply").ok());
+}
+
 TEST_CASE("PLY binary malformed: truncated inside a vertex names the byte offset") {
   const std::string full = binary_file(false);
   const std::size_t header = full.find("end_header\n") + 11;
