@@ -11,6 +11,7 @@
 #include "mesh/det_math.h"
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
+#include "mesh/normals.h"
 
 namespace imc::mesh {
 namespace {
@@ -327,27 +328,16 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
 }
 
 std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
-  const double cos_limit = det::cos(static_cast<double>(angle_deg) * (det::kPi / 180.0));
-  auto face_normal = [&](FaceId f) {
-    const auto v = mesh.face_vertices(f);
-    const glm::dvec3 a(mesh.position(v[0])), b(mesh.position(v[1])), e(mesh.position(v[2]));
-    const glm::dvec3 nrm = glm::cross(b - a, e - a);
-    const double len2 = glm::dot(nrm, nrm);
-    return len2 > 0.0 ? nrm / det::sqrt(len2) : glm::dvec3(0.0);
-  };
+  // The same predicate and limit as mesh/normals.h mark_sharp_edges_around, so a local
+  // re-detection after an edit never disagrees with the import.
+  const float cos_limit = det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
   std::uint32_t count = 0;
   for (std::uint32_t i = 0; i < mesh.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);
     if (mesh.is_deleted(h)) continue;
     const HalfEdgeId m = mesh.mate(h);
-    bool sharp = false;
-    if (m.is_valid()) {
-      if (m.idx < i) continue;  // each edge once, from its lower half-edge
-      const glm::dvec3 n0 = face_normal(mesh.face(h));
-      const glm::dvec3 n1 = face_normal(mesh.face(m));
-      const bool degenerate = glm::dot(n0, n0) == 0.0 || glm::dot(n1, n1) == 0.0;
-      sharp = !degenerate && glm::dot(n0, n1) < cos_limit;
-    }
+    if (m.is_valid() && m.idx < i) continue;  // each edge once, from its lower half-edge
+    const bool sharp = exceeds_dihedral(mesh, h, cos_limit);
     if (mesh.is_sharp(h) != sharp) mesh.set_sharp(h, sharp);
     count += sharp ? 1 : 0;
   }

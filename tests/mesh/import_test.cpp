@@ -12,6 +12,7 @@
 
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
+#include "mesh/normals.h"
 #include "mesh/state_hash.h"
 #include "mesh/validate.h"
 
@@ -154,6 +155,10 @@ TEST_CASE("import: sharp edges follow the angle threshold") {
   o.sharp_angle_deg = 91.0f;
   CHECK(import_obj(text, o).report.sharp_edges == 0);
   Imported r = import_obj(text, keep_size());
+  // Whole-mesh detection agrees with mesh-tools' local re-detection.
+  std::vector<VertexId> all;
+  for (std::uint32_t v = 0; v < r.mesh.vertex_slots(); ++v) all.push_back(VertexId(v));
+  CHECK(mark_sharp_edges_around(r.mesh, all, 40.0f) == r.report.sharp_edges);
   const HalfEdgeId h = r.mesh.find_halfedge(VertexId(0), VertexId(1));
   REQUIRE(h.is_valid());
   CHECK(r.mesh.is_sharp(h));
