@@ -154,21 +154,23 @@ protocol::Bytes MasterCore::snapshot() const {
 }
 
 std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {
+  if (scene_.is_shut_down()) return {};
   std::vector<protocol::Command> out = start();
   const double dt_s = have_previous_ && frame.timestamp_us > previous_.timestamp_us
                           ? static_cast<double>(frame.timestamp_us - previous_.timestamp_us) * 1e-6
                           : 0.0;
   const bool any_now = frame.buttons.trigger_pressed() || frame.buttons.pull_out || frame.buttons.push_in ||
                        frame.buttons.cursor_up || frame.buttons.cursor_down;
-  if (awaiting_button_) {
-    if (any_now) {
-      awaiting_button_ = false;
-      emit(protocol::InfoFixed{.fixed = false}, out);
-      message(options_.welcome_text, 5000, out);
-    }
-    // The adopting press is not an action: wait until everything is released.
+  if (awaiting_button_ && any_now) {
+    awaiting_button_ = false;
+    swallow_until_release_ = true;
+    emit(protocol::InfoFixed{.fixed = false}, out);
+    message(options_.welcome_text, 5000, out);
+  }
+  if (swallow_until_release_ && !any_now) swallow_until_release_ = false;
+  if (awaiting_button_ || swallow_until_release_) {
+    // Before the joystick is adopted nothing acts; the adopting press is no action.
     previous_ = frame;
-    previous_.buttons = any_now ? frame.buttons : Buttons{};
     have_previous_ = true;
     return out;
   }

@@ -119,6 +119,7 @@ class MasterCore {
   mesh::ChangeCursor grid_cursor_;
   bool started_ = false;
   bool awaiting_button_ = false;
+  bool swallow_until_release_ = false;  // the adopting press lasts until all are released
   bool have_previous_ = false;
   InputFrame previous_;
   protocol::Vec3 cursor_{};

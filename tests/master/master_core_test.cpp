@@ -239,3 +239,89 @@ TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
 
 }  // namespace
 }  // namespace imc::master
+
+namespace imc::master {
+namespace {
+
+Command sphere_command() {
+  Create c;
+  c.kind = ModellerKind::blob;
+  c.shape = BlobShape::sphere;
+  c.centre = {0.0f, 1.1f, -0.3f};
+  c.size_m = 0.3f;
+  return c;
+}
+
+std::uint32_t pick_with(MasterCore& m, DVec3 eyes, DVec3 hand, DQuat rotation, std::uint64_t t_us) {
+  InputFrame f;
+  f.timestamp_us = t_us;
+  f.glasses.position = eyes;
+  f.joystick.position = hand;
+  f.joystick.rotation = rotation;
+  m.on_input(f);
+  return m.picked_vertex();
+}
+
+TEST_CASE("cursor: the eye line and the joystick rotation pick the vertex the user points at") {
+  MasterOptions eye;
+  MasterOptions rot;
+  rot.cursor_mode = CursorMode::joystick_rotation;
+  for (const MasterOptions& o : {eye, rot}) {
+    MasterCore m(o);
+    m.start();
+    REQUIRE(m.submit(sphere_command()).ok());
+    // Straight at the sphere's front (centre (0, 1.1, -0.3), radius 0.3): from the
+    // eyes through the hand, or along the hand's -z with the identity rotation.
+    const std::uint32_t v = pick_with(m, {0.0, 1.1, 1.0}, {0.0, 1.1, 0.5}, {1, 0, 0, 0}, 1000);
+    REQUIRE(v != replica::kNoVertex);
+    const glm::vec3 p = m.scene().mesh().position(mesh::VertexId(v));
+    CHECK(p.z > -0.05f);  // on the side facing the user
+    CHECK(std::abs(p.y - 1.1f) < 0.08f);
+    CHECK(m.cursor_position() == protocol::Vec3{p.x, p.y, p.z});
+  }
+  // Rotation mode: the wand turned 90 degrees about +y points along -x; held beside the
+  // sphere's +x side it picks a vertex there, whatever the eyes do.
+  MasterCore m(rot);
+  m.start();
+  REQUIRE(m.submit(sphere_command()).ok());
+  const double s = 0.70710678118654752;
+  const std::uint32_t v = pick_with(m, {0.0, 1.1, 1.0}, {0.3, 1.1, -0.3}, {s, 0, s, 0}, 1000);
+  REQUIRE(v != replica::kNoVertex);
+  CHECK(m.scene().mesh().position(mesh::VertexId(v)).x > 0.2f);
+}
+
+TEST_CASE("master core: await_button shows a fixed message until a button is pressed, and the press is no action") {
+  MasterOptions o;
+  o.await_button = true;
+  MasterCore m(o);
+  const auto start = m.start();
+  CHECK(m.scene().state().info.fixed);
+  CHECK(m.scene().state().info.text == "Press a button on the joystick");
+  InputFrame f;
+  f.timestamp_us = 10;
+  f.joystick.position = {0.2, 1.0, 0.2};
+  f.glasses.position = {0.2, 1.7, 0.8};
+  CHECK(m.on_input(f).empty());
+  f.timestamp_us = 20;
+  f.buttons.pull_out = true;
+  const auto out = m.on_input(f);
+  CHECK_FALSE(m.scene().state().info.fixed);
+  CHECK(m.scene().state().info.text == o.welcome_text);
+  for (const Command& c : out) CHECK_FALSE(std::holds_alternative<Action>(c));
+  f.timestamp_us = 40;
+  bool sculpted = false;
+  for (const Command& c : m.on_input(f)) sculpted = sculpted || std::holds_alternative<Action>(c);
+  CHECK_FALSE(sculpted);  // still the adopting press: released first
+  f.timestamp_us = 60;
+  f.buttons.pull_out = false;
+  m.on_input(f);
+  f.timestamp_us = 80;
+  f.buttons.pull_out = true;
+  m.on_input(f);
+  f.timestamp_us = 100;
+  for (const Command& c : m.on_input(f)) sculpted = sculpted || std::holds_alternative<Action>(c);
+  CHECK(sculpted);
+}
+
+}  // namespace
+}  // namespace imc::master
