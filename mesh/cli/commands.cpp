@@ -14,6 +14,8 @@
 namespace imc::mesh::cli {
 namespace {
 
+constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
+
 std::string hex64(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -214,7 +216,13 @@ int run_convert(const ConvertOptions& o) {
 
 int run_remesh(const RemeshOptions& o) {
   if (!(o.edge_length > 0.0f) || o.edge_length > 1e6f) {
-    return fail("--edge-length must be > 0, got " + std::to_string(o.edge_length));
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", static_cast<double>(o.edge_length));
+    return fail(std::string("--edge-length must be in (0, 1e6], got ") + got);
+  }
+  if (o.iterations > kMaxIterations) {
+    return fail("--iterations must be at most " + std::to_string(kMaxIterations) + ", got " +
+                std::to_string(o.iterations));
   }
   Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
   if (!format) return fail(format.error());
