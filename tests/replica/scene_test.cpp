@@ -231,3 +231,74 @@ TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
 
 }  // namespace
 }  // namespace imc::replica
+
+namespace imc::replica {
+namespace {
+
+TEST_CASE("scene: a landscape drag moves vertices along +y only (constrained by CREATE)") {
+  Scene master;
+  stamp(master, SetQuality{.edge_length_m = 0.08f});
+  stamp(master, make_create(ModellerKind::landscape, BlobShape::none, {0, 0.8f, 0}, 0.5f));
+  CHECK(master.state().drag.constrained);
+  const std::uint32_t v = testing::live_vertex(master, master.mesh().vertex_slots() / 2);
+  const glm::vec3 before = master.mesh().position(mesh::VertexId(v));
+  stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::begin});
+  CHECK(master.state().drag.has_selection);
+  CHECK(master.state().drag.selection.metric == mesh::DistanceMetric::horizontal);
+  stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::move,
+                       .drag_displacement = {0.3f, 0.1f, -0.2f}});
+  const glm::vec3 after = master.mesh().position(mesh::VertexId(v));
+  CHECK(after.x == before.x);
+  CHECK(after.z == before.z);
+  CHECK(after.y == doctest::Approx(before.y + 0.1f).epsilon(1e-5));
+  stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::end,
+                       .drag_displacement = {0.3f, 0.1f, -0.2f}});
+  CHECK_FALSE(master.state().drag.has_selection);
+  CHECK_FALSE(master.state().drag.dragging);
+  CHECK(mesh::validate(master.mesh()).ok());
+}
+
+TEST_CASE("scene: pipe strokes start new pipes or extend the nearest end") {
+  Scene master;
+  stamp(master, SetQuality{.edge_length_m = 0.05f});
+  stamp(master, make_create(ModellerKind::pipes, BlobShape::none, {}, 0));
+  auto stroke = [&](protocol::Vec3 from, protocol::Vec3 to) {
+    stamp(master, Action{.button = 1, .position = from, .radius = 0.03f, .vertex_id = kNoVertex, .phase = DragPhase::begin});
+    for (int i = 1; i <= 4; ++i) {
+      const float t = static_cast<float>(i) / 4;
+      const protocol::Vec3 p{from[0] + (to[0] - from[0]) * t, from[1] + (to[1] - from[1]) * t,
+                             from[2] + (to[2] - from[2]) * t};
+      stamp(master, Action{.button = 1, .position = p, .radius = 0.03f, .vertex_id = kNoVertex,
+                           .phase = i == 4 ? DragPhase::end : DragPhase::move});
+    }
+  };
+  stroke({0, 1, 0}, {0.4f, 1, 0});
+  REQUIRE(master.state().pipes.set.pipes.size() == 1);
+  const std::size_t points = master.state().pipes.set.pipes[0].centreline.size();
+  CHECK(points > 4);
+  stroke({0.41f, 1, 0}, {0.8f, 1.1f, 0});  // starts at the back end: extends pipe 0
+  REQUIRE(master.state().pipes.set.pipes.size() == 1);
+  CHECK(master.state().pipes.set.pipes[0].centreline.size() > points);
+  stroke({0, 1.5f, 0}, {0, 1.5f, 0.4f});  // far from every end: a new pipe
+  CHECK(master.state().pipes.set.pipes.size() == 2);
+  CHECK(master.mesh().face_count() > 0);
+  CHECK(mesh::validate(master.mesh()).ok());
+  check_hashes(master);
+}
+
+TEST_CASE("scene: LOAD_MESH with bytes that do not parse leaves an empty mesh and says why, identically everywhere") {
+  Scene master, replica;
+  LoadMesh bad;
+  bad.format = MeshFormat::ply;
+  bad.name = "broken.ply";
+  bad.bytes = {'p', 'l', 'y', '\n', 'x'};
+  const Command c = stamp(master, bad);
+  REQUIRE(replica.apply(c).ok());
+  CHECK(replica.hash() == master.hash());
+  CHECK(replica.mesh().vertex_count() == 0);
+  CHECK(replica.state().info.text.rfind("broken.ply", 0) == 0);
+  CHECK(replica.creation().shape == BlobShape::imported);
+}
+
+}  // namespace
+}  // namespace imc::replica
