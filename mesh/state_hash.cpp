@@ -2,6 +2,7 @@
 #include "mesh/state_hash.h"
 
 #include <array>
+#include <bit>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -41,45 +42,69 @@ void encode_id(const IdT& id, std::uint8_t* p) {
 
 std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
 
-// Brings one cache up to date and appends its chunk hashes to the manifest.
+// Brings one cache up to date (rehashing only dirty chunks).
 template <class Rec, class Enc>
-void refresh(Mesh::ChunkHashes& cache, std::span<const Rec> recs, std::size_t rec_bytes, Enc enc,
-             std::vector<std::uint8_t>& manifest, bool use_cache) {
+void refresh(Mesh::ChunkHashes& cache, std::span<const Rec> recs, std::size_t rec_bytes, Enc enc) {
   const std::size_t n = chunks(recs.size());
-  if (!use_cache) {
-    for (std::size_t c = 0; c < n; ++c) {
-      const std::size_t at = manifest.size();
-      manifest.resize(at + 8);
-      put_u64(manifest.data() + at, hash_chunk(recs, c, rec_bytes, enc));
-    }
-    return;
-  }
   cache.hash.resize(n, 0);
   cache.dirty.resize(n, 1);
-  const std::size_t at = manifest.size();
-  manifest.resize(at + 8 * n);
   for (std::size_t c = 0; c < n; ++c) {
     if (cache.dirty[c]) {
       cache.hash[c] = hash_chunk(recs, c, rec_bytes, enc);
       cache.dirty[c] = 0;
     }
-    put_u64(manifest.data() + at + 8 * c, cache.hash[c]);
   }
 }
 
-std::uint64_t compute(const Mesh& m, bool use_cache) {
-  Mesh::HashCache& cache = m.hash_cache();
+// Appends the chunk hashes of one array to the manifest, from scratch.
+template <class Rec, class Enc>
+void append_fresh(std::span<const Rec> recs, std::size_t rec_bytes, Enc enc, std::vector<std::uint8_t>& manifest) {
+  const std::size_t n = chunks(recs.size());
+  const std::size_t at = manifest.size();
+  manifest.resize(at + 8 * n);
+  for (std::size_t c = 0; c < n; ++c) put_u64(manifest.data() + at + 8 * c, hash_chunk(recs, c, rec_bytes, enc));
+}
+
+std::uint64_t compute_fresh(const Mesh& m) {
   std::vector<std::uint8_t> manifest(kHeaderBytes);
   encode_header(m, manifest.data());
-  manifest.reserve(kHeaderBytes + 8 * (chunks(m.vertex_slots()) + chunks(m.halfedge_slots()) +
-                                       chunks(m.face_slots()) + 3));
-  refresh(cache.vertices, m.vertex_records(), kVertexBytes, encode_vertex, manifest, use_cache);
-  refresh(cache.halfedges, m.halfedge_records(), kHalfEdgeBytes, encode_halfedge, manifest, use_cache);
-  refresh(cache.faces, m.face_records(), kFaceBytes, encode_face, manifest, use_cache);
-  refresh(cache.free_vertices, m.free_vertices(), kIdBytes, encode_id<VertexId>, manifest, use_cache);
-  refresh(cache.free_halfedges, m.free_halfedges(), kIdBytes, encode_id<HalfEdgeId>, manifest, use_cache);
-  refresh(cache.free_faces, m.free_faces(), kIdBytes, encode_id<FaceId>, manifest, use_cache);
+  append_fresh(m.vertex_records(), kVertexBytes, encode_vertex, manifest);
+  append_fresh(m.halfedge_records(), kHalfEdgeBytes, encode_halfedge, manifest);
+  append_fresh(m.face_records(), kFaceBytes, encode_face, manifest);
+  append_fresh(m.free_vertices(), kIdBytes, encode_id<VertexId>, manifest);
+  append_fresh(m.free_halfedges(), kIdBytes, encode_id<HalfEdgeId>, manifest);
+  append_fresh(m.free_faces(), kIdBytes, encode_id<FaceId>, manifest);
   return XXH3_64bits(manifest.data(), manifest.size());
+}
+
+std::uint64_t compute_cached(const Mesh& m) {
+  Mesh::HashCache& cache = m.hash_cache();
+  refresh(cache.vertices, m.vertex_records(), kVertexBytes, encode_vertex);
+  refresh(cache.halfedges, m.halfedge_records(), kHalfEdgeBytes, encode_halfedge);
+  refresh(cache.faces, m.face_records(), kFaceBytes, encode_face);
+  refresh(cache.free_vertices, m.free_vertices(), kIdBytes, encode_id<VertexId>);
+  refresh(cache.free_halfedges, m.free_halfedges(), kIdBytes, encode_id<HalfEdgeId>);
+  refresh(cache.free_faces, m.free_faces(), kIdBytes, encode_id<FaceId>);
+  const Mesh::ChunkHashes* arrays[] = {&cache.vertices,      &cache.halfedges,      &cache.faces,
+                                       &cache.free_vertices, &cache.free_halfedges, &cache.free_faces};
+  std::array<std::uint8_t, kHeaderBytes> header;
+  encode_header(m, header.data());
+  // XXH3 streaming equals the one-shot hash of the concatenation. On a little-endian
+  // host the cached u64 arrays already are the manifest bytes.
+  XXH3_state_t state;
+  XXH3_64bits_reset(&state);
+  XXH3_64bits_update(&state, header.data(), header.size());
+  std::vector<std::uint8_t> le;
+  for (const Mesh::ChunkHashes* a : arrays) {
+    if constexpr (std::endian::native == std::endian::little) {
+      XXH3_64bits_update(&state, a->hash.data(), 8 * a->hash.size());
+    } else {
+      le.resize(8 * a->hash.size());
+      for (std::size_t c = 0; c < a->hash.size(); ++c) put_u64(le.data() + 8 * c, a->hash[c]);
+      XXH3_64bits_update(&state, le.data(), le.size());
+    }
+  }
+  return XXH3_64bits_digest(&state);
 }
 
 std::uint32_t get_u32(const std::uint8_t* p) {
@@ -89,9 +114,9 @@ std::uint32_t get_u32(const std::uint8_t* p) {
 
 }  // namespace
 
-std::uint64_t state_hash(const Mesh& mesh) { return compute(mesh, true); }
+std::uint64_t state_hash(const Mesh& mesh) { return compute_cached(mesh); }
 
-std::uint64_t full_state_hash(const Mesh& mesh) { return compute(mesh, false); }
+std::uint64_t full_state_hash(const Mesh& mesh) { return compute_fresh(mesh); }
 
 Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
   using R = Result<std::uint64_t>;
