@@ -193,6 +193,10 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   CHECK(std::get<LoadMesh>(*load).name == "imc-20261212-070509-blob.ply");
   CHECK(m.scene().creation().shape == BlobShape::imported);
   CHECK(m.scene().mesh().face_count() == faces);
+  // The file bytes are part of the creation record: all three hashes still agree.
+  CHECK(m.scene().creation().mesh_bytes.size() == saves[0].ply_bytes.size());
+  CHECK(m.scene().hash() == m.scene().full_hash());
+  CHECK(m.scene().hash() == replica::Scene::hash_of_bytes(m.scene().to_bytes()).value());
 }
 
 TEST_CASE("input: the last good pose is held through tracking gaps; joystick markers become buttons") {
