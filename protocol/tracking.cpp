@@ -62,7 +62,17 @@ class ReplyParser {
   bool parse_id(TrackingFrame& frame);
   bool parse_record(TrackingFrame& frame);
   bool parse_name(std::string_view keyword, std::string& name);
-  bool parse_vector(double* out, int n, const std::string& context);
+  // `what` names the vector in error messages; built only when one is reported.
+  struct What {
+    std::string_view keyword, name, part;
+    std::string text() const {
+      std::string t(keyword);
+      t.append(" '").append(name).append("'");
+      if (!part.empty()) t.append(" ").append(part);
+      return t;
+    }
+  };
+  bool parse_vector(double* out, int n, const What& what);
 
   std::string_view s_;
   const TrackingLimits& limits_;
@@ -166,7 +176,7 @@ bool ReplyParser::parse_name(std::string_view keyword, std::string& name) {
   return true;
 }
 
-bool ReplyParser::parse_vector(double* out, int n, const std::string& context) {
+bool ReplyParser::parse_vector(double* out, int n, const What& what) {
   ++pos_;  // '['
   for (int i = 0; i < n; ++i) {
     skip_blanks();
@@ -176,25 +186,26 @@ bool ReplyParser::parse_vector(double* out, int n, const std::string& context) {
       if (c == ',' || c == ']' || c == '[' || static_cast<unsigned char>(c) <= 0x20) break;
       ++pos_;
     }
-    const std::string component =
-        "(component " + std::to_string(i + 1) + " of " + std::to_string(n) + ") in " + context;
-    if (pos_ == start) return fail(start, "expected a number " + component + ", got " + got_char(s_, start));
+    auto component = [&] {
+      return "(component " + std::to_string(i + 1) + " of " + std::to_string(n) + ") in " + what.text();
+    };
+    if (pos_ == start) return fail(start, "expected a number " + component() + ", got " + got_char(s_, start));
     const std::string_view text = s_.substr(start, pos_ - start);
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec == std::errc::result_out_of_range)
-      return fail(start, "number '" + std::string(text) + "' " + component + " is out of range");
+      return fail(start, "number '" + std::string(text) + "' " + component() + " is out of range");
     if (ec != std::errc() || end != text.data() + text.size())
-      return fail(start, "expected a number " + component + ", got '" + std::string(text) + "'");
+      return fail(start, "expected a number " + component() + ", got '" + std::string(text) + "'");
     if (!std::isfinite(value))
-      return fail(start, "number '" + std::string(text) + "' " + component + " is not finite");
+      return fail(start, "number '" + std::string(text) + "' " + component() + " is not finite");
     out[i] = value;
     skip_blanks();
     const bool last = i + 1 == n;
     const char want = last ? ']' : ',';
     if (pos_ >= s_.size() || s_[pos_] != want)
       return fail(pos_, std::string("expected '") + want + "' after component " + std::to_string(i + 1) + " of " +
-                            std::to_string(n) + " in " + context + ", got " + got_char(s_, pos_));
+                            std::to_string(n) + " in " + what.text() + ", got " + got_char(s_, pos_));
     ++pos_;
   }
   return true;
@@ -215,10 +226,10 @@ bool ReplyParser::parse_record(TrackingFrame& frame) {
   if (pos_ >= s_.size() || s_[pos_] != '[')
     return fail(pos_, "expected '[' after " + std::string(keyword) + " name '" + name + "', got " +
                           got_char(s_, pos_));
-  const std::string label = std::string(keyword) + " '" + name + "'";
+
   if (marker) {
     TrackedMarker m{name, {}};
-    if (!parse_vector(m.position.data(), 3, label)) return false;
+    if (!parse_vector(m.position.data(), 3, {keyword, name, {}})) return false;
     if (name == kJoy0Marker || name == kJoy1Marker) {
       JoystickButtons b = frame.buttons.value_or(JoystickButtons{});
       if (name == kJoy0Marker) {
@@ -235,21 +246,22 @@ bool ReplyParser::parse_record(TrackingFrame& frame) {
     }
   } else {
     TrackedPose pose;
-    if (!parse_vector(pose.position.data(), 3, label + " position")) return false;
+    if (!parse_vector(pose.position.data(), 3, {keyword, name, "position"})) return false;
     skip_blanks();
     if (pos_ >= s_.size() || s_[pos_] != '[')
-      return fail(pos_, "expected '[' before the rotation of " + label + ", got " + got_char(s_, pos_));
-    if (!parse_vector(pose.rotation.data(), 4, label + " rotation")) return false;
+      return fail(pos_, "expected '[' before the rotation of " + What{keyword, name, {}}.text() + ", got " +
+                            got_char(s_, pos_));
+    if (!parse_vector(pose.rotation.data(), 4, {keyword, name, "rotation"})) return false;
     if (name == kGlassesTarget) {
       frame.glasses = pose;
     } else if (name == kJoystickTarget) {
       frame.joystick = pose;
     } else {
-      frame.other_targets.push_back({std::move(name), pose});
+      frame.other_targets.push_back({name, pose});  // name is still used in errors below
     }
   }
   if (pos_ < s_.size() && !is_blank(s_[pos_]) && s_[pos_] != '\n' && s_[pos_] != '\r')
-    return fail(pos_, "expected ' ' after " + label + ", got " + got_char(s_, pos_));
+    return fail(pos_, "expected ' ' after " + What{keyword, name, {}}.text() + ", got " + got_char(s_, pos_));
   if (pos_ < s_.size() && (s_[pos_] == '\n' || s_[pos_] == '\r') && pos_ + 1 != s_.size() &&
       !(s_[pos_] == '\r' && pos_ + 2 == s_.size()))
     return fail(pos_, "unexpected " + got_char(s_, pos_) + " before the end of the line");

@@ -113,6 +113,8 @@ TEST_CASE("tracking reply: garbled lines") {
   CHECK(error_of(with_length("#4294967296\n")) == "tracking reply at byte 4: id 4294967296 exceeds 4294967295");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]x\n")) ==
         "tracking reply at byte 25: expected ' ' after MarkerPos 'joy0', got 'x'");
+  CHECK(error_of(with_length("Target elbow [0,0,0][1,0,0,0]x\n")) ==
+        "tracking reply at byte 32: expected ' ' after Target 'elbow', got 'x'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]\nMarkerPos joy1 [0,0,0]\n")) ==
         "tracking reply at byte 25: unexpected '\\n' before the end of the line");
   const std::string control = with_length(std::string("MarkerPos \x01\n"));
