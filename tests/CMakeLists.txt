@@ -23,3 +23,11 @@ foreach(fixture ${layering_fixtures})
                          PASS_REGULAR_EXPRESSION "${expected}")
   endif()
 endforeach()
+
+# libFuzzer targets (clang + ASan/UBSan) for the protocol decoders, built in their own
+# tree by scripts/fuzz and run for IMC_FUZZ_SECONDS each (default 5).
+find_program(IMC_CLANGXX clang++)
+if(IMC_BUILD_TESTS AND IMC_CLANGXX AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME protocol_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz ${CMAKE_BINARY_DIR}/fuzz)
+  set_tests_properties(protocol_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
+endif()
