@@ -1,5 +1,7 @@
 // Scene::apply: validation, then one handler per replicated command (DESIGN.md §1, §4).
 // The modelling commands that build or edit the mesh live in scene_modelling.cpp.
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "replica/scene.h"
@@ -60,8 +62,11 @@ struct SceneApplier {
     } else if constexpr (std::is_same_v<C, SetColor>) {
       m.color = c.color;
     } else if constexpr (std::is_same_v<C, SetQuality>) {
-      m.quality_edge_length_m = c.edge_length_m;
-      set_quality(s.mesh_, c.edge_length_m);
+      // Bounded, so no command can make a clean-up or a primitive explode in size.
+      if (std::isfinite(c.edge_length_m)) {
+        m.quality_edge_length_m = std::clamp(c.edge_length_m, kMinEdgeLengthM, kMaxEdgeLengthM);
+        set_quality(s.mesh_, m.quality_edge_length_m);
+      }
     } else if constexpr (std::is_same_v<C, SetCursorRadius>) {
       m.cursor_radius_m = c.radius_m;
     } else if constexpr (std::is_same_v<C, ToolMode>) {

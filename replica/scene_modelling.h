@@ -15,6 +15,9 @@ namespace imc::replica {
 // Default sizes when CREATE's size_m is 0 (metres).
 inline constexpr float kDefaultBlobRadiusM = 0.3f;
 inline constexpr float kDefaultLandscapeHalfExtentM = 1.2f;
+// SET_QUALITY is clamped to this range (a non-finite value is ignored).
+inline constexpr float kMinEdgeLengthM = 0.002f;
+inline constexpr float kMaxEdgeLengthM = 1.0f;
 
 // The mesh `rec` describes at the preferred edge length; the error names the shape
 // or the file and what was wrong (e.g. "cube.ply:3: ...").

@@ -50,6 +50,9 @@ TEST_CASE("scene: every non-mesh command changes the state it names, and the has
   apply(SetQuality{.edge_length_m = 0.05f});
   CHECK(master.state().quality_edge_length_m == 0.05f);
   CHECK(master.mesh().params().edge_length == 0.05f);
+  apply(SetQuality{.edge_length_m = 1e-9f});
+  CHECK(master.state().quality_edge_length_m == 0.002f);  // clamped: no runaway tessellation
+  apply(SetQuality{.edge_length_m = 0.05f});
   apply(SetCursorRadius{.radius_m = 0.2f});
   CHECK(master.state().cursor_radius_m == 0.2f);
   apply(SetColor{.color = {0.1f, 0.2f, 0.3f, 1}});
@@ -87,7 +90,7 @@ TEST_CASE("scene: every non-mesh command changes the state it names, and the has
   CHECK(master.state().debug_mesh);
   apply(ServerShutdown{});
   CHECK(master.is_shut_down());
-  CHECK(master.last_seq() == 20);
+  CHECK(master.last_seq() == 22);
 }
 
 TEST_CASE("scene: validation names the seq, the command and each differing field") {
