@@ -48,6 +48,32 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
       add_box(out, at(c, glm::vec3(s * 0.25f, s, s * 0.25f)), color);
       break;
     case ToolModel::minus: add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color); break;
+    case ToolModel::cone:
+      for (int i = 0; i < 4; ++i) {  // a stepped cone
+        const float f = 1.0f - 0.22f * float(i);
+        add_cylinder(out, at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0), glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)), color);
+      }
+      break;
+    case ToolModel::pyramid:
+      for (int i = 0; i < 4; ++i) {  // a stepped pyramid
+        const float f = 1.0f - 0.22f * float(i);
+        add_box(out, at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0), glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)), color);
+      }
+      break;
+    case ToolModel::palette: add_sphere(out, at(c, glm::vec3(s * 0.7f)), color); break;
+    case ToolModel::saved_mesh:
+      add_box(out, at(c - glm::vec3(0, s * 0.3f, 0), glm::vec3(s, s * 0.2f, s * 0.6f)), metal);
+      add_sphere(out, at(c + glm::vec3(0, s * 0.05f, 0), glm::vec3(s * 0.55f)), color);
+      break;
+    case ToolModel::reset:
+      add_cylinder(out, glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(90.0f), glm::vec3(1, 0, 0)),
+                                   glm::vec3(s * 0.9f, s * 0.2f, s * 0.9f)),
+                   color);
+      break;
+    case ToolModel::drag:
+      add_box(out, at(c, glm::vec3(s * 0.2f, s, s * 0.2f)), color);
+      add_box(out, at(c + glm::vec3(0, s * 0.4f, 0), glm::vec3(s * 0.6f, s * 0.2f, s * 0.2f)), color);
+      break;
     case ToolModel::disk:
       add_box(out, at(c, glm::vec3(s, s, s * 0.15f)), color);
       add_box(out, at(c + glm::vec3(0, s * 0.25f, s * 0.06f), glm::vec3(s * 0.6f, s * 0.35f, s * 0.06f)), metal);
@@ -66,6 +92,12 @@ glm::vec4 tool_color(ToolModel model) {
     case ToolModel::plus: return {0.2f, 0.75f, 0.3f, 1};
     case ToolModel::minus: return {0.8f, 0.3f, 0.25f, 1};
     case ToolModel::disk: return {0.2f, 0.25f, 0.35f, 1};
+    case ToolModel::cone: return {0.85f, 0.75f, 0.2f, 1};
+    case ToolModel::pyramid: return {0.75f, 0.55f, 0.3f, 1};
+    case ToolModel::palette: return {0.9f, 0.9f, 0.9f, 1};
+    case ToolModel::saved_mesh: return {0.6f, 0.7f, 0.85f, 1};
+    case ToolModel::reset: return {0.9f, 0.35f, 0.2f, 1};
+    case ToolModel::drag: return {0.3f, 0.7f, 0.8f, 1};
   }
   return glm::vec4(1.0f);
 }
@@ -95,14 +127,16 @@ Triangles build_ground(const EnvironmentLayout& l) {
 Triangles build_shelves(const EnvironmentLayout& l) {
   Triangles out;
   const glm::vec4 wood(0.55f, 0.38f, 0.22f, 1.0f);
-  const float z0 = l.shelf_front_z_m - 0.3f, z1 = l.shelf_front_z_m + 4.0f * l.slot_spacing_m + 0.3f;
+  const float z0 = l.shelf_front_z_m - 0.25f;
+  const float z1 = l.shelf_front_z_m + float(l.slots_per_shelf - 1) * l.slot_spacing_m + 0.25f;
   for (float side : {-1.0f, 1.0f}) {
     const float x = side * l.shelf_x_m;
     const float depth = 0.34f, board = 0.04f;
-    add_box(out, at({x, l.shelf_top_m - board * 0.5f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
-    add_box(out, at({x, 0.35f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
+    for (float top : {0.35f, l.shelf_top_m, l.upper_shelf_top_m}) {
+      add_box(out, at({x, top - board * 0.5f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
+    }
     for (float z : {z0 + 0.03f, z1 - 0.03f}) {
-      add_box(out, at({x, 0.5f * l.shelf_top_m, z}, {depth, l.shelf_top_m, 0.05f}), wood * 0.8f);
+      add_box(out, at({x, 0.5f * l.upper_shelf_top_m, z}, {depth, l.upper_shelf_top_m, 0.05f}), wood * 0.8f);
     }
   }
   return out;
@@ -110,7 +144,8 @@ Triangles build_shelves(const EnvironmentLayout& l) {
 
 glm::vec3 tool_position(const EnvironmentLayout& l, const ShelfTool& t) {
   const float side = t.side == ShelfSide::left ? -1.0f : 1.0f;
-  return {side * l.shelf_x_m, l.shelf_top_m + l.tool_size_m * 0.75f,
+  const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
+  return {side * l.shelf_x_m, top + l.tool_size_m * 0.75f,
           l.shelf_front_z_m + static_cast<float>(t.slot) * l.slot_spacing_m};
 }
 
@@ -119,12 +154,13 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
   for (const ShelfTool& t : shelf.tools) {
     const glm::vec3 c = tool_position(l, t);
     float s = l.tool_size_m;
-    glm::vec4 color = tool_color(t.model);
+    glm::vec4 color = t.color.a > 0.0f ? glm::vec4(glm::vec3(t.color), 1.0f) : tool_color(t.model);
     if (t.selected) {
       s *= l.selected_scale;
       color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f, 0.95f, 0.6f), 0.45f), 1.0f);
       // A glowing plate under the selected tool.
-      add_cylinder(out, at({c.x, l.shelf_top_m + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}), {1.0f, 0.9f, 0.3f, 1.0f});
+      const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
+      add_cylinder(out, at({c.x, top + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}), {1.0f, 0.9f, 0.3f, 1.0f});
     }
     add_tool_model(out, t.model, c, s, color);
   }

@@ -18,7 +18,9 @@ namespace imc::render {
 struct EnvironmentLayout {
   float room_half_m = 1.65f;         // the walkable floor is [-h, h]^2
   float shelf_x_m = 1.35f;           // shelf centre line, |x|
-  float shelf_top_m = 0.95f;
+  float shelf_top_m = 0.95f;        // tier 0 board
+  float upper_shelf_top_m = 1.33f;  // tier 1 board
+  int slots_per_shelf = 6;
   float shelf_front_z_m = -1.05f;    // slot 0
   float slot_spacing_m = 0.45f;
   float tool_size_m = 0.16f;

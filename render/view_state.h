@@ -36,14 +36,19 @@ struct ViewState {
 enum class ShelfSide { left, right };
 
 // One selectable tool model on a shelf (thesis §2.3.3, Figure 2.11).
-enum class ToolModel { sphere, cube, cylinder, brush, pipe, landscape, plus, minus, disk };
+enum class ToolModel { sphere, cube, cylinder, cone, pyramid, brush, pipe, landscape, plus, minus, disk, palette,
+                       saved_mesh, reset, drag };
 
+// Slots and tiers match master/tool_layout (the programs translate its tool ids):
+// slot s at z = -1.05 + 0.45 s, tier 0 at y = 1.07 m, tier 1 at y = 1.45 m.
 struct ShelfTool {
   std::string name;
   ToolModel model = ToolModel::cube;
   ShelfSide side = ShelfSide::left;
-  int slot = 0;  // 0 = front-most
+  int slot = 0;  // 0 = front-most, up to 5
+  int tier = 0;  // 0 = main shelf, 1 = upper shelf
   bool selected = false;
+  glm::vec4 color{0.0f};  // alpha > 0: the model's colour (palette), else the model's own
 };
 
 struct ToolShelfState {

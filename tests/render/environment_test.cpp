@@ -96,7 +96,7 @@ TEST_CASE("the fade-out lowers the alpha of text and image") {
 
 TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   const EnvironmentLayout l;
-  ShelfTool t{"sculpt", ToolModel::cube, ShelfSide::right, 2, false};
+  ShelfTool t{"sculpt", ToolModel::cube, ShelfSide::right, 2, 0, false, {}};
   const glm::vec3 p = tool_position(l, t);
   CHECK(p.x == doctest::Approx(l.shelf_x_m));
   CHECK(p.z == doctest::Approx(l.shelf_front_z_m + 2 * l.slot_spacing_m));
@@ -109,6 +109,19 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   CHECK(selected.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.selected_scale).epsilon(0.01));
   t.side = ShelfSide::left;
   CHECK(tool_position(l, t).x == doctest::Approx(-l.shelf_x_m));
+  // The same heights as master/tool_layout picks at: 1.07 m and 1.45 m.
+  t.tier = 0;
+  CHECK(tool_position(l, t).y == doctest::Approx(1.07f));
+  t.tier = 1;
+  CHECK(tool_position(l, t).y == doctest::Approx(1.45f));
+  t.slot = 5;
+  CHECK(tool_position(l, t).z == doctest::Approx(-1.05f + 5 * 0.45f));
+  // A palette tool shows its colour.
+  ShelfTool palette{"red", ToolModel::palette, ShelfSide::left, 4, 1, false, {0.9f, 0.1f, 0.1f, 1.0f}};
+  const Triangles red = build_tools(l, ToolShelfState{{palette}});
+  REQUIRE_FALSE(red.empty());
+  CHECK(red.front().color.r == doctest::Approx(0.9f));
+  CHECK(red.front().color.g == doctest::Approx(0.1f));
 }
 
 TEST_CASE("the gallery shows at most the last five thumbnails, in a row on the front wall") {

@@ -74,16 +74,30 @@ inline ViewState golden_view() {
 
 inline ToolShelfState golden_tools() {
   ToolShelfState s;
-  s.tools = {{"bigger", ToolModel::plus, ShelfSide::left, 0, false},
-             {"sculpt", ToolModel::sphere, ShelfSide::left, 1, true},
-             {"paint", ToolModel::brush, ShelfSide::left, 2, false},
-             {"save", ToolModel::disk, ShelfSide::left, 3, false},
-             {"smaller", ToolModel::minus, ShelfSide::left, 4, false},
-             {"pipes", ToolModel::pipe, ShelfSide::right, 0, false},
-             {"landscape", ToolModel::landscape, ShelfSide::right, 1, false},
-             {"cube", ToolModel::cube, ShelfSide::right, 2, false},
-             {"sphere", ToolModel::sphere, ShelfSide::right, 3, false},
-             {"cylinder", ToolModel::cylinder, ShelfSide::right, 4, false}};
+  // master/tool_layout's shelves: editing tools left, modellers right, palette,
+  // reset, pyramid and saved meshes on the upper tier.
+  const ShelfSide L = ShelfSide::left, R = ShelfSide::right;
+  s.tools = {{"bigger", ToolModel::plus, L, 0, 0, false, {}},
+             {"sculpt", ToolModel::sphere, L, 1, 0, true, {}},
+             {"paint", ToolModel::brush, L, 2, 0, false, {}},
+             {"save", ToolModel::disk, L, 3, 0, false, {}},
+             {"smaller", ToolModel::minus, L, 4, 0, false, {}},
+             {"drag", ToolModel::drag, L, 5, 0, false, {}},
+             {"pipes", ToolModel::pipe, R, 0, 0, false, {}},
+             {"landscape", ToolModel::landscape, R, 1, 0, false, {}},
+             {"cube", ToolModel::cube, R, 2, 0, false, {}},
+             {"sphere", ToolModel::sphere, R, 3, 0, false, {}},
+             {"cylinder", ToolModel::cylinder, R, 4, 0, false, {}},
+             {"cone", ToolModel::cone, R, 5, 0, false, {}},
+             {"pyramid", ToolModel::pyramid, R, 5, 1, false, {}},
+             {"reset", ToolModel::reset, L, 5, 1, false, {}},
+             {"sand", ToolModel::palette, L, 0, 1, false, {0.9f, 0.8f, 0.55f, 1.0f}},
+             {"grass", ToolModel::palette, L, 1, 1, false, {0.3f, 0.6f, 0.2f, 1.0f}},
+             {"rock", ToolModel::palette, L, 2, 1, false, {0.5f, 0.48f, 0.45f, 1.0f}},
+             {"snow", ToolModel::palette, L, 3, 1, false, {0.95f, 0.97f, 1.0f, 1.0f}},
+             {"red", ToolModel::palette, L, 4, 1, false, {0.9f, 0.1f, 0.1f, 1.0f}},
+             {"load 1", ToolModel::saved_mesh, R, 0, 1, false, {}},
+             {"load 2", ToolModel::saved_mesh, R, 1, 1, false, {}}};
   return s;
 }
 
