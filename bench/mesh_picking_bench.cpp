@@ -1,6 +1,7 @@
 // Picking at 1M vertices: nearest vertex and spotlight through the SpatialGrid versus
 // brute force over every vertex (same queries, same run), plus the incremental grid
-// update per moved vertex. Target (issue 3): <= 20 us per query, >= 100x brute force.
+// update per moved vertex, and ray casting through the FaceGrid versus every face.
+// Target (issue 3): <= 20 us per query, >= 100x brute force.
 // Run: imc-bench-mesh_picking --benchmark_format=json
 #include <benchmark/benchmark.h>
 
@@ -132,6 +133,67 @@ void BM_GridMove(benchmark::State& state) {
   sc.grid.rebuild(sc.mesh);
 }
 
+// Ray casting on a bumpy 600 x 600 vertex sheet (718,802 faces), rays from 30 cm above.
+struct Sheet {
+  Mesh mesh;
+  FaceGrid grid{1.0f};
+  std::vector<std::pair<glm::vec3, glm::vec3>> rays;
+  Sheet() {
+    constexpr std::uint32_t n = 600;
+    constexpr float h = 0.002f;
+    std::vector<glm::vec3> pos;
+    std::vector<std::uint32_t> tris;
+    for (std::uint32_t y = 0; y < n; ++y) {
+      for (std::uint32_t x = 0; x < n; ++x) {
+        const auto sc = det::sincos(0.05 * x + 0.03 * y);
+        pos.emplace_back(x * h, y * h, static_cast<float>(0.01 * sc.sin * sc.cos));
+      }
+    }
+    for (std::uint32_t y = 0; y + 1 < n; ++y) {
+      for (std::uint32_t x = 0; x + 1 < n; ++x) {
+        const std::uint32_t a = y * n + x;
+        tris.insert(tris.end(), {a, a + 1, a + n + 1, a, a + n + 1, a + n});
+      }
+    }
+    mesh = std::move(Mesh::from_triangles(pos, tris).value());
+    grid = FaceGrid(SpatialGrid::cell_size_for(h));
+    grid.rebuild(mesh);
+    std::uint64_t s = 5;
+    auto uniform = [&] {
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<float>(static_cast<double>(s >> 11) / 9007199254740992.0);
+    };
+    for (int q = 0; q < 1024; ++q) {
+      const glm::vec3 o(uniform() * n * h, uniform() * n * h, 0.3f);
+      rays.emplace_back(o, glm::vec3(uniform() - 0.5f, uniform() - 0.5f, -1.0f));
+    }
+  }
+};
+
+Sheet& sheet() {
+  static Sheet s;
+  return s;
+}
+
+void BM_RaycastGrid(benchmark::State& state) {
+  Sheet& sh = sheet();
+  std::size_t q = 0;
+  for (auto _ : state) {
+    const auto& r = sh.rays[q++ & 1023];
+    benchmark::DoNotOptimize(sh.grid.raycast(sh.mesh, r.first, r.second));
+  }
+  state.counters["faces"] = sh.mesh.face_count();
+}
+
+void BM_RaycastBrute(benchmark::State& state) {
+  Sheet& sh = sheet();
+  std::size_t q = 0;
+  for (auto _ : state) {
+    const auto& r = sh.rays[q++ & 1023];
+    benchmark::DoNotOptimize(raycast(sh.mesh, r.first, r.second));
+  }
+}
+
 BENCHMARK(BM_NearestGrid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NearestGridFar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NearestGridPath)->Unit(benchmark::kMicrosecond);
@@ -139,6 +201,8 @@ BENCHMARK(BM_NearestBrute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpotlightGrid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpotlightBrute)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GridMove)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RaycastGrid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RaycastBrute)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -187,3 +187,211 @@ glm::vec4 surface_color(const Mesh& mesh, FaceId f, double u, double v) {
 }
 
 }  // namespace imc::mesh
+
+// ---- FaceGrid ------------------------------------------------------------------------
+namespace imc::mesh {
+namespace {
+constexpr int kFaceCoordLimit = 1 << 20;
+}  // namespace
+
+FaceGrid::FaceGrid(float cell_size)
+    : cell_(cell_size > 0.0f && cell_size < 1e30f ? cell_size : 1.0f), inv_cell_(1.0 / static_cast<double>(cell_)) {}
+
+std::uint64_t FaceGrid::key(glm::ivec3 c) {
+  auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + kFaceCoordLimit)) & 0x1FFFFF; };
+  return (u(c.x) << 42) | (u(c.y) << 21) | u(c.z);
+}
+
+std::vector<std::uint32_t>* FaceGrid::bucket(glm::ivec3 c) {
+  const auto it = cells_.find(key(c));
+  return it == cells_.end() ? nullptr : &it->second;
+}
+
+const std::vector<std::uint32_t>* FaceGrid::bucket(glm::ivec3 c) const {
+  const auto it = cells_.find(key(c));
+  return it == cells_.end() ? nullptr : &it->second;
+}
+
+void FaceGrid::clear() {
+  ranges_.clear();
+  cells_.clear();
+  large_.clear();
+  occupied_lo_ = glm::ivec3(0);
+  occupied_hi_ = glm::ivec3(-1);
+  count_ = 0;
+}
+
+void FaceGrid::remove(FaceId f) {
+  if (f.idx >= ranges_.size() || !ranges_[f.idx].present) return;
+  Range& r = ranges_[f.idx];
+  auto erase = [&](std::vector<std::uint32_t>& v) {
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k] == f.idx) {
+        v[k] = v.back();
+        v.pop_back();
+        return;
+      }
+    }
+  };
+  if (r.large) {
+    erase(large_);
+  } else {
+    for (int z = r.lo.z; z <= r.hi.z; ++z) {
+      for (int y = r.lo.y; y <= r.hi.y; ++y) {
+        for (int x = r.lo.x; x <= r.hi.x; ++x) {
+          if (std::vector<std::uint32_t>* b = bucket({x, y, z})) erase(*b);
+        }
+      }
+    }
+  }
+  r = Range{};
+  --count_;
+}
+
+void FaceGrid::insert(const Mesh& mesh, FaceId f) {
+  remove(f);
+  if (!mesh.is_live(f)) return;
+  if (f.idx >= ranges_.size()) ranges_.resize(static_cast<std::size_t>(f.idx) + 1);
+  const auto v = mesh.face_vertices(f);
+  glm::dvec3 lo(mesh.position(v[0])), hi = lo;
+  for (int k = 1; k < 3; ++k) {
+    lo = glm::min(lo, glm::dvec3(mesh.position(v[k])));
+    hi = glm::max(hi, glm::dvec3(mesh.position(v[k])));
+  }
+  // A margin of 1e-6 cells keeps faces on a cell boundary in both cells, so DDA
+  // rounding can never step past them.
+  const double margin = 1e-6 * cell_;
+  Range r;
+  r.present = true;
+  bool finite = true;
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::floor((lo[k] - margin) * inv_cell_);
+    const double b = std::floor((hi[k] + margin) * inv_cell_);
+    if (!(a >= -kFaceCoordLimit && b < kFaceCoordLimit)) {
+      finite = false;
+      break;
+    }
+    r.lo[k] = static_cast<int>(a);
+    r.hi[k] = static_cast<int>(b);
+  }
+  const glm::dvec3 span = finite ? glm::dvec3(r.hi - r.lo + 1) : glm::dvec3(0.0);
+  r.large = !finite || span.x * span.y * span.z > kMaxCells;
+  ranges_[f.idx] = r;
+  ++count_;
+  if (r.large) {
+    large_.push_back(f.idx);
+    return;
+  }
+  for (int z = r.lo.z; z <= r.hi.z; ++z) {
+    for (int y = r.lo.y; y <= r.hi.y; ++y) {
+      for (int x = r.lo.x; x <= r.hi.x; ++x) cells_[key({x, y, z})].push_back(f.idx);
+    }
+  }
+  if (occupied_hi_.x < occupied_lo_.x) {
+    occupied_lo_ = r.lo;
+    occupied_hi_ = r.hi;
+  } else {
+    occupied_lo_ = glm::min(occupied_lo_, r.lo);
+    occupied_hi_ = glm::max(occupied_hi_, r.hi);
+  }
+}
+
+void FaceGrid::rebuild(const Mesh& mesh) {
+  clear();
+  for (std::uint32_t f = 0; f < mesh.face_slots(); ++f) insert(mesh, FaceId(f));
+}
+
+void FaceGrid::update(const Mesh& mesh, ChangeCursor& cursor) {
+  const Changes ch = mesh.changes_since(cursor);
+  if (ch.everything) {
+    rebuild(mesh);
+    return;
+  }
+  for (const FaceId f : ch.faces) insert(mesh, f);  // removes dead ones
+  for (const VertexId v : ch.vertices) {
+    if (!mesh.is_live(v)) continue;
+    mesh.for_each_outgoing(v, [&](HalfEdgeId h) { insert(mesh, mesh.face(h)); });
+  }
+}
+
+RayHit FaceGrid::raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction, double max_t) const {
+  RayHit hit;
+  const glm::dvec3 o(origin);
+  const glm::dvec3 d(direction);
+  auto test = [&](std::uint32_t f) {
+    const auto v = mesh.face_vertices(FaceId(f));
+    double t = 0.0, u = 0.0, w = 0.0;
+    if (!intersect_triangle(o, d, glm::dvec3(mesh.position(v[0])), glm::dvec3(mesh.position(v[1])),
+                            glm::dvec3(mesh.position(v[2])), t, u, w)) {
+      return;
+    }
+    if (t <= max_t && (t < hit.t || (t == hit.t && f < hit.face.idx))) {
+      hit.face = FaceId(f);
+      hit.t = t;
+      hit.u = u;
+      hit.v = w;
+    }
+  };
+  for (const std::uint32_t f : large_) test(f);
+  if (occupied_hi_.x >= occupied_lo_.x && d != glm::dvec3(0.0)) {
+    // Clip the ray to the occupied box (slabs), then walk its cells in order.
+    const double h = cell_;
+    const glm::dvec3 box_lo = glm::dvec3(occupied_lo_) * h;
+    const glm::dvec3 box_hi = glm::dvec3(occupied_hi_ + 1) * h;
+    double t0 = 0.0;
+    double t1 = max_t;
+    for (int k = 0; k < 3 && t0 <= t1; ++k) {
+      if (d[k] == 0.0) {
+        if (o[k] < box_lo[k] || o[k] > box_hi[k]) t0 = kInf;
+        continue;
+      }
+      double a = (box_lo[k] - o[k]) / d[k];
+      double b = (box_hi[k] - o[k]) / d[k];
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (t0 <= t1 && t0 < kInf) {
+      const glm::dvec3 p = o + t0 * d;
+      glm::ivec3 c;
+      glm::ivec3 step;
+      glm::dvec3 t_max;
+      glm::dvec3 t_delta;
+      for (int k = 0; k < 3; ++k) {
+        const double cell = std::floor(p[k] * inv_cell_);
+        c[k] = std::clamp(static_cast<int>(std::clamp(cell, -2.0 * kFaceCoordLimit, 2.0 * kFaceCoordLimit)),
+                          occupied_lo_[k], occupied_hi_[k]);
+        if (d[k] > 0.0) {
+          step[k] = 1;
+          t_max[k] = ((c[k] + 1) * h - o[k]) / d[k];
+          t_delta[k] = h / d[k];
+        } else if (d[k] < 0.0) {
+          step[k] = -1;
+          t_max[k] = (c[k] * h - o[k]) / d[k];
+          t_delta[k] = -h / d[k];
+        } else {
+          step[k] = 0;
+          t_max[k] = kInf;
+          t_delta[k] = kInf;
+        }
+      }
+      double t_enter = t0;
+      const glm::ivec3 extent = occupied_hi_ - occupied_lo_;
+      const long long max_steps = 3LL + extent.x + extent.y + extent.z;  // a ray crosses each slab once
+      for (long long s = 0; s <= max_steps && t_enter <= t1 && t_enter <= hit.t && t_enter < kInf; ++s) {
+        if (const std::vector<std::uint32_t>* b = bucket(c)) {
+          for (const std::uint32_t f : *b) test(f);
+        }
+        const int axis = t_max.x <= t_max.y ? (t_max.x <= t_max.z ? 0 : 2) : (t_max.y <= t_max.z ? 1 : 2);
+        t_enter = t_max[axis];
+        c[axis] += step[axis];
+        t_max[axis] += t_delta[axis];
+        if (c[axis] < occupied_lo_[axis] || c[axis] > occupied_hi_[axis]) break;
+      }
+    }
+  }
+  if (hit.face.is_valid()) hit.position = surface_point(mesh, hit.face, hit.u, hit.v);
+  return hit;
+}
+
+}  // namespace imc::mesh

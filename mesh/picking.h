@@ -5,7 +5,10 @@
 // the lower id) and single-threaded; the grid is the caller's.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -85,6 +88,47 @@ struct RayHit {
 // First face the ray meets within max_t (ties: lower face id). O(faces).
 RayHit raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction,
                double max_t = std::numeric_limits<double>::infinity());
+// Faces bucketed by the grid cells their bounding boxes overlap, so a ray tests only
+// the faces of the cells it passes (3D DDA), nearest cells first, stopping once the
+// next cell starts beyond the best hit. Same result as raycast() (tests compare).
+// Faces spanning more than kMaxCells cells are kept aside and tested on every ray.
+// Updated incrementally from the change journal like SpatialGrid.
+class FaceGrid {
+ public:
+  static constexpr std::uint32_t kMaxCells = 64;
+
+  explicit FaceGrid(float cell_size);
+  [[nodiscard]] float cell_size() const { return cell_; }
+  [[nodiscard]] std::size_t size() const { return count_; }
+  void clear();
+  // (Re-)inserts live face f with its current corner positions.
+  void insert(const Mesh& mesh, FaceId f);
+  void remove(FaceId f);
+  void rebuild(const Mesh& mesh);
+  // Changed faces are re-inserted or removed; the faces around moved vertices re-inserted.
+  void update(const Mesh& mesh, ChangeCursor& cursor);
+  [[nodiscard]] RayHit raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction,
+                               double max_t = std::numeric_limits<double>::infinity()) const;
+
+ private:
+  struct Range {
+    glm::ivec3 lo{0}, hi{-1};
+    bool present = false;
+    bool large = false;
+  };
+  [[nodiscard]] static std::uint64_t key(glm::ivec3 c);
+  std::vector<std::uint32_t>* bucket(glm::ivec3 c);
+  [[nodiscard]] const std::vector<std::uint32_t>* bucket(glm::ivec3 c) const;
+
+  float cell_;
+  double inv_cell_;
+  std::size_t count_ = 0;
+  std::vector<Range> ranges_;  // by face id
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;  // lookups only
+  std::vector<std::uint32_t> large_;
+  glm::ivec3 occupied_lo_{0}, occupied_hi_{-1};  // grows, never shrinks
+};
+
 // The point and the colour at barycentric (u, v) of face f (corners in face order).
 glm::vec3 surface_point(const Mesh& mesh, FaceId f, double u, double v);
 glm::vec4 surface_color(const Mesh& mesh, FaceId f, double u, double v);

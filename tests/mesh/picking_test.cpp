@@ -176,3 +176,45 @@ TEST_CASE("raycast: the first face along the ray and the interpolated surface po
   CHECK(col.b == doctest::Approx(hit.v));
   CHECK(col.a == doctest::Approx(1.0));
 }
+
+TEST_CASE("FaceGrid: raycast equals brute force on random bumpy sheets, also after edits") {
+  Rng rng{99};
+  for (const float cell_factor : {0.7f, 2.0f, 6.0f}) {
+    CAPTURE(cell_factor);
+    const float h = 0.03f;
+    Mesh m = sheet(24, h, rng);
+    // One huge face far off the sheet: lands in the "large" list.
+    const VertexId a = m.add_vertex({-5.0f, -5.0f, 2.0f});
+    const VertexId b = m.add_vertex({5.0f, -5.0f, 2.0f});
+    const VertexId c = m.add_vertex({0.0f, 5.0f, 2.0f});
+    REQUIRE(m.add_face(a, b, c).ok());
+    FaceGrid g(cell_factor * h);
+    ChangeCursor cursor;
+    g.update(m, cursor);
+    CHECK(g.size() == m.face_count());
+    int hits = 0;
+    for (int round = 0; round < 4; ++round) {
+      for (int q = 0; q < 250; ++q) {
+        const glm::vec3 centre(12 * h, 12 * h, 0.0f);
+        const glm::vec3 o = centre + rng.point(0.6f);
+        glm::vec3 d = centre + rng.point(0.3f) - o;
+        if (q % 7 == 0) d = glm::vec3(0.0f, 0.0f, q % 2 ? 1.0f : -1.0f);  // axis-aligned
+        if (q % 11 == 0) d.x = 0.0f;
+        const double max_t = q % 5 == 0 ? 0.5 : std::numeric_limits<double>::infinity();
+        const RayHit x = g.raycast(m, o, d, max_t);
+        const RayHit y = raycast(m, o, d, max_t);
+        REQUIRE(x.face == y.face);
+        REQUIRE(x.t == y.t);
+        REQUIRE(x.position == y.position);
+        hits += x.face.is_valid() ? 1 : 0;
+      }
+      // Move some vertices (faces follow through the journal).
+      for (int k = 0; k < 40; ++k) {
+        const VertexId v(rng.next() % (24 * 24));
+        m.set_position(v, m.position(v) + rng.point(0.04f));
+      }
+      g.update(m, cursor);
+    }
+    CHECK(hits > 200);
+  }
+}
