@@ -136,6 +136,30 @@ void BM_SnapshotRestore(benchmark::State& state) {
 }
 BENCHMARK(BM_SnapshotRestore)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
 
+// The parts of a restore: inflate + content hash check, then Scene::from_bytes alone.
+void BM_SnapshotDecodeOnly(benchmark::State& state) {
+  const replica::Scene s = sphere(state.range(0));
+  const Bytes blob = encode_snapshot(SnapshotContents{s.last_seq(), s.hash(), s.to_bytes()});
+  for (auto _ : state) {
+    auto contents = decode_snapshot(blob, Limits{}, [](std::span<const std::uint8_t> raw) {
+      auto h = replica::Scene::hash_of_bytes(raw);
+      return h ? h.value() : 0;
+    });
+    benchmark::DoNotOptimize(contents.ok());
+  }
+}
+BENCHMARK(BM_SnapshotDecodeOnly)->Arg(320000)->Unit(benchmark::kMillisecond);
+
+void BM_SceneFromBytesOnly(benchmark::State& state) {
+  const replica::Scene s = sphere(state.range(0));
+  const Bytes raw = s.to_bytes();
+  for (auto _ : state) {
+    auto restored = replica::Scene::from_bytes(raw);
+    benchmark::DoNotOptimize(restored.ok());
+  }
+}
+BENCHMARK(BM_SceneFromBytesOnly)->Arg(320000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
