@@ -154,6 +154,26 @@ TEST_CASE("tcp: a client that never reads is disconnected at the queue limit; th
   CHECK(disconnects.size() == 1);
 }
 
+TEST_CASE("tcp: the client's write queue is bounded too; past it the client reconnects") {
+  boost::asio::io_context io;
+  TcpServer server(io, {}, {});
+  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  std::vector<std::string> reasons;
+  ClientOptions options;
+  options.write_queue_limit_bytes = 4096;
+  options.backoff = {1ms, 1ms, 2};
+  TcpClient client(io, options, {nullptr, nullptr, [&](const std::string& why, std::int64_t) { reasons.push_back(why); }});
+  REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
+  REQUIRE(run_until(io, [&] { return client.is_connected(); }));
+  const SharedBytes chunk = make_shared_bytes(std::vector<std::uint8_t>(1024, 1));
+  for (int i = 0; i < 4; ++i) CHECK(client.send(chunk));  // no io runs: nothing is written yet
+  CHECK_FALSE(client.send(chunk));
+  REQUIRE(reasons.size() == 1);
+  CHECK(reasons[0] == "write queue limit: 4096 bytes queued + 1024 would exceed 4096");
+  CHECK_FALSE(client.is_connected());
+  REQUIRE(run_until(io, [&] { return client.connections() == 2; }));
+}
+
 TEST_CASE("tcp: the server refuses sessions past max_sessions") {
   boost::asio::io_context io;
   ServerOptions options;
