@@ -11,8 +11,12 @@ if(NOT IMC_HEADLESS)
     list(FILTER render_sources EXCLUDE REGEX "/mesh_[^/]*\\.cpp$")
   endif()
   if(render_sources)
-    # imc_replica joins once render reads the Scene itself; today the programs copy
-    # what render needs into the plain structs of render/view_state.h.
+    # render/scene_view.cpp reads the Scene (read-only); it joins with imc_replica.
+    if(TARGET imc_replica)
+      list(APPEND render_deps imc_replica)
+    else()
+      list(FILTER render_sources EXCLUDE REGEX "/scene_view\\.cpp$")
+    endif()
     if(TARGET spdlog::spdlog)
       list(APPEND render_deps spdlog::spdlog)
     endif()
