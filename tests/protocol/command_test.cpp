@@ -187,9 +187,10 @@ TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
       {SetColor{}, 34}, {SetQuality{}, 22}, {Reset{}, 18}, {SetCursorRadius{}, 22},
       {ToolMode{}, 22}, {ToolSelect{}, 22}, {ToolHighlight{}, 39}, {InfoFixed{}, 19},
       {SnapshotRequest{}, 10}, {ReplicaStatus{}, 18}};
-  for (const auto& [c, n] : sizes) {
+  for (const auto& entry : sizes) {
+    const Command& c = entry.first;  // a named local: clang 14 can't capture a binding
     CAPTURE(command_name(c));
-    CHECK(encode(c).size() == n);
+    CHECK(encode(c).size() == entry.second);
   }
   // Variable parts: CREATE's mesh blob length at 37, TEXTURE's at 22, HELLO's string at 8.
   Create create;
