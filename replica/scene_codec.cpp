@@ -227,7 +227,8 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
                        "a vertex id < " + std::to_string(slots), std::to_string(id));
   };
   const mesh::DragSelection& sel = m.drag.selection;
-  if (m.drag.has_selection && !mesh.is_live(sel.centre)) return bad("selection_centre", sel.centre.idx);
+  // The centre may have been collapsed away during the drag: in range is enough.
+  if (sel.centre.is_valid() && sel.centre.idx >= slots) return bad("selection_centre", sel.centre.idx);
   for (mesh::VertexId v : sel.vertices) {
     if (v.idx >= slots) return bad("selection_vertex", v.idx);
   }

@@ -151,7 +151,7 @@ TEST_CASE("scene: a modelling session keeps the mesh valid and every hash equal 
   for (const Command& c : commands) {
     const ApplyResult r = replica.apply(c);
     REQUIRE_MESSAGE(r.ok(), (r.ok() ? std::string() : r.rejection().message()));
-    CHECK(replica.hash() == replica.full_hash());
+    check_hashes(replica);  // a snapshot at any point (mid-drag included) restores
   }
   CHECK(replica.hash() == master.hash());
   CHECK(replica.to_bytes() == master.to_bytes());
