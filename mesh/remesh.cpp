@@ -137,8 +137,8 @@ class Scope {
 
 class Tessellator {
  public:
-  Tessellator(Mesh& m, Scope& scope, std::uint64_t max_ops)
-      : m_(m), scope_(scope), max_ops_(max_ops) {
+  Tessellator(Mesh& m, Scope& scope, std::uint64_t max_ops, std::vector<TessellationEvent>* events = nullptr)
+      : m_(m), scope_(scope), max_ops_(max_ops), events_(events) {
     const TessellationParams& p = m.params();
     hi_ = p.split_ratio * p.edge_length;
     lo_ = p.collapse_ratio * p.edge_length;
@@ -199,7 +199,9 @@ class Tessellator {
       for (const Candidate& c : cands_) {
         if (!m_.is_live(c.h) || length2(m_, c.h) <= hi2_) continue;
         if (!spend()) return;
+        const VertexId ea = m_.origin(c.h), eb = m_.target(c.h);
         const VertexId v = split_edge(m_, c.h);
+        if (events_ != nullptr) events_->push_back({TessellationEvent::Kind::split, v, ea, eb});
         if (!scope_.global()) fresh_.insert(v.idx);
         created_.push_back(v);
         touched_.push_back(v);
@@ -255,8 +257,9 @@ class Tessellator {
       }
       if (can_collapse(m_, dir, p, opt) != OpStatus::ok) continue;
       if (!spend()) return;
-      const VertexId keep = m_.target(dir);
+      const VertexId keep = m_.target(dir), gone = m_.origin(dir);
       (void)collapse_edge(m_, dir, p, opt);
+      if (events_ != nullptr) events_->push_back({TessellationEvent::Kind::collapse, gone, keep, VertexId{}});
       touched_.push_back(keep);
       ++stats.collapses;
     }
@@ -304,6 +307,7 @@ class Tessellator {
   Mesh& m_;
   Scope& scope_;
   std::uint64_t max_ops_;
+  std::vector<TessellationEvent>* events_;
   std::uint64_t ops_ = 0;
   float hi_ = 0, lo_ = 0, hi2_ = 0, lo2_ = 0, relax_ = 0;
   std::vector<HalfEdgeId> pass_edges_, edges_, extra_;
@@ -315,10 +319,10 @@ class Tessellator {
 
 }  // namespace
 
-TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds) {
+TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds, std::vector<TessellationEvent>* events) {
   Scope scope(false);
   scope.set_seeds(seeds, mesh);
-  Tessellator t(mesh, scope, mesh.params().max_operations);
+  Tessellator t(mesh, scope, mesh.params().max_operations, events);
   const std::uint32_t passes = mesh.params().max_passes;
   for (std::uint32_t i = 0; i < passes && !scope.empty(); ++i) {
     const std::vector<VertexId>& touched = t.pass(false);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -27,12 +28,26 @@ struct TessellationStats {
   auto operator<=>(const TessellationStats&) const = default;
 };
 
+// What a clean-up did to a vertex, in the order it happened (for selections that must
+// follow topology, e.g. a drag that spans several commands):
+//   split:    `vertex` is new (it may reuse a freed slot), on the edge a-b;
+//   collapse: `vertex` was removed, merged into a (b unused).
+// Position-only changes (relaxation, the merged vertex moving) are not reported.
+struct TessellationEvent {
+  enum class Kind : std::uint8_t { split, collapse };
+  Kind kind = Kind::split;
+  VertexId vertex, a, b;
+  bool operator==(const TessellationEvent&) const = default;
+};
+
 // Local clean-up after an edit that moved, added or recoloured `seeds`: processes the
 // edges incident to the seeds and to every vertex the clean-up creates, for up to
 // params().max_passes passes or params().max_operations topology edits. Cost scales
 // with the region, never with the mesh. Relaxation touches only vertices whose
 // connectivity changed, so the sculpted shape is kept.
-TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds);
+// When `events` is given, the clean-up appends its TessellationEvents to it.
+TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds,
+                             std::vector<TessellationEvent>* events = nullptr);
 
 // Whole-mesh isotropic remeshing to edge length `edge_length` (also stored in the
 // mesh's params): `iterations` rounds of split, collapse, flip and relaxation of all

@@ -74,6 +74,31 @@ TEST_CASE("tessellate: a stretched region is split back into band, rest untouche
   CHECK(state_hash(m) == full_state_hash(m));
 }
 
+TEST_CASE("tessellate: events describe every split and collapse in order") {
+  Mesh m = sphere_with_l(3, 0.15f);
+  const auto moved = displace(m, {0, 1, 0}, 0.6f, {0.1f, 0.6f, 0});
+  std::vector<TessellationEvent> events;
+  const TessellationStats s = tessellate(m, moved, &events);
+  std::uint32_t splits = 0, collapses = 0;
+  for (const TessellationEvent& e : events) {
+    if (e.kind == TessellationEvent::Kind::split) {
+      ++splits;
+      CHECK(e.a.is_valid());
+      CHECK(e.b.is_valid());
+    } else {
+      ++collapses;
+      CHECK_FALSE(e.b.is_valid());
+    }
+  }
+  CHECK(splits == s.splits);
+  CHECK(collapses == s.collapses);
+  REQUIRE(s.splits > 0);
+  // Without the event list the result is the same.
+  Mesh n = sphere_with_l(3, 0.15f);
+  (void)tessellate(n, displace(n, {0, 1, 0}, 0.6f, {0.1f, 0.6f, 0}));
+  CHECK(serialize(n) == serialize(m));
+}
+
 TEST_CASE("tessellate: result independent of seed order and duplicates; bit-identical runs") {
   auto run = [](bool shuffle) {
     Mesh m = sphere_with_l(3, 0.15f);
