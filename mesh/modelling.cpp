@@ -190,17 +190,22 @@ void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexE
       rebase.push_back(e.vertex);
     } else {
       const std::size_t iv = find(s, e.vertex);
-      const float dv = iv != SIZE_MAX ? s.distances[iv] : 0.0f;
+      const float dv = iv != SIZE_MAX ? s.distances[iv] : -1.0f;
+      const glm::vec3 sv = iv != SIZE_MAX ? s.start[iv] : glm::vec3(0.0f);
       if (iv != SIZE_MAX) erase_at(s, iv);
       const std::size_t ia = find(s, e.a);
       if (ia == SIZE_MAX) continue;
-      if (iv != SIZE_MAX) s.distances[ia] = std::min(s.distances[ia], dv);
-      rebase.push_back(e.a);
+      if (iv != SIZE_MAX && dv == 0.0f) {  // the picked vertex's path lives on in a
+        s.distances[ia] = 0.0f;
+        s.start[ia] = sv;
+      }
+      if (s.distances[ia] != 0.0f) rebase.push_back(e.a);
     }
   }
   for (VertexId v : rebase) {
     const std::size_t i = find(s, v);
-    if (i != SIZE_MAX && mesh.is_live(v)) s.start[i] = rebased_start(s, mesh.position(v), s.distances[i]);
+    if (i != SIZE_MAX && mesh.is_live(v) && s.distances[i] != 0.0f)
+      s.start[i] = rebased_start(s, mesh.position(v), s.distances[i]);
   }
   // Entries whose vertex died without an event (a foreign clean-up) drop out.
   for (std::size_t i = s.vertices.size(); i-- > 0;)
@@ -259,64 +264,71 @@ float length2(const Mesh& m, HalfEdgeId h) {
   return glm::dot(e, e);
 }
 
-// One half-edge per edge touching a live vertex of `scope`, ascending.
-void edges_of(const Mesh& m, std::vector<VertexId>& scope, std::vector<HalfEdgeId>& out) {
-  std::sort(scope.begin(), scope.end());
-  scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
-  out.clear();
-  for (VertexId v : scope) {
-    if (!m.is_live(v)) continue;
-    m.for_each_outgoing(v, [&](HalfEdgeId h) {
-      out.push_back(edge_rep(m, h));
-      if (m.is_border(m.prev(h))) out.push_back(m.prev(h));
-    });
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-}
-
 struct Cand {
   float len2;
   HalfEdgeId h;
 };
 
+// Edges outside the band around the live vertices of `scope`, one entry per edge
+// (its smaller half-edge), long ones longest first, short ones shortest first, ties
+// by id. Cost: the scope's fans, with no sort of the edges that are in band.
+void out_of_band(const Mesh& m, std::span<const VertexId> scope, float lo2, float hi2, std::vector<Cand>& longs,
+                 std::vector<Cand>& shorts) {
+  longs.clear();
+  shorts.clear();
+  auto consider = [&](HalfEdgeId h) {
+    const HalfEdgeId rep = edge_rep(m, h);
+    const float l2 = length2(m, rep);
+    if (l2 > hi2) longs.push_back({l2, rep});
+    else if (l2 < lo2 && !m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back({l2, rep});
+  };
+  for (VertexId v : scope) {
+    if (!m.is_live(v)) continue;
+    m.for_each_outgoing(v, [&](HalfEdgeId h) {
+      consider(h);
+      if (m.is_border(m.prev(h))) consider(m.prev(h));
+    });
+  }
+  auto by_id = [](const Cand& x, const Cand& y) { return x.h < y.h; };
+  auto same = [](const Cand& x, const Cand& y) { return x.h == y.h; };
+  for (std::vector<Cand>* c : {&longs, &shorts}) {
+    std::sort(c->begin(), c->end(), by_id);
+    c->erase(std::unique(c->begin(), c->end(), same), c->end());
+  }
+  std::sort(longs.begin(), longs.end(), [](const Cand& x, const Cand& y) {
+    return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
+  });
+  std::sort(shorts.begin(), shorts.end(), [](const Cand& x, const Cand& y) {
+    return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
+  });
+}
+
+// Pass 0 looks at the whole region; every later pass only at the vertices the
+// previous one created or merged into (their fans hold every edge that changed).
 void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<VertexEvent>& events) {
   const TessellationParams& p = m.params();
   const float hi = p.split_ratio * p.edge_length, lo = p.collapse_ratio * p.edge_length;
   const float hi2 = hi * hi, lo2 = lo * lo;
-  std::uint32_t budget = p.max_operations;
-  std::vector<VertexId> scope(region.begin(), region.end());
-  std::vector<HalfEdgeId> edges;
-  std::vector<Cand> cands;
-  for (std::uint32_t pass = 0; pass < p.max_passes && budget > 0; ++pass) {
-    bool changed = false;
-    edges_of(m, scope, edges);
-    cands.clear();
-    for (HalfEdgeId h : edges)
-      if (const float l2 = length2(m, h); l2 > hi2) cands.push_back({l2, h});
-    std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
-      return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
-    });
-    for (const Cand& c : cands) {
+  // A drag step may at most double its region's vertex count (and never exceeds the
+  // mesh's cap), so a pathological step costs in proportion to the region.
+  std::uint32_t budget = std::min<std::uint32_t>(p.max_operations, 2 * static_cast<std::uint32_t>(region.size()) + 16);
+  std::vector<VertexId> scope(region.begin(), region.end()), touched;
+  std::vector<Cand> longs, shorts;
+  CollapseOptions opt;
+  opt.max_edge_length = hi;
+  for (std::uint32_t pass = 0; pass < p.max_passes && budget > 0 && !scope.empty(); ++pass) {
+    touched.clear();
+    out_of_band(m, scope, lo2, hi2, longs, shorts);
+    for (const Cand& c : longs) {
       if (budget == 0) break;
       if (!m.is_live(c.h) || length2(m, c.h) <= hi2) continue;
       const VertexId a = m.origin(c.h), b = m.target(c.h);
       const VertexId v = split_edge(m, c.h);
       events.push_back({VertexEvent::Kind::split, v, a, b});
-      scope.push_back(v);
+      touched.push_back(v);
       --budget;
-      changed = true;
     }
-    edges_of(m, scope, edges);
-    cands.clear();
-    for (HalfEdgeId h : edges)
-      if (const float l2 = length2(m, h); l2 < lo2 && !m.is_border(h) && !m.is_sharp(h)) cands.push_back({l2, h});
-    std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
-      return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
-    });
-    CollapseOptions opt;
-    opt.max_edge_length = hi;
-    for (const Cand& c : cands) {
+    for (const Cand& c : shorts) {
       if (budget == 0) break;
       const HalfEdgeId h = c.h;
       if (!m.is_live(h) || m.is_border(h) || m.is_sharp(h) || length2(m, h) >= lo2) continue;
@@ -330,11 +342,12 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
       const VertexId removed = m.origin(dir), kept = m.target(dir);
       if (collapse_edge(m, dir, pos, opt) != OpStatus::ok) continue;
       events.push_back({VertexEvent::Kind::collapse, removed, kept, VertexId()});
-      scope.push_back(kept);
+      touched.push_back(kept);
       --budget;
-      changed = true;
     }
-    if (!changed) break;
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    scope.swap(touched);
   }
 }
 

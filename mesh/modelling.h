@@ -98,8 +98,11 @@ Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float 
 //             current step maps it to where it is now (start = p - w(d) * displacement),
 //             so the surface never jumps;
 //   collapse: the removed vertex drops out; if a is selected it is re-based the same
-//             way, since the collapse moved it, taking the smaller distance of the two
-//             when both were selected (so the picked vertex's weight 1 survives).
+//             way, since the collapse moved it (re-basing instead of snapping back
+//             keeps the clean-up from undoing itself on the next step). Exception:
+//             the picked vertex's entry (distance 0) is never re-based; if the picked
+//             vertex is removed, a takes over that entry. So the picked point follows
+//             start + displacement exactly (the next step puts it back on that path).
 // Vertices never touched by an event keep their entries bit for bit, so a drag without
 // topology changes returns exactly to the start positions at displacement 0.
 void follow_topology(DragSelection& selection, const Mesh& mesh, std::span<const VertexEvent> events);
@@ -108,7 +111,8 @@ void follow_topology(DragSelection& selection, const Mesh& mesh, std::span<const
 // split_ratio L (longest first) and collapses edges shorter than collapse_ratio L
 // (shortest first, never creating an edge above split_ratio L; border and sharp
 // edges kept) around the region and the vertices it creates, within the mesh's
-// max_passes / max_operations. No flips and no relaxation, so vertices it does not
+// max_passes and at most min(max_operations, 2 * region size + 16) edits, so one step
+// costs in proportion to its region. No flips and no relaxation, so vertices it does not
 // split or merge stay where the drag put them. Run mesh/remesh.h tessellate() over the
 // selection when the drag ends for flips and relaxation.
 [[nodiscard]] LocalTessellation drag_step_cleanup();

@@ -173,6 +173,7 @@ TEST_CASE("modelling: follow_topology adds split vertices, drops collapsed ones,
 TEST_CASE("modelling: a long drag with the step clean-up keeps the mesh valid and edges in band") {
   Mesh m = sphere();
   const VertexId c = nearest(m, {0, 0.3f, 0});
+  const glm::vec3 original_tip = m.position(c);
   auto sel = select_for_drag(m, c, 0.2f);
   REQUIRE(sel.ok());
   std::uint32_t events = 0;
@@ -190,15 +191,24 @@ TEST_CASE("modelling: a long drag with the step clean-up keeps the mesh valid an
     m.for_each_outgoing(v, [&](HalfEdgeId h) {
       CHECK(glm::length(m.position(m.target(h)) - m.position(m.origin(h))) <= hi);
     });
-  // A vertex at distance 0 survives every collapse (the survivor inherits the smaller
-  // distance) and leads the drag to within an edge of the full displacement.
-  const auto tip = std::find(sel->distances.begin(), sel->distances.end(), 0.0f);
-  REQUIRE(tip != sel->distances.end());
-  CHECK(std::fabs(m.position(sel->vertices[static_cast<std::size_t>(tip - sel->distances.begin())]).y - 0.6f) < 0.05f);
+  // One more step at the same displacement without clean-up puts every entry on its
+  // path; the entry at distance 0 is the picked vertex's, whichever vertex carries it,
+  // and it still starts where the picked vertex was.
+  const glm::vec3 picked_start = sel->start[static_cast<std::size_t>(
+      std::find(sel->distances.begin(), sel->distances.end(), 0.0f) - sel->distances.begin())];
+  CHECK(picked_start == original_tip);
+  REQUIRE(drag_to(m, *sel, sel->displacement).ok());
+  std::uint32_t on_tip = 0;
   for (std::size_t i = 0; i < sel->vertices.size(); ++i) {
     const float w = det::gaussian_falloff(sel->distances[i], sel->radius_m);
     CHECK(glm::length(m.position(sel->vertices[i]) - (sel->start[i] + w * sel->displacement)) < 1e-6f);
+    if (sel->distances[i] == 0.0f) {
+      ++on_tip;
+      CHECK(sel->start[i] == picked_start);
+      CHECK(m.position(sel->vertices[i]) == picked_start + sel->displacement);
+    }
   }
+  CHECK(on_tip == 1);
 }
 
 TEST_CASE("modelling: sculpt moves along the vertex normal only, push or pull") {
@@ -378,6 +388,6 @@ TEST_CASE("modelling: the same operations give the same bits, batched or interle
 TEST_CASE("modelling: golden hash of a fixed tool script") {
   Session s{sphere(), {}};
   run_session(s, 2024, 1000, false, true, false);
-  CHECK(s.mesh.vertex_count() == 2365);
-  CHECK(full_state_hash(s.mesh) == 0xc542e46f9cb7ac26ull);
+  CHECK(s.mesh.vertex_count() == 2492);
+  CHECK(full_state_hash(s.mesh) == 0xc54b921a1a09345bull);
 }
