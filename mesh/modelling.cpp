@@ -3,7 +3,7 @@
 // paint, and the event-reporting split/collapse clean-up of a drag step.
 // Determinism: the search visits neighbours in the mesh's ccw fan order from a fixed
 // start, results are sorted by id, all weights come from det::gaussian_falloff, and
-// membership sets are only looked up, never iterated.
+// the visited set is only looked up, never iterated.
 #include "mesh/modelling.h"
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <unordered_set>
+#include <vector>
 
 #include "mesh/det_math.h"
 #include "mesh/operations.h"
@@ -32,6 +32,41 @@ float distance(glm::vec3 p, glm::vec3 c, DistanceMetric metric) {
   return glm::length(p - c);
 }
 
+// Membership set of vertex ids for the breadth-first search: open addressing,
+// grown by doubling; only looked up, never iterated (so its layout never matters).
+class VisitedSet {
+ public:
+  VisitedSet() : slots_(256, kEmpty) {}
+  // True when v was not in the set yet.
+  bool insert(std::uint32_t v) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    if (!place(slots_, v)) return false;
+    ++size_;
+    return true;
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  static bool place(std::vector<std::uint32_t>& slots, std::uint32_t v) {
+    const std::size_t mask = slots.size() - 1;
+    for (std::size_t i = (v * 0x9E3779B1u) & mask;; i = (i + 1) & mask) {
+      if (slots[i] == v) return false;
+      if (slots[i] == kEmpty) {
+        slots[i] = v;
+        return true;
+      }
+    }
+  }
+  void grow() {
+    std::vector<std::uint32_t> bigger(slots_.size() * 2, kEmpty);
+    for (std::uint32_t v : slots_)
+      if (v != kEmpty) place(bigger, v);
+    slots_.swap(bigger);
+  }
+  std::vector<std::uint32_t> slots_;
+  std::size_t size_ = 0;
+};
+
 Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric,
                          const char* who) {
   if (!mesh.is_live(centre))
@@ -40,10 +75,11 @@ Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, Dist
     return Result<Selection>::failure(std::string(who) + ": radius_m must be finite and > 0, got " + num(radius_m));
   const glm::vec3 c = mesh.position(centre);
   std::vector<std::pair<VertexId, float>> found{{centre, 0.0f}};
-  std::unordered_set<std::uint32_t> seen{centre.idx};
+  VisitedSet seen;
+  seen.insert(centre.idx);
   for (std::size_t i = 0; i < found.size(); ++i) {
     mesh.for_each_neighbor(found[i].first, [&](VertexId n) {
-      if (!seen.insert(n.idx).second) return;
+      if (!seen.insert(n.idx)) return;
       const float d = distance(mesh.position(n), c, metric);
       if (d < radius_m) found.emplace_back(n, d);
     });
