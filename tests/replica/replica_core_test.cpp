@@ -177,8 +177,8 @@ TEST_CASE("replica core: dropped, duplicated and reordered commands are detected
   std::vector<Command> dropped(s.commands.begin(), s.commands.begin() + 6);
   dropped.erase(dropped.begin() + 3);
   CHECK(first_rejection(dropped).find("seq 5 ACTION rejected: seq expected 4 found 5; pre_state_hash") == 0);
-  std::vector<Command> duplicated(s.commands.begin(), s.commands.begin() + 4);
-  duplicated.insert(duplicated.begin() + 3, s.commands[2]);
+  std::vector<Command> duplicated;  // 1 2 3 3 4 (built by index: gcc 12 -Warray-bounds misfires on insert)
+  for (std::size_t i : {0u, 1u, 2u, 2u, 3u}) duplicated.push_back(s.commands[i]);
   CHECK(first_rejection(duplicated).find("seq 3 CREATE rejected: seq expected 4 found 3; pre_state_hash") == 0);
   std::vector<Command> reordered(s.commands.begin(), s.commands.begin() + 5);
   std::swap(reordered[3], reordered[4]);
@@ -227,6 +227,52 @@ TEST_CASE("replica core: SERVER_SHUTDOWN stops the replica at the same seq") {
   CHECK(r.scene().last_seq() == 2);
   CHECK(r.scene().hash() == master.hash());
   CHECK(r.status() == ReplicaStatus{2, master.hash()});
+}
+
+}  // namespace
+}  // namespace imc::replica
+
+namespace imc::replica {
+namespace {
+
+TEST_CASE("replica core: seeded jitter with a corruption and late snapshot replies always ends identical") {
+  const Session& s = session();
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    CAPTURE(seed);
+    std::mt19937_64 rng(seed);
+    const std::uint64_t at = 3 + rng() % (s.commands.size() - 4);
+    const auto kind = static_cast<CorruptionKind>(rng() % 8);
+    Scene master;
+    ReplicaCore r;
+    std::size_t sent = 0;
+    int reply_in = -1;  // frames until the master answers a snapshot request
+    bool corrupted = false;
+    std::optional<Rejection> first;
+    while (sent < s.commands.size() || r.queued() > 0 || reply_in >= 0) {
+      const std::size_t n = rng() % 4;
+      for (std::size_t k = 0; k < n && sent < s.commands.size(); ++k) {
+        REQUIRE(master.apply(s.commands[sent]).ok());
+        r.receive(s.commands[sent++]);
+      }
+      if (reply_in == 0) r.receive(Snapshot{snapshot_of(master)});
+      if (reply_in >= 0) --reply_in;
+      while (r.step()) {
+        if (!corrupted && r.scene().last_seq() == at) {
+          corrupted = corrupt(r.mutable_scene_for_corruption(), kind, seed).ok();
+        }
+      }
+      if (auto rej = r.take_last_rejection(); rej && !first) first = rej;
+      for (const Command& m : r.take_outbox()) {
+        if (std::holds_alternative<SnapshotRequest>(m)) reply_in = static_cast<int>(rng() % 4);
+      }
+    }
+    REQUIRE(corrupted);
+    REQUIRE(first.has_value());
+    CHECK(first->seq == at + 1);
+    CHECK(r.counters().rejected == 1);
+    CHECK(r.counters().resyncs == 1);
+    CHECK(r.scene().hash() == s.master.hash());
+  }
 }
 
 }  // namespace
