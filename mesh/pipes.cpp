@@ -20,6 +20,7 @@ namespace {
 
 constexpr std::uint32_t kMaxSides = 1024;
 constexpr std::size_t kMaxPipes = 1u << 16;
+constexpr std::uint32_t kMaxSegmentsPerStep = 4096;  // one call adds at most this many rings
 
 std::string num(float x) {
   char buf[32];
@@ -38,7 +39,11 @@ std::string check_params(const PipeParams& p) {
   if (p.min_sides < 3 || p.min_sides > p.max_sides || p.max_sides > kMaxSides)
     return "pipe: sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) + ", got " +
            std::to_string(p.min_sides) + ".." + std::to_string(p.max_sides);
-  if (p.max_segments_per_step == 0) return "pipe: max_segments_per_step must be > 0";
+  if (p.max_segments_per_step == 0 || p.max_segments_per_step > kMaxSegmentsPerStep)
+    return "pipe: max_segments_per_step must be in [1, " + std::to_string(kMaxSegmentsPerStep) + "], got " +
+           std::to_string(p.max_segments_per_step);
+  if (!std::isfinite(p.end_snap_m) || p.end_snap_m < 0.0f)
+    return "pipe: end_snap_m must be finite and >= 0, got " + num(p.end_snap_m);
   return {};
 }
 

@@ -34,7 +34,7 @@ struct PipeParams {
   float end_snap_m = 0.1f;         // a stroke starting this close to an end extends it
   std::uint32_t min_sides = 6;     // ring vertex count: round(2 pi r / segment), clamped
   std::uint32_t max_sides = 64;
-  std::uint32_t max_segments_per_step = 64;  // bound of one extend_pipe call
+  std::uint32_t max_segments_per_step = 64;  // bound of one extend_pipe call, <= 4096
   bool operator==(const PipeParams&) const = default;
 };
 

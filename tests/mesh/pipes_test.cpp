@@ -58,6 +58,12 @@ TEST_CASE("pipes: bad arguments are errors") {
   bad = params();
   bad.min_sides = 2;
   CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() == "pipe: sides must satisfy 3 <= min_sides <= max_sides <= 1024, got 2..64");
+  bad = params();
+  bad.max_segments_per_step = 5000;
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() == "pipe: max_segments_per_step must be in [1, 4096], got 5000");
+  bad = params();
+  bad.end_snap_m = NAN;
+  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() == "pipe: end_snap_m must be finite and >= 0, got nan");
   CHECK(start_pipe(set, {}, -1.0f, kRed, params()).error() == "pipe: radius_m must be finite and > 0, got -1");
   CHECK(start_pipe(set, {NAN, 0, 0}, 0.02f, kRed, params()).error() == "pipe: point must be finite");
   CHECK(extend_pipe(set, m, {3, PipeSide::back}, {1, 0, 0}, params()).error() == "pipe: no pipe 3 (0 pipes)");
