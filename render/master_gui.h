@@ -34,6 +34,9 @@ enum class GuiAction : std::uint8_t {
   screenshot,        // of the scene, without the GUI
 };
 
+// Chat lines go to the info screen in this colour, apart from the modeller's messages.
+inline constexpr glm::vec3 kChatColor{0.55f, 0.85f, 1.0f};
+
 struct GuiCommand {
   GuiCommand() = default;
   GuiCommand(GuiAction a, float v = 0.0f, std::string t = {}) : action(a), value(v), text(std::move(t)) {}  // NOLINT
