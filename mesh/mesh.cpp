@@ -142,6 +142,7 @@ void Mesh::delete_vertex(VertexId v) {
 
 void Mesh::delete_halfedge(HalfEdgeId h) {
   touch(h);
+  if (halfedges_[h.idx].sharp && !halfedges_[h.idx].deleted) --sharp_count_;
   halfedges_[h.idx] = HalfEdgeRec{};
   halfedges_[h.idx].deleted = true;
   normals_[h.idx] = glm::vec3(0.0f);
@@ -177,6 +178,7 @@ void Mesh::set_sharp(HalfEdgeId h, bool sharp) {
   if (m.is_valid()) set_sharp_flag(m, sharp);
 }
 void Mesh::set_sharp_flag(HalfEdgeId h, bool sharp) {
+  if (halfedges_[h.idx].sharp != sharp && !halfedges_[h.idx].deleted) sharp_count_ += sharp ? 1 : -1u;
   halfedges_[h.idx].sharp = sharp;
   touch(h);
 }
@@ -269,6 +271,8 @@ void Mesh::assign(std::vector<VertexRec> v, std::vector<HalfEdgeRec> h, std::vec
   free_faces_ = std::move(ff);
   params_ = params;
   normals_.assign(halfedges_.size(), glm::vec3(0.0f));
+  sharp_count_ = 0;
+  for (const HalfEdgeRec& r : halfedges_) sharp_count_ += (r.sharp && !r.deleted) ? 1 : 0;
   hash_cache_ = HashCache{};
   ++revision_;
   ++journal_generation_;

@@ -103,6 +103,9 @@ class Mesh {
   // Per-edge sharp flag, stored on both half-edges of the edge.
   [[nodiscard]] bool is_sharp(HalfEdgeId h) const { return halfedges_[h.idx].sharp; }
   void set_sharp(HalfEdgeId h, bool sharp);
+  // Live half-edges flagged sharp (derived, kept exact), so the common mesh without
+  // any sharp edge skips sharp-vertex searches.
+  [[nodiscard]] std::uint32_t sharp_halfedge_count() const { return sharp_count_; }
   // Per-half-edge (corner) normals: derived data, NOT state, not serialised or hashed.
   // Filled by mesh/normals; zero after construction and after deserialize.
   [[nodiscard]] glm::vec3 normal(HalfEdgeId h) const { return normals_[h.idx]; }
@@ -271,6 +274,7 @@ class Mesh {
   TessellationParams params_;
 
   // Not state.
+  std::uint32_t sharp_count_ = 0;
   std::vector<glm::vec3> normals_;
   mutable HashCache hash_cache_;
   std::uint64_t revision_ = 0;

@@ -31,6 +31,7 @@ void neighbours(const Mesh& m, VertexId v, std::vector<VertexId>& out) {
 }
 
 bool has_sharp_edge(const Mesh& m, VertexId v, HalfEdgeId except_edge) {
+  if (m.sharp_halfedge_count() == 0) return false;
   bool sharp = false;
   HalfEdgeId last;
   const HalfEdgeId ex_mate = except_edge.is_valid() ? m.mate(except_edge) : HalfEdgeId{};
@@ -47,6 +48,7 @@ bool has_sharp_edge(const Mesh& m, VertexId v, HalfEdgeId except_edge) {
 }
 
 std::uint32_t count_sharp(const Mesh& m, VertexId v) {
+  if (m.sharp_halfedge_count() == 0) return 0;
   std::uint32_t n = 0;
   HalfEdgeId last;
   m.for_each_outgoing(v, [&](HalfEdgeId g) {

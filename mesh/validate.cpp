@@ -127,6 +127,13 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
     }
   }
 
+  std::uint32_t sharp = 0;
+  for (const auto& r : hrec) sharp += (r.sharp && !r.deleted) ? 1 : 0;
+  if (sharp != m.sharp_halfedge_count()) {
+    rep.add("sharp half-edge count is " + std::to_string(m.sharp_halfedge_count()) + ", counted " +
+            std::to_string(sharp));
+  }
+
   // Faces.
   for (std::uint32_t i = 0; i < frec.size(); ++i) {
     if (frec[i].deleted) continue;
