@@ -273,17 +273,44 @@ class Tessellator {
     } else {
       Scope::edges_around(m_, touched_, edges_);
     }
+    // Global: degrees computed once and updated per flip (the same numbers
+    // flip_improves_valence would walk for, at a quarter of the cost).
+    const bool cached = scope_.global();
+    if (cached) {
+      degree_.assign(m_.vertex_slots(), 0);
+      for (std::uint32_t i = 0; i < m_.vertex_slots(); ++i)
+        if (m_.is_live(VertexId(i))) degree_[i] = static_cast<int>(m_.degree(VertexId(i)));
+    }
     for (HalfEdgeId h : edges_) {
       if (!m_.is_live(h) || m_.is_border(h) || m_.is_sharp(h)) continue;
-      if (!flip_improves_valence(m_, h)) continue;
-      if (can_flip(m_, h, 0.2f) != OpStatus::ok) continue;
-      if (!spend()) return;
       const VertexId a = m_.origin(h), b = m_.target(h);
       const VertexId c = m_.origin(m_.prev(h)), d = m_.origin(m_.prev(m_.mate(h)));
+      if (cached ? !improves_valence(a, b, c, d) : !flip_improves_valence(m_, h)) continue;
+      if (can_flip(m_, h, 0.2f) != OpStatus::ok) continue;
+      if (!spend()) return;
       (void)flip_edge(m_, h, 0.2f);
+      if (cached) {
+        --degree_[a.idx];
+        --degree_[b.idx];
+        ++degree_[c.idx];
+        ++degree_[d.idx];
+      }
       touched_.insert(touched_.end(), {a, b, c, d});
       ++stats.flips;
     }
+  }
+
+  // flip_improves_valence on cached degrees.
+  bool improves_valence(VertexId a, VertexId b, VertexId c, VertexId d) const {
+    const VertexId v[4] = {a, b, c, d};
+    const int delta[4] = {-1, -1, 1, 1};
+    int before = 0, after = 0;
+    for (int i = 0; i < 4; ++i) {
+      const int dev = degree_[v[i].idx] - (m_.is_border(v[i]) ? 4 : 6);
+      before += dev * dev;
+      after += (dev + delta[i]) * (dev + delta[i]);
+    }
+    return after < before;
   }
 
   // Global: every vertex. Local: only vertices whose connectivity changed, so the
@@ -314,6 +341,7 @@ class Tessellator {
   std::vector<Candidate> cands_;
   std::vector<VertexId> verts_, created_;
   std::vector<VertexId> touched_;
+  std::vector<int> degree_;
   IdSet fresh_;  // vertices created by this clean-up's splits (local only)
 };
 
