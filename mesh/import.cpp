@@ -17,6 +17,7 @@ namespace imc::mesh {
 namespace {
 
 using R = Result<Imported>;
+constexpr std::size_t kMaxListedWarnings = 100;  // a broken file must not yield gigabytes of text
 
 struct Context {
   const MeshData& d;
@@ -40,10 +41,15 @@ struct Context {
       error = std::move(text);
       return false;
     }
-    report.warnings.push_back(std::move(text) + " (repaired)");
+    if (report.warnings.size() < kMaxListedWarnings) {
+      report.warnings.push_back(std::move(text) + " (repaired)");
+    } else {
+      ++unlisted;
+    }
     return true;
   }
   std::string error;
+  std::uint32_t unlisted = 0;  // repairs beyond kMaxListedWarnings, counted only
 };
 
 // Representative (lowest index) of each position's merge group.
@@ -274,6 +280,9 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
   std::vector<std::uint32_t> origin(n);
   std::iota(origin.begin(), origin.end(), 0u);
   if (!split_fans(c, tris, origin, static_cast<std::uint32_t>(n))) return R::failure(c.error);
+  if (c.unlisted > 0) {
+    report.warnings.push_back(std::string(name) + ": " + std::to_string(c.unlisted) + " more repairs not listed");
+  }
   // 5. Compact: drop vertices no face uses (merged ones and isolated ones).
   std::vector<std::uint32_t> new_index(origin.size(), 0xFFFFFFFFu);
   for (const std::uint32_t v : tris) new_index[v] = 0;

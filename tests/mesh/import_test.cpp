@@ -252,3 +252,15 @@ TEST_CASE("import: seeded byte mutations of OBJ, ascii PLY and binary PLY never 
   CHECK(parsed > 100);
   CHECK(built > 100);
 }
+
+TEST_CASE("import repair: the warning list is capped, the rest counted") {
+  // 150 copies of one triangle: every copy after the first conflicts on all edges.
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int i = 0; i < 150; ++i) text += "f 1 2 3\n";
+  Imported r = import_obj(text);
+  CHECK(r.mesh.face_count() == 2);  // the first copy, and the second one flipped
+  CHECK(r.report.flipped_faces == 1);
+  CHECK(r.report.dropped_faces == 148);
+  REQUIRE(r.report.warnings.size() == 101);
+  CHECK(r.report.warnings.back() == "t.obj: 49 more repairs not listed");
+}
