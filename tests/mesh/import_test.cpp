@@ -264,3 +264,14 @@ TEST_CASE("import repair: the warning list is capped, the rest counted") {
   REQUIRE(r.report.warnings.size() == 101);
   CHECK(r.report.warnings.back() == "t.obj: 49 more repairs not listed");
 }
+
+TEST_CASE("import: golden state hashes of the bundled cubes at the standard size") {
+  // Changes when import behaviour (merge order, scaling, sharp detection) or the
+  // canonical format (mesh/serialize) changes; update deliberately, with the reason.
+  Result<Imported> ply = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", {});
+  Result<Imported> obj = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", {});
+  REQUIRE(ply.ok());
+  REQUIRE(obj.ok());
+  CHECK(full_state_hash(ply->mesh) == 0x9067a9c54a0a6e69ull);
+  CHECK(full_state_hash(obj->mesh) == 0xbaa0c2b62902318full);
+}
