@@ -64,6 +64,16 @@ struct CivilTime {
 };
 [[nodiscard]] std::string save_file_name(const CivilTime& when, const std::string& tool);
 
+// What the joystick does (buttons as DESIGN.md §6; a trigger press near a tool model
+// activates the tool instead, tools have priority over the object):
+//   drag mode:   trigger = grab the picked vertex's region and drag it with the hand
+//                (ACTION begin / move / end; landscapes move along +y only);
+//   sculpt mode: trigger = continuous sculpt outwards;
+//   paint mode:  trigger = paint with the current colour (opacity from the analog trigger);
+//   pipes:       trigger = draw a stroke from the hand (extends an end it starts near);
+//   any mode:    pull out / push in = sculpt (landscape: raise / lower) at the picked vertex;
+//                cursor up / down = cursor radius x / / radius_step, clamped.
+// Rates are per second of InputFrame time, so the frame rate never changes the result.
 class MasterCore {
  public:
   explicit MasterCore(MasterOptions options = {});
