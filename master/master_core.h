@@ -73,7 +73,8 @@ struct CivilTime {
 //   pipes:       trigger = draw a stroke from the hand (extends an end it starts near);
 //   any mode:    pull out / push in = sculpt (landscape: raise / lower) at the picked vertex;
 //                cursor up / down = cursor radius x / / radius_step, clamped.
-// Rates are per second of InputFrame time, so the frame rate never changes the result.
+// Sculpt and paint amounts scale with the InputFrame interval, so the amount per second
+// does not depend on the tracking rate.
 class MasterCore {
  public:
   explicit MasterCore(MasterOptions options = {});
