@@ -118,6 +118,7 @@ void BM_SyncAfterLocalEdit(benchmark::State& state) {
   render::MeshSurface surface;
   render::SurfaceBuffers buffers;
   surface.sync(m, buffers);
+  buffers.reset_stats();  // count the edits' uploads only
   const mesh::VertexId v(m.vertex_slots() / 2);
   float dy = 0.01f;
   for (auto _ : state) {
@@ -126,7 +127,7 @@ void BM_SyncAfterLocalEdit(benchmark::State& state) {
     surface.sync(m, buffers);
     glFinish();
   }
-  state.counters["bytes_per_sync"] = double(buffers.stats().total()) / double(state.iterations() + 1);
+  state.counters["bytes_per_sync"] = double(buffers.stats().total()) / double(state.iterations());
 }
 
 void BM_FullRebuild(benchmark::State& state) {
