@@ -149,3 +149,57 @@ TEST_CASE("sharp edges stay sharp, smooth surfaces stay smooth") {
 }
 
 }  // namespace imc::render
+
+namespace imc::render {
+
+// The check, on the replica's path: the landscape primitive (flat, y = 0.8 m)
+// through MeshSurface, seen on the floor screen; the white ring's pixel radius equals
+// the configured radius projected through the floor view's matrices.
+TEST_CASE("on a flat landscape primitive the cursor disk has the configured radius") {
+  Offscreen& o = test::offscreen();
+  auto built = mesh::make_landscape(2.4f, 1.8f, {0.0f, 0.8f, -0.3f}, mesh::TessellationParams{});
+  REQUIRE_MESSAGE(built.ok(), built.error());
+  mesh::Mesh m = std::move(*built);
+  for (std::uint32_t i = 0; i < m.vertex_slots(); ++i) {
+    if (m.is_live(mesh::VertexId(i))) m.set_color(mesh::VertexId(i), {0.3f, 0.35f, 0.4f, 1.0f});
+  }
+  mesh::compute_normals(m);
+  MeshSurface surface;
+  SurfaceBuffers buffers;
+  surface.sync(m, buffers);
+  constexpr int kW = 480, kH = 360;
+  const ScreenGeometry floor = test::screen(test::default_screens(kW, kH)[3]);
+  for (const float radius : {0.15f, 0.3f}) {
+    FrameInput f;
+    f.options.draw_environment = false;
+    f.options.draw_shadows = false;
+    f.mesh = &buffers;
+    f.view.cursor = {true, {0.1f, 0.8f, -0.3f}, radius, false};
+    const glm::vec3 eye(0.2f, 1.7f, 0.4f);
+    const Offscreen::Rendered r = o.render(floor, eye, f);
+    REQUIRE(r.error.empty());
+    const ViewProjection vp = *off_axis(floor, eye);
+    auto px = [&](glm::vec3 p) {
+      const glm::vec4 c = vp.view_projection() * glm::vec4(p, 1.0f);
+      return glm::vec2((c.x / c.w + 1.0f) * 0.5f * kW, (1.0f - (c.y / c.w + 1.0f) * 0.5f) * kH);
+    };
+    const glm::vec2 centre = px(f.view.cursor.position);
+    const float expected = glm::length(px(f.view.cursor.position + glm::vec3(radius, 0, 0)) - centre);
+    const int y = int(centre.y);
+    auto white = [&](int x) {
+      const std::uint8_t* p = r.image.at(x, y);
+      return p[0] > 235 && p[1] > 235 && p[2] > 235;
+    };
+    int left = -1, right = -1;
+    for (int x = int(centre.x); x >= 0 && !(left >= 0 && !white(x)); --x)
+      if (white(x)) left = x;
+    for (int x = int(centre.x); x < kW && !(right >= 0 && !white(x)); ++x)
+      if (white(x)) right = x;
+    REQUIRE(left >= 0);
+    REQUIRE(right >= 0);
+    CAPTURE(radius);
+    CHECK(0.5f * float(right - left) == doctest::Approx(expected).epsilon(0.02));
+  }
+}
+
+}  // namespace imc::render
