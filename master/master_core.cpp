@@ -140,6 +140,13 @@ protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command
   return std::move(out.back());
 }
 
+std::vector<protocol::Command> MasterCore::use_tool(ToolId id) {
+  std::vector<protocol::Command> out = start();
+  if (scene_.is_shut_down() || static_cast<std::uint32_t>(id) >= static_cast<std::uint32_t>(ToolId::count)) return out;
+  activate_tool(id, out);
+  return out;
+}
+
 void MasterCore::set_recent_saves(std::vector<SavedMesh> saves) {
   if (saves.size() > kLoadSlots) saves.resize(kLoadSlots);
   saves_ = std::move(saves);

@@ -88,6 +88,10 @@ class MasterCore {
   // rejects (cannot happen for well-formed input) or a session command is an error.
   protocol::Result<protocol::Command> submit(protocol::Command command);
 
+  // A GUI menu entry acting like clicking that tool model (modeller Pipes / Landscape /
+  // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.
+  std::vector<protocol::Command> use_tool(ToolId id);
+
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
   [[nodiscard]] std::vector<SaveRequest> take_save_requests();

@@ -162,6 +162,13 @@ TEST_CASE("master core: submit applies GUI commands through the same path and re
   auto chat = m.submit(InfoMessage{.text = "hi from the GUI", .color = {1, 1, 1, 1}, .duration_ms = 1000});
   REQUIRE(chat.ok());
   CHECK(m.scene().state().info.text == "hi from the GUI");
+  // Menu entries act like the tool models.
+  const auto menu = m.use_tool(ToolId::pipes);
+  CHECK(m.scene().creation().kind == ModellerKind::pipes);
+  CHECK(std::holds_alternative<ToolSelect>(menu.front()));
+  CHECK(m.use_tool(ToolId::count).empty());
+  m.use_tool(ToolId::save);
+  CHECK(m.take_save_requests().at(0).tool == "pipes");
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().message() == "submit at offset 0: command: expected a replicated command, got HELLO");
