@@ -1,0 +1,254 @@
+#include "master/cli/live_master.h"
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <fstream>
+#include <optional>
+#include <random>
+
+#include "protocol/net/clock.h"
+#include "protocol/net/shared_bytes.h"
+#include "protocol/sync_buffer.h"
+
+namespace imc::master::cli {
+
+namespace asio = boost::asio;
+
+namespace {
+
+protocol::Vec3 to_f(const DVec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+protocol::Quat to_f(const DQuat& q) {
+  return {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]), static_cast<float>(q[3])};
+}
+
+// The view-only pose datagram (thesis §3.6.2.2): eyes half the separation either side
+// of the glasses along the head's +x axis.
+protocol::SyncBuffer make_sync(const InputFrame& f, const MasterCore& core, double eye_sep_m, std::uint32_t epoch,
+                               std::uint64_t sequence) {
+  const auto& q = f.glasses.rotation;  // w, x, y, z
+  const double rx = 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]);
+  const double ry = 2.0 * (q[1] * q[2] + q[0] * q[3]);
+  const double rz = 2.0 * (q[1] * q[3] - q[0] * q[2]);
+  const double h = eye_sep_m / 2.0;
+  const auto& p = f.glasses.position;
+  protocol::SyncBuffer s;
+  s.epoch = epoch;
+  s.sequence = sequence;
+  s.eye_left = to_f(DVec3{p[0] - rx * h, p[1] - ry * h, p[2] - rz * h});
+  s.eye_right = to_f(DVec3{p[0] + rx * h, p[1] + ry * h, p[2] + rz * h});
+  s.rotation = to_f(f.glasses.rotation);
+  s.joystick_position = to_f(f.joystick.position);
+  s.joystick_rotation = to_f(f.joystick.rotation);
+  s.display_position = core.cursor_position();
+  s.display_rotation = to_f(f.joystick.rotation);
+  s.cursor_radius = core.scene().state().cursor_radius_m;
+  return s;
+}
+
+CivilTime utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  return CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec};
+}
+
+class LiveMaster {
+ public:
+  LiveMaster(const LiveMasterOptions& o, const LiveMasterHooks& hooks, LiveMasterResult& result)
+      : o_(o),
+        hooks_(hooks),
+        result_(result),
+        core_(o.core),
+        signals_(io_, SIGINT, SIGTERM),
+        exit_timer_(io_),
+        sync_timer_(io_),
+        stop_timer_(io_),
+        sync_(io_),
+        broadcaster_(io_, broadcaster_options(o),
+                     net::BroadcasterHooks{[this] { return core_.snapshot(); },
+                                           [this](std::uint64_t seq) { return hash_at(seq); }, {}}),
+        tracking_(io_, clock_, net::TrackingClientOptions{o.rate_hz, {}, {}},
+                  net::TrackingClientHandlers{
+                      [this](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
+                        on_reply(t, line, f);
+                      },
+                      [this](std::uint64_t t) {
+                        if (hooks_.on_input) hooks_.on_input(t, true, {});
+                      },
+                      [](const std::string& line) { spdlog::info("{}", line); }}) {}
+
+  std::string run() {
+    if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
+    if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
+    if (!o_.sync_targets.empty()) {
+      if (auto failed = sync_.open(o_.sync_targets)) {
+        spdlog::warn("sync buffer: {}; replicas get no view poses", *failed);
+      } else {
+        sync_open_ = true;
+        std::random_device rd;  // the epoch only tells replicas that the master restarted
+        epoch_ = rd();
+        sync_tick();
+      }
+    }
+    send_all(core_.start());
+    if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) return "tracking: " + *failed;
+    signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
+      if (!ec) stop(sig == SIGINT ? "SIGINT" : "SIGTERM");
+    });
+    if (o_.exit_after_s > 0.0) {
+      exit_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(o_.exit_after_s)));
+      exit_timer_.async_wait([this](const boost::system::error_code& ec) {
+        if (!ec) stop("--exit-after");
+      });
+    }
+    io_.run();
+    result_.seq = core_.last_seq();
+    result_.hash = core_.scene().hash();
+    result_.commands = core_.log().size();
+    result_.tracking = tracking_.stats();
+    result_.broadcast = broadcaster_.stats();
+    result_.clients = broadcaster_.clients().describe();
+    return {};
+  }
+
+ private:
+  static net::BroadcasterOptions broadcaster_options(const LiveMasterOptions& o) {
+    net::BroadcasterOptions b;
+    b.policy.build_id = o.build_id;
+    b.server.write_queue_limit_bytes = o.replica_queue_limit_bytes;
+    b.stall_timeout = std::chrono::milliseconds(o.stall_timeout_ms);
+    b.server.send_buffer_bytes = o.send_buffer_bytes;
+    return b;
+  }
+
+  std::optional<std::uint64_t> hash_at(std::uint64_t seq) const {
+    const auto entries = core_.log().entries();
+    if (seq == 0 || seq > entries.size()) return std::nullopt;
+    const auto& e = entries[seq - 1];
+    if (protocol::sequence_number(e.command) != seq) return std::nullopt;
+    return e.post_hash;
+  }
+
+  void send_all(const std::vector<protocol::Command>& commands) {
+    for (const auto& c : commands) {
+      broadcaster_.send(c);
+      if (hooks_.on_command) hooks_.on_command(c, hash_at(protocol::sequence_number(c)).value_or(0));
+    }
+    for (const auto& line : core_.take_log()) spdlog::warn("master: {}", line);
+    for (auto& save : core_.take_save_requests()) write_save(save);
+  }
+
+  void on_reply(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
+    if (stopping_) return;
+    if (hooks_.on_input) hooks_.on_input(tick_us, false, line);
+    last_frame_ = assembler_.from_tracking(frame, tick_us);
+    ++result_.input_frames;
+    send_all(core_.on_input(last_frame_));
+  }
+
+  void write_save(const SaveRequest& save) {
+    const std::string name = save_file_name(utc_now(), save.tool);
+    if (!o_.save_dir.empty()) {
+      const std::string path = o_.save_dir + "/" + name;
+      std::ofstream out(path, std::ios::binary);
+      out.write(save.ply_bytes.data(), static_cast<std::streamsize>(save.ply_bytes.size()));
+      if (!out) {
+        spdlog::warn("save: cannot write {}", path);
+      } else {
+        spdlog::info("save: wrote {} ({} bytes)", path, save.ply_bytes.size());
+      }
+    } else {
+      spdlog::info("save: {} requested ({} bytes); no --save-dir, not written", name, save.ply_bytes.size());
+    }
+    saves_.insert(saves_.begin(), SavedMesh{name, protocol::MeshFormat::ply,
+                                            protocol::Bytes(save.ply_bytes.begin(), save.ply_bytes.end())});
+    if (saves_.size() > 5) saves_.resize(5);
+    core_.set_recent_saves(saves_);
+  }
+
+  void sync_tick() {
+    if (stopping_) return;
+    sync_.send(protocol::net::make_shared_bytes(
+        protocol::encode_sync_buffer(make_sync(last_frame_, core_, o_.eye_separation_m, epoch_, ++sync_seq_))));
+    ++result_.sync_sent;
+    sync_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.sync_interval_ms)));
+    sync_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) sync_tick();
+    });
+  }
+
+  void stop(const std::string& why) {
+    if (stopping_) return;
+    stopping_ = true;
+    result_.stop_reason = why;
+    spdlog::info("imc-master: stopping ({})", why);
+    tracking_.stop();
+    exit_timer_.cancel();
+    sync_timer_.cancel();
+    signals_.cancel();
+    auto shutdown = core_.submit(protocol::ServerShutdown{});
+    if (shutdown) {
+      send_all({shutdown.value()});
+    } else {
+      spdlog::error("imc-master: SERVER_SHUTDOWN refused: {}", shutdown.error().message());
+    }
+    stop_deadline_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(o_.shutdown_wait_ms);
+    wait_for_replicas();
+  }
+
+  // Replicas close their connection once they applied SERVER_SHUTDOWN; closing first
+  // could reset a connection whose last bytes the replica has not read yet.
+  void wait_for_replicas() {
+    if (broadcaster_.admitted_count() == 0 || std::chrono::steady_clock::now() >= stop_deadline_) {
+      if (broadcaster_.admitted_count() > 0)
+        spdlog::warn("imc-master: {} replica(s) still connected after SERVER_SHUTDOWN", broadcaster_.admitted_count());
+      broadcaster_.close();
+      io_.stop();
+      return;
+    }
+    stop_timer_.expires_after(std::chrono::milliseconds(10));
+    stop_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) wait_for_replicas();
+    });
+  }
+
+  const LiveMasterOptions& o_;
+  const LiveMasterHooks& hooks_;
+  LiveMasterResult& result_;
+  asio::io_context io_;
+  protocol::net::SteadyClock clock_;
+  MasterCore core_;
+  InputAssembler assembler_;
+  InputFrame last_frame_;
+  std::vector<SavedMesh> saves_;
+  asio::signal_set signals_;
+  asio::steady_timer exit_timer_;
+  asio::steady_timer sync_timer_;
+  asio::steady_timer stop_timer_;
+  std::chrono::steady_clock::time_point stop_deadline_{};
+  protocol::net::UdpSender sync_;
+  bool sync_open_ = false;
+  std::uint32_t epoch_ = 0;
+  std::uint64_t sync_seq_ = 0;
+  bool stopping_ = false;
+  net::Broadcaster broadcaster_;
+  net::TrackingClient tracking_;
+};
+
+}  // namespace
+
+std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks, LiveMasterResult& result) {
+  LiveMaster master(options, hooks, result);
+  return master.run();
+}
+
+}  // namespace imc::master::cli

@@ -1,0 +1,65 @@
+// LiveMaster: the running master program (DESIGN.md §3): TrackingClient ticks -> InputFrame
+// (stamped with the tick time) -> MasterCore -> Broadcaster, the UDP sync buffer every
+// sync interval, and a clean stop (exit-after, SIGINT/SIGTERM) that sends SERVER_SHUTDOWN
+// after the last command and waits (bounded) for the replicas to leave. Recording hooks
+// let the program stream the capture and command log. One io_context thread; the core's
+// Scene is the replicated state, everything around it is not.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "master/master_core.h"
+#include "master/net/broadcaster.h"
+#include "master/net/tracking_client.h"
+#include "protocol/net/udp.h"
+
+namespace imc::master::cli {
+
+struct LiveMasterOptions {
+  std::string tracking_host = "127.0.0.1";
+  std::uint16_t tracking_port = 7700;
+  std::string listen_host = "127.0.0.1";
+  std::uint16_t listen_port = 7000;
+  double rate_hz = 50.0;
+  double exit_after_s = 0.0;  // 0: until a signal
+  std::vector<protocol::net::UdpTarget> sync_targets;  // empty: no sync buffer
+  int sync_interval_ms = 10;
+  double eye_separation_m = 0.065;
+  std::size_t replica_queue_limit_bytes = 64u << 20;
+  int stall_timeout_ms = 3000;
+  int send_buffer_bytes = 0;    // SO_SNDBUF per replica; 0: the OS default (autotuned)
+  int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
+  std::string build_id;
+  std::string save_dir;  // empty: save requests are logged, not written
+  MasterOptions core;
+};
+
+struct LiveMasterHooks {
+  // Every tracking event as received: reply line (with '\n') or timeout (empty line).
+  std::function<void(std::uint64_t tick_us, bool timeout, const std::string& line)> on_input;
+  // Every command the core made, with the Scene hash after it.
+  std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
+  // Called once with the listening port (before any replica can connect).
+  std::function<void(std::uint16_t port)> on_listening;
+};
+
+struct LiveMasterResult {
+  std::uint64_t seq = 0;
+  std::uint64_t hash = 0;
+  std::uint64_t commands = 0;
+  std::uint64_t input_frames = 0;
+  net::TrackingClientStats tracking;
+  net::BroadcasterStats broadcast;
+  std::uint64_t sync_sent = 0;
+  std::vector<std::string> clients;  // the client table at exit
+  std::string stop_reason;
+};
+
+// Runs until exit-after, a signal, or a fatal start error (returned as text).
+[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
+                                          LiveMasterResult& result);
+
+}  // namespace imc::master::cli

@@ -1,0 +1,189 @@
+// imc-master: the master program (DESIGN.md §8). Reads the tracking server, turns input
+// into commands with MasterCore, serves the replicas, and on exit prints
+// `final seq=<N> hash=<hex>` (the same line every replica prints), plus a JSON object
+// with counters under --json. The GUI comes with master/gui; this build runs --headless.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/program.h"
+#include "imc/version.h"
+#include "master/cli/live_master.h"
+#include "master/cli/session_files.h"
+#include "protocol/bytes.h"
+#include "replica/scene.h"
+
+namespace {
+
+std::string build_id() { return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+void print_json(const imc::master::cli::LiveMasterResult& r) {
+  const auto& t = r.tracking;
+  const auto& b = r.broadcast;
+  std::string clients = "[";
+  for (std::size_t i = 0; i < r.clients.size(); ++i) clients += (i ? "," : "") + json_string(r.clients[i]);
+  clients += "]";
+  std::printf(
+      "{\"seq\":%llu,\"hash\":\"%s\",\"commands\":%llu,\"input_frames\":%llu,\"tracking_replies\":%llu,"
+      "\"tracking_timeouts\":%llu,\"tracking_malformed\":%llu,\"tracking_connections\":%llu,"
+      "\"commands_sent\":%llu,\"snapshots_sent\":%llu,\"divergence_reports\":%llu,\"rejected_handshakes\":%llu,"
+      "\"protocol_violations\":%llu,\"dropped_stuck\":%llu,\"admitted\":%llu,\"sync_sent\":%llu,"
+      "\"stop_reason\":%s,\"clients\":%s}\n",
+      static_cast<unsigned long long>(r.seq), imc::protocol::hex64(r.hash).c_str(),
+      static_cast<unsigned long long>(r.commands), static_cast<unsigned long long>(r.input_frames),
+      static_cast<unsigned long long>(t.replies), static_cast<unsigned long long>(t.timeouts),
+      static_cast<unsigned long long>(t.malformed), static_cast<unsigned long long>(t.connections),
+      static_cast<unsigned long long>(b.commands_sent), static_cast<unsigned long long>(b.snapshots_sent),
+      static_cast<unsigned long long>(b.divergence_reports), static_cast<unsigned long long>(b.rejected_handshakes),
+      static_cast<unsigned long long>(b.protocol_violations), static_cast<unsigned long long>(b.dropped_stuck),
+      static_cast<unsigned long long>(b.admitted), static_cast<unsigned long long>(r.sync_sent),
+      json_string(r.stop_reason).c_str(), clients.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace imc;
+  CLI::App cli{"imc-master: tracking + joystick in, commands out to the replicas (DESIGN.md §3)"};
+  app::CommonOptions common;
+  bool headless = false;
+  bool json = false;
+  bool no_sync = false;
+  std::string tracking, listen, record_path, log_path, save_dir;
+  std::vector<std::string> sync;
+  master::cli::LiveMasterOptions o;
+  double rate_hz = 0.0;
+  std::size_t queue_limit = 0;
+  app::add_common_options(cli, common);
+  cli.add_flag("--headless", headless, "run without a window or GUI");
+  cli.add_option("--tracking", tracking, "tracking server HOST:PORT (default: [tracking] server)");
+  cli.add_option("--listen", listen, "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] master_listen)");
+  cli.add_option("--exit-after", o.exit_after_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
+      ->check(CLI::Range(0.0, 1e7));
+  cli.add_option("--record", record_path, "write a capture of every tracking event (replay with imc-replay)");
+  cli.add_option("--command-log", log_path, "write the command log (hash chain) of the session");
+  cli.add_option("--save-dir", save_dir, "directory for meshes saved with the save tool (default: not written)");
+  cli.add_option("--sync", sync, "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
+  cli.add_flag("--no-sync", no_sync, "send no UDP sync buffer");
+  cli.add_option("--rate", rate_hz, "tracking requests per second (default: [tracking] rate_hz)")->check(CLI::Range(1.0, 1000.0));
+  cli.add_option("--replica-queue-limit", queue_limit, "unsent bytes per replica before it is dropped (default: [network])")
+      ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 32));
+  cli.add_option("--stall-timeout-ms", o.stall_timeout_ms, "a replica with unsent bytes this long is dropped")
+      ->check(CLI::Range(100, 600000));
+  cli.add_option("--send-buffer", o.send_buffer_bytes, "SO_SNDBUF per replica in bytes (0: the OS default)")
+      ->check(CLI::Range(0, 1 << 26));
+  cli.add_flag("--json", json, "print a JSON object with counters after the final line");
+  CLI11_PARSE(cli, argc, argv);
+  if (!app::init_logging(common)) return 2;
+  const auto config = app::load_config_or_report(common);
+  if (!config) return 2;
+  if (!headless) spdlog::info("imc-master: this build has no master GUI yet; running headless");
+
+  auto endpoint = [](const std::string& text, const config::Endpoint& fallback, const char* what,
+                     config::Endpoint& out) {
+    if (text.empty()) {
+      out = fallback;
+      return true;
+    }
+    const auto e = config::parse_endpoint(text);
+    if (!e) {
+      std::fprintf(stderr, "imc-master: %s: expected HOST:PORT, got '%s'\n", what, text.c_str());
+      return false;
+    }
+    out = *e;
+    return true;
+  };
+  config::Endpoint track_ep, listen_ep;
+  if (!endpoint(tracking, config->tracking, "--tracking", track_ep)) return 2;
+  if (!endpoint(listen, config->master_listen, "--listen", listen_ep)) return 2;
+  o.tracking_host = track_ep.host;
+  o.tracking_port = track_ep.port;
+  o.listen_host = listen_ep.host;
+  o.listen_port = listen_ep.port;
+  o.rate_hz = rate_hz > 0.0 ? rate_hz : static_cast<double>(config->tracking_rate_hz);
+  o.sync_interval_ms = config->sync_interval_ms;
+  o.eye_separation_m = config->eye_separation_m;
+  o.replica_queue_limit_bytes = queue_limit > 0 ? queue_limit : config->replica_queue_limit_bytes;
+  o.build_id = build_id();
+  o.save_dir = save_dir;
+  o.core.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
+  if (!no_sync) {
+    if (sync.empty()) {
+      o.sync_targets.push_back({config->sync_udp.host, config->sync_udp.port});
+      for (const auto& e : config->sync_unicast) o.sync_targets.push_back({e.host, e.port});
+    }
+    for (const auto& s : sync) {
+      config::Endpoint e;
+      if (!endpoint(s, {}, "--sync", e)) return 2;
+      o.sync_targets.push_back({e.host, e.port});
+    }
+  }
+
+  master::cli::SessionFiles files;
+  replay::CaptureInfo info;
+  info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
+  info.source = "imc-master --tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
+  info.config_toml = read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
+  info.quality_edge_length_m = o.core.quality_edge_length_m;
+  info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
+  const replica::Scene start;
+  const auto start_bytes = start.to_bytes();
+  if (auto failed = files.open(record_path, log_path, info, start.hash(), start_bytes)) {
+    std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
+    return 2;
+  }
+
+  master::cli::LiveMasterHooks hooks;
+  hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) { files.on_input(t, timeout, line); };
+  hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) { files.on_command(c, post); };
+  hooks.on_listening = [&](std::uint16_t port) {
+    // The first line on stdout: scripts and tests read the port from it (--listen HOST:0).
+    std::printf("imc-master: listening on %s:%u\n", o.listen_host.c_str(), static_cast<unsigned>(port));
+    std::fflush(stdout);
+  };
+  master::cli::LiveMasterResult result;
+  const std::string failed = master::cli::run_live_master(o, hooks, result);
+  const auto file_error = files.finish();
+  if (!failed.empty()) {
+    std::fprintf(stderr, "imc-master: %s\n", failed.c_str());
+    return 1;
+  }
+  for (const auto& line : result.clients) spdlog::info("imc-master: {}", line);
+  std::printf("final seq=%llu hash=%s\n", static_cast<unsigned long long>(result.seq),
+              protocol::hex64(result.hash).c_str());
+  if (json) print_json(result);
+  std::fflush(stdout);
+  if (file_error) {
+    std::fprintf(stderr, "imc-master: %s\n", file_error->c_str());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,68 @@
+#include "master/cli/session_files.h"
+
+namespace imc::master::cli {
+
+namespace {
+void write(std::ofstream& out, const replay::Bytes& bytes) {
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+}  // namespace
+
+std::optional<std::string> SessionFiles::open(const std::string& capture_path, const std::string& log_path,
+                                              const replay::CaptureInfo& info, std::uint64_t initial_hash,
+                                              std::span<const std::uint8_t> initial_scene) {
+  if (!capture_path.empty()) {
+    capture_out_.open(capture_path, std::ios::binary | std::ios::trunc);
+    if (!capture_out_) return capture_path + ": cannot open for writing";
+    capture_path_ = capture_path;
+    // An empty initial scene means the master's default start scene (replay/capture.h).
+    capture_ = std::make_unique<replay::CaptureWriter>(info, std::span<const std::uint8_t>{});
+  }
+  if (!log_path.empty()) {
+    log_out_.open(log_path, std::ios::binary | std::ios::trunc);
+    if (!log_out_) return log_path + ": cannot open for writing";
+    log_path_ = log_path;
+    log_ = std::make_unique<replay::CommandLogWriter>(info.session_name, initial_hash);
+    if (auto s = log_->add_keyframe(initial_hash, initial_scene); !s) return log_path + ": " + s.error().message();
+  }
+  flush();
+  return std::nullopt;
+}
+
+void SessionFiles::on_input(std::uint64_t tick_us, bool timeout, const std::string& line) {
+  if (!capture_) return;
+  replay::InputEvent e;
+  e.time_us = tick_us;
+  e.kind = timeout ? replay::EventKind::tracking_timeout : replay::EventKind::tracking_reply;
+  if (!timeout) e.reply = line;
+  if (auto s = capture_->add(e); !s) fail(capture_path_ + ": event at " + std::to_string(tick_us) + " us: " + s.error().message());
+  flush();
+}
+
+void SessionFiles::on_command(const protocol::Command& command, std::uint64_t post_hash) {
+  if (!log_) return;
+  if (auto s = log_->add(command, post_hash); !s) fail(log_path_ + ": " + s.error().message());
+  flush();
+}
+
+void SessionFiles::flush() {
+  if (capture_) write(capture_out_, capture_->take_bytes());
+  if (log_) write(log_out_, log_->take_bytes());
+}
+
+std::optional<std::string> SessionFiles::finish() {
+  if (capture_) capture_->finish();
+  if (log_) log_->finish();
+  flush();
+  if (capture_) {
+    capture_out_.close();
+    if (!capture_out_) fail(capture_path_ + ": write failed");
+  }
+  if (log_) {
+    log_out_.close();
+    if (!log_out_) fail(log_path_ + ": write failed");
+  }
+  return error_;
+}
+
+}  // namespace imc::master::cli

@@ -1,0 +1,46 @@
+// SessionFiles: what `imc-master --record FILE` and `--command-log FILE` write while the
+// session runs: the capture (replay/capture.h: every tracking event at its tick time, so
+// `imc-replay` rebuilds the identical command log) and the command log (replay/command_log.h:
+// the hash chain the master produced). Streams to the file as chunks fill; finish() writes
+// the end chunk. Program-side only (master/net never depends on replay). Single-threaded.
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "protocol/command.h"
+#include "replay/capture.h"
+#include "replay/command_log.h"
+
+namespace imc::master::cli {
+
+class SessionFiles {
+ public:
+  // Opens the files that have a path (empty: not written); the error names the path.
+  std::optional<std::string> open(const std::string& capture_path, const std::string& log_path,
+                                  const replay::CaptureInfo& info, std::uint64_t initial_hash,
+                                  std::span<const std::uint8_t> initial_scene);
+  void on_input(std::uint64_t tick_us, bool timeout, const std::string& line);
+  void on_command(const protocol::Command& command, std::uint64_t post_hash);
+  // Writes the end chunks and closes; returns the first error seen, if any.
+  std::optional<std::string> finish();
+
+ private:
+  void flush();
+  void fail(const std::string& why) {
+    if (!error_) error_ = why;
+  }
+
+  std::unique_ptr<replay::CaptureWriter> capture_;
+  std::unique_ptr<replay::CommandLogWriter> log_;
+  std::ofstream capture_out_;
+  std::ofstream log_out_;
+  std::string capture_path_;
+  std::string log_path_;
+  std::optional<std::string> error_;
+};
+
+}  // namespace imc::master::cli

@@ -1,0 +1,52 @@
+// ReplicaLink: the replica program's session with the master (DESIGN.md §3, §5): connect
+// (reconnecting with backoff), HELLO, check WELCOME (a REJECT ends the program with its
+// reason), ask for a snapshot on every (re)connect, feed commands to ReplicaCore and
+// apply what arrived after each read, send its outbox (DIVERGENCE_REPORT,
+// SNAPSHOT_REQUEST) and a STATUS every 100 ms, and stop once SERVER_SHUTDOWN is applied.
+// Test-only hooks: corrupt after a seq, stall the loop, send a server-only command.
+// One io_context thread. The ReplicaCore's Scene is the replicated state.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "protocol/handshake.h"
+#include "replica/corruption.h"
+#include "replica/replica_core.h"
+
+namespace imc::replica::cli {
+
+struct ReplicaLinkOptions {
+  std::string master_host = "127.0.0.1";
+  std::uint16_t master_port = 7000;
+  std::string screen = "front";
+  std::string eye = "left";
+  double exit_after_s = 0.0;  // 0: until SERVER_SHUTDOWN or a signal
+  protocol::HandshakePolicy policy{};
+  std::optional<CorruptAt> corrupt_at;  // test-only
+  double stall_at_s = -1.0;             // test-only: block the loop at this time ...
+  double stall_for_s = 0.0;             // ... for this long (the socket is not read)
+  bool send_server_only = false;        // test-only: send SERVER_SHUTDOWN after WELCOME, once
+  int receive_buffer_bytes = 0;         // SO_RCVBUF; 0: the OS default
+  std::string sync_host;                // UDP sync buffer to receive; empty: none
+  std::uint16_t sync_port = 0;
+};
+
+struct ReplicaLinkResult {
+  std::uint64_t seq = 0;
+  std::uint64_t hash = 0;
+  ReplicaCounters counters;
+  std::uint64_t connections = 0;
+  std::uint64_t sync_accepted = 0;
+  std::uint64_t sync_rejected = 0;
+  bool corrupted = false;
+  bool refused = false;        // the master sent REJECT (or a WELCOME we refuse)
+  std::string refusal;
+  std::string stop_reason;
+};
+
+// Runs the session; returns a fatal start error as text (empty otherwise).
+[[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options, ReplicaLinkResult& result);
+
+}  // namespace imc::replica::cli
