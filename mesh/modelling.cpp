@@ -15,6 +15,7 @@
 
 #include "mesh/det_math.h"
 #include "mesh/operations.h"
+#include "mesh/remesh.h"
 
 namespace imc::mesh {
 namespace {
@@ -392,6 +393,16 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
 LocalTessellation drag_step_cleanup() {
   return [](Mesh& mesh, std::span<const VertexId> region, std::vector<VertexEvent>& events) {
     split_collapse(mesh, region, events);
+  };
+}
+
+LocalTessellation region_tessellation() {
+  return [](Mesh& mesh, std::span<const VertexId> region, std::vector<VertexEvent>& events) {
+    std::vector<TessellationEvent> done;
+    (void)tessellate(mesh, region, &done);
+    for (const TessellationEvent& e : done)
+      events.push_back({e.kind == TessellationEvent::Kind::split ? VertexEvent::Kind::split : VertexEvent::Kind::collapse,
+                        e.vertex, e.a, e.b});
   };
 }
 

@@ -117,6 +117,12 @@ void follow_topology(DragSelection& selection, const Mesh& mesh, std::span<const
 // selection when the drag ends for flips and relaxation.
 [[nodiscard]] LocalTessellation drag_step_cleanup();
 
+// mesh/remesh.h tessellate() (split, collapse, flip, relaxation) as a
+// LocalTessellation, its TessellationEvents passed on as VertexEvents. The clean-up
+// for sculpt and landscape raise; a drag may use it too (vertices it relaxes without
+// an event are put back on their paths by the next step).
+[[nodiscard]] LocalTessellation region_tessellation();
+
 // Sculpt step: selects again around `centre` (the selection follows the tool), then
 // moves each selected vertex by gaussian_falloff(d, r) * amount_m along its
 // area-weighted vertex normal (all normals taken before anything moves); amount_m > 0

@@ -211,6 +211,28 @@ TEST_CASE("modelling: a long drag with the step clean-up keeps the mesh valid an
   CHECK(on_tip == 1);
 }
 
+TEST_CASE("modelling: a drag cleaned up by the full tessellation follows its events") {
+  Mesh m = sphere();
+  const VertexId c = nearest(m, {0.3f, 0, 0});
+  auto sel = select_for_drag(m, c, 0.2f);
+  REQUIRE(sel.ok());
+  std::uint32_t events = 0;
+  for (int step = 1; step <= 12; ++step) {
+    auto st = drag_to(m, *sel, {0.02f * step, 0.01f * step, 0}, region_tessellation());
+    REQUIRE(st.ok());
+    events += st->events;
+    check_selection_shape(*sel, m);
+  }
+  CHECK(events > 10);
+  const auto report = validate(m);
+  CHECK_MESSAGE(report.ok(), report.text());
+  const auto tip = std::find(sel->distances.begin(), sel->distances.end(), 0.0f);
+  REQUIRE(tip != sel->distances.end());
+  REQUIRE(drag_to(m, *sel, sel->displacement).ok());
+  const std::size_t k = static_cast<std::size_t>(tip - sel->distances.begin());
+  CHECK(m.position(sel->vertices[k]) == sel->start[k] + sel->displacement);
+}
+
 TEST_CASE("modelling: sculpt moves along the vertex normal only, push or pull") {
   for (float amount : {0.01f, -0.01f}) {
     Mesh m = sphere();
@@ -299,10 +321,7 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
     return VertexId();
   };
   auto signed_unit = [&] { return 2.0f * rng.unit() - 1.0f; };
-  const LocalTessellation remesh_region = [remesh](Mesh& m, std::span<const VertexId> region,
-                                                   std::vector<VertexEvent>&) {
-    if (remesh) (void)tessellate(m, region);
-  };
+  const LocalTessellation remesh_region = remesh ? region_tessellation() : LocalTessellation{};
   PipeParams pp;
   pp.segment_length_m = l;
   pp.max_segments_per_step = 4;
