@@ -45,7 +45,17 @@ uniform int u_cursor_on;
 uniform vec3 u_cursor_pos;
 uniform float u_cursor_radius;
 uniform float u_cursor_alpha;  // opacity of the disk at its centre
+uniform int u_shadow_on;
+uniform sampler2DShadow u_shadow_map;  // always unit 5 (shadow_map.h)
+uniform mat4 u_light_view_proj;
 out vec4 frag_color;
+float light_visibility() {
+  if (u_shadow_on == 0) return 1.0;
+  vec4 lp = u_light_view_proj * vec4(v_world, 1.0);
+  vec3 c = lp.xyz / lp.w * 0.5 + 0.5;
+  if (c.z >= 1.0) return 1.0;
+  return texture(u_shadow_map, vec3(c.xy, c.z - 0.0015));
+}
 void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
@@ -66,8 +76,9 @@ void main() {
   vec3 l = normalize(u_light_dir);
   vec3 v = normalize(u_eye - v_world);
   vec3 h = normalize(l + v);
-  float diffuse = max(dot(n, l), 0.0);
-  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), 32.0) : 0.0;
+  float visibility = light_visibility();
+  float diffuse = max(dot(n, l), 0.0) * visibility;
+  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), 32.0) * visibility : 0.0;
   vec3 color = base * (0.35 + 0.65 * diffuse) + vec3(0.15 * specular) + u_emissive;
   if (u_cursor_on != 0) {
     float d = distance(v_world, u_cursor_pos);

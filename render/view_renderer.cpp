@@ -7,6 +7,7 @@
 
 #include "render/gl_program.h"
 #include "render/shaders.h"
+#include "render/shadow_map.h"
 #include "render/textures.h"
 
 namespace imc::render {
@@ -61,6 +62,12 @@ ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
   r->snow_ = std::make_unique<GlTexture>(make_texture(Material::snow));
   r->floor_tex_ = std::make_unique<GlTexture>(make_texture(Material::floor_tiles));
   r->info_image_ = std::make_unique<GlTexture>(Image());
+  r->shadow_map_ = std::make_unique<ShadowMap>();
+  // The shadow sampler lives on unit 5 for good: a sampler2DShadow sharing a unit with
+  // a sampler2D (both default to 0) would make every lit draw fail.
+  r->lit_->use();
+  r->lit_->set("u_shadow_map", 5);
+  r->lit_->set("u_shadow_on", 0);
   for (auto* b : {&r->sky_box_, &r->ground_, &r->floor_, &r->shelves_, &r->tools_, &r->info_panel_, &r->info_text_,
                   &r->info_quad_, &r->ring_, &r->gallery_frames_}) {
     *b = std::make_unique<GpuBatch>();
@@ -121,9 +128,28 @@ void ViewRenderer::set_gallery(const GalleryState& gallery) {
   }
 }
 
+void ViewRenderer::set_lighting(GlProgram& p, const FrameInput& f) {
+  if (&p != lit_.get()) return;
+  p.set("u_shadow_on", shadow_on_ ? 1 : 0);
+  if (shadow_on_) p.set("u_light_view_proj", ShadowMap::light_view_projection(light_dir_));
+  (void)f;
+}
+
+void ViewRenderer::draw_shadow_map(const FrameInput& f) {
+  shadow_map_->begin();
+  set_common(*unlit_, f, f.mesh_model);
+  unlit_->set("u_view_proj", ShadowMap::light_view_projection(light_dir_));
+  unlit_->set("u_use_attribute_color", 0);
+  unlit_->set("u_use_texture", 0);
+  unlit_->set("u_color", glm::vec4(1.0f));
+  f.mesh->draw();
+  shadow_map_->end();
+}
+
 void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale) {
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, glm::mat4(1.0f));
+  set_lighting(p, f);
   p.set("u_normal_matrix", glm::mat3(1.0f));
   p.set("u_light_dir", light_dir_);
   p.set("u_eye", f.eye);
@@ -195,6 +221,7 @@ void ViewRenderer::draw_mesh(const FrameInput& f) {
   const CursorState& cursor = f.view.cursor;
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, f.mesh_model);
+  set_lighting(p, f);
   p.set("u_normal_matrix", normal_matrix(f.mesh_model));
   p.set("u_light_dir", light_dir_);
   p.set("u_eye", f.eye);
@@ -271,9 +298,13 @@ void ViewRenderer::draw(const FrameInput& f) {
   glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  const bool has_mesh = f.mesh != nullptr && f.mesh->corners() > 0;
+  shadow_on_ = has_mesh && f.options.draw_shadows && f.options.shadow_mapping && f.options.use_shaders;
+  if (shadow_on_) draw_shadow_map(f);
+  shadow_map_->bind_texture(5);
   if (f.options.draw_environment) draw_environment(f);
-  if (f.mesh != nullptr && f.mesh->corners() > 0) {
-    if (f.options.draw_shadows) draw_shadow(f);
+  if (has_mesh) {
+    if (f.options.draw_shadows && !shadow_on_) draw_shadow(f);
     draw_mesh(f);
   }
   if (f.view.cursor.visible && !f.options.use_shaders) draw_cursor_ring(f);
@@ -288,6 +319,7 @@ void ViewRenderer::draw(const FrameInput& f) {
       p.set("u_emissive", glm::vec3(0.0f));
       p.set("u_alpha", o.color.a);
       p.set("u_tint", glm::vec3(o.color));
+      set_lighting(p, f);
       p.set("u_texture_mode", 0);
       p.set("u_cursor_on", 0);
     } else {

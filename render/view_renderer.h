@@ -21,6 +21,7 @@ namespace imc::render {
 
 class GlProgram;
 class GlTexture;
+class ShadowMap;
 
 // Extra geometry drawn after the scene (test bars, simulator markers).
 struct Overlay {
@@ -65,6 +66,8 @@ class ViewRenderer {
   void draw_environment(const FrameInput& f);
   void draw_mesh(const FrameInput& f);
   void draw_shadow(const FrameInput& f);
+  void draw_shadow_map(const FrameInput& f);
+  void set_lighting(GlProgram& p, const FrameInput& f);
   void draw_cursor_ring(const FrameInput& f);
   void draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale);
 
@@ -76,6 +79,8 @@ class ViewRenderer {
       ring_, gallery_frames_;
   std::vector<std::unique_ptr<GpuBatch>> gallery_pictures_;
   std::vector<std::unique_ptr<GlTexture>> gallery_textures_;
+  std::unique_ptr<ShadowMap> shadow_map_;
+  bool shadow_on_ = false;  // this frame samples the shadow map
 };
 
 // The planar projection onto y = height along -light (light.y > 0).

@@ -98,6 +98,7 @@ struct RenderOptions {
   bool use_shaders = true;  // off: per-vertex lighting, vertex colours only, no textures
   bool debug_mesh = false;  // edges and vertices drawn over the surface
   bool multi_texture = false;  // vertex RGBA read as sand/grass/rock/snow weights
+  bool shadow_mapping = false;  // with draw_shadows: a light depth map instead of the floor projection
 };
 
 }  // namespace imc::render

@@ -203,3 +203,34 @@ TEST_CASE("on a flat landscape primitive the cursor disk has the configured radi
 }
 
 }  // namespace imc::render
+
+namespace imc::render {
+
+// Shadow mapping on the golden hill: the mesh shadows itself only where the light is
+// really blocked, so no "shadow acne" speckles over the lit surface.
+TEST_CASE("shadow mapping leaves the lit surface of the hill lit") {
+  Offscreen& o = test::offscreen();
+  Scene scene;
+  const ScreenGeometry floor = test::screen(test::default_screens(kWidth, kHeight)[3]);
+  const glm::vec3 e = eye_position(test::golden_view().head, config::Eye::left, 0.065f);
+  FrameInput f = golden_frame(scene.buffers);
+  f.view.cursor.visible = false;
+  const Image projected = o.render(floor, e, f).image;
+  f.options.shadow_mapping = true;
+  const Image mapped = o.render(floor, e, f).image;
+  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_hill.png").empty());
+  int darker = 0, total = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::uint8_t* a = projected.at(x, y);
+      const std::uint8_t* b = mapped.at(x, y);
+      const double la = 0.3 * a[0] + 0.59 * a[1] + 0.11 * a[2], lb = 0.3 * b[0] + 0.59 * b[1] + 0.11 * b[2];
+      darker += lb < 0.85 * la ? 1 : 0;
+      ++total;
+    }
+  }
+  MESSAGE("pixels darker with the shadow map: " << darker << " of " << total);
+  CHECK(darker < total / 20);
+}
+
+}  // namespace imc::render

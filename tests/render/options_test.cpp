@@ -132,3 +132,55 @@ TEST_CASE("multi-texture mode reads the vertex RGBA as sand, grass, rock and sno
 }
 
 }  // namespace imc::render
+
+namespace imc::render {
+
+// The projected shadow only reaches the floor plane; with shadow mapping the mesh
+// also shades the shelf under it, and still the floor.
+TEST_CASE("with shadow mapping the mesh's shadow falls on the shelf as well as the floor") {
+  Offscreen& o = test::offscreen();
+  SurfaceBuffers square;
+  square.upload_all(test::grid(-1.35f, -1.15f, -0.1f, 0.1f, 4, [](float, float) { return 1.25f; },
+                               [](float, float) { return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f); }));
+  const ScreenGeometry left = screen_named(1);
+  const glm::vec3 eye(0.0f, 1.7f, 0.3f);
+  FrameInput f;
+  f.mesh = &square;
+  const Image projected = o.render(left, eye, f).image;
+  f.options.shadow_mapping = true;
+  const Image mapped = o.render(left, eye, f).image;
+  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_shelf.png").empty());
+  const glm::vec3 l = o.renderer().light_direction();
+  const glm::vec3 centre(-1.25f, 1.25f, 0.0f);
+  const float board = o.renderer().layout().shelf_top_m;
+  const glm::vec3 on_board = centre - l * ((centre.y - board) / l.y);
+  const glm::vec2 px = to_pixels(*off_axis(left, eye), on_board);
+  const int x = static_cast<int>(px.x), y = static_cast<int>(px.y);
+  REQUIRE(x > 0);
+  REQUIRE(x < kWidth);
+  REQUIRE(y > 0);
+  REQUIRE(y < kHeight);
+  CHECK(luminance(mapped.at(x, y)) < 0.8 * luminance(projected.at(x, y)));
+  // Far from the shadow, both agree.
+  CHECK(luminance(mapped.at(5, 5)) == doctest::Approx(luminance(projected.at(5, 5))).epsilon(0.02));
+}
+
+TEST_CASE("shadow mapping still shades the floor under the mesh") {
+  Offscreen& o = test::offscreen();
+  SurfaceBuffers square;
+  square.upload_all(flat_square(0.1f, 1.0f, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
+  const ScreenGeometry floor = screen_named(3);
+  const glm::vec3 eye(0.8f, 1.7f, 0.8f);
+  FrameInput f;
+  f.mesh = &square;
+  f.options.shadow_mapping = true;
+  const Image mapped = o.render(floor, eye, f).image;
+  f.options.draw_shadows = false;
+  const Image plain = o.render(floor, eye, f).image;
+  const glm::vec3 l = o.renderer().light_direction();
+  const glm::vec3 on_floor = glm::vec3(0.0f, 1.0f, 0.0f) - l * (1.0f / l.y);
+  const glm::vec2 px = to_pixels(*off_axis(floor, eye), on_floor);
+  CHECK(luminance(mapped.at(int(px.x), int(px.y))) < 0.8 * luminance(plain.at(int(px.x), int(px.y))));
+}
+
+}  // namespace imc::render
