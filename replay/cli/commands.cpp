@@ -14,6 +14,9 @@
 #include "replay/file_io.h"
 #include "replay/input_chain.h"
 #include "replay/script_capture.h"
+#if defined(IMC_REPLAY_HAS_MASTER)
+#include "replay/cli/engine_commands.h"
+#endif
 
 namespace imc::replay::cli {
 
@@ -165,6 +168,16 @@ int chain(const ChainOptions& o) {
     return kExitOk;
   }
   int status = kExitOk;
+#if defined(IMC_REPLAY_HAS_MASTER)
+  if (!o.input) {
+    std::vector<std::string> lines;
+    std::string final_line;
+    if (!master_chain_lines(o.path, lines, final_line, status)) return status;
+    for (const std::string& line : lines) std::printf("%s\n", line.c_str());
+    std::printf("%s\n", final_line.c_str());
+    return status;
+  }
+#endif
   auto r = load_capture(o.path, status);
   if (!r) return status;
   const auto links = input_chain(r->capture);
@@ -191,6 +204,26 @@ int verify(const VerifyOptions& o) {
   auto r = load_capture(o.capture_path, status);
   if (!r || status != kExitOk) return status == kExitOk ? kExitUsage : status;
   std::vector<std::string> computed{input_line(input_chain(r->capture))};
+  // The expected lines, read first: the master's chain is computed only when the file
+  // holds a "final" line (or when writing one).
+  std::string expected_text;
+  if (!o.write) {
+    auto expected_bytes = load(hash_path);
+    if (!expected_bytes) return kExitUsage;
+    expected_text.assign(expected_bytes->begin(), expected_bytes->end());
+  }
+  const bool wants_final = o.write ? !o.input_only : expected_text.find("\nfinal ") != std::string::npos ||
+                                                         expected_text.rfind("final ", 0) == 0;
+#if defined(IMC_REPLAY_HAS_MASTER)
+  if (wants_final) {
+    std::vector<std::string> lines;
+    std::string final_line;
+    if (!master_chain_lines(o.capture_path, lines, final_line, status)) return status;
+    computed.push_back(final_line);
+  }
+#else
+  (void)wants_final;
+#endif
   if (o.write) {
     std::string text = "# Expected hashes of " + file_name(o.capture_path) + " (imc-replay verify).\n";
     for (const std::string& line : computed) text += line + "\n";
@@ -201,9 +234,7 @@ int verify(const VerifyOptions& o) {
     std::printf("wrote %s\n", hash_path.c_str());
     return kExitOk;
   }
-  auto expected_bytes = load(hash_path);
-  if (!expected_bytes) return kExitUsage;
-  std::istringstream expected(std::string(expected_bytes->begin(), expected_bytes->end()));
+  std::istringstream expected(expected_text);
   std::string line;
   std::size_t checked = 0;
   int lineno = 0;

@@ -27,7 +27,6 @@ int info(const std::string& path, bool json);
 struct ChainOptions {
   std::string path;
   bool input = false;  // the input chain of a capture even when the master is built
-  bool json = false;
 };
 int chain(const ChainOptions& o);
 
@@ -35,6 +34,7 @@ struct VerifyOptions {
   std::string capture_path;
   std::string hash_path;  // empty: the capture's path with .capture replaced by .hash
   bool write = false;     // write the hash file instead of comparing
+  bool input_only = false;  // with write: only the input chain (no master run)
 };
 int verify(const VerifyOptions& o);
 

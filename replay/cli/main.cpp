@@ -1,11 +1,15 @@
 // imc-replay: captures and command logs — record a capture from a tracksim script,
-// describe a file, print its hash chain, verify a capture against its expected hashes.
+// describe a file, print its hash chain, verify a capture against its expected hashes,
+// and (with the engine) run the nine-instance proof and fuzz it (engine_commands.h).
 // CLI11 directly (no imc_app) so the core-only and mingw-w64 builds have it too.
 #include <CLI/CLI.hpp>
 
 #include "imc/version.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
+#if defined(IMC_REPLAY_HAS_MASTER)
+#include "replay/cli/engine_commands.h"
+#endif
 
 using namespace imc::replay::cli;
 
@@ -41,6 +45,28 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("capture", ver.capture_path, "capture file")->required();
   verify_cmd->add_option("--hash", ver.hash_path, "expected hashes (default: NAME.hash beside NAME.capture)");
   verify_cmd->add_flag("--write", ver.write, "write the hash file from this replay instead");
+  verify_cmd->add_flag("--input-only", ver.input_only, "with --write: only the input chain, not the master's");
+
+#if defined(IMC_REPLAY_HAS_MASTER)
+  RunOptions run_o;
+  auto* run_cmd = app.add_subcommand("run", "master logic + N replicas in one process, with seeded jitter: the proof");
+  run_cmd->add_option("capture", run_o.capture_path, "capture file")->required();
+  run_cmd->add_option("--replicas", run_o.replicas, "number of replicas")->capture_default_str();
+  run_cmd->add_option("--jitter-seed", run_o.jitter_seed, "seed of the replicas' frame and stream jitter")
+      ->capture_default_str();
+  run_cmd->add_flag("--json", run_o.json, "one JSON object");
+
+  FuzzOptions fz;
+  auto* fuzz_cmd = app.add_subcommand("fuzz", "many jitter seeds, optionally with injected divergences");
+  fuzz_cmd->add_option("--capture", fz.capture_path, "capture file")->required();
+  fuzz_cmd->add_option("--seeds", fz.seeds, "jitter seeds to run (env IMC_FUZZ_SEEDS overrides)")->capture_default_str();
+  fuzz_cmd->add_option("--first-seed", fz.first_seed, "first jitter seed")->capture_default_str();
+  fuzz_cmd->add_option("--inject", fz.inject_rate, "probability per replica frame of an injected fault")
+      ->check(CLI::Range(0.0, 1.0));
+  fuzz_cmd->add_option("--replicas", fz.replicas, "number of replicas")->capture_default_str();
+  fuzz_cmd->add_option("--min-injections", fz.min_injections, "fail unless at least this many faults were injected");
+  fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
+#endif
 
   CLI11_PARSE(app, argc, argv);
   if (!set_log_level(level)) {
@@ -52,5 +78,9 @@ int main(int argc, char** argv) {
   if (info_cmd->parsed()) return info(info_path, info_json);
   if (chain_cmd->parsed()) return chain(ch);
   if (verify_cmd->parsed()) return verify(ver);
+#if defined(IMC_REPLAY_HAS_MASTER)
+  if (run_cmd->parsed()) return run(run_o);
+  if (fuzz_cmd->parsed()) return fuzz(fz);
+#endif
   return kExitUsage;
 }

@@ -29,3 +29,16 @@ if(IMC_BASH AND NOT CMAKE_CROSSCOMPILING)
            COMMAND ${IMC_BASH} ${PROJECT_SOURCE_DIR}/scripts/matrix --build-prefix ${CMAKE_BINARY_DIR}/matrix/build)
   set_tests_properties(replay_matrix PROPERTIES LABELS "matrix" TIMEOUT 2700 RUN_SERIAL TRUE)
 endif()
+
+# With the engine: the nine-instance proof on a capture and the fuzzing budget of CI
+# (>= 200 jitter seeds, >= 200 injections, on the shortest capture; IMC_FUZZ_SEEDS
+# raises the seed count for nightly runs).
+if(TARGET imc_master)
+  set(replay_ci_capture ${PROJECT_SOURCE_DIR}/captures/pipe_sketch.capture)
+  add_test(NAME replay_run_nine COMMAND imc-replay run ${replay_ci_capture} --replicas 8 --jitter-seed 1)
+  set_tests_properties(replay_run_nine PROPERTIES LABELS replay TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+  add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture} --seeds 200 --inject 0.0003 --min-injections 200 --json)
+  set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
+                       PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+endif()

@@ -1,0 +1,36 @@
+// The subcommands that need the engine (master::MasterCore and replica::ReplicaCore):
+// run (the nine-instance proof), fuzz (jitter seeds and injected divergences) and the
+// master's command chain of a capture. Built only when imc_master exists.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace imc::replay::cli {
+
+struct RunOptions {
+  std::string capture_path;
+  std::uint32_t replicas = 8;
+  std::uint64_t jitter_seed = 1;
+  bool json = false;
+};
+int run(const RunOptions& o);
+
+struct FuzzOptions {
+  std::string capture_path;
+  std::uint64_t seeds = 20;       // IMC_FUZZ_SEEDS overrides when set
+  std::uint64_t first_seed = 1;
+  double inject_rate = 0.0;       // probability per replica frame
+  std::uint32_t replicas = 8;
+  std::uint64_t min_injections = 0;  // fail when fewer were made (a CI budget check)
+  bool json = false;
+};
+int fuzz(const FuzzOptions& o);
+
+// "seq N NAME 0x..." lines of the master's log for a capture, then
+// "final seq=N hash=0x..."; false (message logged) when the capture cannot run.
+bool master_chain_lines(const std::string& capture_path, std::vector<std::string>& lines, std::string& final_line,
+                        int& status);
+
+}  // namespace imc::replay::cli
