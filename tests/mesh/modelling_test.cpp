@@ -320,7 +320,11 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
       if (s.mesh.is_live(VertexId(i)) && !s.mesh.is_isolated(VertexId(i))) return VertexId(i);
     return VertexId();
   };
+  // Draws happen in statement order: the order in which function arguments (or the
+  // arguments of a parenthesised constructor) are evaluated differs between gcc and
+  // clang, while a braced list is evaluated left to right everywhere.
   auto signed_unit = [&] { return 2.0f * rng.unit() - 1.0f; };
+  auto signed_vec = [&] { return glm::vec3{signed_unit(), signed_unit(), signed_unit()}; };
   const LocalTessellation remesh_region = remesh ? region_tessellation() : LocalTessellation{};
   PipeParams pp;
   pp.segment_length_m = l;
@@ -333,7 +337,7 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
       case 0: {  // a drag of a few steps, cleaned up each step, tessellated at the end
         auto sel = select_for_drag(s.mesh, v, radius, rng.below(2) ? DistanceMetric::euclidean : DistanceMetric::horizontal);
         REQUIRE(sel.ok());
-        const glm::vec3 d(signed_unit(), signed_unit(), signed_unit());
+        const glm::vec3 d = signed_vec();
         const std::uint32_t steps = 1 + rng.below(4);
         for (std::uint32_t k = 1; k <= steps; ++k)
           REQUIRE(drag_to(s.mesh, *sel, d * (l * static_cast<float>(k)), drag_step_cleanup()).ok());
@@ -342,7 +346,12 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
       }
       case 1: REQUIRE(sculpt(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
       case 2: REQUIRE(raise_landscape(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
-      case 3: REQUIRE(paint(s.mesh, v, radius, {rng.unit(), rng.unit(), rng.unit(), rng.unit()}, rng.unit()).ok()); break;
+      case 3: {
+        const glm::vec4 rgba{rng.unit(), rng.unit(), rng.unit(), rng.unit()};
+        const float strength = rng.unit();
+        REQUIRE(paint(s.mesh, v, radius, rgba, strength).ok());
+        break;
+      }
       case 4: {
         auto sel = select_for_drag(s.mesh, v, radius);
         REQUIRE(sel.ok());
@@ -350,10 +359,10 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
         break;
       }
       default: {  // a pipe stroke from somewhere around the sphere
-        const glm::vec3 start(0.5f * signed_unit(), 0.5f * signed_unit(), 0.5f * signed_unit());
+        const glm::vec3 start = 0.5f * signed_vec();
         auto end = begin_stroke(s.pipes, start, l * (0.2f + 0.6f * rng.unit()), {1, 0, 0, 1}, pp);
         REQUIRE(end.ok());
-        const glm::vec3 target = start + 0.3f * glm::vec3(signed_unit(), signed_unit(), signed_unit());
+        const glm::vec3 target = start + 0.3f * signed_vec();
         REQUIRE(extend_pipe(s.pipes, s.mesh, *end, target, pp).ok());
         break;
       }
@@ -407,6 +416,6 @@ TEST_CASE("modelling: the same operations give the same bits, batched or interle
 TEST_CASE("modelling: golden hash of a fixed tool script") {
   Session s{sphere(), {}};
   run_session(s, 2024, 1000, false, true, false);
-  CHECK(s.mesh.vertex_count() == 2492);
-  CHECK(full_state_hash(s.mesh) == 0xc54b921a1a09345bull);
+  CHECK(s.mesh.vertex_count() == 2773);
+  CHECK(full_state_hash(s.mesh) == 0x2b97731e312d7391ull);
 }
