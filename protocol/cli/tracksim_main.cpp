@@ -1,8 +1,10 @@
 // imc-tracksim: a tracking server speaking the ASCII protocol (DESIGN.md §6) to any
 // number of clients, playing a motion script (docs/tracksim_script.md; the bundled
 // default when none is given) or a recorded stream. `--dump` prints the replies it
-// would send at each tick instead of serving. One io_context thread; SIGINT/SIGTERM
-// and --exit-after end it cleanly (exit code 0).
+// would send at each tick instead of serving. `--window` (builds with render/) shows
+// the room and drives the glasses and the joystick from the keyboard
+// (protocol/cli/tracksim_window.h), recording the motion as a script on request.
+// One io_context thread; SIGINT/SIGTERM and --exit-after end it cleanly (exit code 0).
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -21,6 +23,9 @@
 #include "protocol/net/tracking_server.h"
 #include "protocol/tracksim_recording.h"
 #include "protocol/tracksim_script.h"
+#if IMC_WITH_RENDER
+#include "protocol/cli/tracksim_window.h"
+#endif
 
 namespace {
 
@@ -59,7 +64,30 @@ struct Options {
   bool dump = false;
   double rate_hz = 0.0;  // 0: the configuration's rate
   double duration_s = -1.0;
+  bool window = false;
+  std::string record_script_path;
+  double record_interval_s = 0.1;
+  std::string screenshot_path;
+  std::string window_size = "1280x600";
 };
+
+#if IMC_WITH_RENDER
+// "WIDTHxHEIGHT", each 64..8192.
+bool parse_size(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    std::size_t used = 0;
+    width = std::stoi(text.substr(0, x), &used);
+    if (used != x) return false;
+    height = std::stoi(text.substr(x + 1), &used);
+    if (used != text.size() - x - 1) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return width >= 64 && width <= 8192 && height >= 64 && height <= 8192;
+}
+#endif
 
 }  // namespace
 
@@ -78,22 +106,54 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e7));
   cli.add_flag("--dump", o.dump, "print the replies of each tick ('<t> <reply>') instead of serving");
   cli.add_option("--rate", o.rate_hz, "ticks per second for --dump (default: [tracking] rate_hz)")->check(CLI::Range(0.001, 100000.0));
-  cli.add_option("--duration", o.duration_s, "seconds to dump (default: the script's or recording's length)")
+  auto* duration_opt = cli.add_option("--duration", o.duration_s, "seconds to dump (default: the script's or recording's length)")
       ->check(CLI::Range(0.0, 1e6));
+  auto* window_opt = cli.add_flag("--window", o.window,
+                                  "show the room and drive the glasses and joystick from the keyboard "
+                                  "(with --script/--recording: show that motion); docs/tracksim_script.md");
+  window_opt->excludes("--dump")->excludes(duration_opt);
+  auto* record_opt = cli.add_option("--record-script", o.record_script_path,
+                                    "with --window: write the driven motion to this script file when the window closes");
+  record_opt->needs(window_opt)->excludes(script_opt)->excludes("--recording");
+  cli.add_option("--record-interval", o.record_interval_s, "seconds between recorded waypoints (multiple of 0.01)")
+      ->check(CLI::Range(0.01, 10.0))
+      ->needs(record_opt);
+  cli.add_option("--screenshot", o.screenshot_path, "with --window: write the window as PNG when it closes (and on F12)")
+      ->needs(window_opt);
+  cli.add_option("--window-size", o.window_size, "with --window: WIDTHxHEIGHT (default 1280x600)")->needs(window_opt);
   CLI11_PARSE(cli, argc, argv);
   if (!imc::app::init_logging(o.common)) return 2;
   const auto config = imc::app::load_config_or_report(o.common);
   if (!config) return 2;
 
-  // The motion source.
-  SampleSource source;
-  double length_s = 0.0;
-  std::string error;
   auto die = [](const std::string& why) {
     std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
     return 2;
   };
-  if (!o.recording_path.empty()) {
+#if IMC_WITH_RENDER
+  int window_width = 0, window_height = 0;
+#endif
+  if (o.window) {
+#if IMC_WITH_RENDER
+    if (!parse_size(o.window_size, window_width, window_height))
+      return die("--window-size: expected WIDTHxHEIGHT, each 64..8192, got '" + o.window_size + "'");
+    const double steps = o.record_interval_s * 100.0;
+    if (std::fabs(steps - std::round(steps)) > 1e-6)
+      return die("--record-interval: " + std::to_string(o.record_interval_s) + " s is not a multiple of 0.01 s");
+#else
+    return die("--window: this build has no render/ (headless: GL, GLFW, epoxy, OpenAL, imgui or stb were "
+               "missing at configure time); the headless server still runs without --window");
+#endif
+  }
+
+  // The motion source.
+  SampleSource source;
+  double length_s = 0.0;
+  std::string error;
+  const bool keyboard = o.window && o.script_path.empty() && o.recording_path.empty();
+  if (keyboard) {
+    // The window drives the motion itself.
+  } else if (!o.recording_path.empty()) {
     const auto text = read_file(o.recording_path, error);
     if (!text) return die(error);
     auto rec = TrackingRecording::parse(*text, o.recording_path);
@@ -126,6 +186,26 @@ int main(int argc, char** argv) {
     }
     return std::fflush(stdout) == 0 ? 0 : 1;
   }
+
+#if IMC_WITH_RENDER
+  if (o.window) {
+    WindowRun run;
+    run.bind = o.bind.empty() ? config->tracking.host : o.bind;
+    run.port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
+    run.width = window_width;
+    run.height = window_height;
+    run.exit_after_s = o.exit_after_s;
+    run.record_script_path = o.record_script_path;
+    run.record_interval_s = o.record_interval_s;
+    run.screenshot_path = o.screenshot_path;
+    if (!keyboard) {
+      run.playback = source;
+      run.playback_name = o.recording_path.empty() ? (o.script_path.empty() ? "the default script" : o.script_path)
+                                                   : o.recording_path;
+    }
+    return run_window(run, *config);
+  }
+#endif
 
   boost::asio::io_context io;
   imc::protocol::net::SteadyClock clock;
