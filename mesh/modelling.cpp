@@ -326,18 +326,17 @@ void out_of_band(const Mesh& m, std::span<const VertexId> scope, float lo2, floa
       if (m.is_border(m.prev(h))) consider(m.prev(h));
     });
   }
-  auto by_id = [](const Cand& x, const Cand& y) { return x.h < y.h; };
+  // An edge seen twice has the same (length, id) both times, so after sorting by
+  // that total order its copies are neighbours.
   auto same = [](const Cand& x, const Cand& y) { return x.h == y.h; };
-  for (std::vector<Cand>* c : {&longs, &shorts}) {
-    std::sort(c->begin(), c->end(), by_id);
-    c->erase(std::unique(c->begin(), c->end(), same), c->end());
-  }
   std::sort(longs.begin(), longs.end(), [](const Cand& x, const Cand& y) {
     return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
   });
   std::sort(shorts.begin(), shorts.end(), [](const Cand& x, const Cand& y) {
     return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
   });
+  longs.erase(std::unique(longs.begin(), longs.end(), same), longs.end());
+  shorts.erase(std::unique(shorts.begin(), shorts.end(), same), shorts.end());
 }
 
 // Pass 0 looks at the whole region; every later pass only at the vertices the
