@@ -37,6 +37,10 @@ namespace {
 
 constexpr int kStepHz = 100;  // the drive's fixed step (10 ms); recordings use it too
 constexpr double kFrameS = 1.0 / 60.0;
+// A stall longer than this (the first frame compiling shaders, a window being dragged)
+// pauses the drive and the recording's clock: the keys read after it are not applied
+// to the time it took.
+constexpr std::uint64_t kMaxCatchUpSteps = 10;
 
 int fail(int code, const std::string& why) {
   std::fprintf(stderr, "imc-tracksim: --window: %s\n", why.c_str());
@@ -208,7 +212,7 @@ int run_window(const WindowRun& run, const config::Config& config) {
 
   int rc = 0;
   bool warned_full = false, f12_was_down = false;
-  std::uint64_t step = 0;
+  std::uint64_t step = 0, paused_steps = 0;
   if (recording) recorder.add(0, state);
   const auto t0 = std::chrono::steady_clock::now();
   auto next_frame = t0;
@@ -225,7 +229,11 @@ int run_window(const WindowRun& run, const config::Config& config) {
       shown_frame.buttons = s.frame.buttons;
     } else {
       const DriveKeys keys = read_keys(gl.window());
-      const auto target = static_cast<std::uint64_t>(std::floor(now * kStepHz));
+      std::uint64_t target = static_cast<std::uint64_t>(std::floor(now * kStepHz)) - paused_steps;
+      if (target > step + kMaxCatchUpSteps) {
+        paused_steps += target - step - kMaxCatchUpSteps;
+        target = step + kMaxCatchUpSteps;
+      }
       while (step < target) {
         state = drive_step(state, keys, 1.0 / kStepHz);
         ++step;
