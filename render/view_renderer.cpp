@@ -128,11 +128,10 @@ void ViewRenderer::set_gallery(const GalleryState& gallery) {
   }
 }
 
-void ViewRenderer::set_lighting(GlProgram& p, const FrameInput& f) {
+void ViewRenderer::set_lighting(GlProgram& p) {
   if (&p != lit_.get()) return;
   p.set("u_shadow_on", shadow_on_ ? 1 : 0);
   if (shadow_on_) p.set("u_light_view_proj", ShadowMap::light_view_projection(light_dir_));
-  (void)f;
 }
 
 void ViewRenderer::draw_shadow_map(const FrameInput& f) {
@@ -149,7 +148,7 @@ void ViewRenderer::draw_shadow_map(const FrameInput& f) {
 void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale) {
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, glm::mat4(1.0f));
-  set_lighting(p, f);
+  set_lighting(p);
   p.set("u_normal_matrix", glm::mat3(1.0f));
   p.set("u_light_dir", light_dir_);
   p.set("u_eye", f.eye);
@@ -221,7 +220,7 @@ void ViewRenderer::draw_mesh(const FrameInput& f) {
   const CursorState& cursor = f.view.cursor;
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, f.mesh_model);
-  set_lighting(p, f);
+  set_lighting(p);
   p.set("u_normal_matrix", normal_matrix(f.mesh_model));
   p.set("u_light_dir", light_dir_);
   p.set("u_eye", f.eye);
@@ -319,7 +318,7 @@ void ViewRenderer::draw(const FrameInput& f) {
       p.set("u_emissive", glm::vec3(0.0f));
       p.set("u_alpha", o.color.a);
       p.set("u_tint", glm::vec3(o.color));
-      set_lighting(p, f);
+      set_lighting(p);
       p.set("u_texture_mode", 0);
       p.set("u_cursor_on", 0);
     } else {

@@ -67,7 +67,7 @@ class ViewRenderer {
   void draw_mesh(const FrameInput& f);
   void draw_shadow(const FrameInput& f);
   void draw_shadow_map(const FrameInput& f);
-  void set_lighting(GlProgram& p, const FrameInput& f);
+  void set_lighting(GlProgram& p);  // shadow-map uniforms of the lit program
   void draw_cursor_ring(const FrameInput& f);
   void draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale);
 
