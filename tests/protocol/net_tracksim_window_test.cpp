@@ -18,10 +18,12 @@
 #include <string>
 #include <vector>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include "protocol/cli/tracksim_drive.h"
-#include "protocol/net/tcp_client.h"
 #include "protocol/tracking.h"
-#include "tests/protocol/net_test_util.h"
 
 extern char** environ;
 
@@ -111,6 +113,28 @@ struct Run {
 
 const std::vector<std::string> kNoDisplay{"DISPLAY", "WAYLAND_DISPLAY"};
 
+// One "GET\n" to 127.0.0.1:port and its reply line ("" on failure), bounded.
+std::string get_once(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string line;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && ::write(fd, "GET\n", 4) == 4)
+    line = Run::read(fd, true, std::chrono::milliseconds(5000));
+  close(fd);
+  return line;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace
 
 TEST_CASE("imc-tracksim --window: without a display it exits 2 with the reason, before listening") {
@@ -145,4 +169,52 @@ TEST_CASE("imc-tracksim: the window options need --window, and --window excludes
     CHECK(run.wait_exit(std::chrono::milliseconds(5000)) != 0);
     CHECK(err.find("--script excludes --record-script") != std::string::npos);
   }
+}
+
+TEST_CASE("imc-tracksim --window: with a display it serves the drive's start pose, records it and a screenshot") {
+  if (std::getenv("DISPLAY") == nullptr) {
+    MESSAGE("DISPLAY is not set: the window itself is not opened here (run under xvfb-run to check it)");
+    return;
+  }
+  const std::string dir = IMC_BINARY_DIR;
+  const std::string script = dir + "/tracksim_window_test.track", shot = dir + "/tracksim_window_test.png";
+  std::remove(script.c_str());
+  std::remove(shot.c_str());
+  Run run({"--window", "--port", "0", "--bind", "127.0.0.1", "--exit-after", "50", "--window-size", "320x200",
+           "--record-script", script, "--screenshot", shot, "--log-level", "warn"},
+          {});
+  const std::string first = Run::read(run.out, true, std::chrono::milliseconds(30000));
+  if (first.empty()) {
+    const std::string err = Run::read(run.err, false, std::chrono::milliseconds(2000));
+    if (err.rfind("imc-tracksim: --window: this build has no render/", 0) == 0) {
+      CHECK(run.wait_exit(std::chrono::milliseconds(5000)) == 2);
+      return;  // a headless build: nothing more to open
+    }
+    FAIL("no 'listening' line; stderr: " << err);
+  }
+  const auto colon = first.rfind(':');
+  REQUIRE(colon != std::string::npos);
+  const std::string reply = get_once(std::stoi(first.substr(colon + 1)));
+  auto parsed = parse_reply(reply);
+  INFO(reply);
+  REQUIRE(parsed.ok());
+  CHECK(*parsed.value == drive_frame(DriveState{}));  // no key is held under xvfb
+
+  kill(run.pid, SIGTERM);
+  CHECK(run.wait_exit(std::chrono::milliseconds(20000)) == 0);
+  auto recorded = TrackSimScript::parse(read_all(script), script);
+  INFO(recorded.error);
+  REQUIRE(recorded.ok());
+  CHECK(recorded.value->sample(0.0).frame == drive_frame(DriveState{}));
+  CHECK(recorded.value->sample(recorded.value->duration_s()).frame == drive_frame(DriveState{}));
+  const std::string png = read_all(shot);
+  REQUIRE(png.size() > 24);
+  CHECK(png.substr(1, 3) == "PNG");
+  // IHDR: big-endian width and height at bytes 16 and 20.
+  auto be32 = [&png](std::size_t at) {
+    return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint32_t(std::uint8_t(png[at + 3]));
+  };
+  CHECK(be32(16) == 320u);
+  CHECK(be32(20) == 200u);
 }
