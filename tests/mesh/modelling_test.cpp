@@ -408,6 +408,13 @@ TEST_CASE("modelling: the same operations give the same bits, batched or interle
   CHECK(serialize(a.mesh) == serialize(c.mesh));
   CHECK(a.pipes == b.pipes);
   CHECK(a.pipes == c.pipes);
+  // c's normals were updated incrementally after every operation: equal to a full pass.
+  Mesh full = c.mesh;
+  compute_normals(full);
+  std::uint32_t differ = 0;
+  for (std::uint32_t i = 0; i < full.halfedge_slots(); ++i)
+    if (full.is_live(HalfEdgeId(i))) differ += full.normal(HalfEdgeId(i)) != c.mesh.normal(HalfEdgeId(i));
+  CHECK(differ == 0);
   Session d{sphere(), {}};
   run_session(d, 8, 200, false, false);
   CHECK(full_state_hash(d.mesh) != full_state_hash(a.mesh));
