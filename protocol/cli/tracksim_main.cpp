@@ -141,8 +141,8 @@ int main(int argc, char** argv) {
     if (std::fabs(steps - std::round(steps)) > 1e-6)
       return die("--record-interval: " + std::to_string(o.record_interval_s) + " s is not a multiple of 0.01 s");
 #else
-    return die("--window: this build has no render/ (headless: GL, GLFW, epoxy, OpenAL, imgui or stb were "
-               "missing at configure time); the headless server still runs without --window");
+    return die("--window: this build has no render/ (configured with IMC_HEADLESS, or GL, GLFW, epoxy, OpenAL, "
+               "imgui or stb were missing); the headless server still runs without --window");
 #endif
   }
 
