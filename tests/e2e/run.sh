@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
+#   run.sh SCENARIO BIN_DIR LOGCHECK
+# nine | rejoin | corrupt | stuck | server_only | version. Bounded: every wait has a timeout.
+set -u
+SCENARIO=$1
+BIN=$2
+LOGCHECK=$3
+HERE=$(cd "$(dirname "$0")" && pwd)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-$SCENARIO.XXXXXX")
+# shellcheck source=cluster.sh
+source "$HERE/cluster.sh"
+trap 'e2e_cleanup' EXIT
+SESSION=$HERE/session.track
+ALL=(0 1 2 3 4 5 6 7)
+declare -a REPLICA_PID
+
+json_at_least() {  # json_at_least FILE FIELD MIN
+  local v
+  v=$(json_field "$1" "$2")
+  [ -n "$v" ] && [ "$v" -ge "$3" ] 2>/dev/null || fail "$1: $2=$v, expected >= $3"
+}
+
+case "$SCENARIO" in
+  nine)
+    start_tracksim "$SESSION" 40
+    start_master 18
+    for i in "${ALL[@]}"; do start_replica "$i"; done
+    finish_cluster "${ALL[@]}"
+    check_identical "${ALL[@]}"
+    for i in "${ALL[@]}"; do
+      [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
+    done
+    commands=$(grep '^commands' "$WORK/logcheck.out")
+    for kind in CREATE ACTION SET_EDIT_MODE SET_COLOR SELECT SERVER_SHUTDOWN; do
+      [[ "$commands" == *" $kind="* ]] || fail "the session made no $kind: $commands"
+    done
+    echo "$commands"
+    # The capture the master recorded replays to the very same log (imc-replay, when built).
+    if [ -x "$BIN/imc-replay" ] && "$BIN/imc-replay" chain "$WORK/master.capture" >"$WORK/replay.out" 2>"$WORK/replay.err"; then
+      replayed=$(grep '^final ' "$WORK/replay.out" || true)
+      if [ -n "$replayed" ]; then
+        [ "$replayed" = "$(final_line "$WORK/master.out")" ] || fail "capture replays to '$replayed'"
+        echo "capture replays identically"
+      fi
+    fi
+    ;;
+  rejoin)
+    start_tracksim "$SESSION" 40
+    start_master 18
+    for i in "${ALL[@]}"; do start_replica "$i"; done
+    sleep 6
+    kill -KILL "${REPLICA_PID[3]}"
+    wait "${REPLICA_PID[3]}" 2>/dev/null
+    sleep 2
+    start_replica 3
+    finish_cluster "${ALL[@]}"
+    check_identical "${ALL[@]}"
+    json_at_least "$WORK/replica3.out" resyncs 1
+    grep -q 'offline: ' "$WORK/master.err" || fail "the master never saw the killed replica go offline"
+    ;;
+  corrupt)
+    start_tracksim "$SESSION" 40
+    start_master 18
+    kinds=(vertex colour freelist radius far-vertex)
+    seqs=(40 90 140 190 235)
+    for i in 0 1 2 3 4; do start_replica "$i" --corrupt-at "${seqs[$i]}:${kinds[$i]}"; done
+    for i in 5 6 7; do start_replica "$i"; done
+    finish_cluster "${ALL[@]}"
+    check_identical "${ALL[@]}"
+    for i in 0 1 2 3 4; do
+      [ "$(json_field "$WORK/replica$i.out" corrupted)" = true ] || fail "replica $i never corrupted ${kinds[$i]}"
+      json_at_least "$WORK/replica$i.out" rejected 1
+      json_at_least "$WORK/replica$i.out" resyncs 2
+      # The very next command after the corruption is the one rejected.
+      grep -qE "seq $((seqs[$i] + 1)) [A-Z_]+ rejected" "$WORK/replica$i.err" || fail "replica $i did not reject seq $((seqs[$i] + 1))"
+    done
+    [ "$(grep -c 'divergence at seq' "$WORK/master.err")" -ge 5 ] || fail "the master logged fewer than 5 divergences"
+    ;;
+  stuck)
+    start_tracksim "$SESSION" 40
+    start_master 18 --replica-queue-limit 2048 --stall-timeout-ms 1500 --send-buffer 4096
+    for i in "${ALL[@]}"; do
+      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 8 --receive-buffer 2048; else start_replica "$i"; fi
+    done
+    finish_cluster "${ALL[@]}"
+    check_identical "${ALL[@]}"
+    json_at_least "$WORK/master.out" dropped_stuck 1
+    json_at_least "$WORK/replica5.out" connections 2
+    for i in 0 1 2 3 4 6 7; do
+      [ "$(json_field "$WORK/replica$i.out" connections)" = 1 ] || fail "replica $i lost its connection too"
+    done
+    ;;
+  server_only)
+    start_master 5
+    start_replica 0
+    start_replica 1 --send-server-only
+    finish_cluster 0 1
+    check_identical 0 1
+    grep -q 'sent a server-only command' "$WORK/master.err" || fail "the master did not log the server-only command"
+    json_at_least "$WORK/master.out" protocol_violations 1
+    json_at_least "$WORK/replica1.out" connections 2
+    [ "$(json_field "$WORK/replica0.out" connections)" = 1 ] || fail "the well-behaved replica was disconnected"
+    ;;
+  version)
+    start_master 4
+    start_replica 0
+    start_replica 1 --protocol-version 2
+    wait_pid "${REPLICA_PID[1]}" 20
+    rc=$?
+    [ "$rc" = 3 ] || fail "the replica of protocol version 2 exited with $rc, expected 3 (refused)"
+    grep -q 'protocol version' "$WORK/replica1.err" || fail "the refused replica printed no reason"
+    grep -q 'handshake refused' "$WORK/master.err" || fail "the master did not log the refusal"
+    finish_cluster 0
+    check_identical 0
+    json_at_least "$WORK/master.out" rejected_handshakes 1
+    ;;
+  *)
+    echo "unknown scenario $SCENARIO" >&2
+    exit 2
+    ;;
+esac
+echo "PASS e2e $SCENARIO"
+rm -rf "$WORK"
