@@ -110,7 +110,14 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
   if (std::holds_alternative<protocol::SnapshotRequest>(command)) {
     const auto& req = std::get<protocol::SnapshotRequest>(command);
     if (!hooks_.snapshot) return;
-    send_to(id, protocol::Snapshot{hooks_.snapshot()});
+    const protocol::Command snapshot = protocol::Snapshot{hooks_.snapshot()};
+    const auto bytes = protocol::net::make_shared_bytes(protocol::encode_frame(snapshot, options_.frames));
+    if (bytes->size() > options_.server.write_queue_limit_bytes) {
+      log(who + ": snapshot of " + std::to_string(bytes->size()) + " bytes exceeds the per-replica queue limit of " +
+              std::to_string(options_.server.write_queue_limit_bytes) + " bytes; raise replica_queue_limit_bytes",
+          true);
+    }
+    server_.send(id, bytes);
     ++stats_.snapshots_sent;
     if (entry) ++entry->snapshots_sent;
     log(who + ": snapshot sent (replica at seq " + std::to_string(req.last_applied_seq) + ")");
