@@ -82,16 +82,20 @@ struct Lattice {
       }
   }
 
+  // Both ends' corners together are exactly two corners forming a sharp edge.
   bool on_sharp_edge(std::uint32_t u, std::uint32_t v) const {
-    std::array<std::uint32_t, 6> cs{};
+    std::uint32_t cs[2] = {0, 0};
     std::size_t k = 0;
     for (const Key* key : {&keys[u], &keys[v]})
-      for (std::size_t e = 0; e < 6; e += 2)
-        if ((*key)[e] != 0xFFFFFFFFu) cs[k++] = (*key)[e];
-    std::sort(cs.begin(), cs.begin() + static_cast<std::ptrdiff_t>(k));
-    const auto end = std::unique(cs.begin(), cs.begin() + static_cast<std::ptrdiff_t>(k));
-    if (end - cs.begin() != 2) return false;
-    return std::find(sharp.begin(), sharp.end(), std::array<std::uint32_t, 2>{cs[0], cs[1]}) != sharp.end();
+      for (std::size_t e = 0; e < 6; e += 2) {
+        const std::uint32_t c = (*key)[e];
+        if (c == 0xFFFFFFFFu || (k > 0 && cs[0] == c) || (k > 1 && cs[1] == c)) continue;
+        if (k == 2) return false;  // a third corner: inside a face
+        cs[k++] = c;
+      }
+    if (k != 2) return false;
+    const std::array<std::uint32_t, 2> edge{std::min(cs[0], cs[1]), std::max(cs[0], cs[1])};
+    return std::find(sharp.begin(), sharp.end(), edge) != sharp.end();
   }
 };
 
