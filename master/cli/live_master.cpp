@@ -73,7 +73,7 @@ class LiveMaster {
         stop_timer_(io_),
         sync_(io_),
         broadcaster_(io_, broadcaster_options(o),
-                     net::BroadcasterHooks{[this] { return core_.snapshot(); },
+                     net::BroadcasterHooks{[this] { return snapshot(); },
                                            [this](std::uint64_t seq) { return hash_at(seq); }, {}}),
         tracking_(io_, clock_, net::TrackingClientOptions{o.rate_hz, {}, {}},
                   net::TrackingClientHandlers{
@@ -128,6 +128,15 @@ class LiveMaster {
     b.stall_timeout = std::chrono::milliseconds(o.stall_timeout_ms);
     b.server.send_buffer_bytes = o.send_buffer_bytes;
     return b;
+  }
+
+  // One encode per state: replicas joining or resyncing at the same seq share it.
+  protocol::Bytes snapshot() {
+    if (snapshot_seq_ != core_.last_seq() || snapshot_.empty()) {
+      snapshot_ = core_.snapshot();
+      snapshot_seq_ = core_.last_seq();
+    }
+    return snapshot_;
   }
 
   std::optional<std::uint64_t> hash_at(std::uint64_t seq) const {
@@ -230,6 +239,8 @@ class LiveMaster {
   InputAssembler assembler_;
   InputFrame last_frame_;
   std::vector<SavedMesh> saves_;
+  protocol::Bytes snapshot_;
+  std::uint64_t snapshot_seq_ = 0;
   asio::signal_set signals_;
   asio::steady_timer exit_timer_;
   asio::steady_timer sync_timer_;
