@@ -15,6 +15,32 @@ MasterReplay::MasterReplay(const CaptureInfo& info) : core_(master_options_for(i
 std::vector<protocol::Command> MasterReplay::start() { return core_.start(); }
 
 std::vector<protocol::Command> MasterReplay::feed(const InputEvent& event) {
+  std::vector<protocol::Command> out = feed_input(event);
+  take_saves(event.time_us);
+  return out;
+}
+
+// Saves come back as the newest load slot, as imc-master offers the files it wrote.
+// Their names use the capture time on a fixed date, so a replay names them the same
+// on every run (kReplayDate).
+void MasterReplay::take_saves(std::uint64_t time_us) {
+  for (master::SaveRequest& r : core_.take_save_requests()) {
+    const std::uint64_t s = time_us / 1000000;
+    master::CivilTime when = kReplayDate;
+    when.hour = static_cast<int>(s / 3600 % 24);
+    when.minute = static_cast<int>(s / 60 % 60);
+    when.second = static_cast<int>(s % 60);
+    master::SavedMesh saved;
+    saved.name = master::save_file_name(when, r.tool);
+    saved.format = protocol::MeshFormat::ply;
+    saved.bytes.assign(r.ply_bytes.begin(), r.ply_bytes.end());
+    saves_.insert(saves_.begin(), std::move(saved));
+    if (saves_.size() > 5) saves_.resize(5);
+    core_.set_recent_saves(saves_);
+  }
+}
+
+std::vector<protocol::Command> MasterReplay::feed_input(const InputEvent& event) {
   switch (event.kind) {
     case EventKind::tracking_reply: {
       const auto parsed = protocol::parse_reply(event.reply);

@@ -1,8 +1,8 @@
 // Drives the master's input-to-command logic (master::MasterCore) from a capture, as
 // imc-master would from its live inputs: each tracking reply is parsed and assembled
 // into an InputFrame with the event's capture time, joystick events update the real
-// joystick's buttons, timeouts produce no frame (the master holds the last pose).
-// Pure and deterministic: the same capture gives the same command log on every build.
+// joystick's buttons, timeouts produce no frame (the master holds the last pose),
+// and saved meshes come back as load slots named from the capture time. Pure and deterministic: the same capture gives the same command log on every build.
 // Single-threaded; the MasterCore it owns applies each command to its own Scene.
 #pragma once
 
@@ -31,7 +31,12 @@ class MasterReplay {
   [[nodiscard]] std::uint64_t malformed_replies() const { return malformed_; }
 
  private:
+  std::vector<protocol::Command> feed_input(const InputEvent& event);
+  void take_saves(std::uint64_t time_us);
+
+  static constexpr master::CivilTime kReplayDate{2026, 1, 1, 0, 0, 0};
   master::MasterCore core_;
+  std::vector<master::SavedMesh> saves_;  // newest first, at most five
   master::InputAssembler assembler_;
   master::JoystickSample joystick_;
   bool has_joystick_ = false;

@@ -155,3 +155,22 @@ TEST_CASE("scene diff: names the corrupted vertex") {
   REQUIRE(e.size() == 1);
   CHECK(e[0].rfind("canonical bytes (docs/scene_format.md) first differ at offset ", 0) == 0);
 }
+
+TEST_CASE("master replay: a save comes back as a load slot named from the capture time") {
+  auto bytes = read_file(std::string(IMC_SOURCE_DIR) + "/captures/mixed_session.capture");
+  REQUIRE(bytes.ok());
+  const CaptureRead read = read_capture(bytes.value());
+  REQUIRE(read.complete());
+  auto run = run_master(read.capture);
+  REQUIRE(run.ok());
+  std::size_t loads = 0;
+  for (const auto& e : run.value().log) {
+    if (const auto* load = std::get_if<imc::protocol::LoadMesh>(&e.command)) {
+      ++loads;
+      CHECK(load->name.rfind("imc-20260101-0000", 0) == 0);
+      CHECK(load->name.find("-landscape.ply") != std::string::npos);
+      CHECK_FALSE(load->bytes.empty());
+    }
+  }
+  CHECK(loads == 1);
+}
