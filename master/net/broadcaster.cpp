@@ -117,7 +117,7 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
               std::to_string(options_.server.write_queue_limit_bytes) + " bytes; raise replica_queue_limit_bytes",
           true);
     }
-    server_.send(id, bytes);
+    if (!server_.send(id, bytes)) return;  // over the bound: the server dropped the client
     ++stats_.snapshots_sent;
     if (entry) ++entry->snapshots_sent;
     log(who + ": snapshot sent (replica at seq " + std::to_string(req.last_applied_seq) + ")");

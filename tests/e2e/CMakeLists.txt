@@ -13,6 +13,8 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
                      $<TARGET_FILE:imc-e2e-logcheck>)
     set_tests_properties(e2e_${scenario} PROPERTIES LABELS e2e TIMEOUT 120)
   endforeach()
+  # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
+  set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 # master/net in one process over loopback (fast; no programs needed).

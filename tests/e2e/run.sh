@@ -79,9 +79,9 @@ case "$SCENARIO" in
     ;;
   stuck)
     start_tracksim "$SESSION" 40
-    start_master 18 --stall-timeout-ms 1500 --send-buffer 4096
+    start_master 18 --stall-timeout-ms 2500 --send-buffer 4096
     for i in "${ALL[@]}"; do
-      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 8 --receive-buffer 2048; else start_replica "$i"; fi
+      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 10 --receive-buffer 2048; else start_replica "$i"; fi
     done
     finish_cluster "${ALL[@]}"
     check_identical "${ALL[@]}"
