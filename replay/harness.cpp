@@ -180,7 +180,11 @@ class Harness {
       d.differences = scene_differences(reference, r.core.scene());
       report_.divergence = std::move(d);
     }
-    if (options_.inject_ppm && !r.pending && r.rng.chance_ppm(options_.inject_ppm)) inject_state_fault(index);
+    // No state fault after SERVER_SHUTDOWN: no later command could detect it.
+    if (options_.inject_ppm && !r.pending && !r.core.scene().is_shut_down() &&
+        r.rng.chance_ppm(options_.inject_ppm)) {
+      inject_state_fault(index);
+    }
   }
 
   void rejected(std::uint32_t index, const replica::Rejection& rejection) {
