@@ -79,7 +79,8 @@ start_tracksim() {  # start_tracksim SCRIPT SECONDS -> sets TRACK_PORT
 start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTER_PORT
   local seconds=$1
   shift
-  "$BIN/imc-master" --headless --tracking "127.0.0.1:${TRACK_PORT:-9}" --listen 127.0.0.1:0 --no-sync \
+  # shellcheck disable=SC2086  # MASTER_SYNC is a list of options
+  "$BIN/imc-master" --headless --tracking "127.0.0.1:${TRACK_PORT:-9}" --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
     --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" --json "$@" \
     >"$WORK/master.out" 2>"$WORK/master.err" &
   E2E_PIDS+=($!)

@@ -24,13 +24,18 @@ json_at_least() {  # json_at_least FILE FIELD MIN
 case "$SCENARIO" in
   nine)
     start_tracksim "$SESSION" 40
+    # The UDP sync buffer goes to replica 0, on the UDP port numbered like tracksim's TCP one.
+    MASTER_SYNC="--sync 127.0.0.1:$TRACK_PORT"
     start_master 18
-    for i in "${ALL[@]}"; do start_replica "$i"; done
+    start_replica 0 --sync "127.0.0.1:$TRACK_PORT"
+    for i in 1 2 3 4 5 6 7; do start_replica "$i"; done
     finish_cluster "${ALL[@]}"
     check_identical "${ALL[@]}"
     for i in "${ALL[@]}"; do
       [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
     done
+    json_at_least "$WORK/replica0.out" sync_accepted 100  # 100 Hz for 16 s, minus start-up
+    json_at_least "$WORK/master.out" sync_sent 100
     commands=$(grep '^commands' "$WORK/logcheck.out")
     for kind in CREATE ACTION SET_EDIT_MODE SET_COLOR SELECT SERVER_SHUTDOWN; do
       [[ "$commands" == *" $kind="* ]] || fail "the session made no $kind: $commands"
