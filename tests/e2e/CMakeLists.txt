@@ -7,7 +7,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
   target_link_libraries(imc-e2e-logcheck PRIVATE imc_replay imc_replica)
   set_target_properties(imc-e2e-logcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   imc_apply_flags(imc-e2e-logcheck)
-  foreach(scenario nine rejoin corrupt stuck server_only version)
+  foreach(scenario nine rejoin corrupt stuck server_only version signal)
     add_test(NAME e2e_${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
                      $<TARGET_FILE:imc-e2e-logcheck>)

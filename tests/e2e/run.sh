@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
-# nine | rejoin | corrupt | stuck | server_only | version. Bounded: every wait has a timeout.
+# nine | rejoin | corrupt | stuck | server_only | version | signal. Bounded: every wait has a timeout.
 set -u
 SCENARIO=$1
 BIN=$2
@@ -119,6 +119,20 @@ case "$SCENARIO" in
     finish_cluster 0
     check_identical 0
     json_at_least "$WORK/master.out" rejected_handshakes 1
+    ;;
+  signal)
+    # No --exit-after: SIGTERM ends the master, which still sends SERVER_SHUTDOWN last.
+    start_master 0
+    start_replica 0
+    start_replica 1
+    sleep 3
+    kill -TERM "$MASTER_PID"
+    finish_cluster 0 1
+    check_identical 0 1
+    [ "$(json_field "$WORK/master.out" stop_reason)" = '"SIGTERM"' ] || fail "master stop_reason is not SIGTERM"
+    for i in 0 1; do
+      [ "$(json_field "$WORK/replica$i.out" stop_reason)" = '"SERVER_SHUTDOWN"' ] || fail "replica $i did not stop at SERVER_SHUTDOWN"
+    done
     ;;
   *)
     echo "unknown scenario $SCENARIO" >&2
