@@ -75,7 +75,7 @@ class LiveMaster {
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
                                            [this](std::uint64_t seq) { return hash_at(seq); }, {}}),
-        tracking_(io_, clock_, net::TrackingClientOptions{o.rate_hz, {}, {}},
+        tracking_(io_, clock_, net::TrackingClientOptions{.rate_hz = o.rate_hz},
                   net::TrackingClientHandlers{
                       [this](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
                         on_reply(t, line, f);

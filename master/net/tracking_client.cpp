@@ -77,6 +77,12 @@ void TrackingClient::schedule() {
 void TrackingClient::tick() {
   ++stats_.ticks;
   const std::uint64_t tick_us = tick_index_ * period_us_;
+  if (outstanding_id_ && tick_index_ - outstanding_tick_index_ < std::max<std::uint32_t>(1, options_.timeout_periods)) {
+    ++stats_.late_ticks;  // the reply may still come: one request at a time
+    ++tick_index_;
+    schedule();
+    return;
+  }
   if (outstanding_id_) {
     ++stats_.timeouts;
     if (handlers_.on_timeout) handlers_.on_timeout(outstanding_tick_us_);
@@ -88,6 +94,7 @@ void TrackingClient::tick() {
       ++stats_.requests;
       outstanding_id_ = id;
       outstanding_tick_us_ = tick_us;
+      outstanding_tick_index_ = tick_index_;
     }
   }
   ++tick_index_;

@@ -2,7 +2,8 @@
 // the tracking rate (50 Hz by default) on the io_context, sends "GET <id>" once per tick
 // and hands each matching, well-formed reply to on_reply stamped with the tick time of
 // its request (microseconds since start(), the timestamp of the InputFrame made from it).
-// A request still unanswered at the next tick is a timeout; malformed or stale replies
+// While a request is unanswered no other is sent; after timeout_periods ticks it is a
+// timeout (reported, then a new request goes out); malformed or stale replies
 // are logged and dropped (the master keeps the last good pose). Reconnects with backoff.
 // Threading: one io_context thread, like TcpClient. Not on the replicated path.
 #pragma once
@@ -23,6 +24,7 @@ namespace imc::master::net {
 
 struct TrackingClientOptions {
   double rate_hz = 50.0;
+  std::uint32_t timeout_periods = 3;  // a reply later than this many ticks is a timeout
   protocol::net::BackoffPolicy backoff{};
   protocol::TrackingLimits limits{};
 };
@@ -33,7 +35,8 @@ struct TrackingClientStats {
   std::uint64_t replies = 0;     // well-formed, matching replies handed on
   std::uint64_t malformed = 0;   // refused by parse_reply (or overlong)
   std::uint64_t stale = 0;       // id did not match the outstanding request
-  std::uint64_t timeouts = 0;    // requests unanswered by the next tick
+  std::uint64_t timeouts = 0;    // requests unanswered for timeout_periods ticks
+  std::uint64_t late_ticks = 0;  // ticks that sent nothing because a reply was still due
   std::uint64_t skipped_ticks = 0;  // ticks missed because the loop ran late
   std::uint64_t connections = 0;
 };
@@ -79,6 +82,7 @@ class TrackingClient {
   bool running_ = false;
   std::optional<std::uint32_t> outstanding_id_;
   std::uint64_t outstanding_tick_us_ = 0;
+  std::uint64_t outstanding_tick_index_ = 0;
   protocol::LineReader reader_;
   TrackingClientStats stats_;
   protocol::net::TcpClient client_;  // last: its callbacks use the members above

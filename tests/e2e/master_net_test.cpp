@@ -193,7 +193,7 @@ TEST_CASE("tracking client: replies carry their request's tick time; malformed o
   });
   REQUIRE_FALSE(server.start("127.0.0.1", 0).has_value());
   std::vector<std::uint64_t> ticks;
-  master::net::TrackingClient client(io, clock, {100.0, {}, {}},
+  master::net::TrackingClient client(io, clock, {.rate_hz = 100.0},
                                      {[&](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
                                         CHECK(line.back() == '\n');
                                         CHECK(f.glasses.has_value());
@@ -217,7 +217,7 @@ TEST_CASE("tracking client: replies carry their request's tick time; malformed o
                                             {}});
   REQUIRE_FALSE(garbage.listen("127.0.0.1", 0).has_value());
   int replies = 0;
-  master::net::TrackingClient bad(io, clock, {100.0, {}, {}},
+  master::net::TrackingClient bad(io, clock, {.rate_hz = 100.0},
                                   {[&](std::uint64_t, const std::string&, const protocol::TrackingFrame&) { ++replies; },
                                    {}, {}});
   REQUIRE_FALSE(bad.start("127.0.0.1", garbage.port()).has_value());
