@@ -70,7 +70,10 @@ void Mesh::touch(FaceId f) {
 
 Changes Mesh::changes_since(ChangeCursor& cursor) const {
   Changes out;
-  if (cursor.generation != journal_generation_) {
+  // A cursor from another Mesh object (e.g. before a snapshot restore replaced the
+  // mesh) may point past this journal's end: treat it like a stale generation.
+  if (cursor.generation != journal_generation_ || cursor.vertex_pos > vertex_journal_.size() ||
+      cursor.face_pos > face_journal_.size()) {
     out.everything = true;
   } else {
     out.vertices = std::span<const VertexId>(vertex_journal_).subspan(cursor.vertex_pos);

@@ -187,3 +187,18 @@ TEST_CASE("change journal is bounded: compaction reports everything") {
   }
   CHECK(m.changes_since(c).everything);
 }
+
+TEST_CASE("change journal: a cursor from another Mesh object gets everything, never a read past the end") {
+  Mesh busy = fixtures::grid(2);
+  ChangeCursor cursor;
+  (void)busy.changes_since(cursor);
+  for (int i = 0; i < 20; ++i) busy.set_position(VertexId(static_cast<std::uint32_t>(i % 9)), {0, 0, static_cast<float>(i)});
+  (void)busy.changes_since(cursor);  // cursor now points far into busy's journal
+  Mesh fresh = fixtures::grid(2);     // e.g. the mesh a snapshot restore put in its place
+  ChangeCursor other;
+  (void)fresh.changes_since(other);   // same generation numbering as busy's
+  fresh.set_position(VertexId(0), {1, 1, 1});
+  const Changes c = fresh.changes_since(cursor);
+  CHECK(c.everything);
+  CHECK(c.vertices.empty());
+}
