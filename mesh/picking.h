@@ -124,7 +124,7 @@ class FaceGrid {
   double inv_cell_;
   std::size_t count_ = 0;
   std::vector<Range> ranges_;  // by face id
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;  // lookups only
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;  // lookups only, never iterated (allowed: order-free; picking runs on the master only)
   std::vector<std::uint32_t> large_;
   glm::ivec3 occupied_lo_{0}, occupied_hi_{-1};  // grows, never shrinks
 };
