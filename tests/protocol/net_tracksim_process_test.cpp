@@ -1,12 +1,7 @@
 // The real imc-tracksim program: started on a free port (--port 0, the port read from
 // its stdout), asked with GET over loopback, stopped with SIGTERM; and its --dump output.
 #include <doctest/doctest.h>
-#include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -17,8 +12,7 @@
 #include "protocol/net/tcp_client.h"
 #include "protocol/tracking.h"
 #include "tests/protocol/net_test_util.h"
-
-extern char** environ;
+#include "tests/support/child_process.h"
 
 using namespace imc::protocol;
 using namespace imc::protocol::net;
@@ -30,69 +24,11 @@ namespace {
 #define IMC_TRACKSIM_PATH IMC_BINARY_DIR "/bin/imc-tracksim"
 #endif
 
-// A child process with its stdout on a pipe; killed and reaped if the test fails early.
-struct Child {
-  pid_t pid = -1;
-  int out = -1;
-
-  explicit Child(const std::vector<std::string>& args, bool merge_stderr = false) {
-    int fds[2];
-    REQUIRE(pipe(fds) == 0);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-    if (merge_stderr) posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-    posix_spawn_file_actions_addclose(&actions, fds[0]);
-    std::vector<char*> argv;
-    std::string path = IMC_TRACKSIM_PATH;
-    argv.push_back(path.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(fds[1]);
-    out = fds[0];
-    REQUIRE_MESSAGE(rc == 0, "cannot start " << path);
-  }
-  ~Child() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
-    if (out >= 0) close(out);
-  }
-
-  // Reads stdout up to the first '\n' (when `line`) or to EOF, bounded by a deadline.
-  std::string read(bool line, std::chrono::milliseconds limit) {
-    std::string text;
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < deadline) {
-      pollfd p{out, POLLIN, 0};
-      if (poll(&p, 1, 50) <= 0) continue;
-      char c[4096];
-      const ssize_t n = ::read(out, c, line ? 1 : sizeof c);
-      if (n <= 0) break;
-      text.append(c, static_cast<std::size_t>(n));
-      if (line && text.back() == '\n') break;
-    }
-    return text;
-  }
-
-  // Waits for the exit status (bounded); -1 on timeout or abnormal end.
-  int wait_exit(std::chrono::milliseconds limit) {
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < deadline) {
-      const pid_t r = waitpid(pid, &status, WNOHANG);
-      if (r == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      poll(nullptr, 0, 10);
-    }
-    return -1;
-  }
+// imc-tracksim with its stdout on a pipe; killed and reaped if the test fails early.
+struct Child : imc::test::ChildProcess {
+  explicit Child(const std::vector<std::string>& args, bool merge_stderr = false)
+      : ChildProcess(IMC_TRACKSIM_PATH, args, {merge_stderr, {}}) {}
+  std::string read(bool line, std::chrono::milliseconds limit) { return read_out(line, limit); }
 };
 
 std::uint64_t fnv1a(const std::string& s) {
@@ -145,7 +81,7 @@ TEST_CASE("imc-tracksim: serves a script on a free port and stops on SIGTERM") {
   CHECK(reply.value->joystick->position == std::array<double, 3>{0.2, 1.3, 0.2});
   CHECK(reply.value->buttons->cursor_up);
   CHECK(parse_reply(lines[1]).value->id == 78u);
-  REQUIRE(kill(child.pid, SIGTERM) == 0);
+  REQUIRE(child.signal(SIGTERM));
   CHECK(child.wait_exit(std::chrono::milliseconds(5000)) == 0);
   std::remove(script.c_str());
 }
@@ -162,7 +98,7 @@ TEST_CASE("imc-tracksim: the bundled default script answers with well-formed rep
     CHECK(reply.value->joystick);
     CHECK(reply.value->buttons);
   }
-  REQUIRE(kill(child.pid, SIGINT) == 0);
+  REQUIRE(child.signal(SIGINT));
   CHECK(child.wait_exit(std::chrono::milliseconds(5000)) == 0);
 }
 

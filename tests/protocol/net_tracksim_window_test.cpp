@@ -3,16 +3,11 @@
 // With DISPLAY set (e.g. under xvfb-run) it also opens the window: the served frame is
 // the keyboard drive's start pose, and the recorded script and the screenshot are written.
 #include <doctest/doctest.h>
-#include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -24,8 +19,7 @@
 
 #include "protocol/cli/tracksim_drive.h"
 #include "protocol/tracking.h"
-
-extern char** environ;
+#include "tests/support/child_process.h"
 
 using namespace imc::protocol;
 
@@ -36,79 +30,11 @@ namespace {
 #endif
 
 // imc-tracksim with stdout and stderr on pipes and the environment minus `drop`.
-struct Run {
-  pid_t pid = -1;
-  int out = -1, err = -1;
-
-  Run(const std::vector<std::string>& args, const std::vector<std::string>& drop) {
-    int o[2], e[2];
-    REQUIRE(pipe(o) == 0);
-    REQUIRE(pipe(e) == 0);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, o[1], STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, e[1], STDERR_FILENO);
-    posix_spawn_file_actions_addclose(&actions, o[0]);
-    posix_spawn_file_actions_addclose(&actions, e[0]);
-    std::vector<std::string> env_copy;
-    for (char** p = environ; *p != nullptr; ++p) {
-      bool keep = true;
-      for (const auto& name : drop)
-        if (std::strncmp(*p, (name + "=").c_str(), name.size() + 1) == 0) keep = false;
-      if (keep) env_copy.emplace_back(*p);
-    }
-    std::vector<char*> env;
-    for (auto& s : env_copy) env.push_back(s.data());
-    env.push_back(nullptr);
-    std::string path = IMC_TRACKSIM_PATH;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{path.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), env.data());
-    posix_spawn_file_actions_destroy(&actions);
-    close(o[1]);
-    close(e[1]);
-    out = o[0];
-    err = e[0];
-    REQUIRE_MESSAGE(rc == 0, "cannot start " << path);
-  }
-  ~Run() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
-    close(out);
-    close(err);
-  }
-  // Reads `fd` to EOF, or up to the first '\n' when `line`; bounded by a deadline.
-  static std::string read(int fd, bool line, std::chrono::milliseconds limit) {
-    std::string text;
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < deadline) {
-      pollfd p{fd, POLLIN, 0};
-      if (poll(&p, 1, 50) <= 0) continue;
-      char c[4096];
-      const ssize_t n = ::read(fd, c, line ? 1 : sizeof c);
-      if (n <= 0) break;
-      text.append(c, static_cast<std::size_t>(n));
-      if (line && text.back() == '\n') break;
-    }
-    return text;
-  }
-  int wait_exit(std::chrono::milliseconds limit) {
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      const pid_t r = waitpid(pid, &status, WNOHANG);
-      if (r == pid) {
-        pid = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      poll(nullptr, 0, 20);
-    }
-    return -1;
-  }
+struct Run : imc::test::ChildProcess {
+  Run(const std::vector<std::string>& args, const std::vector<std::string>& drop)
+      : ChildProcess(IMC_TRACKSIM_PATH, args, {false, drop}), out(out_fd()), err(err_fd()) {}
+  static std::string read(int fd, bool line, std::chrono::milliseconds limit) { return read_fd(fd, line, limit); }
+  int out, err;
 };
 
 const std::vector<std::string> kNoDisplay{"DISPLAY", "WAYLAND_DISPLAY"};
@@ -200,7 +126,7 @@ TEST_CASE("imc-tracksim --window: with a display it serves the drive's start pos
   REQUIRE(parsed.ok());
   CHECK(*parsed.value == drive_frame(DriveState{}));  // no key is held under xvfb
 
-  kill(run.pid, SIGTERM);
+  run.signal(SIGTERM);
   CHECK(run.wait_exit(std::chrono::milliseconds(20000)) == 0);
   auto recorded = TrackSimScript::parse(read_all(script), script);
   INFO(recorded.error);
