@@ -7,13 +7,41 @@
 
 namespace imc::render {
 
-Screenshots render_views(Offscreen& offscreen, const config::Config& config, const std::vector<std::string>& views,
-                         const FrameInput& frame, float scale) {
-  Screenshots out;
-  if (!(scale > 0.0f && scale <= 1.0f)) {
-    out.error = "scale must be in (0, 1], got " + std::to_string(scale);
+SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size) {
+  SizeLookup out;
+  if (!(size.scale > 0.0f && size.scale <= 1.0f)) {
+    out.error = "scale must be in (0, 1], got " + std::to_string(size.scale);
     return out;
   }
+  if (size.width_px < 0 || size.height_px < 0 || size.width_px > kMaxShotPixels || size.height_px > kMaxShotPixels) {
+    out.error = "width and height must be 0.." + std::to_string(kMaxShotPixels) + " pixels (0: from the screen), got " +
+                std::to_string(size.width_px) + "x" + std::to_string(size.height_px);
+    return out;
+  }
+  const double aspect = double(screen.width_px) / double(screen.height_px);
+  if (size.width_px > 0 && size.height_px > 0) {
+    out.width_px = size.width_px;
+    out.height_px = size.height_px;
+  } else if (size.width_px > 0) {
+    out.width_px = size.width_px;
+    out.height_px = std::max(1, int(std::lround(double(size.width_px) / aspect)));
+  } else if (size.height_px > 0) {
+    out.height_px = size.height_px;
+    out.width_px = std::max(1, int(std::lround(double(size.height_px) * aspect)));
+  } else {
+    out.width_px = std::max(1, int(std::lround(float(screen.width_px) * size.scale)));
+    out.height_px = std::max(1, int(std::lround(float(screen.height_px) * size.scale)));
+  }
+  if (out.width_px > kMaxShotPixels || out.height_px > kMaxShotPixels) {
+    out.error = "shot of " + std::to_string(out.width_px) + "x" + std::to_string(out.height_px) +
+                " pixels is larger than " + std::to_string(kMaxShotPixels) + " each way";
+  }
+  return out;
+}
+
+Screenshots render_views(Offscreen& offscreen, const config::Config& config, const std::vector<std::string>& views,
+                         const FrameInput& frame, const ShotSize& size) {
+  Screenshots out;
   std::vector<std::string> names = views;
   if (names.empty()) {
     for (const config::ReplicaView& r : config.replicas) names.push_back(view_name(r.screen, r.eye));
@@ -25,8 +53,13 @@ Screenshots render_views(Offscreen& offscreen, const config::Config& config, con
       return out;
     }
     ScreenGeometry s = v.value->screen;
-    s.width_px = std::max(1, int(std::lround(float(s.width_px) * scale)));
-    s.height_px = std::max(1, int(std::lround(float(s.height_px) * scale)));
+    const SizeLookup px = shot_size(s, size);
+    if (!px.error.empty()) {
+      out.error = px.error;
+      return out;
+    }
+    s.width_px = px.width_px;
+    s.height_px = px.height_px;
     const glm::vec3 eye = eye_position(frame.view.head, v.value->eye, float(config.eye_separation_m));
     Offscreen::Rendered r = offscreen.render(s, eye, frame);
     if (!r.error.empty()) {

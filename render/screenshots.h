@@ -24,10 +24,30 @@ struct Screenshots {
   std::string error;  // the first failure (unknown view, eye behind a screen, ...); images so far kept
 };
 
+inline constexpr int kMaxShotPixels = 8192;  // each way; framebuffers beyond are refused
+
+// The pixel size of each shot: `scale` (0, 1] times the screen's configured pixels,
+// or an explicit width and/or height (> 0; one alone keeps the screen's aspect ratio).
+struct ShotSize {
+  float scale = 1.0f;
+  int width_px = 0;
+  int height_px = 0;
+};
+// The size of one screen's shot, or an error ("scale must be in (0, 1], got 2", ...).
+struct SizeLookup {
+  int width_px = 0;
+  int height_px = 0;
+  std::string error;
+};
+SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size);
+
 // `views`: "SCREEN:EYE" names; empty means every replica's view in config order.
-// `scale` (0, 1] multiplies each screen's pixels.
 Screenshots render_views(Offscreen& offscreen, const config::Config& config, const std::vector<std::string>& views,
-                         const FrameInput& frame, float scale = 1.0f);
+                         const FrameInput& frame, const ShotSize& size);
+inline Screenshots render_views(Offscreen& offscreen, const config::Config& config,
+                                const std::vector<std::string>& views, const FrameInput& frame, float scale = 1.0f) {
+  return render_views(offscreen, config, views, frame, ShotSize{scale, 0, 0});
+}
 
 // Writes each image as DIR/NAME.png; "" or the first error.
 std::string write_screenshots(const Screenshots& shots, const std::string& dir);

@@ -5,8 +5,17 @@ imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT TARGET imc_master)
   list(FILTER replay_cli EXCLUDE REGEX "/engine_commands\\.cpp$")
 endif()
+# render (headless screenshots) needs the engine and render/; headless, core-only and
+# mingw builds have no imc_render and build imc-replay without the subcommand.
+if(NOT TARGET imc_master OR NOT TARGET imc_render)
+  list(FILTER replay_cli EXCLUDE REGEX "/render_command\\.cpp$")
+endif()
 if(replay_cli AND TARGET imc_replay)
   imc_program(imc-replay SOURCES ${replay_cli} DEPS imc_replay imc_config imc::cli11)
   target_compile_definitions(imc-replay PRIVATE
     IMC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/default.toml")
+  if(TARGET imc_master AND TARGET imc_render)
+    target_link_libraries(imc-replay PRIVATE imc_render)
+    target_compile_definitions(imc-replay PRIVATE IMC_REPLAY_HAS_RENDER=1)
+  endif()
 endif()

@@ -10,6 +10,9 @@
 #if defined(IMC_REPLAY_HAS_MASTER)
 #include "replay/cli/engine_commands.h"
 #endif
+#if defined(IMC_REPLAY_HAS_RENDER)
+#include "replay/cli/render_command.h"
+#endif
 
 using namespace imc::replay::cli;
 
@@ -68,6 +71,21 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
 #endif
 
+#if defined(IMC_REPLAY_HAS_RENDER)
+  RenderCommandOptions ren;
+  auto* render_cmd = app.add_subcommand("render", "headless screenshots of a capture's final scene (offscreen OpenGL)");
+  render_cmd->add_option("capture", ren.capture_path, "capture file")->required();
+  render_cmd->add_option("--view", ren.views, "SCREEN:EYE, e.g. front:left (repeatable)");
+  render_cmd->add_flag("--all", ren.all, "every configured view (front_left.png ...)");
+  render_cmd->add_option("--out", ren.out_path, "PNG file (one --view)");
+  render_cmd->add_option("--out-dir", ren.out_dir, "folder for the PNGs (--all, several --view)");
+  render_cmd->add_option("--width", ren.width, "pixels (default: the screen's, times --scale)");
+  render_cmd->add_option("--height", ren.height, "pixels (default: the screen's, times --scale)");
+  render_cmd->add_option("--scale", ren.scale, "fraction (0, 1] of the screen's pixels")->capture_default_str();
+  render_cmd->add_option("--at", ren.at_seq, "the scene as of this command sequence number (default: the end)");
+  render_cmd->add_option("--config", ren.config_path, "room configuration (default: the one stored in the capture)");
+#endif
+
   CLI11_PARSE(app, argc, argv);
   if (!set_log_level(level)) {
     log(Level::error, "unknown --log-level '" + level + "'");
@@ -81,6 +99,12 @@ int main(int argc, char** argv) {
 #if defined(IMC_REPLAY_HAS_MASTER)
   if (run_cmd->parsed()) return run(run_o);
   if (fuzz_cmd->parsed()) return fuzz(fz);
+#endif
+#if defined(IMC_REPLAY_HAS_RENDER)
+  if (render_cmd->parsed()) {
+    if (ren.config_path.empty()) ren.config_path = config_path;  // imc-replay --config X render ...
+    return render(ren);
+  }
 #endif
   return kExitUsage;
 }

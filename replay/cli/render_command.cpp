@@ -1,0 +1,385 @@
+#include "replay/cli/render_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "master/master_core.h"
+#include "master/tool_layout.h"
+#include "mesh/normals.h"
+#include "protocol/bytes.h"
+#include "protocol/tracking.h"
+#include "render/mesh_surface.h"
+#include "render/offscreen.h"
+#include "render/scene_view.h"
+#include "render/screenshots.h"
+#include "render/surface_buffers.h"
+#include "render/view_layout.h"
+#include "replay/cli/commands.h"
+#include "replay/cli/log.h"
+#include "replay/file_io.h"
+#include "replay/master_replay.h"
+
+namespace imc::replay::cli {
+
+namespace {
+
+render::Pose to_pose(const master::Pose& p) {
+  render::Pose out;
+  out.position = glm::vec3(float(p.position[0]), float(p.position[1]), float(p.position[2]));
+  out.orientation = glm::quat(float(p.rotation[0]), float(p.rotation[1]), float(p.rotation[2]), float(p.rotation[3]));
+  return out;
+}
+
+render::ToolModel model_of(master::ToolId id) {
+  using master::ToolId;
+  using M = render::ToolModel;
+  switch (id) {
+    case ToolId::cursor_bigger: return M::plus;
+    case ToolId::sculpt_mode: return M::sphere;
+    case ToolId::paint_mode: return M::brush;
+    case ToolId::save: return M::disk;
+    case ToolId::cursor_smaller: return M::minus;
+    case ToolId::drag_mode: return M::drag;
+    case ToolId::pipes: return M::pipe;
+    case ToolId::landscape: return M::landscape;
+    case ToolId::blob_cube: return M::cube;
+    case ToolId::blob_sphere: return M::sphere;
+    case ToolId::blob_cylinder: return M::cylinder;
+    case ToolId::blob_cone: return M::cone;
+    case ToolId::blob_pyramid: return M::pyramid;
+    case ToolId::reset: return M::reset;
+    default: break;
+  }
+  const auto i = static_cast<std::uint32_t>(id);
+  if (i >= static_cast<std::uint32_t>(ToolId::color_0) && i < static_cast<std::uint32_t>(ToolId::load_0)) {
+    return M::palette;
+  }
+  return M::saved_mesh;
+}
+
+// What a palette tool looks like: the landscape colours are texture-blend weights
+// (sand, grass, rock, snow), shown as the material they select; others as themselves.
+glm::vec4 palette_display(const master::ToolModel& t) {
+  static constexpr float kMaterials[4][3] = {
+      {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
+  const protocol::Rgba& c = t.color;
+  const float w[4] = {c[0], c[1], c[2], c[3]};
+  int ones = 0, which = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (w[k] == 1.0f) ++ones, which = k;
+    else if (w[k] != 0.0f) ones = 99;
+  }
+  if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
+  return {c[0], c[1], c[2], 1.0f};
+}
+
+std::string capture_time(std::uint64_t time_ms) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", double(time_ms) / 1000.0);
+  return buf;
+}
+
+}  // namespace
+
+render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selected,
+                                              std::optional<std::uint32_t> highlighted) {
+  render::ToolShelfState shelf;
+  for (const master::ToolModel& t : master::tool_layout()) {
+    render::ShelfTool s;
+    s.name = std::string(t.name);
+    s.model = model_of(t.id);
+    s.side = t.position[0] < 0.0 ? render::ShelfSide::left : render::ShelfSide::right;
+    s.slot = int(std::lround((t.position[2] - -1.05) / 0.45));
+    s.tier = t.position[1] > 1.26 ? 1 : 0;
+    const auto id = static_cast<std::uint32_t>(t.id);
+    // The shelf has one emphasis: selected (enlarged, glowing plate); the tool the hand
+    // is near gets it too, as the master highlights it for the user.
+    s.selected = (selected && *selected == id) || (highlighted && *highlighted == id);
+    if (s.model == render::ToolModel::palette) s.color = palette_display(t);
+    shelf.tools.push_back(std::move(s));
+  }
+  return shelf;
+}
+
+ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
+                             std::optional<std::uint64_t> at_seq) {
+  ReplayOutcome out;
+  if (!capture.initial_scene.empty()) {
+    out.error = "the capture starts from a stored scene (" + std::to_string(capture.initial_scene.size()) +
+                " bytes); the in-process master replays only the default start scene";
+    return out;
+  }
+  auto r = std::make_unique<ReplayedScene>();
+  r->config = config;
+  MasterReplay master(capture.info);
+  master::InputAssembler poses;  // the same assembly MasterReplay makes: the sync buffer's poses
+  // With --at the Scene is built as a replica builds it, one command at a time, and
+  // stops exactly at that seq (one event may cause several commands).
+  std::optional<replica::Scene> own;
+  if (at_seq) own.emplace();
+  bool reached = at_seq && *at_seq == 0;
+  std::string apply_error;
+  auto take = [&](const std::vector<protocol::Command>& commands) {
+    if (!own || reached) return;
+    for (const protocol::Command& c : commands) {
+      if (protocol::sequence_number(c) > *at_seq) {
+        reached = true;
+        return;
+      }
+      if (auto applied = own->apply(c); !applied && apply_error.empty()) {
+        apply_error = "seq " + std::to_string(protocol::sequence_number(c)) + ": the replayed command was rejected";
+      }
+      if (own->last_seq() >= *at_seq) {
+        reached = true;
+        return;
+      }
+    }
+  };
+  const replica::Scene& master_scene = master.core().scene();
+  std::uint64_t message_seq = 0;
+  auto note_message = [&](std::uint64_t time_ms) {
+    const replica::Scene& s = own ? *own : master_scene;
+    if (s.state().info.message_seq != message_seq) {
+      message_seq = s.state().info.message_seq;
+      r->message_shown_ms = time_ms;
+    }
+  };
+  take(master.start());
+  note_message(0);
+  for (const InputEvent& e : capture.events) {
+    if (reached) break;
+    if (e.kind == EventKind::tracking_reply) {
+      const auto parsed = protocol::parse_reply(e.reply);
+      if (parsed.ok()) r->input = poses.from_tracking(*parsed.value, e.time_us);
+    }
+    take(master.feed(e));
+    r->time_ms = e.time_us / 1000;
+    r->cursor = master.core().cursor_position();
+    ++r->events;
+    note_message(r->time_ms);
+  }
+  if (!apply_error.empty()) {
+    out.error = apply_error;
+    return out;
+  }
+  if (own) {
+    if (own->last_seq() < *at_seq) {
+      out.error = "--at " + std::to_string(*at_seq) + ": the capture's last command is seq " +
+                  std::to_string(master_scene.last_seq());
+      return out;
+    }
+    // The replica-style Scene must be the master's at that seq (a replay bug otherwise).
+    for (const master::LogEntry& entry : master.core().log().entries()) {
+      if (protocol::sequence_number(entry.command) == *at_seq && entry.post_hash != own->hash()) {
+        out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " + protocol::hex64(own->hash()) +
+                    " differs from the master's " + protocol::hex64(entry.post_hash);
+        return out;
+      }
+    }
+    r->scene = std::move(*own);
+  } else {
+    r->scene = master_scene;
+  }
+  out.value = std::move(r);
+  return out;
+}
+
+LoadedCapture load_capture_for_render(const std::string& capture_path, const std::string& config_path) {
+  LoadedCapture out;
+  auto bytes = read_file(capture_path);
+  if (!bytes) {
+    out.error = bytes.error().message();
+    return out;
+  }
+  CaptureRead read = read_capture(bytes.value());
+  if (read.error) {
+    if (!read.has_header) {
+      out.error = capture_path + ": " + read.error->message();
+      return out;
+    }
+    log(Level::error, capture_path + ": " + read.error->message() + " (replaying the " +
+                          std::to_string(read.capture.events.size()) + " events before it)");
+    out.damaged = true;
+  }
+  config::Loaded<config::Config> cfg =
+      config_path.empty() ? config::load_string(read.capture.info.config_toml, capture_path + " (its room configuration)")
+                          : config::load_file(config_path);
+  if (!cfg.ok()) {
+    out.error = cfg.error;
+    return out;
+  }
+  out.capture = std::move(read.capture);
+  out.config = std::move(*cfg.value);
+  out.ok = true;
+  return out;
+}
+
+ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
+                                  std::optional<std::uint64_t> at_seq) {
+  LoadedCapture loaded = load_capture_for_render(capture_path, config_path);
+  if (!loaded.ok) {
+    ReplayOutcome out;
+    out.error = loaded.error;
+    return out;
+  }
+  ReplayOutcome out = replay_capture(loaded.capture, loaded.config, at_seq);
+  if (!out.error.empty()) out.error = capture_path + ": " + out.error;
+  out.damaged = loaded.damaged;
+  return out;
+}
+
+SceneFrame scene_frame(const ReplayedScene& r) {
+  SceneFrame out;
+  render::SceneReader reader;
+  (void)reader.read(r.scene, r.message_shown_ms);  // starts the info fade when the message appeared
+  const render::SceneView v = reader.read(r.scene, r.time_ms);
+  render::FrameInput& f = out.frame;
+  f.view.head = to_pose(r.input.glasses);
+  f.view.wand = to_pose(r.input.joystick);
+  // The sync buffer carries the display position always; the shader draws the disk on
+  // the surfaces within the radius of it (none while the hand points at nothing).
+  f.view.cursor.visible = true;
+  f.view.cursor.position = glm::vec3(r.cursor[0], r.cursor[1], r.cursor[2]);
+  render::SceneReader::apply(v, f);
+  out.tools = shelf_from_tool_layout(v.selected_tool, v.highlighted_tool);
+  out.info = v.info;
+  return out;
+}
+
+int render(const RenderCommandOptions& o) {
+  // Options first: nothing is replayed for a command line that cannot succeed.
+  if (o.all == !o.views.empty()) {
+    log(Level::error, "render: give either --view SCREEN:EYE (repeatable) or --all");
+    return kExitUsage;
+  }
+  const bool one = !o.all && o.views.size() == 1;
+  if (one && o.out_path.empty()) {
+    log(Level::error, "render: --view needs --out FILE.png");
+    return kExitUsage;
+  }
+  if (!one && o.out_dir.empty()) {
+    log(Level::error, "render: --all and several --view need --out-dir DIR");
+    return kExitUsage;
+  }
+  if (!one && !o.out_path.empty()) {
+    log(Level::error, "render: --out takes one view; use --out-dir DIR for several");
+    return kExitUsage;
+  }
+  // The output place, before the (slow) replay and rendering.
+  std::error_code ec;
+  if (one) {
+    const std::filesystem::path parent = std::filesystem::path(o.out_path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+      log(Level::error, o.out_path + ": cannot write: no directory '" + parent.string() + "'");
+      return kExitUsage;
+    }
+    if (std::filesystem::is_directory(o.out_path, ec)) {
+      log(Level::error, o.out_path + ": cannot write: it is a directory");
+      return kExitUsage;
+    }
+  } else {
+    std::filesystem::create_directories(o.out_dir, ec);
+    if (!std::filesystem::is_directory(o.out_dir)) {
+      log(Level::error, o.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+      return kExitUsage;
+    }
+  }
+
+  LoadedCapture loaded = load_capture_for_render(o.capture_path, o.config_path);
+  if (!loaded.ok) {
+    log(Level::error, loaded.error);
+    return kExitUsage;
+  }
+  // View names and sizes against the room, before the replay.
+  for (const std::string& name : o.views) {
+    const render::ViewLookup v = render::named_view(loaded.config, name);
+    if (!v.value) {
+      log(Level::error, "render: " + v.error);
+      return kExitUsage;
+    }
+  }
+  const render::ShotSize size{o.scale, o.width, o.height};
+  for (const config::Screen& s : loaded.config.screens) {
+    const auto g = render::screen_from_config(s);
+    if (!g.value) continue;  // named_view reports it for the views asked for
+    if (const render::SizeLookup px = render::shot_size(*g.value, size); !px.error.empty()) {
+      log(Level::error, "render: " + px.error);
+      return kExitUsage;
+    }
+  }
+  const auto started = std::chrono::steady_clock::now();
+  ReplayOutcome replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
+  if (!replayed.value) {
+    log(Level::error, o.capture_path + ": " + replayed.error);
+    return kExitUsage;
+  }
+  replayed.damaged = loaded.damaged;
+  const ReplayedScene& r = *replayed.value;
+  const auto replayed_at = std::chrono::steady_clock::now();
+  log(Level::info, o.capture_path + ": replayed " + std::to_string(r.events) + " events to seq " +
+                       std::to_string(r.scene.last_seq()) + " (capture time " + capture_time(r.time_ms) + ", " +
+                       std::to_string(r.scene.mesh().face_count()) + " faces)");
+
+  render::Offscreen::Created created = render::Offscreen::create();
+  if (!created.offscreen) {
+    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
+    return kExitUsage;
+  }
+  render::Offscreen& offscreen = *created.offscreen;
+  offscreen.context().make_current();
+  int status = kExitOk;
+  {
+    // The mesh as a replica draws it: corner normals (derived, not in the Scene), then
+    // the GPU buffers. They go before the context does (end of this block).
+    mesh::Mesh mesh = r.scene.mesh();
+    mesh::compute_normals(mesh);
+    render::MeshSurface surface;
+    render::SurfaceBuffers buffers;
+    surface.sync(mesh, buffers);
+    SceneFrame sf = scene_frame(r);
+    sf.frame.mesh = &buffers;
+    offscreen.renderer().set_tools(sf.tools);
+    offscreen.renderer().set_info_screen(sf.info);
+
+    const auto drawing = std::chrono::steady_clock::now();
+    const render::Screenshots shots = render::render_views(offscreen, r.config, o.all ? std::vector<std::string>{} : o.views,
+                                                           sf.frame, size);
+    const auto drawn = std::chrono::steady_clock::now();
+    if (!shots.error.empty()) {
+      log(Level::error, "render: " + shots.error);
+      return kExitUsage;
+    }
+    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    char timing[160];
+    std::snprintf(timing, sizeof timing, "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)",
+                  ms(replayed_at - started), shots.images.size(), ms(drawn - drawing),
+                  shots.images.empty() ? 0.0 : ms(drawn - drawing) / double(shots.images.size()));
+    log(Level::info, timing);
+    std::string err;
+    if (one) {
+      err = render::write_png(shots.images.front().image, o.out_path);
+      if (err.empty()) {
+        const render::Image& im = shots.images.front().image;
+        std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
+      }
+    } else {
+      err = render::write_screenshots(shots, o.out_dir);
+      if (err.empty()) {
+        for (const render::NamedImage& n : shots.images) {
+          std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width, n.image.height);
+        }
+      }
+    }
+    if (!err.empty()) {
+      log(Level::error, "render: " + err);
+      status = kExitUsage;
+    }
+  }
+  if (status == kExitOk && replayed.damaged) status = kExitDamaged;
+  return status;
+}
+
+}  // namespace imc::replay::cli

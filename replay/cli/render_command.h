@@ -1,0 +1,92 @@
+// imc-replay render: headless screenshots of a capture's scene (docs/render.md, "How
+// the programs use it"). The capture is replayed through the same in-process master
+// (MasterReplay) that verify / run use, to its final Scene or to the Scene as of one
+// command sequence number; the head, joystick and cursor come from the input frame of
+// the last event replayed, as the master's sync buffer would carry them. Then
+// render/screenshots draws the named views offscreen and writes PNGs.
+// Built only when both imc_master and imc_render exist (replay/cli/CMakeLists.txt).
+// Single-threaded (one GL context); not on the replicated path.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "master/input_frame.h"
+#include "protocol/command.h"
+#include "render/view_renderer.h"
+#include "render/view_state.h"
+#include "replay/capture.h"
+#include "replica/scene.h"
+
+namespace imc::replay::cli {
+
+struct RenderCommandOptions {
+  std::string capture_path;
+  std::vector<std::string> views;  // "SCREEN:EYE"; empty with `all`
+  bool all = false;                // every configured replica view
+  std::string out_path;            // with one view: the PNG
+  std::string out_dir;             // with --all (or several views): DIR/front_left.png ...
+  int width = 0;                   // 0: the screen's pixels times `scale`
+  int height = 0;
+  float scale = 1.0f;
+  std::optional<std::uint64_t> at_seq;  // render the Scene as of this command
+  std::string config_path;         // empty: the room configuration stored in the capture
+};
+int render(const RenderCommandOptions& o);
+
+// A capture replayed to the scene a screenshot shows. Holds the Scene by value.
+struct ReplayedScene {
+  config::Config config;
+  replica::Scene scene;
+  master::InputFrame input;        // the last input frame (glasses, joystick poses)
+  protocol::Vec3 cursor{};         // the master's cursor (sync buffer display position)
+  std::uint64_t time_ms = 0;       // capture time of the last event replayed
+  std::uint64_t message_shown_ms = 0;  // capture time the current info message appeared
+  std::uint64_t events = 0;        // events replayed
+};
+
+// Reads and replays `capture` (to `at_seq` when given; an error when the capture ends
+// before it). `config_path` empty: the capture's own room configuration.
+// Errors are complete messages ("FILE: ..."); `damaged` is set when the capture was
+// cut short but its intact part replayed.
+struct ReplayOutcome {
+  std::unique_ptr<ReplayedScene> value;
+  std::string error;
+  bool damaged = false;
+};
+ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
+                                  std::optional<std::uint64_t> at_seq);
+
+// The two halves of replay_capture_file: the file and its room configuration (cheap,
+// so a bad view name is reported before the replay), then the replay.
+struct LoadedCapture {
+  bool ok = false;
+  Capture capture;
+  config::Config config;
+  std::string error;
+  bool damaged = false;  // cut short: the intact part is kept (logged)
+};
+LoadedCapture load_capture_for_render(const std::string& capture_path, const std::string& config_path);
+ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
+                             std::optional<std::uint64_t> at_seq);
+
+// The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's
+// cursor radius, dragging and options (render::SceneReader::apply), and the tool shelf
+// (master::tool_layout with the Scene's selected / highlighted tool), the info screen.
+// The mesh pointer is left null (the caller owns the GPU buffers).
+struct SceneFrame {
+  render::FrameInput frame;
+  render::ToolShelfState tools;
+  render::InfoScreenState info;
+};
+SceneFrame scene_frame(const ReplayedScene& r);
+
+// master::tool_layout as render's shelf models (slot / tier / side from the position).
+render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selected,
+                                              std::optional<std::uint32_t> highlighted);
+
+}  // namespace imc::replay::cli
