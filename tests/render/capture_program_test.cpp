@@ -10,6 +10,8 @@
 #include <map>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -88,6 +90,28 @@ TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_lef
     CHECK(png.image.width == 140);  // 1400x1050 x 0.1
     CHECK(png.image.height == 105);
   }
+}
+
+TEST_CASE("imc-replay render of a damaged capture draws its intact part and exits 3") {
+  const std::string whole = capture("blob_animal");
+  const std::string cut = test::output_dir() + "/program_truncated.capture";
+  {
+    std::ifstream in(whole, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(bytes.size() > 1000);
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() * 6 / 10));
+  }
+  const std::string out = test::output_dir() + "/program_truncated.png";
+  std::filesystem::remove(out);
+  const Run r = run("render " + cut + " --view front:left --width 200 --out " + out);
+  INFO(r.output);
+  CHECK(r.status == 3);
+  CHECK(r.output.find("[imc-replay] [error] " + cut + ": ") != std::string::npos);
+  CHECK(r.output.find("(replaying the ") != std::string::npos);
+  const ImageLoad png = read_png(out);
+  REQUIRE_MESSAGE(png.error.empty(), png.error);
+  CHECK(png.image.width == 200);
+  check_not_blank(png.image);
 }
 
 TEST_CASE("imc-replay render names bad views, unreadable captures and unwritable outputs") {
