@@ -92,6 +92,29 @@ TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_lef
   }
 }
 
+TEST_CASE("imc-replay render --config: another room, its projector resolution is the default size") {
+  std::ifstream in(std::string(IMC_SOURCE_DIR) + "/config/default.toml");
+  std::string toml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "width_px = 1400\nheight_px = 1050";
+  const std::size_t at = toml.find(from);  // the first screen: front
+  REQUIRE(at != std::string::npos);
+  toml.replace(at, from.size(), "width_px = 160\nheight_px = 100");
+  const std::string cfg = test::output_dir() + "/program_small_front.toml";
+  std::ofstream(cfg) << toml;
+  const std::string out = test::output_dir() + "/program_small_front.png";
+  const Run r = run("render " + capture("pipe_sketch") + " --view front:left --config " + cfg + " --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const ImageLoad png = read_png(out);
+  REQUIRE_MESSAGE(png.error.empty(), png.error);
+  CHECK(png.image.width == 160);
+  CHECK(png.image.height == 100);
+  // The global option works too, and a missing file is named.
+  const Run missing = run("--config /nonexistent/room.toml render " + capture("pipe_sketch") + " --view front:left --out " + out);
+  CHECK(missing.status == 2);
+  CHECK(missing.output == "[imc-replay] [error] /nonexistent/room.toml: cannot open file\n");
+}
+
 TEST_CASE("imc-replay render of a damaged capture draws its intact part and exits 3") {
   const std::string whole = capture("blob_animal");
   const std::string cut = test::output_dir() + "/program_truncated.capture";
