@@ -29,6 +29,8 @@ class MasterReplay {
 
   [[nodiscard]] const master::MasterCore& core() const { return core_; }
   [[nodiscard]] std::uint64_t malformed_replies() const { return malformed_; }
+  // The saves offered as load slots so far, newest first (imc-replay render's gallery).
+  [[nodiscard]] const std::vector<master::SavedMesh>& recent_saves() const { return saves_; }
 
  private:
   std::vector<protocol::Command> feed_input(const InputEvent& event);

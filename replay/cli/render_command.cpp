@@ -8,14 +8,18 @@
 
 #include "master/master_core.h"
 #include "master/tool_layout.h"
+#include "mesh/import.h"
+#include "mesh/io_ply.h"
 #include "mesh/normals.h"
 #include "protocol/bytes.h"
 #include "protocol/tracking.h"
 #include "render/mesh_surface.h"
+#include "render/mesh_thumbnail.h"
 #include "render/offscreen.h"
 #include "render/scene_view.h"
 #include "render/screenshots.h"
 #include "render/surface_buffers.h"
+#include "render/thumbnail.h"
 #include "render/view_layout.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
@@ -104,6 +108,49 @@ render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selec
   return shelf;
 }
 
+render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
+                                std::vector<std::string>& warnings, int size) {
+  render::GalleryState gallery;
+  for (const master::SavedMesh& save : saves) {
+    if (gallery.thumbnails.size() == render::kGallerySlots) break;
+    if (save.format != protocol::MeshFormat::ply) {
+      warnings.push_back(save.name + ": not a PLY save, no thumbnail");
+      continue;
+    }
+    const std::string_view text(reinterpret_cast<const char*>(save.bytes.data()), save.bytes.size());
+    auto data = mesh::parse_ply(text, save.name);
+    if (!data.ok()) {
+      warnings.push_back(data.error());
+      continue;
+    }
+    mesh::ImportOptions options;
+    options.target_radius = 0.0f;  // keep the saved coordinates; the thumbnail frames them
+    auto imported = mesh::build_mesh(data.value(), save.name, options);
+    if (!imported.ok()) {
+      warnings.push_back(imported.error());
+      continue;
+    }
+    mesh::Mesh& m = imported.value().mesh;
+    mesh::compute_normals(m);
+    const render::Bounds b = render::mesh_bounds(m);
+    if (b.empty) {
+      warnings.push_back(save.name + ": the mesh has no vertices, no thumbnail");
+      continue;
+    }
+    offscreen.context().make_current();
+    render::MeshSurface surface;
+    render::SurfaceBuffers buffers;
+    surface.sync(m, buffers);
+    render::Offscreen::Rendered shot = render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    if (!shot.error.empty()) {
+      warnings.push_back(save.name + ": " + shot.error);
+      continue;
+    }
+    gallery.thumbnails.push_back({shot.image.width, shot.image.height, std::move(shot.image.rgba)});
+  }
+  return gallery;
+}
+
 ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
                              std::optional<std::uint64_t> at_seq) {
   ReplayOutcome out;
@@ -161,6 +208,7 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
     ++r->events;
     note_message(r->time_ms);
   }
+  r->saves = master.recent_saves();
   if (!apply_error.empty()) {
     out.error = apply_error;
     return out;
@@ -343,6 +391,9 @@ int render(const RenderCommandOptions& o) {
     sf.frame.mesh = &buffers;
     offscreen.renderer().set_tools(sf.tools);
     offscreen.renderer().set_info_screen(sf.info);
+    std::vector<std::string> warnings;
+    offscreen.renderer().set_gallery(gallery_of(offscreen, r.saves, warnings));
+    for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
 
     const auto drawing = std::chrono::steady_clock::now();
     const render::Screenshots shots = render::render_views(offscreen, r.config, o.all ? std::vector<std::string>{} : o.views,

@@ -16,7 +16,9 @@
 
 #include "config/config.h"
 #include "master/input_frame.h"
+#include "master/master_core.h"
 #include "protocol/command.h"
+#include "render/offscreen.h"
 #include "render/view_renderer.h"
 #include "render/view_state.h"
 #include "replay/capture.h"
@@ -47,6 +49,7 @@ struct ReplayedScene {
   std::uint64_t time_ms = 0;       // capture time of the last event replayed
   std::uint64_t message_shown_ms = 0;  // capture time the current info message appeared
   std::uint64_t events = 0;        // events replayed
+  std::vector<master::SavedMesh> saves;  // the meshes saved so far, newest first (the gallery)
 };
 
 // Reads and replays `capture` (to `at_seq` when given; an error when the capture ends
@@ -84,6 +87,12 @@ struct SceneFrame {
   render::InfoScreenState info;
 };
 SceneFrame scene_frame(const ReplayedScene& r);
+
+// The gallery of the saved meshes: each PLY imported and drawn as a thumbnail (as
+// imc-master writes them next to its saves). A save that cannot be read is left out,
+// with a line in `warnings`. Needs the Offscreen's context.
+render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
+                                std::vector<std::string>& warnings, int size = 128);
 
 // master::tool_layout as render's shelf models (slot / tier / side from the position).
 render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selected,

@@ -52,6 +52,9 @@ Screenshots shoot(const replay::cli::ReplayedScene& r, const std::vector<std::st
   sf.frame.mesh = &buffers;
   o.renderer().set_tools(sf.tools);
   o.renderer().set_info_screen(sf.info);
+  std::vector<std::string> warnings;
+  o.renderer().set_gallery(replay::cli::gallery_of(o, r.saves, warnings));
+  CHECK(warnings.empty());
   Screenshots s = render_views(o, r.config, views, sf.frame, ShotSize{1.0f, kWidth, kHeight});
   REQUIRE_MESSAGE(s.error.empty(), s.error);
   return s;
@@ -113,6 +116,36 @@ TEST_CASE("landscape_paint's final scene blends the landscape materials: front:l
   // From above: the raised hills, rock on their tops, grass on the slopes, sand on the
   // low ground, and the cursor disk where the wand points.
   test::check_golden(s.images[1].image, "capture_landscape_paint_floor_left");
+}
+
+TEST_CASE("mixed_session's save is in the gallery: its thumbnail, and the front:left golden image") {
+  const replay::cli::ReplayedScene& r = replayed("mixed_session");
+  REQUIRE(r.saves.size() == 1);
+  CHECK(r.saves[0].name == "imc-20260101-000007-landscape.ply");
+  std::vector<std::string> warnings;
+  const GalleryState g = replay::cli::gallery_of(test::offscreen(), r.saves, warnings);
+  CHECK(warnings.empty());
+  REQUIRE(g.thumbnails.size() == 1);
+  CHECK(g.thumbnails[0].width == 128);
+  CHECK(is_drawable(g.thumbnails[0]));
+  Image thumb(128, g.thumbnails[0].height);
+  thumb.rgba = g.thumbnails[0].rgba;
+  CHECK(write_png(thumb, test::output_dir() + "/capture_mixed_session_thumbnail.png") == "");
+  // The thumbnail shows the mesh: its centre differs from its corner (the background).
+  const auto px = [&](int x, int y) { return &g.thumbnails[0].rgba[(std::size_t(y) * 128 + x) * 4]; };
+  CHECK(std::abs(int(px(64, 64)[0]) - int(px(2, 2)[0])) > 40);
+  // A save that is not a PLY mesh is left out, named.
+  master::SavedMesh bad;
+  bad.name = "broken.ply";
+  bad.bytes = {'p', 'l', 'y', '\n', 'x'};
+  warnings.clear();
+  CHECK(replay::cli::gallery_of(test::offscreen(), {bad}, warnings).thumbnails.empty());
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("broken.ply") != std::string::npos);
+  // The last modeller of the session is the cone; the gallery frame on the front wall.
+  CHECK(r.scene.creation().shape == protocol::BlobShape::cone);
+  const Screenshots s = shoot(r, {"front:left"});
+  test::check_golden(s.images[0].image, "capture_mixed_session_front_left");
 }
 
 TEST_CASE("the eight views of a capture's scene join at the screens' shared edges") {
