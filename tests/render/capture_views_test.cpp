@@ -101,7 +101,7 @@ TEST_CASE("blob_animal's final scene: front:left, floor:right and left:left matc
   CHECK(s.images[0].image.height == kHeight);
   test::check_golden(s.images[0].image, "capture_blob_animal_front_left");
   test::check_golden(s.images[1].image, "capture_blob_animal_floor_right");
-  // The left wall: the editing tools and the palette, the red the eyes were painted
+  // The left wall: the editing tools and the palette, the red the nose was painted
   // with selected (enlarged, on its plate).
   test::check_golden(s.images[2].image, "capture_blob_animal_left_left");
 }
