@@ -54,7 +54,7 @@ bool read_event(protocol::Reader& r, InputEvent& e) {
 
 CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
                              std::uint32_t events_per_chunk)
-    : chunks_(kCaptureMagic, kCaptureVersion), events_per_chunk_(events_per_chunk ? events_per_chunk : 1) {
+    : chunks_(kCaptureMagic, kCaptureVersion), events_(kEventsChunk, events_per_chunk) {
   Bytes payload;
   protocol::Writer w(payload);
   w.u32("tracking_rate_hz", info.tracking_rate_hz);
@@ -62,9 +62,9 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.string("session_name", info.session_name);
   w.string("source", info.source);
   w.string("config_toml", info.config_toml);
+  w.string("start_utc", info.start_utc);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
-  protocol::put_u32(pending_, 0);  // event count, patched in flush()
 }
 
 protocol::Status CaptureWriter::add(const InputEvent& event) {
@@ -81,30 +81,17 @@ protocol::Status CaptureWriter::add(const InputEvent& event) {
   if (event.kind == EventKind::tracking_reply && (event.reply.empty() || event.reply.back() != '\n')) {
     return refuse("reply", "a line ending in '\\n'", std::to_string(event.reply.size()) + " bytes without it");
   }
-  protocol::Writer w(pending_);
+  protocol::Writer w(events_.records());
   write_event(w, event);
   last_time_us_ = event.time_us;
   ++event_count_;
-  if (++pending_count_ == events_per_chunk_) flush();
+  if (events_.added(chunks_)) ++event_chunks_;
   return protocol::Ok{};
-}
-
-void CaptureWriter::flush() {
-  if (pending_count_ == 0) return;
-  pending_[0] = static_cast<std::uint8_t>(pending_count_);
-  pending_[1] = static_cast<std::uint8_t>(pending_count_ >> 8);
-  pending_[2] = static_cast<std::uint8_t>(pending_count_ >> 16);
-  pending_[3] = static_cast<std::uint8_t>(pending_count_ >> 24);
-  chunks_.add(kEventsChunk, pending_);
-  ++event_chunks_;
-  pending_.clear();
-  protocol::put_u32(pending_, 0);
-  pending_count_ = 0;
 }
 
 void CaptureWriter::finish() {
   if (finished_) return;
-  flush();
+  if (events_.flush(chunks_)) ++event_chunks_;
   Bytes payload;
   protocol::put_u64(payload, event_count_);
   protocol::put_u64(payload, last_time_us_);
@@ -125,7 +112,7 @@ Bytes encode_capture(const Capture& capture, std::uint32_t events_per_chunk) {
 
 CaptureRead read_capture(std::span<const std::uint8_t> file) {
   CaptureRead out;
-  ChunkReader chunks(file, kCaptureMagic, kCaptureVersion, "capture");
+  ChunkReader chunks(file, kCaptureMagic, kCaptureVersion, "capture", kOldestCaptureVersion);
   std::uint32_t event_chunks = 0;
   bool ended = false;
   auto stop = [&](Error e) { out.error = std::move(e); return out; };
@@ -134,6 +121,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
     if (!next) return stop(next.error());
     if (!next.value()) break;
     const Chunk& c = *next.value();
+    out.version = chunks.file_version();
     const std::string where = "capture chunk " + std::to_string(c.index);
     auto wrong = [&](std::string field, std::string expected, std::string got) {
       return chunk_error("capture", c.index, c.offset, ErrorKind::bad_value, std::move(field),
@@ -156,6 +144,8 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       r.string("session_name", info.session_name);
       r.string("source", info.source);
       r.string("config_toml", info.config_toml);
+      if (chunks.file_version() >= 2) r.string("start_utc", info.start_utc);
+      if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;
       out.has_header = true;

@@ -17,7 +17,9 @@
 namespace imc::replay {
 
 inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
-inline constexpr std::uint32_t kCaptureVersion = 1;
+// Version 2 added CaptureInfo::start_utc; version 1 files still read (start_utc empty).
+inline constexpr std::uint32_t kCaptureVersion = 2;
+inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
 inline constexpr std::uint32_t kEventsChunk = chunk_type("EVTS");
@@ -28,6 +30,10 @@ struct CaptureInfo {
   std::string config_toml;         // the room configuration, verbatim
   float quality_edge_length_m = 0.04f;
   std::uint32_t tracking_rate_hz = 50;
+  // The session's start as UTC civil time "YYYY-MM-DDTHH:MM:SSZ" (version 2): saved
+  // meshes are named from it plus the saving frame's capture time, live and in replay.
+  // Empty (version 1 files, script captures): the fixed replay date 2026-01-01T00:00:00Z.
+  std::string start_utc;
   bool operator==(const CaptureInfo&) const = default;
 };
 
@@ -75,12 +81,8 @@ class CaptureWriter {
   Bytes take_bytes() { return chunks_.take_bytes(); }
 
  private:
-  void flush();
-
   ChunkWriter chunks_;
-  std::uint32_t events_per_chunk_;
-  std::vector<std::uint8_t> pending_;
-  std::uint32_t pending_count_ = 0;
+  CountedBatch events_;
   std::uint32_t event_chunks_ = 0;
   std::uint64_t event_count_ = 0;
   std::uint64_t last_time_us_ = 0;
@@ -94,6 +96,7 @@ class CaptureWriter {
 struct CaptureRead {
   Capture capture;
   bool has_header = false;   // INFO and SCEN were intact (without them nothing replays)
+  std::uint32_t version = 0; // the file's format version
   std::optional<Error> error;
   std::uint32_t intact_chunks = 0;
   [[nodiscard]] bool complete() const { return !error.has_value(); }

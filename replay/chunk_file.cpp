@@ -62,6 +62,26 @@ Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t of
                     std::move(expected), std::move(got));
 }
 
+CountedBatch::CountedBatch(std::uint32_t type, std::uint32_t per_chunk)
+    : type_(type), per_chunk_(per_chunk ? per_chunk : 1) {
+  protocol::put_u32(pending_, 0);  // the record count, patched in flush()
+}
+
+bool CountedBatch::added(ChunkWriter& out) {
+  if (++count_ < per_chunk_) return false;
+  return flush(out);
+}
+
+bool CountedBatch::flush(ChunkWriter& out) {
+  if (count_ == 0) return false;
+  for (int i = 0; i < 4; ++i) pending_[i] = static_cast<std::uint8_t>(count_ >> (8 * i));
+  out.add(type_, pending_);
+  pending_.clear();
+  protocol::put_u32(pending_, 0);
+  count_ = 0;
+  return true;
+}
+
 ChunkWriter::ChunkWriter(const Magic& magic, std::uint32_t version) {
   out_.insert(out_.end(), magic.begin(), magic.end());
   protocol::put_u32(out_, version);
@@ -93,8 +113,12 @@ Bytes ChunkWriter::take_bytes() {
 }
 
 ChunkReader::ChunkReader(std::span<const std::uint8_t> file, const Magic& magic, std::uint32_t version,
-                         std::string what)
-    : file_(file), magic_(magic), version_(version), what_(std::move(what)) {}
+                         std::string what, std::uint32_t oldest_version)
+    : file_(file),
+      magic_(magic),
+      version_(version),
+      oldest_version_(oldest_version ? oldest_version : version),
+      what_(std::move(what)) {}
 
 Error ChunkReader::fail(Error e) {
   error_ = e;
@@ -113,10 +137,13 @@ protocol::Status ChunkReader::open() {
                            quoted_ascii(file_.first(8))));
   }
   const std::uint32_t version = protocol::load_u32(file_.data() + 8);
-  if (version != version_) {
-    return fail(file_error(what_, 8, ErrorKind::bad_version, "version", std::to_string(version_),
-                           std::to_string(version)));
+  if (version < oldest_version_ || version > version_) {
+    const std::string want = oldest_version_ == version_
+                                 ? std::to_string(version_)
+                                 : std::to_string(oldest_version_) + ".." + std::to_string(version_);
+    return fail(file_error(what_, 8, ErrorKind::bad_version, "version", want, std::to_string(version)));
   }
+  file_version_ = version;
   const std::uint32_t flags = protocol::load_u32(file_.data() + 12);
   if (flags != 0) {
     return fail(file_error(what_, 12, ErrorKind::bad_value, "flags", "0", std::to_string(flags)));

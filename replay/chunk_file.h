@@ -64,12 +64,35 @@ class ChunkWriter {
   std::uint32_t next_index_ = 0;
 };
 
+// The count-prefixed batch chunks of both formats (capture EVTS, command log CMDS):
+// payload = u32 record count, then the records. Records are appended to records()
+// and counted with added(), which writes the chunk once it holds `per_chunk` of them;
+// flush() writes a partial one (before a keyframe or the end chunk). No chunk is
+// written for an empty batch.
+class CountedBatch {
+ public:
+  CountedBatch(std::uint32_t type, std::uint32_t per_chunk);
+  // The pending payload: append one record's bytes, then call added().
+  [[nodiscard]] Bytes& records() { return pending_; }
+  // Counts the record just appended; true when that filled and wrote the chunk.
+  bool added(ChunkWriter& out);
+  // Writes the pending records as one chunk; true when there were any.
+  bool flush(ChunkWriter& out);
+
+ private:
+  std::uint32_t type_;
+  std::uint32_t per_chunk_;
+  Bytes pending_;
+  std::uint32_t count_ = 0;
+};
+
 // Reads a whole file image chunk by chunk. `what` ("capture", "command log") starts
 // every message: "capture chunk 3 at offset 1234: bad checksum: stored 0x..., computed 0x...".
 class ChunkReader {
  public:
+  // Files of versions oldest_version..version are read (0: only `version`).
   ChunkReader(std::span<const std::uint8_t> file, const Magic& magic, std::uint32_t version,
-              std::string what);
+              std::string what, std::uint32_t oldest_version = 0);
   // Checks the file header (magic, version, flags).
   [[nodiscard]] protocol::Status open();
   // The next intact chunk, nullopt at the end of the file, or the error that stops the
@@ -78,6 +101,8 @@ class ChunkReader {
   [[nodiscard]] std::uint64_t offset() const { return pos_; }
   [[nodiscard]] std::uint32_t chunks_read() const { return index_; }
   [[nodiscard]] const std::string& what() const { return what_; }
+  // The file's version, once open() succeeded.
+  [[nodiscard]] std::uint32_t file_version() const { return file_version_; }
 
  private:
   Error fail(Error e);
@@ -85,6 +110,8 @@ class ChunkReader {
   std::span<const std::uint8_t> file_;
   Magic magic_;
   std::uint32_t version_;
+  std::uint32_t oldest_version_;
+  std::uint32_t file_version_ = 0;
   std::string what_;
   std::uint64_t pos_ = 0;
   std::uint32_t index_ = 0;

@@ -28,14 +28,13 @@ protocol::Error writer_error(std::uint64_t seq, std::string field, std::string e
 CommandLogWriter::CommandLogWriter(std::string session_name, std::uint64_t initial_hash,
                                    std::uint32_t commands_per_chunk)
     : chunks_(kCommandLogMagic, kCommandLogVersion),
-      commands_per_chunk_(commands_per_chunk ? commands_per_chunk : 1),
+      commands_(kCommandsChunk, commands_per_chunk),
       last_hash_(initial_hash) {
   Bytes payload;
   protocol::Writer w(payload);
   w.string("session_name", session_name);
   w.u64("initial_hash", initial_hash);
   chunks_.add(kLogHeaderChunk, payload);
-  protocol::put_u32(pending_, 0);
 }
 
 protocol::Status CommandLogWriter::add(const protocol::Command& command, std::uint64_t post_hash) {
@@ -51,14 +50,15 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
     return writer_error(seq, "pre_state_hash", protocol::hex64(last_hash_),
                         protocol::hex64(protocol::pre_state_hash(command)));
   }
-  protocol::put_u64(pending_, seq);
-  protocol::put_u64(pending_, post_hash);
+  Bytes& records = commands_.records();
+  protocol::put_u64(records, seq);
+  protocol::put_u64(records, post_hash);
   const Bytes encoded = protocol::encode(command);
-  protocol::put_u32(pending_, static_cast<std::uint32_t>(encoded.size()));
-  pending_.insert(pending_.end(), encoded.begin(), encoded.end());
+  protocol::put_u32(records, static_cast<std::uint32_t>(encoded.size()));
+  records.insert(records.end(), encoded.begin(), encoded.end());
   last_seq_ = seq;
   last_hash_ = post_hash;
-  if (++pending_count_ == commands_per_chunk_) flush();
+  commands_.added(chunks_);
   return protocol::Ok{};
 }
 
@@ -67,7 +67,7 @@ protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash, std::span<co
   if (hash != last_hash_) {
     return writer_error(last_seq_, "keyframe hash", protocol::hex64(last_hash_), protocol::hex64(hash));
   }
-  flush();
+  commands_.flush(chunks_);
   Bytes payload;
   protocol::put_u64(payload, last_seq_);
   protocol::put_u64(payload, hash);
@@ -76,18 +76,9 @@ protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash, std::span<co
   return protocol::Ok{};
 }
 
-void CommandLogWriter::flush() {
-  if (pending_count_ == 0) return;
-  for (int i = 0; i < 4; ++i) pending_[i] = static_cast<std::uint8_t>(pending_count_ >> (8 * i));
-  chunks_.add(kCommandsChunk, pending_);
-  pending_.clear();
-  protocol::put_u32(pending_, 0);
-  pending_count_ = 0;
-}
-
 void CommandLogWriter::finish() {
   if (finished_) return;
-  flush();
+  commands_.flush(chunks_);
   Bytes payload;
   protocol::put_u64(payload, last_seq_);
   protocol::put_u64(payload, last_hash_);

@@ -61,12 +61,8 @@ class CommandLogWriter {
   [[nodiscard]] std::uint64_t last_hash() const { return last_hash_; }
 
  private:
-  void flush();
-
   ChunkWriter chunks_;
-  std::uint32_t commands_per_chunk_;
-  Bytes pending_;
-  std::uint32_t pending_count_ = 0;
+  CountedBatch commands_;
   std::uint64_t last_seq_ = 0;
   std::uint64_t last_hash_;
   bool finished_ = false;

@@ -4,6 +4,7 @@
 
 #include "protocol/bytes.h"
 #include "replay/capture.h"
+#include "replay/file_io.h"
 
 using namespace imc::replay;
 
@@ -140,8 +141,25 @@ TEST_CASE("capture: bad magic and bad version name the field") {
   CHECK(read_capture(bad).error->message() == "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 2;
-  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1, got 2");
+  bad[8] = 3;
+  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1..2, got 3");
+}
+
+TEST_CASE("capture: version 2 keeps the session's start time; version 1 files still read") {
+  Capture c = sample_capture(5);
+  c.info.start_utc = "2026-12-12T09:30:05Z";
+  const CaptureRead r = read_capture(encode_capture(c, 50));
+  CHECK(r.complete());
+  CHECK(r.version == 2);
+  CHECK(r.capture == c);
+  // The bundled captures were written as version 1 (no start time).
+  auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.capture");
+  REQUIRE(old.ok());
+  const CaptureRead v1 = read_capture(old.value());
+  CHECK(v1.complete());
+  CHECK(v1.version == 1);
+  CHECK(v1.capture.info.start_utc.empty());
+  CHECK(v1.capture.events.size() > 2900);
 }
 
 TEST_CASE("capture: a command log is not a capture") {
@@ -160,6 +178,7 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.string("a", "");
   iw.string("b", "");
   iw.string("c", "");
+  iw.string("start_utc", "");  // version 2
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
