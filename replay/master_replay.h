@@ -2,11 +2,15 @@
 // imc-master would from its live inputs: each tracking reply is parsed and assembled
 // into an InputFrame with the event's capture time, joystick events update the real
 // joystick's buttons, timeouts produce no frame (the master holds the last pose),
-// and saved meshes come back as load slots named from the capture time. Pure and deterministic: the same capture gives the same command log on every build.
+// and saved meshes come back as load slots named from the session's start plus the
+// capture time (as imc-master names them). Pure and deterministic: the same capture gives the same command log on every build.
 // Single-threaded; the MasterCore it owns applies each command to its own Scene.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "master/input_frame.h"
@@ -16,6 +20,19 @@
 namespace imc::replay {
 
 [[nodiscard]] master::MasterOptions master_options_for(const CaptureInfo& info);
+
+// Save names (live imc-master and replay alike): the session's start (CaptureInfo::
+// start_utc) plus the whole seconds of the saving frame's capture time, so a capture
+// that saves and then loads replays to the same LOAD_MESH. Old captures (no start
+// time) use kReplayStart.
+inline constexpr master::CivilTime kReplayStart{2026, 1, 1, 0, 0, 0};
+// "YYYY-MM-DDTHH:MM:SSZ" -> civil time; nullopt unless exactly that form and a real date.
+[[nodiscard]] std::optional<master::CivilTime> parse_utc(std::string_view text);
+[[nodiscard]] std::string format_utc(const master::CivilTime& t);
+// `start` plus floor(time_us / 1e6) seconds, carried through days, months and years.
+[[nodiscard]] master::CivilTime civil_plus(const master::CivilTime& start, std::uint64_t time_us);
+// The start a capture's saves are named from (kReplayStart when it has none).
+[[nodiscard]] master::CivilTime session_start_of(const CaptureInfo& info);
 
 class MasterReplay {
  public:
@@ -34,7 +51,7 @@ class MasterReplay {
   std::vector<protocol::Command> feed_input(const InputEvent& event);
   void take_saves(std::uint64_t time_us);
 
-  static constexpr master::CivilTime kReplayDate{2026, 1, 1, 0, 0, 0};
+  master::CivilTime start_;
   master::MasterCore core_;
   std::vector<master::SavedMesh> saves_;  // newest first, at most five
   master::InputAssembler assembler_;

@@ -15,6 +15,7 @@
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
+#include "replay/master_replay.h"
 
 namespace imc::master::cli {
 
@@ -53,13 +54,6 @@ protocol::SyncBuffer make_sync(const InputFrame& f, const MasterCore& core, doub
   return s;
 }
 
-CivilTime utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  return CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec};
-}
-
 class LiveMaster {
  public:
   LiveMaster(const LiveMasterOptions& o, const LiveMasterHooks& hooks, LiveMasterResult& result)
@@ -71,11 +65,12 @@ class LiveMaster {
         exit_timer_(io_),
         sync_timer_(io_),
         stop_timer_(io_),
+        wait_timer_(io_),
         sync_(io_),
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
                                            [this](std::uint64_t seq) { return hash_at(seq); }, {}}),
-        tracking_(io_, clock_, net::TrackingClientOptions{.rate_hz = o.rate_hz},
+        tracking_(io_, clock_, net::TrackingClientOptions{.rate_hz = o.rate_hz, .lockstep = o.lockstep},
                   net::TrackingClientHandlers{
                       [this](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
                         on_reply(t, line, f);
@@ -83,7 +78,8 @@ class LiveMaster {
                       [this](std::uint64_t t) {
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
                       },
-                      [](const std::string& line) { spdlog::info("{}", line); }}) {}
+                      [](const std::string& line) { spdlog::info("{}", line); },
+                      [this] { stop("tracking ended (lockstep)"); }}) {}
 
   std::string run() {
     if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
@@ -99,7 +95,11 @@ class LiveMaster {
       }
     }
     send_all(core_.start());
-    if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) return "tracking: " + *failed;
+    if (o_.wait_replicas == 0) {
+      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) return "tracking: " + *failed;
+    } else {
+      wait_then_track();
+    }
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
       if (!ec) stop(sig == SIGINT ? "SIGINT" : "SIGTERM");
     });
@@ -111,6 +111,7 @@ class LiveMaster {
       });
     }
     io_.run();
+    if (!tracking_failed_.empty()) return tracking_failed_;
     result_.seq = core_.last_seq();
     result_.hash = core_.scene().hash();
     result_.commands = core_.log().size();
@@ -165,7 +166,9 @@ class LiveMaster {
   }
 
   void write_save(const SaveRequest& save) {
-    const std::string name = save_file_name(utc_now(), save.tool);
+    // Not the wall clock: the session's start plus the frame's tick time, so that the
+    // replay of this session's capture offers the save under the same name.
+    const std::string name = save_file_name(replay::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
     if (!o_.save_dir.empty()) {
       const std::string path = o_.save_dir + "/" + name;
       std::ofstream out(path, std::ios::binary);
@@ -182,6 +185,24 @@ class LiveMaster {
                                             protocol::Bytes(save.ply_bytes.begin(), save.ply_bytes.end())});
     if (saves_.size() > 5) saves_.resize(5);
     core_.set_recent_saves(saves_);
+  }
+
+  // --wait-replicas: the tracking (and so the session's input) starts once that many
+  // replicas were admitted, so that each of them applies every command.
+  void wait_then_track() {
+    if (stopping_) return;
+    if (broadcaster_.admitted_count() >= o_.wait_replicas) {
+      spdlog::info("imc-master: {} replica(s) admitted; starting the tracking", broadcaster_.admitted_count());
+      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) {
+        tracking_failed_ = "tracking: " + *failed;
+        io_.stop();
+      }
+      return;
+    }
+    wait_timer_.expires_after(std::chrono::milliseconds(5));
+    wait_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) wait_then_track();
+    });
   }
 
   void sync_tick() {
@@ -203,6 +224,7 @@ class LiveMaster {
     tracking_.stop();
     exit_timer_.cancel();
     sync_timer_.cancel();
+    wait_timer_.cancel();
     signals_.cancel();
     auto shutdown = core_.submit(protocol::ServerShutdown{});
     if (shutdown) {
@@ -245,6 +267,8 @@ class LiveMaster {
   asio::steady_timer exit_timer_;
   asio::steady_timer sync_timer_;
   asio::steady_timer stop_timer_;
+  asio::steady_timer wait_timer_;
+  std::string tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;
   bool sync_open_ = false;

@@ -34,6 +34,11 @@ struct LiveMasterOptions {
   int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
   std::string build_id;
   std::string save_dir;  // empty: save requests are logged, not written
+  bool lockstep = false;        // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
+  std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
+  // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
+  // of the session's capture names them (replay/master_replay.h civil_plus).
+  CivilTime session_start;
   MasterOptions core;
 };
 

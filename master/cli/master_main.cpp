@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -15,6 +16,7 @@
 #include "master/cli/live_master.h"
 #include "master/cli/session_files.h"
 #include "protocol/bytes.h"
+#include "replay/master_replay.h"
 #include "replica/scene.h"
 
 namespace {
@@ -101,6 +103,15 @@ int main(int argc, char** argv) {
   cli.add_option("--send-buffer", o.send_buffer_bytes, "SO_SNDBUF per replica in bytes (0: the OS default)")
       ->check(CLI::Range(0, 1 << 26));
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
+  auto* replay_group = cli.add_option_group("replay", "for imc-replay run --processes (imc-tracksim --capture)");
+  replay_group->add_flag("--lockstep", o.lockstep,
+                         "tracking in lockstep, as fast as the tracking server answers; the session ends with its input");
+  replay_group->add_option("--wait-replicas", o.wait_replicas, "start the tracking once this many replicas joined")
+      ->check(CLI::Range(0, 64));
+  std::string session_start;
+  replay_group->add_option("--session-start", session_start,
+                           "the session's start, YYYY-MM-DDTHH:MM:SSZ, that saved meshes are named from "
+                           "(default: now, UTC)");
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(common)) return 2;
   const auto config = app::load_config_or_report(common);
@@ -147,6 +158,19 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (session_start.empty()) {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    o.session_start = master::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec};
+  } else if (auto t = replay::parse_utc(session_start)) {
+    o.session_start = *t;
+  } else {
+    std::fprintf(stderr, "imc-master: --session-start: expected YYYY-MM-DDTHH:MM:SSZ, got '%s'\n",
+                 session_start.c_str());
+    return 2;
+  }
+
   master::cli::SessionFiles files;
   replay::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
@@ -154,6 +178,7 @@ int main(int argc, char** argv) {
   info.config_toml = read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
+  info.start_utc = replay::format_utc(o.session_start);
   const replica::Scene start;
   const auto start_bytes = start.to_bytes();
   if (auto failed = files.open(record_path, log_path, info, start.hash(), start_bytes)) {

@@ -31,10 +31,17 @@ TrackingClient::TrackingClient(boost::asio::io_context& io, const protocol::net:
                     reader_ = protocol::LineReader(options_.limits.max_line_bytes);
                     outstanding_id_.reset();  // a reply to a request of the old connection is stale
                     log("tracking: connected");
+                    if (options_.lockstep && running_) send_lockstep(tick_index_);
                   },
                   [this](std::span<const std::uint8_t> bytes) { on_data(bytes); },
                   [this](const std::string& reason, std::int64_t retry_ms) {
                     outstanding_id_.reset();
+                    if (options_.lockstep && running_ && stats_.connections > 0) {
+                      log("tracking: " + reason + " (lockstep: the session's input ended)");
+                      stop();
+                      if (handlers_.on_end) handlers_.on_end();
+                      return;
+                    }
                     if (retry_ms >= 0) log("tracking: " + reason + "; retry in " + std::to_string(retry_ms) + " ms");
                   }}) {
   const double rate = std::clamp(options_.rate_hz, 1.0, 1000.0);
@@ -46,7 +53,7 @@ std::optional<std::string> TrackingClient::start(const std::string& host, std::u
   running_ = true;
   start_ = clock_.now();
   tick_index_ = 0;
-  schedule();
+  if (!options_.lockstep) schedule();
   return std::nullopt;
 }
 
@@ -101,6 +108,16 @@ void TrackingClient::tick() {
   schedule();
 }
 
+void TrackingClient::send_lockstep(std::uint64_t tick) {
+  ++stats_.ticks;
+  const auto id = static_cast<std::uint32_t>(tick & 0xFFFFFFFFu);
+  if (client_.send(protocol::net::make_shared_bytes(protocol::write_request({id})))) {
+    ++stats_.requests;
+    outstanding_id_ = id;
+    outstanding_tick_index_ = tick;
+  }
+}
+
 void TrackingClient::on_data(std::span<const std::uint8_t> bytes) {
   reader_.feed(protocol::net::as_text(bytes));
   std::string line;
@@ -122,6 +139,21 @@ void TrackingClient::on_data(std::span<const std::uint8_t> bytes) {
     if (!outstanding_id_) {
       ++stats_.stale;
       continue;  // late reply to a request that already timed out
+    }
+    if (options_.lockstep) {
+      // The reply names its tick: the one asked for or a later one.
+      if (!parsed.value->id || *parsed.value->id < *outstanding_id_) {
+        ++stats_.stale;
+        log("tracking: lockstep reply dropped: its id is not a tick at or after " + std::to_string(*outstanding_id_));
+        continue;
+      }
+      const std::uint64_t tick = *parsed.value->id;
+      outstanding_id_.reset();
+      ++stats_.replies;
+      tick_index_ = tick + 1;
+      if (handlers_.on_reply) handlers_.on_reply(tick * period_us_, line, *parsed.value);
+      if (running_ && client_.is_connected()) send_lockstep(tick_index_);
+      continue;
     }
     if (auto why = protocol::check_reply_id(*parsed.value, outstanding_id_)) {
       ++stats_.stale;

@@ -27,6 +27,12 @@ struct TrackingClientOptions {
   std::uint32_t timeout_periods = 3;  // a reply later than this many ticks is a timeout
   protocol::net::BackoffPolicy backoff{};
   protocol::TrackingLimits limits{};
+  // Lockstep (imc-replay run --processes, against imc-tracksim --capture): no timer and
+  // no timeouts; "GET <tick>" asks for the next tick wanted, the reply's id names the
+  // tick it answers (a later one when the capture has none in between), its frame is
+  // stamped tick x period, and the next request goes out at once. The server closing
+  // the connection ends the session (on_end); there is no reconnect.
+  bool lockstep = false;
 };
 
 struct TrackingClientStats {
@@ -47,6 +53,8 @@ struct TrackingClientHandlers {
   std::function<void(std::uint64_t tick_us)> on_timeout;
   // Human-readable events (connects, disconnects, malformed replies).
   std::function<void(const std::string&)> on_log;
+  // Lockstep only: the server closed the connection after its last reply.
+  std::function<void()> on_end;
 };
 
 class TrackingClient {
@@ -68,6 +76,7 @@ class TrackingClient {
   void schedule();
   void tick();
   void on_data(std::span<const std::uint8_t> bytes);
+  void send_lockstep(std::uint64_t tick);
   void log(const std::string& line) const {
     if (handlers_.on_log) handlers_.on_log(line);
   }

@@ -26,6 +26,11 @@
 #if IMC_WITH_RENDER
 #include "protocol/cli/tracksim_window.h"
 #endif
+#if IMC_WITH_REPLAY
+#include "protocol/cli/tracksim_capture.h"
+#include "replay/capture.h"
+#include "replay/file_io.h"
+#endif
 
 namespace {
 
@@ -60,6 +65,7 @@ struct Options {
   std::string bind;
   std::string script_path;
   std::string recording_path;
+  std::string capture_path;
   double exit_after_s = 0.0;
   bool dump = false;
   double rate_hz = 0.0;  // 0: the configuration's rate
@@ -89,6 +95,59 @@ bool parse_size(const std::string& text, int& width, int& height) {
 }
 #endif
 
+// --capture: the lockstep playback of a capture (protocol/cli/tracksim_capture.h).
+int serve_capture(const Options& o, const imc::config::Config& config) {
+#if IMC_WITH_REPLAY
+  auto die = [](const std::string& why) {
+    std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
+    return 2;
+  };
+  auto bytes = imc::replay::read_file(o.capture_path);
+  if (!bytes) return die(bytes.error().message());
+  const auto read = imc::replay::read_capture(bytes.value());
+  if (!read.has_header) return die(o.capture_path + ": " + read.error->message());
+  if (read.error) {
+    spdlog::warn("imc-tracksim: {}: {} (serving the {} events before it)", o.capture_path, read.error->message(),
+                 read.capture.events.size());
+  }
+  auto replies = imc::replay::lockstep_replies(read.capture);
+  if (!replies) return die(o.capture_path + ": " + replies.error().message());
+  const std::size_t count = replies.value().size();
+  boost::asio::io_context io;
+  imc::protocol::cli::CaptureServer server(io, std::move(replies.value()));
+  const std::string bind = o.bind.empty() ? config.tracking.host : o.bind;
+  const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config.tracking.port);
+  if (const auto failed = server.start(bind, port)) return die(*failed);
+  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(server.port()));
+  std::fflush(stdout);
+  spdlog::info("imc-tracksim: serving {} ({} replies, lockstep)", o.capture_path, count);
+  auto shutdown = [&](const char* why) {
+    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} bad, {} sessions ended", why, server.stats().requests,
+                 server.stats().replies, server.stats().bad_requests, server.stats().ended);
+    server.close();
+    io.stop();
+  };
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
+  });
+  boost::asio::steady_timer exit_timer(io);
+  if (o.exit_after_s > 0.0) {
+    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(o.exit_after_s)));
+    exit_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (!ec) shutdown("--exit-after");
+    });
+  }
+  io.run();
+  return 0;
+#else
+  (void)config;
+  std::fprintf(stderr, "imc-tracksim: --capture %s: this build has no replay/ (captures)\n", o.capture_path.c_str());
+  return 2;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -102,6 +161,9 @@ int main(int argc, char** argv) {
   auto* script_opt = cli.add_option("--script", o.script_path, "motion script (default: the bundled one)");
   cli.add_option("--recording", o.recording_path, "recorded stream of '<t> <reply>' lines (the --dump format)")
       ->excludes(script_opt);
+  auto* capture_opt = cli.add_option("--capture", o.capture_path,
+                                     "serve a capture's replies to an 'imc-master --lockstep' (imc-replay run --processes)");
+  capture_opt->excludes(script_opt)->excludes("--recording");
   cli.add_option("--exit-after", o.exit_after_s, "stop serving after this many seconds (0: run until a signal)")
       ->check(CLI::Range(0.0, 1e7));
   cli.add_flag("--dump", o.dump, "print the replies of each tick ('<t> <reply>') instead of serving");
@@ -111,7 +173,8 @@ int main(int argc, char** argv) {
   auto* window_opt = cli.add_flag("--window", o.window,
                                   "show the room and drive the glasses and joystick from the keyboard "
                                   "(with --script/--recording: show that motion); docs/tracksim_script.md");
-  window_opt->excludes("--dump")->excludes(duration_opt);
+  window_opt->excludes("--dump")->excludes(duration_opt)->excludes(capture_opt);
+  capture_opt->excludes("--dump");
   auto* record_opt = cli.add_option("--record-script", o.record_script_path,
                                     "with --window: write the driven motion to this script file when the window closes");
   record_opt->needs(window_opt)->excludes(script_opt)->excludes("--recording");
@@ -145,6 +208,8 @@ int main(int argc, char** argv) {
                "imgui or stb were missing); the headless server still runs without --window");
 #endif
   }
+
+  if (!o.capture_path.empty()) return serve_capture(o, *config);
 
   // The motion source.
   SampleSource source;
