@@ -161,3 +161,44 @@ TEST_CASE("chunk file: after an error every later read returns it again") {
   REQUIRE_FALSE(again.ok());
   CHECK(again.error() == first.error());
 }
+
+TEST_CASE("chunk file: CountedBatch writes full batches, a partial one on flush, none when empty") {
+  ChunkWriter w(kTestMagic, 3);
+  CountedBatch batch(chunk_type("RECS"), 2);
+  CHECK_FALSE(batch.flush(w));  // nothing pending: no chunk
+  for (std::uint8_t v : {10, 11, 12}) {
+    batch.records().push_back(v);
+    CHECK(batch.added(w) == (v == 11));  // the second record fills the first chunk
+  }
+  CHECK(batch.flush(w));
+  CHECK_FALSE(batch.flush(w));
+  const Bytes file = w.take_bytes();
+  ChunkReader r(file, kTestMagic, 3, "test file");
+  const Bytes want[] = {{2, 0, 0, 0, 10, 11}, {1, 0, 0, 0, 12}};  // u32 count, then the records
+  for (const Bytes& payload : want) {
+    auto c = r.next();
+    REQUIRE(c.ok());
+    REQUIRE(c.value().has_value());
+    CHECK(c.value()->type == chunk_type("RECS"));
+    CHECK(c.value()->payload == payload);
+  }
+  auto end = r.next();
+  REQUIRE(end.ok());
+  CHECK_FALSE(end.value().has_value());
+}
+
+TEST_CASE("chunk file: a reader of a version range accepts each and names the range") {
+  for (std::uint8_t v : {1, 2}) {
+    ChunkWriter w(kTestMagic, v);
+    w.add(chunk_type("AAAA"), Bytes{});
+    ChunkReader r(w.bytes(), kTestMagic, 2, "test file", 1);
+    auto c = r.next();
+    REQUIRE(c.ok());
+    CHECK(r.file_version() == v);
+  }
+  ChunkWriter w(kTestMagic, 3);
+  ChunkReader r(w.bytes(), kTestMagic, 2, "test file", 1);
+  auto c = r.next();
+  REQUIRE_FALSE(c.ok());
+  CHECK(c.error().message() == "test file at offset 8: unsupported version: expected 1..2, got 3");
+}

@@ -78,7 +78,6 @@ TEST_CASE("save names: a session that saves then loads replays identically, name
                         civil_plus(*parse_utc("2026-12-31T23:59:59Z"), std::uint64_t(save_s) * 1000000), "landscape"));
   CHECK(save_s >= 1);
   CHECK(names[0].rfind("imc-20270101-", 0) == 0);
-  MESSAGE("saved at capture second ", save_s, ": ", old_names[0], " -> ", names[0]);
   // The replay is reproducible: the same commands and hashes, run after run.
   REQUIRE(first.value().log.size() == second.value().log.size());
   for (std::size_t i = 0; i < first.value().log.size(); ++i) {
