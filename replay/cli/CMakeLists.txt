@@ -3,7 +3,10 @@
 # builds of the determinism matrix have it too. run / fuzz need the engine (imc_master).
 imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT TARGET imc_master)
-  list(FILTER replay_cli EXCLUDE REGEX "/engine_commands\\.cpp$")
+  list(FILTER replay_cli EXCLUDE REGEX "/(engine_commands|process_run)\\.cpp$")
+endif()
+if(WIN32)  # run --processes forks the programs (POSIX)
+  list(FILTER replay_cli EXCLUDE REGEX "/process_run\\.cpp$")
 endif()
 if(replay_cli AND TARGET imc_replay)
   imc_program(imc-replay SOURCES ${replay_cli} DEPS imc_replay imc_config imc::cli11)

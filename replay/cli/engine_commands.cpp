@@ -19,6 +19,9 @@
 #include "replay/file_io.h"
 #include "replay/harness.h"
 #include "replay/master_replay.h"
+#if !defined(_WIN32)
+#include "replay/cli/process_run.h"
+#endif
 
 namespace imc::replay::cli {
 
@@ -82,9 +85,31 @@ std::string json_escape(const std::string& s) {
 }  // namespace
 
 int run(const RunOptions& o) {
+  if (o.processes) {
+#if defined(_WIN32)
+    log(Level::error, "--processes: not available in this build (POSIX processes)");
+    return kExitUsage;
+#else
+    ProcessRunOptions p;
+    p.capture_path = o.capture_path;
+    p.replicas = o.replicas;
+    p.seconds = o.seconds;
+    p.timeout_s = o.timeout_s;
+    p.json = o.json;
+    p.bin_dir = o.bin_dir;
+    p.keep_logs = o.keep_logs;
+    p.replica_args = o.replica_args;
+    p.expect_hash = o.expect_hash;
+    return run_processes(p);
+#endif
+  }
   int status = kExitOk;
   auto capture = load_whole_capture(o.capture_path, status);
   if (!capture) return status;
+  if (o.seconds > 0.0) {
+    const auto limit = static_cast<std::uint64_t>(o.seconds * 1e6);
+    std::erase_if(capture->events, [&](const InputEvent& e) { return e.time_us >= limit; });
+  }
   HarnessOptions h;
   h.replicas = o.replicas;
   h.jitter_seed = o.jitter_seed;

@@ -14,6 +14,14 @@ struct RunOptions {
   std::uint32_t replicas = 8;
   std::uint64_t jitter_seed = 1;
   bool json = false;
+  double seconds = 0.0;  // > 0: only the capture's events before this time (a leading slice)
+  // --processes: through the real programs (replay/cli/process_run.h).
+  bool processes = false;
+  double timeout_s = 600.0;
+  std::string bin_dir;
+  bool keep_logs = false;
+  std::vector<std::string> replica_args;  // test-only
+  std::string expect_hash;                // test-only
 };
 int run(const RunOptions& o);
 

@@ -55,6 +55,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--jitter-seed", run_o.jitter_seed, "seed of the replicas' frame and stream jitter")
       ->capture_default_str();
   run_cmd->add_flag("--json", run_o.json, "one JSON object");
+  run_cmd->add_option("--seconds", run_o.seconds, "only the capture's first SECONDS (a leading slice)")
+      ->check(CLI::Range(0.0, 1e7));
+  auto* processes = run_cmd->add_flag("--processes", run_o.processes,
+                                      "through real imc-tracksim, imc-master and imc-replica processes over loopback");
+  run_cmd->add_option("--timeout", run_o.timeout_s, "with --processes: seconds for the whole run")
+      ->check(CLI::Range(1.0, 86400.0))->needs(processes);
+  run_cmd->add_option("--bin-dir", run_o.bin_dir, "with --processes: where the programs are (default: beside imc-replay)")
+      ->needs(processes);
+  run_cmd->add_flag("--keep-logs", run_o.keep_logs, "with --processes: keep the programs' logs")->needs(processes);
+  auto* run_test = run_cmd->add_option_group("test-only", "deliberate failures, for the tests of --processes");
+  run_test->add_option("--replica-arg", run_o.replica_args, "I:ARG - add ARG to replica I's command line")
+      ->needs(processes);
+  run_test->add_option("--expect-hash", run_o.expect_hash, "compare with this final hash, not the in-process one")
+      ->needs(processes);
 
   FuzzOptions fz;
   auto* fuzz_cmd = app.add_subcommand("fuzz", "many jitter seeds, optionally with injected divergences");

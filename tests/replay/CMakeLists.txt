@@ -2,7 +2,7 @@
 # program-level checks CI runs: verify of every bundled capture, fuzzing, the matrix.
 file(GLOB replay_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT TARGET imc_master)
-  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay)_test\\.cpp$")
+  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay|lockstep|save_names|capture_start)_test\\.cpp$")
 endif()
 if(replay_tests AND TARGET imc_replay)
   imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay)
@@ -41,4 +41,30 @@ if(TARGET imc_master)
   add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture} --seeds 200 --inject 0.0003 --min-injections 200 --json)
   set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
                        PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+endif()
+
+# run --processes: the nine-instance proof through real imc-tracksim, imc-master and eight
+# imc-replica processes over loopback, on the whole CI capture (about 1 s: the master
+# runs in lockstep with the tracking server), and on mixed_session, which saves and
+# then loads (the live master must name the save as the replay does). Then two failures
+# it must report (non-zero exit) without leaving a program running: a wrong expected
+# hash, and a replica that the master refuses (it exits early with status 3).
+if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN32 AND IMC_BASH)
+  set(processes_check ${IMC_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/processes_check.sh)
+  set(processes_run $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 200)
+  add_test(NAME e2e_replay_processes
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)" ${processes_run})
+  add_test(NAME e2e_replay_processes_save_load
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${PROJECT_SOURCE_DIR}/captures/mixed_session.capture --processes
+                   --timeout 200)
+  add_test(NAME e2e_replay_processes_wrong_hash
+           COMMAND ${processes_check} 1 "^identical: no \\(0/9 instances\\)" ${processes_run}
+                   --expect-hash 0x0123456789abcdef)
+  add_test(NAME e2e_replay_processes_replica_refused
+           COMMAND ${processes_check} 1 "^failure: replica3 exited with status 3" ${processes_run}
+                   --replica-arg 3:--protocol-version=2)
+  set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
+                       e2e_replay_processes_replica_refused
+                       PROPERTIES LABELS e2e TIMEOUT 240)
 endif()
