@@ -390,9 +390,11 @@ int run_processes(const ProcessRunOptions& o) {
     }
     if (!failure.empty() || !running) break;
     if (Clock::now() >= deadline) {
-      failure = "timed out after " + std::to_string(o.timeout_s) + " s; still running:";
-      for (const Child& c : children) {
-        if (!c.exited) failure += " " + c.name;
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", o.timeout_s);
+      failure = std::string("timed out after ") + limit + " s; still running:";
+      for (std::size_t i = 1; i < children.size(); ++i) {
+        if (!children[i].exited) failure += " " + children[i].name;
       }
     }
   }

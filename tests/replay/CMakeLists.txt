@@ -48,7 +48,7 @@ endif()
 # runs in lockstep with the tracking server), and on mixed_session, which saves and
 # then loads (the live master must name the save as the replay does). Then two failures
 # it must report (non-zero exit) without leaving a program running: a wrong expected
-# hash, and a replica that the master refuses (it exits early with status 3).
+# hash, a replica that the master refuses (it exits early with status 3), a timeout.
 if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN32 AND IMC_BASH)
   set(processes_check ${IMC_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/processes_check.sh)
   set(processes_run $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 200)
@@ -64,7 +64,13 @@ if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc
   add_test(NAME e2e_replay_processes_replica_refused
            COMMAND ${processes_check} 1 "^failure: replica3 exited with status 3" ${processes_run}
                    --replica-arg 3:--protocol-version=2)
+  # A replica that stops reading for 10 minutes: the run times out after 6 s, and the
+  # stalled replica (deaf to SIGTERM while it sleeps) is killed too.
+  add_test(NAME e2e_replay_processes_timeout
+           COMMAND ${processes_check} 1 "^failure: timed out after 6 s; still running: replica2$"
+                   $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 6
+                   --replica-arg 2:--stall-at=0.01 --replica-arg 2:--stall-for=600)
   set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
-                       e2e_replay_processes_replica_refused
+                       e2e_replay_processes_replica_refused e2e_replay_processes_timeout
                        PROPERTIES LABELS e2e TIMEOUT 240)
 endif()
