@@ -78,8 +78,9 @@ class LiveMaster {
                       [this](std::uint64_t t) {
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
                       },
-                      [](const std::string& line) { spdlog::info("{}", line); },
-                      [this] { stop("tracking ended (lockstep)"); }}) {}
+                      [](const std::string& line) { spdlog::info("{}", line); }}) {
+    tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
+  }
 
   std::string run() {
     if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;

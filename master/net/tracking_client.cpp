@@ -39,7 +39,7 @@ TrackingClient::TrackingClient(boost::asio::io_context& io, const protocol::net:
                     if (options_.lockstep && running_ && stats_.connections > 0) {
                       log("tracking: " + reason + " (lockstep: the session's input ended)");
                       stop();
-                      if (handlers_.on_end) handlers_.on_end();
+                      if (on_end_) on_end_();
                       return;
                     }
                     if (retry_ms >= 0) log("tracking: " + reason + "; retry in " + std::to_string(retry_ms) + " ms");

@@ -31,7 +31,7 @@ struct TrackingClientOptions {
   // no timeouts; "GET <tick>" asks for the next tick wanted, the reply's id names the
   // tick it answers (a later one when the capture has none in between), its frame is
   // stamped tick x period, and the next request goes out at once. The server closing
-  // the connection ends the session (on_end); there is no reconnect.
+  // the connection ends the session (set_on_end); there is no reconnect.
   bool lockstep = false;
 };
 
@@ -53,8 +53,6 @@ struct TrackingClientHandlers {
   std::function<void(std::uint64_t tick_us)> on_timeout;
   // Human-readable events (connects, disconnects, malformed replies).
   std::function<void(const std::string&)> on_log;
-  // Lockstep only: the server closed the connection after its last reply.
-  std::function<void()> on_end;
 };
 
 class TrackingClient {
@@ -67,6 +65,8 @@ class TrackingClient {
   // Connects (numeric host or "localhost") and starts ticking; time zero is now.
   std::optional<std::string> start(const std::string& host, std::uint16_t port);
   void stop();
+  // Lockstep only: called once when the server closed the connection (its input ended).
+  void set_on_end(std::function<void()> on_end) { on_end_ = std::move(on_end); }
 
   [[nodiscard]] const TrackingClientStats& stats() const { return stats_; }
   [[nodiscard]] bool is_connected() const { return client_.is_connected(); }
@@ -84,6 +84,7 @@ class TrackingClient {
   const protocol::net::Clock& clock_;
   TrackingClientOptions options_;
   TrackingClientHandlers handlers_;
+  std::function<void()> on_end_;
   std::uint64_t period_us_ = 20000;
   boost::asio::steady_timer timer_;
   std::chrono::nanoseconds start_{0};
