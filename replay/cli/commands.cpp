@@ -137,15 +137,17 @@ int info(const std::string& path, bool json) {
   const double seconds = r.capture.events.empty() ? 0.0 : r.capture.events.back().time_us / 1e6;
   if (json) {
     std::printf("{\"kind\":\"capture\",\"session\":\"%s\",\"events\":%zu,\"replies\":%zu,\"timeouts\":%zu,"
-                "\"joystick\":%zu,\"seconds\":%.3f,\"rate_hz\":%u,\"intact\":%s}\n",
+                "\"joystick\":%zu,\"seconds\":%.3f,\"rate_hz\":%u,\"version\":%u,\"start_utc\":\"%s\",\"intact\":%s}\n",
                 r.capture.info.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick, seconds,
-                r.capture.info.tracking_rate_hz, r.complete() ? "true" : "false");
+                r.capture.info.tracking_rate_hz, r.version, r.capture.info.start_utc.c_str(),
+                r.complete() ? "true" : "false");
   } else {
     std::printf("capture %s: session '%s' (%s), %.2f s at %u Hz: %zu replies, %zu timeouts, %zu joystick events, "
-                "initial scene %zu bytes, quality %g m\n",
+                "initial scene %zu bytes, quality %g m, version %u, started %s\n",
                 path.c_str(), r.capture.info.session_name.c_str(), r.capture.info.source.c_str(), seconds,
                 r.capture.info.tracking_rate_hz, replies, timeouts, joystick, r.capture.initial_scene.size(),
-                static_cast<double>(r.capture.info.quality_edge_length_m));
+                static_cast<double>(r.capture.info.quality_edge_length_m), r.version,
+                r.capture.info.start_utc.empty() ? "(no start time)" : r.capture.info.start_utc.c_str());
   }
   if (r.error) log(Level::error, path + ": " + r.error->message());
   return r.error ? kExitDamaged : kExitOk;
