@@ -243,9 +243,18 @@ int run_processes(const ProcessRunOptions& o) {
   std::uint64_t ref_hash = reference.value().final_hash;
   if (!o.expect_hash.empty()) ref_hash = std::strtoull(o.expect_hash.c_str(), nullptr, 16);
 
-  // The room configuration the capture was made in; the master takes its quality from it.
+  // The room configuration the capture was made in (the bundled one when it has none);
+  // the master takes its quality from it.
+  if (capture.info.config_toml.empty()) {
+    auto fallback = read_file(IMC_DEFAULT_CONFIG);
+    if (!fallback) {
+      log(Level::error, fallback.error().message());
+      return kExitUsage;
+    }
+    capture.info.config_toml.assign(fallback.value().begin(), fallback.value().end());
+  }
   std::optional<config::Config> room;
-  if (!capture.info.config_toml.empty()) {
+  {
     auto loaded = config::load_string(capture.info.config_toml, o.capture_path + " (its configuration)");
     if (!loaded.ok()) {
       log(Level::error, loaded.error);

@@ -70,7 +70,18 @@ if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc
            COMMAND ${processes_check} 1 "^failure: timed out after 6 s; still running: replica2$"
                    $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 6
                    --replica-arg 2:--stall-at=0.01 --replica-arg 2:--stall-for=600)
+  # A capture with real-joystick events (written by imc_replay_tests): tracksim folds
+  # them into the replies' markers, and the master must still make the in-process log.
+  add_test(NAME e2e_replay_processes_joystick_setup
+           COMMAND imc_replay_tests "--test-case=lockstep: write the joystick session*")
+  set_tests_properties(e2e_replay_processes_joystick_setup PROPERTIES FIXTURES_SETUP replay_joystick_capture)
+  add_test(NAME e2e_replay_processes_joystick
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${CMAKE_BINARY_DIR}/tests/joystick_session.capture --processes
+                   --timeout 200)
+  set_tests_properties(e2e_replay_processes_joystick PROPERTIES FIXTURES_REQUIRED replay_joystick_capture)
   set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
+                       e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
                        PROPERTIES LABELS e2e TIMEOUT 240)
 endif()

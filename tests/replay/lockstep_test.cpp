@@ -77,6 +77,18 @@ void insert_joystick(Capture& c, std::uint64_t time_us, std::uint8_t button, flo
   c.events.insert(it, j);
 }
 
+// A real joystick takes over at 10 s (its buttons replace the markers from then on):
+// a stroke with the trigger at 0.75 from 12.4 s to 17 s, pull out held 17.5 s - 18 s.
+Capture joystick_session() {
+  Capture c = session();
+  insert_joystick(c, 10000000, 1, 0.0f);
+  insert_joystick(c, 12400000, 1, 0.75f);
+  insert_joystick(c, 17000000, 1, 0.0f);
+  insert_joystick(c, 17500000, 2, 1.0f);
+  insert_joystick(c, 18000000, 2, 0.0f);
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("lockstep: the served replies give the capture's command log") {
@@ -90,13 +102,8 @@ TEST_CASE("lockstep: the served replies give the capture's command log") {
 }
 
 TEST_CASE("lockstep: joystick events become the markers of the replies after them") {
-  Capture c = session();
-  const auto without = chain(c);
-  // A real joystick takes over at 4 s: the trigger held from 4 s to 9 s, pull out at 6 s.
-  insert_joystick(c, 4000000, 1, 0.75f);
-  insert_joystick(c, 6000000, 2, 1.0f);
-  insert_joystick(c, 6500000, 2, 0.0f);
-  insert_joystick(c, 9000000, 1, 0.0f);
+  const auto without = chain(session());
+  Capture c = joystick_session();
   insert_joystick(c, 9000000, 9, 1.0f);  // no such button: ignored by both
   const auto with = chain(c);
   REQUIRE(with != without);  // the joystick changed the session
@@ -131,4 +138,16 @@ TEST_CASE("lockstep: a reply off the tracking period's grid is refused, naming t
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message().find("capture event 3") != std::string::npos);
   CHECK(r.error().message().find("a multiple of the tracking period 20000 us") != std::string::npos);
+}
+
+// The joystick session above as a file, for the e2e test that runs it through the real
+// programs (tests/replay/CMakeLists.txt: e2e_replay_processes_joystick, a fixture of it).
+TEST_CASE("lockstep: write the joystick session for the process test") {
+  Capture c = joystick_session();
+  c.info.session_name = "pipe sketch, 20 s, a real joystick from 10 s";
+  const std::string path = std::string(IMC_BINARY_DIR) + "/tests/joystick_session.capture";
+  REQUIRE(write_file(path, encode_capture(c)).ok());
+  const CaptureRead back = read_capture(read_file(path).value());
+  CHECK(back.complete());
+  CHECK(back.capture == c);
 }
