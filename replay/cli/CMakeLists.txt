@@ -3,7 +3,10 @@
 # builds of the determinism matrix have it too. run / fuzz need the engine (imc_master).
 imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT TARGET imc_master)
-  list(FILTER replay_cli EXCLUDE REGEX "/engine_commands\\.cpp$")
+  list(FILTER replay_cli EXCLUDE REGEX "/(engine_commands|process_run)\\.cpp$")
+endif()
+if(WIN32)  # run --processes forks the programs (POSIX)
+  list(FILTER replay_cli EXCLUDE REGEX "/process_run\\.cpp$")
 endif()
 # render (headless screenshots) needs the engine and render/; headless, core-only and
 # mingw builds have no imc_render and build imc-replay without the subcommand.
