@@ -7,6 +7,7 @@
 #include "mesh/modelling.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "mesh/det_math.h"
+#include "mesh/id_set.h"
 #include "mesh/operations.h"
 #include "mesh/remesh.h"
 
@@ -301,42 +303,86 @@ float length2(const Mesh& m, HalfEdgeId h) {
   return glm::dot(e, e);
 }
 
-struct Cand {
-  float len2;
-  HalfEdgeId h;
-};
+// A candidate edge as one sortable key: the length's bits (a non-negative finite
+// float orders like its bit pattern) above the half-edge id. Ascending keys give
+// shortest first, ties by id; with the length bits inverted, longest first.
+using Key = std::uint64_t;
+Key short_key(float l2, HalfEdgeId h) { return (Key{std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
+Key long_key(float l2, HalfEdgeId h) { return (Key{~std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
+HalfEdgeId key_edge(Key k) { return HalfEdgeId(static_cast<std::uint32_t>(k)); }
 
-// Edges outside the band around the live vertices of `scope`, one entry per edge
-// (its smaller half-edge), long ones longest first, short ones shortest first, ties
-// by id. Cost: the scope's fans, with no sort of the edges that are in band.
-void out_of_band(const Mesh& m, std::span<const VertexId> scope, float lo2, float hi2, std::vector<Cand>& longs,
-                 std::vector<Cand>& shorts) {
+// Edges outside the band around the live vertices of `scope` (ascending, no
+// duplicates), one entry per edge (its smaller half-edge), long ones longest first,
+// short ones shortest first, ties by id. An edge between two scope vertices is taken
+// at the smaller id only (`in_scope` holds the scope), so nothing is seen twice.
+// Cost: the scope's fans, with no sort of the edges that are in band.
+void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in_scope, float lo2, float hi2,
+                 std::vector<Key>& longs, std::vector<Key>& shorts) {
   longs.clear();
   shorts.clear();
-  auto consider = [&](HalfEdgeId h) {
+  // The length from v's side: x - y is exactly -(y - x), so the squared length has
+  // the same bits as length2(m, rep) without loading rep's own endpoints.
+  auto consider = [&](HalfEdgeId h, glm::vec3 pv, VertexId w) {
+    const glm::vec3 e = m.position(w) - pv;
+    const float l2 = glm::dot(e, e);
+    if (!(l2 > hi2) && !(l2 < lo2)) return;
     const HalfEdgeId rep = edge_rep(m, h);
-    const float l2 = length2(m, rep);
-    if (l2 > hi2) longs.push_back({l2, rep});
-    else if (l2 < lo2 && !m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back({l2, rep});
+    if (l2 > hi2) longs.push_back(long_key(l2, rep));
+    else if (!m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back(short_key(l2, rep));
   };
-  for (VertexId v : scope) {
+  auto mine = [&](VertexId v, VertexId other) { return v.idx < other.idx || !in_scope.contains(other.idx); };
+  const auto vrec = m.vertex_records();
+  const auto hrec = m.halfedge_records();
+  for (std::size_t i = 0; i < scope.size(); ++i) {
+    // The walk is a chain of dependent loads; fetch the next vertices' records ahead.
+    if (i + 8 < scope.size()) __builtin_prefetch(&vrec[scope[i + 8].idx]);
+    if (i + 4 < scope.size()) {
+      const HalfEdgeId ahead = vrec[scope[i + 4].idx].out;
+      if (ahead.is_valid()) __builtin_prefetch(&hrec[ahead.idx]);
+    }
+    const VertexId v = scope[i];
     if (!m.is_live(v)) continue;
+    const glm::vec3 pv = m.position(v);
     m.for_each_outgoing(v, [&](HalfEdgeId h) {
-      consider(h);
-      if (m.is_border(m.prev(h))) consider(m.prev(h));
+      const VertexId w = m.target(h);
+      if (mine(v, w)) consider(h, pv, w);
+      const HalfEdgeId in = m.prev(h);
+      if (m.is_border(in)) {
+        const VertexId u = m.origin(in);
+        if (mine(v, u)) consider(in, pv, u);
+      }
     });
   }
-  // An edge seen twice has the same (length, id) both times, so after sorting by
-  // that total order its copies are neighbours.
-  auto same = [](const Cand& x, const Cand& y) { return x.h == y.h; };
-  std::sort(longs.begin(), longs.end(), [](const Cand& x, const Cand& y) {
-    return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
-  });
-  std::sort(shorts.begin(), shorts.end(), [](const Cand& x, const Cand& y) {
-    return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
-  });
-  longs.erase(std::unique(longs.begin(), longs.end(), same), longs.end());
-  shorts.erase(std::unique(shorts.begin(), shorts.end(), same), shorts.end());
+  std::sort(longs.begin(), longs.end());
+  std::sort(shorts.begin(), shorts.end());
+}
+
+// can_collapse's too_long test on its own: true when collapsing `dir` to `p` would
+// leave an edge at the merged vertex longer than sqrt(max2). can_collapse refuses
+// every such collapse (with this or an earlier reason), so running this first gives
+// the same decisions; it is several times cheaper (two fan walks, no lists), and in
+// a stretched region most short edges fail it on every pass (measured: 9 in 10).
+bool collapse_too_long(const Mesh& m, HalfEdgeId dir, glm::vec3 p, float max2) {
+  const VertexId a = m.origin(dir), b = m.target(dir);
+  auto far = [&](VertexId x) {
+    if (x == a || x == b) return false;
+    const glm::vec3 e = m.position(x) - p;
+    return glm::dot(e, e) > max2;
+  };
+  // Mesh::for_each_neighbor's walk, stopping at the first far neighbour.
+  auto any_far = [&](VertexId v) {
+    const HalfEdgeId start = m.halfedge(v);
+    if (!start.is_valid()) return false;
+    HalfEdgeId h = start, last;
+    for (std::uint32_t guard = 0; guard <= m.halfedge_slots(); ++guard) {
+      if (far(m.target(h))) return true;
+      last = h;
+      h = m.vertex_ccw(h);
+      if (!h.is_valid() || h == start) break;
+    }
+    return m.is_border(start) && far(m.origin(m.prev(last)));
+  };
+  return any_far(a) || any_far(b);
 }
 
 // Pass 0 looks at the whole region; every later pass only at the vertices the
@@ -349,24 +395,42 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
   // mesh's cap), so a pathological step costs in proportion to the region.
   std::uint32_t budget = std::min<std::uint32_t>(p.max_operations, 2 * static_cast<std::uint32_t>(region.size()) + 16);
   std::vector<VertexId> scope(region.begin(), region.end()), touched;
-  std::vector<Cand> longs, shorts;
+  // The region comes from a DragSelection (ascending); sorted anyway, as the
+  // "smaller id takes the edge" rule of out_of_band needs a duplicate-free scope.
+  if (!std::is_sorted(scope.begin(), scope.end())) std::sort(scope.begin(), scope.end());
+  scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
+  std::vector<Key> longs, shorts;
+  IdSet in_scope;
   CollapseOptions opt;
   opt.max_edge_length = hi;
+  const float max2 = opt.max_edge_length * opt.max_edge_length;  // as can_collapse computes it
   for (std::uint32_t pass = 0; pass < p.max_passes && budget > 0 && !scope.empty(); ++pass) {
     touched.clear();
-    out_of_band(m, scope, lo2, hi2, longs, shorts);
-    for (const Cand& c : longs) {
+    in_scope.reset(scope.size());
+    for (VertexId v : scope) in_scope.insert(v.idx);
+    out_of_band(m, scope, in_scope, lo2, hi2, longs, shorts);
+    for (const Key k : longs) {
       if (budget == 0) break;
-      if (!m.is_live(c.h) || length2(m, c.h) <= hi2) continue;
-      const VertexId a = m.origin(c.h), b = m.target(c.h);
-      const VertexId v = split_edge(m, c.h);
+      const HalfEdgeId h = key_edge(k);
+      if (!m.is_live(h) || length2(m, h) <= hi2) continue;
+      const VertexId a = m.origin(h), b = m.target(h);
+      const VertexId v = split_edge(m, h);
       events.push_back({VertexEvent::Kind::split, v, a, b});
       touched.push_back(v);
       --budget;
     }
-    for (const Cand& c : shorts) {
+    const auto hrec = m.halfedge_records();
+    const auto vrec = m.vertex_records();
+    for (std::size_t i = 0; i < shorts.size(); ++i) {
       if (budget == 0) break;
-      const HalfEdgeId h = c.h;
+      // Shorts come in length order, scattered over the region: fetch ahead.
+      if (i + 8 < shorts.size()) __builtin_prefetch(&hrec[key_edge(shorts[i + 8]).idx]);
+      if (i + 4 < shorts.size()) {
+        const Mesh::HalfEdgeRec& r = hrec[key_edge(shorts[i + 4]).idx];
+        if (r.origin.idx < vrec.size()) __builtin_prefetch(&vrec[r.origin.idx]);
+        if (r.next.idx < hrec.size()) __builtin_prefetch(&hrec[r.next.idx]);
+      }
+      const HalfEdgeId h = key_edge(shorts[i]);
       if (!m.is_live(h) || m.is_border(h) || m.is_sharp(h) || length2(m, h) >= lo2) continue;
       const VertexId a = m.origin(h), b = m.target(h);
       const bool fa = is_feature(m, a), fb = is_feature(m, b);
@@ -374,6 +438,7 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
       // Features stay put; otherwise the smaller id survives at the midpoint.
       const HalfEdgeId dir = fa ? m.mate(h) : fb ? h : (a < b ? m.mate(h) : h);
       const glm::vec3 pos = fa ? m.position(a) : fb ? m.position(b) : (m.position(a) + m.position(b)) * 0.5f;
+      if (collapse_too_long(m, dir, pos, max2)) continue;
       if (can_collapse(m, dir, pos, opt) != OpStatus::ok) continue;
       const VertexId removed = m.origin(dir), kept = m.target(dir);
       if (collapse_edge(m, dir, pos, opt) != OpStatus::ok) continue;
