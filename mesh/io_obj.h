@@ -1,8 +1,10 @@
 // Wavefront OBJ (thesis §3.5.1.1) to and from MeshData: v (optionally followed by an
 // r g b [a] colour), vt, vn and f with the index forms v, v/vt, v//vn, v/vt/vn,
-// negative (relative) indices, polygons fan-triangulated; comments, mtllib, usemtl,
-// o, g, s, l, p tolerated. Format notes: docs/mesh_files.md. Pure functions on
-// memory buffers; no threads. Not on the replicated path.
+// negative (relative) indices, polygons triangulated by ear clipping in their
+// best-fit plane (a convex one gives the fan from its first corner); comments,
+// mtllib, usemtl, o, g, s, l, p tolerated. Format notes: docs/mesh_files.md. Pure
+// functions on memory buffers; no threads. The replica parses imported blob meshes
+// with it, so parsing is deterministic (IEEE arithmetic, no libm).
 #pragma once
 
 #include <string>

@@ -1,12 +1,15 @@
-// OBJ reader/writer: every index form, fan triangulation, tolerated statements, one
+// OBJ reader/writer: every index form, polygon triangulation (ear clipping), tolerated statements, one
 // test per malformed-file class with its exact message, and bit-exact round trips.
 #include "mesh/io_obj.h"
 
 #include <doctest/doctest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "mesh/import.h"
 
@@ -68,12 +71,120 @@ TEST_CASE("OBJ: index forms v, v/vt, v//vn, v/vt/vn and negative indices") {
   CHECK(r->normals[3] == glm::vec3(0, 0, 1));
 }
 
-TEST_CASE("OBJ: polygons are fan-triangulated from their first corner") {
+TEST_CASE("OBJ: a convex polygon gives the fan from its first corner") {
   Result<MeshData> r = parse_obj("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n", "pentagon.obj");
   REQUIRE(r.ok());
   const std::vector<std::uint32_t> expected = {0, 1, 2, 0, 2, 3, 0, 3, 4};
   CHECK(r->triangles == expected);
   CHECK(r->triangle_sources == std::vector<std::uint32_t>{6, 6, 6});
+}
+
+namespace {
+
+// A polygon in the plane through `origin` spanned by u and w (so it is tilted in 3D
+// and the parser has to find its plane), as OBJ text with one face.
+std::string polygon_obj(const std::vector<glm::vec2>& pts, glm::vec3 origin, glm::vec3 u, glm::vec3 w) {
+  std::string text;
+  for (const glm::vec2 p : pts) {
+    const glm::vec3 q = origin + p.x * u + p.y * w;
+    char line[96];
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", static_cast<double>(q.x), static_cast<double>(q.y),
+                  static_cast<double>(q.z));
+    text.append(line);
+  }
+  text.append("f");
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    text.append(" ");
+    text.append(std::to_string(i + 1));
+  }
+  text.append("\n");
+  return text;
+}
+
+double signed_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+  return 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+}
+
+// Inside or on the boundary (within eps) of the polygon.
+bool inside(const std::vector<glm::vec2>& poly, glm::dvec2 p, double eps = 1e-9) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const glm::dvec2 a(poly[i]), b(poly[j]);
+    // On the edge a-b?
+    const glm::dvec2 ab = b - a, ap = p - a;
+    const double t = glm::dot(ap, ab) / glm::dot(ab, ab);
+    if (t >= 0.0 && t <= 1.0 && glm::length(ap - t * ab) <= eps) return true;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+// The triangles cover exactly the polygon: n - 2 of them, each with the polygon's
+// orientation, areas summing to the polygon's, and no part of any outside it
+// (centroid and edge midpoints inside; with the area sum, nothing overlaps).
+void check_triangulation(const std::vector<glm::vec2>& pts) {
+  const glm::vec3 origin(0.3f, -0.2f, 0.5f), u(0.8f, 0.0f, 0.6f), w(0.0f, 1.0f, 0.0f);  // orthonormal
+  Result<MeshData> r = parse_obj(polygon_obj(pts, origin, u, w), "poly.obj");
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  REQUIRE(r->triangles.size() == 3 * (pts.size() - 2));
+  CHECK(r->triangle_sources == std::vector<std::uint32_t>(pts.size() - 2, static_cast<std::uint32_t>(pts.size() + 1)));
+  double poly_area = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    poly_area += signed_area({0, 0}, glm::dvec2(pts[i]), glm::dvec2(pts[(i + 1) % pts.size()]));
+  }
+  double sum = 0.0;
+  for (std::size_t t = 0; t < r->triangles.size(); t += 3) {
+    const glm::dvec2 a(pts[r->triangles[t]]), b(pts[r->triangles[t + 1]]), c(pts[r->triangles[t + 2]]);
+    const double area = signed_area(a, b, c);
+    CHECK(area > 0.0);
+    sum += area;
+    CHECK(inside(pts, (a + b + c) / 3.0));
+    CHECK(inside(pts, (a + b) * 0.5));
+    CHECK(inside(pts, (b + c) * 0.5));
+    CHECK(inside(pts, (c + a) * 0.5));
+  }
+  CHECK(sum == doctest::Approx(poly_area).epsilon(1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("OBJ: concave polygons are ear-clipped in their plane - L-shaped hexagon and star") {
+  // The L starts at a corner that does not see the whole polygon: a fan from it
+  // would put the triangle (2,1)-(1,2)-(0,2) half outside.
+  check_triangulation({{2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 0}, {2, 0}});
+  // Five-pointed star starting at an inner corner: every fan triangle from there that
+  // spans a point crosses the outside.
+  std::vector<glm::vec2> star;
+  for (int k = 0; k < 10; ++k) {
+    const double a = 3.14159265358979323846 * (0.5 + 0.2 * (k + 1));
+    const double rad = k % 2 == 0 ? 0.4 : 1.0;
+    star.emplace_back(static_cast<float>(rad * std::cos(a)), static_cast<float>(rad * std::sin(a)));
+  }
+  check_triangulation(star);
+  // Clockwise input is triangulated with its own orientation kept.
+  Result<MeshData> cw = parse_obj("v 0 0 0\nv 0 2 0\nv 1 2 0\nv 1 1 0\nv 2 1 0\nv 2 0 0\nf 1 2 3 4 5 6\n", "cw.obj");
+  REQUIRE(cw.ok());
+  REQUIRE(cw->triangles.size() == 12);
+  for (std::size_t t = 0; t < 12; t += 3) {
+    const glm::vec3 a = cw->positions[cw->triangles[t]], b = cw->positions[cw->triangles[t + 1]],
+                    c = cw->positions[cw->triangles[t + 2]];
+    CHECK(glm::cross(b - a, c - a).z < 0.0f);  // clockwise seen from +z, like the input
+  }
+}
+
+TEST_CASE("OBJ: polygons that cannot be triangulated are errors naming file and line") {
+  CHECK(error_of("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n", "flat.obj") ==
+        "flat.obj:5: face with 4 corners cannot be triangulated: degenerate (zero area)");
+  CHECK(error_of("v 0 0 0\nv 2 2 0\nv 2 0 0\nv 0 1 0\n# bow tie\nf 1 2 3 4\n", "bowtie.obj") ==
+        "bowtie.obj:6: face with 4 corners cannot be triangulated: self-intersecting (edges 1-2 and 3-4 meet)");
+  CHECK(error_of("v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nv 1 1 0\nf 1 2 3 4 5 2\n", "twice.obj") ==
+        "twice.obj:6: face with 6 corners cannot be triangulated: self-intersecting (corners 2 and 6 coincide)");
+  CHECK(error_of("v 0 0 0\nv 1 0 0\nf 1 2 2 1\n", "two.obj") ==
+        "two.obj:3: face with 4 corners cannot be triangulated: degenerate (fewer than 3 distinct corners)");
+  // A corner repeated next to itself is dropped, not an error.
+  Result<MeshData> r = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\n", "rep.obj");
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  CHECK(r->triangles == std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3});
 }
 
 TEST_CASE("OBJ: vertex colours (v x y z r g b [a]), comments, CRLF and tolerated statements") {
