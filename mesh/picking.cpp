@@ -3,6 +3,7 @@
 #include "mesh/picking.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mesh/det_math.h"
 
@@ -65,20 +66,51 @@ double SpotlightRating::operator()(glm::vec3 p) const {
 double SpotlightRating::box_bound(glm::dvec3 lo, glm::dvec3 hi) const {
   const double dist = box_distance(o_, lo, hi);
   if (dist > max_) return kInf;
-  // distance_to_ray is 1-Lipschitz, t is too: bound both from the box centre.
   const glm::dvec3 c = (lo + hi) * 0.5;
-  const double half_diag = 0.5 * length(hi - lo);
-  double t = 0.0;
-  const double rc = ray_distance(c - o_, t);
-  const double r_lo = std::max(rc - half_diag, 0.0);
-  if (r_lo > near_ + slope_ * (t + half_diag)) return kInf;
-  return dist + weight_ * r_lo;
+  const glm::dvec3 h = (hi - lo) * 0.5;  // half extents
+  const glm::dvec3 d = c - o_;
+  // Support of the box in direction u: max over the box of u . (p - c).
+  auto support = [&](glm::dvec3 u) { return std::abs(u.x) * h.x + std::abs(u.y) * h.y + std::abs(u.z) * h.z; };
+  // Along-ray coordinate t = (p - o) . dir over the box: exactly [t_lo, t_hi]
+  // (dir_ is zero without a ray, so t = 0 and the ray is the point o).
+  const double tc = glm::dot(d, dir_);
+  const double ts = support(dir_);
+  const double t_lo = tc - ts, t_hi = tc + ts;
+  // Distance to the pointing line is convex, so its tangent plane at the centre
+  // bounds it from below: r(p) >= r(c) + u . (p - c) >= r(c) - support(u), u the unit
+  // vector from the line to c. The distance to the ray (a half-line) is at least that,
+  // and at least |p - o| >= dist when the whole box lies behind the wand.
+  const glm::dvec3 q = d - tc * dir_;
+  const double rq = length(q);
+  double r_lo = rq > 0.0 ? std::max(rq - support(q) / rq, 0.0) : 0.0;
+  if (t_hi <= 0.0) r_lo = std::max(r_lo, dist);
+  // Cone: r <= near + slope * max(t, 0), so no point qualifies when even the box's
+  // largest t leaves it outside. A tiny margin keeps rounding on the safe side.
+  const double slack = 1e-12 * (std::abs(tc) + rq + h.x + h.y + h.z);
+  if (r_lo - slack > near_ + slope_ * std::max(t_hi, 0.0)) return kInf;
+  // |p - o|^2 = t^2 + r_line^2 >= max(t_lo, 0)^2 + r_lo^2, and |p - o| >= dist.
+  const double tl = std::max(t_lo, 0.0);
+  double bound = std::max(dist, det::sqrt(tl * tl + r_lo * r_lo)) + weight_ * r_lo;
+  // The rating itself is convex (a norm plus the distance to a convex set), so its
+  // tangent plane at the centre is a global lower bound too: gradient d/|d| plus
+  // weight * (c - nearest ray point) / (ray distance), the latter q (t > 0) or d.
+  const double dc = length(d);
+  const double rc = tc > 0.0 ? rq : dc;  // SpotlightRating::ray_distance(d)
+  glm::dvec3 g = dc > 0.0 ? d * (1.0 / dc) : glm::dvec3(0.0);
+  if (rc > 0.0) g += (tc > 0.0 ? q : d) * (weight_ / rc);
+  bound = std::max(bound, dc + weight_ * rc - support(g));
+  return std::max(bound - slack * (1.0 + weight_) - 1e-12 * bound, 0.0);
 }
 
 VertexPick pick_spotlight(const SpatialGrid& grid, const Spotlight& spotlight) {
   const SpotlightRating rate(spotlight);
-  const SpatialGrid::Best b =
-      grid.search(rate, [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); });
+  // The vertices along the pointing ray first: their rating is about the distance to
+  // the surface, so the best-first search below starts with a tight bound and prunes
+  // almost every cell it would otherwise open. Same answer either way.
+  SpatialGrid::Best seed;
+  if (rate.has_direction()) grid.scan_ray(rate.origin(), rate.direction(), rate.max_distance(), rate, seed);
+  const SpatialGrid::Best b = grid.search(
+      rate, [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); }, glm::dvec3(0.0), 0.0, seed);
   return {b.vertex, b.rating};
 }
 

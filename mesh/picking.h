@@ -50,6 +50,8 @@ class SpotlightRating {
   double box_bound(glm::dvec3 lo, glm::dvec3 hi) const;
   [[nodiscard]] glm::dvec3 origin() const { return o_; }
   [[nodiscard]] double max_distance() const { return max_; }
+  [[nodiscard]] bool has_direction() const { return has_dir_; }
+  [[nodiscard]] glm::dvec3 direction() const { return dir_; }  // unit
 
  private:
   double ray_distance(glm::dvec3 d, double& t) const;

@@ -29,6 +29,8 @@ class SpatialGrid {
   // Levels of coarser cells above the vertex cells (each 2x per axis): an implicit
   // octree of vertex counts that the search descends (thesis §3.5.7 suggests one).
   static constexpr int kLevels = 10;
+  // A search starts at the finest level with at most this many (occupied) cells.
+  static constexpr std::size_t kStartCells = 64;
 
   explicit SpatialGrid(float cell_size);
 
@@ -61,8 +63,19 @@ class SpatialGrid {
   // result is that of a brute-force scan. When rate(p) >= |p - hint| * hint_weight
   // for every p (hint_weight > 0), the 27 cells around `hint` are scanned first and
   // the search ends there if nothing outside them can do better.
+  // `seed`, when valid, must be a vertex of the grid with its rating (e.g. from
+  // scan_ray): it only lets the search prune earlier, the result is the same.
   template <class Rate, class BoxBound>
-  Best search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint = glm::dvec3(0.0), double hint_weight = 0.0) const;
+  Best search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint = glm::dvec3(0.0), double hint_weight = 0.0,
+              Best seed = {}) const;
+
+  // Rates the vertices of the vertex cells a ray passes (3D DDA from `origin` along
+  // unit `dir`, up to `max_t` or `max_cells` cells), stopping `extra` cells after the
+  // first non-empty one; the best goes into `best` (ties: lower id). A cheap first
+  // candidate for search() when the best vertex is likely near the ray.
+  template <class Rate>
+  void scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best, int max_cells = 256,
+                int extra = 1) const;
 
  private:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -156,10 +169,46 @@ class SpatialGrid {
   std::vector<Entry> outliers_;       // rated on every search (normally empty)
 };
 
+template <class Rate>
+void SpatialGrid::scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best, int max_cells,
+                           int extra) const {
+  glm::ivec3 c;
+  if (count_ == 0 || !coord_of(glm::vec3(origin), c)) return;
+  const double h = cell_;
+  glm::ivec3 step(0);
+  glm::dvec3 t_next(std::numeric_limits<double>::infinity()), t_delta(std::numeric_limits<double>::infinity());
+  for (int k = 0; k < 3; ++k) {
+    if (dir[k] > 0.0) {
+      step[k] = 1;
+      t_next[k] = ((c[k] + 1) * h - origin[k]) / dir[k];
+      t_delta[k] = h / dir[k];
+    } else if (dir[k] < 0.0) {
+      step[k] = -1;
+      t_next[k] = (c[k] * h - origin[k]) / dir[k];
+      t_delta[k] = -h / dir[k];
+    }
+  }
+  int left = -1;  // cells still to scan after the first non-empty one
+  for (int i = 0; i < max_cells && left != 0; ++i) {
+    if (std::abs(c.x) >= kCoordLimit || std::abs(c.y) >= kCoordLimit || std::abs(c.z) >= kCoordLimit) return;
+    std::uint32_t cell = kNone;
+    if (count_at(0, c, &cell) != 0) {
+      scan_cell(cells_[cell], rate, best);
+      if (left < 0) left = extra + 1;
+    }
+    if (left > 0) --left;
+    const int k = t_next.x <= t_next.y && t_next.x <= t_next.z ? 0 : t_next.y <= t_next.z ? 1 : 2;
+    if (!(t_next[k] <= max_t)) return;
+    c[k] += step[k];
+    t_next[k] += t_delta[k];
+  }
+}
+
 template <class Rate, class BoxBound>
-SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint, double hint_weight) const {
-  Best best;
-  if (count_ == 0) return best;
+SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint, double hint_weight,
+                                      Best seed) const {
+  Best best = seed;
+  if (count_ == 0) return Best{};
   for (const Entry& e : outliers_) {
     const double r = rate(e.p);
     if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() && e.id < best.vertex.idx)) {
@@ -200,9 +249,14 @@ SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dv
     heap.push_back({b, level, c});
     std::push_heap(heap.begin(), heap.end(), std::greater<>());
   };
-  const Level& top = levels_[kLevels - 1];
+  // Start from the finest level with at most kStartCells cells instead of the top:
+  // the levels above would only be opened one by one on the way down (any complete
+  // cover of the vertices gives the same result).
+  int start = kLevels;
+  while (start > 1 && levels_[start - 2].counts.size() <= kStartCells) --start;
+  const Level& top = levels_[start - 1];
   for (std::size_t k = 0; k < top.counts.size(); ++k) {
-    if (top.counts[k] != 0) push(kLevels, top.table.coords[k]);
+    if (top.counts[k] != 0) push(start, top.table.coords[k]);
   }
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
@@ -214,9 +268,16 @@ SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dv
       if (count_at(0, n.coord, &cell) != 0) scan_cell(cells_[cell], rate, best);
       continue;
     }
+    // The bound first: it is cheaper than the table lookup and rejects most children.
+    const double size = static_cast<double>(cell_) * static_cast<double>(1 << (n.level - 1));
     for (int child = 0; child < 8; ++child) {
       const glm::ivec3 c = n.coord * 2 + glm::ivec3(child & 1, (child >> 1) & 1, (child >> 2) & 1);
-      if (count_at(n.level - 1, c, nullptr) != 0) push(n.level - 1, c);
+      const glm::dvec3 lo = glm::dvec3(c) * size;
+      const double b = box_bound(lo, lo + size);
+      if (b == std::numeric_limits<double>::infinity() || b > best.rating) continue;
+      if (count_at(n.level - 1, c, nullptr) == 0) continue;
+      heap.push_back({b, n.level - 1, c});
+      std::push_heap(heap.begin(), heap.end(), std::greater<>());
     }
   }
   return best;

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "mesh/import.h"
@@ -130,6 +131,81 @@ TEST_CASE("spotlight and nearest: grid search equals brute force on random meshe
   }
   CHECK(picked > queries / 4);  // the comparison is not dominated by empty results
   CHECK(picked < queries);
+}
+
+TEST_CASE("spotlight: box_bound is a lower bound of the rating over the box, and tight for small boxes") {
+  Rng rng{5};
+  double worst_gap = 1e300;  // smallest (rating - bound) seen over qualifying points
+  for (int q = 0; q < 3000; ++q) {
+    Spotlight s;
+    s.origin = rng.point(1.0f);
+    s.direction = rng.point(1.0f);
+    s.cone_half_angle_deg = rng.uniform(0.0f, 45.0f);
+    s.near_radius = rng.uniform(0.0f, 0.2f);
+    s.ray_weight = q % 5 == 0 ? 0.0f : rng.uniform(0.0f, 3.0f);
+    s.max_distance = rng.uniform(0.2f, 3.0f);
+    const SpotlightRating rate(s);
+    const float size = q % 3 == 0 ? 0.01f : q % 3 == 1 ? 0.1f : 0.6f;
+    // Boxes near the ray are the interesting ones: centre at a random point on it.
+    const glm::vec3 dir = glm::length(s.direction) > 0.0f ? glm::normalize(s.direction) : glm::vec3(0, 0, 1);
+    const glm::vec3 centre = s.origin + dir * rng.uniform(-0.3f, 2.0f) + rng.point(0.2f);
+    const glm::dvec3 lo(centre - 0.5f * size), hi(centre + 0.5f * size);
+    const double bound = rate.box_bound(lo, hi);
+    for (int k = 0; k < 200; ++k) {
+      glm::vec3 p(rng.uniform(0.0f, 1.0f), rng.uniform(0.0f, 1.0f), rng.uniform(0.0f, 1.0f));
+      if (k < 8) p = glm::vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);  // the corners too
+      glm::vec3 x = glm::vec3(lo) + p * size;
+      x = glm::clamp(x, glm::vec3(lo), glm::vec3(hi));  // lo, hi are floats: x stays in the box
+      const double r = rate(x);
+      if (r == std::numeric_limits<double>::infinity()) continue;
+      REQUIRE_MESSAGE(r >= bound, "query " << q << " point " << k << " rating " << r << " bound " << bound);
+      worst_gap = std::min(worst_gap, r - bound);
+    }
+  }
+  // Somewhere the bound comes within 1e-4 of a sampled rating (it is not just loose).
+  CHECK(worst_gap < 1e-4);
+}
+
+TEST_CASE("spotlight: grid search equals the brute-force argmin on a sphere cloud, ties to the lower id") {
+  // Points on a sphere, each position used twice (the copies far apart in id order),
+  // so exact ties are common; wands outside and inside pointing roughly at it, as
+  // with a cursor near a sculpture (bench/mesh_picking_bench.cpp).
+  Rng rng{77};
+  std::vector<glm::vec3> pts;
+  for (int i = 0; i < 3000; ++i) {
+    glm::vec3 p = rng.point(1.0f);
+    const float l = glm::length(p);
+    if (!(l > 0.1f)) continue;
+    pts.push_back(p * (0.5f / l));
+  }
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; ++i) pts.push_back(pts[n - 1 - i]);
+  const Mesh m = cloud(pts);
+  int picked = 0;
+  for (const float cell : {0.02f, 0.06f, 0.3f}) {
+    const SpatialGrid g = grid_of(m, cell);
+    for (int q = 0; q < 400; ++q) {
+      const glm::vec3 dir = glm::normalize(rng.point(1.0f) + glm::vec3(0.0f, 0.0f, 1e-3f));
+      Spotlight s;
+      s.origin = dir * rng.uniform(0.2f, 0.8f);
+      s.direction = -dir + rng.point(0.3f);
+      s.cone_half_angle_deg = rng.uniform(0.0f, 30.0f);
+      s.near_radius = rng.uniform(0.0f, 0.05f);
+      s.ray_weight = q % 7 == 0 ? 0.0f : rng.uniform(0.0f, 3.0f);
+      s.max_distance = rng.uniform(0.1f, 1.5f);
+      if (q % 4 == 0) s.origin = pts[rng.next() % pts.size()];  // on a vertex (and its twin): a tie
+      const VertexPick a = pick_spotlight(g, s);
+      const VertexPick b = pick_spotlight_brute(m, s);
+      REQUIRE(a.vertex == b.vertex);
+      REQUIRE(a.rating == b.rating);
+      if (a.vertex.is_valid()) {
+        ++picked;
+        // The winner's twin (id 2n - 1 - id) has the same rating; the lower id wins.
+        CHECK(a.vertex.idx < 2 * n - 1 - a.vertex.idx);
+      }
+    }
+  }
+  CHECK(picked > 300);
 }
 
 TEST_CASE("ray-triangle: hit, barycentrics, both sides, misses") {
