@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "mesh/remesh.h"
+#include "mesh/surface_projector.h"
 #include "mesh/serialize.h"
 #include "mesh/state_hash.h"
 #include "tests/mesh/core_fixtures.h"
@@ -144,21 +145,28 @@ BENCHMARK(BM_DragEdit)
 
 void BM_GlobalRemesh(benchmark::State& state) {
   const float l = static_cast<float>(state.range(0)) * 1e-5f;
+  RemeshOptions o;
+  o.project = state.range(1) != 0;
   const Mesh base = fixtures::icosphere(6);
   Mesh m;
   for (auto _ : state) {
     state.PauseTiming();
     m = base;
     state.ResumeTiming();
-    (void)remesh(m, l, 3);
+    (void)remesh(m, l, 3, o);  // with projection: includes building the input's grid
   }
   state.counters["input_faces"] = static_cast<double>(base.face_count());
   state.counters["faces"] = static_cast<double>(m.face_count());
   state.counters["share_in_band"] = edge_length_share(m, 0.8f, 4.0f / 3.0f);
   state.counters["edge_length"] = l;
+  // Distance of the output vertices to the input triangles (not timed).
+  const SurfaceDistance d = distance_to_surface(m, SurfaceProjector(base));
+  state.counters["dist_max"] = d.max;
+  state.counters["dist_mean"] = d.mean;
 }
-// 1250 -> L = 0.0125 on the unit sphere, about 190k faces after remeshing.
-BENCHMARK(BM_GlobalRemesh)->Arg(1250)->Unit(benchmark::kMillisecond)->Iterations(3);
+// 1250 -> L = 0.0125 on the unit sphere, about 190k faces after remeshing; second
+// argument: projection onto the input after each round (1, the default) or not (0).
+BENCHMARK(BM_GlobalRemesh)->Args({1250, 1})->Args({1250, 0})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_FullStateHash(benchmark::State& state) {
   const Mesh m = fixtures::icosphere(level_for_faces(state.range(0)));

@@ -2,10 +2,12 @@
 #include "mesh/remesh.h"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "mesh/id_set.h"
 #include "mesh/operations.h"
+#include "mesh/surface_projector.h"
 
 namespace imc::mesh {
 
@@ -322,7 +324,38 @@ TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds, std::v
   return t.stats;
 }
 
-TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations) {
+namespace {
+
+// Moves the non-feature vertices to their closest points on `surface`; hints[v] keeps
+// the triangle found for v last time (cost only: the answer does not depend on it).
+std::uint32_t project(Mesh& m, const SurfaceProjector& surface, std::vector<std::uint32_t>& hints) {
+  hints.resize(m.vertex_slots(), SurfaceProjector::kNoTriangle);
+  std::uint32_t moved = 0;
+  for (std::uint32_t i = 0; i < m.vertex_slots(); ++i) {
+    const VertexId v(i);
+    if (!m.is_live(v) || m.is_isolated(v) || is_feature(m, v)) continue;
+    const glm::vec3 p = m.position(v);
+    const SurfaceProjector::Hit h = surface.closest(glm::dvec3(p), hints[i]);
+    if (h.triangle == SurfaceProjector::kNoTriangle) continue;
+    hints[i] = h.triangle;
+    const glm::vec3 q(h.point);
+    if (q != p) {
+      m.set_position(v, q);
+      ++moved;
+    }
+  }
+  return moved;
+}
+
+}  // namespace
+
+TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations, const RemeshOptions& options) {
+  std::optional<SurfaceProjector> own;
+  const SurfaceProjector* surface = nullptr;
+  if (options.project) {
+    if (options.surface == nullptr) own.emplace(mesh);
+    surface = options.surface != nullptr ? options.surface : &*own;
+  }
   TessellationParams p = mesh.params();
   p.edge_length = edge_length;
   mesh.set_params(p);
@@ -330,7 +363,11 @@ TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations
   const std::uint64_t budget =
       std::max<std::uint64_t>(p.max_operations, std::uint64_t{16} * mesh.face_count()) * std::max(1u, iterations);
   Tessellator t(mesh, scope, budget);
-  for (std::uint32_t i = 0; i < iterations && !t.out_of_budget(); ++i) (void)t.pass(true);
+  std::vector<std::uint32_t> hints;
+  for (std::uint32_t i = 0; i < iterations && !t.out_of_budget(); ++i) {
+    (void)t.pass(true);
+    if (surface != nullptr) t.stats.projected += project(mesh, *surface, hints);
+  }
   return t.stats;
 }
 

@@ -24,6 +24,7 @@ struct TessellationStats {
   std::uint32_t flips = 0;
   std::uint32_t centres = 0;  // vertices moved by center_vertex
   std::uint32_t passes = 0;
+  std::uint32_t projected = 0;  // vertex moves by the projection onto the input (remesh)
   bool capped = false;  // stopped by max_passes / max_operations before converging
   auto operator<=>(const TessellationStats&) const = default;
 };
@@ -49,11 +50,23 @@ struct TessellationEvent {
 TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds,
                              std::vector<TessellationEvent>* events = nullptr);
 
+class SurfaceProjector;
+
+struct RemeshOptions {
+  // After each round, move every non-border, non-sharp vertex to its closest point on
+  // the input surface (as CGAL's isotropic_remeshing does), so relaxation and
+  // collapse midpoints do not shrink or flatten the shape.
+  bool project = true;
+  // The surface to project onto; null: a copy of the mesh as remesh() finds it.
+  const SurfaceProjector* surface = nullptr;
+};
+
 // Whole-mesh isotropic remeshing to edge length `edge_length` (also stored in the
 // mesh's params): `iterations` rounds of split, collapse, flip and relaxation of all
-// non-border, non-sharp vertices. Border and sharp edges are split but never
-// collapsed or flipped.
-TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations);
+// non-border, non-sharp vertices, then projection onto the input (see RemeshOptions).
+// Border and sharp edges are split but never collapsed or flipped. Not on the
+// replicated path (`imc-mesh remesh`, benchmarks); deterministic all the same.
+TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations, const RemeshOptions& options = {});
 
 // Share of live edges with length in [lo L, hi L] (for reports and tests).
 [[nodiscard]] double edge_length_share(const Mesh& mesh, float lo, float hi);

@@ -9,6 +9,7 @@
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
 #include "mesh/state_hash.h"
+#include "mesh/surface_projector.h"
 #include "mesh/validate.h"
 
 namespace imc::mesh::cli {
@@ -228,7 +229,12 @@ int run_remesh(const RemeshOptions& o) {
   if (!format) return fail(format.error());
   Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
   if (!m) return fail(m.error());
-  const TessellationStats st = remesh(m->mesh, o.edge_length, o.iterations);
+  const SurfaceProjector input(m->mesh);
+  mesh::RemeshOptions ro;
+  ro.project = !o.no_project;
+  ro.surface = &input;
+  const TessellationStats st = remesh(m->mesh, o.edge_length, o.iterations, ro);
+  const SurfaceDistance dist = distance_to_surface(m->mesh, input);
   Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
   if (!written) return fail(written.error());
   Report r;
@@ -240,6 +246,12 @@ int run_remesh(const RemeshOptions& o) {
   char share[32];
   std::snprintf(share, sizeof share, "%.4f", edge_length_share(m->mesh, 0.8f, 4.0f / 3.0f));
   r.add("edges_in_band", share, false);
+  r.add("projected", st.projected);
+  char d[32];
+  std::snprintf(d, sizeof d, "%.3g", dist.max);
+  r.add("distance_max", d, false);
+  std::snprintf(d, sizeof d, "%.3g", dist.mean);
+  r.add("distance_mean", d, false);
   const bool ok = describe(m->mesh, r);
   r.print(o.io.in.json);
   return ok ? 0 : 1;

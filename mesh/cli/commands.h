@@ -33,6 +33,7 @@ struct RemeshOptions {
   ConvertOptions io;
   float edge_length = 0.0f;
   std::uint32_t iterations = 3;
+  bool no_project = false;  // skip the projection onto the input after each round
 };
 int run_remesh(const RemeshOptions& o);
 

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   remesh->add_option("--edge-length", rem.edge_length, "target edge length L")->required();
   remesh->add_option("--iterations", rem.iterations, "rounds of split/collapse/flip/relax")->capture_default_str();
   remesh->add_flag("--ascii", rem.io.ascii, "write PLY as ascii");
+  remesh->add_flag("--no-project", rem.no_project, "do not project vertices back onto the input surface");
 
   PrimitiveOptions prim;
   auto* primitive = app.add_subcommand("primitive", "build a primitive: sphere, cube, cylinder, cone, pyramid, landscape");

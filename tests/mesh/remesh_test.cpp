@@ -3,11 +3,14 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "mesh/operations.h"
+#include "mesh/primitives.h"
 #include "mesh/remesh.h"
 #include "mesh/serialize.h"
 #include "mesh/state_hash.h"
+#include "mesh/surface_projector.h"
 #include "mesh/validate.h"
 #include "tests/mesh/core_fixtures.h"
 
@@ -160,8 +163,86 @@ TEST_CASE("remesh: icosphere to a finer length, in band, deterministic, golden")
   Mesh again = fixtures::icosphere(3);
   CHECK(remesh(again, 0.09f, 3) == s);
   CHECK(serialize(again) == serialize(m));
-  // Regression golden (format v1): the remeshed icosphere above.
-  CHECK(state_hash(m) == 0xec8568d2eebd4dedull);
+  // Regression golden (format v1): the remeshed icosphere above, projected onto the
+  // input after each round (RemeshOptions::project, the default).
+  CHECK(state_hash(m) == 0x64289c76384d87feull);
+  // Without the projection: the tessellation alone, as before projection existed.
+  Mesh plain = fixtures::icosphere(3);
+  RemeshOptions no_projection;
+  no_projection.project = false;
+  CHECK(remesh(plain, 0.09f, 3, no_projection).projected == 0);
+  CHECK(state_hash(plain) == 0xec8568d2eebd4dedull);
+}
+
+namespace {
+
+// Every face of `out` faces the same way as the input surface where it lies (no
+// fold-over from the projection): normal . normal of the input triangle closest to
+// its centroid > 0.
+std::size_t flipped_faces(const Mesh& out, const SurfaceProjector& in) {
+  std::size_t flipped = 0;
+  for (std::uint32_t i = 0; i < out.face_slots(); ++i) {
+    if (!out.is_live(FaceId(i))) continue;
+    const auto v = out.face_vertices(FaceId(i));
+    const glm::dvec3 a(out.position(v[0])), b(out.position(v[1])), c(out.position(v[2]));
+    const SurfaceProjector::Hit h = in.closest((a + b + c) / 3.0);
+    const auto t = in.triangle(h.triangle);
+    if (!(glm::dot(glm::cross(b - a, c - a), glm::cross(t[1] - t[0], t[2] - t[0])) > 0.0)) ++flipped;
+  }
+  return flipped;
+}
+
+}  // namespace
+
+TEST_CASE("remesh: projection keeps the result on the input surface (icosphere and sharp cube)") {
+  // Distance of the output vertices to the input triangles, with and without the
+  // projection; the unprojected result drifts (collapse midpoints, relaxation).
+  for (const bool project : {true, false}) {
+    Mesh m = fixtures::icosphere(4);  // 5120 faces, edges ~0.077
+    const SurfaceProjector input(m);
+    RemeshOptions o;
+    o.project = project;
+    const TessellationStats s = remesh(m, 0.05f, 3, o);
+    REQUIRE(validate(m).ok());
+    const SurfaceDistance d = distance_to_surface(m, input);
+    MESSAGE("icosphere(4) -> L 0.05, project " << project << ": faces " << m.face_count() << ", max distance "
+                                               << d.max << ", mean " << d.mean << ", moved " << s.projected);
+    CHECK(d.vertices == m.vertex_count());
+    if (project) {
+      CHECK(s.projected > 0);
+      CHECK(d.max <= 1e-6);  // float rounding of the projected points (unit sphere)
+      CHECK(flipped_faces(m, input) == 0);
+      CHECK(edge_length_share(m, 0.8f, 4.0f / 3.0f) >= 0.85);
+    } else {
+      CHECK(d.max > 1e-4);  // without it the surface drifts: the test above is not vacuous
+    }
+  }
+  // A cube with sharp edges (primitive, edge length 0.2, half size 1) to 0.08.
+  TessellationParams p;
+  p.edge_length = 0.2f;
+  Result<Mesh> cube = make_primitive(Shape::cube, 1.0f, {}, p);
+  REQUIRE(cube.ok());
+  Mesh& m = cube.value();
+  const SurfaceProjector input(m);
+  (void)remesh(m, 0.08f, 3);
+  REQUIRE(validate(m).ok());
+  const SurfaceDistance d = distance_to_surface(m, input);
+  MESSAGE("cube -> L 0.08: faces " << m.face_count() << ", max distance " << d.max << ", mean " << d.mean);
+  CHECK(d.max <= 1e-6);
+  CHECK(flipped_faces(m, input) == 0);
+  // The sharp edges are still the cube's edges: both ends on two faces of the cube.
+  std::uint32_t sharp = 0;
+  for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) {
+    const HalfEdgeId h(i);
+    if (!m.is_live(h) || !m.is_sharp(h)) continue;
+    ++sharp;
+    for (const VertexId v : {m.origin(h), m.target(h)}) {
+      const glm::vec3 q = glm::abs(m.position(v));
+      const int on = (std::abs(q.x - 1.0f) < 1e-6f) + (std::abs(q.y - 1.0f) < 1e-6f) + (std::abs(q.z - 1.0f) < 1e-6f);
+      CHECK(on >= 2);
+    }
+  }
+  CHECK(sharp >= 12 * 2 * 10);  // 12 edges of length 2 at L 0.08 (both half-edges)
 }
 
 TEST_CASE("remesh: border and sharp edges stay where they were") {
