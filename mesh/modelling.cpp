@@ -104,30 +104,9 @@ std::size_t find(const DragSelection& s, VertexId v) {
   return it != s.vertices.end() && *it == v ? static_cast<std::size_t>(it - s.vertices.begin()) : SIZE_MAX;
 }
 
-void erase_at(DragSelection& s, std::size_t i) {
-  const auto k = static_cast<std::ptrdiff_t>(i);
-  s.vertices.erase(s.vertices.begin() + k);
-  s.distances.erase(s.distances.begin() + k);
-  s.start.erase(s.start.begin() + k);
-}
-
 // Where the current step maps a vertex at p with distance d from: p - w(d) * D.
 glm::vec3 rebased_start(const DragSelection& s, glm::vec3 p, float d) {
   return p - det::gaussian_falloff(d, s.radius_m) * s.displacement;
-}
-
-void put(DragSelection& s, const Mesh& mesh, VertexId v, float d) {
-  const glm::vec3 start = rebased_start(s, mesh.position(v), d);
-  const auto it = std::lower_bound(s.vertices.begin(), s.vertices.end(), v);
-  const auto k = it - s.vertices.begin();
-  if (it != s.vertices.end() && *it == v) {
-    s.distances[static_cast<std::size_t>(k)] = d;
-    s.start[static_cast<std::size_t>(k)] = start;
-    return;
-  }
-  s.vertices.insert(it, v);
-  s.distances.insert(s.distances.begin() + k, d);
-  s.start.insert(s.start.begin() + k, start);
 }
 
 std::vector<VertexId> live_of(const Mesh& mesh, std::span<const VertexId> vs) {
@@ -217,38 +196,100 @@ Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float 
 
 void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexEvent> events) {
   // Apply membership changes in order, remembering which entries need a new start.
+  // Entries added, changed or erased by the replay live in an overlay (by vertex id)
+  // over the sorted arrays, merged into them once at the end: the same result as
+  // inserting and erasing in place, without shifting the arrays per event.
+  struct Over {
+    VertexId v;
+    float d;
+    glm::vec3 start;
+    bool present;
+  };
+  std::vector<Over> over;
+  IdMap at(events.size() + 4);
+  struct Ref {
+    float d = 0.0f;
+    glm::vec3 start{0.0f};
+    bool present = false;
+  };
+  auto get = [&](VertexId v) -> Ref {
+    const std::uint32_t k = at.find(v.idx);
+    if (k != IdMap::kAbsent) return {over[k].d, over[k].start, over[k].present};
+    const std::size_t i = find(s, v);
+    if (i == SIZE_MAX) return {};
+    return {s.distances[i], s.start[i], true};
+  };
+  auto set = [&](VertexId v, float d, glm::vec3 start, bool present) {
+    const std::uint32_t k = at.find(v.idx);
+    if (k != IdMap::kAbsent) {
+      over[k] = {v, d, start, present};
+      return;
+    }
+    at.set(v.idx, static_cast<std::uint32_t>(over.size()));
+    over.push_back({v, d, start, present});
+  };
   std::vector<VertexId> rebase;
   for (const VertexEvent& e : events) {
     if (e.kind == VertexEvent::Kind::split) {
-      const std::size_t ia = find(s, e.a), ib = find(s, e.b);
-      if (ia == SIZE_MAX && ib == SIZE_MAX) continue;
-      const float d = ia != SIZE_MAX && ib != SIZE_MAX ? 0.5f * (s.distances[ia] + s.distances[ib])
-                      : ia != SIZE_MAX                 ? s.distances[ia]
-                                                       : s.distances[ib];
-      put(s, mesh, e.vertex, d);  // start fixed below, once positions are final
+      const Ref ra = get(e.a), rb = get(e.b);
+      if (!ra.present && !rb.present) continue;
+      const float d = ra.present && rb.present ? 0.5f * (ra.d + rb.d) : ra.present ? ra.d : rb.d;
+      set(e.vertex, d, rebased_start(s, mesh.position(e.vertex), d), true);  // start fixed below
       rebase.push_back(e.vertex);
     } else {
-      const std::size_t iv = find(s, e.vertex);
-      const float dv = iv != SIZE_MAX ? s.distances[iv] : -1.0f;
-      const glm::vec3 sv = iv != SIZE_MAX ? s.start[iv] : glm::vec3(0.0f);
-      if (iv != SIZE_MAX) erase_at(s, iv);
-      const std::size_t ia = find(s, e.a);
-      if (ia == SIZE_MAX) continue;
-      if (iv != SIZE_MAX && dv == 0.0f) {  // the picked vertex's path lives on in a
-        s.distances[ia] = 0.0f;
-        s.start[ia] = sv;
+      const Ref rv = get(e.vertex);
+      if (rv.present) set(e.vertex, rv.d, rv.start, false);
+      Ref ra = get(e.a);
+      if (!ra.present) continue;
+      if (rv.present && rv.d == 0.0f) {  // the picked vertex's path lives on in a
+        ra.d = 0.0f;
+        ra.start = rv.start;
+        set(e.a, ra.d, ra.start, true);
       }
-      if (s.distances[ia] != 0.0f) rebase.push_back(e.a);
+      if (ra.d != 0.0f) rebase.push_back(e.a);
     }
   }
   for (VertexId v : rebase) {
-    const std::size_t i = find(s, v);
-    if (i != SIZE_MAX && mesh.is_live(v) && s.distances[i] != 0.0f)
-      s.start[i] = rebased_start(s, mesh.position(v), s.distances[i]);
+    const Ref r = get(v);
+    if (r.present && mesh.is_live(v) && r.d != 0.0f) set(v, r.d, rebased_start(s, mesh.position(v), r.d), true);
   }
-  // Entries whose vertex died without an event (a foreign clean-up) drop out.
-  for (std::size_t i = s.vertices.size(); i-- > 0;)
-    if (!mesh.is_live(s.vertices[i])) erase_at(s, i);
+  // Entries whose vertex died (also without an event: a foreign clean-up) drop out.
+  if (over.empty()) {
+    for (std::size_t i = s.vertices.size(); i-- > 0;) {
+      if (mesh.is_live(s.vertices[i])) continue;
+      const auto k = static_cast<std::ptrdiff_t>(i);
+      s.vertices.erase(s.vertices.begin() + k);
+      s.distances.erase(s.distances.begin() + k);
+      s.start.erase(s.start.begin() + k);
+    }
+    return;
+  }
+  std::sort(over.begin(), over.end(), [](const Over& x, const Over& y) { return x.v < y.v; });
+  DragSelection out;
+  const std::size_t n = s.vertices.size() + over.size();
+  out.vertices.reserve(n);
+  out.distances.reserve(n);
+  out.start.reserve(n);
+  auto keep = [&](VertexId v, float d, glm::vec3 start) {
+    if (!mesh.is_live(v)) return;
+    out.vertices.push_back(v);
+    out.distances.push_back(d);
+    out.start.push_back(start);
+  };
+  std::size_t i = 0, j = 0;
+  while (i < s.vertices.size() || j < over.size()) {
+    if (j == over.size() || (i < s.vertices.size() && s.vertices[i] < over[j].v)) {
+      keep(s.vertices[i], s.distances[i], s.start[i]);
+      ++i;
+      continue;
+    }
+    if (i < s.vertices.size() && s.vertices[i] == over[j].v) ++i;  // replaced or erased
+    if (over[j].present) keep(over[j].v, over[j].d, over[j].start);
+    ++j;
+  }
+  s.vertices = std::move(out.vertices);
+  s.distances = std::move(out.distances);
+  s.start = std::move(out.start);
 }
 
 Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,

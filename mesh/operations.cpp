@@ -24,11 +24,30 @@ bool keeps_orientation(glm::vec3 n0, glm::vec3 n1, float min_cos) {
   return min_cos <= 0.0f || d * d >= min_cos * min_cos * l0 * l1;
 }
 
-// Fills `out` with the neighbours of v (small, reused by the caller).
-void neighbours(const Mesh& m, VertexId v, std::vector<VertexId>& out) {
-  out.clear();
-  m.for_each_neighbor(v, [&](VertexId w) { out.push_back(w); });
-}
+// A vertex's neighbours in a fixed inline buffer (valences above 48 spill to the heap),
+// so can_collapse, run on every short edge of a clean-up, allocates nothing.
+class Neighbours {
+ public:
+  Neighbours(const Mesh& m, VertexId v) {
+    m.for_each_neighbor(v, [&](VertexId w) {
+      if (n_ < small_.size()) small_[n_] = w;
+      else more_.push_back(w);
+      ++n_;
+    });
+  }
+  [[nodiscard]] std::size_t size() const { return n_; }
+  [[nodiscard]] VertexId operator[](std::size_t i) const { return i < small_.size() ? small_[i] : more_[i - small_.size()]; }
+  [[nodiscard]] bool contains(VertexId x) const {
+    for (std::size_t i = 0; i < n_; ++i)
+      if ((*this)[i] == x) return true;
+    return false;
+  }
+
+ private:
+  std::array<VertexId, 48> small_;
+  std::vector<VertexId> more_;
+  std::size_t n_ = 0;
+};
 
 bool has_sharp_edge(const Mesh& m, VertexId v, HalfEdgeId except_edge) {
   if (m.sharp_halfedge_count() == 0) return false;
@@ -170,12 +189,11 @@ OpStatus can_collapse(const Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOp
   const VertexId c = m.origin(m.prev(h));
   const VertexId d = edge_border ? VertexId{} : m.origin(m.prev(mt));
   // Link condition: the common neighbours of a and b are exactly the apexes.
-  std::vector<VertexId> na, nb;
-  neighbours(m, a, na);
-  neighbours(m, b, nb);
+  const Neighbours na(m, a), nb(m, b);
   std::uint32_t common = 0;
-  for (VertexId x : na) {
-    if (std::find(nb.begin(), nb.end(), x) == nb.end()) continue;
+  for (std::size_t i = 0; i < na.size(); ++i) {
+    const VertexId x = na[i];
+    if (!nb.contains(x)) continue;
     if (x != c && x != d) return OpStatus::link_condition;
     ++common;
   }
@@ -190,8 +208,9 @@ OpStatus can_collapse(const Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOp
   // Edge lengths at the merged vertex.
   if (o.max_edge_length < std::numeric_limits<float>::infinity()) {
     const float max2 = o.max_edge_length * o.max_edge_length;
-    for (const auto* list : {&na, &nb}) {
-      for (VertexId x : *list) {
+    for (const Neighbours* list : {&na, &nb}) {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const VertexId x = (*list)[i];
         if (x == a || x == b) continue;
         const glm::vec3 e = m.position(x) - p;
         if (glm::dot(e, e) > max2) return OpStatus::too_long;

@@ -228,8 +228,11 @@ TEST_CASE("modelling: a drag cleaned up by the full tessellation follows its eve
   CHECK_MESSAGE(report.ok(), report.text());
   const auto tip = std::find(sel->distances.begin(), sel->distances.end(), 0.0f);
   REQUIRE(tip != sel->distances.end());
-  REQUIRE(drag_to(m, *sel, sel->displacement).ok());
+  // The index, not the iterator: drag_to may replace the selection's arrays.
   const std::size_t k = static_cast<std::size_t>(tip - sel->distances.begin());
+  const VertexId tip_vertex = sel->vertices[k];
+  REQUIRE(drag_to(m, *sel, sel->displacement).ok());
+  REQUIRE(sel->vertices[k] == tip_vertex);
   CHECK(m.position(sel->vertices[k]) == sel->start[k] + sel->displacement);
 }
 
