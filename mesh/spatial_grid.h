@@ -30,7 +30,7 @@ class SpatialGrid {
   // octree of vertex counts that the search descends (thesis §3.5.7 suggests one).
   static constexpr int kLevels = 10;
   // A search starts at the finest level with at most this many (occupied) cells.
-  static constexpr std::size_t kStartCells = 64;
+  static constexpr std::size_t kStartCells = 16;
 
   explicit SpatialGrid(float cell_size);
 
