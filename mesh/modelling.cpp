@@ -372,16 +372,7 @@ void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in
     else if (!m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back(short_key(l2, rep));
   };
   auto mine = [&](VertexId v, VertexId other) { return v.idx < other.idx || !in_scope.contains(other.idx); };
-  const auto vrec = m.vertex_records();
-  const auto hrec = m.halfedge_records();
-  for (std::size_t i = 0; i < scope.size(); ++i) {
-    // The walk is a chain of dependent loads; fetch the next vertices' records ahead.
-    if (i + 8 < scope.size()) __builtin_prefetch(&vrec[scope[i + 8].idx]);
-    if (i + 4 < scope.size()) {
-      const HalfEdgeId ahead = vrec[scope[i + 4].idx].out;
-      if (ahead.is_valid()) __builtin_prefetch(&hrec[ahead.idx]);
-    }
-    const VertexId v = scope[i];
+  for (const VertexId v : scope) {
     if (!m.is_live(v)) continue;
     const glm::vec3 pv = m.position(v);
     m.for_each_outgoing(v, [&](HalfEdgeId h) {
@@ -460,18 +451,9 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
       touched.push_back(v);
       --budget;
     }
-    const auto hrec = m.halfedge_records();
-    const auto vrec = m.vertex_records();
-    for (std::size_t i = 0; i < shorts.size(); ++i) {
+    for (const Key k : shorts) {
       if (budget == 0) break;
-      // Shorts come in length order, scattered over the region: fetch ahead.
-      if (i + 8 < shorts.size()) __builtin_prefetch(&hrec[key_edge(shorts[i + 8]).idx]);
-      if (i + 4 < shorts.size()) {
-        const Mesh::HalfEdgeRec& r = hrec[key_edge(shorts[i + 4]).idx];
-        if (r.origin.idx < vrec.size()) __builtin_prefetch(&vrec[r.origin.idx]);
-        if (r.next.idx < hrec.size()) __builtin_prefetch(&hrec[r.next.idx]);
-      }
-      const HalfEdgeId h = key_edge(shorts[i]);
+      const HalfEdgeId h = key_edge(k);
       if (!m.is_live(h) || m.is_border(h) || m.is_sharp(h) || length2(m, h) >= lo2) continue;
       const VertexId a = m.origin(h), b = m.target(h);
       const bool fa = is_feature(m, a), fb = is_feature(m, b);
