@@ -263,6 +263,16 @@ void Mesh::adjust_outgoing(VertexId v, HalfEdgeId fallback) {
   set_halfedge(v, is_border(h) ? h : start);
 }
 
+void Mesh::release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h, std::vector<FaceRec>& f) {
+  v = std::move(vertices_);
+  h = std::move(halfedges_);
+  f = std::move(faces_);
+  v.clear();
+  h.clear();
+  f.clear();
+  assign({}, {}, {}, {}, {}, {}, params_);
+}
+
 void Mesh::assign(std::vector<VertexRec> v, std::vector<HalfEdgeRec> h, std::vector<FaceRec> f,
                   std::vector<VertexId> fv, std::vector<HalfEdgeId> fh, std::vector<FaceId> ff,
                   const TessellationParams& params) {

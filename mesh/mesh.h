@@ -252,6 +252,10 @@ class Mesh {
   };
   HashCache& hash_cache() const { return hash_cache_; }
 
+  // Hands the record arrays (emptied, capacity kept) to a caller that refills them
+  // and assign()s them back (deserialize into a spare mesh, so a restore reuses its
+  // memory instead of faulting in fresh pages). Leaves this mesh empty.
+  void release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h, std::vector<FaceRec>& f);
   // Replaces the whole state (used by deserialize); caches and journal restart.
   void assign(std::vector<VertexRec> v, std::vector<HalfEdgeRec> h, std::vector<FaceRec> f,
               std::vector<VertexId> fv, std::vector<HalfEdgeId> fh, std::vector<FaceId> ff,

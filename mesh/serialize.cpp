@@ -1,12 +1,14 @@
 // Canonical mesh bytes: encoder and checked decoder (see serialize.h, docs/mesh_format.md).
 #include "mesh/serialize.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
-#include "mesh/validate.h"
+#include "mesh/state_hash.h"
 
 namespace imc::mesh {
 
@@ -83,7 +85,10 @@ std::size_t serialized_size(const Mesh& m) {
 
 void serialize_into(const Mesh& m, std::vector<std::uint8_t>& out) {
   out.resize(serialized_size(m));
-  std::uint8_t* p = out.data();
+  serialize_to(m, out.data());
+}
+
+void serialize_to(const Mesh& m, std::uint8_t* p) {
   encode_header(m, p);
   p += kHeaderBytes;
   for (const auto& r : m.vertex_records()) { encode_vertex(r, p); p += kVertexBytes; }
@@ -100,7 +105,158 @@ std::vector<std::uint8_t> serialize(const Mesh& m) {
   return out;
 }
 
-Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
+namespace {
+
+using VRec = Mesh::VertexRec;
+using HRec = Mesh::HalfEdgeRec;
+using FRec = Mesh::FaceRec;
+
+std::string n(std::uint32_t i) { return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i); }
+
+// The structural invariants of validate() (mesh/validate.cpp), checked straight on the
+// decoded arrays in one O(n) pass with every index bounds-checked, so no corrupt input
+// can make it read out of range. Returns validate()'s first violation, in its wording
+// and check order (validate(default options).violations.front()), or nothing. Strings
+// are built only for the violation reported.
+std::optional<std::string> check_structure(const std::vector<VRec>& vs, const std::vector<HRec>& hs,
+                                           const std::vector<FRec>& fs, const std::vector<VertexId>& fv,
+                                           const std::vector<HalfEdgeId>& fh, const std::vector<FaceId>& ff) {
+  const std::uint32_t nv = static_cast<std::uint32_t>(vs.size());
+  const std::uint32_t nh = static_cast<std::uint32_t>(hs.size());
+  const std::uint32_t nf = static_cast<std::uint32_t>(fs.size());
+  auto live_v = [&](VertexId v) { return v.idx < nv && !vs[v.idx].deleted; };
+  auto live_h = [&](HalfEdgeId h) { return h.idx < nh && !hs[h.idx].deleted; };
+  auto live_f = [&](FaceId f) { return f.idx < nf && !fs[f.idx].deleted; };
+
+  // Free lists (ids are in range: deserialize checked them).
+  std::vector<std::uint8_t> seen;
+  auto free_list = [&](const char* what, const auto& list, const auto& recs) -> std::optional<std::string> {
+    seen.assign(recs.size(), 0);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::uint32_t id = list[i].idx;
+      auto where = [&] { return std::string(what) + " free list[" + std::to_string(i) + "]: "; };
+      if (!recs[id].deleted) return where() + what + " " + n(id) + " is not deleted";
+      if (seen[id]) return where() + what + " " + n(id) + " listed twice";
+      seen[id] = 1;
+    }
+    std::size_t deleted = 0;
+    for (const auto& r : recs) deleted += r.deleted ? 1 : 0;
+    if (deleted != list.size()) {
+      return std::string(what) + " free list holds " + std::to_string(list.size()) + " ids but " +
+             std::to_string(deleted) + " slots are deleted";
+    }
+    return std::nullopt;
+  };
+  if (auto e = free_list("vertex", fv, vs)) return e;
+  if (auto e = free_list("half-edge", fh, hs)) return e;
+  if (auto e = free_list("face", ff, fs)) return e;
+
+  // Deleted slots hold canonical defaults.
+  for (std::uint32_t i = 0; i < nv; ++i) {
+    const VRec& r = vs[i];
+    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) || r.uv != glm::vec2(0.0f) ||
+                      r.color != Mesh::kDefaultColor)) {
+      return "vertex " + n(i) + ": deleted slot is not reset";
+    }
+  }
+  for (std::uint32_t i = 0; i < nh; ++i) {
+    const HRec& r = hs[i];
+    if (r.deleted && (r.origin.is_valid() || r.next.is_valid() || r.prev.is_valid() || r.mate.is_valid() ||
+                      r.face.is_valid() || r.sharp)) {
+      return "half-edge " + n(i) + ": deleted slot is not reset";
+    }
+  }
+  for (std::uint32_t i = 0; i < nf; ++i) {
+    if (fs[i].deleted && fs[i].halfedge.is_valid()) return "face " + n(i) + ": deleted slot is not reset";
+  }
+
+  // Half-edges: rings of three, mates, origins, faces.
+  std::vector<std::uint32_t> out_count(nv, 0);
+  for (std::uint32_t i = 0; i < nh; ++i) {
+    const HRec& r = hs[i];
+    if (r.deleted) continue;
+    auto where = [i] { return "half-edge " + n(i) + ": "; };
+    if (!live_v(r.origin)) return where() + "origin " + n(r.origin.idx) + " is not a live vertex";
+    ++out_count[r.origin.idx];
+    if (!live_h(r.next) || !live_h(r.prev)) {
+      return where() + "next " + n(r.next.idx) + " / prev " + n(r.prev.idx) + " not live";
+    }
+    const HRec& nx = hs[r.next.idx];
+    const HRec& pv = hs[r.prev.idx];
+    if (nx.prev.idx != i) return where() + "prev(next) is " + n(nx.prev.idx) + ", expected " + n(i);
+    if (pv.next.idx != i) return where() + "next(prev) is " + n(pv.next.idx) + ", expected " + n(i);
+    if (live_h(nx.next) && hs[nx.next.idx].next.idx != i) return where() + "face ring is not of length 3";
+    if (!live_f(r.face)) return where() + "face " + n(r.face.idx) + " is not live";
+    if (nx.face != r.face) return where() + "next lies in another face";
+    const HalfEdgeId fh0 = fs[r.face.idx].halfedge;
+    const bool in_ring = fh0.idx == i || (fh0.idx < nh && (hs[fh0.idx].next.idx == i || hs[fh0.idx].prev.idx == i));
+    if (!in_ring) return where() + "not in the ring of its face " + n(r.face.idx);
+    if (r.mate.is_valid()) {
+      if (!live_h(r.mate)) return where() + "mate " + n(r.mate.idx) + " is not live";
+      const HRec& mt = hs[r.mate.idx];
+      if (mt.mate.idx != i) return where() + "mate(mate) is " + n(mt.mate.idx) + ", expected " + n(i);
+      if (mt.origin != nx.origin) return where() + "mate does not start at this half-edge's target";
+      if (mt.face == r.face) return where() + "mate lies in the same face";
+      if (mt.sharp != r.sharp) return where() + "sharp flag differs from its mate's";
+    }
+  }
+  // (validate's sharp-count check cannot fail here: Mesh::assign counts them.)
+
+  for (std::uint32_t i = 0; i < nf; ++i) {
+    if (fs[i].deleted) continue;
+    const HalfEdgeId h = fs[i].halfedge;
+    if (!live_h(h)) return "face " + n(i) + ": half-edge " + n(h.idx) + " is not live";
+    if (hs[h.idx].face.idx != i) {
+      return "face " + n(i) + ": its half-edge " + n(h.idx) + " names face " + n(hs[h.idx].face.idx);
+    }
+  }
+
+  // Vertices: outgoing half-edge, border preference, one manifold fan, no multi-edges.
+  // The rings are sound now (every live half-edge has live next/prev and a live or no
+  // mate), so the fan walk below stays in range.
+  std::vector<std::uint32_t> nbrs;
+  for (std::uint32_t i = 0; i < nv; ++i) {
+    const VRec& r = vs[i];
+    if (r.deleted) continue;
+    auto where = [i] { return "vertex " + n(i) + ": "; };
+    if (!r.out.is_valid()) {
+      if (out_count[i] > 0) return where() + "has faces but no outgoing half-edge";
+      continue;  // isolated vertices are allowed
+    }
+    if (!live_h(r.out) || hs[r.out.idx].origin.idx != i) {
+      return where() + "outgoing half-edge " + n(r.out.idx) + " does not start here";
+    }
+    std::uint32_t fan = 0;
+    bool open_end = false;
+    nbrs.clear();
+    HalfEdgeId h = r.out, last;
+    for (std::uint32_t guard = 0; guard <= nh; ++guard) {
+      ++fan;
+      last = h;
+      const HalfEdgeId ccw = hs[hs[h.idx].prev.idx].mate;  // vertex_ccw
+      open_end = !ccw.is_valid();
+      nbrs.push_back(hs[hs[h.idx].next.idx].origin.idx);  // target
+      h = ccw;
+      if (!h.is_valid() || h == r.out) break;
+    }
+    const bool border_out = !hs[r.out.idx].mate.is_valid();
+    if (open_end && !border_out) return where() + "on a border but its outgoing half-edge is not the border one";
+    if (fan != out_count[i]) {
+      return where() + "non-manifold: " + std::to_string(out_count[i]) + " outgoing half-edges, " +
+             std::to_string(fan) + " in the fan of its outgoing half-edge";
+    }
+    if (border_out) nbrs.push_back(hs[hs[last.idx].prev.idx].origin.idx);
+    std::sort(nbrs.begin(), nbrs.end());
+    if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end()) return where() + "two edges lead to the same neighbour";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) { return deserialize(bytes, Mesh{}); }
+
+Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   using R = Result<Mesh>;
   const std::uint8_t* b = bytes.data();
   if (bytes.size() < kHeaderBytes) {
@@ -154,24 +310,28 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
     return R::failure(at(offset) + "end: " + std::to_string(bytes.size() - offset) + " trailing bytes");
   }
 
-  std::string err;
-  auto check_id = [&](std::size_t off, const std::string& field, std::uint32_t id, std::uint32_t slots,
-                      bool allow_invalid) {
-    if (!err.empty()) return;
-    if (id == 0xFFFFFFFFu && allow_invalid) return;
-    if (id >= slots) {
-      err = at(off) + field + ": id " + std::to_string(id) + " out of range (" + std::to_string(slots) + " slots)";
-    }
+  // Tight decode loops; a failed id or flag check leaves the loop and the message is
+  // built once, from the record's offset.
+  auto bad_id = [](std::uint32_t id, std::uint32_t slots, bool allow_invalid) {
+    return id >= slots && !(allow_invalid && id == 0xFFFFFFFFu);
   };
-  auto check_flags = [&](std::size_t off, const std::string& what, std::uint8_t flags, std::uint8_t allowed) {
-    if (err.empty() && (flags & ~allowed) != 0) {
-      err = at(off) + what + " flags: unknown bits " + std::to_string(flags & ~allowed);
-    }
+  auto id_error = [](std::size_t off, const std::string& field, std::uint32_t id, std::uint32_t slots) {
+    return R::failure(at(off) + field + ": id " + std::to_string(id) + " out of range (" + std::to_string(slots) +
+                      " slots)");
+  };
+  auto flag_error = [](std::size_t off, const std::string& what, std::uint8_t flags, std::uint8_t allowed) {
+    return R::failure(at(off) + what + " flags: unknown bits " + std::to_string(flags & ~allowed));
   };
 
+  std::vector<Mesh::VertexRec> vs;
+  std::vector<Mesh::HalfEdgeRec> hs;
+  std::vector<Mesh::FaceRec> fs;
+  spare.release_storage(vs, hs, fs);  // its capacity: no fresh pages to fault in
+  vs.resize(nv);
+  hs.resize(nh);
+  fs.resize(nf);
   std::size_t o = kHeaderBytes;
-  std::vector<Mesh::VertexRec> vs(nv);
-  for (std::uint32_t i = 0; i < nv && err.empty(); ++i, o += kVertexBytes) {
+  for (std::uint32_t i = 0; i < nv; ++i, o += kVertexBytes) {
     Mesh::VertexRec& r = vs[i];
     const std::uint8_t* q = b + o;
     r.position = {get_f32(q), get_f32(q + 4), get_f32(q + 8)};
@@ -179,12 +339,14 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
     r.uv = {get_f32(q + 28), get_f32(q + 32)};
     r.out = HalfEdgeId(get_u32(q + 36));
     r.deleted = (q[40] & kFlagDeleted) != 0;
-    const std::string name = "vertex " + std::to_string(i);
-    check_id(o + 36, name + " halfedge", r.out.idx, nh, true);
-    check_flags(o + 40, name, q[40], kFlagDeleted);
+    if (bad_id(r.out.idx, nh, true)) [[unlikely]] {
+      return id_error(o + 36, "vertex " + std::to_string(i) + " halfedge", r.out.idx, nh);
+    }
+    if ((q[40] & ~kFlagDeleted) != 0) [[unlikely]] {
+      return flag_error(o + 40, "vertex " + std::to_string(i), q[40], kFlagDeleted);
+    }
   }
-  std::vector<Mesh::HalfEdgeRec> hs(err.empty() ? nh : 0);
-  for (std::uint32_t i = 0; i < hs.size() && err.empty(); ++i, o += kHalfEdgeBytes) {
+  for (std::uint32_t i = 0; i < nh; ++i, o += kHalfEdgeBytes) {
     Mesh::HalfEdgeRec& r = hs[i];
     const std::uint8_t* q = b + o;
     r.origin = VertexId(get_u32(q));
@@ -194,44 +356,52 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
     r.face = FaceId(get_u32(q + 16));
     r.deleted = (q[20] & kFlagDeleted) != 0;
     r.sharp = (q[20] & kFlagSharp) != 0;
-    const std::string name = "half-edge " + std::to_string(i);
-    check_id(o, name + " origin", r.origin.idx, nv, true);
-    check_id(o + 4, name + " next", r.next.idx, nh, true);
-    check_id(o + 8, name + " prev", r.prev.idx, nh, true);
-    check_id(o + 12, name + " mate", r.mate.idx, nh, true);
-    check_id(o + 16, name + " face", r.face.idx, nf, true);
-    check_flags(o + 20, name, q[20], kFlagDeleted | kFlagSharp);
+    if (bad_id(r.origin.idx, nv, true) || bad_id(r.next.idx, nh, true) || bad_id(r.prev.idx, nh, true) ||
+        bad_id(r.mate.idx, nh, true) || bad_id(r.face.idx, nf, true) ||
+        (q[20] & ~(kFlagDeleted | kFlagSharp)) != 0) [[unlikely]] {
+      const std::string name = "half-edge " + std::to_string(i);
+      if (bad_id(r.origin.idx, nv, true)) return id_error(o, name + " origin", r.origin.idx, nv);
+      if (bad_id(r.next.idx, nh, true)) return id_error(o + 4, name + " next", r.next.idx, nh);
+      if (bad_id(r.prev.idx, nh, true)) return id_error(o + 8, name + " prev", r.prev.idx, nh);
+      if (bad_id(r.mate.idx, nh, true)) return id_error(o + 12, name + " mate", r.mate.idx, nh);
+      if (bad_id(r.face.idx, nf, true)) return id_error(o + 16, name + " face", r.face.idx, nf);
+      return flag_error(o + 20, name, q[20], kFlagDeleted | kFlagSharp);
+    }
   }
-  std::vector<Mesh::FaceRec> fs(err.empty() ? nf : 0);
-  for (std::uint32_t i = 0; i < fs.size() && err.empty(); ++i, o += kFaceBytes) {
+  for (std::uint32_t i = 0; i < nf; ++i, o += kFaceBytes) {
     const std::uint8_t* q = b + o;
     fs[i].halfedge = HalfEdgeId(get_u32(q));
     fs[i].deleted = (q[4] & kFlagDeleted) != 0;
-    const std::string name = "face " + std::to_string(i);
-    check_id(o, name + " halfedge", fs[i].halfedge.idx, nh, true);
-    check_flags(o + 4, name, q[4], kFlagDeleted);
+    if (bad_id(fs[i].halfedge.idx, nh, true)) [[unlikely]] {
+      return id_error(o, "face " + std::to_string(i) + " halfedge", fs[i].halfedge.idx, nh);
+    }
+    if ((q[4] & ~kFlagDeleted) != 0) [[unlikely]] return flag_error(o + 4, "face " + std::to_string(i), q[4], kFlagDeleted);
   }
+  std::optional<R> list_error;
   auto read_list = [&](auto tag, std::uint32_t count, std::uint32_t slots, const char* name) {
     using IdT = decltype(tag);
-    std::vector<IdT> list;
-    if (!err.empty()) return list;
-    list.reserve(count);
-    for (std::uint32_t i = 0; i < count && err.empty(); ++i, o += kIdBytes) {
-      list.push_back(IdT(get_u32(b + o)));
-      check_id(o, std::string(name) + "[" + std::to_string(i) + "]", list.back().idx, slots, false);
+    std::vector<IdT> list(list_error ? 0 : count);
+    for (std::uint32_t i = 0; i < list.size(); ++i, o += kIdBytes) {
+      list[i] = IdT(get_u32(b + o));
+      if (bad_id(list[i].idx, slots, false)) [[unlikely]] {
+        list_error = id_error(o, std::string(name) + "[" + std::to_string(i) + "]", list[i].idx, slots);
+        return std::vector<IdT>{};
+      }
     }
     return list;
   };
   auto fv = read_list(VertexId{}, nfv, nv, "vertex free list");
   auto fh = read_list(HalfEdgeId{}, nfh, nh, "half-edge free list");
   auto ff = read_list(FaceId{}, nff, nf, "face free list");
-  if (!err.empty()) return R::failure(err);
+  if (list_error) return std::move(*list_error);
+  if (auto e = check_structure(vs, hs, fs, fv, fh, ff)) return R::failure("mesh bytes: structure: " + *e);
 
-  Mesh m;
+  Mesh& m = spare;
   m.assign(std::move(vs), std::move(hs), std::move(fs), std::move(fv), std::move(fh), std::move(ff), p);
-  const ValidationReport report = validate(m);
-  if (!report.ok()) return R::failure("mesh bytes: structure: " + report.violations.front());
-  return m;
+  // The bytes just read are serialize(m) exactly (every field round-trips and unknown
+  // flag bits were refused), so the state hash's chunk hashes come from them directly.
+  seed_state_hash(m, bytes);
+  return std::move(m);
 }
 
 }  // namespace imc::mesh

@@ -148,4 +148,26 @@ Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
   return XXH3_64bits(manifest.data(), manifest.size());
 }
 
+void seed_state_hash(const Mesh& m, std::span<const std::uint8_t> bytes) {
+  Mesh::HashCache& cache = m.hash_cache();
+  Mesh::ChunkHashes* arrays[] = {&cache.vertices,      &cache.halfedges,      &cache.faces,
+                                 &cache.free_vertices, &cache.free_halfedges, &cache.free_faces};
+  const std::size_t counts[6] = {m.vertex_slots(),         m.halfedge_slots(),        m.face_slots(),
+                                 m.free_vertices().size(), m.free_halfedges().size(), m.free_faces().size()};
+  const std::size_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes, kIdBytes, kIdBytes, kIdBytes};
+  std::size_t o = kHeaderBytes;
+  for (int s = 0; s < 6; ++s) {
+    Mesh::ChunkHashes& a = *arrays[s];
+    const std::size_t n = chunks(counts[s]);
+    a.hash.resize(n);
+    a.dirty.assign(n, 0);
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t len = std::min<std::size_t>(kChunk, counts[s] - c * kChunk) * sizes[s];
+      a.hash[c] = o + len <= bytes.size() ? XXH3_64bits(bytes.data() + o, len) : 0;
+      if (o + len > bytes.size()) a.dirty[c] = 1;  // not the mesh's bytes: leave it to refresh
+      o += len;
+    }
+  }
+}
+
 }  // namespace imc::mesh

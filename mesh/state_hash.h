@@ -21,5 +21,9 @@ namespace imc::mesh {
 // From canonical bytes (as written by serialize); fails on bytes whose header and
 // length disagree, naming the offset.
 [[nodiscard]] Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
+// Fills the mesh's chunk cache from `bytes`, which must be serialize(mesh) exactly
+// (deserialize calls it with the bytes it decoded), so the next state_hash() hashes
+// only the manifest. Same values as refreshing from the records.
+void seed_state_hash(const Mesh& mesh, std::span<const std::uint8_t> bytes);
 
 }  // namespace imc::mesh
