@@ -1,11 +1,17 @@
 // Snapshot blob: the master's whole replicated state for a (re)joining replica
-// (DESIGN.md §5). A 40-byte header (magic "IMCS", version, flags, sequence number,
-// state hash, raw size, compressed size) and one zlib stream (docs/wire/snapshot.md).
+// (DESIGN.md §5). Version 2: a 44-byte header (magic "IMCS", version, flags, sequence
+// number, state hash, raw size, data size, segment count), a segment table and the
+// segments: the raw bytes cut into pieces of at most 256 KiB, each stored or one raw
+// deflate stream (RFC 1951, no adler32: the state hash covers every byte) of its own
+// (docs/wire/snapshot.md). Independent segments let the master
+// keep the compressed form of what did not change since its last snapshot
+// (SnapshotEncoder) and let the replica inflate each piece straight into place.
 // The protocol knows nothing of meshes: the raw bytes are the caller's canonical
-// serialisation and the hash is checked through a callback. Pure functions. The raw
-// bytes are replicated state; this codec is not on the replicated path itself.
+// serialisation and the hash is checked through a callback. The raw bytes are
+// replicated state; this codec is not on the replicated path itself.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -17,8 +23,16 @@
 namespace imc::protocol {
 
 inline constexpr std::uint8_t kSnapshotMagic[4] = {'I', 'M', 'C', 'S'};
-inline constexpr std::uint16_t kSnapshotVersion = 1;
-inline constexpr std::size_t kSnapshotHeaderBytes = 40;
+inline constexpr std::uint16_t kSnapshotVersion = 2;
+inline constexpr std::size_t kSnapshotHeaderBytes = 44;
+inline constexpr std::size_t kSnapshotSegmentEntryBytes = 9;  // u32 raw size, u32 data size, u8 method
+inline constexpr std::size_t kSnapshotSegmentBytes = 256 * 1024;  // the encoder's piece size
+// Segment methods.
+inline constexpr std::uint8_t kSegmentStored = 0;
+inline constexpr std::uint8_t kSegmentZlib = 1;  // raw deflate
+// deflate never expands more than 1032:1, so a zlib segment claiming more is a lie
+// found out before anything is allocated.
+inline constexpr std::uint64_t kZlibMaxRatio = 1032;
 
 struct SnapshotContents {
   std::uint64_t seq = 0;         // last command applied to the state
@@ -30,14 +44,51 @@ struct SnapshotContents {
 // Hash of the raw bytes as the caller defines it (the Scene hash).
 using SnapshotHasher = std::function<std::uint64_t(std::span<const std::uint8_t>)>;
 
-// zlib level 1 by default: 7x faster than level 6 on mesh-like data and within 1% of
-// its size (bench/protocol_codec_bench.cpp, BM_SnapshotEncode).
-[[nodiscard]] std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s,
-                                                        int zlib_level = 1);
-// Checks magic, version, flags, sizes (raw size against max_decompressed_bytes before
-// allocating), inflates exactly raw size, and when `hasher` is set checks the hash.
+// Encodes with zlib `zlib_level` (1 by default: 7x faster than level 6 on mesh-like
+// data and within 1% of its size, bench/protocol_codec_bench.cpp). `cuts` are raw
+// offsets where a new segment must start (the caller's section boundaries, so a
+// section that grows does not shift the pieces of the next); offsets outside
+// (0, raw size) or out of order are ignored. A segment that deflate does not shrink
+// by 1/8 travels stored.
+[[nodiscard]] std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s, int zlib_level = 1,
+                                                        std::span<const std::size_t> cuts = {});
+
+// The same bytes as encode_snapshot (bit for bit), remembering each segment's raw
+// and encoded form: the next encode compresses only the segments whose raw bytes
+// differ from the previous encode's segment at the same place (the same section and
+// index in it). For the master, which answers every snapshot request of a session.
+// Not thread-safe; holds about one raw and one encoded copy of the last snapshot.
+class SnapshotEncoder {
+ public:
+  explicit SnapshotEncoder(int zlib_level = 1, std::size_t segment_bytes = kSnapshotSegmentBytes);
+  [[nodiscard]] std::vector<std::uint8_t> encode(const SnapshotContents& s, std::span<const std::size_t> cuts = {});
+
+  struct Stats {
+    std::uint64_t segments_encoded = 0;  // deflated (or found incompressible) this time
+    std::uint64_t segments_reused = 0;   // equal to the previous encode's, copied
+  };
+  [[nodiscard]] const Stats& last_stats() const { return last_; }
+
+ private:
+  struct Segment {
+    std::vector<std::uint8_t> raw, data;
+    std::uint8_t method = kSegmentStored;
+  };
+  int level_;
+  std::size_t segment_bytes_;
+  std::vector<std::vector<Segment>> parts_;  // [section][index in section]
+  Stats last_;
+};
+
+// Checks magic, version, flags, sizes (raw size against max_decompressed_bytes, the
+// segment table against the data before allocating), inflates every segment to
+// exactly its raw size, and when `hasher` is set checks the hash.
 [[nodiscard]] Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,
                                                        const Limits& limits,
                                                        const SnapshotHasher& hasher = {});
+// The same into `out`, whose raw buffer keeps its capacity (a replica restoring again
+// writes into memory it already has). On error `out` holds nothing useful.
+[[nodiscard]] Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits,
+                                          SnapshotContents& out, const SnapshotHasher& hasher = {});
 
 }  // namespace imc::protocol
