@@ -157,7 +157,10 @@ std::vector<std::string> MasterCore::take_log() { return std::exchange(log_lines
 std::vector<SaveRequest> MasterCore::take_save_requests() { return std::exchange(save_requests_, {}); }
 
 protocol::Bytes MasterCore::snapshot() const {
-  return protocol::encode_snapshot(protocol::SnapshotContents{scene_.last_seq(), scene_.hash(), scene_.to_bytes()});
+  snapshot_raw_.seq = scene_.last_seq();
+  snapshot_raw_.state_hash = scene_.hash();
+  scene_.to_bytes_into(snapshot_raw_.raw);
+  return snapshot_encoder_.encode(snapshot_raw_, replica::Scene::section_offsets(snapshot_raw_.raw));
 }
 
 std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {

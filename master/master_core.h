@@ -18,6 +18,7 @@
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/error.h"
+#include "protocol/snapshot_blob.h"
 #include "replica/scene.h"
 
 namespace imc::master {
@@ -101,7 +102,8 @@ class MasterCore {
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
   [[nodiscard]] const CommandLog& log() const { return log_; }
   [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
-  // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late joiners.
+  // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late
+  // joiners. Recompresses only the segments that changed since the previous call.
   [[nodiscard]] protocol::Bytes snapshot() const;
 
   // View-only values for the sync buffer and the GUI.
@@ -128,6 +130,8 @@ class MasterCore {
   std::vector<SavedMesh> saves_;
   std::vector<SaveRequest> save_requests_;
   std::vector<std::string> log_lines_;
+  mutable protocol::SnapshotEncoder snapshot_encoder_;  // cache of the last snapshot, not state
+  mutable protocol::SnapshotContents snapshot_raw_;     // its reused canonical-bytes buffer
 
   // Input-side state (not replicated; a function of the input stream).
   mesh::SpatialGrid grid_;

@@ -107,29 +107,31 @@ void ReplicaCore::reject(const Rejection& rejection) {
 }
 
 void ReplicaCore::restore(const protocol::Snapshot& snapshot) {
-  auto hasher = [](std::span<const std::uint8_t> raw) -> std::uint64_t {
-    auto h = Scene::hash_of_bytes(raw);
-    return h ? h.value() : 0;
-  };
-  auto contents = protocol::decode_snapshot(snapshot.blob, options_.limits, hasher);
+  // One pass over the raw bytes: from_bytes decodes, checks the structure and takes
+  // the hash chunks from the bytes, so scene.hash() below is the hash of what came
+  // (decode_snapshot's hasher would hash the same bytes a second time).
   auto refuse = [&](const std::string& why) {
     ++counters_.snapshot_failures;
     log_.push_back("snapshot refused: " + why);
     request_snapshot();
   };
-  if (!contents) return refuse(contents.error().message());
-  auto restored = Scene::from_bytes(contents.value().raw);
+  const protocol::Status decoded = protocol::decode_snapshot_into(snapshot.blob, options_.limits, restore_buffer_);
+  if (!decoded) return refuse(decoded.error().message());
+  const protocol::SnapshotContents& contents = restore_buffer_;
+  auto restored = Scene::from_bytes(contents.raw, std::move(spare_));
+  spare_ = Scene{};
   if (!restored) return refuse(restored.error().message());
   Scene& scene = restored.value();
-  if (scene.hash() != contents.value().state_hash) {
+  if (scene.hash() != contents.state_hash) {
     return refuse("restored scene hashes to " + protocol::hex64(scene.hash()) + ", blob says " +
-                  protocol::hex64(contents.value().state_hash));
+                  protocol::hex64(contents.state_hash));
   }
-  if (scene.last_seq() != contents.value().seq) {
+  if (scene.last_seq() != contents.seq) {
     return refuse("restored scene is at seq " + std::to_string(scene.last_seq()) + ", blob says " +
-                  std::to_string(contents.value().seq));
+                  std::to_string(contents.seq));
   }
-  scene_ = std::move(scene);
+  std::swap(scene_, scene);
+  spare_ = std::move(scene);  // the replaced state: memory for the next restore
   snapshot_point_ = scene_.last_seq();
   phase_ = scene_.is_shut_down() ? ReplicaPhase::shut_down : ReplicaPhase::running;
   ++counters_.resyncs;

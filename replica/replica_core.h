@@ -17,6 +17,7 @@
 #include "protocol/command.h"
 #include "protocol/frame.h"
 #include "protocol/limits.h"
+#include "protocol/snapshot_blob.h"
 #include "replica/scene.h"
 
 namespace imc::replica {
@@ -96,6 +97,12 @@ class ReplicaCore {
   std::vector<std::string> log_;
   std::optional<Rejection> last_rejection_;
   std::uint64_t snapshot_point_ = 0;  // seq of the last restored snapshot
+  // Restore buffers kept between snapshots (not state): the inflated raw bytes, and
+  // the Scene a restore replaced, whose mesh memory the next restore decodes into,
+  // so a resync writes into memory already mapped instead of faulting in ~4 bytes
+  // of fresh pages per raw byte (costly in a VM). About one mesh's memory extra.
+  protocol::SnapshotContents restore_buffer_;
+  Scene spare_;
 };
 
 }  // namespace imc::replica

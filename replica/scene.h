@@ -59,9 +59,22 @@ class Scene {
   [[nodiscard]] std::uint64_t full_hash() const;
 
   [[nodiscard]] std::vector<std::uint8_t> to_bytes() const;
+  // The same bytes into `out` (resized; its capacity is reused, as by the master's
+  // snapshots).
+  void to_bytes_into(std::vector<std::uint8_t>& out) const;
+  // Where the sections of canonical bytes begin (modeller/creation end, mesh records,
+  // half-edges, faces, free lists): the cuts of a snapshot (protocol::SnapshotEncoder),
+  // so a section that grows does not shift the segments of the next. Best effort on
+  // malformed bytes (fewer cuts); never reads out of range.
+  [[nodiscard]] static std::vector<std::size_t> section_offsets(std::span<const std::uint8_t> canonical);
   // Snapshot restore. Any malformed input gives an error naming the offset and field;
-  // never a crash or a half-built Scene.
+  // never a crash or a half-built Scene. The mesh's hash chunks are taken from the
+  // bytes while decoding (mesh::deserialize), so hash() right after it verifies the
+  // restored state against the bytes received at the cost of the manifest only.
   [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes);
+  // The same, decoding the mesh into `spare`'s mesh memory (mesh::deserialize with a
+  // spare); `spare` is consumed either way.
+  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare);
   // Hash of canonical bytes without building a Scene (equals from_bytes(b).hash()).
   [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
 

@@ -1,5 +1,6 @@
 // Canonical bytes and hash of a Scene (docs/scene_format.md). One fields() template per
 // section defines the layout for protocol::Writer (encode) and protocol::Reader (decode).
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <string>
@@ -290,19 +291,48 @@ std::uint64_t Scene::hash() const {
 std::uint64_t Scene::full_hash() const { return SceneCodec::hash(*this, false); }
 
 std::vector<std::uint8_t> Scene::to_bytes() const {
+  Bytes out;
+  to_bytes_into(out);
+  return out;
+}
+
+void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
   const Bytes c = creation_bytes(creation_);
   const Bytes m = modeller_bytes(state_);
-  Bytes out;
+  out.clear();
   out.reserve(kSceneHeaderBytes + c.size() + m.size() + mesh::serialized_size(mesh_));
   put_header(out, last_seq_, shut_down_, static_cast<std::uint32_t>(c.size()), static_cast<std::uint32_t>(m.size()));
   out.insert(out.end(), c.begin(), c.end());
   out.insert(out.end(), m.begin(), m.end());
-  const Bytes mesh_bytes = mesh::serialize(mesh_);
-  out.insert(out.end(), mesh_bytes.begin(), mesh_bytes.end());
-  return out;
+  const std::size_t mesh_at = out.size();
+  out.resize(mesh_at + mesh::serialized_size(mesh_));  // the mesh is written in place
+  mesh::serialize_to(mesh_, out.data() + mesh_at);
 }
 
-protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {
+std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
+  std::vector<std::size_t> cuts;
+  if (b.size() < kSceneHeaderBytes) return cuts;
+  const std::uint64_t mesh_at =
+      kSceneHeaderBytes + std::uint64_t{protocol::load_u32(b.data() + 20)} + protocol::load_u32(b.data() + 24);
+  cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, b.size())));
+  if (mesh_at + mesh::kHeaderBytes > b.size()) return cuts;
+  const std::uint8_t* h = b.data() + mesh_at;
+  const std::uint64_t sizes[3] = {mesh::kVertexBytes, mesh::kHalfEdgeBytes, mesh::kFaceBytes};
+  std::uint64_t at = mesh_at + mesh::kHeaderBytes;
+  cuts.push_back(static_cast<std::size_t>(at));
+  for (int s = 0; s < 3; ++s) {
+    at += sizes[s] * protocol::load_u32(h + 32 + 4 * s);
+    if (at >= b.size()) break;
+    cuts.push_back(static_cast<std::size_t>(at));
+  }
+  return cuts;
+}
+
+protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) { return from_bytes(bytes, Scene{}); }
+
+protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare) {
+  mesh::Mesh spare_mesh = std::move(spare.mesh_);
+  spare = Scene{};
   auto parts = split(bytes);
   if (!parts) return parts.error();
   const Sections& s = parts.value();
@@ -321,7 +351,7 @@ protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {
     if (r.ok()) r.expect_end("modeller section");
     if (!r.ok()) return r.error();
   }
-  auto m = mesh::deserialize(s.mesh);
+  auto m = mesh::deserialize(s.mesh, std::move(spare_mesh));
   if (!m) {
     return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes", m.error());
   }
