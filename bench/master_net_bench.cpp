@@ -4,7 +4,9 @@
 //    8 replicas applied it, at 50 Hz, on an ~80k-face sphere: p50 / p99 (target p99 <= 2 ms).
 //  BM_Resync: a replica's state is corrupted; from its rejection of the next command to
 //    the snapshot (made by the master on request) restored and verified, at 80k / 320k
-//    faces (target <= 150 ms at 320k), with the snapshot's bytes per face.
+//    faces (target <= 150 ms at 320k), with the snapshot's bytes per face and the
+//    encode / transfer / restore split. BM_ResyncCold: the same with the master's
+//    snapshot cache dropped first (the first snapshot of a session).
 // Snapshot encode/decode alone: bench/replica_apply_bench.cpp. Run with --benchmark_format=json.
 #include <benchmark/benchmark.h>
 
@@ -14,10 +16,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <thread>
 #include <vector>
 
+#include "bench/engine_fixtures.h"
 #include "master/net/broadcaster.h"
 #include "protocol/frame.h"
 #include "protocol/net/tcp_client.h"
@@ -28,42 +32,14 @@
 
 using namespace imc;
 using namespace imc::protocol;
+using imc::bench::percentile;
+using imc::bench::sphere;
+using imc::bench::stamp;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
 std::int64_t now_ns() { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); }
-
-Command stamp(replica::Scene& master, Command c) {
-  set_check_data(c, master.last_seq() + 1, master.hash());
-  if (auto* a = std::get_if<Action>(&c)) {
-    const glm::vec3 p = master.mesh().position(mesh::VertexId(a->vertex_id));
-    a->vertex_position = {p.x, p.y, p.z};
-    a->vertex_degree = master.mesh().degree(mesh::VertexId(a->vertex_id));
-  }
-  if (!master.apply(c)) std::abort();
-  return c;
-}
-
-replica::Scene sphere(std::int64_t faces) {
-  double n = 1;
-  while (20.0 * n * n < static_cast<double>(faces)) n += 1;
-  replica::Scene s;
-  stamp(s, SetQuality{.edge_length_m = static_cast<float>(0.3 * 1.2 / n)});
-  Create c;
-  c.kind = ModellerKind::blob;
-  c.shape = BlobShape::sphere;
-  c.centre = {0, 1.1f, -0.3f};
-  c.size_m = 0.3f;
-  stamp(s, c);
-  return s;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 // One replica on its own thread and io_context, as imc-replica runs it.
 class BenchReplica {
@@ -93,6 +69,7 @@ class BenchReplica {
   std::atomic<std::int64_t> applied_ns{0};
   std::atomic<std::int64_t> rejected_ns{0};
   std::atomic<std::int64_t> restored_ns{0};
+  std::atomic<std::int64_t> snapshot_rx_ns{0};
   std::atomic<std::uint64_t> resyncs{0};
 
  private:
@@ -106,6 +83,7 @@ class BenchReplica {
       if (std::holds_alternative<Welcome>(c.value())) {
         core_.request_snapshot();
       } else {
+        if (std::holds_alternative<Snapshot>(c.value())) snapshot_rx_ns = now_ns();  // whole blob arrived
         core_.receive(std::move(c.value()));
       }
     }
@@ -135,12 +113,22 @@ class BenchReplica {
 struct Cluster {
   Cluster(std::int64_t faces, int replicas)
       : scene(sphere(faces)),
-        broadcaster(io, {}, {[this] { return encode_snapshot({scene.last_seq(), scene.hash(), scene.to_bytes()}); }, {}, {}}) {
+        broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
     (void)broadcaster.listen("127.0.0.1", 0);
     for (int i = 0; i < replicas; ++i) nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));
     // Every replica joins through a snapshot of the sphere.
     const auto deadline = Clock::now() + std::chrono::seconds(60);
     while (Clock::now() < deadline && !all_at(scene.last_seq())) io.run_for(std::chrono::milliseconds(1));
+  }
+  // As MasterCore::snapshot: canonical bytes, then the cached segment encoder.
+  Bytes snapshot() {
+    const std::int64_t t0 = now_ns();
+    contents.seq = scene.last_seq();
+    contents.state_hash = scene.hash();
+    scene.to_bytes_into(contents.raw);
+    Bytes blob = encoder.encode(contents, replica::Scene::section_offsets(contents.raw));
+    encode_ns = now_ns() - t0;
+    return blob;
   }
   bool all_at(std::uint64_t seq) const {
     for (const auto& n : nodes)
@@ -170,6 +158,9 @@ struct Cluster {
 
   boost::asio::io_context io;
   replica::Scene scene;
+  SnapshotEncoder encoder;
+  SnapshotContents contents;  // reused canonical-bytes buffer
+  std::int64_t encode_ns = 0;  // the last snapshot's encode time
   master::net::Broadcaster broadcaster;
   std::vector<std::unique_ptr<BenchReplica>> nodes;
 };
@@ -210,17 +201,23 @@ void BM_DragToAllReplicas(benchmark::State& state) {
 }
 BENCHMARK(BM_DragToAllReplicas)->Arg(80000)->Iterations(250)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
-void BM_Resync(benchmark::State& state) {
+// Per resync: total = replica's rejection -> restored and verified; encode = the
+// master's snapshot hook; restore = whole blob received -> restored and verified
+// (decode + inflate + from_bytes + hash check); transfer = the rest (request, frame
+// encode, loopback, reads). `cold` drops the master's segment cache before each
+// request (every segment deflated, as for the first snapshot of a session).
+void resync(benchmark::State& state, bool cold) {
   Cluster cluster(state.range(0), 1);
   if (!cluster.all_at(cluster.scene.last_seq())) {
     state.SkipWithError("replica did not join");
     return;
   }
   BenchReplica& r = *cluster.nodes.front();
-  std::vector<double> ms;
+  std::vector<double> ms, encode_ms, restore_ms, transfer_ms;
   std::uint64_t salt = 0;
   for (auto _ : state) {
     r.run([&](replica::ReplicaCore& core) { (void)replica::corrupt(core.mutable_scene_for_corruption(), replica::CorruptionKind::far_vertex, ++salt); });
+    if (cold) cluster.encoder = SnapshotEncoder{};
     const std::uint64_t before = r.resyncs;
     cluster.broadcaster.send(stamp(cluster.scene, SetCursorRadius{.radius_m = 0.1f + 0.001f * static_cast<float>(salt % 50)}));
     const auto deadline = Clock::now() + std::chrono::seconds(30);
@@ -231,15 +228,25 @@ void BM_Resync(benchmark::State& state) {
     }
     const double t = static_cast<double>(r.restored_ns - r.rejected_ns) / 1e6;
     ms.push_back(t);
+    encode_ms.push_back(static_cast<double>(cluster.encode_ns) / 1e6);
+    restore_ms.push_back(static_cast<double>(r.restored_ns - r.snapshot_rx_ns) / 1e6);
+    transfer_ms.push_back(t - encode_ms.back() - restore_ms.back());
     state.SetIterationTime(t / 1e3);
   }
-  const auto blob = encode_snapshot({cluster.scene.last_seq(), cluster.scene.hash(), cluster.scene.to_bytes()});
+  SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(), cluster.scene.to_bytes()};
+  const auto blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(contents.raw));
   state.counters["faces"] = cluster.scene.mesh().face_count();
   state.counters["p50_ms"] = percentile(ms, 0.5);
   state.counters["max_ms"] = percentile(ms, 1.0);
+  state.counters["encode_p50_ms"] = percentile(encode_ms, 0.5);
+  state.counters["transfer_p50_ms"] = percentile(transfer_ms, 0.5);
+  state.counters["restore_p50_ms"] = percentile(restore_ms, 0.5);
   state.counters["snapshot_bytes_per_face"] = static_cast<double>(blob.size()) / cluster.scene.mesh().face_count();
 }
+void BM_Resync(benchmark::State& state) { resync(state, false); }
+void BM_ResyncCold(benchmark::State& state) { resync(state, true); }
 BENCHMARK(BM_Resync)->Arg(80000)->Arg(320000)->Iterations(10)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResyncCold)->Arg(80000)->Arg(320000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

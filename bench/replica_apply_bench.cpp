@@ -1,7 +1,8 @@
 // Google Benchmark programs for the replicated engine core: Scene::apply of a drag
 // ACTION on an ~80k-face sphere (validation incl. the pre-state hash, the drag step
 // with its clean-up, and the post-apply hash, as a replica runs it), and snapshot
-// encode / restore (verify included) with bytes per face at ~80k and ~320k faces.
+// encode (cold, and warm through the master's SnapshotEncoder) / restore (inflate,
+// from_bytes, verify) with bytes per face at ~80k and ~320k faces.
 // Run: imc-bench-replica_apply --benchmark_format=json
 #include <benchmark/benchmark.h>
 
@@ -11,11 +12,15 @@
 
 #include <time.h>
 
+#include "bench/engine_fixtures.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/scene.h"
 
 using namespace imc;
 using namespace imc::protocol;
+using imc::bench::percentile;
+using imc::bench::sphere;
+using imc::bench::stamp;
 
 namespace {
 
@@ -23,40 +28,6 @@ double cpu_us() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
-
-// Stamps and applies on the master, as MasterCore does.
-Command stamp(replica::Scene& master, Command c) {
-  set_check_data(c, master.last_seq() + 1, master.hash());
-  if (auto* a = std::get_if<Action>(&c)) {
-    const glm::vec3 p = master.mesh().position(mesh::VertexId(a->vertex_id));
-    a->vertex_position = {p.x, p.y, p.z};
-    a->vertex_degree = master.mesh().degree(mesh::VertexId(a->vertex_id));
-  }
-  if (!master.apply(c)) std::abort();
-  return c;
-}
-
-// A sphere of radius 0.3 m whose icosphere frequency gives about `faces` faces
-// (20 n^2 faces; mean edge about 1.05 r / n).
-replica::Scene sphere(std::int64_t faces) {
-  double n = 1;
-  while (20.0 * n * n < static_cast<double>(faces)) n += 1;
-  replica::Scene s;
-  stamp(s, SetQuality{.edge_length_m = static_cast<float>(0.3 * 1.2 / n)});
-  Create c;
-  c.kind = ModellerKind::blob;
-  c.shape = BlobShape::sphere;
-  c.centre = {0, 1.1f, -0.3f};
-  c.size_m = 0.3f;
-  stamp(s, c);
-  return s;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
 void BM_ApplyDragAction(benchmark::State& state) {
@@ -93,72 +64,114 @@ void BM_ApplyDragAction(benchmark::State& state) {
 }
 BENCHMARK(BM_ApplyDragAction)->Arg(80000)->Unit(benchmark::kMicrosecond)->Iterations(400);
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+SnapshotContents contents_of(const replica::Scene& s) { return {s.last_seq(), s.hash(), s.to_bytes()}; }
+
+Bytes blob_of(const replica::Scene& s) {
+  const SnapshotContents c = contents_of(s);
+  return encode_snapshot(c, 1, replica::Scene::section_offsets(c.raw));
+}
+
+// Cold encode: canonical bytes + every segment deflated (the first snapshot of a session).
 void BM_SnapshotEncode(benchmark::State& state) {
   const replica::Scene s = sphere(state.range(0));
   std::size_t bytes = 0, raw = 0;
+  double to_bytes_ms = 0;
   for (auto _ : state) {
-    const Bytes r = s.to_bytes();
-    const Bytes blob = encode_snapshot(SnapshotContents{s.last_seq(), s.hash(), r});
+    const auto t0 = std::chrono::steady_clock::now();
+    const SnapshotContents c = contents_of(s);
+    to_bytes_ms += ms_since(t0);
+    const Bytes blob = encode_snapshot(c, 1, replica::Scene::section_offsets(c.raw));
     bytes = blob.size();
-    raw = r.size();
+    raw = c.raw.size();
     benchmark::DoNotOptimize(blob.data());
   }
   const double faces = s.mesh().face_count();
   state.counters["faces"] = faces;
+  state.counters["to_bytes_ms"] = to_bytes_ms / static_cast<double>(state.iterations());
   state.counters["blob_bytes"] = static_cast<double>(bytes);
   state.counters["blob_bytes_per_face"] = static_cast<double>(bytes) / faces;
   state.counters["raw_bytes_per_face"] = static_cast<double>(raw) / faces;
 }
 BENCHMARK(BM_SnapshotEncode)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
 
+// Warm encode, as the master's SnapshotEncoder runs in a session: between two
+// snapshots a drag step moved the vertices around one corner (~2k vertices).
+void BM_SnapshotEncodeWarm(benchmark::State& state) {
+  replica::Scene s = sphere(state.range(0));
+  SnapshotEncoder encoder;
+  const SnapshotContents first = contents_of(s);
+  (void)encoder.encode(first, replica::Scene::section_offsets(first.raw));
+  const float radius = 0.08f;
+  (void)stamp(s, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin});
+  std::uint64_t step = 0, encoded = 0, reused = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ++step;
+    const float d = 0.002f * static_cast<float>(step % 20 < 10 ? step % 20 : 20 - step % 20);
+    (void)stamp(s, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::move,
+                          .drag_displacement = {0, d, d}});
+    state.ResumeTiming();
+    const SnapshotContents c = contents_of(s);
+    const Bytes blob = encoder.encode(c, replica::Scene::section_offsets(c.raw));
+    encoded += encoder.last_stats().segments_encoded;
+    reused += encoder.last_stats().segments_reused;
+    benchmark::DoNotOptimize(blob.data());
+  }
+  state.counters["faces"] = s.mesh().face_count();
+  state.counters["segments_encoded"] = static_cast<double>(encoded) / static_cast<double>(state.iterations());
+  state.counters["segments_reused"] = static_cast<double>(reused) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_SnapshotEncodeWarm)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
+
+// Restore as ReplicaCore::restore does it: decode + inflate into the kept raw buffer,
+// Scene::from_bytes into the spare Scene's memory (decode, structure check, hash
+// chunks from the bytes), then the hash check; the replaced Scene becomes the spare.
 void BM_SnapshotRestore(benchmark::State& state) {
   const replica::Scene s = sphere(state.range(0));
-  const Bytes blob = encode_snapshot(SnapshotContents{s.last_seq(), s.hash(), s.to_bytes()});
-  auto hasher = [](std::span<const std::uint8_t> raw) {
-    auto h = replica::Scene::hash_of_bytes(raw);
-    return h ? h.value() : 0;
-  };
+  const Bytes blob = blob_of(s);
+  SnapshotContents buffer;
+  replica::Scene current, spare;
+  double inflate_ms = 0, from_bytes_ms = 0, verify_ms = 0;
+  std::vector<double> total_ms;
   for (auto _ : state) {
-    auto contents = decode_snapshot(blob, Limits{}, hasher);
-    if (!contents) {
-      state.SkipWithError(contents.error().message().c_str());
+    const auto start = std::chrono::steady_clock::now();
+    auto t0 = start;
+    const Status decoded = decode_snapshot_into(blob, Limits{}, buffer);
+    inflate_ms += ms_since(t0);
+    if (!decoded) {
+      state.SkipWithError(decoded.error().message().c_str());
       break;
     }
-    auto restored = replica::Scene::from_bytes(contents.value().raw);
-    if (!restored || restored.value().hash() != contents.value().state_hash) {
+    t0 = std::chrono::steady_clock::now();
+    auto restored = replica::Scene::from_bytes(buffer.raw, std::move(spare));
+    from_bytes_ms += ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const bool verified = restored && restored.value().hash() == buffer.state_hash;
+    verify_ms += ms_since(t0);
+    if (!verified) {
       state.SkipWithError("restore failed");
       break;
     }
-    benchmark::DoNotOptimize(restored.value().last_seq());
+    std::swap(current, restored.value());
+    spare = std::move(restored.value());
+    benchmark::DoNotOptimize(current.last_seq());
+    total_ms.push_back(ms_since(start));
   }
+  const double n = static_cast<double>(state.iterations());
   state.counters["faces"] = s.mesh().face_count();
   state.counters["blob_bytes_per_face"] = static_cast<double>(blob.size()) / s.mesh().face_count();
+  state.counters["inflate_ms"] = inflate_ms / n;
+  state.counters["from_bytes_ms"] = from_bytes_ms / n;
+  state.counters["verify_ms"] = verify_ms / n;
+  // The first two restores find no spare memory yet (cold: fresh pages); later ones reuse it.
+  state.counters["p50_ms"] = percentile(total_ms, 0.5);
+  state.counters["first_ms"] = total_ms.empty() ? 0 : total_ms.front();
 }
-BENCHMARK(BM_SnapshotRestore)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
-
-// The parts of a restore: inflate + content hash check, then Scene::from_bytes alone.
-void BM_SnapshotDecodeOnly(benchmark::State& state) {
-  const replica::Scene s = sphere(state.range(0));
-  const Bytes blob = encode_snapshot(SnapshotContents{s.last_seq(), s.hash(), s.to_bytes()});
-  for (auto _ : state) {
-    auto contents = decode_snapshot(blob, Limits{}, [](std::span<const std::uint8_t> raw) {
-      auto h = replica::Scene::hash_of_bytes(raw);
-      return h ? h.value() : 0;
-    });
-    benchmark::DoNotOptimize(contents.ok());
-  }
-}
-BENCHMARK(BM_SnapshotDecodeOnly)->Arg(320000)->Unit(benchmark::kMillisecond);
-
-void BM_SceneFromBytesOnly(benchmark::State& state) {
-  const replica::Scene s = sphere(state.range(0));
-  const Bytes raw = s.to_bytes();
-  for (auto _ : state) {
-    auto restored = replica::Scene::from_bytes(raw);
-    benchmark::DoNotOptimize(restored.ok());
-  }
-}
-BENCHMARK(BM_SceneFromBytesOnly)->Arg(320000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SnapshotRestore)->Arg(80000)->Arg(320000)->Iterations(12)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
