@@ -1,6 +1,7 @@
 // Canonical bytes and hash of a Scene (docs/scene_format.md). One fields() template per
 // section defines the layout for protocol::Writer (encode) and protocol::Reader (decode).
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <string>
@@ -22,7 +23,59 @@ void floats(S& s, const char* field, A& v) {
   for (float& x : v) s.f32(field, x);
 }
 
+// protocol::Writer's encoding (the same bytes), streamed into an XXH3 state through a
+// stack buffer: hash() re-encodes the modeller section for every command (a drag's
+// selection alone is ~800 records), and this way it costs no allocation and no
+// out-of-line call per field. XXH3 streaming equals the one-shot hash of the bytes.
+class HashWriter {
+ public:
+  HashWriter() { XXH3_64bits_reset(&state_); }
+  void u8(const char*, std::uint8_t v) { put(v, 1); }
+  void u16(const char*, std::uint16_t v) { put(v, 2); }
+  void u32(const char*, std::uint32_t v) { put(v, 4); }
+  void u64(const char*, std::uint64_t v) { put(v, 8); }
+  void f32(const char*, float v) { put(std::bit_cast<std::uint32_t>(v), 4); }
+  void boolean(const char*, bool v) { put(v ? 1 : 0, 1); }
+  template <class E>
+  void enumeration(const char*, E v, E /*max*/) {
+    put(static_cast<std::uint8_t>(v), 1);
+  }
+  void string(const char*, const std::string& v) { bytes(reinterpret_cast<const std::uint8_t*>(v.data()), v.size()); }
+  void blob(const char*, const std::vector<std::uint8_t>& v) { bytes(v.data(), v.size()); }
+  void count(const char*, std::uint32_t n, std::uint32_t /*min_item_bytes*/) { put(n, 4); }
+
+  // The hash and length of everything written.
+  std::uint64_t digest() {
+    flush();
+    return XXH3_64bits_digest(&state_);
+  }
+  std::uint64_t size() const { return total_ + pos_; }
+
+ private:
+  void put(std::uint64_t v, std::size_t n) {
+    if (pos_ + n > buf_.size()) flush();
+    for (std::size_t i = 0; i < n; ++i) buf_[pos_ + i] = static_cast<std::uint8_t>(v >> (8 * i));
+    pos_ += n;
+  }
+  void bytes(const std::uint8_t* p, std::size_t n) {  // u32 length + bytes
+    put(static_cast<std::uint32_t>(n), 4);
+    flush();
+    if (n != 0) XXH3_64bits_update(&state_, p, n);
+    total_ += n;
+  }
+  void flush() {
+    if (pos_ != 0) XXH3_64bits_update(&state_, buf_.data(), pos_);
+    total_ += pos_;
+    pos_ = 0;
+  }
+  XXH3_state_t state_;
+  std::array<std::uint8_t, 4096> buf_;
+  std::size_t pos_ = 0;
+  std::uint64_t total_ = 0;
+};
+
 inline bool ok(const protocol::Writer&) { return true; }
+inline bool ok(const HashWriter&) { return true; }
 inline bool ok(const protocol::Reader& r) { return r.ok(); }
 
 template <class S, class V>
@@ -252,7 +305,17 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
 struct SceneCodec {
   static std::uint64_t hash(const Scene& s, bool cached) {
     Bytes header;
-    const Bytes modeller = modeller_bytes(s.state_);
+    std::uint64_t modeller_hash = 0, modeller_len = 0;
+    if (cached) {
+      HashWriter w;
+      modeller_fields(w, const_cast<ModellerState&>(s.state_));  // the writer never modifies
+      modeller_hash = w.digest();
+      modeller_len = w.size();
+    } else {  // through protocol::Writer, so full_hash() cross-checks HashWriter
+      const Bytes m = modeller_bytes(s.state_);
+      modeller_hash = XXH3_64bits(m.data(), m.size());
+      modeller_len = m.size();
+    }
     std::uint64_t creation_hash = 0;
     std::uint32_t creation_len = 0;
     if (cached) {
@@ -263,9 +326,9 @@ struct SceneCodec {
       creation_hash = XXH3_64bits(c.data(), c.size());
       creation_len = static_cast<std::uint32_t>(c.size());
     }
-    put_header(header, s.last_seq_, s.shut_down_, creation_len, static_cast<std::uint32_t>(modeller.size()));
+    put_header(header, s.last_seq_, s.shut_down_, creation_len, static_cast<std::uint32_t>(modeller_len));
     const std::uint64_t mesh_hash = cached ? mesh::state_hash(s.mesh_) : mesh::full_state_hash(s.mesh_);
-    return manifest_hash(header.data(), creation_hash, XXH3_64bits(modeller.data(), modeller.size()), mesh_hash);
+    return manifest_hash(header.data(), creation_hash, modeller_hash, mesh_hash);
   }
 
   static std::size_t creation_bytes_len(const CreationRecord& c) {

@@ -160,9 +160,36 @@ TEST_CASE("deserialize: random corruption never crashes and never yields an inva
       ++accepted;
       CHECK(validate(*r).ok());
       CHECK(serialize(*r) == b);
+      CHECK(state_hash(*r) == full_state_hash(*r));  // chunk hashes seeded from the bytes
     } else {
       CHECK(r.error().starts_with("mesh bytes: "));
     }
   }
   CHECK(accepted < 3000);
+}
+
+TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the same mesh") {
+  Mesh m = fixtures::icosphere(3);
+  fixtures::Rng rng(5);
+  for (int i = 0; i < 40; ++i) m.delete_vertex(m.add_vertex({rng.unit(), 0, 0}));  // free-list entries
+  const auto bytes = serialize(m);
+  auto plain = deserialize(bytes);
+  REQUIRE(plain.ok());
+  CHECK(state_hash(*plain) == full_state_hash(m));
+  CHECK(hash_of_bytes(bytes).value() == state_hash(*plain));
+  // Into a bigger spare and into a smaller one: same bytes, same hash, valid.
+  for (Mesh spare : {fixtures::icosphere(4), fixtures::icosphere(1)}) {
+    auto r = deserialize(bytes, std::move(spare));
+    REQUIRE(r.ok());
+    CHECK(serialize(*r) == bytes);
+    CHECK(state_hash(*r) == full_state_hash(*r));
+    CHECK(validate(*r).ok());
+  }
+  // A structural error reads as validate()'s first violation.
+  auto b = bytes;
+  const std::size_t f0 = kHeaderBytes + kVertexBytes * m.vertex_slots() + kHalfEdgeBytes * m.halfedge_slots();
+  put_u32(b, f0, 0xFFFFFFFFu);  // face 0 loses its half-edge
+  auto r = deserialize(b);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().starts_with("mesh bytes: structure: half-edge "));
 }
