@@ -135,13 +135,17 @@ struct Cluster {
       if (n->applied_seq < seq || n->resyncs == 0) return false;
     return true;
   }
-  // Sends one command and polls the master's loop until every replica applied it.
+  // Sends one command and runs the master's loop until every replica applied it. The
+  // loop blocks in the reactor between events, as imc-master's io_context.run() does:
+  // a master thread spinning on poll() would take one of the machine's few cores from
+  // the replicas it waits for (it did: p99 4-7 ms). The latency is read from the
+  // replicas' own timestamps, so how soon this loop notices does not enter it.
   std::int64_t send_and_wait(const Command& c, std::int64_t limit_ms = 5000) {
     broadcaster.send(c);
     const auto deadline = Clock::now() + std::chrono::milliseconds(limit_ms);
     const std::uint64_t seq = sequence_number(c);
     while (Clock::now() < deadline) {
-      io.poll();
+      io.run_for(std::chrono::microseconds(100));
       bool all = true;
       std::int64_t last = 0;
       for (const auto& n : nodes) {
