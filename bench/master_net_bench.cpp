@@ -24,6 +24,7 @@
 #include "bench/engine_fixtures.h"
 #include "master/net/broadcaster.h"
 #include "protocol/frame.h"
+#include "protocol/net/large_buffers.h"
 #include "protocol/net/tcp_client.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/corruption.h"
@@ -254,4 +255,13 @@ BENCHMARK(BM_ResyncCold)->Arg(80000)->Arg(320000)->Iterations(5)->UseManualTime(
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As in imc-master and imc-replica, whose Broadcaster / ReplicaLink set it before the
+// session builds any mesh: here the spheres are built before the cluster, so first.
+int main(int argc, char** argv) {
+  imc::protocol::net::keep_large_buffers();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "protocol/bytes.h"
+#include "protocol/net/large_buffers.h"
 #include "protocol/net/shared_bytes.h"
 
 namespace imc::master::net {
@@ -24,7 +25,9 @@ Broadcaster::Broadcaster(boost::asio::io_context& io, BroadcasterOptions options
               protocol::net::ServerHandlers{
                   [this](protocol::net::SessionId id, const std::string& peer) { on_accept(id, peer); },
                   [this](protocol::net::SessionId id, std::span<const std::uint8_t> b) { on_data(id, b); },
-                  [this](protocol::net::SessionId id, const std::string& why) { on_disconnect(id, why); }}) {}
+                  [this](protocol::net::SessionId id, const std::string& why) { on_disconnect(id, why); }}) {
+  protocol::net::keep_large_buffers();  // snapshots: reuse multi-MB buffers instead of faulting in fresh pages
+}
 
 std::optional<std::string> Broadcaster::listen(const std::string& host, std::uint16_t port) {
   if (auto failed = server_.listen(host, port)) return failed;

@@ -11,6 +11,7 @@
 
 #include "protocol/bytes.h"
 #include "protocol/frame.h"
+#include "protocol/net/large_buffers.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/net/tcp_client.h"
 #include "protocol/net/udp.h"
@@ -49,6 +50,7 @@ class ReplicaLink {
                                               }}) {}
 
   std::string run() {
+    protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see large_buffers.h)
     if (!o_.sync_host.empty()) {
       if (auto failed = sync_.open(o_.sync_host, o_.sync_port)) spdlog::warn("sync buffer: {}", *failed);
     }
