@@ -71,11 +71,13 @@ class BenchReplica {
   std::atomic<std::int64_t> rejected_ns{0};
   std::atomic<std::int64_t> restored_ns{0};
   std::atomic<std::int64_t> snapshot_rx_ns{0};
+  std::atomic<std::int64_t> rx_ns{0};
   std::atomic<std::uint64_t> resyncs{0};
 
  private:
   void send(const Command& c) { client_.send(net::make_shared_bytes(encode_frame(c))); }
   void on_data(std::span<const std::uint8_t> bytes) {
+    rx_ns = now_ns();  // this thread runs with the bytes in hand
     decoder_.feed(bytes);
     while (auto f = decoder_.next()) {
       if (!f->ok()) return;
@@ -143,6 +145,7 @@ struct Cluster {
   // replicas' own timestamps, so how soon this loop notices does not enter it.
   std::int64_t send_and_wait(const Command& c, std::int64_t limit_ms = 5000) {
     broadcaster.send(c);
+    sent_ns = now_ns();
     const auto deadline = Clock::now() + std::chrono::milliseconds(limit_ms);
     const std::uint64_t seq = sequence_number(c);
     while (Clock::now() < deadline) {
@@ -165,6 +168,7 @@ struct Cluster {
   replica::Scene scene;
   SnapshotEncoder encoder;
   SnapshotContents contents;  // reused canonical-bytes buffer
+  std::int64_t sent_ns = 0;   // the last send_and_wait's command handed to the sockets
   std::int64_t encode_ns = 0;  // the last snapshot's encode time
   master::net::Broadcaster broadcaster;
   std::vector<std::unique_ptr<BenchReplica>> nodes;
@@ -178,7 +182,7 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   }
   const float radius = 0.08f;
   (void)cluster.send_and_wait(stamp(cluster.scene, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin}));
-  std::vector<double> latency_us;
+  std::vector<double> latency_us, master_us, deliver_us, apply_us;
   std::uint64_t step = 0;
   auto next = Clock::now();
   for (auto _ : state) {
@@ -194,6 +198,14 @@ void BM_DragToAllReplicas(benchmark::State& state) {
     }
     const double us = static_cast<double>(t1 - t0) / 1e3;
     latency_us.push_back(us);
+    // Where the time goes: the master (check data, apply, frame, 8 socket writes),
+    // then until the last replica thread ran with the bytes (loopback + wake-up +
+    // waiting for a core), then until the last one had applied.
+    std::int64_t last_rx = 0;
+    for (const auto& n : cluster.nodes) last_rx = std::max<std::int64_t>(last_rx, n->rx_ns);
+    master_us.push_back(static_cast<double>(cluster.sent_ns - t0) / 1e3);
+    deliver_us.push_back(static_cast<double>(last_rx - cluster.sent_ns) / 1e3);
+    apply_us.push_back(static_cast<double>(t1 - last_rx) / 1e3);
     state.SetIterationTime(us / 1e6);
     next += std::chrono::milliseconds(20);  // 50 Hz, as the tracking rate
     while (Clock::now() < next) cluster.io.run_for(std::chrono::microseconds(500));
@@ -203,6 +215,12 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   state.counters["p50_us"] = percentile(latency_us, 0.5);
   state.counters["p99_us"] = percentile(latency_us, 0.99);
   state.counters["max_us"] = percentile(latency_us, 1.0);
+  state.counters["master_p50_us"] = percentile(master_us, 0.5);
+  state.counters["master_p99_us"] = percentile(master_us, 0.99);
+  state.counters["deliver_p50_us"] = percentile(deliver_us, 0.5);
+  state.counters["deliver_p99_us"] = percentile(deliver_us, 0.99);
+  state.counters["last_apply_p50_us"] = percentile(apply_us, 0.5);
+  state.counters["last_apply_p99_us"] = percentile(apply_us, 0.99);
 }
 BENCHMARK(BM_DragToAllReplicas)->Arg(80000)->Iterations(250)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
