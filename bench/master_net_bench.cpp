@@ -4,7 +4,9 @@
 //    8 replicas applied it, at 50 Hz, on an ~80k-face sphere: p50 / p99 (target p99 <= 2 ms).
 //  BM_Resync: a replica's state is corrupted; from its rejection of the next command to
 //    the snapshot (made by the master on request) restored and verified, at 80k / 320k
-//    faces (target <= 150 ms at 320k), with the snapshot's bytes per face.
+//    faces (target <= 150 ms at 320k), with the snapshot's bytes per face and the
+//    encode / transfer / restore split. BM_ResyncCold: the same with the master's
+//    snapshot cache dropped first (the first snapshot of a session).
 // Snapshot encode/decode alone: bench/replica_apply_bench.cpp. Run with --benchmark_format=json.
 #include <benchmark/benchmark.h>
 
@@ -14,12 +16,15 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <thread>
 #include <vector>
 
+#include "bench/engine_fixtures.h"
 #include "master/net/broadcaster.h"
 #include "protocol/frame.h"
+#include "protocol/net/large_buffers.h"
 #include "protocol/net/tcp_client.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/corruption.h"
@@ -28,42 +33,14 @@
 
 using namespace imc;
 using namespace imc::protocol;
+using imc::bench::percentile;
+using imc::bench::sphere;
+using imc::bench::stamp;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
 std::int64_t now_ns() { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); }
-
-Command stamp(replica::Scene& master, Command c) {
-  set_check_data(c, master.last_seq() + 1, master.hash());
-  if (auto* a = std::get_if<Action>(&c)) {
-    const glm::vec3 p = master.mesh().position(mesh::VertexId(a->vertex_id));
-    a->vertex_position = {p.x, p.y, p.z};
-    a->vertex_degree = master.mesh().degree(mesh::VertexId(a->vertex_id));
-  }
-  if (!master.apply(c)) std::abort();
-  return c;
-}
-
-replica::Scene sphere(std::int64_t faces) {
-  double n = 1;
-  while (20.0 * n * n < static_cast<double>(faces)) n += 1;
-  replica::Scene s;
-  stamp(s, SetQuality{.edge_length_m = static_cast<float>(0.3 * 1.2 / n)});
-  Create c;
-  c.kind = ModellerKind::blob;
-  c.shape = BlobShape::sphere;
-  c.centre = {0, 1.1f, -0.3f};
-  c.size_m = 0.3f;
-  stamp(s, c);
-  return s;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 // One replica on its own thread and io_context, as imc-replica runs it.
 class BenchReplica {
@@ -93,11 +70,14 @@ class BenchReplica {
   std::atomic<std::int64_t> applied_ns{0};
   std::atomic<std::int64_t> rejected_ns{0};
   std::atomic<std::int64_t> restored_ns{0};
+  std::atomic<std::int64_t> snapshot_rx_ns{0};
+  std::atomic<std::int64_t> rx_ns{0};
   std::atomic<std::uint64_t> resyncs{0};
 
  private:
   void send(const Command& c) { client_.send(net::make_shared_bytes(encode_frame(c))); }
   void on_data(std::span<const std::uint8_t> bytes) {
+    rx_ns = now_ns();  // this thread runs with the bytes in hand
     decoder_.feed(bytes);
     while (auto f = decoder_.next()) {
       if (!f->ok()) return;
@@ -106,6 +86,7 @@ class BenchReplica {
       if (std::holds_alternative<Welcome>(c.value())) {
         core_.request_snapshot();
       } else {
+        if (std::holds_alternative<Snapshot>(c.value())) snapshot_rx_ns = now_ns();  // whole blob arrived
         core_.receive(std::move(c.value()));
       }
     }
@@ -135,25 +116,40 @@ class BenchReplica {
 struct Cluster {
   Cluster(std::int64_t faces, int replicas)
       : scene(sphere(faces)),
-        broadcaster(io, {}, {[this] { return encode_snapshot({scene.last_seq(), scene.hash(), scene.to_bytes()}); }, {}, {}}) {
+        broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
     (void)broadcaster.listen("127.0.0.1", 0);
     for (int i = 0; i < replicas; ++i) nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));
     // Every replica joins through a snapshot of the sphere.
     const auto deadline = Clock::now() + std::chrono::seconds(60);
     while (Clock::now() < deadline && !all_at(scene.last_seq())) io.run_for(std::chrono::milliseconds(1));
   }
+  // As MasterCore::snapshot: canonical bytes, then the cached segment encoder.
+  Bytes snapshot() {
+    const std::int64_t t0 = now_ns();
+    contents.seq = scene.last_seq();
+    contents.state_hash = scene.hash();
+    scene.to_bytes_into(contents.raw);
+    Bytes blob = encoder.encode(contents, replica::Scene::section_offsets(contents.raw));
+    encode_ns = now_ns() - t0;
+    return blob;
+  }
   bool all_at(std::uint64_t seq) const {
     for (const auto& n : nodes)
       if (n->applied_seq < seq || n->resyncs == 0) return false;
     return true;
   }
-  // Sends one command and polls the master's loop until every replica applied it.
+  // Sends one command and runs the master's loop until every replica applied it. The
+  // loop blocks in the reactor between events, as imc-master's io_context.run() does:
+  // a master thread spinning on poll() would take one of the machine's few cores from
+  // the replicas it waits for (it did: p99 4-7 ms). The latency is read from the
+  // replicas' own timestamps, so how soon this loop notices does not enter it.
   std::int64_t send_and_wait(const Command& c, std::int64_t limit_ms = 5000) {
     broadcaster.send(c);
+    sent_ns = now_ns();
     const auto deadline = Clock::now() + std::chrono::milliseconds(limit_ms);
     const std::uint64_t seq = sequence_number(c);
     while (Clock::now() < deadline) {
-      io.poll();
+      io.run_for(std::chrono::microseconds(100));
       bool all = true;
       std::int64_t last = 0;
       for (const auto& n : nodes) {
@@ -170,6 +166,10 @@ struct Cluster {
 
   boost::asio::io_context io;
   replica::Scene scene;
+  SnapshotEncoder encoder;
+  SnapshotContents contents;  // reused canonical-bytes buffer
+  std::int64_t sent_ns = 0;   // the last send_and_wait's command handed to the sockets
+  std::int64_t encode_ns = 0;  // the last snapshot's encode time
   master::net::Broadcaster broadcaster;
   std::vector<std::unique_ptr<BenchReplica>> nodes;
 };
@@ -182,7 +182,7 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   }
   const float radius = 0.08f;
   (void)cluster.send_and_wait(stamp(cluster.scene, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin}));
-  std::vector<double> latency_us;
+  std::vector<double> latency_us, master_us, deliver_us, apply_us;
   std::uint64_t step = 0;
   auto next = Clock::now();
   for (auto _ : state) {
@@ -198,6 +198,14 @@ void BM_DragToAllReplicas(benchmark::State& state) {
     }
     const double us = static_cast<double>(t1 - t0) / 1e3;
     latency_us.push_back(us);
+    // Where the time goes: the master (check data, apply, frame, 8 socket writes),
+    // then until the last replica thread ran with the bytes (loopback + wake-up +
+    // waiting for a core), then until the last one had applied.
+    std::int64_t last_rx = 0;
+    for (const auto& n : cluster.nodes) last_rx = std::max<std::int64_t>(last_rx, n->rx_ns);
+    master_us.push_back(static_cast<double>(cluster.sent_ns - t0) / 1e3);
+    deliver_us.push_back(static_cast<double>(last_rx - cluster.sent_ns) / 1e3);
+    apply_us.push_back(static_cast<double>(t1 - last_rx) / 1e3);
     state.SetIterationTime(us / 1e6);
     next += std::chrono::milliseconds(20);  // 50 Hz, as the tracking rate
     while (Clock::now() < next) cluster.io.run_for(std::chrono::microseconds(500));
@@ -207,20 +215,32 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   state.counters["p50_us"] = percentile(latency_us, 0.5);
   state.counters["p99_us"] = percentile(latency_us, 0.99);
   state.counters["max_us"] = percentile(latency_us, 1.0);
+  state.counters["master_p50_us"] = percentile(master_us, 0.5);
+  state.counters["master_p99_us"] = percentile(master_us, 0.99);
+  state.counters["deliver_p50_us"] = percentile(deliver_us, 0.5);
+  state.counters["deliver_p99_us"] = percentile(deliver_us, 0.99);
+  state.counters["last_apply_p50_us"] = percentile(apply_us, 0.5);
+  state.counters["last_apply_p99_us"] = percentile(apply_us, 0.99);
 }
 BENCHMARK(BM_DragToAllReplicas)->Arg(80000)->Iterations(250)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
-void BM_Resync(benchmark::State& state) {
+// Per resync: total = replica's rejection -> restored and verified; encode = the
+// master's snapshot hook; restore = whole blob received -> restored and verified
+// (decode + inflate + from_bytes + hash check); transfer = the rest (request, frame
+// encode, loopback, reads). `cold` drops the master's segment cache before each
+// request (every segment deflated, as for the first snapshot of a session).
+void resync(benchmark::State& state, bool cold) {
   Cluster cluster(state.range(0), 1);
   if (!cluster.all_at(cluster.scene.last_seq())) {
     state.SkipWithError("replica did not join");
     return;
   }
   BenchReplica& r = *cluster.nodes.front();
-  std::vector<double> ms;
+  std::vector<double> ms, encode_ms, restore_ms, transfer_ms;
   std::uint64_t salt = 0;
   for (auto _ : state) {
     r.run([&](replica::ReplicaCore& core) { (void)replica::corrupt(core.mutable_scene_for_corruption(), replica::CorruptionKind::far_vertex, ++salt); });
+    if (cold) cluster.encoder = SnapshotEncoder{};
     const std::uint64_t before = r.resyncs;
     cluster.broadcaster.send(stamp(cluster.scene, SetCursorRadius{.radius_m = 0.1f + 0.001f * static_cast<float>(salt % 50)}));
     const auto deadline = Clock::now() + std::chrono::seconds(30);
@@ -231,16 +251,35 @@ void BM_Resync(benchmark::State& state) {
     }
     const double t = static_cast<double>(r.restored_ns - r.rejected_ns) / 1e6;
     ms.push_back(t);
+    encode_ms.push_back(static_cast<double>(cluster.encode_ns) / 1e6);
+    restore_ms.push_back(static_cast<double>(r.restored_ns - r.snapshot_rx_ns) / 1e6);
+    transfer_ms.push_back(t - encode_ms.back() - restore_ms.back());
     state.SetIterationTime(t / 1e3);
   }
-  const auto blob = encode_snapshot({cluster.scene.last_seq(), cluster.scene.hash(), cluster.scene.to_bytes()});
+  SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(), cluster.scene.to_bytes()};
+  const auto blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(contents.raw));
   state.counters["faces"] = cluster.scene.mesh().face_count();
   state.counters["p50_ms"] = percentile(ms, 0.5);
   state.counters["max_ms"] = percentile(ms, 1.0);
+  state.counters["encode_p50_ms"] = percentile(encode_ms, 0.5);
+  state.counters["transfer_p50_ms"] = percentile(transfer_ms, 0.5);
+  state.counters["restore_p50_ms"] = percentile(restore_ms, 0.5);
   state.counters["snapshot_bytes_per_face"] = static_cast<double>(blob.size()) / cluster.scene.mesh().face_count();
 }
+void BM_Resync(benchmark::State& state) { resync(state, false); }
+void BM_ResyncCold(benchmark::State& state) { resync(state, true); }
 BENCHMARK(BM_Resync)->Arg(80000)->Arg(320000)->Iterations(10)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResyncCold)->Arg(80000)->Arg(320000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As in imc-master and imc-replica, whose Broadcaster / ReplicaLink set it before the
+// session builds any mesh: here the spheres are built before the cluster, so first.
+int main(int argc, char** argv) {
+  imc::protocol::net::keep_large_buffers();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
