@@ -20,6 +20,12 @@
 
 namespace imc::mesh {
 
+// A search result: the best vertex and its rating.
+struct SpatialGridBest {
+  VertexId vertex;  // invalid when nothing qualified
+  double rating = std::numeric_limits<double>::infinity();
+};
+
 class SpatialGrid {
  public:
   // Cubes of six preferred edge lengths: ~50 surface vertices each. Measured at 1M
@@ -51,10 +57,9 @@ class SpatialGrid {
   // inserted or moved, deleted ones removed; `everything` rebuilds.
   void update(const Mesh& mesh, ChangeCursor& cursor);
 
-  struct Best {
-    VertexId vertex;  // invalid when nothing qualified
-    double rating = std::numeric_limits<double>::infinity();
-  };
+  // At namespace scope (SpatialGridBest) so it can be a default argument below: clang
+  // refuses a nested class's default member initializers inside its enclosing class.
+  using Best = SpatialGridBest;
 
   // Best-first search: rate(p) returns a rating (smaller is better) or +inf to reject;
   // box_bound(lo, hi) returns a lower bound of rate over a box, or +inf when no point
