@@ -57,6 +57,13 @@ struct Config {
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;
+  // [render] the switches for slow machines (thesis §3.3.2) and the window scale
+  bool draw_environment = true;
+  bool draw_shadows = true;
+  bool use_shaders = true;
+  bool shadow_mapping = false;  // with draw_shadows: a light depth map instead of the floor projection
+  bool multi_texture = true;    // landscapes blend sand/grass/rock/snow from their vertex RGBA
+  double window_scale = 0.25;   // `scripts/launch full`: windows of this share of each screen's pixels
 
   const Screen* find_screen(const std::string& name) const;
 };

@@ -21,7 +21,8 @@ struct Reader {
   void read(const toml::node_view<const toml::node>& node, const std::string& key, T& out) {
     if (!error.empty() || !node) return;
     if constexpr (std::is_same_v<T, bool>) {
-      if (auto v = node.value<bool>()) { out = *v; return; }
+      // value<bool>() would also take an integer (1 -> true): only a TOML boolean counts.
+      if (auto v = node.value_exact<bool>()) { out = *v; return; }
       fail(key, "a boolean");
     } else if constexpr (std::is_same_v<T, std::string>) {
       if (auto v = node.value<std::string>()) { out = *v; return; }
@@ -115,6 +116,12 @@ Config parse(const toml::table& root, Reader& r) {
          c.quality_edge_length_m);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
+  r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
+  r.read(top["render"]["draw_shadows"], "render.draw_shadows", c.draw_shadows);
+  r.read(top["render"]["use_shaders"], "render.use_shaders", c.use_shaders);
+  r.read(top["render"]["shadow_mapping"], "render.shadow_mapping", c.shadow_mapping);
+  r.read(top["render"]["multi_texture"], "render.multi_texture", c.multi_texture);
+  r.read(top["render"]["window_scale"], "render.window_scale", c.window_scale);
 
   if (r.error.empty()) {
     if (!(c.quality_edge_length_m > 0.001 && c.quality_edge_length_m < 10.0))
@@ -123,6 +130,8 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("network.sync_interval_ms", "1..1000");
     else if (c.tracking_rate_hz <= 0 || c.tracking_rate_hz > 1000)
       r.fail("tracking.rate_hz", "1..1000");
+    else if (!(c.window_scale > 0.0 && c.window_scale <= 1.0))
+      r.fail("render.window_scale", "a scale in (0, 1]");
   }
   return c;
 }

@@ -5,6 +5,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -71,6 +72,7 @@ class LiveMaster {
         exit_timer_(io_),
         sync_timer_(io_),
         stop_timer_(io_),
+        frame_timer_(io_),
         sync_(io_),
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
@@ -110,7 +112,13 @@ class LiveMaster {
         if (!ec) stop("--exit-after");
       });
     }
+    if (hooks_.on_frame) frame_tick();
     io_.run();
+    if (hooks_.on_frame) {
+      LiveRequests ignored;
+      (void)hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), 0.0, true},
+                            ignored);
+    }
     result_.seq = core_.last_seq();
     result_.hash = core_.scene().hash();
     result_.commands = core_.log().size();
@@ -158,10 +166,56 @@ class LiveMaster {
 
   void on_reply(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
     if (stopping_) return;
+    if (joystick_) {
+      // A real joystick: its buttons become this tick's joystick markers, in the frame and
+      // in the recorded line, so a replay of the capture makes the same commands.
+      protocol::TrackingFrame with = frame;
+      with.buttons = *joystick_;
+      auto written = protocol::write_reply(with);
+      if (written.ok()) {
+        input(tick_us, *written.value, with);
+        return;
+      }
+      spdlog::warn("imc-master: joystick: cannot write the tracking line: {}", written.error.message);
+    }
+    input(tick_us, line, frame);
+  }
+
+  void input(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
     if (hooks_.on_input) hooks_.on_input(tick_us, false, line);
     last_frame_ = assembler_.from_tracking(frame, tick_us);
     ++result_.input_frames;
-    send_all(core_.on_input(last_frame_));
+    const auto t0 = std::chrono::steady_clock::now();
+    auto commands = core_.on_input(last_frame_);
+    calc_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    send_all(commands);
+  }
+
+  void frame_tick() {
+    if (stopping_) return;
+    LiveRequests req;
+    const bool keep =
+        hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), calc_ms_, false},
+                        req);
+    calc_ms_ = 0.0;
+    joystick_ = req.joystick;
+    for (const ToolId id : req.tools) send_all(core_.use_tool(id));
+    for (auto& c : req.commands) {
+      auto done = core_.submit(std::move(c));
+      if (done) {
+        send_all({done.value()});
+      } else {
+        spdlog::error("imc-master: GUI command refused: {}", done.error().message());
+      }
+    }
+    if (!keep || req.quit) {
+      stop(req.quit ? "quit" : "window closed");
+      return;
+    }
+    frame_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)));
+    frame_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) frame_tick();
+    });
   }
 
   void write_save(const SaveRequest& save) {
@@ -174,6 +228,8 @@ class LiveMaster {
         spdlog::warn("save: cannot write {}", path);
       } else {
         spdlog::info("save: wrote {} ({} bytes)", path, save.ply_bytes.size());
+        out.close();
+        if (hooks_.on_saved) hooks_.on_saved(path, core_.scene());
       }
     } else {
       spdlog::info("save: {} requested ({} bytes); no --save-dir, not written", name, save.ply_bytes.size());
@@ -203,6 +259,7 @@ class LiveMaster {
     tracking_.stop();
     exit_timer_.cancel();
     sync_timer_.cancel();
+    frame_timer_.cancel();
     signals_.cancel();
     auto shutdown = core_.submit(protocol::ServerShutdown{});
     if (shutdown) {
@@ -245,6 +302,9 @@ class LiveMaster {
   asio::steady_timer exit_timer_;
   asio::steady_timer sync_timer_;
   asio::steady_timer stop_timer_;
+  asio::steady_timer frame_timer_;
+  std::optional<protocol::JoystickButtons> joystick_;
+  double calc_ms_ = 0.0;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;
   bool sync_open_ = false;

@@ -14,6 +14,7 @@
 #include "master/master_core.h"
 #include "master/net/broadcaster.h"
 #include "master/net/tracking_client.h"
+#include "protocol/tracking.h"
 #include "protocol/net/udp.h"
 
 namespace imc::master::cli {
@@ -34,7 +35,29 @@ struct LiveMasterOptions {
   int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
   std::string build_id;
   std::string save_dir;  // empty: save requests are logged, not written
+  int frame_interval_ms = 16;  // how often hooks.on_frame runs (when set)
   MasterOptions core;
+};
+
+// What the program's frame (the master window) sees.
+struct LiveFrame {
+  const MasterCore& core;
+  const InputFrame& input;               // the last input frame
+  const net::BroadcasterStats& broadcast;
+  const net::ClientTable& clients;
+  double calc_ms = 0.0;                  // time spent in MasterCore since the last frame
+  bool last = false;                     // the final frame, after the session ended
+};
+
+// What the frame asks the master to do, right after it returns: tools as if pointed at
+// (MasterCore::use_tool) and commands (MasterCore::submit), in order, then quit.
+struct LiveRequests {
+  std::vector<ToolId> tools;
+  std::vector<protocol::Command> commands;
+  bool quit = false;
+  // The adopted real joystick's buttons (nullopt: the emulation markers): from the next
+  // tracking reply on they replace its joystick markers, in the recorded line too.
+  std::optional<protocol::JoystickButtons> joystick;
 };
 
 struct LiveMasterHooks {
@@ -44,6 +67,11 @@ struct LiveMasterHooks {
   std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
   // Called once with the listening port (before any replica can connect).
   std::function<void(std::uint16_t port)> on_listening;
+  // The program's frame (window, GUI, audio), every frame_interval_ms between input
+  // ticks and once more with `last` after the session ended. False: stop ("window closed").
+  std::function<bool(const LiveFrame&, LiveRequests&)> on_frame;
+  // A mesh saved to `path` (the file is complete), with the Scene it was saved from.
+  std::function<void(const std::string& path, const replica::Scene& scene)> on_saved;
 };
 
 struct LiveMasterResult {

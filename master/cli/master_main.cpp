@@ -4,6 +4,7 @@
 // with counters under --json. The GUI comes with master/gui; this build runs --headless.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,11 @@
 #include "master/cli/session_files.h"
 #include "protocol/bytes.h"
 #include "replica/scene.h"
+#if IMC_WITH_GL
+#include <memory>
+
+#include "master/gui/master_window.h"
+#endif
 
 namespace {
 
@@ -68,6 +74,28 @@ void print_json(const imc::master::cli::LiveMasterResult& r) {
       json_string(r.stop_reason).c_str(), clients.c_str());
 }
 
+#if IMC_WITH_GL
+// One light per replica from the client table: grey before WELCOME, green online, red
+// offline or diverged. Connections that ended and were replaced (a replica rejoining
+// gets a new client id) are dropped first, so there are not more lights than replicas.
+std::vector<imc::render::ReplicaLight> replica_lights(const imc::master::net::ClientTable& table, std::size_t replicas) {
+  using imc::master::net::ClientState;
+  auto entries = table.entries();
+  while (entries.size() > replicas) {
+    auto off = std::find_if(entries.begin(), entries.end(), [](const auto& e) { return e.state == ClientState::offline; });
+    if (off == entries.end()) break;
+    entries.erase(off);
+  }
+  std::vector<imc::render::ReplicaLight> out;
+  for (const auto& e : entries) {
+    out.push_back(e.state == ClientState::online     ? imc::render::ReplicaLight::online
+                  : e.state == ClientState::inactive ? imc::render::ReplicaLight::inactive
+                                                     : imc::render::ReplicaLight::failed);
+  }
+  return out;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,11 +129,39 @@ int main(int argc, char** argv) {
   cli.add_option("--send-buffer", o.send_buffer_bytes, "SO_SNDBUF per replica in bytes (0: the OS default)")
       ->check(CLI::Range(0, 1 << 26));
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
+  std::string window_size = "1024x768", screenshot, scene_screenshot, screenshot_dir = ".";
+  bool no_gui = false;
+  cli.add_option("--window", window_size, "the master window's size WIDTHxHEIGHT (not --headless)");
+  cli.add_option("--screenshot", screenshot, "at exit, write the window's last frame with the GUI (PNG)");
+  cli.add_option("--scene-screenshot", scene_screenshot, "at exit, write the last frame without the GUI (PNG)");
+  cli.add_option("--screenshot-dir", screenshot_dir, "where the screenshot key (P, F12) and menu write");
+  cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(common)) return 2;
   const auto config = app::load_config_or_report(common);
   if (!config) return 2;
-  if (!headless) spdlog::info("imc-master: this build has no master GUI yet; running headless");
+#if !IMC_WITH_GL
+  if (!headless) spdlog::info("imc-master: this build has no master GUI (built without GL); running headless");
+  if (!screenshot.empty() || !scene_screenshot.empty()) {
+    std::fprintf(stderr, "imc-master: --screenshot: this build renders nothing (built without GL)\n");
+    return 2;
+  }
+#else
+  if (headless && (!screenshot.empty() || !scene_screenshot.empty())) {
+    std::fprintf(stderr, "imc-master: --screenshot needs the window (drop --headless)\n");
+    return 2;
+  }
+  int window_w = 0, window_h = 0;
+  {
+    char x = 0;
+    std::istringstream in(window_size);
+    if (!(in >> window_w >> x >> window_h) || x != 'x' || window_w < 64 || window_h < 64 || window_w > 8192 ||
+        window_h > 8192 || in.peek() != EOF) {
+      std::fprintf(stderr, "imc-master: --window: expected WIDTHxHEIGHT (64..8192), got '%s'\n", window_size.c_str());
+      return 2;
+    }
+  }
+#endif
 
   auto endpoint = [](const std::string& text, const config::Endpoint& fallback, const char* what,
                      config::Endpoint& out) {
@@ -169,6 +225,53 @@ int main(int argc, char** argv) {
     std::printf("imc-master: listening on %s:%u\n", o.listen_host.c_str(), static_cast<unsigned>(port));
     std::fflush(stdout);
   };
+#if IMC_WITH_GL
+  std::unique_ptr<master::gui::MasterWindow> window;
+  std::string screenshot_error;
+  if (!headless) {
+    master::gui::MasterWindowOptions wo;
+    wo.width = window_w;
+    wo.height = window_h;
+    wo.gui = !no_gui;
+    wo.audio = config->audio_enabled;
+    wo.volume = static_cast<float>(config->audio_volume);
+    wo.screenshot_dir = screenshot_dir;
+    wo.final_screenshot = screenshot;
+    wo.final_scene_screenshot = scene_screenshot;
+    std::string why;
+    window = master::gui::MasterWindow::create(*config, wo, &why);
+    if (!window) {
+      std::fprintf(stderr, "imc-master: %s (use --headless to run without a window)\n", why.c_str());
+      return 2;
+    }
+    if (window->joystick_present()) {
+      // A real joystick: the info screen asks for a button until one is adopted.
+      o.core.await_button = true;
+    }
+    const std::size_t n_replicas = config->replicas.size();
+    hooks.on_frame = [&, n_replicas](const master::cli::LiveFrame& f, master::cli::LiveRequests& req) {
+      master::gui::MasterFrame in;
+      in.core = &f.core;
+      in.input = &f.input;
+      in.tx_bytes = f.broadcast.tx_bytes;
+      in.rx_bytes = f.broadcast.rx_bytes;
+      in.calc_ms = f.calc_ms;
+      in.replicas = replica_lights(f.clients, n_replicas);
+      if (f.last) {
+        screenshot_error = window->finish(in);
+        return false;
+      }
+      master::gui::MasterFrameResult out;
+      window->frame(in, out);
+      req.tools = std::move(out.effects.tools);
+      req.commands = std::move(out.effects.commands);
+      req.quit = out.effects.quit;
+      req.joystick = out.joystick;
+      return !out.closed;
+    };
+    hooks.on_saved = [&](const std::string& path, const replica::Scene& scene) { window->saved(path, scene); };
+  }
+#endif
   master::cli::LiveMasterResult result;
   const std::string failed = master::cli::run_live_master(o, hooks, result);
   const auto file_error = files.finish();
@@ -181,6 +284,18 @@ int main(int argc, char** argv) {
               protocol::hex64(result.hash).c_str());
   if (json) print_json(result);
   std::fflush(stdout);
+#if IMC_WITH_GL
+  if (window) {
+    const auto& ws = window->stats();
+    spdlog::info("imc-master: window: {} frames, mean {:.2f} ms; {} clicks, {} chimes ({}); {} screenshots, {} thumbnails",
+                 ws.frames, ws.frames ? ws.total_frame_ms / double(ws.frames) : 0.0, ws.clicks, ws.chimes,
+                 window->audio_status(), ws.screenshots, ws.thumbnails);
+  }
+  if (!screenshot_error.empty()) {
+    std::fprintf(stderr, "imc-master: --screenshot: %s\n", screenshot_error.c_str());
+    return 1;
+  }
+#endif
   if (file_error) {
     std::fprintf(stderr, "imc-master: %s\n", file_error->c_str());
     return 1;

@@ -60,6 +60,7 @@ void Broadcaster::on_data(protocol::net::SessionId id, std::span<const std::uint
   auto it = sessions_.find(id);
   if (it == sessions_.end() || it->second.closing) return;
   Session& s = it->second;
+  stats_.rx_bytes += bytes.size();
   s.decoder.feed(bytes);
   while (auto next = s.decoder.next()) {
     if (!next->ok()) {
@@ -159,7 +160,9 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
 }
 
 void Broadcaster::send_to(protocol::net::SessionId id, const protocol::Command& command) {
-  server_.send(id, protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames)));
+  const auto bytes = protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames));
+  stats_.tx_bytes += bytes->size();
+  server_.send(id, bytes);
 }
 
 void Broadcaster::send(const protocol::Command& command) {
@@ -169,6 +172,7 @@ void Broadcaster::send(const protocol::Command& command) {
     if (s.admitted && !s.closing) ids.push_back(id);
   for (protocol::net::SessionId id : ids) {
     if (!server_.send(id, bytes)) ++stats_.dropped_stuck;  // the server disconnected it
+    else stats_.tx_bytes += bytes->size();
   }
   if (protocol::is_replicated(command)) ++stats_.commands_sent;
 }

@@ -51,6 +51,8 @@ struct BroadcasterStats {
   std::uint64_t protocol_violations = 0;  // server-only or undecodable input: disconnected
   std::uint64_t dropped_stuck = 0;        // over the queue bound or stalled
   std::uint64_t admitted = 0;
+  std::uint64_t tx_bytes = 0;  // queued to replicas (commands, snapshots, replies)
+  std::uint64_t rx_bytes = 0;  // received from replicas (HELLO, STATUS, reports)
 };
 
 class Broadcaster {

@@ -5,6 +5,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -37,6 +38,7 @@ class ReplicaLink {
         status_timer_(io_),
         exit_timer_(io_),
         stall_timer_(io_),
+        frame_timer_(io_),
         sync_(io_, [this](std::span<const std::uint8_t> d, const std::string&) { on_sync(d); }),
         client_(io_, client_options(o),
                 protocol::net::ClientHandlers{[this] { on_connect(); },
@@ -71,7 +73,9 @@ class ReplicaLink {
       });
     }
     status_tick();
+    if (o_.on_frame) frame_tick();
     io_.run();
+    if (o_.on_frame) (void)o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, true);
     result_.seq = core_.scene().last_seq();
     result_.hash = core_.scene().hash();
     result_.counters = core_.counters();
@@ -191,6 +195,18 @@ class ReplicaLink {
     });
   }
 
+  void frame_tick() {
+    if (stopping_) return;
+    if (!o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, false)) {
+      stop("window closed");
+      return;
+    }
+    frame_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)));
+    frame_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) frame_tick();
+    });
+  }
+
   void on_sync(std::span<const std::uint8_t> datagram) {
     if (filter_.accept(datagram) == protocol::SyncVerdict::accepted) {
       ++result_.sync_accepted;
@@ -207,6 +223,7 @@ class ReplicaLink {
     status_timer_.cancel();
     exit_timer_.cancel();
     stall_timer_.cancel();
+    frame_timer_.cancel();
     sync_.close();
     // Let the last STATUS go out before the connection closes (bounded: 50 ms).
     linger_ = 5;
@@ -233,6 +250,7 @@ class ReplicaLink {
   asio::steady_timer status_timer_;
   asio::steady_timer exit_timer_;
   asio::steady_timer stall_timer_;
+  asio::steady_timer frame_timer_;
   protocol::net::UdpReceiver sync_;
   bool welcomed_ = false;
   bool stopping_ = false;

@@ -8,10 +8,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "protocol/handshake.h"
+#include "protocol/sync_buffer.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
 
@@ -31,6 +33,12 @@ struct ReplicaLinkOptions {
   int receive_buffer_bytes = 0;         // SO_RCVBUF; 0: the OS default
   std::string sync_host;                // UDP sync buffer to receive; empty: none
   std::uint16_t sync_port = 0;
+  // The program's frame (the window): called every frame_interval_ms on the link's
+  // thread, between commands (never during an apply), with the Scene and the newest
+  // accepted sync buffer (null before the first); once more with `last` after the loop
+  // ended, with the final Scene. Returning false stops the session ("window closed").
+  std::function<bool(const Scene&, const protocol::SyncBuffer*, bool last)> on_frame;
+  int frame_interval_ms = 16;
 };
 
 struct ReplicaLinkResult {

@@ -1,16 +1,21 @@
 // imc-replica: one screen and eye of the DAVE (DESIGN.md §8): connects to the master,
 // validates and applies every command, reports STATUS, resyncs through snapshots, and on
 // exit prints `final seq=<N> hash=<hex>` exactly as the master does (plus a JSON object
-// of counters under --json). This build is headless: it renders nothing.
+// of counters under --json). Built with GL (IMC_WITH_GL) and without --headless it shows
+// its screen and eye in a window (replica_window.h); --headless renders nothing.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "app/program.h"
 #include "imc/version.h"
 #include "protocol/bytes.h"
 #include "replica/cli/replica_link.h"
+#if IMC_WITH_GL
+#include "replica/cli/replica_window.h"
+#endif
 
 namespace {
 std::string build_id() { return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__; }
@@ -23,7 +28,9 @@ int main(int argc, char** argv) {
   app::CommonOptions common;
   bool headless = false;
   bool json = false;
-  std::string master, corrupt_at, sync;
+  std::string master, corrupt_at, sync, screenshot;
+  double window_scale = 0.0;
+  bool eight_views = false;
   int protocol_version = protocol::kProtocolVersion;
   replica::cli::ReplicaLinkOptions o;
   app::add_common_options(cli, common);
@@ -34,6 +41,10 @@ int main(int argc, char** argv) {
   cli.add_option("--exit-after", o.exit_after_s, "stop after this many seconds (0: at SERVER_SHUTDOWN or a signal)")
       ->check(CLI::Range(0.0, 1e7));
   cli.add_option("--sync", sync, "receive the UDP sync buffer on HOST:PORT (default: none)");
+  cli.add_option("--screenshot", screenshot, "write the window's last frame to this PNG at exit (not --headless)");
+  cli.add_option("--window-scale", window_scale, "window size as a share of the screen's pixels (default: [render] window_scale)")
+      ->check(CLI::Range(0.01, 1.0));
+  cli.add_flag("--eight-views", eight_views, "place the window as in the eight-window layout (right eyes beside the left)");
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
   auto* test = cli.add_option_group("test-only", "deliberate faults for the end-to-end tests");
   test->add_option("--corrupt-at", corrupt_at, "SEQ:WHAT - corrupt the own state right after applying SEQ "
@@ -49,7 +60,18 @@ int main(int argc, char** argv) {
   if (!app::init_logging(common)) return 2;
   const auto config = app::load_config_or_report(common);
   if (!config) return 2;
+#if !IMC_WITH_GL
   if (!headless) spdlog::info("imc-replica: this build renders nothing; running headless");
+  if (!screenshot.empty()) {
+    std::fprintf(stderr, "imc-replica: --screenshot: this build renders nothing (built without GL)\n");
+    return 2;
+  }
+#else
+  if (headless && !screenshot.empty()) {
+    std::fprintf(stderr, "imc-replica: --screenshot needs the window (drop --headless)\n");
+    return 2;
+  }
+#endif
   if (!config->find_screen(o.screen)) {
     std::fprintf(stderr, "imc-replica: --screen: no screen '%s' in the configuration\n", o.screen.c_str());
     return 2;
@@ -85,6 +107,29 @@ int main(int argc, char** argv) {
   o.policy.build_id = build_id();
   o.policy.protocol_version = static_cast<std::uint16_t>(protocol_version);
 
+#if IMC_WITH_GL
+  std::unique_ptr<replica::cli::ReplicaWindow> window;
+  std::string screenshot_error;
+  if (!headless) {
+    replica::cli::ReplicaWindowOptions wo;
+    wo.screen = o.screen;
+    wo.eye = o.eye == "right" ? config::Eye::right : config::Eye::left;
+    wo.scale = static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
+    wo.eight_views = eight_views;
+    wo.screenshot = screenshot;
+    std::string why;
+    window = replica::cli::ReplicaWindow::create(*config, wo, &why);
+    if (!window) {
+      std::fprintf(stderr, "imc-replica: %s (use --headless to run without a window)\n", why.c_str());
+      return 2;
+    }
+    o.on_frame = [&](const replica::Scene& scene, const protocol::SyncBuffer* sync, bool last) {
+      if (!last) return window->frame(scene, sync);
+      screenshot_error = window->finish(scene, sync);
+      return false;
+    };
+  }
+#endif
   replica::cli::ReplicaLinkResult r;
   const std::string failed = replica::cli::run_replica_link(o, r);
   if (!failed.empty()) {
@@ -95,6 +140,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "imc-replica: %s\n", r.refusal.c_str());
     return kExitRefused;
   }
+#if IMC_WITH_GL
+  if (window) {
+    const auto& ws = window->stats();
+    spdlog::info("imc-replica {}:{}: {} frames, mean {:.2f} ms, max {:.2f} ms per frame; {} mesh rebuilds, {} faces changed",
+                 o.screen, o.eye, ws.frames, ws.frames ? ws.total_frame_ms / double(ws.frames) : 0.0,
+                 ws.max_frame_ms, ws.mesh_rebuilds, ws.faces_changed);
+  }
+#endif
   std::printf("final seq=%llu hash=%s\n", static_cast<unsigned long long>(r.seq), protocol::hex64(r.hash).c_str());
   if (json) {
     const auto& c = r.counters;
@@ -111,5 +164,11 @@ int main(int argc, char** argv) {
         r.stop_reason.c_str());
   }
   std::fflush(stdout);
+#if IMC_WITH_GL
+  if (!screenshot_error.empty()) {
+    std::fprintf(stderr, "imc-replica: --screenshot: %s\n", screenshot_error.c_str());
+    return 1;
+  }
+#endif
   return 0;
 }

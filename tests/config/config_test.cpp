@@ -47,3 +47,39 @@ TEST_CASE("endpoints parse host:port and refuse garbage") {
   CHECK_FALSE(parse_endpoint(":80"));
   CHECK_FALSE(parse_endpoint("host:8x"));
 }
+
+TEST_CASE("the [render] section: defaults, the bundled file, switches and errors naming file:key") {
+  const Config defaults = *load_string("", "empty.toml").value;
+  CHECK(defaults.draw_environment);
+  CHECK(defaults.draw_shadows);
+  CHECK(defaults.use_shaders);
+  CHECK_FALSE(defaults.shadow_mapping);
+  CHECK(defaults.multi_texture);
+  CHECK(defaults.window_scale == doctest::Approx(0.25));
+
+  auto bundled = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE_MESSAGE(bundled.ok(), bundled.error);
+  CHECK(bundled.value->draw_environment);
+  CHECK(bundled.value->window_scale == doctest::Approx(0.25));
+
+  auto slow = load_string(
+      "[render]\ndraw_environment = false\ndraw_shadows = false\nuse_shaders = false\n"
+      "shadow_mapping = true\nmulti_texture = false\nwindow_scale = 0.5\n",
+      "slow.toml");
+  REQUIRE_MESSAGE(slow.ok(), slow.error);
+  CHECK_FALSE(slow.value->draw_environment);
+  CHECK_FALSE(slow.value->draw_shadows);
+  CHECK_FALSE(slow.value->use_shaders);
+  CHECK(slow.value->shadow_mapping);
+  CHECK_FALSE(slow.value->multi_texture);
+  CHECK(slow.value->window_scale == doctest::Approx(0.5));
+
+  CHECK(load_string("[render]\nuse_shaders = 1\n", "room.toml").error ==
+        "room.toml: render.use_shaders: expected a boolean");
+  CHECK(load_string("[render]\nwindow_scale = \"half\"\n", "room.toml").error ==
+        "room.toml: render.window_scale: expected a number");
+  CHECK(load_string("[render]\nwindow_scale = 0.0\n", "room.toml").error ==
+        "room.toml: render.window_scale: expected a scale in (0, 1]");
+  CHECK(load_string("[render]\nwindow_scale = 1.5\n", "room.toml").error ==
+        "room.toml: render.window_scale: expected a scale in (0, 1]");
+}

@@ -10,11 +10,19 @@ endif()
 if(NOT TARGET imc_replica)
   list(FILTER render_tests EXCLUDE REGEX "/scene_view_test\\.cpp$")
 endif()
+# tests/render/live_*_test.cpp test master/gui (the live programs' views, GUI mapping,
+# joystick) and join when imc_master_gui exists.
+if(NOT TARGET imc_master_gui)
+  list(FILTER render_tests EXCLUDE REGEX "/live_[^/]*_test\\.cpp$")
+endif()
 if(render_tests AND TARGET imc_render)
   # Same as imc_test (cmake/ImcTargets.cmake) except that the command runs under Xvfb.
   add_executable(imc_render_tests ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${render_tests})
   target_include_directories(imc_render_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(imc_render_tests PRIVATE imc::doctest imc_render)
+  if(TARGET imc_master_gui)
+    target_link_libraries(imc_render_tests PRIVATE imc_master_gui)
+  endif()
   target_compile_definitions(imc_render_tests PRIVATE IMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       IMC_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set_target_properties(imc_render_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

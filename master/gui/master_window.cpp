@@ -1,0 +1,336 @@
+#include "master/gui/master_window.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+
+#include "master/gui/joystick.h"
+#include "master/gui/live_view.h"
+#include "render/audio.h"
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/gui_backend.h"
+#include "render/image.h"
+#include "render/mesh_thumbnail.h"
+#include "render/offscreen.h"
+
+namespace imc::master::gui {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kHistory = 120;        // info bar samples (about a minute at 2 Hz)
+constexpr double kSampleEveryS = 0.5;
+constexpr double kFrameBudgetMs = 1000.0 / 60.0;
+
+render::Pose to_render(const Pose& p) {
+  render::Pose r;
+  r.position = {static_cast<float>(p.position[0]), static_cast<float>(p.position[1]),
+                static_cast<float>(p.position[2])};
+  r.orientation = glm::quat(static_cast<float>(p.rotation[0]), static_cast<float>(p.rotation[1]),
+                            static_cast<float>(p.rotation[2]), static_cast<float>(p.rotation[3]));
+  return r;
+}
+
+}  // namespace
+
+struct MasterWindow::Impl {
+  config::Config config;
+  MasterWindowOptions options;
+  std::unique_ptr<render::GlContext> context;
+  std::unique_ptr<SceneDrawer> drawer;
+  std::unique_ptr<render::GuiBackend> backend;
+  render::MasterGui gui;
+  render::MasterGuiState state;
+  std::unique_ptr<render::Audio> audio;
+  std::unique_ptr<render::Offscreen> offscreen;  // thumbnails, made on the first save
+  JoystickAdopter joystick;
+  bool joystick_present = false;
+  std::vector<int> keys;  // GLFW key codes pressed since the last frame
+  bool camera_view = false;
+  std::size_t log_seen = 0;
+  bool last_was_action = false;
+  bool screenshot_pending = false;
+  int screenshot_count = 0;
+  Clock::time_point start = Clock::now();
+  Clock::time_point last_frame = Clock::now();
+  Clock::time_point last_sample = Clock::now();
+  std::uint64_t sample_tx = 0, sample_rx = 0;
+  double sample_busy_ms = 0.0;
+  std::uint64_t sample_frames = 0;
+};
+
+namespace {
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) {
+  auto* impl = static_cast<MasterWindow::Impl*>(glfwGetWindowUserPointer(w));
+  if (impl != nullptr && action == GLFW_PRESS) impl->keys.push_back(key);
+}
+}  // namespace
+
+MasterWindow::MasterWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MasterWindow::~MasterWindow() {
+  if (impl_ && impl_->context) impl_->context->make_current();
+}
+
+std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config, const MasterWindowOptions& o,
+                                                   std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  impl->config = config;
+  impl->options = o;
+  render::WindowOptions w;
+  w.width = o.width;
+  w.height = o.height;
+  w.visible = true;
+  w.decorated = true;
+  w.x = o.x;
+  w.y = o.y;
+  w.title = "IMC master";
+  auto ctx = render::GlContext::create(w);
+  if (!ctx.context) {
+    *error = "master window: " + ctx.error;
+    return nullptr;
+  }
+  impl->context = std::move(ctx.context);
+  auto d = SceneDrawer::create(config);
+  if (!d.drawer) {
+    *error = "master window: " + d.error;
+    return nullptr;
+  }
+  impl->drawer = std::move(d.drawer);
+  // Our key callback first: the ImGui backend chains to the callback it finds installed.
+  glfwSetWindowUserPointer(impl->context->window(), impl.get());
+  glfwSetKeyCallback(impl->context->window(), on_key);
+  if (o.gui) {
+    auto b = render::GuiBackend::create(impl->context->window(), true);
+    if (!b.backend) {
+      *error = "master window: " + b.error;
+      return nullptr;
+    }
+    impl->backend = std::move(b.backend);
+  }
+  if (o.audio) {
+    impl->audio = render::Audio::open();
+    if (impl->audio->has_device()) spdlog::info("imc-master: audio: {}", impl->audio->status());
+    impl->audio->set_volume(o.volume);
+  }
+  impl->state.volume = o.volume;
+  impl->state.muted = false;
+  if (o.joystick) {
+    for (const JoystickState& s : poll_glfw_joysticks()) impl->joystick_present = impl->joystick_present || s.present;
+  }
+  spdlog::info("imc-master: window {}x{}, {} / {}{}", w.width, w.height, impl->context->version(),
+               impl->context->renderer(), impl->joystick_present ? "; a joystick is present" : "");
+  return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
+}
+
+bool MasterWindow::joystick_present() const { return impl_->joystick_present; }
+
+const std::string& MasterWindow::audio_status() const {
+  static const std::string off = "audio off ([audio] enabled = false)";
+  return impl_->audio ? impl_->audio->status() : off;
+}
+
+void MasterWindow::draw_scene(const MasterFrame& in) {
+  Impl& m = *impl_;
+  render::ViewState view;
+  view.head = to_render(in.input->glasses);
+  view.wand = to_render(in.input->joystick);
+  const auto& c = in.core->cursor_position();
+  view.cursor.visible = true;
+  view.cursor.position = {c[0], c[1], c[2]};
+  const auto now_ms = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m.start).count());
+  render::FrameInput f = m.drawer->prepare(in.core->scene(), view, now_ms);
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(m.context->window(), &w, &h);
+  const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+  if (m.camera_view) {
+    const glm::vec3 eye{2.6f, 2.7f, 3.1f};
+    f.view_projection = render::look_at_camera(eye, {0.0f, 1.0f, -0.5f}, 55.0f, aspect);
+    f.eye = eye;
+  } else {
+    f.view_projection = render::head_camera(view.head, 75.0f, aspect);
+    f.eye = view.head.position;
+  }
+  m.context->bind_window_framebuffer();
+  m.drawer->renderer().draw(f);
+}
+
+std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/) {
+  Impl& m = *impl_;
+  if (!m.backend) return {};
+  m.backend->begin_frame();
+  std::vector<render::HotKey> hot;
+  const bool typing = ImGui::GetIO().WantTextInput;
+  for (const int key : m.keys) {
+    if (key == GLFW_KEY_ESCAPE) {
+      hot.push_back(render::HotKey::escape);
+      continue;
+    }
+    if (typing) continue;  // letters go to the chat line
+    switch (key) {
+      case GLFW_KEY_T: hot.push_back(render::HotKey::open_chat); break;
+      case GLFW_KEY_F10: hot.push_back(render::HotKey::quit); break;
+      case GLFW_KEY_P:
+      case GLFW_KEY_F12: hot.push_back(render::HotKey::screenshot); break;
+      case GLFW_KEY_M: hot.push_back(render::HotKey::toggle_sound); break;
+      case GLFW_KEY_D: hot.push_back(render::HotKey::toggle_debug_mesh); break;
+      case GLFW_KEY_C: m.camera_view = !m.camera_view; break;
+      default: break;
+    }
+  }
+  auto commands = m.gui.draw(m.state, hot);
+  m.backend->end_frame();
+  return commands;
+}
+
+void MasterWindow::cues(const MasterFrame& in) {
+  Impl& m = *impl_;
+  const auto entries = in.core->log().entries();
+  const glm::vec3 wand = to_render(in.input->joystick).position;
+  if (m.audio) m.audio->set_listener(to_render(in.input->glasses));
+  for (std::size_t i = m.log_seen; i < entries.size(); ++i) {
+    const auto& command = entries[i].command;
+    if (const auto* a = std::get_if<protocol::Action>(&command)) {
+      // One click when an action starts (a drag's begin, or the first step of a
+      // sculpt/paint run), not on every step of it.
+      if (a->phase == protocol::DragPhase::begin || (a->phase == protocol::DragPhase::none && !m.last_was_action)) {
+        ++stats_.clicks;
+        if (m.audio) m.audio->play(render::Cue::click, wand);
+      }
+      m.last_was_action = a->phase != protocol::DragPhase::end;
+    } else {
+      m.last_was_action = false;
+      if (std::holds_alternative<protocol::ToolSelect>(command)) {
+        ++stats_.chimes;
+        if (m.audio) m.audio->play(render::Cue::tool_selected, wand);
+      }
+    }
+  }
+  m.log_seen = entries.size();
+}
+
+void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  m.context->make_current();
+  m.context->poll_events();
+  if (m.options.joystick) {
+    const auto slots = poll_glfw_joysticks();
+    switch (m.joystick.update(slots)) {
+      case JoystickAdopter::Event::adopted:
+        spdlog::info("imc-master: joystick {} '{}' adopted", *m.joystick.adopted(), m.joystick.name());
+        break;
+      case JoystickAdopter::Event::lost: spdlog::warn("imc-master: the joystick is gone; emulated markers"); break;
+      case JoystickAdopter::Event::none: break;
+    }
+    out.joystick = m.joystick.buttons();
+  }
+  cues(in);
+  // The info bar: real figures over the last sample period.
+  const double since = std::chrono::duration<double>(t0 - m.last_sample).count();
+  m.sample_busy_ms += in.calc_ms;
+  if (since >= kSampleEveryS) {
+    render::LoadSample s;
+    s.tx_kbps = float(double(in.tx_bytes - m.sample_tx) / 1024.0 / since);
+    s.rx_kbps = float(double(in.rx_bytes - m.sample_rx) / 1024.0 / since);
+    s.fps = float(double(m.sample_frames) / since);
+    s.load = m.sample_frames ? float(m.sample_busy_ms / double(m.sample_frames) / kFrameBudgetMs) : 0.0f;
+    m.state.history.push_back(s);
+    if (m.state.history.size() > kHistory) m.state.history.erase(m.state.history.begin());
+    m.sample_tx = in.tx_bytes;
+    m.sample_rx = in.rx_bytes;
+    m.sample_busy_ms = 0.0;
+    m.sample_frames = 0;
+    m.last_sample = t0;
+  }
+  m.state.replicas = in.replicas;
+  m.state.debug_mesh = in.core->scene().state().debug_mesh;
+
+  draw_scene(in);
+  if (m.screenshot_pending) {
+    m.screenshot_pending = false;
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(m.context->window(), &w, &h);
+    const std::string path =
+        m.options.screenshot_dir + "/imc-master-screenshot-" + std::to_string(++m.screenshot_count) + ".png";
+    const std::string err = render::write_png(read_window_pixels(w, h), path);
+    if (err.empty()) {
+      ++stats_.screenshots;
+      spdlog::info("imc-master: screenshot {}", path);
+    } else {
+      spdlog::warn("imc-master: screenshot: {}", err);
+    }
+  }
+  for (const render::GuiCommand& c : draw_gui(in)) {
+    map_gui_command(c, in.core->scene(), out.effects);
+  }
+  m.keys.clear();
+  GuiEffects& e = out.effects;
+  if (e.volume) {
+    m.state.volume = *e.volume;
+    if (m.audio) m.audio->set_volume(*e.volume);
+  }
+  if (e.muted) {
+    m.state.muted = *e.muted;
+    if (m.audio) m.audio->set_muted(*e.muted);
+  }
+  if (e.info_bar) m.state.info_bar = *e.info_bar;
+  if (e.screenshot) m.screenshot_pending = true;  // next frame, before the GUI is drawn
+  m.context->swap_buffers();
+  out.closed = m.context->should_close();
+  const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  m.sample_busy_ms += dt;
+  ++m.sample_frames;
+  ++stats_.frames;
+  stats_.total_frame_ms += dt;
+  m.last_frame = t0;
+}
+
+std::string MasterWindow::finish(const MasterFrame& in) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  m.state.replicas = in.replicas;
+  draw_scene(in);
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(m.context->window(), &w, &h);
+  std::string error;
+  if (!m.options.final_scene_screenshot.empty()) {
+    error = render::write_png(read_window_pixels(w, h), m.options.final_scene_screenshot);
+  }
+  (void)draw_gui(in);
+  if (error.empty() && !m.options.final_screenshot.empty()) {
+    error = render::write_png(read_window_pixels(w, h), m.options.final_screenshot);
+  }
+  m.context->swap_buffers();
+  return error;
+}
+
+void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
+  Impl& m = *impl_;
+  if (!m.offscreen) {
+    auto o = render::Offscreen::create();
+    if (!o.offscreen) {
+      spdlog::warn("imc-master: thumbnail: {}", o.error);
+      m.context->make_current();
+      return;
+    }
+    m.offscreen = std::move(o.offscreen);
+  }
+  m.offscreen->context().make_current();
+  const std::string err = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
+  m.context->make_current();
+  if (err.empty()) {
+    ++stats_.thumbnails;
+  } else {
+    spdlog::warn("imc-master: thumbnail: {}", err);
+  }
+}
+
+}  // namespace imc::master::gui

@@ -1,0 +1,129 @@
+#include "replica/cli/replica_window.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "master/gui/live_view.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+#include "render/off_axis.h"
+#include "render/view_layout.h"
+
+namespace imc::replica::cli {
+
+struct ReplicaWindow::Impl {
+  ReplicaWindowOptions options;
+  render::ScreenGeometry screen;
+  float eye_separation_m = 0.065f;
+  int width = 0, height = 0;
+  std::unique_ptr<render::GlContext> context;
+  std::unique_ptr<master::gui::SceneDrawer> drawer;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  bool warned_eye = false;
+};
+
+ReplicaWindow::ReplicaWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ReplicaWindow::~ReplicaWindow() = default;
+
+std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& config, const ReplicaWindowOptions& o,
+                                                     std::string* error) {
+  const std::string name = render::view_name(o.screen, o.eye);
+  const render::ViewLookup view = render::named_view(config, name);
+  if (!view.value) {
+    *error = view.error;
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->options = o;
+  impl->screen = view.value->screen;
+  impl->eye_separation_m = static_cast<float>(config.eye_separation_m);
+  render::WindowOptions w;
+  w.visible = true;
+  w.decorated = false;
+  w.title = "IMC " + name;
+  bool placed = false;
+  for (const render::WindowPlacement& p : render::full_layout(config, o.scale, o.eight_views)) {
+    // Without eight views the right eye shares its left eye's place (one image per screen).
+    if (p.screen == o.screen && (p.eye == o.eye || !o.eight_views)) {
+      w.x = p.x, w.y = p.y, w.width = p.width, w.height = p.height;
+      placed = true;
+      break;
+    }
+  }
+  if (!placed) {
+    *error = "view '" + name + "': not in the window layout";
+    return nullptr;
+  }
+  auto ctx = render::GlContext::create(w);
+  if (!ctx.context) {
+    *error = "window " + name + ": " + ctx.error;
+    return nullptr;
+  }
+  impl->context = std::move(ctx.context);
+  impl->width = w.width;
+  impl->height = w.height;
+  auto d = master::gui::SceneDrawer::create(config);
+  if (!d.drawer) {
+    *error = "window " + name + ": " + d.error;
+    return nullptr;
+  }
+  impl->drawer = std::move(d.drawer);
+  spdlog::info("imc-replica {}: window {}x{} at ({}, {}), {} / {}", name, w.width, w.height, w.x, w.y,
+               impl->context->version(), impl->context->renderer());
+  return std::unique_ptr<ReplicaWindow>(new ReplicaWindow(std::move(impl)));
+}
+
+void ReplicaWindow::draw(const Scene& scene, const protocol::SyncBuffer* sync) {
+  Impl& m = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  render::ViewState view;
+  if (sync != nullptr) {
+    view = master::gui::view_from_sync(*sync);
+  } else {
+    view.head.position = {0.0f, 1.7f, 0.3f};  // the master's default glasses until a pose arrives
+  }
+  m.context->make_current();
+  const auto now_ms = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(t0 - m.start).count());
+  render::FrameInput f = m.drawer->prepare(scene, view, now_ms);
+  const glm::vec3 eye = render::eye_position(view.head, m.options.eye, m.eye_separation_m);
+  m.context->bind_window_framebuffer();
+  if (auto vp = render::off_axis(m.screen, eye)) {
+    f.view_projection = *vp;
+    f.eye = eye;
+    m.drawer->renderer().draw(f);
+  } else if (!m.warned_eye) {
+    m.warned_eye = true;
+    spdlog::warn("imc-replica: the eye is behind screen '{}'; nothing drawn", m.screen.name);
+  }
+  const auto& ms = m.drawer->stats().mesh;
+  stats_.mesh_rebuilds += ms.rebuilt ? 1 : 0;
+  stats_.faces_changed += ms.faces_changed;
+  const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++stats_.frames;
+  stats_.total_frame_ms += dt;
+  stats_.max_frame_ms = std::max(stats_.max_frame_ms, dt);
+}
+
+bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) {
+  draw(scene, sync);
+  impl_->context->swap_buffers();
+  impl_->context->poll_events();
+  return !impl_->context->should_close();
+}
+
+std::string ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer* sync) {
+  draw(scene, sync);
+  std::string error;
+  if (!impl_->options.screenshot.empty()) {
+    const render::Image img = master::gui::read_window_pixels(impl_->width, impl_->height);
+    error = render::write_png(img, impl_->options.screenshot);
+    if (error.empty()) spdlog::info("imc-replica: screenshot {}", impl_->options.screenshot);
+  }
+  impl_->context->swap_buffers();
+  return error;
+}
+
+}  // namespace imc::replica::cli

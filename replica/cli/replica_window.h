@@ -1,0 +1,58 @@
+// The replica's window (docs/render.md "How the programs use it"): its screen and eye
+// from the config, an undecorated window placed as `scripts/launch full` lays them out
+// (render/view_layout full_layout), and each frame the Scene (mesh buffers from the
+// change journal, cursor radius, tools, info screen) with the newest sync buffer's head,
+// wand and cursor, drawn with the off-axis projection of its eye, then swapped.
+// Reads the Scene only. Built when the program has GL (IMC_WITH_GL); one thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "config/config.h"
+#include "protocol/sync_buffer.h"
+#include "replica/scene.h"
+
+namespace imc::replica::cli {
+
+struct ReplicaWindowOptions {
+  std::string screen = "front";
+  config::Eye eye = config::Eye::left;
+  float scale = 0.25f;       // window pixels = scale x the screen's pixels
+  bool eight_views = false;  // place as in the eight-window layout (right eyes beside the left)
+  std::string screenshot;    // write the last frame here (PNG) when the window closes
+};
+
+struct ReplicaWindowStats {
+  std::uint64_t frames = 0;
+  double total_frame_ms = 0.0;  // prepare + draw + swap, summed
+  double max_frame_ms = 0.0;
+  std::uint64_t mesh_rebuilds = 0;
+  std::uint64_t faces_changed = 0;
+};
+
+class ReplicaWindow {
+ public:
+  // Opens the window (an error text names the view or the GL failure).
+  static std::unique_ptr<ReplicaWindow> create(const config::Config& config, const ReplicaWindowOptions& options,
+                                               std::string* error);
+  ~ReplicaWindow();
+  ReplicaWindow(const ReplicaWindow&) = delete;
+  ReplicaWindow& operator=(const ReplicaWindow&) = delete;
+
+  // One frame; false once the user closed the window.
+  bool frame(const Scene& scene, const protocol::SyncBuffer* sync);
+  // The final frame: drawn, written to options.screenshot when set; "" or the error.
+  std::string finish(const Scene& scene, const protocol::SyncBuffer* sync);
+  const ReplicaWindowStats& stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  explicit ReplicaWindow(std::unique_ptr<Impl> impl);
+  void draw(const Scene& scene, const protocol::SyncBuffer* sync);
+  std::unique_ptr<Impl> impl_;
+  ReplicaWindowStats stats_;
+};
+
+}  // namespace imc::replica::cli

@@ -1,0 +1,83 @@
+// Every master GUI command's effect in the master (master/gui/gui_commands.h), and the
+// commands it makes going through MasterCore like the tool models do.
+#include "master/gui/gui_commands.h"
+
+#include <doctest/doctest.h>
+
+#include "master/master_core.h"
+
+namespace imc::master::gui {
+
+using render::GuiAction;
+using render::GuiCommand;
+
+TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the program") {
+  const replica::Scene scene;
+  GuiEffects e;
+  for (GuiAction a : {GuiAction::select_pipes, GuiAction::select_landscape, GuiAction::select_blob,
+                      GuiAction::reset_mesh, GuiAction::save_mesh})
+    map_gui_command(GuiCommand{a}, scene, e);
+  CHECK(e.tools == std::vector<ToolId>{ToolId::pipes, ToolId::landscape, ToolId::blob_sphere, ToolId::reset,
+                                       ToolId::save});
+  CHECK(e.commands.empty());
+  map_gui_command(GuiCommand{GuiAction::set_volume, 0.25f}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::set_muted, 1.0f}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::set_info_bar, 0.0f}, scene, e);
+  CHECK(e.volume == std::optional<float>(0.25f));
+  CHECK(e.muted == std::optional<bool>(true));
+  CHECK(e.info_bar == std::optional<bool>(false));
+  CHECK_FALSE(e.screenshot);
+  CHECK_FALSE(e.quit);
+  map_gui_command(GuiCommand{GuiAction::screenshot}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::quit}, scene, e);
+  CHECK(e.screenshot);
+  CHECK(e.quit);
+  CHECK(e.commands.empty());
+}
+
+TEST_CASE("GUI commands: debug mesh toggles the Scene's flag only when it differs; chat is an info line") {
+  replica::Scene scene;
+  GuiEffects e;
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 0.0f}, scene, e);
+  CHECK(e.commands.empty());  // already off
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, scene, e);  // the first toggle counts
+  REQUIRE(e.commands.size() == 1);
+  CHECK(std::holds_alternative<protocol::ToggleDebugMesh>(e.commands[0]));
+  map_gui_command(GuiCommand{GuiAction::send_chat, 0.0f, ""}, scene, e);
+  CHECK(e.commands.size() == 1);  // an empty line sends nothing
+  map_gui_command(GuiCommand{GuiAction::send_chat, 0.0f, "look left"}, scene, e);
+  REQUIRE(e.commands.size() == 2);
+  const auto* m = std::get_if<protocol::InfoMessage>(&e.commands[1]);
+  REQUIRE(m != nullptr);
+  CHECK(m->text == "look left");
+  CHECK(m->color[0] == render::kChatColor.r);
+  CHECK(m->color[1] == render::kChatColor.g);
+  CHECK(m->color[2] == render::kChatColor.b);
+  CHECK(m->duration_ms == kChatDurationMs);
+}
+
+TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat text, modeller)") {
+  MasterCore core;
+  (void)core.start();
+  GuiEffects e;
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, core.scene(), e);
+  map_gui_command(GuiCommand{GuiAction::send_chat, 0.0f, "hello DAVE"}, core.scene(), e);
+  map_gui_command(GuiCommand{GuiAction::select_pipes}, core.scene(), e);
+  const std::uint64_t before = core.last_seq();
+  for (auto& c : e.commands) REQUIRE(core.submit(std::move(c)));
+  CHECK(core.scene().state().debug_mesh);
+  CHECK(core.scene().state().info.text == "hello DAVE");
+  CHECK(core.scene().state().info.color[2] == render::kChatColor.b);
+  for (ToolId id : e.tools) CHECK_FALSE(core.use_tool(id).empty());
+  CHECK(core.scene().creation().kind == protocol::ModellerKind::pipes);
+  CHECK(core.last_seq() > before + 2);
+  // Switching the flag back off from the GUI.
+  GuiEffects off;
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 0.0f}, core.scene(), off);
+  REQUIRE(off.commands.size() == 1);
+  REQUIRE(core.submit(std::move(off.commands[0])));
+  CHECK_FALSE(core.scene().state().debug_mesh);
+}
+
+}  // namespace imc::master::gui

@@ -1,0 +1,80 @@
+// The real joystick's adoption and mapping (master/gui/joystick.h) from recorded GLFW
+// button/axis states, without hardware.
+#include "master/gui/joystick.h"
+
+#include <vector>
+
+#include <doctest/doctest.h>
+
+namespace imc::master::gui {
+namespace {
+JoystickState pad(std::vector<std::uint8_t> buttons, std::vector<float> axes = {0.0f, 0.0f}, std::string name = "pad") {
+  return JoystickState{true, std::move(name), std::move(axes), std::move(buttons)};
+}
+}  // namespace
+
+TEST_CASE("joystick: buttons and axes map to the emulated markers' fields") {
+  auto b = map_joystick(pad({1, 0, 0, 0, 0}));
+  CHECK(b.trigger == 1.0);
+  CHECK_FALSE(b.pull_out);
+  b = map_joystick(pad({0, 1, 0, 1, 0}));
+  CHECK(b.trigger == 0.0);
+  CHECK(b.pull_out);
+  CHECK(b.push_in);
+  CHECK_FALSE(b.cursor_up);
+  CHECK(map_joystick(pad({0, 0, 1, 0, 0})).cursor_up);
+  CHECK(map_joystick(pad({0, 0, 0, 0, 1})).cursor_down);
+  // Stick y past the threshold: up (negative) / down (positive); inside: nothing.
+  CHECK(map_joystick(pad({0, 0, 0, 0, 0}, {0.0f, -0.8f})).cursor_up);
+  CHECK(map_joystick(pad({0, 0, 0, 0, 0}, {0.0f, 0.8f})).cursor_down);
+  const auto idle = map_joystick(pad({0, 0, 0, 0, 0}, {0.0f, 0.3f}));
+  CHECK_FALSE(idle.cursor_up);
+  CHECK_FALSE(idle.cursor_down);
+  // An analog trigger axis: -1 released .. +1 full.
+  JoystickMapping m;
+  m.trigger_axis = 2;
+  CHECK(map_joystick(pad({0}, {0.0f, 0.0f, 0.0f}), m).trigger == doctest::Approx(0.5));
+  CHECK(map_joystick(pad({0}, {0.0f, 0.0f, -1.0f}), m).trigger == 0.0);
+  CHECK(map_joystick(pad({1}, {0.0f, 0.0f, -1.0f}), m).trigger == 1.0);
+  // A joystick with fewer buttons than the mapping names: the rest read as released.
+  const auto few = map_joystick(pad({0, 1}, {}));
+  CHECK(few.pull_out);
+  CHECK_FALSE(few.push_in);
+  CHECK_FALSE(few.cursor_down);
+}
+
+TEST_CASE("joystick: the first joystick with a button pressed is adopted, until it disappears") {
+  JoystickAdopter a;
+  std::vector<JoystickState> slots(4);
+  CHECK(a.update(slots) == JoystickAdopter::Event::none);
+  CHECK_FALSE(a.buttons().has_value());
+  // Two present, none pressed: nothing adopted yet (the info screen keeps asking).
+  slots[1] = pad({0, 0, 0, 0, 0}, {0.0f, 0.0f}, "left pad");
+  slots[2] = pad({0, 0, 0, 0, 0}, {0.0f, 0.0f}, "right pad");
+  CHECK(a.update(slots) == JoystickAdopter::Event::none);
+  CHECK_FALSE(a.adopted().has_value());
+  // Slot 2 presses first: it is adopted, and its press is in this poll's buttons.
+  slots[2].buttons[1] = 1;
+  CHECK(a.update(slots) == JoystickAdopter::Event::adopted);
+  CHECK(a.adopted() == std::optional<int>(2));
+  CHECK(a.name() == "right pad");
+  REQUIRE(a.buttons().has_value());
+  CHECK(a.buttons()->pull_out);
+  // The other joystick's buttons are ignored from now on.
+  slots[2].buttons[1] = 0;
+  slots[1].buttons[0] = 1;
+  CHECK(a.update(slots) == JoystickAdopter::Event::none);
+  CHECK(a.adopted() == std::optional<int>(2));
+  CHECK(a.buttons()->trigger == 0.0);
+  CHECK_FALSE(a.buttons()->pull_out);
+  // Unplugged: lost; the same poll adopts slot 1, whose trigger is down.
+  slots[2].present = false;
+  CHECK(a.update(slots) == JoystickAdopter::Event::adopted);
+  CHECK(a.adopted() == std::optional<int>(1));
+  CHECK(a.buttons()->trigger == 1.0);
+  slots[1].present = false;
+  CHECK(a.update(slots) == JoystickAdopter::Event::lost);
+  CHECK_FALSE(a.buttons().has_value());
+}
+
+}  // namespace imc::master::gui
