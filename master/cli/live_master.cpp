@@ -194,6 +194,7 @@ class LiveMaster {
   void frame_tick() {
     if (stopping_) return;
     LiveRequests req;
+    const auto t0 = std::chrono::steady_clock::now();
     const bool keep =
         hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), calc_ms_, false},
                         req);
@@ -212,7 +213,11 @@ class LiveMaster {
       stop(req.quit ? "quit" : "window closed");
       return;
     }
-    frame_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)));
+    // The frame runs on the input thread: a slow one (software GL) would starve the
+    // tracking ticks, so the pause after it is at least twice as long as it took.
+    const auto took = std::chrono::steady_clock::now() - t0;
+    frame_timer_.expires_after(std::max<std::chrono::steady_clock::duration>(
+        std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)), 2 * took));
     frame_timer_.async_wait([this](const boost::system::error_code& ec) {
       if (!ec) frame_tick();
     });

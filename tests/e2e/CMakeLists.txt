@@ -17,6 +17,27 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()
 
+# The programs with their windows (replica view, master GUI) under Xvfb + llvmpipe.
+if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET imc_master_gui
+   AND TARGET imc-e2e-logcheck)
+  add_executable(imc-e2e-imagecheck image_check.cpp)
+  target_include_directories(imc-e2e-imagecheck PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(imc-e2e-imagecheck PRIVATE imc_render)
+  set_target_properties(imc-e2e-imagecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  imc_apply_flags(imc-e2e-imagecheck)
+  find_program(IMC_XVFB_RUN xvfb-run)
+  if(IMC_XVFB_RUN)
+    foreach(scenario replica master)
+      add_test(NAME e2e_render_${scenario}
+               COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/render_live.sh
+                       ${scenario} $<TARGET_FILE_DIR:imc-master> $<TARGET_FILE:imc-e2e-logcheck>
+                       $<TARGET_FILE:imc-e2e-imagecheck>)
+      set_tests_properties(e2e_render_${scenario} PROPERTIES LABELS "e2e;render;gl" TIMEOUT 120
+                           ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+    endforeach()
+  endif()
+endif()
+
 # master/net in one process over loopback (fast; no programs needed).
 if(TARGET imc_master_net)
   imc_test(imc_master_net_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/master_net_test.cpp DEPS imc_master_net)

@@ -1,0 +1,56 @@
+// imc-e2e-imagecheck: pixel checks on the screenshots of the windowed end-to-end run.
+//   imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT
+// Looks at the rows from TOP to BOTTOM (fractions of the height, 0 = top) and prints
+// the share of pixels where some channel of A and B differs by more than 32. `differ`
+// passes when that share is at least LIMIT, `same` when it is at most LIMIT.
+// Exit 0 pass, 1 fail, 2 bad use or unreadable image.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "render/image.h"
+
+int main(int argc, char** argv) {
+  if (argc != 7) {
+    std::fprintf(stderr, "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  if (mode != "differ" && mode != "same") {
+    std::fprintf(stderr, "imc-e2e-imagecheck: mode must be differ or same, got '%s'\n", mode.c_str());
+    return 2;
+  }
+  const auto a = imc::render::read_png(argv[2]);
+  const auto b = imc::render::read_png(argv[3]);
+  if (!a.error.empty() || !b.error.empty()) {
+    std::fprintf(stderr, "imc-e2e-imagecheck: %s\n", (!a.error.empty() ? a.error : b.error).c_str());
+    return 2;
+  }
+  if (a.image.width != b.image.width || a.image.height != b.image.height) {
+    std::fprintf(stderr, "imc-e2e-imagecheck: sizes differ: %dx%d and %dx%d\n", a.image.width, a.image.height,
+                 b.image.width, b.image.height);
+    return 1;
+  }
+  const double top = std::atof(argv[4]), bottom = std::atof(argv[5]), limit = std::atof(argv[6]);
+  const int y0 = static_cast<int>(top * a.image.height), y1 = static_cast<int>(bottom * a.image.height);
+  if (!(0 <= y0 && y0 < y1 && y1 <= a.image.height)) {
+    std::fprintf(stderr, "imc-e2e-imagecheck: rows %g..%g are not a range of the image\n", top, bottom);
+    return 2;
+  }
+  long over = 0, total = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < a.image.width; ++x) {
+      const auto* p = a.image.at(x, y);
+      const auto* q = b.image.at(x, y);
+      bool off = false;
+      for (int c = 0; c < 3; ++c) off = off || std::abs(int(p[c]) - int(q[c])) > 32;
+      over += off ? 1 : 0;
+      ++total;
+    }
+  }
+  const double share = double(over) / double(total);
+  const bool pass = mode == "differ" ? share >= limit : share <= limit;
+  std::printf("%s rows %.2f..%.2f: %.4f of %ld pixels differ (limit %g): %s\n", mode.c_str(), top, bottom, share,
+              total, limit, pass ? "pass" : "FAIL");
+  return pass ? 0 : 1;
+}

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The live programs with their windows, under Xvfb (tests/e2e/CMakeLists.txt runs this
+# through xvfb-run with Mesa's llvmpipe):
+#   render_live.sh SCENARIO BIN_DIR LOGCHECK IMAGECHECK
+# replica: a headless master, one windowed replica (floor:left) and one headless
+#          replica; the window's final screenshot shows the mesh where a windowed replica
+#          that never got a command (same sync poses, empty room) shows none, and the
+#          windowed replica ends with the same final line as the others and the log.
+# master:  a windowed master with the GUI and one headless replica; its final frame with
+#          the GUI differs from the same frame without it where the menu is, and
+#          nowhere else much; final lines identical.
+# Screenshots stay in $WORK (printed at the end) for a human to look at.
+set -u
+SCENARIO=$1
+BIN=$2
+LOGCHECK=$3
+IMAGECHECK=$4
+HERE=$(cd "$(dirname "$0")" && pwd)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
+# shellcheck source=cluster.sh
+source "$HERE/cluster.sh"
+trap 'e2e_cleanup' EXIT
+declare -a REPLICA_PID
+SCRIPT=$HERE/render.track
+
+start_window_replica() {  # start_window_replica NAME SCREEN:EYE MASTER_ADDRESS [options...]
+  local name=$1 view=$2 address=$3
+  shift 3
+  "$BIN/imc-replica" --master "$address" --screen "${view%%:*}" --eye "${view##*:}" --window-scale 0.25 \
+    --screenshot "$WORK/$name.png" --json "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
+  E2E_PIDS+=($!)
+  eval "${name}_PID=$!"
+}
+
+case "$SCENARIO" in
+  replica)
+    start_tracksim "$SCRIPT" 40
+    SYNC_A=$TRACK_PORT
+    SYNC_B=$((TRACK_PORT + 1))
+    MASTER_SYNC="--sync 127.0.0.1:$SYNC_A --sync 127.0.0.1:$SYNC_B"
+    start_master 6
+    start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
+    # The empty room: the same poses by the sync buffer, but its master address has no
+    # master, so it never gets a command. It stops after the master has.
+    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 10
+    start_replica 1
+    finish_cluster 1
+    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
+    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $?"
+    cp "$WORK/window.out" "$WORK/replica0.out"
+    check_identical 0 1
+    json_field "$WORK/window.out" sync_accepted | grep -qE '^[1-9][0-9]+' || fail "the window got no sync poses"
+    [ "$(json_field "$WORK/empty.out" seq)" = 0 ] || fail "the empty-room replica applied commands"
+    # The floor view: the landscape (with its hill and the cursor disk) covers the floor
+    # tiles the empty room shows.
+    "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.0 1.0 0.30 || fail "no mesh in the window"
+    grep -h 'frames, mean' "$WORK/window.err" "$WORK/empty.err"
+    ;;
+  master)
+    start_tracksim "$SCRIPT" 40
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 6 \
+      --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
+      --screenshot-dir "$WORK" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+    E2E_PIDS+=($!)
+    MASTER_PID=$!
+    line=$(wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID") || fail "imc-master did not start"
+    MASTER_PORT=${line##*:}
+    start_replica 1
+    finish_cluster 1
+    check_identical 1
+    # The main menu is a window at the top left; the info bar runs along the bottom.
+    "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
+    "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
+    grep -h 'window: ' "$WORK/master.err"
+    ;;
+  *)
+    echo "render_live.sh: unknown scenario '$SCENARIO'" >&2
+    exit 2
+    ;;
+esac
+echo "screenshots: $(ls "$WORK"/*.png | tr '\n' ' ')"
