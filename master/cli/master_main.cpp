@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "master/gui/master_window.h"
+#include "render/view_layout.h"
 #endif
 
 namespace {
@@ -130,12 +131,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1 << 26));
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
   std::string window_size = "1024x768", screenshot, scene_screenshot, screenshot_dir = ".";
-  bool no_gui = false;
+  bool no_gui = false, full_layout = false, eight_views = false;
+  double window_scale = 0.0;
   cli.add_option("--window", window_size, "the master window's size WIDTHxHEIGHT (not --headless)");
   cli.add_option("--screenshot", screenshot, "at exit, write the window's last frame with the GUI (PNG)");
   cli.add_option("--scene-screenshot", scene_screenshot, "at exit, write the last frame without the GUI (PNG)");
   cli.add_option("--screenshot-dir", screenshot_dir, "where the screenshot key (P, F12) and menu write");
   cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
+  cli.add_flag("--full-layout", full_layout, "an undecorated window beside the floor's in the layout of scripts/launch full");
+  cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
+  cli.add_option("--window-scale", window_scale, "with --full-layout: the layout's scale (default: [render] window_scale)")
+      ->check(CLI::Range(0.01, 1.0));
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(common)) return 2;
   const auto config = app::load_config_or_report(common);
@@ -232,6 +238,18 @@ int main(int argc, char** argv) {
     master::gui::MasterWindowOptions wo;
     wo.width = window_w;
     wo.height = window_h;
+    if (full_layout) {
+      // One cell of the joined image, right of the (last eye set's) floor window.
+      const float scale = static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
+      for (const auto& p : render::full_layout(*config, scale, eight_views)) {
+        if (p.screen != "floor") continue;
+        wo.x = p.x + p.width;
+        wo.y = p.y;
+        wo.width = p.width;
+        wo.height = p.height;
+        wo.decorated = false;
+      }
+    }
     wo.gui = !no_gui;
     wo.audio = config->audio_enabled;
     wo.volume = static_cast<float>(config->audio_volume);

@@ -87,7 +87,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   w.width = o.width;
   w.height = o.height;
   w.visible = true;
-  w.decorated = true;
+  w.decorated = o.decorated;
   w.x = o.x;
   w.y = o.y;
   w.title = "IMC master";
@@ -124,7 +124,10 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   if (o.joystick) {
     for (const JoystickState& s : poll_glfw_joysticks()) impl->joystick_present = impl->joystick_present || s.present;
   }
-  spdlog::info("imc-master: window {}x{}, {} / {}{}", w.width, w.height, impl->context->version(),
+  int x = 0, y = 0, ww = 0, wh = 0;
+  glfwGetWindowPos(impl->context->window(), &x, &y);
+  glfwGetWindowSize(impl->context->window(), &ww, &wh);
+  spdlog::info("imc-master: window {}x{} at ({}, {}), {} / {}{}", ww, wh, x, y, impl->context->version(),
                impl->context->renderer(), impl->joystick_present ? "; a joystick is present" : "");
   return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
 }

@@ -27,6 +27,7 @@ struct MasterWindowOptions {
   int width = 1024;
   int height = 768;
   int x = -1, y = -1;           // placement when >= 0
+  bool decorated = true;        // false in the joined layout of `scripts/launch full`
   bool gui = true;              // the ImGui overlay
   bool audio = true;            // open the sound device (config [audio] enabled)
   float volume = 0.8f;

@@ -1,5 +1,6 @@
 #include "replica/cli/replica_window.h"
 
+#include <GLFW/glfw3.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -70,8 +71,12 @@ std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& confi
     return nullptr;
   }
   impl->drawer = std::move(d.drawer);
-  spdlog::info("imc-replica {}: window {}x{} at ({}, {}), {} / {}", name, w.width, w.height, w.x, w.y,
-               impl->context->version(), impl->context->renderer());
+  // Where the window system put it (scripts/launch full's test reads this line).
+  int x = 0, y = 0, fw = 0, fh = 0;
+  glfwGetWindowPos(impl->context->window(), &x, &y);
+  glfwGetWindowSize(impl->context->window(), &fw, &fh);
+  spdlog::info("imc-replica {}: window {}x{} at ({}, {}), {} / {}", name, fw, fh, x, y, impl->context->version(),
+               impl->context->renderer());
   return std::unique_ptr<ReplicaWindow>(new ReplicaWindow(std::move(impl)));
 }
 

@@ -35,6 +35,12 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
       set_tests_properties(e2e_render_${scenario} PROPERTIES LABELS "e2e;render;gl" TIMEOUT 120
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
     endforeach()
+    # scripts/launch full: windows laid out, nine identical final lines, clean exit.
+    add_test(NAME e2e_launch_full
+             COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_full.sh
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:imc-master>)
+    set_tests_properties(e2e_launch_full PROPERTIES LABELS "e2e;render;gl" TIMEOUT 90 RUN_SERIAL TRUE
+                         ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
   endif()
 endif()
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# `scripts/launch full` under Xvfb (tests/e2e/CMakeLists.txt runs it through xvfb-run):
+#   launch_full.sh ROOT BIN_DIR
+# Runs the whole local DAVE (tracksim, the windowed master, eight replicas: the left
+# eyes' four windows joined into one image, the right eyes headless) on a copy of the
+# bundled config with free ports, for an 8 s session, and checks that it lays the
+# windows out as render/view_layout full_layout says (0.25 scale: 350x263 cells; left,
+# front, right in a row, floor under front, the master beside the floor), that all nine
+# end with the same final line, and that launch exits 0 with nothing left running.
+set -u
+ROOT=$1
+BIN=$2
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")
+fail() {
+  echo "FAIL: $*" >&2
+  tail -n 40 "$WORK/launch.err" >&2
+  exit 1
+}
+# Free-ish ports: a random base, checked against what is listening now.
+for _ in 1 2 3 4 5 6 7 8; do
+  base=$((20000 + RANDOM % 30000))
+  ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
+done
+sed -e "s/127.0.0.1:7000/127.0.0.1:$base/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
+    -e "s/127.0.0.1:7700/127.0.0.1:$((base + 2))/" "$ROOT/config/default.toml" >"$WORK/room.toml"
+grep -q "127.0.0.1:$((base + 2))" "$WORK/room.toml" || fail "could not rewrite the ports of the config"
+
+start=$SECONDS
+IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=4 timeout 60 "$ROOT/scripts/launch" full --exit-after 8 \
+  >"$WORK/launch.out" 2>"$WORK/launch.err"
+rc=$?
+[ "$rc" -eq 0 ] || fail "scripts/launch full exited with $rc"
+echo "launch full: $((SECONDS - start)) s"
+
+finals=$(grep -c '^final ' "$WORK/launch.out")
+[ "$finals" -eq 9 ] || fail "expected 9 final lines (master + 8 replicas), got $finals"
+unique=$(grep '^final ' "$WORK/launch.out" | sort -u)
+[ "$(printf '%s\n' "$unique" | wc -l)" -eq 1 ] || fail "final lines differ: $(grep '^final ' "$WORK/launch.out")"
+echo "identical: $unique"
+
+expect() {  # expect WHO GEOMETRY: the program's log says where its window is
+  grep -qF "$1: window $2" "$WORK/launch.err" || fail "no '$1: window $2' in the log"
+}
+expect "imc-replica left:left" "350x263 at (0, 0)"
+expect "imc-replica front:left" "350x263 at (350, 0)"
+expect "imc-replica right:left" "350x263 at (700, 0)"
+expect "imc-replica floor:left" "350x263 at (350, 263)"
+expect "imc-master" "350x263 at (700, 263)"
+windows=$(grep -c ': window [0-9]*x[0-9]* at' "$WORK/launch.err")
+[ "$windows" -eq 5 ] || fail "expected 5 windows (4 views + master), got $windows"
+echo "layout: 4 views + master at their full_layout places"
+# Nothing this run started is left (processes name their config file on the command line).
+sleep 0.2
+if pgrep -f -- "$WORK/room.toml" >/dev/null; then fail "processes left running: $(pgrep -af -- "$WORK/room.toml")"; fi
+echo "clean exit"
