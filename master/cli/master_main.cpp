@@ -267,7 +267,14 @@ int main(int argc, char** argv) {
       o.core.await_button = true;
     }
     const std::size_t n_replicas = config->replicas.size();
-    hooks.on_frame = [&, n_replicas](const master::cli::LiveFrame& f, master::cli::LiveRequests& req) {
+    auto flush_log = [&] {
+      for (const auto& l : window->take_log()) {
+        if (l.warning) spdlog::warn("{}", l.text);
+        else spdlog::info("{}", l.text);
+      }
+    };
+    flush_log();
+    hooks.on_frame = [&, n_replicas, flush_log](const master::cli::LiveFrame& f, master::cli::LiveRequests& req) {
       master::gui::MasterFrame in;
       in.core = &f.core;
       in.input = &f.input;
@@ -277,17 +284,22 @@ int main(int argc, char** argv) {
       in.replicas = replica_lights(f.clients, n_replicas);
       if (f.last) {
         screenshot_error = window->finish(in);
+        flush_log();
         return false;
       }
       master::gui::MasterFrameResult out;
       window->frame(in, out);
+      flush_log();
       req.tools = std::move(out.effects.tools);
       req.commands = std::move(out.effects.commands);
       req.quit = out.effects.quit;
       req.joystick = out.joystick;
       return !out.closed;
     };
-    hooks.on_saved = [&](const std::string& path, const replica::Scene& scene) { window->saved(path, scene); };
+    hooks.on_saved = [&, flush_log](const std::string& path, const replica::Scene& scene) {
+      window->saved(path, scene);
+      flush_log();
+    };
   }
 #endif
   master::cli::LiveMasterResult result;

@@ -3,11 +3,11 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <string>
 
 #include "master/gui/joystick.h"
 #include "master/gui/live_view.h"
@@ -56,8 +56,10 @@ struct MasterWindow::Impl {
   bool camera_view = false;
   std::size_t log_seen = 0;
   bool last_was_action = false;
+  glm::vec3 last_wand{0.0f};
   bool screenshot_pending = false;
   int screenshot_count = 0;
+  std::vector<LogLine> log;
   Clock::time_point start = Clock::now();
   Clock::time_point last_frame = Clock::now();
   Clock::time_point last_sample = Clock::now();
@@ -116,7 +118,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   }
   if (o.audio) {
     impl->audio = render::Audio::open();
-    if (impl->audio->has_device()) spdlog::info("imc-master: audio: {}", impl->audio->status());
+    if (impl->audio->has_device()) impl->log.push_back({false, "imc-master: audio: " + impl->audio->status()});
     impl->audio->set_volume(o.volume);
   }
   impl->state.volume = o.volume;
@@ -127,9 +129,17 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   int x = 0, y = 0, ww = 0, wh = 0;
   glfwGetWindowPos(impl->context->window(), &x, &y);
   glfwGetWindowSize(impl->context->window(), &ww, &wh);
-  spdlog::info("imc-master: window {}x{} at ({}, {}), {} / {}{}", ww, wh, x, y, impl->context->version(),
-               impl->context->renderer(), impl->joystick_present ? "; a joystick is present" : "");
+  impl->log.push_back({false, "imc-master: window " + std::to_string(ww) + "x" + std::to_string(wh) + " at (" +
+                                  std::to_string(x) + ", " + std::to_string(y) + "), " + impl->context->version() +
+                                  " / " + impl->context->renderer() +
+                                  (impl->joystick_present ? "; a joystick is present" : "")});
   return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
+}
+
+std::vector<LogLine> MasterWindow::take_log() {
+  std::vector<LogLine> out;
+  out.swap(impl_->log);
+  return out;
 }
 
 bool MasterWindow::joystick_present() const { return impl_->joystick_present; }
@@ -197,6 +207,7 @@ void MasterWindow::cues(const MasterFrame& in) {
   Impl& m = *impl_;
   const auto entries = in.core->log().entries();
   const glm::vec3 wand = to_render(in.input->joystick).position;
+  m.last_wand = wand;
   if (m.audio) m.audio->set_listener(to_render(in.input->glasses));
   for (std::size_t i = m.log_seen; i < entries.size(); ++i) {
     const auto& command = entries[i].command;
@@ -228,9 +239,12 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     const auto slots = poll_glfw_joysticks();
     switch (m.joystick.update(slots)) {
       case JoystickAdopter::Event::adopted:
-        spdlog::info("imc-master: joystick {} '{}' adopted", *m.joystick.adopted(), m.joystick.name());
+        m.log.push_back({false, "imc-master: joystick " + std::to_string(*m.joystick.adopted()) + " '" +
+                                    m.joystick.name() + "' adopted"});
         break;
-      case JoystickAdopter::Event::lost: spdlog::warn("imc-master: the joystick is gone; emulated markers"); break;
+      case JoystickAdopter::Event::lost:
+        m.log.push_back({true, "imc-master: the joystick is gone; emulated markers"});
+        break;
       case JoystickAdopter::Event::none: break;
     }
     out.joystick = m.joystick.buttons();
@@ -266,9 +280,9 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     const std::string err = render::write_png(read_window_pixels(w, h), path);
     if (err.empty()) {
       ++stats_.screenshots;
-      spdlog::info("imc-master: screenshot {}", path);
+      m.log.push_back({false, "imc-master: screenshot " + path});
     } else {
-      spdlog::warn("imc-master: screenshot: {}", err);
+      m.log.push_back({true, "imc-master: screenshot: " + err});
     }
   }
   for (const render::GuiCommand& c : draw_gui(in)) {
@@ -317,10 +331,13 @@ std::string MasterWindow::finish(const MasterFrame& in) {
 
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   Impl& m = *impl_;
+  // The save tool selects nothing in the Scene: its chime comes with the saved file.
+  ++stats_.chimes;
+  if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);
   if (!m.offscreen) {
     auto o = render::Offscreen::create();
     if (!o.offscreen) {
-      spdlog::warn("imc-master: thumbnail: {}", o.error);
+      m.log.push_back({true, "imc-master: thumbnail: " + o.error});
       m.context->make_current();
       return;
     }
@@ -332,7 +349,7 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   if (err.empty()) {
     ++stats_.thumbnails;
   } else {
-    spdlog::warn("imc-master: thumbnail: {}", err);
+    m.log.push_back({true, "imc-master: thumbnail: " + err});
   }
 }
 

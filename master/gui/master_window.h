@@ -63,6 +63,12 @@ struct MasterWindowStats {
   std::uint64_t thumbnails = 0;
 };
 
+// A line for the program's log (this layer has no logger).
+struct LogLine {
+  bool warning = false;
+  std::string text;
+};
+
 class MasterWindow {
  public:
   static std::unique_ptr<MasterWindow> create(const config::Config& config, const MasterWindowOptions& options,
@@ -76,10 +82,13 @@ class MasterWindow {
   void frame(const MasterFrame& in, MasterFrameResult& out);
   // The last frame, with the final screenshots; "" or the first error.
   std::string finish(const MasterFrame& in);
-  // After a save: the thumbnail PNG next to the PLY (render/mesh_thumbnail).
+  // After a save: the tool's chime, and the thumbnail PNG next to the PLY
+  // (render/mesh_thumbnail).
   void saved(const std::string& path, const replica::Scene& scene);
   const MasterWindowStats& stats() const { return stats_; }
   const std::string& audio_status() const;
+  // What happened since the last call (window, joystick, screenshots, thumbnails).
+  [[nodiscard]] std::vector<LogLine> take_log();
 
   struct Impl;  // opaque (public for the GLFW key callback)
 

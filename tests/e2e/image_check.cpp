@@ -1,8 +1,11 @@
 // imc-e2e-imagecheck: pixel checks on the screenshots of the windowed end-to-end run.
 //   imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT
+//   imc-e2e-imagecheck varied A.png LIMIT
 // Looks at the rows from TOP to BOTTOM (fractions of the height, 0 = top) and prints
 // the share of pixels where some channel of A and B differs by more than 32. `differ`
-// passes when that share is at least LIMIT, `same` when it is at most LIMIT.
+// passes when that share is at least LIMIT, `same` when it is at most LIMIT. `varied`
+// passes when at least LIMIT of A's pixels differ that much from its top-left pixel
+// (the image is not one flat colour).
 // Exit 0 pass, 1 fail, 2 bad use or unreadable image.
 #include <cstdio>
 #include <cstdlib>
@@ -11,8 +14,32 @@
 #include "render/image.h"
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "varied") {
+    const auto a = imc::render::read_png(argv[2]);
+    if (!a.error.empty()) {
+      std::fprintf(stderr, "imc-e2e-imagecheck: %s\n", a.error.c_str());
+      return 2;
+    }
+    const double limit = std::atof(argv[3]);
+    const auto* corner = a.image.at(0, 0);
+    long over = 0;
+    const long total = long(a.image.width) * a.image.height;
+    for (int y = 0; y < a.image.height; ++y) {
+      for (int x = 0; x < a.image.width; ++x) {
+        const auto* p = a.image.at(x, y);
+        bool off = false;
+        for (int c = 0; c < 3; ++c) off = off || std::abs(int(p[c]) - int(corner[c])) > 32;
+        over += off ? 1 : 0;
+      }
+    }
+    const double share = total > 0 ? double(over) / double(total) : 0.0;
+    const bool pass = share >= limit;
+    std::printf("varied %dx%d: %.4f of the pixels differ from the corner (limit %g): %s\n", a.image.width,
+                a.image.height, share, limit, pass ? "pass" : "FAIL");
+    return pass ? 0 : 1;
+  }
   if (argc != 7) {
-    std::fprintf(stderr, "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT\n");
+    std::fprintf(stderr, "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT | varied A.png LIMIT\n");
     return 2;
   }
   const std::string mode = argv[1];

@@ -38,17 +38,18 @@ case "$SCENARIO" in
     SYNC_A=$TRACK_PORT
     SYNC_B=$((TRACK_PORT + 1))
     MASTER_SYNC="--sync 127.0.0.1:$SYNC_A --sync 127.0.0.1:$SYNC_B"
-    start_master 6
+    start_master 10
     start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
     # The empty room: the same poses by the sync buffer, but its master address has no
     # master, so it never gets a command. It stops after the master has.
-    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 10
+    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 14
     start_replica 1
     finish_cluster 1
     wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
     wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $?"
     cp "$WORK/window.out" "$WORK/replica0.out"
     check_identical 0 1
+    grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
     json_field "$WORK/window.out" sync_accepted | grep -qE '^[1-9][0-9]+' || fail "the window got no sync poses"
     [ "$(json_field "$WORK/empty.out" seq)" = 0 ] || fail "the empty-room replica applied commands"
     # The floor view: the landscape (with its hill and the cursor disk) covers the floor
@@ -58,7 +59,7 @@ case "$SCENARIO" in
     ;;
   master)
     start_tracksim "$SCRIPT" 40
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 6 \
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
       --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
       --screenshot-dir "$WORK" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
     E2E_PIDS+=($!)
@@ -68,9 +69,30 @@ case "$SCENARIO" in
     start_replica 1
     finish_cluster 1
     check_identical 1
+    grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
     # The main menu is a window at the top left; the info bar runs along the bottom.
     "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
     "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
+    grep -h 'window: ' "$WORK/master.err"
+    ;;
+  save)
+    # The save tool in the windowed master: the PLY and its thumbnail (rendered offscreen
+    # next to it) are written; a click and a chime were asked of the audio.
+    start_tracksim "$HERE/save.track" 40
+    mkdir -p "$WORK/saves"
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+      --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
+      >"$WORK/master.out" 2>"$WORK/master.err" &
+    E2E_PIDS+=($!)
+    MASTER_PID=$!
+    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
+    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
+    [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
+    [ -s "${ply%.ply}.png" ] || fail "no thumbnail next to $ply"
+    "$IMAGECHECK" varied "${ply%.ply}.png" 0.05 || fail "the thumbnail is blank"
+    grep -qE ' [1-9][0-9]* clicks, [1-9][0-9]* chimes' "$WORK/master.err" || fail "no click or chime asked for"
+    cp "${ply%.ply}.png" "$WORK/thumbnail.png"
     grep -h 'window: ' "$WORK/master.err"
     ;;
   *)
