@@ -1,0 +1,144 @@
+// What the live programs draw from the Scene (master/gui/live_view.h): the tool shelf
+// from master/tool_layout where render puts the models, the poses of a sync buffer, the
+// [render] switches, and SceneDrawer: the mesh on screen, incremental buffer syncs,
+// and the Scene untouched by drawing.
+#include "master/gui/live_view.h"
+
+#include <doctest/doctest.h>
+
+#include "master/master_core.h"
+#include "master/tool_layout.h"
+#include "render/framebuffer.h"
+#include "render/view_layout.h"
+#include "tests/render/gl_fixture.h"
+
+namespace imc::master::gui {
+namespace {
+const render::ShelfTool& find(const render::ToolShelfState& s, const std::string& name) {
+  for (const auto& t : s.tools)
+    if (t.name == name) return t;
+  FAIL("no tool " << name);
+  return s.tools.front();
+}
+config::Config bundled() {
+  auto c = config::load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE_MESSAGE(c.ok(), c.error);
+  return *c.value;
+}
+}  // namespace
+
+TEST_CASE("live view: the shelf follows master/tool_layout (side, slot, tier) and marks the selected tool") {
+  const auto shelf = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode));
+  REQUIRE(shelf.tools.size() == tool_layout().size());
+  const auto& paint = find(shelf, std::string(tool(ToolId::paint_mode).name));
+  CHECK(paint.side == render::ShelfSide::left);
+  CHECK(paint.slot == 2);
+  CHECK(paint.tier == 0);
+  CHECK(paint.model == render::ToolModel::brush);
+  CHECK(paint.selected);
+  const auto& cone = find(shelf, std::string(tool(ToolId::blob_cone).name));
+  CHECK(cone.side == render::ShelfSide::right);
+  CHECK(cone.slot == 5);
+  CHECK(cone.tier == 0);
+  CHECK_FALSE(cone.selected);
+  const auto& pyramid = find(shelf, std::string(tool(ToolId::blob_pyramid).name));
+  CHECK(pyramid.tier == 1);
+  CHECK(pyramid.model == render::ToolModel::pyramid);
+  int selected = 0, palette = 0, saved = 0;
+  for (const auto& t : shelf.tools) {
+    selected += t.selected ? 1 : 0;
+    if (t.model == render::ToolModel::palette) {
+      ++palette;
+      CHECK(t.color.a == 1.0f);
+      CHECK(t.tier == 1);
+    }
+    saved += t.model == render::ToolModel::saved_mesh ? 1 : 0;
+  }
+  CHECK(selected == 1);
+  CHECK(palette == int(kPaletteSize));
+  CHECK(saved == int(kLoadSlots));
+  // Every tool sits where render's shelves put slot s / tier t (z = -1.05 + 0.45 s).
+  for (const ToolModel& t : tool_layout()) {
+    const auto& st = find(shelf, std::string(t.name));
+    CHECK(t.position[2] == doctest::Approx(-1.05 + 0.45 * st.slot).epsilon(1e-3));
+    CHECK(t.position[1] == doctest::Approx(st.tier == 0 ? 1.07 : 1.45).epsilon(1e-3));
+  }
+  for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
+}
+
+TEST_CASE("live view: sync buffer poses and the [render] switches") {
+  protocol::SyncBuffer b;
+  b.eye_left = {-0.0325f, 1.7f, 0.5f};
+  b.eye_right = {0.0325f, 1.7f, 0.5f};
+  b.rotation = {0.9238795f, 0.0f, 0.3826834f, 0.0f};
+  b.joystick_position = {0.2f, 1.3f, 0.1f};
+  b.display_position = {0.1f, 0.2f, -0.4f};
+  b.cursor_radius = 0.2f;
+  const auto v = view_from_sync(b);
+  CHECK(v.head.position.x == doctest::Approx(0.0f));
+  CHECK(v.head.position.y == doctest::Approx(1.7f));
+  CHECK(v.head.orientation.w == doctest::Approx(0.9238795f));
+  CHECK(v.head.orientation.y == doctest::Approx(0.3826834f));
+  CHECK(v.wand.position.x == doctest::Approx(0.2f));
+  CHECK(v.cursor.visible);
+  CHECK(v.cursor.position.z == doctest::Approx(-0.4f));
+  config::Config c;
+  c.draw_environment = false;
+  c.use_shaders = false;
+  c.shadow_mapping = true;
+  c.multi_texture = false;
+  const auto o = render_options(c);
+  CHECK_FALSE(o.draw_environment);
+  CHECK(o.draw_shadows);
+  CHECK_FALSE(o.use_shaders);
+  CHECK(o.shadow_mapping);
+  CHECK_FALSE(o.multi_texture);
+  CHECK_FALSE(o.debug_mesh);
+}
+
+TEST_CASE("live view: SceneDrawer draws the Scene's mesh, syncs incrementally and leaves the Scene as it was") {
+  auto& off = render::test::offscreen();
+  off.context().make_current();
+  const config::Config config = bundled();
+  auto created = SceneDrawer::create(config);
+  REQUIRE_MESSAGE(created.drawer != nullptr, created.error);
+  SceneDrawer& drawer = *created.drawer;
+  auto fb = render::Framebuffer::create(280, 210);
+  REQUIRE_MESSAGE(fb.framebuffer != nullptr, fb.error);
+  const auto floor = render::named_view(config, "floor:left");
+  REQUIRE(floor.value);
+  render::ViewState view;
+  view.head.position = {0.0f, 1.7f, 0.55f};
+  auto draw = [&](const replica::Scene& scene) {
+    render::FrameInput f = drawer.prepare(scene, view, 0);
+    const glm::vec3 eye = render::eye_position(view.head, config::Eye::left, 0.065f);
+    auto vp = render::off_axis(floor.value->screen, eye);
+    REQUIRE(vp);
+    f.view_projection = *vp;
+    f.eye = eye;
+    fb.framebuffer->bind();
+    drawer.renderer().draw(f);
+    return fb.framebuffer->read_pixels();
+  };
+  const replica::Scene empty;
+  const render::Image room = draw(empty);
+  MasterCore core;
+  (void)core.start();  // quality, the default landscape, radius, welcome
+  const std::uint64_t hash = core.scene().hash();
+  const std::uint64_t seq = core.last_seq();
+  const render::Image first = draw(core.scene());
+  CHECK(drawer.stats().mesh.rebuilt);
+  const render::Image again = draw(core.scene());
+  CHECK_FALSE(drawer.stats().mesh.rebuilt);
+  CHECK(drawer.stats().mesh.faces_changed == 0);
+  CHECK(core.scene().hash() == hash);  // drawing read the Scene only
+  CHECK(core.last_seq() == seq);
+  CHECK(render::write_png(first, render::test::output_dir() + "/live_floor_landscape.png").empty());
+  CHECK(render::write_png(room, render::test::output_dir() + "/live_floor_empty.png").empty());
+  // The landscape covers the floor tiles of the empty room; the same Scene draws the same.
+  const render::ImageDiff d = render::compare(first, room);
+  CHECK(d.fraction_over > 0.3);
+  CHECK(render::compare(first, again).fraction_over == 0.0);
+}
+
+}  // namespace imc::master::gui
