@@ -1,8 +1,55 @@
 #include "render/mesh_surface.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "mesh/normals.h"
 
 namespace imc::render {
+
+namespace {
+
+// The normal mesh/normals would store for corner h (update_vertex_normals): the
+// normalised area-weighted sum over h's wedge, the fan around origin(h) between sharp
+// edges (or the border). For meshes whose corner normals are not maintained (the
+// replicated Scene's), so the view is smooth with sharp edges kept without writing to
+// the mesh. Same fan order and summation, so the result equals the stored normal.
+glm::vec3 wedge_normal(const mesh::Mesh& m, mesh::HalfEdgeId h) {
+  thread_local std::vector<mesh::HalfEdgeId> fan;  // scratch; render is single-threaded per context
+  fan.clear();
+  m.for_each_outgoing(m.origin(h), [&](mesh::HalfEdgeId e) { fan.push_back(e); });
+  const std::size_t n = fan.size();
+  if (n == 0) return glm::vec3(0.0f);
+  std::size_t rot = 0;
+  if (!m.is_border(fan.front())) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m.is_sharp(fan[i])) {
+        rot = i;
+        break;
+      }
+    }
+  }
+  auto at = [&](std::size_t j) { return fan[(rot + j) % n]; };
+  std::size_t pos = n;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (at(j) == h) {
+      pos = j;
+      break;
+    }
+  }
+  if (pos == n) return glm::vec3(0.0f);
+  std::size_t begin = pos;
+  while (begin > 0 && !m.is_sharp(at(begin))) --begin;
+  std::size_t end = pos + 1;
+  while (end < n && !m.is_sharp(at(end))) ++end;
+  glm::dvec3 sum(0.0);
+  for (std::size_t j = begin; j < end; ++j) sum += glm::dvec3(mesh::face_area_normal(m, m.face(at(j))));
+  const double len2 = glm::dot(sum, sum);
+  return len2 > 0.0 ? glm::vec3(sum / std::sqrt(len2)) : glm::vec3(0.0f);
+}
+
+}  // namespace
 
 std::uint8_t write_face(const mesh::Mesh& m, mesh::FaceId f, SurfaceArrays& a) {
   const std::size_t base = std::size_t(f.value()) * 3;
@@ -27,7 +74,8 @@ std::uint8_t write_face(const mesh::Mesh& m, mesh::FaceId f, SurfaceArrays& a) {
     const glm::vec3 fn = glm::cross(pos[1] - pos[0], pos[2] - pos[0]);
     const float fl = glm::length(fn);
     for (int k = 0; k < 3; ++k) {
-      const glm::vec3 n = m.normal(hs[k]);
+      glm::vec3 n = m.normal(hs[k]);
+      if (!(glm::dot(n, n) > 1e-20f)) n = wedge_normal(m, hs[k]);
       nrm[k] = glm::dot(n, n) > 1e-20f ? n : (fl > 0.0f ? fn / fl : glm::vec3(0.0f, 1.0f, 0.0f));
     }
   }

@@ -23,7 +23,8 @@ struct SyncStats {
 class MeshSurface {
  public:
   // Call after the mesh's normals are up to date (mesh/normals update_normals); a
-  // corner without a normal falls back to its face normal.
+  // corner without a normal (a mesh whose normals nobody maintains, like the replicated
+  // Scene's) gets the normal mesh/normals would give it, computed from its wedge.
   SyncStats sync(const mesh::Mesh& mesh, SurfaceBuffers& buffers);
   // Forget the state: the next sync rebuilds (a new mesh, a new GL context).
   void reset();

@@ -32,7 +32,7 @@ TEST_CASE("the first sync builds every face's corners from the mesh") {
     CHECK(surface.arrays().positions[21 + std::size_t(k)] == m.position(m.origin(hs[std::size_t(k)])));
     CHECK(surface.arrays().colors[21 + std::size_t(k)] == m.color(m.origin(hs[std::size_t(k)])));
   }
-  // No normals computed yet: corners fall back to the (upward) face normal.
+  // No normals computed yet: corners get their wedge normal (upward on this grid).
   CHECK(surface.arrays().normals[21].y > 0.9f);
   // Nothing changed: nothing sent.
   buffers.reset_stats();
