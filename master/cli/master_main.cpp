@@ -131,13 +131,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1 << 26));
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
   std::string window_size = "1024x768", screenshot, scene_screenshot, screenshot_dir = ".";
-  bool no_gui = false, full_layout = false, eight_views = false;
+  bool no_gui = false, full_layout = false, eight_views = false, no_joystick_prompt = false;
   double window_scale = 0.0;
   cli.add_option("--window", window_size, "the master window's size WIDTHxHEIGHT (not --headless)");
   cli.add_option("--screenshot", screenshot, "at exit, write the window's last frame with the GUI (PNG)");
   cli.add_option("--scene-screenshot", scene_screenshot, "at exit, write the last frame without the GUI (PNG)");
   cli.add_option("--screenshot-dir", screenshot_dir, "where the screenshot key (P, F12) and menu write");
   cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
+  cli.add_flag("--no-joystick-prompt", no_joystick_prompt,
+               "adopt a joystick without the info screen's 'press a button' wait (the wait is not in "
+               "--record captures, so a capture of it does not replay)");
+  std::string test_joystick;
+  cli.add_option_group("test-only", "for the end-to-end tests")
+      ->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
   cli.add_flag("--full-layout", full_layout, "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
   cli.add_option("--window-scale", window_scale, "with --full-layout: the layout's scale (default: [render] window_scale)")
@@ -256,13 +262,21 @@ int main(int argc, char** argv) {
     wo.screenshot_dir = screenshot_dir;
     wo.final_screenshot = screenshot;
     wo.final_scene_screenshot = scene_screenshot;
+    if (!test_joystick.empty()) {
+      auto script = master::gui::read_joystick_script(test_joystick);
+      if (!script.error.empty()) {
+        std::fprintf(stderr, "imc-master: --test-joystick: %s\n", script.error.c_str());
+        return 2;
+      }
+      wo.test_joystick = std::move(script.frames);
+    }
     std::string why;
     window = master::gui::MasterWindow::create(*config, wo, &why);
     if (!window) {
       std::fprintf(stderr, "imc-master: %s (use --headless to run without a window)\n", why.c_str());
       return 2;
     }
-    if (window->joystick_present()) {
+    if (window->joystick_present() && !no_joystick_prompt) {
       // A real joystick: the info screen asks for a button until one is adopted.
       o.core.await_button = true;
     }

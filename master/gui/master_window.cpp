@@ -5,8 +5,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <deque>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "master/gui/joystick.h"
@@ -123,7 +126,9 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   }
   impl->state.volume = o.volume;
   impl->state.muted = false;
-  if (o.joystick) {
+  if (!o.test_joystick.empty()) {
+    impl->joystick_present = true;
+  } else if (o.joystick) {
     for (const JoystickState& s : poll_glfw_joysticks()) impl->joystick_present = impl->joystick_present || s.present;
   }
   int x = 0, y = 0, ww = 0, wh = 0;
@@ -235,8 +240,14 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   const auto t0 = Clock::now();
   m.context->make_current();
   m.context->poll_events();
-  if (m.options.joystick) {
-    const auto slots = poll_glfw_joysticks();
+  if (m.options.joystick || !m.options.test_joystick.empty()) {
+    std::vector<JoystickState> slots;
+    if (!m.options.test_joystick.empty()) {
+      const auto& t = m.options.test_joystick;
+      slots.push_back(t[std::min<std::size_t>(stats_.frames, t.size() - 1)]);
+    } else {
+      slots = poll_glfw_joysticks();
+    }
     switch (m.joystick.update(slots)) {
       case JoystickAdopter::Event::adopted:
         m.log.push_back({false, "imc-master: joystick " + std::to_string(*m.joystick.adopted()) + " '" +
@@ -351,6 +362,55 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   } else {
     m.log.push_back({true, "imc-master: thumbnail: " + err});
   }
+}
+
+JoystickScript read_joystick_script(const std::string& path) {
+  JoystickScript out;
+  std::ifstream in(path);
+  if (!in) {
+    out.error = path + ": cannot open";
+    return out;
+  }
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    long frames = 0;
+    if (!(words >> frames)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      out.error = path + ":" + std::to_string(number) + ": expected FRAMES b0 b1 ... [axes a0 ...]";
+      return out;
+    }
+    if (frames < 1 || frames > 100000) {
+      out.error = path + ":" + std::to_string(number) + ": FRAMES must be 1..100000";
+      return out;
+    }
+    JoystickState s;
+    s.present = true;
+    s.name = "test joystick";
+    std::string word;
+    bool axes = false;
+    while (words >> word) {
+      if (word == "axes") {
+        axes = true;
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
+        out.error = path + ":" + std::to_string(number) + ": '" + word + "' is not " +
+                    (axes ? "an axis value in -1..1" : "a button state 0 or 1");
+        return out;
+      }
+      if (axes) s.axes.push_back(static_cast<float>(v));
+      else s.buttons.push_back(v == 1.0 ? 1 : 0);
+    }
+    for (long i = 0; i < frames; ++i) out.frames.push_back(s);
+  }
+  if (out.frames.empty()) out.error = path + ": no joystick states";
+  return out;
 }
 
 }  // namespace imc::master::gui

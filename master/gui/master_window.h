@@ -16,6 +16,7 @@
 
 #include "config/config.h"
 #include "master/gui/gui_commands.h"
+#include "master/gui/joystick.h"
 #include "master/input_frame.h"
 #include "master/master_core.h"
 #include "protocol/tracking.h"
@@ -35,7 +36,19 @@ struct MasterWindowOptions {
   std::string screenshot_dir = ".";  // where the screenshot hotkey / menu writes
   std::string final_screenshot;      // at exit: the last frame with the GUI (PNG)
   std::string final_scene_screenshot;  // at exit: the same frame without the GUI (PNG)
+  // Test-only: joystick slot 0's state for each frame (the last one held) instead of
+  // GLFW's joysticks; non-empty means a joystick is present from the start.
+  std::vector<JoystickState> test_joystick;
 };
+
+// Test-only: the `--test-joystick FILE` script: lines `FRAMES b0 b1 ... [axes a0 a1 ...]`
+// (buttons 0/1, axes -1..1), each held for FRAMES frames; '#' comments. Errors name
+// FILE:LINE.
+struct JoystickScript {
+  std::vector<JoystickState> frames;
+  std::string error;
+};
+JoystickScript read_joystick_script(const std::string& path);
 
 // What the master program passes each frame (its network figures: master/net stays
 // out of the GUI layer).

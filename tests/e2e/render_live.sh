@@ -9,6 +9,9 @@
 # master:  a windowed master with the GUI and one headless replica; its final frame with
 #          the GUI differs from the same frame without it where the menu is, and
 #          nowhere else much; final lines identical.
+# save:    the save tool in the windowed master writes the PLY and its thumbnail.
+# joystick: a test joystick is adopted by a button press and drives the session; the
+#          capture replays to the same final line.
 # Screenshots stay in $WORK (printed at the end) for a human to look at.
 set -u
 SCENARIO=$1
@@ -94,6 +97,38 @@ case "$SCENARIO" in
     grep -qE ' [1-9][0-9]* clicks, [1-9][0-9]* chimes' "$WORK/master.err" || fail "no click or chime asked for"
     cp "${ply%.ply}.png" "$WORK/thumbnail.png"
     grep -h 'window: ' "$WORK/master.err"
+    ;;
+  joystick)
+    # A (test) joystick. First with the info screen's prompt: the master waits for a
+    # button, adopts the joystick, and its buttons raise the hill (the tracksim sends no
+    # buttons at all). Then without the prompt (which captures cannot hold): the buttons
+    # became the joystick markers of the recorded tracking lines, so the capture replays
+    # to the master's very final line.
+    for run in prompt direct; do
+      start_tracksim "$HERE/still.track" 40
+      extra=()
+      [ "$run" = direct ] && extra=(--no-joystick-prompt)
+      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
+        --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/$run.capture" "${extra[@]}" \
+        --command-log "$WORK/$run.clog" --json >"$WORK/$run.out" 2>"$WORK/$run.err" &
+      E2E_PIDS+=($!)
+      MASTER_PID=$!
+      wait_for_line "$WORK/$run.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master ($run) did not start"
+      wait_pid "$MASTER_PID" 60 || fail "imc-master ($run) exited with $?"
+      kill -TERM "$TRACKSIM_PID" 2>/dev/null
+      grep -q "joystick 0 'test joystick' adopted" "$WORK/$run.err" || fail "$run: the joystick was not adopted"
+      "$LOGCHECK" "$WORK/$run.clog" >"$WORK/$run.logcheck" 2>"$WORK/$run.logcheck.err" || fail "$run: log check failed"
+      [ "$(final_line "$WORK/$run.logcheck")" = "$(final_line "$WORK/$run.out")" ] || fail "$run: the log does not replay"
+      grep -q ' ACTION=' "$WORK/$run.logcheck" || fail "$run: the joystick raised no hill: $(cat "$WORK/$run.logcheck")"
+      echo "$run: adopted; $(grep '^commands' "$WORK/$run.logcheck")"
+    done
+    grep -q ' FIXED=2' "$WORK/prompt.logcheck" || fail "no fixed 'press a button' message and its release"
+    if grep -q ' FIXED=' "$WORK/direct.logcheck"; then fail "--no-joystick-prompt still waited"; fi
+    [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
+    "$BIN/imc-replay" chain "$WORK/direct.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" || fail "imc-replay chain failed"
+    [ "$(final_line "$WORK/replay.out")" = "$(final_line "$WORK/direct.out")" ] ||
+      fail "the capture replays to '$(final_line "$WORK/replay.out")', the master ended '$(final_line "$WORK/direct.out")'"
+    echo "the joystick session's capture replays identically: $(final_line "$WORK/replay.out")"
     ;;
   *)
     echo "render_live.sh: unknown scenario '$SCENARIO'" >&2
