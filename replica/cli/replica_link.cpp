@@ -197,11 +197,15 @@ class ReplicaLink {
 
   void frame_tick() {
     if (stopping_) return;
+    const auto t0 = std::chrono::steady_clock::now();
     if (!o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, false)) {
       stop("window closed");
       return;
     }
-    frame_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)));
+    // A slow frame (software GL) must not starve the socket: pause at least as long.
+    const auto took = std::chrono::steady_clock::now() - t0;
+    frame_timer_.expires_after(std::max<std::chrono::steady_clock::duration>(
+        std::chrono::milliseconds(std::max(1, o_.frame_interval_ms)), took));
     frame_timer_.async_wait([this](const boost::system::error_code& ec) {
       if (!ec) frame_tick();
     });

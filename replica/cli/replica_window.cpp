@@ -106,15 +106,17 @@ void ReplicaWindow::draw(const Scene& scene, const protocol::SyncBuffer* sync) {
   const auto& ms = m.drawer->stats().mesh;
   stats_.mesh_rebuilds += ms.rebuilt ? 1 : 0;
   stats_.faces_changed += ms.faces_changed;
+}
+
+bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) {
+  // Timed through the swap: a software renderer rasterises when the frame is presented.
+  const auto t0 = std::chrono::steady_clock::now();
+  draw(scene, sync);
+  impl_->context->swap_buffers();
   const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++stats_.frames;
   stats_.total_frame_ms += dt;
   stats_.max_frame_ms = std::max(stats_.max_frame_ms, dt);
-}
-
-bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) {
-  draw(scene, sync);
-  impl_->context->swap_buffers();
   impl_->context->poll_events();
   return !impl_->context->should_close();
 }

@@ -26,7 +26,7 @@ struct ReplicaWindowOptions {
 
 struct ReplicaWindowStats {
   std::uint64_t frames = 0;
-  double total_frame_ms = 0.0;  // prepare + draw + swap, summed
+  double total_frame_ms = 0.0;  // prepare + draw + swap, summed (the final frame not counted)
   double max_frame_ms = 0.0;
   std::uint64_t mesh_rebuilds = 0;
   std::uint64_t faces_changed = 0;
