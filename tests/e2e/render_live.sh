@@ -44,12 +44,17 @@ case "$SCENARIO" in
     start_master 10
     start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
     # The empty room: the same poses by the sync buffer, but its master address has no
-    # master, so it never gets a command. It stops after the master has.
-    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 14
+    # master, so it never gets a command. SIGTERM stops it after the master has ended
+    # (its last frame, with the master's final poses, is its screenshot).
+    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
     start_replica 1
     finish_cluster 1
     wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
-    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $?"
+    sleep 0.5
+    kill -TERM "$empty_PID"
+    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    [ "$(json_field "$WORK/empty.out" stop_reason)" = '"SIGTERM"' ] || fail "the empty-room replica did not stop by SIGTERM"
+    [ -s "$WORK/empty.png" ] || fail "no screenshot after SIGTERM"
     cp "$WORK/window.out" "$WORK/replica0.out"
     check_identical 0 1
     grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
