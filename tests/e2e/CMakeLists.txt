@@ -35,12 +35,19 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
       set_tests_properties(e2e_render_${scenario} PROPERTIES LABELS "e2e;render;gl" TIMEOUT 120
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
     endforeach()
-    # scripts/launch full: windows laid out, nine identical final lines, clean exit.
-    add_test(NAME e2e_launch_full
-             COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_full.sh
-                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:imc-master>)
-    set_tests_properties(e2e_launch_full PROPERTIES LABELS "e2e;render;gl" TIMEOUT 90 RUN_SERIAL TRUE
-                         ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+    # scripts/launch full (four and eight views): windows laid out, nine identical final
+    # lines, clean exit.
+    foreach(views 4 8)
+      set(name e2e_launch_full)
+      if(views EQUAL 8)
+        set(name e2e_launch_full8)
+      endif()
+      add_test(NAME ${name}
+               COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 2400x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_full.sh
+                       ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:imc-master> ${views})
+      set_tests_properties(${name} PROPERTIES LABELS "e2e;render;gl" TIMEOUT 90 RUN_SERIAL TRUE
+                           ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+    endforeach()
   endif()
 endif()
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `scripts/launch full` under Xvfb (tests/e2e/CMakeLists.txt runs it through xvfb-run):
-#   launch_full.sh ROOT BIN_DIR
-# Runs the whole local DAVE (tracksim, the windowed master, eight replicas: the left
-# eyes' four windows joined into one image, the right eyes headless) on a copy of the
+#   launch_full.sh ROOT BIN_DIR [VIEWS]
+# Runs the whole local DAVE (tracksim, the windowed master, eight replicas: with VIEWS=4
+# the left eyes' four windows joined into one image and the right eyes headless, with
+# VIEWS=8 all eight windows, the right eyes' set beside the left's) on a copy of the
 # bundled config with free ports, for an 8 s session, and checks that it lays the
 # windows out as render/view_layout full_layout says (0.25 scale: 350x263 cells; left,
 # front, right in a row, floor under front, the master beside the floor), that all nine
@@ -10,6 +11,7 @@
 set -u
 ROOT=$1
 BIN=$2
+VIEWS=${3:-4}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")
 fail() {
   echo "FAIL: $*" >&2
@@ -26,7 +28,7 @@ sed -e "s/127.0.0.1:7000/127.0.0.1:$base/" -e "s/127.0.0.1:7001/127.0.0.1:$((bas
 grep -q "127.0.0.1:$((base + 2))" "$WORK/room.toml" || fail "could not rewrite the ports of the config"
 
 start=$SECONDS
-IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=4 timeout 60 "$ROOT/scripts/launch" full --exit-after 8 \
+IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=$VIEWS timeout 60 "$ROOT/scripts/launch" full --exit-after 8 \
   >"$WORK/launch.out" 2>"$WORK/launch.err"
 rc=$?
 [ "$rc" -eq 0 ] || fail "scripts/launch full exited with $rc"
@@ -45,10 +47,18 @@ expect "imc-replica left:left" "350x263 at (0, 0)"
 expect "imc-replica front:left" "350x263 at (350, 0)"
 expect "imc-replica right:left" "350x263 at (700, 0)"
 expect "imc-replica floor:left" "350x263 at (350, 263)"
-expect "imc-master" "350x263 at (700, 263)"
+if [ "$VIEWS" = 8 ]; then
+  expect "imc-replica left:right" "350x263 at (1050, 0)"
+  expect "imc-replica front:right" "350x263 at (1400, 0)"
+  expect "imc-replica right:right" "350x263 at (1750, 0)"
+  expect "imc-replica floor:right" "350x263 at (1400, 263)"
+  expect "imc-master" "350x263 at (1750, 263)"
+else
+  expect "imc-master" "350x263 at (700, 263)"
+fi
 windows=$(grep -c ': window [0-9]*x[0-9]* at' "$WORK/launch.err")
-[ "$windows" -eq 5 ] || fail "expected 5 windows (4 views + master), got $windows"
-echo "layout: 4 views + master at their full_layout places"
+[ "$windows" -eq $((VIEWS + 1)) ] || fail "expected $((VIEWS + 1)) windows ($VIEWS views + master), got $windows"
+echo "layout: $VIEWS views + master at their full_layout places"
 # Nothing this run started is left (processes name their config file on the command line).
 sleep 0.2
 if pgrep -f -- "$WORK/room.toml" >/dev/null; then fail "processes left running: $(pgrep -af -- "$WORK/room.toml")"; fi
