@@ -36,6 +36,11 @@ struct LiveMasterOptions {
   std::string build_id;
   std::string save_dir;  // empty: save requests are logged, not written
   int frame_interval_ms = 16;  // how often hooks.on_frame runs (when set)
+  bool lockstep = false;        // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
+  std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
+  // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
+  // of the session's capture names them (replay/master_replay.h civil_plus).
+  CivilTime session_start;
   MasterOptions core;
 };
 

@@ -27,6 +27,12 @@ struct TrackingClientOptions {
   std::uint32_t timeout_periods = 3;  // a reply later than this many ticks is a timeout
   protocol::net::BackoffPolicy backoff{};
   protocol::TrackingLimits limits{};
+  // Lockstep (imc-replay run --processes, against imc-tracksim --capture): no timer and
+  // no timeouts; "GET <tick>" asks for the next tick wanted, the reply's id names the
+  // tick it answers (a later one when the capture has none in between), its frame is
+  // stamped tick x period, and the next request goes out at once. The server closing
+  // the connection ends the session (set_on_end); there is no reconnect.
+  bool lockstep = false;
 };
 
 struct TrackingClientStats {
@@ -59,6 +65,8 @@ class TrackingClient {
   // Connects (numeric host or "localhost") and starts ticking; time zero is now.
   std::optional<std::string> start(const std::string& host, std::uint16_t port);
   void stop();
+  // Lockstep only: called once when the server closed the connection (its input ended).
+  void set_on_end(std::function<void()> on_end) { on_end_ = std::move(on_end); }
 
   [[nodiscard]] const TrackingClientStats& stats() const { return stats_; }
   [[nodiscard]] bool is_connected() const { return client_.is_connected(); }
@@ -68,6 +76,7 @@ class TrackingClient {
   void schedule();
   void tick();
   void on_data(std::span<const std::uint8_t> bytes);
+  void send_lockstep(std::uint64_t tick);
   void log(const std::string& line) const {
     if (handlers_.on_log) handlers_.on_log(line);
   }
@@ -75,6 +84,7 @@ class TrackingClient {
   const protocol::net::Clock& clock_;
   TrackingClientOptions options_;
   TrackingClientHandlers handlers_;
+  std::function<void()> on_end_;
   std::uint64_t period_us_ = 20000;
   boost::asio::steady_timer timer_;
   std::chrono::nanoseconds start_{0};

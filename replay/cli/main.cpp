@@ -10,6 +10,9 @@
 #if defined(IMC_REPLAY_HAS_MASTER)
 #include "replay/cli/engine_commands.h"
 #endif
+#if defined(IMC_REPLAY_HAS_RENDER)
+#include "replay/cli/render_command.h"
+#endif
 
 using namespace imc::replay::cli;
 
@@ -55,6 +58,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--jitter-seed", run_o.jitter_seed, "seed of the replicas' frame and stream jitter")
       ->capture_default_str();
   run_cmd->add_flag("--json", run_o.json, "one JSON object");
+  run_cmd->add_option("--seconds", run_o.seconds, "only the capture's first SECONDS (a leading slice)")
+      ->check(CLI::Range(0.0, 1e7));
+  auto* processes = run_cmd->add_flag("--processes", run_o.processes,
+                                      "through real imc-tracksim, imc-master and imc-replica processes over loopback");
+  run_cmd->add_option("--timeout", run_o.timeout_s, "with --processes: seconds for the whole run")
+      ->check(CLI::Range(1.0, 86400.0))->needs(processes);
+  run_cmd->add_option("--bin-dir", run_o.bin_dir, "with --processes: where the programs are (default: beside imc-replay)")
+      ->needs(processes);
+  run_cmd->add_flag("--keep-logs", run_o.keep_logs, "with --processes: keep the programs' logs")->needs(processes);
+  auto* run_test = run_cmd->add_option_group("test-only", "deliberate failures, for the tests of --processes");
+  run_test->add_option("--replica-arg", run_o.replica_args, "I:ARG - add ARG to replica I's command line")
+      ->needs(processes);
+  run_test->add_option("--expect-hash", run_o.expect_hash, "compare with this final hash, not the in-process one")
+      ->needs(processes);
 
   FuzzOptions fz;
   auto* fuzz_cmd = app.add_subcommand("fuzz", "many jitter seeds, optionally with injected divergences");
@@ -66,6 +83,21 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_option("--replicas", fz.replicas, "number of replicas")->capture_default_str();
   fuzz_cmd->add_option("--min-injections", fz.min_injections, "fail unless at least this many faults were injected");
   fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
+#endif
+
+#if defined(IMC_REPLAY_HAS_RENDER)
+  RenderCommandOptions ren;
+  auto* render_cmd = app.add_subcommand("render", "headless screenshots of a capture's final scene (offscreen OpenGL)");
+  render_cmd->add_option("capture", ren.capture_path, "capture file")->required();
+  render_cmd->add_option("--view", ren.views, "SCREEN:EYE, e.g. front:left (repeatable)");
+  render_cmd->add_flag("--all", ren.all, "every configured view (front_left.png ...)");
+  render_cmd->add_option("--out", ren.out_path, "PNG file (one --view)");
+  render_cmd->add_option("--out-dir", ren.out_dir, "folder for the PNGs (--all, several --view)");
+  render_cmd->add_option("--width", ren.width, "pixels (default: the screen's, times --scale)");
+  render_cmd->add_option("--height", ren.height, "pixels (default: the screen's, times --scale)");
+  render_cmd->add_option("--scale", ren.scale, "fraction (0, 1] of the screen's pixels")->capture_default_str();
+  render_cmd->add_option("--at", ren.at_seq, "the scene as of this command sequence number (default: the end)");
+  render_cmd->add_option("--config", ren.config_path, "room configuration (default: the one stored in the capture)");
 #endif
 
   CLI11_PARSE(app, argc, argv);
@@ -81,6 +113,12 @@ int main(int argc, char** argv) {
 #if defined(IMC_REPLAY_HAS_MASTER)
   if (run_cmd->parsed()) return run(run_o);
   if (fuzz_cmd->parsed()) return fuzz(fz);
+#endif
+#if defined(IMC_REPLAY_HAS_RENDER)
+  if (render_cmd->parsed()) {
+    if (ren.config_path.empty()) ren.config_path = config_path;  // imc-replay --config X render ...
+    return render(ren);
+  }
 #endif
   return kExitUsage;
 }
