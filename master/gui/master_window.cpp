@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
-#include <deque>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -64,7 +63,6 @@ struct MasterWindow::Impl {
   int screenshot_count = 0;
   std::vector<LogLine> log;
   Clock::time_point start = Clock::now();
-  Clock::time_point last_frame = Clock::now();
   Clock::time_point last_sample = Clock::now();
   std::uint64_t sample_tx = 0, sample_rx = 0;
   double sample_busy_ms = 0.0;
@@ -80,7 +78,9 @@ void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) 
 
 MasterWindow::MasterWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MasterWindow::~MasterWindow() {
-  if (impl_ && impl_->context) impl_->context->make_current();
+  if (!impl_) return;
+  impl_->offscreen.reset();  // its own context; then the window's objects in the window's
+  if (impl_->context) impl_->context->make_current();
 }
 
 std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config, const MasterWindowOptions& o,
@@ -318,7 +318,6 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   ++m.sample_frames;
   ++stats_.frames;
   stats_.total_frame_ms += dt;
-  m.last_frame = t0;
 }
 
 std::string MasterWindow::finish(const MasterFrame& in) {
