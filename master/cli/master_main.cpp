@@ -143,9 +143,10 @@ int main(int argc, char** argv) {
   cli.add_flag("--no-joystick-prompt", no_joystick_prompt,
                "adopt a joystick without the info screen's 'press a button' wait (the wait is not in "
                "--record captures, so a capture of it does not replay)");
-  std::string test_joystick;
-  cli.add_option_group("test-only", "for the end-to-end tests")
-      ->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
+  std::string test_joystick, test_keys;
+  auto* test_group = cli.add_option_group("test-only", "for the end-to-end tests");
+  test_group->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
+  test_group->add_option("--test-keys", test_keys, "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape)");
   cli.add_flag("--full-layout", full_layout, "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
   cli.add_option("--window-scale", window_scale, "with --full-layout: the layout's scale (default: [render] window_scale)")
@@ -294,6 +295,15 @@ int main(int argc, char** argv) {
         return 2;
       }
       wo.test_joystick = std::move(script.frames);
+    }
+    if (!test_keys.empty()) {
+      std::string bad;
+      auto keys = master::gui::parse_test_keys(test_keys, &bad);
+      if (!keys) {
+        std::fprintf(stderr, "imc-master: --test-keys: %s\n", bad.c_str());
+        return 2;
+      }
+      wo.test_keys = std::move(*keys);
     }
     std::string why;
     window = master::gui::MasterWindow::create(*config, wo, &why);

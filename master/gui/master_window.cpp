@@ -260,6 +260,8 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     }
     out.joystick = m.joystick.buttons();
   }
+  for (const auto& [at, key] : m.options.test_keys)
+    if (at == stats_.frames) m.keys.push_back(key);
   cues(in);
   // The info bar: real figures over the last sample period.
   const double since = std::chrono::duration<double>(t0 - m.last_sample).count();
@@ -361,6 +363,33 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   } else {
     m.log.push_back({true, "imc-master: thumbnail: " + err});
   }
+}
+
+std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
+                                                                          std::string* error) {
+  std::vector<std::pair<std::uint64_t, int>> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto colon = item.find(':');
+    char* end = nullptr;
+    const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
+    int code = -1;
+    if (key == "c") code = GLFW_KEY_C;
+    else if (key == "p") code = GLFW_KEY_P;
+    else if (key == "m") code = GLFW_KEY_M;
+    else if (key == "d") code = GLFW_KEY_D;
+    else if (key == "t") code = GLFW_KEY_T;
+    else if (key == "F10") code = GLFW_KEY_F10;
+    else if (key == "Escape") code = GLFW_KEY_ESCAPE;
+    if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
+      *error = "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape";
+      return std::nullopt;
+    }
+    out.emplace_back(frame, code);
+  }
+  return out;
 }
 
 JoystickScript read_joystick_script(const std::string& path) {

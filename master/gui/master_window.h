@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/config.h"
@@ -39,7 +40,13 @@ struct MasterWindowOptions {
   // Test-only: joystick slot 0's state for each frame (the last one held) instead of
   // GLFW's joysticks; non-empty means a joystick is present from the start.
   std::vector<JoystickState> test_joystick;
+  // Test-only: (frame, GLFW key code) presses injected as if typed, in frame order.
+  std::vector<std::pair<std::uint64_t, int>> test_keys;
 };
+
+// Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape (e.g. "5:c,9:p");
+// nullopt with `error` set when malformed.
+std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text, std::string* error);
 
 // Test-only: the `--test-joystick FILE` script: lines `FRAMES b0 b1 ... [axes a0 a1 ...]`
 // (buttons 0/1, axes -1..1), each held for FRAMES frames; '#' comments. Errors name
