@@ -7,6 +7,7 @@
 #include "mesh/modelling.h"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "mesh/det_math.h"
+#include "mesh/id_set.h"
 #include "mesh/operations.h"
 #include "mesh/remesh.h"
 
@@ -102,30 +104,9 @@ std::size_t find(const DragSelection& s, VertexId v) {
   return it != s.vertices.end() && *it == v ? static_cast<std::size_t>(it - s.vertices.begin()) : SIZE_MAX;
 }
 
-void erase_at(DragSelection& s, std::size_t i) {
-  const auto k = static_cast<std::ptrdiff_t>(i);
-  s.vertices.erase(s.vertices.begin() + k);
-  s.distances.erase(s.distances.begin() + k);
-  s.start.erase(s.start.begin() + k);
-}
-
 // Where the current step maps a vertex at p with distance d from: p - w(d) * D.
 glm::vec3 rebased_start(const DragSelection& s, glm::vec3 p, float d) {
   return p - det::gaussian_falloff(d, s.radius_m) * s.displacement;
-}
-
-void put(DragSelection& s, const Mesh& mesh, VertexId v, float d) {
-  const glm::vec3 start = rebased_start(s, mesh.position(v), d);
-  const auto it = std::lower_bound(s.vertices.begin(), s.vertices.end(), v);
-  const auto k = it - s.vertices.begin();
-  if (it != s.vertices.end() && *it == v) {
-    s.distances[static_cast<std::size_t>(k)] = d;
-    s.start[static_cast<std::size_t>(k)] = start;
-    return;
-  }
-  s.vertices.insert(it, v);
-  s.distances.insert(s.distances.begin() + k, d);
-  s.start.insert(s.start.begin() + k, start);
 }
 
 std::vector<VertexId> live_of(const Mesh& mesh, std::span<const VertexId> vs) {
@@ -215,38 +196,100 @@ Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float 
 
 void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexEvent> events) {
   // Apply membership changes in order, remembering which entries need a new start.
+  // Entries added, changed or erased by the replay live in an overlay (by vertex id)
+  // over the sorted arrays, merged into them once at the end: the same result as
+  // inserting and erasing in place, without shifting the arrays per event.
+  struct Over {
+    VertexId v;
+    float d;
+    glm::vec3 start;
+    bool present;
+  };
+  std::vector<Over> over;
+  IdMap at(events.size() + 4);
+  struct Ref {
+    float d = 0.0f;
+    glm::vec3 start{0.0f};
+    bool present = false;
+  };
+  auto get = [&](VertexId v) -> Ref {
+    const std::uint32_t k = at.find(v.idx);
+    if (k != IdMap::kAbsent) return {over[k].d, over[k].start, over[k].present};
+    const std::size_t i = find(s, v);
+    if (i == SIZE_MAX) return {};
+    return {s.distances[i], s.start[i], true};
+  };
+  auto set = [&](VertexId v, float d, glm::vec3 start, bool present) {
+    const std::uint32_t k = at.find(v.idx);
+    if (k != IdMap::kAbsent) {
+      over[k] = {v, d, start, present};
+      return;
+    }
+    at.set(v.idx, static_cast<std::uint32_t>(over.size()));
+    over.push_back({v, d, start, present});
+  };
   std::vector<VertexId> rebase;
   for (const VertexEvent& e : events) {
     if (e.kind == VertexEvent::Kind::split) {
-      const std::size_t ia = find(s, e.a), ib = find(s, e.b);
-      if (ia == SIZE_MAX && ib == SIZE_MAX) continue;
-      const float d = ia != SIZE_MAX && ib != SIZE_MAX ? 0.5f * (s.distances[ia] + s.distances[ib])
-                      : ia != SIZE_MAX                 ? s.distances[ia]
-                                                       : s.distances[ib];
-      put(s, mesh, e.vertex, d);  // start fixed below, once positions are final
+      const Ref ra = get(e.a), rb = get(e.b);
+      if (!ra.present && !rb.present) continue;
+      const float d = ra.present && rb.present ? 0.5f * (ra.d + rb.d) : ra.present ? ra.d : rb.d;
+      set(e.vertex, d, rebased_start(s, mesh.position(e.vertex), d), true);  // start fixed below
       rebase.push_back(e.vertex);
     } else {
-      const std::size_t iv = find(s, e.vertex);
-      const float dv = iv != SIZE_MAX ? s.distances[iv] : -1.0f;
-      const glm::vec3 sv = iv != SIZE_MAX ? s.start[iv] : glm::vec3(0.0f);
-      if (iv != SIZE_MAX) erase_at(s, iv);
-      const std::size_t ia = find(s, e.a);
-      if (ia == SIZE_MAX) continue;
-      if (iv != SIZE_MAX && dv == 0.0f) {  // the picked vertex's path lives on in a
-        s.distances[ia] = 0.0f;
-        s.start[ia] = sv;
+      const Ref rv = get(e.vertex);
+      if (rv.present) set(e.vertex, rv.d, rv.start, false);
+      Ref ra = get(e.a);
+      if (!ra.present) continue;
+      if (rv.present && rv.d == 0.0f) {  // the picked vertex's path lives on in a
+        ra.d = 0.0f;
+        ra.start = rv.start;
+        set(e.a, ra.d, ra.start, true);
       }
-      if (s.distances[ia] != 0.0f) rebase.push_back(e.a);
+      if (ra.d != 0.0f) rebase.push_back(e.a);
     }
   }
   for (VertexId v : rebase) {
-    const std::size_t i = find(s, v);
-    if (i != SIZE_MAX && mesh.is_live(v) && s.distances[i] != 0.0f)
-      s.start[i] = rebased_start(s, mesh.position(v), s.distances[i]);
+    const Ref r = get(v);
+    if (r.present && mesh.is_live(v) && r.d != 0.0f) set(v, r.d, rebased_start(s, mesh.position(v), r.d), true);
   }
-  // Entries whose vertex died without an event (a foreign clean-up) drop out.
-  for (std::size_t i = s.vertices.size(); i-- > 0;)
-    if (!mesh.is_live(s.vertices[i])) erase_at(s, i);
+  // Entries whose vertex died (also without an event: a foreign clean-up) drop out.
+  if (over.empty()) {
+    for (std::size_t i = s.vertices.size(); i-- > 0;) {
+      if (mesh.is_live(s.vertices[i])) continue;
+      const auto k = static_cast<std::ptrdiff_t>(i);
+      s.vertices.erase(s.vertices.begin() + k);
+      s.distances.erase(s.distances.begin() + k);
+      s.start.erase(s.start.begin() + k);
+    }
+    return;
+  }
+  std::sort(over.begin(), over.end(), [](const Over& x, const Over& y) { return x.v < y.v; });
+  DragSelection out;
+  const std::size_t n = s.vertices.size() + over.size();
+  out.vertices.reserve(n);
+  out.distances.reserve(n);
+  out.start.reserve(n);
+  auto keep = [&](VertexId v, float d, glm::vec3 start) {
+    if (!mesh.is_live(v)) return;
+    out.vertices.push_back(v);
+    out.distances.push_back(d);
+    out.start.push_back(start);
+  };
+  std::size_t i = 0, j = 0;
+  while (i < s.vertices.size() || j < over.size()) {
+    if (j == over.size() || (i < s.vertices.size() && s.vertices[i] < over[j].v)) {
+      keep(s.vertices[i], s.distances[i], s.start[i]);
+      ++i;
+      continue;
+    }
+    if (i < s.vertices.size() && s.vertices[i] == over[j].v) ++i;  // replaced or erased
+    if (over[j].present) keep(over[j].v, over[j].d, over[j].start);
+    ++j;
+  }
+  s.vertices = std::move(out.vertices);
+  s.distances = std::move(out.distances);
+  s.start = std::move(out.start);
 }
 
 Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
@@ -301,42 +344,77 @@ float length2(const Mesh& m, HalfEdgeId h) {
   return glm::dot(e, e);
 }
 
-struct Cand {
-  float len2;
-  HalfEdgeId h;
-};
+// A candidate edge as one sortable key: the length's bits (a non-negative finite
+// float orders like its bit pattern) above the half-edge id. Ascending keys give
+// shortest first, ties by id; with the length bits inverted, longest first.
+using Key = std::uint64_t;
+Key short_key(float l2, HalfEdgeId h) { return (Key{std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
+Key long_key(float l2, HalfEdgeId h) { return (Key{~std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
+HalfEdgeId key_edge(Key k) { return HalfEdgeId(static_cast<std::uint32_t>(k)); }
 
-// Edges outside the band around the live vertices of `scope`, one entry per edge
-// (its smaller half-edge), long ones longest first, short ones shortest first, ties
-// by id. Cost: the scope's fans, with no sort of the edges that are in band.
-void out_of_band(const Mesh& m, std::span<const VertexId> scope, float lo2, float hi2, std::vector<Cand>& longs,
-                 std::vector<Cand>& shorts) {
+// Edges outside the band around the live vertices of `scope` (ascending, no
+// duplicates), one entry per edge (its smaller half-edge), long ones longest first,
+// short ones shortest first, ties by id. An edge between two scope vertices is taken
+// at the smaller id only (`in_scope` holds the scope), so nothing is seen twice.
+// Cost: the scope's fans, with no sort of the edges that are in band.
+void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in_scope, float lo2, float hi2,
+                 std::vector<Key>& longs, std::vector<Key>& shorts) {
   longs.clear();
   shorts.clear();
-  auto consider = [&](HalfEdgeId h) {
+  // The length from v's side: x - y is exactly -(y - x), so the squared length has
+  // the same bits as length2(m, rep) without loading rep's own endpoints.
+  auto consider = [&](HalfEdgeId h, glm::vec3 pv, VertexId w) {
+    const glm::vec3 e = m.position(w) - pv;
+    const float l2 = glm::dot(e, e);
+    if (!(l2 > hi2) && !(l2 < lo2)) return;
     const HalfEdgeId rep = edge_rep(m, h);
-    const float l2 = length2(m, rep);
-    if (l2 > hi2) longs.push_back({l2, rep});
-    else if (l2 < lo2 && !m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back({l2, rep});
+    if (l2 > hi2) longs.push_back(long_key(l2, rep));
+    else if (!m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back(short_key(l2, rep));
   };
-  for (VertexId v : scope) {
+  auto mine = [&](VertexId v, VertexId other) { return v.idx < other.idx || !in_scope.contains(other.idx); };
+  for (const VertexId v : scope) {
     if (!m.is_live(v)) continue;
+    const glm::vec3 pv = m.position(v);
     m.for_each_outgoing(v, [&](HalfEdgeId h) {
-      consider(h);
-      if (m.is_border(m.prev(h))) consider(m.prev(h));
+      const VertexId w = m.target(h);
+      if (mine(v, w)) consider(h, pv, w);
+      const HalfEdgeId in = m.prev(h);
+      if (m.is_border(in)) {
+        const VertexId u = m.origin(in);
+        if (mine(v, u)) consider(in, pv, u);
+      }
     });
   }
-  // An edge seen twice has the same (length, id) both times, so after sorting by
-  // that total order its copies are neighbours.
-  auto same = [](const Cand& x, const Cand& y) { return x.h == y.h; };
-  std::sort(longs.begin(), longs.end(), [](const Cand& x, const Cand& y) {
-    return x.len2 != y.len2 ? x.len2 > y.len2 : x.h < y.h;
-  });
-  std::sort(shorts.begin(), shorts.end(), [](const Cand& x, const Cand& y) {
-    return x.len2 != y.len2 ? x.len2 < y.len2 : x.h < y.h;
-  });
-  longs.erase(std::unique(longs.begin(), longs.end(), same), longs.end());
-  shorts.erase(std::unique(shorts.begin(), shorts.end(), same), shorts.end());
+  std::sort(longs.begin(), longs.end());
+  std::sort(shorts.begin(), shorts.end());
+}
+
+// can_collapse's too_long test on its own: true when collapsing `dir` to `p` would
+// leave an edge at the merged vertex longer than sqrt(max2). can_collapse refuses
+// every such collapse (with this or an earlier reason), so running this first gives
+// the same decisions; it is several times cheaper (two fan walks, no lists), and in
+// a stretched region most short edges fail it on every pass (measured: 9 in 10).
+bool collapse_too_long(const Mesh& m, HalfEdgeId dir, glm::vec3 p, float max2) {
+  const VertexId a = m.origin(dir), b = m.target(dir);
+  auto far = [&](VertexId x) {
+    if (x == a || x == b) return false;
+    const glm::vec3 e = m.position(x) - p;
+    return glm::dot(e, e) > max2;
+  };
+  // Mesh::for_each_neighbor's walk, stopping at the first far neighbour.
+  auto any_far = [&](VertexId v) {
+    const HalfEdgeId start = m.halfedge(v);
+    if (!start.is_valid()) return false;
+    HalfEdgeId h = start, last;
+    for (std::uint32_t guard = 0; guard <= m.halfedge_slots(); ++guard) {
+      if (far(m.target(h))) return true;
+      last = h;
+      h = m.vertex_ccw(h);
+      if (!h.is_valid() || h == start) break;
+    }
+    return m.is_border(start) && far(m.origin(m.prev(last)));
+  };
+  return any_far(a) || any_far(b);
 }
 
 // Pass 0 looks at the whole region; every later pass only at the vertices the
@@ -349,24 +427,33 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
   // mesh's cap), so a pathological step costs in proportion to the region.
   std::uint32_t budget = std::min<std::uint32_t>(p.max_operations, 2 * static_cast<std::uint32_t>(region.size()) + 16);
   std::vector<VertexId> scope(region.begin(), region.end()), touched;
-  std::vector<Cand> longs, shorts;
+  // The region comes from a DragSelection (ascending); sorted anyway, as the
+  // "smaller id takes the edge" rule of out_of_band needs a duplicate-free scope.
+  if (!std::is_sorted(scope.begin(), scope.end())) std::sort(scope.begin(), scope.end());
+  scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
+  std::vector<Key> longs, shorts;
+  IdSet in_scope;
   CollapseOptions opt;
   opt.max_edge_length = hi;
+  const float max2 = opt.max_edge_length * opt.max_edge_length;  // as can_collapse computes it
   for (std::uint32_t pass = 0; pass < p.max_passes && budget > 0 && !scope.empty(); ++pass) {
     touched.clear();
-    out_of_band(m, scope, lo2, hi2, longs, shorts);
-    for (const Cand& c : longs) {
+    in_scope.reset(scope.size());
+    for (VertexId v : scope) in_scope.insert(v.idx);
+    out_of_band(m, scope, in_scope, lo2, hi2, longs, shorts);
+    for (const Key k : longs) {
       if (budget == 0) break;
-      if (!m.is_live(c.h) || length2(m, c.h) <= hi2) continue;
-      const VertexId a = m.origin(c.h), b = m.target(c.h);
-      const VertexId v = split_edge(m, c.h);
+      const HalfEdgeId h = key_edge(k);
+      if (!m.is_live(h) || length2(m, h) <= hi2) continue;
+      const VertexId a = m.origin(h), b = m.target(h);
+      const VertexId v = split_edge(m, h);
       events.push_back({VertexEvent::Kind::split, v, a, b});
       touched.push_back(v);
       --budget;
     }
-    for (const Cand& c : shorts) {
+    for (const Key k : shorts) {
       if (budget == 0) break;
-      const HalfEdgeId h = c.h;
+      const HalfEdgeId h = key_edge(k);
       if (!m.is_live(h) || m.is_border(h) || m.is_sharp(h) || length2(m, h) >= lo2) continue;
       const VertexId a = m.origin(h), b = m.target(h);
       const bool fa = is_feature(m, a), fb = is_feature(m, b);
@@ -374,6 +461,7 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
       // Features stay put; otherwise the smaller id survives at the midpoint.
       const HalfEdgeId dir = fa ? m.mate(h) : fb ? h : (a < b ? m.mate(h) : h);
       const glm::vec3 pos = fa ? m.position(a) : fb ? m.position(b) : (m.position(a) + m.position(b)) * 0.5f;
+      if (collapse_too_long(m, dir, pos, max2)) continue;
       if (can_collapse(m, dir, pos, opt) != OpStatus::ok) continue;
       const VertexId removed = m.origin(dir), kept = m.target(dir);
       if (collapse_edge(m, dir, pos, opt) != OpStatus::ok) continue;
