@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# The live programs with their windows, under Xvfb (tests/e2e/CMakeLists.txt runs this
+# through xvfb-run with Mesa's llvmpipe):
+#   render_live.sh SCENARIO BIN_DIR LOGCHECK IMAGECHECK
+# replica: a headless master, one windowed replica (floor:left) and one headless
+#          replica; the window's final screenshot shows the mesh where a windowed replica
+#          that never got a command (same sync poses, empty room) shows none, and the
+#          windowed replica ends with the same final line as the others and the log.
+# master:  a windowed master with the GUI and one headless replica; its final frame with
+#          the GUI differs from the same frame without it where the menu is, and
+#          nowhere else much; final lines identical.
+# save:    the save tool in the windowed master writes the PLY and its thumbnail.
+# joystick: a test joystick is adopted by a button press and drives the session; the
+#          capture replays to the same final line.
+# Screenshots stay in $WORK (printed at the end) for a human to look at.
+set -u
+SCENARIO=$1
+BIN=$2
+LOGCHECK=$3
+IMAGECHECK=$4
+HERE=$(cd "$(dirname "$0")" && pwd)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
+# shellcheck source=cluster.sh
+source "$HERE/cluster.sh"
+trap 'e2e_cleanup' EXIT
+declare -a REPLICA_PID
+SCRIPT=$HERE/render.track
+
+start_window_replica() {  # start_window_replica NAME SCREEN:EYE MASTER_ADDRESS [options...]
+  local name=$1 view=$2 address=$3
+  shift 3
+  "$BIN/imc-replica" --master "$address" --screen "${view%%:*}" --eye "${view##*:}" --window-scale 0.25 \
+    --screenshot "$WORK/$name.png" --json "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
+  E2E_PIDS+=($!)
+  eval "${name}_PID=$!"
+}
+
+case "$SCENARIO" in
+  replica)
+    start_tracksim "$SCRIPT" 40
+    SYNC_A=$TRACK_PORT
+    SYNC_B=$((TRACK_PORT + 1))
+    MASTER_SYNC="--sync 127.0.0.1:$SYNC_A --sync 127.0.0.1:$SYNC_B"
+    start_master 10
+    start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
+    # The empty room: the same poses by the sync buffer, but its master address has no
+    # master, so it never gets a command. SIGTERM stops it after the master has ended
+    # (its last frame, with the master's final poses, is its screenshot).
+    start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
+    start_replica 1
+    finish_cluster 1
+    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
+    sleep 0.5
+    kill -TERM "$empty_PID"
+    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    [ "$(json_field "$WORK/empty.out" stop_reason)" = '"SIGTERM"' ] || fail "the empty-room replica did not stop by SIGTERM"
+    [ -s "$WORK/empty.png" ] || fail "no screenshot after SIGTERM"
+    cp "$WORK/window.out" "$WORK/replica0.out"
+    check_identical 0 1
+    grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
+    json_field "$WORK/window.out" sync_accepted | grep -qE '^[1-9][0-9]+' || fail "the window got no sync poses"
+    [ "$(json_field "$WORK/empty.out" seq)" = 0 ] || fail "the empty-room replica applied commands"
+    # The floor view: the landscape (with its hill and the cursor disk) covers the floor
+    # tiles the empty room shows.
+    "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.0 1.0 0.30 || fail "no mesh in the window"
+    grep -h 'frames, mean' "$WORK/window.err" "$WORK/empty.err"
+    ;;
+  master)
+    start_tracksim "$SCRIPT" 40
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+      --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
+      --screenshot-dir "$WORK" --test-keys "3:c,5:p,8:c,10:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+    E2E_PIDS+=($!)
+    MASTER_PID=$!
+    line=$(wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID") || fail "imc-master did not start"
+    MASTER_PORT=${line##*:}
+    start_replica 1
+    finish_cluster 1
+    check_identical 1
+    grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
+    # The main menu is a window at the top left; the info bar runs along the bottom.
+    "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
+    "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
+    # The keys: c (camera view), p (screenshot without the GUI), c (back to the user's
+    # view), p. The camera view differs from the user's; the user's view screenshot
+    # has no menu where the final frame with the GUI has it.
+    for n in 1 2; do [ -s "$WORK/imc-master-screenshot-$n.png" ] || fail "no screenshot $n from the p key"; done
+    "$IMAGECHECK" differ "$WORK/imc-master-screenshot-1.png" "$WORK/imc-master-screenshot-2.png" 0.0 1.0 0.30 ||
+      fail "the c key did not switch to the camera view"
+    "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/imc-master-screenshot-2.png" 0.0 0.35 0.04 ||
+      fail "the p key's screenshot has the GUI"
+    grep -h 'window: ' "$WORK/master.err"
+    ;;
+  save)
+    # The save tool in the windowed master: the PLY and its thumbnail (rendered offscreen
+    # next to it) are written; a click and a chime were asked of the audio.
+    start_tracksim "$HERE/save.track" 40
+    mkdir -p "$WORK/saves"
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+      --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
+      >"$WORK/master.out" 2>"$WORK/master.err" &
+    E2E_PIDS+=($!)
+    MASTER_PID=$!
+    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
+    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
+    [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
+    [ -s "${ply%.ply}.png" ] || fail "no thumbnail next to $ply"
+    "$IMAGECHECK" varied "${ply%.ply}.png" 0.05 || fail "the thumbnail is blank"
+    grep -qE ' [1-9][0-9]* clicks, [1-9][0-9]* chimes' "$WORK/master.err" || fail "no click or chime asked for"
+    cp "${ply%.ply}.png" "$WORK/thumbnail.png"
+    grep -h 'window: ' "$WORK/master.err"
+    ;;
+  joystick)
+    # A (test) joystick. First with the info screen's prompt: the master waits for a
+    # button, adopts the joystick, and its buttons raise the hill (the tracksim sends no
+    # buttons at all). Then without the prompt (which captures cannot hold): the buttons
+    # became the joystick markers of the recorded tracking lines, so the capture replays
+    # to the master's very final line.
+    for run in prompt direct; do
+      start_tracksim "$HERE/still.track" 40
+      extra=()
+      [ "$run" = direct ] && extra=(--no-joystick-prompt)
+      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
+        --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/$run.capture" "${extra[@]}" \
+        --command-log "$WORK/$run.clog" --json >"$WORK/$run.out" 2>"$WORK/$run.err" &
+      E2E_PIDS+=($!)
+      MASTER_PID=$!
+      wait_for_line "$WORK/$run.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master ($run) did not start"
+      wait_pid "$MASTER_PID" 60 || fail "imc-master ($run) exited with $?"
+      kill -TERM "$TRACKSIM_PID" 2>/dev/null
+      grep -q "joystick 0 'test joystick' adopted" "$WORK/$run.err" || fail "$run: the joystick was not adopted"
+      "$LOGCHECK" "$WORK/$run.clog" >"$WORK/$run.logcheck" 2>"$WORK/$run.logcheck.err" || fail "$run: log check failed"
+      [ "$(final_line "$WORK/$run.logcheck")" = "$(final_line "$WORK/$run.out")" ] || fail "$run: the log does not replay"
+      grep -q ' ACTION=' "$WORK/$run.logcheck" || fail "$run: the joystick raised no hill: $(cat "$WORK/$run.logcheck")"
+      echo "$run: adopted; $(grep '^commands' "$WORK/$run.logcheck")"
+    done
+    grep -q ' FIXED=2' "$WORK/prompt.logcheck" || fail "no fixed 'press a button' message and its release"
+    if grep -q ' FIXED=' "$WORK/direct.logcheck"; then fail "--no-joystick-prompt still waited"; fi
+    [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
+    "$BIN/imc-replay" chain "$WORK/direct.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" || fail "imc-replay chain failed"
+    [ "$(final_line "$WORK/replay.out")" = "$(final_line "$WORK/direct.out")" ] ||
+      fail "the capture replays to '$(final_line "$WORK/replay.out")', the master ended '$(final_line "$WORK/direct.out")'"
+    echo "the joystick session's capture replays identically: $(final_line "$WORK/replay.out")"
+    ;;
+  *)
+    echo "render_live.sh: unknown scenario '$SCENARIO'" >&2
+    exit 2
+    ;;
+esac
+echo "screenshots: $(ls "$WORK"/*.png | tr '\n' ' ')"
