@@ -161,6 +161,9 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
       // A glowing plate under the selected tool.
       const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
       add_cylinder(out, at({c.x, top + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}), {1.0f, 0.9f, 0.3f, 1.0f});
+    } else if (t.highlighted) {
+      s *= l.highlighted_scale;
+      color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f), 0.35f), 1.0f);
     }
     add_tool_model(out, t.model, c, s, color);
   }

@@ -25,6 +25,7 @@ struct EnvironmentLayout {
   float slot_spacing_m = 0.45f;
   float tool_size_m = 0.16f;
   float selected_scale = 1.35f;
+  float highlighted_scale = 1.15f;  // pointed at, not (yet) selected
   // Info screen rectangle on the front wall (just in front of it).
   float info_z_m = -1.62f;
   float info_left_m = -1.3f, info_right_m = 1.3f;

@@ -49,6 +49,7 @@ struct ShelfTool {
   int tier = 0;  // 0 = main shelf, 1 = upper shelf
   bool selected = false;
   glm::vec4 color{0.0f};  // alpha > 0: the model's colour (palette), else the model's own
+  bool highlighted = false;  // the hand points at it (thesis §2.3.3): brightened, a little larger
 };
 
 struct ToolShelfState {

@@ -46,9 +46,24 @@ render::ToolModel model_of(ToolId id) {
   return M::saved_mesh;
 }
 
+// What a palette tool looks like: the landscape colours are texture-blend weights
+// (sand, grass, rock, snow), shown as the material they select; others as themselves.
+glm::vec4 palette_display(const ToolModel& t) {
+  static constexpr float kMaterials[4][3] = {
+      {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
+  const protocol::Rgba& c = t.color;
+  int ones = 0, which = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (c[k] == 1.0f) ++ones, which = k;
+    else if (c[k] != 0.0f) ones = 99;
+  }
+  if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
+  return {c[0], c[1], c[2], 1.0f};
+}
+
 }  // namespace
 
-render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected) {
+render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected, std::optional<std::uint32_t> highlighted) {
   render::ToolShelfState s;
   for (const ToolModel& t : tool_layout()) {
     render::ShelfTool st;
@@ -57,8 +72,10 @@ render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected) {
     st.side = t.position[0] < 0.0 ? render::ShelfSide::left : render::ShelfSide::right;
     st.slot = static_cast<int>(std::lround((t.position[2] + 1.05) / 0.45));
     st.tier = t.position[1] > 1.26 ? 1 : 0;
-    st.selected = selected && *selected == static_cast<std::uint32_t>(t.id);
-    if (st.model == render::ToolModel::palette) st.color = {t.color[0], t.color[1], t.color[2], 1.0f};
+    const auto id = static_cast<std::uint32_t>(t.id);
+    st.selected = selected && *selected == id;
+    st.highlighted = highlighted && *highlighted == id;
+    if (st.model == render::ToolModel::palette) st.color = palette_display(t);
     s.tools.push_back(std::move(st));
   }
   return s;
@@ -126,10 +143,11 @@ render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const rende
                                         std::uint64_t now_ms) {
   stats_.mesh = surface_.sync(scene.mesh(), *buffers_);
   const render::SceneView sv = reader_.read(scene, now_ms);
-  stats_.tools_changed = !shown_tool_ || *shown_tool_ != sv.selected_tool;
+  const auto tools = std::make_pair(sv.selected_tool, sv.highlighted_tool);
+  stats_.tools_changed = !shown_tools_ || *shown_tools_ != tools;
   if (stats_.tools_changed) {
-    renderer_->set_tools(shelf_tools(sv.selected_tool));
-    shown_tool_ = sv.selected_tool;
+    renderer_->set_tools(shelf_tools(tools.first, tools.second));
+    shown_tools_ = tools;
   }
   if (const std::string key = info_key(sv.info); key != shown_info_) {
     renderer_->set_info_screen(sv.info);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "config/config.h"
 #include "protocol/sync_buffer.h"
@@ -28,8 +29,11 @@ namespace imc::master::gui {
 render::RenderOptions render_options(const config::Config& config);
 
 // master/tool_layout as shelf models: side from x, slot from z, tier from y, palette
-// colours, with the selected tool marked.
-render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected);
+// colours (the landscape's texture-blend weights shown as the material they select),
+// the selected and the highlighted (pointed-at) tool marked. Used by every program
+// that draws the room (imc-replica, imc-master, imc-replay render).
+render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
+                                   std::optional<std::uint32_t> highlighted = std::nullopt);
 
 // The poses of one sync buffer: head between the eyes with the glasses' rotation, the
 // wand at the joystick, the cursor at the display position (visible).
@@ -68,7 +72,8 @@ class SceneDrawer {
   render::MeshSurface surface_;
   render::SceneReader reader_;
   render::RenderOptions options_;
-  std::optional<std::optional<std::uint32_t>> shown_tool_;  // outer empty: never set
+  // The shelf last given to the renderer: (selected, highlighted); empty: never set.
+  std::optional<std::pair<std::optional<std::uint32_t>, std::optional<std::uint32_t>>> shown_tools_;
   std::string shown_info_;
   DrawStats stats_;
 };

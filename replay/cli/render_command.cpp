@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "master/gui/live_view.h"
 #include "master/master_core.h"
 #include "master/tool_layout.h"
 #include "mesh/import.h"
@@ -37,49 +38,6 @@ render::Pose to_pose(const master::Pose& p) {
   return out;
 }
 
-render::ToolModel model_of(master::ToolId id) {
-  using master::ToolId;
-  using M = render::ToolModel;
-  switch (id) {
-    case ToolId::cursor_bigger: return M::plus;
-    case ToolId::sculpt_mode: return M::sphere;
-    case ToolId::paint_mode: return M::brush;
-    case ToolId::save: return M::disk;
-    case ToolId::cursor_smaller: return M::minus;
-    case ToolId::drag_mode: return M::drag;
-    case ToolId::pipes: return M::pipe;
-    case ToolId::landscape: return M::landscape;
-    case ToolId::blob_cube: return M::cube;
-    case ToolId::blob_sphere: return M::sphere;
-    case ToolId::blob_cylinder: return M::cylinder;
-    case ToolId::blob_cone: return M::cone;
-    case ToolId::blob_pyramid: return M::pyramid;
-    case ToolId::reset: return M::reset;
-    default: break;
-  }
-  const auto i = static_cast<std::uint32_t>(id);
-  if (i >= static_cast<std::uint32_t>(ToolId::color_0) && i < static_cast<std::uint32_t>(ToolId::load_0)) {
-    return M::palette;
-  }
-  return M::saved_mesh;
-}
-
-// What a palette tool looks like: the landscape colours are texture-blend weights
-// (sand, grass, rock, snow), shown as the material they select; others as themselves.
-glm::vec4 palette_display(const master::ToolModel& t) {
-  static constexpr float kMaterials[4][3] = {
-      {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
-  const protocol::Rgba& c = t.color;
-  const float w[4] = {c[0], c[1], c[2], c[3]};
-  int ones = 0, which = 0;
-  for (int k = 0; k < 4; ++k) {
-    if (w[k] == 1.0f) ++ones, which = k;
-    else if (w[k] != 0.0f) ones = 99;
-  }
-  if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
-  return {c[0], c[1], c[2], 1.0f};
-}
-
 std::string capture_time(std::uint64_t time_ms) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f s", double(time_ms) / 1000.0);
@@ -87,26 +45,6 @@ std::string capture_time(std::uint64_t time_ms) {
 }
 
 }  // namespace
-
-render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selected,
-                                              std::optional<std::uint32_t> highlighted) {
-  render::ToolShelfState shelf;
-  for (const master::ToolModel& t : master::tool_layout()) {
-    render::ShelfTool s;
-    s.name = std::string(t.name);
-    s.model = model_of(t.id);
-    s.side = t.position[0] < 0.0 ? render::ShelfSide::left : render::ShelfSide::right;
-    s.slot = int(std::lround((t.position[2] - -1.05) / 0.45));
-    s.tier = t.position[1] > 1.26 ? 1 : 0;
-    const auto id = static_cast<std::uint32_t>(t.id);
-    // The shelf has one emphasis: selected (enlarged, glowing plate); the tool the hand
-    // is near gets it too, as the master highlights it for the user.
-    s.selected = (selected && *selected == id) || (highlighted && *highlighted == id);
-    if (s.model == render::ToolModel::palette) s.color = palette_display(t);
-    shelf.tools.push_back(std::move(s));
-  }
-  return shelf;
-}
 
 render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
                                 std::vector<std::string>& warnings, int size) {
@@ -292,7 +230,7 @@ SceneFrame scene_frame(const ReplayedScene& r) {
   f.view.cursor.visible = true;
   f.view.cursor.position = glm::vec3(r.cursor[0], r.cursor[1], r.cursor[2]);
   render::SceneReader::apply(v, f);
-  out.tools = shelf_from_tool_layout(v.selected_tool, v.highlighted_tool);
+  out.tools = master::gui::shelf_tools(v.selected_tool, v.highlighted_tool);
   out.info = v.info;
   return out;
 }

@@ -94,8 +94,5 @@ SceneFrame scene_frame(const ReplayedScene& r);
 render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
                                 std::vector<std::string>& warnings, int size = 128);
 
-// master::tool_layout as render's shelf models (slot / tier / side from the position).
-render::ToolShelfState shelf_from_tool_layout(std::optional<std::uint32_t> selected,
-                                              std::optional<std::uint32_t> highlighted);
 
 }  // namespace imc::replay::cli

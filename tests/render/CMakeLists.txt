@@ -48,11 +48,11 @@ endif()
 # images), seams between their views, and the imc-replay render program itself. They
 # replay through the master (replay/cli/render_command.cpp compiled in), so they exist
 # only where imc-replay has its render subcommand.
-if(capture_tests AND TARGET imc_render AND TARGET imc_master AND TARGET imc-replay)
+if(capture_tests AND TARGET imc_master_gui AND TARGET imc-replay)
   add_executable(imc_render_capture_tests ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${capture_tests}
                                           ${PROJECT_SOURCE_DIR}/replay/cli/render_command.cpp)
   target_include_directories(imc_render_capture_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(imc_render_capture_tests PRIVATE imc::doctest imc_render imc_replay imc_config)
+  target_link_libraries(imc_render_capture_tests PRIVATE imc::doctest imc_master_gui imc_replay imc_config)
   target_compile_definitions(imc_render_capture_tests PRIVATE IMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              IMC_BINARY_DIR="${CMAKE_BINARY_DIR}" IMC_REPLAY_EXE="$<TARGET_FILE:imc-replay>")
   set_target_properties(imc_render_capture_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

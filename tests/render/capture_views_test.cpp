@@ -11,6 +11,7 @@
 #include <doctest/doctest.h>
 
 #include "gl_fixture.h"
+#include "master/gui/live_view.h"
 #include "master/tool_layout.h"
 #include "mesh/normals.h"
 #include "render/mesh_surface.h"
@@ -193,7 +194,7 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
 }
 
 TEST_CASE("the tool shelf comes from master::tool_layout, the Scene's tool selected") {
-  const ToolShelfState all = replay::cli::shelf_from_tool_layout(std::nullopt, std::nullopt);
+  const ToolShelfState all = master::gui::shelf_tools(std::nullopt, std::nullopt);
   REQUIRE(all.tools.size() == master::tool_layout().size());
   const EnvironmentLayout layout;
   for (std::size_t i = 0; i < all.tools.size(); ++i) {
@@ -206,7 +207,7 @@ TEST_CASE("the tool shelf comes from master::tool_layout, the Scene's tool selec
     CHECK_FALSE(all.tools[i].selected);
   }
   const auto sphere = static_cast<std::uint32_t>(master::ToolId::blob_sphere);
-  const ToolShelfState one = replay::cli::shelf_from_tool_layout(sphere, std::nullopt);
+  const ToolShelfState one = master::gui::shelf_tools(sphere, std::nullopt);
   CHECK(one.tools[sphere].selected);
   CHECK(one.tools[sphere].model == ToolModel::sphere);
   CHECK(std::count_if(one.tools.begin(), one.tools.end(), [](const ShelfTool& t) { return t.selected; }) == 1);

@@ -107,6 +107,17 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   // The model without the glow plate (which lies on the shelf): its top is higher.
   const Box selected = bounds(selected_tris);
   CHECK(selected.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.selected_scale).epsilon(0.01));
+  // Highlighted (pointed at, not selected): a little larger and brighter, no plate.
+  t.selected = false;
+  t.highlighted = true;
+  const Triangles highlighted_tris = build_tools(l, ToolShelfState{{t}});
+  const Box highlighted = bounds(highlighted_tris);
+  CHECK(highlighted.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.highlighted_scale).epsilon(0.01));
+  CHECK(highlighted.lo.y > selected.lo.y);  // no glow plate on the shelf board
+  const Triangles plain_tris = build_tools(l, ToolShelfState{{ShelfTool{"sculpt", ToolModel::cube, ShelfSide::right, 2, 0, false, {}}}});
+  REQUIRE(plain_tris.size() == highlighted_tris.size());
+  CHECK(highlighted_tris.front().color.r > plain_tris.front().color.r);
+  t.highlighted = false;
   t.side = ShelfSide::left;
   CHECK(tool_position(l, t).x == doctest::Approx(-l.shelf_x_m));
   // The same heights as master/tool_layout picks at: 1.07 m and 1.45 m.

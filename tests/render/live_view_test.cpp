@@ -64,6 +64,15 @@ TEST_CASE("live view: the shelf follows master/tool_layout (side, slot, tier) an
     CHECK(t.position[1] == doctest::Approx(st.tier == 0 ? 1.07 : 1.45).epsilon(1e-3));
   }
   for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
+  // The tool the hand points at is highlighted, apart from the selected one.
+  const auto both = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode), static_cast<std::uint32_t>(ToolId::blob_cone));
+  int highlighted = 0;
+  for (const auto& t : both.tools) highlighted += t.highlighted ? 1 : 0;
+  CHECK(highlighted == 1);
+  CHECK(find(both, std::string(tool(ToolId::blob_cone).name)).highlighted);
+  CHECK_FALSE(find(both, std::string(tool(ToolId::blob_cone).name)).selected);
+  CHECK(find(both, std::string(tool(ToolId::paint_mode).name)).selected);
+  CHECK_FALSE(find(both, std::string(tool(ToolId::paint_mode).name)).highlighted);
 }
 
 TEST_CASE("live view: sync buffer poses and the [render] switches") {
