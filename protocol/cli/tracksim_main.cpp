@@ -95,6 +95,25 @@ bool parse_size(const std::string& text, int& width, int& height) {
 }
 #endif
 
+// Runs `io` until SIGINT/SIGTERM or `exit_after_s` (> 0) calls `shutdown(why)`, which
+// must close what keeps `io` busy.
+template <class Shutdown>
+void run_until_stopped(boost::asio::io_context& io, double exit_after_s, Shutdown& shutdown) {
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
+  });
+  boost::asio::steady_timer exit_timer(io);
+  if (exit_after_s > 0.0) {
+    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(exit_after_s)));
+    exit_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (!ec) shutdown("--exit-after");
+    });
+  }
+  io.run();
+}
+
 // --capture: the lockstep playback of a capture (protocol/cli/tracksim_capture.h).
 int serve_capture(const Options& o, const imc::config::Config& config) {
 #if IMC_WITH_REPLAY
@@ -127,19 +146,7 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
     server.close();
     io.stop();
   };
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
-    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
-  });
-  boost::asio::steady_timer exit_timer(io);
-  if (o.exit_after_s > 0.0) {
-    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(o.exit_after_s)));
-    exit_timer.async_wait([&](const boost::system::error_code& ec) {
-      if (!ec) shutdown("--exit-after");
-    });
-  }
-  io.run();
+  run_until_stopped(io, o.exit_after_s, shutdown);
   return 0;
 #else
   (void)config;
@@ -294,18 +301,6 @@ int main(int argc, char** argv) {
     server.close();
     io.stop();
   };
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
-    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
-  });
-  boost::asio::steady_timer exit_timer(io);
-  if (o.exit_after_s > 0.0) {
-    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(o.exit_after_s)));
-    exit_timer.async_wait([&](const boost::system::error_code& ec) {
-      if (!ec) shutdown("--exit-after");
-    });
-  }
-  io.run();
+  run_until_stopped(io, o.exit_after_s, shutdown);
   return 0;
 }
