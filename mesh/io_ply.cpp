@@ -1,6 +1,8 @@
 // PLY parser and writer (see io_ply.h, docs/mesh_files.md).
 #include "mesh/io_ply.h"
 
+#include "mesh/polygon.h"
+
 #include <bit>
 #include <charconv>
 #include <cstdint>
@@ -380,6 +382,13 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
   const bool has_colors = has[kR] || has[kG] || has[kB] || has[kA];
   std::vector<double> list;
   std::vector<std::uint32_t> poly;
+  struct Deferred {
+    std::size_t at, source_at;  // insertion points in d.triangles / d.triangle_sources
+    std::uint32_t source, face;
+    std::string where;
+    std::vector<std::uint32_t> corners;
+  };
+  std::vector<Deferred> deferred;
   for (const Element& e : h.elements) {
     const bool is_vertex = &e == vertex_el;
     const bool is_face = e.name == "face";
@@ -446,12 +455,33 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
       } else if (is_face) {
         if (!got_indices) return R::failure(std::string(name) + ": element face has no list 'vertex_indices'");
         const std::uint32_t src = r.source();
-        for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
-          d.triangles.insert(d.triangles.end(), {poly[0], poly[k], poly[k + 1]});
+        if (poly.size() == 3) {  // as is, like OBJ (degenerate ones are import's to repair)
+          d.triangles.insert(d.triangles.end(), poly.begin(), poly.end());
           d.triangle_sources.push_back(src);
+        } else if (d.positions.size() == nv) {
+          const std::size_t before = d.triangles.size();
+          if (const std::string why = triangulate_polygon(d.positions, poly, d.triangles); !why.empty()) {
+            return R::failure(r.where() + "face " + std::to_string(i) + " with " + std::to_string(poly.size()) +
+                              " corners cannot be triangulated: " + why);
+          }
+          d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3, src);
+        } else {
+          // A polygon before the vertex element (rare): triangulated once the positions are read.
+          deferred.push_back({d.triangles.size(), d.triangle_sources.size(), src, i, r.where(), poly});
         }
       }
     }
+  }
+  // Back to front, so each insertion point is still where its face stood.
+  for (auto it = deferred.rbegin(); it != deferred.rend(); ++it) {
+    std::vector<std::uint32_t> tris;
+    if (const std::string why = triangulate_polygon(d.positions, it->corners, tris); !why.empty()) {
+      return R::failure(it->where + "face " + std::to_string(it->face) + " with " + std::to_string(it->corners.size()) +
+                        " corners cannot be triangulated: " + why);
+    }
+    d.triangles.insert(d.triangles.begin() + static_cast<std::ptrdiff_t>(it->at), tris.begin(), tris.end());
+    d.triangle_sources.insert(d.triangle_sources.begin() + static_cast<std::ptrdiff_t>(it->source_at), tris.size() / 3,
+                              it->source);
   }
   if (const std::size_t extra = r.trailing(); extra > 0) {
     d.warnings.push_back(std::string(name) + ": " + std::to_string(extra) + " bytes after the last element ignored");

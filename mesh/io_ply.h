@@ -1,7 +1,8 @@
 // Stanford PLY (thesis §3.5.1.2) to and from MeshData: ascii, binary_little_endian
 // and binary_big_endian; vertex x y z, nx ny nz, s t / u v, red green blue alpha
 // (integer types scaled by 1/255, float types as is); face lists vertex_indices or
-// vertex_index with any integer count and index type, fan-triangulated. Every other
+// vertex_index with any integer count and index type; polygons ear-clipped in their
+// best-fit plane (mesh/polygon.h; a convex one gives the fan). Every other
 // element and property is skipped by its declared type. Format notes:
 // docs/mesh_files.md. Pure functions on memory buffers; not on the replicated path.
 #pragma once

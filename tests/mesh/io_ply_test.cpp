@@ -4,6 +4,7 @@
 #include "mesh/io_ply.h"
 
 #include <doctest/doctest.h>
+#include <glm/glm.hpp>
 
 #include <bit>
 #include <cstdint>
@@ -212,4 +213,56 @@ TEST_CASE("PLY round trip: ascii and binary keep positions, uvs and float colour
   REQUIRE(back.ok());
   CHECK(back->colors[1000] == glm::vec4(static_cast<float>(128 / 255.0), static_cast<float>(77 / 255.0),
                                         static_cast<float>(85 / 255.0), static_cast<float>(128 / 255.0)));
+}
+
+namespace {
+// An ascii PLY of the L-shaped hexagon (a fan from its first corner would leave the
+// polygon), with the face element before or after the vertex element.
+std::string l_hexagon(bool faces_first) {
+  const std::string vertex_head = "element vertex 6\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face_head = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string vertices = "2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n2 0 0\n";
+  const std::string face = "6 0 1 2 3 4 5\n";
+  return "ply\nformat ascii 1.0\n" + (faces_first ? face_head + vertex_head : vertex_head + face_head) +
+         "end_header\n" + (faces_first ? face + vertices : vertices + face);
+}
+
+double area_z(const MeshData& d) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t + 2 < d.triangles.size(); t += 3) {
+    const glm::vec3 a = d.positions[d.triangles[t]], b = d.positions[d.triangles[t + 1]],
+                    c = d.positions[d.triangles[t + 2]];
+    const double z = 0.5 * glm::cross(b - a, c - a).z;
+    CHECK(z > 0.0);  // every triangle keeps the polygon's (counter-clockwise) orientation
+    sum += z;
+  }
+  return sum;
+}
+}  // namespace
+
+TEST_CASE("PLY: polygons are ear-clipped like OBJ's, also when faces come before the vertices") {
+  Result<MeshData> r = parse_ply(l_hexagon(false), "l.ply");
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  REQUIRE(r->triangles.size() == 12);
+  CHECK(area_z(*r) == doctest::Approx(3.0));  // the L's area: no triangle outside, none overlapping
+  CHECK(r->triangle_sources == std::vector<std::uint32_t>(4, r->triangle_sources.front()));
+  Result<MeshData> late = parse_ply(l_hexagon(true), "late.ply");
+  REQUIRE_MESSAGE(late.ok(), late.error());
+  CHECK(late->triangles == r->triangles);
+  // A convex quad still gives the fan from its first corner (goldens of quad meshes keep).
+  Result<MeshData> quad = parse_ply(
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n",
+      "quad.ply");
+  REQUIRE(quad.ok());
+  CHECK(quad->triangles == std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3});
+}
+
+TEST_CASE("PLY malformed: a polygon that cannot be triangulated names its face") {
+  CHECK(error_of(kAsciiHead + "0 0 0\n1 0 0\n2 0 0\n3 0 0\n" + "3 0 1 3\n4 0 1 2 3\n", "flat.ply") ==
+        "flat.ply:15: face 1 with 4 corners cannot be triangulated: degenerate (zero area)");
+  std::string late = l_hexagon(true);
+  late.replace(late.find("6 0 1 2 3 4 5"), 13, "6 0 1 0 3 4 5");
+  CHECK(error_of(late, "late.ply") ==
+        "late.ply:10: face 0 with 6 corners cannot be triangulated: self-intersecting (corners 1 and 3 coincide)");
 }
