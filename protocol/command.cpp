@@ -109,6 +109,11 @@ template <class S> void fields(S& s, SetCursorRadius& c) {
   s.u64("pre_state_hash", c.pre_state_hash);
   s.f32("radius_m", c.radius_m);
 }
+template <class S> void fields(S& s, MeshSaved& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+  s.string("name", c.name);
+}
 template <class S> void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
@@ -214,6 +219,7 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::modeller, ModellerCommand::set_quality, "SET_QUALITY", true, true),
     row(Category::modeller, ModellerCommand::reset, "RESET", true, true),
     row(Category::modeller, ModellerCommand::set_cursor_radius, "SET_CURSOR_RADIUS", true, true),
+    row(Category::modeller, ModellerCommand::mesh_saved, "MESH_SAVED", true, true),
     row(Category::tool_selector, ToolSelectorCommand::mode, "MODE", true, true),
     row(Category::tool_selector, ToolSelectorCommand::select, "SELECT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::highlight, "HIGHLIGHT", true, true),

@@ -49,6 +49,7 @@ enum class ModellerCommand : std::uint8_t {
   set_quality = 10,
   reset = 11,
   set_cursor_radius = 12,
+  mesh_saved = 13,
 };
 enum class ToolSelectorCommand : std::uint8_t { mode = 1, select = 2, highlight = 3 };
 enum class InfoScreenCommand : std::uint8_t { message = 1, texture = 2, fixed = 3 };
@@ -198,6 +199,15 @@ struct SetCursorRadius {
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetCursorRadius&) const = default;
 };
+// The user saved the live mesh (the master writes the file; no mesh bytes travel).
+// Every instance records `name` in the Scene's gallery of the last five saves and its
+// program renders the thumbnail of its own, identical mesh as this command applies.
+struct MeshSaved {
+  std::uint64_t seq = 0;
+  std::string name;  // what the gallery shows, e.g. "blob 2" (a function of the input)
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const MeshSaved&) const = default;
+};
 
 // ---- TOOL_SELECTOR -------------------------------------------------------------
 struct ToolMode {
@@ -293,6 +303,7 @@ using Command = std::variant<ServerShutdown, ToggleDebugMesh,                   
                              Create, Action, SetEditMode, SetSelectedPiece,        //
                              SetDragging, SetDraggingParams, SetInUse, SetColor,   //
                              LoadMesh, SetQuality, Reset, SetCursorRadius,         //
+                             MeshSaved,                                            //
                              ToolMode, ToolSelect, ToolHighlight,                  //
                              InfoMessage, InfoTexture, InfoFixed,                  //
                              Hello, Welcome, Reject, SnapshotRequest, Snapshot,    //

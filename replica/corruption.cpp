@@ -17,6 +17,7 @@ constexpr Named kNames[] = {
     {CorruptionKind::freelist, "freelist"},   {CorruptionKind::radius, "radius"},
     {CorruptionKind::far_vertex, "far-vertex"}, {CorruptionKind::edit_mode, "edit-mode"},
     {CorruptionKind::drag, "drag"},           {CorruptionKind::info, "info"},
+    {CorruptionKind::gallery, "gallery"},
 };
 
 protocol::Status nothing(std::string_view what) {
@@ -159,6 +160,10 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       return protocol::Ok{};
     case CorruptionKind::info:
       s.info.text += "!";
+      return protocol::Ok{};
+    case CorruptionKind::gallery:
+      if (s.gallery.empty()) return nothing("gallery");
+      s.gallery[salt % s.gallery.size()].name += "!";
       return protocol::Ok{};
   }
   return nothing("kind");

@@ -23,11 +23,12 @@ enum class CorruptionKind : std::uint8_t {
   edit_mode,   // modeller state: the edit mode
   drag,        // modeller state: the dragging flag
   info,        // modeller state: the info screen text
+  gallery,     // modeller state: one gallery entry's name (errors when nothing was saved)
 };
 
 [[nodiscard]] std::string_view corruption_name(CorruptionKind kind);
 // "vertex", "colour" (or "color"), "freelist", "radius", "far-vertex", "edit-mode",
-// "drag", "info".
+// "drag", "info", "gallery".
 [[nodiscard]] std::optional<CorruptionKind> parse_corruption(std::string_view name);
 
 // `imc-replica --corrupt-at SEQ:WHAT`: corrupt right after applying SEQ.
@@ -37,7 +38,7 @@ struct CorruptAt {
   bool operator==(const CorruptAt&) const = default;
 };
 // "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault, e.g.
-// "corrupt-at at offset 5: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info, got bits".
+// "corrupt-at at offset 5: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits".
 [[nodiscard]] protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text);
 
 // Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the

@@ -69,6 +69,9 @@ struct SceneApplier {
       }
     } else if constexpr (std::is_same_v<C, SetCursorRadius>) {
       m.cursor_radius_m = c.radius_m;
+    } else if constexpr (std::is_same_v<C, MeshSaved>) {
+      m.gallery.insert(m.gallery.begin(), GalleryEntry{c.name, c.seq});
+      if (m.gallery.size() > kGallerySaves) m.gallery.resize(kGallerySaves);
     } else if constexpr (std::is_same_v<C, ToolMode>) {
       m.tools.tool_set = c.tool_set;
     } else if constexpr (std::is_same_v<C, ToolSelect>) {

@@ -180,6 +180,33 @@ void modeller_fields(S& s, ModellerState& m) {
   s.u32("info_texture_id", i.texture_id);
   s.blob("info_texture_bytes", i.texture_bytes);
   s.boolean("info_fixed", i.fixed);
+  // Gallery (MESH_SAVED): written only when not empty, so a session that never saves
+  // keeps the bytes (and hashes) it had before the gallery existed; canonical either
+  // way, since an empty list is never written and a written one must not be empty.
+  std::vector<GalleryEntry>& g = m.gallery;
+  if constexpr (std::is_same_v<S, protocol::Reader>) {
+    if (!s.ok() || s.remaining() == 0) return;
+    const std::uint64_t at = s.offset();
+    std::uint32_t n = 0;
+    if (!s.count("gallery", n, 12)) return;
+    if (n == 0 || n > kGallerySaves) {
+      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery", "1.." + std::to_string(kGallerySaves) + " entries",
+                std::to_string(n));
+      return;
+    }
+    g.resize(n);
+    for (GalleryEntry& e : g) {
+      if (!s.string("gallery_name", e.name) || !s.u64("gallery_seq", e.seq)) return;
+    }
+  } else {
+    if (g.empty()) return;
+    std::uint32_t n = static_cast<std::uint32_t>(g.size());
+    s.count("gallery", n, 12);
+    for (GalleryEntry& e : g) {
+      s.string("gallery_name", e.name);
+      s.u64("gallery_seq", e.seq);
+    }
+  }
 }
 
 Bytes creation_bytes(const CreationRecord& c) {

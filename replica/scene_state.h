@@ -76,6 +76,17 @@ struct InfoScreenState {
   bool operator==(const InfoScreenState&) const = default;
 };
 
+// The gallery of saved meshes (MESH_SAVED): the names of the last kGallerySaves saves,
+// newest first, each with the seq of its command, which identifies the save (names may
+// repeat). The thumbnails are not state: each program renders its own mesh as the
+// command applies (docs/render.md "How the programs use it").
+inline constexpr std::size_t kGallerySaves = 5;
+struct GalleryEntry {
+  std::string name;
+  std::uint64_t seq = 0;
+  bool operator==(const GalleryEntry&) const = default;
+};
+
 struct ModellerState {
   protocol::EditMode edit_mode = protocol::EditMode::drag;
   Rgba color{0.8f, 0.8f, 0.8f, 1.0f};
@@ -88,6 +99,7 @@ struct ModellerState {
   PipeState pipes;
   ToolSelectorState tools;
   InfoScreenState info;
+  std::vector<GalleryEntry> gallery;  // newest first, at most kGallerySaves
   bool operator==(const ModellerState&) const = default;
 };
 

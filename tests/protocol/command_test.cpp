@@ -40,7 +40,7 @@ std::vector<Command> one_of_each() {
           SetEditMode{9, EditMode::paint}, SetSelectedPiece{10, 3}, SetDragging{11, true},
           SetDraggingParams{12, {0, 1, 0}, true, 0.2f}, SetInUse{13, true},
           SetColor{14, {0.1f, 0.2f, 0.3f, 1.f}}, LoadMesh{15, MeshFormat::obj, "bunny", Bytes(300, 7)},
-          SetQuality{16, 0.02f}, Reset{17}, SetCursorRadius{18, 0.15f}, ToolMode{19, 2},
+          SetQuality{16, 0.02f}, Reset{17}, SetCursorRadius{18, 0.15f}, MeshSaved{18, "blob 1", 0x55}, ToolMode{19, 2},
           ToolSelect{20, 5}, ToolHighlight{21, 5, true, {1, 0, 0, 1}},
           InfoMessage{22, "Press a button to select your joystick", {1, 1, 0, 1}, 3000},
           InfoTexture{23, 4, Bytes{0x89, 'P', 'N', 'G'}}, InfoFixed{24, true},
@@ -198,4 +198,20 @@ TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
   CHECK(encode(create)[37] == 3);
   CHECK(encode(InfoTexture{0, 0, Bytes(5, 1)})[22] == 5);
   CHECK(encode(Hello{0, 0, "abcd"})[8] == 4);
+}
+
+TEST_CASE("MESH_SAVED: its name after the check data, and a length past the body is an exact error") {
+  const Bytes bytes = encode(MeshSaved{9, "blob 2", 0x1122334455667788ull});
+  REQUIRE(bytes.size() == 18 + 4 + 6);
+  CHECK(bytes[0] == 2);
+  CHECK(bytes[1] == 13);
+  CHECK(bytes[18] == 6);  // u32 length of the name
+  CHECK(std::string(bytes.begin() + 22, bytes.end()) == "blob 2");
+  CHECK(std::get<MeshSaved>(decode(bytes, Limits{}).value()) == MeshSaved{9, "blob 2", 0x1122334455667788ull});
+  Bytes bad = bytes;
+  bad[18] = 7;  // one byte more than there is
+  CHECK(decode_error(bad) == "MESH_SAVED at offset 22: truncated body: need 7 bytes for name, 6 left");
+  Bytes cut = bytes;
+  cut.resize(20);  // inside the length itself
+  CHECK(decode_error(cut) == "MESH_SAVED at offset 18: truncated body: need 4 bytes for name, 2 left");
 }

@@ -30,6 +30,25 @@ TEST_CASE("corruption: every kind changes the hash, the same way on two copies")
   CHECK(r.error().message() == "corruption at offset 0: vertex: expected something to corrupt, got none");
 }
 
+TEST_CASE("corruption: a corrupted gallery entry is rejected at the next command") {
+  Scene master;
+  testing::scripted_session(master);
+  Scene none = master;
+  const auto r = corrupt(none, CorruptionKind::gallery);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().message() == "corruption at offset 0: gallery: expected something to corrupt, got none");
+  testing::stamp(master, protocol::MeshSaved{.name = "blob 1"});
+  Scene replica = master;
+  REQUIRE(corrupt(replica, CorruptionKind::gallery, 3).ok());
+  CHECK(replica.state().gallery[0].name == "blob 1!");
+  CHECK(replica.hash() != master.hash());
+  CHECK(replica.hash() == replica.full_hash());
+  const protocol::Command next = testing::stamp(master, protocol::SetCursorRadius{.radius_m = 0.2f});
+  const ApplyResult applied = replica.apply(next);
+  REQUIRE_FALSE(applied.ok());
+  CHECK(applied.rejection().message().find("pre_state_hash") != std::string::npos);
+}
+
 TEST_CASE("corruption: far-vertex changes a vertex the ACTION check does not look at") {
   Scene master;
   testing::scripted_session(master);
@@ -55,7 +74,7 @@ TEST_CASE("corruption: --corrupt-at SEQ:WHAT") {
   CHECK(parse_corrupt_at("x1:vertex").error().message() ==
         "corrupt-at at offset 0: seq: expected a sequence number >= 1, got x1");
   CHECK(parse_corrupt_at("12:bits").error().message() ==
-        "corrupt-at at offset 3: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info, got bits");
+        "corrupt-at at offset 3: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits");
 }
 
 }  // namespace

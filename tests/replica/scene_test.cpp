@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mesh/serialize.h"
+#include "mesh/state_hash.h"
 #include "mesh/validate.h"
 #include "protocol/bytes.h"
 #include "tests/replica/scene_fixture.h"
@@ -230,6 +231,68 @@ TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
     }
   }
   CHECK(accepted > 0);  // most flips land in float payloads, which stay decodable
+}
+
+TEST_CASE("scene: MESH_SAVED keeps the last five saves, newest first, in the bytes and the hash") {
+  Scene master;
+  testing::scripted_session(master);
+  const auto before = master.to_bytes();
+  const std::uint64_t mesh_hash = mesh::full_state_hash(master.mesh());
+  std::vector<std::uint64_t> hashes{master.hash()};
+  for (int i = 1; i <= 7; ++i) {
+    stamp(master, MeshSaved{.name = "blob " + std::to_string(i)});
+    check_hashes(master);
+    hashes.push_back(master.hash());
+  }
+  CHECK(mesh::full_state_hash(master.mesh()) == mesh_hash);  // saving leaves the mesh alone
+  const auto& g = master.state().gallery;
+  REQUIRE(g.size() == kGallerySaves);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    CHECK(g[i].name == "blob " + std::to_string(7 - i));
+    CHECK(g[i].seq == master.last_seq() - i);
+  }
+  for (std::size_t i = 1; i < hashes.size(); ++i) CHECK(hashes[i] != hashes[i - 1]);
+  // The gallery is written only once there is one (a session without saves keeps its bytes).
+  CHECK(master.to_bytes().size() == before.size() + 4 + 5 * (4 + 6 + 8));
+
+  // Two Scenes that differ only in a gallery name differ in hash; a restore keeps it.
+  Scene other = master;
+  CHECK(other.hash() == master.hash());
+  other.mutable_state_for_corruption().gallery[4].name = "blob x";
+  CHECK(other.hash() != master.hash());
+  CHECK(other.hash() == other.full_hash());
+  auto restored = Scene::from_bytes(master.to_bytes());
+  REQUIRE(restored.ok());
+  CHECK(restored.value().state().gallery == g);
+  CHECK(restored.value().hash() == master.hash());
+  // A later command still applies to the restored Scene (same check data).
+  Scene r = std::move(restored.value());
+  const Command next = stamp(master, SetCursorRadius{.radius_m = 0.25f});
+  CHECK(r.apply(next).ok());
+  CHECK(r.hash() == master.hash());
+}
+
+TEST_CASE("scene: a gallery list that is empty or too long is refused by from_bytes") {
+  Scene master;
+  stamp(master, SetQuality{.edge_length_m = 0.06f});
+  stamp(master, MeshSaved{.name = "ab"});
+  auto bytes = master.to_bytes();
+  const std::uint32_t creation_len = protocol::load_u32(bytes.data() + 20);
+  const std::uint32_t modeller_len = protocol::load_u32(bytes.data() + 24);
+  // The gallery is the last part of the modeller section: count, "ab" (4 + 2), seq.
+  const std::size_t at = kSceneHeaderBytes + creation_len + modeller_len - (4 + 4 + 2 + 8);
+  REQUIRE(protocol::load_u32(bytes.data() + at) == 1);
+  auto with_count = [&](std::uint8_t n) {
+    auto b = bytes;
+    b[at] = n;
+    auto r = Scene::from_bytes(b);
+    REQUIRE_FALSE(r.ok());
+    return r.error().message();
+  };
+  CHECK(with_count(0) == "scene at offset " + std::to_string(at) + ": gallery: expected 1..5 entries, got 0");
+  // Six entries cannot fit the bytes left: refused before allocating.
+  CHECK(with_count(6) == "scene at offset " + std::to_string(at + 4) +
+                             ": truncated header: need 72 bytes for gallery, 14 left");
 }
 
 }  // namespace
