@@ -263,7 +263,11 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
       SaveRequest r;
       r.tool = tool_word(scene_.creation().kind);
       r.ply_bytes = mesh::write_ply(mesh::mesh_to_data(scene_.mesh()));
+      // The gallery's entry on every instance (no mesh bytes: each renders its own).
+      // The name is a function of the input, never of the clock the file name uses.
+      const std::string name = r.tool + " " + std::to_string(++saves_made_);
       save_requests_.push_back(std::move(r));
+      emit(protocol::MeshSaved{.name = name}, out);
       return message("Mesh saved", kToolMessageMs, out);
     }
     case ToolId::pipes: select(); return create(ModellerKind::pipes, protocol::BlobShape::none, out);

@@ -137,6 +137,7 @@ class MasterCore {
   mesh::SpatialGrid grid_;
   mesh::ChangeCursor grid_cursor_;
   bool started_ = false;
+  std::uint64_t saves_made_ = 0;       // names the MESH_SAVED gallery entries
   bool awaiting_button_ = false;
   bool swallow_until_release_ = false;  // the adopting press lasts until all are released
   bool have_previous_ = false;
