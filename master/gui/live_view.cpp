@@ -6,6 +6,9 @@
 #include <cmath>
 
 #include "master/tool_layout.h"
+#include "render/camera.h"
+#include "render/framebuffer.h"
+#include "render/mesh_thumbnail.h"
 
 namespace imc::master::gui {
 
@@ -139,6 +142,61 @@ std::string info_key(const render::InfoScreenState& info) {
 }
 }  // namespace
 
+namespace {
+constexpr int kThumbnailPixels = 128;
+
+// A picture for a save whose mesh this program never had: the dark board colour.
+render::InfoImage blank_picture() {
+  render::InfoImage img;
+  img.width = img.height = 4;
+  img.rgba.assign(4 * 4 * 4, 0);
+  for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+    img.rgba[i] = img.rgba[i + 1] = img.rgba[i + 2] = 40;
+    img.rgba[i + 3] = 255;
+  }
+  return img;
+}
+}  // namespace
+
+void SceneDrawer::on_applied(const replica::Scene& scene) {
+  const auto& g = scene.state().gallery;
+  if (g.empty() || g.front().seq != scene.last_seq()) return;  // not a MESH_SAVED
+  thumbnail_newest_save(scene);
+}
+
+void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
+  const auto& g = scene.state().gallery;
+  if (g.empty() || thumbnails_.count(g.front().seq) != 0) return;
+  const render::Bounds b = render::mesh_bounds(scene.mesh());
+  render::InfoImage picture = blank_picture();
+  if (!b.empty) {
+    render::MeshSurface surface;
+    render::SurfaceBuffers buffers;
+    surface.sync(scene.mesh(), buffers);
+    auto fb = render::Framebuffer::create(kThumbnailPixels, kThumbnailPixels);
+    if (fb.framebuffer) {
+      // As render_thumbnail (render/thumbnail.h): the mesh alone, framed by its box.
+      const render::Framing framing = render::frame_box(b.lo, b.hi, 35.0f, 1.0f);
+      render::FrameInput f;
+      f.view_projection = framing.view_projection;
+      f.eye = framing.eye;
+      f.options.draw_environment = false;
+      f.options.draw_shadows = false;
+      f.mesh = &buffers;
+      fb.framebuffer->bind();
+      renderer_->draw(f);
+      render::Image img = fb.framebuffer->read_pixels();
+      picture = render::InfoImage{img.width, img.height, std::move(img.rgba)};
+    }
+  }
+  thumbnails_[g.front().seq] = std::move(picture);
+  // Keep only what the Scene's gallery still lists.
+  for (auto it = thumbnails_.begin(); it != thumbnails_.end();) {
+    const bool listed = std::any_of(g.begin(), g.end(), [&](const auto& e) { return e.seq == it->first; });
+    it = listed ? std::next(it) : thumbnails_.erase(it);
+  }
+}
+
 render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const render::ViewState& view,
                                         std::uint64_t now_ms) {
   stats_.mesh = surface_.sync(scene.mesh(), *buffers_);
@@ -152,6 +210,19 @@ render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const rende
   if (const std::string key = info_key(sv.info); key != shown_info_) {
     renderer_->set_info_screen(sv.info);
     shown_info_ = key;
+  }
+  std::string gallery_key;
+  for (const auto& e : scene.state().gallery) {
+    gallery_key += std::to_string(e.seq) + (thumbnails_.count(e.seq) != 0 ? "+" : "-") + ",";
+  }
+  if (gallery_key != shown_gallery_) {
+    render::GalleryState gallery;  // most recent first, as the Scene lists them
+    for (const auto& e : scene.state().gallery) {
+      const auto it = thumbnails_.find(e.seq);
+      gallery.thumbnails.push_back(it != thumbnails_.end() ? it->second : blank_picture());
+    }
+    renderer_->set_gallery(gallery);
+    shown_gallery_ = gallery_key;
   }
   render::FrameInput f;
   f.view = view;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,20 @@ class SceneDrawer {
   // syncs the mesh buffers, reads the Scene's view values, updates tools and the info
   // screen when they changed. `now_ms`: the program's clock (info screen fade only).
   render::FrameInput prepare(const replica::Scene& scene, const render::ViewState& view, std::uint64_t now_ms);
+  // The gallery of saved meshes (Scene::state().gallery, MESH_SAVED). No mesh bytes
+  // travel: each program renders the thumbnail of its own mesh, identical on every
+  // instance at that command. on_applied: after each command the program applied,
+  // before the next one can change the mesh (imc-replica's hook); when the command was
+  // a MESH_SAVED it renders the thumbnail (cheap otherwise). thumbnail_newest_save:
+  // the same for the Scene's newest save when the caller knows the mesh has not changed
+  // since (imc-master right after the save). Both need the drawer's GL context current
+  // and leave a framebuffer of their own bound. A save this program never saw applied
+  // (a late join, a restore past it) shows a blank picture in its frame.
+  void on_applied(const replica::Scene& scene);
+  void thumbnail_newest_save(const replica::Scene& scene);
+  // The thumbnails rendered so far, by the seq of their MESH_SAVED (tests, stats).
+  const std::map<std::uint64_t, render::InfoImage>& thumbnails() const { return thumbnails_; }
+
   render::ViewRenderer& renderer() { return *renderer_; }
   const DrawStats& stats() const { return stats_; }
   render::RenderOptions& options() { return options_; }
@@ -75,6 +90,8 @@ class SceneDrawer {
   // The shelf last given to the renderer: (selected, highlighted); empty: never set.
   std::optional<std::pair<std::optional<std::uint32_t>, std::optional<std::uint32_t>>> shown_tools_;
   std::string shown_info_;
+  std::map<std::uint64_t, render::InfoImage> thumbnails_;  // by MESH_SAVED seq, pruned
+  std::string shown_gallery_;  // the gallery last given to the renderer (seqs, pictures)
   DrawStats stats_;
 };
 

@@ -343,6 +343,10 @@ std::string MasterWindow::finish(const MasterFrame& in) {
 
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   Impl& m = *impl_;
+  // The gallery on the front wall, from the Scene's MESH_SAVED entry: the mesh is still
+  // the one just saved (the save and its MESH_SAVED came from the same input frame).
+  m.context->make_current();
+  m.drawer->thumbnail_newest_save(scene);
   // The save tool selects nothing in the Scene: its chime comes with the saved file.
   ++stats_.chimes;
   if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);

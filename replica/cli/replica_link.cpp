@@ -161,6 +161,7 @@ class ReplicaLink {
   // One frame's worth: everything that arrived, one command at a time.
   void apply() {
     while (core_.step()) {
+      if (o_.on_applied) o_.on_applied(core_.scene());
       if (o_.corrupt_at && !result_.corrupted && core_.phase() == ReplicaPhase::running &&
           core_.scene().last_seq() == o_.corrupt_at->seq) {
         const auto done = corrupt(core_.mutable_scene_for_corruption(), o_.corrupt_at->kind, o_.corrupt_at->seq);

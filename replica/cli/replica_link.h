@@ -39,6 +39,10 @@ struct ReplicaLinkOptions {
   // ended, with the final Scene. Returning false stops the session ("window closed").
   std::function<bool(const Scene&, const protocol::SyncBuffer*, bool last)> on_frame;
   int frame_interval_ms = 16;
+  // Called on the link's thread right after each command the core handled, before the
+  // next one is applied (the window renders a MESH_SAVED's thumbnail of the mesh as it
+  // is at that command). Reads the Scene only.
+  std::function<void(const Scene&)> on_applied;
 };
 
 struct ReplicaLinkResult {

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
   auto* test = cli.add_option_group("test-only", "deliberate faults for the end-to-end tests");
   test->add_option("--corrupt-at", corrupt_at, "SEQ:WHAT - corrupt the own state right after applying SEQ "
-                                               "(vertex, colour, freelist, radius, far-vertex, edit-mode, drag, info)");
+                                               "(vertex, colour, freelist, radius, far-vertex, edit-mode, drag, info, gallery)");
   test->add_option("--stall-at", o.stall_at_s, "stop reading the master's socket at this many seconds ...");
   test->add_option("--stall-for", o.stall_for_s, "... for this many seconds")->check(CLI::Range(0.0, 600.0));
   test->add_flag("--send-server-only", o.send_server_only, "send a server-only command after WELCOME (once)");
@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
       screenshot_error = window->finish(scene, sync);
       return false;
     };
+    o.on_applied = [&](const replica::Scene& scene) { window->applied(scene); };
   }
 #endif
   replica::cli::ReplicaLinkResult r;

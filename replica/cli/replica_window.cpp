@@ -108,6 +108,18 @@ void ReplicaWindow::draw(const Scene& scene, const protocol::SyncBuffer* sync) {
   stats_.faces_changed += ms.faces_changed;
 }
 
+void ReplicaWindow::applied(const Scene& scene) {
+  const auto& g = scene.state().gallery;
+  if (g.empty() || g.front().seq != scene.last_seq()) return;  // the common case: no GL call
+  impl_->context->make_current();
+  const bool had = impl_->drawer->thumbnails().count(g.front().seq) != 0;
+  impl_->drawer->on_applied(scene);
+  if (!had && impl_->drawer->thumbnails().count(g.front().seq) != 0) {
+    spdlog::info("imc-replica {}: gallery thumbnail of '{}' (seq {})",
+                 render::view_name(impl_->options.screen, impl_->options.eye), g.front().name, g.front().seq);
+  }
+}
+
 bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) {
   // Timed through the swap: a software renderer rasterises when the frame is presented.
   const auto t0 = std::chrono::steady_clock::now();

@@ -41,6 +41,9 @@ class ReplicaWindow {
   ReplicaWindow(const ReplicaWindow&) = delete;
   ReplicaWindow& operator=(const ReplicaWindow&) = delete;
 
+  // After each applied command (ReplicaLinkOptions::on_applied): a MESH_SAVED's
+  // thumbnail of this replica's own mesh for the gallery (SceneDrawer::on_applied).
+  void applied(const Scene& scene);
   // One frame; false once the user closed the window.
   bool frame(const Scene& scene, const protocol::SyncBuffer* sync);
   // The final frame: drawn, written to options.screenshot when set; "" or the error.

@@ -123,6 +123,9 @@ TEST_CASE("mixed_session's save is in the gallery: its thumbnail, and the front:
   const replay::cli::ReplayedScene& r = replayed("mixed_session");
   REQUIRE(r.saves.size() == 1);
   CHECK(r.saves[0].name == "imc-20260101-000007-landscape.ply");
+  // The replicated gallery (MESH_SAVED) lists the same save, by the name every replica shows.
+  REQUIRE(r.scene.state().gallery.size() == 1);
+  CHECK(r.scene.state().gallery[0].name == "landscape 1");
   std::vector<std::string> warnings;
   const GalleryState g = replay::cli::gallery_of(test::offscreen(), r.saves, warnings);
   CHECK(warnings.empty());

@@ -150,4 +150,74 @@ TEST_CASE("live view: SceneDrawer draws the Scene's mesh, syncs incrementally an
   CHECK(render::compare(first, again).fraction_over == 0.0);
 }
 
+TEST_CASE("live view: a save shows in the gallery as the thumbnail each replica renders of its own mesh") {
+  auto& off = render::test::offscreen();
+  off.context().make_current();
+  const config::Config config = bundled();
+  auto with_hook = SceneDrawer::create(config);
+  auto without = SceneDrawer::create(config);
+  REQUIRE(with_hook.drawer != nullptr);
+  REQUIRE(without.drawer != nullptr);
+  auto fb = render::Framebuffer::create(280, 210);
+  REQUIRE_MESSAGE(fb.framebuffer != nullptr, fb.error);
+  const auto front = render::named_view(config, "front:left");
+  REQUIRE(front.value);
+  render::ViewState view;
+  view.head.position = {0.0f, 1.7f, 0.55f};
+  auto draw = [&](SceneDrawer& drawer, const replica::Scene& scene) {
+    render::FrameInput f = drawer.prepare(scene, view, 0);
+    const glm::vec3 eye = render::eye_position(view.head, config::Eye::left, 0.065f);
+    auto vp = render::off_axis(front.value->screen, eye);
+    REQUIRE(vp);
+    f.view_projection = *vp;
+    f.eye = eye;
+    fb.framebuffer->bind();
+    drawer.renderer().draw(f);
+    return fb.framebuffer->read_pixels();
+  };
+  // The master saves; a replica applies its commands one at a time with the hook, as
+  // imc-replica does (ReplicaLinkOptions::on_applied).
+  MasterCore core;
+  std::vector<protocol::Command> commands = core.start();
+  for (auto& c : core.use_tool(ToolId::save)) commands.push_back(std::move(c));
+  replica::Scene replica;
+  std::size_t saved = 0;
+  for (const auto& c : commands) {
+    REQUIRE(replica.apply(c).ok());
+    with_hook.drawer->on_applied(replica);
+    saved += std::holds_alternative<protocol::MeshSaved>(c) ? 1 : 0;
+  }
+  CHECK(saved == 1);
+  CHECK(replica.hash() == core.scene().hash());
+  REQUIRE(replica.state().gallery.size() == 1);
+  CHECK(replica.state().gallery[0].name == "landscape 1");
+  REQUIRE(with_hook.drawer->thumbnails().size() == 1);
+  CHECK(with_hook.drawer->thumbnails().begin()->first == replica.state().gallery[0].seq);
+  const render::Image shown = draw(*with_hook.drawer, replica);
+  const render::Image blank = draw(*without.drawer, replica);  // the frame, no picture
+  CHECK(render::write_png(shown, render::test::output_dir() + "/live_front_gallery.png").empty());
+  CHECK(render::write_png(blank, render::test::output_dir() + "/live_front_gallery_blank.png").empty());
+  // The only difference is the picture of gallery slot 0: x -1.04..-0.72 m, y 1.12..1.44 m
+  // on the 3.3 x 2.475 m front wall (columns 0.185..0.282, rows 0.418..0.547 of the view;
+  // a little slack, the pictures stand 3 cm before the wall).
+  int inside = 0, outside = 0;
+  for (int y = 0; y < shown.height; ++y) {
+    for (int x = 0; x < shown.width; ++x) {
+      const std::size_t i = (std::size_t(y) * shown.width + x) * 4;
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(shown.rgba[i + k]) - int(blank.rgba[i + k])));
+      if (d <= 32) continue;
+      const float u = (x + 0.5f) / shown.width, v = (y + 0.5f) / shown.height;
+      const bool in_slot = u > 0.17f && u < 0.30f && v > 0.40f && v < 0.57f;
+      (in_slot ? inside : outside) += 1;
+    }
+  }
+  const double slot_pixels = (0.097 * shown.width) * (0.129 * shown.height);
+  MESSAGE("gallery picture: " << inside << " pixels differ from the blank picture (slot ~" << slot_pixels
+                              << "), " << outside << " outside the slot");
+  CHECK(outside == 0);
+  CHECK(inside > 0.15 * slot_pixels);  // measured: 167 of ~736 (the flat default landscape)
+  CHECK(replica.hash() == core.scene().hash());  // drawing read the Scene only
+}
+
 }  // namespace imc::master::gui
