@@ -1,7 +1,8 @@
 // imc-e2e-imagecheck: pixel checks on the screenshots of the windowed end-to-end run.
-//   imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT
+//   imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT [LEFT RIGHT]
 //   imc-e2e-imagecheck varied A.png LIMIT
-// Looks at the rows from TOP to BOTTOM (fractions of the height, 0 = top) and prints
+// Looks at the rows from TOP to BOTTOM (fractions of the height, 0 = top), and of
+// them the columns from LEFT to RIGHT (fractions of the width; default all), and prints
 // the share of pixels where some channel of A and B differs by more than 32. `differ`
 // passes when that share is at least LIMIT, `same` when it is at most LIMIT. `varied`
 // passes when at least LIMIT of A's pixels differ that much from its top-left pixel
@@ -38,8 +39,9 @@ int main(int argc, char** argv) {
                 a.image.height, share, limit, pass ? "pass" : "FAIL");
     return pass ? 0 : 1;
   }
-  if (argc != 7) {
-    std::fprintf(stderr, "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT | varied A.png LIMIT\n");
+  if (argc != 7 && argc != 9) {
+    std::fprintf(stderr,
+                 "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT [LEFT RIGHT] | varied A.png LIMIT\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -64,9 +66,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "imc-e2e-imagecheck: rows %g..%g are not a range of the image\n", top, bottom);
     return 2;
   }
+  const double left = argc == 9 ? std::atof(argv[7]) : 0.0, right = argc == 9 ? std::atof(argv[8]) : 1.0;
+  const int x0 = static_cast<int>(left * a.image.width), x1 = static_cast<int>(right * a.image.width);
+  if (!(0 <= x0 && x0 < x1 && x1 <= a.image.width)) {
+    std::fprintf(stderr, "imc-e2e-imagecheck: columns %g..%g are not a range of the image\n", left, right);
+    return 2;
+  }
   long over = 0, total = 0;
   for (int y = y0; y < y1; ++y) {
-    for (int x = 0; x < a.image.width; ++x) {
+    for (int x = x0; x < x1; ++x) {
       const auto* p = a.image.at(x, y);
       const auto* q = b.image.at(x, y);
       bool off = false;
@@ -77,7 +85,7 @@ int main(int argc, char** argv) {
   }
   const double share = double(over) / double(total);
   const bool pass = mode == "differ" ? share >= limit : share <= limit;
-  std::printf("%s rows %.2f..%.2f: %.4f of %ld pixels differ (limit %g): %s\n", mode.c_str(), top, bottom, share,
-              total, limit, pass ? "pass" : "FAIL");
+  std::printf("%s rows %.2f..%.2f, columns %.2f..%.2f: %.4f of %ld pixels differ (limit %g): %s\n", mode.c_str(),
+              top, bottom, left, right, share, total, limit, pass ? "pass" : "FAIL");
   return pass ? 0 : 1;
 }

@@ -10,6 +10,10 @@
 #          the GUI differs from the same frame without it where the menu is, and
 #          nowhere else much; final lines identical.
 # save:    the save tool in the windowed master writes the PLY and its thumbnail.
+# gallery: a headless master saves (save.track); the windowed front:left replica
+#          renders the thumbnail of its own mesh as MESH_SAVED applies and shows it in
+#          the gallery's first frame on the front wall, where the empty room (same
+#          poses, no commands) shows bare wall; final lines identical.
 # joystick: a test joystick is adopted by a button press and drives the session; the
 #          capture replays to the same final line.
 # Screenshots stay in $WORK (printed at the end) for a human to look at.
@@ -64,6 +68,28 @@ case "$SCENARIO" in
     # tiles the empty room shows.
     "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.0 1.0 0.30 || fail "no mesh in the window"
     grep -h 'frames, mean' "$WORK/window.err" "$WORK/empty.err"
+    ;;
+  gallery)
+    start_tracksim "$HERE/save.track" 40
+    SYNC_A=$TRACK_PORT
+    SYNC_B=$((TRACK_PORT + 1))
+    MASTER_SYNC="--sync 127.0.0.1:$SYNC_A --sync 127.0.0.1:$SYNC_B"
+    start_master 10
+    start_window_replica window "front:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
+    start_window_replica empty "front:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
+    start_replica 1
+    finish_cluster 1
+    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
+    sleep 0.5
+    kill -TERM "$empty_PID"
+    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    cp "$WORK/window.out" "$WORK/replica0.out"
+    check_identical 0 1
+    grep -q ' MESH_SAVED=1' "$WORK/logcheck.out" || fail "the session saved nothing: $(cat "$WORK/logcheck.out")"
+    grep -q "gallery thumbnail of 'landscape 1'" "$WORK/window.err" || fail "the replica rendered no thumbnail"
+    # Gallery slot 0 on the 3.3 x 2.475 m front wall: x -1.04..-0.72 m, y 1.12..1.44 m.
+    "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.42 0.54 0.80 0.19 0.28 ||
+      fail "no gallery picture in the replica's window"
     ;;
   master)
     start_tracksim "$SCRIPT" 40

@@ -179,10 +179,25 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   m.start();
   testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
   s.click_tool(ToolId::blob_cube, {0.0, 1.3, 0.3}).click_tool(ToolId::save, {0.0, 1.3, 0.3});
-  for (const InputFrame& f : s.frames()) m.on_input(f);
+  std::vector<Command> saving;
+  for (const InputFrame& f : s.frames()) {
+    for (Command& c : m.on_input(f)) saving.push_back(std::move(c));
+  }
   auto saves = m.take_save_requests();
   REQUIRE(saves.size() == 1);
   CHECK(saves[0].tool == "blob");
+  // The save is replicated as MESH_SAVED (no mesh bytes): the Scene's gallery lists it.
+  const auto saved = std::find_if(saving.begin(), saving.end(),
+                                  [](const Command& c) { return std::holds_alternative<MeshSaved>(c); });
+  REQUIRE(saved != saving.end());
+  CHECK(std::get<MeshSaved>(*saved).name == "blob 1");
+  REQUIRE(m.scene().state().gallery.size() == 1);
+  CHECK(m.scene().state().gallery[0].name == "blob 1");
+  CHECK(m.scene().state().gallery[0].seq == sequence_number(*saved));
+  m.use_tool(ToolId::save);
+  REQUIRE(m.scene().state().gallery.size() == 2);
+  CHECK(m.scene().state().gallery[0].name == "blob 2");
+  CHECK(m.take_save_requests().size() == 1);
   CHECK(saves[0].ply_bytes.rfind("ply\n", 0) == 0);
   CHECK(save_file_name({2026, 12, 12, 7, 5, 9}, saves[0].tool) == "imc-20261212-070509-blob.ply");
   const std::uint32_t faces = m.scene().mesh().face_count();
