@@ -47,6 +47,7 @@ struct MasterWindow::Impl {
   MasterWindowOptions options;
   std::unique_ptr<render::GlContext> context;
   std::unique_ptr<SceneDrawer> drawer;
+  std::uint64_t no_picture_seq = 0;  // a save whose mesh changed before its picture was drawn
   std::unique_ptr<render::GuiBackend> backend;
   render::MasterGui gui;
   render::MasterGuiState state;
@@ -164,7 +165,28 @@ void MasterWindow::draw_scene(const MasterFrame& in) {
   view.cursor.position = {c[0], c[1], c[2]};
   const auto now_ms = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m.start).count());
-  render::FrameInput f = m.drawer->prepare(in.core->scene(), view, now_ms);
+  // The newest save's gallery picture when no file was written (no --save-dir, so no
+  // saved() call): the live mesh is still the saved one while only commands that leave
+  // the mesh alone (info screen, tool selector, colour, another save) followed it.
+  const replica::Scene& scene = in.core->scene();
+  if (const auto& g = scene.state().gallery;
+      !g.empty() && g.front().seq != m.no_picture_seq && m.drawer->thumbnails().count(g.front().seq) == 0) {
+    const auto log = in.core->log().entries();
+    bool unchanged = true;
+    for (auto it = log.rbegin(); it != log.rend() && protocol::sequence_number(it->command) > g.front().seq; ++it) {
+      const protocol::Command& c = it->command;
+      unchanged = std::holds_alternative<protocol::InfoMessage>(c) || std::holds_alternative<protocol::ToolHighlight>(c) ||
+                  std::holds_alternative<protocol::ToolSelect>(c) || std::holds_alternative<protocol::SetColor>(c) ||
+                  std::holds_alternative<protocol::MeshSaved>(c);
+      if (!unchanged) break;
+    }
+    if (unchanged) {
+      m.drawer->thumbnail_newest_save(scene);
+    } else {
+      m.no_picture_seq = g.front().seq;  // too late: its frame keeps the blank picture
+    }
+  }
+  render::FrameInput f = m.drawer->prepare(scene, view, now_ms);
   int w = 0, h = 0;
   glfwGetFramebufferSize(m.context->window(), &w, &h);
   const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
