@@ -1,0 +1,444 @@
+#include "master/gui/master_window.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "master/gui/joystick.h"
+#include "master/gui/live_view.h"
+#include "render/audio.h"
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/gui_backend.h"
+#include "render/image.h"
+#include "render/mesh_thumbnail.h"
+#include "render/offscreen.h"
+
+namespace imc::master::gui {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kHistory = 120;        // info bar samples (about a minute at 2 Hz)
+constexpr double kSampleEveryS = 0.5;
+constexpr double kFrameBudgetMs = 1000.0 / 60.0;
+
+render::Pose to_render(const Pose& p) {
+  render::Pose r;
+  r.position = {static_cast<float>(p.position[0]), static_cast<float>(p.position[1]),
+                static_cast<float>(p.position[2])};
+  r.orientation = glm::quat(static_cast<float>(p.rotation[0]), static_cast<float>(p.rotation[1]),
+                            static_cast<float>(p.rotation[2]), static_cast<float>(p.rotation[3]));
+  return r;
+}
+
+}  // namespace
+
+struct MasterWindow::Impl {
+  config::Config config;
+  MasterWindowOptions options;
+  std::unique_ptr<render::GlContext> context;
+  std::unique_ptr<SceneDrawer> drawer;
+  std::unique_ptr<render::GuiBackend> backend;
+  render::MasterGui gui;
+  render::MasterGuiState state;
+  std::unique_ptr<render::Audio> audio;
+  std::unique_ptr<render::Offscreen> offscreen;  // thumbnails, made on the first save
+  JoystickAdopter joystick;
+  bool joystick_present = false;
+  std::vector<int> keys;  // GLFW key codes pressed since the last frame
+  bool camera_view = false;
+  std::size_t log_seen = 0;
+  bool last_was_action = false;
+  glm::vec3 last_wand{0.0f};
+  bool screenshot_pending = false;
+  int screenshot_count = 0;
+  std::vector<LogLine> log;
+  Clock::time_point start = Clock::now();
+  Clock::time_point last_sample = Clock::now();
+  std::uint64_t sample_tx = 0, sample_rx = 0;
+  double sample_busy_ms = 0.0;
+  std::uint64_t sample_frames = 0;
+};
+
+namespace {
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) {
+  auto* impl = static_cast<MasterWindow::Impl*>(glfwGetWindowUserPointer(w));
+  if (impl != nullptr && action == GLFW_PRESS) impl->keys.push_back(key);
+}
+}  // namespace
+
+MasterWindow::MasterWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MasterWindow::~MasterWindow() {
+  if (!impl_) return;
+  impl_->offscreen.reset();  // its own context; then the window's objects in the window's
+  if (impl_->context) impl_->context->make_current();
+}
+
+std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config, const MasterWindowOptions& o,
+                                                   std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  impl->config = config;
+  impl->options = o;
+  render::WindowOptions w;
+  w.width = o.width;
+  w.height = o.height;
+  w.visible = true;
+  w.decorated = o.decorated;
+  w.x = o.x;
+  w.y = o.y;
+  w.title = "IMC master";
+  auto ctx = render::GlContext::create(w);
+  if (!ctx.context) {
+    *error = "master window: " + ctx.error;
+    return nullptr;
+  }
+  impl->context = std::move(ctx.context);
+  auto d = SceneDrawer::create(config);
+  if (!d.drawer) {
+    *error = "master window: " + d.error;
+    return nullptr;
+  }
+  impl->drawer = std::move(d.drawer);
+  // Our key callback first: the ImGui backend chains to the callback it finds installed.
+  glfwSetWindowUserPointer(impl->context->window(), impl.get());
+  glfwSetKeyCallback(impl->context->window(), on_key);
+  if (o.gui) {
+    auto b = render::GuiBackend::create(impl->context->window(), true);
+    if (!b.backend) {
+      *error = "master window: " + b.error;
+      return nullptr;
+    }
+    impl->backend = std::move(b.backend);
+  }
+  if (o.audio) {
+    impl->audio = render::Audio::open();
+    if (impl->audio->has_device()) impl->log.push_back({false, "imc-master: audio: " + impl->audio->status()});
+    impl->audio->set_volume(o.volume);
+  }
+  impl->state.volume = o.volume;
+  impl->state.muted = false;
+  if (!o.test_joystick.empty()) {
+    impl->joystick_present = true;
+  } else if (o.joystick) {
+    for (const JoystickState& s : poll_glfw_joysticks()) impl->joystick_present = impl->joystick_present || s.present;
+  }
+  int x = 0, y = 0, ww = 0, wh = 0;
+  glfwGetWindowPos(impl->context->window(), &x, &y);
+  glfwGetWindowSize(impl->context->window(), &ww, &wh);
+  impl->log.push_back({false, "imc-master: window " + std::to_string(ww) + "x" + std::to_string(wh) + " at (" +
+                                  std::to_string(x) + ", " + std::to_string(y) + "), " + impl->context->version() +
+                                  " / " + impl->context->renderer() +
+                                  (impl->joystick_present ? "; a joystick is present" : "")});
+  return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
+}
+
+std::vector<LogLine> MasterWindow::take_log() {
+  std::vector<LogLine> out;
+  out.swap(impl_->log);
+  return out;
+}
+
+bool MasterWindow::joystick_present() const { return impl_->joystick_present; }
+
+const std::string& MasterWindow::audio_status() const {
+  static const std::string off = "audio off ([audio] enabled = false)";
+  return impl_->audio ? impl_->audio->status() : off;
+}
+
+void MasterWindow::draw_scene(const MasterFrame& in) {
+  Impl& m = *impl_;
+  render::ViewState view;
+  view.head = to_render(in.input->glasses);
+  view.wand = to_render(in.input->joystick);
+  const auto& c = in.core->cursor_position();
+  view.cursor.visible = true;
+  view.cursor.position = {c[0], c[1], c[2]};
+  const auto now_ms = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m.start).count());
+  render::FrameInput f = m.drawer->prepare(in.core->scene(), view, now_ms);
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(m.context->window(), &w, &h);
+  const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+  if (m.camera_view) {
+    const glm::vec3 eye{2.6f, 2.7f, 3.1f};
+    f.view_projection = render::look_at_camera(eye, {0.0f, 1.0f, -0.5f}, 55.0f, aspect);
+    f.eye = eye;
+  } else {
+    f.view_projection = render::head_camera(view.head, 75.0f, aspect);
+    f.eye = view.head.position;
+  }
+  m.context->bind_window_framebuffer();
+  m.drawer->renderer().draw(f);
+}
+
+std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/) {
+  Impl& m = *impl_;
+  if (!m.backend) return {};
+  m.backend->begin_frame();
+  std::vector<render::HotKey> hot;
+  const bool typing = ImGui::GetIO().WantTextInput;
+  for (const int key : m.keys) {
+    if (key == GLFW_KEY_ESCAPE) {
+      hot.push_back(render::HotKey::escape);
+      continue;
+    }
+    if (typing) continue;  // letters go to the chat line
+    switch (key) {
+      case GLFW_KEY_T: hot.push_back(render::HotKey::open_chat); break;
+      case GLFW_KEY_F10: hot.push_back(render::HotKey::quit); break;
+      case GLFW_KEY_P:
+      case GLFW_KEY_F12: hot.push_back(render::HotKey::screenshot); break;
+      case GLFW_KEY_M: hot.push_back(render::HotKey::toggle_sound); break;
+      case GLFW_KEY_D: hot.push_back(render::HotKey::toggle_debug_mesh); break;
+      case GLFW_KEY_C: m.camera_view = !m.camera_view; break;
+      default: break;
+    }
+  }
+  auto commands = m.gui.draw(m.state, hot);
+  m.backend->end_frame();
+  return commands;
+}
+
+void MasterWindow::cues(const MasterFrame& in) {
+  Impl& m = *impl_;
+  const auto entries = in.core->log().entries();
+  const glm::vec3 wand = to_render(in.input->joystick).position;
+  m.last_wand = wand;
+  if (m.audio) m.audio->set_listener(to_render(in.input->glasses));
+  for (std::size_t i = m.log_seen; i < entries.size(); ++i) {
+    const auto& command = entries[i].command;
+    if (const auto* a = std::get_if<protocol::Action>(&command)) {
+      // One click when an action starts (a drag's begin, or the first step of a
+      // sculpt/paint run), not on every step of it.
+      if (a->phase == protocol::DragPhase::begin || (a->phase == protocol::DragPhase::none && !m.last_was_action)) {
+        ++stats_.clicks;
+        if (m.audio) m.audio->play(render::Cue::click, wand);
+      }
+      m.last_was_action = a->phase != protocol::DragPhase::end;
+    } else {
+      m.last_was_action = false;
+      if (std::holds_alternative<protocol::ToolSelect>(command)) {
+        ++stats_.chimes;
+        if (m.audio) m.audio->play(render::Cue::tool_selected, wand);
+      }
+    }
+  }
+  m.log_seen = entries.size();
+}
+
+void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  m.context->make_current();
+  m.context->poll_events();
+  if (m.options.joystick || !m.options.test_joystick.empty()) {
+    std::vector<JoystickState> slots;
+    if (!m.options.test_joystick.empty()) {
+      const auto& t = m.options.test_joystick;
+      slots.push_back(t[std::min<std::size_t>(stats_.frames, t.size() - 1)]);
+    } else {
+      slots = poll_glfw_joysticks();
+    }
+    switch (m.joystick.update(slots)) {
+      case JoystickAdopter::Event::adopted:
+        m.log.push_back({false, "imc-master: joystick " + std::to_string(*m.joystick.adopted()) + " '" +
+                                    m.joystick.name() + "' adopted"});
+        break;
+      case JoystickAdopter::Event::lost:
+        m.log.push_back({true, "imc-master: the joystick is gone; emulated markers"});
+        break;
+      case JoystickAdopter::Event::none: break;
+    }
+    out.joystick = m.joystick.buttons();
+  }
+  for (const auto& [at, key] : m.options.test_keys)
+    if (at == stats_.frames) m.keys.push_back(key);
+  cues(in);
+  // The info bar: real figures over the last sample period.
+  const double since = std::chrono::duration<double>(t0 - m.last_sample).count();
+  m.sample_busy_ms += in.calc_ms;
+  if (since >= kSampleEveryS) {
+    render::LoadSample s;
+    s.tx_kbps = float(double(in.tx_bytes - m.sample_tx) / 1024.0 / since);
+    s.rx_kbps = float(double(in.rx_bytes - m.sample_rx) / 1024.0 / since);
+    s.fps = float(double(m.sample_frames) / since);
+    s.load = m.sample_frames ? float(m.sample_busy_ms / double(m.sample_frames) / kFrameBudgetMs) : 0.0f;
+    m.state.history.push_back(s);
+    if (m.state.history.size() > kHistory) m.state.history.erase(m.state.history.begin());
+    m.sample_tx = in.tx_bytes;
+    m.sample_rx = in.rx_bytes;
+    m.sample_busy_ms = 0.0;
+    m.sample_frames = 0;
+    m.last_sample = t0;
+  }
+  m.state.replicas = in.replicas;
+  m.state.debug_mesh = in.core->scene().state().debug_mesh;
+
+  draw_scene(in);
+  if (m.screenshot_pending) {
+    m.screenshot_pending = false;
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(m.context->window(), &w, &h);
+    const std::string path =
+        m.options.screenshot_dir + "/imc-master-screenshot-" + std::to_string(++m.screenshot_count) + ".png";
+    const std::string err = render::write_png(read_window_pixels(w, h), path);
+    if (err.empty()) {
+      ++stats_.screenshots;
+      m.log.push_back({false, "imc-master: screenshot " + path});
+    } else {
+      m.log.push_back({true, "imc-master: screenshot: " + err});
+    }
+  }
+  for (const render::GuiCommand& c : draw_gui(in)) {
+    map_gui_command(c, in.core->scene(), out.effects);
+  }
+  m.keys.clear();
+  GuiEffects& e = out.effects;
+  if (e.volume) {
+    m.state.volume = *e.volume;
+    if (m.audio) m.audio->set_volume(*e.volume);
+  }
+  if (e.muted) {
+    m.state.muted = *e.muted;
+    if (m.audio) m.audio->set_muted(*e.muted);
+  }
+  if (e.info_bar) m.state.info_bar = *e.info_bar;
+  if (e.screenshot) m.screenshot_pending = true;  // next frame, before the GUI is drawn
+  m.context->swap_buffers();
+  out.closed = m.context->should_close();
+  const double dt = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  m.sample_busy_ms += dt;
+  ++m.sample_frames;
+  ++stats_.frames;
+  stats_.total_frame_ms += dt;
+}
+
+std::string MasterWindow::finish(const MasterFrame& in) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  m.state.replicas = in.replicas;
+  draw_scene(in);
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(m.context->window(), &w, &h);
+  std::string error;
+  if (!m.options.final_scene_screenshot.empty()) {
+    error = render::write_png(read_window_pixels(w, h), m.options.final_scene_screenshot);
+  }
+  (void)draw_gui(in);
+  if (error.empty() && !m.options.final_screenshot.empty()) {
+    error = render::write_png(read_window_pixels(w, h), m.options.final_screenshot);
+  }
+  m.context->swap_buffers();
+  return error;
+}
+
+void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
+  Impl& m = *impl_;
+  // The save tool selects nothing in the Scene: its chime comes with the saved file.
+  ++stats_.chimes;
+  if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);
+  if (!m.offscreen) {
+    auto o = render::Offscreen::create();
+    if (!o.offscreen) {
+      m.log.push_back({true, "imc-master: thumbnail: " + o.error});
+      m.context->make_current();
+      return;
+    }
+    m.offscreen = std::move(o.offscreen);
+  }
+  m.offscreen->context().make_current();
+  const std::string err = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
+  m.context->make_current();
+  if (err.empty()) {
+    ++stats_.thumbnails;
+  } else {
+    m.log.push_back({true, "imc-master: thumbnail: " + err});
+  }
+}
+
+std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
+                                                                          std::string* error) {
+  std::vector<std::pair<std::uint64_t, int>> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto colon = item.find(':');
+    char* end = nullptr;
+    const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
+    int code = -1;
+    if (key == "c") code = GLFW_KEY_C;
+    else if (key == "p") code = GLFW_KEY_P;
+    else if (key == "m") code = GLFW_KEY_M;
+    else if (key == "d") code = GLFW_KEY_D;
+    else if (key == "t") code = GLFW_KEY_T;
+    else if (key == "F10") code = GLFW_KEY_F10;
+    else if (key == "Escape") code = GLFW_KEY_ESCAPE;
+    if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
+      *error = "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape";
+      return std::nullopt;
+    }
+    out.emplace_back(frame, code);
+  }
+  return out;
+}
+
+JoystickScript read_joystick_script(const std::string& path) {
+  JoystickScript out;
+  std::ifstream in(path);
+  if (!in) {
+    out.error = path + ": cannot open";
+    return out;
+  }
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    long frames = 0;
+    if (!(words >> frames)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      out.error = path + ":" + std::to_string(number) + ": expected FRAMES b0 b1 ... [axes a0 ...]";
+      return out;
+    }
+    if (frames < 1 || frames > 100000) {
+      out.error = path + ":" + std::to_string(number) + ": FRAMES must be 1..100000";
+      return out;
+    }
+    JoystickState s;
+    s.present = true;
+    s.name = "test joystick";
+    std::string word;
+    bool axes = false;
+    while (words >> word) {
+      if (word == "axes") {
+        axes = true;
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
+        out.error = path + ":" + std::to_string(number) + ": '" + word + "' is not " +
+                    (axes ? "an axis value in -1..1" : "a button state 0 or 1");
+        return out;
+      }
+      if (axes) s.axes.push_back(static_cast<float>(v));
+      else s.buttons.push_back(v == 1.0 ? 1 : 0);
+    }
+    for (long i = 0; i < frames; ++i) out.frames.push_back(s);
+  }
+  if (out.frames.empty()) out.error = path + ": no joystick states";
+  return out;
+}
+
+}  // namespace imc::master::gui
