@@ -18,6 +18,8 @@ protocol::Limits payload_limits() {
   return l;
 }
 
+std::uint8_t last_kind(std::uint32_t version) { return version >= 3 ? kLastEventKind : 3; }
+
 void write_event(protocol::Writer& w, const InputEvent& e) {
   w.u64("time_us", e.time_us);
   w.u8("kind", static_cast<std::uint8_t>(e.kind));
@@ -29,15 +31,41 @@ void write_event(protocol::Writer& w, const InputEvent& e) {
       w.u8("button", e.joystick.button);
       w.f32("value", e.joystick.value);
       break;
+    case EventKind::operator_tool: w.u32("tool", e.tool); break;
+    case EventKind::operator_command: w.blob("command", protocol::encode(e.command)); break;
   }
 }
 
-bool read_event(protocol::Reader& r, InputEvent& e) {
+// An operator command as the reader accepts it: a whole replicated command (errors name
+// the payload offset of the byte that was wrong).
+bool read_command(protocol::Reader& r, protocol::Command& out) {
+  const std::uint64_t at = r.offset() + 4;  // after the u32 length
+  std::vector<std::uint8_t> bytes;
+  if (!r.blob("command", bytes)) return false;
+  protocol::DecodeOptions options;
+  options.base_offset = at;
+  auto decoded = protocol::decode(bytes, options);
+  if (!decoded) {
+    const protocol::Error& e = decoded.error();
+    return r.fail_at(e.offset, e.kind, "command " + e.field, e.expected, e.got);
+  }
+  if (!protocol::is_replicated(decoded.value())) {
+    return r.fail_at(at, ErrorKind::bad_value, "command", "a replicated command",
+                     std::string(protocol::command_name(decoded.value())));
+  }
+  out = std::move(decoded.value());
+  return true;
+}
+
+bool read_event(protocol::Reader& r, InputEvent& e, std::uint32_t version) {
   r.u64("time_us", e.time_us);
   const std::uint64_t at = r.offset();
   std::uint8_t kind = 0;
   if (!r.u8("kind", kind)) return false;
-  if (kind < 1 || kind > 3) return r.fail_at(at, ErrorKind::bad_value, "kind", "1..3", std::to_string(kind));
+  const std::uint8_t last = last_kind(version);
+  if (kind < 1 || kind > last) {
+    return r.fail_at(at, ErrorKind::bad_value, "kind", "1.." + std::to_string(last), std::to_string(kind));
+  }
   e.kind = static_cast<EventKind>(kind);
   switch (e.kind) {
     case EventKind::tracking_reply: return r.string("reply", e.reply);
@@ -46,11 +74,30 @@ bool read_event(protocol::Reader& r, InputEvent& e) {
       r.u8("device", e.joystick.device);
       r.u8("button", e.joystick.button);
       return r.f32("value", e.joystick.value);
+    case EventKind::operator_tool: return r.u32("tool", e.tool);
+    case EventKind::operator_command: return read_command(r, e.command);
   }
   return false;
 }
 
 }  // namespace
+
+InputEvent operator_tool_event(std::uint64_t time_us, std::uint32_t tool) {
+  InputEvent e;
+  e.time_us = time_us;
+  e.kind = EventKind::operator_tool;
+  e.tool = tool;
+  return e;
+}
+
+InputEvent operator_command_event(std::uint64_t time_us, protocol::Command command) {
+  InputEvent e;
+  e.time_us = time_us;
+  e.kind = EventKind::operator_command;
+  protocol::set_check_data(command, 0, 0);
+  e.command = std::move(command);
+  return e;
+}
 
 CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
                              std::uint32_t events_per_chunk)
@@ -63,6 +110,7 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.string("source", info.source);
   w.string("config_toml", info.config_toml);
   w.string("start_utc", info.start_utc);
+  w.u8("await_button", info.await_button ? 1 : 0);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -77,7 +125,12 @@ protocol::Status CaptureWriter::add(const InputEvent& event) {
     return refuse("time_us", ">= " + std::to_string(last_time_us_), std::to_string(event.time_us));
   }
   const auto kind = static_cast<std::uint8_t>(event.kind);
-  if (kind < 1 || kind > 3) return refuse("kind", "1..3", std::to_string(kind));
+  if (kind < 1 || kind > kLastEventKind) {
+    return refuse("kind", "1.." + std::to_string(kLastEventKind), std::to_string(kind));
+  }
+  if (event.kind == EventKind::operator_command && !protocol::is_replicated(event.command)) {
+    return refuse("command", "a replicated command", std::string(protocol::command_name(event.command)));
+  }
   if (event.kind == EventKind::tracking_reply && (event.reply.empty() || event.reply.back() != '\n')) {
     return refuse("reply", "a line ending in '\\n'", std::to_string(event.reply.size()) + " bytes without it");
   }
@@ -145,6 +198,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       r.string("source", info.source);
       r.string("config_toml", info.config_toml);
       if (chunks.file_version() >= 2) r.string("start_utc", info.start_utc);
+      if (chunks.file_version() >= 3) r.boolean("await_button", info.await_button);
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;
@@ -156,7 +210,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       std::uint64_t last = out.capture.events.empty() ? 0 : out.capture.events.back().time_us;
       for (std::uint32_t i = 0; i < n && r.ok(); ++i) {
         const std::uint64_t at = r.offset();
-        if (read_event(r, events[i]) && events[i].time_us < last) {
+        if (read_event(r, events[i], chunks.file_version()) && events[i].time_us < last) {
           r.fail_at(at, ErrorKind::bad_value, "event " + std::to_string(i) + " time_us",
                     ">= " + std::to_string(last), std::to_string(events[i].time_us));
         }

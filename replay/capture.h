@@ -12,13 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "protocol/command.h"
 #include "replay/chunk_file.h"
 
 namespace imc::replay {
 
 inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
-// Version 2 added CaptureInfo::start_utc; version 1 files still read (start_utc empty).
-inline constexpr std::uint32_t kCaptureVersion = 2;
+// Version 2 added CaptureInfo::start_utc; version 3 CaptureInfo::await_button and the
+// operator events (kinds 4 and 5). Versions 1 and 2 still read (start_utc empty,
+// await_button false, no operator events).
+inline constexpr std::uint32_t kCaptureVersion = 3;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -34,6 +37,9 @@ struct CaptureInfo {
   // meshes are named from it plus the saving frame's capture time, live and in replay.
   // Empty (version 1 files, script captures): the fixed replay date 2026-01-01T00:00:00Z.
   std::string start_utc;
+  // The master showed the fixed "press a button" prompt at start and ignored input until
+  // a joystick button was pressed (MasterOptions::await_button; version 3).
+  bool await_button = false;
   bool operator==(const CaptureInfo&) const = default;
 };
 
@@ -41,7 +47,13 @@ enum class EventKind : std::uint8_t {
   tracking_reply = 1,    // one raw reply line as received, including its '\n'
   tracking_timeout = 2,  // a request that got no reply within its period
   joystick = 3,          // a button or axis of a real joystick changed
+  // Operator inputs that reached the master from outside the tracking stream (the
+  // master GUI's menu, chat and debug-mesh toggle; version 3), in the order the master
+  // applied them, each right after the event before it:
+  operator_tool = 4,     // MasterCore::use_tool(tool)
+  operator_command = 5,  // MasterCore::submit(command); a replicated command
 };
+inline constexpr std::uint8_t kLastEventKind = 5;
 
 struct JoystickEvent {
   std::uint8_t device = 0;  // which connected joystick (DESIGN.md §6: several may be)
@@ -55,8 +67,18 @@ struct InputEvent {
   EventKind kind = EventKind::tracking_reply;
   std::string reply;           // tracking_reply only
   JoystickEvent joystick;      // joystick only
+  std::uint32_t tool = 0;      // operator_tool only: master::ToolId's value
+  protocol::Command command;   // operator_command only, its check data zero
   bool operator==(const InputEvent&) const = default;
 };
+
+[[nodiscard]] InputEvent operator_tool_event(std::uint64_t time_us, std::uint32_t tool);
+// The command as submitted; its check data (seq, pre-state hash) is cleared, since the
+// master fills it in at submit.
+[[nodiscard]] InputEvent operator_command_event(std::uint64_t time_us, protocol::Command command);
+[[nodiscard]] inline bool is_operator_event(const InputEvent& e) {
+  return e.kind == EventKind::operator_tool || e.kind == EventKind::operator_command;
+}
 
 struct Capture {
   CaptureInfo info;
@@ -72,7 +94,7 @@ class CaptureWriter {
   CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
                 std::uint32_t events_per_chunk = 50);
   // Fails, recording nothing, on a time before the previous event's, a reply without
-  // its final '\n', or an unknown kind.
+  // its final '\n', an operator command that is not replicated, or an unknown kind.
   protocol::Status add(const InputEvent& event);
   // Writes the pending events and the end chunk; add() fails afterwards.
   void finish();

@@ -51,6 +51,10 @@ std::vector<InputLink> input_chain(const Capture& capture) {
       b.push_back(e.joystick.device);
       b.push_back(e.joystick.button);
       protocol::put_u32(b, std::bit_cast<std::uint32_t>(e.joystick.value));
+    } else if (e.kind == EventKind::operator_tool) {
+      protocol::put_u32(b, e.tool);
+    } else if (e.kind == EventKind::operator_command) {
+      protocol::encode_into(e.command, b);
     }
     h = XXH3_64bits_withSeed(b.data(), b.size(), h);
     link.hash = h;

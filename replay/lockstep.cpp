@@ -62,6 +62,19 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
   return out;
 }
 
+std::vector<LockstepOperator> lockstep_operators(const Capture& capture) {
+  std::vector<LockstepOperator> out;
+  std::uint64_t frames = 0;  // the replies lockstep_replies() serves: every well-formed one
+  for (const InputEvent& e : capture.events) {
+    if (e.kind == EventKind::tracking_reply) {
+      frames += protocol::parse_reply(e.reply).ok() ? 1 : 0;
+    } else if (is_operator_event(e)) {
+      out.push_back({frames, e});
+    }
+  }
+  return out;
+}
+
 const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>& replies, std::uint64_t tick) {
   const auto it = std::lower_bound(replies.begin(), replies.end(), tick,
                                    [](const LockstepReply& r, std::uint64_t t) { return r.tick < t; });

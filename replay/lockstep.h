@@ -29,6 +29,16 @@ struct LockstepReply {
 // whose tick does not fit the 32-bit request id.
 [[nodiscard]] Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture);
 
+// The operator events of a capture (kinds 4 and 5) with where `imc-master --lockstep
+// --operator-events` applies them: after its `after_frames`-th input frame (0: right
+// after its start commands), i.e. after as many frames as the capture has replies of
+// lockstep_replies() before the event. In capture order.
+struct LockstepOperator {
+  std::uint64_t after_frames = 0;
+  InputEvent event;
+};
+[[nodiscard]] std::vector<LockstepOperator> lockstep_operators(const Capture& capture);
+
 // The first reply at `tick` or later (replies sorted by tick); nullptr after the last.
 [[nodiscard]] const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>& replies,
                                                               std::uint64_t tick);

@@ -9,6 +9,7 @@ namespace imc::replay {
 master::MasterOptions master_options_for(const CaptureInfo& info) {
   master::MasterOptions o;
   o.quality_edge_length_m = info.quality_edge_length_m;
+  o.await_button = info.await_button;
   return o;
 }
 
@@ -96,12 +97,14 @@ std::vector<protocol::Command> MasterReplay::start() { return core_.start(); }
 
 std::vector<protocol::Command> MasterReplay::feed(const InputEvent& event) {
   std::vector<protocol::Command> out = feed_input(event);
-  take_saves(event.time_us);
+  take_saves(last_frame_us_);
   return out;
 }
 
 // Saves come back as the newest load slot, as imc-master offers the files it wrote,
-// named as imc-master names them: the session's start plus the capture time.
+// named as imc-master names them: the session's start plus the time of the last input
+// frame (for a frame's own saves its capture time; for an operator's save from the GUI
+// the frame before it, as imc-master stamps it).
 void MasterReplay::take_saves(std::uint64_t time_us) {
   for (master::SaveRequest& r : core_.take_save_requests()) {
     master::SavedMesh saved;
@@ -122,7 +125,18 @@ std::vector<protocol::Command> MasterReplay::feed_input(const InputEvent& event)
         ++malformed_;  // DESIGN.md §6: logged and dropped, the last good pose is kept
         return {};
       }
+      last_frame_us_ = event.time_us;
       return core_.on_input(assembler_.from_tracking(*parsed.value, event.time_us));
+    }
+    case EventKind::operator_tool:
+      return core_.use_tool(static_cast<master::ToolId>(event.tool));  // out of range: nothing
+    case EventKind::operator_command: {
+      auto done = core_.submit(event.command);
+      if (!done) {
+        ++refused_;  // imc-master logs and drops it the same way
+        return {};
+      }
+      return {std::move(done.value())};
     }
     case EventKind::tracking_timeout:
       return {};

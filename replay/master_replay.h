@@ -2,7 +2,8 @@
 // imc-master would from its live inputs: each tracking reply is parsed and assembled
 // into an InputFrame with the event's capture time, joystick events update the real
 // joystick's buttons, timeouts produce no frame (the master holds the last pose),
-// and saved meshes come back as load slots named from the session's start plus the
+// operator events (the GUI's tools and commands) go to MasterCore::use_tool / submit
+// at their place in the event sequence, and saved meshes come back as load slots named from the session's start plus the
 // capture time (as imc-master names them). Pure and deterministic: the same capture gives the same command log on every build.
 // Single-threaded; the MasterCore it owns applies each command to its own Scene.
 #pragma once
@@ -46,6 +47,8 @@ class MasterReplay {
 
   [[nodiscard]] const master::MasterCore& core() const { return core_; }
   [[nodiscard]] std::uint64_t malformed_replies() const { return malformed_; }
+  // Operator commands the master's Scene refused (imc-master logs and drops them too).
+  [[nodiscard]] std::uint64_t refused_operator_commands() const { return refused_; }
   // The saves offered as load slots so far, newest first (imc-replay render's gallery).
   [[nodiscard]] const std::vector<master::SavedMesh>& recent_saves() const { return saves_; }
 
@@ -60,6 +63,8 @@ class MasterReplay {
   master::JoystickSample joystick_;
   bool has_joystick_ = false;
   std::uint64_t malformed_ = 0;
+  std::uint64_t refused_ = 0;
+  std::uint64_t last_frame_us_ = 0;  // capture time of the last reply that made a frame
 };
 
 // The whole capture through the master; the initial scene must be the default one

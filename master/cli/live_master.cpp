@@ -78,6 +78,7 @@ class LiveMaster {
                         on_reply(t, line, f);
                       },
                       [this](std::uint64_t t) {
+                        last_event_us_ = std::max(last_event_us_, t);
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
                       },
                       [](const std::string& line) { spdlog::info("{}", line); }}) {
@@ -98,6 +99,7 @@ class LiveMaster {
       }
     }
     send_all(core_.start());
+    apply_scheduled();
     if (o_.wait_replicas == 0) {
       if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) return "tracking: " + *failed;
     } else {
@@ -184,6 +186,7 @@ class LiveMaster {
   }
 
   void input(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
+    last_event_us_ = std::max(last_event_us_, tick_us);
     if (hooks_.on_input) hooks_.on_input(tick_us, false, line);
     last_frame_ = assembler_.from_tracking(frame, tick_us);
     ++result_.input_frames;
@@ -191,6 +194,35 @@ class LiveMaster {
     auto commands = core_.on_input(last_frame_);
     calc_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     send_all(commands);
+    apply_scheduled();
+  }
+
+  // An operator input from outside the tracking stream: recorded (its place in the
+  // capture is right after the last tracking event), then applied.
+  void operator_input(const replay::InputEvent& e) {
+    if (hooks_.on_operator) {
+      replay::InputEvent stamped = e;
+      stamped.time_us = last_event_us_;
+      hooks_.on_operator(stamped);
+    }
+    if (e.kind == replay::EventKind::operator_tool) {
+      send_all(core_.use_tool(static_cast<ToolId>(e.tool)));
+      return;
+    }
+    auto done = core_.submit(e.command);
+    if (done) {
+      send_all({done.value()});
+    } else {
+      spdlog::error("imc-master: operator command refused: {}", done.error().message());
+    }
+  }
+
+  // --operator-events: those due after the input frames made so far.
+  void apply_scheduled() {
+    const auto& ops = o_.operator_events;
+    while (next_operator_ < ops.size() && ops[next_operator_].after_frames <= result_.input_frames) {
+      operator_input(ops[next_operator_++].event);
+    }
   }
 
   void frame_tick() {
@@ -202,15 +234,8 @@ class LiveMaster {
                         req);
     calc_ms_ = 0.0;
     joystick_ = req.joystick;
-    for (const ToolId id : req.tools) send_all(core_.use_tool(id));
-    for (auto& c : req.commands) {
-      auto done = core_.submit(std::move(c));
-      if (done) {
-        send_all({done.value()});
-      } else {
-        spdlog::error("imc-master: GUI command refused: {}", done.error().message());
-      }
-    }
+    for (const ToolId id : req.tools) operator_input(replay::operator_tool_event(0, static_cast<std::uint32_t>(id)));
+    for (auto& c : req.commands) operator_input(replay::operator_command_event(0, std::move(c)));
     if (!keep || req.quit) {
       stop(req.quit ? "quit" : "window closed");
       return;
@@ -333,6 +358,8 @@ class LiveMaster {
   asio::steady_timer frame_timer_;
   std::optional<protocol::JoystickButtons> joystick_;
   double calc_ms_ = 0.0;
+  std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time
+  std::size_t next_operator_ = 0;    // the next of o_.operator_events to apply
   asio::steady_timer wait_timer_;
   std::string tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};

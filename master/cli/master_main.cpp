@@ -17,6 +17,9 @@
 #include "master/cli/live_master.h"
 #include "master/cli/session_files.h"
 #include "protocol/bytes.h"
+#include "replay/capture.h"
+#include "replay/file_io.h"
+#include "replay/lockstep.h"
 #include "replay/master_replay.h"
 #include "replica/scene.h"
 #if IMC_WITH_GL
@@ -119,7 +122,7 @@ int main(int argc, char** argv) {
   cli.add_option("--listen", listen, "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] master_listen)");
   cli.add_option("--exit-after", o.exit_after_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 1e7));
-  cli.add_option("--record", record_path, "write a capture of every tracking event (replay with imc-replay)");
+  cli.add_option("--record", record_path, "write a capture of every tracking event and operator input (replay with imc-replay)");
   cli.add_option("--command-log", log_path, "write the command log (hash chain) of the session");
   cli.add_option("--save-dir", save_dir, "directory for meshes saved with the save tool (default: not written)");
   cli.add_option("--sync", sync, "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
@@ -141,8 +144,7 @@ int main(int argc, char** argv) {
   cli.add_option("--screenshot-dir", screenshot_dir, "where the screenshot key (P, F12) and menu write");
   cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
   cli.add_flag("--no-joystick-prompt", no_joystick_prompt,
-               "adopt a joystick without the info screen's 'press a button' wait (the wait is not in "
-               "--record captures, so a capture of it does not replay)");
+               "adopt a joystick without the info screen's 'press a button' wait");
   std::string test_joystick, test_keys;
   auto* test_group = cli.add_option_group("test-only", "for the end-to-end tests");
   test_group->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
@@ -156,6 +158,10 @@ int main(int argc, char** argv) {
                          "tracking in lockstep, as fast as the tracking server answers; the session ends with its input");
   replay_group->add_option("--wait-replicas", o.wait_replicas, "start the tracking once this many replicas joined")
       ->check(CLI::Range(0, 64));
+  std::string operator_events;
+  replay_group->add_option("--operator-events", operator_events,
+                           "with --lockstep: apply the operator events (GUI tools and commands) and the "
+                           "joystick prompt of this capture at their input frames");
   std::string session_start;
   replay_group->add_option("--session-start", session_start,
                            "the session's start, YYYY-MM-DDTHH:MM:SSZ, that saved meshes are named from "
@@ -240,6 +246,30 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (!operator_events.empty()) {
+    if (!o.lockstep) {
+      std::fprintf(stderr, "imc-master: --operator-events needs --lockstep (they are placed by input frame)\n");
+      return 2;
+    }
+    auto bytes = replay::read_file(operator_events);
+    if (!bytes) {
+      std::fprintf(stderr, "imc-master: --operator-events: %s\n", bytes.error().message().c_str());
+      return 2;
+    }
+    const replay::CaptureRead r = replay::read_capture(bytes.value());
+    if (!r.has_header) {
+      std::fprintf(stderr, "imc-master: --operator-events: %s\n",
+                   r.error ? r.error->message().c_str() : "no capture header");
+      return 2;
+    }
+    // As the replay: the events of the intact chunks.
+    if (r.error) spdlog::warn("imc-master: --operator-events: {}", r.error->message());
+    o.core.await_button = r.capture.info.await_button;
+    o.operator_events = replay::lockstep_operators(r.capture);
+    spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
+                 o.core.await_button ? ", the joystick prompt at start" : "");
+  }
+
   master::cli::SessionFiles files;
   replay::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
@@ -248,15 +278,10 @@ int main(int argc, char** argv) {
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
   info.start_utc = replay::format_utc(o.session_start);
-  const replica::Scene start;
-  const auto start_bytes = start.to_bytes();
-  if (auto failed = files.open(record_path, log_path, info, start.hash(), start_bytes)) {
-    std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
-    return 2;
-  }
 
   master::cli::LiveMasterHooks hooks;
   hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) { files.on_input(t, timeout, line); };
+  hooks.on_operator = [&](const replay::InputEvent& e) { files.on_operator(e); };
   hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) { files.on_command(c, post); };
   hooks.on_listening = [&](std::uint16_t port) {
     // The first line on stdout: scripts and tests read the port from it (--listen HOST:0).
@@ -351,6 +376,14 @@ int main(int argc, char** argv) {
     };
   }
 #endif
+  // Opened once the window decided about the joystick prompt, which the capture records.
+  info.await_button = o.core.await_button;
+  const replica::Scene start;
+  const auto start_bytes = start.to_bytes();
+  if (auto failed = files.open(record_path, log_path, info, start.hash(), start_bytes)) {
+    std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
+    return 2;
+  }
   master::cli::LiveMasterResult result;
   const std::string failed = master::cli::run_live_master(o, hooks, result);
   const auto file_error = files.finish();

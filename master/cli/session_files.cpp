@@ -39,6 +39,14 @@ void SessionFiles::on_input(std::uint64_t tick_us, bool timeout, const std::stri
   flush();
 }
 
+void SessionFiles::on_operator(const replay::InputEvent& e) {
+  if (!capture_) return;
+  if (auto s = capture_->add(e); !s) {
+    fail(capture_path_ + ": operator event at " + std::to_string(e.time_us) + " us: " + s.error().message());
+  }
+  flush();
+}
+
 void SessionFiles::on_command(const protocol::Command& command, std::uint64_t post_hash) {
   if (!log_) return;
   if (auto s = log_->add(command, post_hash); !s) fail(log_path_ + ": " + s.error().message());

@@ -1,5 +1,6 @@
 // SessionFiles: what `imc-master --record FILE` and `--command-log FILE` write while the
-// session runs: the capture (replay/capture.h: every tracking event at its tick time, so
+// session runs: the capture (replay/capture.h: every tracking event at its tick time and
+// every operator input from the GUI at its place between them, so
 // `imc-replay` rebuilds the identical command log) and the command log (replay/command_log.h:
 // the hash chain the master produced). Streams to the file as chunks fill; finish() writes
 // the end chunk. Program-side only (master/net never depends on replay). Single-threaded.
@@ -24,6 +25,8 @@ class SessionFiles {
                                   const replay::CaptureInfo& info, std::uint64_t initial_hash,
                                   std::span<const std::uint8_t> initial_scene);
   void on_input(std::uint64_t tick_us, bool timeout, const std::string& line);
+  // An operator input (LiveMasterHooks::on_operator): recorded as it comes.
+  void on_operator(const replay::InputEvent& event);
   void on_command(const protocol::Command& command, std::uint64_t post_hash);
   // Writes the end chunks and closes; returns the first error seen, if any.
   std::optional<std::string> finish();

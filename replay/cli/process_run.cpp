@@ -361,7 +361,8 @@ int run_processes(const ProcessRunOptions& o) {
                                  std::to_string(o.replicas), "--tracking", "127.0.0.1:" + std::to_string(*track_port),
                                  "--listen", "127.0.0.1:0", "--no-sync", "--rate", rate, "--session-start",
                                  format_utc(session_start_of(capture.info)), "--stall-timeout-ms",
-                                 "600000", "--command-log", (work / "master.clog").string(), "--replica-queue-limit", std::to_string(1ull << 31)})) {
+                                 "600000", "--command-log", (work / "master.clog").string(), "--replica-queue-limit",
+                                 std::to_string(1ull << 31), "--operator-events", capture_file.string()})) {
     master_port = wait_port(1);
   }
   if (master_port) {

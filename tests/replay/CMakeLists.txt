@@ -2,7 +2,10 @@
 # program-level checks CI runs: verify of every bundled capture, fuzzing, the matrix.
 file(GLOB replay_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT TARGET imc_master)
-  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay|lockstep|save_names|capture_start)_test\\.cpp$")
+  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay|lockstep|save_names|capture_start|operator_events)_test\\.cpp$")
+else()
+  # operator_events_test records through imc-master's own recording code.
+  list(APPEND replay_tests ${PROJECT_SOURCE_DIR}/master/cli/session_files.cpp)
 endif()
 if(replay_tests AND TARGET imc_replay)
   imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay)

@@ -141,16 +141,16 @@ TEST_CASE("capture: bad magic and bad version name the field") {
   CHECK(read_capture(bad).error->message() == "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 3;
-  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1..2, got 3");
+  bad[8] = 4;
+  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1..3, got 4");
 }
 
-TEST_CASE("capture: version 2 keeps the session's start time; version 1 files still read") {
+TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
   Capture c = sample_capture(5);
   c.info.start_utc = "2026-12-12T09:30:05Z";
   const CaptureRead r = read_capture(encode_capture(c, 50));
   CHECK(r.complete());
-  CHECK(r.version == 2);
+  CHECK(r.version == 3);
   CHECK(r.capture == c);
   // The bundled captures were written as version 1 (no start time).
   auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.capture");
@@ -179,6 +179,7 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.string("b", "");
   iw.string("c", "");
   iw.string("start_utc", "");  // version 2
+  iw.u8("await_button", 0);    // version 3
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
@@ -189,6 +190,139 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   events.push_back(9);  // offset 4 + 9 + 8 = 21
   w.add(kEventsChunk, events);
   const CaptureRead r = read_capture(w.bytes());
-  CHECK(r.error->message() == "capture chunk 2 payload at offset 21: kind: expected 1..3, got 9");
+  CHECK(r.error->message() == "capture chunk 2 payload at offset 21: kind: expected 1..5, got 9");
   CHECK(r.capture.events.empty());  // a chunk counts whole or not at all
+}
+
+namespace {
+
+// A capture file written chunk by chunk, as a writer of `version` would: INFO with the
+// fields of that version, an empty SCEN, one EVTS chunk of `events` (already encoded,
+// `count` of them), and END. when `end` is true.
+Bytes handmade(std::uint32_t version, std::uint32_t count, const Bytes& events, std::uint64_t last_us, bool end = true) {
+  ChunkWriter w(kCaptureMagic, version);
+  Bytes info;
+  imc::protocol::Writer iw(info);
+  iw.u32("rate", 50);
+  iw.f32("q", 0.04f);
+  iw.string("a", "hand");
+  iw.string("b", "made");
+  iw.string("c", "");
+  if (version >= 2) iw.string("start_utc", "2026-12-12T09:30:05Z");
+  if (version >= 3) iw.u8("await_button", 1);
+  w.add(kInfoChunk, info);
+  w.add(kSceneChunk, Bytes{});
+  Bytes payload;
+  imc::protocol::put_u32(payload, count);
+  payload.insert(payload.end(), events.begin(), events.end());
+  w.add(kEventsChunk, payload);
+  if (end) {
+    Bytes e;
+    imc::protocol::put_u64(e, count);
+    imc::protocol::put_u64(e, last_us);
+    imc::protocol::put_u32(e, 1);
+    w.add(kEndChunk, e);
+  }
+  return w.bytes();
+}
+
+Bytes reply_event(std::uint64_t t) {
+  Bytes b;
+  imc::protocol::put_u64(b, t);
+  b.push_back(1);
+  const std::string line = "1 Target glasses [0,1.7,0][1,0,0,0]\n";
+  imc::protocol::put_u32(b, static_cast<std::uint32_t>(line.size()));
+  b.insert(b.end(), line.begin(), line.end());
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("capture: operator events (GUI tools and commands) and the joystick prompt round-trip") {
+  Capture c = sample_capture(60);
+  c.info.await_button = true;
+  // Between tracking events, at the time of the event before them, as imc-master records.
+  imc::protocol::InfoMessage chat;
+  chat.text = "hello from the GUI";
+  chat.color = {0.4f, 0.9f, 1.0f, 1.0f};
+  chat.duration_ms = 8000;
+  chat.seq = 77;             // check data is the master's business at submit:
+  chat.pre_state_hash = 99;  // the event clears it
+  const std::uint64_t t = c.events[10].time_us;
+  c.events.insert(c.events.begin() + 11, operator_tool_event(t, 12));
+  c.events.insert(c.events.begin() + 12, operator_command_event(t, chat));
+  c.events.insert(c.events.begin() + 13, operator_command_event(t, imc::protocol::ToggleDebugMesh{}));
+  c.events.push_back(operator_tool_event(c.events.back().time_us, 3));
+  REQUIRE(std::get<imc::protocol::InfoMessage>(c.events[12].command).seq == 0);
+  REQUIRE(std::get<imc::protocol::InfoMessage>(c.events[12].command).pre_state_hash == 0);
+  for (const std::uint32_t per_chunk : {1u, 7u, 50u}) {
+    const CaptureRead r = read_capture(encode_capture(c, per_chunk));
+    REQUIRE(r.complete());
+    CHECK(r.version == 3);
+    CHECK(r.capture == c);
+  }
+  // The streaming writer refuses a command the master does not submit.
+  CaptureWriter w(c.info, {});
+  InputEvent hello = operator_command_event(0, imc::protocol::Hello{});
+  const auto refused = w.add(hello);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().message() == "capture event 0 at offset 0: command: expected a replicated command, got HELLO");
+  CHECK(w.add(operator_tool_event(0, 1)).ok());
+}
+
+TEST_CASE("capture: version 2 files still read (no prompt flag) and know no operator events") {
+  const Bytes v2 = handmade(2, 1, reply_event(20000), 20000);
+  const CaptureRead r = read_capture(v2);
+  REQUIRE(r.complete());
+  CHECK(r.version == 2);
+  CHECK(r.capture.info.start_utc == "2026-12-12T09:30:05Z");
+  CHECK_FALSE(r.capture.info.await_button);
+  REQUIRE(r.capture.events.size() == 1);
+  CHECK(r.capture.events[0].kind == EventKind::tracking_reply);
+  // A version 3 file of the same content has the flag.
+  CHECK(read_capture(handmade(3, 1, reply_event(20000), 20000)).capture.info.await_button);
+  // Kind 4 did not exist in version 2: named as out of that version's range.
+  Bytes tool;
+  imc::protocol::put_u64(tool, 20000);
+  tool.push_back(4);  // offset 4 + 8 = 12
+  imc::protocol::put_u32(tool, 3);
+  const CaptureRead old = read_capture(handmade(2, 1, tool, 20000));
+  REQUIRE(old.error);
+  CHECK(old.error->message() == "capture chunk 2 payload at offset 12: kind: expected 1..3, got 4");
+  const CaptureRead now = read_capture(handmade(3, 1, tool, 20000));
+  REQUIRE(now.complete());
+  CHECK(now.capture.events[0] == operator_tool_event(20000, 3));
+}
+
+TEST_CASE("capture: a corrupt operator command names the chunk and the payload offset") {
+  const Bytes good_cmd = imc::protocol::encode(imc::protocol::ToggleDebugMesh{});
+  auto command_event = [](const Bytes& cmd) {
+    Bytes b;
+    imc::protocol::put_u64(b, 40000);
+    b.push_back(5);
+    imc::protocol::put_u32(b, static_cast<std::uint32_t>(cmd.size()));
+    b.insert(b.end(), cmd.begin(), cmd.end());  // the command starts at 4 + 8 + 1 + 4 = 17
+    return b;
+  };
+  {
+    const CaptureRead r = read_capture(handmade(3, 1, command_event(good_cmd), 40000));
+    REQUIRE(r.complete());
+    CHECK(std::holds_alternative<imc::protocol::ToggleDebugMesh>(r.capture.events[0].command));
+  }
+  Bytes bad_category = good_cmd;
+  bad_category[0] = 0x7e;
+  CaptureRead r = read_capture(handmade(3, 1, command_event(bad_category), 40000));
+  REQUIRE(r.error);
+  CHECK(r.error->message() == "capture chunk 2 payload at offset 17: unknown category 126");
+  CHECK(r.capture.events.empty());
+  // A command cut short: its last field (INFO_FIXED's flag, at 17 + 2 + 8 + 8 = 35) is missing.
+  Bytes short_cmd = imc::protocol::encode(imc::protocol::InfoFixed{.fixed = true});
+  short_cmd.pop_back();
+  r = read_capture(handmade(3, 1, command_event(short_cmd), 40000));
+  REQUIRE(r.error);
+  CHECK(r.error->message() == "capture chunk 2 payload at offset 35: truncated body: need 1 bytes for command fixed, 0 left");
+  // A session command is no operator input.
+  r = read_capture(handmade(3, 1, command_event(imc::protocol::encode(imc::protocol::SnapshotRequest{})), 40000));
+  REQUIRE(r.error);
+  CHECK(r.error->message() == "capture chunk 2 payload at offset 17: command: expected a replicated command, got SNAPSHOT_REQUEST");
 }

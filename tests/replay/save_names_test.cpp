@@ -66,7 +66,7 @@ TEST_CASE("save names: a session that saves then loads replays identically, name
   c.info.start_utc = "2026-12-31T23:59:59Z";
   const CaptureRead recorded = read_capture(encode_capture(c));
   REQUIRE(recorded.complete());
-  REQUIRE(recorded.version == 2);
+  REQUIRE(recorded.version == kCaptureVersion);  // the version with start_utc (2) or later
   REQUIRE(recorded.capture.info.start_utc == "2026-12-31T23:59:59Z");
   auto first = run_master(recorded.capture);
   auto second = run_master(recorded.capture);
