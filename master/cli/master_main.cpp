@@ -145,10 +145,13 @@ int main(int argc, char** argv) {
   cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
   cli.add_flag("--no-joystick-prompt", no_joystick_prompt,
                "adopt a joystick without the info screen's 'press a button' wait");
-  std::string test_joystick, test_keys;
+  std::string test_joystick, test_keys, test_gui;
   auto* test_group = cli.add_option_group("test-only", "for the end-to-end tests");
   test_group->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
   test_group->add_option("--test-keys", test_keys, "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape)");
+  test_group->add_option("--test-gui", test_gui,
+                         "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
+                         "reset debug chat=TEXT)");
   cli.add_flag("--full-layout", full_layout, "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
   cli.add_option("--window-scale", window_scale, "with --full-layout: the layout's scale (default: [render] window_scale)")
@@ -329,6 +332,15 @@ int main(int argc, char** argv) {
         return 2;
       }
       wo.test_keys = std::move(*keys);
+    }
+    if (!test_gui.empty()) {
+      std::string bad;
+      auto gui = master::gui::parse_test_gui(test_gui, &bad);
+      if (!gui) {
+        std::fprintf(stderr, "imc-master: --test-gui: %s\n", bad.c_str());
+        return 2;
+      }
+      wo.test_gui = std::move(*gui);
     }
     std::string why;
     window = master::gui::MasterWindow::create(*config, wo, &why);

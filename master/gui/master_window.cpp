@@ -301,6 +301,24 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   for (const render::GuiCommand& c : draw_gui(in)) {
     map_gui_command(c, in.core->scene(), out.effects);
   }
+  for (const auto& [at, action] : m.options.test_gui) {
+    if (at != stats_.frames) continue;
+    std::optional<render::GuiCommand> c;
+    if (action.rfind("chat=", 0) == 0) {
+      m.gui.set_chat_text(action.substr(5));
+      c = m.gui.submit_chat();
+    } else {
+      using render::GuiButton;
+      const GuiButton b = action == "pipes"       ? GuiButton::pipes
+                          : action == "landscape" ? GuiButton::landscape
+                          : action == "blob"      ? GuiButton::blob
+                          : action == "save"      ? GuiButton::save_mesh
+                          : action == "reset"     ? GuiButton::reset_mesh
+                                                  : GuiButton::debug_mesh;
+      c = m.gui.press(b, m.state);
+    }
+    if (c) map_gui_command(*c, in.core->scene(), out.effects);
+  }
   m.keys.clear();
   GuiEffects& e = out.effects;
   if (e.volume) {
@@ -388,6 +406,27 @@ std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const 
       return std::nullopt;
     }
     out.emplace_back(frame, code);
+  }
+  return out;
+}
+
+std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(const std::string& text,
+                                                                                 std::string* error) {
+  std::vector<std::pair<std::uint64_t, std::string>> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto colon = item.find(':');
+    char* end = nullptr;
+    const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+    const std::string action = colon == std::string::npos ? "" : item.substr(colon + 1);
+    const bool known = action == "pipes" || action == "landscape" || action == "blob" || action == "save" ||
+                       action == "reset" || action == "debug" || (action.rfind("chat=", 0) == 0 && action.size() > 5);
+    if (colon == std::string::npos || end != item.c_str() + colon || !known) {
+      *error = "'" + item + "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug chat=TEXT";
+      return std::nullopt;
+    }
+    out.emplace_back(frame, action);
   }
   return out;
 }

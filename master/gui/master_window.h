@@ -42,7 +42,16 @@ struct MasterWindowOptions {
   std::vector<JoystickState> test_joystick;
   // Test-only: (frame, GLFW key code) presses injected as if typed, in frame order.
   std::vector<std::pair<std::uint64_t, int>> test_keys;
+  // Test-only: (frame, action) GUI inputs as if the button was clicked or the chat line
+  // sent (MasterGui::press / submit_chat; the mouse hit-test is not exercised), in
+  // frame order.
+  std::vector<std::pair<std::uint64_t, std::string>> test_gui;
 };
+
+// Test-only: "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset debug
+// or chat=TEXT (TEXT without commas); nullopt with `error` set when malformed.
+std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(const std::string& text,
+                                                                                 std::string* error);
 
 // Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape (e.g. "5:c,9:p");
 // nullopt with `error` set when malformed.

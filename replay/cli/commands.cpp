@@ -128,26 +128,30 @@ int info(const std::string& path, bool json) {
     return r.error ? kExitDamaged : kExitOk;
   }
   const CaptureRead r = read_capture(*bytes);
-  std::size_t replies = 0, timeouts = 0, joystick = 0;
+  std::size_t replies = 0, timeouts = 0, joystick = 0, operator_events = 0;
   for (const InputEvent& e : r.capture.events) {
     replies += e.kind == EventKind::tracking_reply;
     timeouts += e.kind == EventKind::tracking_timeout;
     joystick += e.kind == EventKind::joystick;
+    operator_events += is_operator_event(e);
   }
+  const char* prompt = r.capture.info.await_button ? "true" : "false";
   const double seconds = r.capture.events.empty() ? 0.0 : r.capture.events.back().time_us / 1e6;
   if (json) {
     std::printf("{\"kind\":\"capture\",\"session\":\"%s\",\"events\":%zu,\"replies\":%zu,\"timeouts\":%zu,"
-                "\"joystick\":%zu,\"seconds\":%.3f,\"rate_hz\":%u,\"version\":%u,\"start_utc\":\"%s\",\"intact\":%s}\n",
-                r.capture.info.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick, seconds,
-                r.capture.info.tracking_rate_hz, r.version, r.capture.info.start_utc.c_str(),
-                r.complete() ? "true" : "false");
+                "\"joystick\":%zu,\"operator\":%zu,\"await_button\":%s,\"seconds\":%.3f,\"rate_hz\":%u,\"version\":%u,"
+                "\"start_utc\":\"%s\",\"intact\":%s}\n",
+                r.capture.info.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick,
+                operator_events, prompt, seconds, r.capture.info.tracking_rate_hz, r.version,
+                r.capture.info.start_utc.c_str(), r.complete() ? "true" : "false");
   } else {
     std::printf("capture %s: session '%s' (%s), %.2f s at %u Hz: %zu replies, %zu timeouts, %zu joystick events, "
-                "initial scene %zu bytes, quality %g m, version %u, started %s\n",
+                "%zu operator events, initial scene %zu bytes, quality %g m, version %u, started %s%s\n",
                 path.c_str(), r.capture.info.session_name.c_str(), r.capture.info.source.c_str(), seconds,
-                r.capture.info.tracking_rate_hz, replies, timeouts, joystick, r.capture.initial_scene.size(),
-                static_cast<double>(r.capture.info.quality_edge_length_m), r.version,
-                r.capture.info.start_utc.empty() ? "(no start time)" : r.capture.info.start_utc.c_str());
+                r.capture.info.tracking_rate_hz, replies, timeouts, joystick, operator_events,
+                r.capture.initial_scene.size(), static_cast<double>(r.capture.info.quality_edge_length_m), r.version,
+                r.capture.info.start_utc.empty() ? "(no start time)" : r.capture.info.start_utc.c_str(),
+                r.capture.info.await_button ? ", joystick prompt at start" : "");
   }
   if (r.error) log(Level::error, path + ": " + r.error->message());
   return r.error ? kExitDamaged : kExitOk;

@@ -27,7 +27,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
   imc_apply_flags(imc-e2e-imagecheck)
   find_program(IMC_XVFB_RUN xvfb-run)
   if(IMC_XVFB_RUN)
-    foreach(scenario replica master save joystick)
+    foreach(scenario replica master save joystick gui)
       add_test(NAME e2e_render_${scenario}
                COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/render_live.sh
                        ${scenario} $<TARGET_FILE_DIR:imc-master> $<TARGET_FILE:imc-e2e-logcheck>

@@ -11,7 +11,9 @@
 #          nowhere else much; final lines identical.
 # save:    the save tool in the windowed master writes the PLY and its thumbnail.
 # joystick: a test joystick is adopted by a button press and drives the session; the
-#          capture replays to the same final line.
+#          capture replays to the same final line, with and without the prompt.
+# gui:     the prompt, GUI buttons, chat and the debug-mesh key in a --record session;
+#          chain, verify and run --processes of its capture give the master's final line.
 # Screenshots stay in $WORK (printed at the end) for a human to look at.
 set -u
 SCENARIO=$1
@@ -114,9 +116,9 @@ case "$SCENARIO" in
   joystick)
     # A (test) joystick. First with the info screen's prompt: the master waits for a
     # button, adopts the joystick, and its buttons raise the hill (the tracksim sends no
-    # buttons at all). Then without the prompt (which captures cannot hold): the buttons
-    # became the joystick markers of the recorded tracking lines, so the capture replays
-    # to the master's very final line.
+    # buttons at all). Then without the prompt (--no-joystick-prompt). Either way the
+    # buttons became the joystick markers of the recorded tracking lines (and the prompt
+    # is in the capture's INFO), so each capture replays to its master's final line.
     for run in prompt direct; do
       start_tracksim "$HERE/still.track" 40
       extra=()
@@ -138,10 +140,56 @@ case "$SCENARIO" in
     grep -q ' FIXED=2' "$WORK/prompt.logcheck" || fail "no fixed 'press a button' message and its release"
     if grep -q ' FIXED=' "$WORK/direct.logcheck"; then fail "--no-joystick-prompt still waited"; fi
     [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
-    "$BIN/imc-replay" chain "$WORK/direct.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" || fail "imc-replay chain failed"
-    [ "$(final_line "$WORK/replay.out")" = "$(final_line "$WORK/direct.out")" ] ||
-      fail "the capture replays to '$(final_line "$WORK/replay.out")', the master ended '$(final_line "$WORK/direct.out")'"
-    echo "the joystick session's capture replays identically: $(final_line "$WORK/replay.out")"
+    for run in prompt direct; do
+      "$BIN/imc-replay" chain "$WORK/$run.capture" >"$WORK/$run.replay" 2>"$WORK/$run.replay.err" ||
+        fail "$run: imc-replay chain failed"
+      [ "$(final_line "$WORK/$run.replay")" = "$(final_line "$WORK/$run.out")" ] ||
+        fail "$run: the capture replays to '$(final_line "$WORK/$run.replay")', the master ended '$(final_line "$WORK/$run.out")'"
+      echo "$run: the joystick session's capture replays identically: $(final_line "$WORK/$run.replay")"
+    done
+    ;;
+  gui)
+    # Operator input from outside the tracking stream, recorded: a test joystick under the
+    # info screen's prompt (the master waits for its button), GUI buttons and chat
+    # (--test-gui: blob from the modeller menu, chat, pipes, landscape) and the debug-mesh
+    # key (d, through ImGui's hotkey path). The --record capture holds them as operator
+    # events at their place between the tracking events, so `imc-replay chain` and
+    # `verify` of it end at the master's final line, and so does `run --processes`
+    # (imc-master --lockstep --operator-events).
+    start_tracksim "$HERE/still.track" 40
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
+      --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/gui.capture" --screenshot "$WORK/gui.png" \
+      --test-gui "2:chat=before the button,12:blob,13:chat=a sphere from the menu,30:pipes,34:landscape" \
+      --test-keys "16:d,24:d,26:d" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+    E2E_PIDS+=($!)
+    MASTER_PID=$!
+    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
+    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    kill -TERM "$TRACKSIM_PID" 2>/dev/null
+    grep -q "joystick 0 'test joystick' adopted" "$WORK/master.err" || fail "the joystick was not adopted"
+    "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "log check failed"
+    master_final=$(final_line "$WORK/master.out")
+    [ "$(final_line "$WORK/logcheck.out")" = "$master_final" ] || fail "the log does not replay"
+    cat "$WORK/logcheck.out"
+    # The session used all of it: the prompt (fixed message and its release), the
+    # modeller switches (CREATE: the start landscape + blob + pipes + landscape), three
+    # debug toggles, the chat messages.
+    grep -q ' FIXED=2' "$WORK/logcheck.out" || fail "no fixed 'press a button' message and its release"
+    grep -qE ' TOGGLE_DEBUG_MESH=3( |$)' "$WORK/logcheck.out" || fail "not three debug-mesh toggles"
+    grep -qE ' CREATE=4( |$)' "$WORK/logcheck.out" || fail "not four modeller creations"
+    [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
+    "$BIN/imc-replay" info "$WORK/gui.capture" || fail "imc-replay info failed"
+    "$BIN/imc-replay" chain "$WORK/gui.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" || fail "imc-replay chain failed"
+    [ "$(final_line "$WORK/replay.out")" = "$master_final" ] ||
+      fail "the capture replays to '$(final_line "$WORK/replay.out")', the master ended '$master_final'"
+    echo "$master_final" >"$WORK/gui.hash"
+    "$BIN/imc-replay" verify "$WORK/gui.capture" --hash "$WORK/gui.hash" || fail "imc-replay verify failed"
+    "$BIN/imc-replay" run "$WORK/gui.capture" --processes --timeout 60 >"$WORK/processes.out" 2>&1 ||
+      fail "imc-replay run --processes failed: $(tail -5 "$WORK/processes.out")"
+    grep -E '^identical: yes \(9/9 instances\)' "$WORK/processes.out" || fail "run --processes: not 9/9 identical"
+    grep -q "$(echo "$master_final" | sed 's/^final //')" "$WORK/processes.out" ||
+      fail "run --processes did not end at the master's final hash: $(cat "$WORK/processes.out")"
+    echo "the GUI session's capture replays identically: $master_final"
     ;;
   *)
     echo "render_live.sh: unknown scenario '$SCENARIO'" >&2

@@ -83,6 +83,18 @@ if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc
                    $<TARGET_FILE:imc-replay> run ${CMAKE_BINARY_DIR}/tests/joystick_session.capture --processes
                    --timeout 200)
   set_tests_properties(e2e_replay_processes_joystick PROPERTIES FIXTURES_REQUIRED replay_joystick_capture)
+  # A capture with operator events and the joystick prompt (written by imc_replay_tests
+  # through imc-master's recording code): the lockstep master gets them with
+  # --operator-events and must make the in-process log.
+  add_test(NAME e2e_replay_processes_gui_setup
+           COMMAND imc_replay_tests "--test-case=operator events: a GUI session*")
+  set_tests_properties(e2e_replay_processes_gui_setup PROPERTIES FIXTURES_SETUP replay_gui_capture)
+  add_test(NAME e2e_replay_processes_gui
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${CMAKE_BINARY_DIR}/tests/gui_session.capture --processes
+                   --timeout 200)
+  set_tests_properties(e2e_replay_processes_gui PROPERTIES FIXTURES_REQUIRED replay_gui_capture)
+  set_tests_properties(e2e_replay_processes_gui_setup e2e_replay_processes_gui PROPERTIES LABELS e2e TIMEOUT 240)
   set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
                        e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
