@@ -157,16 +157,20 @@ case "$SCENARIO" in
     # `verify` of it end at the master's final line, and so does `run --processes`
     # (imc-master --lockstep --operator-events).
     start_tracksim "$HERE/still.track" 40
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
+    # Frame-numbered, and ended by F10 (quit) after the last one: a loaded machine draws
+    # fewer frames in the same time, never fewer of these. The joystick's adopting press
+    # is at frames 8..10 (joystick.states).
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/gui.capture" --screenshot "$WORK/gui.png" \
-      --test-gui "2:chat=before the button,12:blob,13:chat=a sphere from the menu,30:pipes,34:landscape" \
-      --test-keys "16:d,24:d,26:d" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+      --test-gui "2:chat=before the button,4:blob,5:chat=a sphere from the menu,13:pipes,15:landscape" \
+      --test-keys "6:d,7:d,14:d,22:F10" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
     E2E_PIDS+=($!)
     MASTER_PID=$!
     wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
     wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
     kill -TERM "$TRACKSIM_PID" 2>/dev/null
     grep -q "joystick 0 'test joystick' adopted" "$WORK/master.err" || fail "the joystick was not adopted"
+    [ "$(json_field "$WORK/master.out" stop_reason)" = '"quit"' ] || fail "the master did not stop by F10"
     "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "log check failed"
     master_final=$(final_line "$WORK/master.out")
     [ "$(final_line "$WORK/logcheck.out")" = "$master_final" ] || fail "the log does not replay"
