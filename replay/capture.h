@@ -1,6 +1,7 @@
 // Captures (docs/capture_format.md): everything the master received in a session — the
-// room configuration and quality parameter, the initial scene, and the timestamped raw
-// tracking replies and joystick events — in the chunked container of chunk_file.h.
+// room configuration and quality parameter, the initial scene, the timestamped raw
+// tracking replies and joystick events, and the operator's inputs from the master GUI
+// in their place among them — in the chunked container of chunk_file.h.
 // CaptureWriter is fed live (imc-master --record) and hands out bytes to stream; the
 // reader keeps every event up to the last intact chunk and names what stopped it.
 // Plain values, single-threaded, no I/O; not on the replicated path (its input side).
