@@ -71,7 +71,7 @@ case "$SCENARIO" in
     start_tracksim "$SCRIPT" 40
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
       --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
-      --screenshot-dir "$WORK" --test-keys "3:c,5:p,8:c,10:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+      --screenshot-dir "$WORK" --test-keys "1:c,2:p,3:c,4:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
     E2E_PIDS+=($!)
     MASTER_PID=$!
     line=$(wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID") || fail "imc-master did not start"
@@ -83,7 +83,8 @@ case "$SCENARIO" in
     # The main menu is a window at the top left; the info bar runs along the bottom.
     "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
     "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
-    # The keys: c (camera view), p (screenshot without the GUI), c (back to the user's
+    # The keys (window frames 1-4, early so a loaded machine with few frames per second
+    # still gets them all before --exit-after): c (camera view), p (screenshot without the GUI), c (back to the user's
     # view), p. The camera view differs from the user's; the user's view screenshot
     # has no menu where the final frame with the GUI has it.
     for n in 1 2; do [ -s "$WORK/imc-master-screenshot-$n.png" ] || fail "no screenshot $n from the p key"; done
