@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/json.h"
 #include "app/program.h"
 #include "imc/version.h"
 #include "master/cli/live_master.h"
@@ -31,6 +32,8 @@
 
 namespace {
 
+using imc::app::json_string;
+
 std::string build_id() { return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__; }
 
 std::string read_text(const std::string& path) {
@@ -38,23 +41,6 @@ std::string read_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 void print_json(const imc::master::cli::LiveMasterResult& r) {

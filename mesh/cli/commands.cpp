@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/json.h"
 #include "mesh/import.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
@@ -15,29 +16,14 @@
 namespace imc::mesh::cli {
 namespace {
 
+using imc::app::json_string;
+
 constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
 
 std::string hex64(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string json_list(const std::vector<std::string>& items) {

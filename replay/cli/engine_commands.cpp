@@ -13,6 +13,7 @@
 #define IMC_ISATTY(fd) isatty(fd)
 #endif
 
+#include "app/json.h"
 #include "protocol/bytes.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
@@ -26,6 +27,8 @@
 namespace imc::replay::cli {
 
 namespace {
+
+using imc::app::json_escape;
 
 std::optional<Capture> load_whole_capture(const std::string& path, int& status) {
   auto bytes = read_file(path);
@@ -67,19 +70,6 @@ void print_report_text(const HarnessReport& r, const std::string& path) {
                 hex(d.found_hash).c_str());
     for (const std::string& line : d.differences) std::printf("  %s\n", line.c_str());
   }
-}
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      o += ' ';
-      continue;
-    }
-    o += c;
-  }
-  return o;
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/json.h"
 #include "config/config.h"
 #include "protocol/bytes.h"
 #include "replay/cli/commands.h"
@@ -28,6 +29,8 @@
 namespace imc::replay::cli {
 
 namespace {
+
+using imc::app::json_escape;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -190,15 +193,6 @@ std::string tail_of(const std::string& path, std::size_t lines) {
   std::string out;
   for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "    " + all[i] + "\n";
   return out;
-}
-
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-  }
-  return o;
 }
 
 fs::path own_dir() {
