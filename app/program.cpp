@@ -31,10 +31,13 @@ bool init_logging(const CommonOptions& options) {
   return true;
 }
 
-std::string default_config_path() { return IMC_DEFAULT_CONFIG; }
+std::string default_config_path() {
+  return IMC_DEFAULT_CONFIG;
+}
 
 std::optional<config::Config> load_config_or_report(const CommonOptions& options) {
-  const std::string path = options.config_path.empty() ? default_config_path() : options.config_path;
+  const std::string path =
+      options.config_path.empty() ? default_config_path() : options.config_path;
   auto result = config::load_file(path);
   if (!result.ok()) {
     std::fprintf(stderr, "config: %s\n", result.error.c_str());

@@ -12,8 +12,8 @@
 namespace imc::app {
 
 struct CommonOptions {
-  std::string config_path;        // empty: the bundled default (config/default.toml)
-  std::string log_level = "info"; // trace, debug, info, warn, error, critical, off
+  std::string config_path;         // empty: the bundled default (config/default.toml)
+  std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
 };
 
 // Adds --version (one version source: CMake's project version), --log-level and

@@ -55,17 +55,23 @@ void run(benchmark::State& state, bool trigger) {
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto out = m.on_input(frame(++i, trigger));
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     commands += out.size();
   }
   state.counters["faces"] = m.scene().mesh().face_count();
-  state.counters["commands_per_frame"] = static_cast<double>(commands) / static_cast<double>(us.size());
+  state.counters["commands_per_frame"] =
+      static_cast<double>(commands) / static_cast<double>(us.size());
   state.counters["p50_us"] = percentile(us, 0.5);
   state.counters["p99_us"] = percentile(us, 0.99);
 }
 
-void BM_DragFrame(benchmark::State& state) { run(state, true); }
-void BM_IdleFrame(benchmark::State& state) { run(state, false); }
+void BM_DragFrame(benchmark::State& state) {
+  run(state, true);
+}
+void BM_IdleFrame(benchmark::State& state) {
+  run(state, false);
+}
 BENCHMARK(BM_DragFrame)->Arg(80000)->Unit(benchmark::kMicrosecond)->Iterations(400);
 BENCHMARK(BM_IdleFrame)->Arg(80000)->Unit(benchmark::kMicrosecond)->Iterations(400);
 

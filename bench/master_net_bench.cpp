@@ -40,13 +40,19 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::int64_t now_ns() { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); }
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
 
 // One replica on its own thread and io_context, as imc-replica runs it.
 class BenchReplica {
  public:
   explicit BenchReplica(std::uint16_t port)
-      : client_(io_, {}, {[this] { send(make_hello({})); }, [this](std::span<const std::uint8_t> b) { on_data(b); }, {}}) {
+      : client_(io_, {},
+                {[this] { send(make_hello({})); },
+                 [this](std::span<const std::uint8_t> b) { on_data(b); },
+                 {}}) {
     (void)client_.start("127.0.0.1", port);
     thread_ = std::thread([this] { io_.run(); });
   }
@@ -86,7 +92,8 @@ class BenchReplica {
       if (std::holds_alternative<Welcome>(c.value())) {
         core_.request_snapshot();
       } else {
-        if (std::holds_alternative<Snapshot>(c.value())) snapshot_rx_ns = now_ns();  // whole blob arrived
+        if (std::holds_alternative<Snapshot>(c.value()))
+          snapshot_rx_ns = now_ns();  // whole blob arrived
         core_.receive(std::move(c.value()));
       }
     }
@@ -115,13 +122,14 @@ class BenchReplica {
 
 struct Cluster {
   Cluster(std::int64_t faces, int replicas)
-      : scene(sphere(faces)),
-        broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
+      : scene(sphere(faces)), broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
     (void)broadcaster.listen("127.0.0.1", 0);
-    for (int i = 0; i < replicas; ++i) nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));
+    for (int i = 0; i < replicas; ++i)
+      nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));
     // Every replica joins through a snapshot of the sphere.
     const auto deadline = Clock::now() + std::chrono::seconds(60);
-    while (Clock::now() < deadline && !all_at(scene.last_seq())) io.run_for(std::chrono::milliseconds(1));
+    while (Clock::now() < deadline && !all_at(scene.last_seq()))
+      io.run_for(std::chrono::milliseconds(1));
   }
   // As MasterCore::snapshot: canonical bytes, then the cached segment encoder.
   Bytes snapshot() {
@@ -167,8 +175,8 @@ struct Cluster {
   boost::asio::io_context io;
   replica::Scene scene;
   SnapshotEncoder encoder;
-  SnapshotContents contents;  // reused canonical-bytes buffer
-  std::int64_t sent_ns = 0;   // the last send_and_wait's command handed to the sockets
+  SnapshotContents contents;   // reused canonical-bytes buffer
+  std::int64_t sent_ns = 0;    // the last send_and_wait's command handed to the sockets
   std::int64_t encode_ns = 0;  // the last snapshot's encode time
   master::net::Broadcaster broadcaster;
   std::vector<std::unique_ptr<BenchReplica>> nodes;
@@ -181,7 +189,9 @@ void BM_DragToAllReplicas(benchmark::State& state) {
     return;
   }
   const float radius = 0.08f;
-  (void)cluster.send_and_wait(stamp(cluster.scene, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin}));
+  (void)cluster.send_and_wait(
+      stamp(cluster.scene,
+            Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin}));
   std::vector<double> latency_us, master_us, deliver_us, apply_us;
   std::uint64_t step = 0;
   auto next = Clock::now();
@@ -189,8 +199,11 @@ void BM_DragToAllReplicas(benchmark::State& state) {
     ++step;
     const float d = 0.002f * static_cast<float>(step % 20 < 10 ? step % 20 : 20 - step % 20);
     const std::int64_t t0 = now_ns();  // command creation starts: check data + master apply
-    const Command c = stamp(cluster.scene, Action{.button = 1, .radius = radius, .vertex_id = 0,
-                                                  .phase = DragPhase::move, .drag_displacement = {0, d, d}});
+    const Command c = stamp(cluster.scene, Action{.button = 1,
+                                                  .radius = radius,
+                                                  .vertex_id = 0,
+                                                  .phase = DragPhase::move,
+                                                  .drag_displacement = {0, d, d}});
     const std::int64_t t1 = cluster.send_and_wait(c);
     if (t1 < 0) {
       state.SkipWithError("a replica did not apply the drag within 5 s");
@@ -222,7 +235,11 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   state.counters["last_apply_p50_us"] = percentile(apply_us, 0.5);
   state.counters["last_apply_p99_us"] = percentile(apply_us, 0.99);
 }
-BENCHMARK(BM_DragToAllReplicas)->Arg(80000)->Iterations(250)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DragToAllReplicas)
+    ->Arg(80000)
+    ->Iterations(250)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // Per resync: total = replica's rejection -> restored and verified; encode = the
 // master's snapshot hook; restore = whole blob received -> restored and verified
@@ -239,12 +256,17 @@ void resync(benchmark::State& state, bool cold) {
   std::vector<double> ms, encode_ms, restore_ms, transfer_ms;
   std::uint64_t salt = 0;
   for (auto _ : state) {
-    r.run([&](replica::ReplicaCore& core) { (void)replica::corrupt(core.mutable_scene_for_corruption(), replica::CorruptionKind::far_vertex, ++salt); });
+    r.run([&](replica::ReplicaCore& core) {
+      (void)replica::corrupt(core.mutable_scene_for_corruption(),
+                             replica::CorruptionKind::far_vertex, ++salt);
+    });
     if (cold) cluster.encoder = SnapshotEncoder{};
     const std::uint64_t before = r.resyncs;
-    cluster.broadcaster.send(stamp(cluster.scene, SetCursorRadius{.radius_m = 0.1f + 0.001f * static_cast<float>(salt % 50)}));
+    cluster.broadcaster.send(stamp(
+        cluster.scene, SetCursorRadius{.radius_m = 0.1f + 0.001f * static_cast<float>(salt % 50)}));
     const auto deadline = Clock::now() + std::chrono::seconds(30);
-    while (r.resyncs == before && Clock::now() < deadline) cluster.io.run_for(std::chrono::microseconds(200));
+    while (r.resyncs == before && Clock::now() < deadline)
+      cluster.io.run_for(std::chrono::microseconds(200));
     if (r.resyncs == before) {
       state.SkipWithError("no resync within 30 s");
       break;
@@ -256,7 +278,8 @@ void resync(benchmark::State& state, bool cold) {
     transfer_ms.push_back(t - encode_ms.back() - restore_ms.back());
     state.SetIterationTime(t / 1e3);
   }
-  SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(), cluster.scene.to_bytes()};
+  SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(),
+                            cluster.scene.to_bytes()};
   const auto blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(contents.raw));
   state.counters["faces"] = cluster.scene.mesh().face_count();
   state.counters["p50_ms"] = percentile(ms, 0.5);
@@ -264,12 +287,23 @@ void resync(benchmark::State& state, bool cold) {
   state.counters["encode_p50_ms"] = percentile(encode_ms, 0.5);
   state.counters["transfer_p50_ms"] = percentile(transfer_ms, 0.5);
   state.counters["restore_p50_ms"] = percentile(restore_ms, 0.5);
-  state.counters["snapshot_bytes_per_face"] = static_cast<double>(blob.size()) / cluster.scene.mesh().face_count();
+  state.counters["snapshot_bytes_per_face"] =
+      static_cast<double>(blob.size()) / cluster.scene.mesh().face_count();
 }
-void BM_Resync(benchmark::State& state) { resync(state, false); }
-void BM_ResyncCold(benchmark::State& state) { resync(state, true); }
-BENCHMARK(BM_Resync)->Arg(80000)->Arg(320000)->Iterations(10)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ResyncCold)->Arg(80000)->Arg(320000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+void BM_Resync(benchmark::State& state) {
+  resync(state, false);
+}
+void BM_ResyncCold(benchmark::State& state) {
+  resync(state, true);
+}
+BENCHMARK(BM_Resync)->Arg(80000)->Arg(320000)->Iterations(10)->UseManualTime()->Unit(
+    benchmark::kMillisecond);
+BENCHMARK(BM_ResyncCold)
+    ->Arg(80000)
+    ->Arg(320000)
+    ->Iterations(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

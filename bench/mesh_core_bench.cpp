@@ -12,9 +12,9 @@
 #include <time.h>
 
 #include "mesh/remesh.h"
-#include "mesh/surface_projector.h"
 #include "mesh/serialize.h"
 #include "mesh/state_hash.h"
+#include "mesh/surface_projector.h"
 #include "tests/mesh/core_fixtures.h"
 
 using namespace imc::mesh;
@@ -123,12 +123,16 @@ void BM_DragEdit(benchmark::State& state) {
   std::sort(times_us.begin(), times_us.end());
   std::sort(cpu_times_us.begin(), cpu_times_us.end());
   auto pct_of = [](const std::vector<double>& t, double q) {
-    return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))];
+    return t.empty() ? 0.0
+                     : t[std::min(t.size() - 1,
+                                  static_cast<std::size_t>(q * static_cast<double>(t.size())))];
   };
   auto pct = [&](double q) { return pct_of(times_us, q); };
   state.counters["faces"] = static_cast<double>(m.face_count());
-  state.counters["moved_vertices"] = static_cast<double>(touched) / static_cast<double>(std::max<std::size_t>(1, times_us.size()));
-  state.counters["topology_ops"] = static_cast<double>(ops) / static_cast<double>(std::max<std::size_t>(1, times_us.size()));
+  state.counters["moved_vertices"] =
+      static_cast<double>(touched) / static_cast<double>(std::max<std::size_t>(1, times_us.size()));
+  state.counters["topology_ops"] =
+      static_cast<double>(ops) / static_cast<double>(std::max<std::size_t>(1, times_us.size()));
   state.counters["p50_us"] = pct(0.50);
   state.counters["p99_us"] = pct(0.99);
   state.counters["max_us"] = times_us.empty() ? 0.0 : times_us.back();
@@ -166,12 +170,17 @@ void BM_GlobalRemesh(benchmark::State& state) {
 }
 // 1250 -> L = 0.0125 on the unit sphere, about 190k faces after remeshing; second
 // argument: projection onto the input after each round (1, the default) or not (0).
-BENCHMARK(BM_GlobalRemesh)->Args({1250, 1})->Args({1250, 0})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_GlobalRemesh)
+    ->Args({1250, 1})
+    ->Args({1250, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_FullStateHash(benchmark::State& state) {
   const Mesh m = fixtures::icosphere(level_for_faces(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(full_state_hash(m));
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(serialized_size(m)));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(serialized_size(m)));
   state.counters["faces"] = static_cast<double>(m.face_count());
 }
 BENCHMARK(BM_FullStateHash)->Arg(320000)->Unit(benchmark::kMillisecond);
@@ -183,14 +192,16 @@ void BM_Serialize(benchmark::State& state) {
     serialize_into(m, buf);
     benchmark::DoNotOptimize(buf.data());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(buf.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(buf.size()));
 }
 BENCHMARK(BM_Serialize)->Arg(320000)->Unit(benchmark::kMillisecond);
 
 void BM_HashOfBytes(benchmark::State& state) {
   const auto bytes = serialize(fixtures::icosphere(level_for_faces(state.range(0))));
   for (auto _ : state) benchmark::DoNotOptimize(hash_of_bytes(bytes).value());
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(bytes.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(bytes.size()));
 }
 BENCHMARK(BM_HashOfBytes)->Arg(320000)->Unit(benchmark::kMillisecond);
 

@@ -24,10 +24,10 @@ struct Scene {
   Mesh mesh;
   SpatialGrid grid{1.0f};
   float spacing = 0.0f;
-  std::vector<glm::vec3> queries;    // within +-1 spacing of the surface (a cursor on it)
+  std::vector<glm::vec3> queries;      // within +-1 spacing of the surface (a cursor on it)
   std::vector<glm::vec3> far_queries;  // 2.5-5 spacings off the surface (no vertex close by)
-  std::vector<glm::vec3> path;       // a wand sweeping over the surface, 1 mm per frame
-  std::vector<Spotlight> spotlights;  // 5-20 cm off the surface, pointing at it
+  std::vector<glm::vec3> path;         // a wand sweeping over the surface, 1 mm per frame
+  std::vector<Spotlight> spotlights;   // 5-20 cm off the surface, pointing at it
 
   Scene() {
     const double golden = det::kPi * (3.0 - det::sqrt(5.0));
@@ -46,14 +46,18 @@ struct Scene {
       return static_cast<double>(s >> 11) / 9007199254740992.0;
     };
     for (int q = 0; q < 1024; ++q) {
-      const glm::dvec3 dir = glm::normalize(glm::dvec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5));
+      const glm::dvec3 dir =
+          glm::normalize(glm::dvec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5));
       queries.emplace_back(dir * (kRadius + (uniform() - 0.5) * 2.0 * spacing));
-      far_queries.emplace_back(dir * (kRadius + (uniform() < 0.5 ? -1.0 : 1.0) * (2.5 + 2.5 * uniform()) * spacing));
+      far_queries.emplace_back(
+          dir * (kRadius + (uniform() < 0.5 ? -1.0 : 1.0) * (2.5 + 2.5 * uniform()) * spacing));
       const auto sc = det::sincos(q * 0.002);  // 1 mm steps along a great circle
-      path.emplace_back(glm::dvec3(sc.cos, 0.3 * sc.sin, sc.sin) * (kRadius / det::sqrt(1.0 + 0.09 * sc.sin * sc.sin)));
+      path.emplace_back(glm::dvec3(sc.cos, 0.3 * sc.sin, sc.sin) *
+                        (kRadius / det::sqrt(1.0 + 0.09 * sc.sin * sc.sin)));
       Spotlight sp;
       sp.origin = glm::vec3(dir * (kRadius + 0.05 + 0.15 * uniform()));
-      sp.direction = glm::vec3(-dir + 0.2 * glm::dvec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5));
+      sp.direction =
+          glm::vec3(-dir + 0.2 * glm::dvec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5));
       sp.max_distance = 0.5f;
       spotlights.push_back(sp);
     }
@@ -108,7 +112,8 @@ void BM_SpotlightGrid(benchmark::State& state) {
     found += p.vertex.is_valid() ? 1 : 0;
     benchmark::DoNotOptimize(p);
   }
-  state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  state.counters["found_share"] =
+      static_cast<double>(found) / static_cast<double>(state.iterations());
 }
 
 void BM_SpotlightBrute(benchmark::State& state) {

@@ -50,7 +50,9 @@ struct Timings {
     std::sort(wall_us.begin(), wall_us.end());
     std::sort(cpu_us.begin(), cpu_us.end());
     auto pct = [](const std::vector<double>& t, double q) {
-      return t.empty() ? 0.0 : t[std::min(t.size() - 1, static_cast<std::size_t>(q * static_cast<double>(t.size())))];
+      return t.empty() ? 0.0
+                       : t[std::min(t.size() - 1,
+                                    static_cast<std::size_t>(q * static_cast<double>(t.size())))];
     };
     state.counters["p50_us"] = pct(wall_us, 0.50);
     state.counters["p99_us"] = pct(wall_us, 0.99);
@@ -66,7 +68,8 @@ void timed(Timings& t, F&& f) {
   const double c0 = cpu_us();
   f();
   t.cpu_us.push_back(cpu_us() - c0);
-  t.wall_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - w0).count());
+  t.wall_us.push_back(
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - w0).count());
 }
 
 // Drags of 16 steps out along the normal and 16 back, each at a new spot; every
@@ -108,7 +111,10 @@ void BM_DragStep(benchmark::State& state) {
   state.counters["events_per_step"] = static_cast<double>(events) / n;
 }
 // Args: faces, drag step in % of L (40: slow, no topology change; 150: fast).
-BENCHMARK(BM_DragStep)->ArgsProduct({{20000, 80000, 320000}, {40, 150}})->Unit(benchmark::kMicrosecond)->Iterations(640);
+BENCHMARK(BM_DragStep)
+    ->ArgsProduct({{20000, 80000, 320000}, {40, 150}})
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(640);
 
 // One sculpt step (re-selection, normals, move, mesh/remesh tessellate) + state hash,
 // pushing out and pulling back in turns at eight spots.
@@ -117,7 +123,8 @@ void BM_SculptStep(benchmark::State& state) {
   const float l = m.params().edge_length;
   const float radius = cap_radius(m, 2000.0f);
   (void)state_hash(m);
-  const LocalTessellation cleanup = [](Mesh& mesh, std::span<const VertexId> region, std::vector<VertexEvent>&) {
+  const LocalTessellation cleanup = [](Mesh& mesh, std::span<const VertexId> region,
+                                       std::vector<VertexEvent>&) {
     (void)tessellate(mesh, region);
   };
   Timings t;
@@ -134,7 +141,12 @@ void BM_SculptStep(benchmark::State& state) {
   t.report(state);
   state.counters["faces"] = static_cast<double>(m.face_count());
 }
-BENCHMARK(BM_SculptStep)->Arg(20000)->Arg(80000)->Arg(320000)->Unit(benchmark::kMicrosecond)->Iterations(400);
+BENCHMARK(BM_SculptStep)
+    ->Arg(20000)
+    ->Arg(80000)
+    ->Arg(320000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(400);
 
 // Starting a drag: the breadth-first selection of ~2,000 faces.
 void BM_SelectForDrag(benchmark::State& state) {

@@ -63,7 +63,9 @@ void BM_TcpBroadcastRoundTrip8(benchmark::State& state) {
   constexpr std::size_t kFrameBytes = 120;  // an encoded ACTION frame
   boost::asio::io_context server_io, client_io;
   std::size_t acked = 0;
-  TcpServer server(server_io, {}, {nullptr, [&](SessionId, std::span<const std::uint8_t> b) { acked += b.size(); }, nullptr});
+  TcpServer server(
+      server_io, {},
+      {nullptr, [&](SessionId, std::span<const std::uint8_t> b) { acked += b.size(); }, nullptr});
   if (server.listen("127.0.0.1", 0)) {
     state.SkipWithError("listen failed");
     return;
@@ -73,11 +75,14 @@ void BM_TcpBroadcastRoundTrip8(benchmark::State& state) {
   std::vector<std::size_t> pending(kClients, 0);
   for (int i = 0; i < kClients; ++i) {
     clients.push_back(std::make_unique<TcpClient>(
-        client_io, ClientOptions{}, ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) {
-                                                     pending[i] += b.size();
-                                                     for (; pending[i] >= kFrameBytes; pending[i] -= kFrameBytes)
-                                                       clients[i]->send(ack);
-                                                   }, nullptr}));
+        client_io, ClientOptions{},
+        ClientHandlers{nullptr,
+                       [&, i](std::span<const std::uint8_t> b) {
+                         pending[i] += b.size();
+                         for (; pending[i] >= kFrameBytes; pending[i] -= kFrameBytes)
+                           clients[i]->send(ack);
+                       },
+                       nullptr}));
     clients.back()->start("127.0.0.1", server.port());
   }
   auto guard = boost::asio::make_work_guard(client_io);
@@ -103,7 +108,9 @@ void BM_TcpBroadcastRoundTrip8(benchmark::State& state) {
   clients.clear();
   if (!samples_us.empty()) {
     std::sort(samples_us.begin(), samples_us.end());
-    auto pct = [&](double p) { return samples_us[static_cast<std::size_t>(p * static_cast<double>(samples_us.size() - 1))]; };
+    auto pct = [&](double p) {
+      return samples_us[static_cast<std::size_t>(p * static_cast<double>(samples_us.size() - 1))];
+    };
     state.counters["p50_us"] = pct(0.50);
     state.counters["p99_us"] = pct(0.99);
     state.counters["max_us"] = samples_us.back();

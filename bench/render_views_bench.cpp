@@ -59,7 +59,8 @@ mesh::Mesh landscape(int faces) {
   auto at = [&](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      idx.insert(idx.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+      idx.insert(idx.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
+                             at(i + 1, j)});
   return std::move(*mesh::Mesh::from_triangles(pos, idx));
 }
 
@@ -104,7 +105,8 @@ void BM_EightViews(benchmark::State& state) {
     glFinish();
   }
   state.counters["faces"] = double(m.face_count());
-  state.counters["views_per_s"] = benchmark::Counter(8.0 * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["views_per_s"] =
+      benchmark::Counter(8.0 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_SyncAfterLocalEdit(benchmark::State& state) {
@@ -148,7 +150,11 @@ void BM_FullRebuild(benchmark::State& state) {
 }
 
 BENCHMARK(BM_EightViews)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SyncAfterLocalEdit)->Arg(80000)->Arg(320000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SyncAfterLocalEdit)
+    ->Arg(80000)
+    ->Arg(320000)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 BENCHMARK(BM_FullRebuild)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -48,20 +48,30 @@ void replay_nine(benchmark::State& state, const std::string& name, std::uint32_t
   state.counters["capture_s"] = capture_s;
   state.counters["commands"] = static_cast<double>(commands);
   // Capture seconds replayed per wall second: the multiple of real time.
-  state.counters["x_realtime"] = benchmark::Counter(capture_s * static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["x_realtime"] = benchmark::Counter(
+      capture_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   // Seeds (whole runs) per minute.
-  state.counters["seeds_per_min"] = benchmark::Counter(60.0 * static_cast<double>(state.iterations()),
-                                                        benchmark::Counter::kIsRate);
+  state.counters["seeds_per_min"] = benchmark::Counter(
+      60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(replay_nine, blob_animal, std::string("blob_animal"), 0u)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(replay_nine, landscape_paint, std::string("landscape_paint"), 0u)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(replay_nine, pipe_sketch, std::string("pipe_sketch"), 0u)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(replay_nine, mixed_session, std::string("mixed_session"), 0u)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(replay_nine, blob_animal, std::string("blob_animal"), 0u)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(replay_nine, landscape_paint, std::string("landscape_paint"), 0u)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(replay_nine, pipe_sketch, std::string("pipe_sketch"), 0u)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(replay_nine, mixed_session, std::string("mixed_session"), 0u)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // Fuzzing: the same with injected faults (probability 0.0003 per replica frame).
-BENCHMARK_CAPTURE(replay_nine, fuzz_pipe_sketch, std::string("pipe_sketch"), 300u)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(replay_nine, fuzz_pipe_sketch, std::string("pipe_sketch"), 300u)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -35,14 +35,19 @@ void BM_ApplyDragAction(benchmark::State& state) {
   replica::Scene replica = replica::Scene::from_bytes(master.to_bytes()).value();
   const std::uint32_t v = 0;  // an icosahedron corner
   const float radius = 0.08f;
-  (void)replica.apply(stamp(master, Action{.button = 1, .radius = radius, .vertex_id = v, .phase = DragPhase::begin}));
+  (void)replica.apply(stamp(
+      master, Action{.button = 1, .radius = radius, .vertex_id = v, .phase = DragPhase::begin}));
   std::vector<double> wall, cpu;
   std::uint64_t step = 0;
   for (auto _ : state) {
     ++step;
-    const float d = 0.002f * static_cast<float>(step % 20 < 10 ? step % 20 : 20 - step % 20);  // back and forth
+    const float d =
+        0.002f * static_cast<float>(step % 20 < 10 ? step % 20 : 20 - step % 20);  // back and forth
     state.PauseTiming();
-    const Command c = stamp(master, Action{.button = 1, .radius = radius, .vertex_id = v, .phase = DragPhase::move,
+    const Command c = stamp(master, Action{.button = 1,
+                                           .radius = radius,
+                                           .vertex_id = v,
+                                           .phase = DragPhase::move,
                                            .drag_displacement = {0, d, d}});
     state.ResumeTiming();
     const double c0 = cpu_us();
@@ -68,7 +73,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-SnapshotContents contents_of(const replica::Scene& s) { return {s.last_seq(), s.hash(), s.to_bytes()}; }
+SnapshotContents contents_of(const replica::Scene& s) {
+  return {s.last_seq(), s.hash(), s.to_bytes()};
+}
 
 Bytes blob_of(const replica::Scene& s) {
   const SnapshotContents c = contents_of(s);
@@ -112,7 +119,10 @@ void BM_SnapshotEncodeWarm(benchmark::State& state) {
     state.PauseTiming();
     ++step;
     const float d = 0.002f * static_cast<float>(step % 20 < 10 ? step % 20 : 20 - step % 20);
-    (void)stamp(s, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::move,
+    (void)stamp(s, Action{.button = 1,
+                          .radius = radius,
+                          .vertex_id = 0,
+                          .phase = DragPhase::move,
                           .drag_displacement = {0, d, d}});
     state.ResumeTiming();
     const SnapshotContents c = contents_of(s);
@@ -122,8 +132,10 @@ void BM_SnapshotEncodeWarm(benchmark::State& state) {
     benchmark::DoNotOptimize(blob.data());
   }
   state.counters["faces"] = s.mesh().face_count();
-  state.counters["segments_encoded"] = static_cast<double>(encoded) / static_cast<double>(state.iterations());
-  state.counters["segments_reused"] = static_cast<double>(reused) / static_cast<double>(state.iterations());
+  state.counters["segments_encoded"] =
+      static_cast<double>(encoded) / static_cast<double>(state.iterations());
+  state.counters["segments_reused"] =
+      static_cast<double>(reused) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SnapshotEncodeWarm)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
 
@@ -171,7 +183,11 @@ void BM_SnapshotRestore(benchmark::State& state) {
   state.counters["p50_ms"] = percentile(total_ms, 0.5);
   state.counters["first_ms"] = total_ms.empty() ? 0 : total_ms.front();
 }
-BENCHMARK(BM_SnapshotRestore)->Arg(80000)->Arg(320000)->Iterations(12)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SnapshotRestore)
+    ->Arg(80000)
+    ->Arg(320000)
+    ->Iterations(12)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -61,9 +61,11 @@ struct Config {
   bool draw_environment = true;
   bool draw_shadows = true;
   bool use_shaders = true;
-  bool shadow_mapping = false;  // with draw_shadows: a light depth map instead of the floor projection
-  bool multi_texture = true;    // landscapes blend sand/grass/rock/snow from their vertex RGBA
-  double window_scale = 0.25;   // `scripts/launch full`: windows of this share of each screen's pixels
+  bool shadow_mapping =
+      false;  // with draw_shadows: a light depth map instead of the floor projection
+  bool multi_texture = true;  // landscapes blend sand/grass/rock/snow from their vertex RGBA
+  double window_scale =
+      0.25;  // `scripts/launch full`: windows of this share of each screen's pixels
 
   const Screen* find_screen(const std::string& name) const;
 };

@@ -22,17 +22,29 @@ struct Reader {
     if (!error.empty() || !node) return;
     if constexpr (std::is_same_v<T, bool>) {
       // value<bool>() would also take an integer (1 -> true): only a TOML boolean counts.
-      if (auto v = node.value_exact<bool>()) { out = *v; return; }
+      if (auto v = node.value_exact<bool>()) {
+        out = *v;
+        return;
+      }
       fail(key, "a boolean");
     } else if constexpr (std::is_same_v<T, std::string>) {
-      if (auto v = node.value<std::string>()) { out = *v; return; }
+      if (auto v = node.value<std::string>()) {
+        out = *v;
+        return;
+      }
       fail(key, "a string");
     } else if constexpr (std::is_floating_point_v<T>) {
-      if (auto v = node.value<double>()) { out = static_cast<T>(*v); return; }
+      if (auto v = node.value<double>()) {
+        out = static_cast<T>(*v);
+        return;
+      }
       fail(key, "a number");
     } else {
       if (auto v = node.value<std::int64_t>()) {
-        if (*v >= 0 || std::is_signed_v<T>) { out = static_cast<T>(*v); return; }
+        if (*v >= 0 || std::is_signed_v<T>) {
+          out = static_cast<T>(*v);
+          return;
+        }
       }
       fail(key, "a non-negative integer");
     }
@@ -49,7 +61,8 @@ struct Reader {
     }
   }
 
-  void read_endpoint(const toml::node_view<const toml::node>& node, const std::string& key, Endpoint& out) {
+  void read_endpoint(const toml::node_view<const toml::node>& node, const std::string& key,
+                     Endpoint& out) {
     if (!error.empty() || !node) return;
     auto text = node.value<std::string>();
     auto parsed = text ? parse_endpoint(*text) : std::nullopt;
@@ -70,7 +83,10 @@ Config parse(const toml::table& root, Reader& r) {
     for (std::size_t i = 0; i < screens->size(); ++i) {
       const std::string prefix = "room.screens[" + std::to_string(i) + "]";
       const auto* t = (*screens)[i].as_table();
-      if (!t) { r.fail(prefix, "a table"); break; }
+      if (!t) {
+        r.fail(prefix, "a table");
+        break;
+      }
       const toml::node_view<const toml::node> s{*t};
       Screen screen;
       r.read(s["name"], prefix + ".name", screen.name);
@@ -88,12 +104,22 @@ Config parse(const toml::table& root, Reader& r) {
       const std::string prefix = "room.replicas[" + std::to_string(i) + "]";
       auto text = (*replicas)[i].value<std::string>();  // "front:left"
       const auto colon = text ? text->find(':') : std::string::npos;
-      if (colon == std::string::npos) { r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\""); break; }
+      if (colon == std::string::npos) {
+        r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\"");
+        break;
+      }
       ReplicaView view{text->substr(0, colon), Eye::left};
       const std::string eye = text->substr(colon + 1);
-      if (eye == "right") view.eye = Eye::right;
-      else if (eye != "left") { r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\""); break; }
-      if (!c.find_screen(view.screen)) { r.fail(prefix, "the name of a screen in room.screens"); break; }
+      if (eye == "right")
+        view.eye = Eye::right;
+      else if (eye != "left") {
+        r.fail(prefix, "\"SCREEN:left\" or \"SCREEN:right\"");
+        break;
+      }
+      if (!c.find_screen(view.screen)) {
+        r.fail(prefix, "the name of a screen in room.screens");
+        break;
+      }
       c.replicas.push_back(view);
     }
   }

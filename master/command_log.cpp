@@ -13,7 +13,9 @@ std::uint64_t CommandLog::last_seq() const {
   return entries_.empty() ? 0 : protocol::sequence_number(entries_.back().command);
 }
 
-std::uint64_t CommandLog::last_hash() const { return entries_.empty() ? 0 : entries_.back().post_hash; }
+std::uint64_t CommandLog::last_hash() const {
+  return entries_.empty() ? 0 : entries_.back().post_hash;
+}
 
 std::vector<protocol::Command> CommandLog::commands_after(std::uint64_t after_seq) const {
   std::vector<protocol::Command> out;
@@ -28,14 +30,21 @@ std::optional<std::string> CommandLog::check_chain(std::uint64_t initial_hash) c
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const protocol::Command& c = entries_[i].command;
     std::string where = "entry ";
-    where.append(std::to_string(i)).append(" (seq ").append(std::to_string(protocol::sequence_number(c)));
+    where.append(std::to_string(i))
+        .append(" (seq ")
+        .append(std::to_string(protocol::sequence_number(c)));
     where.append(" ").append(protocol::command_name(c)).append("): ");
     if (protocol::sequence_number(c) != i + 1) {
-      return where.append("seq ").append(std::to_string(protocol::sequence_number(c))).append(" != ").append(std::to_string(i + 1));
+      return where.append("seq ")
+          .append(std::to_string(protocol::sequence_number(c)))
+          .append(" != ")
+          .append(std::to_string(i + 1));
     }
     if (protocol::pre_state_hash(c) != previous) {
-      return where.append("pre_state_hash ").append(protocol::hex64(protocol::pre_state_hash(c)))
-          .append(" != previous post_hash ").append(protocol::hex64(previous));
+      return where.append("pre_state_hash ")
+          .append(protocol::hex64(protocol::pre_state_hash(c)))
+          .append(" != previous post_hash ")
+          .append(protocol::hex64(previous));
     }
     previous = entries_[i].post_hash;
   }

@@ -4,7 +4,9 @@
 namespace imc::master {
 namespace {
 
-Pose to_pose(const protocol::TrackedPose& p) { return Pose{p.position, p.rotation}; }
+Pose to_pose(const protocol::TrackedPose& p) {
+  return Pose{p.position, p.rotation};
+}
 
 Buttons to_buttons(const protocol::JoystickButtons& b) {
   return Buttons{b.trigger, b.pull_out, b.cursor_up, b.push_in, b.cursor_down};
@@ -12,7 +14,8 @@ Buttons to_buttons(const protocol::JoystickButtons& b) {
 
 }  // namespace
 
-InputFrame InputAssembler::from_tracking(const protocol::TrackingFrame& reply, std::uint64_t timestamp_us) {
+InputFrame InputAssembler::from_tracking(const protocol::TrackingFrame& reply,
+                                         std::uint64_t timestamp_us) {
   InputFrame f;
   f.timestamp_us = timestamp_us;
   if (reply.glasses) {
@@ -33,6 +36,8 @@ InputFrame InputAssembler::from_tracking(const protocol::TrackingFrame& reply, s
   return f;
 }
 
-void InputAssembler::set_joystick(const JoystickSample& sample) { joystick_ = sample; }
+void InputAssembler::set_joystick(const JoystickSample& sample) {
+  joystick_ = sample;
+}
 
 }  // namespace imc::master

@@ -40,7 +40,7 @@ struct InputFrame {
   Pose glasses;
   Pose joystick;
   Buttons buttons;
-  bool glasses_tracked = false;    // false: pose held from an earlier frame (or default)
+  bool glasses_tracked = false;  // false: pose held from an earlier frame (or default)
   bool joystick_tracked = false;
   bool operator==(const InputFrame&) const = default;
 };

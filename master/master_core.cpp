@@ -26,7 +26,9 @@ constexpr std::uint32_t kToolMessageMs = 3000;
 
 constexpr std::uint8_t kButtonTrigger = 1, kButtonPullOut = 2, kButtonPushIn = 4;
 
-DVec3 sub(const DVec3& a, const DVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+DVec3 sub(const DVec3& a, const DVec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 DVec3 normalized(const DVec3& v) {
   const double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
@@ -41,7 +43,8 @@ DVec3 rotate(const DQuat& q, const DVec3& v) {
   const DVec3 u{x, y, z};
   const DVec3 t{2.0 * (u[1] * v[2] - u[2] * v[1]), 2.0 * (u[2] * v[0] - u[0] * v[2]),
                 2.0 * (u[0] * v[1] - u[1] * v[0])};
-  return {v[0] + w * t[0] + (u[1] * t[2] - u[2] * t[1]), v[1] + w * t[1] + (u[2] * t[0] - u[0] * t[2]),
+  return {v[0] + w * t[0] + (u[1] * t[2] - u[2] * t[1]),
+          v[1] + w * t[1] + (u[2] * t[0] - u[0] * t[2]),
           v[2] + w * t[2] + (u[0] * t[1] - u[1] * t[0])};
 }
 
@@ -49,13 +52,18 @@ protocol::Vec3 to_vec3(const DVec3& v) {
   return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 
-bool pressed(bool now, bool before) { return now && !before; }
+bool pressed(bool now, bool before) {
+  return now && !before;
+}
 
 std::string tool_word(ModellerKind k) {
   switch (k) {
-    case ModellerKind::pipes: return "pipes";
-    case ModellerKind::landscape: return "landscape";
-    case ModellerKind::blob: return "blob";
+    case ModellerKind::pipes:
+      return "pipes";
+    case ModellerKind::landscape:
+      return "landscape";
+    case ModellerKind::blob:
+      return "blob";
   }
   return "blob";
 }
@@ -64,15 +72,15 @@ std::string tool_word(ModellerKind k) {
 
 std::string save_file_name(const CivilTime& t, const std::string& tool) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "imc-%04d%02d%02d-%02d%02d%02d-", t.year, t.month, t.day, t.hour, t.minute,
-                t.second);
+  std::snprintf(buf, sizeof buf, "imc-%04d%02d%02d-%02d%02d%02d-", t.year, t.month, t.day, t.hour,
+                t.minute, t.second);
   return std::string(buf).append(tool).append(".ply");
 }
 
 MasterCore::MasterCore(MasterOptions options)
     : options_(std::move(options)),
-      grid_(mesh::SpatialGrid::cell_size_for(options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m
-                                                                                : 0.04f)) {}
+      grid_(mesh::SpatialGrid::cell_size_for(
+          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)) {}
 
 std::vector<protocol::Command> MasterCore::start() {
   std::vector<protocol::Command> out;
@@ -127,22 +135,28 @@ void MasterCore::fill_vertex_check(Action& a) const {
 
 protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command) {
   if (!protocol::is_replicated(command)) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "submit", 0, "command", "a replicated command",
+    return protocol::Error{protocol::ErrorKind::bad_value,
+                           "submit",
+                           0,
+                           "command",
+                           "a replicated command",
                            std::string(protocol::command_name(command))};
   }
   std::vector<protocol::Command> out;
   const std::uint64_t before = scene_.last_seq();
   emit(std::move(command), out);
   if (out.empty() || scene_.last_seq() == before) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "submit", 0, "command", "applicable to the master's scene",
-                           "rejected"};
+    return protocol::Error{protocol::ErrorKind::bad_value,     "submit",  0, "command",
+                           "applicable to the master's scene", "rejected"};
   }
   return std::move(out.back());
 }
 
 std::vector<protocol::Command> MasterCore::use_tool(ToolId id) {
   std::vector<protocol::Command> out = start();
-  if (scene_.is_shut_down() || static_cast<std::uint32_t>(id) >= static_cast<std::uint32_t>(ToolId::count)) return out;
+  if (scene_.is_shut_down() ||
+      static_cast<std::uint32_t>(id) >= static_cast<std::uint32_t>(ToolId::count))
+    return out;
   activate_tool(id, out);
   return out;
 }
@@ -152,15 +166,20 @@ void MasterCore::set_recent_saves(std::vector<SavedMesh> saves) {
   saves_ = std::move(saves);
 }
 
-std::vector<std::string> MasterCore::take_log() { return std::exchange(log_lines_, {}); }
+std::vector<std::string> MasterCore::take_log() {
+  return std::exchange(log_lines_, {});
+}
 
-std::vector<SaveRequest> MasterCore::take_save_requests() { return std::exchange(save_requests_, {}); }
+std::vector<SaveRequest> MasterCore::take_save_requests() {
+  return std::exchange(save_requests_, {});
+}
 
 protocol::Bytes MasterCore::snapshot() const {
   snapshot_raw_.seq = scene_.last_seq();
   snapshot_raw_.state_hash = scene_.hash();
   scene_.to_bytes_into(snapshot_raw_.raw);
-  return snapshot_encoder_.encode(snapshot_raw_, replica::Scene::section_offsets(snapshot_raw_.raw));
+  return snapshot_encoder_.encode(snapshot_raw_,
+                                  replica::Scene::section_offsets(snapshot_raw_.raw));
 }
 
 std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {
@@ -169,8 +188,9 @@ std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {
   const double dt_s = have_previous_ && frame.timestamp_us > previous_.timestamp_us
                           ? static_cast<double>(frame.timestamp_us - previous_.timestamp_us) * 1e-6
                           : 0.0;
-  const bool any_now = frame.buttons.trigger_pressed() || frame.buttons.pull_out || frame.buttons.push_in ||
-                       frame.buttons.cursor_up || frame.buttons.cursor_down;
+  const bool any_now = frame.buttons.trigger_pressed() || frame.buttons.pull_out ||
+                       frame.buttons.push_in || frame.buttons.cursor_up ||
+                       frame.buttons.cursor_down;
   if (awaiting_button_ && any_now) {
     awaiting_button_ = false;
     swallow_until_release_ = true;
@@ -202,7 +222,8 @@ void MasterCore::update_cursor(const InputFrame& frame) {
                         : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
   picked_ = replica::kNoVertex;
   cursor_ = to_vec3(hand);
-  if (scene_.creation().kind == ModellerKind::pipes && scene_.state().edit_mode != EditMode::paint) return;
+  if (scene_.creation().kind == ModellerKind::pipes && scene_.state().edit_mode != EditMode::paint)
+    return;
   // While dragging, the selection is fixed: the cursor stays on the drag centre.
   if (scene_.state().drag.has_selection) {
     const mesh::VertexId c = scene_.state().drag.selection.centre;
@@ -215,7 +236,8 @@ void MasterCore::update_cursor(const InputFrame& frame) {
   }
   mesh::Spotlight s;
   s.origin = glm::vec3(to_vec3(hand)[0], to_vec3(hand)[1], to_vec3(hand)[2]);
-  s.direction = glm::vec3(static_cast<float>(dir[0]), static_cast<float>(dir[1]), static_cast<float>(dir[2]));
+  s.direction =
+      glm::vec3(static_cast<float>(dir[0]), static_cast<float>(dir[1]), static_cast<float>(dir[2]));
   s.max_distance = 1.5f;
   const mesh::VertexPick pick = mesh::pick_spotlight(grid_, s);
   if (pick.vertex.is_valid() && m.is_live(pick.vertex)) {
@@ -228,9 +250,13 @@ void MasterCore::update_cursor(const InputFrame& frame) {
 void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
   const std::optional<ToolId> near = stroke_ ? std::nullopt : tool_near(frame.joystick.position);
   if (near != highlighted_) {
-    if (highlighted_) emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_), .highlighted = false}, out);
+    if (highlighted_)
+      emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_),
+                                   .highlighted = false},
+           out);
     if (near) {
-      emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*near), .highlighted = true,
+      emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*near),
+                                   .highlighted = true,
                                    .color = tool(*near).color},
            out);
     }
@@ -254,11 +280,18 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
     message(text, kToolMessageMs, out);
   };
   switch (id) {
-    case ToolId::cursor_bigger: set_radius(scene_.state().cursor_radius_m * options_.radius_step, out); return;
-    case ToolId::cursor_smaller: set_radius(scene_.state().cursor_radius_m / options_.radius_step, out); return;
-    case ToolId::sculpt_mode: return mode(EditMode::sculpt, "Sculpt mode");
-    case ToolId::paint_mode: return mode(EditMode::paint, "Paint mode");
-    case ToolId::drag_mode: return mode(EditMode::drag, "Drag mode");
+    case ToolId::cursor_bigger:
+      set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
+      return;
+    case ToolId::cursor_smaller:
+      set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
+      return;
+    case ToolId::sculpt_mode:
+      return mode(EditMode::sculpt, "Sculpt mode");
+    case ToolId::paint_mode:
+      return mode(EditMode::paint, "Paint mode");
+    case ToolId::drag_mode:
+      return mode(EditMode::drag, "Drag mode");
     case ToolId::save: {
       SaveRequest r;
       r.tool = tool_word(scene_.creation().kind);
@@ -270,22 +303,39 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
       emit(protocol::MeshSaved{.name = name}, out);
       return message("Mesh saved", kToolMessageMs, out);
     }
-    case ToolId::pipes: select(); return create(ModellerKind::pipes, protocol::BlobShape::none, out);
-    case ToolId::landscape: select(); return create(ModellerKind::landscape, protocol::BlobShape::none, out);
-    case ToolId::blob_cube: select(); return create(ModellerKind::blob, protocol::BlobShape::cube, out);
-    case ToolId::blob_sphere: select(); return create(ModellerKind::blob, protocol::BlobShape::sphere, out);
-    case ToolId::blob_cylinder: select(); return create(ModellerKind::blob, protocol::BlobShape::cylinder, out);
-    case ToolId::blob_cone: select(); return create(ModellerKind::blob, protocol::BlobShape::cone, out);
-    case ToolId::blob_pyramid: select(); return create(ModellerKind::blob, protocol::BlobShape::pyramid, out);
+    case ToolId::pipes:
+      select();
+      return create(ModellerKind::pipes, protocol::BlobShape::none, out);
+    case ToolId::landscape:
+      select();
+      return create(ModellerKind::landscape, protocol::BlobShape::none, out);
+    case ToolId::blob_cube:
+      select();
+      return create(ModellerKind::blob, protocol::BlobShape::cube, out);
+    case ToolId::blob_sphere:
+      select();
+      return create(ModellerKind::blob, protocol::BlobShape::sphere, out);
+    case ToolId::blob_cylinder:
+      select();
+      return create(ModellerKind::blob, protocol::BlobShape::cylinder, out);
+    case ToolId::blob_cone:
+      select();
+      return create(ModellerKind::blob, protocol::BlobShape::cone, out);
+    case ToolId::blob_pyramid:
+      select();
+      return create(ModellerKind::blob, protocol::BlobShape::pyramid, out);
     case ToolId::reset:
       emit(protocol::Reset{}, out);
       return message("Reset", kToolMessageMs, out);
-    case ToolId::count: return;
-    default: break;
+    case ToolId::count:
+      return;
+    default:
+      break;
   }
   if (raw >= static_cast<std::uint32_t>(ToolId::load_0)) {
     const std::size_t slot = raw - static_cast<std::uint32_t>(ToolId::load_0);
-    if (slot >= saves_.size()) return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
+    if (slot >= saves_.size())
+      return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
     const SavedMesh& s = saves_[slot];
     emit(protocol::LoadMesh{.format = s.format, .name = s.name, .bytes = s.bytes}, out);
     select();
@@ -300,8 +350,10 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
 void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out) {
   const Buttons& b = frame.buttons;
   const Buttons p = have_previous_ ? previous_.buttons : Buttons{};
-  if (pressed(b.cursor_up, p.cursor_up)) set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
-  if (pressed(b.cursor_down, p.cursor_down)) set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
+  if (pressed(b.cursor_up, p.cursor_up))
+    set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
+  if (pressed(b.cursor_down, p.cursor_down))
+    set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
 }
 
 void MasterCore::set_radius(float radius_m, std::vector<protocol::Command>& out) {
@@ -314,8 +366,10 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   Action a;
   a.button = button;
   a.position = cursor_;
-  a.rotation = {static_cast<float>(frame.joystick.rotation[0]), static_cast<float>(frame.joystick.rotation[1]),
-                static_cast<float>(frame.joystick.rotation[2]), static_cast<float>(frame.joystick.rotation[3])};
+  a.rotation = {static_cast<float>(frame.joystick.rotation[0]),
+                static_cast<float>(frame.joystick.rotation[1]),
+                static_cast<float>(frame.joystick.rotation[2]),
+                static_cast<float>(frame.joystick.rotation[3])};
   a.radius = scene_.state().cursor_radius_m;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
@@ -323,7 +377,8 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   return a;
 }
 
-void MasterCore::handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out) {
+void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
+                                  std::vector<protocol::Command>& out) {
   const bool trigger = frame.buttons.trigger_pressed() && !trigger_on_tool_;
   const bool pipes = scene_.creation().kind == ModellerKind::pipes;
   const EditMode mode = scene_.state().edit_mode;
@@ -355,7 +410,8 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s, std::vec
   if (dt_s <= 0.0 || picked_ == replica::kNoVertex || (pipes && mode != EditMode::paint)) return;
   if (trigger && mode == EditMode::paint) {
     Action a = make_action(kButtonTrigger, frame);
-    a.strength = static_cast<float>(std::min(1.0, options_.paint_rate_per_s * dt_s * frame.buttons.trigger));
+    a.strength =
+        static_cast<float>(std::min(1.0, options_.paint_rate_per_s * dt_s * frame.buttons.trigger));
     return emit(a, out);
   }
   const bool outward = frame.buttons.pull_out || (trigger && mode == EditMode::sculpt);
@@ -368,7 +424,8 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s, std::vec
   }
 }
 
-void MasterCore::create(ModellerKind kind, protocol::BlobShape shape, std::vector<protocol::Command>& out) {
+void MasterCore::create(ModellerKind kind, protocol::BlobShape shape,
+                        std::vector<protocol::Command>& out) {
   protocol::Create c;
   c.kind = kind;
   c.shape = shape;
@@ -380,15 +437,21 @@ void MasterCore::create(ModellerKind kind, protocol::BlobShape shape, std::vecto
     c.size_m = 0.3f;
   }
   emit(std::move(c), out);
-  if (scene_.state().edit_mode != EditMode::drag) emit(protocol::SetEditMode{.mode = EditMode::drag}, out);
+  if (scene_.state().edit_mode != EditMode::drag)
+    emit(protocol::SetEditMode{.mode = EditMode::drag}, out);
   stroke_ = false;
-  message(kind == ModellerKind::pipes ? "Pipe modeller" : kind == ModellerKind::landscape ? "Landscape modeller"
-                                                                                            : "Blob modeller",
+  message(kind == ModellerKind::pipes       ? "Pipe modeller"
+          : kind == ModellerKind::landscape ? "Landscape modeller"
+                                            : "Blob modeller",
           kToolMessageMs, out);
 }
 
-void MasterCore::message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out) {
-  emit(protocol::InfoMessage{.text = std::move(text), .color = {1, 1, 1, 1}, .duration_ms = duration_ms}, out);
+void MasterCore::message(std::string text, std::uint32_t duration_ms,
+                         std::vector<protocol::Command>& out) {
+  emit(
+      protocol::InfoMessage{
+          .text = std::move(text), .color = {1, 1, 1, 1}, .duration_ms = duration_ms},
+      out);
 }
 
 }  // namespace imc::master

@@ -31,12 +31,12 @@ enum class CursorMode : std::uint8_t {
 struct MasterOptions {
   float quality_edge_length_m = 0.04f;  // config [modeller]
   float initial_radius_m = 0.15f;
-  float min_radius_m = 0.03f;           // landscapes keep several vertices selected (§4.1.2)
+  float min_radius_m = 0.03f;  // landscapes keep several vertices selected (§4.1.2)
   float max_radius_m = 0.6f;
-  float radius_step = 1.25f;            // cursor up multiplies, cursor down divides
-  double sculpt_rate_m_per_s = 0.05;    // pull out / push in speed at full strength
-  double paint_rate_per_s = 4.0;        // paint opacity per second
-  double drag_gain = 1.0;               // joystick motion -> drag displacement
+  float radius_step = 1.25f;          // cursor up multiplies, cursor down divides
+  double sculpt_rate_m_per_s = 0.05;  // pull out / push in speed at full strength
+  double paint_rate_per_s = 4.0;      // paint opacity per second
+  double drag_gain = 1.0;             // joystick motion -> drag displacement
   CursorMode cursor_mode = CursorMode::eye_line;
   // What the master shows on the info screen at start (a fixed message when the
   // program still waits for the user to pick a joystick).
@@ -48,15 +48,15 @@ struct MasterOptions {
 
 // A saved mesh the program offers for loading (the five most recent).
 struct SavedMesh {
-  std::string name;            // file name, shown in messages
+  std::string name;  // file name, shown in messages
   protocol::MeshFormat format = protocol::MeshFormat::ply;
-  protocol::Bytes bytes;       // the whole file
+  protocol::Bytes bytes;  // the whole file
 };
 
 // The user asked to save: the program writes `ply_bytes` to save_file_name(date, tool).
 struct SaveRequest {
-  std::string tool;            // "blob", "landscape", "pipes"
-  std::string ply_bytes;       // binary little-endian PLY of the live mesh
+  std::string tool;       // "blob", "landscape", "pipes"
+  std::string ply_bytes;  // binary little-endian PLY of the live mesh
 };
 
 // "imc-YYYYMMDD-HHMMSS-<tool>.ply" (fields zero-padded); the date is the caller's.
@@ -119,7 +119,8 @@ class MasterCore {
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
-  void create(protocol::ModellerKind kind, protocol::BlobShape shape, std::vector<protocol::Command>& out);
+  void create(protocol::ModellerKind kind, protocol::BlobShape shape,
+              std::vector<protocol::Command>& out);
   void message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out);
   void set_radius(float radius_m, std::vector<protocol::Command>& out);
   void fill_vertex_check(protocol::Action& action) const;
@@ -137,7 +138,7 @@ class MasterCore {
   mesh::SpatialGrid grid_;
   mesh::ChangeCursor grid_cursor_;
   bool started_ = false;
-  std::uint64_t saves_made_ = 0;       // names the MESH_SAVED gallery entries
+  std::uint64_t saves_made_ = 0;  // names the MESH_SAVED gallery entries
   bool awaiting_button_ = false;
   bool swallow_until_release_ = false;  // the adopting press lasts until all are released
   bool have_previous_ = false;
@@ -145,10 +146,10 @@ class MasterCore {
   protocol::Vec3 cursor_{};
   std::uint32_t picked_ = replica::kNoVertex;
   std::optional<ToolId> highlighted_;
-  bool trigger_on_tool_ = false;       // this trigger press went to a tool, not the mesh
-  bool stroke_ = false;                // a drag or pipe stroke is in progress
-  DVec3 drag_hand_start_{};            // joystick position at drag begin
-  protocol::Vec3 drag_start_{};        // cursor position at drag begin
+  bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
+  bool stroke_ = false;           // a drag or pipe stroke is in progress
+  DVec3 drag_hand_start_{};       // joystick position at drag begin
+  protocol::Vec3 drag_start_{};   // cursor position at drag begin
 };
 
 }  // namespace imc::master

@@ -12,8 +12,12 @@ constexpr double kTier2Y = 1.45;
 constexpr double kSlot0Z = -1.05;
 constexpr double kSlotSpacing = 0.45;
 
-constexpr DVec3 left(int slot, double y) { return {-kShelfX, y, kSlot0Z + slot * kSlotSpacing}; }
-constexpr DVec3 right(int slot, double y) { return {kShelfX, y, kSlot0Z + slot * kSlotSpacing}; }
+constexpr DVec3 left(int slot, double y) {
+  return {-kShelfX, y, kSlot0Z + slot * kSlotSpacing};
+}
+constexpr DVec3 right(int slot, double y) {
+  return {kShelfX, y, kSlot0Z + slot * kSlotSpacing};
+}
 
 // Landscape colours are texture-blend weights (thesis §2.4.3): r sand, g grass, b rock, a snow.
 const std::array<ToolModel, static_cast<std::size_t>(ToolId::count)> kTools = {{
@@ -45,15 +49,20 @@ const std::array<ToolModel, static_cast<std::size_t>(ToolId::count)> kTools = {{
 
 }  // namespace
 
-std::span<const ToolModel> tool_layout() { return kTools; }
+std::span<const ToolModel> tool_layout() {
+  return kTools;
+}
 
-const ToolModel& tool(ToolId id) { return kTools[static_cast<std::size_t>(id)]; }
+const ToolModel& tool(ToolId id) {
+  return kTools[static_cast<std::size_t>(id)];
+}
 
 std::optional<ToolId> tool_near(const DVec3& point) {
   std::optional<ToolId> best;
   double best_d2 = kToolPickRadiusM * kToolPickRadiusM;
   for (const ToolModel& t : kTools) {
-    const double dx = point[0] - t.position[0], dy = point[1] - t.position[1], dz = point[2] - t.position[2];
+    const double dx = point[0] - t.position[0], dy = point[1] - t.position[1],
+                 dz = point[2] - t.position[2];
     const double d2 = dx * dx + dy * dy + dz * dz;
     if (d2 <= best_d2 && (!best || d2 < best_d2)) {
       best = t.id;

@@ -25,7 +25,7 @@ enum class ToolId : std::uint32_t {
   save = 3,
   cursor_smaller = 4,
   drag_mode = 5,
-  pipes = 6,        // the "snake" modeller
+  pipes = 6,  // the "snake" modeller
   landscape = 7,
   blob_cube = 8,
   blob_sphere = 9,
@@ -33,16 +33,16 @@ enum class ToolId : std::uint32_t {
   blob_cone = 11,
   blob_pyramid = 12,
   reset = 13,
-  color_0 = 14,     // palette: color_0 .. color_4 (sand, grass, rock, snow, red)
-  load_0 = 19,      // the five most recent saves: load_0 .. load_4
+  color_0 = 14,  // palette: color_0 .. color_4 (sand, grass, rock, snow, red)
+  load_0 = 19,   // the five most recent saves: load_0 .. load_4
   count = 24,
 };
 
 struct ToolModel {
   ToolId id;
   std::string_view name;
-  DVec3 position;              // centre of the model, metres, room frame
-  protocol::Rgba color{};      // palette tools: the colour they select
+  DVec3 position;          // centre of the model, metres, room frame
+  protocol::Rgba color{};  // palette tools: the colour they select
 };
 
 // All tools, in ToolId order.

@@ -15,10 +15,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Round to the nearest integer (ties to even) for |v| < 2^51 without libm.
 constexpr double kRoundMagic = 0x1.8p52;
-inline double round_nearest(double v) { return (v + kRoundMagic) - kRoundMagic; }
+inline double round_nearest(double v) {
+  return (v + kRoundMagic) - kRoundMagic;
+}
 
-inline double abs(double v) { return v < 0.0 ? -v : v; }
-inline bool is_nan(double v) { return v != v; }
+inline double abs(double v) {
+  return v < 0.0 ? -v : v;
+}
+inline bool is_nan(double v) {
+  return v != v;
+}
 
 // ---- sin / cos ----------------------------------------------------------------
 // pi/2 = kPio2_1 + kPio2_2 + kPio2_3 (+ 2^-122 error); the first two have 33
@@ -40,13 +46,13 @@ constexpr double inv_factorial(int n) {
 // hi + hi^3 * (-1/3! + z/5! - ... ) + lo * (1 - z/2), z = hi^2, truncated after 1/17!.
 double kernel_sin(double hi, double lo) {
   const double z = hi * hi;
-  const double p =
-      -inv_factorial(3) +
-      z * (inv_factorial(5) +
-           z * (-inv_factorial(7) +
-                z * (inv_factorial(9) +
-                     z * (-inv_factorial(11) +
-                          z * (inv_factorial(13) + z * (-inv_factorial(15) + z * inv_factorial(17)))))));
+  const double p = -inv_factorial(3) +
+                   z * (inv_factorial(5) +
+                        z * (-inv_factorial(7) +
+                             z * (inv_factorial(9) +
+                                  z * (-inv_factorial(11) +
+                                       z * (inv_factorial(13) +
+                                            z * (-inv_factorial(15) + z * inv_factorial(17)))))));
   return hi + (hi * z * p + lo * (1.0 - 0.5 * z));
 }
 
@@ -54,13 +60,13 @@ double kernel_sin(double hi, double lo) {
 // 1 - z/2 is split into its rounded value w and exact error ((1 - w) - z/2).
 double kernel_cos(double hi, double lo) {
   const double z = hi * hi;
-  const double q =
-      inv_factorial(4) +
-      z * (-inv_factorial(6) +
-           z * (inv_factorial(8) +
-                z * (-inv_factorial(10) +
-                     z * (inv_factorial(12) +
-                          z * (-inv_factorial(14) + z * (inv_factorial(16) - z * inv_factorial(18)))))));
+  const double q = inv_factorial(4) +
+                   z * (-inv_factorial(6) +
+                        z * (inv_factorial(8) +
+                             z * (-inv_factorial(10) +
+                                  z * (inv_factorial(12) +
+                                       z * (-inv_factorial(14) +
+                                            z * (inv_factorial(16) - z * inv_factorial(18)))))));
   const double hz = 0.5 * z;
   const double w = 1.0 - hz;
   return w + (((1.0 - w) - hz) + (z * z * q - hi * lo));
@@ -99,10 +105,14 @@ SinCos<double> sincos(double x) {
   const double s = kernel_sin(r.hi, r.lo);
   const double c = kernel_cos(r.hi, r.lo);
   switch (r.quadrant) {
-    case 0: return {s, c};
-    case 1: return {c, -s};
-    case 2: return {-s, -c};
-    default: return {-c, s};
+    case 0:
+      return {s, c};
+    case 1:
+      return {c, -s};
+    case 2:
+      return {-s, -c};
+    default:
+      return {-c, s};
   }
 }
 
@@ -112,10 +122,14 @@ double sin(double x) {
   if (ax < kSinTiny) return x;
   const Reduced r = reduce_pio2(x);
   switch (r.quadrant) {
-    case 0: return kernel_sin(r.hi, r.lo);
-    case 1: return kernel_cos(r.hi, r.lo);
-    case 2: return -kernel_sin(r.hi, r.lo);
-    default: return -kernel_cos(r.hi, r.lo);
+    case 0:
+      return kernel_sin(r.hi, r.lo);
+    case 1:
+      return kernel_cos(r.hi, r.lo);
+    case 2:
+      return -kernel_sin(r.hi, r.lo);
+    default:
+      return -kernel_cos(r.hi, r.lo);
   }
 }
 
@@ -125,10 +139,14 @@ double cos(double x) {
   if (ax < kSinTiny) return 1.0;
   const Reduced r = reduce_pio2(x);
   switch (r.quadrant) {
-    case 0: return kernel_cos(r.hi, r.lo);
-    case 1: return -kernel_sin(r.hi, r.lo);
-    case 2: return -kernel_cos(r.hi, r.lo);
-    default: return kernel_sin(r.hi, r.lo);
+    case 0:
+      return kernel_cos(r.hi, r.lo);
+    case 1:
+      return -kernel_sin(r.hi, r.lo);
+    case 2:
+      return -kernel_cos(r.hi, r.lo);
+    default:
+      return kernel_sin(r.hi, r.lo);
   }
 }
 
@@ -173,7 +191,8 @@ double exp(double x) {
                                          r * (inv_factorial(10) +
                                               r * (inv_factorial(11) +
                                                    r * (inv_factorial(12) +
-                                                        r * (inv_factorial(13) + r * inv_factorial(14))))))))))));
+                                                        r * (inv_factorial(13) +
+                                                             r * inv_factorial(14))))))))))));
   const double y = 1.0 + (r + (r * r * q + ((hi - r) - lo)));  // (hi - r) - lo: r's error
   const int k = static_cast<int>(fk);
   if (k > 1023) return (y * 2.0) * pow2(k - 1);  // only at x close to ln(DBL_MAX)
@@ -204,7 +223,8 @@ constexpr double kHalfPiLo = 0x1.1a62633145c07p-54;  // pi/2 - kHalfPi
 // t - t^3/3 + ... - t^11/11 for |t| <= 1/32 minus t (so the caller adds t last).
 inline double atan_poly_tail(double t) {
   const double z = t * t;
-  return t * z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0)))));
+  return t * z *
+         (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0)))));
 }
 
 // atan(a) for 0 <= a <= 1.
@@ -290,7 +310,8 @@ double gaussian_falloff(double distance, double radius) {
 }
 
 float gaussian_falloff(float distance, float radius) {
-  return static_cast<float>(gaussian_falloff(static_cast<double>(distance), static_cast<double>(radius)));
+  return static_cast<float>(
+      gaussian_falloff(static_cast<double>(distance), static_cast<double>(radius)));
 }
 
 }  // namespace imc::mesh::det

@@ -44,20 +44,36 @@ double asin(double x);
 double acos(double x);
 
 // std::sqrt is correctly rounded by IEEE 754 on every platform, so it is wrapped.
-inline double sqrt(double x) { return std::sqrt(x); }
+inline double sqrt(double x) {
+  return std::sqrt(x);
+}
 
 // float versions: computed in double, rounded once to float.
-inline float sin(float x) { return static_cast<float>(sin(static_cast<double>(x))); }
-inline float cos(float x) { return static_cast<float>(cos(static_cast<double>(x))); }
+inline float sin(float x) {
+  return static_cast<float>(sin(static_cast<double>(x)));
+}
+inline float cos(float x) {
+  return static_cast<float>(cos(static_cast<double>(x)));
+}
 SinCos<float> sincos(float x);
-inline float exp(float x) { return static_cast<float>(exp(static_cast<double>(x))); }
-inline float atan(float x) { return static_cast<float>(atan(static_cast<double>(x))); }
+inline float exp(float x) {
+  return static_cast<float>(exp(static_cast<double>(x)));
+}
+inline float atan(float x) {
+  return static_cast<float>(atan(static_cast<double>(x)));
+}
 inline float atan2(float y, float x) {
   return static_cast<float>(atan2(static_cast<double>(y), static_cast<double>(x)));
 }
-inline float asin(float x) { return static_cast<float>(asin(static_cast<double>(x))); }
-inline float acos(float x) { return static_cast<float>(acos(static_cast<double>(x))); }
-inline float sqrt(float x) { return std::sqrt(x); }
+inline float asin(float x) {
+  return static_cast<float>(asin(static_cast<double>(x)));
+}
+inline float acos(float x) {
+  return static_cast<float>(acos(static_cast<double>(x)));
+}
+inline float sqrt(float x) {
+  return std::sqrt(x);
+}
 
 // The falloff the drag, sculpt, landscape and paint tools weight vertices with:
 // exp(-k (d/r)^2) with k = kGaussianK = 4.5, i.e. a Gaussian whose standard deviation

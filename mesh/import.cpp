@@ -34,7 +34,9 @@ struct Context {
     return file_triangle < d.triangle_sources.size() ? d.triangle_sources[file_triangle]
                                                      : static_cast<std::uint32_t>(file_triangle);
   }
-  std::string vertex_name(std::uint32_t v) const { return "vertex " + std::to_string(v + d.index_base); }
+  std::string vertex_name(std::uint32_t v) const {
+    return "vertex " + std::to_string(v + d.index_base);
+  }
   // Repairs are warnings; without `repair` the first one is the error.
   bool problem(std::string text) {
     if (!opt.repair) {
@@ -224,11 +226,13 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
     }
     if (fans > 0) {
       const std::uint32_t src_v = origin[v];
-      std::string where = c.d.sources_are_lines && src_v < c.d.vertex_sources.size()
-                              ? std::string(c.name) + ":" + std::to_string(c.d.vertex_sources[src_v]) + ": "
-                              : std::string(c.name) + ": ";
+      std::string where =
+          c.d.sources_are_lines && src_v < c.d.vertex_sources.size()
+              ? std::string(c.name) + ":" + std::to_string(c.d.vertex_sources[src_v]) + ": "
+              : std::string(c.name) + ": ";
       if (!c.problem(where + c.vertex_name(src_v) + " joins " + std::to_string(fans + 1) +
-                     " separate fans (non-manifold vertex); split into " + std::to_string(fans + 1) + " vertices")) {
+                     " separate fans (non-manifold vertex); split into " +
+                     std::to_string(fans + 1) + " vertices")) {
         return false;
       }
       c.report.split_vertices += fans;
@@ -241,7 +245,8 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
 
 Result<Imported> build_mesh(const MeshData& d, std::string_view name, const ImportOptions& opt) {
   const std::size_t n = d.positions.size();
-  if (d.triangles.size() % 3 != 0) return R::failure(std::string(name) + ": triangle list length is not a multiple of 3");
+  if (d.triangles.size() % 3 != 0)
+    return R::failure(std::string(name) + ": triangle list length is not a multiple of 3");
   if ((!d.colors.empty() && d.colors.size() != n) || (!d.uvs.empty() && d.uvs.size() != n)) {
     return R::failure(std::string(name) + ": attribute arrays do not match the vertex count");
   }
@@ -252,7 +257,9 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
   Context c{d, name, opt, report, {}};
   if (d.triangles.empty()) return R::failure(std::string(name) + ": no faces");
   for (const std::uint32_t v : d.triangles) {
-    if (v >= n) return R::failure(std::string(name) + ": triangle index " + std::to_string(v) + " out of range");
+    if (v >= n)
+      return R::failure(std::string(name) + ": triangle index " + std::to_string(v) +
+                        " out of range");
   }
 
   // 1. Merge coinciding positions.
@@ -264,9 +271,11 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
   std::vector<std::uint32_t> src;
   tris.reserve(d.triangles.size());
   for (std::size_t t = 0; t < d.triangle_count(); ++t) {
-    const std::uint32_t a = rep[d.triangles[3 * t]], b = rep[d.triangles[3 * t + 1]], e = rep[d.triangles[3 * t + 2]];
+    const std::uint32_t a = rep[d.triangles[3 * t]], b = rep[d.triangles[3 * t + 1]],
+                        e = rep[d.triangles[3 * t + 2]];
     if (a == b || b == e || a == e) {
-      if (!c.problem(c.at_source(c.source_of(t)) + "face has a repeated vertex; face dropped")) return R::failure(c.error);
+      if (!c.problem(c.at_source(c.source_of(t)) + "face has a repeated vertex; face dropped"))
+        return R::failure(c.error);
       ++report.dropped_faces;
       continue;
     }
@@ -281,7 +290,8 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
   std::iota(origin.begin(), origin.end(), 0u);
   if (!split_fans(c, tris, origin, static_cast<std::uint32_t>(n))) return R::failure(c.error);
   if (c.unlisted > 0) {
-    report.warnings.push_back(std::string(name) + ": " + std::to_string(c.unlisted) + " more repairs not listed");
+    report.warnings.push_back(std::string(name) + ": " + std::to_string(c.unlisted) +
+                              " more repairs not listed");
   }
   // 5. Compact: drop vertices no face uses (merged ones and isolated ones).
   std::vector<std::uint32_t> new_index(origin.size(), 0xFFFFFFFFu);
@@ -289,8 +299,10 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
   std::uint32_t next = 0;
   std::uint32_t unused_file_vertices = 0;
   for (std::uint32_t v = 0; v < origin.size(); ++v) {
-    if (new_index[v] == 0) new_index[v] = next++;
-    else if (v < n && rep[v] == v) ++unused_file_vertices;
+    if (new_index[v] == 0)
+      new_index[v] = next++;
+    else if (v < n && rep[v] == v)
+      ++unused_file_vertices;
   }
   report.removed_vertices = unused_file_vertices;
   if (unused_file_vertices > 0) {
@@ -339,7 +351,8 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
 std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
   // The same predicate and limit as mesh/normals.h mark_sharp_edges_around, so a local
   // re-detection after an edit never disagrees with the import.
-  const float cos_limit = det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
+  const float cos_limit =
+      det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
   std::uint32_t count = 0;
   for (std::uint32_t i = 0; i < mesh.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);
@@ -397,7 +410,8 @@ Result<FileFormat> format_for_path(const std::string& path) {
   const std::string ext = extension_of(path);
   if (ext == "obj") return FileFormat::obj;
   if (ext == "ply") return FileFormat::ply_binary;
-  return Result<FileFormat>::failure(path + ": unknown mesh file extension '" + ext + "' (expected .obj or .ply)");
+  return Result<FileFormat>::failure(path + ": unknown mesh file extension '" + ext +
+                                     "' (expected .obj or .ply)");
 }
 
 Result<MeshData> read_mesh_data(const std::string& path) {
@@ -422,12 +436,15 @@ Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& 
   return build_mesh(*data, path, options);
 }
 
-Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path, FileFormat format) {
+Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
+                                    FileFormat format) {
   std::string bytes;
-  if (format == FileFormat::obj) bytes = write_obj(data);
+  if (format == FileFormat::obj)
+    bytes = write_obj(data);
   else {
     PlyWriteOptions o;
-    o.encoding = format == FileFormat::ply_ascii ? PlyEncoding::ascii : PlyEncoding::binary_little_endian;
+    o.encoding =
+        format == FileFormat::ply_ascii ? PlyEncoding::ascii : PlyEncoding::binary_little_endian;
     bytes = write_ply(data, o);
   }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -32,7 +32,7 @@ struct MeshData {
   std::vector<std::uint32_t> triangle_sources;
   std::vector<std::uint32_t> vertex_sources;
   bool sources_are_lines = true;
-  std::uint32_t index_base = 0;  // how the file numbers vertices in messages: OBJ 1, PLY 0
+  std::uint32_t index_base = 0;       // how the file numbers vertices in messages: OBJ 1, PLY 0
   std::vector<std::string> warnings;  // tolerated oddities found while parsing
 
   [[nodiscard]] std::size_t triangle_count() const { return triangles.size() / 3; }
@@ -65,8 +65,8 @@ struct ImportReport {
   std::uint32_t split_vertices = 0;    // non-manifold vertices duplicated per fan
   std::uint32_t removed_vertices = 0;  // not used by any face
   std::uint32_t sharp_edges = 0;
-  double scale = 1.0;                  // applied after centring
-  glm::dvec3 centre{0.0};              // subtracted before scaling (file units)
+  double scale = 1.0;      // applied after centring
+  glm::dvec3 centre{0.0};  // subtracted before scaling (file units)
 };
 
 struct Imported {
@@ -75,7 +75,8 @@ struct Imported {
 };
 
 // `name` prefixes every message ("cube.obj:12: ..."). Never returns a half-built mesh.
-Result<Imported> build_mesh(const MeshData& data, std::string_view name, const ImportOptions& options);
+Result<Imported> build_mesh(const MeshData& data, std::string_view name,
+                            const ImportOptions& options);
 
 // Sharp-edge detection by dihedral angle over the whole mesh: sets the flag on both
 // half-edges of every interior edge whose face normals differ by more than
@@ -95,7 +96,8 @@ Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& 
 // The format for a path's extension: .obj -> obj, .ply -> ply_binary.
 Result<FileFormat> format_for_path(const std::string& path);
 // Writes `data` (or the mesh) in `format`; returns the number of bytes written.
-Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path, FileFormat format);
+Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
+                                    FileFormat format);
 Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path, FileFormat format);
 
 }  // namespace imc::mesh

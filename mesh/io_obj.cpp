@@ -3,9 +3,9 @@
 
 #include "mesh/polygon.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
-#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -15,7 +15,9 @@ namespace {
 
 constexpr std::size_t kMaxPolygonCorners = 1024;
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // Whitespace-separated tokens of one line (comment already cut off).
 std::vector<std::string_view> split_tokens(std::string_view line) {
@@ -73,8 +75,8 @@ struct Parser {
   std::string parse_line(std::string_view line);
   std::string parse_vertex(const std::vector<std::string_view>& t);
   std::string parse_face(const std::vector<std::string_view>& t);
-  std::string resolve_index(std::string_view token, std::size_t count, const char* what, const char* plural,
-                            long long& out);
+  std::string resolve_index(std::string_view token, std::size_t count, const char* what,
+                            const char* plural, long long& out);
 };
 
 std::string Parser::parse_vertex(const std::vector<std::string_view>& t) {
@@ -85,7 +87,8 @@ std::string Parser::parse_vertex(const std::vector<std::string_view>& t) {
   float values[7] = {0, 0, 0, 0, 0, 0, 1};
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (!parse_float(t[i], values[i - 1])) {
-      return where() + "vertex coordinate " + std::to_string(i) + " is not a number: '" + std::string(t[i]) + "'";
+      return where() + "vertex coordinate " + std::to_string(i) + " is not a number: '" +
+             std::string(t[i]) + "'";
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -101,23 +104,25 @@ std::string Parser::parse_vertex(const std::vector<std::string_view>& t) {
     colors.assign(positions.size() - 1, Mesh::kDefaultColor);
   }
   if (any_color) {
-    colors.push_back(has_color ? glm::vec4(values[3], values[4], values[5], t.size() == 8 ? values[6] : 1.0f)
-                               : Mesh::kDefaultColor);
+    colors.push_back(
+        has_color ? glm::vec4(values[3], values[4], values[5], t.size() == 8 ? values[6] : 1.0f)
+                  : Mesh::kDefaultColor);
   }
   return {};
 }
 
-std::string Parser::resolve_index(std::string_view token, std::size_t count, const char* what, const char* plural,
-                                  long long& out) {
+std::string Parser::resolve_index(std::string_view token, std::size_t count, const char* what,
+                                  const char* plural, long long& out) {
   long long i = 0;
-  if (!parse_int(token, i)) return where() + what + " index '" + std::string(token) + "' is not an integer";
+  if (!parse_int(token, i))
+    return where() + what + " index '" + std::string(token) + "' is not an integer";
   if (i == 0) return where() + what + " index 0 is invalid (OBJ indices start at 1)";
   if (i < 0) {
     // Relative to the elements defined so far.
     const long long resolved = static_cast<long long>(count) + 1 + i;
     if (resolved < 1) {
-      return where() + what + " index " + std::to_string(i) + " out of range (" + std::to_string(count) + " " +
-             plural + " so far)";
+      return where() + what + " index " + std::to_string(i) + " out of range (" +
+             std::to_string(count) + " " + plural + " so far)";
     }
     i = resolved;
   }
@@ -126,7 +131,8 @@ std::string Parser::resolve_index(std::string_view token, std::size_t count, con
 }
 
 std::string Parser::parse_face(const std::vector<std::string_view>& t) {
-  if (t.size() < 4) return where() + "face needs at least 3 vertices, got " + std::to_string(t.size() - 1);
+  if (t.size() < 4)
+    return where() + "face needs at least 3 vertices, got " + std::to_string(t.size() - 1);
   if (t.size() - 1 > kMaxPolygonCorners) {
     return where() + "face has " + std::to_string(t.size() - 1) + " vertices, more than " +
            std::to_string(kMaxPolygonCorners);
@@ -144,9 +150,11 @@ std::string Parser::parse_face(const std::vector<std::string_view>& t) {
     std::string err = resolve_index(tok.substr(0, s1), positions.size(), "vertex", "vertices", c.v);
     if (!err.empty()) return err;
     if (s1 != std::string_view::npos) {
-      const std::string_view vt = tok.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
+      const std::string_view vt =
+          tok.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
       if (!vt.empty()) {
-        err = resolve_index(vt, texcoords.size(), "texture coordinate", "texture coordinates", c.vt);
+        err =
+            resolve_index(vt, texcoords.size(), "texture coordinate", "texture coordinates", c.vt);
         if (!err.empty()) return err;
       } else if (s2 == std::string_view::npos) {
         return where() + "face corner '" + std::string(tok) + "' has an empty texture index";
@@ -174,8 +182,8 @@ std::string Parser::parse_line(std::string_view line) {
     const std::size_t need = key == "vt" ? 1 : 3;
     const std::size_t max = 3;
     if (t.size() - 1 < need || t.size() - 1 > max) {
-      return where() + "expected " + (need == max ? "3" : "1 to 3") + " numbers after '" + std::string(key) +
-             "', got " + std::to_string(t.size() - 1);
+      return where() + "expected " + (need == max ? "3" : "1 to 3") + " numbers after '" +
+             std::string(key) + "', got " + std::to_string(t.size() - 1);
     }
     float v[3] = {0, 0, 0};
     for (std::size_t i = 1; i < t.size(); ++i) {
@@ -184,15 +192,19 @@ std::string Parser::parse_line(std::string_view line) {
                std::string(t[i]) + "'";
       }
     }
-    if (key == "vt") texcoords.push_back({v[0], v[1]});
-    else normals.push_back({v[0], v[1], v[2]});
+    if (key == "vt")
+      texcoords.push_back({v[0], v[1]});
+    else
+      normals.push_back({v[0], v[1], v[2]});
     return {};
   }
-  if (key == "mtllib" || key == "usemtl" || key == "o" || key == "g" || key == "s" || key == "l" || key == "p") {
+  if (key == "mtllib" || key == "usemtl" || key == "o" || key == "g" || key == "s" || key == "l" ||
+      key == "p") {
     return {};
   }
   ++ignored_lines;
-  if (ignored_lines == 1) warnings.push_back(where() + "unsupported statement '" + std::string(key) + "' ignored");
+  if (ignored_lines == 1)
+    warnings.push_back(where() + "unsupported statement '" + std::string(key) + "' ignored");
   return {};
 }
 
@@ -215,7 +227,8 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
     pos = end + 1;
   }
   if (p.ignored_lines > 1) {
-    p.warnings.push_back(std::string(name) + ": " + std::to_string(p.ignored_lines) + " unsupported statements ignored");
+    p.warnings.push_back(std::string(name) + ": " + std::to_string(p.ignored_lines) +
+                         " unsupported statements ignored");
   }
 
   MeshData d;
@@ -242,17 +255,18 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
     p.line_no = poly.line;
     for (const Corner& c : poly.corners) {
       if (c.v > static_cast<long long>(nv)) {
-        return Result<MeshData>::failure(p.where() + "face index " + std::to_string(c.v) + " out of range (" +
-                                         std::to_string(nv) + " vertices)");
+        return Result<MeshData>::failure(p.where() + "face index " + std::to_string(c.v) +
+                                         " out of range (" + std::to_string(nv) + " vertices)");
       }
       if (c.vt > static_cast<long long>(p.texcoords.size())) {
-        return Result<MeshData>::failure(p.where() + "texture coordinate index " + std::to_string(c.vt) +
-                                         " out of range (" + std::to_string(p.texcoords.size()) +
-                                         " texture coordinates)");
+        return Result<MeshData>::failure(
+            p.where() + "texture coordinate index " + std::to_string(c.vt) + " out of range (" +
+            std::to_string(p.texcoords.size()) + " texture coordinates)");
       }
       if (c.vn > static_cast<long long>(p.normals.size())) {
-        return Result<MeshData>::failure(p.where() + "normal index " + std::to_string(c.vn) + " out of range (" +
-                                         std::to_string(p.normals.size()) + " normals)");
+        return Result<MeshData>::failure(p.where() + "normal index " + std::to_string(c.vn) +
+                                         " out of range (" + std::to_string(p.normals.size()) +
+                                         " normals)");
       }
       const auto v = static_cast<std::size_t>(c.v - 1);
       if (c.vt != 0 && !uv_set[v]) {
@@ -266,7 +280,8 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
     }
     // Triangles as is; larger polygons by ear clipping (a convex one gives the fan).
     if (poly.corners.size() == 3) {
-      for (const Corner& c : poly.corners) d.triangles.push_back(static_cast<std::uint32_t>(c.v - 1));
+      for (const Corner& c : poly.corners)
+        d.triangles.push_back(static_cast<std::uint32_t>(c.v - 1));
       d.triangle_sources.push_back(poly.line);
     } else {
       corners.clear();
@@ -274,10 +289,12 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
       const std::size_t before = d.triangles.size();
       const std::string why = triangulate_polygon(d.positions, corners, d.triangles);
       if (!why.empty()) {
-        return Result<MeshData>::failure(p.where() + "face with " + std::to_string(poly.corners.size()) +
+        return Result<MeshData>::failure(p.where() + "face with " +
+                                         std::to_string(poly.corners.size()) +
                                          " corners cannot be triangulated: " + why);
       }
-      d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3, poly.line);
+      d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3,
+                                poly.line);
     }
   }
   d.sources_are_lines = true;

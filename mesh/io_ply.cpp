@@ -22,10 +22,11 @@ bool type_from_name(std::string_view s, Type& t) {
     const char* b;
     Type t;
   };
-  static constexpr Entry kTypes[] = {{"char", "int8", Type::i8},     {"uchar", "uint8", Type::u8},
-                                     {"short", "int16", Type::i16},  {"ushort", "uint16", Type::u16},
-                                     {"int", "int32", Type::i32},    {"uint", "uint32", Type::u32},
-                                     {"float", "float32", Type::f32}, {"double", "float64", Type::f64}};
+  static constexpr Entry kTypes[] = {
+      {"char", "int8", Type::i8},      {"uchar", "uint8", Type::u8},
+      {"short", "int16", Type::i16},   {"ushort", "uint16", Type::u16},
+      {"int", "int32", Type::i32},     {"uint", "uint32", Type::u32},
+      {"float", "float32", Type::f32}, {"double", "float64", Type::f64}};
   for (const Entry& e : kTypes) {
     if (s == e.a || s == e.b) {
       t = e.t;
@@ -37,15 +38,25 @@ bool type_from_name(std::string_view s, Type& t) {
 
 std::size_t type_size(Type t) {
   switch (t) {
-    case Type::i8: case Type::u8: return 1;
-    case Type::i16: case Type::u16: return 2;
-    case Type::i32: case Type::u32: case Type::f32: return 4;
-    case Type::f64: return 8;
+    case Type::i8:
+    case Type::u8:
+      return 1;
+    case Type::i16:
+    case Type::u16:
+      return 2;
+    case Type::i32:
+    case Type::u32:
+    case Type::f32:
+      return 4;
+    case Type::f64:
+      return 8;
   }
   return 0;
 }
 
-bool is_float_type(Type t) { return t == Type::f32 || t == Type::f64; }
+bool is_float_type(Type t) {
+  return t == Type::f32 || t == Type::f64;
+}
 
 struct Property {
   std::string name;
@@ -69,7 +80,9 @@ struct Header {
   std::uint32_t body_line = 0;  // 1-based line of the first body line
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
 
 std::vector<std::string_view> split_tokens(std::string_view line) {
   std::vector<std::string_view> out;
@@ -101,17 +114,23 @@ Result<Header> parse_header(std::string_view bytes, std::string_view name) {
     pos = end + 1;
     const std::vector<std::string_view> t = split_tokens(line);
     if (line_no == 1) {
-      if (t.size() != 1 || t[0] != "ply") return R::failure(where() + "not a PLY file (expected 'ply')");
+      if (t.size() != 1 || t[0] != "ply")
+        return R::failure(where() + "not a PLY file (expected 'ply')");
       continue;
     }
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
       if (t.size() != 3) return R::failure(where() + "expected 'format <type> 1.0'");
-      if (t[1] == "ascii") h.format = Format::ascii;
-      else if (t[1] == "binary_little_endian") h.format = Format::little;
-      else if (t[1] == "binary_big_endian") h.format = Format::big;
-      else return R::failure(where() + "unknown format '" + std::string(t[1]) + "'");
-      if (t[2] != "1.0") return R::failure(where() + "unsupported version '" + std::string(t[2]) + "'");
+      if (t[1] == "ascii")
+        h.format = Format::ascii;
+      else if (t[1] == "binary_little_endian")
+        h.format = Format::little;
+      else if (t[1] == "binary_big_endian")
+        h.format = Format::big;
+      else
+        return R::failure(where() + "unknown format '" + std::string(t[1]) + "'");
+      if (t[2] != "1.0")
+        return R::failure(where() + "unsupported version '" + std::string(t[2]) + "'");
       have_format = true;
     } else if (t[0] == "element") {
       unsigned long long count = 0;
@@ -148,19 +167,27 @@ Result<Header> parse_header(std::string_view bytes, std::string_view name) {
 }
 
 const char* type_name(Type t) {
-  static constexpr const char* kNames[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double"};
+  static constexpr const char* kNames[] = {"char", "uchar", "short", "ushort",
+                                           "int",  "uint",  "float", "double"};
   return kNames[static_cast<int>(t)];
 }
 
 bool in_range(Type t, long long v) {
   switch (t) {
-    case Type::i8: return v >= -128 && v <= 127;
-    case Type::u8: return v >= 0 && v <= 255;
-    case Type::i16: return v >= -32768 && v <= 32767;
-    case Type::u16: return v >= 0 && v <= 65535;
-    case Type::i32: return v >= -2147483648LL && v <= 2147483647LL;
-    case Type::u32: return v >= 0 && v <= 4294967295LL;
-    default: return true;
+    case Type::i8:
+      return v >= -128 && v <= 127;
+    case Type::u8:
+      return v >= 0 && v <= 255;
+    case Type::i16:
+      return v >= -32768 && v <= 32767;
+    case Type::u16:
+      return v >= 0 && v <= 65535;
+    case Type::i32:
+      return v >= -2147483648LL && v <= 2147483647LL;
+    case Type::u32:
+      return v >= 0 && v <= 4294967295LL;
+    default:
+      return true;
   }
 }
 
@@ -188,23 +215,25 @@ class AsciiReader {
         return true;
       }
     }
-    err = std::string(name_) + ":" + std::to_string(line_no_) + ": file ends before " + e.name + " " +
-          std::to_string(i) + " of " + std::to_string(e.count);
+    err = std::string(name_) + ":" + std::to_string(line_no_) + ": file ends before " + e.name +
+          " " + std::to_string(i) + " of " + std::to_string(e.count);
     return false;
   }
   bool scalar(Type t, double& out, std::string& err) {
     if (next_ >= tokens_.size()) {
-      err = where() + element_->name + " " + std::to_string(index_) + ": expected more values, got " +
-            std::to_string(tokens_.size());
+      err = where() + element_->name + " " + std::to_string(index_) +
+            ": expected more values, got " + std::to_string(tokens_.size());
       return false;
     }
     return convert(t, tokens_[next_++], out, err);
   }
   // For a list: the values it needs must be on this line.
-  bool list_values(Type t, long long count, const std::string& what, std::vector<double>& out, std::string& err) {
+  bool list_values(Type t, long long count, const std::string& what, std::vector<double>& out,
+                   std::string& err) {
     const std::size_t have = tokens_.size() - next_;
     if (have < static_cast<std::size_t>(count)) {
-      err = where() + "expected " + std::to_string(count) + " " + what + ", got " + std::to_string(have);
+      err = where() + "expected " + std::to_string(count) + " " + what + ", got " +
+            std::to_string(have);
       return false;
     }
     out.resize(static_cast<std::size_t>(count));
@@ -286,8 +315,8 @@ class BinaryReader {
     const std::size_t n = type_size(t);
     value_pos_ = pos_;
     if (bytes_.size() - pos_ < n) {
-      err = where_at(pos_) + "file ends inside " + element_->name + " " + std::to_string(index_) + " of " +
-            std::to_string(element_->count);
+      err = where_at(pos_) + "file ends inside " + element_->name + " " + std::to_string(index_) +
+            " of " + std::to_string(element_->count);
       return false;
     }
     std::uint64_t u = 0;
@@ -297,22 +326,39 @@ class BinaryReader {
     }
     pos_ += n;
     switch (t) {
-      case Type::i8: out = static_cast<std::int8_t>(u); break;
-      case Type::u8: out = static_cast<double>(u); break;
-      case Type::i16: out = static_cast<std::int16_t>(u); break;
-      case Type::u16: out = static_cast<double>(u); break;
-      case Type::i32: out = static_cast<std::int32_t>(u); break;
-      case Type::u32: out = static_cast<double>(u); break;
-      case Type::f32: out = std::bit_cast<float>(static_cast<std::uint32_t>(u)); break;
-      case Type::f64: out = std::bit_cast<double>(u); break;
+      case Type::i8:
+        out = static_cast<std::int8_t>(u);
+        break;
+      case Type::u8:
+        out = static_cast<double>(u);
+        break;
+      case Type::i16:
+        out = static_cast<std::int16_t>(u);
+        break;
+      case Type::u16:
+        out = static_cast<double>(u);
+        break;
+      case Type::i32:
+        out = static_cast<std::int32_t>(u);
+        break;
+      case Type::u32:
+        out = static_cast<double>(u);
+        break;
+      case Type::f32:
+        out = std::bit_cast<float>(static_cast<std::uint32_t>(u));
+        break;
+      case Type::f64:
+        out = std::bit_cast<double>(u);
+        break;
     }
     return true;
   }
-  bool list_values(Type t, long long count, const std::string&, std::vector<double>& out, std::string& err) {
+  bool list_values(Type t, long long count, const std::string&, std::vector<double>& out,
+                   std::string& err) {
     const std::size_t list_pos = value_pos_;
     if (static_cast<unsigned long long>(count) * type_size(t) > bytes_.size() - pos_) {
-      err = where_at(bytes_.size()) + "file ends inside " + element_->name + " " + std::to_string(index_) + " of " +
-            std::to_string(element_->count);
+      err = where_at(bytes_.size()) + "file ends inside " + element_->name + " " +
+            std::to_string(index_) + " of " + std::to_string(element_->count);
       return false;
     }
     out.resize(static_cast<std::size_t>(count));
@@ -324,7 +370,9 @@ class BinaryReader {
   std::size_t trailing() const { return bytes_.size() - pos_; }
 
  private:
-  std::string where_at(std::size_t p) const { return std::string(name_) + ": byte " + std::to_string(p) + ": "; }
+  std::string where_at(std::size_t p) const {
+    return std::string(name_) + ": byte " + std::to_string(p) + ": ";
+  }
 
   std::string_view bytes_;
   std::string_view name_;
@@ -343,10 +391,11 @@ int vertex_slot(const std::string& n) {
     int slot;
   };
   static constexpr Entry kMap[] = {
-      {"x", kX},   {"y", kY},   {"z", kZ},   {"nx", kNX},        {"ny", kNY},        {"nz", kNZ},
-      {"s", kU},   {"t", kV},   {"u", kU},   {"v", kV},          {"texture_u", kU},  {"texture_v", kV},
-      {"texture_s", kU}, {"texture_t", kV}, {"red", kR}, {"green", kG}, {"blue", kB}, {"alpha", kA},
-      {"r", kR},   {"g", kG},   {"b", kB},   {"a", kA}};
+      {"x", kX},         {"y", kY},         {"z", kZ},         {"nx", kNX},       {"ny", kNY},
+      {"nz", kNZ},       {"s", kU},         {"t", kV},         {"u", kU},         {"v", kV},
+      {"texture_u", kU}, {"texture_v", kV}, {"texture_s", kU}, {"texture_t", kV}, {"red", kR},
+      {"green", kG},     {"blue", kB},      {"alpha", kA},     {"r", kR},         {"g", kG},
+      {"b", kB},         {"a", kA}};
   for (const Entry& e : kMap) {
     if (n == e.name) return e.slot;
   }
@@ -414,18 +463,24 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
         }
         double count = 0;
         if (!r.scalar(p.count_type, count, err)) return R::failure(err);
-        const bool indices = is_face && !got_indices && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool indices =
+            is_face && !got_indices && (p.name == "vertex_indices" || p.name == "vertex_index");
         const std::string what = indices ? "vertex indices" : "values in list '" + p.name + "'";
-        if (count < 0) return R::failure(r.where() + e.name + " " + std::to_string(i) + ": negative list length");
+        if (count < 0)
+          return R::failure(r.where() + e.name + " " + std::to_string(i) +
+                            ": negative list length");
         if (indices && count > kMaxPolygonCorners) {
-          return R::failure(r.where() + "face " + std::to_string(i) + " has " + std::to_string(static_cast<long long>(count)) +
+          return R::failure(r.where() + "face " + std::to_string(i) + " has " +
+                            std::to_string(static_cast<long long>(count)) +
                             " vertices, more than " + std::to_string(kMaxPolygonCorners));
         }
-        if (!r.list_values(p.type, static_cast<long long>(count), what, list, err)) return R::failure(err);
+        if (!r.list_values(p.type, static_cast<long long>(count), what, list, err))
+          return R::failure(err);
         if (!indices) continue;
         got_indices = true;
         if (count < 3) {
-          return R::failure(r.where() + "expected at least 3 vertex indices, got " + std::to_string(static_cast<int>(count)));
+          return R::failure(r.where() + "expected at least 3 vertex indices, got " +
+                            std::to_string(static_cast<int>(count)));
         }
         poly.clear();
         for (const double idx : list) {
@@ -435,17 +490,20 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
             return R::failure(r.where() + "face index " + text + " is not an integer");
           }
           if (!(idx >= 0 && idx < nv)) {
-            return R::failure(r.where() + "face index " + std::to_string(static_cast<long long>(idx)) +
-                              " out of range (" + std::to_string(nv) + " vertices)");
+            return R::failure(r.where() + "face index " +
+                              std::to_string(static_cast<long long>(idx)) + " out of range (" +
+                              std::to_string(nv) + " vertices)");
           }
           poly.push_back(static_cast<std::uint32_t>(idx));
         }
       }
       if (!r.end(err)) return R::failure(err);
       if (is_vertex) {
-        const glm::vec3 p(static_cast<float>(v[kX]), static_cast<float>(v[kY]), static_cast<float>(v[kZ]));
+        const glm::vec3 p(static_cast<float>(v[kX]), static_cast<float>(v[kY]),
+                          static_cast<float>(v[kZ]));
         if (!(p.x - p.x == 0.0f && p.y - p.y == 0.0f && p.z - p.z == 0.0f)) {
-          return R::failure(r.where() + "vertex " + std::to_string(i) + ": coordinate is not finite");
+          return R::failure(r.where() + "vertex " + std::to_string(i) +
+                            ": coordinate is not finite");
         }
         d.positions.push_back(p);
         d.vertex_sources.push_back(r.source());
@@ -453,21 +511,26 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
         if (has_uvs) d.uvs.emplace_back(v[kU], v[kV]);
         if (has_colors) d.colors.emplace_back(v[kR], v[kG], v[kB], v[kA]);
       } else if (is_face) {
-        if (!got_indices) return R::failure(std::string(name) + ": element face has no list 'vertex_indices'");
+        if (!got_indices)
+          return R::failure(std::string(name) + ": element face has no list 'vertex_indices'");
         const std::uint32_t src = r.source();
         if (poly.size() == 3) {  // as is, like OBJ (degenerate ones are import's to repair)
           d.triangles.insert(d.triangles.end(), poly.begin(), poly.end());
           d.triangle_sources.push_back(src);
         } else if (d.positions.size() == nv) {
           const std::size_t before = d.triangles.size();
-          if (const std::string why = triangulate_polygon(d.positions, poly, d.triangles); !why.empty()) {
-            return R::failure(r.where() + "face " + std::to_string(i) + " with " + std::to_string(poly.size()) +
+          if (const std::string why = triangulate_polygon(d.positions, poly, d.triangles);
+              !why.empty()) {
+            return R::failure(r.where() + "face " + std::to_string(i) + " with " +
+                              std::to_string(poly.size()) +
                               " corners cannot be triangulated: " + why);
           }
-          d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3, src);
+          d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3,
+                                    src);
         } else {
           // A polygon before the vertex element (rare): triangulated once the positions are read.
-          deferred.push_back({d.triangles.size(), d.triangle_sources.size(), src, i, r.where(), poly});
+          deferred.push_back(
+              {d.triangles.size(), d.triangle_sources.size(), src, i, r.where(), poly});
         }
       }
     }
@@ -476,15 +539,19 @@ Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bo
   for (auto it = deferred.rbegin(); it != deferred.rend(); ++it) {
     std::vector<std::uint32_t> tris;
     if (const std::string why = triangulate_polygon(d.positions, it->corners, tris); !why.empty()) {
-      return R::failure(it->where + "face " + std::to_string(it->face) + " with " + std::to_string(it->corners.size()) +
+      return R::failure(it->where + "face " + std::to_string(it->face) + " with " +
+                        std::to_string(it->corners.size()) +
                         " corners cannot be triangulated: " + why);
     }
-    d.triangles.insert(d.triangles.begin() + static_cast<std::ptrdiff_t>(it->at), tris.begin(), tris.end());
-    d.triangle_sources.insert(d.triangle_sources.begin() + static_cast<std::ptrdiff_t>(it->source_at), tris.size() / 3,
-                              it->source);
+    d.triangles.insert(d.triangles.begin() + static_cast<std::ptrdiff_t>(it->at), tris.begin(),
+                       tris.end());
+    d.triangle_sources.insert(
+        d.triangle_sources.begin() + static_cast<std::ptrdiff_t>(it->source_at), tris.size() / 3,
+        it->source);
   }
   if (const std::size_t extra = r.trailing(); extra > 0) {
-    d.warnings.push_back(std::string(name) + ": " + std::to_string(extra) + " bytes after the last element ignored");
+    d.warnings.push_back(std::string(name) + ": " + std::to_string(extra) +
+                         " bytes after the last element ignored");
   }
   return d;
 }
@@ -506,7 +573,9 @@ namespace {
 void put_u32(std::string& out, std::uint32_t u) {
   for (int k = 0; k < 4; ++k) out += static_cast<char>((u >> (8 * k)) & 0xFFu);
 }
-void put_float(std::string& out, float f) { put_u32(out, std::bit_cast<std::uint32_t>(f)); }
+void put_float(std::string& out, float f) {
+  put_u32(out, std::bit_cast<std::uint32_t>(f));
+}
 std::uint8_t to_uchar(float c) {
   const float s = c * 255.0f + 0.5f;
   return s <= 0.0f ? 0 : s >= 255.0f ? 255 : static_cast<std::uint8_t>(s);
@@ -529,7 +598,8 @@ std::string write_ply(const MeshData& data, const PlyWriteOptions& options) {
   out += "property float x\nproperty float y\nproperty float z\n";
   if (uvs) out += "property float s\nproperty float t\n";
   if (colors) {
-    for (const char* c : {"red", "green", "blue", "alpha"}) out += std::string("property ") + ctype + " " + c + "\n";
+    for (const char* c : {"red", "green", "blue", "alpha"})
+      out += std::string("property ") + ctype + " " + c + "\n";
   }
   out += "element face " + std::to_string(data.triangle_count()) + "\n";
   out += "property list uchar int vertex_indices\nend_header\n";
@@ -537,16 +607,21 @@ std::string write_ply(const MeshData& data, const PlyWriteOptions& options) {
     std::vector<float> f = {data.positions[i].x, data.positions[i].y, data.positions[i].z};
     if (uvs) f.insert(f.end(), {data.uvs[i].x, data.uvs[i].y});
     const std::size_t nf = f.size();
-    if (colors) f.insert(f.end(), {data.colors[i].r, data.colors[i].g, data.colors[i].b, data.colors[i].a});
+    if (colors)
+      f.insert(f.end(), {data.colors[i].r, data.colors[i].g, data.colors[i].b, data.colors[i].a});
     for (std::size_t k = 0; k < f.size(); ++k) {
       const bool as_uchar = k >= nf && options.color_as_uchar;
       if (binary) {
-        if (as_uchar) out += static_cast<char>(to_uchar(f[k]));
-        else put_float(out, f[k]);
+        if (as_uchar)
+          out += static_cast<char>(to_uchar(f[k]));
+        else
+          put_float(out, f[k]);
       } else {
         if (k > 0) out += ' ';
-        if (as_uchar) out += std::to_string(to_uchar(f[k]));
-        else put_text(out, f[k]);
+        if (as_uchar)
+          out += std::to_string(to_uchar(f[k]));
+        else
+          put_text(out, f[k]);
       }
     }
     if (!binary) out += '\n';
@@ -556,8 +631,9 @@ std::string write_ply(const MeshData& data, const PlyWriteOptions& options) {
       out += static_cast<char>(3);
       for (std::size_t k = 0; k < 3; ++k) put_u32(out, data.triangles[t + k]);
     } else {
-      out += "3 " + std::to_string(data.triangles[t]) + " " + std::to_string(data.triangles[t + 1]) + " " +
-             std::to_string(data.triangles[t + 2]) + "\n";
+      out += "3 " + std::to_string(data.triangles[t]) + " " +
+             std::to_string(data.triangles[t + 1]) + " " + std::to_string(data.triangles[t + 2]) +
+             "\n";
     }
   }
   return out;

@@ -8,7 +8,9 @@ namespace imc::mesh {
 
 namespace {
 
-std::string vid(VertexId v) { return std::to_string(v.idx); }
+std::string vid(VertexId v) {
+  return std::to_string(v.idx);
+}
 
 void mark_chunk(Mesh::ChunkHashes& c, std::uint32_t idx) {
   const std::size_t chunk = idx / Mesh::kHashChunk;
@@ -181,7 +183,8 @@ void Mesh::set_sharp(HalfEdgeId h, bool sharp) {
   if (m.is_valid()) set_sharp_flag(m, sharp);
 }
 void Mesh::set_sharp_flag(HalfEdgeId h, bool sharp) {
-  if (halfedges_[h.idx].sharp != sharp && !halfedges_[h.idx].deleted) sharp_count_ += sharp ? 1 : -1u;
+  if (halfedges_[h.idx].sharp != sharp && !halfedges_[h.idx].deleted)
+    sharp_count_ += sharp ? 1 : -1u;
   halfedges_[h.idx].sharp = sharp;
   touch(h);
 }
@@ -233,11 +236,20 @@ void Mesh::set_halfedge(VertexId v, HalfEdgeId h) {
 void Mesh::link_triangle(FaceId f, HalfEdgeId h0, HalfEdgeId h1, HalfEdgeId h2, VertexId a,
                          VertexId b, VertexId c) {
   HalfEdgeRec& r0 = halfedges_[h0.idx];
-  r0.origin = a; r0.next = h1; r0.prev = h2; r0.face = f;
+  r0.origin = a;
+  r0.next = h1;
+  r0.prev = h2;
+  r0.face = f;
   HalfEdgeRec& r1 = halfedges_[h1.idx];
-  r1.origin = b; r1.next = h2; r1.prev = h0; r1.face = f;
+  r1.origin = b;
+  r1.next = h2;
+  r1.prev = h0;
+  r1.face = f;
   HalfEdgeRec& r2 = halfedges_[h2.idx];
-  r2.origin = c; r2.next = h0; r2.prev = h1; r2.face = f;
+  r2.origin = c;
+  r2.next = h0;
+  r2.prev = h1;
+  r2.face = f;
   touch(h0);
   touch(h1);
   touch(h2);
@@ -263,7 +275,8 @@ void Mesh::adjust_outgoing(VertexId v, HalfEdgeId fallback) {
   set_halfedge(v, is_border(h) ? h : start);
 }
 
-void Mesh::release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h, std::vector<FaceRec>& f) {
+void Mesh::release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h,
+                           std::vector<FaceRec>& f) {
   v = std::move(vertices_);
   h = std::move(halfedges_);
   f = std::move(faces_);
@@ -307,17 +320,19 @@ VertexId Mesh::add_vertex(glm::vec3 position) {
 Result<FaceId> Mesh::check_new_face(VertexId a, VertexId b, VertexId c) const {
   const std::array<VertexId, 3> vs{a, b, c};
   for (VertexId v : vs) {
-    if (!is_live(v)) return Result<FaceId>::failure("add_face: vertex " + vid(v) + " does not exist");
+    if (!is_live(v))
+      return Result<FaceId>::failure("add_face: vertex " + vid(v) + " does not exist");
   }
   if (a == b || b == c || c == a) {
-    return Result<FaceId>::failure("add_face: repeated vertex in (" + vid(a) + ", " + vid(b) + ", " +
-                                   vid(c) + ")");
+    return Result<FaceId>::failure("add_face: repeated vertex in (" + vid(a) + ", " + vid(b) +
+                                   ", " + vid(c) + ")");
   }
   for (int i = 0; i < 3; ++i) {
     const VertexId u = vs[(i + 2) % 3], v = vs[i], w = vs[(i + 1) % 3];
     if (find_halfedge(v, w).is_valid()) {
-      return Result<FaceId>::failure("add_face: edge " + vid(v) + "->" + vid(w) +
-                                     " already has a face (non-manifold edge or flipped orientation)");
+      return Result<FaceId>::failure(
+          "add_face: edge " + vid(v) + "->" + vid(w) +
+          " already has a face (non-manifold edge or flipped orientation)");
     }
     if (is_isolated(v)) continue;
     const HalfEdgeId out_mate = find_halfedge(v, u);  // becomes mate of the new u->v
@@ -351,7 +366,8 @@ Result<FaceId> Mesh::add_face(VertexId a, VertexId b, VertexId c) {
 }
 
 Result<FaceId> Mesh::add_face(HalfEdgeId e0, HalfEdgeId e1) {
-  if (!is_live(e0) || !is_live(e1)) return Result<FaceId>::failure("add_face: half-edge does not exist");
+  if (!is_live(e0) || !is_live(e1))
+    return Result<FaceId>::failure("add_face: half-edge does not exist");
   if (!is_border(e0) || !is_border(e1)) {
     return Result<FaceId>::failure("add_face: half-edges " + std::to_string(e0.idx) + " and " +
                                    std::to_string(e1.idx) + " must both be on a border");
@@ -366,7 +382,8 @@ Result<FaceId> Mesh::add_face(HalfEdgeId e0, HalfEdgeId e1) {
 Result<FaceId> Mesh::add_face(HalfEdgeId e, VertexId v) {
   if (!is_live(e)) return Result<FaceId>::failure("add_face: half-edge does not exist");
   if (!is_border(e)) {
-    return Result<FaceId>::failure("add_face: half-edge " + std::to_string(e.idx) + " is not on a border");
+    return Result<FaceId>::failure("add_face: half-edge " + std::to_string(e.idx) +
+                                   " is not on a border");
   }
   return add_face(target(e), origin(e), v);
 }

@@ -21,11 +21,11 @@ namespace imc::mesh {
 // Dynamic tessellation parameters (thesis §3.5.4-3.5.5). Replicated state: they are
 // part of the canonical bytes, so every instance tessellates with the same numbers.
 struct TessellationParams {
-  float edge_length = 0.05f;           // preferred edge length L (mesh units)
-  float split_ratio = 4.0f / 3.0f;     // split edges longer than split_ratio * L
-  float collapse_ratio = 4.0f / 5.0f;  // collapse edges shorter than collapse_ratio * L
-  float relax_weight = 0.5f;           // share of the tangential move centre_vertex applies
-  std::uint32_t max_passes = 6;        // rounds of split/collapse/flip/centre per clean-up
+  float edge_length = 0.05f;                // preferred edge length L (mesh units)
+  float split_ratio = 4.0f / 3.0f;          // split edges longer than split_ratio * L
+  float collapse_ratio = 4.0f / 5.0f;       // collapse edges shorter than collapse_ratio * L
+  float relax_weight = 0.5f;                // share of the tangential move centre_vertex applies
+  std::uint32_t max_passes = 6;             // rounds of split/collapse/flip/centre per clean-up
   std::uint32_t max_operations = 1u << 20;  // hard cap of topology edits per clean-up
   auto operator<=>(const TessellationParams&) const = default;
 };
@@ -73,16 +73,34 @@ class Mesh {
                                      const TessellationParams& params = {});
 
   // ---- sizes and element state ---------------------------------------------------
-  [[nodiscard]] std::uint32_t vertex_slots() const { return static_cast<std::uint32_t>(vertices_.size()); }
-  [[nodiscard]] std::uint32_t halfedge_slots() const { return static_cast<std::uint32_t>(halfedges_.size()); }
-  [[nodiscard]] std::uint32_t face_slots() const { return static_cast<std::uint32_t>(faces_.size()); }
-  [[nodiscard]] std::uint32_t vertex_count() const { return vertex_slots() - static_cast<std::uint32_t>(free_vertices_.size()); }
-  [[nodiscard]] std::uint32_t halfedge_count() const { return halfedge_slots() - static_cast<std::uint32_t>(free_halfedges_.size()); }
-  [[nodiscard]] std::uint32_t face_count() const { return face_slots() - static_cast<std::uint32_t>(free_faces_.size()); }
+  [[nodiscard]] std::uint32_t vertex_slots() const {
+    return static_cast<std::uint32_t>(vertices_.size());
+  }
+  [[nodiscard]] std::uint32_t halfedge_slots() const {
+    return static_cast<std::uint32_t>(halfedges_.size());
+  }
+  [[nodiscard]] std::uint32_t face_slots() const {
+    return static_cast<std::uint32_t>(faces_.size());
+  }
+  [[nodiscard]] std::uint32_t vertex_count() const {
+    return vertex_slots() - static_cast<std::uint32_t>(free_vertices_.size());
+  }
+  [[nodiscard]] std::uint32_t halfedge_count() const {
+    return halfedge_slots() - static_cast<std::uint32_t>(free_halfedges_.size());
+  }
+  [[nodiscard]] std::uint32_t face_count() const {
+    return face_slots() - static_cast<std::uint32_t>(free_faces_.size());
+  }
   // Valid id naming a live slot.
-  [[nodiscard]] bool is_live(VertexId v) const { return v.idx < vertices_.size() && !vertices_[v.idx].deleted; }
-  [[nodiscard]] bool is_live(HalfEdgeId h) const { return h.idx < halfedges_.size() && !halfedges_[h.idx].deleted; }
-  [[nodiscard]] bool is_live(FaceId f) const { return f.idx < faces_.size() && !faces_[f.idx].deleted; }
+  [[nodiscard]] bool is_live(VertexId v) const {
+    return v.idx < vertices_.size() && !vertices_[v.idx].deleted;
+  }
+  [[nodiscard]] bool is_live(HalfEdgeId h) const {
+    return h.idx < halfedges_.size() && !halfedges_[h.idx].deleted;
+  }
+  [[nodiscard]] bool is_live(FaceId f) const {
+    return f.idx < faces_.size() && !faces_[f.idx].deleted;
+  }
   [[nodiscard]] bool is_deleted(VertexId v) const { return vertices_[v.idx].deleted; }
   [[nodiscard]] bool is_deleted(HalfEdgeId h) const { return halfedges_[h.idx].deleted; }
   [[nodiscard]] bool is_deleted(FaceId f) const { return faces_[f.idx].deleted; }
@@ -162,7 +180,10 @@ class Mesh {
   template <class F>
   void for_each_neighbor(VertexId v, F&& f) const {
     HalfEdgeId last;
-    for_each_outgoing(v, [&](HalfEdgeId h) { f(target(h)); last = h; });
+    for_each_outgoing(v, [&](HalfEdgeId h) {
+      f(target(h));
+      last = h;
+    });
     if (last.is_valid() && is_border(halfedge(v))) f(origin(prev(last)));
   }
   [[nodiscard]] std::vector<HalfEdgeId> outgoing_halfedges(VertexId v) const;
@@ -214,8 +235,8 @@ class Mesh {
   // outgoing one otherwise; invalid when `fallback` is invalid and v lost its fan).
   void adjust_outgoing(VertexId v, HalfEdgeId fallback = {});
   // Links face f = (h0, h1, h2) into a ring with origins a, b, c (no mates touched).
-  void link_triangle(FaceId f, HalfEdgeId h0, HalfEdgeId h1, HalfEdgeId h2, VertexId a,
-                     VertexId b, VertexId c);
+  void link_triangle(FaceId f, HalfEdgeId h0, HalfEdgeId h1, HalfEdgeId h2, VertexId a, VertexId b,
+                     VertexId c);
 
   // ---- storage records (read by mesh/serialize and mesh/state_hash) ---------------
   struct VertexRec {
@@ -255,7 +276,8 @@ class Mesh {
   // Hands the record arrays (emptied, capacity kept) to a caller that refills them
   // and assign()s them back (deserialize into a spare mesh, so a restore reuses its
   // memory instead of faulting in fresh pages). Leaves this mesh empty.
-  void release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h, std::vector<FaceRec>& f);
+  void release_storage(std::vector<VertexRec>& v, std::vector<HalfEdgeRec>& h,
+                       std::vector<FaceRec>& f);
   // Replaces the whole state (used by deserialize); caches and journal restart.
   void assign(std::vector<VertexRec> v, std::vector<HalfEdgeRec> h, std::vector<FaceRec> f,
               std::vector<VertexId> fv, std::vector<HalfEdgeId> fh, std::vector<FaceId> ff,

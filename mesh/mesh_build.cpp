@@ -10,7 +10,9 @@ namespace imc::mesh {
 
 namespace {
 
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t{a} << 32) | b;
+}
 
 }  // namespace
 
@@ -32,12 +34,14 @@ Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     for (std::uint32_t i : {a, b, c}) {
       if (i >= nv) {
         return R::failure("from_triangles: triangle " + std::to_string(f) + ": vertex index " +
-                          std::to_string(i) + " out of range (" + std::to_string(nv) + " vertices)");
+                          std::to_string(i) + " out of range (" + std::to_string(nv) +
+                          " vertices)");
       }
     }
     if (a == b || b == c || c == a) {
       return R::failure("from_triangles: triangle " + std::to_string(f) + " repeats a vertex (" +
-                        std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) + ")");
+                        std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) +
+                        ")");
     }
   }
 

@@ -28,7 +28,9 @@ std::string num(float x) {
   return std::string(buf, r.ptr);
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 float distance(glm::vec3 p, glm::vec3 c, DistanceMetric metric) {
   if (metric == DistanceMetric::horizontal) return glm::length(glm::vec2(p.x - c.x, p.z - c.z));
@@ -73,9 +75,11 @@ class VisitedSet {
 Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric,
                          const char* who) {
   if (!mesh.is_live(centre))
-    return Result<Selection>::failure(std::string(who) + ": vertex " + std::to_string(centre.idx) + " is not live");
+    return Result<Selection>::failure(std::string(who) + ": vertex " + std::to_string(centre.idx) +
+                                      " is not live");
   if (!std::isfinite(radius_m) || !(radius_m > 0.0f))
-    return Result<Selection>::failure(std::string(who) + ": radius_m must be finite and > 0, got " + num(radius_m));
+    return Result<Selection>::failure(std::string(who) + ": radius_m must be finite and > 0, got " +
+                                      num(radius_m));
   const glm::vec3 c = mesh.position(centre);
   std::vector<std::pair<VertexId, float>> found{{centre, 0.0f}};
   VisitedSet seen;
@@ -101,7 +105,8 @@ Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, Dist
 // Index of v in the sorted selection, or npos.
 std::size_t find(const DragSelection& s, VertexId v) {
   const auto it = std::lower_bound(s.vertices.begin(), s.vertices.end(), v);
-  return it != s.vertices.end() && *it == v ? static_cast<std::size_t>(it - s.vertices.begin()) : SIZE_MAX;
+  return it != s.vertices.end() && *it == v ? static_cast<std::size_t>(it - s.vertices.begin())
+                                            : SIZE_MAX;
 }
 
 // Where the current step maps a vertex at p with distance d from: p - w(d) * D.
@@ -117,7 +122,8 @@ std::vector<VertexId> live_of(const Mesh& mesh, std::span<const VertexId> vs) {
   return out;
 }
 
-std::uint32_t run_tessellation(Mesh& mesh, std::span<const VertexId> region, const LocalTessellation& tessellate,
+std::uint32_t run_tessellation(Mesh& mesh, std::span<const VertexId> region,
+                               const LocalTessellation& tessellate,
                                std::vector<VertexEvent>& events) {
   if (!tessellate || region.empty()) return 0;
   const std::vector<VertexId> live = live_of(mesh, region);
@@ -127,8 +133,8 @@ std::uint32_t run_tessellation(Mesh& mesh, std::span<const VertexId> region, con
 
 // Moves each selected vertex by w(d) * amount along a direction (per vertex).
 template <class Direction>
-Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float amount_m, Direction dir,
-                           const LocalTessellation& tessellate) {
+Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float amount_m,
+                           Direction dir, const LocalTessellation& tessellate) {
   std::vector<glm::vec3> dirs(s.vertices.size());
   for (std::size_t i = 0; i < s.vertices.size(); ++i) dirs[i] = dir(s.vertices[i]);
   ToolStats st;
@@ -148,11 +154,13 @@ Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float
 
 }  // namespace
 
-Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric) {
+Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m,
+                                DistanceMetric metric) {
   return select(mesh, centre, radius_m, metric, "select");
 }
 
-Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric) {
+Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m,
+                                      DistanceMetric metric) {
   auto s = select(mesh, centre, radius_m, metric, "drag");
   if (!s) return Result<DragSelection>::failure(s.error());
   DragSelection d;
@@ -190,7 +198,8 @@ Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displa
 
 Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
                                     const LocalTessellation& tessellate) {
-  if (!std::isfinite(height_m)) return Result<ToolStats>::failure("drag: height_m must be finite, got " + num(height_m));
+  if (!std::isfinite(height_m))
+    return Result<ToolStats>::failure("drag: height_m must be finite, got " + num(height_m));
   return drag_to(mesh, selection, glm::vec3(0.0f, height_m, 0.0f), tessellate);
 }
 
@@ -251,7 +260,8 @@ void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexE
   }
   for (VertexId v : rebase) {
     const Ref r = get(v);
-    if (r.present && mesh.is_live(v) && r.d != 0.0f) set(v, r.d, rebased_start(s, mesh.position(v), r.d), true);
+    if (r.present && mesh.is_live(v) && r.d != 0.0f)
+      set(v, r.d, rebased_start(s, mesh.position(v), r.d), true);
   }
   // Entries whose vertex died (also without an event: a foreign clean-up) drop out.
   if (over.empty()) {
@@ -294,10 +304,12 @@ void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexE
 
 Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
                          const LocalTessellation& tessellate) {
-  if (!std::isfinite(amount_m)) return Result<ToolStats>::failure("sculpt: amount_m must be finite, got " + num(amount_m));
+  if (!std::isfinite(amount_m))
+    return Result<ToolStats>::failure("sculpt: amount_m must be finite, got " + num(amount_m));
   auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "sculpt");
   if (!s) return Result<ToolStats>::failure(s.error());
-  return displace(mesh, *s, radius_m, amount_m, [&](VertexId v) { return vertex_normal(mesh, v); }, tessellate);
+  return displace(
+      mesh, *s, radius_m, amount_m, [&](VertexId v) { return vertex_normal(mesh, v); }, tessellate);
 }
 
 Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
@@ -306,13 +318,17 @@ Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, f
     return Result<ToolStats>::failure("landscape: amount_m must be finite, got " + num(amount_m));
   auto s = select(mesh, centre, radius_m, DistanceMetric::horizontal, "landscape");
   if (!s) return Result<ToolStats>::failure(s.error());
-  return displace(mesh, *s, radius_m, amount_m, [](VertexId) { return glm::vec3(0.0f, 1.0f, 0.0f); }, tessellate);
+  return displace(
+      mesh, *s, radius_m, amount_m, [](VertexId) { return glm::vec3(0.0f, 1.0f, 0.0f); },
+      tessellate);
 }
 
-Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba, float strength) {
+Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
+                        float strength) {
   if (!(strength >= 0.0f && strength <= 1.0f))
     return Result<ToolStats>::failure("paint: strength must be in [0, 1], got " + num(strength));
-  if (!(std::isfinite(rgba.r) && std::isfinite(rgba.g) && std::isfinite(rgba.b) && std::isfinite(rgba.a)))
+  if (!(std::isfinite(rgba.r) && std::isfinite(rgba.g) && std::isfinite(rgba.b) &&
+        std::isfinite(rgba.a)))
     return Result<ToolStats>::failure("paint: rgba must be finite");
   auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "paint");
   if (!s) return Result<ToolStats>::failure(s.error());
@@ -348,17 +364,23 @@ float length2(const Mesh& m, HalfEdgeId h) {
 // float orders like its bit pattern) above the half-edge id. Ascending keys give
 // shortest first, ties by id; with the length bits inverted, longest first.
 using Key = std::uint64_t;
-Key short_key(float l2, HalfEdgeId h) { return (Key{std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
-Key long_key(float l2, HalfEdgeId h) { return (Key{~std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx; }
-HalfEdgeId key_edge(Key k) { return HalfEdgeId(static_cast<std::uint32_t>(k)); }
+Key short_key(float l2, HalfEdgeId h) {
+  return (Key{std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx;
+}
+Key long_key(float l2, HalfEdgeId h) {
+  return (Key{~std::bit_cast<std::uint32_t>(l2)} << 32) | h.idx;
+}
+HalfEdgeId key_edge(Key k) {
+  return HalfEdgeId(static_cast<std::uint32_t>(k));
+}
 
 // Edges outside the band around the live vertices of `scope` (ascending, no
 // duplicates), one entry per edge (its smaller half-edge), long ones longest first,
 // short ones shortest first, ties by id. An edge between two scope vertices is taken
 // at the smaller id only (`in_scope` holds the scope), so nothing is seen twice.
 // Cost: the scope's fans, with no sort of the edges that are in band.
-void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in_scope, float lo2, float hi2,
-                 std::vector<Key>& longs, std::vector<Key>& shorts) {
+void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in_scope, float lo2,
+                 float hi2, std::vector<Key>& longs, std::vector<Key>& shorts) {
   longs.clear();
   shorts.clear();
   // The length from v's side: x - y is exactly -(y - x), so the squared length has
@@ -368,10 +390,14 @@ void out_of_band(const Mesh& m, std::span<const VertexId> scope, const IdSet& in
     const float l2 = glm::dot(e, e);
     if (!(l2 > hi2) && !(l2 < lo2)) return;
     const HalfEdgeId rep = edge_rep(m, h);
-    if (l2 > hi2) longs.push_back(long_key(l2, rep));
-    else if (!m.is_border(rep) && !m.is_sharp(rep)) shorts.push_back(short_key(l2, rep));
+    if (l2 > hi2)
+      longs.push_back(long_key(l2, rep));
+    else if (!m.is_border(rep) && !m.is_sharp(rep))
+      shorts.push_back(short_key(l2, rep));
   };
-  auto mine = [&](VertexId v, VertexId other) { return v.idx < other.idx || !in_scope.contains(other.idx); };
+  auto mine = [&](VertexId v, VertexId other) {
+    return v.idx < other.idx || !in_scope.contains(other.idx);
+  };
   for (const VertexId v : scope) {
     if (!m.is_live(v)) continue;
     const glm::vec3 pv = m.position(v);
@@ -425,7 +451,8 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
   const float hi2 = hi * hi, lo2 = lo * lo;
   // A drag step may at most double its region's vertex count (and never exceeds the
   // mesh's cap), so a pathological step costs in proportion to the region.
-  std::uint32_t budget = std::min<std::uint32_t>(p.max_operations, 2 * static_cast<std::uint32_t>(region.size()) + 16);
+  std::uint32_t budget =
+      std::min<std::uint32_t>(p.max_operations, 2 * static_cast<std::uint32_t>(region.size()) + 16);
   std::vector<VertexId> scope(region.begin(), region.end()), touched;
   // The region comes from a DragSelection (ascending); sorted anyway, as the
   // "smaller id takes the edge" rule of out_of_band needs a duplicate-free scope.
@@ -460,7 +487,9 @@ void split_collapse(Mesh& m, std::span<const VertexId> region, std::vector<Verte
       if (fa && fb) continue;
       // Features stay put; otherwise the smaller id survives at the midpoint.
       const HalfEdgeId dir = fa ? m.mate(h) : fb ? h : (a < b ? m.mate(h) : h);
-      const glm::vec3 pos = fa ? m.position(a) : fb ? m.position(b) : (m.position(a) + m.position(b)) * 0.5f;
+      const glm::vec3 pos = fa   ? m.position(a)
+                            : fb ? m.position(b)
+                                 : (m.position(a) + m.position(b)) * 0.5f;
       if (collapse_too_long(m, dir, pos, max2)) continue;
       if (can_collapse(m, dir, pos, opt) != OpStatus::ok) continue;
       const VertexId removed = m.origin(dir), kept = m.target(dir);
@@ -488,7 +517,8 @@ LocalTessellation region_tessellation() {
     std::vector<TessellationEvent> done;
     (void)tessellate(mesh, region, &done);
     for (const TessellationEvent& e : done)
-      events.push_back({e.kind == TessellationEvent::Kind::split ? VertexEvent::Kind::split : VertexEvent::Kind::collapse,
+      events.push_back({e.kind == TessellationEvent::Kind::split ? VertexEvent::Kind::split
+                                                                 : VertexEvent::Kind::collapse,
                         e.vertex, e.a, e.b});
   };
 }

@@ -33,13 +33,13 @@ enum class DistanceMetric : std::uint8_t {
 // displacement, so a drag is a pure function of its total displacement and never
 // accumulates error.
 struct DragSelection {
-  VertexId centre;                       // the picked vertex
-  float radius_m = 0.0f;                 // selection radius (hard limit of the falloff)
+  VertexId centre;        // the picked vertex
+  float radius_m = 0.0f;  // selection radius (hard limit of the falloff)
   DistanceMetric metric = DistanceMetric::euclidean;
-  glm::vec3 displacement{0.0f};          // total displacement of the last step
-  std::vector<VertexId> vertices;        // ascending
-  std::vector<float> distances;          // distance to centre at selection time
-  std::vector<glm::vec3> start;          // positions at selection time
+  glm::vec3 displacement{0.0f};    // total displacement of the last step
+  std::vector<VertexId> vertices;  // ascending
+  std::vector<float> distances;    // distance to centre at selection time
+  std::vector<glm::vec3> start;    // positions at selection time
   bool operator==(const DragSelection&) const = default;
 };
 
@@ -57,13 +57,13 @@ struct VertexEvent {
 // The dynamic tessellation a tool runs once after moving vertices (DESIGN.md §4 rule 4:
 // inside the same command): processes the faces around `region` (ascending ids) and
 // appends its VertexEvents. An empty std::function means "no clean-up".
-using LocalTessellation =
-    std::function<void(Mesh& mesh, std::span<const VertexId> region, std::vector<VertexEvent>& events)>;
+using LocalTessellation = std::function<void(Mesh& mesh, std::span<const VertexId> region,
+                                             std::vector<VertexEvent>& events)>;
 
 struct ToolStats {
-  std::uint32_t selected = 0;   // vertices in the selection
-  std::uint32_t moved = 0;      // vertices whose position (or colour) changed
-  std::uint32_t events = 0;     // VertexEvents the tessellation reported
+  std::uint32_t selected = 0;  // vertices in the selection
+  std::uint32_t moved = 0;     // vertices whose position (or colour) changed
+  std::uint32_t events = 0;    // VertexEvents the tessellation reported
   bool operator==(const ToolStats&) const = default;
 };
 
@@ -79,8 +79,9 @@ struct Selection {
 
 // Starts a drag: the selection at the current positions, displacement 0. Errors:
 // "drag: vertex 12 is not live", "drag: radius_m must be finite and > 0, got 0".
-[[nodiscard]] Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m,
-                                                    DistanceMetric metric = DistanceMetric::euclidean);
+[[nodiscard]] Result<DragSelection> select_for_drag(
+    const Mesh& mesh, VertexId centre, float radius_m,
+    DistanceMetric metric = DistanceMetric::euclidean);
 
 // One drag step to the total `displacement`, then the tessellation over the selection,
 // then follow_topology on its events. Vertices of the selection no longer live are
@@ -105,7 +106,8 @@ Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float 
 //             start + displacement exactly (the next step puts it back on that path).
 // Vertices never touched by an event keep their entries bit for bit, so a drag without
 // topology changes returns exactly to the start positions at displacement 0.
-void follow_topology(DragSelection& selection, const Mesh& mesh, std::span<const VertexEvent> events);
+void follow_topology(DragSelection& selection, const Mesh& mesh,
+                     std::span<const VertexEvent> events);
 
 // The per-step clean-up of a drag, reporting VertexEvents: splits edges longer than
 // split_ratio L (longest first) and collapses edges shorter than collapse_ratio L
@@ -138,6 +140,7 @@ Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, f
 // Paint: colour += (rgba - colour) * strength * gaussian_falloff(d, r) per channel,
 // clamped to [0, 1], over the euclidean selection. strength in [0, 1]. Geometry is
 // untouched, so there is no tessellation.
-Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba, float strength);
+Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
+                        float strength);
 
 }  // namespace imc::mesh

@@ -25,13 +25,16 @@ glm::vec3 face_normal(const Mesh& mesh, FaceId f) {
 
 bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit) {
   if (mesh.is_border(h)) return false;
-  const glm::vec3 a = face_normal(mesh, mesh.face(h)), b = face_normal(mesh, mesh.face(mesh.mate(h)));
+  const glm::vec3 a = face_normal(mesh, mesh.face(h)),
+                  b = face_normal(mesh, mesh.face(mesh.mate(h)));
   if (a == glm::vec3(0.0f) || b == glm::vec3(0.0f)) return false;
   return glm::dot(a, b) < cos_limit;
 }
 
-std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices, float angle_deg) {
-  const float cos_limit = det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
+std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices,
+                                      float angle_deg) {
+  const float cos_limit =
+      det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
   std::vector<HalfEdgeId> edges;  // one half-edge per edge, the smaller id
   for (VertexId v : vertices) {
     if (!mesh.is_live(v)) continue;
@@ -60,7 +63,8 @@ void update_vertex_normals(Mesh& mesh, VertexId v) {
   std::vector<HalfEdgeId> fan;
   mesh.for_each_outgoing(v, [&](HalfEdgeId h) { fan.push_back(h); });
   if (!mesh.is_border(fan.front())) {
-    const auto first_sharp = std::find_if(fan.begin(), fan.end(), [&](HalfEdgeId h) { return mesh.is_sharp(h); });
+    const auto first_sharp =
+        std::find_if(fan.begin(), fan.end(), [&](HalfEdgeId h) { return mesh.is_sharp(h); });
     if (first_sharp != fan.end()) std::rotate(fan.begin(), first_sharp, fan.end());
   }
   std::size_t begin = 0;
@@ -68,7 +72,8 @@ void update_vertex_normals(Mesh& mesh, VertexId v) {
     std::size_t end = begin + 1;
     while (end < fan.size() && !mesh.is_sharp(fan[end])) ++end;
     glm::dvec3 sum(0.0);
-    for (std::size_t i = begin; i < end; ++i) sum += glm::dvec3(face_area_normal(mesh, mesh.face(fan[i])));
+    for (std::size_t i = begin; i < end; ++i)
+      sum += glm::dvec3(face_area_normal(mesh, mesh.face(fan[i])));
     const double len2 = glm::dot(sum, sum);
     const glm::vec3 n = len2 > 0.0 ? glm::vec3(sum / std::sqrt(len2)) : glm::vec3(0.0f);
     for (std::size_t i = begin; i < end; ++i) mesh.set_normal(fan[i], n);

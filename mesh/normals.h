@@ -29,7 +29,8 @@ namespace imc::mesh {
 // list) whose dihedral angle exceeds angle_deg and clears it on the others; returns
 // the number of those edges now sharp. For re-detecting creases after an edit; the
 // whole-mesh detection on import is mesh/import.h detect_sharp_edges.
-std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices, float angle_deg);
+std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices,
+                                      float angle_deg);
 
 // Recomputes the corner normals of every half-edge leaving v (v's wedges).
 void update_vertex_normals(Mesh& mesh, VertexId v);

@@ -9,7 +9,9 @@ namespace imc::mesh {
 
 namespace {
 
-glm::vec3 tri_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) { return glm::cross(b - a, c - a); }
+glm::vec3 tri_normal(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  return glm::cross(b - a, c - a);
+}
 
 // true when n1 stays within the cosine bound of n0 and is not degenerate.
 bool keeps_orientation(glm::vec3 n0, glm::vec3 n1, float min_cos) {
@@ -30,13 +32,17 @@ class Neighbours {
  public:
   Neighbours(const Mesh& m, VertexId v) {
     m.for_each_neighbor(v, [&](VertexId w) {
-      if (n_ < small_.size()) small_[n_] = w;
-      else more_.push_back(w);
+      if (n_ < small_.size())
+        small_[n_] = w;
+      else
+        more_.push_back(w);
       ++n_;
     });
   }
   [[nodiscard]] std::size_t size() const { return n_; }
-  [[nodiscard]] VertexId operator[](std::size_t i) const { return i < small_.size() ? small_[i] : more_[i - small_.size()]; }
+  [[nodiscard]] VertexId operator[](std::size_t i) const {
+    return i < small_.size() ? small_[i] : more_[i - small_.size()];
+  }
   [[nodiscard]] bool contains(VertexId x) const {
     for (std::size_t i = 0; i < n_; ++i)
       if ((*this)[i] == x) return true;
@@ -54,7 +60,9 @@ bool has_sharp_edge(const Mesh& m, VertexId v, HalfEdgeId except_edge) {
   bool sharp = false;
   HalfEdgeId last;
   const HalfEdgeId ex_mate = except_edge.is_valid() ? m.mate(except_edge) : HalfEdgeId{};
-  auto is_except = [&](HalfEdgeId g) { return g == except_edge || (ex_mate.is_valid() && g == ex_mate); };
+  auto is_except = [&](HalfEdgeId g) {
+    return g == except_edge || (ex_mate.is_valid() && g == ex_mate);
+  };
   m.for_each_outgoing(v, [&](HalfEdgeId g) {
     if (m.is_sharp(g) && !is_except(g)) sharp = true;
     last = g;
@@ -79,7 +87,8 @@ std::uint32_t count_sharp(const Mesh& m, VertexId v) {
 }
 
 // Faces around v other than f0/f1 keep their orientation when v moves to p.
-bool fan_keeps_orientation(const Mesh& m, VertexId v, glm::vec3 p, FaceId f0, FaceId f1, float min_cos) {
+bool fan_keeps_orientation(const Mesh& m, VertexId v, glm::vec3 p, FaceId f0, FaceId f1,
+                           float min_cos) {
   bool ok = true;
   m.for_each_outgoing(v, [&](HalfEdgeId g) {
     if (!ok) return;
@@ -95,15 +104,24 @@ bool fan_keeps_orientation(const Mesh& m, VertexId v, glm::vec3 p, FaceId f0, Fa
 
 const char* describe(OpStatus s) {
   switch (s) {
-    case OpStatus::ok: return "ok";
-    case OpStatus::not_live: return "element does not exist";
-    case OpStatus::border: return "border is protected";
-    case OpStatus::sharp: return "sharp edge is protected";
-    case OpStatus::link_condition: return "link condition violated (would be non-manifold)";
-    case OpStatus::degenerate: return "result would be degenerate";
-    case OpStatus::fold_over: return "a face would fold over";
-    case OpStatus::too_long: return "an edge would become too long";
-    case OpStatus::edge_exists: return "the flipped edge already exists";
+    case OpStatus::ok:
+      return "ok";
+    case OpStatus::not_live:
+      return "element does not exist";
+    case OpStatus::border:
+      return "border is protected";
+    case OpStatus::sharp:
+      return "sharp edge is protected";
+    case OpStatus::link_condition:
+      return "link condition violated (would be non-manifold)";
+    case OpStatus::degenerate:
+      return "result would be degenerate";
+    case OpStatus::fold_over:
+      return "a face would fold over";
+    case OpStatus::too_long:
+      return "an edge would become too long";
+    case OpStatus::edge_exists:
+      return "the flipped edge already exists";
   }
   return "unknown";
 }
@@ -112,7 +130,9 @@ float edge_length(const Mesh& m, HalfEdgeId h) {
   return glm::length(m.position(m.target(h)) - m.position(m.origin(h)));
 }
 
-bool is_feature(const Mesh& m, VertexId v) { return m.is_border(v) || has_sharp_edge(m, v, {}); }
+bool is_feature(const Mesh& m, VertexId v) {
+  return m.is_border(v) || has_sharp_edge(m, v, {});
+}
 
 glm::vec3 vertex_normal(const Mesh& m, VertexId v) {
   glm::vec3 n(0.0f);
@@ -180,7 +200,8 @@ OpStatus can_collapse(const Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOp
   const bool edge_sharp = m.is_sharp(h);
   if (edge_border && !o.allow_border) return OpStatus::border;
   if (edge_sharp && !o.allow_sharp) return OpStatus::sharp;
-  if (!edge_border && (m.is_border(a) || (m.is_border(b) && p != m.position(b)))) return OpStatus::border;
+  if (!edge_border && (m.is_border(a) || (m.is_border(b) && p != m.position(b))))
+    return OpStatus::border;
   if (edge_border && p != m.position(b)) return OpStatus::border;
   if (has_sharp_edge(m, a, edge_sharp ? h : HalfEdgeId{})) return OpStatus::sharp;
   if (edge_sharp && count_sharp(m, a) > 2) return OpStatus::sharp;
@@ -203,7 +224,8 @@ OpStatus can_collapse(const Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOp
     if (!x.is_valid()) continue;
     if (m.degree(x) < (m.is_border(x) ? 3u : 4u)) return OpStatus::degenerate;
   }
-  const std::uint32_t merged = static_cast<std::uint32_t>(na.size() + nb.size()) - (edge_border ? 3u : 4u);
+  const std::uint32_t merged =
+      static_cast<std::uint32_t>(na.size() + nb.size()) - (edge_border ? 3u : 4u);
   if (merged < ((m.is_border(a) || m.is_border(b)) ? 2u : 3u)) return OpStatus::degenerate;
   // Edge lengths at the merged vertex.
   if (o.max_edge_length < std::numeric_limits<float>::infinity()) {
@@ -247,16 +269,24 @@ OpStatus collapse_edge(Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOptions
   std::size_t n_out = 0;
   m.for_each_outgoing(a, [&](HalfEdgeId g) {
     if (g == h || g == m1) return;
-    if (n_out < small.size()) small[n_out] = g;
-    else big.push_back(g);
+    if (n_out < small.size())
+      small[n_out] = g;
+    else
+      big.push_back(g);
     ++n_out;
   });
   for (std::size_t i = 0; i < std::min(n_out, small.size()); ++i) m.set_origin(small[i], b);
   for (HalfEdgeId g : big) m.set_origin(g, b);
 
   auto merge = [&](HalfEdgeId x, HalfEdgeId y, bool sharp) {
-    if (x.is_valid()) { m.set_mate(x, y); m.set_sharp_flag(x, sharp); }
-    if (y.is_valid()) { m.set_mate(y, x); m.set_sharp_flag(y, sharp); }
+    if (x.is_valid()) {
+      m.set_mate(x, y);
+      m.set_sharp_flag(x, sharp);
+    }
+    if (y.is_valid()) {
+      m.set_mate(y, x);
+      m.set_sharp_flag(y, sharp);
+    }
   };
   merge(o1, o2, m.is_sharp(h1) || m.is_sharp(h2));
   if (mt.is_valid()) merge(p1, p2, m.is_sharp(m1) || m.is_sharp(m2));
@@ -285,7 +315,8 @@ OpStatus can_flip(const Mesh& m, HalfEdgeId h, float min_cos) {
   const VertexId a = m.origin(h), b = m.target(h);
   const VertexId c = m.origin(m.prev(h)), d = m.origin(m.prev(mt));
   if (c == d) return OpStatus::degenerate;
-  if (m.find_halfedge(c, d).is_valid() || m.find_halfedge(d, c).is_valid()) return OpStatus::edge_exists;
+  if (m.find_halfedge(c, d).is_valid() || m.find_halfedge(d, c).is_valid())
+    return OpStatus::edge_exists;
   if (m.degree(a) < (m.is_border(a) ? 3u : 4u) || m.degree(b) < (m.is_border(b) ? 3u : 4u)) {
     return OpStatus::degenerate;
   }
@@ -316,7 +347,8 @@ OpStatus flip_edge(Mesh& m, HalfEdgeId h, float min_cos) {
 bool flip_improves_valence(const Mesh& m, HalfEdgeId h) {
   const HalfEdgeId mt = m.mate(h);
   if (!mt.is_valid()) return false;
-  const std::array<VertexId, 4> v{m.origin(h), m.target(h), m.origin(m.prev(h)), m.origin(m.prev(mt))};
+  const std::array<VertexId, 4> v{m.origin(h), m.target(h), m.origin(m.prev(h)),
+                                  m.origin(m.prev(mt))};
   const std::array<int, 4> delta{-1, -1, 1, 1};
   int before = 0, after = 0;
   for (int i = 0; i < 4; ++i) {

@@ -16,14 +16,14 @@ namespace imc::mesh {
 
 enum class OpStatus : std::uint8_t {
   ok,
-  not_live,         // the id names no live element
-  border,           // a border edge or vertex is protected
-  sharp,            // a sharp edge or vertex is protected
-  link_condition,   // collapse would make the surface non-manifold
-  degenerate,       // result would have a vertex of too low degree or a zero-area face
-  fold_over,        // a face would turn over (or rotate more than allowed)
-  too_long,         // collapse would create an edge above the allowed length
-  edge_exists,      // flip target edge already exists
+  not_live,        // the id names no live element
+  border,          // a border edge or vertex is protected
+  sharp,           // a sharp edge or vertex is protected
+  link_condition,  // collapse would make the surface non-manifold
+  degenerate,      // result would have a vertex of too low degree or a zero-area face
+  fold_over,       // a face would turn over (or rotate more than allowed)
+  too_long,        // collapse would create an edge above the allowed length
+  edge_exists,     // flip target edge already exists
 };
 [[nodiscard]] const char* describe(OpStatus s);
 
@@ -48,7 +48,8 @@ struct CollapseOptions {
 [[nodiscard]] OpStatus can_collapse(const Mesh& mesh, HalfEdgeId h, glm::vec3 position,
                                     const CollapseOptions& options = {});
 // Returns ok and the surviving vertex is target(h), or the refusal (mesh unchanged).
-OpStatus collapse_edge(Mesh& mesh, HalfEdgeId h, glm::vec3 position, const CollapseOptions& options = {});
+OpStatus collapse_edge(Mesh& mesh, HalfEdgeId h, glm::vec3 position,
+                       const CollapseOptions& options = {});
 
 // Replaces the edge of h (a-b, faces (a,b,c) and (b,a,d)) by c-d. Refused on border
 // and sharp edges, when c-d exists, when a or b would drop below degree 3 (2 on a
@@ -69,7 +70,7 @@ OpStatus flip_edge(Mesh& mesh, HalfEdgeId h, float min_normal_cos = 0.0f);
 OpStatus center_vertex(Mesh& mesh, VertexId v, float weight);
 
 // Helpers shared with the tessellation.
-[[nodiscard]] bool is_feature(const Mesh& mesh, VertexId v);  // border or sharp edge
+[[nodiscard]] bool is_feature(const Mesh& mesh, VertexId v);          // border or sharp edge
 [[nodiscard]] glm::vec3 vertex_normal(const Mesh& mesh, VertexId v);  // area-weighted, unit or 0
 [[nodiscard]] float edge_length(const Mesh& mesh, HalfEdgeId h);
 

@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double length(glm::dvec3 v) { return det::sqrt(glm::dot(v, v)); }
+double length(glm::dvec3 v) {
+  return det::sqrt(glm::dot(v, v));
+}
 
 // Distance from o to the box [lo, hi] (0 inside).
 double box_distance(glm::dvec3 o, glm::dvec3 lo, glm::dvec3 hi) {
@@ -20,7 +22,9 @@ double box_distance(glm::dvec3 o, glm::dvec3 lo, glm::dvec3 hi) {
   return length(d);
 }
 
-bool finite(double x) { return x - x == 0.0; }
+bool finite(double x) {
+  return x - x == 0.0;
+}
 
 }  // namespace
 
@@ -70,7 +74,9 @@ double SpotlightRating::box_bound(glm::dvec3 lo, glm::dvec3 hi) const {
   const glm::dvec3 h = (hi - lo) * 0.5;  // half extents
   const glm::dvec3 d = c - o_;
   // Support of the box in direction u: max over the box of u . (p - c).
-  auto support = [&](glm::dvec3 u) { return std::abs(u.x) * h.x + std::abs(u.y) * h.y + std::abs(u.z) * h.z; };
+  auto support = [&](glm::dvec3 u) {
+    return std::abs(u.x) * h.x + std::abs(u.y) * h.y + std::abs(u.z) * h.z;
+  };
   // Along-ray coordinate t = (p - o) . dir over the box: exactly [t_lo, t_hi]
   // (dir_ is zero without a ray, so t = 0 and the ray is the point o).
   const double tc = glm::dot(d, dir_);
@@ -108,9 +114,11 @@ VertexPick pick_spotlight(const SpatialGrid& grid, const Spotlight& spotlight) {
   // the surface, so the best-first search below starts with a tight bound and prunes
   // almost every cell it would otherwise open. Same answer either way.
   SpatialGrid::Best seed;
-  if (rate.has_direction()) grid.scan_ray(rate.origin(), rate.direction(), rate.max_distance(), rate, seed);
+  if (rate.has_direction())
+    grid.scan_ray(rate.origin(), rate.direction(), rate.max_distance(), rate, seed);
   const SpatialGrid::Best b = grid.search(
-      rate, [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); }, glm::dvec3(0.0), 0.0, seed);
+      rate, [&](glm::dvec3 lo, glm::dvec3 hi) { return rate.box_bound(lo, hi); }, glm::dvec3(0.0),
+      0.0, seed);
   return {b.vertex, b.rating};
 }
 
@@ -156,8 +164,8 @@ VertexPick nearest_vertex_brute(const Mesh& mesh, glm::vec3 p, float max_distanc
   });
 }
 
-bool intersect_triangle(glm::dvec3 o, glm::dvec3 dir, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, double& t,
-                        double& u, double& v) {
+bool intersect_triangle(glm::dvec3 o, glm::dvec3 dir, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c,
+                        double& t, double& u, double& v) {
   const glm::dvec3 e1 = b - a;
   const glm::dvec3 e2 = c - a;
   const glm::dvec3 p = glm::cross(dir, e2);
@@ -227,10 +235,13 @@ constexpr int kFaceCoordLimit = 1 << 20;
 }  // namespace
 
 FaceGrid::FaceGrid(float cell_size)
-    : cell_(cell_size > 0.0f && cell_size < 1e30f ? cell_size : 1.0f), inv_cell_(1.0 / static_cast<double>(cell_)) {}
+    : cell_(cell_size > 0.0f && cell_size < 1e30f ? cell_size : 1.0f),
+      inv_cell_(1.0 / static_cast<double>(cell_)) {}
 
 std::uint64_t FaceGrid::key(glm::ivec3 c) {
-  auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + kFaceCoordLimit)) & 0x1FFFFF; };
+  auto u = [](int v) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v + kFaceCoordLimit)) & 0x1FFFFF;
+  };
   return (u(c.x) << 42) | (u(c.y) << 21) | u(c.z);
 }
 
@@ -346,7 +357,8 @@ void FaceGrid::update(const Mesh& mesh, ChangeCursor& cursor) {
   }
 }
 
-RayHit FaceGrid::raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction, double max_t) const {
+RayHit FaceGrid::raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction,
+                         double max_t) const {
   RayHit hit;
   const glm::dvec3 o(origin);
   const glm::dvec3 d(direction);
@@ -391,8 +403,9 @@ RayHit FaceGrid::raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction
       glm::dvec3 t_delta;
       for (int k = 0; k < 3; ++k) {
         const double cell = std::floor(p[k] * inv_cell_);
-        c[k] = std::clamp(static_cast<int>(std::clamp(cell, -2.0 * kFaceCoordLimit, 2.0 * kFaceCoordLimit)),
-                          occupied_lo_[k], occupied_hi_[k]);
+        c[k] = std::clamp(
+            static_cast<int>(std::clamp(cell, -2.0 * kFaceCoordLimit, 2.0 * kFaceCoordLimit)),
+            occupied_lo_[k], occupied_hi_[k]);
         if (d[k] > 0.0) {
           step[k] = 1;
           t_max[k] = ((c[k] + 1) * h - o[k]) / d[k];
@@ -409,12 +422,15 @@ RayHit FaceGrid::raycast(const Mesh& mesh, glm::vec3 origin, glm::vec3 direction
       }
       double t_enter = t0;
       const glm::ivec3 extent = occupied_hi_ - occupied_lo_;
-      const long long max_steps = 3LL + extent.x + extent.y + extent.z;  // a ray crosses each slab once
-      for (long long s = 0; s <= max_steps && t_enter <= t1 && t_enter <= hit.t && t_enter < kInf; ++s) {
+      const long long max_steps =
+          3LL + extent.x + extent.y + extent.z;  // a ray crosses each slab once
+      for (long long s = 0; s <= max_steps && t_enter <= t1 && t_enter <= hit.t && t_enter < kInf;
+           ++s) {
         if (const std::vector<std::uint32_t>* b = bucket(c)) {
           for (const std::uint32_t f : *b) test(f);
         }
-        const int axis = t_max.x <= t_max.y ? (t_max.x <= t_max.z ? 0 : 2) : (t_max.y <= t_max.z ? 1 : 2);
+        const int axis =
+            t_max.x <= t_max.y ? (t_max.x <= t_max.z ? 0 : 2) : (t_max.y <= t_max.z ? 1 : 2);
         t_enter = t_max[axis];
         c[axis] += step[axis];
         t_max[axis] += t_delta[axis];

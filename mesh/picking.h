@@ -76,11 +76,11 @@ VertexPick nearest_vertex_brute(const Mesh& mesh, glm::vec3 p,
 
 // Ray against triangle (a, b, c), both sides (Moller-Trumbore in double). On a hit
 // (t >= 0) fills t and the barycentric (u, v) of the point a + u (b - a) + v (c - a).
-bool intersect_triangle(glm::dvec3 origin, glm::dvec3 direction, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c,
-                        double& t, double& u, double& v);
+bool intersect_triangle(glm::dvec3 origin, glm::dvec3 direction, glm::dvec3 a, glm::dvec3 b,
+                        glm::dvec3 c, double& t, double& u, double& v);
 
 struct RayHit {
-  FaceId face;  // invalid: no hit
+  FaceId face;                                         // invalid: no hit
   double t = std::numeric_limits<double>::infinity();  // in units of |direction|
   double u = 0.0;
   double v = 0.0;
@@ -126,7 +126,9 @@ class FaceGrid {
   double inv_cell_;
   std::size_t count_ = 0;
   std::vector<Range> ranges_;  // by face id
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;  // lookups only, never iterated (allowed: order-free; picking runs on the master only)
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>
+      cells_;  // lookups only, never iterated (allowed: order-free; picking runs on the master
+               // only)
   std::vector<std::uint32_t> large_;
   glm::ivec3 occupied_lo_{0}, occupied_hi_{-1};  // grows, never shrinks
 };

@@ -28,8 +28,12 @@ std::string num(float x) {
   return std::string(buf, r.ptr);
 }
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(glm::vec4 v) { return finite(glm::vec3(v)) && std::isfinite(v.w); }
+bool finite(glm::vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(glm::vec4 v) {
+  return finite(glm::vec3(v)) && std::isfinite(v.w);
+}
 
 std::string check_params(const PipeParams& p) {
   if (!std::isfinite(p.segment_length_m) || !(p.segment_length_m > 0.0f))
@@ -37,11 +41,11 @@ std::string check_params(const PipeParams& p) {
   if (!(p.max_turn_rad > 0.0f && p.max_turn_rad <= static_cast<float>(det::kHalfPi)))
     return "pipe: max_turn_rad must be in (0, pi/2], got " + num(p.max_turn_rad);
   if (p.min_sides < 3 || p.min_sides > p.max_sides || p.max_sides > kMaxSides)
-    return "pipe: sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) + ", got " +
-           std::to_string(p.min_sides) + ".." + std::to_string(p.max_sides);
+    return "pipe: sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) +
+           ", got " + std::to_string(p.min_sides) + ".." + std::to_string(p.max_sides);
   if (p.max_segments_per_step == 0 || p.max_segments_per_step > kMaxSegmentsPerStep)
-    return "pipe: max_segments_per_step must be in [1, " + std::to_string(kMaxSegmentsPerStep) + "], got " +
-           std::to_string(p.max_segments_per_step);
+    return "pipe: max_segments_per_step must be in [1, " + std::to_string(kMaxSegmentsPerStep) +
+           "], got " + std::to_string(p.max_segments_per_step);
   if (!std::isfinite(p.end_snap_m) || p.end_snap_m < 0.0f)
     return "pipe: end_snap_m must be finite and >= 0, got " + num(p.end_snap_m);
   return {};
@@ -51,7 +55,9 @@ std::string check_params(const PipeParams& p) {
 // lower axis), made orthogonal.
 glm::vec3 any_perpendicular(glm::vec3 t) {
   const glm::vec3 a = glm::abs(t);
-  const glm::vec3 e = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0) : a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 e = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
+                      : a.y <= a.z             ? glm::vec3(0, 1, 0)
+                                               : glm::vec3(0, 0, 1);
   return glm::normalize(e - glm::dot(e, t) * t);
 }
 
@@ -81,7 +87,8 @@ std::uint32_t sides_for(float radius, const PipeParams& p) {
 std::vector<VertexId> make_ring(Mesh& mesh, const Pipe& pipe, glm::vec3 c, glm::vec3 x, glm::vec3 t,
                                 std::int32_t index, float segment_m) {
   const glm::vec3 y = glm::cross(t, x);
-  const float v = static_cast<float>(index) * segment_m / (static_cast<float>(det::kTwoPi) * pipe.radius_m);
+  const float v =
+      static_cast<float>(index) * segment_m / (static_cast<float>(det::kTwoPi) * pipe.radius_m);
   std::vector<VertexId> ring(pipe.sides);
   for (std::uint32_t j = 0; j < pipe.sides; ++j) {
     const auto sc = det::sincos(det::kTwoPi * j / pipe.sides);
@@ -104,8 +111,8 @@ Result<std::uint32_t> add(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
 // it, the face added last must not be the middle one of a new ring vertex's three, or
 // that vertex would briefly touch two separate fans (add_face refuses that). So when
 // a is the old ring the order is A_0 B_1 A_1 ... A_n-1 B_0, when b is: B_1 A_1 ... B_0 A_0.
-Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a, const std::vector<VertexId>& b,
-                              bool a_is_old) {
+Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a,
+                              const std::vector<VertexId>& b, bool a_is_old) {
   const std::size_t n = a.size();
   auto face_a = [&](std::size_t j) { return add(mesh, a[j % n], a[(j + 1) % n], b[(j + 1) % n]); };
   auto face_b = [&](std::size_t j) { return add(mesh, a[j % n], b[(j + 1) % n], b[j % n]); };
@@ -120,8 +127,8 @@ Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a, const 
 
 // Closes an end ring with a fan around a new vertex at c: (cap, r_j+1, r_j) at the
 // front, (cap, r_j, r_j+1) at the back, so the cap faces away from the pipe.
-Result<VertexId> add_cap(Mesh& mesh, const Pipe& pipe, const std::vector<VertexId>& ring, glm::vec3 c,
-                         PipeSide side) {
+Result<VertexId> add_cap(Mesh& mesh, const Pipe& pipe, const std::vector<VertexId>& ring,
+                         glm::vec3 c, PipeSide side) {
   const VertexId cap = mesh.add_vertex(c);
   mesh.set_color(cap, pipe.color);
   const std::size_t n = ring.size();
@@ -221,7 +228,8 @@ Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm
     return R::failure("pipe: radius_m must be finite and > 0, got " + num(radius_m));
   if (!finite(point)) return R::failure("pipe: point must be finite");
   if (!finite(color)) return R::failure("pipe: color must be finite");
-  if (set.pipes.size() >= kMaxPipes) return R::failure("pipe: at most " + std::to_string(kMaxPipes) + " pipes");
+  if (set.pipes.size() >= kMaxPipes)
+    return R::failure("pipe: at most " + std::to_string(kMaxPipes) + " pipes");
   Pipe p;
   p.centreline.push_back(point);
   p.radius_m = radius_m;
@@ -244,10 +252,12 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
   using R = Result<std::uint32_t>;
   if (const std::string e = check_params(params); !e.empty()) return R::failure(e);
   if (end.pipe >= set.pipes.size())
-    return R::failure("pipe: no pipe " + std::to_string(end.pipe) + " (" + std::to_string(set.pipes.size()) + " pipes)");
+    return R::failure("pipe: no pipe " + std::to_string(end.pipe) + " (" +
+                      std::to_string(set.pipes.size()) + " pipes)");
   if (!finite(target)) return R::failure("pipe: target must be finite");
   Pipe& pipe = set.pipes[end.pipe];
-  if (pipe.centreline.empty() || pipe.sides < 3) return R::failure("pipe: pipe " + std::to_string(end.pipe) + " is empty");
+  if (pipe.centreline.empty() || pipe.sides < 3)
+    return R::failure("pipe: pipe " + std::to_string(end.pipe) + " is empty");
   const bool back = end.side == PipeSide::back;
   const float seg = params.segment_length_m;
   const float cos_max = det::cos(params.max_turn_rad), sin_max = det::sin(params.max_turn_rad);
@@ -256,7 +266,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
   PipeEnd& pe = back ? pipe.back : pipe.front;
   const PipeSide other = back ? PipeSide::front : PipeSide::back;
   auto e_index = [&] {
-    return back ? pipe.front_index + static_cast<std::int32_t>(pipe.centreline.size()) - 1 : pipe.front_index;
+    return back ? pipe.front_index + static_cast<std::int32_t>(pipe.centreline.size()) - 1
+                : pipe.front_index;
   };
   std::uint32_t added = 0;
   while (added < params.max_segments_per_step) {
@@ -265,7 +276,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
     const float dist = glm::length(to);
     if (!(dist >= seg)) break;
     const glm::vec3 out = end_direction(pipe, end.side);
-    const glm::vec3 dir = out == glm::vec3(0.0f) ? to / dist : clamp_turn(out, to / dist, cos_max, sin_max);
+    const glm::vec3 dir =
+        out == glm::vec3(0.0f) ? to / dist : clamp_turn(out, to / dist, cos_max, sin_max);
     const glm::vec3 q = e + seg * dir;
     const glm::vec3 t = back ? dir : -dir;  // ring tangent: direction of increasing index
     if (added == 0) {
@@ -274,7 +286,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
       if (cap.is_valid()) {
         remove_cap(mesh, pe, cap, end.side);
       } else {
-        const glm::vec3 x = pipe.centreline.size() == 1 ? any_perpendicular(t) : transport(pe.frame_x, t);
+        const glm::vec3 x =
+            pipe.centreline.size() == 1 ? any_perpendicular(t) : transport(pe.frame_x, t);
         std::vector<VertexId> ring = make_ring(mesh, pipe, e, x, t, e_index(), seg);
         auto start_cap = add_cap(mesh, pipe, ring, e, other);
         if (!start_cap) return R::failure(start_cap.error());
@@ -283,7 +296,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
       }
     }
     const glm::vec3 x = transport(pe.frame_x, t);
-    std::vector<VertexId> ring = make_ring(mesh, pipe, q, x, t, back ? e_index() + 1 : e_index() - 1, seg);
+    std::vector<VertexId> ring =
+        make_ring(mesh, pipe, q, x, t, back ? e_index() + 1 : e_index() - 1, seg);
     auto faces = back ? connect(mesh, pe.ring, ring, true) : connect(mesh, ring, pe.ring, false);
     if (!faces) return R::failure(faces.error());
     if (back) {

@@ -53,7 +53,7 @@ struct Pipe {
   float radius_m = 0.0f;
   glm::vec4 color{1.0f};
   std::uint32_t sides = 0;
-  std::int32_t front_index = 0;       // index of centreline[0] since the pipe began (uv v)
+  std::int32_t front_index = 0;  // index of centreline[0] since the pipe began (uv v)
   PipeEnd front, back;
   bool operator==(const Pipe&) const = default;
 };
@@ -72,7 +72,8 @@ struct PipeEndRef {
 // The end nearest to `point` with distance <= threshold_m, or nullopt. Distances are
 // compared exactly; ties go to the lower pipe index, then front before back. A pipe
 // with one point offers that point as its back end only.
-[[nodiscard]] std::optional<PipeEndRef> nearest_end(const PipeSet& set, glm::vec3 point, float threshold_m);
+[[nodiscard]] std::optional<PipeEndRef> nearest_end(const PipeSet& set, glm::vec3 point,
+                                                    float threshold_m);
 
 // A new pipe of one point (no geometry yet); returns its back end. Errors name the
 // argument ("pipe: radius_m must be finite and > 0, got 0").

@@ -10,12 +10,16 @@ namespace {
 
 using P2 = glm::dvec2;
 
-double cross2(P2 o, P2 a, P2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+double cross2(P2 o, P2 a, P2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
 
 // Closed segments [a, b] and [c, d] share a point.
 bool segments_touch(P2 a, P2 b, P2 c, P2 d) {
-  const double d1 = cross2(a, b, c), d2 = cross2(a, b, d), d3 = cross2(c, d, a), d4 = cross2(c, d, b);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  const double d1 = cross2(a, b, c), d2 = cross2(a, b, d), d3 = cross2(c, d, a),
+               d4 = cross2(c, d, b);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
   auto on = [](P2 p, P2 q, P2 r) {  // r on segment pq, given collinear
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
            r.y <= std::max(p.y, q.y);
@@ -26,8 +30,8 @@ bool segments_touch(P2 a, P2 b, P2 c, P2 d) {
 
 }  // namespace
 
-std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::vector<std::uint32_t> idx,
-                                std::vector<std::uint32_t>& out) {
+std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
+                                std::vector<std::uint32_t> idx, std::vector<std::uint32_t>& out) {
   // A corner repeated next to itself ("f 1 2 2 3") is dropped.
   std::vector<std::uint32_t> poly;
   poly.reserve(idx.size());
@@ -42,7 +46,8 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::ve
   glm::dvec3 normal(0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const glm::dvec3 a(positions[poly[k]]), b(positions[poly[(k + 1) % n]]);
-    normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    normal +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   const glm::dvec3 an = glm::abs(normal);
   const int drop = an.x >= an.y && an.x >= an.z ? 0 : an.y >= an.z ? 1 : 2;
@@ -62,9 +67,11 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::ve
     centroid /= static_cast<double>(n);
     const double size = glm::length(hi - lo);
     double off = 0.0;
-    for (std::size_t k = 0; k < n; ++k) off = std::max(off, std::abs(glm::dot(glm::dvec3(positions[poly[k]]) - centroid, unit)));
+    for (std::size_t k = 0; k < n; ++k)
+      off = std::max(off, std::abs(glm::dot(glm::dvec3(positions[poly[k]]) - centroid, unit)));
     if (off > 1e-3 * size) {
-      for (std::size_t k = 1; k + 1 < n; ++k) out.insert(out.end(), {poly[0], poly[k], poly[k + 1]});
+      for (std::size_t k = 1; k + 1 < n; ++k)
+        out.insert(out.end(), {poly[0], poly[k], poly[k + 1]});
       return {};
     }
   }
@@ -78,8 +85,8 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::ve
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t j = k + 1; j < n; ++j) {
       if (poly[k] == poly[j] || q[k] == q[j]) {
-        return "self-intersecting (corners " + std::to_string(k + 1) + " and " + std::to_string(j + 1) +
-               " coincide)";
+        return "self-intersecting (corners " + std::to_string(k + 1) + " and " +
+               std::to_string(j + 1) + " coincide)";
       }
     }
   }
@@ -98,8 +105,9 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::ve
         bad = segments_touch(a, b, c, d);
       }
       if (bad) {
-        return "self-intersecting (edges " + std::to_string(k + 1) + "-" + std::to_string((k + 1) % n + 1) +
-               " and " + std::to_string(j + 1) + "-" + std::to_string((j + 1) % n + 1) + " meet)";
+        return "self-intersecting (edges " + std::to_string(k + 1) + "-" +
+               std::to_string((k + 1) % n + 1) + " and " + std::to_string(j + 1) + "-" +
+               std::to_string((j + 1) % n + 1) + " meet)";
       }
     }
   }
@@ -132,6 +140,5 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::ve
   out.insert(out.end(), {poly[rest[0]], poly[rest[1]], poly[rest[2]]});
   return {};
 }
-
 
 }  // namespace imc::mesh

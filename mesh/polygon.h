@@ -15,9 +15,10 @@ namespace imc::mesh {
 // polygon runs counter-clockwise). Deterministic: IEEE double arithmetic only, ears
 // searched from the polygon's second corner on, so a convex polygon gives exactly the
 // fan (0, k, k+1); a polygon that is not flat (a corner further than 1e-3 of its
-// size from its plane) gets that fan too. Appends the triangles to `out`; returns "" on success, else the
-// reason (nothing appended then is not guaranteed: callers fail the whole file).
-std::string triangulate_polygon(const std::vector<glm::vec3>& positions, std::vector<std::uint32_t> corners,
+// size from its plane) gets that fan too. Appends the triangles to `out`; returns "" on success,
+// else the reason (nothing appended then is not guaranteed: callers fail the whole file).
+std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
+                                std::vector<std::uint32_t> corners,
                                 std::vector<std::uint32_t>& out);
 
 }  // namespace imc::mesh

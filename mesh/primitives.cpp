@@ -31,7 +31,9 @@ std::string num(double x) {
   return std::string(buf, r.ptr);
 }
 
-bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+bool positive(double x) {
+  return std::isfinite(x) && x > 0.0;
+}
 
 // Lattice steps across a length: the step closest to `target` (at least one).
 std::uint32_t steps_for(double length, double target) {
@@ -55,7 +57,8 @@ struct Lattice {
   std::vector<std::uint32_t> triangles;
 
   std::uint32_t point(std::array<std::uint32_t, 3> c, std::array<std::uint32_t, 3> w) {
-    std::array<std::pair<std::uint32_t, std::uint32_t>, 3> cw{{{c[0], w[0]}, {c[1], w[1]}, {c[2], w[2]}}};
+    std::array<std::pair<std::uint32_t, std::uint32_t>, 3> cw{
+        {{c[0], w[0]}, {c[1], w[1]}, {c[2], w[2]}}};
     for (auto& e : cw)
       if (e.second == 0) e = {0xFFFFFFFFu, 0};
     std::sort(cw.begin(), cw.end());
@@ -164,15 +167,20 @@ void cap(RingMesh& rm, const Ring& rim, double radius, double y, double step, bo
   for (std::uint32_t t = rings; t-- > 0;) {
     const double f = static_cast<double>(t) / rings;
     const double count = std::floor(m * f + 0.5);
-    const Ring inner = rm.ring(t == 0 ? 1u : static_cast<std::uint32_t>(std::max(3.0, count)), radius * f, y, rim.offset);
-    if (up) rm.zip(outer, inner); else rm.zip(inner, outer);
+    const Ring inner = rm.ring(t == 0 ? 1u : static_cast<std::uint32_t>(std::max(3.0, count)),
+                               radius * f, y, rim.offset);
+    if (up)
+      rm.zip(outer, inner);
+    else
+      rm.zip(inner, outer);
     outer = inner;
   }
 }
 
 void mark_ring_sharp(Mesh& m, const Ring& r) {
   for (std::size_t j = 0; j < r.ids.size(); ++j) {
-    const HalfEdgeId h = m.find_halfedge(VertexId(r.ids[j]), VertexId(r.ids[(j + 1) % r.ids.size()]));
+    const HalfEdgeId h =
+        m.find_halfedge(VertexId(r.ids[j]), VertexId(r.ids[(j + 1) % r.ids.size()]));
     if (h.is_valid()) m.set_sharp(h, true);
   }
 }
@@ -186,8 +194,8 @@ Result<Mesh> finish(std::vector<glm::vec3>& positions, const std::vector<std::ui
     const glm::vec3 d = positions[v] - centre;
     const glm::vec3 a = glm::abs(d);
     const glm::vec2 uv = a.x >= a.y && a.x >= a.z ? glm::vec2(d.z, d.y)
-                         : a.y >= a.z            ? glm::vec2(d.x, d.z)
-                                                 : glm::vec2(d.x, d.y);
+                         : a.y >= a.z             ? glm::vec2(d.x, d.z)
+                                                  : glm::vec2(d.x, d.y);
     m->set_uv(VertexId(v), uv);
   }
   return m;
@@ -207,12 +215,18 @@ Result<Mesh> lattice_shape(Lattice& lat, const std::vector<std::array<std::uint3
 
 std::string_view shape_name(Shape shape) {
   switch (shape) {
-    case Shape::sphere: return "sphere";
-    case Shape::cube: return "cube";
-    case Shape::cylinder: return "cylinder";
-    case Shape::cone: return "cone";
-    case Shape::pyramid: return "pyramid";
-    case Shape::landscape: return "landscape";
+    case Shape::sphere:
+      return "sphere";
+    case Shape::cube:
+      return "cube";
+    case Shape::cylinder:
+      return "cylinder";
+    case Shape::cone:
+      return "cone";
+    case Shape::pyramid:
+      return "pyramid";
+    case Shape::landscape:
+      return "landscape";
   }
   return "unknown";
 }
@@ -223,14 +237,18 @@ std::optional<Shape> shape_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre, const TessellationParams& params) {
+Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
+                            const TessellationParams& params) {
   const std::string who = "primitive " + std::string(shape_name(shape)) + ": ";
   const double r = size_m, L = params.edge_length;
-  if (!positive(r)) return Result<Mesh>::failure(who + "size_m must be finite and > 0, got " + num(r));
-  if (!positive(L)) return Result<Mesh>::failure(who + "edge_length must be finite and > 0, got " + num(L));
+  if (!positive(r))
+    return Result<Mesh>::failure(who + "size_m must be finite and > 0, got " + num(r));
+  if (!positive(L))
+    return Result<Mesh>::failure(who + "edge_length must be finite and > 0, got " + num(L));
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
     return Result<Mesh>::failure(who + "centre must be finite");
-  if (shape == Shape::landscape) return make_landscape(2.0f * size_m, 2.0f * size_m, centre, params);
+  if (shape == Shape::landscape)
+    return make_landscape(2.0f * size_m, 2.0f * size_m, centre, params);
 
   // Face estimate before any allocation (each shape's count is below this bound).
   const double per = std::max(1.0, std::floor(2.0 * r / (kGridStep * L) + 1.5));
@@ -244,28 +262,49 @@ Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre, const T
     case Shape::sphere: {
       const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
       const double s = 1.0 / std::sqrt(1.0 + phi * phi);
-      for (const auto& c : std::vector<glm::dvec3>{{-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0},
-                                                   {0, -1, phi}, {0, 1, phi}, {0, -1, -phi}, {0, 1, -phi},
-                                                   {phi, 0, -1}, {phi, 0, 1}, {-phi, 0, -1}, {-phi, 0, 1}})
+      for (const auto& c : std::vector<glm::dvec3>{{-1, phi, 0},
+                                                   {1, phi, 0},
+                                                   {-1, -phi, 0},
+                                                   {1, -phi, 0},
+                                                   {0, -1, phi},
+                                                   {0, 1, phi},
+                                                   {0, -1, -phi},
+                                                   {0, 1, -phi},
+                                                   {phi, 0, -1},
+                                                   {phi, 0, 1},
+                                                   {-phi, 0, -1},
+                                                   {-phi, 0, 1}})
         lat.corners.push_back(c * s * r);
       // Icosahedron edge = 1.0515 r; projection lengthens lattice edges by ~1.12 on average.
       lat.n = steps_for(1.0515 * r * 1.12, L);
       lat.project = true;
       lat.radius = r;
-      return lattice_shape(lat, {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                 {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                 {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                 {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}},
-                           centre, params);
+      return lattice_shape(
+          lat, {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}},
+          centre, params);
     }
     case Shape::cube: {
       for (int i = 0; i < 8; ++i)
         lat.corners.emplace_back((i & 1) ? r : -r, (i & 2) ? r : -r, (i & 4) ? r : -r);
-      lat.sharp = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+      lat.sharp = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                   {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
       lat.n = steps_for(2.0 * r, kGridStep * L);
       // Each side as two triangles (a, b, c), (a, c, d), ccw seen from outside.
-      return lattice_shape(lat, {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}},
+      return lattice_shape(lat,
+                           {{0, 2, 3},
+                            {0, 3, 1},
+                            {4, 5, 7},
+                            {4, 7, 6},
+                            {0, 1, 5},
+                            {0, 5, 4},
+                            {2, 6, 7},
+                            {2, 7, 3},
+                            {0, 4, 6},
+                            {0, 6, 2},
+                            {1, 3, 7},
+                            {1, 7, 5}},
                            centre, params);
     }
     case Shape::pyramid: {
@@ -304,21 +343,28 @@ Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre, const T
       }
       return mesh;
     }
-    case Shape::landscape: break;
+    case Shape::landscape:
+      break;
   }
   return Result<Mesh>::failure(who + "unknown shape");
 }
 
-Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre, const TessellationParams& params) {
+Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
+                            const TessellationParams& params) {
   const double w = width_m, d = depth_m, L = params.edge_length;
-  if (!positive(w)) return Result<Mesh>::failure("landscape: width_m must be finite and > 0, got " + num(w));
-  if (!positive(d)) return Result<Mesh>::failure("landscape: depth_m must be finite and > 0, got " + num(d));
-  if (!positive(L)) return Result<Mesh>::failure("landscape: edge_length must be finite and > 0, got " + num(L));
+  if (!positive(w))
+    return Result<Mesh>::failure("landscape: width_m must be finite and > 0, got " + num(w));
+  if (!positive(d))
+    return Result<Mesh>::failure("landscape: depth_m must be finite and > 0, got " + num(d));
+  if (!positive(L))
+    return Result<Mesh>::failure("landscape: edge_length must be finite and > 0, got " + num(L));
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
     return Result<Mesh>::failure("landscape: centre must be finite");
-  const double fx = std::floor(w / (kGridStep * L) + 0.5), fz = std::floor(d / (kGridStep * L) + 0.5);
+  const double fx = std::floor(w / (kGridStep * L) + 0.5),
+               fz = std::floor(d / (kGridStep * L) + 0.5);
   if (2.0 * std::max(fx, 1.0) * std::max(fz, 1.0) > kMaxPrimitiveFaces)
-    return Result<Mesh>::failure("landscape: about " + num(2.0 * fx * fz) + " faces exceed the limit of " +
+    return Result<Mesh>::failure("landscape: about " + num(2.0 * fx * fz) +
+                                 " faces exceed the limit of " +
                                  std::to_string(kMaxPrimitiveFaces) + " (raise edge_length)");
   const std::uint32_t nx = steps_for(w, kGridStep * L), nz = steps_for(d, kGridStep * L);
   std::vector<glm::vec3> p;
@@ -333,7 +379,8 @@ Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre, cons
       idx.insert(idx.end(), {at(x + 1, z), at(x, z + 1), at(x + 1, z + 1)});
     }
   std::vector<glm::vec2> uv;
-  for (const auto& q : p) uv.emplace_back(static_cast<float>(q.x + w / 2), static_cast<float>(q.z + d / 2));
+  for (const auto& q : p)
+    uv.emplace_back(static_cast<float>(q.x + w / 2), static_cast<float>(q.z + d / 2));
   for (auto& q : p) q += centre;
   auto m = Mesh::from_triangles(p, idx, params);
   if (!m) return Result<Mesh>::failure("landscape: " + m.error());

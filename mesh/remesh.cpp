@@ -74,7 +74,8 @@ class Scope {
   }
   // One half-edge per edge touching `verts`, each edge once, by vertex then ccw
   // around it; an edge between two listed vertices appears at the first one.
-  static void edges_around(const Mesh& m, const std::vector<VertexId>& verts, std::vector<HalfEdgeId>& out) {
+  static void edges_around(const Mesh& m, const std::vector<VertexId>& verts,
+                           std::vector<HalfEdgeId>& out) {
     out.clear();
     IdSet done(verts.size());
     for (VertexId v : verts) {
@@ -98,7 +99,8 @@ class Scope {
 
 class Tessellator {
  public:
-  Tessellator(Mesh& m, Scope& scope, std::uint64_t max_ops, std::vector<TessellationEvent>* events = nullptr)
+  Tessellator(Mesh& m, Scope& scope, std::uint64_t max_ops,
+              std::vector<TessellationEvent>* events = nullptr)
       : m_(m), scope_(scope), max_ops_(max_ops), events_(events) {
     const TessellationParams& p = m.params();
     hi_ = p.split_ratio * p.edge_length;
@@ -201,7 +203,8 @@ class Tessellator {
       // A local clean-up never undoes its own splits (halves of a 4/3 L edge are
       // 2/3 L): edges at a vertex it created collapse only when below half the
       // collapse length. This is what lets a local clean-up converge.
-      if ((fresh_.contains(a.idx) || fresh_.contains(b.idx)) && length2(m_, h) >= 0.25f * lo2_) continue;
+      if ((fresh_.contains(a.idx) || fresh_.contains(b.idx)) && length2(m_, h) >= 0.25f * lo2_)
+        continue;
       const bool fa = is_feature(m_, a), fb = is_feature(m_, b);
       if (fa && fb) continue;
       HalfEdgeId dir;
@@ -220,7 +223,8 @@ class Tessellator {
       if (!spend()) return;
       const VertexId keep = m_.target(dir), gone = m_.origin(dir);
       (void)collapse_edge(m_, dir, p, opt);
-      if (events_ != nullptr) events_->push_back({TessellationEvent::Kind::collapse, gone, keep, VertexId{}});
+      if (events_ != nullptr)
+        events_->push_back({TessellationEvent::Kind::collapse, gone, keep, VertexId{}});
       touched_.push_back(keep);
       ++stats.collapses;
     }
@@ -308,7 +312,8 @@ class Tessellator {
 
 }  // namespace
 
-TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds, std::vector<TessellationEvent>* events) {
+TessellationStats tessellate(Mesh& mesh, std::span<const VertexId> seeds,
+                             std::vector<TessellationEvent>* events) {
   Scope scope(false);
   scope.set_seeds(seeds, mesh);
   Tessellator t(mesh, scope, mesh.params().max_operations, events);
@@ -349,7 +354,8 @@ std::uint32_t project(Mesh& m, const SurfaceProjector& surface, std::vector<std:
 
 }  // namespace
 
-TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations, const RemeshOptions& options) {
+TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations,
+                         const RemeshOptions& options) {
   std::optional<SurfaceProjector> own;
   const SurfaceProjector* surface = nullptr;
   if (options.project) {
@@ -361,7 +367,8 @@ TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations
   mesh.set_params(p);
   Scope scope(true);
   const std::uint64_t budget =
-      std::max<std::uint64_t>(p.max_operations, std::uint64_t{16} * mesh.face_count()) * std::max(1u, iterations);
+      std::max<std::uint64_t>(p.max_operations, std::uint64_t{16} * mesh.face_count()) *
+      std::max(1u, iterations);
   Tessellator t(mesh, scope, budget);
   std::vector<std::uint32_t> hints;
   for (std::uint32_t i = 0; i < iterations && !t.out_of_budget(); ++i) {

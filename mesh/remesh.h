@@ -25,7 +25,7 @@ struct TessellationStats {
   std::uint32_t centres = 0;  // vertices moved by center_vertex
   std::uint32_t passes = 0;
   std::uint32_t projected = 0;  // vertex moves by the projection onto the input (remesh)
-  bool capped = false;  // stopped by max_passes / max_operations before converging
+  bool capped = false;          // stopped by max_passes / max_operations before converging
   auto operator<=>(const TessellationStats&) const = default;
 };
 
@@ -66,7 +66,8 @@ struct RemeshOptions {
 // non-border, non-sharp vertices, then projection onto the input (see RemeshOptions).
 // Border and sharp edges are split but never collapsed or flipped. Not on the
 // replicated path (`imc-mesh remesh`, benchmarks); deterministic all the same.
-TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations, const RemeshOptions& options = {});
+TessellationStats remesh(Mesh& mesh, float edge_length, std::uint32_t iterations,
+                         const RemeshOptions& options = {});
 
 // Share of live edges with length in [lo L, hi L] (for reports and tests).
 [[nodiscard]] double edge_length_share(const Mesh& mesh, float lo, float hi);

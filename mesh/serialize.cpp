@@ -20,14 +20,20 @@ inline void put_u32(std::uint8_t* p, std::uint32_t v) {
   p[2] = static_cast<std::uint8_t>(v >> 16);
   p[3] = static_cast<std::uint8_t>(v >> 24);
 }
-inline void put_f32(std::uint8_t* p, float f) { put_u32(p, std::bit_cast<std::uint32_t>(f)); }
+inline void put_f32(std::uint8_t* p, float f) {
+  put_u32(p, std::bit_cast<std::uint32_t>(f));
+}
 inline std::uint32_t get_u32(const std::uint8_t* p) {
   return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
          (std::uint32_t{p[3]} << 24);
 }
-inline float get_f32(const std::uint8_t* p) { return std::bit_cast<float>(get_u32(p)); }
+inline float get_f32(const std::uint8_t* p) {
+  return std::bit_cast<float>(get_u32(p));
+}
 
-std::string at(std::size_t offset) { return "mesh bytes: offset " + std::to_string(offset) + ": "; }
+std::string at(std::size_t offset) {
+  return "mesh bytes: offset " + std::to_string(offset) + ": ";
+}
 
 }  // namespace
 
@@ -91,12 +97,30 @@ void serialize_into(const Mesh& m, std::vector<std::uint8_t>& out) {
 void serialize_to(const Mesh& m, std::uint8_t* p) {
   encode_header(m, p);
   p += kHeaderBytes;
-  for (const auto& r : m.vertex_records()) { encode_vertex(r, p); p += kVertexBytes; }
-  for (const auto& r : m.halfedge_records()) { encode_halfedge(r, p); p += kHalfEdgeBytes; }
-  for (const auto& r : m.face_records()) { encode_face(r, p); p += kFaceBytes; }
-  for (VertexId v : m.free_vertices()) { put_u32(p, v.idx); p += kIdBytes; }
-  for (HalfEdgeId h : m.free_halfedges()) { put_u32(p, h.idx); p += kIdBytes; }
-  for (FaceId f : m.free_faces()) { put_u32(p, f.idx); p += kIdBytes; }
+  for (const auto& r : m.vertex_records()) {
+    encode_vertex(r, p);
+    p += kVertexBytes;
+  }
+  for (const auto& r : m.halfedge_records()) {
+    encode_halfedge(r, p);
+    p += kHalfEdgeBytes;
+  }
+  for (const auto& r : m.face_records()) {
+    encode_face(r, p);
+    p += kFaceBytes;
+  }
+  for (VertexId v : m.free_vertices()) {
+    put_u32(p, v.idx);
+    p += kIdBytes;
+  }
+  for (HalfEdgeId h : m.free_halfedges()) {
+    put_u32(p, h.idx);
+    p += kIdBytes;
+  }
+  for (FaceId f : m.free_faces()) {
+    put_u32(p, f.idx);
+    p += kIdBytes;
+  }
 }
 
 std::vector<std::uint8_t> serialize(const Mesh& m) {
@@ -111,7 +135,9 @@ using VRec = Mesh::VertexRec;
 using HRec = Mesh::HalfEdgeRec;
 using FRec = Mesh::FaceRec;
 
-std::string n(std::uint32_t i) { return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i); }
+std::string n(std::uint32_t i) {
+  return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i);
+}
 
 // The structural invariants of validate() (mesh/validate.cpp), checked straight on the
 // decoded arrays in one O(n) pass with every index bounds-checked, so no corrupt input
@@ -119,8 +145,10 @@ std::string n(std::uint32_t i) { return i == 0xFFFFFFFFu ? std::string("invalid"
 // and check order (validate(default options).violations.front()), or nothing. Strings
 // are built only for the violation reported.
 std::optional<std::string> check_structure(const std::vector<VRec>& vs, const std::vector<HRec>& hs,
-                                           const std::vector<FRec>& fs, const std::vector<VertexId>& fv,
-                                           const std::vector<HalfEdgeId>& fh, const std::vector<FaceId>& ff) {
+                                           const std::vector<FRec>& fs,
+                                           const std::vector<VertexId>& fv,
+                                           const std::vector<HalfEdgeId>& fh,
+                                           const std::vector<FaceId>& ff) {
   const std::uint32_t nv = static_cast<std::uint32_t>(vs.size());
   const std::uint32_t nh = static_cast<std::uint32_t>(hs.size());
   const std::uint32_t nf = static_cast<std::uint32_t>(fs.size());
@@ -130,7 +158,8 @@ std::optional<std::string> check_structure(const std::vector<VRec>& vs, const st
 
   // Free lists (ids are in range: deserialize checked them).
   std::vector<std::uint8_t> seen;
-  auto free_list = [&](const char* what, const auto& list, const auto& recs) -> std::optional<std::string> {
+  auto free_list = [&](const char* what, const auto& list,
+                       const auto& recs) -> std::optional<std::string> {
     seen.assign(recs.size(), 0);
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::uint32_t id = list[i].idx;
@@ -154,20 +183,21 @@ std::optional<std::string> check_structure(const std::vector<VRec>& vs, const st
   // Deleted slots hold canonical defaults.
   for (std::uint32_t i = 0; i < nv; ++i) {
     const VRec& r = vs[i];
-    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) || r.uv != glm::vec2(0.0f) ||
-                      r.color != Mesh::kDefaultColor)) {
+    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) ||
+                      r.uv != glm::vec2(0.0f) || r.color != Mesh::kDefaultColor)) {
       return "vertex " + n(i) + ": deleted slot is not reset";
     }
   }
   for (std::uint32_t i = 0; i < nh; ++i) {
     const HRec& r = hs[i];
-    if (r.deleted && (r.origin.is_valid() || r.next.is_valid() || r.prev.is_valid() || r.mate.is_valid() ||
-                      r.face.is_valid() || r.sharp)) {
+    if (r.deleted && (r.origin.is_valid() || r.next.is_valid() || r.prev.is_valid() ||
+                      r.mate.is_valid() || r.face.is_valid() || r.sharp)) {
       return "half-edge " + n(i) + ": deleted slot is not reset";
     }
   }
   for (std::uint32_t i = 0; i < nf; ++i) {
-    if (fs[i].deleted && fs[i].halfedge.is_valid()) return "face " + n(i) + ": deleted slot is not reset";
+    if (fs[i].deleted && fs[i].halfedge.is_valid())
+      return "face " + n(i) + ": deleted slot is not reset";
   }
 
   // Half-edges: rings of three, mates, origins, faces.
@@ -185,16 +215,19 @@ std::optional<std::string> check_structure(const std::vector<VRec>& vs, const st
     const HRec& pv = hs[r.prev.idx];
     if (nx.prev.idx != i) return where() + "prev(next) is " + n(nx.prev.idx) + ", expected " + n(i);
     if (pv.next.idx != i) return where() + "next(prev) is " + n(pv.next.idx) + ", expected " + n(i);
-    if (live_h(nx.next) && hs[nx.next.idx].next.idx != i) return where() + "face ring is not of length 3";
+    if (live_h(nx.next) && hs[nx.next.idx].next.idx != i)
+      return where() + "face ring is not of length 3";
     if (!live_f(r.face)) return where() + "face " + n(r.face.idx) + " is not live";
     if (nx.face != r.face) return where() + "next lies in another face";
     const HalfEdgeId fh0 = fs[r.face.idx].halfedge;
-    const bool in_ring = fh0.idx == i || (fh0.idx < nh && (hs[fh0.idx].next.idx == i || hs[fh0.idx].prev.idx == i));
+    const bool in_ring =
+        fh0.idx == i || (fh0.idx < nh && (hs[fh0.idx].next.idx == i || hs[fh0.idx].prev.idx == i));
     if (!in_ring) return where() + "not in the ring of its face " + n(r.face.idx);
     if (r.mate.is_valid()) {
       if (!live_h(r.mate)) return where() + "mate " + n(r.mate.idx) + " is not live";
       const HRec& mt = hs[r.mate.idx];
-      if (mt.mate.idx != i) return where() + "mate(mate) is " + n(mt.mate.idx) + ", expected " + n(i);
+      if (mt.mate.idx != i)
+        return where() + "mate(mate) is " + n(mt.mate.idx) + ", expected " + n(i);
       if (mt.origin != nx.origin) return where() + "mate does not start at this half-edge's target";
       if (mt.face == r.face) return where() + "mate lies in the same face";
       if (mt.sharp != r.sharp) return where() + "sharp flag differs from its mate's";
@@ -207,7 +240,8 @@ std::optional<std::string> check_structure(const std::vector<VRec>& vs, const st
     const HalfEdgeId h = fs[i].halfedge;
     if (!live_h(h)) return "face " + n(i) + ": half-edge " + n(h.idx) + " is not live";
     if (hs[h.idx].face.idx != i) {
-      return "face " + n(i) + ": its half-edge " + n(h.idx) + " names face " + n(hs[h.idx].face.idx);
+      return "face " + n(i) + ": its half-edge " + n(h.idx) + " names face " +
+             n(hs[h.idx].face.idx);
     }
   }
 
@@ -240,32 +274,37 @@ std::optional<std::string> check_structure(const std::vector<VRec>& vs, const st
       if (!h.is_valid() || h == r.out) break;
     }
     const bool border_out = !hs[r.out.idx].mate.is_valid();
-    if (open_end && !border_out) return where() + "on a border but its outgoing half-edge is not the border one";
+    if (open_end && !border_out)
+      return where() + "on a border but its outgoing half-edge is not the border one";
     if (fan != out_count[i]) {
       return where() + "non-manifold: " + std::to_string(out_count[i]) + " outgoing half-edges, " +
              std::to_string(fan) + " in the fan of its outgoing half-edge";
     }
     if (border_out) nbrs.push_back(hs[hs[last.idx].prev.idx].origin.idx);
     std::sort(nbrs.begin(), nbrs.end());
-    if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end()) return where() + "two edges lead to the same neighbour";
+    if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end())
+      return where() + "two edges lead to the same neighbour";
   }
   return std::nullopt;
 }
 
 }  // namespace
 
-Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) { return deserialize(bytes, Mesh{}); }
+Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
+  return deserialize(bytes, Mesh{});
+}
 
 Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   using R = Result<Mesh>;
   const std::uint8_t* b = bytes.data();
   if (bytes.size() < kHeaderBytes) {
-    return R::failure(at(0) + "header: truncated, need " + std::to_string(kHeaderBytes) + " bytes, got " +
-                      std::to_string(bytes.size()));
+    return R::failure(at(0) + "header: truncated, need " + std::to_string(kHeaderBytes) +
+                      " bytes, got " + std::to_string(bytes.size()));
   }
   if (std::memcmp(b, kMeshMagic, 4) != 0) return R::failure(at(0) + "magic: expected \"IMCM\"");
   if (const std::uint32_t v = get_u32(b + 4); v != kMeshFormatVersion) {
-    return R::failure(at(4) + "version: expected " + std::to_string(kMeshFormatVersion) + ", got " + std::to_string(v));
+    return R::failure(at(4) + "version: expected " + std::to_string(kMeshFormatVersion) + ", got " +
+                      std::to_string(v));
   }
   TessellationParams p;
   p.edge_length = get_f32(b + 8);
@@ -275,10 +314,11 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   p.max_passes = get_u32(b + 24);
   p.max_operations = get_u32(b + 28);
   if (!(std::isfinite(p.edge_length) && p.edge_length > 0.0f)) {
-    return R::failure(at(8) + "edge_length: expected a finite number > 0, got " + std::to_string(p.edge_length));
+    return R::failure(at(8) + "edge_length: expected a finite number > 0, got " +
+                      std::to_string(p.edge_length));
   }
-  if (!(std::isfinite(p.split_ratio) && std::isfinite(p.collapse_ratio) && p.collapse_ratio > 0.0f &&
-        p.collapse_ratio < p.split_ratio)) {
+  if (!(std::isfinite(p.split_ratio) && std::isfinite(p.collapse_ratio) &&
+        p.collapse_ratio > 0.0f && p.collapse_ratio < p.split_ratio)) {
     return R::failure(at(12) + "split/collapse ratios: expected 0 < collapse < split");
   }
   if (!(p.relax_weight >= 0.0f && p.relax_weight <= 1.0f)) {
@@ -301,13 +341,14 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   std::uint64_t offset = kHeaderBytes;
   for (const Section& s : sections) {
     if (s.bytes > bytes.size() - offset) {
-      return R::failure(at(offset) + s.name + ": truncated, need " + std::to_string(s.bytes) + " bytes, got " +
-                        std::to_string(bytes.size() - offset));
+      return R::failure(at(offset) + s.name + ": truncated, need " + std::to_string(s.bytes) +
+                        " bytes, got " + std::to_string(bytes.size() - offset));
     }
     offset += s.bytes;
   }
   if (offset != bytes.size()) {
-    return R::failure(at(offset) + "end: " + std::to_string(bytes.size() - offset) + " trailing bytes");
+    return R::failure(at(offset) + "end: " + std::to_string(bytes.size() - offset) +
+                      " trailing bytes");
   }
 
   // Tight decode loops; a failed id or flag check leaves the loop and the message is
@@ -315,11 +356,13 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   auto bad_id = [](std::uint32_t id, std::uint32_t slots, bool allow_invalid) {
     return id >= slots && !(allow_invalid && id == 0xFFFFFFFFu);
   };
-  auto id_error = [](std::size_t off, const std::string& field, std::uint32_t id, std::uint32_t slots) {
-    return R::failure(at(off) + field + ": id " + std::to_string(id) + " out of range (" + std::to_string(slots) +
-                      " slots)");
+  auto id_error = [](std::size_t off, const std::string& field, std::uint32_t id,
+                     std::uint32_t slots) {
+    return R::failure(at(off) + field + ": id " + std::to_string(id) + " out of range (" +
+                      std::to_string(slots) + " slots)");
   };
-  auto flag_error = [](std::size_t off, const std::string& what, std::uint8_t flags, std::uint8_t allowed) {
+  auto flag_error = [](std::size_t off, const std::string& what, std::uint8_t flags,
+                       std::uint8_t allowed) {
     return R::failure(at(off) + what + " flags: unknown bits " + std::to_string(flags & ~allowed));
   };
 
@@ -356,9 +399,9 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
     r.face = FaceId(get_u32(q + 16));
     r.deleted = (q[20] & kFlagDeleted) != 0;
     r.sharp = (q[20] & kFlagSharp) != 0;
-    if (bad_id(r.origin.idx, nv, true) || bad_id(r.next.idx, nh, true) || bad_id(r.prev.idx, nh, true) ||
-        bad_id(r.mate.idx, nh, true) || bad_id(r.face.idx, nf, true) ||
-        (q[20] & ~(kFlagDeleted | kFlagSharp)) != 0) [[unlikely]] {
+    if (bad_id(r.origin.idx, nv, true) || bad_id(r.next.idx, nh, true) ||
+        bad_id(r.prev.idx, nh, true) || bad_id(r.mate.idx, nh, true) ||
+        bad_id(r.face.idx, nf, true) || (q[20] & ~(kFlagDeleted | kFlagSharp)) != 0) [[unlikely]] {
       const std::string name = "half-edge " + std::to_string(i);
       if (bad_id(r.origin.idx, nv, true)) return id_error(o, name + " origin", r.origin.idx, nv);
       if (bad_id(r.next.idx, nh, true)) return id_error(o + 4, name + " next", r.next.idx, nh);
@@ -375,7 +418,8 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
     if (bad_id(fs[i].halfedge.idx, nh, true)) [[unlikely]] {
       return id_error(o, "face " + std::to_string(i) + " halfedge", fs[i].halfedge.idx, nh);
     }
-    if ((q[4] & ~kFlagDeleted) != 0) [[unlikely]] return flag_error(o + 4, "face " + std::to_string(i), q[4], kFlagDeleted);
+    if ((q[4] & ~kFlagDeleted) != 0) [[unlikely]]
+      return flag_error(o + 4, "face " + std::to_string(i), q[4], kFlagDeleted);
   }
   std::optional<R> list_error;
   auto read_list = [&](auto tag, std::uint32_t count, std::uint32_t slots, const char* name) {
@@ -384,7 +428,8 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
     for (std::uint32_t i = 0; i < list.size(); ++i, o += kIdBytes) {
       list[i] = IdT(get_u32(b + o));
       if (bad_id(list[i].idx, slots, false)) [[unlikely]] {
-        list_error = id_error(o, std::string(name) + "[" + std::to_string(i) + "]", list[i].idx, slots);
+        list_error =
+            id_error(o, std::string(name) + "[" + std::to_string(i) + "]", list[i].idx, slots);
         return std::vector<IdT>{};
       }
     }
@@ -394,10 +439,12 @@ Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare) {
   auto fh = read_list(HalfEdgeId{}, nfh, nh, "half-edge free list");
   auto ff = read_list(FaceId{}, nff, nf, "face free list");
   if (list_error) return std::move(*list_error);
-  if (auto e = check_structure(vs, hs, fs, fv, fh, ff)) return R::failure("mesh bytes: structure: " + *e);
+  if (auto e = check_structure(vs, hs, fs, fv, fh, ff))
+    return R::failure("mesh bytes: structure: " + *e);
 
   Mesh& m = spare;
-  m.assign(std::move(vs), std::move(hs), std::move(fs), std::move(fv), std::move(fh), std::move(ff), p);
+  m.assign(std::move(vs), std::move(hs), std::move(fs), std::move(fv), std::move(fh), std::move(ff),
+           p);
   // The bytes just read are serialize(m) exactly (every field round-trips and unknown
   // flag bits were refused), so the state hash's chunk hashes come from them directly.
   seed_state_hash(m, bytes);

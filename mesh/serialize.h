@@ -16,8 +16,9 @@ namespace imc::mesh {
 
 inline constexpr std::uint32_t kMeshFormatVersion = 1;
 inline constexpr std::uint8_t kMeshMagic[4] = {'I', 'M', 'C', 'M'};
-inline constexpr std::size_t kHeaderBytes = 56;    // magic, version, params, counts
-inline constexpr std::size_t kVertexBytes = 41;    // pos 3xf32, rgba 4xf32, uv 2xf32, out u32, flags u8
+inline constexpr std::size_t kHeaderBytes = 56;  // magic, version, params, counts
+inline constexpr std::size_t kVertexBytes =
+    41;  // pos 3xf32, rgba 4xf32, uv 2xf32, out u32, flags u8
 inline constexpr std::size_t kHalfEdgeBytes = 21;  // origin, next, prev, mate, face u32, flags u8
 inline constexpr std::size_t kFaceBytes = 5;       // halfedge u32, flags u8
 inline constexpr std::size_t kIdBytes = 4;         // one free-list entry

@@ -50,7 +50,8 @@ void SpatialGrid::CoordTable::reset() {
 }
 
 SpatialGrid::SpatialGrid(float cell_size)
-    : cell_(cell_size > 0.0f && cell_size < 1e30f ? cell_size : 1.0f), inv_cell_(1.0 / static_cast<double>(cell_)) {}
+    : cell_(cell_size > 0.0f && cell_size < 1e30f ? cell_size : 1.0f),
+      inv_cell_(1.0 / static_cast<double>(cell_)) {}
 
 bool SpatialGrid::coord_of(glm::vec3 p, glm::ivec3& c) const {
   for (int k = 0; k < 3; ++k) {
@@ -175,8 +176,10 @@ void SpatialGrid::update(const Mesh& mesh, ChangeCursor& cursor) {
     return;
   }
   for (const VertexId v : ch.vertices) {
-    if (mesh.is_live(v)) insert(v, mesh.position(v));
-    else remove(v);
+    if (mesh.is_live(v))
+      insert(v, mesh.position(v));
+    else
+      remove(v);
   }
 }
 

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -43,7 +43,9 @@ class SpatialGrid {
   [[nodiscard]] float cell_size() const { return cell_; }
   [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] std::size_t cell_count() const { return cells_.size(); }
-  [[nodiscard]] bool contains(VertexId v) const { return v.idx < where_.size() && where_[v.idx] != kNone; }
+  [[nodiscard]] bool contains(VertexId v) const {
+    return v.idx < where_.size() && where_[v.idx] != kNone;
+  }
 
   void clear();
   // Adds v at p, or moves it there when already present.
@@ -71,21 +73,21 @@ class SpatialGrid {
   // `seed`, when valid, must be a vertex of the grid with its rating (e.g. from
   // scan_ray): it only lets the search prune earlier, the result is the same.
   template <class Rate, class BoxBound>
-  Best search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint = glm::dvec3(0.0), double hint_weight = 0.0,
-              Best seed = {}) const;
+  Best search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint = glm::dvec3(0.0),
+              double hint_weight = 0.0, Best seed = {}) const;
 
   // Rates the vertices of the vertex cells a ray passes (3D DDA from `origin` along
   // unit `dir`, up to `max_t` or `max_cells` cells), stopping `extra` cells after the
   // first non-empty one; the best goes into `best` (ties: lower id). A cheap first
   // candidate for search() when the best vertex is likely near the ray.
   template <class Rate>
-  void scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best, int max_cells = 256,
-                int extra = 1) const;
+  void scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best,
+                int max_cells = 256, int extra = 1) const;
 
  private:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   static constexpr std::uint32_t kOutlier = 0xFFFFFFFEu;  // in outliers_
-  static constexpr int kCoordLimit = 1 << 20;              // cells per axis and side
+  static constexpr int kCoordLimit = 1 << 20;             // cells per axis and side
   struct Entry {
     glm::vec3 p;
     std::uint32_t id;
@@ -97,10 +99,14 @@ class SpatialGrid {
     static constexpr std::uint32_t kInline = 6;
     [[nodiscard]] std::uint32_t size() const { return size_; }
     Entry& operator[](std::uint32_t i) { return i < kInline ? inline_[i] : more_[i - kInline]; }
-    const Entry& operator[](std::uint32_t i) const { return i < kInline ? inline_[i] : more_[i - kInline]; }
+    const Entry& operator[](std::uint32_t i) const {
+      return i < kInline ? inline_[i] : more_[i - kInline];
+    }
     void push_back(const Entry& e) {
-      if (size_ < kInline) inline_[size_] = e;
-      else more_.push_back(e);
+      if (size_ < kInline)
+        inline_[size_] = e;
+      else
+        more_.push_back(e);
       ++size_;
     }
     // Swap-removes the entry of vertex `id` (order inside a cell is irrelevant).
@@ -157,7 +163,8 @@ class SpatialGrid {
     for (std::uint32_t k = 0; k < cell.entries.size(); ++k) {
       const Entry& e = cell.entries[k];
       const double r = rate(e.p);
-      if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() && e.id < best.vertex.idx)) {
+      if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() &&
+                              e.id < best.vertex.idx)) {
         best.rating = r;
         best.vertex = VertexId(e.id);
       }
@@ -175,13 +182,14 @@ class SpatialGrid {
 };
 
 template <class Rate>
-void SpatialGrid::scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best, int max_cells,
-                           int extra) const {
+void SpatialGrid::scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate&& rate, Best& best,
+                           int max_cells, int extra) const {
   glm::ivec3 c;
   if (count_ == 0 || !coord_of(glm::vec3(origin), c)) return;
   const double h = cell_;
   glm::ivec3 step(0);
-  glm::dvec3 t_next(std::numeric_limits<double>::infinity()), t_delta(std::numeric_limits<double>::infinity());
+  glm::dvec3 t_next(std::numeric_limits<double>::infinity()),
+      t_delta(std::numeric_limits<double>::infinity());
   for (int k = 0; k < 3; ++k) {
     if (dir[k] > 0.0) {
       step[k] = 1;
@@ -195,7 +203,9 @@ void SpatialGrid::scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate
   }
   int left = -1;  // cells still to scan after the first non-empty one
   for (int i = 0; i < max_cells && left != 0; ++i) {
-    if (std::abs(c.x) >= kCoordLimit || std::abs(c.y) >= kCoordLimit || std::abs(c.z) >= kCoordLimit) return;
+    if (std::abs(c.x) >= kCoordLimit || std::abs(c.y) >= kCoordLimit ||
+        std::abs(c.z) >= kCoordLimit)
+      return;
     std::uint32_t cell = kNone;
     if (count_at(0, c, &cell) != 0) {
       scan_cell(cells_[cell], rate, best);
@@ -210,13 +220,14 @@ void SpatialGrid::scan_ray(glm::dvec3 origin, glm::dvec3 dir, double max_t, Rate
 }
 
 template <class Rate, class BoxBound>
-SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint, double hint_weight,
-                                      Best seed) const {
+SpatialGrid::Best SpatialGrid::search(Rate&& rate, BoxBound&& box_bound, glm::dvec3 hint,
+                                      double hint_weight, Best seed) const {
   Best best = seed;
   if (count_ == 0) return Best{};
   for (const Entry& e : outliers_) {
     const double r = rate(e.p);
-    if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() && e.id < best.vertex.idx)) {
+    if (r < best.rating || (r == best.rating && r != std::numeric_limits<double>::infinity() &&
+                            e.id < best.vertex.idx)) {
       best = {VertexId(e.id), r};
     }
   }

@@ -40,7 +40,9 @@ void encode_id(const IdT& id, std::uint8_t* p) {
   p[3] = static_cast<std::uint8_t>(id.idx >> 24);
 }
 
-std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
+std::size_t chunks(std::size_t n) {
+  return (n + kChunk - 1) / kChunk;
+}
 
 // Brings one cache up to date (rehashing only dirty chunks).
 template <class Rec, class Enc>
@@ -58,11 +60,13 @@ void refresh(Mesh::ChunkHashes& cache, std::span<const Rec> recs, std::size_t re
 
 // Appends the chunk hashes of one array to the manifest, from scratch.
 template <class Rec, class Enc>
-void append_fresh(std::span<const Rec> recs, std::size_t rec_bytes, Enc enc, std::vector<std::uint8_t>& manifest) {
+void append_fresh(std::span<const Rec> recs, std::size_t rec_bytes, Enc enc,
+                  std::vector<std::uint8_t>& manifest) {
   const std::size_t n = chunks(recs.size());
   const std::size_t at = manifest.size();
   manifest.resize(at + 8 * n);
-  for (std::size_t c = 0; c < n; ++c) put_u64(manifest.data() + at + 8 * c, hash_chunk(recs, c, rec_bytes, enc));
+  for (std::size_t c = 0; c < n; ++c)
+    put_u64(manifest.data() + at + 8 * c, hash_chunk(recs, c, rec_bytes, enc));
 }
 
 std::uint64_t compute_fresh(const Mesh& m) {
@@ -85,8 +89,9 @@ std::uint64_t compute_cached(const Mesh& m) {
   refresh(cache.free_vertices, m.free_vertices(), kIdBytes, encode_id<VertexId>);
   refresh(cache.free_halfedges, m.free_halfedges(), kIdBytes, encode_id<HalfEdgeId>);
   refresh(cache.free_faces, m.free_faces(), kIdBytes, encode_id<FaceId>);
-  const Mesh::ChunkHashes* arrays[] = {&cache.vertices,      &cache.halfedges,      &cache.faces,
-                                       &cache.free_vertices, &cache.free_halfedges, &cache.free_faces};
+  const Mesh::ChunkHashes* arrays[] = {&cache.vertices,       &cache.halfedges,
+                                       &cache.faces,          &cache.free_vertices,
+                                       &cache.free_halfedges, &cache.free_faces};
   std::array<std::uint8_t, kHeaderBytes> header;
   encode_header(m, header.data());
   // XXH3 streaming equals the one-shot hash of the concatenation. On a little-endian
@@ -114,24 +119,30 @@ std::uint32_t get_u32(const std::uint8_t* p) {
 
 }  // namespace
 
-std::uint64_t state_hash(const Mesh& mesh) { return compute_cached(mesh); }
+std::uint64_t state_hash(const Mesh& mesh) {
+  return compute_cached(mesh);
+}
 
-std::uint64_t full_state_hash(const Mesh& mesh) { return compute_fresh(mesh); }
+std::uint64_t full_state_hash(const Mesh& mesh) {
+  return compute_fresh(mesh);
+}
 
 Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
   using R = Result<std::uint64_t>;
   if (bytes.size() < kHeaderBytes) {
-    return R::failure("mesh bytes: offset 0: header: truncated, need 56 bytes, got " + std::to_string(bytes.size()));
+    return R::failure("mesh bytes: offset 0: header: truncated, need 56 bytes, got " +
+                      std::to_string(bytes.size()));
   }
   const std::uint64_t counts[6] = {get_u32(bytes.data() + 32), get_u32(bytes.data() + 36),
                                    get_u32(bytes.data() + 40), get_u32(bytes.data() + 44),
                                    get_u32(bytes.data() + 48), get_u32(bytes.data() + 52)};
-  const std::uint64_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes, kIdBytes, kIdBytes, kIdBytes};
+  const std::uint64_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes,
+                                  kIdBytes,     kIdBytes,       kIdBytes};
   std::uint64_t total = kHeaderBytes;
   for (int s = 0; s < 6; ++s) total += counts[s] * sizes[s];
   if (total != bytes.size()) {
-    return R::failure("mesh bytes: offset 32: counts: describe " + std::to_string(total) + " bytes, got " +
-                      std::to_string(bytes.size()));
+    return R::failure("mesh bytes: offset 32: counts: describe " + std::to_string(total) +
+                      " bytes, got " + std::to_string(bytes.size()));
   }
   std::vector<std::uint8_t> manifest(bytes.begin(), bytes.begin() + kHeaderBytes);
   std::size_t o = kHeaderBytes;
@@ -152,9 +163,11 @@ void seed_state_hash(const Mesh& m, std::span<const std::uint8_t> bytes) {
   Mesh::HashCache& cache = m.hash_cache();
   Mesh::ChunkHashes* arrays[] = {&cache.vertices,      &cache.halfedges,      &cache.faces,
                                  &cache.free_vertices, &cache.free_halfedges, &cache.free_faces};
-  const std::size_t counts[6] = {m.vertex_slots(),         m.halfedge_slots(),        m.face_slots(),
-                                 m.free_vertices().size(), m.free_halfedges().size(), m.free_faces().size()};
-  const std::size_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes, kIdBytes, kIdBytes, kIdBytes};
+  const std::size_t counts[6] = {
+      m.vertex_slots(),         m.halfedge_slots(),        m.face_slots(),
+      m.free_vertices().size(), m.free_halfedges().size(), m.free_faces().size()};
+  const std::size_t sizes[6] = {kVertexBytes, kHalfEdgeBytes, kFaceBytes,
+                                kIdBytes,     kIdBytes,       kIdBytes};
   std::size_t o = kHeaderBytes;
   for (int s = 0; s < 6; ++s) {
     Mesh::ChunkHashes& a = *arrays[s];

@@ -36,7 +36,8 @@ SurfaceProjector::SurfaceProjector(const Mesh& mesh) {
   for (std::uint32_t i = 0; i < mesh.face_slots(); ++i) {
     if (!mesh.is_live(FaceId(i))) continue;
     const auto v = mesh.face_vertices(FaceId(i));
-    tris_.push_back({glm::dvec3(mesh.position(v[0])), glm::dvec3(mesh.position(v[1])), glm::dvec3(mesh.position(v[2]))});
+    tris_.push_back({glm::dvec3(mesh.position(v[0])), glm::dvec3(mesh.position(v[1])),
+                     glm::dvec3(mesh.position(v[2]))});
   }
   if (tris_.empty()) return;
   glm::dvec3 hi = tris_[0].a;
@@ -80,7 +81,8 @@ SurfaceProjector::SurfaceProjector(const Mesh& mesh) {
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   items_.resize(start_[cells]);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::uint32_t i = 0; i < tris_.size(); ++i) for_cells(tris_[i], [&](std::size_t c) { items_[fill[c]++] = i; });
+  for (std::uint32_t i = 0; i < tris_.size(); ++i)
+    for_cells(tris_[i], [&](std::size_t c) { items_[fill[c]++] = i; });
 }
 
 glm::ivec3 SurfaceProjector::cell_of(glm::dvec3 p) const {
@@ -133,7 +135,8 @@ SurfaceProjector::Hit SurfaceProjector::closest(glm::dvec3 p, std::uint32_t hint
   // Every triangle closer than the best candidate meets the ball through it, and is
   // listed in the cell of its nearest point: rate every cell the ball's box overlaps
   // (radius padded against rounding; cell_of is monotone, so the range is safe).
-  const double rad = det::sqrt(best.dist2) * (1.0 + 1e-9) + 1e-12 * (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+  const double rad = det::sqrt(best.dist2) * (1.0 + 1e-9) +
+                     1e-12 * (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
   const glm::ivec3 a = cell_of(p - rad), b = cell_of(p + rad);
   for (int z = a.z; z <= b.z; ++z)
     for (int y = a.y; y <= b.y; ++y)

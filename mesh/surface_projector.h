@@ -36,7 +36,9 @@ class SurfaceProjector {
 
   [[nodiscard]] std::size_t triangle_count() const { return tris_.size(); }
   // Corners of triangle i of the copy (face order of the input).
-  [[nodiscard]] std::array<glm::dvec3, 3> triangle(std::uint32_t i) const { return {tris_[i].a, tris_[i].b, tris_[i].c}; }
+  [[nodiscard]] std::array<glm::dvec3, 3> triangle(std::uint32_t i) const {
+    return {tris_[i].a, tris_[i].b, tris_[i].c};
+  }
 
  private:
   struct Tri {
@@ -44,7 +46,8 @@ class SurfaceProjector {
   };
   [[nodiscard]] glm::ivec3 cell_of(glm::dvec3 p) const;  // clamped to the grid
   [[nodiscard]] std::size_t index(glm::ivec3 c) const {
-    return (static_cast<std::size_t>(c.z) * static_cast<std::size_t>(dims_.y) + static_cast<std::size_t>(c.y)) *
+    return (static_cast<std::size_t>(c.z) * static_cast<std::size_t>(dims_.y) +
+            static_cast<std::size_t>(c.y)) *
                static_cast<std::size_t>(dims_.x) +
            static_cast<std::size_t>(c.x);
   }

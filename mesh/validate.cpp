@@ -21,10 +21,13 @@ class Reporter {
   std::size_t max_;
 };
 
-std::string n(std::uint32_t i) { return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i); }
+std::string n(std::uint32_t i) {
+  return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i);
+}
 
 template <class IdT, class Records>
-void check_free_list(Reporter& rep, const char* what, std::span<const IdT> list, const Records& recs) {
+void check_free_list(Reporter& rep, const char* what, std::span<const IdT> list,
+                     const Records& recs) {
   std::vector<std::uint8_t> seen(recs.size(), 0);
   std::size_t deleted = 0;
   for (const auto& r : recs) deleted += r.deleted ? 1 : 0;
@@ -51,7 +54,8 @@ std::string ValidationReport::text() const {
   if (ok()) return "ok";
   std::string out;
   for (const std::string& v : violations) out += v + "\n";
-  if (total > violations.size()) out += "... and " + std::to_string(total - violations.size()) + " more\n";
+  if (total > violations.size())
+    out += "... and " + std::to_string(total - violations.size()) + " more\n";
   return out;
 }
 
@@ -71,8 +75,8 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
   // Deleted slots hold canonical defaults (so equal states have equal bytes).
   for (std::uint32_t i = 0; i < vrec.size(); ++i) {
     const auto& r = vrec[i];
-    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) || r.uv != glm::vec2(0.0f) ||
-                      r.color != Mesh::kDefaultColor)) {
+    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) ||
+                      r.uv != glm::vec2(0.0f) || r.color != Mesh::kDefaultColor)) {
       rep.add("vertex " + n(i) + ": deleted slot is not reset");
     }
   }
@@ -84,7 +88,8 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
     }
   }
   for (std::uint32_t i = 0; i < frec.size(); ++i) {
-    if (frec[i].deleted && frec[i].halfedge.is_valid()) rep.add("face " + n(i) + ": deleted slot is not reset");
+    if (frec[i].deleted && frec[i].halfedge.is_valid())
+      rep.add("face " + n(i) + ": deleted slot is not reset");
   }
 
   // Half-edges: rings of three, mates, origins, faces.
@@ -103,9 +108,12 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
       rep.add(where + "next " + n(r.next.idx) + " / prev " + n(r.prev.idx) + " not live");
       continue;
     }
-    if (m.prev(r.next) != h) rep.add(where + "prev(next) is " + n(m.prev(r.next).idx) + ", expected " + n(i));
-    if (m.next(r.prev) != h) rep.add(where + "next(prev) is " + n(m.next(r.prev).idx) + ", expected " + n(i));
-    if (live_h(m.next(r.next)) && m.next(m.next(r.next)) != h) rep.add(where + "face ring is not of length 3");
+    if (m.prev(r.next) != h)
+      rep.add(where + "prev(next) is " + n(m.prev(r.next).idx) + ", expected " + n(i));
+    if (m.next(r.prev) != h)
+      rep.add(where + "next(prev) is " + n(m.next(r.prev).idx) + ", expected " + n(i));
+    if (live_h(m.next(r.next)) && m.next(m.next(r.next)) != h)
+      rep.add(where + "face ring is not of length 3");
     if (!m.is_live(r.face)) {
       rep.add(where + "face " + n(r.face.idx) + " is not live");
     } else {
@@ -119,8 +127,10 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
       if (!live_h(r.mate)) {
         rep.add(where + "mate " + n(r.mate.idx) + " is not live");
       } else {
-        if (m.mate(r.mate) != h) rep.add(where + "mate(mate) is " + n(m.mate(r.mate).idx) + ", expected " + n(i));
-        if (m.origin(r.mate) != m.target(h)) rep.add(where + "mate does not start at this half-edge's target");
+        if (m.mate(r.mate) != h)
+          rep.add(where + "mate(mate) is " + n(m.mate(r.mate).idx) + ", expected " + n(i));
+        if (m.origin(r.mate) != m.target(h))
+          rep.add(where + "mate does not start at this half-edge's target");
         if (m.face(r.mate) == r.face) rep.add(where + "mate lies in the same face");
         if (m.is_sharp(r.mate) != r.sharp) rep.add(where + "sharp flag differs from its mate's");
       }
@@ -143,7 +153,8 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
       rep.add("face " + n(i) + ": half-edge " + n(h.idx) + " is not live");
       continue;
     }
-    if (m.face(h) != f) rep.add("face " + n(i) + ": its half-edge " + n(h.idx) + " names face " + n(m.face(h).idx));
+    if (m.face(h) != f)
+      rep.add("face " + n(i) + ": its half-edge " + n(h.idx) + " names face " + n(m.face(h).idx));
   }
   if (report.total > 0) return report;  // fan walks below need sound rings
 
@@ -154,8 +165,10 @@ ValidationReport validate(const Mesh& m, const ValidateOptions& options) {
     const VertexId v(i);
     const std::string where = "vertex " + n(i) + ": ";
     if (!r.out.is_valid()) {
-      if (out_count[i] > 0) rep.add(where + "has faces but no outgoing half-edge");
-      else if (!options.allow_isolated_vertices) rep.add(where + "is isolated (no faces)");
+      if (out_count[i] > 0)
+        rep.add(where + "has faces but no outgoing half-edge");
+      else if (!options.allow_isolated_vertices)
+        rep.add(where + "is isolated (no faces)");
       continue;
     }
     if (!live_h(r.out) || m.origin(r.out) != v) {

@@ -44,7 +44,7 @@ class Writer {
   void enumeration(const char*, E v, E /*max*/) {
     out_.push_back(static_cast<std::uint8_t>(v));
   }
-  void string(const char*, const std::string& s);          // u32 length + bytes
+  void string(const char*, const std::string& s);              // u32 length + bytes
   void blob(const char*, const std::vector<std::uint8_t>& b);  // u32 length + bytes
   void count(const char*, std::uint32_t n, std::uint32_t /*min_item_bytes*/) { put_u32(out_, n); }
 
@@ -82,8 +82,8 @@ class Reader {
     v = static_cast<E>(raw);
     return true;
   }
-  bool string(const char* field, std::string& s);                // <= max_string_bytes
-  bool blob(const char* field, std::vector<std::uint8_t>& b);    // <= max_blob_bytes
+  bool string(const char* field, std::string& s);              // <= max_string_bytes
+  bool blob(const char* field, std::vector<std::uint8_t>& b);  // <= max_blob_bytes
   // A list length: <= max_list_items and no more items than the bytes left can hold.
   bool count(const char* field, std::uint32_t& n, std::uint32_t min_item_bytes);
 

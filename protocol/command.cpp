@@ -19,15 +19,18 @@ void quat(S& s, const char* field, Quat& v) {
   for (float& x : v) s.f32(field, x);
 }
 
-template <class S> void fields(S& s, ServerShutdown& c) {
+template <class S>
+void fields(S& s, ServerShutdown& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
 }
-template <class S> void fields(S& s, ToggleDebugMesh& c) {
+template <class S>
+void fields(S& s, ToggleDebugMesh& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
 }
-template <class S> void fields(S& s, Create& c) {
+template <class S>
+void fields(S& s, Create& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("kind", c.kind, ModellerKind::blob);
@@ -38,7 +41,8 @@ template <class S> void fields(S& s, Create& c) {
   s.blob("mesh_bytes", c.mesh_bytes);
   s.string("mesh_reference", c.mesh_reference);
 }
-template <class S> void fields(S& s, Action& c) {
+template <class S>
+void fields(S& s, Action& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);  // wire: after seq, as in every replicated command
   s.u8("button", c.button);
@@ -56,123 +60,149 @@ template <class S> void fields(S& s, Action& c) {
   s.f32("strength", c.strength);
   quat(s, "color", c.color);
 }
-template <class S> void fields(S& s, SetEditMode& c) {
+template <class S>
+void fields(S& s, SetEditMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("mode", c.mode, EditMode::paint);
 }
-template <class S> void fields(S& s, SetSelectedPiece& c) {
+template <class S>
+void fields(S& s, SetSelectedPiece& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("piece_id", c.piece_id);
 }
-template <class S> void fields(S& s, SetDragging& c) {
+template <class S>
+void fields(S& s, SetDragging& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("dragging", c.dragging);
 }
-template <class S> void fields(S& s, SetDraggingParams& c) {
+template <class S>
+void fields(S& s, SetDraggingParams& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   vec3(s, "direction", c.direction);
   s.boolean("constrained", c.constrained);
   s.f32("falloff_m", c.falloff_m);
 }
-template <class S> void fields(S& s, SetInUse& c) {
+template <class S>
+void fields(S& s, SetInUse& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("in_use", c.in_use);
 }
-template <class S> void fields(S& s, SetColor& c) {
+template <class S>
+void fields(S& s, SetColor& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   quat(s, "color", c.color);
 }
-template <class S> void fields(S& s, LoadMesh& c) {
+template <class S>
+void fields(S& s, LoadMesh& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.enumeration("format", c.format, MeshFormat::ply);
   s.string("name", c.name);
   s.blob("bytes", c.bytes);
 }
-template <class S> void fields(S& s, SetQuality& c) {
+template <class S>
+void fields(S& s, SetQuality& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.f32("edge_length_m", c.edge_length_m);
 }
-template <class S> void fields(S& s, Reset& c) {
+template <class S>
+void fields(S& s, Reset& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
 }
-template <class S> void fields(S& s, SetCursorRadius& c) {
+template <class S>
+void fields(S& s, SetCursorRadius& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.f32("radius_m", c.radius_m);
 }
-template <class S> void fields(S& s, MeshSaved& c) {
+template <class S>
+void fields(S& s, MeshSaved& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.string("name", c.name);
 }
-template <class S> void fields(S& s, ToolMode& c) {
+template <class S>
+void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_set", c.tool_set);
 }
-template <class S> void fields(S& s, ToolSelect& c) {
+template <class S>
+void fields(S& s, ToolSelect& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_id", c.tool_id);
 }
-template <class S> void fields(S& s, ToolHighlight& c) {
+template <class S>
+void fields(S& s, ToolHighlight& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("tool_id", c.tool_id);
   s.boolean("highlighted", c.highlighted);
   quat(s, "color", c.color);
 }
-template <class S> void fields(S& s, InfoMessage& c) {
+template <class S>
+void fields(S& s, InfoMessage& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.string("text", c.text);
   quat(s, "color", c.color);
   s.u32("duration_ms", c.duration_ms);
 }
-template <class S> void fields(S& s, InfoTexture& c) {
+template <class S>
+void fields(S& s, InfoTexture& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.u32("image_id", c.image_id);
   s.blob("image_bytes", c.image_bytes);
 }
-template <class S> void fields(S& s, InfoFixed& c) {
+template <class S>
+void fields(S& s, InfoFixed& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
   s.boolean("fixed", c.fixed);
 }
-template <class S> void fields(S& s, Hello& c) {
+template <class S>
+void fields(S& s, Hello& c) {
   s.u32("application_id", c.application_id);
   s.u16("protocol_version", c.protocol_version);
   s.string("build_id", c.build_id);
 }
-template <class S> void fields(S& s, Welcome& c) {
+template <class S>
+void fields(S& s, Welcome& c) {
   s.u32("application_id", c.application_id);
   s.u16("protocol_version", c.protocol_version);
   s.string("build_id", c.build_id);
   s.u32("client_id", c.client_id);
 }
-template <class S> void fields(S& s, Reject& c) {
+template <class S>
+void fields(S& s, Reject& c) {
   s.u16("protocol_version", c.protocol_version);
   s.string("reason", c.reason);
 }
-template <class S> void fields(S& s, SnapshotRequest& c) {
+template <class S>
+void fields(S& s, SnapshotRequest& c) {
   s.u64("last_applied_seq", c.last_applied_seq);
 }
-template <class S> void fields(S& s, Snapshot& c) { s.blob("blob", c.blob); }
-template <class S> void fields(S& s, ReplicaStatus& c) {
+template <class S>
+void fields(S& s, Snapshot& c) {
+  s.blob("blob", c.blob);
+}
+template <class S>
+void fields(S& s, ReplicaStatus& c) {
   s.u64("applied_seq", c.applied_seq);
   s.u64("state_hash", c.state_hash);
 }
-template <class S> void fields(S& s, DivergenceReport& c) {
+template <class S>
+void fields(S& s, DivergenceReport& c) {
   s.u64("seq", c.seq);
   s.enumeration("command.category", c.command.category, Category::session);
   s.u8("command.command", c.command.command);
@@ -212,7 +242,8 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::modeller, ModellerCommand::set_edit_mode, "SET_EDIT_MODE", true, true),
     row(Category::modeller, ModellerCommand::set_selected_piece, "SET_SELECTED_PIECE", true, true),
     row(Category::modeller, ModellerCommand::set_dragging, "SET_DRAGGING", true, true),
-    row(Category::modeller, ModellerCommand::set_dragging_params, "SET_DRAGGING_PARAMS", true, true),
+    row(Category::modeller, ModellerCommand::set_dragging_params, "SET_DRAGGING_PARAMS", true,
+        true),
     row(Category::modeller, ModellerCommand::set_in_use, "SET_IN_USE", true, true),
     row(Category::modeller, ModellerCommand::set_color, "SET_COLOR", true, true),
     row(Category::modeller, ModellerCommand::load_mesh, "LOAD_MESH", true, true),
@@ -235,7 +266,9 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::session, SessionCommand::divergence_report, "DIVERGENCE_REPORT", false, false),
 }};
 
-const Descriptor& describe(const Command& c) { return kTable[c.index()]; }
+const Descriptor& describe(const Command& c) {
+  return kTable[c.index()];
+}
 
 int find_row(std::uint8_t category, std::uint8_t command) {
   for (std::size_t i = 0; i < kTable.size(); ++i) {
@@ -263,47 +296,76 @@ Result<Command> decode_index(std::size_t index, Reader& r, std::index_sequence<I
 
 }  // namespace
 
-CommandId command_id(const Command& c) { return {describe(c).category, describe(c).command}; }
-std::string_view command_name(const Command& c) { return describe(c).name; }
+CommandId command_id(const Command& c) {
+  return {describe(c).category, describe(c).command};
+}
+std::string_view command_name(const Command& c) {
+  return describe(c).name;
+}
 std::string_view command_name(CommandId id) {
   const int i = find_row(static_cast<std::uint8_t>(id.category), id.command);
   return i < 0 ? std::string_view("unknown") : kTable[static_cast<std::size_t>(i)].name;
 }
 std::string_view category_name(Category c) {
   switch (c) {
-    case Category::separator: return "SEPARATOR";
-    case Category::system: return "SYSTEM";
-    case Category::modeller: return "MODELLER";
-    case Category::tool_selector: return "TOOL_SELECTOR";
-    case Category::info_screen: return "INFO_SCREEN";
-    case Category::session: return "SESSION";
+    case Category::separator:
+      return "SEPARATOR";
+    case Category::system:
+      return "SYSTEM";
+    case Category::modeller:
+      return "MODELLER";
+    case Category::tool_selector:
+      return "TOOL_SELECTOR";
+    case Category::info_screen:
+      return "INFO_SCREEN";
+    case Category::session:
+      return "SESSION";
   }
   return "unknown";
 }
-bool is_server_only(const Command& c) { return describe(c).server_only; }
-bool is_replicated(const Command& c) { return describe(c).replicated; }
+bool is_server_only(const Command& c) {
+  return describe(c).server_only;
+}
+bool is_replicated(const Command& c) {
+  return describe(c).replicated;
+}
 std::uint64_t sequence_number(const Command& c) {
   if (!is_replicated(c)) return 0;
-  return std::visit([](const auto& v) -> std::uint64_t {
-    if constexpr (requires { v.seq; }) return v.seq; else return 0;
-  }, c);
+  return std::visit(
+      [](const auto& v) -> std::uint64_t {
+        if constexpr (requires { v.seq; })
+          return v.seq;
+        else
+          return 0;
+      },
+      c);
 }
 
 std::uint64_t pre_state_hash(const Command& c) {
   if (!is_replicated(c)) return 0;
-  return std::visit([](const auto& v) -> std::uint64_t {
-    if constexpr (requires { v.pre_state_hash; }) return v.pre_state_hash; else return 0;
-  }, c);
+  return std::visit(
+      [](const auto& v) -> std::uint64_t {
+        if constexpr (requires { v.pre_state_hash; })
+          return v.pre_state_hash;
+        else
+          return 0;
+      },
+      c);
 }
 
 void set_check_data(Command& c, std::uint64_t seq, std::uint64_t pre_state_hash) {
   if (!is_replicated(c)) return;
-  std::visit([&](auto& v) {
-    if constexpr (requires { v.seq; v.pre_state_hash; }) {
-      v.seq = seq;
-      v.pre_state_hash = pre_state_hash;
-    }
-  }, c);
+  std::visit(
+      [&](auto& v) {
+        if constexpr (requires {
+                        v.seq;
+                        v.pre_state_hash;
+                      }) {
+          v.seq = seq;
+          v.pre_state_hash = pre_state_hash;
+        }
+      },
+      c);
 }
 
 void encode_into(const Command& c, Bytes& out) {
@@ -311,7 +373,8 @@ void encode_into(const Command& c, Bytes& out) {
   out.push_back(static_cast<std::uint8_t>(d.category));
   out.push_back(d.command);
   Writer w(out);
-  std::visit([&w](const auto& v) { fields(w, const_cast<std::remove_cvref_t<decltype(v)>&>(v)); }, c);
+  std::visit([&w](const auto& v) { fields(w, const_cast<std::remove_cvref_t<decltype(v)>&>(v)); },
+             c);
 }
 
 Bytes encode(const Command& c) {
@@ -333,7 +396,10 @@ Result<Command> decode(std::span<const std::uint8_t> bytes, const DecodeOptions&
   if (!r.ok()) return r.error();
   const int index = find_row(category, command);
   if (index < 0) {
-    return Error{ErrorKind::unknown_command, "command", options.base_offset + 1, "command",
+    return Error{ErrorKind::unknown_command,
+                 "command",
+                 options.base_offset + 1,
+                 "command",
                  std::string(category_name(static_cast<Category>(category))),
                  std::to_string(command)};
   }

@@ -20,9 +20,9 @@
 namespace imc::protocol {
 
 using Bytes = std::vector<std::uint8_t>;
-using Vec3 = std::array<float, 3>;   // metres, room frame (DESIGN.md §6)
-using Quat = std::array<float, 4>;   // unit quaternion, w first: (w, x, y, z)
-using Rgba = std::array<float, 4>;   // linear colour, each 0..1
+using Vec3 = std::array<float, 3>;  // metres, room frame (DESIGN.md §6)
+using Quat = std::array<float, 4>;  // unit quaternion, w first: (w, x, y, z)
+using Rgba = std::array<float, 4>;  // linear colour, each 0..1
 
 // Header byte. SEPARATOR is never a command; it marks sender boundaries (frame.h).
 enum class Category : std::uint8_t {
@@ -104,12 +104,12 @@ struct Create {
   std::uint64_t seq = 0;
   ModellerKind kind = ModellerKind::blob;
   BlobShape shape = BlobShape::none;
-  Vec3 centre{};               // where the initial shape sits
-  float size_m = 0;            // radius / half extent of the initial shape (0 = default)
+  Vec3 centre{};     // where the initial shape sits
+  float size_m = 0;  // radius / half extent of the initial shape (0 = default)
   MeshFormat mesh_format = MeshFormat::none;  // imported only
-  Bytes mesh_bytes;            // imported: the file's bytes inline (preferred) ...
-  std::string mesh_reference;  // ... or the name of a mesh every instance ships
-  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  Bytes mesh_bytes;                           // imported: the file's bytes inline (preferred) ...
+  std::string mesh_reference;                 // ... or the name of a mesh every instance ships
+  std::uint64_t pre_state_hash = 0;           // Scene hash before this command (wire: after seq)
   bool operator==(const Create&) const = default;
 };
 
@@ -117,21 +117,21 @@ struct Create {
 // action"). vertex_position holds the exact float bits of the master's pre-state vertex.
 struct Action {
   std::uint64_t seq = 0;
-  std::uint8_t button = 0;       // joystick button (DESIGN.md §6 numbering), 0 = none
-  Vec3 position{};               // cursor (display) position
-  Quat rotation{1, 0, 0, 0};     // cursor rotation
-  float radius = 0;              // cursor radius, metres
-  std::uint32_t vertex_id = 0;   // selected vertex on the master's pre-state
-  Vec3 vertex_position{};        // its position, bit-exact
+  std::uint8_t button = 0;      // joystick button (DESIGN.md §6 numbering), 0 = none
+  Vec3 position{};              // cursor (display) position
+  Quat rotation{1, 0, 0, 0};    // cursor rotation
+  float radius = 0;             // cursor radius, metres
+  std::uint32_t vertex_id = 0;  // selected vertex on the master's pre-state
+  Vec3 vertex_position{};       // its position, bit-exact
   std::uint32_t vertex_degree = 0;
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   std::uint32_t piece_id = 0;        // pipes: which pipe; others 0
   DragPhase phase = DragPhase::none;
-  Vec3 drag_start{};              // cursor position when the drag began
-  Vec3 drag_displacement{};       // position - drag_start, as the master computed it
+  Vec3 drag_start{};         // cursor position when the drag began
+  Vec3 drag_displacement{};  // position - drag_start, as the master computed it
   SculptDirection sculpt = SculptDirection::none;
-  float strength = 0;             // sculpt step or paint opacity, as the mode reads it
-  Rgba color{};                   // paint colour (paint mode)
+  float strength = 0;  // sculpt step or paint opacity, as the mode reads it
+  Rgba color{};        // paint colour (paint mode)
   bool operator==(const Action&) const = default;
 };
 
@@ -156,9 +156,9 @@ struct SetDragging {
 // Drag constraints: landscapes drag along a fixed direction (2.5D heightmap).
 struct SetDraggingParams {
   std::uint64_t seq = 0;
-  Vec3 direction{0, 1, 0};      // unit; used when constrained
-  bool constrained = false;     // true: displacement projected onto direction
-  float falloff_m = 0;          // Gaussian falloff width of the selection (0 = radius)
+  Vec3 direction{0, 1, 0};           // unit; used when constrained
+  bool constrained = false;          // true: displacement projected onto direction
+  float falloff_m = 0;               // Gaussian falloff width of the selection (0 = radius)
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetDraggingParams&) const = default;
 };
@@ -177,14 +177,14 @@ struct SetColor {
 struct LoadMesh {
   std::uint64_t seq = 0;
   MeshFormat format = MeshFormat::ply;
-  std::string name;  // for logs and the info screen only
-  Bytes bytes;       // the whole file, inline
+  std::string name;                  // for logs and the info screen only
+  Bytes bytes;                       // the whole file, inline
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const LoadMesh&) const = default;
 };
 struct SetQuality {
   std::uint64_t seq = 0;
-  float edge_length_m = 0;  // target edge length of dynamic tessellation
+  float edge_length_m = 0;           // target edge length of dynamic tessellation
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const SetQuality&) const = default;
 };
@@ -212,13 +212,13 @@ struct MeshSaved {
 // ---- TOOL_SELECTOR -------------------------------------------------------------
 struct ToolMode {
   std::uint64_t seq = 0;
-  std::uint32_t tool_set = 0;  // which set of tools is shown
+  std::uint32_t tool_set = 0;        // which set of tools is shown
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolMode&) const = default;
 };
 struct ToolSelect {
   std::uint64_t seq = 0;
-  std::uint32_t tool_id = 0;  // enlarged and rotated
+  std::uint32_t tool_id = 0;         // enlarged and rotated
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolSelect&) const = default;
 };
@@ -226,7 +226,7 @@ struct ToolHighlight {
   std::uint64_t seq = 0;
   std::uint32_t tool_id = 0;
   bool highlighted = false;
-  Rgba color{};  // e.g. the current colour on the colour tool
+  Rgba color{};                      // e.g. the current colour on the colour tool
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const ToolHighlight&) const = default;
 };
@@ -236,14 +236,14 @@ struct InfoMessage {
   std::uint64_t seq = 0;
   std::string text;  // UTF-8
   Rgba color{1, 1, 1, 1};
-  std::uint32_t duration_ms = 0;  // 0 = until replaced
+  std::uint32_t duration_ms = 0;     // 0 = until replaced
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoMessage&) const = default;
 };
 struct InfoTexture {
   std::uint64_t seq = 0;
-  std::uint32_t image_id = 0;  // a bundled image when image_bytes is empty
-  Bytes image_bytes;           // or an encoded image (PNG) inline
+  std::uint32_t image_id = 0;        // a bundled image when image_bytes is empty
+  Bytes image_bytes;                 // or an encoded image (PNG) inline
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoTexture&) const = default;
 };
@@ -268,7 +268,7 @@ struct Welcome {  // server -> client
   std::uint32_t client_id = 0;  // the sender id the server uses for this client
   bool operator==(const Welcome&) const = default;
 };
-struct Reject {  // server -> client, then the server closes
+struct Reject {                        // server -> client, then the server closes
   std::uint16_t protocol_version = 0;  // the version the server speaks
   std::string reason;
   bool operator==(const Reject&) const = default;
@@ -293,20 +293,20 @@ struct Difference {
   bool operator==(const Difference&) const = default;
 };
 struct DivergenceReport {  // client -> server
-  std::uint64_t seq = 0;          // the rejected command's sequence number
-  CommandId command;              // and its header + subheader
+  std::uint64_t seq = 0;   // the rejected command's sequence number
+  CommandId command;       // and its header + subheader
   std::vector<Difference> differences;
   bool operator==(const DivergenceReport&) const = default;
 };
 
-using Command = std::variant<ServerShutdown, ToggleDebugMesh,                      //
-                             Create, Action, SetEditMode, SetSelectedPiece,        //
-                             SetDragging, SetDraggingParams, SetInUse, SetColor,   //
-                             LoadMesh, SetQuality, Reset, SetCursorRadius,         //
-                             MeshSaved,                                            //
-                             ToolMode, ToolSelect, ToolHighlight,                  //
-                             InfoMessage, InfoTexture, InfoFixed,                  //
-                             Hello, Welcome, Reject, SnapshotRequest, Snapshot,    //
+using Command = std::variant<ServerShutdown, ToggleDebugMesh,                     //
+                             Create, Action, SetEditMode, SetSelectedPiece,       //
+                             SetDragging, SetDraggingParams, SetInUse, SetColor,  //
+                             LoadMesh, SetQuality, Reset, SetCursorRadius,        //
+                             MeshSaved,                                           //
+                             ToolMode, ToolSelect, ToolHighlight,                 //
+                             InfoMessage, InfoTexture, InfoFixed,                 //
+                             Hello, Welcome, Reject, SnapshotRequest, Snapshot,   //
                              ReplicaStatus, DivergenceReport>;
 
 // Who sent the bytes being decoded; a client may not send server-only commands.
@@ -337,8 +337,8 @@ void encode_into(const Command& c, Bytes& out);  // appends
 
 struct DecodeOptions {
   Limits limits{};
-  Peer sender = Peer::server;      // client: server-only commands are an error
-  std::uint64_t base_offset = 0;   // stream offset of bytes[0], for error messages
+  Peer sender = Peer::server;     // client: server-only commands are an error
+  std::uint64_t base_offset = 0;  // stream offset of bytes[0], for error messages
 };
 // One whole command; trailing bytes, unknown ids and out-of-range values are errors.
 [[nodiscard]] Result<Command> decode(std::span<const std::uint8_t> bytes,

@@ -26,7 +26,8 @@ void encode_frame_into(std::span<const std::uint8_t> payload, const FrameOptions
     put_u64(out, XXH3_64bits(out.data() + body, out.size() - body));
   }
   const auto length = static_cast<std::uint32_t>(out.size() - start - kFrameHeaderBytes);
-  for (int i = 0; i < 4; ++i) out[start + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    out[start + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (8 * i));
   out[start + 4] = flags;
 }
 
@@ -110,8 +111,8 @@ std::optional<Result<Frame>> FrameDecoder::next() {
       return fail({ErrorKind::over_limit, "frame", body_offset, "raw size",
                    std::to_string(limits_.max_decompressed_bytes), std::to_string(raw)});
     }
-    Result<std::vector<std::uint8_t>> inflated = inflate_exact(
-        {body + 4, content - 4}, raw, ZlibSite{"frame", body_offset + 4, "payload"});
+    Result<std::vector<std::uint8_t>> inflated =
+        inflate_exact({body + 4, content - 4}, raw, ZlibSite{"frame", body_offset + 4, "payload"});
     if (!inflated.ok()) return fail(inflated.error());
     frame.payload = std::move(inflated).value();
   } else {

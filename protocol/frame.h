@@ -38,7 +38,7 @@ struct Frame {
   std::vector<std::uint8_t> payload;  // decompressed, checksum removed
   std::uint64_t offset = 0;           // stream offset of the frame header
   std::uint8_t flags = 0;
-  std::uint32_t body_bytes = 0;       // on the wire, after the header
+  std::uint32_t body_bytes = 0;  // on the wire, after the header
   bool operator==(const Frame&) const = default;
 };
 
@@ -60,7 +60,7 @@ class FrameDecoder {
   [[nodiscard]] std::optional<Result<Frame>> next();
 
   [[nodiscard]] bool failed() const { return failed_; }
-  [[nodiscard]] std::uint64_t offset() const { return offset_; }   // next frame's offset
+  [[nodiscard]] std::uint64_t offset() const { return offset_; }  // next frame's offset
   [[nodiscard]] std::size_t buffered() const { return buf_.size() - head_; }
   [[nodiscard]] std::uint64_t dropped_bytes() const { return dropped_; }
   // Forgets buffered bytes and any failure; the next byte fed is at `offset`.

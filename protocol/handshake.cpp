@@ -12,8 +12,12 @@ Status check_peer(const char* context, std::uint32_t application_id, std::uint16
                  hex64(application_id)};
   }
   if (version != self.protocol_version) {
-    return Error{ErrorKind::bad_version, context, 0, "protocol version",
-                 std::to_string(self.protocol_version), std::to_string(version)};
+    return Error{ErrorKind::bad_version,
+                 context,
+                 0,
+                 "protocol version",
+                 std::to_string(self.protocol_version),
+                 std::to_string(version)};
   }
   if (self.require_same_build && build_id != self.build_id) {
     return Error{ErrorKind::bad_value, context, 0, "build_id", "'" + self.build_id + "'",

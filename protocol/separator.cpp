@@ -81,10 +81,10 @@ std::optional<SenderEvent> SeparatedStreamDecoder::next() {
     ++counters_.segments;
     if (sender_state(sender_) == nullptr) {
       ++counters_.errors;
-      return SenderEvent{sender_, Error{ErrorKind::over_limit, "separator",
-                                        merged_offset_ - kSeparatorBytes, "senders",
-                                        std::to_string(limits_.max_senders),
-                                        std::to_string(senders_.size() + 1)}};
+      return SenderEvent{
+          sender_,
+          Error{ErrorKind::over_limit, "separator", merged_offset_ - kSeparatorBytes, "senders",
+                std::to_string(limits_.max_senders), std::to_string(senders_.size() + 1)}};
     }
   }
   return std::nullopt;

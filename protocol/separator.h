@@ -60,7 +60,7 @@ class SeparatedStreamDecoder {
   Limits limits_;
   std::vector<std::uint8_t> pending_;  // unconsumed merged bytes
   std::size_t head_ = 0;
-  std::uint64_t merged_offset_ = 0;    // offset of pending_[head_] in the merged stream
+  std::uint64_t merged_offset_ = 0;  // offset of pending_[head_] in the merged stream
   bool in_segment_ = false;
   std::uint32_t sender_ = 0;
   std::uint32_t segment_left_ = 0;

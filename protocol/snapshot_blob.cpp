@@ -31,8 +31,8 @@ std::vector<Range> sections(std::size_t n, std::span<const std::size_t> cuts) {
 
 // Calls f(section index, piece index, raw piece) for every segment, in blob order.
 template <class F>
-void for_each_piece(std::span<const std::uint8_t> raw, std::span<const std::size_t> cuts, std::size_t segment_bytes,
-                    F&& f) {
+void for_each_piece(std::span<const std::uint8_t> raw, std::span<const std::size_t> cuts,
+                    std::size_t segment_bytes, F&& f) {
   const std::vector<Range> secs = sections(raw.size(), cuts);
   for (std::size_t p = 0; p < secs.size(); ++p) {
     std::size_t k = 0;
@@ -43,7 +43,8 @@ void for_each_piece(std::span<const std::uint8_t> raw, std::span<const std::size
 }
 
 // Deflates one piece; keeps it stored when deflate saves less than 1/8.
-std::uint8_t encode_piece(std::span<const std::uint8_t> raw, int level, std::vector<std::uint8_t>& data) {
+std::uint8_t encode_piece(std::span<const std::uint8_t> raw, int level,
+                          std::vector<std::uint8_t>& data) {
   data = deflate_stream(raw, level, ZlibWrap::raw);
   if (data.empty() || data.size() >= raw.size() - raw.size() / 8) {
     data.assign(raw.begin(), raw.end());
@@ -85,10 +86,11 @@ std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s, int zlib_le
                                           std::span<const std::size_t> cuts) {
   std::vector<std::vector<std::uint8_t>> datas;
   std::vector<Piece> pieces;
-  for_each_piece(s.raw, cuts, kSnapshotSegmentBytes, [&](std::size_t, std::size_t, std::span<const std::uint8_t> r) {
-    datas.emplace_back();
-    pieces.push_back({encode_piece(r, zlib_level, datas.back()), r.size(), {}});
-  });
+  for_each_piece(s.raw, cuts, kSnapshotSegmentBytes,
+                 [&](std::size_t, std::size_t, std::span<const std::uint8_t> r) {
+                   datas.emplace_back();
+                   pieces.push_back({encode_piece(r, zlib_level, datas.back()), r.size(), {}});
+                 });
   for (std::size_t i = 0; i < pieces.size(); ++i) pieces[i].data = datas[i];
   return assemble(s, pieces);
 }
@@ -96,23 +98,27 @@ std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s, int zlib_le
 SnapshotEncoder::SnapshotEncoder(int zlib_level, std::size_t segment_bytes)
     : level_(zlib_level), segment_bytes_(std::max<std::size_t>(1, segment_bytes)) {}
 
-std::vector<std::uint8_t> SnapshotEncoder::encode(const SnapshotContents& s, std::span<const std::size_t> cuts) {
+std::vector<std::uint8_t> SnapshotEncoder::encode(const SnapshotContents& s,
+                                                  std::span<const std::size_t> cuts) {
   std::vector<std::vector<Segment>> next;
   last_ = {};
-  for_each_piece(s.raw, cuts, segment_bytes_, [&](std::size_t p, std::size_t k, std::span<const std::uint8_t> r) {
-    if (next.size() <= p) next.resize(p + 1);
-    Segment* old = p < parts_.size() && k < parts_[p].size() ? &parts_[p][k] : nullptr;
-    if (old != nullptr && old->raw.size() == r.size() && std::memcmp(old->raw.data(), r.data(), r.size()) == 0) {
-      next[p].push_back(std::move(*old));
-      ++last_.segments_reused;
-      return;
-    }
-    Segment seg;
-    seg.raw.assign(r.begin(), r.end());
-    seg.method = encode_piece(r, level_, seg.data);
-    next[p].push_back(std::move(seg));
-    ++last_.segments_encoded;
-  });
+  for_each_piece(s.raw, cuts, segment_bytes_,
+                 [&](std::size_t p, std::size_t k, std::span<const std::uint8_t> r) {
+                   if (next.size() <= p) next.resize(p + 1);
+                   Segment* old =
+                       p < parts_.size() && k < parts_[p].size() ? &parts_[p][k] : nullptr;
+                   if (old != nullptr && old->raw.size() == r.size() &&
+                       std::memcmp(old->raw.data(), r.data(), r.size()) == 0) {
+                     next[p].push_back(std::move(*old));
+                     ++last_.segments_reused;
+                     return;
+                   }
+                   Segment seg;
+                   seg.raw.assign(r.begin(), r.end());
+                   seg.method = encode_piece(r, level_, seg.data);
+                   next[p].push_back(std::move(seg));
+                   ++last_.segments_encoded;
+                 });
   parts_ = std::move(next);
   std::vector<Piece> pieces;
   for (const auto& part : parts_) {
@@ -129,8 +135,8 @@ Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob, con
   return s;
 }
 
-Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits, SnapshotContents& s,
-                            const SnapshotHasher& hasher) {
+Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits,
+                            SnapshotContents& s, const SnapshotHasher& hasher) {
   auto err = [](ErrorKind k, std::uint64_t at, std::string field, std::string expected,
                 std::string got) {
     return Error{k, "snapshot", at, std::move(field), std::move(expected), std::move(got)};
@@ -169,8 +175,8 @@ Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& li
   }
   const std::uint64_t table_bytes = std::uint64_t{kSnapshotSegmentEntryBytes} * count;
   if (table_bytes > data_present) {
-    return err(ErrorKind::truncated_body, kSnapshotHeaderBytes, "segment table", std::to_string(table_bytes),
-               std::to_string(data_present));
+    return err(ErrorKind::truncated_body, kSnapshotHeaderBytes, "segment table",
+               std::to_string(table_bytes), std::to_string(data_present));
   }
   // Every size is checked against the bytes present before the raw bytes are allocated.
   std::uint64_t raw_sum = 0, data_sum = 0;
@@ -180,14 +186,17 @@ Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& li
     const std::uint8_t method = p[at + 8];
     auto name = [i] { return "segment " + std::to_string(i); };
     if (method != kSegmentStored && method != kSegmentZlib) {
-      return err(ErrorKind::bad_value, at + 8, name() + " method", "0 (stored) or 1 (zlib)", std::to_string(method));
+      return err(ErrorKind::bad_value, at + 8, name() + " method", "0 (stored) or 1 (zlib)",
+                 std::to_string(method));
     }
     if (method == kSegmentStored && raw != data) {
-      return err(ErrorKind::size_mismatch, at, name() + " stored size", std::to_string(raw), std::to_string(data));
+      return err(ErrorKind::size_mismatch, at, name() + " stored size", std::to_string(raw),
+                 std::to_string(data));
     }
     if (method == kSegmentZlib && raw > kZlibMaxRatio * data) {
       return err(ErrorKind::bad_value, at, name() + " raw size",
-                 "at most " + std::to_string(kZlibMaxRatio) + " x its " + std::to_string(data) + " zlib bytes",
+                 "at most " + std::to_string(kZlibMaxRatio) + " x its " + std::to_string(data) +
+                     " zlib bytes",
                  std::to_string(raw));
     }
     raw_sum += raw;
@@ -210,8 +219,9 @@ Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& li
     if (p[at + 8] == kSegmentStored) {
       if (raw != 0) std::memcpy(s.raw.data() + out, p + in, raw);
     } else {
-      const Status st = inflate_into(blob.subspan(in, data), std::span<std::uint8_t>(s.raw.data() + out, raw),
-                                     ZlibSite{"snapshot", in, "segment " + std::to_string(i)}, ZlibWrap::raw);
+      const Status st =
+          inflate_into(blob.subspan(in, data), std::span<std::uint8_t>(s.raw.data() + out, raw),
+                       ZlibSite{"snapshot", in, "segment " + std::to_string(i)}, ZlibWrap::raw);
       if (!st.ok()) return st.error();
     }
     in += data;

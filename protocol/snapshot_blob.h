@@ -25,7 +25,8 @@ namespace imc::protocol {
 inline constexpr std::uint8_t kSnapshotMagic[4] = {'I', 'M', 'C', 'S'};
 inline constexpr std::uint16_t kSnapshotVersion = 2;
 inline constexpr std::size_t kSnapshotHeaderBytes = 44;
-inline constexpr std::size_t kSnapshotSegmentEntryBytes = 9;  // u32 raw size, u32 data size, u8 method
+inline constexpr std::size_t kSnapshotSegmentEntryBytes =
+    9;  // u32 raw size, u32 data size, u8 method
 inline constexpr std::size_t kSnapshotSegmentBytes = 256 * 1024;  // the encoder's piece size
 // Segment methods.
 inline constexpr std::uint8_t kSegmentStored = 0;
@@ -35,9 +36,9 @@ inline constexpr std::uint8_t kSegmentZlib = 1;  // raw deflate
 inline constexpr std::uint64_t kZlibMaxRatio = 1032;
 
 struct SnapshotContents {
-  std::uint64_t seq = 0;         // last command applied to the state
-  std::uint64_t state_hash = 0;  // the caller's hash of `raw`
-  std::vector<std::uint8_t> raw; // canonical serialisation, uncompressed
+  std::uint64_t seq = 0;          // last command applied to the state
+  std::uint64_t state_hash = 0;   // the caller's hash of `raw`
+  std::vector<std::uint8_t> raw;  // canonical serialisation, uncompressed
   bool operator==(const SnapshotContents&) const = default;
 };
 
@@ -50,7 +51,8 @@ using SnapshotHasher = std::function<std::uint64_t(std::span<const std::uint8_t>
 // section that grows does not shift the pieces of the next); offsets outside
 // (0, raw size) or out of order are ignored. A segment that deflate does not shrink
 // by 1/8 travels stored.
-[[nodiscard]] std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s, int zlib_level = 1,
+[[nodiscard]] std::vector<std::uint8_t> encode_snapshot(const SnapshotContents& s,
+                                                        int zlib_level = 1,
                                                         std::span<const std::size_t> cuts = {});
 
 // The same bytes as encode_snapshot (bit for bit), remembering each segment's raw
@@ -61,7 +63,8 @@ using SnapshotHasher = std::function<std::uint64_t(std::span<const std::uint8_t>
 class SnapshotEncoder {
  public:
   explicit SnapshotEncoder(int zlib_level = 1, std::size_t segment_bytes = kSnapshotSegmentBytes);
-  [[nodiscard]] std::vector<std::uint8_t> encode(const SnapshotContents& s, std::span<const std::size_t> cuts = {});
+  [[nodiscard]] std::vector<std::uint8_t> encode(const SnapshotContents& s,
+                                                 std::span<const std::size_t> cuts = {});
 
   struct Stats {
     std::uint64_t segments_encoded = 0;  // deflated (or found incompressible) this time

@@ -48,7 +48,8 @@ Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
                std::to_string(d.size()));
   }
   if (load_u32(d.data()) != load_u32(kSyncMagic)) {
-    return err(ErrorKind::bad_value, 0, "magic", hex64(load_u32(kSyncMagic)), hex64(load_u32(d.data())));
+    return err(ErrorKind::bad_value, 0, "magic", hex64(load_u32(kSyncMagic)),
+               hex64(load_u32(d.data())));
   }
   const std::uint64_t stored = load_u64(d.data() + kChecksumAt);
   const std::uint64_t computed = XXH3_64bits(d.data(), kChecksumAt);
@@ -57,7 +58,8 @@ Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
   }
   const std::uint16_t version = load_u16(d.data() + 4);
   if (version != kSyncVersion) {
-    return err(ErrorKind::bad_version, 4, "version", std::to_string(kSyncVersion), std::to_string(version));
+    return err(ErrorKind::bad_version, 4, "version", std::to_string(kSyncVersion),
+               std::to_string(version));
   }
   SyncBuffer b;
   Reader r(d.subspan(0, kChecksumAt), "sync buffer", 0, Limits{});

@@ -20,14 +20,14 @@ inline constexpr std::uint16_t kSyncVersion = 1;
 inline constexpr std::size_t kSyncBufferBytes = 128;
 
 struct SyncBuffer {
-  std::uint32_t epoch = 0;       // chosen by the master at start; a new one resets filters
-  std::uint64_t sequence = 0;    // +1 per datagram within an epoch
+  std::uint32_t epoch = 0;     // chosen by the master at start; a new one resets filters
+  std::uint64_t sequence = 0;  // +1 per datagram within an epoch
   Vec3 eye_left{};
   Vec3 eye_right{};
-  Quat rotation{1, 0, 0, 0};           // head (glasses)
+  Quat rotation{1, 0, 0, 0};  // head (glasses)
   Vec3 joystick_position{};
   Quat joystick_rotation{1, 0, 0, 0};
-  Vec3 display_position{};             // where the cursor is drawn
+  Vec3 display_position{};  // where the cursor is drawn
   Quat display_rotation{1, 0, 0, 0};
   float cursor_radius = 0;
   bool operator==(const SyncBuffer&) const = default;

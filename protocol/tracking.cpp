@@ -11,8 +11,12 @@ namespace {
 bool is_name_char(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
 }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
 
 // What stands at `pos`, quoted for an error message: one character.
 std::string got_char(std::string_view s, std::size_t pos) {
@@ -83,8 +87,9 @@ class ReplyParser {
 TrackingResult<TrackingFrame> ReplyParser::run() {
   TrackingResult<TrackingFrame> result;
   if (s_.size() > limits_.max_line_bytes) {
-    result.error = {0, "tracking reply: line of " + std::to_string(s_.size()) + " bytes exceeds the limit of " +
-                           std::to_string(limits_.max_line_bytes) + " bytes"};
+    result.error = {0, "tracking reply: line of " + std::to_string(s_.size()) +
+                           " bytes exceeds the limit of " + std::to_string(limits_.max_line_bytes) +
+                           " bytes"};
     return result;
   }
   if (s_.empty() || s_.back() != '\n') {
@@ -113,8 +118,8 @@ TrackingResult<TrackingFrame> ReplyParser::run() {
   }
   const std::size_t body = s_.size() - digits - 1;
   if (length != body) {
-    result.error = {0, "tracking reply: length field says " + std::to_string(length) + " bytes, line has " +
-                           std::to_string(body)};
+    result.error = {0, "tracking reply: length field says " + std::to_string(length) +
+                           " bytes, line has " + std::to_string(body)};
     return result;
   }
   pos_ = digits + 1;
@@ -148,7 +153,8 @@ bool ReplyParser::parse_id(TrackingFrame& frame) {
   ++pos_;  // '#'
   const std::size_t start = pos_;
   while (pos_ < s_.size() && is_digit(s_[pos_])) ++pos_;
-  if (pos_ == start) return fail(start, "expected a decimal id after '#', got " + got_token(s_, start));
+  if (pos_ == start)
+    return fail(start, "expected a decimal id after '#', got " + got_token(s_, start));
   std::uint64_t id = 0;
   const auto [end, ec] = std::from_chars(s_.data() + start, s_.data() + pos_, id);
   (void)end;
@@ -187,9 +193,11 @@ bool ReplyParser::parse_vector(double* out, int n, const What& what) {
       ++pos_;
     }
     auto component = [&] {
-      return "(component " + std::to_string(i + 1) + " of " + std::to_string(n) + ") in " + what.text();
+      return "(component " + std::to_string(i + 1) + " of " + std::to_string(n) + ") in " +
+             what.text();
     };
-    if (pos_ == start) return fail(start, "expected a number " + component() + ", got " + got_char(s_, start));
+    if (pos_ == start)
+      return fail(start, "expected a number " + component() + ", got " + got_char(s_, start));
     const std::string_view text = s_.substr(start, pos_ - start);
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -204,8 +212,9 @@ bool ReplyParser::parse_vector(double* out, int n, const What& what) {
     const bool last = i + 1 == n;
     const char want = last ? ']' : ',';
     if (pos_ >= s_.size() || s_[pos_] != want)
-      return fail(pos_, std::string("expected '") + want + "' after component " + std::to_string(i + 1) + " of " +
-                            std::to_string(n) + " in " + what.text() + ", got " + got_char(s_, pos_));
+      return fail(pos_, std::string("expected '") + want + "' after component " +
+                            std::to_string(i + 1) + " of " + std::to_string(n) + " in " +
+                            what.text() + ", got " + got_char(s_, pos_));
     ++pos_;
   }
   return true;
@@ -249,8 +258,8 @@ bool ReplyParser::parse_record(TrackingFrame& frame) {
     if (!parse_vector(pose.position.data(), 3, {keyword, name, "position"})) return false;
     skip_blanks();
     if (pos_ >= s_.size() || s_[pos_] != '[')
-      return fail(pos_, "expected '[' before the rotation of " + What{keyword, name, {}}.text() + ", got " +
-                            got_char(s_, pos_));
+      return fail(pos_, "expected '[' before the rotation of " + What{keyword, name, {}}.text() +
+                            ", got " + got_char(s_, pos_));
     if (!parse_vector(pose.rotation.data(), 4, {keyword, name, "rotation"})) return false;
     if (name == kGlassesTarget) {
       frame.glasses = pose;
@@ -261,7 +270,8 @@ bool ReplyParser::parse_record(TrackingFrame& frame) {
     }
   }
   if (pos_ < s_.size() && !is_blank(s_[pos_]) && s_[pos_] != '\n' && s_[pos_] != '\r')
-    return fail(pos_, "expected ' ' after " + What{keyword, name, {}}.text() + ", got " + got_char(s_, pos_));
+    return fail(pos_, "expected ' ' after " + What{keyword, name, {}}.text() + ", got " +
+                          got_char(s_, pos_));
   if (pos_ < s_.size() && (s_[pos_] == '\n' || s_[pos_] == '\r') && pos_ + 1 != s_.size() &&
       !(s_[pos_] == '\r' && pos_ + 2 == s_.size()))
     return fail(pos_, "unexpected " + got_char(s_, pos_) + " before the end of the line");
@@ -317,8 +327,10 @@ TrackingResult<std::string> write_reply(const TrackingFrame& frame) {
     body += "Target ";
     body += name;
     body += ' ';
-    if (!append_vector(body, pose.position.data(), 3) || !append_vector(body, pose.rotation.data(), 4)) {
-      result.error = {0, "tracking writer: non-finite number in Target '" + std::string(name) + "'"};
+    if (!append_vector(body, pose.position.data(), 3) ||
+        !append_vector(body, pose.rotation.data(), 4)) {
+      result.error = {0,
+                      "tracking writer: non-finite number in Target '" + std::string(name) + "'"};
       return false;
     }
     return true;
@@ -333,7 +345,8 @@ TrackingResult<std::string> write_reply(const TrackingFrame& frame) {
     body += name;
     body += ' ';
     if (!append_vector(body, p.data(), 3)) {
-      result.error = {0, "tracking writer: non-finite number in MarkerPos '" + std::string(name) + "'"};
+      result.error = {
+          0, "tracking writer: non-finite number in MarkerPos '" + std::string(name) + "'"};
       return false;
     }
     return true;
@@ -344,8 +357,10 @@ TrackingResult<std::string> write_reply(const TrackingFrame& frame) {
     if (!target(t.name, t.pose)) return result;
   if (frame.buttons) {
     const JoystickButtons& b = *frame.buttons;
-    if (!marker(kJoy0Marker, {b.trigger, b.pull_out ? 1.0 : 0.0, b.cursor_up ? 1.0 : 0.0})) return result;
-    if (!marker(kJoy1Marker, {b.push_in ? 1.0 : 0.0, b.cursor_down ? 1.0 : 0.0, 0.0})) return result;
+    if (!marker(kJoy0Marker, {b.trigger, b.pull_out ? 1.0 : 0.0, b.cursor_up ? 1.0 : 0.0}))
+      return result;
+    if (!marker(kJoy1Marker, {b.push_in ? 1.0 : 0.0, b.cursor_down ? 1.0 : 0.0, 0.0}))
+      return result;
   }
   for (const auto& m : frame.other_markers)
     if (!marker(m.name, m.position)) return result;
@@ -380,14 +395,16 @@ TrackingResult<TrackingRequest> parse_request(std::string_view line) {
   if (pos < s.size()) {
     const std::size_t start = pos;
     while (pos < s.size() && is_digit(s[pos])) ++pos;
-    if (pos == start) return fail(start, "expected a decimal id after 'GET', got " + got_token(line, start));
+    if (pos == start)
+      return fail(start, "expected a decimal id after 'GET', got " + got_token(line, start));
     std::uint64_t id = 0;
     const auto [end, ec] = std::from_chars(s.data() + start, s.data() + pos, id);
     (void)end;
     if (ec != std::errc() || id > std::numeric_limits<std::uint32_t>::max())
       return fail(start, "id " + std::string(s.substr(start, pos - start)) + " exceeds 4294967295");
     while (pos < s.size() && is_blank(s[pos])) ++pos;
-    if (pos < s.size()) return fail(pos, "expected the end of the line after the id, got " + got_char(line, pos));
+    if (pos < s.size())
+      return fail(pos, "expected the end of the line after the id, got " + got_char(line, pos));
     request.id = static_cast<std::uint32_t>(id);
   }
   result.value = request;
@@ -399,14 +416,18 @@ std::string write_request(const TrackingRequest& request) {
   return "GET " + std::to_string(*request.id) + "\n";
 }
 
-std::optional<std::string> check_reply_id(const TrackingFrame& reply, std::optional<std::uint32_t> sent_id) {
+std::optional<std::string> check_reply_id(const TrackingFrame& reply,
+                                          std::optional<std::uint32_t> sent_id) {
   if (reply.id == sent_id) return std::nullopt;
-  if (!sent_id) return "tracking reply carries id #" + std::to_string(*reply.id) + " but the request had none";
+  if (!sent_id)
+    return "tracking reply carries id #" + std::to_string(*reply.id) + " but the request had none";
   if (!reply.id) return "tracking reply has no id, request had #" + std::to_string(*sent_id);
-  return "tracking reply id #" + std::to_string(*reply.id) + " does not match request #" + std::to_string(*sent_id);
+  return "tracking reply id #" + std::to_string(*reply.id) + " does not match request #" +
+         std::to_string(*sent_id);
 }
 
-LineReader::LineReader(std::size_t max_line_bytes) : max_line_bytes_(max_line_bytes == 0 ? 1 : max_line_bytes) {}
+LineReader::LineReader(std::size_t max_line_bytes)
+    : max_line_bytes_(max_line_bytes == 0 ? 1 : max_line_bytes) {}
 
 void LineReader::feed(std::string_view bytes) {
   if (start_ > 0 && start_ == pending_.size()) {

@@ -64,9 +64,9 @@ struct JoystickButtons {
 // MarkerPos (unknown to the master, "ignored") is kept in arrival order.
 struct TrackingFrame {
   std::optional<std::uint32_t> id;
-  std::optional<TrackedPose> glasses;         // Target glasses
-  std::optional<TrackedPose> joystick;        // Target joystick
-  std::optional<JoystickButtons> buttons;     // set when joy0 or joy1 was present
+  std::optional<TrackedPose> glasses;      // Target glasses
+  std::optional<TrackedPose> joystick;     // Target joystick
+  std::optional<JoystickButtons> buttons;  // set when joy0 or joy1 was present
   std::vector<TrackedTarget> other_targets;
   std::vector<TrackedMarker> other_markers;
   bool operator==(const TrackingFrame&) const = default;
@@ -105,7 +105,8 @@ std::string write_request(const TrackingRequest& request);
 // Whether a reply answers the request that was sent: an id sent must come back
 // unchanged, and a reply to a request without id must carry none. nullopt when it
 // matches, else the reason (stale replies after a reconnect are dropped with it).
-std::optional<std::string> check_reply_id(const TrackingFrame& reply, std::optional<std::uint32_t> sent_id);
+std::optional<std::string> check_reply_id(const TrackingFrame& reply,
+                                          std::optional<std::uint32_t> sent_id);
 
 // Splits a byte stream (chunks split anywhere) into lines ending in '\n'. Holds at most
 // max_line_bytes of an unfinished line plus the last chunk fed. A line longer than the
@@ -127,9 +128,9 @@ class LineReader {
  private:
   std::size_t max_line_bytes_;
   std::string pending_;
-  std::size_t start_ = 0;        // first unconsumed byte of pending_
-  bool discarding_ = false;      // inside an overlong line, skipping to its '\n'
-  std::uint64_t consumed_ = 0;   // stream bytes consumed before pending_[start_]
+  std::size_t start_ = 0;       // first unconsumed byte of pending_
+  bool discarding_ = false;     // inside an overlong line, skipping to its '\n'
+  std::uint64_t consumed_ = 0;  // stream bytes consumed before pending_[start_]
   std::uint64_t dropped_lines_ = 0;
 };
 

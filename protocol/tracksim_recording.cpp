@@ -12,8 +12,8 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
   RecordingResult result;
   const std::string source(source_name);
   if (text.size() > limits.max_bytes) {
-    result.error = source + ": recording of " + std::to_string(text.size()) + " bytes exceeds the limit of " +
-                   std::to_string(limits.max_bytes) + " bytes";
+    result.error = source + ": recording of " + std::to_string(text.size()) +
+                   " bytes exceeds the limit of " + std::to_string(limits.max_bytes) + " bytes";
     return result;
   }
   TrackingRecording rec;
@@ -33,14 +33,18 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
     while (first < raw.size() && (raw[first] == ' ' || raw[first] == '\t')) ++first;
     if (first == raw.size() || raw[first] == '#') continue;
     const std::size_t space = raw.find(' ', first);
-    const std::string_view time_text = raw.substr(first, space == std::string_view::npos ? raw.size() - first : space - first);
+    const std::string_view time_text =
+        raw.substr(first, space == std::string_view::npos ? raw.size() - first : space - first);
     double t = 0.0;
-    const auto [ptr, ec] = std::from_chars(time_text.data(), time_text.data() + time_text.size(), t);
-    if (ec != std::errc() || ptr != time_text.data() + time_text.size() || !std::isfinite(t) || t < 0.0)
+    const auto [ptr, ec] =
+        std::from_chars(time_text.data(), time_text.data() + time_text.size(), t);
+    if (ec != std::errc() || ptr != time_text.data() + time_text.size() || !std::isfinite(t) ||
+        t < 0.0)
       return fail("expected a time in seconds (>= 0), got '" + std::string(time_text) + "'");
     if (!rec.times_.empty() && t < rec.times_.back())
       return fail("time " + std::string(time_text) + " s comes before the previous line's");
-    if (space == std::string_view::npos) return fail("expected a tracking reply after the time, got the end of the line");
+    if (space == std::string_view::npos)
+      return fail("expected a tracking reply after the time, got the end of the line");
     if (rec.times_.size() == limits.max_entries)
       return fail("more than " + std::to_string(limits.max_entries) + " replies");
     line.assign(raw.substr(space + 1));
@@ -63,7 +67,8 @@ SimSample TrackingRecording::sample(double time_s) const {
   SimSample out;
   if (times_.empty()) return out;
   const auto next = std::upper_bound(times_.begin(), times_.end(), time_s);
-  const std::size_t i = next == times_.begin() ? 0 : static_cast<std::size_t>(next - times_.begin()) - 1;
+  const std::size_t i =
+      next == times_.begin() ? 0 : static_cast<std::size_t>(next - times_.begin()) - 1;
   out.frame = frames_[i];
   return out;
 }

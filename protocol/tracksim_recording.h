@@ -20,12 +20,12 @@ struct RecordingLimits {
   std::size_t max_entries = 500000;  // about 2.8 hours at 50 Hz
 };
 
-
 struct RecordingResult;
 
 class TrackingRecording {
  public:
-  static RecordingResult parse(std::string_view text, std::string_view source_name, const RecordingLimits& limits = {});
+  static RecordingResult parse(std::string_view text, std::string_view source_name,
+                               const RecordingLimits& limits = {});
 
   SimSample sample(double time_s) const;
   std::size_t size() const { return times_.size(); }

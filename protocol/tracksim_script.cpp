@@ -22,26 +22,39 @@ void sin_cos_degrees(double deg, double& s, double& c) {
   const double x = r * kDegToRad;
   const double x2 = x * x;
   const double sn =
-      x * (1.0 + x2 * (-1.0 / 6.0 +
-                       x2 * (1.0 / 120.0 +
-                             x2 * (-1.0 / 5040.0 +
-                                   x2 * (1.0 / 362880.0 +
-                                         x2 * (-1.0 / 39916800.0 +
-                                               x2 * (1.0 / 6227020800.0 + x2 * (-1.0 / 1307674368000.0))))))));
+      x * (1.0 +
+           x2 * (-1.0 / 6.0 +
+                 x2 * (1.0 / 120.0 +
+                       x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 +
+                                                   x2 * (-1.0 / 39916800.0 +
+                                                         x2 * (1.0 / 6227020800.0 +
+                                                               x2 * (-1.0 / 1307674368000.0))))))));
   const double cs =
       1.0 + x2 * (-1.0 / 2.0 +
                   x2 * (1.0 / 24.0 +
                         x2 * (-1.0 / 720.0 +
-                              x2 * (1.0 / 40320.0 +
-                                    x2 * (-1.0 / 3628800.0 +
-                                          x2 * (1.0 / 479001600.0 + x2 * (-1.0 / 87178291200.0)))))));
+                              x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 +
+                                                          x2 * (1.0 / 479001600.0 +
+                                                                x2 * (-1.0 / 87178291200.0)))))));
   double q = std::fmod(k, 4.0);
   if (q < 0) q += 4.0;
   switch (static_cast<int>(q)) {
-    case 0: s = sn; c = cs; break;
-    case 1: s = cs; c = -sn; break;
-    case 2: s = -sn; c = -cs; break;
-    default: s = -cs; c = sn; break;
+    case 0:
+      s = sn;
+      c = cs;
+      break;
+    case 1:
+      s = cs;
+      c = -sn;
+      break;
+    case 2:
+      s = -sn;
+      c = -cs;
+      break;
+    default:
+      s = -cs;
+      c = sn;
+      break;
   }
   s += 0.0;  // no negative zeros in the output
   c += 0.0;
@@ -57,9 +70,13 @@ Quat multiply(const Quat& a, const Quat& b) {
 }
 
 // a*(1-u) + b*u: exactly a at u = 0 and exactly b at u = 1.
-double mix(double a, double b, double u) { return a * (1.0 - u) + b * u; }
+double mix(double a, double b, double u) {
+  return a * (1.0 - u) + b * u;
+}
 
-double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
+double smoothstep(double u) {
+  return u * u * (3.0 - 2.0 * u);
+}
 
 Quat nlerp(const Quat& a, const Quat& b_in, double u) {
   if (u <= 0.0) return a;
@@ -79,8 +96,9 @@ Quat nlerp(const Quat& a, const Quat& b_in, double u) {
 TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
   if (t <= path.front().time_s) return path.front().pose;
   if (t >= path.back().time_s) return path.back().pose;
-  const auto next = std::upper_bound(path.begin(), path.end(), t,
-                                     [](double value, const Waypoint& w) { return value < w.time_s; });
+  const auto next =
+      std::upper_bound(path.begin(), path.end(), t,
+                       [](double value, const Waypoint& w) { return value < w.time_s; });
   const Waypoint& b = *next;
   const Waypoint& a = *(next - 1);
   double u = (t - a.time_s) / (b.time_s - a.time_s);
@@ -175,7 +193,8 @@ SimSample TrackSimScript::sample(double time_s) const {
     TrackedPose p = evaluate(joystick_, local);
     for (int i = 0; i < 3; ++i) {
       if (noise_m > 0.0) p.position[i] += noise_m * hash_signed(seed_, 0x108 + i, key);
-      if (tremor_m > 0.0) p.position[i] += tremor_m * tremor(seed_, static_cast<std::uint64_t>(i), t);
+      if (tremor_m > 0.0)
+        p.position[i] += tremor_m * tremor(seed_, static_cast<std::uint64_t>(i), t);
     }
     out.frame.joystick = p;
   }
@@ -194,8 +213,9 @@ SimSample TrackSimScript::sample(double time_s) const {
       } else if (local >= trigger_.back().time_s) {
         b.trigger = trigger_.back().value;
       } else {
-        const auto next = std::upper_bound(trigger_.begin(), trigger_.end(), local,
-                                           [](double v, const TriggerKey& k) { return v < k.time_s; });
+        const auto next =
+            std::upper_bound(trigger_.begin(), trigger_.end(), local,
+                             [](double v, const TriggerKey& k) { return v < k.time_s; });
         const TriggerKey& k1 = *next;
         const TriggerKey& k0 = *(next - 1);
         b.trigger = mix(k0.value, k1.value, (local - k0.time_s) / (k1.time_s - k0.time_s));
@@ -206,7 +226,8 @@ SimSample TrackSimScript::sample(double time_s) const {
   return out;
 }
 
-std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick, std::uint64_t ticks) {
+std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick,
+                       std::uint64_t ticks) {
   std::string out;
   for (std::uint64_t i = first_tick; i < first_tick + ticks; ++i) {
     const double t = static_cast<double>(i) / rate_hz;

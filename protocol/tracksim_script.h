@@ -52,8 +52,8 @@ struct HiddenSpan {
 
 // What the simulator answers at one instant.
 struct SimSample {
-  TrackingFrame frame;       // no id: the server copies the request's id in
-  bool skip_reply = false;   // a dropped reply: the request gets no answer
+  TrackingFrame frame;      // no id: the server copies the request's id in
+  bool skip_reply = false;  // a dropped reply: the request gets no answer
 };
 
 struct ScriptLimits {
@@ -65,7 +65,8 @@ struct ScriptResult;
 
 class TrackSimScript {
  public:
-  static ScriptResult parse(std::string_view text, std::string_view source_name, const ScriptLimits& limits = {});
+  static ScriptResult parse(std::string_view text, std::string_view source_name,
+                            const ScriptLimits& limits = {});
 
   // The frame at `time_s` seconds since the start (>= 0). Before the first waypoint a
   // target holds its first pose, after the last its last pose (or time wraps with loop).
@@ -109,7 +110,8 @@ using SampleSource = std::function<SimSample(double time_s)>;
 // The lines `imc-tracksim --dump` prints: "<t> <reply>" for each tick i at t = i / rate_hz,
 // i = first_tick .. first_tick+ticks-1; a tick whose reply is dropped prints nothing.
 // Times and numbers in shortest round-trip fixed notation, so a dump replays exactly.
-std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick, std::uint64_t ticks);
+std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick,
+                       std::uint64_t ticks);
 inline std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks) {
   return dump_lines([&script](double t) { return script.sample(t); }, rate_hz, 0, ticks);
 }

@@ -10,7 +10,8 @@ namespace imc::protocol {
 
 class ScriptParser {
  public:
-  ScriptParser(std::string_view source, const ScriptLimits& limits) : source_(source), limits_(limits) {}
+  ScriptParser(std::string_view source, const ScriptLimits& limits)
+      : source_(source), limits_(limits) {}
 
   ScriptResult run(std::string_view text);
 
@@ -89,7 +90,8 @@ ScriptResult ScriptParser::run(std::string_view text) {
 }
 
 bool ScriptParser::number(std::size_t i, const std::string& what, double& out) {
-  if (i >= tokens_.size()) return fail("expected a number for " + what + ", got the end of the line");
+  if (i >= tokens_.size())
+    return fail("expected a number for " + what + ", got the end of the line");
   const std::string_view t = tokens_[i];
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
   if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(out))
@@ -100,7 +102,8 @@ bool ScriptParser::number(std::size_t i, const std::string& what, double& out) {
 bool ScriptParser::time(std::size_t i, const std::string& what, double& out) {
   if (!number(i, what, out)) return false;
   if (out < 0.0 || out > kMaxTimeS)
-    return fail(what + " " + std::string(tokens_[i]) + " is outside 0.." + std::to_string(int(kMaxTimeS)) + " s");
+    return fail(what + " " + std::string(tokens_[i]) + " is outside 0.." +
+                std::to_string(int(kMaxTimeS)) + " s");
   return true;
 }
 
@@ -119,13 +122,16 @@ bool ScriptParser::line(std::string_view text) {
     while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) ++i;
     if (i >= text.size() || text[i] == '#') break;
     const std::size_t start = i;
-    while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' && text[i] != '#') ++i;
+    while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' &&
+           text[i] != '#')
+      ++i;
     tokens_.push_back(text.substr(start, i - start));
   }
   if (tokens_.empty()) return true;
   const std::string_view d = tokens_[0];
   if (!has_header_) {
-    if (d != "imc-tracksim-script") return fail("expected the header 'imc-tracksim-script 1', got " + got(0));
+    if (d != "imc-tracksim-script")
+      return fail("expected the header 'imc-tracksim-script 1', got " + got(0));
     if (tokens_.size() < 2 || tokens_[1] != "1")
       return fail("unsupported script version " + got(1) + " (this build reads 1)");
     has_header_ = true;
@@ -141,19 +147,23 @@ bool ScriptParser::line(std::string_view text) {
   if (d == "hide") return hide();
   if (d == "seed") return seed();
   if (d == "loop") return loop();
-  return fail("unknown directive " + got(0) +
-              " (expected glasses, joystick, press, release, trigger, noise, drop, hide, seed or loop)");
+  return fail(
+      "unknown directive " + got(0) +
+      " (expected glasses, joystick, press, release, trigger, noise, drop, hide, seed or loop)");
 }
 
 bool ScriptParser::waypoint(std::vector<Waypoint>& path, const std::string& target) {
   Waypoint w;
   if (!time(1, "the " + target + " time", w.time_s)) return false;
-  if (!ordered(w.time_s, path.empty() ? 0.0 : path.back().time_s, !path.empty(), target + " waypoint"))
+  if (!ordered(w.time_s, path.empty() ? 0.0 : path.back().time_s, !path.empty(),
+               target + " waypoint"))
     return false;
-  if (tokens_.size() < 3 || tokens_[2] != "pos") return fail("expected 'pos' after the " + target + " time, got " + got(2));
+  if (tokens_.size() < 3 || tokens_[2] != "pos")
+    return fail("expected 'pos' after the " + target + " time, got " + got(2));
   static const char* axis[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
-    if (!number(3 + k, "the " + target + " " + axis[k] + " position", w.pose.position[k])) return false;
+    if (!number(3 + k, "the " + target + " " + axis[k] + " position", w.pose.position[k]))
+      return false;
   w.pose.rotation = path.empty() ? std::array<double, 4>{1, 0, 0, 0} : path.back().pose.rotation;
   bool has_rotation = false, has_interpolation = false;
   std::size_t i = 6;
@@ -165,11 +175,13 @@ bool ScriptParser::waypoint(std::vector<Waypoint>& path, const std::string& targ
       if (k == "quat") {
         static const char* names[4] = {"w", "x", "y", "z"};
         for (int c = 0; c < 4; ++c)
-          if (!number(i + 1 + c, "the " + target + " quaternion " + names[c], w.pose.rotation[c])) return false;
+          if (!number(i + 1 + c, "the " + target + " quaternion " + names[c], w.pose.rotation[c]))
+            return false;
         const auto& q = w.pose.rotation;
         const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
         if (n2 < 1.0 - 1e-6 || n2 > 1.0 + 1e-6)
-          return fail("the " + target + " quaternion is not unit (|q|^2 = " + std::to_string(n2) + ")");
+          return fail("the " + target + " quaternion is not unit (|q|^2 = " + std::to_string(n2) +
+                      ")");
         i += 5;
       } else {
         static const char* names[3] = {"yaw", "pitch", "roll"};
@@ -189,7 +201,8 @@ bool ScriptParser::waypoint(std::vector<Waypoint>& path, const std::string& targ
       w.arrive = k == "smooth" ? Interpolation::smooth : Interpolation::linear;
       ++i;
     } else {
-      return fail("unexpected " + got(i) + " in the " + target + " waypoint (expected quat, ypr, linear or smooth)");
+      return fail("unexpected " + got(i) + " in the " + target +
+                  " waypoint (expected quat, ypr, linear or smooth)");
     }
   }
   path.push_back(w);
@@ -201,12 +214,14 @@ bool ScriptParser::button(bool pressed) {
   ButtonEvent e;
   e.pressed = pressed;
   if (!time(1, "the " + verb + " time", e.time_s)) return false;
-  if (tokens_.size() < 3) return fail("expected a button name after the " + verb + " time, got the end of the line");
+  if (tokens_.size() < 3)
+    return fail("expected a button name after the " + verb + " time, got the end of the line");
   e.button = -1;
   for (int b = 0; b < 4; ++b)
     if (tokens_[2] == kButtonNames[b]) e.button = b;
   if (e.button < 0)
-    return fail("unknown button " + got(2) + " (expected pull_out, cursor_up, push_in or cursor_down)");
+    return fail("unknown button " + got(2) +
+                " (expected pull_out, cursor_up, push_in or cursor_down)");
   if (!ordered(e.time_s, last_button_[e.button], has_button_[e.button],
                std::string(kButtonNames[e.button]) + " event"))
     return false;
@@ -220,16 +235,19 @@ bool ScriptParser::trigger() {
   TriggerKey k;
   if (!time(1, "the trigger time", k.time_s)) return false;
   auto& keys = script_.trigger_;
-  if (!ordered(k.time_s, keys.empty() ? 0.0 : keys.back().time_s, !keys.empty(), "trigger key")) return false;
+  if (!ordered(k.time_s, keys.empty() ? 0.0 : keys.back().time_s, !keys.empty(), "trigger key"))
+    return false;
   if (!number(2, "the trigger value", k.value)) return false;
-  if (k.value < 0.0 || k.value > 1.0) return fail("trigger value " + std::string(tokens_[2]) + " is outside 0..1");
+  if (k.value < 0.0 || k.value > 1.0)
+    return fail("trigger value " + std::string(tokens_[2]) + " is outside 0..1");
   keys.push_back(k);
   return end_of_line(3, "the trigger key");
 }
 
 bool ScriptParser::noise() {
   std::size_t i = 1;
-  if (tokens_.size() < 2) return fail("expected 'tremor' or 'tracking' after noise, got the end of the line");
+  if (tokens_.size() < 2)
+    return fail("expected 'tremor' or 'tracking' after noise, got the end of the line");
   while (i < tokens_.size()) {
     double* target = nullptr;
     if (tokens_[i] == "tremor") target = &script_.tremor_mm_;
@@ -237,7 +255,8 @@ bool ScriptParser::noise() {
     if (!target) return fail("expected 'tremor' or 'tracking' after noise, got " + got(i));
     const std::string what = "the " + std::string(tokens_[i]) + " amplitude in mm";
     if (!number(i + 1, what, *target)) return false;
-    if (*target < 0.0 || *target > 100.0) return fail(what + " " + std::string(tokens_[i + 1]) + " is outside 0..100");
+    if (*target < 0.0 || *target > 100.0)
+      return fail(what + " " + std::string(tokens_[i + 1]) + " is outside 0..100");
     i += 2;
   }
   return true;
@@ -245,11 +264,21 @@ bool ScriptParser::noise() {
 
 bool ScriptParser::drop_target(std::size_t i, DropTarget& out) {
   if (i < tokens_.size()) {
-    if (tokens_[i] == "glasses") { out = DropTarget::glasses; return true; }
-    if (tokens_[i] == "joystick") { out = DropTarget::joystick; return true; }
-    if (tokens_[i] == "reply") { out = DropTarget::reply; return true; }
+    if (tokens_[i] == "glasses") {
+      out = DropTarget::glasses;
+      return true;
+    }
+    if (tokens_[i] == "joystick") {
+      out = DropTarget::joystick;
+      return true;
+    }
+    if (tokens_[i] == "reply") {
+      out = DropTarget::reply;
+      return true;
+    }
   }
-  return fail("expected glasses, joystick or reply after " + std::string(tokens_[0]) + ", got " + got(i));
+  return fail("expected glasses, joystick or reply after " + std::string(tokens_[0]) + ", got " +
+              got(i));
 }
 
 bool ScriptParser::drop() {
@@ -266,9 +295,11 @@ bool ScriptParser::hide() {
   HiddenSpan h;
   if (!drop_target(1, h.what)) return false;
   if (!time(2, "the hide start", h.from_s) || !time(3, "the hide end", h.to_s)) return false;
-  if (h.to_s < h.from_s) return fail("hide end " + std::string(tokens_[3]) + " s is before its start " +
-                                     std::string(tokens_[2]) + " s");
-  if (++entries_ > limits_.max_entries) return fail("more than " + std::to_string(limits_.max_entries) + " timed entries");
+  if (h.to_s < h.from_s)
+    return fail("hide end " + std::string(tokens_[3]) + " s is before its start " +
+                std::string(tokens_[2]) + " s");
+  if (++entries_ > limits_.max_entries)
+    return fail("more than " + std::to_string(limits_.max_entries) + " timed entries");
   script_.hidden_.push_back(h);
   return end_of_line(4, "the hide span");
 }
@@ -278,7 +309,8 @@ bool ScriptParser::seed() {
   const std::string_view t = tokens_[1];
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (ec != std::errc() || end != t.data() + t.size()) return fail("expected an unsigned integer seed, got " + got(1));
+  if (ec != std::errc() || end != t.data() + t.size())
+    return fail("expected an unsigned integer seed, got " + got(1));
   script_.seed_ = value;
   return end_of_line(2, "the seed");
 }
@@ -286,12 +318,14 @@ bool ScriptParser::seed() {
 bool ScriptParser::loop() {
   double period = 0.0;
   if (!number(1, "the loop period in s", period)) return false;
-  if (period <= 0.0 || period > kMaxTimeS) return fail("loop period " + std::string(tokens_[1]) + " s is not in (0, 1e7]");
+  if (period <= 0.0 || period > kMaxTimeS)
+    return fail("loop period " + std::string(tokens_[1]) + " s is not in (0, 1e7]");
   script_.loop_s_ = period;
   return end_of_line(2, "the loop period");
 }
 
-ScriptResult TrackSimScript::parse(std::string_view text, std::string_view source_name, const ScriptLimits& limits) {
+ScriptResult TrackSimScript::parse(std::string_view text, std::string_view source_name,
+                                   const ScriptLimits& limits) {
   return ScriptParser(source_name, limits).run(text);
 }
 

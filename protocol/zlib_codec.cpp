@@ -18,13 +18,15 @@ std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw, int l
 Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> compressed,
                                                 std::uint32_t expected_size, const ZlibSite& site) {
   auto corrupt = [&](std::string why) {
-    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "", std::move(why)};
+    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "",
+                 std::move(why)};
   };
   // The output grows with what the stream really produces (deflate expands at most
   // ~1032:1), never past expected_size, so a tiny frame claiming a huge size costs
   // little before it is found out.
   const std::uint64_t first = std::max<std::uint64_t>(4096, std::uint64_t{compressed.size()} * 8);
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, first)));
+  std::vector<std::uint8_t> out(
+      static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, first)));
   z_stream zs{};
   if (inflateInit(&zs) != Z_OK) return corrupt("inflateInit failed");
   zs.next_in = const_cast<Bytef*>(compressed.data());
@@ -43,13 +45,18 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
       rc = inflate(&zs, Z_FINISH);
       if (zs.avail_out == 0) {
         inflateEnd(&zs);
-        return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
-                     std::to_string(expected_size), "more than " + std::to_string(expected_size)};
+        return Error{ErrorKind::size_mismatch,
+                     site.context,
+                     site.offset,
+                     "decompressed size",
+                     std::to_string(expected_size),
+                     "more than " + std::to_string(expected_size)};
       }
       break;
     }
     const std::size_t used = out.size();
-    out.resize(static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, std::uint64_t{used} * 2)));
+    out.resize(
+        static_cast<std::size_t>(std::min<std::uint64_t>(expected_size, std::uint64_t{used} * 2)));
     zs.next_out = out.data() + used;
     zs.avail_out = static_cast<uInt>(out.size() - used);
   }
@@ -58,10 +65,15 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
   const std::string msg = zs.msg != nullptr ? zs.msg : "";
   inflateEnd(&zs);
   if (rc == Z_STREAM_END) {
-    if (left_in != 0) return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
+    if (left_in != 0)
+      return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
     if (produced != expected_size) {
-      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
-                   std::to_string(expected_size), std::to_string(produced)};
+      return Error{ErrorKind::size_mismatch,
+                   site.context,
+                   site.offset,
+                   "decompressed size",
+                   std::to_string(expected_size),
+                   std::to_string(produced)};
     }
     return out;
   }
@@ -69,7 +81,8 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
   return corrupt("stream ends early after " + std::to_string(produced) + " bytes");
 }
 
-std::vector<std::uint8_t> deflate_stream(std::span<const std::uint8_t> raw, int level, ZlibWrap wrap) {
+std::vector<std::uint8_t> deflate_stream(std::span<const std::uint8_t> raw, int level,
+                                         ZlibWrap wrap) {
   if (wrap == ZlibWrap::zlib) return deflate_bytes(raw, level);
   z_stream zs{};
   // windowBits -15: raw deflate; memLevel 8 and the default strategy, as compress2.
@@ -85,13 +98,15 @@ std::vector<std::uint8_t> deflate_stream(std::span<const std::uint8_t> raw, int 
   return out;
 }
 
-Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uint8_t> out, const ZlibSite& site,
-                    ZlibWrap wrap) {
+Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uint8_t> out,
+                    const ZlibSite& site, ZlibWrap wrap) {
   auto corrupt = [&](std::string why) {
-    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "", std::move(why)};
+    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "",
+                 std::move(why)};
   };
   z_stream zs{};
-  if (inflateInit2(&zs, wrap == ZlibWrap::raw ? -15 : 15) != Z_OK) return corrupt("inflateInit failed");
+  if (inflateInit2(&zs, wrap == ZlibWrap::raw ? -15 : 15) != Z_OK)
+    return corrupt("inflateInit failed");
   zs.next_in = const_cast<Bytef*>(compressed.data());
   zs.avail_in = static_cast<uInt>(compressed.size());
   std::uint8_t probe = 0;  // zlib refuses a null next_out; also asks "would it give more?"
@@ -104,8 +119,12 @@ Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uin
     rc = inflate(&zs, Z_FINISH);
     if (zs.avail_out == 0) {
       inflateEnd(&zs);
-      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
-                   std::to_string(out.size()), "more than " + std::to_string(out.size())};
+      return Error{ErrorKind::size_mismatch,
+                   site.context,
+                   site.offset,
+                   "decompressed size",
+                   std::to_string(out.size()),
+                   "more than " + std::to_string(out.size())};
     }
   }
   const std::uint64_t produced = zs.total_out;
@@ -113,10 +132,15 @@ Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uin
   const std::string msg = zs.msg != nullptr ? zs.msg : "";
   inflateEnd(&zs);
   if (rc == Z_STREAM_END) {
-    if (left_in != 0) return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
+    if (left_in != 0)
+      return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
     if (produced != out.size()) {
-      return Error{ErrorKind::size_mismatch, site.context, site.offset, "decompressed size",
-                   std::to_string(out.size()), std::to_string(produced)};
+      return Error{ErrorKind::size_mismatch,
+                   site.context,
+                   site.offset,
+                   "decompressed size",
+                   std::to_string(out.size()),
+                   std::to_string(produced)};
     }
     return Ok{};
   }

@@ -20,8 +20,12 @@ namespace {
 constexpr int kSources = 8;
 constexpr float kTwoPi = 6.2831853f;
 
-ALCdevice* dev(void* p) { return static_cast<ALCdevice*>(p); }
-ALCcontext* ctx(void* p) { return static_cast<ALCcontext*>(p); }
+ALCdevice* dev(void* p) {
+  return static_cast<ALCdevice*>(p);
+}
+ALCcontext* ctx(void* p) {
+  return static_cast<ALCcontext*>(p);
+}
 }  // namespace
 
 std::vector<std::int16_t> synthesize(Cue cue, int rate) {
@@ -59,7 +63,8 @@ std::unique_ptr<Audio> Audio::open(const std::string& device_name) {
   std::unique_ptr<Audio> a(new Audio());
   ALCdevice* d = alcOpenDevice(device_name.empty() ? nullptr : device_name.c_str());
   if (d == nullptr) {
-    a->status_ = "audio: no sound device" + (device_name.empty() ? std::string() : " '" + device_name + "'") +
+    a->status_ = "audio: no sound device" +
+                 (device_name.empty() ? std::string() : " '" + device_name + "'") +
                  "; cues are silent";
     IMC_AUDIO_LOG("{}", a->status_);
     return a;
@@ -74,7 +79,8 @@ std::unique_ptr<Audio> Audio::open_loopback(int sample_rate, std::string* error)
     if (error) *error = "audio: ALC_SOFT_loopback is not available";
     return nullptr;
   }
-  auto open_fn = reinterpret_cast<LPALCLOOPBACKOPENDEVICESOFT>(alcGetProcAddress(nullptr, "alcLoopbackOpenDeviceSOFT"));
+  auto open_fn = reinterpret_cast<LPALCLOOPBACKOPENDEVICESOFT>(
+      alcGetProcAddress(nullptr, "alcLoopbackOpenDeviceSOFT"));
   auto supported = reinterpret_cast<LPALCISRENDERFORMATSUPPORTEDSOFT>(
       alcGetProcAddress(nullptr, "alcIsRenderFormatSupportedSOFT"));
   auto render_fn = alcGetProcAddress(nullptr, "alcRenderSamplesSOFT");
@@ -93,11 +99,20 @@ std::unique_ptr<Audio> Audio::open_loopback(int sample_rate, std::string* error)
   a->sample_rate_ = sample_rate;
   a->render_fn_ = reinterpret_cast<void*>(render_fn);
   if (supported(d, sample_rate, ALC_STEREO_SOFT, ALC_FLOAT_SOFT) != ALC_TRUE) {
-    if (error) *error = "audio: loopback cannot render stereo float at " + std::to_string(sample_rate) + " Hz";
+    if (error)
+      *error =
+          "audio: loopback cannot render stereo float at " + std::to_string(sample_rate) + " Hz";
     return nullptr;
   }
-  const int attributes[] = {ALC_FORMAT_CHANNELS_SOFT, ALC_STEREO_SOFT, ALC_FORMAT_TYPE_SOFT, ALC_FLOAT_SOFT,
-                            ALC_FREQUENCY, sample_rate, ALC_HRTF_SOFT, ALC_FALSE, 0};
+  const int attributes[] = {ALC_FORMAT_CHANNELS_SOFT,
+                            ALC_STEREO_SOFT,
+                            ALC_FORMAT_TYPE_SOFT,
+                            ALC_FLOAT_SOFT,
+                            ALC_FREQUENCY,
+                            sample_rate,
+                            ALC_HRTF_SOFT,
+                            ALC_FALSE,
+                            0};
   if (!a->init_context(attributes)) {
     if (error) *error = a->status_;
     return nullptr;
@@ -131,8 +146,9 @@ bool Audio::init_context(const int* attributes) {
     alSourcef(s, AL_ROLLOFF_FACTOR, 1.0f);
   }
   const char* name = alcGetString(dev(device_), ALC_DEVICE_SPECIFIER);
-  status_ = std::string("audio: ") + (loopback_ ? "loopback" : "device '" + std::string(name ? name : "?") + "'") +
-            " at " + std::to_string(sample_rate_) + " Hz";
+  status_ = std::string("audio: ") +
+            (loopback_ ? "loopback" : "device '" + std::string(name ? name : "?") + "'") + " at " +
+            std::to_string(sample_rate_) + " Hz";
   apply_gain();
   return alGetError() == AL_NO_ERROR;
 }

@@ -23,81 +23,128 @@ glm::mat4 at(glm::vec3 p, glm::vec3 size) {
 void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::vec4 color) {
   const glm::vec4 metal(0.75f, 0.75f, 0.78f, 1.0f);
   switch (model) {
-    case ToolModel::sphere: add_sphere(out, at(c, glm::vec3(s)), color); break;
-    case ToolModel::cube: add_box(out, at(c, glm::vec3(s * 0.85f)), color); break;
-    case ToolModel::cylinder: add_cylinder(out, at(c, glm::vec3(s * 0.8f, s, s * 0.8f)), color); break;
+    case ToolModel::sphere:
+      add_sphere(out, at(c, glm::vec3(s)), color);
+      break;
+    case ToolModel::cube:
+      add_box(out, at(c, glm::vec3(s * 0.85f)), color);
+      break;
+    case ToolModel::cylinder:
+      add_cylinder(out, at(c, glm::vec3(s * 0.8f, s, s * 0.8f)), color);
+      break;
     case ToolModel::brush:
-      add_cylinder(out, at(c - glm::vec3(0, s * 0.15f, 0), glm::vec3(s * 0.18f, s * 0.8f, s * 0.18f)), metal);
-      add_box(out, at(c + glm::vec3(0, s * 0.38f, 0), glm::vec3(s * 0.35f, s * 0.3f, s * 0.12f)), color);
+      add_cylinder(out,
+                   at(c - glm::vec3(0, s * 0.15f, 0), glm::vec3(s * 0.18f, s * 0.8f, s * 0.18f)),
+                   metal);
+      add_box(out, at(c + glm::vec3(0, s * 0.38f, 0), glm::vec3(s * 0.35f, s * 0.3f, s * 0.12f)),
+              color);
       break;
     case ToolModel::pipe:
-      add_cylinder(out, at(c - glm::vec3(s * 0.25f, 0, 0), glm::vec3(s * 0.25f, s, s * 0.25f)), color);
+      add_cylinder(out, at(c - glm::vec3(s * 0.25f, 0, 0), glm::vec3(s * 0.25f, s, s * 0.25f)),
+                   color);
       add_cylinder(out,
-                   glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c + glm::vec3(0.05f * s, s * 0.38f, 0)),
+                   glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f),
+                                                         c + glm::vec3(0.05f * s, s * 0.38f, 0)),
                                           glm::radians(90.0f), glm::vec3(0, 0, 1)),
                               glm::vec3(s * 0.25f, s * 0.6f, s * 0.25f)),
                    color);
       break;
     case ToolModel::landscape:
-      add_box(out, at(c - glm::vec3(0, s * 0.35f, 0), glm::vec3(s, s * 0.3f, s)), glm::vec4(0.45f, 0.33f, 0.2f, 1));
-      add_sphere(out, at(c + glm::vec3(-s * 0.2f, -s * 0.15f, 0), glm::vec3(s * 0.6f, s * 0.5f, s * 0.6f)), color);
-      add_sphere(out, at(c + glm::vec3(s * 0.25f, -s * 0.2f, s * 0.1f), glm::vec3(s * 0.4f, s * 0.3f, s * 0.4f)), color);
+      add_box(out, at(c - glm::vec3(0, s * 0.35f, 0), glm::vec3(s, s * 0.3f, s)),
+              glm::vec4(0.45f, 0.33f, 0.2f, 1));
+      add_sphere(
+          out, at(c + glm::vec3(-s * 0.2f, -s * 0.15f, 0), glm::vec3(s * 0.6f, s * 0.5f, s * 0.6f)),
+          color);
+      add_sphere(out,
+                 at(c + glm::vec3(s * 0.25f, -s * 0.2f, s * 0.1f),
+                    glm::vec3(s * 0.4f, s * 0.3f, s * 0.4f)),
+                 color);
       break;
     case ToolModel::plus:
       add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color);
       add_box(out, at(c, glm::vec3(s * 0.25f, s, s * 0.25f)), color);
       break;
-    case ToolModel::minus: add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color); break;
+    case ToolModel::minus:
+      add_box(out, at(c, glm::vec3(s, s * 0.25f, s * 0.25f)), color);
+      break;
     case ToolModel::cone:
       for (int i = 0; i < 4; ++i) {  // a stepped cone
         const float f = 1.0f - 0.22f * float(i);
-        add_cylinder(out, at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0), glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)), color);
+        add_cylinder(out,
+                     at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0),
+                        glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)),
+                     color);
       }
       break;
     case ToolModel::pyramid:
       for (int i = 0; i < 4; ++i) {  // a stepped pyramid
         const float f = 1.0f - 0.22f * float(i);
-        add_box(out, at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0), glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)), color);
+        add_box(out,
+                at(c + glm::vec3(0, s * (-0.4f + 0.25f * float(i)), 0),
+                   glm::vec3(s * 0.9f * f, s * 0.25f, s * 0.9f * f)),
+                color);
       }
       break;
-    case ToolModel::palette: add_sphere(out, at(c, glm::vec3(s * 0.7f)), color); break;
+    case ToolModel::palette:
+      add_sphere(out, at(c, glm::vec3(s * 0.7f)), color);
+      break;
     case ToolModel::saved_mesh:
       add_box(out, at(c - glm::vec3(0, s * 0.3f, 0), glm::vec3(s, s * 0.2f, s * 0.6f)), metal);
       add_sphere(out, at(c + glm::vec3(0, s * 0.05f, 0), glm::vec3(s * 0.55f)), color);
       break;
     case ToolModel::reset:
-      add_cylinder(out, glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(90.0f), glm::vec3(1, 0, 0)),
-                                   glm::vec3(s * 0.9f, s * 0.2f, s * 0.9f)),
+      add_cylinder(out,
+                   glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(90.0f),
+                                          glm::vec3(1, 0, 0)),
+                              glm::vec3(s * 0.9f, s * 0.2f, s * 0.9f)),
                    color);
       break;
     case ToolModel::drag:
       add_box(out, at(c, glm::vec3(s * 0.2f, s, s * 0.2f)), color);
-      add_box(out, at(c + glm::vec3(0, s * 0.4f, 0), glm::vec3(s * 0.6f, s * 0.2f, s * 0.2f)), color);
+      add_box(out, at(c + glm::vec3(0, s * 0.4f, 0), glm::vec3(s * 0.6f, s * 0.2f, s * 0.2f)),
+              color);
       break;
     case ToolModel::disk:
       add_box(out, at(c, glm::vec3(s, s, s * 0.15f)), color);
-      add_box(out, at(c + glm::vec3(0, s * 0.25f, s * 0.06f), glm::vec3(s * 0.6f, s * 0.35f, s * 0.06f)), metal);
+      add_box(out,
+              at(c + glm::vec3(0, s * 0.25f, s * 0.06f), glm::vec3(s * 0.6f, s * 0.35f, s * 0.06f)),
+              metal);
       break;
   }
 }
 
 glm::vec4 tool_color(ToolModel model) {
   switch (model) {
-    case ToolModel::sphere: return {0.85f, 0.25f, 0.2f, 1};
-    case ToolModel::cube: return {0.25f, 0.45f, 0.85f, 1};
-    case ToolModel::cylinder: return {0.9f, 0.6f, 0.15f, 1};
-    case ToolModel::brush: return {0.8f, 0.2f, 0.7f, 1};
-    case ToolModel::pipe: return {0.55f, 0.55f, 0.6f, 1};
-    case ToolModel::landscape: return {0.3f, 0.65f, 0.25f, 1};
-    case ToolModel::plus: return {0.2f, 0.75f, 0.3f, 1};
-    case ToolModel::minus: return {0.8f, 0.3f, 0.25f, 1};
-    case ToolModel::disk: return {0.2f, 0.25f, 0.35f, 1};
-    case ToolModel::cone: return {0.85f, 0.75f, 0.2f, 1};
-    case ToolModel::pyramid: return {0.75f, 0.55f, 0.3f, 1};
-    case ToolModel::palette: return {0.9f, 0.9f, 0.9f, 1};
-    case ToolModel::saved_mesh: return {0.6f, 0.7f, 0.85f, 1};
-    case ToolModel::reset: return {0.9f, 0.35f, 0.2f, 1};
-    case ToolModel::drag: return {0.3f, 0.7f, 0.8f, 1};
+    case ToolModel::sphere:
+      return {0.85f, 0.25f, 0.2f, 1};
+    case ToolModel::cube:
+      return {0.25f, 0.45f, 0.85f, 1};
+    case ToolModel::cylinder:
+      return {0.9f, 0.6f, 0.15f, 1};
+    case ToolModel::brush:
+      return {0.8f, 0.2f, 0.7f, 1};
+    case ToolModel::pipe:
+      return {0.55f, 0.55f, 0.6f, 1};
+    case ToolModel::landscape:
+      return {0.3f, 0.65f, 0.25f, 1};
+    case ToolModel::plus:
+      return {0.2f, 0.75f, 0.3f, 1};
+    case ToolModel::minus:
+      return {0.8f, 0.3f, 0.25f, 1};
+    case ToolModel::disk:
+      return {0.2f, 0.25f, 0.35f, 1};
+    case ToolModel::cone:
+      return {0.85f, 0.75f, 0.2f, 1};
+    case ToolModel::pyramid:
+      return {0.75f, 0.55f, 0.3f, 1};
+    case ToolModel::palette:
+      return {0.9f, 0.9f, 0.9f, 1};
+    case ToolModel::saved_mesh:
+      return {0.6f, 0.7f, 0.85f, 1};
+    case ToolModel::reset:
+      return {0.9f, 0.35f, 0.2f, 1};
+    case ToolModel::drag:
+      return {0.3f, 0.7f, 0.8f, 1};
   }
   return glm::vec4(1.0f);
 }
@@ -107,7 +154,8 @@ Triangles build_floor(const EnvironmentLayout& l) {
   Triangles out;
   const float h = l.room_half_m;
   // Counter-clockwise seen from above: +z then +x edges.
-  add_quad(out, {-h, 0.0f, h}, {2 * h, 0, 0}, {0, 0, -2 * h}, glm::vec4(1.0f), glm::vec2(2 * h / 1.1f));
+  add_quad(out, {-h, 0.0f, h}, {2 * h, 0, 0}, {0, 0, -2 * h}, glm::vec4(1.0f),
+           glm::vec2(2 * h / 1.1f));
   return out;
 }
 
@@ -136,7 +184,8 @@ Triangles build_shelves(const EnvironmentLayout& l) {
       add_box(out, at({x, top - board * 0.5f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
     }
     for (float z : {z0 + 0.03f, z1 - 0.03f}) {
-      add_box(out, at({x, 0.5f * l.upper_shelf_top_m, z}, {depth, l.upper_shelf_top_m, 0.05f}), wood * 0.8f);
+      add_box(out, at({x, 0.5f * l.upper_shelf_top_m, z}, {depth, l.upper_shelf_top_m, 0.05f}),
+              wood * 0.8f);
     }
   }
   return out;
@@ -160,7 +209,8 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
       color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f, 0.95f, 0.6f), 0.45f), 1.0f);
       // A glowing plate under the selected tool.
       const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
-      add_cylinder(out, at({c.x, top + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}), {1.0f, 0.9f, 0.3f, 1.0f});
+      add_cylinder(out, at({c.x, top + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}),
+                   {1.0f, 0.9f, 0.3f, 1.0f});
     } else if (t.highlighted) {
       s *= l.highlighted_scale;
       color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f), 0.35f), 1.0f);
@@ -170,8 +220,8 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
   return out;
 }
 
-void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right, glm::vec3 down,
-              float line_height_m, float max_width_m, glm::vec4 color, int* cut) {
+void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right,
+              glm::vec3 down, float line_height_m, float max_width_m, glm::vec4 color, int* cut) {
   const float scale = line_height_m / kFontCell;
   // Widths only grow as characters are added, so the first one that does not fit ends
   // the line; the rest are counted, not measured (a long text costs linear time).
@@ -215,13 +265,14 @@ GalleryGeometry build_gallery(const EnvironmentLayout& l, std::size_t thumbnails
   for (std::size_t i = 0; i < n; ++i) {
     const float x = x0 + float(i) * step;
     add_box(g.frames,
-            glm::scale(glm::translate(glm::mat4(1.0f), {x + 0.5f * l.gallery_size_m,
-                                                        l.gallery_bottom_m + 0.5f * l.gallery_size_m, z - 0.01f}),
+            glm::scale(glm::translate(glm::mat4(1.0f),
+                                      {x + 0.5f * l.gallery_size_m,
+                                       l.gallery_bottom_m + 0.5f * l.gallery_size_m, z - 0.01f}),
                        {l.gallery_size_m + 2 * border, l.gallery_size_m + 2 * border, 0.02f}),
             {0.35f, 0.25f, 0.15f, 1.0f});
     Triangles pic;
-    add_quad(pic, {x, l.gallery_bottom_m, z + 0.002f}, {l.gallery_size_m, 0, 0}, {0, l.gallery_size_m, 0},
-             glm::vec4(1.0f));
+    add_quad(pic, {x, l.gallery_bottom_m, z + 0.002f}, {l.gallery_size_m, 0, 0},
+             {0, l.gallery_size_m, 0}, glm::vec4(1.0f));
     for (Vertex& v : pic) v.uv.y = 1.0f - v.uv.y;
     g.pictures.push_back(std::move(pic));
   }
@@ -240,13 +291,14 @@ InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScree
   float text_left = l.info_left_m + margin, text_right = l.info_right_m - margin;
   const bool has_image = info.layout != InfoLayout::text_only && is_drawable(info.image);
   if (has_image) {
-    float x0 = info.layout == InfoLayout::image_left    ? l.info_left_m + margin
-               : info.layout == InfoLayout::image_right ? l.info_right_m - margin - image_side
-                                                        : 0.5f * (l.info_left_m + l.info_right_m) - 0.5f * image_side;
+    float x0 = info.layout == InfoLayout::image_left ? l.info_left_m + margin
+               : info.layout == InfoLayout::image_right
+                   ? l.info_right_m - margin - image_side
+                   : 0.5f * (l.info_left_m + l.info_right_m) - 0.5f * image_side;
     // Flip v: the image's top row is first, uv (0,0) is the quad's lower left.
     Triangles quad;
-    add_quad(quad, {x0, l.info_bottom_m + margin, l.info_z_m + 0.002f}, {image_side, 0, 0}, {0, image_side, 0},
-             {1, 1, 1, opacity});
+    add_quad(quad, {x0, l.info_bottom_m + margin, l.info_z_m + 0.002f}, {image_side, 0, 0},
+             {0, image_side, 0}, {1, 1, 1, opacity});
     for (Vertex& v : quad) v.uv.y = 1.0f - v.uv.y;
     g.image_quad = std::move(quad);
     if (info.layout == InfoLayout::image_left) text_left = x0 + image_side + margin;
@@ -260,7 +312,8 @@ InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScree
   const float top = l.info_bottom_m + 0.5f * h + 0.5f * block;
   for (int i = 0; i < lines; ++i) {
     const InfoLine& line = info.lines[static_cast<std::size_t>(i)];
-    const glm::vec3 origin(text_left, top - line_h * static_cast<float>(i) - line_h * 0.2f, l.info_z_m + 0.002f);
+    const glm::vec3 origin(text_left, top - line_h * static_cast<float>(i) - line_h * 0.2f,
+                           l.info_z_m + 0.002f);
     add_text(g.text, line.text, origin, right, down, line_h * 0.8f, text_right - text_left,
              glm::vec4(line.color, opacity), &g.chars_cut);
     ++g.lines_drawn;

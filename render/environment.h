@@ -16,12 +16,12 @@
 namespace imc::render {
 
 struct EnvironmentLayout {
-  float room_half_m = 1.65f;         // the walkable floor is [-h, h]^2
-  float shelf_x_m = 1.35f;           // shelf centre line, |x|
+  float room_half_m = 1.65f;        // the walkable floor is [-h, h]^2
+  float shelf_x_m = 1.35f;          // shelf centre line, |x|
   float shelf_top_m = 0.95f;        // tier 0 board
   float upper_shelf_top_m = 1.33f;  // tier 1 board
   int slots_per_shelf = 6;
-  float shelf_front_z_m = -1.05f;    // slot 0
+  float shelf_front_z_m = -1.05f;  // slot 0
   float slot_spacing_m = 0.45f;
   float tool_size_m = 0.16f;
   float selected_scale = 1.35f;
@@ -57,14 +57,15 @@ struct InfoScreenGeometry {
   Triangles text;        // glyph quads, colour per line, alpha = opacity
   Triangles image_quad;  // uv 0..1 over the image; empty when the layout has none
   int lines_drawn = 0;
-  int chars_cut = 0;     // characters dropped because a line was too long
+  int chars_cut = 0;  // characters dropped because a line was too long
 };
 InfoScreenGeometry build_info_screen(const EnvironmentLayout& layout, const InfoScreenState& info);
 
 // Text lines in a plane: `origin` is the top-left corner, `right`/`down` unit axes,
 // `line_height_m` the advance between lines. Characters past `max_width_m` are dropped
 // (counted in *cut when given). Uses stb_easy_font glyphs (printable ASCII).
-void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right, glm::vec3 down,
-              float line_height_m, float max_width_m, glm::vec4 color, int* cut = nullptr);
+void add_text(Triangles& out, const std::string& text, glm::vec3 origin, glm::vec3 right,
+              glm::vec3 down, float line_height_m, float max_width_m, glm::vec4 color,
+              int* cut = nullptr);
 
 }  // namespace imc::render

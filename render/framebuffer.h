@@ -21,7 +21,7 @@ class Framebuffer {
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
 
-  void bind();  // also sets the viewport to the whole target
+  void bind();          // also sets the viewport to the whole target
   Image read_pixels();  // top row first
   int width() const { return width_; }
   int height() const { return height_; }

@@ -23,8 +23,10 @@ using Triangles = std::vector<Vertex>;  // three vertices per triangle, ccw seen
 void add_quad(Triangles& out, glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, glm::vec4 color,
               glm::vec2 uv_scale = glm::vec2(1.0f));
 void add_box(Triangles& out, const glm::mat4& m, glm::vec4 color);  // unit cube [-0.5, 0.5]^3
-void add_cylinder(Triangles& out, const glm::mat4& m, glm::vec4 color, int segments = 24);  // r 0.5, y in [-0.5, 0.5]
-void add_sphere(Triangles& out, const glm::mat4& m, glm::vec4 color, int rings = 12, int segments = 24);  // r 0.5
+void add_cylinder(Triangles& out, const glm::mat4& m, glm::vec4 color,
+                  int segments = 24);  // r 0.5, y in [-0.5, 0.5]
+void add_sphere(Triangles& out, const glm::mat4& m, glm::vec4 color, int rings = 12,
+                int segments = 24);  // r 0.5
 
 // Lines for debug drawing and markers: two vertices per segment.
 using Lines = std::vector<Vertex>;

@@ -1,6 +1,8 @@
 #include "render/gl_context.h"
 
+// epoxy/gl.h before anything that may include GL/gl.h (GLFW does).
 #include <epoxy/gl.h>
+
 // epoxy must come before GLFW so GLFW does not pull in the system GL header.
 #include <GLFW/glfw3.h>
 
@@ -42,7 +44,8 @@ GlContext::Created GlContext::create(const WindowOptions& options) {
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_DECORATED, options.decorated ? GLFW_TRUE : GLFW_FALSE);
   g_last_glfw_error.clear();
-  GLFWwindow* w = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+  GLFWwindow* w =
+      glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (w == nullptr) {
     out.error = "GLFW: cannot create a GL 3.3 core window (" + g_last_glfw_error + ")";
     return out;
@@ -64,7 +67,9 @@ GlContext::~GlContext() {
   if (window_ != nullptr) glfwDestroyWindow(window_);
 }
 
-void GlContext::make_current() { glfwMakeContextCurrent(window_); }
+void GlContext::make_current() {
+  glfwMakeContextCurrent(window_);
+}
 
 void GlContext::bind_window_framebuffer() {
   int w = 0, h = 0;
@@ -73,8 +78,14 @@ void GlContext::bind_window_framebuffer() {
   glViewport(0, 0, w, h);
 }
 
-void GlContext::swap_buffers() { glfwSwapBuffers(window_); }
-void GlContext::poll_events() { glfwPollEvents(); }
-bool GlContext::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+void GlContext::swap_buffers() {
+  glfwSwapBuffers(window_);
+}
+void GlContext::poll_events() {
+  glfwPollEvents();
+}
+bool GlContext::should_close() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
 
 }  // namespace imc::render

@@ -64,7 +64,9 @@ GlProgram::~GlProgram() {
   if (id_ != 0) glDeleteProgram(id_);
 }
 
-void GlProgram::use() { glUseProgram(id_); }
+void GlProgram::use() {
+  glUseProgram(id_);
+}
 
 int GlProgram::location(const char* uniform) {
   auto it = locations_.find(uniform);
@@ -74,11 +76,21 @@ int GlProgram::location(const char* uniform) {
   return loc;
 }
 
-void GlProgram::set(const char* u, float v) { glUniform1f(location(u), v); }
-void GlProgram::set(const char* u, int v) { glUniform1i(location(u), v); }
-void GlProgram::set(const char* u, glm::vec2 v) { glUniform2fv(location(u), 1, glm::value_ptr(v)); }
-void GlProgram::set(const char* u, glm::vec3 v) { glUniform3fv(location(u), 1, glm::value_ptr(v)); }
-void GlProgram::set(const char* u, glm::vec4 v) { glUniform4fv(location(u), 1, glm::value_ptr(v)); }
+void GlProgram::set(const char* u, float v) {
+  glUniform1f(location(u), v);
+}
+void GlProgram::set(const char* u, int v) {
+  glUniform1i(location(u), v);
+}
+void GlProgram::set(const char* u, glm::vec2 v) {
+  glUniform2fv(location(u), 1, glm::value_ptr(v));
+}
+void GlProgram::set(const char* u, glm::vec3 v) {
+  glUniform3fv(location(u), 1, glm::value_ptr(v));
+}
+void GlProgram::set(const char* u, glm::vec4 v) {
+  glUniform4fv(location(u), 1, glm::value_ptr(v));
+}
 void GlProgram::set(const char* u, const glm::mat4& m) {
   glUniformMatrix4fv(location(u), 1, GL_FALSE, glm::value_ptr(m));
 }

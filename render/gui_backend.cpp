@@ -1,10 +1,12 @@
 #include "render/gui_backend.h"
 
+// epoxy/gl.h before anything that may include GL/gl.h (GLFW does).
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 namespace imc::render {
 

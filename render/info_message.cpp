@@ -7,7 +7,8 @@
 
 namespace imc::render {
 
-float InfoFade::opacity(std::uint64_t seq, std::uint32_t duration_ms, bool fixed, std::uint64_t now_ms) {
+float InfoFade::opacity(std::uint64_t seq, std::uint32_t duration_ms, bool fixed,
+                        std::uint64_t now_ms) {
   if (!seen_ || seq != seq_) {
     seen_ = true;
     seq_ = seq;

@@ -21,7 +21,8 @@ namespace imc::render {
 class InfoFade {
  public:
   static constexpr std::uint64_t kFadeMs = 1000;
-  float opacity(std::uint64_t message_seq, std::uint32_t duration_ms, bool fixed, std::uint64_t now_ms);
+  float opacity(std::uint64_t message_seq, std::uint32_t duration_ms, bool fixed,
+                std::uint64_t now_ms);
 
  private:
   bool seen_ = false;

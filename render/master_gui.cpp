@@ -12,51 +12,84 @@ namespace {
 constexpr std::size_t kChatMax = 200;
 }
 
-bool load_alarm(const MasterGuiState& s) { return !s.history.empty() && s.history.back().load > s.load_threshold; }
-bool fps_alarm(const MasterGuiState& s) { return !s.history.empty() && s.history.back().fps < s.fps_threshold; }
+bool load_alarm(const MasterGuiState& s) {
+  return !s.history.empty() && s.history.back().load > s.load_threshold;
+}
+bool fps_alarm(const MasterGuiState& s) {
+  return !s.history.empty() && s.history.back().fps < s.fps_threshold;
+}
 
 glm::vec4 light_color(ReplicaLight l) {
   switch (l) {
-    case ReplicaLight::online: return {0.1f, 0.8f, 0.2f, 1.0f};
-    case ReplicaLight::failed: return {0.9f, 0.1f, 0.1f, 1.0f};
-    case ReplicaLight::inactive: break;
+    case ReplicaLight::online:
+      return {0.1f, 0.8f, 0.2f, 1.0f};
+    case ReplicaLight::failed:
+      return {0.9f, 0.1f, 0.1f, 1.0f};
+    case ReplicaLight::inactive:
+      break;
   }
   return {0.5f, 0.5f, 0.5f, 1.0f};
 }
 
 std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s) {
   switch (b) {
-    case GuiButton::modeller: page_ = MenuPage::modeller; return std::nullopt;
-    case GuiButton::settings: page_ = MenuPage::settings; return std::nullopt;
-    case GuiButton::back: page_ = MenuPage::main; return std::nullopt;
-    case GuiButton::pipes: page_ = MenuPage::main; return GuiCommand{GuiAction::select_pipes};
-    case GuiButton::landscape: page_ = MenuPage::main; return GuiCommand{GuiAction::select_landscape};
-    case GuiButton::blob: page_ = MenuPage::main; return GuiCommand{GuiAction::select_blob};
-    case GuiButton::reset_mesh: return GuiCommand{GuiAction::reset_mesh};
-    case GuiButton::save_mesh: return GuiCommand{GuiAction::save_mesh};
-    case GuiButton::quit: return GuiCommand{GuiAction::quit};
-    case GuiButton::mute: return GuiCommand{GuiAction::set_muted, s.muted ? 0.0f : 1.0f};
-    case GuiButton::info_bar: return GuiCommand{GuiAction::set_info_bar, s.info_bar ? 0.0f : 1.0f};
-    case GuiButton::debug_mesh: return GuiCommand{GuiAction::set_debug_mesh, s.debug_mesh ? 0.0f : 1.0f};
-    case GuiButton::chat_clear: chat_.clear(); return std::nullopt;
+    case GuiButton::modeller:
+      page_ = MenuPage::modeller;
+      return std::nullopt;
+    case GuiButton::settings:
+      page_ = MenuPage::settings;
+      return std::nullopt;
+    case GuiButton::back:
+      page_ = MenuPage::main;
+      return std::nullopt;
+    case GuiButton::pipes:
+      page_ = MenuPage::main;
+      return GuiCommand{GuiAction::select_pipes};
+    case GuiButton::landscape:
+      page_ = MenuPage::main;
+      return GuiCommand{GuiAction::select_landscape};
+    case GuiButton::blob:
+      page_ = MenuPage::main;
+      return GuiCommand{GuiAction::select_blob};
+    case GuiButton::reset_mesh:
+      return GuiCommand{GuiAction::reset_mesh};
+    case GuiButton::save_mesh:
+      return GuiCommand{GuiAction::save_mesh};
+    case GuiButton::quit:
+      return GuiCommand{GuiAction::quit};
+    case GuiButton::mute:
+      return GuiCommand{GuiAction::set_muted, s.muted ? 0.0f : 1.0f};
+    case GuiButton::info_bar:
+      return GuiCommand{GuiAction::set_info_bar, s.info_bar ? 0.0f : 1.0f};
+    case GuiButton::debug_mesh:
+      return GuiCommand{GuiAction::set_debug_mesh, s.debug_mesh ? 0.0f : 1.0f};
+    case GuiButton::chat_clear:
+      chat_.clear();
+      return std::nullopt;
   }
   return std::nullopt;
 }
 
 std::optional<GuiCommand> MasterGui::hotkey(HotKey k, const MasterGuiState& s) {
   switch (k) {
-    case HotKey::quit: return GuiCommand{GuiAction::quit};
-    case HotKey::screenshot: return GuiCommand{GuiAction::screenshot};
-    case HotKey::toggle_sound: return press(GuiButton::mute, s);
-    case HotKey::toggle_debug_mesh: return press(GuiButton::debug_mesh, s);
+    case HotKey::quit:
+      return GuiCommand{GuiAction::quit};
+    case HotKey::screenshot:
+      return GuiCommand{GuiAction::screenshot};
+    case HotKey::toggle_sound:
+      return press(GuiButton::mute, s);
+    case HotKey::toggle_debug_mesh:
+      return press(GuiButton::debug_mesh, s);
     case HotKey::open_chat:
       if (!chat_open_) focus_chat_ = true;
       chat_open_ = true;
       return std::nullopt;
     case HotKey::escape:
       // Escape hides the chat and keeps its text; otherwise it leaves a sub-menu.
-      if (chat_open_) chat_open_ = false;
-      else page_ = MenuPage::main;
+      if (chat_open_)
+        chat_open_ = false;
+      else
+        page_ = MenuPage::main;
       return std::nullopt;
   }
   return std::nullopt;
@@ -70,7 +103,8 @@ std::optional<GuiCommand> MasterGui::submit_chat() {
   return GuiCommand{GuiAction::send_chat, 0.0f, std::move(text)};
 }
 
-std::optional<std::pair<glm::vec2, glm::vec2>> MasterGui::item_rect(const std::string& label) const {
+std::optional<std::pair<glm::vec2, glm::vec2>> MasterGui::item_rect(
+    const std::string& label) const {
   auto it = rects_.find(label);
   if (it == rects_.end()) return std::nullopt;
   return it->second;
@@ -81,7 +115,8 @@ void MasterGui::remember(const std::string& label) {
   rects_[label] = {glm::vec2(lo.x, lo.y), glm::vec2(hi.x, hi.y)};
 }
 
-bool MasterGui::button(const char* label, GuiButton b, const MasterGuiState& s, std::vector<GuiCommand>& out) {
+bool MasterGui::button(const char* label, GuiButton b, const MasterGuiState& s,
+                       std::vector<GuiCommand>& out) {
   const bool clicked = ImGui::Button(label, ImVec2(160.0f, 0.0f));
   remember(label);
   if (clicked) {
@@ -136,7 +171,8 @@ void MasterGui::draw_chat(std::vector<GuiCommand>& out) {
     focus_chat_ = false;
   }
   ImGui::SetNextItemWidth(360.0f);
-  const bool entered = ImGui::InputText("##chat", buffer.data(), buffer.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool entered = ImGui::InputText("##chat", buffer.data(), buffer.size(),
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
   chat_ = buffer.data();
   remember("chat");
   if (entered) {
@@ -162,8 +198,8 @@ void MasterGui::draw_info_bar(const MasterGuiState& s) {
   }
   auto plot = [](const char* label, const std::vector<float>& v, bool red, float max) {
     if (red) ImGui::PushStyleColor(ImGuiCol_PlotLines, IM_COL32(230, 40, 40, 255));
-    ImGui::PlotLines(label, v.empty() ? nullptr : v.data(), static_cast<int>(v.size()), 0, nullptr, 0.0f, max,
-                     ImVec2(120.0f, 32.0f));
+    ImGui::PlotLines(label, v.empty() ? nullptr : v.data(), static_cast<int>(v.size()), 0, nullptr,
+                     0.0f, max, ImVec2(120.0f, 32.0f));
     if (red) ImGui::PopStyleColor();
   };
   plot("Tx KB/s", tx, false, FLT_MAX);

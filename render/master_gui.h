@@ -25,13 +25,13 @@ enum class GuiAction : std::uint8_t {
   select_blob,       // Modeller > Blob
   reset_mesh,
   save_mesh,
-  set_volume,        // value = 0..1
-  set_muted,         // value = 0/1
-  set_info_bar,      // value = 0/1
-  set_debug_mesh,    // value = 0/1
+  set_volume,      // value = 0..1
+  set_muted,       // value = 0/1
+  set_info_bar,    // value = 0/1
+  set_debug_mesh,  // value = 0/1
   quit,
-  send_chat,         // text = the message
-  screenshot,        // of the scene, without the GUI
+  send_chat,   // text = the message
+  screenshot,  // of the scene, without the GUI
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -39,7 +39,8 @@ inline constexpr glm::vec3 kChatColor{0.55f, 0.85f, 1.0f};
 
 struct GuiCommand {
   GuiCommand() = default;
-  GuiCommand(GuiAction a, float v = 0.0f, std::string t = {}) : action(a), value(v), text(std::move(t)) {}  // NOLINT
+  GuiCommand(GuiAction a, float v = 0.0f, std::string t = {})
+      : action(a), value(v), text(std::move(t)) {}  // NOLINT
   GuiAction action = GuiAction::quit;
   float value = 0.0f;
   std::string text;
@@ -76,12 +77,30 @@ enum class MenuPage : std::uint8_t { main, modeller, settings };
 
 // What the buttons are.
 enum class GuiButton : std::uint8_t {
-  modeller, settings, back, pipes, landscape, blob, reset_mesh, save_mesh, quit, mute, info_bar, debug_mesh,
+  modeller,
+  settings,
+  back,
+  pipes,
+  landscape,
+  blob,
+  reset_mesh,
+  save_mesh,
+  quit,
+  mute,
+  info_bar,
+  debug_mesh,
   chat_clear,
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
-enum class HotKey : std::uint8_t { quit, screenshot, toggle_sound, toggle_debug_mesh, open_chat, escape };
+enum class HotKey : std::uint8_t {
+  quit,
+  screenshot,
+  toggle_sound,
+  toggle_debug_mesh,
+  open_chat,
+  escape
+};
 
 class MasterGui {
  public:
@@ -104,7 +123,8 @@ class MasterGui {
   std::optional<std::pair<glm::vec2, glm::vec2>> item_rect(const std::string& label) const;
 
  private:
-  bool button(const char* label, GuiButton b, const MasterGuiState& s, std::vector<GuiCommand>& out);
+  bool button(const char* label, GuiButton b, const MasterGuiState& s,
+              std::vector<GuiCommand>& out);
   void draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out);
   void draw_chat(std::vector<GuiCommand>& out);
   void draw_info_bar(const MasterGuiState& s);

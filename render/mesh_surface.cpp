@@ -44,7 +44,8 @@ glm::vec3 wedge_normal(const mesh::Mesh& m, mesh::HalfEdgeId h) {
   std::size_t end = pos + 1;
   while (end < n && !m.is_sharp(at(end))) ++end;
   glm::dvec3 sum(0.0);
-  for (std::size_t j = begin; j < end; ++j) sum += glm::dvec3(mesh::face_area_normal(m, m.face(at(j))));
+  for (std::size_t j = begin; j < end; ++j)
+    sum += glm::dvec3(mesh::face_area_normal(m, m.face(at(j))));
   const double len2 = glm::dot(sum, sum);
   return len2 > 0.0 ? glm::vec3(sum / std::sqrt(len2)) : glm::vec3(0.0f);
 }
@@ -82,9 +83,12 @@ std::uint8_t write_face(const mesh::Mesh& m, mesh::FaceId f, SurfaceArrays& a) {
   std::uint8_t changed = 0;
   for (int k = 0; k < 3; ++k) {
     const std::size_t i = base + std::size_t(k);
-    if (a.positions[i] != pos[k]) changed |= std::uint8_t(SurfaceAttribute::position), a.positions[i] = pos[k];
-    if (a.normals[i] != nrm[k]) changed |= std::uint8_t(SurfaceAttribute::normal), a.normals[i] = nrm[k];
-    if (a.colors[i] != col[k]) changed |= std::uint8_t(SurfaceAttribute::color), a.colors[i] = col[k];
+    if (a.positions[i] != pos[k])
+      changed |= std::uint8_t(SurfaceAttribute::position), a.positions[i] = pos[k];
+    if (a.normals[i] != nrm[k])
+      changed |= std::uint8_t(SurfaceAttribute::normal), a.normals[i] = nrm[k];
+    if (a.colors[i] != col[k])
+      changed |= std::uint8_t(SurfaceAttribute::color), a.colors[i] = col[k];
     if (a.uvs[i] != uv[k]) changed |= std::uint8_t(SurfaceAttribute::uv), a.uvs[i] = uv[k];
   }
   return changed;
@@ -104,8 +108,11 @@ SyncStats MeshSurface::rebuild(const mesh::Mesh& m, SurfaceBuffers& buffers) {
   arrays_ = SurfaceArrays();
   arrays_.resize(capacity * 3);
   for (std::uint32_t f = 0; f < capacity; ++f) {
-    if (f < m.face_slots()) write_face(m, mesh::FaceId(f), arrays_);
-    else for (int k = 0; k < 3; ++k) arrays_.colors[std::size_t(f) * 3 + std::size_t(k)] = glm::vec4(0.0f);
+    if (f < m.face_slots())
+      write_face(m, mesh::FaceId(f), arrays_);
+    else
+      for (int k = 0; k < 3; ++k)
+        arrays_.colors[std::size_t(f) * 3 + std::size_t(k)] = glm::vec4(0.0f);
   }
   s.faces_checked = m.face_slots();
   s.faces_changed = m.face_slots();

@@ -15,9 +15,9 @@
 namespace imc::render {
 
 struct SyncStats {
-  bool rebuilt = false;            // everything re-read and re-sent
-  std::size_t faces_checked = 0;   // face slots re-read from the mesh
-  std::size_t faces_changed = 0;   // of those, with some attribute different
+  bool rebuilt = false;           // everything re-read and re-sent
+  std::size_t faces_checked = 0;  // face slots re-read from the mesh
+  std::size_t faces_changed = 0;  // of those, with some attribute different
 };
 
 class MeshSurface {

@@ -18,7 +18,8 @@ Bounds mesh_bounds(const mesh::Mesh& m) {
   return b;
 }
 
-std::string write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& m, const std::string& mesh_path, int size) {
+std::string write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& m,
+                                 const std::string& mesh_path, int size) {
   const Bounds b = mesh_bounds(m);
   if (b.empty) return mesh_path + ": the mesh has no vertices, no thumbnail";
   offscreen.context().make_current();

@@ -23,7 +23,8 @@ Offscreen::Created Offscreen::create(const EnvironmentLayout& layout) {
   return out;
 }
 
-Offscreen::Rendered Offscreen::render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame) {
+Offscreen::Rendered Offscreen::render(const ScreenGeometry& screen, glm::vec3 eye,
+                                      FrameInput frame) {
   const auto vp = off_axis(screen, eye);
   if (!vp) {
     Rendered out;

@@ -13,9 +13,11 @@ SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size) {
     out.error = "scale must be in (0, 1], got " + std::to_string(size.scale);
     return out;
   }
-  if (size.width_px < 0 || size.height_px < 0 || size.width_px > kMaxShotPixels || size.height_px > kMaxShotPixels) {
-    out.error = "width and height must be 0.." + std::to_string(kMaxShotPixels) + " pixels (0: from the screen), got " +
-                std::to_string(size.width_px) + "x" + std::to_string(size.height_px);
+  if (size.width_px < 0 || size.height_px < 0 || size.width_px > kMaxShotPixels ||
+      size.height_px > kMaxShotPixels) {
+    out.error = "width and height must be 0.." + std::to_string(kMaxShotPixels) +
+                " pixels (0: from the screen), got " + std::to_string(size.width_px) + "x" +
+                std::to_string(size.height_px);
     return out;
   }
   const double aspect = double(screen.width_px) / double(screen.height_px);
@@ -39,12 +41,14 @@ SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size) {
   return out;
 }
 
-Screenshots render_views(Offscreen& offscreen, const config::Config& config, const std::vector<std::string>& views,
-                         const FrameInput& frame, const ShotSize& size) {
+Screenshots render_views(Offscreen& offscreen, const config::Config& config,
+                         const std::vector<std::string>& views, const FrameInput& frame,
+                         const ShotSize& size) {
   Screenshots out;
   std::vector<std::string> names = views;
   if (names.empty()) {
-    for (const config::ReplicaView& r : config.replicas) names.push_back(view_name(r.screen, r.eye));
+    for (const config::ReplicaView& r : config.replicas)
+      names.push_back(view_name(r.screen, r.eye));
   }
   for (const std::string& name : names) {
     ViewLookup v = named_view(config, name);
@@ -60,7 +64,8 @@ Screenshots render_views(Offscreen& offscreen, const config::Config& config, con
     }
     s.width_px = px.width_px;
     s.height_px = px.height_px;
-    const glm::vec3 eye = eye_position(frame.view.head, v.value->eye, float(config.eye_separation_m));
+    const glm::vec3 eye =
+        eye_position(frame.view.head, v.value->eye, float(config.eye_separation_m));
     Offscreen::Rendered r = offscreen.render(s, eye, frame);
     if (!r.error.empty()) {
       out.error = "view '" + name + "': " + r.error;

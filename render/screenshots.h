@@ -21,7 +21,8 @@ struct NamedImage {
 
 struct Screenshots {
   std::vector<NamedImage> images;
-  std::string error;  // the first failure (unknown view, eye behind a screen, ...); images so far kept
+  std::string
+      error;  // the first failure (unknown view, eye behind a screen, ...); images so far kept
 };
 
 inline constexpr int kMaxShotPixels = 8192;  // each way; framebuffers beyond are refused
@@ -42,10 +43,12 @@ struct SizeLookup {
 SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size);
 
 // `views`: "SCREEN:EYE" names; empty means every replica's view in config order.
-Screenshots render_views(Offscreen& offscreen, const config::Config& config, const std::vector<std::string>& views,
-                         const FrameInput& frame, const ShotSize& size);
+Screenshots render_views(Offscreen& offscreen, const config::Config& config,
+                         const std::vector<std::string>& views, const FrameInput& frame,
+                         const ShotSize& size);
 inline Screenshots render_views(Offscreen& offscreen, const config::Config& config,
-                                const std::vector<std::string>& views, const FrameInput& frame, float scale = 1.0f) {
+                                const std::vector<std::string>& views, const FrameInput& frame,
+                                float scale = 1.0f) {
   return render_views(offscreen, config, views, frame, ShotSize{scale, 0, 0});
 }
 

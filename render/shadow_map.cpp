@@ -8,7 +8,8 @@ namespace imc::render {
 ShadowMap::ShadowMap(int size) : size_(size) {
   glGenTextures(1, &depth_);
   glBindTexture(GL_TEXTURE_2D, depth_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+               nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
@@ -37,7 +38,8 @@ glm::mat4 ShadowMap::light_view_projection(glm::vec3 light_dir) {
   const glm::vec3 centre(0.0f, 1.0f, 0.0f);
   const glm::vec3 l = glm::normalize(light_dir);
   const glm::vec3 up = std::abs(l.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-  return glm::ortho(-3.2f, 3.2f, -3.2f, 3.2f, 0.5f, 15.0f) * glm::lookAt(centre + l * 7.0f, centre, up);
+  return glm::ortho(-3.2f, 3.2f, -3.2f, 3.2f, 0.5f, 15.0f) *
+         glm::lookAt(centre + l * 7.0f, centre, up);
 }
 
 void ShadowMap::begin() {

@@ -36,7 +36,8 @@ template <class T>
 std::size_t send_all(GLuint vbo, const std::vector<T>& v) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   const std::size_t bytes = v.size() * sizeof(T);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), v.empty() ? nullptr : v.data(), GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), v.empty() ? nullptr : v.data(),
+               GL_DYNAMIC_DRAW);
   return bytes;
 }
 
@@ -44,8 +45,8 @@ template <class T>
 std::size_t send_range(GLuint vbo, const std::vector<T>& v, CornerRange r) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
   const std::size_t bytes = r.count * sizeof(T);
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(r.first * sizeof(T)), static_cast<GLsizeiptr>(bytes),
-                  v.data() + r.first);
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(r.first * sizeof(T)),
+                  static_cast<GLsizeiptr>(bytes), v.data() + r.first);
   return bytes;
 }
 }  // namespace
@@ -59,15 +60,19 @@ void SurfaceBuffers::upload_all(const SurfaceArrays& a) {
   stats_.calls += 4;
 }
 
-void SurfaceBuffers::update(const SurfaceArrays& a, std::uint8_t mask, std::span<const CornerRange> ranges) {
+void SurfaceBuffers::update(const SurfaceArrays& a, std::uint8_t mask,
+                            std::span<const CornerRange> ranges) {
   const std::size_t limit = std::min(corners_, a.corners());
   for (CornerRange r : ranges) {
     if (r.first >= limit) continue;
     r.count = std::min(r.count, limit - r.first);
     if (r.count == 0) continue;
-    if (mask & std::uint8_t(SurfaceAttribute::position)) stats_.position_bytes += send_range(vbo_[0], a.positions, r);
-    if (mask & std::uint8_t(SurfaceAttribute::normal)) stats_.normal_bytes += send_range(vbo_[1], a.normals, r);
-    if (mask & std::uint8_t(SurfaceAttribute::color)) stats_.color_bytes += send_range(vbo_[2], a.colors, r);
+    if (mask & std::uint8_t(SurfaceAttribute::position))
+      stats_.position_bytes += send_range(vbo_[0], a.positions, r);
+    if (mask & std::uint8_t(SurfaceAttribute::normal))
+      stats_.normal_bytes += send_range(vbo_[1], a.normals, r);
+    if (mask & std::uint8_t(SurfaceAttribute::color))
+      stats_.color_bytes += send_range(vbo_[2], a.colors, r);
     if (mask & std::uint8_t(SurfaceAttribute::uv)) stats_.uv_bytes += send_range(vbo_[3], a.uvs, r);
     stats_.calls += 1;
   }
@@ -83,14 +88,27 @@ void SurfaceBuffers::draw() const {
 std::vector<float> SurfaceBuffers::read_back(SurfaceAttribute attribute) const {
   int index = 0, width = 3;
   switch (attribute) {
-    case SurfaceAttribute::position: index = 0; width = 3; break;
-    case SurfaceAttribute::normal: index = 1; width = 3; break;
-    case SurfaceAttribute::color: index = 2; width = 4; break;
-    case SurfaceAttribute::uv: index = 3; width = 2; break;
+    case SurfaceAttribute::position:
+      index = 0;
+      width = 3;
+      break;
+    case SurfaceAttribute::normal:
+      index = 1;
+      width = 3;
+      break;
+    case SurfaceAttribute::color:
+      index = 2;
+      width = 4;
+      break;
+    case SurfaceAttribute::uv:
+      index = 3;
+      width = 2;
+      break;
   }
   std::vector<float> out(corners_ * static_cast<std::size_t>(width));
   glBindBuffer(GL_ARRAY_BUFFER, vbo_[index]);
-  glGetBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)), out.data());
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)),
+                     out.data());
   return out;
 }
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <epoxy/gl.h>
-#include <glm/glm.hpp>
 #include <stb_perlin.h>
+#include <glm/glm.hpp>
 
 namespace imc::render {
 
@@ -24,7 +24,9 @@ float fbm(float x, float y, int size, int base_period, int octaves, int seed) {
   return std::clamp(0.5f + 0.5f * sum / norm * 1.6f, 0.0f, 1.0f);
 }
 
-glm::vec3 mixc(glm::vec3 a, glm::vec3 b, float t) { return a + (b - a) * t; }
+glm::vec3 mixc(glm::vec3 a, glm::vec3 b, float t) {
+  return a + (b - a) * t;
+}
 }  // namespace
 
 Image make_texture(Material material, int size) {
@@ -66,13 +68,15 @@ Image make_texture(Material material, int size) {
           const bool grout = (x % tile) < 2 || (y % tile) < 2;
           const bool dark = ((x / tile) + (y / tile)) % 2 == 0;
           const float n = fbm(fx, fy, size, 16, 3, 51);
-          c = grout ? glm::vec3(0.25f) : (dark ? glm::vec3(0.48f, 0.45f, 0.42f) : glm::vec3(0.62f, 0.59f, 0.55f));
+          c = grout ? glm::vec3(0.25f)
+                    : (dark ? glm::vec3(0.48f, 0.45f, 0.42f) : glm::vec3(0.62f, 0.59f, 0.55f));
           c *= 0.9f + 0.1f * n;
           break;
         }
       }
       std::uint8_t* p = img.at(x, y);
-      for (int i = 0; i < 3; ++i) p[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c[i], 0.0f, 1.0f) * 255.0f));
+      for (int i = 0; i < 3; ++i)
+        p[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c[i], 0.0f, 1.0f) * 255.0f));
       p[3] = 255;
     }
   }
@@ -84,15 +88,17 @@ GlTexture::GlTexture(const Image& image) {
   replace(image);
 }
 
-GlTexture::~GlTexture() { glDeleteTextures(1, &id_); }
+GlTexture::~GlTexture() {
+  glDeleteTextures(1, &id_);
+}
 
 void GlTexture::replace(const Image& image) {
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const bool empty = image.width <= 0 || image.height <= 0;
   const std::uint8_t white[4] = {255, 255, 255, 255};
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, empty ? 1 : image.width, empty ? 1 : image.height, 0, GL_RGBA,
-               GL_UNSIGNED_BYTE, empty ? white : image.rgba.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, empty ? 1 : image.width, empty ? 1 : image.height, 0,
+               GL_RGBA, GL_UNSIGNED_BYTE, empty ? white : image.rgba.data());
   glGenerateMipmap(GL_TEXTURE_2D);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);

@@ -43,13 +43,15 @@ TrackSimView::TrackSimView(const std::vector<ScreenGeometry>& screens) {
   Triangles g;  // glasses: a bar with two lenses, looking along -z
   add_box(g, glm::scale(glm::mat4(1.0f), {0.16f, 0.05f, 0.03f}), kGlassesColor);
   for (float x : {-0.035f, 0.035f}) {
-    add_box(g, glm::scale(glm::translate(glm::mat4(1.0f), {x, 0.0f, -0.02f}), {0.05f, 0.04f, 0.01f}),
+    add_box(g,
+            glm::scale(glm::translate(glm::mat4(1.0f), {x, 0.0f, -0.02f}), {0.05f, 0.04f, 0.01f}),
             {0.05f, 0.05f, 0.05f, 1.0f});
   }
   glasses_->upload(g, Primitive::triangles);
   Triangles j;  // joystick: a handle along -z with a white tip
   add_box(j, glm::scale(glm::mat4(1.0f), {0.04f, 0.04f, 0.16f}), glm::vec4(1.0f));
-  add_sphere(j, glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, -0.09f}), glm::vec3(0.04f)), glm::vec4(1.0f));
+  add_sphere(j, glm::scale(glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, -0.09f}), glm::vec3(0.04f)),
+             glm::vec4(1.0f));
   joystick_->upload(j, Primitive::triangles);
   Lines ray;
   line(ray, {0, 0, 0}, {0, 0, -1}, {1.0f, 1.0f, 0.3f, 1.0f});

@@ -6,7 +6,8 @@
 namespace imc::render {
 
 namespace {
-ViewLookup lookup(const config::Config& c, const std::string& screen, config::Eye eye, const std::string& where) {
+ViewLookup lookup(const config::Config& c, const std::string& screen, config::Eye eye,
+                  const std::string& where) {
   ViewLookup out;
   const config::Screen* s = c.find_screen(screen);
   if (s == nullptr) {
@@ -51,10 +52,12 @@ ViewLookup named_view(const config::Config& c, const std::string& text) {
     out.error = where + ": eye must be 'left' or 'right', got '" + eye + "'";
     return out;
   }
-  return lookup(c, text.substr(0, colon), eye == "left" ? config::Eye::left : config::Eye::right, where);
+  return lookup(c, text.substr(0, colon), eye == "left" ? config::Eye::left : config::Eye::right,
+                where);
 }
 
-std::vector<WindowPlacement> full_layout(const config::Config& c, float scale, bool eight_views, int ox, int oy) {
+std::vector<WindowPlacement> full_layout(const config::Config& c, float scale, bool eight_views,
+                                         int ox, int oy) {
   std::vector<WindowPlacement> out;
   auto size = [&](const config::Screen& s) {
     return std::pair<int, int>(std::max(1, int(std::lround(float(s.width_px) * scale))),
@@ -62,7 +65,8 @@ std::vector<WindowPlacement> full_layout(const config::Config& c, float scale, b
   };
   // Cell sizes from the front wall (the others are placed around it).
   const config::Screen* front = c.find_screen("front");
-  const auto [fw, fh] = front != nullptr ? size(*front) : std::pair<int, int>(int(1400 * scale), int(1050 * scale));
+  const auto [fw, fh] =
+      front != nullptr ? size(*front) : std::pair<int, int>(int(1400 * scale), int(1050 * scale));
   int extra_x = 0;
   const int set_width = 3 * fw;
   for (config::Eye eye : {config::Eye::left, config::Eye::right}) {
@@ -71,10 +75,14 @@ std::vector<WindowPlacement> full_layout(const config::Config& c, float scale, b
     for (const config::Screen& s : c.screens) {
       const auto [w, h] = size(s);
       WindowPlacement p{s.name, eye, 0, 0, w, h};
-      if (s.name == "left") p.x = base_x, p.y = oy;
-      else if (s.name == "front") p.x = base_x + fw, p.y = oy;
-      else if (s.name == "right") p.x = base_x + 2 * fw, p.y = oy;
-      else if (s.name == "floor") p.x = base_x + fw, p.y = oy + fh;
+      if (s.name == "left")
+        p.x = base_x, p.y = oy;
+      else if (s.name == "front")
+        p.x = base_x + fw, p.y = oy;
+      else if (s.name == "right")
+        p.x = base_x + 2 * fw, p.y = oy;
+      else if (s.name == "floor")
+        p.x = base_x + fw, p.y = oy + fh;
       else {
         p.x = ox + extra_x;
         p.y = oy + 2 * fh + (eye == config::Eye::right ? h : 0);

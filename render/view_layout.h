@@ -40,7 +40,7 @@ struct WindowPlacement {
 
 // Windows of `scale` times each screen's pixels, starting at (origin_x, origin_y).
 // Screens other than front/left/right/floor go in a row below.
-std::vector<WindowPlacement> full_layout(const config::Config& config, float scale, bool eight_views,
-                                         int origin_x = 0, int origin_y = 0);
+std::vector<WindowPlacement> full_layout(const config::Config& config, float scale,
+                                         bool eight_views, int origin_x = 0, int origin_y = 0);
 
 }  // namespace imc::render

@@ -13,7 +13,9 @@
 namespace imc::render {
 
 namespace {
-glm::mat3 normal_matrix(const glm::mat4& m) { return glm::transpose(glm::inverse(glm::mat3(m))); }
+glm::mat3 normal_matrix(const glm::mat4& m) {
+  return glm::transpose(glm::inverse(glm::mat3(m)));
+}
 
 void set_common(GlProgram& p, const FrameInput& f, const glm::mat4& model) {
   p.use();
@@ -68,8 +70,8 @@ ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
   r->lit_->use();
   r->lit_->set("u_shadow_map", 5);
   r->lit_->set("u_shadow_on", 0);
-  for (auto* b : {&r->sky_box_, &r->ground_, &r->floor_, &r->shelves_, &r->tools_, &r->info_panel_, &r->info_text_,
-                  &r->info_quad_, &r->ring_, &r->gallery_frames_}) {
+  for (auto* b : {&r->sky_box_, &r->ground_, &r->floor_, &r->shelves_, &r->tools_, &r->info_panel_,
+                  &r->info_text_, &r->info_quad_, &r->ring_, &r->gallery_frames_}) {
     *b = std::make_unique<GpuBatch>();
   }
   Triangles box;
@@ -145,7 +147,8 @@ void ViewRenderer::draw_shadow_map(const FrameInput& f) {
   shadow_map_->end();
 }
 
-void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale) {
+void ViewRenderer::draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail,
+                            float uv_scale) {
   GlProgram& p = f.options.use_shaders ? *lit_ : *simple_;
   set_common(p, f, glm::mat4(1.0f));
   set_lighting(p);
@@ -298,7 +301,8 @@ void ViewRenderer::draw(const FrameInput& f) {
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   const bool has_mesh = f.mesh != nullptr && f.mesh->corners() > 0;
-  shadow_on_ = has_mesh && f.options.draw_shadows && f.options.shadow_mapping && f.options.use_shaders;
+  shadow_on_ =
+      has_mesh && f.options.draw_shadows && f.options.shadow_mapping && f.options.use_shaders;
   if (shadow_on_) draw_shadow_map(f);
   shadow_map_->bind_texture(5);
   if (f.options.draw_environment) draw_environment(f);

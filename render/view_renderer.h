@@ -69,14 +69,15 @@ class ViewRenderer {
   void draw_shadow_map(const FrameInput& f);
   void set_lighting(GlProgram& p);  // shadow-map uniforms of the lit program
   void draw_cursor_ring(const FrameInput& f);
-  void draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail, float uv_scale);
+  void draw_lit(const GpuBatch& batch, const FrameInput& f, const GlTexture* detail,
+                float uv_scale);
 
   EnvironmentLayout layout_;
   glm::vec3 light_dir_;
   std::unique_ptr<GlProgram> lit_, simple_, unlit_, sky_;
   std::unique_ptr<GlTexture> detail_, sand_, grass_, rock_, snow_, floor_tex_, info_image_;
-  std::unique_ptr<GpuBatch> sky_box_, ground_, floor_, shelves_, tools_, info_panel_, info_text_, info_quad_,
-      ring_, gallery_frames_;
+  std::unique_ptr<GpuBatch> sky_box_, ground_, floor_, shelves_, tools_, info_panel_, info_text_,
+      info_quad_, ring_, gallery_frames_;
   std::vector<std::unique_ptr<GpuBatch>> gallery_pictures_;
   std::vector<std::unique_ptr<GlTexture>> gallery_textures_;
   std::unique_ptr<ShadowMap> shadow_map_;

@@ -36,8 +36,23 @@ struct ViewState {
 enum class ShelfSide { left, right };
 
 // One selectable tool model on a shelf (thesis §2.3.3, Figure 2.11).
-enum class ToolModel { sphere, cube, cylinder, cone, pyramid, brush, pipe, landscape, plus, minus, disk, palette,
-                       saved_mesh, reset, drag };
+enum class ToolModel {
+  sphere,
+  cube,
+  cylinder,
+  cone,
+  pyramid,
+  brush,
+  pipe,
+  landscape,
+  plus,
+  minus,
+  disk,
+  palette,
+  saved_mesh,
+  reset,
+  drag
+};
 
 // Slots and tiers match master/tool_layout (the programs translate its tool ids):
 // slot s at z = -1.05 + 0.45 s, tier 0 at y = 1.07 m, tier 1 at y = 1.45 m.
@@ -48,7 +63,7 @@ struct ShelfTool {
   int slot = 0;  // 0 = front-most, up to 5
   int tier = 0;  // 0 = main shelf, 1 = upper shelf
   bool selected = false;
-  glm::vec4 color{0.0f};  // alpha > 0: the model's colour (palette), else the model's own
+  glm::vec4 color{0.0f};     // alpha > 0: the model's colour (palette), else the model's own
   bool highlighted = false;  // the hand points at it (thesis §2.3.3): brightened, a little larger
 };
 
@@ -70,8 +85,10 @@ struct InfoImage {
 // An image is drawn only when it is 1..4096 pixels each way and holds exactly
 // width * height * 4 bytes; anything else is ignored (never allocated from).
 inline bool is_drawable(const InfoImage& image) {
-  if (image.width <= 0 || image.height <= 0 || image.width > 4096 || image.height > 4096) return false;
-  return image.rgba.size() == static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u;
+  if (image.width <= 0 || image.height <= 0 || image.width > 4096 || image.height > 4096)
+    return false;
+  return image.rgba.size() ==
+         static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u;
 }
 
 struct InfoLine {
@@ -96,10 +113,11 @@ struct GalleryState {
 struct RenderOptions {
   bool draw_environment = true;
   bool draw_shadows = true;
-  bool use_shaders = true;  // off: per-vertex lighting, vertex colours only, no textures
-  bool debug_mesh = false;  // edges and vertices drawn over the surface
+  bool use_shaders = true;     // off: per-vertex lighting, vertex colours only, no textures
+  bool debug_mesh = false;     // edges and vertices drawn over the surface
   bool multi_texture = false;  // vertex RGBA read as sand/grass/rock/snow weights
-  bool shadow_mapping = false;  // with draw_shadows: a light depth map instead of the floor projection
+  bool shadow_mapping =
+      false;  // with draw_shadows: a light depth map instead of the floor projection
 };
 
 }  // namespace imc::render

@@ -18,21 +18,30 @@ protocol::Limits payload_limits() {
   return l;
 }
 
-std::uint8_t last_kind(std::uint32_t version) { return version >= 3 ? kLastEventKind : 3; }
+std::uint8_t last_kind(std::uint32_t version) {
+  return version >= 3 ? kLastEventKind : 3;
+}
 
 void write_event(protocol::Writer& w, const InputEvent& e) {
   w.u64("time_us", e.time_us);
   w.u8("kind", static_cast<std::uint8_t>(e.kind));
   switch (e.kind) {
-    case EventKind::tracking_reply: w.string("reply", e.reply); break;
-    case EventKind::tracking_timeout: break;
+    case EventKind::tracking_reply:
+      w.string("reply", e.reply);
+      break;
+    case EventKind::tracking_timeout:
+      break;
     case EventKind::joystick:
       w.u8("device", e.joystick.device);
       w.u8("button", e.joystick.button);
       w.f32("value", e.joystick.value);
       break;
-    case EventKind::operator_tool: w.u32("tool", e.tool); break;
-    case EventKind::operator_command: w.blob("command", protocol::encode(e.command)); break;
+    case EventKind::operator_tool:
+      w.u32("tool", e.tool);
+      break;
+    case EventKind::operator_command:
+      w.blob("command", protocol::encode(e.command));
+      break;
   }
 }
 
@@ -64,18 +73,23 @@ bool read_event(protocol::Reader& r, InputEvent& e, std::uint32_t version) {
   if (!r.u8("kind", kind)) return false;
   const std::uint8_t last = last_kind(version);
   if (kind < 1 || kind > last) {
-    return r.fail_at(at, ErrorKind::bad_value, "kind", "1.." + std::to_string(last), std::to_string(kind));
+    return r.fail_at(at, ErrorKind::bad_value, "kind", "1.." + std::to_string(last),
+                     std::to_string(kind));
   }
   e.kind = static_cast<EventKind>(kind);
   switch (e.kind) {
-    case EventKind::tracking_reply: return r.string("reply", e.reply);
-    case EventKind::tracking_timeout: return true;
+    case EventKind::tracking_reply:
+      return r.string("reply", e.reply);
+    case EventKind::tracking_timeout:
+      return true;
     case EventKind::joystick:
       r.u8("device", e.joystick.device);
       r.u8("button", e.joystick.button);
       return r.f32("value", e.joystick.value);
-    case EventKind::operator_tool: return r.u32("tool", e.tool);
-    case EventKind::operator_command: return read_command(r, e.command);
+    case EventKind::operator_tool:
+      return r.u32("tool", e.tool);
+    case EventKind::operator_command:
+      return read_command(r, e.command);
   }
   return false;
 }
@@ -117,8 +131,12 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
 
 protocol::Status CaptureWriter::add(const InputEvent& event) {
   auto refuse = [&](std::string field, std::string expected, std::string got) {
-    return protocol::Error{ErrorKind::bad_value, "capture event " + std::to_string(event_count_), 0,
-                           std::move(field), std::move(expected), std::move(got)};
+    return protocol::Error{ErrorKind::bad_value,
+                           "capture event " + std::to_string(event_count_),
+                           0,
+                           std::move(field),
+                           std::move(expected),
+                           std::move(got)};
   };
   if (finished_) return refuse("state", "an open capture", "add() after finish()");
   if (event.time_us < last_time_us_) {
@@ -129,10 +147,13 @@ protocol::Status CaptureWriter::add(const InputEvent& event) {
     return refuse("kind", "1.." + std::to_string(kLastEventKind), std::to_string(kind));
   }
   if (event.kind == EventKind::operator_command && !protocol::is_replicated(event.command)) {
-    return refuse("command", "a replicated command", std::string(protocol::command_name(event.command)));
+    return refuse("command", "a replicated command",
+                  std::string(protocol::command_name(event.command)));
   }
-  if (event.kind == EventKind::tracking_reply && (event.reply.empty() || event.reply.back() != '\n')) {
-    return refuse("reply", "a line ending in '\\n'", std::to_string(event.reply.size()) + " bytes without it");
+  if (event.kind == EventKind::tracking_reply &&
+      (event.reply.empty() || event.reply.back() != '\n')) {
+    return refuse("reply", "a line ending in '\\n'",
+                  std::to_string(event.reply.size()) + " bytes without it");
   }
   protocol::Writer w(events_.records());
   write_event(w, event);
@@ -168,7 +189,10 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
   ChunkReader chunks(file, kCaptureMagic, kCaptureVersion, "capture", kOldestCaptureVersion);
   std::uint32_t event_chunks = 0;
   bool ended = false;
-  auto stop = [&](Error e) { out.error = std::move(e); return out; };
+  auto stop = [&](Error e) {
+    out.error = std::move(e);
+    return out;
+  };
   while (true) {
     auto next = chunks.next();
     if (!next) return stop(next.error());
@@ -230,8 +254,10 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       if (r.ok() && r.expect_end("end chunk")) {
         const std::uint64_t have = out.capture.events.size();
         const std::uint64_t last = have ? out.capture.events.back().time_us : 0;
-        if (count != have) return stop(wrong("event_count", std::to_string(have), std::to_string(count)));
-        if (duration != last) return stop(wrong("duration_us", std::to_string(last), std::to_string(duration)));
+        if (count != have)
+          return stop(wrong("event_count", std::to_string(have), std::to_string(count)));
+        if (duration != last)
+          return stop(wrong("duration_us", std::to_string(last), std::to_string(duration)));
         if (nchunks != event_chunks) {
           return stop(wrong("event_chunks", std::to_string(event_chunks), std::to_string(nchunks)));
         }
@@ -242,8 +268,9 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
     out.intact_chunks = c.index + 1;
   }
   if (!ended) {
-    return stop(chunk_error("capture", chunks.chunks_read(), chunks.offset(), ErrorKind::truncated_header,
-                            "chunk header", std::to_string(kChunkHeaderBytes), "0"));
+    return stop(chunk_error("capture", chunks.chunks_read(), chunks.offset(),
+                            ErrorKind::truncated_header, "chunk header",
+                            std::to_string(kChunkHeaderBytes), "0"));
   }
   return out;
 }

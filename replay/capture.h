@@ -30,8 +30,8 @@ inline constexpr std::uint32_t kEventsChunk = chunk_type("EVTS");
 
 struct CaptureInfo {
   std::string session_name;
-  std::string source;              // how it was made, e.g. "imc-tracksim captures/blob.track"
-  std::string config_toml;         // the room configuration, verbatim
+  std::string source;       // how it was made, e.g. "imc-tracksim captures/blob.track"
+  std::string config_toml;  // the room configuration, verbatim
   float quality_edge_length_m = 0.04f;
   std::uint32_t tracking_rate_hz = 50;
   // The session's start as UTC civil time "YYYY-MM-DDTHH:MM:SSZ" (version 2): saved
@@ -66,10 +66,10 @@ struct JoystickEvent {
 struct InputEvent {
   std::uint64_t time_us = 0;  // capture time since the session start, non-decreasing
   EventKind kind = EventKind::tracking_reply;
-  std::string reply;           // tracking_reply only
-  JoystickEvent joystick;      // joystick only
-  std::uint32_t tool = 0;      // operator_tool only: master::ToolId's value
-  protocol::Command command;   // operator_command only, its check data zero
+  std::string reply;          // tracking_reply only
+  JoystickEvent joystick;     // joystick only
+  std::uint32_t tool = 0;     // operator_tool only: master::ToolId's value
+  protocol::Command command;  // operator_command only, its check data zero
   bool operator==(const InputEvent&) const = default;
 };
 
@@ -118,8 +118,8 @@ class CaptureWriter {
 // the read (none when the end chunk was reached and agreed with the content).
 struct CaptureRead {
   Capture capture;
-  bool has_header = false;   // INFO and SCEN were intact (without them nothing replays)
-  std::uint32_t version = 0; // the file's format version
+  bool has_header = false;    // INFO and SCEN were intact (without them nothing replays)
+  std::uint32_t version = 0;  // the file's format version
   std::optional<Error> error;
   std::uint32_t intact_chunks = 0;
   [[nodiscard]] bool complete() const { return !error.has_value(); }

@@ -52,12 +52,13 @@ Error file_error(const std::string& what, std::uint64_t offset, ErrorKind kind, 
 
 std::string chunk_type_name(std::uint32_t type) {
   std::uint8_t b[4] = {static_cast<std::uint8_t>(type), static_cast<std::uint8_t>(type >> 8),
-                       static_cast<std::uint8_t>(type >> 16), static_cast<std::uint8_t>(type >> 24)};
+                       static_cast<std::uint8_t>(type >> 16),
+                       static_cast<std::uint8_t>(type >> 24)};
   return quoted_ascii(b);
 }
 
-Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset, ErrorKind kind,
-                  std::string field, std::string expected, std::string got) {
+Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
+                  ErrorKind kind, std::string field, std::string expected, std::string got) {
   return file_error(what + " chunk " + std::to_string(index), offset, kind, std::move(field),
                     std::move(expected), std::move(got));
 }
@@ -112,8 +113,8 @@ Bytes ChunkWriter::take_bytes() {
   return b;
 }
 
-ChunkReader::ChunkReader(std::span<const std::uint8_t> file, const Magic& magic, std::uint32_t version,
-                         std::string what, std::uint32_t oldest_version)
+ChunkReader::ChunkReader(std::span<const std::uint8_t> file, const Magic& magic,
+                         std::uint32_t version, std::string what, std::uint32_t oldest_version)
     : file_(file),
       magic_(magic),
       version_(version),
@@ -138,10 +139,11 @@ protocol::Status ChunkReader::open() {
   }
   const std::uint32_t version = protocol::load_u32(file_.data() + 8);
   if (version < oldest_version_ || version > version_) {
-    const std::string want = oldest_version_ == version_
-                                 ? std::to_string(version_)
-                                 : std::to_string(oldest_version_) + ".." + std::to_string(version_);
-    return fail(file_error(what_, 8, ErrorKind::bad_version, "version", want, std::to_string(version)));
+    const std::string want = oldest_version_ == version_ ? std::to_string(version_)
+                                                         : std::to_string(oldest_version_) + ".." +
+                                                               std::to_string(version_);
+    return fail(
+        file_error(what_, 8, ErrorKind::bad_version, "version", want, std::to_string(version)));
   }
   file_version_ = version;
   const std::uint32_t flags = protocol::load_u32(file_.data() + 12);
@@ -160,7 +162,8 @@ Result<std::optional<Chunk>> ChunkReader::next() {
   const std::size_t left = file_.size() - pos_;
   if (left == 0) return std::optional<Chunk>{};
   auto err = [&](ErrorKind kind, std::string field, std::string expected, std::string got) {
-    return fail(chunk_error(what_, index_, pos_, kind, std::move(field), std::move(expected), std::move(got)));
+    return fail(chunk_error(what_, index_, pos_, kind, std::move(field), std::move(expected),
+                            std::move(got)));
   };
   if (left < kChunkHeaderBytes) {
     return err(ErrorKind::truncated_header, "chunk header", std::to_string(kChunkHeaderBytes),
@@ -175,10 +178,12 @@ Result<std::optional<Chunk>> ChunkReader::next() {
   const std::uint32_t raw_size = protocol::load_u32(h + 12);
   const std::uint64_t checksum = protocol::load_u64(h + 16);
   if (stored_size > kMaxChunkBytes) {
-    return err(ErrorKind::over_limit, "stored size", std::to_string(kMaxChunkBytes), std::to_string(stored_size));
+    return err(ErrorKind::over_limit, "stored size", std::to_string(kMaxChunkBytes),
+               std::to_string(stored_size));
   }
   if (raw_size > kMaxChunkBytes) {
-    return err(ErrorKind::over_limit, "raw size", std::to_string(kMaxChunkBytes), std::to_string(raw_size));
+    return err(ErrorKind::over_limit, "raw size", std::to_string(kMaxChunkBytes),
+               std::to_string(raw_size));
   }
   if (left - kChunkHeaderBytes < stored_size) {
     return err(ErrorKind::truncated_body, "payload", std::to_string(stored_size),
@@ -187,7 +192,8 @@ Result<std::optional<Chunk>> ChunkReader::next() {
   const auto stored = file_.subspan(pos_ + kChunkHeaderBytes, stored_size);
   const std::uint64_t computed = chunk_checksum(h, stored);
   if (computed != checksum) {
-    return err(ErrorKind::bad_checksum, "checksum", protocol::hex64(checksum), protocol::hex64(computed));
+    return err(ErrorKind::bad_checksum, "checksum", protocol::hex64(checksum),
+               protocol::hex64(computed));
   }
   if (chunk.index != index_) {
     return err(ErrorKind::bad_value, "index", std::to_string(index_), std::to_string(chunk.index));
@@ -215,10 +221,13 @@ Result<std::optional<Chunk>> ChunkReader::next() {
   }
   if (rc != Z_STREAM_END) {
     return err(ErrorKind::corrupt_zlib, "payload", "",
-               zmsg.empty() ? (rc == Z_BUF_ERROR ? "incomplete stream" : "error " + std::to_string(rc)) : zmsg);
+               zmsg.empty()
+                   ? (rc == Z_BUF_ERROR ? "incomplete stream" : "error " + std::to_string(rc))
+                   : zmsg);
   }
   if (produced != raw_size) {
-    return err(ErrorKind::size_mismatch, "raw size", std::to_string(raw_size), std::to_string(produced));
+    return err(ErrorKind::size_mismatch, "raw size", std::to_string(raw_size),
+               std::to_string(produced));
   }
   if (unread != 0) {
     return err(ErrorKind::trailing_bytes, "zlib stream", "", std::to_string(unread));

@@ -20,8 +20,9 @@ using Bytes = std::vector<std::uint8_t>;
 using protocol::Error;
 using protocol::Result;
 
-inline constexpr std::size_t kFileHeaderBytes = 16;   // magic[8], u32 version, u32 flags
-inline constexpr std::size_t kChunkHeaderBytes = 24;  // u32 type, u32 index, u32 stored, u32 raw, u64 checksum
+inline constexpr std::size_t kFileHeaderBytes = 16;  // magic[8], u32 version, u32 flags
+inline constexpr std::size_t kChunkHeaderBytes =
+    24;  // u32 type, u32 index, u32 stored, u32 raw, u64 checksum
 inline constexpr std::uint32_t kMaxChunkBytes = 64u << 20;  // stored and raw payload bound
 
 using Magic = std::array<char, 8>;
@@ -120,6 +121,7 @@ class ChunkReader {
 
 // Error naming one chunk: context "<what> chunk <index>", offset = its header offset.
 Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
-                  protocol::ErrorKind kind, std::string field, std::string expected, std::string got);
+                  protocol::ErrorKind kind, std::string field, std::string expected,
+                  std::string got);
 
 }  // namespace imc::replay

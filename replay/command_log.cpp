@@ -18,9 +18,14 @@ protocol::Limits payload_limits() {
   return l;
 }
 
-protocol::Error writer_error(std::uint64_t seq, std::string field, std::string expected, std::string got) {
-  return protocol::Error{ErrorKind::bad_value, "command log seq " + std::to_string(seq), 0,
-                         std::move(field), std::move(expected), std::move(got)};
+protocol::Error writer_error(std::uint64_t seq, std::string field, std::string expected,
+                             std::string got) {
+  return protocol::Error{ErrorKind::bad_value,
+                         "command log seq " + std::to_string(seq),
+                         0,
+                         std::move(field),
+                         std::move(expected),
+                         std::move(got)};
 }
 
 }  // namespace
@@ -41,10 +46,12 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
   const std::uint64_t seq = last_seq_ + 1;
   if (finished_) return writer_error(seq, "state", "an open log", "add() after finish()");
   if (!protocol::is_replicated(command)) {
-    return writer_error(seq, "command", "a replicated command", std::string(protocol::command_name(command)));
+    return writer_error(seq, "command", "a replicated command",
+                        std::string(protocol::command_name(command)));
   }
   if (protocol::sequence_number(command) != seq) {
-    return writer_error(seq, "seq", std::to_string(seq), std::to_string(protocol::sequence_number(command)));
+    return writer_error(seq, "seq", std::to_string(seq),
+                        std::to_string(protocol::sequence_number(command)));
   }
   if (protocol::pre_state_hash(command) != last_hash_) {
     return writer_error(seq, "pre_state_hash", protocol::hex64(last_hash_),
@@ -62,10 +69,13 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
   return protocol::Ok{};
 }
 
-protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash, std::span<const std::uint8_t> scene) {
-  if (finished_) return writer_error(last_seq_, "state", "an open log", "add_keyframe() after finish()");
+protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash,
+                                                std::span<const std::uint8_t> scene) {
+  if (finished_)
+    return writer_error(last_seq_, "state", "an open log", "add_keyframe() after finish()");
   if (hash != last_hash_) {
-    return writer_error(last_seq_, "keyframe hash", protocol::hex64(last_hash_), protocol::hex64(hash));
+    return writer_error(last_seq_, "keyframe hash", protocol::hex64(last_hash_),
+                        protocol::hex64(hash));
   }
   commands_.flush(chunks_);
   Bytes payload;
@@ -109,7 +119,10 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
   ChunkReader chunks(file, kCommandLogMagic, kCommandLogVersion, "command log");
   std::uint64_t last_seq = 0, last_hash = 0;
   bool ended = false;
-  auto stop = [&](Error e) { out.error = std::move(e); return out; };
+  auto stop = [&](Error e) {
+    out.error = std::move(e);
+    return out;
+  };
   while (true) {
     auto next = chunks.next();
     if (!next) return stop(next.error());
@@ -121,7 +134,8 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
     };
     if (ended) return stop(wrong("type", "the end of the file", chunk_type_name(c.type)));
     if ((c.index == 0) != (c.type == kLogHeaderChunk)) {
-      return stop(wrong("type", c.index == 0 ? chunk_type_name(kLogHeaderChunk) : "CMDS, SNAP or END.",
+      return stop(wrong("type",
+                        c.index == 0 ? chunk_type_name(kLogHeaderChunk) : "CMDS, SNAP or END.",
                         chunk_type_name(c.type)));
     }
     const std::string where = "command log chunk " + std::to_string(c.index) + " payload";
@@ -145,7 +159,8 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
         r.blob("command", encoded);
         if (!r.ok()) break;
         const std::uint64_t body = r.offset() - encoded.size();
-        auto decoded = protocol::decode(encoded, protocol::DecodeOptions{{}, protocol::Peer::server, body});
+        auto decoded =
+            protocol::decode(encoded, protocol::DecodeOptions{{}, protocol::Peer::server, body});
         if (!decoded) {
           Error e2 = decoded.error();
           e2.context = where + " " + e2.context;
@@ -153,14 +168,17 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
         }
         e.command = std::move(decoded.value());
         auto chain = [&](std::string field, std::string expected, std::string got) {
-          r.fail_at(at, ErrorKind::bad_value, "entry " + std::to_string(i) + " " + field, expected, got);
+          r.fail_at(at, ErrorKind::bad_value, "entry " + std::to_string(i) + " " + field, expected,
+                    got);
         };
         if (e.seq != last_seq + 1) {
           chain("seq", std::to_string(last_seq + 1), std::to_string(e.seq));
         } else if (protocol::sequence_number(e.command) != e.seq) {
-          chain("command seq", std::to_string(e.seq), std::to_string(protocol::sequence_number(e.command)));
+          chain("command seq", std::to_string(e.seq),
+                std::to_string(protocol::sequence_number(e.command)));
         } else if (protocol::pre_state_hash(e.command) != last_hash) {
-          chain("pre_state_hash", protocol::hex64(last_hash), protocol::hex64(protocol::pre_state_hash(e.command)));
+          chain("pre_state_hash", protocol::hex64(last_hash),
+                protocol::hex64(protocol::pre_state_hash(e.command)));
         }
         if (!r.ok()) break;
         last_seq = e.seq;
@@ -173,7 +191,8 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
       r.u64("seq", k.seq);
       r.u64("hash", k.hash);
       if (r.ok()) {
-        if (k.seq != last_seq) return stop(wrong("keyframe seq", std::to_string(last_seq), std::to_string(k.seq)));
+        if (k.seq != last_seq)
+          return stop(wrong("keyframe seq", std::to_string(last_seq), std::to_string(k.seq)));
         if (k.hash != last_hash) {
           return stop(wrong("keyframe hash", protocol::hex64(last_hash), protocol::hex64(k.hash)));
         }
@@ -185,8 +204,10 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
       r.u64("last_seq", seq);
       r.u64("last_hash", hash);
       if (r.ok() && r.expect_end("end chunk")) {
-        if (seq != last_seq) return stop(wrong("last_seq", std::to_string(last_seq), std::to_string(seq)));
-        if (hash != last_hash) return stop(wrong("last_hash", protocol::hex64(last_hash), protocol::hex64(hash)));
+        if (seq != last_seq)
+          return stop(wrong("last_seq", std::to_string(last_seq), std::to_string(seq)));
+        if (hash != last_hash)
+          return stop(wrong("last_hash", protocol::hex64(last_hash), protocol::hex64(hash)));
         ended = true;
       }
     } else {
@@ -195,8 +216,9 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
     if (!r.ok()) return stop(r.error());
   }
   if (!ended) {
-    return stop(chunk_error("command log", chunks.chunks_read(), chunks.offset(), ErrorKind::truncated_header,
-                            "chunk header", std::to_string(kChunkHeaderBytes), "0"));
+    return stop(chunk_error("command log", chunks.chunks_read(), chunks.offset(),
+                            ErrorKind::truncated_header, "chunk header",
+                            std::to_string(kChunkHeaderBytes), "0"));
   }
   return out;
 }

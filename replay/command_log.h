@@ -39,9 +39,9 @@ struct Keyframe {
 
 struct CommandLog {
   std::string session_name;
-  std::uint64_t initial_hash = 0;  // Scene hash before seq 1
-  std::vector<LogEntry> entries;   // seq 1, 2, 3, ...
-  std::vector<Keyframe> keyframes; // increasing seq; the first is seq 0
+  std::uint64_t initial_hash = 0;   // Scene hash before seq 1
+  std::vector<LogEntry> entries;    // seq 1, 2, 3, ...
+  std::vector<Keyframe> keyframes;  // increasing seq; the first is seq 0
   bool operator==(const CommandLog&) const = default;
 };
 

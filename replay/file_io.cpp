@@ -9,7 +9,8 @@ namespace imc::replay {
 namespace {
 
 protocol::Error io_error(const std::string& path, std::string what, std::string why) {
-  return protocol::Error{protocol::ErrorKind::bad_value, path, 0, std::move(what), "success", std::move(why)};
+  return protocol::Error{
+      protocol::ErrorKind::bad_value, path, 0, std::move(what), "success", std::move(why)};
 }
 
 }  // namespace
@@ -23,8 +24,8 @@ Result<Bytes> read_file(const std::string& path, std::uint64_t max_bytes) {
     const std::size_t n = std::fread(buf, 1, sizeof buf, f);
     if (out.size() + n > max_bytes) {
       std::fclose(f);
-      return protocol::Error{protocol::ErrorKind::over_limit, path, out.size(), "file size",
-                             std::to_string(max_bytes), "more"};
+      return protocol::Error{protocol::ErrorKind::over_limit, path,  out.size(), "file size",
+                             std::to_string(max_bytes),       "more"};
     }
     out.insert(out.end(), buf, buf + n);
     if (n < sizeof buf) break;
@@ -46,7 +47,8 @@ protocol::Status write_file(const std::string& path, std::span<const std::uint8_
     return io_error(tmp, "write", "short write");
   }
   std::remove(path.c_str());  // Windows rename does not replace an existing file
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) return io_error(path, "rename", std::strerror(errno));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    return io_error(path, "rename", std::strerror(errno));
   return protocol::Ok{};
 }
 

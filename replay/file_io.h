@@ -15,8 +15,10 @@ namespace imc::replay {
 inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 
 // Result errors: context = the path, field = what failed ("open", "size", "read").
-[[nodiscard]] Result<Bytes> read_file(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
+[[nodiscard]] Result<Bytes> read_file(const std::string& path,
+                                      std::uint64_t max_bytes = kMaxFileBytes);
 // Writes to path + ".tmp" and renames, so a reader never sees half a file.
-[[nodiscard]] protocol::Status write_file(const std::string& path, std::span<const std::uint8_t> bytes);
+[[nodiscard]] protocol::Status write_file(const std::string& path,
+                                          std::span<const std::uint8_t> bytes);
 
 }  // namespace imc::replay

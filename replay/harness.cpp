@@ -16,8 +16,9 @@ namespace imc::replay {
 namespace {
 
 constexpr replica::CorruptionKind kStateFaults[] = {
-    replica::CorruptionKind::vertex,     replica::CorruptionKind::colour,    replica::CorruptionKind::freelist,
-    replica::CorruptionKind::radius,     replica::CorruptionKind::far_vertex, replica::CorruptionKind::edit_mode,
+    replica::CorruptionKind::vertex,     replica::CorruptionKind::colour,
+    replica::CorruptionKind::freelist,   replica::CorruptionKind::radius,
+    replica::CorruptionKind::far_vertex, replica::CorruptionKind::edit_mode,
     replica::CorruptionKind::drag,       replica::CorruptionKind::info,
 };
 enum class StreamFault { drop, duplicate, reorder };
@@ -105,19 +106,22 @@ class Harness {
   // (cut anywhere), then apply command by command, checking each.
   void frame(std::uint32_t index, bool deliver_all) {
     Replica& r = replicas_[index];
-    if (!deliver_all && options_.inject_ppm && !r.pending && r.core.phase() == replica::ReplicaPhase::running &&
-        !r.awaiting_snapshot_frame && r.rng.chance_ppm(options_.inject_ppm)) {
+    if (!deliver_all && options_.inject_ppm && !r.pending &&
+        r.core.phase() == replica::ReplicaPhase::running && !r.awaiting_snapshot_frame &&
+        r.rng.chance_ppm(options_.inject_ppm)) {
       inject_stream_fault(index);
     }
     std::size_t total = 0;
     for (const OutFrame& f : r.queue) total += f.bytes.size();
     total -= r.partial;
     std::size_t give = total;
-    if (!deliver_all && total > 0 && r.rng.below(2) == 0) give = r.rng.below(static_cast<std::uint32_t>(total + 1));
+    if (!deliver_all && total > 0 && r.rng.below(2) == 0)
+      give = r.rng.below(static_cast<std::uint32_t>(total + 1));
     // Cut what is given into 1..4 pieces at random points.
     const std::uint32_t pieces = give ? 1 + r.rng.below(4) : 0;
     for (std::uint32_t p = 0; p < pieces && give > 0; ++p) {
-      const std::size_t n = p + 1 == pieces ? give : 1 + r.rng.below(static_cast<std::uint32_t>(give));
+      const std::size_t n =
+          p + 1 == pieces ? give : 1 + r.rng.below(static_cast<std::uint32_t>(give));
       feed(r, n);
       give -= n;
     }
@@ -129,7 +133,8 @@ class Harness {
     while (n > 0 && !r.queue.empty()) {
       const Bytes& f = r.queue.front().bytes;
       const std::size_t take = std::min(n, f.size() - r.partial);
-      chunk.insert(chunk.end(), f.begin() + static_cast<long>(r.partial), f.begin() + static_cast<long>(r.partial + take));
+      chunk.insert(chunk.end(), f.begin() + static_cast<long>(r.partial),
+                   f.begin() + static_cast<long>(r.partial + take));
       r.partial += take;
       n -= take;
       if (r.partial == f.size()) {
@@ -160,7 +165,8 @@ class Harness {
         r.awaiting_snapshot_frame = true;
       }
     }
-    for (std::string& line : r.core.take_log()) note("replica " + std::to_string(index) + ": " + line);
+    for (std::string& line : r.core.take_log())
+      note("replica " + std::to_string(index) + ": " + line);
   }
 
   void applied(std::uint32_t index) {
@@ -172,11 +178,13 @@ class Harness {
       Divergence d;
       d.replica = index;
       d.seq = seq;
-      d.command = std::string(protocol::command_name(master_.core().log().entries()[seq - 1].command));
+      d.command =
+          std::string(protocol::command_name(master_.core().log().entries()[seq - 1].command));
       d.expected_hash = master_post_hash(seq);
       d.found_hash = hash;
       replica::Scene reference;
-      for (std::uint64_t s = 1; s <= seq; ++s) (void)reference.apply(master_.core().log().entries()[s - 1].command);
+      for (std::uint64_t s = 1; s <= seq; ++s)
+        (void)reference.apply(master_.core().log().entries()[s - 1].command);
       d.differences = scene_differences(reference, r.core.scene());
       report_.divergence = std::move(d);
     }
@@ -197,8 +205,8 @@ class Harness {
       } else {
         ++report_.misses;
         note("injection " + inj.what + " in replica " + std::to_string(index) + " after seq " +
-             std::to_string(inj.after_seq) + " detected at seq " + std::to_string(rejection.seq) + ", expected " +
-             std::to_string(inj.expect_seq));
+             std::to_string(inj.after_seq) + " detected at seq " + std::to_string(rejection.seq) +
+             ", expected " + std::to_string(inj.expect_seq));
       }
       return;
     }
@@ -212,7 +220,8 @@ class Harness {
     ++report_.resyncs;
     const std::uint64_t seq = r.core.scene().last_seq();
     if (r.core.scene().hash() != master_post_hash(seq)) {
-      note("replica " + std::to_string(index) + " restored seq " + std::to_string(seq) + " with a wrong hash");
+      note("replica " + std::to_string(index) + " restored seq " + std::to_string(seq) +
+           " with a wrong hash");
       return;
     }
     if (r.pending) {
@@ -228,11 +237,13 @@ class Harness {
     const std::uint64_t before = scene.hash();
     if (!replica::corrupt(scene, kind, r.rng.next64())) return;  // nothing of that kind yet
     if (scene.hash() == before) {
-      note("corruption " + std::string(replica::corruption_name(kind)) + " left the hash unchanged");
+      note("corruption " + std::string(replica::corruption_name(kind)) +
+           " left the hash unchanged");
       return;
     }
     const std::uint64_t seq = scene.last_seq();
-    report_.injections.push_back({index, std::string(replica::corruption_name(kind)), seq, seq + 1, {}, false});
+    report_.injections.push_back(
+        {index, std::string(replica::corruption_name(kind)), seq, seq + 1, {}, false});
     r.pending = report_.injections.size() - 1;
   }
 
@@ -310,14 +321,21 @@ bool HarnessReport::identical() const {
 
 Result<HarnessReport> run_harness(const Capture& capture, const HarnessOptions& options) {
   if (!capture.initial_scene.empty()) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "capture", 0, "initial scene",
+    return protocol::Error{protocol::ErrorKind::bad_value,
+                           "capture",
+                           0,
+                           "initial scene",
                            "the default start scene (empty)",
                            std::to_string(capture.initial_scene.size()) + " bytes"};
   }
   if (options.min_interval_ms == 0 || options.max_interval_ms < options.min_interval_ms) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "harness options", 0, "frame interval",
-                           "0 < min <= max", std::to_string(options.min_interval_ms) + ".." +
-                                                 std::to_string(options.max_interval_ms)};
+    return protocol::Error{
+        protocol::ErrorKind::bad_value,
+        "harness options",
+        0,
+        "frame interval",
+        "0 < min <= max",
+        std::to_string(options.min_interval_ms) + ".." + std::to_string(options.max_interval_ms)};
   }
   return Harness(capture, options).run();
 }

@@ -31,9 +31,9 @@ struct HarnessOptions {
 
 struct Injection {
   std::uint32_t replica = 0;
-  std::string what;                 // "vertex", ..., "drop", "duplicate", "reorder"
-  std::uint64_t after_seq = 0;      // the replica had applied this seq
-  std::uint64_t expect_seq = 0;     // the command that must be rejected
+  std::string what;              // "vertex", ..., "drop", "duplicate", "reorder"
+  std::uint64_t after_seq = 0;   // the replica had applied this seq
+  std::uint64_t expect_seq = 0;  // the command that must be rejected
   std::optional<std::uint64_t> rejected_seq;
   bool resynced = false;
 };
@@ -49,8 +49,8 @@ struct Divergence {
 
 struct HarnessReport {
   std::uint64_t events = 0;
-  std::uint64_t commands = 0;        // the master's log length (incl. SERVER_SHUTDOWN)
-  std::uint64_t comparisons = 0;     // per-command hash comparisons made
+  std::uint64_t commands = 0;     // the master's log length (incl. SERVER_SHUTDOWN)
+  std::uint64_t comparisons = 0;  // per-command hash comparisons made
   std::uint64_t master_seq = 0;
   std::uint64_t master_hash = 0;
   std::vector<std::uint64_t> replica_seq;
@@ -58,14 +58,15 @@ struct HarnessReport {
   std::uint64_t malformed_replies = 0;
   std::optional<Divergence> divergence;  // the first real one
   std::vector<Injection> injections;
-  std::uint64_t detections = 0;      // injections rejected exactly at expect_seq
-  std::uint64_t resyncs = 0;         // snapshots restored (all replicas)
-  std::uint64_t misses = 0;          // injections rejected late or never
-  std::uint64_t false_alarms = 0;    // rejections no injection explains
-  std::vector<std::string> notes;    // human-readable events, in order
+  std::uint64_t detections = 0;          // injections rejected exactly at expect_seq
+  std::uint64_t resyncs = 0;             // snapshots restored (all replicas)
+  std::uint64_t misses = 0;              // injections rejected late or never
+  std::uint64_t false_alarms = 0;        // rejections no injection explains
+  std::vector<std::string> notes;        // human-readable events, in order
   [[nodiscard]] bool identical() const;  // every replica at the master's seq and hash
 };
 
-[[nodiscard]] Result<HarnessReport> run_harness(const Capture& capture, const HarnessOptions& options);
+[[nodiscard]] Result<HarnessReport> run_harness(const Capture& capture,
+                                                const HarnessOptions& options);
 
 }  // namespace imc::replay

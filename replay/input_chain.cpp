@@ -44,7 +44,8 @@ std::vector<InputLink> input_chain(const Capture& capture) {
         if (f.buttons) {
           protocol::put_u64(b, std::bit_cast<std::uint64_t>(f.buttons->trigger));
           b.push_back(static_cast<std::uint8_t>(f.buttons->pull_out | f.buttons->cursor_up << 1 |
-                                                f.buttons->push_in << 2 | f.buttons->cursor_down << 3));
+                                                f.buttons->push_in << 2 |
+                                                f.buttons->cursor_down << 3));
         }
       }
     } else if (e.kind == EventKind::joystick) {

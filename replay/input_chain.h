@@ -13,10 +13,10 @@
 namespace imc::replay {
 
 struct InputLink {
-  std::uint64_t index = 0;    // event index in the capture
+  std::uint64_t index = 0;  // event index in the capture
   std::uint64_t time_us = 0;
-  std::uint64_t hash = 0;     // XXH3-64 of the parsed event, seeded with the previous link
-  bool malformed = false;     // a reply the parser refused (hashes its error offset)
+  std::uint64_t hash = 0;  // XXH3-64 of the parsed event, seeded with the previous link
+  bool malformed = false;  // a reply the parser refused (hashes its error offset)
 };
 
 [[nodiscard]] std::vector<InputLink> input_chain(const Capture& capture);

@@ -14,7 +14,8 @@ std::uint64_t capture_period_us(const CaptureInfo& info) {
 Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
   const std::uint64_t period = capture_period_us(capture.info);
   if (period == 0) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "capture", 0, "tracking_rate_hz", "> 0", "0"};
+    return protocol::Error{
+        protocol::ErrorKind::bad_value, "capture", 0, "tracking_rate_hz", "> 0", "0"};
   }
   std::vector<LockstepReply> out;
   protocol::JoystickButtons joystick;  // a real joystick's state (MasterReplay::feed_input)
@@ -24,12 +25,23 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     if (e.kind == EventKind::joystick) {
       const bool pressed = e.joystick.value >= 0.5f;
       switch (e.joystick.button) {
-        case 1: joystick.trigger = e.joystick.value; break;
-        case 2: joystick.pull_out = pressed; break;
-        case 3: joystick.cursor_up = pressed; break;
-        case 4: joystick.push_in = pressed; break;
-        case 5: joystick.cursor_down = pressed; break;
-        default: continue;
+        case 1:
+          joystick.trigger = e.joystick.value;
+          break;
+        case 2:
+          joystick.pull_out = pressed;
+          break;
+        case 3:
+          joystick.cursor_up = pressed;
+          break;
+        case 4:
+          joystick.push_in = pressed;
+          break;
+        case 5:
+          joystick.cursor_down = pressed;
+          break;
+        default:
+          continue;
       }
       has_joystick = true;
       continue;
@@ -38,17 +50,27 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     auto parsed = protocol::parse_reply(e.reply);
     if (!parsed.ok()) continue;  // MasterReplay drops it too (counted as malformed)
     if (e.time_us % period != 0) {
-      return protocol::Error{protocol::ErrorKind::bad_value, "capture event " + std::to_string(i), 0, "time_us",
+      return protocol::Error{protocol::ErrorKind::bad_value,
+                             "capture event " + std::to_string(i),
+                             0,
+                             "time_us",
                              "a multiple of the tracking period " + std::to_string(period) + " us",
                              std::to_string(e.time_us)};
     }
     const std::uint64_t tick = e.time_us / period;
     if (tick > 0xFFFFFFFFu) {
-      return protocol::Error{protocol::ErrorKind::over_limit, "capture event " + std::to_string(i), 0, "tick",
-                             "<= 4294967295", std::to_string(tick)};
+      return protocol::Error{protocol::ErrorKind::over_limit,
+                             "capture event " + std::to_string(i),
+                             0,
+                             "tick",
+                             "<= 4294967295",
+                             std::to_string(tick)};
     }
     if (!out.empty() && tick <= out.back().tick) {
-      return protocol::Error{protocol::ErrorKind::bad_value, "capture event " + std::to_string(i), 0, "tick",
+      return protocol::Error{protocol::ErrorKind::bad_value,
+                             "capture event " + std::to_string(i),
+                             0,
+                             "tick",
                              "after the previous reply's tick " + std::to_string(out.back().tick),
                              std::to_string(tick)};
     }
@@ -75,9 +97,11 @@ std::vector<LockstepOperator> lockstep_operators(const Capture& capture) {
   return out;
 }
 
-const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>& replies, std::uint64_t tick) {
-  const auto it = std::lower_bound(replies.begin(), replies.end(), tick,
-                                   [](const LockstepReply& r, std::uint64_t t) { return r.tick < t; });
+const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>& replies,
+                                                std::uint64_t tick) {
+  const auto it =
+      std::lower_bound(replies.begin(), replies.end(), tick,
+                       [](const LockstepReply& r, std::uint64_t t) { return r.tick < t; });
   return it == replies.end() ? nullptr : &*it;
 }
 

@@ -17,8 +17,8 @@
 namespace imc::replay {
 
 struct LockstepReply {
-  std::uint64_t tick = 0;          // time_us / period_us of the capture event
-  protocol::TrackingFrame frame;   // id == tick
+  std::uint64_t tick = 0;         // time_us / period_us of the capture event
+  protocol::TrackingFrame frame;  // id == tick
 };
 
 // The tracking period of a capture in microseconds (1e6 / rate, rounded), as the
@@ -40,7 +40,7 @@ struct LockstepOperator {
 [[nodiscard]] std::vector<LockstepOperator> lockstep_operators(const Capture& capture);
 
 // The first reply at `tick` or later (replies sorted by tick); nullptr after the last.
-[[nodiscard]] const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>& replies,
-                                                              std::uint64_t tick);
+[[nodiscard]] const LockstepReply* lockstep_reply_at_or_after(
+    const std::vector<LockstepReply>& replies, std::uint64_t tick);
 
 }  // namespace imc::replay

@@ -50,30 +50,36 @@ bool digits(std::string_view s, std::size_t at, std::size_t n, int& out) {
 
 std::optional<master::CivilTime> parse_utc(std::string_view s) {
   // YYYY-MM-DDTHH:MM:SSZ
-  if (s.size() != 20 || s[4] != '-' || s[7] != '-' || s[10] != 'T' || s[13] != ':' || s[16] != ':' || s[19] != 'Z') {
+  if (s.size() != 20 || s[4] != '-' || s[7] != '-' || s[10] != 'T' || s[13] != ':' ||
+      s[16] != ':' || s[19] != 'Z') {
     return std::nullopt;
   }
   master::CivilTime t;
-  if (!digits(s, 0, 4, t.year) || !digits(s, 5, 2, t.month) || !digits(s, 8, 2, t.day) || !digits(s, 11, 2, t.hour) ||
-      !digits(s, 14, 2, t.minute) || !digits(s, 17, 2, t.second)) {
+  if (!digits(s, 0, 4, t.year) || !digits(s, 5, 2, t.month) || !digits(s, 8, 2, t.day) ||
+      !digits(s, 11, 2, t.hour) || !digits(s, 14, 2, t.minute) || !digits(s, 17, 2, t.second)) {
     return std::nullopt;
   }
-  if (t.month < 1 || t.month > 12 || t.day < 1 || t.hour > 23 || t.minute > 59 || t.second > 59) return std::nullopt;
+  if (t.month < 1 || t.month > 12 || t.day < 1 || t.hour > 23 || t.minute > 59 || t.second > 59)
+    return std::nullopt;
   int y = 0, m = 0, d = 0;  // the day must exist (no 31 April, 29 February only in leap years)
-  civil_from_days(days_from_civil(t.year, static_cast<unsigned>(t.month), static_cast<unsigned>(t.day)), y, m, d);
+  civil_from_days(
+      days_from_civil(t.year, static_cast<unsigned>(t.month), static_cast<unsigned>(t.day)), y, m,
+      d);
   if (y != t.year || m != t.month || d != t.day) return std::nullopt;
   return t;
 }
 
 std::string format_utc(const master::CivilTime& t) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02dZ", t.year, t.month, t.day, t.hour, t.minute, t.second);
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02dZ", t.year, t.month, t.day, t.hour,
+                t.minute, t.second);
   return buf;
 }
 
 master::CivilTime civil_plus(const master::CivilTime& start, std::uint64_t time_us) {
   const std::int64_t base = days_from_civil(start.year, static_cast<unsigned>(start.month),
-                                            static_cast<unsigned>(start.day)) * 86400 +
+                                            static_cast<unsigned>(start.day)) *
+                                86400 +
                             start.hour * 3600 + start.minute * 60 + start.second;
   const std::int64_t t = base + static_cast<std::int64_t>(time_us / 1000000);
   const std::int64_t days = t >= 0 ? t / 86400 : (t - 86399) / 86400;
@@ -91,9 +97,12 @@ master::CivilTime session_start_of(const CaptureInfo& info) {
   return kReplayStart;
 }
 
-MasterReplay::MasterReplay(const CaptureInfo& info) : start_(session_start_of(info)), core_(master_options_for(info)) {}
+MasterReplay::MasterReplay(const CaptureInfo& info)
+    : start_(session_start_of(info)), core_(master_options_for(info)) {}
 
-std::vector<protocol::Command> MasterReplay::start() { return core_.start(); }
+std::vector<protocol::Command> MasterReplay::start() {
+  return core_.start();
+}
 
 std::vector<protocol::Command> MasterReplay::feed(const InputEvent& event) {
   std::vector<protocol::Command> out = feed_input(event);
@@ -144,12 +153,23 @@ std::vector<protocol::Command> MasterReplay::feed_input(const InputEvent& event)
       master::Buttons& b = joystick_.buttons;
       const bool pressed = event.joystick.value >= 0.5f;
       switch (event.joystick.button) {
-        case 1: b.trigger = event.joystick.value; break;
-        case 2: b.pull_out = pressed; break;
-        case 3: b.cursor_up = pressed; break;
-        case 4: b.push_in = pressed; break;
-        case 5: b.cursor_down = pressed; break;
-        default: return {};
+        case 1:
+          b.trigger = event.joystick.value;
+          break;
+        case 2:
+          b.pull_out = pressed;
+          break;
+        case 3:
+          b.cursor_up = pressed;
+          break;
+        case 4:
+          b.push_in = pressed;
+          break;
+        case 5:
+          b.cursor_down = pressed;
+          break;
+        default:
+          return {};
       }
       has_joystick_ = true;
       assembler_.set_joystick(joystick_);
@@ -167,7 +187,10 @@ std::vector<protocol::Command> MasterReplay::finish() {
 
 Result<MasterRun> run_master(const Capture& capture) {
   if (!capture.initial_scene.empty()) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "capture", 0, "initial scene",
+    return protocol::Error{protocol::ErrorKind::bad_value,
+                           "capture",
+                           0,
+                           "initial scene",
                            "the default start scene (empty)",
                            std::to_string(capture.initial_scene.size()) + " bytes"};
   }

@@ -3,9 +3,10 @@
 // into an InputFrame with the event's capture time, joystick events update the real
 // joystick's buttons, timeouts produce no frame (the master holds the last pose),
 // operator events (the GUI's tools and commands) go to MasterCore::use_tool / submit
-// at their place in the event sequence, and saved meshes come back as load slots named from the session's start plus the
-// capture time (as imc-master names them). Pure and deterministic: the same capture gives the same command log on every build.
-// Single-threaded; the MasterCore it owns applies each command to its own Scene.
+// at their place in the event sequence, and saved meshes come back as load slots named from the
+// session's start plus the capture time (as imc-master names them). Pure and deterministic: the
+// same capture gives the same command log on every build. Single-threaded; the MasterCore it owns
+// applies each command to its own Scene.
 #pragma once
 
 #include <cstdint>

@@ -12,7 +12,8 @@
 namespace imc::replay {
 
 // At most `limit` lines, e.g. "vertex 17 position: expected (0.1,1.2,0.3) found (0.1,1.2,0.31)".
-[[nodiscard]] std::vector<std::string> scene_differences(const replica::Scene& expected, const replica::Scene& found,
+[[nodiscard]] std::vector<std::string> scene_differences(const replica::Scene& expected,
+                                                         const replica::Scene& found,
                                                          std::size_t limit = 8);
 
 }  // namespace imc::replay

@@ -2,7 +2,8 @@
 
 namespace imc::replay {
 
-Result<Capture> capture_from_script(const protocol::TrackSimScript& script, CaptureInfo info, double seconds) {
+Result<Capture> capture_from_script(const protocol::TrackSimScript& script, CaptureInfo info,
+                                    double seconds) {
   Capture capture;
   const std::uint32_t rate = info.tracking_rate_hz ? info.tracking_rate_hz : 50;
   info.tracking_rate_hz = rate;
@@ -18,8 +19,12 @@ Result<Capture> capture_from_script(const protocol::TrackSimScript& script, Capt
     } else {
       auto line = protocol::write_reply(s.frame);
       if (!line.ok()) {
-        return protocol::Error{protocol::ErrorKind::bad_value, "script tick " + std::to_string(i), 0, "reply",
-                               "a writable frame", line.error.message};
+        return protocol::Error{protocol::ErrorKind::bad_value,
+                               "script tick " + std::to_string(i),
+                               0,
+                               "reply",
+                               "a writable frame",
+                               line.error.message};
       }
       e.reply = std::move(*line.value);
     }

@@ -13,19 +13,25 @@ struct Named {
   std::string_view name;
 };
 constexpr Named kNames[] = {
-    {CorruptionKind::vertex, "vertex"},       {CorruptionKind::colour, "colour"},
-    {CorruptionKind::freelist, "freelist"},   {CorruptionKind::radius, "radius"},
-    {CorruptionKind::far_vertex, "far-vertex"}, {CorruptionKind::edit_mode, "edit-mode"},
-    {CorruptionKind::drag, "drag"},           {CorruptionKind::info, "info"},
+    {CorruptionKind::vertex, "vertex"},
+    {CorruptionKind::colour, "colour"},
+    {CorruptionKind::freelist, "freelist"},
+    {CorruptionKind::radius, "radius"},
+    {CorruptionKind::far_vertex, "far-vertex"},
+    {CorruptionKind::edit_mode, "edit-mode"},
+    {CorruptionKind::drag, "drag"},
+    {CorruptionKind::info, "info"},
     {CorruptionKind::gallery, "gallery"},
 };
 
 protocol::Status nothing(std::string_view what) {
   return protocol::Error{protocol::ErrorKind::bad_value, "corruption", 0, std::string(what),
-                         "something to corrupt", "none"};
+                         "something to corrupt",         "none"};
 }
 
-float flip_low_bit(float f) { return std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) ^ 1u); }
+float flip_low_bit(float f) {
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) ^ 1u);
+}
 
 // The region of the last edit: the drag selection's centre if any, else the live vertex
 // of lowest id (deterministic on every instance).
@@ -90,8 +96,14 @@ std::optional<CorruptionKind> parse_corruption(std::string_view name) {
 }
 
 protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
-  auto error = [&](std::uint64_t at, const char* field, std::string expected, std::string_view got) {
-    return protocol::Error{protocol::ErrorKind::bad_value, "corrupt-at", at, field, std::move(expected), std::string(got)};
+  auto error = [&](std::uint64_t at, const char* field, std::string expected,
+                   std::string_view got) {
+    return protocol::Error{protocol::ErrorKind::bad_value,
+                           "corrupt-at",
+                           at,
+                           field,
+                           std::move(expected),
+                           std::string(got)};
   };
   const std::size_t colon = text.find(':');
   if (colon == std::string_view::npos) return error(0, "SEQ:WHAT", "a ':'", text);
@@ -153,7 +165,8 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       return protocol::Ok{};
     }
     case CorruptionKind::edit_mode:
-      s.edit_mode = static_cast<protocol::EditMode>((static_cast<int>(s.edit_mode) + 1 + salt % 2) % 3);
+      s.edit_mode =
+          static_cast<protocol::EditMode>((static_cast<int>(s.edit_mode) + 1 + salt % 2) % 3);
       return protocol::Ok{};
     case CorruptionKind::drag:
       s.drag.dragging = !s.drag.dragging;

@@ -38,7 +38,8 @@ struct CorruptAt {
   bool operator==(const CorruptAt&) const = default;
 };
 // "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault, e.g.
-// "corrupt-at at offset 5: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits".
+// "corrupt-at at offset 5: kind: expected
+// vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits".
 [[nodiscard]] protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text);
 
 // Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the

@@ -12,7 +12,9 @@ ReplicaCore::ReplicaCore(ReplicaOptions options) : options_(options), decoder_(o
   if (options_.late_join) request_snapshot();
 }
 
-void ReplicaCore::receive(protocol::Command command) { queue_.push_back(std::move(command)); }
+void ReplicaCore::receive(protocol::Command command) {
+  queue_.push_back(std::move(command));
+}
 
 protocol::Status ReplicaCore::receive_bytes(std::span<const std::uint8_t> bytes) {
   decoder_.feed(bytes);
@@ -34,7 +36,9 @@ protocol::Status ReplicaCore::receive_bytes(std::span<const std::uint8_t> bytes)
   return protocol::Ok{};
 }
 
-void ReplicaCore::reset_stream() { decoder_.reset(0); }
+void ReplicaCore::reset_stream() {
+  decoder_.reset(0);
+}
 
 bool ReplicaCore::step() {
   if (queue_.empty()) return false;
@@ -57,9 +61,15 @@ void ReplicaCore::request_snapshot() {
   outbox_.push_back(protocol::SnapshotRequest{scene_.last_seq()});
 }
 
-std::vector<protocol::Command> ReplicaCore::take_outbox() { return std::exchange(outbox_, {}); }
-std::vector<std::string> ReplicaCore::take_log() { return std::exchange(log_, {}); }
-std::optional<Rejection> ReplicaCore::take_last_rejection() { return std::exchange(last_rejection_, std::nullopt); }
+std::vector<protocol::Command> ReplicaCore::take_outbox() {
+  return std::exchange(outbox_, {});
+}
+std::vector<std::string> ReplicaCore::take_log() {
+  return std::exchange(log_, {});
+}
+std::optional<Rejection> ReplicaCore::take_last_rejection() {
+  return std::exchange(last_rejection_, std::nullopt);
+}
 
 protocol::ReplicaStatus ReplicaCore::status() const {
   return protocol::ReplicaStatus{scene_.last_seq(), scene_.hash()};
@@ -71,7 +81,8 @@ void ReplicaCore::handle(protocol::Command& command) {
     if (phase_ == ReplicaPhase::awaiting_snapshot) {
       restore(*snapshot);
     } else {
-      log_.push_back("snapshot ignored: none was requested (at seq " + std::to_string(scene_.last_seq()) + ")");
+      log_.push_back("snapshot ignored: none was requested (at seq " +
+                     std::to_string(scene_.last_seq()) + ")");
     }
     return;
   }
@@ -115,7 +126,8 @@ void ReplicaCore::restore(const protocol::Snapshot& snapshot) {
     log_.push_back("snapshot refused: " + why);
     request_snapshot();
   };
-  const protocol::Status decoded = protocol::decode_snapshot_into(snapshot.blob, options_.limits, restore_buffer_);
+  const protocol::Status decoded =
+      protocol::decode_snapshot_into(snapshot.blob, options_.limits, restore_buffer_);
   if (!decoded) return refuse(decoded.error().message());
   const protocol::SnapshotContents& contents = restore_buffer_;
   auto restored = Scene::from_bytes(contents.raw, std::move(spare_));

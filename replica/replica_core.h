@@ -29,13 +29,13 @@ struct ReplicaOptions {
 };
 
 struct ReplicaCounters {
-  std::uint64_t applied = 0;         // commands applied to the Scene
-  std::uint64_t rejected = 0;        // commands that failed validation
-  std::uint64_t resyncs = 0;         // snapshots restored and verified
+  std::uint64_t applied = 0;            // commands applied to the Scene
+  std::uint64_t rejected = 0;           // commands that failed validation
+  std::uint64_t resyncs = 0;            // snapshots restored and verified
   std::uint64_t snapshot_failures = 0;  // snapshots refused (corrupt, wrong hash)
-  std::uint64_t discarded = 0;       // replicated commands at or before a snapshot point
-  std::uint64_t overflowed = 0;      // commands dropped because the buffer was full
-  std::uint64_t stream_errors = 0;   // undecodable frames / commands
+  std::uint64_t discarded = 0;          // replicated commands at or before a snapshot point
+  std::uint64_t overflowed = 0;         // commands dropped because the buffer was full
+  std::uint64_t stream_errors = 0;      // undecodable frames / commands
   bool operator==(const ReplicaCounters&) const = default;
 };
 
@@ -89,8 +89,8 @@ class ReplicaCore {
   ReplicaOptions options_;
   Scene scene_;
   ReplicaPhase phase_ = ReplicaPhase::running;
-  std::deque<protocol::Command> queue_;     // arrived, not yet handled
-  std::deque<protocol::Command> held_;      // replicated commands held while awaiting
+  std::deque<protocol::Command> queue_;  // arrived, not yet handled
+  std::deque<protocol::Command> held_;   // replicated commands held while awaiting
   protocol::FrameDecoder decoder_;
   ReplicaCounters counters_;
   std::vector<protocol::Command> outbox_;

@@ -66,7 +66,8 @@ class Scene {
   // half-edges, faces, free lists): the cuts of a snapshot (protocol::SnapshotEncoder),
   // so a section that grows does not shift the segments of the next. Best effort on
   // malformed bytes (fewer cuts); never reads out of range.
-  [[nodiscard]] static std::vector<std::size_t> section_offsets(std::span<const std::uint8_t> canonical);
+  [[nodiscard]] static std::vector<std::size_t> section_offsets(
+      std::span<const std::uint8_t> canonical);
   // Snapshot restore. Any malformed input gives an error naming the offset and field;
   // never a crash or a half-built Scene. The mesh's hash chunks are taken from the
   // bytes while decoding (mesh::deserialize), so hash() right after it verifies the
@@ -74,9 +75,11 @@ class Scene {
   [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes);
   // The same, decoding the mesh into `spare`'s mesh memory (mesh::deserialize with a
   // spare); `spare` is consumed either way.
-  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare);
+  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes,
+                                                          Scene&& spare);
   // Hash of canonical bytes without building a Scene (equals from_bytes(b).hash()).
-  [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
+  [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(
+      std::span<const std::uint8_t> bytes);
 
   // Test-only access for replica/corruption.cpp (deliberate divergences). Each call
   // drops the cached hash: mutate right away, before the next hash().

@@ -40,7 +40,9 @@ class HashWriter {
   void enumeration(const char*, E v, E /*max*/) {
     put(static_cast<std::uint8_t>(v), 1);
   }
-  void string(const char*, const std::string& v) { bytes(reinterpret_cast<const std::uint8_t*>(v.data()), v.size()); }
+  void string(const char*, const std::string& v) {
+    bytes(reinterpret_cast<const std::uint8_t*>(v.data()), v.size());
+  }
   void blob(const char*, const std::vector<std::uint8_t>& v) { bytes(v.data(), v.size()); }
   void count(const char*, std::uint32_t n, std::uint32_t /*min_item_bytes*/) { put(n, 4); }
 
@@ -74,9 +76,15 @@ class HashWriter {
   std::uint64_t total_ = 0;
 };
 
-inline bool ok(const protocol::Writer&) { return true; }
-inline bool ok(const HashWriter&) { return true; }
-inline bool ok(const protocol::Reader& r) { return r.ok(); }
+inline bool ok(const protocol::Writer&) {
+  return true;
+}
+inline bool ok(const HashWriter&) {
+  return true;
+}
+inline bool ok(const protocol::Reader& r) {
+  return r.ok();
+}
 
 template <class S, class V>
 void glm_vec(S& s, const char* field, V& v) {
@@ -146,7 +154,8 @@ void modeller_fields(S& s, ModellerState& m) {
   }
   PipeState& p = m.pipes;
   list(s, "pipes", p.set.pipes, 64, [&](mesh::Pipe& pipe) {
-    list(s, "pipe_centreline", pipe.centreline, 12, [&](glm::vec3& c) { glm_vec(s, "pipe_point", c); });
+    list(s, "pipe_centreline", pipe.centreline, 12,
+         [&](glm::vec3& c) { glm_vec(s, "pipe_point", c); });
     s.f32("pipe_radius_m", pipe.radius_m);
     glm_vec(s, "pipe_color", pipe.color);
     s.u32("pipe_sides", pipe.sides);
@@ -154,7 +163,8 @@ void modeller_fields(S& s, ModellerState& m) {
     s.u32("pipe_front_index", front_index);
     pipe.front_index = static_cast<std::int32_t>(front_index);
     for (mesh::PipeEnd* e : {&pipe.front, &pipe.back}) {
-      list(s, "pipe_end_ring", e->ring, 4, [&](mesh::VertexId& v) { s.u32("pipe_ring_vertex", v.idx); });
+      list(s, "pipe_end_ring", e->ring, 4,
+           [&](mesh::VertexId& v) { s.u32("pipe_ring_vertex", v.idx); });
       glm_vec(s, "pipe_end_frame_x", e->frame_x);
     }
   });
@@ -190,8 +200,8 @@ void modeller_fields(S& s, ModellerState& m) {
     std::uint32_t n = 0;
     if (!s.count("gallery", n, 12)) return;
     if (n == 0 || n > kGallerySaves) {
-      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery", "1.." + std::to_string(kGallerySaves) + " entries",
-                std::to_string(n));
+      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery",
+                "1.." + std::to_string(kGallerySaves) + " entries", std::to_string(n));
       return;
     }
     g.resize(n);
@@ -253,7 +263,8 @@ protocol::Limits section_limits() {
 
 protocol::Error scene_error(protocol::ErrorKind kind, std::uint64_t offset, std::string field,
                             std::string expected, std::string got) {
-  return protocol::Error{kind, "scene", offset, std::move(field), std::move(expected), std::move(got)};
+  return protocol::Error{kind,          "scene", offset, std::move(field), std::move(expected),
+                         std::move(got)};
 }
 
 struct Sections {
@@ -270,7 +281,8 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
                        std::to_string(kSceneHeaderBytes), std::to_string(b.size()));
   }
   if (std::memcmp(b.data(), kSceneMagic, 4) != 0) {
-    return scene_error(ErrorKind::bad_value, 0, "magic", "IMSC", protocol::hex64(protocol::load_u32(b.data())));
+    return scene_error(ErrorKind::bad_value, 0, "magic", "IMSC",
+                       protocol::hex64(protocol::load_u32(b.data())));
   }
   const std::uint32_t version = protocol::load_u32(b.data() + 4);
   if (version != kSceneFormatVersion) {
@@ -280,7 +292,8 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
   Sections s;
   s.seq = protocol::load_u64(b.data() + 8);
   const std::uint32_t flags = protocol::load_u32(b.data() + 16);
-  if (flags > 1) return scene_error(ErrorKind::bad_value, 16, "flags", "0 or 1", std::to_string(flags));
+  if (flags > 1)
+    return scene_error(ErrorKind::bad_value, 16, "flags", "0 or 1", std::to_string(flags));
   s.shut_down = flags == 1;
   const std::uint64_t creation_len = protocol::load_u32(b.data() + 20);
   const std::uint64_t modeller_len = protocol::load_u32(b.data() + 24);
@@ -301,7 +314,8 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
 
 // Every id the modeller state holds must name a live mesh element, so a corrupt
 // snapshot can never make a later command index out of range.
-std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mesh& mesh, std::size_t at) {
+std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mesh& mesh,
+                                         std::size_t at) {
   const std::uint32_t slots = mesh.vertex_slots();
   auto bad = [&](const std::string& field, std::uint32_t id) {
     return scene_error(protocol::ErrorKind::bad_value, at, field,
@@ -309,7 +323,8 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
   };
   const mesh::DragSelection& sel = m.drag.selection;
   // The centre may have been collapsed away during the drag: in range is enough.
-  if (sel.centre.is_valid() && sel.centre.idx >= slots) return bad("selection_centre", sel.centre.idx);
+  if (sel.centre.is_valid() && sel.centre.idx >= slots)
+    return bad("selection_centre", sel.centre.idx);
   for (mesh::VertexId v : sel.vertices) {
     if (v.idx >= slots) return bad("selection_vertex", v.idx);
   }
@@ -322,7 +337,8 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
   }
   if (m.pipes.drawing && m.pipes.active.pipe >= m.pipes.set.pipes.size()) {
     return scene_error(protocol::ErrorKind::bad_value, at, "pipe_active",
-                       "< " + std::to_string(m.pipes.set.pipes.size()), std::to_string(m.pipes.active.pipe));
+                       "< " + std::to_string(m.pipes.set.pipes.size()),
+                       std::to_string(m.pipes.active.pipe));
   }
   return std::nullopt;
 }
@@ -353,8 +369,10 @@ struct SceneCodec {
       creation_hash = XXH3_64bits(c.data(), c.size());
       creation_len = static_cast<std::uint32_t>(c.size());
     }
-    put_header(header, s.last_seq_, s.shut_down_, creation_len, static_cast<std::uint32_t>(modeller_len));
-    const std::uint64_t mesh_hash = cached ? mesh::state_hash(s.mesh_) : mesh::full_state_hash(s.mesh_);
+    put_header(header, s.last_seq_, s.shut_down_, creation_len,
+               static_cast<std::uint32_t>(modeller_len));
+    const std::uint64_t mesh_hash =
+        cached ? mesh::state_hash(s.mesh_) : mesh::full_state_hash(s.mesh_);
     return manifest_hash(header.data(), creation_hash, modeller_hash, mesh_hash);
   }
 
@@ -378,7 +396,9 @@ std::uint64_t Scene::hash() const {
   }
   return *hash_cache_;
 }
-std::uint64_t Scene::full_hash() const { return SceneCodec::hash(*this, false); }
+std::uint64_t Scene::full_hash() const {
+  return SceneCodec::hash(*this, false);
+}
 
 std::vector<std::uint8_t> Scene::to_bytes() const {
   Bytes out;
@@ -391,7 +411,8 @@ void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
   const Bytes m = modeller_bytes(state_);
   out.clear();
   out.reserve(kSceneHeaderBytes + c.size() + m.size() + mesh::serialized_size(mesh_));
-  put_header(out, last_seq_, shut_down_, static_cast<std::uint32_t>(c.size()), static_cast<std::uint32_t>(m.size()));
+  put_header(out, last_seq_, shut_down_, static_cast<std::uint32_t>(c.size()),
+             static_cast<std::uint32_t>(m.size()));
   out.insert(out.end(), c.begin(), c.end());
   out.insert(out.end(), m.begin(), m.end());
   const std::size_t mesh_at = out.size();
@@ -402,8 +423,9 @@ void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
 std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
   std::vector<std::size_t> cuts;
   if (b.size() < kSceneHeaderBytes) return cuts;
-  const std::uint64_t mesh_at =
-      kSceneHeaderBytes + std::uint64_t{protocol::load_u32(b.data() + 20)} + protocol::load_u32(b.data() + 24);
+  const std::uint64_t mesh_at = kSceneHeaderBytes +
+                                std::uint64_t{protocol::load_u32(b.data() + 20)} +
+                                protocol::load_u32(b.data() + 24);
   cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, b.size())));
   if (mesh_at + mesh::kHeaderBytes > b.size()) return cuts;
   const std::uint8_t* h = b.data() + mesh_at;
@@ -418,7 +440,9 @@ std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b)
   return cuts;
 }
 
-protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) { return from_bytes(bytes, Scene{}); }
+protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {
+  return from_bytes(bytes, Scene{});
+}
 
 protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare) {
   mesh::Mesh spare_mesh = std::move(spare.mesh_);
@@ -443,7 +467,8 @@ protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, S
   }
   auto m = mesh::deserialize(s.mesh, std::move(spare_mesh));
   if (!m) {
-    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes", m.error());
+    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
+                       m.error());
   }
   scene.mesh_ = std::move(m.value());
   if (auto e = check_ids(scene.state_, scene.mesh_, s.modeller_at)) return *e;
@@ -456,7 +481,8 @@ protocol::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_
   const Sections& s = parts.value();
   auto mesh_hash = mesh::hash_of_bytes(s.mesh);
   if (!mesh_hash) {
-    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes", mesh_hash.error());
+    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
+                       mesh_hash.error());
   }
   return manifest_hash(s.header.data(), XXH3_64bits(s.creation.data(), s.creation.size()),
                        XXH3_64bits(s.modeller.data(), s.modeller.size()), mesh_hash.value());

@@ -22,8 +22,12 @@ using protocol::EditMode;
 using protocol::ModellerKind;
 using protocol::SculptDirection;
 
-glm::vec3 to_glm(const protocol::Vec3& v) { return {v[0], v[1], v[2]}; }
-glm::vec4 to_glm(const protocol::Rgba& v) { return {v[0], v[1], v[2], v[3]}; }
+glm::vec3 to_glm(const protocol::Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
+glm::vec4 to_glm(const protocol::Rgba& v) {
+  return {v[0], v[1], v[2], v[3]};
+}
 
 mesh::TessellationParams params_for(float edge_length_m) {
   mesh::TessellationParams p;
@@ -35,23 +39,26 @@ mesh::TessellationParams params_for(float edge_length_m) {
 // VertexEvents, so a drag, whose selection outlives the command, uses the event-
 // reporting drag_step_cleanup() per step and this full clean-up once when it ends.
 mesh::LocalTessellation cleanup() {
-  return [](mesh::Mesh& m, std::span<const mesh::VertexId> region, std::vector<mesh::VertexEvent>&) {
-    (void)mesh::tessellate(m, region);
-  };
+  return [](mesh::Mesh& m, std::span<const mesh::VertexId> region,
+            std::vector<mesh::VertexEvent>&) { (void)mesh::tessellate(m, region); };
 }
 
-mesh::Result<mesh::Mesh> import_bytes(const CreationRecord& rec, const mesh::TessellationParams& params) {
+mesh::Result<mesh::Mesh> import_bytes(const CreationRecord& rec,
+                                      const mesh::TessellationParams& params) {
   using R = mesh::Result<mesh::Mesh>;
   const std::string name = rec.mesh_name.empty() ? "imported mesh" : rec.mesh_name;
   if (rec.mesh_bytes.empty()) {
-    return R::failure(name + ": no mesh bytes inline (bundled references are not shipped with every instance)");
+    return R::failure(
+        name + ": no mesh bytes inline (bundled references are not shipped with every instance)");
   }
-  const std::string_view text(reinterpret_cast<const char*>(rec.mesh_bytes.data()), rec.mesh_bytes.size());
+  const std::string_view text(reinterpret_cast<const char*>(rec.mesh_bytes.data()),
+                              rec.mesh_bytes.size());
   mesh::Result<mesh::MeshData> data = rec.mesh_format == protocol::MeshFormat::obj
                                           ? mesh::parse_obj(text, name)
                                           : mesh::Result<mesh::MeshData>::failure("");
   if (rec.mesh_format == protocol::MeshFormat::ply) data = mesh::parse_ply(text, name);
-  if (rec.mesh_format == protocol::MeshFormat::none) return R::failure(name + ": mesh_format is none");
+  if (rec.mesh_format == protocol::MeshFormat::none)
+    return R::failure(name + ": mesh_format is none");
   if (!data) return R::failure(data.error());
   mesh::ImportOptions options;
   options.params = params;
@@ -87,13 +94,20 @@ mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float ed
   }
   const float r = rec.size_m > 0 ? rec.size_m : kDefaultBlobRadiusM;
   switch (rec.shape) {
-    case protocol::BlobShape::sphere: return mesh::make_primitive(mesh::Shape::sphere, r, centre, params);
-    case protocol::BlobShape::cube: return mesh::make_primitive(mesh::Shape::cube, r, centre, params);
-    case protocol::BlobShape::cylinder: return mesh::make_primitive(mesh::Shape::cylinder, r, centre, params);
-    case protocol::BlobShape::cone: return mesh::make_primitive(mesh::Shape::cone, r, centre, params);
-    case protocol::BlobShape::pyramid: return mesh::make_primitive(mesh::Shape::pyramid, r, centre, params);
-    case protocol::BlobShape::imported: return import_bytes(rec, params);
-    case protocol::BlobShape::none: break;
+    case protocol::BlobShape::sphere:
+      return mesh::make_primitive(mesh::Shape::sphere, r, centre, params);
+    case protocol::BlobShape::cube:
+      return mesh::make_primitive(mesh::Shape::cube, r, centre, params);
+    case protocol::BlobShape::cylinder:
+      return mesh::make_primitive(mesh::Shape::cylinder, r, centre, params);
+    case protocol::BlobShape::cone:
+      return mesh::make_primitive(mesh::Shape::cone, r, centre, params);
+    case protocol::BlobShape::pyramid:
+      return mesh::make_primitive(mesh::Shape::pyramid, r, centre, params);
+    case protocol::BlobShape::imported:
+      return import_bytes(rec, params);
+    case protocol::BlobShape::none:
+      break;
   }
   return R::failure("blob modeller: shape none");
 }

@@ -36,12 +36,12 @@ struct CreationRecord {
 };
 
 struct DragState {
-  bool dragging = false;              // SET_DRAGGING / a drag between begin and end
-  Vec3 direction{0, 1, 0};            // SET_DRAGGING_PARAMS
-  bool constrained = false;           // landscapes: displacement along `direction` only
-  float falloff_m = 0;                // 0 = the cursor radius
-  bool has_selection = false;         // between ACTION begin and end
-  mesh::DragSelection selection;      // mesh/modelling.h, replicated field by field
+  bool dragging = false;          // SET_DRAGGING / a drag between begin and end
+  Vec3 direction{0, 1, 0};        // SET_DRAGGING_PARAMS
+  bool constrained = false;       // landscapes: displacement along `direction` only
+  float falloff_m = 0;            // 0 = the cursor radius
+  bool has_selection = false;     // between ACTION begin and end
+  mesh::DragSelection selection;  // mesh/modelling.h, replicated field by field
   bool operator==(const DragState&) const = default;
 };
 
@@ -72,7 +72,7 @@ struct InfoScreenState {
   std::uint64_t message_seq = 0;  // seq of the command that set the message
   std::uint32_t texture_id = 0;
   protocol::Bytes texture_bytes;
-  bool fixed = false;             // while fixed, MESSAGE and TEXTURE do not replace it
+  bool fixed = false;  // while fixed, MESSAGE and TEXTURE do not replace it
   bool operator==(const InfoScreenState&) const = default;
 };
 

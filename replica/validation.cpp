@@ -12,7 +12,8 @@ namespace {
 
 std::string float_bits(float f) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", static_cast<double>(f), std::bit_cast<std::uint32_t>(f));
+  std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", static_cast<double>(f),
+                std::bit_cast<std::uint32_t>(f));
   return buf;
 }
 
@@ -27,7 +28,10 @@ std::string vec_bits(const protocol::Vec3& v) {
 
 std::string Rejection::message() const {
   std::string out = "seq ";
-  out.append(std::to_string(seq)).append(" ").append(protocol::command_name(command)).append(" rejected: ");
+  out.append(std::to_string(seq))
+      .append(" ")
+      .append(protocol::command_name(command))
+      .append(" rejected: ");
   for (std::size_t i = 0; i < differences.size(); ++i) {
     const protocol::Difference& d = differences[i];
     if (i > 0) out.append("; ");
@@ -60,7 +64,8 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
   const std::uint64_t own = scene.hash();
   const std::uint64_t theirs = protocol::pre_state_hash(command);
   if (own != theirs) differ("pre_state_hash", protocol::hex64(theirs), protocol::hex64(own));
-  if (const auto* a = std::get_if<protocol::Action>(&command); a != nullptr && a->vertex_id != kNoVertex) {
+  if (const auto* a = std::get_if<protocol::Action>(&command);
+      a != nullptr && a->vertex_id != kNoVertex) {
     const mesh::Mesh& m = scene.mesh();
     const mesh::VertexId v(a->vertex_id);
     if (!m.is_live(v)) {
@@ -75,7 +80,8 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
       const protocol::Vec3 found{p.x, p.y, p.z};
       bool same = true;
       for (int i = 0; i < 3; ++i) {
-        same = same && std::bit_cast<std::uint32_t>(found[i]) == std::bit_cast<std::uint32_t>(a->vertex_position[i]);
+        same = same && std::bit_cast<std::uint32_t>(found[i]) ==
+                           std::bit_cast<std::uint32_t>(a->vertex_position[i]);
       }
       if (!same) differ("vertex_position", vec_bits(a->vertex_position), vec_bits(found));
       const std::uint32_t degree = m.degree(v);

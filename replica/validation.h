@@ -17,8 +17,8 @@ namespace imc::replica {
 class Scene;
 
 struct Rejection {
-  std::uint64_t seq = 0;                // the rejected command's sequence number
-  protocol::CommandId command;          // its header + subheader
+  std::uint64_t seq = 0;        // the rejected command's sequence number
+  protocol::CommandId command;  // its header + subheader
   std::vector<protocol::Difference> differences;
 
   // "seq 1832 ACTION rejected: pre_state_hash expected 0x9f3a... found 0x11c0...;

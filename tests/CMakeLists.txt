@@ -31,3 +31,16 @@ if(IMC_BUILD_TESTS AND IMC_CLANGXX AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME protocol_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz ${CMAKE_BINARY_DIR}/fuzz)
   set_tests_properties(protocol_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
+
+# Every tracked C++ file is formatted with the checked-in .clang-format (scripts/format),
+# and the check rejects a file that is not (the fixture).
+find_program(IMC_BASH_FOR_FORMAT bash)
+if(IMC_BASH_FOR_FORMAT)
+  add_test(NAME format COMMAND ${IMC_BASH_FOR_FORMAT} ${PROJECT_SOURCE_DIR}/scripts/format --check)
+  add_test(NAME format_rejects_unformatted
+           COMMAND ${IMC_BASH_FOR_FORMAT} ${PROJECT_SOURCE_DIR}/scripts/format --check
+                   ${CMAKE_CURRENT_SOURCE_DIR}/format/unformatted.cc)
+  set_tests_properties(format format_rejects_unformatted PROPERTIES LABELS lint)
+  set_tests_properties(format_rejects_unformatted PROPERTIES
+                       PASS_REGULAR_EXPRESSION "format: 1 file\\(s\\) not formatted")
+endif()

@@ -26,7 +26,8 @@ SurfaceMesh to_cgal(const std::vector<glm::vec3>& p, const std::vector<std::uint
   std::vector<SurfaceMesh::Vertex_index> vs;
   vs.reserve(p.size());
   for (const auto& q : p) vs.push_back(sm.add_vertex(Point(q.x, q.y, q.z)));
-  for (std::size_t f = 0; f < idx.size(); f += 3) sm.add_face(vs[idx[f]], vs[idx[f + 1]], vs[idx[f + 2]]);
+  for (std::size_t f = 0; f < idx.size(); f += 3)
+    sm.add_face(vs[idx[f]], vs[idx[f + 1]], vs[idx[f + 2]]);
   return sm;
 }
 
@@ -34,7 +35,7 @@ double cgal_share_in_band(const SurfaceMesh& sm, double l) {
   std::size_t in = 0, all = 0;
   for (auto e : sm.edges()) {
     const double len = std::sqrt(CGAL::squared_distance(sm.point(sm.source(sm.halfedge(e))),
-                                                         sm.point(sm.target(sm.halfedge(e)))));
+                                                        sm.point(sm.target(sm.halfedge(e)))));
     ++all;
     in += (len >= 0.8 * l && len <= 4.0 / 3.0 * l) ? 1 : 0;
   }
@@ -87,7 +88,8 @@ Patch make_patch(std::uint32_t level) {
   Patch pt;
   imc::mesh::fixtures::icosphere_arrays(level, pt.p, pt.idx);
   double sum = 0;
-  for (std::size_t f = 0; f < pt.idx.size(); f += 3) sum += glm::length(pt.p[pt.idx[f]] - pt.p[pt.idx[f + 1]]);
+  for (std::size_t f = 0; f < pt.idx.size(); f += 3)
+    sum += glm::length(pt.p[pt.idx[f]] - pt.p[pt.idx[f + 1]]);
   pt.l = static_cast<float>(sum / static_cast<double>(pt.idx.size() / 3));
   const float r = std::sqrt(4.0f * 2000.0f / static_cast<float>(pt.idx.size() / 3));
   const glm::vec3 c = pt.p[0];

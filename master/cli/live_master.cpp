@@ -1,9 +1,9 @@
 #include "master/cli/live_master.h"
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,13 +28,14 @@ protocol::Vec3 to_f(const DVec3& v) {
   return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 protocol::Quat to_f(const DQuat& q) {
-  return {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]), static_cast<float>(q[3])};
+  return {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]),
+          static_cast<float>(q[3])};
 }
 
 // The view-only pose datagram (thesis §3.6.2.2): eyes half the separation either side
 // of the glasses along the head's +x axis.
-protocol::SyncBuffer make_sync(const InputFrame& f, const MasterCore& core, double eye_sep_m, std::uint32_t epoch,
-                               std::uint64_t sequence) {
+protocol::SyncBuffer make_sync(const InputFrame& f, const MasterCore& core, double eye_sep_m,
+                               std::uint32_t epoch, std::uint64_t sequence) {
   const auto& q = f.glasses.rotation;  // w, x, y, z
   const double rx = 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]);
   const double ry = 2.0 * (q[1] * q[2] + q[0] * q[3]);
@@ -71,12 +72,13 @@ class LiveMaster {
         sync_(io_),
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
-                                           [this](std::uint64_t seq) { return hash_at(seq); }, {}}),
-        tracking_(io_, clock_, net::TrackingClientOptions{.rate_hz = o.rate_hz, .lockstep = o.lockstep},
+                                           [this](std::uint64_t seq) { return hash_at(seq); },
+                                           {}}),
+        tracking_(io_, clock_,
+                  net::TrackingClientOptions{.rate_hz = o.rate_hz, .lockstep = o.lockstep},
                   net::TrackingClientHandlers{
-                      [this](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
-                        on_reply(t, line, f);
-                      },
+                      [this](std::uint64_t t, const std::string& line,
+                             const protocol::TrackingFrame& f) { on_reply(t, line, f); },
                       [this](std::uint64_t t) {
                         last_event_us_ = std::max(last_event_us_, t);
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
@@ -101,7 +103,8 @@ class LiveMaster {
     send_all(core_.start());
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) return "tracking: " + *failed;
+      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port))
+        return "tracking: " + *failed;
     } else {
       wait_then_track();
     }
@@ -120,8 +123,9 @@ class LiveMaster {
     if (!tracking_failed_.empty()) return tracking_failed_;
     if (hooks_.on_frame) {
       LiveRequests ignored;
-      (void)hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), 0.0, true},
-                            ignored);
+      (void)hooks_.on_frame(
+          LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), 0.0, true},
+          ignored);
     }
     result_.seq = core_.last_seq();
     result_.hash = core_.scene().hash();
@@ -162,13 +166,15 @@ class LiveMaster {
   void send_all(const std::vector<protocol::Command>& commands) {
     for (const auto& c : commands) {
       broadcaster_.send(c);
-      if (hooks_.on_command) hooks_.on_command(c, hash_at(protocol::sequence_number(c)).value_or(0));
+      if (hooks_.on_command)
+        hooks_.on_command(c, hash_at(protocol::sequence_number(c)).value_or(0));
     }
     for (const auto& line : core_.take_log()) spdlog::warn("master: {}", line);
     for (auto& save : core_.take_save_requests()) write_save(save);
   }
 
-  void on_reply(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
+  void on_reply(std::uint64_t tick_us, const std::string& line,
+                const protocol::TrackingFrame& frame) {
     if (stopping_) return;
     if (joystick_) {
       // A real joystick: its buttons become this tick's joystick markers, in the frame and
@@ -180,7 +186,8 @@ class LiveMaster {
         input(tick_us, *written.value, with);
         return;
       }
-      spdlog::warn("imc-master: joystick: cannot write the tracking line: {}", written.error.message);
+      spdlog::warn("imc-master: joystick: cannot write the tracking line: {}",
+                   written.error.message);
     }
     input(tick_us, line, frame);
   }
@@ -192,7 +199,8 @@ class LiveMaster {
     ++result_.input_frames;
     const auto t0 = std::chrono::steady_clock::now();
     auto commands = core_.on_input(last_frame_);
-    calc_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    calc_ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     send_all(commands);
     apply_scheduled();
   }
@@ -220,7 +228,8 @@ class LiveMaster {
   // --operator-events: those due after the input frames made so far.
   void apply_scheduled() {
     const auto& ops = o_.operator_events;
-    while (next_operator_ < ops.size() && ops[next_operator_].after_frames <= result_.input_frames) {
+    while (next_operator_ < ops.size() &&
+           ops[next_operator_].after_frames <= result_.input_frames) {
       operator_input(ops[next_operator_++].event);
     }
   }
@@ -229,12 +238,13 @@ class LiveMaster {
     if (stopping_) return;
     LiveRequests req;
     const auto t0 = std::chrono::steady_clock::now();
-    const bool keep =
-        hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(), broadcaster_.clients(), calc_ms_, false},
-                        req);
+    const bool keep = hooks_.on_frame(LiveFrame{core_, last_frame_, broadcaster_.stats(),
+                                                broadcaster_.clients(), calc_ms_, false},
+                                      req);
     calc_ms_ = 0.0;
     joystick_ = req.joystick;
-    for (const ToolId id : req.tools) operator_input(replay::operator_tool_event(0, static_cast<std::uint32_t>(id)));
+    for (const ToolId id : req.tools)
+      operator_input(replay::operator_tool_event(0, static_cast<std::uint32_t>(id)));
     for (auto& c : req.commands) operator_input(replay::operator_command_event(0, std::move(c)));
     if (!keep || req.quit) {
       stop(req.quit ? "quit" : "window closed");
@@ -253,7 +263,8 @@ class LiveMaster {
   void write_save(const SaveRequest& save) {
     // Not the wall clock: the session's start plus the frame's tick time, so that the
     // replay of this session's capture offers the save under the same name.
-    const std::string name = save_file_name(replay::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
+    const std::string name =
+        save_file_name(replay::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
     if (!o_.save_dir.empty()) {
       const std::string path = o_.save_dir + "/" + name;
       std::ofstream out(path, std::ios::binary);
@@ -266,10 +277,12 @@ class LiveMaster {
         if (hooks_.on_saved) hooks_.on_saved(path, core_.scene());
       }
     } else {
-      spdlog::info("save: {} requested ({} bytes); no --save-dir, not written", name, save.ply_bytes.size());
+      spdlog::info("save: {} requested ({} bytes); no --save-dir, not written", name,
+                   save.ply_bytes.size());
     }
-    saves_.insert(saves_.begin(), SavedMesh{name, protocol::MeshFormat::ply,
-                                            protocol::Bytes(save.ply_bytes.begin(), save.ply_bytes.end())});
+    saves_.insert(saves_.begin(),
+                  SavedMesh{name, protocol::MeshFormat::ply,
+                            protocol::Bytes(save.ply_bytes.begin(), save.ply_bytes.end())});
     if (saves_.size() > 5) saves_.resize(5);
     core_.set_recent_saves(saves_);
   }
@@ -279,7 +292,8 @@ class LiveMaster {
   void wait_then_track() {
     if (stopping_) return;
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
-      spdlog::info("imc-master: {} replica(s) admitted; starting the tracking", broadcaster_.admitted_count());
+      spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
+                   broadcaster_.admitted_count());
       if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) {
         tracking_failed_ = "tracking: " + *failed;
         io_.stop();
@@ -294,8 +308,8 @@ class LiveMaster {
 
   void sync_tick() {
     if (stopping_) return;
-    sync_.send(protocol::net::make_shared_bytes(
-        protocol::encode_sync_buffer(make_sync(last_frame_, core_, o_.eye_separation_m, epoch_, ++sync_seq_))));
+    sync_.send(protocol::net::make_shared_bytes(protocol::encode_sync_buffer(
+        make_sync(last_frame_, core_, o_.eye_separation_m, epoch_, ++sync_seq_))));
     ++result_.sync_sent;
     sync_timer_.expires_after(std::chrono::milliseconds(std::max(1, o_.sync_interval_ms)));
     sync_timer_.async_wait([this](const boost::system::error_code& ec) {
@@ -320,7 +334,8 @@ class LiveMaster {
     } else {
       spdlog::error("imc-master: SERVER_SHUTDOWN refused: {}", shutdown.error().message());
     }
-    stop_deadline_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(o_.shutdown_wait_ms);
+    stop_deadline_ =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(o_.shutdown_wait_ms);
     wait_for_replicas();
   }
 
@@ -329,7 +344,8 @@ class LiveMaster {
   void wait_for_replicas() {
     if (broadcaster_.admitted_count() == 0 || std::chrono::steady_clock::now() >= stop_deadline_) {
       if (broadcaster_.admitted_count() > 0)
-        spdlog::warn("imc-master: {} replica(s) still connected after SERVER_SHUTDOWN", broadcaster_.admitted_count());
+        spdlog::warn("imc-master: {} replica(s) still connected after SERVER_SHUTDOWN",
+                     broadcaster_.admitted_count());
       broadcaster_.close();
       io_.stop();
       return;
@@ -374,7 +390,8 @@ class LiveMaster {
 
 }  // namespace
 
-std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks, LiveMasterResult& result) {
+std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
+                            LiveMasterResult& result) {
   LiveMaster master(options, hooks, result);
   return master.run();
 }

@@ -14,8 +14,8 @@
 #include "master/master_core.h"
 #include "master/net/broadcaster.h"
 #include "master/net/tracking_client.h"
-#include "protocol/tracking.h"
 #include "protocol/net/udp.h"
+#include "protocol/tracking.h"
 #include "replay/capture.h"
 #include "replay/lockstep.h"
 
@@ -27,7 +27,7 @@ struct LiveMasterOptions {
   std::string listen_host = "127.0.0.1";
   std::uint16_t listen_port = 7000;
   double rate_hz = 50.0;
-  double exit_after_s = 0.0;  // 0: until a signal
+  double exit_after_s = 0.0;                           // 0: until a signal
   std::vector<protocol::net::UdpTarget> sync_targets;  // empty: no sync buffer
   int sync_interval_ms = 10;
   double eye_separation_m = 0.065;
@@ -36,9 +36,9 @@ struct LiveMasterOptions {
   int send_buffer_bytes = 0;    // SO_SNDBUF per replica; 0: the OS default (autotuned)
   int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
   std::string build_id;
-  std::string save_dir;  // empty: save requests are logged, not written
+  std::string save_dir;        // empty: save requests are logged, not written
   int frame_interval_ms = 16;  // how often hooks.on_frame runs (when set)
-  bool lockstep = false;        // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
+  bool lockstep = false;  // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
   std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
   // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
   // of the session's capture names them (replay/master_replay.h civil_plus).
@@ -54,11 +54,11 @@ struct LiveMasterOptions {
 // What the program's frame (the master window) sees.
 struct LiveFrame {
   const MasterCore& core;
-  const InputFrame& input;               // the last input frame
+  const InputFrame& input;  // the last input frame
   const net::BroadcasterStats& broadcast;
   const net::ClientTable& clients;
-  double calc_ms = 0.0;                  // time spent in MasterCore since the last frame
-  bool last = false;                     // the final frame, after the session ended
+  double calc_ms = 0.0;  // time spent in MasterCore since the last frame
+  bool last = false;     // the final frame, after the session ended
 };
 
 // What the frame asks the master to do, right after it returns: tools as if pointed at
@@ -103,7 +103,7 @@ struct LiveMasterResult {
 };
 
 // Runs until exit-after, a signal, or a fatal start error (returned as text).
-[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
-                                          LiveMasterResult& result);
+[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options,
+                                          const LiveMasterHooks& hooks, LiveMasterResult& result);
 
 }  // namespace imc::master::cli

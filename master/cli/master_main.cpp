@@ -34,7 +34,9 @@ namespace {
 
 using imc::app::json_string;
 
-std::string build_id() { return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__; }
+std::string build_id() {
+  return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;
+}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,34 +49,42 @@ void print_json(const imc::master::cli::LiveMasterResult& r) {
   const auto& t = r.tracking;
   const auto& b = r.broadcast;
   std::string clients = "[";
-  for (std::size_t i = 0; i < r.clients.size(); ++i) clients += (i ? "," : "") + json_string(r.clients[i]);
+  for (std::size_t i = 0; i < r.clients.size(); ++i)
+    clients += (i ? "," : "") + json_string(r.clients[i]);
   clients += "]";
   std::printf(
-      "{\"seq\":%llu,\"hash\":\"%s\",\"commands\":%llu,\"input_frames\":%llu,\"tracking_replies\":%llu,"
+      "{\"seq\":%llu,\"hash\":\"%s\",\"commands\":%llu,\"input_frames\":%llu,\"tracking_replies\":%"
+      "llu,"
       "\"tracking_timeouts\":%llu,\"tracking_malformed\":%llu,\"tracking_connections\":%llu,"
-      "\"commands_sent\":%llu,\"snapshots_sent\":%llu,\"divergence_reports\":%llu,\"rejected_handshakes\":%llu,"
+      "\"commands_sent\":%llu,\"snapshots_sent\":%llu,\"divergence_reports\":%llu,\"rejected_"
+      "handshakes\":%llu,"
       "\"protocol_violations\":%llu,\"dropped_stuck\":%llu,\"admitted\":%llu,\"sync_sent\":%llu,"
       "\"stop_reason\":%s,\"clients\":%s}\n",
       static_cast<unsigned long long>(r.seq), imc::protocol::hex64(r.hash).c_str(),
       static_cast<unsigned long long>(r.commands), static_cast<unsigned long long>(r.input_frames),
       static_cast<unsigned long long>(t.replies), static_cast<unsigned long long>(t.timeouts),
       static_cast<unsigned long long>(t.malformed), static_cast<unsigned long long>(t.connections),
-      static_cast<unsigned long long>(b.commands_sent), static_cast<unsigned long long>(b.snapshots_sent),
-      static_cast<unsigned long long>(b.divergence_reports), static_cast<unsigned long long>(b.rejected_handshakes),
-      static_cast<unsigned long long>(b.protocol_violations), static_cast<unsigned long long>(b.dropped_stuck),
-      static_cast<unsigned long long>(b.admitted), static_cast<unsigned long long>(r.sync_sent),
-      json_string(r.stop_reason).c_str(), clients.c_str());
+      static_cast<unsigned long long>(b.commands_sent),
+      static_cast<unsigned long long>(b.snapshots_sent),
+      static_cast<unsigned long long>(b.divergence_reports),
+      static_cast<unsigned long long>(b.rejected_handshakes),
+      static_cast<unsigned long long>(b.protocol_violations),
+      static_cast<unsigned long long>(b.dropped_stuck), static_cast<unsigned long long>(b.admitted),
+      static_cast<unsigned long long>(r.sync_sent), json_string(r.stop_reason).c_str(),
+      clients.c_str());
 }
 
 #if IMC_WITH_GL
 // One light per replica from the client table: grey before WELCOME, green online, red
 // offline or diverged. Connections that ended and were replaced (a replica rejoining
 // gets a new client id) are dropped first, so there are not more lights than replicas.
-std::vector<imc::render::ReplicaLight> replica_lights(const imc::master::net::ClientTable& table, std::size_t replicas) {
+std::vector<imc::render::ReplicaLight> replica_lights(const imc::master::net::ClientTable& table,
+                                                      std::size_t replicas) {
   using imc::master::net::ClientState;
   auto entries = table.entries();
   while (entries.size() > replicas) {
-    auto off = std::find_if(entries.begin(), entries.end(), [](const auto& e) { return e.state == ClientState::offline; });
+    auto off = std::find_if(entries.begin(), entries.end(),
+                            [](const auto& e) { return e.state == ClientState::offline; });
     if (off == entries.end()) break;
     entries.erase(off);
   }
@@ -105,64 +115,92 @@ int main(int argc, char** argv) {
   app::add_common_options(cli, common);
   cli.add_flag("--headless", headless, "run without a window or GUI");
   cli.add_option("--tracking", tracking, "tracking server HOST:PORT (default: [tracking] server)");
-  cli.add_option("--listen", listen, "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] master_listen)");
-  cli.add_option("--exit-after", o.exit_after_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
+  cli.add_option("--listen", listen,
+                 "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] "
+                 "master_listen)");
+  cli.add_option("--exit-after", o.exit_after_s,
+                 "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 1e7));
-  cli.add_option("--record", record_path, "write a capture of every tracking event and operator input (replay with imc-replay)");
+  cli.add_option(
+      "--record", record_path,
+      "write a capture of every tracking event and operator input (replay with imc-replay)");
   cli.add_option("--command-log", log_path, "write the command log (hash chain) of the session");
-  cli.add_option("--save-dir", save_dir, "directory for meshes saved with the save tool (default: not written)");
-  cli.add_option("--sync", sync, "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
+  cli.add_option("--save-dir", save_dir,
+                 "directory for meshes saved with the save tool (default: not written)");
+  cli.add_option("--sync", sync,
+                 "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
   cli.add_flag("--no-sync", no_sync, "send no UDP sync buffer");
-  cli.add_option("--rate", rate_hz, "tracking requests per second (default: [tracking] rate_hz)")->check(CLI::Range(1.0, 1000.0));
-  cli.add_option("--replica-queue-limit", queue_limit, "unsent bytes per replica before it is dropped (default: [network])")
+  cli.add_option("--rate", rate_hz, "tracking requests per second (default: [tracking] rate_hz)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cli.add_option("--replica-queue-limit", queue_limit,
+                 "unsent bytes per replica before it is dropped (default: [network])")
       ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 32));
-  cli.add_option("--stall-timeout-ms", o.stall_timeout_ms, "a replica with unsent bytes this long is dropped")
+  cli.add_option("--stall-timeout-ms", o.stall_timeout_ms,
+                 "a replica with unsent bytes this long is dropped")
       ->check(CLI::Range(100, 600000));
-  cli.add_option("--send-buffer", o.send_buffer_bytes, "SO_SNDBUF per replica in bytes (0: the OS default)")
+  cli.add_option("--send-buffer", o.send_buffer_bytes,
+                 "SO_SNDBUF per replica in bytes (0: the OS default)")
       ->check(CLI::Range(0, 1 << 26));
   cli.add_flag("--json", json, "print a JSON object with counters after the final line");
   std::string window_size = "1024x768", screenshot, scene_screenshot, screenshot_dir = ".";
   bool no_gui = false, full_layout = false, eight_views = false, no_joystick_prompt = false;
   double window_scale = 0.0;
   cli.add_option("--window", window_size, "the master window's size WIDTHxHEIGHT (not --headless)");
-  cli.add_option("--screenshot", screenshot, "at exit, write the window's last frame with the GUI (PNG)");
-  cli.add_option("--scene-screenshot", scene_screenshot, "at exit, write the last frame without the GUI (PNG)");
-  cli.add_option("--screenshot-dir", screenshot_dir, "where the screenshot key (P, F12) and menu write");
+  cli.add_option("--screenshot", screenshot,
+                 "at exit, write the window's last frame with the GUI (PNG)");
+  cli.add_option("--scene-screenshot", scene_screenshot,
+                 "at exit, write the last frame without the GUI (PNG)");
+  cli.add_option("--screenshot-dir", screenshot_dir,
+                 "where the screenshot key (P, F12) and menu write");
   cli.add_flag("--no-gui", no_gui, "the user's view without the ImGui overlay");
   cli.add_flag("--no-joystick-prompt", no_joystick_prompt,
                "adopt a joystick without the info screen's 'press a button' wait");
   std::string test_joystick, test_keys, test_gui;
   auto* test_group = cli.add_option_group("test-only", "for the end-to-end tests");
-  test_group->add_option("--test-joystick", test_joystick, "joystick states per frame from FILE instead of GLFW's joysticks");
-  test_group->add_option("--test-keys", test_keys, "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape)");
-  test_group->add_option("--test-gui", test_gui,
-                         "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
-                         "reset debug chat=TEXT)");
-  cli.add_flag("--full-layout", full_layout, "an undecorated window beside the floor's in the layout of scripts/launch full");
+  test_group->add_option("--test-joystick", test_joystick,
+                         "joystick states per frame from FILE instead of GLFW's joysticks");
+  test_group->add_option(
+      "--test-keys", test_keys,
+      "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape)");
+  test_group->add_option(
+      "--test-gui", test_gui,
+      "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
+      "reset debug chat=TEXT)");
+  cli.add_flag("--full-layout", full_layout,
+               "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
-  cli.add_option("--window-scale", window_scale, "with --full-layout: the layout's scale (default: [render] window_scale)")
+  cli.add_option("--window-scale", window_scale,
+                 "with --full-layout: the layout's scale (default: [render] window_scale)")
       ->check(CLI::Range(0.01, 1.0));
-  auto* replay_group = cli.add_option_group("replay", "for imc-replay run --processes (imc-tracksim --capture)");
+  auto* replay_group =
+      cli.add_option_group("replay", "for imc-replay run --processes (imc-tracksim --capture)");
   replay_group->add_flag("--lockstep", o.lockstep,
-                         "tracking in lockstep, as fast as the tracking server answers; the session ends with its input");
-  replay_group->add_option("--wait-replicas", o.wait_replicas, "start the tracking once this many replicas joined")
+                         "tracking in lockstep, as fast as the tracking server answers; the "
+                         "session ends with its input");
+  replay_group
+      ->add_option("--wait-replicas", o.wait_replicas,
+                   "start the tracking once this many replicas joined")
       ->check(CLI::Range(0, 64));
   std::string operator_events;
-  replay_group->add_option("--operator-events", operator_events,
-                           "with --lockstep: apply the operator events (GUI tools and commands) and the "
-                           "joystick prompt of this capture at their input frames");
+  replay_group->add_option(
+      "--operator-events", operator_events,
+      "with --lockstep: apply the operator events (GUI tools and commands) and the "
+      "joystick prompt of this capture at their input frames");
   std::string session_start;
-  replay_group->add_option("--session-start", session_start,
-                           "the session's start, YYYY-MM-DDTHH:MM:SSZ, that saved meshes are named from "
-                           "(default: now, UTC)");
+  replay_group->add_option(
+      "--session-start", session_start,
+      "the session's start, YYYY-MM-DDTHH:MM:SSZ, that saved meshes are named from "
+      "(default: now, UTC)");
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(common)) return 2;
   const auto config = app::load_config_or_report(common);
   if (!config) return 2;
 #if !IMC_WITH_GL
-  if (!headless) spdlog::info("imc-master: this build has no master GUI (built without GL); running headless");
+  if (!headless)
+    spdlog::info("imc-master: this build has no master GUI (built without GL); running headless");
   if (!screenshot.empty() || !scene_screenshot.empty()) {
-    std::fprintf(stderr, "imc-master: --screenshot: this build renders nothing (built without GL)\n");
+    std::fprintf(stderr,
+                 "imc-master: --screenshot: this build renders nothing (built without GL)\n");
     return 2;
   }
 #else
@@ -174,9 +212,10 @@ int main(int argc, char** argv) {
   {
     char x = 0;
     std::istringstream in(window_size);
-    if (!(in >> window_w >> x >> window_h) || x != 'x' || window_w < 64 || window_h < 64 || window_w > 8192 ||
-        window_h > 8192 || in.peek() != EOF) {
-      std::fprintf(stderr, "imc-master: --window: expected WIDTHxHEIGHT (64..8192), got '%s'\n", window_size.c_str());
+    if (!(in >> window_w >> x >> window_h) || x != 'x' || window_w < 64 || window_h < 64 ||
+        window_w > 8192 || window_h > 8192 || in.peek() != EOF) {
+      std::fprintf(stderr, "imc-master: --window: expected WIDTHxHEIGHT (64..8192), got '%s'\n",
+                   window_size.c_str());
       return 2;
     }
   }
@@ -226,7 +265,8 @@ int main(int argc, char** argv) {
     const std::time_t now = std::time(nullptr);
     std::tm tm{};
     gmtime_r(&now, &tm);
-    o.session_start = master::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec};
+    o.session_start = master::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                                        tm.tm_hour,        tm.tm_min,     tm.tm_sec};
   } else if (auto t = replay::parse_utc(session_start)) {
     o.session_start = *t;
   } else {
@@ -237,7 +277,9 @@ int main(int argc, char** argv) {
 
   if (!operator_events.empty()) {
     if (!o.lockstep) {
-      std::fprintf(stderr, "imc-master: --operator-events needs --lockstep (they are placed by input frame)\n");
+      std::fprintf(
+          stderr,
+          "imc-master: --operator-events needs --lockstep (they are placed by input frame)\n");
       return 2;
     }
     auto bytes = replay::read_file(operator_events);
@@ -263,18 +305,24 @@ int main(int argc, char** argv) {
   replay::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
   info.source = "imc-master --tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
-  info.config_toml = read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
+  info.config_toml =
+      read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
   info.start_utc = replay::format_utc(o.session_start);
 
   master::cli::LiveMasterHooks hooks;
-  hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) { files.on_input(t, timeout, line); };
+  hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) {
+    files.on_input(t, timeout, line);
+  };
   hooks.on_operator = [&](const replay::InputEvent& e) { files.on_operator(e); };
-  hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) { files.on_command(c, post); };
+  hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) {
+    files.on_command(c, post);
+  };
   hooks.on_listening = [&](std::uint16_t port) {
     // The first line on stdout: scripts and tests read the port from it (--listen HOST:0).
-    std::printf("imc-master: listening on %s:%u\n", o.listen_host.c_str(), static_cast<unsigned>(port));
+    std::printf("imc-master: listening on %s:%u\n", o.listen_host.c_str(),
+                static_cast<unsigned>(port));
     std::fflush(stdout);
   };
 #if IMC_WITH_GL
@@ -286,7 +334,8 @@ int main(int argc, char** argv) {
     wo.height = window_h;
     if (full_layout) {
       // One cell of the joined image, right of the (last eye set's) floor window.
-      const float scale = static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
+      const float scale =
+          static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
       for (const auto& p : render::full_layout(*config, scale, eight_views)) {
         if (p.screen != "floor") continue;
         wo.x = p.x + p.width;
@@ -331,7 +380,8 @@ int main(int argc, char** argv) {
     std::string why;
     window = master::gui::MasterWindow::create(*config, wo, &why);
     if (!window) {
-      std::fprintf(stderr, "imc-master: %s (use --headless to run without a window)\n", why.c_str());
+      std::fprintf(stderr, "imc-master: %s (use --headless to run without a window)\n",
+                   why.c_str());
       return 2;
     }
     if (window->joystick_present() && !no_joystick_prompt) {
@@ -341,12 +391,15 @@ int main(int argc, char** argv) {
     const std::size_t n_replicas = config->replicas.size();
     auto flush_log = [&] {
       for (const auto& l : window->take_log()) {
-        if (l.warning) spdlog::warn("{}", l.text);
-        else spdlog::info("{}", l.text);
+        if (l.warning)
+          spdlog::warn("{}", l.text);
+        else
+          spdlog::info("{}", l.text);
       }
     };
     flush_log();
-    hooks.on_frame = [&, n_replicas, flush_log](const master::cli::LiveFrame& f, master::cli::LiveRequests& req) {
+    hooks.on_frame = [&, n_replicas, flush_log](const master::cli::LiveFrame& f,
+                                                master::cli::LiveRequests& req) {
       master::gui::MasterFrame in;
       in.core = &f.core;
       in.input = &f.input;
@@ -397,9 +450,11 @@ int main(int argc, char** argv) {
 #if IMC_WITH_GL
   if (window) {
     const auto& ws = window->stats();
-    spdlog::info("imc-master: window: {} frames, mean {:.2f} ms; {} clicks, {} chimes ({}); {} screenshots, {} thumbnails",
-                 ws.frames, ws.frames ? ws.total_frame_ms / double(ws.frames) : 0.0, ws.clicks, ws.chimes,
-                 window->audio_status(), ws.screenshots, ws.thumbnails);
+    spdlog::info(
+        "imc-master: window: {} frames, mean {:.2f} ms; {} clicks, {} chimes ({}); {} screenshots, "
+        "{} thumbnails",
+        ws.frames, ws.frames ? ws.total_frame_ms / double(ws.frames) : 0.0, ws.clicks, ws.chimes,
+        window->audio_status(), ws.screenshots, ws.thumbnails);
   }
   if (!screenshot_error.empty()) {
     std::fprintf(stderr, "imc-master: --screenshot: %s\n", screenshot_error.c_str());

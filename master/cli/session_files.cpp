@@ -4,12 +4,15 @@ namespace imc::master::cli {
 
 namespace {
 void write(std::ofstream& out, const replay::Bytes& bytes) {
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 }  // namespace
 
-std::optional<std::string> SessionFiles::open(const std::string& capture_path, const std::string& log_path,
-                                              const replay::CaptureInfo& info, std::uint64_t initial_hash,
+std::optional<std::string> SessionFiles::open(const std::string& capture_path,
+                                              const std::string& log_path,
+                                              const replay::CaptureInfo& info,
+                                              std::uint64_t initial_hash,
                                               std::span<const std::uint8_t> initial_scene) {
   if (!capture_path.empty()) {
     capture_out_.open(capture_path, std::ios::binary | std::ios::trunc);
@@ -23,7 +26,8 @@ std::optional<std::string> SessionFiles::open(const std::string& capture_path, c
     if (!log_out_) return log_path + ": cannot open for writing";
     log_path_ = log_path;
     log_ = std::make_unique<replay::CommandLogWriter>(info.session_name, initial_hash);
-    if (auto s = log_->add_keyframe(initial_hash, initial_scene); !s) return log_path + ": " + s.error().message();
+    if (auto s = log_->add_keyframe(initial_hash, initial_scene); !s)
+      return log_path + ": " + s.error().message();
   }
   flush();
   return std::nullopt;
@@ -35,14 +39,16 @@ void SessionFiles::on_input(std::uint64_t tick_us, bool timeout, const std::stri
   e.time_us = tick_us;
   e.kind = timeout ? replay::EventKind::tracking_timeout : replay::EventKind::tracking_reply;
   if (!timeout) e.reply = line;
-  if (auto s = capture_->add(e); !s) fail(capture_path_ + ": event at " + std::to_string(tick_us) + " us: " + s.error().message());
+  if (auto s = capture_->add(e); !s)
+    fail(capture_path_ + ": event at " + std::to_string(tick_us) + " us: " + s.error().message());
   flush();
 }
 
 void SessionFiles::on_operator(const replay::InputEvent& e) {
   if (!capture_) return;
   if (auto s = capture_->add(e); !s) {
-    fail(capture_path_ + ": operator event at " + std::to_string(e.time_us) + " us: " + s.error().message());
+    fail(capture_path_ + ": operator event at " + std::to_string(e.time_us) +
+         " us: " + s.error().message());
   }
   flush();
 }

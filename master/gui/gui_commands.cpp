@@ -5,14 +5,30 @@ namespace imc::master::gui {
 void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, GuiEffects& e) {
   using render::GuiAction;
   switch (c.action) {
-    case GuiAction::select_pipes: e.tools.push_back(ToolId::pipes); break;
-    case GuiAction::select_landscape: e.tools.push_back(ToolId::landscape); break;
-    case GuiAction::select_blob: e.tools.push_back(ToolId::blob_sphere); break;
-    case GuiAction::reset_mesh: e.tools.push_back(ToolId::reset); break;
-    case GuiAction::save_mesh: e.tools.push_back(ToolId::save); break;
-    case GuiAction::set_volume: e.volume = c.value; break;
-    case GuiAction::set_muted: e.muted = c.value != 0.0f; break;
-    case GuiAction::set_info_bar: e.info_bar = c.value != 0.0f; break;
+    case GuiAction::select_pipes:
+      e.tools.push_back(ToolId::pipes);
+      break;
+    case GuiAction::select_landscape:
+      e.tools.push_back(ToolId::landscape);
+      break;
+    case GuiAction::select_blob:
+      e.tools.push_back(ToolId::blob_sphere);
+      break;
+    case GuiAction::reset_mesh:
+      e.tools.push_back(ToolId::reset);
+      break;
+    case GuiAction::save_mesh:
+      e.tools.push_back(ToolId::save);
+      break;
+    case GuiAction::set_volume:
+      e.volume = c.value;
+      break;
+    case GuiAction::set_muted:
+      e.muted = c.value != 0.0f;
+      break;
+    case GuiAction::set_info_bar:
+      e.info_bar = c.value != 0.0f;
+      break;
     case GuiAction::set_debug_mesh: {
       // The Scene holds the flag (every view draws it); toggle only when it differs,
       // counting toggles already asked for in this batch.
@@ -31,8 +47,12 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
         e.commands.emplace_back(std::move(m));
       }
       break;
-    case GuiAction::screenshot: e.screenshot = true; break;
-    case GuiAction::quit: e.quit = true; break;
+    case GuiAction::screenshot:
+      e.screenshot = true;
+      break;
+    case GuiAction::quit:
+      e.quit = true;
+      break;
   }
 }
 

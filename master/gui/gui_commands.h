@@ -25,11 +25,12 @@ struct GuiEffects {
   std::optional<float> volume;              // Audio::set_volume
   std::optional<bool> muted;                // Audio::set_muted
   std::optional<bool> info_bar;
-  bool screenshot = false;                  // of the scene, without the GUI
+  bool screenshot = false;  // of the scene, without the GUI
   bool quit = false;
 };
 
 // Adds the effect of `command` (read against the master's Scene) to `effects`.
-void map_gui_command(const render::GuiCommand& command, const replica::Scene& scene, GuiEffects& effects);
+void map_gui_command(const render::GuiCommand& command, const replica::Scene& scene,
+                     GuiEffects& effects);
 
 }  // namespace imc::master::gui

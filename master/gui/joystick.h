@@ -31,18 +31,19 @@ struct JoystickState {
 // Which controls feed which input. A button index past the joystick's count, or an axis
 // of -1, reads as released.
 struct JoystickMapping {
-  int trigger_button = 0;       // digital trigger: full strength while pressed
-  int trigger_axis = -1;        // analog trigger axis (-1 released .. +1 full), if any
+  int trigger_button = 0;  // digital trigger: full strength while pressed
+  int trigger_axis = -1;   // analog trigger axis (-1 released .. +1 full), if any
   int pull_out_button = 1;
   int cursor_up_button = 2;
   int push_in_button = 3;
   int cursor_down_button = 4;
-  int cursor_axis = 1;          // stick y: below -threshold = cursor up, above = cursor down
+  int cursor_axis = 1;  // stick y: below -threshold = cursor up, above = cursor down
   float axis_threshold = 0.5f;
 };
 
 // The buttons of one joystick state under `mapping`.
-protocol::JoystickButtons map_joystick(const JoystickState& state, const JoystickMapping& mapping = {});
+protocol::JoystickButtons map_joystick(const JoystickState& state,
+                                       const JoystickMapping& mapping = {});
 
 // True when any of the joystick's buttons is pressed.
 bool any_button(const JoystickState& state);

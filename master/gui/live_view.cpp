@@ -27,24 +27,40 @@ namespace {
 render::ToolModel model_of(ToolId id) {
   using M = render::ToolModel;
   switch (id) {
-    case ToolId::cursor_bigger: return M::plus;
-    case ToolId::sculpt_mode: return M::sphere;
-    case ToolId::paint_mode: return M::brush;
-    case ToolId::save: return M::disk;
-    case ToolId::cursor_smaller: return M::minus;
-    case ToolId::drag_mode: return M::drag;
-    case ToolId::pipes: return M::pipe;
-    case ToolId::landscape: return M::landscape;
-    case ToolId::blob_cube: return M::cube;
-    case ToolId::blob_sphere: return M::sphere;
-    case ToolId::blob_cylinder: return M::cylinder;
-    case ToolId::blob_cone: return M::cone;
-    case ToolId::blob_pyramid: return M::pyramid;
-    case ToolId::reset: return M::reset;
-    default: break;
+    case ToolId::cursor_bigger:
+      return M::plus;
+    case ToolId::sculpt_mode:
+      return M::sphere;
+    case ToolId::paint_mode:
+      return M::brush;
+    case ToolId::save:
+      return M::disk;
+    case ToolId::cursor_smaller:
+      return M::minus;
+    case ToolId::drag_mode:
+      return M::drag;
+    case ToolId::pipes:
+      return M::pipe;
+    case ToolId::landscape:
+      return M::landscape;
+    case ToolId::blob_cube:
+      return M::cube;
+    case ToolId::blob_sphere:
+      return M::sphere;
+    case ToolId::blob_cylinder:
+      return M::cylinder;
+    case ToolId::blob_cone:
+      return M::cone;
+    case ToolId::blob_pyramid:
+      return M::pyramid;
+    case ToolId::reset:
+      return M::reset;
+    default:
+      break;
   }
   const auto n = static_cast<std::uint32_t>(id);
-  if (n >= static_cast<std::uint32_t>(ToolId::color_0) && n < static_cast<std::uint32_t>(ToolId::load_0))
+  if (n >= static_cast<std::uint32_t>(ToolId::color_0) &&
+      n < static_cast<std::uint32_t>(ToolId::load_0))
     return M::palette;
   return M::saved_mesh;
 }
@@ -57,8 +73,10 @@ glm::vec4 palette_display(const ToolModel& t) {
   const protocol::Rgba& c = t.color;
   int ones = 0, which = 0;
   for (int k = 0; k < 4; ++k) {
-    if (c[k] == 1.0f) ++ones, which = k;
-    else if (c[k] != 0.0f) ones = 99;
+    if (c[k] == 1.0f)
+      ++ones, which = k;
+    else if (c[k] != 0.0f)
+      ones = 99;
   }
   if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
   return {c[0], c[1], c[2], 1.0f};
@@ -66,7 +84,8 @@ glm::vec4 palette_display(const ToolModel& t) {
 
 }  // namespace
 
-render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected, std::optional<std::uint32_t> highlighted) {
+render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
+                                   std::optional<std::uint32_t> highlighted) {
   render::ToolShelfState s;
   for (const ToolModel& t : tool_layout()) {
     render::ShelfTool st;
@@ -132,9 +151,9 @@ SceneDrawer::Created SceneDrawer::create(const config::Config& config) {
 namespace {
 // A cheap fingerprint of what the info board shows, to rebuild its text only on change.
 std::string info_key(const render::InfoScreenState& info) {
-  std::string k = std::to_string(static_cast<int>(info.layout)) + "|" + std::to_string(info.opacity) + "|" +
-                  std::to_string(info.image.width) + "x" + std::to_string(info.image.height) + "|" +
-                  std::to_string(info.image.rgba.size());
+  std::string k = std::to_string(static_cast<int>(info.layout)) + "|" +
+                  std::to_string(info.opacity) + "|" + std::to_string(info.image.width) + "x" +
+                  std::to_string(info.image.height) + "|" + std::to_string(info.image.rgba.size());
   for (const auto& l : info.lines)
     k += "|" + l.text + "@" + std::to_string(l.color.r) + "," + std::to_string(l.color.g) + "," +
          std::to_string(l.color.b);
@@ -192,7 +211,8 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
   thumbnails_[g.front().seq] = std::move(picture);
   // Keep only what the Scene's gallery still lists.
   for (auto it = thumbnails_.begin(); it != thumbnails_.end();) {
-    const bool listed = std::any_of(g.begin(), g.end(), [&](const auto& e) { return e.seq == it->first; });
+    const bool listed =
+        std::any_of(g.begin(), g.end(), [&](const auto& e) { return e.seq == it->first; });
     it = listed ? std::next(it) : thumbnails_.erase(it);
   }
 }

@@ -45,7 +45,7 @@ render::ViewState view_from_sync(const protocol::SyncBuffer& sync);
 render::Image read_window_pixels(int width, int height);
 
 struct DrawStats {
-  render::SyncStats mesh;   // the last MeshSurface::sync
+  render::SyncStats mesh;  // the last MeshSurface::sync
   bool tools_changed = false;
 };
 
@@ -61,7 +61,8 @@ class SceneDrawer {
   // The frame for this Scene and these poses (view_projection and eye still to set):
   // syncs the mesh buffers, reads the Scene's view values, updates tools and the info
   // screen when they changed. `now_ms`: the program's clock (info screen fade only).
-  render::FrameInput prepare(const replica::Scene& scene, const render::ViewState& view, std::uint64_t now_ms);
+  render::FrameInput prepare(const replica::Scene& scene, const render::ViewState& view,
+                             std::uint64_t now_ms);
   // The gallery of saved meshes (Scene::state().gallery, MESH_SAVED). No mesh bytes
   // travel: each program renders the thumbnail of its own mesh, identical on every
   // instance at that command. on_applied: after each command the program applied,

@@ -1,12 +1,14 @@
 #include "master/gui/master_window.h"
 
+// epoxy/gl.h before anything that may include GL/gl.h (GLFW does).
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -27,7 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kHistory = 120;        // info bar samples (about a minute at 2 Hz)
+constexpr std::size_t kHistory = 120;  // info bar samples (about a minute at 2 Hz)
 constexpr double kSampleEveryS = 0.5;
 constexpr double kFrameBudgetMs = 1000.0 / 60.0;
 
@@ -84,7 +86,8 @@ MasterWindow::~MasterWindow() {
   if (impl_->context) impl_->context->make_current();
 }
 
-std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config, const MasterWindowOptions& o,
+std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
+                                                   const MasterWindowOptions& o,
                                                    std::string* error) {
   auto impl = std::make_unique<Impl>();
   impl->config = config;
@@ -122,7 +125,8 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   }
   if (o.audio) {
     impl->audio = render::Audio::open();
-    if (impl->audio->has_device()) impl->log.push_back({false, "imc-master: audio: " + impl->audio->status()});
+    if (impl->audio->has_device())
+      impl->log.push_back({false, "imc-master: audio: " + impl->audio->status()});
     impl->audio->set_volume(o.volume);
   }
   impl->state.volume = o.volume;
@@ -130,14 +134,16 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   if (!o.test_joystick.empty()) {
     impl->joystick_present = true;
   } else if (o.joystick) {
-    for (const JoystickState& s : poll_glfw_joysticks()) impl->joystick_present = impl->joystick_present || s.present;
+    for (const JoystickState& s : poll_glfw_joysticks())
+      impl->joystick_present = impl->joystick_present || s.present;
   }
   int x = 0, y = 0, ww = 0, wh = 0;
   glfwGetWindowPos(impl->context->window(), &x, &y);
   glfwGetWindowSize(impl->context->window(), &ww, &wh);
-  impl->log.push_back({false, "imc-master: window " + std::to_string(ww) + "x" + std::to_string(wh) + " at (" +
-                                  std::to_string(x) + ", " + std::to_string(y) + "), " + impl->context->version() +
-                                  " / " + impl->context->renderer() +
+  impl->log.push_back({false, "imc-master: window " + std::to_string(ww) + "x" +
+                                  std::to_string(wh) + " at (" + std::to_string(x) + ", " +
+                                  std::to_string(y) + "), " + impl->context->version() + " / " +
+                                  impl->context->renderer() +
                                   (impl->joystick_present ? "; a joystick is present" : "")});
   return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
 }
@@ -148,7 +154,9 @@ std::vector<LogLine> MasterWindow::take_log() {
   return out;
 }
 
-bool MasterWindow::joystick_present() const { return impl_->joystick_present; }
+bool MasterWindow::joystick_present() const {
+  return impl_->joystick_present;
+}
 
 const std::string& MasterWindow::audio_status() const {
   static const std::string off = "audio off ([audio] enabled = false)";
@@ -169,14 +177,17 @@ void MasterWindow::draw_scene(const MasterFrame& in) {
   // saved() call): the live mesh is still the saved one while only commands that leave
   // the mesh alone (info screen, tool selector, colour, another save) followed it.
   const replica::Scene& scene = in.core->scene();
-  if (const auto& g = scene.state().gallery;
-      !g.empty() && g.front().seq != m.no_picture_seq && m.drawer->thumbnails().count(g.front().seq) == 0) {
+  if (const auto& g = scene.state().gallery; !g.empty() && g.front().seq != m.no_picture_seq &&
+                                             m.drawer->thumbnails().count(g.front().seq) == 0) {
     const auto log = in.core->log().entries();
     bool unchanged = true;
-    for (auto it = log.rbegin(); it != log.rend() && protocol::sequence_number(it->command) > g.front().seq; ++it) {
+    for (auto it = log.rbegin();
+         it != log.rend() && protocol::sequence_number(it->command) > g.front().seq; ++it) {
       const protocol::Command& c = it->command;
-      unchanged = std::holds_alternative<protocol::InfoMessage>(c) || std::holds_alternative<protocol::ToolHighlight>(c) ||
-                  std::holds_alternative<protocol::ToolSelect>(c) || std::holds_alternative<protocol::SetColor>(c) ||
+      unchanged = std::holds_alternative<protocol::InfoMessage>(c) ||
+                  std::holds_alternative<protocol::ToolHighlight>(c) ||
+                  std::holds_alternative<protocol::ToolSelect>(c) ||
+                  std::holds_alternative<protocol::SetColor>(c) ||
                   std::holds_alternative<protocol::MeshSaved>(c);
       if (!unchanged) break;
     }
@@ -215,14 +226,27 @@ std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/
     }
     if (typing) continue;  // letters go to the chat line
     switch (key) {
-      case GLFW_KEY_T: hot.push_back(render::HotKey::open_chat); break;
-      case GLFW_KEY_F10: hot.push_back(render::HotKey::quit); break;
+      case GLFW_KEY_T:
+        hot.push_back(render::HotKey::open_chat);
+        break;
+      case GLFW_KEY_F10:
+        hot.push_back(render::HotKey::quit);
+        break;
       case GLFW_KEY_P:
-      case GLFW_KEY_F12: hot.push_back(render::HotKey::screenshot); break;
-      case GLFW_KEY_M: hot.push_back(render::HotKey::toggle_sound); break;
-      case GLFW_KEY_D: hot.push_back(render::HotKey::toggle_debug_mesh); break;
-      case GLFW_KEY_C: m.camera_view = !m.camera_view; break;
-      default: break;
+      case GLFW_KEY_F12:
+        hot.push_back(render::HotKey::screenshot);
+        break;
+      case GLFW_KEY_M:
+        hot.push_back(render::HotKey::toggle_sound);
+        break;
+      case GLFW_KEY_D:
+        hot.push_back(render::HotKey::toggle_debug_mesh);
+        break;
+      case GLFW_KEY_C:
+        m.camera_view = !m.camera_view;
+        break;
+      default:
+        break;
     }
   }
   auto commands = m.gui.draw(m.state, hot);
@@ -241,7 +265,8 @@ void MasterWindow::cues(const MasterFrame& in) {
     if (const auto* a = std::get_if<protocol::Action>(&command)) {
       // One click when an action starts (a drag's begin, or the first step of a
       // sculpt/paint run), not on every step of it.
-      if (a->phase == protocol::DragPhase::begin || (a->phase == protocol::DragPhase::none && !m.last_was_action)) {
+      if (a->phase == protocol::DragPhase::begin ||
+          (a->phase == protocol::DragPhase::none && !m.last_was_action)) {
         ++stats_.clicks;
         if (m.audio) m.audio->play(render::Cue::click, wand);
       }
@@ -272,13 +297,14 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     }
     switch (m.joystick.update(slots)) {
       case JoystickAdopter::Event::adopted:
-        m.log.push_back({false, "imc-master: joystick " + std::to_string(*m.joystick.adopted()) + " '" +
-                                    m.joystick.name() + "' adopted"});
+        m.log.push_back({false, "imc-master: joystick " + std::to_string(*m.joystick.adopted()) +
+                                    " '" + m.joystick.name() + "' adopted"});
         break;
       case JoystickAdopter::Event::lost:
         m.log.push_back({true, "imc-master: the joystick is gone; emulated markers"});
         break;
-      case JoystickAdopter::Event::none: break;
+      case JoystickAdopter::Event::none:
+        break;
     }
     out.joystick = m.joystick.buttons();
   }
@@ -293,7 +319,8 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     s.tx_kbps = float(double(in.tx_bytes - m.sample_tx) / 1024.0 / since);
     s.rx_kbps = float(double(in.rx_bytes - m.sample_rx) / 1024.0 / since);
     s.fps = float(double(m.sample_frames) / since);
-    s.load = m.sample_frames ? float(m.sample_busy_ms / double(m.sample_frames) / kFrameBudgetMs) : 0.0f;
+    s.load =
+        m.sample_frames ? float(m.sample_busy_ms / double(m.sample_frames) / kFrameBudgetMs) : 0.0f;
     m.state.history.push_back(s);
     if (m.state.history.size() > kHistory) m.state.history.erase(m.state.history.begin());
     m.sample_tx = in.tx_bytes;
@@ -310,8 +337,8 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     m.screenshot_pending = false;
     int w = 0, h = 0;
     glfwGetFramebufferSize(m.context->window(), &w, &h);
-    const std::string path =
-        m.options.screenshot_dir + "/imc-master-screenshot-" + std::to_string(++m.screenshot_count) + ".png";
+    const std::string path = m.options.screenshot_dir + "/imc-master-screenshot-" +
+                             std::to_string(++m.screenshot_count) + ".png";
     const std::string err = render::write_png(read_window_pixels(w, h), path);
     if (err.empty()) {
       ++stats_.screenshots;
@@ -417,16 +444,24 @@ std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const 
   while (std::getline(in, item, ',')) {
     const auto colon = item.find(':');
     char* end = nullptr;
-    const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+    const unsigned long long frame =
+        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
     const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
     int code = -1;
-    if (key == "c") code = GLFW_KEY_C;
-    else if (key == "p") code = GLFW_KEY_P;
-    else if (key == "m") code = GLFW_KEY_M;
-    else if (key == "d") code = GLFW_KEY_D;
-    else if (key == "t") code = GLFW_KEY_T;
-    else if (key == "F10") code = GLFW_KEY_F10;
-    else if (key == "Escape") code = GLFW_KEY_ESCAPE;
+    if (key == "c")
+      code = GLFW_KEY_C;
+    else if (key == "p")
+      code = GLFW_KEY_P;
+    else if (key == "m")
+      code = GLFW_KEY_M;
+    else if (key == "d")
+      code = GLFW_KEY_D;
+    else if (key == "t")
+      code = GLFW_KEY_T;
+    else if (key == "F10")
+      code = GLFW_KEY_F10;
+    else if (key == "Escape")
+      code = GLFW_KEY_ESCAPE;
     if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
       *error = "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape";
       return std::nullopt;
@@ -436,20 +471,24 @@ std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const 
   return out;
 }
 
-std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(const std::string& text,
-                                                                                 std::string* error) {
+std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
+    const std::string& text, std::string* error) {
   std::vector<std::pair<std::uint64_t, std::string>> out;
   std::istringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
     const auto colon = item.find(':');
     char* end = nullptr;
-    const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+    const unsigned long long frame =
+        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
     const std::string action = colon == std::string::npos ? "" : item.substr(colon + 1);
-    const bool known = action == "pipes" || action == "landscape" || action == "blob" || action == "save" ||
-                       action == "reset" || action == "debug" || (action.rfind("chat=", 0) == 0 && action.size() > 5);
+    const bool known = action == "pipes" || action == "landscape" || action == "blob" ||
+                       action == "save" || action == "reset" || action == "debug" ||
+                       (action.rfind("chat=", 0) == 0 && action.size() > 5);
     if (colon == std::string::npos || end != item.c_str() + colon || !known) {
-      *error = "'" + item + "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug chat=TEXT";
+      *error = "'" + item +
+               "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
+               "chat=TEXT";
       return std::nullopt;
     }
     out.emplace_back(frame, action);
@@ -492,13 +531,16 @@ JoystickScript read_joystick_script(const std::string& path) {
       }
       char* end = nullptr;
       const double v = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' || (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
+      if (end == word.c_str() || *end != '\0' ||
+          (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
         out.error = path + ":" + std::to_string(number) + ": '" + word + "' is not " +
                     (axes ? "an axis value in -1..1" : "a button state 0 or 1");
         return out;
       }
-      if (axes) s.axes.push_back(static_cast<float>(v));
-      else s.buttons.push_back(v == 1.0 ? 1 : 0);
+      if (axes)
+        s.axes.push_back(static_cast<float>(v));
+      else
+        s.buttons.push_back(v == 1.0 ? 1 : 0);
     }
     for (long i = 0; i < frames; ++i) out.frames.push_back(s);
   }

@@ -28,14 +28,14 @@ namespace imc::master::gui {
 struct MasterWindowOptions {
   int width = 1024;
   int height = 768;
-  int x = -1, y = -1;           // placement when >= 0
-  bool decorated = true;        // false in the joined layout of `scripts/launch full`
-  bool gui = true;              // the ImGui overlay
-  bool audio = true;            // open the sound device (config [audio] enabled)
+  int x = -1, y = -1;     // placement when >= 0
+  bool decorated = true;  // false in the joined layout of `scripts/launch full`
+  bool gui = true;        // the ImGui overlay
+  bool audio = true;      // open the sound device (config [audio] enabled)
   float volume = 0.8f;
-  bool joystick = true;         // poll GLFW joysticks
-  std::string screenshot_dir = ".";  // where the screenshot hotkey / menu writes
-  std::string final_screenshot;      // at exit: the last frame with the GUI (PNG)
+  bool joystick = true;                // poll GLFW joysticks
+  std::string screenshot_dir = ".";    // where the screenshot hotkey / menu writes
+  std::string final_screenshot;        // at exit: the last frame with the GUI (PNG)
   std::string final_scene_screenshot;  // at exit: the same frame without the GUI (PNG)
   // Test-only: joystick slot 0's state for each frame (the last one held) instead of
   // GLFW's joysticks; non-empty means a joystick is present from the start.
@@ -50,12 +50,13 @@ struct MasterWindowOptions {
 
 // Test-only: "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset debug
 // or chat=TEXT (TEXT without commas); nullopt with `error` set when malformed.
-std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(const std::string& text,
-                                                                                 std::string* error);
+std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
+    const std::string& text, std::string* error);
 
 // Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape (e.g. "5:c,9:p");
 // nullopt with `error` set when malformed.
-std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text, std::string* error);
+std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
+                                                                          std::string* error);
 
 // Test-only: the `--test-joystick FILE` script: lines `FRAMES b0 b1 ... [axes a0 a1 ...]`
 // (buttons 0/1, axes -1..1), each held for FRAMES frames; '#' comments. Errors name
@@ -73,20 +74,20 @@ struct MasterFrame {
   const InputFrame* input = nullptr;
   std::uint64_t tx_bytes = 0;  // total, the window turns them into KB/s
   std::uint64_t rx_bytes = 0;
-  double calc_ms = 0.0;        // MasterCore time since the last frame
+  double calc_ms = 0.0;  // MasterCore time since the last frame
   std::vector<render::ReplicaLight> replicas;
 };
 
 struct MasterFrameResult {
-  GuiEffects effects;                                // tools, commands and quit for the master
+  GuiEffects effects;                                 // tools, commands and quit for the master
   std::optional<protocol::JoystickButtons> joystick;  // the adopted joystick (nullopt: markers)
-  bool closed = false;                               // the window was closed
+  bool closed = false;                                // the window was closed
 };
 
 struct MasterWindowStats {
   std::uint64_t frames = 0;
   double total_frame_ms = 0.0;
-  std::uint64_t clicks = 0;   // audio cues asked for (also without a device)
+  std::uint64_t clicks = 0;  // audio cues asked for (also without a device)
   std::uint64_t chimes = 0;
   std::uint64_t screenshots = 0;
   std::uint64_t thumbnails = 0;
@@ -100,7 +101,8 @@ struct LogLine {
 
 class MasterWindow {
  public:
-  static std::unique_ptr<MasterWindow> create(const config::Config& config, const MasterWindowOptions& options,
+  static std::unique_ptr<MasterWindow> create(const config::Config& config,
+                                              const MasterWindowOptions& options,
                                               std::string* error);
   ~MasterWindow();
   MasterWindow(const MasterWindow&) = delete;

@@ -16,17 +16,24 @@ constexpr auto kLingerPoll = std::chrono::milliseconds(10);
 constexpr int kLingerPolls = 100;  // at most 1 s to flush a REJECT before closing
 }  // namespace
 
-Broadcaster::Broadcaster(boost::asio::io_context& io, BroadcasterOptions options, BroadcasterHooks hooks)
+Broadcaster::Broadcaster(boost::asio::io_context& io, BroadcasterOptions options,
+                         BroadcasterHooks hooks)
     : options_(std::move(options)),
       hooks_(std::move(hooks)),
       watch_timer_(io),
       linger_timer_(io),
-      server_(io, options_.server,
-              protocol::net::ServerHandlers{
-                  [this](protocol::net::SessionId id, const std::string& peer) { on_accept(id, peer); },
-                  [this](protocol::net::SessionId id, std::span<const std::uint8_t> b) { on_data(id, b); },
-                  [this](protocol::net::SessionId id, const std::string& why) { on_disconnect(id, why); }}) {
-  protocol::net::keep_large_buffers();  // snapshots: reuse multi-MB buffers instead of faulting in fresh pages
+      server_(
+          io, options_.server,
+          protocol::net::ServerHandlers{
+              [this](protocol::net::SessionId id, const std::string& peer) { on_accept(id, peer); },
+              [this](protocol::net::SessionId id, std::span<const std::uint8_t> b) {
+                on_data(id, b);
+              },
+              [this](protocol::net::SessionId id, const std::string& why) {
+                on_disconnect(id, why);
+              }}) {
+  protocol::net::keep_large_buffers();  // snapshots: reuse multi-MB buffers instead of faulting in
+                                        // fresh pages
 }
 
 std::optional<std::string> Broadcaster::listen(const std::string& host, std::uint16_t port) {
@@ -45,7 +52,8 @@ void Broadcaster::log(const std::string& line, bool warn) {
 }
 
 void Broadcaster::on_accept(protocol::net::SessionId id, const std::string& peer) {
-  sessions_.emplace(id, Session{protocol::FrameDecoder(options_.limits), false, false, std::nullopt});
+  sessions_.emplace(id,
+                    Session{protocol::FrameDecoder(options_.limits), false, false, std::nullopt});
   table_.add(static_cast<std::uint32_t>(id), peer);
   log("client " + std::to_string(id) + " " + peer + ": connected, awaiting HELLO");
 }
@@ -75,8 +83,9 @@ void Broadcaster::on_data(protocol::net::SessionId id, std::span<const std::uint
     if (!command) {
       ++stats_.protocol_violations;
       const bool server_only = command.error().kind == protocol::ErrorKind::server_only;
-      close_after_flush(id, (server_only ? "sent a server-only command: " : "undecodable command: ") +
-                                command.error().message());
+      close_after_flush(id,
+                        (server_only ? "sent a server-only command: " : "undecodable command: ") +
+                            command.error().message());
       return;
     }
     handle(id, s, command.value());
@@ -91,7 +100,8 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
     const auto* hello = std::get_if<protocol::Hello>(&command);
     if (!hello) {
       ++stats_.protocol_violations;
-      close_after_flush(id, "expected HELLO first, got " + std::string(protocol::command_name(command)));
+      close_after_flush(
+          id, "expected HELLO first, got " + std::string(protocol::command_name(command)));
       return;
     }
     auto answer = protocol::answer_hello(*hello, options_.policy, static_cast<std::uint32_t>(id));
@@ -115,10 +125,13 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
     const auto& req = std::get<protocol::SnapshotRequest>(command);
     if (!hooks_.snapshot) return;
     const protocol::Command snapshot = protocol::Snapshot{hooks_.snapshot()};
-    const auto bytes = protocol::net::make_shared_bytes(protocol::encode_frame(snapshot, options_.frames));
+    const auto bytes =
+        protocol::net::make_shared_bytes(protocol::encode_frame(snapshot, options_.frames));
     if (bytes->size() > options_.server.write_queue_limit_bytes) {
-      log(who + ": snapshot of " + std::to_string(bytes->size()) + " bytes exceeds the per-replica queue limit of " +
-              std::to_string(options_.server.write_queue_limit_bytes) + " bytes; raise replica_queue_limit_bytes",
+      log(who + ": snapshot of " + std::to_string(bytes->size()) +
+              " bytes exceeds the per-replica queue limit of " +
+              std::to_string(options_.server.write_queue_limit_bytes) +
+              " bytes; raise replica_queue_limit_bytes",
           true);
     }
     if (!server_.send(id, bytes)) return;  // over the bound: the server dropped the client
@@ -163,19 +176,23 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
 }
 
 void Broadcaster::send_to(protocol::net::SessionId id, const protocol::Command& command) {
-  const auto bytes = protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames));
+  const auto bytes =
+      protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames));
   stats_.tx_bytes += bytes->size();
   server_.send(id, bytes);
 }
 
 void Broadcaster::send(const protocol::Command& command) {
-  const auto bytes = protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames));
+  const auto bytes =
+      protocol::net::make_shared_bytes(protocol::encode_frame(command, options_.frames));
   std::vector<protocol::net::SessionId> ids;
   for (const auto& [id, s] : sessions_)
     if (s.admitted && !s.closing) ids.push_back(id);
   for (protocol::net::SessionId id : ids) {
-    if (!server_.send(id, bytes)) ++stats_.dropped_stuck;  // the server disconnected it
-    else stats_.tx_bytes += bytes->size();
+    if (!server_.send(id, bytes))
+      ++stats_.dropped_stuck;  // the server disconnected it
+    else
+      stats_.tx_bytes += bytes->size();
   }
   if (protocol::is_replicated(command)) ++stats_.commands_sent;
 }

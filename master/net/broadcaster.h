@@ -30,7 +30,7 @@ namespace imc::master::net {
 
 struct BroadcasterOptions {
   protocol::HandshakePolicy policy{};
-  protocol::net::ServerOptions server{};       // write_queue_limit_bytes: the per-replica bound
+  protocol::net::ServerOptions server{};  // write_queue_limit_bytes: the per-replica bound
   protocol::FrameOptions frames{};
   protocol::Limits limits{};
   std::chrono::milliseconds stall_timeout{3000};  // unsent bytes this long: the replica is stuck
@@ -44,7 +44,7 @@ struct BroadcasterHooks {
 };
 
 struct BroadcasterStats {
-  std::uint64_t commands_sent = 0;      // replicated commands broadcast
+  std::uint64_t commands_sent = 0;  // replicated commands broadcast
   std::uint64_t snapshots_sent = 0;
   std::uint64_t divergence_reports = 0;
   std::uint64_t rejected_handshakes = 0;

@@ -6,10 +6,14 @@ namespace imc::master::net {
 
 std::string_view client_state_name(ClientState s) {
   switch (s) {
-    case ClientState::inactive: return "inactive";
-    case ClientState::online: return "online";
-    case ClientState::offline: return "offline";
-    case ClientState::diverged: return "diverged";
+    case ClientState::inactive:
+      return "inactive";
+    case ClientState::online:
+      return "online";
+    case ClientState::offline:
+      return "offline";
+    case ClientState::diverged:
+      return "diverged";
   }
   return "unknown";
 }
@@ -43,8 +47,10 @@ std::size_t ClientTable::count(ClientState state) const {
 std::vector<std::string> ClientTable::describe() const {
   std::vector<std::string> out;
   for (const auto& [id, e] : entries_) {
-    std::string line = "client " + std::to_string(id) + " " + e.peer + " " + std::string(client_state_name(e.state)) +
-                       " seq=" + std::to_string(e.applied_seq) + " hash=" + protocol::hex64(e.state_hash);
+    std::string line = "client " + std::to_string(id) + " " + e.peer + " " +
+                       std::string(client_state_name(e.state)) +
+                       " seq=" + std::to_string(e.applied_seq) +
+                       " hash=" + protocol::hex64(e.state_hash);
     if (!e.last_reason.empty()) line += " (" + e.last_reason + ")";
     out.push_back(std::move(line));
   }

@@ -25,7 +25,7 @@ struct ClientEntry {
   std::uint64_t state_hash = 0;
   std::uint64_t divergence_reports = 0;
   std::uint64_t snapshots_sent = 0;
-  std::string last_reason;        // why it went offline (or the last divergence)
+  std::string last_reason;  // why it went offline (or the last divergence)
 };
 
 class ClientTable {

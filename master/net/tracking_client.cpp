@@ -42,7 +42,8 @@ TrackingClient::TrackingClient(boost::asio::io_context& io, const protocol::net:
                       if (on_end_) on_end_();
                       return;
                     }
-                    if (retry_ms >= 0) log("tracking: " + reason + "; retry in " + std::to_string(retry_ms) + " ms");
+                    if (retry_ms >= 0)
+                      log("tracking: " + reason + "; retry in " + std::to_string(retry_ms) + " ms");
                   }}) {
   const double rate = std::clamp(options_.rate_hz, 1.0, 1000.0);
   period_us_ = static_cast<std::uint64_t>(std::llround(1e6 / rate));
@@ -69,7 +70,8 @@ void TrackingClient::schedule() {
   const auto due = std::chrono::microseconds(tick_index_ * period_us_);
   const auto now = clock_.now() - start_;
   if (now > due + std::chrono::microseconds(period_us_)) {
-    const auto behind = static_cast<std::uint64_t>((now - due) / std::chrono::microseconds(period_us_));
+    const auto behind =
+        static_cast<std::uint64_t>((now - due) / std::chrono::microseconds(period_us_));
     tick_index_ += behind;
     stats_.skipped_ticks += behind;
   }
@@ -84,7 +86,8 @@ void TrackingClient::schedule() {
 void TrackingClient::tick() {
   ++stats_.ticks;
   const std::uint64_t tick_us = tick_index_ * period_us_;
-  if (outstanding_id_ && tick_index_ - outstanding_tick_index_ < std::max<std::uint32_t>(1, options_.timeout_periods)) {
+  if (outstanding_id_ && tick_index_ - outstanding_tick_index_ <
+                             std::max<std::uint32_t>(1, options_.timeout_periods)) {
     ++stats_.late_ticks;  // the reply may still come: one request at a time
     ++tick_index_;
     schedule();
@@ -144,7 +147,8 @@ void TrackingClient::on_data(std::span<const std::uint8_t> bytes) {
       // The reply names its tick: the one asked for or a later one.
       if (!parsed.value->id || *parsed.value->id < *outstanding_id_) {
         ++stats_.stale;
-        log("tracking: lockstep reply dropped: its id is not a tick at or after " + std::to_string(*outstanding_id_));
+        log("tracking: lockstep reply dropped: its id is not a tick at or after " +
+            std::to_string(*outstanding_id_));
         continue;
       }
       const std::uint64_t tick = *parsed.value->id;

@@ -38,18 +38,20 @@ struct TrackingClientOptions {
 struct TrackingClientStats {
   std::uint64_t ticks = 0;
   std::uint64_t requests = 0;
-  std::uint64_t replies = 0;     // well-formed, matching replies handed on
-  std::uint64_t malformed = 0;   // refused by parse_reply (or overlong)
-  std::uint64_t stale = 0;       // id did not match the outstanding request
-  std::uint64_t timeouts = 0;    // requests unanswered for timeout_periods ticks
-  std::uint64_t late_ticks = 0;  // ticks that sent nothing because a reply was still due
+  std::uint64_t replies = 0;        // well-formed, matching replies handed on
+  std::uint64_t malformed = 0;      // refused by parse_reply (or overlong)
+  std::uint64_t stale = 0;          // id did not match the outstanding request
+  std::uint64_t timeouts = 0;       // requests unanswered for timeout_periods ticks
+  std::uint64_t late_ticks = 0;     // ticks that sent nothing because a reply was still due
   std::uint64_t skipped_ticks = 0;  // ticks missed because the loop ran late
   std::uint64_t connections = 0;
 };
 
 struct TrackingClientHandlers {
   // One reply: the tick time of its request, the raw line (with '\n'), the parsed frame.
-  std::function<void(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame&)> on_reply;
+  std::function<void(std::uint64_t tick_us, const std::string& line,
+                     const protocol::TrackingFrame&)>
+      on_reply;
   std::function<void(std::uint64_t tick_us)> on_timeout;
   // Human-readable events (connects, disconnects, malformed replies).
   std::function<void(const std::string&)> on_log;
@@ -57,8 +59,8 @@ struct TrackingClientHandlers {
 
 class TrackingClient {
  public:
-  TrackingClient(boost::asio::io_context& io, const protocol::net::Clock& clock, TrackingClientOptions options,
-                 TrackingClientHandlers handlers);
+  TrackingClient(boost::asio::io_context& io, const protocol::net::Clock& clock,
+                 TrackingClientOptions options, TrackingClientHandlers handlers);
   TrackingClient(const TrackingClient&) = delete;
   TrackingClient& operator=(const TrackingClient&) = delete;
 

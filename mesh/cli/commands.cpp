@@ -43,7 +43,9 @@ class Report {
   }
   void add(const std::string& key, std::uint64_t v) { add(key, std::to_string(v), false); }
   void add_text(const std::string& key, const std::string& v) { add(key, v, true); }
-  void add_list(const std::string& key, const std::vector<std::string>& v) { lists_.push_back({key, v}); }
+  void add_list(const std::string& key, const std::vector<std::string>& v) {
+    lists_.push_back({key, v});
+  }
   void print(bool json) const {
     if (json) {
       std::string out = "{";

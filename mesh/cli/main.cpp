@@ -12,11 +12,14 @@ namespace {
 
 void add_file_options(CLI::App* cmd, FileOptions& o) {
   cmd->add_option("file", o.path, "mesh file (.obj or .ply)")->required();
-  cmd->add_option("--radius", o.radius, "scale to this bounding radius on import (0: keep the size)")
+  cmd->add_option("--radius", o.radius,
+                  "scale to this bounding radius on import (0: keep the size)")
       ->capture_default_str();
-  cmd->add_option("--merge-distance", o.merge_distance, "merge vertices closer than this (0: equal only)")
+  cmd->add_option("--merge-distance", o.merge_distance,
+                  "merge vertices closer than this (0: equal only)")
       ->capture_default_str();
-  cmd->add_option("--sharp-angle", o.sharp_angle_deg, "dihedral angle (degrees) above which edges are sharp")
+  cmd->add_option("--sharp-angle", o.sharp_angle_deg,
+                  "dihedral angle (degrees) above which edges are sharp")
       ->capture_default_str();
   cmd->add_flag("--strict", o.strict, "reject non-manifold input instead of repairing it");
   cmd->add_flag("--json", o.json, "print one JSON object");
@@ -31,14 +34,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   FileOptions info;
-  add_file_options(app.add_subcommand("info", "counts, border loops, sharp edges, validation, hash"), info);
+  add_file_options(
+      app.add_subcommand("info", "counts, border loops, sharp edges, validation, hash"), info);
   FileOptions valid;
-  add_file_options(app.add_subcommand("validate", "check every mesh invariant (exit 1 on violations)"), valid);
+  add_file_options(
+      app.add_subcommand("validate", "check every mesh invariant (exit 1 on violations)"), valid);
   FileOptions hash;
   add_file_options(app.add_subcommand("hash", "the state hash of the imported mesh"), hash);
 
   ConvertOptions conv;
-  auto* convert = app.add_subcommand("convert", "read one mesh file and write another (format by extension)");
+  auto* convert =
+      app.add_subcommand("convert", "read one mesh file and write another (format by extension)");
   add_file_options(convert, conv.in);
   convert->add_option("out", conv.out_path, "output file (.obj or .ply)")->required();
   convert->add_flag("--ascii", conv.ascii, "write PLY as ascii (default binary_little_endian)");
@@ -48,14 +54,18 @@ int main(int argc, char** argv) {
   add_file_options(remesh, rem.io.in);
   remesh->add_option("out", rem.io.out_path, "output file (.obj or .ply)")->required();
   remesh->add_option("--edge-length", rem.edge_length, "target edge length L")->required();
-  remesh->add_option("--iterations", rem.iterations, "rounds of split/collapse/flip/relax")->capture_default_str();
+  remesh->add_option("--iterations", rem.iterations, "rounds of split/collapse/flip/relax")
+      ->capture_default_str();
   remesh->add_flag("--ascii", rem.io.ascii, "write PLY as ascii");
-  remesh->add_flag("--no-project", rem.no_project, "do not project vertices back onto the input surface");
+  remesh->add_flag("--no-project", rem.no_project,
+                   "do not project vertices back onto the input surface");
 
   PrimitiveOptions prim;
-  auto* primitive = app.add_subcommand("primitive", "build a primitive: sphere, cube, cylinder, cone, pyramid, landscape");
+  auto* primitive = app.add_subcommand(
+      "primitive", "build a primitive: sphere, cube, cylinder, cone, pyramid, landscape");
   primitive->add_option("name", prim.name, "shape name")->required();
-  primitive->add_option("--edge-length", prim.edge_length, "preferred edge length L")->capture_default_str();
+  primitive->add_option("--edge-length", prim.edge_length, "preferred edge length L")
+      ->capture_default_str();
   primitive->add_option("--radius", prim.radius, "radius of the shape")->capture_default_str();
   primitive->add_option("--out", prim.out_path, "also write the mesh to this file");
   primitive->add_flag("--ascii", prim.ascii, "write PLY as ascii");

@@ -11,20 +11,23 @@ namespace {
 constexpr std::size_t kMaxRequestLine = 64;
 }
 
-CaptureServer::CaptureServer(boost::asio::io_context& io, std::vector<replay::LockstepReply> replies)
+CaptureServer::CaptureServer(boost::asio::io_context& io,
+                             std::vector<replay::LockstepReply> replies)
     : replies_(std::move(replies)),
       server_(io, net::tracking_server_options(),
-              net::ServerHandlers{
-                  [this](net::SessionId id, const std::string& peer) {
-                    ++stats_.sessions;
-                    readers_.emplace(id, LineReader(kMaxRequestLine));
-                    spdlog::info("tracking: session {} from {} (capture playback)", id, peer);
-                  },
-                  [this](net::SessionId id, std::span<const std::uint8_t> bytes) { on_data(id, bytes); },
-                  [this](net::SessionId id, const std::string& reason) {
-                    readers_.erase(id);
-                    spdlog::info("tracking: session {} closed: {}", id, reason);
-                  }}) {}
+              net::ServerHandlers{[this](net::SessionId id, const std::string& peer) {
+                                    ++stats_.sessions;
+                                    readers_.emplace(id, LineReader(kMaxRequestLine));
+                                    spdlog::info("tracking: session {} from {} (capture playback)",
+                                                 id, peer);
+                                  },
+                                  [this](net::SessionId id, std::span<const std::uint8_t> bytes) {
+                                    on_data(id, bytes);
+                                  },
+                                  [this](net::SessionId id, const std::string& reason) {
+                                    readers_.erase(id);
+                                    spdlog::info("tracking: session {} closed: {}", id, reason);
+                                  }}) {}
 
 std::optional<std::string> CaptureServer::start(const std::string& address, std::uint16_t port) {
   return server_.listen(address, port);
@@ -54,8 +57,9 @@ void CaptureServer::answer(net::SessionId id, const std::string& line) {
   if (!request.ok() || !request.value->id) {
     ++stats_.bad_requests;
     spdlog::warn("tracking: session {}: {}", id,
-                 request.ok() ? std::string("capture playback needs 'GET <tick>' (imc-master --lockstep)")
-                              : request.error.message);
+                 request.ok()
+                     ? std::string("capture playback needs 'GET <tick>' (imc-master --lockstep)")
+                     : request.error.message);
     return;
   }
   ++stats_.requests;

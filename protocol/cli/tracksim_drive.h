@@ -20,10 +20,11 @@ namespace imc::protocol {
 
 // The keys held during one step (the window maps GLFW keys onto these).
 struct DriveKeys {
-  bool forward = false, back = false, left = false, right = false, up = false, down = false;  // the body
-  bool turn_left = false, turn_right = false, look_up = false, look_down = false;             // the head
-  bool wand_forward = false, wand_back = false, wand_left = false, wand_right = false,          // the wand,
-      wand_up = false, wand_down = false;                                                       // relative to the head
+  bool forward = false, back = false, left = false, right = false, up = false,
+       down = false;                                                                    // the body
+  bool turn_left = false, turn_right = false, look_up = false, look_down = false;       // the head
+  bool wand_forward = false, wand_back = false, wand_left = false, wand_right = false,  // the wand,
+      wand_up = false, wand_down = false;  // relative to the head
   bool fast = false, slow = false;
   bool trigger = false, pull_out = false, push_in = false, cursor_up = false, cursor_down = false;
   bool reset = false;  // back to the start pose, everything released
@@ -42,7 +43,7 @@ struct DriveSpeeds {
 // 1e-4, angles 0.001 degree) so that a recorded script prints them short and exactly.
 struct DriveState {
   std::array<double, 3> head{0.0, 1.7, 0.6};
-  double yaw_deg = 0.0;     // about +y, positive turns left; kept in [-180, 180)
+  double yaw_deg = 0.0;      // about +y, positive turns left; kept in [-180, 180)
   double pitch_deg = -12.0;  // about the head's x, positive looks up; [-85, 85]
   std::array<double, 3> wand_offset{0.2, -0.4, -0.35};  // joystick - head, in the head's yaw frame
   double trigger = 0.0;
@@ -54,9 +55,15 @@ inline constexpr double kDriveHeadMinY = 0.3, kDriveHeadMaxY = 2.5, kDriveRoomHa
 inline constexpr double kDrivePitchLimitDeg = 85.0, kDriveWandReachM = 1.0;
 
 namespace drive_detail {
-inline double on_grid(double v, double per_unit) { return std::round(v * per_unit) / per_unit + 0.0; }
-inline double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
-inline double axis(bool plus, bool minus) { return (plus ? 1.0 : 0.0) - (minus ? 1.0 : 0.0); }
+inline double on_grid(double v, double per_unit) {
+  return std::round(v * per_unit) / per_unit + 0.0;
+}
+inline double clamp(double v, double lo, double hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+inline double axis(bool plus, bool minus) {
+  return (plus ? 1.0 : 0.0) - (minus ? 1.0 : 0.0);
+}
 // sin and cos of the yaw, from the deterministic half-angle quaternion.
 inline void yaw_sin_cos(double yaw_deg, double& s, double& c) {
   const auto q = ypr_degrees_to_quaternion(yaw_deg, 0.0, 0.0);  // (cos y/2, 0, sin y/2, 0)
@@ -67,7 +74,8 @@ inline void yaw_sin_cos(double yaw_deg, double& s, double& c) {
 
 // One step of `dt_s` seconds (a negative or NaN dt moves nothing; buttons still follow
 // the keys). Forward is the head's yaw direction, level; up is +y.
-inline DriveState drive_step(const DriveState& s, const DriveKeys& k, double dt_s, const DriveSpeeds& v = {}) {
+inline DriveState drive_step(const DriveState& s, const DriveKeys& k, double dt_s,
+                             const DriveSpeeds& v = {}) {
   using namespace drive_detail;
   if (k.reset) return DriveState{};
   const double dt = dt_s > 0.0 ? dt_s : 0.0;
@@ -79,21 +87,28 @@ inline DriveState drive_step(const DriveState& s, const DriveKeys& k, double dt_
   const double side = axis(k.right, k.left) * v.walk_m_per_s * f * dt;
   const double rise = axis(k.up, k.down) * v.walk_m_per_s * f * dt;
   // forward = (-sin, 0, -cos), right = (cos, 0, -sin)
-  n.head[0] = on_grid(clamp(s.head[0] - fwd * sn + side * cs, -kDriveRoomHalfM, kDriveRoomHalfM), 1e4);
+  n.head[0] =
+      on_grid(clamp(s.head[0] - fwd * sn + side * cs, -kDriveRoomHalfM, kDriveRoomHalfM), 1e4);
   n.head[1] = on_grid(clamp(s.head[1] + rise, kDriveHeadMinY, kDriveHeadMaxY), 1e4);
-  n.head[2] = on_grid(clamp(s.head[2] - fwd * cs - side * sn, -kDriveRoomHalfM, kDriveRoomHalfM), 1e4);
-  double yaw = on_grid(s.yaw_deg + axis(k.turn_left, k.turn_right) * v.turn_deg_per_s * f * dt, 1e3);
+  n.head[2] =
+      on_grid(clamp(s.head[2] - fwd * cs - side * sn, -kDriveRoomHalfM, kDriveRoomHalfM), 1e4);
+  double yaw =
+      on_grid(s.yaw_deg + axis(k.turn_left, k.turn_right) * v.turn_deg_per_s * f * dt, 1e3);
   while (yaw >= 180.0) yaw -= 360.0;
   while (yaw < -180.0) yaw += 360.0;
   n.yaw_deg = yaw;
-  n.pitch_deg = on_grid(clamp(s.pitch_deg + axis(k.look_up, k.look_down) * v.turn_deg_per_s * f * dt,
-                              -kDrivePitchLimitDeg, kDrivePitchLimitDeg), 1e3);
+  n.pitch_deg =
+      on_grid(clamp(s.pitch_deg + axis(k.look_up, k.look_down) * v.turn_deg_per_s * f * dt,
+                    -kDrivePitchLimitDeg, kDrivePitchLimitDeg),
+              1e3);
   const double wand = v.wand_m_per_s * f * dt;
   const double d[3] = {axis(k.wand_right, k.wand_left) * wand, axis(k.wand_up, k.wand_down) * wand,
                        axis(k.wand_back, k.wand_forward) * wand};
   for (int i = 0; i < 3; ++i)
-    n.wand_offset[i] = on_grid(clamp(s.wand_offset[i] + d[i], -kDriveWandReachM, kDriveWandReachM), 1e4);
-  n.trigger = on_grid(clamp(s.trigger + (k.trigger ? 1.0 : -1.0) * v.trigger_per_s * dt, 0.0, 1.0), 1e4);
+    n.wand_offset[i] =
+        on_grid(clamp(s.wand_offset[i] + d[i], -kDriveWandReachM, kDriveWandReachM), 1e4);
+  n.trigger =
+      on_grid(clamp(s.trigger + (k.trigger ? 1.0 : -1.0) * v.trigger_per_s * dt, 0.0, 1.0), 1e4);
   n.pull_out = k.pull_out;
   n.push_in = k.push_in;
   n.cursor_up = k.cursor_up;
@@ -142,7 +157,8 @@ inline TrackingFrame drive_frame(const DriveState& s) {
 class ScriptRecorder {
  public:
   ScriptRecorder(int step_hz, int waypoint_steps, const ScriptLimits& limits = {})
-      : step_hz_(step_hz > 0 ? step_hz : 1), waypoint_steps_(waypoint_steps > 0 ? waypoint_steps : 1),
+      : step_hz_(step_hz > 0 ? step_hz : 1),
+        waypoint_steps_(waypoint_steps > 0 ? waypoint_steps : 1),
         limits_(limits) {
     text_ = "imc-tracksim-script 1\n# Recorded by imc-tracksim --window: a waypoint every " +
             number(static_cast<double>(waypoint_steps_) / step_hz_) + " s, buttons at " +
@@ -216,7 +232,8 @@ class ScriptRecorder {
     const std::string ts = number(t);
     const std::string ypr = " ypr " + number(s.yaw_deg) + " " + number(s.pitch_deg) + " 0\n";
     const TrackedPose j = drive_joystick(s);
-    out += "glasses " + ts + " pos " + number(s.head[0]) + " " + number(s.head[1]) + " " + number(s.head[2]) + ypr;
+    out += "glasses " + ts + " pos " + number(s.head[0]) + " " + number(s.head[1]) + " " +
+           number(s.head[2]) + ypr;
     out += "joystick " + ts + " pos " + number(j.position[0]) + " " + number(j.position[1]) + " " +
            number(j.position[2]) + ypr;
     entries += 2;

@@ -5,10 +5,10 @@
 // the room and drives the glasses and the joystick from the keyboard
 // (protocol/cli/tracksim_window.h), recording the motion as a script on request.
 // One io_context thread; SIGINT/SIGTERM and --exit-after end it cleanly (exit code 0).
+#include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <csignal>
@@ -126,8 +126,8 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
   const auto read = imc::replay::read_capture(bytes.value());
   if (!read.has_header) return die(o.capture_path + ": " + read.error->message());
   if (read.error) {
-    spdlog::warn("imc-tracksim: {}: {} (serving the {} events before it)", o.capture_path, read.error->message(),
-                 read.capture.events.size());
+    spdlog::warn("imc-tracksim: {}: {} (serving the {} events before it)", o.capture_path,
+                 read.error->message(), read.capture.events.size());
   }
   auto replies = imc::replay::lockstep_replies(read.capture);
   if (!replies) return die(o.capture_path + ": " + replies.error().message());
@@ -137,12 +137,14 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
   const std::string bind = o.bind.empty() ? config.tracking.host : o.bind;
   const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config.tracking.port);
   if (const auto failed = server.start(bind, port)) return die(*failed);
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(server.port()));
+  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
+              static_cast<unsigned>(server.port()));
   std::fflush(stdout);
   spdlog::info("imc-tracksim: serving {} ({} replies, lockstep)", o.capture_path, count);
   auto shutdown = [&](const char* why) {
-    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} bad, {} sessions ended", why, server.stats().requests,
-                 server.stats().replies, server.stats().bad_requests, server.stats().ended);
+    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} bad, {} sessions ended", why,
+                 server.stats().requests, server.stats().replies, server.stats().bad_requests,
+                 server.stats().ended);
     server.close();
     io.stop();
   };
@@ -150,7 +152,8 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
   return 0;
 #else
   (void)config;
-  std::fprintf(stderr, "imc-tracksim: --capture %s: this build has no replay/ (captures)\n", o.capture_path.c_str());
+  std::fprintf(stderr, "imc-tracksim: --capture %s: this build has no replay/ (captures)\n",
+               o.capture_path.c_str());
   return 2;
 #endif
 }
@@ -159,38 +162,54 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
 
 int main(int argc, char** argv) {
   using namespace imc::protocol;
-  CLI::App cli{"imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md §6)"};
+  CLI::App cli{
+      "imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md "
+      "§6)"};
   Options o;
   imc::app::add_common_options(cli, o.common);
-  cli.add_option("--port", o.port, "TCP port to serve (0: a free port; default: [tracking] server in the config)")
+  cli.add_option("--port", o.port,
+                 "TCP port to serve (0: a free port; default: [tracking] server in the config)")
       ->check(CLI::Range(0, 65535));
   cli.add_option("--bind", o.bind, "address to listen on (default: the host of [tracking] server)");
-  auto* script_opt = cli.add_option("--script", o.script_path, "motion script (default: the bundled one)");
-  cli.add_option("--recording", o.recording_path, "recorded stream of '<t> <reply>' lines (the --dump format)")
+  auto* script_opt =
+      cli.add_option("--script", o.script_path, "motion script (default: the bundled one)");
+  cli.add_option("--recording", o.recording_path,
+                 "recorded stream of '<t> <reply>' lines (the --dump format)")
       ->excludes(script_opt);
-  auto* capture_opt = cli.add_option("--capture", o.capture_path,
-                                     "serve a capture's replies to an 'imc-master --lockstep' (imc-replay run --processes)");
+  auto* capture_opt = cli.add_option(
+      "--capture", o.capture_path,
+      "serve a capture's replies to an 'imc-master --lockstep' (imc-replay run --processes)");
   capture_opt->excludes(script_opt)->excludes("--recording");
-  cli.add_option("--exit-after", o.exit_after_s, "stop serving after this many seconds (0: run until a signal)")
+  cli.add_option("--exit-after", o.exit_after_s,
+                 "stop serving after this many seconds (0: run until a signal)")
       ->check(CLI::Range(0.0, 1e7));
-  cli.add_flag("--dump", o.dump, "print the replies of each tick ('<t> <reply>') instead of serving");
-  cli.add_option("--rate", o.rate_hz, "ticks per second for --dump (default: [tracking] rate_hz)")->check(CLI::Range(0.001, 100000.0));
-  auto* duration_opt = cli.add_option("--duration", o.duration_s, "seconds to dump (default: the script's or recording's length)")
-      ->check(CLI::Range(0.0, 1e6));
-  auto* window_opt = cli.add_flag("--window", o.window,
-                                  "show the room and drive the glasses and joystick from the keyboard "
-                                  "(with --script/--recording: show that motion); docs/tracksim_script.md");
+  cli.add_flag("--dump", o.dump,
+               "print the replies of each tick ('<t> <reply>') instead of serving");
+  cli.add_option("--rate", o.rate_hz, "ticks per second for --dump (default: [tracking] rate_hz)")
+      ->check(CLI::Range(0.001, 100000.0));
+  auto* duration_opt =
+      cli.add_option("--duration", o.duration_s,
+                     "seconds to dump (default: the script's or recording's length)")
+          ->check(CLI::Range(0.0, 1e6));
+  auto* window_opt =
+      cli.add_flag("--window", o.window,
+                   "show the room and drive the glasses and joystick from the keyboard "
+                   "(with --script/--recording: show that motion); docs/tracksim_script.md");
   window_opt->excludes("--dump")->excludes(duration_opt)->excludes(capture_opt);
   capture_opt->excludes("--dump");
-  auto* record_opt = cli.add_option("--record-script", o.record_script_path,
-                                    "with --window: write the driven motion to this script file when the window closes");
+  auto* record_opt = cli.add_option(
+      "--record-script", o.record_script_path,
+      "with --window: write the driven motion to this script file when the window closes");
   record_opt->needs(window_opt)->excludes(script_opt)->excludes("--recording");
-  cli.add_option("--record-interval", o.record_interval_s, "seconds between recorded waypoints (multiple of 0.01)")
+  cli.add_option("--record-interval", o.record_interval_s,
+                 "seconds between recorded waypoints (multiple of 0.01)")
       ->check(CLI::Range(0.01, 10.0))
       ->needs(record_opt);
-  cli.add_option("--screenshot", o.screenshot_path, "with --window: write the window as PNG when it closes (and on F12)")
+  cli.add_option("--screenshot", o.screenshot_path,
+                 "with --window: write the window as PNG when it closes (and on F12)")
       ->needs(window_opt);
-  cli.add_option("--window-size", o.window_size, "with --window: WIDTHxHEIGHT (default 1280x600)")->needs(window_opt);
+  cli.add_option("--window-size", o.window_size, "with --window: WIDTHxHEIGHT (default 1280x600)")
+      ->needs(window_opt);
   CLI11_PARSE(cli, argc, argv);
   if (!imc::app::init_logging(o.common)) return 2;
   const auto config = imc::app::load_config_or_report(o.common);
@@ -206,13 +225,17 @@ int main(int argc, char** argv) {
   if (o.window) {
 #if IMC_WITH_RENDER
     if (!parse_size(o.window_size, window_width, window_height))
-      return die("--window-size: expected WIDTHxHEIGHT, each 64..8192, got '" + o.window_size + "'");
+      return die("--window-size: expected WIDTHxHEIGHT, each 64..8192, got '" + o.window_size +
+                 "'");
     const double steps = o.record_interval_s * 100.0;
     if (std::fabs(steps - std::round(steps)) > 1e-6)
-      return die("--record-interval: " + std::to_string(o.record_interval_s) + " s is not a multiple of 0.01 s");
+      return die("--record-interval: " + std::to_string(o.record_interval_s) +
+                 " s is not a multiple of 0.01 s");
 #else
-    return die("--window: this build has no render/ (configured with IMC_HEADLESS, or GL, GLFW, epoxy, OpenAL, "
-               "imgui or stb were missing); the headless server still runs without --window");
+    return die(
+        "--window: this build has no render/ (configured with IMC_HEADLESS, or GL, GLFW, epoxy, "
+        "OpenAL, "
+        "imgui or stb were missing); the headless server still runs without --window");
 #endif
   }
 
@@ -272,8 +295,9 @@ int main(int argc, char** argv) {
     run.screenshot_path = o.screenshot_path;
     if (!keyboard) {
       run.playback = source;
-      run.playback_name = o.recording_path.empty() ? (o.script_path.empty() ? "the default script" : o.script_path)
-                                                   : o.recording_path;
+      run.playback_name = o.recording_path.empty()
+                              ? (o.script_path.empty() ? "the default script" : o.script_path)
+                              : o.recording_path;
     }
     return run_window(run, *config);
   }
@@ -289,15 +313,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   // The one line on stdout: scripts and tests read the port from it (useful with --port 0).
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(server.port()));
+  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
+              static_cast<unsigned>(server.port()));
   std::fflush(stdout);
   spdlog::info("imc-tracksim: serving {} ({} s of motion)",
-               o.recording_path.empty() ? (o.script_path.empty() ? "the default script" : o.script_path) : o.recording_path,
+               o.recording_path.empty()
+                   ? (o.script_path.empty() ? "the default script" : o.script_path)
+                   : o.recording_path,
                length_s);
 
   auto shutdown = [&](const char* why) {
-    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} skipped, {} bad", why, server.stats().requests,
-                 server.stats().replies, server.stats().skipped, server.stats().bad_requests);
+    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} skipped, {} bad", why,
+                 server.stats().requests, server.stats().replies, server.stats().skipped,
+                 server.stats().bad_requests);
     server.close();
     io.stop();
   };

@@ -3,14 +3,16 @@
 // only when the build has render/ (protocol/cli/CMakeLists.txt).
 #include "protocol/cli/tracksim_window.h"
 
+// epoxy/gl.h before anything that may include GL/gl.h (GLFW does).
 #include <epoxy/gl.h>
+
 // epoxy must come before GLFW so GLFW does not pull in the system GL header.
 #include <GLFW/glfw3.h>
+#include <spdlog/spdlog.h>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <atomic>
@@ -103,14 +105,16 @@ render::Image read_window(GLFWwindow* w) {
   return image;
 }
 
-std::string title_of(const TrackingFrame& f, double recorded_s, bool recording, bool full, std::uint16_t port) {
+std::string title_of(const TrackingFrame& f, double recorded_s, bool recording, bool full,
+                     std::uint16_t port) {
   char text[512];
   const auto& g = f.glasses ? f.glasses->position : std::array<double, 3>{0, 0, 0};
   const JoystickButtons b = f.buttons.value_or(JoystickButtons{});
-  std::snprintf(text, sizeof text, "imc-tracksim :%u  glasses %.2f %.2f %.2f  trigger %.2f%s%s%s%s%s",
-                static_cast<unsigned>(port), g[0], g[1], g[2], b.trigger, b.pull_out ? " PULL_OUT" : "",
-                b.push_in ? " PUSH_IN" : "", b.cursor_up ? " CURSOR_UP" : "", b.cursor_down ? " CURSOR_DOWN" : "",
-                recording ? (full ? "  recording FULL" : "  rec") : "");
+  std::snprintf(
+      text, sizeof text, "imc-tracksim :%u  glasses %.2f %.2f %.2f  trigger %.2f%s%s%s%s%s",
+      static_cast<unsigned>(port), g[0], g[1], g[2], b.trigger, b.pull_out ? " PULL_OUT" : "",
+      b.push_in ? " PUSH_IN" : "", b.cursor_up ? " CURSOR_UP" : "",
+      b.cursor_down ? " CURSOR_DOWN" : "", recording ? (full ? "  recording FULL" : "  rec") : "");
   std::string out = text;
   if (recording) {
     std::snprintf(text, sizeof text, " %.1f s", recorded_s);
@@ -167,7 +171,8 @@ int run_window(const WindowRun& run, const config::Config& config) {
   net::TrackingServer server(io, clock, source);
   const std::string bind = run.bind;
   if (const auto failed = server.start(bind, run.port)) return fail(1, *failed);
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(server.port()));
+  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
+              static_cast<unsigned>(server.port()));
   std::fflush(stdout);
   std::atomic<bool> stop{false};
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
@@ -176,11 +181,14 @@ int run_window(const WindowRun& run, const config::Config& config) {
   });
   std::thread io_thread([&io] { io.run(); });
   if (run.playback)
-    spdlog::info("imc-tracksim: --window plays {} (keys: Esc quits, F12 screenshot)", run.playback_name);
+    spdlog::info("imc-tracksim: --window plays {} (keys: Esc quits, F12 screenshot)",
+                 run.playback_name);
   else
-    spdlog::info("imc-tracksim: --window keys: WASD walk, E/Q up/down, arrows turn and look, IJKL/O/U move the "
-                 "joystick, Shift faster, Ctrl slower, Space/1 trigger, 2 pull out, 3 cursor up, 4 push in, "
-                 "5 cursor down, Backspace reset, F12 screenshot, Esc quit");
+    spdlog::info(
+        "imc-tracksim: --window keys: WASD walk, E/Q up/down, arrows turn and look, IJKL/O/U move "
+        "the "
+        "joystick, Shift faster, Ctrl slower, Space/1 trigger, 2 pull out, 3 cursor up, 4 push in, "
+        "5 cursor down, Backspace reset, F12 screenshot, Esc quit");
 
   render::TrackSimState shown;
   TrackingFrame shown_frame = published.frame;
@@ -239,8 +247,10 @@ int run_window(const WindowRun& run, const config::Config& config) {
         ++step;
         if (recording && !recorder.add(step, state) && !warned_full) {
           warned_full = true;
-          spdlog::warn("imc-tracksim: the recording is full at {} s (script limits); later motion is not recorded",
-                       recorder.recorded_s());
+          spdlog::warn(
+              "imc-tracksim: the recording is full at {} s (script limits); later motion is not "
+              "recorded",
+              recorder.recorded_s());
         }
       }
       shown_frame = drive_frame(state);
@@ -251,8 +261,9 @@ int run_window(const WindowRun& run, const config::Config& config) {
     if (shown_frame.joystick) shown.joystick = to_render(*shown_frame.joystick);
     shown.trigger = static_cast<float>(shown_frame.buttons ? shown_frame.buttons->trigger : 0.0);
     if (now >= next_title_s) {
-      glfwSetWindowTitle(gl.window(),
-                         title_of(shown_frame, recorder.recorded_s(), recording, recorder.full(), server.port()).c_str());
+      glfwSetWindowTitle(gl.window(), title_of(shown_frame, recorder.recorded_s(), recording,
+                                               recorder.full(), server.port())
+                                          .c_str());
       next_title_s = now + 0.25;
     }
     draw();
@@ -260,7 +271,8 @@ int run_window(const WindowRun& run, const config::Config& config) {
     if (f12 && !f12_was_down && !run.screenshot_path.empty()) screenshot();
     f12_was_down = f12;
     gl.swap_buffers();
-    next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(kFrameS));
+    next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(kFrameS));
     const auto after = std::chrono::steady_clock::now();
     if (next_frame > after)
       std::this_thread::sleep_until(next_frame);
@@ -273,8 +285,9 @@ int run_window(const WindowRun& run, const config::Config& config) {
   }
 
   boost::asio::post(io, [&] {
-    spdlog::info("imc-tracksim: window closed: {} requests, {} replies, {} skipped, {} bad", server.stats().requests,
-                 server.stats().replies, server.stats().skipped, server.stats().bad_requests);
+    spdlog::info("imc-tracksim: window closed: {} requests, {} replies, {} skipped, {} bad",
+                 server.stats().requests, server.stats().replies, server.stats().skipped,
+                 server.stats().bad_requests);
     signals.cancel();
     server.close();
     work.reset();
@@ -287,7 +300,8 @@ int run_window(const WindowRun& run, const config::Config& config) {
     record_file.write(text.data(), static_cast<std::streamsize>(text.size()));
     record_file.close();
     if (!record_file) return fail(1, run.record_script_path + ": write failed");
-    spdlog::info("imc-tracksim: recorded {} s of motion to {}", recorder.recorded_s(), run.record_script_path);
+    spdlog::info("imc-tracksim: recorded {} s of motion to {}", recorder.recorded_s(),
+                 run.record_script_path);
   }
   return rc;
 }

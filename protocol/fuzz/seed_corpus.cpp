@@ -34,15 +34,33 @@ std::vector<Command> samples() {
   c.shape = BlobShape::imported;
   c.mesh_format = MeshFormat::ply;
   c.mesh_bytes = Bytes{'p', 'l', 'y', '\n'};
-  return {ServerShutdown{1}, ToggleDebugMesh{2}, c, a, SetEditMode{3, EditMode::paint},
-          SetSelectedPiece{4, 1}, SetDragging{5, true}, SetDraggingParams{6, {0, 1, 0}, true, 0.1f},
-          SetInUse{7, true}, SetColor{8, {1, 0, 0, 1}},
-          LoadMesh{9, MeshFormat::obj, "cube", Bytes(700, 'v')}, SetQuality{10, 0.02f}, Reset{11},
-          SetCursorRadius{12, 0.1f}, MeshSaved{12, "landscape 1"}, ToolMode{13, 1}, ToolSelect{14, 2},
+  return {ServerShutdown{1},
+          ToggleDebugMesh{2},
+          c,
+          a,
+          SetEditMode{3, EditMode::paint},
+          SetSelectedPiece{4, 1},
+          SetDragging{5, true},
+          SetDraggingParams{6, {0, 1, 0}, true, 0.1f},
+          SetInUse{7, true},
+          SetColor{8, {1, 0, 0, 1}},
+          LoadMesh{9, MeshFormat::obj, "cube", Bytes(700, 'v')},
+          SetQuality{10, 0.02f},
+          Reset{11},
+          SetCursorRadius{12, 0.1f},
+          MeshSaved{12, "landscape 1"},
+          ToolMode{13, 1},
+          ToolSelect{14, 2},
           ToolHighlight{15, 2, true, {}},
-          InfoMessage{16, "Select a joystick", {1, 1, 1, 1}, 2000}, InfoTexture{17, 3, {}},
-          InfoFixed{18, true}, Hello{1, 1, "imc"}, Welcome{1, 1, "imc", 2}, Reject{1, "version"},
-          SnapshotRequest{5}, Snapshot{Bytes(50, 1)}, ReplicaStatus{5, 6},
+          InfoMessage{16, "Select a joystick", {1, 1, 1, 1}, 2000},
+          InfoTexture{17, 3, {}},
+          InfoFixed{18, true},
+          Hello{1, 1, "imc"},
+          Welcome{1, 1, "imc", 2},
+          Reject{1, "version"},
+          SnapshotRequest{5},
+          Snapshot{Bytes(50, 1)},
+          ReplicaStatus{5, 6},
           DivergenceReport{7, {Category::modeller, 2}, {{"vertex_degree", "6", "5"}}}};
 }
 
@@ -51,7 +69,8 @@ void write(const std::filesystem::path& dir, int n, const Bytes& bytes) {
   char name[32];
   std::snprintf(name, sizeof name, "seed-%03d", n);
   std::ofstream(dir / name, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace

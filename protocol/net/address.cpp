@@ -19,8 +19,10 @@ std::optional<boost::asio::ip::address> parse_address(const std::string& host, s
 
 std::string endpoint_text(const boost::asio::ip::address& address, std::uint16_t port) {
   std::string text;
-  if (address.is_v6()) text.append("[").append(address.to_string()).append("]");
-  else text.append(address.to_string());
+  if (address.is_v6())
+    text.append("[").append(address.to_string()).append("]");
+  else
+    text.append(address.to_string());
   text.append(":").append(std::to_string(port));
   return text;
 }

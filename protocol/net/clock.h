@@ -17,14 +17,16 @@ class Clock {
 class SteadyClock final : public Clock {
  public:
   std::chrono::nanoseconds now() const override {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch());
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::steady_clock::now().time_since_epoch());
   }
 };
 
 // A clock that only moves when told to.
 class ManualClock final : public Clock {
  public:
-  explicit ManualClock(std::chrono::nanoseconds start = std::chrono::nanoseconds{0}) : now_(start) {}
+  explicit ManualClock(std::chrono::nanoseconds start = std::chrono::nanoseconds{0})
+      : now_(start) {}
   std::chrono::nanoseconds now() const override { return now_; }
   void set(std::chrono::nanoseconds t) { now_ = t; }
   void advance(std::chrono::nanoseconds dt) { now_ += dt; }

@@ -17,7 +17,11 @@ using asio::ip::tcp;
 // Every connection attempt gets a new generation; handlers of an older one do nothing.
 struct TcpClient::Impl : std::enable_shared_from_this<TcpClient::Impl> {
   Impl(asio::io_context& io, ClientOptions o, ClientHandlers h)
-      : io(io), socket(io), timer(io), options(std::move(o)), handlers(std::move(h)),
+      : io(io),
+        socket(io),
+        timer(io),
+        options(std::move(o)),
+        handlers(std::move(h)),
         buffer(std::max<std::size_t>(1, options.read_chunk_bytes)) {}
 
   void connect();
@@ -37,7 +41,7 @@ struct TcpClient::Impl : std::enable_shared_from_this<TcpClient::Impl> {
   ClientHandlers handlers;
   tcp::endpoint endpoint;
   std::vector<std::uint8_t> buffer;
-  std::deque<SharedBytes> queue;   // the front is in flight while `writing`
+  std::deque<SharedBytes> queue;  // the front is in flight while `writing`
   std::size_t queued_bytes = 0;
   std::uint64_t generation = 0;
   std::uint32_t attempt = 0;
@@ -53,13 +57,15 @@ void TcpClient::Impl::connect() {
   socket.async_connect(endpoint, [self = shared_from_this(), gen](boost::system::error_code ec) {
     if (!self->running || gen != self->generation) return;
     if (ec) {
-      self->lost("connect " + endpoint_text(self->endpoint.address(), self->endpoint.port()) + ": " + ec.message());
+      self->lost("connect " + endpoint_text(self->endpoint.address(), self->endpoint.port()) +
+                 ": " + ec.message());
       return;
     }
     boost::system::error_code ignored;
     if (self->options.no_delay) self->socket.set_option(tcp::no_delay(true), ignored);
     if (self->options.receive_buffer_bytes > 0)
-      self->socket.set_option(asio::socket_base::receive_buffer_size(self->options.receive_buffer_bytes), ignored);
+      self->socket.set_option(
+          asio::socket_base::receive_buffer_size(self->options.receive_buffer_bytes), ignored);
     self->connected = true;
     self->attempt = 0;
     ++self->connections;
@@ -69,13 +75,16 @@ void TcpClient::Impl::connect() {
 }
 
 void TcpClient::Impl::read(std::uint64_t gen) {
-  socket.async_read_some(asio::buffer(buffer), [self = shared_from_this(), gen](boost::system::error_code ec, std::size_t n) {
+  socket.async_read_some(asio::buffer(buffer), [self = shared_from_this(), gen](
+                                                   boost::system::error_code ec, std::size_t n) {
     if (!self->running || gen != self->generation) return;
     if (ec) {
-      self->lost(ec == asio::error::eof ? "server closed the connection" : "read error: " + ec.message());
+      self->lost(ec == asio::error::eof ? "server closed the connection"
+                                        : "read error: " + ec.message());
       return;
     }
-    if (self->handlers.on_data) self->handlers.on_data(std::span<const std::uint8_t>(self->buffer.data(), n));
+    if (self->handlers.on_data)
+      self->handlers.on_data(std::span<const std::uint8_t>(self->buffer.data(), n));
     if (self->running && gen == self->generation) self->read(gen);
   });
 }
@@ -83,19 +92,20 @@ void TcpClient::Impl::read(std::uint64_t gen) {
 void TcpClient::Impl::write(std::uint64_t gen) {
   writing = true;
   const SharedBytes front = queue.front();
-  asio::async_write(socket, asio::buffer(front->data(), front->size()),
-                    [self = shared_from_this(), gen, front](boost::system::error_code ec, std::size_t) {
-                      if (gen != self->generation) return;  // the queue was reset with the connection
-                      self->writing = false;
-                      if (!self->running) return;
-                      if (ec) {
-                        self->lost("write error: " + ec.message());
-                        return;
-                      }
-                      self->queued_bytes -= front->size();
-                      self->queue.pop_front();
-                      if (!self->queue.empty()) self->write(gen);
-                    });
+  asio::async_write(
+      socket, asio::buffer(front->data(), front->size()),
+      [self = shared_from_this(), gen, front](boost::system::error_code ec, std::size_t) {
+        if (gen != self->generation) return;  // the queue was reset with the connection
+        self->writing = false;
+        if (!self->running) return;
+        if (ec) {
+          self->lost("write error: " + ec.message());
+          return;
+        }
+        self->queued_bytes -= front->size();
+        self->queue.pop_front();
+        if (!self->queue.empty()) self->write(gen);
+      });
 }
 
 // A connection or an attempt ended: drop what was queued, schedule the next attempt.
@@ -150,15 +160,17 @@ void TcpClient::stop() {
   impl_->writing = false;
   ++impl_->generation;
   impl_->close_socket();
-  if (was_connected && impl_->handlers.on_disconnect) impl_->handlers.on_disconnect("client stopped", -1);
+  if (was_connected && impl_->handlers.on_disconnect)
+    impl_->handlers.on_disconnect("client stopped", -1);
 }
 
 bool TcpClient::send(const SharedBytes& bytes) {
   Impl& c = *impl_;
   if (!c.connected || !bytes) return false;
   if (c.queued_bytes + bytes->size() > c.options.write_queue_limit_bytes) {
-    c.lost("write queue limit: " + std::to_string(c.queued_bytes) + " bytes queued + " + std::to_string(bytes->size()) +
-           " would exceed " + std::to_string(c.options.write_queue_limit_bytes));
+    c.lost("write queue limit: " + std::to_string(c.queued_bytes) + " bytes queued + " +
+           std::to_string(bytes->size()) + " would exceed " +
+           std::to_string(c.options.write_queue_limit_bytes));
     return false;
   }
   c.queue.push_back(bytes);
@@ -167,8 +179,14 @@ bool TcpClient::send(const SharedBytes& bytes) {
   return true;
 }
 
-bool TcpClient::is_connected() const { return impl_->connected; }
-std::uint32_t TcpClient::failed_attempts() const { return impl_->attempt; }
-std::uint64_t TcpClient::connections() const { return impl_->connections; }
+bool TcpClient::is_connected() const {
+  return impl_->connected;
+}
+std::uint32_t TcpClient::failed_attempts() const {
+  return impl_->attempt;
+}
+std::uint64_t TcpClient::connections() const {
+  return impl_->connections;
+}
 
 }  // namespace imc::protocol::net

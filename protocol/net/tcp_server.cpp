@@ -43,8 +43,13 @@ namespace {
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(SessionId id, tcp::socket socket, std::weak_ptr<TcpServer::Core> core, std::size_t chunk, std::size_t limit)
-      : id_(id), socket_(std::move(socket)), core_(std::move(core)), buffer_(chunk), limit_(limit) {}
+  Session(SessionId id, tcp::socket socket, std::weak_ptr<TcpServer::Core> core, std::size_t chunk,
+          std::size_t limit)
+      : id_(id),
+        socket_(std::move(socket)),
+        core_(std::move(core)),
+        buffer_(chunk),
+        limit_(limit) {}
 
   void start() { read(); }
 
@@ -73,15 +78,21 @@ class Session : public std::enable_shared_from_this<Session> {
 
  private:
   void read() {
-    socket_.async_read_some(asio::buffer(buffer_), [self = shared_from_this()](boost::system::error_code ec, std::size_t n) {
+    socket_.async_read_some(asio::buffer(buffer_), [self = shared_from_this()](
+                                                       boost::system::error_code ec,
+                                                       std::size_t n) {
       if (self->closed_) return;
       auto core = self->core_.lock();
       if (!core) return;
       if (ec) {
-        core->drop(self->id_, ec == asio::error::eof ? "peer closed the connection" : "read error: " + ec.message(), true);
+        core->drop(
+            self->id_,
+            ec == asio::error::eof ? "peer closed the connection" : "read error: " + ec.message(),
+            true);
         return;
       }
-      if (core->handlers.on_data) core->handlers.on_data(self->id_, std::span<const std::uint8_t>(self->buffer_.data(), n));
+      if (core->handlers.on_data)
+        core->handlers.on_data(self->id_, std::span<const std::uint8_t>(self->buffer_.data(), n));
       if (!self->closed_) self->read();
     });
   }
@@ -119,38 +130,42 @@ class Session : public std::enable_shared_from_this<Session> {
 }  // namespace
 
 void TcpServer::Core::accept() {
-  acceptor.async_accept([self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
-    if (!self->open) return;
-    if (ec) {
-      if (ec == asio::error::operation_aborted) return;
-      // E.g. too many open files: keep serving the sessions we have, try again shortly
-      // (at once would spin while the condition lasts).
-      self->retry_timer.expires_after(std::chrono::milliseconds(100));
-      self->retry_timer.async_wait([self](boost::system::error_code timer_ec) {
-        if (!timer_ec && self->open) self->accept();
+  acceptor.async_accept(
+      [self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
+        if (!self->open) return;
+        if (ec) {
+          if (ec == asio::error::operation_aborted) return;
+          // E.g. too many open files: keep serving the sessions we have, try again shortly
+          // (at once would spin while the condition lasts).
+          self->retry_timer.expires_after(std::chrono::milliseconds(100));
+          self->retry_timer.async_wait([self](boost::system::error_code timer_ec) {
+            if (!timer_ec && self->open) self->accept();
+          });
+          return;
+        }
+        if (self->sessions.size() >= self->options.max_sessions) {
+          ++self->rejected;
+          boost::system::error_code ignored;
+          socket.close(ignored);
+          self->accept();
+          return;
+        }
+        boost::system::error_code ignored;
+        if (self->options.no_delay) socket.set_option(tcp::no_delay(true), ignored);
+        if (self->options.send_buffer_bytes > 0)
+          socket.set_option(asio::socket_base::send_buffer_size(self->options.send_buffer_bytes),
+                            ignored);
+        const auto remote = socket.remote_endpoint(ignored);
+        const SessionId id = self->next_id++;
+        auto session = std::make_shared<Session>(
+            id, std::move(socket), self, std::max<std::size_t>(1, self->options.read_chunk_bytes),
+            self->options.write_queue_limit_bytes);
+        self->sessions.emplace(id, session);
+        if (self->handlers.on_accept)
+          self->handlers.on_accept(id, endpoint_text(remote.address(), remote.port()));
+        if (self->sessions.count(id)) session->start();  // on_accept may have disconnected it
+        self->accept();
       });
-      return;
-    }
-    if (self->sessions.size() >= self->options.max_sessions) {
-      ++self->rejected;
-      boost::system::error_code ignored;
-      socket.close(ignored);
-      self->accept();
-      return;
-    }
-    boost::system::error_code ignored;
-    if (self->options.no_delay) socket.set_option(tcp::no_delay(true), ignored);
-    if (self->options.send_buffer_bytes > 0)
-      socket.set_option(asio::socket_base::send_buffer_size(self->options.send_buffer_bytes), ignored);
-    const auto remote = socket.remote_endpoint(ignored);
-    const SessionId id = self->next_id++;
-    auto session = std::make_shared<Session>(id, std::move(socket), self, std::max<std::size_t>(1, self->options.read_chunk_bytes),
-                                             self->options.write_queue_limit_bytes);
-    self->sessions.emplace(id, session);
-    if (self->handlers.on_accept) self->handlers.on_accept(id, endpoint_text(remote.address(), remote.port()));
-    if (self->sessions.count(id)) session->start();  // on_accept may have disconnected it
-    self->accept();
-  });
 }
 
 void TcpServer::Core::drop(SessionId id, const std::string& reason, bool notify) {
@@ -210,12 +225,15 @@ bool TcpServer::send(SessionId id, const SharedBytes& bytes) {
   auto& session = *it->second;
   const std::size_t queued = session.queued_bytes();
   switch (session.queue(bytes)) {
-    case Session::Queued::yes: return true;
-    case Session::Queued::closed: return false;
+    case Session::Queued::yes:
+      return true;
+    case Session::Queued::closed:
+      return false;
     case Session::Queued::over_limit:
       core_->drop(id,
-                  "write queue limit: " + std::to_string(queued) + " bytes queued + " + std::to_string(bytes->size()) +
-                      " would exceed " + std::to_string(core_->options.write_queue_limit_bytes),
+                  "write queue limit: " + std::to_string(queued) + " bytes queued + " +
+                      std::to_string(bytes->size()) + " would exceed " +
+                      std::to_string(core_->options.write_queue_limit_bytes),
                   true);
       return false;
   }
@@ -231,7 +249,9 @@ std::size_t TcpServer::broadcast(const SharedBytes& bytes) {
   return accepted;
 }
 
-void TcpServer::disconnect(SessionId id, const std::string& reason) { core_->drop(id, reason, true); }
+void TcpServer::disconnect(SessionId id, const std::string& reason) {
+  core_->drop(id, reason, true);
+}
 
 void TcpServer::close() {
   core_->open = false;
@@ -243,13 +263,17 @@ void TcpServer::close() {
   for (SessionId id : ids) core_->drop(id, "server closed", true);
 }
 
-std::size_t TcpServer::session_count() const { return core_->sessions.size(); }
+std::size_t TcpServer::session_count() const {
+  return core_->sessions.size();
+}
 
 std::size_t TcpServer::queued_bytes(SessionId id) const {
   auto it = core_->sessions.find(id);
   return it == core_->sessions.end() ? 0 : it->second->queued_bytes();
 }
 
-std::uint64_t TcpServer::rejected_connections() const { return core_->rejected; }
+std::uint64_t TcpServer::rejected_connections() const {
+  return core_->rejected;
+}
 
 }  // namespace imc::protocol::net

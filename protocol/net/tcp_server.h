@@ -29,7 +29,7 @@ struct ServerOptions {
   std::size_t max_sessions = 64;                    // further connections are closed at once
   int send_buffer_bytes = 0;                        // SO_SNDBUF per session; 0: the OS default
   std::size_t read_chunk_bytes = 16384;
-  bool no_delay = true;                             // TCP_NODELAY
+  bool no_delay = true;  // TCP_NODELAY
 };
 
 struct ServerHandlers {

@@ -8,7 +8,8 @@ namespace {
 constexpr std::size_t kMaxRequestLine = 64;
 }
 
-TrackingServer::TrackingServer(boost::asio::io_context& io, const Clock& clock, FrameSource source, ServerOptions options)
+TrackingServer::TrackingServer(boost::asio::io_context& io, const Clock& clock, FrameSource source,
+                               ServerOptions options)
     : clock_(clock),
       source_(std::move(source)),
       server_(io, options,

@@ -23,11 +23,11 @@ namespace imc::protocol::net {
 using FrameSource = SampleSource;  // protocol/tracksim_script.h
 
 struct TrackingServerStats {
-  std::uint64_t requests = 0;       // well-formed GET lines
+  std::uint64_t requests = 0;  // well-formed GET lines
   std::uint64_t replies = 0;
-  std::uint64_t skipped = 0;        // requests left unanswered (simulated dropouts)
-  std::uint64_t bad_requests = 0;   // malformed or overlong lines, logged and ignored
-  std::uint64_t sessions = 0;       // accepted so far
+  std::uint64_t skipped = 0;       // requests left unanswered (simulated dropouts)
+  std::uint64_t bad_requests = 0;  // malformed or overlong lines, logged and ignored
+  std::uint64_t sessions = 0;      // accepted so far
 };
 
 // Defaults for a tracking server: a client that stops reading its replies is dropped

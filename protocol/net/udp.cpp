@@ -24,7 +24,8 @@ UdpSender::~UdpSender() {
   impl_->socket.close(ignored);
 }
 
-std::optional<std::string> UdpSender::open(const std::vector<UdpTarget>& targets, const UdpSenderOptions& options) {
+std::optional<std::string> UdpSender::open(const std::vector<UdpTarget>& targets,
+                                           const UdpSenderOptions& options) {
   if (targets.empty()) return "udp sender: no targets";
   std::vector<udp::endpoint> endpoints;
   for (const auto& t : targets) {
@@ -41,13 +42,16 @@ std::optional<std::string> UdpSender::open(const std::vector<UdpTarget>& targets
   for (const auto& e : endpoints) {
     if (!e.address().is_multicast()) continue;
     impl_->socket.set_option(asio::ip::multicast::hops(options.multicast_ttl), ec);
-    if (!ec) impl_->socket.set_option(asio::ip::multicast::enable_loopback(options.multicast_loopback), ec);
+    if (!ec)
+      impl_->socket.set_option(asio::ip::multicast::enable_loopback(options.multicast_loopback),
+                               ec);
     if (ec) return "udp sender: multicast options: " + ec.message();
     if (!options.multicast_interface.empty()) {
       std::string error;
       const auto iface = parse_address(options.multicast_interface, error);
       if (!iface) return "udp sender: multicast interface: " + error;
-      if (!iface->is_v4() || !e.address().is_v4()) return "udp sender: a multicast interface needs IPv4";
+      if (!iface->is_v4() || !e.address().is_v4())
+        return "udp sender: a multicast interface needs IPv4";
       impl_->socket.set_option(asio::ip::multicast::outbound_interface(iface->to_v4()), ec);
       if (ec) return "udp sender: multicast interface: " + ec.message();
     }
@@ -68,20 +72,24 @@ bool UdpSender::send(const SharedBytes& bytes) {
   return true;
 }
 
-std::uint64_t UdpSender::send_errors() const { return impl_->errors; }
+std::uint64_t UdpSender::send_errors() const {
+  return impl_->errors;
+}
 
 struct UdpReceiver::Impl : std::enable_shared_from_this<UdpReceiver::Impl> {
-  Impl(asio::io_context& io, Handler h) : socket(io), handler(std::move(h)), buffer(kMaxDatagramBytes) {}
+  Impl(asio::io_context& io, Handler h)
+      : socket(io), handler(std::move(h)), buffer(kMaxDatagramBytes) {}
   void receive() {
-    socket.async_receive_from(asio::buffer(buffer), sender,
-                              [self = shared_from_this()](boost::system::error_code ec, std::size_t n) {
-                                if (!self->open) return;
-                                if (!ec && self->handler)
-                                  self->handler(std::span<const std::uint8_t>(self->buffer.data(), n),
-                                                endpoint_text(self->sender.address(), self->sender.port()));
-                                if (ec == asio::error::operation_aborted || !self->open) return;
-                                self->receive();  // also after an error such as ICMP refusal
-                              });
+    socket.async_receive_from(
+        asio::buffer(buffer), sender,
+        [self = shared_from_this()](boost::system::error_code ec, std::size_t n) {
+          if (!self->open) return;
+          if (!ec && self->handler)
+            self->handler(std::span<const std::uint8_t>(self->buffer.data(), n),
+                          endpoint_text(self->sender.address(), self->sender.port()));
+          if (ec == asio::error::operation_aborted || !self->open) return;
+          self->receive();  // also after an error such as ICMP refusal
+        });
   }
   udp::socket socket;
   Handler handler;
@@ -90,12 +98,16 @@ struct UdpReceiver::Impl : std::enable_shared_from_this<UdpReceiver::Impl> {
   bool open = false;
 };
 
-UdpReceiver::UdpReceiver(asio::io_context& io, Handler handler) : impl_(std::make_shared<Impl>(io, std::move(handler))) {}
+UdpReceiver::UdpReceiver(asio::io_context& io, Handler handler)
+    : impl_(std::make_shared<Impl>(io, std::move(handler))) {}
 
-UdpReceiver::~UdpReceiver() { close(); }
+UdpReceiver::~UdpReceiver() {
+  close();
+}
 
 std::optional<std::string> UdpReceiver::open(const std::string& address, std::uint16_t port,
-                                             const std::optional<std::string>& group, const std::string& interface) {
+                                             const std::optional<std::string>& group,
+                                             const std::string& interface) {
   std::string error;
   auto ip = parse_address(address, error);
   if (!ip) return "udp receiver: " + error;
@@ -117,7 +129,8 @@ std::optional<std::string> UdpReceiver::open(const std::string& address, std::ui
   auto fail = [&](const char* what) {
     boost::system::error_code ignored;
     impl_->socket.close(ignored);
-    return std::optional<std::string>("udp receiver " + endpoint_text(*ip, port) + ": " + what + ": " + ec.message());
+    return std::optional<std::string>("udp receiver " + endpoint_text(*ip, port) + ": " + what +
+                                      ": " + ec.message());
   };
   impl_->socket.open(endpoint.protocol(), ec);
   if (ec) return fail("open");
@@ -127,7 +140,8 @@ std::optional<std::string> UdpReceiver::open(const std::string& address, std::ui
   if (ec) return fail("bind");
   if (group_ip) {
     if (iface)
-      impl_->socket.set_option(asio::ip::multicast::join_group(group_ip->to_v4(), iface->to_v4()), ec);
+      impl_->socket.set_option(asio::ip::multicast::join_group(group_ip->to_v4(), iface->to_v4()),
+                               ec);
     else
       impl_->socket.set_option(asio::ip::multicast::join_group(*group_ip), ec);
     if (ec) return fail("join multicast group");

@@ -28,8 +28,8 @@ struct UdpTarget {
 };
 
 struct UdpSenderOptions {
-  int multicast_ttl = 1;          // stay on the room's LAN
-  bool multicast_loopback = true; // local simulations receive their own datagrams
+  int multicast_ttl = 1;            // stay on the room's LAN
+  bool multicast_loopback = true;   // local simulations receive their own datagrams
   std::string multicast_interface;  // IPv4 address of the outgoing interface; "": the OS's choice
 };
 
@@ -40,7 +40,8 @@ class UdpSender {
   UdpSender(const UdpSender&) = delete;
   UdpSender& operator=(const UdpSender&) = delete;
 
-  std::optional<std::string> open(const std::vector<UdpTarget>& targets, const UdpSenderOptions& options = {});
+  std::optional<std::string> open(const std::vector<UdpTarget>& targets,
+                                  const UdpSenderOptions& options = {});
   // Sends one datagram to every target (asynchronously; `bytes` is kept alive until
   // sent). False when not open or larger than kMaxDatagramBytes.
   bool send(const SharedBytes& bytes);
@@ -54,7 +55,8 @@ class UdpSender {
 
 class UdpReceiver {
  public:
-  using Handler = std::function<void(std::span<const std::uint8_t> datagram, const std::string& sender)>;
+  using Handler =
+      std::function<void(std::span<const std::uint8_t> datagram, const std::string& sender)>;
 
   UdpReceiver(boost::asio::io_context& io, Handler handler);
   ~UdpReceiver();

@@ -25,7 +25,8 @@ namespace {
 enum class FileKind { capture, command_log, unknown };
 
 FileKind kind_of(const Bytes& b) {
-  if (b.size() >= 8 && std::equal(kCaptureMagic.begin(), kCaptureMagic.end(), b.begin())) return FileKind::capture;
+  if (b.size() >= 8 && std::equal(kCaptureMagic.begin(), kCaptureMagic.end(), b.begin()))
+    return FileKind::capture;
   if (b.size() >= 8 && std::equal(kCommandLogMagic.begin(), kCommandLogMagic.end(), b.begin())) {
     return FileKind::command_log;
   }
@@ -104,8 +105,8 @@ int record_script(const RecordOptions& o) {
     log(Level::error, s.error().message());
     return kExitUsage;
   }
-  std::printf("%s: %zu events, %.1f s, %zu bytes\n", o.out_path.c_str(), capture.value().events.size(),
-              o.seconds, out.size());
+  std::printf("%s: %zu events, %.1f s, %zu bytes\n", o.out_path.c_str(),
+              capture.value().events.size(), o.seconds, out.size());
   return kExitOk;
 }
 
@@ -116,13 +117,15 @@ int info(const std::string& path, bool json) {
     const CommandLogRead r = read_command_log(*bytes);
     const std::uint64_t last = r.log.entries.empty() ? 0 : r.log.entries.back().seq;
     if (json) {
-      std::printf("{\"kind\":\"command_log\",\"commands\":%zu,\"keyframes\":%zu,\"last_seq\":%llu,\"intact\":%s}\n",
-                  r.log.entries.size(), r.log.keyframes.size(), static_cast<unsigned long long>(last),
-                  r.complete() ? "true" : "false");
+      std::printf(
+          "{\"kind\":\"command_log\",\"commands\":%zu,\"keyframes\":%zu,\"last_seq\":%llu,"
+          "\"intact\":%s}\n",
+          r.log.entries.size(), r.log.keyframes.size(), static_cast<unsigned long long>(last),
+          r.complete() ? "true" : "false");
     } else {
-      std::printf("command log %s: session '%s', %zu commands (last seq %llu), %zu keyframes\n", path.c_str(),
-                  r.log.session_name.c_str(), r.log.entries.size(), static_cast<unsigned long long>(last),
-                  r.log.keyframes.size());
+      std::printf("command log %s: session '%s', %zu commands (last seq %llu), %zu keyframes\n",
+                  path.c_str(), r.log.session_name.c_str(), r.log.entries.size(),
+                  static_cast<unsigned long long>(last), r.log.keyframes.size());
     }
     if (r.error) log(Level::error, path + ": " + r.error->message());
     return r.error ? kExitDamaged : kExitOk;
@@ -138,20 +141,25 @@ int info(const std::string& path, bool json) {
   const char* prompt = r.capture.info.await_button ? "true" : "false";
   const double seconds = r.capture.events.empty() ? 0.0 : r.capture.events.back().time_us / 1e6;
   if (json) {
-    std::printf("{\"kind\":\"capture\",\"session\":\"%s\",\"events\":%zu,\"replies\":%zu,\"timeouts\":%zu,"
-                "\"joystick\":%zu,\"operator\":%zu,\"await_button\":%s,\"seconds\":%.3f,\"rate_hz\":%u,\"version\":%u,"
-                "\"start_utc\":\"%s\",\"intact\":%s}\n",
-                r.capture.info.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick,
-                operator_events, prompt, seconds, r.capture.info.tracking_rate_hz, r.version,
-                r.capture.info.start_utc.c_str(), r.complete() ? "true" : "false");
+    std::printf(
+        "{\"kind\":\"capture\",\"session\":\"%s\",\"events\":%zu,\"replies\":%zu,\"timeouts\":%zu,"
+        "\"joystick\":%zu,\"operator\":%zu,\"await_button\":%s,\"seconds\":%.3f,\"rate_hz\":%u,"
+        "\"version\":%u,"
+        "\"start_utc\":\"%s\",\"intact\":%s}\n",
+        r.capture.info.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick,
+        operator_events, prompt, seconds, r.capture.info.tracking_rate_hz, r.version,
+        r.capture.info.start_utc.c_str(), r.complete() ? "true" : "false");
   } else {
-    std::printf("capture %s: session '%s' (%s), %.2f s at %u Hz: %zu replies, %zu timeouts, %zu joystick events, "
-                "%zu operator events, initial scene %zu bytes, quality %g m, version %u, started %s%s\n",
-                path.c_str(), r.capture.info.session_name.c_str(), r.capture.info.source.c_str(), seconds,
-                r.capture.info.tracking_rate_hz, replies, timeouts, joystick, operator_events,
-                r.capture.initial_scene.size(), static_cast<double>(r.capture.info.quality_edge_length_m), r.version,
-                r.capture.info.start_utc.empty() ? "(no start time)" : r.capture.info.start_utc.c_str(),
-                r.capture.info.await_button ? ", joystick prompt at start" : "");
+    std::printf(
+        "capture %s: session '%s' (%s), %.2f s at %u Hz: %zu replies, %zu timeouts, %zu joystick "
+        "events, "
+        "%zu operator events, initial scene %zu bytes, quality %g m, version %u, started %s%s\n",
+        path.c_str(), r.capture.info.session_name.c_str(), r.capture.info.source.c_str(), seconds,
+        r.capture.info.tracking_rate_hz, replies, timeouts, joystick, operator_events,
+        r.capture.initial_scene.size(), static_cast<double>(r.capture.info.quality_edge_length_m),
+        r.version,
+        r.capture.info.start_utc.empty() ? "(no start time)" : r.capture.info.start_utc.c_str(),
+        r.capture.info.await_button ? ", joystick prompt at start" : "");
   }
   if (r.error) log(Level::error, path + ": " + r.error->message());
   return r.error ? kExitDamaged : kExitOk;
@@ -165,7 +173,8 @@ int chain(const ChainOptions& o) {
     std::printf("initial hash=%s\n", protocol::hex64(r.log.initial_hash).c_str());
     for (const LogEntry& e : r.log.entries) {
       std::printf("seq %llu %s %s\n", static_cast<unsigned long long>(e.seq),
-                  std::string(protocol::command_name(e.command)).c_str(), protocol::hex64(e.post_hash).c_str());
+                  std::string(protocol::command_name(e.command)).c_str(),
+                  protocol::hex64(e.post_hash).c_str());
     }
     if (r.error) {
       log(Level::error, o.path + ": " + r.error->message());
@@ -201,7 +210,8 @@ int verify(const VerifyOptions& o) {
   if (hash_path.empty()) {
     hash_path = o.capture_path;
     const std::string ext = ".capture";
-    if (hash_path.size() > ext.size() && hash_path.compare(hash_path.size() - ext.size(), ext.size(), ext) == 0) {
+    if (hash_path.size() > ext.size() &&
+        hash_path.compare(hash_path.size() - ext.size(), ext.size(), ext) == 0) {
       hash_path.resize(hash_path.size() - ext.size());
     }
     hash_path += ".hash";
@@ -218,8 +228,9 @@ int verify(const VerifyOptions& o) {
     if (!expected_bytes) return kExitUsage;
     expected_text.assign(expected_bytes->begin(), expected_bytes->end());
   }
-  const bool wants_final = o.write ? !o.input_only : expected_text.find("\nfinal ") != std::string::npos ||
-                                                         expected_text.rfind("final ", 0) == 0;
+  const bool wants_final = o.write ? !o.input_only
+                                   : expected_text.find("\nfinal ") != std::string::npos ||
+                                         expected_text.rfind("final ", 0) == 0;
 #if defined(IMC_REPLAY_HAS_MASTER)
   if (wants_final) {
     std::vector<std::string> lines;
@@ -231,9 +242,12 @@ int verify(const VerifyOptions& o) {
   (void)wants_final;
 #endif
   if (o.write) {
-    std::string text = "# Expected hashes of " + file_name(o.capture_path) + " (imc-replay verify).\n";
+    std::string text =
+        "# Expected hashes of " + file_name(o.capture_path) + " (imc-replay verify).\n";
     for (const std::string& line : computed) text += line + "\n";
-    if (auto s = write_file(hash_path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())); !s) {
+    if (auto s = write_file(
+            hash_path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+        !s) {
       log(Level::error, s.error().message());
       return kExitUsage;
     }
@@ -260,8 +274,8 @@ int verify(const VerifyOptions& o) {
       ++checked;
     }
     if (!found) {
-      std::printf("%s: %s:%d: '%s' cannot be checked by this build\n", o.capture_path.c_str(), hash_path.c_str(),
-                  lineno, line.c_str());
+      std::printf("%s: %s:%d: '%s' cannot be checked by this build\n", o.capture_path.c_str(),
+                  hash_path.c_str(), lineno, line.c_str());
       return kExitMismatch;
     }
   }
@@ -269,7 +283,8 @@ int verify(const VerifyOptions& o) {
     std::printf("%s: %s holds no hash to check\n", o.capture_path.c_str(), hash_path.c_str());
     return kExitMismatch;
   }
-  for (const std::string& c : computed) std::printf("%s: ok %s\n", o.capture_path.c_str(), c.c_str());
+  for (const std::string& c : computed)
+    std::printf("%s: ok %s\n", o.capture_path.c_str(), c.c_str());
   return kExitOk;
 }
 

@@ -32,8 +32,8 @@ int chain(const ChainOptions& o);
 
 struct VerifyOptions {
   std::string capture_path;
-  std::string hash_path;  // empty: the capture's path with .capture replaced by .hash
-  bool write = false;     // write the hash file instead of comparing
+  std::string hash_path;    // empty: the capture's path with .capture replaced by .hash
+  bool write = false;       // write the hash file instead of comparing
   bool input_only = false;  // with write: only the input chain (no master run)
 };
 int verify(const VerifyOptions& o);

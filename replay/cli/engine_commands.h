@@ -27,9 +27,9 @@ int run(const RunOptions& o);
 
 struct FuzzOptions {
   std::string capture_path;
-  std::uint64_t seeds = 20;       // IMC_FUZZ_SEEDS overrides when set
+  std::uint64_t seeds = 20;  // IMC_FUZZ_SEEDS overrides when set
   std::uint64_t first_seed = 1;
-  double inject_rate = 0.0;       // probability per replica frame
+  double inject_rate = 0.0;  // probability per replica frame
   std::uint32_t replicas = 8;
   std::uint64_t min_injections = 0;  // fail when fewer were made (a CI budget check)
   bool json = false;
@@ -38,7 +38,7 @@ int fuzz(const FuzzOptions& o);
 
 // "seq N NAME 0x..." lines of the master's log for a capture, then
 // "final seq=N hash=0x..."; false (message logged) when the capture cannot run.
-bool master_chain_lines(const std::string& capture_path, std::vector<std::string>& lines, std::string& final_line,
-                        int& status);
+bool master_chain_lines(const std::string& capture_path, std::vector<std::string>& lines,
+                        std::string& final_line, int& status);
 
 }  // namespace imc::replay::cli

@@ -17,7 +17,8 @@ inline Level& log_level() {
 }
 
 inline bool set_log_level(std::string_view name) {
-  static constexpr std::string_view kNames[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
+  static constexpr std::string_view kNames[] = {"trace", "debug",    "info", "warn",
+                                                "error", "critical", "off"};
   for (int i = 0; i < 7; ++i) {
     if (name == kNames[i]) {
       log_level() = static_cast<Level>(i);
@@ -28,7 +29,8 @@ inline bool set_log_level(std::string_view name) {
 }
 
 inline void log(Level level, const std::string& text) {
-  static constexpr const char* kTags[] = {"trace", "debug", "info", "warning", "error", "critical", ""};
+  static constexpr const char* kTags[] = {"trace", "debug",    "info", "warning",
+                                          "error", "critical", ""};
   if (level < log_level() || level == Level::off) return;
   std::fprintf(stderr, "[imc-replay] [%s] %s\n", kTags[static_cast<int>(level)], text.c_str());
 }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -36,7 +36,9 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 struct Child {
   std::string name;
@@ -45,7 +47,7 @@ struct Child {
   std::string out;  // its stdout so far
   std::string err_path;
   bool exited = false;
-  int code = 0;     // exit status, or 128 + signal
+  int code = 0;  // exit status, or 128 + signal
 };
 
 std::string describe_exit(const Child& c) {
@@ -123,7 +125,8 @@ void pump(std::vector<Child>& children, int wait_ms) {
     int status = 0;
     if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.exited = true;
-      c.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+      c.code = WIFEXITED(status) ? WEXITSTATUS(status)
+                                 : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     }
   }
 }
@@ -136,7 +139,8 @@ void stop_all(std::vector<Child>& children, int grace_ms) {
   }
   const auto deadline = Clock::now() + std::chrono::milliseconds(grace_ms);
   while (Clock::now() < deadline &&
-         std::any_of(children.begin(), children.end(), [](const Child& c) { return c.pid > 0 && !c.exited; })) {
+         std::any_of(children.begin(), children.end(),
+                     [](const Child& c) { return c.pid > 0 && !c.exited; })) {
     pump(children, 20);
   }
   for (Child& c : children) {
@@ -191,7 +195,8 @@ std::string tail_of(const std::string& path, std::size_t lines) {
   std::string line;
   while (std::getline(in, line)) all.push_back(line);
   std::string out;
-  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "    " + all[i] + "\n";
+  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i)
+    out += "    " + all[i] + "\n";
   return out;
 }
 
@@ -233,7 +238,9 @@ int run_processes(const ProcessRunOptions& o) {
     return kExitUsage;
   }
   const std::uint64_t ref_seq =
-      reference.value().log.empty() ? 0 : protocol::sequence_number(reference.value().log.back().command);
+      reference.value().log.empty()
+          ? 0
+          : protocol::sequence_number(reference.value().log.back().command);
   std::uint64_t ref_hash = reference.value().final_hash;
   if (!o.expect_hash.empty()) ref_hash = std::strtoull(o.expect_hash.c_str(), nullptr, 16);
 
@@ -249,16 +256,18 @@ int run_processes(const ProcessRunOptions& o) {
   }
   std::optional<config::Config> room;
   {
-    auto loaded = config::load_string(capture.info.config_toml, o.capture_path + " (its configuration)");
+    auto loaded =
+        config::load_string(capture.info.config_toml, o.capture_path + " (its configuration)");
     if (!loaded.ok()) {
       log(Level::error, loaded.error);
       return kExitUsage;
     }
     room = *loaded.value;
     if (static_cast<float>(room->quality_edge_length_m) != capture.info.quality_edge_length_m) {
-      log(Level::error, o.capture_path + ": its quality " + std::to_string(capture.info.quality_edge_length_m) +
-                            " m differs from its configuration's " + std::to_string(room->quality_edge_length_m) +
-                            " m; imc-master takes the quality from the configuration");
+      log(Level::error,
+          o.capture_path + ": its quality " + std::to_string(capture.info.quality_edge_length_m) +
+              " m differs from its configuration's " + std::to_string(room->quality_edge_length_m) +
+              " m; imc-master takes the quality from the configuration");
       return kExitUsage;
     }
   }
@@ -278,8 +287,9 @@ int run_processes(const ProcessRunOptions& o) {
   const fs::path bin = o.bin_dir.empty() ? own_dir() : fs::path(o.bin_dir);
   for (const char* program : {"imc-tracksim", "imc-master", "imc-replica"}) {
     if (access((bin / program).c_str(), X_OK) != 0) {
-      log(Level::error, (bin / program).string() + ": not found or not executable (--processes runs the programs "
-                                                   "beside imc-replay)");
+      log(Level::error, (bin / program).string() +
+                            ": not found or not executable (--processes runs the programs "
+                            "beside imc-replay)");
       return kExitUsage;
     }
   }
@@ -298,7 +308,9 @@ int run_processes(const ProcessRunOptions& o) {
   if (room) {
     const fs::path cfg = work / "room.toml";
     const std::string& t = capture.info.config_toml;
-    if (auto s = write_file(cfg.string(), std::span(reinterpret_cast<const std::uint8_t*>(t.data()), t.size())); !s) {
+    if (auto s = write_file(cfg.string(),
+                            std::span(reinterpret_cast<const std::uint8_t*>(t.data()), t.size()));
+        !s) {
       log(Level::error, s.error().message());
       return kExitUsage;
     }
@@ -306,7 +318,8 @@ int run_processes(const ProcessRunOptions& o) {
   }
 
   g_signal = 0;
-  struct sigaction sa{}, old_int{}, old_term{};
+  struct sigaction sa {
+  }, old_int{}, old_term{};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &old_int);
@@ -315,7 +328,8 @@ int run_processes(const ProcessRunOptions& o) {
   std::vector<Child> children;
   children.reserve(2 + o.replicas);
   std::string failure;
-  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s));
+  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(o.timeout_s));
   auto start_child = [&](const std::string& name, std::vector<std::string> args) -> Child* {
     Child c;
     c.name = name;
@@ -346,17 +360,32 @@ int run_processes(const ProcessRunOptions& o) {
 
   const std::string rate = std::to_string(capture.info.tracking_rate_hz);
   std::optional<std::uint16_t> track_port, master_port;
-  if (start_child("imc-tracksim", {(bin / "imc-tracksim").string(), "--bind", "127.0.0.1", "--port", "0",
-                                   "--capture", capture_file.string()})) {
+  if (start_child("imc-tracksim", {(bin / "imc-tracksim").string(), "--bind", "127.0.0.1", "--port",
+                                   "0", "--capture", capture_file.string()})) {
     track_port = wait_port(0);
   }
-  if (track_port &&
-      start_child("imc-master", {(bin / "imc-master").string(), "--headless", "--lockstep", "--wait-replicas",
-                                 std::to_string(o.replicas), "--tracking", "127.0.0.1:" + std::to_string(*track_port),
-                                 "--listen", "127.0.0.1:0", "--no-sync", "--rate", rate, "--session-start",
-                                 format_utc(session_start_of(capture.info)), "--stall-timeout-ms",
-                                 "600000", "--command-log", (work / "master.clog").string(), "--replica-queue-limit",
-                                 std::to_string(1ull << 31), "--operator-events", capture_file.string()})) {
+  if (track_port && start_child("imc-master", {(bin / "imc-master").string(),
+                                               "--headless",
+                                               "--lockstep",
+                                               "--wait-replicas",
+                                               std::to_string(o.replicas),
+                                               "--tracking",
+                                               "127.0.0.1:" + std::to_string(*track_port),
+                                               "--listen",
+                                               "127.0.0.1:0",
+                                               "--no-sync",
+                                               "--rate",
+                                               rate,
+                                               "--session-start",
+                                               format_utc(session_start_of(capture.info)),
+                                               "--stall-timeout-ms",
+                                               "600000",
+                                               "--command-log",
+                                               (work / "master.clog").string(),
+                                               "--replica-queue-limit",
+                                               std::to_string(1ull << 31),
+                                               "--operator-events",
+                                               capture_file.string()})) {
     master_port = wait_port(1);
   }
   if (master_port) {
@@ -364,8 +393,9 @@ int run_processes(const ProcessRunOptions& o) {
     for (std::uint32_t i = 0; i < o.replicas && failure.empty(); ++i) {
       std::vector<std::string> args{(bin / "imc-replica").string(), "--headless", "--master",
                                     "127.0.0.1:" + std::to_string(*master_port)};
-      const std::string screen = screens ? room->screens[(i / 2) % screens].name
-                                         : std::vector<std::string>{"front", "left", "right", "floor"}[(i / 2) % 4];
+      const std::string screen =
+          screens ? room->screens[(i / 2) % screens].name
+                  : std::vector<std::string>{"front", "left", "right", "floor"}[(i / 2) % 4];
       args.insert(args.end(), {"--screen", screen, "--eye", i % 2 ? "right" : "left"});
       for (const auto& [r, arg] : extra) {
         if (r == i) args.push_back(arg);
@@ -403,7 +433,9 @@ int run_processes(const ProcessRunOptions& o) {
     }
   }
   stop_all(children, 3000);
-  for (int i = 0; i < 4 && std::any_of(children.begin(), children.end(), [](const Child& c) { return c.out_fd >= 0; }); ++i) {
+  for (int i = 0; i < 4 && std::any_of(children.begin(), children.end(),
+                                       [](const Child& c) { return c.out_fd >= 0; });
+       ++i) {
     pump(children, 0);
   }
   sigaction(SIGINT, &old_int, nullptr);
@@ -441,56 +473,68 @@ int run_processes(const ProcessRunOptions& o) {
         log_same = true;
         log_check = "identical (" + std::to_string(i) + " commands)";
       } else if (i < want.size() && i < got.size()) {
-        log_check = "differs first at seq " + std::to_string(protocol::sequence_number(want[i].command)) + " (" +
+        log_check = "differs first at seq " +
+                    std::to_string(protocol::sequence_number(want[i].command)) + " (" +
                     std::string(protocol::command_name(want[i].command)) + " in-process, " +
                     std::string(protocol::command_name(got[i].command)) + " from imc-master)";
       } else {
-        log_check = "imc-master logged " + std::to_string(got.size()) + " commands, the in-process replay " +
-                    std::to_string(want.size());
+        log_check = "imc-master logged " + std::to_string(got.size()) +
+                    " commands, the in-process replay " + std::to_string(want.size());
       }
     }
   }
-  const bool identical = failure.empty() && finals.size() == instances && same == instances && log_same;
+  const bool identical =
+      failure.empty() && finals.size() == instances && same == instances && log_same;
   auto hex = [](std::uint64_t v) { return protocol::hex64(v); };
   if (o.json) {
-    std::printf("{\"capture\":\"%s\",\"mode\":\"processes\",\"events\":%zu,\"commands\":%zu,\"wall_s\":%.3f,"
-                "\"in_process\":{\"seq\":%llu,\"hash\":\"%s\"},\"instances\":[",
-                json_escape(o.capture_path).c_str(), capture.events.size(), reference.value().log.size(), wall_s,
-                static_cast<unsigned long long>(ref_seq), hex(ref_hash).c_str());
+    std::printf(
+        "{\"capture\":\"%s\",\"mode\":\"processes\",\"events\":%zu,\"commands\":%zu,\"wall_s\":%."
+        "3f,"
+        "\"in_process\":{\"seq\":%llu,\"hash\":\"%s\"},\"instances\":[",
+        json_escape(o.capture_path).c_str(), capture.events.size(), reference.value().log.size(),
+        wall_s, static_cast<unsigned long long>(ref_seq), hex(ref_hash).c_str());
     for (std::size_t i = 0; i < finals.size(); ++i) {
-      std::printf("%s{\"name\":\"%s\",\"exit\":%d", i ? "," : "", children[i + 1].name.c_str(), children[i + 1].code);
+      std::printf("%s{\"name\":\"%s\",\"exit\":%d", i ? "," : "", children[i + 1].name.c_str(),
+                  children[i + 1].code);
       if (finals[i]) {
-        std::printf(",\"seq\":%llu,\"hash\":\"%s\"", static_cast<unsigned long long>(finals[i]->seq),
-                    hex(finals[i]->hash).c_str());
+        std::printf(",\"seq\":%llu,\"hash\":\"%s\"",
+                    static_cast<unsigned long long>(finals[i]->seq), hex(finals[i]->hash).c_str());
       }
       std::printf("}");
     }
-    std::printf("],\"command_log\":\"%s\",\"identical\":%s,\"failure\":\"%s\"}\n", json_escape(log_check).c_str(),
-                identical ? "true" : "false", json_escape(failure).c_str());
+    std::printf("],\"command_log\":\"%s\",\"identical\":%s,\"failure\":\"%s\"}\n",
+                json_escape(log_check).c_str(), identical ? "true" : "false",
+                json_escape(failure).c_str());
   } else {
-    std::printf("capture %s: %zu events, %zu commands, through imc-tracksim, imc-master and %u imc-replica "
-                "processes over loopback in %.2f s\n",
-                o.capture_path.c_str(), capture.events.size(), reference.value().log.size(), o.replicas, wall_s);
-    std::printf("  in-process seq=%llu hash=%s%s\n", static_cast<unsigned long long>(ref_seq), hex(ref_hash).c_str(),
-                o.expect_hash.empty() ? "" : "  (given by --expect-hash)");
+    std::printf(
+        "capture %s: %zu events, %zu commands, through imc-tracksim, imc-master and %u imc-replica "
+        "processes over loopback in %.2f s\n",
+        o.capture_path.c_str(), capture.events.size(), reference.value().log.size(), o.replicas,
+        wall_s);
+    std::printf("  in-process seq=%llu hash=%s%s\n", static_cast<unsigned long long>(ref_seq),
+                hex(ref_hash).c_str(), o.expect_hash.empty() ? "" : "  (given by --expect-hash)");
     for (std::size_t i = 0; i < finals.size(); ++i) {
       const std::string label = i == 0 ? "master    " : "replica " + std::to_string(i - 1) + " ";
       if (finals[i]) {
         const bool ok = finals[i]->seq == ref_seq && finals[i]->hash == ref_hash;
-        std::printf("  %s seq=%llu hash=%s%s\n", label.c_str(), static_cast<unsigned long long>(finals[i]->seq),
-                    hex(finals[i]->hash).c_str(), ok ? "" : "  DIFFERS");
+        std::printf("  %s seq=%llu hash=%s%s\n", label.c_str(),
+                    static_cast<unsigned long long>(finals[i]->seq), hex(finals[i]->hash).c_str(),
+                    ok ? "" : "  DIFFERS");
       } else {
-        std::printf("  %s no final line (%s)\n", label.c_str(), describe_exit(children[i + 1]).c_str());
+        std::printf("  %s no final line (%s)\n", label.c_str(),
+                    describe_exit(children[i + 1]).c_str());
       }
     }
-    if (!log_check.empty()) std::printf("  master's command log vs in-process: %s\n", log_check.c_str());
+    if (!log_check.empty())
+      std::printf("  master's command log vs in-process: %s\n", log_check.c_str());
     std::printf("identical: %s (%zu/%zu instances%s)\n", identical ? "yes" : "no", same, instances,
                 failure.empty() && !log_same ? "; the master's command log differs" : "");
     if (!failure.empty()) std::printf("failure: %s\n", failure.c_str());
   }
   if (!identical) {
     for (const Child& c : children) {
-      log(Level::warn, c.name + " (" + describe_exit(c) + "), last lines of " + c.err_path + ":\n" + tail_of(c.err_path, 8));
+      log(Level::warn, c.name + " (" + describe_exit(c) + "), last lines of " + c.err_path + ":\n" +
+                           tail_of(c.err_path, 8));
     }
     log(Level::error, "logs kept in " + work.string());
     return kExitMismatch;

@@ -21,8 +21,8 @@ struct ProcessRunOptions {
   double seconds = 0.0;      // > 0: only the capture's events before this time (a leading slice)
   double timeout_s = 600.0;  // the whole run, start to the last exit
   bool json = false;
-  std::string bin_dir;       // empty: the directory of the running imc-replay
-  bool keep_logs = false;    // keep the children's logs (also kept when the run fails)
+  std::string bin_dir;     // empty: the directory of the running imc-replay
+  bool keep_logs = false;  // keep the children's logs (also kept when the run fails)
   // Test-only: "I:ARG" adds ARG to replica I's command line (e.g. 3:--protocol-version=2).
   std::vector<std::string> replica_args;
   // Test-only: compare the nine with this hash instead of the in-process replay's.

@@ -34,7 +34,8 @@ namespace {
 render::Pose to_pose(const master::Pose& p) {
   render::Pose out;
   out.position = glm::vec3(float(p.position[0]), float(p.position[1]), float(p.position[2]));
-  out.orientation = glm::quat(float(p.rotation[0]), float(p.rotation[1]), float(p.rotation[2]), float(p.rotation[3]));
+  out.orientation = glm::quat(float(p.rotation[0]), float(p.rotation[1]), float(p.rotation[2]),
+                              float(p.rotation[3]));
   return out;
 }
 
@@ -46,7 +47,8 @@ std::string capture_time(std::uint64_t time_ms) {
 
 }  // namespace
 
-render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
+render::GalleryState gallery_of(render::Offscreen& offscreen,
+                                const std::vector<master::SavedMesh>& saves,
                                 std::vector<std::string>& warnings, int size) {
   render::GalleryState gallery;
   for (const master::SavedMesh& save : saves) {
@@ -55,7 +57,8 @@ render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<
       warnings.push_back(save.name + ": not a PLY save, no thumbnail");
       continue;
     }
-    const std::string_view text(reinterpret_cast<const char*>(save.bytes.data()), save.bytes.size());
+    const std::string_view text(reinterpret_cast<const char*>(save.bytes.data()),
+                                save.bytes.size());
     auto data = mesh::parse_ply(text, save.name);
     if (!data.ok()) {
       warnings.push_back(data.error());
@@ -79,7 +82,8 @@ render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<
     render::MeshSurface surface;
     render::SurfaceBuffers buffers;
     surface.sync(m, buffers);
-    render::Offscreen::Rendered shot = render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    render::Offscreen::Rendered shot =
+        render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
     if (!shot.error.empty()) {
       warnings.push_back(save.name + ": " + shot.error);
       continue;
@@ -93,7 +97,8 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
                              std::optional<std::uint64_t> at_seq) {
   ReplayOutcome out;
   if (!capture.initial_scene.empty()) {
-    out.error = "the capture starts from a stored scene (" + std::to_string(capture.initial_scene.size()) +
+    out.error = "the capture starts from a stored scene (" +
+                std::to_string(capture.initial_scene.size()) +
                 " bytes); the in-process master replays only the default start scene";
     return out;
   }
@@ -115,7 +120,8 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
         return;
       }
       if (auto applied = own->apply(c); !applied && apply_error.empty()) {
-        apply_error = "seq " + std::to_string(protocol::sequence_number(c)) + ": the replayed command was rejected";
+        apply_error = "seq " + std::to_string(protocol::sequence_number(c)) +
+                      ": the replayed command was rejected";
       }
       if (own->last_seq() >= *at_seq) {
         reached = true;
@@ -160,8 +166,9 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
     // The replica-style Scene must be the master's at that seq (a replay bug otherwise).
     for (const master::LogEntry& entry : master.core().log().entries()) {
       if (protocol::sequence_number(entry.command) == *at_seq && entry.post_hash != own->hash()) {
-        out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " + protocol::hex64(own->hash()) +
-                    " differs from the master's " + protocol::hex64(entry.post_hash);
+        out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
+                    protocol::hex64(own->hash()) + " differs from the master's " +
+                    protocol::hex64(entry.post_hash);
         return out;
       }
     }
@@ -173,7 +180,8 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
   return out;
 }
 
-LoadedCapture load_capture_for_render(const std::string& capture_path, const std::string& config_path) {
+LoadedCapture load_capture_for_render(const std::string& capture_path,
+                                      const std::string& config_path) {
   LoadedCapture out;
   auto bytes = read_file(capture_path);
   if (!bytes) {
@@ -191,7 +199,8 @@ LoadedCapture load_capture_for_render(const std::string& capture_path, const std
     out.damaged = true;
   }
   config::Loaded<config::Config> cfg =
-      config_path.empty() ? config::load_string(read.capture.info.config_toml, capture_path + " (its room configuration)")
+      config_path.empty() ? config::load_string(read.capture.info.config_toml,
+                                                capture_path + " (its room configuration)")
                           : config::load_file(config_path);
   if (!cfg.ok()) {
     out.error = cfg.error;
@@ -269,7 +278,8 @@ int render(const RenderCommandOptions& o) {
   } else {
     std::filesystem::create_directories(o.out_dir, ec);
     if (!std::filesystem::is_directory(o.out_dir)) {
-      log(Level::error, o.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+      log(Level::error,
+          o.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
       return kExitUsage;
     }
   }
@@ -306,7 +316,8 @@ int render(const RenderCommandOptions& o) {
   const ReplayedScene& r = *replayed.value;
   const auto replayed_at = std::chrono::steady_clock::now();
   log(Level::info, o.capture_path + ": replayed " + std::to_string(r.events) + " events to seq " +
-                       std::to_string(r.scene.last_seq()) + " (capture time " + capture_time(r.time_ms) + ", " +
+                       std::to_string(r.scene.last_seq()) + " (capture time " +
+                       capture_time(r.time_ms) + ", " +
                        std::to_string(r.scene.mesh().face_count()) + " faces)");
 
   render::Offscreen::Created created = render::Offscreen::create();
@@ -334,8 +345,8 @@ int render(const RenderCommandOptions& o) {
     for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
 
     const auto drawing = std::chrono::steady_clock::now();
-    const render::Screenshots shots = render::render_views(offscreen, r.config, o.all ? std::vector<std::string>{} : o.views,
-                                                           sf.frame, size);
+    const render::Screenshots shots = render::render_views(
+        offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
     const auto drawn = std::chrono::steady_clock::now();
     if (!shots.error.empty()) {
       log(Level::error, "render: " + shots.error);
@@ -343,7 +354,8 @@ int render(const RenderCommandOptions& o) {
     }
     const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
     char timing[160];
-    std::snprintf(timing, sizeof timing, "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)",
+    std::snprintf(timing, sizeof timing,
+                  "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)",
                   ms(replayed_at - started), shots.images.size(), ms(drawn - drawing),
                   shots.images.empty() ? 0.0 : ms(drawn - drawing) / double(shots.images.size()));
     log(Level::info, timing);
@@ -358,7 +370,8 @@ int render(const RenderCommandOptions& o) {
       err = render::write_screenshots(shots, o.out_dir);
       if (err.empty()) {
         for (const render::NamedImage& n : shots.images) {
-          std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width, n.image.height);
+          std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
+                      n.image.height);
         }
       }
     }

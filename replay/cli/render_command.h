@@ -36,7 +36,7 @@ struct RenderCommandOptions {
   int height = 0;
   float scale = 1.0f;
   std::optional<std::uint64_t> at_seq;  // render the Scene as of this command
-  std::string config_path;         // empty: the room configuration stored in the capture
+  std::string config_path;              // empty: the room configuration stored in the capture
 };
 int render(const RenderCommandOptions& o);
 
@@ -44,11 +44,11 @@ int render(const RenderCommandOptions& o);
 struct ReplayedScene {
   config::Config config;
   replica::Scene scene;
-  master::InputFrame input;        // the last input frame (glasses, joystick poses)
-  protocol::Vec3 cursor{};         // the master's cursor (sync buffer display position)
-  std::uint64_t time_ms = 0;       // capture time of the last event replayed
-  std::uint64_t message_shown_ms = 0;  // capture time the current info message appeared
-  std::uint64_t events = 0;        // events replayed
+  master::InputFrame input;              // the last input frame (glasses, joystick poses)
+  protocol::Vec3 cursor{};               // the master's cursor (sync buffer display position)
+  std::uint64_t time_ms = 0;             // capture time of the last event replayed
+  std::uint64_t message_shown_ms = 0;    // capture time the current info message appeared
+  std::uint64_t events = 0;              // events replayed
   std::vector<master::SavedMesh> saves;  // the meshes saved so far, newest first (the gallery)
 };
 
@@ -73,7 +73,8 @@ struct LoadedCapture {
   std::string error;
   bool damaged = false;  // cut short: the intact part is kept (logged)
 };
-LoadedCapture load_capture_for_render(const std::string& capture_path, const std::string& config_path);
+LoadedCapture load_capture_for_render(const std::string& capture_path,
+                                      const std::string& config_path);
 ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
                              std::optional<std::uint64_t> at_seq);
 
@@ -91,8 +92,8 @@ SceneFrame scene_frame(const ReplayedScene& r);
 // The gallery of the saved meshes: each PLY imported and drawn as a thumbnail (as
 // imc-master writes them next to its saves). A save that cannot be read is left out,
 // with a line in `warnings`. Needs the Offscreen's context.
-render::GalleryState gallery_of(render::Offscreen& offscreen, const std::vector<master::SavedMesh>& saves,
+render::GalleryState gallery_of(render::Offscreen& offscreen,
+                                const std::vector<master::SavedMesh>& saves,
                                 std::vector<std::string>& warnings, int size = 128);
-
 
 }  // namespace imc::replay::cli

@@ -1,9 +1,9 @@
 #include "replica/cli/replica_link.h"
 
+#include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +27,8 @@ namespace {
 constexpr auto kStatusPeriod = std::chrono::milliseconds(100);
 
 std::chrono::steady_clock::duration seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(s));
 }
 
 class ReplicaLink {
@@ -41,20 +42,22 @@ class ReplicaLink {
         stall_timer_(io_),
         frame_timer_(io_),
         sync_(io_, [this](std::span<const std::uint8_t> d, const std::string&) { on_sync(d); }),
-        client_(io_, client_options(o),
-                protocol::net::ClientHandlers{[this] { on_connect(); },
-                                              [this](std::span<const std::uint8_t> b) { on_data(b); },
-                                              [this](const std::string& why, std::int64_t retry_ms) {
-                                                welcomed_ = false;
-                                                if (retry_ms >= 0)
-                                                  spdlog::info("imc-replica: master link: {}; retry in {} ms", why,
-                                                               retry_ms);
-                                              }}) {}
+        client_(
+            io_, client_options(o),
+            protocol::net::ClientHandlers{
+                [this] { on_connect(); }, [this](std::span<const std::uint8_t> b) { on_data(b); },
+                [this](const std::string& why, std::int64_t retry_ms) {
+                  welcomed_ = false;
+                  if (retry_ms >= 0)
+                    spdlog::info("imc-replica: master link: {}; retry in {} ms", why, retry_ms);
+                }}) {}
 
   std::string run() {
-    protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see large_buffers.h)
+    protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see
+                                          // large_buffers.h)
     if (!o_.sync_host.empty()) {
-      if (auto failed = sync_.open(o_.sync_host, o_.sync_port)) spdlog::warn("sync buffer: {}", *failed);
+      if (auto failed = sync_.open(o_.sync_host, o_.sync_port))
+        spdlog::warn("sync buffer: {}", *failed);
     }
     if (auto failed = client_.start(o_.master_host, o_.master_port)) return *failed;
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
@@ -71,13 +74,15 @@ class ReplicaLink {
       stall_timer_.async_wait([this](const boost::system::error_code& ec) {
         if (ec) return;
         spdlog::warn("imc-replica: test stall: not reading for {} s", o_.stall_for_s);
-        std::this_thread::sleep_for(seconds(o_.stall_for_s));  // the loop (and the socket) stand still
+        std::this_thread::sleep_for(
+            seconds(o_.stall_for_s));  // the loop (and the socket) stand still
       });
     }
     status_tick();
     if (o_.on_frame) frame_tick();
     io_.run();
-    if (o_.on_frame) (void)o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, true);
+    if (o_.on_frame)
+      (void)o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, true);
     result_.seq = core_.scene().last_seq();
     result_.hash = core_.scene().hash();
     result_.counters = core_.counters();
@@ -95,7 +100,8 @@ class ReplicaLink {
   }
 
   void send(const protocol::Command& c) {
-    if (client_.is_connected()) client_.send(protocol::net::make_shared_bytes(protocol::encode_frame(c)));
+    if (client_.is_connected())
+      client_.send(protocol::net::make_shared_bytes(protocol::encode_frame(c)));
   }
 
   void on_connect() {
@@ -110,8 +116,8 @@ class ReplicaLink {
       return;
     }
     welcomed_ = true;
-    spdlog::info("imc-replica {}:{}: admitted as client {} (master build {})", o_.screen, o_.eye, w.client_id,
-                 w.build_id);
+    spdlog::info("imc-replica {}:{}: admitted as client {} (master build {})", o_.screen, o_.eye,
+                 w.client_id, w.build_id);
     // Whatever the old connection left in the outbox is moot: the snapshot decides.
     (void)core_.take_outbox();
     if (core_.phase() != ReplicaPhase::shut_down) core_.request_snapshot();
@@ -135,12 +141,14 @@ class ReplicaLink {
     decoder_.feed(bytes);
     while (auto next = decoder_.next()) {
       if (!next->ok()) {
-        spdlog::error("imc-replica: broken stream from the master: {}; reconnecting", next->error().message());
+        spdlog::error("imc-replica: broken stream from the master: {}; reconnecting",
+                      next->error().message());
         client_.stop();
         if (auto failed = client_.start(o_.master_host, o_.master_port)) stop(*failed);
         return;
       }
-      auto command = protocol::decode_command(next->value(), protocol::Limits{}, protocol::Peer::server);
+      auto command =
+          protocol::decode_command(next->value(), protocol::Limits{}, protocol::Peer::server);
       if (!command) {
         spdlog::error("imc-replica: undecodable command: {}", command.error().message());
         continue;
@@ -148,8 +156,8 @@ class ReplicaLink {
       if (const auto* w = std::get_if<protocol::Welcome>(&command.value())) {
         on_welcome(*w);
       } else if (const auto* r = std::get_if<protocol::Reject>(&command.value())) {
-        refuse("refused by the master (it speaks protocol version " + std::to_string(r->protocol_version) +
-               "): " + r->reason);
+        refuse("refused by the master (it speaks protocol version " +
+               std::to_string(r->protocol_version) + "): " + r->reason);
       } else {
         core_.receive(std::move(command.value()));
       }
@@ -164,18 +172,20 @@ class ReplicaLink {
       if (o_.on_applied) o_.on_applied(core_.scene());
       if (o_.corrupt_at && !result_.corrupted && core_.phase() == ReplicaPhase::running &&
           core_.scene().last_seq() == o_.corrupt_at->seq) {
-        const auto done = corrupt(core_.mutable_scene_for_corruption(), o_.corrupt_at->kind, o_.corrupt_at->seq);
+        const auto done =
+            corrupt(core_.mutable_scene_for_corruption(), o_.corrupt_at->kind, o_.corrupt_at->seq);
         result_.corrupted = done.ok();
         if (done) {
-          spdlog::warn("imc-replica: test: corrupted {} after seq {}", corruption_name(o_.corrupt_at->kind),
-                       o_.corrupt_at->seq);
+          spdlog::warn("imc-replica: test: corrupted {} after seq {}",
+                       corruption_name(o_.corrupt_at->kind), o_.corrupt_at->seq);
         } else {
-          spdlog::warn("imc-replica: test: cannot corrupt {}: {}", corruption_name(o_.corrupt_at->kind),
-                       done.error().message());
+          spdlog::warn("imc-replica: test: cannot corrupt {}: {}",
+                       corruption_name(o_.corrupt_at->kind), done.error().message());
         }
       }
     }
-    for (const auto& line : core_.take_log()) spdlog::warn("imc-replica {}:{}: {}", o_.screen, o_.eye, line);
+    for (const auto& line : core_.take_log())
+      spdlog::warn("imc-replica {}:{}: {}", o_.screen, o_.eye, line);
     flush_outbox();
     if (core_.phase() == ReplicaPhase::shut_down) {
       send(core_.status());

@@ -53,12 +53,13 @@ struct ReplicaLinkResult {
   std::uint64_t sync_accepted = 0;
   std::uint64_t sync_rejected = 0;
   bool corrupted = false;
-  bool refused = false;        // the master sent REJECT (or a WELCOME we refuse)
+  bool refused = false;  // the master sent REJECT (or a WELCOME we refuse)
   std::string refusal;
   std::string stop_reason;
 };
 
 // Runs the session; returns a fatal start error as text (empty otherwise).
-[[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options, ReplicaLinkResult& result);
+[[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options,
+                                           ReplicaLinkResult& result);
 
 }  // namespace imc::replica::cli

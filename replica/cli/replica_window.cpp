@@ -28,7 +28,8 @@ struct ReplicaWindow::Impl {
 ReplicaWindow::ReplicaWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ReplicaWindow::~ReplicaWindow() = default;
 
-std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& config, const ReplicaWindowOptions& o,
+std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& config,
+                                                     const ReplicaWindowOptions& o,
                                                      std::string* error) {
   const std::string name = render::view_name(o.screen, o.eye);
   const render::ViewLookup view = render::named_view(config, name);
@@ -75,8 +76,8 @@ std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& confi
   int x = 0, y = 0, fw = 0, fh = 0;
   glfwGetWindowPos(impl->context->window(), &x, &y);
   glfwGetWindowSize(impl->context->window(), &fw, &fh);
-  spdlog::info("imc-replica {}: window {}x{} at ({}, {}), {} / {}", name, fw, fh, x, y, impl->context->version(),
-               impl->context->renderer());
+  spdlog::info("imc-replica {}: window {}x{} at ({}, {}), {} / {}", name, fw, fh, x, y,
+               impl->context->version(), impl->context->renderer());
   return std::unique_ptr<ReplicaWindow>(new ReplicaWindow(std::move(impl)));
 }
 
@@ -116,7 +117,8 @@ void ReplicaWindow::applied(const Scene& scene) {
   impl_->drawer->on_applied(scene);
   if (!had && impl_->drawer->thumbnails().count(g.front().seq) != 0) {
     spdlog::info("imc-replica {}: gallery thumbnail of '{}' (seq {})",
-                 render::view_name(impl_->options.screen, impl_->options.eye), g.front().name, g.front().seq);
+                 render::view_name(impl_->options.screen, impl_->options.eye), g.front().name,
+                 g.front().seq);
   }
 }
 
@@ -125,7 +127,8 @@ bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) 
   const auto t0 = std::chrono::steady_clock::now();
   draw(scene, sync);
   impl_->context->swap_buffers();
-  const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double dt =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++stats_.frames;
   stats_.total_frame_ms += dt;
   stats_.max_frame_ms = std::max(stats_.max_frame_ms, dt);

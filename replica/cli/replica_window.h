@@ -35,7 +35,8 @@ struct ReplicaWindowStats {
 class ReplicaWindow {
  public:
   // Opens the window (an error text names the view or the GL failure).
-  static std::unique_ptr<ReplicaWindow> create(const config::Config& config, const ReplicaWindowOptions& options,
+  static std::unique_ptr<ReplicaWindow> create(const config::Config& config,
+                                               const ReplicaWindowOptions& options,
                                                std::string* error);
   ~ReplicaWindow();
   ReplicaWindow(const ReplicaWindow&) = delete;

@@ -25,12 +25,14 @@ TEST_CASE("a key of the wrong type is named with what was expected") {
 
 TEST_CASE("an out-of-range quality parameter is refused") {
   auto loaded = load_string("[modeller]\nquality_edge_length_m = 0.0\n", "room.toml");
-  CHECK(loaded.error == "room.toml: modeller.quality_edge_length_m: expected a length in (0.001, 10) metres");
+  CHECK(loaded.error ==
+        "room.toml: modeller.quality_edge_length_m: expected a length in (0.001, 10) metres");
 }
 
 TEST_CASE("a replica naming an unknown screen is refused") {
   auto loaded = load_string("[room]\nreplicas = [\"ceiling:left\"]\n", "room.toml");
-  CHECK(loaded.error == "room.toml: room.replicas[0]: expected the name of a screen in room.screens");
+  CHECK(loaded.error ==
+        "room.toml: room.replicas[0]: expected the name of a screen in room.screens");
 }
 
 TEST_CASE("TOML syntax errors carry line and column") {

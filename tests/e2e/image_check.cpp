@@ -35,41 +35,49 @@ int main(int argc, char** argv) {
     }
     const double share = total > 0 ? double(over) / double(total) : 0.0;
     const bool pass = share >= limit;
-    std::printf("varied %dx%d: %.4f of the pixels differ from the corner (limit %g): %s\n", a.image.width,
-                a.image.height, share, limit, pass ? "pass" : "FAIL");
+    std::printf("varied %dx%d: %.4f of the pixels differ from the corner (limit %g): %s\n",
+                a.image.width, a.image.height, share, limit, pass ? "pass" : "FAIL");
     return pass ? 0 : 1;
   }
   if (argc != 7 && argc != 9) {
     std::fprintf(stderr,
-                 "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT [LEFT RIGHT] | varied A.png LIMIT\n");
+                 "usage: imc-e2e-imagecheck differ|same A.png B.png TOP BOTTOM LIMIT [LEFT RIGHT] "
+                 "| varied A.png LIMIT\n");
     return 2;
   }
   const std::string mode = argv[1];
   if (mode != "differ" && mode != "same") {
-    std::fprintf(stderr, "imc-e2e-imagecheck: mode must be differ or same, got '%s'\n", mode.c_str());
+    std::fprintf(stderr, "imc-e2e-imagecheck: mode must be differ or same, got '%s'\n",
+                 mode.c_str());
     return 2;
   }
   const auto a = imc::render::read_png(argv[2]);
   const auto b = imc::render::read_png(argv[3]);
   if (!a.error.empty() || !b.error.empty()) {
-    std::fprintf(stderr, "imc-e2e-imagecheck: %s\n", (!a.error.empty() ? a.error : b.error).c_str());
+    std::fprintf(stderr, "imc-e2e-imagecheck: %s\n",
+                 (!a.error.empty() ? a.error : b.error).c_str());
     return 2;
   }
   if (a.image.width != b.image.width || a.image.height != b.image.height) {
-    std::fprintf(stderr, "imc-e2e-imagecheck: sizes differ: %dx%d and %dx%d\n", a.image.width, a.image.height,
-                 b.image.width, b.image.height);
+    std::fprintf(stderr, "imc-e2e-imagecheck: sizes differ: %dx%d and %dx%d\n", a.image.width,
+                 a.image.height, b.image.width, b.image.height);
     return 1;
   }
   const double top = std::atof(argv[4]), bottom = std::atof(argv[5]), limit = std::atof(argv[6]);
-  const int y0 = static_cast<int>(top * a.image.height), y1 = static_cast<int>(bottom * a.image.height);
+  const int y0 = static_cast<int>(top * a.image.height),
+            y1 = static_cast<int>(bottom * a.image.height);
   if (!(0 <= y0 && y0 < y1 && y1 <= a.image.height)) {
-    std::fprintf(stderr, "imc-e2e-imagecheck: rows %g..%g are not a range of the image\n", top, bottom);
+    std::fprintf(stderr, "imc-e2e-imagecheck: rows %g..%g are not a range of the image\n", top,
+                 bottom);
     return 2;
   }
-  const double left = argc == 9 ? std::atof(argv[7]) : 0.0, right = argc == 9 ? std::atof(argv[8]) : 1.0;
-  const int x0 = static_cast<int>(left * a.image.width), x1 = static_cast<int>(right * a.image.width);
+  const double left = argc == 9 ? std::atof(argv[7]) : 0.0,
+               right = argc == 9 ? std::atof(argv[8]) : 1.0;
+  const int x0 = static_cast<int>(left * a.image.width),
+            x1 = static_cast<int>(right * a.image.width);
   if (!(0 <= x0 && x0 < x1 && x1 <= a.image.width)) {
-    std::fprintf(stderr, "imc-e2e-imagecheck: columns %g..%g are not a range of the image\n", left, right);
+    std::fprintf(stderr, "imc-e2e-imagecheck: columns %g..%g are not a range of the image\n", left,
+                 right);
     return 2;
   }
   long over = 0, total = 0;
@@ -85,7 +93,7 @@ int main(int argc, char** argv) {
   }
   const double share = double(over) / double(total);
   const bool pass = mode == "differ" ? share >= limit : share <= limit;
-  std::printf("%s rows %.2f..%.2f, columns %.2f..%.2f: %.4f of %ld pixels differ (limit %g): %s\n", mode.c_str(),
-              top, bottom, left, right, share, total, limit, pass ? "pass" : "FAIL");
+  std::printf("%s rows %.2f..%.2f, columns %.2f..%.2f: %.4f of %ld pixels differ (limit %g): %s\n",
+              mode.c_str(), top, bottom, left, right, share, total, limit, pass ? "pass" : "FAIL");
   return pass ? 0 : 1;
 }

@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     if (scene.hash() != e.post_hash) {
-      std::fprintf(stderr, "seq %llu: hash %s != log's %s\n", static_cast<unsigned long long>(e.seq),
-                   protocol::hex64(scene.hash()).c_str(), protocol::hex64(e.post_hash).c_str());
+      std::fprintf(stderr, "seq %llu: hash %s != log's %s\n",
+                   static_cast<unsigned long long>(e.seq), protocol::hex64(scene.hash()).c_str(),
+                   protocol::hex64(e.post_hash).c_str());
       return 1;
     }
     ++counts[std::string(protocol::command_name(e.command))];

@@ -31,19 +31,21 @@ namespace {
 struct Peer {
   Peer(boost::asio::io_context& io, std::uint16_t version = protocol::kProtocolVersion)
       : policy{protocol::kApplicationId, version, "test"},
-        client(io, {}, {[this] { send(protocol::make_hello(policy)); },
-                        [this](std::span<const std::uint8_t> b) {
-                          decoder.feed(b);
-                          while (auto f = decoder.next()) {
-                            if (!f->ok()) return;
-                            auto c = protocol::decode_command(f->value(), protocol::Limits{}, protocol::Peer::server);
-                            if (c) received.push_back(std::move(c.value()));
-                          }
-                        },
-                        [this](const std::string& why, std::int64_t) {
-                          ++disconnects;
-                          last_reason = why;
-                        }}) {}
+        client(io, {},
+               {[this] { send(protocol::make_hello(policy)); },
+                [this](std::span<const std::uint8_t> b) {
+                  decoder.feed(b);
+                  while (auto f = decoder.next()) {
+                    if (!f->ok()) return;
+                    auto c = protocol::decode_command(f->value(), protocol::Limits{},
+                                                      protocol::Peer::server);
+                    if (c) received.push_back(std::move(c.value()));
+                  }
+                },
+                [this](const std::string& why, std::int64_t) {
+                  ++disconnects;
+                  last_reason = why;
+                }}) {}
   void send(const protocol::Command& c) {
     client.send(protocol::net::make_shared_bytes(protocol::encode_frame(c)));
   }
@@ -64,7 +66,9 @@ struct Peer {
 struct Master {
   explicit Master(boost::asio::io_context& io, master::net::BroadcasterOptions o = {})
       : broadcaster(io, o,
-                    {[] { return protocol::Bytes{1, 2, 3}; },
+                    {[] {
+                       return protocol::Bytes{1, 2, 3};
+                     },
                      [](std::uint64_t seq) { return std::optional<std::uint64_t>(seq * 10); },
                      [this](const std::string& line) { log.push_back(line); }}) {
     REQUIRE_FALSE(broadcaster.listen("127.0.0.1", 0).has_value());
@@ -108,7 +112,8 @@ TEST_CASE("broadcaster: another protocol version is refused with the reason, and
   old.client.stop();
 }
 
-TEST_CASE("broadcaster: a client sending a server-only command is disconnected; the others are served") {
+TEST_CASE(
+    "broadcaster: a client sending a server-only command is disconnected; the others are served") {
   boost::asio::io_context io;
   Master m(io);
   Peer good(io), bad(io);
@@ -126,7 +131,9 @@ TEST_CASE("broadcaster: a client sending a server-only command is disconnected; 
   good.client.stop();
 }
 
-TEST_CASE("broadcaster: a replica that never reads is dropped past its queue bound; the other gets everything") {
+TEST_CASE(
+    "broadcaster: a replica that never reads is dropped past its queue bound; the other gets "
+    "everything") {
   boost::asio::io_context io;
   master::net::BroadcasterOptions o;
   o.server.write_queue_limit_bytes = 64u << 10;
@@ -147,7 +154,8 @@ TEST_CASE("broadcaster: a replica that never reads is dropped past its queue bou
     m.broadcaster.send(message(static_cast<std::uint64_t>(i), 3000));
     io.poll();
   }
-  REQUIRE(run_until(io, [&] { return good.count<protocol::InfoMessage>() == kMessages; }, 10000ms));
+  REQUIRE(run_until(
+      io, [&] { return good.count<protocol::InfoMessage>() == kMessages; }, 10000ms));
   CHECK(m.broadcaster.admitted_count() == 1);
   CHECK(m.broadcaster.stats().dropped_stuck >= 1);
   CHECK(m.logged("write queue limit"));
@@ -166,14 +174,16 @@ TEST_CASE("broadcaster: snapshot on request; STATUS and DIVERGENCE_REPORT set th
   CHECK(std::get<protocol::Snapshot>(r.received.back()).blob == protocol::Bytes{1, 2, 3});
   auto state = [&] { return m.broadcaster.clients().entries().front().state; };
   r.send(protocol::ReplicaStatus{4, 40});  // hash_at(4) == 40: in step
-  REQUIRE(run_until(io, [&] { return m.broadcaster.clients().entries().front().applied_seq == 4; }));
+  REQUIRE(
+      run_until(io, [&] { return m.broadcaster.clients().entries().front().applied_seq == 4; }));
   CHECK(state() == master::net::ClientState::online);
   r.send(protocol::ReplicaStatus{5, 51});
   REQUIRE(run_until(io, [&] { return state() == master::net::ClientState::diverged; }));
   CHECK(m.logged("diverged: STATUS at seq 5"));
   r.send(protocol::ReplicaStatus{6, 60});
   REQUIRE(run_until(io, [&] { return state() == master::net::ClientState::online; }));
-  protocol::DivergenceReport report{7, {protocol::Category::modeller, 2}, {{"pre_state_hash", "0x1", "0x2"}}};
+  protocol::DivergenceReport report{
+      7, {protocol::Category::modeller, 2}, {{"pre_state_hash", "0x1", "0x2"}}};
   r.send(report);
   REQUIRE(run_until(io, [&] { return m.broadcaster.stats().divergence_reports == 1; }));
   CHECK(state() == master::net::ClientState::diverged);
@@ -182,7 +192,9 @@ TEST_CASE("broadcaster: snapshot on request; STATUS and DIVERGENCE_REPORT set th
   REQUIRE(run_until(io, [&] { return state() == master::net::ClientState::offline; }));
 }
 
-TEST_CASE("tracking client: replies carry their request's tick time; malformed ones are dropped and counted") {
+TEST_CASE(
+    "tracking client: replies carry their request's tick time; malformed ones are dropped and "
+    "counted") {
   boost::asio::io_context io;
   protocol::net::SteadyClock clock;
   int n = 0;
@@ -193,13 +205,15 @@ TEST_CASE("tracking client: replies carry their request's tick time; malformed o
   });
   REQUIRE_FALSE(server.start("127.0.0.1", 0).has_value());
   std::vector<std::uint64_t> ticks;
-  master::net::TrackingClient client(io, clock, {.rate_hz = 100.0},
-                                     {[&](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
-                                        CHECK(line.back() == '\n');
-                                        CHECK(f.glasses.has_value());
-                                        ticks.push_back(t);
-                                      },
-                                      {}, {}});
+  master::net::TrackingClient client(
+      io, clock, {.rate_hz = 100.0},
+      {[&](std::uint64_t t, const std::string& line, const protocol::TrackingFrame& f) {
+         CHECK(line.back() == '\n');
+         CHECK(f.glasses.has_value());
+         ticks.push_back(t);
+       },
+       {},
+       {}});
   REQUIRE_FALSE(client.start("127.0.0.1", server.port()).has_value());
   REQUIRE(run_until(io, [&] { return ticks.size() >= 10; }));
   client.stop();
@@ -210,16 +224,20 @@ TEST_CASE("tracking client: replies carry their request's tick time; malformed o
 
   // A server that answers garbage: nothing reaches on_reply, every line is counted.
   std::optional<protocol::net::SessionId> session;
-  protocol::net::TcpServer garbage(io, {}, {[&](protocol::net::SessionId id, const std::string&) { session = id; },
-                                            [&](protocol::net::SessionId id, std::span<const std::uint8_t>) {
-                                              garbage.send(id, protocol::net::make_shared_bytes("12 not a reply\n"));
-                                            },
-                                            {}});
+  protocol::net::TcpServer garbage(
+      io, {},
+      {[&](protocol::net::SessionId id, const std::string&) { session = id; },
+       [&](protocol::net::SessionId id, std::span<const std::uint8_t>) {
+         garbage.send(id, protocol::net::make_shared_bytes("12 not a reply\n"));
+       },
+       {}});
   REQUIRE_FALSE(garbage.listen("127.0.0.1", 0).has_value());
   int replies = 0;
-  master::net::TrackingClient bad(io, clock, {.rate_hz = 100.0},
-                                  {[&](std::uint64_t, const std::string&, const protocol::TrackingFrame&) { ++replies; },
-                                   {}, {}});
+  master::net::TrackingClient bad(
+      io, clock, {.rate_hz = 100.0},
+      {[&](std::uint64_t, const std::string&, const protocol::TrackingFrame&) { ++replies; },
+       {},
+       {}});
   REQUIRE_FALSE(bad.start("127.0.0.1", garbage.port()).has_value());
   REQUIRE(run_until(io, [&] { return bad.stats().malformed >= 3; }));
   bad.stop();

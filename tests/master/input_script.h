@@ -79,17 +79,23 @@ inline std::vector<InputFrame> scripted_session() {
   const DVec3 blob_eyes{0.0, 1.5, 0.7}, blob_hand{0.0, 1.3, 0.3};
   InputScript s(blob_eyes, blob_hand);
   s.hold(0.2).click_tool(ToolId::blob_sphere, blob_hand);
-  s.trigger(true).move({0.02, 1.4, 0.35}, 0.4).trigger(false).hold(0.1);              // drag
-  s.move(blob_hand, 0.2).pull_out(true).hold(0.3).pull_out(false);                       // sculpt out
-  s.move({0.05, 1.28, 0.3}, 0.1).push_in(true).hold(0.2).push_in(false);                 // sculpt in
-  s.click_tool(ToolId::paint_mode, blob_hand).trigger(true).move({-0.05, 1.3, 0.3}, 0.3).trigger(false);
+  s.trigger(true).move({0.02, 1.4, 0.35}, 0.4).trigger(false).hold(0.1);  // drag
+  s.move(blob_hand, 0.2).pull_out(true).hold(0.3).pull_out(false);        // sculpt out
+  s.move({0.05, 1.28, 0.3}, 0.1).push_in(true).hold(0.2).push_in(false);  // sculpt in
+  s.click_tool(ToolId::paint_mode, blob_hand)
+      .trigger(true)
+      .move({-0.05, 1.3, 0.3}, 0.3)
+      .trigger(false);
   const DVec3 land_eyes{0.2, 1.7, 0.8}, land_hand{0.2, 1.0, 0.2};
   s.click_tool(ToolId::landscape, land_hand).glasses(land_eyes).hold(0.1);
-  s.pull_out(true).move({-0.2, 1.0, 0.0}, 0.4).pull_out(false);                        // raise hills
-  s.trigger(true).move({0.2, 1.15, 0.2}, 0.4).trigger(false);                           // drag a hill
+  s.pull_out(true).move({-0.2, 1.0, 0.0}, 0.4).pull_out(false);  // raise hills
+  s.trigger(true).move({0.2, 1.15, 0.2}, 0.4).trigger(false);    // drag a hill
   s.click_tool(ToolId::pipes, {0.0, 1.2, 0.0}).cursor_down().cursor_down().cursor_down();
-  s.trigger(true).move({0.3, 1.3, -0.2}, 0.6).trigger(false).hold(0.1);               // pipe 1
-  s.move({0.31, 1.3, -0.21}, 0.1).trigger(true).move({0.5, 1.5, -0.3}, 0.4).trigger(false);  // extend it
+  s.trigger(true).move({0.3, 1.3, -0.2}, 0.6).trigger(false).hold(0.1);  // pipe 1
+  s.move({0.31, 1.3, -0.21}, 0.1)
+      .trigger(true)
+      .move({0.5, 1.5, -0.3}, 0.4)
+      .trigger(false);  // extend it
   s.move({-0.4, 1.2, 0.0}, 0.3).trigger(true).move({-0.4, 1.5, 0.0}, 0.4).trigger(false);  // pipe 2
   return s.frames();
 }

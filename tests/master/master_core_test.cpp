@@ -40,7 +40,9 @@ std::map<std::string, int> count_commands(const std::vector<Command>& commands) 
   for (const Command& c : commands) {
     std::string name(command_name(c));
     if (const auto* a = std::get_if<Action>(&c)) {
-      name += a->sculpt != SculptDirection::none ? ":sculpt" : a->phase == DragPhase::none ? ":paint" : ":stroke";
+      name += a->sculpt != SculptDirection::none ? ":sculpt"
+              : a->phase == DragPhase::none      ? ":paint"
+                                                 : ":stroke";
     }
     ++n[name];
   }
@@ -112,12 +114,15 @@ TEST_CASE("master core: eight replicas fed random batches and random byte splits
   }
 }
 
-TEST_CASE("master core: a corrupted replica rejects the very next command and resyncs from the master's snapshot") {
+TEST_CASE(
+    "master core: a corrupted replica rejects the very next command and resyncs from the master's "
+    "snapshot") {
   const Run& r = run();
   const std::vector<replica::CorruptionKind> kinds = {
-      replica::CorruptionKind::vertex,     replica::CorruptionKind::colour, replica::CorruptionKind::freelist,
-      replica::CorruptionKind::radius,     replica::CorruptionKind::far_vertex,
-      replica::CorruptionKind::edit_mode,  replica::CorruptionKind::drag,  replica::CorruptionKind::info};
+      replica::CorruptionKind::vertex,     replica::CorruptionKind::colour,
+      replica::CorruptionKind::freelist,   replica::CorruptionKind::radius,
+      replica::CorruptionKind::far_vertex, replica::CorruptionKind::edit_mode,
+      replica::CorruptionKind::drag,       replica::CorruptionKind::info};
   std::mt19937_64 rng(99);
   for (replica::CorruptionKind kind : kinds) {
     CAPTURE(replica::corruption_name(kind));
@@ -138,7 +143,8 @@ TEST_CASE("master core: a corrupted replica rejects the very next command and re
         }
         if (auto rej = replica.take_last_rejection(); rej && !first) first = rej;
         for (const Command& m : replica.take_outbox()) {
-          if (std::holds_alternative<SnapshotRequest>(m)) replica.receive(Snapshot{master.snapshot()});
+          if (std::holds_alternative<SnapshotRequest>(m))
+            replica.receive(Snapshot{master.snapshot()});
         }
       }
     }
@@ -151,7 +157,8 @@ TEST_CASE("master core: a corrupted replica rejects the very next command and re
   }
 }
 
-TEST_CASE("master core: submit applies GUI commands through the same path and refuses session commands") {
+TEST_CASE(
+    "master core: submit applies GUI commands through the same path and refuses session commands") {
   MasterCore m;
   m.start();
   const std::uint64_t seq = m.last_seq();
@@ -159,7 +166,8 @@ TEST_CASE("master core: submit applies GUI commands through the same path and re
   REQUIRE(c.ok());
   CHECK(sequence_number(c.value()) == seq + 1);
   CHECK(m.log().last_hash() == m.scene().hash());
-  auto chat = m.submit(InfoMessage{.text = "hi from the GUI", .color = {1, 1, 1, 1}, .duration_ms = 1000});
+  auto chat =
+      m.submit(InfoMessage{.text = "hi from the GUI", .color = {1, 1, 1, 1}, .duration_ms = 1000});
   REQUIRE(chat.ok());
   CHECK(m.scene().state().info.text == "hi from the GUI");
   // Menu entries act like the tool models.
@@ -171,7 +179,8 @@ TEST_CASE("master core: submit applies GUI commands through the same path and re
   CHECK(m.take_save_requests().at(0).tool == "pipes");
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
-  CHECK(bad.error().message() == "submit at offset 0: command: expected a replicated command, got HELLO");
+  CHECK(bad.error().message() ==
+        "submit at offset 0: command: expected a replicated command, got HELLO");
 }
 
 TEST_CASE("master core: saving and loading one of the recent saves") {
@@ -187,8 +196,9 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   REQUIRE(saves.size() == 1);
   CHECK(saves[0].tool == "blob");
   // The save is replicated as MESH_SAVED (no mesh bytes): the Scene's gallery lists it.
-  const auto saved = std::find_if(saving.begin(), saving.end(),
-                                  [](const Command& c) { return std::holds_alternative<MeshSaved>(c); });
+  const auto saved = std::find_if(saving.begin(), saving.end(), [](const Command& c) {
+    return std::holds_alternative<MeshSaved>(c);
+  });
   REQUIRE(saved != saving.end());
   CHECK(std::get<MeshSaved>(*saved).name == "blob 1");
   REQUIRE(m.scene().state().gallery.size() == 1);
@@ -204,13 +214,16 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   m.set_recent_saves({SavedMesh{"imc-20261212-070509-blob.ply", MeshFormat::ply,
                                 Bytes(saves[0].ply_bytes.begin(), saves[0].ply_bytes.end())}});
   testing::InputScript l({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
-  l.click_tool(ToolId::landscape, {0.0, 1.3, 0.3}).click_tool(static_cast<ToolId>(19), {0.0, 1.3, 0.3});
+  l.click_tool(ToolId::landscape, {0.0, 1.3, 0.3})
+      .click_tool(static_cast<ToolId>(19), {0.0, 1.3, 0.3});
   std::vector<Command> sent;
   for (InputFrame f : l.frames()) {
     f.timestamp_us += 60'000'000;
     for (Command& c : m.on_input(f)) sent.push_back(std::move(c));
   }
-  const auto load = std::find_if(sent.begin(), sent.end(), [](const Command& c) { return std::holds_alternative<LoadMesh>(c); });
+  const auto load = std::find_if(sent.begin(), sent.end(), [](const Command& c) {
+    return std::holds_alternative<LoadMesh>(c);
+  });
   REQUIRE(load != sent.end());
   CHECK(std::get<LoadMesh>(*load).name == "imc-20261212-070509-blob.ply");
   CHECK(m.scene().creation().shape == BlobShape::imported);
@@ -221,7 +234,8 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   CHECK(m.scene().hash() == replica::Scene::hash_of_bytes(m.scene().to_bytes()).value());
 }
 
-TEST_CASE("input: the last good pose is held through tracking gaps; joystick markers become buttons") {
+TEST_CASE(
+    "input: the last good pose is held through tracking gaps; joystick markers become buttons") {
   InputAssembler in;
   TrackingFrame f;
   f.glasses = TrackedPose{{0.1, 1.6, 0.5}, {1, 0, 0, 0}};
@@ -253,7 +267,8 @@ TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
     CHECK(tool_near(tools[i].position) == tools[i].id);
     for (std::size_t j = i + 1; j < tools.size(); ++j) {
       const DVec3 a = tools[i].position, b = tools[j].position;
-      const double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+      const double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]);
       CHECK(d2 > 4 * kToolPickRadiusM * kToolPickRadiusM);
     }
     // Editing tools on the left wall, modelling tools on the right (thesis Figure 2.11).
@@ -316,7 +331,9 @@ TEST_CASE("cursor: the eye line and the joystick rotation pick the vertex the us
   CHECK(m.scene().mesh().position(mesh::VertexId(v)).x > 0.2f);
 }
 
-TEST_CASE("master core: await_button shows a fixed message until a button is pressed, and the press is no action") {
+TEST_CASE(
+    "master core: await_button shows a fixed message until a button is pressed, and the press is "
+    "no action") {
   MasterOptions o;
   o.await_button = true;
   MasterCore m(o);

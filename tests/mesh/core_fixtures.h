@@ -43,7 +43,8 @@ inline Mesh grid(std::uint32_t n, float step = 1.0f) {
   std::vector<glm::vec3> p;
   std::vector<std::uint32_t> idx;
   for (std::uint32_t z = 0; z <= n; ++z)
-    for (std::uint32_t x = 0; x <= n; ++x) p.emplace_back(static_cast<float>(x) * step, 0.0f, static_cast<float>(z) * step);
+    for (std::uint32_t x = 0; x <= n; ++x)
+      p.emplace_back(static_cast<float>(x) * step, 0.0f, static_cast<float>(z) * step);
   auto at = [n](std::uint32_t x, std::uint32_t z) { return z * (n + 1) + x; };
   for (std::uint32_t z = 0; z < n; ++z)
     for (std::uint32_t x = 0; x < n; ++x) {
@@ -63,12 +64,14 @@ inline Mesh tetrahedron() {
 }
 
 // Unit icosphere: 20 * 4^level faces; positions normalised with sqrt only.
-inline void icosphere_arrays(std::uint32_t level, std::vector<glm::vec3>& p, std::vector<std::uint32_t>& idx) {
+inline void icosphere_arrays(std::uint32_t level, std::vector<glm::vec3>& p,
+                             std::vector<std::uint32_t>& idx) {
   const float t = 1.6180339887498949f;
-  p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-       {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  idx = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
-         3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+  p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+       {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  idx = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+         4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+         6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
   for (auto& q : p) q = glm::normalize(q);
   for (std::uint32_t l = 0; l < level; ++l) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;

@@ -35,7 +35,9 @@ std::int64_t max_ulp(F ours, G reference, double lo, double hi, int n) {
   return worst;
 }
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+std::uint64_t bits(double v) {
+  return std::bit_cast<std::uint64_t>(v);
+}
 
 }  // namespace
 

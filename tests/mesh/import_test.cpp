@@ -83,7 +83,8 @@ TEST_CASE("import: the OBJ and PLY cubes give meshes of the same shape") {
 }
 
 TEST_CASE("import: merge distance joins near-coincident vertices, lowest index survives") {
-  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1.000001 0 0\nv 0 1.000001 0\nv 1 1 0\nf 1 2 3\nf 5 4 6\n";
+  const std::string text =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1.000001 0 0\nv 0 1.000001 0\nv 1 1 0\nf 1 2 3\nf 5 4 6\n";
   Imported exact = import_obj(text);
   CHECK(exact.mesh.vertex_count() == 6);
   CHECK(exact.report.merged_vertices == 0);
@@ -97,15 +98,18 @@ TEST_CASE("import: merge distance joins near-coincident vertices, lowest index s
   CHECK(merged.mesh.position(VertexId(1)) == glm::vec3(1, 0, 0));
 }
 
-TEST_CASE("import repair: a third face on an edge is dropped and reported; strict mode rejects it") {
+TEST_CASE(
+    "import repair: a third face on an edge is dropped and reported; strict mode rejects it") {
   const std::string text = kSquare + "v 0.5 0.5 1\nf 1 3 5\n";
   Imported r = import_obj(text);
   CHECK(r.mesh.face_count() == 2);
   CHECK(r.report.dropped_faces == 1);
   REQUIRE(r.report.warnings.size() == 2);
-  CHECK(r.report.warnings[0] == "t.obj:8: edge 1-3 already has 2 faces (non-manifold edge); face dropped (repaired)");
+  CHECK(r.report.warnings[0] ==
+        "t.obj:8: edge 1-3 already has 2 faces (non-manifold edge); face dropped (repaired)");
   CHECK(r.report.warnings[1] == "t.obj: 1 vertices not used by any face removed");
-  CHECK(strict_error(text) == "t.obj:8: edge 1-3 already has 2 faces (non-manifold edge); face dropped");
+  CHECK(strict_error(text) ==
+        "t.obj:8: edge 1-3 already has 2 faces (non-manifold edge); face dropped");
 }
 
 TEST_CASE("import repair: a face against its neighbour's orientation is flipped") {
@@ -115,10 +119,12 @@ TEST_CASE("import repair: a face against its neighbour's orientation is flipped"
   CHECK(r.report.flipped_faces == 1);
   REQUIRE(r.report.warnings.size() == 1);
   CHECK(r.report.warnings[0] ==
-        "t.obj:6: edge 1-3 runs the same way in a neighbouring face (inconsistent orientation); face flipped (repaired)");
+        "t.obj:6: edge 1-3 runs the same way in a neighbouring face (inconsistent orientation); "
+        "face flipped (repaired)");
   CHECK(r.mesh.border_loops().size() == 1);
   CHECK(strict_error(text) ==
-        "t.obj:6: edge 1-3 runs the same way in a neighbouring face (inconsistent orientation); face flipped");
+        "t.obj:6: edge 1-3 runs the same way in a neighbouring face (inconsistent orientation); "
+        "face flipped");
 }
 
 TEST_CASE("import repair: two fans meeting at one vertex are split into two vertices") {
@@ -129,9 +135,11 @@ TEST_CASE("import repair: two fans meeting at one vertex are split into two vert
   CHECK(r.report.split_vertices == 1);
   REQUIRE(r.report.warnings.size() == 1);
   CHECK(r.report.warnings[0] ==
-        "t.obj:1: vertex 1 joins 2 separate fans (non-manifold vertex); split into 2 vertices (repaired)");
+        "t.obj:1: vertex 1 joins 2 separate fans (non-manifold vertex); split into 2 vertices "
+        "(repaired)");
   CHECK(r.mesh.position(VertexId(5)) == glm::vec3(0, 0, 0));
-  CHECK(strict_error(text) == "t.obj:1: vertex 1 joins 2 separate fans (non-manifold vertex); split into 2 vertices");
+  CHECK(strict_error(text) ==
+        "t.obj:1: vertex 1 joins 2 separate fans (non-manifold vertex); split into 2 vertices");
 }
 
 TEST_CASE("import repair: degenerate faces are dropped; a file without usable faces is an error") {
@@ -170,16 +178,18 @@ TEST_CASE("import: OBJ -> Mesh -> OBJ keeps positions and colours bit-exact and 
   for (int y = 0; y < 5; ++y) {
     for (int x = 0; x < 5; ++x) {
       char line[128];
-      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g %.9g %.9g %.9g\n", x * 0.1234567, y / 3.0, (x * y) * 1e-3,
-                    x / 4.0, y / 4.0, 0.5);
+      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g %.9g %.9g %.9g\n", x * 0.1234567, y / 3.0,
+                    (x * y) * 1e-3, x / 4.0, y / 4.0, 0.5);
       text += line;
     }
   }
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 4; ++x) {
       const int a = y * 5 + x + 1;
-      text += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 6) + "\n";
-      text += "f " + std::to_string(a) + " " + std::to_string(a + 6) + " " + std::to_string(a + 5) + "\n";
+      text += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 6) +
+              "\n";
+      text += "f " + std::to_string(a) + " " + std::to_string(a + 6) + " " + std::to_string(a + 5) +
+              "\n";
     }
   }
   Imported first = import_obj(text);
@@ -202,12 +212,14 @@ TEST_CASE("import: OBJ -> Mesh -> OBJ keeps positions and colours bit-exact and 
 }
 
 TEST_CASE("import: file helpers report unknown extensions and missing files") {
-  CHECK(read_mesh_data("mesh.stl").error() == "mesh.stl: unknown mesh file extension 'stl' (expected .obj or .ply)");
+  CHECK(read_mesh_data("mesh.stl").error() ==
+        "mesh.stl: unknown mesh file extension 'stl' (expected .obj or .ply)");
   CHECK(read_mesh_data("/nonexistent/x.obj").error() == "/nonexistent/x.obj: cannot open file");
   CHECK(format_for_path("A.PLY").value() == FileFormat::ply_binary);
 }
 
-TEST_CASE("import: seeded byte mutations of OBJ, ascii PLY and binary PLY never crash or half-build") {
+TEST_CASE(
+    "import: seeded byte mutations of OBJ, ascii PLY and binary PLY never crash or half-build") {
   Result<MeshData> cube = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
   REQUIRE(cube.ok());
   const std::string seeds[] = {write_obj(*cube), write_ply(*cube, {PlyEncoding::ascii, true}),
@@ -227,10 +239,18 @@ TEST_CASE("import: seeded byte mutations of OBJ, ascii PLY and binary PLY never 
       for (int e = 0; e < edits && !bytes.empty(); ++e) {
         const std::size_t at = next() % bytes.size();
         switch (next() % 4) {
-          case 0: bytes[at] = static_cast<char>(next()); break;
-          case 1: bytes.insert(at, 1, "0123456789 -./\n#ef"[next() % 18]); break;
-          case 2: bytes.erase(at, 1 + next() % 8); break;
-          default: bytes.resize(at); break;
+          case 0:
+            bytes[at] = static_cast<char>(next());
+            break;
+          case 1:
+            bytes.insert(at, 1, "0123456789 -./\n#ef"[next() % 18]);
+            break;
+          case 2:
+            bytes.erase(at, 1 + next() % 8);
+            break;
+          default:
+            bytes.resize(at);
+            break;
         }
       }
       const bool obj = k == 0;

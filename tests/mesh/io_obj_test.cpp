@@ -1,5 +1,5 @@
-// OBJ reader/writer: every index form, polygon triangulation (ear clipping), tolerated statements, one
-// test per malformed-file class with its exact message, and bit-exact round trips.
+// OBJ reader/writer: every index form, polygon triangulation (ear clipping), tolerated statements,
+// one test per malformed-file class with its exact message, and bit-exact round trips.
 #include "mesh/io_obj.h"
 
 #include <doctest/doctest.h>
@@ -36,7 +36,8 @@ float test_float(std::uint32_t& state) {
 
 }  // namespace
 
-TEST_CASE("OBJ: the thesis cube (quads, normals, mtllib/usemtl/s) parses to 8 vertices, 12 triangles") {
+TEST_CASE(
+    "OBJ: the thesis cube (quads, normals, mtllib/usemtl/s) parses to 8 vertices, 12 triangles") {
   Result<MeshData> r = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->positions.size() == 8);
@@ -72,7 +73,8 @@ TEST_CASE("OBJ: index forms v, v/vt, v//vn, v/vt/vn and negative indices") {
 }
 
 TEST_CASE("OBJ: a convex polygon gives the fan from its first corner") {
-  Result<MeshData> r = parse_obj("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n", "pentagon.obj");
+  Result<MeshData> r =
+      parse_obj("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n", "pentagon.obj");
   REQUIRE(r.ok());
   const std::vector<std::uint32_t> expected = {0, 1, 2, 0, 2, 3, 0, 3, 4};
   CHECK(r->triangles == expected);
@@ -83,13 +85,14 @@ namespace {
 
 // A polygon in the plane through `origin` spanned by u and w (so it is tilted in 3D
 // and the parser has to find its plane), as OBJ text with one face.
-std::string polygon_obj(const std::vector<glm::vec2>& pts, glm::vec3 origin, glm::vec3 u, glm::vec3 w) {
+std::string polygon_obj(const std::vector<glm::vec2>& pts, glm::vec3 origin, glm::vec3 u,
+                        glm::vec3 w) {
   std::string text;
   for (const glm::vec2 p : pts) {
     const glm::vec3 q = origin + p.x * u + p.y * w;
     char line[96];
-    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", static_cast<double>(q.x), static_cast<double>(q.y),
-                  static_cast<double>(q.z));
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", static_cast<double>(q.x),
+                  static_cast<double>(q.y), static_cast<double>(q.z));
     text.append(line);
   }
   text.append("f");
@@ -123,18 +126,21 @@ bool inside(const std::vector<glm::vec2>& poly, glm::dvec2 p, double eps = 1e-9)
 // orientation, areas summing to the polygon's, and no part of any outside it
 // (centroid and edge midpoints inside; with the area sum, nothing overlaps).
 void check_triangulation(const std::vector<glm::vec2>& pts) {
-  const glm::vec3 origin(0.3f, -0.2f, 0.5f), u(0.8f, 0.0f, 0.6f), w(0.0f, 1.0f, 0.0f);  // orthonormal
+  const glm::vec3 origin(0.3f, -0.2f, 0.5f), u(0.8f, 0.0f, 0.6f),
+      w(0.0f, 1.0f, 0.0f);  // orthonormal
   Result<MeshData> r = parse_obj(polygon_obj(pts, origin, u, w), "poly.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   REQUIRE(r->triangles.size() == 3 * (pts.size() - 2));
-  CHECK(r->triangle_sources == std::vector<std::uint32_t>(pts.size() - 2, static_cast<std::uint32_t>(pts.size() + 1)));
+  CHECK(r->triangle_sources ==
+        std::vector<std::uint32_t>(pts.size() - 2, static_cast<std::uint32_t>(pts.size() + 1)));
   double poly_area = 0.0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     poly_area += signed_area({0, 0}, glm::dvec2(pts[i]), glm::dvec2(pts[(i + 1) % pts.size()]));
   }
   double sum = 0.0;
   for (std::size_t t = 0; t < r->triangles.size(); t += 3) {
-    const glm::dvec2 a(pts[r->triangles[t]]), b(pts[r->triangles[t + 1]]), c(pts[r->triangles[t + 2]]);
+    const glm::dvec2 a(pts[r->triangles[t]]), b(pts[r->triangles[t + 1]]),
+        c(pts[r->triangles[t + 2]]);
     const double area = signed_area(a, b, c);
     CHECK(area > 0.0);
     sum += area;
@@ -162,7 +168,8 @@ TEST_CASE("OBJ: concave polygons are ear-clipped in their plane - L-shaped hexag
   }
   check_triangulation(star);
   // Clockwise input is triangulated with its own orientation kept.
-  Result<MeshData> cw = parse_obj("v 0 0 0\nv 0 2 0\nv 1 2 0\nv 1 1 0\nv 2 1 0\nv 2 0 0\nf 1 2 3 4 5 6\n", "cw.obj");
+  Result<MeshData> cw =
+      parse_obj("v 0 0 0\nv 0 2 0\nv 1 2 0\nv 1 1 0\nv 2 1 0\nv 2 0 0\nf 1 2 3 4 5 6\n", "cw.obj");
   REQUIRE(cw.ok());
   REQUIRE(cw->triangles.size() == 12);
   for (std::size_t t = 0; t < 12; t += 3) {
@@ -176,11 +183,14 @@ TEST_CASE("OBJ: polygons that cannot be triangulated are errors naming file and 
   CHECK(error_of("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n", "flat.obj") ==
         "flat.obj:5: face with 4 corners cannot be triangulated: degenerate (zero area)");
   CHECK(error_of("v 0 0 0\nv 2 2 0\nv 2 0 0\nv 0 1 0\n# bow tie\nf 1 2 3 4\n", "bowtie.obj") ==
-        "bowtie.obj:6: face with 4 corners cannot be triangulated: self-intersecting (edges 1-2 and 3-4 meet)");
+        "bowtie.obj:6: face with 4 corners cannot be triangulated: self-intersecting (edges 1-2 "
+        "and 3-4 meet)");
   CHECK(error_of("v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nv 1 1 0\nf 1 2 3 4 5 2\n", "twice.obj") ==
-        "twice.obj:6: face with 6 corners cannot be triangulated: self-intersecting (corners 2 and 6 coincide)");
+        "twice.obj:6: face with 6 corners cannot be triangulated: self-intersecting (corners 2 and "
+        "6 coincide)");
   CHECK(error_of("v 0 0 0\nv 1 0 0\nf 1 2 2 1\n", "two.obj") ==
-        "two.obj:3: face with 4 corners cannot be triangulated: degenerate (fewer than 3 distinct corners)");
+        "two.obj:3: face with 4 corners cannot be triangulated: degenerate (fewer than 3 distinct "
+        "corners)");
   // A corner repeated next to itself is dropped, not an error.
   Result<MeshData> r = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\n", "rep.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
@@ -211,24 +221,32 @@ TEST_CASE("OBJ malformed: face index out of range names line and vertex count") 
 }
 
 TEST_CASE("OBJ malformed: index 0, negative beyond the start, not an integer") {
-  CHECK(error_of(std::string(kFourVertices) + "f 0 1 2\n") == "cube.obj:5: vertex index 0 is invalid (OBJ indices start at 1)");
-  CHECK(error_of(std::string(kFourVertices) + "f -5 1 2\n") == "cube.obj:5: vertex index -5 out of range (4 vertices so far)");
-  CHECK(error_of(std::string(kFourVertices) + "f 1 2 x\n") == "cube.obj:5: vertex index 'x' is not an integer");
-  CHECK(error_of(std::string(kFourVertices) + "f 1 2 3.5\n") == "cube.obj:5: vertex index '3.5' is not an integer");
+  CHECK(error_of(std::string(kFourVertices) + "f 0 1 2\n") ==
+        "cube.obj:5: vertex index 0 is invalid (OBJ indices start at 1)");
+  CHECK(error_of(std::string(kFourVertices) + "f -5 1 2\n") ==
+        "cube.obj:5: vertex index -5 out of range (4 vertices so far)");
+  CHECK(error_of(std::string(kFourVertices) + "f 1 2 x\n") ==
+        "cube.obj:5: vertex index 'x' is not an integer");
+  CHECK(error_of(std::string(kFourVertices) + "f 1 2 3.5\n") ==
+        "cube.obj:5: vertex index '3.5' is not an integer");
 }
 
 TEST_CASE("OBJ malformed: texture and normal indices out of range") {
   CHECK(error_of(std::string(kFourVertices) + "vt 0 0\nf 1/1 2/2 3/1\n") ==
         "cube.obj:6: texture coordinate index 2 out of range (1 texture coordinates)");
-  CHECK(error_of(std::string(kFourVertices) + "f 1//1 2//1 3//1\n") == "cube.obj:5: normal index 1 out of range (0 normals)");
+  CHECK(error_of(std::string(kFourVertices) + "f 1//1 2//1 3//1\n") ==
+        "cube.obj:5: normal index 1 out of range (0 normals)");
   CHECK(error_of(std::string(kFourVertices) + "f 1/-1 2 3\n") ==
         "cube.obj:5: texture coordinate index -1 out of range (0 texture coordinates so far)");
 }
 
 TEST_CASE("OBJ malformed: face with fewer than 3 corners, bad corner syntax") {
-  CHECK(error_of(std::string(kFourVertices) + "f 1 2\n") == "cube.obj:5: face needs at least 3 vertices, got 2");
-  CHECK(error_of(std::string(kFourVertices) + "f 1/1/1/1 2 3\n") == "cube.obj:5: face corner '1/1/1/1' has more than 3 parts");
-  CHECK(error_of(std::string(kFourVertices) + "f 1/ 2 3\n") == "cube.obj:5: face corner '1/' has an empty texture index");
+  CHECK(error_of(std::string(kFourVertices) + "f 1 2\n") ==
+        "cube.obj:5: face needs at least 3 vertices, got 2");
+  CHECK(error_of(std::string(kFourVertices) + "f 1/1/1/1 2 3\n") ==
+        "cube.obj:5: face corner '1/1/1/1' has more than 3 parts");
+  CHECK(error_of(std::string(kFourVertices) + "f 1/ 2 3\n") ==
+        "cube.obj:5: face corner '1/' has an empty texture index");
 }
 
 TEST_CASE("OBJ malformed: vertex lines with bad numbers or counts") {
@@ -236,14 +254,16 @@ TEST_CASE("OBJ malformed: vertex lines with bad numbers or counts") {
   CHECK(error_of("v 1 2 3 4 5\n") == "cube.obj:1: expected 3, 4, 6 or 7 numbers after 'v', got 5");
   CHECK(error_of("v 1 2,5 3\n") == "cube.obj:1: vertex coordinate 2 is not a number: '2,5'");
   CHECK(error_of("v 0 0 0\nv 1 nan 3\n") == "cube.obj:2: vertex coordinate 2 is not finite");
-  CHECK(error_of("v 0 0 0\nv 1e39 0 3\n") == "cube.obj:2: vertex coordinate 1 is not a number: '1e39'");
+  CHECK(error_of("v 0 0 0\nv 1e39 0 3\n") ==
+        "cube.obj:2: vertex coordinate 1 is not a number: '1e39'");
   CHECK(error_of("vt\n") == "cube.obj:1: expected 1 to 3 numbers after 'vt', got 0");
   CHECK(error_of("vn 1 0\n") == "cube.obj:1: expected 3 numbers after 'vn', got 2");
   CHECK(error_of("vn 1 0 q\n") == "cube.obj:1: vn value 3 is not a number: 'q'");
 }
 
 TEST_CASE("OBJ malformed: binary data") {
-  CHECK(error_of(std::string("v 0 0 0\nv 1\0 0 0\n", 17)) == "cube.obj:2: NUL byte in text (binary file?)");
+  CHECK(error_of(std::string("v 0 0 0\nv 1\0 0 0\n", 17)) ==
+        "cube.obj:2: NUL byte in text (binary file?)");
 }
 
 TEST_CASE("OBJ round trip: positions, colours (with alpha) and uvs keep their exact bits") {
@@ -251,18 +271,21 @@ TEST_CASE("OBJ round trip: positions, colours (with alpha) and uvs keep their ex
   std::uint32_t state = 12345;
   for (int i = 0; i < 3000; ++i) {
     d.positions.emplace_back(test_float(state), test_float(state), test_float(state));
-    d.colors.emplace_back(i % 7 / 7.0f, 0.1f * (i % 11), 1.0f / (1 + i % 5), i % 3 == 0 ? 0.25f : 1.0f);
+    d.colors.emplace_back(i % 7 / 7.0f, 0.1f * (i % 11), 1.0f / (1 + i % 5),
+                          i % 3 == 0 ? 0.25f : 1.0f);
     d.uvs.emplace_back(test_float(state), i * 0.001f);
   }
   d.positions[0] = glm::vec3(-0.0f, 1e-45f, -3.4028235e38f);
-  for (std::uint32_t i = 0; i + 2 < 3000; ++i) d.triangles.insert(d.triangles.end(), {i, i + 1, i + 2});
+  for (std::uint32_t i = 0; i + 2 < 3000; ++i)
+    d.triangles.insert(d.triangles.end(), {i, i + 1, i + 2});
   const std::string text = write_obj(d);
   Result<MeshData> back = parse_obj(text, "round.obj");
   REQUIRE_MESSAGE(back.ok(), back.error());
   REQUIRE(back->positions.size() == d.positions.size());
   for (std::size_t i = 0; i < d.positions.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      REQUIRE(std::bit_cast<std::uint32_t>(back->positions[i][k]) == std::bit_cast<std::uint32_t>(d.positions[i][k]));
+      REQUIRE(std::bit_cast<std::uint32_t>(back->positions[i][k]) ==
+              std::bit_cast<std::uint32_t>(d.positions[i][k]));
     }
     REQUIRE(back->colors[i] == d.colors[i]);
     REQUIRE(std::bit_cast<std::uint64_t>(back->uvs[i]) == std::bit_cast<std::uint64_t>(d.uvs[i]));

@@ -21,8 +21,8 @@ TEST_CASE("ids: default invalid, ordered, value accessor") {
 
 TEST_CASE("add_face links mates, keeps border outgoing half-edges") {
   Mesh m;
-  const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}), c = m.add_vertex({0, 1, 0}),
-                 d = m.add_vertex({1, 1, 0});
+  const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}),
+                 c = m.add_vertex({0, 1, 0}), d = m.add_vertex({1, 1, 0});
   auto f0 = m.add_face(a, b, c);
   REQUIRE(f0.ok());
   auto f1 = m.add_face(b, d, c);
@@ -47,8 +47,9 @@ TEST_CASE("add_face links mates, keeps border outgoing half-edges") {
 
 TEST_CASE("add_face refuses non-manifold and flipped faces with the reason") {
   Mesh m;
-  const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}), c = m.add_vertex({0, 1, 0}),
-                 d = m.add_vertex({1, 1, 0}), e = m.add_vertex({2, 2, 0}), g = m.add_vertex({3, 2, 0});
+  const VertexId a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}),
+                 c = m.add_vertex({0, 1, 0}), d = m.add_vertex({1, 1, 0}),
+                 e = m.add_vertex({2, 2, 0}), g = m.add_vertex({3, 2, 0});
   REQUIRE(m.add_face(a, b, c).ok());
   CHECK(m.add_face(a, b, d).error() ==
         "add_face: edge 0->1 already has a face (non-manifold edge or flipped orientation)");
@@ -62,8 +63,8 @@ TEST_CASE("add_face refuses non-manifold and flipped faces with the reason") {
 TEST_CASE("add_face(e,e) and add_face(e,v) close a fan") {
   Mesh m;
   const VertexId o = m.add_vertex({0, 0, 0});
-  const VertexId n = m.add_vertex({0, 1, 0}), w = m.add_vertex({-1, 0, 0}), e = m.add_vertex({1, 0, 0}),
-                 s = m.add_vertex({0, -1, 0});
+  const VertexId n = m.add_vertex({0, 1, 0}), w = m.add_vertex({-1, 0, 0}),
+                 e = m.add_vertex({1, 0, 0}), s = m.add_vertex({0, -1, 0});
   REQUIRE(m.add_face(o, n, w).ok());
   const HalfEdgeId on = m.find_halfedge(o, n);
   REQUIRE(on.idx == 0);
@@ -111,9 +112,11 @@ TEST_CASE("from_triangles: grid traversal, border vertices and loops") {
   const VertexId b(2);
   CHECK(m.is_border(b));
   const auto nb = m.adjacent_vertices(b);
-  CHECK(std::set<VertexId>(nb.begin(), nb.end()) == std::set<VertexId>{VertexId(1), VertexId(3), VertexId(6), VertexId(7)});
+  CHECK(std::set<VertexId>(nb.begin(), nb.end()) ==
+        std::set<VertexId>{VertexId(1), VertexId(3), VertexId(6), VertexId(7)});
   CHECK(m.adjacent_faces(b).size() == 3);
-  for (VertexId w : nb) CHECK((m.find_halfedge(b, w).is_valid() || m.find_halfedge(w, b).is_valid()));
+  for (VertexId w : nb)
+    CHECK((m.find_halfedge(b, w).is_valid() || m.find_halfedge(w, b).is_valid()));
   // One border loop of 16 edges, consistent next/prev.
   const auto loops = m.border_loops();
   REQUIRE(loops.size() == 1);
@@ -149,7 +152,8 @@ TEST_CASE("from_triangles errors name the triangle or vertex") {
   CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 1}).error() ==
         "from_triangles: triangle 0 repeats a vertex (0, 1, 1)");
   CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3}).error() ==
-        "from_triangles: edge 0->1 is used by triangles 0 and 1 (non-manifold edge or inconsistent orientation)");
+        "from_triangles: edge 0->1 is used by triangles 0 and 1 (non-manifold edge or inconsistent "
+        "orientation)");
   // Bowtie: two triangles sharing only vertex 0.
   CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 3, 4}).error() ==
         "from_triangles: vertex 0 is non-manifold (2 faces, 1 in one fan)");
@@ -165,13 +169,15 @@ TEST_CASE("change journal: each consumer sees every touched element once per rea
   m.set_color(VertexId(1), {1, 0, 0, 1});
   auto c1 = m.changes_since(renderer);
   CHECK_FALSE(c1.everything);
-  CHECK(std::vector<VertexId>(c1.vertices.begin(), c1.vertices.end()) == std::vector<VertexId>{VertexId(4), VertexId(1)});
+  CHECK(std::vector<VertexId>(c1.vertices.begin(), c1.vertices.end()) ==
+        std::vector<VertexId>{VertexId(4), VertexId(1)});
   m.set_position(VertexId(4), {0, 0, 0});
   auto c2 = m.changes_since(grid);  // grid consumer sees 4, 1 and then 4 again
   CHECK(std::vector<VertexId>(c2.vertices.begin(), c2.vertices.end()) ==
         std::vector<VertexId>{VertexId(4), VertexId(1), VertexId(4)});
   auto c3 = m.changes_since(renderer);
-  CHECK(std::vector<VertexId>(c3.vertices.begin(), c3.vertices.end()) == std::vector<VertexId>{VertexId(4)});
+  CHECK(std::vector<VertexId>(c3.vertices.begin(), c3.vertices.end()) ==
+        std::vector<VertexId>{VertexId(4)});
   CHECK(m.changes_since(renderer).vertices.empty());
 }
 
@@ -188,15 +194,18 @@ TEST_CASE("change journal is bounded: compaction reports everything") {
   CHECK(m.changes_since(c).everything);
 }
 
-TEST_CASE("change journal: a cursor from another Mesh object gets everything, never a read past the end") {
+TEST_CASE(
+    "change journal: a cursor from another Mesh object gets everything, never a read past the "
+    "end") {
   Mesh busy = fixtures::grid(2);
   ChangeCursor cursor;
   (void)busy.changes_since(cursor);
-  for (int i = 0; i < 20; ++i) busy.set_position(VertexId(static_cast<std::uint32_t>(i % 9)), {0, 0, static_cast<float>(i)});
+  for (int i = 0; i < 20; ++i)
+    busy.set_position(VertexId(static_cast<std::uint32_t>(i % 9)), {0, 0, static_cast<float>(i)});
   (void)busy.changes_since(cursor);  // cursor now points far into busy's journal
-  Mesh fresh = fixtures::grid(2);     // e.g. the mesh a snapshot restore put in its place
+  Mesh fresh = fixtures::grid(2);    // e.g. the mesh a snapshot restore put in its place
   ChangeCursor other;
-  (void)fresh.changes_since(other);   // same generation numbering as busy's
+  (void)fresh.changes_since(other);  // same generation numbering as busy's
   fresh.set_position(VertexId(0), {1, 1, 1});
   const Changes c = fresh.changes_since(cursor);
   CHECK(c.everything);

@@ -40,7 +40,8 @@ Mesh landscape() {
 VertexId nearest(const Mesh& m, glm::vec3 p) {
   VertexId best(0);
   for (std::uint32_t v = 0; v < m.vertex_slots(); ++v)
-    if (glm::length(m.position(VertexId(v)) - p) < glm::length(m.position(best) - p)) best = VertexId(v);
+    if (glm::length(m.position(VertexId(v)) - p) < glm::length(m.position(best) - p))
+      best = VertexId(v);
   return best;
 }
 
@@ -59,13 +60,18 @@ TEST_CASE("modelling: bad arguments are errors and change nothing") {
   Mesh m = sphere();
   const std::uint64_t before = full_state_hash(m);
   CHECK(select_for_drag(m, VertexId(100000), 0.1f).error() == "drag: vertex 100000 is not live");
-  CHECK(select_for_drag(m, VertexId(0), 0.0f).error() == "drag: radius_m must be finite and > 0, got 0");
+  CHECK(select_for_drag(m, VertexId(0), 0.0f).error() ==
+        "drag: radius_m must be finite and > 0, got 0");
   CHECK(select_region(m, VertexId(0), NAN, DistanceMetric::euclidean).error() ==
         "select: radius_m must be finite and > 0, got nan");
-  CHECK(sculpt(m, VertexId(0), 0.1f, INFINITY).error() == "sculpt: amount_m must be finite, got inf");
-  CHECK(sculpt(m, VertexId(0), -1.0f, 0.01f).error() == "sculpt: radius_m must be finite and > 0, got -1");
-  CHECK(raise_landscape(m, VertexId(0), 0.1f, NAN).error() == "landscape: amount_m must be finite, got nan");
-  CHECK(paint(m, VertexId(0), 0.1f, {1, 0, 0, 1}, 1.5f).error() == "paint: strength must be in [0, 1], got 1.5");
+  CHECK(sculpt(m, VertexId(0), 0.1f, INFINITY).error() ==
+        "sculpt: amount_m must be finite, got inf");
+  CHECK(sculpt(m, VertexId(0), -1.0f, 0.01f).error() ==
+        "sculpt: radius_m must be finite and > 0, got -1");
+  CHECK(raise_landscape(m, VertexId(0), 0.1f, NAN).error() ==
+        "landscape: amount_m must be finite, got nan");
+  CHECK(paint(m, VertexId(0), 0.1f, {1, 0, 0, 1}, 1.5f).error() ==
+        "paint: strength must be in [0, 1], got 1.5");
   CHECK(paint(m, VertexId(0), 0.1f, {NAN, 0, 0, 1}, 0.5f).error() == "paint: rgba must be finite");
   auto sel = select_for_drag(m, VertexId(0), 0.1f);
   REQUIRE(sel.ok());
@@ -102,7 +108,8 @@ TEST_CASE("modelling: a drag is a pure function of its total displacement") {
   const VertexId c = nearest(m, {0.3f, 0, 0});
   auto sel = select_for_drag(m, c, 0.15f);
   REQUIRE(sel.ok());
-  for (std::size_t i = 0; i < sel->vertices.size(); ++i) CHECK(sel->start[i] == m.position(sel->vertices[i]));
+  for (std::size_t i = 0; i < sel->vertices.size(); ++i)
+    CHECK(sel->start[i] == m.position(sel->vertices[i]));
   const glm::vec3 d(0.02f, 0.01f, -0.015f);
   for (int step = 1; step <= 5; ++step) REQUIRE(drag_to(m, *sel, d * (0.2f * step)).ok());
   for (std::size_t i = 0; i < sel->vertices.size(); ++i) {
@@ -114,7 +121,8 @@ TEST_CASE("modelling: a drag is a pure function of its total displacement") {
   REQUIRE(st.ok());
   CHECK(st->moved == sel->vertices.size());
   CHECK(full_state_hash(m) == full_state_hash(original));
-  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) CHECK(m.position(VertexId(v)) == original.position(VertexId(v)));
+  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v)
+    CHECK(m.position(VertexId(v)) == original.position(VertexId(v)));
 }
 
 TEST_CASE("modelling: drag weights fall off monotonically with the stored distance") {
@@ -125,13 +133,15 @@ TEST_CASE("modelling: drag weights fall off monotonically with the stored distan
   REQUIRE(sel.ok());
   REQUIRE(drag_landscape_to(m, *sel, 0.1f).ok());
   std::vector<std::pair<float, float>> dh;  // (distance, height)
-  for (std::size_t i = 0; i < sel->vertices.size(); ++i) dh.emplace_back(sel->distances[i], m.position(sel->vertices[i]).y);
+  for (std::size_t i = 0; i < sel->vertices.size(); ++i)
+    dh.emplace_back(sel->distances[i], m.position(sel->vertices[i]).y);
   std::sort(dh.begin(), dh.end());
   CHECK(dh.front().second == 0.1f);
   for (std::size_t i = 1; i < dh.size(); ++i) CHECK(dh[i].second <= dh[i - 1].second);
   CHECK(dh.back().second > 0.0f);
-  CHECK(dh.back().second >= 0.1f * det::gaussian_falloff(0.3f * 0.9999f, 0.3f));  // >= the rim weight
-  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {  // landscape drags move along y only
+  CHECK(dh.back().second >=
+        0.1f * det::gaussian_falloff(0.3f * 0.9999f, 0.3f));  // >= the rim weight
+  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {      // landscape drags move along y only
     const glm::vec3 p = m.position(VertexId(v)), o = original.position(VertexId(v));
     CHECK(p.x == o.x);
     CHECK(p.z == o.z);
@@ -159,7 +169,8 @@ TEST_CASE("modelling: follow_topology adds split vertices, drops collapsed ones,
   const auto ia = std::find(sel->vertices.begin(), sel->vertices.end(), a) - sel->vertices.begin();
   const auto ib = std::find(sel->vertices.begin(), sel->vertices.end(), b) - sel->vertices.begin();
   const bool b_selected = static_cast<std::size_t>(ib) < sel->vertices.size();
-  CHECK(sel->distances[k] == (b_selected ? 0.5f * (sel->distances[ia] + sel->distances[ib]) : sel->distances[ia]));
+  CHECK(sel->distances[k] ==
+        (b_selected ? 0.5f * (sel->distances[ia] + sel->distances[ib]) : sel->distances[ia]));
   const float w = det::gaussian_falloff(sel->distances[k], sel->radius_m);
   CHECK(sel->start[k] == m.position(nv) - w * d);
   CHECK(sel->vertices.size() == before + 1);
@@ -201,7 +212,8 @@ TEST_CASE("modelling: a long drag with the step clean-up keeps the mesh valid an
   std::uint32_t on_tip = 0;
   for (std::size_t i = 0; i < sel->vertices.size(); ++i) {
     const float w = det::gaussian_falloff(sel->distances[i], sel->radius_m);
-    CHECK(glm::length(m.position(sel->vertices[i]) - (sel->start[i] + w * sel->displacement)) < 1e-6f);
+    CHECK(glm::length(m.position(sel->vertices[i]) - (sel->start[i] + w * sel->displacement)) <
+          1e-6f);
     if (sel->distances[i] == 0.0f) {
       ++on_tip;
       CHECK(sel->start[i] == picked_start);
@@ -309,8 +321,8 @@ struct Session {
 // state: the incremental hash, the normals, the journal, a snapshot round trip.
 // `remesh` = false leaves out mesh/remesh tessellate (the golden hash below then
 // depends only on this file's tools and mesh/operations).
-void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interleave, bool check_valid,
-                 bool remesh = true) {
+void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interleave,
+                 bool check_valid, bool remesh = true) {
   fixtures::Rng rng(seed);
   ChangeCursor cursor;
   const float l = s.mesh.params().edge_length;
@@ -338,7 +350,9 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
     const float radius = l * (1.5f + 3.0f * rng.unit());
     switch (rng.below(11) / 2) {  // each tool 2 draws in 11, pipes (5) one
       case 0: {  // a drag of a few steps, cleaned up each step, tessellated at the end
-        auto sel = select_for_drag(s.mesh, v, radius, rng.below(2) ? DistanceMetric::euclidean : DistanceMetric::horizontal);
+        auto sel =
+            select_for_drag(s.mesh, v, radius,
+                            rng.below(2) ? DistanceMetric::euclidean : DistanceMetric::horizontal);
         REQUIRE(sel.ok());
         const glm::vec3 d = signed_vec();
         const std::uint32_t steps = 1 + rng.below(4);
@@ -347,8 +361,12 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
         if (remesh) (void)tessellate(s.mesh, sel->vertices);
         break;
       }
-      case 1: REQUIRE(sculpt(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
-      case 2: REQUIRE(raise_landscape(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok()); break;
+      case 1:
+        REQUIRE(sculpt(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok());
+        break;
+      case 2:
+        REQUIRE(raise_landscape(s.mesh, v, radius, l * 0.4f * signed_unit(), remesh_region).ok());
+        break;
       case 3: {
         const glm::vec4 rgba{rng.unit(), rng.unit(), rng.unit(), rng.unit()};
         const float strength = rng.unit();
@@ -388,7 +406,8 @@ void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interle
 }
 
 std::uint32_t session_ops() {
-  if (const char* env = std::getenv("IMC_MESH_FUZZ_OPS")) return static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
+  if (const char* env = std::getenv("IMC_MESH_FUZZ_OPS"))
+    return static_cast<std::uint32_t>(std::strtoul(env, nullptr, 10));
   return 20000;
 }
 
@@ -416,7 +435,8 @@ TEST_CASE("modelling: the same operations give the same bits, batched or interle
   compute_normals(full);
   std::uint32_t differ = 0;
   for (std::uint32_t i = 0; i < full.halfedge_slots(); ++i)
-    if (full.is_live(HalfEdgeId(i))) differ += full.normal(HalfEdgeId(i)) != c.mesh.normal(HalfEdgeId(i));
+    if (full.is_live(HalfEdgeId(i)))
+      differ += full.normal(HalfEdgeId(i)) != c.mesh.normal(HalfEdgeId(i));
   CHECK(differ == 0);
   Session d{sphere(), {}};
   run_session(d, 8, 200, false, false);

@@ -20,7 +20,9 @@ Mesh shape(Shape s) {
   return std::move(make_primitive(s, 0.3f, {}, p).value());
 }
 
-bool near(glm::vec3 a, glm::vec3 b, float eps) { return glm::length(a - b) <= eps; }
+bool near(glm::vec3 a, glm::vec3 b, float eps) {
+  return glm::length(a - b) <= eps;
+}
 
 }  // namespace
 
@@ -52,13 +54,15 @@ TEST_CASE("normals: a cylinder's rim vertices have one normal per side of the cr
     const VertexId id(v);
     std::vector<glm::vec3> distinct;
     m.for_each_outgoing(id, [&](HalfEdgeId h) {
-      if (std::find(distinct.begin(), distinct.end(), m.normal(h)) == distinct.end()) distinct.push_back(m.normal(h));
+      if (std::find(distinct.begin(), distinct.end(), m.normal(h)) == distinct.end())
+        distinct.push_back(m.normal(h));
     });
     const glm::vec3 p = m.position(id);
     if (std::fabs(p.y) == 0.3f && std::fabs(glm::length(glm::vec2(p.x, p.z)) - 0.3f) < 1e-5f) {
       ++rim;
       REQUIRE(distinct.size() == 2);
-      const float cap_dot = std::fabs(distinct[0].y) > std::fabs(distinct[1].y) ? distinct[0].y : distinct[1].y;
+      const float cap_dot =
+          std::fabs(distinct[0].y) > std::fabs(distinct[1].y) ? distinct[0].y : distinct[1].y;
       CHECK(std::fabs(cap_dot) > 0.999f);
     } else {
       CHECK(distinct.size() == 1);
@@ -70,7 +74,8 @@ TEST_CASE("normals: a cylinder's rim vertices have one normal per side of the cr
 TEST_CASE("normals: border fans on a grid are one wedge pointing up") {
   Mesh m = fixtures::grid(4);
   compute_normals(m);
-  for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) CHECK(m.normal(HalfEdgeId(i)) == glm::vec3(0, 1, 0));
+  for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i)
+    CHECK(m.normal(HalfEdgeId(i)) == glm::vec3(0, 1, 0));
 }
 
 TEST_CASE("normals: the incremental update equals a full recomputation and stays local") {
@@ -89,7 +94,8 @@ TEST_CASE("normals: the incremental update equals a full recomputation and stays
     CHECK(redone <= 3 * 8);  // the moved vertices and their neighbours only
     Mesh full = m;
     compute_normals(full);
-    for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) CHECK(m.normal(HalfEdgeId(i)) == full.normal(HalfEdgeId(i)));
+    for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i)
+      CHECK(m.normal(HalfEdgeId(i)) == full.normal(HalfEdgeId(i)));
   }
 }
 

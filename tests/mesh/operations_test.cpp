@@ -16,7 +16,8 @@ namespace {
 
 // Two pyramids on the triangle e1 e2 e3 (T = 0 on top, B = 1 below).
 Mesh bipyramid() {
-  const std::vector<glm::vec3> p{{0, 1, 0}, {0, -1, 0}, {1, 0, 0}, {-0.5f, 0, -0.8f}, {-0.5f, 0, 0.8f}};
+  const std::vector<glm::vec3> p{
+      {0, 1, 0}, {0, -1, 0}, {1, 0, 0}, {-0.5f, 0, -0.8f}, {-0.5f, 0, 0.8f}};
   const std::vector<std::uint32_t> idx{0, 2, 3, 0, 3, 4, 0, 4, 2, 1, 3, 2, 1, 4, 3, 1, 2, 4};
   return std::move(Mesh::from_triangles(p, idx).value());
 }
@@ -40,7 +41,8 @@ int random_op(Mesh& m, fixtures::Rng& rng) {
   }
   if (kind == 1) {
     const VertexId b = m.target(h);
-    const glm::vec3 p = is_feature(m, b) ? m.position(b) : (m.position(b) + m.position(m.origin(h))) * 0.5f;
+    const glm::vec3 p =
+        is_feature(m, b) ? m.position(b) : (m.position(b) + m.position(m.origin(h))) * 0.5f;
     return collapse_edge(m, h, p) == OpStatus::ok ? kind : -1;
   }
   return flip_edge(m, h) == OpStatus::ok ? kind : -1;
@@ -121,17 +123,23 @@ TEST_CASE("collapse_edge: refusals name the reason and change nothing") {
   CHECK(collapse_edge(g, from_border, g.position(VertexId(5))) == OpStatus::border);
   CollapseOptions tight;
   tight.max_edge_length = 1.2f;
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(1.5f, 0, 1), tight) == OpStatus::too_long);
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(9, 0, 9)) == OpStatus::fold_over);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(1.5f, 0, 1), tight) ==
+        OpStatus::too_long);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(9, 0, 9)) ==
+        OpStatus::fold_over);
   CHECK(describe(OpStatus::fold_over) == std::string("a face would fold over"));
   g.set_sharp(g.find_halfedge(VertexId(5), VertexId(6)), true);
   const auto sharp_before = serialize(g);
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(1.5f, 0, 1)) == OpStatus::sharp);
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(9)), g.position(VertexId(9))) == OpStatus::sharp);
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(9), VertexId(5)), glm::vec3(1, 0, 1.5f)) == OpStatus::sharp);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(6)), glm::vec3(1.5f, 0, 1)) ==
+        OpStatus::sharp);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(5), VertexId(9)), g.position(VertexId(9))) ==
+        OpStatus::sharp);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(9), VertexId(5)), glm::vec3(1, 0, 1.5f)) ==
+        OpStatus::sharp);
   CHECK(serialize(g) == sharp_before);
   // Allowed cases: along the border with allow_border, interior into a sharp vertex.
-  CHECK(collapse_edge(g, g.find_halfedge(VertexId(9), VertexId(5)), g.position(VertexId(5))) == OpStatus::ok);
+  CHECK(collapse_edge(g, g.find_halfedge(VertexId(9), VertexId(5)), g.position(VertexId(5))) ==
+        OpStatus::ok);
   CollapseOptions along;
   along.allow_border = true;
   CHECK(collapse_edge(g, border, g.position(VertexId(0)), along) == OpStatus::ok);
@@ -139,9 +147,11 @@ TEST_CASE("collapse_edge: refusals name the reason and change nothing") {
   CHECK(before != serialize(g));
 
   Mesh bp = bipyramid();
-  CHECK(collapse_edge(bp, bp.find_halfedge(VertexId(2), VertexId(3)), bp.position(VertexId(3))) == OpStatus::link_condition);
+  CHECK(collapse_edge(bp, bp.find_halfedge(VertexId(2), VertexId(3)), bp.position(VertexId(3))) ==
+        OpStatus::link_condition);
   Mesh t = fixtures::tetrahedron();
-  CHECK(collapse_edge(t, HalfEdgeId(0), t.position(t.target(HalfEdgeId(0)))) == OpStatus::degenerate);
+  CHECK(collapse_edge(t, HalfEdgeId(0), t.position(t.target(HalfEdgeId(0)))) ==
+        OpStatus::degenerate);
   CHECK(collapse_edge(t, HalfEdgeId(999), glm::vec3(0)) == OpStatus::not_live);
 }
 
@@ -154,7 +164,8 @@ TEST_CASE("flip_edge: grid diagonal, refusals, criteria") {
   CHECK(flip_edge(g, diag) == OpStatus::ok);
   CHECK(validate(g).ok());
   CHECK_FALSE(g.find_halfedge(VertexId(4), VertexId(2)).is_valid());
-  CHECK((g.find_halfedge(VertexId(1), VertexId(5)).is_valid() || g.find_halfedge(VertexId(5), VertexId(1)).is_valid()));
+  CHECK((g.find_halfedge(VertexId(1), VertexId(5)).is_valid() ||
+         g.find_halfedge(VertexId(5), VertexId(1)).is_valid()));
   CHECK(flip_edge(g, g.find_halfedge(VertexId(1), VertexId(0))) == OpStatus::border);
   Mesh bp = bipyramid();
   CHECK(flip_edge(bp, bp.find_halfedge(VertexId(0), VertexId(2))) == OpStatus::edge_exists);
@@ -174,7 +185,8 @@ TEST_CASE("flip_edge: grid diagonal, refusals, criteria") {
   // Valence: on a level-1 icosphere every flip moves degrees away from 6 at 5-vertices.
   Mesh ico = fixtures::icosphere(1);
   std::uint32_t improving = 0;
-  for (std::uint32_t i = 0; i < ico.halfedge_slots(); ++i) improving += flip_improves_valence(ico, HalfEdgeId(i)) ? 1 : 0;
+  for (std::uint32_t i = 0; i < ico.halfedge_slots(); ++i)
+    improving += flip_improves_valence(ico, HalfEdgeId(i)) ? 1 : 0;
   CHECK(improving == 0);
 }
 
@@ -204,8 +216,9 @@ TEST_CASE("random operations keep every invariant; incremental hash equals full"
         REQUIRE(state_hash(m) == full_state_hash(m));
       }
     }
-    MESSAGE("seed " << seed << ": splits " << applied[0] << ", collapses " << applied[1] << ", flips "
-                     << applied[2] << ", centres " << applied[3] << ", faces " << m.face_count());
+    MESSAGE("seed " << seed << ": splits " << applied[0] << ", collapses " << applied[1]
+                    << ", flips " << applied[2] << ", centres " << applied[3] << ", faces "
+                    << m.face_count());
     for (std::uint32_t n : applied) CHECK(n > 1000);
     CHECK(state_hash(m) == hash_of_bytes(serialize(m)).value());
     auto back = deserialize(serialize(m));

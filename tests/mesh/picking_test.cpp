@@ -20,7 +20,9 @@ struct Rng {
     s = s * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<std::uint32_t>(s >> 33);
   }
-  float uniform(float lo, float hi) { return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f; }
+  float uniform(float lo, float hi) {
+    return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f;
+  }
   glm::vec3 point(float r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
 };
 
@@ -60,7 +62,9 @@ SpatialGrid grid_of(const Mesh& m, float cell) {
 
 }  // namespace
 
-TEST_CASE("spotlight: thesis figure 3.14 - the nearer vertex beats the one on the ray until the wand comes closer") {
+TEST_CASE(
+    "spotlight: thesis figure 3.14 - the nearer vertex beats the one on the ray until the wand "
+    "comes closer") {
   // Wand at the origin pointing along -z. Vertex 0 ("vertex 1" in the figure) is near
   // but off the ray; vertex 1 ("vertex 3") lies on the ray, farther away.
   const Mesh m = cloud({{0.06f, 0.0f, -0.2f}, {0.0f, 0.0f, -0.5f}, {0.3f, 0.0f, -0.3f}});
@@ -133,7 +137,8 @@ TEST_CASE("spotlight and nearest: grid search equals brute force on random meshe
   CHECK(picked < queries);
 }
 
-TEST_CASE("spotlight: box_bound is a lower bound of the rating over the box, and tight for small boxes") {
+TEST_CASE(
+    "spotlight: box_bound is a lower bound of the rating over the box, and tight for small boxes") {
   Rng rng{5};
   double worst_gap = 1e300;  // smallest (rating - bound) seen over qualifying points
   for (int q = 0; q < 3000; ++q) {
@@ -147,7 +152,8 @@ TEST_CASE("spotlight: box_bound is a lower bound of the rating over the box, and
     const SpotlightRating rate(s);
     const float size = q % 3 == 0 ? 0.01f : q % 3 == 1 ? 0.1f : 0.6f;
     // Boxes near the ray are the interesting ones: centre at a random point on it.
-    const glm::vec3 dir = glm::length(s.direction) > 0.0f ? glm::normalize(s.direction) : glm::vec3(0, 0, 1);
+    const glm::vec3 dir =
+        glm::length(s.direction) > 0.0f ? glm::normalize(s.direction) : glm::vec3(0, 0, 1);
     const glm::vec3 centre = s.origin + dir * rng.uniform(-0.3f, 2.0f) + rng.point(0.2f);
     const glm::dvec3 lo(centre - 0.5f * size), hi(centre + 0.5f * size);
     const double bound = rate.box_bound(lo, hi);
@@ -158,7 +164,8 @@ TEST_CASE("spotlight: box_bound is a lower bound of the rating over the box, and
       x = glm::clamp(x, glm::vec3(lo), glm::vec3(hi));  // lo, hi are floats: x stays in the box
       const double r = rate(x);
       if (r == std::numeric_limits<double>::infinity()) continue;
-      REQUIRE_MESSAGE(r >= bound, "query " << q << " point " << k << " rating " << r << " bound " << bound);
+      REQUIRE_MESSAGE(r >= bound,
+                      "query " << q << " point " << k << " rating " << r << " bound " << bound);
       worst_gap = std::min(worst_gap, r - bound);
     }
   }
@@ -166,7 +173,9 @@ TEST_CASE("spotlight: box_bound is a lower bound of the rating over the box, and
   CHECK(worst_gap < 1e-4);
 }
 
-TEST_CASE("spotlight: grid search equals the brute-force argmin on a sphere cloud, ties to the lower id") {
+TEST_CASE(
+    "spotlight: grid search equals the brute-force argmin on a sphere cloud, ties to the lower "
+    "id") {
   // Points on a sphere, each position used twice (the copies far apart in id order),
   // so exact ties are common; wands outside and inside pointing roughly at it, as
   // with a cursor near a sculpture (bench/mesh_picking_bench.cpp).
@@ -217,10 +226,11 @@ TEST_CASE("ray-triangle: hit, barycentrics, both sides, misses") {
   CHECK(v == 0.5);
   REQUIRE(intersect_triangle({0.25, 0.5, -2.0}, {0, 0, 2}, a, b, c, t, u, v));  // from behind
   CHECK(t == 1.0);
-  CHECK_FALSE(intersect_triangle({0.75, 0.5, 2.0}, {0, 0, -1}, a, b, c, t, u, v));  // outside u+v<=1
-  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {0, 0, 1}, a, b, c, t, u, v));   // pointing away
-  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {1, 0, 0}, a, b, c, t, u, v));   // parallel
-  CHECK_FALSE(intersect_triangle({0, 0, 1}, {0, 0, -1}, a, a, c, t, u, v));          // degenerate
+  CHECK_FALSE(
+      intersect_triangle({0.75, 0.5, 2.0}, {0, 0, -1}, a, b, c, t, u, v));         // outside u+v<=1
+  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {0, 0, 1}, a, b, c, t, u, v));  // pointing away
+  CHECK_FALSE(intersect_triangle({0.25, 0.5, 2.0}, {1, 0, 0}, a, b, c, t, u, v));  // parallel
+  CHECK_FALSE(intersect_triangle({0, 0, 1}, {0, 0, -1}, a, a, c, t, u, v));        // degenerate
 }
 
 TEST_CASE("raycast: the first face along the ray and the interpolated surface point and colour") {

@@ -51,24 +51,33 @@ TEST_CASE("pipes: bad arguments are errors") {
   Mesh m;
   PipeParams bad = params();
   bad.segment_length_m = 0.0f;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() == "pipe: segment_length_m must be finite and > 0, got 0");
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+        "pipe: segment_length_m must be finite and > 0, got 0");
   bad = params();
   bad.max_turn_rad = 2.0f;
-  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() == "pipe: max_turn_rad must be in (0, pi/2], got 2");
+  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() ==
+        "pipe: max_turn_rad must be in (0, pi/2], got 2");
   bad = params();
   bad.min_sides = 2;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() == "pipe: sides must satisfy 3 <= min_sides <= max_sides <= 1024, got 2..64");
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+        "pipe: sides must satisfy 3 <= min_sides <= max_sides <= 1024, got 2..64");
   bad = params();
   bad.max_segments_per_step = 5000;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() == "pipe: max_segments_per_step must be in [1, 4096], got 5000");
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+        "pipe: max_segments_per_step must be in [1, 4096], got 5000");
   bad = params();
   bad.end_snap_m = NAN;
-  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() == "pipe: end_snap_m must be finite and >= 0, got nan");
-  CHECK(start_pipe(set, {}, -1.0f, kRed, params()).error() == "pipe: radius_m must be finite and > 0, got -1");
-  CHECK(start_pipe(set, {NAN, 0, 0}, 0.02f, kRed, params()).error() == "pipe: point must be finite");
-  CHECK(extend_pipe(set, m, {3, PipeSide::back}, {1, 0, 0}, params()).error() == "pipe: no pipe 3 (0 pipes)");
+  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() ==
+        "pipe: end_snap_m must be finite and >= 0, got nan");
+  CHECK(start_pipe(set, {}, -1.0f, kRed, params()).error() ==
+        "pipe: radius_m must be finite and > 0, got -1");
+  CHECK(start_pipe(set, {NAN, 0, 0}, 0.02f, kRed, params()).error() ==
+        "pipe: point must be finite");
+  CHECK(extend_pipe(set, m, {3, PipeSide::back}, {1, 0, 0}, params()).error() ==
+        "pipe: no pipe 3 (0 pipes)");
   REQUIRE(start_pipe(set, {}, 0.02f, kRed, params()).ok());
-  CHECK(extend_pipe(set, m, {0, PipeSide::back}, {INFINITY, 0, 0}, params()).error() == "pipe: target must be finite");
+  CHECK(extend_pipe(set, m, {0, PipeSide::back}, {INFINITY, 0, 0}, params()).error() ==
+        "pipe: target must be finite");
   CHECK(set.pipes.size() == 1);
   CHECK(m.vertex_count() == 0);
 }
@@ -92,7 +101,8 @@ TEST_CASE("pipes: a straight pipe is an open tube of rings, outward, coloured") 
   const auto report = validate(m);
   CHECK_MESSAGE(report.ok(), report.text());
   CHECK(m.border_loops().empty());  // closed
-  const VertexId front_cap = end_cap(m, p, PipeSide::front), back_cap = end_cap(m, p, PipeSide::back);
+  const VertexId front_cap = end_cap(m, p, PipeSide::front),
+                 back_cap = end_cap(m, p, PipeSide::back);
   REQUIRE(front_cap.is_valid());
   REQUIRE(back_cap.is_valid());
   CHECK(m.position(front_cap) == p.centreline.front());
@@ -101,8 +111,10 @@ TEST_CASE("pipes: a straight pipe is an open tube of rings, outward, coloured") 
   CHECK(p.front.ring.size() == 6);
   CHECK(p.back.ring.size() == 6);
   for (std::size_t j = 0; j < 6; ++j) {
-    CHECK(glm::length(m.position(p.front.ring[j]) - p.centreline.front()) == doctest::Approx(0.05f).epsilon(1e-5));
-    CHECK(glm::length(m.position(p.back.ring[j]) - p.centreline.back()) == doctest::Approx(0.05f).epsilon(1e-5));
+    CHECK(glm::length(m.position(p.front.ring[j]) - p.centreline.front()) ==
+          doctest::Approx(0.05f).epsilon(1e-5));
+    CHECK(glm::length(m.position(p.back.ring[j]) - p.centreline.back()) ==
+          doctest::Approx(0.05f).epsilon(1e-5));
   }
   for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {
     CHECK(m.color(VertexId(v)) == kRed);
@@ -141,7 +153,8 @@ TEST_CASE("pipes: consecutive segments never turn by more than the limit") {
     check_turns(set.pipes[0], limit);
     const auto report = validate(m);
     CHECK_MESSAGE(report.ok(), report.text());
-    CHECK(glm::length(end_point(set.pipes[0], PipeSide::back) - glm::vec3(0.2f, 0.6f, -0.3f)) < pp.segment_length_m);
+    CHECK(glm::length(end_point(set.pipes[0], PipeSide::back) - glm::vec3(0.2f, 0.6f, -0.3f)) <
+          pp.segment_length_m);
   }
 }
 
@@ -231,7 +244,9 @@ TEST_CASE("pipes: identical strokes give identical meshes and pipe sets") {
       REQUIRE(e.ok());
       for (int s = 1; s <= 6; ++s) {
         const auto sc = det::sincos(a + 0.4f * static_cast<float>(s));
-        REQUIRE(extend_pipe(set, m, *e, {0.1f * k + 0.1f * s * sc.cos, 0.1f * s * sc.sin, 0.05f * s}, pp).ok());
+        REQUIRE(extend_pipe(set, m, *e,
+                            {0.1f * k + 0.1f * s * sc.cos, 0.1f * s * sc.sin, 0.05f * s}, pp)
+                    .ok());
       }
     }
     return std::pair{std::move(set), full_state_hash(m)};

@@ -30,7 +30,8 @@ EdgeStats edge_stats(const Mesh& m) {
   for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);
     if (!m.is_live(h) || (!m.is_border(h) && m.mate(h).idx < i)) continue;
-    const double len = glm::length(glm::dvec3(m.position(m.target(h))) - glm::dvec3(m.position(m.origin(h))));
+    const double len =
+        glm::length(glm::dvec3(m.position(m.target(h))) - glm::dvec3(m.position(m.origin(h))));
     ++s.edges;
     s.min = std::min(s.min, len);
     s.max = std::max(s.max, len);
@@ -46,7 +47,9 @@ double volume(const Mesh& m) {
   for (std::uint32_t f = 0; f < m.face_slots(); ++f) {
     if (!m.is_live(FaceId(f))) continue;
     const auto t = m.face_vertices(FaceId(f));
-    v += glm::dot(glm::dvec3(m.position(t[0])), glm::cross(glm::dvec3(m.position(t[1])), glm::dvec3(m.position(t[2])))) / 6.0;
+    v += glm::dot(glm::dvec3(m.position(t[0])),
+                  glm::cross(glm::dvec3(m.position(t[1])), glm::dvec3(m.position(t[2])))) /
+         6.0;
   }
   return v;
 }
@@ -71,7 +74,8 @@ TEST_CASE("primitives: bad arguments are errors naming the argument") {
   CHECK(make_primitive(Shape::pyramid, 1.0f, {INFINITY, 0, 0}, params_l(0.05f)).error() ==
         "primitive pyramid: centre must be finite");
   CHECK(make_primitive(Shape::cylinder, 1000.0f, {}, params_l(0.001f)).error() ==
-        "primitive cylinder: about 1.2683319e+14 faces exceed the limit of 4194304 (raise edge_length)");
+        "primitive cylinder: about 1.2683319e+14 faces exceed the limit of 4194304 (raise "
+        "edge_length)");
   CHECK(make_landscape(1.0f, 0.0f, {}, params_l(0.05f)).error() ==
         "landscape: depth_m must be finite and > 0, got 0");
   CHECK(make_landscape(1e6f, 1e6f, {}, params_l(0.05f)).error() ==
@@ -93,12 +97,16 @@ TEST_CASE("primitives: every shape is valid at every size; solids are closed and
         CHECK(loops == 1);
         for (std::uint32_t f = 0; f < m->face_slots(); ++f) {  // every face looks up (+y)
           const auto t = m->face_vertices(FaceId(f));
-          CHECK(glm::cross(m->position(t[1]) - m->position(t[0]), m->position(t[2]) - m->position(t[0])).y > 0.0f);
+          CHECK(glm::cross(m->position(t[1]) - m->position(t[0]),
+                           m->position(t[2]) - m->position(t[0]))
+                    .y > 0.0f);
         }
       } else {
         CHECK(loops == 0);
         // Euler characteristic of a sphere: V - E + F = 2.
-        CHECK(static_cast<int>(m->vertex_count()) - static_cast<int>(e.edges) + static_cast<int>(m->face_count()) == 2);
+        CHECK(static_cast<int>(m->vertex_count()) - static_cast<int>(e.edges) +
+                  static_cast<int>(m->face_count()) ==
+              2);
         CHECK(volume(*m) > 0.0);
       }
     }
@@ -128,7 +136,8 @@ TEST_CASE("primitives: edge lengths against L, sharp edges and volumes at r = 0.
     CHECK(e.min >= 0.6 * 0.05);
     CHECK(e.max <= 1.75 * 0.05);
     CHECK(e.sharp == x.sharp);
-    if (x.shape != Shape::landscape) CHECK(volume(*m) == doctest::Approx(x.volume).epsilon(x.volume_tol));
+    if (x.shape != Shape::landscape)
+      CHECK(volume(*m) == doctest::Approx(x.volume).epsilon(x.volume_tol));
   }
 }
 
@@ -145,7 +154,8 @@ TEST_CASE("primitives: sharp edges are exactly the creases") {
   }
   auto sphere = make_primitive(Shape::sphere, 0.3f, {}, params_l(0.05f));
   for (std::uint32_t v = 0; v < sphere->vertex_slots(); ++v)
-    CHECK(glm::length(glm::dvec3(sphere->position(VertexId(v)))) == doctest::Approx(0.3).epsilon(1e-6));
+    CHECK(glm::length(glm::dvec3(sphere->position(VertexId(v)))) ==
+          doctest::Approx(0.3).epsilon(1e-6));
 }
 
 TEST_CASE("primitives: golden counts, positions and state hashes") {
@@ -177,7 +187,8 @@ TEST_CASE("primitives: golden counts, positions and state hashes") {
   // Steps of about 0.87 L = 0.087: round(1 / 0.087) = 11 across, round(0.5 / 0.087) = 6 deep.
   CHECK(land->vertex_count() == 12 * 7);
   CHECK(land->face_count() == 2 * 11 * 6);
-  for (std::uint32_t v = 0; v < land->vertex_slots(); ++v) CHECK(land->position(VertexId(v)).y == 2.0f);
+  for (std::uint32_t v = 0; v < land->vertex_slots(); ++v)
+    CHECK(land->position(VertexId(v)).y == 2.0f);
   CHECK(land->position(VertexId(0)) == glm::vec3(-0.5f, 2.0f, -0.25f));
   CHECK(land->uv(VertexId(0)) == glm::vec2(0.0f, 0.0f));
   CHECK(land->uv(VertexId(12 * 7 - 1)) == glm::vec2(1.0f, 0.5f));

@@ -137,7 +137,8 @@ TEST_CASE("tessellate: many drag edits keep invariants and the incremental hash 
   Mesh m = sphere_with_l(4, 0.075f);
   fixtures::Rng rng(5);
   for (int i = 0; i < 60; ++i) {
-    const glm::vec3 c = glm::normalize(glm::vec3(rng.unit() - 0.5f, rng.unit() - 0.5f, rng.unit() - 0.5f));
+    const glm::vec3 c =
+        glm::normalize(glm::vec3(rng.unit() - 0.5f, rng.unit() - 0.5f, rng.unit() - 0.5f));
     const glm::vec3 off = (glm::vec3(rng.unit(), rng.unit(), rng.unit()) - 0.5f) * 0.2f;
     const auto moved = displace(m, c, 0.3f, off);
     (void)tessellate(m, moved);
@@ -187,7 +188,8 @@ std::size_t flipped_faces(const Mesh& out, const SurfaceProjector& in) {
     const glm::dvec3 a(out.position(v[0])), b(out.position(v[1])), c(out.position(v[2]));
     const SurfaceProjector::Hit h = in.closest((a + b + c) / 3.0);
     const auto t = in.triangle(h.triangle);
-    if (!(glm::dot(glm::cross(b - a, c - a), glm::cross(t[1] - t[0], t[2] - t[0])) > 0.0)) ++flipped;
+    if (!(glm::dot(glm::cross(b - a, c - a), glm::cross(t[1] - t[0], t[2] - t[0])) > 0.0))
+      ++flipped;
   }
   return flipped;
 }
@@ -205,8 +207,9 @@ TEST_CASE("remesh: projection keeps the result on the input surface (icosphere a
     const TessellationStats s = remesh(m, 0.05f, 3, o);
     REQUIRE(validate(m).ok());
     const SurfaceDistance d = distance_to_surface(m, input);
-    MESSAGE("icosphere(4) -> L 0.05, project " << project << ": faces " << m.face_count() << ", max distance "
-                                               << d.max << ", mean " << d.mean << ", moved " << s.projected);
+    MESSAGE("icosphere(4) -> L 0.05, project " << project << ": faces " << m.face_count()
+                                               << ", max distance " << d.max << ", mean " << d.mean
+                                               << ", moved " << s.projected);
     CHECK(d.vertices == m.vertex_count());
     if (project) {
       CHECK(s.projected > 0);
@@ -227,7 +230,8 @@ TEST_CASE("remesh: projection keeps the result on the input surface (icosphere a
   (void)remesh(m, 0.08f, 3);
   REQUIRE(validate(m).ok());
   const SurfaceDistance d = distance_to_surface(m, input);
-  MESSAGE("cube -> L 0.08: faces " << m.face_count() << ", max distance " << d.max << ", mean " << d.mean);
+  MESSAGE("cube -> L 0.08: faces " << m.face_count() << ", max distance " << d.max << ", mean "
+                                   << d.mean);
   CHECK(d.max <= 1e-6);
   CHECK(flipped_faces(m, input) == 0);
   // The sharp edges are still the cube's edges: both ends on two faces of the cube.
@@ -238,7 +242,8 @@ TEST_CASE("remesh: projection keeps the result on the input surface (icosphere a
     ++sharp;
     for (const VertexId v : {m.origin(h), m.target(h)}) {
       const glm::vec3 q = glm::abs(m.position(v));
-      const int on = (std::abs(q.x - 1.0f) < 1e-6f) + (std::abs(q.y - 1.0f) < 1e-6f) + (std::abs(q.z - 1.0f) < 1e-6f);
+      const int on = (std::abs(q.x - 1.0f) < 1e-6f) + (std::abs(q.y - 1.0f) < 1e-6f) +
+                     (std::abs(q.z - 1.0f) < 1e-6f);
       CHECK(on >= 2);
     }
   }
@@ -252,7 +257,8 @@ TEST_CASE("remesh: border and sharp edges stay where they were") {
     g.set_position(VertexId(i), {p.x, 0.1f * p.x * p.z, p.z});
   }
   // A sharp line along x = 1.
-  for (std::uint32_t z = 0; z < 8; ++z) g.set_sharp(g.find_halfedge(VertexId(z * 9 + 4), VertexId((z + 1) * 9 + 4)), true);
+  for (std::uint32_t z = 0; z < 8; ++z)
+    g.set_sharp(g.find_halfedge(VertexId(z * 9 + 4), VertexId((z + 1) * 9 + 4)), true);
   (void)remesh(g, 0.12f, 3);
   CHECK(validate(g).ok());
   std::uint32_t sharp = 0;

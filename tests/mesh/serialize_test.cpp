@@ -30,7 +30,9 @@ void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
-std::string error_of(const std::vector<std::uint8_t>& b) { return deserialize(b).error(); }
+std::string error_of(const std::vector<std::uint8_t>& b) {
+  return deserialize(b).error();
+}
 
 }  // namespace
 
@@ -90,10 +92,18 @@ TEST_CASE("state hash: incremental, full and from-bytes agree; golden value") {
   for (int i = 0; i < 3000; ++i) {
     const VertexId v(rng.below(m.vertex_slots()));
     switch (rng.below(4)) {
-      case 0: if (m.is_live(v)) m.set_position(v, {rng.unit(), rng.unit(), rng.unit()}); break;
-      case 1: if (m.is_live(v)) m.set_color(v, {rng.unit(), 0, 0, 1}); break;
-      case 2: m.delete_vertex(m.add_vertex({rng.unit(), 0, 0})); break;
-      default: (void)m.add_vertex({0, rng.unit(), 0}); break;
+      case 0:
+        if (m.is_live(v)) m.set_position(v, {rng.unit(), rng.unit(), rng.unit()});
+        break;
+      case 1:
+        if (m.is_live(v)) m.set_color(v, {rng.unit(), 0, 0, 1});
+        break;
+      case 2:
+        m.delete_vertex(m.add_vertex({rng.unit(), 0, 0}));
+        break;
+      default:
+        (void)m.add_vertex({0, rng.unit(), 0});
+        break;
     }
     if (i % 97 == 0) REQUIRE(state_hash(m) == full_state_hash(m));
   }
@@ -115,10 +125,12 @@ TEST_CASE("deserialize: header errors name offset and field") {
   CHECK(error_of(b) == "mesh bytes: offset 4: version: expected 1, got 7");
   b = good;
   put_u32(b, 8, 0xBF800000u);  // -1.0f
-  CHECK(error_of(b) == "mesh bytes: offset 8: edge_length: expected a finite number > 0, got -1.000000");
+  CHECK(error_of(b) ==
+        "mesh bytes: offset 8: edge_length: expected a finite number > 0, got -1.000000");
   b = good;
   put_u32(b, 16, 0x40000000u);  // collapse ratio 2 > split ratio
-  CHECK(error_of(b) == "mesh bytes: offset 12: split/collapse ratios: expected 0 < collapse < split");
+  CHECK(error_of(b) ==
+        "mesh bytes: offset 12: split/collapse ratios: expected 0 < collapse < split");
 }
 
 TEST_CASE("deserialize: section sizes, ids and flags") {
@@ -127,17 +139,20 @@ TEST_CASE("deserialize: section sizes, ids and flags") {
         "mesh bytes: offset 1977: vertex free list: truncated, need 4 bytes, got 1");
   auto b = good;
   put_u32(b, 32, 0x7FFFFFFFu);  // absurd vertex count: rejected before any allocation
-  CHECK(error_of(b) == "mesh bytes: offset 56: vertex records: truncated, need 88046829527 bytes, got 1925");
+  CHECK(error_of(b) ==
+        "mesh bytes: offset 56: vertex records: truncated, need 88046829527 bytes, got 1925");
   b = good;
   b.push_back(0);
   CHECK(error_of(b) == "mesh bytes: offset 1981: end: 1 trailing bytes");
   b = good;
   const std::size_t h2 = 56 + 41 * 17 + 21 * 2;
   put_u32(b, h2 + 4, 900);
-  CHECK(error_of(b) == "mesh bytes: offset " + std::to_string(h2 + 4) + ": half-edge 2 next: id 900 out of range (54 slots)");
+  CHECK(error_of(b) == "mesh bytes: offset " + std::to_string(h2 + 4) +
+                           ": half-edge 2 next: id 900 out of range (54 slots)");
   b = good;
   b[h2 + 20] = 0x80;
-  CHECK(error_of(b) == "mesh bytes: offset " + std::to_string(h2 + 20) + ": half-edge 2 flags: unknown bits 128");
+  CHECK(error_of(b) ==
+        "mesh bytes: offset " + std::to_string(h2 + 20) + ": half-edge 2 flags: unknown bits 128");
   b = good;
   put_u32(b, good.size() - 4, 3);  // free list names a live vertex
   CHECK(error_of(b) == "mesh bytes: structure: vertex free list[0]: vertex 3 is not deleted");
@@ -153,7 +168,9 @@ TEST_CASE("deserialize: random corruption never crashes and never yields an inva
   for (int i = 0; i < 3000; ++i) {
     auto b = good;
     const int flips = 1 + static_cast<int>(rng.below(4));
-    for (int k = 0; k < flips; ++k) b[rng.below(static_cast<std::uint32_t>(b.size()))] ^= static_cast<std::uint8_t>(1u << rng.below(8));
+    for (int k = 0; k < flips; ++k)
+      b[rng.below(static_cast<std::uint32_t>(b.size()))] ^=
+          static_cast<std::uint8_t>(1u << rng.below(8));
     if (rng.below(4) == 0) b.resize(rng.below(static_cast<std::uint32_t>(b.size())));
     auto r = deserialize(b);
     if (r.ok()) {
@@ -171,7 +188,8 @@ TEST_CASE("deserialize: random corruption never crashes and never yields an inva
 TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the same mesh") {
   Mesh m = fixtures::icosphere(3);
   fixtures::Rng rng(5);
-  for (int i = 0; i < 40; ++i) m.delete_vertex(m.add_vertex({rng.unit(), 0, 0}));  // free-list entries
+  for (int i = 0; i < 40; ++i)
+    m.delete_vertex(m.add_vertex({rng.unit(), 0, 0}));  // free-list entries
   const auto bytes = serialize(m);
   auto plain = deserialize(bytes);
   REQUIRE(plain.ok());
@@ -187,7 +205,8 @@ TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the sa
   }
   // A structural error reads as validate()'s first violation.
   auto b = bytes;
-  const std::size_t f0 = kHeaderBytes + kVertexBytes * m.vertex_slots() + kHalfEdgeBytes * m.halfedge_slots();
+  const std::size_t f0 =
+      kHeaderBytes + kVertexBytes * m.vertex_slots() + kHalfEdgeBytes * m.halfedge_slots();
   put_u32(b, f0, 0xFFFFFFFFu);  // face 0 loses its half-edge
   auto r = deserialize(b);
   REQUIRE_FALSE(r.ok());

@@ -20,7 +20,9 @@ struct Rng {
     s = s * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<std::uint32_t>(s >> 33);
   }
-  float uniform(float lo, float hi) { return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f; }
+  float uniform(float lo, float hi) {
+    return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f;
+  }
   glm::vec3 point(float r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
 };
 
@@ -100,7 +102,8 @@ TEST_CASE("SpatialGrid: seeded random insert/move/remove runs match brute force"
       const std::uint32_t id = rng.next() % 600;
       const std::uint32_t kind = rng.next() % 10;
       if (kind < 6) {
-        const glm::vec3 p = ref.live[id] && kind < 3 ? ref.p[id] + rng.point(0.05f) : rng.point(1.0f);
+        const glm::vec3 p =
+            ref.live[id] && kind < 3 ? ref.p[id] + rng.point(0.05f) : rng.point(1.0f);
         g.insert(VertexId(id), p);
         ref.p[id] = p;
         ref.live[id] = true;

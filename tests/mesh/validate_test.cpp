@@ -39,7 +39,8 @@ TEST_CASE("validate: origin inconsistent with mate") {
   m.set_origin(HalfEdgeId(1), VertexId(3));
   const auto r = validate(m);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.text().find("half-edge 0: mate does not start at this half-edge's target") != std::string::npos);
+  CHECK(r.text().find("half-edge 0: mate does not start at this half-edge's target") !=
+        std::string::npos);
 }
 
 TEST_CASE("validate: vertex outgoing half-edge") {
@@ -51,7 +52,8 @@ TEST_CASE("validate: vertex outgoing half-edge") {
   const HalfEdgeId inner = g.find_halfedge(VertexId(1), VertexId(4));
   REQUIRE(inner.is_valid());
   g.set_halfedge(VertexId(1), inner);
-  CHECK(validate(g).violations.at(0) == "vertex 1: on a border but its outgoing half-edge is not the border one");
+  CHECK(validate(g).violations.at(0) ==
+        "vertex 1: on a border but its outgoing half-edge is not the border one");
 }
 
 TEST_CASE("validate: face and half-edge orphans") {

@@ -29,11 +29,16 @@ Command random_command(std::mt19937& rng) {
       a.sculpt = static_cast<SculptDirection>(rng() % 3);
       return a;
     }
-    case 1: return SetColor{seq(), {f(rng), f(rng), f(rng), 1.f}, seq()};
-    case 2: return InfoMessage{seq(), std::string(rng() % 40, 'a'), {}, u32(), seq()};
-    case 3: return LoadMesh{seq(), MeshFormat::ply, "m", Bytes(rng() % 3000, 3), seq()};
-    case 4: return DivergenceReport{seq(), {Category::modeller, 2}, {{"hash", "1", "2"}}};
-    default: return ReplicaStatus{seq(), seq()};
+    case 1:
+      return SetColor{seq(), {f(rng), f(rng), f(rng), 1.f}, seq()};
+    case 2:
+      return InfoMessage{seq(), std::string(rng() % 40, 'a'), {}, u32(), seq()};
+    case 3:
+      return LoadMesh{seq(), MeshFormat::ply, "m", Bytes(rng() % 3000, 3), seq()};
+    case 4:
+      return DivergenceReport{seq(), {Category::modeller, 2}, {{"hash", "1", "2"}}};
+    default:
+      return ReplicaStatus{seq(), seq()};
   }
 }
 
@@ -75,7 +80,8 @@ TEST_CASE("seeded random commands round-trip through frames") {
 TEST_CASE("corrupted streams give the same outcome for every chunking, and never crash") {
   std::mt19937 rng(7);
   Bytes clean;
-  for (int i = 0; i < 40; ++i) encode_frame_into(encode(random_command(rng)), FrameOptions{256, i % 3 == 0, 6}, clean);
+  for (int i = 0; i < 40; ++i)
+    encode_frame_into(encode(random_command(rng)), FrameOptions{256, i % 3 == 0, 6}, clean);
   for (int round = 0; round < 200; ++round) {
     Bytes s = clean;
     for (int flips = 1 + static_cast<int>(rng() % 3); flips > 0; --flips) {

@@ -33,20 +33,38 @@ Action sample_action() {
 }
 
 std::vector<Command> one_of_each() {
-  Create imported{7, ModellerKind::blob, BlobShape::imported, {0, 1, 0}, 0.5f, MeshFormat::ply,
-                  Bytes{'p', 'l', 'y', '\n'}, ""};
-  DivergenceReport report{17, {Category::modeller, 2}, {{"vertex_degree", "6", "5"}, {"hash", "a", "b"}}};
-  return {ServerShutdown{1}, ToggleDebugMesh{2}, imported, sample_action(),
-          SetEditMode{9, EditMode::paint}, SetSelectedPiece{10, 3}, SetDragging{11, true},
-          SetDraggingParams{12, {0, 1, 0}, true, 0.2f}, SetInUse{13, true},
-          SetColor{14, {0.1f, 0.2f, 0.3f, 1.f}}, LoadMesh{15, MeshFormat::obj, "bunny", Bytes(300, 7)},
-          SetQuality{16, 0.02f}, Reset{17}, SetCursorRadius{18, 0.15f}, MeshSaved{18, "blob 1", 0x55}, ToolMode{19, 2},
-          ToolSelect{20, 5}, ToolHighlight{21, 5, true, {1, 0, 0, 1}},
+  Create imported{7,    ModellerKind::blob, BlobShape::imported,        {0, 1, 0},
+                  0.5f, MeshFormat::ply,    Bytes{'p', 'l', 'y', '\n'}, ""};
+  DivergenceReport report{
+      17, {Category::modeller, 2}, {{"vertex_degree", "6", "5"}, {"hash", "a", "b"}}};
+  return {ServerShutdown{1},
+          ToggleDebugMesh{2},
+          imported,
+          sample_action(),
+          SetEditMode{9, EditMode::paint},
+          SetSelectedPiece{10, 3},
+          SetDragging{11, true},
+          SetDraggingParams{12, {0, 1, 0}, true, 0.2f},
+          SetInUse{13, true},
+          SetColor{14, {0.1f, 0.2f, 0.3f, 1.f}},
+          LoadMesh{15, MeshFormat::obj, "bunny", Bytes(300, 7)},
+          SetQuality{16, 0.02f},
+          Reset{17},
+          SetCursorRadius{18, 0.15f},
+          MeshSaved{18, "blob 1", 0x55},
+          ToolMode{19, 2},
+          ToolSelect{20, 5},
+          ToolHighlight{21, 5, true, {1, 0, 0, 1}},
           InfoMessage{22, "Press a button to select your joystick", {1, 1, 0, 1}, 3000},
-          InfoTexture{23, 4, Bytes{0x89, 'P', 'N', 'G'}}, InfoFixed{24, true},
-          Hello{0x494d4300, 1, "imc 0.1.0 gcc"}, Welcome{0x494d4300, 1, "imc 0.1.0 gcc", 3},
-          Reject{1, "protocol version 2 not supported"}, SnapshotRequest{99},
-          Snapshot{Bytes{1, 2, 3}}, ReplicaStatus{100, 0xfeedfacecafebeefULL}, report};
+          InfoTexture{23, 4, Bytes{0x89, 'P', 'N', 'G'}},
+          InfoFixed{24, true},
+          Hello{0x494d4300, 1, "imc 0.1.0 gcc"},
+          Welcome{0x494d4300, 1, "imc 0.1.0 gcc", 3},
+          Reject{1, "protocol version 2 not supported"},
+          SnapshotRequest{99},
+          Snapshot{Bytes{1, 2, 3}},
+          ReplicaStatus{100, 0xfeedfacecafebeefULL},
+          report};
 }
 
 std::string decode_error(const Bytes& bytes, DecodeOptions options = {}) {
@@ -107,8 +125,10 @@ TEST_CASE("server-only and replicated flags follow the direction of each command
 }
 
 TEST_CASE("truncated header") {
-  CHECK(decode_error(Bytes{}) == "command at offset 0: truncated header: need 1 bytes for category, 0 left");
-  CHECK(decode_error(Bytes{2}) == "command at offset 1: truncated header: need 1 bytes for command, 0 left");
+  CHECK(decode_error(Bytes{}) ==
+        "command at offset 0: truncated header: need 1 bytes for category, 0 left");
+  CHECK(decode_error(Bytes{2}) ==
+        "command at offset 1: truncated header: need 1 bytes for command, 0 left");
 }
 
 TEST_CASE("truncated body names the command, the field and the bytes left") {
@@ -123,7 +143,8 @@ TEST_CASE("unknown category and unknown command") {
   CHECK(decode_error(Bytes{9, 1}, {Limits{}, Peer::server, 12}) ==
         "command at offset 12: unknown category 9");
   CHECK(decode_error(Bytes{0, 1}) == "command at offset 0: unknown category 0");
-  CHECK(decode_error(Bytes{2, 77}) == "command at offset 1: unknown command 77 in category MODELLER");
+  CHECK(decode_error(Bytes{2, 77}) ==
+        "command at offset 1: unknown command 77 in category MODELLER");
 }
 
 TEST_CASE("server-only command from a client is refused before its body is read") {
@@ -140,11 +161,13 @@ TEST_CASE("string, blob and list lengths over their limits, before allocating") 
         "MESSAGE at offset 18: text length 12 exceeds max 8");
   // A declared length larger than the bytes present is truncation, not an allocation.
   Bytes huge{2, 9, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 100, 0, 0, 0};
-  CHECK(decode_error(huge) == "LOAD_MESH at offset 23: truncated body: need 100 bytes for name, 0 left");
+  CHECK(decode_error(huge) ==
+        "LOAD_MESH at offset 23: truncated body: need 100 bytes for name, 0 left");
   Bytes blob = encode(LoadMesh{1, MeshFormat::ply, "m", {}});
   blob.resize(blob.size() - 4);
   for (std::uint8_t b : {0x00, 0x00, 0x00, 0x10}) blob.push_back(b);  // 256 MiB
-  CHECK(decode_error(blob) == "LOAD_MESH at offset 24: bytes length 268435456 exceeds max 50331648");
+  CHECK(decode_error(blob) ==
+        "LOAD_MESH at offset 24: bytes length 268435456 exceeds max 50331648");
   limits = Limits{};
   limits.max_list_items = 1;
   CHECK(decode_error(encode(DivergenceReport{1, {}, {{"a", "b", "c"}, {"d", "e", "f"}}}),
@@ -181,12 +204,24 @@ TEST_CASE("bad enum and bool values, trailing bytes") {
 }
 
 TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
-  const std::vector<std::pair<Command, std::size_t>> sizes = {
-      {ServerShutdown{}, 18}, {ToggleDebugMesh{}, 18}, {Action{}, 121}, {SetEditMode{}, 19},
-      {SetSelectedPiece{}, 22}, {SetDragging{}, 19}, {SetDraggingParams{}, 35}, {SetInUse{}, 19},
-      {SetColor{}, 34}, {SetQuality{}, 22}, {Reset{}, 18}, {SetCursorRadius{}, 22},
-      {ToolMode{}, 22}, {ToolSelect{}, 22}, {ToolHighlight{}, 39}, {InfoFixed{}, 19},
-      {SnapshotRequest{}, 10}, {ReplicaStatus{}, 18}};
+  const std::vector<std::pair<Command, std::size_t>> sizes = {{ServerShutdown{}, 18},
+                                                              {ToggleDebugMesh{}, 18},
+                                                              {Action{}, 121},
+                                                              {SetEditMode{}, 19},
+                                                              {SetSelectedPiece{}, 22},
+                                                              {SetDragging{}, 19},
+                                                              {SetDraggingParams{}, 35},
+                                                              {SetInUse{}, 19},
+                                                              {SetColor{}, 34},
+                                                              {SetQuality{}, 22},
+                                                              {Reset{}, 18},
+                                                              {SetCursorRadius{}, 22},
+                                                              {ToolMode{}, 22},
+                                                              {ToolSelect{}, 22},
+                                                              {ToolHighlight{}, 39},
+                                                              {InfoFixed{}, 19},
+                                                              {SnapshotRequest{}, 10},
+                                                              {ReplicaStatus{}, 18}};
   for (const auto& entry : sizes) {
     const Command& c = entry.first;  // a named local: clang 14 can't capture a binding
     CAPTURE(command_name(c));
@@ -200,18 +235,22 @@ TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
   CHECK(encode(Hello{0, 0, "abcd"})[8] == 4);
 }
 
-TEST_CASE("MESH_SAVED: its name after the check data, and a length past the body is an exact error") {
+TEST_CASE(
+    "MESH_SAVED: its name after the check data, and a length past the body is an exact error") {
   const Bytes bytes = encode(MeshSaved{9, "blob 2", 0x1122334455667788ull});
   REQUIRE(bytes.size() == 18 + 4 + 6);
   CHECK(bytes[0] == 2);
   CHECK(bytes[1] == 13);
   CHECK(bytes[18] == 6);  // u32 length of the name
   CHECK(std::string(bytes.begin() + 22, bytes.end()) == "blob 2");
-  CHECK(std::get<MeshSaved>(decode(bytes, Limits{}).value()) == MeshSaved{9, "blob 2", 0x1122334455667788ull});
+  CHECK(std::get<MeshSaved>(decode(bytes, Limits{}).value()) ==
+        MeshSaved{9, "blob 2", 0x1122334455667788ull});
   Bytes bad = bytes;
   bad[18] = 7;  // one byte more than there is
-  CHECK(decode_error(bad) == "MESH_SAVED at offset 22: truncated body: need 7 bytes for name, 6 left");
+  CHECK(decode_error(bad) ==
+        "MESH_SAVED at offset 22: truncated body: need 7 bytes for name, 6 left");
   Bytes cut = bytes;
   cut.resize(20);  // inside the length itself
-  CHECK(decode_error(cut) == "MESH_SAVED at offset 18: truncated body: need 4 bytes for name, 2 left");
+  CHECK(decode_error(cut) ==
+        "MESH_SAVED at offset 18: truncated body: need 4 bytes for name, 2 left");
 }

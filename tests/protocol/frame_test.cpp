@@ -148,8 +148,9 @@ TEST_CASE("corrupt zlib, decompressed size mismatch and zip bombs") {
   corrupt[0] = 0x00;  // not a zlib header
   CHECK(first_error(frame(4000, corrupt)) ==
         "frame at offset 9: corrupt zlib data in payload: incorrect header check");
-  CHECK(first_error(frame(3000, z)) ==
-        "frame at offset 9: decompressed size mismatch: header says 3000, data gives more than 3000");
+  CHECK(
+      first_error(frame(3000, z)) ==
+      "frame at offset 9: decompressed size mismatch: header says 3000, data gives more than 3000");
   CHECK(first_error(frame(5000, z)) ==
         "frame at offset 9: decompressed size mismatch: header says 5000, data gives 4000");
   Bytes tail = z;
@@ -157,7 +158,9 @@ TEST_CASE("corrupt zlib, decompressed size mismatch and zip bombs") {
   CHECK(first_error(frame(4000, tail)) ==
         "frame at offset 9: corrupt zlib data in payload: 1 bytes after the end of the stream");
   Bytes cut(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2));
-  CHECK(first_error(frame(4000, cut)).starts_with("frame at offset 9: corrupt zlib data in payload: stream ends early after "));
+  CHECK(first_error(frame(4000, cut))
+            .starts_with(
+                "frame at offset 9: corrupt zlib data in payload: stream ends early after "));
   // A bomb declares a modest size but inflates to far more: stopped at the cap.
   const Bytes bomb_raw(8u << 20, 0);
   const Bytes bomb = deflate_bytes(bomb_raw, 9);
@@ -167,7 +170,8 @@ TEST_CASE("corrupt zlib, decompressed size mismatch and zip bombs") {
   CHECK(first_error(frame(8u << 20, bomb), limits) ==
         "frame at offset 5: raw size 8388608 exceeds max 1048576");
   CHECK(first_error(frame(1u << 20, bomb), limits) ==
-        "frame at offset 9: decompressed size mismatch: header says 1048576, data gives more than 1048576");
+        "frame at offset 9: decompressed size mismatch: header says 1048576, data gives more than "
+        "1048576");
 }
 
 TEST_CASE("command errors inside a frame carry stream offsets") {

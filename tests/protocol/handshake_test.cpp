@@ -12,7 +12,8 @@ TEST_CASE("same application and version are welcomed with the client id") {
   auto answer = answer_hello(hello, server, 4);
   REQUIRE(std::holds_alternative<Welcome>(answer));
   CHECK(std::get<Welcome>(answer) == Welcome{kApplicationId, kProtocolVersion, "imc 0.1.0", 4});
-  CHECK(check_welcome(std::get<Welcome>(answer), {kApplicationId, kProtocolVersion, "x", false}).ok());
+  CHECK(check_welcome(std::get<Welcome>(answer), {kApplicationId, kProtocolVersion, "x", false})
+            .ok());
 }
 
 TEST_CASE("bad version, other application and other build are rejected with a reason") {

@@ -72,8 +72,9 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
   CHECK_FALSE(r2.value->id);
   CHECK(r2.value->glasses->position == std::array<double, 3>{1.5, 1.5, 0});
   CHECK(r2.value->buttons->push_in == true);
-  CHECK(c.lines[2] == "115 Target glasses [1.5,1.5,0][1,0,0,0] Target joystick [0,1,0][1,0,0,0] "
-                      "MarkerPos joy0 [0,0,0] MarkerPos joy1 [1,0,0]\n");
+  CHECK(c.lines[2] ==
+        "115 Target glasses [1.5,1.5,0][1,0,0,0] Target joystick [0,1,0][1,0,0,0] "
+        "MarkerPos joy0 [0,0,0] MarkerPos joy1 [1,0,0]\n");
 
   // A garbled line is counted and ignored; the session stays and the next GET is answered.
   client.send(make_shared_bytes("POST /\nGET 7\n"));
@@ -103,11 +104,14 @@ TEST_CASE("tracking server: answers any number of clients independently") {
   std::vector<std::unique_ptr<TcpClient>> clients;
   for (int i = 0; i < 5; ++i) {
     clients.push_back(std::make_unique<TcpClient>(
-        io, ClientOptions{}, ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { collectors[i].feed(b); }, nullptr}));
+        io, ClientOptions{},
+        ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { collectors[i].feed(b); },
+                       nullptr}));
     REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 5; }));
-  for (int i = 0; i < 5; ++i) clients[i]->send(make_shared_bytes(write_request({static_cast<std::uint32_t>(100 + i)})));
+  for (int i = 0; i < 5; ++i)
+    clients[i]->send(make_shared_bytes(write_request({static_cast<std::uint32_t>(100 + i)})));
   REQUIRE(run_until(io, [&] {
     for (const auto& c : collectors)
       if (c.lines.empty()) return false;

@@ -42,15 +42,19 @@ std::vector<std::string> ask(std::uint16_t port, const std::vector<std::uint32_t
   boost::asio::io_context io;
   LineReader reader;
   std::vector<std::string> lines;
-  TcpClient client(io, {}, {nullptr, [&](std::span<const std::uint8_t> b) {
-                              reader.feed(as_text(b));
-                              std::string l;
-                              while (reader.next(l) == LineReader::Status::line) lines.push_back(l);
-                            }, nullptr});
+  TcpClient client(io, {},
+                   {nullptr,
+                    [&](std::span<const std::uint8_t> b) {
+                      reader.feed(as_text(b));
+                      std::string l;
+                      while (reader.next(l) == LineReader::Status::line) lines.push_back(l);
+                    },
+                    nullptr});
   REQUIRE_FALSE(client.start("127.0.0.1", port));
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   for (std::uint32_t id : ids) client.send(make_shared_bytes(write_request({id})));
-  run_until(io, [&] { return lines.size() == ids.size(); }, std::chrono::milliseconds(3000));
+  run_until(
+      io, [&] { return lines.size() == ids.size(); }, std::chrono::milliseconds(3000));
   return lines;
 }
 
@@ -69,7 +73,8 @@ TEST_CASE("imc-tracksim: serves a script on a free port and stops on SIGTERM") {
     f << "imc-tracksim-script 1\nglasses 0 pos 0 1.7 0.5\njoystick 0 pos 0.2 1.3 0.2 ypr 0 -20 0\n"
          "press 0 cursor_up\n";
   }
-  Child child({"--port", "0", "--bind", "127.0.0.1", "--script", script, "--exit-after", "60", "--log-level", "warn"});
+  Child child({"--port", "0", "--bind", "127.0.0.1", "--script", script, "--exit-after", "60",
+               "--log-level", "warn"});
   const std::uint16_t port = port_from(child.read(true, std::chrono::milliseconds(10000)));
   const auto lines = ask(port, {77, 78});
   REQUIRE(lines.size() == 2);

@@ -33,7 +33,9 @@ namespace {
 struct Run : imc::test::ChildProcess {
   Run(const std::vector<std::string>& args, const std::vector<std::string>& drop)
       : ChildProcess(IMC_TRACKSIM_PATH, args, {false, drop}), out(out_fd()), err(err_fd()) {}
-  static std::string read(int fd, bool line, std::chrono::milliseconds limit) { return read_fd(fd, line, limit); }
+  static std::string read(int fd, bool line, std::chrono::milliseconds limit) {
+    return read_fd(fd, line, limit);
+  }
   int out, err;
 };
 
@@ -97,17 +99,22 @@ TEST_CASE("imc-tracksim: the window options need --window, and --window excludes
   }
 }
 
-TEST_CASE("imc-tracksim --window: with a display it serves the drive's start pose, records it and a screenshot") {
+TEST_CASE(
+    "imc-tracksim --window: with a display it serves the drive's start pose, records it and a "
+    "screenshot") {
   if (std::getenv("DISPLAY") == nullptr) {
-    MESSAGE("DISPLAY is not set: the window itself is not opened here (run under xvfb-run to check it)");
+    MESSAGE(
+        "DISPLAY is not set: the window itself is not opened here (run under xvfb-run to check "
+        "it)");
     return;
   }
   const std::string dir = IMC_BINARY_DIR;
-  const std::string script = dir + "/tracksim_window_test.track", shot = dir + "/tracksim_window_test.png";
+  const std::string script = dir + "/tracksim_window_test.track",
+                    shot = dir + "/tracksim_window_test.png";
   std::remove(script.c_str());
   std::remove(shot.c_str());
-  Run run({"--window", "--port", "0", "--bind", "127.0.0.1", "--exit-after", "50", "--window-size", "320x200",
-           "--record-script", script, "--screenshot", shot, "--log-level", "warn"},
+  Run run({"--window", "--port", "0", "--bind", "127.0.0.1", "--exit-after", "50", "--window-size",
+           "320x200", "--record-script", script, "--screenshot", shot, "--log-level", "warn"},
           {});
   const std::string first = Run::read(run.out, true, std::chrono::milliseconds(30000));
   if (first.empty()) {
@@ -138,8 +145,10 @@ TEST_CASE("imc-tracksim --window: with a display it serves the drive's start pos
   CHECK(png.substr(1, 3) == "PNG");
   // IHDR: big-endian width and height at bytes 16 and 20.
   auto be32 = [&png](std::size_t at) {
-    return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
-           (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint32_t(std::uint8_t(png[at + 3]));
+    return (std::uint32_t(std::uint8_t(png[at])) << 24) |
+           (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(png[at + 2])) << 8) |
+           std::uint32_t(std::uint8_t(png[at + 3]));
   };
   CHECK(be32(16) == 320u);
   CHECK(be32(20) == 200u);

@@ -1,8 +1,8 @@
 // The Boost.Asio transport over loopback (127.0.0.1, ephemeral ports): round trip,
 // broadcast of one shared buffer to 8 clients, the bounded write queue, reconnect with
 // backoff after a server restart, UDP datagrams.
-#include <boost/asio/ip/tcp.hpp>
 #include <doctest/doctest.h>
+#include <boost/asio/ip/tcp.hpp>
 
 #include <map>
 #include <string>
@@ -22,7 +22,8 @@ using namespace std::chrono_literals;
 TEST_CASE("backoff: exponential, capped, overflow-free") {
   BackoffPolicy p{100ms, 5000ms, 2};
   std::vector<long> got;
-  for (std::uint32_t a = 0; a < 9; ++a) got.push_back(static_cast<long>(backoff_delay(p, a).count()));
+  for (std::uint32_t a = 0; a < 9; ++a)
+    got.push_back(static_cast<long>(backoff_delay(p, a).count()));
   CHECK(got == std::vector<long>{100, 200, 400, 800, 1600, 3200, 5000, 5000, 5000});
   CHECK(backoff_delay(p, 4000000000u) == 5000ms);
   CHECK(backoff_delay({250ms, 1000ms, 1}, 30) == 250ms);
@@ -36,16 +37,19 @@ TEST_CASE("tcp: round trip between a client and an echo server") {
   boost::asio::io_context io;
   std::string peer;
   TcpServer* server_ptr = nullptr;
-  TcpServer server(io, {}, {[&](SessionId, const std::string& p) { peer = p; },
-                            [&](SessionId id, std::span<const std::uint8_t> b) {
-                              server_ptr->send(id, make_shared_bytes(std::vector<std::uint8_t>(b.begin(), b.end())));
-                            },
-                            nullptr});
+  TcpServer server(io, {},
+                   {[&](SessionId, const std::string& p) { peer = p; },
+                    [&](SessionId id, std::span<const std::uint8_t> b) {
+                      server_ptr->send(
+                          id, make_shared_bytes(std::vector<std::uint8_t>(b.begin(), b.end())));
+                    },
+                    nullptr});
   server_ptr = &server;
   REQUIRE_FALSE(server.listen("127.0.0.1", 0));
   REQUIRE(server.port() != 0);
   std::string received;
-  TcpClient client(io, {}, {nullptr, [&](std::span<const std::uint8_t> b) { received += as_text(b); }, nullptr});
+  TcpClient client(
+      io, {}, {nullptr, [&](std::span<const std::uint8_t> b) { received += as_text(b); }, nullptr});
   REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   CHECK_FALSE(client.send(nullptr));
@@ -80,7 +84,10 @@ TEST_CASE("tcp: one shared buffer broadcast to 8 clients, no copies") {
   std::vector<std::string> received(8);
   for (int i = 0; i < 8; ++i) {
     clients.push_back(std::make_unique<TcpClient>(
-        io, ClientOptions{}, ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { received[i] += as_text(b); }, nullptr}));
+        io, ClientOptions{},
+        ClientHandlers{nullptr,
+                       [&, i](std::span<const std::uint8_t> b) { received[i] += as_text(b); },
+                       nullptr}));
     REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 8; }));
@@ -97,13 +104,17 @@ TEST_CASE("tcp: one shared buffer broadcast to 8 clients, no copies") {
   CHECK(frame.use_count() == 1);  // released once written
 }
 
-TEST_CASE("tcp: a client that never reads is disconnected at the queue limit; the others keep receiving") {
+TEST_CASE(
+    "tcp: a client that never reads is disconnected at the queue limit; the others keep "
+    "receiving") {
   boost::asio::io_context io;
   ServerOptions options;
   options.write_queue_limit_bytes = 64 * 1024;
   options.send_buffer_bytes = 4096;
   std::map<SessionId, std::string> disconnects;
-  TcpServer server(io, options, {nullptr, nullptr, [&](SessionId id, const std::string& why) { disconnects[id] = why; }});
+  TcpServer server(io, options, {nullptr, nullptr, [&](SessionId id, const std::string& why) {
+                                   disconnects[id] = why;
+                                 }});
   REQUIRE_FALSE(server.listen("127.0.0.1", 0));
 
   // The stuck client: a tiny receive buffer and no read, ever. It connects first (session 1).
@@ -117,7 +128,9 @@ TEST_CASE("tcp: a client that never reads is disconnected at the queue limit; th
   std::vector<std::size_t> got(7, 0);
   for (int i = 0; i < 7; ++i) {
     readers.push_back(std::make_unique<TcpClient>(
-        io, ClientOptions{}, ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { got[i] += b.size(); }, nullptr}));
+        io, ClientOptions{},
+        ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { got[i] += b.size(); },
+                       nullptr}));
     REQUIRE_FALSE(readers.back()->start("127.0.0.1", server.port()));
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 8; }));
@@ -162,7 +175,9 @@ TEST_CASE("tcp: the client's write queue is bounded too; past it the client reco
   ClientOptions options;
   options.write_queue_limit_bytes = 4096;
   options.backoff = {1ms, 1ms, 2};
-  TcpClient client(io, options, {nullptr, nullptr, [&](const std::string& why, std::int64_t) { reasons.push_back(why); }});
+  TcpClient client(io, options, {nullptr, nullptr, [&](const std::string& why, std::int64_t) {
+                                   reasons.push_back(why);
+                                 }});
   REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   const SharedBytes chunk = make_shared_bytes(std::vector<std::uint8_t>(1024, 1));
@@ -182,7 +197,8 @@ TEST_CASE("tcp: the server refuses sessions past max_sessions") {
   REQUIRE_FALSE(server.listen("127.0.0.1", 0));
   std::vector<std::unique_ptr<TcpClient>> clients;
   for (int i = 0; i < 3; ++i) {
-    clients.push_back(std::make_unique<TcpClient>(io, ClientOptions{{1000ms, 1000ms, 2}}, ClientHandlers{}));
+    clients.push_back(
+        std::make_unique<TcpClient>(io, ClientOptions{{1000ms, 1000ms, 2}}, ClientHandlers{}));
     REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
   }
   REQUIRE(run_until(io, [&] { return server.rejected_connections() == 1; }));
@@ -204,20 +220,23 @@ TEST_CASE("tcp: the client retries with backoff and reconnects after a server re
   std::string received;
   ClientOptions options;
   options.backoff = {4ms, 16ms, 2};
-  TcpClient client(io, options,
-                   {[&] { ++connects; }, [&](std::span<const std::uint8_t> b) { received += as_text(b); },
-                    [&](const std::string& why, std::int64_t retry) {
-                      reasons.push_back(why);
-                      delays.push_back(retry);
-                    }});
+  TcpClient client(
+      io, options,
+      {[&] { ++connects; }, [&](std::span<const std::uint8_t> b) { received += as_text(b); },
+       [&](const std::string& why, std::int64_t retry) {
+         reasons.push_back(why);
+         delays.push_back(retry);
+       }});
   REQUIRE_FALSE(client.start("127.0.0.1", port));
   REQUIRE(run_until(io, [&] { return delays.size() >= 4; }));
   CHECK(reasons[0] == "connect 127.0.0.1:" + std::to_string(port) + ": Connection refused");
-  CHECK(std::vector<std::int64_t>(delays.begin(), delays.begin() + 4) == std::vector<std::int64_t>{4, 8, 16, 16});
+  CHECK(std::vector<std::int64_t>(delays.begin(), delays.begin() + 4) ==
+        std::vector<std::int64_t>{4, 8, 16, 16});
 
   auto greet = [](TcpServer*& self) {
-    return ServerHandlers{[&self](SessionId id, const std::string&) { self->send(id, make_shared_bytes("hi\n")); },
-                          nullptr, nullptr};
+    return ServerHandlers{
+        [&self](SessionId id, const std::string&) { self->send(id, make_shared_bytes("hi\n")); },
+        nullptr, nullptr};
   };
   TcpServer* first_ptr = nullptr;
   auto first = std::make_unique<TcpServer>(io, ServerOptions{}, greet(first_ptr));
@@ -255,7 +274,8 @@ TEST_CASE("udp: datagrams to a list of unicast targets") {
     a.emplace_back(as_text(d));
     sender = from;
   });
-  UdpReceiver rb(io, [&](std::span<const std::uint8_t> d, const std::string&) { b.emplace_back(as_text(d)); });
+  UdpReceiver rb(
+      io, [&](std::span<const std::uint8_t> d, const std::string&) { b.emplace_back(as_text(d)); });
   REQUIRE_FALSE(ra.open("127.0.0.1", 0));
   REQUIRE_FALSE(rb.open("127.0.0.1", 0));
   UdpSender tx(io);
@@ -273,7 +293,9 @@ TEST_CASE("udp: datagrams to a list of unicast targets") {
 TEST_CASE("udp: a multicast group on the loopback interface") {
   boost::asio::io_context io;
   std::vector<std::string> got;
-  UdpReceiver rx(io, [&](std::span<const std::uint8_t> d, const std::string&) { got.emplace_back(as_text(d)); });
+  UdpReceiver rx(io, [&](std::span<const std::uint8_t> d, const std::string&) {
+    got.emplace_back(as_text(d));
+  });
   // Bound to the group itself and joined on 127.0.0.1: nothing leaves the host.
   REQUIRE_FALSE(rx.open("239.255.77.1", 0, std::string("239.255.77.1"), "127.0.0.1"));
   UdpSender tx(io);
@@ -294,6 +316,7 @@ TEST_CASE("udp: open errors are values") {
   CHECK(tx.open({{"1.2.3", 5}})->rfind("udp sender: bad address '1.2.3': ", 0) == 0);
   CHECK(*tx.open({{"127.0.0.1", 5}, {"::1", 5}}) == "udp sender: targets mix IPv4 and IPv6");
   UdpReceiver rx(io, nullptr);
-  CHECK(*rx.open("0.0.0.0", 0, std::string("10.0.0.1")) == "udp receiver: '10.0.0.1' is not a multicast group");
+  CHECK(*rx.open("0.0.0.0", 0, std::string("10.0.0.1")) ==
+        "udp receiver: '10.0.0.1' is not a multicast group");
   CHECK_FALSE(tx.send(make_shared_bytes("x")));  // never opened
 }

@@ -58,8 +58,8 @@ TEST_CASE("a corrupt frame loses only the rest of its segment") {
   seg1.insert(seg1.end(), good.begin(), good.end());  // lost with the bad frame
   Bytes merged;
   append_segment(merged, 7, seg1);
-  append_segment(merged, 8, good);   // another sender: untouched
-  append_segment(merged, 7, good);   // same sender, next separator: decoded again
+  append_segment(merged, 8, good);  // another sender: untouched
+  append_segment(merged, 7, good);  // same sender, next separator: decoded again
   SeparatedStreamDecoder dec;
   Collected got = run(merged, 3, dec);
   REQUIRE(got.errors.size() == 1);

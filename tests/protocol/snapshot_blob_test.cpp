@@ -15,7 +15,9 @@ using namespace imc::protocol;
 
 namespace {
 
-std::uint64_t xxh(std::span<const std::uint8_t> raw) { return XXH3_64bits(raw.data(), raw.size()); }
+std::uint64_t xxh(std::span<const std::uint8_t> raw) {
+  return XXH3_64bits(raw.data(), raw.size());
+}
 
 SnapshotContents sample(std::size_t n) {
   SnapshotContents s;
@@ -93,9 +95,12 @@ TEST_CASE("snapshot sizes: over the limit before allocating, compressed and raw 
                            std::to_string(blob.size() - 45));
   b = blob;
   b[24] = static_cast<std::uint8_t>(b[24] + 1);  // raw size 5001, the segment still says 5000
-  CHECK(error_of(b) == "snapshot at offset 24: raw size mismatch: header says 5001, data gives segments of 5000");
-  b[44] = static_cast<std::uint8_t>(b[44] + 1);  // and the segment says 5001 too: inflate finds 5000
-  CHECK(error_of(b) == "snapshot at offset 53: decompressed size mismatch: header says 5001, data gives 5000");
+  CHECK(error_of(b) ==
+        "snapshot at offset 24: raw size mismatch: header says 5001, data gives segments of 5000");
+  b[44] =
+      static_cast<std::uint8_t>(b[44] + 1);  // and the segment says 5001 too: inflate finds 5000
+  CHECK(error_of(b) ==
+        "snapshot at offset 53: decompressed size mismatch: header says 5001, data gives 5000");
 }
 
 TEST_CASE("snapshot segment table: every entry checked against the bytes present") {
@@ -104,15 +109,18 @@ TEST_CASE("snapshot segment table: every entry checked against the bytes present
   CHECK(blob[52] == kSegmentZlib);
   Bytes b = blob;
   b[42] = 1;  // 65537 entries cannot fit
-  CHECK(error_of(b) == "snapshot at offset 44: truncated body: need 589833 bytes for segment table, " +
-                           std::to_string(blob.size() - 44) + " left");
+  CHECK(error_of(b) ==
+        "snapshot at offset 44: truncated body: need 589833 bytes for segment table, " +
+            std::to_string(blob.size() - 44) + " left");
   b = blob;
   b[52] = 7;
-  CHECK(error_of(b) == "snapshot at offset 52: segment 0 method: expected 0 (stored) or 1 (zlib), got 7");
+  CHECK(error_of(b) ==
+        "snapshot at offset 52: segment 0 method: expected 0 (stored) or 1 (zlib), got 7");
   b = blob;
   b[52] = kSegmentStored;  // stored, but 5000 raw bytes from fewer
-  CHECK(error_of(b) == "snapshot at offset 44: segment 0 stored size mismatch: header says 5000, data gives " +
-                           std::to_string(z));
+  CHECK(error_of(b) ==
+        "snapshot at offset 44: segment 0 stored size mismatch: header says 5000, data gives " +
+            std::to_string(z));
   // A raw size deflate cannot reach from that many bytes is refused before any allocation.
   b = blob;
   b[44 + 3] = 0x7f;
@@ -120,12 +128,13 @@ TEST_CASE("snapshot segment table: every entry checked against the bytes present
   Limits big;
   big.max_decompressed_bytes = 0xFFFFFFFFu;
   const std::uint64_t claimed = load_u32(b.data() + 44);
-  CHECK(error_of(b, big) == "snapshot at offset 44: segment 0 raw size: expected at most 1032 x its " +
-                                std::to_string(z) + " zlib bytes, got " + std::to_string(claimed));
+  CHECK(error_of(b, big) ==
+        "snapshot at offset 44: segment 0 raw size: expected at most 1032 x its " +
+            std::to_string(z) + " zlib bytes, got " + std::to_string(claimed));
   b = blob;
   set_u32(b, 48, static_cast<std::uint32_t>(z - 1));  // the entry claims one byte less than follows
-  CHECK(error_of(b) == "snapshot at offset 44: segment data size mismatch: header says " + std::to_string(z - 1) +
-                           ", data gives " + std::to_string(z));
+  CHECK(error_of(b) == "snapshot at offset 44: segment data size mismatch: header says " +
+                           std::to_string(z - 1) + ", data gives " + std::to_string(z));
 }
 
 TEST_CASE("corrupt zlib data and bad state hash") {
@@ -144,7 +153,8 @@ TEST_CASE("corrupt zlib data and bad state hash") {
 
 TEST_CASE("segments: 256 KiB pieces that start at every cut; incompressible ones travel stored") {
   SnapshotContents s = sample(600000);
-  const std::size_t cuts[] = {0, 1000, 1000, 500, 300000, 600000, 700000};  // out of order / range ignored
+  const std::size_t cuts[] = {0,      1000,   1000,  500,
+                              300000, 600000, 700000};  // out of order / range ignored
   const Bytes blob = encode_snapshot(s, 1, cuts);
   // [0,1000) [1000,263144) [263144,300000) [300000,562144) [562144,600000)
   REQUIRE(load_u32(blob.data() + 40) == 5);

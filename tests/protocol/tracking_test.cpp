@@ -10,7 +10,9 @@ using namespace imc::protocol;
 namespace {
 
 // Prefixes `body` with its correct length field.
-std::string with_length(const std::string& body) { return std::to_string(body.size()) + " " + body; }
+std::string with_length(const std::string& body) {
+  return std::to_string(body.size()) + " " + body;
+}
 
 std::string error_of(const std::string& line) {
   auto r = parse_reply(line);
@@ -22,7 +24,8 @@ std::string error_of(const std::string& line) {
 
 TEST_CASE("tracking reply: a full reply parses into the frame fields") {
   const std::string line = with_length(
-      "#17 Target glasses [0.1,1.7,-0.25][1,0,0,0] Target joystick [0.3,1.2,-0.5][0.5,0.5,-0.5,0.5] "
+      "#17 Target glasses [0.1,1.7,-0.25][1,0,0,0] Target joystick "
+      "[0.3,1.2,-0.5][0.5,0.5,-0.5,0.5] "
       "MarkerPos joy0 [0.75,1,0] MarkerPos joy1 [0,2,0] MarkerPos elbow [1,2,3] "
       "Target other [4,5,6][0,1,0,0]\n");
   auto r = parse_reply(line);
@@ -98,7 +101,8 @@ TEST_CASE("tracking reply: wrong length field") {
   CHECK(error_of("57 Target glasses [0,1.7,0.5][1,0,0,0] MarkerPos joy0 [1,0,0]\n") ==
         "tracking reply: length field says 57 bytes, line has 59");
   CHECK(error_of("2 \n") == "tracking reply: length field says 2 bytes, line has 1");
-  CHECK(error_of("99999999999 \n") == "tracking reply at byte 0: length field '99999999999' is too large");
+  CHECK(error_of("99999999999 \n") ==
+        "tracking reply at byte 0: length field '99999999999' is too large");
 }
 
 TEST_CASE("tracking reply: garbled lines") {
@@ -110,7 +114,8 @@ TEST_CASE("tracking reply: garbled lines") {
         "tracking reply at byte 3: expected 'MarkerPos' or 'Target', got 'Targot'");
   CHECK(error_of(with_length("#x Target glasses [0,0,0][1,0,0,0]\n")) ==
         "tracking reply at byte 4: expected a decimal id after '#', got 'x'");
-  CHECK(error_of(with_length("#4294967296\n")) == "tracking reply at byte 4: id 4294967296 exceeds 4294967295");
+  CHECK(error_of(with_length("#4294967296\n")) ==
+        "tracking reply at byte 4: id 4294967296 exceeds 4294967295");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]x\n")) ==
         "tracking reply at byte 25: expected ' ' after MarkerPos 'joy0', got 'x'");
   CHECK(error_of(with_length("Target elbow [0,0,0][1,0,0,0]x\n")) ==
@@ -118,8 +123,9 @@ TEST_CASE("tracking reply: garbled lines") {
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]\nMarkerPos joy1 [0,0,0]\n")) ==
         "tracking reply at byte 25: unexpected '\\n' before the end of the line");
   const std::string control = with_length(std::string("MarkerPos \x01\n"));
-  CHECK(error_of(control) ==
-        "tracking reply at byte 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got byte 0x01");
+  CHECK(
+      error_of(control) ==
+      "tracking reply at byte 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got byte 0x01");
 }
 
 TEST_CASE("tracking reply: bad names") {
@@ -140,31 +146,42 @@ TEST_CASE("tracking reply: missing brackets and wrong component counts") {
   CHECK(error_of(with_length("Target glasses [0,0,0]1,0,0,0]\n")) ==
         "tracking reply at byte 25: expected '[' before the rotation of Target 'glasses', got '1'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0,0]\n")) ==
-        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got ','");
+        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
+        "','");
   CHECK(error_of(with_length("Target glasses [0,0][1,0,0,0]\n")) ==
-        "tracking reply at byte 22: expected ',' after component 2 of 3 in Target 'glasses' position, got ']'");
+        "tracking reply at byte 22: expected ',' after component 2 of 3 in Target 'glasses' "
+        "position, got ']'");
   CHECK(error_of(with_length("Target glasses [0,0,0][1,0,0]\n")) ==
-        "tracking reply at byte 31: expected ',' after component 3 of 4 in Target 'glasses' rotation, got ']'");
+        "tracking reply at byte 31: expected ',' after component 3 of 4 in Target 'glasses' "
+        "rotation, got ']'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0\n")) ==
-        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got '\\n'");
+        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
+        "'\\n'");
 }
 
 TEST_CASE("tracking reply: bad numbers") {
   CHECK(error_of(with_length("MarkerPos joy0 [0,abc,0]\n")) ==
-        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got 'abc'");
+        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
+        "'abc'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,1.5.2,0]\n")) ==
-        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got '1.5.2'");
+        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
+        "'1.5.2'");
   CHECK(error_of(with_length("MarkerPos joy0 [,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got ','");
+        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+        "','");
   CHECK(error_of(with_length("MarkerPos joy0 [+1,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got '+1'");
+        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+        "'+1'");
   CHECK(error_of(with_length("Target glasses [0,0,0][nan,0,0,0]\n")) ==
-        "tracking reply at byte 26: number 'nan' (component 1 of 4) in Target 'glasses' rotation is not finite");
+        "tracking reply at byte 26: number 'nan' (component 1 of 4) in Target 'glasses' rotation "
+        "is not finite");
   CHECK(error_of(with_length("MarkerPos joy0 [1e999,0,0]\n")) ==
-        "tracking reply at byte 19: number '1e999' (component 1 of 3) in MarkerPos 'joy0' is out of range");
+        "tracking reply at byte 19: number '1e999' (component 1 of 3) in MarkerPos 'joy0' is out "
+        "of range");
   // Locale-independent: a decimal comma is never a number.
   CHECK(error_of(with_length("MarkerPos joy0 [0;5,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got '0;5'");
+        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+        "'0;5'");
 }
 
 TEST_CASE("tracking reply: limits on line length and record count") {
@@ -175,7 +192,8 @@ TEST_CASE("tracking reply: limits on line length and record count") {
   CHECK(r.error.message == "tracking reply: line of 39 bytes exceeds the limit of 32 bytes");
   TrackingLimits two;
   two.max_records = 2;
-  auto s = parse_reply(with_length("MarkerPos a [0,0,0] MarkerPos b [0,0,0] MarkerPos c [0,0,0]\n"), two);
+  auto s = parse_reply(with_length("MarkerPos a [0,0,0] MarkerPos b [0,0,0] MarkerPos c [0,0,0]\n"),
+                       two);
   REQUIRE_FALSE(s.ok());
   CHECK(s.error.message == "tracking reply at byte 43: more than 2 records");
   CHECK(s.error.offset == 43);
@@ -187,7 +205,8 @@ TEST_CASE("tracking reply: id matching between request and reply") {
   CHECK(*check_reply_id(f, 8u) == "tracking reply has no id, request had #8");
   f.id = 7;
   CHECK(*check_reply_id(f, 8u) == "tracking reply id #7 does not match request #8");
-  CHECK(*check_reply_id(f, std::nullopt) == "tracking reply carries id #7 but the request had none");
+  CHECK(*check_reply_id(f, std::nullopt) ==
+        "tracking reply carries id #7 but the request had none");
   CHECK_FALSE(check_reply_id(f, 7u));
 }
 
@@ -197,8 +216,10 @@ TEST_CASE("tracking request: parse and write") {
   CHECK(parse_request("GET 4294967295\n").value->id == 4294967295u);
   CHECK(write_request({}) == "GET\n");
   CHECK(write_request({123u}) == "GET 123\n");
-  CHECK(parse_request("PUT\n").error.message == "tracking request at byte 0: expected 'GET', got 'PUT'");
-  CHECK(parse_request("GETX\n").error.message == "tracking request at byte 0: expected 'GET', got 'GETX'");
+  CHECK(parse_request("PUT\n").error.message ==
+        "tracking request at byte 0: expected 'GET', got 'PUT'");
+  CHECK(parse_request("GETX\n").error.message ==
+        "tracking request at byte 0: expected 'GET', got 'GETX'");
   CHECK(parse_request("GET x\n").error.message ==
         "tracking request at byte 4: expected a decimal id after 'GET', got 'x'");
   CHECK(parse_request("GET 4294967296\n").error.message ==
@@ -244,7 +265,9 @@ TEST_CASE("tracking line reader: an overlong line is dropped once, then reading 
   CHECK(reader.stream_offset() == 30);
 }
 
-TEST_CASE("tracking reply: seeded mutations never crash and every error names an offset inside the line") {
+TEST_CASE(
+    "tracking reply: seeded mutations never crash and every error names an offset inside the "
+    "line") {
   TrackingFrame f;
   f.id = 99;
   f.glasses = TrackedPose{{0.125, 1.75, -0.5}, {0.5, 0.5, 0.5, 0.5}};
@@ -269,9 +292,15 @@ TEST_CASE("tracking reply: seeded mutations never crash and every error names an
       const std::size_t at = next() % (line.size() + 1);
       const char c = alphabet[next() % alphabet.size()];
       switch (next() % 3) {
-        case 0: if (at < line.size()) line[at] = c; break;
-        case 1: line.insert(line.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-        default: if (at < line.size()) line.erase(at, 1); break;
+        case 0:
+          if (at < line.size()) line[at] = c;
+          break;
+        case 1:
+          line.insert(line.begin() + static_cast<std::ptrdiff_t>(at), c);
+          break;
+        default:
+          if (at < line.size()) line.erase(at, 1);
+          break;
       }
     }
     auto r = parse_reply(line);

@@ -23,7 +23,8 @@ DriveState hold(DriveState s, const DriveKeys& k, int steps) {
 // The joystick's offset from the glasses, turned back into the head's yaw frame.
 std::array<double, 3> offset_in_head_frame(const DriveState& s) {
   const TrackedPose j = drive_joystick(s);
-  const double dx = j.position[0] - s.head[0], dy = j.position[1] - s.head[1], dz = j.position[2] - s.head[2];
+  const double dx = j.position[0] - s.head[0], dy = j.position[1] - s.head[1],
+               dz = j.position[2] - s.head[2];
   double sn = 0.0, cs = 1.0;
   drive_detail::yaw_sin_cos(s.yaw_deg, sn, cs);
   return {dx * cs - dz * sn, dy, dx * sn + dz * cs};
@@ -99,7 +100,9 @@ TEST_CASE("tracksim drive: arrows turn and tilt the head; W then walks the new w
   CHECK(drive_glasses(s).rotation == ypr_degrees_to_quaternion(90.0, 85.0, 0.0));
 }
 
-TEST_CASE("tracksim drive: the joystick moves with the glasses and keeps its offset in the head's frame") {
+TEST_CASE(
+    "tracksim drive: the joystick moves with the glasses and keeps its offset in the head's "
+    "frame") {
   DriveKeys k;
   k.turn_left = true;
   k.forward = true;
@@ -112,7 +115,8 @@ TEST_CASE("tracksim drive: the joystick moves with the glasses and keeps its off
   CHECK(j.position[2] == doctest::Approx(s.head[2] - 0.2).epsilon(1e-9));
   CHECK(j.rotation == drive_glasses(s).rotation);
   for (int axis = 0; axis < 3; ++axis)
-    CHECK(offset_in_head_frame(s)[axis] == doctest::Approx(DriveState{}.wand_offset[axis]).epsilon(1e-3));
+    CHECK(offset_in_head_frame(s)[axis] ==
+          doctest::Approx(DriveState{}.wand_offset[axis]).epsilon(1e-3));
   // I/K/J/L/U/O move only the wand, relative to the head.
   k = {};
   k.wand_forward = true;
@@ -177,7 +181,8 @@ TEST_CASE("tracksim drive: the trigger ramps 0 to 1 in 0.25 s; buttons follow th
   CHECK(s.push_in);
   CHECK(s.cursor_up);
   CHECK(s.cursor_down);
-  // The emulated markers of DESIGN.md §6: joy0 [trigger,pull_out,cursor_up], joy1 [push_in,cursor_down,0].
+  // The emulated markers of DESIGN.md §6: joy0 [trigger,pull_out,cursor_up], joy1
+  // [push_in,cursor_down,0].
   const auto line = write_reply(drive_frame(s));
   REQUIRE(line.ok());
   CHECK(line.value->find("MarkerPos joy0 [0.8,0,1] MarkerPos joy1 [1,1,0]") != std::string::npos);
@@ -264,7 +269,8 @@ TEST_CASE("tracksim drive: the recorded script replays the driven frames") {
   }
   // Between waypoints the script interpolates: close to the drive, not equal.
   const TrackingFrame mid = script.sample(0.52).frame;
-  CHECK(mid.glasses->position[2] == doctest::Approx(drive_frame(states[52]).glasses->position[2]).epsilon(1e-3));
+  CHECK(mid.glasses->position[2] ==
+        doctest::Approx(drive_frame(states[52]).glasses->position[2]).epsilon(1e-3));
 }
 
 TEST_CASE("tracksim drive: the recorder's script text") {

@@ -34,35 +34,43 @@ TEST_CASE("tracksim recording: playback holds the latest reply at or before t") 
   CHECK(at_half.buttons->trigger == 1);
   CHECK_FALSE(rec.sample(0.5).skip_reply);
   CHECK_FALSE(rec.sample(1).frame.id);  // ids are the server's to fill in
-  CHECK(rec.sample(9) .frame == TrackingFrame{});
+  CHECK(rec.sample(9).frame == TrackingFrame{});
 }
 
 TEST_CASE("tracksim recording: errors name the line") {
-  CHECK(TrackingRecording::parse("x 1 \n", "r.rec").error == "r.rec:1: expected a time in seconds (>= 0), got 'x'");
-  CHECK(TrackingRecording::parse("-1 1 \n", "r.rec").error == "r.rec:1: expected a time in seconds (>= 0), got '-1'");
-  CHECK(TrackingRecording::parse("1 1 \n0.5 1 \n", "r.rec").error == "r.rec:2: time 0.5 s comes before the previous line's");
+  CHECK(TrackingRecording::parse("x 1 \n", "r.rec").error ==
+        "r.rec:1: expected a time in seconds (>= 0), got 'x'");
+  CHECK(TrackingRecording::parse("-1 1 \n", "r.rec").error ==
+        "r.rec:1: expected a time in seconds (>= 0), got '-1'");
+  CHECK(TrackingRecording::parse("1 1 \n0.5 1 \n", "r.rec").error ==
+        "r.rec:2: time 0.5 s comes before the previous line's");
   CHECK(TrackingRecording::parse("1\n", "r.rec").error ==
         "r.rec:1: expected a tracking reply after the time, got the end of the line");
   CHECK(TrackingRecording::parse("1 5 \n", "r.rec").error ==
         "r.rec:1: tracking reply: length field says 5 bytes, line has 1");
-  CHECK(TrackingRecording::parse("# nothing\n", "r.rec").error == "r.rec: the recording holds no reply");
+  CHECK(TrackingRecording::parse("# nothing\n", "r.rec").error ==
+        "r.rec: the recording holds no reply");
   RecordingLimits one;
   one.max_entries = 1;
-  CHECK(TrackingRecording::parse("0 1 \n1 1 \n", "r.rec", one).error == "r.rec:2: more than 1 replies");
+  CHECK(TrackingRecording::parse("0 1 \n1 1 \n", "r.rec", one).error ==
+        "r.rec:2: more than 1 replies");
   RecordingLimits tiny;
   tiny.max_bytes = 3;
-  CHECK(TrackingRecording::parse("0 1 \n", "r.rec", tiny).error == "r.rec: recording of 5 bytes exceeds the limit of 3 bytes");
+  CHECK(TrackingRecording::parse("0 1 \n", "r.rec", tiny).error ==
+        "r.rec: recording of 5 bytes exceeds the limit of 3 bytes");
 }
 
 TEST_CASE("tracksim recording: a dump of a script plays back as the script") {
-  auto s = TrackSimScript::parse("imc-tracksim-script 1\nglasses 0 pos 0 1.6 0\nglasses 1 pos 1 1.6 -1 ypr 30 0 0\n"
-                                 "joystick 0 pos 0.2 1.2 0\ntrigger 0 0\ntrigger 1 1\n",
-                                 "s.track");
+  auto s = TrackSimScript::parse(
+      "imc-tracksim-script 1\nglasses 0 pos 0 1.6 0\nglasses 1 pos 1 1.6 -1 ypr 30 0 0\n"
+      "joystick 0 pos 0.2 1.2 0\ntrigger 0 0\ntrigger 1 1\n",
+      "s.track");
   REQUIRE(s.ok());
   const std::string dump = dump_lines(*s.value, 50, 60);
   auto r = TrackingRecording::parse(dump, "dump.rec");
   INFO(r.error);
   REQUIRE(r.ok());
   CHECK(r.value->size() == 60);
-  for (int i = 0; i < 60; ++i) CHECK(r.value->sample(i / 50.0).frame == s.value->sample(i / 50.0).frame);
+  for (int i = 0; i < 60; ++i)
+    CHECK(r.value->sample(i / 50.0).frame == s.value->sample(i / 50.0).frame);
 }

@@ -28,7 +28,8 @@ TrackSimScript parse_ok(const std::string& body) {
 }
 
 std::string read_default_script() {
-  std::ifstream in(std::string(IMC_SOURCE_DIR) + "/protocol/scripts/default.track", std::ios::binary);
+  std::ifstream in(std::string(IMC_SOURCE_DIR) + "/protocol/scripts/default.track",
+                   std::ios::binary);
   REQUIRE(in);
   std::ostringstream s;
   s << in.rdbuf();
@@ -44,7 +45,8 @@ std::uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 TEST_CASE("tracksim script: header errors") {
-  CHECK(TrackSimScript::parse("", "a.track").error == "a.track: missing the header line 'imc-tracksim-script 1'");
+  CHECK(TrackSimScript::parse("", "a.track").error ==
+        "a.track: missing the header line 'imc-tracksim-script 1'");
   CHECK(TrackSimScript::parse("# only a comment\n\nglasses 0 pos 0 0 0\n", "a.track").error ==
         "a.track:3: expected the header 'imc-tracksim-script 1', got 'glasses'");
   CHECK(TrackSimScript::parse("imc-tracksim-script 2\n", "a.track").error ==
@@ -58,51 +60,71 @@ TEST_CASE("tracksim script: header errors") {
 }
 
 TEST_CASE("tracksim script: waypoint errors") {
-  CHECK(error_of("jump 1\n") == "t.track:2: unknown directive 'jump' (expected glasses, joystick, press, release, "
-                                "trigger, noise, drop, hide, seed or loop)");
-  CHECK(error_of("glasses\n") == "t.track:2: expected a number for the glasses time, got the end of the line");
-  CHECK(error_of("glasses x pos 0 0 0\n") == "t.track:2: expected a number for the glasses time, got 'x'");
-  CHECK(error_of("glasses -1 pos 0 0 0\n") == "t.track:2: the glasses time -1 is outside 0..10000000 s");
-  CHECK(error_of("glasses 1 at 0 0 0\n") == "t.track:2: expected 'pos' after the glasses time, got 'at'");
-  CHECK(error_of("joystick 1 pos 0 0,5 0\n") == "t.track:2: expected a number for the joystick y position, got '0,5'");
+  CHECK(error_of("jump 1\n") ==
+        "t.track:2: unknown directive 'jump' (expected glasses, joystick, press, release, "
+        "trigger, noise, drop, hide, seed or loop)");
+  CHECK(error_of("glasses\n") ==
+        "t.track:2: expected a number for the glasses time, got the end of the line");
+  CHECK(error_of("glasses x pos 0 0 0\n") ==
+        "t.track:2: expected a number for the glasses time, got 'x'");
+  CHECK(error_of("glasses -1 pos 0 0 0\n") ==
+        "t.track:2: the glasses time -1 is outside 0..10000000 s");
+  CHECK(error_of("glasses 1 at 0 0 0\n") ==
+        "t.track:2: expected 'pos' after the glasses time, got 'at'");
+  CHECK(error_of("joystick 1 pos 0 0,5 0\n") ==
+        "t.track:2: expected a number for the joystick y position, got '0,5'");
   CHECK(error_of("joystick 1 pos 0 0\n") ==
         "t.track:2: expected a number for the joystick z position, got the end of the line");
   CHECK(error_of("glasses 1 pos 0 0 0\nglasses 0.5 pos 0 0 0\n") ==
         "t.track:3: glasses waypoint at 0.5 s comes before the previous one");
-  CHECK(error_of("glasses 1 pos 0 0 0 quat 1 0 0 1\n") == "t.track:2: the glasses quaternion is not unit (|q|^2 = 2.000000)");
+  CHECK(error_of("glasses 1 pos 0 0 0 quat 1 0 0 1\n") ==
+        "t.track:2: the glasses quaternion is not unit (|q|^2 = 2.000000)");
   CHECK(error_of("glasses 1 pos 0 0 0 quat 1 0 0\n") ==
         "t.track:2: expected a number for the glasses quaternion z, got the end of the line");
-  CHECK(error_of("glasses 1 pos 0 0 0 ypr 0 4000 0\n") == "t.track:2: the glasses pitch 4000 is outside -3600..3600 degrees");
-  CHECK(error_of("glasses 1 pos 0 0 0 ypr 0 0 0 quat 1 0 0 0\n") == "t.track:2: the glasses orientation is given twice");
-  CHECK(error_of("glasses 1 pos 0 0 0 smooth linear\n") == "t.track:2: the glasses interpolation is given twice");
+  CHECK(error_of("glasses 1 pos 0 0 0 ypr 0 4000 0\n") ==
+        "t.track:2: the glasses pitch 4000 is outside -3600..3600 degrees");
+  CHECK(error_of("glasses 1 pos 0 0 0 ypr 0 0 0 quat 1 0 0 0\n") ==
+        "t.track:2: the glasses orientation is given twice");
+  CHECK(error_of("glasses 1 pos 0 0 0 smooth linear\n") ==
+        "t.track:2: the glasses interpolation is given twice");
   CHECK(error_of("glasses 1 pos 0 0 0 cubic\n") ==
-        "t.track:2: unexpected 'cubic' in the glasses waypoint (expected quat, ypr, linear or smooth)");
-  CHECK(error_of("glasses 1 pos 0 0 nan\n") == "t.track:2: expected a number for the glasses z position, got 'nan'");
+        "t.track:2: unexpected 'cubic' in the glasses waypoint (expected quat, ypr, linear or "
+        "smooth)");
+  CHECK(error_of("glasses 1 pos 0 0 nan\n") ==
+        "t.track:2: expected a number for the glasses z position, got 'nan'");
 }
 
 TEST_CASE("tracksim script: button, trigger, noise, drop, hide, seed and loop errors") {
   CHECK(error_of("press 1 fire\n") ==
         "t.track:2: unknown button 'fire' (expected pull_out, cursor_up, push_in or cursor_down)");
-  CHECK(error_of("press 1\n") == "t.track:2: expected a button name after the press time, got the end of the line");
+  CHECK(error_of("press 1\n") ==
+        "t.track:2: expected a button name after the press time, got the end of the line");
   CHECK(error_of("press 2 push_in\nrelease 1 push_in\n") ==
         "t.track:3: push_in event at 1 s comes before the previous one");
-  CHECK(error_of("release 1 push_in now\n") == "t.track:2: unexpected 'now' after the release event");
+  CHECK(error_of("release 1 push_in now\n") ==
+        "t.track:2: unexpected 'now' after the release event");
   CHECK(error_of("trigger 1 1.5\n") == "t.track:2: trigger value 1.5 is outside 0..1");
-  CHECK(error_of("trigger 2 1\ntrigger 1 0\n") == "t.track:3: trigger key at 1 s comes before the previous one");
-  CHECK(error_of("noise\n") == "t.track:2: expected 'tremor' or 'tracking' after noise, got the end of the line");
-  CHECK(error_of("noise tremor 2 wobble 1\n") == "t.track:2: expected 'tremor' or 'tracking' after noise, got 'wobble'");
+  CHECK(error_of("trigger 2 1\ntrigger 1 0\n") ==
+        "t.track:3: trigger key at 1 s comes before the previous one");
+  CHECK(error_of("noise\n") ==
+        "t.track:2: expected 'tremor' or 'tracking' after noise, got the end of the line");
+  CHECK(error_of("noise tremor 2 wobble 1\n") ==
+        "t.track:2: expected 'tremor' or 'tracking' after noise, got 'wobble'");
   CHECK(error_of("noise tracking\n") ==
         "t.track:2: expected a number for the tracking amplitude in mm, got the end of the line");
-  CHECK(error_of("noise tremor 200\n") == "t.track:2: the tremor amplitude in mm 200 is outside 0..100");
-  CHECK(error_of("drop head 0.1\n") == "t.track:2: expected glasses, joystick or reply after drop, got 'head'");
+  CHECK(error_of("noise tremor 200\n") ==
+        "t.track:2: the tremor amplitude in mm 200 is outside 0..100");
+  CHECK(error_of("drop head 0.1\n") ==
+        "t.track:2: expected glasses, joystick or reply after drop, got 'head'");
   CHECK(error_of("drop reply 2\n") == "t.track:2: drop probability 2 is outside 0..1");
   CHECK(error_of("hide glasses 2 1\n") == "t.track:2: hide end 1 s is before its start 2 s");
   CHECK(error_of("seed -3\n") == "t.track:2: expected an unsigned integer seed, got '-3'");
   CHECK(error_of("loop 0\n") == "t.track:2: loop period 0 s is not in (0, 1e7]");
   ScriptLimits two;
   two.max_entries = 2;
-  CHECK(TrackSimScript::parse("imc-tracksim-script 1\ntrigger 0 0\ntrigger 1 0\ntrigger 2 0\n", "t.track", two).error ==
-        "t.track:4: more than 2 timed entries");
+  CHECK(TrackSimScript::parse("imc-tracksim-script 1\ntrigger 0 0\ntrigger 1 0\ntrigger 2 0\n",
+                              "t.track", two)
+            .error == "t.track:4: more than 2 timed entries");
 }
 
 TEST_CASE("tracksim script: poses at and between waypoints") {
@@ -132,7 +154,8 @@ TEST_CASE("tracksim script: poses at and between waypoints") {
 }
 
 TEST_CASE("tracksim script: nlerp takes the shorter arc") {
-  const TrackSimScript s = parse_ok("joystick 0 pos 0 0 0 quat 1 0 0 0\njoystick 1 pos 0 0 0 quat -1 0 0 0\n");
+  const TrackSimScript s =
+      parse_ok("joystick 0 pos 0 0 0 quat 1 0 0 0\njoystick 1 pos 0 0 0 quat -1 0 0 0\n");
   const auto q = s.sample(0.5).frame.joystick->rotation;  // -1 is the same rotation as 1
   CHECK(q == std::array<double, 4>{1, 0, 0, 0});
 }
@@ -192,7 +215,8 @@ TEST_CASE("tracksim script: hidden spans, dropouts and loops") {
 }
 
 TEST_CASE("tracksim script: seeded noise is deterministic and bounded") {
-  const std::string body = "noise tremor 3 tracking 1\nglasses 0 pos 0 1.7 0\njoystick 0 pos 0.2 1.3 -0.3\n";
+  const std::string body =
+      "noise tremor 3 tracking 1\nglasses 0 pos 0 1.7 0\njoystick 0 pos 0.2 1.3 -0.3\n";
   const TrackSimScript a = parse_ok("seed 5\n" + body);
   const TrackSimScript b = parse_ok("seed 5\n" + body);
   const TrackSimScript c = parse_ok("seed 6\n" + body);
@@ -207,12 +231,14 @@ TEST_CASE("tracksim script: seeded noise is deterministic and bounded") {
   }
   CHECK(differ == 500);
   // Tremor is smooth: 1 ms apart the wand moves far less than the 4 mm amplitude.
-  const double p0 = a.sample(3.0).frame.joystick->position[2], p1 = a.sample(3.001).frame.joystick->position[2];
+  const double p0 = a.sample(3.0).frame.joystick->position[2],
+               p1 = a.sample(3.001).frame.joystick->position[2];
   CHECK(std::fabs(p1 - p0) < 0.0015);
 }
 
 TEST_CASE("tracksim script: dump lines are parseable replies at each tick") {
-  const TrackSimScript s = parse_ok("glasses 0 pos 0 1.5 0\nglasses 1 pos 1 1.5 0\nhide reply 0.02 0.04\n");
+  const TrackSimScript s =
+      parse_ok("glasses 0 pos 0 1.5 0\nglasses 1 pos 1 1.5 0\nhide reply 0.02 0.04\n");
   CHECK(dump_lines(s, 50, 4) ==
         "0 34 Target glasses [0,1.5,0][1,0,0,0]\n"
         "0.04 37 Target glasses [0.04,1.5,0][1,0,0,0]\n"  // 0.02 is hidden; 0.04 ends the span

@@ -25,7 +25,8 @@ TEST_CASE("look_at puts the target in the image centre, also looking straight do
 TEST_CASE("the head camera looks along the head's -z") {
   Pose head;
   head.position = {0.0f, 1.7f, 0.0f};
-  head.orientation = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));  // turned left: looks along -x
+  head.orientation =
+      glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));  // turned left: looks along -x
   const ViewProjection vp = head_camera(head, 60.0f, 1.0f);
   const glm::vec3 ahead = ndc(vp, {-2.0f, 1.7f, 0.0f});
   CHECK(ahead.x == doctest::Approx(0.0f).epsilon(1e-5));

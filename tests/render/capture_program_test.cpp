@@ -7,11 +7,11 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <string>
 
@@ -40,7 +40,9 @@ Run run(const std::string& args, const std::string& prefix = "") {
   return r;
 }
 
-std::string capture(const std::string& name) { return std::string(IMC_SOURCE_DIR) + "/captures/" + name + ".capture"; }
+std::string capture(const std::string& name) {
+  return std::string(IMC_SOURCE_DIR) + "/captures/" + name + ".capture";
+}
 
 // A scene, not a blank or single-colour image: many distinct colours, no colour on
 // more than half the pixels.
@@ -51,7 +53,8 @@ void check_not_blank(const Image& im) {
   for (int y = 0; y < im.height; ++y) {
     for (int x = 0; x < im.width; ++x) {
       const std::uint8_t* p = im.at(x, y);
-      const std::uint32_t c = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16;
+      const std::uint32_t c =
+          std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16;
       colours.insert(c);
       most = std::max(most, ++count[c]);
     }
@@ -65,7 +68,8 @@ void check_not_blank(const Image& im) {
 TEST_CASE("imc-replay render --view --out writes a PNG of the requested size showing the scene") {
   const std::string out = test::output_dir() + "/program_blob_animal_front_left.png";
   std::filesystem::remove(out);
-  const Run r = run("render " + capture("blob_animal") + " --view front:left --width 320 --out " + out);
+  const Run r =
+      run("render " + capture("blob_animal") + " --view front:left --width 320 --out " + out);
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find("wrote " + out + " (320x240)") != std::string::npos);
@@ -82,8 +86,8 @@ TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_lef
   const Run r = run("render " + capture("landscape_paint") + " --all --scale 0.1 --out-dir " + dir);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  for (const char* n : {"front_left", "front_right", "left_left", "left_right", "right_left", "right_right",
-                        "floor_left", "floor_right"}) {
+  for (const char* n : {"front_left", "front_right", "left_left", "left_right", "right_left",
+                        "right_right", "floor_left", "floor_right"}) {
     CAPTURE(n);
     const ImageLoad png = read_png(dir + "/" + n + ".png");
     REQUIRE_MESSAGE(png.error.empty(), png.error);
@@ -92,7 +96,8 @@ TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_lef
   }
 }
 
-TEST_CASE("imc-replay render --config: another room, its projector resolution is the default size") {
+TEST_CASE(
+    "imc-replay render --config: another room, its projector resolution is the default size") {
   std::ifstream in(std::string(IMC_SOURCE_DIR) + "/config/default.toml");
   std::string toml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string from = "width_px = 1400\nheight_px = 1050";
@@ -102,7 +107,8 @@ TEST_CASE("imc-replay render --config: another room, its projector resolution is
   const std::string cfg = test::output_dir() + "/program_small_front.toml";
   std::ofstream(cfg) << toml;
   const std::string out = test::output_dir() + "/program_small_front.png";
-  const Run r = run("render " + capture("pipe_sketch") + " --view front:left --config " + cfg + " --out " + out);
+  const Run r = run("render " + capture("pipe_sketch") + " --view front:left --config " + cfg +
+                    " --out " + out);
   INFO(r.output);
   REQUIRE(r.status == 0);
   const ImageLoad png = read_png(out);
@@ -110,7 +116,8 @@ TEST_CASE("imc-replay render --config: another room, its projector resolution is
   CHECK(png.image.width == 160);
   CHECK(png.image.height == 100);
   // The global option works too, and a missing file is named.
-  const Run missing = run("--config /nonexistent/room.toml render " + capture("pipe_sketch") + " --view front:left --out " + out);
+  const Run missing = run("--config /nonexistent/room.toml render " + capture("pipe_sketch") +
+                          " --view front:left --out " + out);
   CHECK(missing.status == 2);
   CHECK(missing.output == "[imc-replay] [error] /nonexistent/room.toml: cannot open file\n");
 }
@@ -122,7 +129,8 @@ TEST_CASE("imc-replay render of a damaged capture draws its intact part and exit
     std::ifstream in(whole, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     REQUIRE(bytes.size() > 1000);
-    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() * 6 / 10));
+    std::ofstream(cut, std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size() * 6 / 10));
   }
   const std::string out = test::output_dir() + "/program_truncated.png";
   std::filesystem::remove(out);
@@ -142,58 +150,75 @@ TEST_CASE("imc-replay render names bad views, unreadable captures and unwritable
   SUBCASE("an eye that does not exist") {
     const Run r = run("render " + capture("pipe_sketch") + " --view front:up --out " + out);
     CHECK(r.status == 2);
-    CHECK(r.output == "[imc-replay] [error] render: view 'front:up': eye must be 'left' or 'right', got 'up'\n");
+    CHECK(
+        r.output ==
+        "[imc-replay] [error] render: view 'front:up': eye must be 'left' or 'right', got 'up'\n");
   }
   SUBCASE("a screen that does not exist") {
     const Run r = run("render " + capture("pipe_sketch") + " --view ceiling:left --out " + out);
     CHECK(r.status == 2);
-    CHECK(r.output == "[imc-replay] [error] render: view 'ceiling:left': no screen named 'ceiling'\n");
+    CHECK(r.output ==
+          "[imc-replay] [error] render: view 'ceiling:left': no screen named 'ceiling'\n");
   }
   SUBCASE("a capture that cannot be read") {
     const Run r = run("render /nonexistent/none.capture --view front:left --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output ==
-          "[imc-replay] [error] /nonexistent/none.capture at offset 0: open: expected success, got No such file or "
+          "[imc-replay] [error] /nonexistent/none.capture at offset 0: open: expected success, got "
+          "No such file or "
           "directory\n");
   }
   SUBCASE("a file that is not a capture") {
-    const Run r = run("render " + std::string(IMC_SOURCE_DIR) + "/captures/README.md --view front:left --out " + out);
+    const Run r = run("render " + std::string(IMC_SOURCE_DIR) +
+                      "/captures/README.md --view front:left --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output == "[imc-replay] [error] " + std::string(IMC_SOURCE_DIR) +
-                          "/captures/README.md: capture at offset 0: magic: expected \"IMC-CAPT\", got \"# Bundle\"\n");
+                          "/captures/README.md: capture at offset 0: magic: expected \"IMC-CAPT\", "
+                          "got \"# Bundle\"\n");
   }
   SUBCASE("an output folder that does not exist") {
-    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --out /nonexistent/x.png");
+    const Run r =
+        run("render " + capture("pipe_sketch") + " --view front:left --out /nonexistent/x.png");
     CHECK(r.status == 2);
-    CHECK(r.output == "[imc-replay] [error] /nonexistent/x.png: cannot write: no directory '/nonexistent'\n");
+    CHECK(r.output ==
+          "[imc-replay] [error] /nonexistent/x.png: cannot write: no directory '/nonexistent'\n");
   }
   SUBCASE("an output that is a folder") {
-    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --out " + test::output_dir());
+    const Run r =
+        run("render " + capture("pipe_sketch") + " --view front:left --out " + test::output_dir());
     CHECK(r.status == 2);
-    CHECK(r.output == "[imc-replay] [error] " + test::output_dir() + ": cannot write: it is a directory\n");
+    CHECK(r.output ==
+          "[imc-replay] [error] " + test::output_dir() + ": cannot write: it is a directory\n");
   }
   SUBCASE("--view and --all together, or neither") {
     CHECK(run("render " + capture("pipe_sketch") + " --out " + out).status == 2);
-    const Run r = run("render " + capture("pipe_sketch") + " --all --view front:left --out-dir /tmp");
+    const Run r =
+        run("render " + capture("pipe_sketch") + " --all --view front:left --out-dir /tmp");
     CHECK(r.status == 2);
-    CHECK(r.output == "[imc-replay] [error] render: give either --view SCREEN:EYE (repeatable) or --all\n");
+    CHECK(r.output ==
+          "[imc-replay] [error] render: give either --view SCREEN:EYE (repeatable) or --all\n");
   }
   SUBCASE("--at past the end of the capture") {
-    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --at 999999 --out " + out);
+    const Run r =
+        run("render " + capture("pipe_sketch") + " --view front:left --at 999999 --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output == "[imc-replay] [error] " + capture("pipe_sketch") +
                           ": --at 999999: the capture's last command is seq 782\n");
   }
   SUBCASE("a size beyond what a framebuffer takes") {
-    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --width 9000 --out " + out);
+    const Run r =
+        run("render " + capture("pipe_sketch") + " --view front:left --width 9000 --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output ==
-          "[imc-replay] [error] render: width and height must be 0..8192 pixels (0: from the screen), got 9000x0\n");
+          "[imc-replay] [error] render: width and height must be 0..8192 pixels (0: from the "
+          "screen), got 9000x0\n");
   }
   SUBCASE("no display for the OpenGL context") {
-    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --out " + out, "env -u DISPLAY -u WAYLAND_DISPLAY ");
+    const Run r = run("render " + capture("pipe_sketch") + " --view front:left --out " + out,
+                      "env -u DISPLAY -u WAYLAND_DISPLAY ");
     CHECK(r.status == 2);
-    CHECK(r.output.find("[imc-replay] [error] render: no offscreen OpenGL 3.3 context: GLFW: ") != std::string::npos);
+    CHECK(r.output.find("[imc-replay] [error] render: no offscreen OpenGL 3.3 context: GLFW: ") !=
+          std::string::npos);
   }
   CHECK_FALSE(std::filesystem::exists(out));
 }

@@ -25,11 +25,16 @@ namespace {
 constexpr int kWidth = 400;
 constexpr int kHeight = 300;
 
-std::string capture_path(const std::string& name) { return std::string(IMC_SOURCE_DIR) + "/captures/" + name + ".capture"; }
+std::string capture_path(const std::string& name) {
+  return std::string(IMC_SOURCE_DIR) + "/captures/" + name + ".capture";
+}
 
 // Replays are the slow part (tens of seconds of 50 Hz input): once per capture and seq.
-const replay::cli::ReplayedScene& replayed(const std::string& name, std::optional<std::uint64_t> at = std::nullopt) {
-  static std::map<std::pair<std::string, std::uint64_t>, std::unique_ptr<replay::cli::ReplayedScene>> cache;
+const replay::cli::ReplayedScene& replayed(const std::string& name,
+                                           std::optional<std::uint64_t> at = std::nullopt) {
+  static std::map<std::pair<std::string, std::uint64_t>,
+                  std::unique_ptr<replay::cli::ReplayedScene>>
+      cache;
   auto& slot = cache[{name, at ? *at + 1 : 0}];
   if (!slot) {
     replay::cli::ReplayOutcome r = replay::cli::replay_capture_file(capture_path(name), "", at);
@@ -92,7 +97,8 @@ const Image& find(const Screenshots& s, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("blob_animal's final scene: front:left, floor:right and left:left match their golden images") {
+TEST_CASE(
+    "blob_animal's final scene: front:left, floor:right and left:left match their golden images") {
   const replay::cli::ReplayedScene& r = replayed("blob_animal");
   CHECK(r.scene.creation().kind == protocol::ModellerKind::blob);
   CHECK(r.scene.mesh().face_count() > 1000);
@@ -107,7 +113,9 @@ TEST_CASE("blob_animal's final scene: front:left, floor:right and left:left matc
   test::check_golden(s.images[2].image, "capture_blob_animal_left_left");
 }
 
-TEST_CASE("landscape_paint's final scene blends the landscape materials: front:left, floor:left golden images") {
+TEST_CASE(
+    "landscape_paint's final scene blends the landscape materials: front:left, floor:left golden "
+    "images") {
   const replay::cli::ReplayedScene& r = replayed("landscape_paint");
   CHECK(r.scene.creation().kind == protocol::ModellerKind::landscape);
   CHECK(replay::cli::scene_frame(r).frame.options.multi_texture);
@@ -119,7 +127,8 @@ TEST_CASE("landscape_paint's final scene blends the landscape materials: front:l
   test::check_golden(s.images[1].image, "capture_landscape_paint_floor_left");
 }
 
-TEST_CASE("mixed_session's save is in the gallery: its thumbnail, and the front:left golden image") {
+TEST_CASE(
+    "mixed_session's save is in the gallery: its thumbnail, and the front:left golden image") {
   const replay::cli::ReplayedScene& r = replayed("mixed_session");
   REQUIRE(r.saves.size() == 1);
   CHECK(r.saves[0].name == "imc-20260101-000007-landscape.ply");
@@ -136,7 +145,9 @@ TEST_CASE("mixed_session's save is in the gallery: its thumbnail, and the front:
   thumb.rgba = g.thumbnails[0].rgba;
   CHECK(write_png(thumb, test::output_dir() + "/capture_mixed_session_thumbnail.png") == "");
   // The thumbnail shows the mesh: its centre differs from its corner (the background).
-  const auto px = [&](int x, int y) { return &g.thumbnails[0].rgba[(std::size_t(y) * 128 + x) * 4]; };
+  const auto px = [&](int x, int y) {
+    return &g.thumbnails[0].rgba[(std::size_t(y) * 128 + x) * 4];
+  };
   CHECK(std::abs(int(px(64, 64)[0]) - int(px(2, 2)[0])) > 40);
   // A save that is not a PLY mesh is left out, named.
   master::SavedMesh bad;
@@ -156,7 +167,8 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
   const replay::cli::ReplayedScene& r = replayed("blob_animal");
   const Screenshots s = shoot(r, {});
   REQUIRE(s.images.size() == 8);
-  for (const NamedImage& n : s.images) CHECK(write_png(n.image, test::output_dir() + "/capture_seam_" + n.name + ".png") == "");
+  for (const NamedImage& n : s.images)
+    CHECK(write_png(n.image, test::output_dir() + "/capture_seam_" + n.name + ".png") == "");
   const int W = kWidth, H = kHeight;
   for (const char* eye : {"left", "right"}) {
     CAPTURE(eye);
@@ -166,23 +178,28 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
     const Image& right = find(s, "right_" + e);
     const Image& floor = find(s, "floor_" + e);
     // Same scale on every edge: 3.3 m / 400 px = 2.475 m / 300 px.
-    const double front_left = seam_difference(H, [&](int y) { return luminance(front, 0, y); },
-                                              [&](int y) { return luminance(left, W - 1, y); });
-    const double front_right = seam_difference(H, [&](int y) { return luminance(front, W - 1, y); },
-                                               [&](int y) { return luminance(right, 0, y); });
+    const double front_left = seam_difference(
+        H, [&](int y) { return luminance(front, 0, y); },
+        [&](int y) { return luminance(left, W - 1, y); });
+    const double front_right = seam_difference(
+        H, [&](int y) { return luminance(front, W - 1, y); },
+        [&](int y) { return luminance(right, 0, y); });
     // (Not the front wall's bottom edge: the walkable floor ends exactly there, so its
     // bottom row sees the outdoor ground behind the wall and the floor's top row the
     // floor's border: a real edge of the scene at the seam, not a projection error.)
     // The left wall's bottom row runs z = +1.65 -> -1.65, the floor's left column z =
     // -1.65 -> +0.825 (top row first): wall pixel 399 - j meets floor row j.
-    const double left_floor = seam_difference(H, [&](int j) { return luminance(left, W - 1 - j, H - 1); },
-                                              [&](int j) { return luminance(floor, 0, j); });
-    const double right_floor = seam_difference(H, [&](int j) { return luminance(right, j, H - 1); },
-                                               [&](int j) { return luminance(floor, W - 1, j); });
+    const double left_floor = seam_difference(
+        H, [&](int j) { return luminance(left, W - 1 - j, H - 1); },
+        [&](int j) { return luminance(floor, 0, j); });
+    const double right_floor = seam_difference(
+        H, [&](int j) { return luminance(right, j, H - 1); },
+        [&](int j) { return luminance(floor, W - 1, j); });
     // A wrong pairing (the front wall's left edge against the left wall's far edge)
     // shows what unrelated content differs by.
-    const double unrelated = seam_difference(H, [&](int y) { return luminance(front, 0, y); },
-                                             [&](int y) { return luminance(left, 0, y); });
+    const double unrelated = seam_difference(
+        H, [&](int y) { return luminance(front, 0, y); },
+        [&](int y) { return luminance(left, 0, y); });
     CAPTURE(front_left);
     CAPTURE(front_right);
     CAPTURE(left_floor);
@@ -213,7 +230,8 @@ TEST_CASE("the tool shelf comes from master::tool_layout, the Scene's tool selec
   const ToolShelfState one = master::gui::shelf_tools(sphere, std::nullopt);
   CHECK(one.tools[sphere].selected);
   CHECK(one.tools[sphere].model == ToolModel::sphere);
-  CHECK(std::count_if(one.tools.begin(), one.tools.end(), [](const ShelfTool& t) { return t.selected; }) == 1);
+  CHECK(std::count_if(one.tools.begin(), one.tools.end(),
+                      [](const ShelfTool& t) { return t.selected; }) == 1);
   // The landscape palette shows the materials its weights select.
   const ShelfTool& grass = all.tools[static_cast<std::size_t>(master::ToolId::color_0) + 1];
   CHECK(grass.model == ToolModel::palette);
@@ -230,14 +248,17 @@ TEST_CASE("--at renders the scene as of a command: the rebuilt Scene is the mast
   CHECK(at.scene.hash() != end.scene.hash());
   const Screenshots a = shoot(at, {"front:left"});
   const Screenshots b = shoot(end, {"front:left"});
-  CHECK(write_png(a.images[0].image, test::output_dir() + "/capture_blob_animal_at_front_left.png") == "");
+  CHECK(write_png(a.images[0].image,
+                  test::output_dir() + "/capture_blob_animal_at_front_left.png") == "");
   const ImageDiff d = compare(a.images[0].image, b.images[0].image);
   CHECK(d.fraction_over > 0.01);  // a different figure, another head pose
   // Past the end: a clear error.
-  replay::cli::ReplayOutcome past = replay::cli::replay_capture_file(capture_path("blob_animal"), "", end.scene.last_seq() + 5);
+  replay::cli::ReplayOutcome past =
+      replay::cli::replay_capture_file(capture_path("blob_animal"), "", end.scene.last_seq() + 5);
   CHECK(past.value == nullptr);
-  CHECK(past.error == capture_path("blob_animal") + ": --at " + std::to_string(end.scene.last_seq() + 5) +
-                          ": the capture's last command is seq " + std::to_string(end.scene.last_seq()));
+  CHECK(past.error ==
+        capture_path("blob_animal") + ": --at " + std::to_string(end.scene.last_seq() + 5) +
+            ": the capture's last command is seq " + std::to_string(end.scene.last_seq()));
 }
 
 }  // namespace imc::render

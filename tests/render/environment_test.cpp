@@ -53,7 +53,8 @@ TEST_CASE("the info screen draws at most three lines") {
 TEST_CASE("text too long for the board is cut and counted, never drawn outside") {
   const EnvironmentLayout l;
   InfoScreenState s;
-  s.lines = {{std::string(200, 'W'), glm::vec3(1.0f)}, {std::string(1000000, 'x'), glm::vec3(1.0f)}};
+  s.lines = {{std::string(200, 'W'), glm::vec3(1.0f)},
+             {std::string(1000000, 'x'), glm::vec3(1.0f)}};
   const InfoScreenGeometry g = build_info_screen(l, s);  // a million characters: linear time
   CHECK(g.chars_cut > 100 + 999000);
   CHECK(bounds(g.text).hi.x <= l.info_right_m);
@@ -106,15 +107,18 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   const Triangles selected_tris = build_tools(l, ToolShelfState{{t}});
   // The model without the glow plate (which lies on the shelf): its top is higher.
   const Box selected = bounds(selected_tris);
-  CHECK(selected.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.selected_scale).epsilon(0.01));
+  CHECK(selected.hi.y - p.y ==
+        doctest::Approx((plain.hi.y - p.y) * l.selected_scale).epsilon(0.01));
   // Highlighted (pointed at, not selected): a little larger and brighter, no plate.
   t.selected = false;
   t.highlighted = true;
   const Triangles highlighted_tris = build_tools(l, ToolShelfState{{t}});
   const Box highlighted = bounds(highlighted_tris);
-  CHECK(highlighted.hi.y - p.y == doctest::Approx((plain.hi.y - p.y) * l.highlighted_scale).epsilon(0.01));
+  CHECK(highlighted.hi.y - p.y ==
+        doctest::Approx((plain.hi.y - p.y) * l.highlighted_scale).epsilon(0.01));
   CHECK(highlighted.lo.y > selected.lo.y);  // no glow plate on the shelf board
-  const Triangles plain_tris = build_tools(l, ToolShelfState{{ShelfTool{"sculpt", ToolModel::cube, ShelfSide::right, 2, 0, false, {}}}});
+  const Triangles plain_tris = build_tools(
+      l, ToolShelfState{{ShelfTool{"sculpt", ToolModel::cube, ShelfSide::right, 2, 0, false, {}}}});
   REQUIRE(plain_tris.size() == highlighted_tris.size());
   CHECK(highlighted_tris.front().color.r > plain_tris.front().color.r);
   t.highlighted = false;
@@ -128,7 +132,8 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   t.slot = 5;
   CHECK(tool_position(l, t).z == doctest::Approx(-1.05f + 5 * 0.45f));
   // A palette tool shows its colour.
-  ShelfTool palette{"red", ToolModel::palette, ShelfSide::left, 4, 1, false, {0.9f, 0.1f, 0.1f, 1.0f}};
+  ShelfTool palette{"red", ToolModel::palette,      ShelfSide::left, 4, 1,
+                    false, {0.9f, 0.1f, 0.1f, 1.0f}};
   const Triangles red = build_tools(l, ToolShelfState{{palette}});
   REQUIRE_FALSE(red.empty());
   CHECK(red.front().color.r == doctest::Approx(0.9f));

@@ -51,7 +51,8 @@ TEST_CASE("image bytes decode to RGBA, garbage and empty input are reported") {
   stbi_write_png_to_func(
       [](void* ctx, void* data, int size) {
         auto* v = static_cast<std::vector<std::uint8_t>*>(ctx);
-        v->insert(v->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+        v->insert(v->end(), static_cast<std::uint8_t*>(data),
+                  static_cast<std::uint8_t*>(data) + size);
       },
       &png, 2, 2, 3, pixels, 6);
   const DecodedImage ok = decode_image(png.data(), png.size());

@@ -18,8 +18,8 @@ TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the
   for (GuiAction a : {GuiAction::select_pipes, GuiAction::select_landscape, GuiAction::select_blob,
                       GuiAction::reset_mesh, GuiAction::save_mesh})
     map_gui_command(GuiCommand{a}, scene, e);
-  CHECK(e.tools == std::vector<ToolId>{ToolId::pipes, ToolId::landscape, ToolId::blob_sphere, ToolId::reset,
-                                       ToolId::save});
+  CHECK(e.tools == std::vector<ToolId>{ToolId::pipes, ToolId::landscape, ToolId::blob_sphere,
+                                       ToolId::reset, ToolId::save});
   CHECK(e.commands.empty());
   map_gui_command(GuiCommand{GuiAction::set_volume, 0.25f}, scene, e);
   map_gui_command(GuiCommand{GuiAction::set_muted, 1.0f}, scene, e);
@@ -36,13 +36,16 @@ TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the
   CHECK(e.commands.empty());
 }
 
-TEST_CASE("GUI commands: debug mesh toggles the Scene's flag only when it differs; chat is an info line") {
+TEST_CASE(
+    "GUI commands: debug mesh toggles the Scene's flag only when it differs; chat is an info "
+    "line") {
   replica::Scene scene;
   GuiEffects e;
   map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 0.0f}, scene, e);
   CHECK(e.commands.empty());  // already off
   map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, scene, e);
-  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, scene, e);  // the first toggle counts
+  map_gui_command(GuiCommand{GuiAction::set_debug_mesh, 1.0f}, scene,
+                  e);  // the first toggle counts
   REQUIRE(e.commands.size() == 1);
   CHECK(std::holds_alternative<protocol::ToggleDebugMesh>(e.commands[0]));
   map_gui_command(GuiCommand{GuiAction::send_chat, 0.0f, ""}, scene, e);
@@ -83,15 +86,20 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
 
 TEST_CASE("GUI commands: imc-master --test-gui parses FRAME:ACTION lists and names a bad item") {
   std::string error;
-  auto ok = parse_test_gui("2:chat=hello there,12:blob,30:pipes,31:landscape,32:save,33:reset,40:debug", &error);
+  auto ok = parse_test_gui(
+      "2:chat=hello there,12:blob,30:pipes,31:landscape,32:save,33:reset,40:debug", &error);
   REQUIRE(ok);
   CHECK(ok->size() == 7);
   CHECK(ok->front() == std::pair<std::uint64_t, std::string>{2, "chat=hello there"});
   CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
   CHECK_FALSE(parse_test_gui("3:blob,x:pipes", &error));
-  CHECK(error == "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug chat=TEXT");
+  CHECK(error ==
+        "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
+        "chat=TEXT");
   CHECK_FALSE(parse_test_gui("4:chat=", &error));
-  CHECK(error == "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug chat=TEXT");
+  CHECK(error ==
+        "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
+        "chat=TEXT");
   CHECK_FALSE(parse_test_gui("5:quit", &error));
 }
 

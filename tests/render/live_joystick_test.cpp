@@ -8,7 +8,8 @@
 
 namespace imc::master::gui {
 namespace {
-JoystickState pad(std::vector<std::uint8_t> buttons, std::vector<float> axes = {0.0f, 0.0f}, std::string name = "pad") {
+JoystickState pad(std::vector<std::uint8_t> buttons, std::vector<float> axes = {0.0f, 0.0f},
+                  std::string name = "pad") {
   return JoystickState{true, std::move(name), std::move(axes), std::move(buttons)};
 }
 }  // namespace

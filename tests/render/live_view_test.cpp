@@ -27,7 +27,9 @@ config::Config bundled() {
 }
 }  // namespace
 
-TEST_CASE("live view: the shelf follows master/tool_layout (side, slot, tier) and marks the selected tool") {
+TEST_CASE(
+    "live view: the shelf follows master/tool_layout (side, slot, tier) and marks the selected "
+    "tool") {
   const auto shelf = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode));
   REQUIRE(shelf.tools.size() == tool_layout().size());
   const auto& paint = find(shelf, std::string(tool(ToolId::paint_mode).name));
@@ -65,7 +67,8 @@ TEST_CASE("live view: the shelf follows master/tool_layout (side, slot, tier) an
   }
   for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
   // The tool the hand points at is highlighted, apart from the selected one.
-  const auto both = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode), static_cast<std::uint32_t>(ToolId::blob_cone));
+  const auto both = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode),
+                                static_cast<std::uint32_t>(ToolId::blob_cone));
   int highlighted = 0;
   for (const auto& t : both.tools) highlighted += t.highlighted ? 1 : 0;
   CHECK(highlighted == 1);
@@ -105,7 +108,9 @@ TEST_CASE("live view: sync buffer poses and the [render] switches") {
   CHECK_FALSE(o.debug_mesh);
 }
 
-TEST_CASE("live view: SceneDrawer draws the Scene's mesh, syncs incrementally and leaves the Scene as it was") {
+TEST_CASE(
+    "live view: SceneDrawer draws the Scene's mesh, syncs incrementally and leaves the Scene as it "
+    "was") {
   auto& off = render::test::offscreen();
   off.context().make_current();
   const config::Config config = bundled();
@@ -150,7 +155,9 @@ TEST_CASE("live view: SceneDrawer draws the Scene's mesh, syncs incrementally an
   CHECK(render::compare(first, again).fraction_over == 0.0);
 }
 
-TEST_CASE("live view: a save shows in the gallery as the thumbnail each replica renders of its own mesh") {
+TEST_CASE(
+    "live view: a save shows in the gallery as the thumbnail each replica renders of its own "
+    "mesh") {
   auto& off = render::test::offscreen();
   off.context().make_current();
   const config::Config config = bundled();
@@ -196,7 +203,8 @@ TEST_CASE("live view: a save shows in the gallery as the thumbnail each replica 
   const render::Image shown = draw(*with_hook.drawer, replica);
   const render::Image blank = draw(*without.drawer, replica);  // the frame, no picture
   CHECK(render::write_png(shown, render::test::output_dir() + "/live_front_gallery.png").empty());
-  CHECK(render::write_png(blank, render::test::output_dir() + "/live_front_gallery_blank.png").empty());
+  CHECK(render::write_png(blank, render::test::output_dir() + "/live_front_gallery_blank.png")
+            .empty());
   // The only difference is the picture of gallery slot 0: x -1.04..-0.72 m, y 1.12..1.44 m
   // on the 3.3 x 2.475 m front wall (columns 0.185..0.282, rows 0.418..0.547 of the view;
   // a little slack, the pictures stand 3 cm before the wall).
@@ -205,7 +213,8 @@ TEST_CASE("live view: a save shows in the gallery as the thumbnail each replica 
     for (int x = 0; x < shown.width; ++x) {
       const std::size_t i = (std::size_t(y) * shown.width + x) * 4;
       int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(shown.rgba[i + k]) - int(blank.rgba[i + k])));
+      for (int k = 0; k < 3; ++k)
+        d = std::max(d, std::abs(int(shown.rgba[i + k]) - int(blank.rgba[i + k])));
       if (d <= 32) continue;
       const float u = (x + 0.5f) / shown.width, v = (y + 0.5f) / shown.height;
       const bool in_slot = u > 0.17f && u < 0.30f && v > 0.40f && v < 0.57f;
@@ -213,8 +222,8 @@ TEST_CASE("live view: a save shows in the gallery as the thumbnail each replica 
     }
   }
   const double slot_pixels = (0.097 * shown.width) * (0.129 * shown.height);
-  MESSAGE("gallery picture: " << inside << " pixels differ from the blank picture (slot ~" << slot_pixels
-                              << "), " << outside << " outside the slot");
+  MESSAGE("gallery picture: " << inside << " pixels differ from the blank picture (slot ~"
+                              << slot_pixels << "), " << outside << " outside the slot");
   CHECK(outside == 0);
   CHECK(inside > 0.15 * slot_pixels);  // measured: 167 of ~736 (the flat default landscape)
   CHECK(replica.hash() == core.scene().hash());  // drawing read the Scene only

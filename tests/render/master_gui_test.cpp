@@ -22,7 +22,8 @@ struct ImGuiFrame {
     io.KeyMap[ImGuiKey_Enter] = 257;
   }
   ~ImGuiFrame() { ImGui::DestroyContext(); }
-  std::vector<GuiCommand> frame(MasterGui& gui, const MasterGuiState& s, std::vector<HotKey> keys = {}) {
+  std::vector<GuiCommand> frame(MasterGui& gui, const MasterGuiState& s,
+                                std::vector<HotKey> keys = {}) {
     ImGui::NewFrame();
     std::vector<GuiCommand> out = gui.draw(s, keys);
     ImGui::Render();

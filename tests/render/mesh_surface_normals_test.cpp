@@ -14,7 +14,8 @@ namespace imc::render {
 
 TEST_CASE("missing corner normals are derived from their wedge, as mesh/normals computes them") {
   test::offscreen().context().make_current();
-  mesh::Mesh plain = test::grid_mesh(8, 0.8f, [](float x, float z) { return 0.3f * std::sin(x * 3.0f) + 0.2f * z * z; });
+  mesh::Mesh plain = test::grid_mesh(
+      8, 0.8f, [](float x, float z) { return 0.3f * std::sin(x * 3.0f) + 0.2f * z * z; });
   // A crease: the edges of one grid column are sharp, so corners either side differ.
   for (std::uint32_t h = 0; h < plain.halfedge_slots(); ++h) {
     const mesh::HalfEdgeId e(h);
@@ -41,13 +42,16 @@ TEST_CASE("missing corner normals are derived from their wedge, as mesh/normals 
   // face normals; across the crease they differ.
   for (std::uint32_t v = 0; v < plain.vertex_slots(); ++v) {
     const mesh::VertexId id(v);
-    if (!plain.is_live(id) || plain.is_border(id) || std::abs(plain.position(id).x) > 1e-4f) continue;
+    if (!plain.is_live(id) || plain.is_border(id) || std::abs(plain.position(id).x) > 1e-4f)
+      continue;
     glm::vec3 first{0.0f};
     bool have = false;
     plain.for_each_outgoing(id, [&](mesh::HalfEdgeId h) {
       const glm::vec3 n = stored.normal(h);
-      if (!have) first = n, have = true;
-      else if (glm::length(n - first) > 1e-3f) ++differing_corners_at_crease;
+      if (!have)
+        first = n, have = true;
+      else if (glm::length(n - first) > 1e-3f)
+        ++differing_corners_at_crease;
     });
   }
   CHECK(differing_corners_at_crease > 0);

@@ -14,7 +14,9 @@ namespace imc::render {
 namespace {
 
 mesh::Mesh wavy(int n) {
-  return test::grid_mesh(n, 0.8f, [](float x, float z) { return 0.8f + 0.1f * std::sin(x * 4.0f) * std::cos(z * 3.0f); });
+  return test::grid_mesh(n, 0.8f, [](float x, float z) {
+    return 0.8f + 0.1f * std::sin(x * 4.0f) * std::cos(z * 3.0f);
+  });
 }
 
 }  // namespace
@@ -29,7 +31,8 @@ TEST_CASE("the first sync builds every face's corners from the mesh") {
   REQUIRE(surface.capacity_faces() >= m.face_slots());
   const auto hs = m.face_halfedges(mesh::FaceId(7));
   for (int k = 0; k < 3; ++k) {
-    CHECK(surface.arrays().positions[21 + std::size_t(k)] == m.position(m.origin(hs[std::size_t(k)])));
+    CHECK(surface.arrays().positions[21 + std::size_t(k)] ==
+          m.position(m.origin(hs[std::size_t(k)])));
     CHECK(surface.arrays().colors[21 + std::size_t(k)] == m.color(m.origin(hs[std::size_t(k)])));
   }
   // No normals computed yet: corners get their wedge normal (upward on this grid).
@@ -88,8 +91,10 @@ TEST_CASE("after random edits and growth the GPU copy equals a fresh build") {
   for (int round = 0; round < 20; ++round) {
     for (int e = 0; e < 5; ++e) {
       const mesh::VertexId v(pick(rng));
-      if (rng() % 2 == 0) m.set_position(v, m.position(v) + glm::vec3(jitter(rng), jitter(rng), jitter(rng)));
-      else m.set_color(v, {jitter(rng) + 0.5f, 0.2f, 0.9f, 1.0f});
+      if (rng() % 2 == 0)
+        m.set_position(v, m.position(v) + glm::vec3(jitter(rng), jitter(rng), jitter(rng)));
+      else
+        m.set_color(v, {jitter(rng) + 0.5f, 0.2f, 0.9f, 1.0f});
       m.set_normal(m.halfedge(v), glm::normalize(glm::vec3(jitter(rng), 1.0f, jitter(rng))));
     }
     surface.sync(m, buffers);
@@ -106,8 +111,8 @@ TEST_CASE("after random edits and growth the GPU copy equals a fresh build") {
   // The capacities differ (the fresh one is sized for the grown mesh): compare the
   // corners of every face slot.
   const std::size_t corners = std::size_t(m.face_slots()) * 3;
-  for (SurfaceAttribute attr : {SurfaceAttribute::position, SurfaceAttribute::normal, SurfaceAttribute::color,
-                                SurfaceAttribute::uv}) {
+  for (SurfaceAttribute attr : {SurfaceAttribute::position, SurfaceAttribute::normal,
+                                SurfaceAttribute::color, SurfaceAttribute::uv}) {
     const std::vector<float> a = buffers.read_back(attr), b = fresh.read_back(attr);
     const std::size_t width = a.size() / buffers.corners();
     CAPTURE(int(attr));

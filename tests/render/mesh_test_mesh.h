@@ -18,7 +18,8 @@ mesh::Mesh grid_mesh(int n, float half, Height height) {
   std::vector<std::uint32_t> idx;
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
-      const float x = -half + 2.0f * half * float(i) / float(n), z = -half + 2.0f * half * float(j) / float(n);
+      const float x = -half + 2.0f * half * float(i) / float(n),
+                  z = -half + 2.0f * half * float(j) / float(n);
       pos.emplace_back(x, height(x, z), z);
     }
   }
@@ -26,7 +27,8 @@ mesh::Mesh grid_mesh(int n, float half, Height height) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       // Counter-clockwise seen from +y.
-      idx.insert(idx.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+      idx.insert(idx.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
+                             at(i + 1, j)});
     }
   }
   auto built = mesh::Mesh::from_triangles(pos, idx);
@@ -34,7 +36,8 @@ mesh::Mesh grid_mesh(int n, float half, Height height) {
   mesh::Mesh m = std::move(*built);
   for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {
     const glm::vec3 p = m.position(mesh::VertexId(v));
-    m.set_color(mesh::VertexId(v), {0.5f + 0.4f * std::sin(p.x * 3.0f), 0.6f, 0.5f + 0.4f * std::cos(p.z * 3.0f), 1.0f});
+    m.set_color(mesh::VertexId(v), {0.5f + 0.4f * std::sin(p.x * 3.0f), 0.6f,
+                                    0.5f + 0.4f * std::cos(p.z * 3.0f), 1.0f});
     m.set_uv(mesh::VertexId(v), {p.x * 2.0f, p.z * 2.0f});
   }
   return m;

@@ -47,7 +47,8 @@ TEST_CASE("a thumbnail shows the whole mesh centred on the background") {
 
 TEST_CASE("an empty mesh gets no thumbnail and a reason") {
   mesh::Mesh empty;
-  CHECK(write_mesh_thumbnail(test::offscreen(), empty, "x.ply") == "x.ply: the mesh has no vertices, no thumbnail");
+  CHECK(write_mesh_thumbnail(test::offscreen(), empty, "x.ply") ==
+        "x.ply: the mesh has no vertices, no thumbnail");
 }
 
 }  // namespace imc::render

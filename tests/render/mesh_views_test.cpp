@@ -14,7 +14,7 @@
 namespace imc::render {
 namespace {
 
-constexpr int kWidth = 400;   // 1400x1050 scaled down: same 4:3 frustum, faster tests
+constexpr int kWidth = 400;  // 1400x1050 scaled down: same 4:3 frustum, faster tests
 constexpr int kHeight = 300;
 
 // The mesh landscape primitive raised into a bumpy, painted hill with corner normals,
@@ -67,7 +67,8 @@ TEST_CASE("the eight views of the test scene match their golden images") {
       const glm::vec3 e = eye_position(view.head, eye, 0.065f);
       Offscreen::Rendered r = o.render(g, e, golden_frame(scene.buffers));
       REQUIRE_MESSAGE(r.error.empty(), r.error);
-      test::check_golden(r.image, "view_" + s.name + (eye == config::Eye::left ? "_left" : "_right"));
+      test::check_golden(r.image,
+                         "view_" + s.name + (eye == config::Eye::left ? "_left" : "_right"));
     }
   }
 }
@@ -184,7 +185,8 @@ TEST_CASE("on a flat landscape primitive the cursor disk has the configured radi
       return glm::vec2((c.x / c.w + 1.0f) * 0.5f * kW, (1.0f - (c.y / c.w + 1.0f) * 0.5f) * kH);
     };
     const glm::vec2 centre = px(f.view.cursor.position);
-    const float expected = glm::length(px(f.view.cursor.position + glm::vec3(radius, 0, 0)) - centre);
+    const float expected =
+        glm::length(px(f.view.cursor.position + glm::vec3(radius, 0, 0)) - centre);
     const int y = int(centre.y);
     auto white = [&](int x) {
       const std::uint8_t* p = r.image.at(x, y);
@@ -224,7 +226,8 @@ TEST_CASE("shadow mapping leaves the lit surface of the hill lit") {
     for (int x = 0; x < kWidth; ++x) {
       const std::uint8_t* a = projected.at(x, y);
       const std::uint8_t* b = mapped.at(x, y);
-      const double la = 0.3 * a[0] + 0.59 * a[1] + 0.11 * a[2], lb = 0.3 * b[0] + 0.59 * b[1] + 0.11 * b[2];
+      const double la = 0.3 * a[0] + 0.59 * a[1] + 0.11 * a[2],
+                   lb = 0.3 * b[0] + 0.59 * b[1] + 0.11 * b[2];
       darker += lb < 0.85 * la ? 1 : 0;
       ++total;
     }

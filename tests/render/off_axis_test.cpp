@@ -50,7 +50,8 @@ TEST_CASE("bad screen corners are reported with the screen's name") {
   CHECK(screen_from_config(flat).error.rfind("screen 'front': degenerate corners", 0) == 0);
   config::Screen skew = front_screen();
   skew.upper_left = {-1.0, 2.475, -1.65};
-  CHECK(screen_from_config(skew).error.rfind("screen 'front': edges are not at right angles", 0) == 0);
+  CHECK(screen_from_config(skew).error.rfind("screen 'front': edges are not at right angles", 0) ==
+        0);
   config::Screen nopx = front_screen();
   nopx.width_px = 0;
   CHECK(screen_from_config(nopx).error == "screen 'front': resolution 0x1050 is not positive");

@@ -12,18 +12,23 @@ namespace {
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
 
-ScreenGeometry screen_named(int index) { return test::screen(test::default_screens(kWidth, kHeight)[index]); }
+ScreenGeometry screen_named(int index) {
+  return test::screen(test::default_screens(kWidth, kHeight)[index]);
+}
 
 glm::vec2 to_pixels(const ViewProjection& vp, glm::vec3 p) {
   const glm::vec4 c = vp.view_projection() * glm::vec4(p, 1.0f);
   return {(c.x / c.w + 1.0f) * 0.5f * kWidth, (1.0f - (c.y / c.w + 1.0f) * 0.5f) * kHeight};
 }
 
-double luminance(const std::uint8_t* p) { return 0.3 * p[0] + 0.59 * p[1] + 0.11 * p[2]; }
+double luminance(const std::uint8_t* p) {
+  return 0.3 * p[0] + 0.59 * p[1] + 0.11 * p[2];
+}
 
 SurfaceArrays flat_square(float half, float height, glm::vec4 color, int n = 8) {
-  return test::grid(-half, half, -half, half, n, [=](float, float) { return height; },
-                    [=](float, float) { return color; });
+  return test::grid(
+      -half, half, -half, half, n, [=](float, float) { return height; },
+      [=](float, float) { return color; });
 }
 
 template <class Pred>
@@ -76,7 +81,8 @@ TEST_CASE("the mesh casts a projected shadow on the floor, and only when shadows
   REQUIRE(y < kHeight);
   CHECK(luminance(shadowed.at(x, y)) < 0.8 * luminance(plain.at(x, y)));
   // Far from the shadow nothing changes.
-  CHECK(luminance(shadowed.at(kWidth - 5, kHeight - 5)) == doctest::Approx(luminance(plain.at(kWidth - 5, kHeight - 5))));
+  CHECK(luminance(shadowed.at(kWidth - 5, kHeight - 5)) ==
+        doctest::Approx(luminance(plain.at(kWidth - 5, kHeight - 5))));
 }
 
 TEST_CASE("debug mode draws the edges and the vertices over the surface") {
@@ -115,14 +121,15 @@ TEST_CASE("multi-texture mode reads the vertex RGBA as sand, grass, rock and sno
     glm::dvec3 sum(0.0);
     int n = 0;
     for (int y = kHeight / 2 - 20; y < kHeight / 2 + 20; ++y)
-      for (int x = kWidth / 2 - 20; x < kWidth / 2 + 20; ++x, ++n) sum += glm::dvec3(img.at(x, y)[0], img.at(x, y)[1], img.at(x, y)[2]);
+      for (int x = kWidth / 2 - 20; x < kWidth / 2 + 20; ++x, ++n)
+        sum += glm::dvec3(img.at(x, y)[0], img.at(x, y)[1], img.at(x, y)[2]);
     return sum / double(n);
   };
   const glm::dvec3 sand = mean_colour({1, 0, 0, 0});
   const glm::dvec3 grass = mean_colour({0, 1, 0, 0});
   const glm::dvec3 snow = mean_colour({0, 0, 0, 1});
   const glm::dvec3 half = mean_colour({1, 0, 0, 1});
-  CHECK(sand.r > sand.b + 40.0);   // yellow-brown
+  CHECK(sand.r > sand.b + 40.0);    // yellow-brown
   CHECK(grass.g > grass.r + 20.0);  // green
   CHECK(snow.b >= snow.r);          // bluish white
   CHECK(snow.b > sand.b + 60.0);
@@ -140,8 +147,9 @@ namespace imc::render {
 TEST_CASE("with shadow mapping the mesh's shadow falls on the shelf as well as the floor") {
   Offscreen& o = test::offscreen();
   SurfaceBuffers square;
-  square.upload_all(test::grid(-1.35f, -1.15f, -0.1f, 0.1f, 4, [](float, float) { return 1.25f; },
-                               [](float, float) { return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f); }));
+  square.upload_all(test::grid(
+      -1.35f, -1.15f, -0.1f, 0.1f, 4, [](float, float) { return 1.25f; },
+      [](float, float) { return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f); }));
   const ScreenGeometry left = screen_named(1);
   const glm::vec3 eye(0.0f, 1.7f, 0.3f);
   FrameInput f;
@@ -180,7 +188,8 @@ TEST_CASE("shadow mapping still shades the floor under the mesh") {
   const glm::vec3 l = o.renderer().light_direction();
   const glm::vec3 on_floor = glm::vec3(0.0f, 1.0f, 0.0f) - l * (1.0f / l.y);
   const glm::vec2 px = to_pixels(*off_axis(floor, eye), on_floor);
-  CHECK(luminance(mapped.at(int(px.x), int(px.y))) < 0.8 * luminance(plain.at(int(px.x), int(px.y))));
+  CHECK(luminance(mapped.at(int(px.x), int(px.y))) <
+        0.8 * luminance(plain.at(int(px.x), int(px.y))));
 }
 
 }  // namespace imc::render

@@ -42,10 +42,12 @@ TEST_CASE("--view renders one view; bad views and scales are named") {
   CHECK(one.images[0].name == "right_left");
   CHECK(render_views(test::offscreen(), room(), {"front:up"}, f, 0.05f).error ==
         "view 'front:up': eye must be 'left' or 'right', got 'up'");
-  CHECK(render_views(test::offscreen(), room(), {}, f, 2.0f).error.rfind("scale must be in (0, 1]", 0) == 0);
+  CHECK(render_views(test::offscreen(), room(), {}, f, 2.0f)
+            .error.rfind("scale must be in (0, 1]", 0) == 0);
   // A head outside the room, behind the front wall: that view fails, the earlier stay.
   f.view.head.position = {0.0f, 1.7f, -2.5f};
-  const Screenshots behind = render_views(test::offscreen(), room(), {"floor:left", "front:left"}, f, 0.05f);
+  const Screenshots behind =
+      render_views(test::offscreen(), room(), {"floor:left", "front:left"}, f, 0.05f);
   CHECK(behind.images.size() == 1);
   CHECK(behind.error == "view 'front:left': screen 'front': the eye is not in front of it");
 }

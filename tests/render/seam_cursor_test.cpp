@@ -16,8 +16,12 @@ namespace {
 constexpr int kWidth = 480;
 constexpr int kHeight = 360;
 
-bool is_red(const std::uint8_t* p) { return p[0] > 200 && p[1] < 60 && p[2] < 60; }
-bool is_white(const std::uint8_t* p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; }
+bool is_red(const std::uint8_t* p) {
+  return p[0] > 200 && p[1] < 60 && p[2] < 60;
+}
+bool is_white(const std::uint8_t* p) {
+  return p[0] > 235 && p[1] > 235 && p[2] > 235;
+}
 
 // Mean row of the red pixels in column x, or nullopt when there are none.
 std::optional<double> red_row(const Image& img, int x) {
@@ -97,8 +101,9 @@ CursorShot shoot_cursor(bool dragging, bool use_shaders) {
   const ScreenGeometry floor = test::screen(test::default_screens(kWidth, kHeight)[3]);
   const float height = 0.8f;
   SurfaceBuffers flat;
-  flat.upload_all(test::grid(-1.2f, 1.2f, -1.2f, 0.6f, 24, [&](float, float) { return height; },
-                             [](float, float) { return glm::vec4(0.35f, 0.4f, 0.45f, 1.0f); }));
+  flat.upload_all(test::grid(
+      -1.2f, 1.2f, -1.2f, 0.6f, 24, [&](float, float) { return height; },
+      [](float, float) { return glm::vec4(0.35f, 0.4f, 0.45f, 1.0f); }));
   FrameInput f;
   f.options.draw_environment = false;
   f.options.draw_shadows = false;
@@ -112,7 +117,8 @@ CursorShot shoot_cursor(bool dragging, bool use_shaders) {
   CursorShot s;
   s.image = r.image;
   s.centre_px = to_pixels(vp, f.view.cursor.position, kWidth, kHeight);
-  const glm::vec2 edge = to_pixels(vp, f.view.cursor.position + glm::vec3(0.3f, 0, 0), kWidth, kHeight);
+  const glm::vec2 edge =
+      to_pixels(vp, f.view.cursor.position + glm::vec3(0.3f, 0, 0), kWidth, kHeight);
   s.radius_px = glm::length(edge - s.centre_px);
   return s;
 }
@@ -123,12 +129,16 @@ float measured_radius(const CursorShot& s) {
   const int cx = static_cast<int>(s.centre_px.x);
   int left = -1, right = -1;
   for (int x = cx; x >= 0; --x) {
-    if (is_white(s.image.at(x, y))) left = x;
-    else if (left >= 0) break;
+    if (is_white(s.image.at(x, y)))
+      left = x;
+    else if (left >= 0)
+      break;
   }
   for (int x = cx; x < s.image.width; ++x) {
-    if (is_white(s.image.at(x, y))) right = x;
-    else if (right >= 0) break;
+    if (is_white(s.image.at(x, y)))
+      right = x;
+    else if (right >= 0)
+      break;
   }
   REQUIRE(left >= 0);
   REQUIRE(right >= 0);

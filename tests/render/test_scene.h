@@ -16,13 +16,21 @@
 namespace imc::render::test {
 
 inline std::vector<config::Screen> default_screens(int width_px, int height_px) {
-  return {{"front", {-1.65, 0.0, -1.65}, {1.65, 0.0, -1.65}, {-1.65, 2.475, -1.65}, width_px, height_px},
-          {"left", {-1.65, 0.0, 1.65}, {-1.65, 0.0, -1.65}, {-1.65, 2.475, 1.65}, width_px, height_px},
-          {"right", {1.65, 0.0, -1.65}, {1.65, 0.0, 1.65}, {1.65, 2.475, -1.65}, width_px, height_px},
-          {"floor", {-1.65, 0.0, 0.825}, {1.65, 0.0, 0.825}, {-1.65, 0.0, -1.65}, width_px, height_px}};
+  return {
+      {"front",
+       {-1.65, 0.0, -1.65},
+       {1.65, 0.0, -1.65},
+       {-1.65, 2.475, -1.65},
+       width_px,
+       height_px},
+      {"left", {-1.65, 0.0, 1.65}, {-1.65, 0.0, -1.65}, {-1.65, 2.475, 1.65}, width_px, height_px},
+      {"right", {1.65, 0.0, -1.65}, {1.65, 0.0, 1.65}, {1.65, 2.475, -1.65}, width_px, height_px},
+      {"floor", {-1.65, 0.0, 0.825}, {1.65, 0.0, 0.825}, {-1.65, 0.0, -1.65}, width_px, height_px}};
 }
 
-inline ScreenGeometry screen(const config::Screen& s) { return *screen_from_config(s).value; }
+inline ScreenGeometry screen(const config::Screen& s) {
+  return *screen_from_config(s).value;
+}
 
 // A height field z -> y over [x0,x1] x [z0,z1] with n x n quads, smooth normals,
 // colours from `color(x, z)`.
@@ -39,7 +47,8 @@ SurfaceArrays grid(float x0, float x1, float z0, float z1, int n, Height height,
   };
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      const int corners[6][2] = {{i, j}, {i, j + 1}, {i + 1, j + 1}, {i, j}, {i + 1, j + 1}, {i + 1, j}};
+      const int corners[6][2] = {{i, j}, {i, j + 1},     {i + 1, j + 1},
+                                 {i, j}, {i + 1, j + 1}, {i + 1, j}};
       for (const auto& c : corners) {
         const glm::vec3 p = pos(c[0], c[1]);
         a.positions.push_back(p);
@@ -61,7 +70,9 @@ inline glm::vec4 hill_color(float x, float z) {
   const float t = 0.5f + 0.5f * std::sin(x * 2.0f + z);
   return glm::vec4(0.35f + 0.5f * t, 0.6f, 0.3f + 0.2f * (1.0f - t), 1.0f);
 }
-inline SurfaceArrays hill(int n = 48) { return grid(-0.9f, 0.9f, -0.9f, 0.9f, n, hill_height, hill_color); }
+inline SurfaceArrays hill(int n = 48) {
+  return grid(-0.9f, 0.9f, -0.9f, 0.9f, n, hill_height, hill_color);
+}
 
 inline ViewState golden_view() {
   ViewState v;
@@ -114,7 +125,8 @@ inline GalleryState golden_gallery() {
 inline InfoScreenState golden_info() {
   InfoScreenState s;
   s.layout = InfoLayout::text_only;
-  s.lines = {{"Sculpt mode", {1.0f, 0.9f, 0.3f}}, {"Pull the trigger to drag", {1, 1, 1}},
+  s.lines = {{"Sculpt mode", {1.0f, 0.9f, 0.3f}},
+             {"Pull the trigger to drag", {1, 1, 1}},
              {"Radius 25 cm", {0.6f, 0.9f, 1.0f}}};
   return s;
 }

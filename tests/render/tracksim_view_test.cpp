@@ -27,7 +27,8 @@ template <class Pred>
 int near(const Image& img, glm::ivec2 at, int r, Pred pred) {
   int n = 0;
   for (int y = std::max(0, at.y - r); y < std::min(img.height, at.y + r + 1); ++y)
-    for (int x = std::max(0, at.x - r); x < std::min(img.width, at.x + r + 1); ++x) n += pred(img.at(x, y)) ? 1 : 0;
+    for (int x = std::max(0, at.x - r); x < std::min(img.width, at.x + r + 1); ++x)
+      n += pred(img.at(x, y)) ? 1 : 0;
   return n;
 }
 }  // namespace
@@ -61,10 +62,12 @@ TEST_CASE("the glasses' view looks along the head and sees the joystick in front
   TrackSimState s;
   s.glasses.position = {0.0f, 1.7f, 0.5f};
   s.joystick.position = {0.0f, 1.7f, -0.3f};  // straight ahead
-  s.trigger = 1.0f;                            // pulled: orange
+  s.trigger = 1.0f;                           // pulled: orange
   const Offscreen::Rendered r = o.render(kW, kH, view.glasses_view(s, float(kW) / float(kH)));
   REQUIRE(r.error.empty());
-  auto orange = [](const std::uint8_t* p) { return p[0] > 150 && p[1] > 60 && p[1] < 170 && p[2] < 80; };
+  auto orange = [](const std::uint8_t* p) {
+    return p[0] > 150 && p[1] > 60 && p[1] < 170 && p[2] < 80;
+  };
   CHECK(near(r.image, {kW / 2, kH / 2}, 6, orange) > 10);
 }
 

@@ -17,7 +17,8 @@ config::Config room() {
   return c;
 }
 
-const WindowPlacement& find(const std::vector<WindowPlacement>& v, const std::string& s, config::Eye e) {
+const WindowPlacement& find(const std::vector<WindowPlacement>& v, const std::string& s,
+                            config::Eye e) {
   for (const WindowPlacement& p : v)
     if (p.screen == s && p.eye == e) return p;
   FAIL("no window " << s);
@@ -44,7 +45,8 @@ TEST_CASE("SCREEN:EYE names for headless screenshots") {
   CHECK(v.value->screen.name == "floor");
   CHECK(v.value->eye == config::Eye::right);
   CHECK(named_view(c, "floor").error == "view 'floor': expected SCREEN:EYE (e.g. front:left)");
-  CHECK(named_view(c, "floor:middle").error == "view 'floor:middle': eye must be 'left' or 'right', got 'middle'");
+  CHECK(named_view(c, "floor:middle").error ==
+        "view 'floor:middle': eye must be 'left' or 'right', got 'middle'");
   CHECK(named_view(c, "roof:left").error == "view 'roof:left': no screen named 'roof'");
   CHECK(view_name("front", config::Eye::left) == "front:left");
 }
@@ -67,7 +69,8 @@ TEST_CASE("the full layout joins the walls at their shared edges, the floor unde
   CHECK(fl.y == f.y + f.height);
   const auto eight = full_layout(c, 0.25f, true);
   REQUIRE(eight.size() == 8);
-  CHECK(find(eight, "left", config::Eye::right).x == find(eight, "right", config::Eye::left).x + 350);
+  CHECK(find(eight, "left", config::Eye::right).x ==
+        find(eight, "right", config::Eye::left).x + 350);
 }
 
 }  // namespace imc::render

@@ -22,8 +22,8 @@ namespace {
 Capture blob_session(float quality) {
   auto text = read_file(std::string(IMC_SOURCE_DIR) + "/captures/blob_animal.track");
   REQUIRE(text.ok());
-  auto script = imc::protocol::TrackSimScript::parse(std::string(text.value().begin(), text.value().end()),
-                                                     "blob_animal.track");
+  auto script = imc::protocol::TrackSimScript::parse(
+      std::string(text.value().begin(), text.value().end()), "blob_animal.track");
   REQUIRE(script.ok());
   CaptureInfo info;
   info.quality_edge_length_m = quality;
@@ -59,6 +59,7 @@ TEST_CASE("capture start: a scene other than the default start scene is refused,
   c.initial_scene = {1, 2, 3, 4};
   auto r = run_master(c);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().message() ==
-        "capture at offset 0: initial scene: expected the default start scene (empty), got 4 bytes");
+  CHECK(
+      r.error().message() ==
+      "capture at offset 0: initial scene: expected the default start scene (empty), got 4 bytes");
 }

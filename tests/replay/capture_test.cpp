@@ -21,7 +21,8 @@ Capture sample_capture(std::uint32_t replies) {
   for (std::uint32_t i = 0; i < replies; ++i) {
     InputEvent e;
     e.time_us = i * 20000ull;
-    e.reply = "57 Target glasses [0,1.7," + std::to_string(i) + "][1,0,0,0] MarkerPos joy0 [0,0,0]\n";
+    e.reply =
+        "57 Target glasses [0,1.7," + std::to_string(i) + "][1,0,0,0] MarkerPos joy0 [0,0,0]\n";
     if (i % 7 == 3) {
       e.kind = EventKind::tracking_timeout;
       e.reply.clear();
@@ -83,11 +84,13 @@ TEST_CASE("capture: the writer refuses events it could not replay") {
   e.reply = "0 \n";
   REQUIRE(w.add(e).ok());
   e.time_us = 99;
-  CHECK(w.add(e).error().message() == "capture event 1 at offset 0: time_us: expected >= 100, got 99");
+  CHECK(w.add(e).error().message() ==
+        "capture event 1 at offset 0: time_us: expected >= 100, got 99");
   e.time_us = 100;
   e.reply = "no newline";
   CHECK(w.add(e).error().message() ==
-        "capture event 1 at offset 0: reply: expected a line ending in '\\n', got 10 bytes without it");
+        "capture event 1 at offset 0: reply: expected a line ending in '\\n', got 10 bytes without "
+        "it");
   w.finish();
   e.reply = "0 \n";
   CHECK(w.add(e).error().message() ==
@@ -104,8 +107,9 @@ TEST_CASE("capture: truncated mid-chunk replays every event before that chunk") 
   const std::uint32_t stored = imc::protocol::load_u32(file.data() + at[3] + 8);
   const CaptureRead r = read_capture(cut);
   REQUIRE(r.error.has_value());
-  CHECK(r.error->message() == "capture chunk 3 at offset " + std::to_string(at[3]) + ": truncated body: need " +
-                                  std::to_string(stored) + " bytes for payload, 20 left");
+  CHECK(r.error->message() == "capture chunk 3 at offset " + std::to_string(at[3]) +
+                                  ": truncated body: need " + std::to_string(stored) +
+                                  " bytes for payload, 20 left");
   CHECK(r.has_header);
   CHECK(r.intact_chunks == 3);
   REQUIRE(r.capture.events.size() == 50);
@@ -119,7 +123,8 @@ TEST_CASE("capture: a missing end chunk is a truncation at the chunk boundary") 
   const CaptureRead r = read_capture(cut);
   REQUIRE(r.error.has_value());
   CHECK(r.error->message() == "capture chunk " + std::to_string(at.size() - 1) + " at offset " +
-                                  std::to_string(at.back()) + ": truncated header: need 24 bytes for chunk header, 0 left");
+                                  std::to_string(at.back()) +
+                                  ": truncated header: need 24 bytes for chunk header, 0 left");
   CHECK(r.capture.events.size() == sample_capture(60).events.size());
 }
 
@@ -130,7 +135,9 @@ TEST_CASE("capture: a corrupt checksum stops the replay at that chunk") {
   file[at[4] + kChunkHeaderBytes + 5] ^= 0x01;
   const CaptureRead r = read_capture(file);
   REQUIRE(r.error.has_value());
-  CHECK(r.error->message().rfind("capture chunk 4 at offset " + std::to_string(at[4]) + ": bad checksum: stored 0x", 0) == 0);
+  CHECK(r.error->message().rfind(
+            "capture chunk 4 at offset " + std::to_string(at[4]) + ": bad checksum: stored 0x",
+            0) == 0);
   CHECK(r.capture.events.size() == 100);
 }
 
@@ -138,11 +145,13 @@ TEST_CASE("capture: bad magic and bad version name the field") {
   Bytes file = encode_capture(sample_capture(3), 50);
   Bytes bad = file;
   bad[5] = 'L';
-  CHECK(read_capture(bad).error->message() == "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
+  CHECK(read_capture(bad).error->message() ==
+        "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
   bad[8] = 4;
-  CHECK(read_capture(bad).error->message() == "capture at offset 8: unsupported version: expected 1..3, got 4");
+  CHECK(read_capture(bad).error->message() ==
+        "capture at offset 8: unsupported version: expected 1..3, got 4");
 }
 
 TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
@@ -166,7 +175,8 @@ TEST_CASE("capture: a command log is not a capture") {
   ChunkWriter w(Magic{'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'}, kCaptureVersion);
   w.add(kSceneChunk, Bytes{});
   const CaptureRead r = read_capture(w.bytes());
-  CHECK(r.error->message() == "capture chunk 0 at offset 16: type: expected \"INFO\", got \"SCEN\"");
+  CHECK(r.error->message() ==
+        "capture chunk 0 at offset 16: type: expected \"INFO\", got \"SCEN\"");
 }
 
 TEST_CASE("capture: an event kind outside the format is named with its payload offset") {
@@ -199,7 +209,8 @@ namespace {
 // A capture file written chunk by chunk, as a writer of `version` would: INFO with the
 // fields of that version, an empty SCEN, one EVTS chunk of `events` (already encoded,
 // `count` of them), and END. when `end` is true.
-Bytes handmade(std::uint32_t version, std::uint32_t count, const Bytes& events, std::uint64_t last_us, bool end = true) {
+Bytes handmade(std::uint32_t version, std::uint32_t count, const Bytes& events,
+               std::uint64_t last_us, bool end = true) {
   ChunkWriter w(kCaptureMagic, version);
   Bytes info;
   imc::protocol::Writer iw(info);
@@ -251,7 +262,8 @@ TEST_CASE("capture: operator events (GUI tools and commands) and the joystick pr
   const std::uint64_t t = c.events[10].time_us;
   c.events.insert(c.events.begin() + 11, operator_tool_event(t, 12));
   c.events.insert(c.events.begin() + 12, operator_command_event(t, chat));
-  c.events.insert(c.events.begin() + 13, operator_command_event(t, imc::protocol::ToggleDebugMesh{}));
+  c.events.insert(c.events.begin() + 13,
+                  operator_command_event(t, imc::protocol::ToggleDebugMesh{}));
   c.events.push_back(operator_tool_event(c.events.back().time_us, 3));
   REQUIRE(std::get<imc::protocol::InfoMessage>(c.events[12].command).seq == 0);
   REQUIRE(std::get<imc::protocol::InfoMessage>(c.events[12].command).pre_state_hash == 0);
@@ -266,7 +278,8 @@ TEST_CASE("capture: operator events (GUI tools and commands) and the joystick pr
   InputEvent hello = operator_command_event(0, imc::protocol::Hello{});
   const auto refused = w.add(hello);
   REQUIRE_FALSE(refused.ok());
-  CHECK(refused.error().message() == "capture event 0 at offset 0: command: expected a replicated command, got HELLO");
+  CHECK(refused.error().message() ==
+        "capture event 0 at offset 0: command: expected a replicated command, got HELLO");
   CHECK(w.add(operator_tool_event(0, 1)).ok());
 }
 
@@ -320,9 +333,14 @@ TEST_CASE("capture: a corrupt operator command names the chunk and the payload o
   short_cmd.pop_back();
   r = read_capture(handmade(3, 1, command_event(short_cmd), 40000));
   REQUIRE(r.error);
-  CHECK(r.error->message() == "capture chunk 2 payload at offset 35: truncated body: need 1 bytes for command fixed, 0 left");
+  CHECK(r.error->message() ==
+        "capture chunk 2 payload at offset 35: truncated body: need 1 bytes for command fixed, 0 "
+        "left");
   // A session command is no operator input.
-  r = read_capture(handmade(3, 1, command_event(imc::protocol::encode(imc::protocol::SnapshotRequest{})), 40000));
+  r = read_capture(handmade(
+      3, 1, command_event(imc::protocol::encode(imc::protocol::SnapshotRequest{})), 40000));
   REQUIRE(r.error);
-  CHECK(r.error->message() == "capture chunk 2 payload at offset 17: command: expected a replicated command, got SNAPSHOT_REQUEST");
+  CHECK(r.error->message() ==
+        "capture chunk 2 payload at offset 17: command: expected a replicated command, got "
+        "SNAPSHOT_REQUEST");
 }

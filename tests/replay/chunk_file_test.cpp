@@ -75,7 +75,8 @@ TEST_CASE("chunk file: bad magic, version, flags and a short header") {
   Bytes file = two_chunks();
   Bytes other = file;
   other[4] = 'X';
-  CHECK(error_of(other, 0) == "test file at offset 0: magic: expected \"TESTFILE\", got \"TESTXILE\"");
+  CHECK(error_of(other, 0) ==
+        "test file at offset 0: magic: expected \"TESTFILE\", got \"TESTXILE\"");
   other = file;
   other[8] = 9;
   CHECK(error_of(other, 0) == "test file at offset 8: unsupported version: expected 3, got 9");
@@ -83,10 +84,12 @@ TEST_CASE("chunk file: bad magic, version, flags and a short header") {
   other[12] = 1;
   CHECK(error_of(other, 0) == "test file at offset 12: flags: expected 0, got 1");
   other.assign(file.begin(), file.begin() + 5);
-  CHECK(error_of(other, 0) == "test file at offset 0: truncated header: need 16 bytes for file header, 5 left");
+  CHECK(error_of(other, 0) ==
+        "test file at offset 0: truncated header: need 16 bytes for file header, 5 left");
   other = file;
   other[0] = 0;
-  CHECK(error_of(other, 0) == "test file at offset 0: magic: expected \"TESTFILE\", got \"\\x00ESTFILE\"");
+  CHECK(error_of(other, 0) ==
+        "test file at offset 0: magic: expected \"TESTFILE\", got \"\\x00ESTFILE\"");
 }
 
 TEST_CASE("chunk file: truncation mid-header and mid-payload name the chunk and offset") {
@@ -97,15 +100,15 @@ TEST_CASE("chunk file: truncation mid-header and mid-payload name the chunk and 
   CHECK(error_of(cut, 1) == "test file chunk 1 at offset " + std::to_string(second) +
                                 ": truncated header: need 24 bytes for chunk header, 10 left");
   cut.assign(file.begin(), file.begin() + 16 + 24 + 3);
-  CHECK(error_of(cut, 0) == "test file chunk 0 at offset 16: truncated body: need " + std::to_string(stored0) +
-                                " bytes for payload, 3 left");
+  CHECK(error_of(cut, 0) == "test file chunk 0 at offset 16: truncated body: need " +
+                                std::to_string(stored0) + " bytes for payload, 3 left");
 }
 
 TEST_CASE("chunk file: a flipped bit anywhere in a chunk fails its checksum") {
   const Bytes file = two_chunks();
   const std::uint32_t stored0 = imc::protocol::load_u32(file.data() + 24);
-  for (std::size_t at : {std::size_t{16}, std::size_t{16 + 4}, std::size_t{16 + 12}, std::size_t{16 + 24},
-                         std::size_t{16 + 24 + stored0 - 1}}) {
+  for (std::size_t at : {std::size_t{16}, std::size_t{16 + 4}, std::size_t{16 + 12},
+                         std::size_t{16 + 24}, std::size_t{16 + 24 + stored0 - 1}}) {
     Bytes bad = file;
     bad[at] ^= 0x10;
     const std::string msg = error_of(bad, 0);
@@ -116,7 +119,8 @@ TEST_CASE("chunk file: a flipped bit anywhere in a chunk fails its checksum") {
   const std::uint64_t stored = imc::protocol::load_u64(bad.data() + 32);
   const std::uint64_t real = imc::protocol::load_u64(file.data() + 32);
   CHECK(error_of(bad, 0) == "test file chunk 0 at offset 16: bad checksum: stored " +
-                                imc::protocol::hex64(stored) + ", computed " + imc::protocol::hex64(real));
+                                imc::protocol::hex64(stored) + ", computed " +
+                                imc::protocol::hex64(real));
 }
 
 TEST_CASE("chunk file: oversize lengths are refused before anything is read") {
@@ -124,7 +128,8 @@ TEST_CASE("chunk file: oversize lengths are refused before anything is read") {
   Bytes file(good.begin(), good.begin() + 16);
   const Bytes huge = hand_chunk(chunk_type("AAAA"), 0, Bytes{}, kMaxChunkBytes + 1);
   file.insert(file.end(), huge.begin(), huge.end());
-  CHECK(error_of(file, 0) == "test file chunk 0 at offset 16: raw size 67108865 exceeds max 67108864");
+  CHECK(error_of(file, 0) ==
+        "test file chunk 0 at offset 16: raw size 67108865 exceeds max 67108864");
 }
 
 TEST_CASE("chunk file: zlib errors, size mismatches and a spliced index, with valid checksums") {
@@ -141,7 +146,8 @@ TEST_CASE("chunk file: zlib errors, size mismatches and a spliced index, with va
         "test file chunk 0 at offset 16: corrupt zlib data in payload: incorrect header check");
 
   // A real stream of 5 bytes declared as 4 and as 9.
-  const Bytes real(good.begin() + 40, good.begin() + 40 + imc::protocol::load_u32(good.data() + 24));
+  const Bytes real(good.begin() + 40,
+                   good.begin() + 40 + imc::protocol::load_u32(good.data() + 24));
   CHECK(error_of(with(hand_chunk(chunk_type("AAAA"), 0, real, 4)), 0) ==
         "test file chunk 0 at offset 16: raw size mismatch: header says 4, data gives more than 4");
   CHECK(error_of(with(hand_chunk(chunk_type("AAAA"), 0, real, 9)), 0) ==

@@ -52,14 +52,18 @@ TEST_CASE("command log: a replay of seq N starts from the last keyframe before i
 
 TEST_CASE("command log: the writer refuses a broken chain") {
   CommandLogWriter w("x", 0x10);
-  CHECK(w.add(p::Reset{2, 0x10}, 0x11).error().message() == "command log seq 1 at offset 0: seq: expected 1, got 2");
+  CHECK(w.add(p::Reset{2, 0x10}, 0x11).error().message() ==
+        "command log seq 1 at offset 0: seq: expected 1, got 2");
   CHECK(w.add(p::Reset{1, 0x99}, 0x11).error().message() ==
-        "command log seq 1 at offset 0: pre_state_hash: expected 0x0000000000000010, got 0x0000000000000099");
+        "command log seq 1 at offset 0: pre_state_hash: expected 0x0000000000000010, got "
+        "0x0000000000000099");
   CHECK(w.add(p::SnapshotRequest{}, 0x11).error().message() ==
-        "command log seq 1 at offset 0: command: expected a replicated command, got SNAPSHOT_REQUEST");
+        "command log seq 1 at offset 0: command: expected a replicated command, got "
+        "SNAPSHOT_REQUEST");
   REQUIRE(w.add(p::Reset{1, 0x10}, 0x11).ok());
   CHECK(w.add_keyframe(0x12, Bytes{}).error().message() ==
-        "command log seq 1 at offset 0: keyframe hash: expected 0x0000000000000011, got 0x0000000000000012");
+        "command log seq 1 at offset 0: keyframe hash: expected 0x0000000000000011, got "
+        "0x0000000000000012");
 }
 
 TEST_CASE("command log: a chunk whose chain does not continue is an error naming the entry") {
@@ -84,8 +88,9 @@ TEST_CASE("command log: a chunk whose chain does not continue is an error naming
   const CommandLogRead r = read_command_log(raw.bytes());
   REQUIRE(r.error.has_value());
   const std::size_t second_entry = 4 + 20 + p::encode(p::Reset{1, 0x10}).size();
-  CHECK(r.error->message() == "command log chunk 1 payload at offset " + std::to_string(second_entry) +
-                                  ": entry 1 pre_state_hash: expected 0x0000000000000011, got 0x0000000000000012");
+  CHECK(r.error->message() ==
+        "command log chunk 1 payload at offset " + std::to_string(second_entry) +
+            ": entry 1 pre_state_hash: expected 0x0000000000000011, got 0x0000000000000012");
   REQUIRE(r.log.entries.size() == 1);
   CHECK(r.log.entries[0].post_hash == 0x11);
 }
@@ -102,8 +107,9 @@ TEST_CASE("command log: truncation keeps the entries of the intact chunks") {
   file.resize(at + kChunkHeaderBytes + 2);
   const CommandLogRead r = read_command_log(file);
   REQUIRE(r.error.has_value());
-  CHECK(r.error->message() == "command log chunk 4 at offset " + std::to_string(at) + ": truncated body: need " +
-                                  std::to_string(p::load_u32(file.data() + at + 8)) + " bytes for payload, 2 left");
+  CHECK(r.error->message() ==
+        "command log chunk 4 at offset " + std::to_string(at) + ": truncated body: need " +
+            std::to_string(p::load_u32(file.data() + at + 8)) + " bytes for payload, 2 left");
   CHECK(r.log.entries.size() == 192);
   CHECK(r.log.entries.back().post_hash == log.entries[191].post_hash);
 }

@@ -24,8 +24,8 @@ namespace {
 Capture session() {
   auto text = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.track");
   REQUIRE(text.ok());
-  auto script = imc::protocol::TrackSimScript::parse(std::string(text.value().begin(), text.value().end()),
-                                                     "pipe_sketch.track");
+  auto script = imc::protocol::TrackSimScript::parse(
+      std::string(text.value().begin(), text.value().end()), "pipe_sketch.track");
   REQUIRE(script.ok());
   auto c = capture_from_script(*script.value, CaptureInfo{}, 20.0);
   REQUIRE(c.ok());
@@ -62,7 +62,8 @@ std::vector<std::string> chain(const Capture& c) {
   std::vector<std::string> out;
   for (const auto& e : run.value().log) {
     out.push_back(std::to_string(imc::protocol::sequence_number(e.command)) + " " +
-                  std::string(imc::protocol::command_name(e.command)) + " " + imc::protocol::hex64(e.post_hash));
+                  std::string(imc::protocol::command_name(e.command)) + " " +
+                  imc::protocol::hex64(e.post_hash));
   }
   return out;
 }
@@ -73,7 +74,8 @@ void insert_joystick(Capture& c, std::uint64_t time_us, std::uint8_t button, flo
   j.kind = EventKind::joystick;
   j.joystick.button = button;
   j.joystick.value = value;
-  auto it = std::find_if(c.events.begin(), c.events.end(), [&](const InputEvent& e) { return e.time_us > time_us; });
+  auto it = std::find_if(c.events.begin(), c.events.end(),
+                         [&](const InputEvent& e) { return e.time_us > time_us; });
   c.events.insert(it, j);
 }
 
@@ -137,7 +139,8 @@ TEST_CASE("lockstep: a reply off the tracking period's grid is refused, naming t
   auto r = lockstep_replies(c);
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message().find("capture event 3") != std::string::npos);
-  CHECK(r.error().message().find("a multiple of the tracking period 20000 us") != std::string::npos);
+  CHECK(r.error().message().find("a multiple of the tracking period 20000 us") !=
+        std::string::npos);
 }
 
 // The joystick session above as a file, for the e2e test that runs it through the real

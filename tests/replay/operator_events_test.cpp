@@ -50,23 +50,27 @@ struct LiveSession {
 };
 
 LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tracking,
-                     const std::map<std::size_t, std::vector<GuiRequest>>& gui, const std::string& capture_path,
-                     const std::string& log_path) {
+                     const std::map<std::size_t, std::vector<GuiRequest>>& gui,
+                     const std::string& capture_path, const std::string& log_path) {
   master::MasterOptions options = master_options_for(info);
   options.await_button = info.await_button;
   master::MasterCore core(options);
   master::cli::SessionFiles files;
   const replica::Scene start;
-  REQUIRE_FALSE(files.open(capture_path, log_path, info, start.hash(), start.to_bytes()).has_value());
+  REQUIRE_FALSE(
+      files.open(capture_path, log_path, info, start.hash(), start.to_bytes()).has_value());
   const master::CivilTime session_start = session_start_of(info);
   std::vector<master::SavedMesh> saves;
   std::uint64_t last_event_us = 0, last_frame_us = 0;
   auto send_all = [&](const std::vector<protocol::Command>& commands) {
-    for (const auto& c : commands) files.on_command(c, core.log().entries()[protocol::sequence_number(c) - 1].post_hash);
+    for (const auto& c : commands)
+      files.on_command(c, core.log().entries()[protocol::sequence_number(c) - 1].post_hash);
     for (auto& s : core.take_save_requests()) {
-      saves.insert(saves.begin(), master::SavedMesh{master::save_file_name(civil_plus(session_start, last_frame_us), s.tool),
-                                                    protocol::MeshFormat::ply,
-                                                    protocol::Bytes(s.ply_bytes.begin(), s.ply_bytes.end())});
+      saves.insert(
+          saves.begin(),
+          master::SavedMesh{
+              master::save_file_name(civil_plus(session_start, last_frame_us), s.tool),
+              protocol::MeshFormat::ply, protocol::Bytes(s.ply_bytes.begin(), s.ply_bytes.end())});
       if (saves.size() > 5) saves.resize(5);
       core.set_recent_saves(saves);
     }
@@ -78,7 +82,8 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
     if (const auto it = gui.find(i); it != gui.end()) {
       for (const GuiRequest& r : it->second) {
         if (r.tool) {
-          files.on_operator(operator_tool_event(last_event_us, static_cast<std::uint32_t>(*r.tool)));
+          files.on_operator(
+              operator_tool_event(last_event_us, static_cast<std::uint32_t>(*r.tool)));
           send_all(core.use_tool(*r.tool));
         } else {
           files.on_operator(operator_command_event(last_event_us, r.command));
@@ -144,16 +149,17 @@ Recorded record_gui_session(const std::string& name) {
   out.info.await_button = true;  // a real joystick: the prompt at start
   using master::ToolId;
   std::map<std::size_t, std::vector<GuiRequest>> gui;
-  gui[0] = {{{}, chat("before the first button")}};        // still under the prompt
+  gui[0] = {{{}, chat("before the first button")}};  // still under the prompt
   gui[40] = {{ToolId::blob_sphere, {}}, {{}, chat("a sphere from the menu")}};
   gui[41] = {{{}, protocol::ToggleDebugMesh{}}};
-  gui[120] = {{ToolId::save, {}}};                          // named from the frame before
+  gui[120] = {{ToolId::save, {}}};  // named from the frame before
   gui[121] = {{{}, protocol::ToggleDebugMesh{}}, {ToolId::pipes, {}}};
   gui[300] = {{ToolId::load_0, {}}, {{}, chat("loaded the save")}};
-  gui[tracking.size()] = {{ToolId::landscape, {}}};         // after the last frame
+  gui[tracking.size()] = {{ToolId::landscape, {}}};  // after the last frame
   const auto dir = std::filesystem::path(IMC_BINARY_DIR) / "tests";
   std::filesystem::create_directories(dir);
-  const std::string cap = (dir / (name + ".capture")).string(), clog = (dir / (name + ".clog")).string();
+  const std::string cap = (dir / (name + ".capture")).string(),
+                    clog = (dir / (name + ".clog")).string();
   out.live = run_live(out.info, tracking, gui, cap, clog);
   const CaptureRead r = read_capture(read_file(cap).value());
   REQUIRE(r.complete());
@@ -165,7 +171,8 @@ Recorded record_gui_session(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("operator events: a GUI session with the joystick prompt replays to the master's command log") {
+TEST_CASE(
+    "operator events: a GUI session with the joystick prompt replays to the master's command log") {
   const Recorded rec = record_gui_session("gui_session");
   const auto& live = rec.live.log;
   // The session really used what it claims (else the test proves nothing).
@@ -182,7 +189,8 @@ TEST_CASE("operator events: a GUI session with the joystick prompt replays to th
   CHECK(count_of<protocol::InfoFixed>(live) == 2);  // the prompt and its release
   bool chat_seen = false;
   for (const auto& e : live)
-    if (const auto* m = std::get_if<protocol::InfoMessage>(&e.command)) chat_seen |= m->text == "loaded the save";
+    if (const auto* m = std::get_if<protocol::InfoMessage>(&e.command))
+      chat_seen |= m->text == "loaded the save";
   CHECK(chat_seen);
 
   // The command log file is the master's log.
@@ -212,7 +220,9 @@ TEST_CASE("operator events: a GUI session with the joystick prompt replays to th
   CHECK(run_master(no_prompt).value().final_hash != rec.live.hash);
 }
 
-TEST_CASE("operator events: the lockstep schedule gives the same log (imc-master --lockstep --operator-events)") {
+TEST_CASE(
+    "operator events: the lockstep schedule gives the same log (imc-master --lockstep "
+    "--operator-events)") {
   const Recorded rec = record_gui_session("gui_session_lockstep");
   auto replies = lockstep_replies(rec.capture);
   REQUIRE(replies.ok());
@@ -245,11 +255,12 @@ TEST_CASE("operator events: the lockstep schedule gives the same log (imc-master
     ++frames;
     apply_due();
     for (auto& s : core.take_save_requests()) {
-      saves.insert(saves.begin(), master::SavedMesh{master::save_file_name(civil_plus(session_start_of(rec.capture.info),
-                                                                                      r.tick * period),
-                                                                           s.tool),
-                                                    protocol::MeshFormat::ply,
-                                                    protocol::Bytes(s.ply_bytes.begin(), s.ply_bytes.end())});
+      saves.insert(
+          saves.begin(),
+          master::SavedMesh{
+              master::save_file_name(
+                  civil_plus(session_start_of(rec.capture.info), r.tick * period), s.tool),
+              protocol::MeshFormat::ply, protocol::Bytes(s.ply_bytes.begin(), s.ply_bytes.end())});
       core.set_recent_saves(saves);
     }
   }

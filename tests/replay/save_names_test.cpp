@@ -31,7 +31,9 @@ std::vector<std::string> loaded_names(const MasterRun& run) {
   return names;
 }
 
-std::string text(const CivilTime& t) { return format_utc(t); }
+std::string text(const CivilTime& t) {
+  return format_utc(t);
+}
 
 }  // namespace
 
@@ -74,8 +76,9 @@ TEST_CASE("save names: a session that saves then loads replays identically, name
   REQUIRE(second.ok());
   const auto names = loaded_names(first.value());
   REQUIRE(names.size() == 1);
-  CHECK(names[0] == imc::master::save_file_name(
-                        civil_plus(*parse_utc("2026-12-31T23:59:59Z"), std::uint64_t(save_s) * 1000000), "landscape"));
+  CHECK(names[0] == imc::master::save_file_name(civil_plus(*parse_utc("2026-12-31T23:59:59Z"),
+                                                           std::uint64_t(save_s) * 1000000),
+                                                "landscape"));
   CHECK(save_s >= 1);
   CHECK(names[0].rfind("imc-20270101-", 0) == 0);
   // The replay is reproducible: the same commands and hashes, run after run.

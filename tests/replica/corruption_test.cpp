@@ -12,9 +12,10 @@ namespace {
 TEST_CASE("corruption: every kind changes the hash, the same way on two copies") {
   Scene master;
   testing::scripted_session(master);
-  for (CorruptionKind kind : {CorruptionKind::vertex, CorruptionKind::colour, CorruptionKind::freelist,
-                              CorruptionKind::radius, CorruptionKind::far_vertex, CorruptionKind::edit_mode,
-                              CorruptionKind::drag, CorruptionKind::info}) {
+  for (CorruptionKind kind :
+       {CorruptionKind::vertex, CorruptionKind::colour, CorruptionKind::freelist,
+        CorruptionKind::radius, CorruptionKind::far_vertex, CorruptionKind::edit_mode,
+        CorruptionKind::drag, CorruptionKind::info}) {
     CAPTURE(corruption_name(kind));
     Scene a = master, b = master;
     REQUIRE(corrupt(a, kind, 5).ok());
@@ -27,7 +28,8 @@ TEST_CASE("corruption: every kind changes the hash, the same way on two copies")
   Scene empty;
   const auto r = corrupt(empty, CorruptionKind::vertex);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().message() == "corruption at offset 0: vertex: expected something to corrupt, got none");
+  CHECK(r.error().message() ==
+        "corruption at offset 0: vertex: expected something to corrupt, got none");
 }
 
 TEST_CASE("corruption: a corrupted gallery entry is rejected at the next command") {
@@ -36,14 +38,16 @@ TEST_CASE("corruption: a corrupted gallery entry is rejected at the next command
   Scene none = master;
   const auto r = corrupt(none, CorruptionKind::gallery);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().message() == "corruption at offset 0: gallery: expected something to corrupt, got none");
+  CHECK(r.error().message() ==
+        "corruption at offset 0: gallery: expected something to corrupt, got none");
   testing::stamp(master, protocol::MeshSaved{.name = "blob 1"});
   Scene replica = master;
   REQUIRE(corrupt(replica, CorruptionKind::gallery, 3).ok());
   CHECK(replica.state().gallery[0].name == "blob 1!");
   CHECK(replica.hash() != master.hash());
   CHECK(replica.hash() == replica.full_hash());
-  const protocol::Command next = testing::stamp(master, protocol::SetCursorRadius{.radius_m = 0.2f});
+  const protocol::Command next =
+      testing::stamp(master, protocol::SetCursorRadius{.radius_m = 0.2f});
   const ApplyResult applied = replica.apply(next);
   REQUIRE_FALSE(applied.ok());
   CHECK(applied.rejection().message().find("pre_state_hash") != std::string::npos);
@@ -63,18 +67,21 @@ TEST_CASE("corruption: far-vertex changes a vertex the ACTION check does not loo
     }
   }
   CHECK(changed == 1);
-  const glm::vec3 d = master.mesh().position(mesh::VertexId(which)) - master.mesh().position(mesh::VertexId(0));
+  const glm::vec3 d =
+      master.mesh().position(mesh::VertexId(which)) - master.mesh().position(mesh::VertexId(0));
   CHECK(glm::length(d) > 0.5f);  // across the landscape from where the session edited
 }
 
 TEST_CASE("corruption: --corrupt-at SEQ:WHAT") {
   CHECK(parse_corrupt_at("1832:far-vertex").value() == CorruptAt{1832, CorruptionKind::far_vertex});
   CHECK(parse_corrupt_at("7:color").value() == CorruptAt{7, CorruptionKind::colour});
-  CHECK(parse_corrupt_at("7").error().message() == "corrupt-at at offset 0: SEQ:WHAT: expected a ':', got 7");
+  CHECK(parse_corrupt_at("7").error().message() ==
+        "corrupt-at at offset 0: SEQ:WHAT: expected a ':', got 7");
   CHECK(parse_corrupt_at("x1:vertex").error().message() ==
         "corrupt-at at offset 0: seq: expected a sequence number >= 1, got x1");
   CHECK(parse_corrupt_at("12:bits").error().message() ==
-        "corrupt-at at offset 3: kind: expected vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits");
+        "corrupt-at at offset 3: kind: expected "
+        "vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits");
 }
 
 }  // namespace

@@ -102,9 +102,10 @@ ReplicaCore run_with_fault(std::uint64_t seq, Mutate&& mutate) {
 
 TEST_CASE("replica core: each corruption is caught by the very next command and resynced") {
   const Session& s = session();
-  for (CorruptionKind kind : {CorruptionKind::vertex, CorruptionKind::colour, CorruptionKind::freelist,
-                              CorruptionKind::radius, CorruptionKind::far_vertex, CorruptionKind::edit_mode,
-                              CorruptionKind::drag, CorruptionKind::info}) {
+  for (CorruptionKind kind :
+       {CorruptionKind::vertex, CorruptionKind::colour, CorruptionKind::freelist,
+        CorruptionKind::radius, CorruptionKind::far_vertex, CorruptionKind::edit_mode,
+        CorruptionKind::drag, CorruptionKind::info}) {
     CAPTURE(corruption_name(kind));
     const std::uint64_t at = 6;  // in the middle of the blob drag
     std::optional<Rejection> first;
@@ -115,7 +116,8 @@ TEST_CASE("replica core: each corruption is caught by the very next command and 
       REQUIRE(master.apply(c).ok());
       r.receive(c);
       r.drain();
-      if (sequence_number(c) == at) REQUIRE(corrupt(r.mutable_scene_for_corruption(), kind, 3).ok());
+      if (sequence_number(c) == at)
+        REQUIRE(corrupt(r.mutable_scene_for_corruption(), kind, 3).ok());
       if (auto rej = r.take_last_rejection(); rej && !first) first = rej;
       for (const Command& m : r.take_outbox()) {
         if (std::holds_alternative<SnapshotRequest>(m)) r.receive(Snapshot{snapshot_of(master)});
@@ -132,7 +134,9 @@ TEST_CASE("replica core: each corruption is caught by the very next command and 
   }
 }
 
-TEST_CASE("replica core: a rejection sends DIVERGENCE_REPORT then SNAPSHOT_REQUEST and holds later commands") {
+TEST_CASE(
+    "replica core: a rejection sends DIVERGENCE_REPORT then SNAPSHOT_REQUEST and holds later "
+    "commands") {
   const Session& s = session();
   ReplicaCore r;
   r.receive(s.commands[0]);
@@ -176,10 +180,13 @@ TEST_CASE("replica core: dropped, duplicated and reordered commands are detected
   };
   std::vector<Command> dropped(s.commands.begin(), s.commands.begin() + 6);
   dropped.erase(dropped.begin() + 3);
-  CHECK(first_rejection(dropped).find("seq 5 ACTION rejected: seq expected 4 found 5; pre_state_hash") == 0);
-  std::vector<Command> duplicated;  // 1 2 3 3 4 (built by index: gcc 12 -Warray-bounds misfires on insert)
+  CHECK(first_rejection(dropped).find(
+            "seq 5 ACTION rejected: seq expected 4 found 5; pre_state_hash") == 0);
+  std::vector<Command>
+      duplicated;  // 1 2 3 3 4 (built by index: gcc 12 -Warray-bounds misfires on insert)
   for (std::size_t i : {0u, 1u, 2u, 2u, 3u}) duplicated.push_back(s.commands[i]);
-  CHECK(first_rejection(duplicated).find("seq 3 CREATE rejected: seq expected 4 found 3; pre_state_hash") == 0);
+  CHECK(first_rejection(duplicated)
+            .find("seq 3 CREATE rejected: seq expected 4 found 3; pre_state_hash") == 0);
   std::vector<Command> reordered(s.commands.begin(), s.commands.begin() + 5);
   std::swap(reordered[3], reordered[4]);
   CHECK(first_rejection(reordered).find("seq 5 ACTION rejected: seq expected 4 found 5") == 0);
@@ -235,7 +242,9 @@ TEST_CASE("replica core: SERVER_SHUTDOWN stops the replica at the same seq") {
 namespace imc::replica {
 namespace {
 
-TEST_CASE("replica core: seeded jitter with a corruption and late snapshot replies always ends identical") {
+TEST_CASE(
+    "replica core: seeded jitter with a corruption and late snapshot replies always ends "
+    "identical") {
   const Session& s = session();
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
     CAPTURE(seed);

@@ -14,8 +14,8 @@ namespace imc::replica::testing {
 using protocol::BlobShape;
 using protocol::ModellerKind;
 
-inline protocol::Command make_create(protocol::ModellerKind kind, protocol::BlobShape shape, protocol::Vec3 centre,
-                                     float size_m) {
+inline protocol::Command make_create(protocol::ModellerKind kind, protocol::BlobShape shape,
+                                     protocol::Vec3 centre, float size_m) {
   protocol::Create c;
   c.kind = kind;
   c.shape = shape;
@@ -67,31 +67,50 @@ inline std::vector<protocol::Command> scripted_session(Scene& master) {
   Action begin{.button = 1, .radius = 0.15f, .vertex_id = v, .phase = DragPhase::begin};
   add(begin);
   for (int i = 1; i <= 5; ++i) {
-    Action move{.button = 1, .radius = 0.15f, .vertex_id = v, .phase = i == 5 ? DragPhase::end : DragPhase::move,
+    Action move{.button = 1,
+                .radius = 0.15f,
+                .vertex_id = v,
+                .phase = i == 5 ? DragPhase::end : DragPhase::move,
                 .drag_displacement = {0.01f * i, 0.02f * i, 0.0f}};
     add(move);
   }
   for (int i = 0; i < 4; ++i) {
-    add(Action{.button = 2, .radius = 0.12f, .vertex_id = live_vertex(master, 20 + 3 * i),
-               .sculpt = i % 2 ? SculptDirection::inward : SculptDirection::outward, .strength = 0.01f});
+    add(Action{.button = 2,
+               .radius = 0.12f,
+               .vertex_id = live_vertex(master, 20 + 3 * i),
+               .sculpt = i % 2 ? SculptDirection::inward : SculptDirection::outward,
+               .strength = 0.01f});
   }
   add(SetEditMode{.mode = EditMode::paint});
   add(SetColor{.color = {0.9f, 0.1f, 0.1f, 1}});
-  add(Action{.button = 1, .radius = 0.1f, .vertex_id = live_vertex(master, 40), .strength = 0.5f,
+  add(Action{.button = 1,
+             .radius = 0.1f,
+             .vertex_id = live_vertex(master, 40),
+             .strength = 0.5f,
              .color = {0.9f, 0.1f, 0.1f, 1}});
   add(make_create(ModellerKind::landscape, BlobShape::none, {0, 0.8f, -0.2f}, 0.5f));
   add(SetEditMode{.mode = EditMode::drag});
   for (int i = 0; i < 3; ++i) {
-    add(Action{.button = 2, .radius = 0.2f, .vertex_id = live_vertex(master, 60 + 11 * i),
-               .sculpt = SculptDirection::outward, .strength = 0.02f});
+    add(Action{.button = 2,
+               .radius = 0.2f,
+               .vertex_id = live_vertex(master, 60 + 11 * i),
+               .sculpt = SculptDirection::outward,
+               .strength = 0.02f});
   }
   const std::uint32_t h = live_vertex(master, 90);
   add(Action{.button = 1, .radius = 0.2f, .vertex_id = h, .phase = DragPhase::begin});
-  add(Action{.button = 1, .radius = 0.2f, .vertex_id = h, .phase = DragPhase::move, .drag_displacement = {0.05f, 0.1f, 0}});
-  add(Action{.button = 1, .radius = 0.2f, .vertex_id = h, .phase = DragPhase::end, .drag_displacement = {0.05f, 0.15f, 0}});
+  add(Action{.button = 1,
+             .radius = 0.2f,
+             .vertex_id = h,
+             .phase = DragPhase::move,
+             .drag_displacement = {0.05f, 0.1f, 0}});
+  add(Action{.button = 1,
+             .radius = 0.2f,
+             .vertex_id = h,
+             .phase = DragPhase::end,
+             .drag_displacement = {0.05f, 0.15f, 0}});
   add(InfoMessage{.text = "done", .duration_ms = 2000});
   return out;
 }
-
 
 }  // namespace imc::replica::testing

@@ -102,15 +102,18 @@ TEST_CASE("scene: validation names the seq, the command and each differing field
   set_check_data(late, 5, 0x1234);
   const ApplyResult r = replica.apply(late);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.rejection().message() == "seq 5 SET_COLOR rejected: seq expected 1 found 5; pre_state_hash expected "
-                                   "0x0000000000001234 found " + hex64(replica.hash()));
+  CHECK(r.rejection().message() ==
+        "seq 5 SET_COLOR rejected: seq expected 1 found 5; pre_state_hash expected "
+        "0x0000000000001234 found " +
+            hex64(replica.hash()));
   CHECK(replica.last_seq() == 0);
   CHECK(replica.apply(c).ok());
   CHECK(replica.hash() == master.hash());
   // A session command is never applied.
   const ApplyResult s = replica.apply(Hello{});
   REQUIRE_FALSE(s.ok());
-  CHECK(s.rejection().message() == "seq 0 HELLO rejected: command expected a replicated command found HELLO");
+  CHECK(s.rejection().message() ==
+        "seq 0 HELLO rejected: command expected a replicated command found HELLO");
 }
 
 TEST_CASE("scene: ACTION checks the vertex id, position bits and degree") {
@@ -118,34 +121,41 @@ TEST_CASE("scene: ACTION checks the vertex id, position bits and degree") {
   stamp(master, SetQuality{.edge_length_m = 0.08f});
   stamp(master, make_create(ModellerKind::blob, BlobShape::sphere, {0, 1, 0}, 0.3f));
   Scene replica = Scene::from_bytes(master.to_bytes()).value();
-  Action a{.button = 2, .radius = 0.1f, .vertex_id = 3, .sculpt = SculptDirection::outward, .strength = 0.01f};
+  Action a{.button = 2,
+           .radius = 0.1f,
+           .vertex_id = 3,
+           .sculpt = SculptDirection::outward,
+           .strength = 0.01f};
   a.seq = master.last_seq() + 1;
   a.pre_state_hash = master.hash();
   testing::fill_vertex(master, a);
   const std::uint32_t degree = master.mesh().degree(mesh::VertexId(3));
   Action bad = a;
   bad.vertex_degree = degree + 1;
-  bad.vertex_position[1] = std::bit_cast<float>(std::bit_cast<std::uint32_t>(a.vertex_position[1]) ^ 1u);
+  bad.vertex_position[1] =
+      std::bit_cast<float>(std::bit_cast<std::uint32_t>(a.vertex_position[1]) ^ 1u);
   const ApplyResult r = replica.apply(bad);
   REQUIRE_FALSE(r.ok());
   const std::string msg = r.rejection().message();
   CHECK(msg.find("seq 3 ACTION rejected: vertex_position expected (") == 0);
-  CHECK(msg.find("; vertex_degree expected " + std::to_string(degree + 1) + " found " + std::to_string(degree)) !=
-        std::string::npos);
+  CHECK(msg.find("; vertex_degree expected " + std::to_string(degree + 1) + " found " +
+                 std::to_string(degree)) != std::string::npos);
   REQUIRE(r.rejection().differences.size() == 2);
   CHECK(r.rejection().differences[0].field == "vertex_position");
   Action missing = a;
   missing.vertex_id = 1u << 30;
   const ApplyResult m = replica.apply(missing);
   REQUIRE_FALSE(m.ok());
-  CHECK(m.rejection().message() == "seq 3 ACTION rejected: vertex_id expected 1073741824 live found absent (" +
-                                       std::to_string(replica.mesh().vertex_slots()) + " slots)");
+  CHECK(m.rejection().message() ==
+        "seq 3 ACTION rejected: vertex_id expected 1073741824 live found absent (" +
+            std::to_string(replica.mesh().vertex_slots()) + " slots)");
   CHECK(replica.apply(a).ok());
   CHECK(master.apply(a).ok());
   CHECK(replica.hash() == master.hash());
 }
 
-TEST_CASE("scene: a modelling session keeps the mesh valid and every hash equal to the recomputation") {
+TEST_CASE(
+    "scene: a modelling session keeps the mesh valid and every hash equal to the recomputation") {
   Scene master;
   const auto commands = testing::scripted_session(master);
   Scene replica;
@@ -166,7 +176,11 @@ TEST_CASE("scene: RESET rebuilds the current modeller, CREATE of pipes empties t
   stamp(master, SetQuality{.edge_length_m = 0.08f});
   stamp(master, make_create(ModellerKind::blob, BlobShape::cube, {0, 1, 0}, 0.25f));
   const auto fresh = mesh::serialize(master.mesh());
-  stamp(master, Action{.button = 2, .radius = 0.2f, .vertex_id = 5, .sculpt = SculptDirection::outward, .strength = 0.05f});
+  stamp(master, Action{.button = 2,
+                       .radius = 0.2f,
+                       .vertex_id = 5,
+                       .sculpt = SculptDirection::outward,
+                       .strength = 0.05f});
   CHECK(mesh::serialize(master.mesh()) != fresh);
   stamp(master, Reset{});
   CHECK(mesh::serialize(master.mesh()) == fresh);
@@ -184,7 +198,8 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
     REQUIRE_FALSE(r.ok());
     return r.error().message();
   };
-  CHECK(error_of({1, 2, 3}) == "scene at offset 0: truncated header: need 28 bytes for scene header, 3 left");
+  CHECK(error_of({1, 2, 3}) ==
+        "scene at offset 0: truncated header: need 28 bytes for scene header, 3 left");
   auto b = good;
   b[0] = 'X';
   CHECK(error_of(b).find("scene at offset 0: magic: expected IMSC, got ") == 0);
@@ -206,7 +221,8 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   // The mesh's own checks are reported with the scene offset of the mesh bytes.
   b = good;
   b.resize(b.size() - 1);
-  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes:") != std::string::npos);
+  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes:") !=
+        std::string::npos);
 }
 
 TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
@@ -289,7 +305,8 @@ TEST_CASE("scene: a gallery list that is empty or too long is refused by from_by
     REQUIRE_FALSE(r.ok());
     return r.error().message();
   };
-  CHECK(with_count(0) == "scene at offset " + std::to_string(at) + ": gallery: expected 1..5 entries, got 0");
+  CHECK(with_count(0) ==
+        "scene at offset " + std::to_string(at) + ": gallery: expected 1..5 entries, got 0");
   // Six entries cannot fit the bytes left: refused before allocating.
   CHECK(with_count(6) == "scene at offset " + std::to_string(at + 4) +
                              ": truncated header: need 72 bytes for gallery, 14 left");
@@ -311,13 +328,19 @@ TEST_CASE("scene: a landscape drag moves vertices along +y only (constrained by 
   stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::begin});
   CHECK(master.state().drag.has_selection);
   CHECK(master.state().drag.selection.metric == mesh::DistanceMetric::horizontal);
-  stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::move,
+  stamp(master, Action{.button = 1,
+                       .radius = 0.25f,
+                       .vertex_id = v,
+                       .phase = DragPhase::move,
                        .drag_displacement = {0.3f, 0.1f, -0.2f}});
   const glm::vec3 after = master.mesh().position(mesh::VertexId(v));
   CHECK(after.x == before.x);
   CHECK(after.z == before.z);
   CHECK(after.y == doctest::Approx(before.y + 0.1f).epsilon(1e-5));
-  stamp(master, Action{.button = 1, .radius = 0.25f, .vertex_id = v, .phase = DragPhase::end,
+  stamp(master, Action{.button = 1,
+                       .radius = 0.25f,
+                       .vertex_id = v,
+                       .phase = DragPhase::end,
                        .drag_displacement = {0.3f, 0.1f, -0.2f}});
   CHECK_FALSE(master.state().drag.has_selection);
   CHECK_FALSE(master.state().drag.dragging);
@@ -329,12 +352,19 @@ TEST_CASE("scene: pipe strokes start new pipes or extend the nearest end") {
   stamp(master, SetQuality{.edge_length_m = 0.05f});
   stamp(master, make_create(ModellerKind::pipes, BlobShape::none, {}, 0));
   auto stroke = [&](protocol::Vec3 from, protocol::Vec3 to) {
-    stamp(master, Action{.button = 1, .position = from, .radius = 0.03f, .vertex_id = kNoVertex, .phase = DragPhase::begin});
+    stamp(master, Action{.button = 1,
+                         .position = from,
+                         .radius = 0.03f,
+                         .vertex_id = kNoVertex,
+                         .phase = DragPhase::begin});
     for (int i = 1; i <= 4; ++i) {
       const float t = static_cast<float>(i) / 4;
       const protocol::Vec3 p{from[0] + (to[0] - from[0]) * t, from[1] + (to[1] - from[1]) * t,
                              from[2] + (to[2] - from[2]) * t};
-      stamp(master, Action{.button = 1, .position = p, .radius = 0.03f, .vertex_id = kNoVertex,
+      stamp(master, Action{.button = 1,
+                           .position = p,
+                           .radius = 0.03f,
+                           .vertex_id = kNoVertex,
                            .phase = i == 4 ? DragPhase::end : DragPhase::move});
     }
   };
@@ -352,7 +382,9 @@ TEST_CASE("scene: pipe strokes start new pipes or extend the nearest end") {
   check_hashes(master);
 }
 
-TEST_CASE("scene: LOAD_MESH with bytes that do not parse leaves an empty mesh and says why, identically everywhere") {
+TEST_CASE(
+    "scene: LOAD_MESH with bytes that do not parse leaves an empty mesh and says why, identically "
+    "everywhere") {
   Scene master, replica;
   LoadMesh bad;
   bad.format = MeshFormat::ply;

@@ -21,13 +21,14 @@ extern char** environ;
 namespace imc::test {
 
 struct ChildOptions {
-  bool merge_stderr = false;           // stderr goes to the stdout pipe
-  std::vector<std::string> drop_env;   // e.g. {"DISPLAY"}: started without these
+  bool merge_stderr = false;          // stderr goes to the stdout pipe
+  std::vector<std::string> drop_env;  // e.g. {"DISPLAY"}: started without these
 };
 
 class ChildProcess {
  public:
-  ChildProcess(const std::string& path, const std::vector<std::string>& args, const ChildOptions& options = {}) {
+  ChildProcess(const std::string& path, const std::vector<std::string>& args,
+               const ChildOptions& options = {}) {
     int o[2], e[2];
     if (pipe(o) != 0 || pipe(e) != 0) throw std::runtime_error("child_process: pipe() failed");
     posix_spawn_file_actions_t actions;
@@ -80,8 +81,12 @@ class ChildProcess {
   [[nodiscard]] int err_fd() const { return err_; }
 
   // stdout up to the first '\n' (`line`) or to EOF, bounded by `limit`.
-  std::string read_out(bool line, std::chrono::milliseconds limit) { return read_fd(out_, line, limit); }
-  std::string read_err(bool line, std::chrono::milliseconds limit) { return read_fd(err_, line, limit); }
+  std::string read_out(bool line, std::chrono::milliseconds limit) {
+    return read_fd(out_, line, limit);
+  }
+  std::string read_err(bool line, std::chrono::milliseconds limit) {
+    return read_fd(err_, line, limit);
+  }
 
   // Sends `sig`; false when the child is already reaped or the call fails.
   bool signal(int sig) { return pid_ > 0 && kill(pid_, sig) == 0; }
