@@ -12,8 +12,9 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/imc/version.h @O
 enable_testing()
 
 # Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
+# base (errors, deterministic math, RNG) is the bottom layer that every other one may use.
 # master/gui (the master's GUI and the live programs' views) needs render, so it comes after it.
-foreach(component config app mesh protocol replica master render master/gui replay)
+foreach(component base config app mesh protocol replica master render master/gui replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

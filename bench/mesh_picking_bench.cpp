@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 #include "mesh/picking.h"
 #include "mesh/spatial_grid.h"
 
@@ -30,14 +30,15 @@ struct Scene {
   std::vector<Spotlight> spotlights;   // 5-20 cm off the surface, pointing at it
 
   Scene() {
-    const double golden = det::kPi * (3.0 - det::sqrt(5.0));
+    const double golden = imc::base::det::kPi * (3.0 - imc::base::det::sqrt(5.0));
     for (std::uint32_t i = 0; i < kVertices; ++i) {
       const double y = 1.0 - 2.0 * (i + 0.5) / kVertices;
-      const double r = det::sqrt(1.0 - y * y);
-      const auto sc = det::sincos(golden * i);
+      const double r = imc::base::det::sqrt(1.0 - y * y);
+      const auto sc = imc::base::det::sincos(golden * i);
       mesh.add_vertex(glm::vec3(glm::dvec3(sc.cos * r, y, sc.sin * r) * kRadius));
     }
-    spacing = static_cast<float>(det::sqrt(4.0 * det::kPi * kRadius * kRadius / kVertices));
+    spacing = static_cast<float>(
+        imc::base::det::sqrt(4.0 * imc::base::det::kPi * kRadius * kRadius / kVertices));
     grid = SpatialGrid(SpatialGrid::cell_size_for(spacing));
     grid.rebuild(mesh);
     std::uint64_t s = 1;
@@ -51,9 +52,9 @@ struct Scene {
       queries.emplace_back(dir * (kRadius + (uniform() - 0.5) * 2.0 * spacing));
       far_queries.emplace_back(
           dir * (kRadius + (uniform() < 0.5 ? -1.0 : 1.0) * (2.5 + 2.5 * uniform()) * spacing));
-      const auto sc = det::sincos(q * 0.002);  // 1 mm steps along a great circle
+      const auto sc = imc::base::det::sincos(q * 0.002);  // 1 mm steps along a great circle
       path.emplace_back(glm::dvec3(sc.cos, 0.3 * sc.sin, sc.sin) *
-                        (kRadius / det::sqrt(1.0 + 0.09 * sc.sin * sc.sin)));
+                        (kRadius / imc::base::det::sqrt(1.0 + 0.09 * sc.sin * sc.sin)));
       Spotlight sp;
       sp.origin = glm::vec3(dir * (kRadius + 0.05 + 0.15 * uniform()));
       sp.direction =
@@ -150,7 +151,7 @@ struct Sheet {
     std::vector<std::uint32_t> tris;
     for (std::uint32_t y = 0; y < n; ++y) {
       for (std::uint32_t x = 0; x < n; ++x) {
-        const auto sc = det::sincos(0.05 * x + 0.03 * y);
+        const auto sc = imc::base::det::sincos(0.05 * x + 0.03 * y);
         pos.emplace_back(x * h, y * h, static_cast<float>(0.01 * sc.sin * sc.cos));
       }
     }

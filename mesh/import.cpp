@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
 #include "mesh/normals.h"
@@ -330,7 +330,8 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
       const glm::dvec3 e = glm::dvec3(p) - centre;
       r2 = std::max(r2, glm::dot(e, e));
     }
-    const double scale = r2 > 0.0 ? static_cast<double>(opt.target_radius) / det::sqrt(r2) : 1.0;
+    const double scale =
+        r2 > 0.0 ? static_cast<double>(opt.target_radius) / base::det::sqrt(r2) : 1.0;
     for (glm::vec3& p : positions) p = glm::vec3((glm::dvec3(p) - centre) * scale);
     report.scale = scale;
     report.centre = centre;
@@ -352,7 +353,7 @@ std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
   // The same predicate and limit as mesh/normals.h mark_sharp_edges_around, so a local
   // re-detection after an edit never disagrees with the import.
   const float cos_limit =
-      det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
+      base::det::cos(static_cast<float>(static_cast<double>(angle_deg) * (base::det::kPi / 180.0)));
   std::uint32_t count = 0;
   for (std::uint32_t i = 0; i < mesh.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);

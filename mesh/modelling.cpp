@@ -2,7 +2,7 @@
 // start positions, selection following topology events, sculpt, landscape raise,
 // paint, and the event-reporting split/collapse clean-up of a drag step.
 // Determinism: the search visits neighbours in the mesh's ccw fan order from a fixed
-// start, results are sorted by id, all weights come from det::gaussian_falloff, and
+// start, results are sorted by id, all weights come from base::det::gaussian_falloff, and
 // the visited set is only looked up, never iterated.
 #include "mesh/modelling.h"
 
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 #include "mesh/id_set.h"
 #include "mesh/operations.h"
 #include "mesh/remesh.h"
@@ -111,7 +111,7 @@ std::size_t find(const DragSelection& s, VertexId v) {
 
 // Where the current step maps a vertex at p with distance d from: p - w(d) * D.
 glm::vec3 rebased_start(const DragSelection& s, glm::vec3 p, float d) {
-  return p - det::gaussian_falloff(d, s.radius_m) * s.displacement;
+  return p - base::det::gaussian_falloff(d, s.radius_m) * s.displacement;
 }
 
 std::vector<VertexId> live_of(const Mesh& mesh, std::span<const VertexId> vs) {
@@ -140,7 +140,7 @@ Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float
   ToolStats st;
   st.selected = static_cast<std::uint32_t>(s.vertices.size());
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
-    const float w = det::gaussian_falloff(s.distances[i], radius_m);
+    const float w = base::det::gaussian_falloff(s.distances[i], radius_m);
     const glm::vec3 p = mesh.position(s.vertices[i]) + (w * amount_m) * dirs[i];
     if (p != mesh.position(s.vertices[i])) {
       mesh.set_position(s.vertices[i], p);
@@ -183,7 +183,7 @@ Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displa
   for (std::size_t i = 0; i < selection.vertices.size(); ++i) {
     const VertexId v = selection.vertices[i];
     if (!mesh.is_live(v)) continue;
-    const float w = det::gaussian_falloff(selection.distances[i], selection.radius_m);
+    const float w = base::det::gaussian_falloff(selection.distances[i], selection.radius_m);
     const glm::vec3 p = selection.start[i] + w * displacement;
     if (p != mesh.position(v)) {
       mesh.set_position(v, p);
@@ -336,7 +336,7 @@ Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 r
   st.selected = static_cast<std::uint32_t>(s->vertices.size());
   for (std::size_t i = 0; i < s->vertices.size(); ++i) {
     const VertexId v = s->vertices[i];
-    const float w = strength * det::gaussian_falloff(s->distances[i], radius_m);
+    const float w = strength * base::det::gaussian_falloff(s->distances[i], radius_m);
     const glm::vec4 old = mesh.color(v);
     const glm::vec4 c = glm::clamp(old + (rgba - old) * w, glm::vec4(0.0f), glm::vec4(1.0f));
     if (c != old) {

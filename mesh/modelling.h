@@ -2,7 +2,7 @@
 // selection with a Gaussian falloff, sculpt along the normal, raise or drag a
 // landscape along +y, and paint colour (= four texture-blend weights, sand, grass,
 // rock, snow; thesis §3.5.6). Each is a deterministic function of (mesh, selection,
-// arguments) on the replicated path: falloff from det::gaussian_falloff, work in id
+// arguments) on the replicated path: falloff from base::det::gaussian_falloff, work in id
 // order, no unordered iteration. The local tessellation after an edit is a seam
 // (LocalTessellation) so mesh/remesh can be plugged in; it reports what it did to
 // vertices (VertexEvent) and a DragSelection follows those events.

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 namespace imc::mesh {
 
@@ -34,7 +34,7 @@ bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit) {
 std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices,
                                       float angle_deg) {
   const float cos_limit =
-      det::cos(static_cast<float>(static_cast<double>(angle_deg) * (det::kPi / 180.0)));
+      base::det::cos(static_cast<float>(static_cast<double>(angle_deg) * (base::det::kPi / 180.0)));
   std::vector<HalfEdgeId> edges;  // one half-edge per edge, the smaller id
   for (VertexId v : vertices) {
     if (!mesh.is_live(v)) continue;

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 namespace imc::mesh {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double length(glm::dvec3 v) {
-  return det::sqrt(glm::dot(v, v));
+  return base::det::sqrt(glm::dot(v, v));
 }
 
 // Distance from o to the box [lo, hi] (0 inside).
@@ -44,7 +44,7 @@ SpotlightRating::SpotlightRating(const Spotlight& s)
   }
   double angle = s.cone_half_angle_deg;
   angle = angle < 0.0 ? 0.0 : angle > 89.0 ? 89.0 : angle;
-  const auto sc = det::sincos(angle * (det::kPi / 180.0));
+  const auto sc = base::det::sincos(angle * (base::det::kPi / 180.0));
   slope_ = sc.sin / sc.cos;
 }
 
@@ -96,7 +96,7 @@ double SpotlightRating::box_bound(glm::dvec3 lo, glm::dvec3 hi) const {
   if (r_lo - slack > near_ + slope_ * std::max(t_hi, 0.0)) return kInf;
   // |p - o|^2 = t^2 + r_line^2 >= max(t_lo, 0)^2 + r_lo^2, and |p - o| >= dist.
   const double tl = std::max(t_lo, 0.0);
-  double bound = std::max(dist, det::sqrt(tl * tl + r_lo * r_lo)) + weight_ * r_lo;
+  double bound = std::max(dist, base::det::sqrt(tl * tl + r_lo * r_lo)) + weight_ * r_lo;
   // The rating itself is convex (a norm plus the distance to a convex set), so its
   // tangent plane at the centre is a global lower bound too: gradient d/|d| plus
   // weight * (c - nearest ray point) / (ray distance), the latter q (t > 0) or d.

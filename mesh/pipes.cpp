@@ -1,8 +1,8 @@
 // Pipe growth: each segment heads for the target with its direction clamped to the
 // max turn (rotation of the previous direction towards the wanted one in their common
-// plane, from det::cos / det::sin of the limit), a ring frame carried along by
+// plane, from base::det::cos / base::det::sin of the limit), a ring frame carried along by
 // parallel transport (projection of the previous frame vector), and ring vertices at
-// det::sincos(2 pi j / sides). Faces are added strip by strip in an order where every
+// base::det::sincos(2 pi j / sides). Faces are added strip by strip in an order where every
 // face shares an edge with the one before (see connect), so add_face never sees a
 // non-manifold vertex.
 #include "mesh/pipes.h"
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 namespace imc::mesh {
 namespace {
@@ -38,7 +38,7 @@ bool finite(glm::vec4 v) {
 std::string check_params(const PipeParams& p) {
   if (!std::isfinite(p.segment_length_m) || !(p.segment_length_m > 0.0f))
     return "pipe: segment_length_m must be finite and > 0, got " + num(p.segment_length_m);
-  if (!(p.max_turn_rad > 0.0f && p.max_turn_rad <= static_cast<float>(det::kHalfPi)))
+  if (!(p.max_turn_rad > 0.0f && p.max_turn_rad <= static_cast<float>(base::det::kHalfPi)))
     return "pipe: max_turn_rad must be in (0, pi/2], got " + num(p.max_turn_rad);
   if (p.min_sides < 3 || p.min_sides > p.max_sides || p.max_sides > kMaxSides)
     return "pipe: sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) +
@@ -78,7 +78,7 @@ glm::vec3 clamp_turn(glm::vec3 u, glm::vec3 want, float cos_max, float sin_max) 
 }
 
 std::uint32_t sides_for(float radius, const PipeParams& p) {
-  const double n = std::floor(det::kTwoPi * radius / p.segment_length_m + 0.5);
+  const double n = std::floor(base::det::kTwoPi * radius / p.segment_length_m + 0.5);
   if (!(n >= p.min_sides)) return p.min_sides;
   if (n > p.max_sides) return p.max_sides;
   return static_cast<std::uint32_t>(n);
@@ -87,11 +87,11 @@ std::uint32_t sides_for(float radius, const PipeParams& p) {
 std::vector<VertexId> make_ring(Mesh& mesh, const Pipe& pipe, glm::vec3 c, glm::vec3 x, glm::vec3 t,
                                 std::int32_t index, float segment_m) {
   const glm::vec3 y = glm::cross(t, x);
-  const float v =
-      static_cast<float>(index) * segment_m / (static_cast<float>(det::kTwoPi) * pipe.radius_m);
+  const float v = static_cast<float>(index) * segment_m /
+                  (static_cast<float>(base::det::kTwoPi) * pipe.radius_m);
   std::vector<VertexId> ring(pipe.sides);
   for (std::uint32_t j = 0; j < pipe.sides; ++j) {
-    const auto sc = det::sincos(det::kTwoPi * j / pipe.sides);
+    const auto sc = base::det::sincos(base::det::kTwoPi * j / pipe.sides);
     const glm::vec3 offset = static_cast<float>(sc.cos) * x + static_cast<float>(sc.sin) * y;
     ring[j] = mesh.add_vertex(c + pipe.radius_m * offset);
     mesh.set_color(ring[j], pipe.color);
@@ -260,7 +260,8 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
     return R::failure("pipe: pipe " + std::to_string(end.pipe) + " is empty");
   const bool back = end.side == PipeSide::back;
   const float seg = params.segment_length_m;
-  const float cos_max = det::cos(params.max_turn_rad), sin_max = det::sin(params.max_turn_rad);
+  const float cos_max = base::det::cos(params.max_turn_rad),
+              sin_max = base::det::sin(params.max_turn_rad);
   // Nothing changes unless at least one segment fits.
   if (!(glm::length(target - end_point(pipe, end.side)) >= seg)) return 0u;
   PipeEnd& pe = back ? pipe.back : pipe.front;

@@ -2,7 +2,7 @@
 // the Mesh as ordinary triangles. PipeSet is replicated Scene state (plain values,
 // serialised field by field by the engine); pipe operations are deterministic
 // functions of (PipeSet, Mesh, arguments) on the replicated path: circles from
-// det::sincos, turn limits from det::cos, no libm.
+// base::det::sincos, turn limits from base::det::cos, no libm.
 //
 // Geometry mapping: a pipe with centreline points c_0..c_n (front = index 0, back =
 // index n) owns one ring of `sides` vertices per point, ring i at c_i perpendicular to

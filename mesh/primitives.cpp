@@ -8,7 +8,7 @@
 //  - Rings: circles of points at given heights joined by a zipper that advances on
 //    whichever ring's next point has the smaller angle (ties: the first ring), used
 //    for the cylinder, the cone and their caps.
-// Only + - * / sqrt and det::sincos; no libm.
+// Only + - * / sqrt and base::det::sincos; no libm.
 #include "mesh/primitives.h"
 
 #include <algorithm>
@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 namespace imc::mesh {
 namespace {
@@ -133,7 +133,7 @@ struct RingMesh {
         positions.emplace_back(0.0f, static_cast<float>(y), 0.0f);
         continue;
       }
-      const auto sc = det::sincos(det::kTwoPi * r.turn(j));
+      const auto sc = base::det::sincos(base::det::kTwoPi * r.turn(j));
       positions.emplace_back(glm::dvec3(radius * sc.cos, y, -radius * sc.sin));
     }
     return r;
@@ -317,8 +317,8 @@ Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
     case Shape::cylinder:
     case Shape::cone: {
       RingMesh rm;
-      const std::uint32_t m = std::max(3u, steps_for(det::kTwoPi * r, L));
-      const double chord = 2.0 * r * det::sin(det::kPi / m);
+      const std::uint32_t m = std::max(3u, steps_for(base::det::kTwoPi * r, L));
+      const double chord = 2.0 * r * base::det::sin(base::det::kPi / m);
       const double row = chord * 0.8660254037844386;  // equilateral row height
       const bool cone = shape == Shape::cone;
       const std::uint32_t rows = steps_for(cone ? std::sqrt(5.0) * r : 2.0 * r, row);

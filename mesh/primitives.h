@@ -1,7 +1,7 @@
 // The predefined shapes a session starts from (thesis §2.4.2: sphere, cube, cylinder,
 // cone, pyramid) and the landscape plane (§2.4.3), built at the mesh's preferred edge
 // length L so the dynamic tessellation has little to do. Pure functions of their
-// arguments (only + - * / sqrt and mesh/det_math), so every instance builds the same
+// arguments (only + - * / sqrt and base/det_math), so every instance builds the same
 // bits: on the replicated path. Vertex and face ids follow a documented generation
 // order (see primitives.cpp); sharp edges are flagged where the shape has creases.
 #pragma once

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 namespace imc::mesh {
 
@@ -48,8 +48,9 @@ SurfaceProjector::SurfaceProjector(const Mesh& mesh) {
       lo_ = glm::min(lo_, x);
       hi = glm::max(hi, x);
     }
-    edges += det::sqrt(glm::dot(t.b - t.a, t.b - t.a)) + det::sqrt(glm::dot(t.c - t.b, t.c - t.b)) +
-             det::sqrt(glm::dot(t.a - t.c, t.a - t.c));
+    edges += base::det::sqrt(glm::dot(t.b - t.a, t.b - t.a)) +
+             base::det::sqrt(glm::dot(t.c - t.b, t.c - t.b)) +
+             base::det::sqrt(glm::dot(t.a - t.c, t.a - t.c));
   }
   // Cells about one mean edge long (a few triangles each), at most ~8 per triangle.
   const glm::dvec3 extent = hi - lo_;
@@ -135,7 +136,7 @@ SurfaceProjector::Hit SurfaceProjector::closest(glm::dvec3 p, std::uint32_t hint
   // Every triangle closer than the best candidate meets the ball through it, and is
   // listed in the cell of its nearest point: rate every cell the ball's box overlaps
   // (radius padded against rounding; cell_of is monotone, so the range is safe).
-  const double rad = det::sqrt(best.dist2) * (1.0 + 1e-9) +
+  const double rad = base::det::sqrt(best.dist2) * (1.0 + 1e-9) +
                      1e-12 * (std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
   const glm::ivec3 a = cell_of(p - rad), b = cell_of(p + rad);
   for (int z = a.z; z <= b.z; ++z)
@@ -152,7 +153,7 @@ SurfaceDistance distance_to_surface(const Mesh& mesh, const SurfaceProjector& su
     if (!mesh.is_live(v) || mesh.is_isolated(v)) continue;
     const SurfaceProjector::Hit h = surface.closest(glm::dvec3(mesh.position(v)));
     if (h.triangle == SurfaceProjector::kNoTriangle) continue;
-    const double dist = det::sqrt(h.dist2);
+    const double dist = base::det::sqrt(h.dist2);
     d.max = std::max(d.max, dist);
     sum += dist;
     ++d.vertices;

@@ -1,5 +1,8 @@
 #include "protocol/tracksim_script.h"
 
+#include "base/det_math.h"
+#include "base/rng.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -9,56 +12,9 @@
 namespace imc::protocol {
 
 // ---------------------------------------------------------------- deterministic math
+// (sin/cos of degrees: base/det_math.h sincos_degrees)
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-// sin and cos of `deg` degrees: reduce to [-45, 45] by whole quadrants (exact), then
-// Taylor polynomials to x^16 / x^17, whose error on |x| <= pi/4 is below 1 ulp-ish.
-void sin_cos_degrees(double deg, double& s, double& c) {
-  const double k = std::floor(deg / 90.0 + 0.5);
-  const double r = deg - k * 90.0;
-  const double x = r * kDegToRad;
-  const double x2 = x * x;
-  const double sn =
-      x * (1.0 +
-           x2 * (-1.0 / 6.0 +
-                 x2 * (1.0 / 120.0 +
-                       x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 +
-                                                   x2 * (-1.0 / 39916800.0 +
-                                                         x2 * (1.0 / 6227020800.0 +
-                                                               x2 * (-1.0 / 1307674368000.0))))))));
-  const double cs =
-      1.0 + x2 * (-1.0 / 2.0 +
-                  x2 * (1.0 / 24.0 +
-                        x2 * (-1.0 / 720.0 +
-                              x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 +
-                                                          x2 * (1.0 / 479001600.0 +
-                                                                x2 * (-1.0 / 87178291200.0)))))));
-  double q = std::fmod(k, 4.0);
-  if (q < 0) q += 4.0;
-  switch (static_cast<int>(q)) {
-    case 0:
-      s = sn;
-      c = cs;
-      break;
-    case 1:
-      s = cs;
-      c = -sn;
-      break;
-    case 2:
-      s = -sn;
-      c = -cs;
-      break;
-    default:
-      s = -cs;
-      c = sn;
-      break;
-  }
-  s += 0.0;  // no negative zeros in the output
-  c += 0.0;
-}
 
 using Quat = std::array<double, 4>;
 
@@ -109,15 +65,10 @@ TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
   return p;
 }
 
-// splitmix64: the project's own seeded generator, here used as a hash of (seed, salt, key).
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
+// splitmix64 (base/rng.h), here used as a hash of (seed, salt, key).
 double hash_unit(std::uint64_t seed, std::uint64_t salt, std::uint64_t key) {
-  const std::uint64_t h = splitmix(seed ^ splitmix(salt ^ splitmix(key)));
+  using base::splitmix64;
+  const std::uint64_t h = splitmix64(seed ^ splitmix64(salt ^ splitmix64(key)));
   return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
 }
 double hash_signed(std::uint64_t seed, std::uint64_t salt, std::uint64_t key) {
@@ -148,11 +99,11 @@ void append_time(std::string& out, double t) {
 }  // namespace
 
 std::array<double, 4> ypr_degrees_to_quaternion(double yaw_deg, double pitch_deg, double roll_deg) {
-  double sy, cy, sp, cp, sr, cr;
-  sin_cos_degrees(yaw_deg / 2.0, sy, cy);
-  sin_cos_degrees(pitch_deg / 2.0, sp, cp);
-  sin_cos_degrees(roll_deg / 2.0, sr, cr);
-  return multiply(multiply({cy, 0.0, sy, 0.0}, {cp, sp, 0.0, 0.0}), {cr, 0.0, 0.0, sr});
+  const auto y = base::det::sincos_degrees(yaw_deg / 2.0);
+  const auto p = base::det::sincos_degrees(pitch_deg / 2.0);
+  const auto r = base::det::sincos_degrees(roll_deg / 2.0);
+  return multiply(multiply({y.cos, 0.0, y.sin, 0.0}, {p.cos, p.sin, 0.0, 0.0}),
+                  {r.cos, 0.0, 0.0, r.sin});
 }
 
 // ---------------------------------------------------------------- evaluation

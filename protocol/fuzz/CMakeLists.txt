@@ -34,7 +34,8 @@ if(NOT IMC_HAVE_LIBFUZZER)
 endif()
 
 set(imc_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB imc_fuzz_codec_sources CONFIGURE_DEPENDS ${imc_fuzz_root}/protocol/*.cpp)
+file(GLOB imc_fuzz_codec_sources CONFIGURE_DEPENDS ${imc_fuzz_root}/base/*.cpp
+     ${imc_fuzz_root}/protocol/*.cpp)
 add_library(imc_protocol_fuzzlib STATIC ${imc_fuzz_codec_sources})
 target_include_directories(imc_protocol_fuzzlib PUBLIC ${imc_fuzz_root})
 if(IMC_FUZZ_XXHASH_INCLUDE)

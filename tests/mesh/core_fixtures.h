@@ -1,7 +1,6 @@
 // Test and benchmark fixtures for the mesh core: small meshes built from indexed
 // triangle lists (grid with a border, tetrahedron, icosphere by midpoint subdivision)
-// and a portable seeded PRNG (std::uniform_*_distribution differs between standard
-// libraries, so ranges are mapped from raw 32-bit outputs here). Test-only code.
+// (tests draw their random numbers from base/rng.h). Test-only code.
 #pragma once
 
 #include <algorithm>
@@ -15,28 +14,6 @@
 #include "mesh/mesh.h"
 
 namespace imc::mesh::fixtures {
-
-// xorshift-style generator with a fixed, documented sequence (splitmix64).
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next64() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint32_t next32() { return static_cast<std::uint32_t>(next64() >> 32); }
-  // Uniform in [0, n) by 64-bit multiply (n > 0); tiny bias is irrelevant for tests.
-  std::uint32_t below(std::uint32_t n) {
-    return static_cast<std::uint32_t>((std::uint64_t{next32()} * n) >> 32);
-  }
-  // Uniform float in [0, 1) from 24 random bits.
-  float unit() { return static_cast<float>(next32() >> 8) * (1.0f / 16777216.0f); }
-
- private:
-  std::uint64_t s_;
-};
 
 // n x n quads in the xz plane, each split in two, spacing `step`; border all round.
 inline Mesh grid(std::uint32_t n, float step = 1.0f) {

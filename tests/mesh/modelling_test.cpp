@@ -8,7 +8,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
+#include "base/rng.h"
 #include "mesh/modelling.h"
 #include "mesh/normals.h"
 #include "mesh/operations.h"
@@ -113,7 +114,7 @@ TEST_CASE("modelling: a drag is a pure function of its total displacement") {
   const glm::vec3 d(0.02f, 0.01f, -0.015f);
   for (int step = 1; step <= 5; ++step) REQUIRE(drag_to(m, *sel, d * (0.2f * step)).ok());
   for (std::size_t i = 0; i < sel->vertices.size(); ++i) {
-    const float w = det::gaussian_falloff(sel->distances[i], 0.15f);
+    const float w = imc::base::det::gaussian_falloff(sel->distances[i], 0.15f);
     CHECK(m.position(sel->vertices[i]) == sel->start[i] + w * (d * 1.0f));
   }
   CHECK(m.position(c) == original.position(c) + d);  // weight 1 at the picked vertex
@@ -140,8 +141,8 @@ TEST_CASE("modelling: drag weights fall off monotonically with the stored distan
   for (std::size_t i = 1; i < dh.size(); ++i) CHECK(dh[i].second <= dh[i - 1].second);
   CHECK(dh.back().second > 0.0f);
   CHECK(dh.back().second >=
-        0.1f * det::gaussian_falloff(0.3f * 0.9999f, 0.3f));  // >= the rim weight
-  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {      // landscape drags move along y only
+        0.1f * imc::base::det::gaussian_falloff(0.3f * 0.9999f, 0.3f));  // >= the rim weight
+  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {  // landscape drags move along y only
     const glm::vec3 p = m.position(VertexId(v)), o = original.position(VertexId(v));
     CHECK(p.x == o.x);
     CHECK(p.z == o.z);
@@ -171,7 +172,7 @@ TEST_CASE("modelling: follow_topology adds split vertices, drops collapsed ones,
   const bool b_selected = static_cast<std::size_t>(ib) < sel->vertices.size();
   CHECK(sel->distances[k] ==
         (b_selected ? 0.5f * (sel->distances[ia] + sel->distances[ib]) : sel->distances[ia]));
-  const float w = det::gaussian_falloff(sel->distances[k], sel->radius_m);
+  const float w = imc::base::det::gaussian_falloff(sel->distances[k], sel->radius_m);
   CHECK(sel->start[k] == m.position(nv) - w * d);
   CHECK(sel->vertices.size() == before + 1);
   // Collapse reported: the removed vertex leaves the selection.
@@ -211,7 +212,7 @@ TEST_CASE("modelling: a long drag with the step clean-up keeps the mesh valid an
   REQUIRE(drag_to(m, *sel, sel->displacement).ok());
   std::uint32_t on_tip = 0;
   for (std::size_t i = 0; i < sel->vertices.size(); ++i) {
-    const float w = det::gaussian_falloff(sel->distances[i], sel->radius_m);
+    const float w = imc::base::det::gaussian_falloff(sel->distances[i], sel->radius_m);
     CHECK(glm::length(m.position(sel->vertices[i]) - (sel->start[i] + w * sel->displacement)) <
           1e-6f);
     if (sel->distances[i] == 0.0f) {
@@ -323,7 +324,7 @@ struct Session {
 // depends only on this file's tools and mesh/operations).
 void run_session(Session& s, std::uint64_t seed, std::uint32_t ops, bool interleave,
                  bool check_valid, bool remesh = true) {
-  fixtures::Rng rng(seed);
+  imc::base::Rng rng(seed);
   ChangeCursor cursor;
   const float l = s.mesh.params().edge_length;
   auto any_vertex = [&]() {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "base/rng.h"
 #include "mesh/normals.h"
 #include "mesh/primitives.h"
 #include "tests/mesh/core_fixtures.h"
@@ -83,7 +84,7 @@ TEST_CASE("normals: the incremental update equals a full recomputation and stays
   ChangeCursor cursor;
   CHECK(update_normals(m, cursor) == m.vertex_count());  // a new cursor sees everything
   CHECK(update_normals(m, cursor) == 0);
-  fixtures::Rng rng(7);
+  imc::base::Rng rng(7);
   for (int round = 0; round < 20; ++round) {
     for (int k = 0; k < 3; ++k) {
       const VertexId v(rng.below(m.vertex_slots()));

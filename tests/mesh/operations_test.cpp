@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "base/rng.h"
 #include "mesh/operations.h"
 #include "mesh/serialize.h"
 #include "mesh/state_hash.h"
@@ -25,7 +26,7 @@ Mesh bipyramid() {
 // One random operation; returns its kind (0 split, 1 collapse, 2 flip, 3 centre) when
 // it changed the mesh, -1 when it was refused or skipped. Splits stop above 1500
 // faces so that collapses keep happening.
-int random_op(Mesh& m, fixtures::Rng& rng) {
+int random_op(Mesh& m, imc::base::Rng& rng) {
   const int kind = static_cast<int>(rng.below(4));
   if (kind == 3) {
     const VertexId v(rng.below(m.vertex_slots()));
@@ -50,7 +51,7 @@ int random_op(Mesh& m, fixtures::Rng& rng) {
 
 std::uint64_t run_script(std::uint64_t seed, int ops) {
   Mesh m = fixtures::icosphere(2);
-  fixtures::Rng rng(seed);
+  imc::base::Rng rng(seed);
   for (int i = 0; i < ops; ++i) (void)random_op(m, rng);
   return state_hash(m);
 }
@@ -205,7 +206,7 @@ TEST_CASE("center_vertex: tangential move only, never on border or sharp") {
 TEST_CASE("random operations keep every invariant; incremental hash equals full") {
   for (std::uint64_t seed : {1ull, 2ull}) {
     Mesh m = seed == 1 ? fixtures::icosphere(2) : fixtures::grid(12, 0.1f);
-    fixtures::Rng rng(seed);
+    imc::base::Rng rng(seed);
     std::array<std::uint32_t, 4> applied{};
     for (int i = 0; i < 20000; ++i) {
       const int k = random_op(m, rng);

@@ -8,22 +8,24 @@
 #include <limits>
 #include <vector>
 
+#include "base/rng.h"
 #include "mesh/import.h"
 
 using namespace imc::mesh;
 
 namespace {
 
+// Points and floats from the project's seeded generator (base/rng.h).
 struct Rng {
-  std::uint64_t s;
-  std::uint32_t next() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<std::uint32_t>(s >> 33);
+  imc::base::Rng r;
+  explicit Rng(std::uint64_t seed) : r(seed) {}
+  std::uint32_t next() { return r.next32(); }
+  float uniform(float lo, float hi) { return lo + (hi - lo) * r.unit(); }
+  glm::vec3 point(float radius) {
+    const float x = uniform(-radius, radius);
+    const float y = uniform(-radius, radius);
+    return {x, y, uniform(-radius, radius)};
   }
-  float uniform(float lo, float hi) {
-    return lo + (hi - lo) * static_cast<float>(next() % 1000000) / 1e6f;
-  }
-  glm::vec3 point(float r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
 };
 
 Mesh cloud(const std::vector<glm::vec3>& points) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 #include "mesh/operations.h"
 #include "mesh/pipes.h"
 #include "mesh/state_hash.h"
@@ -243,7 +243,7 @@ TEST_CASE("pipes: identical strokes give identical meshes and pipe sets") {
       auto e = begin_stroke(set, {0.1f * k, 0, 0}, 0.01f + 0.005f * k, kRed, pp);
       REQUIRE(e.ok());
       for (int s = 1; s <= 6; ++s) {
-        const auto sc = det::sincos(a + 0.4f * static_cast<float>(s));
+        const auto sc = imc::base::det::sincos(a + 0.4f * static_cast<float>(s));
         REQUIRE(extend_pipe(set, m, *e,
                             {0.1f * k + 0.1f * s * sc.cos, 0.1f * s * sc.sin, 0.05f * s}, pp)
                     .ok());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/rng.h"
 #include "mesh/operations.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
@@ -135,7 +136,7 @@ TEST_CASE("tessellate: hard operation cap stops cleanly") {
 
 TEST_CASE("tessellate: many drag edits keep invariants and the incremental hash exact") {
   Mesh m = sphere_with_l(4, 0.075f);
-  fixtures::Rng rng(5);
+  imc::base::Rng rng(5);
   for (int i = 0; i < 60; ++i) {
     const glm::vec3 c =
         glm::normalize(glm::vec3(rng.unit() - 0.5f, rng.unit() - 0.5f, rng.unit() - 0.5f));

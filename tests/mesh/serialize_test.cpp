@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "base/rng.h"
 #include "mesh/serialize.h"
 #include "mesh/state_hash.h"
 #include "mesh/validate.h"
@@ -88,7 +89,7 @@ TEST_CASE("state hash: incremental, full and from-bytes agree; golden value") {
   // Regression golden: the hash of sample() in format version 1. It changes only if
   // the canonical format or the fixture changes; then bump the format version.
   CHECK(full_state_hash(m) == 0x7204b9576e5c6981ull);
-  fixtures::Rng rng(7);
+  imc::base::Rng rng(7);
   for (int i = 0; i < 3000; ++i) {
     const VertexId v(rng.below(m.vertex_slots()));
     switch (rng.below(4)) {
@@ -163,7 +164,7 @@ TEST_CASE("deserialize: section sizes, ids and flags") {
 
 TEST_CASE("deserialize: random corruption never crashes and never yields an invalid mesh") {
   const auto good = serialize(fixtures::icosphere(1));
-  fixtures::Rng rng(11);
+  imc::base::Rng rng(11);
   int accepted = 0;
   for (int i = 0; i < 3000; ++i) {
     auto b = good;
@@ -187,7 +188,7 @@ TEST_CASE("deserialize: random corruption never crashes and never yields an inva
 
 TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the same mesh") {
   Mesh m = fixtures::icosphere(3);
-  fixtures::Rng rng(5);
+  imc::base::Rng rng(5);
   for (int i = 0; i < 40; ++i)
     m.delete_vertex(m.add_vertex({rng.unit(), 0, 0}));  // free-list entries
   const auto bytes = serialize(m);

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include "base/rng.h"
+
 #include <string>
 
 using namespace imc::protocol;
@@ -276,14 +278,8 @@ TEST_CASE(
   f.other_markers.push_back({"m", {1, 2, 3}});
   const std::string good = *write_reply(f).value;
   const std::string alphabet = "0123456789.,-+[]# eE\n\rTargetMarkerPosjoy0glasses\t\x01\xff";
-  std::uint64_t state = 12345;
-  auto next = [&state] {  // splitmix64
-    state += 0x9e3779b97f4a7c15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  };
+  imc::base::Rng rng(12345);
+  auto next = [&rng] { return rng.next64(); };
   int parsed = 0, rejected = 0;
   for (int i = 0; i < 20000; ++i) {
     std::string line = good;

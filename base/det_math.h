@@ -1,13 +1,14 @@
 // Deterministic transcendental functions for the replicated path (DESIGN.md §4 rule 3):
 // sin, cos, sincos, exp, atan, atan2, asin, acos and sqrt built only from IEEE + - * /
 // and sqrt (no libm, no fma), so every compiler, libc and -O level gives the same bits.
-// Pure functions, no state, thread-safe. On the replicated path.
-// Accuracy (asserted in tests/mesh/det_math_test.cpp): see docs/mesh_files.md §1.
+// Pure functions, no state, thread-safe. On the replicated path (mesh/ operations) and
+// in the motion scripts of imc-tracksim (sincos_degrees), the one place for both.
+// Accuracy (asserted in tests/base/det_math_test.cpp): see docs/mesh_files.md §1.
 #pragma once
 
 #include <cmath>
 
-namespace imc::mesh::det {
+namespace imc::base::det {
 
 // Exactly the doubles nearest to the constants (not computed at run time).
 inline constexpr double kPi = 0x1.921fb54442d18p+1;
@@ -28,6 +29,14 @@ struct SinCos {
 double sin(double x);
 double cos(double x);
 SinCos<double> sincos(double x);
+
+// sin and cos of `deg` degrees, for motion scripts (angles that people write): whole
+// quadrants are removed in degrees, exactly, so multiples of 90 give exact 0 and +-1,
+// then Taylor polynomials to x^15 (sin) and x^14 (cos) on [-pi/4, pi/4]. No negative
+// zeros. Its bits define the replies of every tracksim script and the captures made
+// from them, so it keeps its own polynomials (sincos's differ in the last bit for about
+// one angle in five).
+SinCos<double> sincos_degrees(double deg);
 
 // exp: k = round(x / ln 2), two-part ln 2, Taylor polynomial of degree 14 on
 // |r| <= ln2/2, exact scaling by 2^k. Within 1 ulp for normal results;
@@ -83,4 +92,4 @@ inline constexpr double kGaussianK = 4.5;
 double gaussian_falloff(double distance, double radius);
 float gaussian_falloff(float distance, float radius);
 
-}  // namespace imc::mesh::det
+}  // namespace imc::base::det

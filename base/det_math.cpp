@@ -1,13 +1,13 @@
 // Deterministic transcendentals from + - * / and sqrt only (see det_math.h).
 // Constants are hexadecimal literals, so their bits do not depend on a compiler's
 // decimal conversion; they were computed at 300-bit precision (mpmath).
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 #include <bit>
 #include <cstdint>
 #include <limits>
 
-namespace imc::mesh::det {
+namespace imc::base::det {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -153,6 +153,53 @@ double cos(double x) {
 SinCos<float> sincos(float x) {
   const SinCos<double> d = sincos(static_cast<double>(x));
   return {static_cast<float>(d.sin), static_cast<float>(d.cos)};
+}
+
+// ---- sin / cos of degrees (motion scripts) -------------------------------------------
+namespace {
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+}  // namespace
+
+SinCos<double> sincos_degrees(double deg) {
+  const double k = std::floor(deg / 90.0 + 0.5);  // floor and fmod are exact
+  const double r = deg - k * 90.0;
+  const double x = r * kDegToRad;
+  const double x2 = x * x;
+  const double sn =
+      x * (1.0 +
+           x2 * (-1.0 / 6.0 +
+                 x2 * (1.0 / 120.0 +
+                       x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 +
+                                                   x2 * (-1.0 / 39916800.0 +
+                                                         x2 * (1.0 / 6227020800.0 +
+                                                               x2 * (-1.0 / 1307674368000.0))))))));
+  const double cs =
+      1.0 + x2 * (-1.0 / 2.0 +
+                  x2 * (1.0 / 24.0 +
+                        x2 * (-1.0 / 720.0 +
+                              x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 +
+                                                          x2 * (1.0 / 479001600.0 +
+                                                                x2 * (-1.0 / 87178291200.0)))))));
+  double q = std::fmod(k, 4.0);
+  if (q < 0) q += 4.0;
+  SinCos<double> out{};
+  switch (static_cast<int>(q)) {
+    case 0:
+      out = {sn, cs};
+      break;
+    case 1:
+      out = {cs, -sn};
+      break;
+    case 2:
+      out = {-sn, -cs};
+      break;
+    default:
+      out = {-cs, sn};
+      break;
+  }
+  out.sin += 0.0;  // no negative zeros in the output
+  out.cos += 0.0;
+  return out;
 }
 
 // ---- exp ------------------------------------------------------------------------
@@ -314,4 +361,4 @@ float gaussian_falloff(float distance, float radius) {
       gaussian_falloff(static_cast<double>(distance), static_cast<double>(radius)));
 }
 
-}  // namespace imc::mesh::det
+}  // namespace imc::base::det

@@ -1,6 +1,6 @@
-// det_math: accuracy against libm (which is allowed in tests, never in mesh/), golden
+// det_math: accuracy against libm (which is allowed in tests, never in base/ or mesh/), golden
 // bit patterns that catch an algorithm change or FMA contraction, and edge cases.
-#include "mesh/det_math.h"
+#include "base/det_math.h"
 
 #include <doctest/doctest.h>
 
@@ -10,7 +10,7 @@
 #include <initializer_list>
 #include <limits>
 
-namespace det = imc::mesh::det;
+namespace det = imc::base::det;
 
 namespace {
 
@@ -187,4 +187,23 @@ TEST_CASE("gaussian_falloff: 1 at the centre, exp(-4.5) at the radius edge, 0 ou
     previous = w;
   }
   CHECK(det::gaussian_falloff(0.05f, 0.1f) == static_cast<float>(det::exp(-4.5 * 0.25)));
+}
+
+TEST_CASE("det_math: sincos_degrees is exact on quadrants and has no negative zero") {
+  for (int q = -8; q <= 8; ++q) {
+    const auto sc = det::sincos_degrees(90.0 * q);
+    const int k = ((q % 4) + 4) % 4;
+    CHECK(sc.sin == (k == 1 ? 1.0 : k == 3 ? -1.0 : 0.0));
+    CHECK(sc.cos == (k == 0 ? 1.0 : k == 2 ? -1.0 : 0.0));
+    CHECK_FALSE(std::signbit(sc.sin == 0.0 ? sc.sin : 1.0));
+    CHECK_FALSE(std::signbit(sc.cos == 0.0 ? sc.cos : 1.0));
+  }
+  for (double deg = -720.0; deg <= 720.0; deg += 0.37) {
+    const auto sc = det::sincos_degrees(deg);
+    const double x = deg * (3.14159265358979323846 / 180.0);
+    CHECK(std::abs(sc.sin - std::sin(x)) < 1e-14);  // x itself is rounded
+    CHECK(std::abs(sc.cos - std::cos(x)) < 1e-14);
+  }
+  // Golden bits: the motion scripts' replies depend on them.
+  CHECK(bits(det::sincos_degrees(30.0).sin) == bits(0.49999999999999994));
 }

@@ -1,0 +1,2 @@
+#include "base/error.h"
+#include "mesh/mesh.h"
