@@ -33,7 +33,7 @@ std::string sample_reply() {
       "bench.track");
   SimSample x = s.value->sample(3.21);
   x.frame.id = 123456;
-  return *write_reply(x.frame).value;
+  return write_reply(x.frame).value();
 }
 
 void BM_TrackingParseReply(benchmark::State& state) {
@@ -49,7 +49,7 @@ void BM_TrackingParseReply(benchmark::State& state) {
 BENCHMARK(BM_TrackingParseReply);
 
 void BM_TrackingWriteReply(benchmark::State& state) {
-  const TrackingFrame frame = *parse_reply(sample_reply()).value;
+  const TrackingFrame frame = parse_reply(sample_reply()).value();
   for (auto _ : state) {
     auto r = write_reply(frame);
     benchmark::DoNotOptimize(r);
@@ -66,7 +66,7 @@ void BM_TcpBroadcastRoundTrip8(benchmark::State& state) {
   TcpServer server(
       server_io, {},
       {nullptr, [&](SessionId, std::span<const std::uint8_t> b) { acked += b.size(); }, nullptr});
-  if (server.listen("127.0.0.1", 0)) {
+  if (!server.listen("127.0.0.1", 0).ok()) {
     state.SkipWithError("listen failed");
     return;
   }
@@ -83,7 +83,7 @@ void BM_TcpBroadcastRoundTrip8(benchmark::State& state) {
                            clients[i]->send(ack);
                        },
                        nullptr}));
-    clients.back()->start("127.0.0.1", server.port());
+    (void)clients.back()->start("127.0.0.1", server.port());  // numeric address: cannot fail
   }
   auto guard = boost::asio::make_work_guard(client_io);
   std::thread client_thread([&] { client_io.run(); });

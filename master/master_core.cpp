@@ -137,7 +137,7 @@ protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command
   if (!protocol::is_replicated(command)) {
     return protocol::Error{protocol::ErrorKind::bad_value,
                            "submit",
-                           0,
+                           {},
                            "command",
                            "a replicated command",
                            std::string(protocol::command_name(command))};
@@ -146,7 +146,7 @@ protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command
   const std::uint64_t before = scene_.last_seq();
   emit(std::move(command), out);
   if (out.empty() || scene_.last_seq() == before) {
-    return protocol::Error{protocol::ErrorKind::bad_value,     "submit",  0, "command",
+    return protocol::Error{protocol::ErrorKind::bad_value,     "submit",  {}, "command",
                            "applicable to the master's scene", "rejected"};
   }
   return std::move(out.back());

@@ -2,6 +2,8 @@
 
 namespace imc::protocol {
 
+using base::ErrorKind;
+
 void put_u16(std::vector<std::uint8_t>& out, std::uint16_t v) {
   out.push_back(static_cast<std::uint8_t>(v));
   out.push_back(static_cast<std::uint8_t>(v >> 8));
@@ -39,11 +41,12 @@ void Writer::blob(const char*, const std::vector<std::uint8_t>& b) {
   out_.insert(out_.end(), b.begin(), b.end());
 }
 
-bool Reader::fail_at(std::uint64_t at, ErrorKind kind, std::string field, std::string expected,
-                     std::string got) {
+bool Reader::fail_at(std::uint64_t at, base::ErrorKind kind, std::string field,
+                     std::string expected, std::string got) {
   if (ok_) {
     ok_ = false;
-    error_ = Error{kind, context_, at, std::move(field), std::move(expected), std::move(got)};
+    error_.emplace(kind, context_, base::at_offset(at), std::move(field), std::move(expected),
+                   std::move(got));
   }
   return false;
 }

@@ -8,6 +8,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -76,7 +77,7 @@ class Reader {
     std::uint8_t raw = 0;
     if (!u8(field, raw)) return false;
     if (raw > static_cast<std::uint8_t>(max)) {
-      return fail_at(at, ErrorKind::bad_value, field,
+      return fail_at(at, base::ErrorKind::bad_value, field,
                      "0.." + std::to_string(static_cast<unsigned>(max)), std::to_string(raw));
     }
     v = static_cast<E>(raw);
@@ -87,13 +88,15 @@ class Reader {
   // A list length: <= max_list_items and no more items than the bytes left can hold.
   bool count(const char* field, std::uint32_t& n, std::uint32_t min_item_bytes);
 
-  bool fail_at(std::uint64_t at, ErrorKind kind, std::string field, std::string expected,
+  // Records the first failure (at byte offset `at` of the stream); later ones are ignored.
+  bool fail_at(std::uint64_t at, base::ErrorKind kind, std::string field, std::string expected,
                std::string got);
   // Succeeds only when every byte was consumed.
   bool expect_end(const char* what);
 
   [[nodiscard]] bool ok() const { return ok_; }
-  [[nodiscard]] const Error& error() const { return error_; }
+  // The first failure; only when !ok().
+  [[nodiscard]] const base::Error& error() const { return *error_; }
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - pos_; }
   [[nodiscard]] std::uint64_t offset() const { return base_ + pos_; }
   [[nodiscard]] const Limits& limits() const { return limits_; }
@@ -109,7 +112,7 @@ class Reader {
   Limits limits_;
   bool in_body_ = false;
   bool ok_ = true;
-  Error error_;
+  std::optional<base::Error> error_;
 };
 
 }  // namespace imc::protocol

@@ -6,6 +6,8 @@
 #include "protocol/bytes.h"
 
 namespace imc::protocol {
+
+using base::ErrorKind;
 namespace {
 
 // ---- the one layout definition, shared by Writer (encode) and Reader (decode) ------
@@ -280,7 +282,7 @@ int find_row(std::uint8_t category, std::uint8_t command) {
 }
 
 template <std::size_t I>
-Result<Command> decode_as(Reader& r) {
+base::Result<Command> decode_as(Reader& r) {
   std::variant_alternative_t<I, Command> value;
   fields(r, value);
   if (!r.expect_end("body")) return r.error();
@@ -288,8 +290,8 @@ Result<Command> decode_as(Reader& r) {
 }
 
 template <std::size_t... I>
-Result<Command> decode_index(std::size_t index, Reader& r, std::index_sequence<I...>) {
-  using Fn = Result<Command> (*)(Reader&);
+base::Result<Command> decode_index(std::size_t index, Reader& r, std::index_sequence<I...>) {
+  using Fn = base::Result<Command> (*)(Reader&);
   static constexpr Fn kDecoders[] = {&decode_as<I>...};
   return kDecoders[index](r);
 }
@@ -383,37 +385,42 @@ Bytes encode(const Command& c) {
   return out;
 }
 
-Result<Command> decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+base::Result<Command> decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
   Reader r(bytes, "command", options.base_offset, options.limits);
   std::uint8_t category = 0;
   std::uint8_t command = 0;
   r.u8("category", category);
   if (r.ok() && (category == 0 || category > static_cast<std::uint8_t>(Category::session))) {
-    return Error{ErrorKind::unknown_category, "command", options.base_offset, "category", "",
-                 std::to_string(category)};
+    return base::Error{ErrorKind::unknown_category,
+                       "command",
+                       base::at_offset(options.base_offset),
+                       "category",
+                       "",
+                       std::to_string(category)};
   }
   r.u8("command", command);
   if (!r.ok()) return r.error();
   const int index = find_row(category, command);
   if (index < 0) {
-    return Error{ErrorKind::unknown_command,
-                 "command",
-                 options.base_offset + 1,
-                 "command",
-                 std::string(category_name(static_cast<Category>(category))),
-                 std::to_string(command)};
+    return base::Error{ErrorKind::unknown_command,
+                       "command",
+                       base::at_offset(options.base_offset + 1),
+                       "command",
+                       std::string(category_name(static_cast<Category>(category))),
+                       std::to_string(command)};
   }
   const Descriptor& d = kTable[static_cast<std::size_t>(index)];
   if (options.sender == Peer::client && d.server_only) {
-    return Error{ErrorKind::server_only, "command", options.base_offset, "command", "",
-                 std::string(d.name)};
+    return base::Error{
+        ErrorKind::server_only, "command", base::at_offset(options.base_offset), "command", "",
+        std::string(d.name)};
   }
   r.enter_body(std::string(d.name));
   return decode_index(static_cast<std::size_t>(index), r,
                       std::make_index_sequence<std::variant_size_v<Command>>{});
 }
 
-Result<Command> decode(std::span<const std::uint8_t> bytes, const Limits& limits) {
+base::Result<Command> decode(std::span<const std::uint8_t> bytes, const Limits& limits) {
   return decode(bytes, DecodeOptions{limits, Peer::server, 0});
 }
 

@@ -341,8 +341,9 @@ struct DecodeOptions {
   std::uint64_t base_offset = 0;  // stream offset of bytes[0], for error messages
 };
 // One whole command; trailing bytes, unknown ids and out-of-range values are errors.
-[[nodiscard]] Result<Command> decode(std::span<const std::uint8_t> bytes,
-                                     const DecodeOptions& options);
-[[nodiscard]] Result<Command> decode(std::span<const std::uint8_t> bytes, const Limits& limits);
+[[nodiscard]] base::Result<Command> decode(std::span<const std::uint8_t> bytes,
+                                           const DecodeOptions& options);
+[[nodiscard]] base::Result<Command> decode(std::span<const std::uint8_t> bytes,
+                                           const Limits& limits);
 
 }  // namespace imc::protocol

@@ -7,6 +7,8 @@
 
 namespace imc::protocol {
 
+using base::ErrorKind;
+
 void encode_frame_into(std::span<const std::uint8_t> payload, const FrameOptions& options,
                        std::vector<std::uint8_t>& out) {
   const std::size_t start = out.size();
@@ -39,7 +41,7 @@ std::vector<std::uint8_t> encode_frame(const Command& c, const FrameOptions& opt
   return out;
 }
 
-Result<Command> decode_command(const Frame& frame, const Limits& limits, Peer sender) {
+base::Result<Command> decode_command(const Frame& frame, const Limits& limits, Peer sender) {
   return decode(frame.payload, DecodeOptions{limits, sender, frame.offset + kFrameHeaderBytes});
 }
 
@@ -62,30 +64,30 @@ void FrameDecoder::reset(std::uint64_t offset) {
   failed_ = false;
 }
 
-std::optional<Result<Frame>> FrameDecoder::next() {
+std::optional<base::Result<Frame>> FrameDecoder::next() {
   if (failed_ || buffered() < kFrameHeaderBytes) return std::nullopt;
   const std::uint8_t* h = buf_.data() + head_;
   const std::uint32_t length = load_u32(h);
   const std::uint8_t flags = h[4];
-  auto fail = [this](Error e) -> std::optional<Result<Frame>> {
+  auto fail = [this](base::Error e) -> std::optional<base::Result<Frame>> {
     failed_ = true;
     dropped_ += buffered();
     buf_.clear();
     head_ = 0;
-    return Result<Frame>(std::move(e));
+    return base::Result<Frame>(std::move(e));
   };
   if (length > limits_.max_frame_bytes) {
-    return fail({ErrorKind::over_limit, "frame", offset_, "length",
+    return fail({ErrorKind::over_limit, "frame", base::at_offset(offset_), "length",
                  std::to_string(limits_.max_frame_bytes), std::to_string(length)});
   }
   if ((flags & ~kFrameKnownFlags) != 0) {
-    return fail({ErrorKind::bad_value, "frame", offset_ + 4, "flags", "bits 0x03 only",
-                 std::to_string(flags)});
+    return fail({ErrorKind::bad_value, "frame", base::at_offset(offset_ + 4), "flags",
+                 "bits 0x03 only", std::to_string(flags)});
   }
   const std::size_t check_bytes = (flags & kFrameChecksum) != 0 ? 8 : 0;
   const std::size_t size_bytes = (flags & kFrameCompressed) != 0 ? 4 : 0;
   if (length < check_bytes + size_bytes) {
-    return fail({ErrorKind::bad_value, "frame", offset_, "length",
+    return fail({ErrorKind::bad_value, "frame", base::at_offset(offset_), "length",
                  "at least " + std::to_string(check_bytes + size_bytes), std::to_string(length)});
   }
   if (buffered() < kFrameHeaderBytes + length) return std::nullopt;
@@ -97,8 +99,8 @@ std::optional<Result<Frame>> FrameDecoder::next() {
     const std::uint64_t stored = load_u64(body + content);
     const std::uint64_t computed = XXH3_64bits(body, content);
     if (stored != computed) {
-      return fail({ErrorKind::bad_checksum, "frame", body_offset + content, "checksum",
-                   hex64(stored), hex64(computed)});
+      return fail({ErrorKind::bad_checksum, "frame", base::at_offset(body_offset + content),
+                   "checksum", hex64(stored), hex64(computed)});
     }
   }
   Frame frame;
@@ -108,10 +110,10 @@ std::optional<Result<Frame>> FrameDecoder::next() {
   if (size_bytes != 0) {
     const std::uint32_t raw = load_u32(body);
     if (raw > limits_.max_decompressed_bytes) {
-      return fail({ErrorKind::over_limit, "frame", body_offset, "raw size",
+      return fail({ErrorKind::over_limit, "frame", base::at_offset(body_offset), "raw size",
                    std::to_string(limits_.max_decompressed_bytes), std::to_string(raw)});
     }
-    Result<std::vector<std::uint8_t>> inflated =
+    base::Result<std::vector<std::uint8_t>> inflated =
         inflate_exact({body + 4, content - 4}, raw, ZlibSite{"frame", body_offset + 4, "payload"});
     if (!inflated.ok()) return fail(inflated.error());
     frame.payload = std::move(inflated).value();
@@ -120,7 +122,7 @@ std::optional<Result<Frame>> FrameDecoder::next() {
   }
   head_ += kFrameHeaderBytes + length;
   offset_ += kFrameHeaderBytes + length;
-  return Result<Frame>(std::move(frame));
+  return base::Result<Frame>(std::move(frame));
 }
 
 }  // namespace imc::protocol

@@ -44,7 +44,8 @@ struct Frame {
 
 // Decodes the payload as one command; error offsets count from the frame body start
 // (in decompressed bytes for a compressed frame).
-[[nodiscard]] Result<Command> decode_command(const Frame& frame, const Limits& limits, Peer sender);
+[[nodiscard]] base::Result<Command> decode_command(const Frame& frame, const Limits& limits,
+                                                   Peer sender);
 
 class FrameDecoder {
  public:
@@ -57,7 +58,7 @@ class FrameDecoder {
   // A complete frame, an error (the decoder then stays failed: a byte stream cannot
   // resynchronise), or nullopt when more bytes are needed. A header whose length is
   // over the limit is reported as soon as the header is complete.
-  [[nodiscard]] std::optional<Result<Frame>> next();
+  [[nodiscard]] std::optional<base::Result<Frame>> next();
 
   [[nodiscard]] bool failed() const { return failed_; }
   [[nodiscard]] std::uint64_t offset() const { return offset_; }  // next frame's offset

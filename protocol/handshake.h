@@ -25,12 +25,12 @@ struct HandshakePolicy {
 
 [[nodiscard]] Hello make_hello(const HandshakePolicy& self);
 // Why `hello` is refused, or Ok. The message of the error is the REJECT reason.
-[[nodiscard]] Status check_hello(const Hello& hello, const HandshakePolicy& server);
+[[nodiscard]] base::Status check_hello(const Hello& hello, const HandshakePolicy& server);
 // WELCOME (carrying `client_id`) or REJECT for a client's HELLO.
 [[nodiscard]] std::variant<Welcome, Reject> answer_hello(const Hello& hello,
                                                          const HandshakePolicy& server,
                                                          std::uint32_t client_id);
 // The client's check of the server's WELCOME (the same rules, the other way round).
-[[nodiscard]] Status check_welcome(const Welcome& welcome, const HandshakePolicy& client);
+[[nodiscard]] base::Status check_welcome(const Welcome& welcome, const HandshakePolicy& client);
 
 }  // namespace imc::protocol

@@ -4,6 +4,8 @@
 
 namespace imc::protocol {
 
+using base::ErrorKind;
+
 void append_segment(std::vector<std::uint8_t>& merged, std::uint32_t sender,
                     std::span<const std::uint8_t> data) {
   merged.push_back(static_cast<std::uint8_t>(Category::separator));
@@ -45,7 +47,7 @@ std::optional<SenderEvent> SeparatedStreamDecoder::next() {
       merged_offset_ += take;
       segment_left_ -= static_cast<std::uint32_t>(take);
       if (s != nullptr && !s->skipping) {
-        if (std::optional<Result<Frame>> f = s->frames.next()) {
+        if (std::optional<base::Result<Frame>> f = s->frames.next()) {
           if (f->ok()) {
             ++counters_.frames;
           } else {
@@ -70,8 +72,9 @@ std::optional<SenderEvent> SeparatedStreamDecoder::next() {
     if (p[0] != static_cast<std::uint8_t>(Category::separator)) {
       failed_ = true;
       ++counters_.errors;
-      return SenderEvent{0xFFFFFFFFu, Error{ErrorKind::bad_value, "separator", merged_offset_,
-                                            "marker", "0", std::to_string(p[0])}};
+      return SenderEvent{0xFFFFFFFFu, base::Error{ErrorKind::bad_value, "separator",
+                                                  base::at_offset(merged_offset_), "marker", "0",
+                                                  std::to_string(p[0])}};
     }
     sender_ = load_u32(p + 1);
     segment_left_ = load_u32(p + 5);
@@ -81,10 +84,10 @@ std::optional<SenderEvent> SeparatedStreamDecoder::next() {
     ++counters_.segments;
     if (sender_state(sender_) == nullptr) {
       ++counters_.errors;
-      return SenderEvent{
-          sender_,
-          Error{ErrorKind::over_limit, "separator", merged_offset_ - kSeparatorBytes, "senders",
-                std::to_string(limits_.max_senders), std::to_string(senders_.size() + 1)}};
+      return SenderEvent{sender_, base::Error{ErrorKind::over_limit, "separator",
+                                              base::at_offset(merged_offset_ - kSeparatorBytes),
+                                              "senders", std::to_string(limits_.max_senders),
+                                              std::to_string(senders_.size() + 1)}};
     }
   }
   return std::nullopt;

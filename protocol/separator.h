@@ -24,7 +24,7 @@ void append_segment(std::vector<std::uint8_t>& merged, std::uint32_t sender,
 
 struct SenderEvent {
   std::uint32_t sender = 0;
-  Result<Frame> frame;  // a frame of that sender, or why its segment was dropped
+  base::Result<Frame> frame;  // a frame of that sender, or why its segment was dropped
 };
 
 struct SeparatedStreamCounters {

@@ -10,6 +10,8 @@
 
 namespace imc::protocol {
 
+using base::ErrorKind;
+
 namespace {
 
 struct Range {
@@ -127,19 +129,20 @@ std::vector<std::uint8_t> SnapshotEncoder::encode(const SnapshotContents& s,
   return assemble(s, pieces);
 }
 
-Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob, const Limits& limits,
-                                         const SnapshotHasher& hasher) {
+base::Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,
+                                               const Limits& limits, const SnapshotHasher& hasher) {
   SnapshotContents s;
-  const Status st = decode_snapshot_into(blob, limits, s, hasher);
+  const base::Status st = decode_snapshot_into(blob, limits, s, hasher);
   if (!st.ok()) return st.error();
   return s;
 }
 
-Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits,
-                            SnapshotContents& s, const SnapshotHasher& hasher) {
-  auto err = [](ErrorKind k, std::uint64_t at, std::string field, std::string expected,
+base::Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits,
+                                  SnapshotContents& s, const SnapshotHasher& hasher) {
+  auto err = [](base::ErrorKind k, std::uint64_t at, std::string field, std::string expected,
                 std::string got) {
-    return Error{k, "snapshot", at, std::move(field), std::move(expected), std::move(got)};
+    return base::Error{
+        k, "snapshot", base::at_offset(at), std::move(field), std::move(expected), std::move(got)};
   };
   if (blob.size() < kSnapshotHeaderBytes) {
     return err(ErrorKind::truncated_header, 0, "header", std::to_string(kSnapshotHeaderBytes),
@@ -219,7 +222,7 @@ Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& li
     if (p[at + 8] == kSegmentStored) {
       if (raw != 0) std::memcpy(s.raw.data() + out, p + in, raw);
     } else {
-      const Status st =
+      const base::Status st =
           inflate_into(blob.subspan(in, data), std::span<std::uint8_t>(s.raw.data() + out, raw),
                        ZlibSite{"snapshot", in, "segment " + std::to_string(i)}, ZlibWrap::raw);
       if (!st.ok()) return st.error();
@@ -233,7 +236,7 @@ Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& li
       return err(ErrorKind::bad_hash, 16, "state hash", hex64(s.state_hash), hex64(computed));
     }
   }
-  return Ok{};
+  return base::Ok{};
 }
 
 }  // namespace imc::protocol

@@ -86,12 +86,13 @@ class SnapshotEncoder {
 // Checks magic, version, flags, sizes (raw size against max_decompressed_bytes, the
 // segment table against the data before allocating), inflates every segment to
 // exactly its raw size, and when `hasher` is set checks the hash.
-[[nodiscard]] Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,
-                                                       const Limits& limits,
-                                                       const SnapshotHasher& hasher = {});
+[[nodiscard]] base::Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,
+                                                             const Limits& limits,
+                                                             const SnapshotHasher& hasher = {});
 // The same into `out`, whose raw buffer keeps its capacity (a replica restoring again
 // writes into memory it already has). On error `out` holds nothing useful.
-[[nodiscard]] Status decode_snapshot_into(std::span<const std::uint8_t> blob, const Limits& limits,
-                                          SnapshotContents& out, const SnapshotHasher& hasher = {});
+[[nodiscard]] base::Status decode_snapshot_into(std::span<const std::uint8_t> blob,
+                                                const Limits& limits, SnapshotContents& out,
+                                                const SnapshotHasher& hasher = {});
 
 }  // namespace imc::protocol

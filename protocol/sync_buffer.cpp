@@ -5,6 +5,8 @@
 #include "protocol/bytes.h"
 
 namespace imc::protocol {
+
+using base::ErrorKind;
 namespace {
 
 constexpr std::size_t kChecksumAt = kSyncBufferBytes - 8;
@@ -38,14 +40,23 @@ std::vector<std::uint8_t> encode_sync_buffer(const SyncBuffer& s) {
   return out;
 }
 
-Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
-  auto err = [](ErrorKind k, std::uint64_t at, std::string field, std::string expected,
+base::Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
+  auto err = [](base::ErrorKind k, std::uint64_t at, std::string field, std::string expected,
                 std::string got) {
-    return Error{k, "sync buffer", at, std::move(field), std::move(expected), std::move(got)};
+    return base::Error{k,
+                       "sync buffer",
+                       base::at_offset(at),
+                       std::move(field),
+                       std::move(expected),
+                       std::move(got)};
   };
   if (d.size() != kSyncBufferBytes) {
-    return err(ErrorKind::bad_value, 0, "datagram size", std::to_string(kSyncBufferBytes),
-               std::to_string(d.size()));
+    return base::Error{ErrorKind::bad_value,
+                       "sync buffer",
+                       {},
+                       "datagram size",
+                       std::to_string(kSyncBufferBytes),
+                       std::to_string(d.size())};
   }
   if (load_u32(d.data()) != load_u32(kSyncMagic)) {
     return err(ErrorKind::bad_value, 0, "magic", hex64(load_u32(kSyncMagic)),
@@ -77,7 +88,7 @@ Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> d) {
 }
 
 SyncVerdict SyncFilter::accept(std::span<const std::uint8_t> datagram) {
-  Result<SyncBuffer> r = decode_sync_buffer(datagram);
+  base::Result<SyncBuffer> r = decode_sync_buffer(datagram);
   if (!r.ok()) {
     last_error_ = r.error();
     ++counters_.garbled;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -35,7 +36,7 @@ struct SyncBuffer {
 
 [[nodiscard]] std::vector<std::uint8_t> encode_sync_buffer(const SyncBuffer& s);
 // Size, magic, version, reserved bytes and checksum are all checked.
-[[nodiscard]] Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> datagram);
+[[nodiscard]] base::Result<SyncBuffer> decode_sync_buffer(std::span<const std::uint8_t> datagram);
 
 enum class SyncVerdict : std::uint8_t { accepted, garbled, stale, duplicate, out_of_order };
 
@@ -60,14 +61,15 @@ class SyncFilter {
   [[nodiscard]] bool has_pose() const { return has_pose_; }
   [[nodiscard]] const SyncBuffer& newest() const { return newest_; }
   [[nodiscard]] const SyncCounters& counters() const { return counters_; }
-  [[nodiscard]] const Error& last_error() const { return last_error_; }
+  // Why the last garbled datagram was refused; none before the first.
+  [[nodiscard]] const std::optional<base::Error>& last_error() const { return last_error_; }
 
  private:
   SyncBuffer newest_;
   bool has_pose_ = false;
   std::uint64_t seen_ = 0;  // bit i: newest.sequence - 1 - i was seen
   SyncCounters counters_;
-  Error last_error_;
+  std::optional<base::Error> last_error_;
 };
 
 }  // namespace imc::protocol

@@ -53,14 +53,14 @@ class ReplyParser {
  public:
   ReplyParser(std::string_view line, const TrackingLimits& limits) : s_(line), limits_(limits) {}
 
-  TrackingResult<TrackingFrame> run();
+  base::Result<TrackingFrame> run();
 
  private:
   void skip_blanks() {
     while (pos_ < s_.size() && is_blank(s_[pos_])) ++pos_;
   }
   bool fail(std::size_t at, std::string what) {
-    error_ = {at, "tracking reply at byte " + std::to_string(at) + ": " + std::move(what)};
+    error_.emplace(base::ErrorKind::syntax, "tracking reply", base::at_offset(at), std::move(what));
     return false;
   }
   bool parse_id(TrackingFrame& frame);
@@ -81,54 +81,51 @@ class ReplyParser {
   std::string_view s_;
   const TrackingLimits& limits_;
   std::size_t pos_ = 0;
-  TrackingError error_;
+  std::optional<base::Error> error_;
 };
 
-TrackingResult<TrackingFrame> ReplyParser::run() {
-  TrackingResult<TrackingFrame> result;
+base::Result<TrackingFrame> ReplyParser::run() {
+  using base::ErrorKind;
   if (s_.size() > limits_.max_line_bytes) {
-    result.error = {0, "tracking reply: line of " + std::to_string(s_.size()) +
-                           " bytes exceeds the limit of " + std::to_string(limits_.max_line_bytes) +
-                           " bytes"};
-    return result;
+    return base::Error{ErrorKind::over_limit,
+                       "tracking reply",
+                       {},
+                       "line of " + std::to_string(s_.size()) + " bytes exceeds the limit of " +
+                           std::to_string(limits_.max_line_bytes) + " bytes"};
   }
   if (s_.empty() || s_.back() != '\n') {
-    result.error = {s_.size(), "tracking reply: missing final '\\n'"};
-    return result;
+    return base::Error{ErrorKind::syntax, "tracking reply", base::at_offset(s_.size()),
+                       "missing final '\\n'"};
   }
   std::size_t digits = 0;
   while (digits < s_.size() && is_digit(s_[digits])) ++digits;
   if (digits == 0) {
     fail(0, "expected a decimal length, got " + got_token(s_, 0));
-    result.error = error_;
-    return result;
+    return *error_;
   }
   std::uint64_t length = 0;
   const auto [end, ec] = std::from_chars(s_.data(), s_.data() + digits, length);
   (void)end;
   if (ec != std::errc() || digits > 10) {
     fail(0, "length field '" + std::string(s_.substr(0, digits)) + "' is too large");
-    result.error = error_;
-    return result;
+    return *error_;
   }
   if (digits >= s_.size() || s_[digits] != ' ') {
     fail(digits, "expected ' ' after the length, got " + got_char(s_, digits));
-    result.error = error_;
-    return result;
+    return *error_;
   }
   const std::size_t body = s_.size() - digits - 1;
   if (length != body) {
-    result.error = {0, "tracking reply: length field says " + std::to_string(length) +
-                           " bytes, line has " + std::to_string(body)};
-    return result;
+    return base::Error{
+        ErrorKind::size_mismatch,
+        "tracking reply",
+        {},
+        "length field says " + std::to_string(length) + " bytes, line has " + std::to_string(body)};
   }
   pos_ = digits + 1;
   TrackingFrame frame;
   skip_blanks();
-  if (pos_ < s_.size() && s_[pos_] == '#' && !parse_id(frame)) {
-    result.error = error_;
-    return result;
-  }
+  if (pos_ < s_.size() && s_[pos_] == '#' && !parse_id(frame)) return *error_;
   std::size_t records = 0;
   for (;;) {
     skip_blanks();
@@ -136,17 +133,12 @@ TrackingResult<TrackingFrame> ReplyParser::run() {
     if (pos_ + 2 == s_.size() && s_[pos_] == '\r') break;
     if (records == limits_.max_records) {
       fail(pos_, "more than " + std::to_string(limits_.max_records) + " records");
-      result.error = error_;
-      return result;
+      return *error_;
     }
-    if (!parse_record(frame)) {
-      result.error = error_;
-      return result;
-    }
+    if (!parse_record(frame)) return *error_;
     ++records;
   }
-  result.value = std::move(frame);
-  return result;
+  return frame;
 }
 
 bool ReplyParser::parse_id(TrackingFrame& frame) {
@@ -307,83 +299,78 @@ bool append_vector(std::string& out, const double* v, int n) {
 
 }  // namespace
 
-TrackingResult<TrackingFrame> parse_reply(std::string_view line, const TrackingLimits& limits) {
+base::Result<TrackingFrame> parse_reply(std::string_view line, const TrackingLimits& limits) {
   return ReplyParser(line, limits).run();
 }
 
-TrackingResult<std::string> write_reply(const TrackingFrame& frame) {
-  TrackingResult<std::string> result;
+base::Result<std::string> write_reply(const TrackingFrame& frame) {
+  std::optional<base::Error> error;
+  auto fail = [&error](std::string what) {
+    error.emplace(base::ErrorKind::invalid_argument, "tracking writer", base::Location{},
+                  std::move(what));
+    return false;
+  };
   std::string body;
   auto sep = [&body] {
     if (!body.empty()) body += ' ';
   };
   if (frame.id) body += "#" + std::to_string(*frame.id);
   auto target = [&](std::string_view name, const TrackedPose& pose) {
-    if (!valid_name(name)) {
-      result.error = {0, "tracking writer: bad target name '" + std::string(name) + "'"};
-      return false;
-    }
+    if (!valid_name(name)) return fail("bad target name '" + std::string(name) + "'");
     sep();
     body += "Target ";
     body += name;
     body += ' ';
     if (!append_vector(body, pose.position.data(), 3) ||
         !append_vector(body, pose.rotation.data(), 4)) {
-      result.error = {0,
-                      "tracking writer: non-finite number in Target '" + std::string(name) + "'"};
-      return false;
+      return fail("non-finite number in Target '" + std::string(name) + "'");
     }
     return true;
   };
   auto marker = [&](std::string_view name, const std::array<double, 3>& p) {
-    if (!valid_name(name)) {
-      result.error = {0, "tracking writer: bad marker name '" + std::string(name) + "'"};
-      return false;
-    }
+    if (!valid_name(name)) return fail("bad marker name '" + std::string(name) + "'");
     sep();
     body += "MarkerPos ";
     body += name;
     body += ' ';
     if (!append_vector(body, p.data(), 3)) {
-      result.error = {
-          0, "tracking writer: non-finite number in MarkerPos '" + std::string(name) + "'"};
-      return false;
+      return fail("non-finite number in MarkerPos '" + std::string(name) + "'");
     }
     return true;
   };
-  if (frame.glasses && !target(kGlassesTarget, *frame.glasses)) return result;
-  if (frame.joystick && !target(kJoystickTarget, *frame.joystick)) return result;
+  if (frame.glasses && !target(kGlassesTarget, *frame.glasses)) return *error;
+  if (frame.joystick && !target(kJoystickTarget, *frame.joystick)) return *error;
   for (const auto& t : frame.other_targets)
-    if (!target(t.name, t.pose)) return result;
+    if (!target(t.name, t.pose)) return *error;
   if (frame.buttons) {
     const JoystickButtons& b = *frame.buttons;
     if (!marker(kJoy0Marker, {b.trigger, b.pull_out ? 1.0 : 0.0, b.cursor_up ? 1.0 : 0.0}))
-      return result;
+      return *error;
     if (!marker(kJoy1Marker, {b.push_in ? 1.0 : 0.0, b.cursor_down ? 1.0 : 0.0, 0.0}))
-      return result;
+      return *error;
   }
   for (const auto& m : frame.other_markers)
-    if (!marker(m.name, m.position)) return result;
+    if (!marker(m.name, m.position)) return *error;
   body += '\n';
-  result.value = std::to_string(body.size()) + " " + body;
-  return result;
+  return std::to_string(body.size()) + " " + body;
 }
 
-TrackingResult<TrackingRequest> parse_request(std::string_view line) {
+base::Result<TrackingRequest> parse_request(std::string_view line) {
+  using base::ErrorKind;
   constexpr std::size_t kMaxRequest = 64;
-  TrackingResult<TrackingRequest> result;
-  auto fail = [&](std::size_t at, std::string what) {
-    result.error = {at, "tracking request at byte " + std::to_string(at) + ": " + std::move(what)};
-    return result;
+  auto fail = [](std::size_t at, std::string what) {
+    return base::Error{ErrorKind::syntax, "tracking request", base::at_offset(at), std::move(what)};
   };
   if (line.size() > kMaxRequest) {
-    result.error = {0, "tracking request: line of " + std::to_string(line.size()) +
-                           " bytes exceeds the limit of " + std::to_string(kMaxRequest) + " bytes"};
-    return result;
+    return base::Error{ErrorKind::over_limit,
+                       "tracking request",
+                       {},
+                       "line of " + std::to_string(line.size()) + " bytes exceeds the limit of " +
+                           std::to_string(kMaxRequest) + " bytes"};
   }
   if (line.empty() || line.back() != '\n') {
-    result.error = {line.size(), "tracking request: missing final '\\n'"};
-    return result;
+    return base::Error{ErrorKind::syntax, "tracking request", base::at_offset(line.size()),
+                       "missing final '\\n'"};
   }
   std::string_view s = line.substr(0, line.size() - 1);
   if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
@@ -407,8 +394,7 @@ TrackingResult<TrackingRequest> parse_request(std::string_view line) {
       return fail(pos, "expected the end of the line after the id, got " + got_char(line, pos));
     request.id = static_cast<std::uint32_t>(id);
   }
-  result.value = request;
-  return result;
+  return request;
 }
 
 std::string write_request(const TrackingRequest& request) {
@@ -416,14 +402,19 @@ std::string write_request(const TrackingRequest& request) {
   return "GET " + std::to_string(*request.id) + "\n";
 }
 
-std::optional<std::string> check_reply_id(const TrackingFrame& reply,
-                                          std::optional<std::uint32_t> sent_id) {
-  if (reply.id == sent_id) return std::nullopt;
-  if (!sent_id)
-    return "tracking reply carries id #" + std::to_string(*reply.id) + " but the request had none";
-  if (!reply.id) return "tracking reply has no id, request had #" + std::to_string(*sent_id);
-  return "tracking reply id #" + std::to_string(*reply.id) + " does not match request #" +
-         std::to_string(*sent_id);
+base::Status check_reply_id(const TrackingFrame& reply, std::optional<std::uint32_t> sent_id) {
+  if (reply.id == sent_id) return base::Ok{};
+  auto mismatch = [](std::string why) {  // the sentence names the reply: no context
+    return base::Error{base::ErrorKind::bad_value, {}, {}, std::move(why)};
+  };
+  if (!sent_id) {
+    return mismatch("tracking reply carries id #" + std::to_string(*reply.id) +
+                    " but the request had none");
+  }
+  if (!reply.id)
+    return mismatch("tracking reply has no id, request had #" + std::to_string(*sent_id));
+  return mismatch("tracking reply id #" + std::to_string(*reply.id) + " does not match request #" +
+                  std::to_string(*sent_id));
 }
 
 LineReader::LineReader(std::size_t max_line_bytes)

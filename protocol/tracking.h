@@ -13,21 +13,13 @@
 #include <string_view>
 #include <vector>
 
+#include "base/error.h"
+
 namespace imc::protocol {
 
-// Why a line was rejected: a human-readable reason that names the byte offset within
-// the line (0-based) where the problem starts.
-struct TrackingError {
-  std::size_t offset = 0;
-  std::string message;
-};
-
-template <typename T>
-struct TrackingResult {
-  std::optional<T> value;
-  TrackingError error;
-  bool ok() const { return value.has_value(); }
-};
+// A rejected line is a base::Error whose context is "tracking reply", "tracking request"
+// or "tracking writer" and whose location, where the problem has one, is the 0-based
+// byte offset within the line where it starts (docs/wire/tracking.md lists them).
 
 // Metres and a unit quaternion, w first (room frame: origin at the floor centre,
 // +y up, +x right, -z towards the front wall).
@@ -92,21 +84,20 @@ inline constexpr std::string_view kJoy1Marker = "joy1";
 
 // `line` is one whole reply including its final '\n'. Checks the length field against
 // the bytes that follow it, every record's syntax, and every number (finite decimal).
-TrackingResult<TrackingFrame> parse_reply(std::string_view line, const TrackingLimits& limits = {});
+base::Result<TrackingFrame> parse_reply(std::string_view line, const TrackingLimits& limits = {});
 
 // The reply line for `frame`, including the length field and the final '\n'. Fails
 // (error value) on a name outside [A-Za-z0-9_]+ or a non-finite number.
-TrackingResult<std::string> write_reply(const TrackingFrame& frame);
+base::Result<std::string> write_reply(const TrackingFrame& frame);
 
 // "GET\n" or "GET <id>\n" (a '\r' before the '\n' is accepted).
-TrackingResult<TrackingRequest> parse_request(std::string_view line);
+base::Result<TrackingRequest> parse_request(std::string_view line);
 std::string write_request(const TrackingRequest& request);
 
 // Whether a reply answers the request that was sent: an id sent must come back
-// unchanged, and a reply to a request without id must carry none. nullopt when it
-// matches, else the reason (stale replies after a reconnect are dropped with it).
-std::optional<std::string> check_reply_id(const TrackingFrame& reply,
-                                          std::optional<std::uint32_t> sent_id);
+// unchanged, and a reply to a request without id must carry none. An error gives the
+// reason (stale replies after a reconnect are dropped with it).
+base::Status check_reply_id(const TrackingFrame& reply, std::optional<std::uint32_t> sent_id);
 
 // Splits a byte stream (chunks split anywhere) into lines ending in '\n'. Holds at most
 // max_line_bytes of an unfinished line plus the last chunk fed. A line longer than the

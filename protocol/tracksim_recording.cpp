@@ -50,10 +50,10 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
     line.assign(raw.substr(space + 1));
     line += '\n';
     auto reply = parse_reply(line);
-    if (!reply.ok()) return fail(reply.error.message);
-    reply.value->id.reset();
+    if (!reply.ok()) return fail(reply.error().message());
+    reply->id.reset();
     rec.times_.push_back(t);
-    rec.frames_.push_back(std::move(*reply.value));
+    rec.frames_.push_back(std::move(reply.value()));
   }
   if (rec.times_.empty()) {
     result.error = source + ": the recording holds no reply";

@@ -188,7 +188,7 @@ std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t
     if (!line.ok()) continue;  // sources only produce finite numbers and valid names
     append_time(out, t);
     out += ' ';
-    out += *line.value;
+    out += line.value();
   }
   return out;
 }

@@ -6,6 +6,8 @@
 
 namespace imc::protocol {
 
+using base::ErrorKind;
+
 std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw, int level) {
   uLongf bound = compressBound(static_cast<uLong>(raw.size()));
   std::vector<std::uint8_t> out(bound);
@@ -15,11 +17,13 @@ std::vector<std::uint8_t> deflate_bytes(std::span<const std::uint8_t> raw, int l
   return out;
 }
 
-Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> compressed,
-                                                std::uint32_t expected_size, const ZlibSite& site) {
+base::Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> compressed,
+                                                      std::uint32_t expected_size,
+                                                      const ZlibSite& site) {
   auto corrupt = [&](std::string why) {
-    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "",
-                 std::move(why)};
+    return base::Error{
+        ErrorKind::corrupt_zlib, site.context, base::at_offset(site.offset), site.field, "",
+        std::move(why)};
   };
   // The output grows with what the stream really produces (deflate expands at most
   // ~1032:1), never past expected_size, so a tiny frame claiming a huge size costs
@@ -45,12 +49,10 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
       rc = inflate(&zs, Z_FINISH);
       if (zs.avail_out == 0) {
         inflateEnd(&zs);
-        return Error{ErrorKind::size_mismatch,
-                     site.context,
-                     site.offset,
-                     "decompressed size",
-                     std::to_string(expected_size),
-                     "more than " + std::to_string(expected_size)};
+        return base::Error{
+            ErrorKind::size_mismatch,      site.context,
+            base::at_offset(site.offset),  "decompressed size",
+            std::to_string(expected_size), "more than " + std::to_string(expected_size)};
       }
       break;
     }
@@ -68,12 +70,9 @@ Result<std::vector<std::uint8_t>> inflate_exact(std::span<const std::uint8_t> co
     if (left_in != 0)
       return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
     if (produced != expected_size) {
-      return Error{ErrorKind::size_mismatch,
-                   site.context,
-                   site.offset,
-                   "decompressed size",
-                   std::to_string(expected_size),
-                   std::to_string(produced)};
+      return base::Error{ErrorKind::size_mismatch,      site.context,
+                         base::at_offset(site.offset),  "decompressed size",
+                         std::to_string(expected_size), std::to_string(produced)};
     }
     return out;
   }
@@ -98,11 +97,12 @@ std::vector<std::uint8_t> deflate_stream(std::span<const std::uint8_t> raw, int 
   return out;
 }
 
-Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uint8_t> out,
-                    const ZlibSite& site, ZlibWrap wrap) {
+base::Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uint8_t> out,
+                          const ZlibSite& site, ZlibWrap wrap) {
   auto corrupt = [&](std::string why) {
-    return Error{ErrorKind::corrupt_zlib, site.context, site.offset, site.field, "",
-                 std::move(why)};
+    return base::Error{
+        ErrorKind::corrupt_zlib, site.context, base::at_offset(site.offset), site.field, "",
+        std::move(why)};
   };
   z_stream zs{};
   if (inflateInit2(&zs, wrap == ZlibWrap::raw ? -15 : 15) != Z_OK)
@@ -119,12 +119,9 @@ Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uin
     rc = inflate(&zs, Z_FINISH);
     if (zs.avail_out == 0) {
       inflateEnd(&zs);
-      return Error{ErrorKind::size_mismatch,
-                   site.context,
-                   site.offset,
-                   "decompressed size",
-                   std::to_string(out.size()),
-                   "more than " + std::to_string(out.size())};
+      return base::Error{ErrorKind::size_mismatch,     site.context,
+                         base::at_offset(site.offset), "decompressed size",
+                         std::to_string(out.size()),   "more than " + std::to_string(out.size())};
     }
   }
   const std::uint64_t produced = zs.total_out;
@@ -135,14 +132,11 @@ Status inflate_into(std::span<const std::uint8_t> compressed, std::span<std::uin
     if (left_in != 0)
       return corrupt(std::to_string(left_in) + " bytes after the end of the stream");
     if (produced != out.size()) {
-      return Error{ErrorKind::size_mismatch,
-                   site.context,
-                   site.offset,
-                   "decompressed size",
-                   std::to_string(out.size()),
-                   std::to_string(produced)};
+      return base::Error{ErrorKind::size_mismatch,     site.context,
+                         base::at_offset(site.offset), "decompressed size",
+                         std::to_string(out.size()),   std::to_string(produced)};
     }
-    return Ok{};
+    return base::Ok{};
   }
   if (rc == Z_DATA_ERROR || rc == Z_NEED_DICT) return corrupt(msg.empty() ? "data error" : msg);
   return corrupt("stream ends early after " + std::to_string(produced) + " bytes");

@@ -1,8 +1,8 @@
 // zlib helpers shared by frames and snapshot blobs. Inflate is capped: the caller
 // states the exact decompressed size (already checked against Limits), the output
 // grows with what the stream produces but never past that size, and any stream that
-// would produce more, less, or is corrupt yields an Error instead. Pure functions, thread-safe. Not
-// replicated.
+// would produce more, less, or is corrupt yields a base::Error instead. Pure functions,
+// thread-safe. Not replicated.
 #pragma once
 
 #include <cstdint>
@@ -30,12 +30,12 @@ enum class ZlibWrap : std::uint8_t { zlib, raw };
 [[nodiscard]] std::vector<std::uint8_t> deflate_stream(std::span<const std::uint8_t> raw, int level,
                                                        ZlibWrap wrap);
 // Exactly `expected_size` bytes out of one complete zlib stream that fills `compressed`.
-[[nodiscard]] Result<std::vector<std::uint8_t>> inflate_exact(
+[[nodiscard]] base::Result<std::vector<std::uint8_t>> inflate_exact(
     std::span<const std::uint8_t> compressed, std::uint32_t expected_size, const ZlibSite& site);
 // The same check, inflating into caller-owned memory: exactly out.size() bytes out of
 // one complete zlib stream that fills `compressed` (snapshot segments land in place).
-[[nodiscard]] Status inflate_into(std::span<const std::uint8_t> compressed,
-                                  std::span<std::uint8_t> out, const ZlibSite& site,
-                                  ZlibWrap wrap = ZlibWrap::zlib);
+[[nodiscard]] base::Status inflate_into(std::span<const std::uint8_t> compressed,
+                                        std::span<std::uint8_t> out, const ZlibSite& site,
+                                        ZlibWrap wrap = ZlibWrap::zlib);
 
 }  // namespace imc::protocol

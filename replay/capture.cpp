@@ -56,7 +56,8 @@ bool read_command(protocol::Reader& r, protocol::Command& out) {
   auto decoded = protocol::decode(bytes, options);
   if (!decoded) {
     const protocol::Error& e = decoded.error();
-    return r.fail_at(e.offset, e.kind, "command " + e.field, e.expected, e.got);
+    return r.fail_at(e.where().offset().value_or(at), e.kind(), "command " + e.field(),
+                     e.expected(), e.got());
   }
   if (!protocol::is_replicated(decoded.value())) {
     return r.fail_at(at, ErrorKind::bad_value, "command", "a replicated command",
@@ -133,7 +134,7 @@ protocol::Status CaptureWriter::add(const InputEvent& event) {
   auto refuse = [&](std::string field, std::string expected, std::string got) {
     return protocol::Error{ErrorKind::bad_value,
                            "capture event " + std::to_string(event_count_),
-                           0,
+                           {},
                            std::move(field),
                            std::move(expected),
                            std::move(got)};

@@ -38,14 +38,8 @@ std::string quoted_ascii(std::span<const std::uint8_t> b) {
 
 Error file_error(const std::string& what, std::uint64_t offset, ErrorKind kind, std::string field,
                  std::string expected, std::string got) {
-  Error e;
-  e.kind = kind;
-  e.context = what;
-  e.offset = offset;
-  e.field = std::move(field);
-  e.expected = std::move(expected);
-  e.got = std::move(got);
-  return e;
+  return Error{kind,          what, base::at_offset(offset), std::move(field), std::move(expected),
+               std::move(got)};
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ protocol::Error writer_error(std::uint64_t seq, std::string field, std::string e
                              std::string got) {
   return protocol::Error{ErrorKind::bad_value,
                          "command log seq " + std::to_string(seq),
-                         0,
+                         {},
                          std::move(field),
                          std::move(expected),
                          std::move(got)};
@@ -163,7 +163,7 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
             protocol::decode(encoded, protocol::DecodeOptions{{}, protocol::Peer::server, body});
         if (!decoded) {
           Error e2 = decoded.error();
-          e2.context = where + " " + e2.context;
+          e2.set_context(where + " " + e2.context());
           return stop(e2);
         }
         e.command = std::move(decoded.value());

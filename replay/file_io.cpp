@@ -10,7 +10,7 @@ namespace {
 
 protocol::Error io_error(const std::string& path, std::string what, std::string why) {
   return protocol::Error{
-      protocol::ErrorKind::bad_value, path, 0, std::move(what), "success", std::move(why)};
+      protocol::ErrorKind::bad_value, path, {}, std::move(what), "success", std::move(why)};
 }
 
 }  // namespace
@@ -24,7 +24,8 @@ Result<Bytes> read_file(const std::string& path, std::uint64_t max_bytes) {
     const std::size_t n = std::fread(buf, 1, sizeof buf, f);
     if (out.size() + n > max_bytes) {
       std::fclose(f);
-      return protocol::Error{protocol::ErrorKind::over_limit, path,  out.size(), "file size",
+      return protocol::Error{protocol::ErrorKind::over_limit, path,
+                             base::at_offset(out.size()),     "file size",
                              std::to_string(max_bytes),       "more"};
     }
     out.insert(out.end(), buf, buf + n);

@@ -323,7 +323,7 @@ Result<HarnessReport> run_harness(const Capture& capture, const HarnessOptions& 
   if (!capture.initial_scene.empty()) {
     return protocol::Error{protocol::ErrorKind::bad_value,
                            "capture",
-                           0,
+                           {},
                            "initial scene",
                            "the default start scene (empty)",
                            std::to_string(capture.initial_scene.size()) + " bytes"};
@@ -332,7 +332,7 @@ Result<HarnessReport> run_harness(const Capture& capture, const HarnessOptions& 
     return protocol::Error{
         protocol::ErrorKind::bad_value,
         "harness options",
-        0,
+        {},
         "frame interval",
         "0 < min <= max",
         std::to_string(options.min_interval_ms) + ".." + std::to_string(options.max_interval_ms)};

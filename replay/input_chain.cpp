@@ -35,9 +35,9 @@ std::vector<InputLink> input_chain(const Capture& capture) {
       const auto parsed = protocol::parse_reply(e.reply);
       if (!parsed.ok()) {
         link.malformed = true;
-        protocol::put_u64(b, parsed.error.offset);
+        protocol::put_u64(b, parsed.error().where().offset().value_or(0));
       } else {
-        const protocol::TrackingFrame& f = *parsed.value;
+        const protocol::TrackingFrame& f = parsed.value();
         put_pose(b, f.glasses);
         put_pose(b, f.joystick);
         b.push_back(f.buttons ? 1 : 0);

@@ -15,7 +15,7 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
   const std::uint64_t period = capture_period_us(capture.info);
   if (period == 0) {
     return protocol::Error{
-        protocol::ErrorKind::bad_value, "capture", 0, "tracking_rate_hz", "> 0", "0"};
+        protocol::ErrorKind::bad_value, "capture", {}, "tracking_rate_hz", "> 0", "0"};
   }
   std::vector<LockstepReply> out;
   protocol::JoystickButtons joystick;  // a real joystick's state (MasterReplay::feed_input)
@@ -52,7 +52,7 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     if (e.time_us % period != 0) {
       return protocol::Error{protocol::ErrorKind::bad_value,
                              "capture event " + std::to_string(i),
-                             0,
+                             {},
                              "time_us",
                              "a multiple of the tracking period " + std::to_string(period) + " us",
                              std::to_string(e.time_us)};
@@ -61,7 +61,7 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     if (tick > 0xFFFFFFFFu) {
       return protocol::Error{protocol::ErrorKind::over_limit,
                              "capture event " + std::to_string(i),
-                             0,
+                             {},
                              "tick",
                              "<= 4294967295",
                              std::to_string(tick)};
@@ -69,14 +69,14 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     if (!out.empty() && tick <= out.back().tick) {
       return protocol::Error{protocol::ErrorKind::bad_value,
                              "capture event " + std::to_string(i),
-                             0,
+                             {},
                              "tick",
                              "after the previous reply's tick " + std::to_string(out.back().tick),
                              std::to_string(tick)};
     }
     LockstepReply r;
     r.tick = tick;
-    r.frame = std::move(*parsed.value);
+    r.frame = std::move(parsed.value());
     r.frame.id = static_cast<std::uint32_t>(tick);
     if (has_joystick) r.frame.buttons = joystick;
     out.push_back(std::move(r));

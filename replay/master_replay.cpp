@@ -135,7 +135,7 @@ std::vector<protocol::Command> MasterReplay::feed_input(const InputEvent& event)
         return {};
       }
       last_frame_us_ = event.time_us;
-      return core_.on_input(assembler_.from_tracking(*parsed.value, event.time_us));
+      return core_.on_input(assembler_.from_tracking(parsed.value(), event.time_us));
     }
     case EventKind::operator_tool:
       return core_.use_tool(static_cast<master::ToolId>(event.tool));  // out of range: nothing
@@ -189,7 +189,7 @@ Result<MasterRun> run_master(const Capture& capture) {
   if (!capture.initial_scene.empty()) {
     return protocol::Error{protocol::ErrorKind::bad_value,
                            "capture",
-                           0,
+                           {},
                            "initial scene",
                            "the default start scene (empty)",
                            std::to_string(capture.initial_scene.size()) + " bytes"};

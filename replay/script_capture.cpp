@@ -21,12 +21,12 @@ Result<Capture> capture_from_script(const protocol::TrackSimScript& script, Capt
       if (!line.ok()) {
         return protocol::Error{protocol::ErrorKind::bad_value,
                                "script tick " + std::to_string(i),
-                               0,
+                               {},
                                "reply",
                                "a writable frame",
-                               line.error.message};
+                               line.error().message()};
       }
-      e.reply = std::move(*line.value);
+      e.reply = std::move(line.value());
     }
     capture.events.push_back(std::move(e));
   }

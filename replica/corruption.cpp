@@ -25,7 +25,7 @@ constexpr Named kNames[] = {
 };
 
 protocol::Status nothing(std::string_view what) {
-  return protocol::Error{protocol::ErrorKind::bad_value, "corruption", 0, std::string(what),
+  return protocol::Error{protocol::ErrorKind::bad_value, "corruption", {}, std::string(what),
                          "something to corrupt",         "none"};
 }
 
@@ -100,7 +100,7 @@ protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
                    std::string_view got) {
     return protocol::Error{protocol::ErrorKind::bad_value,
                            "corrupt-at",
-                           at,
+                           base::at_offset(at),
                            field,
                            std::move(expected),
                            std::string(got)};

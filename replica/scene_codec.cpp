@@ -263,8 +263,9 @@ protocol::Limits section_limits() {
 
 protocol::Error scene_error(protocol::ErrorKind kind, std::uint64_t offset, std::string field,
                             std::string expected, std::string got) {
-  return protocol::Error{kind,          "scene", offset, std::move(field), std::move(expected),
-                         std::move(got)};
+  return protocol::Error{
+      kind,          "scene", base::at_offset(offset), std::move(field), std::move(expected),
+      std::move(got)};
 }
 
 struct Sections {

@@ -91,8 +91,8 @@ class LiveMaster {
     if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
     if (!o_.sync_targets.empty()) {
-      if (auto failed = sync_.open(o_.sync_targets)) {
-        spdlog::warn("sync buffer: {}; replicas get no view poses", *failed);
+      if (auto opened = sync_.open(o_.sync_targets); !opened) {
+        spdlog::warn("sync buffer: {}; replicas get no view poses", opened.error().message());
       } else {
         sync_open_ = true;
         std::random_device rd;  // the epoch only tells replicas that the master restarted
@@ -183,11 +183,11 @@ class LiveMaster {
       with.buttons = *joystick_;
       auto written = protocol::write_reply(with);
       if (written.ok()) {
-        input(tick_us, *written.value, with);
+        input(tick_us, written.value(), with);
         return;
       }
       spdlog::warn("imc-master: joystick: cannot write the tracking line: {}",
-                   written.error.message);
+                   written.error().message());
     }
     input(tick_us, line, frame);
   }

@@ -37,7 +37,7 @@ Broadcaster::Broadcaster(boost::asio::io_context& io, BroadcasterOptions options
 }
 
 std::optional<std::string> Broadcaster::listen(const std::string& host, std::uint16_t port) {
-  if (auto failed = server_.listen(host, port)) return failed;
+  if (auto listening = server_.listen(host, port); !listening) return listening.error().message();
   watch();
   return std::nullopt;
 }
@@ -82,7 +82,7 @@ void Broadcaster::on_data(protocol::net::SessionId id, std::span<const std::uint
     auto command = protocol::decode_command(next->value(), options_.limits, protocol::Peer::client);
     if (!command) {
       ++stats_.protocol_violations;
-      const bool server_only = command.error().kind == protocol::ErrorKind::server_only;
+      const bool server_only = command.error().kind() == protocol::ErrorKind::server_only;
       close_after_flush(id,
                         (server_only ? "sent a server-only command: " : "undecodable command: ") +
                             command.error().message());

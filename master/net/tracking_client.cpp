@@ -50,7 +50,7 @@ TrackingClient::TrackingClient(boost::asio::io_context& io, const protocol::net:
 }
 
 std::optional<std::string> TrackingClient::start(const std::string& host, std::uint16_t port) {
-  if (auto failed = client_.start(host, port)) return failed;
+  if (auto started = client_.start(host, port); !started) return started.error().message();
   running_ = true;
   start_ = clock_.now();
   tick_index_ = 0;
@@ -135,8 +135,7 @@ void TrackingClient::on_data(std::span<const std::uint8_t> bytes) {
     auto parsed = protocol::parse_reply(line, options_.limits);
     if (!parsed.ok()) {
       ++stats_.malformed;
-      log("tracking: malformed reply at offset " + std::to_string(parsed.error.offset) + ": " +
-          parsed.error.message + "; last good pose kept");
+      log("tracking: malformed reply: " + parsed.error().message() + "; last good pose kept");
       continue;
     }
     if (!outstanding_id_) {
@@ -145,28 +144,28 @@ void TrackingClient::on_data(std::span<const std::uint8_t> bytes) {
     }
     if (options_.lockstep) {
       // The reply names its tick: the one asked for or a later one.
-      if (!parsed.value->id || *parsed.value->id < *outstanding_id_) {
+      if (!parsed->id || *parsed->id < *outstanding_id_) {
         ++stats_.stale;
         log("tracking: lockstep reply dropped: its id is not a tick at or after " +
             std::to_string(*outstanding_id_));
         continue;
       }
-      const std::uint64_t tick = *parsed.value->id;
+      const std::uint64_t tick = *parsed->id;
       outstanding_id_.reset();
       ++stats_.replies;
       tick_index_ = tick + 1;
-      if (handlers_.on_reply) handlers_.on_reply(tick * period_us_, line, *parsed.value);
+      if (handlers_.on_reply) handlers_.on_reply(tick * period_us_, line, parsed.value());
       if (running_ && client_.is_connected()) send_lockstep(tick_index_);
       continue;
     }
-    if (auto why = protocol::check_reply_id(*parsed.value, outstanding_id_)) {
+    if (auto match = protocol::check_reply_id(parsed.value(), outstanding_id_); !match) {
       ++stats_.stale;
-      log("tracking: reply dropped: " + *why);
+      log("tracking: reply dropped: " + match.error().message());
       continue;
     }
     outstanding_id_.reset();
     ++stats_.replies;
-    if (handlers_.on_reply) handlers_.on_reply(outstanding_tick_us_, line, *parsed.value);
+    if (handlers_.on_reply) handlers_.on_reply(outstanding_tick_us_, line, parsed.value());
   }
 }
 

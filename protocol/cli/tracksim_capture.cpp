@@ -30,7 +30,9 @@ CaptureServer::CaptureServer(boost::asio::io_context& io,
                                   }}) {}
 
 std::optional<std::string> CaptureServer::start(const std::string& address, std::uint16_t port) {
-  return server_.listen(address, port);
+  if (auto listening = server_.listen(address, port); !listening)
+    return listening.error().message();
+  return std::nullopt;
 }
 
 void CaptureServer::on_data(net::SessionId id, std::span<const std::uint8_t> bytes) {
@@ -54,16 +56,16 @@ void CaptureServer::on_data(net::SessionId id, std::span<const std::uint8_t> byt
 
 void CaptureServer::answer(net::SessionId id, const std::string& line) {
   const auto request = parse_request(line);
-  if (!request.ok() || !request.value->id) {
+  if (!request.ok() || !request->id) {
     ++stats_.bad_requests;
     spdlog::warn("tracking: session {}: {}", id,
                  request.ok()
                      ? std::string("capture playback needs 'GET <tick>' (imc-master --lockstep)")
-                     : request.error.message);
+                     : request.error().message());
     return;
   }
   ++stats_.requests;
-  const replay::LockstepReply* r = replay::lockstep_reply_at_or_after(replies_, *request.value->id);
+  const replay::LockstepReply* r = replay::lockstep_reply_at_or_after(replies_, *request->id);
   if (!r) {
     ++stats_.ended;
     server_.disconnect(id, "the capture ended after tick " +
@@ -72,10 +74,11 @@ void CaptureServer::answer(net::SessionId id, const std::string& line) {
   }
   auto reply = write_reply(r->frame);
   if (!reply.ok()) {
-    spdlog::error("tracking: cannot write the reply of tick {}: {}", r->tick, reply.error.message);
+    spdlog::error("tracking: cannot write the reply of tick {}: {}", r->tick,
+                  reply.error().message());
     return;
   }
-  if (server_.send(id, net::make_shared_bytes(*reply.value))) ++stats_.replies;
+  if (server_.send(id, net::make_shared_bytes(reply.value()))) ++stats_.replies;
 }
 
 }  // namespace imc::protocol::cli

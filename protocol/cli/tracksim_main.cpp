@@ -308,8 +308,8 @@ int main(int argc, char** argv) {
   imc::protocol::net::TrackingServer server(io, clock, source);
   const std::string bind = o.bind.empty() ? config->tracking.host : o.bind;
   const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
-  if (const auto failed = server.start(bind, port)) {
-    std::fprintf(stderr, "imc-tracksim: %s\n", failed->c_str());
+  if (const auto started = server.start(bind, port); !started) {
+    std::fprintf(stderr, "imc-tracksim: %s\n", started.error().message().c_str());
     return 1;
   }
   // The one line on stdout: scripts and tests read the port from it (useful with --port 0).

@@ -170,7 +170,8 @@ int run_window(const WindowRun& run, const config::Config& config) {
   net::SteadyClock clock;
   net::TrackingServer server(io, clock, source);
   const std::string bind = run.bind;
-  if (const auto failed = server.start(bind, run.port)) return fail(1, *failed);
+  if (const auto started = server.start(bind, run.port); !started)
+    return fail(1, started.error().message());
   std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
               static_cast<unsigned>(server.port()));
   std::fflush(stdout);

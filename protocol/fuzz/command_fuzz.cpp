@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_blob_bytes = 1u << 20;
   const std::span<const std::uint8_t> in(data, size);
   for (Peer peer : {Peer::server, Peer::client}) {
-    Result<Command> r = decode(in, DecodeOptions{limits, peer, 0});
+    imc::base::Result<Command> r = decode(in, DecodeOptions{limits, peer, 0});
     if (!r.ok()) {
       (void)r.error().message();
       continue;

@@ -27,7 +27,7 @@ Bytes frames_of(std::span<const std::uint8_t> in, std::size_t chunk) {
     while (auto f = dec.next()) {
       if (f->ok()) {
         out.insert(out.end(), f->value().payload.begin(), f->value().payload.end());
-        Result<Command> c = decode_command(f->value(), fuzz_limits(), Peer::client);
+        imc::base::Result<Command> c = decode_command(f->value(), fuzz_limits(), Peer::client);
         if (c.ok()) out.push_back(static_cast<std::uint8_t>(c.value().index()));
       } else {
         const std::string m = f->error().message();

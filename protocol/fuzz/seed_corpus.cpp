@@ -125,10 +125,10 @@ int main(int argc, char** argv) {
   t.buttons = JoystickButtons{0.5, true, false, false, true};
   t.other_markers.push_back({"extra_1", {1, 2, 3}});
   std::string lines = "\x03GET\nGET 42\n";
-  if (TrackingResult<std::string> r = write_reply(t); r.ok()) lines += *r.value;
+  if (imc::base::Result<std::string> r = write_reply(t); r.ok()) lines += r.value();
   t.id.reset();
   t.buttons.reset();
-  if (TrackingResult<std::string> r = write_reply(t); r.ok()) lines += *r.value;
+  if (imc::base::Result<std::string> r = write_reply(t); r.ok()) lines += r.value();
   write(out / "tracking", 0, Bytes(lines.begin(), lines.end()));
   return 0;
 }

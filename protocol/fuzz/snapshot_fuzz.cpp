@@ -14,13 +14,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const SnapshotHasher hasher = [](std::span<const std::uint8_t> raw) {
     return XXH3_64bits(raw.data(), raw.size());
   };
-  Result<SnapshotContents> r = decode_snapshot({data, size}, limits);
+  imc::base::Result<SnapshotContents> r = decode_snapshot({data, size}, limits);
   if (!r.ok()) {
     (void)r.error().message();
     return 0;
   }
   (void)decode_snapshot({data, size}, limits, hasher);
-  Result<SnapshotContents> again = decode_snapshot(encode_snapshot(r.value(), 1), limits);
+  imc::base::Result<SnapshotContents> again =
+      decode_snapshot(encode_snapshot(r.value(), 1), limits);
   if (!again.ok() || !(again.value() == r.value())) std::abort();
   return 0;
 }

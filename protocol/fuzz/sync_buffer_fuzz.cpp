@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::uint64_t seen = 0;
   for (std::size_t at = 0; at < size; at += kSyncBufferBytes) {
     const std::span<const std::uint8_t> d(data + at, std::min(kSyncBufferBytes, size - at));
-    Result<SyncBuffer> r = decode_sync_buffer(d);
+    imc::base::Result<SyncBuffer> r = decode_sync_buffer(d);
     if (r.ok()) {
       const Bytes again = encode_sync_buffer(r.value());
       if (!std::equal(again.begin(), again.end(), d.begin(), d.end())) std::abort();

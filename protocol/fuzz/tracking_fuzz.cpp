@@ -19,11 +19,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     reader.feed(in.substr(at, chunk));
     while (reader.next(line) == LineReader::Status::line) {
       (void)parse_request(line);
-      TrackingResult<TrackingFrame> reply = parse_reply(line);
+      imc::base::Result<TrackingFrame> reply = parse_reply(line);
       if (!reply.ok()) continue;
-      TrackingResult<std::string> written = write_reply(*reply.value);
+      imc::base::Result<std::string> written = write_reply(reply.value());
       if (!written.ok()) std::abort();
-      if (!parse_reply(*written.value).ok()) std::abort();
+      if (!parse_reply(written.value()).ok()) std::abort();
     }
   }
   return 0;

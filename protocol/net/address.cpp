@@ -5,14 +5,15 @@ namespace imc::protocol::net {
 // Strings are built by append: gcc 12 warns (-Wrestrict, a false positive) on some
 // "literal" + std::string expressions at -O3.
 
-std::optional<boost::asio::ip::address> parse_address(const std::string& host, std::string& error) {
-  if (host == "localhost") return boost::asio::ip::make_address_v4("127.0.0.1");
+base::Result<boost::asio::ip::address> parse_address(const std::string& host) {
+  if (host == "localhost")
+    return boost::asio::ip::address(boost::asio::ip::make_address_v4("127.0.0.1"));
   boost::system::error_code ec;
   auto address = boost::asio::ip::make_address(host, ec);
   if (ec) {
-    error = "bad address '";
-    error.append(host).append("': ").append(ec.message());
-    return std::nullopt;
+    std::string why = "bad address '";
+    why.append(host).append("': ").append(ec.message());
+    return base::Error{base::ErrorKind::invalid_argument, {}, {}, std::move(why)};
   }
   return address;
 }

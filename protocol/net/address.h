@@ -6,13 +6,14 @@
 #include <boost/asio/ip/address.hpp>
 
 #include <cstdint>
-#include <optional>
 #include <string>
+
+#include "base/error.h"
 
 namespace imc::protocol::net {
 
-// The address, or nullopt with `error` set to "bad address 'x': <reason>".
-std::optional<boost::asio::ip::address> parse_address(const std::string& host, std::string& error);
+// The address, or an error reading "bad address 'x': <reason>".
+base::Result<boost::asio::ip::address> parse_address(const std::string& host);
 
 // "host:port" for logs and error messages.
 std::string endpoint_text(const boost::asio::ip::address& address, std::uint16_t port);

@@ -138,15 +138,14 @@ TcpClient::~TcpClient() {
   impl_->close_socket();
 }
 
-std::optional<std::string> TcpClient::start(const std::string& address, std::uint16_t port) {
-  std::string error;
-  const auto ip = parse_address(address, error);
-  if (!ip) return "connect: " + error;
+base::Status TcpClient::start(const std::string& address, std::uint16_t port) {
+  auto ip = parse_address(address);
+  if (!ip) return std::move(ip).error().within("connect");
   impl_->endpoint = tcp::endpoint(*ip, port);
   impl_->running = true;
   impl_->attempt = 0;
   impl_->connect();
-  return std::nullopt;
+  return base::Ok{};
 }
 
 void TcpClient::stop() {

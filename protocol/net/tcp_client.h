@@ -16,6 +16,7 @@
 #include <span>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/net/backoff.h"
 #include "protocol/net/shared_bytes.h"
 
@@ -45,7 +46,7 @@ class TcpClient {
   TcpClient& operator=(const TcpClient&) = delete;
 
   // Starts connecting to address:port (numeric, or "localhost"); retries until stop().
-  std::optional<std::string> start(const std::string& address, std::uint16_t port);
+  base::Status start(const std::string& address, std::uint16_t port);
   void stop();
 
   // Queues bytes on the live connection; false when not connected or past the limit.

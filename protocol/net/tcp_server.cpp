@@ -189,15 +189,14 @@ TcpServer::~TcpServer() {
   core_->sessions.clear();
 }
 
-std::optional<std::string> TcpServer::listen(const std::string& address, std::uint16_t port) {
-  std::string error;
-  const auto ip = parse_address(address, error);
-  if (!ip) return "listen: " + error;
+base::Status TcpServer::listen(const std::string& address, std::uint16_t port) {
+  auto ip = parse_address(address);
+  if (!ip) return std::move(ip).error().within("listen");
   const tcp::endpoint endpoint(*ip, port);
   auto fail = [&](const boost::system::error_code& ec) {
     boost::system::error_code ignored;
     core_->acceptor.close(ignored);
-    return std::optional<std::string>("listen " + endpoint_text(*ip, port) + ": " + ec.message());
+    return base::Error{base::ErrorKind::io, "listen " + endpoint_text(*ip, port), {}, ec.message()};
   };
   boost::system::error_code ec;
   core_->acceptor.open(endpoint.protocol(), ec);
@@ -210,7 +209,7 @@ std::optional<std::string> TcpServer::listen(const std::string& address, std::ui
   if (ec) return fail(ec);
   core_->open = true;
   core_->accept();
-  return std::nullopt;
+  return base::Ok{};
 }
 
 std::uint16_t TcpServer::port() const {

@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/net/shared_bytes.h"
 
 namespace imc::protocol::net {
@@ -45,9 +46,9 @@ class TcpServer {
   TcpServer(const TcpServer&) = delete;
   TcpServer& operator=(const TcpServer&) = delete;
 
-  // Binds and starts accepting. Port 0 picks a free port (see port()). Returns the
-  // reason on failure ("listen 127.0.0.1:7700: Address already in use").
-  std::optional<std::string> listen(const std::string& address, std::uint16_t port);
+  // Binds and starts accepting. Port 0 picks a free port (see port()). An error
+  // gives the reason ("listen 127.0.0.1:7700: Address already in use").
+  base::Status listen(const std::string& address, std::uint16_t port);
   std::uint16_t port() const;
 
   // Queues `bytes` to one session. False when the session is gone or was just

@@ -25,7 +25,7 @@ TrackingServer::TrackingServer(boost::asio::io_context& io, const Clock& clock, 
                     spdlog::info("tracking: session {} closed: {}", id, reason);
                   }}) {}
 
-std::optional<std::string> TrackingServer::start(const std::string& address, std::uint16_t port) {
+base::Status TrackingServer::start(const std::string& address, std::uint16_t port) {
   start_ = clock_.now();
   return server_.listen(address, port);
 }
@@ -54,7 +54,7 @@ void TrackingServer::answer(SessionId id, const std::string& line) {
   const auto request = parse_request(line);
   if (!request.ok()) {
     ++stats_.bad_requests;
-    spdlog::warn("tracking: session {}: {}", id, request.error.message);
+    spdlog::warn("tracking: session {}: {}", id, request.error().message());
     return;
   }
   ++stats_.requests;
@@ -63,13 +63,13 @@ void TrackingServer::answer(SessionId id, const std::string& line) {
     ++stats_.skipped;
     return;
   }
-  sample.frame.id = request.value->id;
+  sample.frame.id = request->id;
   auto reply = write_reply(sample.frame);
   if (!reply.ok()) {
-    spdlog::error("tracking: cannot write the reply: {}", reply.error.message);
+    spdlog::error("tracking: cannot write the reply: {}", reply.error().message());
     return;
   }
-  if (server_.send(id, make_shared_bytes(*reply.value))) ++stats_.replies;
+  if (server_.send(id, make_shared_bytes(reply.value()))) ++stats_.replies;
 }
 
 }  // namespace imc::protocol::net

@@ -45,7 +45,7 @@ class TrackingServer {
                  ServerOptions options = tracking_server_options());
 
   // Listens and sets time zero to now.
-  std::optional<std::string> start(const std::string& address, std::uint16_t port);
+  base::Status start(const std::string& address, std::uint16_t port);
   void close() { server_.close(); }
   std::uint16_t port() const { return server_.port(); }
   const TrackingServerStats& stats() const { return stats_; }

@@ -24,41 +24,41 @@ UdpSender::~UdpSender() {
   impl_->socket.close(ignored);
 }
 
-std::optional<std::string> UdpSender::open(const std::vector<UdpTarget>& targets,
-                                           const UdpSenderOptions& options) {
-  if (targets.empty()) return "udp sender: no targets";
+base::Status UdpSender::open(const std::vector<UdpTarget>& targets,
+                             const UdpSenderOptions& options) {
+  auto fail = [](std::string why) {
+    return base::Error{base::ErrorKind::io, "udp sender", {}, std::move(why)};
+  };
+  if (targets.empty()) return fail("no targets");
   std::vector<udp::endpoint> endpoints;
   for (const auto& t : targets) {
-    std::string error;
-    const auto ip = parse_address(t.address, error);
-    if (!ip) return "udp sender: " + error;
+    auto ip = parse_address(t.address);
+    if (!ip) return std::move(ip).error().within("udp sender");
     if (!endpoints.empty() && endpoints.front().protocol() != udp::endpoint(*ip, t.port).protocol())
-      return "udp sender: targets mix IPv4 and IPv6";
+      return fail("targets mix IPv4 and IPv6");
     endpoints.emplace_back(*ip, t.port);
   }
   boost::system::error_code ec;
   impl_->socket.open(endpoints.front().protocol(), ec);
-  if (ec) return "udp sender: open: " + ec.message();
+  if (ec) return fail("open: " + ec.message());
   for (const auto& e : endpoints) {
     if (!e.address().is_multicast()) continue;
     impl_->socket.set_option(asio::ip::multicast::hops(options.multicast_ttl), ec);
     if (!ec)
       impl_->socket.set_option(asio::ip::multicast::enable_loopback(options.multicast_loopback),
                                ec);
-    if (ec) return "udp sender: multicast options: " + ec.message();
+    if (ec) return fail("multicast options: " + ec.message());
     if (!options.multicast_interface.empty()) {
-      std::string error;
-      const auto iface = parse_address(options.multicast_interface, error);
-      if (!iface) return "udp sender: multicast interface: " + error;
-      if (!iface->is_v4() || !e.address().is_v4())
-        return "udp sender: a multicast interface needs IPv4";
+      auto iface = parse_address(options.multicast_interface);
+      if (!iface) return std::move(iface).error().within("udp sender: multicast interface");
+      if (!iface->is_v4() || !e.address().is_v4()) return fail("a multicast interface needs IPv4");
       impl_->socket.set_option(asio::ip::multicast::outbound_interface(iface->to_v4()), ec);
-      if (ec) return "udp sender: multicast interface: " + ec.message();
+      if (ec) return fail("multicast interface: " + ec.message());
     }
     break;
   }
   impl_->targets = std::move(endpoints);
-  return std::nullopt;
+  return base::Ok{};
 }
 
 bool UdpSender::send(const SharedBytes& bytes) {
@@ -105,32 +105,38 @@ UdpReceiver::~UdpReceiver() {
   close();
 }
 
-std::optional<std::string> UdpReceiver::open(const std::string& address, std::uint16_t port,
-                                             const std::optional<std::string>& group,
-                                             const std::string& interface) {
-  std::string error;
-  auto ip = parse_address(address, error);
-  if (!ip) return "udp receiver: " + error;
+base::Status UdpReceiver::open(const std::string& address, std::uint16_t port,
+                               const std::optional<std::string>& group,
+                               const std::string& interface) {
+  auto refuse = [](std::string why) {
+    return base::Error{base::ErrorKind::invalid_argument, "udp receiver", {}, std::move(why)};
+  };
+  auto ip = parse_address(address);
+  if (!ip) return std::move(ip).error().within("udp receiver");
   std::optional<asio::ip::address> group_ip;
   if (group) {
-    group_ip = parse_address(*group, error);
-    if (!group_ip) return "udp receiver: " + error;
-    if (!group_ip->is_multicast()) return "udp receiver: '" + *group + "' is not a multicast group";
+    auto parsed = parse_address(*group);
+    if (!parsed) return std::move(parsed).error().within("udp receiver");
+    group_ip = *parsed;
+    if (!group_ip->is_multicast()) return refuse("'" + *group + "' is not a multicast group");
   }
   std::optional<asio::ip::address> iface;
   if (!interface.empty()) {
-    iface = parse_address(interface, error);
-    if (!iface) return "udp receiver: multicast interface: " + error;
+    auto parsed = parse_address(interface);
+    if (!parsed) return std::move(parsed).error().within("udp receiver: multicast interface");
+    iface = *parsed;
     if (!iface->is_v4() || !group_ip || !group_ip->is_v4())
-      return "udp receiver: a multicast interface needs an IPv4 group and address";
+      return refuse("a multicast interface needs an IPv4 group and address");
   }
   const udp::endpoint endpoint(*ip, port);
   boost::system::error_code ec;
   auto fail = [&](const char* what) {
     boost::system::error_code ignored;
     impl_->socket.close(ignored);
-    return std::optional<std::string>("udp receiver " + endpoint_text(*ip, port) + ": " + what +
-                                      ": " + ec.message());
+    return base::Error{base::ErrorKind::io,
+                       "udp receiver " + endpoint_text(*ip, port),
+                       {},
+                       std::string(what) + ": " + ec.message()};
   };
   impl_->socket.open(endpoint.protocol(), ec);
   if (ec) return fail("open");
@@ -148,7 +154,7 @@ std::optional<std::string> UdpReceiver::open(const std::string& address, std::ui
   }
   impl_->open = true;
   impl_->receive();
-  return std::nullopt;
+  return base::Ok{};
 }
 
 std::uint16_t UdpReceiver::port() const {

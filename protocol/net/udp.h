@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/net/shared_bytes.h"
 
 namespace imc::protocol::net {
@@ -40,8 +41,7 @@ class UdpSender {
   UdpSender(const UdpSender&) = delete;
   UdpSender& operator=(const UdpSender&) = delete;
 
-  std::optional<std::string> open(const std::vector<UdpTarget>& targets,
-                                  const UdpSenderOptions& options = {});
+  base::Status open(const std::vector<UdpTarget>& targets, const UdpSenderOptions& options = {});
   // Sends one datagram to every target (asynchronously; `bytes` is kept alive until
   // sent). False when not open or larger than kMaxDatagramBytes.
   bool send(const SharedBytes& bytes);
@@ -66,9 +66,9 @@ class UdpReceiver {
   // Binds address:port (port 0: a free port) and, when `group` is given (a multicast
   // address), joins it on `interface` (an IPv4 address; "": the OS's choice); bind
   // "0.0.0.0" or the group itself to receive the group's datagrams.
-  std::optional<std::string> open(const std::string& address, std::uint16_t port,
-                                  const std::optional<std::string>& group = std::nullopt,
-                                  const std::string& interface = "");
+  base::Status open(const std::string& address, std::uint16_t port,
+                    const std::optional<std::string>& group = std::nullopt,
+                    const std::string& interface = "");
   std::uint16_t port() const;
   void close();
 

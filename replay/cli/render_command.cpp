@@ -144,7 +144,7 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
     if (reached) break;
     if (e.kind == EventKind::tracking_reply) {
       const auto parsed = protocol::parse_reply(e.reply);
-      if (parsed.ok()) r->input = poses.from_tracking(*parsed.value, e.time_us);
+      if (parsed.ok()) r->input = poses.from_tracking(parsed.value(), e.time_us);
     }
     take(master.feed(e));
     r->time_ms = e.time_us / 1000;

@@ -56,10 +56,11 @@ class ReplicaLink {
     protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see
                                           // large_buffers.h)
     if (!o_.sync_host.empty()) {
-      if (auto failed = sync_.open(o_.sync_host, o_.sync_port))
-        spdlog::warn("sync buffer: {}", *failed);
+      if (auto opened = sync_.open(o_.sync_host, o_.sync_port); !opened)
+        spdlog::warn("sync buffer: {}", opened.error().message());
     }
-    if (auto failed = client_.start(o_.master_host, o_.master_port)) return *failed;
+    if (auto started = client_.start(o_.master_host, o_.master_port); !started)
+      return started.error().message();
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
       if (!ec) stop(sig == SIGINT ? "SIGINT" : "SIGTERM");
     });
@@ -144,7 +145,8 @@ class ReplicaLink {
         spdlog::error("imc-replica: broken stream from the master: {}; reconnecting",
                       next->error().message());
         client_.stop();
-        if (auto failed = client_.start(o_.master_host, o_.master_port)) stop(*failed);
+        if (auto started = client_.start(o_.master_host, o_.master_port); !started)
+          stop(started.error().message());
         return;
       }
       auto command =

@@ -100,7 +100,7 @@ TEST_CASE("broadcaster: another protocol version is refused with the reason, and
   boost::asio::io_context io;
   Master m(io);
   Peer old(io, 2);
-  REQUIRE_FALSE(old.client.start("127.0.0.1", m.broadcaster.port()).has_value());
+  REQUIRE(old.client.start("127.0.0.1", m.broadcaster.port()).ok());
   REQUIRE(run_until(io, [&] { return old.count<protocol::Reject>() == 1 && old.disconnects > 0; }));
   const auto& reject = std::get<protocol::Reject>(old.received.front());
   CHECK(reject.protocol_version == protocol::kProtocolVersion);
@@ -117,8 +117,8 @@ TEST_CASE(
   boost::asio::io_context io;
   Master m(io);
   Peer good(io), bad(io);
-  REQUIRE_FALSE(good.client.start("127.0.0.1", m.broadcaster.port()).has_value());
-  REQUIRE_FALSE(bad.client.start("127.0.0.1", m.broadcaster.port()).has_value());
+  REQUIRE(good.client.start("127.0.0.1", m.broadcaster.port()).ok());
+  REQUIRE(bad.client.start("127.0.0.1", m.broadcaster.port()).ok());
   REQUIRE(run_until(io, [&] { return m.broadcaster.admitted_count() == 2; }));
   bad.send(protocol::ServerShutdown{});
   REQUIRE(run_until(io, [&] { return m.broadcaster.admitted_count() == 1; }));
@@ -140,7 +140,7 @@ TEST_CASE(
   o.server.send_buffer_bytes = 4096;
   Master m(io, o);
   Peer good(io);
-  REQUIRE_FALSE(good.client.start("127.0.0.1", m.broadcaster.port()).has_value());
+  REQUIRE(good.client.start("127.0.0.1", m.broadcaster.port()).ok());
   // The stuck one: says HELLO and never reads again.
   boost::asio::ip::tcp::socket stuck(io);
   stuck.open(boost::asio::ip::tcp::v4());
@@ -167,7 +167,7 @@ TEST_CASE("broadcaster: snapshot on request; STATUS and DIVERGENCE_REPORT set th
   boost::asio::io_context io;
   Master m(io);
   Peer r(io);
-  REQUIRE_FALSE(r.client.start("127.0.0.1", m.broadcaster.port()).has_value());
+  REQUIRE(r.client.start("127.0.0.1", m.broadcaster.port()).ok());
   REQUIRE(run_until(io, [&] { return r.count<protocol::Welcome>() == 1; }));
   r.send(protocol::SnapshotRequest{0});
   REQUIRE(run_until(io, [&] { return r.count<protocol::Snapshot>() == 1; }));
@@ -203,7 +203,7 @@ TEST_CASE(
     s.frame.glasses = protocol::TrackedPose{{0.0, 1.7, static_cast<double>(n++)}, {1, 0, 0, 0}};
     return s;
   });
-  REQUIRE_FALSE(server.start("127.0.0.1", 0).has_value());
+  REQUIRE(server.start("127.0.0.1", 0).ok());
   std::vector<std::uint64_t> ticks;
   master::net::TrackingClient client(
       io, clock, {.rate_hz = 100.0},
@@ -231,7 +231,7 @@ TEST_CASE(
          garbage.send(id, protocol::net::make_shared_bytes("12 not a reply\n"));
        },
        {}});
-  REQUIRE_FALSE(garbage.listen("127.0.0.1", 0).has_value());
+  REQUIRE(garbage.listen("127.0.0.1", 0).ok());
   int replies = 0;
   master::net::TrackingClient bad(
       io, clock, {.rate_hz = 100.0},

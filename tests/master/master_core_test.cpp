@@ -179,8 +179,7 @@ TEST_CASE(
   CHECK(m.take_save_requests().at(0).tool == "pipes");
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
-  CHECK(bad.error().message() ==
-        "submit at offset 0: command: expected a replicated command, got HELLO");
+  CHECK(bad.error().message() == "submit: command: expected a replicated command, got HELLO");
 }
 
 TEST_CASE("master core: saving and loading one of the recent saves") {

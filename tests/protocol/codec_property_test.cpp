@@ -53,7 +53,7 @@ std::vector<std::string> outcomes(const Bytes& stream, std::size_t chunk) {
         out.push_back(fr->error().message());
         continue;
       }
-      Result<Command> c = decode_command(fr->value(), Limits{}, Peer::client);
+      imc::base::Result<Command> c = decode_command(fr->value(), Limits{}, Peer::client);
       out.push_back(c.ok() ? std::string(command_name(c.value())) : c.error().message());
     }
   }
@@ -71,7 +71,7 @@ TEST_CASE("seeded random commands round-trip through frames") {
     auto fr = dec.next();
     REQUIRE(fr.has_value());
     REQUIRE(fr->ok());
-    Result<Command> back = decode_command(fr->value(), Limits{}, Peer::server);
+    imc::base::Result<Command> back = decode_command(fr->value(), Limits{}, Peer::server);
     REQUIRE(back.ok());
     CHECK(back.value() == c);
   }
@@ -121,7 +121,7 @@ TEST_CASE("separated stream: one sender's corruption never changes another's com
     while (auto e = dec.next()) {
       if (e->sender != 2) continue;
       REQUIRE(e->frame.ok());
-      Result<Command> c = decode_command(e->frame.value(), Limits{}, Peer::client);
+      imc::base::Result<Command> c = decode_command(e->frame.value(), Limits{}, Peer::client);
       REQUIRE(c.ok());
       b_seqs.push_back(std::get<ReplicaStatus>(c.value()).applied_seq);
     }

@@ -68,7 +68,7 @@ std::vector<Command> one_of_each() {
 }
 
 std::string decode_error(const Bytes& bytes, DecodeOptions options = {}) {
-  Result<Command> r = decode(bytes, options);
+  imc::base::Result<Command> r = decode(bytes, options);
   REQUIRE_FALSE(r.ok());
   return r.error().message();
 }
@@ -81,7 +81,7 @@ TEST_CASE("every command round-trips and the table covers every alternative") {
   for (std::size_t i = 0; i < all.size(); ++i) {
     CAPTURE(command_name(all[i]));
     CHECK(all[i].index() == i);
-    Result<Command> back = decode(encode(all[i]), Limits{});
+    imc::base::Result<Command> back = decode(encode(all[i]), Limits{});
     REQUIRE(back.ok());
     CHECK(back.value() == all[i]);
     CHECK(command_name(command_id(all[i])) == command_name(all[i]));

@@ -37,7 +37,7 @@ std::vector<Command> decode_all(const Bytes& stream, std::size_t chunk) {
     dec.feed({stream.data() + at, n});
     while (auto f = dec.next()) {
       REQUIRE(f->ok());
-      Result<Command> c = decode_command(f->value(), Limits{}, Peer::server);
+      imc::base::Result<Command> c = decode_command(f->value(), Limits{}, Peer::server);
       REQUIRE(c.ok());
       got.push_back(c.value());
     }

@@ -21,13 +21,13 @@ TEST_CASE("bad version, other application and other build are rejected with a re
   auto answer = answer_hello(Hello{kApplicationId, 7, "imc 9"}, server, 1);
   REQUIRE(std::holds_alternative<Reject>(answer));
   CHECK(std::get<Reject>(answer) ==
-        Reject{1, "HELLO at offset 0: unsupported protocol version: expected 1, got 7"});
+        Reject{1, "HELLO: unsupported protocol version: expected 1, got 7"});
   CHECK(check_hello(Hello{0x41414141, 1, ""}, server).error().message() ==
-        "HELLO at offset 0: application_id: expected 0x00000000494d4331, got 0x0000000041414141");
+        "HELLO: application_id: expected 0x00000000494d4331, got 0x0000000041414141");
   HandshakePolicy strict = server;
   strict.require_same_build = true;
   CHECK(check_hello(Hello{kApplicationId, 1, "imc 0.2.0"}, strict).error().message() ==
-        "HELLO at offset 0: build_id: expected 'imc 0.1.0', got 'imc 0.2.0'");
+        "HELLO: build_id: expected 'imc 0.1.0', got 'imc 0.2.0'");
   CHECK(check_welcome(Welcome{kApplicationId, 2, "", 0}, server).error().message() ==
-        "WELCOME at offset 0: unsupported protocol version: expected 1, got 2");
+        "WELCOME: unsupported protocol version: expected 1, got 2");
 }

@@ -43,11 +43,11 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
       "glasses 0 pos 0 1.5 0\nglasses 2 pos 2 1.5 0\njoystick 0 pos 0 1 0\n"
       "press 1 push_in\nhide reply 3 4\n");
   TrackingServer server(io, clock, [&s](double t) { return s.sample(t); });
-  REQUIRE_FALSE(server.start("127.0.0.1", 0));
+  REQUIRE(server.start("127.0.0.1", 0).ok());
 
   Collector c;
   TcpClient client(io, {}, {nullptr, [&](std::span<const std::uint8_t> b) { c.feed(b); }, nullptr});
-  REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
+  REQUIRE(client.start("127.0.0.1", server.port()).ok());
   REQUIRE(run_until(io, [&] { return client.is_connected() && server.session_count() == 1; }));
 
   clock.advance(500ms);  // t = 0.5
@@ -55,9 +55,9 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
   REQUIRE(run_until(io, [&] { return c.lines.size() == 1; }));
   auto r0 = parse_reply(c.lines[0]);
   REQUIRE(r0.ok());
-  CHECK(r0.value->id == 41u);
-  CHECK(r0.value->glasses->position == std::array<double, 3>{0.5, 1.5, 0});
-  CHECK(r0.value->buttons->push_in == false);
+  CHECK(r0->id == 41u);
+  CHECK(r0->glasses->position == std::array<double, 3>{0.5, 1.5, 0});
+  CHECK(r0->buttons->push_in == false);
 
   // Two requests in one chunk, split mid-line across two sends; no id on the second.
   clock.set(std::chrono::seconds(1000) + 1500ms);  // t = 1.5
@@ -68,10 +68,10 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
   auto r2 = parse_reply(c.lines[2]);
   REQUIRE(r1.ok());
   REQUIRE(r2.ok());
-  CHECK(r1.value->id == 1u);
-  CHECK_FALSE(r2.value->id);
-  CHECK(r2.value->glasses->position == std::array<double, 3>{1.5, 1.5, 0});
-  CHECK(r2.value->buttons->push_in == true);
+  CHECK(r1->id == 1u);
+  CHECK_FALSE(r2->id);
+  CHECK(r2->glasses->position == std::array<double, 3>{1.5, 1.5, 0});
+  CHECK(r2->buttons->push_in == true);
   CHECK(c.lines[2] ==
         "115 Target glasses [1.5,1.5,0][1,0,0,0] Target joystick [0,1,0][1,0,0,0] "
         "MarkerPos joy0 [0,0,0] MarkerPos joy1 [1,0,0]\n");
@@ -79,7 +79,7 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
   // A garbled line is counted and ignored; the session stays and the next GET is answered.
   client.send(make_shared_bytes("POST /\nGET 7\n"));
   REQUIRE(run_until(io, [&] { return c.lines.size() == 4; }));
-  CHECK(parse_reply(c.lines[3]).value->id == 7u);
+  CHECK(parse_reply(c.lines[3])->id == 7u);
   CHECK(server.stats().bad_requests == 1);
 
   // A dropped reply (hide reply 3 4): no answer to GET 8, then GET 9 at t = 4 is answered.
@@ -89,7 +89,7 @@ TEST_CASE("tracking server: GET is answered with the script's frame at the clock
   clock.set(std::chrono::seconds(1004));
   client.send(make_shared_bytes("GET 9\n"));
   REQUIRE(run_until(io, [&] { return c.lines.size() == 5; }));
-  CHECK(parse_reply(c.lines[4]).value->id == 9u);
+  CHECK(parse_reply(c.lines[4])->id == 9u);
   CHECK(server.stats().requests == 6);
   CHECK(server.stats().replies == 5);
 }
@@ -99,7 +99,7 @@ TEST_CASE("tracking server: answers any number of clients independently") {
   ManualClock clock;
   const TrackSimScript s = script("glasses 0 pos 0 1.7 0\n");
   TrackingServer server(io, clock, [&s](double t) { return s.sample(t); });
-  REQUIRE_FALSE(server.start("127.0.0.1", 0));
+  REQUIRE(server.start("127.0.0.1", 0).ok());
   std::vector<Collector> collectors(5);
   std::vector<std::unique_ptr<TcpClient>> clients;
   for (int i = 0; i < 5; ++i) {
@@ -107,7 +107,7 @@ TEST_CASE("tracking server: answers any number of clients independently") {
         io, ClientOptions{},
         ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { collectors[i].feed(b); },
                        nullptr}));
-    REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
+    REQUIRE(clients.back()->start("127.0.0.1", server.port()).ok());
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 5; }));
   for (int i = 0; i < 5; ++i)
@@ -119,7 +119,7 @@ TEST_CASE("tracking server: answers any number of clients independently") {
   }));
   for (int i = 0; i < 5; ++i) {
     REQUIRE(collectors[i].lines.size() == 1);
-    CHECK(parse_reply(collectors[i].lines[0]).value->id == static_cast<std::uint32_t>(100 + i));
+    CHECK(parse_reply(collectors[i].lines[0])->id == static_cast<std::uint32_t>(100 + i));
   }
   CHECK(server.stats().sessions == 5);
 }

@@ -50,7 +50,7 @@ std::vector<std::string> ask(std::uint16_t port, const std::vector<std::uint32_t
                       while (reader.next(l) == LineReader::Status::line) lines.push_back(l);
                     },
                     nullptr});
-  REQUIRE_FALSE(client.start("127.0.0.1", port));
+  REQUIRE(client.start("127.0.0.1", port).ok());
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   for (std::uint32_t id : ids) client.send(make_shared_bytes(write_request({id})));
   run_until(
@@ -81,11 +81,11 @@ TEST_CASE("imc-tracksim: serves a script on a free port and stops on SIGTERM") {
   auto reply = parse_reply(lines[0]);
   INFO(lines[0]);
   REQUIRE(reply.ok());
-  CHECK(reply.value->id == 77u);
-  CHECK(reply.value->glasses->position == std::array<double, 3>{0, 1.7, 0.5});
-  CHECK(reply.value->joystick->position == std::array<double, 3>{0.2, 1.3, 0.2});
-  CHECK(reply.value->buttons->cursor_up);
-  CHECK(parse_reply(lines[1]).value->id == 78u);
+  CHECK(reply->id == 77u);
+  CHECK(reply->glasses->position == std::array<double, 3>{0, 1.7, 0.5});
+  CHECK(reply->joystick->position == std::array<double, 3>{0.2, 1.3, 0.2});
+  CHECK(reply->buttons->cursor_up);
+  CHECK(parse_reply(lines[1])->id == 78u);
   REQUIRE(child.signal(SIGTERM));
   CHECK(child.wait_exit(std::chrono::milliseconds(5000)) == 0);
   std::remove(script.c_str());
@@ -100,8 +100,8 @@ TEST_CASE("imc-tracksim: the bundled default script answers with well-formed rep
     auto reply = parse_reply(line);
     INFO(line);
     REQUIRE(reply.ok());
-    CHECK(reply.value->joystick);
-    CHECK(reply.value->buttons);
+    CHECK(reply->joystick);
+    CHECK(reply->buttons);
   }
   REQUIRE(child.signal(SIGINT));
   CHECK(child.wait_exit(std::chrono::milliseconds(5000)) == 0);

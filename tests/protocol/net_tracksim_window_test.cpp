@@ -131,7 +131,7 @@ TEST_CASE(
   auto parsed = parse_reply(reply);
   INFO(reply);
   REQUIRE(parsed.ok());
-  CHECK(*parsed.value == drive_frame(DriveState{}));  // no key is held under xvfb
+  CHECK(parsed.value() == drive_frame(DriveState{}));  // no key is held under xvfb
 
   run.signal(SIGTERM);
   CHECK(run.wait_exit(std::chrono::milliseconds(20000)) == 0);

@@ -45,12 +45,12 @@ TEST_CASE("tcp: round trip between a client and an echo server") {
                     },
                     nullptr});
   server_ptr = &server;
-  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  REQUIRE(server.listen("127.0.0.1", 0).ok());
   REQUIRE(server.port() != 0);
   std::string received;
   TcpClient client(
       io, {}, {nullptr, [&](std::span<const std::uint8_t> b) { received += as_text(b); }, nullptr});
-  REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
+  REQUIRE(client.start("127.0.0.1", server.port()).ok());
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   CHECK_FALSE(client.send(nullptr));
   REQUIRE(client.send(make_shared_bytes("hello, master\n")));
@@ -64,22 +64,27 @@ TEST_CASE("tcp: round trip between a client and an echo server") {
 TEST_CASE("tcp: listen and connect errors are values") {
   boost::asio::io_context io;
   TcpServer a(io, {}, {});
-  REQUIRE_FALSE(a.listen("127.0.0.1", 0));
+  REQUIRE(a.listen("127.0.0.1", 0).ok());
   TcpServer b(io, {}, {});
   const auto taken = b.listen("127.0.0.1", a.port());
-  REQUIRE(taken);
-  CHECK(*taken == "listen 127.0.0.1:" + std::to_string(a.port()) + ": Address already in use");
+  REQUIRE_FALSE(taken.ok());
+  CHECK(taken.error().message() ==
+        "listen 127.0.0.1:" + std::to_string(a.port()) + ": Address already in use");
+  CHECK(taken.error().kind() == imc::base::ErrorKind::io);
   const auto bad = b.listen("300.1.2.3", 0);
-  REQUIRE(bad);
-  CHECK(bad->rfind("listen: bad address '300.1.2.3': ", 0) == 0);
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message().rfind("listen: bad address '300.1.2.3': ", 0) == 0);
   TcpClient c(io, {}, {});
-  CHECK(c.start("not-an-address", 1)->rfind("connect: bad address 'not-an-address': ", 0) == 0);
+  CHECK(c.start("not-an-address", 1)
+            .error()
+            .message()
+            .rfind("connect: bad address 'not-an-address': ", 0) == 0);
 }
 
 TEST_CASE("tcp: one shared buffer broadcast to 8 clients, no copies") {
   boost::asio::io_context io;
   TcpServer server(io, {}, {});
-  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  REQUIRE(server.listen("127.0.0.1", 0).ok());
   std::vector<std::unique_ptr<TcpClient>> clients;
   std::vector<std::string> received(8);
   for (int i = 0; i < 8; ++i) {
@@ -88,7 +93,7 @@ TEST_CASE("tcp: one shared buffer broadcast to 8 clients, no copies") {
         ClientHandlers{nullptr,
                        [&, i](std::span<const std::uint8_t> b) { received[i] += as_text(b); },
                        nullptr}));
-    REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
+    REQUIRE(clients.back()->start("127.0.0.1", server.port()).ok());
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 8; }));
   const std::string payload(120, 'A');
@@ -115,7 +120,7 @@ TEST_CASE(
   TcpServer server(io, options, {nullptr, nullptr, [&](SessionId id, const std::string& why) {
                                    disconnects[id] = why;
                                  }});
-  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  REQUIRE(server.listen("127.0.0.1", 0).ok());
 
   // The stuck client: a tiny receive buffer and no read, ever. It connects first (session 1).
   boost::asio::ip::tcp::socket stuck(io);
@@ -131,7 +136,7 @@ TEST_CASE(
         io, ClientOptions{},
         ClientHandlers{nullptr, [&, i](std::span<const std::uint8_t> b) { got[i] += b.size(); },
                        nullptr}));
-    REQUIRE_FALSE(readers.back()->start("127.0.0.1", server.port()));
+    REQUIRE(readers.back()->start("127.0.0.1", server.port()).ok());
   }
   REQUIRE(run_until(io, [&] { return server.session_count() == 8; }));
 
@@ -170,7 +175,7 @@ TEST_CASE(
 TEST_CASE("tcp: the client's write queue is bounded too; past it the client reconnects") {
   boost::asio::io_context io;
   TcpServer server(io, {}, {});
-  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  REQUIRE(server.listen("127.0.0.1", 0).ok());
   std::vector<std::string> reasons;
   ClientOptions options;
   options.write_queue_limit_bytes = 4096;
@@ -178,7 +183,7 @@ TEST_CASE("tcp: the client's write queue is bounded too; past it the client reco
   TcpClient client(io, options, {nullptr, nullptr, [&](const std::string& why, std::int64_t) {
                                    reasons.push_back(why);
                                  }});
-  REQUIRE_FALSE(client.start("127.0.0.1", server.port()));
+  REQUIRE(client.start("127.0.0.1", server.port()).ok());
   REQUIRE(run_until(io, [&] { return client.is_connected(); }));
   const SharedBytes chunk = make_shared_bytes(std::vector<std::uint8_t>(1024, 1));
   for (int i = 0; i < 4; ++i) CHECK(client.send(chunk));  // no io runs: nothing is written yet
@@ -194,12 +199,12 @@ TEST_CASE("tcp: the server refuses sessions past max_sessions") {
   ServerOptions options;
   options.max_sessions = 2;
   TcpServer server(io, options, {});
-  REQUIRE_FALSE(server.listen("127.0.0.1", 0));
+  REQUIRE(server.listen("127.0.0.1", 0).ok());
   std::vector<std::unique_ptr<TcpClient>> clients;
   for (int i = 0; i < 3; ++i) {
     clients.push_back(
         std::make_unique<TcpClient>(io, ClientOptions{{1000ms, 1000ms, 2}}, ClientHandlers{}));
-    REQUIRE_FALSE(clients.back()->start("127.0.0.1", server.port()));
+    REQUIRE(clients.back()->start("127.0.0.1", server.port()).ok());
   }
   REQUIRE(run_until(io, [&] { return server.rejected_connections() == 1; }));
   CHECK(server.session_count() == 2);
@@ -211,7 +216,7 @@ TEST_CASE("tcp: the client retries with backoff and reconnects after a server re
   std::uint16_t port = 0;
   {
     TcpServer probe(io, {}, {});
-    REQUIRE_FALSE(probe.listen("127.0.0.1", 0));
+    REQUIRE(probe.listen("127.0.0.1", 0).ok());
     port = probe.port();
   }
   std::vector<std::string> reasons;
@@ -227,7 +232,7 @@ TEST_CASE("tcp: the client retries with backoff and reconnects after a server re
          reasons.push_back(why);
          delays.push_back(retry);
        }});
-  REQUIRE_FALSE(client.start("127.0.0.1", port));
+  REQUIRE(client.start("127.0.0.1", port).ok());
   REQUIRE(run_until(io, [&] { return delays.size() >= 4; }));
   CHECK(reasons[0] == "connect 127.0.0.1:" + std::to_string(port) + ": Connection refused");
   CHECK(std::vector<std::int64_t>(delays.begin(), delays.begin() + 4) ==
@@ -241,7 +246,7 @@ TEST_CASE("tcp: the client retries with backoff and reconnects after a server re
   TcpServer* first_ptr = nullptr;
   auto first = std::make_unique<TcpServer>(io, ServerOptions{}, greet(first_ptr));
   first_ptr = first.get();
-  REQUIRE_FALSE(first->listen("127.0.0.1", port));
+  REQUIRE(first->listen("127.0.0.1", port).ok());
   REQUIRE(run_until(io, [&] { return connects == 1 && received == "hi\n"; }));
   CHECK(client.failed_attempts() == 0);
 
@@ -258,7 +263,7 @@ TEST_CASE("tcp: the client retries with backoff and reconnects after a server re
   TcpServer* second_ptr = nullptr;
   TcpServer second(io, {}, greet(second_ptr));
   second_ptr = &second;
-  REQUIRE_FALSE(second.listen("127.0.0.1", port));
+  REQUIRE(second.listen("127.0.0.1", port).ok());
   REQUIRE(run_until(io, [&] { return connects == 2 && received == "hi\nhi\n"; }));
   CHECK(client.connections() == 2);
   client.stop();
@@ -276,10 +281,10 @@ TEST_CASE("udp: datagrams to a list of unicast targets") {
   });
   UdpReceiver rb(
       io, [&](std::span<const std::uint8_t> d, const std::string&) { b.emplace_back(as_text(d)); });
-  REQUIRE_FALSE(ra.open("127.0.0.1", 0));
-  REQUIRE_FALSE(rb.open("127.0.0.1", 0));
+  REQUIRE(ra.open("127.0.0.1", 0).ok());
+  REQUIRE(rb.open("127.0.0.1", 0).ok());
   UdpSender tx(io);
-  REQUIRE_FALSE(tx.open({{"127.0.0.1", ra.port()}, {"127.0.0.1", rb.port()}}));
+  REQUIRE(tx.open({{"127.0.0.1", ra.port()}, {"127.0.0.1", rb.port()}}).ok());
   for (const char* m : {"one", "two", "three"}) CHECK(tx.send(make_shared_bytes(m)));
   REQUIRE(run_until(io, [&] { return a.size() == 3 && b.size() == 3; }));
   // Loopback keeps order here; the sync buffer itself never relies on it.
@@ -297,12 +302,12 @@ TEST_CASE("udp: a multicast group on the loopback interface") {
     got.emplace_back(as_text(d));
   });
   // Bound to the group itself and joined on 127.0.0.1: nothing leaves the host.
-  REQUIRE_FALSE(rx.open("239.255.77.1", 0, std::string("239.255.77.1"), "127.0.0.1"));
+  REQUIRE(rx.open("239.255.77.1", 0, std::string("239.255.77.1"), "127.0.0.1").ok());
   UdpSender tx(io);
   UdpSenderOptions options;
   options.multicast_ttl = 0;
   options.multicast_interface = "127.0.0.1";
-  REQUIRE_FALSE(tx.open({{"239.255.77.1", rx.port()}}, options));
+  REQUIRE(tx.open({{"239.255.77.1", rx.port()}}, options).ok());
   CHECK(tx.send(make_shared_bytes("sync 1")));
   CHECK(tx.send(make_shared_bytes("sync 2")));
   REQUIRE(run_until(io, [&] { return got.size() == 2; }));
@@ -312,11 +317,13 @@ TEST_CASE("udp: a multicast group on the loopback interface") {
 TEST_CASE("udp: open errors are values") {
   boost::asio::io_context io;
   UdpSender tx(io);
-  CHECK(*tx.open({}) == "udp sender: no targets");
-  CHECK(tx.open({{"1.2.3", 5}})->rfind("udp sender: bad address '1.2.3': ", 0) == 0);
-  CHECK(*tx.open({{"127.0.0.1", 5}, {"::1", 5}}) == "udp sender: targets mix IPv4 and IPv6");
+  CHECK(tx.open({}).error().message() == "udp sender: no targets");
+  CHECK(tx.open({{"1.2.3", 5}}).error().message().rfind("udp sender: bad address '1.2.3': ", 0) ==
+        0);
+  CHECK(tx.open({{"127.0.0.1", 5}, {"::1", 5}}).error().message() ==
+        "udp sender: targets mix IPv4 and IPv6");
   UdpReceiver rx(io, nullptr);
-  CHECK(*rx.open("0.0.0.0", 0, std::string("10.0.0.1")) ==
+  CHECK(rx.open("0.0.0.0", 0, std::string("10.0.0.1")).error().message() ==
         "udp receiver: '10.0.0.1' is not a multicast group");
   CHECK_FALSE(tx.send(make_shared_bytes("x")));  // never opened
 }

@@ -22,7 +22,7 @@ Collected run(const Bytes& merged, std::size_t chunk, SeparatedStreamDecoder& de
         out.errors.emplace_back(e->sender, e->frame.error().message());
         continue;
       }
-      Result<Command> c = decode_command(e->frame.value(), Limits{}, Peer::client);
+      imc::base::Result<Command> c = decode_command(e->frame.value(), Limits{}, Peer::client);
       REQUIRE(c.ok());
       out.commands.emplace_back(e->sender, c.value());
     }

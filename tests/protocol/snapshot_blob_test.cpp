@@ -37,7 +37,7 @@ void set_u32(Bytes& b, std::size_t at, std::uint32_t v) {
 }
 
 std::string error_of(const Bytes& blob, Limits limits = {}, SnapshotHasher h = {}) {
-  Result<SnapshotContents> r = decode_snapshot(blob, limits, h);
+  imc::base::Result<SnapshotContents> r = decode_snapshot(blob, limits, h);
   REQUIRE_FALSE(r.ok());
   return r.error().message();
 }
@@ -49,14 +49,14 @@ TEST_CASE("snapshot of 3 MB round-trips with hash verification") {
   const Bytes blob = encode_snapshot(s);
   CHECK(blob.size() < s.raw.size());
   CHECK(load_u64(blob.data() + 8) == 12345);
-  Result<SnapshotContents> back = decode_snapshot(blob, Limits{}, xxh);
+  imc::base::Result<SnapshotContents> back = decode_snapshot(blob, Limits{}, xxh);
   REQUIRE(back.ok());
   CHECK(back.value() == s);
 }
 
 TEST_CASE("an empty state is a valid snapshot") {
   const SnapshotContents s = sample(0);
-  Result<SnapshotContents> back = decode_snapshot(encode_snapshot(s), Limits{}, xxh);
+  imc::base::Result<SnapshotContents> back = decode_snapshot(encode_snapshot(s), Limits{}, xxh);
   REQUIRE(back.ok());
   CHECK(back.value() == s);
 }
@@ -160,7 +160,7 @@ TEST_CASE("segments: 256 KiB pieces that start at every cut; incompressible ones
   REQUIRE(load_u32(blob.data() + 40) == 5);
   const std::uint32_t expected[] = {1000, 262144, 36856, 262144, 37856};
   for (std::size_t i = 0; i < 5; ++i) CHECK(load_u32(blob.data() + 44 + 9 * i) == expected[i]);
-  Result<SnapshotContents> back = decode_snapshot(blob, Limits{}, xxh);
+  imc::base::Result<SnapshotContents> back = decode_snapshot(blob, Limits{}, xxh);
   REQUIRE(back.ok());
   CHECK(back.value() == s);
 
@@ -201,7 +201,7 @@ TEST_CASE("SnapshotEncoder: bit-identical to encode_snapshot, recompresses only 
   const Bytes grown = enc.encode(s, cuts);
   CHECK(enc.last_stats().segments_encoded == 1);  // the middle section's last segment
   CHECK(grown == encode_snapshot(s, 1, cuts));
-  Result<SnapshotContents> back = decode_snapshot(grown, Limits{}, xxh);
+  imc::base::Result<SnapshotContents> back = decode_snapshot(grown, Limits{}, xxh);
   REQUIRE(back.ok());
   CHECK(back.value() == s);
 }

@@ -32,7 +32,7 @@ TEST_CASE("sync buffer round-trips in exactly 128 bytes") {
   CHECK(d[0] == 'I');
   CHECK(load_u32(d.data() + 8) == 9);
   CHECK(load_u64(d.data() + 12) == 77);
-  Result<SyncBuffer> back = decode_sync_buffer(d);
+  imc::base::Result<SyncBuffer> back = decode_sync_buffer(d);
   REQUIRE(back.ok());
   CHECK(back.value() == s);
 }
@@ -40,7 +40,7 @@ TEST_CASE("sync buffer round-trips in exactly 128 bytes") {
 TEST_CASE("garbled datagrams: size, magic, checksum, version") {
   const Bytes d = encode_sync_buffer(pose(1));
   CHECK(decode_sync_buffer({d.data(), 100}).error().message() ==
-        "sync buffer at offset 0: datagram size: expected 128, got 100");
+        "sync buffer: datagram size: expected 128, got 100");
   Bytes b = d;
   b[1] = 'X';
   CHECK(decode_sync_buffer(b).error().message() ==
@@ -67,7 +67,8 @@ TEST_CASE("filter keeps the newest and tells stale, duplicate and out-of-order a
   Bytes junk = encode_sync_buffer(pose(300));
   junk[20] ^= 1;
   CHECK(f.accept(junk) == SyncVerdict::garbled);
-  CHECK(f.last_error().kind == ErrorKind::bad_checksum);
+  REQUIRE(f.last_error());
+  CHECK(f.last_error()->kind() == imc::base::ErrorKind::bad_checksum);
   CHECK(f.newest().sequence == 200);
   // A restarted master (new epoch) starts afresh even with a small sequence.
   CHECK(f.accept(encode_sync_buffer(pose(1, 10))) == SyncVerdict::accepted);

@@ -19,7 +19,7 @@ std::string with_length(const std::string& body) {
 std::string error_of(const std::string& line) {
   auto r = parse_reply(line);
   REQUIRE_FALSE(r.ok());
-  return r.error.message;
+  return r.error().message();
 }
 
 }  // namespace
@@ -32,7 +32,7 @@ TEST_CASE("tracking reply: a full reply parses into the frame fields") {
       "Target other [4,5,6][0,1,0,0]\n");
   auto r = parse_reply(line);
   REQUIRE(r.ok());
-  const TrackingFrame& f = *r.value;
+  const TrackingFrame& f = r.value();
   CHECK(f.id == 17u);
   REQUIRE(f.glasses);
   CHECK(f.glasses->position == std::array<double, 3>{0.1, 1.7, -0.25});
@@ -54,17 +54,17 @@ TEST_CASE("tracking reply: a full reply parses into the frame fields") {
 TEST_CASE("tracking reply: empty replies, no id, blanks and CRLF are accepted") {
   auto empty = parse_reply("1 \n");
   REQUIRE(empty.ok());
-  CHECK(*empty.value == TrackingFrame{});
+  CHECK(empty.value() == TrackingFrame{});
   auto id_only = parse_reply("3 #9\n");
   REQUIRE(id_only.ok());
-  CHECK(id_only.value->id == 9u);
+  CHECK(id_only->id == 9u);
   auto spaced = parse_reply(with_length("Target  glasses [ 1 , 2 , 3 ] [1, 0,0 ,0 ] \r\n"));
   REQUIRE(spaced.ok());
-  CHECK(spaced.value->glasses->position == std::array<double, 3>{1, 2, 3});
+  CHECK(spaced->glasses->position == std::array<double, 3>{1, 2, 3});
   // Only joy0: joy1's buttons read as released.
   auto joy0 = parse_reply(with_length("MarkerPos joy0 [0,0,1]\n"));
   REQUIRE(joy0.ok());
-  CHECK(*joy0.value->buttons == JoystickButtons{0.0, false, true, false, false});
+  CHECK(*joy0->buttons == JoystickButtons{0.0, false, true, false, false});
 }
 
 TEST_CASE("tracking reply: the writer's line parses back to the same frame") {
@@ -77,13 +77,13 @@ TEST_CASE("tracking reply: the writer's line parses back to the same frame") {
   f.other_markers.push_back({"m_1", {-1.5, 0, 12345.678}});
   auto line = write_reply(f);
   REQUIRE(line.ok());
-  auto back = parse_reply(*line.value);
+  auto back = parse_reply(line.value());
   REQUIRE(back.ok());
-  CHECK(*back.value == f);
-  CHECK(*write_reply(TrackingFrame{}).value == "1 \n");
+  CHECK(back.value() == f);
+  CHECK(write_reply(TrackingFrame{}).value() == "1 \n");
   TrackingFrame simple;
   simple.glasses = TrackedPose{{0, 1.7, 0.5}, {1, 0, 0, 0}};
-  CHECK(*write_reply(simple).value == "36 Target glasses [0,1.7,0.5][1,0,0,0]\n");
+  CHECK(write_reply(simple).value() == "36 Target glasses [0,1.7,0.5][1,0,0,0]\n");
 }
 
 TEST_CASE("tracking reply: the writer refuses bad names and non-finite numbers") {
@@ -91,12 +91,12 @@ TEST_CASE("tracking reply: the writer refuses bad names and non-finite numbers")
   f.other_markers.push_back({"bad name", {0, 0, 0}});
   auto r = write_reply(f);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error.message == "tracking writer: bad marker name 'bad name'");
+  CHECK(r.error().message() == "tracking writer: bad marker name 'bad name'");
   TrackingFrame g;
   g.glasses = TrackedPose{{0, 1.0 / 0.0 * 0.0, 0}, {1, 0, 0, 0}};
   auto s = write_reply(g);
   REQUIRE_FALSE(s.ok());
-  CHECK(s.error.message == "tracking writer: non-finite number in Target 'glasses'");
+  CHECK(s.error().message() == "tracking writer: non-finite number in Target 'glasses'");
 }
 
 TEST_CASE("tracking reply: wrong length field") {
@@ -104,86 +104,92 @@ TEST_CASE("tracking reply: wrong length field") {
         "tracking reply: length field says 57 bytes, line has 59");
   CHECK(error_of("2 \n") == "tracking reply: length field says 2 bytes, line has 1");
   CHECK(error_of("99999999999 \n") ==
-        "tracking reply at byte 0: length field '99999999999' is too large");
+        "tracking reply at offset 0: length field '99999999999' is too large");
 }
 
 TEST_CASE("tracking reply: garbled lines") {
-  CHECK(error_of("") == "tracking reply: missing final '\\n'");
-  CHECK(error_of("1 ") == "tracking reply: missing final '\\n'");
-  CHECK(error_of("x1 \n") == "tracking reply at byte 0: expected a decimal length, got 'x1'");
-  CHECK(error_of("1x\n") == "tracking reply at byte 1: expected ' ' after the length, got 'x'");
+  CHECK(error_of("") == "tracking reply at offset 0: missing final '\\n'");
+  CHECK(error_of("1 ") == "tracking reply at offset 2: missing final '\\n'");
+  CHECK(error_of("x1 \n") == "tracking reply at offset 0: expected a decimal length, got 'x1'");
+  CHECK(error_of("1x\n") == "tracking reply at offset 1: expected ' ' after the length, got 'x'");
   CHECK(error_of(with_length("Targot glasses [0,0,0][1,0,0,0]\n")) ==
-        "tracking reply at byte 3: expected 'MarkerPos' or 'Target', got 'Targot'");
+        "tracking reply at offset 3: expected 'MarkerPos' or 'Target', got 'Targot'");
   CHECK(error_of(with_length("#x Target glasses [0,0,0][1,0,0,0]\n")) ==
-        "tracking reply at byte 4: expected a decimal id after '#', got 'x'");
+        "tracking reply at offset 4: expected a decimal id after '#', got 'x'");
   CHECK(error_of(with_length("#4294967296\n")) ==
-        "tracking reply at byte 4: id 4294967296 exceeds 4294967295");
+        "tracking reply at offset 4: id 4294967296 exceeds 4294967295");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]x\n")) ==
-        "tracking reply at byte 25: expected ' ' after MarkerPos 'joy0', got 'x'");
+        "tracking reply at offset 25: expected ' ' after MarkerPos 'joy0', got 'x'");
   CHECK(error_of(with_length("Target elbow [0,0,0][1,0,0,0]x\n")) ==
-        "tracking reply at byte 32: expected ' ' after Target 'elbow', got 'x'");
+        "tracking reply at offset 32: expected ' ' after Target 'elbow', got 'x'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0]\nMarkerPos joy1 [0,0,0]\n")) ==
-        "tracking reply at byte 25: unexpected '\\n' before the end of the line");
+        "tracking reply at offset 25: unexpected '\\n' before the end of the line");
   const std::string control = with_length(std::string("MarkerPos \x01\n"));
-  CHECK(
-      error_of(control) ==
-      "tracking reply at byte 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got byte 0x01");
+  CHECK(error_of(control) ==
+        "tracking reply at offset 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got byte "
+        "0x01");
 }
 
 TEST_CASE("tracking reply: bad names") {
   CHECK(error_of(with_length("MarkerPos [0,0,0]\n")) ==
-        "tracking reply at byte 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got '['");
+        "tracking reply at offset 13: expected a name ([A-Za-z0-9_]+) after MarkerPos, got '['");
   CHECK(error_of(with_length("Target gl-asses [0,0,0][1,0,0,0]\n")) ==
-        "tracking reply at byte 12: expected '[' after Target name 'gl', got '-'");
+        "tracking reply at offset 12: expected '[' after Target name 'gl', got '-'");
   CHECK(error_of(with_length("MarkerPos" + std::string("[0,0,0]\n"))) ==
-        "tracking reply at byte 12: expected ' ' after MarkerPos, got '['");
+        "tracking reply at offset 12: expected ' ' after MarkerPos, got '['");
   const std::string long_name(65, 'n');
   CHECK(error_of(with_length("MarkerPos " + long_name + " [0,0,0]\n")) ==
-        "tracking reply at byte 13: MarkerPos name of 65 bytes exceeds the limit of 64");
+        "tracking reply at offset 13: MarkerPos name of 65 bytes exceeds the limit of 64");
 }
 
 TEST_CASE("tracking reply: missing brackets and wrong component counts") {
   CHECK(error_of(with_length("MarkerPos joy0 x[0,0,0]\n")) ==
-        "tracking reply at byte 18: expected '[' after MarkerPos name 'joy0', got 'x'");
-  CHECK(error_of(with_length("Target glasses [0,0,0]1,0,0,0]\n")) ==
-        "tracking reply at byte 25: expected '[' before the rotation of Target 'glasses', got '1'");
+        "tracking reply at offset 18: expected '[' after MarkerPos name 'joy0', got 'x'");
+  CHECK(
+      error_of(with_length("Target glasses [0,0,0]1,0,0,0]\n")) ==
+      "tracking reply at offset 25: expected '[' before the rotation of Target 'glasses', got '1'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0,0]\n")) ==
-        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
+        "tracking reply at offset 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
         "','");
   CHECK(error_of(with_length("Target glasses [0,0][1,0,0,0]\n")) ==
-        "tracking reply at byte 22: expected ',' after component 2 of 3 in Target 'glasses' "
+        "tracking reply at offset 22: expected ',' after component 2 of 3 in Target 'glasses' "
         "position, got ']'");
   CHECK(error_of(with_length("Target glasses [0,0,0][1,0,0]\n")) ==
-        "tracking reply at byte 31: expected ',' after component 3 of 4 in Target 'glasses' "
+        "tracking reply at offset 31: expected ',' after component 3 of 4 in Target 'glasses' "
         "rotation, got ']'");
   CHECK(error_of(with_length("MarkerPos joy0 [0,0,0\n")) ==
-        "tracking reply at byte 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
+        "tracking reply at offset 24: expected ']' after component 3 of 3 in MarkerPos 'joy0', got "
         "'\\n'");
 }
 
 TEST_CASE("tracking reply: bad numbers") {
-  CHECK(error_of(with_length("MarkerPos joy0 [0,abc,0]\n")) ==
-        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
-        "'abc'");
-  CHECK(error_of(with_length("MarkerPos joy0 [0,1.5.2,0]\n")) ==
-        "tracking reply at byte 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
-        "'1.5.2'");
-  CHECK(error_of(with_length("MarkerPos joy0 [,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
-        "','");
-  CHECK(error_of(with_length("MarkerPos joy0 [+1,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
-        "'+1'");
+  CHECK(
+      error_of(with_length("MarkerPos joy0 [0,abc,0]\n")) ==
+      "tracking reply at offset 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
+      "'abc'");
+  CHECK(
+      error_of(with_length("MarkerPos joy0 [0,1.5.2,0]\n")) ==
+      "tracking reply at offset 21: expected a number (component 2 of 3) in MarkerPos 'joy0', got "
+      "'1.5.2'");
+  CHECK(
+      error_of(with_length("MarkerPos joy0 [,0,0]\n")) ==
+      "tracking reply at offset 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+      "','");
+  CHECK(
+      error_of(with_length("MarkerPos joy0 [+1,0,0]\n")) ==
+      "tracking reply at offset 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+      "'+1'");
   CHECK(error_of(with_length("Target glasses [0,0,0][nan,0,0,0]\n")) ==
-        "tracking reply at byte 26: number 'nan' (component 1 of 4) in Target 'glasses' rotation "
+        "tracking reply at offset 26: number 'nan' (component 1 of 4) in Target 'glasses' rotation "
         "is not finite");
   CHECK(error_of(with_length("MarkerPos joy0 [1e999,0,0]\n")) ==
-        "tracking reply at byte 19: number '1e999' (component 1 of 3) in MarkerPos 'joy0' is out "
+        "tracking reply at offset 19: number '1e999' (component 1 of 3) in MarkerPos 'joy0' is out "
         "of range");
   // Locale-independent: a decimal comma is never a number.
-  CHECK(error_of(with_length("MarkerPos joy0 [0;5,0,0]\n")) ==
-        "tracking reply at byte 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
-        "'0;5'");
+  CHECK(
+      error_of(with_length("MarkerPos joy0 [0;5,0,0]\n")) ==
+      "tracking reply at offset 19: expected a number (component 1 of 3) in MarkerPos 'joy0', got "
+      "'0;5'");
 }
 
 TEST_CASE("tracking reply: limits on line length and record count") {
@@ -191,45 +197,47 @@ TEST_CASE("tracking reply: limits on line length and record count") {
   limits.max_line_bytes = 32;
   auto r = parse_reply(with_length("Target glasses [0,1.7,0.5][1,0,0,0]\n"), limits);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error.message == "tracking reply: line of 39 bytes exceeds the limit of 32 bytes");
+  CHECK(r.error().message() == "tracking reply: line of 39 bytes exceeds the limit of 32 bytes");
   TrackingLimits two;
   two.max_records = 2;
   auto s = parse_reply(with_length("MarkerPos a [0,0,0] MarkerPos b [0,0,0] MarkerPos c [0,0,0]\n"),
                        two);
   REQUIRE_FALSE(s.ok());
-  CHECK(s.error.message == "tracking reply at byte 43: more than 2 records");
-  CHECK(s.error.offset == 43);
+  CHECK(s.error().message() == "tracking reply at offset 43: more than 2 records");
+  CHECK(s.error().where().offset() == 43u);
 }
 
 TEST_CASE("tracking reply: id matching between request and reply") {
   TrackingFrame f;
-  CHECK_FALSE(check_reply_id(f, std::nullopt));
-  CHECK(*check_reply_id(f, 8u) == "tracking reply has no id, request had #8");
+  CHECK(check_reply_id(f, std::nullopt).ok());
+  CHECK(check_reply_id(f, 8u).error().message() == "tracking reply has no id, request had #8");
   f.id = 7;
-  CHECK(*check_reply_id(f, 8u) == "tracking reply id #7 does not match request #8");
-  CHECK(*check_reply_id(f, std::nullopt) ==
+  CHECK(check_reply_id(f, 8u).error().message() ==
+        "tracking reply id #7 does not match request #8");
+  CHECK(check_reply_id(f, std::nullopt).error().message() ==
         "tracking reply carries id #7 but the request had none");
-  CHECK_FALSE(check_reply_id(f, 7u));
+  CHECK(check_reply_id(f, 7u).ok());
 }
 
 TEST_CASE("tracking request: parse and write") {
-  CHECK(*parse_request("GET\n").value == TrackingRequest{});
-  CHECK(parse_request("GET 42\r\n").value->id == 42u);
-  CHECK(parse_request("GET 4294967295\n").value->id == 4294967295u);
+  CHECK(parse_request("GET\n").value() == TrackingRequest{});
+  CHECK(parse_request("GET 42\r\n")->id == 42u);
+  CHECK(parse_request("GET 4294967295\n")->id == 4294967295u);
   CHECK(write_request({}) == "GET\n");
   CHECK(write_request({123u}) == "GET 123\n");
-  CHECK(parse_request("PUT\n").error.message ==
-        "tracking request at byte 0: expected 'GET', got 'PUT'");
-  CHECK(parse_request("GETX\n").error.message ==
-        "tracking request at byte 0: expected 'GET', got 'GETX'");
-  CHECK(parse_request("GET x\n").error.message ==
-        "tracking request at byte 4: expected a decimal id after 'GET', got 'x'");
-  CHECK(parse_request("GET 4294967296\n").error.message ==
-        "tracking request at byte 4: id 4294967296 exceeds 4294967295");
-  CHECK(parse_request("GET 1 2\n").error.message ==
-        "tracking request at byte 6: expected the end of the line after the id, got '2'");
-  CHECK(parse_request("GET").error.message == "tracking request: missing final '\\n'");
-  CHECK(parse_request(std::string(65, 'G')).error.message ==
+  CHECK(parse_request("PUT\n").error().message() ==
+        "tracking request at offset 0: expected 'GET', got 'PUT'");
+  CHECK(parse_request("GETX\n").error().message() ==
+        "tracking request at offset 0: expected 'GET', got 'GETX'");
+  CHECK(parse_request("GET x\n").error().message() ==
+        "tracking request at offset 4: expected a decimal id after 'GET', got 'x'");
+  CHECK(parse_request("GET 4294967296\n").error().message() ==
+        "tracking request at offset 4: id 4294967296 exceeds 4294967295");
+  CHECK(parse_request("GET 1 2\n").error().message() ==
+        "tracking request at offset 6: expected the end of the line after the id, got '2'");
+  CHECK(parse_request("GET").error().message() ==
+        "tracking request at offset 3: missing final '\\n'");
+  CHECK(parse_request(std::string(65, 'G')).error().message() ==
         "tracking request: line of 65 bytes exceeds the limit of 64 bytes");
 }
 
@@ -276,7 +284,7 @@ TEST_CASE(
   f.joystick = TrackedPose{{0.25, 1.25, -0.75}, {1, 0, 0, 0}};
   f.buttons = JoystickButtons{0.5, true, false, false, true};
   f.other_markers.push_back({"m", {1, 2, 3}});
-  const std::string good = *write_reply(f).value;
+  const std::string good = write_reply(f).value();
   const std::string alphabet = "0123456789.,-+[]# eE\n\rTargetMarkerPosjoy0glasses\t\x01\xff";
   imc::base::Rng rng(12345);
   auto next = [&rng] { return rng.next64(); };
@@ -303,13 +311,13 @@ TEST_CASE(
     if (r.ok()) {
       ++parsed;
       // Whatever parsed writes back to a line that parses to the same frame.
-      auto again = parse_reply(*write_reply(*r.value).value);
+      auto again = parse_reply(write_reply(r.value()).value());
       REQUIRE(again.ok());
-      CHECK(*again.value == *r.value);
+      CHECK(again.value() == r.value());
     } else {
       ++rejected;
-      CHECK(r.error.offset <= line.size());
-      CHECK(r.error.message.rfind("tracking reply", 0) == 0);
+      CHECK(r.error().where().offset().value_or(0) <= line.size());
+      CHECK(r.error().message().rfind("tracking reply", 0) == 0);
     }
   }
   CHECK(parsed > 0);  // length-preserving digit swaps still parse

@@ -185,11 +185,11 @@ TEST_CASE("tracksim drive: the trigger ramps 0 to 1 in 0.25 s; buttons follow th
   // [push_in,cursor_down,0].
   const auto line = write_reply(drive_frame(s));
   REQUIRE(line.ok());
-  CHECK(line.value->find("MarkerPos joy0 [0.8,0,1] MarkerPos joy1 [1,1,0]") != std::string::npos);
-  const auto back = parse_reply(*line.value);
+  CHECK(line->find("MarkerPos joy0 [0.8,0,1] MarkerPos joy1 [1,1,0]") != std::string::npos);
+  const auto back = parse_reply(line.value());
   REQUIRE(back.ok());
-  CHECK(back.value->buttons->trigger == s.trigger);
-  CHECK(back.value->buttons->push_in);
+  CHECK(back->buttons->trigger == s.trigger);
+  CHECK(back->buttons->push_in);
   k = {};
   k.reset = true;
   k.forward = true;

@@ -14,7 +14,7 @@ TEST_CASE("tracksim recording: playback holds the latest reply at or before t") 
       "\n"
       "0.5 #12 Target glasses [0.5,1.5,0][1,0,0,0]\n";  // no length field: rejected below
   CHECK(TrackingRecording::parse(text, "r.rec").error ==
-        "r.rec:4: tracking reply at byte 0: expected a decimal length, got '#12'");
+        "r.rec:4: tracking reply at offset 0: expected a decimal length, got '#12'");
 
   const std::string good =
       "0 34 Target glasses [0,1.5,0][1,0,0,0]\n"

@@ -258,9 +258,9 @@ TEST_CASE("tracksim script: the bundled default script") {
     ++replies;
     auto line = write_reply(x.frame);
     REQUIRE(line.ok());
-    auto back = parse_reply(*line.value);
+    auto back = parse_reply(line.value());
     REQUIRE(back.ok());
-    CHECK(*back.value == x.frame);
+    CHECK(back.value() == x.frame);
     if (x.frame.glasses) {
       ++with_glasses;
       const auto& p = x.frame.glasses->position;

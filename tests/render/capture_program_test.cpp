@@ -164,7 +164,7 @@ TEST_CASE("imc-replay render names bad views, unreadable captures and unwritable
     const Run r = run("render /nonexistent/none.capture --view front:left --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output ==
-          "[imc-replay] [error] /nonexistent/none.capture at offset 0: open: expected success, got "
+          "[imc-replay] [error] /nonexistent/none.capture: open: expected success, got "
           "No such file or "
           "directory\n");
   }

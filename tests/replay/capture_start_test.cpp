@@ -59,7 +59,6 @@ TEST_CASE("capture start: a scene other than the default start scene is refused,
   c.initial_scene = {1, 2, 3, 4};
   auto r = run_master(c);
   REQUIRE_FALSE(r.ok());
-  CHECK(
-      r.error().message() ==
-      "capture at offset 0: initial scene: expected the default start scene (empty), got 4 bytes");
+  CHECK(r.error().message() ==
+        "capture: initial scene: expected the default start scene (empty), got 4 bytes");
 }

@@ -84,17 +84,16 @@ TEST_CASE("capture: the writer refuses events it could not replay") {
   e.reply = "0 \n";
   REQUIRE(w.add(e).ok());
   e.time_us = 99;
-  CHECK(w.add(e).error().message() ==
-        "capture event 1 at offset 0: time_us: expected >= 100, got 99");
+  CHECK(w.add(e).error().message() == "capture event 1: time_us: expected >= 100, got 99");
   e.time_us = 100;
   e.reply = "no newline";
   CHECK(w.add(e).error().message() ==
-        "capture event 1 at offset 0: reply: expected a line ending in '\\n', got 10 bytes without "
+        "capture event 1: reply: expected a line ending in '\\n', got 10 bytes without "
         "it");
   w.finish();
   e.reply = "0 \n";
   CHECK(w.add(e).error().message() ==
-        "capture event 1 at offset 0: state: expected an open capture, got add() after finish()");
+        "capture event 1: state: expected an open capture, got add() after finish()");
 }
 
 TEST_CASE("capture: truncated mid-chunk replays every event before that chunk") {
@@ -279,7 +278,7 @@ TEST_CASE("capture: operator events (GUI tools and commands) and the joystick pr
   const auto refused = w.add(hello);
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.error().message() ==
-        "capture event 0 at offset 0: command: expected a replicated command, got HELLO");
+        "capture event 0: command: expected a replicated command, got HELLO");
   CHECK(w.add(operator_tool_event(0, 1)).ok());
 }
 

@@ -53,16 +53,16 @@ TEST_CASE("command log: a replay of seq N starts from the last keyframe before i
 TEST_CASE("command log: the writer refuses a broken chain") {
   CommandLogWriter w("x", 0x10);
   CHECK(w.add(p::Reset{2, 0x10}, 0x11).error().message() ==
-        "command log seq 1 at offset 0: seq: expected 1, got 2");
+        "command log seq 1: seq: expected 1, got 2");
   CHECK(w.add(p::Reset{1, 0x99}, 0x11).error().message() ==
-        "command log seq 1 at offset 0: pre_state_hash: expected 0x0000000000000010, got "
+        "command log seq 1: pre_state_hash: expected 0x0000000000000010, got "
         "0x0000000000000099");
   CHECK(w.add(p::SnapshotRequest{}, 0x11).error().message() ==
-        "command log seq 1 at offset 0: command: expected a replicated command, got "
+        "command log seq 1: command: expected a replicated command, got "
         "SNAPSHOT_REQUEST");
   REQUIRE(w.add(p::Reset{1, 0x10}, 0x11).ok());
   CHECK(w.add_keyframe(0x12, Bytes{}).error().message() ==
-        "command log seq 1 at offset 0: keyframe hash: expected 0x0000000000000011, got "
+        "command log seq 1: keyframe hash: expected 0x0000000000000011, got "
         "0x0000000000000012");
 }
 

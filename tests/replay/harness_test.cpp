@@ -117,13 +117,12 @@ TEST_CASE("harness: the same options give the same report") {
 TEST_CASE("harness: refuses a capture with a non-default initial scene and bad intervals") {
   Capture c = session();
   c.initial_scene = {1, 2, 3};
-  CHECK(
-      run_harness(c, {}).error().message() ==
-      "capture at offset 0: initial scene: expected the default start scene (empty), got 3 bytes");
+  CHECK(run_harness(c, {}).error().message() ==
+        "capture: initial scene: expected the default start scene (empty), got 3 bytes");
   HarnessOptions o;
   o.min_interval_ms = 0;
   CHECK(run_harness(session(), o).error().message() ==
-        "harness options at offset 0: frame interval: expected 0 < min <= max, got 0..100");
+        "harness options: frame interval: expected 0 < min <= max, got 0..100");
 }
 
 TEST_CASE("master replay: the same capture gives the same hash-chained log") {

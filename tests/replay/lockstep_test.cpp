@@ -44,12 +44,12 @@ Capture through_lockstep(const Capture& c) {
     CHECK(r.frame.id == r.tick);
     auto line = imc::protocol::write_reply(r.frame);
     REQUIRE(line.ok());
-    auto parsed = imc::protocol::parse_reply(*line.value);
+    auto parsed = imc::protocol::parse_reply(line.value());
     REQUIRE(parsed.ok());
-    CHECK(*parsed.value == r.frame);  // the wire loses nothing
+    CHECK(parsed.value() == r.frame);  // the wire loses nothing
     InputEvent e;
     e.time_us = r.tick * period;
-    e.reply = *line.value;
+    e.reply = line.value();
     out.events.push_back(e);
   }
   return out;

@@ -104,7 +104,7 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
         last_event_us = e.time_us;
         files.on_input(e.time_us, false, e.reply);
         last_frame_us = e.time_us;
-        send_all(core.on_input(assembler.from_tracking(*parsed.value, e.time_us)));
+        send_all(core.on_input(assembler.from_tracking(parsed.value(), e.time_us)));
       }
     }
   }

@@ -52,7 +52,7 @@ TEST_CASE("script capture: one event per tick, the script's reply or a timeout")
       REQUIRE(e.kind == EventKind::tracking_reply);
       const auto parsed = p::parse_reply(e.reply);
       REQUIRE(parsed.ok());
-      CHECK(*parsed.value == sample.frame);
+      CHECK(parsed.value() == sample.frame);
     }
   }
   CHECK(timeouts > 0);  // 5 % of 200 ticks

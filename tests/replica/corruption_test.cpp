@@ -28,8 +28,7 @@ TEST_CASE("corruption: every kind changes the hash, the same way on two copies")
   Scene empty;
   const auto r = corrupt(empty, CorruptionKind::vertex);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().message() ==
-        "corruption at offset 0: vertex: expected something to corrupt, got none");
+  CHECK(r.error().message() == "corruption: vertex: expected something to corrupt, got none");
 }
 
 TEST_CASE("corruption: a corrupted gallery entry is rejected at the next command") {
@@ -38,8 +37,7 @@ TEST_CASE("corruption: a corrupted gallery entry is rejected at the next command
   Scene none = master;
   const auto r = corrupt(none, CorruptionKind::gallery);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().message() ==
-        "corruption at offset 0: gallery: expected something to corrupt, got none");
+  CHECK(r.error().message() == "corruption: gallery: expected something to corrupt, got none");
   testing::stamp(master, protocol::MeshSaved{.name = "blob 1"});
   Scene replica = master;
   REQUIRE(corrupt(replica, CorruptionKind::gallery, 3).ok());
