@@ -40,10 +40,10 @@ std::optional<config::Config> load_config_or_report(const CommonOptions& options
       options.config_path.empty() ? default_config_path() : options.config_path;
   auto result = config::load_file(path);
   if (!result.ok()) {
-    std::fprintf(stderr, "config: %s\n", result.error.c_str());
+    std::fprintf(stderr, "config: %s\n", result.error().message().c_str());
     return std::nullopt;
   }
-  return std::move(result.value);
+  return std::move(result.value());
 }
 
 }  // namespace imc::app

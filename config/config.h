@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+
 namespace imc::config {
 
 using Vec3 = std::array<double, 3>;
@@ -70,16 +72,11 @@ struct Config {
   const Screen* find_screen(const std::string& name) const;
 };
 
-// The result of loading: a value, or an error naming the file, the key and the reason.
-template <typename T>
-struct Loaded {
-  std::optional<T> value;
-  std::string error;
-  bool ok() const { return value.has_value(); }
-};
-
-Loaded<Config> load_file(const std::string& path);
-Loaded<Config> load_string(const std::string& toml_text, const std::string& source_name);
+// The configuration, or an error naming the file, the key (or the line and column of a
+// TOML syntax error) and what was expected:
+// "room.toml: modeller.quality_edge_length_m: expected a number".
+base::Result<Config> load_file(const std::string& path);
+base::Result<Config> load_string(const std::string& toml_text, const std::string& source_name);
 
 // "host:port" -> Endpoint; nullopt when malformed.
 std::optional<Endpoint> parse_endpoint(const std::string& text);

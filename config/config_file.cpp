@@ -15,11 +15,11 @@ namespace {
 
 struct Reader {
   std::string source;
-  std::string error;
+  std::optional<base::Error> error;
 
   template <typename T>
   void read(const toml::node_view<const toml::node>& node, const std::string& key, T& out) {
-    if (!error.empty() || !node) return;
+    if (error || !node) return;
     if constexpr (std::is_same_v<T, bool>) {
       // value<bool>() would also take an integer (1 -> true): only a TOML boolean counts.
       if (auto v = node.value_exact<bool>()) {
@@ -51,7 +51,7 @@ struct Reader {
   }
 
   void read_vec3(const toml::node_view<const toml::node>& node, const std::string& key, Vec3& out) {
-    if (!error.empty() || !node) return;
+    if (error || !node) return;
     const auto* array = node.as_array();
     if (!array || array->size() != 3) return fail(key, "an array of 3 numbers");
     for (std::size_t i = 0; i < 3; ++i) {
@@ -63,7 +63,7 @@ struct Reader {
 
   void read_endpoint(const toml::node_view<const toml::node>& node, const std::string& key,
                      Endpoint& out) {
-    if (!error.empty() || !node) return;
+    if (error || !node) return;
     auto text = node.value<std::string>();
     auto parsed = text ? parse_endpoint(*text) : std::nullopt;
     if (!parsed) return fail(key, "\"host:port\"");
@@ -71,7 +71,8 @@ struct Reader {
   }
 
   void fail(const std::string& key, const std::string& expected) {
-    if (error.empty()) error = source + ": " + key + ": expected " + expected;
+    if (!error)
+      error.emplace(base::ErrorKind::bad_value, source, base::Location{}, key, expected, "");
   }
 };
 
@@ -149,7 +150,7 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["render"]["multi_texture"], "render.multi_texture", c.multi_texture);
   r.read(top["render"]["window_scale"], "render.window_scale", c.window_scale);
 
-  if (r.error.empty()) {
+  if (!r.error) {
     if (!(c.quality_edge_length_m > 0.001 && c.quality_edge_length_m < 10.0))
       r.fail("modeller.quality_edge_length_m", "a length in (0.001, 10) metres");
     else if (c.sync_interval_ms <= 0 || c.sync_interval_ms > 1000)
@@ -181,34 +182,23 @@ std::optional<Endpoint> parse_endpoint(const std::string& text) {
   return Endpoint{text.substr(0, colon), static_cast<std::uint16_t>(port)};
 }
 
-Loaded<Config> load_string(const std::string& toml_text, const std::string& source_name) {
-  Loaded<Config> out;
+base::Result<Config> load_string(const std::string& toml_text, const std::string& source_name) {
   toml::parse_result parsed = toml::parse(toml_text, source_name);
   if (!parsed) {
     const auto& err = parsed.error();
-    std::ostringstream msg;
-    msg << source_name << ":" << err.source().begin.line << ":" << err.source().begin.column << ": "
-        << err.description();
-    out.error = msg.str();
-    return out;
+    return base::Error{base::ErrorKind::syntax, source_name,
+                       base::at_line(err.source().begin.line, err.source().begin.column),
+                       std::string(err.description())};
   }
-  Reader reader{source_name, {}};
+  Reader reader{source_name, std::nullopt};
   Config c = parse(parsed.table(), reader);
-  if (!reader.error.empty()) {
-    out.error = reader.error;
-    return out;
-  }
-  out.value = std::move(c);
-  return out;
+  if (reader.error) return std::move(*reader.error);
+  return c;
 }
 
-Loaded<Config> load_file(const std::string& path) {
+base::Result<Config> load_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Loaded<Config> out;
-    out.error = path + ": cannot open file";
-    return out;
-  }
+  if (!in) return base::Error{base::ErrorKind::io, path, {}, "cannot open file"};
   std::ostringstream text;
   text << in.rdbuf();
   return load_string(text.str(), path);

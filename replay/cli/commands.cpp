@@ -88,11 +88,11 @@ int record_script(const RecordOptions& o) {
   info.config_toml.assign(config_bytes->begin(), config_bytes->end());
   const auto config = config::load_string(info.config_toml, config_path);
   if (!config.ok()) {
-    log(Level::error, config.error);
+    log(Level::error, config.error().message());
     return kExitUsage;
   }
-  info.quality_edge_length_m = static_cast<float>(config.value->quality_edge_length_m);
-  info.tracking_rate_hz = static_cast<std::uint32_t>(config.value->tracking_rate_hz);
+  info.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
+  info.tracking_rate_hz = static_cast<std::uint32_t>(config->tracking_rate_hz);
   info.session_name = o.name.empty() ? file_name(o.script_path) : o.name;
   info.source = "imc-replay record-script " + file_name(o.script_path);
   auto capture = capture_from_script(*script.value, info, o.seconds);

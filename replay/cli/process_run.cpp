@@ -259,10 +259,10 @@ int run_processes(const ProcessRunOptions& o) {
     auto loaded =
         config::load_string(capture.info.config_toml, o.capture_path + " (its configuration)");
     if (!loaded.ok()) {
-      log(Level::error, loaded.error);
+      log(Level::error, loaded.error().message());
       return kExitUsage;
     }
-    room = *loaded.value;
+    room = loaded.value();
     if (static_cast<float>(room->quality_edge_length_m) != capture.info.quality_edge_length_m) {
       log(Level::error,
           o.capture_path + ": its quality " + std::to_string(capture.info.quality_edge_length_m) +

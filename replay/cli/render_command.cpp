@@ -198,16 +198,16 @@ LoadedCapture load_capture_for_render(const std::string& capture_path,
                           std::to_string(read.capture.events.size()) + " events before it)");
     out.damaged = true;
   }
-  config::Loaded<config::Config> cfg =
+  base::Result<config::Config> cfg =
       config_path.empty() ? config::load_string(read.capture.info.config_toml,
                                                 capture_path + " (its room configuration)")
                           : config::load_file(config_path);
   if (!cfg.ok()) {
-    out.error = cfg.error;
+    out.error = cfg.error().message();
     return out;
   }
   out.capture = std::move(read.capture);
-  out.config = std::move(*cfg.value);
+  out.config = std::move(cfg.value());
   out.ok = true;
   return out;
 }

@@ -6,8 +6,8 @@ using namespace imc::config;
 
 TEST_CASE("the bundled default config describes the DAVE") {
   auto loaded = load_file(IMC_SOURCE_DIR "/config/default.toml");
-  REQUIRE_MESSAGE(loaded.ok(), loaded.error);
-  const Config& c = *loaded.value;
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  const Config& c = loaded.value();
   CHECK(c.screens.size() == 4);
   CHECK(c.replicas.size() == 8);
   REQUIRE(c.find_screen("front") != nullptr);
@@ -20,25 +20,25 @@ TEST_CASE("the bundled default config describes the DAVE") {
 TEST_CASE("a key of the wrong type is named with what was expected") {
   auto loaded = load_string("[modeller]\nquality_edge_length_m = \"big\"\n", "room.toml");
   CHECK_FALSE(loaded.ok());
-  CHECK(loaded.error == "room.toml: modeller.quality_edge_length_m: expected a number");
+  CHECK(loaded.error().message() == "room.toml: modeller.quality_edge_length_m: expected a number");
 }
 
 TEST_CASE("an out-of-range quality parameter is refused") {
   auto loaded = load_string("[modeller]\nquality_edge_length_m = 0.0\n", "room.toml");
-  CHECK(loaded.error ==
+  CHECK(loaded.error().message() ==
         "room.toml: modeller.quality_edge_length_m: expected a length in (0.001, 10) metres");
 }
 
 TEST_CASE("a replica naming an unknown screen is refused") {
   auto loaded = load_string("[room]\nreplicas = [\"ceiling:left\"]\n", "room.toml");
-  CHECK(loaded.error ==
+  CHECK(loaded.error().message() ==
         "room.toml: room.replicas[0]: expected the name of a screen in room.screens");
 }
 
 TEST_CASE("TOML syntax errors carry line and column") {
   auto loaded = load_string("[room\n", "bad.toml");
   CHECK_FALSE(loaded.ok());
-  CHECK(loaded.error.rfind("bad.toml:1:", 0) == 0);
+  CHECK(loaded.error().message().rfind("bad.toml:1:", 0) == 0);
 }
 
 TEST_CASE("endpoints parse host:port and refuse garbage") {
@@ -51,7 +51,7 @@ TEST_CASE("endpoints parse host:port and refuse garbage") {
 }
 
 TEST_CASE("the [render] section: defaults, the bundled file, switches and errors naming file:key") {
-  const Config defaults = *load_string("", "empty.toml").value;
+  const Config defaults = load_string("", "empty.toml").value();
   CHECK(defaults.draw_environment);
   CHECK(defaults.draw_shadows);
   CHECK(defaults.use_shaders);
@@ -60,28 +60,28 @@ TEST_CASE("the [render] section: defaults, the bundled file, switches and errors
   CHECK(defaults.window_scale == doctest::Approx(0.25));
 
   auto bundled = load_file(IMC_SOURCE_DIR "/config/default.toml");
-  REQUIRE_MESSAGE(bundled.ok(), bundled.error);
-  CHECK(bundled.value->draw_environment);
-  CHECK(bundled.value->window_scale == doctest::Approx(0.25));
+  REQUIRE_MESSAGE(bundled.ok(), bundled.error());
+  CHECK(bundled->draw_environment);
+  CHECK(bundled->window_scale == doctest::Approx(0.25));
 
   auto slow = load_string(
       "[render]\ndraw_environment = false\ndraw_shadows = false\nuse_shaders = false\n"
       "shadow_mapping = true\nmulti_texture = false\nwindow_scale = 0.5\n",
       "slow.toml");
-  REQUIRE_MESSAGE(slow.ok(), slow.error);
-  CHECK_FALSE(slow.value->draw_environment);
-  CHECK_FALSE(slow.value->draw_shadows);
-  CHECK_FALSE(slow.value->use_shaders);
-  CHECK(slow.value->shadow_mapping);
-  CHECK_FALSE(slow.value->multi_texture);
-  CHECK(slow.value->window_scale == doctest::Approx(0.5));
+  REQUIRE_MESSAGE(slow.ok(), slow.error());
+  CHECK_FALSE(slow->draw_environment);
+  CHECK_FALSE(slow->draw_shadows);
+  CHECK_FALSE(slow->use_shaders);
+  CHECK(slow->shadow_mapping);
+  CHECK_FALSE(slow->multi_texture);
+  CHECK(slow->window_scale == doctest::Approx(0.5));
 
-  CHECK(load_string("[render]\nuse_shaders = 1\n", "room.toml").error ==
+  CHECK(load_string("[render]\nuse_shaders = 1\n", "room.toml").error().message() ==
         "room.toml: render.use_shaders: expected a boolean");
-  CHECK(load_string("[render]\nwindow_scale = \"half\"\n", "room.toml").error ==
+  CHECK(load_string("[render]\nwindow_scale = \"half\"\n", "room.toml").error().message() ==
         "room.toml: render.window_scale: expected a number");
-  CHECK(load_string("[render]\nwindow_scale = 0.0\n", "room.toml").error ==
+  CHECK(load_string("[render]\nwindow_scale = 0.0\n", "room.toml").error().message() ==
         "room.toml: render.window_scale: expected a scale in (0, 1]");
-  CHECK(load_string("[render]\nwindow_scale = 1.5\n", "room.toml").error ==
+  CHECK(load_string("[render]\nwindow_scale = 1.5\n", "room.toml").error().message() ==
         "room.toml: render.window_scale: expected a scale in (0, 1]");
 }

@@ -22,8 +22,8 @@ const render::ShelfTool& find(const render::ToolShelfState& s, const std::string
 }
 config::Config bundled() {
   auto c = config::load_file(IMC_SOURCE_DIR "/config/default.toml");
-  REQUIRE_MESSAGE(c.ok(), c.error);
-  return *c.value;
+  REQUIRE_MESSAGE(c.ok(), c.error());
+  return c.value();
 }
 }  // namespace
 
