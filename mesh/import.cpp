@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -16,7 +17,7 @@
 namespace imc::mesh {
 namespace {
 
-using R = Result<Imported>;
+using base::ErrorKind;
 constexpr std::size_t kMaxListedWarnings = 100;  // a broken file must not yield gigabytes of text
 
 struct Context {
@@ -25,10 +26,20 @@ struct Context {
   const ImportOptions& opt;
   ImportReport& report;
 
-  // Prefix naming where a file face came from (its source value, see MeshData).
-  std::string at_source(std::uint32_t s) const {
-    return d.sources_are_lines ? std::string(name) + ":" + std::to_string(s) + ": "
-                               : std::string(name) + ": face " + std::to_string(s) + ": ";
+  // Where a file element came from: its line, or for binary files the face number,
+  // which starts the message ("x.ply: face 3: ...").
+  struct Where {
+    base::Location line;
+    std::string face;
+  };
+  Where at_source(std::uint32_t s) const {
+    if (d.sources_are_lines) return {base::at_line(s), {}};
+    return {{}, "face " + std::to_string(s) + ": "};
+  }
+  Where at_vertex(std::uint32_t file_vertex) const {
+    if (d.sources_are_lines && file_vertex < d.vertex_sources.size())
+      return {base::at_line(d.vertex_sources[file_vertex]), {}};
+    return {};
   }
   std::uint32_t source_of(std::size_t file_triangle) const {
     return file_triangle < d.triangle_sources.size() ? d.triangle_sources[file_triangle]
@@ -38,19 +49,20 @@ struct Context {
     return "vertex " + std::to_string(v + d.index_base);
   }
   // Repairs are warnings; without `repair` the first one is the error.
-  bool problem(std::string text) {
+  bool problem(const Where& where, std::string text) {
+    base::Error e{ErrorKind::bad_structure, std::string(name), where.line, where.face + text};
     if (!opt.repair) {
-      error = std::move(text);
+      error = std::move(e);
       return false;
     }
     if (report.warnings.size() < kMaxListedWarnings) {
-      report.warnings.push_back(std::move(text) + " (repaired)");
+      report.warnings.push_back(e.message() + " (repaired)");
     } else {
       ++unlisted;
     }
     return true;
   }
-  std::string error;
+  std::optional<base::Error> error;
   std::uint32_t unlisted = 0;  // repairs beyond kMaxListedWarnings, counted only
 };
 
@@ -150,11 +162,11 @@ bool filter_edges(Context& c, std::vector<std::uint32_t>& tris, std::vector<std:
     if (!fits(a, b, e, why)) {
       std::string why_flipped;
       if (fits(a, e, b, why_flipped)) {
-        if (!c.problem(c.at_source(src[t]) + why + "; face flipped")) return false;
+        if (!c.problem(c.at_source(src[t]), why + "; face flipped")) return false;
         std::swap(b, e);
         ++c.report.flipped_faces;
       } else {
-        if (!c.problem(c.at_source(src[t]) + why + "; face dropped")) return false;
+        if (!c.problem(c.at_source(src[t]), why + "; face dropped")) return false;
         ++c.report.dropped_faces;
         continue;
       }
@@ -226,13 +238,10 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
     }
     if (fans > 0) {
       const std::uint32_t src_v = origin[v];
-      std::string where =
-          c.d.sources_are_lines && src_v < c.d.vertex_sources.size()
-              ? std::string(c.name) + ":" + std::to_string(c.d.vertex_sources[src_v]) + ": "
-              : std::string(c.name) + ": ";
-      if (!c.problem(where + c.vertex_name(src_v) + " joins " + std::to_string(fans + 1) +
-                     " separate fans (non-manifold vertex); split into " +
-                     std::to_string(fans + 1) + " vertices")) {
+      if (!c.problem(c.at_vertex(src_v), c.vertex_name(src_v) + " joins " +
+                                             std::to_string(fans + 1) +
+                                             " separate fans (non-manifold vertex); split into " +
+                                             std::to_string(fans + 1) + " vertices")) {
         return false;
       }
       c.report.split_vertices += fans;
@@ -243,23 +252,27 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
 
 }  // namespace
 
-Result<Imported> build_mesh(const MeshData& d, std::string_view name, const ImportOptions& opt) {
+base::Result<Imported> build_mesh(const MeshData& d, std::string_view name,
+                                  const ImportOptions& opt) {
+  auto fail = [name](ErrorKind kind, std::string why) {
+    return base::Error{kind, std::string(name), {}, std::move(why)};
+  };
   const std::size_t n = d.positions.size();
   if (d.triangles.size() % 3 != 0)
-    return R::failure(std::string(name) + ": triangle list length is not a multiple of 3");
+    return fail(ErrorKind::invalid_argument, "triangle list length is not a multiple of 3");
   if ((!d.colors.empty() && d.colors.size() != n) || (!d.uvs.empty() && d.uvs.size() != n)) {
-    return R::failure(std::string(name) + ": attribute arrays do not match the vertex count");
+    return fail(ErrorKind::invalid_argument, "attribute arrays do not match the vertex count");
   }
-  if (n >= 0x7FFFFFFFu) return R::failure(std::string(name) + ": too many vertices");
+  if (n >= 0x7FFFFFFFu) return fail(ErrorKind::over_limit, "too many vertices");
   Imported result;
   ImportReport& report = result.report;
   report.warnings = d.warnings;
   Context c{d, name, opt, report, {}};
-  if (d.triangles.empty()) return R::failure(std::string(name) + ": no faces");
+  if (d.triangles.empty()) return fail(ErrorKind::bad_structure, "no faces");
   for (const std::uint32_t v : d.triangles) {
     if (v >= n)
-      return R::failure(std::string(name) + ": triangle index " + std::to_string(v) +
-                        " out of range");
+      return fail(ErrorKind::invalid_argument,
+                  "triangle index " + std::to_string(v) + " out of range");
   }
 
   // 1. Merge coinciding positions.
@@ -274,8 +287,8 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
     const std::uint32_t a = rep[d.triangles[3 * t]], b = rep[d.triangles[3 * t + 1]],
                         e = rep[d.triangles[3 * t + 2]];
     if (a == b || b == e || a == e) {
-      if (!c.problem(c.at_source(c.source_of(t)) + "face has a repeated vertex; face dropped"))
-        return R::failure(c.error);
+      if (!c.problem(c.at_source(c.source_of(t)), "face has a repeated vertex; face dropped"))
+        return std::move(*c.error);
       ++report.dropped_faces;
       continue;
     }
@@ -283,12 +296,12 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
     src.push_back(c.source_of(t));
   }
   // 3. Manifold edges with consistent orientation.
-  if (!filter_edges(c, tris, src)) return R::failure(c.error);
-  if (tris.empty()) return R::failure(std::string(name) + ": no faces left after repair");
+  if (!filter_edges(c, tris, src)) return std::move(*c.error);
+  if (tris.empty()) return fail(ErrorKind::bad_structure, "no faces left after repair");
   // 4. Non-manifold vertices; `origin` maps new vertex -> file vertex.
   std::vector<std::uint32_t> origin(n);
   std::iota(origin.begin(), origin.end(), 0u);
-  if (!split_fans(c, tris, origin, static_cast<std::uint32_t>(n))) return R::failure(c.error);
+  if (!split_fans(c, tris, origin, static_cast<std::uint32_t>(n))) return std::move(*c.error);
   if (c.unlisted > 0) {
     report.warnings.push_back(std::string(name) + ": " + std::to_string(c.unlisted) +
                               " more repairs not listed");
@@ -337,8 +350,8 @@ Result<Imported> build_mesh(const MeshData& d, std::string_view name, const Impo
     report.centre = centre;
   }
   // 7. Build the half-edge mesh.
-  Result<Mesh> built = Mesh::from_triangles(positions, tris, opt.params);
-  if (!built) return R::failure(std::string(name) + ": " + built.error());
+  base::Result<Mesh> built = Mesh::from_triangles(positions, tris, opt.params);
+  if (!built) return std::move(built).error().within(name);
   result.mesh = std::move(built.value());
   for (std::uint32_t v = 0; v < next; ++v) {
     if (!d.colors.empty()) result.mesh.set_color(VertexId(v), d.colors[file_vertex[v]]);
@@ -407,38 +420,43 @@ std::string extension_of(const std::string& path) {
 }
 }  // namespace
 
-Result<FileFormat> format_for_path(const std::string& path) {
+base::Result<FileFormat> format_for_path(const std::string& path) {
   const std::string ext = extension_of(path);
   if (ext == "obj") return FileFormat::obj;
   if (ext == "ply") return FileFormat::ply_binary;
-  return Result<FileFormat>::failure(path + ": unknown mesh file extension '" + ext +
-                                     "' (expected .obj or .ply)");
+  return base::Error{ErrorKind::unsupported,
+                     path,
+                     {},
+                     "unknown mesh file extension '" + ext + "' (expected .obj or .ply)"};
 }
 
-Result<MeshData> read_mesh_data(const std::string& path) {
-  Result<FileFormat> format = format_for_path(path);
-  if (!format) return Result<MeshData>::failure(format.error());
+base::Result<MeshData> read_mesh_data(const std::string& path) {
+  base::Result<FileFormat> format = format_for_path(path);
+  if (!format) return std::move(format).error();
+  auto fail = [&path](ErrorKind kind, std::string why) {
+    return base::Error{kind, path, {}, std::move(why)};
+  };
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Result<MeshData>::failure(path + ": cannot open file");
+  if (!in) return fail(ErrorKind::io, "cannot open file");
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0 || static_cast<std::size_t>(size) > kMaxFileBytes) {
-    return Result<MeshData>::failure(path + ": file too large (limit 2 GiB)");
+    return fail(ErrorKind::over_limit, "file too large (limit 2 GiB)");
   }
   in.seekg(0, std::ios::beg);
   std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in.read(bytes.data(), size)) return Result<MeshData>::failure(path + ": read error");
+  if (!in.read(bytes.data(), size)) return fail(ErrorKind::io, "read error");
   return *format == FileFormat::obj ? parse_obj(bytes, path) : parse_ply(bytes, path);
 }
 
-Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& options) {
-  Result<MeshData> data = read_mesh_data(path);
-  if (!data) return R::failure(data.error());
+base::Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& options) {
+  base::Result<MeshData> data = read_mesh_data(path);
+  if (!data) return std::move(data).error();
   return build_mesh(*data, path, options);
 }
 
-Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
-                                    FileFormat format) {
+base::Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
+                                          FileFormat format) {
   std::string bytes;
   if (format == FileFormat::obj)
     bytes = write_obj(data);
@@ -449,13 +467,14 @@ Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& pat
     bytes = write_ply(data, o);
   }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) return Result<std::size_t>::failure(path + ": cannot create file");
+  if (!out) return base::Error{ErrorKind::io, path, {}, "cannot create file"};
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) return Result<std::size_t>::failure(path + ": write error");
+  if (!out) return base::Error{ErrorKind::io, path, {}, "write error"};
   return bytes.size();
 }
 
-Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path, FileFormat format) {
+base::Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path,
+                                          FileFormat format) {
   return write_mesh_data(mesh_to_data(mesh), path, format);
 }
 

@@ -75,8 +75,8 @@ struct Imported {
 };
 
 // `name` prefixes every message ("cube.obj:12: ..."). Never returns a half-built mesh.
-Result<Imported> build_mesh(const MeshData& data, std::string_view name,
-                            const ImportOptions& options);
+base::Result<Imported> build_mesh(const MeshData& data, std::string_view name,
+                                  const ImportOptions& options);
 
 // Sharp-edge detection by dihedral angle over the whole mesh: sets the flag on both
 // half-edges of every interior edge whose face normals differ by more than
@@ -91,13 +91,14 @@ MeshData mesh_to_data(const Mesh& mesh);
 enum class FileFormat { obj, ply_ascii, ply_binary };
 
 // Reads and parses a whole file; messages are prefixed with `path` as given.
-Result<MeshData> read_mesh_data(const std::string& path);
-Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& options);
+base::Result<MeshData> read_mesh_data(const std::string& path);
+base::Result<Imported> import_mesh_file(const std::string& path, const ImportOptions& options);
 // The format for a path's extension: .obj -> obj, .ply -> ply_binary.
-Result<FileFormat> format_for_path(const std::string& path);
+base::Result<FileFormat> format_for_path(const std::string& path);
 // Writes `data` (or the mesh) in `format`; returns the number of bytes written.
-Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
-                                    FileFormat format);
-Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path, FileFormat format);
+base::Result<std::size_t> write_mesh_data(const MeshData& data, const std::string& path,
+                                          FileFormat format);
+base::Result<std::size_t> write_mesh_file(const Mesh& mesh, const std::string& path,
+                                          FileFormat format);
 
 }  // namespace imc::mesh

@@ -69,31 +69,36 @@ struct Parser {
   std::vector<std::string> warnings;
   std::uint32_t ignored_lines = 0;
 
+  // "<name>:<line>: " for warnings; errors carry the same as their context and location.
   std::string where() const { return std::string(name) + ":" + std::to_string(line_no) + ": "; }
+  // An error at the current line: "cube.obj:12: face index 9 out of range (8 vertices)".
+  base::Error fail(std::string why) const {
+    return base::Error{base::ErrorKind::syntax, std::string(name), base::at_line(line_no),
+                       std::move(why)};
+  }
 
-  // Empty on success, else the message.
-  std::string parse_line(std::string_view line);
-  std::string parse_vertex(const std::vector<std::string_view>& t);
-  std::string parse_face(const std::vector<std::string_view>& t);
-  std::string resolve_index(std::string_view token, std::size_t count, const char* what,
-                            const char* plural, long long& out);
+  base::Status parse_line(std::string_view line);
+  base::Status parse_vertex(const std::vector<std::string_view>& t);
+  base::Status parse_face(const std::vector<std::string_view>& t);
+  base::Status resolve_index(std::string_view token, std::size_t count, const char* what,
+                             const char* plural, long long& out);
 };
 
-std::string Parser::parse_vertex(const std::vector<std::string_view>& t) {
+base::Status Parser::parse_vertex(const std::vector<std::string_view>& t) {
   // v x y z [w] | v x y z r g b | v x y z r g b a
   if (t.size() < 4 || t.size() > 8 || t.size() == 6) {
-    return where() + "expected 3, 4, 6 or 7 numbers after 'v', got " + std::to_string(t.size() - 1);
+    return fail("expected 3, 4, 6 or 7 numbers after 'v', got " + std::to_string(t.size() - 1));
   }
   float values[7] = {0, 0, 0, 0, 0, 0, 1};
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (!parse_float(t[i], values[i - 1])) {
-      return where() + "vertex coordinate " + std::to_string(i) + " is not a number: '" +
-             std::string(t[i]) + "'";
+      return fail("vertex coordinate " + std::to_string(i) + " is not a number: '" +
+                  std::string(t[i]) + "'");
     }
   }
   for (int i = 0; i < 3; ++i) {
     if (!(values[i] == values[i] && values[i] - values[i] == 0.0f)) {
-      return where() + "vertex coordinate " + std::to_string(i + 1) + " is not finite";
+      return fail("vertex coordinate " + std::to_string(i + 1) + " is not finite");
     }
   }
   positions.push_back({values[0], values[1], values[2]});
@@ -108,34 +113,34 @@ std::string Parser::parse_vertex(const std::vector<std::string_view>& t) {
         has_color ? glm::vec4(values[3], values[4], values[5], t.size() == 8 ? values[6] : 1.0f)
                   : Mesh::kDefaultColor);
   }
-  return {};
+  return base::Ok{};
 }
 
-std::string Parser::resolve_index(std::string_view token, std::size_t count, const char* what,
-                                  const char* plural, long long& out) {
+base::Status Parser::resolve_index(std::string_view token, std::size_t count, const char* what,
+                                   const char* plural, long long& out) {
   long long i = 0;
   if (!parse_int(token, i))
-    return where() + what + " index '" + std::string(token) + "' is not an integer";
-  if (i == 0) return where() + what + " index 0 is invalid (OBJ indices start at 1)";
+    return fail(std::string(what) + " index '" + std::string(token) + "' is not an integer");
+  if (i == 0) return fail(std::string(what) + " index 0 is invalid (OBJ indices start at 1)");
   if (i < 0) {
     // Relative to the elements defined so far.
     const long long resolved = static_cast<long long>(count) + 1 + i;
     if (resolved < 1) {
-      return where() + what + " index " + std::to_string(i) + " out of range (" +
-             std::to_string(count) + " " + plural + " so far)";
+      return fail(std::string(what) + " index " + std::to_string(i) + " out of range (" +
+                  std::to_string(count) + " " + plural + " so far)");
     }
     i = resolved;
   }
   out = i;  // positive indices are checked against the final counts (forward use)
-  return {};
+  return base::Ok{};
 }
 
-std::string Parser::parse_face(const std::vector<std::string_view>& t) {
+base::Status Parser::parse_face(const std::vector<std::string_view>& t) {
   if (t.size() < 4)
-    return where() + "face needs at least 3 vertices, got " + std::to_string(t.size() - 1);
+    return fail("face needs at least 3 vertices, got " + std::to_string(t.size() - 1));
   if (t.size() - 1 > kMaxPolygonCorners) {
-    return where() + "face has " + std::to_string(t.size() - 1) + " vertices, more than " +
-           std::to_string(kMaxPolygonCorners);
+    return fail("face has " + std::to_string(t.size() - 1) + " vertices, more than " +
+                std::to_string(kMaxPolygonCorners));
   }
   Polygon poly{line_no, {}};
   poly.corners.reserve(t.size() - 1);
@@ -144,37 +149,38 @@ std::string Parser::parse_face(const std::vector<std::string_view>& t) {
     const std::size_t s1 = tok.find('/');
     const std::size_t s2 = s1 == std::string_view::npos ? s1 : tok.find('/', s1 + 1);
     if (s2 != std::string_view::npos && tok.find('/', s2 + 1) != std::string_view::npos) {
-      return where() + "face corner '" + std::string(tok) + "' has more than 3 parts";
+      return fail("face corner '" + std::string(tok) + "' has more than 3 parts");
     }
     Corner c;
-    std::string err = resolve_index(tok.substr(0, s1), positions.size(), "vertex", "vertices", c.v);
-    if (!err.empty()) return err;
+    base::Status err =
+        resolve_index(tok.substr(0, s1), positions.size(), "vertex", "vertices", c.v);
+    if (!err) return err;
     if (s1 != std::string_view::npos) {
       const std::string_view vt =
           tok.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
       if (!vt.empty()) {
         err =
             resolve_index(vt, texcoords.size(), "texture coordinate", "texture coordinates", c.vt);
-        if (!err.empty()) return err;
+        if (!err) return err;
       } else if (s2 == std::string_view::npos) {
-        return where() + "face corner '" + std::string(tok) + "' has an empty texture index";
+        return fail("face corner '" + std::string(tok) + "' has an empty texture index");
       }
       if (s2 != std::string_view::npos) {
         err = resolve_index(tok.substr(s2 + 1), normals.size(), "normal", "normals", c.vn);
-        if (!err.empty()) return err;
+        if (!err) return err;
       }
     }
     poly.corners.push_back(c);
   }
   polygons.push_back(std::move(poly));
-  return {};
+  return base::Ok{};
 }
 
-std::string Parser::parse_line(std::string_view line) {
+base::Status Parser::parse_line(std::string_view line) {
   const std::size_t hash = line.find('#');
   if (hash != std::string_view::npos) line = line.substr(0, hash);
   const std::vector<std::string_view> t = split_tokens(line);
-  if (t.empty()) return {};
+  if (t.empty()) return base::Ok{};
   const std::string_view key = t[0];
   if (key == "v") return parse_vertex(t);
   if (key == "f") return parse_face(t);
@@ -182,35 +188,35 @@ std::string Parser::parse_line(std::string_view line) {
     const std::size_t need = key == "vt" ? 1 : 3;
     const std::size_t max = 3;
     if (t.size() - 1 < need || t.size() - 1 > max) {
-      return where() + "expected " + (need == max ? "3" : "1 to 3") + " numbers after '" +
-             std::string(key) + "', got " + std::to_string(t.size() - 1);
+      return fail(std::string("expected ") + (need == max ? "3" : "1 to 3") + " numbers after '" +
+                  std::string(key) + "', got " + std::to_string(t.size() - 1));
     }
     float v[3] = {0, 0, 0};
     for (std::size_t i = 1; i < t.size(); ++i) {
       if (!parse_float(t[i], v[i - 1])) {
-        return where() + std::string(key) + " value " + std::to_string(i) + " is not a number: '" +
-               std::string(t[i]) + "'";
+        return fail(std::string(key) + " value " + std::to_string(i) + " is not a number: '" +
+                    std::string(t[i]) + "'");
       }
     }
     if (key == "vt")
       texcoords.push_back({v[0], v[1]});
     else
       normals.push_back({v[0], v[1], v[2]});
-    return {};
+    return base::Ok{};
   }
   if (key == "mtllib" || key == "usemtl" || key == "o" || key == "g" || key == "s" || key == "l" ||
       key == "p") {
-    return {};
+    return base::Ok{};
   }
   ++ignored_lines;
   if (ignored_lines == 1)
     warnings.push_back(where() + "unsupported statement '" + std::string(key) + "' ignored");
-  return {};
+  return base::Ok{};
 }
 
 }  // namespace
 
-Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
+base::Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
   Parser p;
   p.name = name;
   std::size_t pos = 0;
@@ -220,10 +226,9 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
     ++p.line_no;
     std::string_view line = text.substr(pos, end - pos);
     if (line.find('\0') != std::string_view::npos) {
-      return Result<MeshData>::failure(p.where() + "NUL byte in text (binary file?)");
+      return p.fail("NUL byte in text (binary file?)");
     }
-    std::string err = p.parse_line(line);
-    if (!err.empty()) return Result<MeshData>::failure(std::move(err));
+    if (base::Status parsed = p.parse_line(line); !parsed) return std::move(parsed).error();
     pos = end + 1;
   }
   if (p.ignored_lines > 1) {
@@ -255,18 +260,16 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
     p.line_no = poly.line;
     for (const Corner& c : poly.corners) {
       if (c.v > static_cast<long long>(nv)) {
-        return Result<MeshData>::failure(p.where() + "face index " + std::to_string(c.v) +
-                                         " out of range (" + std::to_string(nv) + " vertices)");
+        return p.fail("face index " + std::to_string(c.v) + " out of range (" + std::to_string(nv) +
+                      " vertices)");
       }
       if (c.vt > static_cast<long long>(p.texcoords.size())) {
-        return Result<MeshData>::failure(
-            p.where() + "texture coordinate index " + std::to_string(c.vt) + " out of range (" +
-            std::to_string(p.texcoords.size()) + " texture coordinates)");
+        return p.fail("texture coordinate index " + std::to_string(c.vt) + " out of range (" +
+                      std::to_string(p.texcoords.size()) + " texture coordinates)");
       }
       if (c.vn > static_cast<long long>(p.normals.size())) {
-        return Result<MeshData>::failure(p.where() + "normal index " + std::to_string(c.vn) +
-                                         " out of range (" + std::to_string(p.normals.size()) +
-                                         " normals)");
+        return p.fail("normal index " + std::to_string(c.vn) + " out of range (" +
+                      std::to_string(p.normals.size()) + " normals)");
       }
       const auto v = static_cast<std::size_t>(c.v - 1);
       if (c.vt != 0 && !uv_set[v]) {
@@ -287,11 +290,9 @@ Result<MeshData> parse_obj(std::string_view text, std::string_view name) {
       corners.clear();
       for (const Corner& c : poly.corners) corners.push_back(static_cast<std::uint32_t>(c.v - 1));
       const std::size_t before = d.triangles.size();
-      const std::string why = triangulate_polygon(d.positions, corners, d.triangles);
-      if (!why.empty()) {
-        return Result<MeshData>::failure(p.where() + "face with " +
-                                         std::to_string(poly.corners.size()) +
-                                         " corners cannot be triangulated: " + why);
+      if (auto t = triangulate_polygon(d.positions, corners, d.triangles); !t) {
+        return p.fail("face with " + std::to_string(poly.corners.size()) +
+                      " corners cannot be triangulated: " + t.error().message());
       }
       d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3,
                                 poly.line);

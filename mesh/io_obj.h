@@ -16,7 +16,7 @@
 namespace imc::mesh {
 
 // Parses OBJ text. Errors read "<name>:<line>: <reason>"; nothing partial is returned.
-Result<MeshData> parse_obj(std::string_view text, std::string_view name);
+base::Result<MeshData> parse_obj(std::string_view text, std::string_view name);
 
 // OBJ text for `data`: "v x y z [r g b [a]]" with %.9g (float round-trips exactly),
 // "vt u v" and "f a/a b/b c/c" when uvs are present, else "f a b c".

@@ -3,10 +3,13 @@
 
 #include "mesh/polygon.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
+#include <optional>
 #include <vector>
 
 namespace imc::mesh {
@@ -96,16 +99,19 @@ std::vector<std::string_view> split_tokens(std::string_view line) {
   return out;
 }
 
-Result<Header> parse_header(std::string_view bytes, std::string_view name) {
-  using R = Result<Header>;
+base::Result<Header> parse_header(std::string_view bytes, std::string_view name) {
   Header h;
   std::size_t pos = 0;
   std::uint32_t line_no = 0;
-  auto where = [&] { return std::string(name) + ":" + std::to_string(line_no) + ": "; };
+  auto fail = [&](std::string why) {
+    return base::Error{base::ErrorKind::syntax, std::string(name), base::at_line(line_no),
+                       std::move(why)};
+  };
   bool have_format = false;
   while (true) {
     if (pos >= bytes.size()) {
-      return R::failure(std::string(name) + ": header has no end_header line");
+      return base::Error{
+          base::ErrorKind::syntax, std::string(name), {}, "header has no end_header line"};
     }
     std::size_t end = bytes.find('\n', pos);
     if (end == std::string_view::npos) end = bytes.size();
@@ -114,13 +120,12 @@ Result<Header> parse_header(std::string_view bytes, std::string_view name) {
     pos = end + 1;
     const std::vector<std::string_view> t = split_tokens(line);
     if (line_no == 1) {
-      if (t.size() != 1 || t[0] != "ply")
-        return R::failure(where() + "not a PLY file (expected 'ply')");
+      if (t.size() != 1 || t[0] != "ply") return fail("not a PLY file (expected 'ply')");
       continue;
     }
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
-      if (t.size() != 3) return R::failure(where() + "expected 'format <type> 1.0'");
+      if (t.size() != 3) return fail("expected 'format <type> 1.0'");
       if (t[1] == "ascii")
         h.format = Format::ascii;
       else if (t[1] == "binary_little_endian")
@@ -128,20 +133,19 @@ Result<Header> parse_header(std::string_view bytes, std::string_view name) {
       else if (t[1] == "binary_big_endian")
         h.format = Format::big;
       else
-        return R::failure(where() + "unknown format '" + std::string(t[1]) + "'");
-      if (t[2] != "1.0")
-        return R::failure(where() + "unsupported version '" + std::string(t[2]) + "'");
+        return fail("unknown format '" + std::string(t[1]) + "'");
+      if (t[2] != "1.0") return fail("unsupported version '" + std::string(t[2]) + "'");
       have_format = true;
     } else if (t[0] == "element") {
       unsigned long long count = 0;
-      if (t.size() != 3) return R::failure(where() + "expected 'element <name> <count>'");
+      if (t.size() != 3) return fail("expected 'element <name> <count>'");
       const auto [p, ec] = std::from_chars(t[2].data(), t[2].data() + t[2].size(), count);
       if (ec != std::errc() || p != t[2].data() + t[2].size() || count > 0xFFFFFFFEull) {
-        return R::failure(where() + "element count '" + std::string(t[2]) + "' is not a count");
+        return fail("element count '" + std::string(t[2]) + "' is not a count");
       }
       h.elements.push_back({std::string(t[1]), static_cast<std::uint32_t>(count), {}});
     } else if (t[0] == "property") {
-      if (h.elements.empty()) return R::failure(where() + "property before any element");
+      if (h.elements.empty()) return fail("property before any element");
       Property prop;
       bool ok = false;
       if (t.size() == 5 && t[1] == "list") {
@@ -153,15 +157,15 @@ Result<Header> parse_header(std::string_view bytes, std::string_view name) {
         ok = type_from_name(t[1], prop.type);
         prop.name = std::string(t[2]);
       }
-      if (!ok) return R::failure(where() + "malformed property line '" + std::string(line) + "'");
+      if (!ok) return fail("malformed property line '" + std::string(line) + "'");
       h.elements.back().props.push_back(std::move(prop));
     } else if (t[0] == "end_header") {
-      if (!have_format) return R::failure(where() + "end_header before a format line");
+      if (!have_format) return fail("end_header before a format line");
       h.body_offset = pos > bytes.size() ? bytes.size() : pos;
       h.body_line = line_no + 1;
       return h;
     } else {
-      return R::failure(where() + "unknown header keyword '" + std::string(t[0]) + "'");
+      return fail("unknown header keyword '" + std::string(t[0]) + "'");
     }
   }
 }
@@ -191,17 +195,29 @@ bool in_range(Type t, long long v) {
   }
 }
 
-// Ascii body: one element instance per line.
+using base::ErrorKind;
+
+// The body readers below share one interface for read_body: begin / scalar /
+// list_values / end per element instance, each false on failure with the error kept
+// (error()), and fail() to report one at the value being read (here()).
+
+// Ascii body: one element instance per line. Errors name the line.
 class AsciiReader {
  public:
   AsciiReader(std::string_view body, std::string_view name, std::uint32_t first_line)
       : body_(body), name_(name), line_no_(first_line - 1) {}
 
-  std::string where() const { return std::string(name_) + ":" + std::to_string(line_no_) + ": "; }
+  base::Location here() const { return base::at_line(line_no_); }
+  bool fail(ErrorKind kind, std::string why) { return fail_at(here(), kind, std::move(why)); }
+  bool fail_at(base::Location where, ErrorKind kind, std::string why) {
+    error_.emplace(kind, std::string(name_), where, std::move(why));
+    return false;
+  }
+  const base::Error& error() const { return *error_; }
   std::size_t remaining() const { return body_.size() - pos_; }
   std::uint32_t source() const { return line_no_; }  // 1-based line
 
-  bool begin(const Element& e, std::uint32_t i, std::string& err) {
+  bool begin(const Element& e, std::uint32_t i) {
     element_ = &e;
     index_ = i;
     while (pos_ < body_.size()) {
@@ -215,38 +231,35 @@ class AsciiReader {
         return true;
       }
     }
-    err = std::string(name_) + ":" + std::to_string(line_no_) + ": file ends before " + e.name +
-          " " + std::to_string(i) + " of " + std::to_string(e.count);
-    return false;
+    return fail(ErrorKind::truncated_body, "file ends before " + e.name + " " + std::to_string(i) +
+                                               " of " + std::to_string(e.count));
   }
-  bool scalar(Type t, double& out, std::string& err) {
+  bool scalar(Type t, double& out) {
     if (next_ >= tokens_.size()) {
-      err = where() + element_->name + " " + std::to_string(index_) +
-            ": expected more values, got " + std::to_string(tokens_.size());
-      return false;
+      return fail(ErrorKind::syntax, element_->name + " " + std::to_string(index_) +
+                                         ": expected more values, got " +
+                                         std::to_string(tokens_.size()));
     }
-    return convert(t, tokens_[next_++], out, err);
+    return convert(t, tokens_[next_++], out);
   }
   // For a list: the values it needs must be on this line.
-  bool list_values(Type t, long long count, const std::string& what, std::vector<double>& out,
-                   std::string& err) {
+  bool list_values(Type t, long long count, const std::string& what, std::vector<double>& out) {
     const std::size_t have = tokens_.size() - next_;
     if (have < static_cast<std::size_t>(count)) {
-      err = where() + "expected " + std::to_string(count) + " " + what + ", got " +
-            std::to_string(have);
-      return false;
+      return fail(ErrorKind::syntax, "expected " + std::to_string(count) + " " + what + ", got " +
+                                         std::to_string(have));
     }
     out.resize(static_cast<std::size_t>(count));
     for (auto& v : out) {
-      if (!convert(t, tokens_[next_++], v, err)) return false;
+      if (!convert(t, tokens_[next_++], v)) return false;
     }
     return true;
   }
-  bool end(std::string& err) {
+  bool end() {
     if (next_ != tokens_.size()) {
-      err = where() + element_->name + " " + std::to_string(index_) + ": " +
-            std::to_string(tokens_.size() - next_) + " unexpected extra values";
-      return false;
+      return fail(ErrorKind::syntax, element_->name + " " + std::to_string(index_) + ": " +
+                                         std::to_string(tokens_.size() - next_) +
+                                         " unexpected extra values");
     }
     return true;
   }
@@ -257,7 +270,7 @@ class AsciiReader {
   }
 
  private:
-  bool convert(Type t, std::string_view tok, double& out, std::string& err) {
+  bool convert(Type t, std::string_view tok, double& out) {
     const char* first = tok.data();
     const char* last = tok.data() + tok.size();
     if (first != last && *first == '+') ++first;
@@ -276,15 +289,14 @@ class AsciiReader {
       const auto [p, ec] = std::from_chars(first, last, v);
       if (ec == std::errc() && p == last) {
         if (!in_range(t, v)) {
-          err = where() + "value " + std::string(tok) + " out of range for " + type_name(t);
-          return false;
+          return fail(ErrorKind::bad_value,
+                      "value " + std::string(tok) + " out of range for " + type_name(t));
         }
         out = static_cast<double>(v);
         return true;
       }
     }
-    err = where() + "'" + std::string(tok) + "' is not a valid " + type_name(t);
-    return false;
+    return fail(ErrorKind::syntax, "'" + std::string(tok) + "' is not a valid " + type_name(t));
   }
 
   std::string_view body_;
@@ -295,30 +307,33 @@ class AsciiReader {
   std::size_t next_ = 0;
   const Element* element_ = nullptr;
   std::uint32_t index_ = 0;
+  std::optional<base::Error> error_;
 };
 
-// Binary body, little or big endian.
+// Binary body, little or big endian. Errors name the byte offset of the value at fault.
 class BinaryReader {
  public:
   BinaryReader(std::string_view bytes, std::size_t offset, std::string_view name, bool big)
       : bytes_(bytes), name_(name), pos_(offset), big_(big) {}
 
-  std::string where() const { return where_at(value_pos_); }
+  base::Location here() const { return base::at_offset(value_pos_); }
+  bool fail(ErrorKind kind, std::string why) { return fail_at(here(), kind, std::move(why)); }
+  bool fail_at(base::Location where, ErrorKind kind, std::string why) {
+    error_.emplace(kind, std::string(name_), where, std::move(why));
+    return false;
+  }
+  const base::Error& error() const { return *error_; }
   std::size_t remaining() const { return bytes_.size() - pos_; }
   std::uint32_t source() const { return index_; }  // element index
-  bool begin(const Element& e, std::uint32_t i, std::string&) {
+  bool begin(const Element& e, std::uint32_t i) {
     element_ = &e;
     index_ = i;
     return true;
   }
-  bool scalar(Type t, double& out, std::string& err) {
+  bool scalar(Type t, double& out) {
     const std::size_t n = type_size(t);
     value_pos_ = pos_;
-    if (bytes_.size() - pos_ < n) {
-      err = where_at(pos_) + "file ends inside " + element_->name + " " + std::to_string(index_) +
-            " of " + std::to_string(element_->count);
-      return false;
-    }
+    if (bytes_.size() - pos_ < n) return ends_inside(pos_);
     std::uint64_t u = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const auto b = static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[pos_ + k]));
@@ -353,25 +368,23 @@ class BinaryReader {
     }
     return true;
   }
-  bool list_values(Type t, long long count, const std::string&, std::vector<double>& out,
-                   std::string& err) {
+  bool list_values(Type t, long long count, const std::string&, std::vector<double>& out) {
     const std::size_t list_pos = value_pos_;
-    if (static_cast<unsigned long long>(count) * type_size(t) > bytes_.size() - pos_) {
-      err = where_at(bytes_.size()) + "file ends inside " + element_->name + " " +
-            std::to_string(index_) + " of " + std::to_string(element_->count);
-      return false;
-    }
+    if (static_cast<unsigned long long>(count) * type_size(t) > bytes_.size() - pos_)
+      return ends_inside(bytes_.size());
     out.resize(static_cast<std::size_t>(count));
-    for (auto& v : out) scalar(t, v, err);
+    for (auto& v : out) scalar(t, v);
     value_pos_ = list_pos;
     return true;
   }
-  bool end(std::string&) { return true; }
+  bool end() { return true; }
   std::size_t trailing() const { return bytes_.size() - pos_; }
 
  private:
-  std::string where_at(std::size_t p) const {
-    return std::string(name_) + ": byte " + std::to_string(p) + ": ";
+  bool ends_inside(std::size_t at) {
+    return fail_at(base::at_offset(at), ErrorKind::truncated_body,
+                   "file ends inside " + element_->name + " " + std::to_string(index_) + " of " +
+                       std::to_string(element_->count));
   }
 
   std::string_view bytes_;
@@ -381,6 +394,7 @@ class BinaryReader {
   bool big_;
   const Element* element_ = nullptr;
   std::uint32_t index_ = 0;
+  std::optional<base::Error> error_;
 };
 
 enum Slot { kX, kY, kZ, kNX, kNY, kNZ, kU, kV, kR, kG, kB, kA, kSlots, kNone = kSlots };
@@ -402,165 +416,232 @@ int vertex_slot(const std::string& n) {
   return kNone;
 }
 
-template <class Reader>
-Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bool lines) {
-  using R = Result<MeshData>;
-  MeshData d;
-  d.sources_are_lines = lines;
-  std::string err;
-  const Element* vertex_el = nullptr;
+// Which vertex properties fill which MeshData attribute.
+struct VertexLayout {
+  const Element* element = nullptr;
+  std::vector<int> slots;  // per property of the vertex element: its Slot, or kNone
+  bool has_normals = false;
+  bool has_uvs = false;
+  bool has_colors = false;
+};
+
+base::Result<VertexLayout> vertex_layout(const Header& h, std::string_view name) {
+  VertexLayout layout;
   for (const Element& e : h.elements) {
-    if (e.name == "vertex") vertex_el = &e;
+    if (e.name == "vertex") layout.element = &e;
   }
-  if (vertex_el == nullptr) return R::failure(std::string(name) + ": no 'vertex' element");
-  std::vector<int> slots;
+  auto missing = [&](std::string why) {
+    return base::Error{ErrorKind::bad_structure, std::string(name), {}, std::move(why)};
+  };
+  if (layout.element == nullptr) return missing("no 'vertex' element");
   bool has[kSlots] = {};
-  for (const Property& p : vertex_el->props) {
+  for (const Property& p : layout.element->props) {
     const int s = p.is_list ? kNone : vertex_slot(p.name);
-    slots.push_back(s);
+    layout.slots.push_back(s);
     if (s != kNone) has[s] = true;
   }
   for (int s : {kX, kY, kZ}) {
-    if (!has[s]) {
-      return R::failure(std::string(name) + ": element vertex has no property '" + "xyz"[s] + "'");
-    }
+    if (!has[s]) return missing(std::string("element vertex has no property '") + "xyz"[s] + "'");
   }
-  const std::uint32_t nv = vertex_el->count;
-  const bool has_normals = has[kNX] || has[kNY] || has[kNZ];
-  const bool has_uvs = has[kU] || has[kV];
-  const bool has_colors = has[kR] || has[kG] || has[kB] || has[kA];
-  std::vector<double> list;
-  std::vector<std::uint32_t> poly;
+  layout.has_normals = has[kNX] || has[kNY] || has[kNZ];
+  layout.has_uvs = has[kU] || has[kV];
+  layout.has_colors = has[kR] || has[kG] || has[kB] || has[kA];
+  return layout;
+}
+
+// The body, element by element, into MeshData. Every failure is reported through the
+// reader (Reader::fail), so it names the line or byte where it happened.
+template <class Reader>
+class BodyParser {
+ public:
+  BodyParser(Reader& r, const VertexLayout& layout, std::string_view name, bool lines)
+      : r_(r), layout_(layout), name_(name), nv_(layout.element->count) {
+    d_.sources_are_lines = lines;
+  }
+
+  bool read_element(const Element& e) {
+    const bool is_vertex = &e == layout_.element;
+    const bool is_face = e.name == "face";
+    const std::size_t bound = r_.remaining() / 2 + 1;  // >= 2 bytes per instance either way
+    const std::size_t expect = e.count < bound ? e.count : bound;
+    if (is_vertex) {
+      d_.positions.reserve(expect);
+      d_.vertex_sources.reserve(expect);
+    }
+    for (std::uint32_t i = 0; i < e.count; ++i) {
+      if (!r_.begin(e, i) || !read_instance(e, i, is_vertex, is_face) || !r_.end()) return false;
+      if (is_vertex && !add_vertex(i)) return false;
+      if (is_face && !add_face(i)) return false;
+    }
+    return true;
+  }
+
+  // Polygons that came before the positions, back to front, so each insertion point is
+  // still where its face stood; then the warning about trailing bytes.
+  bool finish() {
+    for (auto it = deferred_.rbegin(); it != deferred_.rend(); ++it) {
+      std::vector<std::uint32_t> tris;
+      if (auto t = triangulate_polygon(d_.positions, it->corners, tris); !t) {
+        return r_.fail_at(it->where, ErrorKind::bad_value,
+                          cannot_triangulate(it->face, it->corners.size(), t.error()));
+      }
+      d_.triangles.insert(d_.triangles.begin() + static_cast<std::ptrdiff_t>(it->at), tris.begin(),
+                          tris.end());
+      d_.triangle_sources.insert(
+          d_.triangle_sources.begin() + static_cast<std::ptrdiff_t>(it->source_at), tris.size() / 3,
+          it->source);
+    }
+    if (const std::size_t extra = r_.trailing(); extra > 0) {
+      d_.warnings.push_back(std::string(name_) + ": " + std::to_string(extra) +
+                            " bytes after the last element ignored");
+    }
+    return true;
+  }
+
+  MeshData take() { return std::move(d_); }
+
+ private:
+  // A face polygon read before the vertex element: triangulated once positions exist.
   struct Deferred {
     std::size_t at, source_at;  // insertion points in d.triangles / d.triangle_sources
     std::uint32_t source, face;
-    std::string where;
+    base::Location where;
     std::vector<std::uint32_t> corners;
   };
-  std::vector<Deferred> deferred;
+
+  static std::string cannot_triangulate(std::uint32_t face, std::size_t corners,
+                                        const base::Error& why) {
+    return "face " + std::to_string(face) + " with " + std::to_string(corners) +
+           " corners cannot be triangulated: " + why.message();
+  }
+
+  // The properties of instance i into v_ (vertex slots) and poly_ (face indices).
+  bool read_instance(const Element& e, std::uint32_t i, bool is_vertex, bool is_face) {
+    std::fill(std::begin(v_), std::end(v_), 0.0);
+    v_[kR] = v_[kG] = v_[kB] = v_[kA] = 1.0;
+    got_indices_ = false;
+    for (std::size_t k = 0; k < e.props.size(); ++k) {
+      const Property& p = e.props[k];
+      if (!p.is_list) {
+        double x = 0;
+        if (!r_.scalar(p.type, x)) return false;
+        if (is_vertex && layout_.slots[k] != kNone) {
+          const int slot = layout_.slots[k];
+          v_[slot] = slot >= kR && !is_float_type(p.type) ? x / 255.0 : x;
+        }
+        continue;
+      }
+      const bool indices =
+          is_face && !got_indices_ && (p.name == "vertex_indices" || p.name == "vertex_index");
+      if (!read_list(e, i, p, indices)) return false;
+    }
+    return true;
+  }
+
+  bool read_list(const Element& e, std::uint32_t i, const Property& p, bool indices) {
+    double count = 0;
+    if (!r_.scalar(p.count_type, count)) return false;
+    const std::string what = indices ? "vertex indices" : "values in list '" + p.name + "'";
+    if (count < 0)
+      return r_.fail(ErrorKind::syntax,
+                     e.name + " " + std::to_string(i) + ": negative list length");
+    if (indices && count > kMaxPolygonCorners) {
+      return r_.fail(ErrorKind::over_limit, "face " + std::to_string(i) + " has " +
+                                                std::to_string(static_cast<long long>(count)) +
+                                                " vertices, more than " +
+                                                std::to_string(kMaxPolygonCorners));
+    }
+    if (!r_.list_values(p.type, static_cast<long long>(count), what, list_)) return false;
+    if (!indices) return true;
+    got_indices_ = true;
+    if (count < 3) {
+      return r_.fail(ErrorKind::syntax, "expected at least 3 vertex indices, got " +
+                                            std::to_string(static_cast<int>(count)));
+    }
+    poly_.clear();
+    for (const double idx : list_) {
+      if (idx >= 0 && idx < nv_ && idx != static_cast<double>(static_cast<std::uint32_t>(idx))) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.9g", idx);
+        return r_.fail(ErrorKind::bad_value,
+                       std::string("face index ") + text + " is not an integer");
+      }
+      if (!(idx >= 0 && idx < nv_)) {
+        return r_.fail(ErrorKind::bad_value,
+                       "face index " + std::to_string(static_cast<long long>(idx)) +
+                           " out of range (" + std::to_string(nv_) + " vertices)");
+      }
+      poly_.push_back(static_cast<std::uint32_t>(idx));
+    }
+    return true;
+  }
+
+  bool add_vertex(std::uint32_t i) {
+    const glm::vec3 p(static_cast<float>(v_[kX]), static_cast<float>(v_[kY]),
+                      static_cast<float>(v_[kZ]));
+    if (!(p.x - p.x == 0.0f && p.y - p.y == 0.0f && p.z - p.z == 0.0f)) {
+      return r_.fail(ErrorKind::bad_value,
+                     "vertex " + std::to_string(i) + ": coordinate is not finite");
+    }
+    d_.positions.push_back(p);
+    d_.vertex_sources.push_back(r_.source());
+    if (layout_.has_normals) d_.normals.emplace_back(v_[kNX], v_[kNY], v_[kNZ]);
+    if (layout_.has_uvs) d_.uvs.emplace_back(v_[kU], v_[kV]);
+    if (layout_.has_colors) d_.colors.emplace_back(v_[kR], v_[kG], v_[kB], v_[kA]);
+    return true;
+  }
+
+  bool add_face(std::uint32_t i) {
+    if (!got_indices_) {
+      return r_.fail_at({}, ErrorKind::bad_structure, "element face has no list 'vertex_indices'");
+    }
+    const std::uint32_t src = r_.source();
+    if (poly_.size() == 3) {  // as is, like OBJ (degenerate ones are import's to repair)
+      d_.triangles.insert(d_.triangles.end(), poly_.begin(), poly_.end());
+      d_.triangle_sources.push_back(src);
+    } else if (d_.positions.size() == nv_) {
+      const std::size_t before = d_.triangles.size();
+      if (auto t = triangulate_polygon(d_.positions, poly_, d_.triangles); !t)
+        return r_.fail(ErrorKind::bad_value, cannot_triangulate(i, poly_.size(), t.error()));
+      d_.triangle_sources.insert(d_.triangle_sources.end(), (d_.triangles.size() - before) / 3,
+                                 src);
+    } else {
+      // A polygon before the vertex element (rare): triangulated once the positions are read.
+      deferred_.push_back(
+          {d_.triangles.size(), d_.triangle_sources.size(), src, i, r_.here(), poly_});
+    }
+    return true;
+  }
+
+  Reader& r_;
+  const VertexLayout& layout_;
+  std::string_view name_;
+  std::uint32_t nv_;
+  MeshData d_;
+  double v_[kSlots] = {};
+  bool got_indices_ = false;
+  std::vector<double> list_;
+  std::vector<std::uint32_t> poly_;
+  std::vector<Deferred> deferred_;
+};
+
+template <class Reader>
+base::Result<MeshData> read_body(Reader& r, const Header& h, std::string_view name, bool lines) {
+  auto layout = vertex_layout(h, name);
+  if (!layout) return std::move(layout).error();
+  BodyParser<Reader> body(r, *layout, name, lines);
   for (const Element& e : h.elements) {
-    const bool is_vertex = &e == vertex_el;
-    const bool is_face = e.name == "face";
-    const std::size_t bound = r.remaining() / 2 + 1;  // >= 2 bytes per instance either way
-    const std::size_t expect = e.count < bound ? e.count : bound;
-    if (is_vertex) {
-      d.positions.reserve(expect);
-      d.vertex_sources.reserve(expect);
-    }
-    for (std::uint32_t i = 0; i < e.count; ++i) {
-      if (!r.begin(e, i, err)) return R::failure(err);
-      double v[kSlots] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1};
-      bool got_indices = false;
-      for (std::size_t k = 0; k < e.props.size(); ++k) {
-        const Property& p = e.props[k];
-        if (!p.is_list) {
-          double x = 0;
-          if (!r.scalar(p.type, x, err)) return R::failure(err);
-          if (is_vertex && slots[k] != kNone) {
-            v[slots[k]] = slots[k] >= kR && !is_float_type(p.type) ? x / 255.0 : x;
-          }
-          continue;
-        }
-        double count = 0;
-        if (!r.scalar(p.count_type, count, err)) return R::failure(err);
-        const bool indices =
-            is_face && !got_indices && (p.name == "vertex_indices" || p.name == "vertex_index");
-        const std::string what = indices ? "vertex indices" : "values in list '" + p.name + "'";
-        if (count < 0)
-          return R::failure(r.where() + e.name + " " + std::to_string(i) +
-                            ": negative list length");
-        if (indices && count > kMaxPolygonCorners) {
-          return R::failure(r.where() + "face " + std::to_string(i) + " has " +
-                            std::to_string(static_cast<long long>(count)) +
-                            " vertices, more than " + std::to_string(kMaxPolygonCorners));
-        }
-        if (!r.list_values(p.type, static_cast<long long>(count), what, list, err))
-          return R::failure(err);
-        if (!indices) continue;
-        got_indices = true;
-        if (count < 3) {
-          return R::failure(r.where() + "expected at least 3 vertex indices, got " +
-                            std::to_string(static_cast<int>(count)));
-        }
-        poly.clear();
-        for (const double idx : list) {
-          if (idx >= 0 && idx < nv && idx != static_cast<double>(static_cast<std::uint32_t>(idx))) {
-            char text[32];
-            std::snprintf(text, sizeof text, "%.9g", idx);
-            return R::failure(r.where() + "face index " + text + " is not an integer");
-          }
-          if (!(idx >= 0 && idx < nv)) {
-            return R::failure(r.where() + "face index " +
-                              std::to_string(static_cast<long long>(idx)) + " out of range (" +
-                              std::to_string(nv) + " vertices)");
-          }
-          poly.push_back(static_cast<std::uint32_t>(idx));
-        }
-      }
-      if (!r.end(err)) return R::failure(err);
-      if (is_vertex) {
-        const glm::vec3 p(static_cast<float>(v[kX]), static_cast<float>(v[kY]),
-                          static_cast<float>(v[kZ]));
-        if (!(p.x - p.x == 0.0f && p.y - p.y == 0.0f && p.z - p.z == 0.0f)) {
-          return R::failure(r.where() + "vertex " + std::to_string(i) +
-                            ": coordinate is not finite");
-        }
-        d.positions.push_back(p);
-        d.vertex_sources.push_back(r.source());
-        if (has_normals) d.normals.emplace_back(v[kNX], v[kNY], v[kNZ]);
-        if (has_uvs) d.uvs.emplace_back(v[kU], v[kV]);
-        if (has_colors) d.colors.emplace_back(v[kR], v[kG], v[kB], v[kA]);
-      } else if (is_face) {
-        if (!got_indices)
-          return R::failure(std::string(name) + ": element face has no list 'vertex_indices'");
-        const std::uint32_t src = r.source();
-        if (poly.size() == 3) {  // as is, like OBJ (degenerate ones are import's to repair)
-          d.triangles.insert(d.triangles.end(), poly.begin(), poly.end());
-          d.triangle_sources.push_back(src);
-        } else if (d.positions.size() == nv) {
-          const std::size_t before = d.triangles.size();
-          if (const std::string why = triangulate_polygon(d.positions, poly, d.triangles);
-              !why.empty()) {
-            return R::failure(r.where() + "face " + std::to_string(i) + " with " +
-                              std::to_string(poly.size()) +
-                              " corners cannot be triangulated: " + why);
-          }
-          d.triangle_sources.insert(d.triangle_sources.end(), (d.triangles.size() - before) / 3,
-                                    src);
-        } else {
-          // A polygon before the vertex element (rare): triangulated once the positions are read.
-          deferred.push_back(
-              {d.triangles.size(), d.triangle_sources.size(), src, i, r.where(), poly});
-        }
-      }
-    }
+    if (!body.read_element(e)) return r.error();
   }
-  // Back to front, so each insertion point is still where its face stood.
-  for (auto it = deferred.rbegin(); it != deferred.rend(); ++it) {
-    std::vector<std::uint32_t> tris;
-    if (const std::string why = triangulate_polygon(d.positions, it->corners, tris); !why.empty()) {
-      return R::failure(it->where + "face " + std::to_string(it->face) + " with " +
-                        std::to_string(it->corners.size()) +
-                        " corners cannot be triangulated: " + why);
-    }
-    d.triangles.insert(d.triangles.begin() + static_cast<std::ptrdiff_t>(it->at), tris.begin(),
-                       tris.end());
-    d.triangle_sources.insert(
-        d.triangle_sources.begin() + static_cast<std::ptrdiff_t>(it->source_at), tris.size() / 3,
-        it->source);
-  }
-  if (const std::size_t extra = r.trailing(); extra > 0) {
-    d.warnings.push_back(std::string(name) + ": " + std::to_string(extra) +
-                         " bytes after the last element ignored");
-  }
-  return d;
+  if (!body.finish()) return r.error();
+  return body.take();
 }
 
 }  // namespace
 
-Result<MeshData> parse_ply(std::string_view bytes, std::string_view name) {
-  Result<Header> h = parse_header(bytes, name);
-  if (!h) return Result<MeshData>::failure(h.error());
+base::Result<MeshData> parse_ply(std::string_view bytes, std::string_view name) {
+  base::Result<Header> h = parse_header(bytes, name);
+  if (!h) return std::move(h).error();
   if (h->format == Format::ascii) {
     AsciiReader r(bytes.substr(h->body_offset), name, h->body_line);
     return read_body(r, *h, name, true);

@@ -16,8 +16,8 @@
 namespace imc::mesh {
 
 // Errors read "<name>:<line>: <reason>" in the header and in ascii bodies, and
-// "<name>: byte <offset>: <reason>" in binary bodies. Nothing partial is returned.
-Result<MeshData> parse_ply(std::string_view bytes, std::string_view name);
+// "<name> at offset <offset>: <reason>" in binary bodies. Nothing partial is returned.
+base::Result<MeshData> parse_ply(std::string_view bytes, std::string_view name);
 
 enum class PlyEncoding { ascii, binary_little_endian };
 

@@ -317,35 +317,46 @@ VertexId Mesh::add_vertex(glm::vec3 position) {
   return v;
 }
 
-Result<FaceId> Mesh::check_new_face(VertexId a, VertexId b, VertexId c) const {
+namespace {
+
+// add_face's refusals: a caller's element that does not exist or does not fit
+// (invalid_argument), or a face the half-edge structure cannot hold (bad_structure).
+base::Error add_face_error(base::ErrorKind kind, std::string why) {
+  return base::Error{kind, "add_face", {}, std::move(why)};
+}
+constexpr base::ErrorKind kNoSuchElement = base::ErrorKind::invalid_argument;
+constexpr base::ErrorKind kNonManifold = base::ErrorKind::bad_structure;
+
+}  // namespace
+
+base::Result<FaceId> Mesh::check_new_face(VertexId a, VertexId b, VertexId c) const {
   const std::array<VertexId, 3> vs{a, b, c};
   for (VertexId v : vs) {
-    if (!is_live(v))
-      return Result<FaceId>::failure("add_face: vertex " + vid(v) + " does not exist");
+    if (!is_live(v)) return add_face_error(kNoSuchElement, "vertex " + vid(v) + " does not exist");
   }
   if (a == b || b == c || c == a) {
-    return Result<FaceId>::failure("add_face: repeated vertex in (" + vid(a) + ", " + vid(b) +
-                                   ", " + vid(c) + ")");
+    return add_face_error(kNoSuchElement,
+                          "repeated vertex in (" + vid(a) + ", " + vid(b) + ", " + vid(c) + ")");
   }
   for (int i = 0; i < 3; ++i) {
     const VertexId u = vs[(i + 2) % 3], v = vs[i], w = vs[(i + 1) % 3];
     if (find_halfedge(v, w).is_valid()) {
-      return Result<FaceId>::failure(
-          "add_face: edge " + vid(v) + "->" + vid(w) +
-          " already has a face (non-manifold edge or flipped orientation)");
+      return add_face_error(kNonManifold,
+                            "edge " + vid(v) + "->" + vid(w) +
+                                " already has a face (non-manifold edge or flipped orientation)");
     }
     if (is_isolated(v)) continue;
     const HalfEdgeId out_mate = find_halfedge(v, u);  // becomes mate of the new u->v
     const HalfEdgeId in_mate = find_halfedge(w, v);   // becomes mate of the new v->w
     if (!is_border(v) || (!out_mate.is_valid() && !in_mate.is_valid())) {
-      return Result<FaceId>::failure("add_face: vertex " + vid(v) + " would become non-manifold");
+      return add_face_error(kNonManifold, "vertex " + vid(v) + " would become non-manifold");
     }
   }
   return FaceId{};
 }
 
-Result<FaceId> Mesh::add_face(VertexId a, VertexId b, VertexId c) {
-  Result<FaceId> check = check_new_face(a, b, c);
+base::Result<FaceId> Mesh::add_face(VertexId a, VertexId b, VertexId c) {
+  base::Result<FaceId> check = check_new_face(a, b, c);
   if (!check) return check;
   const std::array<VertexId, 3> vs{a, b, c};
   std::array<HalfEdgeId, 3> mates;
@@ -365,25 +376,26 @@ Result<FaceId> Mesh::add_face(VertexId a, VertexId b, VertexId c) {
   return f;
 }
 
-Result<FaceId> Mesh::add_face(HalfEdgeId e0, HalfEdgeId e1) {
+base::Result<FaceId> Mesh::add_face(HalfEdgeId e0, HalfEdgeId e1) {
   if (!is_live(e0) || !is_live(e1))
-    return Result<FaceId>::failure("add_face: half-edge does not exist");
+    return add_face_error(kNoSuchElement, "half-edge does not exist");
   if (!is_border(e0) || !is_border(e1)) {
-    return Result<FaceId>::failure("add_face: half-edges " + std::to_string(e0.idx) + " and " +
-                                   std::to_string(e1.idx) + " must both be on a border");
+    return add_face_error(kNoSuchElement, "half-edges " + std::to_string(e0.idx) + " and " +
+                                              std::to_string(e1.idx) + " must both be on a border");
   }
   if (target(e0) != origin(e1)) {
-    return Result<FaceId>::failure("add_face: half-edge " + std::to_string(e1.idx) +
-                                   " does not start where " + std::to_string(e0.idx) + " ends");
+    return add_face_error(kNoSuchElement, "half-edge " + std::to_string(e1.idx) +
+                                              " does not start where " + std::to_string(e0.idx) +
+                                              " ends");
   }
   return add_face(target(e1), target(e0), origin(e0));
 }
 
-Result<FaceId> Mesh::add_face(HalfEdgeId e, VertexId v) {
-  if (!is_live(e)) return Result<FaceId>::failure("add_face: half-edge does not exist");
+base::Result<FaceId> Mesh::add_face(HalfEdgeId e, VertexId v) {
+  if (!is_live(e)) return add_face_error(kNoSuchElement, "half-edge does not exist");
   if (!is_border(e)) {
-    return Result<FaceId>::failure("add_face: half-edge " + std::to_string(e.idx) +
-                                   " is not on a border");
+    return add_face_error(kNoSuchElement,
+                          "half-edge " + std::to_string(e.idx) + " is not on a border");
   }
   return add_face(target(e), origin(e), v);
 }

@@ -59,18 +59,18 @@ class Mesh {
   // Adds triangle (a, b, c), counter-clockwise seen from outside, linking mates with
   // existing border half-edges. Refuses (naming the reason) anything that would make
   // an edge or a vertex non-manifold or flip orientation; the mesh is then unchanged.
-  Result<FaceId> add_face(VertexId a, VertexId b, VertexId c);
+  base::Result<FaceId> add_face(VertexId a, VertexId b, VertexId c);
   // Fills the gap between two consecutive border half-edges e0 = a->b, e1 = b->c with
   // the triangle (c, b, a).
-  Result<FaceId> add_face(HalfEdgeId e0, HalfEdgeId e1);
+  base::Result<FaceId> add_face(HalfEdgeId e0, HalfEdgeId e1);
   // Adds the triangle (b, a, v) on the border half-edge e = a->b.
-  Result<FaceId> add_face(HalfEdgeId e, VertexId v);
+  base::Result<FaceId> add_face(HalfEdgeId e, VertexId v);
   // Builds a mesh from an indexed triangle list (3 indices per face, ccw). Vertex i
   // becomes VertexId(i), face j FaceId(j), half-edges 3j..3j+2. Errors name the
   // triangle or vertex at fault.
-  static Result<Mesh> from_triangles(std::span<const glm::vec3> positions,
-                                     std::span<const std::uint32_t> indices,
-                                     const TessellationParams& params = {});
+  static base::Result<Mesh> from_triangles(std::span<const glm::vec3> positions,
+                                           std::span<const std::uint32_t> indices,
+                                           const TessellationParams& params = {});
 
   // ---- sizes and element state ---------------------------------------------------
   [[nodiscard]] std::uint32_t vertex_slots() const {
@@ -289,7 +289,7 @@ class Mesh {
   void touch(FaceId f);
   void log_vertex(VertexId v);
   void log_face(FaceId f);
-  Result<FaceId> check_new_face(VertexId a, VertexId b, VertexId c) const;
+  base::Result<FaceId> check_new_face(VertexId a, VertexId b, VertexId c) const;
 
   std::vector<VertexRec> vertices_;
   std::vector<HalfEdgeRec> halfedges_;

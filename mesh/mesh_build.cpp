@@ -16,16 +16,19 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
-                                  std::span<const std::uint32_t> indices,
-                                  const TessellationParams& params) {
-  using R = Result<Mesh>;
+base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
+                                        std::span<const std::uint32_t> indices,
+                                        const TessellationParams& params) {
+  using base::ErrorKind;
+  auto fail = [](ErrorKind kind, std::string why) {
+    return base::Error{kind, "from_triangles", {}, std::move(why)};
+  };
   if (indices.size() % 3 != 0) {
-    return R::failure("from_triangles: index count " + std::to_string(indices.size()) +
-                      " is not a multiple of 3");
+    return fail(ErrorKind::invalid_argument,
+                "index count " + std::to_string(indices.size()) + " is not a multiple of 3");
   }
   if (positions.size() >= Id<VertexTag>::kInvalid || indices.size() >= Id<HalfEdgeTag>::kInvalid) {
-    return R::failure("from_triangles: too many elements");
+    return fail(ErrorKind::over_limit, "too many elements");
   }
   const std::uint32_t nv = static_cast<std::uint32_t>(positions.size());
   const std::uint32_t nf = static_cast<std::uint32_t>(indices.size() / 3);
@@ -33,15 +36,15 @@ Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     const std::uint32_t a = indices[3 * f], b = indices[3 * f + 1], c = indices[3 * f + 2];
     for (std::uint32_t i : {a, b, c}) {
       if (i >= nv) {
-        return R::failure("from_triangles: triangle " + std::to_string(f) + ": vertex index " +
-                          std::to_string(i) + " out of range (" + std::to_string(nv) +
-                          " vertices)");
+        return fail(ErrorKind::invalid_argument,
+                    "triangle " + std::to_string(f) + ": vertex index " + std::to_string(i) +
+                        " out of range (" + std::to_string(nv) + " vertices)");
       }
     }
     if (a == b || b == c || c == a) {
-      return R::failure("from_triangles: triangle " + std::to_string(f) + " repeats a vertex (" +
-                        std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) +
-                        ")");
+      return fail(ErrorKind::invalid_argument,
+                  "triangle " + std::to_string(f) + " repeats a vertex (" + std::to_string(a) +
+                      ", " + std::to_string(b) + ", " + std::to_string(c) + ")");
     }
   }
 
@@ -55,11 +58,12 @@ Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
   std::sort(edges.begin(), edges.end());
   for (std::size_t i = 1; i < edges.size(); ++i) {
     if (edges[i].first == edges[i - 1].first) {
-      return R::failure("from_triangles: edge " + std::to_string(edges[i].first >> 32) + "->" +
-                        std::to_string(edges[i].first & 0xFFFFFFFFu) + " is used by triangles " +
-                        std::to_string(edges[i - 1].second / 3) + " and " +
-                        std::to_string(edges[i].second / 3) +
-                        " (non-manifold edge or inconsistent orientation)");
+      return fail(ErrorKind::bad_structure, "edge " + std::to_string(edges[i].first >> 32) + "->" +
+                                                std::to_string(edges[i].first & 0xFFFFFFFFu) +
+                                                " is used by triangles " +
+                                                std::to_string(edges[i - 1].second / 3) + " and " +
+                                                std::to_string(edges[i].second / 3) +
+                                                " (non-manifold edge or inconsistent orientation)");
     }
   }
 
@@ -105,9 +109,9 @@ Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     std::uint32_t fan = 0;
     m.for_each_outgoing(VertexId(v), [&](HalfEdgeId) { ++fan; });
     if (fan != out_count[v]) {
-      return R::failure("from_triangles: vertex " + std::to_string(v) + " is non-manifold (" +
-                        std::to_string(out_count[v]) + " faces, " + std::to_string(fan) +
-                        " in one fan)");
+      return fail(ErrorKind::bad_structure, "vertex " + std::to_string(v) + " is non-manifold (" +
+                                                std::to_string(out_count[v]) + " faces, " +
+                                                std::to_string(fan) + " in one fan)");
     }
   }
   m.hash_cache_ = HashCache{};

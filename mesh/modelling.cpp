@@ -22,6 +22,11 @@
 namespace imc::mesh {
 namespace {
 
+// A tool's refusal of its arguments: "sculpt: amount_m must be finite, got inf".
+base::Error bad_argument(const char* who, std::string why) {
+  return base::Error{base::ErrorKind::invalid_argument, who, {}, std::move(why)};
+}
+
 std::string num(float x) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
@@ -72,14 +77,12 @@ class VisitedSet {
   std::size_t size_ = 0;
 };
 
-Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m, DistanceMetric metric,
-                         const char* who) {
+base::Result<Selection> select(const Mesh& mesh, VertexId centre, float radius_m,
+                               DistanceMetric metric, const char* who) {
   if (!mesh.is_live(centre))
-    return Result<Selection>::failure(std::string(who) + ": vertex " + std::to_string(centre.idx) +
-                                      " is not live");
+    return bad_argument(who, "vertex " + std::to_string(centre.idx) + " is not live");
   if (!std::isfinite(radius_m) || !(radius_m > 0.0f))
-    return Result<Selection>::failure(std::string(who) + ": radius_m must be finite and > 0, got " +
-                                      num(radius_m));
+    return bad_argument(who, "radius_m must be finite and > 0, got " + num(radius_m));
   const glm::vec3 c = mesh.position(centre);
   std::vector<std::pair<VertexId, float>> found{{centre, 0.0f}};
   VisitedSet seen;
@@ -133,8 +136,8 @@ std::uint32_t run_tessellation(Mesh& mesh, std::span<const VertexId> region,
 
 // Moves each selected vertex by w(d) * amount along a direction (per vertex).
 template <class Direction>
-Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float amount_m,
-                           Direction dir, const LocalTessellation& tessellate) {
+base::Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float amount_m,
+                                 Direction dir, const LocalTessellation& tessellate) {
   std::vector<glm::vec3> dirs(s.vertices.size());
   for (std::size_t i = 0; i < s.vertices.size(); ++i) dirs[i] = dir(s.vertices[i]);
   ToolStats st;
@@ -154,15 +157,15 @@ Result<ToolStats> displace(Mesh& mesh, const Selection& s, float radius_m, float
 
 }  // namespace
 
-Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m,
-                                DistanceMetric metric) {
+base::Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m,
+                                      DistanceMetric metric) {
   return select(mesh, centre, radius_m, metric, "select");
 }
 
-Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m,
-                                      DistanceMetric metric) {
+base::Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float radius_m,
+                                            DistanceMetric metric) {
   auto s = select(mesh, centre, radius_m, metric, "drag");
-  if (!s) return Result<DragSelection>::failure(s.error());
+  if (!s) return s.error();
   DragSelection d;
   d.centre = centre;
   d.radius_m = radius_m;
@@ -174,9 +177,9 @@ Result<DragSelection> select_for_drag(const Mesh& mesh, VertexId centre, float r
   return d;
 }
 
-Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displacement,
-                          const LocalTessellation& tessellate) {
-  if (!finite(displacement)) return Result<ToolStats>::failure("drag: displacement must be finite");
+base::Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displacement,
+                                const LocalTessellation& tessellate) {
+  if (!finite(displacement)) return bad_argument("drag", "displacement must be finite");
   selection.displacement = displacement;
   ToolStats st;
   st.selected = static_cast<std::uint32_t>(selection.vertices.size());
@@ -196,10 +199,10 @@ Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displa
   return st;
 }
 
-Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
-                                    const LocalTessellation& tessellate) {
+base::Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
+                                          const LocalTessellation& tessellate) {
   if (!std::isfinite(height_m))
-    return Result<ToolStats>::failure("drag: height_m must be finite, got " + num(height_m));
+    return bad_argument("drag", "height_m must be finite, got " + num(height_m));
   return drag_to(mesh, selection, glm::vec3(0.0f, height_m, 0.0f), tessellate);
 }
 
@@ -302,36 +305,36 @@ void follow_topology(DragSelection& s, const Mesh& mesh, std::span<const VertexE
   s.start = std::move(out.start);
 }
 
-Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
-                         const LocalTessellation& tessellate) {
+base::Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                               const LocalTessellation& tessellate) {
   if (!std::isfinite(amount_m))
-    return Result<ToolStats>::failure("sculpt: amount_m must be finite, got " + num(amount_m));
+    return bad_argument("sculpt", "amount_m must be finite, got " + num(amount_m));
   auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "sculpt");
-  if (!s) return Result<ToolStats>::failure(s.error());
+  if (!s) return s.error();
   return displace(
       mesh, *s, radius_m, amount_m, [&](VertexId v) { return vertex_normal(mesh, v); }, tessellate);
 }
 
-Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
-                                  const LocalTessellation& tessellate) {
+base::Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                                        const LocalTessellation& tessellate) {
   if (!std::isfinite(amount_m))
-    return Result<ToolStats>::failure("landscape: amount_m must be finite, got " + num(amount_m));
+    return bad_argument("landscape", "amount_m must be finite, got " + num(amount_m));
   auto s = select(mesh, centre, radius_m, DistanceMetric::horizontal, "landscape");
-  if (!s) return Result<ToolStats>::failure(s.error());
+  if (!s) return s.error();
   return displace(
       mesh, *s, radius_m, amount_m, [](VertexId) { return glm::vec3(0.0f, 1.0f, 0.0f); },
       tessellate);
 }
 
-Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
-                        float strength) {
+base::Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
+                              float strength) {
   if (!(strength >= 0.0f && strength <= 1.0f))
-    return Result<ToolStats>::failure("paint: strength must be in [0, 1], got " + num(strength));
+    return bad_argument("paint", "strength must be in [0, 1], got " + num(strength));
   if (!(std::isfinite(rgba.r) && std::isfinite(rgba.g) && std::isfinite(rgba.b) &&
         std::isfinite(rgba.a)))
-    return Result<ToolStats>::failure("paint: rgba must be finite");
+    return bad_argument("paint", "rgba must be finite");
   auto s = select(mesh, centre, radius_m, DistanceMetric::euclidean, "paint");
-  if (!s) return Result<ToolStats>::failure(s.error());
+  if (!s) return s.error();
   ToolStats st;
   st.selected = static_cast<std::uint32_t>(s->vertices.size());
   for (std::size_t i = 0; i < s->vertices.size(); ++i) {

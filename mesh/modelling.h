@@ -74,23 +74,23 @@ struct Selection {
   std::vector<VertexId> vertices;
   std::vector<float> distances;
 };
-[[nodiscard]] Result<Selection> select_region(const Mesh& mesh, VertexId centre, float radius_m,
-                                              DistanceMetric metric);
+[[nodiscard]] base::Result<Selection> select_region(const Mesh& mesh, VertexId centre,
+                                                    float radius_m, DistanceMetric metric);
 
 // Starts a drag: the selection at the current positions, displacement 0. Errors:
 // "drag: vertex 12 is not live", "drag: radius_m must be finite and > 0, got 0".
-[[nodiscard]] Result<DragSelection> select_for_drag(
+[[nodiscard]] base::Result<DragSelection> select_for_drag(
     const Mesh& mesh, VertexId centre, float radius_m,
     DistanceMetric metric = DistanceMetric::euclidean);
 
 // One drag step to the total `displacement`, then the tessellation over the selection,
 // then follow_topology on its events. Vertices of the selection no longer live are
 // skipped. Error (nothing changed) on a non-finite displacement.
-Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displacement,
-                          const LocalTessellation& tessellate = {});
+base::Result<ToolStats> drag_to(Mesh& mesh, DragSelection& selection, glm::vec3 displacement,
+                                const LocalTessellation& tessellate = {});
 // Landscape grab-and-drag: drag_to with displacement (0, height_m, 0).
-Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
-                                    const LocalTessellation& tessellate = {});
+base::Result<ToolStats> drag_landscape_to(Mesh& mesh, DragSelection& selection, float height_m,
+                                          const LocalTessellation& tessellate = {});
 
 // Keeps a selection valid across topology edits (`displacement` unchanged). Events
 // are taken in order; positions are read after all of them (p below):
@@ -129,18 +129,18 @@ void follow_topology(DragSelection& selection, const Mesh& mesh,
 // moves each selected vertex by gaussian_falloff(d, r) * amount_m along its
 // area-weighted vertex normal (all normals taken before anything moves); amount_m > 0
 // pushes outwards, < 0 pulls in. Then the tessellation over the moved vertices.
-Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
-                         const LocalTessellation& tessellate = {});
+base::Result<ToolStats> sculpt(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                               const LocalTessellation& tessellate = {});
 
 // Continuous landscape raise (amount_m > 0) or lower (< 0): like sculpt, but along +y
 // only and with horizontal distances.
-Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
-                                  const LocalTessellation& tessellate = {});
+base::Result<ToolStats> raise_landscape(Mesh& mesh, VertexId centre, float radius_m, float amount_m,
+                                        const LocalTessellation& tessellate = {});
 
 // Paint: colour += (rgba - colour) * strength * gaussian_falloff(d, r) per channel,
 // clamped to [0, 1], over the euclidean selection. strength in [0, 1]. Geometry is
 // untouched, so there is no tessellation.
-Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
-                        float strength);
+base::Result<ToolStats> paint(Mesh& mesh, VertexId centre, float radius_m, glm::vec4 rgba,
+                              float strength);
 
 }  // namespace imc::mesh

@@ -22,6 +22,11 @@ constexpr std::uint32_t kMaxSides = 1024;
 constexpr std::size_t kMaxPipes = 1u << 16;
 constexpr std::uint32_t kMaxSegmentsPerStep = 4096;  // one call adds at most this many rings
 
+// A pipe call's refusal of its arguments: "pipe: point must be finite".
+base::Error bad_argument(const char* who, std::string why) {
+  return base::Error{base::ErrorKind::invalid_argument, who, {}, std::move(why)};
+}
+
 std::string num(float x) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
@@ -35,20 +40,23 @@ bool finite(glm::vec4 v) {
   return finite(glm::vec3(v)) && std::isfinite(v.w);
 }
 
-std::string check_params(const PipeParams& p) {
+std::optional<base::Error> check_params(const PipeParams& p) {
   if (!std::isfinite(p.segment_length_m) || !(p.segment_length_m > 0.0f))
-    return "pipe: segment_length_m must be finite and > 0, got " + num(p.segment_length_m);
+    return bad_argument("pipe",
+                        "segment_length_m must be finite and > 0, got " + num(p.segment_length_m));
   if (!(p.max_turn_rad > 0.0f && p.max_turn_rad <= static_cast<float>(base::det::kHalfPi)))
-    return "pipe: max_turn_rad must be in (0, pi/2], got " + num(p.max_turn_rad);
+    return bad_argument("pipe", "max_turn_rad must be in (0, pi/2], got " + num(p.max_turn_rad));
   if (p.min_sides < 3 || p.min_sides > p.max_sides || p.max_sides > kMaxSides)
-    return "pipe: sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) +
-           ", got " + std::to_string(p.min_sides) + ".." + std::to_string(p.max_sides);
+    return bad_argument(
+        "pipe", "sides must satisfy 3 <= min_sides <= max_sides <= " + std::to_string(kMaxSides) +
+                    ", got " + std::to_string(p.min_sides) + ".." + std::to_string(p.max_sides));
   if (p.max_segments_per_step == 0 || p.max_segments_per_step > kMaxSegmentsPerStep)
-    return "pipe: max_segments_per_step must be in [1, " + std::to_string(kMaxSegmentsPerStep) +
-           "], got " + std::to_string(p.max_segments_per_step);
+    return bad_argument("pipe", "max_segments_per_step must be in [1, " +
+                                    std::to_string(kMaxSegmentsPerStep) + "], got " +
+                                    std::to_string(p.max_segments_per_step));
   if (!std::isfinite(p.end_snap_m) || p.end_snap_m < 0.0f)
-    return "pipe: end_snap_m must be finite and >= 0, got " + num(p.end_snap_m);
-  return {};
+    return bad_argument("pipe", "end_snap_m must be finite and >= 0, got " + num(p.end_snap_m));
+  return std::nullopt;
 }
 
 // A unit vector perpendicular to unit t: the axis t is least aligned with (ties: the
@@ -100,9 +108,9 @@ std::vector<VertexId> make_ring(Mesh& mesh, const Pipe& pipe, glm::vec3 c, glm::
   return ring;
 }
 
-Result<std::uint32_t> add(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
+base::Result<std::uint32_t> add(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
   auto r = mesh.add_face(a, b, c);
-  if (!r) return Result<std::uint32_t>::failure("pipe: " + r.error());
+  if (!r) return base::Error(r.error()).within("pipe");
   return 1u;
 }
 
@@ -111,8 +119,8 @@ Result<std::uint32_t> add(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
 // it, the face added last must not be the middle one of a new ring vertex's three, or
 // that vertex would briefly touch two separate fans (add_face refuses that). So when
 // a is the old ring the order is A_0 B_1 A_1 ... A_n-1 B_0, when b is: B_1 A_1 ... B_0 A_0.
-Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a,
-                              const std::vector<VertexId>& b, bool a_is_old) {
+base::Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a,
+                                    const std::vector<VertexId>& b, bool a_is_old) {
   const std::size_t n = a.size();
   auto face_a = [&](std::size_t j) { return add(mesh, a[j % n], a[(j + 1) % n], b[(j + 1) % n]); };
   auto face_b = [&](std::size_t j) { return add(mesh, a[j % n], b[(j + 1) % n], b[j % n]); };
@@ -127,15 +135,15 @@ Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a,
 
 // Closes an end ring with a fan around a new vertex at c: (cap, r_j+1, r_j) at the
 // front, (cap, r_j, r_j+1) at the back, so the cap faces away from the pipe.
-Result<VertexId> add_cap(Mesh& mesh, const Pipe& pipe, const std::vector<VertexId>& ring,
-                         glm::vec3 c, PipeSide side) {
+base::Result<VertexId> add_cap(Mesh& mesh, const Pipe& pipe, const std::vector<VertexId>& ring,
+                               glm::vec3 c, PipeSide side) {
   const VertexId cap = mesh.add_vertex(c);
   mesh.set_color(cap, pipe.color);
   const std::size_t n = ring.size();
   for (std::size_t j = 0; j < n; ++j) {
     const VertexId p = ring[j], q = ring[(j + 1) % n];
     auto f = side == PipeSide::front ? add(mesh, cap, q, p) : add(mesh, cap, p, q);
-    if (!f) return Result<VertexId>::failure(f.error());
+    if (!f) return f.error();
   }
   return cap;
 }
@@ -220,16 +228,15 @@ std::optional<PipeEndRef> nearest_end(const PipeSet& set, glm::vec3 point, float
   return best;
 }
 
-Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
-                              const PipeParams& params) {
-  using R = Result<PipeEndRef>;
-  if (const std::string e = check_params(params); !e.empty()) return R::failure(e);
+base::Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
+                                    const PipeParams& params) {
+  if (auto e = check_params(params)) return std::move(*e);
   if (!std::isfinite(radius_m) || !(radius_m > 0.0f))
-    return R::failure("pipe: radius_m must be finite and > 0, got " + num(radius_m));
-  if (!finite(point)) return R::failure("pipe: point must be finite");
-  if (!finite(color)) return R::failure("pipe: color must be finite");
+    return bad_argument("pipe", "radius_m must be finite and > 0, got " + num(radius_m));
+  if (!finite(point)) return bad_argument("pipe", "point must be finite");
+  if (!finite(color)) return bad_argument("pipe", "color must be finite");
   if (set.pipes.size() >= kMaxPipes)
-    return R::failure("pipe: at most " + std::to_string(kMaxPipes) + " pipes");
+    return bad_argument("pipe", "at most " + std::to_string(kMaxPipes) + " pipes");
   Pipe p;
   p.centreline.push_back(point);
   p.radius_m = radius_m;
@@ -239,25 +246,24 @@ Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm
   return PipeEndRef{static_cast<std::uint32_t>(set.pipes.size() - 1), PipeSide::back};
 }
 
-Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
-                                const PipeParams& params) {
-  if (const std::string e = check_params(params); !e.empty()) return Result<PipeEndRef>::failure(e);
-  if (!finite(point)) return Result<PipeEndRef>::failure("pipe: point must be finite");
+base::Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m,
+                                      glm::vec4 color, const PipeParams& params) {
+  if (auto e = check_params(params)) return std::move(*e);
+  if (!finite(point)) return bad_argument("pipe", "point must be finite");
   if (auto end = nearest_end(set, point, params.end_snap_m)) return *end;
   return start_pipe(set, point, radius_m, color, params);
 }
 
-Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm::vec3 target,
-                                  const PipeParams& params) {
-  using R = Result<std::uint32_t>;
-  if (const std::string e = check_params(params); !e.empty()) return R::failure(e);
+base::Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm::vec3 target,
+                                        const PipeParams& params) {
+  if (auto e = check_params(params)) return std::move(*e);
   if (end.pipe >= set.pipes.size())
-    return R::failure("pipe: no pipe " + std::to_string(end.pipe) + " (" +
-                      std::to_string(set.pipes.size()) + " pipes)");
-  if (!finite(target)) return R::failure("pipe: target must be finite");
+    return bad_argument("pipe", "no pipe " + std::to_string(end.pipe) + " (" +
+                                    std::to_string(set.pipes.size()) + " pipes)");
+  if (!finite(target)) return bad_argument("pipe", "target must be finite");
   Pipe& pipe = set.pipes[end.pipe];
   if (pipe.centreline.empty() || pipe.sides < 3)
-    return R::failure("pipe: pipe " + std::to_string(end.pipe) + " is empty");
+    return bad_argument("pipe", "pipe " + std::to_string(end.pipe) + " is empty");
   const bool back = end.side == PipeSide::back;
   const float seg = params.segment_length_m;
   const float cos_max = base::det::cos(params.max_turn_rad),
@@ -291,7 +297,7 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
             pipe.centreline.size() == 1 ? any_perpendicular(t) : transport(pe.frame_x, t);
         std::vector<VertexId> ring = make_ring(mesh, pipe, e, x, t, e_index(), seg);
         auto start_cap = add_cap(mesh, pipe, ring, e, other);
-        if (!start_cap) return R::failure(start_cap.error());
+        if (!start_cap) return start_cap.error();
         pe = PipeEnd{std::move(ring), x};
         if (pipe.centreline.size() == 1) (back ? pipe.front : pipe.back) = pe;
       }
@@ -300,7 +306,7 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
     std::vector<VertexId> ring =
         make_ring(mesh, pipe, q, x, t, back ? e_index() + 1 : e_index() - 1, seg);
     auto faces = back ? connect(mesh, pe.ring, ring, true) : connect(mesh, ring, pe.ring, false);
-    if (!faces) return R::failure(faces.error());
+    if (!faces) return faces.error();
     if (back) {
       pipe.centreline.push_back(q);
     } else {
@@ -311,7 +317,7 @@ Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm:
     ++added;
   }
   auto cap = add_cap(mesh, pipe, pe.ring, end_point(pipe, end.side), end.side);
-  if (!cap) return R::failure(cap.error());
+  if (!cap) return cap.error();
   return added;
 }
 

@@ -77,12 +77,12 @@ struct PipeEndRef {
 
 // A new pipe of one point (no geometry yet); returns its back end. Errors name the
 // argument ("pipe: radius_m must be finite and > 0, got 0").
-Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
-                              const PipeParams& params);
+base::Result<PipeEndRef> start_pipe(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
+                                    const PipeParams& params);
 // What a stroke does at its first point: extend the nearest end within
 // params.end_snap_m, else start a new pipe there.
-Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m, glm::vec4 color,
-                                const PipeParams& params);
+base::Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m,
+                                      glm::vec4 color, const PipeParams& params);
 
 // Grows the pipe at `end` towards `target`, segment by segment while the target is at
 // least one segment length away (at most max_segments_per_step): each segment heads
@@ -92,8 +92,8 @@ Result<PipeEndRef> begin_stroke(PipeSet& set, glm::vec3 point, float radius_m, g
 // ring and cap are no longer intact (a tool or the tessellation changed them), the new
 // part starts as a separate closed piece at the end point. Errors: bad pipe index,
 // non-finite target or params.
-Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm::vec3 target,
-                                  const PipeParams& params);
+base::Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end, glm::vec3 target,
+                                        const PipeParams& params);
 
 // The end's point and its outward unit direction (0 for a single-point pipe).
 [[nodiscard]] glm::vec3 end_point(const Pipe& pipe, PipeSide side);

@@ -28,20 +28,24 @@ bool segments_touch(P2 a, P2 b, P2 c, P2 d) {
          (d4 == 0 && on(c, d, b));
 }
 
+base::Error cannot(std::string why) {
+  return base::Error{base::ErrorKind::bad_value, {}, {}, std::move(why)};
+}
+
 }  // namespace
 
-std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
-                                std::vector<std::uint32_t> idx, std::vector<std::uint32_t>& out) {
+base::Status triangulate_polygon(const std::vector<glm::vec3>& positions,
+                                 std::vector<std::uint32_t> idx, std::vector<std::uint32_t>& out) {
   // A corner repeated next to itself ("f 1 2 2 3") is dropped.
   std::vector<std::uint32_t> poly;
   poly.reserve(idx.size());
   for (std::size_t k = 0; k < idx.size(); ++k)
     if (idx[k] != idx[(k + 1) % idx.size()]) poly.push_back(idx[k]);
   const std::size_t n = poly.size();
-  if (n < 3) return "degenerate (fewer than 3 distinct corners)";
+  if (n < 3) return cannot("degenerate (fewer than 3 distinct corners)");
   if (n == 3) {
     out.insert(out.end(), poly.begin(), poly.end());
-    return {};
+    return base::Ok{};
   }
   glm::dvec3 normal(0.0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -51,7 +55,7 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
   }
   const glm::dvec3 an = glm::abs(normal);
   const int drop = an.x >= an.y && an.x >= an.z ? 0 : an.y >= an.z ? 1 : 2;
-  if (!(an[drop] > 0.0)) return "degenerate (zero area)";
+  if (!(an[drop] > 0.0)) return cannot("degenerate (zero area)");
   // A polygon that is not flat (e.g. a scanner's warped quad) has no plane to clip it
   // in: the fan from its first corner, as before ear clipping. Flat: every corner
   // within 1e-3 of the polygon's size from the plane through the centroid.
@@ -72,7 +76,7 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
     if (off > 1e-3 * size) {
       for (std::size_t k = 1; k + 1 < n; ++k)
         out.insert(out.end(), {poly[0], poly[k], poly[k + 1]});
-      return {};
+      return base::Ok{};
     }
   }
   const int u = (drop + 1) % 3, v = (drop + 2) % 3;  // (u, v, drop) right-handed
@@ -85,8 +89,8 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t j = k + 1; j < n; ++j) {
       if (poly[k] == poly[j] || q[k] == q[j]) {
-        return "self-intersecting (corners " + std::to_string(k + 1) + " and " +
-               std::to_string(j + 1) + " coincide)";
+        return cannot("self-intersecting (corners " + std::to_string(k + 1) + " and " +
+                      std::to_string(j + 1) + " coincide)");
       }
     }
   }
@@ -105,9 +109,9 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
         bad = segments_touch(a, b, c, d);
       }
       if (bad) {
-        return "self-intersecting (edges " + std::to_string(k + 1) + "-" +
-               std::to_string((k + 1) % n + 1) + " and " + std::to_string(j + 1) + "-" +
-               std::to_string((j + 1) % n + 1) + " meet)";
+        return cannot("self-intersecting (edges " + std::to_string(k + 1) + "-" +
+                      std::to_string((k + 1) % n + 1) + " and " + std::to_string(j + 1) + "-" +
+                      std::to_string((j + 1) % n + 1) + " meet)");
       }
     }
   }
@@ -126,7 +130,7 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
               cross2(q[pc], q[pa], q[r]) >= 0.0);
     }
     if (!ear) {
-      if (++misses > m) return "no ear left (collinear corners?)";
+      if (++misses > m) return cannot("no ear left (collinear corners?)");
       ++i;
       continue;
     }
@@ -135,10 +139,10 @@ std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
     rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
   }
   if (!(cross2(q[rest[0]], q[rest[1]], q[rest[2]]) > 0.0)) {
-    return "no ear left (collinear corners?)";
+    return cannot("no ear left (collinear corners?)");
   }
   out.insert(out.end(), {poly[rest[0]], poly[rest[1]], poly[rest[2]]});
-  return {};
+  return base::Ok{};
 }
 
 }  // namespace imc::mesh

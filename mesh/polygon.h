@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "base/error.h"
+
 namespace imc::mesh {
 
 // Ear clipping in the polygon's best-fit plane (Newell normal; the corners are
@@ -15,10 +17,11 @@ namespace imc::mesh {
 // polygon runs counter-clockwise). Deterministic: IEEE double arithmetic only, ears
 // searched from the polygon's second corner on, so a convex polygon gives exactly the
 // fan (0, k, k+1); a polygon that is not flat (a corner further than 1e-3 of its
-// size from its plane) gets that fan too. Appends the triangles to `out`; returns "" on success,
-// else the reason (nothing appended then is not guaranteed: callers fail the whole file).
-std::string triangulate_polygon(const std::vector<glm::vec3>& positions,
-                                std::vector<std::uint32_t> corners,
-                                std::vector<std::uint32_t>& out);
+// size from its plane) gets that fan too. Appends the triangles to `out`; an error
+// (kind bad_value, no context) gives the reason, "degenerate (zero area)" (whether
+// anything was appended then is not specified: callers fail the whole file).
+base::Status triangulate_polygon(const std::vector<glm::vec3>& positions,
+                                 std::vector<std::uint32_t> corners,
+                                 std::vector<std::uint32_t>& out);
 
 }  // namespace imc::mesh

@@ -25,6 +25,11 @@
 namespace imc::mesh {
 namespace {
 
+// A primitive's refusal of its arguments: "primitive cube: size_m must be finite and > 0".
+base::Error bad_argument(const char* who, std::string why) {
+  return base::Error{base::ErrorKind::invalid_argument, who, {}, std::move(why)};
+}
+
 std::string num(double x) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
@@ -185,11 +190,11 @@ void mark_ring_sharp(Mesh& m, const Ring& r) {
   }
 }
 
-Result<Mesh> finish(std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& tris,
-                    glm::vec3 centre, const TessellationParams& params) {
+base::Result<Mesh> finish(std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& tris,
+                          glm::vec3 centre, const TessellationParams& params) {
   for (auto& p : positions) p += centre;
   auto m = Mesh::from_triangles(positions, tris, params);
-  if (!m) return Result<Mesh>::failure("primitive: " + m.error());
+  if (!m) return base::Error(m.error()).within("primitive");
   for (std::uint32_t v = 0; v < m->vertex_slots(); ++v) {  // box projection, metres
     const glm::vec3 d = positions[v] - centre;
     const glm::vec3 a = glm::abs(d);
@@ -203,8 +208,9 @@ Result<Mesh> finish(std::vector<glm::vec3>& positions, const std::vector<std::ui
 
 constexpr double kGridStep = 0.87;  // lattice step / L where sides and diagonals mix
 
-Result<Mesh> lattice_shape(Lattice& lat, const std::vector<std::array<std::uint32_t, 3>>& faces,
-                           glm::vec3 centre, const TessellationParams& params) {
+base::Result<Mesh> lattice_shape(Lattice& lat,
+                                 const std::vector<std::array<std::uint32_t, 3>>& faces,
+                                 glm::vec3 centre, const TessellationParams& params) {
   for (const auto& f : faces) lat.face(f[0], f[1], f[2]);
   auto m = finish(lat.positions, lat.triangles, centre, params);
   if (m) mark_sharp(*m, lat);
@@ -237,16 +243,16 @@ std::optional<Shape> shape_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
-                            const TessellationParams& params) {
-  const std::string who = "primitive " + std::string(shape_name(shape)) + ": ";
+base::Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
+                                  const TessellationParams& params) {
+  const std::string who = "primitive " + std::string(shape_name(shape));
   const double r = size_m, L = params.edge_length;
   if (!positive(r))
-    return Result<Mesh>::failure(who + "size_m must be finite and > 0, got " + num(r));
+    return bad_argument(who.c_str(), "size_m must be finite and > 0, got " + num(r));
   if (!positive(L))
-    return Result<Mesh>::failure(who + "edge_length must be finite and > 0, got " + num(L));
+    return bad_argument(who.c_str(), "edge_length must be finite and > 0, got " + num(L));
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
-    return Result<Mesh>::failure(who + "centre must be finite");
+    return bad_argument(who.c_str(), "centre must be finite");
   if (shape == Shape::landscape)
     return make_landscape(2.0f * size_m, 2.0f * size_m, centre, params);
 
@@ -254,8 +260,9 @@ Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
   const double per = std::max(1.0, std::floor(2.0 * r / (kGridStep * L) + 1.5));
   const double estimate = 24.0 * per * per + 64.0;
   if (estimate > kMaxPrimitiveFaces)
-    return Result<Mesh>::failure(who + "about " + num(estimate) + " faces exceed the limit of " +
-                                 std::to_string(kMaxPrimitiveFaces) + " (raise edge_length)");
+    return bad_argument(who.c_str(), "about " + num(estimate) + " faces exceed the limit of " +
+                                         std::to_string(kMaxPrimitiveFaces) +
+                                         " (raise edge_length)");
 
   Lattice lat;
   switch (shape) {
@@ -346,26 +353,26 @@ Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
     case Shape::landscape:
       break;
   }
-  return Result<Mesh>::failure(who + "unknown shape");
+  return bad_argument(who.c_str(), "unknown shape");
 }
 
-Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
-                            const TessellationParams& params) {
+base::Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
+                                  const TessellationParams& params) {
   const double w = width_m, d = depth_m, L = params.edge_length;
   if (!positive(w))
-    return Result<Mesh>::failure("landscape: width_m must be finite and > 0, got " + num(w));
+    return bad_argument("landscape", "width_m must be finite and > 0, got " + num(w));
   if (!positive(d))
-    return Result<Mesh>::failure("landscape: depth_m must be finite and > 0, got " + num(d));
+    return bad_argument("landscape", "depth_m must be finite and > 0, got " + num(d));
   if (!positive(L))
-    return Result<Mesh>::failure("landscape: edge_length must be finite and > 0, got " + num(L));
+    return bad_argument("landscape", "edge_length must be finite and > 0, got " + num(L));
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z))
-    return Result<Mesh>::failure("landscape: centre must be finite");
+    return bad_argument("landscape", "centre must be finite");
   const double fx = std::floor(w / (kGridStep * L) + 0.5),
                fz = std::floor(d / (kGridStep * L) + 0.5);
   if (2.0 * std::max(fx, 1.0) * std::max(fz, 1.0) > kMaxPrimitiveFaces)
-    return Result<Mesh>::failure("landscape: about " + num(2.0 * fx * fz) +
-                                 " faces exceed the limit of " +
-                                 std::to_string(kMaxPrimitiveFaces) + " (raise edge_length)");
+    return bad_argument("landscape", "about " + num(2.0 * fx * fz) + " faces exceed the limit of " +
+                                         std::to_string(kMaxPrimitiveFaces) +
+                                         " (raise edge_length)");
   const std::uint32_t nx = steps_for(w, kGridStep * L), nz = steps_for(d, kGridStep * L);
   std::vector<glm::vec3> p;
   std::vector<std::uint32_t> idx;
@@ -383,7 +390,7 @@ Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
     uv.emplace_back(static_cast<float>(q.x + w / 2), static_cast<float>(q.z + d / 2));
   for (auto& q : p) q += centre;
   auto m = Mesh::from_triangles(p, idx, params);
-  if (!m) return Result<Mesh>::failure("landscape: " + m.error());
+  if (!m) return base::Error(m.error()).within("landscape");
   for (std::uint32_t v = 0; v < m->vertex_slots(); ++v) m->set_uv(VertexId(v), uv[v]);
   return m;
 }

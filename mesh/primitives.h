@@ -41,15 +41,15 @@ inline constexpr std::uint32_t kMaxPrimitiveFaces = 4u << 20;
 // lies at centre.y - r. Errors (non-finite or non-positive size or L, more than
 // kMaxPrimitiveFaces faces) name the argument: "primitive cube: size_m must be > 0,
 // got -1". The mesh's TessellationParams are `params`.
-[[nodiscard]] Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
-                                          const TessellationParams& params);
+[[nodiscard]] base::Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
+                                                const TessellationParams& params);
 
 // A flat rectangular grid in the y = centre.y plane (normal +y), width along x and
 // depth along z, with a border all round: squares of side close to 0.87 L, each cut
 // by the same diagonal (valence 6 inside), so the sides and diagonals both lie in
 // [0.8 L, 4/3 L]. uv = (x, z) in metres relative to the corner at minimum x and z,
 // for the repeating detail texture.
-[[nodiscard]] Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
-                                          const TessellationParams& params);
+[[nodiscard]] base::Result<Mesh> make_landscape(float width_m, float depth_m, glm::vec3 centre,
+                                                const TessellationParams& params);
 
 }  // namespace imc::mesh

@@ -34,18 +34,18 @@ void serialize_into(const Mesh& mesh, std::vector<std::uint8_t>& out);
 // place the mesh inside a larger buffer without a copy).
 void serialize_to(const Mesh& mesh, std::uint8_t* out);
 // Rebuilds the mesh; any malformed input gives an error naming the byte offset and
-// the field ("mesh bytes: offset 61: half-edge 2 next: id 900 out of range (12
+// the field ("mesh bytes at offset 61: half-edge 2 next: id 900 out of range (12
 // slots)"). Allocates no more than the input's size justifies; the result passes
 // validate(): the structure is checked in one bounds-checked O(n) pass over the
 // decoded arrays, and a violation reads as validate()'s first ("mesh bytes:
 // structure: half-edge 3: mate(mate) is invalid, expected 3"). The state hash's chunk
 // cache is filled from the bytes read (seed_state_hash), so the first state_hash()
 // of a restored mesh only hashes the manifest.
-[[nodiscard]] Result<Mesh> deserialize(std::span<const std::uint8_t> bytes);
+[[nodiscard]] base::Result<Mesh> deserialize(std::span<const std::uint8_t> bytes);
 // The same, building the result in `spare`'s memory (its record arrays keep their
 // capacity), so a replica that restores again and again does not fault in fresh pages
 // each time. `spare`'s state is discarded either way.
-[[nodiscard]] Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare);
+[[nodiscard]] base::Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare);
 
 // Record encoders, shared with mesh/state_hash (out must hold the record size).
 void encode_header(const Mesh& mesh, std::uint8_t* out);

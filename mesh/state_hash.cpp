@@ -127,11 +127,14 @@ std::uint64_t full_state_hash(const Mesh& mesh) {
   return compute_fresh(mesh);
 }
 
-Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
-  using R = Result<std::uint64_t>;
+base::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
   if (bytes.size() < kHeaderBytes) {
-    return R::failure("mesh bytes: offset 0: header: truncated, need 56 bytes, got " +
-                      std::to_string(bytes.size()));
+    return base::Error{base::ErrorKind::truncated_header,
+                       "mesh bytes",
+                       base::at_offset(0),
+                       "header",
+                       std::to_string(kHeaderBytes),
+                       std::to_string(bytes.size())};
   }
   const std::uint64_t counts[6] = {get_u32(bytes.data() + 32), get_u32(bytes.data() + 36),
                                    get_u32(bytes.data() + 40), get_u32(bytes.data() + 44),
@@ -141,8 +144,12 @@ Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes) {
   std::uint64_t total = kHeaderBytes;
   for (int s = 0; s < 6; ++s) total += counts[s] * sizes[s];
   if (total != bytes.size()) {
-    return R::failure("mesh bytes: offset 32: counts: describe " + std::to_string(total) +
-                      " bytes, got " + std::to_string(bytes.size()));
+    return base::Error{base::ErrorKind::size_mismatch,
+                       "mesh bytes",
+                       base::at_offset(32),
+                       "size",
+                       std::to_string(total),
+                       std::to_string(bytes.size())};
   }
   std::vector<std::uint8_t> manifest(bytes.begin(), bytes.begin() + kHeaderBytes);
   std::size_t o = kHeaderBytes;

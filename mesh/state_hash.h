@@ -20,7 +20,7 @@ namespace imc::mesh {
 [[nodiscard]] std::uint64_t full_state_hash(const Mesh& mesh);
 // From canonical bytes (as written by serialize); fails on bytes whose header and
 // length disagree, naming the offset.
-[[nodiscard]] Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
+[[nodiscard]] base::Result<std::uint64_t> hash_of_bytes(std::span<const std::uint8_t> bytes);
 // Fills the mesh's chunk cache from `bytes`, which must be serialize(mesh) exactly
 // (deserialize calls it with the bytes it decoded), so the next state_hash() hashes
 // only the manifest. Same values as refreshing from the records.

@@ -118,7 +118,8 @@ struct SceneApplier {
       s.mesh_ = mesh::Mesh{};
       set_quality(s.mesh_, m.quality_edge_length_m);
       if (!m.info.fixed)
-        show_message(m.info, built.error(), Rgba{1, 0.3f, 0.3f, 1}, 5000, s.last_seq_ + 1);
+        show_message(m.info, built.error().message(), Rgba{1, 0.3f, 0.3f, 1}, 5000,
+                     s.last_seq_ + 1);
     }
     s.creation_ = std::move(rec);
     s.creation_hash_.reset();

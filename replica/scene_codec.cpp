@@ -469,7 +469,7 @@ protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, S
   auto m = mesh::deserialize(s.mesh, std::move(spare_mesh));
   if (!m) {
     return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
-                       m.error());
+                       m.error().message());
   }
   scene.mesh_ = std::move(m.value());
   if (auto e = check_ids(scene.state_, scene.mesh_, s.modeller_at)) return *e;
@@ -483,7 +483,7 @@ protocol::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_
   auto mesh_hash = mesh::hash_of_bytes(s.mesh);
   if (!mesh_hash) {
     return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
-                       mesh_hash.error());
+                       mesh_hash.error().message());
   }
   return manifest_hash(s.header.data(), XXH3_64bits(s.creation.data(), s.creation.size()),
                        XXH3_64bits(s.modeller.data(), s.modeller.size()), mesh_hash.value());

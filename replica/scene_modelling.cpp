@@ -43,27 +43,28 @@ mesh::LocalTessellation cleanup() {
             std::vector<mesh::VertexEvent>&) { (void)mesh::tessellate(m, region); };
 }
 
-mesh::Result<mesh::Mesh> import_bytes(const CreationRecord& rec,
+base::Result<mesh::Mesh> import_bytes(const CreationRecord& rec,
                                       const mesh::TessellationParams& params) {
-  using R = mesh::Result<mesh::Mesh>;
   const std::string name = rec.mesh_name.empty() ? "imported mesh" : rec.mesh_name;
   if (rec.mesh_bytes.empty()) {
-    return R::failure(
-        name + ": no mesh bytes inline (bundled references are not shipped with every instance)");
+    return base::Error{
+        base::ErrorKind::invalid_argument,
+        name,
+        {},
+        "no mesh bytes inline (bundled references are not shipped with every instance)"};
   }
+  if (rec.mesh_format == protocol::MeshFormat::none)
+    return base::Error{base::ErrorKind::invalid_argument, name, {}, "mesh_format is none"};
   const std::string_view text(reinterpret_cast<const char*>(rec.mesh_bytes.data()),
                               rec.mesh_bytes.size());
-  mesh::Result<mesh::MeshData> data = rec.mesh_format == protocol::MeshFormat::obj
+  base::Result<mesh::MeshData> data = rec.mesh_format == protocol::MeshFormat::obj
                                           ? mesh::parse_obj(text, name)
-                                          : mesh::Result<mesh::MeshData>::failure("");
-  if (rec.mesh_format == protocol::MeshFormat::ply) data = mesh::parse_ply(text, name);
-  if (rec.mesh_format == protocol::MeshFormat::none)
-    return R::failure(name + ": mesh_format is none");
-  if (!data) return R::failure(data.error());
+                                          : mesh::parse_ply(text, name);
+  if (!data) return data.error();
   mesh::ImportOptions options;
   options.params = params;
   auto imported = mesh::build_mesh(data.value(), name, options);
-  if (!imported) return R::failure(imported.error());
+  if (!imported) return imported.error();
   return std::move(imported.value().mesh);
 }
 
@@ -75,8 +76,7 @@ void set_quality(mesh::Mesh& mesh, float edge_length_m) {
   mesh.set_params(p);
 }
 
-mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float edge_length_m) {
-  using R = mesh::Result<mesh::Mesh>;
+base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float edge_length_m) {
   const mesh::TessellationParams params = params_for(edge_length_m);
   const glm::vec3 centre = to_glm(rec.centre);
   switch (rec.kind) {
@@ -109,7 +109,7 @@ mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float ed
     case protocol::BlobShape::none:
       break;
   }
-  return R::failure("blob modeller: shape none");
+  return base::Error{base::ErrorKind::invalid_argument, "blob modeller", {}, "shape none"};
 }
 
 void end_drag(ModellerState& state) {

@@ -21,7 +21,7 @@ inline constexpr float kMaxEdgeLengthM = 1.0f;
 
 // The mesh `rec` describes at the preferred edge length; the error names the shape
 // or the file and what was wrong (e.g. "cube.ply:3: ...").
-[[nodiscard]] mesh::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec,
+[[nodiscard]] base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec,
                                                            float edge_length_m);
 // Sets the preferred edge length L (other tessellation parameters keep their defaults).
 void set_quality(mesh::Mesh& mesh, float edge_length_m);

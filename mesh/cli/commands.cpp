@@ -87,6 +87,9 @@ int fail(const std::string& message) {
   std::fprintf(stderr, "imc-mesh: %s\n", message.c_str());
   return 1;
 }
+int fail(const base::Error& error) {
+  return fail(error.message());
+}
 
 ImportOptions import_options(const FileOptions& in) {
   ImportOptions o;
@@ -142,8 +145,8 @@ void add_import_report(const ImportReport& rep, Report& r) {
   r.add_list("warning", rep.warnings);
 }
 
-Result<FileFormat> output_format(const std::string& path, bool ascii) {
-  Result<FileFormat> f = format_for_path(path);
+base::Result<FileFormat> output_format(const std::string& path, bool ascii) {
+  base::Result<FileFormat> f = format_for_path(path);
   if (f && *f == FileFormat::ply_binary && ascii) return FileFormat::ply_ascii;
   return f;
 }
@@ -151,7 +154,7 @@ Result<FileFormat> output_format(const std::string& path, bool ascii) {
 }  // namespace
 
 int run_info(const FileOptions& in) {
-  Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
   if (!m) return fail(m.error());
   Report r;
   r.add_text("file", in.path);
@@ -162,7 +165,7 @@ int run_info(const FileOptions& in) {
 }
 
 int run_validate(const FileOptions& in) {
-  Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
   if (!m) return fail(m.error());
   const ValidationReport v = validate(m->mesh);
   Report r;
@@ -174,7 +177,7 @@ int run_validate(const FileOptions& in) {
 }
 
 int run_hash(const FileOptions& in) {
-  Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
   if (!m) return fail(m.error());
   if (in.json) {
     Report r;
@@ -188,11 +191,11 @@ int run_hash(const FileOptions& in) {
 }
 
 int run_convert(const ConvertOptions& o) {
-  Result<FileFormat> format = output_format(o.out_path, o.ascii);
+  base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
   if (!format) return fail(format.error());
-  Result<Imported> m = import_mesh_file(o.in.path, import_options(o.in));
+  base::Result<Imported> m = import_mesh_file(o.in.path, import_options(o.in));
   if (!m) return fail(m.error());
-  Result<std::size_t> written = write_mesh_file(m->mesh, o.out_path, *format);
+  base::Result<std::size_t> written = write_mesh_file(m->mesh, o.out_path, *format);
   if (!written) return fail(written.error());
   Report r;
   r.add_text("file", o.out_path);
@@ -213,9 +216,9 @@ int run_remesh(const RemeshOptions& o) {
     return fail("--iterations must be at most " + std::to_string(kMaxIterations) + ", got " +
                 std::to_string(o.iterations));
   }
-  Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
+  base::Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
   if (!format) return fail(format.error());
-  Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
+  base::Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
   if (!m) return fail(m.error());
   const SurfaceProjector input(m->mesh);
   mesh::RemeshOptions ro;
@@ -223,7 +226,7 @@ int run_remesh(const RemeshOptions& o) {
   ro.surface = &input;
   const TessellationStats st = remesh(m->mesh, o.edge_length, o.iterations, ro);
   const SurfaceDistance dist = distance_to_surface(m->mesh, input);
-  Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
+  base::Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
   if (!written) return fail(written.error());
   Report r;
   r.add_text("file", o.io.out_path);
@@ -257,14 +260,14 @@ int run_primitive(const PrimitiveOptions& o) {
   }
   TessellationParams params;
   params.edge_length = o.edge_length;
-  Result<Mesh> m = make_primitive(*shape, o.radius, glm::vec3(0.0f), params);
+  base::Result<Mesh> m = make_primitive(*shape, o.radius, glm::vec3(0.0f), params);
   if (!m) return fail(m.error());
   Report r;
   r.add_text("primitive", o.name);
   if (!o.out_path.empty()) {
-    Result<FileFormat> format = output_format(o.out_path, o.ascii);
+    base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
     if (!format) return fail(format.error());
-    Result<std::size_t> written = write_mesh_file(*m, o.out_path, *format);
+    base::Result<std::size_t> written = write_mesh_file(*m, o.out_path, *format);
     if (!written) return fail(written.error());
     r.add_text("file", o.out_path);
   }

@@ -61,14 +61,14 @@ render::GalleryState gallery_of(render::Offscreen& offscreen,
                                 save.bytes.size());
     auto data = mesh::parse_ply(text, save.name);
     if (!data.ok()) {
-      warnings.push_back(data.error());
+      warnings.push_back(data.error().message());
       continue;
     }
     mesh::ImportOptions options;
     options.target_radius = 0.0f;  // keep the saved coordinates; the thumbnail frames them
     auto imported = mesh::build_mesh(data.value(), save.name, options);
     if (!imported.ok()) {
-      warnings.push_back(imported.error());
+      warnings.push_back(imported.error().message());
       continue;
     }
     mesh::Mesh& m = imported.value().mesh;

@@ -27,22 +27,22 @@ ImportOptions keep_size() {
 }
 
 Imported import_obj(const std::string& text, const ImportOptions& o = keep_size()) {
-  Result<MeshData> d = parse_obj(text, "t.obj");
+  imc::base::Result<MeshData> d = parse_obj(text, "t.obj");
   REQUIRE_MESSAGE(d.ok(), d.error());
-  Result<Imported> r = build_mesh(*d, "t.obj", o);
+  imc::base::Result<Imported> r = build_mesh(*d, "t.obj", o);
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK_MESSAGE(validate(r->mesh).ok(), validate(r->mesh).text());
   return std::move(r.value());
 }
 
 std::string strict_error(const std::string& text) {
-  Result<MeshData> d = parse_obj(text, "t.obj");
+  imc::base::Result<MeshData> d = parse_obj(text, "t.obj");
   REQUIRE(d.ok());
   ImportOptions o = keep_size();
   o.repair = false;
-  Result<Imported> r = build_mesh(*d, "t.obj", o);
+  imc::base::Result<Imported> r = build_mesh(*d, "t.obj", o);
   REQUIRE_FALSE(r.ok());
-  return r.error();
+  return r.error().message();
 }
 
 // Two triangles sharing edge 1-3 (a square), plus extra lines appended by tests.
@@ -51,7 +51,8 @@ const std::string kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 
 }  // namespace
 
 TEST_CASE("import: the thesis PLY cube merges to 8 vertices, closed, with 12 sharp edges") {
-  Result<Imported> r = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", keep_size());
+  imc::base::Result<Imported> r =
+      import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", keep_size());
   REQUIRE_MESSAGE(r.ok(), r.error());
   const Mesh& m = r->mesh;
   CHECK(m.vertex_count() == 8);
@@ -66,8 +67,8 @@ TEST_CASE("import: the thesis PLY cube merges to 8 vertices, closed, with 12 sha
 }
 
 TEST_CASE("import: the OBJ and PLY cubes give meshes of the same shape") {
-  Result<Imported> a = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", {});
-  Result<Imported> b = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", {});
+  imc::base::Result<Imported> a = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", {});
+  imc::base::Result<Imported> b = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", {});
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   CHECK(a->mesh.vertex_count() == b->mesh.vertex_count());
@@ -147,11 +148,12 @@ TEST_CASE("import repair: degenerate faces are dropped; a file without usable fa
   CHECK(r.mesh.face_count() == 2);
   CHECK(r.report.warnings.at(0) == "t.obj:7: face has a repeated vertex; face dropped (repaired)");
   CHECK(strict_error(kSquare + "f 1 1 2\n") == "t.obj:7: face has a repeated vertex; face dropped");
-  Result<MeshData> none = parse_obj("v 0 0 0\nv 1 0 0\n", "empty.obj");
+  imc::base::Result<MeshData> none = parse_obj("v 0 0 0\nv 1 0 0\n", "empty.obj");
   REQUIRE(none.ok());
-  CHECK(build_mesh(*none, "empty.obj", {}).error() == "empty.obj: no faces");
-  Result<MeshData> degenerate = parse_obj("v 0 0 0\nv 1 0 0\nf 1 2 2\n", "d.obj");
-  CHECK(build_mesh(*degenerate, "d.obj", {}).error() == "d.obj: no faces left after repair");
+  CHECK(build_mesh(*none, "empty.obj", {}).error().message() == "empty.obj: no faces");
+  imc::base::Result<MeshData> degenerate = parse_obj("v 0 0 0\nv 1 0 0\nf 1 2 2\n", "d.obj");
+  CHECK(build_mesh(*degenerate, "d.obj", {}).error().message() ==
+        "d.obj: no faces left after repair");
 }
 
 TEST_CASE("import: sharp edges follow the angle threshold") {
@@ -194,7 +196,7 @@ TEST_CASE("import: OBJ -> Mesh -> OBJ keeps positions and colours bit-exact and 
   }
   Imported first = import_obj(text);
   const MeshData out = mesh_to_data(first.mesh);
-  Result<MeshData> original = parse_obj(text, "t.obj");
+  imc::base::Result<MeshData> original = parse_obj(text, "t.obj");
   REQUIRE(original.ok());
   CHECK(std::memcmp(out.positions.data(), original->positions.data(), 25 * sizeof(glm::vec3)) == 0);
   CHECK(out.colors == original->colors);
@@ -203,24 +205,25 @@ TEST_CASE("import: OBJ -> Mesh -> OBJ keeps positions and colours bit-exact and 
   CHECK(full_state_hash(again.mesh) == full_state_hash(first.mesh));
   // And through both PLY encodings.
   for (const PlyEncoding e : {PlyEncoding::ascii, PlyEncoding::binary_little_endian}) {
-    Result<MeshData> p = parse_ply(write_ply(out, {e, false}), "t.ply");
+    imc::base::Result<MeshData> p = parse_ply(write_ply(out, {e, false}), "t.ply");
     REQUIRE(p.ok());
-    Result<Imported> m = build_mesh(*p, "t.ply", keep_size());
+    imc::base::Result<Imported> m = build_mesh(*p, "t.ply", keep_size());
     REQUIRE(m.ok());
     CHECK(full_state_hash(m->mesh) == full_state_hash(first.mesh));
   }
 }
 
 TEST_CASE("import: file helpers report unknown extensions and missing files") {
-  CHECK(read_mesh_data("mesh.stl").error() ==
+  CHECK(read_mesh_data("mesh.stl").error().message() ==
         "mesh.stl: unknown mesh file extension 'stl' (expected .obj or .ply)");
-  CHECK(read_mesh_data("/nonexistent/x.obj").error() == "/nonexistent/x.obj: cannot open file");
+  CHECK(read_mesh_data("/nonexistent/x.obj").error().message() ==
+        "/nonexistent/x.obj: cannot open file");
   CHECK(format_for_path("A.PLY").value() == FileFormat::ply_binary);
 }
 
 TEST_CASE(
     "import: seeded byte mutations of OBJ, ascii PLY and binary PLY never crash or half-build") {
-  Result<MeshData> cube = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
+  imc::base::Result<MeshData> cube = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
   REQUIRE(cube.ok());
   const std::string seeds[] = {write_obj(*cube), write_ply(*cube, {PlyEncoding::ascii, true}),
                                write_ply(*cube, {PlyEncoding::binary_little_endian, false})};
@@ -254,15 +257,15 @@ TEST_CASE(
         }
       }
       const bool obj = k == 0;
-      Result<MeshData> d = obj ? parse_obj(bytes, names[k]) : parse_ply(bytes, names[k]);
+      imc::base::Result<MeshData> d = obj ? parse_obj(bytes, names[k]) : parse_ply(bytes, names[k]);
       if (!d) {
-        REQUIRE(d.error().rfind(names[k], 0) == 0);  // every message names the file
+        REQUIRE(d.error().message().rfind(names[k], 0) == 0);  // every message names the file
         continue;
       }
       ++parsed;
-      Result<Imported> m = build_mesh(*d, names[k], {});
+      imc::base::Result<Imported> m = build_mesh(*d, names[k], {});
       if (!m) {
-        REQUIRE(m.error().rfind(names[k], 0) == 0);
+        REQUIRE(m.error().message().rfind(names[k], 0) == 0);
         continue;
       }
       ++built;
@@ -288,8 +291,10 @@ TEST_CASE("import repair: the warning list is capped, the rest counted") {
 TEST_CASE("import: golden state hashes of the bundled cubes at the standard size") {
   // Changes when import behaviour (merge order, scaling, sharp detection) or the
   // canonical format (mesh/serialize) changes; update deliberately, with the reason.
-  Result<Imported> ply = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", {});
-  Result<Imported> obj = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", {});
+  imc::base::Result<Imported> ply =
+      import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply", {});
+  imc::base::Result<Imported> obj =
+      import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", {});
   REQUIRE(ply.ok());
   REQUIRE(obj.ok());
   CHECK(full_state_hash(ply->mesh) == 0x9067a9c54a0a6e69ull);

@@ -18,9 +18,9 @@ using namespace imc::mesh;
 namespace {
 
 std::string error_of(const std::string& text, const char* name = "cube.obj") {
-  Result<MeshData> r = parse_obj(text, name);
+  imc::base::Result<MeshData> r = parse_obj(text, name);
   REQUIRE_FALSE(r.ok());
-  return r.error();
+  return r.error().message();
 }
 
 const char* kFourVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
@@ -38,7 +38,7 @@ float test_float(std::uint32_t& state) {
 
 TEST_CASE(
     "OBJ: the thesis cube (quads, normals, mtllib/usemtl/s) parses to 8 vertices, 12 triangles") {
-  Result<MeshData> r = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj");
+  imc::base::Result<MeshData> r = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->positions.size() == 8);
   CHECK(r->triangle_count() == 12);
@@ -59,7 +59,7 @@ TEST_CASE("OBJ: index forms v, v/vt, v//vn, v/vt/vn and negative indices") {
                            "f 1/1 3/3 4/2\n"
                            "f 1//1 4//1 2//1\n"
                            "f -3/-3/-1 -1/-2/-1 -2/-1/-1\n";
-  Result<MeshData> r = parse_obj(text, "forms.obj");
+  imc::base::Result<MeshData> r = parse_obj(text, "forms.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   const std::vector<std::uint32_t> expected = {0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2};
   CHECK(r->triangles == expected);
@@ -73,7 +73,7 @@ TEST_CASE("OBJ: index forms v, v/vt, v//vn, v/vt/vn and negative indices") {
 }
 
 TEST_CASE("OBJ: a convex polygon gives the fan from its first corner") {
-  Result<MeshData> r =
+  imc::base::Result<MeshData> r =
       parse_obj("v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n", "pentagon.obj");
   REQUIRE(r.ok());
   const std::vector<std::uint32_t> expected = {0, 1, 2, 0, 2, 3, 0, 3, 4};
@@ -128,7 +128,7 @@ bool inside(const std::vector<glm::vec2>& poly, glm::dvec2 p, double eps = 1e-9)
 void check_triangulation(const std::vector<glm::vec2>& pts) {
   const glm::vec3 origin(0.3f, -0.2f, 0.5f), u(0.8f, 0.0f, 0.6f),
       w(0.0f, 1.0f, 0.0f);  // orthonormal
-  Result<MeshData> r = parse_obj(polygon_obj(pts, origin, u, w), "poly.obj");
+  imc::base::Result<MeshData> r = parse_obj(polygon_obj(pts, origin, u, w), "poly.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   REQUIRE(r->triangles.size() == 3 * (pts.size() - 2));
   CHECK(r->triangle_sources ==
@@ -168,7 +168,7 @@ TEST_CASE("OBJ: concave polygons are ear-clipped in their plane - L-shaped hexag
   }
   check_triangulation(star);
   // Clockwise input is triangulated with its own orientation kept.
-  Result<MeshData> cw =
+  imc::base::Result<MeshData> cw =
       parse_obj("v 0 0 0\nv 0 2 0\nv 1 2 0\nv 1 1 0\nv 2 1 0\nv 2 0 0\nf 1 2 3 4 5 6\n", "cw.obj");
   REQUIRE(cw.ok());
   REQUIRE(cw->triangles.size() == 12);
@@ -192,7 +192,8 @@ TEST_CASE("OBJ: polygons that cannot be triangulated are errors naming file and 
         "two.obj:3: face with 4 corners cannot be triangulated: degenerate (fewer than 3 distinct "
         "corners)");
   // A corner repeated next to itself is dropped, not an error.
-  Result<MeshData> r = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\n", "rep.obj");
+  imc::base::Result<MeshData> r =
+      parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\n", "rep.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->triangles == std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3});
 }
@@ -202,7 +203,7 @@ TEST_CASE("OBJ: vertex colours (v x y z r g b [a]), comments, CRLF and tolerated
       "# comment\r\no thing\r\ng group\r\nmtllib a.mtl\r\nusemtl red\r\ns 1\r\n"
       "v 0 0 0 1 0 0\r\nv 1 0 0 0 1 0 0.5\r\nv 0 1 0   # trailing comment\r\nv 0 0 1 1.0\r\n"
       "l 1 2\r\np 3\r\nf 1 2 3\r\nf 1 3 4\r\ncurv 0 1 2\r\n";
-  Result<MeshData> r = parse_obj(text, "colors.obj");
+  imc::base::Result<MeshData> r = parse_obj(text, "colors.obj");
   REQUIRE_MESSAGE(r.ok(), r.error());
   REQUIRE(r->colors.size() == 4);
   CHECK(r->colors[0] == glm::vec4(1, 0, 0, 1));
@@ -279,7 +280,7 @@ TEST_CASE("OBJ round trip: positions, colours (with alpha) and uvs keep their ex
   for (std::uint32_t i = 0; i + 2 < 3000; ++i)
     d.triangles.insert(d.triangles.end(), {i, i + 1, i + 2});
   const std::string text = write_obj(d);
-  Result<MeshData> back = parse_obj(text, "round.obj");
+  imc::base::Result<MeshData> back = parse_obj(text, "round.obj");
   REQUIRE_MESSAGE(back.ok(), back.error());
   REQUIRE(back->positions.size() == d.positions.size());
   for (std::size_t i = 0; i < d.positions.size(); ++i) {

@@ -16,9 +16,9 @@ using namespace imc::mesh;
 namespace {
 
 std::string error_of(const std::string& bytes, const char* name = "bunny.ply") {
-  Result<MeshData> r = parse_ply(bytes, name);
+  imc::base::Result<MeshData> r = parse_ply(bytes, name);
   REQUIRE_FALSE(r.ok());
-  return r.error();
+  return r.error().message();
 }
 
 const std::string kAsciiHead =
@@ -73,7 +73,7 @@ std::string binary_file(bool big) {
 }  // namespace
 
 TEST_CASE("PLY ascii: the thesis cube (24 vertices with normals, quads)") {
-  Result<MeshData> r = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
+  imc::base::Result<MeshData> r = read_mesh_data(IMC_SOURCE_DIR "/tests/mesh/data/cube.ply");
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->positions.size() == 24);
   CHECK(r->triangle_count() == 12);
@@ -89,7 +89,7 @@ TEST_CASE("PLY ascii: the thesis cube (24 vertices with normals, quads)") {
 TEST_CASE("PLY binary: both byte orders, colours /255, uv, skipped properties and elements") {
   for (const bool big : {false, true}) {
     CAPTURE(big);
-    Result<MeshData> r = parse_ply(binary_file(big), "bin.ply");
+    imc::base::Result<MeshData> r = parse_ply(binary_file(big), "bin.ply");
     REQUIRE_MESSAGE(r.ok(), r.error());
     REQUIRE(r->positions.size() == 4);
     CHECK(r->positions[1] == glm::vec3(static_cast<float>(0.1), 0, 0));
@@ -154,12 +154,14 @@ TEST_CASE("PLY binary malformed: truncated inside a vertex names the byte offset
   const std::size_t header = full.find("end_header\n") + 11;
   // Vertex records are 8+4+4+4+3+1+4+4+4 = 36 bytes; cut 10 bytes into vertex 2.
   const std::string cut = full.substr(0, header + 2 * 36 + 10);
-  CHECK(error_of(cut, "broken.ply") == "broken.ply: byte " + std::to_string(header + 2 * 36 + 8) +
+  CHECK(error_of(cut, "broken.ply") == "broken.ply at offset " +
+                                           std::to_string(header + 2 * 36 + 8) +
                                            ": file ends inside vertex 2 of 4");
   // Cut inside the face's index list.
   const std::string cut_list = full.substr(0, full.size() - 3);
-  CHECK(error_of(cut_list, "broken.ply") ==
-        "broken.ply: byte " + std::to_string(full.size() - 3) + ": file ends inside face 0 of 1");
+  CHECK(error_of(cut_list, "broken.ply") == "broken.ply at offset " +
+                                                std::to_string(full.size() - 3) +
+                                                ": file ends inside face 0 of 1");
 }
 
 TEST_CASE("PLY binary malformed: face index out of range names the list's byte offset") {
@@ -167,7 +169,7 @@ TEST_CASE("PLY binary malformed: face index out of range names the list's byte o
   bytes[bytes.size() - 4] = 9;  // last index 3 -> 9
   const std::size_t list_at = bytes.size() - 4 * 4 - 4;
   CHECK(error_of(bytes, "b.ply") ==
-        "b.ply: byte " + std::to_string(list_at) + ": face index 9 out of range (4 vertices)");
+        "b.ply at offset " + std::to_string(list_at) + ": face index 9 out of range (4 vertices)");
 }
 
 TEST_CASE("PLY header malformed: each class has its own message") {
@@ -203,7 +205,7 @@ TEST_CASE("PLY: a huge declared count does not allocate; it fails where the data
       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty "
       "float y\n"
       "property float z\nend_header\n";
-  CHECK(error_of(head + std::string(20, '\0')) == "bunny.ply: byte " +
+  CHECK(error_of(head + std::string(20, '\0')) == "bunny.ply at offset " +
                                                       std::to_string(head.size() + 20) +
                                                       ": file ends inside vertex 1 of 4000000000");
 }
@@ -225,7 +227,7 @@ TEST_CASE("PLY round trip: ascii and binary keep positions, uvs and float colour
   for (const PlyEncoding enc : {PlyEncoding::ascii, PlyEncoding::binary_little_endian}) {
     CAPTURE(static_cast<int>(enc));
     const std::string bytes = write_ply(d, {enc, false});
-    Result<MeshData> back = parse_ply(bytes, "round.ply");
+    imc::base::Result<MeshData> back = parse_ply(bytes, "round.ply");
     REQUIRE_MESSAGE(back.ok(), back.error());
     REQUIRE(back->positions.size() == d.positions.size());
     CHECK(std::memcmp(back->positions.data(), d.positions.data(),
@@ -236,7 +238,7 @@ TEST_CASE("PLY round trip: ascii and binary keep positions, uvs and float colour
     CHECK(write_ply(*back, {enc, false}) == bytes);
   }
   // uchar colours: rounded to the nearest 1/255.
-  Result<MeshData> back =
+  imc::base::Result<MeshData> back =
       parse_ply(write_ply(d, {PlyEncoding::binary_little_endian, true}), "u8.ply");
   REQUIRE(back.ok());
   CHECK(back->colors[1000] ==
@@ -272,16 +274,16 @@ double area_z(const MeshData& d) {
 }  // namespace
 
 TEST_CASE("PLY: polygons are ear-clipped like OBJ's, also when faces come before the vertices") {
-  Result<MeshData> r = parse_ply(l_hexagon(false), "l.ply");
+  imc::base::Result<MeshData> r = parse_ply(l_hexagon(false), "l.ply");
   REQUIRE_MESSAGE(r.ok(), r.error());
   REQUIRE(r->triangles.size() == 12);
   CHECK(area_z(*r) == doctest::Approx(3.0));  // the L's area: no triangle outside, none overlapping
   CHECK(r->triangle_sources == std::vector<std::uint32_t>(4, r->triangle_sources.front()));
-  Result<MeshData> late = parse_ply(l_hexagon(true), "late.ply");
+  imc::base::Result<MeshData> late = parse_ply(l_hexagon(true), "late.ply");
   REQUIRE_MESSAGE(late.ok(), late.error());
   CHECK(late->triangles == r->triangles);
   // A convex quad still gives the fan from its first corner (goldens of quad meshes keep).
-  Result<MeshData> quad = parse_ply(
+  imc::base::Result<MeshData> quad = parse_ply(
       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float "
       "z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 "

@@ -51,11 +51,11 @@ TEST_CASE("add_face refuses non-manifold and flipped faces with the reason") {
                  c = m.add_vertex({0, 1, 0}), d = m.add_vertex({1, 1, 0}),
                  e = m.add_vertex({2, 2, 0}), g = m.add_vertex({3, 2, 0});
   REQUIRE(m.add_face(a, b, c).ok());
-  CHECK(m.add_face(a, b, d).error() ==
+  CHECK(m.add_face(a, b, d).error().message() ==
         "add_face: edge 0->1 already has a face (non-manifold edge or flipped orientation)");
-  CHECK(m.add_face(a, e, g).error() == "add_face: vertex 0 would become non-manifold");
-  CHECK(m.add_face(a, a, b).error() == "add_face: repeated vertex in (0, 0, 1)");
-  CHECK(m.add_face(a, b, VertexId(99)).error() == "add_face: vertex 99 does not exist");
+  CHECK(m.add_face(a, e, g).error().message() == "add_face: vertex 0 would become non-manifold");
+  CHECK(m.add_face(a, a, b).error().message() == "add_face: repeated vertex in (0, 0, 1)");
+  CHECK(m.add_face(a, b, VertexId(99)).error().message() == "add_face: vertex 99 does not exist");
   CHECK(m.face_count() == 1);
   CHECK(validate(m).ok());
 }
@@ -76,16 +76,17 @@ TEST_CASE("add_face(e,e) and add_face(e,v) close a fan") {
   REQUIRE(e0.is_valid());
   const HalfEdgeId e1 = m.next_border(e0);
   REQUIRE(e1 == m.find_halfedge(o, e));
-  CHECK(m.add_face(e1, e0).error() == "add_face: half-edge 2 does not start where 4 ends");
+  CHECK(m.add_face(e1, e0).error().message() ==
+        "add_face: half-edge 2 does not start where 4 ends");
   REQUIRE(m.add_face(e0, e1).ok());  // triangle (e, o, w) closes the fan of o
   CHECK(validate(m).ok());
   CHECK_FALSE(m.is_border(o));
   CHECK(m.degree(o) == 3);
-  CHECK(m.add_face(on, s).error() == "add_face: half-edge 0 is not on a border");
-  CHECK(m.add_face(o, w, s).error() ==
+  CHECK(m.add_face(on, s).error().message() == "add_face: half-edge 0 is not on a border");
+  CHECK(m.add_face(o, w, s).error().message() ==
         "add_face: edge 0->2 already has a face (non-manifold edge or flipped orientation)");
   const VertexId x = m.add_vertex({-1, -1, 0});
-  CHECK(m.add_face(o, s, x).error() == "add_face: vertex 0 would become non-manifold");
+  CHECK(m.add_face(o, s, x).error().message() == "add_face: vertex 0 would become non-manifold");
 }
 
 TEST_CASE("from_triangles: grid traversal, border vertices and loops") {
@@ -145,17 +146,17 @@ TEST_CASE("from_triangles: closed sphere has no border and degree 5/6") {
 
 TEST_CASE("from_triangles errors name the triangle or vertex") {
   const std::vector<glm::vec3> p(5, glm::vec3(0.0f));
-  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1}).error() ==
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1}).error().message() ==
         "from_triangles: index count 2 is not a multiple of 3");
-  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 7}).error() ==
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 7}).error().message() ==
         "from_triangles: triangle 1: vertex index 7 out of range (5 vertices)");
-  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 1}).error() ==
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 1}).error().message() ==
         "from_triangles: triangle 0 repeats a vertex (0, 1, 1)");
-  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3}).error() ==
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 1, 3}).error().message() ==
         "from_triangles: edge 0->1 is used by triangles 0 and 1 (non-manifold edge or inconsistent "
         "orientation)");
   // Bowtie: two triangles sharing only vertex 0.
-  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 3, 4}).error() ==
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{0, 1, 2, 0, 3, 4}).error().message() ==
         "from_triangles: vertex 0 is non-manifold (2 faces, 1 in one fan)");
 }
 

@@ -60,25 +60,28 @@ void check_selection_shape(const DragSelection& s, const Mesh& m) {
 TEST_CASE("modelling: bad arguments are errors and change nothing") {
   Mesh m = sphere();
   const std::uint64_t before = full_state_hash(m);
-  CHECK(select_for_drag(m, VertexId(100000), 0.1f).error() == "drag: vertex 100000 is not live");
-  CHECK(select_for_drag(m, VertexId(0), 0.0f).error() ==
+  CHECK(select_for_drag(m, VertexId(100000), 0.1f).error().message() ==
+        "drag: vertex 100000 is not live");
+  CHECK(select_for_drag(m, VertexId(0), 0.0f).error().message() ==
         "drag: radius_m must be finite and > 0, got 0");
-  CHECK(select_region(m, VertexId(0), NAN, DistanceMetric::euclidean).error() ==
+  CHECK(select_region(m, VertexId(0), NAN, DistanceMetric::euclidean).error().message() ==
         "select: radius_m must be finite and > 0, got nan");
-  CHECK(sculpt(m, VertexId(0), 0.1f, INFINITY).error() ==
+  CHECK(sculpt(m, VertexId(0), 0.1f, INFINITY).error().message() ==
         "sculpt: amount_m must be finite, got inf");
-  CHECK(sculpt(m, VertexId(0), -1.0f, 0.01f).error() ==
+  CHECK(sculpt(m, VertexId(0), -1.0f, 0.01f).error().message() ==
         "sculpt: radius_m must be finite and > 0, got -1");
-  CHECK(raise_landscape(m, VertexId(0), 0.1f, NAN).error() ==
+  CHECK(raise_landscape(m, VertexId(0), 0.1f, NAN).error().message() ==
         "landscape: amount_m must be finite, got nan");
-  CHECK(paint(m, VertexId(0), 0.1f, {1, 0, 0, 1}, 1.5f).error() ==
+  CHECK(paint(m, VertexId(0), 0.1f, {1, 0, 0, 1}, 1.5f).error().message() ==
         "paint: strength must be in [0, 1], got 1.5");
-  CHECK(paint(m, VertexId(0), 0.1f, {NAN, 0, 0, 1}, 0.5f).error() == "paint: rgba must be finite");
+  CHECK(paint(m, VertexId(0), 0.1f, {NAN, 0, 0, 1}, 0.5f).error().message() ==
+        "paint: rgba must be finite");
   auto sel = select_for_drag(m, VertexId(0), 0.1f);
   REQUIRE(sel.ok());
   const DragSelection copy = *sel;
-  CHECK(drag_to(m, *sel, {0, NAN, 0}).error() == "drag: displacement must be finite");
-  CHECK(drag_landscape_to(m, *sel, INFINITY).error() == "drag: height_m must be finite, got inf");
+  CHECK(drag_to(m, *sel, {0, NAN, 0}).error().message() == "drag: displacement must be finite");
+  CHECK(drag_landscape_to(m, *sel, INFINITY).error().message() ==
+        "drag: height_m must be finite, got inf");
   CHECK(*sel == copy);
   CHECK(full_state_hash(m) == before);
 }

@@ -51,7 +51,7 @@ Mesh sheet(int n, float h, Rng& rng) {
       tris.insert(tris.end(), {a, a + 1, a + un + 1, a, a + un + 1, a + un});
     }
   }
-  Result<Mesh> m = Mesh::from_triangles(pos, tris);
+  imc::base::Result<Mesh> m = Mesh::from_triangles(pos, tris);
   REQUIRE(m.ok());
   return std::move(m.value());
 }
@@ -238,7 +238,8 @@ TEST_CASE("ray-triangle: hit, barycentrics, both sides, misses") {
 TEST_CASE("raycast: the first face along the ray and the interpolated surface point and colour") {
   ImportOptions o;
   o.target_radius = 0.0f;
-  Result<Imported> cube = import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", o);
+  imc::base::Result<Imported> cube =
+      import_mesh_file(IMC_SOURCE_DIR "/tests/mesh/data/cube.obj", o);
   REQUIRE(cube.ok());
   Mesh& m = cube->mesh;
   const RayHit hit = raycast(m, {0.2f, 0.3f, 5.0f}, {0.0f, 0.0f, -1.0f});

@@ -51,32 +51,32 @@ TEST_CASE("pipes: bad arguments are errors") {
   Mesh m;
   PipeParams bad = params();
   bad.segment_length_m = 0.0f;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error().message() ==
         "pipe: segment_length_m must be finite and > 0, got 0");
   bad = params();
   bad.max_turn_rad = 2.0f;
-  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() ==
+  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error().message() ==
         "pipe: max_turn_rad must be in (0, pi/2], got 2");
   bad = params();
   bad.min_sides = 2;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error().message() ==
         "pipe: sides must satisfy 3 <= min_sides <= max_sides <= 1024, got 2..64");
   bad = params();
   bad.max_segments_per_step = 5000;
-  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error() ==
+  CHECK(start_pipe(set, {}, 0.02f, kRed, bad).error().message() ==
         "pipe: max_segments_per_step must be in [1, 4096], got 5000");
   bad = params();
   bad.end_snap_m = NAN;
-  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error() ==
+  CHECK(begin_stroke(set, {}, 0.02f, kRed, bad).error().message() ==
         "pipe: end_snap_m must be finite and >= 0, got nan");
-  CHECK(start_pipe(set, {}, -1.0f, kRed, params()).error() ==
+  CHECK(start_pipe(set, {}, -1.0f, kRed, params()).error().message() ==
         "pipe: radius_m must be finite and > 0, got -1");
-  CHECK(start_pipe(set, {NAN, 0, 0}, 0.02f, kRed, params()).error() ==
+  CHECK(start_pipe(set, {NAN, 0, 0}, 0.02f, kRed, params()).error().message() ==
         "pipe: point must be finite");
-  CHECK(extend_pipe(set, m, {3, PipeSide::back}, {1, 0, 0}, params()).error() ==
+  CHECK(extend_pipe(set, m, {3, PipeSide::back}, {1, 0, 0}, params()).error().message() ==
         "pipe: no pipe 3 (0 pipes)");
   REQUIRE(start_pipe(set, {}, 0.02f, kRed, params()).ok());
-  CHECK(extend_pipe(set, m, {0, PipeSide::back}, {INFINITY, 0, 0}, params()).error() ==
+  CHECK(extend_pipe(set, m, {0, PipeSide::back}, {INFINITY, 0, 0}, params()).error().message() ==
         "pipe: target must be finite");
   CHECK(set.pipes.size() == 1);
   CHECK(m.vertex_count() == 0);

@@ -65,20 +65,20 @@ TEST_CASE("primitives: names round-trip and unknown names are refused") {
 }
 
 TEST_CASE("primitives: bad arguments are errors naming the argument") {
-  CHECK(make_primitive(Shape::cube, -1.0f, {}, params_l(0.05f)).error() ==
+  CHECK(make_primitive(Shape::cube, -1.0f, {}, params_l(0.05f)).error().message() ==
         "primitive cube: size_m must be finite and > 0, got -1");
-  CHECK(make_primitive(Shape::sphere, NAN, {}, params_l(0.05f)).error() ==
+  CHECK(make_primitive(Shape::sphere, NAN, {}, params_l(0.05f)).error().message() ==
         "primitive sphere: size_m must be finite and > 0, got nan");
-  CHECK(make_primitive(Shape::cone, 1.0f, {}, params_l(0.0f)).error() ==
+  CHECK(make_primitive(Shape::cone, 1.0f, {}, params_l(0.0f)).error().message() ==
         "primitive cone: edge_length must be finite and > 0, got 0");
-  CHECK(make_primitive(Shape::pyramid, 1.0f, {INFINITY, 0, 0}, params_l(0.05f)).error() ==
+  CHECK(make_primitive(Shape::pyramid, 1.0f, {INFINITY, 0, 0}, params_l(0.05f)).error().message() ==
         "primitive pyramid: centre must be finite");
-  CHECK(make_primitive(Shape::cylinder, 1000.0f, {}, params_l(0.001f)).error() ==
+  CHECK(make_primitive(Shape::cylinder, 1000.0f, {}, params_l(0.001f)).error().message() ==
         "primitive cylinder: about 1.2683319e+14 faces exceed the limit of 4194304 (raise "
         "edge_length)");
-  CHECK(make_landscape(1.0f, 0.0f, {}, params_l(0.05f)).error() ==
+  CHECK(make_landscape(1.0f, 0.0f, {}, params_l(0.05f)).error().message() ==
         "landscape: depth_m must be finite and > 0, got 0");
-  CHECK(make_landscape(1e6f, 1e6f, {}, params_l(0.05f)).error() ==
+  CHECK(make_landscape(1e6f, 1e6f, {}, params_l(0.05f)).error().message() ==
         "landscape: about 1.0569427e+15 faces exceed the limit of 4194304 (raise edge_length)");
 }
 

@@ -224,7 +224,7 @@ TEST_CASE("remesh: projection keeps the result on the input surface (icosphere a
   // A cube with sharp edges (primitive, edge length 0.2, half size 1) to 0.08.
   TessellationParams p;
   p.edge_length = 0.2f;
-  Result<Mesh> cube = make_primitive(Shape::cube, 1.0f, {}, p);
+  imc::base::Result<Mesh> cube = make_primitive(Shape::cube, 1.0f, {}, p);
   REQUIRE(cube.ok());
   Mesh& m = cube.value();
   const SurfaceProjector input(m);

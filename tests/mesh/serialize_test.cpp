@@ -32,7 +32,7 @@ void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
 }
 
 std::string error_of(const std::vector<std::uint8_t>& b) {
-  return deserialize(b).error();
+  return deserialize(b).error().message();
 }
 
 }  // namespace
@@ -117,43 +117,44 @@ TEST_CASE("state hash: incremental, full and from-bytes agree; golden value") {
 TEST_CASE("deserialize: header errors name offset and field") {
   const auto good = serialize(sample());
   CHECK(error_of(std::vector<std::uint8_t>(good.begin(), good.begin() + 20)) ==
-        "mesh bytes: offset 0: header: truncated, need 56 bytes, got 20");
+        "mesh bytes at offset 0: truncated header: need 56 bytes for header, 20 left");
   auto b = good;
   b[1] = 'X';
-  CHECK(error_of(b) == "mesh bytes: offset 0: magic: expected \"IMCM\"");
+  CHECK(error_of(b) == "mesh bytes at offset 0: magic: expected \"IMCM\"");
   b = good;
   put_u32(b, 4, 7);
-  CHECK(error_of(b) == "mesh bytes: offset 4: version: expected 1, got 7");
+  CHECK(error_of(b) == "mesh bytes at offset 4: unsupported version: expected 1, got 7");
   b = good;
   put_u32(b, 8, 0xBF800000u);  // -1.0f
   CHECK(error_of(b) ==
-        "mesh bytes: offset 8: edge_length: expected a finite number > 0, got -1.000000");
+        "mesh bytes at offset 8: edge_length: expected a finite number > 0, got -1.000000");
   b = good;
   put_u32(b, 16, 0x40000000u);  // collapse ratio 2 > split ratio
   CHECK(error_of(b) ==
-        "mesh bytes: offset 12: split/collapse ratios: expected 0 < collapse < split");
+        "mesh bytes at offset 12: split/collapse ratios: expected 0 < collapse < split");
 }
 
 TEST_CASE("deserialize: section sizes, ids and flags") {
   const auto good = serialize(sample());
   CHECK(error_of(std::vector<std::uint8_t>(good.begin(), good.end() - 3)) ==
-        "mesh bytes: offset 1977: vertex free list: truncated, need 4 bytes, got 1");
+        "mesh bytes at offset 1977: truncated body: need 4 bytes for vertex free list, 1 left");
   auto b = good;
   put_u32(b, 32, 0x7FFFFFFFu);  // absurd vertex count: rejected before any allocation
   CHECK(error_of(b) ==
-        "mesh bytes: offset 56: vertex records: truncated, need 88046829527 bytes, got 1925");
+        "mesh bytes at offset 56: truncated body: need 88046829527 bytes for vertex records, "
+        "1925 left");
   b = good;
   b.push_back(0);
-  CHECK(error_of(b) == "mesh bytes: offset 1981: end: 1 trailing bytes");
+  CHECK(error_of(b) == "mesh bytes at offset 1981: 1 trailing bytes after the face free list");
   b = good;
   const std::size_t h2 = 56 + 41 * 17 + 21 * 2;
   put_u32(b, h2 + 4, 900);
-  CHECK(error_of(b) == "mesh bytes: offset " + std::to_string(h2 + 4) +
+  CHECK(error_of(b) == "mesh bytes at offset " + std::to_string(h2 + 4) +
                            ": half-edge 2 next: id 900 out of range (54 slots)");
   b = good;
   b[h2 + 20] = 0x80;
-  CHECK(error_of(b) ==
-        "mesh bytes: offset " + std::to_string(h2 + 20) + ": half-edge 2 flags: unknown bits 128");
+  CHECK(error_of(b) == "mesh bytes at offset " + std::to_string(h2 + 20) +
+                           ": half-edge 2 flags: unknown bits 128");
   b = good;
   put_u32(b, good.size() - 4, 3);  // free list names a live vertex
   CHECK(error_of(b) == "mesh bytes: structure: vertex free list[0]: vertex 3 is not deleted");
@@ -180,7 +181,7 @@ TEST_CASE("deserialize: random corruption never crashes and never yields an inva
       CHECK(serialize(*r) == b);
       CHECK(state_hash(*r) == full_state_hash(*r));  // chunk hashes seeded from the bytes
     } else {
-      CHECK(r.error().starts_with("mesh bytes: "));
+      CHECK(r.error().message().starts_with("mesh bytes"));
     }
   }
   CHECK(accepted < 3000);
@@ -211,5 +212,5 @@ TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the sa
   put_u32(b, f0, 0xFFFFFFFFu);  // face 0 loses its half-edge
   auto r = deserialize(b);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.error().starts_with("mesh bytes: structure: half-edge "));
+  CHECK(r.error().message().starts_with("mesh bytes: structure: half-edge "));
 }

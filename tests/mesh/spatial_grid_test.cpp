@@ -143,7 +143,7 @@ TEST_CASE("SpatialGrid: journal updates follow a mesh whose vertices move and ap
       tris.insert(tris.end(), {a, a + 1, a + 21, a, a + 21, a + 20});
     }
   }
-  Result<Mesh> built = Mesh::from_triangles(pos, tris);
+  imc::base::Result<Mesh> built = Mesh::from_triangles(pos, tris);
   REQUIRE(built.ok());
   Mesh& mesh = built.value();
   SpatialGrid g(SpatialGrid::cell_size_for(0.05f));

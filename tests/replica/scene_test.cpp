@@ -221,7 +221,7 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   // The mesh's own checks are reported with the scene offset of the mesh bytes.
   b = good;
   b.resize(b.size() - 1);
-  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes:") !=
+  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes at offset ") !=
         std::string::npos);
 }
 
