@@ -5,10 +5,10 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <string>
 
 #include "mesh/state_hash.h"
+#include "mesh/validate.h"
 
 namespace imc::mesh {
 
@@ -311,163 +311,6 @@ class RecordDecoder {
   std::size_t o_ = kHeaderBytes;
 };
 
-using VRec = Mesh::VertexRec;
-using HRec = Mesh::HalfEdgeRec;
-using FRec = Mesh::FaceRec;
-
-std::string n(std::uint32_t i) {
-  return i == 0xFFFFFFFFu ? std::string("invalid") : std::to_string(i);
-}
-
-// The structural invariants of validate() (mesh/validate.cpp), checked straight on the
-// decoded arrays in one O(n) pass with every index bounds-checked, so no corrupt input
-// can make it read out of range. Returns validate()'s first violation, in its wording
-// and check order (validate(default options).violations.front()), or nothing. Strings
-// are built only for the violation reported.
-std::optional<std::string> check_structure(const std::vector<VRec>& vs, const std::vector<HRec>& hs,
-                                           const std::vector<FRec>& fs,
-                                           const std::vector<VertexId>& fv,
-                                           const std::vector<HalfEdgeId>& fh,
-                                           const std::vector<FaceId>& ff) {
-  const std::uint32_t nv = static_cast<std::uint32_t>(vs.size());
-  const std::uint32_t nh = static_cast<std::uint32_t>(hs.size());
-  const std::uint32_t nf = static_cast<std::uint32_t>(fs.size());
-  auto live_v = [&](VertexId v) { return v.idx < nv && !vs[v.idx].deleted; };
-  auto live_h = [&](HalfEdgeId h) { return h.idx < nh && !hs[h.idx].deleted; };
-  auto live_f = [&](FaceId f) { return f.idx < nf && !fs[f.idx].deleted; };
-
-  // Free lists (ids are in range: deserialize checked them).
-  std::vector<std::uint8_t> seen;
-  auto free_list = [&](const char* what, const auto& list,
-                       const auto& recs) -> std::optional<std::string> {
-    seen.assign(recs.size(), 0);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::uint32_t id = list[i].idx;
-      auto where = [&] { return std::string(what) + " free list[" + std::to_string(i) + "]: "; };
-      if (!recs[id].deleted) return where() + what + " " + n(id) + " is not deleted";
-      if (seen[id]) return where() + what + " " + n(id) + " listed twice";
-      seen[id] = 1;
-    }
-    std::size_t deleted = 0;
-    for (const auto& r : recs) deleted += r.deleted ? 1 : 0;
-    if (deleted != list.size()) {
-      return std::string(what) + " free list holds " + std::to_string(list.size()) + " ids but " +
-             std::to_string(deleted) + " slots are deleted";
-    }
-    return std::nullopt;
-  };
-  if (auto e = free_list("vertex", fv, vs)) return e;
-  if (auto e = free_list("half-edge", fh, hs)) return e;
-  if (auto e = free_list("face", ff, fs)) return e;
-
-  // Deleted slots hold canonical defaults.
-  for (std::uint32_t i = 0; i < nv; ++i) {
-    const VRec& r = vs[i];
-    if (r.deleted && (r.out.is_valid() || r.position != glm::vec3(0.0f) ||
-                      r.uv != glm::vec2(0.0f) || r.color != Mesh::kDefaultColor)) {
-      return "vertex " + n(i) + ": deleted slot is not reset";
-    }
-  }
-  for (std::uint32_t i = 0; i < nh; ++i) {
-    const HRec& r = hs[i];
-    if (r.deleted && (r.origin.is_valid() || r.next.is_valid() || r.prev.is_valid() ||
-                      r.mate.is_valid() || r.face.is_valid() || r.sharp)) {
-      return "half-edge " + n(i) + ": deleted slot is not reset";
-    }
-  }
-  for (std::uint32_t i = 0; i < nf; ++i) {
-    if (fs[i].deleted && fs[i].halfedge.is_valid())
-      return "face " + n(i) + ": deleted slot is not reset";
-  }
-
-  // Half-edges: rings of three, mates, origins, faces.
-  std::vector<std::uint32_t> out_count(nv, 0);
-  for (std::uint32_t i = 0; i < nh; ++i) {
-    const HRec& r = hs[i];
-    if (r.deleted) continue;
-    auto where = [i] { return "half-edge " + n(i) + ": "; };
-    if (!live_v(r.origin)) return where() + "origin " + n(r.origin.idx) + " is not a live vertex";
-    ++out_count[r.origin.idx];
-    if (!live_h(r.next) || !live_h(r.prev)) {
-      return where() + "next " + n(r.next.idx) + " / prev " + n(r.prev.idx) + " not live";
-    }
-    const HRec& nx = hs[r.next.idx];
-    const HRec& pv = hs[r.prev.idx];
-    if (nx.prev.idx != i) return where() + "prev(next) is " + n(nx.prev.idx) + ", expected " + n(i);
-    if (pv.next.idx != i) return where() + "next(prev) is " + n(pv.next.idx) + ", expected " + n(i);
-    if (live_h(nx.next) && hs[nx.next.idx].next.idx != i)
-      return where() + "face ring is not of length 3";
-    if (!live_f(r.face)) return where() + "face " + n(r.face.idx) + " is not live";
-    if (nx.face != r.face) return where() + "next lies in another face";
-    const HalfEdgeId fh0 = fs[r.face.idx].halfedge;
-    const bool in_ring =
-        fh0.idx == i || (fh0.idx < nh && (hs[fh0.idx].next.idx == i || hs[fh0.idx].prev.idx == i));
-    if (!in_ring) return where() + "not in the ring of its face " + n(r.face.idx);
-    if (r.mate.is_valid()) {
-      if (!live_h(r.mate)) return where() + "mate " + n(r.mate.idx) + " is not live";
-      const HRec& mt = hs[r.mate.idx];
-      if (mt.mate.idx != i)
-        return where() + "mate(mate) is " + n(mt.mate.idx) + ", expected " + n(i);
-      if (mt.origin != nx.origin) return where() + "mate does not start at this half-edge's target";
-      if (mt.face == r.face) return where() + "mate lies in the same face";
-      if (mt.sharp != r.sharp) return where() + "sharp flag differs from its mate's";
-    }
-  }
-  // (validate's sharp-count check cannot fail here: Mesh::assign counts them.)
-
-  for (std::uint32_t i = 0; i < nf; ++i) {
-    if (fs[i].deleted) continue;
-    const HalfEdgeId h = fs[i].halfedge;
-    if (!live_h(h)) return "face " + n(i) + ": half-edge " + n(h.idx) + " is not live";
-    if (hs[h.idx].face.idx != i) {
-      return "face " + n(i) + ": its half-edge " + n(h.idx) + " names face " +
-             n(hs[h.idx].face.idx);
-    }
-  }
-
-  // Vertices: outgoing half-edge, border preference, one manifold fan, no multi-edges.
-  // The rings are sound now (every live half-edge has live next/prev and a live or no
-  // mate), so the fan walk below stays in range.
-  std::vector<std::uint32_t> nbrs;
-  for (std::uint32_t i = 0; i < nv; ++i) {
-    const VRec& r = vs[i];
-    if (r.deleted) continue;
-    auto where = [i] { return "vertex " + n(i) + ": "; };
-    if (!r.out.is_valid()) {
-      if (out_count[i] > 0) return where() + "has faces but no outgoing half-edge";
-      continue;  // isolated vertices are allowed
-    }
-    if (!live_h(r.out) || hs[r.out.idx].origin.idx != i) {
-      return where() + "outgoing half-edge " + n(r.out.idx) + " does not start here";
-    }
-    std::uint32_t fan = 0;
-    bool open_end = false;
-    nbrs.clear();
-    HalfEdgeId h = r.out, last;
-    for (std::uint32_t guard = 0; guard <= nh; ++guard) {
-      ++fan;
-      last = h;
-      const HalfEdgeId ccw = hs[hs[h.idx].prev.idx].mate;  // vertex_ccw
-      open_end = !ccw.is_valid();
-      nbrs.push_back(hs[hs[h.idx].next.idx].origin.idx);  // target
-      h = ccw;
-      if (!h.is_valid() || h == r.out) break;
-    }
-    const bool border_out = !hs[r.out.idx].mate.is_valid();
-    if (open_end && !border_out)
-      return where() + "on a border but its outgoing half-edge is not the border one";
-    if (fan != out_count[i]) {
-      return where() + "non-manifold: " + std::to_string(out_count[i]) + " outgoing half-edges, " +
-             std::to_string(fan) + " in the fan of its outgoing half-edge";
-    }
-    if (border_out) nbrs.push_back(hs[hs[last.idx].prev.idx].origin.idx);
-    std::sort(nbrs.begin(), nbrs.end());
-    if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end())
-      return where() + "two edges lead to the same neighbour";
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 base::Result<Mesh> deserialize(std::span<const std::uint8_t> bytes) {
@@ -494,8 +337,14 @@ base::Result<Mesh> deserialize(std::span<const std::uint8_t> bytes, Mesh&& spare
   if (s) s = d.free_list(fh, c.nfh, c.nh, "half-edge free list");
   if (s) s = d.free_list(ff, c.nff, c.nf, "face free list");
   if (!s) return std::move(s).error();
-  if (auto e = check_structure(vs, hs, fs, fv, fh, ff))
-    return base::Error{ErrorKind::bad_structure, "mesh bytes", {}, "structure: " + *e};
+  // The structure: validate()'s invariants on the decoded arrays (mesh/validate.h),
+  // bounds-checked, stopping at the first violation.
+  const ValidationReport structure =
+      validate_records({vs, hs, fs, fv, fh, ff, std::nullopt}, ValidateOptions{true, 1, true});
+  if (!structure.ok()) {
+    return base::Error{
+        ErrorKind::bad_structure, "mesh bytes", {}, "structure: " + structure.violations.front()};
+  }
 
   Mesh& m = spare;
   m.assign(std::move(vs), std::move(hs), std::move(fs), std::move(fv), std::move(fh), std::move(ff),

@@ -36,11 +36,11 @@ void serialize_to(const Mesh& mesh, std::uint8_t* out);
 // Rebuilds the mesh; any malformed input gives an error naming the byte offset and
 // the field ("mesh bytes at offset 61: half-edge 2 next: id 900 out of range (12
 // slots)"). Allocates no more than the input's size justifies; the result passes
-// validate(): the structure is checked in one bounds-checked O(n) pass over the
-// decoded arrays, and a violation reads as validate()'s first ("mesh bytes:
-// structure: half-edge 3: mate(mate) is invalid, expected 3"). The state hash's chunk
-// cache is filled from the bytes read (seed_state_hash), so the first state_hash()
-// of a restored mesh only hashes the manifest.
+// validate(): the decoded arrays go through validate_records (mesh/validate.h, the
+// same bounds-checked checks), and a violation reads as validate()'s first ("mesh
+// bytes: structure: half-edge 3: mate(mate) is invalid, expected 3"). The state hash's
+// chunk cache is filled from the bytes read (seed_state_hash), so the first
+// state_hash() of a restored mesh only hashes the manifest.
 [[nodiscard]] base::Result<Mesh> deserialize(std::span<const std::uint8_t> bytes);
 // The same, building the result in `spare`'s memory (its record arrays keep their
 // capacity), so a replica that restores again and again does not fault in fresh pages

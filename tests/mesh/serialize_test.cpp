@@ -214,3 +214,43 @@ TEST_CASE("deserialize: seeded hash chunks and a spare mesh's memory give the sa
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message().starts_with("mesh bytes: structure: half-edge "));
 }
+
+TEST_CASE(
+    "deserialize: a structural error is validate_records' first violation on the same "
+    "arrays") {
+  const Mesh m = fixtures::icosphere(1);
+  const auto good = serialize(m);
+  const std::size_t h0 = kHeaderBytes + kVertexBytes * m.vertex_slots();
+  imc::base::Rng rng(17);
+  int structural = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // One in-range id of one half-edge record replaced, in the bytes and in a copy of
+    // the mesh's arrays.
+    const std::uint32_t h = rng.below(m.halfedge_slots());
+    const std::uint32_t field = rng.below(5);  // origin, next, prev, mate, face
+    const std::uint32_t slots = field == 0   ? m.vertex_slots()
+                                : field == 4 ? m.face_slots()
+                                             : m.halfedge_slots();
+    const std::uint32_t value = rng.below(slots);
+    auto b = good;
+    put_u32(b, h0 + kHalfEdgeBytes * h + 4 * field, value);
+    std::vector<Mesh::HalfEdgeRec> hs(m.halfedge_records().begin(), m.halfedge_records().end());
+    Mesh::HalfEdgeRec& r = hs[h];
+    if (field == 0) r.origin = VertexId(value);
+    if (field == 1) r.next = HalfEdgeId(value);
+    if (field == 2) r.prev = HalfEdgeId(value);
+    if (field == 3) r.mate = HalfEdgeId(value);
+    if (field == 4) r.face = FaceId(value);
+    const ValidationReport report =
+        validate_records({m.vertex_records(), hs, m.face_records(), m.free_vertices(),
+                          m.free_halfedges(), m.free_faces(), std::nullopt},
+                         ValidateOptions{true, 1, true});
+    auto decoded = deserialize(b);
+    REQUIRE(decoded.ok() == report.ok());
+    if (!report.ok()) {
+      ++structural;
+      CHECK(decoded.error().message() == "mesh bytes: structure: " + report.violations.front());
+    }
+  }
+  CHECK(structural > 1000);
+}

@@ -2,6 +2,9 @@
 // asserting the exact message.
 #include <doctest/doctest.h>
 
+#include <vector>
+
+#include "base/rng.h"
 #include "mesh/validate.h"
 #include "tests/mesh/core_fixtures.h"
 
@@ -94,4 +97,57 @@ TEST_CASE("validate: isolated vertices only when allowed, report truncation") {
   CHECK(r.violations.size() == 2);
   CHECK(r.total > 2);
   CHECK(r.text().ends_with("... and " + std::to_string(r.total - 2) + " more\n"));
+}
+
+TEST_CASE(
+    "validate_records: arbitrary arrays never read out of range; the first violation is "
+    "the same with stop_at_first") {
+  imc::base::Rng rng(2026);
+  auto id = [&rng](std::uint32_t slots) {
+    const std::uint32_t pick = rng.below(10);
+    if (pick == 0) return 0xFFFFFFFFu;           // none
+    if (pick == 1) return slots + rng.below(5);  // just out of range
+    return slots == 0 ? 0u : rng.below(slots);
+  };
+  for (int round = 0; round < 2000; ++round) {
+    const std::uint32_t nv = rng.below(8), nh = rng.below(24), nf = rng.below(8);
+    std::vector<Mesh::VertexRec> vs(nv);
+    std::vector<Mesh::HalfEdgeRec> hs(nh);
+    std::vector<Mesh::FaceRec> fs(nf);
+    for (auto& v : vs) {
+      v.out = HalfEdgeId(id(nh));
+      v.deleted = rng.below(6) == 0;
+    }
+    for (auto& h : hs) {
+      h.origin = VertexId(id(nv));
+      h.next = HalfEdgeId(id(nh));
+      h.prev = HalfEdgeId(id(nh));
+      h.mate = HalfEdgeId(id(nh));
+      h.face = FaceId(id(nf));
+      h.sharp = rng.below(4) == 0;
+      h.deleted = rng.below(8) == 0;
+    }
+    for (auto& f : fs) {
+      f.halfedge = HalfEdgeId(id(nh));
+      f.deleted = rng.below(6) == 0;
+    }
+    std::vector<VertexId> fv;
+    for (std::uint32_t i = rng.below(3); i > 0; --i) fv.emplace_back(id(nv));
+    const MeshRecords records{vs, hs, fs, fv, {}, {}, rng.below(30)};
+    const ValidationReport all = validate_records(records);
+    const ValidationReport first = validate_records(records, ValidateOptions{true, 50, true});
+    REQUIRE(first.total == (all.ok() ? 0u : 1u));
+    if (!all.ok()) CHECK(first.violations.front() == all.violations.front());
+  }
+}
+
+TEST_CASE("validate_records: a mesh's own arrays give validate()'s report") {
+  Mesh m = fixtures::tetrahedron();
+  m.set_next(HalfEdgeId(0), HalfEdgeId(2));
+  const ValidationReport direct = validate(m);
+  const ValidationReport records = validate_records(
+      {m.vertex_records(), m.halfedge_records(), m.face_records(), m.free_vertices(),
+       m.free_halfedges(), m.free_faces(), m.sharp_halfedge_count()});
+  CHECK(records.violations == direct.violations);
+  CHECK(records.total == direct.total);
 }
