@@ -122,8 +122,8 @@ void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>&
 void MasterCore::fill_vertex_check(Action& a) const {
   const mesh::Mesh& m = scene_.mesh();
   const mesh::VertexId v(a.vertex_id);
-  if (a.vertex_id == replica::kNoVertex || !m.is_live(v)) {
-    a.vertex_id = replica::kNoVertex;
+  if (a.vertex_id == protocol::kNoVertex || !m.is_live(v)) {
+    a.vertex_id = protocol::kNoVertex;
     a.vertex_position = {};
     a.vertex_degree = 0;
     return;
@@ -220,7 +220,7 @@ void MasterCore::update_cursor(const InputFrame& frame) {
   const DVec3 dir = options_.cursor_mode == CursorMode::eye_line
                         ? normalized(sub(hand, frame.glasses.position))
                         : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
-  picked_ = replica::kNoVertex;
+  picked_ = protocol::kNoVertex;
   cursor_ = to_vec3(hand);
   if (scene_.creation().kind == ModellerKind::pipes && scene_.state().edit_mode != EditMode::paint)
     return;
@@ -386,7 +386,7 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
   if (stroke_mode && (trigger || stroke_)) {
     Action a = make_action(kButtonTrigger, frame);
     if (!stroke_) {
-      if (!pipes && picked_ == replica::kNoVertex) return;  // nothing under the cursor to grab
+      if (!pipes && picked_ == protocol::kNoVertex) return;  // nothing under the cursor to grab
       stroke_ = true;
       drag_hand_start_ = frame.joystick.position;
       drag_start_ = cursor_;
@@ -407,7 +407,7 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
     }
     return;
   }
-  if (dt_s <= 0.0 || picked_ == replica::kNoVertex || (pipes && mode != EditMode::paint)) return;
+  if (dt_s <= 0.0 || picked_ == protocol::kNoVertex || (pipes && mode != EditMode::paint)) return;
   if (trigger && mode == EditMode::paint) {
     Action a = make_action(kButtonTrigger, frame);
     a.strength =

@@ -144,7 +144,7 @@ class MasterCore {
   bool have_previous_ = false;
   InputFrame previous_;
   protocol::Vec3 cursor_{};
-  std::uint32_t picked_ = replica::kNoVertex;
+  std::uint32_t picked_ = protocol::kNoVertex;
   std::optional<ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
   bool stroke_ = false;           // a drag or pipe stroke is in progress

@@ -115,14 +115,17 @@ struct Create {
 
 // One modelling step with the master's check data (DESIGN.md §5, thesis "extended
 // action"). vertex_position holds the exact float bits of the master's pre-state vertex.
+// ACTION's vertex_id when it names no vertex: the replica checks no vertex data then.
+inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+
 struct Action {
   std::uint64_t seq = 0;
-  std::uint8_t button = 0;      // joystick button (DESIGN.md §6 numbering), 0 = none
-  Vec3 position{};              // cursor (display) position
-  Quat rotation{1, 0, 0, 0};    // cursor rotation
-  float radius = 0;             // cursor radius, metres
-  std::uint32_t vertex_id = 0;  // selected vertex on the master's pre-state
-  Vec3 vertex_position{};       // its position, bit-exact
+  std::uint8_t button = 0;              // joystick button (DESIGN.md §6 numbering), 0 = none
+  Vec3 position{};                      // cursor (display) position
+  Quat rotation{1, 0, 0, 0};            // cursor rotation
+  float radius = 0;                     // cursor radius, metres
+  std::uint32_t vertex_id = kNoVertex;  // selected vertex on the master's pre-state
+  Vec3 vertex_position{};               // its position, bit-exact
   std::uint32_t vertex_degree = 0;
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   std::uint32_t piece_id = 0;        // pipes: which pipe; others 0

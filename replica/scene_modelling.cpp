@@ -145,7 +145,7 @@ void drag(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, const Actio
   DragState& d = state.drag;
   if (a.phase == DragPhase::begin) {
     end_drag(state);
-    if (a.vertex_id == kNoVertex) return;
+    if (a.vertex_id == protocol::kNoVertex) return;
     const float radius = d.falloff_m > 0 ? d.falloff_m : a.radius;
     const auto metric = kind == ModellerKind::landscape ? mesh::DistanceMetric::horizontal
                                                         : mesh::DistanceMetric::euclidean;
@@ -165,7 +165,7 @@ void drag(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, const Actio
 }
 
 void sculpt(mesh::Mesh& mesh, ModellerKind kind, const Action& a) {
-  if (a.vertex_id == kNoVertex) return;
+  if (a.vertex_id == protocol::kNoVertex) return;
   const float amount = a.sculpt == SculptDirection::outward ? a.strength : -a.strength;
   const mesh::VertexId v(a.vertex_id);
   if (kind == ModellerKind::landscape) {
@@ -197,7 +197,7 @@ void apply_action(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, con
     return;
   }
   if (state.edit_mode == EditMode::paint && a.phase == DragPhase::none) {
-    if (a.vertex_id != kNoVertex) {
+    if (a.vertex_id != protocol::kNoVertex) {
       (void)mesh::paint(mesh, mesh::VertexId(a.vertex_id), a.radius, to_glm(a.color), a.strength);
     }
     return;

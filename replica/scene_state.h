@@ -19,7 +19,6 @@ using protocol::Rgba;
 using protocol::Vec3;
 
 inline constexpr std::uint32_t kNoTool = 0xFFFFFFFFu;
-inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;  // ACTION without a vertex check
 
 // How the current modeller was created: what RESET rebuilds. Kept apart from the rest
 // of the modeller state because an imported mesh's file bytes can be large; its hash

@@ -65,7 +65,7 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
   const std::uint64_t theirs = protocol::pre_state_hash(command);
   if (own != theirs) differ("pre_state_hash", protocol::hex64(theirs), protocol::hex64(own));
   if (const auto* a = std::get_if<protocol::Action>(&command);
-      a != nullptr && a->vertex_id != kNoVertex) {
+      a != nullptr && a->vertex_id != protocol::kNoVertex) {
     const mesh::Mesh& m = scene.mesh();
     const mesh::VertexId v(a->vertex_id);
     if (!m.is_live(v)) {

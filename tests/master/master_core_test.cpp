@@ -313,7 +313,7 @@ TEST_CASE("cursor: the eye line and the joystick rotation pick the vertex the us
     // Straight at the sphere's front (centre (0, 1.1, -0.3), radius 0.3): from the
     // eyes through the hand, or along the hand's -z with the identity rotation.
     const std::uint32_t v = pick_with(m, {0.0, 1.1, 1.0}, {0.0, 1.1, 0.5}, {1, 0, 0, 0}, 1000);
-    REQUIRE(v != replica::kNoVertex);
+    REQUIRE(v != protocol::kNoVertex);
     const glm::vec3 p = m.scene().mesh().position(mesh::VertexId(v));
     CHECK(p.z > -0.05f);  // on the side facing the user
     CHECK(std::abs(p.y - 1.1f) < 0.08f);
@@ -326,7 +326,7 @@ TEST_CASE("cursor: the eye line and the joystick rotation pick the vertex the us
   REQUIRE(m.submit(sphere_command()).ok());
   const double s = 0.70710678118654752;
   const std::uint32_t v = pick_with(m, {0.0, 1.1, 1.0}, {0.3, 1.1, -0.3}, {s, 0, s, 0}, 1000);
-  REQUIRE(v != replica::kNoVertex);
+  REQUIRE(v != protocol::kNoVertex);
   CHECK(m.scene().mesh().position(mesh::VertexId(v)).x > 0.2f);
 }
 

@@ -26,8 +26,8 @@ inline protocol::Command make_create(protocol::ModellerKind kind, protocol::Blob
 
 inline void fill_vertex(const Scene& s, protocol::Action& a) {
   const mesh::VertexId v(a.vertex_id);
-  if (a.vertex_id == kNoVertex || !s.mesh().is_live(v)) {
-    a.vertex_id = kNoVertex;
+  if (a.vertex_id == protocol::kNoVertex || !s.mesh().is_live(v)) {
+    a.vertex_id = protocol::kNoVertex;
     return;
   }
   const glm::vec3 p = s.mesh().position(v);
@@ -51,7 +51,7 @@ inline std::uint32_t live_vertex(const Scene& s, std::uint32_t from) {
     const std::uint32_t i = (from + k) % m.vertex_slots();
     if (m.is_live(mesh::VertexId(i))) return i;
   }
-  return kNoVertex;
+  return protocol::kNoVertex;
 }
 
 // A short modelling session on `master`: quality, a sphere blob, a drag, sculpt

@@ -355,7 +355,7 @@ TEST_CASE("scene: pipe strokes start new pipes or extend the nearest end") {
     stamp(master, Action{.button = 1,
                          .position = from,
                          .radius = 0.03f,
-                         .vertex_id = kNoVertex,
+                         .vertex_id = protocol::kNoVertex,
                          .phase = DragPhase::begin});
     for (int i = 1; i <= 4; ++i) {
       const float t = static_cast<float>(i) / 4;
@@ -364,7 +364,7 @@ TEST_CASE("scene: pipe strokes start new pipes or extend the nearest end") {
       stamp(master, Action{.button = 1,
                            .position = p,
                            .radius = 0.03f,
-                           .vertex_id = kNoVertex,
+                           .vertex_id = protocol::kNoVertex,
                            .phase = i == 4 ? DragPhase::end : DragPhase::move});
     }
   };
