@@ -88,7 +88,7 @@ std::vector<protocol::Command> MasterCore::start() {
   started_ = true;
   emit(protocol::SetQuality{.edge_length_m = options_.quality_edge_length_m}, out);
   set_radius(options_.initial_radius_m, out);
-  emit(protocol::SetColor{.color = tool(static_cast<ToolId>(15)).color}, out);  // grass
+  emit(protocol::SetColor{.color = room::tool(static_cast<room::ToolId>(15)).color}, out);  // grass
   create(ModellerKind::landscape, protocol::BlobShape::none, out);
   if (options_.await_button) {
     message("Press a button on the joystick", 0, out);
@@ -152,17 +152,17 @@ protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command
   return std::move(out.back());
 }
 
-std::vector<protocol::Command> MasterCore::use_tool(ToolId id) {
+std::vector<protocol::Command> MasterCore::use_tool(room::ToolId id) {
   std::vector<protocol::Command> out = start();
   if (scene_.is_shut_down() ||
-      static_cast<std::uint32_t>(id) >= static_cast<std::uint32_t>(ToolId::count))
+      static_cast<std::uint32_t>(id) >= static_cast<std::uint32_t>(room::ToolId::count))
     return out;
   activate_tool(id, out);
   return out;
 }
 
 void MasterCore::set_recent_saves(std::vector<SavedMesh> saves) {
-  if (saves.size() > kLoadSlots) saves.resize(kLoadSlots);
+  if (saves.size() > room::kLoadSlots) saves.resize(room::kLoadSlots);
   saves_ = std::move(saves);
 }
 
@@ -248,7 +248,8 @@ void MasterCore::update_cursor(const InputFrame& frame) {
 }
 
 void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
-  const std::optional<ToolId> near = stroke_ ? std::nullopt : tool_near(frame.joystick.position);
+  const std::optional<room::ToolId> near =
+      stroke_ ? std::nullopt : tool_near(frame.joystick.position);
   if (near != highlighted_) {
     if (highlighted_)
       emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_),
@@ -257,7 +258,7 @@ void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Com
     if (near) {
       emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*near),
                                    .highlighted = true,
-                                   .color = tool(*near).color},
+                                   .color = room::tool(*near).color},
            out);
     }
     highlighted_ = near;
@@ -271,7 +272,7 @@ void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Com
   if (!trigger) trigger_on_tool_ = false;
 }
 
-void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
+void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& out) {
   const auto raw = static_cast<std::uint32_t>(id);
   auto select = [&] { emit(protocol::ToolSelect{.tool_id = raw}, out); };
   auto mode = [&](EditMode m, const char* text) {
@@ -280,19 +281,19 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
     message(text, kToolMessageMs, out);
   };
   switch (id) {
-    case ToolId::cursor_bigger:
+    case room::ToolId::cursor_bigger:
       set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
       return;
-    case ToolId::cursor_smaller:
+    case room::ToolId::cursor_smaller:
       set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
       return;
-    case ToolId::sculpt_mode:
+    case room::ToolId::sculpt_mode:
       return mode(EditMode::sculpt, "Sculpt mode");
-    case ToolId::paint_mode:
+    case room::ToolId::paint_mode:
       return mode(EditMode::paint, "Paint mode");
-    case ToolId::drag_mode:
+    case room::ToolId::drag_mode:
       return mode(EditMode::drag, "Drag mode");
-    case ToolId::save: {
+    case room::ToolId::save: {
       SaveRequest r;
       r.tool = tool_word(scene_.creation().kind);
       r.ply_bytes = mesh::write_ply(mesh::mesh_to_data(scene_.mesh()));
@@ -303,37 +304,37 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
       emit(protocol::MeshSaved{.name = name}, out);
       return message("Mesh saved", kToolMessageMs, out);
     }
-    case ToolId::pipes:
+    case room::ToolId::pipes:
       select();
       return create(ModellerKind::pipes, protocol::BlobShape::none, out);
-    case ToolId::landscape:
+    case room::ToolId::landscape:
       select();
       return create(ModellerKind::landscape, protocol::BlobShape::none, out);
-    case ToolId::blob_cube:
+    case room::ToolId::blob_cube:
       select();
       return create(ModellerKind::blob, protocol::BlobShape::cube, out);
-    case ToolId::blob_sphere:
+    case room::ToolId::blob_sphere:
       select();
       return create(ModellerKind::blob, protocol::BlobShape::sphere, out);
-    case ToolId::blob_cylinder:
+    case room::ToolId::blob_cylinder:
       select();
       return create(ModellerKind::blob, protocol::BlobShape::cylinder, out);
-    case ToolId::blob_cone:
+    case room::ToolId::blob_cone:
       select();
       return create(ModellerKind::blob, protocol::BlobShape::cone, out);
-    case ToolId::blob_pyramid:
+    case room::ToolId::blob_pyramid:
       select();
       return create(ModellerKind::blob, protocol::BlobShape::pyramid, out);
-    case ToolId::reset:
+    case room::ToolId::reset:
       emit(protocol::Reset{}, out);
       return message("Reset", kToolMessageMs, out);
-    case ToolId::count:
+    case room::ToolId::count:
       return;
     default:
       break;
   }
-  if (raw >= static_cast<std::uint32_t>(ToolId::load_0)) {
-    const std::size_t slot = raw - static_cast<std::uint32_t>(ToolId::load_0);
+  if (raw >= static_cast<std::uint32_t>(room::ToolId::load_0)) {
+    const std::size_t slot = raw - static_cast<std::uint32_t>(room::ToolId::load_0);
     if (slot >= saves_.size())
       return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
     const SavedMesh& s = saves_[slot];
@@ -342,7 +343,7 @@ void MasterCore::activate_tool(ToolId id, std::vector<protocol::Command>& out) {
     return message("Loaded " + s.name, kToolMessageMs, out);
   }
   // A palette colour: current colour, and painting is what it is for (thesis Figure 4.9).
-  emit(protocol::SetColor{.color = tool(id).color}, out);
+  emit(protocol::SetColor{.color = room::tool(id).color}, out);
   emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
   select();
 }

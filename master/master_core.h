@@ -14,7 +14,7 @@
 
 #include "master/command_log.h"
 #include "master/input_frame.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/error.h"
@@ -91,7 +91,7 @@ class MasterCore {
 
   // A GUI menu entry acting like clicking that tool model (modeller Pipes / Landscape /
   // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.
-  std::vector<protocol::Command> use_tool(ToolId id);
+  std::vector<protocol::Command> use_tool(room::ToolId id);
 
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
@@ -109,13 +109,13 @@ class MasterCore {
   // View-only values for the sync buffer and the GUI.
   [[nodiscard]] const protocol::Vec3& cursor_position() const { return cursor_; }
   [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
-  [[nodiscard]] std::optional<ToolId> highlighted_tool() const { return highlighted_; }
+  [[nodiscard]] std::optional<room::ToolId> highlighted_tool() const { return highlighted_; }
 
  private:
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
   void update_cursor(const InputFrame& frame);
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
-  void activate_tool(ToolId id, std::vector<protocol::Command>& out);
+  void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
@@ -145,7 +145,7 @@ class MasterCore {
   InputFrame previous_;
   protocol::Vec3 cursor_{};
   std::uint32_t picked_ = replica::kNoVertex;
-  std::optional<ToolId> highlighted_;
+  std::optional<room::ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
   bool stroke_ = false;           // a drag or pipe stroke is in progress
   DVec3 drag_hand_start_{};       // joystick position at drag begin

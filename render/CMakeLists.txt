@@ -4,7 +4,7 @@
 # mesh-independent parts (projection, GL, environment, audio) build without it.
 if(NOT IMC_HEADLESS)
   imc_glob(render_sources ${CMAKE_CURRENT_SOURCE_DIR})
-  set(render_deps imc_config imc::glm glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb)
+  set(render_deps imc_config imc_room imc::glm glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb)
   if(TARGET imc_mesh)
     list(APPEND render_deps imc_mesh)
   else()

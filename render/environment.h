@@ -12,18 +12,20 @@
 
 #include "render/geometry.h"
 #include "render/view_state.h"
+#include "room/tool_shelf.h"
 
 namespace imc::render {
 
 struct EnvironmentLayout {
-  float room_half_m = 1.65f;        // the walkable floor is [-h, h]^2
-  float shelf_x_m = 1.35f;          // shelf centre line, |x|
-  float shelf_top_m = 0.95f;        // tier 0 board
-  float upper_shelf_top_m = 1.33f;  // tier 1 board
-  int slots_per_shelf = 6;
-  float shelf_front_z_m = -1.05f;  // slot 0
-  float slot_spacing_m = 0.45f;
-  float tool_size_m = 0.16f;
+  float room_half_m = 1.65f;  // the walkable floor is [-h, h]^2
+  // The shelves as the room's table has them (room/tool_shelf.h), where the master picks.
+  float shelf_x_m = static_cast<float>(room::kShelfX);                // shelf centre line, |x|
+  float shelf_top_m = static_cast<float>(room::kBoardTopM[0]);        // tier 0 board
+  float upper_shelf_top_m = static_cast<float>(room::kBoardTopM[1]);  // tier 1 board
+  int slots_per_shelf = room::kSlotsPerShelf;
+  float shelf_front_z_m = static_cast<float>(room::kSlot0Z);  // slot 0
+  float slot_spacing_m = static_cast<float>(room::kSlotSpacingM);
+  float tool_size_m = static_cast<float>(room::kToolSizeM);
   float selected_scale = 1.35f;
   float highlighted_scale = 1.15f;  // pointed at, not (yet) selected
   // Info screen rectangle on the front wall (just in front of it).

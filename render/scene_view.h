@@ -20,7 +20,7 @@ struct SceneView {
   bool dragging = false;
   bool debug_mesh = false;
   bool multi_texture = false;
-  std::optional<std::uint32_t> selected_tool;  // master/tool_layout ids
+  std::optional<std::uint32_t> selected_tool;  // room/tool_shelf ids
   std::optional<std::uint32_t> highlighted_tool;
   InfoScreenState info;
 };

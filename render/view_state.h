@@ -11,6 +11,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "room/tool_shelf.h"
+
 namespace imc::render {
 
 // A tracked rigid body in room coordinates (metres; origin at the floor centre,
@@ -33,7 +35,7 @@ struct ViewState {
   CursorState cursor;
 };
 
-enum class ShelfSide { left, right };
+using ShelfSide = room::ShelfSide;
 
 // One selectable tool model on a shelf (thesis §2.3.3, Figure 2.11).
 enum class ToolModel {
@@ -54,8 +56,8 @@ enum class ToolModel {
   drag
 };
 
-// Slots and tiers match master/tool_layout (the programs translate its tool ids):
-// slot s at z = -1.05 + 0.45 s, tier 0 at y = 1.07 m, tier 1 at y = 1.45 m.
+// Side, slot and tier as in the shelf table (room/tool_shelf.h), whose tools the
+// programs translate into these (view/live_view.h shelf_tools).
 struct ShelfTool {
   std::string name;
   ToolModel model = ToolModel::cube;

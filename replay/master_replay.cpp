@@ -138,7 +138,7 @@ std::vector<protocol::Command> MasterReplay::feed_input(const InputEvent& event)
       return core_.on_input(assembler_.from_tracking(*parsed.value, event.time_us));
     }
     case EventKind::operator_tool:
-      return core_.use_tool(static_cast<master::ToolId>(event.tool));  // out of range: nothing
+      return core_.use_tool(static_cast<room::ToolId>(event.tool));  // out of range: nothing
     case EventKind::operator_command: {
       auto done = core_.submit(event.command);
       if (!done) {

@@ -214,7 +214,7 @@ class LiveMaster {
       hooks_.on_operator(stamped);
     }
     if (e.kind == replay::EventKind::operator_tool) {
-      send_all(core_.use_tool(static_cast<ToolId>(e.tool)));
+      send_all(core_.use_tool(static_cast<room::ToolId>(e.tool)));
       return;
     }
     auto done = core_.submit(e.command);
@@ -243,7 +243,7 @@ class LiveMaster {
                                       req);
     calc_ms_ = 0.0;
     joystick_ = req.joystick;
-    for (const ToolId id : req.tools)
+    for (const room::ToolId id : req.tools)
       operator_input(replay::operator_tool_event(0, static_cast<std::uint32_t>(id)));
     for (auto& c : req.commands) operator_input(replay::operator_command_event(0, std::move(c)));
     if (!keep || req.quit) {

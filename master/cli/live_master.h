@@ -64,7 +64,7 @@ struct LiveFrame {
 // What the frame asks the master to do, right after it returns: tools as if pointed at
 // (MasterCore::use_tool) and commands (MasterCore::submit), in order, then quit.
 struct LiveRequests {
-  std::vector<ToolId> tools;
+  std::vector<room::ToolId> tools;
   std::vector<protocol::Command> commands;
   bool quit = false;
   // The adopted real joystick's buttons (nullopt: the emulation markers): from the next

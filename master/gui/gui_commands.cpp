@@ -6,19 +6,19 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
   using render::GuiAction;
   switch (c.action) {
     case GuiAction::select_pipes:
-      e.tools.push_back(ToolId::pipes);
+      e.tools.push_back(room::ToolId::pipes);
       break;
     case GuiAction::select_landscape:
-      e.tools.push_back(ToolId::landscape);
+      e.tools.push_back(room::ToolId::landscape);
       break;
     case GuiAction::select_blob:
-      e.tools.push_back(ToolId::blob_sphere);
+      e.tools.push_back(room::ToolId::blob_sphere);
       break;
     case GuiAction::reset_mesh:
-      e.tools.push_back(ToolId::reset);
+      e.tools.push_back(room::ToolId::reset);
       break;
     case GuiAction::save_mesh:
-      e.tools.push_back(ToolId::save);
+      e.tools.push_back(room::ToolId::save);
       break;
     case GuiAction::set_volume:
       e.volume = c.value;

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "protocol/command.h"
 #include "render/master_gui.h"
 #include "replica/scene.h"
@@ -20,7 +20,7 @@ namespace imc::master::gui {
 inline constexpr std::uint32_t kChatDurationMs = 8000;
 
 struct GuiEffects {
-  std::vector<ToolId> tools;                // MasterCore::use_tool, in order
+  std::vector<room::ToolId> tools;          // MasterCore::use_tool, in order
   std::vector<protocol::Command> commands;  // MasterCore::submit, in order
   std::optional<float> volume;              // Audio::set_volume
   std::optional<bool> muted;                // Audio::set_muted

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/mesh_thumbnail.h"
@@ -24,50 +24,50 @@ render::RenderOptions render_options(const config::Config& c) {
 
 namespace {
 
-render::ToolModel model_of(ToolId id) {
+render::ToolModel model_of(room::ToolId id) {
   using M = render::ToolModel;
   switch (id) {
-    case ToolId::cursor_bigger:
+    case room::ToolId::cursor_bigger:
       return M::plus;
-    case ToolId::sculpt_mode:
+    case room::ToolId::sculpt_mode:
       return M::sphere;
-    case ToolId::paint_mode:
+    case room::ToolId::paint_mode:
       return M::brush;
-    case ToolId::save:
+    case room::ToolId::save:
       return M::disk;
-    case ToolId::cursor_smaller:
+    case room::ToolId::cursor_smaller:
       return M::minus;
-    case ToolId::drag_mode:
+    case room::ToolId::drag_mode:
       return M::drag;
-    case ToolId::pipes:
+    case room::ToolId::pipes:
       return M::pipe;
-    case ToolId::landscape:
+    case room::ToolId::landscape:
       return M::landscape;
-    case ToolId::blob_cube:
+    case room::ToolId::blob_cube:
       return M::cube;
-    case ToolId::blob_sphere:
+    case room::ToolId::blob_sphere:
       return M::sphere;
-    case ToolId::blob_cylinder:
+    case room::ToolId::blob_cylinder:
       return M::cylinder;
-    case ToolId::blob_cone:
+    case room::ToolId::blob_cone:
       return M::cone;
-    case ToolId::blob_pyramid:
+    case room::ToolId::blob_pyramid:
       return M::pyramid;
-    case ToolId::reset:
+    case room::ToolId::reset:
       return M::reset;
     default:
       break;
   }
   const auto n = static_cast<std::uint32_t>(id);
-  if (n >= static_cast<std::uint32_t>(ToolId::color_0) &&
-      n < static_cast<std::uint32_t>(ToolId::load_0))
+  if (n >= static_cast<std::uint32_t>(room::ToolId::color_0) &&
+      n < static_cast<std::uint32_t>(room::ToolId::load_0))
     return M::palette;
   return M::saved_mesh;
 }
 
 // What a palette tool looks like: the landscape colours are texture-blend weights
 // (sand, grass, rock, snow), shown as the material they select; others as themselves.
-glm::vec4 palette_display(const ToolModel& t) {
+glm::vec4 palette_display(const room::ShelfTool& t) {
   static constexpr float kMaterials[4][3] = {
       {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
   const protocol::Rgba& c = t.color;
@@ -87,13 +87,13 @@ glm::vec4 palette_display(const ToolModel& t) {
 render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
                                    std::optional<std::uint32_t> highlighted) {
   render::ToolShelfState s;
-  for (const ToolModel& t : tool_layout()) {
+  for (const room::ShelfTool& t : room::tool_shelf()) {
     render::ShelfTool st;
     st.name = std::string(t.name);
     st.model = model_of(t.id);
-    st.side = t.position[0] < 0.0 ? render::ShelfSide::left : render::ShelfSide::right;
-    st.slot = static_cast<int>(std::lround((t.position[2] + 1.05) / 0.45));
-    st.tier = t.position[1] > 1.26 ? 1 : 0;
+    st.side = t.side;
+    st.slot = t.slot;
+    st.tier = t.tier;
     const auto id = static_cast<std::uint32_t>(t.id);
     st.selected = selected && *selected == id;
     st.highlighted = highlighted && *highlighted == id;

@@ -2,7 +2,7 @@
 // from the replicated Scene and the view-only poses, following docs/render.md "How the
 // programs use it": the mesh buffers kept current from the mesh's change journal
 // (MeshSurface::sync), the cursor radius, dragging and flags from the Scene
-// (SceneReader), the tool shelf from master/tool_layout with the Scene's selected and
+// (SceneReader), the tool shelf from room/tool_shelf with the Scene's selected and
 // highlighted tool, the info screen, and the [render] switches of the config.
 // Reads the Scene, never changes it. One per GL context, used from its thread.
 // Not on the replicated path.
@@ -29,7 +29,7 @@ namespace imc::master::gui {
 // The config's [render] switches (thesis §3.3.2).
 render::RenderOptions render_options(const config::Config& config);
 
-// master/tool_layout as shelf models: side from x, slot from z, tier from y, palette
+// The room's shelf table (room/tool_shelf.h) as shelf models: side, slot and tier, palette
 // colours (the landscape's texture-blend weights shown as the material they select),
 // the selected and the highlighted (pointed-at) tool marked. Used by every program
 // that draws the room (imc-replica, imc-master, imc-replay render).

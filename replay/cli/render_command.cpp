@@ -8,7 +8,7 @@
 
 #include "master/gui/live_view.h"
 #include "master/master_core.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "mesh/import.h"
 #include "mesh/io_ply.h"
 #include "mesh/normals.h"

@@ -80,7 +80,7 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
 
 // The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's
 // cursor radius, dragging and options (render::SceneReader::apply), and the tool shelf
-// (master::tool_layout with the Scene's selected / highlighted tool), the info screen.
+// (room::tool_shelf with the Scene's selected / highlighted tool), the info screen.
 // The mesh pointer is left null (the caller owns the GPU buffers).
 struct SceneFrame {
   render::FrameInput frame;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "master/input_frame.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 
 namespace imc::master::testing {
 
@@ -55,8 +55,8 @@ class InputScript {
     return push();
   }
   // Walks to a tool, clicks it, and walks back to `back`.
-  InputScript& click_tool(ToolId id, DVec3 back) {
-    move(tool(id).position, 0.4).hold(0.06).trigger(true).hold(0.06).trigger(false);
+  InputScript& click_tool(room::ToolId id, DVec3 back) {
+    move(room::tool(id).position, 0.4).hold(0.06).trigger(true).hold(0.06).trigger(false);
     return move(back, 0.4);
   }
   const std::vector<InputFrame>& frames() const { return frames_; }
@@ -78,19 +78,19 @@ class InputScript {
 inline std::vector<InputFrame> scripted_session() {
   const DVec3 blob_eyes{0.0, 1.5, 0.7}, blob_hand{0.0, 1.3, 0.3};
   InputScript s(blob_eyes, blob_hand);
-  s.hold(0.2).click_tool(ToolId::blob_sphere, blob_hand);
+  s.hold(0.2).click_tool(room::ToolId::blob_sphere, blob_hand);
   s.trigger(true).move({0.02, 1.4, 0.35}, 0.4).trigger(false).hold(0.1);  // drag
   s.move(blob_hand, 0.2).pull_out(true).hold(0.3).pull_out(false);        // sculpt out
   s.move({0.05, 1.28, 0.3}, 0.1).push_in(true).hold(0.2).push_in(false);  // sculpt in
-  s.click_tool(ToolId::paint_mode, blob_hand)
+  s.click_tool(room::ToolId::paint_mode, blob_hand)
       .trigger(true)
       .move({-0.05, 1.3, 0.3}, 0.3)
       .trigger(false);
   const DVec3 land_eyes{0.2, 1.7, 0.8}, land_hand{0.2, 1.0, 0.2};
-  s.click_tool(ToolId::landscape, land_hand).glasses(land_eyes).hold(0.1);
+  s.click_tool(room::ToolId::landscape, land_hand).glasses(land_eyes).hold(0.1);
   s.pull_out(true).move({-0.2, 1.0, 0.0}, 0.4).pull_out(false);  // raise hills
   s.trigger(true).move({0.2, 1.15, 0.2}, 0.4).trigger(false);    // drag a hill
-  s.click_tool(ToolId::pipes, {0.0, 1.2, 0.0}).cursor_down().cursor_down().cursor_down();
+  s.click_tool(room::ToolId::pipes, {0.0, 1.2, 0.0}).cursor_down().cursor_down().cursor_down();
   s.trigger(true).move({0.3, 1.3, -0.2}, 0.6).trigger(false).hold(0.1);  // pipe 1
   s.move({0.31, 1.3, -0.21}, 0.1)
       .trigger(true)

@@ -171,11 +171,11 @@ TEST_CASE(
   REQUIRE(chat.ok());
   CHECK(m.scene().state().info.text == "hi from the GUI");
   // Menu entries act like the tool models.
-  const auto menu = m.use_tool(ToolId::pipes);
+  const auto menu = m.use_tool(room::ToolId::pipes);
   CHECK(m.scene().creation().kind == ModellerKind::pipes);
   CHECK(std::holds_alternative<ToolSelect>(menu.front()));
-  CHECK(m.use_tool(ToolId::count).empty());
-  m.use_tool(ToolId::save);
+  CHECK(m.use_tool(room::ToolId::count).empty());
+  m.use_tool(room::ToolId::save);
   CHECK(m.take_save_requests().at(0).tool == "pipes");
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
@@ -187,7 +187,8 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   MasterCore m;
   m.start();
   testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
-  s.click_tool(ToolId::blob_cube, {0.0, 1.3, 0.3}).click_tool(ToolId::save, {0.0, 1.3, 0.3});
+  s.click_tool(room::ToolId::blob_cube, {0.0, 1.3, 0.3})
+      .click_tool(room::ToolId::save, {0.0, 1.3, 0.3});
   std::vector<Command> saving;
   for (const InputFrame& f : s.frames()) {
     for (Command& c : m.on_input(f)) saving.push_back(std::move(c));
@@ -204,7 +205,7 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   REQUIRE(m.scene().state().gallery.size() == 1);
   CHECK(m.scene().state().gallery[0].name == "blob 1");
   CHECK(m.scene().state().gallery[0].seq == sequence_number(*saved));
-  m.use_tool(ToolId::save);
+  m.use_tool(room::ToolId::save);
   REQUIRE(m.scene().state().gallery.size() == 2);
   CHECK(m.scene().state().gallery[0].name == "blob 2");
   CHECK(m.take_save_requests().size() == 1);
@@ -214,8 +215,8 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   m.set_recent_saves({SavedMesh{"imc-20261212-070509-blob.ply", MeshFormat::ply,
                                 Bytes(saves[0].ply_bytes.begin(), saves[0].ply_bytes.end())}});
   testing::InputScript l({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
-  l.click_tool(ToolId::landscape, {0.0, 1.3, 0.3})
-      .click_tool(static_cast<ToolId>(19), {0.0, 1.3, 0.3});
+  l.click_tool(room::ToolId::landscape, {0.0, 1.3, 0.3})
+      .click_tool(static_cast<room::ToolId>(19), {0.0, 1.3, 0.3});
   std::vector<Command> sent;
   for (InputFrame f : l.frames()) {
     f.timestamp_us += 60'000'000;
@@ -260,8 +261,8 @@ TEST_CASE(
 }
 
 TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
-  const auto tools = tool_layout();
-  REQUIRE(tools.size() == static_cast<std::size_t>(ToolId::count));
+  const auto tools = room::tool_shelf();
+  REQUIRE(tools.size() == static_cast<std::size_t>(room::ToolId::count));
   for (std::size_t i = 0; i < tools.size(); ++i) {
     CHECK(static_cast<std::size_t>(tools[i].id) == i);
     CHECK(tool_near(tools[i].position) == tools[i].id);
@@ -273,8 +274,8 @@ TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
     }
     // Editing tools on the left wall, modelling tools on the right (thesis Figure 2.11).
   }
-  CHECK(tool(ToolId::sculpt_mode).position[0] < 0);
-  CHECK(tool(ToolId::blob_sphere).position[0] > 0);
+  CHECK(room::tool(room::ToolId::sculpt_mode).position[0] < 0);
+  CHECK(room::tool(room::ToolId::blob_sphere).position[0] > 0);
   CHECK_FALSE(tool_near({0.0, 1.2, 0.0}).has_value());
 }
 

@@ -1,7 +1,7 @@
 // Screenshots of bundled captures' final scenes, replayed through the master as
 // imc-replay render does (replay/cli/render_command.h): golden images at 400x300 (the
 // 1400x1050 frustum scaled down), the eight views joining at the screens' shared edges,
-// the tool shelf taken from master::tool_layout, and --at's scene as of a command.
+// the tool shelf taken from room::tool_shelf, and --at's scene as of a command.
 #include <algorithm>
 #include <cstdlib>
 #include <map>
@@ -12,7 +12,7 @@
 
 #include "gl_fixture.h"
 #include "master/gui/live_view.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "mesh/normals.h"
 #include "render/mesh_surface.h"
 #include "render/screenshots.h"
@@ -213,12 +213,12 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
   }
 }
 
-TEST_CASE("the tool shelf comes from master::tool_layout, the Scene's tool selected") {
+TEST_CASE("the tool shelf comes from room::tool_shelf, the Scene's tool selected") {
   const ToolShelfState all = master::gui::shelf_tools(std::nullopt, std::nullopt);
-  REQUIRE(all.tools.size() == master::tool_layout().size());
+  REQUIRE(all.tools.size() == room::tool_shelf().size());
   const EnvironmentLayout layout;
   for (std::size_t i = 0; i < all.tools.size(); ++i) {
-    const master::ToolModel& t = master::tool_layout()[i];
+    const room::ShelfTool& t = room::tool_shelf()[i];
     CAPTURE(t.name);
     const glm::vec3 p = tool_position(layout, all.tools[i]);
     CHECK(p.x == doctest::Approx(t.position[0]).epsilon(1e-4));
@@ -226,14 +226,14 @@ TEST_CASE("the tool shelf comes from master::tool_layout, the Scene's tool selec
     CHECK(p.z == doctest::Approx(t.position[2]).epsilon(1e-4));
     CHECK_FALSE(all.tools[i].selected);
   }
-  const auto sphere = static_cast<std::uint32_t>(master::ToolId::blob_sphere);
+  const auto sphere = static_cast<std::uint32_t>(room::ToolId::blob_sphere);
   const ToolShelfState one = master::gui::shelf_tools(sphere, std::nullopt);
   CHECK(one.tools[sphere].selected);
   CHECK(one.tools[sphere].model == ToolModel::sphere);
   CHECK(std::count_if(one.tools.begin(), one.tools.end(),
                       [](const ShelfTool& t) { return t.selected; }) == 1);
   // The landscape palette shows the materials its weights select.
-  const ShelfTool& grass = all.tools[static_cast<std::size_t>(master::ToolId::color_0) + 1];
+  const ShelfTool& grass = all.tools[static_cast<std::size_t>(room::ToolId::color_0) + 1];
   CHECK(grass.model == ToolModel::palette);
   CHECK(grass.color.g > grass.color.r);
   CHECK(grass.color.a == 1.0f);

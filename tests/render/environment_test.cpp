@@ -124,7 +124,7 @@ TEST_CASE("tools stand on their shelf slot, and the selected one is enlarged") {
   t.highlighted = false;
   t.side = ShelfSide::left;
   CHECK(tool_position(l, t).x == doctest::Approx(-l.shelf_x_m));
-  // The same heights as master/tool_layout picks at: 1.07 m and 1.45 m.
+  // The same heights as the master picks at (room/tool_shelf.h): 1.07 m and 1.45 m.
   t.tier = 0;
   CHECK(tool_position(l, t).y == doctest::Approx(1.07f));
   t.tier = 1;

@@ -18,8 +18,9 @@ TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the
   for (GuiAction a : {GuiAction::select_pipes, GuiAction::select_landscape, GuiAction::select_blob,
                       GuiAction::reset_mesh, GuiAction::save_mesh})
     map_gui_command(GuiCommand{a}, scene, e);
-  CHECK(e.tools == std::vector<ToolId>{ToolId::pipes, ToolId::landscape, ToolId::blob_sphere,
-                                       ToolId::reset, ToolId::save});
+  CHECK(e.tools == std::vector<room::ToolId>{room::ToolId::pipes, room::ToolId::landscape,
+                                             room::ToolId::blob_sphere, room::ToolId::reset,
+                                             room::ToolId::save});
   CHECK(e.commands.empty());
   map_gui_command(GuiCommand{GuiAction::set_volume, 0.25f}, scene, e);
   map_gui_command(GuiCommand{GuiAction::set_muted, 1.0f}, scene, e);
@@ -73,7 +74,7 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
   CHECK(core.scene().state().debug_mesh);
   CHECK(core.scene().state().info.text == "hello DAVE");
   CHECK(core.scene().state().info.color[2] == render::kChatColor.b);
-  for (ToolId id : e.tools) CHECK_FALSE(core.use_tool(id).empty());
+  for (room::ToolId id : e.tools) CHECK_FALSE(core.use_tool(id).empty());
   CHECK(core.scene().creation().kind == protocol::ModellerKind::pipes);
   CHECK(core.last_seq() > before + 2);
   // Switching the flag back off from the GUI.

@@ -1,5 +1,5 @@
 // What the live programs draw from the Scene (master/gui/live_view.h): the tool shelf
-// from master/tool_layout where render puts the models, the poses of a sync buffer, the
+// from room/tool_shelf where render puts the models, the poses of a sync buffer, the
 // [render] switches, and SceneDrawer: the mesh on screen, incremental buffer syncs,
 // and the Scene untouched by drawing.
 #include "master/gui/live_view.h"
@@ -7,7 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "master/master_core.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "render/framebuffer.h"
 #include "render/view_layout.h"
 #include "tests/render/gl_fixture.h"
@@ -28,22 +28,22 @@ config::Config bundled() {
 }  // namespace
 
 TEST_CASE(
-    "live view: the shelf follows master/tool_layout (side, slot, tier) and marks the selected "
+    "live view: the shelf follows room/tool_shelf (side, slot, tier) and marks the selected "
     "tool") {
-  const auto shelf = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode));
-  REQUIRE(shelf.tools.size() == tool_layout().size());
-  const auto& paint = find(shelf, std::string(tool(ToolId::paint_mode).name));
+  const auto shelf = shelf_tools(static_cast<std::uint32_t>(room::ToolId::paint_mode));
+  REQUIRE(shelf.tools.size() == room::tool_shelf().size());
+  const auto& paint = find(shelf, std::string(room::tool(room::ToolId::paint_mode).name));
   CHECK(paint.side == render::ShelfSide::left);
   CHECK(paint.slot == 2);
   CHECK(paint.tier == 0);
   CHECK(paint.model == render::ToolModel::brush);
   CHECK(paint.selected);
-  const auto& cone = find(shelf, std::string(tool(ToolId::blob_cone).name));
+  const auto& cone = find(shelf, std::string(room::tool(room::ToolId::blob_cone).name));
   CHECK(cone.side == render::ShelfSide::right);
   CHECK(cone.slot == 5);
   CHECK(cone.tier == 0);
   CHECK_FALSE(cone.selected);
-  const auto& pyramid = find(shelf, std::string(tool(ToolId::blob_pyramid).name));
+  const auto& pyramid = find(shelf, std::string(room::tool(room::ToolId::blob_pyramid).name));
   CHECK(pyramid.tier == 1);
   CHECK(pyramid.model == render::ToolModel::pyramid);
   int selected = 0, palette = 0, saved = 0;
@@ -57,25 +57,25 @@ TEST_CASE(
     saved += t.model == render::ToolModel::saved_mesh ? 1 : 0;
   }
   CHECK(selected == 1);
-  CHECK(palette == int(kPaletteSize));
-  CHECK(saved == int(kLoadSlots));
+  CHECK(palette == int(room::kPaletteSize));
+  CHECK(saved == int(room::kLoadSlots));
   // Every tool sits where render's shelves put slot s / tier t (z = -1.05 + 0.45 s).
-  for (const ToolModel& t : tool_layout()) {
+  for (const room::ShelfTool& t : room::tool_shelf()) {
     const auto& st = find(shelf, std::string(t.name));
     CHECK(t.position[2] == doctest::Approx(-1.05 + 0.45 * st.slot).epsilon(1e-3));
     CHECK(t.position[1] == doctest::Approx(st.tier == 0 ? 1.07 : 1.45).epsilon(1e-3));
   }
   for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
   // The tool the hand points at is highlighted, apart from the selected one.
-  const auto both = shelf_tools(static_cast<std::uint32_t>(ToolId::paint_mode),
-                                static_cast<std::uint32_t>(ToolId::blob_cone));
+  const auto both = shelf_tools(static_cast<std::uint32_t>(room::ToolId::paint_mode),
+                                static_cast<std::uint32_t>(room::ToolId::blob_cone));
   int highlighted = 0;
   for (const auto& t : both.tools) highlighted += t.highlighted ? 1 : 0;
   CHECK(highlighted == 1);
-  CHECK(find(both, std::string(tool(ToolId::blob_cone).name)).highlighted);
-  CHECK_FALSE(find(both, std::string(tool(ToolId::blob_cone).name)).selected);
-  CHECK(find(both, std::string(tool(ToolId::paint_mode).name)).selected);
-  CHECK_FALSE(find(both, std::string(tool(ToolId::paint_mode).name)).highlighted);
+  CHECK(find(both, std::string(room::tool(room::ToolId::blob_cone).name)).highlighted);
+  CHECK_FALSE(find(both, std::string(room::tool(room::ToolId::blob_cone).name)).selected);
+  CHECK(find(both, std::string(room::tool(room::ToolId::paint_mode).name)).selected);
+  CHECK_FALSE(find(both, std::string(room::tool(room::ToolId::paint_mode).name)).highlighted);
 }
 
 TEST_CASE("live view: sync buffer poses and the [render] switches") {
@@ -186,7 +186,7 @@ TEST_CASE(
   // imc-replica does (ReplicaLinkOptions::on_applied).
   MasterCore core;
   std::vector<protocol::Command> commands = core.start();
-  for (auto& c : core.use_tool(ToolId::save)) commands.push_back(std::move(c));
+  for (auto& c : core.use_tool(room::ToolId::save)) commands.push_back(std::move(c));
   replica::Scene replica;
   std::size_t saved = 0;
   for (const auto& c : commands) {

@@ -85,7 +85,7 @@ inline ViewState golden_view() {
 
 inline ToolShelfState golden_tools() {
   ToolShelfState s;
-  // master/tool_layout's shelves: editing tools left, modellers right, palette,
+  // room/tool_shelf's shelves: editing tools left, modellers right, palette,
   // reset, pyramid and saved meshes on the upper tier.
   const ShelfSide L = ShelfSide::left, R = ShelfSide::right;
   s.tools = {{"bigger", ToolModel::plus, L, 0, 0, false, {}},

@@ -27,7 +27,7 @@ namespace {
 
 // One GUI request as LiveMaster gets it from the window (GuiEffects): a tool or a command.
 struct GuiRequest {
-  std::optional<master::ToolId> tool;
+  std::optional<room::ToolId> tool;
   protocol::Command command;
 };
 
@@ -147,15 +147,15 @@ Recorded record_gui_session(const std::string& name) {
   out.info.session_name = "gui session";
   out.info.start_utc = "2026-12-12T09:59:58Z";
   out.info.await_button = true;  // a real joystick: the prompt at start
-  using master::ToolId;
+  using room::ToolId;
   std::map<std::size_t, std::vector<GuiRequest>> gui;
   gui[0] = {{{}, chat("before the first button")}};  // still under the prompt
-  gui[40] = {{ToolId::blob_sphere, {}}, {{}, chat("a sphere from the menu")}};
+  gui[40] = {{room::ToolId::blob_sphere, {}}, {{}, chat("a sphere from the menu")}};
   gui[41] = {{{}, protocol::ToggleDebugMesh{}}};
-  gui[120] = {{ToolId::save, {}}};  // named from the frame before
-  gui[121] = {{{}, protocol::ToggleDebugMesh{}}, {ToolId::pipes, {}}};
-  gui[300] = {{ToolId::load_0, {}}, {{}, chat("loaded the save")}};
-  gui[tracking.size()] = {{ToolId::landscape, {}}};  // after the last frame
+  gui[120] = {{room::ToolId::save, {}}};  // named from the frame before
+  gui[121] = {{{}, protocol::ToggleDebugMesh{}}, {room::ToolId::pipes, {}}};
+  gui[300] = {{room::ToolId::load_0, {}}, {{}, chat("loaded the save")}};
+  gui[tracking.size()] = {{room::ToolId::landscape, {}}};  // after the last frame
   const auto dir = std::filesystem::path(IMC_BINARY_DIR) / "tests";
   std::filesystem::create_directories(dir);
   const std::string cap = (dir / (name + ".capture")).string(),
@@ -242,7 +242,7 @@ TEST_CASE(
     while (next < ops.size() && ops[next].after_frames <= frames) {
       const InputEvent& e = ops[next++].event;
       if (e.kind == EventKind::operator_tool) {
-        (void)core.use_tool(static_cast<master::ToolId>(e.tool));
+        (void)core.use_tool(static_cast<room::ToolId>(e.tool));
       } else {
         REQUIRE(core.submit(e.command).ok());
       }

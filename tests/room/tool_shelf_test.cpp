@@ -1,0 +1,58 @@
+// The one shelf table: every tool once, in id order, on a slot of its shelf, at the
+// centre its side, slot and tier give, the palette with its colours.
+#include <doctest/doctest.h>
+
+#include <set>
+#include <utility>
+
+#include "room/tool_shelf.h"
+
+namespace imc::room {
+namespace {
+
+TEST_CASE("tool shelf: every tool once, in id order, each on its own slot") {
+  const auto tools = tool_shelf();
+  REQUIRE(tools.size() == static_cast<std::size_t>(ToolId::count));
+  std::set<std::pair<int, int>> left, right;
+  for (std::size_t i = 0; i < tools.size(); ++i) {
+    const ShelfTool& t = tools[i];
+    CAPTURE(t.name);
+    CHECK(static_cast<std::size_t>(t.id) == i);
+    CHECK(&tool(t.id) == &t);
+    CHECK(t.slot >= 0);
+    CHECK(t.slot < kSlotsPerShelf);
+    CHECK((t.tier == 0 || t.tier == 1));
+    CHECK((t.side == ShelfSide::left ? left : right).insert({t.slot, t.tier}).second);
+  }
+}
+
+TEST_CASE("tool shelf: a model's centre stands on its board at its slot") {
+  for (const ShelfTool& t : tool_shelf()) {
+    CAPTURE(t.name);
+    const Vec3d c = tool_centre(t.side, t.slot, t.tier);
+    CHECK(t.position == c);
+    CHECK(c[0] == (t.side == ShelfSide::left ? -kShelfX : kShelfX));
+    CHECK(c[1] == doctest::Approx(kBoardTopM[t.tier] + 0.75 * kToolSizeM));
+    CHECK(c[2] == doctest::Approx(kSlot0Z + t.slot * kSlotSpacingM));
+  }
+  // The heights the master has always picked at (captures depend on them bit for bit).
+  CHECK(tool(ToolId::sculpt_mode).position[0] == -1.35);
+  CHECK(tool(ToolId::sculpt_mode).position[1] == 1.07);
+  CHECK(tool(ToolId::blob_pyramid).position[1] == 1.45);
+}
+
+TEST_CASE("tool shelf: the palette holds its colours, the other tools none") {
+  const auto first = static_cast<std::uint32_t>(ToolId::color_0);
+  for (const ShelfTool& t : tool_shelf()) {
+    CAPTURE(t.name);
+    const auto n = static_cast<std::uint32_t>(t.id);
+    const bool palette = n >= first && n < first + kPaletteSize;
+    CHECK((t.color != Rgba{}) == palette);
+  }
+  CHECK(tool(static_cast<ToolId>(first + 1)).color == Rgba{0.0f, 1.0f, 0.0f, 0.0f});  // grass
+  CHECK(static_cast<std::uint32_t>(ToolId::load_0) + kLoadSlots ==
+        static_cast<std::uint32_t>(ToolId::count));
+}
+
+}  // namespace
+}  // namespace imc::room
