@@ -13,7 +13,7 @@ enable_testing()
 
 # Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
 # master/gui (the master's GUI and the live programs' views) needs render, so it comes after it.
-foreach(component config app mesh protocol room replica master render master/gui replay)
+foreach(component config app mesh protocol room record replica master render master/gui replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

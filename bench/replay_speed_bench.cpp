@@ -8,13 +8,16 @@
 #include <cstdlib>
 #include <string>
 
-#include "replay/capture.h"
-#include "replay/file_io.h"
+#include "master/master_replay.h"
+#include "record/capture.h"
+#include "record/file_io.h"
 #include "replay/harness.h"
 
 namespace {
 
+using namespace imc::record;
 using namespace imc::replay;
+using imc::master::run_master;
 
 Capture load(const std::string& name) {
   const char* dir = std::getenv("IMC_CAPTURE_DIR");

@@ -3,7 +3,7 @@
 # The programs imc-master / imc-replica live in master/cli and replica/cli.
 imc_glob(master_sources ${CMAKE_CURRENT_SOURCE_DIR})
 if(master_sources)
-  imc_library(imc_master SOURCES ${master_sources} DEPS imc_replica imc_room)
+  imc_library(imc_master SOURCES ${master_sources} DEPS imc_replica imc_room imc_record)
 endif()
 
 imc_glob(master_net ${CMAKE_CURRENT_SOURCE_DIR}/net)

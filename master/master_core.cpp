@@ -70,7 +70,7 @@ std::string tool_word(ModellerKind k) {
 
 }  // namespace
 
-std::string save_file_name(const CivilTime& t, const std::string& tool) {
+std::string save_file_name(const record::CivilTime& t, const std::string& tool) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "imc-%04d%02d%02d-%02d%02d%02d-", t.year, t.month, t.day, t.hour,
                 t.minute, t.second);
@@ -80,7 +80,9 @@ std::string save_file_name(const CivilTime& t, const std::string& tool) {
 MasterCore::MasterCore(MasterOptions options)
     : options_(std::move(options)),
       grid_(mesh::SpatialGrid::cell_size_for(
-          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)) {}
+          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)) {
+  log_.initial_hash = scene_.hash();
+}
 
 std::vector<protocol::Command> MasterCore::start() {
   std::vector<protocol::Command> out;

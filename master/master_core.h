@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "master/command_log.h"
 #include "master/input_frame.h"
 #include "master/tool_selection.h"
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/error.h"
 #include "protocol/snapshot_blob.h"
+#include "record/civil_time.h"
+#include "record/command_log.h"
 #include "replica/scene.h"
 
 namespace imc::master {
@@ -60,10 +61,7 @@ struct SaveRequest {
 };
 
 // "imc-YYYYMMDD-HHMMSS-<tool>.ply" (fields zero-padded); the date is the caller's.
-struct CivilTime {
-  int year = 1970, month = 1, day = 1, hour = 0, minute = 0, second = 0;
-};
-[[nodiscard]] std::string save_file_name(const CivilTime& when, const std::string& tool);
+[[nodiscard]] std::string save_file_name(const record::CivilTime& when, const std::string& tool);
 
 // What the joystick does (buttons as DESIGN.md §6; a trigger press near a tool model
 // activates the tool instead, tools have priority over the object):
@@ -100,7 +98,7 @@ class MasterCore {
   [[nodiscard]] std::vector<std::string> take_log();
 
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
-  [[nodiscard]] const CommandLog& log() const { return log_; }
+  [[nodiscard]] const record::CommandLog& log() const { return log_; }
   [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
   // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late
   // joiners. Recompresses only the segments that changed since the previous call.
@@ -127,7 +125,7 @@ class MasterCore {
 
   MasterOptions options_;
   replica::Scene scene_;
-  CommandLog log_;
+  record::CommandLog log_;  // initial_hash: the default Scene's
   std::vector<SavedMesh> saves_;
   std::vector<SaveRequest> save_requests_;
   std::vector<std::string> log_lines_;

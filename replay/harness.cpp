@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <deque>
 
+#include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "protocol/frame.h"
-#include "replay/master_replay.h"
 #include "replay/rng.h"
 #include "replay/scene_diff.h"
 #include "replica/corruption.h"
@@ -24,7 +24,7 @@ constexpr replica::CorruptionKind kStateFaults[] = {
 enum class StreamFault { drop, duplicate, reorder };
 
 struct OutFrame {
-  Bytes bytes;
+  protocol::Bytes bytes;
   std::uint64_t seq = 0;  // 0 = a snapshot
 };
 
@@ -41,7 +41,7 @@ struct Replica {
 
 class Harness {
  public:
-  Harness(const Capture& capture, const HarnessOptions& options)
+  Harness(const record::Capture& capture, const HarnessOptions& options)
       : capture_(capture), options_(options), master_(capture.info) {
     Rng seeds(options.jitter_seed);
     for (std::uint32_t i = 0; i < options.replicas; ++i) replicas_.emplace_back(seeds.next64());
@@ -54,7 +54,7 @@ class Harness {
     broadcast(master_.start());
     const std::uint64_t total = capture_.events.empty() ? 0 : capture_.events.back().time_us;
     std::uint64_t next_progress = 0;
-    for (const InputEvent& e : capture_.events) {
+    for (const record::InputEvent& e : capture_.events) {
       ++report_.events;
       broadcast(master_.feed(e));
       for (std::uint32_t i = 0; i < replicas_.size(); ++i) {
@@ -89,13 +89,13 @@ class Harness {
   }
 
   std::uint64_t master_post_hash(std::uint64_t seq) const {
-    const auto entries = master_.core().log().entries();
+    const auto& entries = master_.core().log().entries;
     return seq >= 1 && seq <= entries.size() ? entries[seq - 1].post_hash : 0;
   }
 
   void broadcast(const std::vector<protocol::Command>& commands) {
     for (const protocol::Command& c : commands) {
-      const Bytes frame = protocol::encode_frame(c);
+      const protocol::Bytes frame = protocol::encode_frame(c);
       for (Replica& r : replicas_) r.queue.push_back({frame, protocol::sequence_number(c)});
     }
   }
@@ -129,9 +129,9 @@ class Harness {
   }
 
   void feed(Replica& r, std::size_t n) {
-    Bytes chunk;
+    protocol::Bytes chunk;
     while (n > 0 && !r.queue.empty()) {
-      const Bytes& f = r.queue.front().bytes;
+      const protocol::Bytes& f = r.queue.front().bytes;
       const std::size_t take = std::min(n, f.size() - r.partial);
       chunk.insert(chunk.end(), f.begin() + static_cast<long>(r.partial),
                    f.begin() + static_cast<long>(r.partial + take));
@@ -179,12 +179,12 @@ class Harness {
       d.replica = index;
       d.seq = seq;
       d.command =
-          std::string(protocol::command_name(master_.core().log().entries()[seq - 1].command));
+          std::string(protocol::command_name(master_.core().log().entries[seq - 1].command));
       d.expected_hash = master_post_hash(seq);
       d.found_hash = hash;
       replica::Scene reference;
       for (std::uint64_t s = 1; s <= seq; ++s)
-        (void)reference.apply(master_.core().log().entries()[s - 1].command);
+        (void)reference.apply(master_.core().log().entries[s - 1].command);
       d.differences = scene_differences(reference, r.core.scene());
       report_.divergence = std::move(d);
     }
@@ -285,7 +285,7 @@ class Harness {
   }
 
   void finish() {
-    report_.commands = master_.core().log().size();
+    report_.commands = master_.core().log().entries.size();
     report_.master_seq = master_.core().last_seq();
     report_.master_hash = master_.core().scene().hash();
     report_.malformed_replies = master_.malformed_replies();
@@ -303,9 +303,9 @@ class Harness {
     }
   }
 
-  const Capture& capture_;
+  const record::Capture& capture_;
   HarnessOptions options_;
-  MasterReplay master_;
+  master::MasterReplay master_;
   std::vector<Replica> replicas_;
   HarnessReport report_;
 };
@@ -319,7 +319,8 @@ bool HarnessReport::identical() const {
   return !divergence.has_value();
 }
 
-Result<HarnessReport> run_harness(const Capture& capture, const HarnessOptions& options) {
+protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                            const HarnessOptions& options) {
   if (!capture.initial_scene.empty()) {
     return protocol::Error{protocol::ErrorKind::bad_value,
                            "capture",

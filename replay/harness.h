@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "replay/capture.h"
+#include "record/capture.h"
 
 namespace imc::replay {
 
@@ -66,7 +66,7 @@ struct HarnessReport {
   [[nodiscard]] bool identical() const;  // every replica at the master's seq and hash
 };
 
-[[nodiscard]] Result<HarnessReport> run_harness(const Capture& capture,
-                                                const HarnessOptions& options);
+[[nodiscard]] protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                                          const HarnessOptions& options);
 
 }  // namespace imc::replay

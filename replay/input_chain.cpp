@@ -11,7 +11,7 @@ namespace imc::replay {
 
 namespace {
 
-void put_pose(Bytes& b, const std::optional<protocol::TrackedPose>& p) {
+void put_pose(protocol::Bytes& b, const std::optional<protocol::TrackedPose>& p) {
   b.push_back(p ? 1 : 0);
   if (!p) return;
   for (double v : p->position) protocol::put_u64(b, std::bit_cast<std::uint64_t>(v));
@@ -20,18 +20,18 @@ void put_pose(Bytes& b, const std::optional<protocol::TrackedPose>& p) {
 
 }  // namespace
 
-std::vector<InputLink> input_chain(const Capture& capture) {
+std::vector<InputLink> input_chain(const record::Capture& capture) {
   std::vector<InputLink> chain;
   chain.reserve(capture.events.size());
   std::uint64_t h = 0;
-  Bytes b;
+  protocol::Bytes b;
   for (std::size_t i = 0; i < capture.events.size(); ++i) {
-    const InputEvent& e = capture.events[i];
+    const record::InputEvent& e = capture.events[i];
     InputLink link{i, e.time_us, 0, false};
     b.clear();
     protocol::put_u64(b, e.time_us);
     b.push_back(static_cast<std::uint8_t>(e.kind));
-    if (e.kind == EventKind::tracking_reply) {
+    if (e.kind == record::EventKind::tracking_reply) {
       const auto parsed = protocol::parse_reply(e.reply);
       if (!parsed.ok()) {
         link.malformed = true;
@@ -48,13 +48,13 @@ std::vector<InputLink> input_chain(const Capture& capture) {
                                                 f.buttons->cursor_down << 3));
         }
       }
-    } else if (e.kind == EventKind::joystick) {
+    } else if (e.kind == record::EventKind::joystick) {
       b.push_back(e.joystick.device);
       b.push_back(e.joystick.button);
       protocol::put_u32(b, std::bit_cast<std::uint32_t>(e.joystick.value));
-    } else if (e.kind == EventKind::operator_tool) {
+    } else if (e.kind == record::EventKind::operator_tool) {
       protocol::put_u32(b, e.tool);
-    } else if (e.kind == EventKind::operator_command) {
+    } else if (e.kind == record::EventKind::operator_command) {
       protocol::encode_into(e.command, b);
     }
     h = XXH3_64bits_withSeed(b.data(), b.size(), h);

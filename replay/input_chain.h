@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "replay/capture.h"
+#include "record/capture.h"
 
 namespace imc::replay {
 
@@ -19,6 +19,6 @@ struct InputLink {
   bool malformed = false;  // a reply the parser refused (hashes its error offset)
 };
 
-[[nodiscard]] std::vector<InputLink> input_chain(const Capture& capture);
+[[nodiscard]] std::vector<InputLink> input_chain(const record::Capture& capture);
 
 }  // namespace imc::replay

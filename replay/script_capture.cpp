@@ -2,20 +2,20 @@
 
 namespace imc::replay {
 
-Result<Capture> capture_from_script(const protocol::TrackSimScript& script, CaptureInfo info,
-                                    double seconds) {
-  Capture capture;
+protocol::Result<record::Capture> capture_from_script(const protocol::TrackSimScript& script,
+                                                      record::CaptureInfo info, double seconds) {
+  record::Capture capture;
   const std::uint32_t rate = info.tracking_rate_hz ? info.tracking_rate_hz : 50;
   info.tracking_rate_hz = rate;
   capture.info = std::move(info);
   const auto ticks = static_cast<std::uint64_t>(seconds * rate);
   capture.events.reserve(ticks);
   for (std::uint64_t i = 0; i < ticks; ++i) {
-    InputEvent e;
+    record::InputEvent e;
     e.time_us = i * 1000000ull / rate;
     const protocol::SimSample s = script.sample(static_cast<double>(i) / rate);
     if (s.skip_reply) {
-      e.kind = EventKind::tracking_timeout;
+      e.kind = record::EventKind::tracking_timeout;
     } else {
       auto line = protocol::write_reply(s.frame);
       if (!line.ok()) {

@@ -13,10 +13,10 @@
 #include <optional>
 #include <random>
 
+#include "master/master_replay.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
-#include "replay/master_replay.h"
 
 namespace imc::master::cli {
 
@@ -129,7 +129,7 @@ class LiveMaster {
     }
     result_.seq = core_.last_seq();
     result_.hash = core_.scene().hash();
-    result_.commands = core_.log().size();
+    result_.commands = core_.log().entries.size();
     result_.tracking = tracking_.stats();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
@@ -156,7 +156,7 @@ class LiveMaster {
   }
 
   std::optional<std::uint64_t> hash_at(std::uint64_t seq) const {
-    const auto entries = core_.log().entries();
+    const auto& entries = core_.log().entries;
     if (seq == 0 || seq > entries.size()) return std::nullopt;
     const auto& e = entries[seq - 1];
     if (protocol::sequence_number(e.command) != seq) return std::nullopt;
@@ -207,13 +207,13 @@ class LiveMaster {
 
   // An operator input from outside the tracking stream: recorded (its place in the
   // capture is right after the last tracking event), then applied.
-  void operator_input(const replay::InputEvent& e) {
+  void operator_input(const record::InputEvent& e) {
     if (hooks_.on_operator) {
-      replay::InputEvent stamped = e;
+      record::InputEvent stamped = e;
       stamped.time_us = last_event_us_;
       hooks_.on_operator(stamped);
     }
-    if (e.kind == replay::EventKind::operator_tool) {
+    if (e.kind == record::EventKind::operator_tool) {
       send_all(core_.use_tool(static_cast<room::ToolId>(e.tool)));
       return;
     }
@@ -244,8 +244,8 @@ class LiveMaster {
     calc_ms_ = 0.0;
     joystick_ = req.joystick;
     for (const room::ToolId id : req.tools)
-      operator_input(replay::operator_tool_event(0, static_cast<std::uint32_t>(id)));
-    for (auto& c : req.commands) operator_input(replay::operator_command_event(0, std::move(c)));
+      operator_input(record::operator_tool_event(0, static_cast<std::uint32_t>(id)));
+    for (auto& c : req.commands) operator_input(record::operator_command_event(0, std::move(c)));
     if (!keep || req.quit) {
       stop(req.quit ? "quit" : "window closed");
       return;
@@ -264,7 +264,7 @@ class LiveMaster {
     // Not the wall clock: the session's start plus the frame's tick time, so that the
     // replay of this session's capture offers the save under the same name.
     const std::string name =
-        save_file_name(replay::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
+        save_file_name(record::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
     if (!o_.save_dir.empty()) {
       const std::string path = o_.save_dir + "/" + name;
       std::ofstream out(path, std::ios::binary);

@@ -16,8 +16,8 @@
 #include "master/net/tracking_client.h"
 #include "protocol/net/udp.h"
 #include "protocol/tracking.h"
-#include "replay/capture.h"
-#include "replay/lockstep.h"
+#include "record/capture.h"
+#include "record/lockstep.h"
 
 namespace imc::master::cli {
 
@@ -42,13 +42,13 @@ struct LiveMasterOptions {
   std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
   // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
   // of the session's capture names them (replay/master_replay.h civil_plus).
-  CivilTime session_start;
+  record::CivilTime session_start;
   MasterOptions core;
   // Operator events of a capture (imc-master --operator-events, with lockstep): each is
   // applied, like a GUI request, right after the master's `after_frames`-th input frame
   // (0: right after the start commands), so the lockstep master makes the capture's
   // command log (replay/lockstep.h lockstep_operators).
-  std::vector<replay::LockstepOperator> operator_events;
+  std::vector<record::LockstepOperator> operator_events;
 };
 
 // What the program's frame (the master window) sees.
@@ -76,9 +76,9 @@ struct LiveMasterHooks {
   // Every tracking event as received: reply line (with '\n') or timeout (empty line).
   std::function<void(std::uint64_t tick_us, bool timeout, const std::string& line)> on_input;
   // Every operator input (a GUI request's tool or command, or a scheduled operator
-  // event) as a capture event (replay::EventKind::operator_tool / operator_command),
+  // event) as a capture event (record::EventKind::operator_tool / operator_command),
   // called just before the master applies it; its time is the last tracking event's.
-  std::function<void(const replay::InputEvent&)> on_operator;
+  std::function<void(const record::InputEvent&)> on_operator;
   // Every command the core made, with the Scene hash after it.
   std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
   // Called once with the listening port (before any replica can connect).

@@ -16,12 +16,12 @@
 #include "app/program.h"
 #include "imc/version.h"
 #include "master/cli/live_master.h"
-#include "master/cli/session_files.h"
+#include "master/master_replay.h"
 #include "protocol/bytes.h"
-#include "replay/capture.h"
-#include "replay/file_io.h"
-#include "replay/lockstep.h"
-#include "replay/master_replay.h"
+#include "record/capture.h"
+#include "record/file_io.h"
+#include "record/lockstep.h"
+#include "record/session_files.h"
 #include "replica/scene.h"
 #if IMC_WITH_GL
 #include <memory>
@@ -265,9 +265,9 @@ int main(int argc, char** argv) {
     const std::time_t now = std::time(nullptr);
     std::tm tm{};
     gmtime_r(&now, &tm);
-    o.session_start = master::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+    o.session_start = record::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
                                         tm.tm_hour,        tm.tm_min,     tm.tm_sec};
-  } else if (auto t = replay::parse_utc(session_start)) {
+  } else if (auto t = record::parse_utc(session_start)) {
     o.session_start = *t;
   } else {
     std::fprintf(stderr, "imc-master: --session-start: expected YYYY-MM-DDTHH:MM:SSZ, got '%s'\n",
@@ -282,12 +282,12 @@ int main(int argc, char** argv) {
           "imc-master: --operator-events needs --lockstep (they are placed by input frame)\n");
       return 2;
     }
-    auto bytes = replay::read_file(operator_events);
+    auto bytes = record::read_file(operator_events);
     if (!bytes) {
       std::fprintf(stderr, "imc-master: --operator-events: %s\n", bytes.error().message().c_str());
       return 2;
     }
-    const replay::CaptureRead r = replay::read_capture(bytes.value());
+    const record::CaptureRead r = record::read_capture(bytes.value());
     if (!r.has_header) {
       std::fprintf(stderr, "imc-master: --operator-events: %s\n",
                    r.error ? r.error->message().c_str() : "no capture header");
@@ -296,26 +296,26 @@ int main(int argc, char** argv) {
     // As the replay: the events of the intact chunks.
     if (r.error) spdlog::warn("imc-master: --operator-events: {}", r.error->message());
     o.core.await_button = r.capture.info.await_button;
-    o.operator_events = replay::lockstep_operators(r.capture);
+    o.operator_events = record::lockstep_operators(r.capture);
     spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                  o.core.await_button ? ", the joystick prompt at start" : "");
   }
 
-  master::cli::SessionFiles files;
-  replay::CaptureInfo info;
+  record::SessionFiles files;
+  record::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
   info.source = "imc-master --tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
   info.config_toml =
       read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
-  info.start_utc = replay::format_utc(o.session_start);
+  info.start_utc = record::format_utc(o.session_start);
 
   master::cli::LiveMasterHooks hooks;
   hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) {
     files.on_input(t, timeout, line);
   };
-  hooks.on_operator = [&](const replay::InputEvent& e) { files.on_operator(e); };
+  hooks.on_operator = [&](const record::InputEvent& e) { files.on_operator(e); };
   hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) {
     files.on_command(c, post);
   };

@@ -179,7 +179,7 @@ void MasterWindow::draw_scene(const MasterFrame& in) {
   const replica::Scene& scene = in.core->scene();
   if (const auto& g = scene.state().gallery; !g.empty() && g.front().seq != m.no_picture_seq &&
                                              m.drawer->thumbnails().count(g.front().seq) == 0) {
-    const auto log = in.core->log().entries();
+    const auto& log = in.core->log().entries;
     bool unchanged = true;
     for (auto it = log.rbegin();
          it != log.rend() && protocol::sequence_number(it->command) > g.front().seq; ++it) {
@@ -256,7 +256,7 @@ std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/
 
 void MasterWindow::cues(const MasterFrame& in) {
   Impl& m = *impl_;
-  const auto entries = in.core->log().entries();
+  const auto& entries = in.core->log().entries;
   const glm::vec3 wand = to_render(in.input->joystick).position;
   m.last_wand = wand;
   if (m.audio) m.audio->set_listener(to_render(in.input->glasses));

@@ -12,7 +12,7 @@ constexpr std::size_t kMaxRequestLine = 64;
 }
 
 CaptureServer::CaptureServer(boost::asio::io_context& io,
-                             std::vector<replay::LockstepReply> replies)
+                             std::vector<record::LockstepReply> replies)
     : replies_(std::move(replies)),
       server_(io, net::tracking_server_options(),
               net::ServerHandlers{[this](net::SessionId id, const std::string& peer) {
@@ -63,7 +63,7 @@ void CaptureServer::answer(net::SessionId id, const std::string& line) {
     return;
   }
   ++stats_.requests;
-  const replay::LockstepReply* r = replay::lockstep_reply_at_or_after(replies_, *request.value->id);
+  const record::LockstepReply* r = record::lockstep_reply_at_or_after(replies_, *request.value->id);
   if (!r) {
     ++stats_.ended;
     server_.disconnect(id, "the capture ended after tick " +

@@ -17,7 +17,7 @@
 
 #include "protocol/net/tcp_server.h"
 #include "protocol/tracking.h"
-#include "replay/lockstep.h"
+#include "record/lockstep.h"
 
 namespace imc::protocol::cli {
 
@@ -31,7 +31,7 @@ struct CaptureServerStats {
 
 class CaptureServer {
  public:
-  CaptureServer(boost::asio::io_context& io, std::vector<replay::LockstepReply> replies);
+  CaptureServer(boost::asio::io_context& io, std::vector<record::LockstepReply> replies);
   std::optional<std::string> start(const std::string& address, std::uint16_t port);
   void close() { server_.close(); }
   std::uint16_t port() const { return server_.port(); }
@@ -41,7 +41,7 @@ class CaptureServer {
   void on_data(net::SessionId id, std::span<const std::uint8_t> bytes);
   void answer(net::SessionId id, const std::string& line);
 
-  std::vector<replay::LockstepReply> replies_;
+  std::vector<record::LockstepReply> replies_;
   std::map<net::SessionId, LineReader> readers_;
   CaptureServerStats stats_;
   net::TcpServer server_;  // last: its callbacks use the members above

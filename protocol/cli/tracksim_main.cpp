@@ -28,8 +28,8 @@
 #endif
 #if IMC_WITH_REPLAY
 #include "protocol/cli/tracksim_capture.h"
-#include "replay/capture.h"
-#include "replay/file_io.h"
+#include "record/capture.h"
+#include "record/file_io.h"
 #endif
 
 namespace {
@@ -121,15 +121,15 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
     std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
     return 2;
   };
-  auto bytes = imc::replay::read_file(o.capture_path);
+  auto bytes = imc::record::read_file(o.capture_path);
   if (!bytes) return die(bytes.error().message());
-  const auto read = imc::replay::read_capture(bytes.value());
+  const auto read = imc::record::read_capture(bytes.value());
   if (!read.has_header) return die(o.capture_path + ": " + read.error->message());
   if (read.error) {
     spdlog::warn("imc-tracksim: {}: {} (serving the {} events before it)", o.capture_path,
                  read.error->message(), read.capture.events.size());
   }
-  auto replies = imc::replay::lockstep_replies(read.capture);
+  auto replies = imc::record::lockstep_replies(read.capture);
   if (!replies) return die(o.capture_path + ": " + replies.error().message());
   const std::size_t count = replies.value().size();
   boost::asio::io_context io;

@@ -8,15 +8,13 @@
 #include "config/config.h"
 #include "protocol/bytes.h"
 #include "protocol/tracksim_script.h"
-#include "replay/capture.h"
+#include "record/capture.h"
+#include "record/command_log.h"
+#include "record/file_io.h"
+#include "replay/cli/engine_commands.h"
 #include "replay/cli/log.h"
-#include "replay/command_log.h"
-#include "replay/file_io.h"
 #include "replay/input_chain.h"
 #include "replay/script_capture.h"
-#if defined(IMC_REPLAY_HAS_MASTER)
-#include "replay/cli/engine_commands.h"
-#endif
 
 namespace imc::replay::cli {
 
@@ -24,17 +22,19 @@ namespace {
 
 enum class FileKind { capture, command_log, unknown };
 
-FileKind kind_of(const Bytes& b) {
-  if (b.size() >= 8 && std::equal(kCaptureMagic.begin(), kCaptureMagic.end(), b.begin()))
+FileKind kind_of(const protocol::Bytes& b) {
+  if (b.size() >= 8 &&
+      std::equal(record::kCaptureMagic.begin(), record::kCaptureMagic.end(), b.begin()))
     return FileKind::capture;
-  if (b.size() >= 8 && std::equal(kCommandLogMagic.begin(), kCommandLogMagic.end(), b.begin())) {
+  if (b.size() >= 8 &&
+      std::equal(record::kCommandLogMagic.begin(), record::kCommandLogMagic.end(), b.begin())) {
     return FileKind::command_log;
   }
   return FileKind::unknown;
 }
 
-std::optional<Bytes> load(const std::string& path) {
-  auto r = read_file(path);
+std::optional<protocol::Bytes> load(const std::string& path) {
+  auto r = record::read_file(path);
   if (!r) {
     log(Level::error, r.error().message());
     return std::nullopt;
@@ -49,13 +49,13 @@ std::string file_name(const std::string& path) {
 
 // Reads a capture; damage is reported and the intact part returned (nullopt when
 // not even the header survived).
-std::optional<CaptureRead> load_capture(const std::string& path, int& status) {
+std::optional<record::CaptureRead> load_capture(const std::string& path, int& status) {
   auto bytes = load(path);
   if (!bytes) {
     status = kExitUsage;
     return std::nullopt;
   }
-  CaptureRead r = read_capture(*bytes);
+  record::CaptureRead r = record::read_capture(*bytes);
   if (r.error) {
     log(Level::error, path + ": " + r.error->message() + " (replaying the " +
                           std::to_string(r.capture.events.size()) + " events before it)");
@@ -84,7 +84,7 @@ int record_script(const RecordOptions& o) {
   const std::string config_path = o.config_path.empty() ? IMC_DEFAULT_CONFIG : o.config_path;
   auto config_bytes = load(config_path);
   if (!config_bytes) return kExitUsage;
-  CaptureInfo info;
+  record::CaptureInfo info;
   info.config_toml.assign(config_bytes->begin(), config_bytes->end());
   const auto config = config::load_string(info.config_toml, config_path);
   if (!config.ok()) {
@@ -100,8 +100,8 @@ int record_script(const RecordOptions& o) {
     log(Level::error, capture.error().message());
     return kExitUsage;
   }
-  const Bytes out = encode_capture(capture.value());
-  if (auto s = write_file(o.out_path, out); !s) {
+  const protocol::Bytes out = record::encode_capture(capture.value());
+  if (auto s = record::write_file(o.out_path, out); !s) {
     log(Level::error, s.error().message());
     return kExitUsage;
   }
@@ -114,8 +114,8 @@ int info(const std::string& path, bool json) {
   auto bytes = load(path);
   if (!bytes) return kExitUsage;
   if (kind_of(*bytes) == FileKind::command_log) {
-    const CommandLogRead r = read_command_log(*bytes);
-    const std::uint64_t last = r.log.entries.empty() ? 0 : r.log.entries.back().seq;
+    const record::CommandLogRead r = record::read_command_log(*bytes);
+    const std::uint64_t last = r.log.entries.empty() ? 0 : r.log.entries.back().seq();
     if (json) {
       std::printf(
           "{\"kind\":\"command_log\",\"commands\":%zu,\"keyframes\":%zu,\"last_seq\":%llu,"
@@ -130,13 +130,13 @@ int info(const std::string& path, bool json) {
     if (r.error) log(Level::error, path + ": " + r.error->message());
     return r.error ? kExitDamaged : kExitOk;
   }
-  const CaptureRead r = read_capture(*bytes);
+  const record::CaptureRead r = record::read_capture(*bytes);
   std::size_t replies = 0, timeouts = 0, joystick = 0, operator_events = 0;
-  for (const InputEvent& e : r.capture.events) {
-    replies += e.kind == EventKind::tracking_reply;
-    timeouts += e.kind == EventKind::tracking_timeout;
-    joystick += e.kind == EventKind::joystick;
-    operator_events += is_operator_event(e);
+  for (const record::InputEvent& e : r.capture.events) {
+    replies += e.kind == record::EventKind::tracking_reply;
+    timeouts += e.kind == record::EventKind::tracking_timeout;
+    joystick += e.kind == record::EventKind::joystick;
+    operator_events += record::is_operator_event(e);
   }
   const char* prompt = r.capture.info.await_button ? "true" : "false";
   const double seconds = r.capture.events.empty() ? 0.0 : r.capture.events.back().time_us / 1e6;
@@ -169,10 +169,10 @@ int chain(const ChainOptions& o) {
   auto bytes = load(o.path);
   if (!bytes) return kExitUsage;
   if (kind_of(*bytes) == FileKind::command_log) {
-    const CommandLogRead r = read_command_log(*bytes);
+    const record::CommandLogRead r = record::read_command_log(*bytes);
     std::printf("initial hash=%s\n", protocol::hex64(r.log.initial_hash).c_str());
-    for (const LogEntry& e : r.log.entries) {
-      std::printf("seq %llu %s %s\n", static_cast<unsigned long long>(e.seq),
+    for (const record::LogEntry& e : r.log.entries) {
+      std::printf("seq %llu %s %s\n", static_cast<unsigned long long>(e.seq()),
                   std::string(protocol::command_name(e.command)).c_str(),
                   protocol::hex64(e.post_hash).c_str());
     }
@@ -183,7 +183,6 @@ int chain(const ChainOptions& o) {
     return kExitOk;
   }
   int status = kExitOk;
-#if defined(IMC_REPLAY_HAS_MASTER)
   if (!o.input) {
     std::vector<std::string> lines;
     std::string final_line;
@@ -192,7 +191,6 @@ int chain(const ChainOptions& o) {
     std::printf("%s\n", final_line.c_str());
     return status;
   }
-#endif
   auto r = load_capture(o.path, status);
   if (!r) return status;
   const auto links = input_chain(r->capture);
@@ -231,21 +229,17 @@ int verify(const VerifyOptions& o) {
   const bool wants_final = o.write ? !o.input_only
                                    : expected_text.find("\nfinal ") != std::string::npos ||
                                          expected_text.rfind("final ", 0) == 0;
-#if defined(IMC_REPLAY_HAS_MASTER)
   if (wants_final) {
     std::vector<std::string> lines;
     std::string final_line;
     if (!master_chain_lines(o.capture_path, lines, final_line, status)) return status;
     computed.push_back(final_line);
   }
-#else
-  (void)wants_final;
-#endif
   if (o.write) {
     std::string text =
         "# Expected hashes of " + file_name(o.capture_path) + " (imc-replay verify).\n";
     for (const std::string& line : computed) text += line + "\n";
-    if (auto s = write_file(
+    if (auto s = record::write_file(
             hash_path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
         !s) {
       log(Level::error, s.error().message());

@@ -14,12 +14,12 @@
 #endif
 
 #include "app/json.h"
+#include "master/master_replay.h"
 #include "protocol/bytes.h"
+#include "record/file_io.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
-#include "replay/file_io.h"
 #include "replay/harness.h"
-#include "replay/master_replay.h"
 #if !defined(_WIN32)
 #include "replay/cli/process_run.h"
 #endif
@@ -30,14 +30,14 @@ namespace {
 
 using imc::app::json_escape;
 
-std::optional<Capture> load_whole_capture(const std::string& path, int& status) {
-  auto bytes = read_file(path);
+std::optional<record::Capture> load_whole_capture(const std::string& path, int& status) {
+  auto bytes = record::read_file(path);
   if (!bytes) {
     log(Level::error, bytes.error().message());
     status = kExitUsage;
     return std::nullopt;
   }
-  CaptureRead r = read_capture(bytes.value());
+  record::CaptureRead r = record::read_capture(bytes.value());
   if (r.error) {
     log(Level::error, path + ": " + r.error->message() + " (replaying the " +
                           std::to_string(r.capture.events.size()) + " events before it)");
@@ -104,7 +104,7 @@ int run(const RunOptions& o) {
   if (!capture) return status;
   if (o.seconds > 0.0) {
     const auto limit = static_cast<std::uint64_t>(o.seconds * 1e6);
-    std::erase_if(capture->events, [&](const InputEvent& e) { return e.time_us >= limit; });
+    std::erase_if(capture->events, [&](const record::InputEvent& e) { return e.time_us >= limit; });
   }
   HarnessOptions h;
   h.replicas = o.replicas;
@@ -232,14 +232,14 @@ bool master_chain_lines(const std::string& capture_path, std::vector<std::string
                         std::string& final_line, int& status) {
   auto capture = load_whole_capture(capture_path, status);
   if (!capture) return false;
-  auto run = run_master(*capture);
+  auto run = master::run_master(*capture);
   if (!run) {
     log(Level::error, run.error().message());
     status = kExitUsage;
     return false;
   }
   std::uint64_t seq = 0;
-  for (const master::LogEntry& e : run.value().log) {
+  for (const record::LogEntry& e : run.value().log) {
     seq = protocol::sequence_number(e.command);
     lines.push_back("seq " + std::to_string(seq) + " " +
                     std::string(protocol::command_name(e.command)) + " " +

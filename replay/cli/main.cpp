@@ -6,10 +6,8 @@
 
 #include "imc/version.h"
 #include "replay/cli/commands.h"
-#include "replay/cli/log.h"
-#if defined(IMC_REPLAY_HAS_MASTER)
 #include "replay/cli/engine_commands.h"
-#endif
+#include "replay/cli/log.h"
 #if defined(IMC_REPLAY_HAS_RENDER)
 #include "replay/cli/render_command.h"
 #endif
@@ -56,7 +54,6 @@ int main(int argc, char** argv) {
   verify_cmd->add_flag("--input-only", ver.input_only,
                        "with --write: only the input chain, not the master's");
 
-#if defined(IMC_REPLAY_HAS_MASTER)
   RunOptions run_o;
   auto* run_cmd = app.add_subcommand(
       "run", "master logic + N replicas in one process, with seeded jitter: the proof");
@@ -107,7 +104,6 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_option("--min-injections", fz.min_injections,
                        "fail unless at least this many faults were injected");
   fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
-#endif
 
 #if defined(IMC_REPLAY_HAS_RENDER)
   RenderCommandOptions ren;
@@ -138,10 +134,8 @@ int main(int argc, char** argv) {
   if (info_cmd->parsed()) return info(info_path, info_json);
   if (chain_cmd->parsed()) return chain(ch);
   if (verify_cmd->parsed()) return verify(ver);
-#if defined(IMC_REPLAY_HAS_MASTER)
   if (run_cmd->parsed()) return run(run_o);
   if (fuzz_cmd->parsed()) return fuzz(fz);
-#endif
 #if defined(IMC_REPLAY_HAS_RENDER)
   if (render_cmd->parsed()) {
     if (ren.config_path.empty()) ren.config_path = config_path;  // imc-replay --config X render ...

@@ -19,12 +19,12 @@
 
 #include "app/json.h"
 #include "config/config.h"
+#include "master/master_replay.h"
 #include "protocol/bytes.h"
+#include "record/command_log.h"
+#include "record/file_io.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
-#include "replay/command_log.h"
-#include "replay/file_io.h"
-#include "replay/master_replay.h"
 
 namespace imc::replay::cli {
 
@@ -211,12 +211,12 @@ fs::path own_dir() {
 int run_processes(const ProcessRunOptions& o) {
   const auto started = Clock::now();
   // The capture, as the in-process replay sees it (a leading slice with --seconds).
-  auto bytes = read_file(o.capture_path);
+  auto bytes = record::read_file(o.capture_path);
   if (!bytes) {
     log(Level::error, bytes.error().message());
     return kExitUsage;
   }
-  CaptureRead read = read_capture(bytes.value());
+  record::CaptureRead read = record::read_capture(bytes.value());
   if (!read.has_header) {
     log(Level::error, o.capture_path + ": " + read.error->message());
     return kExitDamaged;
@@ -227,12 +227,12 @@ int run_processes(const ProcessRunOptions& o) {
                           std::to_string(read.capture.events.size()) + " events before it)");
     status = kExitDamaged;
   }
-  Capture capture = std::move(read.capture);
+  record::Capture capture = std::move(read.capture);
   if (o.seconds > 0.0) {
     const auto limit = static_cast<std::uint64_t>(o.seconds * 1e6);
-    std::erase_if(capture.events, [&](const InputEvent& e) { return e.time_us >= limit; });
+    std::erase_if(capture.events, [&](const record::InputEvent& e) { return e.time_us >= limit; });
   }
-  auto reference = run_master(capture);
+  auto reference = master::run_master(capture);
   if (!reference) {
     log(Level::error, reference.error().message());
     return kExitUsage;
@@ -247,7 +247,7 @@ int run_processes(const ProcessRunOptions& o) {
   // The room configuration the capture was made in (the bundled one when it has none);
   // the master takes its quality from it.
   if (capture.info.config_toml.empty()) {
-    auto fallback = read_file(IMC_DEFAULT_CONFIG);
+    auto fallback = record::read_file(IMC_DEFAULT_CONFIG);
     if (!fallback) {
       log(Level::error, fallback.error().message());
       return kExitUsage;
@@ -300,7 +300,7 @@ int run_processes(const ProcessRunOptions& o) {
   }
   const fs::path work = tmpl;
   const fs::path capture_file = work / "session.capture";
-  if (auto s = write_file(capture_file.string(), encode_capture(capture)); !s) {
+  if (auto s = record::write_file(capture_file.string(), record::encode_capture(capture)); !s) {
     log(Level::error, s.error().message());
     return kExitUsage;
   }
@@ -308,8 +308,8 @@ int run_processes(const ProcessRunOptions& o) {
   if (room) {
     const fs::path cfg = work / "room.toml";
     const std::string& t = capture.info.config_toml;
-    if (auto s = write_file(cfg.string(),
-                            std::span(reinterpret_cast<const std::uint8_t*>(t.data()), t.size()));
+    if (auto s = record::write_file(
+            cfg.string(), std::span(reinterpret_cast<const std::uint8_t*>(t.data()), t.size()));
         !s) {
       log(Level::error, s.error().message());
       return kExitUsage;
@@ -364,28 +364,29 @@ int run_processes(const ProcessRunOptions& o) {
                                    "0", "--capture", capture_file.string()})) {
     track_port = wait_port(0);
   }
-  if (track_port && start_child("imc-master", {(bin / "imc-master").string(),
-                                               "--headless",
-                                               "--lockstep",
-                                               "--wait-replicas",
-                                               std::to_string(o.replicas),
-                                               "--tracking",
-                                               "127.0.0.1:" + std::to_string(*track_port),
-                                               "--listen",
-                                               "127.0.0.1:0",
-                                               "--no-sync",
-                                               "--rate",
-                                               rate,
-                                               "--session-start",
-                                               format_utc(session_start_of(capture.info)),
-                                               "--stall-timeout-ms",
-                                               "600000",
-                                               "--command-log",
-                                               (work / "master.clog").string(),
-                                               "--replica-queue-limit",
-                                               std::to_string(1ull << 31),
-                                               "--operator-events",
-                                               capture_file.string()})) {
+  if (track_port &&
+      start_child("imc-master", {(bin / "imc-master").string(),
+                                 "--headless",
+                                 "--lockstep",
+                                 "--wait-replicas",
+                                 std::to_string(o.replicas),
+                                 "--tracking",
+                                 "127.0.0.1:" + std::to_string(*track_port),
+                                 "--listen",
+                                 "127.0.0.1:0",
+                                 "--no-sync",
+                                 "--rate",
+                                 rate,
+                                 "--session-start",
+                                 record::format_utc(record::session_start_of(capture.info)),
+                                 "--stall-timeout-ms",
+                                 "600000",
+                                 "--command-log",
+                                 (work / "master.clog").string(),
+                                 "--replica-queue-limit",
+                                 std::to_string(1ull << 31),
+                                 "--operator-events",
+                                 capture_file.string()})) {
     master_port = wait_port(1);
   }
   if (master_port) {
@@ -455,11 +456,11 @@ int run_processes(const ProcessRunOptions& o) {
   std::string log_check;
   bool log_same = false;
   if (failure.empty()) {
-    auto clog = read_file((work / "master.clog").string());
+    auto clog = record::read_file((work / "master.clog").string());
     if (!clog) {
       log_check = clog.error().message();
     } else {
-      const CommandLogRead lr = read_command_log(clog.value());
+      const record::CommandLogRead lr = record::read_command_log(clog.value());
       const auto& want = reference.value().log;
       const auto& got = lr.log.entries;
       std::size_t i = 0;

@@ -8,12 +8,14 @@
 
 #include "master/gui/live_view.h"
 #include "master/master_core.h"
+#include "master/master_replay.h"
 #include "master/tool_selection.h"
 #include "mesh/import.h"
 #include "mesh/io_ply.h"
 #include "mesh/normals.h"
 #include "protocol/bytes.h"
 #include "protocol/tracking.h"
+#include "record/file_io.h"
 #include "render/mesh_surface.h"
 #include "render/mesh_thumbnail.h"
 #include "render/offscreen.h"
@@ -24,8 +26,6 @@
 #include "render/view_layout.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/log.h"
-#include "replay/file_io.h"
-#include "replay/master_replay.h"
 
 namespace imc::replay::cli {
 
@@ -93,7 +93,7 @@ render::GalleryState gallery_of(render::Offscreen& offscreen,
   return gallery;
 }
 
-ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
+ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
                              std::optional<std::uint64_t> at_seq) {
   ReplayOutcome out;
   if (!capture.initial_scene.empty()) {
@@ -104,8 +104,9 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
   }
   auto r = std::make_unique<ReplayedScene>();
   r->config = config;
-  MasterReplay master(capture.info);
-  master::InputAssembler poses;  // the same assembly MasterReplay makes: the sync buffer's poses
+  master::MasterReplay master(capture.info);
+  master::InputAssembler
+      poses;  // the same assembly master::MasterReplay makes: the sync buffer's poses
   // With --at the Scene is built as a replica builds it, one command at a time, and
   // stops exactly at that seq (one event may cause several commands).
   std::optional<replica::Scene> own;
@@ -140,9 +141,9 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
   };
   take(master.start());
   note_message(0);
-  for (const InputEvent& e : capture.events) {
+  for (const record::InputEvent& e : capture.events) {
     if (reached) break;
-    if (e.kind == EventKind::tracking_reply) {
+    if (e.kind == record::EventKind::tracking_reply) {
       const auto parsed = protocol::parse_reply(e.reply);
       if (parsed.ok()) r->input = poses.from_tracking(*parsed.value, e.time_us);
     }
@@ -164,7 +165,7 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
       return out;
     }
     // The replica-style Scene must be the master's at that seq (a replay bug otherwise).
-    for (const master::LogEntry& entry : master.core().log().entries()) {
+    for (const record::LogEntry& entry : master.core().log().entries) {
       if (protocol::sequence_number(entry.command) == *at_seq && entry.post_hash != own->hash()) {
         out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
                     protocol::hex64(own->hash()) + " differs from the master's " +
@@ -183,12 +184,12 @@ ReplayOutcome replay_capture(const Capture& capture, const config::Config& confi
 LoadedCapture load_capture_for_render(const std::string& capture_path,
                                       const std::string& config_path) {
   LoadedCapture out;
-  auto bytes = read_file(capture_path);
+  auto bytes = record::read_file(capture_path);
   if (!bytes) {
     out.error = bytes.error().message();
     return out;
   }
-  CaptureRead read = read_capture(bytes.value());
+  record::CaptureRead read = record::read_capture(bytes.value());
   if (read.error) {
     if (!read.has_header) {
       out.error = capture_path + ": " + read.error->message();

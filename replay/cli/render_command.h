@@ -18,10 +18,10 @@
 #include "master/input_frame.h"
 #include "master/master_core.h"
 #include "protocol/command.h"
+#include "record/capture.h"
 #include "render/offscreen.h"
 #include "render/view_renderer.h"
 #include "render/view_state.h"
-#include "replay/capture.h"
 #include "replica/scene.h"
 
 namespace imc::replay::cli {
@@ -68,14 +68,14 @@ ReplayOutcome replay_capture_file(const std::string& capture_path, const std::st
 // so a bad view name is reported before the replay), then the replay.
 struct LoadedCapture {
   bool ok = false;
-  Capture capture;
+  record::Capture capture;
   config::Config config;
   std::string error;
   bool damaged = false;  // cut short: the intact part is kept (logged)
 };
 LoadedCapture load_capture_for_render(const std::string& capture_path,
                                       const std::string& config_path);
-ReplayOutcome replay_capture(const Capture& capture, const config::Config& config,
+ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
                              std::optional<std::uint64_t> at_seq);
 
 // The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's

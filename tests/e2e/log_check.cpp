@@ -8,8 +8,8 @@
 #include <string>
 
 #include "protocol/bytes.h"
-#include "replay/command_log.h"
-#include "replay/file_io.h"
+#include "record/command_log.h"
+#include "record/file_io.h"
 #include "replica/scene.h"
 
 int main(int argc, char** argv) {
@@ -18,12 +18,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: imc-e2e-logcheck COMMAND_LOG\n");
     return 2;
   }
-  auto bytes = replay::read_file(argv[1]);
+  auto bytes = imc::record::read_file(argv[1]);
   if (!bytes) {
     std::fprintf(stderr, "%s\n", bytes.error().message().c_str());
     return 2;
   }
-  const auto read = replay::read_command_log(bytes.value());
+  const auto read = imc::record::read_command_log(bytes.value());
   if (!read.complete()) {
     std::fprintf(stderr, "%s: %s\n", argv[1], read.error->message().c_str());
     return 3;
@@ -38,13 +38,13 @@ int main(int argc, char** argv) {
   for (const auto& e : read.log.entries) {
     const auto applied = scene.apply(e.command);
     if (!applied) {
-      std::fprintf(stderr, "seq %llu refused: %s\n", static_cast<unsigned long long>(e.seq),
+      std::fprintf(stderr, "seq %llu refused: %s\n", static_cast<unsigned long long>(e.seq()),
                    applied.rejection().message().c_str());
       return 1;
     }
     if (scene.hash() != e.post_hash) {
       std::fprintf(stderr, "seq %llu: hash %s != log's %s\n",
-                   static_cast<unsigned long long>(e.seq), protocol::hex64(scene.hash()).c_str(),
+                   static_cast<unsigned long long>(e.seq()), protocol::hex64(scene.hash()).c_str(),
                    protocol::hex64(e.post_hash).c_str());
       return 1;
     }

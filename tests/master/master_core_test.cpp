@@ -61,11 +61,12 @@ TEST_CASE("master core: the scripted session makes every kind of command, logged
   CHECK(n.at("SELECT") == 4);
   CHECK(n.at("SET_CURSOR_RADIUS") == 3);  // the start radius is the default: not sent
   CHECK(n.at("MESSAGE") >= 5);
-  const CommandLog& log = r.master.log();
-  CHECK(log.size() == r.sent.size());
+  const record::CommandLog& log = r.master.log();
+  CHECK(log.entries.size() == r.sent.size());
   CHECK(log.last_seq() == r.sent.size());
   CHECK(log.last_hash() == r.master.scene().hash());
-  CHECK_FALSE(log.check_chain(replica::Scene{}.hash()).has_value());
+  CHECK(log.initial_hash == replica::Scene{}.hash());
+  CHECK(record::check_chain(log).ok());
   // Pipe 1 was extended by the second stroke, pipe 2 is new.
   const auto& pipes = r.master.scene().state().pipes.set.pipes;
   REQUIRE(pipes.size() == 2);
@@ -78,7 +79,8 @@ TEST_CASE("master core: the scripted session makes every kind of command, logged
 TEST_CASE("master core: the same input frames give the identical command log") {
   const Run& a = run();
   Run b;
-  const auto ea = a.master.log().entries(), eb = b.master.log().entries();
+  const auto& ea = a.master.log().entries;
+  const auto& eb = b.master.log().entries;
   for (std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i) {
     if (!(ea[i] == eb[i])) {
       FAIL_CHECK("first difference at entry " << i << " " << command_name(ea[i].command));

@@ -1,12 +1,6 @@
 # imc_replay_tests: every tests/replay/*_test.cpp in one doctest binary, plus the
 # program-level checks CI runs: verify of every bundled capture, fuzzing, the matrix.
 file(GLOB replay_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(NOT TARGET imc_master)
-  list(FILTER replay_tests EXCLUDE REGEX "/(harness|master_replay|lockstep|save_names|capture_start|operator_events)_test\\.cpp$")
-else()
-  # operator_events_test records through imc-master's own recording code.
-  list(APPEND replay_tests ${PROJECT_SOURCE_DIR}/master/cli/session_files.cpp)
-endif()
 if(replay_tests AND TARGET imc_replay)
   imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay)
 endif()
@@ -36,15 +30,13 @@ endif()
 # With the engine: the nine-instance proof on a capture and the fuzzing budget of CI
 # (>= 200 jitter seeds, >= 200 injections, on the shortest capture; IMC_FUZZ_SEEDS
 # raises the seed count for nightly runs).
-if(TARGET imc_master)
-  set(replay_ci_capture ${PROJECT_SOURCE_DIR}/captures/pipe_sketch.capture)
-  add_test(NAME replay_run_nine COMMAND imc-replay run ${replay_ci_capture} --replicas 8 --jitter-seed 1)
-  set_tests_properties(replay_run_nine PROPERTIES LABELS replay TIMEOUT 300
-                       PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
-  add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture} --seeds 200 --inject 0.0003 --min-injections 200 --json)
-  set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
-                       PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
-endif()
+set(replay_ci_capture ${PROJECT_SOURCE_DIR}/captures/pipe_sketch.capture)
+add_test(NAME replay_run_nine COMMAND imc-replay run ${replay_ci_capture} --replicas 8 --jitter-seed 1)
+set_tests_properties(replay_run_nine PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture} --seeds 200 --inject 0.0003 --min-injections 200 --json)
+set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
 
 # run --processes: the nine-instance proof through real imc-tracksim, imc-master and eight
 # imc-replica processes over loopback, on the whole CI capture (about 1 s: the master
@@ -52,7 +44,7 @@ endif()
 # then loads (the live master must name the save as the replay does). Then two failures
 # it must report (non-zero exit) without leaving a program running: a wrong expected
 # hash, a replica that the master refuses (it exits early with status 3), a timeout.
-if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN32 AND IMC_BASH)
+if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN32 AND IMC_BASH)
   set(processes_check ${IMC_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/processes_check.sh)
   set(processes_run $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes
@@ -83,11 +75,11 @@ if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc
                    $<TARGET_FILE:imc-replay> run ${CMAKE_BINARY_DIR}/tests/joystick_session.capture --processes
                    --timeout 200)
   set_tests_properties(e2e_replay_processes_joystick PROPERTIES FIXTURES_REQUIRED replay_joystick_capture)
-  # A capture with operator events and the joystick prompt (written by imc_replay_tests
+  # A capture with operator events and the joystick prompt (written by imc_master_tests
   # through imc-master's recording code): the lockstep master gets them with
   # --operator-events and must make the in-process log.
   add_test(NAME e2e_replay_processes_gui_setup
-           COMMAND imc_replay_tests "--test-case=operator events: a GUI session*")
+           COMMAND imc_master_tests "--test-case=operator events: a GUI session*")
   set_tests_properties(e2e_replay_processes_gui_setup PROPERTIES FIXTURES_SETUP replay_gui_capture)
   add_test(NAME e2e_replay_processes_gui
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"

@@ -6,10 +6,11 @@
 #include <string>
 
 #include "protocol/tracksim_script.h"
-#include "replay/capture.h"
-#include "replay/file_io.h"
+#include "record/capture.h"
+#include "record/file_io.h"
 #include "replay/script_capture.h"
 
+using namespace imc::record;
 using namespace imc::replay;
 
 namespace {

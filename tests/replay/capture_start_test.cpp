@@ -8,14 +8,17 @@
 #include <string>
 #include <variant>
 
+#include "master/master_replay.h"
 #include "protocol/command.h"
 #include "protocol/tracksim_script.h"
-#include "replay/file_io.h"
+#include "record/file_io.h"
 #include "replay/harness.h"
-#include "replay/master_replay.h"
 #include "replay/script_capture.h"
 
+using namespace imc::record;
 using namespace imc::replay;
+using imc::master::MasterReplay;
+using imc::master::run_master;
 
 namespace {
 

@@ -6,15 +6,18 @@
 #include <set>
 #include <string>
 
+#include "master/master_replay.h"
 #include "protocol/tracksim_script.h"
-#include "replay/file_io.h"
+#include "record/file_io.h"
 #include "replay/harness.h"
-#include "replay/master_replay.h"
 #include "replay/scene_diff.h"
 #include "replay/script_capture.h"
 #include "replica/corruption.h"
 
+using namespace imc::record;
 using namespace imc::replay;
+using imc::master::MasterReplay;
+using imc::master::run_master;
 
 namespace {
 
@@ -132,9 +135,10 @@ TEST_CASE("master replay: the same capture gives the same hash-chained log") {
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   CHECK(a.value().log == b.value().log);
-  imc::master::CommandLog log;
-  for (const auto& e : a.value().log) log.append(e.command, e.post_hash);
-  CHECK_FALSE(log.check_chain(imc::replica::Scene().hash()).has_value());
+  imc::record::CommandLog log;
+  log.initial_hash = imc::replica::Scene().hash();
+  log.entries = a.value().log;
+  CHECK(imc::record::check_chain(log).ok());
   CHECK(a.value().final_hash == a.value().log.back().post_hash);
 }
 
@@ -142,7 +146,7 @@ TEST_CASE("scene diff: names the corrupted vertex") {
   MasterReplay m(CaptureInfo{});
   (void)m.start();
   imc::replica::Scene a;
-  for (const auto& e : m.core().log().entries()) REQUIRE(a.apply(e.command).ok());
+  for (const auto& e : m.core().log().entries) REQUIRE(a.apply(e.command).ok());
   imc::replica::Scene b = a;
   CHECK(scene_differences(a, b).empty());
   REQUIRE(imc::replica::corrupt(b, imc::replica::CorruptionKind::vertex, 5).ok());

@@ -10,13 +10,16 @@
 #include "protocol/bytes.h"
 #include "protocol/command.h"
 
+#include "master/master_replay.h"
 #include "protocol/tracksim_script.h"
-#include "replay/file_io.h"
-#include "replay/lockstep.h"
-#include "replay/master_replay.h"
+#include "record/file_io.h"
+#include "record/lockstep.h"
 #include "replay/script_capture.h"
 
+using namespace imc::record;
 using namespace imc::replay;
+using imc::master::MasterReplay;
+using imc::master::run_master;
 
 namespace {
 

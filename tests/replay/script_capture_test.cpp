@@ -6,6 +6,7 @@
 #include "replay/input_chain.h"
 #include "replay/script_capture.h"
 
+using namespace imc::record;
 using namespace imc::replay;
 namespace p = imc::protocol;
 

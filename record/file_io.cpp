@@ -1,10 +1,10 @@
-#include "replay/file_io.h"
+#include "record/file_io.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 
-namespace imc::replay {
+namespace imc::record {
 
 namespace {
 
@@ -52,4 +52,4 @@ protocol::Status write_file(const std::string& path, std::span<const std::uint8_
   return protocol::Ok{};
 }
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -3,10 +3,10 @@
 #include <doctest/doctest.h>
 
 #include "protocol/bytes.h"
-#include "replay/capture.h"
-#include "replay/file_io.h"
+#include "record/capture.h"
+#include "record/file_io.h"
 
-using namespace imc::replay;
+using namespace imc::record;
 
 namespace {
 

@@ -2,9 +2,9 @@
 #include <doctest/doctest.h>
 
 #include "protocol/bytes.h"
-#include "replay/command_log.h"
+#include "record/command_log.h"
 
-using namespace imc::replay;
+using namespace imc::record;
 namespace p = imc::protocol;
 
 namespace {
@@ -25,7 +25,7 @@ CommandLog sample_log(std::uint64_t n) {
       c = p::SetColor{seq, {0.5f, 0.25f, 0.125f, 1.0f}, hash};
     }
     hash = hash * 31 + seq;
-    log.entries.push_back({seq, hash, c});
+    log.append(c, hash);
     if (seq % 100 == 0) log.keyframes.push_back({seq, hash, Bytes(seq / 10, 7)});
   }
   return log;
@@ -64,6 +64,25 @@ TEST_CASE("command log: the writer refuses a broken chain") {
   CHECK(w.add_keyframe(0x12, Bytes{}).error().message() ==
         "command log seq 1 at offset 0: keyframe hash: expected 0x0000000000000011, got "
         "0x0000000000000012");
+}
+
+TEST_CASE("command log: check_chain names the first entry that does not continue the chain") {
+  CommandLog log = sample_log(5);
+  CHECK(check_chain(log).ok());
+  CHECK(check_link(0, 0x1000, log.entries[0].command).ok());
+  log.entries[2].post_hash ^= 1;  // entry 3's command no longer follows it
+  const p::Error e = check_chain(log).error();
+  CHECK(e.context == "command log entry 3");
+  CHECK(e.field == "pre_state_hash");
+  CHECK(e.expected == p::hex64(log.entries[2].post_hash));
+  CHECK(e.got == p::hex64(log.entries[2].post_hash ^ 1));
+  log = sample_log(5);
+  log.entries.erase(log.entries.begin() + 1);
+  const p::Error gap = check_chain(log).error();
+  CHECK(gap.context == "command log entry 1");
+  CHECK(gap.field == "seq");
+  CHECK(gap.expected == "2");
+  CHECK(gap.got == "3");
 }
 
 TEST_CASE("command log: a chunk whose chain does not continue is an error naming the entry") {

@@ -6,12 +6,12 @@
 #include <string>
 #include <variant>
 
+#include "master/master_replay.h"
 #include "protocol/command.h"
-#include "replay/file_io.h"
-#include "replay/master_replay.h"
+#include "record/file_io.h"
 
-using namespace imc::replay;
-using imc::master::CivilTime;
+using namespace imc::record;
+using namespace imc::master;
 
 namespace {
 
@@ -31,25 +31,7 @@ std::vector<std::string> loaded_names(const MasterRun& run) {
   return names;
 }
 
-std::string text(const CivilTime& t) {
-  return format_utc(t);
-}
-
 }  // namespace
-
-TEST_CASE("save names: civil time plus capture seconds carries through days, months, leap years") {
-  CHECK(text(civil_plus(kReplayStart, 0)) == "2026-01-01T00:00:00Z");
-  CHECK(text(civil_plus(kReplayStart, 61999999)) == "2026-01-01T00:01:01Z");  // whole seconds only
-  CHECK(text(civil_plus(*parse_utc("2026-12-31T23:59:30Z"), 45000000)) == "2027-01-01T00:00:15Z");
-  CHECK(text(civil_plus(*parse_utc("2028-02-28T23:00:00Z"), 3600000000)) == "2028-02-29T00:00:00Z");
-  CHECK(text(civil_plus(*parse_utc("2027-02-28T23:00:00Z"), 3600000000)) == "2027-03-01T00:00:00Z");
-  CHECK(parse_utc("2026-12-12T09:30:05Z").has_value());
-  CHECK_FALSE(parse_utc("2026-02-29T00:00:00Z"));  // not a leap year
-  CHECK_FALSE(parse_utc("2026-04-31T00:00:00Z"));
-  CHECK_FALSE(parse_utc("2026-12-12 09:30:05Z"));
-  CHECK_FALSE(parse_utc("2026-12-12T24:00:00Z"));
-  CHECK_FALSE(parse_utc(""));
-}
 
 TEST_CASE("save names: a session that saves then loads replays identically, named from its start") {
   Capture c = mixed_session();

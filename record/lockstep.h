@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "protocol/tracking.h"
-#include "replay/capture.h"
+#include "record/capture.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 struct LockstepReply {
   std::uint64_t tick = 0;         // time_us / period_us of the capture event
@@ -43,4 +43,4 @@ struct LockstepOperator {
 [[nodiscard]] const LockstepReply* lockstep_reply_at_or_after(
     const std::vector<LockstepReply>& replies, std::uint64_t tick);
 
-}  // namespace imc::replay
+}  // namespace imc::record

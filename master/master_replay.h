@@ -1,4 +1,4 @@
-// Drives the master's input-to-command logic (master::MasterCore) from a capture, as
+// Drives the master's input-to-command logic (MasterCore) from a capture, as
 // imc-master would from its live inputs: each tracking reply is parsed and assembled
 // into an InputFrame with the event's capture time, joystick events update the real
 // joystick's buttons, timeouts produce no frame (the master holds the last pose),
@@ -17,51 +17,39 @@
 
 #include "master/input_frame.h"
 #include "master/master_core.h"
-#include "replay/capture.h"
+#include "record/capture.h"
+#include "record/civil_time.h"
 
-namespace imc::replay {
+namespace imc::master {
 
-[[nodiscard]] master::MasterOptions master_options_for(const CaptureInfo& info);
-
-// Save names (live imc-master and replay alike): the session's start (CaptureInfo::
-// start_utc) plus the whole seconds of the saving frame's capture time, so a capture
-// that saves and then loads replays to the same LOAD_MESH. Old captures (no start
-// time) use kReplayStart.
-inline constexpr master::CivilTime kReplayStart{2026, 1, 1, 0, 0, 0};
-// "YYYY-MM-DDTHH:MM:SSZ" -> civil time; nullopt unless exactly that form and a real date.
-[[nodiscard]] std::optional<master::CivilTime> parse_utc(std::string_view text);
-[[nodiscard]] std::string format_utc(const master::CivilTime& t);
-// `start` plus floor(time_us / 1e6) seconds, carried through days, months and years.
-[[nodiscard]] master::CivilTime civil_plus(const master::CivilTime& start, std::uint64_t time_us);
-// The start a capture's saves are named from (kReplayStart when it has none).
-[[nodiscard]] master::CivilTime session_start_of(const CaptureInfo& info);
+[[nodiscard]] MasterOptions master_options_for(const record::CaptureInfo& info);
 
 class MasterReplay {
  public:
-  explicit MasterReplay(const CaptureInfo& info);
+  explicit MasterReplay(const record::CaptureInfo& info);
   // The master's start commands (quality, default landscape, radius, welcome).
   std::vector<protocol::Command> start();
   // The commands one event causes (already applied to the master's Scene and logged).
-  std::vector<protocol::Command> feed(const InputEvent& event);
+  std::vector<protocol::Command> feed(const record::InputEvent& event);
   // SERVER_SHUTDOWN after the last command, as a master that exits sends it.
   std::vector<protocol::Command> finish();
 
-  [[nodiscard]] const master::MasterCore& core() const { return core_; }
+  [[nodiscard]] const MasterCore& core() const { return core_; }
   [[nodiscard]] std::uint64_t malformed_replies() const { return malformed_; }
   // Operator commands the master's Scene refused (imc-master logs and drops them too).
   [[nodiscard]] std::uint64_t refused_operator_commands() const { return refused_; }
   // The saves offered as load slots so far, newest first (imc-replay render's gallery).
-  [[nodiscard]] const std::vector<master::SavedMesh>& recent_saves() const { return saves_; }
+  [[nodiscard]] const std::vector<SavedMesh>& recent_saves() const { return saves_; }
 
  private:
-  std::vector<protocol::Command> feed_input(const InputEvent& event);
+  std::vector<protocol::Command> feed_input(const record::InputEvent& event);
   void take_saves(std::uint64_t time_us);
 
-  master::CivilTime start_;
-  master::MasterCore core_;
-  std::vector<master::SavedMesh> saves_;  // newest first, at most five
-  master::InputAssembler assembler_;
-  master::JoystickSample joystick_;
+  record::CivilTime start_;
+  MasterCore core_;
+  std::vector<SavedMesh> saves_;  // newest first, at most five
+  InputAssembler assembler_;
+  JoystickSample joystick_;
   bool has_joystick_ = false;
   std::uint64_t malformed_ = 0;
   std::uint64_t refused_ = 0;
@@ -71,10 +59,10 @@ class MasterReplay {
 // The whole capture through the master; the initial scene must be the default one
 // (MasterCore starts from it). Returns the finished MasterReplay's log via `out`.
 struct MasterRun {
-  std::vector<master::LogEntry> log;
+  std::vector<record::LogEntry> log;
   std::uint64_t malformed_replies = 0;
   std::uint64_t final_hash = 0;
 };
-[[nodiscard]] Result<MasterRun> run_master(const Capture& capture);
+[[nodiscard]] protocol::Result<MasterRun> run_master(const record::Capture& capture);
 
-}  // namespace imc::replay
+}  // namespace imc::master

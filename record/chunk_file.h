@@ -14,7 +14,7 @@
 
 #include "protocol/error.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 using Bytes = std::vector<std::uint8_t>;
 using protocol::Error;
@@ -124,4 +124,4 @@ Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t of
                   protocol::ErrorKind kind, std::string field, std::string expected,
                   std::string got);
 
-}  // namespace imc::replay
+}  // namespace imc::record

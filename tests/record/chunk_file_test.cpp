@@ -3,9 +3,9 @@
 #include <xxhash.h>
 
 #include "protocol/bytes.h"
-#include "replay/chunk_file.h"
+#include "record/chunk_file.h"
 
-using namespace imc::replay;
+using namespace imc::record;
 
 namespace {
 

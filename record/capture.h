@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "protocol/command.h"
-#include "replay/chunk_file.h"
+#include "record/chunk_file.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // Version 2 added CaptureInfo::start_utc; version 3 CaptureInfo::await_button and the
@@ -68,7 +68,7 @@ struct InputEvent {
   EventKind kind = EventKind::tracking_reply;
   std::string reply;          // tracking_reply only
   JoystickEvent joystick;     // joystick only
-  std::uint32_t tool = 0;     // operator_tool only: master::ToolId's value
+  std::uint32_t tool = 0;     // operator_tool only: room::ToolId's value
   protocol::Command command;  // operator_command only, its check data zero
   bool operator==(const InputEvent&) const = default;
 };
@@ -126,4 +126,4 @@ struct CaptureRead {
 };
 [[nodiscard]] CaptureRead read_capture(std::span<const std::uint8_t> file);
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -1,4 +1,4 @@
-#include "replay/chunk_file.h"
+#include "record/chunk_file.h"
 
 #include <cstring>
 
@@ -7,7 +7,7 @@
 
 #include "protocol/bytes.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 using protocol::ErrorKind;
 
@@ -237,4 +237,4 @@ Result<std::optional<Chunk>> ChunkReader::next() {
   return std::optional<Chunk>{std::move(chunk)};
 }
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -1,17 +1,16 @@
-#include "master/cli/session_files.h"
+#include "record/session_files.h"
 
-namespace imc::master::cli {
+namespace imc::record {
 
 namespace {
-void write(std::ofstream& out, const replay::Bytes& bytes) {
+void write(std::ofstream& out, const Bytes& bytes) {
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
 }
 }  // namespace
 
 std::optional<std::string> SessionFiles::open(const std::string& capture_path,
-                                              const std::string& log_path,
-                                              const replay::CaptureInfo& info,
+                                              const std::string& log_path, const CaptureInfo& info,
                                               std::uint64_t initial_hash,
                                               std::span<const std::uint8_t> initial_scene) {
   if (!capture_path.empty()) {
@@ -19,13 +18,13 @@ std::optional<std::string> SessionFiles::open(const std::string& capture_path,
     if (!capture_out_) return capture_path + ": cannot open for writing";
     capture_path_ = capture_path;
     // An empty initial scene means the master's default start scene (replay/capture.h).
-    capture_ = std::make_unique<replay::CaptureWriter>(info, std::span<const std::uint8_t>{});
+    capture_ = std::make_unique<CaptureWriter>(info, std::span<const std::uint8_t>{});
   }
   if (!log_path.empty()) {
     log_out_.open(log_path, std::ios::binary | std::ios::trunc);
     if (!log_out_) return log_path + ": cannot open for writing";
     log_path_ = log_path;
-    log_ = std::make_unique<replay::CommandLogWriter>(info.session_name, initial_hash);
+    log_ = std::make_unique<CommandLogWriter>(info.session_name, initial_hash);
     if (auto s = log_->add_keyframe(initial_hash, initial_scene); !s)
       return log_path + ": " + s.error().message();
   }
@@ -35,16 +34,16 @@ std::optional<std::string> SessionFiles::open(const std::string& capture_path,
 
 void SessionFiles::on_input(std::uint64_t tick_us, bool timeout, const std::string& line) {
   if (!capture_) return;
-  replay::InputEvent e;
+  InputEvent e;
   e.time_us = tick_us;
-  e.kind = timeout ? replay::EventKind::tracking_timeout : replay::EventKind::tracking_reply;
+  e.kind = timeout ? EventKind::tracking_timeout : EventKind::tracking_reply;
   if (!timeout) e.reply = line;
   if (auto s = capture_->add(e); !s)
     fail(capture_path_ + ": event at " + std::to_string(tick_us) + " us: " + s.error().message());
   flush();
 }
 
-void SessionFiles::on_operator(const replay::InputEvent& e) {
+void SessionFiles::on_operator(const InputEvent& e) {
   if (!capture_) return;
   if (auto s = capture_->add(e); !s) {
     fail(capture_path_ + ": operator event at " + std::to_string(e.time_us) +
@@ -79,4 +78,4 @@ std::optional<std::string> SessionFiles::finish() {
   return error_;
 }
 
-}  // namespace imc::master::cli
+}  // namespace imc::record

@@ -1,8 +1,8 @@
-#include "replay/command_log.h"
+#include "record/command_log.h"
 
 #include "protocol/bytes.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 using protocol::ErrorKind;
 
@@ -30,6 +30,37 @@ protocol::Error writer_error(std::uint64_t seq, std::string field, std::string e
 
 }  // namespace
 
+protocol::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
+                            const protocol::Command& next) {
+  auto broken = [](std::string field, std::string expected, std::string got) {
+    return protocol::Error{ErrorKind::bad_value, "", 0, std::move(field), std::move(expected),
+                           std::move(got)};
+  };
+  if (protocol::sequence_number(next) != last_seq + 1) {
+    return broken("seq", std::to_string(last_seq + 1),
+                  std::to_string(protocol::sequence_number(next)));
+  }
+  if (protocol::pre_state_hash(next) != last_hash) {
+    return broken("pre_state_hash", protocol::hex64(last_hash),
+                  protocol::hex64(protocol::pre_state_hash(next)));
+  }
+  return protocol::Ok{};
+}
+
+protocol::Status check_chain(const CommandLog& log) {
+  std::uint64_t seq = 0, hash = log.initial_hash;
+  for (std::size_t i = 0; i < log.entries.size(); ++i) {
+    if (auto s = check_link(seq, hash, log.entries[i].command); !s) {
+      protocol::Error e = s.error();
+      e.context = "command log entry " + std::to_string(i);
+      return e;
+    }
+    seq = log.entries[i].seq();
+    hash = log.entries[i].post_hash;
+  }
+  return protocol::Ok{};
+}
+
 CommandLogWriter::CommandLogWriter(std::string session_name, std::uint64_t initial_hash,
                                    std::uint32_t commands_per_chunk)
     : chunks_(kCommandLogMagic, kCommandLogVersion),
@@ -49,13 +80,9 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
     return writer_error(seq, "command", "a replicated command",
                         std::string(protocol::command_name(command)));
   }
-  if (protocol::sequence_number(command) != seq) {
-    return writer_error(seq, "seq", std::to_string(seq),
-                        std::to_string(protocol::sequence_number(command)));
-  }
-  if (protocol::pre_state_hash(command) != last_hash_) {
-    return writer_error(seq, "pre_state_hash", protocol::hex64(last_hash_),
-                        protocol::hex64(protocol::pre_state_hash(command)));
+  if (auto s = check_link(last_seq_, last_hash_, command); !s) {
+    const protocol::Error& e = s.error();
+    return writer_error(seq, e.field, e.expected, e.got);
   }
   Bytes& records = commands_.records();
   protocol::put_u64(records, seq);
@@ -107,7 +134,7 @@ Bytes encode_command_log(const CommandLog& log) {
   keyframes_at(0);
   for (const LogEntry& e : log.entries) {
     if (!w.add(e.command, e.post_hash)) break;  // a malformed value is the caller's bug
-    keyframes_at(e.seq);
+    keyframes_at(e.seq());
   }
   w.finish();
   return w.take_bytes();
@@ -153,8 +180,9 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
       for (std::uint32_t i = 0; i < n && r.ok(); ++i) {
         LogEntry e;
         const std::uint64_t at = r.offset();
+        std::uint64_t stored_seq = 0;
         Bytes encoded;
-        r.u64("seq", e.seq);
+        r.u64("seq", stored_seq);
         r.u64("post_hash", e.post_hash);
         r.blob("command", encoded);
         if (!r.ok()) break;
@@ -171,17 +199,14 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
           r.fail_at(at, ErrorKind::bad_value, "entry " + std::to_string(i) + " " + field, expected,
                     got);
         };
-        if (e.seq != last_seq + 1) {
-          chain("seq", std::to_string(last_seq + 1), std::to_string(e.seq));
-        } else if (protocol::sequence_number(e.command) != e.seq) {
-          chain("command seq", std::to_string(e.seq),
-                std::to_string(protocol::sequence_number(e.command)));
-        } else if (protocol::pre_state_hash(e.command) != last_hash) {
-          chain("pre_state_hash", protocol::hex64(last_hash),
-                protocol::hex64(protocol::pre_state_hash(e.command)));
+        if (stored_seq != last_seq + 1) {
+          chain("seq", std::to_string(last_seq + 1), std::to_string(stored_seq));
+        } else if (auto link = check_link(last_seq, last_hash, e.command); !link) {
+          const Error& le = link.error();
+          chain(le.field == "seq" ? "command seq" : le.field, le.expected, le.got);
         }
         if (!r.ok()) break;
-        last_seq = e.seq;
+        last_seq = stored_seq;
         last_hash = e.post_hash;
         log.entries.push_back(std::move(e));
       }
@@ -231,4 +256,4 @@ const Keyframe* keyframe_before(const CommandLog& log, std::uint64_t seq) {
   return best;
 }
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -8,9 +8,9 @@
 #include <span>
 #include <string>
 
-#include "replay/chunk_file.h"
+#include "record/chunk_file.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 
@@ -21,4 +21,4 @@ inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 [[nodiscard]] protocol::Status write_file(const std::string& path,
                                           std::span<const std::uint8_t> bytes);
 
-}  // namespace imc::replay
+}  // namespace imc::record

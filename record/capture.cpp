@@ -1,8 +1,8 @@
-#include "replay/capture.h"
+#include "record/capture.h"
 
 #include "protocol/bytes.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 using protocol::ErrorKind;
 
@@ -275,4 +275,4 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
   return out;
 }
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "protocol/command.h"
-#include "replay/chunk_file.h"
+#include "record/chunk_file.h"
 
-namespace imc::replay {
+namespace imc::record {
 
 inline constexpr Magic kCommandLogMagic = {'I', 'M', 'C', '-', 'C', 'L', 'O', 'G'};
 inline constexpr std::uint32_t kCommandLogVersion = 1;
@@ -23,12 +23,22 @@ inline constexpr std::uint32_t kLogHeaderChunk = chunk_type("LOGH");
 inline constexpr std::uint32_t kCommandsChunk = chunk_type("CMDS");
 inline constexpr std::uint32_t kKeyframeChunk = chunk_type("SNAP");
 
+// One link of the chain: a replicated command (it carries its seq and the pre-state
+// hash at fixed offsets) and the Scene hash after applying it. The master's log, the
+// file and every replay hold these.
 struct LogEntry {
-  std::uint64_t seq = 0;
+  protocol::Command command;
   std::uint64_t post_hash = 0;  // Scene hash after applying the command
-  protocol::Command command;    // carries seq and the pre-state hash itself
+  [[nodiscard]] std::uint64_t seq() const { return protocol::sequence_number(command); }
   bool operator==(const LogEntry&) const = default;
 };
+
+// The chain rule, checked only here (the master's log, the writer, the reader): the
+// command after one with seq `last_seq` (0: none yet) that left the Scene at
+// `last_hash` carries seq last_seq + 1 and pre-state hash last_hash. The error is a
+// bad_value naming the field ("seq", "pre_state_hash"); callers add where it was.
+[[nodiscard]] protocol::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
+                                          const protocol::Command& next);
 
 struct Keyframe {
   std::uint64_t seq = 0;   // the state after command `seq` (0 = the initial scene)
@@ -37,13 +47,28 @@ struct Keyframe {
   bool operator==(const Keyframe&) const = default;
 };
 
+// A whole command log: what MasterCore keeps as it runs and what the file holds.
 struct CommandLog {
   std::string session_name;
   std::uint64_t initial_hash = 0;   // Scene hash before seq 1
   std::vector<LogEntry> entries;    // seq 1, 2, 3, ...
-  std::vector<Keyframe> keyframes;  // increasing seq; the first is seq 0
+  std::vector<Keyframe> keyframes;  // increasing seq; the first is seq 0 (files only)
+  void append(protocol::Command command, std::uint64_t post_hash) {
+    entries.push_back(LogEntry{std::move(command), post_hash});
+  }
+  [[nodiscard]] std::uint64_t last_seq() const {
+    return entries.empty() ? 0 : entries.back().seq();
+  }
+  // initial_hash before the first entry
+  [[nodiscard]] std::uint64_t last_hash() const {
+    return entries.empty() ? initial_hash : entries.back().post_hash;
+  }
   bool operator==(const CommandLog&) const = default;
 };
+
+// check_link over every entry from initial_hash on; the error's context names the
+// entry: "command log entry 3".
+[[nodiscard]] protocol::Status check_chain(const CommandLog& log);
 
 class CommandLogWriter {
  public:
@@ -82,4 +107,4 @@ struct CommandLogRead {
 // (nullptr when there is none).
 [[nodiscard]] const Keyframe* keyframe_before(const CommandLog& log, std::uint64_t seq);
 
-}  // namespace imc::replay
+}  // namespace imc::record

@@ -1,9 +1,9 @@
-#include "replay/lockstep.h"
+#include "record/lockstep.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace imc::replay {
+namespace imc::record {
 
 std::uint64_t capture_period_us(const CaptureInfo& info) {
   if (info.tracking_rate_hz == 0) return 0;
@@ -105,4 +105,4 @@ const LockstepReply* lockstep_reply_at_or_after(const std::vector<LockstepReply>
   return it == replies.end() ? nullptr : &*it;
 }
 
-}  // namespace imc::replay
+}  // namespace imc::record

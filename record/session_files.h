@@ -13,20 +13,20 @@
 #include <string>
 
 #include "protocol/command.h"
-#include "replay/capture.h"
-#include "replay/command_log.h"
+#include "record/capture.h"
+#include "record/command_log.h"
 
-namespace imc::master::cli {
+namespace imc::record {
 
 class SessionFiles {
  public:
   // Opens the files that have a path (empty: not written); the error names the path.
   std::optional<std::string> open(const std::string& capture_path, const std::string& log_path,
-                                  const replay::CaptureInfo& info, std::uint64_t initial_hash,
+                                  const CaptureInfo& info, std::uint64_t initial_hash,
                                   std::span<const std::uint8_t> initial_scene);
   void on_input(std::uint64_t tick_us, bool timeout, const std::string& line);
   // An operator input (LiveMasterHooks::on_operator): recorded as it comes.
-  void on_operator(const replay::InputEvent& event);
+  void on_operator(const InputEvent& event);
   void on_command(const protocol::Command& command, std::uint64_t post_hash);
   // Writes the end chunks and closes; returns the first error seen, if any.
   std::optional<std::string> finish();
@@ -37,8 +37,8 @@ class SessionFiles {
     if (!error_) error_ = why;
   }
 
-  std::unique_ptr<replay::CaptureWriter> capture_;
-  std::unique_ptr<replay::CommandLogWriter> log_;
+  std::unique_ptr<CaptureWriter> capture_;
+  std::unique_ptr<CommandLogWriter> log_;
   std::ofstream capture_out_;
   std::ofstream log_out_;
   std::string capture_path_;
@@ -46,4 +46,4 @@ class SessionFiles {
   std::optional<std::string> error_;
 };
 
-}  // namespace imc::master::cli
+}  // namespace imc::record

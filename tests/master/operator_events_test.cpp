@@ -11,17 +11,18 @@
 #include <string>
 #include <vector>
 
-#include "master/cli/session_files.h"
 #include "master/input_frame.h"
 #include "master/master_core.h"
+#include "master/master_replay.h"
 #include "protocol/tracking.h"
-#include "replay/command_log.h"
-#include "replay/file_io.h"
-#include "replay/lockstep.h"
-#include "replay/master_replay.h"
+#include "record/command_log.h"
+#include "record/file_io.h"
+#include "record/lockstep.h"
+#include "record/session_files.h"
 
 using namespace imc;
-using namespace imc::replay;
+using namespace imc::record;
+using namespace imc::master;
 
 namespace {
 
@@ -45,7 +46,7 @@ protocol::Command chat(const std::string& text) {
 // (at the last tracking event's time) and applied; saves are named from the session's
 // start plus the last frame's time and offered as load slots; SERVER_SHUTDOWN at the end.
 struct LiveSession {
-  std::vector<master::LogEntry> log;
+  std::vector<record::LogEntry> log;
   std::uint64_t hash = 0;
 };
 
@@ -55,16 +56,16 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
   master::MasterOptions options = master_options_for(info);
   options.await_button = info.await_button;
   master::MasterCore core(options);
-  master::cli::SessionFiles files;
+  record::SessionFiles files;
   const replica::Scene start;
   REQUIRE_FALSE(
       files.open(capture_path, log_path, info, start.hash(), start.to_bytes()).has_value());
-  const master::CivilTime session_start = session_start_of(info);
+  const record::CivilTime session_start = session_start_of(info);
   std::vector<master::SavedMesh> saves;
   std::uint64_t last_event_us = 0, last_frame_us = 0;
   auto send_all = [&](const std::vector<protocol::Command>& commands) {
     for (const auto& c : commands)
-      files.on_command(c, core.log().entries()[protocol::sequence_number(c) - 1].post_hash);
+      files.on_command(c, core.log().entries[protocol::sequence_number(c) - 1].post_hash);
     for (auto& s : core.take_save_requests()) {
       saves.insert(
           saves.begin(),
@@ -114,12 +115,12 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
   const auto finished = files.finish();
   INFO(finished.value_or(""));
   REQUIRE_FALSE(finished.has_value());
-  const auto entries = core.log().entries();
+  const auto& entries = core.log().entries;
   return {{entries.begin(), entries.end()}, core.scene().hash()};
 }
 
 template <class T>
-std::size_t count_of(const std::vector<master::LogEntry>& log) {
+std::size_t count_of(const std::vector<record::LogEntry>& log) {
   std::size_t n = 0;
   for (const auto& e : log) n += std::holds_alternative<T>(e.command);
   return n;
@@ -265,7 +266,7 @@ TEST_CASE(
     }
   }
   (void)core.submit(protocol::ServerShutdown{});
-  const auto entries = core.log().entries();
+  const auto& entries = core.log().entries;
   REQUIRE(entries.size() == rec.live.log.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     INFO("seq " << i + 1);

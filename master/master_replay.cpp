@@ -1,0 +1,123 @@
+#include "master/master_replay.h"
+
+#include "protocol/tracking.h"
+
+namespace imc::master {
+
+MasterOptions master_options_for(const record::CaptureInfo& info) {
+  MasterOptions o;
+  o.quality_edge_length_m = info.quality_edge_length_m;
+  o.await_button = info.await_button;
+  return o;
+}
+
+MasterReplay::MasterReplay(const record::CaptureInfo& info)
+    : start_(record::session_start_of(info)), core_(master_options_for(info)) {}
+
+std::vector<protocol::Command> MasterReplay::start() {
+  return core_.start();
+}
+
+std::vector<protocol::Command> MasterReplay::feed(const record::InputEvent& event) {
+  std::vector<protocol::Command> out = feed_input(event);
+  take_saves(last_frame_us_);
+  return out;
+}
+
+// Saves come back as the newest load slot, as imc-master offers the files it wrote,
+// named as imc-master names them: the session's start plus the time of the last input
+// frame (for a frame's own saves its capture time; for an operator's save from the GUI
+// the frame before it, as imc-master stamps it).
+void MasterReplay::take_saves(std::uint64_t time_us) {
+  for (SaveRequest& r : core_.take_save_requests()) {
+    SavedMesh saved;
+    saved.name = save_file_name(record::civil_plus(start_, time_us), r.tool);
+    saved.format = protocol::MeshFormat::ply;
+    saved.bytes.assign(r.ply_bytes.begin(), r.ply_bytes.end());
+    saves_.insert(saves_.begin(), std::move(saved));
+    if (saves_.size() > 5) saves_.resize(5);
+    core_.set_recent_saves(saves_);
+  }
+}
+
+std::vector<protocol::Command> MasterReplay::feed_input(const record::InputEvent& event) {
+  switch (event.kind) {
+    case record::EventKind::tracking_reply: {
+      const auto parsed = protocol::parse_reply(event.reply);
+      if (!parsed.ok()) {
+        ++malformed_;  // DESIGN.md §6: logged and dropped, the last good pose is kept
+        return {};
+      }
+      last_frame_us_ = event.time_us;
+      return core_.on_input(assembler_.from_tracking(*parsed.value, event.time_us));
+    }
+    case record::EventKind::operator_tool:
+      return core_.use_tool(static_cast<room::ToolId>(event.tool));  // out of range: nothing
+    case record::EventKind::operator_command: {
+      auto done = core_.submit(event.command);
+      if (!done) {
+        ++refused_;  // imc-master logs and drops it the same way
+        return {};
+      }
+      return {std::move(done.value())};
+    }
+    case record::EventKind::tracking_timeout:
+      return {};
+    case record::EventKind::joystick: {
+      Buttons& b = joystick_.buttons;
+      const bool pressed = event.joystick.value >= 0.5f;
+      switch (event.joystick.button) {
+        case 1:
+          b.trigger = event.joystick.value;
+          break;
+        case 2:
+          b.pull_out = pressed;
+          break;
+        case 3:
+          b.cursor_up = pressed;
+          break;
+        case 4:
+          b.push_in = pressed;
+          break;
+        case 5:
+          b.cursor_down = pressed;
+          break;
+        default:
+          return {};
+      }
+      has_joystick_ = true;
+      assembler_.set_joystick(joystick_);
+      return {};
+    }
+  }
+  return {};
+}
+
+std::vector<protocol::Command> MasterReplay::finish() {
+  auto shutdown = core_.submit(protocol::ServerShutdown{});
+  if (!shutdown) return {};
+  return {shutdown.value()};
+}
+
+protocol::Result<MasterRun> run_master(const record::Capture& capture) {
+  if (!capture.initial_scene.empty()) {
+    return protocol::Error{protocol::ErrorKind::bad_value,
+                           "capture",
+                           0,
+                           "initial scene",
+                           "the default start scene (empty)",
+                           std::to_string(capture.initial_scene.size()) + " bytes"};
+  }
+  MasterReplay m(capture.info);
+  (void)m.start();
+  for (const record::InputEvent& e : capture.events) (void)m.feed(e);
+  (void)m.finish();
+  MasterRun run;
+  const auto& entries = m.core().log().entries;
+  run.log.assign(entries.begin(), entries.end());
+  run.malformed_replies = m.malformed_replies();
+  run.final_hash = m.core().scene().hash();
+  return run;
+}
+
+}  // namespace imc::master
