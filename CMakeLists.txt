@@ -13,14 +13,14 @@ enable_testing()
 
 # Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
 # master/gui (the master's GUI and the live programs' views) needs render, so it comes after it.
-foreach(component config app mesh protocol room record replica master render master/gui replay)
+foreach(component config app mesh protocol protocol/net room record tracksim tracksim/net replica master master/net render tracksim/gui master/gui replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
 endforeach()
 
 # Programs come after every library, so any program may link any library that exists.
-foreach(component mesh protocol replica master render replay)
+foreach(component mesh tracksim replica master replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/cli/CMakeLists.txt)
     add_subdirectory(${component}/cli)
   endif()

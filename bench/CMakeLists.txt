@@ -1,22 +1,36 @@
-# Google Benchmark programs: bench/<component>_<what>_bench.cpp -> imc-bench-<component>_<what>,
-# linked against imc_<component> (and imc_<component>_net when it exists).
+# Google Benchmark programs: bench/<name>_bench.cpp -> imc-bench-<name>, each linked
+# with the libraries it measures (the table below). A bench whose libraries this build
+# lacks (headless, core-only) is skipped.
 # Run with --benchmark_format=json (or --benchmark_out=FILE --benchmark_out_format=json).
 if(NOT IMC_HAVE_BENCHMARK)
   return()
 endif()
+set(bench_mesh_core imc_mesh)
+set(bench_mesh_picking imc_mesh)
+set(bench_mesh_tools imc_mesh)
+set(bench_protocol_codec imc_protocol)
+set(bench_protocol_tracking imc_protocol_net imc_tracksim)
+set(bench_replica_apply imc_replica)
+set(bench_master_input imc_master)
+set(bench_master_net imc_master_net imc_replica)
+set(bench_render_views imc_render imc_mesh)
+set(bench_replay_speed imc_replay imc_master imc_record)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source ${bench_sources})
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "_bench$" "" stem "${stem}")
-  string(REGEX MATCH "^[a-z]+" component "${stem}")
-  if(NOT TARGET imc_${component})
-    continue()
+  if(NOT DEFINED bench_${stem})
+    message(FATAL_ERROR "bench/${stem}_bench.cpp: add its libraries to bench/CMakeLists.txt")
   endif()
-  set(deps imc_${component} benchmark::benchmark)
-  if(TARGET imc_${component}_net)
-    list(APPEND deps imc_${component}_net)
+  set(available ON)
+  foreach(dep ${bench_${stem}})
+    if(NOT TARGET ${dep})
+      set(available OFF)
+    endif()
+  endforeach()
+  if(available)
+    imc_program(imc-bench-${stem} SOURCES ${source} DEPS ${bench_${stem}} benchmark::benchmark)
   endif()
-  imc_program(imc-bench-${stem} SOURCES ${source} DEPS ${deps})
 endforeach()
 # Optional comparisons against other libraries (e.g. CGAL) live in sub-folders that
 # skip themselves when the peer is absent; the tests never need them.

@@ -17,7 +17,7 @@
 #include "protocol/net/tcp_client.h"
 #include "protocol/net/tcp_server.h"
 #include "protocol/tracking.h"
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
 using namespace imc::protocol;
 using namespace imc::protocol::net;
@@ -26,7 +26,7 @@ namespace {
 
 // A reply of the size the simulator sends: both targets with noisy numbers, joy0/joy1.
 std::string sample_reply() {
-  auto s = TrackSimScript::parse(
+  auto s = imc::tracksim::TrackSimScript::parse(
       "imc-tracksim-script 1\nnoise tremor 2 tracking 1\nglasses 0 pos 0 1.7 0.5 ypr 10 -12 0\n"
       "glasses 10 pos 1 1.7 0 ypr 60 -10 0\njoystick 0 pos 0.2 1.3 0.2 ypr 0 -20 5\n"
       "joystick 10 pos 0.9 1.2 -0.3 ypr 80 -30 0\ntrigger 0 0.5\n",

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -107,6 +108,16 @@ std::string write_request(const TrackingRequest& request);
 // matches, else the reason (stale replies after a reconnect are dropped with it).
 std::optional<std::string> check_reply_id(const TrackingFrame& reply,
                                           std::optional<std::uint32_t> sent_id);
+
+// What a tracking server answers at one instant (imc-tracksim's script, recording or
+// keyboard; protocol/net/tracking_server.h serves it).
+struct SimSample {
+  TrackingFrame frame;      // no id: the server copies the request's id in
+  bool skip_reply = false;  // a dropped reply: the request gets no answer
+};
+
+// Any motion source (script, recording): the sample at t seconds since the start.
+using SampleSource = std::function<SimSample(double time_s)>;
 
 // Splits a byte stream (chunks split anywhere) into lines ending in '\n'. Holds at most
 // max_line_bytes of an unfinished line plus the last chunk fed. A line longer than the

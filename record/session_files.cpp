@@ -17,7 +17,7 @@ std::optional<std::string> SessionFiles::open(const std::string& capture_path,
     capture_out_.open(capture_path, std::ios::binary | std::ios::trunc);
     if (!capture_out_) return capture_path + ": cannot open for writing";
     capture_path_ = capture_path;
-    // An empty initial scene means the master's default start scene (replay/capture.h).
+    // An empty initial scene means the master's default start scene (record/capture.h).
     capture_ = std::make_unique<CaptureWriter>(info, std::span<const std::uint8_t>{});
   }
   if (!log_path.empty()) {

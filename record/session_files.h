@@ -1,9 +1,10 @@
 // SessionFiles: what `imc-master --record FILE` and `--command-log FILE` write while the
-// session runs: the capture (replay/capture.h: every tracking event at its tick time and
+// session runs: the capture (record/capture.h: every tracking event at its tick time and
 // every operator input from the GUI at its place between them, so
-// `imc-replay` rebuilds the identical command log) and the command log (replay/command_log.h:
+// `imc-replay` rebuilds the identical command log) and the command log (record/command_log.h:
 // the hash chain the master produced). Streams to the file as chunks fill; finish() writes
-// the end chunk. Program-side only (master/net never depends on replay). Single-threaded.
+// the end chunk. Writes files, so it sits at the edge of record (the codecs own no I/O).
+// Single-threaded.
 #pragma once
 
 #include <cstdint>

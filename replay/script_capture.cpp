@@ -2,7 +2,7 @@
 
 namespace imc::replay {
 
-protocol::Result<record::Capture> capture_from_script(const protocol::TrackSimScript& script,
+protocol::Result<record::Capture> capture_from_script(const tracksim::TrackSimScript& script,
                                                       record::CaptureInfo info, double seconds) {
   record::Capture capture;
   const std::uint32_t rate = info.tracking_rate_hz ? info.tracking_rate_hz : 50;

@@ -41,13 +41,13 @@ struct LiveMasterOptions {
   bool lockstep = false;  // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
   std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
   // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
-  // of the session's capture names them (replay/master_replay.h civil_plus).
+  // of the session's capture names them (record/civil_time.h civil_plus).
   record::CivilTime session_start;
   MasterOptions core;
   // Operator events of a capture (imc-master --operator-events, with lockstep): each is
   // applied, like a GUI request, right after the master's `after_frames`-th input frame
   // (0: right after the start commands), so the lockstep master makes the capture's
-  // command log (replay/lockstep.h lockstep_operators).
+  // command log (record/lockstep.h lockstep_operators).
   std::vector<record::LockstepOperator> operator_events;
 };
 

@@ -16,11 +16,10 @@
 #include "protocol/net/clock.h"
 #include "protocol/net/tcp_server.h"
 #include "protocol/tracking.h"
-#include "protocol/tracksim_script.h"
 
 namespace imc::protocol::net {
 
-using FrameSource = SampleSource;  // protocol/tracksim_script.h
+using FrameSource = SampleSource;  // protocol/tracking.h
 
 struct TrackingServerStats {
   std::uint64_t requests = 0;  // well-formed GET lines

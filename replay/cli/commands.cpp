@@ -7,7 +7,6 @@
 
 #include "config/config.h"
 #include "protocol/bytes.h"
-#include "protocol/tracksim_script.h"
 #include "record/capture.h"
 #include "record/command_log.h"
 #include "record/file_io.h"
@@ -15,6 +14,7 @@
 #include "replay/cli/log.h"
 #include "replay/input_chain.h"
 #include "replay/script_capture.h"
+#include "tracksim/script.h"
 
 namespace imc::replay::cli {
 
@@ -76,7 +76,7 @@ int record_script(const RecordOptions& o) {
   auto text = load(o.script_path);
   if (!text) return kExitUsage;
   const std::string_view script_text(reinterpret_cast<const char*>(text->data()), text->size());
-  auto script = protocol::TrackSimScript::parse(script_text, o.script_path);
+  auto script = tracksim::TrackSimScript::parse(script_text, o.script_path);
   if (!script.ok()) {
     log(Level::error, script.error);
     return kExitUsage;

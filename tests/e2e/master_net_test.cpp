@@ -19,7 +19,7 @@
 #include "protocol/net/tcp_client.h"
 #include "protocol/net/tcp_server.h"
 #include "protocol/net/tracking_server.h"
-#include "tests/protocol/net_test_util.h"
+#include "tests/support/net_test_util.h"
 
 using namespace imc;
 using namespace std::chrono_literals;

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "protocol/tracksim_script.h"
 #include "record/capture.h"
 #include "record/file_io.h"
 #include "replay/script_capture.h"
+#include "tracksim/script.h"
 
 using namespace imc::record;
 using namespace imc::replay;
@@ -52,7 +52,7 @@ TEST_CASE("bundled captures: re-recording each script gives the shipped events")
     auto text = read_file(path_of(b.name, ".track"));
     REQUIRE(text.ok());
     const std::string script_text(text.value().begin(), text.value().end());
-    auto script = imc::protocol::TrackSimScript::parse(script_text, b.name);
+    auto script = imc::tracksim::TrackSimScript::parse(script_text, b.name);
     REQUIRE(script.ok());
     auto shipped_bytes = read_file(path_of(b.name, ".capture"));
     REQUIRE(shipped_bytes.ok());

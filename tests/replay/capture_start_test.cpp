@@ -10,10 +10,10 @@
 
 #include "master/master_replay.h"
 #include "protocol/command.h"
-#include "protocol/tracksim_script.h"
 #include "record/file_io.h"
 #include "replay/harness.h"
 #include "replay/script_capture.h"
+#include "tracksim/script.h"
 
 using namespace imc::record;
 using namespace imc::replay;
@@ -25,7 +25,7 @@ namespace {
 Capture blob_session(float quality) {
   auto text = read_file(std::string(IMC_SOURCE_DIR) + "/captures/blob_animal.track");
   REQUIRE(text.ok());
-  auto script = imc::protocol::TrackSimScript::parse(
+  auto script = imc::tracksim::TrackSimScript::parse(
       std::string(text.value().begin(), text.value().end()), "blob_animal.track");
   REQUIRE(script.ok());
   CaptureInfo info;

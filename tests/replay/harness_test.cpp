@@ -7,12 +7,12 @@
 #include <string>
 
 #include "master/master_replay.h"
-#include "protocol/tracksim_script.h"
 #include "record/file_io.h"
 #include "replay/harness.h"
 #include "replay/scene_diff.h"
 #include "replay/script_capture.h"
 #include "replica/corruption.h"
+#include "tracksim/script.h"
 
 using namespace imc::record;
 using namespace imc::replay;
@@ -26,7 +26,7 @@ const Capture& session() {
   static const Capture capture = [] {
     auto text = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.track");
     REQUIRE(text.ok());
-    auto script = imc::protocol::TrackSimScript::parse(
+    auto script = imc::tracksim::TrackSimScript::parse(
         std::string(text.value().begin(), text.value().end()), "pipe_sketch.track");
     REQUIRE(script.ok());
     auto c = capture_from_script(*script.value, CaptureInfo{}, 30.0);

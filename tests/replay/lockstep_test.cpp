@@ -1,4 +1,4 @@
-// The lockstep stream of a capture (replay/lockstep.h), what imc-tracksim --capture
+// The lockstep stream of a capture (record/lockstep.h), what imc-tracksim --capture
 // serves to imc-master --lockstep in `imc-replay run --processes`: fed back to the
 // master logic as tracking replies at their ticks it gives the very command log of the
 // capture, joystick events included (they become the markers of the replies after them).
@@ -11,10 +11,10 @@
 #include "protocol/command.h"
 
 #include "master/master_replay.h"
-#include "protocol/tracksim_script.h"
 #include "record/file_io.h"
 #include "record/lockstep.h"
 #include "replay/script_capture.h"
+#include "tracksim/script.h"
 
 using namespace imc::record;
 using namespace imc::replay;
@@ -27,7 +27,7 @@ namespace {
 Capture session() {
   auto text = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.track");
   REQUIRE(text.ok());
-  auto script = imc::protocol::TrackSimScript::parse(
+  auto script = imc::tracksim::TrackSimScript::parse(
       std::string(text.value().begin(), text.value().end()), "pipe_sketch.track");
   REQUIRE(script.ok());
   auto c = capture_from_script(*script.value, CaptureInfo{}, 20.0);

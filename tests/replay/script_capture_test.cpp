@@ -25,8 +25,8 @@ const char* kScript =
     "press 3 cursor_up\n"
     "drop reply 0.05\n";
 
-p::TrackSimScript script() {
-  auto r = p::TrackSimScript::parse(kScript, "test.track");
+imc::tracksim::TrackSimScript script() {
+  auto r = imc::tracksim::TrackSimScript::parse(kScript, "test.track");
   REQUIRE(r.ok());
   return *r.value;
 }
@@ -34,7 +34,7 @@ p::TrackSimScript script() {
 }  // namespace
 
 TEST_CASE("script capture: one event per tick, the script's reply or a timeout") {
-  const p::TrackSimScript s = script();
+  const imc::tracksim::TrackSimScript s = script();
   CaptureInfo info;
   info.tracking_rate_hz = 50;
   auto c = capture_from_script(s, info, 4.0);

@@ -1,6 +1,6 @@
 // imc-tracksim's script: parse errors (exact, line-numbered), evaluation at given
 // times, deterministic noise and dropouts, and the bundled default script.
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
 #include <doctest/doctest.h>
 
@@ -11,6 +11,7 @@
 #include <string>
 
 using namespace imc::protocol;
+using namespace imc::tracksim;
 
 namespace {
 
@@ -28,7 +29,7 @@ TrackSimScript parse_ok(const std::string& body) {
 }
 
 std::string read_default_script() {
-  std::ifstream in(std::string(IMC_SOURCE_DIR) + "/protocol/scripts/default.track",
+  std::ifstream in(std::string(IMC_SOURCE_DIR) + "/tracksim/scripts/default.track",
                    std::ios::binary);
   REQUIRE(in);
   std::ostringstream s;

@@ -16,13 +16,13 @@
 
 #include "protocol/tracking.h"
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 enum class Interpolation { linear, smooth };  // smooth: smoothstep in time, C1 at waypoints
 
 struct Waypoint {
   double time_s = 0.0;
-  TrackedPose pose;
+  protocol::TrackedPose pose;
   Interpolation arrive = Interpolation::linear;  // shapes the segment that ends here
 };
 
@@ -50,12 +50,6 @@ struct HiddenSpan {
   double to_s = 0.0;
 };
 
-// What the simulator answers at one instant.
-struct SimSample {
-  TrackingFrame frame;      // no id: the server copies the request's id in
-  bool skip_reply = false;  // a dropped reply: the request gets no answer
-};
-
 struct ScriptLimits {
   std::size_t max_bytes = 1u << 20;
   std::size_t max_entries = 100000;  // waypoints + events + keys
@@ -70,7 +64,7 @@ class TrackSimScript {
 
   // The frame at `time_s` seconds since the start (>= 0). Before the first waypoint a
   // target holds its first pose, after the last its last pose (or time wraps with loop).
-  SimSample sample(double time_s) const;
+  protocol::SimSample sample(double time_s) const;
 
   // The latest time of any waypoint, event or key (the loop period when loop is set).
   double duration_s() const;
@@ -104,16 +98,13 @@ struct ScriptResult {
 // q = yaw * pitch * roll, computed with basic operations only (bit-identical everywhere).
 std::array<double, 4> ypr_degrees_to_quaternion(double yaw_deg, double pitch_deg, double roll_deg);
 
-// Any motion source (script, recording): the sample at t seconds since the start.
-using SampleSource = std::function<SimSample(double time_s)>;
-
 // The lines `imc-tracksim --dump` prints: "<t> <reply>" for each tick i at t = i / rate_hz,
 // i = first_tick .. first_tick+ticks-1; a tick whose reply is dropped prints nothing.
 // Times and numbers in shortest round-trip fixed notation, so a dump replays exactly.
-std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick,
-                       std::uint64_t ticks);
+std::string dump_lines(const protocol::SampleSource& source, double rate_hz,
+                       std::uint64_t first_tick, std::uint64_t ticks);
 inline std::string dump_lines(const TrackSimScript& script, double rate_hz, std::uint64_t ticks) {
   return dump_lines([&script](double t) { return script.sample(t); }, rate_hz, 0, ticks);
 }
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

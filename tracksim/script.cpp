@@ -1,4 +1,4 @@
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
 #include <algorithm>
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <system_error>
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 // ---------------------------------------------------------------- deterministic math
 
@@ -93,7 +93,7 @@ Quat nlerp(const Quat& a, const Quat& b_in, double u) {
   return q;
 }
 
-TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
+protocol::TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
   if (t <= path.front().time_s) return path.front().pose;
   if (t >= path.back().time_s) return path.back().pose;
   const auto next =
@@ -103,7 +103,7 @@ TrackedPose evaluate(const std::vector<Waypoint>& path, double t) {
   const Waypoint& a = *(next - 1);
   double u = (t - a.time_s) / (b.time_s - a.time_s);
   if (b.arrive == Interpolation::smooth) u = smoothstep(u);
-  TrackedPose p;
+  protocol::TrackedPose p;
   for (int i = 0; i < 3; ++i) p.position[i] = mix(a.pose.position[i], b.pose.position[i], u);
   p.rotation = nlerp(a.pose.rotation, b.pose.rotation, u);
   return p;
@@ -168,11 +168,11 @@ double TrackSimScript::duration_s() const {
   return end;
 }
 
-SimSample TrackSimScript::sample(double time_s) const {
+protocol::SimSample TrackSimScript::sample(double time_s) const {
   const double t = time_s >= 0.0 ? time_s : 0.0;  // also maps NaN to 0
   const double local = loop_s_ > 0.0 ? std::fmod(t, loop_s_) : t;
   const std::uint64_t key = bits_of(t);
-  SimSample out;
+  protocol::SimSample out;
   bool hide[3] = {false, false, false};
   for (const auto& h : hidden_)
     if (local >= h.from_s && local < h.to_s) hide[static_cast<int>(h.what)] = true;
@@ -184,13 +184,13 @@ SimSample TrackSimScript::sample(double time_s) const {
   const double noise_m = tracking_noise_mm_ / 1000.0;
   const double tremor_m = tremor_mm_ / 1000.0;
   if (!glasses_.empty() && !hide[static_cast<int>(DropTarget::glasses)]) {
-    TrackedPose p = evaluate(glasses_, local);
+    protocol::TrackedPose p = evaluate(glasses_, local);
     if (noise_m > 0.0)
       for (int i = 0; i < 3; ++i) p.position[i] += noise_m * hash_signed(seed_, 0x100 + i, key);
     out.frame.glasses = p;
   }
   if (!joystick_.empty() && !hide[static_cast<int>(DropTarget::joystick)]) {
-    TrackedPose p = evaluate(joystick_, local);
+    protocol::TrackedPose p = evaluate(joystick_, local);
     for (int i = 0; i < 3; ++i) {
       if (noise_m > 0.0) p.position[i] += noise_m * hash_signed(seed_, 0x108 + i, key);
       if (tremor_m > 0.0)
@@ -199,7 +199,7 @@ SimSample TrackSimScript::sample(double time_s) const {
     out.frame.joystick = p;
   }
   if (!joystick_.empty() || !buttons_.empty() || !trigger_.empty()) {
-    JoystickButtons b;
+    protocol::JoystickButtons b;
     bool state[4] = {false, false, false, false};
     for (const auto& e : buttons_)
       if (e.time_s <= local) state[e.button] = e.pressed;  // events are in time order
@@ -226,14 +226,14 @@ SimSample TrackSimScript::sample(double time_s) const {
   return out;
 }
 
-std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t first_tick,
-                       std::uint64_t ticks) {
+std::string dump_lines(const protocol::SampleSource& source, double rate_hz,
+                       std::uint64_t first_tick, std::uint64_t ticks) {
   std::string out;
   for (std::uint64_t i = first_tick; i < first_tick + ticks; ++i) {
     const double t = static_cast<double>(i) / rate_hz;
-    const SimSample s = source(t);
+    const protocol::SimSample s = source(t);
     if (s.skip_reply) continue;
-    auto line = write_reply(s.frame);
+    auto line = protocol::write_reply(s.frame);
     if (!line.ok()) continue;  // sources only produce finite numbers and valid names
     append_time(out, t);
     out += ' ';
@@ -242,4 +242,4 @@ std::string dump_lines(const SampleSource& source, double rate_hz, std::uint64_t
   return out;
 }
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

@@ -14,9 +14,9 @@
 #include <string>
 
 #include "protocol/tracking.h"
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 // The keys held during one step (the window maps GLFW keys onto these).
 struct DriveKeys {
@@ -117,12 +117,12 @@ inline DriveState drive_step(const DriveState& s, const DriveKeys& k, double dt_
 }
 
 // The glasses: at the head, looking along yaw then pitch (ypr YAW PITCH 0).
-inline TrackedPose drive_glasses(const DriveState& s) {
+inline protocol::TrackedPose drive_glasses(const DriveState& s) {
   return {s.head, ypr_degrees_to_quaternion(s.yaw_deg, s.pitch_deg, 0.0)};
 }
 
 // The joystick: the head plus the offset turned by the yaw, pointing where the head looks.
-inline TrackedPose drive_joystick(const DriveState& s) {
+inline protocol::TrackedPose drive_joystick(const DriveState& s) {
   using namespace drive_detail;
   double sn = 0.0, cs = 1.0;
   yaw_sin_cos(s.yaw_deg, sn, cs);
@@ -133,11 +133,11 @@ inline TrackedPose drive_joystick(const DriveState& s) {
 }
 
 // The frame served for a driven pose: both targets and the joy0/joy1 markers.
-inline TrackingFrame drive_frame(const DriveState& s) {
-  TrackingFrame f;
+inline protocol::TrackingFrame drive_frame(const DriveState& s) {
+  protocol::TrackingFrame f;
   f.glasses = drive_glasses(s);
   f.joystick = drive_joystick(s);
-  JoystickButtons b;
+  protocol::JoystickButtons b;
   b.trigger = s.trigger;
   b.pull_out = s.pull_out;
   b.cursor_up = s.cursor_up;
@@ -231,7 +231,7 @@ class ScriptRecorder {
                       TriggerPlan& plan) const {
     const std::string ts = number(t);
     const std::string ypr = " ypr " + number(s.yaw_deg) + " " + number(s.pitch_deg) + " 0\n";
-    const TrackedPose j = drive_joystick(s);
+    const protocol::TrackedPose j = drive_joystick(s);
     out += "glasses " + ts + " pos " + number(s.head[0]) + " " + number(s.head[1]) + " " +
            number(s.head[2]) + ypr;
     out += "joystick " + ts + " pos " + number(j.position[0]) + " " + number(j.position[1]) + " " +
@@ -271,4 +271,4 @@ class ScriptRecorder {
   bool has_last_ = false;
 };
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

@@ -1,11 +1,11 @@
-#include "protocol/tracksim_recording.h"
+#include "tracksim/recording.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 RecordingResult TrackingRecording::parse(std::string_view text, std::string_view source_name,
                                          const RecordingLimits& limits) {
@@ -49,7 +49,7 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
       return fail("more than " + std::to_string(limits.max_entries) + " replies");
     line.assign(raw.substr(space + 1));
     line += '\n';
-    auto reply = parse_reply(line);
+    auto reply = protocol::parse_reply(line);
     if (!reply.ok()) return fail(reply.error.message);
     reply.value->id.reset();
     rec.times_.push_back(t);
@@ -63,8 +63,8 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
   return result;
 }
 
-SimSample TrackingRecording::sample(double time_s) const {
-  SimSample out;
+protocol::SimSample TrackingRecording::sample(double time_s) const {
+  protocol::SimSample out;
   if (times_.empty()) return out;
   const auto next = std::upper_bound(times_.begin(), times_.end(), time_s);
   const std::size_t i =
@@ -73,4 +73,4 @@ SimSample TrackingRecording::sample(double time_s) const {
   return out;
 }
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

@@ -1,7 +1,7 @@
-// imc-tracksim --window (protocol/cli/tracksim_window.h): the GLFW loop, the key map,
+// imc-tracksim --window (tracksim/gui/window.h): the GLFW loop, the key map,
 // the two views side by side and the tracking server on its own thread. Compiled
-// only when the build has render/ (protocol/cli/CMakeLists.txt).
-#include "protocol/cli/tracksim_window.h"
+// only when the build has render/ (tracksim/gui/CMakeLists.txt).
+#include "tracksim/gui/window.h"
 
 // epoxy/gl.h before anything that may include GL/gl.h (GLFW does).
 #include <epoxy/gl.h>
@@ -24,7 +24,6 @@
 #include <mutex>
 #include <thread>
 
-#include "protocol/cli/tracksim_drive.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/tracking_server.h"
 #include "render/gl_context.h"
@@ -32,8 +31,9 @@
 #include "render/off_axis.h"
 #include "render/tracksim_view.h"
 #include "render/view_renderer.h"
+#include "tracksim/drive.h"
 
-namespace imc::protocol {
+namespace imc::tracksim::gui {
 
 namespace {
 
@@ -81,7 +81,7 @@ DriveKeys read_keys(GLFWwindow* w) {
   return k;
 }
 
-render::Pose to_render(const TrackedPose& p) {
+render::Pose to_render(const protocol::TrackedPose& p) {
   render::Pose out;
   out.position = {static_cast<float>(p.position[0]), static_cast<float>(p.position[1]),
                   static_cast<float>(p.position[2])};
@@ -105,11 +105,11 @@ render::Image read_window(GLFWwindow* w) {
   return image;
 }
 
-std::string title_of(const TrackingFrame& f, double recorded_s, bool recording, bool full,
+std::string title_of(const protocol::TrackingFrame& f, double recorded_s, bool recording, bool full,
                      std::uint16_t port) {
   char text[512];
   const auto& g = f.glasses ? f.glasses->position : std::array<double, 3>{0, 0, 0};
-  const JoystickButtons b = f.buttons.value_or(JoystickButtons{});
+  const protocol::JoystickButtons b = f.buttons.value_or(protocol::JoystickButtons{});
   std::snprintf(
       text, sizeof text, "imc-tracksim :%u  glasses %.2f %.2f %.2f  trigger %.2f%s%s%s%s%s",
       static_cast<unsigned>(port), g[0], g[1], g[2], b.trigger, b.pull_out ? " PULL_OUT" : "",
@@ -157,18 +157,19 @@ int run_window(const WindowRun& run, const config::Config& config) {
 
   // What the server answers while driving: the latest published frame.
   std::mutex mutex;
-  SimSample published;
+  protocol::SimSample published;
   DriveState state;
   published.frame = drive_frame(state);
-  net::FrameSource source = run.playback ? run.playback : net::FrameSource([&](double) {
-    std::lock_guard lock(mutex);
-    return published;
-  });
+  protocol::net::FrameSource source =
+      run.playback ? run.playback : protocol::net::FrameSource([&](double) {
+        std::lock_guard lock(mutex);
+        return published;
+      });
 
   boost::asio::io_context io;
   auto work = boost::asio::make_work_guard(io);
-  net::SteadyClock clock;
-  net::TrackingServer server(io, clock, source);
+  protocol::net::SteadyClock clock;
+  protocol::net::TrackingServer server(io, clock, source);
   const std::string bind = run.bind;
   if (const auto failed = server.start(bind, run.port)) return fail(1, *failed);
   std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
@@ -191,7 +192,7 @@ int run_window(const WindowRun& run, const config::Config& config) {
         "5 cursor down, Backspace reset, F12 screenshot, Esc quit");
 
   render::TrackSimState shown;
-  TrackingFrame shown_frame = published.frame;
+  protocol::TrackingFrame shown_frame = published.frame;
   auto draw = [&] {
     int w = 0, h = 0;
     glfwGetFramebufferSize(gl.window(), &w, &h);
@@ -231,7 +232,7 @@ int run_window(const WindowRun& run, const config::Config& config) {
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (run.exit_after_s > 0.0 && now >= run.exit_after_s) break;
     if (run.playback) {
-      const SimSample s = run.playback(now);
+      const protocol::SimSample s = run.playback(now);
       if (s.frame.glasses) shown_frame.glasses = s.frame.glasses;  // a dropout keeps the last pose
       if (s.frame.joystick) shown_frame.joystick = s.frame.joystick;
       shown_frame.buttons = s.frame.buttons;
@@ -306,4 +307,4 @@ int run_window(const WindowRun& run, const config::Config& config) {
   return rc;
 }
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim::gui

@@ -11,8 +11,8 @@
 
 #include "protocol/net/tcp_client.h"
 #include "protocol/tracking.h"
-#include "tests/protocol/net_test_util.h"
 #include "tests/support/child_process.h"
+#include "tests/support/net_test_util.h"
 
 using namespace imc::protocol;
 using namespace imc::protocol::net;

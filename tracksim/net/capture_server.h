@@ -1,10 +1,10 @@
-// imc-tracksim --capture: serves a capture's tracking replies (replay/lockstep.h) to an
+// imc-tracksim --capture: serves a capture's tracking replies (record/lockstep.h) to an
 // `imc-master --lockstep`, which asks "GET <tick>" for the next tick it wants: the answer
 // is the capture's first reply at that tick or later, its id set to the reply's tick, so
 // the master stamps it with the capture's time. Joystick events arrive as the joy0/joy1
 // markers of the replies after them. Past the last reply the session is closed (the
 // master then ends the session). No clock: as fast as the master asks. One io_context
-// thread, like TrackingServer. Part of the program (it reads captures through replay/).
+// thread, like TrackingServer.
 #pragma once
 
 #include <boost/asio/io_context.hpp>
@@ -19,7 +19,7 @@
 #include "protocol/tracking.h"
 #include "record/lockstep.h"
 
-namespace imc::protocol::cli {
+namespace imc::tracksim::net {
 
 struct CaptureServerStats {
   std::uint64_t requests = 0;
@@ -38,13 +38,13 @@ class CaptureServer {
   const CaptureServerStats& stats() const { return stats_; }
 
  private:
-  void on_data(net::SessionId id, std::span<const std::uint8_t> bytes);
-  void answer(net::SessionId id, const std::string& line);
+  void on_data(protocol::net::SessionId id, std::span<const std::uint8_t> bytes);
+  void answer(protocol::net::SessionId id, const std::string& line);
 
   std::vector<record::LockstepReply> replies_;
-  std::map<net::SessionId, LineReader> readers_;
+  std::map<protocol::net::SessionId, protocol::LineReader> readers_;
   CaptureServerStats stats_;
-  net::TcpServer server_;  // last: its callbacks use the members above
+  protocol::net::TcpServer server_;  // last: its callbacks use the members above
 };
 
-}  // namespace imc::protocol::cli
+}  // namespace imc::tracksim::net

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "protocol/tracking.h"
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 struct RecordingLimits {
   std::size_t max_bytes = 64u << 20;
@@ -27,14 +27,14 @@ class TrackingRecording {
   static RecordingResult parse(std::string_view text, std::string_view source_name,
                                const RecordingLimits& limits = {});
 
-  SimSample sample(double time_s) const;
+  protocol::SimSample sample(double time_s) const;
   std::size_t size() const { return times_.size(); }
   double duration_s() const { return times_.empty() ? 0.0 : times_.back(); }
 
  private:
   TrackingRecording() = default;
   std::vector<double> times_;
-  std::vector<TrackingFrame> frames_;  // ids removed: the server copies the request's in
+  std::vector<protocol::TrackingFrame> frames_;  // ids removed: the server copies the request's in
 };
 
 struct RecordingResult {
@@ -43,4 +43,4 @@ struct RecordingResult {
   bool ok() const { return value.has_value(); }
 };
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

@@ -3,7 +3,7 @@
 // default when none is given) or a recorded stream. `--dump` prints the replies it
 // would send at each tick instead of serving. `--window` (builds with render/) shows
 // the room and drives the glasses and the joystick from the keyboard
-// (protocol/cli/tracksim_window.h), recording the motion as a script on request.
+// (tracksim/gui/window.h), recording the motion as a script on request.
 // One io_context thread; SIGINT/SIGTERM and --exit-after end it cleanly (exit code 0).
 #include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
@@ -21,20 +21,18 @@
 #include "app/program.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/tracking_server.h"
-#include "protocol/tracksim_recording.h"
-#include "protocol/tracksim_script.h"
+#include "tracksim/recording.h"
+#include "tracksim/script.h"
 #if IMC_WITH_RENDER
-#include "protocol/cli/tracksim_window.h"
+#include "tracksim/gui/window.h"
 #endif
-#if IMC_WITH_REPLAY
-#include "protocol/cli/tracksim_capture.h"
 #include "record/capture.h"
 #include "record/file_io.h"
-#endif
+#include "tracksim/net/capture_server.h"
 
 namespace {
 
-// The bundled default script, compiled in (protocol/scripts/default.track).
+// The bundled default script, compiled in (tracksim/scripts/default.track).
 constexpr const char* kDefaultScript =
 #include "default_track.inc"
     ;
@@ -114,9 +112,8 @@ void run_until_stopped(boost::asio::io_context& io, double exit_after_s, Shutdow
   io.run();
 }
 
-// --capture: the lockstep playback of a capture (protocol/cli/tracksim_capture.h).
+// --capture: the lockstep playback of a capture (tracksim/net/capture_server.h).
 int serve_capture(const Options& o, const imc::config::Config& config) {
-#if IMC_WITH_REPLAY
   auto die = [](const std::string& why) {
     std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
     return 2;
@@ -133,7 +130,7 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
   if (!replies) return die(o.capture_path + ": " + replies.error().message());
   const std::size_t count = replies.value().size();
   boost::asio::io_context io;
-  imc::protocol::cli::CaptureServer server(io, std::move(replies.value()));
+  imc::tracksim::net::CaptureServer server(io, std::move(replies.value()));
   const std::string bind = o.bind.empty() ? config.tracking.host : o.bind;
   const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config.tracking.port);
   if (const auto failed = server.start(bind, port)) return die(*failed);
@@ -150,18 +147,13 @@ int serve_capture(const Options& o, const imc::config::Config& config) {
   };
   run_until_stopped(io, o.exit_after_s, shutdown);
   return 0;
-#else
-  (void)config;
-  std::fprintf(stderr, "imc-tracksim: --capture %s: this build has no replay/ (captures)\n",
-               o.capture_path.c_str());
-  return 2;
-#endif
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace imc::protocol;
+  using namespace imc::tracksim;
   CLI::App cli{
       "imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md "
       "§6)"};
@@ -284,7 +276,7 @@ int main(int argc, char** argv) {
 
 #if IMC_WITH_RENDER
   if (o.window) {
-    WindowRun run;
+    gui::WindowRun run;
     run.bind = o.bind.empty() ? config->tracking.host : o.bind;
     run.port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
     run.width = window_width;
@@ -299,7 +291,7 @@ int main(int argc, char** argv) {
                               ? (o.script_path.empty() ? "the default script" : o.script_path)
                               : o.recording_path;
     }
-    return run_window(run, *config);
+    return gui::run_window(run, *config);
   }
 #endif
 

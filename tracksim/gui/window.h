@@ -1,6 +1,6 @@
 // imc-tracksim --window: a GLFW window with the simplified room seen from an overview
 // camera (left) and through the glasses (right), the glasses and the joystick driven
-// by the keyboard (protocol/cli/tracksim_drive.h) or played from a script; the
+// by the keyboard (tracksim/drive.h) or played from a script; the
 // tracking server answers with what the window shows. Only in builds with render/
 // (IMC_WITH_RENDER). The window runs on the main thread, the server on its own
 // io_context thread; they share one frame under a mutex.
@@ -10,19 +10,19 @@
 #include <string>
 
 #include "config/config.h"
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
-namespace imc::protocol {
+namespace imc::tracksim::gui {
 
 struct WindowRun {
   std::string bind;
   std::uint16_t port = 0;
   int width = 1280, height = 600;
-  double exit_after_s = 0.0;       // 0: until the window is closed or a signal comes
-  std::string record_script_path;  // empty: no recording
-  double record_interval_s = 0.1;  // between waypoints; a multiple of the 10 ms drive step
-  std::string screenshot_path;     // written when the window closes (and on F12)
-  SampleSource playback;           // set: show and serve this motion, keys only Esc/F12
+  double exit_after_s = 0.0;        // 0: until the window is closed or a signal comes
+  std::string record_script_path;   // empty: no recording
+  double record_interval_s = 0.1;   // between waypoints; a multiple of the 10 ms drive step
+  std::string screenshot_path;      // written when the window closes (and on F12)
+  protocol::SampleSource playback;  // set: show and serve this motion, keys only Esc/F12
   std::string playback_name;
 };
 
@@ -30,4 +30,4 @@ struct WindowRun {
 // when the window cannot be made (message on stderr: "imc-tracksim: --window: ...").
 int run_window(const WindowRun& run, const config::Config& config);
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim::gui

@@ -1,7 +1,7 @@
-// imc-tracksim --window's keyboard driving (protocol/cli/tracksim_drive.h): held keys
+// imc-tracksim --window's keyboard driving (tracksim/drive.h): held keys
 // and a time step move the glasses and the joystick together; the recorder's script
 // replays the driven frames exactly at its waypoints and the buttons at every step.
-#include "protocol/cli/tracksim_drive.h"
+#include "tracksim/drive.h"
 
 #include <doctest/doctest.h>
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 using namespace imc::protocol;
+using namespace imc::tracksim;
 
 namespace {
 

@@ -17,11 +17,12 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
-#include "protocol/cli/tracksim_drive.h"
 #include "protocol/tracking.h"
 #include "tests/support/child_process.h"
+#include "tracksim/drive.h"
 
 using namespace imc::protocol;
+using namespace imc::tracksim;
 
 namespace {
 

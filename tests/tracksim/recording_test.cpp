@@ -1,11 +1,12 @@
 // Recorded tracking streams for imc-tracksim: parse errors and playback by time.
-#include "protocol/tracksim_recording.h"
+#include "tracksim/recording.h"
 
 #include <doctest/doctest.h>
 
 #include <string>
 
 using namespace imc::protocol;
+using namespace imc::tracksim;
 
 TEST_CASE("tracksim recording: playback holds the latest reply at or before t") {
   const std::string text =

@@ -12,7 +12,7 @@
 #include "protocol/net/tcp_client.h"
 #include "protocol/net/tcp_server.h"
 #include "protocol/net/udp.h"
-#include "tests/protocol/net_test_util.h"
+#include "tests/support/net_test_util.h"
 
 using namespace imc::protocol::net;
 using imc::protocol::net::test::drain;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <system_error>
 
-#include "protocol/tracksim_script.h"
+#include "tracksim/script.h"
 
-namespace imc::protocol {
+namespace imc::tracksim {
 
 class ScriptParser {
  public:
@@ -329,4 +329,4 @@ ScriptResult TrackSimScript::parse(std::string_view text, std::string_view sourc
   return ScriptParser(source_name, limits).run(text);
 }
 
-}  // namespace imc::protocol
+}  // namespace imc::tracksim

@@ -8,9 +8,11 @@
 
 #include "protocol/net/tcp_client.h"
 #include "protocol/net/tracking_server.h"
-#include "tests/protocol/net_test_util.h"
+#include "tests/support/net_test_util.h"
+#include "tracksim/script.h"
 
 using namespace imc::protocol;
+using namespace imc::tracksim;
 using namespace imc::protocol::net;
 using imc::protocol::net::test::run_until;
 using namespace std::chrono_literals;

@@ -1,0 +1,7 @@
+# imc_protocol_net: the Boost.Asio transport beside the codecs (TCP, UDP, the tracking
+# server side).
+if(IMC_HAVE_BOOST)
+  imc_glob(protocol_net ${CMAKE_CURRENT_SOURCE_DIR})
+  imc_library(imc_protocol_net SOURCES ${protocol_net}
+              DEPS imc_protocol Boost::boost Threads::Threads spdlog::spdlog)
+endif()
