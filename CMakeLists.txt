@@ -13,7 +13,9 @@ enable_testing()
 
 # Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
 # master/gui (the master's GUI and the live programs' views) needs render, so it comes after it.
-foreach(component config app mesh protocol protocol/net room record tracksim tracksim/net replica master master/net render tracksim/gui master/gui replay)
+foreach(component config app mesh protocol protocol/net room record tracksim tracksim/net
+                  replica replica/net master master/net render view tracksim/gui replica/gui
+                  master/gui replay replay/processes replay/render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -23,7 +23,7 @@ endfunction()
 
 # A doctest binary: the sources provide the test cases; tests/doctest_main.cpp the main.
 function(imc_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "XVFB" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PRIVATE imc::doctest ${ARG_DEPS})
@@ -31,7 +31,21 @@ function(imc_test name)
                                              IMC_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   imc_apply_flags(${name})
-  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  if(ARG_XVFB)
+    # GL tests run under Xvfb with Mesa's software renderer (llvmpipe, GL 3.3 core), so
+    # images do not depend on the machine's GPU.
+    find_program(IMC_XVFB_RUN xvfb-run)
+    if(IMC_XVFB_RUN)
+      add_test(NAME ${name}
+               COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    else()
+      add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    endif()
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+  else()
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
   if(ARG_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   endif()

@@ -1,6 +1,6 @@
 # One doctest binary per component (tests/<component>/), plus the layering check.
 if(IMC_BUILD_TESTS)
-  foreach(component config app mesh protocol room record tracksim replica master render replay e2e)
+  foreach(component config app mesh protocol room record tracksim replica master render view replay e2e)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
       add_subdirectory(${component})
     endif()

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "app/json.h"
 #include "app/program.h"
 #include "imc/version.h"
-#include "master/cli/live_master.h"
 #include "master/master_replay.h"
+#include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/capture.h"
 #include "record/file_io.h"
+#include "record/json.h"
 #include "record/lockstep.h"
 #include "record/session_files.h"
 #include "replica/scene.h"
@@ -32,7 +32,7 @@
 
 namespace {
 
-using imc::app::json_string;
+using imc::record::json_string;
 
 std::string build_id() {
   return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;
@@ -45,7 +45,7 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-void print_json(const imc::master::cli::LiveMasterResult& r) {
+void print_json(const imc::master::net::LiveMasterResult& r) {
   const auto& t = r.tracking;
   const auto& b = r.broadcast;
   std::string clients = "[";
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   bool no_sync = false;
   std::string tracking, listen, record_path, log_path, save_dir;
   std::vector<std::string> sync;
-  master::cli::LiveMasterOptions o;
+  master::net::LiveMasterOptions o;
   double rate_hz = 0.0;
   std::size_t queue_limit = 0;
   app::add_common_options(cli, common);
@@ -311,7 +311,7 @@ int main(int argc, char** argv) {
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
   info.start_utc = record::format_utc(o.session_start);
 
-  master::cli::LiveMasterHooks hooks;
+  master::net::LiveMasterHooks hooks;
   hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) {
     files.on_input(t, timeout, line);
   };
@@ -398,8 +398,8 @@ int main(int argc, char** argv) {
       }
     };
     flush_log();
-    hooks.on_frame = [&, n_replicas, flush_log](const master::cli::LiveFrame& f,
-                                                master::cli::LiveRequests& req) {
+    hooks.on_frame = [&, n_replicas, flush_log](const master::net::LiveFrame& f,
+                                                master::net::LiveRequests& req) {
       master::gui::MasterFrame in;
       in.core = &f.core;
       in.input = &f.input;
@@ -435,8 +435,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
     return 2;
   }
-  master::cli::LiveMasterResult result;
-  const std::string failed = master::cli::run_live_master(o, hooks, result);
+  master::net::LiveMasterResult result;
+  const std::string failed = master::net::run_live_master(o, hooks, result);
   const auto file_error = files.finish();
   if (!failed.empty()) {
     std::fprintf(stderr, "imc-master: %s\n", failed.c_str());

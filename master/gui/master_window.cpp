@@ -14,7 +14,6 @@
 #include <string>
 
 #include "master/gui/joystick.h"
-#include "master/gui/live_view.h"
 #include "render/audio.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
@@ -22,6 +21,7 @@
 #include "render/image.h"
 #include "render/mesh_thumbnail.h"
 #include "render/offscreen.h"
+#include "view/live_view.h"
 
 namespace imc::master::gui {
 
@@ -48,7 +48,7 @@ struct MasterWindow::Impl {
   config::Config config;
   MasterWindowOptions options;
   std::unique_ptr<render::GlContext> context;
-  std::unique_ptr<SceneDrawer> drawer;
+  std::unique_ptr<view::SceneDrawer> drawer;
   std::uint64_t no_picture_seq = 0;  // a save whose mesh changed before its picture was drawn
   std::unique_ptr<render::GuiBackend> backend;
   render::MasterGui gui;
@@ -106,7 +106,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
     return nullptr;
   }
   impl->context = std::move(ctx.context);
-  auto d = SceneDrawer::create(config);
+  auto d = view::SceneDrawer::create(config);
   if (!d.drawer) {
     *error = "master window: " + d.error;
     return nullptr;
@@ -339,7 +339,7 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     glfwGetFramebufferSize(m.context->window(), &w, &h);
     const std::string path = m.options.screenshot_dir + "/imc-master-screenshot-" +
                              std::to_string(++m.screenshot_count) + ".png";
-    const std::string err = render::write_png(read_window_pixels(w, h), path);
+    const std::string err = render::write_png(view::read_window_pixels(w, h), path);
     if (err.empty()) {
       ++stats_.screenshots;
       m.log.push_back({false, "imc-master: screenshot " + path});
@@ -398,11 +398,11 @@ std::string MasterWindow::finish(const MasterFrame& in) {
   glfwGetFramebufferSize(m.context->window(), &w, &h);
   std::string error;
   if (!m.options.final_scene_screenshot.empty()) {
-    error = render::write_png(read_window_pixels(w, h), m.options.final_scene_screenshot);
+    error = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
   }
   (void)draw_gui(in);
   if (error.empty() && !m.options.final_screenshot.empty()) {
-    error = render::write_png(read_window_pixels(w, h), m.options.final_screenshot);
+    error = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
   }
   m.context->swap_buffers();
   return error;

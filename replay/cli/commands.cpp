@@ -11,8 +11,8 @@
 #include "record/command_log.h"
 #include "record/file_io.h"
 #include "replay/cli/engine_commands.h"
-#include "replay/cli/log.h"
 #include "replay/input_chain.h"
+#include "replay/log.h"
 #include "replay/script_capture.h"
 #include "tracksim/script.h"
 

@@ -1,17 +1,13 @@
 // The subcommands of imc-replay, one function each, called by main.cpp after CLI11
-// parsed the options. Each returns the process exit status: 0 success, 1 a check
-// failed (hash mismatch, divergence), 2 usage or I/O error, 3 a damaged input file.
+// parsed the options. Each returns the process exit status (replay/log.h kExit*).
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-namespace imc::replay::cli {
+#include "replay/log.h"
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitMismatch = 1;
-inline constexpr int kExitUsage = 2;
-inline constexpr int kExitDamaged = 3;
+namespace imc::replay::cli {
 
 struct RecordOptions {
   std::string script_path;

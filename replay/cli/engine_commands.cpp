@@ -13,22 +13,22 @@
 #define IMC_ISATTY(fd) isatty(fd)
 #endif
 
-#include "app/json.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "record/file_io.h"
+#include "record/json.h"
 #include "replay/cli/commands.h"
-#include "replay/cli/log.h"
 #include "replay/harness.h"
-#if !defined(_WIN32)
-#include "replay/cli/process_run.h"
+#include "replay/log.h"
+#if IMC_REPLAY_HAS_PROCESSES
+#include "replay/processes/process_run.h"
 #endif
 
 namespace imc::replay::cli {
 
 namespace {
 
-using imc::app::json_escape;
+using imc::record::json_escape;
 
 std::optional<record::Capture> load_whole_capture(const std::string& path, int& status) {
   auto bytes = record::read_file(path);
@@ -82,11 +82,11 @@ void print_report_text(const HarnessReport& r, const std::string& path) {
 
 int run(const RunOptions& o) {
   if (o.processes) {
-#if defined(_WIN32)
+#if !IMC_REPLAY_HAS_PROCESSES
     log(Level::error, "--processes: not available in this build (POSIX processes)");
     return kExitUsage;
 #else
-    ProcessRunOptions p;
+    processes::ProcessRunOptions p;
     p.capture_path = o.capture_path;
     p.replicas = o.replicas;
     p.seconds = o.seconds;
@@ -96,7 +96,7 @@ int run(const RunOptions& o) {
     p.keep_logs = o.keep_logs;
     p.replica_args = o.replica_args;
     p.expect_hash = o.expect_hash;
-    return run_processes(p);
+    return processes::run_processes(p);
 #endif
   }
   int status = kExitOk;

@@ -15,7 +15,7 @@ struct RunOptions {
   std::uint64_t jitter_seed = 1;
   bool json = false;
   double seconds = 0.0;  // > 0: only the capture's events before this time (a leading slice)
-  // --processes: through the real programs (replay/cli/process_run.h).
+  // --processes: through the real programs (replay/processes/process_run.h).
   bool processes = false;
   double timeout_s = 600.0;
   std::string bin_dir;

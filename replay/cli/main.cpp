@@ -7,11 +7,12 @@
 #include "imc/version.h"
 #include "replay/cli/commands.h"
 #include "replay/cli/engine_commands.h"
-#include "replay/cli/log.h"
+#include "replay/log.h"
 #if defined(IMC_REPLAY_HAS_RENDER)
-#include "replay/cli/render_command.h"
+#include "replay/render/render_command.h"
 #endif
 
+using namespace imc::replay;
 using namespace imc::replay::cli;
 
 int main(int argc, char** argv) {
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
 
 #if defined(IMC_REPLAY_HAS_RENDER)
-  RenderCommandOptions ren;
+  imc::replay::render::RenderCommandOptions ren;
   auto* render_cmd = app.add_subcommand(
       "render", "headless screenshots of a capture's final scene (offscreen OpenGL)");
   render_cmd->add_option("capture", ren.capture_path, "capture file")->required();
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
 #if defined(IMC_REPLAY_HAS_RENDER)
   if (render_cmd->parsed()) {
     if (ren.config_path.empty()) ren.config_path = config_path;  // imc-replay --config X render ...
-    return render(ren);
+    return imc::replay::render::render(ren);
   }
 #endif
   return kExitUsage;

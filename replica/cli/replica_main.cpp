@@ -12,9 +12,9 @@
 #include "app/program.h"
 #include "imc/version.h"
 #include "protocol/bytes.h"
-#include "replica/cli/replica_link.h"
+#include "replica/net/replica_link.h"
 #if IMC_WITH_GL
-#include "replica/cli/replica_window.h"
+#include "replica/gui/replica_window.h"
 #endif
 
 namespace {
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   double window_scale = 0.0;
   bool eight_views = false;
   int protocol_version = protocol::kProtocolVersion;
-  replica::cli::ReplicaLinkOptions o;
+  replica::net::ReplicaLinkOptions o;
   app::add_common_options(cli, common);
   cli.add_flag("--headless", headless, "no window: apply and report only");
   cli.add_option("--master", master, "the master's HOST:PORT (default: [network] master_listen)");
@@ -125,17 +125,17 @@ int main(int argc, char** argv) {
   o.policy.protocol_version = static_cast<std::uint16_t>(protocol_version);
 
 #if IMC_WITH_GL
-  std::unique_ptr<replica::cli::ReplicaWindow> window;
+  std::unique_ptr<replica::gui::ReplicaWindow> window;
   std::string screenshot_error;
   if (!headless) {
-    replica::cli::ReplicaWindowOptions wo;
+    replica::gui::ReplicaWindowOptions wo;
     wo.screen = o.screen;
     wo.eye = o.eye == "right" ? config::Eye::right : config::Eye::left;
     wo.scale = static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
     wo.eight_views = eight_views;
     wo.screenshot = screenshot;
     std::string why;
-    window = replica::cli::ReplicaWindow::create(*config, wo, &why);
+    window = replica::gui::ReplicaWindow::create(*config, wo, &why);
     if (!window) {
       std::fprintf(stderr, "imc-replica: %s (use --headless to run without a window)\n",
                    why.c_str());
@@ -149,8 +149,8 @@ int main(int argc, char** argv) {
     o.on_applied = [&](const replica::Scene& scene) { window->applied(scene); };
   }
 #endif
-  replica::cli::ReplicaLinkResult r;
-  const std::string failed = replica::cli::run_replica_link(o, r);
+  replica::net::ReplicaLinkResult r;
+  const std::string failed = replica::net::run_replica_link(o, r);
   if (!failed.empty()) {
     std::fprintf(stderr, "imc-replica: %s\n", failed.c_str());
     return 1;

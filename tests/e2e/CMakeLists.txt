@@ -1,10 +1,10 @@
 # End-to-end tests: real imc-tracksim, imc-master and imc-replica processes on loopback
 # (tests/e2e/run.sh), checked against imc-e2e-logcheck, the in-process application of
 # the master's command log. Each scenario is one ctest test, bounded in time.
-if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET imc_replay)
+if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
   add_executable(imc-e2e-logcheck log_check.cpp)
   target_include_directories(imc-e2e-logcheck PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(imc-e2e-logcheck PRIVATE imc_replay imc_replica)
+  target_link_libraries(imc-e2e-logcheck PRIVATE imc_record imc_replica)
   set_target_properties(imc-e2e-logcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   imc_apply_flags(imc-e2e-logcheck)
   foreach(scenario nine rejoin corrupt stuck server_only version signal)
@@ -49,9 +49,4 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
     endforeach()
   endif()
-endif()
-
-# master/net in one process over loopback (fast; no programs needed).
-if(TARGET imc_master_net)
-  imc_test(imc_master_net_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/master_net_test.cpp DEPS imc_master_net)
 endif()

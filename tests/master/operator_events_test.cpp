@@ -40,7 +40,7 @@ protocol::Command chat(const std::string& text) {
   return m;
 }
 
-// What LiveMaster does with its inputs (master/cli/live_master.cpp), in-process: each
+// What LiveMaster does with its inputs (master/net/live_master.cpp), in-process: each
 // well-formed tracking reply is recorded and becomes an input frame stamped with its
 // tick; timeouts are recorded; before event i the GUI requests of `gui[i]` are recorded
 // (at the last tracking event's time) and applied; saves are named from the session's

@@ -30,12 +30,14 @@ inline std::string output_dir() {
 constexpr double kMaxMeanAbs = 2.0;
 constexpr double kMaxFractionOver = 0.005;
 
-// Writes `image` to render_out/NAME.png, then compares it with tests/render/golden/
-// NAME.png, or replaces the golden when IMC_UPDATE_GOLDEN=1.
-inline void check_golden(const Image& image, const std::string& name) {
+// Writes `image` to render_out/NAME.png, then compares it with GOLDEN_DIR/NAME.png (a
+// folder of the source tree; the test folder's golden/), or replaces the golden when
+// IMC_UPDATE_GOLDEN=1.
+inline void check_golden(const Image& image, const std::string& name,
+                         const std::string& golden_dir = "tests/render/golden") {
   const std::string out = output_dir() + "/" + name + ".png";
   CHECK(write_png(image, out).empty());
-  const std::string golden = std::string(IMC_SOURCE_DIR) + "/tests/render/golden/" + name + ".png";
+  const std::string golden = std::string(IMC_SOURCE_DIR) + "/" + golden_dir + "/" + name + ".png";
   const char* update = std::getenv("IMC_UPDATE_GOLDEN");
   if (update != nullptr && std::string(update) == "1") {
     CHECK(write_png(image, golden).empty());

@@ -1,18 +1,18 @@
-// What the live programs draw from the Scene (master/gui/live_view.h): the tool shelf
+// What the live programs draw from the Scene (view/live_view.h): the tool shelf
 // from room/tool_shelf where render puts the models, the poses of a sync buffer, the
 // [render] switches, and SceneDrawer: the mesh on screen, incremental buffer syncs,
 // and the Scene untouched by drawing.
-#include "master/gui/live_view.h"
+#include "view/live_view.h"
 
 #include <doctest/doctest.h>
 
-#include "master/master_core.h"
-#include "master/tool_selection.h"
+#include "protocol/command.h"
 #include "render/framebuffer.h"
 #include "render/view_layout.h"
+#include "room/tool_shelf.h"
 #include "tests/render/gl_fixture.h"
 
-namespace imc::master::gui {
+namespace imc::view {
 namespace {
 const render::ShelfTool& find(const render::ToolShelfState& s, const std::string& name) {
   for (const auto& t : s.tools)
@@ -24,6 +24,29 @@ config::Config bundled() {
   auto c = config::load_file(IMC_SOURCE_DIR "/config/default.toml");
   REQUIRE_MESSAGE(c.ok(), c.error);
   return *c.value;
+}
+
+// A command as the master sends it: check data from `scene`'s pre-state, then applied.
+protocol::Command apply(replica::Scene& scene, protocol::Command c) {
+  protocol::set_check_data(c, scene.last_seq() + 1, scene.hash());
+  REQUIRE(scene.apply(c).ok());
+  return c;
+}
+
+// What a master's start leaves (master/master_core.cpp start()): the quality, the grass
+// colour and the default landscape, 1.8 m across at the floor's centre, in drag mode.
+std::vector<protocol::Command> start_landscape(replica::Scene& scene) {
+  std::vector<protocol::Command> sent;
+  sent.push_back(apply(scene, protocol::SetQuality{.edge_length_m = 0.04f}));
+  sent.push_back(apply(scene, protocol::SetColor{.color = room::tool(room::ToolId{15}).color}));
+  protocol::Create c;
+  c.kind = protocol::ModellerKind::landscape;
+  c.shape = protocol::BlobShape::none;
+  c.centre = {0.0f, 0.8f, -0.2f};
+  c.size_m = 0.9f;
+  sent.push_back(apply(scene, c));
+  sent.push_back(apply(scene, protocol::SetEditMode{.mode = protocol::EditMode::drag}));
+  return sent;
 }
 }  // namespace
 
@@ -136,17 +159,17 @@ TEST_CASE(
   };
   const replica::Scene empty;
   const render::Image room = draw(empty);
-  MasterCore core;
-  (void)core.start();  // quality, the default landscape, radius, welcome
-  const std::uint64_t hash = core.scene().hash();
-  const std::uint64_t seq = core.last_seq();
-  const render::Image first = draw(core.scene());
+  replica::Scene scene;
+  (void)start_landscape(scene);
+  const std::uint64_t hash = scene.hash();
+  const std::uint64_t seq = scene.last_seq();
+  const render::Image first = draw(scene);
   CHECK(drawer.stats().mesh.rebuilt);
-  const render::Image again = draw(core.scene());
+  const render::Image again = draw(scene);
   CHECK_FALSE(drawer.stats().mesh.rebuilt);
   CHECK(drawer.stats().mesh.faces_changed == 0);
-  CHECK(core.scene().hash() == hash);  // drawing read the Scene only
-  CHECK(core.last_seq() == seq);
+  CHECK(scene.hash() == hash);  // drawing read the Scene only
+  CHECK(scene.last_seq() == seq);
   CHECK(render::write_png(first, render::test::output_dir() + "/live_floor_landscape.png").empty());
   CHECK(render::write_png(room, render::test::output_dir() + "/live_floor_empty.png").empty());
   // The landscape covers the floor tiles of the empty room; the same Scene draws the same.
@@ -182,11 +205,11 @@ TEST_CASE(
     drawer.renderer().draw(f);
     return fb.framebuffer->read_pixels();
   };
-  // The master saves; a replica applies its commands one at a time with the hook, as
-  // imc-replica does (ReplicaLinkOptions::on_applied).
-  MasterCore core;
-  std::vector<protocol::Command> commands = core.start();
-  for (auto& c : core.use_tool(room::ToolId::save)) commands.push_back(std::move(c));
+  // The master saves (its save tool sends MESH_SAVED); a replica applies its commands
+  // one at a time with the hook, as imc-replica does (ReplicaLinkOptions::on_applied).
+  replica::Scene master;
+  std::vector<protocol::Command> commands = start_landscape(master);
+  commands.push_back(apply(master, protocol::MeshSaved{.name = "landscape 1"}));
   replica::Scene replica;
   std::size_t saved = 0;
   for (const auto& c : commands) {
@@ -195,7 +218,7 @@ TEST_CASE(
     saved += std::holds_alternative<protocol::MeshSaved>(c) ? 1 : 0;
   }
   CHECK(saved == 1);
-  CHECK(replica.hash() == core.scene().hash());
+  CHECK(replica.hash() == master.hash());
   REQUIRE(replica.state().gallery.size() == 1);
   CHECK(replica.state().gallery[0].name == "landscape 1");
   REQUIRE(with_hook.drawer->thumbnails().size() == 1);
@@ -225,8 +248,8 @@ TEST_CASE(
   MESSAGE("gallery picture: " << inside << " pixels differ from the blank picture (slot ~"
                               << slot_pixels << "), " << outside << " outside the slot");
   CHECK(outside == 0);
-  CHECK(inside > 0.15 * slot_pixels);  // measured: 167 of ~736 (the flat default landscape)
-  CHECK(replica.hash() == core.scene().hash());  // drawing read the Scene only
+  CHECK(inside > 0.15 * slot_pixels);      // measured: 167 of ~736 (the flat default landscape)
+  CHECK(replica.hash() == master.hash());  // drawing read the Scene only
 }
 
-}  // namespace imc::master::gui
+}  // namespace imc::view

@@ -1,13 +1,21 @@
-// Plain stderr logging for imc-replay, which must build without spdlog (the mingw-w64
-// core-only build of the determinism matrix has no imc_app). Levels as spdlog names
-// them, so --log-level takes the same values as every other program. Single-threaded.
+// How imc-replay's subcommands report: their exit statuses, and plain stderr logging,
+// since imc-replay must build without spdlog (the mingw-w64 core-only build of the
+// determinism matrix has no imc_app). Levels as spdlog names them, so --log-level
+// takes the same values as every other program. Single-threaded.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <string_view>
 
-namespace imc::replay::cli {
+namespace imc::replay {
+
+// The process exit status of a subcommand: 0 success, 1 a check failed (hash mismatch,
+// divergence), 2 usage or I/O error, 3 a damaged input file.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitMismatch = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitDamaged = 3;
 
 enum class Level { trace, debug, info, warn, error, critical, off };
 
@@ -35,4 +43,4 @@ inline void log(Level level, const std::string& text) {
   std::fprintf(stderr, "[imc-replay] [%s] %s\n", kTags[static_cast<int>(level)], text.c_str());
 }
 
-}  // namespace imc::replay::cli
+}  // namespace imc::replay

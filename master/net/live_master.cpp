@@ -1,4 +1,4 @@
-#include "master/cli/live_master.h"
+#include "master/net/live_master.h"
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
@@ -18,7 +18,7 @@
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
 
-namespace imc::master::cli {
+namespace imc::master::net {
 
 namespace asio = boost::asio;
 
@@ -396,4 +396,4 @@ std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHo
   return master.run();
 }
 
-}  // namespace imc::master::cli
+}  // namespace imc::master::net

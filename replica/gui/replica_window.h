@@ -3,7 +3,7 @@
 // (render/view_layout full_layout), and each frame the Scene (mesh buffers from the
 // change journal, cursor radius, tools, info screen) with the newest sync buffer's head,
 // wand and cursor, drawn with the off-axis projection of its eye, then swapped.
-// Reads the Scene only. Built when the program has GL (IMC_WITH_GL); one thread.
+// Reads the Scene only. Built with render/ (imc_view); one thread.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +14,7 @@
 #include "protocol/sync_buffer.h"
 #include "replica/scene.h"
 
-namespace imc::replica::cli {
+namespace imc::replica::gui {
 
 struct ReplicaWindowOptions {
   std::string screen = "front";
@@ -59,4 +59,4 @@ class ReplicaWindow {
   ReplicaWindowStats stats_;
 };
 
-}  // namespace imc::replica::cli
+}  // namespace imc::replica::gui

@@ -1,16 +1,16 @@
-#include "master/gui/live_view.h"
+#include "view/live_view.h"
 
 #include <epoxy/gl.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "master/tool_selection.h"
 #include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/mesh_thumbnail.h"
+#include "room/tool_shelf.h"
 
-namespace imc::master::gui {
+namespace imc::view {
 
 render::RenderOptions render_options(const config::Config& c) {
   render::RenderOptions o;
@@ -220,7 +220,7 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
 render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const render::ViewState& view,
                                         std::uint64_t now_ms) {
   stats_.mesh = surface_.sync(scene.mesh(), *buffers_);
-  const render::SceneView sv = reader_.read(scene, now_ms);
+  const view::SceneView sv = reader_.read(scene, now_ms);
   const auto tools = std::make_pair(sv.selected_tool, sv.highlighted_tool);
   stats_.tools_changed = !shown_tools_ || *shown_tools_ != tools;
   if (stats_.tools_changed) {
@@ -247,11 +247,11 @@ render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const rende
   render::FrameInput f;
   f.view = view;
   f.options = options_;
-  render::SceneReader::apply(sv, f);
+  view::SceneReader::apply(sv, f);
   // The Scene says whether this is a landscape; the config may switch blending off.
   f.options.multi_texture = f.options.multi_texture && options_.multi_texture;
   f.mesh = buffers_.get();
   return f;
 }
 
-}  // namespace imc::master::gui
+}  // namespace imc::view

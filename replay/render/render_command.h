@@ -4,7 +4,7 @@
 // command sequence number; the head, joystick and cursor come from the input frame of
 // the last event replayed, as the master's sync buffer would carry them. Then
 // render/screenshots draws the named views offscreen and writes PNGs.
-// Built only when both imc_master and imc_render exist (replay/cli/CMakeLists.txt).
+// Built only with render/ (imc_view; replay/render/CMakeLists.txt).
 // Single-threaded (one GL context); not on the replicated path.
 #pragma once
 
@@ -24,7 +24,7 @@
 #include "render/view_state.h"
 #include "replica/scene.h"
 
-namespace imc::replay::cli {
+namespace imc::replay::render {
 
 struct RenderCommandOptions {
   std::string capture_path;
@@ -79,21 +79,21 @@ ReplayOutcome replay_capture(const record::Capture& capture, const config::Confi
                              std::optional<std::uint64_t> at_seq);
 
 // The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's
-// cursor radius, dragging and options (render::SceneReader::apply), and the tool shelf
+// cursor radius, dragging and options (view::SceneReader::apply), and the tool shelf
 // (room::tool_shelf with the Scene's selected / highlighted tool), the info screen.
 // The mesh pointer is left null (the caller owns the GPU buffers).
 struct SceneFrame {
-  render::FrameInput frame;
-  render::ToolShelfState tools;
-  render::InfoScreenState info;
+  imc::render::FrameInput frame;
+  imc::render::ToolShelfState tools;
+  imc::render::InfoScreenState info;
 };
 SceneFrame scene_frame(const ReplayedScene& r);
 
 // The gallery of the saved meshes: each PLY imported and drawn as a thumbnail (as
 // imc-master writes them next to its saves). A save that cannot be read is left out,
 // with a line in `warnings`. Needs the Offscreen's context.
-render::GalleryState gallery_of(render::Offscreen& offscreen,
-                                const std::vector<master::SavedMesh>& saves,
-                                std::vector<std::string>& warnings, int size = 128);
+imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
+                                     const std::vector<master::SavedMesh>& saves,
+                                     std::vector<std::string>& warnings, int size = 128);
 
-}  // namespace imc::replay::cli
+}  // namespace imc::replay::render

@@ -19,7 +19,7 @@
 #include "record/capture.h"
 #include "record/lockstep.h"
 
-namespace imc::master::cli {
+namespace imc::master::net {
 
 struct LiveMasterOptions {
   std::string tracking_host = "127.0.0.1";
@@ -106,4 +106,4 @@ struct LiveMasterResult {
 [[nodiscard]] std::string run_live_master(const LiveMasterOptions& options,
                                           const LiveMasterHooks& hooks, LiveMasterResult& result);
 
-}  // namespace imc::master::cli
+}  // namespace imc::master::net

@@ -17,7 +17,7 @@
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
 
-namespace imc::replica::cli {
+namespace imc::replica::net {
 
 struct ReplicaLinkOptions {
   std::string master_host = "127.0.0.1";
@@ -62,4 +62,4 @@ struct ReplicaLinkResult {
 [[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options,
                                            ReplicaLinkResult& result);
 
-}  // namespace imc::replica::cli
+}  // namespace imc::replica::net

@@ -1,4 +1,4 @@
-#include "replica/cli/replica_window.h"
+#include "replica/gui/replica_window.h"
 
 #include <GLFW/glfw3.h>
 #include <spdlog/spdlog.h>
@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <chrono>
 
-#include "master/gui/live_view.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/off_axis.h"
 #include "render/view_layout.h"
+#include "view/live_view.h"
 
-namespace imc::replica::cli {
+namespace imc::replica::gui {
 
 struct ReplicaWindow::Impl {
   ReplicaWindowOptions options;
@@ -20,7 +20,7 @@ struct ReplicaWindow::Impl {
   float eye_separation_m = 0.065f;
   int width = 0, height = 0;
   std::unique_ptr<render::GlContext> context;
-  std::unique_ptr<master::gui::SceneDrawer> drawer;
+  std::unique_ptr<view::SceneDrawer> drawer;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   bool warned_eye = false;
 };
@@ -66,7 +66,7 @@ std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& confi
   impl->context = std::move(ctx.context);
   impl->width = w.width;
   impl->height = w.height;
-  auto d = master::gui::SceneDrawer::create(config);
+  auto d = view::SceneDrawer::create(config);
   if (!d.drawer) {
     *error = "window " + name + ": " + d.error;
     return nullptr;
@@ -86,7 +86,7 @@ void ReplicaWindow::draw(const Scene& scene, const protocol::SyncBuffer* sync) {
   const auto t0 = std::chrono::steady_clock::now();
   render::ViewState view;
   if (sync != nullptr) {
-    view = master::gui::view_from_sync(*sync);
+    view = view::view_from_sync(*sync);
   } else {
     view.head.position = {0.0f, 1.7f, 0.3f};  // the master's default glasses until a pose arrives
   }
@@ -140,7 +140,7 @@ std::string ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer
   draw(scene, sync);
   std::string error;
   if (!impl_->options.screenshot.empty()) {
-    const render::Image img = master::gui::read_window_pixels(impl_->width, impl_->height);
+    const render::Image img = view::read_window_pixels(impl_->width, impl_->height);
     error = render::write_png(img, impl_->options.screenshot);
     if (error.empty()) spdlog::info("imc-replica: screenshot {}", impl_->options.screenshot);
   }
@@ -148,4 +148,4 @@ std::string ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer
   return error;
 }
 
-}  // namespace imc::replica::cli
+}  // namespace imc::replica::gui

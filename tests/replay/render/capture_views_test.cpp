@@ -1,5 +1,5 @@
 // Screenshots of bundled captures' final scenes, replayed through the master as
-// imc-replay render does (replay/cli/render_command.h): golden images at 400x300 (the
+// imc-replay render does (replay/render/render_command.h): golden images at 400x300 (the
 // 1400x1050 frustum scaled down), the eight views joining at the screens' shared edges,
 // the tool shelf taken from room::tool_shelf, and --at's scene as of a command.
 #include <algorithm>
@@ -10,17 +10,19 @@
 
 #include <doctest/doctest.h>
 
-#include "gl_fixture.h"
-#include "master/gui/live_view.h"
-#include "master/tool_selection.h"
 #include "mesh/normals.h"
 #include "render/mesh_surface.h"
 #include "render/screenshots.h"
 #include "render/surface_buffers.h"
-#include "replay/cli/render_command.h"
+#include "replay/render/render_command.h"
+#include "room/tool_shelf.h"
+#include "tests/render/gl_fixture.h"
+#include "view/live_view.h"
 
 namespace imc::render {
 namespace {
+
+constexpr const char* kGolden = "tests/replay/render/golden";
 
 constexpr int kWidth = 400;
 constexpr int kHeight = 300;
@@ -30,14 +32,15 @@ std::string capture_path(const std::string& name) {
 }
 
 // Replays are the slow part (tens of seconds of 50 Hz input): once per capture and seq.
-const replay::cli::ReplayedScene& replayed(const std::string& name,
-                                           std::optional<std::uint64_t> at = std::nullopt) {
+const replay::render::ReplayedScene& replayed(const std::string& name,
+                                              std::optional<std::uint64_t> at = std::nullopt) {
   static std::map<std::pair<std::string, std::uint64_t>,
-                  std::unique_ptr<replay::cli::ReplayedScene>>
+                  std::unique_ptr<replay::render::ReplayedScene>>
       cache;
   auto& slot = cache[{name, at ? *at + 1 : 0}];
   if (!slot) {
-    replay::cli::ReplayOutcome r = replay::cli::replay_capture_file(capture_path(name), "", at);
+    replay::render::ReplayOutcome r =
+        replay::render::replay_capture_file(capture_path(name), "", at);
     REQUIRE_MESSAGE(r.value != nullptr, r.error);
     CHECK_FALSE(r.damaged);
     slot = std::move(r.value);
@@ -46,7 +49,7 @@ const replay::cli::ReplayedScene& replayed(const std::string& name,
 }
 
 // The views of a replayed scene as imc-replay render draws them.
-Screenshots shoot(const replay::cli::ReplayedScene& r, const std::vector<std::string>& views) {
+Screenshots shoot(const replay::render::ReplayedScene& r, const std::vector<std::string>& views) {
   Offscreen& o = test::offscreen();
   o.context().make_current();
   mesh::Mesh mesh = r.scene.mesh();
@@ -54,12 +57,12 @@ Screenshots shoot(const replay::cli::ReplayedScene& r, const std::vector<std::st
   MeshSurface surface;
   SurfaceBuffers buffers;
   surface.sync(mesh, buffers);
-  replay::cli::SceneFrame sf = replay::cli::scene_frame(r);
+  replay::render::SceneFrame sf = replay::render::scene_frame(r);
   sf.frame.mesh = &buffers;
   o.renderer().set_tools(sf.tools);
   o.renderer().set_info_screen(sf.info);
   std::vector<std::string> warnings;
-  o.renderer().set_gallery(replay::cli::gallery_of(o, r.saves, warnings));
+  o.renderer().set_gallery(replay::render::gallery_of(o, r.saves, warnings));
   CHECK(warnings.empty());
   Screenshots s = render_views(o, r.config, views, sf.frame, ShotSize{1.0f, kWidth, kHeight});
   REQUIRE_MESSAGE(s.error.empty(), s.error);
@@ -99,44 +102,44 @@ const Image& find(const Screenshots& s, const std::string& name) {
 
 TEST_CASE(
     "blob_animal's final scene: front:left, floor:right and left:left match their golden images") {
-  const replay::cli::ReplayedScene& r = replayed("blob_animal");
+  const replay::render::ReplayedScene& r = replayed("blob_animal");
   CHECK(r.scene.creation().kind == protocol::ModellerKind::blob);
   CHECK(r.scene.mesh().face_count() > 1000);
   const Screenshots s = shoot(r, {"front:left", "floor:right", "left:left"});
   REQUIRE(s.images.size() == 3);
   CHECK(s.images[0].image.width == kWidth);
   CHECK(s.images[0].image.height == kHeight);
-  test::check_golden(s.images[0].image, "capture_blob_animal_front_left");
-  test::check_golden(s.images[1].image, "capture_blob_animal_floor_right");
+  test::check_golden(s.images[0].image, "capture_blob_animal_front_left", kGolden);
+  test::check_golden(s.images[1].image, "capture_blob_animal_floor_right", kGolden);
   // The left wall: the editing tools and the palette, the red the nose was painted
   // with selected (enlarged, on its plate).
-  test::check_golden(s.images[2].image, "capture_blob_animal_left_left");
+  test::check_golden(s.images[2].image, "capture_blob_animal_left_left", kGolden);
 }
 
 TEST_CASE(
     "landscape_paint's final scene blends the landscape materials: front:left, floor:left golden "
     "images") {
-  const replay::cli::ReplayedScene& r = replayed("landscape_paint");
+  const replay::render::ReplayedScene& r = replayed("landscape_paint");
   CHECK(r.scene.creation().kind == protocol::ModellerKind::landscape);
-  CHECK(replay::cli::scene_frame(r).frame.options.multi_texture);
+  CHECK(replay::render::scene_frame(r).frame.options.multi_texture);
   const Screenshots s = shoot(r, {"front:left", "floor:left"});
   REQUIRE(s.images.size() == 2);
-  test::check_golden(s.images[0].image, "capture_landscape_paint_front_left");
+  test::check_golden(s.images[0].image, "capture_landscape_paint_front_left", kGolden);
   // From above: the raised hills, rock on their tops, grass on the slopes, sand on the
   // low ground, and the cursor disk where the wand points.
-  test::check_golden(s.images[1].image, "capture_landscape_paint_floor_left");
+  test::check_golden(s.images[1].image, "capture_landscape_paint_floor_left", kGolden);
 }
 
 TEST_CASE(
     "mixed_session's save is in the gallery: its thumbnail, and the front:left golden image") {
-  const replay::cli::ReplayedScene& r = replayed("mixed_session");
+  const replay::render::ReplayedScene& r = replayed("mixed_session");
   REQUIRE(r.saves.size() == 1);
   CHECK(r.saves[0].name == "imc-20260101-000007-landscape.ply");
   // The replicated gallery (MESH_SAVED) lists the same save, by the name every replica shows.
   REQUIRE(r.scene.state().gallery.size() == 1);
   CHECK(r.scene.state().gallery[0].name == "landscape 1");
   std::vector<std::string> warnings;
-  const GalleryState g = replay::cli::gallery_of(test::offscreen(), r.saves, warnings);
+  const GalleryState g = replay::render::gallery_of(test::offscreen(), r.saves, warnings);
   CHECK(warnings.empty());
   REQUIRE(g.thumbnails.size() == 1);
   CHECK(g.thumbnails[0].width == 128);
@@ -154,17 +157,17 @@ TEST_CASE(
   bad.name = "broken.ply";
   bad.bytes = {'p', 'l', 'y', '\n', 'x'};
   warnings.clear();
-  CHECK(replay::cli::gallery_of(test::offscreen(), {bad}, warnings).thumbnails.empty());
+  CHECK(replay::render::gallery_of(test::offscreen(), {bad}, warnings).thumbnails.empty());
   REQUIRE(warnings.size() == 1);
   CHECK(warnings[0].find("broken.ply") != std::string::npos);
   // The last modeller of the session is the cone; the gallery frame on the front wall.
   CHECK(r.scene.creation().shape == protocol::BlobShape::cone);
   const Screenshots s = shoot(r, {"front:left"});
-  test::check_golden(s.images[0].image, "capture_mixed_session_front_left");
+  test::check_golden(s.images[0].image, "capture_mixed_session_front_left", kGolden);
 }
 
 TEST_CASE("the eight views of a capture's scene join at the screens' shared edges") {
-  const replay::cli::ReplayedScene& r = replayed("blob_animal");
+  const replay::render::ReplayedScene& r = replayed("blob_animal");
   const Screenshots s = shoot(r, {});
   REQUIRE(s.images.size() == 8);
   for (const NamedImage& n : s.images)
@@ -214,7 +217,7 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
 }
 
 TEST_CASE("the tool shelf comes from room::tool_shelf, the Scene's tool selected") {
-  const ToolShelfState all = master::gui::shelf_tools(std::nullopt, std::nullopt);
+  const ToolShelfState all = view::shelf_tools(std::nullopt, std::nullopt);
   REQUIRE(all.tools.size() == room::tool_shelf().size());
   const EnvironmentLayout layout;
   for (std::size_t i = 0; i < all.tools.size(); ++i) {
@@ -227,7 +230,7 @@ TEST_CASE("the tool shelf comes from room::tool_shelf, the Scene's tool selected
     CHECK_FALSE(all.tools[i].selected);
   }
   const auto sphere = static_cast<std::uint32_t>(room::ToolId::blob_sphere);
-  const ToolShelfState one = master::gui::shelf_tools(sphere, std::nullopt);
+  const ToolShelfState one = view::shelf_tools(sphere, std::nullopt);
   CHECK(one.tools[sphere].selected);
   CHECK(one.tools[sphere].model == ToolModel::sphere);
   CHECK(std::count_if(one.tools.begin(), one.tools.end(),
@@ -240,9 +243,9 @@ TEST_CASE("the tool shelf comes from room::tool_shelf, the Scene's tool selected
 }
 
 TEST_CASE("--at renders the scene as of a command: the rebuilt Scene is the master's at that seq") {
-  const replay::cli::ReplayedScene& end = replayed("blob_animal");
+  const replay::render::ReplayedScene& end = replayed("blob_animal");
   const std::uint64_t mid = end.scene.last_seq() / 4;
-  const replay::cli::ReplayedScene& at = replayed("blob_animal", mid);
+  const replay::render::ReplayedScene& at = replayed("blob_animal", mid);
   CHECK(at.scene.last_seq() == mid);  // replay_capture checks its hash against the master's log
   CHECK(at.time_ms < end.time_ms);
   CHECK(at.scene.hash() != end.scene.hash());
@@ -253,8 +256,8 @@ TEST_CASE("--at renders the scene as of a command: the rebuilt Scene is the mast
   const ImageDiff d = compare(a.images[0].image, b.images[0].image);
   CHECK(d.fraction_over > 0.01);  // a different figure, another head pose
   // Past the end: a clear error.
-  replay::cli::ReplayOutcome past =
-      replay::cli::replay_capture_file(capture_path("blob_animal"), "", end.scene.last_seq() + 5);
+  replay::render::ReplayOutcome past = replay::render::replay_capture_file(
+      capture_path("blob_animal"), "", end.scene.last_seq() + 5);
   CHECK(past.value == nullptr);
   CHECK(past.error ==
         capture_path("blob_animal") + ": --at " + std::to_string(end.scene.last_seq() + 5) +

@@ -1,4 +1,4 @@
-#include "replay/cli/render_command.h"
+#include "replay/render/render_command.h"
 
 #include <chrono>
 #include <cmath>
@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <system_error>
 
-#include "master/gui/live_view.h"
 #include "master/master_core.h"
 #include "master/master_replay.h"
 #include "master/tool_selection.h"
@@ -19,20 +18,20 @@
 #include "render/mesh_surface.h"
 #include "render/mesh_thumbnail.h"
 #include "render/offscreen.h"
-#include "render/scene_view.h"
 #include "render/screenshots.h"
 #include "render/surface_buffers.h"
 #include "render/thumbnail.h"
 #include "render/view_layout.h"
-#include "replay/cli/commands.h"
-#include "replay/cli/log.h"
+#include "replay/log.h"
+#include "view/live_view.h"
+#include "view/scene_view.h"
 
-namespace imc::replay::cli {
+namespace imc::replay::render {
 
 namespace {
 
-render::Pose to_pose(const master::Pose& p) {
-  render::Pose out;
+imc::render::Pose to_pose(const master::Pose& p) {
+  imc::render::Pose out;
   out.position = glm::vec3(float(p.position[0]), float(p.position[1]), float(p.position[2]));
   out.orientation = glm::quat(float(p.rotation[0]), float(p.rotation[1]), float(p.rotation[2]),
                               float(p.rotation[3]));
@@ -47,12 +46,12 @@ std::string capture_time(std::uint64_t time_ms) {
 
 }  // namespace
 
-render::GalleryState gallery_of(render::Offscreen& offscreen,
-                                const std::vector<master::SavedMesh>& saves,
-                                std::vector<std::string>& warnings, int size) {
-  render::GalleryState gallery;
+imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
+                                     const std::vector<master::SavedMesh>& saves,
+                                     std::vector<std::string>& warnings, int size) {
+  imc::render::GalleryState gallery;
   for (const master::SavedMesh& save : saves) {
-    if (gallery.thumbnails.size() == render::kGallerySlots) break;
+    if (gallery.thumbnails.size() == imc::render::kGallerySlots) break;
     if (save.format != protocol::MeshFormat::ply) {
       warnings.push_back(save.name + ": not a PLY save, no thumbnail");
       continue;
@@ -73,17 +72,17 @@ render::GalleryState gallery_of(render::Offscreen& offscreen,
     }
     mesh::Mesh& m = imported.value().mesh;
     mesh::compute_normals(m);
-    const render::Bounds b = render::mesh_bounds(m);
+    const imc::render::Bounds b = imc::render::mesh_bounds(m);
     if (b.empty) {
       warnings.push_back(save.name + ": the mesh has no vertices, no thumbnail");
       continue;
     }
     offscreen.context().make_current();
-    render::MeshSurface surface;
-    render::SurfaceBuffers buffers;
+    imc::render::MeshSurface surface;
+    imc::render::SurfaceBuffers buffers;
     surface.sync(m, buffers);
-    render::Offscreen::Rendered shot =
-        render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    imc::render::Offscreen::Rendered shot =
+        imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
     if (!shot.error.empty()) {
       warnings.push_back(save.name + ": " + shot.error);
       continue;
@@ -229,18 +228,18 @@ ReplayOutcome replay_capture_file(const std::string& capture_path, const std::st
 
 SceneFrame scene_frame(const ReplayedScene& r) {
   SceneFrame out;
-  render::SceneReader reader;
+  view::SceneReader reader;
   (void)reader.read(r.scene, r.message_shown_ms);  // starts the info fade when the message appeared
-  const render::SceneView v = reader.read(r.scene, r.time_ms);
-  render::FrameInput& f = out.frame;
+  const view::SceneView v = reader.read(r.scene, r.time_ms);
+  imc::render::FrameInput& f = out.frame;
   f.view.head = to_pose(r.input.glasses);
   f.view.wand = to_pose(r.input.joystick);
   // The sync buffer carries the display position always; the shader draws the disk on
   // the surfaces within the radius of it (none while the hand points at nothing).
   f.view.cursor.visible = true;
   f.view.cursor.position = glm::vec3(r.cursor[0], r.cursor[1], r.cursor[2]);
-  render::SceneReader::apply(v, f);
-  out.tools = master::gui::shelf_tools(v.selected_tool, v.highlighted_tool);
+  view::SceneReader::apply(v, f);
+  out.tools = view::shelf_tools(v.selected_tool, v.highlighted_tool);
   out.info = v.info;
   return out;
 }
@@ -292,17 +291,18 @@ int render(const RenderCommandOptions& o) {
   }
   // View names and sizes against the room, before the replay.
   for (const std::string& name : o.views) {
-    const render::ViewLookup v = render::named_view(loaded.config, name);
+    const imc::render::ViewLookup v = imc::render::named_view(loaded.config, name);
     if (!v.value) {
       log(Level::error, "render: " + v.error);
       return kExitUsage;
     }
   }
-  const render::ShotSize size{o.scale, o.width, o.height};
+  const imc::render::ShotSize size{o.scale, o.width, o.height};
   for (const config::Screen& s : loaded.config.screens) {
-    const auto g = render::screen_from_config(s);
+    const auto g = imc::render::screen_from_config(s);
     if (!g.value) continue;  // named_view reports it for the views asked for
-    if (const render::SizeLookup px = render::shot_size(*g.value, size); !px.error.empty()) {
+    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
+        !px.error.empty()) {
       log(Level::error, "render: " + px.error);
       return kExitUsage;
     }
@@ -321,12 +321,12 @@ int render(const RenderCommandOptions& o) {
                        capture_time(r.time_ms) + ", " +
                        std::to_string(r.scene.mesh().face_count()) + " faces)");
 
-  render::Offscreen::Created created = render::Offscreen::create();
+  imc::render::Offscreen::Created created = imc::render::Offscreen::create();
   if (!created.offscreen) {
     log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
     return kExitUsage;
   }
-  render::Offscreen& offscreen = *created.offscreen;
+  imc::render::Offscreen& offscreen = *created.offscreen;
   offscreen.context().make_current();
   int status = kExitOk;
   {
@@ -334,8 +334,8 @@ int render(const RenderCommandOptions& o) {
     // the GPU buffers. They go before the context does (end of this block).
     mesh::Mesh mesh = r.scene.mesh();
     mesh::compute_normals(mesh);
-    render::MeshSurface surface;
-    render::SurfaceBuffers buffers;
+    imc::render::MeshSurface surface;
+    imc::render::SurfaceBuffers buffers;
     surface.sync(mesh, buffers);
     SceneFrame sf = scene_frame(r);
     sf.frame.mesh = &buffers;
@@ -346,7 +346,7 @@ int render(const RenderCommandOptions& o) {
     for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
 
     const auto drawing = std::chrono::steady_clock::now();
-    const render::Screenshots shots = render::render_views(
+    const imc::render::Screenshots shots = imc::render::render_views(
         offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
     const auto drawn = std::chrono::steady_clock::now();
     if (!shots.error.empty()) {
@@ -362,15 +362,15 @@ int render(const RenderCommandOptions& o) {
     log(Level::info, timing);
     std::string err;
     if (one) {
-      err = render::write_png(shots.images.front().image, o.out_path);
+      err = imc::render::write_png(shots.images.front().image, o.out_path);
       if (err.empty()) {
-        const render::Image& im = shots.images.front().image;
+        const imc::render::Image& im = shots.images.front().image;
         std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
       }
     } else {
-      err = render::write_screenshots(shots, o.out_dir);
+      err = imc::render::write_screenshots(shots, o.out_dir);
       if (err.empty()) {
-        for (const render::NamedImage& n : shots.images) {
+        for (const imc::render::NamedImage& n : shots.images) {
           std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
                       n.image.height);
         }
@@ -385,4 +385,4 @@ int render(const RenderCommandOptions& o) {
   return status;
 }
 
-}  // namespace imc::replay::cli
+}  // namespace imc::replay::render

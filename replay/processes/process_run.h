@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace imc::replay::cli {
+namespace imc::replay::processes {
 
 struct ProcessRunOptions {
   std::string capture_path;
@@ -31,4 +31,4 @@ struct ProcessRunOptions {
 
 int run_processes(const ProcessRunOptions& o);
 
-}  // namespace imc::replay::cli
+}  // namespace imc::replay::processes

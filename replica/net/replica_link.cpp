@@ -1,4 +1,4 @@
-#include "replica/cli/replica_link.h"
+#include "replica/net/replica_link.h"
 
 #include <spdlog/spdlog.h>
 #include <boost/asio/io_context.hpp>
@@ -18,7 +18,7 @@
 #include "protocol/net/udp.h"
 #include "protocol/sync_buffer.h"
 
-namespace imc::replica::cli {
+namespace imc::replica::net {
 
 namespace asio = boost::asio;
 
@@ -283,4 +283,4 @@ std::string run_replica_link(const ReplicaLinkOptions& options, ReplicaLinkResul
   return link.run();
 }
 
-}  // namespace imc::replica::cli
+}  // namespace imc::replica::net

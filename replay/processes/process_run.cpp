@@ -1,4 +1,4 @@
-#include "replay/cli/process_run.h"
+#include "replay/processes/process_run.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,20 +17,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/json.h"
 #include "config/config.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "record/command_log.h"
 #include "record/file_io.h"
-#include "replay/cli/commands.h"
-#include "replay/cli/log.h"
+#include "record/json.h"
+#include "replay/log.h"
 
-namespace imc::replay::cli {
+namespace imc::replay::processes {
 
 namespace {
 
-using imc::app::json_escape;
+using imc::record::json_escape;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -549,4 +548,4 @@ int run_processes(const ProcessRunOptions& o) {
   return status;
 }
 
-}  // namespace imc::replay::cli
+}  // namespace imc::replay::processes

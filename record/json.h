@@ -1,12 +1,14 @@
-// JSON string escaping for the programs' --json output. Header-only and dependency-free,
-// so imc-replay's core-only and mingw-w64 builds (which have no imc_app) use it too.
+// JSON string escaping for the programs' --json output, the text format scripts read
+// (imc-mesh, imc-master, imc-replay and its --processes run). Header-only and
+// dependency-free, so imc-replay's core-only and mingw-w64 builds (which have no
+// imc_app) use it too. Its natural home is base/ once that layer exists.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <string_view>
 
-namespace imc::app {
+namespace imc::record {
 
 // `s` escaped for the inside of a JSON string: quote and backslash escaped, control
 // characters as \u00XX.
@@ -38,4 +40,4 @@ inline std::string json_string(std::string_view s) {
   return out;
 }
 
-}  // namespace imc::app
+}  // namespace imc::record

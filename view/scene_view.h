@@ -13,7 +13,7 @@
 #include "render/view_state.h"
 #include "replica/scene.h"
 
-namespace imc::render {
+namespace imc::view {
 
 struct SceneView {
   float cursor_radius_m = 0.0f;
@@ -22,7 +22,7 @@ struct SceneView {
   bool multi_texture = false;
   std::optional<std::uint32_t> selected_tool;  // room/tool_shelf ids
   std::optional<std::uint32_t> highlighted_tool;
-  InfoScreenState info;
+  render::InfoScreenState info;
 };
 
 class SceneReader {
@@ -31,16 +31,16 @@ class SceneReader {
   SceneView read(const replica::Scene& scene, std::uint64_t now_ms);
   // Copies the cursor radius/dragging and the options into a frame (position and
   // visibility of the cursor come from the sync buffer, not from here).
-  static void apply(const SceneView& view, FrameInput& frame);
+  static void apply(const SceneView& view, render::FrameInput& frame);
   // The decoding error of the current info image, if any.
   const std::string& image_error() const { return image_error_; }
 
  private:
-  InfoFade fade_;
+  render::InfoFade fade_;
   std::uint32_t image_id_ = 0;
   std::size_t image_bytes_ = 0;
-  InfoImage image_;
+  render::InfoImage image_;
   std::string image_error_;
 };
 
-}  // namespace imc::render
+}  // namespace imc::view

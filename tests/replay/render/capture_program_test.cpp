@@ -17,8 +17,8 @@
 
 #include <doctest/doctest.h>
 
-#include "gl_fixture.h"
 #include "render/image.h"
+#include "tests/render/gl_fixture.h"
 
 namespace imc::render {
 namespace {

@@ -19,12 +19,12 @@
 #include "protocol/sync_buffer.h"
 #include "render/image.h"
 #include "render/mesh_surface.h"
-#include "render/scene_view.h"
 #include "render/surface_buffers.h"
 #include "render/view_renderer.h"
 #include "replica/scene.h"
+#include "view/scene_view.h"
 
-namespace imc::master::gui {
+namespace imc::view {
 
 // The config's [render] switches (thesis §3.3.2).
 render::RenderOptions render_options(const config::Config& config);
@@ -86,7 +86,7 @@ class SceneDrawer {
   std::unique_ptr<render::ViewRenderer> renderer_;
   std::unique_ptr<render::SurfaceBuffers> buffers_;
   render::MeshSurface surface_;
-  render::SceneReader reader_;
+  view::SceneReader reader_;
   render::RenderOptions options_;
   // The shelf last given to the renderer: (selected, highlighted); empty: never set.
   std::optional<std::pair<std::optional<std::uint32_t>, std::optional<std::uint32_t>>> shown_tools_;
@@ -96,4 +96,4 @@ class SceneDrawer {
   DrawStats stats_;
 };
 
-}  // namespace imc::master::gui
+}  // namespace imc::view

@@ -1,13 +1,13 @@
 // What a view reads from the Scene: cursor radius, dragging, debug mesh, landscape
 // material blending, tool ids, the info message with its fade and image.
-#include "render/scene_view.h"
+#include "view/scene_view.h"
 
 #include <vector>
 
 #include <doctest/doctest.h>
 #include <stb_image_write.h>
 
-namespace imc::render {
+namespace imc::view {
 namespace {
 std::vector<std::uint8_t> tiny_png() {
   std::vector<std::uint8_t> png;
@@ -38,7 +38,7 @@ TEST_CASE("the view takes the cursor, flags and tools from the Scene") {
   CHECK(v.multi_texture);  // the default modeller is the landscape
   CHECK(v.selected_tool == std::optional<std::uint32_t>(6));
   CHECK_FALSE(v.highlighted_tool.has_value());
-  FrameInput f;
+  render::FrameInput f;
   SceneReader::apply(v, f);
   CHECK(f.view.cursor.radius_m == 0.3f);
   CHECK(f.view.cursor.dragging);
@@ -59,16 +59,16 @@ TEST_CASE("the info message fades by the program's clock and shows its image") {
   CHECK(v.info.lines[1].text == "blob 3");
   CHECK(v.info.lines[0].color.g == 1.0f);
   CHECK(v.info.opacity == 1.0f);
-  CHECK(v.info.layout == InfoLayout::text_only);
+  CHECK(v.info.layout == render::InfoLayout::text_only);
   CHECK(reader.read(scene, 7500).info.opacity == doctest::Approx(0.5f));
   s.info.texture_id = 3;
   s.info.texture_bytes = tiny_png();
   v = reader.read(scene, 7500);
-  CHECK(v.info.layout == InfoLayout::image_left);
+  CHECK(v.info.layout == render::InfoLayout::image_left);
   CHECK(v.info.image.width == 2);
   CHECK(reader.image_error().empty());
   s.info.text.clear();
-  CHECK(reader.read(scene, 7500).info.layout == InfoLayout::image_only);
+  CHECK(reader.read(scene, 7500).info.layout == render::InfoLayout::image_only);
   s.info.texture_id = 4;
   s.info.texture_bytes = {1, 2, 3};
   v = reader.read(scene, 7500);
@@ -76,4 +76,4 @@ TEST_CASE("the info message fades by the program's clock and shows its image") {
   CHECK(v.info.image.width == 0);
 }
 
-}  // namespace imc::render
+}  // namespace imc::view
