@@ -34,3 +34,6 @@ endif()
 if(IMC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The target -> layer map the layer graph test reads (cmake/check_graph.cmake).
+imc_write_layer_map()

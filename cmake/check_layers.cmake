@@ -1,105 +1,116 @@
-# Layering check (DESIGN.md §2), run as `cmake -DROOT=<tree> -P check_layers.cmake`.
+# Layering check (docs/architecture.md §2), run as `cmake -DROOT=<tree> -P check_layers.cmake`.
 #
-# Every source file under a component folder is classified by its path:
-#   <component>/cli/...   program mains      may include anything of ours
-#   <component>/net/...   Asio/spdlog edge   the component's core rules + Boost, spdlog, protocol/net
-#   <component>/gui/...   master GUI         the component's core rules + GL, ImGui, render/
-#   <component>/...       core               the rules below
-# Each #include is checked: "ours" = its first path segment is a component folder.
+# Every C++ file of the tree is placed in a layer of cmake/layers.cmake by its folder:
+# libraries (mesh/, master/net/, ...), programs (*/cli/, whose allow-list is their
+# entry in the table), tests (tests/<folder>/ is tested as <folder>, plus doctest, the
+# test fixtures of its closure and tests/support/), bench/ and the test tools. Each
+# #include is then checked:
+#   ours ("folder/x.h")  its folder must be the file's own layer or in its closure;
+#   test fixtures        "tests/<folder>/x.h" when <folder> is in the closure (or support);
+#   system headers       a header of a group (GL, Boost, spdlog, CLI11, toml++, zlib,
+#                        doctest, benchmark, CGAL) only where the layer lists the group;
+#                        mesh/ only GLM, xxHash and its explicit list of std headers.
+# A file in a folder that is no layer, or an include with "..", is an error too.
 # Exits with FATAL_ERROR listing every violation as `file:line: reason`.
+# tests/layering/*/ hold one forbidden include each (the check must fail on them), and
+# tests/format/ an unformatted file: neither is part of the checked tree.
 
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_layers.cmake")
 endif()
+cmake_minimum_required(VERSION 3.20)  # script mode: IN_LIST and the other policies of the build
+include(${CMAKE_CURRENT_LIST_DIR}/layers.cmake)
 
-set(components config app mesh protocol replica master render replay)
+# Our top-level folders: an include whose first segment is one of these is ours.
+set(ours "")
+foreach(layer ${IMC_LAYERS})
+  string(REGEX MATCH "^[^/]+" top "${layer}")
+  list(APPEND ours ${top})
+endforeach()
+list(APPEND ours tests bench)
+list(REMOVE_DUPLICATES ours)
 
-# Which of our components each core may include (itself is always allowed).
-set(allow_mesh     "")
-set(allow_protocol "")
-set(allow_config   "")
-set(allow_app      "config")
-set(allow_replica  "mesh;protocol;config")
-set(allow_master   "replica;mesh;protocol;config")
-set(allow_render   "replica;mesh;config")
-set(allow_replay   "master;replica;mesh;protocol;config")
-
-# System headers that only some places may see.
-set(re_gl      "^(GL/|GLES|GLFW/|epoxy/|imgui|AL/|stb_image|stb/stb_image)")
-set(re_net     "^(boost/|spdlog/|fmt/)")
-set(re_apponly "^(CLI/|toml\\+\\+/)")
-set(re_zlib    "^zlib\\.h$")
-set(mesh_system_ok "^(glm/|xxhash\\.h$|[a-z_0-9]+$|[a-z_0-9]+\\.h$)")
+file(GLOB_RECURSE sources RELATIVE ${ROOT}
+     ${ROOT}/*.h ${ROOT}/*.hpp ${ROOT}/*.cpp ${ROOT}/*.cc)
+list(FILTER sources EXCLUDE REGEX "^(build[^/]*|out|\\.git|\\.cache)/")
+list(FILTER sources EXCLUDE REGEX "^tests/(layering|format)/")
+list(SORT sources)
 
 set(violations "")
 set(checked 0)
-foreach(component ${components})
-  if(NOT IS_DIRECTORY ${ROOT}/${component})
+foreach(rel ${sources})
+  imc_layer_of(${rel} layer kind)
+  get_filename_component(dir "${rel}" DIRECTORY)
+  if(NOT layer AND NOT rel STREQUAL "tests/doctest_main.cpp")
+    list(APPEND violations "${rel}: ${dir}/ is not a layer of cmake/layers.cmake")
     continue()
   endif()
-  file(GLOB_RECURSE sources RELATIVE ${ROOT}
-       ${ROOT}/${component}/*.h ${ROOT}/${component}/*.hpp
-       ${ROOT}/${component}/*.cpp ${ROOT}/${component}/*.cc)
-  foreach(rel ${sources})
-    math(EXPR checked "${checked} + 1")
-    set(kind core)
-    if(rel MATCHES "^[^/]+/cli/")
-      set(kind cli)
-    elseif(rel MATCHES "^[^/]+/net/")
-      set(kind net)
-    elseif(rel MATCHES "^[^/]+/gui/")
-      set(kind gui)
+  math(EXPR checked "${checked} + 1")
+  # What this file may include.
+  set(name "${layer}")
+  set(allowed ${layer} ${IMC_LAYER_CLOSURE_${layer}})
+  set(groups ${IMC_LAYER_SYSTEM_${layer}})
+  set(fixtures "")
+  if(kind STREQUAL "tests" OR layer MATCHES "^(bench|tests/)")
+    if(kind STREQUAL "tests")
+      set(name "tests/${layer}")
     endif()
-    file(STRINGS ${ROOT}/${rel} lines)
-    set(lineno 0)
-    foreach(line IN LISTS lines)
-      math(EXPR lineno "${lineno} + 1")
-      if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"]")
-        continue()
+    list(APPEND groups doctest)
+    set(fixtures support ${allowed})
+  endif()
+  list(FIND IMC_PROGRAM_LAYERS "${layer}" is_program)
+
+  file(STRINGS ${ROOT}/${rel} lines)
+  set(lineno 0)
+  foreach(line IN LISTS lines)
+    math(EXPR lineno "${lineno} + 1")
+    if(NOT line MATCHES "^[ \t]*#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+      continue()
+    endif()
+    set(quote "${CMAKE_MATCH_1}")
+    set(inc "${CMAKE_MATCH_2}")
+    set(where "${rel}:${lineno}")
+    if(inc MATCHES "(^|/)\\.\\.?/")
+      list(APPEND violations "${where}: ${inc}: includes are rooted at the repository (no . or ..)")
+      continue()
+    endif()
+    string(REGEX MATCH "^[^/]+" first "${inc}")
+    if(quote STREQUAL "\"" AND NOT inc MATCHES "/")
+      continue()  # a file beside it or generated for it (default_track.inc)
+    endif()
+    if(inc MATCHES "^imc/")  # the generated version header: programs and app/
+      if(is_program EQUAL -1 AND NOT layer STREQUAL "app")
+        list(APPEND violations "${where}: ${name} must not include ${inc} (programs and app/ only)")
       endif()
-      set(inc "${CMAKE_MATCH_1}")
-      set(where "${rel}:${lineno}")
-      if(kind STREQUAL "cli")
-        continue()
-      endif()
-      string(REGEX MATCH "^[^/]+" first "${inc}")
-      list(FIND components "${first}" idx)
-      if(idx GREATER -1 AND inc MATCHES "/")
-        # One of ours.
-        if(first STREQUAL component)
-          if(inc MATCHES "^[^/]+/cli/")
-            list(APPEND violations "${where}: ${component} includes program code ${inc}")
-          elseif(inc MATCHES "^[^/]+/(net|gui)/" AND kind STREQUAL "core")
-            list(APPEND violations "${where}: ${component} core includes its edge ${inc}")
-          endif()
-          continue()
+      continue()
+    endif()
+    if(first IN_LIST ours AND inc MATCHES "/")
+      get_filename_component(inc_dir "${inc}" DIRECTORY)
+      if(inc_dir MATCHES "^tests/(.+)$")
+        set(fixture "${CMAKE_MATCH_1}")
+        if(NOT fixture IN_LIST fixtures)
+          list(APPEND violations "${where}: ${name} must not include the test fixture ${inc}")
         endif()
-        set(allowed ${allow_${component}})
-        if(kind STREQUAL "gui")
-          list(APPEND allowed render)
-        endif()
-        list(FIND allowed "${first}" ok)
-        if(ok EQUAL -1)
-          list(APPEND violations "${where}: ${component} must not depend on ${first} (includes ${inc})")
-        elseif(inc MATCHES "^[^/]+/(net|cli|gui)/" AND NOT (kind STREQUAL "net" AND inc MATCHES "^protocol/net/"))
-          list(APPEND violations "${where}: ${component} ${kind} must not include ${inc}")
-        endif()
-        continue()
+      elseif(NOT inc_dir IN_LIST IMC_LAYERS)
+        list(APPEND violations "${where}: ${inc}: ${inc_dir}/ is not a layer of cmake/layers.cmake")
+      elseif(inc_dir IN_LIST IMC_PROGRAM_LAYERS AND NOT inc_dir STREQUAL layer)
+        list(APPEND violations "${where}: ${name} includes program code ${inc}")
+      elseif(NOT inc_dir IN_LIST allowed)
+        list(APPEND violations "${where}: ${name} must not depend on ${inc_dir} (includes ${inc})")
       endif()
-      # A system header.
-      if(inc MATCHES "${re_gl}" AND NOT (component STREQUAL "render" OR kind STREQUAL "gui"))
-        list(APPEND violations "${where}: GL/GUI/audio header ${inc} outside render/ (headless target)")
+      continue()
+    endif()
+    # A system header.
+    if(layer STREQUAL "mesh" AND kind STREQUAL "source")
+      list(FIND IMC_MESH_SYSTEM_HEADERS "${inc}" listed)
+      if(listed EQUAL -1 AND NOT inc MATCHES "${IMC_MESH_SYSTEM_PREFIXES}")
+        list(APPEND violations "${where}: mesh must not include <${inc}> (GLM, xxHash and the standard headers of cmake/layers.cmake only)")
       endif()
-      if(inc MATCHES "${re_net}" AND NOT kind STREQUAL "net")
-        if(NOT (component STREQUAL "render" AND inc MATCHES "^(spdlog/|fmt/)") AND NOT component STREQUAL "app")
-          list(APPEND violations "${where}: ${inc} in the ${component} core (Boost/spdlog only in */net/, */cli/)")
-        endif()
-      endif()
-      if(inc MATCHES "${re_apponly}" AND NOT component MATCHES "^(app|config)$")
-        list(APPEND violations "${where}: ${inc} outside app/, config/ and programs")
-      endif()
-      if(component STREQUAL "mesh" AND NOT inc MATCHES "${mesh_system_ok}")
-        list(APPEND violations "${where}: mesh/ depends on GLM and xxHash only, not ${inc}")
+      continue()
+    endif()
+    foreach(group ${IMC_SYSTEM_GROUPS})
+      if(inc MATCHES "${IMC_SYSTEM_${group}}" AND NOT group IN_LIST groups)
+        list(APPEND violations "${where}: ${name} must not include <${inc}> (${group} headers)")
       endif()
     endforeach()
   endforeach()

@@ -1,2 +1,3 @@
-# imc_config: the configuration as plain values, and its TOML reader.
-imc_library(imc_config SOURCES config_file.cpp DEPS imc::tomlplusplus)
+# imc_config: the configuration as plain values, and its TOML reader (toml++ stays inside).
+imc_glob(config_sources ${CMAKE_CURRENT_SOURCE_DIR})
+imc_library(imc_config SOURCES ${config_sources} PRIVATE_DEPS imc::tomlplusplus)

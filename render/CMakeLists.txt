@@ -4,6 +4,7 @@
 if(NOT IMC_HEADLESS)
   imc_glob(render_sources ${CMAKE_CURRENT_SOURCE_DIR})
   imc_library(imc_render SOURCES ${render_sources}
-              DEPS imc_mesh imc_room imc_config imc::glm glfw PkgConfig::EPOXY PkgConfig::IMGUI
-                   OpenAL::OpenAL imc::stb spdlog::spdlog)
+              PUBLIC_DEPS imc_mesh imc_room imc_config imc::glm
+              PRIVATE_DEPS glfw PkgConfig::EPOXY PkgConfig::IMGUI OpenAL::OpenAL imc::stb
+                           spdlog::spdlog)
 endif()

@@ -2,6 +2,6 @@
 # server side).
 if(IMC_HAVE_BOOST)
   imc_glob(protocol_net ${CMAKE_CURRENT_SOURCE_DIR})
-  imc_library(imc_protocol_net SOURCES ${protocol_net}
-              DEPS imc_protocol Boost::boost Threads::Threads spdlog::spdlog)
+  imc_library(imc_protocol_net SOURCES ${protocol_net} PUBLIC_DEPS imc_protocol Boost::boost
+              PRIVATE_DEPS Threads::Threads spdlog::spdlog)
 endif()

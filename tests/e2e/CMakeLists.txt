@@ -2,11 +2,8 @@
 # (tests/e2e/run.sh), checked against imc-e2e-logcheck, the in-process application of
 # the master's command log. Each scenario is one ctest test, bounded in time.
 if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
-  add_executable(imc-e2e-logcheck log_check.cpp)
-  target_include_directories(imc-e2e-logcheck PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(imc-e2e-logcheck PRIVATE imc_record imc_replica)
+  imc_program(imc-e2e-logcheck SOURCES log_check.cpp DEPS imc_record imc_replica)
   set_target_properties(imc-e2e-logcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  imc_apply_flags(imc-e2e-logcheck)
   foreach(scenario nine rejoin corrupt stuck server_only version signal)
     add_test(NAME e2e_${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
@@ -20,11 +17,8 @@ endif()
 # The programs with their windows (replica view, master GUI) under Xvfb + llvmpipe.
 if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET imc_master_gui
    AND TARGET imc-e2e-logcheck)
-  add_executable(imc-e2e-imagecheck image_check.cpp)
-  target_include_directories(imc-e2e-imagecheck PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(imc-e2e-imagecheck PRIVATE imc_render)
+  imc_program(imc-e2e-imagecheck SOURCES image_check.cpp DEPS imc_render)
   set_target_properties(imc-e2e-imagecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  imc_apply_flags(imc-e2e-imagecheck)
   find_program(IMC_XVFB_RUN xvfb-run)
   if(IMC_XVFB_RUN)
     foreach(scenario replica master save joystick gui gallery)

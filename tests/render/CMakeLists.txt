@@ -4,6 +4,6 @@
 # Golden images: IMC_UPDATE_GOLDEN=1 rewrites tests/render/golden/*.png (look at them!).
 file(GLOB render_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(render_tests AND TARGET imc_render)
-  imc_test(imc_render_tests SOURCES ${render_tests} DEPS imc_render XVFB LABELS "render;gl")
+  imc_test(imc_render_tests SOURCES ${render_tests} DEPS imc_render imc::stb PkgConfig::IMGUI XVFB LABELS "render;gl")
   set_tests_properties(imc_render_tests PROPERTIES TIMEOUT 300)
 endif()

@@ -2,7 +2,7 @@
 # program-level checks CI runs: verify of every bundled capture, fuzzing, the matrix.
 file(GLOB replay_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(replay_tests AND TARGET imc_replay)
-  imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay)
+  imc_test(imc_replay_tests SOURCES ${replay_tests} DEPS imc_replay imc_master)
 endif()
 
 if(NOT TARGET imc-replay)

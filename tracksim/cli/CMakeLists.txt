@@ -1,8 +1,10 @@
 # imc-tracksim: the tracking server (scripted or recorded motion, a capture in lockstep;
-# the keyboard-driven window when imc_tracksim_gui exists).
-imc_glob(tracksim_cli ${CMAKE_CURRENT_SOURCE_DIR})
+# the keyboard-driven window when imc_tracksim_gui exists). Links only what it plays and
+# draws: never the replica, the master or replay.
 if(TARGET imc_app AND TARGET imc_tracksim_net)
-  imc_program(imc-tracksim SOURCES ${tracksim_cli} DEPS imc_tracksim imc_tracksim_net imc_record imc_protocol_net imc_app)
+  imc_glob(tracksim_cli ${CMAKE_CURRENT_SOURCE_DIR})
+  imc_program(imc-tracksim SOURCES ${tracksim_cli}
+              DEPS imc_tracksim imc_tracksim_net imc_record imc_protocol_net imc_app spdlog::spdlog)
   # The bundled default script is compiled in, so the program needs no data files.
   set(default_track ${PROJECT_SOURCE_DIR}/tracksim/scripts/default.track)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_track})

@@ -1,0 +1,2 @@
+// Compile probe: imc-tracksim's layer never sees a replica
+#include "replica/scene.h"

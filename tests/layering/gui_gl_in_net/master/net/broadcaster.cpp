@@ -1,0 +1,2 @@
+// layering fixture: one forbidden include
+#include <GLFW/glfw3.h>

@@ -1,0 +1,2 @@
+// layering fixture: one forbidden include
+#include "master/gui/master_window.h"

@@ -1,0 +1,2 @@
+// layering fixture: one forbidden include
+#include <doctest/doctest.h>
