@@ -11,9 +11,10 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/imc/version.h @O
 
 enable_testing()
 
-# Components, in dependency order (DESIGN.md §2). Each folder owns its CMakeLists.
-# master/gui (the master's GUI and the live programs' views) needs render, so it comes after it.
-foreach(component config app mesh protocol protocol/net room record tracksim tracksim/net
+# The libraries, each folder after the folders it stands on (cmake/layers.cmake,
+# docs/architecture.md §2). Each folder owns its CMakeLists and builds one target; an
+# optional one (sockets, GL, POSIX) skips itself when the build lacks what it needs.
+foreach(component base config app mesh protocol protocol/net room record tracksim tracksim/net
                   replica replica/net master master/net render view tracksim/gui replica/gui
                   master/gui replay replay/processes replay/render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
@@ -21,7 +22,7 @@ foreach(component config app mesh protocol protocol/net room record tracksim tra
   endif()
 endforeach()
 
-# Programs come after every library, so any program may link any library that exists.
+# Programs come after every library; each links the optional libraries that exist.
 foreach(component mesh tracksim replica master replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/cli/CMakeLists.txt)
     add_subdirectory(${component}/cli)

@@ -93,6 +93,10 @@ endfunction()
 
 function(imc_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "imc_library(${name}): unknown arguments '${ARG_UNPARSED_ARGUMENTS}' "
+                        "(dependencies are PUBLIC_DEPS, when a header includes them, or PRIVATE_DEPS)")
+  endif()
   imc_current_folder(folder)
   imc_check_layer_deps(${name} ${folder} ${ARG_PUBLIC_DEPS} ${ARG_PRIVATE_DEPS})
   # One folder, one target: all of the folder's sources, none from elsewhere.
@@ -128,6 +132,9 @@ endfunction()
 
 function(imc_program name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "imc_program(${name}): unknown arguments '${ARG_UNPARSED_ARGUMENTS}'")
+  endif()
   imc_current_folder(folder)
   imc_check_layer_deps(${name} ${folder} ${ARG_DEPS})
   imc_stage_headers(${name} ${folder} include_root)

@@ -30,9 +30,19 @@ endforeach()
 list(APPEND ours tests bench)
 list(REMOVE_DUPLICATES ours)
 
-file(GLOB_RECURSE sources RELATIVE ${ROOT}
-     ${ROOT}/*.h ${ROOT}/*.hpp ${ROOT}/*.cpp ${ROOT}/*.cc)
-list(FILTER sources EXCLUDE REGEX "^(build[^/]*|out|\\.git|\\.cache)/")
+# Every C++ file of the tree, without descending into build folders.
+file(GLOB tops LIST_DIRECTORIES true RELATIVE ${ROOT} ${ROOT}/*)
+list(FILTER tops EXCLUDE REGEX "^(build.*|out|\\..*)$")
+set(sources "")
+foreach(top ${tops})
+  if(IS_DIRECTORY ${ROOT}/${top})
+    file(GLOB_RECURSE found RELATIVE ${ROOT} ${ROOT}/${top}/*.h ${ROOT}/${top}/*.hpp
+         ${ROOT}/${top}/*.cpp ${ROOT}/${top}/*.cc)
+    list(APPEND sources ${found})
+  elseif(top MATCHES "\\.(h|hpp|cpp|cc)$")
+    list(APPEND sources ${top})
+  endif()
+endforeach()
 list(FILTER sources EXCLUDE REGEX "^tests/(layering|format)/")
 list(SORT sources)
 
