@@ -1,7 +1,7 @@
 # One doctest binary per component (tests/<component>/, each sub-folder of its own for
 # a sub-folder's target: tests/master/net), plus the layering checks.
 if(IMC_BUILD_TESTS)
-  foreach(component config app mesh protocol room record tracksim replica master render view
+  foreach(component base config app mesh protocol room record tracksim replica master render view
                     replay e2e)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
       add_subdirectory(${component})
