@@ -1,15 +1,20 @@
-# Shell helpers for the end-to-end tests (sourced by run.sh): start real imc-tracksim,
-# imc-master and imc-replica processes on loopback with ephemeral ports, wait for them
-# with bounded timeouts, and compare their `final seq=... hash=...` lines. Every process
-# started here is killed by its pid on exit; nothing else is touched.
+# Shell helpers for the end-to-end tests (sourced by run.sh and render_live.sh): start
+# real imc-tracksim, imc-master and imc-replica processes on loopback with ephemeral
+# ports (each program's `listening on HOST:PORT` line gives its port), wait for them with
+# bounded timeouts (scripts/lib/processes.sh: no fixed sleeps), and compare their
+# `final seq=... hash=...` lines. Every process started here is stopped by its pid on
+# every exit path; nothing else is touched.
 
-E2E_PIDS=()
+# shellcheck source=../../scripts/lib/processes.sh
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/scripts/lib/processes.sh"
+
 E2E_SCREENS=(front:left front:right left:left left:right right:left right:right floor:left floor:right)
 
-e2e_cleanup() {
-  local pid
-  for pid in "${E2E_PIDS[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-}
+# Every exit path (the end, fail, a signal from ctest's timeout) stops what was started.
+trap proc_stop_all EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+trap 'exit 129' HUP
 
 fail() {
   echo "FAIL: $*" >&2
@@ -23,57 +28,13 @@ fail() {
   exit 1
 }
 
-# alive PID: running (a child that exited stays a zombie until waited for: not alive).
-alive() {
-  local stat
-  stat=$(cat "/proc/$1/stat" 2>/dev/null) || return 1
-  stat=${stat##*) }
-  [ "${stat%% *}" != Z ]
-}
-
-# wait_for_line FILE REGEX SECONDS [PID]: prints the first matching line; fails early
-# when PID (the process writing FILE) has exited without printing it.
-wait_for_line() {
-  local file=$1 regex=$2 limit=$3 pid=${4:-} line
-  local deadline=$((SECONDS + limit))
-  while [ "$SECONDS" -lt "$deadline" ]; do
-    line=$(grep -m1 -E "$regex" "$file" 2>/dev/null || true)
-    if [ -n "$line" ]; then
-      echo "$line"
-      return 0
-    fi
-    if [ -n "$pid" ] && ! alive "$pid"; then
-      line=$(grep -m1 -E "$regex" "$file" 2>/dev/null || true)
-      [ -n "$line" ] && { echo "$line"; return 0; }
-      return 1
-    fi
-    sleep 0.05
-  done
-  return 1
-}
-
-# wait_pid PID SECONDS: waits for a child to exit; 124 when it did not in time.
-wait_pid() {
-  local pid=$1 limit=$2
-  local deadline=$((SECONDS + limit))
-  while [ "$SECONDS" -lt "$deadline" ]; do
-    if ! alive "$pid"; then
-      wait "$pid"
-      return $?
-    fi
-    sleep 0.05
-  done
-  return 124
-}
-
 start_tracksim() {  # start_tracksim SCRIPT SECONDS -> sets TRACK_PORT
   "$BIN/imc-tracksim" --port 0 --bind 127.0.0.1 --script "$1" --exit-after "$2" \
     >"$WORK/tracksim.out" 2>"$WORK/tracksim.err" &
-  E2E_PIDS+=($!)
   TRACKSIM_PID=$!
-  local line
-  line=$(wait_for_line "$WORK/tracksim.out" 'listening on' 20 "$TRACKSIM_PID") || fail "imc-tracksim did not start"
-  TRACK_PORT=${line##*:}
+  proc_track "$TRACKSIM_PID"
+  wait_for_line "$WORK/tracksim.out" 'listening on .*:[0-9]+$' 30 "$TRACKSIM_PID" || fail "imc-tracksim did not start"
+  TRACK_PORT=${LINE##*:}
 }
 
 start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTER_PORT
@@ -83,11 +44,15 @@ start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTE
   "$BIN/imc-master" --headless --tracking "127.0.0.1:${TRACK_PORT:-9}" --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
     --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" --json "$@" \
     >"$WORK/master.out" 2>"$WORK/master.err" &
-  E2E_PIDS+=($!)
   MASTER_PID=$!
-  local line
-  line=$(wait_for_line "$WORK/master.out" 'listening on' 20 "$MASTER_PID") || fail "imc-master did not start"
-  MASTER_PORT=${line##*:}
+  proc_track "$MASTER_PID"
+  wait_master_port
+}
+
+# wait_master_port: MASTER_PORT from the `imc-master: listening on HOST:PORT` line.
+wait_master_port() {
+  wait_for_line "$WORK/master.out" 'listening on .*:[0-9]+$' 30 "$MASTER_PID" || fail "imc-master did not start"
+  MASTER_PORT=${LINE##*:}
 }
 
 start_replica() {  # start_replica INDEX [extra options...] -> REPLICA_PID[INDEX]
@@ -96,18 +61,38 @@ start_replica() {  # start_replica INDEX [extra options...] -> REPLICA_PID[INDEX
   view=${E2E_SCREENS[$i]}
   "$BIN/imc-replica" --headless --master "127.0.0.1:$MASTER_PORT" --screen "${view%%:*}" --eye "${view##*:}" \
     --json --exit-after 120 "$@" >"$WORK/replica$i.out" 2>>"$WORK/replica$i.err" &
-  E2E_PIDS+=($!)
   REPLICA_PID[$i]=$!
+  proc_track "$!"
+  REPLICA_STARTS[i]=$((${REPLICA_STARTS[i]:-0} + 1))
+}
+
+# wait_joined INDEX... : each replica given has joined (admitted, and its snapshot
+# restored: `snapshot restored at seq N`, on its stderr). Sets JOINED_SEQ[INDEX] to N and
+# CLIENT_ID[INDEX] to its client number at the master (`admitted as client C`). Counts
+# only the lines of the replica's latest start (its .err is appended to across restarts).
+declare -a JOINED_SEQ CLIENT_ID REPLICA_STARTS
+wait_joined() {
+  local i n
+  for i in "$@"; do
+    n=${REPLICA_STARTS[$i]:-1}
+    wait_for_nth_line "$WORK/replica$i.err" 'snapshot restored at seq [0-9]+' "$n" 30 "${REPLICA_PID[$i]}" ||
+      fail "replica $i did not join (start $n)"
+    JOINED_SEQ[i]=$(sed -nE 's/.*snapshot restored at seq ([0-9]+).*/\1/p' <<<"$LINE")
+    CLIENT_ID[i]=$(grep -E 'admitted as client [0-9]+' "$WORK/replica$i.err" | sed -n "${n}p" |
+      sed -nE 's/.*admitted as client ([0-9]+).*/\1/p')
+    [ -n "${CLIENT_ID[i]}" ] || fail "replica $i joined without an 'admitted as client' line"
+  done
 }
 
 # Waits for the master and the replicas given (indices) to finish; checks exit codes.
+# The master ends by its --exit-after (or a signal); the replicas at its SERVER_SHUTDOWN.
 finish_cluster() {
   local rc i
-  wait_pid "$MASTER_PID" 90
+  wait_pid "$MASTER_PID" 90 imc-master
   rc=$?
   [ "$rc" -eq 0 ] || fail "imc-master exited with $rc"
   for i in "$@"; do
-    wait_pid "${REPLICA_PID[$i]}" 20
+    wait_pid "${REPLICA_PID[$i]}" 20 "replica $i"
     rc=$?
     [ "$rc" -eq 0 ] || fail "replica $i exited with $rc"
   done

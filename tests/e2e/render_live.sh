@@ -28,7 +28,6 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
-trap 'e2e_cleanup' EXIT
 declare -a REPLICA_PID
 SCRIPT=$HERE/render.track
 
@@ -37,8 +36,26 @@ start_window_replica() {  # start_window_replica NAME SCREEN:EYE MASTER_ADDRESS 
   shift 3
   "$BIN/imc-replica" --master "$address" --screen "${view%%:*}" --eye "${view##*:}" --window-scale 0.25 \
     --screenshot "$WORK/$name.png" --json "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
-  E2E_PIDS+=($!)
+  proc_track "$!"
   eval "${name}_PID=$!"
+}
+
+# udp_drained PORT: the UDP socket bound to PORT exists and has nothing in its receive
+# queue (ss's Recv-Q): its program has read every datagram sent to it.
+udp_drained() {
+  ss -H -u -a -n "sport = :$1" 2>/dev/null | awk '{ seen = 1 } $2 != 0 { queued = 1 } END { exit !(seen && !queued) }'
+}
+
+# stop_empty_room: SIGTERM to the empty-room replica once the master has ended and the
+# replica has read the master's last sync datagrams (its receive queue on SYNC_B is
+# empty), so its final frame, the screenshot, has the master's final poses as the
+# windowed replica's has. (The datagrams read before the signal are applied first:
+# one thread, handlers in order.)
+stop_empty_room() {
+  wait_until 20 "the empty-room replica to read the master's last sync datagrams (UDP port $SYNC_B)" \
+    udp_drained "$SYNC_B" || fail "the empty-room replica did not read its sync datagrams"
+  kill -TERM "$empty_PID"
+  wait_pid "$empty_PID" 20 "the empty-room replica" || fail "the empty-room replica exited with $? after SIGTERM"
 }
 
 case "$SCENARIO" in
@@ -51,14 +68,12 @@ case "$SCENARIO" in
     start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
     # The empty room: the same poses by the sync buffer, but its master address has no
     # master, so it never gets a command. SIGTERM stops it after the master has ended
-    # (its last frame, with the master's final poses, is its screenshot).
+    # (stop_empty_room: its last frame, with the master's final poses, is its screenshot).
     start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
     start_replica 1
     finish_cluster 1
-    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
-    sleep 0.5
-    kill -TERM "$empty_PID"
-    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    wait_pid "$window_PID" 20 "the windowed replica" || fail "the windowed replica exited with $?"
+    stop_empty_room
     [ "$(json_field "$WORK/empty.out" stop_reason)" = '"SIGTERM"' ] || fail "the empty-room replica did not stop by SIGTERM"
     [ -s "$WORK/empty.png" ] || fail "no screenshot after SIGTERM"
     cp "$WORK/window.out" "$WORK/replica0.out"
@@ -81,10 +96,8 @@ case "$SCENARIO" in
     start_window_replica empty "front:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
     start_replica 1
     finish_cluster 1
-    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
-    sleep 0.5
-    kill -TERM "$empty_PID"
-    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    wait_pid "$window_PID" 20 "the windowed replica" || fail "the windowed replica exited with $?"
+    stop_empty_room
     cp "$WORK/window.out" "$WORK/replica0.out"
     check_identical 0 1
     grep -q ' MESH_SAVED=1' "$WORK/logcheck.out" || fail "the session saved nothing: $(cat "$WORK/logcheck.out")"
@@ -98,10 +111,9 @@ case "$SCENARIO" in
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
       --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
       --screenshot-dir "$WORK" --test-keys "1:c,2:p,3:c,4:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    line=$(wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID") || fail "imc-master did not start"
-    MASTER_PORT=${line##*:}
+    proc_track "$MASTER_PID"
+    wait_master_port
     start_replica 1
     finish_cluster 1
     check_identical 1
@@ -128,10 +140,10 @@ case "$SCENARIO" in
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
       --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
       >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
-    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    proc_track "$MASTER_PID"
+    wait_master_port
+    wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
     [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
     [ -s "${ply%.ply}.png" ] || fail "no thumbnail next to $ply"
@@ -153,11 +165,12 @@ case "$SCENARIO" in
       "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
         --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/$run.capture" "${extra[@]}" \
         --command-log "$WORK/$run.clog" --json >"$WORK/$run.out" 2>"$WORK/$run.err" &
-      E2E_PIDS+=($!)
       MASTER_PID=$!
-      wait_for_line "$WORK/$run.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master ($run) did not start"
-      wait_pid "$MASTER_PID" 60 || fail "imc-master ($run) exited with $?"
+      proc_track "$MASTER_PID"
+      wait_for_line "$WORK/$run.out" 'listening on .*:[0-9]+$' 30 "$MASTER_PID" || fail "imc-master ($run) did not start"
+      wait_pid "$MASTER_PID" 60 "imc-master ($run)" || fail "imc-master ($run) exited with $?"
       kill -TERM "$TRACKSIM_PID" 2>/dev/null
+      wait_pid "$TRACKSIM_PID" 20 imc-tracksim >/dev/null
       grep -q "joystick 0 'test joystick' adopted" "$WORK/$run.err" || fail "$run: the joystick was not adopted"
       "$LOGCHECK" "$WORK/$run.clog" >"$WORK/$run.logcheck" 2>"$WORK/$run.logcheck.err" || fail "$run: log check failed"
       [ "$(final_line "$WORK/$run.logcheck")" = "$(final_line "$WORK/$run.out")" ] || fail "$run: the log does not replay"
@@ -191,11 +204,12 @@ case "$SCENARIO" in
       --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/gui.capture" --screenshot "$WORK/gui.png" \
       --test-gui "2:chat=before the button,4:blob,5:chat=a sphere from the menu,13:pipes,15:landscape" \
       --test-keys "6:d,7:d,14:d,22:F10" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
-    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    proc_track "$MASTER_PID"
+    wait_master_port
+    wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     kill -TERM "$TRACKSIM_PID" 2>/dev/null
+    wait_pid "$TRACKSIM_PID" 20 imc-tracksim >/dev/null
     grep -q "joystick 0 'test joystick' adopted" "$WORK/master.err" || fail "the joystick was not adopted"
     [ "$(json_field "$WORK/master.out" stop_reason)" = '"quit"' ] || fail "the master did not stop by F10"
     "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "log check failed"

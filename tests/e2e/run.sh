@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
-# nine | rejoin | corrupt | stuck | server_only | version | signal. Bounded: every wait has a timeout.
+# nine | rejoin | corrupt | stuck | server_only | version | signal. Bounded: every wait has a
+# timeout, and each one waits on what the programs print (never a fixed sleep): the
+# `listening on` lines for the ports, the replicas' `admitted as client C` and
+# `snapshot restored at seq N` lines for "joined", the master's `client C: offline:` line,
+# the exits and the `final` lines and JSON (docs/live_session.md).
 set -u
 SCENARIO=$1
 BIN=$2
@@ -10,7 +14,6 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-$SCENARIO.XXXXXX")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
-trap 'e2e_cleanup' EXIT
 SESSION=$HERE/session.track
 ALL=(0 1 2 3 4 5 6 7)
 declare -a REPLICA_PID
@@ -54,19 +57,29 @@ case "$SCENARIO" in
     start_tracksim "$SESSION" 40
     start_master 18
     for i in "${ALL[@]}"; do start_replica "$i"; done
-    sleep 6
+    # Once all eight run the session, replica 3 dies without a word; the master must see
+    # it go offline, and the new replica 3 joins the running session through a snapshot.
+    wait_joined "${ALL[@]}"
+    first=${JOINED_SEQ[3]}
     kill -KILL "${REPLICA_PID[3]}"
     wait "${REPLICA_PID[3]}" 2>/dev/null
-    sleep 2
+    wait_for_line "$WORK/master.err" "client ${CLIENT_ID[3]}: offline: " 20 "$MASTER_PID" ||
+      fail "the master never saw the killed replica (client ${CLIENT_ID[3]}) go offline"
     start_replica 3
+    wait_joined 3
+    echo "replica 3 joined at seq $first, killed, rejoined at seq ${JOINED_SEQ[3]}"
     finish_cluster "${ALL[@]}"
     check_identical "${ALL[@]}"
     json_at_least "$WORK/replica3.out" resyncs 1
-    grep -q 'offline: ' "$WORK/master.err" || fail "the master never saw the killed replica go offline"
+    # Mid-session: the new replica 3 applied commands after its snapshot, besides the
+    # closing SERVER_SHUTDOWN.
+    json_at_least "$WORK/replica3.out" applied 2
     ;;
   corrupt)
     start_tracksim "$SESSION" 40
-    start_master 18
+    # The input starts once all eight joined (--wait-replicas), so each one is running at
+    # its --corrupt-at seq however slowly a loaded machine starts them.
+    start_master 18 --wait-replicas 8
     kinds=(vertex colour freelist radius far-vertex)
     seqs=(40 90 140 190 235)
     for i in 0 1 2 3 4; do start_replica "$i" --corrupt-at "${seqs[$i]}:${kinds[$i]}"; done
@@ -125,7 +138,7 @@ case "$SCENARIO" in
     start_master 0
     start_replica 0
     start_replica 1
-    sleep 3
+    wait_joined 0 1
     kill -TERM "$MASTER_PID"
     finish_cluster 0 1
     check_identical 0 1
