@@ -8,14 +8,22 @@
 # windows out as render/view_layout full_layout says (0.25 scale: 350x263 cells; left,
 # front, right in a row, floor under front, the master beside the floor), that all nine
 # end with the same final line, and that launch exits 0 with nothing left running.
+# scripts/launch itself waits on the programs' `listening on` lines; this script waits
+# for launch to exit (bounded by `timeout`) and reads what the programs printed.
 set -u
 ROOT=$1
 BIN=$2
 VIEWS=${3:-4}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")
+# shellcheck source=../../scripts/lib/processes.sh
+source "$ROOT/scripts/lib/processes.sh"
+trap proc_stop_all EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
 fail() {
   echo "FAIL: $*" >&2
-  tail -n 40 "$WORK/launch.err" >&2
+  show_log "$WORK/launch.out" 20
+  show_log "$WORK/launch.err" 40
   exit 1
 }
 # Free-ish ports: a random base, checked against what is listening now.
@@ -28,8 +36,13 @@ sed -e "s/127.0.0.1:7000/127.0.0.1:$base/" -e "s/127.0.0.1:7001/127.0.0.1:$((bas
 grep -q "127.0.0.1:$((base + 2))" "$WORK/room.toml" || fail "could not rewrite the ports of the config"
 
 start=$SECONDS
+# In the background, so that a signal to this script stops launch too (its own trap then
+# stops what it started).
 IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=$VIEWS timeout 60 "$ROOT/scripts/launch" full --exit-after 8 \
-  >"$WORK/launch.out" 2>"$WORK/launch.err"
+  >"$WORK/launch.out" 2>"$WORK/launch.err" &
+launch_pid=$!
+proc_track "$launch_pid"
+wait "$launch_pid"
 rc=$?
 [ "$rc" -eq 0 ] || fail "scripts/launch full exited with $rc"
 echo "launch full: $((SECONDS - start)) s"
@@ -59,7 +72,7 @@ fi
 windows=$(grep -c ': window [0-9]*x[0-9]* at' "$WORK/launch.err")
 [ "$windows" -eq $((VIEWS + 1)) ] || fail "expected $((VIEWS + 1)) windows ($VIEWS views + master), got $windows"
 echo "layout: $VIEWS views + master at their full_layout places"
-# Nothing this run started is left (processes name their config file on the command line).
-sleep 0.2
+# Nothing this run started is left (processes name their config file on the command
+# line). launch reaps every child before it exits, so this looks at once.
 if pgrep -f -- "$WORK/room.toml" >/dev/null; then fail "processes left running: $(pgrep -af -- "$WORK/room.toml")"; fi
 echo "clean exit"
