@@ -71,16 +71,20 @@ wait_for_nth_line() {
   done
   LINE=
   local which=
-  [ "$nth" = 1 ] || which=" (the ${nth}th)"
+  [ "$nth" = 1 ] || which=" (match number $nth)"
   echo "wait_for_line: no line matching /$regex/$which in $file within $limit s: $why" >&2
   show_log "$file"
   if [ "${file%.out}" != "$file" ]; then show_log "${file%.out}.err"; fi
   return 1
 }
 
-# proc_nth_match FILE REGEX N: LINE = the N-th line of FILE matching REGEX, if there is one.
+# proc_nth_match FILE REGEX N: LINE = the N-th line of FILE matching REGEX, if there is
+# one. Only whole lines count: a line still being written (no newline yet) could match
+# `:[0-9]+$` with half its port.
 proc_nth_match() {
-  LINE=$(grep -m "$3" -E -- "$2" "$1" 2>/dev/null | sed -n "$3p")
+  local whole
+  whole=$(wc -l <"$1" 2>/dev/null) || return 1
+  LINE=$(head -n "$whole" "$1" | grep -m "$3" -E -- "$2" | sed -n "$3p") || true
   [ -n "$LINE" ]
 }
 
