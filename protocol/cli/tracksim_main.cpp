@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -75,7 +76,35 @@ struct Options {
   double record_interval_s = 0.1;
   std::string screenshot_path;
   std::string window_size = "1280x600";
+  bool from_first_request = false;
 };
+
+// The served motion: time 0 is when the server started listening, or with
+// --from-first-request the first request's time (the master's first GET), so that a
+// master slow to start (a window under llvmpipe on a loaded machine) still gets the
+// motion from its beginning. Logs once when the motion's end has been served: scripts
+// (tests/e2e) wait on that line.
+imc::protocol::SampleSource served_motion(imc::protocol::SampleSource motion, double length_s,
+                                          bool from_first_request) {
+  struct State {
+    bool started = false;
+    double t0 = 0.0;
+    bool ended = false;
+  };
+  auto state = std::make_shared<State>();
+  return [motion = std::move(motion), state, length_s, from_first_request](double t) {
+    if (!state->started) {
+      state->started = true;
+      state->t0 = from_first_request ? t : 0.0;
+    }
+    const double local = t - state->t0;
+    if (!state->ended && local >= length_s) {
+      state->ended = true;
+      spdlog::info("imc-tracksim: the motion's end ({:.2f} s) served", length_s);
+    }
+    return motion(local);
+  };
+}
 
 #if IMC_WITH_RENDER
 // "WIDTHxHEIGHT", each 64..8192.
@@ -210,6 +239,12 @@ int main(int argc, char** argv) {
       ->needs(window_opt);
   cli.add_option("--window-size", o.window_size, "with --window: WIDTHxHEIGHT (default 1280x600)")
       ->needs(window_opt);
+  cli.add_flag("--from-first-request", o.from_first_request,
+               "the motion starts at the first request (the master's first GET), not when the "
+               "server starts listening")
+      ->excludes(window_opt)
+      ->excludes("--dump")
+      ->excludes(capture_opt);
   CLI11_PARSE(cli, argc, argv);
   if (!imc::app::init_logging(o.common)) return 2;
   const auto config = imc::app::load_config_or_report(o.common);
@@ -305,7 +340,8 @@ int main(int argc, char** argv) {
 
   boost::asio::io_context io;
   imc::protocol::net::SteadyClock clock;
-  imc::protocol::net::TrackingServer server(io, clock, source);
+  imc::protocol::net::TrackingServer server(
+      io, clock, served_motion(std::move(source), length_s, o.from_first_request));
   const std::string bind = o.bind.empty() ? config->tracking.host : o.bind;
   const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
   if (const auto failed = server.start(bind, port)) {
