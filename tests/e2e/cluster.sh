@@ -28,8 +28,12 @@ fail() {
   exit 1
 }
 
-start_tracksim() {  # start_tracksim SCRIPT SECONDS -> sets TRACK_PORT
-  "$BIN/imc-tracksim" --port 0 --bind 127.0.0.1 --script "$1" --exit-after "$2" \
+# start_tracksim SCRIPT SECONDS -> TRACKSIM_PID, TRACK_PORT. The script's time 0 is the
+# master's first request (--from-first-request), not the tracksim's start: a master that
+# a loaded machine starts slowly (a window under llvmpipe) still gets the whole script.
+# It logs `the motion's end (N s) served` once the script's end went out.
+start_tracksim() {
+  "$BIN/imc-tracksim" --port 0 --bind 127.0.0.1 --script "$1" --exit-after "$2" --from-first-request \
     >"$WORK/tracksim.out" 2>"$WORK/tracksim.err" &
   TRACKSIM_PID=$!
   proc_track "$TRACKSIM_PID"

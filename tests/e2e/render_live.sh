@@ -108,23 +108,29 @@ case "$SCENARIO" in
     ;;
   master)
     start_tracksim "$SCRIPT" 40
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+    # The session ends (SIGTERM) once both happened: the keys' second screenshot (window
+    # frame 4; a loaded machine draws few frames) and the script's end (the hill raised);
+    # --exit-after only bounds it.
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
       --screenshot-dir "$WORK" --test-keys "1:c,2:p,3:c,4:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
     wait_master_port
     start_replica 1
+    wait_for_line "$WORK/master.err" 'imc-master: screenshot .*imc-master-screenshot-2\.png' 80 "$MASTER_PID" ||
+      fail "no screenshot 2 from the p key"
+    wait_for_line "$WORK/tracksim.err" "the motion's end .* served" 80 "$TRACKSIM_PID" || fail "the script did not end"
+    kill -TERM "$MASTER_PID"
     finish_cluster 1
     check_identical 1
     grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
     # The main menu is a window at the top left; the info bar runs along the bottom.
     "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
     "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
-    # The keys (window frames 1-4, early so a loaded machine with few frames per second
-    # still gets them all before --exit-after): c (camera view), p (screenshot without the GUI), c (back to the user's
-    # view), p. The camera view differs from the user's; the user's view screenshot
-    # has no menu where the final frame with the GUI has it.
+    # The keys (window frames 1-4): c (camera view), p (screenshot without the GUI), c
+    # (back to the user's view), p. The camera view differs from the user's; the user's
+    # view screenshot has no menu where the final frame with the GUI has it.
     for n in 1 2; do [ -s "$WORK/imc-master-screenshot-$n.png" ] || fail "no screenshot $n from the p key"; done
     "$IMAGECHECK" differ "$WORK/imc-master-screenshot-1.png" "$WORK/imc-master-screenshot-2.png" 0.0 1.0 0.30 ||
       fail "the c key did not switch to the camera view"
@@ -162,8 +168,10 @@ case "$SCENARIO" in
       start_tracksim "$HERE/still.track" 40
       extra=()
       [ "$run" = direct ] && extra=(--no-joystick-prompt)
-      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
-        --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/$run.capture" "${extra[@]}" \
+      # Ended by F10 after the joystick's last state (frame 40): a loaded machine draws
+      # fewer frames in the same time, never fewer of these.
+      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
+        --window 480x360 --test-joystick "$HERE/joystick.states" --test-keys 41:F10 --record "$WORK/$run.capture" "${extra[@]}" \
         --command-log "$WORK/$run.clog" --json >"$WORK/$run.out" 2>"$WORK/$run.err" &
       MASTER_PID=$!
       proc_track "$MASTER_PID"
