@@ -141,14 +141,18 @@ case "$SCENARIO" in
   save)
     # The save tool in the windowed master: the PLY and its thumbnail (rendered offscreen
     # next to it) are written; a click and a chime were asked of the audio.
+    # The session ends (SIGTERM) once the master logged the save: the PLY, its thumbnail
+    # and the chime come in that same step; --exit-after only bounds it.
     start_tracksim "$HERE/save.track" 40
     mkdir -p "$WORK/saves"
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
       >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
     wait_master_port
+    wait_for_line "$WORK/master.err" 'save: wrote .*-landscape\.ply' 80 "$MASTER_PID" || fail "the master saved nothing"
+    kill -TERM "$MASTER_PID"
     wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
     [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
