@@ -83,7 +83,8 @@ wait_for_nth_line() {
 # `:[0-9]+$` with half its port.
 proc_nth_match() {
   local whole
-  whole=$(wc -l <"$1" 2>/dev/null) || return 1
+  [ -f "$1" ] || return 1
+  whole=$(wc -l <"$1") || return 1
   LINE=$(head -n "$whole" "$1" | grep -m "$3" -E -- "$2" | sed -n "$3p") || true
   [ -n "$LINE" ]
 }

@@ -4,12 +4,16 @@
 # Runs the whole local DAVE (tracksim, the windowed master, eight replicas: with VIEWS=4
 # the left eyes' four windows joined into one image and the right eyes headless, with
 # VIEWS=8 all eight windows, the right eyes' set beside the left's) on a copy of the
-# bundled config with free ports, for an 8 s session, and checks that it lays the
-# windows out as render/view_layout full_layout says (0.25 scale: 350x263 cells; left,
-# front, right in a row, floor under front, the master beside the floor), that all nine
-# end with the same final line, and that launch exits 0 with nothing left running.
-# scripts/launch itself waits on the programs' `listening on` lines; this script waits
-# for launch to exit (bounded by `timeout`) and reads what the programs printed.
+# bundled config with free ports (the master's: port 0, the replicas connect to the
+# address it printed), and checks that it lays the windows out as render/view_layout
+# full_layout says (0.25 scale: 350x263 cells; left, front, right in a row, floor under
+# front, the master beside the floor), that all nine end with the same final line, and
+# that launch exits 0 with nothing left running.
+# scripts/launch itself waits on the programs' `listening on` lines. The session lasts
+# until every window is up and every replica joined (their log lines: a loaded machine
+# opens eight llvmpipe windows in 10 s or more); then the master is stopped (SIGTERM, as
+# closing it would) and launch must end with it, its replicas following at its
+# SERVER_SHUTDOWN.
 set -u
 ROOT=$1
 BIN=$2
@@ -31,21 +35,34 @@ for _ in 1 2 3 4 5 6 7 8; do
   base=$((20000 + RANDOM % 30000))
   ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
 done
-sed -e "s/127.0.0.1:7000/127.0.0.1:$base/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
+sed -e "s/127.0.0.1:7000/127.0.0.1:0/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
     -e "s/127.0.0.1:7700/127.0.0.1:$((base + 2))/" "$ROOT/config/default.toml" >"$WORK/room.toml"
 grep -q "127.0.0.1:$((base + 2))" "$WORK/room.toml" || fail "could not rewrite the ports of the config"
 
 start=$SECONDS
 # In the background, so that a signal to this script stops launch too (its own trap then
-# stops what it started).
-IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=$VIEWS timeout 60 "$ROOT/scripts/launch" full --exit-after 8 \
+# stops what it started). --exit-after and timeout only bound it.
+IMC_BIN=$BIN IMC_CONFIG=$WORK/room.toml IMC_VIEWS=$VIEWS timeout 120 "$ROOT/scripts/launch" full --exit-after 90 \
   >"$WORK/launch.out" 2>"$WORK/launch.err" &
 launch_pid=$!
 proc_track "$launch_pid"
+
+# session_up: every window logged its place and every replica joined (or launch ended).
+session_up() {
+  ! alive "$launch_pid" && return 0
+  [ "$(grep -c ': window [0-9]*x[0-9]* at' "$WORK/launch.err")" -ge $((VIEWS + 1)) ] &&
+    [ "$(grep -c 'snapshot restored at seq' "$WORK/launch.err")" -ge 8 ]
+}
+wait_until 80 "$((VIEWS + 1)) windows and 8 joined replicas in the log" session_up ||
+  fail "the session did not come up"
+alive "$launch_pid" || fail "scripts/launch full ended before the session was up"
+master=$(pgrep -f -- "/imc-master --config $WORK/room.toml")
+[ "$(printf '%s\n' "$master" | grep -c .)" -eq 1 ] || fail "not one imc-master of this run: '$master'"
+kill -TERM "$master"
 wait "$launch_pid"
 rc=$?
-[ "$rc" -eq 0 ] || fail "scripts/launch full exited with $rc"
-echo "launch full: $((SECONDS - start)) s"
+[ "$rc" -eq 0 ] || fail "scripts/launch full exited with $rc after the master's SIGTERM"
+echo "launch full: $((SECONDS - start)) s (until all were up, then SIGTERM to the master)"
 
 finals=$(grep -c '^final ' "$WORK/launch.out")
 [ "$finals" -eq 9 ] || fail "expected 9 final lines (master + 8 replicas), got $finals"

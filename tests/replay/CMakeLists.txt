@@ -67,11 +67,13 @@ if(TARGET imc_master AND TARGET imc-master AND TARGET imc-replica AND TARGET imc
   add_test(NAME e2e_replay_processes_replica_refused
            COMMAND ${processes_check} 1 "^failure: replica3 exited with status 3" ${processes_run}
                    --replica-arg 3:--protocol-version=2)
-  # A replica that stops reading for 10 minutes: the run times out after 6 s, and the
-  # stalled replica (deaf to SIGTERM while it sleeps) is killed too.
+  # A replica that stops reading for 10 minutes: the run times out after 12 s, and the
+  # stalled replica (deaf to SIGTERM while it sleeps) is killed too. The others must have
+  # ended by then: the master waits 3 s for the stalled one to leave after the capture's
+  # end, which a loaded machine (load 10 on 2 cores) reaches 4-5 s after the start.
   add_test(NAME e2e_replay_processes_timeout
-           COMMAND ${processes_check} 1 "^failure: timed out after 6 s; still running: replica2$"
-                   $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 6
+           COMMAND ${processes_check} 1 "^failure: timed out after 12 s; still running: replica2$"
+                   $<TARGET_FILE:imc-replay> run ${replay_ci_capture} --processes --timeout 12
                    --replica-arg 2:--stall-at=0.01 --replica-arg 2:--stall-for=600)
   # A capture with real-joystick events (written by imc_replay_tests): tracksim folds
   # them into the replies' markers, and the master must still make the in-process log.
