@@ -18,7 +18,7 @@ set -u
 ROOT=$1
 BIN=$2
 VIEWS=${3:-4}
-WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")  # kept on failure
 # shellcheck source=../../scripts/lib/processes.sh
 source "$ROOT/scripts/lib/processes.sh"
 trap proc_stop_all EXIT
@@ -93,3 +93,4 @@ echo "layout: $VIEWS views + master at their full_layout places"
 # line). launch reaps every child before it exits, so this looks at once.
 if pgrep -f -- "$WORK/room.toml" >/dev/null; then fail "processes left running: $(pgrep -af -- "$WORK/room.toml")"; fi
 echo "clean exit"
+rm -rf "$WORK"
