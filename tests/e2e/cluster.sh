@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034  # sourced by run.sh and render_live.sh, which read JOINED_SEQ and CLIENT_ID
 # Shell helpers for the end-to-end tests (sourced by run.sh and render_live.sh): start
 # real imc-tracksim, imc-master and imc-replica processes on loopback with ephemeral
 # ports (each program's `listening on HOST:PORT` line gives its port), wait for them with
