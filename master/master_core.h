@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "master/command_log.h"
 #include "master/input_frame.h"
-#include "master/tool_layout.h"
+#include "master/tool_selection.h"
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/error.h"
 #include "protocol/snapshot_blob.h"
+#include "record/civil_time.h"
+#include "record/command_log.h"
 #include "replica/scene.h"
 
 namespace imc::master {
@@ -60,10 +61,7 @@ struct SaveRequest {
 };
 
 // "imc-YYYYMMDD-HHMMSS-<tool>.ply" (fields zero-padded); the date is the caller's.
-struct CivilTime {
-  int year = 1970, month = 1, day = 1, hour = 0, minute = 0, second = 0;
-};
-[[nodiscard]] std::string save_file_name(const CivilTime& when, const std::string& tool);
+[[nodiscard]] std::string save_file_name(const record::CivilTime& when, const std::string& tool);
 
 // What the joystick does (buttons as DESIGN.md §6; a trigger press near a tool model
 // activates the tool instead, tools have priority over the object):
@@ -91,7 +89,7 @@ class MasterCore {
 
   // A GUI menu entry acting like clicking that tool model (modeller Pipes / Landscape /
   // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.
-  std::vector<protocol::Command> use_tool(ToolId id);
+  std::vector<protocol::Command> use_tool(room::ToolId id);
 
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
@@ -100,7 +98,7 @@ class MasterCore {
   [[nodiscard]] std::vector<std::string> take_log();
 
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
-  [[nodiscard]] const CommandLog& log() const { return log_; }
+  [[nodiscard]] const record::CommandLog& log() const { return log_; }
   [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
   // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late
   // joiners. Recompresses only the segments that changed since the previous call.
@@ -109,13 +107,13 @@ class MasterCore {
   // View-only values for the sync buffer and the GUI.
   [[nodiscard]] const protocol::Vec3& cursor_position() const { return cursor_; }
   [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
-  [[nodiscard]] std::optional<ToolId> highlighted_tool() const { return highlighted_; }
+  [[nodiscard]] std::optional<room::ToolId> highlighted_tool() const { return highlighted_; }
 
  private:
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
   void update_cursor(const InputFrame& frame);
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
-  void activate_tool(ToolId id, std::vector<protocol::Command>& out);
+  void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
@@ -127,7 +125,7 @@ class MasterCore {
 
   MasterOptions options_;
   replica::Scene scene_;
-  CommandLog log_;
+  record::CommandLog log_;  // initial_hash: the default Scene's
   std::vector<SavedMesh> saves_;
   std::vector<SaveRequest> save_requests_;
   std::vector<std::string> log_lines_;
@@ -145,7 +143,7 @@ class MasterCore {
   InputFrame previous_;
   protocol::Vec3 cursor_{};
   std::uint32_t picked_ = protocol::kNoVertex;
-  std::optional<ToolId> highlighted_;
+  std::optional<room::ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
   bool stroke_ = false;           // a drag or pipe stroke is in progress
   DVec3 drag_hand_start_{};       // joystick position at drag begin

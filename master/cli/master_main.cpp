@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "app/json.h"
 #include "app/program.h"
 #include "imc/version.h"
-#include "master/cli/live_master.h"
-#include "master/cli/session_files.h"
+#include "master/master_replay.h"
+#include "master/net/live_master.h"
 #include "protocol/bytes.h"
-#include "replay/capture.h"
-#include "replay/file_io.h"
-#include "replay/lockstep.h"
-#include "replay/master_replay.h"
+#include "record/capture.h"
+#include "record/file_io.h"
+#include "record/json.h"
+#include "record/lockstep.h"
+#include "record/session_files.h"
 #include "replica/scene.h"
 #if IMC_WITH_GL
 #include <memory>
@@ -32,7 +32,7 @@
 
 namespace {
 
-using imc::app::json_string;
+using imc::record::json_string;
 
 std::string build_id() {
   return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;
@@ -45,7 +45,7 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-void print_json(const imc::master::cli::LiveMasterResult& r) {
+void print_json(const imc::master::net::LiveMasterResult& r) {
   const auto& t = r.tracking;
   const auto& b = r.broadcast;
   std::string clients = "[";
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   bool no_sync = false;
   std::string tracking, listen, record_path, log_path, save_dir;
   std::vector<std::string> sync;
-  master::cli::LiveMasterOptions o;
+  master::net::LiveMasterOptions o;
   double rate_hz = 0.0;
   std::size_t queue_limit = 0;
   app::add_common_options(cli, common);
@@ -265,9 +265,9 @@ int main(int argc, char** argv) {
     const std::time_t now = std::time(nullptr);
     std::tm tm{};
     gmtime_r(&now, &tm);
-    o.session_start = master::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+    o.session_start = record::CivilTime{tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
                                         tm.tm_hour,        tm.tm_min,     tm.tm_sec};
-  } else if (auto t = replay::parse_utc(session_start)) {
+  } else if (auto t = record::parse_utc(session_start)) {
     o.session_start = *t;
   } else {
     std::fprintf(stderr, "imc-master: --session-start: expected YYYY-MM-DDTHH:MM:SSZ, got '%s'\n",
@@ -282,12 +282,12 @@ int main(int argc, char** argv) {
           "imc-master: --operator-events needs --lockstep (they are placed by input frame)\n");
       return 2;
     }
-    auto bytes = replay::read_file(operator_events);
+    auto bytes = record::read_file(operator_events);
     if (!bytes) {
       std::fprintf(stderr, "imc-master: --operator-events: %s\n", bytes.error().message().c_str());
       return 2;
     }
-    const replay::CaptureRead r = replay::read_capture(bytes.value());
+    const record::CaptureRead r = record::read_capture(bytes.value());
     if (!r.has_header) {
       std::fprintf(stderr, "imc-master: --operator-events: %s\n",
                    r.error ? r.error->message().c_str() : "no capture header");
@@ -296,26 +296,26 @@ int main(int argc, char** argv) {
     // As the replay: the events of the intact chunks.
     if (r.error) spdlog::warn("imc-master: --operator-events: {}", r.error->message());
     o.core.await_button = r.capture.info.await_button;
-    o.operator_events = replay::lockstep_operators(r.capture);
+    o.operator_events = record::lockstep_operators(r.capture);
     spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                  o.core.await_button ? ", the joystick prompt at start" : "");
   }
 
-  master::cli::SessionFiles files;
-  replay::CaptureInfo info;
+  record::SessionFiles files;
+  record::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
   info.source = "imc-master --tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
   info.config_toml =
       read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
-  info.start_utc = replay::format_utc(o.session_start);
+  info.start_utc = record::format_utc(o.session_start);
 
-  master::cli::LiveMasterHooks hooks;
+  master::net::LiveMasterHooks hooks;
   hooks.on_input = [&](std::uint64_t t, bool timeout, const std::string& line) {
     files.on_input(t, timeout, line);
   };
-  hooks.on_operator = [&](const replay::InputEvent& e) { files.on_operator(e); };
+  hooks.on_operator = [&](const record::InputEvent& e) { files.on_operator(e); };
   hooks.on_command = [&](const protocol::Command& c, std::uint64_t post) {
     files.on_command(c, post);
   };
@@ -398,8 +398,8 @@ int main(int argc, char** argv) {
       }
     };
     flush_log();
-    hooks.on_frame = [&, n_replicas, flush_log](const master::cli::LiveFrame& f,
-                                                master::cli::LiveRequests& req) {
+    hooks.on_frame = [&, n_replicas, flush_log](const master::net::LiveFrame& f,
+                                                master::net::LiveRequests& req) {
       master::gui::MasterFrame in;
       in.core = &f.core;
       in.input = &f.input;
@@ -435,8 +435,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
     return 2;
   }
-  master::cli::LiveMasterResult result;
-  const std::string failed = master::cli::run_live_master(o, hooks, result);
+  master::net::LiveMasterResult result;
+  const std::string failed = master::net::run_live_master(o, hooks, result);
   const auto file_error = files.finish();
   if (!failed.empty()) {
     std::fprintf(stderr, "imc-master: %s\n", failed.c_str());

@@ -6,14 +6,13 @@
 
 #include "imc/version.h"
 #include "replay/cli/commands.h"
-#include "replay/cli/log.h"
-#if defined(IMC_REPLAY_HAS_MASTER)
 #include "replay/cli/engine_commands.h"
-#endif
+#include "replay/log.h"
 #if defined(IMC_REPLAY_HAS_RENDER)
-#include "replay/cli/render_command.h"
+#include "replay/render/render_command.h"
 #endif
 
+using namespace imc::replay;
 using namespace imc::replay::cli;
 
 int main(int argc, char** argv) {
@@ -56,7 +55,6 @@ int main(int argc, char** argv) {
   verify_cmd->add_flag("--input-only", ver.input_only,
                        "with --write: only the input chain, not the master's");
 
-#if defined(IMC_REPLAY_HAS_MASTER)
   RunOptions run_o;
   auto* run_cmd = app.add_subcommand(
       "run", "master logic + N replicas in one process, with seeded jitter: the proof");
@@ -107,10 +105,9 @@ int main(int argc, char** argv) {
   fuzz_cmd->add_option("--min-injections", fz.min_injections,
                        "fail unless at least this many faults were injected");
   fuzz_cmd->add_flag("--json", fz.json, "one JSON object");
-#endif
 
 #if defined(IMC_REPLAY_HAS_RENDER)
-  RenderCommandOptions ren;
+  imc::replay::render::RenderCommandOptions ren;
   auto* render_cmd = app.add_subcommand(
       "render", "headless screenshots of a capture's final scene (offscreen OpenGL)");
   render_cmd->add_option("capture", ren.capture_path, "capture file")->required();
@@ -138,14 +135,12 @@ int main(int argc, char** argv) {
   if (info_cmd->parsed()) return info(info_path, info_json);
   if (chain_cmd->parsed()) return chain(ch);
   if (verify_cmd->parsed()) return verify(ver);
-#if defined(IMC_REPLAY_HAS_MASTER)
   if (run_cmd->parsed()) return run(run_o);
   if (fuzz_cmd->parsed()) return fuzz(fz);
-#endif
 #if defined(IMC_REPLAY_HAS_RENDER)
   if (render_cmd->parsed()) {
     if (ren.config_path.empty()) ren.config_path = config_path;  // imc-replay --config X render ...
-    return render(ren);
+    return imc::replay::render::render(ren);
   }
 #endif
   return kExitUsage;

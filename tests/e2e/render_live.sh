@@ -28,7 +28,6 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
-trap 'e2e_cleanup' EXIT
 declare -a REPLICA_PID
 SCRIPT=$HERE/render.track
 
@@ -37,8 +36,26 @@ start_window_replica() {  # start_window_replica NAME SCREEN:EYE MASTER_ADDRESS 
   shift 3
   "$BIN/imc-replica" --master "$address" --screen "${view%%:*}" --eye "${view##*:}" --window-scale 0.25 \
     --screenshot "$WORK/$name.png" --json "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
-  E2E_PIDS+=($!)
+  proc_track "$!"
   eval "${name}_PID=$!"
+}
+
+# udp_drained PORT: the UDP socket bound to PORT exists and has nothing in its receive
+# queue (ss's Recv-Q): its program has read every datagram sent to it.
+udp_drained() {
+  ss -H -u -a -n "sport = :$1" 2>/dev/null | awk '{ seen = 1 } $2 != 0 { queued = 1 } END { exit !(seen && !queued) }'
+}
+
+# stop_empty_room: SIGTERM to the empty-room replica once the master has ended and the
+# replica has read the master's last sync datagrams (its receive queue on SYNC_B is
+# empty), so its final frame, the screenshot, has the master's final poses as the
+# windowed replica's has. (The datagrams read before the signal are applied first:
+# one thread, handlers in order.)
+stop_empty_room() {
+  wait_until 20 "the empty-room replica to read the master's last sync datagrams (UDP port $SYNC_B)" \
+    udp_drained "$SYNC_B" || fail "the empty-room replica did not read its sync datagrams"
+  kill -TERM "$empty_PID"
+  wait_pid "$empty_PID" 20 "the empty-room replica" || fail "the empty-room replica exited with $? after SIGTERM"
 }
 
 case "$SCENARIO" in
@@ -51,14 +68,12 @@ case "$SCENARIO" in
     start_window_replica window "floor:left" "127.0.0.1:$MASTER_PORT" --sync "127.0.0.1:$SYNC_A" --exit-after 60
     # The empty room: the same poses by the sync buffer, but its master address has no
     # master, so it never gets a command. SIGTERM stops it after the master has ended
-    # (its last frame, with the master's final poses, is its screenshot).
+    # (stop_empty_room: its last frame, with the master's final poses, is its screenshot).
     start_window_replica empty "floor:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
     start_replica 1
     finish_cluster 1
-    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
-    sleep 0.5
-    kill -TERM "$empty_PID"
-    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    wait_pid "$window_PID" 20 "the windowed replica" || fail "the windowed replica exited with $?"
+    stop_empty_room
     [ "$(json_field "$WORK/empty.out" stop_reason)" = '"SIGTERM"' ] || fail "the empty-room replica did not stop by SIGTERM"
     [ -s "$WORK/empty.png" ] || fail "no screenshot after SIGTERM"
     cp "$WORK/window.out" "$WORK/replica0.out"
@@ -81,10 +96,8 @@ case "$SCENARIO" in
     start_window_replica empty "front:left" "127.0.0.1:9" --sync "127.0.0.1:$SYNC_B" --exit-after 60
     start_replica 1
     finish_cluster 1
-    wait_pid "$window_PID" 20 || fail "the windowed replica exited with $?"
-    sleep 0.5
-    kill -TERM "$empty_PID"
-    wait_pid "$empty_PID" 20 || fail "the empty-room replica exited with $? after SIGTERM"
+    wait_pid "$window_PID" 20 "the windowed replica" || fail "the windowed replica exited with $?"
+    stop_empty_room
     cp "$WORK/window.out" "$WORK/replica0.out"
     check_identical 0 1
     grep -q ' MESH_SAVED=1' "$WORK/logcheck.out" || fail "the session saved nothing: $(cat "$WORK/logcheck.out")"
@@ -95,24 +108,29 @@ case "$SCENARIO" in
     ;;
   master)
     start_tracksim "$SCRIPT" 40
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+    # The session ends (SIGTERM) once both happened: the keys' second screenshot (window
+    # frame 4; a loaded machine draws few frames) and the script's end (the hill raised);
+    # --exit-after only bounds it.
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 800x600 --screenshot "$WORK/master_gui.png" --scene-screenshot "$WORK/master_scene.png" \
       --screenshot-dir "$WORK" --test-keys "1:c,2:p,3:c,4:p" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    line=$(wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID") || fail "imc-master did not start"
-    MASTER_PORT=${line##*:}
+    proc_track "$MASTER_PID"
+    wait_master_port
     start_replica 1
+    wait_for_line "$WORK/master.err" 'imc-master: screenshot .*imc-master-screenshot-2\.png' 80 "$MASTER_PID" ||
+      fail "no screenshot 2 from the p key"
+    wait_for_line "$WORK/tracksim.err" "the motion's end .* served" 80 "$TRACKSIM_PID" || fail "the script did not end"
+    kill -TERM "$MASTER_PID"
     finish_cluster 1
     check_identical 1
     grep -q ' ACTION=' "$WORK/logcheck.out" || fail "the session raised no hill: $(cat "$WORK/logcheck.out")"
     # The main menu is a window at the top left; the info bar runs along the bottom.
     "$IMAGECHECK" differ "$WORK/master_gui.png" "$WORK/master_scene.png" 0.0 0.35 0.04 || fail "no menu drawn"
     "$IMAGECHECK" same "$WORK/master_gui.png" "$WORK/master_scene.png" 0.40 0.65 0.35 || fail "the GUI covers the view"
-    # The keys (window frames 1-4, early so a loaded machine with few frames per second
-    # still gets them all before --exit-after): c (camera view), p (screenshot without the GUI), c (back to the user's
-    # view), p. The camera view differs from the user's; the user's view screenshot
-    # has no menu where the final frame with the GUI has it.
+    # The keys (window frames 1-4): c (camera view), p (screenshot without the GUI), c
+    # (back to the user's view), p. The camera view differs from the user's; the user's
+    # view screenshot has no menu where the final frame with the GUI has it.
     for n in 1 2; do [ -s "$WORK/imc-master-screenshot-$n.png" ] || fail "no screenshot $n from the p key"; done
     "$IMAGECHECK" differ "$WORK/imc-master-screenshot-1.png" "$WORK/imc-master-screenshot-2.png" 0.0 1.0 0.30 ||
       fail "the c key did not switch to the camera view"
@@ -123,15 +141,19 @@ case "$SCENARIO" in
   save)
     # The save tool in the windowed master: the PLY and its thumbnail (rendered offscreen
     # next to it) are written; a click and a chime were asked of the audio.
+    # The session ends (SIGTERM) once the master logged the save: the PLY, its thumbnail
+    # and the chime come in that same step; --exit-after only bounds it.
     start_tracksim "$HERE/save.track" 40
     mkdir -p "$WORK/saves"
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 10 \
+    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
       >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
-    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    proc_track "$MASTER_PID"
+    wait_master_port
+    wait_for_line "$WORK/master.err" 'save: wrote .*-landscape\.ply' 80 "$MASTER_PID" || fail "the master saved nothing"
+    kill -TERM "$MASTER_PID"
+    wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
     [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
     [ -s "${ply%.ply}.png" ] || fail "no thumbnail next to $ply"
@@ -150,14 +172,17 @@ case "$SCENARIO" in
       start_tracksim "$HERE/still.track" 40
       extra=()
       [ "$run" = direct ] && extra=(--no-joystick-prompt)
-      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 9 \
-        --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/$run.capture" "${extra[@]}" \
+      # Ended by F10 after the joystick's last state (frame 40): a loaded machine draws
+      # fewer frames in the same time, never fewer of these.
+      "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
+        --window 480x360 --test-joystick "$HERE/joystick.states" --test-keys 41:F10 --record "$WORK/$run.capture" "${extra[@]}" \
         --command-log "$WORK/$run.clog" --json >"$WORK/$run.out" 2>"$WORK/$run.err" &
-      E2E_PIDS+=($!)
       MASTER_PID=$!
-      wait_for_line "$WORK/$run.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master ($run) did not start"
-      wait_pid "$MASTER_PID" 60 || fail "imc-master ($run) exited with $?"
+      proc_track "$MASTER_PID"
+      wait_for_line "$WORK/$run.out" 'listening on .*:[0-9]+$' 30 "$MASTER_PID" || fail "imc-master ($run) did not start"
+      wait_pid "$MASTER_PID" 60 "imc-master ($run)" || fail "imc-master ($run) exited with $?"
       kill -TERM "$TRACKSIM_PID" 2>/dev/null
+      wait_pid "$TRACKSIM_PID" 20 imc-tracksim >/dev/null
       grep -q "joystick 0 'test joystick' adopted" "$WORK/$run.err" || fail "$run: the joystick was not adopted"
       "$LOGCHECK" "$WORK/$run.clog" >"$WORK/$run.logcheck" 2>"$WORK/$run.logcheck.err" || fail "$run: log check failed"
       [ "$(final_line "$WORK/$run.logcheck")" = "$(final_line "$WORK/$run.out")" ] || fail "$run: the log does not replay"
@@ -191,11 +216,12 @@ case "$SCENARIO" in
       --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/gui.capture" --screenshot "$WORK/gui.png" \
       --test-gui "2:chat=before the button,4:blob,5:chat=a sphere from the menu,13:pipes,15:landscape" \
       --test-keys "6:d,7:d,14:d,22:F10" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
-    E2E_PIDS+=($!)
     MASTER_PID=$!
-    wait_for_line "$WORK/master.out" 'listening on' 30 "$MASTER_PID" >/dev/null || fail "imc-master did not start"
-    wait_pid "$MASTER_PID" 60 || fail "imc-master exited with $?"
+    proc_track "$MASTER_PID"
+    wait_master_port
+    wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     kill -TERM "$TRACKSIM_PID" 2>/dev/null
+    wait_pid "$TRACKSIM_PID" 20 imc-tracksim >/dev/null
     grep -q "joystick 0 'test joystick' adopted" "$WORK/master.err" || fail "the joystick was not adopted"
     [ "$(json_field "$WORK/master.out" stop_reason)" = '"quit"' ] || fail "the master did not stop by F10"
     "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "log check failed"

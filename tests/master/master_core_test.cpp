@@ -61,11 +61,12 @@ TEST_CASE("master core: the scripted session makes every kind of command, logged
   CHECK(n.at("SELECT") == 4);
   CHECK(n.at("SET_CURSOR_RADIUS") == 3);  // the start radius is the default: not sent
   CHECK(n.at("MESSAGE") >= 5);
-  const CommandLog& log = r.master.log();
-  CHECK(log.size() == r.sent.size());
+  const record::CommandLog& log = r.master.log();
+  CHECK(log.entries.size() == r.sent.size());
   CHECK(log.last_seq() == r.sent.size());
   CHECK(log.last_hash() == r.master.scene().hash());
-  CHECK_FALSE(log.check_chain(replica::Scene{}.hash()).has_value());
+  CHECK(log.initial_hash == replica::Scene{}.hash());
+  CHECK(record::check_chain(log).ok());
   // Pipe 1 was extended by the second stroke, pipe 2 is new.
   const auto& pipes = r.master.scene().state().pipes.set.pipes;
   REQUIRE(pipes.size() == 2);
@@ -78,7 +79,8 @@ TEST_CASE("master core: the scripted session makes every kind of command, logged
 TEST_CASE("master core: the same input frames give the identical command log") {
   const Run& a = run();
   Run b;
-  const auto ea = a.master.log().entries(), eb = b.master.log().entries();
+  const auto& ea = a.master.log().entries;
+  const auto& eb = b.master.log().entries;
   for (std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i) {
     if (!(ea[i] == eb[i])) {
       FAIL_CHECK("first difference at entry " << i << " " << command_name(ea[i].command));
@@ -171,11 +173,11 @@ TEST_CASE(
   REQUIRE(chat.ok());
   CHECK(m.scene().state().info.text == "hi from the GUI");
   // Menu entries act like the tool models.
-  const auto menu = m.use_tool(ToolId::pipes);
+  const auto menu = m.use_tool(room::ToolId::pipes);
   CHECK(m.scene().creation().kind == ModellerKind::pipes);
   CHECK(std::holds_alternative<ToolSelect>(menu.front()));
-  CHECK(m.use_tool(ToolId::count).empty());
-  m.use_tool(ToolId::save);
+  CHECK(m.use_tool(room::ToolId::count).empty());
+  m.use_tool(room::ToolId::save);
   CHECK(m.take_save_requests().at(0).tool == "pipes");
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
@@ -186,7 +188,8 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   MasterCore m;
   m.start();
   testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
-  s.click_tool(ToolId::blob_cube, {0.0, 1.3, 0.3}).click_tool(ToolId::save, {0.0, 1.3, 0.3});
+  s.click_tool(room::ToolId::blob_cube, {0.0, 1.3, 0.3})
+      .click_tool(room::ToolId::save, {0.0, 1.3, 0.3});
   std::vector<Command> saving;
   for (const InputFrame& f : s.frames()) {
     for (Command& c : m.on_input(f)) saving.push_back(std::move(c));
@@ -203,7 +206,7 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   REQUIRE(m.scene().state().gallery.size() == 1);
   CHECK(m.scene().state().gallery[0].name == "blob 1");
   CHECK(m.scene().state().gallery[0].seq == sequence_number(*saved));
-  m.use_tool(ToolId::save);
+  m.use_tool(room::ToolId::save);
   REQUIRE(m.scene().state().gallery.size() == 2);
   CHECK(m.scene().state().gallery[0].name == "blob 2");
   CHECK(m.take_save_requests().size() == 1);
@@ -213,8 +216,8 @@ TEST_CASE("master core: saving and loading one of the recent saves") {
   m.set_recent_saves({SavedMesh{"imc-20261212-070509-blob.ply", MeshFormat::ply,
                                 Bytes(saves[0].ply_bytes.begin(), saves[0].ply_bytes.end())}});
   testing::InputScript l({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
-  l.click_tool(ToolId::landscape, {0.0, 1.3, 0.3})
-      .click_tool(static_cast<ToolId>(19), {0.0, 1.3, 0.3});
+  l.click_tool(room::ToolId::landscape, {0.0, 1.3, 0.3})
+      .click_tool(static_cast<room::ToolId>(19), {0.0, 1.3, 0.3});
   std::vector<Command> sent;
   for (InputFrame f : l.frames()) {
     f.timestamp_us += 60'000'000;
@@ -259,8 +262,8 @@ TEST_CASE(
 }
 
 TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
-  const auto tools = tool_layout();
-  REQUIRE(tools.size() == static_cast<std::size_t>(ToolId::count));
+  const auto tools = room::tool_shelf();
+  REQUIRE(tools.size() == static_cast<std::size_t>(room::ToolId::count));
   for (std::size_t i = 0; i < tools.size(); ++i) {
     CHECK(static_cast<std::size_t>(tools[i].id) == i);
     CHECK(tool_near(tools[i].position) == tools[i].id);
@@ -272,8 +275,8 @@ TEST_CASE("tools: fixed positions with gaps wider than twice the pick radius") {
     }
     // Editing tools on the left wall, modelling tools on the right (thesis Figure 2.11).
   }
-  CHECK(tool(ToolId::sculpt_mode).position[0] < 0);
-  CHECK(tool(ToolId::blob_sphere).position[0] > 0);
+  CHECK(room::tool(room::ToolId::sculpt_mode).position[0] < 0);
+  CHECK(room::tool(room::ToolId::blob_sphere).position[0] > 0);
   CHECK_FALSE(tool_near({0.0, 1.2, 0.0}).has_value());
 }
 

@@ -1,0 +1,109 @@
+// LiveMaster: the running master program (DESIGN.md §3): TrackingClient ticks -> InputFrame
+// (stamped with the tick time) -> MasterCore -> Broadcaster, the UDP sync buffer every
+// sync interval, and a clean stop (exit-after, SIGINT/SIGTERM) that sends SERVER_SHUTDOWN
+// after the last command and waits (bounded) for the replicas to leave. Recording hooks
+// let the program stream the capture and command log. One io_context thread; the core's
+// Scene is the replicated state, everything around it is not.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "master/master_core.h"
+#include "master/net/broadcaster.h"
+#include "master/net/tracking_client.h"
+#include "protocol/net/udp.h"
+#include "protocol/tracking.h"
+#include "record/capture.h"
+#include "record/lockstep.h"
+
+namespace imc::master::net {
+
+struct LiveMasterOptions {
+  std::string tracking_host = "127.0.0.1";
+  std::uint16_t tracking_port = 7700;
+  std::string listen_host = "127.0.0.1";
+  std::uint16_t listen_port = 7000;
+  double rate_hz = 50.0;
+  double exit_after_s = 0.0;                           // 0: until a signal
+  std::vector<protocol::net::UdpTarget> sync_targets;  // empty: no sync buffer
+  int sync_interval_ms = 10;
+  double eye_separation_m = 0.065;
+  std::size_t replica_queue_limit_bytes = 64u << 20;
+  int stall_timeout_ms = 3000;
+  int send_buffer_bytes = 0;    // SO_SNDBUF per replica; 0: the OS default (autotuned)
+  int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
+  std::string build_id;
+  std::string save_dir;        // empty: save requests are logged, not written
+  int frame_interval_ms = 16;  // how often hooks.on_frame runs (when set)
+  bool lockstep = false;  // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
+  std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
+  // Saved meshes are named from this (UTC) plus the saving frame's tick time, as a replay
+  // of the session's capture names them (record/civil_time.h civil_plus).
+  record::CivilTime session_start;
+  MasterOptions core;
+  // Operator events of a capture (imc-master --operator-events, with lockstep): each is
+  // applied, like a GUI request, right after the master's `after_frames`-th input frame
+  // (0: right after the start commands), so the lockstep master makes the capture's
+  // command log (record/lockstep.h lockstep_operators).
+  std::vector<record::LockstepOperator> operator_events;
+};
+
+// What the program's frame (the master window) sees.
+struct LiveFrame {
+  const MasterCore& core;
+  const InputFrame& input;  // the last input frame
+  const net::BroadcasterStats& broadcast;
+  const net::ClientTable& clients;
+  double calc_ms = 0.0;  // time spent in MasterCore since the last frame
+  bool last = false;     // the final frame, after the session ended
+};
+
+// What the frame asks the master to do, right after it returns: tools as if pointed at
+// (MasterCore::use_tool) and commands (MasterCore::submit), in order, then quit.
+struct LiveRequests {
+  std::vector<room::ToolId> tools;
+  std::vector<protocol::Command> commands;
+  bool quit = false;
+  // The adopted real joystick's buttons (nullopt: the emulation markers): from the next
+  // tracking reply on they replace its joystick markers, in the recorded line too.
+  std::optional<protocol::JoystickButtons> joystick;
+};
+
+struct LiveMasterHooks {
+  // Every tracking event as received: reply line (with '\n') or timeout (empty line).
+  std::function<void(std::uint64_t tick_us, bool timeout, const std::string& line)> on_input;
+  // Every operator input (a GUI request's tool or command, or a scheduled operator
+  // event) as a capture event (record::EventKind::operator_tool / operator_command),
+  // called just before the master applies it; its time is the last tracking event's.
+  std::function<void(const record::InputEvent&)> on_operator;
+  // Every command the core made, with the Scene hash after it.
+  std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
+  // Called once with the listening port (before any replica can connect).
+  std::function<void(std::uint16_t port)> on_listening;
+  // The program's frame (window, GUI, audio), every frame_interval_ms between input
+  // ticks and once more with `last` after the session ended. False: stop ("window closed").
+  std::function<bool(const LiveFrame&, LiveRequests&)> on_frame;
+  // A mesh saved to `path` (the file is complete), with the Scene it was saved from.
+  std::function<void(const std::string& path, const replica::Scene& scene)> on_saved;
+};
+
+struct LiveMasterResult {
+  std::uint64_t seq = 0;
+  std::uint64_t hash = 0;
+  std::uint64_t commands = 0;
+  std::uint64_t input_frames = 0;
+  net::TrackingClientStats tracking;
+  net::BroadcasterStats broadcast;
+  std::uint64_t sync_sent = 0;
+  std::vector<std::string> clients;  // the client table at exit
+  std::string stop_reason;
+};
+
+// Runs until exit-after, a signal, or a fatal start error (returned as text).
+[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options,
+                                          const LiveMasterHooks& hooks, LiveMasterResult& result);
+
+}  // namespace imc::master::net
