@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
-#include <iterator>
 #include <optional>
 #include <vector>
 
