@@ -92,6 +92,11 @@ std::vector<protocol::Command> MasterCore::start() {
   set_radius(options_.initial_radius_m, out);
   emit(protocol::SetColor{.color = room::tool(static_cast<room::ToolId>(15)).color}, out);  // grass
   create(ModellerKind::landscape, protocol::BlobShape::none, out);
+  if (options_.undo_limits != replica::kDefaultUndoLimits) {  // config [undo]
+    emit(protocol::SetUndoLimits{.max_edits = options_.undo_limits.max_edits,
+                                 .max_bytes = options_.undo_limits.max_bytes},
+         out);
+  }
   if (options_.await_button) {
     message("Press a button on the joystick", 0, out);
     emit(protocol::InfoFixed{.fixed = true}, out);
@@ -108,13 +113,18 @@ void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>&
   const bool rebuilds = std::holds_alternative<protocol::Create>(command) ||
                         std::holds_alternative<protocol::LoadMesh>(command) ||
                         std::holds_alternative<protocol::Reset>(command);
+  const bool undoes = std::holds_alternative<protocol::Undo>(command) ||
+                      std::holds_alternative<protocol::Redo>(command);
+  const float edge_before = scene_.mesh().params().edge_length;
   const replica::ApplyResult applied = scene_.apply(command);
   if (!applied) {  // a bug: the check data is the master's own; logged for the program
     log_lines_.push_back("master rejected its own command: " + applied.rejection().message());
     return;
   }
   log_.append(command, scene_.hash());
-  if (rebuilds) {
+  // A new mesh, or an undo that brought back another edge length, needs a new picking
+  // grid (an undone drag is in the change journal like any edit).
+  if (rebuilds || (undoes && scene_.mesh().params().edge_length != edge_before)) {
     grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
     grid_cursor_ = mesh::ChangeCursor{};
   }
@@ -330,6 +340,12 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::reset:
       emit(protocol::Reset{}, out);
       return message("Reset", kToolMessageMs, out);
+    case room::ToolId::undo:  // the Scene shows "Undo: drag" (or "Nothing to undo")
+      select();
+      return emit(protocol::Undo{}, out);
+    case room::ToolId::redo:
+      select();
+      return emit(protocol::Redo{}, out);
     case room::ToolId::count:
       return;
     default:
@@ -386,6 +402,17 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
   const bool pipes = scene_.creation().kind == ModellerKind::pipes;
   const EditMode mode = scene_.state().edit_mode;
   const bool stroke_mode = pipes ? mode != EditMode::paint : mode == EditMode::drag;
+  // A press of the paint trigger or of a sculpt button is one edit: its first ACTION
+  // carries phase begin (which opens the edit on every instance), the rest move.
+  const bool painting = trigger && mode == EditMode::paint;
+  const protocol::SculptDirection sculpting =
+      frame.buttons.pull_out || (trigger && mode == EditMode::sculpt)
+          ? protocol::SculptDirection::outward
+      : frame.buttons.push_in ? protocol::SculptDirection::inward
+                              : protocol::SculptDirection::none;
+  if (!painting || stroke_mode) paint_press_ = false;
+  if (sculpting != sculpt_press_) sculpt_press_started_ = false;
+  sculpt_press_ = sculpting;
   if (stroke_mode && (trigger || stroke_)) {
     Action a = make_action(kButtonTrigger, frame);
     if (!stroke_) {
@@ -415,6 +442,8 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
     Action a = make_action(kButtonTrigger, frame);
     a.strength =
         static_cast<float>(std::min(1.0, options_.paint_rate_per_s * dt_s * frame.buttons.trigger));
+    a.phase = paint_press_ ? DragPhase::move : DragPhase::begin;
+    paint_press_ = true;
     return emit(a, out);
   }
   const bool outward = frame.buttons.pull_out || (trigger && mode == EditMode::sculpt);
@@ -423,6 +452,8 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
     Action a = make_action(outward ? kButtonPullOut : kButtonPushIn, frame);
     a.sculpt = outward ? protocol::SculptDirection::outward : protocol::SculptDirection::inward;
     a.strength = static_cast<float>(options_.sculpt_rate_m_per_s * dt_s);
+    a.phase = sculpt_press_started_ ? DragPhase::move : DragPhase::begin;
+    sculpt_press_started_ = true;
     emit(a, out);
   }
 }

@@ -45,6 +45,8 @@ struct MasterOptions {
   // Show a fixed "press a button" message and ignore input until a button is pressed
   // (thesis Figure 4.7; the program sets it when a real joystick must be adopted).
   bool await_button = false;
+  // Config [undo]: sent as SET_UNDO_LIMITS at start when not the Scene's defaults.
+  replica::UndoLimits undo_limits = replica::kDefaultUndoLimits;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -72,6 +74,9 @@ struct SaveRequest {
 //   pipes:       trigger = draw a stroke from the hand (extends an end it starts near);
 //   any mode:    pull out / push in = sculpt (landscape: raise / lower) at the picked vertex;
 //                cursor up / down = cursor radius x / / radius_step, clamped.
+// One press of the trigger or a sculpt button is one edit of the undo history: a drag
+// or pipe stroke's ACTION begin, a paint or sculpt press's first ACTION (phase begin,
+// the rest move). The undo / redo tools send UNDO / REDO.
 // Sculpt and paint amounts scale with the InputFrame interval, so the amount per second
 // does not depend on the tracking rate.
 class MasterCore {
@@ -146,8 +151,11 @@ class MasterCore {
   std::optional<room::ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
   bool stroke_ = false;           // a drag or pipe stroke is in progress
-  DVec3 drag_hand_start_{};       // joystick position at drag begin
-  protocol::Vec3 drag_start_{};   // cursor position at drag begin
+  bool paint_press_ = false;      // this trigger press has painted (later ACTIONs: move)
+  protocol::SculptDirection sculpt_press_ = protocol::SculptDirection::none;
+  bool sculpt_press_started_ = false;  // this sculpt press has sculpted
+  DVec3 drag_hand_start_{};            // joystick position at drag begin
+  protocol::Vec3 drag_start_{};        // cursor position at drag begin
 };
 
 }  // namespace imc::master

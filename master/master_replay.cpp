@@ -116,7 +116,7 @@ protocol::Result<MasterRun> run_master(const record::Capture& capture) {
   const auto& entries = m.core().log().entries;
   run.log.assign(entries.begin(), entries.end());
   run.malformed_replies = m.malformed_replies();
-  run.final_hash = m.core().scene().hash();
+  run.final_hash = m.core().scene().content_hash();
   return run;
 }
 

@@ -61,7 +61,7 @@ class MasterReplay {
 struct MasterRun {
   std::vector<record::LogEntry> log;
   std::uint64_t malformed_replies = 0;
-  std::uint64_t final_hash = 0;
+  std::uint64_t final_hash = 0;  // the Scene's content hash (the `final` line, no history)
 };
 [[nodiscard]] protocol::Result<MasterRun> run_master(const record::Capture& capture);
 

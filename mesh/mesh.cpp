@@ -94,6 +94,8 @@ VertexId Mesh::new_vertex() {
   VertexId v;
   if (!free_vertices_.empty()) {
     v = free_vertices_.back();
+    note_pop(recorder_.before.vertices, free_vertices_);
+    note(v);
     free_vertices_.pop_back();
     mark_chunk(hash_cache_.free_vertices, static_cast<std::uint32_t>(free_vertices_.size()));
     vertices_[v.idx] = VertexRec{};
@@ -109,6 +111,8 @@ HalfEdgeId Mesh::new_halfedge() {
   HalfEdgeId h;
   if (!free_halfedges_.empty()) {
     h = free_halfedges_.back();
+    note_pop(recorder_.before.halfedges, free_halfedges_);
+    note(h);
     free_halfedges_.pop_back();
     mark_chunk(hash_cache_.free_halfedges, static_cast<std::uint32_t>(free_halfedges_.size()));
     halfedges_[h.idx] = HalfEdgeRec{};
@@ -126,6 +130,8 @@ FaceId Mesh::new_face() {
   FaceId f;
   if (!free_faces_.empty()) {
     f = free_faces_.back();
+    note_pop(recorder_.before.faces, free_faces_);
+    note(f);
     free_faces_.pop_back();
     mark_chunk(hash_cache_.free_faces, static_cast<std::uint32_t>(free_faces_.size()));
     faces_[f.idx] = FaceRec{};
@@ -138,6 +144,7 @@ FaceId Mesh::new_face() {
 }
 
 void Mesh::delete_vertex(VertexId v) {
+  note(v);
   touch(v);
   vertices_[v.idx] = VertexRec{};
   vertices_[v.idx].deleted = true;
@@ -146,6 +153,7 @@ void Mesh::delete_vertex(VertexId v) {
 }
 
 void Mesh::delete_halfedge(HalfEdgeId h) {
+  note(h);
   touch(h);
   if (halfedges_[h.idx].sharp && !halfedges_[h.idx].deleted) --sharp_count_;
   halfedges_[h.idx] = HalfEdgeRec{};
@@ -156,6 +164,7 @@ void Mesh::delete_halfedge(HalfEdgeId h) {
 }
 
 void Mesh::delete_face(FaceId f) {
+  note(f);
   touch(f);
   faces_[f.idx] = FaceRec{};
   faces_[f.idx].deleted = true;
@@ -166,14 +175,17 @@ void Mesh::delete_face(FaceId f) {
 // ---- raw setters -------------------------------------------------------------------
 
 void Mesh::set_position(VertexId v, glm::vec3 p) {
+  note(v);
   vertices_[v.idx].position = p;
   touch(v);
 }
 void Mesh::set_color(VertexId v, glm::vec4 c) {
+  note(v);
   vertices_[v.idx].color = c;
   touch(v);
 }
 void Mesh::set_uv(VertexId v, glm::vec2 t) {
+  note(v);
   vertices_[v.idx].uv = t;
   touch(v);
 }
@@ -183,6 +195,7 @@ void Mesh::set_sharp(HalfEdgeId h, bool sharp) {
   if (m.is_valid()) set_sharp_flag(m, sharp);
 }
 void Mesh::set_sharp_flag(HalfEdgeId h, bool sharp) {
+  note(h);
   if (halfedges_[h.idx].sharp != sharp && !halfedges_[h.idx].deleted)
     sharp_count_ += sharp ? 1 : -1u;
   halfedges_[h.idx].sharp = sharp;
@@ -195,6 +208,7 @@ void Mesh::set_params(const TessellationParams& p) {
 
 void Mesh::set_halfedge(HalfEdgeId h, VertexId origin, HalfEdgeId next, HalfEdgeId prev,
                         HalfEdgeId mate, FaceId face) {
+  note(h);
   HalfEdgeRec& r = halfedges_[h.idx];
   r.origin = origin;
   r.next = next;
@@ -204,37 +218,47 @@ void Mesh::set_halfedge(HalfEdgeId h, VertexId origin, HalfEdgeId next, HalfEdge
   touch(h);
 }
 void Mesh::set_next(HalfEdgeId h, HalfEdgeId n) {
+  note(h);
   halfedges_[h.idx].next = n;
   touch(h);
 }
 void Mesh::set_prev(HalfEdgeId h, HalfEdgeId p) {
+  note(h);
   halfedges_[h.idx].prev = p;
   touch(h);
 }
 void Mesh::set_mate(HalfEdgeId h, HalfEdgeId m) {
+  note(h);
   halfedges_[h.idx].mate = m;
   touch(h);
 }
 void Mesh::set_origin(HalfEdgeId h, VertexId v) {
+  note(h);
   halfedges_[h.idx].origin = v;
   touch(h);
 }
 void Mesh::set_face(HalfEdgeId h, FaceId f) {
+  note(h);
   halfedges_[h.idx].face = f;
   touch(h);
 }
 void Mesh::set_halfedge(FaceId f, HalfEdgeId h) {
+  note(f);
   faces_[f.idx].halfedge = h;
   touch(f);
 }
 void Mesh::set_halfedge(VertexId v, HalfEdgeId h) {
   if (vertices_[v.idx].out == h) return;
+  note(v);
   vertices_[v.idx].out = h;
   touch(v);
 }
 
 void Mesh::link_triangle(FaceId f, HalfEdgeId h0, HalfEdgeId h1, HalfEdgeId h2, VertexId a,
                          VertexId b, VertexId c) {
+  note(h0);
+  note(h1);
+  note(h2);
   HalfEdgeRec& r0 = halfedges_[h0.idx];
   r0.origin = a;
   r0.next = h1;
@@ -300,6 +324,8 @@ void Mesh::assign(std::vector<VertexRec> v, std::vector<HalfEdgeRec> h, std::vec
   sharp_count_ = 0;
   for (const HalfEdgeRec& r : halfedges_) sharp_count_ += (r.sharp && !r.deleted) ? 1 : 0;
   hash_cache_ = HashCache{};
+  recorder_.active = false;
+  recorder_.before = Patch{};
   ++revision_;
   ++journal_generation_;
   ++journal_epoch_;

@@ -283,12 +283,79 @@ class Mesh {
               std::vector<VertexId> fv, std::vector<HalfEdgeId> fh, std::vector<FaceId> ff,
               const TessellationParams& params);
 
+  // ---- edit recording and patches (undo: replica/undo_history.h) -----------------
+  // A Patch is one side of an edit, for the slots the edit touched: that side's
+  // tessellation parameters and array sizes, the contents of every touched slot that
+  // exists on that side (in the order first touched), and each free list's entries
+  // above the prefix both sides share (top of the stack first). Replicated state once
+  // it is in a Scene's undo history (docs/scene_format.md §7).
+  template <class Rec, class IdT>
+  struct PatchArray {
+    std::uint32_t slots = 0;         // this side's slot count
+    std::vector<std::uint32_t> ids;  // touched slots that exist on this side
+    std::vector<Rec> records;        // their contents on this side (parallel to ids)
+    std::uint32_t free_keep = 0;     // free-list prefix shared by both sides
+    std::vector<IdT> free_tail;      // this side's entries above it, top first
+    [[nodiscard]] bool empty() const { return ids.empty() && free_tail.empty(); }
+  };
+  struct Patch {
+    TessellationParams params;
+    PatchArray<VertexRec, VertexId> vertices;
+    PatchArray<HalfEdgeRec, HalfEdgeId> halfedges;
+    PatchArray<FaceRec, FaceId> faces;
+  };
+  // Starts recording the before-image of the next writes: from now on the first write
+  // to each existing slot saves its contents, and free-list pops below the shared
+  // prefix save the popped entries. Costs one branch per write while off.
+  void begin_recording();
+  // Resumes recording into an existing before-image (a snapshot restored mid-edit).
+  void resume_recording(Patch before);
+  [[nodiscard]] bool is_recording() const { return recorder_.active; }
+  // The before-image so far (only while recording).
+  [[nodiscard]] const Patch& recording() const { return recorder_.before; }
+  // Whether the recording holds anything: a touched slot, a free-list change, a
+  // different slot count or different parameters.
+  [[nodiscard]] bool recording_changed() const;
+  // Stops recording and hands over the before-image.
+  Patch end_recording();
+  // Swaps the mesh to `patch`'s side and leaves in `patch` the side the mesh was on:
+  // applying it again goes back, bit for bit. O(patch). Not while recording. Slot
+  // counts that shrink restart the change journal (consumers rescan).
+  void apply_patch(Patch& patch);
+  // After this mesh replaced `previous` as some consumer's mesh (a whole-mesh undo):
+  // restarts the journal past `previous`'s generation, so every cursor rescans.
+  void continue_journal_from(const Mesh& previous);
+  // Frees derived data (normals, journal) of a mesh kept aside in an undo history;
+  // restore_derived() sizes them again before it is used.
+  void drop_derived();
+  void restore_derived();
+
  private:
   void touch(VertexId v);
   void touch(HalfEdgeId h);
   void touch(FaceId f);
   void log_vertex(VertexId v);
   void log_face(FaceId f);
+  // Recording hooks: call before writing a slot / popping a free list.
+  void note(VertexId v) {
+    if (recorder_.active) note_slow(v);
+  }
+  void note(HalfEdgeId h) {
+    if (recorder_.active) note_slow(h);
+  }
+  void note(FaceId f) {
+    if (recorder_.active) note_slow(f);
+  }
+  void note_slow(VertexId v);
+  void note_slow(HalfEdgeId h);
+  void note_slow(FaceId f);
+  template <class Rec, class IdT>
+  void note_pop(PatchArray<Rec, IdT>& a, const std::vector<IdT>& free) {
+    if (recorder_.active && free.size() == a.free_keep && a.free_keep > 0) {
+      a.free_tail.push_back(free.back());
+      --a.free_keep;
+    }
+  }
   base::Result<FaceId> check_new_face(VertexId a, VertexId b, VertexId c) const;
 
   std::vector<VertexRec> vertices_;
@@ -310,6 +377,15 @@ class Mesh {
   std::vector<std::uint32_t> face_logged_epoch_;
   std::vector<VertexId> vertex_journal_;
   std::vector<FaceId> face_journal_;
+  // The before-image being recorded (replicated state while active: the Scene's
+  // history writes it into snapshots) and per-slot marks of what it holds (not state).
+  struct Recorder {
+    bool active = false;
+    std::uint32_t epoch = 0;
+    std::vector<std::uint32_t> vertex_marks, halfedge_marks, face_marks;
+    Patch before;
+  };
+  Recorder recorder_;
 };
 
 }  // namespace imc::mesh

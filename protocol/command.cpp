@@ -132,6 +132,23 @@ void fields(S& s, MeshSaved& c) {
   s.string("name", c.name);
 }
 template <class S>
+void fields(S& s, Undo& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+}
+template <class S>
+void fields(S& s, Redo& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+}
+template <class S>
+void fields(S& s, SetUndoLimits& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+  s.u32("max_edits", c.max_edits);
+  s.u64("max_bytes", c.max_bytes);
+}
+template <class S>
 void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
@@ -253,6 +270,9 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::modeller, ModellerCommand::reset, "RESET", true, true),
     row(Category::modeller, ModellerCommand::set_cursor_radius, "SET_CURSOR_RADIUS", true, true),
     row(Category::modeller, ModellerCommand::mesh_saved, "MESH_SAVED", true, true),
+    row(Category::modeller, ModellerCommand::undo, "UNDO", true, true),
+    row(Category::modeller, ModellerCommand::redo, "REDO", true, true),
+    row(Category::modeller, ModellerCommand::set_undo_limits, "SET_UNDO_LIMITS", true, true),
     row(Category::tool_selector, ToolSelectorCommand::mode, "MODE", true, true),
     row(Category::tool_selector, ToolSelectorCommand::select, "SELECT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::highlight, "HIGHLIGHT", true, true),

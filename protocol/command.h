@@ -50,6 +50,9 @@ enum class ModellerCommand : std::uint8_t {
   reset = 11,
   set_cursor_radius = 12,
   mesh_saved = 13,
+  undo = 14,
+  redo = 15,
+  set_undo_limits = 16,
 };
 enum class ToolSelectorCommand : std::uint8_t { mode = 1, select = 2, highlight = 3 };
 enum class InfoScreenCommand : std::uint8_t { message = 1, texture = 2, fixed = 3 };
@@ -212,6 +215,30 @@ struct MeshSaved {
   bool operator==(const MeshSaved&) const = default;
 };
 
+// Undo the newest edit of the Scene's history / redo the newest undone one
+// (docs/architecture.md §5 "Undo and redo"). Checked like every command (seq and
+// pre-state hash, which covers the history); with nothing to undo or redo the info
+// screen says so and nothing else changes.
+struct Undo {
+  std::uint64_t seq = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const Undo&) const = default;
+};
+struct Redo {
+  std::uint64_t seq = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const Redo&) const = default;
+};
+// The bounds of the undo history (config [undo]); the master sends it at start only when
+// they differ from the Scene's defaults. The oldest edits are dropped first.
+struct SetUndoLimits {
+  std::uint64_t seq = 0;
+  std::uint32_t max_edits = 0;
+  std::uint64_t max_bytes = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const SetUndoLimits&) const = default;
+};
+
 // ---- TOOL_SELECTOR -------------------------------------------------------------
 struct ToolMode {
   std::uint64_t seq = 0;
@@ -306,7 +333,7 @@ using Command = std::variant<ServerShutdown, ToggleDebugMesh,                   
                              Create, Action, SetEditMode, SetSelectedPiece,       //
                              SetDragging, SetDraggingParams, SetInUse, SetColor,  //
                              LoadMesh, SetQuality, Reset, SetCursorRadius,        //
-                             MeshSaved,                                           //
+                             MeshSaved, Undo, Redo, SetUndoLimits,                //
                              ToolMode, ToolSelect, ToolHighlight,                 //
                              InfoMessage, InfoTexture, InfoFixed,                 //
                              Hello, Welcome, Reject, SnapshotRequest, Snapshot,   //

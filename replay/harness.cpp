@@ -47,6 +47,7 @@ class Harness {
     for (std::uint32_t i = 0; i < options.replicas; ++i) replicas_.emplace_back(seeds.next64());
     report_.replica_seq.resize(options.replicas);
     report_.replica_hash.resize(options.replicas);
+    report_.replica_full_hash.resize(options.replicas);
   }
 
   HarnessReport run() {
@@ -287,11 +288,13 @@ class Harness {
   void finish() {
     report_.commands = master_.core().log().entries.size();
     report_.master_seq = master_.core().last_seq();
-    report_.master_hash = master_.core().scene().hash();
+    report_.master_hash = master_.core().scene().content_hash();
+    report_.master_full_hash = master_.core().scene().hash();
     report_.malformed_replies = master_.malformed_replies();
     for (std::uint32_t i = 0; i < replicas_.size(); ++i) {
       report_.replica_seq[i] = replicas_[i].core.scene().last_seq();
-      report_.replica_hash[i] = replicas_[i].core.scene().hash();
+      report_.replica_hash[i] = replicas_[i].core.scene().content_hash();
+      report_.replica_full_hash[i] = replicas_[i].core.scene().hash();
       if (replicas_[i].pending) {
         Injection& inj = report_.injections[*replicas_[i].pending];
         if (!inj.rejected_seq) {
@@ -314,7 +317,9 @@ class Harness {
 
 bool HarnessReport::identical() const {
   for (std::size_t i = 0; i < replica_hash.size(); ++i) {
-    if (replica_seq[i] != master_seq || replica_hash[i] != master_hash) return false;
+    if (replica_seq[i] != master_seq || replica_hash[i] != master_hash ||
+        replica_full_hash[i] != master_full_hash)
+      return false;
   }
   return !divergence.has_value();
 }

@@ -52,9 +52,11 @@ struct HarnessReport {
   std::uint64_t commands = 0;     // the master's log length (incl. SERVER_SHUTDOWN)
   std::uint64_t comparisons = 0;  // per-command hash comparisons made
   std::uint64_t master_seq = 0;
-  std::uint64_t master_hash = 0;
+  std::uint64_t master_hash = 0;  // content hashes (what `final` lines print)
   std::vector<std::uint64_t> replica_seq;
   std::vector<std::uint64_t> replica_hash;
+  std::uint64_t master_full_hash = 0;  // Scene hashes, with the undo history
+  std::vector<std::uint64_t> replica_full_hash;
   std::uint64_t malformed_replies = 0;
   std::optional<Divergence> divergence;  // the first real one
   std::vector<Injection> injections;

@@ -22,6 +22,7 @@ constexpr Named kNames[] = {
     {CorruptionKind::drag, "drag"},
     {CorruptionKind::info, "info"},
     {CorruptionKind::gallery, "gallery"},
+    {CorruptionKind::history, "history"},
 };
 
 protocol::Status nothing(std::string_view what) {
@@ -124,6 +125,10 @@ protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
 }
 
 protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) {
+  if (kind == CorruptionKind::history) {
+    if (!scene.mutable_history_for_corruption().corrupt_for_test(salt)) return nothing("history");
+    return protocol::Ok{};
+  }
   mesh::Mesh& m = scene.mutable_mesh_for_corruption();
   ModellerState& s = scene.mutable_state_for_corruption();
   switch (kind) {
@@ -178,6 +183,8 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       if (s.gallery.empty()) return nothing("gallery");
       s.gallery[salt % s.gallery.size()].name += "!";
       return protocol::Ok{};
+    case CorruptionKind::history:
+      break;  // above
   }
   return nothing("kind");
 }

@@ -24,11 +24,12 @@ enum class CorruptionKind : std::uint8_t {
   drag,        // modeller state: the dragging flag
   info,        // modeller state: the info screen text
   gallery,     // modeller state: one gallery entry's name (errors when nothing was saved)
+  history,     // undo history: one bit of the newest closed edit (errors when there is none)
 };
 
 [[nodiscard]] std::string_view corruption_name(CorruptionKind kind);
 // "vertex", "colour" (or "color"), "freelist", "radius", "far-vertex", "edit-mode",
-// "drag", "info", "gallery".
+// "drag", "info", "gallery", "history".
 [[nodiscard]] std::optional<CorruptionKind> parse_corruption(std::string_view name);
 
 // `imc-replica --corrupt-at SEQ:WHAT`: corrupt right after applying SEQ.
@@ -39,7 +40,7 @@ struct CorruptAt {
 };
 // "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault, e.g.
 // "corrupt-at at offset 5: kind: expected
-// vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits".
+// vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery|history, got bits".
 [[nodiscard]] protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text);
 
 // Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the

@@ -1,6 +1,6 @@
-// Scene: the replicated state of one instance (the mesh plus the modeller state) and
-// Scene::apply, the only function that changes it (DESIGN.md §1). apply is pure and
-// deterministic: validation, then the whole command including its tessellation
+// Scene: the replicated state of one instance (the mesh, the modeller state and the undo
+// history) and Scene::apply, the only function that changes it (DESIGN.md §1). apply is
+// pure and deterministic: validation, then the whole command including its tessellation
 // clean-up. A Scene is a plain value owned by one thread (master core, replica core,
 // harness); no I/O, no clocks. Canonical bytes and hash: docs/scene_format.md.
 #pragma once
@@ -15,13 +15,18 @@
 #include "protocol/command.h"
 #include "protocol/error.h"
 #include "replica/scene_state.h"
+#include "replica/undo_history.h"
 #include "replica/validation.h"
 
 namespace imc::replica {
 
 inline constexpr std::uint8_t kSceneMagic[4] = {'I', 'M', 'S', 'C'};
-inline constexpr std::uint32_t kSceneFormatVersion = 1;
+// Version 1: no undo history (what a Scene with an empty history writes, bit for bit);
+// version 2: a 36-byte header (the history section's length after version 1's fields)
+// and the history section after the mesh (docs/scene_format.md §1, §7).
+inline constexpr std::uint32_t kSceneFormatVersion = 2;
 inline constexpr std::size_t kSceneHeaderBytes = 28;
+inline constexpr std::size_t kSceneHeaderBytesV2 = 36;
 
 // What apply did: nothing (rejected, with the report), or the command whole.
 class ApplyResult {
@@ -51,12 +56,23 @@ class Scene {
   [[nodiscard]] const CreationRecord& creation() const { return creation_; }
   [[nodiscard]] std::uint64_t last_seq() const { return last_seq_; }
   [[nodiscard]] bool is_shut_down() const { return shut_down_; }
+  [[nodiscard]] const UndoHistory& history() const { return history_; }
 
-  // XXH3-64 over the manifest of docs/scene_format.md §3; cheap per action (the mesh
-  // hash is incremental, the creation record's hash is cached).
+  // The Scene hash, what every command's pre-state hash and the lockstep compare: the
+  // content hash while the undo history is empty, else XXH3-64 of (content hash, history
+  // digest) (docs/scene_format.md §4). Cheap per action (the mesh hash is incremental,
+  // the creation record's hash and the sealed edits' digests are cached).
   [[nodiscard]] std::uint64_t hash() const;
   // The same value recomputed from scratch (no caches), for tests and checks.
   [[nodiscard]] std::uint64_t full_hash() const;
+  // Everything but the undo history: the XXH3-64 of the manifest of format version 1
+  // (docs/scene_format.md §4), the value `final` lines print and captures/*.hash hold.
+  [[nodiscard]] std::uint64_t content_hash() const;
+  // What UNDO and REDO restore: the creation record, the document fields of the
+  // modeller state (DocumentState) and the mesh (docs/scene_format.md §4). After UNDO
+  // it equals its value before the undone edit's first command; after REDO, after its
+  // last.
+  [[nodiscard]] std::uint64_t document_hash() const;
 
   [[nodiscard]] std::vector<std::uint8_t> to_bytes() const;
   // The same bytes into `out` (resized; its capacity is reused, as by the master's
@@ -91,10 +107,15 @@ class Scene {
     hash_cache_.reset();
     return state_;
   }
+  UndoHistory& mutable_history_for_corruption() {
+    hash_cache_.reset();
+    return history_;
+  }
 
  private:
   friend struct SceneCodec;
   friend struct SceneApplier;
+  friend class UndoHistory;
   std::uint64_t creation_hash() const;
 
   mesh::Mesh mesh_;
@@ -102,6 +123,7 @@ class Scene {
   CreationRecord creation_;
   std::uint64_t last_seq_ = 0;
   bool shut_down_ = false;
+  UndoHistory history_;
   mutable std::optional<std::uint64_t> creation_hash_;  // cache, not state
   // hash() of the state at mesh revision hash_revision_ (cache, not state): apply
   // and the corruption accessors drop it, a mesh mutation changes the revision.

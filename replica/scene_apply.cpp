@@ -1,5 +1,6 @@
-// Scene::apply: validation, then one handler per replicated command (DESIGN.md §1, §4).
-// The modelling commands that build or edit the mesh live in scene_modelling.cpp.
+// Scene::apply: validation, then one handler per replicated command (DESIGN.md §1, §4),
+// inside the undo history's edit grouping (undo_history.h). The modelling commands that
+// build or edit the mesh live in scene_modelling.cpp.
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -9,10 +10,18 @@
 
 namespace imc::replica {
 
+// How long UNDO and REDO show what they did on the info screen.
+inline constexpr std::uint32_t kUndoMessageMs = 3000;
+
 struct SceneApplier {
   static void run(Scene& s, const protocol::Command& command) {
+    const bool grouped = !std::holds_alternative<protocol::Undo>(command) &&
+                         !std::holds_alternative<protocol::Redo>(command) &&
+                         !std::holds_alternative<protocol::SetUndoLimits>(command);
+    if (grouped) s.history_.before(s, command);
     std::visit([&](const auto& c) { handle(s, c); }, command);
     s.last_seq_ = protocol::sequence_number(command);
+    if (grouped) s.history_.after(s, command);
   }
 
   template <class C>
@@ -69,6 +78,11 @@ struct SceneApplier {
       }
     } else if constexpr (std::is_same_v<C, SetCursorRadius>) {
       m.cursor_radius_m = c.radius_m;
+    } else if constexpr (std::is_same_v<C, Undo> || std::is_same_v<C, Redo>) {
+      const std::string text = std::is_same_v<C, Undo> ? s.history_.undo(s) : s.history_.redo(s);
+      if (!m.info.fixed) show_message(m.info, text, Rgba{1, 1, 1, 1}, kUndoMessageMs, c.seq);
+    } else if constexpr (std::is_same_v<C, SetUndoLimits>) {
+      s.history_.set_limits(clamp_limits(c.max_edits, c.max_bytes));
     } else if constexpr (std::is_same_v<C, MeshSaved>) {
       m.gallery.insert(m.gallery.begin(), GalleryEntry{c.name, c.seq});
       if (m.gallery.size() > kGallerySaves) m.gallery.resize(kGallerySaves);
@@ -112,6 +126,7 @@ struct SceneApplier {
     m.drag.direction = {0, 1, 0};
     m.drag.falloff_m = 0;
     auto built = build_modeller_mesh(rec, m.quality_edge_length_m);
+    const mesh::Mesh* kept = s.history_.keep_rebuilt(s);  // the edit keeps the old mesh
     if (built) {
       s.mesh_ = std::move(built.value());
     } else {
@@ -121,6 +136,7 @@ struct SceneApplier {
         show_message(m.info, built.error().message(), Rgba{1, 0.3f, 0.3f, 1}, 5000,
                      s.last_seq_ + 1);
     }
+    if (kept) s.mesh_.continue_journal_from(*kept);
     s.creation_ = std::move(rec);
     s.creation_hash_.reset();
   }

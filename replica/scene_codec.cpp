@@ -12,212 +12,13 @@
 #include "mesh/state_hash.h"
 #include "protocol/bytes.h"
 #include "replica/scene.h"
+#include "replica/scene_fields.h"
 
 namespace imc::replica {
 namespace {
 
 using protocol::Bytes;
-
-template <class S, class A>
-void floats(S& s, const char* field, A& v) {
-  for (float& x : v) s.f32(field, x);
-}
-
-// protocol::Writer's encoding (the same bytes), streamed into an XXH3 state through a
-// stack buffer: hash() re-encodes the modeller section for every command (a drag's
-// selection alone is ~800 records), and this way it costs no allocation and no
-// out-of-line call per field. XXH3 streaming equals the one-shot hash of the bytes.
-class HashWriter {
- public:
-  HashWriter() { XXH3_64bits_reset(&state_); }
-  void u8(const char*, std::uint8_t v) { put(v, 1); }
-  void u16(const char*, std::uint16_t v) { put(v, 2); }
-  void u32(const char*, std::uint32_t v) { put(v, 4); }
-  void u64(const char*, std::uint64_t v) { put(v, 8); }
-  void f32(const char*, float v) { put(std::bit_cast<std::uint32_t>(v), 4); }
-  void boolean(const char*, bool v) { put(v ? 1 : 0, 1); }
-  template <class E>
-  void enumeration(const char*, E v, E /*max*/) {
-    put(static_cast<std::uint8_t>(v), 1);
-  }
-  void string(const char*, const std::string& v) {
-    bytes(reinterpret_cast<const std::uint8_t*>(v.data()), v.size());
-  }
-  void blob(const char*, const std::vector<std::uint8_t>& v) { bytes(v.data(), v.size()); }
-  void count(const char*, std::uint32_t n, std::uint32_t /*min_item_bytes*/) { put(n, 4); }
-
-  // The hash and length of everything written.
-  std::uint64_t digest() {
-    flush();
-    return XXH3_64bits_digest(&state_);
-  }
-  std::uint64_t size() const { return total_ + pos_; }
-
- private:
-  void put(std::uint64_t v, std::size_t n) {
-    if (pos_ + n > buf_.size()) flush();
-    for (std::size_t i = 0; i < n; ++i) buf_[pos_ + i] = static_cast<std::uint8_t>(v >> (8 * i));
-    pos_ += n;
-  }
-  void bytes(const std::uint8_t* p, std::size_t n) {  // u32 length + bytes
-    put(static_cast<std::uint32_t>(n), 4);
-    flush();
-    if (n != 0) XXH3_64bits_update(&state_, p, n);
-    total_ += n;
-  }
-  void flush() {
-    if (pos_ != 0) XXH3_64bits_update(&state_, buf_.data(), pos_);
-    total_ += pos_;
-    pos_ = 0;
-  }
-  XXH3_state_t state_;
-  std::array<std::uint8_t, 4096> buf_;
-  std::size_t pos_ = 0;
-  std::uint64_t total_ = 0;
-};
-
-inline bool ok(const protocol::Writer&) {
-  return true;
-}
-inline bool ok(const HashWriter&) {
-  return true;
-}
-inline bool ok(const protocol::Reader& r) {
-  return r.ok();
-}
-
-template <class S, class V>
-void glm_vec(S& s, const char* field, V& v) {
-  for (int i = 0; i < V::length(); ++i) s.f32(field, v[i]);
-}
-
-template <class S, class T, class F>
-void list(S& s, const char* field, std::vector<T>& v, std::uint32_t min_item_bytes, F&& item) {
-  std::uint32_t n = static_cast<std::uint32_t>(v.size());
-  s.count(field, n, min_item_bytes);
-  if constexpr (std::is_same_v<S, protocol::Reader>) {
-    if (!s.ok()) return;
-    v.resize(n);
-  }
-  for (T& x : v) {
-    item(x);
-    if constexpr (std::is_same_v<S, protocol::Reader>) {
-      if (!s.ok()) return;
-    }
-  }
-}
-
-template <class S>
-void creation_fields(S& s, CreationRecord& c) {
-  s.enumeration("kind", c.kind, protocol::ModellerKind::blob);
-  s.enumeration("shape", c.shape, protocol::BlobShape::imported);
-  floats(s, "centre", c.centre);
-  s.f32("size_m", c.size_m);
-  s.enumeration("mesh_format", c.mesh_format, protocol::MeshFormat::ply);
-  s.blob("mesh_bytes", c.mesh_bytes);
-  s.string("mesh_name", c.mesh_name);
-}
-
-template <class S>
-void modeller_fields(S& s, ModellerState& m) {
-  s.enumeration("edit_mode", m.edit_mode, protocol::EditMode::paint);
-  floats(s, "color", m.color);
-  s.f32("cursor_radius_m", m.cursor_radius_m);
-  s.f32("quality_edge_length_m", m.quality_edge_length_m);
-  s.u32("selected_piece", m.selected_piece);
-  s.boolean("in_use", m.in_use);
-  s.boolean("debug_mesh", m.debug_mesh);
-  DragState& d = m.drag;
-  s.boolean("dragging", d.dragging);
-  floats(s, "drag_direction", d.direction);
-  s.boolean("drag_constrained", d.constrained);
-  s.f32("drag_falloff_m", d.falloff_m);
-  s.boolean("drag_has_selection", d.has_selection);
-  mesh::DragSelection& sel = d.selection;
-  s.u32("selection_centre", sel.centre.idx);
-  s.f32("selection_radius_m", sel.radius_m);
-  s.enumeration("selection_metric", sel.metric, mesh::DistanceMetric::horizontal);
-  glm_vec(s, "selection_displacement", sel.displacement);
-  // The three parallel vectors travel as one list of records, so they stay parallel.
-  std::uint32_t n = static_cast<std::uint32_t>(sel.vertices.size());
-  s.count("selection_vertices", n, 20);
-  if constexpr (std::is_same_v<S, protocol::Reader>) {
-    if (!s.ok()) return;
-    sel.vertices.resize(n);
-    sel.distances.resize(n);
-    sel.start.resize(n);
-  }
-  for (std::uint32_t i = 0; i < n && ok(s); ++i) {
-    s.u32("selection_vertex", sel.vertices[i].idx);
-    s.f32("selection_distance", sel.distances[i]);
-    glm_vec(s, "selection_start", sel.start[i]);
-  }
-  PipeState& p = m.pipes;
-  list(s, "pipes", p.set.pipes, 64, [&](mesh::Pipe& pipe) {
-    list(s, "pipe_centreline", pipe.centreline, 12,
-         [&](glm::vec3& c) { glm_vec(s, "pipe_point", c); });
-    s.f32("pipe_radius_m", pipe.radius_m);
-    glm_vec(s, "pipe_color", pipe.color);
-    s.u32("pipe_sides", pipe.sides);
-    std::uint32_t front_index = static_cast<std::uint32_t>(pipe.front_index);
-    s.u32("pipe_front_index", front_index);
-    pipe.front_index = static_cast<std::int32_t>(front_index);
-    for (mesh::PipeEnd* e : {&pipe.front, &pipe.back}) {
-      list(s, "pipe_end_ring", e->ring, 4,
-           [&](mesh::VertexId& v) { s.u32("pipe_ring_vertex", v.idx); });
-      glm_vec(s, "pipe_end_frame_x", e->frame_x);
-    }
-  });
-  s.f32("pipe_segment_length_m", p.params.segment_length_m);
-  s.f32("pipe_max_turn_rad", p.params.max_turn_rad);
-  s.f32("pipe_end_snap_m", p.params.end_snap_m);
-  s.u32("pipe_min_sides", p.params.min_sides);
-  s.u32("pipe_max_sides", p.params.max_sides);
-  s.u32("pipe_max_segments_per_step", p.params.max_segments_per_step);
-  s.boolean("pipe_drawing", p.drawing);
-  s.u32("pipe_active", p.active.pipe);
-  s.enumeration("pipe_active_side", p.active.side, mesh::PipeSide::back);
-  ToolSelectorState& t = m.tools;
-  s.u32("tool_set", t.tool_set);
-  s.u32("tool_selected", t.selected);
-  s.u32("tool_highlighted", t.highlighted);
-  floats(s, "tool_highlight_color", t.highlight_color);
-  InfoScreenState& i = m.info;
-  s.string("info_text", i.text);
-  floats(s, "info_color", i.color);
-  s.u32("info_duration_ms", i.duration_ms);
-  s.u64("info_message_seq", i.message_seq);
-  s.u32("info_texture_id", i.texture_id);
-  s.blob("info_texture_bytes", i.texture_bytes);
-  s.boolean("info_fixed", i.fixed);
-  // Gallery (MESH_SAVED): written only when not empty, so a session that never saves
-  // keeps the bytes (and hashes) it had before the gallery existed; canonical either
-  // way, since an empty list is never written and a written one must not be empty.
-  std::vector<GalleryEntry>& g = m.gallery;
-  if constexpr (std::is_same_v<S, protocol::Reader>) {
-    if (!s.ok() || s.remaining() == 0) return;
-    const std::uint64_t at = s.offset();
-    std::uint32_t n = 0;
-    if (!s.count("gallery", n, 12)) return;
-    if (n == 0 || n > kGallerySaves) {
-      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery",
-                "1.." + std::to_string(kGallerySaves) + " entries", std::to_string(n));
-      return;
-    }
-    g.resize(n);
-    for (GalleryEntry& e : g) {
-      if (!s.string("gallery_name", e.name) || !s.u64("gallery_seq", e.seq)) return;
-    }
-  } else {
-    if (g.empty()) return;
-    std::uint32_t n = static_cast<std::uint32_t>(g.size());
-    s.count("gallery", n, 12);
-    for (GalleryEntry& e : g) {
-      s.string("gallery_name", e.name);
-      s.u64("gallery_seq", e.seq);
-    }
-  }
-}
+using namespace fields;
 
 Bytes creation_bytes(const CreationRecord& c) {
   Bytes out;
@@ -233,10 +34,12 @@ Bytes modeller_bytes(const ModellerState& m) {
   return out;
 }
 
+// The 28-byte header of version 1: what the manifest hashes, whatever version the
+// bytes are (a version 2 header continues with the history section's length).
 void put_header(Bytes& out, std::uint64_t seq, bool shut_down, std::uint32_t creation_len,
-                std::uint32_t modeller_len) {
+                std::uint32_t modeller_len, std::uint32_t version = 1) {
   out.insert(out.end(), kSceneMagic, kSceneMagic + 4);
-  protocol::put_u32(out, kSceneFormatVersion);
+  protocol::put_u32(out, version);
   protocol::put_u64(out, seq);
   protocol::put_u32(out, shut_down ? 1u : 0u);
   protocol::put_u32(out, creation_len);
@@ -269,10 +72,12 @@ protocol::Error scene_error(protocol::ErrorKind kind, std::uint64_t offset, std:
 }
 
 struct Sections {
+  std::uint32_t version = 1;
   std::uint64_t seq = 0;
   bool shut_down = false;
-  std::span<const std::uint8_t> header, creation, modeller, mesh;
-  std::size_t creation_at = 0, modeller_at = 0, mesh_at = 0;
+  std::array<std::uint8_t, kSceneHeaderBytes> header{};  // as version 1 (the manifest's)
+  std::span<const std::uint8_t> creation, modeller, mesh, history;
+  std::size_t creation_at = 0, modeller_at = 0, mesh_at = 0, history_at = 0;
 };
 
 protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
@@ -286,11 +91,17 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
                        protocol::hex64(protocol::load_u32(b.data())));
   }
   const std::uint32_t version = protocol::load_u32(b.data() + 4);
-  if (version != kSceneFormatVersion) {
+  if (version != 1 && version != kSceneFormatVersion) {
     return scene_error(ErrorKind::bad_version, 4, "scene format version",
-                       std::to_string(kSceneFormatVersion), std::to_string(version));
+                       "1 or " + std::to_string(kSceneFormatVersion), std::to_string(version));
+  }
+  const std::size_t header_bytes = version == 1 ? kSceneHeaderBytes : kSceneHeaderBytesV2;
+  if (b.size() < header_bytes) {
+    return scene_error(ErrorKind::truncated_header, 0, "scene header", std::to_string(header_bytes),
+                       std::to_string(b.size()));
   }
   Sections s;
+  s.version = version;
   s.seq = protocol::load_u64(b.data() + 8);
   const std::uint32_t flags = protocol::load_u32(b.data() + 16);
   if (flags > 1)
@@ -298,18 +109,24 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
   s.shut_down = flags == 1;
   const std::uint64_t creation_len = protocol::load_u32(b.data() + 20);
   const std::uint64_t modeller_len = protocol::load_u32(b.data() + 24);
-  if (kSceneHeaderBytes + creation_len + modeller_len > b.size()) {
+  const std::uint64_t history_len = version == 1 ? 0 : protocol::load_u64(b.data() + 28);
+  if (header_bytes + creation_len + modeller_len > b.size() ||
+      history_len > b.size() - header_bytes - creation_len - modeller_len) {
     return scene_error(ErrorKind::size_mismatch, 20, "section sizes",
-                       std::to_string(kSceneHeaderBytes + creation_len + modeller_len),
+                       std::to_string(header_bytes + creation_len + modeller_len + history_len),
                        std::to_string(b.size()));
   }
-  s.header = b.subspan(0, kSceneHeaderBytes);
-  s.creation_at = kSceneHeaderBytes;
+  std::copy(b.begin(), b.begin() + kSceneHeaderBytes, s.header.begin());
+  s.header[4] = 1;  // the manifest's header is version 1's
+  s.header[5] = s.header[6] = s.header[7] = 0;
+  s.creation_at = header_bytes;
   s.creation = b.subspan(s.creation_at, creation_len);
   s.modeller_at = s.creation_at + creation_len;
   s.modeller = b.subspan(s.modeller_at, modeller_len);
   s.mesh_at = s.modeller_at + modeller_len;
-  s.mesh = b.subspan(s.mesh_at);
+  s.history_at = static_cast<std::size_t>(b.size() - history_len);
+  s.mesh = b.subspan(s.mesh_at, s.history_at - s.mesh_at);
+  s.history = b.subspan(s.history_at);
   return s;
 }
 
@@ -347,7 +164,8 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
 }  // namespace
 
 struct SceneCodec {
-  static std::uint64_t hash(const Scene& s, bool cached) {
+  // The content hash (version 1's manifest).
+  static std::uint64_t content(const Scene& s, bool cached) {
     Bytes header;
     std::uint64_t modeller_hash = 0, modeller_len = 0;
     if (cached) {
@@ -380,6 +198,16 @@ struct SceneCodec {
   static std::size_t creation_bytes_len(const CreationRecord& c) {
     return 1 + 1 + 12 + 4 + 1 + 4 + c.mesh_bytes.size() + 4 + c.mesh_name.size();
   }
+
+  // The Scene hash from the content hash and the history.
+  static std::uint64_t with_history(const Scene& s, std::uint64_t content, bool cached) {
+    if (s.history_.is_empty()) return content;
+    std::uint8_t m[16];
+    for (int i = 0; i < 8; ++i) m[i] = static_cast<std::uint8_t>(content >> (8 * i));
+    const std::uint64_t h = s.history_.digest(s, cached);
+    for (int i = 0; i < 8; ++i) m[8 + i] = static_cast<std::uint8_t>(h >> (8 * i));
+    return XXH3_64bits(m, sizeof m);
+  }
 };
 
 std::uint64_t Scene::creation_hash() const {
@@ -392,13 +220,27 @@ std::uint64_t Scene::creation_hash() const {
 
 std::uint64_t Scene::hash() const {
   if (!hash_cache_ || hash_revision_ != mesh_.revision()) {
-    hash_cache_ = SceneCodec::hash(*this, true);
+    hash_cache_ = SceneCodec::with_history(*this, SceneCodec::content(*this, true), true);
     hash_revision_ = mesh_.revision();
   }
   return *hash_cache_;
 }
 std::uint64_t Scene::full_hash() const {
-  return SceneCodec::hash(*this, false);
+  return SceneCodec::with_history(*this, SceneCodec::content(*this, false), false);
+}
+std::uint64_t Scene::content_hash() const {
+  return SceneCodec::content(*this, true);
+}
+std::uint64_t Scene::document_hash() const {
+  HashWriter w;
+  DocumentState doc = document_of(state_);
+  document_fields(w, doc);
+  std::uint8_t m[24];
+  const std::uint64_t parts[3] = {creation_hash(), w.digest(), mesh::state_hash(mesh_)};
+  for (int p = 0; p < 3; ++p) {
+    for (int i = 0; i < 8; ++i) m[8 * p + i] = static_cast<std::uint8_t>(parts[p] >> (8 * i));
+  }
+  return XXH3_64bits(m, sizeof m);
 }
 
 std::vector<std::uint8_t> Scene::to_bytes() const {
@@ -410,33 +252,53 @@ std::vector<std::uint8_t> Scene::to_bytes() const {
 void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
   const Bytes c = creation_bytes(creation_);
   const Bytes m = modeller_bytes(state_);
+  const bool v2 = !history_.is_empty();
+  const std::size_t header = v2 ? kSceneHeaderBytesV2 : kSceneHeaderBytes;
   out.clear();
-  out.reserve(kSceneHeaderBytes + c.size() + m.size() + mesh::serialized_size(mesh_));
+  out.reserve(header + c.size() + m.size() + mesh::serialized_size(mesh_) +
+              (v2 ? history_.bytes() + 64 : 0));
   put_header(out, last_seq_, shut_down_, static_cast<std::uint32_t>(c.size()),
-             static_cast<std::uint32_t>(m.size()));
+             static_cast<std::uint32_t>(m.size()), v2 ? kSceneFormatVersion : 1);
+  if (v2) protocol::put_u64(out, 0);  // the history's length, filled in below
   out.insert(out.end(), c.begin(), c.end());
   out.insert(out.end(), m.begin(), m.end());
   const std::size_t mesh_at = out.size();
   out.resize(mesh_at + mesh::serialized_size(mesh_));  // the mesh is written in place
   mesh::serialize_to(mesh_, out.data() + mesh_at);
+  if (!v2) return;
+  const std::size_t history_at = out.size();
+  history_.encode(*this, out);
+  const std::uint64_t len = out.size() - history_at;
+  for (int i = 0; i < 8; ++i)
+    out[kSceneHeaderBytes + i] = static_cast<std::uint8_t>(len >> (8 * i));
 }
 
 std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
   std::vector<std::size_t> cuts;
   if (b.size() < kSceneHeaderBytes) return cuts;
-  const std::uint64_t mesh_at = kSceneHeaderBytes +
+  const bool v2 =
+      protocol::load_u32(b.data() + 4) == kSceneFormatVersion && b.size() >= kSceneHeaderBytesV2;
+  const std::uint64_t history_len = v2 ? protocol::load_u64(b.data() + kSceneHeaderBytes) : 0;
+  const std::uint64_t end = history_len <= b.size() ? b.size() - history_len : b.size();
+  const std::uint64_t mesh_at = (v2 ? kSceneHeaderBytesV2 : kSceneHeaderBytes) +
                                 std::uint64_t{protocol::load_u32(b.data() + 20)} +
                                 protocol::load_u32(b.data() + 24);
-  cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, b.size())));
-  if (mesh_at + mesh::kHeaderBytes > b.size()) return cuts;
-  const std::uint8_t* h = b.data() + mesh_at;
-  const std::uint64_t sizes[3] = {mesh::kVertexBytes, mesh::kHalfEdgeBytes, mesh::kFaceBytes};
-  std::uint64_t at = mesh_at + mesh::kHeaderBytes;
-  cuts.push_back(static_cast<std::size_t>(at));
-  for (int s = 0; s < 3; ++s) {
-    at += sizes[s] * protocol::load_u32(h + 32 + 4 * s);
-    if (at >= b.size()) break;
+  cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, end)));
+  if (mesh_at + mesh::kHeaderBytes <= end) {
+    const std::uint8_t* h = b.data() + mesh_at;
+    const std::uint64_t sizes[3] = {mesh::kVertexBytes, mesh::kHalfEdgeBytes, mesh::kFaceBytes};
+    std::uint64_t at = mesh_at + mesh::kHeaderBytes;
     cuts.push_back(static_cast<std::size_t>(at));
+    for (int s = 0; s < 3; ++s) {
+      at += sizes[s] * protocol::load_u32(h + 32 + 4 * s);
+      if (at >= end) break;
+      cuts.push_back(static_cast<std::size_t>(at));
+    }
+  }
+  if (v2 && history_len > 0 && end < b.size()) {  // the history and each of its edits
+    cuts.push_back(static_cast<std::size_t>(end));
+    const std::size_t base = static_cast<std::size_t>(end);
+    for (std::size_t o : UndoHistory::entry_offsets(b.subspan(base))) cuts.push_back(base + o);
   }
   return cuts;
 }
@@ -473,6 +335,13 @@ protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, S
   }
   scene.mesh_ = std::move(m.value());
   if (auto e = check_ids(scene.state_, scene.mesh_, s.modeller_at)) return *e;
+  if (s.version != 1) {
+    if (auto h = UndoHistory::decode(s.history, s.history_at, scene); !h) return h.error();
+    if (scene.history_.is_empty()) {  // canonical: an empty history is written as version 1
+      return scene_error(protocol::ErrorKind::bad_value, 4, "scene format version",
+                         "1 for a scene without undo history", "2");
+    }
+  }
   return scene;
 }
 
@@ -480,6 +349,11 @@ protocol::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_
   auto parts = split(bytes);
   if (!parts) return parts.error();
   const Sections& s = parts.value();
+  if (s.version != 1) {  // the history's digest needs its contents decoded
+    auto scene = from_bytes(bytes);
+    if (!scene) return scene.error();
+    return scene.value().hash();
+  }
   auto mesh_hash = mesh::hash_of_bytes(s.mesh);
   if (!mesh_hash) {
     return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",

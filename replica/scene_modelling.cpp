@@ -196,7 +196,10 @@ void apply_action(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, con
     if (kind != ModellerKind::pipes) sculpt(mesh, kind, a);
     return;
   }
-  if (state.edit_mode == EditMode::paint && a.phase == DragPhase::none) {
+  // Paint: phase none, or begin / move of a paint stroke (the master marks a press's
+  // first ACTION begin, so it opens an edit) while no drag or pipe stroke is active.
+  if (state.edit_mode == EditMode::paint && a.phase != DragPhase::end &&
+      (a.phase == DragPhase::none || (!state.drag.has_selection && !state.pipes.drawing))) {
     if (a.vertex_id != protocol::kNoVertex) {
       (void)mesh::paint(mesh, mesh::VertexId(a.vertex_id), a.radius, to_glm(a.color), a.strength);
     }

@@ -1,12 +1,14 @@
 // The modeller state of a Scene: everything besides the mesh that later commands read
 // (active modeller and how it was created, edit mode, colour, cursor radius, drag
-// selection, pipes, tool selector, info screen, flags). Plain values, single-threaded.
+// selection, pipes, tool selector, info screen, flags), and the part of it that undo
+// restores (DocumentState). Plain values, single-threaded.
 // Replicated state: all of it is in the Scene's canonical bytes and hash
 // (docs/scene_format.md); change it only through Scene::apply.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/modelling.h"
@@ -101,5 +103,30 @@ struct ModellerState {
   std::vector<GalleryEntry> gallery;  // newest first, at most kGallerySaves
   bool operator==(const ModellerState&) const = default;
 };
+
+// The document fields of the modeller state: what UNDO and REDO restore together with
+// the mesh and the creation record (docs/architecture.md §5 "Undo and redo"). The rest
+// (edit mode, cursor radius, in use, debug mesh, tool selector, info screen, gallery)
+// is the session's and stays as it is.
+struct DocumentState {
+  Rgba color{};
+  float quality_edge_length_m = 0;
+  std::uint32_t selected_piece = 0;
+  DragState drag;
+  PipeState pipes;
+  bool operator==(const DocumentState&) const = default;
+};
+
+[[nodiscard]] inline DocumentState document_of(const ModellerState& m) {
+  return DocumentState{m.color, m.quality_edge_length_m, m.selected_piece, m.drag, m.pipes};
+}
+// Exchanges the document fields of `m` with `d`.
+inline void swap_document(ModellerState& m, DocumentState& d) {
+  std::swap(m.color, d.color);
+  std::swap(m.quality_edge_length_m, d.quality_edge_length_m);
+  std::swap(m.selected_piece, d.selected_piece);
+  std::swap(m.drag, d.drag);
+  std::swap(m.pipes, d.pipes);
+}
 
 }  // namespace imc::replica

@@ -38,6 +38,8 @@ constexpr std::array<ShelfTool, static_cast<std::size_t>(ToolId::count)> kTools 
     at(static_cast<ToolId>(21), "load saved mesh 3", R, 2, 1),
     at(static_cast<ToolId>(22), "load saved mesh 4", R, 3, 1),
     at(static_cast<ToolId>(23), "load saved mesh 5", R, 4, 1),
+    at(ToolId::undo, "undo", L, 1, 2),
+    at(ToolId::redo, "redo", L, 2, 2),
 }};
 
 }  // namespace

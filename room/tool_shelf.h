@@ -1,7 +1,8 @@
 // The room's tool shelves and the one table of the tool models on them (thesis §2.3.3,
 // Figure 2.11): editing tools on the left shelf (x = -1.35 m), modelling tools on the
 // right (x = +1.35 m), six slots 0.45 m apart from z = -1.05 m on two tiers; palette,
-// reset, pyramid and the five saved meshes on the upper tier. The master picks a tool
+// reset, pyramid and the five saved meshes on the upper tier; undo and redo on the
+// bottom board (tier 2), below sculpt and paint mode. The master picks a tool
 // by the distance of the joystick to its position (master/tool_selection.h), render
 // draws each model at its slot and tier on the boards (render/environment.h), the live
 // views mark the selected one (view/live_view.h). Constant data and pure functions;
@@ -19,12 +20,14 @@ namespace imc::room {
 using Vec3d = std::array<double, 3>;  // metres, room frame (DESIGN.md §6)
 using Rgba = std::array<float, 4>;    // linear colour, each 0..1 (protocol::Rgba's layout)
 
-// The furniture, metres. Each shelf has two boards (tiers); a tool model's centre
-// stands 0.75 tool sizes above its board: 0.95 + 0.12 = 1.07, 1.33 + 0.12 = 1.45.
+// The furniture, metres. Each shelf has three boards (tiers 0 main, 1 upper, 2 bottom);
+// a tool model's centre stands 0.75 tool sizes above its board: 0.95 + 0.12 = 1.07,
+// 1.33 + 0.12 = 1.45, 0.35 + 0.12 = 0.47.
 inline constexpr double kShelfX = 1.35;  // shelf centre line, |x|
-inline constexpr double kBoardTopM[2] = {0.95, 1.33};
+inline constexpr int kTiers = 3;
+inline constexpr double kBoardTopM[kTiers] = {0.95, 1.33, 0.35};
 inline constexpr double kToolSizeM = 0.16;
-inline constexpr double kToolCentreYM[2] = {1.07, 1.45};
+inline constexpr double kToolCentreYM[kTiers] = {1.07, 1.45, 0.47};
 inline constexpr double kSlot0Z = -1.05;  // the front-most slot
 inline constexpr double kSlotSpacingM = 0.45;
 inline constexpr int kSlotsPerShelf = 6;
@@ -48,7 +51,9 @@ enum class ToolId : std::uint32_t {
   reset = 13,
   color_0 = 14,  // palette: color_0 .. color_4 (sand, grass, rock, snow, red)
   load_0 = 19,   // the five most recent saves: load_0 .. load_4
-  count = 24,
+  undo = 24,     // UNDO / REDO of the Scene's undo history
+  redo = 25,
+  count = 26,
 };
 inline constexpr std::size_t kPaletteSize = 5;
 inline constexpr std::size_t kLoadSlots = 5;
@@ -58,7 +63,7 @@ struct ShelfTool {
   std::string_view name;
   ShelfSide side;
   int slot;        // 0 = front-most .. kSlotsPerShelf - 1
-  int tier;        // 0 = lower board, 1 = upper board
+  int tier;        // 0 = main board, 1 = upper board, 2 = bottom board
   Vec3d position;  // centre of the model (tool_centre of side, slot, tier)
   Rgba color{};    // palette tools: the colour they select
 };

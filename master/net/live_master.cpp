@@ -128,7 +128,7 @@ class LiveMaster {
           ignored);
     }
     result_.seq = core_.last_seq();
-    result_.hash = core_.scene().hash();
+    result_.hash = core_.scene().content_hash();  // the `final` line (no undo history)
     result_.commands = core_.log().entries.size();
     result_.tracking = tracking_.stats();
     result_.broadcast = broadcaster_.stats();

@@ -85,7 +85,7 @@ class ReplicaLink {
     if (o_.on_frame)
       (void)o_.on_frame(core_.scene(), filter_.has_pose() ? &filter_.newest() : nullptr, true);
     result_.seq = core_.scene().last_seq();
-    result_.hash = core_.scene().hash();
+    result_.hash = core_.scene().content_hash();  // the `final` line (no undo history)
     result_.counters = core_.counters();
     result_.connections = client_.connections();
     return {};

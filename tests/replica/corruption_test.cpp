@@ -79,7 +79,7 @@ TEST_CASE("corruption: --corrupt-at SEQ:WHAT") {
         "corrupt-at at offset 0: seq: expected a sequence number >= 1, got x1");
   CHECK(parse_corrupt_at("12:bits").error().message() ==
         "corrupt-at at offset 3: kind: expected "
-        "vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits");
+        "vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery|history, got bits");
 }
 
 }  // namespace

@@ -205,7 +205,8 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   CHECK(error_of(b).find("scene at offset 0: magic: expected IMSC, got ") == 0);
   b = good;
   b[4] = 9;
-  CHECK(error_of(b) == "scene at offset 4: unsupported scene format version: expected 1, got 9");
+  CHECK(error_of(b) ==
+        "scene at offset 4: unsupported scene format version: expected 1 or 2, got 9");
   b = good;
   b[16] = 2;
   CHECK(error_of(b) == "scene at offset 16: flags: expected 0 or 1, got 2");
@@ -214,15 +215,25 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   b[21] = 0xFF;
   b[22] = 0xFF;
   CHECK(error_of(b).find("scene at offset 20: section sizes mismatch") == 0);
-  // Creation section: kind is its first byte.
+  // Creation section: kind is its first byte (after version 2's 36-byte header: the
+  // session has an undo history).
+  REQUIRE(protocol::load_u32(good.data() + 4) == 2);
   b = good;
-  b[28] = 7;
-  CHECK(error_of(b) == "scene at offset 28: kind: expected 0..2, got 7");
+  b[kSceneHeaderBytesV2] = 7;
+  CHECK(error_of(b) == "scene at offset 36: kind: expected 0..2, got 7");
   // The mesh's own checks are reported with the scene offset of the mesh bytes.
   b = good;
-  b.resize(b.size() - 1);
+  const std::uint64_t history_len = protocol::load_u64(b.data() + kSceneHeaderBytes);
+  b.erase(b.end() - static_cast<std::ptrdiff_t>(history_len) - 1);  // the mesh's last byte
   CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes at offset ") !=
         std::string::npos);
+  // The history's: an entry longer than the bytes left.
+  b = good;
+  b.resize(b.size() - 1);
+  b[kSceneHeaderBytes] = static_cast<std::uint8_t>(history_len - 1);
+  b[kSceneHeaderBytes + 1] = static_cast<std::uint8_t>((history_len - 1) >> 8);
+  b[kSceneHeaderBytes + 2] = static_cast<std::uint8_t>((history_len - 1) >> 16);
+  CHECK(error_of(b).find(": truncated body: need ") != std::string::npos);
 }
 
 TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
@@ -295,8 +306,9 @@ TEST_CASE("scene: a gallery list that is empty or too long is refused by from_by
   auto bytes = master.to_bytes();
   const std::uint32_t creation_len = protocol::load_u32(bytes.data() + 20);
   const std::uint32_t modeller_len = protocol::load_u32(bytes.data() + 24);
-  // The gallery is the last part of the modeller section: count, "ab" (4 + 2), seq.
-  const std::size_t at = kSceneHeaderBytes + creation_len + modeller_len - (4 + 4 + 2 + 8);
+  // The gallery is the last part of the modeller section: count, "ab" (4 + 2), seq
+  // (after version 2's header: SET_QUALITY is an edit in the undo history).
+  const std::size_t at = kSceneHeaderBytesV2 + creation_len + modeller_len - (4 + 4 + 2 + 8);
   REQUIRE(protocol::load_u32(bytes.data() + at) == 1);
   auto with_count = [&](std::uint8_t n) {
     auto b = bytes;
