@@ -20,6 +20,7 @@ constexpr replica::CorruptionKind kStateFaults[] = {
     replica::CorruptionKind::freelist,   replica::CorruptionKind::radius,
     replica::CorruptionKind::far_vertex, replica::CorruptionKind::edit_mode,
     replica::CorruptionKind::drag,       replica::CorruptionKind::info,
+    replica::CorruptionKind::history,
 };
 enum class StreamFault { drop, duplicate, reorder };
 

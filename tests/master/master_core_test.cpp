@@ -40,8 +40,9 @@ std::map<std::string, int> count_commands(const std::vector<Command>& commands) 
   for (const Command& c : commands) {
     std::string name(command_name(c));
     if (const auto* a = std::get_if<Action>(&c)) {
+      // Paint ACTIONs carry an opacity; drag and pipe strokes none.
       name += a->sculpt != SculptDirection::none ? ":sculpt"
-              : a->phase == DragPhase::none      ? ":paint"
+              : a->strength > 0                  ? ":paint"
                                                  : ":stroke";
     }
     ++n[name];

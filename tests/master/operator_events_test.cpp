@@ -116,7 +116,7 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
   INFO(finished.value_or(""));
   REQUIRE_FALSE(finished.has_value());
   const auto& entries = core.log().entries;
-  return {{entries.begin(), entries.end()}, core.scene().hash()};
+  return {{entries.begin(), entries.end()}, core.scene().content_hash()};  // the `final` line
 }
 
 template <class T>
@@ -272,5 +272,5 @@ TEST_CASE(
     INFO("seq " << i + 1);
     REQUIRE(entries[i].command == rec.live.log[i].command);
   }
-  CHECK(core.scene().hash() == rec.live.hash);
+  CHECK(core.scene().content_hash() == rec.live.hash);
 }

@@ -52,6 +52,9 @@ std::vector<Command> one_of_each() {
           Reset{17},
           SetCursorRadius{18, 0.15f},
           MeshSaved{18, "blob 1", 0x55},
+          Undo{18, 0x56},
+          Redo{18, 0x57},
+          SetUndoLimits{18, 100, 1u << 20, 0x58},
           ToolMode{19, 2},
           ToolSelect{20, 5},
           ToolHighlight{21, 5, true, {1, 0, 0, 1}},
@@ -233,6 +236,31 @@ TEST_CASE("fixed-size commands have the sizes docs/wire/commands.md gives") {
   CHECK(encode(create)[37] == 3);
   CHECK(encode(InfoTexture{0, 0, Bytes(5, 1)})[22] == 5);
   CHECK(encode(Hello{0, 0, "abcd"})[8] == 4);
+}
+
+TEST_CASE("UNDO, REDO and SET_UNDO_LIMITS: MODELLER 14, 15, 16, check data and the limits") {
+  const Bytes undo = encode(Undo{7, 0x1122334455667788ull});
+  REQUIRE(undo.size() == 18);
+  CHECK(undo[0] == 2);
+  CHECK(undo[1] == 14);
+  CHECK(undo[2] == 7);
+  CHECK(undo[10] == 0x88);
+  CHECK(encode(Redo{7, 0})[1] == 15);
+  const Bytes limits = encode(SetUndoLimits{8, 300, 0x0102030405ull, 0});
+  REQUIRE(limits.size() == 18 + 4 + 8);
+  CHECK(limits[1] == 16);
+  CHECK(limits[18] == 44);  // 300 = 0x12c
+  CHECK(limits[19] == 1);
+  CHECK(limits[22] == 5);
+  CHECK(limits[26] == 1);
+  CHECK(command_name(Command{Undo{}}) == "UNDO");
+  CHECK(command_name(Command{SetUndoLimits{}}) == "SET_UNDO_LIMITS");
+  Bytes cut = limits;
+  cut.resize(25);
+  CHECK(decode_error(cut) ==
+        "SET_UNDO_LIMITS at offset 22: truncated body: need 8 bytes for max_bytes, 3 left");
+  CHECK(decode_error(encode(Undo{}), DecodeOptions{Limits{}, Peer::client, 0}) ==
+        "command at offset 0: server-only command UNDO from a client");
 }
 
 TEST_CASE(

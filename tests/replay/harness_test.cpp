@@ -99,6 +99,7 @@ TEST_CASE("harness: every injection is rejected at the next command and resynced
   CHECK(kinds.count("drop") == 1);
   CHECK(kinds.count("duplicate") == 1);
   CHECK(kinds.count("reorder") == 1);
+  CHECK(kinds.count("history") == 1);  // a closed edit of the undo history, one bit
   CHECK(kinds.size() >= 6);
 }
 
@@ -138,7 +139,10 @@ TEST_CASE("master replay: the same capture gives the same hash-chained log") {
   log.initial_hash = imc::replica::Scene().hash();
   log.entries = a.value().log;
   CHECK(imc::record::check_chain(log).ok());
-  CHECK(a.value().final_hash == a.value().log.back().post_hash);
+  imc::replica::Scene end;
+  for (const auto& e : a.value().log) REQUIRE(end.apply(e.command).ok());
+  CHECK(end.hash() == a.value().log.back().post_hash);
+  CHECK(a.value().final_hash == end.content_hash());  // the `final` line: no undo history
 }
 
 TEST_CASE("scene diff: names the corrupted vertex") {

@@ -21,7 +21,7 @@ TEST_CASE("tool shelf: every tool once, in id order, each on its own slot") {
     CHECK(&tool(t.id) == &t);
     CHECK(t.slot >= 0);
     CHECK(t.slot < kSlotsPerShelf);
-    CHECK((t.tier == 0 || t.tier == 1));
+    CHECK((t.tier >= 0 && t.tier < kTiers));
     CHECK((t.side == ShelfSide::left ? left : right).insert({t.slot, t.tier}).second);
   }
 }
@@ -51,7 +51,11 @@ TEST_CASE("tool shelf: the palette holds its colours, the other tools none") {
   }
   CHECK(tool(static_cast<ToolId>(first + 1)).color == Rgba{0.0f, 1.0f, 0.0f, 0.0f});  // grass
   CHECK(static_cast<std::uint32_t>(ToolId::load_0) + kLoadSlots ==
-        static_cast<std::uint32_t>(ToolId::count));
+        static_cast<std::uint32_t>(ToolId::undo));
+  CHECK(static_cast<std::uint32_t>(ToolId::redo) + 1 == static_cast<std::uint32_t>(ToolId::count));
+  // Undo and redo on the bottom board, below sculpt and paint mode.
+  CHECK(tool(ToolId::undo).position == tool_centre(ShelfSide::left, 1, 2));
+  CHECK(tool(ToolId::redo).position[1] == 0.47);
 }
 
 }  // namespace
