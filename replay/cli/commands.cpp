@@ -11,6 +11,7 @@
 #include "record/command_log.h"
 #include "record/file_io.h"
 #include "replay/cli/engine_commands.h"
+#include "replay/chain_json.h"
 #include "replay/input_chain.h"
 #include "replay/log.h"
 #include "replay/script_capture.h"
@@ -165,9 +166,37 @@ int info(const std::string& path, bool json) {
   return r.error ? kExitDamaged : kExitOk;
 }
 
+namespace {
+
+// chain --json: a command log's entries or a capture's master log, replayed.
+int chain_json_of(const ChainOptions& o, const std::vector<std::uint8_t>& bytes) {
+  std::vector<std::string> lines;
+  int status = kExitOk;
+  if (kind_of(bytes) == FileKind::command_log) {
+    const record::CommandLogRead r = record::read_command_log(bytes);
+    if (r.error) {
+      log(Level::error, o.path + ": " + r.error->message());
+      status = kExitDamaged;
+    }
+    auto json = chain_json(r.log.entries);
+    if (!json) {
+      log(Level::error, o.path + ": " + json.error().message());
+      return kExitMismatch;
+    }
+    lines = std::move(json.value());
+  } else if (!master_chain_json(o.path, lines, status)) {
+    return status;
+  }
+  for (const std::string& line : lines) std::printf("%s\n", line.c_str());
+  return status;
+}
+
+}  // namespace
+
 int chain(const ChainOptions& o) {
   auto bytes = load(o.path);
   if (!bytes) return kExitUsage;
+  if (o.json) return chain_json_of(o, *bytes);
   if (kind_of(*bytes) == FileKind::command_log) {
     const record::CommandLogRead r = record::read_command_log(*bytes);
     std::printf("initial hash=%s\n", protocol::hex64(r.log.initial_hash).c_str());
@@ -226,14 +255,21 @@ int verify(const VerifyOptions& o) {
     if (!expected_bytes) return kExitUsage;
     expected_text.assign(expected_bytes->begin(), expected_bytes->end());
   }
-  const bool wants_final = o.write ? !o.input_only
-                                   : expected_text.find("\nfinal ") != std::string::npos ||
-                                         expected_text.rfind("final ", 0) == 0;
+  auto holds = [&](const char* key) {
+    std::string at_line_start(1, '\n');  // appended: GCC 12 -O3 warns on "\n" + key
+    at_line_start += key;
+    return expected_text.find(at_line_start) != std::string::npos ||
+           expected_text.rfind(key, 0) == 0;
+  };
+  const bool wants_final = o.write ? !o.input_only : holds("final ") || holds("scene ");
   if (wants_final) {
     std::vector<std::string> lines;
-    std::string final_line;
-    if (!master_chain_lines(o.capture_path, lines, final_line, status)) return status;
+    std::string final_line, scene_line;
+    if (!master_chain_lines(o.capture_path, lines, final_line, status, &scene_line)) return status;
     computed.push_back(final_line);
+    // "scene": the Scene hash with the undo history; written by --write, checked when
+    // present (the older captures' files hold only "final").
+    if (!scene_line.empty()) computed.push_back(scene_line);
   }
   if (o.write) {
     std::string text =
@@ -251,6 +287,7 @@ int verify(const VerifyOptions& o) {
   std::istringstream expected(expected_text);
   std::string line;
   std::size_t checked = 0;
+  std::vector<std::string> ok_lines;
   int lineno = 0;
   while (std::getline(expected, line)) {
     ++lineno;
@@ -266,6 +303,7 @@ int verify(const VerifyOptions& o) {
         return kExitMismatch;
       }
       ++checked;
+      ok_lines.push_back(c);
     }
     if (!found) {
       std::printf("%s: %s:%d: '%s' cannot be checked by this build\n", o.capture_path.c_str(),
@@ -277,7 +315,7 @@ int verify(const VerifyOptions& o) {
     std::printf("%s: %s holds no hash to check\n", o.capture_path.c_str(), hash_path.c_str());
     return kExitMismatch;
   }
-  for (const std::string& c : computed)
+  for (const std::string& c : ok_lines)
     std::printf("%s: ok %s\n", o.capture_path.c_str(), c.c_str());
   return kExitOk;
 }

@@ -23,6 +23,7 @@ int info(const std::string& path, bool json);
 struct ChainOptions {
   std::string path;
   bool input = false;  // the input chain of a capture even when the master is built
+  bool json = false;   // one JSON object per command (replay/chain_json.h)
 };
 int chain(const ChainOptions& o);
 

@@ -17,6 +17,7 @@
 #include "protocol/bytes.h"
 #include "record/file_io.h"
 #include "record/json.h"
+#include "replay/chain_json.h"
 #include "replay/cli/commands.h"
 #include "replay/harness.h"
 #include "replay/log.h"
@@ -229,7 +230,7 @@ int fuzz(const FuzzOptions& o) {
 }
 
 bool master_chain_lines(const std::string& capture_path, std::vector<std::string>& lines,
-                        std::string& final_line, int& status) {
+                        std::string& final_line, int& status, std::string* scene_line) {
   auto capture = load_whole_capture(capture_path, status);
   if (!capture) return false;
   auto run = master::run_master(*capture);
@@ -247,6 +248,30 @@ bool master_chain_lines(const std::string& capture_path, std::vector<std::string
   }
   final_line =
       "final seq=" + std::to_string(seq) + " hash=" + protocol::hex64(run.value().final_hash);
+  if (scene_line && !run.value().log.empty()) {
+    *scene_line = "scene seq=" + std::to_string(seq) + " hash=" +
+                  protocol::hex64(run.value().log.back().post_hash);
+  }
+  return true;
+}
+
+bool master_chain_json(const std::string& capture_path, std::vector<std::string>& lines,
+                       int& status) {
+  auto capture = load_whole_capture(capture_path, status);
+  if (!capture) return false;
+  auto run = master::run_master(*capture);
+  if (!run) {
+    log(Level::error, run.error().message());
+    status = kExitUsage;
+    return false;
+  }
+  auto json = chain_json(run.value().log);
+  if (!json) {
+    log(Level::error, json.error().message());
+    status = kExitMismatch;
+    return false;
+  }
+  lines = std::move(json.value());
   return true;
 }
 

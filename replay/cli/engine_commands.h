@@ -37,8 +37,13 @@ struct FuzzOptions {
 int fuzz(const FuzzOptions& o);
 
 // "seq N NAME 0x..." lines of the master's log for a capture, then
-// "final seq=N hash=0x..."; false (message logged) when the capture cannot run.
+// "final seq=N hash=0x..." (the content hash) and, when asked for, "scene seq=N
+// hash=0x..." (the Scene hash: with the undo history); false (message logged) when the
+// capture cannot run.
 bool master_chain_lines(const std::string& capture_path, std::vector<std::string>& lines,
-                        std::string& final_line, int& status);
+                        std::string& final_line, int& status, std::string* scene_line = nullptr);
+// The master's log for a capture as `chain --json` lines (replay/chain_json.h).
+bool master_chain_json(const std::string& capture_path, std::vector<std::string>& lines,
+                       int& status);
 
 }  // namespace imc::replay::cli

@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   chain_cmd->add_option("file", ch.path, "capture or command log")->required();
   chain_cmd->add_flag("--input", ch.input,
                       "the input chain of a capture (parsed tracking replies)");
+  chain_cmd->add_flag("--json", ch.json,
+                      "one JSON object per command: seq, command, post_hash, content_hash, "
+                      "document_hash, undo/redo depth, the edit an UNDO or REDO moved");
 
   VerifyOptions ver;
   auto* verify_cmd =

@@ -38,6 +38,26 @@ add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture}
 set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
                      PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
 
+# Undo and redo (docs/architecture.md §5): the undo session 9/9 identical, fuzzed (its
+# injections include undo-history corruption), and every UNDO / REDO of its chain
+# restoring the document hash of the edit's start / end (scripts/check_undo_chain).
+set(replay_undo_capture ${PROJECT_SOURCE_DIR}/captures/undo_session.capture)
+add_test(NAME replay_run_nine_undo COMMAND imc-replay run ${replay_undo_capture} --replicas 8 --jitter-seed 3)
+set_tests_properties(replay_run_nine_undo PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz_undo COMMAND imc-replay fuzz --capture ${replay_undo_capture} --seeds 20 --inject 0.0003 --min-injections 20 --json)
+set_tests_properties(replay_fuzz_undo PROPERTIES LABELS replay TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+find_program(IMC_PYTHON3 python3)
+if(IMC_PYTHON3 AND IMC_BASH)
+  add_test(NAME replay_undo_chain
+           COMMAND ${IMC_BASH} -c "set -o pipefail; \"$1\" chain --json \"$2\" | \"$3\" \"$4\" --min-undos 11 --min-redos 4"
+                   check $<TARGET_FILE:imc-replay> ${replay_undo_capture} ${IMC_PYTHON3}
+                   ${PROJECT_SOURCE_DIR}/scripts/check_undo_chain)
+  set_tests_properties(replay_undo_chain PROPERTIES LABELS replay TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "11 undos and 4 redos restored the document bit for bit")
+endif()
+
 # run --processes: the nine-instance proof through real imc-tracksim, imc-master and eight
 # imc-replica processes over loopback, on the whole CI capture (about 1 s: the master
 # runs in lockstep with the tracking server), and on mixed_session, which saves and
@@ -53,6 +73,9 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${PROJECT_SOURCE_DIR}/captures/mixed_session.capture --processes
                    --timeout 200)
+  add_test(NAME e2e_replay_processes_undo
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${replay_undo_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes_wrong_hash
            COMMAND ${processes_check} 1 "^identical: no \\(0/9 instances\\)" ${processes_run}
                    --expect-hash 0x0123456789abcdef)
@@ -89,7 +112,8 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
                    --timeout 200)
   set_tests_properties(e2e_replay_processes_gui PROPERTIES FIXTURES_REQUIRED replay_gui_capture)
   set_tests_properties(e2e_replay_processes_gui_setup e2e_replay_processes_gui PROPERTIES LABELS e2e TIMEOUT 240)
-  set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
+  set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_undo
+                       e2e_replay_processes_wrong_hash
                        e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
                        PROPERTIES LABELS e2e TIMEOUT 240)
