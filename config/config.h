@@ -56,6 +56,14 @@ struct Config {
   int tracking_rate_hz = 50;
   // [modeller]
   double quality_edge_length_m = 0.04;  // preferred edge length L
+  // [undo] the undo history's bounds (the master sends them as SET_UNDO_LIMITS when they
+  // are not the Scene's defaults; docs/architecture.md §5 "Undo and redo")
+  std::uint32_t undo_max_edits = 256;
+  std::uint32_t undo_memory_mb = 64;
+  // [joystick] the real joystick's buttons (0-based, as GLFW counts them) that work the
+  // undo and redo tools; -1 = none. The thesis' joystick has five (0..4).
+  int joystick_undo_button = 5;
+  int joystick_redo_button = 6;
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;

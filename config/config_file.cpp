@@ -141,6 +141,10 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["tracking"]["rate_hz"], "tracking.rate_hz", c.tracking_rate_hz);
   r.read(top["modeller"]["quality_edge_length_m"], "modeller.quality_edge_length_m",
          c.quality_edge_length_m);
+  r.read(top["undo"]["max_edits"], "undo.max_edits", c.undo_max_edits);
+  r.read(top["undo"]["memory_mb"], "undo.memory_mb", c.undo_memory_mb);
+  r.read(top["joystick"]["undo_button"], "joystick.undo_button", c.joystick_undo_button);
+  r.read(top["joystick"]["redo_button"], "joystick.redo_button", c.joystick_redo_button);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
   r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
@@ -159,6 +163,14 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("tracking.rate_hz", "1..1000");
     else if (!(c.window_scale > 0.0 && c.window_scale <= 1.0))
       r.fail("render.window_scale", "a scale in (0, 1]");
+    else if (c.undo_max_edits < 1 || c.undo_max_edits > (1u << 20))
+      r.fail("undo.max_edits", "1..1048576 edits");
+    else if (c.undo_memory_mb < 1 || c.undo_memory_mb > (1u << 20))
+      r.fail("undo.memory_mb", "1..1048576 MiB");
+    else if (c.joystick_undo_button < -1 || c.joystick_undo_button > 63)
+      r.fail("joystick.undo_button", "a button 0..63, or -1 for none");
+    else if (c.joystick_redo_button < -1 || c.joystick_redo_button > 63)
+      r.fail("joystick.redo_button", "a button 0..63, or -1 for none");
   }
   return c;
 }

@@ -92,11 +92,6 @@ std::vector<protocol::Command> MasterCore::start() {
   set_radius(options_.initial_radius_m, out);
   emit(protocol::SetColor{.color = room::tool(static_cast<room::ToolId>(15)).color}, out);  // grass
   create(ModellerKind::landscape, protocol::BlobShape::none, out);
-  if (options_.undo_limits != replica::kDefaultUndoLimits) {  // config [undo]
-    emit(protocol::SetUndoLimits{.max_edits = options_.undo_limits.max_edits,
-                                 .max_bytes = options_.undo_limits.max_bytes},
-         out);
-  }
   if (options_.await_button) {
     message("Press a button on the joystick", 0, out);
     emit(protocol::InfoFixed{.fixed = true}, out);

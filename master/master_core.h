@@ -45,8 +45,6 @@ struct MasterOptions {
   // Show a fixed "press a button" message and ignore input until a button is pressed
   // (thesis Figure 4.7; the program sets it when a real joystick must be adopted).
   bool await_button = false;
-  // Config [undo]: sent as SET_UNDO_LIMITS at start when not the Scene's defaults.
-  replica::UndoLimits undo_limits = replica::kDefaultUndoLimits;
 };
 
 // A saved mesh the program offers for loading (the five most recent).

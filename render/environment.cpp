@@ -99,6 +99,21 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
                               glm::vec3(s * 0.9f, s * 0.2f, s * 0.9f)),
                    color);
       break;
+    case ToolModel::undo:
+    case ToolModel::redo: {  // a shaft, a bend up and a head pointing back (undo) or on
+      const float dir = model == ToolModel::undo ? -1.0f : 1.0f;
+      add_box(out, at(c + glm::vec3(0, -s * 0.2f, 0), glm::vec3(s * 0.8f, s * 0.18f, s * 0.18f)),
+              color);
+      add_box(out,
+              at(c + glm::vec3(-dir * s * 0.31f, s * 0.05f, 0),
+                 glm::vec3(s * 0.18f, s * 0.5f, s * 0.18f)),
+              color);
+      add_box(
+          out,
+          at(c + glm::vec3(dir * s * 0.42f, -s * 0.2f, 0), glm::vec3(s * 0.2f, s * 0.5f, s * 0.3f)),
+          color);
+      break;
+    }
     case ToolModel::drag:
       add_box(out, at(c, glm::vec3(s * 0.2f, s, s * 0.2f)), color);
       add_box(out, at(c + glm::vec3(0, s * 0.4f, 0), glm::vec3(s * 0.6f, s * 0.2f, s * 0.2f)),
@@ -145,6 +160,10 @@ glm::vec4 tool_color(ToolModel model) {
       return {0.9f, 0.35f, 0.2f, 1};
     case ToolModel::drag:
       return {0.3f, 0.7f, 0.8f, 1};
+    case ToolModel::undo:
+      return {0.95f, 0.8f, 0.25f, 1};
+    case ToolModel::redo:
+      return {0.35f, 0.8f, 0.95f, 1};
   }
   return glm::vec4(1.0f);
 }
@@ -180,7 +199,7 @@ Triangles build_shelves(const EnvironmentLayout& l) {
   for (float side : {-1.0f, 1.0f}) {
     const float x = side * l.shelf_x_m;
     const float depth = 0.34f, board = 0.04f;
-    for (float top : {0.35f, l.shelf_top_m, l.upper_shelf_top_m}) {
+    for (float top : {l.bottom_shelf_top_m, l.shelf_top_m, l.upper_shelf_top_m}) {
       add_box(out, at({x, top - board * 0.5f, 0.5f * (z0 + z1)}, {depth, board, z1 - z0}), wood);
     }
     for (float z : {z0 + 0.03f, z1 - 0.03f}) {
@@ -191,9 +210,14 @@ Triangles build_shelves(const EnvironmentLayout& l) {
   return out;
 }
 
+// The board a tier's tools stand on (0 main, 1 upper, 2 bottom).
+static float board_top(const EnvironmentLayout& l, int tier) {
+  return tier == 1 ? l.upper_shelf_top_m : tier == 2 ? l.bottom_shelf_top_m : l.shelf_top_m;
+}
+
 glm::vec3 tool_position(const EnvironmentLayout& l, const ShelfTool& t) {
   const float side = t.side == ShelfSide::left ? -1.0f : 1.0f;
-  const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
+  const float top = board_top(l, t.tier);
   return {side * l.shelf_x_m, top + l.tool_size_m * 0.75f,
           l.shelf_front_z_m + static_cast<float>(t.slot) * l.slot_spacing_m};
 }
@@ -208,7 +232,7 @@ Triangles build_tools(const EnvironmentLayout& l, const ToolShelfState& shelf) {
       s *= l.selected_scale;
       color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(1.0f, 0.95f, 0.6f), 0.45f), 1.0f);
       // A glowing plate under the selected tool.
-      const float top = t.tier == 0 ? l.shelf_top_m : l.upper_shelf_top_m;
+      const float top = board_top(l, t.tier);
       add_cylinder(out, at({c.x, top + 0.004f, c.z}, {0.3f, 0.008f, 0.3f}),
                    {1.0f, 0.9f, 0.3f, 1.0f});
     } else if (t.highlighted) {

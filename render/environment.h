@@ -19,9 +19,10 @@ namespace imc::render {
 struct EnvironmentLayout {
   float room_half_m = 1.65f;  // the walkable floor is [-h, h]^2
   // The shelves as the room's table has them (room/tool_shelf.h), where the master picks.
-  float shelf_x_m = static_cast<float>(room::kShelfX);                // shelf centre line, |x|
-  float shelf_top_m = static_cast<float>(room::kBoardTopM[0]);        // tier 0 board
-  float upper_shelf_top_m = static_cast<float>(room::kBoardTopM[1]);  // tier 1 board
+  float shelf_x_m = static_cast<float>(room::kShelfX);                 // shelf centre line, |x|
+  float shelf_top_m = static_cast<float>(room::kBoardTopM[0]);         // tier 0 board
+  float upper_shelf_top_m = static_cast<float>(room::kBoardTopM[1]);   // tier 1 board
+  float bottom_shelf_top_m = static_cast<float>(room::kBoardTopM[2]);  // tier 2 board
   int slots_per_shelf = room::kSlotsPerShelf;
   float shelf_front_z_m = static_cast<float>(room::kSlot0Z);  // slot 0
   float slot_spacing_m = static_cast<float>(room::kSlotSpacingM);

@@ -66,6 +66,10 @@ std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s)
     case GuiButton::chat_clear:
       chat_.clear();
       return std::nullopt;
+    case GuiButton::undo:
+      return GuiCommand{GuiAction::undo};
+    case GuiButton::redo:
+      return GuiCommand{GuiAction::redo};
   }
   return std::nullopt;
 }
@@ -84,6 +88,10 @@ std::optional<GuiCommand> MasterGui::hotkey(HotKey k, const MasterGuiState& s) {
       if (!chat_open_) focus_chat_ = true;
       chat_open_ = true;
       return std::nullopt;
+    case HotKey::undo:
+      return press(GuiButton::undo, s);
+    case HotKey::redo:
+      return press(GuiButton::redo, s);
     case HotKey::escape:
       // Escape hides the chat and keeps its text; otherwise it leaves a sub-menu.
       if (chat_open_)
@@ -131,6 +139,8 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
   switch (page_) {
     case MenuPage::main:
       button("Modeller", GuiButton::modeller, s, out);
+      button("Undo", GuiButton::undo, s, out);
+      button("Redo", GuiButton::redo, s, out);
       button("Reset Mesh", GuiButton::reset_mesh, s, out);
       button("Save Mesh", GuiButton::save_mesh, s, out);
       button("Settings", GuiButton::settings, s, out);

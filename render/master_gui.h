@@ -32,6 +32,8 @@ enum class GuiAction : std::uint8_t {
   quit,
   send_chat,   // text = the message
   screenshot,  // of the scene, without the GUI
+  undo,        // Undo (Ctrl+Z): the undo tool
+  redo,        // Redo (Ctrl+Y): the redo tool
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -90,6 +92,8 @@ enum class GuiButton : std::uint8_t {
   info_bar,
   debug_mesh,
   chat_clear,
+  undo,
+  redo,
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
@@ -99,7 +103,9 @@ enum class HotKey : std::uint8_t {
   toggle_sound,
   toggle_debug_mesh,
   open_chat,
-  escape
+  escape,
+  undo,  // Ctrl+Z
+  redo,  // Ctrl+Y
 };
 
 class MasterGui {

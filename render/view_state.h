@@ -53,7 +53,9 @@ enum class ToolModel {
   palette,
   saved_mesh,
   reset,
-  drag
+  drag,
+  undo,  // an arrow bent back to the left
+  redo,  // the same, to the right
 };
 
 // Side, slot and tier as in the shelf table (room/tool_shelf.h), whose tools the
@@ -63,7 +65,7 @@ struct ShelfTool {
   ToolModel model = ToolModel::cube;
   ShelfSide side = ShelfSide::left;
   int slot = 0;  // 0 = front-most, up to 5
-  int tier = 0;  // 0 = main shelf, 1 = upper shelf
+  int tier = 0;  // 0 = main shelf, 1 = upper shelf, 2 = bottom board
   bool selected = false;
   glm::vec4 color{0.0f};     // alpha > 0: the model's colour (palette), else the model's own
   bool highlighted = false;  // the hand points at it (thesis §2.3.3): brightened, a little larger

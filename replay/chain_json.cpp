@@ -41,7 +41,9 @@ protocol::Result<std::vector<std::string>> chain_json(std::span<const record::Lo
     const std::size_t undo_before = s.history().undo_edits().size();
     const std::size_t redo_before = s.history().redo_edits().size();
     if (auto r = s.apply(e.command); !r) {
-      return protocol::Error{protocol::ErrorKind::bad_structure, "chain", {},
+      return protocol::Error{protocol::ErrorKind::bad_structure,
+                             "chain",
+                             {},
                              "seq " + std::to_string(e.seq()) + ": " + r.rejection().message()};
     }
     if (s.hash() != e.post_hash) {

@@ -55,6 +55,10 @@ render::ToolModel model_of(room::ToolId id) {
       return M::pyramid;
     case room::ToolId::reset:
       return M::reset;
+    case room::ToolId::undo:
+      return M::undo;
+    case room::ToolId::redo:
+      return M::redo;
     default:
       break;
   }

@@ -161,11 +161,11 @@ int main(int argc, char** argv) {
                          "joystick states per frame from FILE instead of GLFW's joysticks");
   test_group->add_option(
       "--test-keys", test_keys,
-      "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape)");
+      "FRAME:KEY,... key presses injected into the window (c p m d t F10 Escape ctrl+z ctrl+y)");
   test_group->add_option(
       "--test-gui", test_gui,
       "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
-      "reset debug chat=TEXT)");
+      "reset undo redo debug chat=TEXT)");
   cli.add_flag("--full-layout", full_layout,
                "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", eight_views, "with --full-layout: the layout of eight views");
@@ -249,6 +249,13 @@ int main(int argc, char** argv) {
   o.build_id = build_id();
   o.save_dir = save_dir;
   o.core.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
+  // Config [undo]: every instance keeps the same history, so the bounds travel as a command.
+  const replica::UndoLimits undo =
+      replica::clamp_limits(config->undo_max_edits, std::uint64_t{config->undo_memory_mb} << 20);
+  if (undo != replica::kDefaultUndoLimits) {
+    o.start_commands.emplace_back(
+        protocol::SetUndoLimits{.max_edits = undo.max_edits, .max_bytes = undo.max_bytes});
+  }
   if (!no_sync) {
     if (sync.empty()) {
       o.sync_targets.push_back({config->sync_udp.host, config->sync_udp.port});
@@ -348,6 +355,8 @@ int main(int argc, char** argv) {
     wo.gui = !no_gui;
     wo.audio = config->audio_enabled;
     wo.volume = static_cast<float>(config->audio_volume);
+    wo.joystick_mapping.undo_button = config->joystick_undo_button;
+    wo.joystick_mapping.redo_button = config->joystick_redo_button;
     wo.screenshot_dir = screenshot_dir;
     wo.final_screenshot = screenshot;
     wo.final_scene_screenshot = scene_screenshot;

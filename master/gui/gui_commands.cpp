@@ -17,6 +17,12 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
     case GuiAction::reset_mesh:
       e.tools.push_back(room::ToolId::reset);
       break;
+    case GuiAction::undo:  // the same tools as on the shelf
+      e.tools.push_back(room::ToolId::undo);
+      break;
+    case GuiAction::redo:
+      e.tools.push_back(room::ToolId::redo);
+      break;
     case GuiAction::save_mesh:
       e.tools.push_back(room::ToolId::save);
       break;

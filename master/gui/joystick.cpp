@@ -52,6 +52,13 @@ JoystickAdopter::Event JoystickAdopter::update(std::span<const JoystickState> sl
       }
     }
   }
+  const bool undo = slot_ && pressed(slots[*slot_], mapping_.undo_button);
+  const bool redo = slot_ && pressed(slots[*slot_], mapping_.redo_button);
+  // The adopting press does not count: it only picks the joystick.
+  undo_pressed_ = undo && !undo_held_ && event != Event::adopted;
+  redo_pressed_ = redo && !redo_held_ && event != Event::adopted;
+  undo_held_ = undo;
+  redo_held_ = redo;
   if (slot_) {
     buttons_ = map_joystick(slots[*slot_], mapping_);
   } else {

@@ -39,6 +39,10 @@ struct JoystickMapping {
   int cursor_down_button = 4;
   int cursor_axis = 1;  // stick y: below -threshold = cursor up, above = cursor down
   float axis_threshold = 0.5f;
+  // Config [joystick]: buttons past the thesis' five that work the undo / redo tools
+  // (a press is MasterCore::use_tool, an operator input the capture records); -1: none.
+  int undo_button = 5;
+  int redo_button = 6;
 };
 
 // The buttons of one joystick state under `mapping`.
@@ -59,12 +63,17 @@ class JoystickAdopter {
   const std::string& name() const { return name_; }
   // The adopted joystick's buttons in the last update (nullopt: none adopted).
   const std::optional<protocol::JoystickButtons>& buttons() const { return buttons_; }
+  // Whether the last update saw the undo / redo button go down (not while held).
+  bool undo_pressed() const { return undo_pressed_; }
+  bool redo_pressed() const { return redo_pressed_; }
 
  private:
   JoystickMapping mapping_;
   std::optional<int> slot_;
   std::string name_;
   std::optional<protocol::JoystickButtons> buttons_;
+  bool undo_held_ = false, redo_held_ = false;
+  bool undo_pressed_ = false, redo_pressed_ = false;
 };
 
 // The GLFW joystick slots (GLFW_JOYSTICK_1 .. _LAST); needs glfwInit (a GlContext).

@@ -73,9 +73,13 @@ struct MasterWindow::Impl {
 };
 
 namespace {
-void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int /*mods*/) {
+// Ctrl held: the key code with this bit (Ctrl+Z undo, Ctrl+Y redo).
+constexpr int kCtrl = 1 << 16;
+
+void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   auto* impl = static_cast<MasterWindow::Impl*>(glfwGetWindowUserPointer(w));
-  if (impl != nullptr && action == GLFW_PRESS) impl->keys.push_back(key);
+  if (impl == nullptr || action != GLFW_PRESS) return;
+  impl->keys.push_back((mods & GLFW_MOD_CONTROL) != 0 ? key | kCtrl : key);
 }
 }  // namespace
 
@@ -92,6 +96,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->options = o;
+  impl->joystick = JoystickAdopter(o.joystick_mapping);
   render::WindowOptions w;
   w.width = o.width;
   w.height = o.height;
@@ -224,6 +229,14 @@ std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/
       hot.push_back(render::HotKey::escape);
       continue;
     }
+    if (key == (GLFW_KEY_Z | kCtrl)) {  // also while typing: the chat line has no undo
+      hot.push_back(render::HotKey::undo);
+      continue;
+    }
+    if (key == (GLFW_KEY_Y | kCtrl)) {
+      hot.push_back(render::HotKey::redo);
+      continue;
+    }
     if (typing) continue;  // letters go to the chat line
     switch (key) {
       case GLFW_KEY_T:
@@ -307,6 +320,9 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
         break;
     }
     out.joystick = m.joystick.buttons();
+    // Config [joystick]'s undo / redo buttons: the tools, as if pointed at.
+    if (m.joystick.undo_pressed()) out.effects.tools.push_back(room::ToolId::undo);
+    if (m.joystick.redo_pressed()) out.effects.tools.push_back(room::ToolId::redo);
   }
   for (const auto& [at, key] : m.options.test_keys)
     if (at == stats_.frames) m.keys.push_back(key);
@@ -363,6 +379,8 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
                           : action == "blob"      ? GuiButton::blob
                           : action == "save"      ? GuiButton::save_mesh
                           : action == "reset"     ? GuiButton::reset_mesh
+                          : action == "undo"      ? GuiButton::undo
+                          : action == "redo"      ? GuiButton::redo
                                                   : GuiButton::debug_mesh;
       c = m.gui.press(b, m.state);
     }
@@ -460,10 +478,15 @@ std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const 
       code = GLFW_KEY_T;
     else if (key == "F10")
       code = GLFW_KEY_F10;
+    else if (key == "ctrl+z")
+      code = GLFW_KEY_Z | kCtrl;
+    else if (key == "ctrl+y")
+      code = GLFW_KEY_Y | kCtrl;
     else if (key == "Escape")
       code = GLFW_KEY_ESCAPE;
     if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
-      *error = "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape";
+      *error =
+          "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape ctrl+z ctrl+y";
       return std::nullopt;
     }
     out.emplace_back(frame, code);
@@ -484,11 +507,12 @@ std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui
     const std::string action = colon == std::string::npos ? "" : item.substr(colon + 1);
     const bool known = action == "pipes" || action == "landscape" || action == "blob" ||
                        action == "save" || action == "reset" || action == "debug" ||
+                       action == "undo" || action == "redo" ||
                        (action.rfind("chat=", 0) == 0 && action.size() > 5);
     if (colon == std::string::npos || end != item.c_str() + colon || !known) {
       *error = "'" + item +
-               "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-               "chat=TEXT";
+               "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
+               "redo debug chat=TEXT";
       return std::nullopt;
     }
     out.emplace_back(frame, action);

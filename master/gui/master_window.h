@@ -34,6 +34,7 @@ struct MasterWindowOptions {
   bool audio = true;      // open the sound device (config [audio] enabled)
   float volume = 0.8f;
   bool joystick = true;                // poll GLFW joysticks
+  JoystickMapping joystick_mapping;    // config [joystick]: its undo / redo buttons
   std::string screenshot_dir = ".";    // where the screenshot hotkey / menu writes
   std::string final_screenshot;        // at exit: the last frame with the GUI (PNG)
   std::string final_scene_screenshot;  // at exit: the same frame without the GUI (PNG)
@@ -48,13 +49,13 @@ struct MasterWindowOptions {
   std::vector<std::pair<std::uint64_t, std::string>> test_gui;
 };
 
-// Test-only: "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset debug
-// or chat=TEXT (TEXT without commas); nullopt with `error` set when malformed.
+// Test-only: "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset undo
+// redo debug or chat=TEXT (TEXT without commas); nullopt with `error` set when malformed.
 std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     const std::string& text, std::string* error);
 
-// Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape (e.g. "5:c,9:p");
-// nullopt with `error` set when malformed.
+// Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape ctrl+z ctrl+y (e.g.
+// "5:c,9:p"); nullopt with `error` set when malformed.
 std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
                                                                           std::string* error);
 

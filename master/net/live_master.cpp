@@ -101,6 +101,10 @@ class LiveMaster {
       }
     }
     send_all(core_.start());
+    if (o_.operator_events.empty()) {
+      for (const protocol::Command& c : o_.start_commands)
+        operator_input(record::operator_command_event(0, c));
+    }
     apply_scheduled();
     if (o_.wait_replicas == 0) {
       if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port))

@@ -49,6 +49,11 @@ struct LiveMasterOptions {
   // (0: right after the start commands), so the lockstep master makes the capture's
   // command log (record/lockstep.h lockstep_operators).
   std::vector<record::LockstepOperator> operator_events;
+  // Commands the program submits right after the start commands, as operator inputs
+  // (recorded in the capture, so its replay makes them too): config [undo]'s
+  // SET_UNDO_LIMITS when it differs from the Scene's defaults. Not with operator_events,
+  // whose capture holds them already.
+  std::vector<protocol::Command> start_commands;
 };
 
 // What the program's frame (the master window) sees.

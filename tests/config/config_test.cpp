@@ -85,3 +85,30 @@ TEST_CASE("the [render] section: defaults, the bundled file, switches and errors
   CHECK(load_string("[render]\nwindow_scale = 1.5\n", "room.toml").error().message() ==
         "room.toml: render.window_scale: expected a scale in (0, 1]");
 }
+
+TEST_CASE("the [undo] and [joystick] sections: defaults, the bundled file, values and errors") {
+  const Config defaults;
+  CHECK(defaults.undo_max_edits == 256);
+  CHECK(defaults.undo_memory_mb == 64);
+  CHECK(defaults.joystick_undo_button == 5);
+  CHECK(defaults.joystick_redo_button == 6);
+  auto bundled = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE(bundled.ok());
+  CHECK(bundled->undo_max_edits == 256);
+  CHECK(bundled->undo_memory_mb == 64);
+  CHECK(bundled->joystick_undo_button == 5);
+  auto set = load_string(
+      "[undo]\nmax_edits = 500\nmemory_mb = 256\n[joystick]\nundo_button = -1\nredo_button = 9\n",
+      "room.toml");
+  REQUIRE(set.ok());
+  CHECK(set->undo_max_edits == 500);
+  CHECK(set->undo_memory_mb == 256);
+  CHECK(set->joystick_undo_button == -1);
+  CHECK(set->joystick_redo_button == 9);
+  CHECK(load_string("[undo]\nmax_edits = 0\n", "room.toml").error().message() ==
+        "room.toml: undo.max_edits: expected 1..1048576 edits");
+  CHECK(load_string("[undo]\nmemory_mb = -3\n", "room.toml").error().message() ==
+        "room.toml: undo.memory_mb: expected a non-negative integer");
+  CHECK(load_string("[joystick]\nredo_button = 64\n", "room.toml").error().message() ==
+        "room.toml: joystick.redo_button: expected a button 0..63, or -1 for none");
+}

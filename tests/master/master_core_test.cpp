@@ -77,6 +77,65 @@ TEST_CASE("master core: the scripted session makes every kind of command, logged
   CHECK(r.master.scene().hash() == r.master.scene().full_hash());
 }
 
+TEST_CASE("master core: each sculpt and paint press opens one edit with its first ACTION") {
+  const Run& r = run();
+  int sculpt_begin = 0, sculpt_move = 0, paint_begin = 0, paint_move = 0;
+  for (const Command& c : r.sent) {
+    const auto* a = std::get_if<Action>(&c);
+    if (a == nullptr || (a->sculpt == SculptDirection::none && !(a->strength > 0))) continue;
+    const bool sculpt = a->sculpt != SculptDirection::none;
+    CHECK((a->phase == DragPhase::begin || a->phase == DragPhase::move));
+    (a->phase == DragPhase::begin ? (sculpt ? sculpt_begin : paint_begin)
+                                  : (sculpt ? sculpt_move : paint_move))++;
+  }
+  CHECK(sculpt_begin >= 2);
+  CHECK(sculpt_move > 10 * sculpt_begin / 2);
+  CHECK(paint_begin >= 1);
+  CHECK(paint_move > paint_begin);
+  // Every press and stroke is one edit of the history (plus the start's quality, colour
+  // and landscape and the three modeller changes).
+  const auto edits = r.master.scene().history().undo_edits();
+  int strokes = 0;
+  for (const Command& c : r.sent) {
+    const auto* a = std::get_if<Action>(&c);
+    strokes += a != nullptr && a->phase == DragPhase::begin;
+  }
+  CHECK(edits.size() <= static_cast<std::size_t>(strokes + 6));
+  CHECK(edits.size() >= static_cast<std::size_t>(strokes));
+}
+
+TEST_CASE("master core: the undo and redo tools send UNDO and REDO; the Scene says what they did") {
+  MasterCore m;
+  (void)m.start();  // quality, colour and the landscape: three edits
+  const auto sphere = m.use_tool(room::ToolId::blob_sphere);
+  auto undo = m.use_tool(room::ToolId::undo);
+  REQUIRE(undo.size() == 2);
+  CHECK(std::holds_alternative<ToolSelect>(undo[0]));
+  CHECK(std::holds_alternative<Undo>(undo[1]));
+  CHECK(m.scene().state().info.text == "Undo: modeller");
+  CHECK(m.scene().creation().kind == ModellerKind::landscape);
+  for (const char* text : {"Undo: modeller", "Undo: colour", "Undo: quality", "Nothing to undo"}) {
+    (void)m.use_tool(room::ToolId::undo);
+    CHECK(m.scene().state().info.text == text);
+  }
+  CHECK(m.scene().document_hash() == replica::Scene{}.document_hash());
+  auto redo = m.use_tool(room::ToolId::redo);
+  REQUIRE(redo.size() == 2);
+  CHECK(std::holds_alternative<Redo>(redo[1]));
+  CHECK(m.scene().state().info.text == "Redo: quality");
+  for (int i = 0; i < 3; ++i) (void)m.use_tool(room::ToolId::redo);
+  CHECK(m.scene().state().info.text == "Redo: modeller");
+  CHECK(m.scene().creation().kind == ModellerKind::blob);
+  (void)m.use_tool(room::ToolId::redo);
+  CHECK(m.scene().state().info.text == "Nothing to redo");
+  CHECK(record::check_chain(m.log()).ok());
+  // A replica applying the log ends identical, history and all.
+  replica::Scene replica;
+  for (const auto& e : m.log().entries) REQUIRE(replica.apply(e.command).ok());
+  CHECK(replica.hash() == m.scene().hash());
+  CHECK(sphere.size() >= 2);
+}
+
 TEST_CASE("master core: the same input frames give the identical command log") {
   const Run& a = run();
   Run b;

@@ -64,6 +64,8 @@ TEST_CASE("menu buttons request the modeller, mesh and quit commands") {
   CHECK(gui.page() == MenuPage::main);
   CHECK(gui.press(GuiButton::reset_mesh, s) == GuiCommand{GuiAction::reset_mesh});
   CHECK(gui.press(GuiButton::save_mesh, s) == GuiCommand{GuiAction::save_mesh});
+  CHECK(gui.press(GuiButton::undo, s) == GuiCommand{GuiAction::undo});
+  CHECK(gui.press(GuiButton::redo, s) == GuiCommand{GuiAction::redo});
   CHECK(gui.press(GuiButton::quit, s) == GuiCommand{GuiAction::quit});
 }
 
@@ -87,6 +89,8 @@ TEST_CASE("hotkeys: quit, screenshot, sound, debug mesh, chat and escape") {
   CHECK(gui.hotkey(HotKey::screenshot, s) == GuiCommand{GuiAction::screenshot});
   CHECK(gui.hotkey(HotKey::toggle_sound, s) == GuiCommand{GuiAction::set_muted, 1.0f});
   CHECK(gui.hotkey(HotKey::toggle_debug_mesh, s) == GuiCommand{GuiAction::set_debug_mesh, 1.0f});
+  CHECK(gui.hotkey(HotKey::undo, s) == GuiCommand{GuiAction::undo});  // Ctrl+Z
+  CHECK(gui.hotkey(HotKey::redo, s) == GuiCommand{GuiAction::redo});  // Ctrl+Y
   gui.press(GuiButton::settings, s);
   gui.hotkey(HotKey::escape, s);
   CHECK(gui.page() == MenuPage::main);

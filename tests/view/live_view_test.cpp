@@ -86,8 +86,13 @@ TEST_CASE(
   for (const room::ShelfTool& t : room::tool_shelf()) {
     const auto& st = find(shelf, std::string(t.name));
     CHECK(t.position[2] == doctest::Approx(-1.05 + 0.45 * st.slot).epsilon(1e-3));
-    CHECK(t.position[1] == doctest::Approx(st.tier == 0 ? 1.07 : 1.45).epsilon(1e-3));
+    CHECK(t.position[1] == doctest::Approx(st.tier == 0   ? 1.07
+                                           : st.tier == 1 ? 1.45
+                                                          : 0.47)
+                               .epsilon(1e-3));
   }
+  CHECK(find(shelf, "undo").model == render::ToolModel::undo);
+  CHECK(find(shelf, "redo").model == render::ToolModel::redo);
   for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
   // The tool the hand points at is highlighted, apart from the selected one.
   const auto both = shelf_tools(static_cast<std::uint32_t>(room::ToolId::paint_mode),

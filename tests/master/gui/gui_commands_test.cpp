@@ -15,12 +15,14 @@ using render::GuiCommand;
 TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the program") {
   const replica::Scene scene;
   GuiEffects e;
-  for (GuiAction a : {GuiAction::select_pipes, GuiAction::select_landscape, GuiAction::select_blob,
-                      GuiAction::reset_mesh, GuiAction::save_mesh})
+  for (GuiAction a :
+       {GuiAction::select_pipes, GuiAction::select_landscape, GuiAction::select_blob,
+        GuiAction::reset_mesh, GuiAction::save_mesh, GuiAction::undo, GuiAction::redo})
     map_gui_command(GuiCommand{a}, scene, e);
   CHECK(e.tools == std::vector<room::ToolId>{room::ToolId::pipes, room::ToolId::landscape,
                                              room::ToolId::blob_sphere, room::ToolId::reset,
-                                             room::ToolId::save});
+                                             room::ToolId::save, room::ToolId::undo,
+                                             room::ToolId::redo});
   CHECK(e.commands.empty());
   map_gui_command(GuiCommand{GuiAction::set_volume, 0.25f}, scene, e);
   map_gui_command(GuiCommand{GuiAction::set_muted, 1.0f}, scene, e);
@@ -95,12 +97,12 @@ TEST_CASE("GUI commands: imc-master --test-gui parses FRAME:ACTION lists and nam
   CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
   CHECK_FALSE(parse_test_gui("3:blob,x:pipes", &error));
   CHECK(error ==
-        "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-        "chat=TEXT");
+        "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
+        "redo debug chat=TEXT");
   CHECK_FALSE(parse_test_gui("4:chat=", &error));
   CHECK(error ==
-        "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-        "chat=TEXT");
+        "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
+        "redo debug chat=TEXT");
   CHECK_FALSE(parse_test_gui("5:quit", &error));
 }
 

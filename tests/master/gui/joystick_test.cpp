@@ -78,4 +78,35 @@ TEST_CASE("joystick: the first joystick with a button pressed is adopted, until 
   CHECK_FALSE(a.buttons().has_value());
 }
 
+TEST_CASE("joystick: the config's undo and redo buttons report each press once") {
+  JoystickMapping m;  // config [joystick] defaults: undo 5, redo 6
+  JoystickAdopter a(m);
+  std::vector<JoystickState> slots{pad({0, 0, 0, 0, 0, 1, 0})};
+  CHECK(a.update(slots) == JoystickAdopter::Event::adopted);
+  CHECK_FALSE(a.undo_pressed());  // the adopting press only picks the joystick
+  slots[0].buttons[5] = 0;
+  CHECK(a.update(slots) == JoystickAdopter::Event::none);
+  CHECK_FALSE(a.undo_pressed());
+  slots[0].buttons[5] = 1;
+  a.update(slots);
+  CHECK(a.undo_pressed());
+  CHECK_FALSE(a.redo_pressed());
+  a.update(slots);  // held: no second press
+  CHECK_FALSE(a.undo_pressed());
+  slots[0].buttons[5] = 0;
+  slots[0].buttons[6] = 1;
+  a.update(slots);
+  CHECK(a.redo_pressed());
+  CHECK_FALSE(a.buttons()->trigger > 0.0);  // not one of the five markers' buttons
+  m.undo_button = -1;                       // none
+  JoystickAdopter off(m);
+  slots[0].buttons = {1, 0, 0, 0, 0, 1, 0};
+  off.update(slots);
+  slots[0].buttons[5] = 0;
+  off.update(slots);
+  slots[0].buttons[5] = 1;
+  off.update(slots);
+  CHECK_FALSE(off.undo_pressed());
+}
+
 }  // namespace imc::master::gui
