@@ -20,7 +20,7 @@ namespace imc::bench {
 // applies it there (must succeed) and returns it, as MasterCore does.
 inline protocol::Command stamp(replica::Scene& master, protocol::Command c) {
   protocol::set_check_data(c, master.last_seq() + 1, master.hash());
-  if (auto* a = std::get_if<protocol::Action>(&c)) {
+  if (auto* a = std::get_if<protocol::Action>(&c); a && a->vertex_id != protocol::kNoVertex) {
     const glm::vec3 p = master.mesh().position(mesh::VertexId(a->vertex_id));
     a->vertex_position = {p.x, p.y, p.z};
     a->vertex_degree = master.mesh().degree(mesh::VertexId(a->vertex_id));
