@@ -100,17 +100,19 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
                    color);
       break;
     case ToolModel::undo:
-    case ToolModel::redo: {  // a shaft, a bend up and a head pointing back (undo) or on
-      const float dir = model == ToolModel::undo ? -1.0f : 1.0f;
-      add_box(out, at(c + glm::vec3(0, -s * 0.2f, 0), glm::vec3(s * 0.8f, s * 0.18f, s * 0.18f)),
+    case ToolModel::redo: {
+      // An arrow along the shelf (z) with a hook up at its tail: seen from the room's
+      // centre on the left shelf, undo points left (+z), redo right (-z).
+      const float dir = model == ToolModel::undo ? 1.0f : -1.0f;
+      add_box(out, at(c + glm::vec3(0, -s * 0.2f, 0), glm::vec3(s * 0.18f, s * 0.18f, s * 0.8f)),
               color);
       add_box(out,
-              at(c + glm::vec3(-dir * s * 0.31f, s * 0.05f, 0),
+              at(c + glm::vec3(0, s * 0.05f, -dir * s * 0.31f),
                  glm::vec3(s * 0.18f, s * 0.5f, s * 0.18f)),
               color);
       add_box(
           out,
-          at(c + glm::vec3(dir * s * 0.42f, -s * 0.2f, 0), glm::vec3(s * 0.2f, s * 0.5f, s * 0.3f)),
+          at(c + glm::vec3(0, -s * 0.2f, dir * s * 0.42f), glm::vec3(s * 0.3f, s * 0.5f, s * 0.2f)),
           color);
       break;
     }

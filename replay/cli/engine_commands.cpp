@@ -249,8 +249,8 @@ bool master_chain_lines(const std::string& capture_path, std::vector<std::string
   final_line =
       "final seq=" + std::to_string(seq) + " hash=" + protocol::hex64(run.value().final_hash);
   if (scene_line && !run.value().log.empty()) {
-    *scene_line = "scene seq=" + std::to_string(seq) + " hash=" +
-                  protocol::hex64(run.value().log.back().post_hash);
+    *scene_line = "scene seq=" + std::to_string(seq) +
+                  " hash=" + protocol::hex64(run.value().log.back().post_hash);
   }
   return true;
 }

@@ -50,8 +50,9 @@ int main(int argc, char** argv) {
     }
     ++counts[std::string(protocol::command_name(e.command))];
   }
+  // The `final` line: the content hash, as the programs print it (no undo history).
   std::printf("final seq=%llu hash=%s\n", static_cast<unsigned long long>(scene.last_seq()),
-              protocol::hex64(scene.hash()).c_str());
+              protocol::hex64(scene.content_hash()).c_str());
   std::string line = "commands";
   for (const auto& [name, n] : counts) line += " " + name + "=" + std::to_string(n);
   std::printf("%s\n", line.c_str());

@@ -97,9 +97,9 @@ case "$SCENARIO" in
     ;;
   stuck)
     start_tracksim "$SESSION" 40
-    start_master 18 --stall-timeout-ms 2500 --send-buffer 4096
+    start_master 18 --stall-timeout-ms 4000 --send-buffer 4096
     for i in "${ALL[@]}"; do
-      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 10 --receive-buffer 2048; else start_replica "$i"; fi
+      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 10 --receive-buffer 4096; else start_replica "$i"; fi
     done
     finish_cluster "${ALL[@]}"
     check_identical "${ALL[@]}"
@@ -123,10 +123,10 @@ case "$SCENARIO" in
   version)
     start_master 4
     start_replica 0
-    start_replica 1 --protocol-version 2
+    start_replica 1 --protocol-version 3
     wait_pid "${REPLICA_PID[1]}" 20
     rc=$?
-    [ "$rc" = 3 ] || fail "the replica of protocol version 2 exited with $rc, expected 3 (refused)"
+    [ "$rc" = 3 ] || fail "the replica of protocol version 3 exited with $rc, expected 3 (refused)"
     grep -q 'protocol version' "$WORK/replica1.err" || fail "the refused replica printed no reason"
     grep -q 'handshake refused' "$WORK/master.err" || fail "the master did not log the refusal"
     finish_cluster 0

@@ -81,7 +81,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
                    --expect-hash 0x0123456789abcdef)
   add_test(NAME e2e_replay_processes_replica_refused
            COMMAND ${processes_check} 1 "^failure: replica3 exited with status 3" ${processes_run}
-                   --replica-arg 3:--protocol-version=2)
+                   --replica-arg 3:--protocol-version=3)
   # A replica that stops reading for 10 minutes: the run times out after 12 s, and the
   # stalled replica (deaf to SIGTERM while it sleeps) is killed too. The others must have
   # ended by then: the master waits 3 s for the stalled one to leave after the capture's

@@ -99,13 +99,14 @@ protocol::Command message(std::uint64_t seq, std::size_t bytes) {
 TEST_CASE("broadcaster: another protocol version is refused with the reason, and counted") {
   boost::asio::io_context io;
   Master m(io);
-  Peer old(io, 2);
+  Peer old(io, protocol::kProtocolVersion + 1);
   REQUIRE(old.client.start("127.0.0.1", m.broadcaster.port()).ok());
   REQUIRE(run_until(io, [&] { return old.count<protocol::Reject>() == 1 && old.disconnects > 0; }));
   const auto& reject = std::get<protocol::Reject>(old.received.front());
   CHECK(reject.protocol_version == protocol::kProtocolVersion);
   CHECK(reject.reason.find("protocol version") != std::string::npos);
-  CHECK(reject.reason.find("got 2") != std::string::npos);
+  CHECK(reject.reason.find("got " + std::to_string(protocol::kProtocolVersion + 1)) !=
+        std::string::npos);
   CHECK(m.broadcaster.stats().rejected_handshakes == 1);
   CHECK(m.logged("handshake refused: " + reject.reason));
   CHECK(m.broadcaster.admitted_count() == 0);
