@@ -2,6 +2,7 @@
 #include "replica/undo_history.h"
 
 #include <algorithm>
+#include <bit>
 #include <utility>
 
 #include "protocol/bytes.h"

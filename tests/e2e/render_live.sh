@@ -203,19 +203,23 @@ case "$SCENARIO" in
   gui)
     # Operator input from outside the tracking stream, recorded: a test joystick under the
     # info screen's prompt (the master waits for its button), GUI buttons and chat
-    # (--test-gui: blob from the modeller menu, chat, pipes, landscape) and the debug-mesh
-    # key (d, through ImGui's hotkey path). The --record capture holds them as operator
+    # (--test-gui: blob from the modeller menu, chat, pipes, landscape, Undo, Redo), the
+    # debug-mesh key (d, through ImGui's hotkey path), Ctrl+Z, and a room whose [undo]
+    # bounds are not the defaults (imc-master sends them as SET_UNDO_LIMITS, an operator
+    # command). The --record capture holds them as operator
     # events at their place between the tracking events, so `imc-replay chain` and
     # `verify` of it end at the master's final line, and so does `run --processes`
     # (imc-master --lockstep --operator-events).
     start_tracksim "$HERE/still.track" 40
+    sed 's/^max_edits = 256$/max_edits = 300/' "$HERE/../../config/default.toml" >"$WORK/undo.toml"
+    grep -q '^max_edits = 300$' "$WORK/undo.toml" || fail "no [undo] max_edits in the bundled config"
     # Frame-numbered, and ended by F10 (quit) after the last one: a loaded machine draws
     # fewer frames in the same time, never fewer of these. The joystick's adopting press
     # is at frames 8..10 (joystick.states).
-    "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
+    "$BIN/imc-master" --config "$WORK/undo.toml" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 480x360 --test-joystick "$HERE/joystick.states" --record "$WORK/gui.capture" --screenshot "$WORK/gui.png" \
-      --test-gui "2:chat=before the button,4:blob,5:chat=a sphere from the menu,13:pipes,15:landscape" \
-      --test-keys "6:d,7:d,14:d,22:F10" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
+      --test-gui "2:chat=before the button,4:blob,5:chat=a sphere from the menu,13:pipes,15:landscape,17:undo,18:redo" \
+      --test-keys "6:d,7:d,14:d,19:ctrl+z,22:F10" --command-log "$WORK/master.clog" --json >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
     wait_master_port
@@ -234,6 +238,9 @@ case "$SCENARIO" in
     grep -q ' FIXED=2' "$WORK/logcheck.out" || fail "no fixed 'press a button' message and its release"
     grep -qE ' TOGGLE_DEBUG_MESH=3( |$)' "$WORK/logcheck.out" || fail "not three debug-mesh toggles"
     grep -qE ' CREATE=4( |$)' "$WORK/logcheck.out" || fail "not four modeller creations"
+    grep -qE ' UNDO=2( |$)' "$WORK/logcheck.out" || fail "not two undos (the menu's and Ctrl+Z)"
+    grep -qE ' REDO=1( |$)' "$WORK/logcheck.out" || fail "not one redo"
+    grep -qE ' SET_UNDO_LIMITS=1( |$)' "$WORK/logcheck.out" || fail "the [undo] bounds were not sent"
     [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
     "$BIN/imc-replay" info "$WORK/gui.capture" || fail "imc-replay info failed"
     "$BIN/imc-replay" chain "$WORK/gui.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" || fail "imc-replay chain failed"
