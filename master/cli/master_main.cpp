@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "app/program.h"
+#include "base/json.h"
 #include "imc/version.h"
 #include "master/master_replay.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/capture.h"
 #include "record/file_io.h"
-#include "record/json.h"
 #include "record/lockstep.h"
 #include "record/session_files.h"
 #include "replica/scene.h"
@@ -32,7 +32,7 @@
 
 namespace {
 
-using imc::record::json_string;
+using imc::base::json_string;
 
 std::string build_id() {
   return std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;

@@ -5,18 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "base/json.h"
 #include "mesh/import.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
 #include "mesh/state_hash.h"
 #include "mesh/surface_projector.h"
 #include "mesh/validate.h"
-#include "record/json.h"
 
 namespace imc::mesh::cli {
 namespace {
 
-using imc::record::json_string;
+using imc::base::json_string;
 
 constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
 

@@ -13,10 +13,10 @@
 #define IMC_ISATTY(fd) isatty(fd)
 #endif
 
+#include "base/json.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "record/file_io.h"
-#include "record/json.h"
 #include "replay/cli/commands.h"
 #include "replay/harness.h"
 #include "replay/log.h"
@@ -28,7 +28,7 @@ namespace imc::replay::cli {
 
 namespace {
 
-using imc::record::json_escape;
+using imc::base::json_escape;
 
 std::optional<record::Capture> load_whole_capture(const std::string& path, int& status) {
   auto bytes = record::read_file(path);

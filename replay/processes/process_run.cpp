@@ -17,19 +17,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "base/json.h"
 #include "config/config.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "record/command_log.h"
 #include "record/file_io.h"
-#include "record/json.h"
 #include "replay/log.h"
 
 namespace imc::replay::processes {
 
 namespace {
 
-using imc::record::json_escape;
+using imc::base::json_escape;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

@@ -1,14 +1,14 @@
 // JSON string escaping for the programs' --json output, the text format scripts read
 // (imc-mesh, imc-master, imc-replay and its --processes run). Header-only and
-// dependency-free, so imc-replay's core-only and mingw-w64 builds (which have no
-// imc_app) use it too. Its natural home is base/ once that layer exists.
+// dependency-free (the standard library only), so every layer and imc-replay's
+// core-only and mingw-w64 builds (which have no imc_app) use it too. Pure.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <string_view>
 
-namespace imc::record {
+namespace imc::base {
 
 // `s` escaped for the inside of a JSON string: quote and backslash escaped, control
 // characters as \u00XX.
@@ -40,4 +40,4 @@ inline std::string json_string(std::string_view s) {
   return out;
 }
 
-}  // namespace imc::record
+}  // namespace imc::base
