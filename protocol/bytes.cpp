@@ -51,6 +51,14 @@ bool Reader::fail_at(std::uint64_t at, base::ErrorKind kind, std::string field,
   return false;
 }
 
+bool Reader::fail(base::Error error) {
+  if (ok_) {
+    ok_ = false;
+    error_.emplace(std::move(error));
+  }
+  return false;
+}
+
 bool Reader::need(std::size_t n, const char* field) {
   if (!ok_) return false;
   if (remaining() >= n) return true;

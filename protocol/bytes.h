@@ -91,6 +91,9 @@ class Reader {
   // Records the first failure (at byte offset `at` of the stream); later ones are ignored.
   bool fail_at(std::uint64_t at, base::ErrorKind kind, std::string field, std::string expected,
                std::string got);
+  // Records `error` whole as the first failure (a nested decoder's, already at this
+  // stream's offsets); later ones are ignored.
+  bool fail(base::Error error);
   // Succeeds only when every byte was consumed.
   bool expect_end(const char* what);
 
@@ -100,6 +103,8 @@ class Reader {
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - pos_; }
   [[nodiscard]] std::uint64_t offset() const { return base_ + pos_; }
   [[nodiscard]] const Limits& limits() const { return limits_; }
+  // What the messages name ("command", "ACTION", "capture chunk 2 payload").
+  [[nodiscard]] const std::string& context() const { return context_; }
 
  private:
   bool need(std::size_t n, const char* field);

@@ -4,7 +4,7 @@
 
 namespace imc::record {
 
-using protocol::ErrorKind;
+using base::ErrorKind;
 
 namespace {
 
@@ -54,11 +54,7 @@ bool read_command(protocol::Reader& r, protocol::Command& out) {
   protocol::DecodeOptions options;
   options.base_offset = at;
   auto decoded = protocol::decode(bytes, options);
-  if (!decoded) {
-    const protocol::Error& e = decoded.error();
-    return r.fail_at(e.where().offset().value_or(at), e.kind(), "command " + e.field(),
-                     e.expected(), e.got());
-  }
+  if (!decoded) return r.fail(nested_error(decoded.error(), r.context(), "command"));
   if (!protocol::is_replicated(decoded.value())) {
     return r.fail_at(at, ErrorKind::bad_value, "command", "a replicated command",
                      std::string(protocol::command_name(decoded.value())));
@@ -130,14 +126,14 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   chunks_.add(kSceneChunk, initial_scene);
 }
 
-protocol::Status CaptureWriter::add(const InputEvent& event) {
+base::Status CaptureWriter::add(const InputEvent& event) {
   auto refuse = [&](std::string field, std::string expected, std::string got) {
-    return protocol::Error{ErrorKind::bad_value,
-                           "capture event " + std::to_string(event_count_),
-                           {},
-                           std::move(field),
-                           std::move(expected),
-                           std::move(got)};
+    return base::Error{ErrorKind::bad_value,
+                       "capture event " + std::to_string(event_count_),
+                       {},
+                       std::move(field),
+                       std::move(expected),
+                       std::move(got)};
   };
   if (finished_) return refuse("state", "an open capture", "add() after finish()");
   if (event.time_us < last_time_us_) {
@@ -161,7 +157,7 @@ protocol::Status CaptureWriter::add(const InputEvent& event) {
   last_time_us_ = event.time_us;
   ++event_count_;
   if (events_.added(chunks_)) ++event_chunks_;
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 void CaptureWriter::finish() {
@@ -190,7 +186,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
   ChunkReader chunks(file, kCaptureMagic, kCaptureVersion, "capture", kOldestCaptureVersion);
   std::uint32_t event_chunks = 0;
   bool ended = false;
-  auto stop = [&](Error e) {
+  auto stop = [&](base::Error e) {
     out.error = std::move(e);
     return out;
   };

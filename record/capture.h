@@ -96,7 +96,7 @@ class CaptureWriter {
                 std::uint32_t events_per_chunk = 50);
   // Fails, recording nothing, on a time before the previous event's, a reply without
   // its final '\n', an operator command that is not replicated, or an unknown kind.
-  protocol::Status add(const InputEvent& event);
+  base::Status add(const InputEvent& event);
   // Writes the pending events and the end chunk; add() fails afterwards.
   void finish();
   [[nodiscard]] const Bytes& bytes() const { return chunks_.bytes(); }
@@ -120,7 +120,7 @@ struct CaptureRead {
   Capture capture;
   bool has_header = false;    // INFO and SCEN were intact (without them nothing replays)
   std::uint32_t version = 0;  // the file's format version
-  std::optional<Error> error;
+  std::optional<base::Error> error;
   std::uint32_t intact_chunks = 0;
   [[nodiscard]] bool complete() const { return !error.has_value(); }
 };

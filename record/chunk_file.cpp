@@ -9,7 +9,7 @@
 
 namespace imc::record {
 
-using protocol::ErrorKind;
+using base::ErrorKind;
 
 namespace {
 
@@ -36,10 +36,10 @@ std::string quoted_ascii(std::span<const std::uint8_t> b) {
   return s + "\"";
 }
 
-Error file_error(const std::string& what, std::uint64_t offset, ErrorKind kind, std::string field,
-                 std::string expected, std::string got) {
-  return Error{kind,          what, base::at_offset(offset), std::move(field), std::move(expected),
-               std::move(got)};
+base::Error file_error(const std::string& what, std::uint64_t offset, ErrorKind kind,
+                       std::string field, std::string expected, std::string got) {
+  return base::Error{
+      kind, what, base::at_offset(offset), std::move(field), std::move(expected), std::move(got)};
 }
 
 }  // namespace
@@ -51,10 +51,20 @@ std::string chunk_type_name(std::uint32_t type) {
   return quoted_ascii(b);
 }
 
-Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
-                  ErrorKind kind, std::string field, std::string expected, std::string got) {
+base::Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
+                        ErrorKind kind, std::string field, std::string expected, std::string got) {
   return file_error(what + " chunk " + std::to_string(index), offset, kind, std::move(field),
                     std::move(expected), std::move(got));
+}
+
+base::Error nested_error(const base::Error& inner, std::string context, const std::string& part) {
+  if (!inner.detail().empty()) {
+    return base::Error{inner.kind(), std::move(context), inner.where(),
+                       part + ": " + inner.detail()};
+  }
+  return base::Error{inner.kind(),     std::move(context),
+                     inner.where(),    part + " " + inner.field(),
+                     inner.expected(), inner.got()};
 }
 
 CountedBatch::CountedBatch(std::uint32_t type, std::uint32_t per_chunk)
@@ -115,12 +125,12 @@ ChunkReader::ChunkReader(std::span<const std::uint8_t> file, const Magic& magic,
       oldest_version_(oldest_version ? oldest_version : version),
       what_(std::move(what)) {}
 
-Error ChunkReader::fail(Error e) {
+base::Error ChunkReader::fail(base::Error e) {
   error_ = e;
   return e;
 }
 
-protocol::Status ChunkReader::open() {
+base::Status ChunkReader::open() {
   if (file_.size() < kFileHeaderBytes) {
     return fail(file_error(what_, 0, ErrorKind::truncated_header, "file header",
                            std::to_string(kFileHeaderBytes), std::to_string(file_.size())));
@@ -145,10 +155,10 @@ protocol::Status ChunkReader::open() {
     return fail(file_error(what_, 12, ErrorKind::bad_value, "flags", "0", std::to_string(flags)));
   }
   pos_ = kFileHeaderBytes;
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
-Result<std::optional<Chunk>> ChunkReader::next() {
+base::Result<std::optional<Chunk>> ChunkReader::next() {
   if (error_) return *error_;
   if (pos_ == 0) {
     if (auto s = open(); !s) return s.error();

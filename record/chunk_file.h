@@ -12,13 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 
 namespace imc::record {
 
 using Bytes = std::vector<std::uint8_t>;
-using protocol::Error;
-using protocol::Result;
 
 inline constexpr std::size_t kFileHeaderBytes = 16;  // magic[8], u32 version, u32 flags
 inline constexpr std::size_t kChunkHeaderBytes =
@@ -95,10 +93,10 @@ class ChunkReader {
   ChunkReader(std::span<const std::uint8_t> file, const Magic& magic, std::uint32_t version,
               std::string what, std::uint32_t oldest_version = 0);
   // Checks the file header (magic, version, flags).
-  [[nodiscard]] protocol::Status open();
+  [[nodiscard]] base::Status open();
   // The next intact chunk, nullopt at the end of the file, or the error that stops the
   // read. After an error every later call returns the same error.
-  [[nodiscard]] Result<std::optional<Chunk>> next();
+  [[nodiscard]] base::Result<std::optional<Chunk>> next();
   [[nodiscard]] std::uint64_t offset() const { return pos_; }
   [[nodiscard]] std::uint32_t chunks_read() const { return index_; }
   [[nodiscard]] const std::string& what() const { return what_; }
@@ -106,7 +104,7 @@ class ChunkReader {
   [[nodiscard]] std::uint32_t file_version() const { return file_version_; }
 
  private:
-  Error fail(Error e);
+  base::Error fail(base::Error e);
 
   std::span<const std::uint8_t> file_;
   Magic magic_;
@@ -116,12 +114,20 @@ class ChunkReader {
   std::string what_;
   std::uint64_t pos_ = 0;
   std::uint32_t index_ = 0;
-  std::optional<Error> error_;
+  std::optional<base::Error> error_;
 };
 
-// Error naming one chunk: context "<what> chunk <index>", offset = its header offset.
-Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
-                  protocol::ErrorKind kind, std::string field, std::string expected,
-                  std::string got);
+// An error naming one chunk: context "<what> chunk <index>", offset = its header offset.
+base::Error chunk_error(const std::string& what, std::uint32_t index, std::uint64_t offset,
+                        base::ErrorKind kind, std::string field, std::string expected,
+                        std::string got);
+
+// The error of a record decoded inside a chunk payload (an operator command in a
+// capture, an entry's command in a command log) as an error of that payload: its
+// `context` ("capture chunk 2 payload"), the inner location (the decoder counted from
+// the payload's start) and the inner parts, the field named as the record's `part`:
+// "capture chunk 2 payload at offset 35: truncated body: need 1 bytes for command
+// fixed, 0 left". A described inner error keeps its sentence ("...: command: <detail>").
+base::Error nested_error(const base::Error& inner, std::string context, const std::string& part);
 
 }  // namespace imc::record

@@ -40,24 +40,38 @@ bool digits(std::string_view s, std::size_t at, std::size_t n, int& out) {
 
 }  // namespace
 
-std::optional<CivilTime> parse_utc(std::string_view s) {
-  // YYYY-MM-DDTHH:MM:SSZ
+base::Result<CivilTime> parse_utc(std::string_view s) {
+  auto malformed = [&] {
+    std::string got = "'";
+    got.append(s).append("'");
+    return base::Error{base::ErrorKind::syntax, "", {}, "", "YYYY-MM-DDTHH:MM:SSZ", got};
+  };
   if (s.size() != 20 || s[4] != '-' || s[7] != '-' || s[10] != 'T' || s[13] != ':' ||
       s[16] != ':' || s[19] != 'Z') {
-    return std::nullopt;
+    return malformed();
   }
   CivilTime t;
   if (!digits(s, 0, 4, t.year) || !digits(s, 5, 2, t.month) || !digits(s, 8, 2, t.day) ||
       !digits(s, 11, 2, t.hour) || !digits(s, 14, 2, t.minute) || !digits(s, 17, 2, t.second)) {
-    return std::nullopt;
+    return malformed();
   }
-  if (t.month < 1 || t.month > 12 || t.day < 1 || t.hour > 23 || t.minute > 59 || t.second > 59)
-    return std::nullopt;
-  int y = 0, m = 0, d = 0;  // the day must exist (no 31 April, 29 February only in leap years)
-  civil_from_days(
-      days_from_civil(t.year, static_cast<unsigned>(t.month), static_cast<unsigned>(t.day)), y, m,
-      d);
-  if (y != t.year || m != t.month || d != t.day) return std::nullopt;
+  if (t.hour > 23 || t.minute > 59 || t.second > 59) {
+    return base::Error{
+        base::ErrorKind::bad_value, "", {}, "no such time of day: " + std::string(s.substr(11, 8))};
+  }
+  // The day must exist (no 31 April, 29 February only in leap years).
+  bool real = t.month >= 1 && t.month <= 12 && t.day >= 1;
+  if (real) {
+    int y = 0, m = 0, d = 0;
+    civil_from_days(
+        days_from_civil(t.year, static_cast<unsigned>(t.month), static_cast<unsigned>(t.day)), y, m,
+        d);
+    real = y == t.year && m == t.month && d == t.day;
+  }
+  if (!real) {
+    return base::Error{
+        base::ErrorKind::bad_value, "", {}, "no such day: " + std::string(s.substr(0, 10))};
+  }
   return t;
 }
 

@@ -7,10 +7,10 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 
+#include "base/error.h"
 #include "record/capture.h"
 
 namespace imc::record {
@@ -21,8 +21,9 @@ struct CivilTime {
 
 inline constexpr CivilTime kReplayStart{2026, 1, 1, 0, 0, 0};
 
-// "YYYY-MM-DDTHH:MM:SSZ" -> civil time; nullopt unless exactly that form and a real date.
-[[nodiscard]] std::optional<CivilTime> parse_utc(std::string_view text);
+// "YYYY-MM-DDTHH:MM:SSZ" -> civil time; an error unless exactly that form ("expected
+// YYYY-MM-DDTHH:MM:SSZ, got '...'") and a real date ("no such day: 2026-02-29").
+[[nodiscard]] base::Result<CivilTime> parse_utc(std::string_view text);
 [[nodiscard]] std::string format_utc(const CivilTime& t);
 // `start` plus floor(time_us / 1e6) seconds, carried through days, months and years.
 [[nodiscard]] CivilTime civil_plus(const CivilTime& start, std::uint64_t time_us);

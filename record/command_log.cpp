@@ -4,7 +4,7 @@
 
 namespace imc::record {
 
-using protocol::ErrorKind;
+using base::ErrorKind;
 
 namespace {
 
@@ -18,23 +18,23 @@ protocol::Limits payload_limits() {
   return l;
 }
 
-protocol::Error writer_error(std::uint64_t seq, std::string field, std::string expected,
-                             std::string got) {
-  return protocol::Error{ErrorKind::bad_value,
-                         "command log seq " + std::to_string(seq),
-                         {},
-                         std::move(field),
-                         std::move(expected),
-                         std::move(got)};
+base::Error writer_error(std::uint64_t seq, std::string field, std::string expected,
+                         std::string got) {
+  return base::Error{ErrorKind::bad_value,
+                     "command log seq " + std::to_string(seq),
+                     {},
+                     std::move(field),
+                     std::move(expected),
+                     std::move(got)};
 }
 
 }  // namespace
 
-protocol::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
-                            const protocol::Command& next) {
+base::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
+                        const protocol::Command& next) {
   auto broken = [](std::string field, std::string expected, std::string got) {
-    return protocol::Error{ErrorKind::bad_value, "", {}, std::move(field), std::move(expected),
-                           std::move(got)};
+    return base::Error{ErrorKind::bad_value, "", {}, std::move(field), std::move(expected),
+                       std::move(got)};
   };
   if (protocol::sequence_number(next) != last_seq + 1) {
     return broken("seq", std::to_string(last_seq + 1),
@@ -44,21 +44,21 @@ protocol::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
     return broken("pre_state_hash", protocol::hex64(last_hash),
                   protocol::hex64(protocol::pre_state_hash(next)));
   }
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
-protocol::Status check_chain(const CommandLog& log) {
+base::Status check_chain(const CommandLog& log) {
   std::uint64_t seq = 0, hash = log.initial_hash;
   for (std::size_t i = 0; i < log.entries.size(); ++i) {
     if (auto s = check_link(seq, hash, log.entries[i].command); !s) {
-      protocol::Error e = s.error();
+      base::Error e = s.error();
       e.set_context("command log entry " + std::to_string(i));
       return e;
     }
     seq = log.entries[i].seq();
     hash = log.entries[i].post_hash;
   }
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 CommandLogWriter::CommandLogWriter(std::string session_name, std::uint64_t initial_hash,
@@ -73,7 +73,7 @@ CommandLogWriter::CommandLogWriter(std::string session_name, std::uint64_t initi
   chunks_.add(kLogHeaderChunk, payload);
 }
 
-protocol::Status CommandLogWriter::add(const protocol::Command& command, std::uint64_t post_hash) {
+base::Status CommandLogWriter::add(const protocol::Command& command, std::uint64_t post_hash) {
   const std::uint64_t seq = last_seq_ + 1;
   if (finished_) return writer_error(seq, "state", "an open log", "add() after finish()");
   if (!protocol::is_replicated(command)) {
@@ -81,7 +81,7 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
                         std::string(protocol::command_name(command)));
   }
   if (auto s = check_link(last_seq_, last_hash_, command); !s) {
-    const protocol::Error& e = s.error();
+    const base::Error& e = s.error();
     return writer_error(seq, e.field(), e.expected(), e.got());
   }
   Bytes& records = commands_.records();
@@ -93,11 +93,11 @@ protocol::Status CommandLogWriter::add(const protocol::Command& command, std::ui
   last_seq_ = seq;
   last_hash_ = post_hash;
   commands_.added(chunks_);
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
-protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash,
-                                                std::span<const std::uint8_t> scene) {
+base::Status CommandLogWriter::add_keyframe(std::uint64_t hash,
+                                            std::span<const std::uint8_t> scene) {
   if (finished_)
     return writer_error(last_seq_, "state", "an open log", "add_keyframe() after finish()");
   if (hash != last_hash_) {
@@ -110,7 +110,7 @@ protocol::Status CommandLogWriter::add_keyframe(std::uint64_t hash,
   protocol::put_u64(payload, hash);
   payload.insert(payload.end(), scene.begin(), scene.end());
   chunks_.add(kKeyframeChunk, payload);
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 void CommandLogWriter::finish() {
@@ -146,7 +146,7 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
   ChunkReader chunks(file, kCommandLogMagic, kCommandLogVersion, "command log");
   std::uint64_t last_seq = 0, last_hash = 0;
   bool ended = false;
-  auto stop = [&](Error e) {
+  auto stop = [&](base::Error e) {
     out.error = std::move(e);
     return out;
   };
@@ -189,11 +189,7 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
         const std::uint64_t body = r.offset() - encoded.size();
         auto decoded =
             protocol::decode(encoded, protocol::DecodeOptions{{}, protocol::Peer::server, body});
-        if (!decoded) {
-          Error e2 = decoded.error();
-          e2.set_context(where + " " + e2.context());
-          return stop(e2);
-        }
+        if (!decoded) return stop(nested_error(decoded.error(), where, "command"));
         e.command = std::move(decoded.value());
         auto chain = [&](std::string field, std::string expected, std::string got) {
           r.fail_at(at, ErrorKind::bad_value, "entry " + std::to_string(i) + " " + field, expected,
@@ -202,7 +198,7 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
         if (stored_seq != last_seq + 1) {
           chain("seq", std::to_string(last_seq + 1), std::to_string(stored_seq));
         } else if (auto link = check_link(last_seq, last_hash, e.command); !link) {
-          const Error& le = link.error();
+          const base::Error& le = link.error();
           chain(le.field() == "seq" ? "command seq" : le.field(), le.expected(), le.got());
         }
         if (!r.ok()) break;

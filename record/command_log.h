@@ -37,8 +37,8 @@ struct LogEntry {
 // command after one with seq `last_seq` (0: none yet) that left the Scene at
 // `last_hash` carries seq last_seq + 1 and pre-state hash last_hash. The error is a
 // bad_value naming the field ("seq", "pre_state_hash"); callers add where it was.
-[[nodiscard]] protocol::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
-                                          const protocol::Command& next);
+[[nodiscard]] base::Status check_link(std::uint64_t last_seq, std::uint64_t last_hash,
+                                      const protocol::Command& next);
 
 struct Keyframe {
   std::uint64_t seq = 0;   // the state after command `seq` (0 = the initial scene)
@@ -68,7 +68,7 @@ struct CommandLog {
 
 // check_link over every entry from initial_hash on; the error's context names the
 // entry: "command log entry 3".
-[[nodiscard]] protocol::Status check_chain(const CommandLog& log);
+[[nodiscard]] base::Status check_chain(const CommandLog& log);
 
 class CommandLogWriter {
  public:
@@ -76,9 +76,9 @@ class CommandLogWriter {
                             std::uint32_t commands_per_chunk = 64);
   // Fails, recording nothing, unless seq is the next one and the command's own seq
   // and pre-state hash continue the chain.
-  protocol::Status add(const protocol::Command& command, std::uint64_t post_hash);
+  base::Status add(const protocol::Command& command, std::uint64_t post_hash);
   // A keyframe of the state after the last added command.
-  protocol::Status add_keyframe(std::uint64_t hash, std::span<const std::uint8_t> scene);
+  base::Status add_keyframe(std::uint64_t hash, std::span<const std::uint8_t> scene);
   void finish();
   [[nodiscard]] const Bytes& bytes() const { return chunks_.bytes(); }
   Bytes take_bytes() { return chunks_.take_bytes(); }
@@ -98,7 +98,7 @@ class CommandLogWriter {
 struct CommandLogRead {
   CommandLog log;
   bool has_header = false;
-  std::optional<Error> error;
+  std::optional<base::Error> error;
   [[nodiscard]] bool complete() const { return !error.has_value(); }
 };
 [[nodiscard]] CommandLogRead read_command_log(std::span<const std::uint8_t> file);

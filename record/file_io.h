@@ -8,17 +8,18 @@
 #include <span>
 #include <string>
 
+#include "base/error.h"
 #include "record/chunk_file.h"
 
 namespace imc::record {
 
 inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 
-// Result errors: context = the path, field = what failed ("open", "size", "read").
-[[nodiscard]] Result<Bytes> read_file(const std::string& path,
-                                      std::uint64_t max_bytes = kMaxFileBytes);
+// Errors (kind io, over_limit for a file above max_bytes) read "<path>: <what failed>:
+// <the system's reason>", e.g. "a.capture: cannot open: No such file or directory".
+[[nodiscard]] base::Result<Bytes> read_file(const std::string& path,
+                                            std::uint64_t max_bytes = kMaxFileBytes);
 // Writes to path + ".tmp" and renames, so a reader never sees half a file.
-[[nodiscard]] protocol::Status write_file(const std::string& path,
-                                          std::span<const std::uint8_t> bytes);
+[[nodiscard]] base::Status write_file(const std::string& path, std::span<const std::uint8_t> bytes);
 
 }  // namespace imc::record

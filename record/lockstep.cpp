@@ -11,11 +11,10 @@ std::uint64_t capture_period_us(const CaptureInfo& info) {
   return static_cast<std::uint64_t>(std::llround(1e6 / rate));  // as master/net/tracking_client.cpp
 }
 
-Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
+base::Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
   const std::uint64_t period = capture_period_us(capture.info);
   if (period == 0) {
-    return protocol::Error{
-        protocol::ErrorKind::bad_value, "capture", {}, "tracking_rate_hz", "> 0", "0"};
+    return base::Error{base::ErrorKind::bad_value, "capture", {}, "tracking_rate_hz", "> 0", "0"};
   }
   std::vector<LockstepReply> out;
   protocol::JoystickButtons joystick;  // a real joystick's state (MasterReplay::feed_input)
@@ -50,29 +49,29 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     auto parsed = protocol::parse_reply(e.reply);
     if (!parsed.ok()) continue;  // MasterReplay drops it too (counted as malformed)
     if (e.time_us % period != 0) {
-      return protocol::Error{protocol::ErrorKind::bad_value,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "time_us",
-                             "a multiple of the tracking period " + std::to_string(period) + " us",
-                             std::to_string(e.time_us)};
+      return base::Error{base::ErrorKind::bad_value,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "time_us",
+                         "a multiple of the tracking period " + std::to_string(period) + " us",
+                         std::to_string(e.time_us)};
     }
     const std::uint64_t tick = e.time_us / period;
     if (tick > 0xFFFFFFFFu) {
-      return protocol::Error{protocol::ErrorKind::over_limit,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "tick",
-                             "<= 4294967295",
-                             std::to_string(tick)};
+      return base::Error{base::ErrorKind::over_limit,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "tick",
+                         "<= 4294967295",
+                         std::to_string(tick)};
     }
     if (!out.empty() && tick <= out.back().tick) {
-      return protocol::Error{protocol::ErrorKind::bad_value,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "tick",
-                             "after the previous reply's tick " + std::to_string(out.back().tick),
-                             std::to_string(tick)};
+      return base::Error{base::ErrorKind::bad_value,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "tick",
+                         "after the previous reply's tick " + std::to_string(out.back().tick),
+                         std::to_string(tick)};
     }
     LockstepReply r;
     r.tick = tick;

@@ -27,7 +27,7 @@ struct LockstepReply {
 
 // Fails (naming the event) on a reply whose time is not a whole number of periods or
 // whose tick does not fit the 32-bit request id.
-[[nodiscard]] Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture);
+[[nodiscard]] base::Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture);
 
 // The operator events of a capture (kinds 4 and 5) with where `imc-master --lockstep
 // --operator-events` applies them: after its `after_frames`-th input frame (0: right

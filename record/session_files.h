@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/command.h"
 #include "record/capture.h"
 #include "record/command_log.h"
@@ -22,20 +23,20 @@ namespace imc::record {
 class SessionFiles {
  public:
   // Opens the files that have a path (empty: not written); the error names the path.
-  std::optional<std::string> open(const std::string& capture_path, const std::string& log_path,
+  [[nodiscard]] base::Status open(const std::string& capture_path, const std::string& log_path,
                                   const CaptureInfo& info, std::uint64_t initial_hash,
                                   std::span<const std::uint8_t> initial_scene);
   void on_input(std::uint64_t tick_us, bool timeout, const std::string& line);
   // An operator input (LiveMasterHooks::on_operator): recorded as it comes.
   void on_operator(const InputEvent& event);
   void on_command(const protocol::Command& command, std::uint64_t post_hash);
-  // Writes the end chunks and closes; returns the first error seen, if any.
-  std::optional<std::string> finish();
+  // Writes the end chunks and closes; the first error seen (of any call), if any.
+  [[nodiscard]] base::Status finish();
 
  private:
   void flush();
-  void fail(const std::string& why) {
-    if (!error_) error_ = why;
+  void fail(base::Error error) {
+    if (!error_) error_ = std::move(error);
   }
 
   std::unique_ptr<CaptureWriter> capture_;
@@ -44,7 +45,7 @@ class SessionFiles {
   std::ofstream log_out_;
   std::string capture_path_;
   std::string log_path_;
-  std::optional<std::string> error_;
+  std::optional<base::Error> error_;
 };
 
 }  // namespace imc::record

@@ -431,8 +431,8 @@ int main(int argc, char** argv) {
   info.await_button = o.core.await_button;
   const replica::Scene start;
   const auto start_bytes = start.to_bytes();
-  if (auto failed = files.open(record_path, log_path, info, start.hash(), start_bytes)) {
-    std::fprintf(stderr, "imc-master: %s\n", failed->c_str());
+  if (auto opened = files.open(record_path, log_path, info, start.hash(), start_bytes); !opened) {
+    std::fprintf(stderr, "imc-master: %s\n", opened.error().message().c_str());
     return 2;
   }
   master::net::LiveMasterResult result;
@@ -461,8 +461,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 #endif
-  if (file_error) {
-    std::fprintf(stderr, "imc-master: %s\n", file_error->c_str());
+  if (!file_error) {
+    std::fprintf(stderr, "imc-master: %s\n", file_error.error().message().c_str());
     return 1;
   }
   return 0;

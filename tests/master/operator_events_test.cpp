@@ -58,8 +58,8 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
   master::MasterCore core(options);
   record::SessionFiles files;
   const replica::Scene start;
-  REQUIRE_FALSE(
-      files.open(capture_path, log_path, info, start.hash(), start.to_bytes()).has_value());
+  const auto opened = files.open(capture_path, log_path, info, start.hash(), start.to_bytes());
+  REQUIRE_MESSAGE(opened.ok(), opened.error());
   const record::CivilTime session_start = session_start_of(info);
   std::vector<master::SavedMesh> saves;
   std::uint64_t last_event_us = 0, last_frame_us = 0;
@@ -113,8 +113,7 @@ LiveSession run_live(const CaptureInfo& info, const std::vector<InputEvent>& tra
   REQUIRE(shutdown.ok());
   send_all({shutdown.value()});
   const auto finished = files.finish();
-  INFO(finished.value_or(""));
-  REQUIRE_FALSE(finished.has_value());
+  REQUIRE_MESSAGE(finished.ok(), finished.error());
   const auto& entries = core.log().entries;
   return {{entries.begin(), entries.end()}, core.scene().hash()};
 }

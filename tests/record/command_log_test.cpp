@@ -132,3 +132,36 @@ TEST_CASE("command log: truncation keeps the entries of the intact chunks") {
   CHECK(r.log.entries.size() == 192);
   CHECK(r.log.entries.back().post_hash == log.entries[191].post_hash);
 }
+
+TEST_CASE("command log: an entry whose command does not decode names the payload offset") {
+  auto log_with = [](const Bytes& command) {
+    ChunkWriter raw(kCommandLogMagic, kCommandLogVersion);
+    Bytes header;
+    p::Writer hw(header);
+    hw.string("session_name", "x");
+    hw.u64("initial_hash", 0x10);
+    raw.add(kLogHeaderChunk, header);
+    Bytes cmds;
+    p::put_u32(cmds, 1);
+    p::put_u64(cmds, 1);
+    p::put_u64(cmds, 0x11);
+    p::put_u32(cmds, static_cast<std::uint32_t>(command.size()));
+    cmds.insert(cmds.end(), command.begin(), command.end());  // at 4 + 8 + 8 + 4 = 24
+    raw.add(kCommandsChunk, cmds);
+    return read_command_log(raw.bytes());
+  };
+  Bytes bad_category = p::encode(p::Reset{1, 0x10});
+  bad_category[0] = 0x7e;
+  CommandLogRead r = log_with(bad_category);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() == "command log chunk 1 payload at offset 24: unknown category 126");
+  // Cut short: RESET's pre_state_hash (at 24 + 2 + 8 = 34) lacks its last byte.
+  Bytes short_cmd = p::encode(p::Reset{1, 0x10});
+  short_cmd.pop_back();
+  r = log_with(short_cmd);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() ==
+        "command log chunk 1 payload at offset 34: truncated body: need 8 bytes for command "
+        "pre_state_hash, 7 left");
+  CHECK(r.log.entries.empty());
+}

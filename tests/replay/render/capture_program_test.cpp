@@ -164,8 +164,7 @@ TEST_CASE("imc-replay render names bad views, unreadable captures and unwritable
     const Run r = run("render /nonexistent/none.capture --view front:left --out " + out);
     CHECK(r.status == 2);
     CHECK(r.output ==
-          "[imc-replay] [error] /nonexistent/none.capture: open: expected success, got "
-          "No such file or "
+          "[imc-replay] [error] /nonexistent/none.capture: cannot open: No such file or "
           "directory\n");
   }
   SUBCASE("a file that is not a capture") {
