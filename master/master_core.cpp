@@ -135,21 +135,21 @@ void MasterCore::fill_vertex_check(Action& a) const {
   a.vertex_degree = m.degree(v);
 }
 
-protocol::Result<protocol::Command> MasterCore::submit(protocol::Command command) {
+base::Result<protocol::Command> MasterCore::submit(protocol::Command command) {
   if (!protocol::is_replicated(command)) {
-    return protocol::Error{protocol::ErrorKind::bad_value,
-                           "submit",
-                           {},
-                           "command",
-                           "a replicated command",
-                           std::string(protocol::command_name(command))};
+    return base::Error{base::ErrorKind::bad_value,
+                       "submit",
+                       {},
+                       "command",
+                       "a replicated command",
+                       std::string(protocol::command_name(command))};
   }
   std::vector<protocol::Command> out;
   const std::uint64_t before = scene_.last_seq();
   emit(std::move(command), out);
   if (out.empty() || scene_.last_seq() == before) {
-    return protocol::Error{protocol::ErrorKind::bad_value,     "submit",  {}, "command",
-                           "applicable to the master's scene", "rejected"};
+    return base::Error{base::ErrorKind::bad_value,         "submit",  {}, "command",
+                       "applicable to the master's scene", "rejected"};
   }
   return std::move(out.back());
 }

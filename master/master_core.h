@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "master/input_frame.h"
 #include "master/tool_selection.h"
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 #include "protocol/snapshot_blob.h"
 #include "record/civil_time.h"
 #include "record/command_log.h"
@@ -85,7 +85,7 @@ class MasterCore {
   // A GUI / programmatic command (modeller switch, reset, chat message, load...):
   // check data filled, applied, logged, returned. A command the master's own Scene
   // rejects (cannot happen for well-formed input) or a session command is an error.
-  protocol::Result<protocol::Command> submit(protocol::Command command);
+  base::Result<protocol::Command> submit(protocol::Command command);
 
   // A GUI menu entry acting like clicking that tool model (modeller Pipes / Landscape /
   // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.

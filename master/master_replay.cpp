@@ -99,14 +99,14 @@ std::vector<protocol::Command> MasterReplay::finish() {
   return {shutdown.value()};
 }
 
-protocol::Result<MasterRun> run_master(const record::Capture& capture) {
+base::Result<MasterRun> run_master(const record::Capture& capture) {
   if (!capture.initial_scene.empty()) {
-    return protocol::Error{protocol::ErrorKind::bad_value,
-                           "capture",
-                           {},
-                           "initial scene",
-                           "the default start scene (empty)",
-                           std::to_string(capture.initial_scene.size()) + " bytes"};
+    return base::Error{base::ErrorKind::bad_value,
+                       "capture",
+                       {},
+                       "initial scene",
+                       "the default start scene (empty)",
+                       std::to_string(capture.initial_scene.size()) + " bytes"};
   }
   MasterReplay m(capture.info);
   (void)m.start();

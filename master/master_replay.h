@@ -63,6 +63,6 @@ struct MasterRun {
   std::uint64_t malformed_replies = 0;
   std::uint64_t final_hash = 0;
 };
-[[nodiscard]] protocol::Result<MasterRun> run_master(const record::Capture& capture);
+[[nodiscard]] base::Result<MasterRun> run_master(const record::Capture& capture);
 
 }  // namespace imc::master

@@ -327,7 +327,7 @@ int main(int argc, char** argv) {
   };
 #if IMC_WITH_GL
   std::unique_ptr<master::gui::MasterWindow> window;
-  std::string screenshot_error;
+  base::Status screenshot_error = base::Ok{};
   if (!headless) {
     master::gui::MasterWindowOptions wo;
     wo.width = window_w;
@@ -353,37 +353,35 @@ int main(int argc, char** argv) {
     wo.final_scene_screenshot = scene_screenshot;
     if (!test_joystick.empty()) {
       auto script = master::gui::read_joystick_script(test_joystick);
-      if (!script.error.empty()) {
-        std::fprintf(stderr, "imc-master: --test-joystick: %s\n", script.error.c_str());
+      if (!script) {
+        std::fprintf(stderr, "imc-master: --test-joystick: %s\n", script.error().message().c_str());
         return 2;
       }
-      wo.test_joystick = std::move(script.frames);
+      wo.test.joystick = std::move(script.value());
     }
     if (!test_keys.empty()) {
-      std::string bad;
-      auto keys = master::gui::parse_test_keys(test_keys, &bad);
+      auto keys = master::gui::parse_test_keys(test_keys);
       if (!keys) {
-        std::fprintf(stderr, "imc-master: --test-keys: %s\n", bad.c_str());
+        std::fprintf(stderr, "imc-master: --test-keys: %s\n", keys.error().message().c_str());
         return 2;
       }
-      wo.test_keys = std::move(*keys);
+      wo.test.keys = std::move(*keys);
     }
     if (!test_gui.empty()) {
-      std::string bad;
-      auto gui = master::gui::parse_test_gui(test_gui, &bad);
+      auto gui = master::gui::parse_test_gui(test_gui);
       if (!gui) {
-        std::fprintf(stderr, "imc-master: --test-gui: %s\n", bad.c_str());
+        std::fprintf(stderr, "imc-master: --test-gui: %s\n", gui.error().message().c_str());
         return 2;
       }
-      wo.test_gui = std::move(*gui);
+      wo.test.gui = std::move(*gui);
     }
-    std::string why;
-    window = master::gui::MasterWindow::create(*config, wo, &why);
-    if (!window) {
+    auto created = master::gui::MasterWindow::create(*config, wo);
+    if (!created) {
       std::fprintf(stderr, "imc-master: %s (use --headless to run without a window)\n",
-                   why.c_str());
+                   created.error().message().c_str());
       return 2;
     }
+    window = std::move(created.value());
     if (window->joystick_present() && !no_joystick_prompt) {
       // A real joystick: the info screen asks for a button until one is adopted.
       o.core.await_button = true;
@@ -436,10 +434,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   master::net::LiveMasterResult result;
-  const std::string failed = master::net::run_live_master(o, hooks, result);
+  const base::Status ran = master::net::run_live_master(o, hooks, result);
   const auto file_error = files.finish();
-  if (!failed.empty()) {
-    std::fprintf(stderr, "imc-master: %s\n", failed.c_str());
+  if (!ran) {
+    std::fprintf(stderr, "imc-master: %s\n", ran.error().message().c_str());
     return 1;
   }
   for (const auto& line : result.clients) spdlog::info("imc-master: {}", line);
@@ -456,8 +454,9 @@ int main(int argc, char** argv) {
         ws.frames, ws.frames ? ws.total_frame_ms / double(ws.frames) : 0.0, ws.clicks, ws.chimes,
         window->audio_status(), ws.screenshots, ws.thumbnails);
   }
-  if (!screenshot_error.empty()) {
-    std::fprintf(stderr, "imc-master: --screenshot: %s\n", screenshot_error.c_str());
+  if (!screenshot_error) {
+    std::fprintf(stderr, "imc-master: --screenshot: %s\n",
+                 screenshot_error.error().message().c_str());
     return 1;
   }
 #endif

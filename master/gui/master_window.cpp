@@ -8,9 +8,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "master/gui/joystick.h"
@@ -86,9 +83,11 @@ MasterWindow::~MasterWindow() {
   if (impl_->context) impl_->context->make_current();
 }
 
-std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
-                                                   const MasterWindowOptions& o,
-                                                   std::string* error) {
+base::Result<std::unique_ptr<MasterWindow>> MasterWindow::create(const config::Config& config,
+                                                                 const MasterWindowOptions& o) {
+  auto refused = [](const std::string& why) {
+    return base::Error{base::ErrorKind::io, "master window", {}, why};
+  };
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->options = o;
@@ -101,26 +100,17 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   w.y = o.y;
   w.title = "IMC master";
   auto ctx = render::GlContext::create(w);
-  if (!ctx.context) {
-    *error = "master window: " + ctx.error;
-    return nullptr;
-  }
+  if (!ctx.context) return refused(ctx.error);
   impl->context = std::move(ctx.context);
   auto d = view::SceneDrawer::create(config);
-  if (!d.drawer) {
-    *error = "master window: " + d.error;
-    return nullptr;
-  }
+  if (!d.drawer) return refused(d.error);
   impl->drawer = std::move(d.drawer);
   // Our key callback first: the ImGui backend chains to the callback it finds installed.
   glfwSetWindowUserPointer(impl->context->window(), impl.get());
   glfwSetKeyCallback(impl->context->window(), on_key);
   if (o.gui) {
     auto b = render::GuiBackend::create(impl->context->window(), true);
-    if (!b.backend) {
-      *error = "master window: " + b.error;
-      return nullptr;
-    }
+    if (!b.backend) return refused(b.error);
     impl->backend = std::move(b.backend);
   }
   if (o.audio) {
@@ -131,7 +121,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   }
   impl->state.volume = o.volume;
   impl->state.muted = false;
-  if (!o.test_joystick.empty()) {
+  if (!o.test.joystick.empty()) {
     impl->joystick_present = true;
   } else if (o.joystick) {
     for (const JoystickState& s : poll_glfw_joysticks())
@@ -287,10 +277,10 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   const auto t0 = Clock::now();
   m.context->make_current();
   m.context->poll_events();
-  if (m.options.joystick || !m.options.test_joystick.empty()) {
+  if (m.options.joystick || !m.options.test.joystick.empty()) {
     std::vector<JoystickState> slots;
-    if (!m.options.test_joystick.empty()) {
-      const auto& t = m.options.test_joystick;
+    if (!m.options.test.joystick.empty()) {
+      const auto& t = m.options.test.joystick;
       slots.push_back(t[std::min<std::size_t>(stats_.frames, t.size() - 1)]);
     } else {
       slots = poll_glfw_joysticks();
@@ -308,7 +298,7 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     }
     out.joystick = m.joystick.buttons();
   }
-  for (const auto& [at, key] : m.options.test_keys)
+  for (const auto& [at, key] : m.options.test.keys)
     if (at == stats_.frames) m.keys.push_back(key);
   cues(in);
   // The info bar: real figures over the last sample period.
@@ -350,23 +340,11 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   for (const render::GuiCommand& c : draw_gui(in)) {
     map_gui_command(c, in.core->scene(), out.effects);
   }
-  for (const auto& [at, action] : m.options.test_gui) {
+  for (const auto& [at, action] : m.options.test.gui) {
     if (at != stats_.frames) continue;
-    std::optional<render::GuiCommand> c;
-    if (action.rfind("chat=", 0) == 0) {
-      m.gui.set_chat_text(action.substr(5));
-      c = m.gui.submit_chat();
-    } else {
-      using render::GuiButton;
-      const GuiButton b = action == "pipes"       ? GuiButton::pipes
-                          : action == "landscape" ? GuiButton::landscape
-                          : action == "blob"      ? GuiButton::blob
-                          : action == "save"      ? GuiButton::save_mesh
-                          : action == "reset"     ? GuiButton::reset_mesh
-                                                  : GuiButton::debug_mesh;
-      c = m.gui.press(b, m.state);
+    if (auto c = play_test_gui(action, m.gui, m.state)) {
+      map_gui_command(*c, in.core->scene(), out.effects);
     }
-    if (c) map_gui_command(*c, in.core->scene(), out.effects);
   }
   m.keys.clear();
   GuiEffects& e = out.effects;
@@ -389,14 +367,14 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   stats_.total_frame_ms += dt;
 }
 
-std::string MasterWindow::finish(const MasterFrame& in) {
+base::Status MasterWindow::finish(const MasterFrame& in) {
   Impl& m = *impl_;
   m.context->make_current();
   m.state.replicas = in.replicas;
   draw_scene(in);
   int w = 0, h = 0;
   glfwGetFramebufferSize(m.context->window(), &w, &h);
-  std::string error;
+  std::string error;  // render::write_png's reason
   if (!m.options.final_scene_screenshot.empty()) {
     error = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
   }
@@ -405,7 +383,8 @@ std::string MasterWindow::finish(const MasterFrame& in) {
     error = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
   }
   m.context->swap_buffers();
-  return error;
+  if (!error.empty()) return base::Error{base::ErrorKind::io, "", {}, error};
+  return base::Ok{};
 }
 
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
@@ -434,118 +413,6 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   } else {
     m.log.push_back({true, "imc-master: thumbnail: " + err});
   }
-}
-
-std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
-                                                                          std::string* error) {
-  std::vector<std::pair<std::uint64_t, int>> out;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const unsigned long long frame =
-        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
-    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
-    int code = -1;
-    if (key == "c")
-      code = GLFW_KEY_C;
-    else if (key == "p")
-      code = GLFW_KEY_P;
-    else if (key == "m")
-      code = GLFW_KEY_M;
-    else if (key == "d")
-      code = GLFW_KEY_D;
-    else if (key == "t")
-      code = GLFW_KEY_T;
-    else if (key == "F10")
-      code = GLFW_KEY_F10;
-    else if (key == "Escape")
-      code = GLFW_KEY_ESCAPE;
-    if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
-      *error = "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape";
-      return std::nullopt;
-    }
-    out.emplace_back(frame, code);
-  }
-  return out;
-}
-
-std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
-    const std::string& text, std::string* error) {
-  std::vector<std::pair<std::uint64_t, std::string>> out;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const unsigned long long frame =
-        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
-    const std::string action = colon == std::string::npos ? "" : item.substr(colon + 1);
-    const bool known = action == "pipes" || action == "landscape" || action == "blob" ||
-                       action == "save" || action == "reset" || action == "debug" ||
-                       (action.rfind("chat=", 0) == 0 && action.size() > 5);
-    if (colon == std::string::npos || end != item.c_str() + colon || !known) {
-      *error = "'" + item +
-               "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-               "chat=TEXT";
-      return std::nullopt;
-    }
-    out.emplace_back(frame, action);
-  }
-  return out;
-}
-
-JoystickScript read_joystick_script(const std::string& path) {
-  JoystickScript out;
-  std::ifstream in(path);
-  if (!in) {
-    out.error = path + ": cannot open";
-    return out;
-  }
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    long frames = 0;
-    if (!(words >> frames)) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      out.error = path + ":" + std::to_string(number) + ": expected FRAMES b0 b1 ... [axes a0 ...]";
-      return out;
-    }
-    if (frames < 1 || frames > 100000) {
-      out.error = path + ":" + std::to_string(number) + ": FRAMES must be 1..100000";
-      return out;
-    }
-    JoystickState s;
-    s.present = true;
-    s.name = "test joystick";
-    std::string word;
-    bool axes = false;
-    while (words >> word) {
-      if (word == "axes") {
-        axes = true;
-        continue;
-      }
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' ||
-          (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
-        out.error = path + ":" + std::to_string(number) + ": '" + word + "' is not " +
-                    (axes ? "an axis value in -1..1" : "a button state 0 or 1");
-        return out;
-      }
-      if (axes)
-        s.axes.push_back(static_cast<float>(v));
-      else
-        s.buttons.push_back(v == 1.0 ? 1 : 0);
-    }
-    for (long i = 0; i < frames; ++i) out.frames.push_back(s);
-  }
-  if (out.frames.empty()) out.error = path + ": no joystick states";
-  return out;
 }
 
 }  // namespace imc::master::gui

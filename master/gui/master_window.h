@@ -18,6 +18,7 @@
 #include "config/config.h"
 #include "master/gui/gui_commands.h"
 #include "master/gui/joystick.h"
+#include "master/gui/test_hooks.h"
 #include "master/input_frame.h"
 #include "master/master_core.h"
 #include "protocol/tracking.h"
@@ -37,35 +38,9 @@ struct MasterWindowOptions {
   std::string screenshot_dir = ".";    // where the screenshot hotkey / menu writes
   std::string final_screenshot;        // at exit: the last frame with the GUI (PNG)
   std::string final_scene_screenshot;  // at exit: the same frame without the GUI (PNG)
-  // Test-only: joystick slot 0's state for each frame (the last one held) instead of
-  // GLFW's joysticks; non-empty means a joystick is present from the start.
-  std::vector<JoystickState> test_joystick;
-  // Test-only: (frame, GLFW key code) presses injected as if typed, in frame order.
-  std::vector<std::pair<std::uint64_t, int>> test_keys;
-  // Test-only: (frame, action) GUI inputs as if the button was clicked or the chat line
-  // sent (MasterGui::press / submit_chat; the mouse hit-test is not exercised), in
-  // frame order.
-  std::vector<std::pair<std::uint64_t, std::string>> test_gui;
+  // The end-to-end tests' scripted input (master/gui/test_hooks.h); empty in a session.
+  TestInput test;
 };
-
-// Test-only: "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset debug
-// or chat=TEXT (TEXT without commas); nullopt with `error` set when malformed.
-std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
-    const std::string& text, std::string* error);
-
-// Test-only: "FRAME:KEY,..." with KEY one of c p m d t F10 Escape (e.g. "5:c,9:p");
-// nullopt with `error` set when malformed.
-std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
-                                                                          std::string* error);
-
-// Test-only: the `--test-joystick FILE` script: lines `FRAMES b0 b1 ... [axes a0 a1 ...]`
-// (buttons 0/1, axes -1..1), each held for FRAMES frames; '#' comments. Errors name
-// FILE:LINE.
-struct JoystickScript {
-  std::vector<JoystickState> frames;
-  std::string error;
-};
-JoystickScript read_joystick_script(const std::string& path);
 
 // What the master program passes each frame (its network figures: master/net stays
 // out of the GUI layer).
@@ -101,9 +76,9 @@ struct LogLine {
 
 class MasterWindow {
  public:
-  static std::unique_ptr<MasterWindow> create(const config::Config& config,
-                                              const MasterWindowOptions& options,
-                                              std::string* error);
+  // The window, or why none opened ("master window: <the GL context's reason>").
+  [[nodiscard]] static base::Result<std::unique_ptr<MasterWindow>> create(
+      const config::Config& config, const MasterWindowOptions& options);
   ~MasterWindow();
   MasterWindow(const MasterWindow&) = delete;
   MasterWindow& operator=(const MasterWindow&) = delete;
@@ -111,8 +86,8 @@ class MasterWindow {
   // True when GLFW saw a joystick at start (the master then waits for a button press).
   bool joystick_present() const;
   void frame(const MasterFrame& in, MasterFrameResult& out);
-  // The last frame, with the final screenshots; "" or the first error.
-  std::string finish(const MasterFrame& in);
+  // The last frame, with the final screenshots; the first screenshot's error, if any.
+  [[nodiscard]] base::Status finish(const MasterFrame& in);
   // After a save: the tool's chime, and the thumbnail PNG next to the PLY
   // (render/mesh_thumbnail).
   void saved(const std::string& path, const replica::Scene& scene);

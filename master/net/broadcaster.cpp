@@ -36,10 +36,10 @@ Broadcaster::Broadcaster(boost::asio::io_context& io, BroadcasterOptions options
                                         // fresh pages
 }
 
-std::optional<std::string> Broadcaster::listen(const std::string& host, std::uint16_t port) {
-  if (auto listening = server_.listen(host, port); !listening) return listening.error().message();
+base::Status Broadcaster::listen(const std::string& host, std::uint16_t port) {
+  if (auto listening = server_.listen(host, port); !listening) return listening;
   watch();
-  return std::nullopt;
+  return base::Ok{};
 }
 
 void Broadcaster::log(const std::string& line, bool warn) {
@@ -82,7 +82,7 @@ void Broadcaster::on_data(protocol::net::SessionId id, std::span<const std::uint
     auto command = protocol::decode_command(next->value(), options_.limits, protocol::Peer::client);
     if (!command) {
       ++stats_.protocol_violations;
-      const bool server_only = command.error().kind() == protocol::ErrorKind::server_only;
+      const bool server_only = command.error().kind() == base::ErrorKind::server_only;
       close_after_flush(id,
                         (server_only ? "sent a server-only command: " : "undecodable command: ") +
                             command.error().message());

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "master/net/client_table.h"
 #include "protocol/command.h"
 #include "protocol/frame.h"
@@ -61,7 +62,8 @@ class Broadcaster {
   Broadcaster(const Broadcaster&) = delete;
   Broadcaster& operator=(const Broadcaster&) = delete;
 
-  std::optional<std::string> listen(const std::string& host, std::uint16_t port);
+  // Binds and starts accepting; the error gives the reason ("listen 127.0.0.1:7000: ...").
+  [[nodiscard]] base::Status listen(const std::string& host, std::uint16_t port);
   [[nodiscard]] std::uint16_t port() const { return server_.port(); }
 
   // Queues one command (normally replicated, already applied by the master) to every

@@ -87,8 +87,9 @@ class LiveMaster {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 
-  std::string run() {
-    if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
+  base::Status run() {
+    if (auto listening = broadcaster_.listen(o_.listen_host, o_.listen_port); !listening)
+      return listening;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
     if (!o_.sync_targets.empty()) {
       if (auto opened = sync_.open(o_.sync_targets); !opened) {
@@ -103,8 +104,8 @@ class LiveMaster {
     send_all(core_.start());
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port))
-        return "tracking: " + *failed;
+      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started)
+        return std::move(started).error().within("tracking");
     } else {
       wait_then_track();
     }
@@ -120,7 +121,7 @@ class LiveMaster {
     }
     if (hooks_.on_frame) frame_tick();
     io_.run();
-    if (!tracking_failed_.empty()) return tracking_failed_;
+    if (tracking_failed_) return *tracking_failed_;
     if (hooks_.on_frame) {
       LiveRequests ignored;
       (void)hooks_.on_frame(
@@ -133,7 +134,7 @@ class LiveMaster {
     result_.tracking = tracking_.stats();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
-    return {};
+    return base::Ok{};
   }
 
  private:
@@ -294,8 +295,8 @@ class LiveMaster {
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
       spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
                    broadcaster_.admitted_count());
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) {
-        tracking_failed_ = "tracking: " + *failed;
+      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started) {
+        tracking_failed_ = std::move(started).error().within("tracking");
         io_.stop();
       }
       return;
@@ -377,7 +378,7 @@ class LiveMaster {
   std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time
   std::size_t next_operator_ = 0;    // the next of o_.operator_events to apply
   asio::steady_timer wait_timer_;
-  std::string tracking_failed_;
+  std::optional<base::Error> tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;
   bool sync_open_ = false;
@@ -390,8 +391,8 @@ class LiveMaster {
 
 }  // namespace
 
-std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
-                            LiveMasterResult& result) {
+base::Status run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
+                             LiveMasterResult& result) {
   LiveMaster master(options, hooks, result);
   return master.run();
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "master/master_core.h"
 #include "master/net/broadcaster.h"
 #include "master/net/tracking_client.h"
@@ -102,8 +103,9 @@ struct LiveMasterResult {
   std::string stop_reason;
 };
 
-// Runs until exit-after, a signal, or a fatal start error (returned as text).
-[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options,
-                                          const LiveMasterHooks& hooks, LiveMasterResult& result);
+// Runs until exit-after, a signal, or a fatal start error (the listening socket, the
+// tracking connection: "tracking: <reason>").
+[[nodiscard]] base::Status run_live_master(const LiveMasterOptions& options,
+                                           const LiveMasterHooks& hooks, LiveMasterResult& result);
 
 }  // namespace imc::master::net

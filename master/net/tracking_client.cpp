@@ -49,13 +49,13 @@ TrackingClient::TrackingClient(boost::asio::io_context& io, const protocol::net:
   period_us_ = static_cast<std::uint64_t>(std::llround(1e6 / rate));
 }
 
-std::optional<std::string> TrackingClient::start(const std::string& host, std::uint16_t port) {
-  if (auto started = client_.start(host, port); !started) return started.error().message();
+base::Status TrackingClient::start(const std::string& host, std::uint16_t port) {
+  if (auto started = client_.start(host, port); !started) return started;
   running_ = true;
   start_ = clock_.now();
   tick_index_ = 0;
   if (!options_.lockstep) schedule();
-  return std::nullopt;
+  return base::Ok{};
 }
 
 void TrackingClient::stop() {

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/tcp_client.h"
 #include "protocol/tracking.h"
@@ -65,7 +66,8 @@ class TrackingClient {
   TrackingClient& operator=(const TrackingClient&) = delete;
 
   // Connects (numeric host or "localhost") and starts ticking; time zero is now.
-  std::optional<std::string> start(const std::string& host, std::uint16_t port);
+  // The error gives the reason (an address that does not parse, a socket error).
+  [[nodiscard]] base::Status start(const std::string& host, std::uint16_t port);
   void stop();
   // Lockstep only: called once when the server closed the connection (its input ended).
   void set_on_end(std::function<void()> on_end) { on_end_ = std::move(on_end); }

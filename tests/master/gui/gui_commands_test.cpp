@@ -4,7 +4,6 @@
 
 #include <doctest/doctest.h>
 
-#include "master/gui/master_window.h"
 #include "master/master_core.h"
 
 namespace imc::master::gui {
@@ -83,25 +82,6 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
   REQUIRE(off.commands.size() == 1);
   REQUIRE(core.submit(std::move(off.commands[0])));
   CHECK_FALSE(core.scene().state().debug_mesh);
-}
-
-TEST_CASE("GUI commands: imc-master --test-gui parses FRAME:ACTION lists and names a bad item") {
-  std::string error;
-  auto ok = parse_test_gui(
-      "2:chat=hello there,12:blob,30:pipes,31:landscape,32:save,33:reset,40:debug", &error);
-  REQUIRE(ok);
-  CHECK(ok->size() == 7);
-  CHECK(ok->front() == std::pair<std::uint64_t, std::string>{2, "chat=hello there"});
-  CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
-  CHECK_FALSE(parse_test_gui("3:blob,x:pipes", &error));
-  CHECK(error ==
-        "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-        "chat=TEXT");
-  CHECK_FALSE(parse_test_gui("4:chat=", &error));
-  CHECK(error ==
-        "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset debug "
-        "chat=TEXT");
-  CHECK_FALSE(parse_test_gui("5:quit", &error));
 }
 
 }  // namespace imc::master::gui

@@ -71,7 +71,7 @@ struct Master {
                      },
                      [](std::uint64_t seq) { return std::optional<std::uint64_t>(seq * 10); },
                      [this](const std::string& line) { log.push_back(line); }}) {
-    REQUIRE_FALSE(broadcaster.listen("127.0.0.1", 0).has_value());
+    REQUIRE(broadcaster.listen("127.0.0.1", 0).ok());
   }
   bool logged(const std::string& part) const {
     for (const auto& l : log)
@@ -214,7 +214,7 @@ TEST_CASE(
        },
        {},
        {}});
-  REQUIRE_FALSE(client.start("127.0.0.1", server.port()).has_value());
+  REQUIRE(client.start("127.0.0.1", server.port()).ok());
   REQUIRE(run_until(io, [&] { return ticks.size() >= 10; }));
   client.stop();
   for (std::size_t i = 0; i < ticks.size(); ++i) {
@@ -238,7 +238,7 @@ TEST_CASE(
       {[&](std::uint64_t, const std::string&, const protocol::TrackingFrame&) { ++replies; },
        {},
        {}});
-  REQUIRE_FALSE(bad.start("127.0.0.1", garbage.port()).has_value());
+  REQUIRE(bad.start("127.0.0.1", garbage.port()).ok());
   REQUIRE(run_until(io, [&] { return bad.stats().malformed >= 3; }));
   bad.stop();
   CHECK(replies == 0);
