@@ -319,19 +319,19 @@ bool HarnessReport::identical() const {
   return !divergence.has_value();
 }
 
-protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
-                                            const HarnessOptions& options) {
+base::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                        const HarnessOptions& options) {
   if (!capture.initial_scene.empty()) {
-    return protocol::Error{protocol::ErrorKind::bad_value,
-                           "capture",
-                           {},
-                           "initial scene",
-                           "the default start scene (empty)",
-                           std::to_string(capture.initial_scene.size()) + " bytes"};
+    return base::Error{base::ErrorKind::bad_value,
+                       "capture",
+                       {},
+                       "initial scene",
+                       "the default start scene (empty)",
+                       std::to_string(capture.initial_scene.size()) + " bytes"};
   }
   if (options.min_interval_ms == 0 || options.max_interval_ms < options.min_interval_ms) {
-    return protocol::Error{
-        protocol::ErrorKind::bad_value,
+    return base::Error{
+        base::ErrorKind::bad_value,
         "harness options",
         {},
         "frame interval",

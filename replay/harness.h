@@ -66,7 +66,7 @@ struct HarnessReport {
   [[nodiscard]] bool identical() const;  // every replica at the master's seq and hash
 };
 
-[[nodiscard]] protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
-                                                          const HarnessOptions& options);
+[[nodiscard]] base::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                                      const HarnessOptions& options);
 
 }  // namespace imc::replay

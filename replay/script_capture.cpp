@@ -2,8 +2,8 @@
 
 namespace imc::replay {
 
-protocol::Result<record::Capture> capture_from_script(const tracksim::TrackSimScript& script,
-                                                      record::CaptureInfo info, double seconds) {
+base::Result<record::Capture> capture_from_script(const tracksim::TrackSimScript& script,
+                                                  record::CaptureInfo info, double seconds) {
   record::Capture capture;
   const std::uint32_t rate = info.tracking_rate_hz ? info.tracking_rate_hz : 50;
   info.tracking_rate_hz = rate;
@@ -18,14 +18,7 @@ protocol::Result<record::Capture> capture_from_script(const tracksim::TrackSimSc
       e.kind = record::EventKind::tracking_timeout;
     } else {
       auto line = protocol::write_reply(s.frame);
-      if (!line.ok()) {
-        return protocol::Error{protocol::ErrorKind::bad_value,
-                               "script tick " + std::to_string(i),
-                               {},
-                               "reply",
-                               "a writable frame",
-                               line.error().message()};
-      }
+      if (!line.ok()) return std::move(line).error().within("script tick " + std::to_string(i));
       e.reply = std::move(line.value());
     }
     capture.events.push_back(std::move(e));

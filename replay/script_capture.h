@@ -14,7 +14,7 @@ namespace imc::replay {
 
 // Ticks i = 0 .. floor(seconds * rate) - 1 at t = i / rate; event time_us = i * 10^6 / rate.
 // Fails when the script yields a frame the tracking writer refuses.
-[[nodiscard]] protocol::Result<record::Capture> capture_from_script(
+[[nodiscard]] base::Result<record::Capture> capture_from_script(
     const tracksim::TrackSimScript& script, record::CaptureInfo info, double seconds);
 
 }  // namespace imc::replay

@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "base/error.h"
 #include "base/json.h"
 #include "config/config.h"
 #include "master/master_replay.h"
@@ -56,15 +57,20 @@ std::string describe_exit(const Child& c) {
 
 // Forks and execs `argv` with stdout to a pipe and stderr to `err_path`. The child
 // dies with this process (PR_SET_PDEATHSIG), so a killed imc-replay leaves no orphans.
-std::optional<std::string> spawn(Child& c, const std::vector<std::string>& argv) {
+base::Status spawn(Child& c, const std::vector<std::string>& argv) {
+  auto failed = [](const char* what) {
+    return base::Error{
+        base::ErrorKind::io, "", {}, std::string(what) + ": " + std::strerror(errno)};
+  };
   int fds[2];
-  if (pipe(fds) != 0) return "pipe: " + std::string(std::strerror(errno));
+  if (pipe(fds) != 0) return failed("pipe");
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
+    const base::Error e = failed("fork");
     close(fds[0]);
     close(fds[1]);
-    return "fork: " + std::string(std::strerror(errno));
+    return e;
   }
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -88,7 +94,7 @@ std::optional<std::string> spawn(Child& c, const std::vector<std::string>& argv)
   fcntl(fds[0], F_SETFL, fcntl(fds[0], F_GETFL) | O_NONBLOCK);
   c.pid = pid;
   c.out_fd = fds[0];
-  return std::nullopt;
+  return base::Ok{};
 }
 
 // Reads what the children printed (waiting up to `wait_ms` for something) and reaps
@@ -335,8 +341,8 @@ int run_processes(const ProcessRunOptions& o) {
     c.err_path = (work / (name + ".err")).string();
     args.insert(args.begin() + 1, config_args.begin(), config_args.end());
     children.push_back(std::move(c));
-    if (auto failed = spawn(children.back(), args)) {
-      failure = name + ": " + *failed;
+    if (auto spawned = spawn(children.back(), args); !spawned) {
+      failure = name + ": " + spawned.error().message();
       return nullptr;
     }
     return &children.back();

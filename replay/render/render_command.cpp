@@ -92,14 +92,17 @@ imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
   return gallery;
 }
 
-ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
-                             std::optional<std::uint64_t> at_seq) {
-  ReplayOutcome out;
+base::Result<std::unique_ptr<ReplayedScene>> replay_capture(const record::Capture& capture,
+                                                            const config::Config& config,
+                                                            std::optional<std::uint64_t> at_seq) {
+  auto failed = [](base::ErrorKind kind, std::string what) {
+    return base::Error{kind, "", {}, std::move(what)};
+  };
   if (!capture.initial_scene.empty()) {
-    out.error = "the capture starts from a stored scene (" +
-                std::to_string(capture.initial_scene.size()) +
-                " bytes); the in-process master replays only the default start scene";
-    return out;
+    return failed(base::ErrorKind::unsupported,
+                  "the capture starts from a stored scene (" +
+                      std::to_string(capture.initial_scene.size()) +
+                      " bytes); the in-process master replays only the default start scene");
   }
   auto r = std::make_unique<ReplayedScene>();
   r->config = config;
@@ -153,47 +156,37 @@ ReplayOutcome replay_capture(const record::Capture& capture, const config::Confi
     note_message(r->time_ms);
   }
   r->saves = master.recent_saves();
-  if (!apply_error.empty()) {
-    out.error = apply_error;
-    return out;
-  }
+  if (!apply_error.empty()) return failed(base::ErrorKind::bad_structure, apply_error);
   if (own) {
     if (own->last_seq() < *at_seq) {
-      out.error = "--at " + std::to_string(*at_seq) + ": the capture's last command is seq " +
-                  std::to_string(master_scene.last_seq());
-      return out;
+      return failed(base::ErrorKind::invalid_argument, "--at " + std::to_string(*at_seq) +
+                                                           ": the capture's last command is seq " +
+                                                           std::to_string(master_scene.last_seq()));
     }
     // The replica-style Scene must be the master's at that seq (a replay bug otherwise).
     for (const record::LogEntry& entry : master.core().log().entries) {
       if (protocol::sequence_number(entry.command) == *at_seq && entry.post_hash != own->hash()) {
-        out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
-                    protocol::hex64(own->hash()) + " differs from the master's " +
-                    protocol::hex64(entry.post_hash);
-        return out;
+        return failed(base::ErrorKind::bad_hash,
+                      "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
+                          protocol::hex64(own->hash()) + " differs from the master's " +
+                          protocol::hex64(entry.post_hash));
       }
     }
     r->scene = std::move(*own);
   } else {
     r->scene = master_scene;
   }
-  out.value = std::move(r);
-  return out;
+  return r;
 }
 
-LoadedCapture load_capture_for_render(const std::string& capture_path,
-                                      const std::string& config_path) {
+base::Result<LoadedCapture> load_capture_for_render(const std::string& capture_path,
+                                                    const std::string& config_path) {
   LoadedCapture out;
   auto bytes = record::read_file(capture_path);
-  if (!bytes) {
-    out.error = bytes.error().message();
-    return out;
-  }
+  if (!bytes) return std::move(bytes).error();
   record::CaptureRead read = record::read_capture(bytes.value());
   if (read.error) {
-    if (!read.has_header) {
-      out.error = capture_path + ": " + read.error->message();
-      return out;
-    }
+    if (!read.has_header) return std::move(*read.error).within(capture_path);
     log(Level::error, capture_path + ": " + read.error->message() + " (replaying the " +
                           std::to_string(read.capture.events.size()) + " events before it)");
     out.damaged = true;
@@ -202,28 +195,21 @@ LoadedCapture load_capture_for_render(const std::string& capture_path,
       config_path.empty() ? config::load_string(read.capture.info.config_toml,
                                                 capture_path + " (its room configuration)")
                           : config::load_file(config_path);
-  if (!cfg.ok()) {
-    out.error = cfg.error().message();
-    return out;
-  }
+  if (!cfg.ok()) return std::move(cfg).error();
   out.capture = std::move(read.capture);
   out.config = std::move(cfg.value());
-  out.ok = true;
   return out;
 }
 
-ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
-                                  std::optional<std::uint64_t> at_seq) {
-  LoadedCapture loaded = load_capture_for_render(capture_path, config_path);
-  if (!loaded.ok) {
-    ReplayOutcome out;
-    out.error = loaded.error;
-    return out;
-  }
-  ReplayOutcome out = replay_capture(loaded.capture, loaded.config, at_seq);
-  if (!out.error.empty()) out.error = capture_path + ": " + out.error;
-  out.damaged = loaded.damaged;
-  return out;
+base::Result<std::unique_ptr<ReplayedScene>> replay_capture_file(
+    const std::string& capture_path, const std::string& config_path,
+    std::optional<std::uint64_t> at_seq) {
+  auto loaded = load_capture_for_render(capture_path, config_path);
+  if (!loaded) return std::move(loaded).error();
+  auto replayed = replay_capture(loaded->capture, loaded->config, at_seq);
+  if (!replayed) return std::move(replayed).error().within(capture_path);
+  replayed.value()->damaged = loaded->damaged;
+  return replayed;
 }
 
 SceneFrame scene_frame(const ReplayedScene& r) {
@@ -284,11 +270,12 @@ int render(const RenderCommandOptions& o) {
     }
   }
 
-  LoadedCapture loaded = load_capture_for_render(o.capture_path, o.config_path);
-  if (!loaded.ok) {
-    log(Level::error, loaded.error);
+  auto load = load_capture_for_render(o.capture_path, o.config_path);
+  if (!load) {
+    log(Level::error, load.error().message());
     return kExitUsage;
   }
+  const LoadedCapture& loaded = load.value();
   // View names and sizes against the room, before the replay.
   for (const std::string& name : o.views) {
     const imc::render::ViewLookup v = imc::render::named_view(loaded.config, name);
@@ -308,13 +295,13 @@ int render(const RenderCommandOptions& o) {
     }
   }
   const auto started = std::chrono::steady_clock::now();
-  ReplayOutcome replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
-  if (!replayed.value) {
-    log(Level::error, o.capture_path + ": " + replayed.error);
+  auto replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
+  if (!replayed) {
+    log(Level::error, std::move(replayed).error().within(o.capture_path).message());
     return kExitUsage;
   }
-  replayed.damaged = loaded.damaged;
-  const ReplayedScene& r = *replayed.value;
+  replayed.value()->damaged = loaded.damaged;
+  const ReplayedScene& r = *replayed.value();
   const auto replayed_at = std::chrono::steady_clock::now();
   log(Level::info, o.capture_path + ": replayed " + std::to_string(r.events) + " events to seq " +
                        std::to_string(r.scene.last_seq()) + " (capture time " +
@@ -381,7 +368,7 @@ int render(const RenderCommandOptions& o) {
       status = kExitUsage;
     }
   }
-  if (status == kExitOk && replayed.damaged) status = kExitDamaged;
+  if (status == kExitOk && r.damaged) status = kExitDamaged;
   return status;
 }
 

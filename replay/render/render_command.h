@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "master/input_frame.h"
 #include "master/master_core.h"
@@ -50,33 +51,29 @@ struct ReplayedScene {
   std::uint64_t message_shown_ms = 0;    // capture time the current info message appeared
   std::uint64_t events = 0;              // events replayed
   std::vector<master::SavedMesh> saves;  // the meshes saved so far, newest first (the gallery)
+  bool damaged = false;                  // the capture was cut short; its intact part was replayed
 };
 
 // Reads and replays `capture` (to `at_seq` when given; an error when the capture ends
 // before it). `config_path` empty: the capture's own room configuration.
-// Errors are complete messages ("FILE: ..."); `damaged` is set when the capture was
-// cut short but its intact part replayed.
-struct ReplayOutcome {
-  std::unique_ptr<ReplayedScene> value;
-  std::string error;
-  bool damaged = false;
-};
-ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
-                                  std::optional<std::uint64_t> at_seq);
+// Errors name the file ("FILE: --at 900: the capture's last command is seq 412").
+[[nodiscard]] base::Result<std::unique_ptr<ReplayedScene>> replay_capture_file(
+    const std::string& capture_path, const std::string& config_path,
+    std::optional<std::uint64_t> at_seq);
 
 // The two halves of replay_capture_file: the file and its room configuration (cheap,
 // so a bad view name is reported before the replay), then the replay.
 struct LoadedCapture {
-  bool ok = false;
   record::Capture capture;
   config::Config config;
-  std::string error;
   bool damaged = false;  // cut short: the intact part is kept (logged)
 };
-LoadedCapture load_capture_for_render(const std::string& capture_path,
-                                      const std::string& config_path);
-ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
-                             std::optional<std::uint64_t> at_seq);
+[[nodiscard]] base::Result<LoadedCapture> load_capture_for_render(const std::string& capture_path,
+                                                                  const std::string& config_path);
+// The error names what failed ("--at 900: ..."), not the file.
+[[nodiscard]] base::Result<std::unique_ptr<ReplayedScene>> replay_capture(
+    const record::Capture& capture, const config::Config& config,
+    std::optional<std::uint64_t> at_seq);
 
 // The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's
 // cursor radius, dragging and options (view::SceneReader::apply), and the tool shelf

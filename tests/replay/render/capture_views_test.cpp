@@ -39,11 +39,10 @@ const replay::render::ReplayedScene& replayed(const std::string& name,
       cache;
   auto& slot = cache[{name, at ? *at + 1 : 0}];
   if (!slot) {
-    replay::render::ReplayOutcome r =
-        replay::render::replay_capture_file(capture_path(name), "", at);
-    REQUIRE_MESSAGE(r.value != nullptr, r.error);
-    CHECK_FALSE(r.damaged);
-    slot = std::move(r.value);
+    auto r = replay::render::replay_capture_file(capture_path(name), "", at);
+    REQUIRE_MESSAGE(r.ok(), r.error());
+    CHECK_FALSE(r.value()->damaged);
+    slot = std::move(r.value());
   }
   return *slot;
 }
@@ -256,10 +255,10 @@ TEST_CASE("--at renders the scene as of a command: the rebuilt Scene is the mast
   const ImageDiff d = compare(a.images[0].image, b.images[0].image);
   CHECK(d.fraction_over > 0.01);  // a different figure, another head pose
   // Past the end: a clear error.
-  replay::render::ReplayOutcome past = replay::render::replay_capture_file(
-      capture_path("blob_animal"), "", end.scene.last_seq() + 5);
-  CHECK(past.value == nullptr);
-  CHECK(past.error ==
+  auto past = replay::render::replay_capture_file(capture_path("blob_animal"), "",
+                                                  end.scene.last_seq() + 5);
+  REQUIRE_FALSE(past.ok());
+  CHECK(past.error().message() ==
         capture_path("blob_animal") + ": --at " + std::to_string(end.scene.last_seq() + 5) +
             ": the capture's last command is seq " + std::to_string(end.scene.last_seq()));
 }
