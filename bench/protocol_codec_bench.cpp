@@ -46,7 +46,7 @@ void BM_ActionDecode(benchmark::State& state) {
   const Bytes bytes = encode(action(1));
   const Limits limits;
   for (auto _ : state) {
-    Result<Command> r = decode(bytes, limits);
+    imc::base::Result<Command> r = decode(bytes, limits);
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations());
@@ -110,7 +110,7 @@ void BM_SnapshotDecode(benchmark::State& state) {
     return XXH3_64bits(raw.data(), raw.size());
   };
   for (auto _ : state) {
-    Result<SnapshotContents> r = decode_snapshot(blob, Limits{}, hasher);
+    imc::base::Result<SnapshotContents> r = decode_snapshot(blob, Limits{}, hasher);
     benchmark::DoNotOptimize(r);
   }
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(s.raw.size()));

@@ -71,14 +71,14 @@ TEST_CASE("command log: check_chain names the first entry that does not continue
   CHECK(check_chain(log).ok());
   CHECK(check_link(0, 0x1000, log.entries[0].command).ok());
   log.entries[2].post_hash ^= 1;  // entry 3's command no longer follows it
-  const p::Error e = check_chain(log).error();
+  const imc::base::Error e = check_chain(log).error();
   CHECK(e.context() == "command log entry 3");
   CHECK(e.field() == "pre_state_hash");
   CHECK(e.expected() == p::hex64(log.entries[2].post_hash));
   CHECK(e.got() == p::hex64(log.entries[2].post_hash ^ 1));
   log = sample_log(5);
   log.entries.erase(log.entries.begin() + 1);
-  const p::Error gap = check_chain(log).error();
+  const imc::base::Error gap = check_chain(log).error();
   CHECK(gap.context() == "command log entry 1");
   CHECK(gap.field() == "seq");
   CHECK(gap.expected() == "2");
