@@ -1,12 +1,14 @@
 // imc-mesh: mesh files from the command line: info, validate, hash, convert, remesh,
-// primitive (see docs/mesh_files.md). Parses options with CLI11 and dispatches to
-// mesh/cli/commands.h.
+// primitive (see docs/mesh_files.md). Parses options with CLI11, runs the command of
+// mesh/commands/commands.h and prints what it returns.
 #include <CLI/CLI.hpp>
 
-#include "app/program.h"
-#include "mesh/cli/commands.h"
+#include <cstdio>
 
-using namespace imc::mesh::cli;
+#include "app/program.h"
+#include "mesh/commands/commands.h"
+
+using namespace imc::mesh::commands;
 
 namespace {
 
@@ -23,6 +25,12 @@ void add_file_options(CLI::App* cmd, FileOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--strict", o.strict, "reject non-manifold input instead of repairing it");
   cmd->add_flag("--json", o.json, "print one JSON object");
+}
+
+int print(const Output& o) {
+  std::fputs(o.out.c_str(), stdout);
+  std::fputs(o.err.c_str(), stderr);
+  return o.status;
 }
 
 }  // namespace
@@ -74,10 +82,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (!imc::app::init_logging(common)) return 2;
 
-  if (app.got_subcommand("info")) return run_info(info);
-  if (app.got_subcommand("validate")) return run_validate(valid);
-  if (app.got_subcommand("hash")) return run_hash(hash);
-  if (app.got_subcommand("convert")) return run_convert(conv);
-  if (app.got_subcommand("remesh")) return run_remesh(rem);
-  return run_primitive(prim);
+  if (app.got_subcommand("info")) return print(imc::mesh::commands::info(info));
+  if (app.got_subcommand("validate")) return print(validate_file(valid));
+  if (app.got_subcommand("hash")) return print(imc::mesh::commands::hash(hash));
+  if (app.got_subcommand("convert")) return print(imc::mesh::commands::convert(conv));
+  if (app.got_subcommand("remesh")) return print(remesh_file(rem));
+  return print(imc::mesh::commands::primitive(prim));
 }

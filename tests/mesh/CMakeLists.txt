@@ -20,3 +20,4 @@ if(TARGET imc-mesh)
   set_tests_properties(imc_mesh_cli_primitive PROPERTIES PASS_REGULAR_EXPRESSION
     "vertices: [0-9]+\nfaces: [0-9]+\n.*validate: ok\nhash: [0-9a-f]+")
 endif()
+add_subdirectory(commands)

@@ -1,0 +1,164 @@
+#include "mesh/commands/commands.h"
+
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "base/error.h"
+#include "mesh/commands/report.h"
+#include "mesh/commands/summary.h"
+#include "mesh/import.h"
+#include "mesh/primitives.h"
+#include "mesh/remesh.h"
+#include "mesh/state_hash.h"
+#include "mesh/surface_projector.h"
+#include "mesh/validate.h"
+
+namespace imc::mesh::commands {
+
+namespace {
+
+Output fail(const std::string& message) {
+  return Output{1, "", "imc-mesh: " + message + "\n"};
+}
+Output fail(const base::Error& error) {
+  return fail(error.message());
+}
+
+Output report(const Report& r, bool json, bool ok) {
+  return Output{ok ? 0 : 1, r.text(json), ""};
+}
+
+ImportOptions import_options(const FileOptions& in) {
+  ImportOptions o;
+  o.target_radius = in.radius;
+  o.merge_distance = in.merge_distance;
+  o.sharp_angle_deg = in.sharp_angle_deg;
+  o.repair = !in.strict;
+  return o;
+}
+
+base::Result<FileFormat> output_format(const std::string& path, bool ascii) {
+  base::Result<FileFormat> f = format_for_path(path);
+  if (f && *f == FileFormat::ply_binary && ascii) return FileFormat::ply_ascii;
+  return f;
+}
+
+std::string printed(const char* format, double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, value);
+  return buf;
+}
+
+}  // namespace
+
+Output info(const FileOptions& in) {
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  if (!m) return fail(m.error());
+  Report r;
+  r.add_text("file", in.path);
+  const bool ok = describe(m->mesh, r);
+  describe_import(m->report, r);
+  return report(r, in.json, ok);
+}
+
+Output validate_file(const FileOptions& in) {
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  if (!m) return fail(m.error());
+  const ValidationReport v = validate(m->mesh);
+  Report r;
+  r.add_text("file", in.path);
+  r.add_text("validate", v.ok() ? "ok" : std::to_string(v.total) + " violations");
+  r.add_list("violation", v.violations);
+  return report(r, in.json, v.ok());
+}
+
+Output hash(const FileOptions& in) {
+  base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
+  if (!m) return fail(m.error());
+  const std::string h = hash_text(full_state_hash(m->mesh));
+  if (!in.json) return Output{0, h + "\n", ""};
+  Report r;
+  r.add_text("file", in.path);
+  r.add_text("hash", h);
+  return report(r, true, true);
+}
+
+Output convert(const ConvertOptions& o) {
+  base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
+  if (!format) return fail(format.error());
+  base::Result<Imported> m = import_mesh_file(o.in.path, import_options(o.in));
+  if (!m) return fail(m.error());
+  base::Result<std::size_t> written = write_mesh_file(m->mesh, o.out_path, *format);
+  if (!written) return fail(written.error());
+  Report r;
+  r.add_text("file", o.out_path);
+  r.add("bytes", *written);
+  const bool ok = describe(m->mesh, r);
+  describe_import(m->report, r);
+  return report(r, o.in.json, ok);
+}
+
+Output remesh_file(const RemeshOptions& o) {
+  if (!(o.edge_length > 0.0f) || o.edge_length > 1e6f) {
+    return fail("--edge-length must be in (0, 1e6], got " +
+                printed("%g", static_cast<double>(o.edge_length)));
+  }
+  if (o.iterations > kMaxIterations) {
+    return fail("--iterations must be at most " + std::to_string(kMaxIterations) + ", got " +
+                std::to_string(o.iterations));
+  }
+  base::Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
+  if (!format) return fail(format.error());
+  base::Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
+  if (!m) return fail(m.error());
+  const SurfaceProjector input(m->mesh);
+  mesh::RemeshOptions ro;
+  ro.project = !o.no_project;
+  ro.surface = &input;
+  const TessellationStats st = remesh(m->mesh, o.edge_length, o.iterations, ro);
+  const SurfaceDistance dist = distance_to_surface(m->mesh, input);
+  base::Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
+  if (!written) return fail(written.error());
+  Report r;
+  r.add_text("file", o.io.out_path);
+  r.add("splits", st.splits);
+  r.add("collapses", st.collapses);
+  r.add("flips", st.flips);
+  r.add("passes", st.passes);
+  r.add_raw("edges_in_band", printed("%.4f", edge_length_share(m->mesh, 0.8f, 4.0f / 3.0f)));
+  r.add("projected", st.projected);
+  r.add_raw("distance_max", printed("%.3g", dist.max));
+  r.add_raw("distance_mean", printed("%.3g", dist.mean));
+  const bool ok = describe(m->mesh, r);
+  return report(r, o.io.in.json, ok);
+}
+
+Output primitive(const PrimitiveOptions& o) {
+  const std::optional<Shape> shape = shape_from_name(o.name);
+  if (!shape) {
+    std::string names;
+    for (const Shape s : kAllShapes) {
+      if (!names.empty()) names += ", ";
+      names += shape_name(s);
+    }
+    return fail("unknown primitive '" + o.name + "' (one of " + names + ")");
+  }
+  TessellationParams params;
+  params.edge_length = o.edge_length;
+  base::Result<Mesh> m = make_primitive(*shape, o.radius, glm::vec3(0.0f), params);
+  if (!m) return fail(m.error());
+  Report r;
+  r.add_text("primitive", o.name);
+  if (!o.out_path.empty()) {
+    base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
+    if (!format) return fail(format.error());
+    base::Result<std::size_t> written = write_mesh_file(*m, o.out_path, *format);
+    if (!written) return fail(written.error());
+    r.add_text("file", o.out_path);
+  }
+  const bool ok = describe(*m, r);
+  return report(r, o.json, ok);
+}
+
+}  // namespace imc::mesh::commands

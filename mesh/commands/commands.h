@@ -1,0 +1,59 @@
+// imc-mesh's subcommands (info, validate, hash, convert, remesh, primitive; see
+// docs/mesh_files.md) as functions of their options: each reads and writes the mesh
+// files it names and returns the text for stdout (a report, or --json's one object),
+// the message for stderr and the exit status (0 ok, 1 bad input or an invalid mesh).
+// mesh/cli only parses the flags into these options. Single-threaded; not on the
+// replicated path.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace imc::mesh::commands {
+
+struct Output {
+  int status = 0;
+  std::string out;  // stdout
+  std::string err;  // stderr: "imc-mesh: <message>\n" when the command failed
+};
+
+struct FileOptions {
+  std::string path;
+  float radius = 0.0f;  // > 0: scale to this bounding radius on import; 0 keeps the size
+  float merge_distance = 0.0f;
+  float sharp_angle_deg = 40.0f;
+  bool strict = false;  // reject non-manifold input instead of repairing it
+  bool json = false;
+};
+
+[[nodiscard]] Output info(const FileOptions& in);
+[[nodiscard]] Output validate_file(const FileOptions& in);
+[[nodiscard]] Output hash(const FileOptions& in);
+
+struct ConvertOptions {
+  FileOptions in;
+  std::string out_path;
+  bool ascii = false;  // PLY output as ascii instead of binary_little_endian
+};
+[[nodiscard]] Output convert(const ConvertOptions& o);
+
+struct RemeshOptions {
+  ConvertOptions io;
+  float edge_length = 0.0f;      // (0, 1e6]
+  std::uint32_t iterations = 3;  // at most kMaxIterations
+  bool no_project = false;       // skip the projection onto the input after each round
+};
+inline constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
+[[nodiscard]] Output remesh_file(const RemeshOptions& o);
+
+struct PrimitiveOptions {
+  std::string name;
+  float edge_length = 0.05f;
+  float radius = 0.3f;
+  std::string out_path;  // optional: also write the mesh
+  bool ascii = false;
+  bool json = false;
+};
+[[nodiscard]] Output primitive(const PrimitiveOptions& o);
+
+}  // namespace imc::mesh::commands
