@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "record/capture.h"
 
 namespace imc::replay {

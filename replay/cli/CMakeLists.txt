@@ -3,8 +3,7 @@
 # CLI11 directly and plain stderr logging (no imc_app), so the core-only and mingw-w64
 # builds of the determinism matrix have it too.
 imc_glob(replay_cli ${CMAKE_CURRENT_SOURCE_DIR})
-imc_program(imc-replay SOURCES ${replay_cli}
-            DEPS imc_replay imc_master imc_tracksim imc_record imc_config imc_protocol imc::cli11)
+imc_program(imc-replay SOURCES ${replay_cli} DEPS imc_replay imc_record imc_config imc::cli11)
 target_compile_definitions(imc-replay PRIVATE
   IMC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/default.toml")
 if(TARGET imc_replay_processes)

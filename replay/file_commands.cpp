@@ -1,0 +1,300 @@
+#include "replay/file_commands.h"
+
+#include <algorithm>
+#include <sstream>
+#include <string_view>
+
+#include "master/master_replay.h"
+#include "protocol/bytes.h"
+#include "record/command_log.h"
+#include "record/file_io.h"
+#include "replay/input_chain.h"
+#include "replay/script_capture.h"
+#include "tracksim/script.h"
+
+namespace imc::replay {
+
+namespace {
+
+enum class FileKind { capture, command_log, unknown };
+
+FileKind kind_of(const protocol::Bytes& b) {
+  if (b.size() >= 8 &&
+      std::equal(record::kCaptureMagic.begin(), record::kCaptureMagic.end(), b.begin()))
+    return FileKind::capture;
+  if (b.size() >= 8 &&
+      std::equal(record::kCommandLogMagic.begin(), record::kCommandLogMagic.end(), b.begin())) {
+    return FileKind::command_log;
+  }
+  return FileKind::unknown;
+}
+
+std::optional<protocol::Bytes> load(const std::string& path) {
+  auto r = record::read_file(path);
+  if (!r) {
+    log(Level::error, r.error().message());
+    return std::nullopt;
+  }
+  return std::move(r.value());
+}
+
+std::string file_name(const std::string& path) {
+  const auto slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string input_line(const std::vector<InputLink>& links) {
+  return "input events=" + std::to_string(links.size()) +
+         " hash=" + protocol::hex64(links.empty() ? 0 : links.back().hash);
+}
+
+int info_command_log(const std::string& path, const protocol::Bytes& bytes, bool json,
+                     std::FILE* out) {
+  const record::CommandLogRead r = record::read_command_log(bytes);
+  const std::uint64_t last = r.log.entries.empty() ? 0 : r.log.entries.back().seq();
+  if (json) {
+    std::fprintf(out,
+                 "{\"kind\":\"command_log\",\"commands\":%zu,\"keyframes\":%zu,\"last_seq\":%llu,"
+                 "\"intact\":%s}\n",
+                 r.log.entries.size(), r.log.keyframes.size(),
+                 static_cast<unsigned long long>(last), r.complete() ? "true" : "false");
+  } else {
+    std::fprintf(out, "command log %s: session '%s', %zu commands (last seq %llu), %zu keyframes\n",
+                 path.c_str(), r.log.session_name.c_str(), r.log.entries.size(),
+                 static_cast<unsigned long long>(last), r.log.keyframes.size());
+  }
+  if (r.error) log(Level::error, path + ": " + r.error->message());
+  return r.error ? kExitDamaged : kExitOk;
+}
+
+int info_capture(const std::string& path, const protocol::Bytes& bytes, bool json, std::FILE* out) {
+  const record::CaptureRead r = record::read_capture(bytes);
+  std::size_t replies = 0, timeouts = 0, joystick = 0, operator_events = 0;
+  for (const record::InputEvent& e : r.capture.events) {
+    replies += e.kind == record::EventKind::tracking_reply;
+    timeouts += e.kind == record::EventKind::tracking_timeout;
+    joystick += e.kind == record::EventKind::joystick;
+    operator_events += record::is_operator_event(e);
+  }
+  const record::CaptureInfo& ci = r.capture.info;
+  const double seconds = r.capture.events.empty() ? 0.0 : r.capture.events.back().time_us / 1e6;
+  if (json) {
+    std::fprintf(
+        out,
+        "{\"kind\":\"capture\",\"session\":\"%s\",\"events\":%zu,\"replies\":%zu,\"timeouts\":%zu,"
+        "\"joystick\":%zu,\"operator\":%zu,\"await_button\":%s,\"seconds\":%.3f,\"rate_hz\":%u,"
+        "\"version\":%u,\"start_utc\":\"%s\",\"intact\":%s}\n",
+        ci.session_name.c_str(), r.capture.events.size(), replies, timeouts, joystick,
+        operator_events, ci.await_button ? "true" : "false", seconds, ci.tracking_rate_hz,
+        r.version, ci.start_utc.c_str(), r.complete() ? "true" : "false");
+  } else {
+    std::fprintf(
+        out,
+        "capture %s: session '%s' (%s), %.2f s at %u Hz: %zu replies, %zu timeouts, %zu joystick "
+        "events, %zu operator events, initial scene %zu bytes, quality %g m, version %u, started "
+        "%s%s\n",
+        path.c_str(), ci.session_name.c_str(), ci.source.c_str(), seconds, ci.tracking_rate_hz,
+        replies, timeouts, joystick, operator_events, r.capture.initial_scene.size(),
+        static_cast<double>(ci.quality_edge_length_m), r.version,
+        ci.start_utc.empty() ? "(no start time)" : ci.start_utc.c_str(),
+        ci.await_button ? ", joystick prompt at start" : "");
+  }
+  if (r.error) log(Level::error, path + ": " + r.error->message());
+  return r.error ? kExitDamaged : kExitOk;
+}
+
+int chain_command_log(const std::string& path, const protocol::Bytes& bytes, std::FILE* out) {
+  const record::CommandLogRead r = record::read_command_log(bytes);
+  std::fprintf(out, "initial hash=%s\n", protocol::hex64(r.log.initial_hash).c_str());
+  for (const record::LogEntry& e : r.log.entries) {
+    std::fprintf(out, "seq %llu %s %s\n", static_cast<unsigned long long>(e.seq()),
+                 std::string(protocol::command_name(e.command)).c_str(),
+                 protocol::hex64(e.post_hash).c_str());
+  }
+  if (r.error) {
+    log(Level::error, path + ": " + r.error->message());
+    return kExitDamaged;
+  }
+  return kExitOk;
+}
+
+// The expected lines of a hash file against the computed ones, by their first word.
+int compare_hashes(const VerifyOptions& o, const std::string& hash_path,
+                   const std::string& expected_text, const std::vector<std::string>& computed,
+                   std::FILE* out) {
+  std::istringstream expected(expected_text);
+  std::string line;
+  std::size_t checked = 0;
+  int lineno = 0;
+  while (std::getline(expected, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    const std::string key = line.substr(0, line.find(' '));
+    bool found = false;
+    for (const std::string& c : computed) {
+      if (c.substr(0, c.find(' ')) != key) continue;
+      found = true;
+      if (c != line) {
+        std::fprintf(out, "%s: MISMATCH: %s:%d expects '%s', replay gives '%s'\n",
+                     o.capture_path.c_str(), hash_path.c_str(), lineno, line.c_str(), c.c_str());
+        return kExitMismatch;
+      }
+      ++checked;
+    }
+    if (!found) {
+      std::fprintf(out, "%s: %s:%d: '%s' cannot be checked by this build\n", o.capture_path.c_str(),
+                   hash_path.c_str(), lineno, line.c_str());
+      return kExitMismatch;
+    }
+  }
+  if (checked == 0) {
+    std::fprintf(out, "%s: %s holds no hash to check\n", o.capture_path.c_str(), hash_path.c_str());
+    return kExitMismatch;
+  }
+  for (const std::string& c : computed)
+    std::fprintf(out, "%s: ok %s\n", o.capture_path.c_str(), c.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+std::optional<record::Capture> load_capture(const std::string& path, int& status) {
+  auto bytes = load(path);
+  if (!bytes) {
+    status = kExitUsage;
+    return std::nullopt;
+  }
+  record::CaptureRead r = record::read_capture(*bytes);
+  if (r.error) {
+    log(Level::error, path + ": " + r.error->message() + " (replaying the " +
+                          std::to_string(r.capture.events.size()) + " events before it)");
+    status = kExitDamaged;
+    if (!r.has_header) return std::nullopt;
+  }
+  return std::move(r.capture);
+}
+
+int record_script(const RecordOptions& o, std::FILE* out) {
+  auto text = load(o.script_path);
+  if (!text) return kExitUsage;
+  const std::string_view script_text(reinterpret_cast<const char*>(text->data()), text->size());
+  auto script = tracksim::TrackSimScript::parse(script_text, o.script_path);
+  if (!script.ok()) {
+    log(Level::error, script.error);
+    return kExitUsage;
+  }
+  record::CaptureInfo info = o.info;
+  if (info.session_name.empty()) info.session_name = file_name(o.script_path);
+  if (info.source.empty()) info.source = "imc-replay record-script " + file_name(o.script_path);
+  auto capture = capture_from_script(*script.value, info, o.seconds);
+  if (!capture) {
+    log(Level::error, capture.error().message());
+    return kExitUsage;
+  }
+  const protocol::Bytes bytes = record::encode_capture(capture.value());
+  if (auto s = record::write_file(o.out_path, bytes); !s) {
+    log(Level::error, s.error().message());
+    return kExitUsage;
+  }
+  std::fprintf(out, "%s: %zu events, %.1f s, %zu bytes\n", o.out_path.c_str(),
+               capture.value().events.size(), o.seconds, bytes.size());
+  return kExitOk;
+}
+
+int info(const std::string& path, bool json, std::FILE* out) {
+  auto bytes = load(path);
+  if (!bytes) return kExitUsage;
+  if (kind_of(*bytes) == FileKind::command_log) return info_command_log(path, *bytes, json, out);
+  return info_capture(path, *bytes, json, out);
+}
+
+int chain(const ChainOptions& o, std::FILE* out) {
+  auto bytes = load(o.path);
+  if (!bytes) return kExitUsage;
+  if (kind_of(*bytes) == FileKind::command_log) return chain_command_log(o.path, *bytes, out);
+  int status = kExitOk;
+  auto capture = load_capture(o.path, status);
+  if (!capture) return status;
+  if (!o.input) {
+    const auto lines = master_chain(*capture, status);
+    if (!lines) return status;
+    for (const std::string& line : *lines) std::fprintf(out, "%s\n", line.c_str());
+    return status;
+  }
+  const auto links = input_chain(*capture);
+  for (const InputLink& l : links) {
+    std::fprintf(out, "event %llu t=%llu %s%s\n", static_cast<unsigned long long>(l.index),
+                 static_cast<unsigned long long>(l.time_us), protocol::hex64(l.hash).c_str(),
+                 l.malformed ? " malformed" : "");
+  }
+  std::fprintf(out, "%s\n", input_line(links).c_str());
+  return status;
+}
+
+std::string hash_path_of(const std::string& capture_path) {
+  std::string hash_path = capture_path;
+  const std::string ext = ".capture";
+  if (hash_path.size() > ext.size() &&
+      hash_path.compare(hash_path.size() - ext.size(), ext.size(), ext) == 0) {
+    hash_path.resize(hash_path.size() - ext.size());
+  }
+  return hash_path + ".hash";
+}
+
+int verify(const VerifyOptions& o, std::FILE* out) {
+  const std::string hash_path = o.hash_path.empty() ? hash_path_of(o.capture_path) : o.hash_path;
+  int status = kExitOk;
+  auto capture = load_capture(o.capture_path, status);
+  if (!capture || status != kExitOk) return status == kExitOk ? kExitUsage : status;
+  std::vector<std::string> computed{input_line(input_chain(*capture))};
+  // The expected lines, read first: the master's chain is computed only when the file
+  // holds a "final" line (or when writing one).
+  std::string expected_text;
+  if (!o.write) {
+    auto expected_bytes = load(hash_path);
+    if (!expected_bytes) return kExitUsage;
+    expected_text.assign(expected_bytes->begin(), expected_bytes->end());
+  }
+  const bool wants_final = o.write ? !o.input_only
+                                   : expected_text.find("\nfinal ") != std::string::npos ||
+                                         expected_text.rfind("final ", 0) == 0;
+  if (wants_final) {
+    const auto lines = master_chain(*capture, status);
+    if (!lines) return status;
+    computed.push_back(lines->back());
+  }
+  if (!o.write) return compare_hashes(o, hash_path, expected_text, computed, out);
+  std::string text =
+      "# Expected hashes of " + file_name(o.capture_path) + " (imc-replay verify).\n";
+  for (const std::string& line : computed) text += line + "\n";
+  if (auto s = record::write_file(
+          hash_path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+      !s) {
+    log(Level::error, s.error().message());
+    return kExitUsage;
+  }
+  std::fprintf(out, "wrote %s\n", hash_path.c_str());
+  return kExitOk;
+}
+
+std::optional<std::vector<std::string>> master_chain(const record::Capture& capture, int& status) {
+  auto run = master::run_master(capture);
+  if (!run) {
+    log(Level::error, run.error().message());
+    status = kExitUsage;
+    return std::nullopt;
+  }
+  std::vector<std::string> lines;
+  std::uint64_t seq = 0;
+  for (const record::LogEntry& e : run.value().log) {
+    seq = protocol::sequence_number(e.command);
+    lines.push_back("seq " + std::to_string(seq) + " " +
+                    std::string(protocol::command_name(e.command)) + " " +
+                    protocol::hex64(e.post_hash));
+  }
+  lines.push_back("final seq=" + std::to_string(seq) +
+                  " hash=" + protocol::hex64(run.value().final_hash));
+  return lines;
+}
+
+}  // namespace imc::replay
