@@ -230,46 +230,125 @@ SceneFrame scene_frame(const ReplayedScene& r) {
   return out;
 }
 
-int render(const RenderCommandOptions& o) {
-  // Options first: nothing is replayed for a command line that cannot succeed.
-  if (o.all == !o.views.empty()) {
-    log(Level::error, "render: give either --view SCREEN:EYE (repeatable) or --all");
-    return kExitUsage;
-  }
+base::Status check_render_options(const RenderCommandOptions& o) {
+  auto usage = [](const char* what) {
+    return base::Error{base::ErrorKind::invalid_argument, "render", {}, what};
+  };
+  auto unwritable = [](const std::string& path, std::string why) {
+    return base::Error{base::ErrorKind::io, path, {}, std::move(why)};
+  };
+  if (o.all == !o.views.empty())
+    return usage("give either --view SCREEN:EYE (repeatable) or --all");
   const bool one = !o.all && o.views.size() == 1;
-  if (one && o.out_path.empty()) {
-    log(Level::error, "render: --view needs --out FILE.png");
-    return kExitUsage;
-  }
-  if (!one && o.out_dir.empty()) {
-    log(Level::error, "render: --all and several --view need --out-dir DIR");
-    return kExitUsage;
-  }
-  if (!one && !o.out_path.empty()) {
-    log(Level::error, "render: --out takes one view; use --out-dir DIR for several");
-    return kExitUsage;
-  }
+  if (one && o.out_path.empty()) return usage("--view needs --out FILE.png");
+  if (!one && o.out_dir.empty()) return usage("--all and several --view need --out-dir DIR");
+  if (!one && !o.out_path.empty())
+    return usage("--out takes one view; use --out-dir DIR for several");
   // The output place, before the (slow) replay and rendering.
   std::error_code ec;
   if (one) {
     const std::filesystem::path parent = std::filesystem::path(o.out_path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
-      log(Level::error, o.out_path + ": cannot write: no directory '" + parent.string() + "'");
-      return kExitUsage;
-    }
-    if (std::filesystem::is_directory(o.out_path, ec)) {
-      log(Level::error, o.out_path + ": cannot write: it is a directory");
-      return kExitUsage;
-    }
-  } else {
-    std::filesystem::create_directories(o.out_dir, ec);
-    if (!std::filesystem::is_directory(o.out_dir)) {
-      log(Level::error,
-          o.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
-      return kExitUsage;
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      return unwritable(o.out_path, "cannot write: no directory '" + parent.string() + "'");
+    if (std::filesystem::is_directory(o.out_path, ec))
+      return unwritable(o.out_path, "cannot write: it is a directory");
+    return base::Ok{};
+  }
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (!std::filesystem::is_directory(o.out_dir)) {
+    return unwritable(o.out_dir,
+                      "cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+  }
+  return base::Ok{};
+}
+
+base::Status check_views(const config::Config& config, const RenderCommandOptions& o) {
+  auto refused = [](const std::string& why) {
+    return base::Error{base::ErrorKind::invalid_argument, "render", {}, why};
+  };
+  for (const std::string& name : o.views) {
+    const imc::render::ViewLookup v = imc::render::named_view(config, name);
+    if (!v.value) return refused(v.error);
+  }
+  const imc::render::ShotSize size{o.scale, o.width, o.height};
+  for (const config::Screen& s : config.screens) {
+    const auto g = imc::render::screen_from_config(s);
+    if (!g.value) continue;  // named_view reports it for the views asked for
+    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
+        !px.error.empty()) {
+      return refused(px.error);
     }
   }
+  return base::Ok{};
+}
 
+namespace {
+
+double ms_between(std::chrono::steady_clock::time_point a,
+                  std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Writes the PNGs (one file, or DIR/front_left.png ...) and prints each one's name.
+base::Status write_shots(const imc::render::Screenshots& shots, const RenderCommandOptions& o) {
+  const bool one = !o.all && o.views.size() == 1;
+  const std::string err = one ? imc::render::write_png(shots.images.front().image, o.out_path)
+                              : imc::render::write_screenshots(shots, o.out_dir);
+  if (!err.empty()) return base::Error{base::ErrorKind::io, "render", {}, err};
+  if (one) {
+    const imc::render::Image& im = shots.images.front().image;
+    std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
+    return base::Ok{};
+  }
+  for (const imc::render::NamedImage& n : shots.images) {
+    std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
+                n.image.height);
+  }
+  return base::Ok{};
+}
+
+// Draws the views of `r` into `offscreen` as a replica draws them (corner normals, the
+// GPU buffers, shelf, info screen, gallery) and writes them. `replay_ms` goes into the
+// timing line.
+base::Status draw_views(imc::render::Offscreen& offscreen, const ReplayedScene& r,
+                        const RenderCommandOptions& o, double replay_ms) {
+  // The buffers go before the context does (the caller's Offscreen outlives this).
+  mesh::Mesh mesh = r.scene.mesh();
+  mesh::compute_normals(mesh);
+  imc::render::MeshSurface surface;
+  imc::render::SurfaceBuffers buffers;
+  surface.sync(mesh, buffers);
+  SceneFrame sf = scene_frame(r);
+  sf.frame.mesh = &buffers;
+  offscreen.renderer().set_tools(sf.tools);
+  offscreen.renderer().set_info_screen(sf.info);
+  std::vector<std::string> warnings;
+  offscreen.renderer().set_gallery(gallery_of(offscreen, r.saves, warnings));
+  for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
+
+  const auto drawing = std::chrono::steady_clock::now();
+  const imc::render::ShotSize size{o.scale, o.width, o.height};
+  const imc::render::Screenshots shots = imc::render::render_views(
+      offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
+  const double draw_ms = ms_between(drawing, std::chrono::steady_clock::now());
+  if (!shots.error.empty()) return base::Error{base::ErrorKind::io, "render", {}, shots.error};
+  char timing[160];
+  std::snprintf(timing, sizeof timing,
+                "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)", replay_ms,
+                shots.images.size(), draw_ms,
+                shots.images.empty() ? 0.0 : draw_ms / double(shots.images.size()));
+  log(Level::info, timing);
+  return write_shots(shots, o);
+}
+
+}  // namespace
+
+int render(const RenderCommandOptions& o) {
+  // Options first: nothing is replayed for a command line that cannot succeed.
+  if (auto checked = check_render_options(o); !checked) {
+    log(Level::error, checked.error().message());
+    return kExitUsage;
+  }
   auto load = load_capture_for_render(o.capture_path, o.config_path);
   if (!load) {
     log(Level::error, load.error().message());
@@ -277,22 +356,9 @@ int render(const RenderCommandOptions& o) {
   }
   const LoadedCapture& loaded = load.value();
   // View names and sizes against the room, before the replay.
-  for (const std::string& name : o.views) {
-    const imc::render::ViewLookup v = imc::render::named_view(loaded.config, name);
-    if (!v.value) {
-      log(Level::error, "render: " + v.error);
-      return kExitUsage;
-    }
-  }
-  const imc::render::ShotSize size{o.scale, o.width, o.height};
-  for (const config::Screen& s : loaded.config.screens) {
-    const auto g = imc::render::screen_from_config(s);
-    if (!g.value) continue;  // named_view reports it for the views asked for
-    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
-        !px.error.empty()) {
-      log(Level::error, "render: " + px.error);
-      return kExitUsage;
-    }
+  if (auto checked = check_views(loaded.config, o); !checked) {
+    log(Level::error, checked.error().message());
+    return kExitUsage;
   }
   const auto started = std::chrono::steady_clock::now();
   auto replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
@@ -300,9 +366,8 @@ int render(const RenderCommandOptions& o) {
     log(Level::error, std::move(replayed).error().within(o.capture_path).message());
     return kExitUsage;
   }
-  replayed.value()->damaged = loaded.damaged;
+  const double replay_ms = ms_between(started, std::chrono::steady_clock::now());
   const ReplayedScene& r = *replayed.value();
-  const auto replayed_at = std::chrono::steady_clock::now();
   log(Level::info, o.capture_path + ": replayed " + std::to_string(r.events) + " events to seq " +
                        std::to_string(r.scene.last_seq()) + " (capture time " +
                        capture_time(r.time_ms) + ", " +
@@ -313,63 +378,12 @@ int render(const RenderCommandOptions& o) {
     log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
     return kExitUsage;
   }
-  imc::render::Offscreen& offscreen = *created.offscreen;
-  offscreen.context().make_current();
-  int status = kExitOk;
-  {
-    // The mesh as a replica draws it: corner normals (derived, not in the Scene), then
-    // the GPU buffers. They go before the context does (end of this block).
-    mesh::Mesh mesh = r.scene.mesh();
-    mesh::compute_normals(mesh);
-    imc::render::MeshSurface surface;
-    imc::render::SurfaceBuffers buffers;
-    surface.sync(mesh, buffers);
-    SceneFrame sf = scene_frame(r);
-    sf.frame.mesh = &buffers;
-    offscreen.renderer().set_tools(sf.tools);
-    offscreen.renderer().set_info_screen(sf.info);
-    std::vector<std::string> warnings;
-    offscreen.renderer().set_gallery(gallery_of(offscreen, r.saves, warnings));
-    for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
-
-    const auto drawing = std::chrono::steady_clock::now();
-    const imc::render::Screenshots shots = imc::render::render_views(
-        offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
-    const auto drawn = std::chrono::steady_clock::now();
-    if (!shots.error.empty()) {
-      log(Level::error, "render: " + shots.error);
-      return kExitUsage;
-    }
-    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-    char timing[160];
-    std::snprintf(timing, sizeof timing,
-                  "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)",
-                  ms(replayed_at - started), shots.images.size(), ms(drawn - drawing),
-                  shots.images.empty() ? 0.0 : ms(drawn - drawing) / double(shots.images.size()));
-    log(Level::info, timing);
-    std::string err;
-    if (one) {
-      err = imc::render::write_png(shots.images.front().image, o.out_path);
-      if (err.empty()) {
-        const imc::render::Image& im = shots.images.front().image;
-        std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
-      }
-    } else {
-      err = imc::render::write_screenshots(shots, o.out_dir);
-      if (err.empty()) {
-        for (const imc::render::NamedImage& n : shots.images) {
-          std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
-                      n.image.height);
-        }
-      }
-    }
-    if (!err.empty()) {
-      log(Level::error, "render: " + err);
-      status = kExitUsage;
-    }
+  created.offscreen->context().make_current();
+  if (auto drawn = draw_views(*created.offscreen, r, o, replay_ms); !drawn) {
+    log(Level::error, drawn.error().message());
+    return kExitUsage;
   }
-  if (status == kExitOk && r.damaged) status = kExitDamaged;
-  return status;
+  return loaded.damaged ? kExitDamaged : kExitOk;
 }
 
 }  // namespace imc::replay::render

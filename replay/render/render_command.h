@@ -39,7 +39,17 @@ struct RenderCommandOptions {
   std::optional<std::uint64_t> at_seq;  // render the Scene as of this command
   std::string config_path;              // empty: the room configuration stored in the capture
 };
+// The whole command: checks, replay, drawing, PNGs; logs and returns the exit status
+// (0, 2 for a usage or I/O error, 3 when a damaged capture's intact part was drawn).
 int render(const RenderCommandOptions& o);
+
+// The command line's own checks, before anything is read: one of --view / --all with
+// --out / --out-dir, and an output place that can be written ("render: --view needs
+// --out FILE.png", "/x/a.png: cannot write: no directory '/x'"); creates --out-dir.
+[[nodiscard]] base::Status check_render_options(const RenderCommandOptions& o);
+// Every --view names a view of the room and the size fits every screen ("render: view
+// 'front:up': eye must be 'left' or 'right', got 'up'").
+[[nodiscard]] base::Status check_views(const config::Config& config, const RenderCommandOptions& o);
 
 // A capture replayed to the scene a screenshot shows. Holds the Scene by value.
 struct ReplayedScene {
