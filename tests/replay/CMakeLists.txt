@@ -94,4 +94,5 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
                        PROPERTIES LABELS e2e TIMEOUT 240)
 endif()
+add_subdirectory(processes)
 add_subdirectory(render)
