@@ -1,5 +1,7 @@
 #include "record/lockstep.h"
 
+#include "record/file_io.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -93,6 +95,21 @@ std::vector<LockstepOperator> lockstep_operators(const Capture& capture) {
       out.push_back({frames, e});
     }
   }
+  return out;
+}
+
+base::Result<OperatorInput> read_operator_input(const std::string& path) {
+  auto bytes = read_file(path);
+  if (!bytes) return std::move(bytes).error();
+  CaptureRead r = read_capture(bytes.value());
+  if (!r.has_header) {
+    if (r.error) return std::move(*r.error).within(path);
+    return base::Error{base::ErrorKind::truncated_header, path, {}, "no capture header"};
+  }
+  OperatorInput out;
+  out.await_button = r.capture.info.await_button;
+  out.events = lockstep_operators(r.capture);
+  if (r.error) out.damage = std::move(*r.error).within(path);
   return out;
 }
 

@@ -9,7 +9,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "base/error.h"
 
 #include "protocol/tracking.h"
 #include "record/capture.h"
@@ -38,6 +42,17 @@ struct LockstepOperator {
   InputEvent event;
 };
 [[nodiscard]] std::vector<LockstepOperator> lockstep_operators(const Capture& capture);
+
+// The operator input of a capture file for `imc-master --lockstep --operator-events
+// FILE`: its joystick prompt and its operator events. A file cut short gives the events
+// of its intact chunks, with the damage in `damage` (as the replay reads it); the error
+// names the file when it cannot be read or has no intact header.
+struct OperatorInput {
+  bool await_button = false;  // CaptureInfo::await_button
+  std::vector<LockstepOperator> events;
+  std::optional<base::Error> damage;
+};
+[[nodiscard]] base::Result<OperatorInput> read_operator_input(const std::string& path);
 
 // The first reply at `tick` or later (replies sorted by tick); nullptr after the last.
 [[nodiscard]] const LockstepReply* lockstep_reply_at_or_after(

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "master/gui/joystick.h"
@@ -136,6 +137,15 @@ base::Result<std::unique_ptr<MasterWindow>> MasterWindow::create(const config::C
                                   impl->context->renderer() +
                                   (impl->joystick_present ? "; a joystick is present" : "")});
   return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
+}
+
+std::string describe(const MasterWindowStats& s, const std::string& audio_status) {
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "%.2f", s.frames ? s.total_frame_ms / double(s.frames) : 0.0);
+  return "window: " + std::to_string(s.frames) + " frames, mean " + mean + " ms; " +
+         std::to_string(s.clicks) + " clicks, " + std::to_string(s.chimes) + " chimes (" +
+         audio_status + "); " + std::to_string(s.screenshots) + " screenshots, " +
+         std::to_string(s.thumbnails) + " thumbnails";
 }
 
 std::vector<LogLine> MasterWindow::take_log() {

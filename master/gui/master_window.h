@@ -68,6 +68,10 @@ struct MasterWindowStats {
   std::uint64_t thumbnails = 0;
 };
 
+// "window: 120 frames, mean 16.70 ms; 3 clicks, 2 chimes (<audio>); 1 screenshots, 0
+// thumbnails": the window's figures for the program's log at exit.
+[[nodiscard]] std::string describe(const MasterWindowStats& stats, const std::string& audio_status);
+
 // A line for the program's log (this layer has no logger).
 struct LogLine {
   bool warning = false;

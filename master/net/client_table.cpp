@@ -1,5 +1,7 @@
 #include "master/net/client_table.h"
 
+#include <algorithm>
+
 #include "protocol/bytes.h"
 
 namespace imc::master::net {
@@ -42,6 +44,20 @@ std::size_t ClientTable::count(ClientState state) const {
   std::size_t n = 0;
   for (const auto& [id, e] : entries_) n += e.state == state ? 1 : 0;
   return n;
+}
+
+std::vector<ClientState> ClientTable::replica_states(std::size_t replicas) const {
+  std::vector<ClientEntry> all = entries();
+  while (all.size() > replicas) {
+    auto off = std::find_if(all.begin(), all.end(),
+                            [](const ClientEntry& e) { return e.state == ClientState::offline; });
+    if (off == all.end()) break;
+    all.erase(off);
+  }
+  std::vector<ClientState> out;
+  out.reserve(all.size());
+  for (const ClientEntry& e : all) out.push_back(e.state);
+  return out;
 }
 
 std::vector<std::string> ClientTable::describe() const {

@@ -36,6 +36,10 @@ class ClientTable {
   [[nodiscard]] std::size_t count(ClientState state) const;
   // "client 3 127.0.0.1:5312 online seq=812 hash=0x..." per entry, for logs and the GUI.
   [[nodiscard]] std::vector<std::string> describe() const;
+  // One state per replica for the GUI's lights: the entries by client id, less the
+  // offline ones that a rejoin replaced (a replica that comes back gets a new client
+  // id), oldest first, until there are no more than `replicas`.
+  [[nodiscard]] std::vector<ClientState> replica_states(std::size_t replicas) const;
 
  private:
   std::map<std::uint32_t, ClientEntry> entries_;  // ordered: stable listing

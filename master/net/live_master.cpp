@@ -13,7 +13,9 @@
 #include <optional>
 #include <random>
 
+#include "base/json.h"
 #include "master/master_replay.h"
+#include "protocol/bytes.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
@@ -390,6 +392,53 @@ class LiveMaster {
 };
 
 }  // namespace
+
+record::CaptureInfo session_capture_info(const LiveMasterOptions& o, std::string config_toml) {
+  const std::string tracking = o.tracking_host + ":" + std::to_string(o.tracking_port);
+  record::CaptureInfo info;
+  info.session_name = "imc-master " + tracking;
+  info.source = "imc-master --tracking " + tracking;
+  info.config_toml = std::move(config_toml);
+  info.quality_edge_length_m = o.core.quality_edge_length_m;
+  info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
+  info.start_utc = record::format_utc(o.session_start);
+  info.await_button = o.core.await_button;
+  return info;
+}
+
+void record_session(record::SessionFiles& files, LiveMasterHooks& hooks) {
+  hooks.on_input = [&files](std::uint64_t t, bool timeout, const std::string& line) {
+    files.on_input(t, timeout, line);
+  };
+  hooks.on_operator = [&files](const record::InputEvent& e) { files.on_operator(e); };
+  hooks.on_command = [&files](const protocol::Command& c, std::uint64_t post) {
+    files.on_command(c, post);
+  };
+}
+
+std::string result_json(const LiveMasterResult& r) {
+  const auto& t = r.tracking;
+  const auto& b = r.broadcast;
+  auto number = [](const char* key, std::uint64_t v) {
+    return std::string("\"") + key + "\":" + std::to_string(v) + ",";
+  };
+  std::string s = "{";
+  s += number("seq", r.seq);
+  s += "\"hash\":\"" + protocol::hex64(r.hash) + "\",";
+  s += number("commands", r.commands) + number("input_frames", r.input_frames);
+  s += number("tracking_replies", t.replies) + number("tracking_timeouts", t.timeouts);
+  s += number("tracking_malformed", t.malformed) + number("tracking_connections", t.connections);
+  s += number("commands_sent", b.commands_sent) + number("snapshots_sent", b.snapshots_sent);
+  s += number("divergence_reports", b.divergence_reports);
+  s += number("rejected_handshakes", b.rejected_handshakes);
+  s += number("protocol_violations", b.protocol_violations);
+  s += number("dropped_stuck", b.dropped_stuck) + number("admitted", b.admitted);
+  s += number("sync_sent", r.sync_sent);
+  s += "\"stop_reason\":" + base::json_string(r.stop_reason) + ",\"clients\":[";
+  for (std::size_t i = 0; i < r.clients.size(); ++i)
+    s += (i ? "," : "") + base::json_string(r.clients[i]);
+  return s + "]}\n";
+}
 
 base::Status run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
                              LiveMasterResult& result) {

@@ -19,6 +19,7 @@
 #include "protocol/tracking.h"
 #include "record/capture.h"
 #include "record/lockstep.h"
+#include "record/session_files.h"
 
 namespace imc::master::net {
 
@@ -102,6 +103,19 @@ struct LiveMasterResult {
   std::vector<std::string> clients;  // the client table at exit
   std::string stop_reason;
 };
+
+// The capture header of the session `options` runs (imc-master --record): its name and
+// source from the tracking server, the room configuration as text, quality, rate, start
+// time and the joystick prompt (the window decides about it before the capture opens).
+[[nodiscard]] record::CaptureInfo session_capture_info(const LiveMasterOptions& options,
+                                                       std::string config_toml);
+
+// Hooks that stream every tracking event, operator input and command into `files`
+// (imc-master --record / --command-log); the other hooks stay as they are.
+void record_session(record::SessionFiles& files, LiveMasterHooks& hooks);
+
+// The counters of a finished session as one JSON object and a newline (--json).
+[[nodiscard]] std::string result_json(const LiveMasterResult& r);
 
 // Runs until exit-after, a signal, or a fatal start error (the listening socket, the
 // tracking connection: "tracking: <reason>").

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include "master/gui/master_window.h"
 #include "master/master_core.h"
 
 namespace imc::master::gui {
@@ -82,6 +83,22 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
   REQUIRE(off.commands.size() == 1);
   REQUIRE(core.submit(std::move(off.commands[0])));
   CHECK_FALSE(core.scene().state().debug_mesh);
+}
+
+TEST_CASE("master window: the figures logged at exit") {
+  MasterWindowStats s;
+  CHECK(describe(s, "audio off") ==
+        "window: 0 frames, mean 0.00 ms; 0 clicks, 0 chimes (audio off); 0 screenshots, 0 "
+        "thumbnails");
+  s.frames = 4;
+  s.total_frame_ms = 66.9;
+  s.clicks = 3;
+  s.chimes = 2;
+  s.screenshots = 1;
+  s.thumbnails = 5;
+  CHECK(describe(s, "OpenAL Soft") ==
+        "window: 4 frames, mean 16.73 ms; 3 clicks, 2 chimes (OpenAL Soft); 1 screenshots, 5 "
+        "thumbnails");
 }
 
 }  // namespace imc::master::gui
