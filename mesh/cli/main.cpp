@@ -27,10 +27,13 @@ void add_file_options(CLI::App* cmd, FileOptions& o) {
   cmd->add_flag("--json", o.json, "print one JSON object");
 }
 
-int print(const Output& o) {
-  std::fputs(o.out.c_str(), stdout);
-  std::fputs(o.err.c_str(), stderr);
-  return o.status;
+int print(const imc::base::Result<Output>& o) {
+  if (!o) {
+    std::fprintf(stderr, "imc-mesh: %s\n", o.error().message().c_str());
+    return 1;
+  }
+  std::fputs(o->text.c_str(), stdout);
+  return o->valid ? 0 : 1;
 }
 
 }  // namespace

@@ -18,15 +18,12 @@ namespace imc::mesh::commands {
 
 namespace {
 
-Output fail(const std::string& message) {
-  return Output{1, "", "imc-mesh: " + message + "\n"};
-}
-Output fail(const base::Error& error) {
-  return fail(error.message());
+base::Error refused(std::string why) {
+  return base::Error{base::ErrorKind::invalid_argument, "", {}, std::move(why)};
 }
 
-Output report(const Report& r, bool json, bool ok) {
-  return Output{ok ? 0 : 1, r.text(json), ""};
+base::Result<Output> report(const Report& r, bool json, bool valid) {
+  return Output{r.text(json), valid};
 }
 
 ImportOptions import_options(const FileOptions& in) {
@@ -52,9 +49,9 @@ std::string printed(const char* format, double value) {
 
 }  // namespace
 
-Output info(const FileOptions& in) {
+base::Result<Output> info(const FileOptions& in) {
   base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   Report r;
   r.add_text("file", in.path);
   const bool ok = describe(m->mesh, r);
@@ -62,9 +59,9 @@ Output info(const FileOptions& in) {
   return report(r, in.json, ok);
 }
 
-Output validate_file(const FileOptions& in) {
+base::Result<Output> validate_file(const FileOptions& in) {
   base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   const ValidationReport v = validate(m->mesh);
   Report r;
   r.add_text("file", in.path);
@@ -73,24 +70,24 @@ Output validate_file(const FileOptions& in) {
   return report(r, in.json, v.ok());
 }
 
-Output hash(const FileOptions& in) {
+base::Result<Output> hash(const FileOptions& in) {
   base::Result<Imported> m = import_mesh_file(in.path, import_options(in));
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   const std::string h = hash_text(full_state_hash(m->mesh));
-  if (!in.json) return Output{0, h + "\n", ""};
+  if (!in.json) return Output{h + "\n", true};
   Report r;
   r.add_text("file", in.path);
   r.add_text("hash", h);
   return report(r, true, true);
 }
 
-Output convert(const ConvertOptions& o) {
+base::Result<Output> convert(const ConvertOptions& o) {
   base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
-  if (!format) return fail(format.error());
+  if (!format) return std::move(format).error();
   base::Result<Imported> m = import_mesh_file(o.in.path, import_options(o.in));
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   base::Result<std::size_t> written = write_mesh_file(m->mesh, o.out_path, *format);
-  if (!written) return fail(written.error());
+  if (!written) return std::move(written).error();
   Report r;
   r.add_text("file", o.out_path);
   r.add("bytes", *written);
@@ -99,19 +96,19 @@ Output convert(const ConvertOptions& o) {
   return report(r, o.in.json, ok);
 }
 
-Output remesh_file(const RemeshOptions& o) {
+base::Result<Output> remesh_file(const RemeshOptions& o) {
   if (!(o.edge_length > 0.0f) || o.edge_length > 1e6f) {
-    return fail("--edge-length must be in (0, 1e6], got " +
-                printed("%g", static_cast<double>(o.edge_length)));
+    return refused("--edge-length must be in (0, 1e6], got " +
+                   printed("%g", static_cast<double>(o.edge_length)));
   }
   if (o.iterations > kMaxIterations) {
-    return fail("--iterations must be at most " + std::to_string(kMaxIterations) + ", got " +
-                std::to_string(o.iterations));
+    return refused("--iterations must be at most " + std::to_string(kMaxIterations) + ", got " +
+                   std::to_string(o.iterations));
   }
   base::Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
-  if (!format) return fail(format.error());
+  if (!format) return std::move(format).error();
   base::Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   const SurfaceProjector input(m->mesh);
   mesh::RemeshOptions ro;
   ro.project = !o.no_project;
@@ -119,7 +116,7 @@ Output remesh_file(const RemeshOptions& o) {
   const TessellationStats st = remesh(m->mesh, o.edge_length, o.iterations, ro);
   const SurfaceDistance dist = distance_to_surface(m->mesh, input);
   base::Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
-  if (!written) return fail(written.error());
+  if (!written) return std::move(written).error();
   Report r;
   r.add_text("file", o.io.out_path);
   r.add("splits", st.splits);
@@ -134,7 +131,7 @@ Output remesh_file(const RemeshOptions& o) {
   return report(r, o.io.in.json, ok);
 }
 
-Output primitive(const PrimitiveOptions& o) {
+base::Result<Output> primitive(const PrimitiveOptions& o) {
   const std::optional<Shape> shape = shape_from_name(o.name);
   if (!shape) {
     std::string names;
@@ -142,19 +139,19 @@ Output primitive(const PrimitiveOptions& o) {
       if (!names.empty()) names += ", ";
       names += shape_name(s);
     }
-    return fail("unknown primitive '" + o.name + "' (one of " + names + ")");
+    return refused("unknown primitive '" + o.name + "' (one of " + names + ")");
   }
   TessellationParams params;
   params.edge_length = o.edge_length;
   base::Result<Mesh> m = make_primitive(*shape, o.radius, glm::vec3(0.0f), params);
-  if (!m) return fail(m.error());
+  if (!m) return std::move(m).error();
   Report r;
   r.add_text("primitive", o.name);
   if (!o.out_path.empty()) {
     base::Result<FileFormat> format = output_format(o.out_path, o.ascii);
-    if (!format) return fail(format.error());
+    if (!format) return std::move(format).error();
     base::Result<std::size_t> written = write_mesh_file(*m, o.out_path, *format);
-    if (!written) return fail(written.error());
+    if (!written) return std::move(written).error();
     r.add_text("file", o.out_path);
   }
   const bool ok = describe(*m, r);

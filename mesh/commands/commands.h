@@ -1,7 +1,8 @@
 // imc-mesh's subcommands (info, validate, hash, convert, remesh, primitive; see
 // docs/mesh_files.md) as functions of their options: each reads and writes the mesh
-// files it names and returns the text for stdout (a report, or --json's one object),
-// the message for stderr and the exit status (0 ok, 1 bad input or an invalid mesh).
+// files it names and returns the text for stdout (a report, or --json's one object) and
+// whether the mesh is valid, or the error that stopped it (the program prints
+// "imc-mesh: <message>"; exit status 1 for both an error and an invalid mesh).
 // mesh/cli only parses the flags into these options. Single-threaded; not on the
 // replicated path.
 #pragma once
@@ -9,12 +10,13 @@
 #include <cstdint>
 #include <string>
 
+#include "base/error.h"
+
 namespace imc::mesh::commands {
 
 struct Output {
-  int status = 0;
-  std::string out;  // stdout
-  std::string err;  // stderr: "imc-mesh: <message>\n" when the command failed
+  std::string text;   // stdout
+  bool valid = true;  // false: the mesh violates an invariant (the report lists them)
 };
 
 struct FileOptions {
@@ -26,16 +28,16 @@ struct FileOptions {
   bool json = false;
 };
 
-[[nodiscard]] Output info(const FileOptions& in);
-[[nodiscard]] Output validate_file(const FileOptions& in);
-[[nodiscard]] Output hash(const FileOptions& in);
+[[nodiscard]] base::Result<Output> info(const FileOptions& in);
+[[nodiscard]] base::Result<Output> validate_file(const FileOptions& in);
+[[nodiscard]] base::Result<Output> hash(const FileOptions& in);
 
 struct ConvertOptions {
   FileOptions in;
   std::string out_path;
   bool ascii = false;  // PLY output as ascii instead of binary_little_endian
 };
-[[nodiscard]] Output convert(const ConvertOptions& o);
+[[nodiscard]] base::Result<Output> convert(const ConvertOptions& o);
 
 struct RemeshOptions {
   ConvertOptions io;
@@ -44,7 +46,7 @@ struct RemeshOptions {
   bool no_project = false;       // skip the projection onto the input after each round
 };
 inline constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
-[[nodiscard]] Output remesh_file(const RemeshOptions& o);
+[[nodiscard]] base::Result<Output> remesh_file(const RemeshOptions& o);
 
 struct PrimitiveOptions {
   std::string name;
@@ -54,6 +56,6 @@ struct PrimitiveOptions {
   bool ascii = false;
   bool json = false;
 };
-[[nodiscard]] Output primitive(const PrimitiveOptions& o);
+[[nodiscard]] base::Result<Output> primitive(const PrimitiveOptions& o);
 
 }  // namespace imc::mesh::commands

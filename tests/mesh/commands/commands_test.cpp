@@ -1,5 +1,5 @@
 // imc-mesh's subcommands (mesh/commands/commands.h): the exact report of a known mesh
-// (text and JSON), the state hash, conversions that keep it, and the message of each
+// (text and JSON), the state hash, conversions that keep it, and the error of each
 // refused input.
 #include "mesh/commands/commands.h"
 
@@ -30,16 +30,17 @@ FileOptions file(const std::string& name, bool json = false) {
 }  // namespace
 
 TEST_CASE("mesh commands: info reports counts, topology, validation, hash and the import") {
-  const Output text = info(file("cube.ply"));
-  CHECK(text.status == 0);
-  CHECK(text.err.empty());
-  CHECK(text.out == "file: " + kData +
-                        "cube.ply\nvertices: 8\nfaces: 12\nedges: 18\nborder_loops: 0\n"
-                        "sharp_edges: 12\nvalidate: ok\nhash: 82695c3f358d35f2\n"
-                        "merged_vertices: 16\ndropped_faces: 0\nflipped_faces: 0\n"
-                        "split_vertices: 0\nremoved_vertices: 0\nscale: 1\n");
-  const Output json = info(file("cube.ply", true));
-  CHECK(json.out ==
+  const auto text = info(file("cube.ply"));
+  REQUIRE(text.ok());
+  CHECK(text->valid);
+  CHECK(text->text == "file: " + kData +
+                          "cube.ply\nvertices: 8\nfaces: 12\nedges: 18\nborder_loops: 0\n"
+                          "sharp_edges: 12\nvalidate: ok\nhash: 82695c3f358d35f2\n"
+                          "merged_vertices: 16\ndropped_faces: 0\nflipped_faces: 0\n"
+                          "split_vertices: 0\nremoved_vertices: 0\nscale: 1\n");
+  const auto json = info(file("cube.ply", true));
+  REQUIRE(json.ok());
+  CHECK(json->text ==
         "{\"file\":\"" + kData +
             "cube.ply\",\"vertices\":8,\"faces\":12,\"edges\":18,\"border_loops\":0,"
             "\"sharp_edges\":12,\"validate\":\"ok\",\"hash\":\"82695c3f358d35f2\","
@@ -47,45 +48,44 @@ TEST_CASE("mesh commands: info reports counts, topology, validation, hash and th
             "\"split_vertices\":0,\"removed_vertices\":0,\"scale\":1,\"warning\":[]}\n");
 }
 
-TEST_CASE("mesh commands: a malformed file is one message on stderr and exit status 1") {
-  const Output o = info(file("broken.obj"));
-  CHECK(o.status == 1);
-  CHECK(o.out.empty());
-  CHECK(o.err == "imc-mesh: " + kData + "broken.obj:5: face index 4 out of range (3 vertices)\n");
-  CHECK(validate_file(file("broken.obj")).err == o.err);
-  CHECK(hash(file("broken.obj")).err == o.err);
+TEST_CASE("mesh commands: a malformed file is the importer's error, naming file and line") {
+  const auto o = info(file("broken.obj"));
+  REQUIRE_FALSE(o.ok());
+  CHECK(o.error().message() == kData + "broken.obj:5: face index 4 out of range (3 vertices)");
+  CHECK(validate_file(file("broken.obj")).error() == o.error());
+  CHECK(hash(file("broken.obj")).error() == o.error());
 }
 
 TEST_CASE("mesh commands: hash, and convert to PLY and back keeps the hash") {
-  const Output h = hash(file("cube.obj"));
-  CHECK(h.status == 0);
-  REQUIRE(h.out.size() == 17);  // 16 hex digits and the newline
-  CHECK(hash(file("cube.obj", true)).out ==
-        "{\"file\":\"" + kData + "cube.obj\",\"hash\":\"" + h.out.substr(0, 16) + "\"}\n");
+  const auto h = hash(file("cube.obj"));
+  REQUIRE(h.ok());
+  REQUIRE(h->text.size() == 17);  // 16 hex digits and the newline
+  CHECK(hash(file("cube.obj", true))->text ==
+        "{\"file\":\"" + kData + "cube.obj\",\"hash\":\"" + h->text.substr(0, 16) + "\"}\n");
   for (const bool ascii : {false, true}) {
     ConvertOptions c;
     c.in = file("cube.obj");
     c.out_path = scratch(ascii ? "cube_ascii.ply" : "cube.ply");
     c.ascii = ascii;
-    const Output converted = convert(c);
-    CHECK(converted.status == 0);
-    CHECK(converted.out.find("hash: " + h.out.substr(0, 16) + "\n") != std::string::npos);
+    const auto converted = convert(c);
+    REQUIRE(converted.ok());
+    CHECK(converted->valid);
+    CHECK(converted->text.find("hash: " + h->text.substr(0, 16) + "\n") != std::string::npos);
     FileOptions back;
     back.path = c.out_path;
-    CHECK(hash(back).out == h.out);
+    CHECK(hash(back)->text == h->text);
   }
   ConvertOptions bad;
   bad.in = file("cube.obj");
   bad.out_path = scratch("cube.stl");
-  const Output refused = convert(bad);
-  CHECK(refused.status == 1);
-  CHECK(refused.err.rfind("imc-mesh: ", 0) == 0);
+  CHECK_FALSE(convert(bad).ok());
 }
 
 TEST_CASE("mesh commands: validate lists no violations of a valid mesh") {
-  const Output o = validate_file(file("cube.ply", true));
-  CHECK(o.status == 0);
-  CHECK(o.out == "{\"file\":\"" + kData + "cube.ply\",\"validate\":\"ok\",\"violation\":[]}\n");
+  const auto o = validate_file(file("cube.ply", true));
+  REQUIRE(o.ok());
+  CHECK(o->valid);
+  CHECK(o->text == "{\"file\":\"" + kData + "cube.ply\",\"validate\":\"ok\",\"violation\":[]}\n");
 }
 
 TEST_CASE("mesh commands: remesh refuses bad parameters before reading anything") {
@@ -93,30 +93,28 @@ TEST_CASE("mesh commands: remesh refuses bad parameters before reading anything"
   r.io.in.path = "/nonexistent/x.obj";
   r.io.out_path = scratch("out.ply");
   r.edge_length = 0.0f;
-  CHECK(remesh_file(r).err == "imc-mesh: --edge-length must be in (0, 1e6], got 0\n");
+  CHECK(remesh_file(r).error().message() == "--edge-length must be in (0, 1e6], got 0");
   r.edge_length = 0.1f;
   r.iterations = kMaxIterations + 1;
-  CHECK(remesh_file(r).err == "imc-mesh: --iterations must be at most 100, got 101\n");
+  CHECK(remesh_file(r).error().message() == "--iterations must be at most 100, got 101");
   r.iterations = 1;
   r.io.in = file("cube.ply");
-  const Output done = remesh_file(r);
-  CHECK(done.status == 0);
-  CHECK(done.out.find("validate: ok\n") != std::string::npos);
-  CHECK(done.out.rfind("file: " + r.io.out_path + "\nsplits: ", 0) == 0);
+  const auto done = remesh_file(r);
+  REQUIRE(done.ok());
+  CHECK(done->text.find("validate: ok\n") != std::string::npos);
+  CHECK(done->text.rfind("file: " + r.io.out_path + "\nsplits: ", 0) == 0);
 }
 
 TEST_CASE("mesh commands: a primitive by name, an unknown name lists the known ones") {
   PrimitiveOptions p;
   p.name = "sphere";
   p.edge_length = 0.04f;
-  const Output sphere = primitive(p);
-  CHECK(sphere.status == 0);
-  CHECK(sphere.out.rfind("primitive: sphere\nvertices: ", 0) == 0);
-  CHECK(sphere.out.find("validate: ok\n") != std::string::npos);
+  const auto sphere = primitive(p);
+  REQUIRE(sphere.ok());
+  CHECK(sphere->valid);
+  CHECK(sphere->text.rfind("primitive: sphere\nvertices: ", 0) == 0);
+  CHECK(sphere->text.find("validate: ok\n") != std::string::npos);
   p.name = "tetra";
-  const Output unknown = primitive(p);
-  CHECK(unknown.status == 1);
-  CHECK(unknown.err ==
-        "imc-mesh: unknown primitive 'tetra' (one of sphere, cube, cylinder, cone, pyramid, "
-        "landscape)\n");
+  CHECK(primitive(p).error().message() ==
+        "unknown primitive 'tetra' (one of sphere, cube, cylinder, cone, pyramid, landscape)");
 }
