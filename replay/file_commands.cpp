@@ -216,8 +216,11 @@ int chain(const ChainOptions& o, std::FILE* out) {
   auto capture = load_capture(o.path, status);
   if (!capture) return status;
   if (!o.input) {
-    const auto lines = master_chain(*capture, status);
-    if (!lines) return status;
+    const auto lines = master_chain(*capture);
+    if (!lines) {
+      log(Level::error, lines.error().message());
+      return kExitUsage;
+    }
     for (const std::string& line : *lines) std::fprintf(out, "%s\n", line.c_str());
     return status;
   }
@@ -259,8 +262,11 @@ int verify(const VerifyOptions& o, std::FILE* out) {
                                    : expected_text.find("\nfinal ") != std::string::npos ||
                                          expected_text.rfind("final ", 0) == 0;
   if (wants_final) {
-    const auto lines = master_chain(*capture, status);
-    if (!lines) return status;
+    const auto lines = master_chain(*capture);
+    if (!lines) {
+      log(Level::error, lines.error().message());
+      return kExitUsage;
+    }
     computed.push_back(lines->back());
   }
   if (!o.write) return compare_hashes(o, hash_path, expected_text, computed, out);
@@ -277,13 +283,9 @@ int verify(const VerifyOptions& o, std::FILE* out) {
   return kExitOk;
 }
 
-std::optional<std::vector<std::string>> master_chain(const record::Capture& capture, int& status) {
+base::Result<std::vector<std::string>> master_chain(const record::Capture& capture) {
   auto run = master::run_master(capture);
-  if (!run) {
-    log(Level::error, run.error().message());
-    status = kExitUsage;
-    return std::nullopt;
-  }
+  if (!run) return std::move(run).error();
   std::vector<std::string> lines;
   std::uint64_t seq = 0;
   for (const record::LogEntry& e : run.value().log) {

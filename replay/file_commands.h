@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "record/capture.h"
 #include "replay/log.h"
 
@@ -52,8 +53,7 @@ int verify(const VerifyOptions& o, std::FILE* out);
 [[nodiscard]] std::string hash_path_of(const std::string& capture_path);
 
 // "seq N NAME 0x..." per command of the master's log for `capture`, then "final seq=N
-// hash=0x..."; nullopt (logged, status kExitUsage) when the capture cannot run.
-[[nodiscard]] std::optional<std::vector<std::string>> master_chain(const record::Capture& capture,
-                                                                   int& status);
+// hash=0x..."; the error when the capture cannot run (run_master's).
+[[nodiscard]] base::Result<std::vector<std::string>> master_chain(const record::Capture& capture);
 
 }  // namespace imc::replay
