@@ -24,9 +24,9 @@ constexpr Named kNames[] = {
     {CorruptionKind::gallery, "gallery"},
 };
 
-protocol::Status nothing(std::string_view what) {
-  return protocol::Error{protocol::ErrorKind::bad_value, "corruption", {}, std::string(what),
-                         "something to corrupt",         "none"};
+base::Status nothing(std::string_view what) {
+  return base::Error{base::ErrorKind::bad_value, "corruption",           {},
+                     std::string(what),          "something to corrupt", "none"};
 }
 
 float flip_low_bit(float f) {
@@ -95,18 +95,17 @@ std::optional<CorruptionKind> parse_corruption(std::string_view name) {
   return std::nullopt;
 }
 
-protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
+base::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
   auto error = [&](std::uint64_t at, const char* field, std::string expected,
                    std::string_view got) {
-    return protocol::Error{protocol::ErrorKind::bad_value,
-                           "corrupt-at",
-                           base::at_offset(at),
-                           field,
-                           std::move(expected),
-                           std::string(got)};
+    return base::Error{base::ErrorKind::bad_value, "corrupt-at",    base::at_offset(at), field,
+                       std::move(expected),        std::string(got)};
   };
   const std::size_t colon = text.find(':');
-  if (colon == std::string_view::npos) return error(0, "SEQ:WHAT", "a ':'", text);
+  if (colon == std::string_view::npos) {  // the whole text is at fault, no one place
+    return base::Error{base::ErrorKind::bad_value, "corrupt-at", {}, "", "SEQ:WHAT",
+                       std::string(text)};
+  }
   const std::string_view seq_text = text.substr(0, colon);
   std::uint64_t seq = 0;
   const auto [end, ec] = std::from_chars(seq_text.data(), seq_text.data() + seq_text.size(), seq);
@@ -123,7 +122,7 @@ protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text) {
   return CorruptAt{seq, *kind};
 }
 
-protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) {
+base::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) {
   mesh::Mesh& m = scene.mutable_mesh_for_corruption();
   ModellerState& s = scene.mutable_state_for_corruption();
   switch (kind) {
@@ -133,7 +132,7 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       glm::vec3 p = m.position(*v);
       p[static_cast<int>(salt % 3)] = flip_low_bit(p[static_cast<int>(salt % 3)]);
       m.set_position(*v, p);
-      return protocol::Ok{};
+      return base::Ok{};
     }
     case CorruptionKind::colour: {
       auto v = near_vertex(scene, salt);
@@ -141,7 +140,7 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       glm::vec4 c = m.color(*v);
       c[static_cast<int>(salt % 4)] = flip_low_bit(c[static_cast<int>(salt % 4)]);
       m.set_color(*v, c);
-      return protocol::Ok{};
+      return base::Ok{};
     }
     case CorruptionKind::freelist: {
       // Takes two slots off the vertex free list (or new ones) and frees them in the
@@ -150,11 +149,11 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       const mesh::VertexId b = m.new_vertex();
       m.delete_vertex(a);
       m.delete_vertex(b);
-      return protocol::Ok{};
+      return base::Ok{};
     }
     case CorruptionKind::radius:
       s.cursor_radius_m = flip_low_bit(s.cursor_radius_m);
-      return protocol::Ok{};
+      return base::Ok{};
     case CorruptionKind::far_vertex: {
       auto a = anchor(scene);
       if (!a) return nothing("far-vertex");
@@ -162,22 +161,22 @@ protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt) 
       glm::vec3 p = m.position(v);
       p.x = flip_low_bit(p.x);
       m.set_position(v, p);
-      return protocol::Ok{};
+      return base::Ok{};
     }
     case CorruptionKind::edit_mode:
       s.edit_mode =
           static_cast<protocol::EditMode>((static_cast<int>(s.edit_mode) + 1 + salt % 2) % 3);
-      return protocol::Ok{};
+      return base::Ok{};
     case CorruptionKind::drag:
       s.drag.dragging = !s.drag.dragging;
-      return protocol::Ok{};
+      return base::Ok{};
     case CorruptionKind::info:
       s.info.text += "!";
-      return protocol::Ok{};
+      return base::Ok{};
     case CorruptionKind::gallery:
       if (s.gallery.empty()) return nothing("gallery");
       s.gallery[salt % s.gallery.size()].name += "!";
-      return protocol::Ok{};
+      return base::Ok{};
   }
   return nothing("kind");
 }

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "protocol/error.h"
+#include "base/error.h"
 #include "replica/scene.h"
 
 namespace imc::replica {
@@ -37,13 +37,14 @@ struct CorruptAt {
   CorruptionKind kind = CorruptionKind::vertex;
   bool operator==(const CorruptAt&) const = default;
 };
-// "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault, e.g.
+// "1832:far-vertex" -> {1832, far_vertex}; errors name the part at fault and where it
+// starts, e.g.
 // "corrupt-at at offset 5: kind: expected
 // vertex|colour|freelist|radius|far-vertex|edit-mode|drag|info|gallery, got bits".
-[[nodiscard]] protocol::Result<CorruptAt> parse_corrupt_at(std::string_view text);
+[[nodiscard]] base::Result<CorruptAt> parse_corrupt_at(std::string_view text);
 
 // Changes the Scene (and so its hash). `salt` picks among candidates. Errors when the
 // Scene has nothing of that kind to corrupt (e.g. vertex on an empty mesh).
-protocol::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt = 0);
+base::Status corrupt(Scene& scene, CorruptionKind kind, std::uint64_t salt = 0);
 
 }  // namespace imc::replica

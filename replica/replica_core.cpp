@@ -16,7 +16,7 @@ void ReplicaCore::receive(protocol::Command command) {
   queue_.push_back(std::move(command));
 }
 
-protocol::Status ReplicaCore::receive_bytes(std::span<const std::uint8_t> bytes) {
+base::Status ReplicaCore::receive_bytes(std::span<const std::uint8_t> bytes) {
   decoder_.feed(bytes);
   while (auto next = decoder_.next()) {
     if (!next->ok()) {
@@ -33,7 +33,7 @@ protocol::Status ReplicaCore::receive_bytes(std::span<const std::uint8_t> bytes)
     }
     receive(std::move(command.value()));
   }
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 void ReplicaCore::reset_stream() {
@@ -126,7 +126,7 @@ void ReplicaCore::restore(const protocol::Snapshot& snapshot) {
     log_.push_back("snapshot refused: " + why);
     request_snapshot();
   };
-  const protocol::Status decoded =
+  const base::Status decoded =
       protocol::decode_snapshot_into(snapshot.blob, options_.limits, restore_buffer_);
   if (!decoded) return refuse(decoded.error().message());
   const protocol::SnapshotContents& contents = restore_buffer_;

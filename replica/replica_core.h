@@ -54,7 +54,7 @@ class ReplicaCore {
   // Feeds raw stream bytes (frames, protocol/frame.h) cut anywhere. An undecodable
   // frame or command is logged and counted; a broken framing makes the stream
   // unusable, so it returns the error and the program reconnects (reset_stream()).
-  protocol::Status receive_bytes(std::span<const std::uint8_t> bytes);
+  base::Status receive_bytes(std::span<const std::uint8_t> bytes);
   void reset_stream();
 
   // Applies the next queued command; false when the queue is empty.

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "mesh/mesh.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 #include "replica/scene_state.h"
 #include "replica/validation.h"
 
@@ -72,13 +72,13 @@ class Scene {
   // never a crash or a half-built Scene. The mesh's hash chunks are taken from the
   // bytes while decoding (mesh::deserialize), so hash() right after it verifies the
   // restored state against the bytes received at the cost of the manifest only.
-  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes);
+  [[nodiscard]] static base::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes);
   // The same, decoding the mesh into `spare`'s mesh memory (mesh::deserialize with a
   // spare); `spare` is consumed either way.
-  [[nodiscard]] static protocol::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes,
-                                                          Scene&& spare);
+  [[nodiscard]] static base::Result<Scene> from_bytes(std::span<const std::uint8_t> bytes,
+                                                      Scene&& spare);
   // Hash of canonical bytes without building a Scene (equals from_bytes(b).hash()).
-  [[nodiscard]] static protocol::Result<std::uint64_t> hash_of_bytes(
+  [[nodiscard]] static base::Result<std::uint64_t> hash_of_bytes(
       std::span<const std::uint8_t> bytes);
 
   // Test-only access for replica/corruption.cpp (deliberate divergences). Each call

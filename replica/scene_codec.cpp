@@ -200,7 +200,7 @@ void modeller_fields(S& s, ModellerState& m) {
     std::uint32_t n = 0;
     if (!s.count("gallery", n, 12)) return;
     if (n == 0 || n > kGallerySaves) {
-      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery",
+      s.fail_at(at, base::ErrorKind::bad_value, "gallery",
                 "1.." + std::to_string(kGallerySaves) + " entries", std::to_string(n));
       return;
     }
@@ -261,9 +261,9 @@ protocol::Limits section_limits() {
   return l;
 }
 
-protocol::Error scene_error(protocol::ErrorKind kind, std::uint64_t offset, std::string field,
-                            std::string expected, std::string got) {
-  return protocol::Error{
+base::Error scene_error(base::ErrorKind kind, std::uint64_t offset, std::string field,
+                        std::string expected, std::string got) {
+  return base::Error{
       kind,          "scene", base::at_offset(offset), std::move(field), std::move(expected),
       std::move(got)};
 }
@@ -275,8 +275,8 @@ struct Sections {
   std::size_t creation_at = 0, modeller_at = 0, mesh_at = 0;
 };
 
-protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
-  using protocol::ErrorKind;
+base::Result<Sections> split(std::span<const std::uint8_t> b) {
+  using base::ErrorKind;
   if (b.size() < kSceneHeaderBytes) {
     return scene_error(ErrorKind::truncated_header, 0, "scene header",
                        std::to_string(kSceneHeaderBytes), std::to_string(b.size()));
@@ -315,11 +315,10 @@ protocol::Result<Sections> split(std::span<const std::uint8_t> b) {
 
 // Every id the modeller state holds must name a live mesh element, so a corrupt
 // snapshot can never make a later command index out of range.
-std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mesh& mesh,
-                                         std::size_t at) {
+base::Status check_ids(const ModellerState& m, const mesh::Mesh& mesh, std::size_t at) {
   const std::uint32_t slots = mesh.vertex_slots();
   auto bad = [&](const std::string& field, std::uint32_t id) {
-    return scene_error(protocol::ErrorKind::bad_value, at, field,
+    return scene_error(base::ErrorKind::bad_value, at, field,
                        "a vertex id < " + std::to_string(slots), std::to_string(id));
   };
   const mesh::DragSelection& sel = m.drag.selection;
@@ -337,11 +336,19 @@ std::optional<protocol::Error> check_ids(const ModellerState& m, const mesh::Mes
     }
   }
   if (m.pipes.drawing && m.pipes.active.pipe >= m.pipes.set.pipes.size()) {
-    return scene_error(protocol::ErrorKind::bad_value, at, "pipe_active",
+    return scene_error(base::ErrorKind::bad_value, at, "pipe_active",
                        "< " + std::to_string(m.pipes.set.pipes.size()),
                        std::to_string(m.pipes.active.pipe));
   }
-  return std::nullopt;
+  return base::Ok{};
+}
+
+// The mesh decoder's own error, its offset counted from the start of the scene bytes:
+// "scene mesh at offset 1234: truncated body: need 20 bytes for vertices, 3 left".
+base::Error mesh_error(base::Error e, std::size_t mesh_at) {
+  e.shift_offset(mesh_at);
+  e.set_context("scene mesh");
+  return e;
 }
 
 }  // namespace
@@ -441,11 +448,11 @@ std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b)
   return cuts;
 }
 
-protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {
+base::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {
   return from_bytes(bytes, Scene{});
 }
 
-protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare) {
+base::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene&& spare) {
   mesh::Mesh spare_mesh = std::move(spare.mesh_);
   spare = Scene{};
   auto parts = split(bytes);
@@ -467,24 +474,18 @@ protocol::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, S
     if (!r.ok()) return r.error();
   }
   auto m = mesh::deserialize(s.mesh, std::move(spare_mesh));
-  if (!m) {
-    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
-                       m.error().message());
-  }
+  if (!m) return mesh_error(std::move(m).error(), s.mesh_at);
   scene.mesh_ = std::move(m.value());
-  if (auto e = check_ids(scene.state_, scene.mesh_, s.modeller_at)) return *e;
+  if (auto ids = check_ids(scene.state_, scene.mesh_, s.modeller_at); !ids) return ids.error();
   return scene;
 }
 
-protocol::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_t> bytes) {
+base::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_t> bytes) {
   auto parts = split(bytes);
   if (!parts) return parts.error();
   const Sections& s = parts.value();
   auto mesh_hash = mesh::hash_of_bytes(s.mesh);
-  if (!mesh_hash) {
-    return scene_error(protocol::ErrorKind::bad_value, s.mesh_at, "mesh", "canonical mesh bytes",
-                       mesh_hash.error().message());
-  }
+  if (!mesh_hash) return mesh_error(std::move(mesh_hash).error(), s.mesh_at);
   return manifest_hash(s.header.data(), XXH3_64bits(s.creation.data(), s.creation.size()),
                        XXH3_64bits(s.modeller.data(), s.modeller.size()), mesh_hash.value());
 }

@@ -5,9 +5,9 @@
 // replicated path (pure functions of their arguments, single-threaded).
 #pragma once
 
+#include "base/error.h"
 #include "mesh/mesh.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 #include "replica/scene_state.h"
 
 namespace imc::replica {

@@ -73,8 +73,7 @@ TEST_CASE("corruption: far-vertex changes a vertex the ACTION check does not loo
 TEST_CASE("corruption: --corrupt-at SEQ:WHAT") {
   CHECK(parse_corrupt_at("1832:far-vertex").value() == CorruptAt{1832, CorruptionKind::far_vertex});
   CHECK(parse_corrupt_at("7:color").value() == CorruptAt{7, CorruptionKind::colour});
-  CHECK(parse_corrupt_at("7").error().message() ==
-        "corrupt-at at offset 0: SEQ:WHAT: expected a ':', got 7");
+  CHECK(parse_corrupt_at("7").error().message() == "corrupt-at: expected SEQ:WHAT, got 7");
   CHECK(parse_corrupt_at("x1:vertex").error().message() ==
         "corrupt-at at offset 0: seq: expected a sequence number >= 1, got x1");
   CHECK(parse_corrupt_at("12:bits").error().message() ==

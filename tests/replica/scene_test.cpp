@@ -218,11 +218,19 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   b = good;
   b[28] = 7;
   CHECK(error_of(b) == "scene at offset 28: kind: expected 0..2, got 7");
-  // The mesh's own checks are reported with the scene offset of the mesh bytes.
+  // The mesh's own checks are reported as the mesh decoder words them, at their offset
+  // in the scene bytes.
   b = good;
   b.resize(b.size() - 1);
-  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes at offset ") !=
-        std::string::npos);
+  const std::size_t mesh_at = Scene::section_offsets(good).front();
+  const auto inner = mesh::deserialize(std::span(b).subspan(mesh_at));
+  REQUIRE_FALSE(inner.ok());
+  const std::string inner_text = inner.error().message();  // "mesh bytes at offset N: ..."
+  const std::size_t colon = inner_text.find(": ");
+  CHECK(error_of(b) == "scene mesh at offset " +
+                           std::to_string(mesh_at + inner.error().where().offset().value()) +
+                           inner_text.substr(colon));
+  CHECK(error_of(b).find(": truncated body: need ") != std::string::npos);
 }
 
 TEST_CASE("scene: from_bytes never crashes on truncations and bit flips") {
