@@ -26,24 +26,23 @@ using namespace imc;
 struct Gl {
   std::unique_ptr<render::GlContext> context;
   std::unique_ptr<render::ViewRenderer> renderer;
-  std::string error;
 };
 
-Gl& gl() {
-  static Gl g = [] {
-    Gl out;
-    auto c = render::GlContext::create({});
-    if (!c.context) {
-      out.error = c.error;
-      return out;
-    }
-    out.context = std::move(c.context);
-    auto r = render::ViewRenderer::create();
-    if (!r.renderer) out.error = r.error;
-    out.renderer = std::move(r.renderer);
-    return out;
-  }();
-  return g;
+base::Result<Gl> make_gl() {
+  auto c = render::GlContext::create({});
+  if (!c) return std::move(c).error();
+  auto r = render::ViewRenderer::create();
+  if (!r) return std::move(r).error();
+  return Gl{std::move(c.value()), std::move(r.value())};
+}
+
+// The one context of all benchmarks, or null after skipping `state` with the reason.
+Gl* gl(benchmark::State& state) {
+  static base::Result<Gl> g = make_gl();
+  if (g) return &g.value();
+  static const std::string why = g.error().message();
+  state.SkipWithError(why.c_str());
+  return nullptr;
 }
 
 // A wavy landscape of about `faces` triangles through the mesh API.
@@ -71,16 +70,14 @@ std::vector<render::ScreenGeometry> screens() {
       {"right", {1.65, 0.0, -1.65}, {1.65, 0.0, 1.65}, {1.65, 2.475, -1.65}, 1400, 1050},
       {"floor", {-1.65, 0.0, 0.825}, {1.65, 0.0, 0.825}, {-1.65, 0.0, -1.65}, 1400, 1050}};
   std::vector<render::ScreenGeometry> out;
-  for (const auto& c : cs) out.push_back(*render::screen_from_config(c).value);
+  for (const auto& c : cs) out.push_back(render::screen_from_config(c).value());
   return out;
 }
 
 void BM_EightViews(benchmark::State& state) {
-  Gl& g = gl();
-  if (!g.error.empty()) {
-    state.SkipWithError(g.error.c_str());
-    return;
-  }
+  Gl* const made = gl(state);
+  if (made == nullptr) return;
+  Gl& g = *made;
   g.context->make_current();
   const mesh::Mesh m = landscape(static_cast<int>(state.range(0)));
   render::MeshSurface surface;
@@ -98,7 +95,7 @@ void BM_EightViews(benchmark::State& state) {
         const glm::vec3 e = render::eye_position(f.view.head, eye, 0.065f);
         f.view_projection = *render::off_axis(s, e);
         f.eye = e;
-        fb.framebuffer->bind();
+        fb.value()->bind();
         g.renderer->draw(f);
       }
     }
@@ -110,11 +107,9 @@ void BM_EightViews(benchmark::State& state) {
 }
 
 void BM_SyncAfterLocalEdit(benchmark::State& state) {
-  Gl& g = gl();
-  if (!g.error.empty()) {
-    state.SkipWithError(g.error.c_str());
-    return;
-  }
+  Gl* const made = gl(state);
+  if (made == nullptr) return;
+  Gl& g = *made;
   g.context->make_current();
   mesh::Mesh m = landscape(static_cast<int>(state.range(0)));
   render::MeshSurface surface;
@@ -133,11 +128,9 @@ void BM_SyncAfterLocalEdit(benchmark::State& state) {
 }
 
 void BM_FullRebuild(benchmark::State& state) {
-  Gl& g = gl();
-  if (!g.error.empty()) {
-    state.SkipWithError(g.error.c_str());
-    return;
-  }
+  Gl* const made = gl(state);
+  if (made == nullptr) return;
+  Gl& g = *made;
   g.context->make_current();
   mesh::Mesh m = landscape(static_cast<int>(state.range(0)));
   render::MeshSurface surface;

@@ -74,35 +74,30 @@ std::unique_ptr<Audio> Audio::open(const std::string& device_name) {
   return a;
 }
 
-std::unique_ptr<Audio> Audio::open_loopback(int sample_rate, std::string* error) {
-  if (alcIsExtensionPresent(nullptr, "ALC_SOFT_loopback") != ALC_TRUE) {
-    if (error) *error = "audio: ALC_SOFT_loopback is not available";
-    return nullptr;
-  }
+base::Result<std::unique_ptr<Audio>> Audio::open_loopback(int sample_rate) {
+  const auto unavailable = [](std::string what) {
+    return base::Error{base::ErrorKind::unsupported, "audio", {}, std::move(what)};
+  };
+  if (alcIsExtensionPresent(nullptr, "ALC_SOFT_loopback") != ALC_TRUE)
+    return unavailable("ALC_SOFT_loopback is not available");
   auto open_fn = reinterpret_cast<LPALCLOOPBACKOPENDEVICESOFT>(
       alcGetProcAddress(nullptr, "alcLoopbackOpenDeviceSOFT"));
   auto supported = reinterpret_cast<LPALCISRENDERFORMATSUPPORTEDSOFT>(
       alcGetProcAddress(nullptr, "alcIsRenderFormatSupportedSOFT"));
   auto render_fn = alcGetProcAddress(nullptr, "alcRenderSamplesSOFT");
-  if (open_fn == nullptr || supported == nullptr || render_fn == nullptr) {
-    if (error) *error = "audio: loopback functions missing";
-    return nullptr;
-  }
+  if (open_fn == nullptr || supported == nullptr || render_fn == nullptr)
+    return unavailable("loopback functions missing");
   ALCdevice* d = open_fn(nullptr);
-  if (d == nullptr) {
-    if (error) *error = "audio: cannot open a loopback device";
-    return nullptr;
-  }
+  if (d == nullptr)
+    return base::Error{base::ErrorKind::io, "audio", {}, "cannot open a loopback device"};
   std::unique_ptr<Audio> a(new Audio());
   a->device_ = d;
   a->loopback_ = true;
   a->sample_rate_ = sample_rate;
   a->render_fn_ = reinterpret_cast<void*>(render_fn);
   if (supported(d, sample_rate, ALC_STEREO_SOFT, ALC_FLOAT_SOFT) != ALC_TRUE) {
-    if (error)
-      *error =
-          "audio: loopback cannot render stereo float at " + std::to_string(sample_rate) + " Hz";
-    return nullptr;
+    return unavailable("loopback cannot render stereo float at " + std::to_string(sample_rate) +
+                       " Hz");
   }
   const int attributes[] = {ALC_FORMAT_CHANNELS_SOFT,
                             ALC_STEREO_SOFT,
@@ -113,10 +108,8 @@ std::unique_ptr<Audio> Audio::open_loopback(int sample_rate, std::string* error)
                             ALC_HRTF_SOFT,
                             ALC_FALSE,
                             0};
-  if (!a->init_context(attributes)) {
-    if (error) *error = a->status_;
-    return nullptr;
-  }
+  if (!a->init_context(attributes))
+    return base::Error{base::ErrorKind::io, "audio", {}, "cannot create an OpenAL context"};
   return a;
 }
 

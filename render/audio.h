@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "base/error.h"
 #include "render/view_state.h"
 
 namespace imc::render {
@@ -27,8 +28,9 @@ class Audio {
   // the object is silent, has_device() is false and status() names the reason.
   static std::unique_ptr<Audio> open(const std::string& device_name = {});
   // An OpenAL Soft loopback device rendering stereo float at `sample_rate` into
-  // render(); null with *error set when ALC_SOFT_loopback is missing.
-  static std::unique_ptr<Audio> open_loopback(int sample_rate, std::string* error);
+  // render(); an error when ALC_SOFT_loopback is missing ("audio: ALC_SOFT_loopback is
+  // not available") or cannot render that format.
+  static base::Result<std::unique_ptr<Audio>> open_loopback(int sample_rate);
 
   ~Audio();
   Audio(const Audio&) = delete;

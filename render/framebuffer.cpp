@@ -7,14 +7,15 @@
 
 namespace imc::render {
 
-Framebuffer::Created Framebuffer::create(int width, int height) {
-  Created out;
+base::Result<std::unique_ptr<Framebuffer>> Framebuffer::create(int width, int height) {
   const std::string where = "framebuffer " + std::to_string(width) + "x" + std::to_string(height);
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
-    out.error = where + ": size outside 1.." + std::to_string(max_size);
-    return out;
+    return base::Error{base::ErrorKind::invalid_argument,
+                       where,
+                       {},
+                       "size outside 1.." + std::to_string(max_size)};
   }
   std::unique_ptr<Framebuffer> fb(new Framebuffer());
   fb->width_ = width;
@@ -34,11 +35,9 @@ Framebuffer::Created Framebuffer::create(int width, int height) {
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%04x", status);
-    out.error = where + ": status " + hex;
-    return out;
+    return base::Error{base::ErrorKind::unsupported, where, {}, std::string("status ") + hex};
   }
-  out.framebuffer = std::move(fb);
-  return out;
+  return fb;
 }
 
 Framebuffer::~Framebuffer() {

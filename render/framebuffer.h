@@ -6,17 +6,15 @@
 #include <memory>
 #include <string>
 
+#include "base/error.h"
 #include "render/image.h"
 
 namespace imc::render {
 
 class Framebuffer {
  public:
-  struct Created {
-    std::unique_ptr<Framebuffer> framebuffer;
-    std::string error;  // "framebuffer WxH: status 0x..." when null
-  };
-  static Created create(int width, int height);
+  // Errors: "framebuffer 0x10: size outside 1..16384", "framebuffer WxH: status 0x8cd6".
+  static base::Result<std::unique_ptr<Framebuffer>> create(int width, int height);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;

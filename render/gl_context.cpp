@@ -21,20 +21,24 @@ std::string gl_string(GLenum name) {
 }
 }  // namespace
 
-GlContext::Created GlContext::create(const WindowOptions& options) {
-  Created out;
+base::Result<std::unique_ptr<GlContext>> GlContext::create(const WindowOptions& options) {
+  using base::ErrorKind;
   static const bool initialised = [] {
     glfwSetErrorCallback(on_glfw_error);
     return glfwInit() == GLFW_TRUE;
   }();
   if (!initialised) {
-    out.error = "GLFW: cannot initialise (" + g_last_glfw_error + "); is DISPLAY set?";
-    return out;
+    return base::Error{ErrorKind::io,
+                       "GLFW",
+                       {},
+                       "cannot initialise (" + g_last_glfw_error + "); is DISPLAY set?"};
   }
   if (options.width <= 0 || options.height <= 0) {
-    out.error = "GLFW: window size " + std::to_string(options.width) + "x" +
-                std::to_string(options.height) + " is not positive";
-    return out;
+    return base::Error{ErrorKind::invalid_argument,
+                       "GLFW",
+                       {},
+                       "window size " + std::to_string(options.width) + "x" +
+                           std::to_string(options.height) + " is not positive"};
   }
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -47,20 +51,23 @@ GlContext::Created GlContext::create(const WindowOptions& options) {
   GLFWwindow* w =
       glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (w == nullptr) {
-    out.error = "GLFW: cannot create a GL 3.3 core window (" + g_last_glfw_error + ")";
-    return out;
+    return base::Error{ErrorKind::io,
+                       "GLFW",
+                       {},
+                       "cannot create a GL 3.3 core window (" + g_last_glfw_error + ")"};
   }
   if (options.x >= 0 && options.y >= 0) glfwSetWindowPos(w, options.x, options.y);
   std::unique_ptr<GlContext> ctx(new GlContext(w));
   ctx->make_current();
   if (epoxy_gl_version() < 33) {
-    out.error = "OpenGL: version " + std::to_string(epoxy_gl_version()) + " below 3.3";
-    return out;
+    return base::Error{ErrorKind::unsupported,
+                       "OpenGL",
+                       {},
+                       "version " + std::to_string(epoxy_gl_version()) + " below 3.3"};
   }
   ctx->version_ = gl_string(GL_VERSION);
   ctx->renderer_ = gl_string(GL_RENDERER);
-  out.context = std::move(ctx);
-  return out;
+  return ctx;
 }
 
 GlContext::~GlContext() {

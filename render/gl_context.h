@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "base/error.h"
+
 struct GLFWwindow;
 
 namespace imc::render {
@@ -23,11 +25,8 @@ struct WindowOptions {
 
 class GlContext {
  public:
-  struct Created {
-    std::unique_ptr<GlContext> context;
-    std::string error;  // "GLFW: ..." / "OpenGL: ..." when context is null
-  };
-  static Created create(const WindowOptions& options);
+  // Errors: "GLFW: cannot initialise (...); is DISPLAY set?", "OpenGL: version 31 below 3.3".
+  static base::Result<std::unique_ptr<GlContext>> create(const WindowOptions& options);
 
   ~GlContext();
   GlContext(const GlContext&) = delete;

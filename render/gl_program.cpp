@@ -22,17 +22,16 @@ std::string compile(GLuint shader, const char* src) {
 }
 }  // namespace
 
-GlProgram::Built GlProgram::build(const std::string& name, const char* vertex_src,
-                                  const char* fragment_src) {
-  Built out;
-  const std::string where = "program '" + name + "': ";
+base::Result<std::unique_ptr<GlProgram>> GlProgram::build(const std::string& name,
+                                                          const char* vertex_src,
+                                                          const char* fragment_src) {
   GLuint vs = glCreateShader(GL_VERTEX_SHADER);
   GLuint fs = glCreateShader(GL_FRAGMENT_SHADER);
   std::string err = compile(vs, vertex_src);
-  if (!err.empty()) err = where + "vertex shader: " + err;
+  if (!err.empty()) err = "vertex shader: " + err;
   if (err.empty()) {
     err = compile(fs, fragment_src);
-    if (!err.empty()) err = where + "fragment shader: " + err;
+    if (!err.empty()) err = "fragment shader: " + err;
   }
   std::unique_ptr<GlProgram> p(new GlProgram());
   if (err.empty()) {
@@ -47,17 +46,13 @@ GlProgram::Built GlProgram::build(const std::string& name, const char* vertex_sr
       glGetProgramiv(p->id_, GL_INFO_LOG_LENGTH, &len);
       std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
       glGetProgramInfoLog(p->id_, len, nullptr, log.data());
-      err = where + "link: " + log.data();
+      err = std::string("link: ") + log.data();
     }
   }
   glDeleteShader(vs);
   glDeleteShader(fs);
-  if (!err.empty()) {
-    out.error = err;
-    return out;
-  }
-  out.program = std::move(p);
-  return out;
+  if (!err.empty()) return base::Error{base::ErrorKind::syntax, "program '" + name + "'", {}, err};
+  return p;
 }
 
 GlProgram::~GlProgram() {

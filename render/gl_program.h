@@ -6,18 +6,19 @@
 #include <string>
 #include <unordered_map>
 
+#include "base/error.h"
+
 #include <glm/glm.hpp>
 
 namespace imc::render {
 
 class GlProgram {
  public:
-  struct Built {
-    std::unique_ptr<GlProgram> program;
-    std::string error;  // "program 'NAME': vertex shader: <compiler log>" when null
-  };
-  // Attribute locations are bound by the sources (layout(location = N)).
-  static Built build(const std::string& name, const char* vertex_src, const char* fragment_src);
+  // Attribute locations are bound by the sources (layout(location = N)). Errors carry
+  // the compiler's log: "program 'NAME': vertex shader: 0:12(3): error: ...".
+  static base::Result<std::unique_ptr<GlProgram>> build(const std::string& name,
+                                                        const char* vertex_src,
+                                                        const char* fragment_src);
   ~GlProgram();
   GlProgram(const GlProgram&) = delete;
   GlProgram& operator=(const GlProgram&) = delete;

@@ -10,32 +10,30 @@
 
 namespace imc::render {
 
-GuiBackend::Created GuiBackend::create(GLFWwindow* window, bool install_callbacks) {
-  Created out;
-  if (window == nullptr) {
-    out.error = "ImGui: no window";
-    return out;
-  }
+base::Result<std::unique_ptr<GuiBackend>> GuiBackend::create(GLFWwindow* window,
+                                                             bool install_callbacks) {
+  auto failed = [](const char* what) {
+    return base::Error{base::ErrorKind::unsupported, "ImGui", {}, what};
+  };
+  if (window == nullptr)
+    return base::Error{base::ErrorKind::invalid_argument, "ImGui", {}, "no window"};
   std::unique_ptr<GuiBackend> b(new GuiBackend());
   b->context_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(b->context_);
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini written next to the program
   ImGui::StyleColorsDark();
   if (!ImGui_ImplGlfw_InitForOpenGL(window, install_callbacks)) {
-    out.error = "ImGui: GLFW backend failed";
     ImGui::DestroyContext(b->context_);
     b->context_ = nullptr;
-    return out;
+    return failed("GLFW backend failed");
   }
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
-    out.error = "ImGui: OpenGL 3 backend failed";
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext(b->context_);
     b->context_ = nullptr;
-    return out;
+    return failed("OpenGL 3 backend failed");
   }
-  out.backend = std::move(b);
-  return out;
+  return b;
 }
 
 GuiBackend::~GuiBackend() {

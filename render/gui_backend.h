@@ -4,7 +4,8 @@
 #pragma once
 
 #include <memory>
-#include <string>
+
+#include "base/error.h"
 
 struct GLFWwindow;
 struct ImGuiContext;
@@ -13,12 +14,10 @@ namespace imc::render {
 
 class GuiBackend {
  public:
-  struct Created {
-    std::unique_ptr<GuiBackend> backend;
-    std::string error;
-  };
   // install_callbacks: let ImGui chain GLFW's input callbacks (off for hidden windows).
-  static Created create(GLFWwindow* window, bool install_callbacks);
+  // Errors: "ImGui: no window", "ImGui: GLFW backend failed", ...
+  static base::Result<std::unique_ptr<GuiBackend>> create(GLFWwindow* window,
+                                                          bool install_callbacks);
   ~GuiBackend();
   GuiBackend(const GuiBackend&) = delete;
   GuiBackend& operator=(const GuiBackend&) = delete;

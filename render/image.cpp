@@ -2,38 +2,45 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string_view>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
 
 namespace imc::render {
 
-std::string write_png(const Image& image, const std::string& path) {
+base::Status write_png(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    return path + ": image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-           " with " + std::to_string(image.rgba.size()) + " bytes";
+    return base::Error{base::ErrorKind::invalid_argument,
+                       path,
+                       {},
+                       "image is " + std::to_string(image.width) + "x" +
+                           std::to_string(image.height) + " with " +
+                           std::to_string(image.rgba.size()) + " bytes"};
   }
   if (stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
                      image.width * 4) == 0) {
-    return path + ": cannot write PNG";
+    return base::Error{base::ErrorKind::io, path, {}, "cannot write PNG"};
   }
-  return {};
+  return base::Ok{};
 }
 
-ImageLoad read_png(const std::string& path) {
-  ImageLoad out;
+base::Result<Image> read_png(const std::string& path) {
   int w = 0, h = 0, channels = 0;
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (data == nullptr) {
     const char* why = stbi_failure_reason();
-    out.error = path + ": " + (why != nullptr ? why : "cannot read");
-    return out;
+    const bool unopened = why == nullptr || std::string_view(why) == "can't fopen";
+    return base::Error{unopened ? base::ErrorKind::io : base::ErrorKind::bad_value,
+                       path,
+                       {},
+                       why != nullptr ? why : "cannot read"};
   }
-  out.image = Image(w, h);
-  std::copy(data, data + static_cast<std::size_t>(w) * h * 4, out.image.rgba.begin());
+  Image image(w, h);
+  std::copy(data, data + static_cast<std::size_t>(w) * h * 4, image.rgba.begin());
   stbi_image_free(data);
-  return out;
+  return image;
 }
 
 ImageDiff compare(const Image& a, const Image& b, int threshold) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
+
 namespace imc::render {
 
 struct Image {
@@ -21,14 +23,10 @@ struct Image {
   }
 };
 
-// Empty string on success, else "FILE: reason".
-std::string write_png(const Image& image, const std::string& path);
-
-struct ImageLoad {
-  Image image;
-  std::string error;  // empty on success
-};
-ImageLoad read_png(const std::string& path);
+// Errors name the file: "shot.png: cannot write PNG", "shot.png: image is 0x0 with 0 bytes".
+base::Status write_png(const Image& image, const std::string& path);
+// RGBA whatever the file's channels; errors name the file and stb's reason.
+base::Result<Image> read_png(const std::string& path);
 
 // How far two images are apart: the mean absolute difference of each channel (R, G,
 // B, A), and the share of pixels where some channel differs by more than `threshold`.

@@ -36,38 +36,34 @@ InfoScreenState info_from_text(const std::string& text, glm::vec3 color, float o
   return s;
 }
 
-DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size) {
-  DecodedImage out;
-  if (bytes == nullptr || size == 0) {
-    out.error = "image: no bytes";
-    return out;
-  }
-  if (size > std::size_t(std::numeric_limits<int>::max())) {
-    out.error = "image: " + std::to_string(size) + " bytes is too large";
-    return out;
-  }
+base::Result<InfoImage> decode_image(const std::uint8_t* bytes, std::size_t size) {
+  const auto bad = [](base::ErrorKind kind, std::string what) {
+    return base::Error{kind, "image", {}, std::move(what)};
+  };
+  if (bytes == nullptr || size == 0) return bad(base::ErrorKind::invalid_argument, "no bytes");
+  if (size > std::size_t(std::numeric_limits<int>::max()))
+    return bad(base::ErrorKind::over_limit, std::to_string(size) + " bytes is too large");
   int w = 0, h = 0, channels = 0;
   // Refuse before decoding what would not be drawn anyway (is_drawable: <= 4096 px).
   if (stbi_info_from_memory(bytes, int(size), &w, &h, &channels) == 0) {
     const char* why = stbi_failure_reason();
-    out.error = std::string("image: ") + (why ? why : "unknown format");
-    return out;
+    return bad(base::ErrorKind::unsupported, why ? why : "unknown format");
   }
   if (w <= 0 || h <= 0 || w > 4096 || h > 4096) {
-    out.error = "image: " + std::to_string(w) + "x" + std::to_string(h) + " exceeds 4096x4096";
-    return out;
+    return bad(base::ErrorKind::over_limit,
+               std::to_string(w) + "x" + std::to_string(h) + " exceeds 4096x4096");
   }
   unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
   if (data == nullptr) {
     const char* why = stbi_failure_reason();
-    out.error = std::string("image: ") + (why ? why : "cannot decode");
-    return out;
+    return bad(base::ErrorKind::bad_value, why ? why : "cannot decode");
   }
-  out.image.width = w;
-  out.image.height = h;
-  out.image.rgba.assign(data, data + std::size_t(w) * std::size_t(h) * 4);
+  InfoImage image;
+  image.width = w;
+  image.height = h;
+  image.rgba.assign(data, data + std::size_t(w) * std::size_t(h) * 4);
   stbi_image_free(data);
-  return out;
+  return image;
 }
 
 }  // namespace imc::render

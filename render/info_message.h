@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "base/error.h"
 #include "render/image.h"
 #include "render/view_state.h"
 
@@ -33,11 +34,8 @@ class InfoFade {
 // Lines of `text` split at '\n' (at most three; the rest are dropped), all in `color`.
 InfoScreenState info_from_text(const std::string& text, glm::vec3 color, float opacity);
 
-// PNG (or any stb_image format) bytes -> an InfoImage; error names the reason.
-struct DecodedImage {
-  InfoImage image;
-  std::string error;
-};
-DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size);
+// PNG (or any stb_image format) bytes -> an InfoImage; errors name the reason
+// ("image: no bytes", "image: 5000x10 exceeds 4096x4096", "image: <stb's reason>").
+base::Result<InfoImage> decode_image(const std::uint8_t* bytes, std::size_t size);
 
 }  // namespace imc::render

@@ -18,17 +18,20 @@ Bounds mesh_bounds(const mesh::Mesh& m) {
   return b;
 }
 
-std::string write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& m,
-                                 const std::string& mesh_path, int size) {
+base::Status write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& m,
+                                  const std::string& mesh_path, int size) {
   const Bounds b = mesh_bounds(m);
-  if (b.empty) return mesh_path + ": the mesh has no vertices, no thumbnail";
+  if (b.empty) {
+    return base::Error{
+        base::ErrorKind::invalid_argument, mesh_path, {}, "the mesh has no vertices, no thumbnail"};
+  }
   offscreen.context().make_current();
   MeshSurface surface;
   SurfaceBuffers buffers;
   surface.sync(m, buffers);
-  const Offscreen::Rendered r = render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
-  if (!r.error.empty()) return r.error;
-  return write_png(r.image, thumbnail_path(mesh_path));
+  const auto image = render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+  if (!image) return image.error();
+  return write_png(image.value(), thumbnail_path(mesh_path));
 }
 
 }  // namespace imc::render

@@ -19,8 +19,9 @@ struct Bounds {
 };
 Bounds mesh_bounds(const mesh::Mesh& mesh);
 
-// Renders and writes the PNG; returns "" or an error naming the file or the reason.
-std::string write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& mesh,
-                                 const std::string& mesh_path, int size = 256);
+// Renders and writes the PNG; errors name the file or the reason
+// ("out/blob.ply: the mesh has no vertices, no thumbnail").
+base::Status write_mesh_thumbnail(Offscreen& offscreen, const mesh::Mesh& mesh,
+                                  const std::string& mesh_path, int size = 256);
 
 }  // namespace imc::render

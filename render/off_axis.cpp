@@ -12,9 +12,11 @@ glm::vec3 to_vec3(const config::Vec3& v) {
 }
 }  // namespace
 
-ScreenResult screen_from_config(const config::Screen& screen) {
-  ScreenResult out;
-  const std::string where = "screen '" + screen.name + "': ";
+base::Result<ScreenGeometry> screen_from_config(const config::Screen& screen) {
+  const auto bad = [&screen](std::string what) {
+    return base::Error{
+        base::ErrorKind::bad_value, "screen '" + screen.name + "'", {}, std::move(what)};
+  };
   ScreenGeometry g;
   g.name = screen.name;
   g.lower_left = to_vec3(screen.lower_left);
@@ -25,27 +27,23 @@ ScreenResult screen_from_config(const config::Screen& screen) {
   g.width_m = glm::length(across);
   g.height_m = glm::length(upward);
   if (!(g.width_m > 1e-4f) || !(g.height_m > 1e-4f)) {
-    out.error = where + "degenerate corners (width " + std::to_string(g.width_m) + " m, height " +
-                std::to_string(g.height_m) + " m)";
-    return out;
+    return bad("degenerate corners (width " + std::to_string(g.width_m) + " m, height " +
+               std::to_string(g.height_m) + " m)");
   }
   g.right = across / g.width_m;
   g.up = upward / g.height_m;
   const float skew = glm::dot(g.right, g.up);
   if (std::fabs(skew) > 1e-3f) {
-    out.error = where + "edges are not at right angles (cos " + std::to_string(skew) + ")";
-    return out;
+    return bad("edges are not at right angles (cos " + std::to_string(skew) + ")");
   }
   g.normal = glm::normalize(glm::cross(g.right, g.up));
   if (screen.width_px <= 0 || screen.height_px <= 0) {
-    out.error = where + "resolution " + std::to_string(screen.width_px) + "x" +
-                std::to_string(screen.height_px) + " is not positive";
-    return out;
+    return bad("resolution " + std::to_string(screen.width_px) + "x" +
+               std::to_string(screen.height_px) + " is not positive");
   }
   g.width_px = screen.width_px;
   g.height_px = screen.height_px;
-  out.value = g;
-  return out;
+  return g;
 }
 
 glm::vec3 eye_position(const Pose& head, config::Eye eye, float eye_separation_m) {

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "render/view_state.h"
 
@@ -29,13 +30,9 @@ struct ScreenGeometry {
   int height_px = 0;
 };
 
-struct ScreenResult {
-  std::optional<ScreenGeometry> value;
-  std::string error;  // "screen 'front': ..." when value is empty
-};
-
-// Validates the three corners (non-degenerate, edges at right angles within 1e-3).
-ScreenResult screen_from_config(const config::Screen& screen);
+// Validates the three corners (non-degenerate, edges at right angles within 1e-3) and
+// the resolution; errors name the screen ("screen 'front': degenerate corners ...").
+base::Result<ScreenGeometry> screen_from_config(const config::Screen& screen);
 
 // The eye's position: half the eye separation along the head's right axis
 // (orientation * +x), left eye to the left.

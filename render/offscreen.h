@@ -5,8 +5,8 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
+#include "base/error.h"
 #include "render/framebuffer.h"
 #include "render/gl_context.h"
 #include "render/image.h"
@@ -17,24 +17,18 @@ namespace imc::render {
 
 class Offscreen {
  public:
-  struct Created {
-    std::unique_ptr<Offscreen> offscreen;
-    std::string error;
-  };
-  static Created create(const EnvironmentLayout& layout = {});
+  // Errors: the context's or the renderer's (GlContext::create, ViewRenderer::create).
+  static base::Result<std::unique_ptr<Offscreen>> create(const EnvironmentLayout& layout = {});
 
   ViewRenderer& renderer() { return *renderer_; }
   GlContext& context() { return *context_; }
 
-  struct Rendered {
-    Image image;
-    std::string error;  // eye behind the screen, framebuffer failure
-  };
   // Fills frame.view_projection and frame.eye from the screen and eye, renders at the
-  // screen's resolution and reads the pixels back.
-  Rendered render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame);
+  // screen's resolution and reads the pixels back. Errors: the eye behind the screen
+  // ("screen 'front': the eye is not in front of it"), a framebuffer refused.
+  base::Result<Image> render(const ScreenGeometry& screen, glm::vec3 eye, FrameInput frame);
   // Renders `frame` as given (its view_projection and eye already set) at width x height.
-  Rendered render(int width, int height, FrameInput frame);
+  base::Result<Image> render(int width, int height, FrameInput frame);
 
  private:
   Offscreen() = default;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "render/image.h"
 #include "render/offscreen.h"
@@ -20,9 +21,7 @@ struct NamedImage {
 };
 
 struct Screenshots {
-  std::vector<NamedImage> images;
-  std::string
-      error;  // the first failure (unknown view, eye behind a screen, ...); images so far kept
+  std::vector<NamedImage> images;  // in the order of the views asked for
 };
 
 inline constexpr int kMaxShotPixels = 8192;  // each way; framebuffers beyond are refused
@@ -34,25 +33,26 @@ struct ShotSize {
   int width_px = 0;
   int height_px = 0;
 };
-// The size of one screen's shot, or an error ("scale must be in (0, 1], got 2", ...).
-struct SizeLookup {
+struct PixelSize {
   int width_px = 0;
   int height_px = 0;
-  std::string error;
 };
-SizeLookup shot_size(const ScreenGeometry& screen, const ShotSize& size);
+// The size of one screen's shot, or an error ("scale must be in (0, 1], got 2", ...).
+base::Result<PixelSize> shot_size(const ScreenGeometry& screen, const ShotSize& size);
 
-// `views`: "SCREEN:EYE" names; empty means every replica's view in config order.
-Screenshots render_views(Offscreen& offscreen, const config::Config& config,
-                         const std::vector<std::string>& views, const FrameInput& frame,
-                         const ShotSize& size);
-inline Screenshots render_views(Offscreen& offscreen, const config::Config& config,
-                                const std::vector<std::string>& views, const FrameInput& frame,
-                                float scale = 1.0f) {
+// `views`: "SCREEN:EYE" names; empty means every replica's view in config order. The
+// first failure is the error (unknown view, "view 'front:left': screen 'front': the eye
+// is not in front of it", a size refused).
+base::Result<Screenshots> render_views(Offscreen& offscreen, const config::Config& config,
+                                       const std::vector<std::string>& views,
+                                       const FrameInput& frame, const ShotSize& size);
+inline base::Result<Screenshots> render_views(Offscreen& offscreen, const config::Config& config,
+                                              const std::vector<std::string>& views,
+                                              const FrameInput& frame, float scale = 1.0f) {
   return render_views(offscreen, config, views, frame, ShotSize{scale, 0, 0});
 }
 
-// Writes each image as DIR/NAME.png; "" or the first error.
-std::string write_screenshots(const Screenshots& shots, const std::string& dir);
+// Writes each image as DIR/NAME.png; the first error stops it.
+base::Status write_screenshots(const Screenshots& shots, const std::string& dir);
 
 }  // namespace imc::render

@@ -13,7 +13,7 @@ std::string thumbnail_path(const std::string& mesh_path) {
   return mesh_path + ".png";
 }
 
-Offscreen::Rendered render_thumbnail(Offscreen& offscreen, const SurfaceBuffers& mesh, glm::vec3 lo,
+base::Result<Image> render_thumbnail(Offscreen& offscreen, const SurfaceBuffers& mesh, glm::vec3 lo,
                                      glm::vec3 hi, int size) {
   const Framing framing = frame_box(lo, hi, 35.0f, 1.0f);
   FrameInput f;

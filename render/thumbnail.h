@@ -17,7 +17,7 @@ namespace imc::render {
 std::string thumbnail_path(const std::string& mesh_path);
 
 // The buffers' mesh framed by its bounding box [lo, hi], size x size pixels.
-Offscreen::Rendered render_thumbnail(Offscreen& offscreen, const SurfaceBuffers& mesh, glm::vec3 lo,
+base::Result<Image> render_thumbnail(Offscreen& offscreen, const SurfaceBuffers& mesh, glm::vec3 lo,
                                      glm::vec3 hi, int size = 256);
 
 }  // namespace imc::render

@@ -6,21 +6,17 @@
 namespace imc::render {
 
 namespace {
-ViewLookup lookup(const config::Config& c, const std::string& screen, config::Eye eye,
-                  const std::string& where) {
-  ViewLookup out;
+base::Error bad_view(const std::string& where, std::string what) {
+  return base::Error{base::ErrorKind::bad_value, where, {}, std::move(what)};
+}
+
+base::Result<ViewSpec> lookup(const config::Config& c, const std::string& screen, config::Eye eye,
+                              const std::string& where) {
   const config::Screen* s = c.find_screen(screen);
-  if (s == nullptr) {
-    out.error = where + ": no screen named '" + screen + "'";
-    return out;
-  }
-  ScreenResult g = screen_from_config(*s);
-  if (!g.value) {
-    out.error = where + ": " + g.error;
-    return out;
-  }
-  out.value = ViewSpec{*g.value, eye};
-  return out;
+  if (s == nullptr) return bad_view(where, "no screen named '" + screen + "'");
+  auto g = screen_from_config(*s);
+  if (!g) return std::move(g).error().within(where);
+  return ViewSpec{std::move(g.value()), eye};
 }
 }  // namespace
 
@@ -28,30 +24,22 @@ std::string view_name(const std::string& screen, config::Eye eye) {
   return screen + (eye == config::Eye::left ? ":left" : ":right");
 }
 
-ViewLookup replica_view(const config::Config& c, std::size_t id) {
+base::Result<ViewSpec> replica_view(const config::Config& c, std::size_t id) {
   const std::string where = "replica " + std::to_string(id);
   if (id >= c.replicas.size()) {
-    ViewLookup out;
-    out.error = where + ": no such replica (" + std::to_string(c.replicas.size()) + " configured)";
-    return out;
+    return bad_view(where,
+                    "no such replica (" + std::to_string(c.replicas.size()) + " configured)");
   }
   return lookup(c, c.replicas[id].screen, c.replicas[id].eye, where);
 }
 
-ViewLookup named_view(const config::Config& c, const std::string& text) {
+base::Result<ViewSpec> named_view(const config::Config& c, const std::string& text) {
   const std::string where = "view '" + text + "'";
   const std::size_t colon = text.find(':');
-  if (colon == std::string::npos) {
-    ViewLookup out;
-    out.error = where + ": expected SCREEN:EYE (e.g. front:left)";
-    return out;
-  }
+  if (colon == std::string::npos) return bad_view(where, "expected SCREEN:EYE (e.g. front:left)");
   const std::string eye = text.substr(colon + 1);
-  if (eye != "left" && eye != "right") {
-    ViewLookup out;
-    out.error = where + ": eye must be 'left' or 'right', got '" + eye + "'";
-    return out;
-  }
+  if (eye != "left" && eye != "right")
+    return bad_view(where, "eye must be 'left' or 'right', got '" + eye + "'");
   return lookup(c, text.substr(0, colon), eye == "left" ? config::Eye::left : config::Eye::right,
                 where);
 }

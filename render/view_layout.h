@@ -6,10 +6,10 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "render/off_axis.h"
 
@@ -20,15 +20,13 @@ struct ViewSpec {
   config::Eye eye = config::Eye::left;
 };
 
-struct ViewLookup {
-  std::optional<ViewSpec> value;
-  std::string error;  // "replica 9: no such replica (8 configured)", ...
-};
-
-// The view of replica `replica_id` (config.replicas[replica_id]).
-ViewLookup replica_view(const config::Config& config, std::size_t replica_id);
-// "front:left" -> that screen and eye.
-ViewLookup named_view(const config::Config& config, const std::string& screen_colon_eye);
+// The view of replica `replica_id` (config.replicas[replica_id]); errors name the
+// replica: "replica 9: no such replica (8 configured)", "replica 0: no screen named 'x'".
+base::Result<ViewSpec> replica_view(const config::Config& config, std::size_t replica_id);
+// "front:left" -> that screen and eye; errors name the view ("view 'floor': expected
+// SCREEN:EYE (e.g. front:left)").
+base::Result<ViewSpec> named_view(const config::Config& config,
+                                  const std::string& screen_colon_eye);
 // "front:left" for a view.
 std::string view_name(const std::string& screen, config::Eye eye);
 

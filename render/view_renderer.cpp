@@ -35,8 +35,7 @@ glm::mat4 shadow_matrix(glm::vec3 l, float height) {
 ViewRenderer::ViewRenderer() : light_dir_(glm::normalize(glm::vec3(0.35f, 1.0f, 0.45f))) {}
 ViewRenderer::~ViewRenderer() = default;
 
-ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
-  Created out;
+base::Result<std::unique_ptr<ViewRenderer>> ViewRenderer::create(const EnvironmentLayout& layout) {
   std::unique_ptr<ViewRenderer> r(new ViewRenderer());
   r->layout_ = layout;
   struct Spec {
@@ -50,12 +49,9 @@ ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
                         {&r->unlit_, "unlit", shaders::kUnlitVertex, shaders::kUnlitFragment},
                         {&r->sky_, "sky", shaders::kSkyVertex, shaders::kSkyFragment}};
   for (const Spec& s : specs) {
-    GlProgram::Built b = GlProgram::build(s.name, s.vs, s.fs);
-    if (!b.program) {
-      out.error = b.error;
-      return out;
-    }
-    *s.slot = std::move(b.program);
+    auto built = GlProgram::build(s.name, s.vs, s.fs);
+    if (!built) return std::move(built).error();
+    *s.slot = std::move(built.value());
   }
   r->detail_ = std::make_unique<GlTexture>(make_texture(Material::detail));
   r->sand_ = std::make_unique<GlTexture>(make_texture(Material::sand));
@@ -89,8 +85,7 @@ ViewRenderer::Created ViewRenderer::create(const EnvironmentLayout& layout) {
   }
   r->ring_->upload(ring, Primitive::lines);
   r->set_info_screen({});
-  out.renderer = std::move(r);
-  return out;
+  return r;
 }
 
 void ViewRenderer::set_tools(const ToolShelfState& shelf) {

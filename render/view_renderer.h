@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "base/error.h"
 #include "render/environment.h"
 #include "render/geometry.h"
 #include "render/off_axis.h"
@@ -43,11 +44,8 @@ struct FrameInput {
 
 class ViewRenderer {
  public:
-  struct Created {
-    std::unique_ptr<ViewRenderer> renderer;
-    std::string error;  // a shader compiler log naming the program when null
-  };
-  static Created create(const EnvironmentLayout& layout = {});
+  // Errors: a shader compiler log naming the program (GlProgram::build).
+  static base::Result<std::unique_ptr<ViewRenderer>> create(const EnvironmentLayout& layout = {});
   ~ViewRenderer();
   ViewRenderer(const ViewRenderer&) = delete;
   ViewRenderer& operator=(const ViewRenderer&) = delete;

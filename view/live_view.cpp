@@ -133,19 +133,14 @@ render::Image read_window_pixels(int width, int height) {
   return img;
 }
 
-SceneDrawer::Created SceneDrawer::create(const config::Config& config) {
-  Created out;
+base::Result<std::unique_ptr<SceneDrawer>> SceneDrawer::create(const config::Config& config) {
   auto r = render::ViewRenderer::create();
-  if (!r.renderer) {
-    out.error = r.error;
-    return out;
-  }
+  if (!r) return std::move(r).error();
   std::unique_ptr<SceneDrawer> d(new SceneDrawer());
-  d->renderer_ = std::move(r.renderer);
+  d->renderer_ = std::move(r.value());
   d->buffers_ = std::make_unique<render::SurfaceBuffers>();
   d->options_ = render_options(config);
-  out.drawer = std::move(d);
-  return out;
+  return d;
 }
 
 namespace {
@@ -193,7 +188,7 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
     render::SurfaceBuffers buffers;
     surface.sync(scene.mesh(), buffers);
     auto fb = render::Framebuffer::create(kThumbnailPixels, kThumbnailPixels);
-    if (fb.framebuffer) {
+    if (fb) {
       // As render_thumbnail (render/thumbnail.h): the mesh alone, framed by its box.
       const render::Framing framing = render::frame_box(b.lo, b.hi, 35.0f, 1.0f);
       render::FrameInput f;
@@ -202,9 +197,9 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
       f.options.draw_environment = false;
       f.options.draw_shadows = false;
       f.mesh = &buffers;
-      fb.framebuffer->bind();
+      fb.value()->bind();
       renderer_->draw(f);
-      render::Image img = fb.framebuffer->read_pixels();
+      render::Image img = fb.value()->read_pixels();
       picture = render::InfoImage{img.width, img.height, std::move(img.rgba)};
     }
   }

@@ -15,6 +15,7 @@
 #include <string>
 #include <utility>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "protocol/sync_buffer.h"
 #include "render/image.h"
@@ -51,12 +52,8 @@ struct DrawStats {
 
 class SceneDrawer {
  public:
-  struct Created {
-    std::unique_ptr<SceneDrawer> drawer;
-    std::string error;
-  };
-  // Needs the GL context current.
-  static Created create(const config::Config& config);
+  // Needs the GL context current. Errors: ViewRenderer::create's.
+  static base::Result<std::unique_ptr<SceneDrawer>> create(const config::Config& config);
 
   // The frame for this Scene and these poses (view_projection and eye still to set):
   // syncs the mesh buffers, reads the Scene's view values, updates tools and the info

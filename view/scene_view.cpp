@@ -17,14 +17,14 @@ SceneView SceneReader::read(const replica::Scene& scene, std::uint64_t now_ms) {
       render::info_from_text(info.text, {info.color[0], info.color[1], info.color[2]}, opacity);
   if (info.texture_bytes.empty()) {
     image_ = {};
-    image_error_.clear();
+    image_error_.reset();
     image_id_ = 0;
     image_bytes_ = 0;
   } else if (info.texture_id != image_id_ || info.texture_bytes.size() != image_bytes_) {
-    render::DecodedImage d =
-        render::decode_image(info.texture_bytes.data(), info.texture_bytes.size());
-    image_ = std::move(d.image);
-    image_error_ = d.error;
+    auto decoded = render::decode_image(info.texture_bytes.data(), info.texture_bytes.size());
+    image_ = decoded ? std::move(decoded.value()) : render::InfoImage{};
+    image_error_.reset();
+    if (!decoded) image_error_ = std::move(decoded).error();
     image_id_ = info.texture_id;
     image_bytes_ = info.texture_bytes.size();
   }

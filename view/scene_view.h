@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "render/info_message.h"
 #include "render/view_renderer.h"
@@ -33,14 +34,14 @@ class SceneReader {
   // visibility of the cursor come from the sync buffer, not from here).
   static void apply(const SceneView& view, render::FrameInput& frame);
   // The decoding error of the current info image, if any.
-  const std::string& image_error() const { return image_error_; }
+  const std::optional<base::Error>& image_error() const { return image_error_; }
 
  private:
   render::InfoFade fade_;
   std::uint32_t image_id_ = 0;
   std::size_t image_bytes_ = 0;
   render::InfoImage image_;
-  std::string image_error_;
+  std::optional<base::Error> image_error_;
 };
 
 }  // namespace imc::view

@@ -101,27 +101,27 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   w.y = o.y;
   w.title = "IMC master";
   auto ctx = render::GlContext::create(w);
-  if (!ctx.context) {
-    *error = "master window: " + ctx.error;
+  if (!ctx) {
+    *error = "master window: " + ctx.error().message();
     return nullptr;
   }
-  impl->context = std::move(ctx.context);
+  impl->context = std::move(ctx.value());
   auto d = view::SceneDrawer::create(config);
-  if (!d.drawer) {
-    *error = "master window: " + d.error;
+  if (!d) {
+    *error = "master window: " + d.error().message();
     return nullptr;
   }
-  impl->drawer = std::move(d.drawer);
+  impl->drawer = std::move(d.value());
   // Our key callback first: the ImGui backend chains to the callback it finds installed.
   glfwSetWindowUserPointer(impl->context->window(), impl.get());
   glfwSetKeyCallback(impl->context->window(), on_key);
   if (o.gui) {
     auto b = render::GuiBackend::create(impl->context->window(), true);
-    if (!b.backend) {
-      *error = "master window: " + b.error;
+    if (!b) {
+      *error = "master window: " + b.error().message();
       return nullptr;
     }
-    impl->backend = std::move(b.backend);
+    impl->backend = std::move(b.value());
   }
   if (o.audio) {
     impl->audio = render::Audio::open();
@@ -339,12 +339,12 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     glfwGetFramebufferSize(m.context->window(), &w, &h);
     const std::string path = m.options.screenshot_dir + "/imc-master-screenshot-" +
                              std::to_string(++m.screenshot_count) + ".png";
-    const std::string err = render::write_png(view::read_window_pixels(w, h), path);
-    if (err.empty()) {
+    const auto written = render::write_png(view::read_window_pixels(w, h), path);
+    if (written) {
       ++stats_.screenshots;
       m.log.push_back({false, "imc-master: screenshot " + path});
     } else {
-      m.log.push_back({true, "imc-master: screenshot: " + err});
+      m.log.push_back({true, "imc-master: screenshot: " + written.error().message()});
     }
   }
   for (const render::GuiCommand& c : draw_gui(in)) {
@@ -398,11 +398,15 @@ std::string MasterWindow::finish(const MasterFrame& in) {
   glfwGetFramebufferSize(m.context->window(), &w, &h);
   std::string error;
   if (!m.options.final_scene_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
+    const auto written =
+        render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
+    if (!written) error = written.error().message();
   }
   (void)draw_gui(in);
   if (error.empty() && !m.options.final_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
+    const auto written =
+        render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
+    if (!written) error = written.error().message();
   }
   m.context->swap_buffers();
   return error;
@@ -419,20 +423,20 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);
   if (!m.offscreen) {
     auto o = render::Offscreen::create();
-    if (!o.offscreen) {
-      m.log.push_back({true, "imc-master: thumbnail: " + o.error});
+    if (!o) {
+      m.log.push_back({true, "imc-master: thumbnail: " + o.error().message()});
       m.context->make_current();
       return;
     }
-    m.offscreen = std::move(o.offscreen);
+    m.offscreen = std::move(o.value());
   }
   m.offscreen->context().make_current();
-  const std::string err = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
+  const auto written = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
   m.context->make_current();
-  if (err.empty()) {
+  if (written) {
     ++stats_.thumbnails;
   } else {
-    m.log.push_back({true, "imc-master: thumbnail: " + err});
+    m.log.push_back({true, "imc-master: thumbnail: " + written.error().message()});
   }
 }
 

@@ -81,13 +81,13 @@ imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
     imc::render::MeshSurface surface;
     imc::render::SurfaceBuffers buffers;
     surface.sync(m, buffers);
-    imc::render::Offscreen::Rendered shot =
-        imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
-    if (!shot.error.empty()) {
-      warnings.push_back(save.name + ": " + shot.error);
+    auto shot = imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    if (!shot) {
+      warnings.push_back(save.name + ": " + shot.error().message());
       continue;
     }
-    gallery.thumbnails.push_back({shot.image.width, shot.image.height, std::move(shot.image.rgba)});
+    imc::render::Image& image = shot.value();
+    gallery.thumbnails.push_back({image.width, image.height, std::move(image.rgba)});
   }
   return gallery;
 }
@@ -291,19 +291,18 @@ int render(const RenderCommandOptions& o) {
   }
   // View names and sizes against the room, before the replay.
   for (const std::string& name : o.views) {
-    const imc::render::ViewLookup v = imc::render::named_view(loaded.config, name);
-    if (!v.value) {
-      log(Level::error, "render: " + v.error);
+    const auto v = imc::render::named_view(loaded.config, name);
+    if (!v) {
+      log(Level::error, "render: " + v.error().message());
       return kExitUsage;
     }
   }
   const imc::render::ShotSize size{o.scale, o.width, o.height};
   for (const config::Screen& s : loaded.config.screens) {
     const auto g = imc::render::screen_from_config(s);
-    if (!g.value) continue;  // named_view reports it for the views asked for
-    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
-        !px.error.empty()) {
-      log(Level::error, "render: " + px.error);
+    if (!g) continue;  // named_view reports it for the views asked for
+    if (const auto px = imc::render::shot_size(g.value(), size); !px) {
+      log(Level::error, "render: " + px.error().message());
       return kExitUsage;
     }
   }
@@ -321,12 +320,12 @@ int render(const RenderCommandOptions& o) {
                        capture_time(r.time_ms) + ", " +
                        std::to_string(r.scene.mesh().face_count()) + " faces)");
 
-  imc::render::Offscreen::Created created = imc::render::Offscreen::create();
-  if (!created.offscreen) {
-    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
+  auto created = imc::render::Offscreen::create();
+  if (!created) {
+    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error().message());
     return kExitUsage;
   }
-  imc::render::Offscreen& offscreen = *created.offscreen;
+  imc::render::Offscreen& offscreen = *created.value();
   offscreen.context().make_current();
   int status = kExitOk;
   {
@@ -346,13 +345,14 @@ int render(const RenderCommandOptions& o) {
     for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
 
     const auto drawing = std::chrono::steady_clock::now();
-    const imc::render::Screenshots shots = imc::render::render_views(
+    const auto rendered = imc::render::render_views(
         offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
     const auto drawn = std::chrono::steady_clock::now();
-    if (!shots.error.empty()) {
-      log(Level::error, "render: " + shots.error);
+    if (!rendered) {
+      log(Level::error, "render: " + rendered.error().message());
       return kExitUsage;
     }
+    const imc::render::Screenshots& shots = rendered.value();
     const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
     char timing[160];
     std::snprintf(timing, sizeof timing,
@@ -360,24 +360,24 @@ int render(const RenderCommandOptions& o) {
                   ms(replayed_at - started), shots.images.size(), ms(drawn - drawing),
                   shots.images.empty() ? 0.0 : ms(drawn - drawing) / double(shots.images.size()));
     log(Level::info, timing);
-    std::string err;
+    base::Status written = base::Ok{};
     if (one) {
-      err = imc::render::write_png(shots.images.front().image, o.out_path);
-      if (err.empty()) {
+      written = imc::render::write_png(shots.images.front().image, o.out_path);
+      if (written) {
         const imc::render::Image& im = shots.images.front().image;
         std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
       }
     } else {
-      err = imc::render::write_screenshots(shots, o.out_dir);
-      if (err.empty()) {
+      written = imc::render::write_screenshots(shots, o.out_dir);
+      if (written) {
         for (const imc::render::NamedImage& n : shots.images) {
           std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
                       n.image.height);
         }
       }
     }
-    if (!err.empty()) {
-      log(Level::error, "render: " + err);
+    if (!written) {
+      log(Level::error, "render: " + written.error().message());
       status = kExitUsage;
     }
   }

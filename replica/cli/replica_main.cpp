@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
 
 #if IMC_WITH_GL
   std::unique_ptr<replica::gui::ReplicaWindow> window;
-  std::string screenshot_error;
+  base::Status screenshot_written = base::Ok{};
   if (!headless) {
     replica::gui::ReplicaWindowOptions wo;
     wo.screen = o.screen;
@@ -134,27 +134,27 @@ int main(int argc, char** argv) {
     wo.scale = static_cast<float>(window_scale > 0.0 ? window_scale : config->window_scale);
     wo.eight_views = eight_views;
     wo.screenshot = screenshot;
-    std::string why;
-    window = replica::gui::ReplicaWindow::create(*config, wo, &why);
-    if (!window) {
+    auto created = replica::gui::ReplicaWindow::create(*config, wo);
+    if (!created) {
       std::fprintf(stderr, "imc-replica: %s (use --headless to run without a window)\n",
-                   why.c_str());
+                   created.error().message().c_str());
       return 2;
     }
+    window = std::move(created.value());
     o.on_frame = [&](const replica::Scene& scene, const protocol::SyncBuffer* sync, bool last) {
       if (!last) return window->frame(scene, sync);
-      screenshot_error = window->finish(scene, sync);
+      screenshot_written = window->finish(scene, sync);
       return false;
     };
     o.on_applied = [&](const replica::Scene& scene) { window->applied(scene); };
   }
 #endif
-  replica::net::ReplicaLinkResult r;
-  const std::string failed = replica::net::run_replica_link(o, r);
-  if (!failed.empty()) {
-    std::fprintf(stderr, "imc-replica: %s\n", failed.c_str());
+  auto ran = replica::net::run_replica_link(o);
+  if (!ran) {
+    std::fprintf(stderr, "imc-replica: %s\n", ran.error().message().c_str());
     return 1;
   }
+  const replica::net::ReplicaLinkResult& r = ran.value();
   if (r.refused) {
     std::fprintf(stderr, "imc-replica: %s\n", r.refusal.c_str());
     return kExitRefused;
@@ -191,8 +191,9 @@ int main(int argc, char** argv) {
   }
   std::fflush(stdout);
 #if IMC_WITH_GL
-  if (!screenshot_error.empty()) {
-    std::fprintf(stderr, "imc-replica: --screenshot: %s\n", screenshot_error.c_str());
+  if (!screenshot_written) {
+    std::fprintf(stderr, "imc-replica: --screenshot: %s\n",
+                 screenshot_written.error().message().c_str());
     return 1;
   }
 #endif

@@ -28,18 +28,14 @@ struct ReplicaWindow::Impl {
 ReplicaWindow::ReplicaWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ReplicaWindow::~ReplicaWindow() = default;
 
-std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& config,
-                                                     const ReplicaWindowOptions& o,
-                                                     std::string* error) {
+base::Result<std::unique_ptr<ReplicaWindow>> ReplicaWindow::create(const config::Config& config,
+                                                                   const ReplicaWindowOptions& o) {
   const std::string name = render::view_name(o.screen, o.eye);
-  const render::ViewLookup view = render::named_view(config, name);
-  if (!view.value) {
-    *error = view.error;
-    return nullptr;
-  }
+  auto view = render::named_view(config, name);
+  if (!view) return std::move(view).error();
   auto impl = std::make_unique<Impl>();
   impl->options = o;
-  impl->screen = view.value->screen;
+  impl->screen = view->screen;
   impl->eye_separation_m = static_cast<float>(config.eye_separation_m);
   render::WindowOptions w;
   w.visible = true;
@@ -55,23 +51,17 @@ std::unique_ptr<ReplicaWindow> ReplicaWindow::create(const config::Config& confi
     }
   }
   if (!placed) {
-    *error = "view '" + name + "': not in the window layout";
-    return nullptr;
+    return base::Error{
+        base::ErrorKind::bad_value, "view '" + name + "'", {}, "not in the window layout"};
   }
   auto ctx = render::GlContext::create(w);
-  if (!ctx.context) {
-    *error = "window " + name + ": " + ctx.error;
-    return nullptr;
-  }
-  impl->context = std::move(ctx.context);
+  if (!ctx) return std::move(ctx).error().within("window " + name);
+  impl->context = std::move(ctx.value());
   impl->width = w.width;
   impl->height = w.height;
   auto d = view::SceneDrawer::create(config);
-  if (!d.drawer) {
-    *error = "window " + name + ": " + d.error;
-    return nullptr;
-  }
-  impl->drawer = std::move(d.drawer);
+  if (!d) return std::move(d).error().within("window " + name);
+  impl->drawer = std::move(d.value());
   // Where the window system put it (scripts/launch full's test reads this line).
   int x = 0, y = 0, fw = 0, fh = 0;
   glfwGetWindowPos(impl->context->window(), &x, &y);
@@ -136,16 +126,16 @@ bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) 
   return !impl_->context->should_close();
 }
 
-std::string ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer* sync) {
+base::Status ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer* sync) {
   draw(scene, sync);
-  std::string error;
+  base::Status written = base::Ok{};
   if (!impl_->options.screenshot.empty()) {
     const render::Image img = view::read_window_pixels(impl_->width, impl_->height);
-    error = render::write_png(img, impl_->options.screenshot);
-    if (error.empty()) spdlog::info("imc-replica: screenshot {}", impl_->options.screenshot);
+    written = render::write_png(img, impl_->options.screenshot);
+    if (written) spdlog::info("imc-replica: screenshot {}", impl_->options.screenshot);
   }
   impl_->context->swap_buffers();
-  return error;
+  return written;
 }
 
 }  // namespace imc::replica::gui

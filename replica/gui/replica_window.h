@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "protocol/sync_buffer.h"
 #include "replica/scene.h"
@@ -34,10 +35,10 @@ struct ReplicaWindowStats {
 
 class ReplicaWindow {
  public:
-  // Opens the window (an error text names the view or the GL failure).
-  static std::unique_ptr<ReplicaWindow> create(const config::Config& config,
-                                               const ReplicaWindowOptions& options,
-                                               std::string* error);
+  // Opens the window; errors name the view ("view 'front:left': ...") or the GL
+  // failure ("window front:left: GLFW: ...").
+  static base::Result<std::unique_ptr<ReplicaWindow>> create(const config::Config& config,
+                                                             const ReplicaWindowOptions& options);
   ~ReplicaWindow();
   ReplicaWindow(const ReplicaWindow&) = delete;
   ReplicaWindow& operator=(const ReplicaWindow&) = delete;
@@ -47,8 +48,9 @@ class ReplicaWindow {
   void applied(const Scene& scene);
   // One frame; false once the user closed the window.
   bool frame(const Scene& scene, const protocol::SyncBuffer* sync);
-  // The final frame: drawn, written to options.screenshot when set; "" or the error.
-  std::string finish(const Scene& scene, const protocol::SyncBuffer* sync);
+  // The final frame: drawn, written to options.screenshot when set (the error names
+  // the file).
+  base::Status finish(const Scene& scene, const protocol::SyncBuffer* sync);
   const ReplicaWindowStats& stats() const { return stats_; }
 
  private:

@@ -52,7 +52,7 @@ class ReplicaLink {
                     spdlog::info("imc-replica: master link: {}; retry in {} ms", why, retry_ms);
                 }}) {}
 
-  std::string run() {
+  base::Status run() {
     protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see
                                           // large_buffers.h)
     if (!o_.sync_host.empty()) {
@@ -60,7 +60,7 @@ class ReplicaLink {
         spdlog::warn("sync buffer: {}", opened.error().message());
     }
     if (auto started = client_.start(o_.master_host, o_.master_port); !started)
-      return started.error().message();
+      return started.error();
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
       if (!ec) stop(sig == SIGINT ? "SIGINT" : "SIGTERM");
     });
@@ -88,7 +88,7 @@ class ReplicaLink {
     result_.hash = core_.scene().hash();
     result_.counters = core_.counters();
     result_.connections = client_.connections();
-    return {};
+    return base::Ok{};
   }
 
  private:
@@ -280,9 +280,11 @@ class ReplicaLink {
 
 }  // namespace
 
-std::string run_replica_link(const ReplicaLinkOptions& options, ReplicaLinkResult& result) {
+base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options) {
+  ReplicaLinkResult result;
   ReplicaLink link(options, result);
-  return link.run();
+  if (auto ran = link.run(); !ran) return std::move(ran).error();
+  return result;
 }
 
 }  // namespace imc::replica::net

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/handshake.h"
 #include "protocol/sync_buffer.h"
 #include "replica/corruption.h"
@@ -58,8 +59,8 @@ struct ReplicaLinkResult {
   std::string stop_reason;
 };
 
-// Runs the session; returns a fatal start error as text (empty otherwise).
-[[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options,
-                                           ReplicaLinkResult& result);
+// Runs the session to its end; an error only when it cannot start (the master's
+// address does not resolve, ...). A refusal by the master is a result (refused).
+[[nodiscard]] base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options);
 
 }  // namespace imc::replica::net

@@ -16,18 +16,19 @@
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "varied") {
-    const auto a = imc::render::read_png(argv[2]);
-    if (!a.error.empty()) {
-      std::fprintf(stderr, "imc-e2e-imagecheck: %s\n", a.error.c_str());
+    const auto loaded = imc::render::read_png(argv[2]);
+    if (!loaded) {
+      std::fprintf(stderr, "imc-e2e-imagecheck: %s\n", loaded.error().message().c_str());
       return 2;
     }
+    const imc::render::Image& a = loaded.value();
     const double limit = std::atof(argv[3]);
-    const auto* corner = a.image.at(0, 0);
+    const auto* corner = a.at(0, 0);
     long over = 0;
-    const long total = long(a.image.width) * a.image.height;
-    for (int y = 0; y < a.image.height; ++y) {
-      for (int x = 0; x < a.image.width; ++x) {
-        const auto* p = a.image.at(x, y);
+    const long total = long(a.width) * a.height;
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = 0; x < a.width; ++x) {
+        const auto* p = a.at(x, y);
         bool off = false;
         for (int c = 0; c < 3; ++c) off = off || std::abs(int(p[c]) - int(corner[c])) > 32;
         over += off ? 1 : 0;
@@ -35,8 +36,8 @@ int main(int argc, char** argv) {
     }
     const double share = total > 0 ? double(over) / double(total) : 0.0;
     const bool pass = share >= limit;
-    std::printf("varied %dx%d: %.4f of the pixels differ from the corner (limit %g): %s\n",
-                a.image.width, a.image.height, share, limit, pass ? "pass" : "FAIL");
+    std::printf("varied %dx%d: %.4f of the pixels differ from the corner (limit %g): %s\n", a.width,
+                a.height, share, limit, pass ? "pass" : "FAIL");
     return pass ? 0 : 1;
   }
   if (argc != 7 && argc != 9) {
@@ -51,31 +52,31 @@ int main(int argc, char** argv) {
                  mode.c_str());
     return 2;
   }
-  const auto a = imc::render::read_png(argv[2]);
-  const auto b = imc::render::read_png(argv[3]);
-  if (!a.error.empty() || !b.error.empty()) {
+  const auto loaded_a = imc::render::read_png(argv[2]);
+  const auto loaded_b = imc::render::read_png(argv[3]);
+  if (!loaded_a || !loaded_b) {
     std::fprintf(stderr, "imc-e2e-imagecheck: %s\n",
-                 (!a.error.empty() ? a.error : b.error).c_str());
+                 (!loaded_a ? loaded_a.error() : loaded_b.error()).message().c_str());
     return 2;
   }
-  if (a.image.width != b.image.width || a.image.height != b.image.height) {
-    std::fprintf(stderr, "imc-e2e-imagecheck: sizes differ: %dx%d and %dx%d\n", a.image.width,
-                 a.image.height, b.image.width, b.image.height);
+  const imc::render::Image& a = loaded_a.value();
+  const imc::render::Image& b = loaded_b.value();
+  if (a.width != b.width || a.height != b.height) {
+    std::fprintf(stderr, "imc-e2e-imagecheck: sizes differ: %dx%d and %dx%d\n", a.width, a.height,
+                 b.width, b.height);
     return 1;
   }
   const double top = std::atof(argv[4]), bottom = std::atof(argv[5]), limit = std::atof(argv[6]);
-  const int y0 = static_cast<int>(top * a.image.height),
-            y1 = static_cast<int>(bottom * a.image.height);
-  if (!(0 <= y0 && y0 < y1 && y1 <= a.image.height)) {
+  const int y0 = static_cast<int>(top * a.height), y1 = static_cast<int>(bottom * a.height);
+  if (!(0 <= y0 && y0 < y1 && y1 <= a.height)) {
     std::fprintf(stderr, "imc-e2e-imagecheck: rows %g..%g are not a range of the image\n", top,
                  bottom);
     return 2;
   }
   const double left = argc == 9 ? std::atof(argv[7]) : 0.0,
                right = argc == 9 ? std::atof(argv[8]) : 1.0;
-  const int x0 = static_cast<int>(left * a.image.width),
-            x1 = static_cast<int>(right * a.image.width);
-  if (!(0 <= x0 && x0 < x1 && x1 <= a.image.width)) {
+  const int x0 = static_cast<int>(left * a.width), x1 = static_cast<int>(right * a.width);
+  if (!(0 <= x0 && x0 < x1 && x1 <= a.width)) {
     std::fprintf(stderr, "imc-e2e-imagecheck: columns %g..%g are not a range of the image\n", left,
                  right);
     return 2;
@@ -83,8 +84,8 @@ int main(int argc, char** argv) {
   long over = 0, total = 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
-      const auto* p = a.image.at(x, y);
-      const auto* q = b.image.at(x, y);
+      const auto* p = a.at(x, y);
+      const auto* q = b.at(x, y);
       bool off = false;
       for (int c = 0; c < 3; ++c) off = off || std::abs(int(p[c]) - int(q[c])) > 32;
       over += off ? 1 : 0;

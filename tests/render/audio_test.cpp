@@ -28,9 +28,9 @@ Channels rms(const std::vector<float>& stereo) {
 }
 
 std::unique_ptr<Audio> loopback() {
-  std::string error;
-  std::unique_ptr<Audio> a = Audio::open_loopback(kRate, &error);
-  REQUIRE_MESSAGE(a != nullptr, error);
+  auto opened = Audio::open_loopback(kRate);
+  REQUIRE_MESSAGE(opened.ok(), opened.error());
+  std::unique_ptr<Audio> a = std::move(opened.value());
   Pose head;  // at the origin looking along -z: +x is to the right
   a->set_listener(head);
   a->set_volume(1.0f);

@@ -14,9 +14,9 @@
 namespace imc::render::test {
 
 inline Offscreen& offscreen() {
-  static Offscreen::Created created = Offscreen::create();
-  REQUIRE_MESSAGE(created.offscreen != nullptr, created.error);
-  return *created.offscreen;
+  static base::Result<std::unique_ptr<Offscreen>> created = Offscreen::create();
+  REQUIRE_MESSAGE(created.ok(), created.error());
+  return *created.value();
 }
 
 inline std::string output_dir() {
@@ -36,17 +36,17 @@ constexpr double kMaxFractionOver = 0.005;
 inline void check_golden(const Image& image, const std::string& name,
                          const std::string& golden_dir = "tests/render/golden") {
   const std::string out = output_dir() + "/" + name + ".png";
-  CHECK(write_png(image, out).empty());
+  CHECK(write_png(image, out).ok());
   const std::string golden = std::string(IMC_SOURCE_DIR) + "/" + golden_dir + "/" + name + ".png";
   const char* update = std::getenv("IMC_UPDATE_GOLDEN");
   if (update != nullptr && std::string(update) == "1") {
-    CHECK(write_png(image, golden).empty());
+    CHECK(write_png(image, golden).ok());
     MESSAGE("golden updated: " << golden);
     return;
   }
-  const ImageLoad expected = read_png(golden);
-  REQUIRE_MESSAGE(expected.error.empty(), expected.error << " (IMC_UPDATE_GOLDEN=1 writes it)");
-  const ImageDiff d = compare(image, expected.image);
+  const auto expected = read_png(golden);
+  REQUIRE_MESSAGE(expected.ok(), expected.error() << " (IMC_UPDATE_GOLDEN=1 writes it)");
+  const ImageDiff d = compare(image, expected.value());
   CAPTURE(name);
   CAPTURE(d.mean_abs[0]);
   CAPTURE(d.mean_abs[1]);

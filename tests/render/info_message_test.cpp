@@ -55,19 +55,19 @@ TEST_CASE("image bytes decode to RGBA, garbage and empty input are reported") {
                   static_cast<std::uint8_t*>(data) + size);
       },
       &png, 2, 2, 3, pixels, 6);
-  const DecodedImage ok = decode_image(png.data(), png.size());
-  REQUIRE(ok.error.empty());
-  CHECK(ok.image.width == 2);
-  CHECK(ok.image.rgba.size() == 16);
-  CHECK(int(ok.image.rgba[4 + 1]) == 255);  // the second pixel is green
-  CHECK(int(ok.image.rgba[3]) == 255);      // opaque
-  CHECK(is_drawable(ok.image));
+  const auto decoded = decode_image(png.data(), png.size());
+  REQUIRE_MESSAGE(decoded.ok(), decoded.error());
+  const InfoImage& ok = decoded.value();
+  CHECK(ok.width == 2);
+  CHECK(ok.rgba.size() == 16);
+  CHECK(int(ok.rgba[4 + 1]) == 255);  // the second pixel is green
+  CHECK(int(ok.rgba[3]) == 255);      // opaque
+  CHECK(is_drawable(ok));
   const std::uint8_t junk[] = {1, 2, 3, 4, 5, 6, 7, 8};
-  CHECK(decode_image(junk, sizeof junk).error.rfind("image: ", 0) == 0);
-  CHECK(decode_image(nullptr, 0).error == "image: no bytes");
+  CHECK(decode_image(junk, sizeof junk).error().message().rfind("image: ", 0) == 0);
+  CHECK(decode_image(nullptr, 0).error().message() == "image: no bytes");
   // Truncated PNG: header present, data missing.
-  const DecodedImage cut = decode_image(png.data(), 30);
-  CHECK_FALSE(cut.error.empty());
+  CHECK_FALSE(decode_image(png.data(), 30).ok());
 }
 
 }  // namespace imc::render

@@ -22,13 +22,15 @@ TEST_CASE("a thumbnail shows the whole mesh centred on the background") {
   CHECK(b.lo.x == doctest::Approx(-0.5f));
   CHECK(b.hi.y == doctest::Approx(2.15f));
   const std::string path = test::output_dir() + "/thumb.ply";
-  REQUIRE(write_mesh_thumbnail(o, m, path, 128) == "");
-  const ImageLoad png = read_png(test::output_dir() + "/thumb.png");
-  REQUIRE(png.error.empty());
-  CHECK(png.image.width == 128);
-  CHECK(png.image.height == 128);
+  const auto written = write_mesh_thumbnail(o, m, path, 128);
+  REQUIRE_MESSAGE(written.ok(), written.error());
+  const auto loaded = read_png(test::output_dir() + "/thumb.png");
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  const Image& png = loaded.value();
+  CHECK(png.width == 128);
+  CHECK(png.height == 128);
   auto background = [&](int x, int y) {
-    const std::uint8_t* p = png.image.at(x, y);
+    const std::uint8_t* p = png.at(x, y);
     return p[0] == 20 && p[1] == 20 && p[2] == 26;
   };
   CHECK_FALSE(background(64, 64));
@@ -47,7 +49,7 @@ TEST_CASE("a thumbnail shows the whole mesh centred on the background") {
 
 TEST_CASE("an empty mesh gets no thumbnail and a reason") {
   mesh::Mesh empty;
-  CHECK(write_mesh_thumbnail(test::offscreen(), empty, "x.ply") ==
+  CHECK(write_mesh_thumbnail(test::offscreen(), empty, "x.ply").error().message() ==
         "x.ply: the mesh has no vertices, no thumbnail");
 }
 

@@ -65,9 +65,9 @@ TEST_CASE("the eight views of the test scene match their golden images") {
     for (config::Eye eye : {config::Eye::left, config::Eye::right}) {
       const ScreenGeometry g = test::screen(s);
       const glm::vec3 e = eye_position(view.head, eye, 0.065f);
-      Offscreen::Rendered r = o.render(g, e, golden_frame(scene.buffers));
-      REQUIRE_MESSAGE(r.error.empty(), r.error);
-      test::check_golden(r.image,
+      auto r = o.render(g, e, golden_frame(scene.buffers));
+      REQUIRE_MESSAGE(r.ok(), r.error());
+      test::check_golden(r.value(),
                          "view_" + s.name + (eye == config::Eye::left ? "_left" : "_right"));
     }
   }
@@ -78,24 +78,26 @@ TEST_CASE("the eight views of the test scene match their golden images") {
 namespace imc::render {
 
 TEST_CASE("a shown, undecorated, placed window draws a view into itself") {
-  GlContext::Created w = GlContext::create({200, 150, true, false, 30, 40, "front:left"});
-  REQUIRE_MESSAGE(w.context != nullptr, w.error);
-  ViewRenderer::Created r = ViewRenderer::create();
-  REQUIRE_MESSAGE(r.renderer != nullptr, r.error);
+  auto created_w = GlContext::create({200, 150, true, false, 30, 40, "front:left"});
+  REQUIRE_MESSAGE(created_w.ok(), created_w.error());
+  std::unique_ptr<GlContext> window = std::move(created_w.value());
+  auto created_r = ViewRenderer::create();
+  REQUIRE_MESSAGE(created_r.ok(), created_r.error());
+  std::unique_ptr<ViewRenderer> renderer = std::move(created_r.value());
   const ScreenGeometry front = test::screen(test::default_screens(200, 150)[0]);
   FrameInput f;
   f.eye = {0.0f, 1.6f, 0.5f};
   f.view_projection = *off_axis(front, f.eye);
-  w.context->bind_window_framebuffer();
-  r.renderer->draw(f);
+  window->bind_window_framebuffer();
+  renderer->draw(f);
   std::uint8_t sky[4] = {0, 0, 0, 0};
   glReadPixels(100, 145, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sky);  // near the top: sky
   CHECK(int(sky[2]) > 150);
-  w.context->swap_buffers();
-  w.context->poll_events();
-  CHECK_FALSE(w.context->should_close());
-  r.renderer.reset();  // its GL objects belong to this window's context, still current
-  w.context.reset();
+  window->swap_buffers();
+  window->poll_events();
+  CHECK_FALSE(window->should_close());
+  renderer.reset();  // its GL objects belong to this window's context, still current
+  window.reset();
   test::offscreen().context().make_current();  // leave the shared fixture current
 }
 
@@ -122,9 +124,9 @@ TEST_CASE("sharp edges stay sharp, smooth surfaces stay smooth") {
     // Looking straight at the +z face, from slightly above: the top face shows too.
     f.eye = {0.0f, 1.9f, 1.6f};
     f.view_projection = look_at_camera(f.eye, {0.0f, 1.0f, 0.0f}, 40.0f, 1.0f);
-    const Offscreen::Rendered r = o.render(200, 200, f);
-    REQUIRE(r.error.empty());
-    return r.image;
+    const auto r = o.render(200, 200, f);
+    REQUIRE_MESSAGE(r.ok(), r.error());
+    return r.value();
   };
   auto column_jump = [](const Image& img) {
     // The largest luminance step between vertical neighbours down the middle column
@@ -142,8 +144,8 @@ TEST_CASE("sharp edges stay sharp, smooth surfaces stay smooth") {
   };
   const Image cube = shoot(mesh::Shape::cube);
   const Image sphere = shoot(mesh::Shape::sphere);
-  CHECK(write_png(cube, test::output_dir() + "/sharp_cube.png").empty());
-  CHECK(write_png(sphere, test::output_dir() + "/smooth_sphere.png").empty());
+  CHECK(write_png(cube, test::output_dir() + "/sharp_cube.png").ok());
+  CHECK(write_png(sphere, test::output_dir() + "/smooth_sphere.png").ok());
   MESSAGE("crease step " << column_jump(cube) << ", sphere step " << column_jump(sphere));
   CHECK(column_jump(cube) > 25.0);
   CHECK(column_jump(sphere) < 16.0);
@@ -177,8 +179,8 @@ TEST_CASE("on a flat landscape primitive the cursor disk has the configured radi
     f.mesh = &buffers;
     f.view.cursor = {true, {0.1f, 0.8f, -0.3f}, radius, false};
     const glm::vec3 eye(0.2f, 1.7f, 0.4f);
-    const Offscreen::Rendered r = o.render(floor, eye, f);
-    REQUIRE(r.error.empty());
+    const auto r = o.render(floor, eye, f);
+    REQUIRE_MESSAGE(r.ok(), r.error());
     const ViewProjection vp = *off_axis(floor, eye);
     auto px = [&](glm::vec3 p) {
       const glm::vec4 c = vp.view_projection() * glm::vec4(p, 1.0f);
@@ -189,7 +191,7 @@ TEST_CASE("on a flat landscape primitive the cursor disk has the configured radi
         glm::length(px(f.view.cursor.position + glm::vec3(radius, 0, 0)) - centre);
     const int y = int(centre.y);
     auto white = [&](int x) {
-      const std::uint8_t* p = r.image.at(x, y);
+      const std::uint8_t* p = r.value().at(x, y);
       return p[0] > 235 && p[1] > 235 && p[2] > 235;
     };
     int left = -1, right = -1;
@@ -217,10 +219,10 @@ TEST_CASE("shadow mapping leaves the lit surface of the hill lit") {
   const glm::vec3 e = eye_position(test::golden_view().head, config::Eye::left, 0.065f);
   FrameInput f = golden_frame(scene.buffers);
   f.view.cursor.visible = false;
-  const Image projected = o.render(floor, e, f).image;
+  const Image projected = o.render(floor, e, f).value();
   f.options.shadow_mapping = true;
-  const Image mapped = o.render(floor, e, f).image;
-  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_hill.png").empty());
+  const Image mapped = o.render(floor, e, f).value();
+  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_hill.png").ok());
   int darker = 0, total = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {

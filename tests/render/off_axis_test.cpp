@@ -22,9 +22,9 @@ config::Screen floor_screen() {
 }
 
 ScreenGeometry geometry(const config::Screen& s) {
-  ScreenResult r = screen_from_config(s);
-  REQUIRE_MESSAGE(r.value.has_value(), r.error);
-  return *r.value;
+  const auto r = screen_from_config(s);
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  return r.value();
 }
 
 // Room point -> (u, v) on the screen through the matrices, as the GPU computes it.
@@ -47,14 +47,16 @@ TEST_CASE("screen frames follow the corners and point into the room") {
 TEST_CASE("bad screen corners are reported with the screen's name") {
   config::Screen flat = front_screen();
   flat.upper_left = flat.lower_left;
-  CHECK(screen_from_config(flat).error.rfind("screen 'front': degenerate corners", 0) == 0);
+  CHECK(screen_from_config(flat).error().message().rfind("screen 'front': degenerate corners", 0) ==
+        0);
   config::Screen skew = front_screen();
   skew.upper_left = {-1.0, 2.475, -1.65};
-  CHECK(screen_from_config(skew).error.rfind("screen 'front': edges are not at right angles", 0) ==
-        0);
+  CHECK(screen_from_config(skew).error().message().rfind(
+            "screen 'front': edges are not at right angles", 0) == 0);
   config::Screen nopx = front_screen();
   nopx.width_px = 0;
-  CHECK(screen_from_config(nopx).error == "screen 'front': resolution 0x1050 is not positive");
+  CHECK(screen_from_config(nopx).error().message() ==
+        "screen 'front': resolution 0x1050 is not positive");
 }
 
 TEST_CASE("a head on the screen's centre normal gives a symmetric frustum") {

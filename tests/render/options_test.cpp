@@ -45,9 +45,9 @@ TEST_CASE("switching the environment off leaves the clear colour around the mesh
   Offscreen& o = test::offscreen();
   const glm::vec3 eye(0.0f, 1.6f, 0.5f);
   FrameInput f;
-  const Image with = o.render(screen_named(0), eye, f).image;
+  const Image with = o.render(screen_named(0), eye, f).value();
   f.options.draw_environment = false;
-  const Image without = o.render(screen_named(0), eye, f).image;
+  const Image without = o.render(screen_named(0), eye, f).value();
   // Upper middle of the front wall: sky with the environment, clear colour without.
   const std::uint8_t* sky = with.at(kWidth / 2, 4);
   const std::uint8_t* none = without.at(kWidth / 2, 4);
@@ -65,10 +65,10 @@ TEST_CASE("the mesh casts a projected shadow on the floor, and only when shadows
   const glm::vec3 eye(0.8f, 1.7f, 0.8f);
   FrameInput f;
   f.mesh = &square;
-  const Image shadowed = o.render(floor, eye, f).image;
+  const Image shadowed = o.render(floor, eye, f).value();
   f.options.draw_shadows = false;
-  const Image plain = o.render(floor, eye, f).image;
-  CHECK(write_png(shadowed, test::output_dir() + "/shadow_on.png").empty());
+  const Image plain = o.render(floor, eye, f).value();
+  CHECK(write_png(shadowed, test::output_dir() + "/shadow_on.png").ok());
   // Where the square's centre falls along the light onto the floor.
   const glm::vec3 l = o.renderer().light_direction();
   const glm::vec3 centre(0.0f, 1.0f, 0.0f);
@@ -94,10 +94,10 @@ TEST_CASE("debug mode draws the edges and the vertices over the surface") {
   f.options.draw_shadows = false;
   f.mesh = &square;
   const glm::vec3 eye(0.0f, 1.7f, 0.3f);
-  const Image plain = o.render(screen_named(3), eye, f).image;
+  const Image plain = o.render(screen_named(3), eye, f).value();
   f.options.debug_mesh = true;
-  const Image debug = o.render(screen_named(3), eye, f).image;
-  CHECK(write_png(debug, test::output_dir() + "/debug_mesh.png").empty());
+  const Image debug = o.render(screen_named(3), eye, f).value();
+  CHECK(write_png(debug, test::output_dir() + "/debug_mesh.png").ok());
   auto edge = [](const std::uint8_t* p) { return p[0] < 40 && p[1] < 40 && p[2] < 40; };
   auto vertex = [](const std::uint8_t* p) { return p[0] > 180 && p[1] < 60 && p[2] < 60; };
   // An 8x8 grid: 9 x 9 vertices of 4x4 px and lines between them.
@@ -117,7 +117,7 @@ TEST_CASE("multi-texture mode reads the vertex RGBA as sand, grass, rock and sno
     SurfaceBuffers square;
     square.upload_all(flat_square(0.8f, 0.5f, weights));
     f.mesh = &square;
-    const Image img = o.render(screen_named(3), eye, f).image;
+    const Image img = o.render(screen_named(3), eye, f).value();
     glm::dvec3 sum(0.0);
     int n = 0;
     for (int y = kHeight / 2 - 20; y < kHeight / 2 + 20; ++y)
@@ -154,10 +154,10 @@ TEST_CASE("with shadow mapping the mesh's shadow falls on the shelf as well as t
   const glm::vec3 eye(0.0f, 1.7f, 0.3f);
   FrameInput f;
   f.mesh = &square;
-  const Image projected = o.render(left, eye, f).image;
+  const Image projected = o.render(left, eye, f).value();
   f.options.shadow_mapping = true;
-  const Image mapped = o.render(left, eye, f).image;
-  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_shelf.png").empty());
+  const Image mapped = o.render(left, eye, f).value();
+  CHECK(write_png(mapped, test::output_dir() + "/shadow_map_shelf.png").ok());
   const glm::vec3 l = o.renderer().light_direction();
   const glm::vec3 centre(-1.25f, 1.25f, 0.0f);
   const float board = o.renderer().layout().shelf_top_m;
@@ -182,9 +182,9 @@ TEST_CASE("shadow mapping still shades the floor under the mesh") {
   FrameInput f;
   f.mesh = &square;
   f.options.shadow_mapping = true;
-  const Image mapped = o.render(floor, eye, f).image;
+  const Image mapped = o.render(floor, eye, f).value();
   f.options.draw_shadows = false;
-  const Image plain = o.render(floor, eye, f).image;
+  const Image plain = o.render(floor, eye, f).value();
   const glm::vec3 l = o.renderer().light_direction();
   const glm::vec3 on_floor = glm::vec3(0.0f, 1.0f, 0.0f) - l * (1.0f / l.y);
   const glm::vec2 px = to_pixels(*off_axis(floor, eye), on_floor);

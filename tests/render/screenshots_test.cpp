@@ -22,34 +22,40 @@ TEST_CASE("--all renders the eight configured views, named and scaled") {
   FrameInput f;
   f.view = test::golden_view();
   f.options.draw_environment = false;
-  const Screenshots s = render_views(test::offscreen(), room(), {}, f, 0.1f);
-  REQUIRE(s.error.empty());
+  const auto shot = render_views(test::offscreen(), room(), {}, f, 0.1f);
+  REQUIRE_MESSAGE(shot.ok(), shot.error());
+  const Screenshots& s = shot.value();
   REQUIRE(s.images.size() == 8);
   CHECK(s.images[0].name == "front_left");
   CHECK(s.images[7].name == "floor_right");
   CHECK(s.images[3].image.width == 140);
   CHECK(s.images[3].image.height == 105);
-  CHECK(write_screenshots(s, test::output_dir()) == "");
-  CHECK(read_png(test::output_dir() + "/left_right.png").image.width == 140);
+  CHECK(write_screenshots(s, test::output_dir()).ok());
+  CHECK(read_png(test::output_dir() + "/left_right.png").value().width == 140);
 }
 
 TEST_CASE("--view renders one view; bad views and scales are named") {
   FrameInput f;
   f.view = test::golden_view();
-  const Screenshots one = render_views(test::offscreen(), room(), {"right:left"}, f, 0.05f);
-  REQUIRE(one.error.empty());
-  REQUIRE(one.images.size() == 1);
-  CHECK(one.images[0].name == "right_left");
-  CHECK(render_views(test::offscreen(), room(), {"front:up"}, f, 0.05f).error ==
+  const auto one = render_views(test::offscreen(), room(), {"right:left"}, f, 0.05f);
+  REQUIRE_MESSAGE(one.ok(), one.error());
+  REQUIRE(one->images.size() == 1);
+  CHECK(one->images[0].name == "right_left");
+  CHECK(render_views(test::offscreen(), room(), {"front:up"}, f, 0.05f).error().message() ==
         "view 'front:up': eye must be 'left' or 'right', got 'up'");
   CHECK(render_views(test::offscreen(), room(), {}, f, 2.0f)
-            .error.rfind("scale must be in (0, 1]", 0) == 0);
-  // A head outside the room, behind the front wall: that view fails, the earlier stay.
+            .error()
+            .message()
+            .rfind("scale must be in (0, 1]", 0) == 0);
+  // A head outside the room, behind the front wall: the floor still renders, the front
+  // view fails and names itself, and the call with both fails with it.
   f.view.head.position = {0.0f, 1.7f, -2.5f};
-  const Screenshots behind =
+  CHECK(render_views(test::offscreen(), room(), {"floor:left"}, f, 0.05f).ok());
+  const auto behind =
       render_views(test::offscreen(), room(), {"floor:left", "front:left"}, f, 0.05f);
-  CHECK(behind.images.size() == 1);
-  CHECK(behind.error == "view 'front:left': screen 'front': the eye is not in front of it");
+  REQUIRE_FALSE(behind.ok());
+  CHECK(behind.error().message() ==
+        "view 'front:left': screen 'front': the eye is not in front of it");
 }
 
 }  // namespace imc::render

@@ -71,20 +71,20 @@ TEST_CASE("a bar crossing from the front wall to the left wall is continuous at 
       FrameInput f;
       f.options.draw_environment = false;
       f.overlays.push_back({&bar, model, glm::vec4(1.0f), false});
-      const Offscreen::Rendered on_front = o.render(front, e, f);
-      const Offscreen::Rendered on_left = o.render(left, e, f);
-      REQUIRE(on_front.error.empty());
-      REQUIRE(on_left.error.empty());
+      const auto on_front = o.render(front, e, f);
+      const auto on_left = o.render(left, e, f);
+      REQUIRE_MESSAGE(on_front.ok(), on_front.error());
+      REQUIRE_MESSAGE(on_left.ok(), on_left.error());
       // The front wall's left column and the left wall's right column are the seam.
-      const auto row_front = red_row(on_front.image, 0);
-      const auto row_left = red_row(on_left.image, kWidth - 1);
+      const auto row_front = red_row(on_front.value(), 0);
+      const auto row_left = red_row(on_left.value(), kWidth - 1);
       CAPTURE(head.x);
       REQUIRE(row_front.has_value());
       REQUIRE(row_left.has_value());
       CHECK(std::fabs(*row_front - *row_left) <= 1.5);
       // And the bar really spans both images (it is not just touching the corner).
-      CHECK(red_row(on_front.image, kWidth / 8).has_value());
-      CHECK(red_row(on_left.image, kWidth - kWidth / 8).has_value());
+      CHECK(red_row(on_front.value(), kWidth / 8).has_value());
+      CHECK(red_row(on_left.value(), kWidth - kWidth / 8).has_value());
     }
   }
 }
@@ -111,11 +111,11 @@ CursorShot shoot_cursor(bool dragging, bool use_shaders) {
   f.mesh = &flat;
   f.view.cursor = {true, {0.1f, height, -0.3f}, 0.3f, dragging};
   const glm::vec3 eye(0.2f, 1.7f, 0.4f);
-  const Offscreen::Rendered r = o.render(floor, eye, f);
-  REQUIRE(r.error.empty());
+  const auto r = o.render(floor, eye, f);
+  REQUIRE_MESSAGE(r.ok(), r.error());
   const ViewProjection vp = *off_axis(floor, eye);
   CursorShot s;
-  s.image = r.image;
+  s.image = r.value();
   s.centre_px = to_pixels(vp, f.view.cursor.position, kWidth, kHeight);
   const glm::vec2 edge =
       to_pixels(vp, f.view.cursor.position + glm::vec3(0.3f, 0, 0), kWidth, kHeight);
@@ -148,7 +148,7 @@ float measured_radius(const CursorShot& s) {
 
 TEST_CASE("the cursor disk has the configured radius on a flat landscape") {
   const CursorShot s = shoot_cursor(false, true);
-  CHECK(write_png(s.image, test::output_dir() + "/cursor_flat.png").empty());
+  CHECK(write_png(s.image, test::output_dir() + "/cursor_flat.png").ok());
   // Seen from 0.9 m above a 0.8 m high plane onto the floor screen: about 82 px.
   CHECK(s.radius_px > 70.0f);
   CHECK(measured_radius(s) == doctest::Approx(s.radius_px).epsilon(0.02));
@@ -170,7 +170,7 @@ TEST_CASE("the cursor disk gets more transparent while dragging") {
 
 TEST_CASE("with shaders off the cursor is still a white circle of its radius") {
   const CursorShot s = shoot_cursor(false, false);
-  CHECK(write_png(s.image, test::output_dir() + "/cursor_no_shaders.png").empty());
+  CHECK(write_png(s.image, test::output_dir() + "/cursor_no_shaders.png").ok());
   // The ring faces the eye rather than lying on the plane, so allow 10%.
   CHECK(measured_radius(s) == doctest::Approx(s.radius_px).epsilon(0.1));
 }

@@ -29,7 +29,7 @@ inline std::vector<config::Screen> default_screens(int width_px, int height_px) 
 }
 
 inline ScreenGeometry screen(const config::Screen& s) {
-  return *screen_from_config(s).value;
+  return screen_from_config(s).value();
 }
 
 // A height field z -> y over [x0,x1] x [z0,z1] with n x n quads, smooth normals,

@@ -41,16 +41,16 @@ TEST_CASE("the overview shows the glasses and the joystick where their poses are
   s.glasses.position = {-0.5f, 1.7f, 0.6f};
   s.joystick.position = {0.4f, 1.2f, -0.2f};
   const FrameInput f = view.overview(s, float(kW) / float(kH));
-  const Offscreen::Rendered r = o.render(kW, kH, f);
-  REQUIRE(r.error.empty());
-  CHECK(write_png(r.image, test::output_dir() + "/tracksim_overview.png").empty());
+  const auto r = o.render(kW, kH, f);
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  CHECK(write_png(r.value(), test::output_dir() + "/tracksim_overview.png").ok());
   auto cyan = [](const std::uint8_t* p) { return p[0] < 90 && p[1] > 120 && p[2] > 120; };
   auto blue = [](const std::uint8_t* p) { return p[2] > 120 && p[0] < 80 && p[1] < 110; };
-  CHECK(near(r.image, to_pixels(f.view_projection, s.glasses.position), 4, cyan) > 3);
-  CHECK(near(r.image, to_pixels(f.view_projection, s.joystick.position), 4, blue) > 3);
+  CHECK(near(r.value(), to_pixels(f.view_projection, s.glasses.position), 4, cyan) > 3);
+  CHECK(near(r.value(), to_pixels(f.view_projection, s.joystick.position), 4, blue) > 3);
   // Swapped poses: the markers move.
   std::swap(s.glasses.position, s.joystick.position);
-  const Image swapped = o.render(kW, kH, view.overview(s, float(kW) / float(kH))).image;
+  const Image swapped = o.render(kW, kH, view.overview(s, float(kW) / float(kH))).value();
   CHECK(near(swapped, to_pixels(f.view_projection, s.glasses.position), 4, cyan) > 3);
   CHECK(near(swapped, to_pixels(f.view_projection, s.glasses.position), 4, blue) == 0);
 }
@@ -63,12 +63,12 @@ TEST_CASE("the glasses' view looks along the head and sees the joystick in front
   s.glasses.position = {0.0f, 1.7f, 0.5f};
   s.joystick.position = {0.0f, 1.7f, -0.3f};  // straight ahead
   s.trigger = 1.0f;                           // pulled: orange
-  const Offscreen::Rendered r = o.render(kW, kH, view.glasses_view(s, float(kW) / float(kH)));
-  REQUIRE(r.error.empty());
+  const auto r = o.render(kW, kH, view.glasses_view(s, float(kW) / float(kH)));
+  REQUIRE_MESSAGE(r.ok(), r.error());
   auto orange = [](const std::uint8_t* p) {
     return p[0] > 150 && p[1] > 60 && p[1] < 170 && p[2] < 80;
   };
-  CHECK(near(r.image, {kW / 2, kH / 2}, 6, orange) > 10);
+  CHECK(near(r.value(), {kW / 2, kH / 2}, 6, orange) > 10);
 }
 
 }  // namespace imc::render

@@ -28,26 +28,27 @@ const WindowPlacement& find(const std::vector<WindowPlacement>& v, const std::st
 
 TEST_CASE("replica ids map to their screen and eye, bad ids are named") {
   const config::Config c = room();
-  const ViewLookup v = replica_view(c, 3);
-  REQUIRE(v.value.has_value());
-  CHECK(v.value->screen.name == "left");
-  CHECK(v.value->eye == config::Eye::right);
-  CHECK(replica_view(c, 8).error == "replica 8: no such replica (8 configured)");
+  const auto v = replica_view(c, 3);
+  REQUIRE_MESSAGE(v.ok(), v.error());
+  CHECK(v->screen.name == "left");
+  CHECK(v->eye == config::Eye::right);
+  CHECK(replica_view(c, 8).error().message() == "replica 8: no such replica (8 configured)");
   config::Config broken = c;
   broken.replicas[0].screen = "ceiling";
-  CHECK(replica_view(broken, 0).error == "replica 0: no screen named 'ceiling'");
+  CHECK(replica_view(broken, 0).error().message() == "replica 0: no screen named 'ceiling'");
 }
 
 TEST_CASE("SCREEN:EYE names for headless screenshots") {
   const config::Config c = room();
-  const ViewLookup v = named_view(c, "floor:right");
-  REQUIRE(v.value.has_value());
-  CHECK(v.value->screen.name == "floor");
-  CHECK(v.value->eye == config::Eye::right);
-  CHECK(named_view(c, "floor").error == "view 'floor': expected SCREEN:EYE (e.g. front:left)");
-  CHECK(named_view(c, "floor:middle").error ==
+  const auto v = named_view(c, "floor:right");
+  REQUIRE_MESSAGE(v.ok(), v.error());
+  CHECK(v->screen.name == "floor");
+  CHECK(v->eye == config::Eye::right);
+  CHECK(named_view(c, "floor").error().message() ==
+        "view 'floor': expected SCREEN:EYE (e.g. front:left)");
+  CHECK(named_view(c, "floor:middle").error().message() ==
         "view 'floor:middle': eye must be 'left' or 'right', got 'middle'");
-  CHECK(named_view(c, "roof:left").error == "view 'roof:left': no screen named 'roof'");
+  CHECK(named_view(c, "roof:left").error().message() == "view 'roof:left': no screen named 'roof'");
   CHECK(view_name("front", config::Eye::left) == "front:left");
 }
 

@@ -138,24 +138,24 @@ TEST_CASE(
   off.context().make_current();
   const config::Config config = bundled();
   auto created = SceneDrawer::create(config);
-  REQUIRE_MESSAGE(created.drawer != nullptr, created.error);
-  SceneDrawer& drawer = *created.drawer;
+  REQUIRE_MESSAGE(created.ok(), created.error());
+  SceneDrawer& drawer = *created.value();
   auto fb = render::Framebuffer::create(280, 210);
-  REQUIRE_MESSAGE(fb.framebuffer != nullptr, fb.error);
+  REQUIRE_MESSAGE(fb.ok(), fb.error());
   const auto floor = render::named_view(config, "floor:left");
-  REQUIRE(floor.value);
+  REQUIRE(floor.ok());
   render::ViewState view;
   view.head.position = {0.0f, 1.7f, 0.55f};
   auto draw = [&](const replica::Scene& scene) {
     render::FrameInput f = drawer.prepare(scene, view, 0);
     const glm::vec3 eye = render::eye_position(view.head, config::Eye::left, 0.065f);
-    auto vp = render::off_axis(floor.value->screen, eye);
+    auto vp = render::off_axis(floor->screen, eye);
     REQUIRE(vp);
     f.view_projection = *vp;
     f.eye = eye;
-    fb.framebuffer->bind();
+    fb.value()->bind();
     drawer.renderer().draw(f);
-    return fb.framebuffer->read_pixels();
+    return fb.value()->read_pixels();
   };
   const replica::Scene empty;
   const render::Image room = draw(empty);
@@ -170,8 +170,8 @@ TEST_CASE(
   CHECK(drawer.stats().mesh.faces_changed == 0);
   CHECK(scene.hash() == hash);  // drawing read the Scene only
   CHECK(scene.last_seq() == seq);
-  CHECK(render::write_png(first, render::test::output_dir() + "/live_floor_landscape.png").empty());
-  CHECK(render::write_png(room, render::test::output_dir() + "/live_floor_empty.png").empty());
+  CHECK(render::write_png(first, render::test::output_dir() + "/live_floor_landscape.png").ok());
+  CHECK(render::write_png(room, render::test::output_dir() + "/live_floor_empty.png").ok());
   // The landscape covers the floor tiles of the empty room; the same Scene draws the same.
   const render::ImageDiff d = render::compare(first, room);
   CHECK(d.fraction_over > 0.3);
@@ -186,24 +186,24 @@ TEST_CASE(
   const config::Config config = bundled();
   auto with_hook = SceneDrawer::create(config);
   auto without = SceneDrawer::create(config);
-  REQUIRE(with_hook.drawer != nullptr);
-  REQUIRE(without.drawer != nullptr);
+  REQUIRE(with_hook.ok());
+  REQUIRE(without.ok());
   auto fb = render::Framebuffer::create(280, 210);
-  REQUIRE_MESSAGE(fb.framebuffer != nullptr, fb.error);
+  REQUIRE_MESSAGE(fb.ok(), fb.error());
   const auto front = render::named_view(config, "front:left");
-  REQUIRE(front.value);
+  REQUIRE(front.ok());
   render::ViewState view;
   view.head.position = {0.0f, 1.7f, 0.55f};
   auto draw = [&](SceneDrawer& drawer, const replica::Scene& scene) {
     render::FrameInput f = drawer.prepare(scene, view, 0);
     const glm::vec3 eye = render::eye_position(view.head, config::Eye::left, 0.065f);
-    auto vp = render::off_axis(front.value->screen, eye);
+    auto vp = render::off_axis(front->screen, eye);
     REQUIRE(vp);
     f.view_projection = *vp;
     f.eye = eye;
-    fb.framebuffer->bind();
+    fb.value()->bind();
     drawer.renderer().draw(f);
-    return fb.framebuffer->read_pixels();
+    return fb.value()->read_pixels();
   };
   // The master saves (its save tool sends MESH_SAVED); a replica applies its commands
   // one at a time with the hook, as imc-replica does (ReplicaLinkOptions::on_applied).
@@ -214,20 +214,20 @@ TEST_CASE(
   std::size_t saved = 0;
   for (const auto& c : commands) {
     REQUIRE(replica.apply(c).ok());
-    with_hook.drawer->on_applied(replica);
+    with_hook.value()->on_applied(replica);
     saved += std::holds_alternative<protocol::MeshSaved>(c) ? 1 : 0;
   }
   CHECK(saved == 1);
   CHECK(replica.hash() == master.hash());
   REQUIRE(replica.state().gallery.size() == 1);
   CHECK(replica.state().gallery[0].name == "landscape 1");
-  REQUIRE(with_hook.drawer->thumbnails().size() == 1);
-  CHECK(with_hook.drawer->thumbnails().begin()->first == replica.state().gallery[0].seq);
-  const render::Image shown = draw(*with_hook.drawer, replica);
-  const render::Image blank = draw(*without.drawer, replica);  // the frame, no picture
-  CHECK(render::write_png(shown, render::test::output_dir() + "/live_front_gallery.png").empty());
-  CHECK(render::write_png(blank, render::test::output_dir() + "/live_front_gallery_blank.png")
-            .empty());
+  REQUIRE(with_hook.value()->thumbnails().size() == 1);
+  CHECK(with_hook.value()->thumbnails().begin()->first == replica.state().gallery[0].seq);
+  const render::Image shown = draw(*with_hook.value(), replica);
+  const render::Image blank = draw(*without.value(), replica);  // the frame, no picture
+  CHECK(render::write_png(shown, render::test::output_dir() + "/live_front_gallery.png").ok());
+  CHECK(
+      render::write_png(blank, render::test::output_dir() + "/live_front_gallery_blank.png").ok());
   // The only difference is the picture of gallery slot 0: x -1.04..-0.72 m, y 1.12..1.44 m
   // on the 3.3 x 2.475 m front wall (columns 0.185..0.282, rows 0.418..0.547 of the view;
   // a little slack, the pictures stand 3 cm before the wall).

@@ -66,13 +66,13 @@ TEST_CASE("the info message fades by the program's clock and shows its image") {
   v = reader.read(scene, 7500);
   CHECK(v.info.layout == render::InfoLayout::image_left);
   CHECK(v.info.image.width == 2);
-  CHECK(reader.image_error().empty());
+  CHECK_FALSE(reader.image_error().has_value());
   s.info.text.clear();
   CHECK(reader.read(scene, 7500).info.layout == render::InfoLayout::image_only);
   s.info.texture_id = 4;
   s.info.texture_bytes = {1, 2, 3};
   v = reader.read(scene, 7500);
-  CHECK_FALSE(reader.image_error().empty());
+  CHECK(reader.image_error().has_value());
   CHECK(v.info.image.width == 0);
 }
 

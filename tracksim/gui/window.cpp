@@ -132,17 +132,17 @@ int run_window(const WindowRun& run, const config::Config& config) {
   wo.visible = true;
   wo.title = "imc-tracksim";
   auto created = render::GlContext::create(wo);
-  if (!created.context) return fail(2, created.error);
-  render::GlContext& gl = *created.context;
+  if (!created) return fail(2, created.error().message());
+  render::GlContext& gl = *created.value();
   auto renderer = render::ViewRenderer::create();
-  if (!renderer.renderer) return fail(1, renderer.error);
+  if (!renderer) return fail(1, renderer.error().message());
   std::vector<render::ScreenGeometry> screens;
   for (const config::Screen& s : config.screens) {
     auto g = render::screen_from_config(s);
-    if (g.value)
-      screens.push_back(*g.value);
+    if (g)
+      screens.push_back(g.value());
     else
-      spdlog::warn("imc-tracksim: {}; not drawn", g.error);
+      spdlog::warn("imc-tracksim: {}; not drawn", g.error().message());
   }
   const render::TrackSimView view(screens);
 
@@ -204,16 +204,16 @@ int run_window(const WindowRun& run, const config::Config& config) {
     const float aspect_right = h > 0 ? float(w - half) / float(h) : 1.0f;
     glViewport(0, 0, half, h);
     glScissor(0, 0, half, h);
-    renderer.renderer->draw(view.overview(shown, aspect_left));
+    renderer.value()->draw(view.overview(shown, aspect_left));
     glViewport(half, 0, w - half, h);
     glScissor(half, 0, w - half, h);
-    renderer.renderer->draw(view.glasses_view(shown, aspect_right));
+    renderer.value()->draw(view.glasses_view(shown, aspect_right));
     glDisable(GL_SCISSOR_TEST);
   };
   auto screenshot = [&]() -> bool {
-    const std::string error = render::write_png(read_window(gl.window()), run.screenshot_path);
-    if (!error.empty()) {
-      std::fprintf(stderr, "imc-tracksim: --window: %s\n", error.c_str());
+    const auto written = render::write_png(read_window(gl.window()), run.screenshot_path);
+    if (!written) {
+      std::fprintf(stderr, "imc-tracksim: --window: %s\n", written.error().message().c_str());
       return false;
     }
     spdlog::info("imc-tracksim: screenshot {}", run.screenshot_path);

@@ -73,11 +73,12 @@ TEST_CASE("imc-replay render --view --out writes a PNG of the requested size sho
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find("wrote " + out + " (320x240)") != std::string::npos);
-  const ImageLoad png = read_png(out);
-  REQUIRE_MESSAGE(png.error.empty(), png.error);
-  CHECK(png.image.width == 320);
-  CHECK(png.image.height == 240);  // the screen's 4:3
-  check_not_blank(png.image);
+  const auto loaded = read_png(out);
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  const Image& png = loaded.value();
+  CHECK(png.width == 320);
+  CHECK(png.height == 240);  // the screen's 4:3
+  check_not_blank(png);
 }
 
 TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_left.png ...") {
@@ -89,10 +90,11 @@ TEST_CASE("imc-replay render --all --out-dir writes the eight views as front_lef
   for (const char* n : {"front_left", "front_right", "left_left", "left_right", "right_left",
                         "right_right", "floor_left", "floor_right"}) {
     CAPTURE(n);
-    const ImageLoad png = read_png(dir + "/" + n + ".png");
-    REQUIRE_MESSAGE(png.error.empty(), png.error);
-    CHECK(png.image.width == 140);  // 1400x1050 x 0.1
-    CHECK(png.image.height == 105);
+    const auto loaded = read_png(dir + "/" + n + ".png");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+    const Image& png = loaded.value();
+    CHECK(png.width == 140);  // 1400x1050 x 0.1
+    CHECK(png.height == 105);
   }
 }
 
@@ -111,10 +113,11 @@ TEST_CASE(
                     " --out " + out);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  const ImageLoad png = read_png(out);
-  REQUIRE_MESSAGE(png.error.empty(), png.error);
-  CHECK(png.image.width == 160);
-  CHECK(png.image.height == 100);
+  const auto loaded = read_png(out);
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  const Image& png = loaded.value();
+  CHECK(png.width == 160);
+  CHECK(png.height == 100);
   // The global option works too, and a missing file is named.
   const Run missing = run("--config /nonexistent/room.toml render " + capture("pipe_sketch") +
                           " --view front:left --out " + out);
@@ -139,10 +142,11 @@ TEST_CASE("imc-replay render of a damaged capture draws its intact part and exit
   CHECK(r.status == 3);
   CHECK(r.output.find("[imc-replay] [error] " + cut + ": ") != std::string::npos);
   CHECK(r.output.find("(replaying the ") != std::string::npos);
-  const ImageLoad png = read_png(out);
-  REQUIRE_MESSAGE(png.error.empty(), png.error);
-  CHECK(png.image.width == 200);
-  check_not_blank(png.image);
+  const auto loaded = read_png(out);
+  REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  const Image& png = loaded.value();
+  CHECK(png.width == 200);
+  check_not_blank(png);
 }
 
 TEST_CASE("imc-replay render names bad views, unreadable captures and unwritable outputs") {

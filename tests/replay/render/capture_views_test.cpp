@@ -64,9 +64,9 @@ Screenshots shoot(const replay::render::ReplayedScene& r, const std::vector<std:
   std::vector<std::string> warnings;
   o.renderer().set_gallery(replay::render::gallery_of(o, r.saves, warnings));
   CHECK(warnings.empty());
-  Screenshots s = render_views(o, r.config, views, sf.frame, ShotSize{1.0f, kWidth, kHeight});
-  REQUIRE_MESSAGE(s.error.empty(), s.error);
-  return s;
+  auto s = render_views(o, r.config, views, sf.frame, ShotSize{1.0f, kWidth, kHeight});
+  REQUIRE_MESSAGE(s.ok(), s.error());
+  return std::move(s.value());
 }
 
 double luminance(const Image& im, int x, int y) {
@@ -146,7 +146,7 @@ TEST_CASE(
   CHECK(is_drawable(g.thumbnails[0]));
   Image thumb(128, g.thumbnails[0].height);
   thumb.rgba = g.thumbnails[0].rgba;
-  CHECK(write_png(thumb, test::output_dir() + "/capture_mixed_session_thumbnail.png") == "");
+  CHECK(write_png(thumb, test::output_dir() + "/capture_mixed_session_thumbnail.png").ok());
   // The thumbnail shows the mesh: its centre differs from its corner (the background).
   const auto px = [&](int x, int y) {
     return &g.thumbnails[0].rgba[(std::size_t(y) * 128 + x) * 4];
@@ -171,7 +171,7 @@ TEST_CASE("the eight views of a capture's scene join at the screens' shared edge
   const Screenshots s = shoot(r, {});
   REQUIRE(s.images.size() == 8);
   for (const NamedImage& n : s.images)
-    CHECK(write_png(n.image, test::output_dir() + "/capture_seam_" + n.name + ".png") == "");
+    CHECK(write_png(n.image, test::output_dir() + "/capture_seam_" + n.name + ".png").ok());
   const int W = kWidth, H = kHeight;
   for (const char* eye : {"left", "right"}) {
     CAPTURE(eye);
@@ -251,8 +251,8 @@ TEST_CASE("--at renders the scene as of a command: the rebuilt Scene is the mast
   CHECK(at.scene.hash() != end.scene.hash());
   const Screenshots a = shoot(at, {"front:left"});
   const Screenshots b = shoot(end, {"front:left"});
-  CHECK(write_png(a.images[0].image,
-                  test::output_dir() + "/capture_blob_animal_at_front_left.png") == "");
+  CHECK(write_png(a.images[0].image, test::output_dir() + "/capture_blob_animal_at_front_left.png")
+            .ok());
   const ImageDiff d = compare(a.images[0].image, b.images[0].image);
   CHECK(d.fraction_over > 0.01);  // a different figure, another head pose
   // Past the end: a clear error.
