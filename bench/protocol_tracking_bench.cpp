@@ -31,7 +31,7 @@ std::string sample_reply() {
       "glasses 10 pos 1 1.7 0 ypr 60 -10 0\njoystick 0 pos 0.2 1.3 0.2 ypr 0 -20 5\n"
       "joystick 10 pos 0.9 1.2 -0.3 ypr 80 -30 0\ntrigger 0 0.5\n",
       "bench.track");
-  SimSample x = s.value->sample(3.21);
+  SimSample x = s->sample(3.21);
   x.frame.id = 123456;
   return write_reply(x.frame).value();
 }

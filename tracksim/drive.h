@@ -147,6 +147,33 @@ inline protocol::TrackingFrame drive_frame(const DriveState& s) {
   return f;
 }
 
+// The drive's fixed steps against the window's clock: which step the drive should have
+// reached at `now_s` (seconds since the start). A stall longer than `max_catch_up`
+// steps (the first frame compiling shaders, a window being dragged) pauses the drive
+// and the recording's clock instead: the keys read after it are not applied to the
+// time it took, and later steps come that much later.
+class DriveClock {
+ public:
+  DriveClock(int step_hz, std::uint64_t max_catch_up)
+      : step_hz_(step_hz > 0 ? step_hz : 1), max_catch_up_(max_catch_up) {}
+  // `step`: the step the drive is at (it runs steps step+1 .. the result). Times come in
+  // order.
+  std::uint64_t target(double now_s, std::uint64_t step) {
+    std::uint64_t t = static_cast<std::uint64_t>(std::floor(now_s * step_hz_)) - paused_steps_;
+    if (t > step + max_catch_up_) {
+      paused_steps_ += t - step - max_catch_up_;
+      t = step + max_catch_up_;
+    }
+    return t;
+  }
+  std::uint64_t paused_steps() const { return paused_steps_; }
+
+ private:
+  int step_hz_;
+  std::uint64_t max_catch_up_;
+  std::uint64_t paused_steps_ = 0;
+};
+
 // Writes driven motion as a script: the state after every step (1/step_hz s each, steps
 // 0, 1, 2, ...) goes in; a waypoint of both targets every `waypoint_steps` steps (and at
 // the last step), button presses and releases at the step they happen, trigger keys

@@ -7,21 +7,24 @@
 
 namespace imc::tracksim {
 
-RecordingResult TrackingRecording::parse(std::string_view text, std::string_view source_name,
-                                         const RecordingLimits& limits) {
-  RecordingResult result;
+base::Result<TrackingRecording> TrackingRecording::parse(std::string_view text,
+                                                         std::string_view source_name,
+                                                         const RecordingLimits& limits) {
+  using base::ErrorKind;
   const std::string source(source_name);
   if (text.size() > limits.max_bytes) {
-    result.error = source + ": recording of " + std::to_string(text.size()) +
-                   " bytes exceeds the limit of " + std::to_string(limits.max_bytes) + " bytes";
-    return result;
+    return base::Error{ErrorKind::over_limit,
+                       source,
+                       {},
+                       "recording of " + std::to_string(text.size()) +
+                           " bytes exceeds the limit of " + std::to_string(limits.max_bytes) +
+                           " bytes"};
   }
   TrackingRecording rec;
   std::size_t pos = 0, line_no = 0;
   std::string line;
-  auto fail = [&](const std::string& what) {
-    result.error = source + ":" + std::to_string(line_no) + ": " + what;
-    return result;
+  auto fail = [&](std::string what, ErrorKind kind = ErrorKind::syntax) {
+    return base::Error{kind, source, base::at_line(line_no), std::move(what)};
   };
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
@@ -46,21 +49,19 @@ RecordingResult TrackingRecording::parse(std::string_view text, std::string_view
     if (space == std::string_view::npos)
       return fail("expected a tracking reply after the time, got the end of the line");
     if (rec.times_.size() == limits.max_entries)
-      return fail("more than " + std::to_string(limits.max_entries) + " replies");
+      return fail("more than " + std::to_string(limits.max_entries) + " replies",
+                  ErrorKind::over_limit);
     line.assign(raw.substr(space + 1));
     line += '\n';
     auto reply = protocol::parse_reply(line);
-    if (!reply.ok()) return fail(reply.error().message());
+    if (!reply.ok()) return std::move(reply).error().within(source + ":" + std::to_string(line_no));
     reply->id.reset();
     rec.times_.push_back(t);
     rec.frames_.push_back(std::move(reply.value()));
   }
-  if (rec.times_.empty()) {
-    result.error = source + ": the recording holds no reply";
-    return result;
-  }
-  result.value = std::move(rec);
-  return result;
+  if (rec.times_.empty())
+    return base::Error{ErrorKind::syntax, source, {}, "the recording holds no reply"};
+  return rec;
 }
 
 protocol::SimSample TrackingRecording::sample(double time_s) const {

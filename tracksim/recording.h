@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/tracking.h"
 #include "tracksim/script.h"
 
@@ -20,12 +21,13 @@ struct RecordingLimits {
   std::size_t max_entries = 500000;  // about 2.8 hours at 50 Hz
 };
 
-struct RecordingResult;
-
 class TrackingRecording {
  public:
-  static RecordingResult parse(std::string_view text, std::string_view source_name,
-                               const RecordingLimits& limits = {});
+  // Errors name the source and the 1-based line ("r.rec:2: time 0.5 s comes before the
+  // previous line's"; a reply's own error within it: "r.rec:4: tracking reply at offset
+  // 0: ..."), or only the source for the whole text.
+  static base::Result<TrackingRecording> parse(std::string_view text, std::string_view source_name,
+                                               const RecordingLimits& limits = {});
 
   protocol::SimSample sample(double time_s) const;
   std::size_t size() const { return times_.size(); }
@@ -35,12 +37,6 @@ class TrackingRecording {
   TrackingRecording() = default;
   std::vector<double> times_;
   std::vector<protocol::TrackingFrame> frames_;  // ids removed: the server copies the request's in
-};
-
-struct RecordingResult {
-  std::optional<TrackingRecording> value;
-  std::string error;  // "<source>:<line>: <reason>"
-  bool ok() const { return value.has_value(); }
 };
 
 }  // namespace imc::tracksim

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/tracking.h"
 
 namespace imc::tracksim {
@@ -55,12 +56,12 @@ struct ScriptLimits {
   std::size_t max_entries = 100000;  // waypoints + events + keys
 };
 
-struct ScriptResult;
-
 class TrackSimScript {
  public:
-  static ScriptResult parse(std::string_view text, std::string_view source_name,
-                            const ScriptLimits& limits = {});
+  // Errors name the source and the 1-based line ("t.track:3: unknown directive 'x' ..."),
+  // or only the source for the whole text ("t.track: script of N bytes exceeds ...").
+  static base::Result<TrackSimScript> parse(std::string_view text, std::string_view source_name,
+                                            const ScriptLimits& limits = {});
 
   // The frame at `time_s` seconds since the start (>= 0). Before the first waypoint a
   // target holds its first pose, after the last its last pose (or time wraps with loop).
@@ -86,12 +87,6 @@ class TrackSimScript {
   double tremor_mm_ = 0.0;
   double tracking_noise_mm_ = 0.0;
   double loop_s_ = 0.0;  // 0: no loop
-};
-
-struct ScriptResult {
-  std::optional<TrackSimScript> value;
-  std::string error;  // "<source>:<line>: <reason>", or "<source>: <reason>" for the whole text
-  bool ok() const { return value.has_value(); }
 };
 
 // Yaw (about +y), pitch (about +x), roll (about +z) in degrees to a unit quaternion

@@ -2,6 +2,7 @@
 // names the source, the 1-based line, what was expected and what came.
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <system_error>
 
 #include "tracksim/script.h"
@@ -13,11 +14,12 @@ class ScriptParser {
   ScriptParser(std::string_view source, const ScriptLimits& limits)
       : source_(source), limits_(limits) {}
 
-  ScriptResult run(std::string_view text);
+  base::Result<TrackSimScript> run(std::string_view text);
 
  private:
-  bool fail(std::string what) {
-    error_ = std::string(source_) + ":" + std::to_string(line_) + ": " + std::move(what);
+  // "<source>:<line>: <what>".
+  bool fail(std::string what, base::ErrorKind kind = base::ErrorKind::syntax) {
+    error_.emplace(kind, std::string(source_), base::at_line(line_), std::move(what));
     return false;
   }
   std::string got(std::size_t i) const {
@@ -53,7 +55,7 @@ class ScriptParser {
   std::size_t entries_ = 0;
   double last_button_[4] = {0, 0, 0, 0};
   bool has_button_[4] = {false, false, false, false};
-  std::string error_;
+  std::optional<base::Error> error_;
   TrackSimScript script_;
 };
 
@@ -63,30 +65,30 @@ constexpr double kMaxTimeS = 1e7;        // about 115 days
 constexpr double kMaxAngleDeg = 3600.0;  // ten turns
 }  // namespace
 
-ScriptResult ScriptParser::run(std::string_view text) {
-  ScriptResult result;
+base::Result<TrackSimScript> ScriptParser::run(std::string_view text) {
+  // Errors of the whole text name no line: "<source>: <what>".
   if (text.size() > limits_.max_bytes) {
-    result.error = std::string(source_) + ": script of " + std::to_string(text.size()) +
-                   " bytes exceeds the limit of " + std::to_string(limits_.max_bytes) + " bytes";
-    return result;
+    return base::Error{base::ErrorKind::over_limit,
+                       std::string(source_),
+                       {},
+                       "script of " + std::to_string(text.size()) + " bytes exceeds the limit of " +
+                           std::to_string(limits_.max_bytes) + " bytes"};
   }
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
     if (nl == std::string_view::npos) nl = text.size();
     ++line_;
-    if (!line(text.substr(pos, nl - pos))) {
-      result.error = error_;
-      return result;
-    }
+    if (!line(text.substr(pos, nl - pos))) return std::move(*error_);
     pos = nl + 1;
   }
   if (!has_header_) {
-    result.error = std::string(source_) + ": missing the header line 'imc-tracksim-script 1'";
-    return result;
+    return base::Error{base::ErrorKind::syntax,
+                       std::string(source_),
+                       {},
+                       "missing the header line 'imc-tracksim-script 1'"};
   }
-  result.value = std::move(script_);
-  return result;
+  return std::move(script_);
 }
 
 bool ScriptParser::number(std::size_t i, const std::string& what, double& out) {
@@ -111,7 +113,8 @@ bool ScriptParser::ordered(double t, double previous, bool has_previous, const s
   if (has_previous && t < previous)
     return fail(what + " at " + std::string(tokens_[1]) + " s comes before the previous one");
   if (++entries_ > limits_.max_entries)
-    return fail("more than " + std::to_string(limits_.max_entries) + " timed entries");
+    return fail("more than " + std::to_string(limits_.max_entries) + " timed entries",
+                base::ErrorKind::over_limit);
   return true;
 }
 
@@ -133,7 +136,8 @@ bool ScriptParser::line(std::string_view text) {
     if (d != "imc-tracksim-script")
       return fail("expected the header 'imc-tracksim-script 1', got " + got(0));
     if (tokens_.size() < 2 || tokens_[1] != "1")
-      return fail("unsupported script version " + got(1) + " (this build reads 1)");
+      return fail("unsupported script version " + got(1) + " (this build reads 1)",
+                  base::ErrorKind::bad_version);
     has_header_ = true;
     return end_of_line(2, "the header");
   }
@@ -299,7 +303,8 @@ bool ScriptParser::hide() {
     return fail("hide end " + std::string(tokens_[3]) + " s is before its start " +
                 std::string(tokens_[2]) + " s");
   if (++entries_ > limits_.max_entries)
-    return fail("more than " + std::to_string(limits_.max_entries) + " timed entries");
+    return fail("more than " + std::to_string(limits_.max_entries) + " timed entries",
+                base::ErrorKind::over_limit);
   script_.hidden_.push_back(h);
   return end_of_line(4, "the hide span");
 }
@@ -324,8 +329,9 @@ bool ScriptParser::loop() {
   return end_of_line(2, "the loop period");
 }
 
-ScriptResult TrackSimScript::parse(std::string_view text, std::string_view source_name,
-                                   const ScriptLimits& limits) {
+base::Result<TrackSimScript> TrackSimScript::parse(std::string_view text,
+                                                   std::string_view source_name,
+                                                   const ScriptLimits& limits) {
   return ScriptParser(source_name, limits).run(text);
 }
 

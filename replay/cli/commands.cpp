@@ -78,7 +78,7 @@ int record_script(const RecordOptions& o) {
   const std::string_view script_text(reinterpret_cast<const char*>(text->data()), text->size());
   auto script = tracksim::TrackSimScript::parse(script_text, o.script_path);
   if (!script.ok()) {
-    log(Level::error, script.error);
+    log(Level::error, script.error().message());
     return kExitUsage;
   }
   const std::string config_path = o.config_path.empty() ? IMC_DEFAULT_CONFIG : o.config_path;
@@ -95,7 +95,7 @@ int record_script(const RecordOptions& o) {
   info.tracking_rate_hz = static_cast<std::uint32_t>(config->tracking_rate_hz);
   info.session_name = o.name.empty() ? file_name(o.script_path) : o.name;
   info.source = "imc-replay record-script " + file_name(o.script_path);
-  auto capture = capture_from_script(*script.value, info, o.seconds);
+  auto capture = capture_from_script(script.value(), info, o.seconds);
   if (!capture) {
     log(Level::error, capture.error().message());
     return kExitUsage;

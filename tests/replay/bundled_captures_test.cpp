@@ -58,7 +58,7 @@ TEST_CASE("bundled captures: re-recording each script gives the shipped events")
     REQUIRE(shipped_bytes.ok());
     const CaptureRead shipped = read_capture(shipped_bytes.value());
     REQUIRE(shipped.complete());
-    auto again = capture_from_script(*script.value, shipped.capture.info, b.seconds);
+    auto again = capture_from_script(script.value(), shipped.capture.info, b.seconds);
     REQUIRE(again.ok());
     CHECK(again.value().events == shipped.capture.events);
   }

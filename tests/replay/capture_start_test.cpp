@@ -30,7 +30,7 @@ Capture blob_session(float quality) {
   REQUIRE(script.ok());
   CaptureInfo info;
   info.quality_edge_length_m = quality;
-  auto c = capture_from_script(*script.value, info, 15.0);
+  auto c = capture_from_script(script.value(), info, 15.0);
   REQUIRE(c.ok());
   return c.value();
 }

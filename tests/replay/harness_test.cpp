@@ -29,7 +29,7 @@ const Capture& session() {
     auto script = imc::tracksim::TrackSimScript::parse(
         std::string(text.value().begin(), text.value().end()), "pipe_sketch.track");
     REQUIRE(script.ok());
-    auto c = capture_from_script(*script.value, CaptureInfo{}, 30.0);
+    auto c = capture_from_script(script.value(), CaptureInfo{}, 30.0);
     REQUIRE(c.ok());
     return c.value();
   }();

@@ -28,7 +28,7 @@ const char* kScript =
 imc::tracksim::TrackSimScript script() {
   auto r = imc::tracksim::TrackSimScript::parse(kScript, "test.track");
   REQUIRE(r.ok());
-  return *r.value;
+  return r.value();
 }
 
 }  // namespace

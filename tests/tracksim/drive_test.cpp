@@ -250,9 +250,8 @@ TEST_CASE("tracksim drive: the recorded script replays the driven frames") {
   CHECK(rec.recorded_s() == static_cast<double>(last) / kStepHz);
   const std::string text = rec.finish();
   auto parsed = TrackSimScript::parse(text, "recorded.track");
-  INFO(parsed.error);
-  REQUIRE(parsed.ok());
-  const TrackSimScript& script = *parsed.value;
+  REQUIRE_MESSAGE(parsed.ok(), parsed.error());
+  const TrackSimScript& script = parsed.value();
   CHECK(script.duration_s() == static_cast<double>(last) / kStepHz);
   CHECK(script.glasses().size() == last / kWaypointSteps + 2);  // every 5th step and the last
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -319,7 +318,22 @@ TEST_CASE("tracksim drive: a full recorder keeps what fits and still parses") {
   CHECK_FALSE(rec.add(kept + 1, s));
   CHECK(rec.recorded_s() == static_cast<double>(kept) / kStepHz);
   auto parsed = TrackSimScript::parse(rec.finish(), "full.track", small);
-  INFO(parsed.error);
-  REQUIRE(parsed.ok());
-  CHECK(parsed.value->duration_s() == static_cast<double>(kept) / kStepHz);
+  REQUIRE_MESSAGE(parsed.ok(), parsed.error());
+  CHECK(parsed->duration_s() == static_cast<double>(kept) / kStepHz);
+}
+
+TEST_CASE("tracksim drive: the clock's steps follow time, a stall pauses them") {
+  DriveClock clock(100, 10);
+  CHECK(clock.target(0.0, 0) == 0);
+  CHECK(clock.target(0.0549, 0) == 5);  // floor(5.49)
+  CHECK(clock.target(0.1, 5) == 10);
+  CHECK(clock.paused_steps() == 0);
+  // A 2 s stall: only 10 steps are caught up, the other 190 are paused for good.
+  CHECK(clock.target(2.1, 10) == 20);
+  CHECK(clock.paused_steps() == 190);
+  CHECK(clock.target(2.15, 20) == 25);  // later steps come 1.9 s later
+  CHECK(clock.target(2.15, 25) == 25);  // nothing due twice
+  // Exactly the catch-up limit is no stall.
+  CHECK(clock.target(2.25, 25) == 35);
+  CHECK(clock.paused_steps() == 190);
 }

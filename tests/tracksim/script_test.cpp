@@ -18,14 +18,13 @@ namespace {
 std::string error_of(const std::string& body) {
   auto r = TrackSimScript::parse("imc-tracksim-script 1\n" + body, "t.track");
   REQUIRE_FALSE(r.ok());
-  return r.error;
+  return r.error().message();
 }
 
 TrackSimScript parse_ok(const std::string& body) {
   auto r = TrackSimScript::parse("imc-tracksim-script 1\n" + body, "t.track");
-  INFO(r.error);
-  REQUIRE(r.ok());
-  return *r.value;
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  return r.value();
 }
 
 std::string read_default_script() {
@@ -46,17 +45,18 @@ std::uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 TEST_CASE("tracksim script: header errors") {
-  CHECK(TrackSimScript::parse("", "a.track").error ==
+  CHECK(TrackSimScript::parse("", "a.track").error().message() ==
         "a.track: missing the header line 'imc-tracksim-script 1'");
-  CHECK(TrackSimScript::parse("# only a comment\n\nglasses 0 pos 0 0 0\n", "a.track").error ==
-        "a.track:3: expected the header 'imc-tracksim-script 1', got 'glasses'");
-  CHECK(TrackSimScript::parse("imc-tracksim-script 2\n", "a.track").error ==
+  CHECK(TrackSimScript::parse("# only a comment\n\nglasses 0 pos 0 0 0\n", "a.track")
+            .error()
+            .message() == "a.track:3: expected the header 'imc-tracksim-script 1', got 'glasses'");
+  CHECK(TrackSimScript::parse("imc-tracksim-script 2\n", "a.track").error().message() ==
         "a.track:1: unsupported script version '2' (this build reads 1)");
-  CHECK(TrackSimScript::parse("imc-tracksim-script 1 extra\n", "a.track").error ==
+  CHECK(TrackSimScript::parse("imc-tracksim-script 1 extra\n", "a.track").error().message() ==
         "a.track:1: unexpected 'extra' after the header");
   ScriptLimits small;
   small.max_bytes = 10;
-  CHECK(TrackSimScript::parse("imc-tracksim-script 1\n", "a.track", small).error ==
+  CHECK(TrackSimScript::parse("imc-tracksim-script 1\n", "a.track", small).error().message() ==
         "a.track: script of 22 bytes exceeds the limit of 10 bytes");
 }
 
@@ -125,7 +125,8 @@ TEST_CASE("tracksim script: button, trigger, noise, drop, hide, seed and loop er
   two.max_entries = 2;
   CHECK(TrackSimScript::parse("imc-tracksim-script 1\ntrigger 0 0\ntrigger 1 0\ntrigger 2 0\n",
                               "t.track", two)
-            .error == "t.track:4: more than 2 timed entries");
+            .error()
+            .message() == "t.track:4: more than 2 timed entries");
 }
 
 TEST_CASE("tracksim script: poses at and between waypoints") {
@@ -248,9 +249,8 @@ TEST_CASE("tracksim script: dump lines are parseable replies at each tick") {
 
 TEST_CASE("tracksim script: the bundled default script") {
   auto r = TrackSimScript::parse(read_default_script(), "default.track");
-  INFO(r.error);
-  REQUIRE(r.ok());
-  const TrackSimScript& s = *r.value;
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  const TrackSimScript& s = r.value();
   CHECK(s.duration_s() == 24);
   std::size_t replies = 0, with_glasses = 0, triggered = 0;
   for (int i = 0; i < 24 * 50; ++i) {

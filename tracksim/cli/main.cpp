@@ -5,31 +5,17 @@
 // the room and drives the glasses and the joystick from the keyboard
 // (tracksim/gui/window.h), recording the motion as a script on request.
 // One io_context thread; SIGINT/SIGTERM and --exit-after end it cleanly (exit code 0).
-#include <spdlog/spdlog.h>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/signal_set.hpp>
-#include <boost/asio/steady_timer.hpp>
-
-#include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <fstream>
-#include <memory>
-#include <optional>
-#include <sstream>
 #include <string>
+#include <string_view>
 
 #include "app/program.h"
-#include "protocol/net/clock.h"
-#include "protocol/net/tracking_server.h"
-#include "tracksim/recording.h"
-#include "tracksim/script.h"
+#include "record/file_io.h"
+#include "tracksim/motion.h"
+#include "tracksim/net/serve.h"
 #if IMC_WITH_RENDER
 #include "tracksim/gui/window.h"
 #endif
-#include "record/capture.h"
-#include "record/file_io.h"
-#include "tracksim/net/capture_server.h"
 
 namespace {
 
@@ -38,25 +24,7 @@ constexpr const char* kDefaultScript =
 #include "default_track.inc"
     ;
 
-constexpr std::size_t kMaxInputBytes = 64u << 20;
-
-std::optional<std::string> read_file(const std::string& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = path + ": cannot open";
-    return std::nullopt;
-  }
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxInputBytes) {
-      error = path + ": larger than " + std::to_string(kMaxInputBytes) + " bytes";
-      return std::nullopt;
-    }
-  }
-  return text;
-}
+constexpr std::uint64_t kMaxInputBytes = 64u << 20;
 
 struct Options {
   imc::app::CommonOptions common;
@@ -77,116 +45,7 @@ struct Options {
   bool from_first_request = false;
 };
 
-// The served motion: time 0 is when the server started listening, or with
-// --from-first-request the first request's time (the master's first GET), so that a
-// master slow to start (a window under llvmpipe on a loaded machine) still gets the
-// motion from its beginning. Logs once when the motion's end has been served: scripts
-// (tests/e2e) wait on that line.
-imc::protocol::SampleSource served_motion(imc::protocol::SampleSource motion, double length_s,
-                                          bool from_first_request) {
-  struct State {
-    bool started = false;
-    double t0 = 0.0;
-    bool ended = false;
-  };
-  auto state = std::make_shared<State>();
-  return [motion = std::move(motion), state, length_s, from_first_request](double t) {
-    if (!state->started) {
-      state->started = true;
-      state->t0 = from_first_request ? t : 0.0;
-    }
-    const double local = t - state->t0;
-    if (!state->ended && local >= length_s) {
-      state->ended = true;
-      spdlog::info("imc-tracksim: the motion's end ({:.2f} s) served", length_s);
-    }
-    return motion(local);
-  };
-}
-
-#if IMC_WITH_RENDER
-// "WIDTHxHEIGHT", each 64..8192.
-bool parse_size(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    std::size_t used = 0;
-    width = std::stoi(text.substr(0, x), &used);
-    if (used != x) return false;
-    height = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) return false;
-  } catch (const std::exception&) {
-    return false;
-  }
-  return width >= 64 && width <= 8192 && height >= 64 && height <= 8192;
-}
-#endif
-
-// Runs `io` until SIGINT/SIGTERM or `exit_after_s` (> 0) calls `shutdown(why)`, which
-// must close what keeps `io` busy.
-template <class Shutdown>
-void run_until_stopped(boost::asio::io_context& io, double exit_after_s, Shutdown& shutdown) {
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
-    if (!ec) shutdown(signal == SIGINT ? "SIGINT" : "SIGTERM");
-  });
-  boost::asio::steady_timer exit_timer(io);
-  if (exit_after_s > 0.0) {
-    exit_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(exit_after_s)));
-    exit_timer.async_wait([&](const boost::system::error_code& ec) {
-      if (!ec) shutdown("--exit-after");
-    });
-  }
-  io.run();
-}
-
-// --capture: the lockstep playback of a capture (tracksim/net/capture_server.h).
-int serve_capture(const Options& o, const imc::config::Config& config) {
-  auto die = [](const std::string& why) {
-    std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
-    return 2;
-  };
-  auto bytes = imc::record::read_file(o.capture_path);
-  if (!bytes) return die(bytes.error().message());
-  const auto read = imc::record::read_capture(bytes.value());
-  if (!read.has_header) return die(o.capture_path + ": " + read.error->message());
-  if (read.error) {
-    spdlog::warn("imc-tracksim: {}: {} (serving the {} events before it)", o.capture_path,
-                 read.error->message(), read.capture.events.size());
-  }
-  auto replies = imc::record::lockstep_replies(read.capture);
-  if (!replies) return die(o.capture_path + ": " + replies.error().message());
-  const std::size_t count = replies.value().size();
-  boost::asio::io_context io;
-  imc::tracksim::net::CaptureServer server(io, std::move(replies.value()));
-  const std::string bind = o.bind.empty() ? config.tracking.host : o.bind;
-  const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config.tracking.port);
-  if (const auto failed = server.start(bind, port)) return die(*failed);
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
-              static_cast<unsigned>(server.port()));
-  std::fflush(stdout);
-  spdlog::info("imc-tracksim: serving {} ({} replies, lockstep)", o.capture_path, count);
-  auto shutdown = [&](const char* why) {
-    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} bad, {} sessions ended", why,
-                 server.stats().requests, server.stats().replies, server.stats().bad_requests,
-                 server.stats().ended);
-    server.close();
-    io.stop();
-  };
-  run_until_stopped(io, o.exit_after_s, shutdown);
-  return 0;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace imc::protocol;
-  using namespace imc::tracksim;
-  CLI::App cli{
-      "imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md "
-      "§6)"};
-  Options o;
+void add_flags(CLI::App& cli, Options& o) {
   imc::app::add_common_options(cli, o.common);
   cli.add_option("--port", o.port,
                  "TCP port to serve (0: a free port; default: [tracking] server in the config)")
@@ -237,126 +96,105 @@ int main(int argc, char** argv) {
       ->excludes(window_opt)
       ->excludes("--dump")
       ->excludes(capture_opt);
+}
+
+int fail(int code, const std::string& why) {
+  std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
+  return code;
+}
+
+// The motion named by the flags: a recording, a script file or the bundled script.
+imc::base::Result<imc::tracksim::Motion> load_motion(const Options& o) {
+  using imc::tracksim::MotionKind;
+  if (o.recording_path.empty() && o.script_path.empty())
+    return imc::tracksim::parse_motion(MotionKind::script, kDefaultScript, "default.track");
+  const bool recording = !o.recording_path.empty();
+  const std::string& path = recording ? o.recording_path : o.script_path;
+  auto bytes = imc::record::read_file(path, kMaxInputBytes);
+  if (!bytes) return std::move(bytes).error();
+  const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+  return imc::tracksim::parse_motion(recording ? MotionKind::recording : MotionKind::script, text,
+                                     path);
+}
+
+std::string motion_name(const Options& o) {
+  if (!o.recording_path.empty()) return o.recording_path;
+  return o.script_path.empty() ? "the default script" : o.script_path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace imc;
+  CLI::App cli{
+      "imc-tracksim: tracking server with scripted or recorded motion (ASCII protocol, DESIGN.md "
+      "§6)"};
+  Options o;
+  add_flags(cli, o);
   CLI11_PARSE(cli, argc, argv);
-  if (!imc::app::init_logging(o.common)) return 2;
-  const auto config = imc::app::load_config_or_report(o.common);
+  if (!app::init_logging(o.common)) return 2;
+  const auto config = app::load_config_or_report(o.common);
   if (!config) return 2;
 
-  auto die = [](const std::string& why) {
-    std::fprintf(stderr, "imc-tracksim: %s\n", why.c_str());
-    return 2;
+  tracksim::net::ServeOptions serve;
+  serve.bind = o.bind.empty() ? config->tracking.host : o.bind;
+  serve.port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
+  serve.exit_after_s = o.exit_after_s;
+  // The one line on stdout: scripts and tests read the port from it (useful with --port 0).
+  serve.on_listening = [](const std::string& bind, std::uint16_t port) {
+    std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(), static_cast<unsigned>(port));
+    std::fflush(stdout);
   };
 #if IMC_WITH_RENDER
-  int window_width = 0, window_height = 0;
-#endif
+  tracksim::gui::WindowRun run;
   if (o.window) {
-#if IMC_WITH_RENDER
-    if (!parse_size(o.window_size, window_width, window_height))
-      return die("--window-size: expected WIDTHxHEIGHT, each 64..8192, got '" + o.window_size +
-                 "'");
-    const double steps = o.record_interval_s * 100.0;
-    if (std::fabs(steps - std::round(steps)) > 1e-6)
-      return die("--record-interval: " + std::to_string(o.record_interval_s) +
-                 " s is not a multiple of 0.01 s");
+    if (auto set = tracksim::gui::set_window_size(run, o.window_size); !set)
+      return fail(2, set.error().message());
+    if (auto set = tracksim::gui::set_record_interval(run, o.record_interval_s); !set)
+      return fail(2, set.error().message());
+  }
 #else
-    return die(
-        "--window: this build has no render/ (configured with IMC_HEADLESS, or GL, GLFW, epoxy, "
-        "OpenAL, "
-        "imgui or stb were missing); the headless server still runs without --window");
+  if (o.window) {
+    return fail(2,
+                "--window: this build has no render/ (configured with IMC_HEADLESS, or GL, GLFW, "
+                "epoxy, OpenAL, imgui or stb were missing); the headless server still runs "
+                "without --window");
+  }
 #endif
+  if (!o.capture_path.empty()) {
+    const auto served = tracksim::net::serve_capture(serve, o.capture_path);
+    return served ? 0 : fail(2, served.error().message());
   }
 
-  if (!o.capture_path.empty()) return serve_capture(o, *config);
-
-  // The motion source.
-  SampleSource source;
-  double length_s = 0.0;
-  std::string error;
   const bool keyboard = o.window && o.script_path.empty() && o.recording_path.empty();
-  if (keyboard) {
-    // The window drives the motion itself.
-  } else if (!o.recording_path.empty()) {
-    const auto text = read_file(o.recording_path, error);
-    if (!text) return die(error);
-    auto rec = TrackingRecording::parse(*text, o.recording_path);
-    if (!rec.ok()) return die(rec.error);
-    length_s = rec.value->duration_s();
-    source = [r = std::move(*rec.value)](double t) { return r.sample(t); };
-  } else {
-    std::string text = kDefaultScript;
-    std::string name = "default.track";
-    if (!o.script_path.empty()) {
-      const auto file = read_file(o.script_path, error);
-      if (!file) return die(error);
-      text = *file;
-      name = o.script_path;
-    }
-    auto script = TrackSimScript::parse(text, name);
-    if (!script.ok()) return die(script.error);
-    length_s = script.value->duration_s();
-    source = [s = std::move(*script.value)](double t) { return s.sample(t); };
+  tracksim::Motion motion;  // the keyboard's: the window drives it itself
+  if (!keyboard) {
+    auto loaded = load_motion(o);
+    if (!loaded) return fail(2, loaded.error().message());
+    motion = std::move(loaded.value());
   }
-
   if (o.dump) {
     const double rate = o.rate_hz > 0.0 ? o.rate_hz : static_cast<double>(config->tracking_rate_hz);
-    const double duration = o.duration_s >= 0.0 ? o.duration_s : length_s;
-    const auto ticks = static_cast<std::uint64_t>(std::floor(duration * rate + 0.5));
-    constexpr std::uint64_t kBatch = 1000;  // bounded memory for long dumps
-    for (std::uint64_t first = 0; first < ticks; first += kBatch) {
-      const std::string lines = dump_lines(source, rate, first, std::min(kBatch, ticks - first));
-      std::fwrite(lines.data(), 1, lines.size(), stdout);
-    }
+    tracksim::dump_motion(
+        motion.source, rate, o.duration_s >= 0.0 ? o.duration_s : motion.length_s,
+        [](std::string_view lines) { std::fwrite(lines.data(), 1, lines.size(), stdout); });
     return std::fflush(stdout) == 0 ? 0 : 1;
   }
-
 #if IMC_WITH_RENDER
   if (o.window) {
-    gui::WindowRun run;
-    run.bind = o.bind.empty() ? config->tracking.host : o.bind;
-    run.port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
-    run.width = window_width;
-    run.height = window_height;
+    run.bind = serve.bind;
+    run.port = serve.port;
     run.exit_after_s = o.exit_after_s;
     run.record_script_path = o.record_script_path;
-    run.record_interval_s = o.record_interval_s;
     run.screenshot_path = o.screenshot_path;
     if (!keyboard) {
-      run.playback = source;
-      run.playback_name = o.recording_path.empty()
-                              ? (o.script_path.empty() ? "the default script" : o.script_path)
-                              : o.recording_path;
+      run.playback = motion.source;
+      run.playback_name = motion_name(o);
     }
-    return gui::run_window(run, *config);
+    return tracksim::gui::run_window(run, *config);
   }
 #endif
-
-  boost::asio::io_context io;
-  imc::protocol::net::SteadyClock clock;
-  imc::protocol::net::TrackingServer server(
-      io, clock, served_motion(std::move(source), length_s, o.from_first_request));
-  const std::string bind = o.bind.empty() ? config->tracking.host : o.bind;
-  const auto port = static_cast<std::uint16_t>(o.port >= 0 ? o.port : config->tracking.port);
-  if (const auto started = server.start(bind, port); !started) {
-    std::fprintf(stderr, "imc-tracksim: %s\n", started.error().message().c_str());
-    return 1;
-  }
-  // The one line on stdout: scripts and tests read the port from it (useful with --port 0).
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
-              static_cast<unsigned>(server.port()));
-  std::fflush(stdout);
-  spdlog::info("imc-tracksim: serving {} ({} s of motion)",
-               o.recording_path.empty()
-                   ? (o.script_path.empty() ? "the default script" : o.script_path)
-                   : o.recording_path,
-               length_s);
-
-  auto shutdown = [&](const char* why) {
-    spdlog::info("imc-tracksim: {}: {} requests, {} replies, {} skipped, {} bad", why,
-                 server.stats().requests, server.stats().replies, server.stats().skipped,
-                 server.stats().bad_requests);
-    server.close();
-    io.stop();
-  };
-  run_until_stopped(io, o.exit_after_s, shutdown);
-  return 0;
+  const auto served =
+      tracksim::net::serve_motion(serve, motion, motion_name(o), o.from_first_request);
+  return served ? 0 : fail(1, served.error().message());
 }

@@ -123,19 +123,14 @@ std::string title_of(const protocol::TrackingFrame& f, double recorded_s, bool r
   return out;
 }
 
-}  // namespace
+// The key help line of the log.
+constexpr const char* kKeyHelp =
+    "WASD walk, E/Q up/down, arrows turn and look, IJKL/O/U move the joystick, Shift faster, "
+    "Ctrl slower, Space/1 trigger, 2 pull out, 3 cursor up, 4 push in, 5 cursor down, "
+    "Backspace reset, F12 screenshot, Esc quit";
 
-int run_window(const WindowRun& run, const config::Config& config) {
-  render::WindowOptions wo;
-  wo.width = run.width;
-  wo.height = run.height;
-  wo.visible = true;
-  wo.title = "imc-tracksim";
-  auto created = render::GlContext::create(wo);
-  if (!created) return fail(2, created.error().message());
-  render::GlContext& gl = *created.value();
-  auto renderer = render::ViewRenderer::create();
-  if (!renderer) return fail(1, renderer.error().message());
+// The screens of the configuration as the room draws them (a bad one is logged, not drawn).
+std::vector<render::ScreenGeometry> drawn_screens(const config::Config& config) {
   std::vector<render::ScreenGeometry> screens;
   for (const config::Screen& s : config.screens) {
     auto g = render::screen_from_config(s);
@@ -144,59 +139,146 @@ int run_window(const WindowRun& run, const config::Config& config) {
     else
       spdlog::warn("imc-tracksim: {}; not drawn", g.error().message());
   }
-  const render::TrackSimView view(screens);
+  return screens;
+}
 
-  std::ofstream record_file;
-  const bool recording = !run.record_script_path.empty();
-  if (recording) {
-    record_file.open(run.record_script_path, std::ios::binary | std::ios::trunc);
-    if (!record_file) return fail(1, run.record_script_path + ": cannot open for writing");
+// One --window session: the tracking server on its own io_context thread answering with
+// the published frame (or the playback), and the window's loop on the caller's thread.
+class WindowSession {
+ public:
+  WindowSession(const WindowRun& run, render::GlContext& gl, render::ViewRenderer& renderer,
+                const render::TrackSimView& view)
+      : run_(run),
+        gl_(gl),
+        renderer_(renderer),
+        view_(view),
+        recorder_(kStepHz, static_cast<int>(std::lround(run.record_interval_s * kStepHz))),
+        server_(io_, clock_, frame_source()),
+        signals_(io_, SIGINT, SIGTERM) {
+    published_.frame = drive_frame(state_);
+    shown_frame_ = published_.frame;
   }
-  const int waypoint_steps = static_cast<int>(std::lround(run.record_interval_s * kStepHz));
-  ScriptRecorder recorder(kStepHz, waypoint_steps);
 
-  // What the server answers while driving: the latest published frame.
-  std::mutex mutex;
-  protocol::SimSample published;
-  DriveState state;
-  published.frame = drive_frame(state);
-  protocol::net::FrameSource source =
-      run.playback ? run.playback : protocol::net::FrameSource([&](double) {
-        std::lock_guard lock(mutex);
-        return published;
-      });
+  // Listens, prints the line scripts wait on, and starts the server's thread.
+  base::Status start_server() {
+    if (auto started = server_.start(run_.bind, run_.port); !started) return started;
+    std::printf("imc-tracksim: listening on %s:%u\n", run_.bind.c_str(),
+                static_cast<unsigned>(server_.port()));
+    std::fflush(stdout);
+    signals_.async_wait([this](const boost::system::error_code& ec, int) {
+      if (!ec) stop_ = true;
+    });
+    io_thread_ = std::thread([this] { io_.run(); });
+    if (run_.playback)
+      spdlog::info("imc-tracksim: --window plays {} (keys: Esc quits, F12 screenshot)",
+                   run_.playback_name);
+    else
+      spdlog::info("imc-tracksim: --window keys: {}", kKeyHelp);
+    return base::Ok{};
+  }
 
-  boost::asio::io_context io;
-  auto work = boost::asio::make_work_guard(io);
-  protocol::net::SteadyClock clock;
-  protocol::net::TrackingServer server(io, clock, source);
-  const std::string bind = run.bind;
-  if (const auto started = server.start(bind, run.port); !started)
-    return fail(1, started.error().message());
-  std::printf("imc-tracksim: listening on %s:%u\n", bind.c_str(),
-              static_cast<unsigned>(server.port()));
-  std::fflush(stdout);
-  std::atomic<bool> stop{false};
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code& ec, int) {
-    if (!ec) stop = true;
-  });
-  std::thread io_thread([&io] { io.run(); });
-  if (run.playback)
-    spdlog::info("imc-tracksim: --window plays {} (keys: Esc quits, F12 screenshot)",
-                 run.playback_name);
-  else
-    spdlog::info(
-        "imc-tracksim: --window keys: WASD walk, E/Q up/down, arrows turn and look, IJKL/O/U move "
-        "the "
-        "joystick, Shift faster, Ctrl slower, Space/1 trigger, 2 pull out, 3 cursor up, 4 push in, "
-        "5 cursor down, Backspace reset, F12 screenshot, Esc quit");
+  // The window's loop until it closes, Esc, a signal or exit_after_s; then the last
+  // screenshot. 0, or 1 when that screenshot failed.
+  int loop() {
+    bool f12_was_down = false;
+    if (recording()) recorder_.add(0, state_);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto next_frame = t0;
+    double next_title_s = 0.0;
+    while (true) {
+      gl_.poll_events();
+      if (gl_.should_close() || stop_ || glfwGetKey(gl_.window(), GLFW_KEY_ESCAPE) == GLFW_PRESS)
+        break;
+      const double now =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (run_.exit_after_s > 0.0 && now >= run_.exit_after_s) break;
+      advance(now);
+      if (now >= next_title_s) {
+        glfwSetWindowTitle(gl_.window(), title_of(shown_frame_, recorder_.recorded_s(), recording(),
+                                                  recorder_.full(), server_.port())
+                                             .c_str());
+        next_title_s = now + 0.25;
+      }
+      draw();
+      const bool f12 = glfwGetKey(gl_.window(), GLFW_KEY_F12) == GLFW_PRESS;
+      if (f12 && !f12_was_down && !run_.screenshot_path.empty()) (void)screenshot();
+      f12_was_down = f12;
+      gl_.swap_buffers();
+      next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(kFrameS));
+      const auto after = std::chrono::steady_clock::now();
+      if (next_frame > after)
+        std::this_thread::sleep_until(next_frame);
+      else
+        next_frame = after;  // late: do not try to catch up frames
+    }
+    if (run_.screenshot_path.empty()) return 0;
+    draw();
+    return screenshot() ? 0 : 1;
+  }
 
-  render::TrackSimState shown;
-  protocol::TrackingFrame shown_frame = published.frame;
-  auto draw = [&] {
+  // Logs the server's counters, closes it and joins its thread.
+  void stop_server() {
+    boost::asio::post(io_, [this] {
+      spdlog::info("imc-tracksim: window closed: {} requests, {} replies, {} skipped, {} bad",
+                   server_.stats().requests, server_.stats().replies, server_.stats().skipped,
+                   server_.stats().bad_requests);
+      signals_.cancel();
+      server_.close();
+      work_.reset();
+      io_.stop();
+    });
+    if (io_thread_.joinable()) io_thread_.join();
+  }
+
+  const ScriptRecorder& recorder() const { return recorder_; }
+
+ private:
+  bool recording() const { return !run_.record_script_path.empty(); }
+
+  protocol::net::FrameSource frame_source() {
+    if (run_.playback) return run_.playback;
+    return [this](double) {
+      std::lock_guard lock(mutex_);
+      return published_;
+    };
+  }
+
+  // The frame shown (and served) at `now`: the playback's, or the drive's after its due
+  // steps with the keys held now (recorded as they are taken).
+  void advance(double now) {
+    if (run_.playback) {
+      const protocol::SimSample s = run_.playback(now);
+      if (s.frame.glasses) shown_frame_.glasses = s.frame.glasses;  // a dropout keeps the pose
+      if (s.frame.joystick) shown_frame_.joystick = s.frame.joystick;
+      shown_frame_.buttons = s.frame.buttons;
+    } else {
+      const DriveKeys keys = read_keys(gl_.window());
+      const std::uint64_t target = drive_clock_.target(now, step_);
+      while (step_ < target) {
+        state_ = drive_step(state_, keys, 1.0 / kStepHz);
+        ++step_;
+        if (recording() && !recorder_.add(step_, state_) && !warned_full_) {
+          warned_full_ = true;
+          spdlog::warn(
+              "imc-tracksim: the recording is full at {} s (script limits); later motion is not "
+              "recorded",
+              recorder_.recorded_s());
+        }
+      }
+      shown_frame_ = drive_frame(state_);
+      std::lock_guard lock(mutex_);
+      published_.frame = shown_frame_;
+    }
+    if (shown_frame_.glasses) shown_.glasses = to_render(*shown_frame_.glasses);
+    if (shown_frame_.joystick) shown_.joystick = to_render(*shown_frame_.joystick);
+    shown_.trigger = static_cast<float>(shown_frame_.buttons ? shown_frame_.buttons->trigger : 0.0);
+  }
+
+  // The overview on the left half, the glasses' view on the right.
+  void draw() {
     int w = 0, h = 0;
-    glfwGetFramebufferSize(gl.window(), &w, &h);
+    glfwGetFramebufferSize(gl_.window(), &w, &h);
     const int half = w / 2;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glEnable(GL_SCISSOR_TEST);
@@ -204,105 +286,77 @@ int run_window(const WindowRun& run, const config::Config& config) {
     const float aspect_right = h > 0 ? float(w - half) / float(h) : 1.0f;
     glViewport(0, 0, half, h);
     glScissor(0, 0, half, h);
-    renderer.value()->draw(view.overview(shown, aspect_left));
+    renderer_.draw(view_.overview(shown_, aspect_left));
     glViewport(half, 0, w - half, h);
     glScissor(half, 0, w - half, h);
-    renderer.value()->draw(view.glasses_view(shown, aspect_right));
+    renderer_.draw(view_.glasses_view(shown_, aspect_right));
     glDisable(GL_SCISSOR_TEST);
-  };
-  auto screenshot = [&]() -> bool {
-    const auto written = render::write_png(read_window(gl.window()), run.screenshot_path);
+  }
+
+  bool screenshot() {
+    const auto written = render::write_png(read_window(gl_.window()), run_.screenshot_path);
     if (!written) {
       std::fprintf(stderr, "imc-tracksim: --window: %s\n", written.error().message().c_str());
       return false;
     }
-    spdlog::info("imc-tracksim: screenshot {}", run.screenshot_path);
+    spdlog::info("imc-tracksim: screenshot {}", run_.screenshot_path);
     return true;
-  };
-
-  int rc = 0;
-  bool warned_full = false, f12_was_down = false;
-  std::uint64_t step = 0, paused_steps = 0;
-  if (recording) recorder.add(0, state);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto next_frame = t0;
-  double next_title_s = 0.0;
-  while (true) {
-    gl.poll_events();
-    if (gl.should_close() || stop || glfwGetKey(gl.window(), GLFW_KEY_ESCAPE) == GLFW_PRESS) break;
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (run.exit_after_s > 0.0 && now >= run.exit_after_s) break;
-    if (run.playback) {
-      const protocol::SimSample s = run.playback(now);
-      if (s.frame.glasses) shown_frame.glasses = s.frame.glasses;  // a dropout keeps the last pose
-      if (s.frame.joystick) shown_frame.joystick = s.frame.joystick;
-      shown_frame.buttons = s.frame.buttons;
-    } else {
-      const DriveKeys keys = read_keys(gl.window());
-      std::uint64_t target = static_cast<std::uint64_t>(std::floor(now * kStepHz)) - paused_steps;
-      if (target > step + kMaxCatchUpSteps) {
-        paused_steps += target - step - kMaxCatchUpSteps;
-        target = step + kMaxCatchUpSteps;
-      }
-      while (step < target) {
-        state = drive_step(state, keys, 1.0 / kStepHz);
-        ++step;
-        if (recording && !recorder.add(step, state) && !warned_full) {
-          warned_full = true;
-          spdlog::warn(
-              "imc-tracksim: the recording is full at {} s (script limits); later motion is not "
-              "recorded",
-              recorder.recorded_s());
-        }
-      }
-      shown_frame = drive_frame(state);
-      std::lock_guard lock(mutex);
-      published.frame = shown_frame;
-    }
-    if (shown_frame.glasses) shown.glasses = to_render(*shown_frame.glasses);
-    if (shown_frame.joystick) shown.joystick = to_render(*shown_frame.joystick);
-    shown.trigger = static_cast<float>(shown_frame.buttons ? shown_frame.buttons->trigger : 0.0);
-    if (now >= next_title_s) {
-      glfwSetWindowTitle(gl.window(), title_of(shown_frame, recorder.recorded_s(), recording,
-                                               recorder.full(), server.port())
-                                          .c_str());
-      next_title_s = now + 0.25;
-    }
-    draw();
-    const bool f12 = glfwGetKey(gl.window(), GLFW_KEY_F12) == GLFW_PRESS;
-    if (f12 && !f12_was_down && !run.screenshot_path.empty()) screenshot();
-    f12_was_down = f12;
-    gl.swap_buffers();
-    next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(kFrameS));
-    const auto after = std::chrono::steady_clock::now();
-    if (next_frame > after)
-      std::this_thread::sleep_until(next_frame);
-    else
-      next_frame = after;  // late: do not try to catch up frames
-  }
-  if (!run.screenshot_path.empty()) {
-    draw();
-    if (!screenshot()) rc = 1;
   }
 
-  boost::asio::post(io, [&] {
-    spdlog::info("imc-tracksim: window closed: {} requests, {} replies, {} skipped, {} bad",
-                 server.stats().requests, server.stats().replies, server.stats().skipped,
-                 server.stats().bad_requests);
-    signals.cancel();
-    server.close();
-    work.reset();
-    io.stop();
-  });
-  io_thread.join();
+  const WindowRun& run_;
+  render::GlContext& gl_;
+  render::ViewRenderer& renderer_;
+  const render::TrackSimView& view_;
+  ScriptRecorder recorder_;
+  DriveClock drive_clock_{kStepHz, kMaxCatchUpSteps};
+  DriveState state_;
+  std::uint64_t step_ = 0;
+  bool warned_full_ = false;
+  render::TrackSimState shown_;
+  protocol::TrackingFrame shown_frame_;
+  // What the server answers while driving: the latest published frame.
+  std::mutex mutex_;
+  protocol::SimSample published_;
+  std::atomic<bool> stop_{false};
+  boost::asio::io_context io_;
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_ =
+      boost::asio::make_work_guard(io_);
+  protocol::net::SteadyClock clock_;
+  protocol::net::TrackingServer server_;  // after what its frame source reads
+  boost::asio::signal_set signals_;
+  std::thread io_thread_;
+};
 
+}  // namespace
+
+int run_window(const WindowRun& run, const config::Config& config) {
+  render::WindowOptions wo;
+  wo.width = run.width;
+  wo.height = run.height;
+  wo.visible = true;
+  wo.title = "imc-tracksim";
+  auto gl = render::GlContext::create(wo);
+  if (!gl) return fail(2, gl.error().message());
+  auto renderer = render::ViewRenderer::create();
+  if (!renderer) return fail(1, renderer.error().message());
+  const render::TrackSimView view(drawn_screens(config));
+
+  std::ofstream record_file;
+  const bool recording = !run.record_script_path.empty();
   if (recording) {
-    const std::string text = recorder.finish();
+    record_file.open(run.record_script_path, std::ios::binary | std::ios::trunc);
+    if (!record_file) return fail(1, run.record_script_path + ": cannot open for writing");
+  }
+  WindowSession session(run, *gl.value(), *renderer.value(), view);
+  if (auto started = session.start_server(); !started) return fail(1, started.error().message());
+  const int rc = session.loop();
+  session.stop_server();
+  if (recording) {
+    const std::string text = session.recorder().finish();
     record_file.write(text.data(), static_cast<std::streamsize>(text.size()));
     record_file.close();
     if (!record_file) return fail(1, run.record_script_path + ": write failed");
-    spdlog::info("imc-tracksim: recorded {} s of motion to {}", recorder.recorded_s(),
+    spdlog::info("imc-tracksim: recorded {} s of motion to {}", session.recorder().recorded_s(),
                  run.record_script_path);
   }
   return rc;

@@ -8,7 +8,9 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "tracksim/script.h"
 
@@ -25,6 +27,13 @@ struct WindowRun {
   protocol::SampleSource playback;  // set: show and serve this motion, keys only Esc/F12
   std::string playback_name;
 };
+
+// `--window-size WIDTHxHEIGHT` (each 64..8192) into run.width and run.height, and
+// `--record-interval S` (a multiple of the drive's 0.01 s step) into
+// run.record_interval_s; errors name the flag ("--window-size: expected WIDTHxHEIGHT,
+// each 64..8192, got '10x10'"), and leave `run` as it was.
+[[nodiscard]] base::Status set_window_size(WindowRun& run, std::string_view width_x_height);
+[[nodiscard]] base::Status set_record_interval(WindowRun& run, double interval_s);
 
 // Runs until the window closes: 0, or 1 when the server, window or files failed and 2
 // when the window cannot be made (message on stderr: "imc-tracksim: --window: ...").

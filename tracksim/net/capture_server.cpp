@@ -29,10 +29,8 @@ CaptureServer::CaptureServer(boost::asio::io_context& io,
                     spdlog::info("tracking: session {} closed: {}", id, reason);
                   }}) {}
 
-std::optional<std::string> CaptureServer::start(const std::string& address, std::uint16_t port) {
-  if (auto listening = server_.listen(address, port); !listening)
-    return listening.error().message();
-  return std::nullopt;
+base::Status CaptureServer::start(const std::string& address, std::uint16_t port) {
+  return server_.listen(address, port);
 }
 
 void CaptureServer::on_data(protocol::net::SessionId id, std::span<const std::uint8_t> bytes) {

@@ -11,10 +11,10 @@
 
 #include <cstdint>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/net/tcp_server.h"
 #include "protocol/tracking.h"
 #include "record/lockstep.h"
@@ -32,7 +32,8 @@ struct CaptureServerStats {
 class CaptureServer {
  public:
   CaptureServer(boost::asio::io_context& io, std::vector<record::LockstepReply> replies);
-  std::optional<std::string> start(const std::string& address, std::uint16_t port);
+  // Listens (port 0: a free one); the error names the address.
+  [[nodiscard]] base::Status start(const std::string& address, std::uint16_t port);
   void close() { server_.close(); }
   std::uint16_t port() const { return server_.port(); }
   const CaptureServerStats& stats() const { return stats_; }

@@ -22,7 +22,7 @@ namespace {
 TrackSimScript script(const std::string& body) {
   auto r = TrackSimScript::parse("imc-tracksim-script 1\n" + body, "test.track");
   REQUIRE(r.ok());
-  return *r.value;
+  return r.value();
 }
 
 // A client that collects whole reply lines.

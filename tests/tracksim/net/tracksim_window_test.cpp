@@ -137,10 +137,9 @@ TEST_CASE(
   run.signal(SIGTERM);
   CHECK(run.wait_exit(std::chrono::milliseconds(20000)) == 0);
   auto recorded = TrackSimScript::parse(read_all(script), script);
-  INFO(recorded.error);
-  REQUIRE(recorded.ok());
-  CHECK(recorded.value->sample(0.0).frame == drive_frame(DriveState{}));
-  CHECK(recorded.value->sample(recorded.value->duration_s()).frame == drive_frame(DriveState{}));
+  REQUIRE_MESSAGE(recorded.ok(), recorded.error());
+  CHECK(recorded->sample(0.0).frame == drive_frame(DriveState{}));
+  CHECK(recorded->sample(recorded->duration_s()).frame == drive_frame(DriveState{}));
   const std::string png = read_all(shot);
   REQUIRE(png.size() > 24);
   CHECK(png.substr(1, 3) == "PNG");
