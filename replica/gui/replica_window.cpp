@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "render/gl_context.h"
 #include "render/image.h"
@@ -124,6 +125,24 @@ bool ReplicaWindow::frame(const Scene& scene, const protocol::SyncBuffer* sync) 
   stats_.max_frame_ms = std::max(stats_.max_frame_ms, dt);
   impl_->context->poll_events();
   return !impl_->context->should_close();
+}
+
+std::string describe(const ReplicaWindowStats& s) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%llu frames, mean %.2f ms, max %.2f ms per frame; %llu mesh rebuilds, %llu faces "
+                "changed",
+                static_cast<unsigned long long>(s.frames),
+                s.frames ? s.total_frame_ms / double(s.frames) : 0.0, s.max_frame_ms,
+                static_cast<unsigned long long>(s.mesh_rebuilds),
+                static_cast<unsigned long long>(s.faces_changed));
+  return text;
+}
+
+bool ReplicaWindow::show(const Scene& scene, const protocol::SyncBuffer* sync, bool last) {
+  if (!last) return frame(scene, sync);
+  final_status_ = finish(scene, sync);
+  return false;
 }
 
 base::Status ReplicaWindow::finish(const Scene& scene, const protocol::SyncBuffer* sync) {

@@ -32,6 +32,8 @@ struct ReplicaWindowStats {
   std::uint64_t mesh_rebuilds = 0;
   std::uint64_t faces_changed = 0;
 };
+// "120 frames, mean 4.25 ms, max 31.00 ms per frame; 3 mesh rebuilds, 96 faces changed".
+[[nodiscard]] std::string describe(const ReplicaWindowStats& stats);
 
 class ReplicaWindow {
  public:
@@ -51,6 +53,10 @@ class ReplicaWindow {
   // The final frame: drawn, written to options.screenshot when set (the error names
   // the file).
   base::Status finish(const Scene& scene, const protocol::SyncBuffer* sync);
+  // The link's frame hook (ReplicaLinkOptions::on_frame): frame(), or with `last`
+  // finish(), its status kept in final_status(); false once the session should stop.
+  bool show(const Scene& scene, const protocol::SyncBuffer* sync, bool last);
+  const base::Status& final_status() const { return final_status_; }
   const ReplicaWindowStats& stats() const { return stats_; }
 
  private:
@@ -59,6 +65,7 @@ class ReplicaWindow {
   void draw(const Scene& scene, const protocol::SyncBuffer* sync);
   std::unique_ptr<Impl> impl_;
   ReplicaWindowStats stats_;
+  base::Status final_status_ = base::Ok{};
 };
 
 }  // namespace imc::replica::gui

@@ -280,6 +280,33 @@ class ReplicaLink {
 
 }  // namespace
 
+std::string final_line(const ReplicaLinkResult& r) {
+  return "final seq=" + std::to_string(r.seq) + " hash=" + protocol::hex64(r.hash);
+}
+
+std::string json_report(const ReplicaLinkResult& r, const std::string& screen,
+                        const std::string& eye) {
+  const auto& c = r.counters;
+  const auto n = [](std::uint64_t v) { return std::to_string(v); };
+  std::string out;
+  out.append("{\"seq\":").append(n(r.seq));
+  out.append(",\"hash\":\"").append(protocol::hex64(r.hash)).append("\"");
+  out.append(",\"screen\":\"").append(screen).append("\"");
+  out.append(",\"eye\":\"").append(eye).append("\"");
+  out.append(",\"applied\":").append(n(c.applied));
+  out.append(",\"rejected\":").append(n(c.rejected));
+  out.append(",\"resyncs\":").append(n(c.resyncs));
+  out.append(",\"snapshot_failures\":").append(n(c.snapshot_failures));
+  out.append(",\"discarded\":").append(n(c.discarded));
+  out.append(",\"stream_errors\":").append(n(c.stream_errors));
+  out.append(",\"connections\":").append(n(r.connections));
+  out.append(",\"corrupted\":").append(r.corrupted ? "true" : "false");
+  out.append(",\"sync_accepted\":").append(n(r.sync_accepted));
+  out.append(",\"sync_rejected\":").append(n(r.sync_rejected));
+  out.append(",\"stop_reason\":\"").append(r.stop_reason).append("\"}");
+  return out;
+}
+
 base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options) {
   ReplicaLinkResult result;
   ReplicaLink link(options, result);

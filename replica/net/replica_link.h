@@ -59,6 +59,13 @@ struct ReplicaLinkResult {
   std::string stop_reason;
 };
 
+// What imc-replica prints at exit (no newline): "final seq=<N> hash=0x<hex>", the line
+// every instance prints (sort -u over the nine leaves one when they ended identical),
+// and under --json one object of the counters (docs/live_session.md).
+[[nodiscard]] std::string final_line(const ReplicaLinkResult& result);
+[[nodiscard]] std::string json_report(const ReplicaLinkResult& result, const std::string& screen,
+                                      const std::string& eye);
+
 // Runs the session to its end; an error only when it cannot start (the master's
 // address does not resolve, ...). A refusal by the master is a result (refused).
 [[nodiscard]] base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options);

@@ -3,3 +3,5 @@ file(GLOB replica_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
 if(replica_tests AND TARGET imc_replica)
   imc_test(imc_replica_tests SOURCES ${replica_tests} DEPS imc_replica)
 endif()
+add_subdirectory(net)
+add_subdirectory(gui)

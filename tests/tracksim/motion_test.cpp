@@ -77,8 +77,8 @@ TEST_CASE("motion: the served clock starts at 0 or at the first request, the end
   CHECK(ends == 1);
 
   ends = 0;
-  const SampleSource from_first = served_motion(script->source, script->length_s, true,
-                                                [&] { ++ends; });
+  const SampleSource from_first =
+      served_motion(script->source, script->length_s, true, [&] { ++ends; });
   CHECK(from_first(10.0).frame == script->source(0.0).frame);  // the first request is t = 0
   CHECK(from_first(11.0).frame == script->source(1.0).frame);
   CHECK(ends == 0);

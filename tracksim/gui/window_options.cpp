@@ -1,7 +1,7 @@
 // imc-tracksim --window's option values (window.h), checked before the window opens.
 #include <cmath>
-#include <string>
 #include <exception>
+#include <string>
 
 #include "tracksim/gui/window.h"
 
@@ -30,7 +30,9 @@ bool parse_size(const std::string& text, int& width, int& height) {
 base::Status set_window_size(WindowRun& run, std::string_view text) {
   int width = 0, height = 0;
   if (!parse_size(std::string(text), width, height)) {
-    return base::Error{base::ErrorKind::invalid_argument, "--window-size", {},
+    return base::Error{base::ErrorKind::invalid_argument,
+                       "--window-size",
+                       {},
                        "expected WIDTHxHEIGHT, each 64..8192, got '" + std::string(text) + "'"};
   }
   run.width = width;
@@ -41,7 +43,9 @@ base::Status set_window_size(WindowRun& run, std::string_view text) {
 base::Status set_record_interval(WindowRun& run, double interval_s) {
   const double steps = interval_s * 100.0;
   if (std::fabs(steps - std::round(steps)) > 1e-6) {
-    return base::Error{base::ErrorKind::invalid_argument, "--record-interval", {},
+    return base::Error{base::ErrorKind::invalid_argument,
+                       "--record-interval",
+                       {},
                        std::to_string(interval_s) + " s is not a multiple of 0.01 s"};
   }
   run.record_interval_s = interval_s;

@@ -14,8 +14,8 @@ TEST_CASE("window options: --window-size WIDTHxHEIGHT, each 64..8192") {
   REQUIRE(set_window_size(run, "64x8192").ok());
   CHECK(run.width == 64);
   CHECK(run.height == 8192);
-  for (const char* bad : {"10x10", "640", "640x", "x480", "640x480x2", "640 x480", "8193x600",
-                          "axb", ""}) {
+  for (const char* bad :
+       {"10x10", "640", "640x", "x480", "640x480x2", "640 x480", "8193x600", "axb", ""}) {
     CAPTURE(bad);
     const auto set = set_window_size(run, bad);
     REQUIRE_FALSE(set.ok());
