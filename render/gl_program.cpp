@@ -8,17 +8,33 @@
 namespace imc::render {
 
 namespace {
-std::string compile(GLuint shader, const char* src) {
+// The shader compiled, or the compiler's log: "vertex shader: 0:12(3): error: ...".
+base::Status compile(GLuint shader, const char* src, const char* stage) {
   glShaderSource(shader, 1, &src, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return {};
+  if (ok == GL_TRUE) return base::Ok{};
   GLint len = 0;
   glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
   std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
   glGetShaderInfoLog(shader, len, nullptr, log.data());
-  return log.data();
+  return base::Error{base::ErrorKind::syntax, "", {}, std::string(stage) + ": " + log.data()};
+}
+
+// The program linked, or the linker's log: "link: ...".
+base::Status link(GLuint program, GLuint vs, GLuint fs) {
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_TRUE) return base::Ok{};
+  GLint len = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
+  std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
+  glGetProgramInfoLog(program, len, nullptr, log.data());
+  return base::Error{base::ErrorKind::syntax, "", {}, std::string("link: ") + log.data()};
 }
 }  // namespace
 
@@ -27,31 +43,16 @@ base::Result<std::unique_ptr<GlProgram>> GlProgram::build(const std::string& nam
                                                           const char* fragment_src) {
   GLuint vs = glCreateShader(GL_VERTEX_SHADER);
   GLuint fs = glCreateShader(GL_FRAGMENT_SHADER);
-  std::string err = compile(vs, vertex_src);
-  if (!err.empty()) err = "vertex shader: " + err;
-  if (err.empty()) {
-    err = compile(fs, fragment_src);
-    if (!err.empty()) err = "fragment shader: " + err;
-  }
   std::unique_ptr<GlProgram> p(new GlProgram());
-  if (err.empty()) {
+  base::Status built = compile(vs, vertex_src, "vertex shader");
+  if (built) built = compile(fs, fragment_src, "fragment shader");
+  if (built) {
     p->id_ = glCreateProgram();
-    glAttachShader(p->id_, vs);
-    glAttachShader(p->id_, fs);
-    glLinkProgram(p->id_);
-    GLint ok = 0;
-    glGetProgramiv(p->id_, GL_LINK_STATUS, &ok);
-    if (ok != GL_TRUE) {
-      GLint len = 0;
-      glGetProgramiv(p->id_, GL_INFO_LOG_LENGTH, &len);
-      std::vector<char> log(static_cast<std::size_t>(len > 1 ? len : 1), '\0');
-      glGetProgramInfoLog(p->id_, len, nullptr, log.data());
-      err = std::string("link: ") + log.data();
-    }
+    built = link(p->id_, vs, fs);
   }
   glDeleteShader(vs);
   glDeleteShader(fs);
-  if (!err.empty()) return base::Error{base::ErrorKind::syntax, "program '" + name + "'", {}, err};
+  if (!built) return std::move(built).error().within("program '" + name + "'");
   return p;
 }
 
