@@ -29,6 +29,23 @@ glm::vec3 mixc(glm::vec3 a, glm::vec3 b, float t) {
 }
 }  // namespace
 
+glm::vec3 material_colour(Material material) {
+  switch (material) {
+    case Material::sand:
+      return {0.9f, 0.8f, 0.55f};
+    case Material::grass:
+      return {0.3f, 0.6f, 0.2f};
+    case Material::rock:
+      return {0.5f, 0.48f, 0.45f};
+    case Material::snow:
+      return {0.95f, 0.97f, 1.0f};
+    case Material::detail:
+    case Material::floor_tiles:
+      break;
+  }
+  return glm::vec3(0.5f);
+}
+
 Image make_texture(Material material, int size) {
   if (size < 16 || size > 1024 || (size & (size - 1)) != 0) return Image();
   Image img(size, size);

@@ -5,6 +5,8 @@
 // Not on the replicated path.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include "render/image.h"
 
 namespace imc::render {
@@ -13,6 +15,10 @@ enum class Material { detail, sand, grass, rock, snow, floor_tiles };
 
 // A size x size tileable texture (size a power of two, 16..1024; else an empty image).
 Image make_texture(Material material, int size = 256);
+
+// A terrain material as one colour: how the shelf's landscape palette tools show the
+// material they select (sand, grass, rock, snow); other materials give mid grey.
+glm::vec3 material_colour(Material material);
 
 class GlTexture {
  public:

@@ -8,6 +8,7 @@
 #include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/mesh_thumbnail.h"
+#include "render/textures.h"
 #include "room/tool_shelf.h"
 
 namespace imc::view {
@@ -68,8 +69,9 @@ render::ToolModel model_of(room::ToolId id) {
 // What a palette tool looks like: the landscape colours are texture-blend weights
 // (sand, grass, rock, snow), shown as the material they select; others as themselves.
 glm::vec4 palette_display(const room::ShelfTool& t) {
-  static constexpr float kMaterials[4][3] = {
-      {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
+  static constexpr render::Material kMaterials[4] = {
+      render::Material::sand, render::Material::grass, render::Material::rock,
+      render::Material::snow};
   const protocol::Rgba& c = t.color;
   int ones = 0, which = 0;
   for (int k = 0; k < 4; ++k) {
@@ -78,7 +80,7 @@ glm::vec4 palette_display(const room::ShelfTool& t) {
     else if (c[k] != 0.0f)
       ones = 99;
   }
-  if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
+  if (ones == 1) return glm::vec4(render::material_colour(kMaterials[which]), 1.0f);
   return {c[0], c[1], c[2], 1.0f};
 }
 

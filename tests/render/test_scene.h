@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "render/surface_buffers.h"
 #include "render/textures.h"
 #include "render/view_state.h"
+#include "room/tool_shelf.h"
 
 namespace imc::render::test {
 
@@ -84,31 +86,48 @@ inline ViewState golden_view() {
 }
 
 inline ToolShelfState golden_tools() {
+  // The first 21 tools of the room's one shelf table (room/tool_shelf.h: editing tools
+  // left, modellers right; palette, reset, pyramid and two saved meshes on the upper
+  // tier) where the table puts them, drawn as these models; the landscape palette in
+  // its materials' colours as view/ shows them, the red one in the table's colour.
+  struct Look {
+    const char* name;
+    ToolModel model;
+    bool selected;
+    glm::vec4 color;
+  };
+  const Look looks[] = {
+      {"bigger", ToolModel::plus, false, {}},
+      {"sculpt", ToolModel::sphere, true, {}},
+      {"paint", ToolModel::brush, false, {}},
+      {"save", ToolModel::disk, false, {}},
+      {"smaller", ToolModel::minus, false, {}},
+      {"drag", ToolModel::drag, false, {}},
+      {"pipes", ToolModel::pipe, false, {}},
+      {"landscape", ToolModel::landscape, false, {}},
+      {"cube", ToolModel::cube, false, {}},
+      {"sphere", ToolModel::sphere, false, {}},
+      {"cylinder", ToolModel::cylinder, false, {}},
+      {"cone", ToolModel::cone, false, {}},
+      {"pyramid", ToolModel::pyramid, false, {}},
+      {"reset", ToolModel::reset, false, {}},
+      {"sand", ToolModel::palette, false, glm::vec4(material_colour(Material::sand), 1.0f)},
+      {"grass", ToolModel::palette, false, glm::vec4(material_colour(Material::grass), 1.0f)},
+      {"rock", ToolModel::palette, false, glm::vec4(material_colour(Material::rock), 1.0f)},
+      {"snow", ToolModel::palette, false, glm::vec4(material_colour(Material::snow), 1.0f)},
+      {"red", ToolModel::palette, false, {}},  // the table's own colour
+      {"load 1", ToolModel::saved_mesh, false, {}},
+      {"load 2", ToolModel::saved_mesh, false, {}}};
+  const auto table = room::tool_shelf();
   ToolShelfState s;
-  // room/tool_shelf's shelves: editing tools left, modellers right, palette,
-  // reset, pyramid and saved meshes on the upper tier.
-  const ShelfSide L = ShelfSide::left, R = ShelfSide::right;
-  s.tools = {{"bigger", ToolModel::plus, L, 0, 0, false, {}},
-             {"sculpt", ToolModel::sphere, L, 1, 0, true, {}},
-             {"paint", ToolModel::brush, L, 2, 0, false, {}},
-             {"save", ToolModel::disk, L, 3, 0, false, {}},
-             {"smaller", ToolModel::minus, L, 4, 0, false, {}},
-             {"drag", ToolModel::drag, L, 5, 0, false, {}},
-             {"pipes", ToolModel::pipe, R, 0, 0, false, {}},
-             {"landscape", ToolModel::landscape, R, 1, 0, false, {}},
-             {"cube", ToolModel::cube, R, 2, 0, false, {}},
-             {"sphere", ToolModel::sphere, R, 3, 0, false, {}},
-             {"cylinder", ToolModel::cylinder, R, 4, 0, false, {}},
-             {"cone", ToolModel::cone, R, 5, 0, false, {}},
-             {"pyramid", ToolModel::pyramid, R, 5, 1, false, {}},
-             {"reset", ToolModel::reset, L, 5, 1, false, {}},
-             {"sand", ToolModel::palette, L, 0, 1, false, {0.9f, 0.8f, 0.55f, 1.0f}},
-             {"grass", ToolModel::palette, L, 1, 1, false, {0.3f, 0.6f, 0.2f, 1.0f}},
-             {"rock", ToolModel::palette, L, 2, 1, false, {0.5f, 0.48f, 0.45f, 1.0f}},
-             {"snow", ToolModel::palette, L, 3, 1, false, {0.95f, 0.97f, 1.0f, 1.0f}},
-             {"red", ToolModel::palette, L, 4, 1, false, {0.9f, 0.1f, 0.1f, 1.0f}},
-             {"load 1", ToolModel::saved_mesh, R, 0, 1, false, {}},
-             {"load 2", ToolModel::saved_mesh, R, 1, 1, false, {}}};
+  for (std::size_t i = 0; i < std::size(looks); ++i) {
+    const room::ShelfTool& t = table[i];
+    glm::vec4 color = looks[i].color;
+    if (looks[i].model == ToolModel::palette && color.a == 0.0f)
+      color = {t.color[0], t.color[1], t.color[2], 1.0f};
+    s.tools.push_back(
+        {looks[i].name, looks[i].model, t.side, t.slot, t.tier, looks[i].selected, color});
+  }
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "protocol/command.h"
+#include "render/environment.h"
 #include "render/framebuffer.h"
 #include "render/view_layout.h"
 #include "room/tool_shelf.h"
@@ -82,11 +83,11 @@ TEST_CASE(
   CHECK(selected == 1);
   CHECK(palette == int(room::kPaletteSize));
   CHECK(saved == int(room::kLoadSlots));
-  // Every tool sits where render's shelves put slot s / tier t (z = -1.05 + 0.45 s).
+  // Every tool is drawn where the room's table has it, where the master picks it.
+  const render::EnvironmentLayout layout;
   for (const room::ShelfTool& t : room::tool_shelf()) {
-    const auto& st = find(shelf, std::string(t.name));
-    CHECK(t.position[2] == doctest::Approx(-1.05 + 0.45 * st.slot).epsilon(1e-3));
-    CHECK(t.position[1] == doctest::Approx(st.tier == 0 ? 1.07 : 1.45).epsilon(1e-3));
+    const glm::vec3 drawn = render::tool_position(layout, find(shelf, std::string(t.name)));
+    for (int i = 0; i < 3; ++i) CHECK(drawn[i] == doctest::Approx(t.position[i]).epsilon(1e-6));
   }
   for (const auto& t : shelf_tools(std::nullopt).tools) CHECK_FALSE(t.selected);
   // The tool the hand points at is highlighted, apart from the selected one.
