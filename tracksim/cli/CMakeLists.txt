@@ -4,7 +4,7 @@
 if(TARGET imc_app AND TARGET imc_tracksim_net)
   imc_glob(tracksim_cli ${CMAKE_CURRENT_SOURCE_DIR})
   imc_program(imc-tracksim SOURCES ${tracksim_cli}
-              DEPS imc_tracksim imc_tracksim_net imc_record imc_protocol_net imc_app spdlog::spdlog)
+              DEPS imc_tracksim imc_tracksim_net imc_record imc_app)
   # The bundled default script is compiled in, so the program needs no data files.
   set(default_track ${PROJECT_SOURCE_DIR}/tracksim/scripts/default.track)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_track})
