@@ -180,13 +180,13 @@ int record_script(const RecordOptions& o, std::FILE* out) {
   const std::string_view script_text(reinterpret_cast<const char*>(text->data()), text->size());
   auto script = tracksim::TrackSimScript::parse(script_text, o.script_path);
   if (!script.ok()) {
-    log(Level::error, script.error);
+    log(Level::error, script.error().message());
     return kExitUsage;
   }
   record::CaptureInfo info = o.info;
   if (info.session_name.empty()) info.session_name = file_name(o.script_path);
   if (info.source.empty()) info.source = "imc-replay record-script " + file_name(o.script_path);
-  auto capture = capture_from_script(*script.value, info, o.seconds);
+  auto capture = capture_from_script(script.value(), info, o.seconds);
   if (!capture) {
     log(Level::error, capture.error().message());
     return kExitUsage;

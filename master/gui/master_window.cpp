@@ -86,9 +86,6 @@ MasterWindow::~MasterWindow() {
 
 base::Result<std::unique_ptr<MasterWindow>> MasterWindow::create(const config::Config& config,
                                                                  const MasterWindowOptions& o) {
-  auto refused = [](const std::string& why) {
-    return base::Error{base::ErrorKind::io, "master window", {}, why};
-  };
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->options = o;
@@ -101,18 +98,18 @@ base::Result<std::unique_ptr<MasterWindow>> MasterWindow::create(const config::C
   w.y = o.y;
   w.title = "IMC master";
   auto ctx = render::GlContext::create(w);
-  if (!ctx.context) return refused(ctx.error);
-  impl->context = std::move(ctx.context);
+  if (!ctx) return std::move(ctx).error().within("master window");
+  impl->context = std::move(ctx.value());
   auto d = view::SceneDrawer::create(config);
-  if (!d.drawer) return refused(d.error);
-  impl->drawer = std::move(d.drawer);
+  if (!d) return std::move(d).error().within("master window");
+  impl->drawer = std::move(d.value());
   // Our key callback first: the ImGui backend chains to the callback it finds installed.
   glfwSetWindowUserPointer(impl->context->window(), impl.get());
   glfwSetKeyCallback(impl->context->window(), on_key);
   if (o.gui) {
     auto b = render::GuiBackend::create(impl->context->window(), true);
-    if (!b.backend) return refused(b.error);
-    impl->backend = std::move(b.backend);
+    if (!b) return std::move(b).error().within("master window");
+    impl->backend = std::move(b.value());
   }
   if (o.audio) {
     impl->audio = render::Audio::open();
@@ -339,12 +336,12 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     glfwGetFramebufferSize(m.context->window(), &w, &h);
     const std::string path = m.options.screenshot_dir + "/imc-master-screenshot-" +
                              std::to_string(++m.screenshot_count) + ".png";
-    const std::string err = render::write_png(view::read_window_pixels(w, h), path);
-    if (err.empty()) {
+    const auto written = render::write_png(view::read_window_pixels(w, h), path);
+    if (written) {
       ++stats_.screenshots;
       m.log.push_back({false, "imc-master: screenshot " + path});
     } else {
-      m.log.push_back({true, "imc-master: screenshot: " + err});
+      m.log.push_back({true, "imc-master: screenshot: " + written.error().message()});
     }
   }
   for (const render::GuiCommand& c : draw_gui(in)) {
@@ -384,17 +381,17 @@ base::Status MasterWindow::finish(const MasterFrame& in) {
   draw_scene(in);
   int w = 0, h = 0;
   glfwGetFramebufferSize(m.context->window(), &w, &h);
-  std::string error;  // render::write_png's reason
+  // The first screenshot's error; the GUI is drawn and the frame swapped either way.
+  base::Status written = base::Ok{};
   if (!m.options.final_scene_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
+    written = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
   }
   (void)draw_gui(in);
-  if (error.empty() && !m.options.final_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
+  if (written && !m.options.final_screenshot.empty()) {
+    written = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
   }
   m.context->swap_buffers();
-  if (!error.empty()) return base::Error{base::ErrorKind::io, "", {}, error};
-  return base::Ok{};
+  return written;
 }
 
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
@@ -408,20 +405,20 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);
   if (!m.offscreen) {
     auto o = render::Offscreen::create();
-    if (!o.offscreen) {
-      m.log.push_back({true, "imc-master: thumbnail: " + o.error});
+    if (!o) {
+      m.log.push_back({true, "imc-master: thumbnail: " + o.error().message()});
       m.context->make_current();
       return;
     }
-    m.offscreen = std::move(o.offscreen);
+    m.offscreen = std::move(o.value());
   }
   m.offscreen->context().make_current();
-  const std::string err = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
+  const auto written = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
   m.context->make_current();
-  if (err.empty()) {
+  if (written) {
     ++stats_.thumbnails;
   } else {
-    m.log.push_back({true, "imc-master: thumbnail: " + err});
+    m.log.push_back({true, "imc-master: thumbnail: " + written.error().message()});
   }
 }
 

@@ -81,13 +81,13 @@ imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
     imc::render::MeshSurface surface;
     imc::render::SurfaceBuffers buffers;
     surface.sync(m, buffers);
-    imc::render::Offscreen::Rendered shot =
-        imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
-    if (!shot.error.empty()) {
-      warnings.push_back(save.name + ": " + shot.error);
+    auto shot = imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    if (!shot) {
+      warnings.push_back(save.name + ": " + shot.error().message());
       continue;
     }
-    gallery.thumbnails.push_back({shot.image.width, shot.image.height, std::move(shot.image.rgba)});
+    imc::render::Image& image = shot.value();
+    gallery.thumbnails.push_back({image.width, image.height, std::move(image.rgba)});
   }
   return gallery;
 }
@@ -263,20 +263,16 @@ base::Status check_render_options(const RenderCommandOptions& o) {
 }
 
 base::Status check_views(const config::Config& config, const RenderCommandOptions& o) {
-  auto refused = [](const std::string& why) {
-    return base::Error{base::ErrorKind::invalid_argument, "render", {}, why};
-  };
   for (const std::string& name : o.views) {
-    const imc::render::ViewLookup v = imc::render::named_view(config, name);
-    if (!v.value) return refused(v.error);
+    auto v = imc::render::named_view(config, name);
+    if (!v) return std::move(v).error().within("render");
   }
   const imc::render::ShotSize size{o.scale, o.width, o.height};
   for (const config::Screen& s : config.screens) {
     const auto g = imc::render::screen_from_config(s);
-    if (!g.value) continue;  // named_view reports it for the views asked for
-    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
-        !px.error.empty()) {
-      return refused(px.error);
+    if (!g) continue;  // named_view reports it for the views asked for
+    if (auto px = imc::render::shot_size(g.value(), size); !px) {
+      return std::move(px).error().within("render");
     }
   }
   return base::Ok{};
@@ -292,9 +288,9 @@ double ms_between(std::chrono::steady_clock::time_point a,
 // Writes the PNGs (one file, or DIR/front_left.png ...) and prints each one's name.
 base::Status write_shots(const imc::render::Screenshots& shots, const RenderCommandOptions& o) {
   const bool one = !o.all && o.views.size() == 1;
-  const std::string err = one ? imc::render::write_png(shots.images.front().image, o.out_path)
-                              : imc::render::write_screenshots(shots, o.out_dir);
-  if (!err.empty()) return base::Error{base::ErrorKind::io, "render", {}, err};
+  base::Status written = one ? imc::render::write_png(shots.images.front().image, o.out_path)
+                             : imc::render::write_screenshots(shots, o.out_dir);
+  if (!written) return std::move(written).error().within("render");
   if (one) {
     const imc::render::Image& im = shots.images.front().image;
     std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
@@ -328,10 +324,11 @@ base::Status draw_views(imc::render::Offscreen& offscreen, const ReplayedScene& 
 
   const auto drawing = std::chrono::steady_clock::now();
   const imc::render::ShotSize size{o.scale, o.width, o.height};
-  const imc::render::Screenshots shots = imc::render::render_views(
+  auto rendered = imc::render::render_views(
       offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
   const double draw_ms = ms_between(drawing, std::chrono::steady_clock::now());
-  if (!shots.error.empty()) return base::Error{base::ErrorKind::io, "render", {}, shots.error};
+  if (!rendered) return std::move(rendered).error().within("render");
+  const imc::render::Screenshots& shots = rendered.value();
   char timing[160];
   std::snprintf(timing, sizeof timing,
                 "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)", replay_ms,
@@ -373,13 +370,13 @@ int render(const RenderCommandOptions& o) {
                        capture_time(r.time_ms) + ", " +
                        std::to_string(r.scene.mesh().face_count()) + " faces)");
 
-  imc::render::Offscreen::Created created = imc::render::Offscreen::create();
-  if (!created.offscreen) {
-    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
+  auto created = imc::render::Offscreen::create();
+  if (!created) {
+    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error().message());
     return kExitUsage;
   }
-  created.offscreen->context().make_current();
-  if (auto drawn = draw_views(*created.offscreen, r, o, replay_ms); !drawn) {
+  created.value()->context().make_current();
+  if (auto drawn = draw_views(*created.value(), r, o, replay_ms); !drawn) {
     log(Level::error, drawn.error().message());
     return kExitUsage;
   }

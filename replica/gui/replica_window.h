@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "protocol/sync_buffer.h"
 #include "replica/scene.h"
@@ -31,13 +32,15 @@ struct ReplicaWindowStats {
   std::uint64_t mesh_rebuilds = 0;
   std::uint64_t faces_changed = 0;
 };
+// "120 frames, mean 4.25 ms, max 31.00 ms per frame; 3 mesh rebuilds, 96 faces changed".
+[[nodiscard]] std::string describe(const ReplicaWindowStats& stats);
 
 class ReplicaWindow {
  public:
-  // Opens the window (an error text names the view or the GL failure).
-  static std::unique_ptr<ReplicaWindow> create(const config::Config& config,
-                                               const ReplicaWindowOptions& options,
-                                               std::string* error);
+  // Opens the window; errors name the view ("view 'front:left': ...") or the GL
+  // failure ("window front:left: GLFW: ...").
+  static base::Result<std::unique_ptr<ReplicaWindow>> create(const config::Config& config,
+                                                             const ReplicaWindowOptions& options);
   ~ReplicaWindow();
   ReplicaWindow(const ReplicaWindow&) = delete;
   ReplicaWindow& operator=(const ReplicaWindow&) = delete;
@@ -47,8 +50,13 @@ class ReplicaWindow {
   void applied(const Scene& scene);
   // One frame; false once the user closed the window.
   bool frame(const Scene& scene, const protocol::SyncBuffer* sync);
-  // The final frame: drawn, written to options.screenshot when set; "" or the error.
-  std::string finish(const Scene& scene, const protocol::SyncBuffer* sync);
+  // The final frame: drawn, written to options.screenshot when set (the error names
+  // the file).
+  base::Status finish(const Scene& scene, const protocol::SyncBuffer* sync);
+  // The link's frame hook (ReplicaLinkOptions::on_frame): frame(), or with `last`
+  // finish(), its status kept in final_status(); false once the session should stop.
+  bool show(const Scene& scene, const protocol::SyncBuffer* sync, bool last);
+  const base::Status& final_status() const { return final_status_; }
   const ReplicaWindowStats& stats() const { return stats_; }
 
  private:
@@ -57,6 +65,7 @@ class ReplicaWindow {
   void draw(const Scene& scene, const protocol::SyncBuffer* sync);
   std::unique_ptr<Impl> impl_;
   ReplicaWindowStats stats_;
+  base::Status final_status_ = base::Ok{};
 };
 
 }  // namespace imc::replica::gui
