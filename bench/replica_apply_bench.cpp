@@ -152,7 +152,7 @@ void BM_SnapshotRestore(benchmark::State& state) {
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     auto t0 = start;
-    const Status decoded = decode_snapshot_into(blob, Limits{}, buffer);
+    const imc::base::Status decoded = decode_snapshot_into(blob, Limits{}, buffer);
     inflate_ms += ms_since(t0);
     if (!decoded) {
       state.SkipWithError(decoded.error().message().c_str());

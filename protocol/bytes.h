@@ -15,7 +15,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 #include "protocol/limits.h"
 
 namespace imc::protocol {

@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 #include "protocol/limits.h"
 
 namespace imc::protocol {

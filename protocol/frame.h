@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 #include "protocol/limits.h"
 
 namespace imc::protocol {

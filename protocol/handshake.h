@@ -8,8 +8,8 @@
 #include <string>
 #include <variant>
 
+#include "base/error.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 
 namespace imc::protocol {
 

@@ -17,7 +17,7 @@
 #include <span>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 #include "protocol/limits.h"
 
 namespace imc::protocol {

@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "base/error.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 
 namespace imc::protocol {
 

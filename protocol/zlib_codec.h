@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 
 namespace imc::protocol {
 
