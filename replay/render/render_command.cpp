@@ -114,7 +114,7 @@ base::Result<std::unique_ptr<ReplayedScene>> replay_capture(const record::Captur
   std::optional<replica::Scene> own;
   if (at_seq) own.emplace();
   bool reached = at_seq && *at_seq == 0;
-  std::string apply_error;
+  std::optional<base::Error> apply_error;  // the first command the replica-style Scene refused
   auto take = [&](const std::vector<protocol::Command>& commands) {
     if (!own || reached) return;
     for (const protocol::Command& c : commands) {
@@ -122,9 +122,11 @@ base::Result<std::unique_ptr<ReplayedScene>> replay_capture(const record::Captur
         reached = true;
         return;
       }
-      if (auto applied = own->apply(c); !applied && apply_error.empty()) {
-        apply_error = "seq " + std::to_string(protocol::sequence_number(c)) +
-                      ": the replayed command was rejected";
+      if (auto applied = own->apply(c); !applied && !apply_error) {
+        apply_error = base::Error{base::ErrorKind::bad_structure,
+                                  "seq " + std::to_string(protocol::sequence_number(c)),
+                                  {},
+                                  "the replayed command was rejected"};
       }
       if (own->last_seq() >= *at_seq) {
         reached = true;
@@ -156,7 +158,7 @@ base::Result<std::unique_ptr<ReplayedScene>> replay_capture(const record::Captur
     note_message(r->time_ms);
   }
   r->saves = master.recent_saves();
-  if (!apply_error.empty()) return failed(base::ErrorKind::bad_structure, apply_error);
+  if (apply_error) return *apply_error;
   if (own) {
     if (own->last_seq() < *at_seq) {
       return failed(base::ErrorKind::invalid_argument, "--at " + std::to_string(*at_seq) +
