@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <deque>
 
+#include "base/rng.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "protocol/frame.h"
-#include "replay/rng.h"
 #include "replay/scene_diff.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
 
 namespace imc::replay {
+
+using base::Rng;  // the one splitmix64 (base/rng.h)
 
 namespace {
 
