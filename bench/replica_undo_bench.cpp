@@ -153,7 +153,7 @@ void BM_SnapshotHistory(benchmark::State& state) {
     blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(raw));
     encode_ms.push_back(us_since(t0) / 1000.0);
     t0 = std::chrono::steady_clock::now();
-    const Status decoded = decode_snapshot_into(blob, Limits{}, buffer);
+    const base::Status decoded = decode_snapshot_into(blob, Limits{}, buffer);
     auto restored = replica::Scene::from_bytes(buffer.raw, std::move(spare));
     const bool ok = decoded && restored && restored.value().hash() == contents.state_hash;
     restore_ms.push_back(us_since(t0) / 1000.0);

@@ -1,5 +1,7 @@
 #include "record/lockstep.h"
 
+#include "record/file_io.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,11 +13,10 @@ std::uint64_t capture_period_us(const CaptureInfo& info) {
   return static_cast<std::uint64_t>(std::llround(1e6 / rate));  // as master/net/tracking_client.cpp
 }
 
-Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
+base::Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
   const std::uint64_t period = capture_period_us(capture.info);
   if (period == 0) {
-    return protocol::Error{
-        protocol::ErrorKind::bad_value, "capture", {}, "tracking_rate_hz", "> 0", "0"};
+    return base::Error{base::ErrorKind::bad_value, "capture", {}, "tracking_rate_hz", "> 0", "0"};
   }
   std::vector<LockstepReply> out;
   protocol::JoystickButtons joystick;  // a real joystick's state (MasterReplay::feed_input)
@@ -50,29 +51,29 @@ Result<std::vector<LockstepReply>> lockstep_replies(const Capture& capture) {
     auto parsed = protocol::parse_reply(e.reply);
     if (!parsed.ok()) continue;  // MasterReplay drops it too (counted as malformed)
     if (e.time_us % period != 0) {
-      return protocol::Error{protocol::ErrorKind::bad_value,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "time_us",
-                             "a multiple of the tracking period " + std::to_string(period) + " us",
-                             std::to_string(e.time_us)};
+      return base::Error{base::ErrorKind::bad_value,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "time_us",
+                         "a multiple of the tracking period " + std::to_string(period) + " us",
+                         std::to_string(e.time_us)};
     }
     const std::uint64_t tick = e.time_us / period;
     if (tick > 0xFFFFFFFFu) {
-      return protocol::Error{protocol::ErrorKind::over_limit,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "tick",
-                             "<= 4294967295",
-                             std::to_string(tick)};
+      return base::Error{base::ErrorKind::over_limit,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "tick",
+                         "<= 4294967295",
+                         std::to_string(tick)};
     }
     if (!out.empty() && tick <= out.back().tick) {
-      return protocol::Error{protocol::ErrorKind::bad_value,
-                             "capture event " + std::to_string(i),
-                             {},
-                             "tick",
-                             "after the previous reply's tick " + std::to_string(out.back().tick),
-                             std::to_string(tick)};
+      return base::Error{base::ErrorKind::bad_value,
+                         "capture event " + std::to_string(i),
+                         {},
+                         "tick",
+                         "after the previous reply's tick " + std::to_string(out.back().tick),
+                         std::to_string(tick)};
     }
     LockstepReply r;
     r.tick = tick;
@@ -94,6 +95,21 @@ std::vector<LockstepOperator> lockstep_operators(const Capture& capture) {
       out.push_back({frames, e});
     }
   }
+  return out;
+}
+
+base::Result<OperatorInput> read_operator_input(const std::string& path) {
+  auto bytes = read_file(path);
+  if (!bytes) return std::move(bytes).error();
+  CaptureRead r = read_capture(bytes.value());
+  if (!r.has_header) {
+    if (r.error) return std::move(*r.error).within(path);
+    return base::Error{base::ErrorKind::truncated_header, path, {}, "no capture header"};
+  }
+  OperatorInput out;
+  out.await_button = r.capture.info.await_button;
+  out.events = lockstep_operators(r.capture);
+  if (r.error) out.damage = std::move(*r.error).within(path);
   return out;
 }
 

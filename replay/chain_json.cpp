@@ -3,28 +3,28 @@
 
 #include <string>
 
+#include "base/json.h"
 #include "protocol/bytes.h"
-#include "record/json.h"
 #include "replica/scene.h"
 
 namespace imc::replay {
 namespace {
 
 std::string hex(std::uint64_t v) {
-  return record::json_string(protocol::hex64(v));
+  return base::json_string(protocol::hex64(v));
 }
 
 std::string line(const replica::Scene& s, std::uint64_t seq, std::string_view name,
                  const replica::Edit* edit) {
   const replica::UndoHistory& h = s.history();
-  std::string out = "{\"seq\":" + std::to_string(seq) + ",\"command\":" + record::json_string(name);
+  std::string out = "{\"seq\":" + std::to_string(seq) + ",\"command\":" + base::json_string(name);
   out += ",\"post_hash\":" + hex(s.hash());
   out += ",\"content_hash\":" + hex(s.content_hash());
   out += ",\"document_hash\":" + hex(s.document_hash());
   out += ",\"undo_depth\":" + std::to_string(h.undo_edits().size());
   out += ",\"redo_depth\":" + std::to_string(h.redo_edits().size());
   if (edit) {
-    out += ",\"edit\":{\"kind\":" + record::json_string(replica::edit_name(edit->kind));
+    out += ",\"edit\":{\"kind\":" + base::json_string(replica::edit_name(edit->kind));
     out += ",\"first_seq\":" + std::to_string(edit->first_seq);
     out += ",\"last_seq\":" + std::to_string(edit->last_seq) + "}";
   }
@@ -33,7 +33,7 @@ std::string line(const replica::Scene& s, std::uint64_t seq, std::string_view na
 
 }  // namespace
 
-protocol::Result<std::vector<std::string>> chain_json(std::span<const record::LogEntry> log) {
+base::Result<std::vector<std::string>> chain_json(std::span<const record::LogEntry> log) {
   std::vector<std::string> out;
   replica::Scene s;
   out.push_back(line(s, 0, "INITIAL", nullptr));
@@ -41,18 +41,18 @@ protocol::Result<std::vector<std::string>> chain_json(std::span<const record::Lo
     const std::size_t undo_before = s.history().undo_edits().size();
     const std::size_t redo_before = s.history().redo_edits().size();
     if (auto r = s.apply(e.command); !r) {
-      return protocol::Error{protocol::ErrorKind::bad_structure,
-                             "chain",
-                             {},
-                             "seq " + std::to_string(e.seq()) + ": " + r.rejection().message()};
+      return base::Error{base::ErrorKind::bad_structure,
+                         "chain",
+                         {},
+                         "seq " + std::to_string(e.seq()) + ": " + r.rejection().message()};
     }
     if (s.hash() != e.post_hash) {
-      return protocol::Error{protocol::ErrorKind::bad_hash,
-                             "chain seq " + std::to_string(e.seq()),
-                             {},
-                             "post hash",
-                             protocol::hex64(e.post_hash),
-                             protocol::hex64(s.hash())};
+      return base::Error{base::ErrorKind::bad_hash,
+                         "chain seq " + std::to_string(e.seq()),
+                         {},
+                         "post hash",
+                         protocol::hex64(e.post_hash),
+                         protocol::hex64(s.hash())};
     }
     // The edit an UNDO moved to the redo side, or a REDO back (when there was one).
     const replica::Edit* edit = nullptr;

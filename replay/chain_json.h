@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "protocol/error.h"
+#include "base/error.h"
 #include "record/command_log.h"
 
 namespace imc::replay {
@@ -20,7 +20,7 @@ namespace imc::replay {
 // where "edit" (UNDO / REDO that changed something) names the edit's kind, first_seq
 // and last_seq. Fails (naming the seq) when a command does not apply or its post hash
 // is not the one recorded.
-[[nodiscard]] protocol::Result<std::vector<std::string>> chain_json(
+[[nodiscard]] base::Result<std::vector<std::string>> chain_json(
     std::span<const record::LogEntry> log);
 
 }  // namespace imc::replay

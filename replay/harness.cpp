@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <deque>
 
+#include "base/rng.h"
 #include "master/master_replay.h"
 #include "protocol/bytes.h"
 #include "protocol/frame.h"
-#include "replay/rng.h"
 #include "replay/scene_diff.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
 
 namespace imc::replay {
+
+using base::Rng;  // the one splitmix64 (base/rng.h)
 
 namespace {
 
@@ -318,26 +320,26 @@ class Harness {
 
 bool HarnessReport::identical() const {
   for (std::size_t i = 0; i < replica_hash.size(); ++i) {
-    if (replica_seq[i] != master_seq || replica_hash[i] != master_hash ||
-        replica_full_hash[i] != master_full_hash)
-      return false;
+    if (replica_seq[i] != master_seq || replica_hash[i] != master_hash) return false;
+    // The Scene hash too (the undo history), where the report has one per replica.
+    if (i < replica_full_hash.size() && replica_full_hash[i] != master_full_hash) return false;
   }
   return !divergence.has_value();
 }
 
-protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
-                                            const HarnessOptions& options) {
+base::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                        const HarnessOptions& options) {
   if (!capture.initial_scene.empty()) {
-    return protocol::Error{protocol::ErrorKind::bad_value,
-                           "capture",
-                           {},
-                           "initial scene",
-                           "the default start scene (empty)",
-                           std::to_string(capture.initial_scene.size()) + " bytes"};
+    return base::Error{base::ErrorKind::bad_value,
+                       "capture",
+                       {},
+                       "initial scene",
+                       "the default start scene (empty)",
+                       std::to_string(capture.initial_scene.size()) + " bytes"};
   }
   if (options.min_interval_ms == 0 || options.max_interval_ms < options.min_interval_ms) {
-    return protocol::Error{
-        protocol::ErrorKind::bad_value,
+    return base::Error{
+        base::ErrorKind::bad_value,
         "harness options",
         {},
         "frame interval",

@@ -208,7 +208,7 @@ void modeller_fields(S& s, ModellerState& m) {
     std::uint32_t n = 0;
     if (!s.count("gallery", n, 12)) return;
     if (n == 0 || n > kGallerySaves) {
-      s.fail_at(at, protocol::ErrorKind::bad_value, "gallery",
+      s.fail_at(at, base::ErrorKind::bad_value, "gallery",
                 "1.." + std::to_string(kGallerySaves) + " entries", std::to_string(n));
       return;
     }

@@ -91,18 +91,18 @@ std::uint64_t entry_size(const Edit& e, const mesh::Mesh::Patch& patch) {
          (e.mesh ? mesh::serialized_size(*e.mesh) : mesh::patch_size(patch));
 }
 
-protocol::Error history_error(protocol::ErrorKind kind, std::uint64_t offset, std::string field,
-                              std::string expected, std::string got) {
-  return protocol::Error{
+base::Error history_error(base::ErrorKind kind, std::uint64_t offset, std::string field,
+                          std::string expected, std::string got) {
+  return base::Error{
       kind,          "scene", base::at_offset(offset), std::move(field), std::move(expected),
       std::move(got)};
 }
 
 // The ids a document holds must name slots of its side's mesh (as check_ids in
 // scene_codec.cpp for the live state).
-protocol::Status check_document(const DocumentState& d, std::uint32_t slots, std::uint64_t at) {
-  auto bad = [&](const char* field, std::uint32_t id) -> protocol::Status {
-    return history_error(protocol::ErrorKind::bad_value, at, field,
+base::Status check_document(const DocumentState& d, std::uint32_t slots, std::uint64_t at) {
+  auto bad = [&](const char* field, std::uint32_t id) -> base::Status {
+    return history_error(base::ErrorKind::bad_value, at, field,
                          "a vertex id < " + std::to_string(slots), std::to_string(id));
   };
   const mesh::DragSelection& sel = d.drag.selection;
@@ -119,11 +119,11 @@ protocol::Status check_document(const DocumentState& d, std::uint32_t slots, std
     }
   }
   if (d.pipes.drawing && d.pipes.active.pipe >= d.pipes.set.pipes.size()) {
-    return history_error(protocol::ErrorKind::bad_value, at, "edit pipe_active",
+    return history_error(base::ErrorKind::bad_value, at, "edit pipe_active",
                          "< " + std::to_string(d.pipes.set.pipes.size()),
                          std::to_string(d.pipes.active.pipe));
   }
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 protocol::Limits section_limits() {
@@ -135,7 +135,7 @@ protocol::Limits section_limits() {
 }
 
 // One entry (its `len` bytes at `at`): header, document, creation, then the mesh part.
-protocol::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64_t at) {
+base::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64_t at) {
   protocol::Reader r(b, "scene", at, section_limits());
   Edit e;
   std::uint8_t kind = 0, flags = 0;
@@ -145,13 +145,13 @@ protocol::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64
   r.u8("edit flags", flags);
   if (!r.ok()) return r.error();
   if (kind > static_cast<std::uint8_t>(kLastEditKind)) {
-    return history_error(protocol::ErrorKind::bad_value, at, "edit kind",
+    return history_error(base::ErrorKind::bad_value, at, "edit kind",
                          "0.." + std::to_string(static_cast<int>(kLastEditKind)),
                          std::to_string(kind));
   }
   e.kind = static_cast<EditKind>(kind);
   if (flags > (kWholeMesh | kHasCreation)) {
-    return history_error(protocol::ErrorKind::bad_value, at + 17, "edit flags", "0..3",
+    return history_error(base::ErrorKind::bad_value, at + 17, "edit flags", "0..3",
                          std::to_string(flags));
   }
   fields::document_fields(r, e.doc);
@@ -166,7 +166,7 @@ protocol::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64
   if (flags & kWholeMesh) {
     auto m = mesh::deserialize(rest);
     if (!m) {
-      return history_error(protocol::ErrorKind::bad_value, at + rest_at, "edit mesh",
+      return history_error(base::ErrorKind::bad_value, at + rest_at, "edit mesh",
                            "canonical mesh bytes", m.error().message());
     }
     e.mesh = std::move(m.value());
@@ -277,8 +277,8 @@ std::vector<std::size_t> UndoHistory::entry_offsets(std::span<const std::uint8_t
   return cuts;
 }
 
-protocol::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint64_t base,
-                                     Scene& scene) {
+base::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint64_t base,
+                                 Scene& scene) {
   UndoHistory h;
   protocol::Reader r(b, "scene", base, section_limits());
   std::uint8_t open = 0;
@@ -290,30 +290,30 @@ protocol::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint6
   r.u32("redo_count", redo_count);
   if (!r.ok()) return r.error();
   if (h.limits_ != clamp_limits(h.limits_.max_edits, h.limits_.max_bytes)) {
-    return history_error(protocol::ErrorKind::bad_value, base, "undo limits",
+    return history_error(base::ErrorKind::bad_value, base, "undo limits",
                          "1.." + std::to_string(kMaxUndoEdits) + " edits, 1 MiB..1 TiB",
                          std::to_string(h.limits_.max_edits) + " edits, " +
                              std::to_string(h.limits_.max_bytes) + " bytes");
   }
   if (open > 1 || (open == 1 && undo_count == 0)) {
-    return history_error(protocol::ErrorKind::bad_value, base + 12, "undo open",
-                         "0, or 1 with an edit", std::to_string(open));
+    return history_error(base::ErrorKind::bad_value, base + 12, "undo open", "0, or 1 with an edit",
+                         std::to_string(open));
   }
   const std::uint64_t total = std::uint64_t{undo_count} + redo_count;
   if (total * (8 + kEntryHeaderBytes) > b.size() - kSectionHeaderBytes) {
-    return history_error(protocol::ErrorKind::truncated_body, base + 13, "undo entries",
+    return history_error(base::ErrorKind::truncated_body, base + 13, "undo entries",
                          std::to_string(total * (8 + kEntryHeaderBytes)),
                          std::to_string(b.size() - kSectionHeaderBytes));
   }
   std::uint64_t at = kSectionHeaderBytes;
   for (std::uint64_t i = 0; i < total; ++i) {
     if (b.size() - at < 8) {
-      return history_error(protocol::ErrorKind::truncated_body, base + at, "undo entry length", "8",
+      return history_error(base::ErrorKind::truncated_body, base + at, "undo entry length", "8",
                            std::to_string(b.size() - at));
     }
     const std::uint64_t len = protocol::load_u64(b.data() + at);
     if (len > b.size() - at - 8) {
-      return history_error(protocol::ErrorKind::truncated_body, base + at, "undo entry",
+      return history_error(base::ErrorKind::truncated_body, base + at, "undo entry",
                            std::to_string(len), std::to_string(b.size() - at - 8));
     }
     auto e = decode_entry(
@@ -323,7 +323,7 @@ protocol::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint6
     at += 8 + len;
   }
   if (at != b.size()) {
-    return history_error(protocol::ErrorKind::trailing_bytes, base + at, "undo history", "",
+    return history_error(base::ErrorKind::trailing_bytes, base + at, "undo history", "",
                          std::to_string(b.size() - at));
   }
   h.open_ = open == 1;
@@ -334,14 +334,14 @@ protocol::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint6
     if (h.undo_.back().patch.vertices.slots > scene.mesh_.vertex_slots() ||
         h.undo_.back().patch.halfedges.slots > scene.mesh_.halfedge_slots() ||
         h.undo_.back().patch.faces.slots > scene.mesh_.face_slots()) {
-      return history_error(protocol::ErrorKind::bad_value, base, "open edit",
+      return history_error(base::ErrorKind::bad_value, base, "open edit",
                            "slot counts at most the mesh's", "more");
     }
     scene.mesh_.resume_recording(std::move(h.undo_.back().patch));
     h.undo_.back().patch = mesh::Mesh::Patch{};
   }
   scene.history_ = std::move(h);
-  return protocol::Ok{};
+  return base::Ok{};
 }
 
 }  // namespace imc::replica

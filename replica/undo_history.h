@@ -15,10 +15,10 @@
 #include <string_view>
 #include <vector>
 
+#include "base/error.h"
 #include "mesh/mesh.h"
 #include "mesh/patch_codec.h"
 #include "protocol/command.h"
-#include "protocol/error.h"
 #include "replica/scene_state.h"
 
 namespace imc::replica {
@@ -114,8 +114,8 @@ class UndoHistory {
   // Decodes a history section for `scene` (whose mesh, creation and modeller state are
   // already decoded): every edit's ids checked against its side's slot counts; an open
   // edit resumes recording in the scene's mesh. Errors name the offset.
-  static protocol::Status decode(std::span<const std::uint8_t> section, std::uint64_t base_offset,
-                                 Scene& scene);
+  static base::Status decode(std::span<const std::uint8_t> section, std::uint64_t base_offset,
+                             Scene& scene);
 
   // Test-only (replica/corruption.cpp): one bit of the newest sealed edit's content;
   // false when there is none. Drops the caches that would hide it.

@@ -8,6 +8,7 @@
 #include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/mesh_thumbnail.h"
+#include "render/textures.h"
 #include "room/tool_shelf.h"
 
 namespace imc::view {
@@ -72,8 +73,9 @@ render::ToolModel model_of(room::ToolId id) {
 // What a palette tool looks like: the landscape colours are texture-blend weights
 // (sand, grass, rock, snow), shown as the material they select; others as themselves.
 glm::vec4 palette_display(const room::ShelfTool& t) {
-  static constexpr float kMaterials[4][3] = {
-      {0.9f, 0.8f, 0.55f}, {0.3f, 0.6f, 0.2f}, {0.5f, 0.48f, 0.45f}, {0.95f, 0.97f, 1.0f}};
+  static constexpr render::Material kMaterials[4] = {
+      render::Material::sand, render::Material::grass, render::Material::rock,
+      render::Material::snow};
   const protocol::Rgba& c = t.color;
   int ones = 0, which = 0;
   for (int k = 0; k < 4; ++k) {
@@ -82,7 +84,7 @@ glm::vec4 palette_display(const room::ShelfTool& t) {
     else if (c[k] != 0.0f)
       ones = 99;
   }
-  if (ones == 1) return {kMaterials[which][0], kMaterials[which][1], kMaterials[which][2], 1.0f};
+  if (ones == 1) return glm::vec4(render::material_colour(kMaterials[which]), 1.0f);
   return {c[0], c[1], c[2], 1.0f};
 }
 
@@ -137,19 +139,14 @@ render::Image read_window_pixels(int width, int height) {
   return img;
 }
 
-SceneDrawer::Created SceneDrawer::create(const config::Config& config) {
-  Created out;
+base::Result<std::unique_ptr<SceneDrawer>> SceneDrawer::create(const config::Config& config) {
   auto r = render::ViewRenderer::create();
-  if (!r.renderer) {
-    out.error = r.error;
-    return out;
-  }
+  if (!r) return std::move(r).error();
   std::unique_ptr<SceneDrawer> d(new SceneDrawer());
-  d->renderer_ = std::move(r.renderer);
+  d->renderer_ = std::move(r.value());
   d->buffers_ = std::make_unique<render::SurfaceBuffers>();
   d->options_ = render_options(config);
-  out.drawer = std::move(d);
-  return out;
+  return d;
 }
 
 namespace {
@@ -197,7 +194,7 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
     render::SurfaceBuffers buffers;
     surface.sync(scene.mesh(), buffers);
     auto fb = render::Framebuffer::create(kThumbnailPixels, kThumbnailPixels);
-    if (fb.framebuffer) {
+    if (fb) {
       // As render_thumbnail (render/thumbnail.h): the mesh alone, framed by its box.
       const render::Framing framing = render::frame_box(b.lo, b.hi, 35.0f, 1.0f);
       render::FrameInput f;
@@ -206,9 +203,9 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
       f.options.draw_environment = false;
       f.options.draw_shadows = false;
       f.mesh = &buffers;
-      fb.framebuffer->bind();
+      fb.value()->bind();
       renderer_->draw(f);
-      render::Image img = fb.framebuffer->read_pixels();
+      render::Image img = fb.value()->read_pixels();
       picture = render::InfoImage{img.width, img.height, std::move(img.rgba)};
     }
   }

@@ -8,9 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <string>
 
 #include "master/gui/joystick.h"
@@ -73,13 +71,10 @@ struct MasterWindow::Impl {
 };
 
 namespace {
-// Ctrl held: the key code with this bit (Ctrl+Z undo, Ctrl+Y redo).
-constexpr int kCtrl = 1 << 16;
-
 void on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
   auto* impl = static_cast<MasterWindow::Impl*>(glfwGetWindowUserPointer(w));
   if (impl == nullptr || action != GLFW_PRESS) return;
-  impl->keys.push_back((mods & GLFW_MOD_CONTROL) != 0 ? key | kCtrl : key);
+  impl->keys.push_back((mods & GLFW_MOD_CONTROL) != 0 ? key | kCtrlKey : key);
 }
 }  // namespace
 
@@ -90,9 +85,8 @@ MasterWindow::~MasterWindow() {
   if (impl_->context) impl_->context->make_current();
 }
 
-std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
-                                                   const MasterWindowOptions& o,
-                                                   std::string* error) {
+base::Result<std::unique_ptr<MasterWindow>> MasterWindow::create(const config::Config& config,
+                                                                 const MasterWindowOptions& o) {
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->options = o;
@@ -106,27 +100,18 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   w.y = o.y;
   w.title = "IMC master";
   auto ctx = render::GlContext::create(w);
-  if (!ctx.context) {
-    *error = "master window: " + ctx.error;
-    return nullptr;
-  }
-  impl->context = std::move(ctx.context);
+  if (!ctx) return std::move(ctx).error().within("master window");
+  impl->context = std::move(ctx.value());
   auto d = view::SceneDrawer::create(config);
-  if (!d.drawer) {
-    *error = "master window: " + d.error;
-    return nullptr;
-  }
-  impl->drawer = std::move(d.drawer);
+  if (!d) return std::move(d).error().within("master window");
+  impl->drawer = std::move(d.value());
   // Our key callback first: the ImGui backend chains to the callback it finds installed.
   glfwSetWindowUserPointer(impl->context->window(), impl.get());
   glfwSetKeyCallback(impl->context->window(), on_key);
   if (o.gui) {
     auto b = render::GuiBackend::create(impl->context->window(), true);
-    if (!b.backend) {
-      *error = "master window: " + b.error;
-      return nullptr;
-    }
-    impl->backend = std::move(b.backend);
+    if (!b) return std::move(b).error().within("master window");
+    impl->backend = std::move(b.value());
   }
   if (o.audio) {
     impl->audio = render::Audio::open();
@@ -136,7 +121,7 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
   }
   impl->state.volume = o.volume;
   impl->state.muted = false;
-  if (!o.test_joystick.empty()) {
+  if (!o.test.joystick.empty()) {
     impl->joystick_present = true;
   } else if (o.joystick) {
     for (const JoystickState& s : poll_glfw_joysticks())
@@ -151,6 +136,15 @@ std::unique_ptr<MasterWindow> MasterWindow::create(const config::Config& config,
                                   impl->context->renderer() +
                                   (impl->joystick_present ? "; a joystick is present" : "")});
   return std::unique_ptr<MasterWindow>(new MasterWindow(std::move(impl)));
+}
+
+std::string describe(const MasterWindowStats& s, const std::string& audio_status) {
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "%.2f", s.frames ? s.total_frame_ms / double(s.frames) : 0.0);
+  return "window: " + std::to_string(s.frames) + " frames, mean " + mean + " ms; " +
+         std::to_string(s.clicks) + " clicks, " + std::to_string(s.chimes) + " chimes (" +
+         audio_status + "); " + std::to_string(s.screenshots) + " screenshots, " +
+         std::to_string(s.thumbnails) + " thumbnails";
 }
 
 std::vector<LogLine> MasterWindow::take_log() {
@@ -229,11 +223,11 @@ std::vector<render::GuiCommand> MasterWindow::draw_gui(const MasterFrame& /*in*/
       hot.push_back(render::HotKey::escape);
       continue;
     }
-    if (key == (GLFW_KEY_Z | kCtrl)) {  // also while typing: the chat line has no undo
+    if (key == (GLFW_KEY_Z | kCtrlKey)) {  // also while typing: the chat line has no undo
       hot.push_back(render::HotKey::undo);
       continue;
     }
-    if (key == (GLFW_KEY_Y | kCtrl)) {
+    if (key == (GLFW_KEY_Y | kCtrlKey)) {
       hot.push_back(render::HotKey::redo);
       continue;
     }
@@ -300,10 +294,10 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   const auto t0 = Clock::now();
   m.context->make_current();
   m.context->poll_events();
-  if (m.options.joystick || !m.options.test_joystick.empty()) {
+  if (m.options.joystick || !m.options.test.joystick.empty()) {
     std::vector<JoystickState> slots;
-    if (!m.options.test_joystick.empty()) {
-      const auto& t = m.options.test_joystick;
+    if (!m.options.test.joystick.empty()) {
+      const auto& t = m.options.test.joystick;
       slots.push_back(t[std::min<std::size_t>(stats_.frames, t.size() - 1)]);
     } else {
       slots = poll_glfw_joysticks();
@@ -324,7 +318,7 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     if (m.joystick.undo_pressed()) out.effects.tools.push_back(room::ToolId::undo);
     if (m.joystick.redo_pressed()) out.effects.tools.push_back(room::ToolId::redo);
   }
-  for (const auto& [at, key] : m.options.test_keys)
+  for (const auto& [at, key] : m.options.test.keys)
     if (at == stats_.frames) m.keys.push_back(key);
   cues(in);
   // The info bar: real figures over the last sample period.
@@ -355,36 +349,22 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
     glfwGetFramebufferSize(m.context->window(), &w, &h);
     const std::string path = m.options.screenshot_dir + "/imc-master-screenshot-" +
                              std::to_string(++m.screenshot_count) + ".png";
-    const std::string err = render::write_png(view::read_window_pixels(w, h), path);
-    if (err.empty()) {
+    const auto written = render::write_png(view::read_window_pixels(w, h), path);
+    if (written) {
       ++stats_.screenshots;
       m.log.push_back({false, "imc-master: screenshot " + path});
     } else {
-      m.log.push_back({true, "imc-master: screenshot: " + err});
+      m.log.push_back({true, "imc-master: screenshot: " + written.error().message()});
     }
   }
   for (const render::GuiCommand& c : draw_gui(in)) {
     map_gui_command(c, in.core->scene(), out.effects);
   }
-  for (const auto& [at, action] : m.options.test_gui) {
+  for (const auto& [at, action] : m.options.test.gui) {
     if (at != stats_.frames) continue;
-    std::optional<render::GuiCommand> c;
-    if (action.rfind("chat=", 0) == 0) {
-      m.gui.set_chat_text(action.substr(5));
-      c = m.gui.submit_chat();
-    } else {
-      using render::GuiButton;
-      const GuiButton b = action == "pipes"       ? GuiButton::pipes
-                          : action == "landscape" ? GuiButton::landscape
-                          : action == "blob"      ? GuiButton::blob
-                          : action == "save"      ? GuiButton::save_mesh
-                          : action == "reset"     ? GuiButton::reset_mesh
-                          : action == "undo"      ? GuiButton::undo
-                          : action == "redo"      ? GuiButton::redo
-                                                  : GuiButton::debug_mesh;
-      c = m.gui.press(b, m.state);
+    if (auto c = play_test_gui(action, m.gui, m.state)) {
+      map_gui_command(*c, in.core->scene(), out.effects);
     }
-    if (c) map_gui_command(*c, in.core->scene(), out.effects);
   }
   m.keys.clear();
   GuiEffects& e = out.effects;
@@ -407,23 +387,24 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   stats_.total_frame_ms += dt;
 }
 
-std::string MasterWindow::finish(const MasterFrame& in) {
+base::Status MasterWindow::finish(const MasterFrame& in) {
   Impl& m = *impl_;
   m.context->make_current();
   m.state.replicas = in.replicas;
   draw_scene(in);
   int w = 0, h = 0;
   glfwGetFramebufferSize(m.context->window(), &w, &h);
-  std::string error;
+  // The first screenshot's error; the GUI is drawn and the frame swapped either way.
+  base::Status written = base::Ok{};
   if (!m.options.final_scene_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
+    written = render::write_png(view::read_window_pixels(w, h), m.options.final_scene_screenshot);
   }
   (void)draw_gui(in);
-  if (error.empty() && !m.options.final_screenshot.empty()) {
-    error = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
+  if (written && !m.options.final_screenshot.empty()) {
+    written = render::write_png(view::read_window_pixels(w, h), m.options.final_screenshot);
   }
   m.context->swap_buffers();
-  return error;
+  return written;
 }
 
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
@@ -437,139 +418,21 @@ void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   if (m.audio) m.audio->play(render::Cue::tool_selected, m.last_wand);
   if (!m.offscreen) {
     auto o = render::Offscreen::create();
-    if (!o.offscreen) {
-      m.log.push_back({true, "imc-master: thumbnail: " + o.error});
+    if (!o) {
+      m.log.push_back({true, "imc-master: thumbnail: " + o.error().message()});
       m.context->make_current();
       return;
     }
-    m.offscreen = std::move(o.offscreen);
+    m.offscreen = std::move(o.value());
   }
   m.offscreen->context().make_current();
-  const std::string err = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
+  const auto written = render::write_mesh_thumbnail(*m.offscreen, scene.mesh(), path);
   m.context->make_current();
-  if (err.empty()) {
+  if (written) {
     ++stats_.thumbnails;
   } else {
-    m.log.push_back({true, "imc-master: thumbnail: " + err});
+    m.log.push_back({true, "imc-master: thumbnail: " + written.error().message()});
   }
-}
-
-std::optional<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(const std::string& text,
-                                                                          std::string* error) {
-  std::vector<std::pair<std::uint64_t, int>> out;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const unsigned long long frame =
-        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
-    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
-    int code = -1;
-    if (key == "c")
-      code = GLFW_KEY_C;
-    else if (key == "p")
-      code = GLFW_KEY_P;
-    else if (key == "m")
-      code = GLFW_KEY_M;
-    else if (key == "d")
-      code = GLFW_KEY_D;
-    else if (key == "t")
-      code = GLFW_KEY_T;
-    else if (key == "F10")
-      code = GLFW_KEY_F10;
-    else if (key == "ctrl+z")
-      code = GLFW_KEY_Z | kCtrl;
-    else if (key == "ctrl+y")
-      code = GLFW_KEY_Y | kCtrl;
-    else if (key == "Escape")
-      code = GLFW_KEY_ESCAPE;
-    if (colon == std::string::npos || end != item.c_str() + colon || code < 0) {
-      *error =
-          "'" + item + "': expected FRAME:KEY with KEY one of c p m d t F10 Escape ctrl+z ctrl+y";
-      return std::nullopt;
-    }
-    out.emplace_back(frame, code);
-  }
-  return out;
-}
-
-std::optional<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
-    const std::string& text, std::string* error) {
-  std::vector<std::pair<std::uint64_t, std::string>> out;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const unsigned long long frame =
-        colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
-    const std::string action = colon == std::string::npos ? "" : item.substr(colon + 1);
-    const bool known = action == "pipes" || action == "landscape" || action == "blob" ||
-                       action == "save" || action == "reset" || action == "debug" ||
-                       action == "undo" || action == "redo" ||
-                       (action.rfind("chat=", 0) == 0 && action.size() > 5);
-    if (colon == std::string::npos || end != item.c_str() + colon || !known) {
-      *error = "'" + item +
-               "': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
-               "redo debug chat=TEXT";
-      return std::nullopt;
-    }
-    out.emplace_back(frame, action);
-  }
-  return out;
-}
-
-JoystickScript read_joystick_script(const std::string& path) {
-  JoystickScript out;
-  std::ifstream in(path);
-  if (!in) {
-    out.error = path + ": cannot open";
-    return out;
-  }
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    long frames = 0;
-    if (!(words >> frames)) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      out.error = path + ":" + std::to_string(number) + ": expected FRAMES b0 b1 ... [axes a0 ...]";
-      return out;
-    }
-    if (frames < 1 || frames > 100000) {
-      out.error = path + ":" + std::to_string(number) + ": FRAMES must be 1..100000";
-      return out;
-    }
-    JoystickState s;
-    s.present = true;
-    s.name = "test joystick";
-    std::string word;
-    bool axes = false;
-    while (words >> word) {
-      if (word == "axes") {
-        axes = true;
-        continue;
-      }
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' ||
-          (axes ? !(v >= -1.0 && v <= 1.0) : !(v == 0.0 || v == 1.0))) {
-        out.error = path + ":" + std::to_string(number) + ": '" + word + "' is not " +
-                    (axes ? "an axis value in -1..1" : "a button state 0 or 1");
-        return out;
-      }
-      if (axes)
-        s.axes.push_back(static_cast<float>(v));
-      else
-        s.buttons.push_back(v == 1.0 ? 1 : 0);
-    }
-    for (long i = 0; i < frames; ++i) out.frames.push_back(s);
-  }
-  if (out.frames.empty()) out.error = path + ": no joystick states";
-  return out;
 }
 
 }  // namespace imc::master::gui

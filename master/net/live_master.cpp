@@ -13,7 +13,9 @@
 #include <optional>
 #include <random>
 
+#include "base/json.h"
 #include "master/master_replay.h"
+#include "protocol/bytes.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
@@ -87,8 +89,9 @@ class LiveMaster {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 
-  std::string run() {
-    if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
+  base::Status run() {
+    if (auto listening = broadcaster_.listen(o_.listen_host, o_.listen_port); !listening)
+      return listening;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
     if (!o_.sync_targets.empty()) {
       if (auto opened = sync_.open(o_.sync_targets); !opened) {
@@ -107,8 +110,8 @@ class LiveMaster {
     }
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port))
-        return "tracking: " + *failed;
+      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started)
+        return std::move(started).error().within("tracking");
     } else {
       wait_then_track();
     }
@@ -124,7 +127,7 @@ class LiveMaster {
     }
     if (hooks_.on_frame) frame_tick();
     io_.run();
-    if (!tracking_failed_.empty()) return tracking_failed_;
+    if (tracking_failed_) return *tracking_failed_;
     if (hooks_.on_frame) {
       LiveRequests ignored;
       (void)hooks_.on_frame(
@@ -137,7 +140,7 @@ class LiveMaster {
     result_.tracking = tracking_.stats();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
-    return {};
+    return base::Ok{};
   }
 
  private:
@@ -298,8 +301,8 @@ class LiveMaster {
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
       spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
                    broadcaster_.admitted_count());
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) {
-        tracking_failed_ = "tracking: " + *failed;
+      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started) {
+        tracking_failed_ = std::move(started).error().within("tracking");
         io_.stop();
       }
       return;
@@ -381,7 +384,7 @@ class LiveMaster {
   std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time
   std::size_t next_operator_ = 0;    // the next of o_.operator_events to apply
   asio::steady_timer wait_timer_;
-  std::string tracking_failed_;
+  std::optional<base::Error> tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;
   bool sync_open_ = false;
@@ -394,8 +397,55 @@ class LiveMaster {
 
 }  // namespace
 
-std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
-                            LiveMasterResult& result) {
+record::CaptureInfo session_capture_info(const LiveMasterOptions& o, std::string config_toml) {
+  const std::string tracking = o.tracking_host + ":" + std::to_string(o.tracking_port);
+  record::CaptureInfo info;
+  info.session_name = "imc-master " + tracking;
+  info.source = "imc-master --tracking " + tracking;
+  info.config_toml = std::move(config_toml);
+  info.quality_edge_length_m = o.core.quality_edge_length_m;
+  info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
+  info.start_utc = record::format_utc(o.session_start);
+  info.await_button = o.core.await_button;
+  return info;
+}
+
+void record_session(record::SessionFiles& files, LiveMasterHooks& hooks) {
+  hooks.on_input = [&files](std::uint64_t t, bool timeout, const std::string& line) {
+    files.on_input(t, timeout, line);
+  };
+  hooks.on_operator = [&files](const record::InputEvent& e) { files.on_operator(e); };
+  hooks.on_command = [&files](const protocol::Command& c, std::uint64_t post) {
+    files.on_command(c, post);
+  };
+}
+
+std::string result_json(const LiveMasterResult& r) {
+  const auto& t = r.tracking;
+  const auto& b = r.broadcast;
+  auto number = [](const char* key, std::uint64_t v) {
+    return std::string("\"") + key + "\":" + std::to_string(v) + ",";
+  };
+  std::string s = "{";
+  s += number("seq", r.seq);
+  s += "\"hash\":\"" + protocol::hex64(r.hash) + "\",";
+  s += number("commands", r.commands) + number("input_frames", r.input_frames);
+  s += number("tracking_replies", t.replies) + number("tracking_timeouts", t.timeouts);
+  s += number("tracking_malformed", t.malformed) + number("tracking_connections", t.connections);
+  s += number("commands_sent", b.commands_sent) + number("snapshots_sent", b.snapshots_sent);
+  s += number("divergence_reports", b.divergence_reports);
+  s += number("rejected_handshakes", b.rejected_handshakes);
+  s += number("protocol_violations", b.protocol_violations);
+  s += number("dropped_stuck", b.dropped_stuck) + number("admitted", b.admitted);
+  s += number("sync_sent", r.sync_sent);
+  s += "\"stop_reason\":" + base::json_string(r.stop_reason) + ",\"clients\":[";
+  for (std::size_t i = 0; i < r.clients.size(); ++i)
+    s += (i ? "," : "") + base::json_string(r.clients[i]);
+  return s + "]}\n";
+}
+
+base::Status run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
+                             LiveMasterResult& result) {
   LiveMaster master(options, hooks, result);
   return master.run();
 }

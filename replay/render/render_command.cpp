@@ -81,25 +81,28 @@ imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
     imc::render::MeshSurface surface;
     imc::render::SurfaceBuffers buffers;
     surface.sync(m, buffers);
-    imc::render::Offscreen::Rendered shot =
-        imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
-    if (!shot.error.empty()) {
-      warnings.push_back(save.name + ": " + shot.error);
+    auto shot = imc::render::render_thumbnail(offscreen, buffers, b.lo, b.hi, size);
+    if (!shot) {
+      warnings.push_back(save.name + ": " + shot.error().message());
       continue;
     }
-    gallery.thumbnails.push_back({shot.image.width, shot.image.height, std::move(shot.image.rgba)});
+    imc::render::Image& image = shot.value();
+    gallery.thumbnails.push_back({image.width, image.height, std::move(image.rgba)});
   }
   return gallery;
 }
 
-ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
-                             std::optional<std::uint64_t> at_seq) {
-  ReplayOutcome out;
+base::Result<std::unique_ptr<ReplayedScene>> replay_capture(const record::Capture& capture,
+                                                            const config::Config& config,
+                                                            std::optional<std::uint64_t> at_seq) {
+  auto failed = [](base::ErrorKind kind, std::string what) {
+    return base::Error{kind, "", {}, std::move(what)};
+  };
   if (!capture.initial_scene.empty()) {
-    out.error = "the capture starts from a stored scene (" +
-                std::to_string(capture.initial_scene.size()) +
-                " bytes); the in-process master replays only the default start scene";
-    return out;
+    return failed(base::ErrorKind::unsupported,
+                  "the capture starts from a stored scene (" +
+                      std::to_string(capture.initial_scene.size()) +
+                      " bytes); the in-process master replays only the default start scene");
   }
   auto r = std::make_unique<ReplayedScene>();
   r->config = config;
@@ -111,7 +114,7 @@ ReplayOutcome replay_capture(const record::Capture& capture, const config::Confi
   std::optional<replica::Scene> own;
   if (at_seq) own.emplace();
   bool reached = at_seq && *at_seq == 0;
-  std::string apply_error;
+  std::optional<base::Error> apply_error;  // the first command the replica-style Scene refused
   auto take = [&](const std::vector<protocol::Command>& commands) {
     if (!own || reached) return;
     for (const protocol::Command& c : commands) {
@@ -119,9 +122,11 @@ ReplayOutcome replay_capture(const record::Capture& capture, const config::Confi
         reached = true;
         return;
       }
-      if (auto applied = own->apply(c); !applied && apply_error.empty()) {
-        apply_error = "seq " + std::to_string(protocol::sequence_number(c)) +
-                      ": the replayed command was rejected";
+      if (auto applied = own->apply(c); !applied && !apply_error) {
+        apply_error = base::Error{base::ErrorKind::bad_structure,
+                                  "seq " + std::to_string(protocol::sequence_number(c)),
+                                  {},
+                                  "the replayed command was rejected"};
       }
       if (own->last_seq() >= *at_seq) {
         reached = true;
@@ -153,47 +158,37 @@ ReplayOutcome replay_capture(const record::Capture& capture, const config::Confi
     note_message(r->time_ms);
   }
   r->saves = master.recent_saves();
-  if (!apply_error.empty()) {
-    out.error = apply_error;
-    return out;
-  }
+  if (apply_error) return *apply_error;
   if (own) {
     if (own->last_seq() < *at_seq) {
-      out.error = "--at " + std::to_string(*at_seq) + ": the capture's last command is seq " +
-                  std::to_string(master_scene.last_seq());
-      return out;
+      return failed(base::ErrorKind::invalid_argument, "--at " + std::to_string(*at_seq) +
+                                                           ": the capture's last command is seq " +
+                                                           std::to_string(master_scene.last_seq()));
     }
     // The replica-style Scene must be the master's at that seq (a replay bug otherwise).
     for (const record::LogEntry& entry : master.core().log().entries) {
       if (protocol::sequence_number(entry.command) == *at_seq && entry.post_hash != own->hash()) {
-        out.error = "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
-                    protocol::hex64(own->hash()) + " differs from the master's " +
-                    protocol::hex64(entry.post_hash);
-        return out;
+        return failed(base::ErrorKind::bad_hash,
+                      "--at " + std::to_string(*at_seq) + ": the rebuilt Scene's hash " +
+                          protocol::hex64(own->hash()) + " differs from the master's " +
+                          protocol::hex64(entry.post_hash));
       }
     }
     r->scene = std::move(*own);
   } else {
     r->scene = master_scene;
   }
-  out.value = std::move(r);
-  return out;
+  return r;
 }
 
-LoadedCapture load_capture_for_render(const std::string& capture_path,
-                                      const std::string& config_path) {
+base::Result<LoadedCapture> load_capture_for_render(const std::string& capture_path,
+                                                    const std::string& config_path) {
   LoadedCapture out;
   auto bytes = record::read_file(capture_path);
-  if (!bytes) {
-    out.error = bytes.error().message();
-    return out;
-  }
+  if (!bytes) return std::move(bytes).error();
   record::CaptureRead read = record::read_capture(bytes.value());
   if (read.error) {
-    if (!read.has_header) {
-      out.error = capture_path + ": " + read.error->message();
-      return out;
-    }
+    if (!read.has_header) return std::move(*read.error).within(capture_path);
     log(Level::error, capture_path + ": " + read.error->message() + " (replaying the " +
                           std::to_string(read.capture.events.size()) + " events before it)");
     out.damaged = true;
@@ -202,28 +197,21 @@ LoadedCapture load_capture_for_render(const std::string& capture_path,
       config_path.empty() ? config::load_string(read.capture.info.config_toml,
                                                 capture_path + " (its room configuration)")
                           : config::load_file(config_path);
-  if (!cfg.ok()) {
-    out.error = cfg.error().message();
-    return out;
-  }
+  if (!cfg.ok()) return std::move(cfg).error();
   out.capture = std::move(read.capture);
   out.config = std::move(cfg.value());
-  out.ok = true;
   return out;
 }
 
-ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
-                                  std::optional<std::uint64_t> at_seq) {
-  LoadedCapture loaded = load_capture_for_render(capture_path, config_path);
-  if (!loaded.ok) {
-    ReplayOutcome out;
-    out.error = loaded.error;
-    return out;
-  }
-  ReplayOutcome out = replay_capture(loaded.capture, loaded.config, at_seq);
-  if (!out.error.empty()) out.error = capture_path + ": " + out.error;
-  out.damaged = loaded.damaged;
-  return out;
+base::Result<std::unique_ptr<ReplayedScene>> replay_capture_file(
+    const std::string& capture_path, const std::string& config_path,
+    std::optional<std::uint64_t> at_seq) {
+  auto loaded = load_capture_for_render(capture_path, config_path);
+  if (!loaded) return std::move(loaded).error();
+  auto replayed = replay_capture(loaded->capture, loaded->config, at_seq);
+  if (!replayed) return std::move(replayed).error().within(capture_path);
+  replayed.value()->damaged = loaded->damaged;
+  return replayed;
 }
 
 SceneFrame scene_frame(const ReplayedScene& r) {
@@ -244,145 +232,157 @@ SceneFrame scene_frame(const ReplayedScene& r) {
   return out;
 }
 
-int render(const RenderCommandOptions& o) {
-  // Options first: nothing is replayed for a command line that cannot succeed.
-  if (o.all == !o.views.empty()) {
-    log(Level::error, "render: give either --view SCREEN:EYE (repeatable) or --all");
-    return kExitUsage;
-  }
+base::Status check_render_options(const RenderCommandOptions& o) {
+  auto usage = [](const char* what) {
+    return base::Error{base::ErrorKind::invalid_argument, "render", {}, what};
+  };
+  auto unwritable = [](const std::string& path, std::string why) {
+    return base::Error{base::ErrorKind::io, path, {}, std::move(why)};
+  };
+  if (o.all == !o.views.empty())
+    return usage("give either --view SCREEN:EYE (repeatable) or --all");
   const bool one = !o.all && o.views.size() == 1;
-  if (one && o.out_path.empty()) {
-    log(Level::error, "render: --view needs --out FILE.png");
-    return kExitUsage;
-  }
-  if (!one && o.out_dir.empty()) {
-    log(Level::error, "render: --all and several --view need --out-dir DIR");
-    return kExitUsage;
-  }
-  if (!one && !o.out_path.empty()) {
-    log(Level::error, "render: --out takes one view; use --out-dir DIR for several");
-    return kExitUsage;
-  }
+  if (one && o.out_path.empty()) return usage("--view needs --out FILE.png");
+  if (!one && o.out_dir.empty()) return usage("--all and several --view need --out-dir DIR");
+  if (!one && !o.out_path.empty())
+    return usage("--out takes one view; use --out-dir DIR for several");
   // The output place, before the (slow) replay and rendering.
   std::error_code ec;
   if (one) {
     const std::filesystem::path parent = std::filesystem::path(o.out_path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
-      log(Level::error, o.out_path + ": cannot write: no directory '" + parent.string() + "'");
-      return kExitUsage;
-    }
-    if (std::filesystem::is_directory(o.out_path, ec)) {
-      log(Level::error, o.out_path + ": cannot write: it is a directory");
-      return kExitUsage;
-    }
-  } else {
-    std::filesystem::create_directories(o.out_dir, ec);
-    if (!std::filesystem::is_directory(o.out_dir)) {
-      log(Level::error,
-          o.out_dir + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
-      return kExitUsage;
-    }
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      return unwritable(o.out_path, "cannot write: no directory '" + parent.string() + "'");
+    if (std::filesystem::is_directory(o.out_path, ec))
+      return unwritable(o.out_path, "cannot write: it is a directory");
+    return base::Ok{};
   }
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (!std::filesystem::is_directory(o.out_dir)) {
+    return unwritable(o.out_dir,
+                      "cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+  }
+  return base::Ok{};
+}
 
-  LoadedCapture loaded = load_capture_for_render(o.capture_path, o.config_path);
-  if (!loaded.ok) {
-    log(Level::error, loaded.error);
-    return kExitUsage;
-  }
-  // View names and sizes against the room, before the replay.
+base::Status check_views(const config::Config& config, const RenderCommandOptions& o) {
   for (const std::string& name : o.views) {
-    const imc::render::ViewLookup v = imc::render::named_view(loaded.config, name);
-    if (!v.value) {
-      log(Level::error, "render: " + v.error);
-      return kExitUsage;
-    }
+    auto v = imc::render::named_view(config, name);
+    if (!v) return std::move(v).error().within("render");
   }
   const imc::render::ShotSize size{o.scale, o.width, o.height};
-  for (const config::Screen& s : loaded.config.screens) {
+  for (const config::Screen& s : config.screens) {
     const auto g = imc::render::screen_from_config(s);
-    if (!g.value) continue;  // named_view reports it for the views asked for
-    if (const imc::render::SizeLookup px = imc::render::shot_size(*g.value, size);
-        !px.error.empty()) {
-      log(Level::error, "render: " + px.error);
-      return kExitUsage;
+    if (!g) continue;  // named_view reports it for the views asked for
+    if (auto px = imc::render::shot_size(g.value(), size); !px) {
+      return std::move(px).error().within("render");
     }
   }
-  const auto started = std::chrono::steady_clock::now();
-  ReplayOutcome replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
-  if (!replayed.value) {
-    log(Level::error, o.capture_path + ": " + replayed.error);
+  return base::Ok{};
+}
+
+namespace {
+
+double ms_between(std::chrono::steady_clock::time_point a,
+                  std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Writes the PNGs (one file, or DIR/front_left.png ...) and prints each one's name.
+base::Status write_shots(const imc::render::Screenshots& shots, const RenderCommandOptions& o) {
+  const bool one = !o.all && o.views.size() == 1;
+  base::Status written = one ? imc::render::write_png(shots.images.front().image, o.out_path)
+                             : imc::render::write_screenshots(shots, o.out_dir);
+  if (!written) return std::move(written).error().within("render");
+  if (one) {
+    const imc::render::Image& im = shots.images.front().image;
+    std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
+    return base::Ok{};
+  }
+  for (const imc::render::NamedImage& n : shots.images) {
+    std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
+                n.image.height);
+  }
+  return base::Ok{};
+}
+
+// Draws the views of `r` into `offscreen` as a replica draws them (corner normals, the
+// GPU buffers, shelf, info screen, gallery) and writes them. `replay_ms` goes into the
+// timing line.
+base::Status draw_views(imc::render::Offscreen& offscreen, const ReplayedScene& r,
+                        const RenderCommandOptions& o, double replay_ms) {
+  // The buffers go before the context does (the caller's Offscreen outlives this).
+  mesh::Mesh mesh = r.scene.mesh();
+  mesh::compute_normals(mesh);
+  imc::render::MeshSurface surface;
+  imc::render::SurfaceBuffers buffers;
+  surface.sync(mesh, buffers);
+  SceneFrame sf = scene_frame(r);
+  sf.frame.mesh = &buffers;
+  offscreen.renderer().set_tools(sf.tools);
+  offscreen.renderer().set_info_screen(sf.info);
+  std::vector<std::string> warnings;
+  offscreen.renderer().set_gallery(gallery_of(offscreen, r.saves, warnings));
+  for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
+
+  const auto drawing = std::chrono::steady_clock::now();
+  const imc::render::ShotSize size{o.scale, o.width, o.height};
+  auto rendered = imc::render::render_views(
+      offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
+  const double draw_ms = ms_between(drawing, std::chrono::steady_clock::now());
+  if (!rendered) return std::move(rendered).error().within("render");
+  const imc::render::Screenshots& shots = rendered.value();
+  char timing[160];
+  std::snprintf(timing, sizeof timing,
+                "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)", replay_ms,
+                shots.images.size(), draw_ms,
+                shots.images.empty() ? 0.0 : draw_ms / double(shots.images.size()));
+  log(Level::info, timing);
+  return write_shots(shots, o);
+}
+
+}  // namespace
+
+int render(const RenderCommandOptions& o) {
+  // Options first: nothing is replayed for a command line that cannot succeed.
+  if (auto checked = check_render_options(o); !checked) {
+    log(Level::error, checked.error().message());
     return kExitUsage;
   }
-  replayed.damaged = loaded.damaged;
-  const ReplayedScene& r = *replayed.value;
-  const auto replayed_at = std::chrono::steady_clock::now();
+  auto load = load_capture_for_render(o.capture_path, o.config_path);
+  if (!load) {
+    log(Level::error, load.error().message());
+    return kExitUsage;
+  }
+  const LoadedCapture& loaded = load.value();
+  // View names and sizes against the room, before the replay.
+  if (auto checked = check_views(loaded.config, o); !checked) {
+    log(Level::error, checked.error().message());
+    return kExitUsage;
+  }
+  const auto started = std::chrono::steady_clock::now();
+  auto replayed = replay_capture(loaded.capture, loaded.config, o.at_seq);
+  if (!replayed) {
+    log(Level::error, std::move(replayed).error().within(o.capture_path).message());
+    return kExitUsage;
+  }
+  const double replay_ms = ms_between(started, std::chrono::steady_clock::now());
+  const ReplayedScene& r = *replayed.value();
   log(Level::info, o.capture_path + ": replayed " + std::to_string(r.events) + " events to seq " +
                        std::to_string(r.scene.last_seq()) + " (capture time " +
                        capture_time(r.time_ms) + ", " +
                        std::to_string(r.scene.mesh().face_count()) + " faces)");
 
-  imc::render::Offscreen::Created created = imc::render::Offscreen::create();
-  if (!created.offscreen) {
-    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error);
+  auto created = imc::render::Offscreen::create();
+  if (!created) {
+    log(Level::error, "render: no offscreen OpenGL 3.3 context: " + created.error().message());
     return kExitUsage;
   }
-  imc::render::Offscreen& offscreen = *created.offscreen;
-  offscreen.context().make_current();
-  int status = kExitOk;
-  {
-    // The mesh as a replica draws it: corner normals (derived, not in the Scene), then
-    // the GPU buffers. They go before the context does (end of this block).
-    mesh::Mesh mesh = r.scene.mesh();
-    mesh::compute_normals(mesh);
-    imc::render::MeshSurface surface;
-    imc::render::SurfaceBuffers buffers;
-    surface.sync(mesh, buffers);
-    SceneFrame sf = scene_frame(r);
-    sf.frame.mesh = &buffers;
-    offscreen.renderer().set_tools(sf.tools);
-    offscreen.renderer().set_info_screen(sf.info);
-    std::vector<std::string> warnings;
-    offscreen.renderer().set_gallery(gallery_of(offscreen, r.saves, warnings));
-    for (const std::string& w : warnings) log(Level::warn, "gallery: " + w);
-
-    const auto drawing = std::chrono::steady_clock::now();
-    const imc::render::Screenshots shots = imc::render::render_views(
-        offscreen, r.config, o.all ? std::vector<std::string>{} : o.views, sf.frame, size);
-    const auto drawn = std::chrono::steady_clock::now();
-    if (!shots.error.empty()) {
-      log(Level::error, "render: " + shots.error);
-      return kExitUsage;
-    }
-    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
-    char timing[160];
-    std::snprintf(timing, sizeof timing,
-                  "replay %.0f ms, %zu views drawn in %.0f ms (%.1f ms per view)",
-                  ms(replayed_at - started), shots.images.size(), ms(drawn - drawing),
-                  shots.images.empty() ? 0.0 : ms(drawn - drawing) / double(shots.images.size()));
-    log(Level::info, timing);
-    std::string err;
-    if (one) {
-      err = imc::render::write_png(shots.images.front().image, o.out_path);
-      if (err.empty()) {
-        const imc::render::Image& im = shots.images.front().image;
-        std::printf("wrote %s (%dx%d)\n", o.out_path.c_str(), im.width, im.height);
-      }
-    } else {
-      err = imc::render::write_screenshots(shots, o.out_dir);
-      if (err.empty()) {
-        for (const imc::render::NamedImage& n : shots.images) {
-          std::printf("wrote %s/%s.png (%dx%d)\n", o.out_dir.c_str(), n.name.c_str(), n.image.width,
-                      n.image.height);
-        }
-      }
-    }
-    if (!err.empty()) {
-      log(Level::error, "render: " + err);
-      status = kExitUsage;
-    }
+  created.value()->context().make_current();
+  if (auto drawn = draw_views(*created.value(), r, o, replay_ms); !drawn) {
+    log(Level::error, drawn.error().message());
+    return kExitUsage;
   }
-  if (status == kExitOk && replayed.damaged) status = kExitDamaged;
-  return status;
+  return loaded.damaged ? kExitDamaged : kExitOk;
 }
 
 }  // namespace imc::replay::render

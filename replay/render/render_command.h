@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "config/config.h"
 #include "master/input_frame.h"
 #include "master/master_core.h"
@@ -38,7 +39,17 @@ struct RenderCommandOptions {
   std::optional<std::uint64_t> at_seq;  // render the Scene as of this command
   std::string config_path;              // empty: the room configuration stored in the capture
 };
+// The whole command: checks, replay, drawing, PNGs; logs and returns the exit status
+// (0, 2 for a usage or I/O error, 3 when a damaged capture's intact part was drawn).
 int render(const RenderCommandOptions& o);
+
+// The command line's own checks, before anything is read: one of --view / --all with
+// --out / --out-dir, and an output place that can be written ("render: --view needs
+// --out FILE.png", "/x/a.png: cannot write: no directory '/x'"); creates --out-dir.
+[[nodiscard]] base::Status check_render_options(const RenderCommandOptions& o);
+// Every --view names a view of the room and the size fits every screen ("render: view
+// 'front:up': eye must be 'left' or 'right', got 'up'").
+[[nodiscard]] base::Status check_views(const config::Config& config, const RenderCommandOptions& o);
 
 // A capture replayed to the scene a screenshot shows. Holds the Scene by value.
 struct ReplayedScene {
@@ -50,33 +61,29 @@ struct ReplayedScene {
   std::uint64_t message_shown_ms = 0;    // capture time the current info message appeared
   std::uint64_t events = 0;              // events replayed
   std::vector<master::SavedMesh> saves;  // the meshes saved so far, newest first (the gallery)
+  bool damaged = false;                  // the capture was cut short; its intact part was replayed
 };
 
 // Reads and replays `capture` (to `at_seq` when given; an error when the capture ends
 // before it). `config_path` empty: the capture's own room configuration.
-// Errors are complete messages ("FILE: ..."); `damaged` is set when the capture was
-// cut short but its intact part replayed.
-struct ReplayOutcome {
-  std::unique_ptr<ReplayedScene> value;
-  std::string error;
-  bool damaged = false;
-};
-ReplayOutcome replay_capture_file(const std::string& capture_path, const std::string& config_path,
-                                  std::optional<std::uint64_t> at_seq);
+// Errors name the file ("FILE: --at 900: the capture's last command is seq 412").
+[[nodiscard]] base::Result<std::unique_ptr<ReplayedScene>> replay_capture_file(
+    const std::string& capture_path, const std::string& config_path,
+    std::optional<std::uint64_t> at_seq);
 
 // The two halves of replay_capture_file: the file and its room configuration (cheap,
 // so a bad view name is reported before the replay), then the replay.
 struct LoadedCapture {
-  bool ok = false;
   record::Capture capture;
   config::Config config;
-  std::string error;
   bool damaged = false;  // cut short: the intact part is kept (logged)
 };
-LoadedCapture load_capture_for_render(const std::string& capture_path,
-                                      const std::string& config_path);
-ReplayOutcome replay_capture(const record::Capture& capture, const config::Config& config,
-                             std::optional<std::uint64_t> at_seq);
+[[nodiscard]] base::Result<LoadedCapture> load_capture_for_render(const std::string& capture_path,
+                                                                  const std::string& config_path);
+// The error names what failed ("--at 900: ..."), not the file.
+[[nodiscard]] base::Result<std::unique_ptr<ReplayedScene>> replay_capture(
+    const record::Capture& capture, const config::Config& config,
+    std::optional<std::uint64_t> at_seq);
 
 // The frame a replica would draw of `r`: head / wand / cursor poses, the Scene's
 // cursor radius, dragging and options (view::SceneReader::apply), and the tool shelf

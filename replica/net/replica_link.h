@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "protocol/handshake.h"
 #include "protocol/sync_buffer.h"
 #include "replica/corruption.h"
@@ -58,8 +59,15 @@ struct ReplicaLinkResult {
   std::string stop_reason;
 };
 
-// Runs the session; returns a fatal start error as text (empty otherwise).
-[[nodiscard]] std::string run_replica_link(const ReplicaLinkOptions& options,
-                                           ReplicaLinkResult& result);
+// What imc-replica prints at exit (no newline): "final seq=<N> hash=0x<hex>", the line
+// every instance prints (sort -u over the nine leaves one when they ended identical),
+// and under --json one object of the counters (docs/live_session.md).
+[[nodiscard]] std::string final_line(const ReplicaLinkResult& result);
+[[nodiscard]] std::string json_report(const ReplicaLinkResult& result, const std::string& screen,
+                                      const std::string& eye);
+
+// Runs the session to its end; an error only when it cannot start (the master's
+// address does not resolve, ...). A refusal by the master is a result (refused).
+[[nodiscard]] base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options);
 
 }  // namespace imc::replica::net

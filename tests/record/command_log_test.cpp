@@ -71,14 +71,14 @@ TEST_CASE("command log: check_chain names the first entry that does not continue
   CHECK(check_chain(log).ok());
   CHECK(check_link(0, 0x1000, log.entries[0].command).ok());
   log.entries[2].post_hash ^= 1;  // entry 3's command no longer follows it
-  const p::Error e = check_chain(log).error();
+  const imc::base::Error e = check_chain(log).error();
   CHECK(e.context() == "command log entry 3");
   CHECK(e.field() == "pre_state_hash");
   CHECK(e.expected() == p::hex64(log.entries[2].post_hash));
   CHECK(e.got() == p::hex64(log.entries[2].post_hash ^ 1));
   log = sample_log(5);
   log.entries.erase(log.entries.begin() + 1);
-  const p::Error gap = check_chain(log).error();
+  const imc::base::Error gap = check_chain(log).error();
   CHECK(gap.context() == "command log entry 1");
   CHECK(gap.field() == "seq");
   CHECK(gap.expected() == "2");
@@ -131,4 +131,37 @@ TEST_CASE("command log: truncation keeps the entries of the intact chunks") {
             std::to_string(p::load_u32(file.data() + at + 8)) + " bytes for payload, 2 left");
   CHECK(r.log.entries.size() == 192);
   CHECK(r.log.entries.back().post_hash == log.entries[191].post_hash);
+}
+
+TEST_CASE("command log: an entry whose command does not decode names the payload offset") {
+  auto log_with = [](const Bytes& command) {
+    ChunkWriter raw(kCommandLogMagic, kCommandLogVersion);
+    Bytes header;
+    p::Writer hw(header);
+    hw.string("session_name", "x");
+    hw.u64("initial_hash", 0x10);
+    raw.add(kLogHeaderChunk, header);
+    Bytes cmds;
+    p::put_u32(cmds, 1);
+    p::put_u64(cmds, 1);
+    p::put_u64(cmds, 0x11);
+    p::put_u32(cmds, static_cast<std::uint32_t>(command.size()));
+    cmds.insert(cmds.end(), command.begin(), command.end());  // at 4 + 8 + 8 + 4 = 24
+    raw.add(kCommandsChunk, cmds);
+    return read_command_log(raw.bytes());
+  };
+  Bytes bad_category = p::encode(p::Reset{1, 0x10});
+  bad_category[0] = 0x7e;
+  CommandLogRead r = log_with(bad_category);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() == "command log chunk 1 payload at offset 24: unknown category 126");
+  // Cut short: RESET's pre_state_hash (at 24 + 2 + 8 = 34) lacks its last byte.
+  Bytes short_cmd = p::encode(p::Reset{1, 0x10});
+  short_cmd.pop_back();
+  r = log_with(short_cmd);
+  REQUIRE(r.error.has_value());
+  CHECK(r.error->message() ==
+        "command log chunk 1 payload at offset 34: truncated body: need 8 bytes for command "
+        "pre_state_hash, 7 left");
+  CHECK(r.log.entries.empty());
 }

@@ -221,12 +221,21 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   b = good;
   b[kSceneHeaderBytesV2] = 7;
   CHECK(error_of(b) == "scene at offset 36: kind: expected 0..2, got 7");
-  // The mesh's own checks are reported with the scene offset of the mesh bytes.
+  // The mesh's own checks are reported as the mesh decoder words them, at their offset
+  // in the scene bytes: the mesh's last byte cut (before the history section).
   b = good;
   const std::uint64_t history_len = protocol::load_u64(b.data() + kSceneHeaderBytes);
-  b.erase(b.end() - static_cast<std::ptrdiff_t>(history_len) - 1);  // the mesh's last byte
-  CHECK(error_of(b).find(": mesh: expected canonical mesh bytes, got mesh bytes at offset ") !=
-        std::string::npos);
+  b.erase(b.end() - static_cast<std::ptrdiff_t>(history_len) - 1);
+  b[kSceneHeaderBytes] = static_cast<std::uint8_t>(history_len);  // the history unchanged
+  const std::size_t mesh_at = Scene::section_offsets(good).front();
+  const auto inner = mesh::deserialize(
+      std::span(b).subspan(mesh_at, b.size() - mesh_at - static_cast<std::size_t>(history_len)));
+  REQUIRE_FALSE(inner.ok());
+  const std::string inner_text = inner.error().message();  // "mesh bytes at offset N: ..."
+  const std::size_t colon = inner_text.find(": ");
+  CHECK(error_of(b) == "scene mesh at offset " +
+                           std::to_string(mesh_at + inner.error().where().offset().value()) +
+                           inner_text.substr(colon));
   // The history's: an entry longer than the bytes left.
   b = good;
   b.resize(b.size() - 1);

@@ -87,23 +87,20 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
   CHECK_FALSE(core.scene().state().debug_mesh);
 }
 
-TEST_CASE("GUI commands: imc-master --test-gui parses FRAME:ACTION lists and names a bad item") {
-  std::string error;
-  auto ok = parse_test_gui(
-      "2:chat=hello there,12:blob,30:pipes,31:landscape,32:save,33:reset,40:debug", &error);
-  REQUIRE(ok);
-  CHECK(ok->size() == 7);
-  CHECK(ok->front() == std::pair<std::uint64_t, std::string>{2, "chat=hello there"});
-  CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
-  CHECK_FALSE(parse_test_gui("3:blob,x:pipes", &error));
-  CHECK(error ==
-        "'x:pipes': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
-        "redo debug chat=TEXT");
-  CHECK_FALSE(parse_test_gui("4:chat=", &error));
-  CHECK(error ==
-        "'4:chat=': expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo "
-        "redo debug chat=TEXT");
-  CHECK_FALSE(parse_test_gui("5:quit", &error));
+TEST_CASE("master window: the figures logged at exit") {
+  MasterWindowStats s;
+  CHECK(describe(s, "audio off") ==
+        "window: 0 frames, mean 0.00 ms; 0 clicks, 0 chimes (audio off); 0 screenshots, 0 "
+        "thumbnails");
+  s.frames = 4;
+  s.total_frame_ms = 66.9;
+  s.clicks = 3;
+  s.chimes = 2;
+  s.screenshots = 1;
+  s.thumbnails = 5;
+  CHECK(describe(s, "OpenAL Soft") ==
+        "window: 4 frames, mean 16.73 ms; 3 clicks, 2 chimes (OpenAL Soft); 1 screenshots, 5 "
+        "thumbnails");
 }
 
 }  // namespace imc::master::gui
