@@ -75,7 +75,9 @@ TEST_CASE("serve: a motion is served on a free port until --exit-after") {
   REQUIRE_MESSAGE(reply.ok(), reply.error());
   CHECK(reply->id == 7u);
   REQUIRE(reply->glasses);
-  CHECK(reply->glasses->position[1] == 1.7);
+  // The script interpolates a*(1-u) + b*u, which for a == b is 1.7 only to the last bits,
+  // and u depends on when the request arrives.
+  CHECK(reply->glasses->position[1] == doctest::Approx(1.7).epsilon(1e-12));
 }
 
 TEST_CASE("serve: what cannot be read or listened on is the error, and nothing is served") {
