@@ -40,6 +40,36 @@ struct Endpoint {
   std::uint16_t port = 0;
 };
 
+// Which tracking system the master reads (docs/dtrack.md): the DAVE's own ASCII
+// request/reply over TCP (DESIGN.md §6), or ART DTrack's datagrams over UDP.
+enum class TrackingProtocol { dave, dtrack };
+
+// [tracking.dtrack.buttons]: Flystick button indices (0-based bits of its 6df2 button
+// words) for IMC's joystick buttons; -1: none.
+struct DtrackButtons {
+  int trigger = 0;
+  int pull_out = 1;
+  int cursor_up = 2;
+  int push_in = 3;
+  int cursor_down = 4;
+};
+
+// [tracking.dtrack]: where DTrack's datagrams arrive and how its room and devices map
+// onto IMC's (protocol/dtrack_room.h DtrackMapping has the same fields).
+struct DtrackConfig {
+  Endpoint listen{"0.0.0.0", 5000};  // local address and UDP port DTrack sends to
+  std::string multicast;             // a group DTrack sends to, joined; "": unicast
+  std::string multicast_interface;   // IPv4 address of the joining interface; "": the OS's
+  double frame_rate_hz = 60.0;       // DTrack's measurement rate (one frame counter step)
+  std::uint32_t head_body = 0;       // 0..65535: the 6d body worn as the glasses
+  std::uint32_t wand_flystick = 0;   // 0..255: the 6df2 Flystick used as the wand
+  // room = rotation * (dtrack_mm / 1000) + translation_m; rows of the rotation.
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Vec3 translation_m{0.0, 0.0, 0.0};
+  DtrackButtons buttons;
+  int cursor_axis = -1;  // a joystick axis as cursor up (> 0.5) / down (< -0.5); -1: none
+};
+
 struct Config {
   // [room]
   std::vector<Screen> screens;
@@ -52,8 +82,10 @@ struct Config {
   int sync_interval_ms = 10;
   std::size_t replica_queue_limit_bytes = 64u << 20;
   // [tracking]
+  TrackingProtocol tracking_protocol = TrackingProtocol::dave;
   Endpoint tracking{"127.0.0.1", 7700};
   int tracking_rate_hz = 50;
+  DtrackConfig dtrack;  // [tracking.dtrack]
   // [modeller]
   double quality_edge_length_m = 0.04;  // preferred edge length L
   // [audio]

@@ -3,10 +3,13 @@
 #define TOML_EXCEPTIONS 0
 #include <toml++/toml.h>
 
-#include <fstream>
-
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <string_view>
 
 #include "config/config.h"
 
@@ -70,11 +73,151 @@ struct Reader {
     out = *parsed;
   }
 
-  void fail(const std::string& key, const std::string& expected) {
+  void fail(const std::string& key, const std::string& expected, const std::string& got = "") {
     if (!error)
-      error.emplace(base::ErrorKind::bad_value, source, base::Location{}, key, expected, "");
+      error.emplace(base::ErrorKind::bad_value, source, base::Location{}, key, expected, got);
+  }
+
+  // An integer in [lo, hi]; `expected` names the range in the error.
+  template <typename T>
+  void read_int(const toml::node_view<const toml::node>& node, const std::string& key, T& out,
+                std::int64_t lo, std::int64_t hi, const std::string& expected) {
+    if (error || !node) return;
+    const auto v = node.value_exact<std::int64_t>();
+    if (!v || *v < lo || *v > hi) return fail(key, expected);
+    out = static_cast<T>(*v);
+  }
+
+  // Every key of the table at `node` is one of `known`.
+  void known_keys(const toml::node_view<const toml::node>& node, const std::string& prefix,
+                  std::initializer_list<std::string_view> known) {
+    if (error || !node) return;
+    const auto* table = node.as_table();
+    if (!table) return fail(prefix, "a table");
+    for (const auto& [key, value] : *table) {
+      (void)value;
+      if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
+      std::string list;
+      for (const auto k : known) list.append(list.empty() ? "" : ", ").append(k);
+      return fail(prefix + "." + std::string(key.str()), "one of " + list);
+    }
   }
 };
+
+// Whether a row-major matrix is a rotation (rows orthonormal, determinant +1) within
+// `tolerance` (protocol/dtrack_room.h checks DTrack's matrices the same way).
+bool is_rotation(const std::array<double, 9>& r, double tolerance) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double dot =
+          r[i * 3] * r[j * 3] + r[i * 3 + 1] * r[j * 3 + 1] + r[i * 3 + 2] * r[j * 3 + 2];
+      if (!(std::fabs(dot - (i == j ? 1.0 : 0.0)) <= tolerance)) return false;
+    }
+  }
+  const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
+                     r[2] * (r[3] * r[7] - r[4] * r[6]);
+  return std::fabs(det - 1.0) <= tolerance;
+}
+
+// "a.b.c.d" with each part 0..255; the first part returned in `first`.
+bool is_ipv4(const std::string& text, int* first = nullptr) {
+  int parts = 0;
+  std::size_t at = 0;
+  while (parts < 4) {
+    unsigned v = 0;
+    const char* begin = text.data() + at;
+    const auto [ptr, ec] = std::from_chars(begin, text.data() + text.size(), v);
+    if (ec != std::errc{} || ptr == begin || ptr - begin > 3 || v > 255) return false;
+    if (parts == 0 && first) *first = static_cast<int>(v);
+    at = static_cast<std::size_t>(ptr - text.data());
+    if (++parts < 4) {
+      if (at >= text.size() || text[at] != '.') return false;
+      ++at;
+    }
+  }
+  return at == text.size();
+}
+
+bool is_multicast_group(const std::string& text) {
+  int first = 0;
+  if (is_ipv4(text, &first)) return first >= 224 && first <= 239;
+  return text.size() > 2 && (text[0] == 'f' || text[0] == 'F') &&
+         (text[1] == 'f' || text[1] == 'F') && text.find(':') != std::string::npos;
+}
+
+void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
+  const auto tracking = top["tracking"];
+  if (auto protocol = tracking["protocol"]; protocol && !r.error) {
+    const auto text = protocol.value_exact<std::string>();
+    if (text && *text == "dave") {
+      c.tracking_protocol = TrackingProtocol::dave;
+    } else if (text && *text == "dtrack") {
+      c.tracking_protocol = TrackingProtocol::dtrack;
+    } else {
+      r.fail("tracking.protocol", "\"dave\" or \"dtrack\"",
+             text ? "\"" + *text + "\"" : std::string("a value that is not a string"));
+    }
+  }
+  const auto d = tracking["dtrack"];
+  if (!d) return;
+  DtrackConfig& t = c.dtrack;
+  r.known_keys(d, "tracking.dtrack",
+               {"listen", "multicast", "multicast_interface", "frame_rate_hz", "head_body",
+                "wand_flystick", "rotation", "translation_m", "buttons", "cursor_axis"});
+  r.read_endpoint(d["listen"], "tracking.dtrack.listen", t.listen);
+  r.read(d["multicast"], "tracking.dtrack.multicast", t.multicast);
+  if (!r.error && !t.multicast.empty() && !is_multicast_group(t.multicast)) {
+    r.fail("tracking.dtrack.multicast",
+           "a multicast group (224.0.0.0 to 239.255.255.255, ff00::/8) or \"\"",
+           "\"" + t.multicast + "\"");
+  }
+  r.read(d["multicast_interface"], "tracking.dtrack.multicast_interface", t.multicast_interface);
+  if (!r.error && !t.multicast_interface.empty() && !is_ipv4(t.multicast_interface)) {
+    r.fail("tracking.dtrack.multicast_interface", "an IPv4 address or \"\"",
+           "\"" + t.multicast_interface + "\"");
+  }
+  r.read(d["frame_rate_hz"], "tracking.dtrack.frame_rate_hz", t.frame_rate_hz);
+  if (!r.error && !(t.frame_rate_hz >= 1.0 && t.frame_rate_hz <= 1000.0))
+    r.fail("tracking.dtrack.frame_rate_hz", "a rate in [1, 1000] Hz");
+  r.read_int(d["head_body"], "tracking.dtrack.head_body", t.head_body, 0, 65535,
+             "a body id 0..65535");
+  r.read_int(d["wand_flystick"], "tracking.dtrack.wand_flystick", t.wand_flystick, 0, 255,
+             "a Flystick id 0..255");
+  if (auto rot = d["rotation"]; rot && !r.error) {
+    const auto* rows = rot.as_array();
+    bool ok = rows && rows->size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) {
+      const auto* row = (*rows)[i].as_array();
+      ok = row && row->size() == 3;
+      for (std::size_t j = 0; ok && j < 3; ++j) {
+        const auto v = (*row)[j].value<double>();
+        ok = v.has_value();
+        if (ok) t.rotation[i * 3 + j] = *v;
+      }
+    }
+    if (!ok) {
+      r.fail("tracking.dtrack.rotation", "3 rows of 3 numbers");
+    } else if (!is_rotation(t.rotation, 1e-6)) {
+      r.fail("tracking.dtrack.rotation",
+             "a rotation (orthonormal rows, determinant +1, within 1e-6)");
+    }
+  }
+  r.read_vec3(d["translation_m"], "tracking.dtrack.translation_m", t.translation_m);
+  const auto b = d["buttons"];
+  r.known_keys(b, "tracking.dtrack.buttons",
+               {"trigger", "pull_out", "cursor_up", "push_in", "cursor_down"});
+  const std::string button = "a button index 0..255 or -1 (none)";
+  r.read_int(b["trigger"], "tracking.dtrack.buttons.trigger", t.buttons.trigger, -1, 255, button);
+  r.read_int(b["pull_out"], "tracking.dtrack.buttons.pull_out", t.buttons.pull_out, -1, 255,
+             button);
+  r.read_int(b["cursor_up"], "tracking.dtrack.buttons.cursor_up", t.buttons.cursor_up, -1, 255,
+             button);
+  r.read_int(b["push_in"], "tracking.dtrack.buttons.push_in", t.buttons.push_in, -1, 255, button);
+  r.read_int(b["cursor_down"], "tracking.dtrack.buttons.cursor_down", t.buttons.cursor_down, -1,
+             255, button);
+  r.read_int(d["cursor_axis"], "tracking.dtrack.cursor_axis", t.cursor_axis, -1, 31,
+             "an axis index 0..31 or -1 (none)");
+}
 
 Config parse(const toml::table& root, Reader& r) {
   Config c;
@@ -139,6 +282,7 @@ Config parse(const toml::table& root, Reader& r) {
          c.replica_queue_limit_bytes);
   r.read_endpoint(top["tracking"]["server"], "tracking.server", c.tracking);
   r.read(top["tracking"]["rate_hz"], "tracking.rate_hz", c.tracking_rate_hz);
+  read_dtrack(top, c, r);
   r.read(top["modeller"]["quality_edge_length_m"], "modeller.quality_edge_length_m",
          c.quality_edge_length_m);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);

@@ -85,3 +85,98 @@ TEST_CASE("the [render] section: defaults, the bundled file, switches and errors
   CHECK(load_string("[render]\nwindow_scale = 1.5\n", "room.toml").error().message() ==
         "room.toml: render.window_scale: expected a scale in (0, 1]");
 }
+
+TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, exact errors") {
+  const Config defaults = load_string("", "empty.toml").value();
+  CHECK(defaults.tracking_protocol == TrackingProtocol::dave);
+  CHECK(defaults.dtrack.listen.host == "0.0.0.0");
+  CHECK(defaults.dtrack.listen.port == 5000);
+  CHECK(defaults.dtrack.multicast.empty());
+  CHECK(defaults.dtrack.frame_rate_hz == 60.0);
+  CHECK(defaults.dtrack.head_body == 0);
+  CHECK(defaults.dtrack.wand_flystick == 0);
+  CHECK(defaults.dtrack.rotation == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1});
+  CHECK(defaults.dtrack.buttons.trigger == 0);
+  CHECK(defaults.dtrack.buttons.cursor_down == 4);
+  CHECK(defaults.dtrack.cursor_axis == -1);
+
+  auto full = load_string(
+      "[tracking]\nprotocol = \"dtrack\"\n"
+      "[tracking.dtrack]\nlisten = \"192.168.0.10:5001\"\nmulticast = \"239.0.0.1\"\n"
+      "multicast_interface = \"192.168.0.10\"\nframe_rate_hz = 100\nhead_body = 3\n"
+      "wand_flystick = 1\nrotation = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]\n"
+      "translation_m = [0.0, -0.05, 1.65]\ncursor_axis = 1\n"
+      "[tracking.dtrack.buttons]\ntrigger = 0\npull_out = 4\ncursor_up = -1\npush_in = 2\n"
+      "cursor_down = -1\n",
+      "cave.toml");
+  REQUIRE_MESSAGE(full.ok(), full.error());
+  const DtrackConfig& d = full->dtrack;
+  CHECK(full->tracking_protocol == TrackingProtocol::dtrack);
+  CHECK(d.listen.host == "192.168.0.10");
+  CHECK(d.listen.port == 5001);
+  CHECK(d.multicast == "239.0.0.1");
+  CHECK(d.multicast_interface == "192.168.0.10");
+  CHECK(d.frame_rate_hz == 100.0);
+  CHECK(d.head_body == 3);
+  CHECK(d.wand_flystick == 1);
+  CHECK(d.rotation == std::array<double, 9>{1, 0, 0, 0, 0, 1, 0, -1, 0});
+  CHECK(d.translation_m == Vec3{0.0, -0.05, 1.65});
+  CHECK(d.cursor_axis == 1);
+  CHECK(d.buttons.pull_out == 4);
+  CHECK(d.buttons.cursor_up == -1);
+  CHECK(d.buttons.push_in == 2);
+
+  auto error = [](const std::string& toml) {
+    auto r = load_string(toml, "room.toml");
+    REQUIRE_FALSE(r.ok());
+    return r.error().message();
+  };
+  CHECK(error("[tracking]\nprotocol = \"vrpn\"\n") ==
+        "room.toml: tracking.protocol: expected \"dave\" or \"dtrack\", got \"vrpn\"");
+  CHECK(error("[tracking]\nprotocol = 2\n") ==
+        "room.toml: tracking.protocol: expected \"dave\" or \"dtrack\", got a value that is not a "
+        "string");
+  CHECK(error("[tracking.dtrack]\nlisten = \"5000\"\n") ==
+        "room.toml: tracking.dtrack.listen: expected \"host:port\"");
+  CHECK(error("[tracking.dtrack]\nmulticast = \"10.0.0.1\"\n") ==
+        "room.toml: tracking.dtrack.multicast: expected a multicast group (224.0.0.0 to "
+        "239.255.255.255, ff00::/8) or \"\", got \"10.0.0.1\"");
+  CHECK(error("[tracking.dtrack]\nmulticast_interface = \"eth0\"\n") ==
+        "room.toml: tracking.dtrack.multicast_interface: expected an IPv4 address or \"\", got "
+        "\"eth0\"");
+  CHECK(error("[tracking.dtrack]\nframe_rate_hz = 0\n") ==
+        "room.toml: tracking.dtrack.frame_rate_hz: expected a rate in [1, 1000] Hz");
+  CHECK(error("[tracking.dtrack]\nhead_body = -1\n") ==
+        "room.toml: tracking.dtrack.head_body: expected a body id 0..65535");
+  CHECK(error("[tracking.dtrack]\nhead_body = 1.5\n") ==
+        "room.toml: tracking.dtrack.head_body: expected a body id 0..65535");
+  CHECK(error("[tracking.dtrack]\nwand_flystick = 256\n") ==
+        "room.toml: tracking.dtrack.wand_flystick: expected a Flystick id 0..255");
+  CHECK(error("[tracking.dtrack]\nrotation = [1, 0, 0]\n") ==
+        "room.toml: tracking.dtrack.rotation: expected 3 rows of 3 numbers");
+  CHECK(error("[tracking.dtrack]\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]\n") ==
+        "room.toml: tracking.dtrack.rotation: expected a rotation (orthonormal rows, determinant "
+        "+1, within 1e-6)");
+  CHECK(error("[tracking.dtrack]\nrotation = [[2, 0, 0], [0, 1, 0], [0, 0, 1]]\n") ==
+        "room.toml: tracking.dtrack.rotation: expected a rotation (orthonormal rows, determinant "
+        "+1, within 1e-6)");
+  CHECK(error("[tracking.dtrack]\ntranslation_m = [0, 1]\n") ==
+        "room.toml: tracking.dtrack.translation_m: expected an array of 3 numbers");
+  CHECK(error("[tracking.dtrack.buttons]\ntrigger = 256\n") ==
+        "room.toml: tracking.dtrack.buttons.trigger: expected a button index 0..255 or -1 (none)");
+  CHECK(error("[tracking.dtrack.buttons]\nundo = 5\n") ==
+        "room.toml: tracking.dtrack.buttons.undo: expected one of trigger, pull_out, cursor_up, "
+        "push_in, cursor_down");
+  CHECK(error("[tracking.dtrack]\nhead = 1\n") ==
+        "room.toml: tracking.dtrack.head: expected one of listen, multicast, "
+        "multicast_interface, frame_rate_hz, head_body, wand_flystick, rotation, translation_m, "
+        "buttons, cursor_axis");
+  CHECK(error("[tracking.dtrack]\ncursor_axis = 32\n") ==
+        "room.toml: tracking.dtrack.cursor_axis: expected an axis index 0..31 or -1 (none)");
+  CHECK(error("[tracking]\ndtrack = 5\n") == "room.toml: tracking.dtrack: expected a table");
+  // IPv6 groups and the other IPv4 group bounds.
+  CHECK(load_string("[tracking.dtrack]\nmulticast = \"ff02::1:5\"\n", "a.toml").ok());
+  CHECK(load_string("[tracking.dtrack]\nmulticast = \"224.0.0.1\"\n", "a.toml").ok());
+  CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"240.0.0.1\"\n", "a.toml").ok());
+  CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"239.0.0\"\n", "a.toml").ok());
+}
