@@ -60,7 +60,7 @@ struct DtrackConfig {
   Endpoint listen{"0.0.0.0", 5000};  // local address and UDP port DTrack sends to
   std::string multicast;             // a group DTrack sends to, joined; "": unicast
   std::string multicast_interface;   // IPv4 address of the joining interface; "": the OS's
-  double frame_rate_hz = 60.0;       // DTrack's measurement rate (one frame counter step)
+  int frame_rate_hz = 60;            // DTrack's measurement rate, whole Hz (one counter step)
   std::uint32_t head_body = 0;       // 0..65535: the 6d body worn as the glasses
   std::uint32_t wand_flystick = 0;   // 0..255: the 6df2 Flystick used as the wand
   // room = rotation * (dtrack_mm / 1000) + translation_m; rows of the rotation.
@@ -112,5 +112,11 @@ base::Result<Config> load_string(const std::string& toml_text, const std::string
 
 // "host:port" -> Endpoint; nullopt when malformed.
 std::optional<Endpoint> parse_endpoint(const std::string& text);
+// "host:port", or "port" alone with `default_host`; nullopt when malformed.
+std::optional<Endpoint> parse_port_or_endpoint(const std::string& text,
+                                               const std::string& default_host);
+// Whether `host` is a numeric multicast group: IPv4 224.0.0.0 to 239.255.255.255, or an
+// IPv6 address in ff00::/8.
+bool is_multicast_address(const std::string& host);
 
 }  // namespace imc::config

@@ -138,13 +138,6 @@ bool is_ipv4(const std::string& text, int* first = nullptr) {
   return at == text.size();
 }
 
-bool is_multicast_group(const std::string& text) {
-  int first = 0;
-  if (is_ipv4(text, &first)) return first >= 224 && first <= 239;
-  return text.size() > 2 && (text[0] == 'f' || text[0] == 'F') &&
-         (text[1] == 'f' || text[1] == 'F') && text.find(':') != std::string::npos;
-}
-
 void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
   const auto tracking = top["tracking"];
   if (auto protocol = tracking["protocol"]; protocol && !r.error) {
@@ -166,7 +159,7 @@ void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader
                 "wand_flystick", "rotation", "translation_m", "buttons", "cursor_axis"});
   r.read_endpoint(d["listen"], "tracking.dtrack.listen", t.listen);
   r.read(d["multicast"], "tracking.dtrack.multicast", t.multicast);
-  if (!r.error && !t.multicast.empty() && !is_multicast_group(t.multicast)) {
+  if (!r.error && !t.multicast.empty() && !is_multicast_address(t.multicast)) {
     r.fail("tracking.dtrack.multicast",
            "a multicast group (224.0.0.0 to 239.255.255.255, ff00::/8) or \"\"",
            "\"" + t.multicast + "\"");
@@ -176,9 +169,8 @@ void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader
     r.fail("tracking.dtrack.multicast_interface", "an IPv4 address or \"\"",
            "\"" + t.multicast_interface + "\"");
   }
-  r.read(d["frame_rate_hz"], "tracking.dtrack.frame_rate_hz", t.frame_rate_hz);
-  if (!r.error && !(t.frame_rate_hz >= 1.0 && t.frame_rate_hz <= 1000.0))
-    r.fail("tracking.dtrack.frame_rate_hz", "a rate in [1, 1000] Hz");
+  r.read_int(d["frame_rate_hz"], "tracking.dtrack.frame_rate_hz", t.frame_rate_hz, 1, 1000,
+             "a whole rate 1..1000 (Hz)");
   r.read_int(d["head_body"], "tracking.dtrack.head_body", t.head_body, 0, 65535,
              "a body id 0..65535");
   r.read_int(d["wand_flystick"], "tracking.dtrack.wand_flystick", t.wand_flystick, 0, 255,
@@ -324,6 +316,19 @@ std::optional<Endpoint> parse_endpoint(const std::string& text) {
   auto [ptr, ec] = std::from_chars(first, last, port);
   if (ec != std::errc{} || ptr != last || port > 65535) return std::nullopt;
   return Endpoint{text.substr(0, colon), static_cast<std::uint16_t>(port)};
+}
+
+std::optional<Endpoint> parse_port_or_endpoint(const std::string& text,
+                                               const std::string& default_host) {
+  if (text.find(':') != std::string::npos) return parse_endpoint(text);
+  return parse_endpoint(default_host + ":" + text);
+}
+
+bool is_multicast_address(const std::string& text) {
+  int first = 0;
+  if (is_ipv4(text, &first)) return first >= 224 && first <= 239;
+  return text.size() > 2 && (text[0] == 'f' || text[0] == 'F') &&
+         (text[1] == 'f' || text[1] == 'F') && text.find(':') != std::string::npos;
 }
 
 base::Result<Config> load_string(const std::string& toml_text, const std::string& source_name) {

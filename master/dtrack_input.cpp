@@ -23,7 +23,7 @@ const char* verdict_name(DtrackVerdict v) {
 }
 
 DtrackInput::DtrackInput(DtrackInputOptions options) : options_(options) {
-  const double rate = std::clamp(options_.frame_rate_hz, 1.0, 1000.0);
+  const double rate = std::clamp(static_cast<double>(options_.frame_rate_hz), 1.0, 1000.0);
   period_us_ = static_cast<std::uint64_t>(std::llround(1e6 / rate));
   restart_frames_ = options_.restart_frames != 0
                         ? options_.restart_frames

@@ -27,7 +27,7 @@ namespace imc::master {
 
 struct DtrackInputOptions {
   protocol::DtrackMapping mapping;
-  double frame_rate_hz = 60.0;  // DTrack's measurement rate: one frame counter step
+  std::uint32_t frame_rate_hz = 60;  // DTrack's measurement rate: one frame counter step
   // A frame counter this many frames or more behind the last one (or 300 times as far
   // ahead), followed by a frame that continues from it, is taken as a restart of
   // DTrack (the time goes on by one period), not as late datagrams; 0: two seconds of

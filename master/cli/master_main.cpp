@@ -14,6 +14,7 @@
 
 #include "app/program.h"
 #include "imc/version.h"
+#include "master/cli/dtrack_options.h"
 #include "master/master_replay.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
@@ -45,7 +46,7 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-void print_json(const imc::master::net::LiveMasterResult& r) {
+void print_json(const imc::master::net::LiveMasterResult& r, const std::string& more) {
   const auto& t = r.tracking;
   const auto& b = r.broadcast;
   std::string clients = "[";
@@ -59,7 +60,7 @@ void print_json(const imc::master::net::LiveMasterResult& r) {
       "\"commands_sent\":%llu,\"snapshots_sent\":%llu,\"divergence_reports\":%llu,\"rejected_"
       "handshakes\":%llu,"
       "\"protocol_violations\":%llu,\"dropped_stuck\":%llu,\"admitted\":%llu,\"sync_sent\":%llu,"
-      "\"stop_reason\":%s,\"clients\":%s}\n",
+      "\"stop_reason\":%s,\"clients\":%s%s}\n",
       static_cast<unsigned long long>(r.seq), imc::protocol::hex64(r.hash).c_str(),
       static_cast<unsigned long long>(r.commands), static_cast<unsigned long long>(r.input_frames),
       static_cast<unsigned long long>(t.replies), static_cast<unsigned long long>(t.timeouts),
@@ -71,7 +72,7 @@ void print_json(const imc::master::net::LiveMasterResult& r) {
       static_cast<unsigned long long>(b.protocol_violations),
       static_cast<unsigned long long>(b.dropped_stuck), static_cast<unsigned long long>(b.admitted),
       static_cast<unsigned long long>(r.sync_sent), json_string(r.stop_reason).c_str(),
-      clients.c_str());
+      clients.c_str(), more.c_str());
 }
 
 #if IMC_WITH_GL
@@ -115,6 +116,10 @@ int main(int argc, char** argv) {
   app::add_common_options(cli, common);
   cli.add_flag("--headless", headless, "run without a window or GUI");
   cli.add_option("--tracking", tracking, "tracking server HOST:PORT (default: [tracking] server)");
+  std::string dtrack;
+  cli.add_option("--dtrack", dtrack,
+                 "read ART DTrack datagrams on UDP [HOST:]PORT (HOST: a local address, or a "
+                 "multicast group to join) instead of a tracking server (docs/dtrack.md)");
   cli.add_option("--listen", listen,
                  "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] "
                  "master_listen)");
@@ -243,6 +248,11 @@ int main(int argc, char** argv) {
   o.listen_host = listen_ep.host;
   o.listen_port = listen_ep.port;
   o.rate_hz = rate_hz > 0.0 ? rate_hz : static_cast<double>(config->tracking_rate_hz);
+  if (auto bad =
+          master::cli::choose_tracking_input(*config, dtrack, !tracking.empty(), rate_hz, o)) {
+    std::fprintf(stderr, "imc-master: %s\n", bad->c_str());
+    return 2;
+  }
   o.sync_interval_ms = config->sync_interval_ms;
   o.eye_separation_m = config->eye_separation_m;
   o.replica_queue_limit_bytes = queue_limit > 0 ? queue_limit : config->replica_queue_limit_bytes;
@@ -304,7 +314,7 @@ int main(int argc, char** argv) {
   record::SessionFiles files;
   record::CaptureInfo info;
   info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
-  info.source = "imc-master --tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
+  info.source = "imc-master " + master::cli::tracking_input_text(o);
   info.config_toml =
       read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
@@ -322,6 +332,11 @@ int main(int argc, char** argv) {
   hooks.on_listening = [&](std::uint16_t port) {
     // The first line on stdout: scripts and tests read the port from it (--listen HOST:0).
     std::printf("imc-master: listening on %s:%u\n", o.listen_host.c_str(),
+                static_cast<unsigned>(port));
+    std::fflush(stdout);
+  };
+  hooks.on_dtrack_listening = [&](std::uint16_t port) {  // the second line with DTrack
+    std::printf("imc-master: dtrack on %s:%u\n", o.dtrack->address.c_str(),
                 static_cast<unsigned>(port));
     std::fflush(stdout);
   };
@@ -445,7 +460,7 @@ int main(int argc, char** argv) {
   for (const auto& line : result.clients) spdlog::info("imc-master: {}", line);
   std::printf("final seq=%llu hash=%s\n", static_cast<unsigned long long>(result.seq),
               protocol::hex64(result.hash).c_str());
-  if (json) print_json(result);
+  if (json) print_json(result, master::cli::dtrack_json_members(o, result));
   std::fflush(stdout);
 #if IMC_WITH_GL
   if (window) {

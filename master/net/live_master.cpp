@@ -83,13 +83,22 @@ class LiveMaster {
                         last_event_us_ = std::max(last_event_us_, t);
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
                       },
-                      [](const std::string& line) { spdlog::info("{}", line); }}) {
+                      [](const std::string& line) { spdlog::info("{}", line); }}),
+        dtrack_(io_, o.dtrack.value_or(DtrackReceiverOptions{}),
+                net::DtrackReceiverHandlers{
+                    [this](std::uint64_t t, const std::string& line,
+                           const protocol::TrackingFrame& f) { on_reply(t, line, f); },
+                    [](const std::string& line) { spdlog::info("{}", line); }}) {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 
   std::string run() {
     if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
+    if (o_.dtrack) {
+      if (auto opened = dtrack_.open(); !opened) return opened.error().message();
+      if (hooks_.on_dtrack_listening) hooks_.on_dtrack_listening(dtrack_.port());
+    }
     if (!o_.sync_targets.empty()) {
       if (auto opened = sync_.open(o_.sync_targets); !opened) {
         spdlog::warn("sync buffer: {}; replicas get no view poses", opened.error().message());
@@ -103,8 +112,7 @@ class LiveMaster {
     send_all(core_.start());
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port))
-        return "tracking: " + *failed;
+      if (auto failed = start_tracking()) return "tracking: " + *failed;
     } else {
       wait_then_track();
     }
@@ -131,6 +139,7 @@ class LiveMaster {
     result_.hash = core_.scene().hash();
     result_.commands = core_.log().entries.size();
     result_.tracking = tracking_.stats();
+    result_.dtrack = dtrack_.stats();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
     return {};
@@ -287,6 +296,15 @@ class LiveMaster {
     core_.set_recent_saves(saves_);
   }
 
+  // The tracking input from now on: the DTrack socket (open already) or the server.
+  std::optional<std::string> start_tracking() {
+    if (o_.dtrack) {
+      dtrack_.start();
+      return std::nullopt;
+    }
+    return tracking_.start(o_.tracking_host, o_.tracking_port);
+  }
+
   // --wait-replicas: the tracking (and so the session's input) starts once that many
   // replicas were admitted, so that each of them applies every command.
   void wait_then_track() {
@@ -294,7 +312,7 @@ class LiveMaster {
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
       spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
                    broadcaster_.admitted_count());
-      if (auto failed = tracking_.start(o_.tracking_host, o_.tracking_port)) {
+      if (auto failed = start_tracking()) {
         tracking_failed_ = "tracking: " + *failed;
         io_.stop();
       }
@@ -323,6 +341,7 @@ class LiveMaster {
     result_.stop_reason = why;
     spdlog::info("imc-master: stopping ({})", why);
     tracking_.stop();
+    dtrack_.stop();
     exit_timer_.cancel();
     sync_timer_.cancel();
     frame_timer_.cancel();
@@ -386,6 +405,7 @@ class LiveMaster {
   bool stopping_ = false;
   net::Broadcaster broadcaster_;
   net::TrackingClient tracking_;
+  net::DtrackReceiver dtrack_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
-// LiveMaster: the running master program (DESIGN.md §3): TrackingClient ticks -> InputFrame
-// (stamped with the tick time) -> MasterCore -> Broadcaster, the UDP sync buffer every
+// LiveMaster: the running master program (DESIGN.md §3): TrackingClient ticks (or DTrack
+// datagrams, DtrackReceiver) -> InputFrame (stamped with the tick or frame time) ->
+// MasterCore -> Broadcaster, the UDP sync buffer every
 // sync interval, and a clean stop (exit-after, SIGINT/SIGTERM) that sends SERVER_SHUTDOWN
 // after the last command and waits (bounded) for the replicas to leave. Recording hooks
 // let the program stream the capture and command log. One io_context thread; the core's
@@ -13,6 +14,7 @@
 
 #include "master/master_core.h"
 #include "master/net/broadcaster.h"
+#include "master/net/dtrack_receiver.h"
 #include "master/net/tracking_client.h"
 #include "protocol/net/udp.h"
 #include "protocol/tracking.h"
@@ -24,6 +26,10 @@ namespace imc::master::net {
 struct LiveMasterOptions {
   std::string tracking_host = "127.0.0.1";
   std::uint16_t tracking_port = 7700;
+  // Set: the tracking input is an ART DTrack system (docs/dtrack.md), not the server at
+  // tracking_host:tracking_port; its frames take the TrackingClient's path (same hooks,
+  // same capture events). rate_hz should then be its frame rate (the capture's).
+  std::optional<DtrackReceiverOptions> dtrack;
   std::string listen_host = "127.0.0.1";
   std::uint16_t listen_port = 7000;
   double rate_hz = 50.0;
@@ -83,6 +89,8 @@ struct LiveMasterHooks {
   std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
   // Called once with the listening port (before any replica can connect).
   std::function<void(std::uint16_t port)> on_listening;
+  // With options.dtrack: called once with the bound UDP port, right after on_listening.
+  std::function<void(std::uint16_t port)> on_dtrack_listening;
   // The program's frame (window, GUI, audio), every frame_interval_ms between input
   // ticks and once more with `last` after the session ended. False: stop ("window closed").
   std::function<bool(const LiveFrame&, LiveRequests&)> on_frame;
@@ -96,6 +104,7 @@ struct LiveMasterResult {
   std::uint64_t commands = 0;
   std::uint64_t input_frames = 0;
   net::TrackingClientStats tracking;
+  net::DtrackReceiverStats dtrack;  // with options.dtrack
   net::BroadcasterStats broadcast;
   std::uint64_t sync_sent = 0;
   std::vector<std::string> clients;  // the client table at exit

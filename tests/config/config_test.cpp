@@ -92,7 +92,7 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK(defaults.dtrack.listen.host == "0.0.0.0");
   CHECK(defaults.dtrack.listen.port == 5000);
   CHECK(defaults.dtrack.multicast.empty());
-  CHECK(defaults.dtrack.frame_rate_hz == 60.0);
+  CHECK(defaults.dtrack.frame_rate_hz == 60);
   CHECK(defaults.dtrack.head_body == 0);
   CHECK(defaults.dtrack.wand_flystick == 0);
   CHECK(defaults.dtrack.rotation == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1});
@@ -116,7 +116,7 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK(d.listen.port == 5001);
   CHECK(d.multicast == "239.0.0.1");
   CHECK(d.multicast_interface == "192.168.0.10");
-  CHECK(d.frame_rate_hz == 100.0);
+  CHECK(d.frame_rate_hz == 100);
   CHECK(d.head_body == 3);
   CHECK(d.wand_flystick == 1);
   CHECK(d.rotation == std::array<double, 9>{1, 0, 0, 0, 0, 1, 0, -1, 0});
@@ -145,7 +145,9 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
         "room.toml: tracking.dtrack.multicast_interface: expected an IPv4 address or \"\", got "
         "\"eth0\"");
   CHECK(error("[tracking.dtrack]\nframe_rate_hz = 0\n") ==
-        "room.toml: tracking.dtrack.frame_rate_hz: expected a rate in [1, 1000] Hz");
+        "room.toml: tracking.dtrack.frame_rate_hz: expected a whole rate 1..1000 (Hz)");
+  CHECK(error("[tracking.dtrack]\nframe_rate_hz = 59.94\n") ==
+        "room.toml: tracking.dtrack.frame_rate_hz: expected a whole rate 1..1000 (Hz)");
   CHECK(error("[tracking.dtrack]\nhead_body = -1\n") ==
         "room.toml: tracking.dtrack.head_body: expected a body id 0..65535");
   CHECK(error("[tracking.dtrack]\nhead_body = 1.5\n") ==

@@ -39,7 +39,7 @@ std::string datagram(std::uint32_t fr, std::uint32_t buttons = 0, double head_qu
 
 DtrackInputOptions options() {
   DtrackInputOptions o;
-  o.frame_rate_hz = 50.0;  // 20000 us per frame
+  o.frame_rate_hz = 50;  // 20000 us per frame
   return o;
 }
 
