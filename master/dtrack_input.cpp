@@ -49,6 +49,7 @@ DtrackFeed DtrackInput::feed(std::string_view datagram) {
     return out;
   }
   const std::uint32_t raw = *d.frame.frame_counter;
+  out.frame_counter = raw;
   // Serial number arithmetic (RFC 1982): the counter wraps at 2^32.
   const auto delta = static_cast<std::int32_t>(raw - last_raw_);
   const std::uint64_t distance = delta < 0

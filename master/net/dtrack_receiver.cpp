@@ -69,7 +69,8 @@ void DtrackReceiver::on_datagram(std::span<const std::uint8_t> bytes, const std:
       return;
     case DtrackVerdict::duplicate:
     case DtrackVerdict::late:
-      report(std::string(verdict_name(fed.verdict)) + " datagram dropped (from " + sender + ")");
+      report("frame " + std::to_string(fed.frame_counter.value_or(0)) + ": " +
+             verdict_name(fed.verdict) + " datagram dropped (from " + sender + ")");
       return;
   }
 }

@@ -137,10 +137,12 @@ TEST_CASE("dtrack input: garbled datagrams: no frame counter, a bad line, too la
   DtrackInput in(options());
   auto r = in.feed("ts 1.0\r\n6d 0\r\n");
   CHECK(r.verdict == DtrackVerdict::no_frame_counter);
+  CHECK_FALSE(r.frame_counter);
   CHECK_FALSE(r.input);
   // A malformed 6d line: skipped and reported, the Flystick of the datagram still counts.
   r = in.feed("fr 7\r\n6d 1 [0 1][1 2]\r\n6df2 1 1 [0 1 6 2][1 2 3][1 0 0 0 1 0 0 0 1][1 0 0]\r\n");
   CHECK(r.verdict == DtrackVerdict::accepted);
+  CHECK(r.frame_counter == 7u);
   REQUIRE(r.problems.size() == 1);
   CHECK(r.problems[0].message() ==
         "dtrack 6d line (frame 7) at offset 16: expected 3 or 6 values in the position of body 1 "

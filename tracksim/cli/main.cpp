@@ -29,6 +29,7 @@
 #endif
 #include "record/capture.h"
 #include "record/file_io.h"
+#include "tracksim/cli/dtrack_run.h"
 #include "tracksim/net/capture_server.h"
 
 namespace {
@@ -237,6 +238,8 @@ int main(int argc, char** argv) {
       ->excludes(window_opt)
       ->excludes("--dump")
       ->excludes(capture_opt);
+  cli::DtrackFlags dtrack;
+  cli::add_dtrack_options(cli, dtrack);
   CLI11_PARSE(cli, argc, argv);
   if (!imc::app::init_logging(o.common)) return 2;
   const auto config = imc::app::load_config_or_report(o.common);
@@ -295,6 +298,11 @@ int main(int argc, char** argv) {
     if (!script.ok()) return die(script.error);
     length_s = script.value->duration_s();
     source = [s = std::move(*script.value)](double t) { return s.sample(t); };
+  }
+
+  if (!dtrack.target.empty()) {
+    return cli::run_dtrack(dtrack, *config, served_motion(std::move(source), length_s, false),
+                           length_s, o.exit_after_s, o.rate_hz);
   }
 
   if (o.dump) {
