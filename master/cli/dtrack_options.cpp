@@ -23,14 +23,12 @@ std::optional<std::string> choose_tracking_input(const config::Config& config,
                                                  const std::string& dtrack_flag,
                                                  bool tracking_flag_given, double rate_flag_hz,
                                                  net::LiveMasterOptions& options) {
-  const bool dtrack =
-      !dtrack_flag.empty() || config.tracking_protocol == config::TrackingProtocol::dtrack;
-  if (!dtrack) return std::nullopt;
-  if (tracking_flag_given) {
-    return dtrack_flag.empty()
-               ? "--tracking: the configuration's [tracking] protocol is \"dtrack\" (use --dtrack)"
-               : "--tracking and --dtrack: give one tracking input";
-  }
+  // An explicit --tracking (or --lockstep, which reads a tracking server) outweighs the
+  // configuration's protocol; --dtrack outweighs it too.
+  if (dtrack_flag.empty() && (tracking_flag_given || options.lockstep ||
+                              config.tracking_protocol != config::TrackingProtocol::dtrack))
+    return std::nullopt;
+  if (tracking_flag_given) return "--tracking and --dtrack: give one tracking input";
   if (options.lockstep) return "--lockstep: reads the thesis protocol's server, not DTrack";
   const config::DtrackConfig& c = config.dtrack;
   net::DtrackReceiverOptions d;

@@ -12,9 +12,11 @@
 namespace imc::master::cli {
 
 // The DAVE server or DTrack: sets options.dtrack (and rate_hz to DTrack's frame rate,
-// unless --rate gave one) when `dtrack_flag` is given or the configuration says
-// protocol = "dtrack". An error text (for "imc-master: <text>") on a malformed flag or
-// a combination that cannot work (--tracking or --lockstep with DTrack).
+// unless --rate gave one) when `dtrack_flag` is given, or the configuration says
+// protocol = "dtrack" and neither --tracking nor --lockstep asks for a tracking server
+// (imc-replay run --processes replays a DTrack session's capture that way). An error
+// text (for "imc-master: <text>") on a malformed flag or --dtrack with --tracking or
+// --lockstep.
 [[nodiscard]] std::optional<std::string> choose_tracking_input(const config::Config& config,
                                                                const std::string& dtrack_flag,
                                                                bool tracking_flag_given,

@@ -11,6 +11,7 @@
 #include "record/command_log.h"
 #include "record/file_io.h"
 #include "replay/cli/engine_commands.h"
+#include "replay/dtrack_capture.h"
 #include "replay/input_chain.h"
 #include "replay/log.h"
 #include "replay/script_capture.h"
@@ -65,6 +66,43 @@ std::optional<record::CaptureRead> load_capture(const std::string& path, int& st
   return r;
 }
 
+// record-script --dtrack: the stream as imc-tracksim --dtrack would send it with this
+// configuration.
+tracksim::DtrackStreamOptions dtrack_stream(const RecordOptions& o, const config::Config& c) {
+  const config::DtrackConfig& d = c.dtrack;
+  tracksim::DtrackStreamOptions s;
+  s.frame_rate_hz = static_cast<std::uint32_t>(d.frame_rate_hz);
+  s.faults = {o.dtrack_duplicate_ppm, o.dtrack_reorder_ppm, o.dtrack_seed};
+  s.mapping.rotation = d.rotation;
+  s.mapping.translation_m = d.translation_m;
+  s.mapping.head_body = d.head_body;
+  s.mapping.wand_flystick = d.wand_flystick;
+  s.mapping.buttons = {d.buttons.trigger, d.buttons.pull_out, d.buttons.cursor_up,
+                       d.buttons.push_in, d.buttons.cursor_down};
+  s.mapping.cursor_axis = d.cursor_axis;
+  return s;
+}
+
+// The capture of `o`: through the thesis protocol's replies or the DTrack path.
+base::Result<record::Capture> record_capture(const RecordOptions& o,
+                                             const tracksim::TrackSimScript& script,
+                                             const config::Config& config,
+                                             record::CaptureInfo info) {
+  if (!o.dtrack) return capture_from_script(script, std::move(info), o.seconds);
+  auto made =
+      capture_from_script_dtrack(script, std::move(info), o.seconds, dtrack_stream(o, config));
+  if (!made) return std::move(made).error();
+  const auto& s = made->sent;
+  const auto& r = made->received;
+  log(Level::info, "dtrack: " + std::to_string(s.datagrams) + " datagrams (" +
+                       std::to_string(s.dropped) + " dropped, " + std::to_string(s.duplicated) +
+                       " duplicated, " + std::to_string(s.reordered) + " reordered), " +
+                       std::to_string(r.frames) + " frames (" + std::to_string(r.late) + " late, " +
+                       std::to_string(r.duplicates) + " duplicates, " + std::to_string(r.lost) +
+                       " lost)");
+  return std::move(made->capture);
+}
+
 std::string input_line(const std::vector<InputLink>& links) {
   return "input events=" + std::to_string(links.size()) +
          " hash=" + protocol::hex64(links.empty() ? 0 : links.back().hash);
@@ -94,8 +132,9 @@ int record_script(const RecordOptions& o) {
   info.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
   info.tracking_rate_hz = static_cast<std::uint32_t>(config->tracking_rate_hz);
   info.session_name = o.name.empty() ? file_name(o.script_path) : o.name;
-  info.source = "imc-replay record-script " + file_name(o.script_path);
-  auto capture = capture_from_script(*script.value, info, o.seconds);
+  info.source = "imc-replay record-script " + std::string(o.dtrack ? "--dtrack " : "") +
+                file_name(o.script_path);
+  auto capture = record_capture(o, *script.value, config.value(), info);
   if (!capture) {
     log(Level::error, capture.error().message());
     return kExitUsage;

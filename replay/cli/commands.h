@@ -15,6 +15,12 @@ struct RecordOptions {
   std::string config_path;  // empty: the bundled default
   std::string name;         // empty: the script's file name
   double seconds = 60.0;
+  // Through the DTrack path (replay/dtrack_capture.h) with the configuration's
+  // [tracking.dtrack] mapping and frame rate, and these seeded datagram faults.
+  bool dtrack = false;
+  std::uint32_t dtrack_duplicate_ppm = 0;
+  std::uint32_t dtrack_reorder_ppm = 0;
+  std::uint64_t dtrack_seed = 1;
 };
 int record_script(const RecordOptions& o);
 

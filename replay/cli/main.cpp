@@ -32,6 +32,22 @@ int main(int argc, char** argv) {
   record->add_option("--out", rec.out_path, "capture file to write")->required();
   record->add_option("--seconds", rec.seconds, "session length")->capture_default_str();
   record->add_option("--name", rec.name, "session name (default: the script's file name)");
+  auto* rec_dtrack = record->add_flag(
+      "--dtrack", rec.dtrack,
+      "through the DTrack path: the script as imc-tracksim --dtrack's datagrams into the "
+      "master's DTrack input ([tracking.dtrack] of --config)");
+  record
+      ->add_option("--dtrack-duplicate", rec.dtrack_duplicate_ppm,
+                   "with --dtrack: datagrams per million sent twice")
+      ->check(CLI::Range(0, 1000000))
+      ->needs(rec_dtrack);
+  record
+      ->add_option("--dtrack-reorder", rec.dtrack_reorder_ppm,
+                   "with --dtrack: datagrams per million held back behind the next")
+      ->check(CLI::Range(0, 1000000))
+      ->needs(rec_dtrack);
+  record->add_option("--dtrack-seed", rec.dtrack_seed, "with --dtrack: the seed of those faults")
+      ->needs(rec_dtrack);
 
   std::string info_path;
   bool info_json = false;

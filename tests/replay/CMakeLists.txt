@@ -37,6 +37,16 @@ set_tests_properties(replay_run_nine PROPERTIES LABELS replay TIMEOUT 300
 add_test(NAME replay_fuzz COMMAND imc-replay fuzz --capture ${replay_ci_capture} --seeds 200 --inject 0.0003 --min-injections 200 --json)
 set_tests_properties(replay_fuzz PROPERTIES LABELS replay TIMEOUT 1200
                      PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+# The session recorded from DTrack input (captures/dtrack_pipes) replays like the others:
+# the nine-instance proof and a short fuzz run (its verify is above, its matrix run in
+# scripts/matrix, its --processes run below).
+set(replay_dtrack_capture ${PROJECT_SOURCE_DIR}/captures/dtrack_pipes.capture)
+add_test(NAME replay_run_nine_dtrack COMMAND imc-replay run ${replay_dtrack_capture} --replicas 8 --jitter-seed 2)
+set_tests_properties(replay_run_nine_dtrack PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz_dtrack COMMAND imc-replay fuzz --capture ${replay_dtrack_capture} --seeds 20 --inject 0.0003 --json)
+set_tests_properties(replay_fuzz_dtrack PROPERTIES LABELS replay TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
 
 # run --processes: the nine-instance proof through real imc-tracksim, imc-master and eight
 # imc-replica processes over loopback, on the whole CI capture (about 1 s: the master
@@ -53,6 +63,9 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${PROJECT_SOURCE_DIR}/captures/mixed_session.capture --processes
                    --timeout 200)
+  add_test(NAME e2e_replay_processes_dtrack
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${replay_dtrack_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes_wrong_hash
            COMMAND ${processes_check} 1 "^identical: no \\(0/9 instances\\)" ${processes_run}
                    --expect-hash 0x0123456789abcdef)
@@ -89,7 +102,8 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
                    --timeout 200)
   set_tests_properties(e2e_replay_processes_gui PROPERTIES FIXTURES_REQUIRED replay_gui_capture)
   set_tests_properties(e2e_replay_processes_gui_setup e2e_replay_processes_gui PROPERTIES LABELS e2e TIMEOUT 240)
-  set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_wrong_hash
+  set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_dtrack
+                       e2e_replay_processes_wrong_hash
                        e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
                        PROPERTIES LABELS e2e TIMEOUT 240)

@@ -7,6 +7,7 @@
 
 #include "record/capture.h"
 #include "record/file_io.h"
+#include "replay/dtrack_capture.h"
 #include "replay/script_capture.h"
 #include "tracksim/script.h"
 
@@ -62,4 +63,43 @@ TEST_CASE("bundled captures: re-recording each script gives the shipped events")
     REQUIRE(again.ok());
     CHECK(again.value().events == shipped.capture.events);
   }
+}
+
+TEST_CASE("bundled captures: dtrack_pipes re-records from pipe_sketch through the DTrack path") {
+  // captures/generate's dtrack_pipes: pipe_sketch.track as imc-tracksim --dtrack's
+  // datagrams in the room of captures/dtrack_pipes.toml (z-up DTrack frame 1.65 m in
+  // front, head body 1, Flystick 0, 60 Hz), 2 % duplicated and 2 % reordered.
+  auto text = read_file(path_of("pipe_sketch", ".track"));
+  REQUIRE(text.ok());
+  auto script = imc::tracksim::TrackSimScript::parse(
+      std::string(text.value().begin(), text.value().end()), "pipe_sketch");
+  REQUIRE(script.ok());
+  auto shipped_bytes = read_file(path_of("dtrack_pipes", ".capture"));
+  REQUIRE(shipped_bytes.ok());
+  const CaptureRead shipped = read_capture(shipped_bytes.value());
+  REQUIRE(shipped.complete());
+  CHECK(shipped.capture.info.tracking_rate_hz == 60);
+  CHECK(shipped.capture.info.session_name == "dtrack_pipes");
+  CHECK(shipped.capture.info.config_toml.find("protocol = \"dtrack\"") != std::string::npos);
+  CHECK(shipped.capture.events.back().time_us >= 61900000);
+
+  imc::tracksim::DtrackStreamOptions stream;
+  stream.frame_rate_hz = 60;
+  stream.mapping.rotation = {1, 0, 0, 0, 0, 1, 0, -1, 0};
+  stream.mapping.translation_m = {0.0, 0.0, -1.65};
+  stream.mapping.head_body = 1;
+  stream.faults = {20000, 20000, 18};
+  auto again = capture_from_script_dtrack(*script.value, shipped.capture.info, 62, stream);
+  REQUIRE(again.ok());
+  CHECK(again->capture.events == shipped.capture.events);
+  // The faults happened and were handled by frame counter: dropped replies lost,
+  // duplicates and held-back datagrams dropped, the head untracked now and then.
+  CHECK(again->sent.dropped > 0);
+  CHECK(again->received.duplicates == again->sent.duplicated);
+  CHECK(again->received.late == again->sent.reordered);
+  CHECK(again->received.lost == again->sent.dropped + again->sent.reordered);
+  CHECK(again->received.head_untracked > 0);
+  CHECK(again->received.frames == shipped.capture.events.size());
+  for (std::size_t i = 1; i < shipped.capture.events.size(); ++i)
+    CHECK(shipped.capture.events[i].time_us > shipped.capture.events[i - 1].time_us);
 }
