@@ -42,16 +42,37 @@ start_tracksim() {
   TRACK_PORT=${LINE##*:}
 }
 
+# The master's tracking input: MASTER_INPUT (options), by default the tracksim's server.
 start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTER_PORT
   local seconds=$1
   shift
-  # shellcheck disable=SC2086  # MASTER_SYNC is a list of options
-  "$BIN/imc-master" --headless --tracking "127.0.0.1:${TRACK_PORT:-9}" --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
+  # shellcheck disable=SC2086  # MASTER_SYNC and MASTER_INPUT are lists of options
+  "$BIN/imc-master" --headless ${MASTER_INPUT:---tracking 127.0.0.1:${TRACK_PORT:-9}} --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
     --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" --json "$@" \
     >"$WORK/master.out" 2>"$WORK/master.err" &
   MASTER_PID=$!
   proc_track "$MASTER_PID"
   wait_master_port
+}
+
+# wait_dtrack_port: DTRACK_PORT from the `imc-master: dtrack on HOST:PORT` line (its
+# second stdout line with --dtrack).
+wait_dtrack_port() {
+  wait_for_line "$WORK/master.out" 'dtrack on .*:[0-9]+$' 30 "$MASTER_PID" || fail "imc-master opened no DTrack port"
+  DTRACK_PORT=${LINE##*:}
+}
+
+# start_tracksim_dtrack HOST SCRIPT SECONDS [extra options...] -> TRACKSIM_PID: the
+# script as DTrack datagrams to HOST:DTRACK_PORT. It logs `the motion's end (N s) served`
+# once the script's end went out.
+start_tracksim_dtrack() {
+  local host=$1 script=$2 seconds=$3
+  shift 3
+  "$BIN/imc-tracksim" --dtrack "$host:$DTRACK_PORT" --script "$script" --exit-after "$seconds" "$@" \
+    >"$WORK/tracksim.out" 2>"$WORK/tracksim.err" &
+  TRACKSIM_PID=$!
+  proc_track "$TRACKSIM_PID"
+  wait_for_line "$WORK/tracksim.out" 'dtrack to .*:[0-9]+$' 30 "$TRACKSIM_PID" || fail "imc-tracksim --dtrack did not start"
 }
 
 # wait_master_port: MASTER_PORT from the `imc-master: listening on HOST:PORT` line.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
-# nine | rejoin | corrupt | stuck | server_only | version | signal. Bounded: every wait has a
+# nine | rejoin | corrupt | stuck | server_only | version | signal | dtrack |
+# dtrack_multicast. Bounded: every wait has a
 # timeout, and each one waits on what the programs print (never a fixed sleep): the
 # `listening on` lines for the ports, the replicas' `admitted as client C` and
 # `snapshot restored at seq N` lines for "joined", the master's `client C: offline:` line,
@@ -51,6 +52,61 @@ case "$SCENARIO" in
         [ "$replayed" = "$(final_line "$WORK/master.out")" ] || fail "capture replays to '$replayed'"
         echo "capture replays identically"
       fi
+    fi
+    ;;
+  dtrack | dtrack_multicast)
+    # ART DTrack input: imc-tracksim --dtrack sends the session as datagrams (2 % of them
+    # duplicated, 2 % held back behind the next) to the master's UDP port, unicast or to a
+    # multicast group on the loopback interface. The input starts once all eight joined;
+    # the master is stopped (SIGTERM) once the script's end went out.
+    host=127.0.0.1
+    config=()
+    if [ "$SCENARIO" = dtrack_multicast ]; then
+      host=239.255.42.18
+      cat "$HERE/../../config/default.toml" - >"$WORK/room.toml" <<'TOML'
+
+[tracking.dtrack]
+multicast_interface = "127.0.0.1"
+TOML
+      config=(--config "$WORK/room.toml")
+    fi
+    MASTER_INPUT="${config[*]} --dtrack $host:0"
+    start_master 0 --wait-replicas 8
+    wait_dtrack_port
+    for i in "${ALL[@]}"; do start_replica "$i"; done
+    wait_for_line "$WORK/master.err" '8 replica\(s\) admitted; starting the tracking' 60 "$MASTER_PID" ||
+      fail "the master never started its DTrack input"
+    start_tracksim_dtrack "$host" "$SESSION" 60 "${config[@]}" --dtrack-duplicate 20000 --dtrack-reorder 20000 --dtrack-seed 3
+    wait_for_line "$WORK/tracksim.err" "the motion's end \([0-9.]+ s\) served" 60 "$TRACKSIM_PID" ||
+      fail "imc-tracksim did not send the whole script"
+    kill -TERM "$MASTER_PID"
+    finish_cluster "${ALL[@]}"
+    check_identical "${ALL[@]}"
+    for i in "${ALL[@]}"; do
+      [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
+    done
+    json_at_least "$WORK/master.out" dtrack_frames 800  # 16 s at 60 Hz, less the faults
+    json_at_least "$WORK/master.out" dtrack_duplicates 1
+    json_at_least "$WORK/master.out" dtrack_late 1
+    [ "$(json_field "$WORK/master.out" input_frames)" = "$(json_field "$WORK/master.out" dtrack_frames)" ] ||
+      fail "not every DTrack frame became an input frame"
+    [ "$(json_field "$WORK/master.out" dtrack_malformed_lines)" = 0 ] || fail "the master found malformed lines"
+    commands=$(grep '^commands' "$WORK/logcheck.out")
+    for kind in CREATE ACTION SET_EDIT_MODE SET_COLOR SELECT SERVER_SHUTDOWN; do
+      [[ "$commands" == *" $kind="* ]] || fail "the session made no $kind: $commands"
+    done
+    echo "$commands"
+    # The capture recorded from DTrack input replays to the very same state, in-process
+    # and through the programs (imc-replay, when built).
+    if [ -x "$BIN/imc-replay" ]; then
+      "$BIN/imc-replay" chain "$WORK/master.capture" >"$WORK/replay.out" 2>"$WORK/replay.err" ||
+        fail "imc-replay chain of the DTrack capture failed"
+      replayed=$(grep '^final ' "$WORK/replay.out")
+      [ "$replayed" = "$(final_line "$WORK/master.out")" ] || fail "capture replays to '$replayed'"
+      "$BIN/imc-replay" run "$WORK/master.capture" --processes --timeout 100 >"$WORK/processes.out" 2>"$WORK/processes.err" ||
+        fail "imc-replay run --processes of the DTrack capture: $(tail -3 "$WORK/processes.out")"
+      grep -q '^identical: yes (9/9 instances)' "$WORK/processes.out" || fail "--processes replay differs"
+      echo "capture replays identically (in-process and --processes)"
     fi
     ;;
   rejoin)
