@@ -1,5 +1,5 @@
 // Writes the fuzzers' seed corpora from real encoded messages:
-//   imc-fuzz-seeds OUT_DIR -> OUT_DIR/{command,frame,snapshot,sync_buffer,tracking}/seed-NNN
+//   imc-fuzz-seeds OUT_DIR -> OUT_DIR/{command,frame,snapshot,sync_buffer,tracking,dtrack}/seed-NNN
 // Run by ctest before the fuzzers (protocol/fuzz/CMakeLists.txt). Not replicated.
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,8 @@
 
 #include <xxhash.h>
 
+#include "protocol/dtrack.h"
+#include "protocol/dtrack_room.h"
 #include "protocol/frame.h"
 #include "protocol/separator.h"
 #include "protocol/snapshot_blob.h"
@@ -130,5 +132,32 @@ int main(int argc, char** argv) {
   t.buttons.reset();
   if (imc::base::Result<std::string> r = write_reply(t); r.ok()) lines += r.value();
   write(out / "tracking", 0, Bytes(lines.begin(), lines.end()));
+
+  // DTrack: datagrams as a DTrack2 system sends them, and as imc-tracksim --dtrack does.
+  const std::vector<std::string> dtrack = {
+      "fr 518169\r\nts 30331.359222\r\n6dcal 3\r\n6df2 1 1 [0 1.000 6 2][-48.603 -122.146 "
+      "-389.220][0.175884 0.118374 -0.977268 0.887803 0.409816 0.209422 0.425290 -0.904455 "
+      "-0.033013][5 0.00 -1.00]\r\n6d 2 [0 1.000][-475.292 -567.632 -53.704 135.5743 5.7618 "
+      "-3.3069][0.993291 0.111352 0.031199 0.057393 -0.708916 0.702954 0.100393 -0.696447 "
+      "-0.710551] [45 0.950][-5.026 695.186 763.716 -7.7879 -10.9331 -3.3467][0.980175 -0.032183 "
+      "0.195503 0.057318 0.990587 -0.124306 -0.189662 0.133047 0.972793]\r\n3d 1 [7 1.000][1.0 "
+      "2.0 3.0]\r\n",
+      "fr 3823\nts 44597.741924\n6dcal 1\n6df2 1 1 [0 -1.000 8 3][0.000 0.000 0.000][0.000000 "
+      "0.000000 0.000000 0.000000 0.000000 0.000000 0.000000 0.000000 0.000000][0 0.00 0.00 "
+      "0.00]\n3d 0\n6dmt2 1 1 [0 -1.000 1 0.000][1.5 2.5 3.5][1 0 0 0 1 0 0 0 1][0][0.000e+00 "
+      "0.000e+00 0.000e+00 0.000e+00 0.000e+00 0.000e+00]\n6dmtr 0 0\ngl 0 \nglcal 0 \n",
+      "fr 4460\r\nts 38695.120802\r\nts2 1738838695 120802 005450\r\n6d 1 [0 1.000][-1309.374 "
+      "-242.666 696.194 -124.0391 84.1737 -151.4170][-0.089140 0.991710 -0.092544 0.048567 "
+      "0.097131 0.994086 0.994834 0.084119 -0.056822]\r\n",
+      std::string("fr 12\n6df2 1 1 [0 1 40 0][1 2 3][1 0 0 0 1 0 0 0 1][-2147483648 255]\n") +
+          std::string("\0\0", 2)};
+  int d = 0;
+  for (const std::string& text : dtrack)
+    write(out / "dtrack", d++, Bytes(text.begin(), text.end()));
+  DtrackMapping mapping;
+  mapping.head_body = 1;
+  mapping.cursor_axis = 2;
+  if (auto w = write_dtrack(tracking_to_dtrack(mapping, t, 4294967295u, 86399.99)); w.ok())
+    write(out / "dtrack", d++, Bytes(w.value().begin(), w.value().end()));
   return 0;
 }
