@@ -79,6 +79,7 @@ std::string dtrack_json_members(const net::LiveMasterOptions& options,
          member("dtrack_no_frame_counter", s.no_frame_counter) +
          member("dtrack_restarts", s.restarts) + member("dtrack_head_untracked", s.head_untracked) +
          member("dtrack_wand_untracked", s.wand_untracked) +
+         member("dtrack_bad_rotation", s.bad_rotation) +
          member("dtrack_before_start", result.dtrack.before_start);
 }
 
