@@ -66,7 +66,7 @@ struct DtrackInputFrame {
 struct DtrackFeed {
   DtrackVerdict verdict = DtrackVerdict::accepted;
   std::optional<std::uint32_t> frame_counter;  // the datagram's, when it has one
-  std::optional<DtrackInputFrame> input;  // when accepted
+  std::optional<DtrackInputFrame> input;       // when accepted
   // The skipped lines' errors and, for a refused datagram, the reason.
   std::vector<base::Error> problems;
 };

@@ -20,8 +20,8 @@ void add_dtrack_options(CLI::App& cli, DtrackFlags& flags) {
       "--dtrack", flags.target,
       "send the motion as ART DTrack datagrams to UDP HOST:PORT (a host or a multicast "
       "group) at [tracking.dtrack] frame_rate_hz (or --rate), instead of serving TCP");
-  for (const char* other : {"--dump", "--window", "--capture", "--port", "--bind",
-                            "--from-first-request"}) {
+  for (const char* other :
+       {"--dump", "--window", "--capture", "--port", "--bind", "--from-first-request"}) {
     target->excludes(cli.get_option(other));
   }
   group
