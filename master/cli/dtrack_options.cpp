@@ -60,9 +60,13 @@ std::optional<std::string> choose_tracking_input(const config::Config& config,
   return std::nullopt;
 }
 
+std::string tracking_input_address(const net::LiveMasterOptions& o) {
+  if (o.dtrack) return o.dtrack->address + ":" + std::to_string(o.dtrack->port);
+  return o.tracking_host + ":" + std::to_string(o.tracking_port);
+}
+
 std::string tracking_input_text(const net::LiveMasterOptions& o) {
-  if (o.dtrack) return "--dtrack " + o.dtrack->address + ":" + std::to_string(o.dtrack->port);
-  return "--tracking " + o.tracking_host + ":" + std::to_string(o.tracking_port);
+  return (o.dtrack ? "--dtrack " : "--tracking ") + tracking_input_address(o);
 }
 
 std::string dtrack_json_members(const net::LiveMasterOptions& options,

@@ -25,6 +25,8 @@ namespace imc::master::cli {
 
 // "--tracking HOST:PORT" or "--dtrack HOST:PORT": where the session's input came from.
 [[nodiscard]] std::string tracking_input_text(const net::LiveMasterOptions& options);
+// Its "HOST:PORT" alone (the capture's session name).
+[[nodiscard]] std::string tracking_input_address(const net::LiveMasterOptions& options);
 
 // The DTrack counters as JSON members (",\"dtrack_frames\":N,..."); "" without DTrack.
 [[nodiscard]] std::string dtrack_json_members(const net::LiveMasterOptions& options,

@@ -313,7 +313,7 @@ int main(int argc, char** argv) {
 
   record::SessionFiles files;
   record::CaptureInfo info;
-  info.session_name = "imc-master " + o.tracking_host + ":" + std::to_string(o.tracking_port);
+  info.session_name = "imc-master " + master::cli::tracking_input_address(o);
   info.source = "imc-master " + master::cli::tracking_input_text(o);
   info.config_toml =
       read_text(common.config_path.empty() ? app::default_config_path() : common.config_path);
