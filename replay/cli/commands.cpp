@@ -116,7 +116,7 @@ int record_script(const RecordOptions& o) {
   const std::string_view script_text(reinterpret_cast<const char*>(text->data()), text->size());
   auto script = tracksim::TrackSimScript::parse(script_text, o.script_path);
   if (!script.ok()) {
-    log(Level::error, script.error);
+    log(Level::error, script.error().message());
     return kExitUsage;
   }
   const std::string config_path = o.config_path.empty() ? IMC_DEFAULT_CONFIG : o.config_path;
@@ -134,7 +134,7 @@ int record_script(const RecordOptions& o) {
   info.session_name = o.name.empty() ? file_name(o.script_path) : o.name;
   info.source = "imc-replay record-script " + std::string(o.dtrack ? "--dtrack " : "") +
                 file_name(o.script_path);
-  auto capture = record_capture(o, *script.value, config.value(), info);
+  auto capture = record_capture(o, script.value(), config.value(), info);
   if (!capture) {
     log(Level::error, capture.error().message());
     return kExitUsage;

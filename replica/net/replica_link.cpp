@@ -52,7 +52,7 @@ class ReplicaLink {
                     spdlog::info("imc-replica: master link: {}; retry in {} ms", why, retry_ms);
                 }}) {}
 
-  std::string run() {
+  base::Status run() {
     protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see
                                           // large_buffers.h)
     if (!o_.sync_host.empty()) {
@@ -60,7 +60,7 @@ class ReplicaLink {
         spdlog::warn("sync buffer: {}", opened.error().message());
     }
     if (auto started = client_.start(o_.master_host, o_.master_port); !started)
-      return started.error().message();
+      return started.error();
     signals_.async_wait([this](const boost::system::error_code& ec, int sig) {
       if (!ec) stop(sig == SIGINT ? "SIGINT" : "SIGTERM");
     });
@@ -88,7 +88,7 @@ class ReplicaLink {
     result_.hash = core_.scene().hash();
     result_.counters = core_.counters();
     result_.connections = client_.connections();
-    return {};
+    return base::Ok{};
   }
 
  private:
@@ -280,9 +280,38 @@ class ReplicaLink {
 
 }  // namespace
 
-std::string run_replica_link(const ReplicaLinkOptions& options, ReplicaLinkResult& result) {
+std::string final_line(const ReplicaLinkResult& r) {
+  return "final seq=" + std::to_string(r.seq) + " hash=" + protocol::hex64(r.hash);
+}
+
+std::string json_report(const ReplicaLinkResult& r, const std::string& screen,
+                        const std::string& eye) {
+  const auto& c = r.counters;
+  const auto n = [](std::uint64_t v) { return std::to_string(v); };
+  std::string out;
+  out.append("{\"seq\":").append(n(r.seq));
+  out.append(",\"hash\":\"").append(protocol::hex64(r.hash)).append("\"");
+  out.append(",\"screen\":\"").append(screen).append("\"");
+  out.append(",\"eye\":\"").append(eye).append("\"");
+  out.append(",\"applied\":").append(n(c.applied));
+  out.append(",\"rejected\":").append(n(c.rejected));
+  out.append(",\"resyncs\":").append(n(c.resyncs));
+  out.append(",\"snapshot_failures\":").append(n(c.snapshot_failures));
+  out.append(",\"discarded\":").append(n(c.discarded));
+  out.append(",\"stream_errors\":").append(n(c.stream_errors));
+  out.append(",\"connections\":").append(n(r.connections));
+  out.append(",\"corrupted\":").append(r.corrupted ? "true" : "false");
+  out.append(",\"sync_accepted\":").append(n(r.sync_accepted));
+  out.append(",\"sync_rejected\":").append(n(r.sync_rejected));
+  out.append(",\"stop_reason\":\"").append(r.stop_reason).append("\"}");
+  return out;
+}
+
+base::Result<ReplicaLinkResult> run_replica_link(const ReplicaLinkOptions& options) {
+  ReplicaLinkResult result;
   ReplicaLink link(options, result);
-  return link.run();
+  if (auto ran = link.run(); !ran) return std::move(ran).error();
+  return result;
 }
 
 }  // namespace imc::replica::net

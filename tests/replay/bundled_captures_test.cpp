@@ -59,7 +59,7 @@ TEST_CASE("bundled captures: re-recording each script gives the shipped events")
     REQUIRE(shipped_bytes.ok());
     const CaptureRead shipped = read_capture(shipped_bytes.value());
     REQUIRE(shipped.complete());
-    auto again = capture_from_script(*script.value, shipped.capture.info, b.seconds);
+    auto again = capture_from_script(script.value(), shipped.capture.info, b.seconds);
     REQUIRE(again.ok());
     CHECK(again.value().events == shipped.capture.events);
   }
@@ -89,7 +89,7 @@ TEST_CASE("bundled captures: dtrack_pipes re-records from pipe_sketch through th
   stream.mapping.translation_m = {0.0, 0.0, -1.65};
   stream.mapping.head_body = 1;
   stream.faults = {20000, 20000, 18};
-  auto again = capture_from_script_dtrack(*script.value, shipped.capture.info, 62, stream);
+  auto again = capture_from_script_dtrack(script.value(), shipped.capture.info, 62, stream);
   REQUIRE(again.ok());
   CHECK(again->capture.events == shipped.capture.events);
   // The faults happened and were handled by frame counter: dropped replies lost,

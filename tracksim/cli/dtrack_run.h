@@ -1,6 +1,6 @@
-// imc-tracksim --dtrack HOST:PORT (docs/dtrack.md): its options, and the run that sends
-// the motion as ART DTrack datagrams until SIGINT/SIGTERM or --exit-after. Program code
-// (tracksim/cli); the sending is tracksim/net/dtrack_sender.h.
+// imc-tracksim --dtrack HOST:PORT (docs/dtrack.md): its flags and their options for
+// tracksim/net/serve.h serve_dtrack from the configuration ([tracking.dtrack]: the
+// mapping, the frame rate, the multicast interface). Program code (tracksim/cli).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,8 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "base/error.h"
 #include "config/config.h"
-#include "protocol/tracking.h"
+#include "tracksim/net/serve.h"
 
 namespace imc::tracksim::cli {
 
@@ -21,15 +22,14 @@ struct DtrackFlags {
   std::uint32_t first_frame = 0;
 };
 
-// --dtrack and its fault options (a group of their own); call after --dump, --window,
-// --capture, --port, --bind and --from-first-request exist (it excludes them).
+// --dtrack and its fault options; call after --dump, --window, --capture, --port, --bind
+// and --from-first-request exist (it excludes them).
 void add_dtrack_options(CLI::App& cli, DtrackFlags& flags);
 
-// Sends `motion` (time 0 = the start) until a signal or `exit_after_s` (> 0); the rate
-// is `rate_hz` (> 0) or the configuration's [tracking.dtrack] frame_rate_hz, the mapping
-// the configuration's. Prints `imc-tracksim: dtrack to HOST:PORT` on stdout. Returns the
-// exit code (2: a bad target or rate, 1: the socket did not open).
-int run_dtrack(const DtrackFlags& flags, const config::Config& config,
-               protocol::SampleSource motion, double length_s, double exit_after_s, double rate_hz);
+// The sender's options: the target, the rate (`rate_hz` > 0, or [tracking.dtrack]
+// frame_rate_hz; whole Hz), the configuration's mapping and multicast interface. An
+// error (invalid_argument, naming the flag) on a malformed target or rate.
+[[nodiscard]] base::Result<net::DtrackServeOptions> dtrack_serve_options(
+    const DtrackFlags& flags, const config::Config& config, double rate_hz, double exit_after_s);
 
 }  // namespace imc::tracksim::cli

@@ -30,7 +30,7 @@ TEST_CASE("dtrack sender: datagrams at the frame rate over loopback") {
   o.port = rx.port();
   o.stream.frame_rate_hz = 200;
   tracksim::net::DtrackSender sender(
-      io, clock, [&](double t) { return script.value->sample(t); }, o);
+      io, clock, [&](double t) { return script.value().sample(t); }, o);
   REQUIRE(sender.start().ok());
   REQUIRE(run_until(io, [&] { return got.size() >= 10; }));
   sender.close();
