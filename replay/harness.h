@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "record/capture.h"
 
 namespace imc::replay {
@@ -66,7 +67,7 @@ struct HarnessReport {
   [[nodiscard]] bool identical() const;  // every replica at the master's seq and hash
 };
 
-[[nodiscard]] protocol::Result<HarnessReport> run_harness(const record::Capture& capture,
-                                                          const HarnessOptions& options);
+[[nodiscard]] base::Result<HarnessReport> run_harness(const record::Capture& capture,
+                                                      const HarnessOptions& options);
 
 }  // namespace imc::replay

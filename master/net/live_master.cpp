@@ -13,7 +13,9 @@
 #include <optional>
 #include <random>
 
+#include "base/json.h"
 #include "master/master_replay.h"
+#include "protocol/bytes.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/sync_buffer.h"
@@ -92,11 +94,12 @@ class LiveMaster {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 
-  std::string run() {
-    if (auto failed = broadcaster_.listen(o_.listen_host, o_.listen_port)) return *failed;
+  base::Status run() {
+    if (auto listening = broadcaster_.listen(o_.listen_host, o_.listen_port); !listening)
+      return listening;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
     if (o_.dtrack) {
-      if (auto opened = dtrack_.open(); !opened) return opened.error().message();
+      if (auto opened = dtrack_.open(); !opened) return opened;
       if (hooks_.on_dtrack_listening) hooks_.on_dtrack_listening(dtrack_.port());
     }
     if (!o_.sync_targets.empty()) {
@@ -112,7 +115,8 @@ class LiveMaster {
     send_all(core_.start());
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto failed = start_tracking()) return "tracking: " + *failed;
+      if (auto started = start_tracking(); !started)
+        return std::move(started).error().within("tracking");
     } else {
       wait_then_track();
     }
@@ -128,7 +132,7 @@ class LiveMaster {
     }
     if (hooks_.on_frame) frame_tick();
     io_.run();
-    if (!tracking_failed_.empty()) return tracking_failed_;
+    if (tracking_failed_) return *tracking_failed_;
     if (hooks_.on_frame) {
       LiveRequests ignored;
       (void)hooks_.on_frame(
@@ -140,9 +144,10 @@ class LiveMaster {
     result_.commands = core_.log().entries.size();
     result_.tracking = tracking_.stats();
     result_.dtrack = dtrack_.stats();
+    result_.dtrack_input = o_.dtrack.has_value();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
-    return {};
+    return base::Ok{};
   }
 
  private:
@@ -297,10 +302,10 @@ class LiveMaster {
   }
 
   // The tracking input from now on: the DTrack socket (open already) or the server.
-  std::optional<std::string> start_tracking() {
+  base::Status start_tracking() {
     if (o_.dtrack) {
       dtrack_.start();
-      return std::nullopt;
+      return base::Ok{};
     }
     return tracking_.start(o_.tracking_host, o_.tracking_port);
   }
@@ -312,8 +317,8 @@ class LiveMaster {
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
       spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
                    broadcaster_.admitted_count());
-      if (auto failed = start_tracking()) {
-        tracking_failed_ = "tracking: " + *failed;
+      if (auto started = start_tracking(); !started) {
+        tracking_failed_ = std::move(started).error().within("tracking");
         io_.stop();
       }
       return;
@@ -396,7 +401,7 @@ class LiveMaster {
   std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time
   std::size_t next_operator_ = 0;    // the next of o_.operator_events to apply
   asio::steady_timer wait_timer_;
-  std::string tracking_failed_;
+  std::optional<base::Error> tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;
   bool sync_open_ = false;
@@ -410,8 +415,68 @@ class LiveMaster {
 
 }  // namespace
 
-std::string run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
-                            LiveMasterResult& result) {
+record::CaptureInfo session_capture_info(const LiveMasterOptions& o, std::string config_toml) {
+  const std::string tracking = o.dtrack ? o.dtrack->address + ":" + std::to_string(o.dtrack->port)
+                                        : o.tracking_host + ":" + std::to_string(o.tracking_port);
+  record::CaptureInfo info;
+  info.session_name = "imc-master " + tracking;
+  info.source = std::string("imc-master ") + (o.dtrack ? "--dtrack " : "--tracking ") + tracking;
+  info.config_toml = std::move(config_toml);
+  info.quality_edge_length_m = o.core.quality_edge_length_m;
+  info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
+  info.start_utc = record::format_utc(o.session_start);
+  info.await_button = o.core.await_button;
+  return info;
+}
+
+void record_session(record::SessionFiles& files, LiveMasterHooks& hooks) {
+  hooks.on_input = [&files](std::uint64_t t, bool timeout, const std::string& line) {
+    files.on_input(t, timeout, line);
+  };
+  hooks.on_operator = [&files](const record::InputEvent& e) { files.on_operator(e); };
+  hooks.on_command = [&files](const protocol::Command& c, std::uint64_t post) {
+    files.on_command(c, post);
+  };
+}
+
+std::string result_json(const LiveMasterResult& r) {
+  const auto& t = r.tracking;
+  const auto& b = r.broadcast;
+  auto number = [](const char* key, std::uint64_t v) {
+    return std::string("\"") + key + "\":" + std::to_string(v) + ",";
+  };
+  std::string s = "{";
+  s += number("seq", r.seq);
+  s += "\"hash\":\"" + protocol::hex64(r.hash) + "\",";
+  s += number("commands", r.commands) + number("input_frames", r.input_frames);
+  s += number("tracking_replies", t.replies) + number("tracking_timeouts", t.timeouts);
+  s += number("tracking_malformed", t.malformed) + number("tracking_connections", t.connections);
+  s += number("commands_sent", b.commands_sent) + number("snapshots_sent", b.snapshots_sent);
+  s += number("divergence_reports", b.divergence_reports);
+  s += number("rejected_handshakes", b.rejected_handshakes);
+  s += number("protocol_violations", b.protocol_violations);
+  s += number("dropped_stuck", b.dropped_stuck) + number("admitted", b.admitted);
+  s += number("sync_sent", r.sync_sent);
+  if (r.dtrack_input) {
+    const DtrackInputStats& d = r.dtrack.input;
+    s += number("dtrack_datagrams", d.datagrams) + number("dtrack_frames", d.frames);
+    s += number("dtrack_lost", d.lost) + number("dtrack_late", d.late);
+    s += number("dtrack_duplicates", d.duplicates);
+    s += number("dtrack_malformed_lines", d.malformed_lines) + number("dtrack_refused", d.refused);
+    s += number("dtrack_no_frame_counter", d.no_frame_counter);
+    s += number("dtrack_restarts", d.restarts) + number("dtrack_head_untracked", d.head_untracked);
+    s += number("dtrack_wand_untracked", d.wand_untracked);
+    s += number("dtrack_bad_rotation", d.bad_rotation);
+    s += number("dtrack_before_start", r.dtrack.before_start);
+  }
+  s += "\"stop_reason\":" + base::json_string(r.stop_reason) + ",\"clients\":[";
+  for (std::size_t i = 0; i < r.clients.size(); ++i)
+    s += (i ? "," : "") + base::json_string(r.clients[i]);
+  return s + "]}\n";
+}
+
+base::Status run_live_master(const LiveMasterOptions& options, const LiveMasterHooks& hooks,
+                             LiveMasterResult& result) {
   LiveMaster master(options, hooks, result);
   return master.run();
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "master/master_core.h"
 #include "master/net/broadcaster.h"
 #include "master/net/dtrack_receiver.h"
@@ -20,6 +21,7 @@
 #include "protocol/tracking.h"
 #include "record/capture.h"
 #include "record/lockstep.h"
+#include "record/session_files.h"
 
 namespace imc::master::net {
 
@@ -104,6 +106,7 @@ struct LiveMasterResult {
   std::uint64_t commands = 0;
   std::uint64_t input_frames = 0;
   net::TrackingClientStats tracking;
+  bool dtrack_input = false;        // options.dtrack was set
   net::DtrackReceiverStats dtrack;  // with options.dtrack
   net::BroadcasterStats broadcast;
   std::uint64_t sync_sent = 0;
@@ -111,8 +114,22 @@ struct LiveMasterResult {
   std::string stop_reason;
 };
 
-// Runs until exit-after, a signal, or a fatal start error (returned as text).
-[[nodiscard]] std::string run_live_master(const LiveMasterOptions& options,
-                                          const LiveMasterHooks& hooks, LiveMasterResult& result);
+// The capture header of the session `options` runs (imc-master --record): its name and
+// source from the tracking server, the room configuration as text, quality, rate, start
+// time and the joystick prompt (the window decides about it before the capture opens).
+[[nodiscard]] record::CaptureInfo session_capture_info(const LiveMasterOptions& options,
+                                                       std::string config_toml);
+
+// Hooks that stream every tracking event, operator input and command into `files`
+// (imc-master --record / --command-log); the other hooks stay as they are.
+void record_session(record::SessionFiles& files, LiveMasterHooks& hooks);
+
+// The counters of a finished session as one JSON object and a newline (--json).
+[[nodiscard]] std::string result_json(const LiveMasterResult& r);
+
+// Runs until exit-after, a signal, or a fatal start error (the listening socket, the
+// tracking connection: "tracking: <reason>").
+[[nodiscard]] base::Status run_live_master(const LiveMasterOptions& options,
+                                           const LiveMasterHooks& hooks, LiveMasterResult& result);
 
 }  // namespace imc::master::net
