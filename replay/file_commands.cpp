@@ -8,6 +8,7 @@
 #include "protocol/bytes.h"
 #include "record/command_log.h"
 #include "record/file_io.h"
+#include "replay/dtrack_capture.h"
 #include "replay/input_chain.h"
 #include "replay/script_capture.h"
 #include "tracksim/script.h"
@@ -174,6 +175,24 @@ std::optional<record::Capture> load_capture(const std::string& path, int& status
   return std::move(r.capture);
 }
 
+// The capture of `o`: through the thesis protocol's replies or the DTrack path.
+base::Result<record::Capture> record_capture(const RecordOptions& o,
+                                             const tracksim::TrackSimScript& script,
+                                             record::CaptureInfo info) {
+  if (!o.dtrack) return capture_from_script(script, std::move(info), o.seconds);
+  auto made = capture_from_script_dtrack(script, std::move(info), o.seconds, *o.dtrack);
+  if (!made) return std::move(made).error();
+  const auto& s = made->sent;
+  const auto& r = made->received;
+  log(Level::info, "dtrack: " + std::to_string(s.datagrams) + " datagrams (" +
+                       std::to_string(s.dropped) + " dropped, " + std::to_string(s.duplicated) +
+                       " duplicated, " + std::to_string(s.reordered) + " reordered), " +
+                       std::to_string(r.frames) + " frames (" + std::to_string(r.late) + " late, " +
+                       std::to_string(r.duplicates) + " duplicates, " + std::to_string(r.lost) +
+                       " lost)");
+  return std::move(made->capture);
+}
+
 int record_script(const RecordOptions& o, std::FILE* out) {
   auto text = load(o.script_path);
   if (!text) return kExitUsage;
@@ -185,8 +204,11 @@ int record_script(const RecordOptions& o, std::FILE* out) {
   }
   record::CaptureInfo info = o.info;
   if (info.session_name.empty()) info.session_name = file_name(o.script_path);
-  if (info.source.empty()) info.source = "imc-replay record-script " + file_name(o.script_path);
-  auto capture = capture_from_script(script.value(), info, o.seconds);
+  if (info.source.empty()) {
+    info.source = "imc-replay record-script " + std::string(o.dtrack ? "--dtrack " : "") +
+                  file_name(o.script_path);
+  }
+  auto capture = record_capture(o, script.value(), std::move(info));
   if (!capture) {
     log(Level::error, capture.error().message());
     return kExitUsage;

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "record/capture.h"
 #include "replay/log.h"
+#include "tracksim/dtrack_stream.h"
 
 namespace imc::replay {
 
@@ -30,6 +31,9 @@ struct RecordOptions {
   // as the caller read it; session_name and source are filled in when empty.
   record::CaptureInfo info;
   double seconds = 60.0;
+  // Set: through the DTrack path (replay/dtrack_capture.h): the script as these
+  // datagrams into the master's DTrack input; the capture's rate is their frame rate.
+  std::optional<tracksim::DtrackStreamOptions> dtrack;
 };
 int record_script(const RecordOptions& o, std::FILE* out);
 

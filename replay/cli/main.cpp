@@ -37,6 +37,8 @@ namespace {
 struct RecordFlags {
   RecordOptions options;
   std::string name;  // empty: the script's file name
+  bool dtrack = false;
+  imc::tracksim::DtrackFaults faults;
 };
 
 // run --processes: through the real programs (replay/processes/process_run.h).
@@ -56,7 +58,37 @@ CLI::App* add_record(CLI::App& app, RecordFlags& f) {
   cmd->add_option("--out", f.options.out_path, "capture file to write")->required();
   cmd->add_option("--seconds", f.options.seconds, "session length")->capture_default_str();
   cmd->add_option("--name", f.name, "session name (default: the script's file name)");
+  auto* dtrack = cmd->add_flag(
+      "--dtrack", f.dtrack,
+      "through the DTrack path: the script as imc-tracksim --dtrack's datagrams into the "
+      "master's DTrack input ([tracking.dtrack] of --config)");
+  cmd->add_option("--dtrack-duplicate", f.faults.duplicate_ppm,
+                  "with --dtrack: datagrams per million sent twice")
+      ->check(CLI::Range(0, 1000000))
+      ->needs(dtrack);
+  cmd->add_option("--dtrack-reorder", f.faults.reorder_ppm,
+                  "with --dtrack: datagrams per million held back behind the next")
+      ->check(CLI::Range(0, 1000000))
+      ->needs(dtrack);
+  cmd->add_option("--dtrack-seed", f.faults.seed, "with --dtrack: the seed of those faults")
+      ->needs(dtrack);
   return cmd;
+}
+
+// record-script --dtrack: the datagrams imc-tracksim --dtrack would send in this room.
+imc::tracksim::DtrackStreamOptions dtrack_stream(const imc::config::DtrackConfig& d,
+                                                 const imc::tracksim::DtrackFaults& faults) {
+  imc::tracksim::DtrackStreamOptions s;
+  s.frame_rate_hz = static_cast<std::uint32_t>(d.frame_rate_hz);
+  s.faults = faults;
+  s.mapping.rotation = d.rotation;
+  s.mapping.translation_m = d.translation_m;
+  s.mapping.head_body = d.head_body;
+  s.mapping.wand_flystick = d.wand_flystick;
+  s.mapping.buttons = {d.buttons.trigger, d.buttons.pull_out, d.buttons.cursor_up,
+                       d.buttons.push_in, d.buttons.cursor_down};
+  s.mapping.cursor_axis = d.cursor_axis;
+  return s;
 }
 
 CLI::App* add_verify(CLI::App& app, VerifyOptions& o) {
@@ -156,6 +188,7 @@ int record_script_with_config(RecordFlags f, const std::string& config_path) {
   info.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
   info.tracking_rate_hz = static_cast<std::uint32_t>(config->tracking_rate_hz);
   info.session_name = f.name;
+  if (f.dtrack) f.options.dtrack = dtrack_stream(config->dtrack, f.faults);
   return record_script(f.options, stdout);
 }
 

@@ -15,6 +15,7 @@
 #include "record/file_io.h"
 #include "record/lockstep.h"
 #include "tracksim/net/capture_server.h"
+#include "tracksim/net/dtrack_sender.h"
 
 namespace imc::tracksim::net {
 
@@ -87,6 +88,42 @@ base::Status serve_capture(const ServeOptions& o, const std::string& capture_pat
                  server.stats().requests, server.stats().replies, server.stats().bad_requests,
                  server.stats().ended);
     server.close();
+    io.stop();
+  };
+  run_until_stopped(io, o.exit_after_s, shutdown);
+  return base::Ok{};
+}
+
+base::Status serve_dtrack(const DtrackServeOptions& o, const Motion& motion,
+                          const std::string& name) {
+  boost::asio::io_context io;
+  protocol::net::SteadyClock clock;
+  const double length_s = motion.length_s;
+  DtrackSenderOptions so;
+  so.host = o.host;
+  so.port = o.port;
+  so.stream = o.stream;
+  so.udp = o.udp;
+  DtrackSender sender(
+      io, clock,
+      served_motion(motion.source, length_s, false,
+                    [length_s] {
+                      // Scripts (tests/e2e) wait on this line.
+                      spdlog::info("imc-tracksim: the motion's end ({:.2f} s) served", length_s);
+                    }),
+      so);
+  if (auto started = sender.start(); !started) return started;
+  if (o.on_sending) o.on_sending(o.host, o.port);
+  spdlog::info("imc-tracksim: sending {} as DTrack frames at {} Hz ({} s of motion)", name,
+               o.stream.frame_rate_hz, length_s);
+  auto shutdown = [&](const char* why) {
+    const auto s = sender.stats();
+    spdlog::info(
+        "imc-tracksim: {}: {} ticks, {} datagrams, {} dropped, {} duplicated, {} reordered, {} "
+        "late ticks, {} send errors",
+        why, s.stream.ticks, s.stream.datagrams, s.stream.dropped, s.stream.duplicated,
+        s.stream.reordered, s.late_ticks, s.send_errors);
+    sender.close();
     io.stop();
   };
   run_until_stopped(io, o.exit_after_s, shutdown);

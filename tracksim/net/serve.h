@@ -11,6 +11,8 @@
 #include <string>
 
 #include "base/error.h"
+#include "protocol/net/udp.h"
+#include "tracksim/dtrack_stream.h"
 #include "tracksim/motion.h"
 
 namespace imc::tracksim::net {
@@ -34,5 +36,23 @@ struct ServeOptions {
 // file, its header, its replies, or listening.
 [[nodiscard]] base::Status serve_capture(const ServeOptions& options,
                                          const std::string& capture_path);
+
+// imc-tracksim --dtrack (docs/dtrack.md): the motion as ART DTrack datagrams to a host or
+// a multicast group (dtrack_sender.h), from its start; no requests, nothing answered.
+struct DtrackServeOptions {
+  std::string host = "127.0.0.1";  // a host or a multicast group
+  std::uint16_t port = 5000;
+  DtrackStreamOptions stream;
+  protocol::net::UdpSenderOptions udp;
+  double exit_after_s = 0.0;  // 0: until SIGINT/SIGTERM
+  // Called once the socket is open, before the first datagram.
+  std::function<void(const std::string& host, std::uint16_t port)> on_sending;
+};
+
+// Sends `motion` until a signal or exit_after_s, logging the motion's end once it went
+// out (`the motion's end (N s) served`, as serve_motion) and the counters at the end.
+// An error when the socket cannot be opened.
+[[nodiscard]] base::Status serve_dtrack(const DtrackServeOptions& options, const Motion& motion,
+                                        const std::string& name);
 
 }  // namespace imc::tracksim::net

@@ -44,6 +44,43 @@ TEST_CASE("live master: the --json object names every counter in a fixed order")
         std::string::npos);
 }
 
+TEST_CASE("live master: with DTrack input the --json object adds its counters before stop_reason") {
+  master::net::LiveMasterResult r;
+  r.dtrack_input = true;
+  r.dtrack.input.datagrams = 970;
+  r.dtrack.input.frames = 937;
+  r.dtrack.input.lost = 33;
+  r.dtrack.input.late = 25;
+  r.dtrack.input.duplicates = 8;
+  r.dtrack.input.malformed_lines = 1;
+  r.dtrack.input.refused = 2;
+  r.dtrack.input.no_frame_counter = 3;
+  r.dtrack.input.restarts = 4;
+  r.dtrack.input.head_untracked = 5;
+  r.dtrack.input.wand_untracked = 6;
+  r.dtrack.input.bad_rotation = 7;
+  r.dtrack.before_start = 9;
+  CHECK(master::net::result_json(r).find(
+            "\"sync_sent\":0,\"dtrack_datagrams\":970,\"dtrack_frames\":937,\"dtrack_lost\":33,"
+            "\"dtrack_late\":25,\"dtrack_duplicates\":8,\"dtrack_malformed_lines\":1,"
+            "\"dtrack_refused\":2,\"dtrack_no_frame_counter\":3,\"dtrack_restarts\":4,"
+            "\"dtrack_head_untracked\":5,\"dtrack_wand_untracked\":6,\"dtrack_bad_rotation\":7,"
+            "\"dtrack_before_start\":9,\"stop_reason\":\"\"") != std::string::npos);
+  CHECK(master::net::result_json({}).find("dtrack") == std::string::npos);
+}
+
+TEST_CASE("live master: the capture header of a DTrack session names its socket") {
+  master::net::LiveMasterOptions o;
+  o.rate_hz = 100.0;
+  o.dtrack = master::net::DtrackReceiverOptions{};
+  o.dtrack->address = "239.0.0.1";
+  o.dtrack->port = 5000;
+  const record::CaptureInfo info = master::net::session_capture_info(o, "");
+  CHECK(info.session_name == "imc-master 239.0.0.1:5000");
+  CHECK(info.source == "imc-master --dtrack 239.0.0.1:5000");
+  CHECK(info.tracking_rate_hz == 100);
+}
+
 TEST_CASE("live master: the capture header names the tracking server and the session") {
   master::net::LiveMasterOptions o;
   o.tracking_host = "10.0.0.5";
