@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "imc/version.h"
+#include "master/cli/dtrack_options.h"
 
 namespace imc::master::cli {
 
@@ -12,6 +13,9 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
   cli.add_flag("--headless", f.headless, "run without a window or GUI");
   cli.add_option("--tracking", f.tracking,
                  "tracking server HOST:PORT (default: [tracking] server)");
+  cli.add_option("--dtrack", f.dtrack,
+                 "read ART DTrack datagrams on UDP [HOST:]PORT (HOST: a local address, or a "
+                 "multicast group to join) instead of a tracking server (docs/dtrack.md)");
   cli.add_option("--listen", f.listen,
                  "where replicas connect, HOST:PORT; port 0 picks a free one (default: [network] "
                  "master_listen)");
@@ -161,6 +165,9 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
                        {},
                        "--operator-events needs --lockstep (they are placed by input frame)"};
   }
+  if (auto input = choose_tracking_input(config, f.dtrack, !f.tracking.empty(), f.rate_hz, o);
+      !input)
+    return std::move(input).error();
   return o;
 }
 

@@ -23,6 +23,7 @@ struct MasterFlags {
   bool json = false;
   bool no_sync = false;
   std::string tracking, listen, record_path, log_path, save_dir;
+  std::string dtrack;  // --dtrack [HOST:]PORT (docs/dtrack.md)
   std::vector<std::string> sync;
   double rate_hz = 0.0;         // 0: [tracking] rate_hz
   std::size_t queue_limit = 0;  // 0: [network] replica_queue_limit_bytes

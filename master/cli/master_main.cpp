@@ -211,6 +211,11 @@ int main(int argc, char** argv) {
                 static_cast<unsigned>(port));
     std::fflush(stdout);
   };
+  hooks.on_dtrack_listening = [&o](std::uint16_t port) {  // the second line with DTrack
+    std::printf("imc-master: dtrack on %s:%u\n", o.dtrack->address.c_str(),
+                static_cast<unsigned>(port));
+    std::fflush(stdout);
+  };
 #if IMC_WITH_GL
   std::unique_ptr<master::gui::MasterWindow> window;
   base::Status screenshot_status = base::Ok{};

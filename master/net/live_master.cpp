@@ -85,7 +85,12 @@ class LiveMaster {
                         last_event_us_ = std::max(last_event_us_, t);
                         if (hooks_.on_input) hooks_.on_input(t, true, {});
                       },
-                      [](const std::string& line) { spdlog::info("{}", line); }}) {
+                      [](const std::string& line) { spdlog::info("{}", line); }}),
+        dtrack_(io_, o.dtrack.value_or(DtrackReceiverOptions{}),
+                net::DtrackReceiverHandlers{
+                    [this](std::uint64_t t, const std::string& line,
+                           const protocol::TrackingFrame& f) { on_reply(t, line, f); },
+                    [](const std::string& line) { spdlog::info("{}", line); }}) {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 
@@ -93,6 +98,10 @@ class LiveMaster {
     if (auto listening = broadcaster_.listen(o_.listen_host, o_.listen_port); !listening)
       return listening;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
+    if (o_.dtrack) {
+      if (auto opened = dtrack_.open(); !opened) return opened;
+      if (hooks_.on_dtrack_listening) hooks_.on_dtrack_listening(dtrack_.port());
+    }
     if (!o_.sync_targets.empty()) {
       if (auto opened = sync_.open(o_.sync_targets); !opened) {
         spdlog::warn("sync buffer: {}; replicas get no view poses", opened.error().message());
@@ -110,7 +119,7 @@ class LiveMaster {
     }
     apply_scheduled();
     if (o_.wait_replicas == 0) {
-      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started)
+      if (auto started = start_tracking(); !started)
         return std::move(started).error().within("tracking");
     } else {
       wait_then_track();
@@ -138,6 +147,8 @@ class LiveMaster {
     result_.hash = core_.scene().content_hash();  // the `final` line (no undo history)
     result_.commands = core_.log().entries.size();
     result_.tracking = tracking_.stats();
+    result_.dtrack = dtrack_.stats();
+    result_.dtrack_input = o_.dtrack.has_value();
     result_.broadcast = broadcaster_.stats();
     result_.clients = broadcaster_.clients().describe();
     return base::Ok{};
@@ -294,6 +305,15 @@ class LiveMaster {
     core_.set_recent_saves(saves_);
   }
 
+  // The tracking input from now on: the DTrack socket (open already) or the server.
+  base::Status start_tracking() {
+    if (o_.dtrack) {
+      dtrack_.start();
+      return base::Ok{};
+    }
+    return tracking_.start(o_.tracking_host, o_.tracking_port);
+  }
+
   // --wait-replicas: the tracking (and so the session's input) starts once that many
   // replicas were admitted, so that each of them applies every command.
   void wait_then_track() {
@@ -301,7 +321,7 @@ class LiveMaster {
     if (broadcaster_.admitted_count() >= o_.wait_replicas) {
       spdlog::info("imc-master: {} replica(s) admitted; starting the tracking",
                    broadcaster_.admitted_count());
-      if (auto started = tracking_.start(o_.tracking_host, o_.tracking_port); !started) {
+      if (auto started = start_tracking(); !started) {
         tracking_failed_ = std::move(started).error().within("tracking");
         io_.stop();
       }
@@ -330,6 +350,7 @@ class LiveMaster {
     result_.stop_reason = why;
     spdlog::info("imc-master: stopping ({})", why);
     tracking_.stop();
+    dtrack_.stop();
     exit_timer_.cancel();
     sync_timer_.cancel();
     frame_timer_.cancel();
@@ -393,15 +414,17 @@ class LiveMaster {
   bool stopping_ = false;
   net::Broadcaster broadcaster_;
   net::TrackingClient tracking_;
+  net::DtrackReceiver dtrack_;
 };
 
 }  // namespace
 
 record::CaptureInfo session_capture_info(const LiveMasterOptions& o, std::string config_toml) {
-  const std::string tracking = o.tracking_host + ":" + std::to_string(o.tracking_port);
+  const std::string tracking = o.dtrack ? o.dtrack->address + ":" + std::to_string(o.dtrack->port)
+                                        : o.tracking_host + ":" + std::to_string(o.tracking_port);
   record::CaptureInfo info;
   info.session_name = "imc-master " + tracking;
-  info.source = "imc-master --tracking " + tracking;
+  info.source = std::string("imc-master ") + (o.dtrack ? "--dtrack " : "--tracking ") + tracking;
   info.config_toml = std::move(config_toml);
   info.quality_edge_length_m = o.core.quality_edge_length_m;
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
@@ -438,6 +461,18 @@ std::string result_json(const LiveMasterResult& r) {
   s += number("protocol_violations", b.protocol_violations);
   s += number("dropped_stuck", b.dropped_stuck) + number("admitted", b.admitted);
   s += number("sync_sent", r.sync_sent);
+  if (r.dtrack_input) {
+    const DtrackInputStats& d = r.dtrack.input;
+    s += number("dtrack_datagrams", d.datagrams) + number("dtrack_frames", d.frames);
+    s += number("dtrack_lost", d.lost) + number("dtrack_late", d.late);
+    s += number("dtrack_duplicates", d.duplicates);
+    s += number("dtrack_malformed_lines", d.malformed_lines) + number("dtrack_refused", d.refused);
+    s += number("dtrack_no_frame_counter", d.no_frame_counter);
+    s += number("dtrack_restarts", d.restarts) + number("dtrack_head_untracked", d.head_untracked);
+    s += number("dtrack_wand_untracked", d.wand_untracked);
+    s += number("dtrack_bad_rotation", d.bad_rotation);
+    s += number("dtrack_before_start", r.dtrack.before_start);
+  }
   s += "\"stop_reason\":" + base::json_string(r.stop_reason) + ",\"clients\":[";
   for (std::size_t i = 0; i < r.clients.size(); ++i)
     s += (i ? "," : "") + base::json_string(r.clients[i]);

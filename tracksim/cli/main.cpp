@@ -11,6 +11,7 @@
 
 #include "app/program.h"
 #include "record/file_io.h"
+#include "tracksim/cli/dtrack_run.h"
 #include "tracksim/motion.h"
 #include "tracksim/net/serve.h"
 #if IMC_WITH_RENDER
@@ -131,6 +132,8 @@ int main(int argc, char** argv) {
       "§6)"};
   Options o;
   add_flags(cli, o);
+  tracksim::cli::DtrackFlags dtrack;
+  tracksim::cli::add_dtrack_options(cli, dtrack);
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(o.common)) return 2;
   const auto config = app::load_config_or_report(o.common);
@@ -172,6 +175,16 @@ int main(int argc, char** argv) {
     auto loaded = load_motion(o);
     if (!loaded) return fail(2, loaded.error().message());
     motion = std::move(loaded.value());
+  }
+  if (!dtrack.target.empty()) {
+    auto options = tracksim::cli::dtrack_serve_options(dtrack, *config, o.rate_hz, o.exit_after_s);
+    if (!options) return fail(2, options.error().message());
+    options->on_sending = [](const std::string& host, std::uint16_t port) {
+      std::printf("imc-tracksim: dtrack to %s:%u\n", host.c_str(), static_cast<unsigned>(port));
+      std::fflush(stdout);
+    };
+    const auto sent = tracksim::net::serve_dtrack(options.value(), motion, motion_name(o));
+    return sent ? 0 : fail(1, sent.error().message());
   }
   if (o.dump) {
     const double rate = o.rate_hz > 0.0 ? o.rate_hz : static_cast<double>(config->tracking_rate_hz);
