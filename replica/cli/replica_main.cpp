@@ -49,7 +49,11 @@ void add_flags(CLI::App& cli, Flags& f) {
   cli.add_option("--exit-after", f.link.exit_after_s,
                  "stop after this many seconds (0: at SERVER_SHUTDOWN or a signal)")
       ->check(CLI::Range(0.0, 1e7));
-  cli.add_option("--sync", f.sync, "receive the UDP sync buffer on HOST:PORT (default: none)");
+  cli.add_option("--sync", f.sync,
+                 "receive the UDP sync buffer on HOST:PORT, a multicast group is joined "
+                 "(default: none)");
+  cli.add_option("--sync-interface", f.link.sync_interface,
+                 "with a multicast --sync: the IPv4 address of the interface to join on");
   cli.add_option("--screenshot", f.screenshot,
                  "write the window's last frame to this PNG at exit (not --headless)");
   cli.add_option("--window-scale", f.window_scale,

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <optional>
 #include <thread>
 
 #include "protocol/bytes.h"
 #include "protocol/frame.h"
+#include "protocol/net/address.h"
 #include "protocol/net/large_buffers.h"
 #include "protocol/net/shared_bytes.h"
 #include "protocol/net/tcp_client.h"
@@ -56,8 +58,15 @@ class ReplicaLink {
     protocol::net::keep_large_buffers();  // restores reuse their multi-MB buffers (see
                                           // large_buffers.h)
     if (!o_.sync_host.empty()) {
-      if (auto opened = sync_.open(o_.sync_host, o_.sync_port); !opened)
+      // A multicast group (the thesis' sync buffer, §3.6.2.2) is bound and joined.
+      std::optional<std::string> group;
+      if (auto ip = protocol::net::parse_address(o_.sync_host); ip && ip->is_multicast())
+        group = o_.sync_host;
+      if (auto opened = sync_.open(o_.sync_host, o_.sync_port, group, o_.sync_interface); !opened)
         spdlog::warn("sync buffer: {}", opened.error().message());
+      else if (group)
+        spdlog::info("imc-replica: sync buffer: joined multicast group {}:{}", o_.sync_host,
+                     o_.sync_port);
     }
     if (auto started = client_.start(o_.master_host, o_.master_port); !started)
       return started.error();

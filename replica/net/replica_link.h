@@ -34,6 +34,9 @@ struct ReplicaLinkOptions {
   int receive_buffer_bytes = 0;         // SO_RCVBUF; 0: the OS default
   std::string sync_host;                // UDP sync buffer to receive; empty: none
   std::uint16_t sync_port = 0;
+  // sync_host a multicast group: joined on this interface (IPv4 address; "": the OS's
+  // choice, by its route for 224.0.0.0/4).
+  std::string sync_interface;
   // The program's frame (the window): called every frame_interval_ms on the link's
   // thread, between commands (never during an apply), with the Scene and the newest
   // accepted sync buffer (null before the first); once more with `last` after the loop

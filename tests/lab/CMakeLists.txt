@@ -1,0 +1,12 @@
+# The network lab (tests/lab/lab.sh, issue 16): the real programs on ten network
+# namespaces joined by a bridge. Skipped (exit 77) where namespaces cannot be made.
+if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET imc-e2e-logcheck)
+  foreach(scenario multicast unicast rate)
+    add_test(NAME lab_${scenario}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lab.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
+                     $<TARGET_FILE:imc-e2e-logcheck>)
+    # Ten hosts' worth of processes each: one lab at a time.
+    set_tests_properties(lab_${scenario} PROPERTIES LABELS "e2e;lab" TIMEOUT 120 SKIP_RETURN_CODE 77
+                         RUN_SERIAL TRUE)
+  endforeach()
+endif()
