@@ -73,7 +73,7 @@ foreach(edge ${edges})
   set(from_layer ${layer_of_${from}})
   set(base_layer ${from_layer})
   set(is_test OFF)
-  if(NOT from_layer MATCHES "^tests/(support|e2e)$" AND from_layer MATCHES "^tests/(.+)$")
+  if(NOT from_layer MATCHES "^tests/(support|e2e|lab)$" AND from_layer MATCHES "^tests/(.+)$")
     set(base_layer ${CMAKE_MATCH_1})  # a test binary stands on the folder it tests
     set(is_test ON)
   endif()

@@ -86,6 +86,8 @@ imc_layer(bench/cgal       USES bench SYSTEM benchmark cgal)
 # protocol's libFuzzer targets (their own build, scripts/fuzz).
 imc_layer(tests/support    SYSTEM asio)
 imc_layer(tests/e2e        USES record replica render)
+# The network lab's fault proxy and its schedule (tests/lab/, issue 16).
+imc_layer(tests/lab        USES base SYSTEM asio)
 imc_layer(protocol/fuzz    USES protocol)
 
 # System header groups (regular expressions on the include's name).
@@ -113,7 +115,7 @@ set(IMC_MESH_SYSTEM_PREFIXES "^glm/")
 function(imc_layer_of path out_layer out_kind)
   get_filename_component(dir "${path}" DIRECTORY)
   set(kind source)
-  if(dir MATCHES "^tests/(support|e2e)(/|$)")
+  if(dir MATCHES "^tests/(support|e2e|lab)(/|$)")
     set(dir "tests/${CMAKE_MATCH_1}")
   elseif(dir MATCHES "^tests/(.+)$")
     set(dir "${CMAKE_MATCH_1}")

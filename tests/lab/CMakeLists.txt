@@ -10,3 +10,11 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
                          RUN_SERIAL TRUE)
   endforeach()
 endif()
+
+# The fault proxy (imc-faultproxy) and the unit tests of its schedule.
+if(TARGET imc_base AND IMC_HAVE_BOOST)
+  imc_program(imc-faultproxy SOURCES fault_proxy_main.cpp fault_schedule.cpp DEPS imc_base Boost::boost
+              Threads::Threads)
+  set_target_properties(imc-faultproxy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  imc_test(imc_lab_tests SOURCES fault_schedule_test.cpp fault_schedule.cpp DEPS imc_base)
+endif()
