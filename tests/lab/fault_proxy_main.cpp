@@ -57,7 +57,8 @@ struct Counts {
 // One direction of a TCP connection: read from `from`, release each chunk at the
 // model's time, write it to `to` in order.
 struct Direction {
-  Direction(asio::io_context& io, const Schedule& s, std::uint64_t seed) : model(s, seed), timer(io) {}
+  Direction(asio::io_context& io, const Schedule& s, std::uint64_t seed)
+      : model(s, seed), timer(io) {}
   LinkModel model;
   asio::steady_timer timer;
   std::deque<std::pair<std::int64_t, std::vector<std::uint8_t>>> queue;
@@ -69,16 +70,21 @@ struct Direction {
 
 class Connection : public std::enable_shared_from_this<Connection> {
  public:
-  Connection(asio::io_context& io, tcp::socket client, const Schedule& s, std::uint64_t seed, Counts& c)
-      : client_(std::move(client)), upstream_(io), up_(io, s, seed * 2 + 1), down_(io, s, seed * 2 + 2),
+  Connection(asio::io_context& io, tcp::socket client, const Schedule& s, std::uint64_t seed,
+             Counts& c)
+      : client_(std::move(client)),
+        upstream_(io),
+        up_(io, s, seed * 2 + 1),
+        down_(io, s, seed * 2 + 2),
         counts_(c) {}
 
   void start(const tcp::endpoint& upstream) {
-    upstream_.async_connect(upstream, [self = shared_from_this()](const boost::system::error_code& ec) {
-      if (ec) return self->close(false);
-      self->read(self->client_, self->upstream_, self->up_);
-      self->read(self->upstream_, self->client_, self->down_);
-    });
+    upstream_.async_connect(upstream,
+                            [self = shared_from_this()](const boost::system::error_code& ec) {
+                              if (ec) return self->close(false);
+                              self->read(self->client_, self->upstream_, self->up_);
+                              self->read(self->upstream_, self->client_, self->down_);
+                            });
   }
 
   // rst: both ends get a RST (SO_LINGER 0) instead of a FIN.
@@ -101,24 +107,25 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void read(tcp::socket& from, tcp::socket& to, Direction& d) {
     if (closed_ || d.reading || d.queued_bytes > kMaxQueued) return;
     d.reading = true;
-    from.async_read_some(asio::buffer(d.buffer), [self = shared_from_this(), &from, &to, &d](
-                                                       const boost::system::error_code& ec, std::size_t n) {
-      d.reading = false;
-      if (ec) return self->close(false);
-      ++self->counts_.chunks;
-      self->counts_.bytes += n;
-      const std::int64_t t = now_us();
-      std::vector<std::uint8_t> chunk(d.buffer.begin(), d.buffer.begin() + n);
-      if (const auto at = d.model.corrupt_at(t, n)) {
-        chunk[*at] = 0x01;
-        ++self->counts_.corrupted;
-      }
-      const std::int64_t due = d.model.stream(t, n);
-      d.queue.emplace_back(due, std::move(chunk));
-      d.queued_bytes += n;
-      self->pump(to, d);
-      self->read(from, to, d);
-    });
+    from.async_read_some(asio::buffer(d.buffer),
+                         [self = shared_from_this(), &from, &to, &d](
+                             const boost::system::error_code& ec, std::size_t n) {
+                           d.reading = false;
+                           if (ec) return self->close(false);
+                           ++self->counts_.chunks;
+                           self->counts_.bytes += n;
+                           const std::int64_t t = now_us();
+                           std::vector<std::uint8_t> chunk(d.buffer.begin(), d.buffer.begin() + n);
+                           if (const auto at = d.model.corrupt_at(t, n)) {
+                             chunk[*at] = 0x01;
+                             ++self->counts_.corrupted;
+                           }
+                           const std::int64_t due = d.model.stream(t, n);
+                           d.queue.emplace_back(due, std::move(chunk));
+                           d.queued_bytes += n;
+                           self->pump(to, d);
+                           self->read(from, to, d);
+                         });
   }
 
   void pump(tcp::socket& to, Direction& d) {
@@ -134,7 +141,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
                           d.queued_bytes -= n;
                           d.queue.pop_front();
                           self->pump(to, d);
-                          tcp::socket& from = &to == &self->client_ ? self->upstream_ : self->client_;
+                          tcp::socket& from =
+                              &to == &self->client_ ? self->upstream_ : self->client_;
                           self->read(from, to, d);
                         });
     });
@@ -148,9 +156,14 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
 class TcpProxy {
  public:
-  TcpProxy(asio::io_context& io, const tcp::endpoint& listen, tcp::endpoint upstream, const Schedule& s,
-           std::uint64_t seed, Counts& c)
-      : io_(io), acceptor_(io, listen), upstream_(std::move(upstream)), s_(s), seed_(seed), counts_(c),
+  TcpProxy(asio::io_context& io, const tcp::endpoint& listen, tcp::endpoint upstream,
+           const Schedule& s, std::uint64_t seed, Counts& c)
+      : io_(io),
+        acceptor_(io, listen),
+        upstream_(std::move(upstream)),
+        s_(s),
+        seed_(seed),
+        counts_(c),
         reset_timer_(io) {}
 
   std::uint16_t port() const { return acceptor_.local_endpoint().port(); }
@@ -165,7 +178,8 @@ class TcpProxy {
     acceptor_.async_accept([this](const boost::system::error_code& ec, tcp::socket socket) {
       if (ec) return;
       ++counts_.connections;
-      auto c = std::make_shared<Connection>(io_, std::move(socket), s_, seed_ + counts_.connections, counts_);
+      auto c = std::make_shared<Connection>(io_, std::move(socket), s_, seed_ + counts_.connections,
+                                            counts_);
       live_.remove_if([](const std::weak_ptr<Connection>& w) { return w.expired(); });
       live_.push_back(c);
       c->start(upstream_);
@@ -200,32 +214,33 @@ class TcpProxy {
 
 class UdpProxy {
  public:
-  UdpProxy(asio::io_context& io, const udp::endpoint& listen, udp::endpoint upstream, const Schedule& s,
-           std::uint64_t seed, Counts& c)
+  UdpProxy(asio::io_context& io, const udp::endpoint& listen, udp::endpoint upstream,
+           const Schedule& s, std::uint64_t seed, Counts& c)
       : io_(io), socket_(io, listen), upstream_(std::move(upstream)), model_(s, seed), counts_(c) {}
 
   std::uint16_t port() const { return socket_.local_endpoint().port(); }
 
   void start() {
-    socket_.async_receive_from(asio::buffer(buffer_), from_, [this](const boost::system::error_code& ec,
-                                                                    std::size_t n) {
-      if (ec) return;
-      ++counts_.datagrams;
-      auto bytes = std::make_shared<std::vector<std::uint8_t>>(buffer_.begin(), buffer_.begin() + n);
-      const auto times = model_.datagram(now_us(), n);
-      counts_.lost = model_.lost();
-      counts_.duplicated = model_.duplicated();
-      for (const std::int64_t t : times) {
-        auto timer = std::make_shared<asio::steady_timer>(io_, at_us(t));
-        timer->async_wait([this, timer, bytes](const boost::system::error_code& wec) {
-          if (wec) return;
-          boost::system::error_code ignored;
-          socket_.send_to(asio::buffer(*bytes), upstream_, 0, ignored);
-          if (!ignored) ++counts_.sent;
+    socket_.async_receive_from(
+        asio::buffer(buffer_), from_, [this](const boost::system::error_code& ec, std::size_t n) {
+          if (ec) return;
+          ++counts_.datagrams;
+          auto bytes =
+              std::make_shared<std::vector<std::uint8_t>>(buffer_.begin(), buffer_.begin() + n);
+          const auto times = model_.datagram(now_us(), n);
+          counts_.lost = model_.lost();
+          counts_.duplicated = model_.duplicated();
+          for (const std::int64_t t : times) {
+            auto timer = std::make_shared<asio::steady_timer>(io_, at_us(t));
+            timer->async_wait([this, timer, bytes](const boost::system::error_code& wec) {
+              if (wec) return;
+              boost::system::error_code ignored;
+              socket_.send_to(asio::buffer(*bytes), upstream_, 0, ignored);
+              if (!ignored) ++counts_.sent;
+            });
+          }
+          start();
         });
-      }
-      start();
-    });
   }
 
  private:
@@ -259,10 +274,11 @@ bool split_endpoint(const std::string& text, std::string& host, std::uint16_t& p
 }
 
 int usage(const std::string& why) {
-  std::fprintf(stderr,
-               "imc-faultproxy: %s\nusage: imc-faultproxy --tcp|--udp LISTEN_HOST:PORT=UPSTREAM_HOST:PORT "
-               "[--schedule FILE] [--fault \"FROM UNTIL KIND ARGS\"]... [--seed N] [--exit-after S]\n",
-               why.c_str());
+  std::fprintf(
+      stderr,
+      "imc-faultproxy: %s\nusage: imc-faultproxy --tcp|--udp LISTEN_HOST:PORT=UPSTREAM_HOST:PORT "
+      "[--schedule FILE] [--fault \"FROM UNTIL KIND ARGS\"]... [--seed N] [--exit-after S]\n",
+      why.c_str());
   return 2;
 }
 
@@ -275,7 +291,8 @@ int parse_flags(int argc, char** argv, Flags& f) {
     if (a == "--tcp" || a == "--udp") {
       f.mode = a.substr(2);
       const auto eq = v.find('=');
-      if (eq == std::string::npos || !split_endpoint(v.substr(0, eq), f.listen_host, f.listen_port) ||
+      if (eq == std::string::npos ||
+          !split_endpoint(v.substr(0, eq), f.listen_host, f.listen_port) ||
           !split_endpoint(v.substr(eq + 1), f.upstream_host, f.upstream_port))
         return usage("expected LISTEN_HOST:PORT=UPSTREAM_HOST:PORT, got '" + v + "'");
     } else if (a == "--schedule") {
@@ -308,36 +325,45 @@ int run(const Flags& f, const Schedule& schedule) {
   std::uint16_t port = 0;
   if (f.mode == "tcp") {
     tcp_proxy = std::make_unique<TcpProxy>(io, tcp::endpoint(listen_ip, f.listen_port),
-                                           tcp::endpoint(upstream_ip, f.upstream_port), schedule, f.seed, counts);
+                                           tcp::endpoint(upstream_ip, f.upstream_port), schedule,
+                                           f.seed, counts);
     tcp_proxy->start();
     port = tcp_proxy->port();
   } else {
     udp_proxy = std::make_unique<UdpProxy>(io, udp::endpoint(listen_ip, f.listen_port),
-                                           udp::endpoint(upstream_ip, f.upstream_port), schedule, f.seed, counts);
+                                           udp::endpoint(upstream_ip, f.upstream_port), schedule,
+                                           f.seed, counts);
     udp_proxy->start();
     port = udp_proxy->port();
   }
-  std::printf("imc-faultproxy: listening on %s:%u (%s)\n", f.listen_host.c_str(), unsigned{port}, f.mode.c_str());
+  std::printf("imc-faultproxy: listening on %s:%u (%s)\n", f.listen_host.c_str(), unsigned{port},
+              f.mode.c_str());
   std::fflush(stdout);
   asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&io](const boost::system::error_code&, int) { io.stop(); });
   asio::steady_timer exit_timer(io);
   if (f.exit_after_s > 0.0) {
-    exit_timer.expires_after(std::chrono::microseconds(static_cast<std::int64_t>(f.exit_after_s * 1e6)));
+    exit_timer.expires_after(
+        std::chrono::microseconds(static_cast<std::int64_t>(f.exit_after_s * 1e6)));
     exit_timer.async_wait([&io](const boost::system::error_code& ec) {
       if (!ec) io.stop();
     });
   }
   io.run();
   if (f.mode == "tcp")
-    std::printf("imc-faultproxy: tcp connections=%llu resets=%llu corrupted=%llu chunks=%llu bytes=%llu\n",
-                static_cast<unsigned long long>(counts.connections), static_cast<unsigned long long>(counts.resets),
-                static_cast<unsigned long long>(counts.corrupted),
-                static_cast<unsigned long long>(counts.chunks), static_cast<unsigned long long>(counts.bytes));
+    std::printf(
+        "imc-faultproxy: tcp connections=%llu resets=%llu corrupted=%llu chunks=%llu bytes=%llu\n",
+        static_cast<unsigned long long>(counts.connections),
+        static_cast<unsigned long long>(counts.resets),
+        static_cast<unsigned long long>(counts.corrupted),
+        static_cast<unsigned long long>(counts.chunks),
+        static_cast<unsigned long long>(counts.bytes));
   else
     std::printf("imc-faultproxy: udp datagrams=%llu lost=%llu duplicated=%llu sent=%llu\n",
-                static_cast<unsigned long long>(counts.datagrams), static_cast<unsigned long long>(counts.lost),
-                static_cast<unsigned long long>(counts.duplicated), static_cast<unsigned long long>(counts.sent));
+                static_cast<unsigned long long>(counts.datagrams),
+                static_cast<unsigned long long>(counts.lost),
+                static_cast<unsigned long long>(counts.duplicated),
+                static_cast<unsigned long long>(counts.sent));
   return 0;
 }
 

@@ -43,7 +43,8 @@ std::optional<std::uint64_t> rate_bits(const std::string& r) {
     const char* suffix;
     std::uint64_t scale;
   };
-  for (const Unit u : {Unit{"gbit", 1000000000ull}, Unit{"mbit", 1000000ull}, Unit{"kbit", 1000ull}}) {
+  for (const Unit u :
+       {Unit{"gbit", 1000000000ull}, Unit{"mbit", 1000000ull}, Unit{"kbit", 1000ull}}) {
     const std::string suffix = u.suffix;
     if (r.size() <= suffix.size() || r.compare(r.size() - suffix.size(), suffix.size(), suffix))
       continue;
@@ -127,7 +128,8 @@ base::Result<Schedule> parse_schedule(std::string_view text, const std::string& 
     f.from_us = *from;
     if (w[1] != "-") {
       const auto until = seconds_us(w[1]);
-      if (!until) return line_error(name, number, "UNTIL: seconds or - expected, got '" + w[1] + "'");
+      if (!until)
+        return line_error(name, number, "UNTIL: seconds or - expected, got '" + w[1] + "'");
       if (*until <= f.from_us) return line_error(name, number, "UNTIL is not after FROM");
       f.until_us = *until;
     }
@@ -152,12 +154,23 @@ Active active_at(const Schedule& s, std::int64_t t) {
           a.jitter_us = f.jitter_us;
         }
         break;
-      case FaultKind::loss: a.loss_ppm = std::max(a.loss_ppm, f.ppm); break;
-      case FaultKind::duplicate: a.dup_ppm = std::max(a.dup_ppm, f.ppm); break;
-      case FaultKind::corrupt: a.corrupt_ppm = std::max(a.corrupt_ppm, f.ppm); break;
-      case FaultKind::stall: a.stalled = true; break;
-      case FaultKind::partition: a.partitioned = true; break;
-      case FaultKind::reset: break;
+      case FaultKind::loss:
+        a.loss_ppm = std::max(a.loss_ppm, f.ppm);
+        break;
+      case FaultKind::duplicate:
+        a.dup_ppm = std::max(a.dup_ppm, f.ppm);
+        break;
+      case FaultKind::corrupt:
+        a.corrupt_ppm = std::max(a.corrupt_ppm, f.ppm);
+        break;
+      case FaultKind::stall:
+        a.stalled = true;
+        break;
+      case FaultKind::partition:
+        a.partitioned = true;
+        break;
+      case FaultKind::reset:
+        break;
       case FaultKind::rate:
         if (a.bits_per_s == 0 || f.bits_per_s < a.bits_per_s) a.bits_per_s = f.bits_per_s;
         break;
@@ -199,8 +212,8 @@ std::int64_t LinkModel::delayed(std::int64_t t, const Active& a) {
 std::int64_t LinkModel::serialised(std::int64_t due, std::size_t bytes, const Active& a) {
   if (a.bits_per_s == 0) return due;
   const std::int64_t start = std::max(due, link_free_us_);
-  const auto tx = static_cast<std::int64_t>((static_cast<std::uint64_t>(bytes) * 8ull * 1000000ull) /
-                                            a.bits_per_s);
+  const auto tx = static_cast<std::int64_t>(
+      (static_cast<std::uint64_t>(bytes) * 8ull * 1000000ull) / a.bits_per_s);
   link_free_us_ = start + tx;
   return link_free_us_;
 }

@@ -31,7 +31,16 @@ namespace imc::lab {
 
 inline constexpr std::int64_t kForever = std::numeric_limits<std::int64_t>::max();
 
-enum class FaultKind : std::uint8_t { delay, loss, duplicate, stall, partition, reset, rate, corrupt };
+enum class FaultKind : std::uint8_t {
+  delay,
+  loss,
+  duplicate,
+  stall,
+  partition,
+  reset,
+  rate,
+  corrupt
+};
 
 struct Fault {
   FaultKind kind = FaultKind::delay;
@@ -39,8 +48,8 @@ struct Fault {
   std::int64_t until_us = kForever;
   std::int64_t delay_us = 0;
   std::int64_t jitter_us = 0;
-  std::uint32_t ppm = 0;          // loss, dup: parts per million
-  std::uint64_t bits_per_s = 0;   // rate
+  std::uint32_t ppm = 0;         // loss, dup: parts per million
+  std::uint64_t bits_per_s = 0;  // rate
   bool operator==(const Fault&) const = default;
 };
 

@@ -55,13 +55,14 @@ TEST_CASE("a bad schedule line is named with its line and what is wrong") {
 }
 
 TEST_CASE("faults are in force from FROM up to, not including, UNTIL") {
-  const Schedule s = parse("1 3 partition\n2 - loss 1\n2 - loss 10\n0 - rate 1gbit\n0 - rate 100mbit\n");
+  const Schedule s =
+      parse("1 3 partition\n2 - loss 1\n2 - loss 10\n0 - rate 1gbit\n0 - rate 100mbit\n");
   CHECK_FALSE(active_at(s, 999999).partitioned);
   CHECK(active_at(s, 1000000).partitioned);
   CHECK_FALSE(active_at(s, 3000000).partitioned);
   CHECK(active_at(s, 1999999).loss_ppm == 0);
-  CHECK(active_at(s, 2000000).loss_ppm == 100000);   // the larger of the two
-  CHECK(active_at(s, 0).bits_per_s == 100000000);    // the lower rate
+  CHECK(active_at(s, 2000000).loss_ppm == 100000);  // the larger of the two
+  CHECK(active_at(s, 0).bits_per_s == 100000000);   // the lower rate
 }
 
 TEST_CASE("stalls and partitions hold the link until the last one ends; resets come in order") {

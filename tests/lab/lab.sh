@@ -4,17 +4,26 @@
 # bridge, addresses 192.0.2.0/24 that exist only inside the namespaces), from a config
 # generated with those addresses, and the session must end with nine identical `final`
 # lines equal to the in-process application of the master's command log.
-#   lab.sh SCENARIO BIN_DIR LOGCHECK
+#   lab.sh SCENARIO BIN_DIR LOGCHECK [FAULTPROXY]
 # Scenarios (tests/lab/CMakeLists.txt registers each as a ctest):
 #   multicast  the sync buffer to a multicast group across the bridge (thesis §3.6.2.2)
 #   unicast    the sync buffer to the eight replicas' addresses ([network] sync_unicast)
 #   rate       multicast, every link limited to LAB_RATE (default 100mbit) by tc tbf
+# and the faults (issue 16), each ending in the same nine identical lines; `figure:`
+# lines give what was measured:
+#   kill       replica 3 SIGKILLed mid-session, restarted: its rejoin time
+#   stop       replica 5 SIGSTOPped for 5 s, continued
+#   link       replica 2 through imc-faultproxy: 50 +- 20 ms, partitioned 4 s..14 s
+#   loss       sync buffer (unicast) with 1 % loss to replica 0, 10 % to replica 1
+#   tracking   the tracking server killed, back after 5 s: the master's reconnect time
+#   garbage    30 % of the tracking link's chunks garbled for 5 s: counted, skipped, logged
 # Exits 77 (ctest: skipped) with the reason where namespaces cannot be made. Every
 # process started is stopped by its pid and every namespace deleted on every exit path.
 set -u
 SCENARIO=$1
 BIN=$2
 LOGCHECK=$3
+FAULTPROXY=${4:-$(dirname "$LOGCHECK")/imc-faultproxy}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 # shellcheck source=../../scripts/lib/processes.sh
@@ -74,13 +83,17 @@ write_config() {
     fail "could not write the lab's config from config/default.toml"
 }
 
-start_tracksim() {  # start_tracksim SECONDS: serves [tracking] server of lab.toml
-  lab_exec track "$BIN/imc-tracksim" --config "$WORK/lab.toml" --script "$SESSION" --exit-after "$1" \
-    --from-first-request >"$WORK/tracksim.out" 2>"$WORK/tracksim.err" &
+start_tracksim() { start_tracksim_at 7700 "$1"; }  # on [tracking] server of lab.toml
+
+TRACKSIM_STARTS=0
+start_tracksim_at() {  # start_tracksim_at PORT SECONDS
+  TRACKSIM_STARTS=$((TRACKSIM_STARTS + 1))
+  lab_exec track "$BIN/imc-tracksim" --config "$WORK/lab.toml" --bind "${LAB_ADDR[track]}" --port "$1" \
+    --script "$SESSION" --exit-after "$2" --from-first-request >>"$WORK/tracksim.out" 2>>"$WORK/tracksim.err" &
   TRACKSIM_PID=$!
   proc_track "$TRACKSIM_PID"
-  wait_for_line "$WORK/tracksim.out" "listening on ${LAB_ADDR[track]}:7700" 30 "$TRACKSIM_PID" ||
-    fail "imc-tracksim did not listen on ${LAB_ADDR[track]}:7700"
+  wait_for_nth_line "$WORK/tracksim.out" "listening on ${LAB_ADDR[track]}:$1" "$TRACKSIM_STARTS" 30 "$TRACKSIM_PID" ||
+    fail "imc-tracksim did not listen on ${LAB_ADDR[track]}:$1"
 }
 
 start_master() {  # start_master SECONDS [extra options...]: listens on [network] master_listen
@@ -94,12 +107,12 @@ start_master() {  # start_master SECONDS [extra options...]: listens on [network
     fail "imc-master did not listen on ${LAB_ADDR[master]}:7000"
 }
 
-# start_replica INDEX SYNC_HOST [extra options...]: connects to [network] master_listen.
+# start_replica INDEX SYNC_HOST:PORT [extra options...]: connects to [network] master_listen.
 start_replica() {
   local i=$1 sync=$2 view=${SCREENS[$1]}
   shift 2
   lab_exec "r$i" "$BIN/imc-replica" --config "$WORK/lab.toml" --headless --screen "${view%%:*}" \
-    --eye "${view##*:}" --sync "$sync:$SYNC_PORT" --json --exit-after 120 "$@" \
+    --eye "${view##*:}" --sync "$sync" --json --exit-after 120 "$@" \
     >"$WORK/replica$i.out" 2>>"$WORK/replica$i.err" &
   REPLICA_PID[i]=$!
   proc_track "$!"
@@ -142,27 +155,197 @@ check_identical() {
   echo "identical: $unique (master + 8 replicas on 10 hosts + in-process log)"
 }
 
-# The session: the master starts its tracking input once all eight joined, runs SECONDS.
-# Each replica must take the sync buffer (>= MIN_SYNC datagrams) from its own host.
-run_session() {  # run_session MODE SECONDS MIN_SYNC
-  local mode=$1 seconds=$2 min_sync=$3 i sync
+# start_cluster MODE SECONDS: tracksim, the master (its tracking input starts once all
+# eight joined) and the eight replicas, replica i with the options in REPLICA_EXTRA[i].
+declare -a REPLICA_EXTRA REPLICA_SYNC
+start_cluster() {
+  local mode=$1 seconds=$2 i sync
   write_config "$mode"
   start_tracksim 60
   start_master "$seconds"
   for i in "${ALL[@]}"; do
-    sync=$LAB_GROUP
-    [ "$mode" = multicast ] || sync=${LAB_ADDR[r$i]}
-    start_replica "$i" "$sync"
+    sync=$LAB_GROUP:$SYNC_PORT
+    [ "$mode" = multicast ] || sync=${LAB_ADDR[r$i]}:$SYNC_PORT
+    sync=${REPLICA_SYNC[i]:-$sync}
+    # shellcheck disable=SC2086  # REPLICA_EXTRA[i] is a list of options
+    start_replica "$i" "$sync" ${REPLICA_EXTRA[i]:-}
   done
+}
+
+wait_started() {
+  wait_for_line "$WORK/master.err" '8 replica\(s\) admitted; starting the tracking' 60 "$MASTER_PID" ||
+    fail "the eight replicas never all joined"
+}
+
+# The end of every session: nine identical final lines, no command rejected, and each
+# replica (but those in SYNC_EXEMPT) took >= MIN_SYNC sync buffers from its own host.
+check_session() {  # check_session MODE MIN_SYNC
+  local mode=$1 min_sync=$2 i
   finish
   check_identical
   for i in "${ALL[@]}"; do
     [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
-    json_at_least "$WORK/replica$i.out" sync_accepted "$min_sync"
+    [[ " ${SYNC_EXEMPT:-} " == *" $i "* ]] || json_at_least "$WORK/replica$i.out" sync_accepted "$min_sync"
   done
-  [ "$(json_field "$WORK/master.out" admitted)" = 8 ] || fail "the master admitted $(json_field "$WORK/master.out" admitted), not 8"
   echo "sync buffer ($mode): master sent $(json_field "$WORK/master.out" sync_sent); replicas accepted" \
     "$(for i in "${ALL[@]}"; do printf '%s ' "$(json_field "$WORK/replica$i.out" sync_accepted)"; done)"
+}
+
+run_session() {  # run_session MODE SECONDS MIN_SYNC
+  start_cluster "$1" "$2"
+  check_session "$1" "$3"
+  [ "$(json_field "$WORK/master.out" admitted)" = 8 ] || fail "the master admitted $(json_field "$WORK/master.out" admitted), not 8"
+}
+
+now_ms() { echo $((${EPOCHREALTIME/./} / 1000)); }
+
+# wait_rejoined INDEX SECONDS: the replica's latest start restored a snapshot.
+wait_rejoined() {
+  wait_for_nth_line "$WORK/replica$1.err" 'snapshot restored at seq [0-9]+' "${REPLICA_STARTS[$1]}" "$2" \
+    "${REPLICA_PID[$1]}" || fail "replica $1 did not rejoin"
+}
+
+client_of() {  # client_of INDEX: the replica's client number at the master (its last admission)
+  grep -E 'admitted as client [0-9]+' "$WORK/replica$1.err" | tail -n 1 | sed -nE 's/.*admitted as client ([0-9]+).*/\1/p'
+}
+
+# kill: replica 3 is killed (SIGKILL) mid-session and started again; it rejoins by a
+# snapshot. Figure: the time from its new start to its snapshot restored.
+scenario_kill() {
+  local client t0 t1
+  start_cluster multicast 16
+  wait_started
+  wait_for_nth_line "$WORK/replica3.err" 'snapshot restored at seq [0-9]+' 1 30 "${REPLICA_PID[3]}" || fail "replica 3 never joined"
+  client=$(client_of 3)
+  sleep 2  # into the session's edits
+  kill -KILL "${REPLICA_PID[3]}"
+  wait "${REPLICA_PID[3]}" 2>/dev/null
+  wait_for_line "$WORK/master.err" "client $client: offline: " 20 "$MASTER_PID" || fail "the master never saw replica 3 go"
+  t0=$(now_ms)
+  start_replica 3 "$LAB_GROUP:$SYNC_PORT"
+  wait_rejoined 3 30
+  t1=$(now_ms)
+  echo "figure: kill: replica 3 rejoined $((t1 - t0)) ms after its restart ($LINE)"
+  SYNC_EXEMPT="3" check_session multicast 100
+  json_at_least "$WORK/replica3.out" applied 2
+}
+
+# stop: replica 5 is stopped (SIGSTOP) for 5 s and continued. It is dropped (stuck) or
+# catches up from its socket; either way it ends identical.
+scenario_stop() {
+  local client t0 t1 dropped=no
+  start_cluster multicast 16
+  wait_started
+  sleep 2
+  client=$(client_of 5)
+  kill -STOP "${REPLICA_PID[5]}"
+  sleep 5
+  kill -CONT "${REPLICA_PID[5]}"
+  t0=$(now_ms)
+  if grep -q "client $client: offline: " "$WORK/master.err"; then
+    dropped=yes
+    wait_for_nth_line "$WORK/replica5.err" 'snapshot restored at seq [0-9]+' 2 30 "${REPLICA_PID[5]}" || fail "replica 5 did not rejoin"
+    t1=$(now_ms)
+    echo "figure: stop: replica 5 dropped ($(grep -m1 "client $client: offline: " "$WORK/master.err" | sed 's/.*offline: //')), rejoined $((t1 - t0)) ms after SIGCONT"
+  else
+    echo "figure: stop: replica 5 not dropped, it caught up from its socket"
+  fi
+  SYNC_EXEMPT="5" check_session multicast 100
+  echo "stop: dropped=$dropped"
+}
+
+# start_proxy NAME HOST MODE LISTEN UPSTREAM SCHEDULE...: imc-faultproxy in HOST's namespace.
+start_proxy() {
+  local name=$1 host=$2 mode=$3 listen=$4 upstream=$5
+  shift 5
+  local args=() f
+  for f in "$@"; do args+=(--fault "$f"); done
+  lab_exec "$host" "$FAULTPROXY" "--$mode" "$listen=$upstream" --seed 16 "${args[@]}" \
+    >"$WORK/$name.out" 2>"$WORK/$name.err" &
+  proc_track "$!"
+  PROXY_PID[$name]=$!
+  wait_for_line "$WORK/$name.out" 'listening on ' 20 "$!" || fail "imc-faultproxy $name did not start"
+}
+declare -A PROXY_PID
+
+stop_proxy() {  # stop_proxy NAME: SIGTERM; PROXY_LINE = its counts line (call it directly)
+  kill -TERM "${PROXY_PID[$1]}"
+  wait_pid "${PROXY_PID[$1]}" 10 "imc-faultproxy $1" || fail "imc-faultproxy $1 did not exit cleanly"
+  PROXY_LINE=$(tail -n 1 "$WORK/$1.out")
+}
+
+# link: replica 2 reaches the master through imc-faultproxy (in the master's namespace):
+# 50 ms +- 20 ms each way from the start, and partitioned from 4 s to 14 s.
+scenario_link() {
+  local m=${LAB_ADDR[master]}
+  start_proxy link master tcp "$m:7100" "$m:7000" "0 - delay 50 20" "4 14 partition"
+  REPLICA_EXTRA[2]="--master $m:7100"
+  start_cluster multicast 22
+  wait_started
+  SYNC_EXEMPT="" check_session multicast 100
+  stop_proxy link
+  echo "figure: link: $PROXY_LINE"
+}
+
+# loss: the sync buffer by unicast; replica 0's datagrams go through imc-faultproxy with
+# 1 % loss, replica 1's with 10 % (each proxy in the replica's namespace, on its address,
+# to the replica on 127.0.0.1).
+scenario_loss() {
+  local i
+  for i in 0 1; do
+    REPLICA_SYNC[i]="127.0.0.1:7002"
+  done
+  start_proxy loss1 r0 udp "${LAB_ADDR[r0]}:$SYNC_PORT" "127.0.0.1:7002" "0 - loss 1"
+  start_proxy loss10 r1 udp "${LAB_ADDR[r1]}:$SYNC_PORT" "127.0.0.1:7002" "0 - loss 10"
+  start_cluster unicast 14
+  wait_started
+  check_session unicast 100
+  stop_proxy loss1
+  echo "figure: loss 1 %: $PROXY_LINE"
+  stop_proxy loss10
+  echo "figure: loss 10 %: $PROXY_LINE"
+}
+
+# tracking: the tracking server is killed mid-session and started again 5 s later; the
+# master keeps the last pose, reconnects by itself, and the session ends identical.
+scenario_tracking() {
+  start_cluster multicast 24  # the master's reconnect backoff may reach 6.4 s
+  wait_started
+  sleep 3
+  kill -KILL "$TRACKSIM_PID"
+  wait "$TRACKSIM_PID" 2>/dev/null
+  wait_for_line "$WORK/master.err" 'tracking: server closed the connection' 10 "$MASTER_PID" ||
+    fail "the master did not see the tracking server go"
+  sleep 5
+  local t0 t1
+  start_tracksim 60
+  t0=$(now_ms)
+  wait_for_nth_line "$WORK/master.err" 'tracking: connected' 2 20 "$MASTER_PID" || fail "the master did not reconnect"
+  t1=$(now_ms)
+  check_session multicast 100
+  json_at_least "$WORK/master.out" tracking_connections 2
+  echo "figure: tracking: gone 5 s; the master reconnected $((t1 - t0)) ms after the server's restart;" \
+    "connections=$(json_field "$WORK/master.out" tracking_connections) replies=$(json_field "$WORK/master.out" tracking_replies)" \
+    "timeouts=$(json_field "$WORK/master.out" tracking_timeouts)"
+}
+
+# garbage: the master's tracking link goes through imc-faultproxy, which garbles 30 % of
+# the chunks from 3 s to 8 s: the master counts the malformed replies and skips them.
+scenario_garbage() {
+  local t=${LAB_ADDR[track]}
+  start_proxy garbage track tcp "$t:7701" "$t:7700" "3 8 corrupt 30"
+  write_config multicast
+  sed -i "s|^server = .*|server = \"$t:7701\"|" "$WORK/lab.toml"
+  start_tracksim_at 7700 60
+  start_master 16
+  for i in "${ALL[@]}"; do start_replica "$i" "$LAB_GROUP:$SYNC_PORT"; done
+  wait_started
+  check_session multicast 100
+  json_at_least "$WORK/master.out" tracking_malformed 1
+  stop_proxy garbage
+  echo "figure: garbage: malformed=$(json_field "$WORK/master.out" tracking_malformed)" \
+    "timeouts=$(json_field "$WORK/master.out" tracking_timeouts) $PROXY_LINE"
+  grep -m 2 -iE "malformed" "$WORK/master.err" || true
 }
 
 lab_up || fail "could not make the lab's namespaces"
@@ -175,6 +358,7 @@ case "$SCENARIO" in
     echo "every link limited to ${LAB_RATE:-100mbit} (tc tbf)"
     run_session multicast 14 100
     ;;
+  kill | stop | link | loss | tracking | garbage) "scenario_$SCENARIO" ;;
   *) fail "unknown scenario '$SCENARIO'" ;;
 esac
 LAB_PASSED=1
