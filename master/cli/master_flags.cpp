@@ -58,6 +58,10 @@ void add_window_flags(CLI::App& cli, MasterFlags& f) {
   cli.add_flag("--no-joystick-prompt", f.no_joystick_prompt,
                "adopt a joystick without the info screen's 'press a button' wait");
   auto* test = cli.add_option_group("test-only", "for the end-to-end tests");
+  test->add_option("--test-sphere", f.test_sphere_faces,
+                   "start the session with a blob sphere of about this many faces (the lab's "
+                   "resync figures)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{2000000}));
   test->add_option("--test-joystick", f.test_joystick,
                    "joystick states per frame from FILE instead of GLFW's joysticks");
   test->add_option("--test-keys", f.test_keys,
@@ -105,6 +109,21 @@ base::Result<config::Endpoint> endpoint(const std::string& text, const config::E
   return *e;
 }
 
+// --test-sphere: the session starts on a blob sphere of about `faces` faces (20 n^2, as
+// bench/engine_fixtures.h sphere()), for the lab's resync figures (tests/lab/lab.sh).
+void add_test_sphere(net::LiveMasterOptions& o, std::int64_t faces) {
+  double n = 1;
+  while (20.0 * n * n < static_cast<double>(faces)) n += 1;
+  o.start_commands.emplace_back(
+      protocol::SetQuality{.edge_length_m = static_cast<float>(0.3 * 1.2 / n)});
+  protocol::Create c;
+  c.kind = protocol::ModellerKind::blob;
+  c.shape = protocol::BlobShape::sphere;
+  c.centre = {0, 1.1f, -0.3f};
+  c.size_m = 0.3f;
+  o.start_commands.emplace_back(std::move(c));
+}
+
 }  // namespace
 
 void add_master_flags(CLI::App& cli, MasterFlags& f) {
@@ -141,6 +160,7 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
     o.start_commands.emplace_back(
         protocol::SetUndoLimits{.max_edits = undo.max_edits, .max_bytes = undo.max_bytes});
   }
+  if (f.test_sphere_faces > 0) add_test_sphere(o, f.test_sphere_faces);
   if (!f.no_sync) {
     if (f.sync.empty()) {
       o.sync_targets.push_back({config.sync_udp.host, config.sync_udp.port});

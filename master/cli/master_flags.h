@@ -39,6 +39,7 @@ struct MasterFlags {
   double window_scale = 0.0;  // 0: [render] window_scale
   // The end-to-end tests' input (master/gui/test_hooks.h).
   std::string test_joystick, test_keys, test_gui;
+  std::int64_t test_sphere_faces = 0;  // tests/lab resync: start with a sphere of ~N faces
 };
 
 void add_master_flags(CLI::App& cli, MasterFlags& f);

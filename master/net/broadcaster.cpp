@@ -137,7 +137,8 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
     if (!server_.send(id, bytes)) return;  // over the bound: the server dropped the client
     ++stats_.snapshots_sent;
     if (entry) ++entry->snapshots_sent;
-    log(who + ": snapshot sent (replica at seq " + std::to_string(req.last_applied_seq) + ")");
+    log(who + ": snapshot sent (replica at seq " + std::to_string(req.last_applied_seq) + ", " +
+        std::to_string(bytes->size()) + " bytes)");
     return;
   }
   if (const auto* status = std::get_if<protocol::ReplicaStatus>(&command)) {

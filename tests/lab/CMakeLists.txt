@@ -11,11 +11,12 @@ endif()
 if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET imc-e2e-logcheck
    AND TARGET imc-faultproxy)
   # The short faults run by default (~90 s together); IMC_LAB_LONG=ON adds the 10 s
-  # partition, the tracking server gone for 5 s, unicast sync and the tc tbf rate.
+  # partition, the tracking server gone for 5 s, unicast sync, the tc tbf rate and the
+  # 320k-face resync over 1 Gbit/s and 100 Mbit/s (LAB_FACES, LAB_RESYNC_RATES).
   option(IMC_LAB_LONG "the network lab's longer variants too (unicast sync, tc tbf rate)" OFF)
   set(lab_scenarios multicast kill stop loss garbage)
   if(IMC_LAB_LONG)
-    list(APPEND lab_scenarios link tracking unicast rate)
+    list(APPEND lab_scenarios link tracking unicast rate resync)
   endif()
   foreach(scenario ${lab_scenarios})
     add_test(NAME lab_${scenario}

@@ -17,6 +17,7 @@
 #   loss       sync buffer (unicast) with 1 % loss to replica 0, 10 % to replica 1
 #   tracking   the tracking server killed, back after 5 s: the master's reconnect time
 #   garbage    30 % of the tracking link's chunks garbled for 5 s: counted, skipped, logged
+#   resync     replica 3 rejoins a 320k-face scene unlimited, over 1 Gbit/s and 100 Mbit/s
 # Exits 77 (ctest: skipped) with the reason where namespaces cannot be made. Every
 # process started is stopped by its pid and every namespace deleted on every exit path.
 set -u
@@ -155,14 +156,14 @@ check_identical() {
   echo "identical: $unique (master + 8 replicas on 10 hosts + in-process log)"
 }
 
-# start_cluster MODE SECONDS: tracksim, the master (its tracking input starts once all
+# start_cluster MODE SECONDS [master options...]: tracksim, the master (its tracking input starts once all
 # eight joined) and the eight replicas, replica i with the options in REPLICA_EXTRA[i].
 declare -a REPLICA_EXTRA REPLICA_SYNC
 start_cluster() {
   local mode=$1 seconds=$2 i sync
   write_config "$mode"
   start_tracksim 60
-  start_master "$seconds"
+  start_master "$seconds" "${@:3}"
   for i in "${ALL[@]}"; do
     sync=$LAB_GROUP:$SYNC_PORT
     [ "$mode" = multicast ] || sync=${LAB_ADDR[r$i]}:$SYNC_PORT
@@ -199,10 +200,36 @@ run_session() {  # run_session MODE SECONDS MIN_SYNC
 
 now_ms() { echo $((${EPOCHREALTIME/./} / 1000)); }
 
-# wait_rejoined INDEX SECONDS: the replica's latest start restored a snapshot.
+# restored_count INDEX: how many snapshots the replica restored so far (all its starts).
+restored_count() { grep -cE 'snapshot restored at seq [0-9]+' "$WORK/replica$1.err"; }
+
+# wait_rejoined INDEX BEFORE SECONDS: the replica restored its snapshot number BEFORE+1.
 wait_rejoined() {
-  wait_for_nth_line "$WORK/replica$1.err" 'snapshot restored at seq [0-9]+' "${REPLICA_STARTS[$1]}" "$2" \
+  wait_for_nth_line "$WORK/replica$1.err" 'snapshot restored at seq [0-9]+' "$(($2 + 1))" "$3" \
     "${REPLICA_PID[$1]}" || fail "replica $1 did not rejoin"
+}
+
+# wait_all_restored SECONDS: every replica restored its first snapshot (joined).
+wait_all_restored() {
+  local i
+  for i in "${ALL[@]}"; do
+    wait_for_line "$WORK/replica$i.err" 'snapshot restored at seq [0-9]+' "$1" "${REPLICA_PID[i]}" || fail "replica $i never joined"
+  done
+}
+
+# log_ms_between INDEX FIRST SECOND: ms between the replica's last log lines matching
+# FIRST and SECOND, from their [HH:MM:SS.mmm] stamps.
+log_ms_between() {
+  local a b
+  a=$(grep -E "$2" "$WORK/replica$1.err" | tail -n 1 | sed -nE 's/^\[([0-9]+):([0-9]+):([0-9]+)\.([0-9]+)\].*/\1 \2 \3 \4/p')
+  b=$(grep -E "$3" "$WORK/replica$1.err" | tail -n 1 | sed -nE 's/^\[([0-9]+):([0-9]+):([0-9]+)\.([0-9]+)\].*/\1 \2 \3 \4/p')
+  [ -n "$a" ] && [ -n "$b" ] || {
+    echo "?"
+    return
+  }
+  read -r ah am as ams <<<"$a"
+  read -r bh bm bs bms <<<"$b"
+  echo $(((10#$bh * 3600000 + 10#$bm * 60000 + 10#$bs * 1000 + 10#$bms) - (10#$ah * 3600000 + 10#$am * 60000 + 10#$as * 1000 + 10#$ams)))
 }
 
 client_of() {  # client_of INDEX: the replica's client number at the master (its last admission)
@@ -212,18 +239,19 @@ client_of() {  # client_of INDEX: the replica's client number at the master (its
 # kill: replica 3 is killed (SIGKILL) mid-session and started again; it rejoins by a
 # snapshot. Figure: the time from its new start to its snapshot restored.
 scenario_kill() {
-  local client t0 t1
+  local client t0 t1 before
   start_cluster multicast 16
   wait_started
-  wait_for_nth_line "$WORK/replica3.err" 'snapshot restored at seq [0-9]+' 1 30 "${REPLICA_PID[3]}" || fail "replica 3 never joined"
+  wait_all_restored 30
   client=$(client_of 3)
   sleep 2  # into the session's edits
   kill -KILL "${REPLICA_PID[3]}"
   wait "${REPLICA_PID[3]}" 2>/dev/null
   wait_for_line "$WORK/master.err" "client $client: offline: " 20 "$MASTER_PID" || fail "the master never saw replica 3 go"
+  before=$(restored_count 3)
   t0=$(now_ms)
   start_replica 3 "$LAB_GROUP:$SYNC_PORT"
-  wait_rejoined 3 30
+  wait_rejoined 3 "$before" 30
   t1=$(now_ms)
   echo "figure: kill: replica 3 rejoined $((t1 - t0)) ms after its restart ($LINE)"
   SYNC_EXEMPT="3" check_session multicast 100
@@ -236,6 +264,7 @@ scenario_stop() {
   local client t0 t1 dropped=no
   start_cluster multicast 16
   wait_started
+  wait_all_restored 30
   sleep 2
   client=$(client_of 5)
   kill -STOP "${REPLICA_PID[5]}"
@@ -244,7 +273,7 @@ scenario_stop() {
   t0=$(now_ms)
   if grep -q "client $client: offline: " "$WORK/master.err"; then
     dropped=yes
-    wait_for_nth_line "$WORK/replica5.err" 'snapshot restored at seq [0-9]+' 2 30 "${REPLICA_PID[5]}" || fail "replica 5 did not rejoin"
+    wait_rejoined 5 1 30
     t1=$(now_ms)
     echo "figure: stop: replica 5 dropped ($(grep -m1 "client $client: offline: " "$WORK/master.err" | sed 's/.*offline: //')), rejoined $((t1 - t0)) ms after SIGCONT"
   else
@@ -348,6 +377,35 @@ scenario_garbage() {
   grep -m 2 -iE "malformed" "$WORK/master.err" || true
 }
 
+# resync: a still session on a sphere of LAB_FACES faces (default 320000); replica 3's
+# link is limited to each of LAB_RESYNC_RATES (default "1gbit 100mbit") by tc tbf, and
+# replica 3 is killed and restarted under each: the time from its new start to its
+# snapshot restored (connect, HELLO, the snapshot over the limited link, restore).
+scenario_resync() {
+  local faces=${LAB_FACES:-320000} rate t0 t1 client before
+  SESSION=$ROOT/tests/e2e/still.track
+  start_cluster multicast 0 --test-sphere "$faces"
+  wait_started
+  wait_all_restored 60
+  for rate in ${LAB_RESYNC_RATES:-none 1gbit 100mbit}; do
+    [ "$rate" = none ] || lab_rate r3 "$rate" || fail "tc tbf on r3"
+    client=$(client_of 3)
+    kill -KILL "${REPLICA_PID[3]}"
+    wait "${REPLICA_PID[3]}" 2>/dev/null
+    wait_for_line "$WORK/master.err" "client $client: offline: " 20 "$MASTER_PID" || fail "the master never saw replica 3 go"
+    before=$(restored_count 3)
+    t0=$(now_ms)
+    start_replica 3 "$LAB_GROUP:$SYNC_PORT"
+    wait_rejoined 3 "$before" 60
+    t1=$(now_ms)
+    echo "figure: resync: $faces-face sphere, replica 3's link at $rate: rejoined $((t1 - t0)) ms after its" \
+      "restart, $(log_ms_between 3 'admitted as client' 'snapshot restored') ms from admitted to restored;" \
+      "$(grep 'snapshot sent' "$WORK/master.err" | tail -n 1 | sed -E 's/.*, ([0-9]+) bytes\)/\1/') bytes"
+  done
+  kill -TERM "$MASTER_PID"
+  SYNC_EXEMPT="3" check_session multicast 10
+}
+
 lab_up || fail "could not make the lab's namespaces"
 echo "lab: ${#LAB_MADE[@]} namespaces ($LAB_PREFIX-*), bridge br0, hosts ${LAB_NET}.0/24"
 case "$SCENARIO" in
@@ -358,7 +416,7 @@ case "$SCENARIO" in
     echo "every link limited to ${LAB_RATE:-100mbit} (tc tbf)"
     run_session multicast 14 100
     ;;
-  kill | stop | link | loss | tracking | garbage) "scenario_$SCENARIO" ;;
+  kill | stop | link | loss | tracking | garbage | resync) "scenario_$SCENARIO" ;;
   *) fail "unknown scenario '$SCENARIO'" ;;
 esac
 LAB_PASSED=1
