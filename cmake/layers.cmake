@@ -18,6 +18,7 @@
 #   gl     GL, GLFW, epoxy, ImGui, OpenAL, stb       asio   Boost (Asio)
 #   log    spdlog, fmt                               cli11  CLI11 (programs and app/)
 #   toml   toml++ (config/)                          zlib   zlib
+#   sodium libsodium (protocol/net: the session key)
 # Tests (tests/<folder>/) use what <folder> uses plus doctest, tests/support/ and the
 # fixture headers of the test folders of their closure; bench/ has its own entry.
 
@@ -53,7 +54,7 @@ imc_layer(app              USES config SYSTEM cli11 log)
 imc_layer(mesh             USES base)
 imc_layer(mesh/commands    USES mesh)
 imc_layer(protocol         USES base SYSTEM zlib)
-imc_layer(protocol/net     USES protocol SYSTEM asio log)
+imc_layer(protocol/net     USES protocol SYSTEM asio log sodium)
 imc_layer(room             USES base)
 imc_layer(record           USES protocol SYSTEM zlib)
 imc_layer(tracksim         USES protocol)
@@ -97,10 +98,11 @@ set(IMC_SYSTEM_log       "^(spdlog/|fmt/)")
 set(IMC_SYSTEM_cli11     "^CLI/")
 set(IMC_SYSTEM_toml      "^toml\\+\\+/")
 set(IMC_SYSTEM_zlib      "^zlib\\.h$")
+set(IMC_SYSTEM_sodium    "^sodium\\.h$")
 set(IMC_SYSTEM_doctest   "^doctest/")
 set(IMC_SYSTEM_benchmark "^benchmark/")
 set(IMC_SYSTEM_cgal      "^CGAL/")
-set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib doctest benchmark cgal)
+set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib sodium doctest benchmark cgal)
 
 # mesh/ is the replicated core's bottom: GLM, xxHash and exactly these standard headers
 # (DESIGN.md §4: no clocks, threads, randomness or I/O beyond reading a mesh file).
