@@ -81,6 +81,7 @@ struct Config {
   std::vector<Endpoint> sync_unicast;    // extra unicast targets (empty: only sync_udp)
   int sync_interval_ms = 10;
   std::size_t replica_queue_limit_bytes = 64u << 20;
+  std::string key_file;  // the session key (docs/network_lab.md); "": none, a warning at start
   // [tracking]
   TrackingProtocol tracking_protocol = TrackingProtocol::dave;
   Endpoint tracking{"127.0.0.1", 7700};

@@ -272,6 +272,7 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["network"]["sync_interval_ms"], "network.sync_interval_ms", c.sync_interval_ms);
   r.read(top["network"]["replica_queue_limit_bytes"], "network.replica_queue_limit_bytes",
          c.replica_queue_limit_bytes);
+  r.read(top["network"]["key_file"], "network.key_file", c.key_file);
   r.read_endpoint(top["tracking"]["server"], "tracking.server", c.tracking);
   r.read(top["tracking"]["rate_hz"], "tracking.rate_hz", c.tracking_rate_hz);
   read_dtrack(top, c, r);

@@ -4,6 +4,7 @@
 
 #include "imc/version.h"
 #include "master/cli/dtrack_options.h"
+#include "protocol/net/session_key.h"
 
 namespace imc::master::cli {
 
@@ -31,6 +32,9 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
   cli.add_option("--sync", f.sync,
                  "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
   cli.add_flag("--no-sync", f.no_sync, "send no UDP sync buffer");
+  cli.add_option("--key-file", f.key_file,
+                 "the session key replicas must prove (default: [network] key_file; "
+                 "docs/network_lab.md)");
   cli.add_option("--rate", f.rate_hz, "tracking requests per second (default: [tracking] rate_hz)")
       ->check(CLI::Range(1.0, 1000.0));
   cli.add_option("--replica-queue-limit", f.queue_limit,
@@ -161,6 +165,11 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
         protocol::SetUndoLimits{.max_edits = undo.max_edits, .max_bytes = undo.max_bytes});
   }
   if (f.test_sphere_faces > 0) add_test_sphere(o, f.test_sphere_faces);
+  if (const std::string& path = f.key_file.empty() ? config.key_file : f.key_file; !path.empty()) {
+    auto key = protocol::net::load_session_key(path);
+    if (!key) return std::move(key).error().within("--key-file");
+    o.session_key = *key;
+  }
   if (!f.no_sync) {
     if (f.sync.empty()) {
       o.sync_targets.push_back({config.sync_udp.host, config.sync_udp.port});

@@ -39,7 +39,9 @@ struct MasterFlags {
   double window_scale = 0.0;  // 0: [render] window_scale
   // The end-to-end tests' input (master/gui/test_hooks.h).
   std::string test_joystick, test_keys, test_gui;
-  std::int64_t test_sphere_faces = 0;  // tests/lab resync: start with a sphere of ~N faces
+  std::int64_t test_sphere_faces = 0;
+  std::string key_file;  // --key-file, else [network] key_file  // tests/lab resync: start with a
+                         // sphere of ~N faces
 };
 
 void add_master_flags(CLI::App& cli, MasterFlags& f);

@@ -52,9 +52,19 @@ void Broadcaster::log(const std::string& line, bool warn) {
 }
 
 void Broadcaster::on_accept(protocol::net::SessionId id, const std::string& peer) {
-  sessions_.emplace(id,
-                    Session{protocol::FrameDecoder(options_.limits), false, false, std::nullopt});
+  auto [it, added] = sessions_.emplace(
+      id,
+      Session{
+          protocol::FrameDecoder(options_.limits), false, false, std::nullopt, std::nullopt, {}});
   table_.add(static_cast<std::uint32_t>(id), peer);
+  if (options_.key) {
+    it->second.key.emplace(*options_.key, protocol::net::random_key_nonce());
+    it->second.accepted_at = std::chrono::steady_clock::now();
+    server_.send(id, protocol::net::make_shared_bytes(it->second.key->challenge()));
+    log("client " + std::to_string(id) + " " + peer +
+        ": connected, awaiting its session key proof");
+    return;
+  }
   log("client " + std::to_string(id) + " " + peer + ": connected, awaiting HELLO");
 }
 
@@ -72,6 +82,23 @@ void Broadcaster::on_data(protocol::net::SessionId id, std::span<const std::uint
   if (it == sessions_.end() || it->second.closing) return;
   Session& s = it->second;
   stats_.rx_bytes += bytes.size();
+  std::vector<std::uint8_t> after_key;
+  if (s.key) {
+    switch (s.key->feed(bytes)) {
+      case protocol::net::KeyServer::State::waiting:
+        return;
+      case protocol::net::KeyServer::State::refused:
+        refuse_key(id, "its session key proof does not verify (no key or another key)");
+        return;
+      case protocol::net::KeyServer::State::verified:
+        break;
+    }
+    server_.send(id, protocol::net::make_shared_bytes(s.key->proof()));
+    after_key = s.key->rest();
+    s.key.reset();
+    log("client " + std::to_string(id) + ": session key verified, awaiting HELLO");
+    bytes = after_key;
+  }
   s.decoder.feed(bytes);
   while (auto next = s.decoder.next()) {
     if (!next->ok()) {
@@ -211,6 +238,11 @@ std::size_t Broadcaster::admitted_count() const {
   return n;
 }
 
+void Broadcaster::refuse_key(protocol::net::SessionId id, const std::string& why) {
+  ++stats_.refused_keys;
+  close_after_flush(id, "refused: " + why);
+}
+
 void Broadcaster::close_after_flush(protocol::net::SessionId id, const std::string& reason) {
   auto it = sessions_.find(id);
   if (it == sessions_.end()) return;
@@ -254,6 +286,12 @@ void Broadcaster::watch() {
       stuck.emplace_back(id, unsent);
     }
   }
+  std::vector<protocol::net::SessionId> no_proof;
+  for (const auto& [id, s] : sessions_)
+    if (s.key && !s.closing && now - s.accepted_at >= options_.key_timeout) no_proof.push_back(id);
+  for (const auto id : no_proof)
+    refuse_key(
+        id, "no session key proof within " + std::to_string(options_.key_timeout.count()) + " ms");
   for (const auto& [id, unsent] : stuck) {
     ++stats_.dropped_stuck;
     server_.disconnect(id, "stuck: " + std::to_string(unsent) + " bytes unsent for " +

@@ -25,6 +25,7 @@
 #include "protocol/frame.h"
 #include "protocol/handshake.h"
 #include "protocol/limits.h"
+#include "protocol/net/session_key.h"
 #include "protocol/net/tcp_server.h"
 
 namespace imc::master::net {
@@ -35,6 +36,10 @@ struct BroadcasterOptions {
   protocol::FrameOptions frames{};
   protocol::Limits limits{};
   std::chrono::milliseconds stall_timeout{3000};  // unsent bytes this long: the replica is stuck
+  // [network] key_file: every connection proves the key (protocol/net/session_key.h)
+  // within key_timeout before its first frame is read; nothing is sent to it before.
+  std::optional<protocol::net::SessionKey> key;
+  std::chrono::milliseconds key_timeout{3000};
 };
 
 struct BroadcasterHooks {
@@ -52,8 +57,9 @@ struct BroadcasterStats {
   std::uint64_t protocol_violations = 0;  // server-only or undecodable input: disconnected
   std::uint64_t dropped_stuck = 0;        // over the queue bound or stalled
   std::uint64_t admitted = 0;
-  std::uint64_t tx_bytes = 0;  // queued to replicas (commands, snapshots, replies)
-  std::uint64_t rx_bytes = 0;  // received from replicas (HELLO, STATUS, reports)
+  std::uint64_t refused_keys = 0;  // connections without a valid session key proof
+  std::uint64_t tx_bytes = 0;      // queued to replicas (commands, snapshots, replies)
+  std::uint64_t rx_bytes = 0;      // received from replicas (HELLO, STATUS, reports)
 };
 
 class Broadcaster {
@@ -83,7 +89,10 @@ class Broadcaster {
     bool admitted = false;
     bool closing = false;  // REJECT or violation sent; ignore input, close once flushed
     std::optional<std::chrono::steady_clock::time_point> unsent_since;
+    std::optional<protocol::net::KeyServer> key;  // until the session key is proven
+    std::chrono::steady_clock::time_point accepted_at{};
   };
+  void refuse_key(protocol::net::SessionId id, const std::string& why);
   void on_accept(protocol::net::SessionId id, const std::string& peer);
   void on_data(protocol::net::SessionId id, std::span<const std::uint8_t> bytes);
   void on_disconnect(protocol::net::SessionId id, const std::string& reason);

@@ -98,6 +98,11 @@ class LiveMaster {
     if (auto listening = broadcaster_.listen(o_.listen_host, o_.listen_port); !listening)
       return listening;
     if (hooks_.on_listening) hooks_.on_listening(broadcaster_.port());
+    if (!o_.session_key)
+      spdlog::warn(
+          "imc-master: no session key ([network] key_file): any host that reaches "
+          "{}:{} can join the session (docs/network_lab.md)",
+          o_.listen_host, broadcaster_.port());
     if (o_.dtrack) {
       if (auto opened = dtrack_.open(); !opened) return opened;
       if (hooks_.on_dtrack_listening) hooks_.on_dtrack_listening(dtrack_.port());
@@ -161,6 +166,7 @@ class LiveMaster {
     b.server.write_queue_limit_bytes = o.replica_queue_limit_bytes;
     b.stall_timeout = std::chrono::milliseconds(o.stall_timeout_ms);
     b.server.send_buffer_bytes = o.send_buffer_bytes;
+    b.key = o.session_key;
     return b;
   }
 
@@ -458,6 +464,7 @@ std::string result_json(const LiveMasterResult& r) {
   s += number("commands_sent", b.commands_sent) + number("snapshots_sent", b.snapshots_sent);
   s += number("divergence_reports", b.divergence_reports);
   s += number("rejected_handshakes", b.rejected_handshakes);
+  s += number("refused_keys", b.refused_keys);
   s += number("protocol_violations", b.protocol_violations);
   s += number("dropped_stuck", b.dropped_stuck) + number("admitted", b.admitted);
   s += number("sync_sent", r.sync_sent);

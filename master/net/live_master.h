@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "master/net/broadcaster.h"
 #include "master/net/dtrack_receiver.h"
 #include "master/net/tracking_client.h"
+#include "protocol/net/session_key.h"
 #include "protocol/net/udp.h"
 #include "protocol/tracking.h"
 #include "record/capture.h"
@@ -40,6 +42,7 @@ struct LiveMasterOptions {
   int sync_interval_ms = 10;
   double eye_separation_m = 0.065;
   std::size_t replica_queue_limit_bytes = 64u << 20;
+  std::optional<protocol::net::SessionKey> session_key;  // [network] key_file
   int stall_timeout_ms = 3000;
   int send_buffer_bytes = 0;    // SO_SNDBUF per replica; 0: the OS default (autotuned)
   int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN

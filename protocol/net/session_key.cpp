@@ -38,8 +38,8 @@ std::array<std::uint8_t, kKeyTagBytes> tag(const SessionKey& key, std::string_vi
   return out;
 }
 
-bool verify(const std::uint8_t* t, const SessionKey& key, std::string_view label,
-            const KeyNonce& a, const KeyNonce& b) {
+bool verify(const std::uint8_t* t, const SessionKey& key, std::string_view label, const KeyNonce& a,
+            const KeyNonce& b) {
   const auto msg = message(label, a, b);
   return crypto_auth_verify(t, msg.data(), msg.size(), key.data()) == 0;
 }
@@ -56,15 +56,19 @@ base::Result<SessionKey> parse_session_key(std::string_view text, const std::str
     --end;
   text = text.substr(0, end);
   if (text.size() != 2 * kSessionKeyBytes)
-    return base::Error{base::ErrorKind::bad_value, name,   {}, "session key", "64 hex digits",
+    return base::Error{base::ErrorKind::bad_value,
+                       name,
+                       {},
+                       "session key",
+                       "64 hex digits",
                        std::to_string(text.size()) + " characters"};
   SessionKey key{};
   std::size_t bin_len = 0;
   if (sodium_hex2bin(key.data(), key.size(), text.data(), text.size(), nullptr, &bin_len,
                      nullptr) != 0 ||
       bin_len != kSessionKeyBytes)
-    return base::Error{base::ErrorKind::bad_value, name,          {}, "session key",
-                       "64 hex digits",            "other characters"};
+    return base::Error{base::ErrorKind::bad_value, name, {}, "session key", "64 hex digits",
+                       "other characters"};
   return key;
 }
 
@@ -73,7 +77,11 @@ base::Result<SessionKey> load_session_key(const std::string& path) {
   if (!in) return base::Error{base::ErrorKind::io, path, {}, "cannot read the key file"};
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.size() > 1024)
-    return base::Error{base::ErrorKind::bad_value, path, {}, "session key", "64 hex digits",
+    return base::Error{base::ErrorKind::bad_value,
+                       path,
+                       {},
+                       "session key",
+                       "64 hex digits",
                        std::to_string(text.size()) + " characters"};
   return parse_session_key(text, path);
 }
@@ -171,7 +179,9 @@ bool looks_like_key_challenge(std::span<const std::uint8_t> bytes) {
 namespace imc::protocol::net {
 namespace {
 base::Error no_sodium(const std::string& name) {
-  return base::Error{base::ErrorKind::unsupported, name, {},
+  return base::Error{base::ErrorKind::unsupported,
+                     name,
+                     {},
                      "this build has no libsodium (libsodium-dev): no session key"};
 }
 }  // namespace

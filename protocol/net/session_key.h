@@ -27,7 +27,7 @@ inline constexpr std::size_t kSessionKeyBytes = 32;
 inline constexpr std::size_t kKeyNonceBytes = 32;
 inline constexpr std::size_t kKeyTagBytes = 32;
 inline constexpr std::string_view kKeyMagic = "IMCKEY1\n";
-inline constexpr std::size_t kKeyChallengeBytes = 8 + kKeyNonceBytes;         // 40
+inline constexpr std::size_t kKeyChallengeBytes = 8 + kKeyNonceBytes;          // 40
 inline constexpr std::size_t kKeyAnswerBytes = kKeyNonceBytes + kKeyTagBytes;  // 64
 
 using SessionKey = std::array<std::uint8_t, kSessionKeyBytes>;

@@ -11,6 +11,7 @@
 
 #include "app/program.h"
 #include "imc/version.h"
+#include "protocol/net/session_key.h"
 #include "replica/corruption.h"
 #include "replica/net/replica_link.h"
 #if IMC_WITH_GL
@@ -30,7 +31,7 @@ struct Flags {
   app::CommonOptions common;
   bool headless = false;
   bool json = false;
-  std::string master, corrupt_at, sync, screenshot;
+  std::string master, corrupt_at, sync, screenshot, key_file;
   double window_scale = 0.0;
   bool eight_views = false;
   int protocol_version = protocol::kProtocolVersion;
@@ -52,6 +53,8 @@ void add_flags(CLI::App& cli, Flags& f) {
   cli.add_option("--sync", f.sync,
                  "receive the UDP sync buffer on HOST:PORT, a multicast group is joined "
                  "(default: none)");
+  cli.add_option("--key-file", f.key_file,
+                 "the session key to prove to the master (default: [network] key_file)");
   cli.add_option("--sync-interface", f.link.sync_interface,
                  "with a multicast --sync: the IPv4 address of the interface to join on");
   cli.add_option("--screenshot", f.screenshot,
@@ -104,6 +107,11 @@ base::Status finish_flags(Flags& f, const config::Config& config) {
   }
   f.link.master_host = master.host;
   f.link.master_port = master.port;
+  if (const std::string& path = f.key_file.empty() ? config.key_file : f.key_file; !path.empty()) {
+    auto key = protocol::net::load_session_key(path);
+    if (!key) return std::move(key).error().within("--key-file");
+    f.link.session_key = *key;
+  }
   if (!f.sync.empty()) {
     const auto parsed = config::parse_endpoint(f.sync);
     if (!parsed) return flag_error("--sync", "expected HOST:PORT, got '" + f.sync + "'");

@@ -42,6 +42,7 @@ class ReplicaLink {
         status_timer_(io_),
         exit_timer_(io_),
         stall_timer_(io_),
+        key_timer_(io_),
         frame_timer_(io_),
         sync_(io_, [this](std::span<const std::uint8_t> d, const std::string&) { on_sync(d); }),
         client_(
@@ -50,6 +51,13 @@ class ReplicaLink {
                 [this] { on_connect(); }, [this](std::span<const std::uint8_t> b) { on_data(b); },
                 [this](const std::string& why, std::int64_t retry_ms) {
                   welcomed_ = false;
+                  if (key_ && answered_ && !stopping_) {
+                    refuse(
+                        "the master closed the link after our session key answer (another "
+                        "key?): " +
+                        why);
+                    return;
+                  }
                   if (retry_ms >= 0)
                     spdlog::info("imc-replica: master link: {}; retry in {} ms", why, retry_ms);
                 }}) {}
@@ -117,7 +125,42 @@ class ReplicaLink {
   void on_connect() {
     decoder_.reset(0);
     welcomed_ = false;
+    first_bytes_ = true;
+    if (o_.session_key) {
+      key_.emplace(*o_.session_key, protocol::net::random_key_nonce());
+      key_timer_.expires_after(std::chrono::milliseconds(o_.key_timeout_ms));
+      key_timer_.async_wait([this](const boost::system::error_code& ec) {
+        if (!ec && key_ && !stopping_)
+          refuse("the master sent no key challenge within " + std::to_string(o_.key_timeout_ms) +
+                 " ms (is [network] key_file set on the master?)");
+      });
+      return;  // HELLO once the master proved the key
+    }
     send(protocol::make_hello(o_.policy));
+  }
+
+  // The session key exchange; true once it is done and `bytes` (what followed it) are
+  // the session's frames.
+  bool key_exchange(std::span<const std::uint8_t>& bytes, std::vector<std::uint8_t>& rest) {
+    using State = protocol::net::KeyClient::State;
+    const State now = key_->feed(bytes);
+    if (now == State::refused) {
+      refuse("session key: " + key_->why());
+      return false;
+    }
+    if (!answered_ && (now == State::answered || now == State::verified)) {
+      client_.send(protocol::net::make_shared_bytes(key_->answer()));
+      answered_ = true;
+    }
+    if (now != State::verified) return false;
+    key_timer_.cancel();
+    rest = key_->rest();
+    key_.reset();
+    answered_ = false;
+    spdlog::info("imc-replica {}:{}: session key verified", o_.screen, o_.eye);
+    send(protocol::make_hello(o_.policy));
+    bytes = rest;
+    return true;
   }
 
   void on_welcome(const protocol::Welcome& w) {
@@ -148,6 +191,13 @@ class ReplicaLink {
 
   void on_data(std::span<const std::uint8_t> bytes) {
     if (stopping_) return;
+    if (first_bytes_ && !o_.session_key && protocol::net::looks_like_key_challenge(bytes)) {
+      refuse("the master requires a session key: set [network] key_file (docs/network_lab.md)");
+      return;
+    }
+    first_bytes_ = false;
+    std::vector<std::uint8_t> after_key;
+    if (key_ && !key_exchange(bytes, after_key)) return;
     decoder_.feed(bytes);
     while (auto next = decoder_.next()) {
       if (!next->ok()) {
@@ -251,6 +301,7 @@ class ReplicaLink {
     status_timer_.cancel();
     exit_timer_.cancel();
     stall_timer_.cancel();
+    key_timer_.cancel();
     frame_timer_.cancel();
     sync_.close();
     // Let the last STATUS go out before the connection closes (bounded: 50 ms).
@@ -278,6 +329,10 @@ class ReplicaLink {
   asio::steady_timer status_timer_;
   asio::steady_timer exit_timer_;
   asio::steady_timer stall_timer_;
+  asio::steady_timer key_timer_;
+  std::optional<protocol::net::KeyClient> key_;  // the session key exchange in progress
+  bool first_bytes_ = true;                      // no byte from the master yet (this link)
+  bool answered_ = false;                        // the key answer went out
   asio::steady_timer frame_timer_;
   protocol::net::UdpReceiver sync_;
   bool welcomed_ = false;

@@ -14,6 +14,7 @@
 
 #include "base/error.h"
 #include "protocol/handshake.h"
+#include "protocol/net/session_key.h"
 #include "protocol/sync_buffer.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
@@ -37,6 +38,10 @@ struct ReplicaLinkOptions {
   // sync_host a multicast group: joined on this interface (IPv4 address; "": the OS's
   // choice, by its route for 224.0.0.0/4).
   std::string sync_interface;
+  // [network] key_file: prove the session key before HELLO (protocol/net/session_key.h);
+  // a master that sends no challenge within key_timeout_ms is refused.
+  std::optional<protocol::net::SessionKey> session_key;
+  int key_timeout_ms = 3000;
   // The program's frame (the window): called every frame_interval_ms on the link's
   // thread, between commands (never during an apply), with the Scene and the newest
   // accepted sync buffer (null before the first); once more with `last` after the loop

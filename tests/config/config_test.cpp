@@ -209,3 +209,14 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"240.0.0.1\"\n", "a.toml").ok());
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"239.0.0\"\n", "a.toml").ok());
 }
+
+TEST_CASE("[network] key_file names the session key's file; none by default") {
+  auto none = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE(none.ok());
+  CHECK(none.value().key_file.empty());
+  auto keyed = load_string("[network]\nkey_file = \"/etc/imc/session.key\"\n", "room.toml");
+  REQUIRE(keyed.ok());
+  CHECK(keyed.value().key_file == "/etc/imc/session.key");
+  auto bad = load_string("[network]\nkey_file = 7\n", "room.toml");
+  CHECK(bad.error().message() == "room.toml: network.key_file: expected a string");
+}

@@ -14,7 +14,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
   # partition, the tracking server gone for 5 s, unicast sync, the tc tbf rate and the
   # 320k-face resync over 1 Gbit/s and 100 Mbit/s (LAB_FACES, LAB_RESYNC_RATES).
   option(IMC_LAB_LONG "the network lab's longer variants too (unicast sync, tc tbf rate)" OFF)
-  set(lab_scenarios multicast kill stop loss garbage)
+  set(lab_scenarios multicast kill stop loss garbage key)
   if(IMC_LAB_LONG)
     list(APPEND lab_scenarios link tracking unicast rate resync)
   endif()

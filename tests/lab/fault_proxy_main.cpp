@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/lab/fault_schedule.h"
+#include "fault_schedule.h"  // beside it
 
 namespace asio = boost::asio;
 using asio::ip::tcp;

@@ -1,4 +1,4 @@
-#include "tests/lab/fault_schedule.h"
+#include "fault_schedule.h"  // beside it
 
 #include <algorithm>
 #include <charconv>

@@ -1,6 +1,6 @@
 // The fault proxy's schedule (tests/lab/fault_schedule.h): parsing with exact errors,
 // the faults in force at each time, and the seeded link model's decisions.
-#include "tests/lab/fault_schedule.h"
+#include "fault_schedule.h"  // beside it
 
 #include <doctest/doctest.h>
 

@@ -17,6 +17,8 @@
 #   loss       sync buffer (unicast) with 1 % loss to replica 0, 10 % to replica 1
 #   tracking   the tracking server killed, back after 5 s: the master's reconnect time
 #   garbage    30 % of the tracking link's chunks garbled for 5 s: counted, skipped, logged
+#   key        a session key ([network] key_file); intruders without it and with another
+#              key are refused, the one with another key counted (refused_keys)
 #   resync     replica 3 rejoins a 320k-face scene unlimited, over 1 Gbit/s and 100 Mbit/s
 # Exits 77 (ctest: skipped) with the reason where namespaces cannot be made. Every
 # process started is stopped by its pid and every namespace deleted on every exit path.
@@ -195,6 +197,7 @@ check_session() {  # check_session MODE MIN_SYNC
 run_session() {  # run_session MODE SECONDS MIN_SYNC
   start_cluster "$1" "$2"
   check_session "$1" "$3"
+  grep -q 'no session key (\[network\] key_file)' "$WORK/master.err" || fail "the master did not warn that it has no session key"
   [ "$(json_field "$WORK/master.out" admitted)" = 8 ] || fail "the master admitted $(json_field "$WORK/master.out" admitted), not 8"
 }
 
@@ -406,6 +409,47 @@ scenario_resync() {
   SYNC_EXEMPT="3" check_session multicast 10
 }
 
+# key: [network] key_file on the master and the eight replicas (a fresh key); two
+# intruders on replica 7's host: one without a key (it sees the challenge and gives up,
+# exit 3), one with another key (refused by the master and counted, exit 3). Neither is
+# admitted, and the session ends in nine identical final lines.
+new_key() { od -An -tx1 -N32 /dev/urandom | tr -d ' \n'; }
+scenario_key() {
+  local rc
+  write_config multicast
+  new_key >"$WORK/session.key"
+  new_key >"$WORK/other.key"
+  cp "$WORK/lab.toml" "$WORK/nokey.toml"
+  sed -i "s|^replica_queue_limit_bytes = .*|&\nkey_file = \"$WORK/session.key\"|" "$WORK/lab.toml"
+  grep -q '^key_file = ' "$WORK/lab.toml" || fail "no key_file in the lab's config"
+  start_tracksim 60
+  start_master 16
+  grep -q 'no session key' "$WORK/master.err" && fail "the master warned of no session key although it has one"
+  for i in "${ALL[@]}"; do start_replica "$i" "$LAB_GROUP:$SYNC_PORT"; done
+  wait_started
+  lab_exec r7 "$BIN/imc-replica" --config "$WORK/nokey.toml" --headless --screen front --eye left \
+    >"$WORK/intruder_nokey.out" 2>"$WORK/intruder_nokey.err" &
+  proc_track "$!"
+  wait_pid "$!" 20 "the intruder without a key"
+  rc=$?
+  [ "$rc" = 3 ] || fail "the intruder without a key exited with $rc, not 3 (refused)"
+  grep -q 'the master requires a session key' "$WORK/intruder_nokey.err" || fail "the intruder without a key did not say why"
+  lab_exec r7 "$BIN/imc-replica" --config "$WORK/lab.toml" --key-file "$WORK/other.key" --headless --screen front \
+    --eye left >"$WORK/intruder_other.out" 2>"$WORK/intruder_other.err" &
+  proc_track "$!"
+  wait_pid "$!" 20 "the intruder with another key"
+  rc=$?
+  [ "$rc" = 3 ] || fail "the intruder with another key exited with $rc, not 3 (refused)"
+  grep -q 'after our session key answer' "$WORK/intruder_other.err" || fail "the intruder with another key did not say why"
+  if grep -q 'admitted as client' "$WORK"/intruder_*.err; then fail "an intruder was admitted"; fi
+  check_session multicast 100
+  grep -q 'refused: its session key proof does not verify' "$WORK/master.err" || fail "the master did not log the refusal"
+  json_at_least "$WORK/master.out" refused_keys 1
+  [ "$(json_field "$WORK/master.out" admitted)" = 8 ] || fail "the master admitted $(json_field "$WORK/master.out" admitted), not 8"
+  echo "figure: key: 8 admitted with the key; refused_keys=$(json_field "$WORK/master.out" refused_keys);" \
+    "$(grep -m1 'the master requires' "$WORK/intruder_nokey.err" | sed 's/.*imc-replica [a-z:]*: //')"
+}
+
 lab_up || fail "could not make the lab's namespaces"
 echo "lab: ${#LAB_MADE[@]} namespaces ($LAB_PREFIX-*), bridge br0, hosts ${LAB_NET}.0/24"
 case "$SCENARIO" in
@@ -416,7 +460,7 @@ case "$SCENARIO" in
     echo "every link limited to ${LAB_RATE:-100mbit} (tc tbf)"
     run_session multicast 14 100
     ;;
-  kill | stop | link | loss | tracking | garbage | resync) "scenario_$SCENARIO" ;;
+  kill | stop | link | loss | tracking | garbage | resync | key) "scenario_$SCENARIO" ;;
   *) fail "unknown scenario '$SCENARIO'" ;;
 esac
 LAB_PASSED=1

@@ -37,7 +37,8 @@ TEST_CASE("live master: the --json object names every counter in a fixed order")
         "{\"seq\":12,\"hash\":\"0x00000000000000ab\",\"commands\":13,\"input_frames\":300,"
         "\"tracking_replies\":290,\"tracking_timeouts\":10,\"tracking_malformed\":1,"
         "\"tracking_connections\":2,\"commands_sent\":13,\"snapshots_sent\":1,"
-        "\"divergence_reports\":3,\"rejected_handshakes\":4,\"protocol_violations\":5,"
+        "\"divergence_reports\":3,\"rejected_handshakes\":4,\"refused_keys\":0,\"protocol_"
+        "violations\":5,"
         "\"dropped_stuck\":6,\"admitted\":8,\"sync_sent\":99,\"stop_reason\":\"--exit-after\","
         "\"clients\":[\"client 1 127.0.0.1:5 online\",\"client \\\"2\\\"\"]}\n");
   CHECK(master::net::result_json({}).find("\"stop_reason\":\"\",\"clients\":[]}\n") !=

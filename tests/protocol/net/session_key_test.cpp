@@ -78,7 +78,8 @@ TEST_CASE("a replica with a key meeting a master without one says so") {
   KeyClient client(key_of(kHexA), random_key_nonce());
   const std::vector<std::uint8_t> welcome_frame{0x49, 0x4d, 0x00, 0x01};
   CHECK(client.feed(welcome_frame) == KeyClient::State::refused);
-  CHECK(client.why() == "the master sent no key challenge (is [network] key_file set on the master?)");
+  CHECK(client.why() ==
+        "the master sent no key challenge (is [network] key_file set on the master?)");
 }
 
 TEST_CASE("key files: 64 hex digits and a newline, else an exact error") {
