@@ -4,6 +4,12 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
 
 #include "imc/version.h"
 
@@ -44,6 +50,20 @@ std::optional<config::Config> load_config_or_report(const CommonOptions& options
     return std::nullopt;
   }
   return std::move(result.value());
+}
+
+void prefer_huge_pages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (std::getenv("IMC_NO_HUGE_PAGES") != nullptr) return;
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
+  std::string value = "glibc.malloc.hugetlb=1";
+  if (tunables != nullptr && *tunables != '\0') value = std::string(tunables) + ":" + value;
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+#else
+  (void)argv;
+#endif
 }
 
 }  // namespace imc::app

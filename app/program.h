@@ -31,4 +31,13 @@ std::optional<config::Config> load_config_or_report(const CommonOptions& options
 // Path of the bundled default configuration (installed next to the sources).
 std::string default_config_path();
 
+// For programs that build large meshes (imc-mesh): on Linux with glibc, re-executes the
+// program once with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so malloc backs its large
+// blocks with transparent huge pages. On this project's VMs a first touch of a 4 KiB
+// page costs about 13 us: importing a 200k-face PLY took 15,600 page faults and 330 ms
+// of CPU, with huge pages 3,300 faults and 185 ms (bench/mesh_io_bench.cpp, README
+// "Performance"). Returns (does nothing) when the tunable is already set, when
+// IMC_NO_HUGE_PAGES is set, elsewhere, or when the exec fails.
+void prefer_huge_pages(char** argv);
+
 }  // namespace imc::app

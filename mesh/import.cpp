@@ -7,9 +7,9 @@
 #include <numeric>
 #include <optional>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "base/det_math.h"
+#include "mesh/edge_groups.h"
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
 #include "mesh/normals.h"
@@ -128,42 +128,46 @@ std::vector<std::uint32_t> merge_positions(const std::vector<glm::vec3>& p, floa
 }
 
 // Keeps each triangle whose edges stay manifold and consistently oriented, trying it
-// flipped when as-is conflicts; drops the rest. File order decides who wins.
-bool filter_edges(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::uint32_t>& src) {
-  std::unordered_set<std::uint64_t> directed;
-  std::unordered_map<std::uint64_t, std::uint8_t> uses;
-  auto dkey = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
-  auto ukey = [&](std::uint32_t a, std::uint32_t b) { return a < b ? dkey(a, b) : dkey(b, a); };
-  auto fits = [&](std::uint32_t a, std::uint32_t b, std::uint32_t e, std::string& why) {
-    const std::uint32_t v[3] = {a, b, e};
+// flipped when as-is conflicts; drops the rest. File order decides who wins. The edges
+// are numbered once (mesh/edge_groups.h); per edge, the directions the kept triangles
+// use it in: bit 0 min -> max, bit 1 max -> min. A kept edge has at most one use per
+// direction, so "two faces" is both bits.
+bool filter_edges(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::uint32_t>& src,
+                  std::uint32_t vertex_count) {
+  EdgeGroups groups = group_edges(tris, vertex_count);
+  const std::vector<std::uint32_t> edge_of = std::move(groups.edge_of);
+  std::vector<std::uint8_t> used(groups.edge_count(), 0);
+  const auto direction = [](std::uint32_t x, std::uint32_t y) -> std::uint8_t {
+    return x < y ? 1 : 2;
+  };
+  // Why the triangle v[0], v[1], v[2] does not fit (empty: it fits), the first conflicting
+  // edge in face order; edge k (v[k] -> v[k+1]) is edge_of[e[k]].
+  auto conflict = [&](const std::uint32_t(&v)[3], const std::uint32_t(&e)[3]) -> std::string {
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t x = v[k];
       const std::uint32_t y = v[(k + 1) % 3];
-      const auto u = uses.find(ukey(x, y));
+      const std::uint8_t uses = used[edge_of[e[k]]];
+      if (uses == 0) continue;
       const std::string edge = "edge " + std::to_string(std::min(x, y) + c.d.index_base) + "-" +
                                std::to_string(std::max(x, y) + c.d.index_base);
-      if (u != uses.end() && u->second >= 2) {
-        why = edge + " already has 2 faces (non-manifold edge)";
-        return false;
-      }
-      if (directed.count(dkey(x, y)) != 0) {
-        why = edge + " runs the same way in a neighbouring face (inconsistent orientation)";
-        return false;
-      }
+      if (uses == 3) return edge + " already has 2 faces (non-manifold edge)";
+      if ((uses & direction(x, y)) != 0)
+        return edge + " runs the same way in a neighbouring face (inconsistent orientation)";
     }
-    return true;
+    return {};
   };
-  std::vector<std::uint32_t> out;
-  std::vector<std::uint32_t> out_src;
-  out.reserve(tris.size());
-  for (std::size_t t = 0; t * 3 < tris.size(); ++t) {
-    std::uint32_t a = tris[3 * t], b = tris[3 * t + 1], e = tris[3 * t + 2];
-    std::string why;
-    if (!fits(a, b, e, why)) {
-      std::string why_flipped;
-      if (fits(a, e, b, why_flipped)) {
+  std::size_t kept = 0;  // tris and src are compacted in place
+  for (std::uint32_t t = 0; 3 * t < tris.size(); ++t) {
+    std::uint32_t v[3] = {tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]};
+    std::uint32_t e[3] = {3 * t, 3 * t + 1, 3 * t + 2};
+    if (std::string why = conflict(v, e); !why.empty()) {
+      // Flipped (a, e, b): its edges a->e, e->b, b->a are corners 2, 1, 0 reversed.
+      const std::uint32_t fv[3] = {v[0], v[2], v[1]};
+      const std::uint32_t fe[3] = {e[2], e[1], e[0]};
+      if (conflict(fv, fe).empty()) {
         if (!c.problem(c.at_source(src[t]), why + "; face flipped")) return false;
-        std::swap(b, e);
+        std::copy(std::begin(fv), std::end(fv), v);
+        std::copy(std::begin(fe), std::end(fe), e);
         ++c.report.flipped_faces;
       } else {
         if (!c.problem(c.at_source(src[t]), why + "; face dropped")) return false;
@@ -171,16 +175,14 @@ bool filter_edges(Context& c, std::vector<std::uint32_t>& tris, std::vector<std:
         continue;
       }
     }
-    const std::uint32_t v[3] = {a, b, e};
     for (int k = 0; k < 3; ++k) {
-      directed.insert(dkey(v[k], v[(k + 1) % 3]));
-      ++uses[ukey(v[k], v[(k + 1) % 3])];
+      used[edge_of[e[k]]] |= direction(v[k], v[(k + 1) % 3]);
+      tris[3 * kept + k] = v[k];
     }
-    out.insert(out.end(), {a, b, e});
-    out_src.push_back(src[t]);
+    src[kept++] = src[t];
   }
-  tris = std::move(out);
-  src = std::move(out_src);
+  tris.resize(3 * kept);
+  src.resize(kept);
   return true;
 }
 
@@ -198,6 +200,7 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (other vertex, local tri)
   std::vector<std::uint32_t> parent;
+  std::vector<std::uint32_t> copy_of_root;
   for (std::uint32_t v = 0; v < vertex_count; ++v) {
     const std::uint32_t n = start[v + 1] - start[v];
     if (n < 2) continue;
@@ -221,7 +224,7 @@ bool split_fans(Context& c, std::vector<std::uint32_t>& tris, std::vector<std::u
         parent[std::max(a, b)] = std::min(a, b);  // root = lowest local index
       }
     }
-    std::vector<std::uint32_t> copy_of_root(n, 0xFFFFFFFFu);
+    copy_of_root.assign(n, 0xFFFFFFFFu);
     std::uint32_t fans = 0;
     for (std::uint32_t l = 0; l < n; ++l) {
       const std::uint32_t root = find(l);
@@ -296,7 +299,7 @@ base::Result<Imported> build_mesh(const MeshData& d, std::string_view name,
     src.push_back(c.source_of(t));
   }
   // 3. Manifold edges with consistent orientation.
-  if (!filter_edges(c, tris, src)) return std::move(*c.error);
+  if (!filter_edges(c, tris, src, static_cast<std::uint32_t>(n))) return std::move(*c.error);
   if (tris.empty()) return fail(ErrorKind::bad_structure, "no faces left after repair");
   // 4. Non-manifold vertices; `origin` maps new vertex -> file vertex.
   std::vector<std::uint32_t> origin(n);
@@ -363,17 +366,23 @@ base::Result<Imported> build_mesh(const MeshData& d, std::string_view name,
 }
 
 std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
-  // The same predicate and limit as mesh/normals.h mark_sharp_edges_around, so a local
-  // re-detection after an edit never disagrees with the import.
+  // The same predicate and limit as exceeds_dihedral in mesh/normals.h (used by
+  // mark_sharp_edges_around), so a local re-detection after an edit never disagrees with
+  // the import; each face's normal is computed once here.
   const float cos_limit =
       base::det::cos(static_cast<float>(static_cast<double>(angle_deg) * (base::det::kPi / 180.0)));
+  std::vector<glm::vec3> normal(mesh.face_slots());
+  for (std::uint32_t f = 0; f < mesh.face_slots(); ++f) {
+    if (!mesh.is_deleted(FaceId(f))) normal[f] = face_normal(mesh, FaceId(f));
+  }
   std::uint32_t count = 0;
   for (std::uint32_t i = 0; i < mesh.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);
     if (mesh.is_deleted(h)) continue;
     const HalfEdgeId m = mesh.mate(h);
     if (m.is_valid() && m.idx < i) continue;  // each edge once, from its lower half-edge
-    const bool sharp = exceeds_dihedral(mesh, h, cos_limit);
+    const bool sharp = m.is_valid() && normals_exceed_dihedral(normal[mesh.face(h).idx],
+                                                               normal[mesh.face(m).idx], cos_limit);
     if (mesh.is_sharp(h) != sharp) mesh.set_sharp(h, sharp);
     count += sharp ? 1 : 0;
   }

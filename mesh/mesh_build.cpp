@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/edge_groups.h"
 #include "mesh/mesh.h"
 
 namespace imc::mesh {
@@ -48,23 +49,45 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     }
   }
 
-  // Directed edges sorted by (origin, target): duplicates are non-manifold or flipped.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
-  edges.reserve(indices.size());
-  for (std::uint32_t h = 0; h < indices.size(); ++h) {
-    const std::uint32_t f = h / 3, k = h % 3;
-    edges.emplace_back(edge_key(indices[h], indices[3 * f + (k + 1) % 3]), h);
-  }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 1; i < edges.size(); ++i) {
-    if (edges[i].first == edges[i - 1].first) {
-      return fail(ErrorKind::bad_structure, "edge " + std::to_string(edges[i].first >> 32) + "->" +
-                                                std::to_string(edges[i].first & 0xFFFFFFFFu) +
-                                                " is used by triangles " +
-                                                std::to_string(edges[i - 1].second / 3) + " and " +
-                                                std::to_string(edges[i].second / 3) +
-                                                " (non-manifold edge or inconsistent orientation)");
+  // Each edge's half-edges: two of opposite directions are mates, one is a border; a
+  // direction used twice is a non-manifold edge or an inconsistent orientation, reported
+  // for the smallest such (origin, target) with its two lowest half-edges.
+  const EdgeGroups groups = group_edges(indices, nv);
+  std::vector<std::uint32_t> mate(indices.size(), Id<HalfEdgeTag>::kInvalid);
+  std::uint64_t worst = ~std::uint64_t{0};  // the smallest duplicated (origin << 32 | target)
+  std::uint32_t worst_h[2] = {0, 0};
+  for (std::uint32_t e = 0; e < groups.edge_count(); ++e) {
+    const std::uint32_t* c = groups.corners.data() + groups.first[e];
+    const std::uint32_t n = groups.first[e + 1] - groups.first[e];
+    const auto origin_target = [&](std::uint32_t h) {
+      return edge_key(indices[h], corner_target(indices, h));
+    };
+    if (n == 2 && origin_target(c[0]) != origin_target(c[1])) {
+      mate[c[0]] = c[1];
+      mate[c[1]] = c[0];
+      continue;
     }
+    // The two lowest half-edges of each direction (the group is in corner order).
+    std::uint32_t used[2][2] = {{0, 0}, {0, 0}}, uses[2] = {0, 0};
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t d = indices[c[i]] < corner_target(indices, c[i]) ? 0 : 1;
+      if (uses[d] < 2) used[d][uses[d]] = c[i];
+      ++uses[d];
+    }
+    for (std::uint32_t d = 0; d < 2; ++d) {
+      const std::uint64_t key = origin_target(used[d][0]);
+      if (uses[d] < 2 || key >= worst) continue;
+      worst = key;
+      worst_h[0] = used[d][0];
+      worst_h[1] = used[d][1];
+    }
+  }
+  if (worst != ~std::uint64_t{0}) {
+    return fail(ErrorKind::bad_structure,
+                "edge " + std::to_string(worst >> 32) + "->" + std::to_string(worst & 0xFFFFFFFFu) +
+                    " is used by triangles " + std::to_string(worst_h[0] / 3) + " and " +
+                    std::to_string(worst_h[1] / 3) +
+                    " (non-manifold edge or inconsistent orientation)");
   }
 
   Mesh m;
@@ -82,12 +105,8 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
       r.next = HalfEdgeId(3 * f + (k + 1) % 3);
       r.prev = HalfEdgeId(3 * f + (k + 2) % 3);
       r.face = FaceId(f);
+      r.mate = HalfEdgeId(mate[3 * f + k]);
     }
-  }
-  for (const auto& [key, h] : edges) {
-    const std::uint64_t twin = (key << 32) | (key >> 32);
-    auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(twin, std::uint32_t{0}));
-    if (it != edges.end() && it->first == twin) m.halfedges_[h].mate = HalfEdgeId(it->second);
   }
   // Any outgoing half-edge per vertex, then the border one, then count the fan.
   std::vector<std::uint32_t> out_count(nv, 0);
@@ -96,18 +115,31 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     ++out_count[v];
     if (!m.vertices_[v].out.is_valid()) m.vertices_[v].out = HalfEdgeId(h);
   }
+  // Walked on the local mate array (next and prev are within the triangle here): from
+  // the first half-edge forward to the border one, then back from the start; a fan that
+  // does not hold all of the vertex's half-edges is a non-manifold vertex.
+  const auto next_of = [](std::uint32_t h) { return h - h % 3 + (h % 3 + 1) % 3; };
+  const auto prev_of = [](std::uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; };
+  constexpr std::uint32_t kNone = Id<HalfEdgeTag>::kInvalid;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (out_count[v] == 0) continue;
-    HalfEdgeId h = m.vertices_[v].out;
-    const HalfEdgeId start = h;
-    for (std::uint32_t guard = 0; guard < out_count[v]; ++guard) {
-      const HalfEdgeId mt = m.mate(h);
-      if (!mt.is_valid() || m.next(mt) == start) break;
-      h = m.next(mt);
+    const std::uint32_t start = m.vertices_[v].out.idx;
+    std::uint32_t h = start;
+    std::uint32_t fan = 1;
+    bool border = false;
+    for (; fan <= out_count[v]; ++fan) {
+      if (mate[h] == kNone) {
+        border = true;
+        break;
+      }
+      if (next_of(mate[h]) == start) break;
+      h = next_of(mate[h]);
     }
-    if (m.is_border(h)) m.vertices_[v].out = h;
-    std::uint32_t fan = 0;
-    m.for_each_outgoing(VertexId(v), [&](HalfEdgeId) { ++fan; });
+    if (border) {
+      m.vertices_[v].out = HalfEdgeId(h);
+      for (std::uint32_t back = start; fan <= out_count[v] && mate[prev_of(back)] != kNone; ++fan)
+        back = mate[prev_of(back)];
+    }
     if (fan != out_count[v]) {
       return fail(ErrorKind::bad_structure, "vertex " + std::to_string(v) + " is non-manifold (" +
                                                 std::to_string(out_count[v]) + " faces, " +

@@ -23,12 +23,15 @@ glm::vec3 face_normal(const Mesh& mesh, FaceId f) {
   return len2 > 0.0f ? n / std::sqrt(len2) : glm::vec3(0.0f);
 }
 
-bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit) {
-  if (mesh.is_border(h)) return false;
-  const glm::vec3 a = face_normal(mesh, mesh.face(h)),
-                  b = face_normal(mesh, mesh.face(mesh.mate(h)));
+bool normals_exceed_dihedral(glm::vec3 a, glm::vec3 b, float cos_limit) {
   if (a == glm::vec3(0.0f) || b == glm::vec3(0.0f)) return false;
   return glm::dot(a, b) < cos_limit;
+}
+
+bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit) {
+  if (mesh.is_border(h)) return false;
+  return normals_exceed_dihedral(face_normal(mesh, mesh.face(h)),
+                                 face_normal(mesh, mesh.face(mesh.mate(h))), cos_limit);
 }
 
 std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices,

@@ -25,6 +25,9 @@ namespace imc::mesh {
 // cosine is cos_limit (the unit normals of its two faces satisfy dot < cos_limit).
 // False on border edges and when either face is degenerate.
 [[nodiscard]] bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit);
+// The same predicate on the two faces' unit normals (face_normal), for callers that
+// compute each face's normal once.
+[[nodiscard]] bool normals_exceed_dihedral(glm::vec3 a, glm::vec3 b, float cos_limit);
 // Sets the sharp flag on the edges around `vertices` (every edge with an end in the
 // list) whose dihedral angle exceeds angle_deg and clears it on the others; returns
 // the number of those edges now sharp. For re-detecting creases after an edit; the

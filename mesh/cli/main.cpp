@@ -39,6 +39,7 @@ int print(const imc::base::Result<Output>& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  imc::app::prefer_huge_pages(argv);
   CLI::App app{"imc-mesh: mesh files: info, validate, hash, convert, remesh, primitive"};
   imc::app::CommonOptions common;
   imc::app::add_common_options(app, common);

@@ -160,6 +160,57 @@ TEST_CASE("from_triangles errors name the triangle or vertex") {
         "from_triangles: vertex 0 is non-manifold (2 faces, 1 in one fan)");
 }
 
+TEST_CASE("from_triangles reports the smallest duplicated directed edge, its two lowest faces") {
+  const std::vector<glm::vec3> p(9, glm::vec3(0.0f));
+  // 5->6 is used twice (triangles 0 and 3), 2->7 twice (triangles 1 and 2): 2->7 is the
+  // smaller (origin, target) and is named, whatever the triangle order.
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{5, 6, 0, 2, 7, 1, 2, 7, 3, 5, 6, 4})
+            .error()
+            .message() ==
+        "from_triangles: edge 2->7 is used by triangles 1 and 2 (non-manifold edge or "
+        "inconsistent orientation)");
+  // One edge in four faces, two each way (6->1 in 0 and 3, 1->6 in 1 and 2): the smaller
+  // direction, 1->6.
+  CHECK(Mesh::from_triangles(p, std::vector<std::uint32_t>{6, 1, 0, 1, 6, 2, 1, 6, 3, 6, 1, 4})
+            .error()
+            .message() ==
+        "from_triangles: edge 1->6 is used by triangles 1 and 2 (non-manifold edge or "
+        "inconsistent orientation)");
+  // Vertex 0 in a closed fan (an octahedron's top) and a second, open fan: the fan of its
+  // first face is counted.
+  const std::vector<std::uint32_t> cone{0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1, 0, 5, 6};
+  CHECK(Mesh::from_triangles(p, cone).error().message() ==
+        "from_triangles: vertex 0 is non-manifold (5 faces, 4 in one fan)");
+}
+
+TEST_CASE("from_triangles: mates, border half-edges and fans on a shuffled grid") {
+  // A 12x12 grid's triangles with the vertices renumbered and the faces shuffled: every
+  // interior half-edge finds its mate, each border vertex's half-edge is its border one.
+  const Mesh g = fixtures::grid(12);
+  std::vector<glm::vec3> p;
+  std::vector<std::uint32_t> perm(g.vertex_slots());
+  for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = (i * 37u) % perm.size();
+  p.resize(perm.size());
+  for (std::uint32_t i = 0; i < perm.size(); ++i) p[perm[i]] = g.position(VertexId(i));
+  std::vector<std::uint32_t> tris;
+  for (std::uint32_t k = 0; k < g.face_slots(); ++k) {
+    const FaceId f((k * 61u) % g.face_slots());
+    for (const VertexId v : g.face_vertices(f)) tris.push_back(perm[v.idx]);
+  }
+  auto m = Mesh::from_triangles(p, tris);
+  REQUIRE(m);
+  CHECK(validate(*m).ok());
+  CHECK(m->face_count() == g.face_count());
+  CHECK(m->border_loops().size() == 1);
+  std::uint32_t border_vertices = 0;
+  for (std::uint32_t v = 0; v < m->vertex_slots(); ++v) {
+    const bool border = m->is_border(VertexId(v));
+    border_vertices += border ? 1 : 0;
+    CHECK(m->is_border(m->halfedge(VertexId(v))) == border);
+  }
+  CHECK(border_vertices == 4 * 12);
+}
+
 TEST_CASE("change journal: each consumer sees every touched element once per read") {
   Mesh m = fixtures::grid(2);
   ChangeCursor renderer, grid;
