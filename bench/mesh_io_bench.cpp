@@ -56,8 +56,8 @@ const Sample& sample(std::int64_t faces) {
   PlyWriteOptions o;
   o.encoding = PlyEncoding::binary_little_endian;
   s.bytes = write_ply(s.data, o);
-  s.path = "/tmp/imc-bench-mesh_io-" + std::to_string(getpid()) + "-" + std::to_string(faces) +
-           ".ply";
+  s.path =
+      "/tmp/imc-bench-mesh_io-" + std::to_string(getpid()) + "-" + std::to_string(faces) + ".ply";
   if (!write_mesh_data(s.data, s.path, FileFormat::ply_binary)) std::abort();
   auto parsed = parse_ply(s.bytes, "bench.ply");
   if (!parsed) std::abort();
