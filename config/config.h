@@ -52,6 +52,8 @@ struct DtrackButtons {
   int cursor_up = 2;
   int push_in = 3;
   int cursor_down = 4;
+  int undo = -1;  // a press uses the undo / redo tool (docs/dtrack.md); -1: none
+  int redo = -1;
 };
 
 // [tracking.dtrack]: where DTrack's datagrams arrive and how its room and devices map

@@ -197,7 +197,7 @@ void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader
   r.read_vec3(d["translation_m"], "tracking.dtrack.translation_m", t.translation_m);
   const auto b = d["buttons"];
   r.known_keys(b, "tracking.dtrack.buttons",
-               {"trigger", "pull_out", "cursor_up", "push_in", "cursor_down"});
+               {"trigger", "pull_out", "cursor_up", "push_in", "cursor_down", "undo", "redo"});
   const std::string button = "a button index 0..255 or -1 (none)";
   r.read_int(b["trigger"], "tracking.dtrack.buttons.trigger", t.buttons.trigger, -1, 255, button);
   r.read_int(b["pull_out"], "tracking.dtrack.buttons.pull_out", t.buttons.pull_out, -1, 255,
@@ -207,6 +207,8 @@ void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader
   r.read_int(b["push_in"], "tracking.dtrack.buttons.push_in", t.buttons.push_in, -1, 255, button);
   r.read_int(b["cursor_down"], "tracking.dtrack.buttons.cursor_down", t.buttons.cursor_down, -1,
              255, button);
+  r.read_int(b["undo"], "tracking.dtrack.buttons.undo", t.buttons.undo, -1, 255, button);
+  r.read_int(b["redo"], "tracking.dtrack.buttons.redo", t.buttons.redo, -1, 255, button);
   r.read_int(d["cursor_axis"], "tracking.dtrack.cursor_axis", t.cursor_axis, -1, 31,
              "an axis index 0..31 or -1 (none)");
 }

@@ -87,6 +87,13 @@ DtrackFeed DtrackInput::feed(std::string_view datagram) {
   protocol::DtrackMapNotes notes;
   DtrackInputFrame in;
   in.frame = protocol::dtrack_to_tracking(options_.mapping, d.frame, &notes);
+  if (const protocol::DtrackFlystick* wand =
+          d.frame.find_flystick(options_.mapping.wand_flystick)) {
+    const protocol::DtrackEditButtons edit = protocol::dtrack_edit_buttons(options_.mapping, *wand);
+    if (edit.undo && !edit_held_.undo) in.tools.push_back(room::ToolId::undo);
+    if (edit.redo && !edit_held_.redo) in.tools.push_back(room::ToolId::redo);
+    edit_held_ = edit;
+  }
   if (in.frame.buttons) {
     buttons_ = in.frame.buttons;
   } else {

@@ -22,6 +22,7 @@
 #include "protocol/dtrack.h"
 #include "protocol/dtrack_room.h"
 #include "protocol/tracking.h"
+#include "room/tool_shelf.h"
 
 namespace imc::master {
 
@@ -61,6 +62,10 @@ struct DtrackInputFrame {
   std::uint32_t frame_counter = 0;
   protocol::TrackingFrame frame;  // room frame, metres, no id
   std::string line;               // write_reply(frame): what the capture records
+  // The undo / redo buttons pressed in this frame (down now, up in the last frame that
+  // had the wand's Flystick), in that order: tool uses the master records as operator
+  // inputs after the frame (imc-master), as a joystick's [joystick] undo button is.
+  std::vector<room::ToolId> tools;
 };
 
 struct DtrackFeed {
@@ -92,6 +97,7 @@ class DtrackInput {
   std::uint32_t last_raw_ = 0;
   std::optional<std::uint32_t> restart_candidate_;    // a far jump, until a frame follows it
   std::optional<protocol::JoystickButtons> buttons_;  // the wand's, held
+  protocol::DtrackEditButtons edit_held_;             // the wand's undo / redo, held
   DtrackInputStats stats_;
 };
 

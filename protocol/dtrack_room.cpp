@@ -154,6 +154,10 @@ JoystickButtons dtrack_buttons(const DtrackMapping& mapping, const DtrackFlystic
   return b;
 }
 
+DtrackEditButtons dtrack_edit_buttons(const DtrackMapping& mapping, const DtrackFlystick& f) {
+  return {.undo = pressed(f, mapping.buttons.undo), .redo = pressed(f, mapping.buttons.redo)};
+}
+
 TrackingFrame dtrack_to_tracking(const DtrackMapping& mapping, const DtrackFrame& f,
                                  DtrackMapNotes* notes) {
   DtrackMapNotes n;

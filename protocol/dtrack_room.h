@@ -25,6 +25,11 @@ struct DtrackButtonMap {
   int cursor_up = 2;
   int push_in = 3;
   int cursor_down = 4;
+  // IMC's undo and redo (the shelf's undo and redo tools, docs/dtrack.md); none by
+  // default. Not among the thesis protocol's buttons: the master makes a tool use of
+  // each press (master/dtrack_input.h).
+  int undo = -1;
+  int redo = -1;
   bool operator==(const DtrackButtonMap&) const = default;
 };
 
@@ -59,6 +64,14 @@ void room_pose_to_dtrack(const DtrackMapping& mapping, const TrackedPose& pose,
 
 // The mapped buttons of a Flystick (trigger 1.0 when pressed, 0.0 when not).
 [[nodiscard]] JoystickButtons dtrack_buttons(const DtrackMapping& mapping, const DtrackFlystick& f);
+// Whether the Flystick holds its undo / redo button down (false where none is mapped).
+struct DtrackEditButtons {
+  bool undo = false;
+  bool redo = false;
+  bool operator==(const DtrackEditButtons&) const = default;
+};
+[[nodiscard]] DtrackEditButtons dtrack_edit_buttons(const DtrackMapping& mapping,
+                                                    const DtrackFlystick& f);
 
 // Why a datagram's targets were left out of its tracking frame (counted by the input).
 struct DtrackMapNotes {

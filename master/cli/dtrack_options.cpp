@@ -11,8 +11,8 @@ protocol::DtrackMapping mapping_of(const config::DtrackConfig& c) {
   m.translation_m = c.translation_m;
   m.head_body = c.head_body;
   m.wand_flystick = c.wand_flystick;
-  m.buttons = {c.buttons.trigger, c.buttons.pull_out, c.buttons.cursor_up, c.buttons.push_in,
-               c.buttons.cursor_down};
+  m.buttons = {c.buttons.trigger,     c.buttons.pull_out, c.buttons.cursor_up, c.buttons.push_in,
+               c.buttons.cursor_down, c.buttons.undo,     c.buttons.redo};
   m.cursor_axis = c.cursor_axis;
   return m;
 }

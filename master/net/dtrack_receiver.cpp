@@ -61,6 +61,8 @@ void DtrackReceiver::on_datagram(std::span<const std::uint8_t> bytes, const std:
     case DtrackVerdict::accepted:
       if (handlers_.on_frame)
         handlers_.on_frame(fed.input->time_us, fed.input->line, fed.input->frame);
+      if (handlers_.on_tool)
+        for (const room::ToolId tool : fed.input->tools) handlers_.on_tool(tool);
       return;
     case DtrackVerdict::refused:
       return;  // its reason is among the problems

@@ -44,6 +44,9 @@ struct DtrackReceiverHandlers {
                      const protocol::TrackingFrame&)>
       on_frame;
   std::function<void(const std::string&)> on_log;
+  // The Flystick's undo / redo presses of a frame, after its on_frame
+  // (DtrackInputFrame::tools).
+  std::function<void(room::ToolId)> on_tool;
 };
 
 class DtrackReceiver {

@@ -90,7 +90,11 @@ class LiveMaster {
                 net::DtrackReceiverHandlers{
                     [this](std::uint64_t t, const std::string& line,
                            const protocol::TrackingFrame& f) { on_reply(t, line, f); },
-                    [](const std::string& line) { spdlog::info("{}", line); }}) {
+                    [](const std::string& line) { spdlog::info("{}", line); },
+                    [this](room::ToolId tool) {
+                      operator_input(record::operator_tool_event(last_event_us_,
+                                                                 static_cast<std::uint32_t>(tool)));
+                    }}) {
     tracking_.set_on_end([this] { stop("tracking ended (lockstep)"); });
   }
 

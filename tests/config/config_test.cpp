@@ -134,7 +134,7 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
       "wand_flystick = 1\nrotation = [[1, 0, 0], [0, 0, 1], [0, -1, 0]]\n"
       "translation_m = [0.0, -0.05, 1.65]\ncursor_axis = 1\n"
       "[tracking.dtrack.buttons]\ntrigger = 0\npull_out = 4\ncursor_up = -1\npush_in = 2\n"
-      "cursor_down = -1\n",
+      "cursor_down = -1\nundo = 5\nredo = 6\n",
       "cave.toml");
   REQUIRE_MESSAGE(full.ok(), full.error());
   const DtrackConfig& d = full->dtrack;
@@ -152,6 +152,8 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK(d.buttons.pull_out == 4);
   CHECK(d.buttons.cursor_up == -1);
   CHECK(d.buttons.push_in == 2);
+  CHECK(d.buttons.undo == 5);
+  CHECK(d.buttons.redo == 6);
 
   auto error = [](const std::string& toml) {
     auto r = load_string(toml, "room.toml");
@@ -193,9 +195,11 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
         "room.toml: tracking.dtrack.translation_m: expected an array of 3 numbers");
   CHECK(error("[tracking.dtrack.buttons]\ntrigger = 256\n") ==
         "room.toml: tracking.dtrack.buttons.trigger: expected a button index 0..255 or -1 (none)");
-  CHECK(error("[tracking.dtrack.buttons]\nundo = 5\n") ==
-        "room.toml: tracking.dtrack.buttons.undo: expected one of trigger, pull_out, cursor_up, "
-        "push_in, cursor_down");
+  CHECK(error("[tracking.dtrack.buttons]\nundo = 256\n") ==
+        "room.toml: tracking.dtrack.buttons.undo: expected a button index 0..255 or -1 (none)");
+  CHECK(error("[tracking.dtrack.buttons]\nback = 5\n") ==
+        "room.toml: tracking.dtrack.buttons.back: expected one of trigger, pull_out, cursor_up, "
+        "push_in, cursor_down, undo, redo");
   CHECK(error("[tracking.dtrack]\nhead = 1\n") ==
         "room.toml: tracking.dtrack.head: expected one of listen, multicast, "
         "multicast_interface, frame_rate_hz, head_body, wand_flystick, rotation, translation_m, "

@@ -201,3 +201,38 @@ TEST_CASE("dtrack input: the wand's buttons are held while its Flystick is missi
   REQUIRE(none.input);
   CHECK_FALSE(none.input->frame.buttons);
 }
+
+TEST_CASE("dtrack input: the Flystick's undo and redo buttons are one tool use per press") {
+  DtrackInputOptions o = options();
+  o.mapping.buttons.undo = 5;
+  o.mapping.buttons.redo = 2;  // also cursor up: both meanings count
+  DtrackInput in(o);
+  auto tools = [&](std::uint32_t fr, std::uint32_t buttons) {
+    DtrackFeed r = in.feed(datagram(fr, buttons));
+    REQUIRE(r.input);
+    return r.input->tools;
+  };
+  using room::ToolId;
+  using Tools = std::vector<ToolId>;
+  CHECK(tools(1, 0) == Tools{});
+  CHECK(tools(2, 1u << 5) == Tools{ToolId::undo});  // pressed
+  CHECK(tools(3, 1u << 5) == Tools{});              // held: no repeat
+  CHECK(tools(4, 0) == Tools{});
+  CHECK(tools(5, 1u << 5) == Tools{ToolId::undo});  // pressed again
+  // Undo held, redo pressed; then both released and pressed in one frame: undo first.
+  CHECK(tools(6, (1u << 5) | (1u << 2)) == Tools{ToolId::redo});
+  CHECK(tools(7, 0) == Tools{});
+  CHECK(tools(8, (1u << 5) | (1u << 2)) == Tools{ToolId::undo, ToolId::redo});
+  // While the Flystick is missing its buttons are held: no press when it comes back.
+  DtrackFeed missing = in.feed("fr 9\r\n6d 0\r\n");
+  REQUIRE(missing.input);
+  CHECK(missing.input->tools.empty());
+  CHECK(tools(10, (1u << 5) | (1u << 2)) == Tools{});
+  // Unmapped (the default), the buttons are nothing.
+  DtrackInput plain(options());
+  for (std::uint32_t fr = 1; fr <= 3; ++fr) {
+    DtrackFeed r = plain.feed(datagram(fr, fr % 2 == 0 ? 0x3Fu : 0u));
+    REQUIRE(r.input);
+    CHECK(r.input->tools.empty());
+  }
+}

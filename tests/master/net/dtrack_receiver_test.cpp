@@ -40,7 +40,8 @@ master::net::DtrackReceiverHandlers handlers(Received& r) {
             r.times.push_back(t);
             r.lines.push_back(line);
           },
-          [&r](const std::string& line) { r.log.push_back(line); }};
+          [&r](const std::string& line) { r.log.push_back(line); },
+          {}};
 }
 
 }  // namespace
@@ -125,4 +126,43 @@ TEST_CASE("dtrack receiver: open errors are values naming the address") {
   master::net::DtrackReceiver unicast_group(io, o, handlers(got));
   CHECK(unicast_group.open().error().message() ==
         "dtrack: udp receiver: '10.0.0.1' is not a multicast group");
+}
+
+TEST_CASE("dtrack receiver: a Flystick undo press reaches on_tool right after its frame") {
+  boost::asio::io_context io;
+  master::net::DtrackReceiverOptions o;
+  o.address = "127.0.0.1";
+  o.port = 0;
+  o.input.mapping.buttons.undo = 5;
+  std::vector<std::string> events;
+  master::net::DtrackReceiverHandlers h;
+  h.on_frame = [&](std::uint64_t t, const std::string&, const protocol::TrackingFrame&) {
+    events.push_back("frame " + std::to_string(t));
+  };
+  h.on_tool = [&](room::ToolId tool) {
+    events.push_back(tool == room::ToolId::undo ? "undo" : "other tool");
+  };
+  master::net::DtrackReceiver rx(io, o, h);
+  REQUIRE(rx.open().ok());
+  rx.start();
+  protocol::net::UdpSender tx(io);
+  REQUIRE(tx.open({{"127.0.0.1", rx.port()}}).ok());
+  auto with_buttons = [](std::uint32_t fr, std::uint32_t buttons) {
+    protocol::DtrackFrame f;
+    f.frame_counter = fr;
+    protocol::DtrackFlystick wand;
+    wand.button_count = 6;
+    wand.button_words = {buttons};
+    wand.joystick = {0.0, 0.0};
+    f.flysticks = protocol::DtrackFlysticks{1, {wand}};
+    return protocol::write_dtrack(f).value();
+  };
+  for (std::uint32_t fr = 1; fr <= 4; ++fr)
+    CHECK(tx.send(make_shared_bytes(with_buttons(fr, fr >= 2 ? 1u << 5 : 0u))));
+  REQUIRE(run_until(io, [&] { return rx.stats().input.datagrams == 4; }));
+  const long per = 16667;  // 60 Hz
+  CHECK(events == std::vector<std::string>{"frame 0", "frame " + std::to_string(per), "undo",
+                                           "frame " + std::to_string(2 * per),
+                                           "frame " + std::to_string(3 * per)});
+  rx.stop();
 }
