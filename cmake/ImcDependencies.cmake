@@ -69,5 +69,31 @@ if(NOT IMC_HEADLESS)
   endif()
 endif()
 
+# NATS JetStream (docs/nats.md): the C client libnats (Debian libnats-dev), optional.
+# Without it the build has no publish/ library: imc-master --publish and imc-replica
+# --follow do not exist, and the NATS tests are skipped.
+option(IMC_WITH_NATS "Build the session log on NATS JetStream when libnats is found" ON)
+set(IMC_HAVE_NATS OFF)
+if(IMC_WITH_NATS AND NOT IMC_CORE_ONLY)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(NATS QUIET IMPORTED_TARGET libnats)
+  endif()
+  if(NATS_FOUND)
+    add_library(imc::nats ALIAS PkgConfig::NATS)
+    set(IMC_HAVE_NATS ON)
+  else()
+    find_library(IMC_NATS_LIBRARY nats)
+    find_path(IMC_NATS_INCLUDE nats/nats.h)
+    if(IMC_NATS_LIBRARY AND IMC_NATS_INCLUDE)
+      add_library(imc_dep_nats INTERFACE)
+      add_library(imc::nats ALIAS imc_dep_nats)
+      target_link_libraries(imc_dep_nats INTERFACE ${IMC_NATS_LIBRARY})
+      set(IMC_HAVE_NATS ON)
+    else()
+      message(STATUS "libnats not found: no session log on NATS JetStream (publish/ is skipped)")
+    endif()
+  endif()
+endif()
+
 message(STATUS "IMC: headless=${IMC_HEADLESS} core_only=${IMC_CORE_ONLY} boost=${IMC_HAVE_BOOST} "
-               "spdlog=${IMC_HAVE_SPDLOG} gl=${IMC_HAVE_GL} benchmark=${IMC_HAVE_BENCHMARK}")
+               "spdlog=${IMC_HAVE_SPDLOG} gl=${IMC_HAVE_GL} benchmark=${IMC_HAVE_BENCHMARK} nats=${IMC_HAVE_NATS}")

@@ -18,6 +18,7 @@
 #   gl     GL, GLFW, epoxy, ImGui, OpenAL, stb       asio   Boost (Asio)
 #   log    spdlog, fmt                               cli11  CLI11 (programs and app/)
 #   toml   toml++ (config/)                          zlib   zlib
+#   nats   the NATS C client (publish/, when libnats exists)
 # Tests (tests/<folder>/) use what <folder> uses plus doctest, tests/support/ and the
 # fixture headers of the test folders of their closure; bench/ has its own entry.
 
@@ -60,6 +61,7 @@ imc_layer(tracksim         USES protocol)
 imc_layer(tracksim/net     USES tracksim record protocol/net SYSTEM asio log)
 imc_layer(replica          USES mesh protocol)
 imc_layer(replica/net      USES replica protocol/net SYSTEM asio log)
+imc_layer(publish          USES replica SYSTEM nats log)
 imc_layer(render           USES mesh room config SYSTEM gl log)
 imc_layer(view             USES render replica room config SYSTEM gl)
 imc_layer(tracksim/gui     USES tracksim render protocol/net SYSTEM gl asio log)
@@ -74,8 +76,8 @@ imc_layer(replay/render    USES replay view SYSTEM gl)
 # Programs: their mains and option parsing (the allow-list of each program).
 imc_layer(mesh/cli         PROGRAM USES mesh mesh/commands app SYSTEM cli11 log)
 imc_layer(tracksim/cli     PROGRAM USES tracksim tracksim/net tracksim/gui record app SYSTEM cli11 asio log)
-imc_layer(replica/cli      PROGRAM USES replica replica/net replica/gui app SYSTEM cli11 log)
-imc_layer(master/cli       PROGRAM USES master master/net master/gui record app SYSTEM cli11 log)
+imc_layer(replica/cli      PROGRAM USES replica replica/net replica/gui publish app SYSTEM cli11 log)
+imc_layer(master/cli       PROGRAM USES master master/net master/gui publish record app SYSTEM cli11 log)
 imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render record config SYSTEM cli11)
 
 # Benchmarks measure the libraries (never program code).
@@ -98,7 +100,8 @@ set(IMC_SYSTEM_zlib      "^zlib\\.h$")
 set(IMC_SYSTEM_doctest   "^doctest/")
 set(IMC_SYSTEM_benchmark "^benchmark/")
 set(IMC_SYSTEM_cgal      "^CGAL/")
-set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib doctest benchmark cgal)
+set(IMC_SYSTEM_nats      "^nats/")
+set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib doctest benchmark cgal nats)
 
 # mesh/ is the replicated core's bottom: GLM, xxHash and exactly these standard headers
 # (DESIGN.md §4: no clocks, threads, randomness or I/O beyond reading a mesh file).

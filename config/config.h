@@ -96,6 +96,11 @@ struct Config {
   // undo and redo tools; -1 = none. The thesis' joystick has five (0..4).
   int joystick_undo_button = 5;
   int joystick_redo_button = 6;
+  // [publish] the session log on NATS JetStream (docs/nats.md): nats://HOST:PORT[,...]
+  // (empty: no publishing), the stream's replicas, seconds between keyframes
+  std::string publish_nats;
+  int publish_replicas = 1;
+  double publish_keyframe_interval_s = 10.0;
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;

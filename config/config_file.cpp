@@ -281,6 +281,10 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["undo"]["memory_mb"], "undo.memory_mb", c.undo_memory_mb);
   r.read(top["joystick"]["undo_button"], "joystick.undo_button", c.joystick_undo_button);
   r.read(top["joystick"]["redo_button"], "joystick.redo_button", c.joystick_redo_button);
+  r.read(top["publish"]["nats"], "publish.nats", c.publish_nats);
+  r.read(top["publish"]["replicas"], "publish.replicas", c.publish_replicas);
+  r.read(top["publish"]["keyframe_interval_s"], "publish.keyframe_interval_s",
+         c.publish_keyframe_interval_s);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
   r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
@@ -293,6 +297,10 @@ Config parse(const toml::table& root, Reader& r) {
   if (!r.error) {
     if (!(c.quality_edge_length_m > 0.001 && c.quality_edge_length_m < 10.0))
       r.fail("modeller.quality_edge_length_m", "a length in (0.001, 10) metres");
+    else if (c.publish_replicas < 1 || c.publish_replicas > 5)
+      r.fail("publish.replicas", "1..5");
+    else if (!(c.publish_keyframe_interval_s >= 0.1 && c.publish_keyframe_interval_s <= 3600.0))
+      r.fail("publish.keyframe_interval_s", "0.1..3600 seconds");
     else if (c.sync_interval_ms <= 0 || c.sync_interval_ms > 1000)
       r.fail("network.sync_interval_ms", "1..1000");
     else if (c.tracking_rate_hz <= 0 || c.tracking_rate_hz > 1000)

@@ -26,6 +26,9 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
       "--record", f.record_path,
       "write a capture of every tracking event and operator input (replay with imc-replay)");
   cli.add_option("--command-log", f.log_path, "write the command log (hash chain) of the session");
+  cli.add_option("--publish", f.publish,
+                 "append the session to NATS JetStream: nats://HOST:PORT[,...][/SESSION] "
+                 "(default: [publish] nats; docs/nats.md)");
   cli.add_option("--save-dir", f.save_dir,
                  "directory for meshes saved with the save tool (default: not written)");
   cli.add_option("--sync", f.sync,

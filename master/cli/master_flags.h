@@ -32,6 +32,7 @@ struct MasterFlags {
   net::LiveMasterOptions live;
   std::string operator_events;
   std::string session_start;  // empty: now (UTC)
+  std::string publish;        // --publish nats://HOST:PORT[/SESSION] (docs/nats.md)
   // The window.
   std::string window_size = "1024x768";
   std::string screenshot, scene_screenshot, screenshot_dir = ".";

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "master/cli/master_flags.h"
+#include "master/cli/publish_session.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"
@@ -245,8 +246,11 @@ int main(int argc, char** argv) {
       !opened) {
     return usage(opened.error());
   }
+  auto published = master::cli::attach_publish(flags.publish, *config, o, hooks);
+  if (!published) return usage(published.error());
   master::net::LiveMasterResult result;
   const base::Status ran = master::net::run_live_master(o, hooks, result);
+  if (published.value()) published.value()->finish();
   const base::Status written = files.finish();
   if (!ran) {
     std::fprintf(stderr, "imc-master: %s\n", ran.error().message().c_str());

@@ -71,6 +71,7 @@ class LiveMaster {
         stop_timer_(io_),
         frame_timer_(io_),
         wait_timer_(io_),
+        keyframe_timer_(io_),
         sync_(io_),
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
@@ -118,6 +119,7 @@ class LiveMaster {
         operator_input(record::operator_command_event(0, c));
     }
     apply_scheduled();
+    if (hooks_.on_keyframe) keyframe_tick(true);
     if (o_.wait_replicas == 0) {
       if (auto started = start_tracking(); !started)
         return std::move(started).error().within("tracking");
@@ -333,6 +335,23 @@ class LiveMaster {
     });
   }
 
+  // The session log's keyframes (hooks.on_keyframe): the cached snapshot() blob.
+  void keyframe_tick(bool force) {
+    if (stopping_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const bool due = now - last_keyframe_ >= std::chrono::milliseconds(o_.keyframe_interval_ms) &&
+                     core_.last_seq() != keyframe_seq_;
+    if (force || due || (hooks_.keyframe_wanted && hooks_.keyframe_wanted())) {
+      hooks_.on_keyframe(snapshot(), core_.last_seq());
+      keyframe_seq_ = core_.last_seq();
+      last_keyframe_ = now;
+    }
+    keyframe_timer_.expires_after(std::chrono::milliseconds(100));
+    keyframe_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) keyframe_tick(false);
+    });
+  }
+
   void sync_tick() {
     if (stopping_) return;
     sync_.send(protocol::net::make_shared_bytes(protocol::encode_sync_buffer(
@@ -355,6 +374,7 @@ class LiveMaster {
     sync_timer_.cancel();
     frame_timer_.cancel();
     wait_timer_.cancel();
+    keyframe_timer_.cancel();
     signals_.cancel();
     auto shutdown = core_.submit(protocol::ServerShutdown{});
     if (shutdown) {
@@ -395,6 +415,8 @@ class LiveMaster {
   std::vector<SavedMesh> saves_;
   protocol::Bytes snapshot_;
   std::uint64_t snapshot_seq_ = 0;
+  std::chrono::steady_clock::time_point last_keyframe_{};
+  std::uint64_t keyframe_seq_ = 0;
   asio::signal_set signals_;
   asio::steady_timer exit_timer_;
   asio::steady_timer sync_timer_;
@@ -405,6 +427,7 @@ class LiveMaster {
   std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time
   std::size_t next_operator_ = 0;    // the next of o_.operator_events to apply
   asio::steady_timer wait_timer_;
+  asio::steady_timer keyframe_timer_;
   std::optional<base::Error> tracking_failed_;
   std::chrono::steady_clock::time_point stop_deadline_{};
   protocol::net::UdpSender sync_;

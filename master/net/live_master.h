@@ -62,6 +62,10 @@ struct LiveMasterOptions {
   // SET_UNDO_LIMITS when it differs from the Scene's defaults. Not with operator_events,
   // whose capture holds them already.
   std::vector<protocol::Command> start_commands;
+  // With hooks.on_keyframe (the session log, docs/nats.md): a keyframe right after the
+  // start commands, then every keyframe_interval_ms when commands were made since the
+  // last one, and whenever hooks.keyframe_wanted says so (checked every 100 ms).
+  int keyframe_interval_ms = 10000;
 };
 
 // What the program's frame (the master window) sees.
@@ -103,6 +107,9 @@ struct LiveMasterHooks {
   std::function<bool(const LiveFrame&, LiveRequests&)> on_frame;
   // A mesh saved to `path` (the file is complete), with the Scene it was saved from.
   std::function<void(const std::string& path, const replica::Scene& scene)> on_saved;
+  // Keyframes of the session log: the snapshot blob the replicas would get, at `seq`.
+  std::function<void(const protocol::Bytes& snapshot, std::uint64_t seq)> on_keyframe;
+  std::function<bool()> keyframe_wanted;  // a keyframe now, please (after dropped commands)
 };
 
 struct LiveMasterResult {

@@ -11,6 +11,7 @@
 
 #include "app/program.h"
 #include "imc/version.h"
+#include "replica/cli/follow.h"
 #include "replica/corruption.h"
 #include "replica/net/replica_link.h"
 #if IMC_WITH_GL
@@ -35,16 +36,17 @@ struct Flags {
   bool eight_views = false;
   int protocol_version = protocol::kProtocolVersion;
   replica::net::ReplicaLinkOptions link;
+  replica::cli::FollowFlags follow;
 };
 
 void add_flags(CLI::App& cli, Flags& f) {
   app::add_common_options(cli, f.common);
   cli.add_flag("--headless", f.headless, "no window: apply and report only");
   cli.add_option("--master", f.master, "the master's HOST:PORT (default: [network] master_listen)");
-  cli.add_option("--screen", f.link.screen, "which screen of the configuration this replica shows")
-      ->required();
-  cli.add_option("--eye", f.link.eye, "left or right")
-      ->required()
+  cli.add_option(
+      "--screen", f.link.screen,
+      "which screen of the configuration this replica shows (required without --follow)");
+  cli.add_option("--eye", f.link.eye, "left or right (required without --follow)")
       ->check(CLI::IsMember({"left", "right"}));
   cli.add_option("--exit-after", f.link.exit_after_s,
                  "stop after this many seconds (0: at SERVER_SHUTDOWN or a signal)")
@@ -58,11 +60,16 @@ void add_flags(CLI::App& cli, Flags& f) {
   cli.add_flag("--eight-views", f.eight_views,
                "place the window as in the eight-window layout (right eyes beside the left)");
   cli.add_flag("--json", f.json, "print a JSON object with counters after the final line");
+  cli.add_option("--follow", f.follow.url,
+                 "follow the session log on NATS JetStream instead of a master: "
+                 "nats://HOST:PORT[,...]/SESSION (headless; docs/nats.md)");
   auto* test = cli.add_option_group("test-only", "deliberate faults for the end-to-end tests");
   test->add_option(
       "--corrupt-at", f.corrupt_at,
       "SEQ:WHAT - corrupt the own state right after applying SEQ "
       "(vertex, colour, freelist, radius, far-vertex, edit-mode, drag, info, gallery)");
+  test->add_flag("--corrupt-keyframe", f.follow.corrupt_keyframe,
+                 "with --follow: flip a byte of the first keyframe read");
   test->add_option("--stall-at", f.link.stall_at_s,
                    "stop reading the master's socket at this many seconds ...");
   test->add_option("--stall-for", f.link.stall_for_s, "... for this many seconds")
@@ -124,6 +131,16 @@ int main(int argc, char** argv) {
   add_flags(cli, f);
   CLI11_PARSE(cli, argc, argv);
   if (!app::init_logging(f.common)) return 2;
+  if (f.follow.url.empty() && (cli.count("--screen") == 0 || cli.count("--eye") == 0)) {
+    std::fprintf(stderr, "%s is required\nRun with --help for more information.\n",
+                 cli.count("--screen") == 0 ? "--screen" : "--eye");
+    return 106;  // CLI11's RequiredError, as before
+  }
+  if (!f.follow.url.empty()) {
+    f.follow.exit_after_s = f.link.exit_after_s;
+    f.follow.json = f.json;
+    return replica::cli::follow_main(f.follow);
+  }
   const auto config = app::load_config_or_report(f.common);
   if (!config) return 2;
   if (auto finished = finish_flags(f, *config); !finished) {

@@ -113,6 +113,30 @@ TEST_CASE("the [undo] and [joystick] sections: defaults, the bundled file, value
         "room.toml: joystick.redo_button: expected a button 0..63, or -1 for none");
 }
 
+TEST_CASE("the [publish] section (the session log on NATS): defaults, values and errors") {
+  const Config defaults;
+  CHECK(defaults.publish_nats.empty());
+  CHECK(defaults.publish_replicas == 1);
+  CHECK(defaults.publish_keyframe_interval_s == 10.0);
+  auto bundled = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE(bundled.ok());
+  CHECK(bundled->publish_nats.empty());  // no publishing unless asked
+  CHECK(bundled->publish_keyframe_interval_s == 10.0);
+  auto set = load_string(
+      "[publish]\nnats = \"nats://10.0.0.5:4222/cave2\"\nreplicas = 3\nkeyframe_interval_s = 2.5\n",
+      "room.toml");
+  REQUIRE(set.ok());
+  CHECK(set->publish_nats == "nats://10.0.0.5:4222/cave2");
+  CHECK(set->publish_replicas == 3);
+  CHECK(set->publish_keyframe_interval_s == 2.5);
+  CHECK(load_string("[publish]\nreplicas = 0\n", "room.toml").error().message() ==
+        "room.toml: publish.replicas: expected 1..5");
+  CHECK(load_string("[publish]\nkeyframe_interval_s = 0.01\n", "room.toml").error().message() ==
+        "room.toml: publish.keyframe_interval_s: expected 0.1..3600 seconds");
+  CHECK(load_string("[publish]\nnats = 4222\n", "room.toml").error().message() ==
+        "room.toml: publish.nats: expected a string");
+}
+
 TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, exact errors") {
   const Config defaults = load_string("", "empty.toml").value();
   CHECK(defaults.tracking_protocol == TrackingProtocol::dave);

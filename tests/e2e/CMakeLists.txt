@@ -10,6 +10,16 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
                      $<TARGET_FILE:imc-e2e-logcheck>)
     set_tests_properties(e2e_${scenario} PROPERTIES LABELS e2e TIMEOUT 120)
   endforeach()
+  # The session log on NATS JetStream (tests/e2e/nats.sh): only with libnats and nats-server.
+  find_program(IMC_NATS_SERVER nats-server)
+  if(TARGET imc_publish AND IMC_NATS_SERVER)
+    foreach(scenario follow down cluster)
+      add_test(NAME e2e_nats_${scenario}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nats.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
+                       $<TARGET_FILE:imc-e2e-logcheck>)
+      set_tests_properties(e2e_nats_${scenario} PROPERTIES LABELS "e2e;nats" TIMEOUT 150 SKIP_RETURN_CODE 77)
+    endforeach()
+  endif()
   # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()
