@@ -117,12 +117,19 @@ class Follow {
                                               static_cast<std::int64_t>(o_.exit_after_s * 1000))
                          : Clock::time_point::max();
     if (auto waited = wait_for_stream(); !waited) return std::move(waited).error();
-    if (auto started = begin(true); !started) return std::move(started).error();
+    if (auto started = begin_retrying(true); !started) return std::move(started).error();
     while (Clock::now() < end) {
       MsgGuard m;
       const natsStatus s = natsSubscription_NextMsg(&m.m, sub_, 200);
       if (s == NATS_TIMEOUT) continue;
-      if (s != NATS_OK) return nats_error("following " + o_.names.command_subject, s);
+      if (s != NATS_OK) {
+        // The consumer is gone (a server of the cluster died, the connection broke): the
+        // state is replaced from the newest keyframe, the commands after it follow.
+        spdlog::warn("follow: {}; starting again from the newest keyframe",
+                     nats_error("following " + o_.names.command_subject, s).message());
+        if (auto again = begin_retrying(true); !again) return std::move(again).error();
+        continue;
+      }
       if (auto handled = handle(m.m); !handled) return std::move(handled).error();
       if (core_->phase() == replica::ReplicaPhase::shut_down) {
         r_.shut_down = true;
@@ -160,10 +167,26 @@ class Follow {
     }
   }
 
+  // begin() until it works, for at most kRetryMs: a JetStream cluster electing a new
+  // leader answers requests with timeouts or "no responders" for seconds.
+  base::Status begin_retrying(bool from_keyframe) {
+    constexpr int kRetryMs = 30000;
+    const auto until = Clock::now() + std::chrono::milliseconds(kRetryMs);
+    for (;;) {
+      base::Status started = begin(from_keyframe);
+      if (started || Clock::now() > until) return started;
+      spdlog::warn("follow: {}; retrying", started.error().message());
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+  }
+
   // A new ReplicaCore from the newest keyframe (or from the first command), and a
   // consumer from the stream message after it.
   base::Status begin(bool from_keyframe) {
-    if (core_) add(r_.counters, core_->counters());
+    if (core_) {
+      add(r_.counters, core_->counters());
+      core_.reset();
+    }
     std::uint64_t start = 1;
     std::optional<Keyframe> key;
     if (from_keyframe) {
@@ -244,7 +267,7 @@ class Follow {
       ++r_.divergences;
       spdlog::warn("follow: divergence at seq {}; resyncing from the stream's newest keyframe",
                    core_->scene().last_seq());
-      return begin(true);
+      return begin_retrying(true);
     }
     if (o_.on_applied) o_.on_applied(core_->scene());
     return base::Ok{};

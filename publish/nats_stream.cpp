@@ -116,10 +116,13 @@ base::Result<std::unique_ptr<NatsLink>> NatsLink::connect(const std::vector<std:
   return std::unique_ptr<NatsLink>(new NatsLink(std::move(impl)));
 }
 
-base::Status ensure_stream(NatsLink& link, const StreamNames& names, int replicas) {
+base::Status ensure_stream(NatsLink& link, const StreamNames& names, int replicas, int timeout_ms) {
+  jsOptions jo;
+  jsOptions_Init(&jo);
+  jo.Wait = timeout_ms;
   jsStreamInfo* info = nullptr;
   jsErrCode code = static_cast<jsErrCode>(0);
-  natsStatus s = js_GetStreamInfo(&info, link.impl().js, names.stream.c_str(), nullptr, &code);
+  natsStatus s = js_GetStreamInfo(&info, link.impl().js, names.stream.c_str(), &jo, &code);
   if (s == NATS_OK) {
     jsStreamInfo_Destroy(info);
     return base::Ok{};
@@ -135,7 +138,7 @@ base::Status ensure_stream(NatsLink& link, const StreamNames& names, int replica
   cfg.Replicas = replicas;
   cfg.Duplicates = static_cast<int64_t>(10) * 60 * 1000 * 1000 * 1000;  // 10 min, in ns
   code = static_cast<jsErrCode>(0);
-  s = js_AddStream(&info, link.impl().js, &cfg, nullptr, &code);
+  s = js_AddStream(&info, link.impl().js, &cfg, &jo, &code);
   if (s != NATS_OK) return nats_error("creating stream " + names.stream, s, code);
   jsStreamInfo_Destroy(info);
   return base::Ok{};

@@ -61,7 +61,9 @@ class NatsLink {
   std::unique_ptr<Impl> impl_;
 };
 
-// Creates the session's stream when it is missing (`replicas`: 1, or 3 in a cluster).
-[[nodiscard]] base::Status ensure_stream(NatsLink& link, const StreamNames& names, int replicas);
+// Creates the session's stream when it is missing (`replicas`: 1, or 3 in a cluster);
+// each JetStream request waits at most timeout_ms.
+[[nodiscard]] base::Status ensure_stream(NatsLink& link, const StreamNames& names, int replicas,
+                                         int timeout_ms);
 
 }  // namespace imc::publish

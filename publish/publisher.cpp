@@ -151,8 +151,11 @@ void Publisher::run() {
     const Item* item = &queue_.front();  // only this thread pops: stays valid unlocked
     lock.unlock();
     base::Status done = base::Ok{};
-    if (!stream_ready_) {
-      done = ensure_stream(*link_, o_.names, o_.replicas);
+    if (!link_->connected()) {
+      // Fail fast: a publish now would only wait for its timeout in the client's buffer.
+      done = base::Error(base::ErrorKind::io, "NATS", {}, "not connected to " + o_.servers.front());
+    } else if (!stream_ready_) {
+      done = ensure_stream(*link_, o_.names, o_.replicas, o_.publish_timeout_ms);
       if (done) stream_ready_ = true;
     }
     if (done) done = publish(*item);
