@@ -81,7 +81,7 @@ imc_layer(master/cli       PROGRAM USES master master/net master/gui publish rec
 imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render record config SYSTEM cli11)
 
 # Benchmarks measure the libraries (never program code).
-imc_layer(bench            USES mesh protocol/net tracksim replica master/net render replay
+imc_layer(bench            USES mesh protocol/net tracksim replica master/net render replay publish
                            SYSTEM benchmark asio log gl)
 imc_layer(bench/cgal       USES bench SYSTEM benchmark cgal)
 # Test-only helpers (child processes, loopback loops), the end-to-end tools and the
