@@ -78,7 +78,7 @@ imc_layer(mesh/cli         PROGRAM USES mesh mesh/commands app SYSTEM cli11 log)
 imc_layer(tracksim/cli     PROGRAM USES tracksim tracksim/net tracksim/gui record app SYSTEM cli11 asio log)
 imc_layer(replica/cli      PROGRAM USES replica replica/net replica/gui publish app SYSTEM cli11 log)
 imc_layer(master/cli       PROGRAM USES master master/net master/gui publish record app SYSTEM cli11 log)
-imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render record config SYSTEM cli11)
+imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render publish record config SYSTEM cli11)
 
 # Benchmarks measure the libraries (never program code).
 imc_layer(bench            USES mesh protocol/net tracksim replica master/net render replay publish

@@ -32,7 +32,7 @@ base::Result<StreamNames> stream_names(const std::string& session) {
                        "expected 1 to 64 of A-Z a-z 0-9 _ -");
   }
   return StreamNames{session, "IMC_" + session, "imc." + session + ".cmd",
-                     "imc." + session + ".key"};
+                     "imc." + session + ".key", "imc." + session + ".capture"};
 }
 
 base::Result<NatsTarget> parse_nats_url(const std::string& url) {

@@ -6,6 +6,9 @@
 //                       cut into chunks of at most kChunkBytes, published back to back,
 //                       headers Imc-Seq (the keyframe's command seq) and Imc-Chunk
 //                       ("I/N", 0-based)
+//   imc.<SESSION>.capture the session's capture (docs/capture_format.md) as the master
+//                       writes it, in pieces: their concatenation is the capture file
+//                       imc-master --record writes (imc-replay reads it back)
 // Every message carries a Nats-Msg-Id (c<N> for the N-th command, k<SEQ>.<I> for a
 // chunk), so a publish retried after a timeout is stored once. Not on the replicated
 // path: this is transport.
@@ -29,6 +32,7 @@ struct StreamNames {
   std::string stream;            // IMC_<SESSION>
   std::string command_subject;   // imc.<SESSION>.cmd
   std::string keyframe_subject;  // imc.<SESSION>.key
+  std::string capture_subject;   // imc.<SESSION>.capture
 };
 
 // A session name is 1..64 of [A-Za-z0-9_-] (a NATS subject token and stream name).

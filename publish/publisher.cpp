@@ -94,6 +94,22 @@ void Publisher::keyframe(const protocol::Bytes& blob, std::uint64_t seq) {
   cv_.notify_one();
 }
 
+void Publisher::capture_bytes(protocol::Bytes bytes) {
+  if (bytes.empty()) return;
+  {
+    std::lock_guard lock(mu_);
+    for (std::size_t from = 0; from < bytes.size(); from += kChunkBytes) {
+      Item item;
+      item.capture = true;
+      const std::size_t to = std::min(bytes.size(), from + kChunkBytes);
+      item.payload.assign(bytes.begin() + static_cast<std::ptrdiff_t>(from),
+                          bytes.begin() + static_cast<std::ptrdiff_t>(to));
+      push(std::move(item));
+    }
+  }
+  cv_.notify_one();
+}
+
 bool Publisher::keyframe_wanted() {
   std::lock_guard lock(mu_);
   return dropping_ && backlog_bytes_ < o_.backlog_limit_bytes / 2;
@@ -102,7 +118,9 @@ bool Publisher::keyframe_wanted() {
 base::Status Publisher::publish(const Item& item) {
   auto& impl = link_->impl();
   MsgGuard msg;
-  const std::string& subject = item.keyframe ? o_.names.keyframe_subject : o_.names.command_subject;
+  const std::string& subject = item.keyframe  ? o_.names.keyframe_subject
+                               : item.capture ? o_.names.capture_subject
+                                              : o_.names.command_subject;
   natsStatus s = natsMsg_Create(&msg.m, subject.c_str(), nullptr,
                                 reinterpret_cast<const char*>(item.payload.data()),
                                 static_cast<int>(item.payload.size()));
@@ -175,6 +193,8 @@ void Publisher::run() {
         ++stats_.keyframes;
         spdlog::info("publish: keyframe at seq {} stored ({} chunk(s))", item->seq, item->chunks);
       }
+    } else if (item->capture) {
+      ++stats_.capture_pieces;
     } else {
       ++stats_.commands;
     }
@@ -206,6 +226,7 @@ std::string Publisher::describe(const PublisherStats& s) const {
   n(s.commands, " command(s), ");
   n(s.keyframes, " keyframe(s) in ");
   n(s.chunks, " chunk(s), ");
+  n(s.capture_pieces, " capture piece(s), ");
   n(s.bytes, " bytes; dropped ");
   n(s.dropped_commands, " command(s), ");
   n(s.dropped_keyframes, " keyframe(s); ");

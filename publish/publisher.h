@@ -33,8 +33,9 @@ struct PublisherOptions {
 };
 
 struct PublisherStats {
-  std::uint64_t commands = 0;   // published (acknowledged by JetStream)
-  std::uint64_t keyframes = 0;  // published, every chunk acknowledged
+  std::uint64_t commands = 0;        // published (acknowledged by JetStream)
+  std::uint64_t keyframes = 0;       // published, every chunk acknowledged
+  std::uint64_t capture_pieces = 0;  // pieces of the capture published
   std::uint64_t chunks = 0;
   std::uint64_t bytes = 0;  // payload bytes published
   std::uint64_t dropped_commands = 0;
@@ -55,6 +56,10 @@ class Publisher {
   // The master thread: queue one command / one keyframe (snapshot blob at `seq`).
   void command(const protocol::Command& c);
   void keyframe(const protocol::Bytes& blob, std::uint64_t seq);
+  // The next bytes of the session's capture (record::CaptureWriter::take_bytes), in
+  // order. Never dropped: a capture with a hole is no capture (they are small: the
+  // tracking lines); they count in the backlog.
+  void capture_bytes(protocol::Bytes bytes);
   // True after commands were dropped, once a keyframe fits in the backlog again.
   [[nodiscard]] bool keyframe_wanted();
   // Publishes what waits (at most drain_timeout_ms), stops the thread.
@@ -64,6 +69,7 @@ class Publisher {
  private:
   struct Item {
     bool keyframe = false;
+    bool capture = false;
     std::uint64_t seq = 0;  // keyframes: the command seq
     std::uint32_t chunk = 0, chunks = 0;
     std::string id;  // Nats-Msg-Id

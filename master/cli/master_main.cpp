@@ -240,13 +240,14 @@ int main(int argc, char** argv) {
   const std::string& config_path =
       flags.common.config_path.empty() ? app::default_config_path() : flags.common.config_path;
   const replica::Scene start;
-  if (auto opened = files.open(flags.record_path, flags.log_path,
-                               master::net::session_capture_info(o, read_text(config_path)),
-                               start.hash(), start.to_bytes());
+  const record::CaptureInfo capture_info =
+      master::net::session_capture_info(o, read_text(config_path));
+  if (auto opened = files.open(flags.record_path, flags.log_path, capture_info, start.hash(),
+                               start.to_bytes());
       !opened) {
     return usage(opened.error());
   }
-  auto published = master::cli::attach_publish(flags.publish, *config, o, hooks);
+  auto published = master::cli::attach_publish(flags.publish, *config, capture_info, o, hooks);
   if (!published) return usage(published.error());
   master::net::LiveMasterResult result;
   const base::Status ran = master::net::run_live_master(o, hooks, result);

@@ -12,10 +12,20 @@ namespace imc::master::cli {
 #if IMC_WITH_NATS
 struct PublishSession::Impl {
   std::unique_ptr<publish::Publisher> publisher;
+  std::unique_ptr<record::CaptureWriter> capture;
+  void add(const record::InputEvent& e) {
+    if (auto added = capture->add(e); !added) {
+      spdlog::warn("publish: capture: {}", added.error().message());
+      return;
+    }
+    publisher->capture_bytes(capture->take_bytes());
+  }
 };
 
 void PublishSession::finish() {
   if (!impl_->publisher) return;
+  impl_->capture->finish();
+  impl_->publisher->capture_bytes(impl_->capture->take_bytes());
   const auto stats = impl_->publisher->finish();
   spdlog::info("{}", impl_->publisher->describe(stats));
 }
@@ -34,6 +44,7 @@ std::string session_from_start(const record::CivilTime& t) {
 
 base::Result<std::unique_ptr<PublishSession>> attach_publish(const std::string& url,
                                                              const config::Config& config,
+                                                             const record::CaptureInfo& info,
                                                              net::LiveMasterOptions& options,
                                                              net::LiveMasterHooks& hooks) {
   const std::string& chosen = url.empty() ? config.publish_nats : url;
@@ -53,6 +64,26 @@ base::Result<std::unique_ptr<PublishSession>> attach_publish(const std::string& 
   auto impl = std::make_unique<PublishSession::Impl>();
   impl->publisher = std::move(started).value();
   publish::Publisher* p = impl->publisher.get();
+  // An empty initial scene: the master's default start scene, as SessionFiles writes it.
+  impl->capture = std::make_unique<record::CaptureWriter>(info, std::span<const std::uint8_t>{});
+  p->capture_bytes(impl->capture->take_bytes());
+  PublishSession::Impl* raw = impl.get();
+  auto input_before = std::move(hooks.on_input);
+  hooks.on_input = [input_before = std::move(input_before), raw](
+                       std::uint64_t tick_us, bool timeout, const std::string& line) {
+    if (input_before) input_before(tick_us, timeout, line);
+    record::InputEvent e;
+    e.time_us = tick_us;
+    e.kind = timeout ? record::EventKind::tracking_timeout : record::EventKind::tracking_reply;
+    if (!timeout) e.reply = line;
+    raw->add(e);
+  };
+  auto operator_before = std::move(hooks.on_operator);
+  hooks.on_operator = [operator_before = std::move(operator_before),
+                       raw](const record::InputEvent& e) {
+    if (operator_before) operator_before(e);
+    raw->add(e);
+  };
   spdlog::info("publish: session {} to stream {} (subjects {}, {}) on {}", session, names->stream,
                names->command_subject, names->keyframe_subject, chosen);
   auto before = std::move(hooks.on_command);
@@ -75,6 +106,7 @@ void PublishSession::finish() {}
 
 base::Result<std::unique_ptr<PublishSession>> attach_publish(const std::string& url,
                                                              const config::Config& config,
+                                                             const record::CaptureInfo&,
                                                              net::LiveMasterOptions&,
                                                              net::LiveMasterHooks&) {
   if (url.empty() && config.publish_nats.empty()) return std::unique_ptr<PublishSession>{};

@@ -8,6 +8,7 @@
 #include "base/error.h"
 #include "config/config.h"
 #include "master/net/live_master.h"
+#include "record/capture.h"
 
 namespace imc::master::cli {
 
@@ -26,9 +27,11 @@ class PublishSession {
 
 // `url` (--publish) or else config [publish] nats; empty both: no publishing (nullptr).
 // The session is the URL's /SESSION or the session start ("s20261217T044501Z"). Chains
-// hooks.on_command (after what is there) and sets on_keyframe / keyframe_wanted.
+// hooks.on_command (after what is there) and sets on_keyframe / keyframe_wanted; the
+// session's capture (header `info`) goes to the stream too, through hooks.on_input and
+// on_operator (chained the same way).
 [[nodiscard]] base::Result<std::unique_ptr<PublishSession>> attach_publish(
-    const std::string& url, const config::Config& config, net::LiveMasterOptions& options,
-    net::LiveMasterHooks& hooks);
+    const std::string& url, const config::Config& config, const record::CaptureInfo& info,
+    net::LiveMasterOptions& options, net::LiveMasterHooks& hooks);
 
 }  // namespace imc::master::cli

@@ -20,6 +20,7 @@
 #include "config/config.h"
 #include "imc/version.h"
 #include "record/file_io.h"
+#include "replay/cli/nats_source.h"
 #include "replay/file_commands.h"
 #include "replay/log.h"
 #include "replay/proof_commands.h"
@@ -259,6 +260,20 @@ int main(int argc, char** argv) {
     log(Level::error, "unknown --log-level '" + level + "'");
     return kExitUsage;
   }
+  // A capture from the session log on NATS JetStream (nats://HOST:PORT/SESSION).
+  for (std::string* path :
+       {&info_path, &ch.path, &ver.capture_path, &run_o.capture_path, &fz.capture_path}) {
+    if (auto resolved = imc::replay::cli::resolve_nats_path(*path); !resolved) {
+      log(Level::error, resolved.error().message());
+      return kExitUsage;
+    }
+  }
+#if defined(IMC_REPLAY_HAS_RENDER)
+  if (auto resolved = imc::replay::cli::resolve_nats_path(ren.capture_path); !resolved) {
+    log(Level::error, resolved.error().message());
+    return kExitUsage;
+  }
+#endif
   if (record_cmd->parsed()) return record_script_with_config(rec, config_path);
   if (info_cmd->parsed()) return info(info_path, info_json, stdout);
   if (chain_cmd->parsed()) return chain(ch, stdout);

@@ -6,7 +6,8 @@
 #         | replicas, and four followers: one from the start, one started late (from a
 #         | keyframe), one killed (SIGKILL) and restarted, one fed a corrupted keyframe
 #         | (refused: it follows from the stream's first command). Every follower's final
-#         | line equals the nine local ones and the in-process replay of the command log.
+#         | line equals the nine local ones and the in-process replay of the command log;
+#         | imc-replay chain/run of nats://.../SESSION equal those of the capture file.
 # down    | the server is down when the master starts and comes up seconds later: the
 #         | master says so, holds its backlog and publishes it; a follower gets it all.
 # cluster | three nats-servers in a JetStream cluster, the stream with three replicas
@@ -102,6 +103,20 @@ case "$SCENARIO" in
     [ "$(json_field "$WORK/corrupt.out" stream_starts)" = 1 ] || fail "the corrupt follower did not go to the stream's start"
     grep -q 'publish: stream IMC_e2e: .* dropped 0 command(s), 0 keyframe(s); .* 0 left unpublished' "$WORK/master.err" ||
       fail "the master's publish summary: $(grep 'publish: stream' "$WORK/master.err")"
+    # The archive: imc-replay reads the session from the stream as from the capture file.
+    "$BIN/imc-replay" chain "$url/e2e" >"$WORK/stream_chain.out" 2>"$WORK/stream_chain.err" ||
+      fail "imc-replay chain $url/e2e failed"
+    "$BIN/imc-replay" chain "$WORK/master.capture" >"$WORK/file_chain.out" 2>"$WORK/file_chain.err" ||
+      fail "imc-replay chain master.capture failed"
+    cmp -s "$WORK/stream_chain.out" "$WORK/file_chain.out" || fail "the stream's chain differs from the capture file's"
+    [ "$(final_line "$WORK/stream_chain.out")" = "$(final_line "$WORK/master.out")" ] ||
+      fail "the stream replays to '$(final_line "$WORK/stream_chain.out")'"
+    "$BIN/imc-replay" run "$url/e2e" >"$WORK/stream_run.out" 2>"$WORK/stream_run.err" || fail "imc-replay run $url/e2e failed"
+    master_final=$(final_line "$WORK/master.out")
+    grep -q "^  master  *${master_final#final }$" "$WORK/stream_run.out" &&
+      grep -q '^identical: yes (9/9 instances)$' "$WORK/stream_run.out" ||
+      fail "imc-replay run of the stream: $(cat "$WORK/stream_run.out")"
+    echo "the stream replays identically (chain = the capture file's chain; run: 9/9 at ${master_final#final })"
     ;;
   down)
     port=$(free_port)

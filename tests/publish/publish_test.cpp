@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "protocol/snapshot_blob.h"
+#include "publish/archive.h"
 #include "publish/follower.h"
 #include "publish/nats_stream.h"
 #include "publish/publisher.h"
@@ -287,4 +288,31 @@ TEST_CASE("the server comes up late: the backlog is published, drops end in a ke
   CHECK(r.counters.applied == 51);
   CHECK(r.seq == 651);
   CHECK(r.hash == scene.content_hash());
+}
+
+TEST_CASE("the archive: the capture's pieces read back as one file, exact errors") {
+  NatsServer server;
+  if (server.port() == 0) {
+    MESSAGE("nats-server not available: skipped");
+    return;
+  }
+  auto p = publish::Publisher::start(publisher_for(server, "t4")).value();
+  protocol::Bytes whole;
+  for (int piece = 0; piece < 5; ++piece) {
+    protocol::Bytes b(piece == 2 ? 700000 : 1000 + piece, static_cast<std::uint8_t>(piece));
+    whole.insert(whole.end(), b.begin(), b.end());
+    p->capture_bytes(std::move(b));
+  }
+  p->command(protocol::ServerShutdown{1, 0});  // commands beside it are not part of it
+  const auto stats = p->finish();
+  CHECK(stats.capture_pieces == 6);  // the 700000-byte piece in two
+  const auto fetched = publish::fetch_capture(server.url() + "/t4");
+  REQUIRE(fetched.ok());
+  CHECK(fetched.value() == whole);
+  const auto none = publish::fetch_capture(server.url() + "/none");
+  REQUIRE(!none.ok());
+  CHECK(none.error().message() ==
+        server.url() + "/none: no session 'none': Not Found (JetStream error 10059)");
+  CHECK(publish::fetch_capture(server.url()).error().message() ==
+        server.url() + ": name the session: nats://HOST:PORT/SESSION");
 }
