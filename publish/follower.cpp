@@ -118,9 +118,19 @@ class Follow {
                          : Clock::time_point::max();
     if (auto waited = wait_for_stream(); !waited) return std::move(waited).error();
     if (auto started = begin_retrying(true); !started) return std::move(started).error();
+    // With a window the wait for the next message is short, so its frames keep coming.
+    const int wait_ms = o_.on_frame ? 2 : 200;
+    auto next_frame = Clock::now();
     while (Clock::now() < end) {
+      if (o_.on_frame && Clock::now() >= next_frame) {
+        if (!o_.on_frame(core_->scene(), false)) {
+          spdlog::info("follow: stopping (window closed)");
+          break;
+        }
+        next_frame = Clock::now() + std::chrono::milliseconds(o_.frame_interval_ms);
+      }
       MsgGuard m;
-      const natsStatus s = natsSubscription_NextMsg(&m.m, sub_, 200);
+      const natsStatus s = natsSubscription_NextMsg(&m.m, sub_, wait_ms);
       if (s == NATS_TIMEOUT) continue;
       if (s != NATS_OK) {
         // The consumer is gone (a server of the cluster died, the connection broke): the
@@ -136,6 +146,7 @@ class Follow {
         break;
       }
     }
+    if (o_.on_frame) (void)o_.on_frame(core_->scene(), true);
     add(r_.counters, core_->counters());
     r_.seq = core_->scene().last_seq();
     r_.hash = core_->scene().content_hash();

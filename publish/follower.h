@@ -28,8 +28,12 @@ struct FollowOptions {
   protocol::Limits limits{};
   // Test-only (imc-replica --corrupt-keyframe): flip one byte of the first keyframe read.
   bool corrupt_first_keyframe = false;
-  // Called after each batch of applied commands (the window's view), when set.
+  // Called after each applied command (the window's gallery thumbnails), when set.
   std::function<void(const replica::Scene&)> on_applied;
+  // The program's frame (a window), when set: every frame_interval_ms while following
+  // and once more with `last` at the end. False: stop ("window closed").
+  std::function<bool(const replica::Scene&, bool last)> on_frame;
+  int frame_interval_ms = 16;
 };
 
 struct FollowResult {

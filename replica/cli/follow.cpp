@@ -26,6 +26,8 @@ int follow_main(const FollowFlags& flags) {
   o.names = publish::stream_names(target->session).value();
   o.exit_after_s = flags.exit_after_s;
   o.corrupt_first_keyframe = flags.corrupt_keyframe;
+  o.on_frame = flags.on_frame;
+  o.on_applied = flags.on_applied;
   const auto ran = publish::run_follow(o);
   if (!ran) {
     std::fprintf(stderr, "imc-replica: %s\n", ran.error().message().c_str());

@@ -136,11 +136,7 @@ int main(int argc, char** argv) {
                  cli.count("--screen") == 0 ? "--screen" : "--eye");
     return 106;  // CLI11's RequiredError, as before
   }
-  if (!f.follow.url.empty()) {
-    f.follow.exit_after_s = f.link.exit_after_s;
-    f.follow.json = f.json;
-    return replica::cli::follow_main(f.follow);
-  }
+
   const auto config = app::load_config_or_report(f.common);
   if (!config) return 2;
   if (auto finished = finish_flags(f, *config); !finished) {
@@ -169,6 +165,28 @@ int main(int argc, char** argv) {
     f.link.on_applied = [w](const replica::Scene& scene) { w->applied(scene); };
   }
 #endif
+  if (!f.follow.url.empty()) {
+    f.follow.exit_after_s = f.link.exit_after_s;
+    f.follow.json = f.json;
+#if IMC_WITH_GL
+    if (window) {
+      replica::gui::ReplicaWindow* w = window.get();
+      f.follow.on_frame = [w](const replica::Scene& scene, bool last) {
+        return w->show(scene, nullptr, last);
+      };
+      f.follow.on_applied = [w](const replica::Scene& scene) { w->applied(scene); };
+    }
+#endif
+    const int followed = replica::cli::follow_main(f.follow);
+#if IMC_WITH_GL
+    if (followed == 0 && window && !window->final_status()) {
+      std::fprintf(stderr, "imc-replica: --screenshot: %s\n",
+                   window->final_status().error().message().c_str());
+      return 1;
+    }
+#endif
+    return followed;
+  }
   const auto ran = replica::net::run_replica_link(f.link);
   if (!ran) {
     std::fprintf(stderr, "imc-replica: %s\n", ran.error().message().c_str());

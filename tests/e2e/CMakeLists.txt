@@ -19,6 +19,14 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
                        $<TARGET_FILE:imc-e2e-logcheck>)
       set_tests_properties(e2e_nats_${scenario} PROPERTIES LABELS "e2e;nats" TIMEOUT 150 SKIP_RETURN_CODE 77)
     endforeach()
+    find_program(IMC_XVFB_RUN_NATS xvfb-run)
+    if(IMC_XVFB_RUN_NATS AND TARGET imc_replica_gui)
+      add_test(NAME e2e_nats_window
+               COMMAND ${IMC_XVFB_RUN_NATS} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/nats.sh
+                       window $<TARGET_FILE_DIR:imc-master> $<TARGET_FILE:imc-e2e-logcheck>)
+      set_tests_properties(e2e_nats_window PROPERTIES LABELS "e2e;nats;render;gl" TIMEOUT 120
+                           SKIP_RETURN_CODE 77 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+    endif()
   endif()
   # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)

@@ -10,6 +10,8 @@
 #         | imc-replay chain/run of nats://.../SESSION equal those of the capture file.
 # down    | the server is down when the master starts and comes up seconds later: the
 #         | master says so, holds its backlog and publishes it; a follower gets it all.
+# window  | a follower in a window (screen left, eye right) ends on the master's final
+#         | line and writes its last frame (under xvfb-run).
 # cluster | three nats-servers in a JetStream cluster, the stream with three replicas
 #         | (R3); one server is killed mid-session: no command is lost, the followers
 #         | (connected to the other two) carry on to the same final line.
@@ -172,6 +174,22 @@ case "$SCENARIO" in
     published=$(sed -E 's/.*: ([0-9]+) command\(s\).*/\1/' <<<"$summary")
     [ "$published" = "$(json_field "$WORK/master.out" commands_sent)" ] ||
       fail "published $published commands, sent $(json_field "$WORK/master.out" commands_sent)"
+    ;;
+  window)
+    # A follower in the replica's window (under xvfb-run, tests/e2e/CMakeLists.txt): any
+    # screen and eye of the configuration, here left:right; its last frame as a PNG.
+    start_nats 0
+    url=nats://127.0.0.1:${NATS_PORT[0]}/win
+    start_tracksim "$SESSION" 40
+    start_master 10 --publish "$url"
+    "$BIN/imc-replica" --follow "$url" --screen left --eye right --screenshot "$WORK/follower.png" \
+      --json --exit-after 120 >"$WORK/window.out" 2>"$WORK/window.err" &
+    window=$!
+    proc_track "$window"
+    finish_cluster
+    finish_follower window "$window"
+    [ -s "$WORK/follower.png" ] || fail "the follower's window wrote no screenshot"
+    echo "follower window: $(final_line "$WORK/window.out"), screenshot $(stat -c %s "$WORK/follower.png") bytes"
     ;;
   *)
     fail "unknown scenario $SCENARIO"

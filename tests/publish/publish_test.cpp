@@ -272,8 +272,26 @@ TEST_CASE("the server comes up late: the backlog is published, drops end in a ke
   }
   REQUIRE(wanted);
   p->keyframe(snapshot_of(scene), seq);
+  std::uint64_t keyframes = 1, last_keyframe = seq;
   CHECK_FALSE(p->keyframe_wanted());
-  while (seq < 650) p->command(next_color(scene, ++seq));
+  // The master's part: a keyframe whenever the publisher asks (the backlog, 8 KiB, holds
+  // about one keyframe, so a slow start can fill it again), the session's commands, and
+  // the shutdown once no keyframe is wanted.
+  const auto keyframe_if_wanted = [&] {
+    if (!p->keyframe_wanted()) return false;
+    p->keyframe(snapshot_of(scene), seq);
+    ++keyframes;
+    last_keyframe = seq;
+    return true;
+  };
+  while (seq < 650) {
+    (void)keyframe_if_wanted();
+    p->command(next_color(scene, ++seq));
+  }
+  for (int i = 0; i < 400; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    if (!keyframe_if_wanted() && i > 4) break;
+  }
   protocol::Command stop = protocol::ServerShutdown{};
   protocol::set_check_data(stop, ++seq, scene.hash());
   REQUIRE(scene.apply(stop));
@@ -281,11 +299,11 @@ TEST_CASE("the server comes up late: the backlog is published, drops end in a ke
   const auto stats = p->finish();
   CHECK(stats.dropped_commands > 0);
   CHECK(stats.commands + stats.dropped_commands == 651);
-  CHECK(stats.keyframes == 1);
+  CHECK(stats.keyframes == keyframes);
   CHECK(stats.left_unpublished == 0);
   const auto r = publish::run_follow(follower_for(server, "late")).value();
   CHECK(r.keyframe_starts == 1);
-  CHECK(r.counters.applied == 51);
+  CHECK(r.counters.applied == 651 - last_keyframe);
   CHECK(r.seq == 651);
   CHECK(r.hash == scene.content_hash());
 }
