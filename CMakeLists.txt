@@ -15,7 +15,7 @@ enable_testing()
 # docs/architecture.md §2). Each folder owns its CMakeLists and builds one target; an
 # optional one (sockets, GL, POSIX) skips itself when the build lacks what it needs.
 foreach(component base config app mesh mesh/commands protocol protocol/net room record tracksim tracksim/net
-                  replica replica/net publish master master/net render view tracksim/gui replica/gui
+                  replica replica/net publish master master/net render view tracksim/gui replica/gui viewer
                   master/gui replay replay/processes replay/render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
@@ -23,7 +23,7 @@ foreach(component base config app mesh mesh/commands protocol protocol/net room 
 endforeach()
 
 # Programs come after every library; each links the optional libraries that exist.
-foreach(component mesh tracksim replica master replay)
+foreach(component mesh tracksim replica master replay viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/cli/CMakeLists.txt)
     add_subdirectory(${component}/cli)
   endif()

@@ -2,7 +2,7 @@
 # a sub-folder's target: tests/master/net), plus the layering checks.
 if(IMC_BUILD_TESTS)
   foreach(component base config app mesh protocol room record tracksim replica master render view
-                    replay publish e2e)
+                    replay publish viewer e2e)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
       add_subdirectory(${component})
     endif()

@@ -20,7 +20,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
       set_tests_properties(e2e_nats_${scenario} PROPERTIES LABELS "e2e;nats" TIMEOUT 150 SKIP_RETURN_CODE 77)
     endforeach()
     find_program(IMC_XVFB_RUN_NATS xvfb-run)
-    if(IMC_XVFB_RUN_NATS AND TARGET imc_replica_gui)
+    if(IMC_XVFB_RUN_NATS AND TARGET imc_replica_gui AND TARGET imc-viewer)
       add_test(NAME e2e_nats_window
                COMMAND ${IMC_XVFB_RUN_NATS} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/nats.sh
                        window $<TARGET_FILE_DIR:imc-master> $<TARGET_FILE:imc-e2e-logcheck>)

@@ -10,8 +10,8 @@
 #         | imc-replay chain/run of nats://.../SESSION equal those of the capture file.
 # down    | the server is down when the master starts and comes up seconds later: the
 #         | master says so, holds its backlog and publishes it; a follower gets it all.
-# window  | a follower in a window (screen left, eye right) ends on the master's final
-#         | line and writes its last frame (under xvfb-run).
+# window  | a follower in a window (screen left, eye right) and imc-viewer (free camera)
+#         | end on the master's final line and write their last frames (under xvfb-run).
 # cluster | three nats-servers in a JetStream cluster, the stream with three replicas
 #         | (R3); one server is killed mid-session: no command is lost, the followers
 #         | (connected to the other two) carry on to the same final line.
@@ -186,10 +186,17 @@ case "$SCENARIO" in
       --json --exit-after 120 >"$WORK/window.out" 2>"$WORK/window.err" &
     window=$!
     proc_track "$window"
+    "$BIN/imc-viewer" --follow "$url" --width 640 --height 400 --screenshot "$WORK/viewer.png" \
+      --json --exit-after 120 >"$WORK/viewer.out" 2>"$WORK/viewer.err" &
+    viewer=$!
+    proc_track "$viewer"
     finish_cluster
     finish_follower window "$window"
+    finish_follower viewer "$viewer"
     [ -s "$WORK/follower.png" ] || fail "the follower's window wrote no screenshot"
+    [ -s "$WORK/viewer.png" ] || fail "imc-viewer wrote no screenshot"
     echo "follower window: $(final_line "$WORK/window.out"), screenshot $(stat -c %s "$WORK/follower.png") bytes"
+    echo "imc-viewer: $(final_line "$WORK/viewer.out"), screenshot $(stat -c %s "$WORK/viewer.png") bytes"
     ;;
   *)
     fail "unknown scenario $SCENARIO"
