@@ -83,7 +83,8 @@ imc_layer(viewer/cli       PROGRAM USES viewer publish app SYSTEM cli11 log)
 imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render publish record config SYSTEM cli11)
 
 # Benchmarks measure the libraries (never program code).
-imc_layer(bench            USES mesh protocol/net tracksim replica master/net render replay publish
+imc_layer(bench            USES mesh mesh/commands protocol/net tracksim replica master/net render replay
+                           publish
                            SYSTEM benchmark asio log gl)
 imc_layer(bench/cgal       USES bench SYSTEM benchmark cgal)
 # Test-only helpers (child processes, loopback loops), the end-to-end tools and the
