@@ -6,6 +6,9 @@
 //  BM_DragToFollower: a drag ACTION made on the master (check data + apply), handed to
 //    the Publisher, until a follower (publish::run_follow, its ReplicaCore) applied it,
 //    at 50 Hz on an ~80k-face sphere: p50 / p99 of master -> follower applied.
+//  BM_LateJoin: a follower started on a stream whose newest keyframe is an ~N-face
+//    sphere, until it applied the command after the keyframe (its live hash): the
+//    keyframe read (chunks), decode, restore and first apply, at 80k and 320k faces.
 //  BM_DragToAllReplicas: the eight local replicas' drag latency (bench/master_net_bench's
 //    measure) with publishing off (0), on (1: every command also to the Publisher, as
 //    imc-master --publish does) and to a server that is down (2: nats://127.0.0.1:9).
@@ -142,6 +145,68 @@ BENCHMARK(BM_DragToFollower)
     ->Iterations(250)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
+
+void BM_LateJoin(benchmark::State& state) {
+  const std::string url = nats_url();
+  if (url.empty()) {
+    state.SkipWithError("IMC_NATS_URL is not set (a nats-server -js to publish to)");
+    return;
+  }
+  replica::Scene scene = sphere(state.range(0));
+  const std::string session = fresh_session("join");
+  auto publisher = start_publisher(url, session);
+  if (!publisher) {
+    state.SkipWithError("no publisher");
+    return;
+  }
+  std::size_t blob_bytes = 0;
+  {
+    SnapshotContents s;
+    s.seq = scene.last_seq();
+    s.state_hash = scene.hash();
+    scene.to_bytes_into(s.raw);
+    const Bytes blob = encode_snapshot(s, 1, replica::Scene::section_offsets(s.raw));
+    blob_bytes = blob.size();
+    publisher->keyframe(blob, scene.last_seq());
+  }
+  publisher->command(stamp(
+      scene, Action{.button = 1, .radius = 0.08f, .vertex_id = 0, .phase = DragPhase::begin}));
+  const std::uint64_t live = scene.last_seq();
+  (void)publisher->finish();  // everything stored before the followers start
+  std::vector<double> join_ms;
+  for (auto _ : state) {
+    std::atomic<std::int64_t> live_ns{0};
+    publish::FollowOptions fo;
+    fo.servers = {url};
+    fo.names = publish::stream_names(session).value();
+    fo.exit_after_s = 60.0;
+    std::atomic<bool> stop{false};
+    fo.on_applied = [&](const replica::Scene& s) {
+      if (s.last_seq() >= live && live_ns == 0) live_ns = now_ns();
+    };
+    fo.on_frame = [&](const replica::Scene&, bool) { return !stop.load(); };
+    fo.frame_interval_ms = 1;
+    const std::int64_t t0 = now_ns();
+    std::thread follower([&] { (void)publish::run_follow(fo); });
+    while (live_ns == 0 && now_ns() - t0 < 60'000'000'000LL)
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    stop = true;
+    follower.join();
+    const double ms = static_cast<double>(live_ns - t0) / 1e6;
+    join_ms.push_back(ms);
+    state.SetIterationTime(ms / 1e3);
+  }
+  state.counters["faces"] = scene.mesh().face_count();
+  state.counters["keyframe_bytes"] = static_cast<double>(blob_bytes);
+  state.counters["p50_ms"] = percentile(join_ms, 0.5);
+  state.counters["max_ms"] = percentile(join_ms, 1.0);
+}
+BENCHMARK(BM_LateJoin)
+    ->Arg(80000)
+    ->Arg(320000)
+    ->Iterations(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_DragToAllReplicas(benchmark::State& state) {
   const int mode = static_cast<int>(state.range(1));
