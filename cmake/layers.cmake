@@ -19,6 +19,7 @@
 #   log    spdlog, fmt                               cli11  CLI11 (programs and app/)
 #   toml   toml++ (config/)                          zlib   zlib
 #   sodium libsodium (protocol/net: the session key)
+#   nats   the NATS C client (publish/, when libnats exists)
 # Tests (tests/<folder>/) use what <folder> uses plus doctest, tests/support/ and the
 # fixture headers of the test folders of their closure; bench/ has its own entry.
 
@@ -61,10 +62,12 @@ imc_layer(tracksim         USES protocol)
 imc_layer(tracksim/net     USES tracksim record protocol/net SYSTEM asio log)
 imc_layer(replica          USES mesh protocol)
 imc_layer(replica/net      USES replica protocol/net SYSTEM asio log)
+imc_layer(publish          USES replica SYSTEM nats log)
 imc_layer(render           USES mesh room config SYSTEM gl log)
 imc_layer(view             USES render replica room config SYSTEM gl)
 imc_layer(tracksim/gui     USES tracksim render protocol/net SYSTEM gl asio log)
 imc_layer(replica/gui      USES replica view SYSTEM gl log)
+imc_layer(viewer           USES replica view config SYSTEM gl log)
 imc_layer(master           USES replica record room)
 imc_layer(master/net       USES master record protocol/net SYSTEM asio log)
 imc_layer(master/gui       USES master view SYSTEM gl log)
@@ -75,12 +78,14 @@ imc_layer(replay/render    USES replay view SYSTEM gl)
 # Programs: their mains and option parsing (the allow-list of each program).
 imc_layer(mesh/cli         PROGRAM USES mesh mesh/commands app SYSTEM cli11 log)
 imc_layer(tracksim/cli     PROGRAM USES tracksim tracksim/net tracksim/gui record app SYSTEM cli11 asio log)
-imc_layer(replica/cli      PROGRAM USES replica replica/net replica/gui app SYSTEM cli11 log)
-imc_layer(master/cli       PROGRAM USES master master/net master/gui record app SYSTEM cli11 log)
-imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render record config SYSTEM cli11)
+imc_layer(replica/cli      PROGRAM USES replica replica/net replica/gui publish app SYSTEM cli11 log)
+imc_layer(master/cli       PROGRAM USES master master/net master/gui publish record app SYSTEM cli11 log)
+imc_layer(viewer/cli       PROGRAM USES viewer publish app SYSTEM cli11 log)
+imc_layer(replay/cli       PROGRAM USES replay replay/processes replay/render publish record config SYSTEM cli11)
 
 # Benchmarks measure the libraries (never program code).
 imc_layer(bench            USES mesh mesh/commands protocol/net tracksim replica master/net render replay
+                           publish
                            SYSTEM benchmark asio log gl)
 imc_layer(bench/cgal       USES bench SYSTEM benchmark cgal)
 # Test-only helpers (child processes, loopback loops), the end-to-end tools and the
@@ -102,7 +107,8 @@ set(IMC_SYSTEM_sodium    "^sodium\\.h$")
 set(IMC_SYSTEM_doctest   "^doctest/")
 set(IMC_SYSTEM_benchmark "^benchmark/")
 set(IMC_SYSTEM_cgal      "^CGAL/")
-set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib sodium doctest benchmark cgal)
+set(IMC_SYSTEM_nats      "^nats/")
+set(IMC_SYSTEM_GROUPS gl asio log cli11 toml zlib sodium doctest benchmark cgal nats)
 
 # mesh/ is the replicated core's bottom: GLM, xxHash and exactly these standard headers
 # (DESIGN.md §4: no clocks, threads, randomness or I/O beyond reading a mesh file).

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "master/cli/master_flags.h"
+#include "master/cli/publish_session.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"
@@ -239,14 +240,18 @@ int main(int argc, char** argv) {
   const std::string& config_path =
       flags.common.config_path.empty() ? app::default_config_path() : flags.common.config_path;
   const replica::Scene start;
-  if (auto opened = files.open(flags.record_path, flags.log_path,
-                               master::net::session_capture_info(o, read_text(config_path)),
-                               start.hash(), start.to_bytes());
+  const record::CaptureInfo capture_info =
+      master::net::session_capture_info(o, read_text(config_path));
+  if (auto opened = files.open(flags.record_path, flags.log_path, capture_info, start.hash(),
+                               start.to_bytes());
       !opened) {
     return usage(opened.error());
   }
+  auto published = master::cli::attach_publish(flags.publish, *config, capture_info, o, hooks);
+  if (!published) return usage(published.error());
   master::net::LiveMasterResult result;
   const base::Status ran = master::net::run_live_master(o, hooks, result);
+  if (published.value()) published.value()->finish();
   const base::Status written = files.finish();
   if (!ran) {
     std::fprintf(stderr, "imc-master: %s\n", ran.error().message().c_str());

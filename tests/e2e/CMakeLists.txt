@@ -10,6 +10,24 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
                      $<TARGET_FILE:imc-e2e-logcheck>)
     set_tests_properties(e2e_${scenario} PROPERTIES LABELS e2e TIMEOUT 120)
   endforeach()
+  # The session log on NATS JetStream (tests/e2e/nats.sh): only with libnats and nats-server.
+  find_program(IMC_NATS_SERVER nats-server)
+  if(TARGET imc_publish AND IMC_NATS_SERVER)
+    foreach(scenario follow down cluster)
+      add_test(NAME e2e_nats_${scenario}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nats.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
+                       $<TARGET_FILE:imc-e2e-logcheck>)
+      set_tests_properties(e2e_nats_${scenario} PROPERTIES LABELS "e2e;nats" TIMEOUT 150 SKIP_RETURN_CODE 77)
+    endforeach()
+    find_program(IMC_XVFB_RUN_NATS xvfb-run)
+    if(IMC_XVFB_RUN_NATS AND TARGET imc_replica_gui AND TARGET imc-viewer)
+      add_test(NAME e2e_nats_window
+               COMMAND ${IMC_XVFB_RUN_NATS} -a -s "-screen 0 1600x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/nats.sh
+                       window $<TARGET_FILE_DIR:imc-master> $<TARGET_FILE:imc-e2e-logcheck>)
+      set_tests_properties(e2e_nats_window PROPERTIES LABELS "e2e;nats;render;gl" TIMEOUT 120
+                           SKIP_RETURN_CODE 77 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
+    endif()
+  endif()
   # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()
