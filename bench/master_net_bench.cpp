@@ -2,6 +2,7 @@
 // protocol/net TcpClient, ReplicaCore), one thread per replica as in a room:
 //  BM_DragToAllReplicas: a drag ACTION made on the master (check data + apply) until all
 //    8 replicas applied it, at 50 Hz, on an ~80k-face sphere: p50 / p99 (target p99 <= 2 ms).
+//  BM_DragToAllReplicasWal: the same with the master's write-ahead log off / per tick.
 //  BM_Resync: a replica's state is corrupted; from its rejection of the next command to
 //    the snapshot (made by the master on request) restored and verified, at 80k / 320k
 //    faces (target <= 150 ms at 320k), with the snapshot's bytes per face and the
@@ -10,19 +11,24 @@
 // Snapshot encode/decode alone: bench/replica_apply_bench.cpp. Run with --benchmark_format=json.
 #include <benchmark/benchmark.h>
 
+#include <stdlib.h>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "bench/engine_fixtures.h"
 #include "master/net/broadcaster.h"
+#include "master/net/durable_session.h"
 #include "protocol/frame.h"
 #include "protocol/net/large_buffers.h"
 #include "protocol/net/tcp_client.h"
@@ -182,7 +188,55 @@ struct Cluster {
   std::vector<std::unique_ptr<BenchReplica>> nodes;
 };
 
-void BM_DragToAllReplicas(benchmark::State& state) {
+// The master's write-ahead log as imc-master writes it (master/net/durable_session.h):
+// mode 0 none, 1 wal_flush "off" (chunks of 64, no sync), 2 "tick" (each command's
+// batch written before the send, fdatasync on the writer thread); keyframes every 300
+// commands or 5 s from canonical bytes copied on this thread, written by the keyframe
+// thread. Into a fresh folder under $TMPDIR (default /tmp).
+struct BenchWal {
+  explicit BenchWal(int mode, const replica::Scene& scene) : mode(mode) {
+    if (mode == 0) return;
+    char tmpl[] = "/tmp/imc-wal-bench.XXXXXX";
+    dir = ::mkdtemp(tmpl);
+    (void)file.open(dir + "/master.clog", 0, mode == 2);
+    log.emplace("bench", scene.hash());
+    keyframes = std::make_unique<master::net::KeyframeWriter>(dir);
+    last_keyframe = Clock::now();
+  }
+  ~BenchWal() {
+    if (mode == 0) return;
+    (void)file.close();
+    (void)keyframes->close();
+    std::filesystem::remove_all(dir);
+  }
+  void before_send(const Command& c, std::uint64_t post_hash) {
+    if (mode == 0) return;
+    (void)log->add(c, post_hash);
+    if (mode == 2) log->flush_commands();
+    const auto bytes = log->take_bytes();
+    if (bytes.empty()) return;
+    (void)file.append(bytes);
+    file.request_sync();
+  }
+  void after_send(const replica::Scene& scene) {
+    if (mode == 0) return;
+    const auto now = Clock::now();
+    if (scene.last_seq() - keyframe_seq < 300 && now - last_keyframe < std::chrono::seconds(5))
+      return;
+    keyframe_seq = scene.last_seq();
+    last_keyframe = now;
+    keyframes->submit(record::Keyframe{scene.last_seq(), scene.hash(), scene.to_bytes()});
+  }
+  int mode;
+  std::string dir;
+  master::net::WalFile file;
+  std::optional<record::CommandLogWriter> log;
+  std::unique_ptr<master::net::KeyframeWriter> keyframes;
+  std::uint64_t keyframe_seq = 0;
+  Clock::time_point last_keyframe;
+};
+
+void drag_to_all(benchmark::State& state, int wal_mode) {
   Cluster cluster(state.range(0), 8);
   if (!cluster.all_at(cluster.scene.last_seq())) {
     state.SkipWithError("replicas did not join");
@@ -192,6 +246,7 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   (void)cluster.send_and_wait(
       stamp(cluster.scene,
             Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin}));
+  BenchWal wal(wal_mode, cluster.scene);
   std::vector<double> latency_us, master_us, deliver_us, apply_us;
   std::uint64_t step = 0;
   auto next = Clock::now();
@@ -204,7 +259,9 @@ void BM_DragToAllReplicas(benchmark::State& state) {
                                                   .vertex_id = 0,
                                                   .phase = DragPhase::move,
                                                   .drag_displacement = {0, d, d}});
+    wal.before_send(c, cluster.scene.hash());
     const std::int64_t t1 = cluster.send_and_wait(c);
+    wal.after_send(cluster.scene);
     if (t1 < 0) {
       state.SkipWithError("a replica did not apply the drag within 5 s");
       break;
@@ -234,10 +291,27 @@ void BM_DragToAllReplicas(benchmark::State& state) {
   state.counters["deliver_p99_us"] = percentile(deliver_us, 0.99);
   state.counters["last_apply_p50_us"] = percentile(apply_us, 0.5);
   state.counters["last_apply_p99_us"] = percentile(apply_us, 0.99);
+  if (wal_mode != 0) state.counters["wal_syncs"] = static_cast<double>(wal.file.syncs());
+}
+void BM_DragToAllReplicas(benchmark::State& state) {
+  drag_to_all(state, 0);
 }
 BENCHMARK(BM_DragToAllReplicas)
     ->Arg(80000)
     ->Iterations(250)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+// The same with the write-ahead log: Args(faces, mode) as BenchWal (0: none, the
+// baseline in the same run; 1: wal_flush "off"; 2: "tick"). 500 drags = 10 s at 50 Hz,
+// so two keyframes fall inside.
+void BM_DragToAllReplicasWal(benchmark::State& state) {
+  drag_to_all(state, static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_DragToAllReplicasWal)
+    ->Args({80000, 0})
+    ->Args({80000, 1})
+    ->Args({80000, 2})
+    ->Iterations(500)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 

@@ -96,6 +96,17 @@ struct Config {
   // undo and redo tools; -1 = none. The thesis' joystick has five (0..4).
   int joystick_undo_button = 5;
   int joystick_redo_button = 6;
+  // [session] durable sessions (docs/architecture.md §5 "Durable sessions"): the
+  // directory that holds one folder per master run (empty: $XDG_STATE_HOME/imc/sessions,
+  // else ~/.local/state/imc/sessions), the write-ahead log's flush policy ("tick": every
+  // tick's commands are written before they are sent and fdatasync'd right after;
+  // "off": written in batches, never synced), keyframe cadence and the rotation.
+  std::string session_dir;
+  std::string session_wal_flush = "tick";
+  double session_keyframe_interval_s = 5.0;
+  std::uint32_t session_keyframe_commands = 300;
+  std::uint32_t session_keep = 20;            // newest session folders kept (older: deleted)
+  std::uint64_t session_max_total_mb = 2048;  // and the oldest deleted beyond this total
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;

@@ -281,6 +281,14 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["undo"]["memory_mb"], "undo.memory_mb", c.undo_memory_mb);
   r.read(top["joystick"]["undo_button"], "joystick.undo_button", c.joystick_undo_button);
   r.read(top["joystick"]["redo_button"], "joystick.redo_button", c.joystick_redo_button);
+  r.read(top["session"]["dir"], "session.dir", c.session_dir);
+  r.read(top["session"]["wal_flush"], "session.wal_flush", c.session_wal_flush);
+  r.read(top["session"]["keyframe_interval_s"], "session.keyframe_interval_s",
+         c.session_keyframe_interval_s);
+  r.read(top["session"]["keyframe_commands"], "session.keyframe_commands",
+         c.session_keyframe_commands);
+  r.read(top["session"]["keep"], "session.keep", c.session_keep);
+  r.read(top["session"]["max_total_mb"], "session.max_total_mb", c.session_max_total_mb);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
   r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
@@ -307,6 +315,14 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("joystick.undo_button", "a button 0..63, or -1 for none");
     else if (c.joystick_redo_button < -1 || c.joystick_redo_button > 63)
       r.fail("joystick.redo_button", "a button 0..63, or -1 for none");
+    else if (c.session_wal_flush != "tick" && c.session_wal_flush != "off")
+      r.fail("session.wal_flush", "\"tick\" or \"off\"", c.session_wal_flush);
+    else if (!(c.session_keyframe_interval_s > 0.0 && c.session_keyframe_interval_s <= 3600.0))
+      r.fail("session.keyframe_interval_s", "seconds in (0, 3600]");
+    else if (c.session_keyframe_commands < 1)
+      r.fail("session.keyframe_commands", "1 or more commands");
+    else if (c.session_keep < 1)
+      r.fail("session.keep", "1 or more sessions");
   }
   return c;
 }

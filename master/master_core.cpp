@@ -102,6 +102,15 @@ std::vector<protocol::Command> MasterCore::start() {
   return out;
 }
 
+void MasterCore::resume(replica::Scene scene, record::CommandLog log) {
+  scene_ = std::move(scene);
+  log_ = std::move(log);
+  started_ = true;
+  awaiting_button_ = false;
+  grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
+  grid_cursor_ = mesh::ChangeCursor{};
+}
+
 void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>& out) {
   protocol::set_check_data(command, scene_.last_seq() + 1, scene_.hash());
   if (auto* a = std::get_if<Action>(&command)) fill_vertex_check(*a);

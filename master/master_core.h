@@ -83,6 +83,11 @@ class MasterCore {
 
   // The start commands: quality, the default landscape, cursor radius, welcome message.
   std::vector<protocol::Command> start();
+  // Continues a session from a rebuilt state (imc-master --resume): `scene` is the
+  // state after `log`'s last entry (log.last_hash() == scene.hash(), checked by the
+  // caller); start() then makes no commands and the next command is last_seq() + 1.
+  // The input-side state (picking grid, presses) starts afresh.
+  void resume(replica::Scene scene, record::CommandLog log);
   // One input frame -> the commands it causes (already applied and logged).
   std::vector<protocol::Command> on_input(const InputFrame& frame);
   // A GUI / programmatic command (modeller switch, reset, chat message, load...):

@@ -93,6 +93,13 @@ ChunkWriter::ChunkWriter(const Magic& magic, std::uint32_t version) {
   protocol::put_u32(out_, 0);  // flags
 }
 
+ChunkWriter ChunkWriter::continuing(std::uint32_t chunks, std::uint64_t bytes) {
+  ChunkWriter w;
+  w.next_index_ = chunks;
+  w.written_ = bytes;
+  return w;
+}
+
 void ChunkWriter::add(std::uint32_t type, std::span<const std::uint8_t> payload) {
   uLongf stored_size = compressBound(static_cast<uLong>(payload.size()));
   Bytes stored(stored_size);

@@ -49,6 +49,10 @@ struct Chunk {
 class ChunkWriter {
  public:
   ChunkWriter(const Magic& magic, std::uint32_t version);
+  // A writer that continues a file already holding `chunks` intact chunks in `bytes`
+  // bytes (imc-master --resume appends to its write-ahead log): no file header, the
+  // next chunk has index `chunks`.
+  [[nodiscard]] static ChunkWriter continuing(std::uint32_t chunks, std::uint64_t bytes);
   // Appends one chunk to bytes(); take_bytes() hands the accumulated bytes to a
   // caller that streams them to a file and clears the buffer.
   void add(std::uint32_t type, std::span<const std::uint8_t> payload);
@@ -61,6 +65,7 @@ class ChunkWriter {
   Bytes out_;
   std::uint64_t written_ = 0;  // bytes already taken
   std::uint32_t next_index_ = 0;
+  ChunkWriter() = default;
 };
 
 // The count-prefixed batch chunks of both formats (capture EVTS, command log CMDS):

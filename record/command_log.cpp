@@ -73,6 +73,20 @@ CommandLogWriter::CommandLogWriter(std::string session_name, std::uint64_t initi
   chunks_.add(kLogHeaderChunk, payload);
 }
 
+CommandLogWriter::CommandLogWriter(ChunkWriter chunks, std::uint32_t commands_per_chunk,
+                                   std::uint64_t last_seq, std::uint64_t last_hash)
+    : chunks_(std::move(chunks)),
+      commands_(kCommandsChunk, commands_per_chunk),
+      last_seq_(last_seq),
+      last_hash_(last_hash) {}
+
+CommandLogWriter CommandLogWriter::continuing(std::uint32_t chunks, std::uint64_t bytes,
+                                              std::uint64_t last_seq, std::uint64_t last_hash,
+                                              std::uint32_t commands_per_chunk) {
+  return CommandLogWriter(ChunkWriter::continuing(chunks, bytes), commands_per_chunk, last_seq,
+                          last_hash);
+}
+
 base::Status CommandLogWriter::add(const protocol::Command& command, std::uint64_t post_hash) {
   const std::uint64_t seq = last_seq_ + 1;
   if (finished_) return writer_error(seq, "state", "an open log", "add() after finish()");
@@ -148,6 +162,7 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
   bool ended = false;
   auto stop = [&](base::Error e) {
     out.error = std::move(e);
+    out.ended = ended;
     return out;
   };
   while (true) {
@@ -235,7 +250,12 @@ CommandLogRead read_command_log(std::span<const std::uint8_t> file) {
       return stop(wrong("type", "CMDS, SNAP or END.", chunk_type_name(c.type)));
     }
     if (!r.ok()) return stop(r.error());
+    if (ended) continue;  // the END. chunk is not part of what a continuing writer keeps
+    out.intact_chunks = c.index + 1;
+    out.intact_bytes = chunks.offset();
+    out.intact_entries = log.entries.size();
   }
+  out.ended = ended;
   if (!ended) {
     return stop(chunk_error("command log", chunks.chunks_read(), chunks.offset(),
                             ErrorKind::truncated_header, "chunk header",

@@ -74,18 +74,31 @@ class CommandLogWriter {
  public:
   explicit CommandLogWriter(std::string session_name, std::uint64_t initial_hash,
                             std::uint32_t commands_per_chunk = 64);
+  // Continues the intact chunks of a log file (CommandLogRead::intact_chunks and
+  // intact_bytes): the next add() follows seq `last_seq` with state `last_hash` (those
+  // of entry intact_entries); the bytes written from here on go at byte `bytes` of
+  // the file (imc-master --resume adds the intact records of a damaged last chunk
+  // again, so nothing before the damage is lost).
+  [[nodiscard]] static CommandLogWriter continuing(std::uint32_t chunks, std::uint64_t bytes,
+                                                   std::uint64_t last_seq, std::uint64_t last_hash,
+                                                   std::uint32_t commands_per_chunk = 64);
   // Fails, recording nothing, unless seq is the next one and the command's own seq
   // and pre-state hash continue the chain.
   base::Status add(const protocol::Command& command, std::uint64_t post_hash);
   // A keyframe of the state after the last added command.
   base::Status add_keyframe(std::uint64_t hash, std::span<const std::uint8_t> scene);
   void finish();
+  // Writes the commands added since the last chunk as one chunk now (the write-ahead
+  // log ends each tick's batch so: its commands are in the file before they are sent).
+  void flush_commands() { commands_.flush(chunks_); }
   [[nodiscard]] const Bytes& bytes() const { return chunks_.bytes(); }
   Bytes take_bytes() { return chunks_.take_bytes(); }
   [[nodiscard]] std::uint64_t last_seq() const { return last_seq_; }
   [[nodiscard]] std::uint64_t last_hash() const { return last_hash_; }
 
  private:
+  CommandLogWriter(ChunkWriter chunks, std::uint32_t commands_per_chunk, std::uint64_t last_seq,
+                   std::uint64_t last_hash);
   ChunkWriter chunks_;
   CountedBatch commands_;
   std::uint64_t last_seq_ = 0;
@@ -96,10 +109,23 @@ class CommandLogWriter {
 [[nodiscard]] Bytes encode_command_log(const CommandLog& log);
 
 struct CommandLogRead {
-  CommandLog log;
+  CommandLog log;  // the entries and keyframes of the intact chunks only
   bool has_header = false;
+  bool ended = false;  // the END. chunk was read (a log its master finished)
+  // The prefix a continuing writer keeps: the chunks before the END. chunk read without
+  // a fault, the bytes they end at and the entries they hold (log.entries may hold
+  // more: the intact records of the chunk that failed half-way). A log cut at a chunk
+  // boundary (a master killed between two writes) has no damage; a torn or corrupt
+  // tail is cut at intact_bytes.
+  std::uint32_t intact_chunks = 0;
+  std::uint64_t intact_bytes = 0;
+  std::size_t intact_entries = 0;
   std::optional<base::Error> error;
   [[nodiscard]] bool complete() const { return !error.has_value(); }
+  // The error, unless it is only the missing END. chunk at the intact end of the file.
+  [[nodiscard]] bool damaged(std::uint64_t file_size) const {
+    return error && !(intact_bytes == file_size && has_header && !ended);
+  }
 };
 [[nodiscard]] CommandLogRead read_command_log(std::span<const std::uint8_t> file);
 

@@ -26,6 +26,14 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
       "--record", f.record_path,
       "write a capture of every tracking event and operator input (replay with imc-replay)");
   cli.add_option("--command-log", f.log_path, "write the command log (hash chain) of the session");
+  cli.add_option("--session-dir", f.session_dir,
+                 "the sessions root: each run writes a session folder there (default: [session] "
+                 "dir, else $XDG_STATE_HOME/imc/sessions)");
+  f.resume =
+      cli.add_option("--resume", f.resume_dir,
+                     "continue the session of folder DIR (no DIR: the newest under the sessions "
+                     "root) from its keyframe and write-ahead log")
+          ->expected(0, 1);
   cli.add_option("--save-dir", f.save_dir,
                  "directory for meshes saved with the save tool (default: not written)");
   cli.add_option("--sync", f.sync,
@@ -169,6 +177,17 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
       !input)
     return std::move(input).error();
   return o;
+}
+
+net::SessionOptions session_options(const MasterFlags& f, const config::Config& config) {
+  net::SessionOptions s;
+  s.root = !f.session_dir.empty() ? f.session_dir : config.session_dir;
+  s.wal_sync = config.session_wal_flush == "tick";
+  s.keyframe_interval_s = config.session_keyframe_interval_s;
+  s.keyframe_commands = config.session_keyframe_commands;
+  s.keep = config.session_keep;
+  s.max_total_bytes = config.session_max_total_mb << 20;
+  return s;
 }
 
 base::Result<std::pair<int, int>> parse_window_size(const std::string& text) {

@@ -13,6 +13,7 @@
 #include "app/program.h"
 #include "base/error.h"
 #include "config/config.h"
+#include "master/net/durable_session.h"
 #include "master/net/live_master.h"
 
 namespace imc::master::cli {
@@ -31,7 +32,11 @@ struct MasterFlags {
   // send_buffer_bytes, lockstep, wait_replicas.
   net::LiveMasterOptions live;
   std::string operator_events;
-  std::string session_start;  // empty: now (UTC)
+  // Durable sessions (master/net/durable_session.h): the sessions root (empty: [session]
+  // dir, else the XDG state home), and --resume [DIR] (resume set, DIR empty: the newest).
+  std::string session_dir, resume_dir;
+  CLI::Option* resume = nullptr;  // given (count() > 0), with or without DIR
+  std::string session_start;      // empty: now (UTC)
   // The window.
   std::string window_size = "1024x768";
   std::string screenshot, scene_screenshot, screenshot_dir = ".";
@@ -49,6 +54,10 @@ void add_master_flags(CLI::App& cli, MasterFlags& f);
 [[nodiscard]] base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
                                                                 const config::Config& config,
                                                                 const record::CivilTime& now);
+
+// The session folder's options from the flags and [session].
+[[nodiscard]] net::SessionOptions session_options(const MasterFlags& f,
+                                                  const config::Config& config);
 
 // "WIDTHxHEIGHT", each 64..8192.
 [[nodiscard]] base::Result<std::pair<int, int>> parse_window_size(const std::string& text);

@@ -7,13 +7,17 @@
 // window, and runs them.
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "master/cli/master_flags.h"
+#include "master/net/durable_session.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"
@@ -63,6 +67,39 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");
   return base::Ok{};
+}
+
+// The session folder: a new one, or with --resume the folder resumed (its state goes
+// into the master's options).
+base::Result<std::unique_ptr<master::net::DurableSession>> open_session(
+    const master::cli::MasterFlags& flags, const config::Config& config,
+    const record::CaptureInfo& info, const replica::Scene& start,
+    master::net::LiveMasterOptions& o) {
+  const master::net::SessionOptions so = master::cli::session_options(flags, config);
+  std::optional<master::net::ResumedSession> resumed;
+  if (flags.resume && flags.resume->count() > 0) {
+    std::string dir = flags.resume_dir;
+    if (dir.empty()) {
+      auto newest = master::net::newest_session(
+          so.root.empty() ? master::net::default_session_root() : so.root);
+      if (!newest) return std::move(newest).error().within("--resume");
+      dir = newest.value();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = master::net::resume_session(dir);
+    if (!r) return std::move(r).error().within("--resume");
+    resumed = std::move(r.value());
+    if (resumed->cut) spdlog::warn("imc-master: resume: {}", *resumed->cut);
+    spdlog::info(
+        "imc-master: resume: {} rebuilt at seq {} from the keyframe at seq {} in {:.1f} ms", dir,
+        resumed->point->log.last_seq(), resumed->keyframe_seq,
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    o.resume = resumed->point;
+  }
+  auto s = master::net::DurableSession::open(so, info, start, resumed ? &*resumed : nullptr);
+  if (!s) return std::move(s).error().within("session");
+  spdlog::info("imc-master: session folder {}", s.value()->dir());
+  return s;
 }
 
 #if IMC_WITH_GL
@@ -239,15 +276,22 @@ int main(int argc, char** argv) {
   const std::string& config_path =
       flags.common.config_path.empty() ? app::default_config_path() : flags.common.config_path;
   const replica::Scene start;
-  if (auto opened = files.open(flags.record_path, flags.log_path,
-                               master::net::session_capture_info(o, read_text(config_path)),
-                               start.hash(), start.to_bytes());
+  const record::CaptureInfo info = master::net::session_capture_info(o, read_text(config_path));
+  if (auto opened =
+          files.open(flags.record_path, flags.log_path, info, start.hash(), start.to_bytes());
       !opened) {
     return usage(opened.error());
   }
+  auto session = open_session(flags, *config, info, start, o);
+  if (!session) {
+    std::fprintf(stderr, "imc-master: %s\n", session.error().message().c_str());
+    return 1;
+  }
+  session.value()->install(hooks);
   master::net::LiveMasterResult result;
   const base::Status ran = master::net::run_live_master(o, hooks, result);
-  const base::Status written = files.finish();
+  base::Status written = files.finish();
+  if (auto finished = session.value()->finish(); !finished && written) written = finished;
   if (!ran) {
     std::fprintf(stderr, "imc-master: %s\n", ran.error().message().c_str());
     return 1;

@@ -134,6 +134,14 @@ void Broadcaster::handle(protocol::net::SessionId id, Session& s, protocol::Comm
               " bytes; raise replica_queue_limit_bytes",
           true);
     }
+    if (hooks_.last_seq && req.last_applied_seq > hooks_.last_seq()) {
+      const std::uint64_t master_seq = hooks_.last_seq();
+      log(who + ": replica at seq " + std::to_string(req.last_applied_seq) +
+              " is ahead of the master (seq " + std::to_string(master_seq) +
+              "): its snapshot takes it back " + std::to_string(req.last_applied_seq - master_seq) +
+              " command(s) the master's log lost",
+          true);
+    }
     if (!server_.send(id, bytes)) return;  // over the bound: the server dropped the client
     ++stats_.snapshots_sent;
     if (entry) ++entry->snapshots_sent;

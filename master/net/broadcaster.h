@@ -42,6 +42,9 @@ struct BroadcasterHooks {
   // The master's post hash after `seq` (nullopt when unknown), to judge STATUS.
   std::function<std::optional<std::uint64_t>(std::uint64_t seq)> hash_at;
   std::function<void(const std::string&)> on_log;  // every event line (also sent to spdlog)
+  // The master's last seq: a replica that asks for a snapshot from further on is ahead
+  // of the master (a resumed master whose log lost its tail) and is told so loudly.
+  std::function<std::uint64_t()> last_seq;
 };
 
 struct BroadcasterStats {

@@ -75,7 +75,8 @@ class LiveMaster {
         broadcaster_(io_, broadcaster_options(o),
                      net::BroadcasterHooks{[this] { return snapshot(); },
                                            [this](std::uint64_t seq) { return hash_at(seq); },
-                                           {}}),
+                                           {},
+                                           [this] { return core_.last_seq(); }}),
         tracking_(io_, clock_,
                   net::TrackingClientOptions{.rate_hz = o.rate_hz, .lockstep = o.lockstep},
                   net::TrackingClientHandlers{
@@ -112,8 +113,15 @@ class LiveMaster {
         sync_tick();
       }
     }
-    send_all(core_.start());
-    if (o_.operator_events.empty()) {
+    if (o_.resume) {
+      const std::uint64_t seq = o_.resume->log.last_seq();
+      core_.resume(std::move(o_.resume->scene), std::move(o_.resume->log));
+      spdlog::info("imc-master: resumed at seq {} hash {}", seq,
+                   protocol::hex64(core_.scene().hash()));
+    } else {
+      send_all(core_.start());
+    }
+    if (o_.operator_events.empty() && !o_.resume) {
       for (const protocol::Command& c : o_.start_commands)
         operator_input(record::operator_command_event(0, c));
     }
@@ -181,12 +189,15 @@ class LiveMaster {
     return e.post_hash;
   }
 
+  // Logged first (the write-ahead log: hooks.before_send), then sent.
   void send_all(const std::vector<protocol::Command>& commands) {
-    for (const auto& c : commands) {
-      broadcaster_.send(c);
-      if (hooks_.on_command)
+    if (hooks_.on_command) {
+      for (const auto& c : commands)
         hooks_.on_command(c, hash_at(protocol::sequence_number(c)).value_or(0));
     }
+    if (!commands.empty() && hooks_.before_send) hooks_.before_send();
+    for (const auto& c : commands) broadcaster_.send(c);
+    if (!commands.empty() && hooks_.after_send) hooks_.after_send(core_);
     for (const auto& line : core_.take_log()) spdlog::warn("master: {}", line);
     for (auto& save : core_.take_save_requests()) write_save(save);
   }

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@
 #include "record/session_files.h"
 
 namespace imc::master::net {
+
+// A session's state rebuilt from its directory (master/net/durable_session.h).
+struct ResumePoint {
+  replica::Scene scene;    // after log's last entry
+  record::CommandLog log;  // every entry from seq 1
+};
 
 struct LiveMasterOptions {
   std::string tracking_host = "127.0.0.1";
@@ -62,6 +69,9 @@ struct LiveMasterOptions {
   // SET_UNDO_LIMITS when it differs from the Scene's defaults. Not with operator_events,
   // whose capture holds them already.
   std::vector<protocol::Command> start_commands;
+  // imc-master --resume: the state rebuilt from the session directory (taken, once,
+  // when the master starts: MasterCore::resume); no start commands are made then.
+  std::shared_ptr<ResumePoint> resume;
 };
 
 // What the program's frame (the master window) sees.
@@ -92,8 +102,13 @@ struct LiveMasterHooks {
   // event) as a capture event (record::EventKind::operator_tool / operator_command),
   // called just before the master applies it; its time is the last tracking event's.
   std::function<void(const record::InputEvent&)> on_operator;
-  // Every command the core made, with the Scene hash after it.
+  // Every command the core made, with the Scene hash after it, before it is sent.
   std::function<void(const protocol::Command&, std::uint64_t post_hash)> on_command;
+  // After on_command of each batch of commands (a tick's, an operator input's) and
+  // before any of them is sent: the write-ahead log writes them here.
+  std::function<void()> before_send;
+  // After a batch was sent, with the master's state: the keyframes are taken here.
+  std::function<void(const MasterCore&)> after_send;
   // Called once with the listening port (before any replica can connect).
   std::function<void(std::uint16_t port)> on_listening;
   // With options.dtrack: called once with the bound UDP port, right after on_listening.

@@ -48,7 +48,8 @@ start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTE
   shift
   # shellcheck disable=SC2086  # MASTER_SYNC and MASTER_INPUT are lists of options
   "$BIN/imc-master" --headless ${MASTER_INPUT:---tracking 127.0.0.1:${TRACK_PORT:-9}} --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
-    --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" --json "$@" \
+    --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" \
+    --session-dir "$WORK/sessions" --json "$@" \
     >"$WORK/master.out" 2>"$WORK/master.err" &
   MASTER_PID=$!
   proc_track "$MASTER_PID"
@@ -138,7 +139,7 @@ check_identical() {
   unique=$(printf '%s\n' "$lines" | sort -u)
   [ "$count" -eq $(($# + 1)) ] || fail "expected $(($# + 1)) final lines, got $count: $lines"
   [ "$(printf '%s\n' "$unique" | wc -l)" -eq 1 ] || fail "final lines differ:"$'\n'"$lines"
-  "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "command log check failed"
+  "$LOGCHECK" "${CHECK_LOG:-$WORK/master.clog}" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "command log check failed"
   local reference
   reference=$(final_line "$WORK/logcheck.out")
   [ "$reference" = "$unique" ] || fail "in-process replay of the command log gives '$reference', the cluster '$unique'"

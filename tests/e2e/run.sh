@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
-# nine | rejoin | corrupt | stuck | server_only | version | signal | dtrack |
+# nine | rejoin | corrupt | stuck | server_only | version | signal | dtrack | resume | resume_torn |
 # dtrack_multicast. Bounded: every wait has a
 # timeout, and each one waits on what the programs print (never a fixed sleep): the
 # `listening on` lines for the ports, the replicas' `admitted as client C` and
@@ -188,6 +188,60 @@ TOML
     finish_cluster 0
     check_identical 0
     json_at_least "$WORK/master.out" rejected_handshakes 1
+    ;;
+  resume | resume_torn)
+    # The master dies by SIGKILL at a seeded random moment of the session (2..8 s after
+    # all eight joined: the hill's drag, the blob's pick and drag), and a new master
+    # resumes the session folder (--resume) on the same port. The eight replicas
+    # reconnect and carry on; all nine end identical, the session's write-ahead log
+    # replays in-process to their final line, and the log up to the kill is a byte
+    # prefix of the resumed one. resume_torn: the log's last chunk is torn before the
+    # restart (a machine crash mid-write): the master cuts it with a message naming
+    # the file and the offset, carries on from the last intact record, and warns about
+    # the replicas its snapshots take back (docs/architecture.md "Durable sessions").
+    start_tracksim "$SESSION" 90
+    start_master 0
+    for i in "${ALL[@]}"; do start_replica "$i"; done
+    wait_joined "${ALL[@]}"
+    seed=${IMC_E2E_SEED:-$RANDOM}
+    delay=$(awk -v s="$seed" 'BEGIN { srand(s); printf "%.2f", 2 + 6 * rand() }')
+    echo "seed $seed: SIGKILL of the master $delay s after the replicas joined"
+    sleep "$delay" # the kill's moment is this test's input, not a wait for an event
+    kill -KILL "$MASTER_PID"
+    wait "$MASTER_PID" 2>/dev/null
+    dir=$(find "$WORK/sessions" -mindepth 1 -maxdepth 1 -type d | sort | tail -1)
+    [ -s "$dir/master.clog" ] || fail "no write-ahead log in $dir"
+    if [ "$SCENARIO" = resume_torn ]; then
+      size=$(stat -c %s "$dir/master.clog")
+      truncate -s $((size - 3)) "$dir/master.clog"
+    fi
+    cp "$dir/master.clog" "$WORK/killed.clog"
+    mv "$WORK/master.out" "$WORK/master-killed.out"
+    mv "$WORK/master.err" "$WORK/master-killed.err"
+    "$BIN/imc-master" --headless --tracking "127.0.0.1:$TRACK_PORT" --listen "127.0.0.1:$MASTER_PORT" --no-sync \
+      --exit-after 6 --session-dir "$WORK/sessions" --resume --json >"$WORK/master.out" 2>"$WORK/master.err" &
+    MASTER_PID=$!
+    proc_track "$MASTER_PID"
+    wait_master_port
+    wait_for_line "$WORK/master.err" 'resume: .* rebuilt at seq [0-9]+' 30 "$MASTER_PID" || fail "the master did not resume"
+    echo "${LINE#*imc-master: }"
+    if [ "$SCENARIO" = resume_torn ]; then
+      grep -q "resume: $dir/master.clog: command log chunk [0-9]* at offset [0-9]*: .*; cut at byte [0-9]* after seq [0-9]*, the last intact record" \
+        "$WORK/master.err" || fail "no message about the cut tail"
+      grep -m1 'cut at byte' "$WORK/master.err"
+    fi
+    finish_cluster "${ALL[@]}"
+    CHECK_LOG="$dir/master.clog" check_identical "${ALL[@]}"
+    if [ "$SCENARIO" = resume ]; then
+      keep=$(stat -c %s "$WORK/killed.clog")
+      cmp -n "$keep" "$WORK/killed.clog" "$dir/master.clog" || fail "the resumed log does not begin with the killed master's"
+      echo "the resumed log begins with the killed master's $keep bytes"
+    else
+      grep -m1 'is ahead of the master' "$WORK/master.err" || echo "(no replica was past the cut)"
+    fi
+    for i in "${ALL[@]}"; do
+      [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
+    done
     ;;
   signal)
     # No --exit-after: SIGTERM ends the master, which still sends SERVER_SHUTDOWN last.

@@ -165,3 +165,141 @@ TEST_CASE("command log: an entry whose command does not decode names the payload
         "pre_state_hash, 7 left");
   CHECK(r.log.entries.empty());
 }
+
+// ---- The write-ahead log (imc-master's session folder): batches, cuts, continuing ----
+
+namespace {
+
+// The log of `log` as a killed master leaves it: one CMDS chunk per batch of `batch`
+// entries, no END. chunk.
+Bytes unfinished_log(const CommandLog& log, std::size_t batch) {
+  CommandLogWriter w(log.session_name, log.initial_hash);
+  (void)w.add_keyframe(log.initial_hash, log.keyframes[0].scene);
+  for (std::size_t i = 0; i < log.entries.size(); ++i) {
+    REQUIRE(w.add(log.entries[i].command, log.entries[i].post_hash).ok());
+    if ((i + 1) % batch == 0) w.flush_commands();
+  }
+  w.flush_commands();
+  return w.take_bytes();
+}
+
+std::size_t chunk_start(const Bytes& file, int index) {
+  std::size_t at = kFileHeaderBytes;
+  for (int i = 0; i < index; ++i) at += kChunkHeaderBytes + p::load_u32(file.data() + at + 8);
+  return at;
+}
+
+}  // namespace
+
+TEST_CASE("command log: a log without its end chunk is intact (a killed master)") {
+  CommandLog log = sample_log(20);
+  log.keyframes.resize(1);
+  const Bytes file = unfinished_log(log, 3);
+  const CommandLogRead r = read_command_log(file);
+  REQUIRE(r.error.has_value());
+  CHECK_FALSE(r.damaged(file.size()));
+  CHECK_FALSE(r.ended);
+  CHECK(r.intact_bytes == file.size());
+  CHECK(r.intact_entries == 20);
+  CHECK(r.intact_chunks == 2 + 7);  // LOGH, SNAP, 7 batches (6 x 3 + 2)
+  CHECK(r.log.entries == log.entries);
+}
+
+TEST_CASE("command log: a torn tail is cut at the last intact chunk, with file offset") {
+  CommandLog log = sample_log(20);
+  log.keyframes.resize(1);
+  Bytes file = unfinished_log(log, 3);
+  const std::size_t last = chunk_start(file, 8);  // the batch of entries 19 and 20
+  file.resize(file.size() - 5);                   // a torn write
+  const CommandLogRead r = read_command_log(file);
+  REQUIRE(r.damaged(file.size()));
+  CHECK(r.error->message() ==
+        "command log chunk 8 at offset " + std::to_string(last) + ": truncated body: need " +
+            std::to_string(p::load_u32(file.data() + last + 8)) + " bytes for payload, " +
+            std::to_string(file.size() - last - kChunkHeaderBytes) + " left");
+  CHECK(r.intact_bytes == last);
+  CHECK(r.intact_chunks == 8);
+  CHECK(r.intact_entries == 18);
+  CHECK(r.log.entries.size() == 18);
+}
+
+TEST_CASE("command log: a corrupt byte in the last chunk names its checksum and offset") {
+  CommandLog log = sample_log(9);
+  log.keyframes.resize(1);
+  Bytes file = unfinished_log(log, 3);
+  const std::size_t last = chunk_start(file, 4);
+  file[last + kChunkHeaderBytes + 1] ^= 0x40;
+  const CommandLogRead r = read_command_log(file);
+  REQUIRE(r.damaged(file.size()));
+  CHECK(r.error->message().rfind(
+            "command log chunk 4 at offset " + std::to_string(last) + ": bad checksum: ", 0) == 0);
+  CHECK(r.intact_bytes == last);
+  CHECK(r.intact_entries == 6);
+}
+
+TEST_CASE("command log: a chain break keeps the records before it; continuing rewrites them") {
+  CommandLog log = sample_log(6);
+  log.keyframes.resize(1);
+  // Batches of 6: chunk 2 holds entries 1..6; entry 5 gets a wrong pre-state hash.
+  CommandLog broken = log;
+  p::set_check_data(broken.entries[4].command, 5, 0xdead);
+  CommandLogWriter w(broken.session_name, broken.initial_hash);
+  (void)w.add_keyframe(broken.initial_hash, broken.keyframes[0].scene);
+  Bytes file = w.take_bytes();
+  Bytes cmds;
+  p::put_u32(cmds, 6);
+  for (const LogEntry& e : broken.entries) {
+    p::put_u64(cmds, e.seq());
+    p::put_u64(cmds, e.post_hash);
+    const Bytes enc = p::encode(e.command);
+    p::put_u32(cmds, static_cast<std::uint32_t>(enc.size()));
+    cmds.insert(cmds.end(), enc.begin(), enc.end());
+  }
+  ChunkWriter tail = ChunkWriter::continuing(2, file.size());
+  tail.add(kCommandsChunk, cmds);
+  const Bytes t = tail.take_bytes();
+  file.insert(file.end(), t.begin(), t.end());
+  const CommandLogRead r = read_command_log(file);
+  REQUIRE(r.damaged(file.size()));
+  CHECK(r.log.entries.size() == 4);  // the intact records of the damaged chunk
+  CHECK(r.intact_entries == 0);
+  // A continuing writer at the intact end adds them again: nothing before the damage is lost.
+  CommandLogWriter c =
+      CommandLogWriter::continuing(r.intact_chunks, r.intact_bytes, 0, r.log.initial_hash);
+  for (const LogEntry& e : r.log.entries) REQUIRE(c.add(e.command, e.post_hash).ok());
+  c.flush_commands();
+  Bytes cut(file.begin(), file.begin() + static_cast<std::ptrdiff_t>(r.intact_bytes));
+  const Bytes more = c.take_bytes();
+  cut.insert(cut.end(), more.begin(), more.end());
+  const CommandLogRead again = read_command_log(cut);
+  CHECK_FALSE(again.damaged(cut.size()));
+  CHECK(again.log.entries.size() == 4);
+}
+
+TEST_CASE("command log: continuing a killed log gives the log of one uninterrupted run") {
+  CommandLog log = sample_log(30);
+  log.keyframes.resize(1);
+  CommandLog first = log;
+  first.entries.resize(12);
+  const Bytes part = unfinished_log(first, 5);
+  const CommandLogRead r = read_command_log(part);
+  REQUIRE_FALSE(r.damaged(part.size()));
+  CommandLogWriter c = CommandLogWriter::continuing(r.intact_chunks, r.intact_bytes,
+                                                    r.log.last_seq(), r.log.last_hash());
+  for (std::size_t i = 12; i < 30; ++i)
+    REQUIRE(c.add(log.entries[i].command, log.entries[i].post_hash).ok());
+  c.finish();
+  Bytes file = part;
+  const Bytes more = c.take_bytes();
+  file.insert(file.end(), more.begin(), more.end());
+  const CommandLogRead all = read_command_log(file);
+  REQUIRE(all.complete());
+  CHECK(all.ended);
+  CHECK(all.log.entries == log.entries);
+  // A continuing writer refuses a command that does not follow its last seq.
+  CommandLogWriter bad =
+      CommandLogWriter::continuing(r.intact_chunks, r.intact_bytes, 12, r.log.last_hash());
+  const auto refused = bad.add(log.entries[20].command, log.entries[20].post_hash);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().message() == "command log seq 13: seq: expected 13, got 21");
+}
