@@ -1,10 +1,10 @@
 // Durable sessions (master/net/durable_session.h): how long `imc-master --resume` takes
 // to rebuild the Scene from a session folder, at ~80k / 320k faces:
 //  BM_ResumeSession: a session folder as a SIGKILLed master leaves it: the write-ahead
-//    log (the sphere's two commands, then 299 drag ACTIONs, one chunk per command as
+//    log (the sphere's two commands, then N drag ACTIONs, one chunk per command as
 //    wal_flush "tick" writes them, no END chunk) and a keyframe after the sphere ->
 //    resume_session(): the log read and its chain checked, the keyframe read, inflated,
-//    restored and its hash checked, the 299 drags applied with their post hashes
+//    restored and its hash checked, the N drags applied with their post hashes
 //    checked. Reported with the keyframe file's size. The rest of a resume (the process
 //    start, the replicas' reconnect and snapshot) is BM_Resync's (master_net_bench) and
 //    the replicas' reconnect backoff.
@@ -53,8 +53,8 @@ std::uint64_t make_session(const std::string& dir, std::int64_t faces, int drags
   const record::Bytes kf =
       record::encode_keyframe_file(record::Keyframe{s.last_seq(), s.hash(), s.to_bytes()});
   (void)record::write_file(dir + "/" + record::keyframe_file_name(s.last_seq()), kf);
-  add(protocol::Action{.button = 1, .radius = 0.08f, .vertex_id = 0,
-                       .phase = protocol::DragPhase::begin});
+  add(protocol::Action{
+      .button = 1, .radius = 0.08f, .vertex_id = 0, .phase = protocol::DragPhase::begin});
   for (int i = 1; i < drags; ++i) {
     const float d = 0.002f * static_cast<float>(i % 20 < 10 ? i % 20 : 20 - i % 20);
     add(protocol::Action{.button = 1,
@@ -70,7 +70,8 @@ std::uint64_t make_session(const std::string& dir, std::int64_t faces, int drags
 void BM_ResumeSession(benchmark::State& state) {
   char tmpl[] = "/tmp/imc-resume-bench.XXXXXX";
   const std::string dir = ::mkdtemp(tmpl);
-  const std::uint64_t keyframe_bytes = make_session(dir, state.range(0), 299);
+  const std::uint64_t keyframe_bytes =
+      make_session(dir, state.range(0), static_cast<int>(state.range(1)));
   std::vector<double> ms;
   std::uint64_t faces = 0, seq = 0;
   for (auto _ : state) {
@@ -94,9 +95,13 @@ void BM_ResumeSession(benchmark::State& state) {
   state.counters["max_ms"] = percentile(ms, 1.0);
   state.counters["keyframe_bytes"] = static_cast<double>(keyframe_bytes);
 }
+// Args(faces, drags after the keyframe): 299 is the most a keyframe_commands of 300
+// leaves (5 s of dragging at 50 Hz is 250); 1 shows the keyframe's share alone.
 BENCHMARK(BM_ResumeSession)
-    ->Arg(80000)
-    ->Arg(320000)
+    ->Args({80000, 299})
+    ->Args({320000, 299})
+    ->Args({80000, 1})
+    ->Args({320000, 1})
     ->Iterations(5)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

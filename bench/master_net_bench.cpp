@@ -128,7 +128,7 @@ class BenchReplica {
 
 struct Cluster {
   Cluster(std::int64_t faces, int replicas)
-      : scene(sphere(faces)), broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
+      : scene(sphere(faces)), broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}, {}}) {
     (void)broadcaster.listen("127.0.0.1", 0);
     for (int i = 0; i < replicas; ++i)
       nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));
@@ -199,7 +199,9 @@ struct BenchWal {
     char tmpl[] = "/tmp/imc-wal-bench.XXXXXX";
     dir = ::mkdtemp(tmpl);
     (void)file.open(dir + "/master.clog", 0, mode == 2);
-    log.emplace("bench", scene.hash());
+    // The chain goes on from the sphere's commands (the bytes' meaning does not matter
+    // here, their size and the write pattern do).
+    log.emplace(record::CommandLogWriter::continuing(0, 0, scene.last_seq(), scene.hash()));
     keyframes = std::make_unique<master::net::KeyframeWriter>(dir);
     last_keyframe = Clock::now();
   }
@@ -211,7 +213,7 @@ struct BenchWal {
   }
   void before_send(const Command& c, std::uint64_t post_hash) {
     if (mode == 0) return;
-    (void)log->add(c, post_hash);
+    if (!log->add(c, post_hash)) std::abort();  // the chain is the bench's own
     if (mode == 2) log->flush_commands();
     const auto bytes = log->take_bytes();
     if (bytes.empty()) return;
@@ -291,7 +293,10 @@ void drag_to_all(benchmark::State& state, int wal_mode) {
   state.counters["deliver_p99_us"] = percentile(deliver_us, 0.99);
   state.counters["last_apply_p50_us"] = percentile(apply_us, 0.5);
   state.counters["last_apply_p99_us"] = percentile(apply_us, 0.99);
-  if (wal_mode != 0) state.counters["wal_syncs"] = static_cast<double>(wal.file.syncs());
+  if (wal_mode != 0) {
+    state.counters["wal_syncs"] = static_cast<double>(wal.file.syncs());
+    state.counters["keyframes"] = static_cast<double>(wal.keyframes->written());
+  }
 }
 void BM_DragToAllReplicas(benchmark::State& state) {
   drag_to_all(state, 0);

@@ -52,13 +52,18 @@ base::Result<Keyframe> read_keyframe_file(std::span<const std::uint8_t> file) {
     if (want == kSnapChunk) {
       k = Keyframe{seq, hash, Bytes(c.payload.begin() + 16, c.payload.end())};
     } else if (seq != k->seq || hash != k->hash) {
-      return wrong(c.index, c.offset, "end", std::to_string(k->seq) + " " + protocol::hex64(k->hash),
+      return wrong(c.index, c.offset, "end",
+                   std::to_string(k->seq) + " " + protocol::hex64(k->hash),
                    std::to_string(seq) + " " + protocol::hex64(hash));
     }
   }
   if (chunks.offset() != file.size()) {
-    return base::Error{base::ErrorKind::trailing_bytes, "keyframe", base::at_offset(chunks.offset()),
-                       "end chunk", "", std::to_string(file.size() - chunks.offset())};
+    return base::Error{base::ErrorKind::trailing_bytes,
+                       "keyframe",
+                       base::at_offset(chunks.offset()),
+                       "end chunk",
+                       "",
+                       std::to_string(file.size() - chunks.offset())};
   }
   return std::move(*k);
 }

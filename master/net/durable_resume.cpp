@@ -79,9 +79,9 @@ base::Result<std::pair<replica::Scene, std::uint64_t>> restore_keyframe(
     }
     auto scene = replica::Scene::from_bytes(k.scene);
     if (!scene || scene.value().hash() != k.hash) {
-      spdlog::warn("imc-master: resume: keyframe at seq {} does not restore: {}; skipped", k.seq,
-                   scene ? "hash " + protocol::hex64(scene.value().hash())
-                         : scene.error().message());
+      spdlog::warn(
+          "imc-master: resume: keyframe at seq {} does not restore: {}; skipped", k.seq,
+          scene ? "hash " + protocol::hex64(scene.value().hash()) : scene.error().message());
       continue;
     }
     return std::pair<replica::Scene, std::uint64_t>{std::move(scene.value()), k.seq};
@@ -103,10 +103,13 @@ base::Result<ResumedSession> resume_session(const std::string& dir) {
     return resume_error(path, "no command log header: " +
                                   (read.error ? read.error->message() : std::string("empty")));
   }
-  if (read.ended || (!read.log.entries.empty() &&
-                     std::holds_alternative<protocol::ServerShutdown>(read.log.entries.back().command))) {
-    return resume_error(path, "the session ended (SERVER_SHUTDOWN at seq " +
-                                  std::to_string(read.log.last_seq()) + "); nothing to resume");
+  const bool shut_down =
+      !read.log.entries.empty() &&
+      std::holds_alternative<protocol::ServerShutdown>(read.log.entries.back().command);
+  if (read.ended || shut_down) {
+    return resume_error(path, "the session ended at seq " + std::to_string(read.log.last_seq()) +
+                                  (shut_down ? " (SERVER_SHUTDOWN)" : " (its log is finished)") +
+                                  "; nothing to resume");
   }
   if (read.damaged(bytes.value().size())) {
     out.cut = path + ": " + read.error->message() + "; cut at byte " +
@@ -121,8 +124,8 @@ base::Result<ResumedSession> resume_session(const std::string& dir) {
     const record::LogEntry& e = read.log.entries[seq - 1];
     const replica::ApplyResult applied = scene.apply(e.command);
     if (!applied) {
-      return resume_error(path, "seq " + std::to_string(seq) +
-                                    " does not apply: " + applied.rejection().message());
+      return resume_error(
+          path, "seq " + std::to_string(seq) + " does not apply: " + applied.rejection().message());
     }
     if (scene.hash() != e.post_hash) {
       return resume_error(path, "seq " + std::to_string(seq) + " post hash: expected " +
@@ -144,11 +147,14 @@ DurableSession::DurableSession(SessionOptions options, std::string dir)
       dir_(std::move(dir)),
       last_keyframe_time_(std::chrono::steady_clock::now()) {}
 
-DurableSession::~DurableSession() { (void)finish(); }
+DurableSession::~DurableSession() {
+  (void)finish();
+}
 
-base::Result<std::unique_ptr<DurableSession>> DurableSession::open(
-    const SessionOptions& options, const record::CaptureInfo& info, const replica::Scene& initial,
-    const ResumedSession* resumed) {
+base::Result<std::unique_ptr<DurableSession>> DurableSession::open(const SessionOptions& options,
+                                                                   const record::CaptureInfo& info,
+                                                                   const replica::Scene& initial,
+                                                                   const ResumedSession* resumed) {
   std::string dir;
   std::error_code ec;
   if (resumed) {
@@ -243,6 +249,13 @@ void DurableSession::after_send(const MasterCore& core) {
   // The copy is the only part on the command path; encoding and writing run on the
   // keyframe thread.
   keyframes_->submit(record::Keyframe{seq, core.scene().hash(), core.scene().to_bytes()});
+}
+
+void DurableSession::stop_as_killed() {
+  if (finished_ || !log_ || !keyframes_) return;
+  finished_ = true;
+  (void)wal_.close();
+  (void)keyframes_->close();
 }
 
 base::Status DurableSession::finish() {

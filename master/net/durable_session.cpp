@@ -103,7 +103,9 @@ std::vector<std::string> rotate_sessions(const std::string& root, std::uint32_t 
 
 // ---- WalFile ----
 
-WalFile::~WalFile() { (void)close(); }
+WalFile::~WalFile() {
+  (void)close();
+}
 
 base::Status WalFile::open(const std::string& path, std::uint64_t keep_bytes, bool sync) {
   path_ = path;
@@ -185,7 +187,9 @@ KeyframeWriter::KeyframeWriter(std::string dir) : dir_(std::move(dir)) {
   thread_ = std::thread([this] { loop(); });
 }
 
-KeyframeWriter::~KeyframeWriter() { (void)close(); }
+KeyframeWriter::~KeyframeWriter() {
+  (void)close();
+}
 
 void KeyframeWriter::submit(record::Keyframe keyframe) {
   {

@@ -33,11 +33,11 @@
 namespace imc::master::net {
 
 struct SessionOptions {
-  std::string root;  // the sessions root; empty: default_session_root()
+  std::string root;      // the sessions root; empty: default_session_root()
   bool wal_sync = true;  // [session] wal_flush = "tick" (false: "off")
   double keyframe_interval_s = 5.0;
   std::uint32_t keyframe_commands = 300;
-  std::uint32_t keep = 20;                     // session folders kept, the new one included
+  std::uint32_t keep = 20;                        // session folders kept, the new one included
   std::uint64_t max_total_bytes = 2048ull << 20;  // older folders deleted beyond this
 };
 
@@ -113,9 +113,9 @@ class KeyframeWriter {
 struct ResumedSession {
   std::string dir;
   std::shared_ptr<ResumePoint> point;
-  record::CommandLogRead read;          // the log as read (before the cut)
-  std::uint64_t keyframe_seq = 0;       // the keyframe it started from
-  std::optional<std::string> cut;       // the message of a torn tail, when cut
+  record::CommandLogRead read;     // the log as read (before the cut)
+  std::uint64_t keyframe_seq = 0;  // the keyframe it started from
+  std::optional<std::string> cut;  // the message of a torn tail, when cut
 };
 
 // Reads dir's log and keyframes and rebuilds the state. A torn or corrupt tail is not
@@ -130,14 +130,17 @@ class DurableSession {
   // A new folder "<root>/<YYYYMMDD-HHMMSS>-<pid>" (rotation first), or, with `resumed`,
   // that folder again: the log truncated to its intact part and continued.
   [[nodiscard]] static base::Result<std::unique_ptr<DurableSession>> open(
-      const SessionOptions& options, const record::CaptureInfo& info,
-      const replica::Scene& initial, const ResumedSession* resumed);
+      const SessionOptions& options, const record::CaptureInfo& info, const replica::Scene& initial,
+      const ResumedSession* resumed);
   ~DurableSession();
   // Chains its hooks in front of those already set (on_input, on_operator, on_command,
   // before_send, after_send).
   void install(LiveMasterHooks& hooks);
   // Writes the end chunks, syncs, joins the threads; the first error seen.
   [[nodiscard]] base::Status finish();
+  // Tests: syncs and joins the threads but writes no end chunk and does not finish the
+  // capture, leaving the files as a SIGKILL after the last batch would.
+  void stop_as_killed();
   [[nodiscard]] const std::string& dir() const { return dir_; }
 
  private:

@@ -118,6 +118,12 @@ class LiveMaster {
       core_.resume(std::move(o_.resume->scene), std::move(o_.resume->log));
       spdlog::info("imc-master: resumed at seq {} hash {}", seq,
                    protocol::hex64(core_.scene().hash()));
+      // The info screen of every replica says so (a replicated, recorded operator input).
+      operator_input(record::operator_command_event(
+          0, protocol::InfoMessage{
+                 .text = "The master is back: session resumed at seq " + std::to_string(seq),
+                 .color = {1, 1, 1, 1},
+                 .duration_ms = 5000}));
     } else {
       send_all(core_.start());
     }

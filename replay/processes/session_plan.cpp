@@ -42,28 +42,16 @@ std::vector<std::string> tracksim_argv(const SessionPlan& p) {
 }
 
 std::vector<std::string> master_argv(const SessionPlan& p, std::uint16_t tracking_port) {
-  return with_config(p, {program(p, "imc-master"),
-                         "--headless",
-                         "--lockstep",
-                         "--wait-replicas",
-                         std::to_string(p.replicas),
-                         "--tracking",
-                         "127.0.0.1:" + std::to_string(tracking_port),
-                         "--listen",
-                         "127.0.0.1:0",
-                         "--no-sync",
-                         "--rate",
-                         std::to_string(p.rate_hz),
-                         "--session-start",
-                         p.session_start,
-                         "--stall-timeout-ms",
-                         "600000",
-                         "--command-log",
-                         p.command_log,
-                         "--replica-queue-limit",
-                         std::to_string(1ull << 31),
-                         "--operator-events",
-                         p.capture_file});
+  return with_config(
+      p, {program(p, "imc-master"), "--headless", "--lockstep", "--wait-replicas",
+          std::to_string(p.replicas), "--tracking", "127.0.0.1:" + std::to_string(tracking_port),
+          "--listen", "127.0.0.1:0", "--no-sync", "--rate", std::to_string(p.rate_hz),
+          "--session-start", p.session_start, "--stall-timeout-ms", "600000", "--command-log",
+          p.command_log,
+          // Its session folder beside the command log, not in the user's
+          // state home (master/net/durable_session.h).
+          "--session-dir", p.command_log + ".sessions", "--replica-queue-limit",
+          std::to_string(1ull << 31), "--operator-events", p.capture_file});
 }
 
 std::vector<std::string> replica_argv(const SessionPlan& p, std::uint32_t index,

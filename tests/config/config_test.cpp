@@ -209,3 +209,35 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"240.0.0.1\"\n", "a.toml").ok());
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"239.0.0\"\n", "a.toml").ok());
 }
+
+TEST_CASE("the [session] section: defaults, the bundled file, values and errors") {
+  const Config defaults;
+  CHECK(defaults.session_dir.empty());
+  CHECK(defaults.session_wal_flush == "tick");
+  CHECK(defaults.session_keyframe_commands == 300);
+  CHECK(defaults.session_keep == 20);
+  CHECK(defaults.session_max_total_mb == 2048);
+  auto bundled = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE(bundled.ok());
+  CHECK(bundled->session_dir.empty());
+  CHECK(bundled->session_wal_flush == "tick");
+  CHECK(bundled->session_keyframe_interval_s == 5.0);
+  CHECK(bundled->session_keep == 20);
+  auto set = load_string(
+      "[session]\ndir = \"/var/lib/imc\"\nwal_flush = \"off\"\nkeyframe_interval_s = 2.5\n"
+      "keyframe_commands = 50\nkeep = 3\nmax_total_mb = 100\n",
+      "room.toml");
+  REQUIRE(set.ok());
+  CHECK(set->session_dir == "/var/lib/imc");
+  CHECK(set->session_wal_flush == "off");
+  CHECK(set->session_keyframe_interval_s == 2.5);
+  CHECK(set->session_keyframe_commands == 50);
+  CHECK(set->session_keep == 3);
+  CHECK(set->session_max_total_mb == 100);
+  CHECK(load_string("[session]\nwal_flush = \"sync\"\n", "room.toml").error().message() ==
+        "room.toml: session.wal_flush: expected \"tick\" or \"off\", got sync");
+  CHECK(load_string("[session]\nkeep = 0\n", "room.toml").error().message() ==
+        "room.toml: session.keep: expected 1 or more sessions");
+  CHECK(load_string("[session]\nkeyframe_interval_s = 0\n", "room.toml").error().message() ==
+        "room.toml: session.keyframe_interval_s: expected seconds in (0, 3600]");
+}

@@ -11,6 +11,11 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
                      $<TARGET_FILE:imc-e2e-logcheck>)
     set_tests_properties(e2e_${scenario} PROPERTIES LABELS e2e TIMEOUT 120)
   endforeach()
+  # scripts/launch restarts a killed master with --resume (headless).
+  add_test(NAME e2e_launch_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_resume.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE_DIR:imc-master>)
+  set_tests_properties(e2e_launch_resume PROPERTIES LABELS e2e TIMEOUT 150)
   # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -20,12 +20,12 @@ TEST_CASE("keyframe file: round trip, name, damage named by chunk and offset") {
   REQUIRE_FALSE(torn.ok());
   const std::size_t second = kFileHeaderBytes + kChunkHeaderBytes +
                              imc::protocol::load_u32(file.data() + kFileHeaderBytes + 8);
-  CHECK(torn.error().message().rfind("keyframe chunk 1 at offset " + std::to_string(second) +
-                                         ": truncated body: ",
-                                     0) == 0);
+  CHECK(torn.error().message().rfind(
+            "keyframe chunk 1 at offset " + std::to_string(second) + ": truncated body: ", 0) == 0);
   Bytes empty_tail(file.begin(), file.begin() + static_cast<std::ptrdiff_t>(second));
   auto no_end = read_keyframe_file(empty_tail);
   REQUIRE_FALSE(no_end.ok());
-  CHECK(no_end.error().message() == "keyframe chunk 1 at offset " + std::to_string(second) +
-                                        ": truncated header: need 24 bytes for chunk header, 0 left");
+  CHECK(no_end.error().message() ==
+        "keyframe chunk 1 at offset " + std::to_string(second) +
+            ": truncated header: need 24 bytes for chunk header, 0 left");
 }

@@ -70,7 +70,8 @@ struct Master {
                        return protocol::Bytes{1, 2, 3};
                      },
                      [](std::uint64_t seq) { return std::optional<std::uint64_t>(seq * 10); },
-                     [this](const std::string& line) { log.push_back(line); }}) {
+                     [this](const std::string& line) { log.push_back(line); },
+                     {}}) {
     REQUIRE(broadcaster.listen("127.0.0.1", 0).ok());
   }
   bool logged(const std::string& part) const {
