@@ -190,7 +190,8 @@ struct Cluster {
 
 // The master's write-ahead log as imc-master writes it (master/net/durable_session.h):
 // mode 0 none, 1 wal_flush "off" (chunks of 64, no sync), 2 "tick" (each command's
-// batch written before the send, fdatasync on the writer thread); keyframes every 300
+// batch written before the send, fdatasync on the writer thread), 3 "tick" with
+// wal_sync_interval_ms = 1000 (at most one fdatasync a second); keyframes every 300
 // commands or 5 s from canonical bytes copied on this thread, written by the keyframe
 // thread. Into a fresh folder under $TMPDIR (default /tmp).
 struct BenchWal {
@@ -198,7 +199,7 @@ struct BenchWal {
     if (mode == 0) return;
     char tmpl[] = "/tmp/imc-wal-bench.XXXXXX";
     dir = ::mkdtemp(tmpl);
-    (void)file.open(dir + "/master.clog", 0, mode == 2);
+    (void)file.open(dir + "/master.clog", 0, mode >= 2, mode == 3 ? 1000 : 0);
     // The chain goes on from the sphere's commands (the bytes' meaning does not matter
     // here, their size and the write pattern do).
     log.emplace(record::CommandLogWriter::continuing(0, 0, scene.last_seq(), scene.hash()));
@@ -214,7 +215,7 @@ struct BenchWal {
   void before_send(const Command& c, std::uint64_t post_hash) {
     if (mode == 0) return;
     if (!log->add(c, post_hash)) std::abort();  // the chain is the bench's own
-    if (mode == 2) log->flush_commands();
+    if (mode >= 2) log->flush_commands();
     const auto bytes = log->take_bytes();
     if (bytes.empty()) return;
     (void)file.append(bytes);
@@ -307,8 +308,8 @@ BENCHMARK(BM_DragToAllReplicas)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 // The same with the write-ahead log: Args(faces, mode) as BenchWal (0: none, the
-// baseline in the same run; 1: wal_flush "off"; 2: "tick"). 500 drags = 10 s at 50 Hz,
-// so two keyframes fall inside.
+// baseline in the same run; 1: wal_flush "off"; 2: "tick"; 3: "tick", 1 s sync bound). 500 drags =
+// 10 s at 50 Hz, so two keyframes fall inside.
 void BM_DragToAllReplicasWal(benchmark::State& state) {
   drag_to_all(state, static_cast<int>(state.range(1)));
 }
@@ -316,6 +317,7 @@ BENCHMARK(BM_DragToAllReplicasWal)
     ->Args({80000, 0})
     ->Args({80000, 1})
     ->Args({80000, 2})
+    ->Args({80000, 3})
     ->Iterations(500)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);

@@ -103,6 +103,7 @@ struct Config {
   // "off": written in batches, never synced), keyframe cadence and the rotation.
   std::string session_dir;
   std::string session_wal_flush = "tick";
+  int session_wal_sync_interval_ms = 0;  // "tick": at most one fdatasync per this (0: each tick)
   double session_keyframe_interval_s = 5.0;
   std::uint32_t session_keyframe_commands = 300;
   std::uint32_t session_keep = 20;            // newest session folders kept (older: deleted)

@@ -283,6 +283,8 @@ Config parse(const toml::table& root, Reader& r) {
   r.read(top["joystick"]["redo_button"], "joystick.redo_button", c.joystick_redo_button);
   r.read(top["session"]["dir"], "session.dir", c.session_dir);
   r.read(top["session"]["wal_flush"], "session.wal_flush", c.session_wal_flush);
+  r.read(top["session"]["wal_sync_interval_ms"], "session.wal_sync_interval_ms",
+         c.session_wal_sync_interval_ms);
   r.read(top["session"]["keyframe_interval_s"], "session.keyframe_interval_s",
          c.session_keyframe_interval_s);
   r.read(top["session"]["keyframe_commands"], "session.keyframe_commands",
@@ -321,6 +323,8 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("session.keyframe_interval_s", "seconds in (0, 3600]");
     else if (c.session_keyframe_commands < 1)
       r.fail("session.keyframe_commands", "1 or more commands");
+    else if (c.session_wal_sync_interval_ms < 0 || c.session_wal_sync_interval_ms > 60000)
+      r.fail("session.wal_sync_interval_ms", "0..60000 ms");
     else if (c.session_keep < 1)
       r.fail("session.keep", "1 or more sessions");
   }

@@ -183,6 +183,7 @@ net::SessionOptions session_options(const MasterFlags& f, const config::Config& 
   net::SessionOptions s;
   s.root = !f.session_dir.empty() ? f.session_dir : config.session_dir;
   s.wal_sync = config.session_wal_flush == "tick";
+  s.wal_sync_interval_ms = config.session_wal_sync_interval_ms;
   s.keyframe_interval_s = config.session_keyframe_interval_s;
   s.keyframe_commands = config.session_keyframe_commands;
   s.keep = config.session_keep;

@@ -170,14 +170,17 @@ base::Result<std::unique_ptr<DurableSession>> DurableSession::open(const Session
   std::unique_ptr<DurableSession> s(new DurableSession(options, dir));
   const std::string wal = dir + "/" + kWalFileName;
   if (!resumed) {
-    if (auto o = s->wal_.open(wal, 0, options.wal_sync); !o) return o.error();
+    if (auto o = s->wal_.open(wal, 0, options.wal_sync, options.wal_sync_interval_ms); !o)
+      return o.error();
     s->log_.emplace(info.session_name, initial.hash());
     if (auto k = s->log_->add_keyframe(initial.hash(), initial.to_bytes()); !k) return k.error();
   } else {
     const record::CommandLogRead& r = resumed->read;
     const auto& entries = resumed->point->log.entries;
     const std::size_t n = std::min(r.intact_entries, entries.size());
-    if (auto o = s->wal_.open(wal, r.intact_bytes, options.wal_sync); !o) return o.error();
+    if (auto o = s->wal_.open(wal, r.intact_bytes, options.wal_sync, options.wal_sync_interval_ms);
+        !o)
+      return o.error();
     s->log_.emplace(record::CommandLogWriter::continuing(
         r.intact_chunks, r.intact_bytes, n ? entries[n - 1].seq() : 0,
         n ? entries[n - 1].post_hash : resumed->point->log.initial_hash));

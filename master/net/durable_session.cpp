@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -107,9 +108,11 @@ WalFile::~WalFile() {
   (void)close();
 }
 
-base::Status WalFile::open(const std::string& path, std::uint64_t keep_bytes, bool sync) {
+base::Status WalFile::open(const std::string& path, std::uint64_t keep_bytes, bool sync,
+                           int min_interval_ms) {
   path_ = path;
   sync_ = sync;
+  min_interval_ms_ = min_interval_ms;
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) return io_error(path, "cannot open for writing");
   if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0)
@@ -151,10 +154,15 @@ void WalFile::sync_loop() {
     if (!pending_ && quit_) return;
     pending_ = false;
     lock.unlock();
+    const auto started = std::chrono::steady_clock::now();
     const bool ok = ::fdatasync(fd_) == 0;
     const std::string why = ok ? "" : std::strerror(errno);
     lock.lock();
     ++syncs_;
+    if (min_interval_ms_ > 0 && !quit_) {  // the next sync no sooner (quit: at once)
+      wake_.wait_until(lock, started + std::chrono::milliseconds(min_interval_ms_),
+                       [this] { return quit_; });
+    }
     if (!ok && !error_) error_ = base::Error{base::ErrorKind::io, path_, {}, "fdatasync: " + why};
   }
 }

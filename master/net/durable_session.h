@@ -33,8 +33,9 @@
 namespace imc::master::net {
 
 struct SessionOptions {
-  std::string root;      // the sessions root; empty: default_session_root()
-  bool wal_sync = true;  // [session] wal_flush = "tick" (false: "off")
+  std::string root;              // the sessions root; empty: default_session_root()
+  bool wal_sync = true;          // [session] wal_flush = "tick" (false: "off")
+  int wal_sync_interval_ms = 0;  // [session] wal_sync_interval_ms: at most one sync per this
   double keyframe_interval_s = 5.0;
   std::uint32_t keyframe_commands = 300;
   std::uint32_t keep = 20;                        // session folders kept, the new one included
@@ -64,7 +65,10 @@ class WalFile {
   WalFile& operator=(const WalFile&) = delete;
   ~WalFile();
   // Opens (creating) path; truncated to `keep_bytes` (0: emptied) and appended to.
-  [[nodiscard]] base::Status open(const std::string& path, std::uint64_t keep_bytes, bool sync);
+  // With `sync`, the thread syncs after each request_sync(), but at most once per
+  // `min_interval_ms` (0: no bound; a write waits behind an fdatasync of its page).
+  [[nodiscard]] base::Status open(const std::string& path, std::uint64_t keep_bytes, bool sync,
+                                  int min_interval_ms = 0);
   [[nodiscard]] base::Status append(std::span<const std::uint8_t> bytes);
   void request_sync();
   // Joins the thread after a last sync; the first error seen.
@@ -76,6 +80,7 @@ class WalFile {
   int fd_ = -1;
   std::string path_;
   bool sync_ = false;
+  int min_interval_ms_ = 0;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   bool pending_ = false, quit_ = false;

@@ -23,6 +23,7 @@
 #include "replay/file_commands.h"
 #include "replay/log.h"
 #include "replay/proof_commands.h"
+#include "replay/session_command.h"
 #if IMC_REPLAY_HAS_PROCESSES
 #include "replay/processes/process_run.h"
 #endif
@@ -242,6 +243,10 @@ int main(int argc, char** argv) {
   chain_cmd->add_flag("--json", ch.json,
                       "one JSON object per command: seq, command, post_hash, content_hash, "
                       "document_hash, undo/redo depth, the edit an UNDO or REDO moved");
+  std::string session_dir;
+  auto* session_cmd = app.add_subcommand(
+      "session", "check an imc-master session folder: its log's chain, its capture's replay");
+  session_cmd->add_option("dir", session_dir, "session folder (holding master.clog)")->required();
   VerifyOptions ver;
   auto* verify_cmd = add_verify(app, ver);
   RunOptions run_o;
@@ -262,6 +267,7 @@ int main(int argc, char** argv) {
   if (record_cmd->parsed()) return record_script_with_config(rec, config_path);
   if (info_cmd->parsed()) return info(info_path, info_json, stdout);
   if (chain_cmd->parsed()) return chain(ch, stdout);
+  if (session_cmd->parsed()) return session(session_dir, stdout);
   if (verify_cmd->parsed()) return verify(ver, stdout);
   if (run_cmd->parsed()) return run_command(run_o, proc);
   if (fuzz_cmd->parsed()) {

@@ -126,6 +126,19 @@ finish_cluster() {
 }
 
 final_line() { grep -m1 '^final ' "$1"; }
+
+# check_session DIR: `imc-replay session DIR` (when built) checks the session folder's
+# log and replays its capture identically; its final line is the master's.
+check_session() {
+  [ -x "$BIN/imc-replay" ] || return 0
+  "$BIN/imc-replay" session "$1" >"$WORK/session.out" 2>"$WORK/session.err" ||
+    fail "imc-replay session $1: $(cat "$WORK/session.out" "$WORK/session.err" | tail -5)"
+  grep -q '^session.capture: [0-9]* commands replayed, identical to the log' "$WORK/session.out" ||
+    fail "imc-replay session: $(cat "$WORK/session.out")"
+  [ "$(final_line "$WORK/session.out")" = "$(final_line "$WORK/master.out")" ] ||
+    fail "imc-replay session gives '$(final_line "$WORK/session.out")'"
+  grep '^session.capture' "$WORK/session.out"
+}
 json_field() { grep -m1 '^{' "$1" | sed -E "s/.*\"$2\":(\"[^\"]*\"|[^,}]*).*/\1/"; }
 
 # All nine (master + the replicas given) print one identical final line, equal to

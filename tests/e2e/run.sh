@@ -45,6 +45,7 @@ case "$SCENARIO" in
       [[ "$commands" == *" $kind="* ]] || fail "the session made no $kind: $commands"
     done
     echo "$commands"
+    check_session "$(find "$WORK/sessions" -mindepth 1 -maxdepth 1 -type d | sort | tail -1)"
     # The capture the master recorded replays to the very same log (imc-replay, when built).
     if [ -x "$BIN/imc-replay" ] && "$BIN/imc-replay" chain "$WORK/master.capture" >"$WORK/replay.out" 2>"$WORK/replay.err"; then
       replayed=$(grep '^final ' "$WORK/replay.out" || true)
@@ -232,6 +233,7 @@ TOML
     fi
     finish_cluster "${ALL[@]}"
     CHECK_LOG="$dir/master.clog" check_identical "${ALL[@]}"
+    check_session "$dir"
     if [ "$SCENARIO" = resume ]; then
       keep=$(stat -c %s "$WORK/killed.clog")
       cmp -n "$keep" "$WORK/killed.clog" "$dir/master.clog" || fail "the resumed log does not begin with the killed master's"

@@ -121,13 +121,14 @@ TEST_CASE("durable session: a keyframe the log disagrees with is skipped for an 
   s.value()->stop_as_killed();
   // A keyframe at the last seq with a wrong hash, one past the log's end.
   const std::uint64_t seq = run.core.last_seq();
-  REQUIRE(record::write_file(dir + "/" + record::keyframe_file_name(seq),
-                             record::encode_keyframe_file({seq, 0x1234, run.core.scene().to_bytes()}))
-              .ok());
-  REQUIRE(record::write_file(
-              dir + "/" + record::keyframe_file_name(seq + 5),
-              record::encode_keyframe_file({seq + 5, 0x1, run.core.scene().to_bytes()}))
-              .ok());
+  REQUIRE(
+      record::write_file(dir + "/" + record::keyframe_file_name(seq),
+                         record::encode_keyframe_file({seq, 0x1234, run.core.scene().to_bytes()}))
+          .ok());
+  REQUIRE(
+      record::write_file(dir + "/" + record::keyframe_file_name(seq + 5),
+                         record::encode_keyframe_file({seq + 5, 0x1, run.core.scene().to_bytes()}))
+          .ok());
   auto r = resume_session(dir);
   REQUIRE(r.ok());
   CHECK(r.value().keyframe_seq == 0);  // the log's own initial keyframe
@@ -160,15 +161,15 @@ TEST_CASE("durable session: a corrupt log tail is cut with its file and offset")
   CHECK(r.value().cut->find(" at offset " + std::to_string(at) + ": bad checksum: ") !=
         std::string::npos);
   CHECK(r.value().cut->find("; cut at byte " + std::to_string(at) + " after seq " +
-                            std::to_string(run.core.last_seq() - 1) +
-                            ", the last intact record") != std::string::npos);
+                            std::to_string(run.core.last_seq() - 1) + ", the last intact record") !=
+        std::string::npos);
   CHECK(r.value().point->log.last_seq() == run.core.last_seq() - 1);
 }
 
 TEST_CASE("durable session: rotation keeps the newest folders and never the running one") {
   TempDir root;
-  for (const char* name : {"20260101-000000-1", "20260102-000000-1", "20260103-000000-1",
-                           "20260104-000000-1"}) {
+  for (const char* name :
+       {"20260101-000000-1", "20260102-000000-1", "20260103-000000-1", "20260104-000000-1"}) {
     fs::create_directories(root.path + "/" + name);
     std::ofstream(root.path + "/" + name + "/master.clog") << std::string(1000, 'x');
   }
