@@ -236,6 +236,8 @@ TEST_CASE("the [session] section: defaults, the bundled file, values and errors"
   CHECK(set->session_max_total_mb == 100);
   CHECK(load_string("[session]\nwal_flush = \"sync\"\n", "room.toml").error().message() ==
         "room.toml: session.wal_flush: expected \"tick\" or \"off\", got sync");
+  CHECK(load_string("[session]\nwal_sync_interval_ms = 70000\n", "room.toml").error().message() ==
+        "room.toml: session.wal_sync_interval_ms: expected 0..60000 ms");
   CHECK(load_string("[session]\nkeep = 0\n", "room.toml").error().message() ==
         "room.toml: session.keep: expected 1 or more sessions");
   CHECK(load_string("[session]\nkeyframe_interval_s = 0\n", "room.toml").error().message() ==
