@@ -31,8 +31,9 @@ std::optional<std::uint64_t> apply_log(const std::string& path, const record::Co
   }
   auto scene = replica::Scene::from_bytes(log.keyframes.front().scene);
   if (!scene || scene.value().hash() != log.initial_hash) {
-    imc::replay::log(Level::error, path + ": the keyframe at seq 0 does not restore to the log's "
-                                          "initial hash");
+    imc::replay::log(Level::error, path +
+                                       ": the keyframe at seq 0 does not restore to the log's "
+                                       "initial hash");
     return std::nullopt;
   }
   for (const record::LogEntry& e : log.entries) {

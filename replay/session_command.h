@@ -5,9 +5,9 @@
 // in-process master and its commands compared with the log's, command by command (the
 // first difference printed as `seq N: log has NAME 0x..., replay has NAME 0x...`). A
 // killed run's capture lacks its last unwritten events, so its replay covers a prefix
-// of the log (its missing end chunk is then no error); the captures of resumed runs (resume-<seq>.capture) are listed, not
-// replayed (a replay from a rebuilt state is not built). Prints `final seq=N hash=0x...`
-// of the log (the content hash, as the programs' final lines).
+// of the log (its missing end chunk is then no error); the captures of resumed runs
+// (resume-<seq>.capture) are listed, not replayed (a replay from a rebuilt state is not built).
+// Prints `final seq=N hash=0x...` of the log (the content hash, as the programs' final lines).
 #pragma once
 
 #include <cstdio>
