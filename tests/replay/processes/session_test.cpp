@@ -69,6 +69,8 @@ TEST_CASE("processes: the command lines of the tracking server, the master and a
                                                          "600000",
                                                          "--command-log",
                                                          "/w/master.clog",
+                                                         "--session-dir",
+                                                         "/w/master.clog.sessions",
                                                          "--replica-queue-limit",
                                                          "2147483648",
                                                          "--operator-events",
