@@ -110,7 +110,7 @@ class BenchReplica {
 
 struct Cluster {
   Cluster(std::int64_t faces, int replicas)
-      : scene(sphere(faces)), broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}}) {
+      : scene(sphere(faces)), broadcaster(io, {}, {[this] { return snapshot(); }, {}, {}, {}}) {
     (void)broadcaster.listen("127.0.0.1", 0);
     for (int i = 0; i < replicas; ++i)
       nodes.push_back(std::make_unique<BenchReplica>(broadcaster.port()));

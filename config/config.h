@@ -104,6 +104,18 @@ struct Config {
   std::string publish_nats;
   int publish_replicas = 1;
   double publish_keyframe_interval_s = 10.0;
+  // [session] durable sessions (docs/architecture.md §5 "Durable sessions"): the
+  // directory that holds one folder per master run (empty: $XDG_STATE_HOME/imc/sessions,
+  // else ~/.local/state/imc/sessions), the write-ahead log's flush policy ("tick": every
+  // tick's commands are written before they are sent and fdatasync'd right after;
+  // "off": written in batches, never synced), keyframe cadence and the rotation.
+  std::string session_dir;
+  std::string session_wal_flush = "tick";
+  int session_wal_sync_interval_ms = 0;  // "tick": at most one fdatasync per this (0: each tick)
+  double session_keyframe_interval_s = 5.0;
+  std::uint32_t session_keyframe_commands = 300;
+  std::uint32_t session_keep = 20;            // newest session folders kept (older: deleted)
+  std::uint64_t session_max_total_mb = 2048;  // and the oldest deleted beyond this total
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;

@@ -30,6 +30,14 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
   cli.add_option("--publish", f.publish,
                  "append the session to NATS JetStream: nats://HOST:PORT[,...][/SESSION] "
                  "(default: [publish] nats; docs/nats.md)");
+  cli.add_option("--session-dir", f.session_dir,
+                 "the sessions root: each run writes a session folder there (default: [session] "
+                 "dir, else $XDG_STATE_HOME/imc/sessions)");
+  f.resume =
+      cli.add_option("--resume", f.resume_dir,
+                     "continue the session of folder DIR (no DIR: the newest under the sessions "
+                     "root) from its keyframe and write-ahead log")
+          ->expected(0, 1);
   cli.add_option("--save-dir", f.save_dir,
                  "directory for meshes saved with the save tool (default: not written)");
   cli.add_option("--sync", f.sync,
@@ -201,6 +209,18 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
       !input)
     return std::move(input).error();
   return o;
+}
+
+net::SessionOptions session_options(const MasterFlags& f, const config::Config& config) {
+  net::SessionOptions s;
+  s.root = !f.session_dir.empty() ? f.session_dir : config.session_dir;
+  s.wal_sync = config.session_wal_flush == "tick";
+  s.wal_sync_interval_ms = config.session_wal_sync_interval_ms;
+  s.keyframe_interval_s = config.session_keyframe_interval_s;
+  s.keyframe_commands = config.session_keyframe_commands;
+  s.keep = config.session_keep;
+  s.max_total_bytes = config.session_max_total_mb << 20;
+  return s;
 }
 
 base::Result<std::pair<int, int>> parse_window_size(const std::string& text) {

@@ -4,7 +4,8 @@
 if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
   imc_program(imc-e2e-logcheck SOURCES log_check.cpp DEPS imc_record imc_replica)
   set_target_properties(imc-e2e-logcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  foreach(scenario nine rejoin corrupt stuck server_only version signal dtrack dtrack_multicast)
+  foreach(scenario nine rejoin corrupt stuck server_only version signal dtrack dtrack_multicast
+                   resume resume_torn)
     add_test(NAME e2e_${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
                      $<TARGET_FILE:imc-e2e-logcheck>)
@@ -28,6 +29,11 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
                            SKIP_RETURN_CODE 77 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
     endif()
   endif()
+  # scripts/launch restarts a killed master with --resume (headless).
+  add_test(NAME e2e_launch_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_resume.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE_DIR:imc-master>)
+  set_tests_properties(e2e_launch_resume PROPERTIES LABELS e2e TIMEOUT 150)
   # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -48,7 +48,8 @@ start_master() {  # start_master SECONDS [extra options...] -> MASTER_PID, MASTE
   shift
   # shellcheck disable=SC2086  # MASTER_SYNC and MASTER_INPUT are lists of options
   "$BIN/imc-master" --headless ${MASTER_INPUT:---tracking 127.0.0.1:${TRACK_PORT:-9}} --listen 127.0.0.1:0 ${MASTER_SYNC:---no-sync} \
-    --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" --json "$@" \
+    --exit-after "$seconds" --command-log "$WORK/master.clog" --record "$WORK/master.capture" \
+    --session-dir "$WORK/sessions" --json "$@" \
     >"$WORK/master.out" 2>"$WORK/master.err" &
   MASTER_PID=$!
   proc_track "$MASTER_PID"
@@ -125,6 +126,19 @@ finish_cluster() {
 }
 
 final_line() { grep -m1 '^final ' "$1"; }
+
+# check_session DIR: `imc-replay session DIR` (when built) checks the session folder's
+# log and replays its capture identically; its final line is the master's.
+check_session() {
+  [ -x "$BIN/imc-replay" ] || return 0
+  "$BIN/imc-replay" session "$1" >"$WORK/session.out" 2>"$WORK/session.err" ||
+    fail "imc-replay session $1: $(cat "$WORK/session.out" "$WORK/session.err" | tail -5)"
+  grep -q '^session.capture: [0-9]* commands replayed, identical to the log' "$WORK/session.out" ||
+    fail "imc-replay session: $(cat "$WORK/session.out")"
+  [ "$(final_line "$WORK/session.out")" = "$(final_line "$WORK/master.out")" ] ||
+    fail "imc-replay session gives '$(final_line "$WORK/session.out")'"
+  grep '^session.capture' "$WORK/session.out"
+}
 json_field() { grep -m1 '^{' "$1" | sed -E "s/.*\"$2\":(\"[^\"]*\"|[^,}]*).*/\1/"; }
 
 # All nine (master + the replicas given) print one identical final line, equal to
@@ -138,7 +152,7 @@ check_identical() {
   unique=$(printf '%s\n' "$lines" | sort -u)
   [ "$count" -eq $(($# + 1)) ] || fail "expected $(($# + 1)) final lines, got $count: $lines"
   [ "$(printf '%s\n' "$unique" | wc -l)" -eq 1 ] || fail "final lines differ:"$'\n'"$lines"
-  "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "command log check failed"
+  "$LOGCHECK" "${CHECK_LOG:-$WORK/master.clog}" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "command log check failed"
   local reference
   reference=$(final_line "$WORK/logcheck.out")
   [ "$reference" = "$unique" ] || fail "in-process replay of the command log gives '$reference', the cluster '$unique'"
