@@ -70,6 +70,21 @@ struct DtrackConfig {
   int cursor_axis = -1;  // a joystick axis as cursor up (> 0.5) / down (< -0.5); -1: none
 };
 
+// [input] the steady cursor (docs/controls.md): the One Euro filter on the tracked
+// glasses and wand (master/pose_filter.h) and the cursor shown on the surface. Recorded
+// in captures (version 4), so replays filter as the live session did.
+struct InputConfig {
+  bool filter = true;
+  double min_cutoff_hz = 0.07;        // the cutoff at rest
+  double beta_s_per_m = 15.0;         // cutoff increase per m/s of hand speed above the floor
+  double d_cutoff_hz = 1.0;           // the speed estimate's low-pass
+  double speed_floor_m_per_s = 0.12;  // speeds up to this are tremor
+  bool surface_cursor = true;         // the cursor where the picking ray meets the surface
+};
+
+// [tools] selection: how a tool model is selected (thesis §2.3.3 touch, §5.1 look-and-point).
+enum class ToolSelectionMode { touch, point };
+
 struct Config {
   // [room]
   std::vector<Screen> screens;
@@ -96,6 +111,22 @@ struct Config {
   // undo and redo tools; -1 = none. The thesis' joystick has five (0..4).
   int joystick_undo_button = 5;
   int joystick_redo_button = 6;
+  // [joystick] the rest of the real joystick's mapping (master/gui/joystick.h
+  // JoystickMapping; docs/controls.md §4): buttons 0-based, axes 0-based, -1 = none.
+  int joystick_trigger_button = 0;
+  int joystick_trigger_axis = -1;            // analog trigger: -1 released .. +1 full
+  double joystick_trigger_dead_zone = 0.05;  // of the analog trigger's 0..1 travel
+  int joystick_pull_out_button = 1;
+  int joystick_cursor_up_button = 2;
+  int joystick_push_in_button = 3;
+  int joystick_cursor_down_button = 4;
+  int joystick_cursor_axis = 1;  // below -threshold: cursor up, above: cursor down
+  double joystick_axis_threshold = 0.5;
+  // cursor_mode: "eye_line" (thesis Figure 2.12) or "rotation" (the wand's own
+  // direction, Figure 2.13, §2.3.4); recorded in captures.
+  bool joystick_cursor_rotation = false;
+  InputConfig input;                                            // [input]
+  ToolSelectionMode tool_selection = ToolSelectionMode::point;  // [tools] selection
   // [audio]
   bool audio_enabled = true;
   double audio_volume = 0.8;

@@ -211,6 +211,81 @@ void read_dtrack(const toml::node_view<const toml::node>& top, Config& c, Reader
              "an axis index 0..31 or -1 (none)");
 }
 
+void read_input(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
+  const auto in = top["input"];
+  r.known_keys(in, "input",
+               {"filter", "min_cutoff_hz", "beta_s_per_m", "d_cutoff_hz", "speed_floor_m_per_s",
+                "surface_cursor"});
+  InputConfig& i = c.input;
+  r.read(in["filter"], "input.filter", i.filter);
+  r.read(in["min_cutoff_hz"], "input.min_cutoff_hz", i.min_cutoff_hz);
+  r.read(in["beta_s_per_m"], "input.beta_s_per_m", i.beta_s_per_m);
+  r.read(in["d_cutoff_hz"], "input.d_cutoff_hz", i.d_cutoff_hz);
+  r.read(in["speed_floor_m_per_s"], "input.speed_floor_m_per_s", i.speed_floor_m_per_s);
+  r.read(in["surface_cursor"], "input.surface_cursor", i.surface_cursor);
+  if (r.error) return;
+  if (!(i.min_cutoff_hz > 0.0 && i.min_cutoff_hz <= 100.0))
+    r.fail("input.min_cutoff_hz", "a frequency in (0, 100] Hz");
+  else if (!(i.beta_s_per_m >= 0.0 && i.beta_s_per_m <= 1000.0))
+    r.fail("input.beta_s_per_m", "0..1000 s/m");
+  else if (!(i.d_cutoff_hz > 0.0 && i.d_cutoff_hz <= 100.0))
+    r.fail("input.d_cutoff_hz", "a frequency in (0, 100] Hz");
+  else if (!(i.speed_floor_m_per_s >= 0.0 && i.speed_floor_m_per_s <= 10.0))
+    r.fail("input.speed_floor_m_per_s", "0..10 m/s");
+}
+
+void read_joystick(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
+  const auto j = top["joystick"];
+  r.known_keys(j, "joystick",
+               {"undo_button", "redo_button", "trigger_button", "trigger_axis", "trigger_dead_zone",
+                "pull_out_button", "cursor_up_button", "push_in_button", "cursor_down_button",
+                "cursor_axis", "axis_threshold", "cursor_mode"});
+  const std::pair<const char*, int*> buttons[] = {
+      {"undo_button", &c.joystick_undo_button},
+      {"redo_button", &c.joystick_redo_button},
+      {"trigger_button", &c.joystick_trigger_button},
+      {"pull_out_button", &c.joystick_pull_out_button},
+      {"cursor_up_button", &c.joystick_cursor_up_button},
+      {"push_in_button", &c.joystick_push_in_button},
+      {"cursor_down_button", &c.joystick_cursor_down_button}};
+  for (const auto& [key, out] : buttons)
+    r.read_int(j[key], std::string("joystick.") + key, *out, -1, 63,
+               "a button 0..63, or -1 for none");
+  r.read_int(j["trigger_axis"], "joystick.trigger_axis", c.joystick_trigger_axis, -1, 15,
+             "an axis 0..15, or -1 for none");
+  r.read_int(j["cursor_axis"], "joystick.cursor_axis", c.joystick_cursor_axis, -1, 15,
+             "an axis 0..15, or -1 for none");
+  r.read(j["trigger_dead_zone"], "joystick.trigger_dead_zone", c.joystick_trigger_dead_zone);
+  r.read(j["axis_threshold"], "joystick.axis_threshold", c.joystick_axis_threshold);
+  std::string mode;
+  r.read(j["cursor_mode"], "joystick.cursor_mode", mode);
+  if (r.error) return;
+  if (!(c.joystick_trigger_dead_zone >= 0.0 && c.joystick_trigger_dead_zone < 1.0))
+    return r.fail("joystick.trigger_dead_zone", "a share of the travel in [0, 1)");
+  if (!(c.joystick_axis_threshold > 0.0 && c.joystick_axis_threshold < 1.0))
+    return r.fail("joystick.axis_threshold", "an axis value in (0, 1)");
+  if (mode == "rotation")
+    c.joystick_cursor_rotation = true;
+  else if (mode == "eye_line")
+    c.joystick_cursor_rotation = false;
+  else if (!mode.empty())
+    r.fail("joystick.cursor_mode", "\"eye_line\" or \"rotation\"", "\"" + mode + "\"");
+}
+
+void read_tools(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
+  const auto tools = top["tools"];
+  r.known_keys(tools, "tools", {"selection"});
+  std::string selection;
+  r.read(tools["selection"], "tools.selection", selection);
+  if (r.error || selection.empty()) return;
+  if (selection == "point")
+    c.tool_selection = ToolSelectionMode::point;
+  else if (selection == "touch")
+    c.tool_selection = ToolSelectionMode::touch;
+  else
+    r.fail("tools.selection", "\"point\" or \"touch\"", "\"" + selection + "\"");
+}
+
 Config parse(const toml::table& root, Reader& r) {
   Config c;
   const toml::node_view<const toml::node> top{root};
@@ -279,8 +354,9 @@ Config parse(const toml::table& root, Reader& r) {
          c.quality_edge_length_m);
   r.read(top["undo"]["max_edits"], "undo.max_edits", c.undo_max_edits);
   r.read(top["undo"]["memory_mb"], "undo.memory_mb", c.undo_memory_mb);
-  r.read(top["joystick"]["undo_button"], "joystick.undo_button", c.joystick_undo_button);
-  r.read(top["joystick"]["redo_button"], "joystick.redo_button", c.joystick_redo_button);
+  read_joystick(top, c, r);
+  read_input(top, c, r);
+  read_tools(top, c, r);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
   r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
@@ -303,10 +379,6 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("undo.max_edits", "1..1048576 edits");
     else if (c.undo_memory_mb < 1 || c.undo_memory_mb > (1u << 20))
       r.fail("undo.memory_mb", "1..1048576 MiB");
-    else if (c.joystick_undo_button < -1 || c.joystick_undo_button > 63)
-      r.fail("joystick.undo_button", "a button 0..63, or -1 for none");
-    else if (c.joystick_redo_button < -1 || c.joystick_redo_button > 63)
-      r.fail("joystick.redo_button", "a button 0..63, or -1 for none");
   }
   return c;
 }

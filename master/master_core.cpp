@@ -80,6 +80,9 @@ std::string save_file_name(const record::CivilTime& t, const std::string& tool) 
 MasterCore::MasterCore(MasterOptions options)
     : options_(std::move(options)),
       grid_(mesh::SpatialGrid::cell_size_for(
+          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)),
+      filter_(options_.input_filter),
+      face_grid_(mesh::SpatialGrid::cell_size_for(
           options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)) {
   log_.initial_hash = scene_.hash();
 }
@@ -122,6 +125,8 @@ void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>&
   if (rebuilds || (undoes && scene_.mesh().params().edge_length != edge_before)) {
     grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
     grid_cursor_ = mesh::ChangeCursor{};
+    face_grid_ = mesh::FaceGrid(grid_.cell_size());
+    face_cursor_ = mesh::ChangeCursor{};
   }
   out.push_back(std::move(command));
 }
@@ -189,8 +194,9 @@ protocol::Bytes MasterCore::snapshot() const {
                                   replica::Scene::section_offsets(snapshot_raw_.raw));
 }
 
-std::vector<protocol::Command> MasterCore::on_input(const InputFrame& frame) {
+std::vector<protocol::Command> MasterCore::on_input(const InputFrame& raw) {
   if (scene_.is_shut_down()) return {};
+  const InputFrame frame = filter_.apply(raw);  // before anything reads the poses
   std::vector<protocol::Command> out = start();
   const double dt_s = have_previous_ && frame.timestamp_us > previous_.timestamp_us
                           ? static_cast<double>(frame.timestamp_us - previous_.timestamp_us) * 1e-6
@@ -227,8 +233,10 @@ void MasterCore::update_cursor(const InputFrame& frame) {
   const DVec3 dir = options_.cursor_mode == CursorMode::eye_line
                         ? normalized(sub(hand, frame.glasses.position))
                         : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
+  pointing_ = dir;
   picked_ = protocol::kNoVertex;
   cursor_ = to_vec3(hand);
+  shown_cursor_ = cursor_;
   if (scene_.creation().kind == ModellerKind::pipes && scene_.state().edit_mode != EditMode::paint)
     return;
   // While dragging, the selection is fixed: the cursor stays on the drag centre.
@@ -238,6 +246,7 @@ void MasterCore::update_cursor(const InputFrame& frame) {
       picked_ = c.idx;
       const glm::vec3 p = m.position(c);
       cursor_ = {p.x, p.y, p.z};
+      shown_cursor_ = cursor_;
     }
     return;
   }
@@ -251,12 +260,31 @@ void MasterCore::update_cursor(const InputFrame& frame) {
     picked_ = pick.vertex.idx;
     const glm::vec3 p = m.position(pick.vertex);
     cursor_ = {p.x, p.y, p.z};
+    shown_cursor_ = cursor_;
+    if (options_.surface_cursor) place_shown_cursor(s);
   }
 }
 
+// The shown cursor slides over the surface: where the picking ray meets it, as long as
+// that point lies within the cursor radius of the picked vertex (the region the tool
+// acts on); otherwise it stays on the vertex.
+void MasterCore::place_shown_cursor(const mesh::Spotlight& s) {
+  const mesh::Mesh& m = scene_.mesh();
+  face_grid_.update(m, face_cursor_);
+  const mesh::RayHit hit = face_grid_.raycast(m, s.origin, s.direction, s.max_distance);
+  if (!hit.face.is_valid()) return;
+  const glm::vec3 v(cursor_[0], cursor_[1], cursor_[2]);
+  const glm::vec3 d = hit.position - v;
+  const float r = scene_.state().cursor_radius_m;
+  if (d.x * d.x + d.y * d.y + d.z * d.z > r * r) return;
+  shown_cursor_ = {hit.position.x, hit.position.y, hit.position.z};
+}
+
 void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
-  const std::optional<room::ToolId> near =
-      stroke_ ? std::nullopt : tool_near(frame.joystick.position);
+  const std::optional<room::ToolId> near = stroke_ ? std::nullopt
+                                           : options_.tool_selection == ToolSelection::point
+                                               ? tool_pointed(frame)
+                                               : tool_near(frame.joystick.position);
   if (near != highlighted_) {
     if (highlighted_)
       emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_),
@@ -277,6 +305,23 @@ void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Com
     activate_tool(*highlighted_, out);
   }
   if (!trigger) trigger_on_tool_ = false;
+}
+
+// Look-and-point: the tool the wand's picking ray (the cursor's line) meets first,
+// unless the mesh's surface is in front of it on that ray.
+std::optional<room::ToolId> MasterCore::tool_pointed(const InputFrame& frame) {
+  const std::optional<PointedTool> t = tool_pointed_at(frame.joystick.position, pointing_);
+  if (!t) return std::nullopt;
+  const mesh::Mesh& m = scene_.mesh();
+  face_grid_.update(m, face_cursor_);
+  const DVec3& o = frame.joystick.position;
+  const mesh::RayHit hit = face_grid_.raycast(
+      m, glm::vec3(static_cast<float>(o[0]), static_cast<float>(o[1]), static_cast<float>(o[2])),
+      glm::vec3(static_cast<float>(pointing_[0]), static_cast<float>(pointing_[1]),
+                static_cast<float>(pointing_[2])),
+      t->distance_m);
+  if (hit.face.is_valid() && hit.t < t->distance_m) return std::nullopt;
+  return t->id;
 }
 
 void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& out) {
@@ -370,8 +415,19 @@ void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protoco
     set_radius(scene_.state().cursor_radius_m / options_.radius_step, out);
 }
 
+float MasterCore::min_radius() const {
+  if (!options_.landscape_cover_min || scene_.creation().kind != ModellerKind::landscape)
+    return options_.min_radius_m;
+  const mesh::TessellationParams& p = scene_.mesh().params();
+  return std::max(options_.min_radius_m, landscape_min_radius(p.edge_length, p.split_ratio));
+}
+
+float landscape_min_radius(float edge_length_m, float split_ratio) {
+  return 1.1f * split_ratio * edge_length_m;
+}
+
 void MasterCore::set_radius(float radius_m, std::vector<protocol::Command>& out) {
-  const float r = std::clamp(radius_m, options_.min_radius_m, options_.max_radius_m);
+  const float r = std::clamp(radius_m, min_radius(), options_.max_radius_m);
   if (r == scene_.state().cursor_radius_m && scene_.last_seq() > 0) return;
   emit(protocol::SetCursorRadius{.radius_m = r}, out);
 }
@@ -466,6 +522,10 @@ void MasterCore::create(ModellerKind kind, protocol::BlobShape shape,
     c.size_m = 0.3f;
   }
   emit(std::move(c), out);
+  // A landscape's cursor covers more than one vertex (landscape_min_radius).
+  if (options_.landscape_cover_min && kind == ModellerKind::landscape &&
+      scene_.state().cursor_radius_m < min_radius())
+    set_radius(min_radius(), out);
   if (scene_.state().edit_mode != EditMode::drag)
     emit(protocol::SetEditMode{.mode = EditMode::drag}, out);
   stroke_ = false;

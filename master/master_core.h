@@ -14,7 +14,9 @@
 
 #include "base/error.h"
 #include "master/input_frame.h"
+#include "master/pose_filter.h"
 #include "master/tool_selection.h"
+#include "mesh/picking.h"
 #include "mesh/spatial_grid.h"
 #include "protocol/command.h"
 #include "protocol/snapshot_blob.h"
@@ -29,6 +31,12 @@ enum class CursorMode : std::uint8_t {
   joystick_rotation,  // the line from the joystick along its rotation (Figure 2.13)
 };
 
+// How a tool model is selected ([tools] selection, thesis §2.3.3 and §5.1).
+enum class ToolSelection : std::uint8_t {
+  touch,  // the wand within kToolPickRadiusM of the model (tool_near)
+  point,  // the wand's ray at the model (tool_pointed_at), look-and-point
+};
+
 struct MasterOptions {
   float quality_edge_length_m = 0.04f;  // config [modeller]
   float initial_radius_m = 0.15f;
@@ -39,6 +47,18 @@ struct MasterOptions {
   double paint_rate_per_s = 4.0;      // paint opacity per second
   double drag_gain = 1.0;             // joystick motion -> drag displacement
   CursorMode cursor_mode = CursorMode::eye_line;
+  // The steady cursor ([input], docs/controls.md): the One Euro filter on the glasses and
+  // wand before anything reads them, and the shown cursor on the surface where the
+  // picking ray meets it (within the cursor radius of the picked vertex) instead of on
+  // the vertex. Both off by default here (old captures); imc-master takes them from the
+  // config, where they are on by default, and records them in its capture.
+  PoseFilterOptions input_filter;
+  bool surface_cursor = false;
+  ToolSelection tool_selection = ToolSelection::touch;
+  // On landscapes the cursor radius never goes below landscape_min_radius (thesis
+  // §4.1.2: a radius under the collapse length selects single vertices). Off here (old
+  // captures); imc-master turns it on and records it.
+  bool landscape_cover_min = false;
   // What the master shows on the info screen at start (a fixed message when the
   // program still waits for the user to pick a joystick).
   std::string welcome_text = "Welcome to IMC";
@@ -60,11 +80,17 @@ struct SaveRequest {
   std::string ply_bytes;  // binary little-endian PLY of the live mesh
 };
 
+// The smallest landscape cursor radius: 1.1 x the longest edge the tessellation keeps
+// (split_ratio x L), so the sphere around any vertex reaches a neighbour (5.9 cm at the
+// default 4 cm quality).
+[[nodiscard]] float landscape_min_radius(float edge_length_m, float split_ratio);
+
 // "imc-YYYYMMDD-HHMMSS-<tool>.ply" (fields zero-padded); the date is the caller's.
 [[nodiscard]] std::string save_file_name(const record::CivilTime& when, const std::string& tool);
 
-// What the joystick does (buttons as DESIGN.md §6; a trigger press near a tool model
-// activates the tool instead, tools have priority over the object):
+// What the joystick does (buttons as DESIGN.md §6; a trigger press near a tool model,
+// or with look-and-point (ToolSelection::point) while the wand's ray meets one before
+// the mesh, activates the tool instead, tools have priority over the object):
 //   drag mode:   trigger = grab the picked vertex's region and drag it with the hand
 //                (ACTION begin / move / end; landscapes move along +y only);
 //   sculpt mode: trigger = continuous sculpt outwards;
@@ -108,14 +134,18 @@ class MasterCore {
   [[nodiscard]] protocol::Bytes snapshot() const;
 
   // View-only values for the sync buffer and the GUI.
-  [[nodiscard]] const protocol::Vec3& cursor_position() const { return cursor_; }
+  // Where the cursor is shown: the surface point with surface_cursor, else the picked
+  // vertex (or the hand). ACTIONs carry the picked vertex's position either way.
+  [[nodiscard]] const protocol::Vec3& cursor_position() const { return shown_cursor_; }
   [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
   [[nodiscard]] std::optional<room::ToolId> highlighted_tool() const { return highlighted_; }
 
  private:
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
   void update_cursor(const InputFrame& frame);
+  void place_shown_cursor(const mesh::Spotlight& s);
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
+  [[nodiscard]] std::optional<room::ToolId> tool_pointed(const InputFrame& frame);
   void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
@@ -124,6 +154,7 @@ class MasterCore {
               std::vector<protocol::Command>& out);
   void message(std::string text, std::uint32_t duration_ms, std::vector<protocol::Command>& out);
   void set_radius(float radius_m, std::vector<protocol::Command>& out);
+  [[nodiscard]] float min_radius() const;
   void fill_vertex_check(protocol::Action& action) const;
 
   MasterOptions options_;
@@ -145,6 +176,11 @@ class MasterCore {
   bool have_previous_ = false;
   InputFrame previous_;
   protocol::Vec3 cursor_{};
+  protocol::Vec3 shown_cursor_{};
+  DVec3 pointing_{0.0, 0.0, -1.0};  // the picking ray's unit direction (update_cursor)
+  PoseFilter filter_;
+  mesh::FaceGrid face_grid_;
+  mesh::ChangeCursor face_cursor_;
   std::uint32_t picked_ = protocol::kNoVertex;
   std::optional<room::ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh

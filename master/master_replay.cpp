@@ -8,7 +8,28 @@ MasterOptions master_options_for(const record::CaptureInfo& info) {
   MasterOptions o;
   o.quality_edge_length_m = info.quality_edge_length_m;
   o.await_button = info.await_button;
+  o.input_filter.enabled = info.input_filter;
+  o.input_filter.min_cutoff_hz = info.filter_min_cutoff_hz;
+  o.input_filter.beta_s_per_m = info.filter_beta_s_per_m;
+  o.input_filter.d_cutoff_hz = info.filter_d_cutoff_hz;
+  o.input_filter.speed_floor_m_per_s = info.filter_speed_floor_m_per_s;
+  o.surface_cursor = info.surface_cursor;
+  o.tool_selection = info.tool_selection == 1 ? ToolSelection::point : ToolSelection::touch;
+  o.landscape_cover_min = info.landscape_cover_min;
+  o.cursor_mode = info.cursor_mode == 1 ? CursorMode::joystick_rotation : CursorMode::eye_line;
   return o;
+}
+
+void record_input_settings(const MasterOptions& o, record::CaptureInfo& info) {
+  info.input_filter = o.input_filter.enabled;
+  info.filter_min_cutoff_hz = o.input_filter.min_cutoff_hz;
+  info.filter_beta_s_per_m = o.input_filter.beta_s_per_m;
+  info.filter_d_cutoff_hz = o.input_filter.d_cutoff_hz;
+  info.filter_speed_floor_m_per_s = o.input_filter.speed_floor_m_per_s;
+  info.surface_cursor = o.surface_cursor;
+  info.tool_selection = o.tool_selection == ToolSelection::point ? 1 : 0;
+  info.cursor_mode = o.cursor_mode == CursorMode::joystick_rotation ? 1 : 0;
+  info.landscape_cover_min = o.landscape_cover_min;
 }
 
 MasterReplay::MasterReplay(const record::CaptureInfo& info)

@@ -23,6 +23,8 @@
 namespace imc::master {
 
 [[nodiscard]] MasterOptions master_options_for(const record::CaptureInfo& info);
+// The input settings of `o` into `info` (version 4 fields), as imc-master records them.
+void record_input_settings(const MasterOptions& o, record::CaptureInfo& info);
 
 class MasterReplay {
  public:

@@ -1,5 +1,7 @@
 #include "record/capture.h"
 
+#include <bit>
+
 #include "protocol/bytes.h"
 
 namespace imc::record {
@@ -110,6 +112,35 @@ InputEvent operator_command_event(std::uint64_t time_us, protocol::Command comma
   return e;
 }
 
+namespace {
+void read_f64(protocol::Reader& r, const char* field, double& v) {
+  std::uint64_t bits = 0;
+  if (r.u64(field, bits)) v = std::bit_cast<double>(bits);
+}
+
+void read_input_settings(protocol::Reader& r, CaptureInfo& info) {
+  r.boolean("input_filter", info.input_filter);
+  read_f64(r, "filter_min_cutoff_hz", info.filter_min_cutoff_hz);
+  read_f64(r, "filter_beta_s_per_m", info.filter_beta_s_per_m);
+  read_f64(r, "filter_d_cutoff_hz", info.filter_d_cutoff_hz);
+  read_f64(r, "filter_speed_floor_m_per_s", info.filter_speed_floor_m_per_s);
+  r.boolean("surface_cursor", info.surface_cursor);
+  auto zero_or_one = [&r](const char* field, const char* expected, std::uint8_t& out) {
+    const std::uint64_t at = r.offset();
+    std::uint8_t v = 0;
+    if (!r.u8(field, v)) return;
+    if (v > 1) {
+      r.fail_at(at, base::ErrorKind::bad_value, field, expected, std::to_string(v));
+      return;
+    }
+    out = v;
+  };
+  zero_or_one("tool_selection", "0 (touch) or 1 (point)", info.tool_selection);
+  zero_or_one("cursor_mode", "0 (eye line) or 1 (joystick rotation)", info.cursor_mode);
+  r.boolean("landscape_cover_min", info.landscape_cover_min);
+}
+}  // namespace
+
 CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8_t> initial_scene,
                              std::uint32_t events_per_chunk)
     : chunks_(kCaptureMagic, kCaptureVersion), events_(kEventsChunk, events_per_chunk) {
@@ -122,6 +153,16 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.string("config_toml", info.config_toml);
   w.string("start_utc", info.start_utc);
   w.u8("await_button", info.await_button ? 1 : 0);
+  w.boolean("input_filter", info.input_filter);
+  w.u64("filter_min_cutoff_hz", std::bit_cast<std::uint64_t>(info.filter_min_cutoff_hz));
+  w.u64("filter_beta_s_per_m", std::bit_cast<std::uint64_t>(info.filter_beta_s_per_m));
+  w.u64("filter_d_cutoff_hz", std::bit_cast<std::uint64_t>(info.filter_d_cutoff_hz));
+  w.u64("filter_speed_floor_m_per_s",
+        std::bit_cast<std::uint64_t>(info.filter_speed_floor_m_per_s));
+  w.boolean("surface_cursor", info.surface_cursor);
+  w.u8("tool_selection", info.tool_selection);
+  w.u8("cursor_mode", info.cursor_mode);
+  w.boolean("landscape_cover_min", info.landscape_cover_min);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -220,6 +261,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       r.string("config_toml", info.config_toml);
       if (chunks.file_version() >= 2) r.string("start_utc", info.start_utc);
       if (chunks.file_version() >= 3) r.boolean("await_button", info.await_button);
+      if (chunks.file_version() >= 4) read_input_settings(r, info);
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;

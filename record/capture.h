@@ -20,9 +20,10 @@ namespace imc::record {
 
 inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // Version 2 added CaptureInfo::start_utc; version 3 CaptureInfo::await_button and the
-// operator events (kinds 4 and 5). Versions 1 and 2 still read (start_utc empty,
-// await_button false, no operator events).
-inline constexpr std::uint32_t kCaptureVersion = 3;
+// operator events (kinds 4 and 5); version 4 the master's input settings ([input],
+// [tools] selection, [joystick] cursor_mode; docs/controls.md). Versions 1 to 3 still read
+// (start_utc empty, await_button false, no operator events, no input filter, touch selection).
+inline constexpr std::uint32_t kCaptureVersion = 4;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -41,6 +42,17 @@ struct CaptureInfo {
   // The master showed the fixed "press a button" prompt at start and ignored input until
   // a joystick button was pressed (MasterOptions::await_button; version 3).
   bool await_button = false;
+  // The master's input settings (version 4; MasterOptions::input_filter, surface_cursor,
+  // tool_selection). Their defaults are what older captures were recorded with.
+  bool input_filter = false;
+  double filter_min_cutoff_hz = 0.07;
+  double filter_beta_s_per_m = 15.0;
+  double filter_d_cutoff_hz = 1.0;
+  double filter_speed_floor_m_per_s = 0.12;
+  bool surface_cursor = false;
+  std::uint8_t tool_selection = 0;   // 0 touch, 1 point (look-and-point)
+  std::uint8_t cursor_mode = 0;      // 0 eye line, 1 joystick rotation ([joystick] cursor_mode)
+  bool landscape_cover_min = false;  // MasterOptions::landscape_cover_min
   bool operator==(const CaptureInfo&) const = default;
 };
 

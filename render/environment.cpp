@@ -305,6 +305,61 @@ GalleryGeometry build_gallery(const EnvironmentLayout& l, std::size_t thumbnails
   return g;
 }
 
+float text_width(const std::string& text, float line_height_m) {
+  std::string printable;
+  for (char ch : text)
+    if (ch >= 32 && ch <= 126) printable.push_back(ch);
+  return static_cast<float>(stb_easy_font_width(printable.data())) * line_height_m / kFontCell;
+}
+
+std::vector<InfoLine> wrap_info_lines(const std::vector<InfoLine>& lines, float line_height_m,
+                                      float max_width_m, std::size_t max_lines, int* cut) {
+  // stb_easy_font's width is the sum of its glyphs' advances (no spacing set), so one
+  // measure per printable character gives every width in linear time.
+  float advance[95];
+  for (int c = 32; c <= 126; ++c) {
+    char one[2] = {static_cast<char>(c), 0};
+    advance[c - 32] = static_cast<float>(stb_easy_font_width(one)) * line_height_m / kFontCell;
+  }
+  std::vector<InfoLine> out;
+  auto count_cut = [&](const std::string& text, std::size_t from) {
+    if (cut == nullptr) return;
+    for (std::size_t i = from; i < text.size(); ++i) *cut += text[i] >= 32 && text[i] <= 126;
+  };
+  for (const InfoLine& line : lines) {
+    std::string printable;
+    for (char ch : line.text)
+      if (ch >= 32 && ch <= 126) printable.push_back(ch);
+    std::size_t i = 0;
+    while (i < printable.size()) {
+      while (i < printable.size() && printable[i] == ' ') ++i;  // no leading blanks
+      if (i >= printable.size()) break;
+      if (out.size() == max_lines) {
+        count_cut(printable, i);
+        break;
+      }
+      // Greedy: the longest run that fits; break after the last blank in it, or inside a
+      // word longer than the whole width.
+      float w = 0.0f;
+      std::size_t end = i, last_blank = std::string::npos;
+      while (end < printable.size() && w + advance[printable[end] - 32] <= max_width_m) {
+        if (printable[end] == ' ') last_blank = end;
+        w += advance[printable[end] - 32];
+        ++end;
+      }
+      if (end == i && end < printable.size()) ++end;  // not even one glyph fits: cut it
+      if (end < printable.size() && last_blank != std::string::npos && last_blank > i)
+        end = last_blank;
+      std::string piece = printable.substr(i, end - i);
+      while (!piece.empty() && piece.back() == ' ') piece.pop_back();
+      if (!piece.empty()) out.push_back({std::move(piece), line.color});
+      i = end;
+    }
+  }
+  if (out.size() > max_lines) out.resize(max_lines);
+  return out;
+}
+
 InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScreenState& info) {
   InfoScreenGeometry g;
   const float opacity = std::clamp(info.opacity, 0.0f, 1.0f);
@@ -331,13 +386,17 @@ InfoScreenGeometry build_info_screen(const EnvironmentLayout& l, const InfoScree
     if (info.layout == InfoLayout::image_right) text_right = x0 - margin;
   }
   if (info.layout == InfoLayout::image_only) return g;
-  const int lines = static_cast<int>(std::min<std::size_t>(info.lines.size(), 3));
   const float line_h = (h - 2 * margin) / 3.0f;
+  // Long messages wrap at blanks within the three lines; only what does not fit in
+  // three is cut (and counted).
+  const std::vector<InfoLine> wrapped =
+      wrap_info_lines(info.lines, line_h * 0.8f, text_right - text_left, 3, &g.chars_cut);
+  const int lines = static_cast<int>(wrapped.size());
   // Centre the block of lines vertically.
   const float block = line_h * static_cast<float>(lines);
   const float top = l.info_bottom_m + 0.5f * h + 0.5f * block;
   for (int i = 0; i < lines; ++i) {
-    const InfoLine& line = info.lines[static_cast<std::size_t>(i)];
+    const InfoLine& line = wrapped[static_cast<std::size_t>(i)];
     const glm::vec3 origin(text_left, top - line_h * static_cast<float>(i) - line_h * 0.2f,
                            l.info_z_m + 0.002f);
     add_text(g.text, line.text, origin, right, down, line_h * 0.8f, text_right - text_left,

@@ -64,6 +64,15 @@ struct InfoScreenGeometry {
 };
 InfoScreenGeometry build_info_screen(const EnvironmentLayout& layout, const InfoScreenState& info);
 
+// The info screen's lines word-wrapped to `max_width_m` at `line_height_m` glyph height:
+// each message line breaks at its last blank that fits (a word longer than the width
+// breaks inside), continuing on the next line in the same colour, at most `max_lines`
+// lines in all; the printable characters left over are added to *cut. Linear time.
+// The width of `text` (printable ASCII) drawn by add_text at `line_height_m`.
+float text_width(const std::string& text, float line_height_m);
+std::vector<InfoLine> wrap_info_lines(const std::vector<InfoLine>& lines, float line_height_m,
+                                      float max_width_m, std::size_t max_lines, int* cut);
+
 // Text lines in a plane: `origin` is the top-left corner, `right`/`down` unit axes,
 // `line_height_m` the advance between lines. Characters past `max_width_m` are dropped
 // (counted in *cut when given). Uses stb_easy_font glyphs (printable ASCII).

@@ -134,6 +134,18 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
   o.build_id = std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;
   o.save_dir = f.save_dir;
   o.core.quality_edge_length_m = static_cast<float>(config.quality_edge_length_m);
+  o.core.input_filter = {.enabled = config.input.filter,
+                         .min_cutoff_hz = config.input.min_cutoff_hz,
+                         .beta_s_per_m = config.input.beta_s_per_m,
+                         .d_cutoff_hz = config.input.d_cutoff_hz,
+                         .speed_floor_m_per_s = config.input.speed_floor_m_per_s};
+  o.core.surface_cursor = config.input.surface_cursor;
+  o.core.landscape_cover_min = true;  // new sessions (recorded in the capture)
+  o.core.cursor_mode =
+      config.joystick_cursor_rotation ? CursorMode::joystick_rotation : CursorMode::eye_line;
+  o.core.tool_selection = config.tool_selection == config::ToolSelectionMode::point
+                              ? ToolSelection::point
+                              : ToolSelection::touch;
   // Config [undo]: every instance keeps the same history, so the bounds travel as a command.
   const replica::UndoLimits undo =
       replica::clamp_limits(config.undo_max_edits, std::uint64_t{config.undo_memory_mb} << 20);

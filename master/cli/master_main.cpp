@@ -92,6 +92,15 @@ base::Result<master::gui::MasterWindowOptions> window_options(const master::cli:
   wo.volume = static_cast<float>(config.audio_volume);
   wo.joystick_mapping.undo_button = config.joystick_undo_button;
   wo.joystick_mapping.redo_button = config.joystick_redo_button;
+  wo.joystick_mapping.trigger_button = config.joystick_trigger_button;
+  wo.joystick_mapping.trigger_axis = config.joystick_trigger_axis;
+  wo.joystick_mapping.trigger_dead_zone = static_cast<float>(config.joystick_trigger_dead_zone);
+  wo.joystick_mapping.pull_out_button = config.joystick_pull_out_button;
+  wo.joystick_mapping.cursor_up_button = config.joystick_cursor_up_button;
+  wo.joystick_mapping.push_in_button = config.joystick_push_in_button;
+  wo.joystick_mapping.cursor_down_button = config.joystick_cursor_down_button;
+  wo.joystick_mapping.cursor_axis = config.joystick_cursor_axis;
+  wo.joystick_mapping.axis_threshold = static_cast<float>(config.joystick_axis_threshold);
   wo.screenshot_dir = f.screenshot_dir;
   wo.final_screenshot = f.screenshot;
   wo.final_scene_screenshot = f.scene_screenshot;

@@ -20,7 +20,9 @@ protocol::JoystickButtons map_joystick(const JoystickState& s, const JoystickMap
   double trigger = pressed(s, m.trigger_button) ? 1.0 : 0.0;
   if (m.trigger_axis >= 0 && static_cast<std::size_t>(m.trigger_axis) < s.axes.size()) {
     const double a = std::clamp(static_cast<double>(axis(s, m.trigger_axis)), -1.0, 1.0);
-    trigger = std::max(trigger, (a + 1.0) / 2.0);
+    const double travel = (a + 1.0) / 2.0;
+    const double dz = std::clamp(static_cast<double>(m.trigger_dead_zone), 0.0, 0.99);
+    trigger = std::max(trigger, travel <= dz ? 0.0 : (travel - dz) / (1.0 - dz));
   }
   b.trigger = trigger;
   b.pull_out = pressed(s, m.pull_out_button);

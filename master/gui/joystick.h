@@ -33,6 +33,9 @@ struct JoystickState {
 struct JoystickMapping {
   int trigger_button = 0;  // digital trigger: full strength while pressed
   int trigger_axis = -1;   // analog trigger axis (-1 released .. +1 full), if any
+  // The analog trigger's travel (0..1) up to this reads as 0; the rest is rescaled to
+  // 0..1, so a trigger resting slightly off its end paints nothing.
+  float trigger_dead_zone = 0.05f;
   int pull_out_button = 1;
   int cursor_up_button = 2;
   int push_in_button = 3;
@@ -45,7 +48,8 @@ struct JoystickMapping {
   int redo_button = 6;
 };
 
-// The buttons of one joystick state under `mapping`.
+// The buttons of one joystick state under `mapping`. The trigger is the larger of the
+// digital button (1 when pressed) and the analog axis past its dead zone.
 protocol::JoystickButtons map_joystick(const JoystickState& state,
                                        const JoystickMapping& mapping = {});
 

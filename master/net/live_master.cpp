@@ -430,6 +430,7 @@ record::CaptureInfo session_capture_info(const LiveMasterOptions& o, std::string
   info.tracking_rate_hz = static_cast<std::uint32_t>(o.rate_hz);
   info.start_utc = record::format_utc(o.session_start);
   info.await_button = o.core.await_button;
+  record_input_settings(o.core, info);
   return info;
 }
 

@@ -187,6 +187,15 @@ int record_script_with_config(RecordFlags f, const std::string& config_path) {
   }
   info.quality_edge_length_m = static_cast<float>(config->quality_edge_length_m);
   info.tracking_rate_hz = static_cast<std::uint32_t>(config->tracking_rate_hz);
+  info.input_filter = config->input.filter;  // [input]: as imc-master records it
+  info.filter_min_cutoff_hz = config->input.min_cutoff_hz;
+  info.filter_beta_s_per_m = config->input.beta_s_per_m;
+  info.filter_d_cutoff_hz = config->input.d_cutoff_hz;
+  info.filter_speed_floor_m_per_s = config->input.speed_floor_m_per_s;
+  info.surface_cursor = config->input.surface_cursor;
+  info.cursor_mode = config->joystick_cursor_rotation ? 1 : 0;
+  info.landscape_cover_min = true;  // as imc-master records new sessions
+  info.tool_selection = config->tool_selection == imc::config::ToolSelectionMode::point ? 1 : 0;
   info.session_name = f.name;
   if (f.dtrack) f.options.dtrack = dtrack_stream(config->dtrack, f.faults);
   return record_script(f.options, stdout);

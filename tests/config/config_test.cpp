@@ -209,3 +209,76 @@ TEST_CASE("[tracking] protocol and [tracking.dtrack]: defaults, a full table, ex
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"240.0.0.1\"\n", "a.toml").ok());
   CHECK_FALSE(load_string("[tracking.dtrack]\nmulticast = \"239.0.0\"\n", "a.toml").ok());
 }
+
+TEST_CASE("[input]: the steady cursor is on by default, its values are checked") {
+  auto loaded = load_file(IMC_SOURCE_DIR "/config/default.toml");
+  REQUIRE(loaded.ok());
+  const InputConfig& i = loaded.value().input;
+  CHECK(i.filter);
+  CHECK(i.surface_cursor);
+  CHECK(i.min_cutoff_hz == 0.07);
+  CHECK(i.beta_s_per_m == 15.0);
+  CHECK(i.d_cutoff_hz == 1.0);
+  CHECK(i.speed_floor_m_per_s == 0.12);
+  // Absent [input]: the same defaults (new live sessions filter).
+  auto bare = load_string("", "room.toml");
+  REQUIRE(bare.ok());
+  CHECK(bare.value().input.filter);
+  auto off = load_string("[input]\nfilter = false\nbeta_s_per_m = 3\n", "room.toml");
+  REQUIRE(off.ok());
+  CHECK_FALSE(off.value().input.filter);
+  CHECK(off.value().input.beta_s_per_m == 3.0);
+  CHECK(load_string("[input]\nmin_cutoff_hz = 0\n", "room.toml").error().message() ==
+        "room.toml: input.min_cutoff_hz: expected a frequency in (0, 100] Hz");
+  CHECK(load_string("[input]\nfilter = 1\n", "room.toml").error().message() ==
+        "room.toml: input.filter: expected a boolean");
+  CHECK(load_string("[input]\nsmooth = true\n", "room.toml").error().message() ==
+        "room.toml: input.smooth: expected one of filter, min_cutoff_hz, beta_s_per_m, "
+        "d_cutoff_hz, speed_floor_m_per_s, surface_cursor");
+}
+
+TEST_CASE("[tools] selection: point by default, touch as the option, nothing else") {
+  CHECK(load_string("", "room.toml").value().tool_selection == ToolSelectionMode::point);
+  CHECK(load_string("[tools]\nselection = \"touch\"\n", "room.toml").value().tool_selection ==
+        ToolSelectionMode::touch);
+  CHECK(load_string("[tools]\nselection = \"grab\"\n", "room.toml").error().message() ==
+        "room.toml: tools.selection: expected \"point\" or \"touch\", got \"grab\"");
+}
+
+TEST_CASE("[joystick]: the whole mapping, the dead zone and the cursor mode, exact errors") {
+  const Config d = load_string("", "room.toml").value();
+  CHECK(d.joystick_trigger_button == 0);
+  CHECK(d.joystick_trigger_axis == -1);
+  CHECK(d.joystick_trigger_dead_zone == 0.05);
+  CHECK(d.joystick_cursor_axis == 1);
+  CHECK_FALSE(d.joystick_cursor_rotation);
+  const Config bundled = load_file(IMC_SOURCE_DIR "/config/default.toml").value();
+  CHECK(bundled.joystick_pull_out_button == 1);
+  CHECK(bundled.joystick_cursor_down_button == 4);
+  CHECK_FALSE(bundled.joystick_cursor_rotation);
+  const auto set = load_string(
+      "[joystick]\ntrigger_button = -1\ntrigger_axis = 5\ntrigger_dead_zone = 0.1\n"
+      "pull_out_button = 7\npush_in_button = 6\ncursor_up_button = -1\n"
+      "cursor_down_button = -1\ncursor_axis = 3\naxis_threshold = 0.7\n"
+      "cursor_mode = \"rotation\"\n",
+      "room.toml");
+  REQUIRE_MESSAGE(set.ok(), set.error());
+  CHECK(set->joystick_trigger_button == -1);
+  CHECK(set->joystick_trigger_axis == 5);
+  CHECK(set->joystick_trigger_dead_zone == 0.1);
+  CHECK(set->joystick_pull_out_button == 7);
+  CHECK(set->joystick_push_in_button == 6);
+  CHECK(set->joystick_cursor_axis == 3);
+  CHECK(set->joystick_axis_threshold == 0.7);
+  CHECK(set->joystick_cursor_rotation);
+  CHECK(load_string("[joystick]\ntrigger_axis = 16\n", "room.toml").error().message() ==
+        "room.toml: joystick.trigger_axis: expected an axis 0..15, or -1 for none");
+  CHECK(load_string("[joystick]\ntrigger_dead_zone = 1.0\n", "room.toml").error().message() ==
+        "room.toml: joystick.trigger_dead_zone: expected a share of the travel in [0, 1)");
+  CHECK(load_string("[joystick]\ncursor_mode = \"wand\"\n", "room.toml").error().message() ==
+        "room.toml: joystick.cursor_mode: expected \"eye_line\" or \"rotation\", got \"wand\"");
+  CHECK(load_string("[joystick]\nhat = 1\n", "room.toml")
+            .error()
+            .message()
+            .rfind("room.toml: joystick.hat: expected one of undo_button, redo_button", 0) == 0);
+}

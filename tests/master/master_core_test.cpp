@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 
+#include "master/master_replay.h"
 #include "mesh/validate.h"
 #include "protocol/frame.h"
 #include "replica/corruption.h"
@@ -426,6 +427,145 @@ TEST_CASE(
   f.timestamp_us = 100;
   for (const Command& c : m.on_input(f)) sculpted = sculpted || std::holds_alternative<Action>(c);
   CHECK(sculpted);
+}
+
+}  // namespace
+}  // namespace imc::master
+
+namespace imc::master {
+namespace {
+
+TEST_CASE("surface cursor: shown where the ray meets the surface, near the picked vertex") {
+  MasterOptions on;
+  on.surface_cursor = true;
+  MasterCore vertex_cursor;
+  MasterCore surface(on);
+  for (MasterCore* m : {&vertex_cursor, &surface}) {
+    m->start();
+    REQUIRE(m->submit(sphere_command()).ok());
+  }
+  // Sweep the hand across the sphere's front: the picked vertex (and so every ACTION)
+  // is the same; the shown cursor lies on the sphere within the cursor radius of it
+  // and, unlike the vertex, moves with every step.
+  int moved = 0;
+  protocol::Vec3 last{};
+  for (int i = 0; i < 20; ++i) {
+    const DVec3 hand{-0.05 + 0.005 * i, 1.1, 0.5};
+    const auto t = static_cast<std::uint64_t>(1000 + 20000 * i);
+    const std::uint32_t a = pick_with(vertex_cursor, {0.0, 1.1, 1.0}, hand, {1, 0, 0, 0}, t);
+    const std::uint32_t b = pick_with(surface, {0.0, 1.1, 1.0}, hand, {1, 0, 0, 0}, t);
+    REQUIRE(a == b);
+    REQUIRE(a != protocol::kNoVertex);
+    const protocol::Vec3 c = surface.cursor_position();
+    const glm::vec3 v = surface.scene().mesh().position(mesh::VertexId(a));
+    const glm::vec3 d(c[0] - v.x, c[1] - v.y, c[2] - v.z);
+    CHECK(glm::length(d) <= surface.scene().state().cursor_radius_m);
+    const glm::vec3 from_centre(c[0], c[1] - 1.1f, c[2] + 0.3f);
+    CHECK(std::abs(glm::length(from_centre) - 0.3f) < 0.01f);  // on the (faceted) sphere
+    if (i > 0 && !(c == last)) ++moved;
+    last = c;
+  }
+  CHECK(moved == 19);
+  CHECK(vertex_cursor.log().entries.size() == surface.log().entries.size());
+  for (std::size_t i = 0; i < surface.log().entries.size(); ++i)
+    CHECK(vertex_cursor.log().entries[i].post_hash == surface.log().entries[i].post_hash);
+}
+
+TEST_CASE("the input settings travel through the capture info") {
+  MasterOptions o;
+  o.input_filter = {.enabled = true,
+                    .min_cutoff_hz = 0.2,
+                    .beta_s_per_m = 9.0,
+                    .d_cutoff_hz = 1.5,
+                    .speed_floor_m_per_s = 0.05};
+  o.surface_cursor = true;
+  o.tool_selection = ToolSelection::point;
+  o.cursor_mode = CursorMode::joystick_rotation;
+  record::CaptureInfo info;
+  record_input_settings(o, info);
+  const MasterOptions back = master_options_for(info);
+  CHECK(back.input_filter == o.input_filter);
+  CHECK(back.surface_cursor);
+  CHECK(back.tool_selection == ToolSelection::point);
+  CHECK(back.cursor_mode == CursorMode::joystick_rotation);
+  // A capture without them (older than version 4) replays unfiltered, by touch.
+  const MasterOptions old = master_options_for(record::CaptureInfo{});
+  CHECK_FALSE(old.input_filter.enabled);
+  CHECK_FALSE(old.surface_cursor);
+  CHECK(old.tool_selection == ToolSelection::touch);
+}
+
+TEST_CASE("the filter runs before the picking: tremor does not make the vertex jump") {
+  auto changes_with = [](bool filter) {
+    MasterOptions o;
+    o.input_filter.enabled = filter;
+    MasterCore m(o);
+    m.start();
+    REQUIRE(m.submit(sphere_command()).ok());
+    std::uint32_t first = protocol::kNoVertex;
+    int changes = 0;
+    for (int i = 0; i < 200; ++i) {
+      const double wobble = (i % 2 ? 1.0 : -1.0) * 0.012;  // 12 mm alternating
+      const std::uint32_t v = pick_with(m, {0.0, 1.1, 1.0}, {0.011 + wobble, 1.1 + wobble, 0.5},
+                                        {1, 0, 0, 0}, static_cast<std::uint64_t>(20000 * (i + 1)));
+      if (i == 100) first = v;
+      if (i > 100 && v != first) ++changes;
+    }
+    return changes;
+  };
+  CHECK(changes_with(false) >= 40);
+  CHECK(changes_with(true) == 0);
+}
+
+}  // namespace
+}  // namespace imc::master
+
+namespace imc::master {
+namespace {
+
+TEST_CASE("landscape cursor: the minimum radius always reaches a neighbour vertex") {
+  const float r_min = landscape_min_radius(0.04f, 4.0f / 3.0f);
+  CHECK(r_min == doctest::Approx(0.0587).epsilon(0.001));
+  auto shrink = [](bool cover) {
+    MasterOptions o;
+    o.landscape_cover_min = cover;
+    MasterCore m(o);
+    m.start();  // the default landscape
+    for (int i = 0; i < 12; ++i) (void)m.use_tool(room::ToolId::cursor_smaller);
+    return m.scene().state().cursor_radius_m;
+  };
+  CHECK(shrink(false) == doctest::Approx(0.03f));  // old captures: 3 cm
+  const float r = [&] {
+    MasterOptions o;
+    o.landscape_cover_min = true;
+    MasterCore m(o);
+    m.start();
+    for (int i = 0; i < 12; ++i) (void)m.use_tool(room::ToolId::cursor_smaller);
+    const float got = m.scene().state().cursor_radius_m;
+    // Every live vertex of the landscape has another within the radius.
+    const mesh::Mesh& mesh = m.scene().mesh();
+    int alone = 0;
+    for (std::uint32_t i = 0; i < mesh.vertex_slots(); ++i) {
+      const mesh::VertexId v(i);
+      if (!mesh.is_live(v)) continue;
+      bool near = false;
+      mesh.for_each_outgoing(v, [&](mesh::HalfEdgeId h) {
+        const glm::vec3 d = mesh.position(mesh.target(h)) - mesh.position(v);
+        near = near || glm::length(d) < got;
+      });
+      alone += near ? 0 : 1;
+    }
+    CHECK(alone == 0);
+    // Blobs keep the plain minimum.
+    (void)m.use_tool(room::ToolId::blob_sphere);
+    for (int i = 0; i < 6; ++i) (void)m.use_tool(room::ToolId::cursor_smaller);
+    CHECK(m.scene().state().cursor_radius_m == doctest::Approx(0.03f));
+    // Back to a landscape: the radius grows to the landscape minimum.
+    (void)m.use_tool(room::ToolId::landscape);
+    CHECK(m.scene().state().cursor_radius_m == doctest::Approx(got));
+    return got;
+  }();
+  CHECK(r == doctest::Approx(r_min));
 }
 
 }  // namespace

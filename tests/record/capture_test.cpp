@@ -148,9 +148,9 @@ TEST_CASE("capture: bad magic and bad version name the field") {
         "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 4;
+  bad[8] = 5;
   CHECK(read_capture(bad).error->message() ==
-        "capture at offset 8: unsupported version: expected 1..3, got 4");
+        "capture at offset 8: unsupported version: expected 1..4, got 5");
 }
 
 TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
@@ -158,7 +158,7 @@ TEST_CASE("capture: the session's start time round-trips; version 1 files still 
   c.info.start_utc = "2026-12-12T09:30:05Z";
   const CaptureRead r = read_capture(encode_capture(c, 50));
   CHECK(r.complete());
-  CHECK(r.version == 3);
+  CHECK(r.version == 4);
   CHECK(r.capture == c);
   // The bundled captures were written as version 1 (no start time).
   auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.capture");
@@ -189,6 +189,12 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.string("c", "");
   iw.string("start_utc", "");  // version 2
   iw.u8("await_button", 0);    // version 3
+  iw.u8("input_filter", 0);    // version 4
+  for (int i = 0; i < 4; ++i) iw.u64("filter", 0);
+  iw.u8("surface_cursor", 0);
+  iw.u8("tool_selection", 0);
+  iw.u8("cursor_mode", 0);
+  iw.u8("landscape_cover_min", 0);
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
@@ -269,7 +275,7 @@ TEST_CASE("capture: operator events (GUI tools and commands) and the joystick pr
   for (const std::uint32_t per_chunk : {1u, 7u, 50u}) {
     const CaptureRead r = read_capture(encode_capture(c, per_chunk));
     REQUIRE(r.complete());
-    CHECK(r.version == 3);
+    CHECK(r.version == 4);
     CHECK(r.capture == c);
   }
   // The streaming writer refuses a command the master does not submit.
@@ -342,4 +348,32 @@ TEST_CASE("capture: a corrupt operator command names the chunk and the payload o
   CHECK(r.error->message() ==
         "capture chunk 2 payload at offset 17: command: expected a replicated command, got "
         "SNAPSHOT_REQUEST");
+}
+
+TEST_CASE("capture: version 4 records the input settings; older files read without the filter") {
+  Capture c = sample_capture(5);
+  c.info.input_filter = true;
+  c.info.filter_min_cutoff_hz = 0.25;
+  c.info.filter_beta_s_per_m = 12.5;
+  c.info.filter_d_cutoff_hz = 2.0;
+  c.info.filter_speed_floor_m_per_s = 0.0625;
+  c.info.surface_cursor = true;
+  c.info.tool_selection = 1;
+  c.info.cursor_mode = 1;
+  c.info.landscape_cover_min = true;
+  const CaptureRead r = read_capture(encode_capture(c, 50));
+  REQUIRE(r.complete());
+  CHECK(r.version == 4);
+  CHECK(r.capture == c);
+  // Every bundled capture predates version 4: no filter, no surface cursor, touch.
+  for (const char* name : {"pipe_sketch", "blob_animal", "undo_session", "dtrack_pipes"}) {
+    auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/" + name + ".capture");
+    REQUIRE(old.ok());
+    const CaptureRead o = read_capture(old.value());
+    CHECK(o.version < 4);
+    CHECK_FALSE(o.capture.info.input_filter);
+    CHECK_FALSE(o.capture.info.surface_cursor);
+    CHECK(o.capture.info.tool_selection == 0);
+    CHECK(o.capture.info.cursor_mode == 0);
+  }
 }

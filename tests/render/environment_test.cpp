@@ -169,3 +169,50 @@ TEST_CASE("the walkable floor covers exactly the room and faces up") {
 }
 
 }  // namespace imc::render
+
+namespace imc::render {
+
+TEST_CASE("a long message wraps at blanks within the three lines; the rest is cut") {
+  const EnvironmentLayout l;
+  InfoScreenState s;
+  std::string words;
+  for (int i = 0; i < 12; ++i) words += "word" + std::to_string(i) + " ";
+  s.lines = {{words, glm::vec3(1.0f, 0.0f, 0.0f)}};
+  const InfoScreenGeometry g = build_info_screen(l, s);
+  CHECK(g.lines_drawn >= 2);
+  CHECK(g.chars_cut == 0);  // everything fits in three lines
+  CHECK(bounds(g.text).hi.x <= l.info_right_m);
+  // The wrapped lines: whole words, in order, the message's colour on each.
+  const auto wrapped = wrap_info_lines(s.lines, 0.1f, text_width(words, 0.1f) * 0.5f, 3, nullptr);
+  CHECK(wrapped.size() >= 2);
+  std::string joined;
+  for (const InfoLine& w : wrapped) {
+    CHECK(w.color == glm::vec3(1.0f, 0.0f, 0.0f));
+    CHECK(w.text.front() != ' ');
+    CHECK(w.text.back() != ' ');
+    joined += w.text + " ";
+  }
+  CHECK(joined == words);
+  // A narrow board: more than three lines' worth is cut and counted, exactly.
+  int cut = 0;
+  float word = 0.0f;  // the widest word fits, a word and a blank and more does not
+  for (const char* w : {"aaaa", "bbbb", "cccc", "dddd", "eeee"})
+    word = std::max(word, text_width(w, 0.1f) * 1.01f);
+  const auto three =
+      wrap_info_lines({{"aaaa bbbb cccc dddd eeee", glm::vec3(1.0f)}}, 0.1f, word, 3, &cut);
+  REQUIRE(three.size() == 3);
+  CHECK(three[0].text == "aaaa");
+  CHECK(three[1].text == "bbbb");
+  CHECK(three[2].text == "cccc");
+  CHECK(cut == 9);  // "dddd eeee"
+  // A word longer than the width breaks inside it; two messages continue in order.
+  const auto two = wrap_info_lines({{"abcdefghij", glm::vec3(1.0f)}, {"x", glm::vec3(0.5f)}}, 0.1f,
+                                   text_width("abcde", 0.1f) * 1.001f, 3, nullptr);
+  REQUIRE(two.size() == 3);
+  CHECK(two[0].text == "abcde");
+  CHECK(two[1].text == "fghij");
+  CHECK(two[2].text == "x");
+  CHECK(two[2].color == glm::vec3(0.5f));
+}
+
+}  // namespace imc::render

@@ -58,6 +58,15 @@ set_tests_properties(replay_run_nine_undo PROPERTIES LABELS replay TIMEOUT 300
 add_test(NAME replay_fuzz_undo COMMAND imc-replay fuzz --capture ${replay_undo_capture} --seeds 20 --inject 0.0003 --min-injections 20 --json)
 set_tests_properties(replay_fuzz_undo PROPERTIES LABELS replay TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+# Look-and-point (docs/controls.md): the version-4 capture recorded with the bundled
+# [input] and [tools] settings, 9/9 identical under jitter, fuzzed.
+set(replay_point_capture ${PROJECT_SOURCE_DIR}/captures/point_select.capture)
+add_test(NAME replay_run_nine_point COMMAND imc-replay run ${replay_point_capture} --replicas 8 --jitter-seed 4)
+set_tests_properties(replay_run_nine_point PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz_point COMMAND imc-replay fuzz --capture ${replay_point_capture} --seeds 20 --inject 0.0003 --json)
+set_tests_properties(replay_fuzz_point PROPERTIES LABELS replay TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
 find_program(IMC_PYTHON3 python3)
 if(IMC_PYTHON3 AND IMC_BASH)
   add_test(NAME replay_undo_chain

@@ -34,6 +34,7 @@ TEST_CASE("joystick: buttons and axes map to the emulated markers' fields") {
   // An analog trigger axis: -1 released .. +1 full.
   JoystickMapping m;
   m.trigger_axis = 2;
+  m.trigger_dead_zone = 0.0f;
   CHECK(map_joystick(pad({0}, {0.0f, 0.0f, 0.0f}), m).trigger == doctest::Approx(0.5));
   CHECK(map_joystick(pad({0}, {0.0f, 0.0f, -1.0f}), m).trigger == 0.0);
   CHECK(map_joystick(pad({1}, {0.0f, 0.0f, -1.0f}), m).trigger == 1.0);
@@ -107,6 +108,77 @@ TEST_CASE("joystick: the config's undo and redo buttons report each press once")
   slots[0].buttons[5] = 1;
   off.update(slots);
   CHECK_FALSE(off.undo_pressed());
+}
+
+}  // namespace imc::master::gui
+
+namespace imc::master::gui {
+
+namespace {
+// One recorded state per row: buttons and axes as GLFW polled them.
+struct Row {
+  std::vector<std::uint8_t> buttons;
+  std::vector<float> axes;
+};
+}  // namespace
+
+TEST_CASE("joystick: the analog trigger's dead zone reads as released, the rest rescaled") {
+  JoystickMapping m;
+  m.trigger_axis = 2;  // dead zone 0.05 (the config's default)
+  const std::vector<std::pair<float, double>> rows = {{-1.0f, 0.0},         {-0.95f, 0.0},
+                                                      {-0.8f, 0.05 / 0.95}, {0.0f, 0.45 / 0.95},
+                                                      {1.0f, 1.0},          {1.5f, 1.0}};
+  for (const auto& [axis, want] : rows) {
+    CAPTURE(axis);
+    CHECK(map_joystick(pad({0}, {0.0f, 0.0f, axis}), m).trigger == doctest::Approx(want));
+  }
+  // A resting trigger just off its end does not press; half travel does.
+  CHECK_FALSE(map_joystick(pad({0}, {0.0f, 0.0f, -0.92f}), m).trigger > 0.0);
+}
+
+TEST_CASE("joystick: a remapped joystick drives each control from its own button or axis") {
+  // A pad whose trigger is axis 5 and whose buttons are in another order, cursor size
+  // on axis 3 with a 0.7 threshold, no digital trigger.
+  JoystickMapping m;
+  m.trigger_button = -1;
+  m.trigger_axis = 5;
+  m.trigger_dead_zone = 0.1f;
+  m.pull_out_button = 7;
+  m.push_in_button = 6;
+  m.cursor_up_button = -1;
+  m.cursor_down_button = -1;
+  m.cursor_axis = 3;
+  m.axis_threshold = 0.7f;
+  const std::vector<Row> recorded = {
+      {{1, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, -1}},      // old trigger button: nothing
+      {{0, 0, 0, 0, 0, 0, 0, 1}, {0, 0, 0, 0, 0, -1}},      // pull out
+      {{0, 0, 0, 0, 0, 0, 1, 0}, {0, 0, 0, 0, 0, -1}},      // push in
+      {{0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, -0.8f, 0, -1}},  // cursor up
+      {{0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0.6f, 0, -1}},   // inside the threshold
+      {{0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0.75f, 0, 1}},   // cursor down, full trigger
+  };
+  std::vector<protocol::JoystickButtons> got;
+  for (const Row& r : recorded) got.push_back(map_joystick(pad(r.buttons, r.axes), m));
+  CHECK(got[0] == protocol::JoystickButtons{});
+  CHECK(got[1].pull_out);
+  CHECK_FALSE(got[1].push_in);
+  CHECK(got[2].push_in);
+  CHECK(got[3].cursor_up);
+  CHECK_FALSE(got[4].cursor_up);
+  CHECK_FALSE(got[4].cursor_down);
+  CHECK(got[5].cursor_down);
+  CHECK(got[5].trigger == 1.0);
+  // The adopter applies the same mapping, and undo / redo stay separate presses.
+  m.undo_button = 2;
+  JoystickAdopter a(m);
+  const std::vector<JoystickState> adopt = {pad({0, 0, 0, 0, 0, 0, 0, 1}, {0, 0, 0, 0, 0, -1})};
+  CHECK(a.update(adopt) == JoystickAdopter::Event::adopted);
+  REQUIRE(a.buttons().has_value());
+  CHECK(a.buttons()->pull_out);
+  const std::vector<JoystickState> undo = {pad({0, 0, 1, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, -1})};
+  (void)a.update(undo);
+  CHECK(a.undo_pressed());
+  CHECK(*a.buttons() == protocol::JoystickButtons{});
 }
 
 }  // namespace imc::master::gui
