@@ -42,5 +42,11 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND TARGET i
       set_tests_properties(${name} PROPERTIES LABELS "e2e;render;gl" TIMEOUT 90 RUN_SERIAL TRUE
                            ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
     endforeach()
+    # scripts/launch sim: the simulator window + master + replicas, identical, clean exit.
+    add_test(NAME e2e_launch_sim
+             COMMAND ${IMC_XVFB_RUN} -a -s "-screen 0 2400x1200x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_sim.sh
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:imc-master>)
+    set_tests_properties(e2e_launch_sim PROPERTIES LABELS "e2e;render;gl" TIMEOUT 90 RUN_SERIAL TRUE
+                         ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;GALLIUM_DRIVER=llvmpipe")
   endif()
 endif()
