@@ -108,6 +108,7 @@ base::Result<OperatorInput> read_operator_input(const std::string& path) {
   }
   OperatorInput out;
   out.await_button = r.capture.info.await_button;
+  out.info = r.capture.info;
   out.events = lockstep_operators(r.capture);
   if (r.error) out.damage = std::move(*r.error).within(path);
   return out;

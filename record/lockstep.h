@@ -49,6 +49,7 @@ struct LockstepOperator {
 // names the file when it cannot be read or has no intact header.
 struct OperatorInput {
   bool await_button = false;  // CaptureInfo::await_button
+  CaptureInfo info;           // the whole header: the input settings (version 4) too
   std::vector<LockstepOperator> events;
   std::optional<base::Error> damage;
 };

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "master/cli/master_flags.h"
+#include "master/master_replay.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"
@@ -59,6 +60,14 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   // As the replay: the events of the intact chunks.
   if (input->damage) spdlog::warn("imc-master: --operator-events: {}", input->damage->message());
   o.core.await_button = input->await_button;
+  // The capture's input settings (filter, surface cursor, tool selection, cursor mode,
+  // landscape minimum; none for captures older than version 4), as the replay uses them.
+  const master::MasterOptions recorded = master::master_options_for(input->info);
+  o.core.input_filter = recorded.input_filter;
+  o.core.surface_cursor = recorded.surface_cursor;
+  o.core.tool_selection = recorded.tool_selection;
+  o.core.cursor_mode = recorded.cursor_mode;
+  o.core.landscape_cover_min = recorded.landscape_cover_min;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");

@@ -95,6 +95,10 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   add_test(NAME e2e_replay_processes_undo
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_undo_capture} --processes --timeout 200)
+  # A version-4 capture: imc-master takes the recorded input settings from it.
+  add_test(NAME e2e_replay_processes_point
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${PROJECT_SOURCE_DIR}/captures/point_select.capture --processes --timeout 200)
   add_test(NAME e2e_replay_processes_dtrack
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_dtrack_capture} --processes --timeout 200)
@@ -135,7 +139,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   set_tests_properties(e2e_replay_processes_gui PROPERTIES FIXTURES_REQUIRED replay_gui_capture)
   set_tests_properties(e2e_replay_processes_gui_setup e2e_replay_processes_gui PROPERTIES LABELS e2e TIMEOUT 240)
   set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_undo
-                       e2e_replay_processes_dtrack
+                       e2e_replay_processes_dtrack e2e_replay_processes_point
                        e2e_replay_processes_wrong_hash
                        e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout
