@@ -19,6 +19,7 @@
 #include "master/cli/master_flags.h"
 #include "master/cli/publish_session.h"
 #include "master/net/durable_session.h"
+#include "master/master_replay.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"
@@ -64,6 +65,14 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   // As the replay: the events of the intact chunks.
   if (input->damage) spdlog::warn("imc-master: --operator-events: {}", input->damage->message());
   o.core.await_button = input->await_button;
+  // The capture's input settings (filter, surface cursor, tool selection, cursor mode,
+  // landscape minimum; none for captures older than version 4), as the replay uses them.
+  const master::MasterOptions recorded = master::master_options_for(input->info);
+  o.core.input_filter = recorded.input_filter;
+  o.core.surface_cursor = recorded.surface_cursor;
+  o.core.tool_selection = recorded.tool_selection;
+  o.core.cursor_mode = recorded.cursor_mode;
+  o.core.landscape_cover_min = recorded.landscape_cover_min;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");
@@ -130,6 +139,15 @@ base::Result<master::gui::MasterWindowOptions> window_options(const master::cli:
   wo.volume = static_cast<float>(config.audio_volume);
   wo.joystick_mapping.undo_button = config.joystick_undo_button;
   wo.joystick_mapping.redo_button = config.joystick_redo_button;
+  wo.joystick_mapping.trigger_button = config.joystick_trigger_button;
+  wo.joystick_mapping.trigger_axis = config.joystick_trigger_axis;
+  wo.joystick_mapping.trigger_dead_zone = static_cast<float>(config.joystick_trigger_dead_zone);
+  wo.joystick_mapping.pull_out_button = config.joystick_pull_out_button;
+  wo.joystick_mapping.cursor_up_button = config.joystick_cursor_up_button;
+  wo.joystick_mapping.push_in_button = config.joystick_push_in_button;
+  wo.joystick_mapping.cursor_down_button = config.joystick_cursor_down_button;
+  wo.joystick_mapping.cursor_axis = config.joystick_cursor_axis;
+  wo.joystick_mapping.axis_threshold = static_cast<float>(config.joystick_axis_threshold);
   wo.screenshot_dir = f.screenshot_dir;
   wo.final_screenshot = f.screenshot;
   wo.final_scene_screenshot = f.scene_screenshot;
