@@ -346,7 +346,8 @@ scenario_tracking() {
   sleep 3
   kill -KILL "$TRACKSIM_PID"
   wait "$TRACKSIM_PID" 2>/dev/null
-  wait_for_line "$WORK/master.err" 'tracking: server closed the connection' 10 "$MASTER_PID" ||
+  # A FIN or, as the kill may land mid-reply, a reset.
+  wait_for_line "$WORK/master.err" 'tracking: (server closed the connection|read error)' 10 "$MASTER_PID" ||
     fail "the master did not see the tracking server go"
   sleep 5
   local t0 t1
