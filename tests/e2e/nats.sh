@@ -47,7 +47,7 @@ start_nats() {
 start_follower() {
   local name=$1 url=$2
   shift 2
-  "$BIN/imc-replica" --follow "$url" --json --exit-after 120 "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
+  "$BIN/imc-replica" --headless --follow "$url" --json --exit-after 120 "$@" >"$WORK/$name.out" 2>"$WORK/$name.err" &
   FOLLOWER_PID=$!
   proc_track "$FOLLOWER_PID"
 }
