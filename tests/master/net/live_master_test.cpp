@@ -73,7 +73,7 @@ TEST_CASE("live master: with DTrack input the --json object adds its counters be
 TEST_CASE("live master: the capture header of a DTrack session names its socket") {
   master::net::LiveMasterOptions o;
   o.rate_hz = 100.0;
-  o.dtrack = master::net::DtrackReceiverOptions{};
+  o.dtrack.emplace();
   o.dtrack->address = "239.0.0.1";
   o.dtrack->port = 5000;
   const record::CaptureInfo info = master::net::session_capture_info(o, "");
