@@ -18,8 +18,8 @@
 
 #include "master/cli/master_flags.h"
 #include "master/cli/publish_session.h"
-#include "master/net/durable_session.h"
 #include "master/master_replay.h"
+#include "master/net/durable_session.h"
 #include "master/net/live_master.h"
 #include "protocol/bytes.h"
 #include "record/civil_time.h"

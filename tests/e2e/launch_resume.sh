@@ -23,7 +23,7 @@ fail() {
   exit 1
 }
 for _ in 1 2 3 4 5 6 7 8; do
-  base=$((20000 + RANDOM % 30000))
+  base=$((20000 + RANDOM % 12000))  # below the ephemeral range (32768-60999): no client socket takes it meanwhile
   ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
 done
 # The master's port is fixed here (a restart listens where the first one did).

@@ -23,7 +23,7 @@ fail() {
 }
 # Free-ish ports: a random base, checked against what is listening now.
 for _ in 1 2 3 4 5 6 7 8; do
-  base=$((20000 + RANDOM % 30000))
+  base=$((20000 + RANDOM % 12000))  # below the ephemeral range (32768-60999): no client socket takes it meanwhile
   ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
 done
 sed -e "s/127.0.0.1:7000/127.0.0.1:0/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
