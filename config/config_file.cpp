@@ -288,6 +288,38 @@ void read_tools(const toml::node_view<const toml::node>& top, Config& c, Reader&
     r.fail("tools.selection", "\"point\" or \"touch\"", "\"" + selection + "\"");
 }
 
+// [publish] and [session]: the read values; check_session judges [session]'s once the
+// whole file was read.
+void read_publish_and_session(const toml::node_view<const toml::node>& top, Config& c, Reader& r) {
+  r.read(top["publish"]["nats"], "publish.nats", c.publish_nats);
+  r.read(top["publish"]["replicas"], "publish.replicas", c.publish_replicas);
+  r.read(top["publish"]["keyframe_interval_s"], "publish.keyframe_interval_s",
+         c.publish_keyframe_interval_s);
+  r.read(top["session"]["dir"], "session.dir", c.session_dir);
+  r.read(top["session"]["wal_flush"], "session.wal_flush", c.session_wal_flush);
+  r.read(top["session"]["wal_sync_interval_ms"], "session.wal_sync_interval_ms",
+         c.session_wal_sync_interval_ms);
+  r.read(top["session"]["keyframe_interval_s"], "session.keyframe_interval_s",
+         c.session_keyframe_interval_s);
+  r.read(top["session"]["keyframe_commands"], "session.keyframe_commands",
+         c.session_keyframe_commands);
+  r.read(top["session"]["keep"], "session.keep", c.session_keep);
+  r.read(top["session"]["max_total_mb"], "session.max_total_mb", c.session_max_total_mb);
+}
+
+void check_session(const Config& c, Reader& r) {
+  if (c.session_wal_flush != "tick" && c.session_wal_flush != "off")
+    r.fail("session.wal_flush", "\"tick\" or \"off\"", c.session_wal_flush);
+  else if (!(c.session_keyframe_interval_s > 0.0 && c.session_keyframe_interval_s <= 3600.0))
+    r.fail("session.keyframe_interval_s", "seconds in (0, 3600]");
+  else if (c.session_keyframe_commands < 1)
+    r.fail("session.keyframe_commands", "1 or more commands");
+  else if (c.session_wal_sync_interval_ms < 0 || c.session_wal_sync_interval_ms > 60000)
+    r.fail("session.wal_sync_interval_ms", "0..60000 ms");
+  else if (c.session_keep < 1)
+    r.fail("session.keep", "1 or more sessions");
+}
+
 Config parse(const toml::table& root, Reader& r) {
   Config c;
   const toml::node_view<const toml::node> top{root};
@@ -360,20 +392,7 @@ Config parse(const toml::table& root, Reader& r) {
   read_joystick(top, c, r);
   read_input(top, c, r);
   read_tools(top, c, r);
-  r.read(top["publish"]["nats"], "publish.nats", c.publish_nats);
-  r.read(top["publish"]["replicas"], "publish.replicas", c.publish_replicas);
-  r.read(top["publish"]["keyframe_interval_s"], "publish.keyframe_interval_s",
-         c.publish_keyframe_interval_s);
-  r.read(top["session"]["dir"], "session.dir", c.session_dir);
-  r.read(top["session"]["wal_flush"], "session.wal_flush", c.session_wal_flush);
-  r.read(top["session"]["wal_sync_interval_ms"], "session.wal_sync_interval_ms",
-         c.session_wal_sync_interval_ms);
-  r.read(top["session"]["keyframe_interval_s"], "session.keyframe_interval_s",
-         c.session_keyframe_interval_s);
-  r.read(top["session"]["keyframe_commands"], "session.keyframe_commands",
-         c.session_keyframe_commands);
-  r.read(top["session"]["keep"], "session.keep", c.session_keep);
-  r.read(top["session"]["max_total_mb"], "session.max_total_mb", c.session_max_total_mb);
+  read_publish_and_session(top, c, r);
   r.read(top["audio"]["enabled"], "audio.enabled", c.audio_enabled);
   r.read(top["audio"]["volume"], "audio.volume", c.audio_volume);
   r.read(top["render"]["draw_environment"], "render.draw_environment", c.draw_environment);
@@ -400,16 +419,8 @@ Config parse(const toml::table& root, Reader& r) {
       r.fail("undo.max_edits", "1..1048576 edits");
     else if (c.undo_memory_mb < 1 || c.undo_memory_mb > (1u << 20))
       r.fail("undo.memory_mb", "1..1048576 MiB");
-    else if (c.session_wal_flush != "tick" && c.session_wal_flush != "off")
-      r.fail("session.wal_flush", "\"tick\" or \"off\"", c.session_wal_flush);
-    else if (!(c.session_keyframe_interval_s > 0.0 && c.session_keyframe_interval_s <= 3600.0))
-      r.fail("session.keyframe_interval_s", "seconds in (0, 3600]");
-    else if (c.session_keyframe_commands < 1)
-      r.fail("session.keyframe_commands", "1 or more commands");
-    else if (c.session_wal_sync_interval_ms < 0 || c.session_wal_sync_interval_ms > 60000)
-      r.fail("session.wal_sync_interval_ms", "0..60000 ms");
-    else if (c.session_keep < 1)
-      r.fail("session.keep", "1 or more sessions");
+    else
+      check_session(c, r);
   }
   return c;
 }

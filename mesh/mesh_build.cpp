@@ -15,6 +15,54 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
   return (std::uint64_t{a} << 32) | b;
 }
 
+// Each edge's half-edges: two of opposite directions are mates, one is a border; a
+// direction used twice is a non-manifold edge or an inconsistent orientation, reported
+// for the smallest such (origin, target) with its two lowest half-edges. Returns the
+// mate of every corner (kInvalid on a border).
+base::Result<std::vector<std::uint32_t>> pair_mates(std::span<const std::uint32_t> indices,
+                                                    std::uint32_t nv) {
+  const EdgeGroups groups = group_edges(indices, nv);
+  std::vector<std::uint32_t> mate(indices.size(), Id<HalfEdgeTag>::kInvalid);
+  std::uint64_t worst = ~std::uint64_t{0};  // the smallest duplicated (origin << 32 | target)
+  std::uint32_t worst_h[2] = {0, 0};
+  const auto origin_target = [&](std::uint32_t h) {
+    return edge_key(indices[h], corner_target(indices, h));
+  };
+  for (std::uint32_t e = 0; e < groups.edge_count(); ++e) {
+    const std::uint32_t* c = groups.corners.data() + groups.first[e];
+    const std::uint32_t n = groups.first[e + 1] - groups.first[e];
+    if (n == 2 && origin_target(c[0]) != origin_target(c[1])) {
+      mate[c[0]] = c[1];
+      mate[c[1]] = c[0];
+      continue;
+    }
+    // The two lowest half-edges of each direction (the group is in corner order).
+    std::uint32_t used[2][2] = {{0, 0}, {0, 0}}, uses[2] = {0, 0};
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t d = indices[c[i]] < corner_target(indices, c[i]) ? 0 : 1;
+      if (uses[d] < 2) used[d][uses[d]] = c[i];
+      ++uses[d];
+    }
+    for (std::uint32_t d = 0; d < 2; ++d) {
+      const std::uint64_t key = origin_target(used[d][0]);
+      if (uses[d] < 2 || key >= worst) continue;
+      worst = key;
+      worst_h[0] = used[d][0];
+      worst_h[1] = used[d][1];
+    }
+  }
+  if (worst != ~std::uint64_t{0}) {
+    return base::Error{
+        base::ErrorKind::bad_structure,
+        "from_triangles",
+        {},
+        "edge " + std::to_string(worst >> 32) + "->" + std::to_string(worst & 0xFFFFFFFFu) +
+            " is used by triangles " + std::to_string(worst_h[0] / 3) + " and " +
+            std::to_string(worst_h[1] / 3) + " (non-manifold edge or inconsistent orientation)"};
+  }
+  return mate;
+}
+
 }  // namespace
 
 base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
@@ -49,46 +97,8 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     }
   }
 
-  // Each edge's half-edges: two of opposite directions are mates, one is a border; a
-  // direction used twice is a non-manifold edge or an inconsistent orientation, reported
-  // for the smallest such (origin, target) with its two lowest half-edges.
-  const EdgeGroups groups = group_edges(indices, nv);
-  std::vector<std::uint32_t> mate(indices.size(), Id<HalfEdgeTag>::kInvalid);
-  std::uint64_t worst = ~std::uint64_t{0};  // the smallest duplicated (origin << 32 | target)
-  std::uint32_t worst_h[2] = {0, 0};
-  for (std::uint32_t e = 0; e < groups.edge_count(); ++e) {
-    const std::uint32_t* c = groups.corners.data() + groups.first[e];
-    const std::uint32_t n = groups.first[e + 1] - groups.first[e];
-    const auto origin_target = [&](std::uint32_t h) {
-      return edge_key(indices[h], corner_target(indices, h));
-    };
-    if (n == 2 && origin_target(c[0]) != origin_target(c[1])) {
-      mate[c[0]] = c[1];
-      mate[c[1]] = c[0];
-      continue;
-    }
-    // The two lowest half-edges of each direction (the group is in corner order).
-    std::uint32_t used[2][2] = {{0, 0}, {0, 0}}, uses[2] = {0, 0};
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const std::uint32_t d = indices[c[i]] < corner_target(indices, c[i]) ? 0 : 1;
-      if (uses[d] < 2) used[d][uses[d]] = c[i];
-      ++uses[d];
-    }
-    for (std::uint32_t d = 0; d < 2; ++d) {
-      const std::uint64_t key = origin_target(used[d][0]);
-      if (uses[d] < 2 || key >= worst) continue;
-      worst = key;
-      worst_h[0] = used[d][0];
-      worst_h[1] = used[d][1];
-    }
-  }
-  if (worst != ~std::uint64_t{0}) {
-    return fail(ErrorKind::bad_structure,
-                "edge " + std::to_string(worst >> 32) + "->" + std::to_string(worst & 0xFFFFFFFFu) +
-                    " is used by triangles " + std::to_string(worst_h[0] / 3) + " and " +
-                    std::to_string(worst_h[1] / 3) +
-                    " (non-manifold edge or inconsistent orientation)");
-  }
+  base::Result<std::vector<std::uint32_t>> mate = pair_mates(indices, nv);
+  if (!mate) return std::move(mate).error();
 
   Mesh m;
   m.params_ = params;
@@ -105,7 +115,7 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
       r.next = HalfEdgeId(3 * f + (k + 1) % 3);
       r.prev = HalfEdgeId(3 * f + (k + 2) % 3);
       r.face = FaceId(f);
-      r.mate = HalfEdgeId(mate[3 * f + k]);
+      r.mate = HalfEdgeId((*mate)[3 * f + k]);
     }
   }
   // Any outgoing half-edge per vertex, then the border one, then count the fan.

@@ -26,6 +26,9 @@ namespace asio = boost::asio;
 
 namespace {
 
+// Clocks here time the network side only (STATUS period, reconnect backoff, the key
+// handshake's timeout, the frame pacing); nothing of them reaches the Scene's apply,
+// which sees only the commands in their order (docs/architecture.md §4).
 constexpr auto kStatusPeriod = std::chrono::milliseconds(100);
 
 std::chrono::steady_clock::duration seconds(double s) {
