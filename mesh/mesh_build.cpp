@@ -97,8 +97,9 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
     }
   }
 
-  base::Result<std::vector<std::uint32_t>> mate = pair_mates(indices, nv);
-  if (!mate) return std::move(mate).error();
+  base::Result<std::vector<std::uint32_t>> paired = pair_mates(indices, nv);
+  if (!paired) return std::move(paired).error();
+  const std::vector<std::uint32_t>& mate = *paired;
 
   Mesh m;
   m.params_ = params;
@@ -115,7 +116,7 @@ base::Result<Mesh> Mesh::from_triangles(std::span<const glm::vec3> positions,
       r.next = HalfEdgeId(3 * f + (k + 1) % 3);
       r.prev = HalfEdgeId(3 * f + (k + 2) % 3);
       r.face = FaceId(f);
-      r.mate = HalfEdgeId((*mate)[3 * f + k]);
+      r.mate = HalfEdgeId(mate[3 * f + k]);
     }
   }
   // Any outgoing half-edge per vertex, then the border one, then count the fan.
