@@ -155,3 +155,15 @@ proc_stop_all() {
   done
   return 0
 }
+
+# port_base: prints a port P with P, P+1 and P+2 free to listen on now, for configs that
+# need fixed ports. Below the ephemeral range (32768-60999), so no client socket of
+# another test takes one of them meanwhile; checked against what is listening (8 tries).
+port_base() {
+  local base
+  for _ in 1 2 3 4 5 6 7 8; do
+    base=$((20000 + RANDOM % 12000))
+    ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
+  done
+  echo "$base"
+}

@@ -31,10 +31,7 @@ fail() {
   exit 1
 }
 # Free-ish ports: a random base, checked against what is listening now.
-for _ in 1 2 3 4 5 6 7 8; do
-  base=$((20000 + RANDOM % 12000))  # below the ephemeral range (32768-60999): no client socket takes it meanwhile
-  ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
-done
+base=$(port_base)
 sed -e "s/127.0.0.1:7000/127.0.0.1:0/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
     -e "s/127.0.0.1:7700/127.0.0.1:$((base + 2))/" "$ROOT/config/default.toml" >"$WORK/room.toml"
 grep -q "127.0.0.1:$((base + 2))" "$WORK/room.toml" || fail "could not rewrite the ports of the config"

@@ -22,10 +22,7 @@ fail() {
   show_log "$WORK/launch.err" 60
   exit 1
 }
-for _ in 1 2 3 4 5 6 7 8; do
-  base=$((20000 + RANDOM % 12000))  # below the ephemeral range (32768-60999): no client socket takes it meanwhile
-  ss -ltnu 2>/dev/null | grep -qE ":($base|$((base + 1))|$((base + 2)))\b" || break
-done
+base=$(port_base)
 # The master's port is fixed here (a restart listens where the first one did).
 sed -e "s/127.0.0.1:7000/127.0.0.1:$base/" -e "s/127.0.0.1:7001/127.0.0.1:$((base + 1))/" \
     -e "s/127.0.0.1:7700/127.0.0.1:$((base + 2))/" "$ROOT/config/default.toml" >"$WORK/room.toml"
