@@ -87,6 +87,12 @@ class Reader {
   bool blob(const char* field, std::vector<std::uint8_t>& b);  // <= max_blob_bytes
   // A list length: <= max_list_items and no more items than the bytes left can hold.
   bool count(const char* field, std::uint32_t& n, std::uint32_t min_item_bytes);
+  // Steps over `n` bytes a nested decoder read.
+  bool skip(const char* field, std::size_t n) {
+    if (!need(n, field)) return false;
+    pos_ += n;
+    return true;
+  }
 
   // Records the first failure (at byte offset `at` of the stream); later ones are ignored.
   bool fail_at(std::uint64_t at, base::ErrorKind kind, std::string field, std::string expected,

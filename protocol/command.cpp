@@ -149,6 +149,19 @@ void fields(S& s, SetUndoLimits& c) {
   s.u64("max_bytes", c.max_bytes);
 }
 template <class S>
+void fields(S& s, ObjectCommand& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+  s.enumeration("op", c.op, ObjectOp::grab);
+  s.u32("object_id", c.object_id);
+  vec3(s, "position", c.transform.position);
+  quat(s, "rotation", c.transform.rotation);
+  s.f32("scale", c.transform.scale);
+  s.u32("vertex_id", c.vertex_id);
+  vec3(s, "vertex_position", c.vertex_position);
+  s.u32("vertex_degree", c.vertex_degree);
+}
+template <class S>
 void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
@@ -273,6 +286,7 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::modeller, ModellerCommand::undo, "UNDO", true, true),
     row(Category::modeller, ModellerCommand::redo, "REDO", true, true),
     row(Category::modeller, ModellerCommand::set_undo_limits, "SET_UNDO_LIMITS", true, true),
+    row(Category::modeller, ModellerCommand::object, "OBJECT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::mode, "MODE", true, true),
     row(Category::tool_selector, ToolSelectorCommand::select, "SELECT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::highlight, "HIGHLIGHT", true, true),

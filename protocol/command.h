@@ -53,6 +53,7 @@ enum class ModellerCommand : std::uint8_t {
   undo = 14,
   redo = 15,
   set_undo_limits = 16,
+  object = 17,
 };
 enum class ToolSelectorCommand : std::uint8_t { mode = 1, select = 2, highlight = 3 };
 enum class InfoScreenCommand : std::uint8_t { message = 1, texture = 2, fixed = 3 };
@@ -239,6 +240,41 @@ struct SetUndoLimits {
   bool operator==(const SetUndoLimits&) const = default;
 };
 
+// Scene mode (docs/architecture.md §5 "Scene objects"): the Scene holds several objects,
+// each with its own modeller, mesh and transform; one of them is the active object that
+// every modelling command (ACTION, CREATE, RESET, ...) edits, in its own frame. OBJECT
+// names the object it changes and carries check data like ACTION's: a vertex of that
+// object's mesh (kNoVertex: none), its exact position (object frame) and degree.
+enum class ObjectOp : std::uint8_t {
+  add = 0,        // a new, empty active object `object_id` (the Scene's next id) at `transform`
+  select = 1,     // make object `object_id` the active one
+  transform = 2,  // object `object_id` moves to `transform`
+  duplicate = 3,  // a copy of object `object_id` at `transform`, the next id, becomes active
+  remove = 4,     // object `object_id` is deleted (the active one: the newest other one
+                  // becomes active, or a new empty object with the next id)
+  grab = 5,       // as transform, and the first move of a grab: it opens an undo edit,
+                  // the transforms after it (same object) join that edit
+};
+// Where an object stands: world = position + rotation * (scale * local). Unit
+// quaternion (w, x, y, z); uniform scale > 0.
+struct Transform {
+  Vec3 position{};
+  Quat rotation{1, 0, 0, 0};
+  float scale = 1;
+  bool operator==(const Transform&) const = default;
+};
+struct ObjectCommand {
+  std::uint64_t seq = 0;
+  ObjectOp op = ObjectOp::select;
+  std::uint32_t object_id = 0;
+  Transform transform;                  // add, transform, duplicate
+  std::uint32_t vertex_id = kNoVertex;  // check data on object_id's mesh
+  Vec3 vertex_position{};
+  std::uint32_t vertex_degree = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const ObjectCommand&) const = default;
+};
+
 // ---- TOOL_SELECTOR -------------------------------------------------------------
 struct ToolMode {
   std::uint64_t seq = 0;
@@ -329,14 +365,14 @@ struct DivergenceReport {  // client -> server
   bool operator==(const DivergenceReport&) const = default;
 };
 
-using Command = std::variant<ServerShutdown, ToggleDebugMesh,                     //
-                             Create, Action, SetEditMode, SetSelectedPiece,       //
-                             SetDragging, SetDraggingParams, SetInUse, SetColor,  //
-                             LoadMesh, SetQuality, Reset, SetCursorRadius,        //
-                             MeshSaved, Undo, Redo, SetUndoLimits,                //
-                             ToolMode, ToolSelect, ToolHighlight,                 //
-                             InfoMessage, InfoTexture, InfoFixed,                 //
-                             Hello, Welcome, Reject, SnapshotRequest, Snapshot,   //
+using Command = std::variant<ServerShutdown, ToggleDebugMesh,                      //
+                             Create, Action, SetEditMode, SetSelectedPiece,        //
+                             SetDragging, SetDraggingParams, SetInUse, SetColor,   //
+                             LoadMesh, SetQuality, Reset, SetCursorRadius,         //
+                             MeshSaved, Undo, Redo, SetUndoLimits, ObjectCommand,  //
+                             ToolMode, ToolSelect, ToolHighlight,                  //
+                             InfoMessage, InfoTexture, InfoFixed,                  //
+                             Hello, Welcome, Reject, SnapshotRequest, Snapshot,    //
                              ReplicaStatus, DivergenceReport>;
 
 // Who sent the bytes being decoded; a client may not send server-only commands.

@@ -14,7 +14,7 @@
 namespace imc::protocol {
 
 inline constexpr std::uint32_t kApplicationId = 0x494d4331;  // "IMC1"
-inline constexpr std::uint16_t kProtocolVersion = 2;         // 2: UNDO, REDO, SET_UNDO_LIMITS
+inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: UNDO, REDO, SET_UNDO_LIMITS; 3: OBJECT
 
 struct HandshakePolicy {
   std::uint32_t application_id = kApplicationId;

@@ -23,10 +23,15 @@ namespace imc::replica {
 inline constexpr std::uint8_t kSceneMagic[4] = {'I', 'M', 'S', 'C'};
 // Version 1: no undo history (what a Scene with an empty history writes, bit for bit);
 // version 2: a 36-byte header (the history section's length after version 1's fields)
-// and the history section after the mesh (docs/scene_format.md §1, §7).
-inline constexpr std::uint32_t kSceneFormatVersion = 2;
+// and the history section after the mesh (docs/scene_format.md §1, §7); version 3
+// (scene mode): a 44-byte header (the objects section's length after the history's)
+// and the objects section last (§8). Each is written only when it has what the one
+// before lacks, so a Scene keeps the bytes and hash of the oldest version that holds it.
+inline constexpr std::uint32_t kSceneFormatVersion = 3;
+inline constexpr std::uint32_t kSceneFormatHistory = 2;
 inline constexpr std::size_t kSceneHeaderBytes = 28;
 inline constexpr std::size_t kSceneHeaderBytesV2 = 36;
+inline constexpr std::size_t kSceneHeaderBytesV3 = 44;
 
 // What apply did: nothing (rejected, with the report), or the command whole.
 class ApplyResult {
@@ -57,6 +62,9 @@ class Scene {
   [[nodiscard]] std::uint64_t last_seq() const { return last_seq_; }
   [[nodiscard]] bool is_shut_down() const { return shut_down_; }
   [[nodiscard]] const UndoHistory& history() const { return history_; }
+  // Scene mode: the active object's id and transform (mesh(), creation() and the
+  // document fields of state() are its own) and the other objects.
+  [[nodiscard]] const ObjectTable& objects() const { return objects_; }
 
   // The Scene hash, what every command's pre-state hash and the lockstep compare: the
   // content hash while the undo history is empty, else XXH3-64 of (content hash, history
@@ -115,6 +123,8 @@ class Scene {
  private:
   friend struct SceneCodec;
   friend struct SceneApplier;
+  friend struct SceneObjects;
+  friend struct ObjectSwap;
   friend class UndoHistory;
   std::uint64_t creation_hash() const;
 
@@ -124,7 +134,9 @@ class Scene {
   std::uint64_t last_seq_ = 0;
   bool shut_down_ = false;
   UndoHistory history_;
-  mutable std::optional<std::uint64_t> creation_hash_;  // cache, not state
+  ObjectTable objects_;
+  mutable std::optional<std::uint64_t> creation_hash_;   // cache, not state
+  mutable std::optional<std::uint64_t> objects_digest_;  // cache, not state
   // hash() of the state at mesh revision hash_revision_ (cache, not state): apply
   // and the corruption accessors drop it, a mesh mutation changes the revision.
   mutable std::optional<std::uint64_t> hash_cache_;

@@ -7,6 +7,7 @@
 
 #include "replica/scene.h"
 #include "replica/scene_modelling.h"
+#include "replica/scene_objects.h"
 
 namespace imc::replica {
 
@@ -83,6 +84,9 @@ struct SceneApplier {
       if (!m.info.fixed) show_message(m.info, text, Rgba{1, 1, 1, 1}, kUndoMessageMs, c.seq);
     } else if constexpr (std::is_same_v<C, SetUndoLimits>) {
       s.history_.set_limits(clamp_limits(c.max_edits, c.max_bytes));
+    } else if constexpr (std::is_same_v<C, ObjectCommand>) {
+      ObjectsChange prior = SceneObjects::apply(s, c);
+      s.history_.keep_objects(s, std::move(prior));
     } else if constexpr (std::is_same_v<C, MeshSaved>) {
       m.gallery.insert(m.gallery.begin(), GalleryEntry{c.name, c.seq});
       if (m.gallery.size() > kGallerySaves) m.gallery.resize(kGallerySaves);

@@ -13,6 +13,7 @@
 #include "protocol/bytes.h"
 #include "replica/scene.h"
 #include "replica/scene_fields.h"
+#include "replica/scene_objects.h"
 
 namespace imc::replica {
 namespace {
@@ -76,9 +77,15 @@ struct Sections {
   std::uint64_t seq = 0;
   bool shut_down = false;
   std::array<std::uint8_t, kSceneHeaderBytes> header{};  // as version 1 (the manifest's)
-  std::span<const std::uint8_t> creation, modeller, mesh, history;
-  std::size_t creation_at = 0, modeller_at = 0, mesh_at = 0, history_at = 0;
+  std::span<const std::uint8_t> creation, modeller, mesh, history, objects;
+  std::size_t creation_at = 0, modeller_at = 0, mesh_at = 0, history_at = 0, objects_at = 0;
 };
+
+std::size_t header_bytes_of(std::uint32_t version) {
+  return version == 1                     ? kSceneHeaderBytes
+         : version == kSceneFormatHistory ? kSceneHeaderBytesV2
+                                          : kSceneHeaderBytesV3;
+}
 
 base::Result<Sections> split(std::span<const std::uint8_t> b) {
   using base::ErrorKind;
@@ -91,11 +98,11 @@ base::Result<Sections> split(std::span<const std::uint8_t> b) {
                        protocol::hex64(protocol::load_u32(b.data())));
   }
   const std::uint32_t version = protocol::load_u32(b.data() + 4);
-  if (version != 1 && version != kSceneFormatVersion) {
+  if (version < 1 || version > kSceneFormatVersion) {
     return scene_error(ErrorKind::bad_version, 4, "scene format version",
-                       "1 or " + std::to_string(kSceneFormatVersion), std::to_string(version));
+                       "1.." + std::to_string(kSceneFormatVersion), std::to_string(version));
   }
-  const std::size_t header_bytes = version == 1 ? kSceneHeaderBytes : kSceneHeaderBytesV2;
+  const std::size_t header_bytes = header_bytes_of(version);
   if (b.size() < header_bytes) {
     return scene_error(ErrorKind::truncated_header, 0, "scene header", std::to_string(header_bytes),
                        std::to_string(b.size()));
@@ -110,11 +117,14 @@ base::Result<Sections> split(std::span<const std::uint8_t> b) {
   const std::uint64_t creation_len = protocol::load_u32(b.data() + 20);
   const std::uint64_t modeller_len = protocol::load_u32(b.data() + 24);
   const std::uint64_t history_len = version == 1 ? 0 : protocol::load_u64(b.data() + 28);
+  const std::uint64_t objects_len = version < 3 ? 0 : protocol::load_u64(b.data() + 36);
   if (header_bytes + creation_len + modeller_len > b.size() ||
-      history_len > b.size() - header_bytes - creation_len - modeller_len) {
-    return scene_error(ErrorKind::size_mismatch, 20, "section sizes",
-                       std::to_string(header_bytes + creation_len + modeller_len + history_len),
-                       std::to_string(b.size()));
+      history_len > b.size() - header_bytes - creation_len - modeller_len ||
+      objects_len > b.size() - header_bytes - creation_len - modeller_len - history_len) {
+    return scene_error(
+        ErrorKind::size_mismatch, 20, "section sizes",
+        std::to_string(header_bytes + creation_len + modeller_len + history_len + objects_len),
+        std::to_string(b.size()));
   }
   std::copy(b.begin(), b.begin() + kSceneHeaderBytes, s.header.begin());
   s.header[4] = 1;  // the manifest's header is version 1's
@@ -124,9 +134,11 @@ base::Result<Sections> split(std::span<const std::uint8_t> b) {
   s.modeller_at = s.creation_at + creation_len;
   s.modeller = b.subspan(s.modeller_at, modeller_len);
   s.mesh_at = s.modeller_at + modeller_len;
-  s.history_at = static_cast<std::size_t>(b.size() - history_len);
+  s.objects_at = static_cast<std::size_t>(b.size() - objects_len);
+  s.history_at = static_cast<std::size_t>(s.objects_at - history_len);
   s.mesh = b.subspan(s.mesh_at, s.history_at - s.mesh_at);
-  s.history = b.subspan(s.history_at);
+  s.history = b.subspan(s.history_at, static_cast<std::size_t>(history_len));
+  s.objects = b.subspan(s.objects_at);
   return s;
 }
 
@@ -199,7 +211,22 @@ struct SceneCodec {
                static_cast<std::uint32_t>(modeller_len));
     const std::uint64_t mesh_hash =
         cached ? mesh::state_hash(s.mesh_) : mesh::full_state_hash(s.mesh_);
-    return manifest_hash(header.data(), creation_hash, modeller_hash, mesh_hash);
+    const std::uint64_t v1 = manifest_hash(header.data(), creation_hash, modeller_hash, mesh_hash);
+    return with_objects(s, v1, cached);
+  }
+
+  // Scene mode (§8.2): XXH3-64 of (the version 1 manifest hash, the objects digest)
+  // when the Scene has more than its one default object.
+  static std::uint64_t with_objects(const Scene& s, std::uint64_t v1, bool cached) {
+    if (s.objects_.is_default()) return v1;
+    return pair_hash(v1, SceneObjects::digest(s, cached));
+  }
+
+  static std::uint64_t pair_hash(std::uint64_t a, std::uint64_t b) {
+    std::uint8_t m[16];
+    for (int i = 0; i < 8; ++i) m[i] = static_cast<std::uint8_t>(a >> (8 * i));
+    for (int i = 0; i < 8; ++i) m[8 + i] = static_cast<std::uint8_t>(b >> (8 * i));
+    return XXH3_64bits(m, sizeof m);
   }
 
   static std::size_t creation_bytes_len(const CreationRecord& c) {
@@ -209,11 +236,7 @@ struct SceneCodec {
   // The Scene hash from the content hash and the history.
   static std::uint64_t with_history(const Scene& s, std::uint64_t content, bool cached) {
     if (s.history_.is_empty()) return content;
-    std::uint8_t m[16];
-    for (int i = 0; i < 8; ++i) m[i] = static_cast<std::uint8_t>(content >> (8 * i));
-    const std::uint64_t h = s.history_.digest(s, cached);
-    for (int i = 0; i < 8; ++i) m[8 + i] = static_cast<std::uint8_t>(h >> (8 * i));
-    return XXH3_64bits(m, sizeof m);
+    return pair_hash(content, s.history_.digest(s, cached));
   }
 };
 
@@ -247,7 +270,7 @@ std::uint64_t Scene::document_hash() const {
   for (int p = 0; p < 3; ++p) {
     for (int i = 0; i < 8; ++i) m[8 * p + i] = static_cast<std::uint8_t>(parts[p] >> (8 * i));
   }
-  return XXH3_64bits(m, sizeof m);
+  return SceneCodec::with_objects(*this, XXH3_64bits(m, sizeof m), true);
 }
 
 std::vector<std::uint8_t> Scene::to_bytes() const {
@@ -259,35 +282,44 @@ std::vector<std::uint8_t> Scene::to_bytes() const {
 void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
   const Bytes c = creation_bytes(creation_);
   const Bytes m = modeller_bytes(state_);
-  const bool v2 = !history_.is_empty();
-  const std::size_t header = v2 ? kSceneHeaderBytesV2 : kSceneHeaderBytes;
+  const bool history = !history_.is_empty();
+  const bool objects = !objects_.is_default();
+  const std::uint32_t version = objects ? kSceneFormatVersion : history ? kSceneFormatHistory : 1;
+  const std::size_t header = header_bytes_of(version);
   out.clear();
   out.reserve(header + c.size() + m.size() + mesh::serialized_size(mesh_) +
-              (v2 ? history_.bytes() + 64 : 0));
+              (history ? history_.bytes() + 64 : 0));
   put_header(out, last_seq_, shut_down_, static_cast<std::uint32_t>(c.size()),
-             static_cast<std::uint32_t>(m.size()), v2 ? kSceneFormatVersion : 1);
-  if (v2) protocol::put_u64(out, 0);  // the history's length, filled in below
+             static_cast<std::uint32_t>(m.size()), version);
+  if (version >= kSceneFormatHistory) protocol::put_u64(out, 0);  // lengths, filled in below
+  if (version >= kSceneFormatVersion) protocol::put_u64(out, 0);
   out.insert(out.end(), c.begin(), c.end());
   out.insert(out.end(), m.begin(), m.end());
   const std::size_t mesh_at = out.size();
   out.resize(mesh_at + mesh::serialized_size(mesh_));  // the mesh is written in place
   mesh::serialize_to(mesh_, out.data() + mesh_at);
-  if (!v2) return;
-  const std::size_t history_at = out.size();
-  history_.encode(*this, out);
-  const std::uint64_t len = out.size() - history_at;
-  for (int i = 0; i < 8; ++i)
-    out[kSceneHeaderBytes + i] = static_cast<std::uint8_t>(len >> (8 * i));
+  auto section = [&](std::size_t length_at, auto&& write) {
+    const std::size_t at = out.size();
+    write();
+    const std::uint64_t len = out.size() - at;
+    for (int i = 0; i < 8; ++i) out[length_at + i] = static_cast<std::uint8_t>(len >> (8 * i));
+  };
+  if (history) section(kSceneHeaderBytes, [&] { history_.encode(*this, out); });
+  if (objects) section(kSceneHeaderBytesV2, [&] { SceneObjects::encode(*this, out); });
 }
 
 std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
   std::vector<std::size_t> cuts;
   if (b.size() < kSceneHeaderBytes) return cuts;
-  const bool v2 =
-      protocol::load_u32(b.data() + 4) == kSceneFormatVersion && b.size() >= kSceneHeaderBytesV2;
+  const std::uint32_t version = protocol::load_u32(b.data() + 4);
+  const bool v2 = version >= kSceneFormatHistory && version <= kSceneFormatVersion &&
+                  b.size() >= header_bytes_of(version);
+  const bool v3 = v2 && version == kSceneFormatVersion;
+  const std::uint64_t objects_len = v3 ? protocol::load_u64(b.data() + kSceneHeaderBytesV2) : 0;
+  const std::uint64_t objects_at = objects_len <= b.size() ? b.size() - objects_len : b.size();
   const std::uint64_t history_len = v2 ? protocol::load_u64(b.data() + kSceneHeaderBytes) : 0;
-  const std::uint64_t end = history_len <= b.size() ? b.size() - history_len : b.size();
-  const std::uint64_t mesh_at = (v2 ? kSceneHeaderBytesV2 : kSceneHeaderBytes) +
+  const std::uint64_t end = history_len <= objects_at ? objects_at - history_len : objects_at;
+  const std::uint64_t mesh_at = (v2 ? header_bytes_of(version) : kSceneHeaderBytes) +
                                 std::uint64_t{protocol::load_u32(b.data() + 20)} +
                                 protocol::load_u32(b.data() + 24);
   cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, end)));
@@ -302,10 +334,16 @@ std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b)
       cuts.push_back(static_cast<std::size_t>(at));
     }
   }
-  if (v2 && history_len > 0 && end < b.size()) {  // the history and each of its edits
+  if (v2 && history_len > 0 && end < objects_at) {  // the history and each of its edits
     cuts.push_back(static_cast<std::size_t>(end));
     const std::size_t base = static_cast<std::size_t>(end);
-    for (std::size_t o : UndoHistory::entry_offsets(b.subspan(base))) cuts.push_back(base + o);
+    const auto section = b.subspan(base, static_cast<std::size_t>(objects_at - end));
+    for (std::size_t o : UndoHistory::entry_offsets(section)) cuts.push_back(base + o);
+  }
+  if (v3 && objects_len > 0 && objects_at < b.size()) {  // the objects and each of them
+    cuts.push_back(static_cast<std::size_t>(objects_at));
+    const std::size_t base = static_cast<std::size_t>(objects_at);
+    for (std::size_t o : SceneObjects::entry_offsets(b.subspan(base))) cuts.push_back(base + o);
   }
   return cuts;
 }
@@ -339,12 +377,16 @@ base::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene
   if (!m) return mesh_error(std::move(m).error(), s.mesh_at);
   scene.mesh_ = std::move(m.value());
   if (auto ids = check_ids(scene.state_, scene.mesh_, s.modeller_at); !ids) return ids.error();
-  if (s.version != 1) {
+  if (s.version == kSceneFormatHistory ||
+      (s.version == kSceneFormatVersion && !s.history.empty())) {
     if (auto h = UndoHistory::decode(s.history, s.history_at, scene); !h) return h.error();
-    if (scene.history_.is_empty()) {  // canonical: an empty history is written as version 1
+    if (scene.history_.is_empty()) {  // canonical: an empty history is not written
       return scene_error(base::ErrorKind::bad_value, 4, "scene format version",
                          "1 for a scene without undo history", "2");
     }
+  }
+  if (s.version == kSceneFormatVersion) {
+    if (auto o = SceneObjects::decode(s.objects, s.objects_at, scene); !o) return o.error();
   }
   return scene;
 }
@@ -353,7 +395,7 @@ base::Result<std::uint64_t> Scene::hash_of_bytes(std::span<const std::uint8_t> b
   auto parts = split(bytes);
   if (!parts) return parts.error();
   const Sections& s = parts.value();
-  if (s.version != 1) {  // the history's digest needs its contents decoded
+  if (s.version != 1) {  // the history's and objects' digests need their contents decoded
     auto scene = from_bytes(bytes);
     if (!scene) return scene.error();
     return scene.value().hash();

@@ -238,4 +238,19 @@ void document_fields(S& s, DocumentState& d) {
   pipe_fields(s, d.pipes);
 }
 
+// Scene mode (docs/scene_format.md §8): an object's transform and document.
+template <class S>
+void transform_fields(S& s, Transform& t) {
+  floats(s, "object_position", t.position);
+  floats(s, "object_rotation", t.rotation);
+  s.f32("object_scale", t.scale);
+}
+
+template <class S>
+void object_document_fields(S& s, ObjectDocument& d) {
+  s.u32("selected_piece", d.selected_piece);
+  drag_fields(s, d.drag);
+  pipe_fields(s, d.pipes);
+}
+
 }  // namespace imc::replica::fields

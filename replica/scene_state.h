@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/mesh.h"
 #include "mesh/modelling.h"
 #include "mesh/pipes.h"
 #include "protocol/command.h"
@@ -18,6 +19,7 @@
 namespace imc::replica {
 
 using protocol::Rgba;
+using protocol::Transform;
 using protocol::Vec3;
 
 inline constexpr std::uint32_t kNoTool = 0xFFFFFFFFu;
@@ -128,5 +130,60 @@ inline void swap_document(ModellerState& m, DocumentState& d) {
   std::swap(m.drag, d.drag);
   std::swap(m.pipes, d.pipes);
 }
+
+}  // namespace imc::replica
+
+namespace imc::replica {
+
+// Scene mode (docs/architecture.md §5 "Scene objects"): what an object keeps of the
+// modeller state while another one is active (colour, quality and the session's fields
+// stay with the Scene).
+struct ObjectDocument {
+  std::uint32_t selected_piece = 0;
+  DragState drag;
+  PipeState pipes;
+  bool operator==(const ObjectDocument&) const = default;
+};
+
+// An object that is not the active one: its id, where it stands, how it was made, its
+// document and its mesh (in its own frame).
+struct SceneObject {
+  std::uint32_t id = 0;
+  Transform transform;
+  CreationRecord creation;
+  ObjectDocument doc;
+  mesh::Mesh mesh;
+};
+
+// The objects of a Scene besides the active one (whose mesh, creation record and
+// document fields are the Scene's own): the active object's id and transform, the id
+// the next new object gets, and the others ("parked"), by increasing id. The default
+// (one object, id 0, identity transform, no others) is what a Scene before scene mode
+// is, and writes the bytes and hash it always had (docs/scene_format.md §8).
+struct ObjectTable {
+  std::uint32_t active_id = 0;
+  Transform active_transform;
+  std::uint32_t next_id = 1;
+  std::vector<SceneObject> parked;
+  [[nodiscard]] bool is_default() const {
+    return active_id == 0 && active_transform == Transform{} && next_id == 1 && parked.empty();
+  }
+  [[nodiscard]] const SceneObject* find(std::uint32_t id) const {
+    for (const SceneObject& o : parked) {
+      if (o.id == id) return &o;
+    }
+    return nullptr;
+  }
+};
+
+// The other side of an object edit (undo_history.h): swapped with the Scene's, it turns
+// the Scene into that side and keeps the side it was on (replica/scene_objects.cpp).
+struct ObjectsChange {
+  std::uint32_t active_id = 0;  // the active object on the other side
+  std::uint32_t next_id = 1;
+  std::vector<std::pair<std::uint32_t, Transform>> transforms;  // their transforms there
+  std::vector<SceneObject> present;   // objects the other side has and this one lacks
+  std::vector<std::uint32_t> absent;  // ids this side has and the other lacks
+};
 
 }  // namespace imc::replica

@@ -10,6 +10,7 @@
 #include "protocol/bytes.h"
 #include "replica/scene.h"
 #include "replica/scene_fields.h"
+#include "replica/scene_objects.h"
 #include "replica/undo_history.h"
 
 namespace imc::replica {
@@ -21,13 +22,73 @@ constexpr std::size_t kSectionHeaderBytes = 4 + 8 + 1 + 4 + 4;
 constexpr std::size_t kEntryHeaderBytes = 1 + 8 + 8 + 1;
 constexpr std::uint8_t kWholeMesh = 1;
 constexpr std::uint8_t kHasCreation = 2;
+constexpr std::uint8_t kHasObjects = 4;
 
 void put_u64(std::uint8_t* p, std::uint64_t v) {
   for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
 std::uint8_t flags_of(const Edit& e) {
-  return static_cast<std::uint8_t>((e.mesh ? kWholeMesh : 0) | (e.creation ? kHasCreation : 0));
+  return static_cast<std::uint8_t>((e.mesh ? kWholeMesh : 0) | (e.creation ? kHasCreation : 0) |
+                                   (e.objects ? kHasObjects : 0));
+}
+
+// An object edit's other side (§7.2): active and next id, the transforms, the ids it
+// lacks, then the objects it has (each as the objects section holds one). S is
+// protocol::Writer or HashWriter; the objects go through `object`.
+template <class S, class F>
+void objects_change_fields(S& s, ObjectsChange& c, F&& object) {
+  s.u32("objects active_id", c.active_id);
+  s.u32("objects next_id", c.next_id);
+  s.u32("objects transforms", static_cast<std::uint32_t>(c.transforms.size()));
+  for (auto& [id, t] : c.transforms) {
+    s.u32("object_id", id);
+    fields::transform_fields(s, t);
+  }
+  s.u32("objects absent", static_cast<std::uint32_t>(c.absent.size()));
+  for (std::uint32_t& id : c.absent) s.u32("object_id", id);
+  s.u32("objects present", static_cast<std::uint32_t>(c.present.size()));
+  for (const SceneObject& o : c.present) object(o);
+}
+
+std::uint64_t objects_change_digest(const ObjectsChange& c, std::uint64_t* len = nullptr) {
+  fields::HashWriter w;
+  std::uint64_t objects_len = 0;
+  objects_change_fields(w, const_cast<ObjectsChange&>(c), [&](const SceneObject& o) {
+    w.u64("object", SceneObjects::object_digest(o, true));
+    objects_len += SceneObjects::object_size(o) - 8;
+  });
+  if (len) *len = w.size() + objects_len;  // the digests stand in for the objects' bytes
+  return w.digest();
+}
+
+base::Result<ObjectsChange> decode_objects_change(protocol::Reader& r,
+                                                  std::span<const std::uint8_t> b,
+                                                  std::uint64_t at) {
+  ObjectsChange c;
+  std::uint32_t n = 0;
+  r.u32("objects active_id", c.active_id);
+  r.u32("objects next_id", c.next_id);
+  if (!r.count("objects transforms", n, 36)) return r.error();
+  c.transforms.resize(n);
+  for (auto& [id, t] : c.transforms) {
+    r.u32("object_id", id);
+    fields::transform_fields(r, t);
+  }
+  if (!r.count("objects absent", n, 4)) return r.error();
+  c.absent.resize(n);
+  for (std::uint32_t& id : c.absent) r.u32("object_id", id);
+  if (!r.count("objects present", n, 8)) return r.error();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::size_t from = static_cast<std::size_t>(r.offset() - at);
+    std::size_t used = 0;
+    auto o = SceneObjects::decode_object(b.subspan(from), r.offset(), used);
+    if (!o) return o.error();
+    c.present.push_back(std::move(o.value()));
+    r.skip("object", used);
+  }
+  if (!r.ok()) return r.error();
+  return c;
 }
 
 std::uint64_t doc_digest(const DocumentState& d, std::uint64_t* len = nullptr) {
@@ -46,7 +107,7 @@ std::uint64_t creation_digest(const CreationRecord& c, std::uint64_t* len = null
 
 // The entry manifest (§7.4): header fields and the digests of its parts.
 std::uint64_t entry_digest(const Edit& e, std::uint64_t doc, std::uint64_t mesh_part) {
-  std::uint8_t m[kEntryHeaderBytes + 24];
+  std::uint8_t m[kEntryHeaderBytes + 32];
   m[0] = static_cast<std::uint8_t>(e.kind);
   put_u64(m + 1, e.first_seq);
   put_u64(m + 9, e.last_seq);
@@ -54,6 +115,10 @@ std::uint64_t entry_digest(const Edit& e, std::uint64_t doc, std::uint64_t mesh_
   put_u64(m + 18, doc);
   put_u64(m + 26, e.creation ? creation_digest(*e.creation) : 0);
   put_u64(m + 34, mesh_part);
+  // Scene mode: the other side of the object table, only where there is one (so the
+  // digests of edits from before scene mode stay what they were).
+  if (!e.objects) return XXH3_64bits(m, sizeof m - 8);
+  put_u64(m + 42, objects_change_digest(*e.objects));
   return XXH3_64bits(m, sizeof m);
 }
 
@@ -74,6 +139,10 @@ void encode_entry(const Edit& e, const mesh::Mesh::Patch& patch, Bytes& out) {
   w.u8("flags", flags_of(e));
   fields::document_fields(w, const_cast<DocumentState&>(e.doc));
   if (e.creation) fields::creation_fields(w, const_cast<CreationRecord&>(*e.creation));
+  if (e.objects) {
+    objects_change_fields(w, const_cast<ObjectsChange&>(*e.objects),
+                          [&](const SceneObject& o) { SceneObjects::encode_object(o, out); });
+  }
   if (e.mesh) {
     const std::size_t at = out.size();
     out.resize(at + mesh::serialized_size(*e.mesh));
@@ -87,7 +156,9 @@ std::uint64_t entry_size(const Edit& e, const mesh::Mesh::Patch& patch) {
   std::uint64_t doc_len = 0, creation_len = 0;
   (void)doc_digest(e.doc, &doc_len);
   if (e.creation) (void)creation_digest(*e.creation, &creation_len);
-  return 8 + kEntryHeaderBytes + doc_len + creation_len +
+  std::uint64_t objects_len = 0;
+  if (e.objects) (void)objects_change_digest(*e.objects, &objects_len);
+  return 8 + kEntryHeaderBytes + doc_len + creation_len + objects_len +
          (e.mesh ? mesh::serialized_size(*e.mesh) : mesh::patch_size(patch));
 }
 
@@ -150,14 +221,19 @@ base::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64_t a
                          std::to_string(kind));
   }
   e.kind = static_cast<EditKind>(kind);
-  if (flags > (kWholeMesh | kHasCreation)) {
-    return history_error(base::ErrorKind::bad_value, at + 17, "edit flags", "0..3",
+  if (flags > (kWholeMesh | kHasCreation | kHasObjects)) {
+    return history_error(base::ErrorKind::bad_value, at + 17, "edit flags", "0..7",
                          std::to_string(flags));
   }
   fields::document_fields(r, e.doc);
   if (r.ok() && (flags & kHasCreation)) {
     e.creation.emplace();
     fields::creation_fields(r, *e.creation);
+  }
+  if (r.ok() && (flags & kHasObjects)) {
+    auto c = decode_objects_change(r, b, at);
+    if (!c) return c.error();
+    e.objects = std::move(c.value());
   }
   if (!r.ok()) return r.error();
   const std::size_t rest_at = static_cast<std::size_t>(r.offset() - at);
@@ -330,7 +406,7 @@ base::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint64_t 
   const std::size_t sealed = h.undo_.size() - (h.open_ ? 1 : 0);
   for (std::size_t i = 0; i < sealed; ++i) h.refresh(h.undo_[i]);
   for (Edit& e : h.redo_) h.refresh(e);
-  if (h.open_ && !h.undo_.back().mesh) {
+  if (h.open_ && !h.undo_.back().mesh && !h.undo_.back().objects) {  // a patch being recorded
     if (h.undo_.back().patch.vertices.slots > scene.mesh_.vertex_slots() ||
         h.undo_.back().patch.halfedges.slots > scene.mesh_.halfedge_slots() ||
         h.undo_.back().patch.faces.slots > scene.mesh_.face_slots()) {

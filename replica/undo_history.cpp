@@ -8,6 +8,7 @@
 #include "protocol/bytes.h"
 #include "replica/scene.h"
 #include "replica/scene_fields.h"
+#include "replica/scene_objects.h"
 
 namespace imc::replica {
 namespace {
@@ -51,6 +52,40 @@ bool session_only(const Command& c) {
          std::holds_alternative<protocol::InfoFixed>(c);
 }
 
+EditKind object_kind(protocol::ObjectOp op) {
+  switch (op) {
+    case protocol::ObjectOp::add:
+      return EditKind::new_object;
+    case protocol::ObjectOp::select:
+      return EditKind::select_object;
+    case protocol::ObjectOp::transform:
+    case protocol::ObjectOp::grab:
+      return EditKind::move_object;
+    case protocol::ObjectOp::duplicate:
+      return EditKind::duplicate_object;
+    case protocol::ObjectOp::remove:
+      return EditKind::delete_object;
+  }
+  return EditKind::edit;
+}
+
+// The open edit a command joins instead of opening its own: a grab's later moves of the
+// same object, and the CREATE or LOAD_MESH right after a new object (one edit: undo
+// removes the object it built).
+bool joins_open_edit(const Scene& scene, const Command& c) {
+  const UndoHistory& h = scene.history();
+  if (!h.is_open()) return false;
+  const Edit& e = h.undo_edits().back();
+  if (const auto* o = std::get_if<protocol::ObjectCommand>(&c)) {
+    return o->op == protocol::ObjectOp::transform && e.kind == EditKind::move_object && e.objects &&
+           e.objects->transforms.size() == 1 && e.objects->transforms[0].first == o->object_id;
+  }
+  const bool builds =
+      std::holds_alternative<protocol::Create>(c) || std::holds_alternative<protocol::LoadMesh>(c);
+  return builds && e.kind == EditKind::new_object && !e.mesh &&
+         e.last_seq + 1 == protocol::sequence_number(c);
+}
+
 bool is_rebuild(const Command& c) {
   return std::holds_alternative<protocol::Create>(c) ||
          std::holds_alternative<protocol::LoadMesh>(c) ||
@@ -90,6 +125,16 @@ std::string_view edit_name(EditKind kind) {
       return "colour";
     case EditKind::quality:
       return "quality";
+    case EditKind::new_object:
+      return "new object";
+    case EditKind::select_object:
+      return "select object";
+    case EditKind::move_object:
+      return "move object";
+    case EditKind::duplicate_object:
+      return "duplicate";
+    case EditKind::delete_object:
+      return "delete object";
   }
   return "edit";
 }
@@ -100,6 +145,8 @@ UndoLimits clamp_limits(std::uint32_t max_edits, std::uint64_t max_bytes) {
 }
 
 std::optional<EditKind> opener_kind(const Scene& scene, const Command& c) {
+  if (joins_open_edit(scene, c)) return std::nullopt;
+  if (const auto* o = std::get_if<protocol::ObjectCommand>(&c)) return object_kind(o->op);
   if (const auto* a = std::get_if<Action>(&c)) {
     if (a->phase == DragPhase::begin) return action_kind(scene, *a);
     return std::nullopt;
@@ -121,18 +168,30 @@ void UndoHistory::before(Scene& scene, const Command& command) {
   e.first_seq = protocol::sequence_number(command);
   e.doc = document_of(scene.state_);
   pending_ = std::move(e);
-  if (!is_rebuild(command)) scene.mesh_.begin_recording();
+  if (!is_rebuild(command) && !std::holds_alternative<protocol::ObjectCommand>(command))
+    scene.mesh_.begin_recording();
 }
 
 const mesh::Mesh* UndoHistory::keep_rebuilt(Scene& scene) {
-  if (!pending_ || pending_->mesh) return nullptr;
+  Edit* e = pending_ ? &*pending_ : nullptr;
+  if (!e && open_ && undo_.back().kind == EditKind::new_object) e = &undo_.back();  // joined
+  if (!e || e->mesh) return nullptr;
   if (scene.mesh_.is_recording()) (void)scene.mesh_.end_recording();
-  pending_->mesh = std::move(scene.mesh_);
-  pending_->mesh->drop_derived();
-  pending_->creation = std::move(scene.creation_);  // RESET copied what it rebuilds
+  e->mesh = std::move(scene.mesh_);
+  e->mesh->drop_derived();
+  e->creation = std::move(scene.creation_);  // RESET copied what it rebuilds
   scene.mesh_ = mesh::Mesh{};
   scene.creation_ = CreationRecord{};
-  return &*pending_->mesh;
+  return &*e->mesh;
+}
+
+void UndoHistory::keep_objects(Scene& scene, ObjectsChange prior) {
+  if (!pending_) return;  // a later move of an open grab: the edit has its first side
+  pending_->objects = std::move(prior);
+  // The document fields travel with the objects; a new object's edit keeps its own
+  // (empty) ones, which the CREATE joining it swaps with what it builds.
+  pending_->doc =
+      pending_->kind == EditKind::new_object ? document_of(scene.state_) : DocumentState{};
 }
 
 void UndoHistory::after(Scene& scene, const Command& command) {
@@ -141,7 +200,8 @@ void UndoHistory::after(Scene& scene, const Command& command) {
     return;
   }
   if (!pending_) return;
-  const bool changed = pending_->mesh || pending_->creation || scene.mesh_.recording_changed() ||
+  const bool changed = pending_->mesh || pending_->creation || pending_->objects ||
+                       scene.mesh_.recording_changed() ||
                        !same_document(pending_->doc, document_of(scene.state_));
   if (!changed) {  // nothing to undo: the command opened no edit after all
     if (scene.mesh_.is_recording()) (void)scene.mesh_.end_recording();
@@ -210,7 +270,20 @@ void UndoHistory::set_limits(const UndoLimits& limits) {
   enforce_bytes();
 }
 
-void UndoHistory::swap_sides(Scene& scene, Edit& e) {
+void UndoHistory::swap_sides(Scene& scene, Edit& e, bool undoing) {
+  if (e.objects && undoing) {
+    if (e.mesh) swap_mesh_part(scene, e);
+    SceneObjects::swap(scene, *e.objects);
+  } else if (e.objects) {
+    SceneObjects::swap(scene, *e.objects);
+    if (e.mesh) swap_mesh_part(scene, e);
+  } else {
+    swap_mesh_part(scene, e);
+  }
+  e.digest.reset();
+}
+
+void UndoHistory::swap_mesh_part(Scene& scene, Edit& e) {
   if (e.mesh) {
     std::swap(scene.mesh_, *e.mesh);
     scene.mesh_.restore_derived();
@@ -224,7 +297,6 @@ void UndoHistory::swap_sides(Scene& scene, Edit& e) {
     scene.creation_hash_.reset();
   }
   swap_document(scene.state_, e.doc);
-  e.digest.reset();
 }
 
 std::string UndoHistory::undo(Scene& scene) {
@@ -232,7 +304,7 @@ std::string UndoHistory::undo(Scene& scene) {
   if (undo_.empty()) return "Nothing to undo";
   Edit e = std::move(undo_.back());
   undo_.pop_back();
-  swap_sides(scene, e);
+  swap_sides(scene, e, true);
   refresh(e);
   std::string text = "Undo: " + std::string(edit_name(e.kind));
   redo_.push_back(std::move(e));
@@ -245,7 +317,7 @@ std::string UndoHistory::redo(Scene& scene) {
   if (redo_.empty()) return "Nothing to redo";
   Edit e = std::move(redo_.back());
   redo_.pop_back();
-  swap_sides(scene, e);
+  swap_sides(scene, e, false);
   refresh(e);
   std::string text = "Redo: " + std::string(edit_name(e.kind));
   undo_.push_back(std::move(e));

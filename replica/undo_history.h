@@ -37,8 +37,15 @@ enum class EditKind : std::uint8_t {
   load = 7,
   colour = 8,
   quality = 9,
+  // Scene mode (OBJECT): a new object (with the CREATE or LOAD_MESH right after it),
+  // another active object, a move (one grab, press to release), a copy, a deletion.
+  new_object = 10,
+  select_object = 11,
+  move_object = 12,
+  duplicate_object = 13,
+  delete_object = 14,
 };
-inline constexpr EditKind kLastEditKind = EditKind::quality;
+inline constexpr EditKind kLastEditKind = EditKind::delete_object;
 [[nodiscard]] std::string_view edit_name(EditKind kind);
 
 // The bounds of the history (config [undo], SET_UNDO_LIMITS). Sizes are the bytes the
@@ -64,6 +71,11 @@ struct Edit {
   std::optional<CreationRecord> creation;  // the other side's creation (rebuilds only)
   std::optional<mesh::Mesh> mesh;          // rebuilds: the whole mesh of the other side
   mesh::Mesh::Patch patch;                 // otherwise: the other side of the touched slots
+  // Scene mode: the other side of the object table (OBJECT edits). Undo swaps the mesh
+  // part (a new object's CREATE) first and then the objects, redo the other way round;
+  // an object edit without a mesh part swaps no document fields (they travel with the
+  // objects).
+  std::optional<ObjectsChange> objects;
   // Caches, not state: the entry's size in the snapshot and its digest.
   mutable std::uint64_t size = 0;
   mutable std::optional<std::uint64_t> digest;
@@ -84,6 +96,9 @@ class UndoHistory {
   // the edit keeps the old ones whole (moved, not copied). Returns the kept mesh (its
   // journal is what the new mesh continues), or nullptr when nothing was kept.
   const mesh::Mesh* keep_rebuilt(Scene& scene);
+  // OBJECT, after it swapped the object table: the edit keeps the side it came from
+  // (nothing when the command joined the open edit: a grab's later moves).
+  void keep_objects(Scene& scene, ObjectsChange prior);
   // UNDO / REDO: the info screen text ("Undo: drag", "Nothing to undo").
   std::string undo(Scene& scene);
   std::string redo(Scene& scene);
@@ -124,7 +139,8 @@ class UndoHistory {
  private:
   void seal(Scene& scene);
   void commit(Scene& scene, const protocol::Command& command);
-  void swap_sides(Scene& scene, Edit& edit);
+  void swap_sides(Scene& scene, Edit& edit, bool undoing);
+  static void swap_mesh_part(Scene& scene, Edit& edit);
   void enforce_bytes();
   void refresh(Edit& edit) const;
 

@@ -6,6 +6,7 @@
 
 #include "protocol/bytes.h"
 #include "replica/scene.h"
+#include "replica/scene_objects.h"
 
 namespace imc::replica {
 namespace {
@@ -89,6 +90,10 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
         differ("vertex_degree", std::to_string(a->vertex_degree), std::to_string(degree));
       }
     }
+  }
+  if (const auto* o = std::get_if<protocol::ObjectCommand>(&command)) {
+    for (protocol::Difference& d : SceneObjects::check(scene, *o))
+      r.differences.push_back(std::move(d));
   }
   if (r.differences.empty()) return std::nullopt;
   return r;

@@ -205,8 +205,7 @@ TEST_CASE("scene: from_bytes names what is wrong and where") {
   CHECK(error_of(b).find("scene at offset 0: magic: expected IMSC, got ") == 0);
   b = good;
   b[4] = 9;
-  CHECK(error_of(b) ==
-        "scene at offset 4: unsupported scene format version: expected 1 or 2, got 9");
+  CHECK(error_of(b) == "scene at offset 4: unsupported scene format version: expected 1..3, got 9");
   b = good;
   b[16] = 2;
   CHECK(error_of(b) == "scene at offset 16: flags: expected 0 or 1, got 2");

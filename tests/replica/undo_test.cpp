@@ -8,6 +8,7 @@
 // at the next command.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -42,7 +43,7 @@ struct ModelEdit {
 // the model of the undo history.
 class Session {
  public:
-  explicit Session(std::uint64_t seed) : rng_(seed) {}
+  explicit Session(std::uint64_t seed, bool objects = false) : rng_(seed), objects_(objects) {}
 
   void add(Command c) {
     const Command stamped = stamp(master_, std::move(c));
@@ -57,6 +58,10 @@ class Session {
     const auto bytes = master_.to_bytes();
     auto restored = Scene::from_bytes(bytes);
     REQUIRE_MESSAGE(restored.ok(), (restored.ok() ? std::string() : restored.error().message()));
+    INFO("full master ", master_.full_hash(), " full restored ", restored.value().full_hash(),
+         " bytes equal ", restored.value().to_bytes() == bytes, " objects ",
+         master_.objects().parked.size(), " content ", master_.content_hash(), " ",
+         restored.value().content_hash(), " history ", master_.history().is_empty());
     REQUIRE(restored.value().hash() == master_.hash());
     REQUIRE(Scene::hash_of_bytes(bytes).value() == master_.hash());
     REQUIRE(restored.value().to_bytes() == bytes);
@@ -195,9 +200,56 @@ class Session {
     }
   }
 
+  // Scene mode: a random OBJECT (a new object with its modeller, another active one, a
+  // grab of one to four moves, a copy, a deletion).
+  Transform transform() {
+    const float a = rng_.unit() - 0.5f;  // a rotation about y, normalised as the master does
+    const float n = std::sqrt(1.0f + a * a);
+    return Transform{{rng_.unit() - 0.5f, rng_.unit(), -rng_.unit()},
+                     {1.0f / n, 0.0f, a / n, 0.0f},
+                     0.5f + rng_.unit()};
+  }
+  std::uint32_t some_object() {
+    const ObjectTable& t = master_.objects();
+    const std::uint32_t k = rng_.below(static_cast<std::uint32_t>(t.parked.size()) + 1);
+    return k == t.parked.size() ? t.active_id : t.parked[k].id;
+  }
+  void object_op() {
+    const ObjectTable& t = master_.objects();
+    switch (rng_.below(5)) {
+      case 0:
+        add(ObjectCommand{.op = ObjectOp::add, .object_id = t.next_id, .transform = transform()});
+        return modeller();
+      case 1:
+        if (t.parked.empty()) return;
+        {
+          const auto n = static_cast<std::uint32_t>(t.parked.size());
+          return add(ObjectCommand{
+              .op = ObjectOp::select, .object_id = t.parked[rng_.below(n)].id, .transform = {}});
+        }
+      case 2: {
+        const std::uint32_t id = some_object();
+        const int moves = 1 + static_cast<int>(rng_.below(4));
+        for (int i = 0; i < moves; ++i) {
+          add(ObjectCommand{.op = i == 0 ? ObjectOp::grab : ObjectOp::transform,
+                            .object_id = id,
+                            .transform = transform()});
+        }
+        return;
+      }
+      case 3:
+        return add(ObjectCommand{
+            .op = ObjectOp::duplicate, .object_id = some_object(), .transform = transform()});
+      default:
+        return add(
+            ObjectCommand{.op = ObjectOp::remove, .object_id = some_object(), .transform = {}});
+    }
+  }
+
   // One random step: an edit, an undo, a redo or session commands.
   void step() {
     const std::uint32_t r = rng_.below(100);
+    if (objects_ && rng_.below(4) == 0) return edit([&] { object_op(); });
     if (r < 18) return undo();
     if (r < 28) return redo();
     if (r < 34) return noise();
@@ -223,6 +275,7 @@ class Session {
 
  private:
   base::Rng rng_;
+  bool objects_ = false;
   Scene master_, replica_;
   std::vector<ModelEdit> undo_, redo_;
   int resyncs_ = 0;
@@ -398,7 +451,40 @@ TEST_CASE("undo: a scene without history keeps version 1 bytes and its hash") {
   stamp(s, SetColor{.color = {1, 0, 0, 1}});
   CHECK_FALSE(s.history().is_empty());
   CHECK(s.hash() != s.content_hash());
-  CHECK(protocol::load_u32(s.to_bytes().data() + 4) == kSceneFormatVersion);
+  CHECK(protocol::load_u32(s.to_bytes().data() + 4) == kSceneFormatHistory);
+}
+
+}  // namespace
+}  // namespace imc::replica
+
+namespace imc::replica {
+namespace {
+
+TEST_CASE("undo: scene mode: random object edits among the others undo and redo bit for bit") {
+  int resyncs = 0;
+  std::map<std::string, int> undone;
+  for (std::uint64_t seed = 11; seed <= 16; ++seed) {
+    CAPTURE(seed);
+    Session s(seed, true);
+    const std::uint64_t initial = s.master().document_hash();
+    s.edit([&] { s.add(SetQuality{.edge_length_m = 0.06f}); });
+    s.edit([&] {
+      s.add(make_create(ModellerKind::blob, BlobShape::sphere, {0, 1.1f, -0.3f}, 0.25f));
+    });
+    for (int i = 0; i < 120; ++i) s.step();
+    CHECK(s.master().to_bytes() == s.replica().to_bytes());
+    while (s.model_undos() > 0) s.undo();
+    CHECK(s.master().document_hash() == initial);
+    CHECK(s.master().objects().is_default());
+    resyncs += s.resyncs();
+    for (const auto& [kind, n] : s.undone()) undone[kind] += n;
+  }
+  CHECK(resyncs > 3);
+  for (const char* kind :
+       {"new object", "select object", "move object", "duplicate", "delete object"}) {
+    CAPTURE(kind);
+    CHECK(undone[kind] >= 2);
+  }
 }
 
 }  // namespace
