@@ -106,6 +106,9 @@ struct Config {
   DtrackConfig dtrack;  // [tracking.dtrack]
   // [modeller]
   double quality_edge_length_m = 0.04;  // preferred edge length L
+  // Scene mode: a modeller or load tool starts a new object instead of replacing the
+  // scene, and the object tools are on (docs/architecture.md §5 "Scene objects").
+  bool scene_mode = true;
   // [undo] the undo history's bounds (the master sends them as SET_UNDO_LIMITS when they
   // are not the Scene's defaults; docs/architecture.md §5 "Undo and redo")
   std::uint32_t undo_max_edits = 256;

@@ -387,6 +387,7 @@ Config parse(const toml::table& root, Reader& r) {
   read_dtrack(top, c, r);
   r.read(top["modeller"]["quality_edge_length_m"], "modeller.quality_edge_length_m",
          c.quality_edge_length_m);
+  r.read(top["modeller"]["scene_mode"], "modeller.scene_mode", c.scene_mode);
   r.read(top["undo"]["max_edits"], "undo.max_edits", c.undo_max_edits);
   r.read(top["undo"]["memory_mb"], "undo.memory_mb", c.undo_memory_mb);
   read_joystick(top, c, r);

@@ -9,6 +9,7 @@
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
 #include "protocol/snapshot_blob.h"
+#include "replica/scene_objects.h"
 
 namespace imc::master {
 namespace {
@@ -23,6 +24,9 @@ constexpr protocol::Vec3 kBlobCentre{0.0f, 1.1f, -0.3f};
 constexpr protocol::Vec3 kLandscapeCentre{0.0f, 0.8f, -0.2f};
 constexpr float kLandscapeHalfExtentM = 0.9f;
 constexpr std::uint32_t kToolMessageMs = 3000;
+constexpr float kDuplicateOffsetM = 0.35f;
+constexpr protocol::Transform kLoadPlace{{0.55f, 1.2f, -0.9f}, {1, 0, 0, 0}, 1.0f};
+constexpr double kObjectReachM = 4.0;  // the grab tool picks objects within this distance
 
 constexpr std::uint8_t kButtonTrigger = 1, kButtonPullOut = 2, kButtonPushIn = 4;
 
@@ -117,9 +121,12 @@ void MasterCore::resume(replica::Scene scene, record::CommandLog log) {
 void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>& out) {
   protocol::set_check_data(command, scene_.last_seq() + 1, scene_.hash());
   if (auto* a = std::get_if<Action>(&command)) fill_vertex_check(*a);
+  // OBJECT (and any undo, which may bring back another object) can change which mesh
+  // is active: the picking grids start again from it.
   const bool rebuilds = std::holds_alternative<protocol::Create>(command) ||
                         std::holds_alternative<protocol::LoadMesh>(command) ||
-                        std::holds_alternative<protocol::Reset>(command);
+                        std::holds_alternative<protocol::Reset>(command) ||
+                        std::holds_alternative<protocol::ObjectCommand>(command);
   const bool undoes = std::holds_alternative<protocol::Undo>(command) ||
                       std::holds_alternative<protocol::Redo>(command);
   const float edge_before = scene_.mesh().params().edge_length;
@@ -131,7 +138,8 @@ void MasterCore::emit(protocol::Command command, std::vector<protocol::Command>&
   log_.append(command, scene_.hash());
   // A new mesh, or an undo that brought back another edge length, needs a new picking
   // grid (an undone drag is in the change journal like any edit).
-  if (rebuilds || (undoes && scene_.mesh().params().edge_length != edge_before)) {
+  if (rebuilds || (undoes && (scene_.mesh().params().edge_length != edge_before ||
+                              !scene_.objects().is_default()))) {
     grid_ = mesh::SpatialGrid(mesh::SpatialGrid::cell_size_for(scene_.mesh().params().edge_length));
     grid_cursor_ = mesh::ChangeCursor{};
     face_grid_ = mesh::FaceGrid(grid_.cell_size());
@@ -226,22 +234,38 @@ std::vector<protocol::Command> MasterCore::on_input(const InputFrame& raw) {
     have_previous_ = true;
     return out;
   }
-  update_cursor(frame);
+  // Everything that acts on the mesh sees the hand in the active object's own frame; the
+  // tools on the shelves and the grab see the room.
+  const ObjectFrame object = active_frame();
+  update_cursor(object.to_local(frame));
+  pointing_world_ = picking_direction(frame);
+  if (!object.is_identity()) {
+    const DVec3 shown = object.to_world({shown_cursor_[0], shown_cursor_[1], shown_cursor_[2]});
+    shown_cursor_ = to_vec3(shown);
+  }
   handle_tools(frame, out);
-  handle_cursor_size(frame, out);
-  handle_modelling(frame, dt_s, out);
+  if (object_mode_) {
+    handle_objects(frame, out);
+  } else {
+    handle_cursor_size(frame, out);
+    handle_modelling(active_frame().to_local(frame), dt_s, out);
+  }
   previous_ = frame;
   have_previous_ = true;
   return out;
+}
+
+DVec3 MasterCore::picking_direction(const InputFrame& frame) const {
+  return options_.cursor_mode == CursorMode::eye_line
+             ? normalized(sub(frame.joystick.position, frame.glasses.position))
+             : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
 }
 
 void MasterCore::update_cursor(const InputFrame& frame) {
   const mesh::Mesh& m = scene_.mesh();
   grid_.update(m, grid_cursor_);
   const DVec3 hand = frame.joystick.position;
-  const DVec3 dir = options_.cursor_mode == CursorMode::eye_line
-                        ? normalized(sub(hand, frame.glasses.position))
-                        : normalized(rotate(frame.joystick.rotation, DVec3{0.0, 0.0, -1.0}));
+  const DVec3 dir = picking_direction(frame);
   pointing_ = dir;
   picked_ = protocol::kNoVertex;
   cursor_ = to_vec3(hand);
@@ -319,23 +343,30 @@ void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Com
 // Look-and-point: the tool the wand's picking ray (the cursor's line) meets first,
 // unless the mesh's surface is in front of it on that ray.
 std::optional<room::ToolId> MasterCore::tool_pointed(const InputFrame& frame) {
-  const std::optional<PointedTool> t = tool_pointed_at(frame.joystick.position, pointing_);
+  const std::optional<PointedTool> t = tool_pointed_at(frame.joystick.position, pointing_world_);
   if (!t) return std::nullopt;
   const mesh::Mesh& m = scene_.mesh();
   face_grid_.update(m, face_cursor_);
-  const DVec3& o = frame.joystick.position;
+  const ObjectFrame object = active_frame();  // the mesh is in its own frame
+  const DVec3 o = object.to_local(frame.joystick.position);
+  const double range = t->distance_m / object.scale;
   const mesh::RayHit hit = face_grid_.raycast(
       m, glm::vec3(static_cast<float>(o[0]), static_cast<float>(o[1]), static_cast<float>(o[2])),
       glm::vec3(static_cast<float>(pointing_[0]), static_cast<float>(pointing_[1]),
                 static_cast<float>(pointing_[2])),
-      t->distance_m);
-  if (hit.face.is_valid() && hit.t < t->distance_m) return std::nullopt;
+      range);
+  if (hit.face.is_valid() && hit.t < range) return std::nullopt;
   return t->id;
 }
 
 void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& out) {
   const auto raw = static_cast<std::uint32_t>(id);
   auto select = [&] { emit(protocol::ToolSelect{.tool_id = raw}, out); };
+  // Every tool but the object tools (and the cursor size) leaves the grab tool.
+  if (id != room::ToolId::grab_object && id != room::ToolId::duplicate_object &&
+      id != room::ToolId::delete_object && id != room::ToolId::cursor_bigger &&
+      id != room::ToolId::cursor_smaller && id != room::ToolId::undo && id != room::ToolId::redo)
+    object_mode_ = false;
   auto mode = [&](EditMode m, const char* text) {
     emit(protocol::SetEditMode{.mode = m}, out);
     select();
@@ -395,6 +426,28 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::redo:
       select();
       return emit(protocol::Redo{}, out);
+    case room::ToolId::grab_object:
+      if (!options_.scene_mode) return;
+      object_mode_ = true;
+      grabbing_ = false;
+      select();
+      return message("Grab: point at an object, hold the trigger to move it", kToolMessageMs,
+                     out);
+    case room::ToolId::duplicate_object: {
+      if (!options_.scene_mode) return;
+      protocol::Transform t = scene_.objects().active_transform;
+      t.position[0] += kDuplicateOffsetM;  // beside the original, to the right
+      select();
+      object_command(protocol::ObjectOp::duplicate, scene_.objects().active_id, t,
+                     protocol::kNoVertex, out);
+      return message("Duplicated", kToolMessageMs, out);
+    }
+    case room::ToolId::delete_object:
+      if (!options_.scene_mode) return;
+      select();
+      object_command(protocol::ObjectOp::remove, scene_.objects().active_id, {},
+                     protocol::kNoVertex, out);
+      return message("Object deleted", kToolMessageMs, out);
     case room::ToolId::count:
       return;
     default:
@@ -405,6 +458,9 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     if (slot >= saves_.size())
       return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
     const SavedMesh& s = saves_[slot];
+    // An imported mesh is centred on its own origin: in scene mode its object stands
+    // within reach, beside where new blobs appear.
+    new_object_for_tool(out, kLoadPlace);
     emit(protocol::LoadMesh{.format = s.format, .name = s.name, .bytes = s.bytes}, out);
     select();
     return message("Loaded " + s.name, kToolMessageMs, out);
@@ -449,7 +505,10 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
                 static_cast<float>(frame.joystick.rotation[1]),
                 static_cast<float>(frame.joystick.rotation[2]),
                 static_cast<float>(frame.joystick.rotation[3])};
-  a.radius = scene_.state().cursor_radius_m;
+  // The cursor's radius in the active object's frame (a scaled object is edited at the
+  // size the user sees).
+  const float scale = scene_.objects().active_transform.scale;
+  a.radius = scale == 1.0f ? scene_.state().cursor_radius_m : scene_.state().cursor_radius_m / scale;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
   a.color = scene_.state().color;
@@ -511,7 +570,8 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
   if (outward || inward) {
     Action a = make_action(outward ? kButtonPullOut : kButtonPushIn, frame);
     a.sculpt = outward ? protocol::SculptDirection::outward : protocol::SculptDirection::inward;
-    a.strength = static_cast<float>(options_.sculpt_rate_m_per_s * dt_s);
+    a.strength = static_cast<float>(options_.sculpt_rate_m_per_s * dt_s /
+                                    scene_.objects().active_transform.scale);
     a.phase = sculpt_press_started_ ? DragPhase::move : DragPhase::begin;
     sculpt_press_started_ = true;
     emit(a, out);
@@ -530,6 +590,7 @@ void MasterCore::create(ModellerKind kind, protocol::BlobShape shape,
     c.centre = kBlobCentre;
     c.size_m = 0.3f;
   }
+  new_object_for_tool(out);
   emit(std::move(c), out);
   // A landscape's cursor covers more than one vertex (landscape_min_radius).
   if (options_.landscape_cover_min && kind == ModellerKind::landscape &&
@@ -550,6 +611,133 @@ void MasterCore::message(std::string text, std::uint32_t duration_ms,
       protocol::InfoMessage{
           .text = std::move(text), .color = {1, 1, 1, 1}, .duration_ms = duration_ms},
       out);
+}
+
+}  // namespace imc::master
+
+namespace imc::master {
+
+// ---- scene mode -------------------------------------------------------------------------
+
+void MasterCore::object_command(protocol::ObjectOp op, std::uint32_t id,
+                                const protocol::Transform& t, std::uint32_t vertex,
+                                std::vector<protocol::Command>& out) {
+  protocol::ObjectCommand c{.op = op, .object_id = id, .transform = t, .vertex_id = vertex};
+  const mesh::Mesh* m = id == scene_.objects().active_id ? &scene_.mesh() : nullptr;
+  if (m == nullptr) {
+    if (const replica::SceneObject* o = scene_.objects().find(id)) m = &o->mesh;
+  }
+  if (vertex != protocol::kNoVertex && m != nullptr && m->is_live(mesh::VertexId(vertex))) {
+    const glm::vec3 p = m->position(mesh::VertexId(vertex));
+    c.vertex_position = {p.x, p.y, p.z};
+    c.vertex_degree = m->degree(mesh::VertexId(vertex));
+  } else {
+    c.vertex_id = protocol::kNoVertex;
+  }
+  emit(std::move(c), out);
+}
+
+void MasterCore::new_object_for_tool(std::vector<protocol::Command>& out,
+                                     const protocol::Transform& place) {
+  if (!options_.scene_mode) return;
+  if (scene_.mesh().face_count() == 0 && scene_.state().pipes.set.pipes.empty()) {
+    if (!(scene_.objects().active_transform == place))  // the empty object, moved there
+      object_command(protocol::ObjectOp::grab, scene_.objects().active_id, place,
+                     protocol::kNoVertex, out);
+    return;
+  }
+  object_command(protocol::ObjectOp::add, scene_.objects().next_id, place, protocol::kNoVertex,
+                 out);
+}
+
+std::optional<MasterCore::ObjectHit> MasterCore::object_pointed(const InputFrame& frame) {
+  const DVec3& o = frame.joystick.position;
+  std::optional<ObjectHit> best;
+  double best_t = 0.0;
+  auto consider = [&](std::uint32_t id, const protocol::Transform& t, const mesh::Mesh& m,
+                      bool active) {
+    const ObjectFrame f = ObjectFrame::of(t);
+    const DVec3 lo = f.to_local(o);
+    const DVec3 ld = f.direction_to_local(pointing_world_);
+    const glm::vec3 origin(static_cast<float>(lo[0]), static_cast<float>(lo[1]),
+                           static_cast<float>(lo[2]));
+    const glm::vec3 dir(static_cast<float>(ld[0]), static_cast<float>(ld[1]),
+                        static_cast<float>(ld[2]));
+    const double range = kObjectReachM / f.scale;
+    mesh::RayHit hit;
+    if (active) {
+      face_grid_.update(m, face_cursor_);
+      hit = face_grid_.raycast(m, origin, dir, range);
+    } else {
+      hit = mesh::raycast(m, origin, dir, range);  // O(faces), on a press only
+    }
+    if (!hit.face.is_valid()) return;
+    const double t_world = hit.t * f.scale;
+    if (best && !(t_world < best_t)) return;  // ties: the lower id, met first
+    ObjectHit h{id, protocol::kNoVertex};
+    float nearest = 0.0f;
+    for (mesh::VertexId v : m.face_vertices(hit.face)) {
+      const glm::vec3 d = m.position(v) - hit.position;
+      const float d2 = d.x * d.x + d.y * d.y + d.z * d.z;
+      if (h.vertex == protocol::kNoVertex || d2 < nearest) {
+        h.vertex = v.idx;
+        nearest = d2;
+      }
+    }
+    best = h;
+    best_t = t_world;
+  };
+  // In id order, so equal distances go to the lower id whichever is active.
+  const replica::ObjectTable& table = scene_.objects();
+  bool active_done = false;
+  for (const replica::SceneObject& p : table.parked) {
+    if (!active_done && table.active_id < p.id) {
+      consider(table.active_id, table.active_transform, scene_.mesh(), true);
+      active_done = true;
+    }
+    consider(p.id, p.transform, p.mesh, false);
+  }
+  if (!active_done) consider(table.active_id, table.active_transform, scene_.mesh(), true);
+  return best;
+}
+
+void MasterCore::handle_objects(const InputFrame& frame, std::vector<protocol::Command>& out) {
+  const bool trigger = frame.buttons.trigger_pressed() && !trigger_on_tool_;
+  const replica::ObjectTable& table = scene_.objects();
+  if (trigger && !grabbing_) {
+    const bool was = have_previous_ && previous_.buttons.trigger_pressed();
+    if (was) return;  // a press that began elsewhere
+    const std::optional<ObjectHit> hit = object_pointed(frame);
+    if (!hit) return message("No object there", kToolMessageMs, out);
+    if (hit->id != table.active_id)
+      object_command(protocol::ObjectOp::select, hit->id, {}, hit->vertex, out);
+    grabbing_ = true;
+    grab_moves_ = 0;
+    grab_object_ = ObjectFrame::of(scene_.objects().active_transform);
+    grab_wand_ = frame.joystick;
+    return;
+  }
+  if (trigger && grabbing_) {
+    const protocol::Transform t = grabbed(grab_object_, grab_wand_, frame.joystick).transform();
+    if (t == table.active_transform) return;
+    object_command(grab_moves_ == 0 ? protocol::ObjectOp::grab : protocol::ObjectOp::transform,
+                   table.active_id, t, protocol::kNoVertex, out);
+    ++grab_moves_;
+    return;
+  }
+  grabbing_ = false;
+  // The cursor buttons scale the active object (each press its own edit).
+  const Buttons& b = frame.buttons;
+  const Buttons p = have_previous_ ? previous_.buttons : Buttons{};
+  const bool up = pressed(b.cursor_up, p.cursor_up), down = pressed(b.cursor_down, p.cursor_down);
+  if (up == down) return;
+  protocol::Transform t = table.active_transform;
+  const double step = up ? options_.radius_step : 1.0 / options_.radius_step;
+  t.scale = static_cast<float>(std::clamp(static_cast<double>(t.scale) * step,
+                                          static_cast<double>(replica::kMinObjectScale),
+                                          static_cast<double>(replica::kMaxObjectScale)));
+  if (t.scale == table.active_transform.scale) return;
+  object_command(protocol::ObjectOp::grab, table.active_id, t, protocol::kNoVertex, out);
 }
 
 }  // namespace imc::master

@@ -14,6 +14,7 @@
 
 #include "base/error.h"
 #include "master/input_frame.h"
+#include "master/object_frame.h"
 #include "master/pose_filter.h"
 #include "master/tool_selection.h"
 #include "mesh/picking.h"
@@ -59,6 +60,11 @@ struct MasterOptions {
   // §4.1.2: a radius under the collapse length selects single vertices). Off here (old
   // captures); imc-master turns it on and records it.
   bool landscape_cover_min = false;
+  // Scene mode (docs/architecture.md §5 "Scene objects"): a modeller or load tool starts
+  // a new object when the active one has a mesh, instead of replacing it, and the grab,
+  // duplicate and delete tools work on objects. Off here (old captures); imc-master
+  // turns it on ([modeller] scene_mode) and records it (capture version 5).
+  bool scene_mode = false;
   // What the master shows on the info screen at start (a fixed message when the
   // program still waits for the user to pick a joystick).
   std::string welcome_text = "Welcome to IMC";
@@ -139,8 +145,9 @@ class MasterCore {
   [[nodiscard]] protocol::Bytes snapshot() const;
 
   // View-only values for the sync buffer and the GUI.
-  // Where the cursor is shown: the surface point with surface_cursor, else the picked
-  // vertex (or the hand). ACTIONs carry the picked vertex's position either way.
+  // Where the cursor is shown (room frame): the surface point with surface_cursor, else
+  // the picked vertex (or the hand). ACTIONs carry the picked vertex's position (in the
+  // active object's frame) either way.
   [[nodiscard]] const protocol::Vec3& cursor_position() const { return shown_cursor_; }
   [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
   [[nodiscard]] std::optional<room::ToolId> highlighted_tool() const { return highlighted_; }
@@ -148,12 +155,30 @@ class MasterCore {
  private:
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
   void update_cursor(const InputFrame& frame);
+  [[nodiscard]] DVec3 picking_direction(const InputFrame& frame) const;
   void place_shown_cursor(const mesh::Spotlight& s);
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] std::optional<room::ToolId> tool_pointed(const InputFrame& frame);
   void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
+  // Scene mode: the grab tool's trigger (pick the object the ray meets, make it active,
+  // move it with the wand) and its cursor buttons (scale the active object).
+  void handle_objects(const InputFrame& frame, std::vector<protocol::Command>& out);
+  struct ObjectHit {
+    std::uint32_t id = 0;
+    std::uint32_t vertex = protocol::kNoVertex;  // the hit face's corner nearest the hit
+  };
+  [[nodiscard]] std::optional<ObjectHit> object_pointed(const InputFrame& frame);
+  // A modeller or load tool in scene mode: OBJECT add first when the active object has
+  // a mesh (or pipes), so what the tool builds is a new object.
+  void new_object_for_tool(std::vector<protocol::Command>& out,
+                           const protocol::Transform& place = {});
+  void object_command(protocol::ObjectOp op, std::uint32_t id, const protocol::Transform& t,
+                      std::uint32_t vertex, std::vector<protocol::Command>& out);
+  [[nodiscard]] ObjectFrame active_frame() const {
+    return ObjectFrame::of(scene_.objects().active_transform);
+  }
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
   void create(protocol::ModellerKind kind, protocol::BlobShape shape,
               std::vector<protocol::Command>& out);
@@ -182,7 +207,14 @@ class MasterCore {
   InputFrame previous_;
   protocol::Vec3 cursor_{};
   protocol::Vec3 shown_cursor_{};
-  DVec3 pointing_{0.0, 0.0, -1.0};  // the picking ray's unit direction (update_cursor)
+  DVec3 pointing_{0.0, 0.0, -1.0};  // the picking ray's unit direction (update_cursor), local
+  DVec3 pointing_world_{0.0, 0.0, -1.0};  // the same in the room frame
+  // Scene mode, input side: the grab tool is on; a grab in progress, from where.
+  bool object_mode_ = false;
+  bool grabbing_ = false;
+  int grab_moves_ = 0;
+  ObjectFrame grab_object_;
+  Pose grab_wand_;
   PoseFilter filter_;
   mesh::FaceGrid face_grid_;
   mesh::ChangeCursor face_cursor_;

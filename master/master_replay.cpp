@@ -16,6 +16,7 @@ MasterOptions master_options_for(const record::CaptureInfo& info) {
   o.surface_cursor = info.surface_cursor;
   o.tool_selection = info.tool_selection == 1 ? ToolSelection::point : ToolSelection::touch;
   o.landscape_cover_min = info.landscape_cover_min;
+  o.scene_mode = info.scene_mode;
   o.cursor_mode = info.cursor_mode == 1 ? CursorMode::joystick_rotation : CursorMode::eye_line;
   return o;
 }
@@ -30,6 +31,7 @@ void record_input_settings(const MasterOptions& o, record::CaptureInfo& info) {
   info.tool_selection = o.tool_selection == ToolSelection::point ? 1 : 0;
   info.cursor_mode = o.cursor_mode == CursorMode::joystick_rotation ? 1 : 0;
   info.landscape_cover_min = o.landscape_cover_min;
+  info.scene_mode = o.scene_mode;
 }
 
 MasterReplay::MasterReplay(const record::CaptureInfo& info)
@@ -138,6 +140,7 @@ base::Result<MasterRun> run_master(const record::Capture& capture) {
   run.log.assign(entries.begin(), entries.end());
   run.malformed_replies = m.malformed_replies();
   run.final_hash = m.core().scene().content_hash();
+  run.scene = m.core().scene();
   return run;
 }
 

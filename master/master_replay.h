@@ -64,6 +64,7 @@ struct MasterRun {
   std::vector<record::LogEntry> log;
   std::uint64_t malformed_replies = 0;
   std::uint64_t final_hash = 0;  // the Scene's content hash (the `final` line, no history)
+  replica::Scene scene;          // the master's final Scene
 };
 [[nodiscard]] base::Result<MasterRun> run_master(const record::Capture& capture);
 

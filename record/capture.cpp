@@ -163,6 +163,7 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.u8("tool_selection", info.tool_selection);
   w.u8("cursor_mode", info.cursor_mode);
   w.boolean("landscape_cover_min", info.landscape_cover_min);
+  w.boolean("scene_mode", info.scene_mode);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -262,6 +263,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       if (chunks.file_version() >= 2) r.string("start_utc", info.start_utc);
       if (chunks.file_version() >= 3) r.boolean("await_button", info.await_button);
       if (chunks.file_version() >= 4) read_input_settings(r, info);
+      if (chunks.file_version() >= 5) r.boolean("scene_mode", info.scene_mode);
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;

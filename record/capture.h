@@ -22,8 +22,9 @@ inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // Version 2 added CaptureInfo::start_utc; version 3 CaptureInfo::await_button and the
 // operator events (kinds 4 and 5); version 4 the master's input settings ([input],
 // [tools] selection, [joystick] cursor_mode; docs/controls.md). Versions 1 to 3 still read
-// (start_utc empty, await_button false, no operator events, no input filter, touch selection).
-inline constexpr std::uint32_t kCaptureVersion = 4;
+// (start_utc empty, await_button false, no operator events, no input filter, touch selection);
+// version 5 CaptureInfo::scene_mode (older: off).
+inline constexpr std::uint32_t kCaptureVersion = 5;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -53,6 +54,7 @@ struct CaptureInfo {
   std::uint8_t tool_selection = 0;   // 0 touch, 1 point (look-and-point)
   std::uint8_t cursor_mode = 0;      // 0 eye line, 1 joystick rotation ([joystick] cursor_mode)
   bool landscape_cover_min = false;  // MasterOptions::landscape_cover_min
+  bool scene_mode = false;           // MasterOptions::scene_mode (version 5)
   bool operator==(const CaptureInfo&) const = default;
 };
 

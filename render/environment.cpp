@@ -121,6 +121,30 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
       add_box(out, at(c + glm::vec3(0, s * 0.4f, 0), glm::vec3(s * 0.6f, s * 0.2f, s * 0.2f)),
               color);
       break;
+    case ToolModel::grab:
+      add_box(out, at(c - glm::vec3(0, s * 0.2f, 0), glm::vec3(s * 0.7f, s * 0.35f, s * 0.25f)),
+              color);
+      for (int i = -1; i <= 1; ++i) {
+        add_box(out,
+                at(c + glm::vec3(s * 0.24f * float(i), s * 0.22f, 0),
+                   glm::vec3(s * 0.14f, s * 0.5f, s * 0.14f)),
+                color);
+      }
+      break;
+    case ToolModel::duplicate:
+      add_box(out, at(c + glm::vec3(-s * 0.18f, -s * 0.15f, 0), glm::vec3(s * 0.55f)), color);
+      add_box(out, at(c + glm::vec3(s * 0.22f, s * 0.22f, -s * 0.1f), glm::vec3(s * 0.45f)),
+              metal);
+      break;
+    case ToolModel::remove:
+      for (float a : {45.0f, -45.0f}) {
+        add_box(out,
+                glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(a),
+                                       glm::vec3(1, 0, 0)),
+                           glm::vec3(s * 0.2f, s, s * 0.2f)),
+                color);
+      }
+      break;
     case ToolModel::disk:
       add_box(out, at(c, glm::vec3(s, s, s * 0.15f)), color);
       add_box(out,
@@ -166,6 +190,12 @@ glm::vec4 tool_color(ToolModel model) {
       return {0.95f, 0.8f, 0.25f, 1};
     case ToolModel::redo:
       return {0.35f, 0.8f, 0.95f, 1};
+    case ToolModel::grab:
+      return {0.95f, 0.75f, 0.55f, 1};
+    case ToolModel::duplicate:
+      return {0.4f, 0.6f, 0.95f, 1};
+    case ToolModel::remove:
+      return {0.9f, 0.2f, 0.2f, 1};
   }
   return glm::vec4(1.0f);
 }

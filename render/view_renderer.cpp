@@ -133,12 +133,18 @@ void ViewRenderer::set_lighting(GlProgram& p) {
 
 void ViewRenderer::draw_shadow_map(const FrameInput& f) {
   shadow_map_->begin();
-  set_common(*unlit_, f, f.mesh_model);
-  unlit_->set("u_view_proj", ShadowMap::light_view_projection(light_dir_));
-  unlit_->set("u_use_attribute_color", 0);
-  unlit_->set("u_use_texture", 0);
-  unlit_->set("u_color", glm::vec4(1.0f));
-  f.mesh->draw();
+  auto one = [&](const SurfaceBuffers& mesh, const glm::mat4& model) {
+    set_common(*unlit_, f, model);
+    unlit_->set("u_view_proj", ShadowMap::light_view_projection(light_dir_));
+    unlit_->set("u_use_attribute_color", 0);
+    unlit_->set("u_use_texture", 0);
+    unlit_->set("u_color", glm::vec4(1.0f));
+    mesh.draw();
+  };
+  if (f.mesh != nullptr && f.mesh->corners() > 0) one(*f.mesh, f.mesh_model);
+  for (const ObjectDraw& o : f.objects) {
+    if (o.mesh != nullptr && o.mesh->corners() > 0) one(*o.mesh, o.model);
+  }
   shadow_map_->end();
 }
 
@@ -296,14 +302,30 @@ void ViewRenderer::draw(const FrameInput& f) {
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   const bool has_mesh = f.mesh != nullptr && f.mesh->corners() > 0;
+  bool any_mesh = has_mesh;
+  for (const ObjectDraw& o : f.objects) any_mesh = any_mesh || (o.mesh && o.mesh->corners() > 0);
   shadow_on_ =
-      has_mesh && f.options.draw_shadows && f.options.shadow_mapping && f.options.use_shaders;
+      any_mesh && f.options.draw_shadows && f.options.shadow_mapping && f.options.use_shaders;
   if (shadow_on_) draw_shadow_map(f);
   shadow_map_->bind_texture(5);
   if (f.options.draw_environment) draw_environment(f);
   if (has_mesh) {
     if (f.options.draw_shadows && !shadow_on_) draw_shadow(f);
     draw_mesh(f);
+  }
+  for (const ObjectDraw& o : f.objects) {  // scene mode: the other objects, no cursor
+    if (o.mesh == nullptr || o.mesh->corners() == 0) continue;
+    FrameInput g;
+    g.view_projection = f.view_projection;
+    g.eye = f.eye;
+    g.view = f.view;
+    g.view.cursor.visible = false;
+    g.options = f.options;
+    g.options.multi_texture = o.multi_texture;
+    g.mesh = o.mesh;
+    g.mesh_model = o.model;
+    if (f.options.draw_shadows && !shadow_on_) draw_shadow(g);
+    draw_mesh(g);
   }
   if (f.view.cursor.visible && !f.options.use_shaders) draw_cursor_ring(f);
   for (const Overlay& o : f.overlays) {

@@ -32,6 +32,14 @@ struct Overlay {
   bool lit = false;
 };
 
+// Scene mode: an object besides the active one (render/view_state.h's ViewState has the
+// active one's cursor; these draw without it).
+struct ObjectDraw {
+  const SurfaceBuffers* mesh = nullptr;
+  glm::mat4 model{1.0f};
+  bool multi_texture = false;  // a landscape (and the config allows blending)
+};
+
 struct FrameInput {
   ViewProjection view_projection;
   glm::vec3 eye{0.0f};
@@ -39,6 +47,7 @@ struct FrameInput {
   RenderOptions options;
   const SurfaceBuffers* mesh = nullptr;  // may be null
   glm::mat4 mesh_model{1.0f};
+  std::vector<ObjectDraw> objects;  // the scene's other objects
   std::vector<Overlay> overlays;
 };
 

@@ -56,6 +56,9 @@ enum class ToolModel {
   drag,
   undo,  // an arrow bent back to the left
   redo,  // the same, to the right
+  grab,       // scene mode: an open hand (a palm and three fingers)
+  duplicate,  // two cubes, one behind the other
+  remove,     // a cross
 };
 
 // Side, slot and tier as in the shelf table (room/tool_shelf.h), whose tools the

@@ -1,6 +1,9 @@
 #include "replay/file_commands.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -374,6 +377,104 @@ base::Result<std::vector<std::string>> master_chain(const record::Capture& captu
   lines.push_back("final seq=" + std::to_string(seq) +
                   " hash=" + protocol::hex64(run.value().final_hash));
   return lines;
+}
+
+}  // namespace imc::replay
+
+namespace imc::replay {
+namespace {
+
+const char* kind_word(protocol::ModellerKind k) {
+  switch (k) {
+    case protocol::ModellerKind::pipes:
+      return "pipes";
+    case protocol::ModellerKind::landscape:
+      return "landscape";
+    case protocol::ModellerKind::blob:
+      return "blob";
+  }
+  return "blob";
+}
+
+std::size_t distinct_colours(const mesh::Mesh& m) {
+  std::set<std::array<std::uint32_t, 4>> seen;
+  for (std::uint32_t i = 0; i < m.vertex_slots(); ++i) {
+    const mesh::VertexId v(i);
+    if (!m.is_live(v)) continue;
+    const glm::vec4 c = m.color(v);
+    seen.insert({std::bit_cast<std::uint32_t>(c.r), std::bit_cast<std::uint32_t>(c.g),
+                 std::bit_cast<std::uint32_t>(c.b), std::bit_cast<std::uint32_t>(c.a)});
+  }
+  return seen.size();
+}
+
+std::string object_text(std::uint32_t id, bool active, const replica::CreationRecord& c,
+                        const protocol::Transform& t, const mesh::Mesh& m, bool json) {
+  char buf[512];
+  if (json) {
+    std::snprintf(buf, sizeof buf,
+                  "{\"id\":%u,\"active\":%s,\"kind\":\"%s\",\"shape\":%d,\"faces\":%zu,"
+                  "\"vertices\":%zu,\"position\":[%.9g,%.9g,%.9g],\"rotation\":[%.9g,%.9g,%.9g,"
+                  "%.9g],\"scale\":%.9g,\"colours\":%zu}",
+                  id, active ? "true" : "false", kind_word(c.kind), static_cast<int>(c.shape),
+                  static_cast<std::size_t>(m.face_count()),
+                  static_cast<std::size_t>(m.vertex_count()), double(t.position[0]),
+                  double(t.position[1]), double(t.position[2]), double(t.rotation[0]),
+                  double(t.rotation[1]), double(t.rotation[2]), double(t.rotation[3]),
+                  double(t.scale), distinct_colours(m));
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "object %u%s %s shape=%d faces=%zu vertices=%zu at (%.3f, %.3f, %.3f) "
+                  "rotation (%.3f, %.3f, %.3f, %.3f) scale %.3f colours=%zu",
+                  id, active ? " (active)" : "", kind_word(c.kind), static_cast<int>(c.shape),
+                  static_cast<std::size_t>(m.face_count()),
+                  static_cast<std::size_t>(m.vertex_count()), double(t.position[0]),
+                  double(t.position[1]), double(t.position[2]), double(t.rotation[0]),
+                  double(t.rotation[1]), double(t.rotation[2]), double(t.rotation[3]),
+                  double(t.scale), distinct_colours(m));
+  }
+  return buf;
+}
+
+}  // namespace
+
+int scene(const std::string& path, bool json, std::FILE* out) {
+  int status = kExitOk;
+  auto capture = load_capture(path, status);
+  if (!capture) return status;
+  auto run = master::run_master(*capture);
+  if (!run) {
+    log(Level::error, run.error().message());
+    return kExitUsage;
+  }
+  const replica::Scene& s = run->scene;
+  const replica::ObjectTable& t = s.objects();
+  std::vector<std::string> objects;
+  bool active_done = false;
+  auto active = [&] {
+    objects.push_back(object_text(t.active_id, true, s.creation(), t.active_transform, s.mesh(),
+                                  json));
+    active_done = true;
+  };
+  for (const replica::SceneObject& o : t.parked) {
+    if (!active_done && t.active_id < o.id) active();
+    objects.push_back(object_text(o.id, false, o.creation, o.transform, o.mesh, json));
+  }
+  if (!active_done) active();
+  if (json) {
+    std::fprintf(out, "{\"seq\":%llu,\"hash\":\"%s\",\"objects\":[",
+                 static_cast<unsigned long long>(s.last_seq()),
+                 protocol::hex64(s.content_hash()).c_str());
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      std::fprintf(out, "%s%s", i ? "," : "", objects[i].c_str());
+    std::fprintf(out, "]}\n");
+  } else {
+    std::fprintf(out, "final seq=%llu hash=%s, %zu object(s)\n",
+                 static_cast<unsigned long long>(s.last_seq()),
+                 protocol::hex64(s.content_hash()).c_str(), objects.size());
+    for (const std::string& o : objects) std::fprintf(out, "%s\n", o.c_str());
+  }
+  return status;
 }
 
 }  // namespace imc::replay

@@ -39,6 +39,11 @@ int record_script(const RecordOptions& o, std::FILE* out);
 
 int info(const std::string& path, bool json, std::FILE* out);
 
+// scene: the master's final Scene after the capture, object by object (scene mode): id,
+// active, kind, shape, faces, vertices, transform, distinct vertex colours; one JSON
+// object with --json.
+int scene(const std::string& path, bool json, std::FILE* out);
+
 struct ChainOptions {
   std::string path;
   bool input = false;  // the input chain of a capture instead of the master's

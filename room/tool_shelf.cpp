@@ -40,6 +40,9 @@ constexpr std::array<ShelfTool, static_cast<std::size_t>(ToolId::count)> kTools 
     at(static_cast<ToolId>(23), "load saved mesh 5", R, 4, 1),
     at(ToolId::undo, "undo", L, 1, 2),
     at(ToolId::redo, "redo", L, 2, 2),
+    at(ToolId::grab_object, "grab object", R, 0, 2),
+    at(ToolId::duplicate_object, "duplicate object", R, 1, 2),
+    at(ToolId::delete_object, "delete object", R, 2, 2),
 }};
 
 }  // namespace

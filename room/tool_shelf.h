@@ -2,7 +2,8 @@
 // Figure 2.11): editing tools on the left shelf (x = -1.35 m), modelling tools on the
 // right (x = +1.35 m), six slots 0.45 m apart from z = -1.05 m on two tiers; palette,
 // reset, pyramid and the five saved meshes on the upper tier; undo and redo on the
-// bottom board (tier 2), below sculpt and paint mode. The master picks a tool
+// bottom board (tier 2), below sculpt and paint mode; the object tools of scene mode on
+// the right shelf's bottom board. The master picks a tool
 // by the distance of the joystick to its position (master/tool_selection.h), render
 // draws each model at its slot and tier on the boards (render/environment.h), the live
 // views mark the selected one (view/live_view.h). Constant data and pure functions;
@@ -53,7 +54,13 @@ enum class ToolId : std::uint32_t {
   load_0 = 19,   // the five most recent saves: load_0 .. load_4
   undo = 24,     // UNDO / REDO of the Scene's undo history
   redo = 25,
-  count = 26,
+  // Scene mode, on the right shelf's bottom board: grab (pick an object by pointing,
+  // move / rotate it with the wand, scale it with the cursor buttons), duplicate and
+  // delete the active object.
+  grab_object = 26,
+  duplicate_object = 27,
+  delete_object = 28,
+  count = 29,
 };
 inline constexpr std::size_t kPaletteSize = 5;
 inline constexpr std::size_t kLoadSlots = 5;

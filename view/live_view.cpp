@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include "render/camera.h"
 #include "render/framebuffer.h"
 #include "render/mesh_thumbnail.h"
@@ -60,6 +63,12 @@ render::ToolModel model_of(room::ToolId id) {
       return M::undo;
     case room::ToolId::redo:
       return M::redo;
+    case room::ToolId::grab_object:
+      return M::grab;
+    case room::ToolId::duplicate_object:
+      return M::duplicate;
+    case room::ToolId::delete_object:
+      return M::remove;
     default:
       break;
   }
@@ -252,7 +261,34 @@ render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const rende
   // The Scene says whether this is a landscape; the config may switch blending off.
   f.options.multi_texture = f.options.multi_texture && options_.multi_texture;
   f.mesh = buffers_.get();
+  f.mesh_model = object_model(scene.objects().active_transform);
+  prepare_objects(scene, f);
   return f;
+}
+
+glm::mat4 object_model(const protocol::Transform& t) {
+  const glm::quat q(t.rotation[0], t.rotation[1], t.rotation[2], t.rotation[3]);
+  return glm::translate(glm::mat4(1.0f), glm::vec3(t.position[0], t.position[1], t.position[2])) *
+         glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), glm::vec3(t.scale));
+}
+
+void SceneDrawer::prepare_objects(const replica::Scene& scene, render::FrameInput& f) {
+  const replica::ObjectTable& table = scene.objects();
+  for (auto it = objects_.begin(); it != objects_.end();) {
+    it = table.find(it->first) != nullptr ? std::next(it) : objects_.erase(it);
+  }
+  for (const replica::SceneObject& o : table.parked) {
+    ObjectSurface& s = objects_[o.id];
+    if (!s.buffers) s.buffers = std::make_unique<render::SurfaceBuffers>();
+    if (s.revision != o.mesh.revision()) {
+      s.surface.reset();
+      (void)s.surface.sync(o.mesh, *s.buffers);
+      s.revision = o.mesh.revision();
+    }
+    f.objects.push_back(render::ObjectDraw{
+        s.buffers.get(), object_model(o.transform),
+        o.creation.kind == protocol::ModellerKind::landscape && options_.multi_texture});
+  }
 }
 
 }  // namespace imc::view

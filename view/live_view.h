@@ -50,6 +50,9 @@ struct DrawStats {
   bool tools_changed = false;
 };
 
+// The model matrix of an object's transform (scene mode): translate * rotate * scale.
+glm::mat4 object_model(const protocol::Transform& t);
+
 class SceneDrawer {
  public:
   // Needs the GL context current. Errors: ViewRenderer::create's.
@@ -83,6 +86,16 @@ class SceneDrawer {
   std::unique_ptr<render::ViewRenderer> renderer_;
   std::unique_ptr<render::SurfaceBuffers> buffers_;
   render::MeshSurface surface_;
+  // Scene mode: the GPU copies of the other objects, by id, refreshed when one's mesh
+  // revision differs from the one uploaded (a parked mesh does not change; one that was
+  // edited while active comes back with a new revision).
+  struct ObjectSurface {
+    render::MeshSurface surface;
+    std::unique_ptr<render::SurfaceBuffers> buffers;
+    std::uint64_t revision = ~std::uint64_t{0};
+  };
+  std::map<std::uint32_t, ObjectSurface> objects_;
+  void prepare_objects(const replica::Scene& scene, render::FrameInput& f);
   view::SceneReader reader_;
   render::RenderOptions options_;
   // The shelf last given to the renderer: (selected, highlighted); empty: never set.

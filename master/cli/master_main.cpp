@@ -73,6 +73,7 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   o.core.tool_selection = recorded.tool_selection;
   o.core.cursor_mode = recorded.cursor_mode;
   o.core.landscape_cover_min = recorded.landscape_cover_min;
+  o.core.scene_mode = recorded.scene_mode;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");

@@ -197,6 +197,7 @@ int record_script_with_config(RecordFlags f, const std::string& config_path) {
   info.surface_cursor = config->input.surface_cursor;
   info.cursor_mode = config->joystick_cursor_rotation ? 1 : 0;
   info.landscape_cover_min = true;  // as imc-master records new sessions
+  info.scene_mode = config->scene_mode;
   info.tool_selection = config->tool_selection == imc::config::ToolSelectionMode::point ? 1 : 0;
   info.session_name = f.name;
   if (f.dtrack) f.options.dtrack = dtrack_stream(config->dtrack, f.faults);
@@ -245,6 +246,12 @@ int main(int argc, char** argv) {
   auto* info_cmd = app.add_subcommand("info", "describe a capture or command log");
   info_cmd->add_option("file", info_path, "capture or command log")->required();
   info_cmd->add_flag("--json", info_json, "one JSON object");
+  std::string scene_path;
+  bool scene_json = false;
+  auto* scene_cmd = app.add_subcommand(
+      "scene", "the master's final Scene after a capture: its objects (kind, faces, transform)");
+  scene_cmd->add_option("capture", scene_path, "capture")->required();
+  scene_cmd->add_flag("--json", scene_json, "one JSON object");
   ChainOptions ch;
   auto* chain_cmd = app.add_subcommand("chain", "print the per-event / per-command hash chain");
   chain_cmd->add_option("file", ch.path, "capture or command log")->required();
@@ -276,7 +283,7 @@ int main(int argc, char** argv) {
   }
   // A capture from the session log on NATS JetStream (nats://HOST:PORT/SESSION).
   for (std::string* path :
-       {&info_path, &ch.path, &ver.capture_path, &run_o.capture_path, &fz.capture_path}) {
+       {&info_path, &scene_path, &ch.path, &ver.capture_path, &run_o.capture_path, &fz.capture_path}) {
     if (auto resolved = imc::replay::cli::resolve_nats_path(*path); !resolved) {
       log(Level::error, resolved.error().message());
       return kExitUsage;
@@ -291,6 +298,7 @@ int main(int argc, char** argv) {
   if (record_cmd->parsed()) return record_script_with_config(rec, config_path);
   if (info_cmd->parsed()) return info(info_path, info_json, stdout);
   if (chain_cmd->parsed()) return chain(ch, stdout);
+  if (scene_cmd->parsed()) return scene(scene_path, scene_json, stdout);
   if (session_cmd->parsed()) return session(session_dir, stdout);
   if (verify_cmd->parsed()) return verify(ver, stdout);
   if (run_cmd->parsed()) return run_command(run_o, proc);

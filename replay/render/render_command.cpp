@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 #include "master/master_core.h"
@@ -318,6 +319,19 @@ base::Status draw_views(imc::render::Offscreen& offscreen, const ReplayedScene& 
   surface.sync(mesh, buffers);
   SceneFrame sf = scene_frame(r);
   sf.frame.mesh = &buffers;
+  // Scene mode: the other objects, each with its transform (as view::SceneDrawer draws).
+  sf.frame.mesh_model = imc::view::object_model(r.scene.objects().active_transform);
+  std::vector<std::unique_ptr<imc::render::SurfaceBuffers>> object_buffers;
+  for (const replica::SceneObject& o : r.scene.objects().parked) {
+    mesh::Mesh m = o.mesh;
+    mesh::compute_normals(m);
+    imc::render::MeshSurface object_surface;
+    object_buffers.push_back(std::make_unique<imc::render::SurfaceBuffers>());
+    object_surface.sync(m, *object_buffers.back());
+    sf.frame.objects.push_back(imc::render::ObjectDraw{
+        object_buffers.back().get(), imc::view::object_model(o.transform),
+        o.creation.kind == protocol::ModellerKind::landscape && r.config.multi_texture});
+  }
   offscreen.renderer().set_tools(sf.tools);
   offscreen.renderer().set_info_screen(sf.info);
   std::vector<std::string> warnings;

@@ -180,10 +180,10 @@ TOML
   version)
     start_master 4
     start_replica 0
-    start_replica 1 --protocol-version 3
+    start_replica 1 --protocol-version 99
     wait_pid "${REPLICA_PID[1]}" 20
     rc=$?
-    [ "$rc" = 3 ] || fail "the replica of protocol version 3 exited with $rc, expected 3 (refused)"
+    [ "$rc" = 3 ] || fail "the replica of protocol version 99 exited with $rc, expected 3 (refused)"
     grep -q 'protocol version' "$WORK/replica1.err" || fail "the refused replica printed no reason"
     grep -q 'handshake refused' "$WORK/master.err" || fail "the master did not log the refusal"
     finish_cluster 0

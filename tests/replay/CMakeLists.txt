@@ -67,6 +67,19 @@ set_tests_properties(replay_run_nine_point PROPERTIES LABELS replay TIMEOUT 300
 add_test(NAME replay_fuzz_point COMMAND imc-replay fuzz --capture ${replay_point_capture} --seeds 20 --inject 0.0003 --json)
 set_tests_properties(replay_fuzz_point PROPERTIES LABELS replay TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+# Scene mode (docs/architecture.md §5 "Scene objects"): the version-5 scene session (five
+# objects built, moved, turned, re-edited, duplicated and deleted), 9/9 identical under
+# jitter, fuzzed.
+set(replay_scene_capture ${PROJECT_SOURCE_DIR}/captures/scene_session.capture)
+add_test(NAME replay_run_nine_scene COMMAND imc-replay run ${replay_scene_capture} --replicas 8 --jitter-seed 5)
+set_tests_properties(replay_run_nine_scene PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz_scene COMMAND imc-replay fuzz --capture ${replay_scene_capture} --seeds 20 --inject 0.0003 --min-injections 20 --json)
+set_tests_properties(replay_fuzz_scene PROPERTIES LABELS replay TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+add_test(NAME replay_scene_objects COMMAND imc-replay scene ${replay_scene_capture} --json)
+set_tests_properties(replay_scene_objects PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "\"id\":0,\"active\":false,\"kind\":\"landscape\".*\"id\":1,\"active\":false,\"kind\":\"blob\",\"shape\":1.*\"id\":2,\"active\":false,\"kind\":\"blob\",\"shape\":2.*\"id\":3,\"active\":false,\"kind\":\"pipes\".*\"id\":5,\"active\":true,\"kind\":\"blob\",\"shape\":6")
 find_program(IMC_PYTHON3 python3)
 if(IMC_PYTHON3 AND IMC_BASH)
   add_test(NAME replay_undo_chain
@@ -99,6 +112,9 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   add_test(NAME e2e_replay_processes_point
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${PROJECT_SOURCE_DIR}/captures/point_select.capture --processes --timeout 200)
+  add_test(NAME e2e_replay_processes_scene
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${replay_scene_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes_dtrack
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_dtrack_capture} --processes --timeout 200)
@@ -107,7 +123,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
                    --expect-hash 0x0123456789abcdef)
   add_test(NAME e2e_replay_processes_replica_refused
            COMMAND ${processes_check} 1 "^failure: replica3 exited with status 3" ${processes_run}
-                   --replica-arg 3:--protocol-version=3)
+                   --replica-arg 3:--protocol-version=99)
   # A replica that stops reading for 10 minutes: the run times out after 12 s, and the
   # stalled replica (deaf to SIGTERM while it sleeps) is killed too. The others must have
   # ended by then: the master waits 3 s for the stalled one to leave after the capture's
