@@ -125,7 +125,7 @@ struct Cluster {
     contents.seq = scene.last_seq();
     contents.state_hash = scene.hash();
     scene.to_bytes_into(contents.raw);
-    Bytes blob = encoder.encode(contents, replica::Scene::section_offsets(contents.raw));
+    Bytes blob = encoder.encode(contents, replica::Scene::snapshot_sections(contents.raw));
     encode_ns = now_ns() - t0;
     return blob;
   }

@@ -224,7 +224,7 @@ void resync(benchmark::State& state, bool cold) {
   }
   SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(),
                             cluster.scene.to_bytes()};
-  const auto blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(contents.raw));
+  const auto blob = encode_snapshot(contents, 1, replica::Scene::snapshot_sections(contents.raw));
   state.counters["faces"] = cluster.scene.mesh().face_count();
   state.counters["p50_ms"] = percentile(ms, 0.5);
   state.counters["max_ms"] = percentile(ms, 1.0);

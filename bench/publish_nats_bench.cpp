@@ -85,7 +85,7 @@ void BM_DragToFollower(benchmark::State& state) {
     s.seq = scene.last_seq();
     s.state_hash = scene.hash();
     scene.to_bytes_into(s.raw);
-    publisher->keyframe(encode_snapshot(s, 1, replica::Scene::section_offsets(s.raw)),
+    publisher->keyframe(encode_snapshot(s, 1, replica::Scene::snapshot_sections(s.raw)),
                         scene.last_seq());
   }
   std::atomic<std::uint64_t> applied_seq{0};
@@ -165,7 +165,7 @@ void BM_LateJoin(benchmark::State& state) {
     s.seq = scene.last_seq();
     s.state_hash = scene.hash();
     scene.to_bytes_into(s.raw);
-    const Bytes blob = encode_snapshot(s, 1, replica::Scene::section_offsets(s.raw));
+    const Bytes blob = encode_snapshot(s, 1, replica::Scene::snapshot_sections(s.raw));
     blob_bytes = blob.size();
     publisher->keyframe(blob, scene.last_seq());
   }

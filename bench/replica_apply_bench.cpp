@@ -79,7 +79,7 @@ SnapshotContents contents_of(const replica::Scene& s) {
 
 Bytes blob_of(const replica::Scene& s) {
   const SnapshotContents c = contents_of(s);
-  return encode_snapshot(c, 1, replica::Scene::section_offsets(c.raw));
+  return encode_snapshot(c, 1, replica::Scene::snapshot_sections(c.raw));
 }
 
 // Cold encode: canonical bytes + every segment deflated (the first snapshot of a session).
@@ -91,7 +91,7 @@ void BM_SnapshotEncode(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     const SnapshotContents c = contents_of(s);
     to_bytes_ms += ms_since(t0);
-    const Bytes blob = encode_snapshot(c, 1, replica::Scene::section_offsets(c.raw));
+    const Bytes blob = encode_snapshot(c, 1, replica::Scene::snapshot_sections(c.raw));
     bytes = blob.size();
     raw = c.raw.size();
     benchmark::DoNotOptimize(blob.data());
@@ -111,7 +111,7 @@ void BM_SnapshotEncodeWarm(benchmark::State& state) {
   replica::Scene s = sphere(state.range(0));
   SnapshotEncoder encoder;
   const SnapshotContents first = contents_of(s);
-  (void)encoder.encode(first, replica::Scene::section_offsets(first.raw));
+  (void)encoder.encode(first, replica::Scene::snapshot_sections(first.raw));
   const float radius = 0.08f;
   (void)stamp(s, Action{.button = 1, .radius = radius, .vertex_id = 0, .phase = DragPhase::begin});
   std::uint64_t step = 0, encoded = 0, reused = 0;
@@ -126,7 +126,7 @@ void BM_SnapshotEncodeWarm(benchmark::State& state) {
                           .drag_displacement = {0, d, d}});
     state.ResumeTiming();
     const SnapshotContents c = contents_of(s);
-    const Bytes blob = encoder.encode(c, replica::Scene::section_offsets(c.raw));
+    const Bytes blob = encoder.encode(c, replica::Scene::snapshot_sections(c.raw));
     encoded += encoder.last_stats().segments_encoded;
     reused += encoder.last_stats().segments_reused;
     benchmark::DoNotOptimize(blob.data());

@@ -150,7 +150,7 @@ void BM_SnapshotHistory(benchmark::State& state) {
   replica::Scene spare;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
-    blob = encode_snapshot(contents, 1, replica::Scene::section_offsets(raw));
+    blob = encode_snapshot(contents, 1, replica::Scene::snapshot_sections(raw));
     encode_ms.push_back(us_since(t0) / 1000.0);
     t0 = std::chrono::steady_clock::now();
     const base::Status decoded = decode_snapshot_into(blob, Limits{}, buffer);

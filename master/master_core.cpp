@@ -200,7 +200,7 @@ protocol::Bytes MasterCore::snapshot() const {
   snapshot_raw_.state_hash = scene_.hash();
   scene_.to_bytes_into(snapshot_raw_.raw);
   return snapshot_encoder_.encode(snapshot_raw_,
-                                  replica::Scene::section_offsets(snapshot_raw_.raw));
+                                  replica::Scene::snapshot_sections(snapshot_raw_.raw));
 }
 
 std::vector<protocol::Command> MasterCore::on_input(const InputFrame& raw) {

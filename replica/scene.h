@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "mesh/mesh.h"
 #include "protocol/command.h"
+#include "protocol/snapshot_columns.h"
 #include "replica/scene_state.h"
 #include "replica/undo_history.h"
 #include "replica/validation.h"
@@ -83,6 +84,12 @@ class Scene {
   // so a section that grows does not shift the segments of the next. Best effort on
   // malformed bytes (fewer cuts); never reads out of range.
   [[nodiscard]] static std::vector<std::size_t> section_offsets(
+      std::span<const std::uint8_t> canonical);
+  // The same sections with the mesh records' layouts (vertex, half-edge and face
+  // fields, the free lists' ids), so the snapshot splits them into columns before
+  // deflate (protocol/snapshot_columns.h, docs/wire/snapshot.md version 3). What the
+  // master's snapshots are encoded with.
+  [[nodiscard]] static std::vector<protocol::SnapshotSection> snapshot_sections(
       std::span<const std::uint8_t> canonical);
   // Snapshot restore. Any malformed input gives an error naming the offset and field;
   // never a crash or a half-built Scene. The mesh's hash chunks are taken from the

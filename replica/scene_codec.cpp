@@ -280,8 +280,17 @@ void Scene::to_bytes_into(std::vector<std::uint8_t>& out) const {
     out[kSceneHeaderBytes + i] = static_cast<std::uint8_t>(len >> (8 * i));
 }
 
-std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
-  std::vector<std::size_t> cuts;
+namespace {
+
+// What a section of the canonical bytes holds (the snapshot's record layouts).
+enum class SectionKind : std::uint8_t { other, vertices, halfedges, faces, free_lists };
+struct TaggedCut {
+  std::size_t at;
+  SectionKind kind;
+};
+
+std::vector<TaggedCut> tagged_sections(std::span<const std::uint8_t> b) {
+  std::vector<TaggedCut> cuts;
   if (b.size() < kSceneHeaderBytes) return cuts;
   const bool v2 =
       protocol::load_u32(b.data() + 4) == kSceneFormatVersion && b.size() >= kSceneHeaderBytesV2;
@@ -290,24 +299,93 @@ std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b)
   const std::uint64_t mesh_at = (v2 ? kSceneHeaderBytesV2 : kSceneHeaderBytes) +
                                 std::uint64_t{protocol::load_u32(b.data() + 20)} +
                                 protocol::load_u32(b.data() + 24);
-  cuts.push_back(static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, end)));
+  cuts.push_back(
+      {static_cast<std::size_t>(std::min<std::uint64_t>(mesh_at, end)), SectionKind::other});
   if (mesh_at + mesh::kHeaderBytes <= end) {
     const std::uint8_t* h = b.data() + mesh_at;
     const std::uint64_t sizes[3] = {mesh::kVertexBytes, mesh::kHalfEdgeBytes, mesh::kFaceBytes};
+    const SectionKind kinds[4] = {SectionKind::vertices, SectionKind::halfedges, SectionKind::faces,
+                                  SectionKind::free_lists};
     std::uint64_t at = mesh_at + mesh::kHeaderBytes;
-    cuts.push_back(static_cast<std::size_t>(at));
+    cuts.push_back({static_cast<std::size_t>(at), kinds[0]});
     for (int s = 0; s < 3; ++s) {
       at += sizes[s] * protocol::load_u32(h + 32 + 4 * s);
       if (at >= end) break;
-      cuts.push_back(static_cast<std::size_t>(at));
+      cuts.push_back({static_cast<std::size_t>(at), kinds[s + 1]});
     }
   }
   if (v2 && history_len > 0 && end < b.size()) {  // the history and each of its edits
-    cuts.push_back(static_cast<std::size_t>(end));
+    cuts.push_back({static_cast<std::size_t>(end), SectionKind::other});
     const std::size_t base = static_cast<std::size_t>(end);
-    for (std::size_t o : UndoHistory::entry_offsets(b.subspan(base))) cuts.push_back(base + o);
+    for (std::size_t o : UndoHistory::entry_offsets(b.subspan(base)))
+      cuts.push_back({base + o, SectionKind::other});
   }
   return cuts;
+}
+
+}  // namespace
+
+std::vector<std::size_t> Scene::section_offsets(std::span<const std::uint8_t> b) {
+  std::vector<std::size_t> out;
+  for (const TaggedCut& c : tagged_sections(b)) out.push_back(c.at);
+  return out;
+}
+
+namespace {
+
+using protocol::ColumnOp;
+using protocol::SnapshotColumn;
+
+// The mesh records' fields (docs/mesh_format.md) as snapshot columns: ids that follow
+// their slot (next, prev, mate: a face's half-edges are neighbours) against the index,
+// ids that count up with the record (origin, face, outgoing half-edge, free lists) and
+// the floats (their sign/exponent bytes repeat, neighbours are close) against the
+// previous record. Chosen by size on the benchmark sphere (bench/replica_apply_bench.cpp
+// BM_SnapshotEncode): 6.4 B/face; positions plain 6.9, XOR 6.9; origin plain 9.3.
+std::vector<SnapshotColumn> vertex_columns() {
+  const SnapshotColumn pos{4, ColumnOp::delta};
+  const SnapshotColumn attr{4, ColumnOp::delta};
+  return {pos,
+          pos,
+          pos,
+          attr,
+          attr,
+          attr,
+          attr,
+          attr,
+          attr,
+          {4, ColumnOp::delta},
+          {1, ColumnOp::plain}};
+}
+std::vector<SnapshotColumn> halfedge_columns() {
+  return {{4, ColumnOp::delta},       {4, ColumnOp::delta_index}, {4, ColumnOp::delta_index},
+          {4, ColumnOp::delta_index}, {4, ColumnOp::delta},       {1, ColumnOp::plain}};
+}
+
+}  // namespace
+
+std::vector<protocol::SnapshotSection> Scene::snapshot_sections(std::span<const std::uint8_t> b) {
+  std::vector<protocol::SnapshotSection> out;
+  for (const TaggedCut& c : tagged_sections(b)) {
+    out.push_back({c.at, {}});
+    switch (c.kind) {
+      case SectionKind::other:
+        break;
+      case SectionKind::vertices:
+        out.back().columns = vertex_columns();
+        break;
+      case SectionKind::halfedges:
+        out.back().columns = halfedge_columns();
+        break;
+      case SectionKind::faces:
+        out.back().columns = {{4, ColumnOp::delta}, {1, ColumnOp::plain}};
+        break;
+      case SectionKind::free_lists:
+        out.back().columns = {{4, ColumnOp::delta}};
+        break;
+    }
+  }
+  return out;
 }
 
 base::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes) {

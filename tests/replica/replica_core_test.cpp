@@ -16,8 +16,9 @@ namespace {
 
 using namespace protocol;
 
-Bytes snapshot_of(const Scene& s) {
-  return encode_snapshot(SnapshotContents{s.last_seq(), s.hash(), s.to_bytes()});
+Bytes snapshot_of(const Scene& s) {  // as the master encodes it: mesh records as columns
+  const SnapshotContents c{s.last_seq(), s.hash(), s.to_bytes()};
+  return encode_snapshot(c, 1, Scene::snapshot_sections(c.raw));
 }
 
 struct Session {

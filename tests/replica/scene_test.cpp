@@ -10,6 +10,7 @@
 #include "mesh/state_hash.h"
 #include "mesh/validate.h"
 #include "protocol/bytes.h"
+#include "protocol/snapshot_blob.h"
 #include "tests/replica/scene_fixture.h"
 
 namespace imc::replica {
@@ -420,4 +421,62 @@ TEST_CASE(
 }
 
 }  // namespace
+}  // namespace imc::replica
+
+namespace imc::replica {
+namespace {
+
+using namespace protocol;
+
+std::size_t column_segments(const Bytes& blob) {
+  const std::uint32_t n = load_u32(blob.data() + 40);
+  std::size_t k = 0;
+  for (std::uint32_t i = 0; i < n; ++i) k += blob[44 + 9 * i + 8] == kSegmentColumns;
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("scene: snapshots split the mesh records into columns and restore bit-exact") {
+  Scene master;
+  const std::vector<Command> commands = testing::scripted_session(master);
+  const auto final_bytes = master.to_bytes();
+  const std::vector<SnapshotSection> sections = Scene::snapshot_sections(final_bytes);
+  const std::vector<std::size_t> cuts = Scene::section_offsets(final_bytes);
+  REQUIRE(sections.size() == cuts.size());
+  for (std::size_t i = 0; i < cuts.size(); ++i) CHECK(sections[i].begin == cuts[i]);
+  CHECK(record_bytes(sections[1].columns) == mesh::kVertexBytes);
+  CHECK(record_bytes(sections[2].columns) == mesh::kHalfEdgeBytes);
+  CHECK(record_bytes(sections[3].columns) == mesh::kFaceBytes);
+  CHECK(sections[0].columns.empty());
+  CHECK(sections.back().columns.empty());  // the last edit of the history
+
+  // Every state of the session (a sphere, drags, sculpting with its clean-up's free
+  // lists, the undo history growing): the restored bytes and hash are the master's.
+  const SnapshotHasher hasher = [](std::span<const std::uint8_t> raw) {
+    return Scene::hash_of_bytes(raw).value();
+  };
+  Scene replica;
+  SnapshotEncoder encoder;  // reuses the segments that did not change, bit-identically
+  std::size_t with_columns = 0;
+  for (const Command& c : commands) {
+    REQUIRE(replica.apply(c).ok());
+    const SnapshotContents contents{replica.last_seq(), replica.hash(), replica.to_bytes()};
+    const auto secs = Scene::snapshot_sections(contents.raw);
+    const Bytes blob = encode_snapshot(contents, 1, secs);
+    CHECK(encoder.encode(contents, secs) == blob);
+    with_columns += column_segments(blob) > 0;
+    const base::Result<SnapshotContents> back = decode_snapshot(blob, Limits{}, hasher);
+    REQUIRE(back.ok());
+    CHECK(back.value().raw == contents.raw);
+    const base::Result<Scene> restored = Scene::from_bytes(back.value().raw);
+    REQUIRE(restored.ok());
+    CHECK(restored.value().hash() == replica.hash());
+    CHECK(restored.value().to_bytes() == contents.raw);
+  }
+  CHECK(with_columns >= commands.size() - 3);  // all but the states before the first mesh
+  const SnapshotContents last{master.last_seq(), master.hash(), final_bytes};
+  CHECK(encode_snapshot(last, 1, sections).size() * 3 < encode_snapshot(last, 1, cuts).size() * 2);
+}
+
 }  // namespace imc::replica
