@@ -10,7 +10,11 @@ namespace imc::protocol {
 
 struct Limits {
   std::uint32_t max_frame_bytes = 16u << 20;         // frame body on the wire
-  std::uint32_t max_decompressed_bytes = 64u << 20;  // any inflate output (frames, snapshots)
+  std::uint32_t max_decompressed_bytes = 64u << 20;  // any inflate output but a snapshot's
+  // A snapshot's raw bytes (the whole Scene: 88.5 bytes per face, so 64 MiB stopped at
+  // about 750k faces; 512 MiB is about 6M faces). Allocated only after the blob's own
+  // sizes vouch for it (at most 1032 x the bytes received).
+  std::uint32_t max_snapshot_raw_bytes = 512u << 20;
   std::uint32_t max_string_bytes = 4096;             // text fields (messages, build ids)
   std::uint32_t max_blob_bytes = 48u << 20;          // inline bytes (mesh files, images)
   std::uint32_t max_list_items = 256;                // list fields (divergence differences)

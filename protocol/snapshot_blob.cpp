@@ -247,9 +247,9 @@ base::Status check_header(std::span<const std::uint8_t> blob, const Limits& limi
   h.raw_size = load_u64(p + 24);
   const std::uint64_t data_size = load_u64(p + 32);
   h.count = load_u32(p + 40);
-  if (h.raw_size > limits.max_decompressed_bytes) {
+  if (h.raw_size > limits.max_snapshot_raw_bytes) {
     return blob_error(ErrorKind::over_limit, 24, "raw size",
-                      std::to_string(limits.max_decompressed_bytes), std::to_string(h.raw_size));
+                      std::to_string(limits.max_snapshot_raw_bytes), std::to_string(h.raw_size));
   }
   const std::uint64_t data_present = blob.size() - kSnapshotHeaderBytes;
   if (data_size != data_present) {

@@ -102,7 +102,7 @@ class SnapshotEncoder {
 };
 
 // Checks magic, version (2 or 3), flags, sizes (raw size against
-// max_decompressed_bytes, the segment table against the data before allocating),
+// max_snapshot_raw_bytes, the segment table against the data before allocating),
 // inflates every segment to exactly its raw size (a column segment: its descriptor,
 // whole records, then joined back), and when `hasher` is set checks the hash.
 [[nodiscard]] base::Result<SnapshotContents> decode_snapshot(std::span<const std::uint8_t> blob,

@@ -105,6 +105,10 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < size; ++i) s.raw.push_back(static_cast<std::uint8_t>(i * 7 % 13));
     s.state_hash = XXH3_64bits(s.raw.data(), s.raw.size());
     write(out / "snapshot", static_cast<int>(size % 1000), encode_snapshot(s));
+    // The same bytes as column segments (version 3, method 2): 5-byte records from 0 on.
+    const std::vector<SnapshotSection> columns = {
+        {0, {{4, ColumnOp::delta_index}, {1, ColumnOp::xor_prev}}}};
+    write(out / "snapshot", static_cast<int>(600 + size % 997), encode_snapshot(s, 1, columns));
   }
 
   Bytes run;

@@ -1,5 +1,7 @@
 // libFuzzer target: the snapshot blob decoder (with the hash callback). Property: a
-// decoded snapshot re-encodes into a blob that decodes to the same contents.
+// decoded snapshot re-encodes into a blob that decodes to the same contents, plainly
+// and with its bytes from offset 3 on split into 13-byte records of every column op
+// (version 3 column segments; a tail that is not whole records falls back to plain).
 #include <cstdlib>
 
 #include <xxhash.h>
@@ -10,7 +12,7 @@ using namespace imc::protocol;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Limits limits;
-  limits.max_decompressed_bytes = 4u << 20;
+  limits.max_snapshot_raw_bytes = 4u << 20;
   const SnapshotHasher hasher = [](std::span<const std::uint8_t> raw) {
     return XXH3_64bits(raw.data(), raw.size());
   };
@@ -22,6 +24,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)decode_snapshot({data, size}, limits, hasher);
   imc::base::Result<SnapshotContents> again =
       decode_snapshot(encode_snapshot(r.value(), 1), limits);
+  if (!again.ok() || !(again.value() == r.value())) std::abort();
+  const std::vector<SnapshotSection> sections = {
+      {3,
+       {{4, ColumnOp::delta}, {4, ColumnOp::delta_index}, {4, ColumnOp::xor_prev},
+        {1, ColumnOp::plain}}}};
+  again = decode_snapshot(encode_snapshot(r.value(), 1, sections), limits);
   if (!again.ok() || !(again.value() == r.value())) std::abort();
   return 0;
 }

@@ -87,11 +87,11 @@ TEST_CASE("snapshot sizes: over the limit before allocating, compressed and raw 
   const Bytes blob = encode_snapshot(sample(5000));
   REQUIRE(load_u32(blob.data() + 40) == 1);  // one segment
   Limits small;
-  small.max_decompressed_bytes = 4096;
+  small.max_snapshot_raw_bytes = 4096;
   CHECK(error_of(blob, small) == "snapshot at offset 24: raw size 5000 exceeds max 4096");
   Bytes b = blob;
   b[24 + 7] = 0x40;  // raw size 2^62
-  CHECK(error_of(b) == "snapshot at offset 24: raw size 4611686018427392904 exceeds max 67108864");
+  CHECK(error_of(b) == "snapshot at offset 24: raw size 4611686018427392904 exceeds max 536870912");
   b = blob;
   b.pop_back();
   CHECK(error_of(b) == "snapshot at offset 32: compressed size mismatch: header says " +
@@ -131,7 +131,7 @@ TEST_CASE("snapshot segment table: every entry checked against the bytes present
   b[44 + 3] = 0x7f;
   b[24 + 3] = 0x7f;
   Limits big;
-  big.max_decompressed_bytes = 0xFFFFFFFFu;
+  big.max_snapshot_raw_bytes = 0xFFFFFFFFu;
   const std::uint64_t claimed = load_u32(b.data() + 44);
   CHECK(error_of(b, big) ==
         "snapshot at offset 44: segment 0 raw size: expected at most 1032 x its " +
