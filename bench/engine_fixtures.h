@@ -30,17 +30,21 @@ inline protocol::Command stamp(replica::Scene& master, protocol::Command c) {
 }
 
 // A blob sphere of radius 0.3 m whose icosphere frequency gives about `faces` faces
-// (20 n^2 faces; mean edge about 1.05 r / n), built through Scene::apply.
+// (20 n^2 faces; mean edge about 1.05 r / n), built through Scene::apply. Past about
+// 620k faces the quality would fall below its 2 mm floor (kMinEdgeLengthM), so the
+// radius grows instead, up to 0.36 m: about 900k faces, the most mesh::make_primitive
+// makes at that edge length (kMaxPrimitiveFaces bounds its estimate).
 inline replica::Scene sphere(std::int64_t faces) {
   double n = 1;
   while (20.0 * n * n < static_cast<double>(faces)) n += 1;
+  const double radius = std::clamp(n * 0.002 / 1.2 * 1.001, 0.3, 0.36);
   replica::Scene s;
-  stamp(s, protocol::SetQuality{.edge_length_m = static_cast<float>(0.3 * 1.2 / n)});
+  stamp(s, protocol::SetQuality{.edge_length_m = static_cast<float>(radius * 1.2 / n)});
   protocol::Create c;
   c.kind = protocol::ModellerKind::blob;
   c.shape = protocol::BlobShape::sphere;
   c.centre = {0, 1.1f, -0.3f};
-  c.size_m = 0.3f;
+  c.size_m = static_cast<float>(radius);
   stamp(s, c);
   return s;
 }

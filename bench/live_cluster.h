@@ -119,13 +119,17 @@ struct Cluster {
     while (Clock::now() < deadline && !all_at(scene.last_seq()))
       io.run_for(std::chrono::milliseconds(1));
   }
-  // As MasterCore::snapshot: canonical bytes, then the cached segment encoder.
+  // As MasterCore::snapshot: canonical bytes, then the cached segment encoder. With
+  // `columns` false the mesh records are deflated as they are (the snapshot of
+  // before version 3's column segments, for a baseline in the same run).
+  bool columns = true;
   Bytes snapshot() {
     const std::int64_t t0 = now_ns();
     contents.seq = scene.last_seq();
     contents.state_hash = scene.hash();
     scene.to_bytes_into(contents.raw);
-    Bytes blob = encoder.encode(contents, replica::Scene::snapshot_sections(contents.raw));
+    Bytes blob = columns ? encoder.encode(contents, replica::Scene::snapshot_sections(contents.raw))
+                         : encoder.encode(contents, replica::Scene::section_offsets(contents.raw));
     encode_ns = now_ns() - t0;
     return blob;
   }

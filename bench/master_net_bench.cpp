@@ -196,6 +196,7 @@ void resync(benchmark::State& state, bool cold) {
     state.SkipWithError("replica did not join");
     return;
   }
+  cluster.columns = state.range(1) != 0;
   BenchReplica& r = *cluster.nodes.front();
   std::vector<double> ms, encode_ms, restore_ms, transfer_ms;
   std::uint64_t salt = 0;
@@ -224,7 +225,10 @@ void resync(benchmark::State& state, bool cold) {
   }
   SnapshotContents contents{cluster.scene.last_seq(), cluster.scene.hash(),
                             cluster.scene.to_bytes()};
-  const auto blob = encode_snapshot(contents, 1, replica::Scene::snapshot_sections(contents.raw));
+  const auto blob =
+      cluster.columns
+          ? encode_snapshot(contents, 1, replica::Scene::snapshot_sections(contents.raw))
+          : encode_snapshot(contents, 1, replica::Scene::section_offsets(contents.raw));
   state.counters["faces"] = cluster.scene.mesh().face_count();
   state.counters["p50_ms"] = percentile(ms, 0.5);
   state.counters["max_ms"] = percentile(ms, 1.0);
@@ -240,11 +244,15 @@ void BM_Resync(benchmark::State& state) {
 void BM_ResyncCold(benchmark::State& state) {
   resync(state, true);
 }
-BENCHMARK(BM_Resync)->Arg(80000)->Arg(320000)->Iterations(10)->UseManualTime()->Unit(
-    benchmark::kMillisecond);
+// Arguments: faces, columns (1: the master's snapshot, version 3 column segments; 0: the
+// mesh records deflated as they are, the snapshot before them, as a baseline).
+BENCHMARK(BM_Resync)
+    ->ArgsProduct({{80000, 320000, 1000000}, {0, 1}})
+    ->Iterations(10)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResyncCold)
-    ->Arg(80000)
-    ->Arg(320000)
+    ->ArgsProduct({{80000, 320000, 1000000}, {0, 1}})
     ->Iterations(5)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

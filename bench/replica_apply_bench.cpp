@@ -82,9 +82,34 @@ Bytes blob_of(const replica::Scene& s) {
   return encode_snapshot(c, 1, replica::Scene::snapshot_sections(c.raw));
 }
 
+// The sphere with every vertex moved along its radius by up to +-1% of it (a fixed
+// pseudo-random sequence): positions with a scan's full-mantissa noise, which the
+// icosphere's exact subdivision points lack (its snapshot compresses far better).
+replica::Scene noisy_sphere(std::int64_t faces) {
+  replica::Scene s = sphere(faces);
+  mesh::Mesh& m = s.mutable_mesh_for_corruption();
+  const glm::vec3 centre{0, 1.1f, -0.3f};
+  std::uint64_t x = 88172645463325252ull;
+  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v) {
+    const mesh::VertexId id(v);
+    if (!m.is_live(id)) continue;
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    const float k = 1.0f + 0.02f * (static_cast<float>(x >> 40) / 16777216.0f - 0.5f);
+    m.set_position(id, centre + (m.position(id) - centre) * k);
+  }
+  return s;
+}
+
+replica::Scene bench_scene(const benchmark::State& state) {
+  return state.range(1) != 0 ? noisy_sphere(state.range(0)) : sphere(state.range(0));
+}
+
 // Cold encode: canonical bytes + every segment deflated (the first snapshot of a session).
+// Arguments: faces, noisy (0: the sphere, 1: noisy_sphere).
 void BM_SnapshotEncode(benchmark::State& state) {
-  const replica::Scene s = sphere(state.range(0));
+  const replica::Scene s = bench_scene(state);
   std::size_t bytes = 0, raw = 0;
   double to_bytes_ms = 0;
   for (auto _ : state) {
@@ -103,7 +128,9 @@ void BM_SnapshotEncode(benchmark::State& state) {
   state.counters["blob_bytes_per_face"] = static_cast<double>(bytes) / faces;
   state.counters["raw_bytes_per_face"] = static_cast<double>(raw) / faces;
 }
-BENCHMARK(BM_SnapshotEncode)->Arg(80000)->Arg(320000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SnapshotEncode)
+    ->ArgsProduct({{80000, 320000, 1000000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 // Warm encode, as the master's SnapshotEncoder runs in a session: between two
 // snapshots a drag step moved the vertices around one corner (~2k vertices).
@@ -143,7 +170,7 @@ BENCHMARK(BM_SnapshotEncodeWarm)->Arg(80000)->Arg(320000)->Unit(benchmark::kMill
 // Scene::from_bytes into the spare Scene's memory (decode, structure check, hash
 // chunks from the bytes), then the hash check; the replaced Scene becomes the spare.
 void BM_SnapshotRestore(benchmark::State& state) {
-  const replica::Scene s = sphere(state.range(0));
+  const replica::Scene s = bench_scene(state);
   const Bytes blob = blob_of(s);
   SnapshotContents buffer;
   replica::Scene current, spare;
@@ -184,8 +211,7 @@ void BM_SnapshotRestore(benchmark::State& state) {
   state.counters["first_ms"] = total_ms.empty() ? 0 : total_ms.front();
 }
 BENCHMARK(BM_SnapshotRestore)
-    ->Arg(80000)
-    ->Arg(320000)
+    ->ArgsProduct({{80000, 320000, 1000000}, {0, 1}})
     ->Iterations(12)
     ->Unit(benchmark::kMillisecond);
 

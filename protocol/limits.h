@@ -15,11 +15,11 @@ struct Limits {
   // about 750k faces; 512 MiB is about 6M faces). Allocated only after the blob's own
   // sizes vouch for it (at most 1032 x the bytes received).
   std::uint32_t max_snapshot_raw_bytes = 512u << 20;
-  std::uint32_t max_string_bytes = 4096;             // text fields (messages, build ids)
-  std::uint32_t max_blob_bytes = 48u << 20;          // inline bytes (mesh files, images)
-  std::uint32_t max_list_items = 256;                // list fields (divergence differences)
-  std::uint32_t max_senders = 64;                    // distinct ids in a separated stream
-  std::uint32_t compress_threshold = 512;            // encoder: deflate payloads this big or more
+  std::uint32_t max_string_bytes = 4096;     // text fields (messages, build ids)
+  std::uint32_t max_blob_bytes = 48u << 20;  // inline bytes (mesh files, images)
+  std::uint32_t max_list_items = 256;        // list fields (divergence differences)
+  std::uint32_t max_senders = 64;            // distinct ids in a separated stream
+  std::uint32_t compress_threshold = 512;    // encoder: deflate payloads this big or more
 };
 
 }  // namespace imc::protocol

@@ -25,10 +25,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   imc::base::Result<SnapshotContents> again =
       decode_snapshot(encode_snapshot(r.value(), 1), limits);
   if (!again.ok() || !(again.value() == r.value())) std::abort();
-  const std::vector<SnapshotSection> sections = {
-      {3,
-       {{4, ColumnOp::delta}, {4, ColumnOp::delta_index}, {4, ColumnOp::xor_prev},
-        {1, ColumnOp::plain}}}};
+  const std::vector<SnapshotSection> sections = {{3,
+                                                  {{4, ColumnOp::delta},
+                                                   {4, ColumnOp::delta_index},
+                                                   {4, ColumnOp::xor_prev},
+                                                   {1, ColumnOp::plain}}}};
   again = decode_snapshot(encode_snapshot(r.value(), 1, sections), limits);
   if (!again.ok() || !(again.value() == r.value())) std::abort();
   return 0;
