@@ -9,6 +9,7 @@
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
 #include "protocol/snapshot_blob.h"
+#include "room/palette.h"
 
 namespace imc::master {
 namespace {
@@ -395,6 +396,10 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::redo:
       select();
       return emit(protocol::Redo{}, out);
+    case room::ToolId::colour_previous:
+      return step_colour(false, raw, out);
+    case room::ToolId::colour_next:
+      return step_colour(true, raw, out);
     case room::ToolId::count:
       return;
     default:
@@ -413,6 +418,20 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
   emit(protocol::SetColor{.color = room::tool(id).color}, out);
   emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
   select();
+}
+
+// The palette entry after (or before) the Scene's colour; from a colour off the palette
+// (the GUI's picker) the first (or last) entry. Painting is what it is for.
+void MasterCore::step_colour(bool forward, std::uint32_t tool_id,
+                             std::vector<protocol::Command>& out) {
+  const auto palette = room::palette();
+  const std::size_t n = palette.size();
+  const std::optional<std::size_t> at = room::palette_index(scene_.state().color);
+  const std::size_t next = at ? (forward ? *at + 1 : *at + n - 1) % n : (forward ? 0 : n - 1);
+  emit(protocol::SetColor{.color = palette[next].rgb}, out);
+  emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
+  emit(protocol::ToolSelect{.tool_id = tool_id}, out);
+  message("Colour: " + std::string(palette[next].name), kToolMessageMs, out);
 }
 
 void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out) {
@@ -452,7 +471,11 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   a.radius = scene_.state().cursor_radius_m;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
-  a.color = scene_.state().color;
+  // The Scene's colour is RGB; a landscape paints the material nearest to it (its
+  // vertex colours are sand/grass/rock/snow weights, thesis §2.4.3).
+  a.color = scene_.creation().kind == ModellerKind::landscape
+                ? room::landscape_weights(scene_.state().color)
+                : scene_.state().color;
   return a;
 }
 

@@ -152,6 +152,7 @@ class MasterCore {
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] std::optional<room::ToolId> tool_pointed(const InputFrame& frame);
   void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
+  void step_colour(bool forward, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cfloat>
+#include <string>
 
 #include <imgui.h>
+
+#include "room/palette.h"
 
 namespace imc::render {
 
@@ -70,8 +73,46 @@ std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s)
       return GuiCommand{GuiAction::undo};
     case GuiButton::redo:
       return GuiCommand{GuiAction::redo};
+    case GuiButton::colour:
+      page_ = MenuPage::colour;
+      return std::nullopt;
+    case GuiButton::use_picked: {
+      GuiCommand c{GuiAction::set_colour};
+      c.colour = {std::clamp(picked_[0], 0.0f, 1.0f), std::clamp(picked_[1], 0.0f, 1.0f),
+                  std::clamp(picked_[2], 0.0f, 1.0f), 1.0f};
+      return c;
+    }
   }
   return std::nullopt;
+}
+
+GuiCommand MasterGui::palette_command(std::size_t index) {
+  GuiCommand c{GuiAction::set_colour};
+  c.colour = room::kPalette[index % room::kPalette.size()].rgb;
+  return c;
+}
+
+// The sixteen swatches of the palette (4 x 4, each sends its colour) and a free picker
+// whose colour goes out only on "Use colour", so dragging it sends nothing.
+void MasterGui::draw_colour_page(const MasterGuiState& s, std::vector<GuiCommand>& out) {
+  for (std::size_t i = 0; i < room::kPalette.size(); ++i) {
+    const room::PaletteColour& p = room::kPalette[i];
+    const std::string label = "colour " + std::string(p.name);
+    ImGui::PushID(static_cast<int>(i));
+    if (i % 4 != 0) ImGui::SameLine();
+    const bool clicked =
+        ImGui::ColorButton(label.c_str(), ImVec4(p.rgb[0], p.rgb[1], p.rgb[2], 1.0f),
+                           ImGuiColorEditFlags_NoAlpha, ImVec2(34.0f, 34.0f));
+    remember(label);
+    ImGui::PopID();
+    if (clicked) out.push_back(palette_command(i));
+  }
+  ImGui::SetNextItemWidth(160.0f);
+  ImGui::ColorPicker3("Picker", picked_.data(),
+                      ImGuiColorEditFlags_NoSidePreview | ImGuiColorEditFlags_NoSmallPreview);
+  remember("Picker");
+  button("Use colour", GuiButton::use_picked, s, out);
+  button("Back", GuiButton::back, s, out);
 }
 
 std::optional<GuiCommand> MasterGui::hotkey(HotKey k, const MasterGuiState& s) {
@@ -139,6 +180,7 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
   switch (page_) {
     case MenuPage::main:
       button("Modeller", GuiButton::modeller, s, out);
+      button("Colour", GuiButton::colour, s, out);
       button("Undo", GuiButton::undo, s, out);
       button("Redo", GuiButton::redo, s, out);
       button("Reset Mesh", GuiButton::reset_mesh, s, out);
@@ -165,6 +207,9 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
       button("Back", GuiButton::back, s, out);
       break;
     }
+    case MenuPage::colour:
+      draw_colour_page(s, out);
+      break;
   }
   ImGui::End();
 }

@@ -7,6 +7,7 @@
 // ImGui::NewFrame and ImGui::Render. Not on the replicated path.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -34,6 +35,7 @@ enum class GuiAction : std::uint8_t {
   screenshot,  // of the scene, without the GUI
   undo,        // Undo (Ctrl+Z): the undo tool
   redo,        // Redo (Ctrl+Y): the redo tool
+  set_colour,  // colour = the RGB to paint with (Colour page: a swatch or the picker)
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -46,6 +48,7 @@ struct GuiCommand {
   GuiAction action = GuiAction::quit;
   float value = 0.0f;
   std::string text;
+  std::array<float, 4> colour{};  // set_colour: linear RGBA, alpha 1
   bool operator==(const GuiCommand&) const = default;
 };
 
@@ -75,7 +78,7 @@ bool fps_alarm(const MasterGuiState& state);
 // Grey inactive, green online, red offline or diverged (RGBA 0..1).
 glm::vec4 light_color(ReplicaLight light);
 
-enum class MenuPage : std::uint8_t { main, modeller, settings };
+enum class MenuPage : std::uint8_t { main, modeller, settings, colour };
 
 // What the buttons are.
 enum class GuiButton : std::uint8_t {
@@ -94,6 +97,8 @@ enum class GuiButton : std::uint8_t {
   chat_clear,
   undo,
   redo,
+  colour,      // main page: the Colour page
+  use_picked,  // Colour page: send the picker's colour
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
@@ -123,6 +128,11 @@ class MasterGui {
 
   MenuPage page() const { return page_; }
   bool chat_open() const { return chat_open_; }
+  // The Colour page's picker (linear RGB); "Use colour" sends it as set_colour.
+  const std::array<float, 3>& picked() const { return picked_; }
+  void set_picked(std::array<float, 3> rgb) { picked_ = rgb; }
+  // A palette swatch (room/palette.h index) as the Colour page's buttons send it.
+  static GuiCommand palette_command(std::size_t index);
   const std::string& chat_text() const { return chat_; }
   void set_chat_text(std::string text) { chat_ = std::move(text); }
   // Screen rectangle (min, max) of a button label drawn in the last frame, for tests.
@@ -133,11 +143,13 @@ class MasterGui {
               std::vector<GuiCommand>& out);
   void draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out);
   void draw_chat(std::vector<GuiCommand>& out);
+  void draw_colour_page(const MasterGuiState& s, std::vector<GuiCommand>& out);
   void draw_info_bar(const MasterGuiState& s);
   void remember(const std::string& label);
 
   MenuPage page_ = MenuPage::main;
   bool chat_open_ = false;
+  std::array<float, 3> picked_{1.0f, 1.0f, 1.0f};
   bool focus_chat_ = false;
   std::string chat_;
   std::map<std::string, std::pair<glm::vec2, glm::vec2>> rects_;

@@ -7,6 +7,8 @@
 #include <stb_perlin.h>
 #include <glm/glm.hpp>
 
+#include "room/palette.h"
+
 namespace imc::render {
 
 namespace {
@@ -30,15 +32,21 @@ glm::vec3 mixc(glm::vec3 a, glm::vec3 b, float t) {
 }  // namespace
 
 glm::vec3 material_colour(Material material) {
+  // The palette's first four entries are the materials (room/palette.h), so a palette
+  // tool and the texture it paints on a landscape look alike.
+  auto at = [](std::size_t i) {
+    const room::Rgba& c = room::kPalette[i].rgb;
+    return glm::vec3(c[0], c[1], c[2]);
+  };
   switch (material) {
     case Material::sand:
-      return {0.9f, 0.8f, 0.55f};
+      return at(0);
     case Material::grass:
-      return {0.3f, 0.6f, 0.2f};
+      return at(1);
     case Material::rock:
-      return {0.5f, 0.48f, 0.45f};
+      return at(2);
     case Material::snow:
-      return {0.95f, 0.97f, 1.0f};
+      return at(3);
     case Material::detail:
     case Material::floor_tiles:
       break;

@@ -87,7 +87,15 @@ base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float ed
     }
     case ModellerKind::landscape: {
       const float half = rec.size_m > 0 ? rec.size_m : kDefaultLandscapeHalfExtentM;
-      return mesh::make_landscape(2 * half, 2 * half, centre, params);
+      auto land = mesh::make_landscape(2 * half, 2 * half, centre, params);
+      if (!land) return land;
+      // Plain grass (thesis Fig 4.7): a landscape's vertex colours are material weights
+      // (r sand, g grass, b rock, a snow; room/palette.h).
+      mesh::Mesh& m = land.value();
+      for (std::uint32_t i = 0; i < m.vertex_slots(); ++i)
+        if (!m.is_deleted(mesh::VertexId(i)))
+          m.set_color(mesh::VertexId(i), kLandscapeStartWeights);
+      return land;
     }
     case ModellerKind::blob:
       break;

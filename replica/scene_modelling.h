@@ -15,6 +15,8 @@ namespace imc::replica {
 // Default sizes when CREATE's size_m is 0 (metres).
 inline constexpr float kDefaultBlobRadiusM = 0.3f;
 inline constexpr float kDefaultLandscapeHalfExtentM = 1.2f;
+// The start landscape's vertex colour: the weights of plain grass (thesis Fig 4.7).
+inline constexpr glm::vec4 kLandscapeStartWeights{0.0f, 1.0f, 0.0f, 0.0f};
 // SET_QUALITY is clamped to this range (a non-finite value is ignored).
 inline constexpr float kMinEdgeLengthM = 0.002f;
 inline constexpr float kMaxEdgeLengthM = 1.0f;

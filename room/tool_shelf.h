@@ -2,7 +2,8 @@
 // Figure 2.11): editing tools on the left shelf (x = -1.35 m), modelling tools on the
 // right (x = +1.35 m), six slots 0.45 m apart from z = -1.05 m on two tiers; palette,
 // reset, pyramid and the five saved meshes on the upper tier; undo and redo on the
-// bottom board (tier 2), below sculpt and paint mode. The master picks a tool
+// bottom board (tier 2), below sculpt and paint mode, and the previous / next colour
+// of the 16-colour palette beside them. The master picks a tool
 // by the distance of the joystick to its position (master/tool_selection.h), render
 // draws each model at its slot and tier on the boards (render/environment.h), the live
 // views mark the selected one (view/live_view.h). Constant data and pure functions;
@@ -49,11 +50,14 @@ enum class ToolId : std::uint32_t {
   blob_cone = 11,
   blob_pyramid = 12,
   reset = 13,
-  color_0 = 14,  // palette: color_0 .. color_4 (sand, grass, rock, snow, red)
+  color_0 = 14,  // palette: color_0 .. color_4 (sand, grass, rock, snow, red): real RGB
+                 // (room/palette.h entries 0..4); on landscapes the nearest material
   load_0 = 19,   // the five most recent saves: load_0 .. load_4
   undo = 24,     // UNDO / REDO of the Scene's undo history
   redo = 25,
-  count = 26,
+  colour_previous = 26,  // step through the 16-colour palette (room/palette.h)
+  colour_next = 27,
+  count = 28,
 };
 inline constexpr std::size_t kPaletteSize = 5;
 inline constexpr std::size_t kLoadSlots = 5;

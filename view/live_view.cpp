@@ -60,6 +60,10 @@ render::ToolModel model_of(room::ToolId id) {
       return M::undo;
     case room::ToolId::redo:
       return M::redo;
+    case room::ToolId::colour_previous:  // minus and plus in the colour tools' tint
+      return M::minus;
+    case room::ToolId::colour_next:
+      return M::plus;
     default:
       break;
   }
@@ -68,24 +72,6 @@ render::ToolModel model_of(room::ToolId id) {
       n < static_cast<std::uint32_t>(room::ToolId::load_0))
     return M::palette;
   return M::saved_mesh;
-}
-
-// What a palette tool looks like: the landscape colours are texture-blend weights
-// (sand, grass, rock, snow), shown as the material they select; others as themselves.
-glm::vec4 palette_display(const room::ShelfTool& t) {
-  static constexpr render::Material kMaterials[4] = {
-      render::Material::sand, render::Material::grass, render::Material::rock,
-      render::Material::snow};
-  const protocol::Rgba& c = t.color;
-  int ones = 0, which = 0;
-  for (int k = 0; k < 4; ++k) {
-    if (c[k] == 1.0f)
-      ++ones, which = k;
-    else if (c[k] != 0.0f)
-      ones = 99;
-  }
-  if (ones == 1) return glm::vec4(render::material_colour(kMaterials[which]), 1.0f);
-  return {c[0], c[1], c[2], 1.0f};
 }
 
 }  // namespace
@@ -103,7 +89,9 @@ render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
     const auto id = static_cast<std::uint32_t>(t.id);
     st.selected = selected && *selected == id;
     st.highlighted = highlighted && *highlighted == id;
-    if (st.model == render::ToolModel::palette) st.color = palette_display(t);
+    // The palette tools in the colour they paint (real RGB since issue 14; a landscape
+    // paints the material nearest to it), the colour steps in their tint.
+    if (t.color[3] > 0.0f) st.color = {t.color[0], t.color[1], t.color[2], 1.0f};
     s.tools.push_back(std::move(st));
   }
   return s;

@@ -31,9 +31,9 @@ namespace imc::view {
 render::RenderOptions render_options(const config::Config& config);
 
 // The room's shelf table (room/tool_shelf.h) as shelf models: side, slot and tier, palette
-// colours (the landscape's texture-blend weights shown as the material they select),
-// the selected and the highlighted (pointed-at) tool marked. Used by every program
-// that draws the room (imc-replica, imc-master, imc-replay render).
+// tools in the RGB colour they paint, the colour steps in their tint, the selected and the
+// highlighted (pointed-at) tool marked. Used by every program that draws the room (imc-replica,
+// imc-master, imc-replay render).
 render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
                                    std::optional<std::uint32_t> highlighted = std::nullopt);
 

@@ -53,6 +53,10 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
         e.commands.emplace_back(std::move(m));
       }
       break;
+    case GuiAction::set_colour:  // what a palette tool does: the colour, then paint mode
+      e.commands.emplace_back(protocol::SetColor{.color = c.colour});
+      e.commands.emplace_back(protocol::SetEditMode{.mode = protocol::EditMode::paint});
+      break;
     case GuiAction::screenshot:
       e.screenshot = true;
       break;

@@ -13,6 +13,7 @@
 #include "protocol/frame.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
+#include "room/palette.h"
 #include "tests/master/input_script.h"
 
 namespace imc::master {
@@ -135,6 +136,80 @@ TEST_CASE("master core: the undo and redo tools send UNDO and REDO; the Scene sa
   for (const auto& e : m.log().entries) REQUIRE(replica.apply(e.command).ok());
   CHECK(replica.hash() == m.scene().hash());
   CHECK(sphere.size() >= 2);
+}
+
+TEST_CASE(
+    "colours: the start landscape is grass; blobs paint RGB, landscapes the nearest material") {
+  MasterCore m;
+  (void)m.start();
+  const mesh::Mesh& land = m.scene().mesh();
+  for (std::uint32_t i = 0; i < land.vertex_slots(); ++i)
+    if (!land.is_deleted(mesh::VertexId(i)))
+      REQUIRE(land.color(mesh::VertexId(i)) == glm::vec4(0, 1, 0, 0));  // grass weights
+  CHECK(m.scene().state().color == room::kPalette[1].rgb);              // grass, as RGB
+
+  const DVec3 blob_eyes{0.0, 1.5, 0.7}, blob_hand{0.0, 1.3, 0.3};
+  testing::InputScript s(blob_eyes, blob_hand);
+  s.hold(0.2).click_tool(room::ToolId::blob_sphere, blob_hand);
+  std::vector<Command> sent;
+  auto feed = [&](const std::vector<InputFrame>& frames) {
+    for (const InputFrame& f : frames)
+      for (Command& c : m.on_input(f)) sent.push_back(std::move(c));
+  };
+  feed(s.frames());
+  (void)m.use_tool(static_cast<room::ToolId>(18));  // colour red: paint mode too
+  CHECK(m.scene().state().color == room::kPalette[4].rgb);
+  CHECK(m.scene().state().edit_mode == EditMode::paint);
+  testing::InputScript press({0.0, 1.5, 0.7}, blob_hand);
+  press.hold(0.1).trigger(true).move({-0.05, 1.3, 0.3}, 0.3).trigger(false);
+  sent.clear();
+  feed(press.frames());
+  int painted = 0;
+  for (const Command& c : sent)
+    if (const auto* a = std::get_if<Action>(&c); a != nullptr && a->strength > 0) {
+      CHECK(a->color == room::kPalette[4].rgb);
+      ++painted;
+    }
+  CHECK(painted > 0);
+
+  (void)m.use_tool(room::ToolId::landscape);
+  CHECK(m.scene().state().color == room::kPalette[4].rgb);  // the choice outlives the modeller
+  (void)m.use_tool(room::ToolId::paint_mode);
+  const DVec3 land_eyes{0.2, 1.7, 0.8}, land_hand{0.2, 1.0, 0.2};
+  testing::InputScript lpress(land_eyes, land_hand);
+  lpress.hold(0.1).trigger(true).move({0.25, 1.0, 0.2}, 0.3).trigger(false);
+  sent.clear();
+  feed(lpress.frames());
+  painted = 0;
+  for (const Command& c : sent)
+    if (const auto* a = std::get_if<Action>(&c); a != nullptr && a->strength > 0) {
+      CHECK(a->color == Rgba{0, 0, 1, 0});  // red is nearest to rock
+      ++painted;
+    }
+  CHECK(painted > 0);
+}
+
+TEST_CASE("colours: the previous and next colour tools step through the sixteen, wrapping") {
+  MasterCore m;
+  (void)m.start();  // grass (palette 1)
+  auto next = m.use_tool(room::ToolId::colour_next);
+  REQUIRE(next.size() == 4);
+  REQUIRE(std::holds_alternative<SetColor>(next[0]));
+  CHECK(std::get<SetColor>(next[0]).color == room::kPalette[2].rgb);
+  CHECK(std::holds_alternative<SetEditMode>(next[1]));
+  CHECK(std::get<ToolSelect>(next[2]).tool_id == std::uint32_t(room::ToolId::colour_next));
+  CHECK(m.scene().state().info.text == "Colour: rock");
+  (void)m.use_tool(room::ToolId::colour_previous);
+  (void)m.use_tool(room::ToolId::colour_previous);
+  CHECK(m.scene().state().info.text == "Colour: sand");
+  (void)m.use_tool(room::ToolId::colour_previous);  // wraps to the last
+  CHECK(m.scene().state().color == room::kPalette[15].rgb);
+  CHECK(m.scene().state().info.text == "Colour: white");
+  (void)m.use_tool(room::ToolId::colour_next);
+  CHECK(m.scene().state().color == room::kPalette[0].rgb);
+  // The undo history takes a step back like any colour.
+  (void)m.use_tool(room::ToolId::undo);
+  CHECK(m.scene().state().color == room::kPalette[15].rgb);
 }
 
 TEST_CASE("master core: the same input frames give the identical command log") {

@@ -69,6 +69,23 @@ TEST_CASE("menu buttons request the modeller, mesh and quit commands") {
   CHECK(gui.press(GuiButton::quit, s) == GuiCommand{GuiAction::quit});
 }
 
+TEST_CASE("the Colour page: a page of its own; Use colour sends the picker's colour, clamped") {
+  MasterGui gui;
+  const MasterGuiState s;
+  CHECK_FALSE(gui.press(GuiButton::colour, s).has_value());
+  CHECK(gui.page() == MenuPage::colour);
+  gui.set_picked({0.25f, 1.5f, -0.5f});
+  GuiCommand want{GuiAction::set_colour};
+  want.colour = {0.25f, 1.0f, 0.0f, 1.0f};
+  CHECK(gui.press(GuiButton::use_picked, s) == want);
+  CHECK(gui.page() == MenuPage::colour);  // stays open for the next colour
+  GuiCommand red{GuiAction::set_colour};
+  red.colour = {0.9f, 0.1f, 0.1f, 1.0f};
+  CHECK(MasterGui::palette_command(4) == red);
+  gui.press(GuiButton::back, s);
+  CHECK(gui.page() == MenuPage::main);
+}
+
 TEST_CASE("settings toggles request the opposite of the current state") {
   MasterGui gui;
   MasterGuiState s;
@@ -138,6 +155,23 @@ TEST_CASE("clicking through the ImGui menu: Modeller, then Pipes") {
   // The info bar drew one light per replica.
   CHECK(gui.item_rect("replica 1").has_value());
   CHECK_FALSE(gui.item_rect("replica 2").has_value());
+}
+
+TEST_CASE("clicking Colour, then a swatch, then Use colour in ImGui") {
+  ImGuiFrame imgui;
+  MasterGui gui;
+  const MasterGuiState s;
+  CHECK(imgui.click(gui, s, "Colour").empty());
+  CHECK(gui.page() == MenuPage::colour);
+  const std::vector<GuiCommand> blue = imgui.click(gui, s, "colour blue");
+  REQUIRE(blue.size() == 1);
+  CHECK(blue[0] == MasterGui::palette_command(10));
+  CHECK(gui.item_rect("colour white").has_value());  // all sixteen drawn
+  CHECK(gui.item_rect("Picker").has_value());
+  gui.set_picked({0.5f, 0.25f, 0.125f});
+  const std::vector<GuiCommand> picked = imgui.click(gui, s, "Use colour");
+  REQUIRE(picked.size() == 1);
+  CHECK(picked[0].colour == std::array<float, 4>{0.5f, 0.25f, 0.125f, 1.0f});
 }
 
 TEST_CASE("clicking Settings then Mute in ImGui requests mute; hotkeys pass through draw") {

@@ -91,7 +91,8 @@ TEST_CASE("replay commands: verify checks a bundled capture against its hash fil
   const Printed ok = printed([&](std::FILE* out) { return verify(v, out); });
   CHECK(ok.status == kExitOk);
   CHECK(ok.out == v.capture_path + ": ok input events=3100 hash=0x9caf53e5b54e0ad3\n" +
-                      v.capture_path + ": ok final seq=783 hash=0xb34858e1fbf6c21b\n");
+                      v.capture_path + ": ok final seq=783 hash=0x23d1ed4e21c713d7\n" +
+                      v.capture_path + ": ok scene seq=783 hash=0xfd82e23bf8cad370\n");
   CHECK(hash_path_of(v.capture_path) == kCaptures + "pipe_sketch.hash");
   CHECK(hash_path_of("x.cap") == "x.cap.hash");
 
@@ -138,7 +139,7 @@ TEST_CASE("replay commands: chain prints the master's log and ends with the fina
   const Printed master = printed([&](std::FILE* out) { return chain(c, out); });
   CHECK(master.status == kExitOk);
   CHECK(master.out.rfind("seq 1 ", 0) == 0);
-  CHECK(master.out.find("\nfinal seq=783 hash=0xb34858e1fbf6c21b\n") == master.out.size() - 39);
+  CHECK(master.out.find("\nfinal seq=783 hash=0x23d1ed4e21c713d7\n") == master.out.size() - 39);
   c.input = true;
   const Printed input = printed([&](std::FILE* out) { return chain(c, out); });
   CHECK(input.out.rfind("event 0 t=0 0x", 0) == 0);

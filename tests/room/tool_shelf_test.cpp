@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "room/palette.h"
 #include "room/tool_shelf.h"
 
 namespace imc::room {
@@ -41,21 +42,27 @@ TEST_CASE("tool shelf: a model's centre stands on its board at its slot") {
   CHECK(tool(ToolId::blob_pyramid).position[1] == 1.45);
 }
 
-TEST_CASE("tool shelf: the palette holds its colours, the other tools none") {
+TEST_CASE("tool shelf: the palette holds its colours, the colour steps a tint, the rest none") {
   const auto first = static_cast<std::uint32_t>(ToolId::color_0);
   for (const ShelfTool& t : tool_shelf()) {
     CAPTURE(t.name);
     const auto n = static_cast<std::uint32_t>(t.id);
     const bool palette = n >= first && n < first + kPaletteSize;
-    CHECK((t.color != Rgba{}) == palette);
+    const bool step = t.id == ToolId::colour_previous || t.id == ToolId::colour_next;
+    CHECK((t.color != Rgba{}) == (palette || step));
+    if (palette) CHECK(t.color == kPalette[n - first].rgb);  // real RGB: sand .. red
   }
-  CHECK(tool(static_cast<ToolId>(first + 1)).color == Rgba{0.0f, 1.0f, 0.0f, 0.0f});  // grass
+  CHECK(tool(static_cast<ToolId>(first + 1)).color == Rgba{0.3f, 0.6f, 0.2f, 1.0f});  // grass
   CHECK(static_cast<std::uint32_t>(ToolId::load_0) + kLoadSlots ==
         static_cast<std::uint32_t>(ToolId::undo));
-  CHECK(static_cast<std::uint32_t>(ToolId::redo) + 1 == static_cast<std::uint32_t>(ToolId::count));
+  CHECK(static_cast<std::uint32_t>(ToolId::colour_next) + 1 ==
+        static_cast<std::uint32_t>(ToolId::count));
   // Undo and redo on the bottom board, below sculpt and paint mode.
   CHECK(tool(ToolId::undo).position == tool_centre(ShelfSide::left, 1, 2));
   CHECK(tool(ToolId::redo).position[1] == 0.47);
+  // The colour steps on the free slots of the same board (issue 14: slots 3 and 4).
+  CHECK(tool(ToolId::colour_previous).position == tool_centre(ShelfSide::left, 3, 2));
+  CHECK(tool(ToolId::colour_next).position == tool_centre(ShelfSide::left, 4, 2));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "master/gui/master_window.h"
 #include "master/master_core.h"
+#include "room/palette.h"
 
 namespace imc::master::gui {
 
@@ -85,6 +86,25 @@ TEST_CASE("GUI commands: the master applies them like its own (debug flag, chat 
   REQUIRE(off.commands.size() == 1);
   REQUIRE(core.submit(std::move(off.commands[0])));
   CHECK_FALSE(core.scene().state().debug_mesh);
+}
+
+TEST_CASE("GUI commands: a colour from the Colour page paints, on every instance as SET_COLOR") {
+  MasterCore core;
+  (void)core.start();
+  GuiEffects e;
+  GuiCommand pick{GuiAction::set_colour};
+  pick.colour = {0.2f, 0.4f, 0.8f, 1.0f};  // off the palette: the picker's
+  map_gui_command(pick, core.scene(), e);
+  REQUIRE(e.commands.size() == 2);
+  CHECK(std::get<protocol::SetColor>(e.commands[0]).color == pick.colour);
+  CHECK(std::get<protocol::SetEditMode>(e.commands[1]).mode == protocol::EditMode::paint);
+  for (auto& c : e.commands) REQUIRE(core.submit(std::move(c)));
+  CHECK(core.scene().state().color == pick.colour);
+  CHECK(core.scene().state().edit_mode == protocol::EditMode::paint);
+  // The next-colour tool goes on from an off-palette colour at the palette's first entry.
+  (void)core.use_tool(room::ToolId::colour_next);
+  CHECK(core.scene().state().info.text == "Colour: sand");
+  CHECK(render::MasterGui::palette_command(10).colour == room::kPalette[10].rgb);
 }
 
 TEST_CASE("master window: the figures logged at exit") {
