@@ -8,6 +8,7 @@
 #include "mesh/import.h"
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
+#include "mesh/ply_meta.h"
 #include "protocol/snapshot_blob.h"
 #include "room/palette.h"
 
@@ -67,6 +68,33 @@ std::string tool_word(ModellerKind k) {
       return "blob";
   }
   return "blob";
+}
+
+// The saved file: a standard PLY with IMC's object comments (mesh/ply_meta.h): the
+// modeller kind, the transform (the one object stands at the room origin, unscaled,
+// until scene mode gives objects their own), exact colours and the pipe skeleton.
+std::string object_file(const replica::Scene& scene) {
+  mesh::ImcObjectMeta meta;
+  switch (scene.creation().kind) {
+    case ModellerKind::landscape:
+      meta.kind = mesh::ObjectKind::landscape;
+      break;
+    case ModellerKind::pipes:
+      meta.kind = mesh::ObjectKind::pipes;
+      meta.pipes = scene.state().pipes.set;
+      break;
+    case ModellerKind::blob:
+      meta.kind = scene.creation().shape == protocol::BlobShape::imported
+                      ? mesh::ObjectKind::imported
+                      : mesh::ObjectKind::blob;
+      break;
+  }
+  mesh::ImcPlyWriteOptions options;
+  for (std::size_t m = 0; m < room::kMaterials; ++m) {
+    const room::Rgba& c = room::kPalette[m].rgb;
+    options.material_rgb[m] = {c[0], c[1], c[2]};
+  }
+  return mesh::write_imc_ply(scene.mesh(), meta, options);
 }
 
 }  // namespace
@@ -358,7 +386,7 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::save: {
       SaveRequest r;
       r.tool = tool_word(scene_.creation().kind);
-      r.ply_bytes = mesh::write_ply(mesh::mesh_to_data(scene_.mesh()));
+      r.ply_bytes = object_file(scene_);
       // The gallery's entry on every instance (no mesh bytes: each renders its own).
       // The name is a function of the input, never of the clock the file name uses.
       const std::string name = r.tool + " " + std::to_string(++saves_made_);

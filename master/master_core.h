@@ -77,7 +77,7 @@ struct SavedMesh {
 // The user asked to save: the program writes `ply_bytes` to save_file_name(date, tool).
 struct SaveRequest {
   std::string tool;       // "blob", "landscape", "pipes"
-  std::string ply_bytes;  // binary little-endian PLY of the live mesh
+  std::string ply_bytes;  // the live mesh as an IMC object PLY (mesh/ply_meta.h write_imc_ply)
 };
 
 // The smallest landscape cursor radius: 1.1 x the longest edge the tessellation keeps

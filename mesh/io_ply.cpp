@@ -396,7 +396,26 @@ class BinaryReader {
   std::optional<base::Error> error_;
 };
 
-enum Slot { kX, kY, kZ, kNX, kNY, kNZ, kU, kV, kR, kG, kB, kA, kSlots, kNone = kSlots };
+enum Slot {
+  kX,
+  kY,
+  kZ,
+  kNX,
+  kNY,
+  kNZ,
+  kU,
+  kV,
+  kR,
+  kG,
+  kB,
+  kA,
+  kC0,
+  kC1,
+  kC2,
+  kC3,
+  kSlots,
+  kNone = kSlots
+};
 
 int vertex_slot(const std::string& n) {
   struct Entry {
@@ -408,7 +427,8 @@ int vertex_slot(const std::string& n) {
       {"nz", kNZ},       {"s", kU},         {"t", kV},         {"u", kU},         {"v", kV},
       {"texture_u", kU}, {"texture_v", kV}, {"texture_s", kU}, {"texture_t", kV}, {"red", kR},
       {"green", kG},     {"blue", kB},      {"alpha", kA},     {"r", kR},         {"g", kG},
-      {"b", kB},         {"a", kA}};
+      {"b", kB},         {"a", kA},         {"imc_c0", kC0},   {"imc_c1", kC1},   {"imc_c2", kC2},
+      {"imc_c3", kC3}};
   for (const Entry& e : kMap) {
     if (n == e.name) return e.slot;
   }
@@ -422,6 +442,7 @@ struct VertexLayout {
   bool has_normals = false;
   bool has_uvs = false;
   bool has_colors = false;
+  bool has_exact_colors = false;  // IMC's float imc_c0..imc_c3 (docs/mesh_files.md): they win
 };
 
 base::Result<VertexLayout> vertex_layout(const Header& h, std::string_view name) {
@@ -444,7 +465,8 @@ base::Result<VertexLayout> vertex_layout(const Header& h, std::string_view name)
   }
   layout.has_normals = has[kNX] || has[kNY] || has[kNZ];
   layout.has_uvs = has[kU] || has[kV];
-  layout.has_colors = has[kR] || has[kG] || has[kB] || has[kA];
+  layout.has_exact_colors = has[kC0] && has[kC1] && has[kC2] && has[kC3];
+  layout.has_colors = has[kR] || has[kG] || has[kB] || has[kA] || layout.has_exact_colors;
   return layout;
 }
 
@@ -586,7 +608,10 @@ class BodyParser {
     d_.vertex_sources.push_back(r_.source());
     if (layout_.has_normals) d_.normals.emplace_back(v_[kNX], v_[kNY], v_[kNZ]);
     if (layout_.has_uvs) d_.uvs.emplace_back(v_[kU], v_[kV]);
-    if (layout_.has_colors) d_.colors.emplace_back(v_[kR], v_[kG], v_[kB], v_[kA]);
+    if (layout_.has_exact_colors)
+      d_.colors.emplace_back(v_[kC0], v_[kC1], v_[kC2], v_[kC3]);
+    else if (layout_.has_colors)
+      d_.colors.emplace_back(v_[kR], v_[kG], v_[kB], v_[kA]);
     return true;
   }
 

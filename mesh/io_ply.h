@@ -1,6 +1,7 @@
 // Stanford PLY (thesis §3.5.1.2) to and from MeshData: ascii, binary_little_endian
 // and binary_big_endian; vertex x y z, nx ny nz, s t / u v, red green blue alpha
-// (integer types scaled by 1/255, float types as is); face lists vertex_indices or
+// (integer types scaled by 1/255, float types as is; IMC's float imc_c0..3 win when
+// present, mesh/ply_meta.h); face lists vertex_indices or
 // vertex_index with any integer count and index type; polygons ear-clipped in their
 // best-fit plane (mesh/polygon.h; a convex one gives the fan). Every other
 // element and property is skipped by its declared type. Format notes:

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "master/master_replay.h"
+#include "mesh/ply_meta.h"
 #include "mesh/validate.h"
 #include "protocol/frame.h"
 #include "replica/corruption.h"
@@ -318,6 +319,36 @@ TEST_CASE(
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().message() == "submit: command: expected a replicated command, got HELLO");
+}
+
+TEST_CASE("master core: a save is an IMC object PLY: kind, exact colours, the pipe skeleton") {
+  MasterCore m;
+  (void)m.start();
+  m.use_tool(room::ToolId::save);  // the start landscape: grass weights, exactly
+  auto land = mesh::read_imc_ply(m.take_save_requests().at(0).ply_bytes, "land.ply");
+  REQUIRE_MESSAGE(land.ok(), land.error().message());
+  REQUIRE(land.value().meta.has_value());
+  CHECK(land.value().meta->kind == mesh::ObjectKind::landscape);
+  CHECK(land.value().meta->transform == mesh::ObjectTransform{});
+  CHECK(land.value().data.colors.front() == glm::vec4(0, 1, 0, 0));
+  CHECK(land.value().data.positions == mesh::mesh_to_data(m.scene().mesh()).positions);
+
+  // Pipes: a stroke, then a save; the skeleton comes back with the file's vertex indices.
+  (void)m.use_tool(room::ToolId::pipes);
+  testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
+  s.hold(0.1).trigger(true).move({0.3, 1.3, -0.2}, 0.6).trigger(false).hold(0.1);
+  for (const InputFrame& f : s.frames()) (void)m.on_input(f);
+  REQUIRE_FALSE(m.scene().state().pipes.set.pipes.empty());
+  m.use_tool(room::ToolId::save);
+  auto pipes = mesh::read_imc_ply(m.take_save_requests().at(0).ply_bytes, "pipes.ply");
+  REQUIRE_MESSAGE(pipes.ok(), pipes.error().message());
+  CHECK(pipes.value().meta->kind == mesh::ObjectKind::pipes);
+  const auto& want = m.scene().state().pipes.set.pipes;
+  const auto& got = pipes.value().meta->pipes.pipes;
+  REQUIRE(got.size() == want.size());
+  CHECK(got[0].centreline == want[0].centreline);
+  CHECK(got[0].color == want[0].color);
+  CHECK(got[0].back.ring.size() == want[0].back.ring.size());
 }
 
 TEST_CASE("master core: saving and loading one of the recent saves") {

@@ -21,3 +21,9 @@ if(TARGET imc-mesh)
     "vertices: [0-9]+\nfaces: [0-9]+\n.*validate: ok\nhash: [0-9a-f]+")
 endif()
 add_subdirectory(commands)
+
+# Another reader opens IMC's PLY with its colours (scripts/check_imc_ply: Assimp's
+# `assimp info` and an ascii re-export); skipped when assimp-utils is not installed.
+add_test(NAME imc_ply_assimp
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_imc_ply ${CMAKE_CURRENT_SOURCE_DIR}/data/imc_blob.ply)
+set_tests_properties(imc_ply_assimp PROPERTIES SKIP_RETURN_CODE 77)
