@@ -205,7 +205,7 @@ TEST_CASE("IMC PLY: a malformed IMC comment refuses the load, naming its line") 
 }
 
 // The bundled sample tests/mesh/data/imc_blob.ply is this writer's output, byte for
-// byte (IMC_WRITE_GOLDEN=1 rewrites it); ctest imc_ply_assimp opens it with assimp.
+// byte (IMC_UPDATE_GOLDEN=1 rewrites it); ctest imc_ply_assimp opens it with assimp.
 TEST_CASE("IMC PLY: the bundled sample is what the writer writes") {
   TessellationParams coarse;
   coarse.edge_length = 0.5f;
@@ -219,7 +219,7 @@ TEST_CASE("IMC PLY: the bundled sample is what the writer writes") {
   meta.transform.position_m = {0.0f, 1.1f, -0.3f};
   const std::string bytes = write_imc_ply(m, meta);
   const std::string path = IMC_SOURCE_DIR "/tests/mesh/data/imc_blob.ply";
-  if (std::getenv("IMC_WRITE_GOLDEN") != nullptr) std::ofstream(path, std::ios::binary) << bytes;
+  if (std::getenv("IMC_UPDATE_GOLDEN") != nullptr) std::ofstream(path, std::ios::binary) << bytes;
   std::ifstream in(path, std::ios::binary);
   const std::string golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(golden == bytes);
