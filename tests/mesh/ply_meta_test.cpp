@@ -135,6 +135,19 @@ TEST_CASE("IMC PLY: pipes keep their skeleton, ring ids as file vertex indices")
     for (PipeEnd* e : {&p.front, &p.back})
       for (VertexId& v : e->ring) v = VertexId(index[v.idx]);
   CHECK(*r.value().meta == want);
+  // Loaded in the file's coordinates, the mesh keeps the file's vertex order, so the
+  // ring ids name the same ring vertices in the loaded Mesh (what scene mode relies on).
+  ImportOptions keep;
+  keep.target_radius = 0.0f;
+  auto loaded = build_mesh(r.value().data, "pipes.ply", keep);
+  REQUIRE(loaded.ok());
+  CHECK(loaded.value().report.merged_vertices == 0);
+  CHECK(loaded.value().report.removed_vertices == 0);
+  CHECK(loaded.value().report.split_vertices == 0);
+  for (const Pipe& p : want.pipes.pipes)
+    for (const PipeEnd* e : {&p.front, &p.back})
+      for (VertexId v : e->ring)
+        CHECK(loaded.value().mesh.position(v) == r.value().data.positions[v.idx]);
 }
 
 TEST_CASE("IMC PLY: a plain PLY (ours before, or anyone's) reads with no metadata") {

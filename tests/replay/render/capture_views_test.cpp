@@ -234,7 +234,7 @@ TEST_CASE("the tool shelf comes from room::tool_shelf, the Scene's tool selected
   CHECK(one.tools[sphere].model == ToolModel::sphere);
   CHECK(std::count_if(one.tools.begin(), one.tools.end(),
                       [](const ShelfTool& t) { return t.selected; }) == 1);
-  // The landscape palette shows the materials its weights select.
+  // The palette tools show the colour they paint (grass: the grass material's colour).
   const ShelfTool& grass = all.tools[static_cast<std::size_t>(room::ToolId::color_0) + 1];
   CHECK(grass.model == ToolModel::palette);
   CHECK(grass.color.g > grass.color.r);
