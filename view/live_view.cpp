@@ -190,6 +190,9 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
       f.eye = framing.eye;
       f.options.draw_environment = false;
       f.options.draw_shadows = false;
+      // A landscape's vertex colours are material weights: blend them as the views do.
+      f.options.multi_texture =
+          options_.multi_texture && scene.creation().kind == protocol::ModellerKind::landscape;
       f.mesh = &buffers;
       fb.value()->bind();
       renderer_->draw(f);

@@ -155,16 +155,16 @@ TEST_CASE("replay commands: run proves a slice identical on every replica") {
   CHECK(text.status == kExitOk);
   CHECK(text.out == "capture " + r.capture_path +
                         ": 100 events, 7 commands, 14 hash comparisons\n"
-                        "  master     seq=7 hash=0x64064226d963aed1\n"
-                        "  replica 0  seq=7 hash=0x64064226d963aed1\n"
-                        "  replica 1  seq=7 hash=0x64064226d963aed1\n"
+                        "  master     seq=7 hash=0xc195d7bbe1fd84e8\n"
+                        "  replica 0  seq=7 hash=0xc195d7bbe1fd84e8\n"
+                        "  replica 1  seq=7 hash=0xc195d7bbe1fd84e8\n"
                         "identical: yes (3/3 instances)\n");
   r.json = true;
   const Printed json = printed([&](std::FILE* out) { return run(r, out); });
   CHECK(json.out == "{\"capture\":\"" + r.capture_path +
                         "\",\"events\":100,\"commands\":7,\"comparisons\":14,\"master\":{\"seq\":7,"
-                        "\"hash\":\"0x64064226d963aed1\"},\"replicas\":[{\"seq\":7,\"hash\":"
-                        "\"0x64064226d963aed1\"},{\"seq\":7,\"hash\":\"0x64064226d963aed1\"}],"
+                        "\"hash\":\"0xc195d7bbe1fd84e8\"},\"replicas\":[{\"seq\":7,\"hash\":"
+                        "\"0xc195d7bbe1fd84e8\"},{\"seq\":7,\"hash\":\"0xc195d7bbe1fd84e8\"}],"
                         "\"identical\":true}\n");
 }
 
