@@ -100,6 +100,14 @@ std::string meta_comments(const Mesh& mesh, const ImcObjectMeta& meta) {
 
 }  // namespace
 
+std::vector<glm::vec4> shown_colours(const ImcPly& file, const ImcPlyWriteOptions& options) {
+  const ObjectKind kind = file.meta ? file.meta->kind : ObjectKind::imported;
+  std::vector<glm::vec4> out;
+  out.reserve(file.data.colors.size());
+  for (const glm::vec4& c : file.data.colors) out.push_back(display_colour(kind, c, options));
+  return out;
+}
+
 std::string_view object_kind_word(ObjectKind kind) {
   switch (kind) {
     case ObjectKind::blob:

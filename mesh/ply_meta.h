@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -67,6 +68,11 @@ struct ImcPly {
 // (meta none). A malformed IMC comment refuses the whole load, naming the header line:
 // "<name>:<line>: IMC comment: <reason>".
 base::Result<ImcPly> read_imc_ply(std::string_view bytes, std::string_view name);
+
+// The colours a file shows (its uchar red green blue alpha, unrounded): a landscape's
+// weights as the mean of the material colours, every other kind's colours as they are.
+[[nodiscard]] std::vector<glm::vec4> shown_colours(const ImcPly& file,
+                                                   const ImcPlyWriteOptions& options = {});
 
 [[nodiscard]] std::string_view object_kind_word(ObjectKind kind);  // "blob", "landscape", ...
 

@@ -12,6 +12,7 @@
 #include "mesh/import.h"
 #include "mesh/io_ply.h"
 #include "mesh/normals.h"
+#include "mesh/ply_meta.h"
 #include "protocol/bytes.h"
 #include "protocol/tracking.h"
 #include "record/file_io.h"
@@ -58,14 +59,17 @@ imc::render::GalleryState gallery_of(imc::render::Offscreen& offscreen,
     }
     const std::string_view text(reinterpret_cast<const char*>(save.bytes.data()),
                                 save.bytes.size());
-    auto data = mesh::parse_ply(text, save.name);
-    if (!data.ok()) {
-      warnings.push_back(data.error().message());
+    auto file = mesh::read_imc_ply(text, save.name);
+    if (!file.ok()) {
+      warnings.push_back(file.error().message());
       continue;
     }
+    // A landscape's colours are material weights: the thumbnail shows their colours.
+    mesh::MeshData& data = file.value().data;
+    data.colors = mesh::shown_colours(file.value());
     mesh::ImportOptions options;
     options.target_radius = 0.0f;  // keep the saved coordinates; the thumbnail frames them
-    auto imported = mesh::build_mesh(data.value(), save.name, options);
+    auto imported = mesh::build_mesh(data, save.name, options);
     if (!imported.ok()) {
       warnings.push_back(imported.error().message());
       continue;

@@ -98,6 +98,7 @@ TEST_CASE("IMC PLY: a landscape keeps its four material weights; others see thei
   CHECK(shown.r ==
         doctest::Approx(0.25f * o.material_rgb[0].r + 0.75f * o.material_rgb[1].r).epsilon(0.004));
   CHECK(shown.a == 1.0f);
+  CHECK(shown_colours(r.value())[1].r == doctest::Approx(shown.r).epsilon(0.004));  // unrounded
   CHECK(bytes.find("comment IMC colours weights\n") != std::string::npos);
 }
 
