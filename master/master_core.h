@@ -77,7 +77,7 @@ struct SavedMesh {
 // The user asked to save: the program writes `ply_bytes` to save_file_name(date, tool).
 struct SaveRequest {
   std::string tool;       // "blob", "landscape", "pipes"
-  std::string ply_bytes;  // binary little-endian PLY of the live mesh
+  std::string ply_bytes;  // the live mesh as an IMC object PLY (mesh/ply_meta.h write_imc_ply)
 };
 
 // The smallest landscape cursor radius: 1.1 x the longest edge the tessellation keeps
@@ -152,6 +152,7 @@ class MasterCore {
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] std::optional<room::ToolId> tool_pointed(const InputFrame& frame);
   void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
+  void step_colour(bool forward, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] protocol::Action make_action(std::uint8_t button, const InputFrame& frame) const;
