@@ -199,11 +199,12 @@ OpStatus can_collapse(const Mesh& m, HalfEdgeId h, glm::vec3 p, const CollapseOp
   const bool edge_border = !mt.is_valid();
   const bool edge_sharp = m.is_sharp(h);
   if (edge_border && !o.allow_border) return OpStatus::border;
-  if (edge_sharp && !o.allow_sharp) return OpStatus::sharp;
+  const bool sliding = edge_sharp && o.slide_sharp && count_sharp(m, a) == 2;
+  if (edge_sharp && !o.allow_sharp && !sliding) return OpStatus::sharp;
   if (!edge_border && (m.is_border(a) || (m.is_border(b) && p != m.position(b))))
     return OpStatus::border;
   if (edge_border && p != m.position(b)) return OpStatus::border;
-  if (has_sharp_edge(m, a, edge_sharp ? h : HalfEdgeId{})) return OpStatus::sharp;
+  if (!sliding && has_sharp_edge(m, a, edge_sharp ? h : HalfEdgeId{})) return OpStatus::sharp;
   if (edge_sharp && count_sharp(m, a) > 2) return OpStatus::sharp;
   if (has_sharp_edge(m, b, {}) && p != m.position(b)) return OpStatus::sharp;
 

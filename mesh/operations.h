@@ -35,6 +35,10 @@ VertexId split_edge(Mesh& mesh, HalfEdgeId h, float t = 0.5f);
 struct CollapseOptions {
   bool allow_border = false;  // collapse a border edge (along the border)
   bool allow_sharp = false;   // collapse a sharp edge (along the sharp line)
+  // Collapse a sharp edge only to slide origin(h) along its sharp line: origin(h) has
+  // exactly two sharp edges, h one of them (the line's ends and crossings stay).
+  // Independent of allow_sharp, which refuses such a vertex (mesh/simplify uses this).
+  bool slide_sharp = false;
   // Every face around the merged vertex keeps its normal within this cosine of the
   // old one (0.5 = at most 60 degrees); zero-area results are always refused.
   float min_normal_cos = 0.5f;

@@ -1,5 +1,5 @@
 // imc-mesh: mesh files from the command line: info, validate, hash, convert, remesh,
-// primitive (see docs/mesh_files.md). Parses options with CLI11, runs the command of
+// simplify, primitive (see docs/mesh_files.md). Parses options with CLI11, runs the command of
 // mesh/commands/commands.h and prints what it returns.
 #include <CLI/CLI.hpp>
 
@@ -40,7 +40,7 @@ int print(const imc::base::Result<Output>& o) {
 
 int main(int argc, char** argv) {
   imc::app::prefer_huge_pages(argv);
-  CLI::App app{"imc-mesh: mesh files: info, validate, hash, convert, remesh, primitive"};
+  CLI::App app{"imc-mesh: mesh files: info, validate, hash, convert, remesh, simplify, primitive"};
   imc::app::CommonOptions common;
   imc::app::add_common_options(app, common);
   app.require_subcommand(1);
@@ -72,6 +72,26 @@ int main(int argc, char** argv) {
   remesh->add_flag("--no-project", rem.no_project,
                    "do not project vertices back onto the input surface");
 
+  SimplifyFileOptions simp;
+  auto* simplify = app.add_subcommand(
+      "simplify", "quadric simplification keeping colours and sharp edges to a face count");
+  add_file_options(simplify, simp.io.in);
+  simplify->add_option("out", simp.io.out_path, "output file (.obj or .ply)")->required();
+  auto* faces = simplify->add_option("--faces", simp.faces, "target face count (at most)");
+  simplify->add_option("--ratio", simp.ratio, "target share of the input's faces, (0, 1]")
+      ->excludes(faces);
+  simplify->add_flag("--no-color", simp.no_color,
+                     "plain geometric quadric (colours interpolated, not in the metric)");
+  simplify
+      ->add_option("--color-weight", simp.color_weight,
+                   "colour difference 1 weighs as this share of the bbox diagonal")
+      ->capture_default_str();
+  simplify
+      ->add_option("--samples", simp.samples,
+                   "surface samples per mesh for the Hausdorff and colour error")
+      ->capture_default_str();
+  simplify->add_flag("--ascii", simp.io.ascii, "write PLY as ascii");
+
   PrimitiveOptions prim;
   auto* primitive = app.add_subcommand(
       "primitive", "build a primitive: sphere, cube, cylinder, cone, pyramid, landscape");
@@ -91,5 +111,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("hash")) return print(imc::mesh::commands::hash(hash));
   if (app.got_subcommand("convert")) return print(imc::mesh::commands::convert(conv));
   if (app.got_subcommand("remesh")) return print(remesh_file(rem));
+  if (app.got_subcommand("simplify")) return print(simplify_file(simp));
   return print(imc::mesh::commands::primitive(prim));
 }

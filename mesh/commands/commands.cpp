@@ -10,7 +10,9 @@
 #include "mesh/import.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
+#include "mesh/simplify.h"
 #include "mesh/state_hash.h"
+#include "mesh/surface_compare.h"
 #include "mesh/surface_projector.h"
 #include "mesh/validate.h"
 
@@ -127,6 +129,62 @@ base::Result<Output> remesh_file(const RemeshOptions& o) {
   r.add("projected", st.projected);
   r.add_raw("distance_max", printed("%.3g", dist.max));
   r.add_raw("distance_mean", printed("%.3g", dist.mean));
+  const bool ok = describe(m->mesh, r);
+  return report(r, o.io.in.json, ok);
+}
+
+namespace {
+
+// The target face count of --faces or --ratio for a mesh of `faces` faces.
+base::Result<std::uint32_t> target_faces(const SimplifyFileOptions& o, std::uint32_t faces) {
+  if (o.faces > 0 && o.ratio != 0.0) return refused("give --faces or --ratio, not both");
+  if (o.faces == 0 && o.ratio == 0.0) return refused("give --faces N (at least 1) or --ratio R");
+  if (o.faces > 0) {
+    if (o.faces > faces) {
+      return refused("--faces " + std::to_string(o.faces) + " exceeds the input's " +
+                     std::to_string(faces) + " faces");
+    }
+    return o.faces;
+  }
+  if (!(o.ratio > 0.0) || !(o.ratio <= 1.0))
+    return refused("--ratio must be in (0, 1], got " + printed("%g", o.ratio));
+  const double t = o.ratio * static_cast<double>(faces) + 0.5;
+  return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(t));
+}
+
+}  // namespace
+
+base::Result<Output> simplify_file(const SimplifyFileOptions& o) {
+  if (!(o.color_weight > 0.0) || !(o.color_weight <= 1e6))
+    return refused("--color-weight must be in (0, 1e6], got " + printed("%g", o.color_weight));
+  base::Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
+  if (!format) return std::move(format).error();
+  base::Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));
+  if (!m) return std::move(m).error();
+  base::Result<std::uint32_t> target = target_faces(o, m->mesh.face_count());
+  if (!target) return std::move(target).error();
+  const Mesh input = m->mesh;
+  mesh::SimplifyOptions so;
+  so.target_faces = *target;
+  so.use_color = !o.no_color;
+  so.color_weight = o.color_weight;
+  base::Result<SimplifyStats> st = mesh::simplify(m->mesh, so);
+  if (!st) return std::move(st).error();
+  const SurfaceComparison cmp = compare_surfaces(input, m->mesh, o.samples);
+  base::Result<std::size_t> written = write_mesh_file(m->mesh, o.io.out_path, *format);
+  if (!written) return std::move(written).error();
+  Report r;
+  r.add_text("file", o.io.out_path);
+  r.add_text("metric", o.no_color ? "quadric" : "quadric+color");
+  r.add("faces_before", st->faces_before);
+  r.add("target_faces", *target);
+  r.add_raw("target_reached", st->target_reached ? "true" : "false");
+  r.add("collapses", st->collapses);
+  r.add("refused", st->refused);
+  r.add_raw("hausdorff", printed("%.4g", cmp.hausdorff));
+  r.add_raw("hausdorff_of_diagonal", printed("%.4g", cmp.hausdorff_of_diagonal));
+  r.add_raw("color_rms", printed("%.4g", cmp.color_rms));
+  r.add_raw("color_max", printed("%.4g", cmp.color_max));
   const bool ok = describe(m->mesh, r);
   return report(r, o.io.in.json, ok);
 }

@@ -1,4 +1,4 @@
-// imc-mesh's subcommands (info, validate, hash, convert, remesh, primitive; see
+// imc-mesh's subcommands (info, validate, hash, convert, remesh, simplify, primitive; see
 // docs/mesh_files.md) as functions of their options: each reads and writes the mesh
 // files it names and returns the text for stdout (a report, or --json's one object) and
 // whether the mesh is valid, or the error that stopped it (the program prints
@@ -47,6 +47,19 @@ struct RemeshOptions {
 };
 inline constexpr std::uint32_t kMaxIterations = 100;  // a typo must not run for hours
 [[nodiscard]] base::Result<Output> remesh_file(const RemeshOptions& o);
+
+// simplify: colour-keeping quadric simplification (mesh/simplify.h) to --faces N or
+// --ratio R of the input's faces, reporting the sampled Hausdorff distance and the
+// colour difference to the input (mesh/surface_compare.h).
+struct SimplifyFileOptions {
+  ConvertOptions io;
+  std::uint32_t faces = 0;        // target face count (0: use ratio)
+  double ratio = 0.0;             // (0, 1]: target = round(ratio * input faces), at least 1
+  bool no_color = false;          // the plain geometric quadric (the baseline)
+  double color_weight = 0.02;     // mesh/simplify.h SimplifyOptions::color_weight
+  std::uint32_t samples = 20000;  // face samples per surface for the error figures
+};
+[[nodiscard]] base::Result<Output> simplify_file(const SimplifyFileOptions& o);
 
 struct PrimitiveOptions {
   std::string name;
