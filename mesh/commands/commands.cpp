@@ -135,19 +135,22 @@ base::Result<Output> remesh_file(const RemeshOptions& o) {
 
 namespace {
 
-// The target face count of --faces or --ratio for a mesh of `faces` faces.
-base::Result<std::uint32_t> target_faces(const SimplifyFileOptions& o, std::uint32_t faces) {
+// --faces / --ratio as given, checked before anything is read.
+base::Status check_target(const SimplifyFileOptions& o) {
   if (o.faces > 0 && o.ratio != 0.0) return refused("give --faces or --ratio, not both");
   if (o.faces == 0 && o.ratio == 0.0) return refused("give --faces N (at least 1) or --ratio R");
-  if (o.faces > 0) {
-    if (o.faces > faces) {
-      return refused("--faces " + std::to_string(o.faces) + " exceeds the input's " +
-                     std::to_string(faces) + " faces");
-    }
-    return o.faces;
-  }
-  if (!(o.ratio > 0.0) || !(o.ratio <= 1.0))
+  if (o.faces == 0 && (!(o.ratio > 0.0) || !(o.ratio <= 1.0)))
     return refused("--ratio must be in (0, 1], got " + printed("%g", o.ratio));
+  return base::Ok{};
+}
+
+// The target face count for a mesh of `faces` faces (check_target passed).
+base::Result<std::uint32_t> target_faces(const SimplifyFileOptions& o, std::uint32_t faces) {
+  if (o.faces > faces) {
+    return refused("--faces " + std::to_string(o.faces) + " exceeds the input's " +
+                   std::to_string(faces) + " faces");
+  }
+  if (o.faces > 0) return o.faces;
   const double t = o.ratio * static_cast<double>(faces) + 0.5;
   return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(t));
 }
@@ -157,6 +160,7 @@ base::Result<std::uint32_t> target_faces(const SimplifyFileOptions& o, std::uint
 base::Result<Output> simplify_file(const SimplifyFileOptions& o) {
   if (!(o.color_weight > 0.0) || !(o.color_weight <= 1e6))
     return refused("--color-weight must be in (0, 1e6], got " + printed("%g", o.color_weight));
+  if (base::Status st = check_target(o); !st) return std::move(st).error();
   base::Result<FileFormat> format = output_format(o.io.out_path, o.io.ascii);
   if (!format) return std::move(format).error();
   base::Result<Imported> m = import_mesh_file(o.io.in.path, import_options(o.io.in));

@@ -19,5 +19,14 @@ if(TARGET imc-mesh)
            COMMAND imc-mesh primitive sphere --edge-length 0.04 --radius 0.3)
   set_tests_properties(imc_mesh_cli_primitive PROPERTIES PASS_REGULAR_EXPRESSION
     "vertices: [0-9]+\nfaces: [0-9]+\n.*validate: ok\nhash: [0-9a-f]+")
+  add_test(NAME imc_mesh_cli_simplify
+           COMMAND imc-mesh simplify ${CMAKE_CURRENT_SOURCE_DIR}/data/cube.ply
+                   ${CMAKE_CURRENT_BINARY_DIR}/cube_simplified.ply --faces 12 --json)
+  set_tests_properties(imc_mesh_cli_simplify PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"metric\":\"quadric\\+color\",\"faces_before\":12,\"target_faces\":12,\"target_reached\":true")
+  add_test(NAME imc_mesh_cli_simplify_refused
+           COMMAND imc-mesh simplify missing.ply out.ply --faces 0)
+  set_tests_properties(imc_mesh_cli_simplify_refused PROPERTIES PASS_REGULAR_EXPRESSION
+    "imc-mesh: give --faces N \\(at least 1\\) or --ratio R")
 endif()
 add_subdirectory(commands)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mesh/import.h"
+#include "mesh/operations.h"
 #include "mesh/primitives.h"
 #include "mesh/simplify.h"
 #include "mesh/state_hash.h"
@@ -250,4 +251,33 @@ TEST_CASE("surface compare: identical meshes are 0 apart; a moved copy by the mo
     if (b.is_live(VertexId(i))) b.set_position(VertexId(i), b.position(VertexId(i)) * 1.1f);
   const SurfaceComparison moved = compare_surfaces(a, b, 5000);
   CHECK(moved.hausdorff == doctest::Approx(0.03).epsilon(0.01));
+}
+
+TEST_CASE("collapse: slide_sharp moves a sharp line's inner vertex along it, never its ends") {
+  Mesh m = primitive(Shape::cube, 0.1f);
+  auto sharp_at = [&](VertexId v) {
+    std::uint32_t n = 0;
+    m.for_each_outgoing(v, [&](HalfEdgeId g) { n += m.is_sharp(g) ? 1 : 0; });
+    return n;
+  };
+  HalfEdgeId inner, corner;
+  for (std::uint32_t i = 0; i < m.halfedge_slots() && !(inner.is_valid() && corner.is_valid());
+       ++i) {
+    const HalfEdgeId h(i);
+    if (!m.is_live(h) || !m.is_sharp(h)) continue;
+    const std::uint32_t n = sharp_at(m.origin(h));
+    if (n == 2 && !inner.is_valid()) inner = h;
+    if (n == 3 && !corner.is_valid()) corner = h;
+  }
+  REQUIRE(inner.is_valid());
+  REQUIRE(corner.is_valid());
+  CollapseOptions slide;
+  slide.slide_sharp = true;
+  const glm::vec3 b = m.position(m.target(inner));
+  CHECK(can_collapse(m, inner, b) == OpStatus::sharp);  // the default refuses
+  CHECK(can_collapse(m, inner, b, slide) == OpStatus::ok);
+  CHECK(can_collapse(m, inner, b + glm::vec3(0.001f), slide) == OpStatus::sharp);
+  CHECK(can_collapse(m, corner, m.position(m.target(corner)), slide) == OpStatus::sharp);
+  REQUIRE(collapse_edge(m, inner, b, slide) == OpStatus::ok);
+  CHECK(validate(m).text() == "ok");
 }

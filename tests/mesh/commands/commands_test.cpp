@@ -118,3 +118,47 @@ TEST_CASE("mesh commands: a primitive by name, an unknown name lists the known o
   CHECK(primitive(p).error().message() ==
         "unknown primitive 'tetra' (one of sphere, cube, cylinder, cone, pyramid, landscape)");
 }
+
+TEST_CASE("mesh commands: simplify refuses bad targets and a missing file, naming them") {
+  SimplifyFileOptions s;
+  s.io.in.path = "/nonexistent/x.obj";
+  s.io.out_path = scratch("simplified.ply");
+  CHECK(simplify_file(s).error().message() == "give --faces N (at least 1) or --ratio R");
+  s.faces = 10;
+  s.ratio = 0.5;
+  CHECK(simplify_file(s).error().message() == "give --faces or --ratio, not both");
+  s.faces = 0;
+  s.ratio = 1.5;
+  CHECK(simplify_file(s).error().message() == "--ratio must be in (0, 1], got 1.5");
+  s.ratio = 0.5;
+  s.color_weight = -1.0;
+  CHECK(simplify_file(s).error().message() == "--color-weight must be in (0, 1e6], got -1");
+  s.color_weight = 0.02;
+  CHECK(simplify_file(s).error().message() == "/nonexistent/x.obj: cannot open file");
+  s.ratio = 0.0;
+  s.faces = 13;
+  s.io.in = file("cube.ply");
+  CHECK(simplify_file(s).error().message() == "--faces 13 exceeds the input's 12 faces");
+}
+
+TEST_CASE("mesh commands: simplify writes the mesh and reports the counts and errors") {
+  SimplifyFileOptions s;
+  s.io.in = file("cube.ply");
+  s.io.out_path = scratch("simplified.ply");
+  s.faces = 12;
+  const auto done = simplify_file(s);
+  REQUIRE(done.ok());
+  CHECK(done->valid);
+  CHECK(done->text.rfind("file: " + s.io.out_path +
+                             "\nmetric: quadric+color\nfaces_before: 12\ntarget_faces: 12\n"
+                             "target_reached: true\ncollapses: 0\nrefused: 0\nhausdorff: ",
+                         0) == 0);
+  // A cube of 12 faces has no collapse that keeps its sharp edges.
+  s.faces = 10;
+  s.no_color = true;
+  const auto stuck = simplify_file(s);
+  REQUIRE(stuck.ok());
+  CHECK(stuck->text.find("metric: quadric\n") != std::string::npos);
+  CHECK(stuck->text.find("target_reached: false\ncollapses: 0\n") != std::string::npos);
+  CHECK(stuck->text.find("faces: 12\n") != std::string::npos);
+}
