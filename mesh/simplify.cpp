@@ -149,6 +149,7 @@ class Simplifier {
     double cost;
     std::uint32_t halfedge;
     std::uint32_t stamp_a, stamp_b;
+    bool is_fallback;  // the other direction, pushed after this edge's best was refused
     // priority_queue pops the largest: the largest is the smallest cost, then id.
     bool operator<(const Entry& e) const {
       if (cost != e.cost) return cost > e.cost;
@@ -160,9 +161,15 @@ class Simplifier {
   void add_feature_quadric(HalfEdgeId h);
   [[nodiscard]] glm::dvec3 rel(VertexId v) const { return glm::dvec3(m_.position(v)) - centre_; }
   [[nodiscard]] std::uint32_t sharp_edges_at(VertexId v) const;
-  [[nodiscard]] Candidate evaluate(HalfEdgeId h) const;
+  [[nodiscard]] Candidate evaluate(HalfEdgeId h, const Quadric& q) const;
+  [[nodiscard]] Quadric edge_quadric(HalfEdgeId h) const {
+    Quadric q = q_[m_.origin(h).idx];
+    q.add(q_[m_.target(h).idx]);
+    return q;
+  }
   [[nodiscard]] glm::vec4 color_of(const std::array<double, kChannels>& s) const;
-  void push(HalfEdgeId h);
+  void push(HalfEdgeId h, const Candidate& c, bool is_fallback);
+  void push_edge(HalfEdgeId h);
   void push_around(VertexId v);
   void fill_queue();
   bool collapse(const Entry& e);
@@ -278,7 +285,7 @@ glm::vec4 Simplifier::color_of(const std::array<double, kChannels>& s) const {
 // a, b and the midpoint; b itself when b is on a feature or the edge slides along
 // one), its colour, and the summed quadric's error there. Not allowed when a is on a
 // feature the edge does not slide along (collapse_edge checks the rest).
-Candidate Simplifier::evaluate(HalfEdgeId h) const {
+Candidate Simplifier::evaluate(HalfEdgeId h, const Quadric& q) const {
   Candidate out;
   const VertexId a = m_.origin(h), b = m_.target(h);
   const bool edge_border = m_.is_border(h), edge_sharp = m_.is_sharp(h);
@@ -288,8 +295,6 @@ Candidate Simplifier::evaluate(HalfEdgeId h) const {
   if (!edge_border && m_.is_border(a)) return out;
   const bool pinned = edge_border || edge_sharp || m_.is_border(b) ||
                       (m_.sharp_halfedge_count() && sharp_edges_at(b) > 0);
-  Quadric q = q_[a.idx];
-  q.add(q_[b.idx]);
   const glm::dvec3 pa = rel(a), pb = rel(b);
   auto score = [&](glm::dvec3 v, double& cost) {
     cost = o_.use_color ? q.cost(v, q.best_color(v)) : q.geometric(v);
@@ -333,27 +338,42 @@ Candidate Simplifier::evaluate(HalfEdgeId h) const {
   return out;
 }
 
-void Simplifier::push(HalfEdgeId h) {
-  const Candidate c = evaluate(h);
-  if (!c.allowed) return;
-  queue_.push({c.cost, h.idx, stamp_[m_.origin(h).idx], stamp_[m_.target(h).idx]});
+void Simplifier::push(HalfEdgeId h, const Candidate& c, bool is_fallback) {
+  queue_.push({c.cost, h.idx, stamp_[m_.origin(h).idx], stamp_[m_.target(h).idx], is_fallback});
 }
 
-// Both directions of every edge at v.
+// One entry per edge: its cheaper allowed direction (ties to the lower half-edge id).
+void Simplifier::push_edge(HalfEdgeId h) {
+  const Quadric q = edge_quadric(h);
+  const Candidate c = evaluate(h, q);
+  const HalfEdgeId mt = m_.mate(h);
+  if (!mt.is_valid()) {
+    if (c.allowed) push(h, c, false);
+    return;
+  }
+  const Candidate d = evaluate(mt, q);
+  if (c.allowed && (!d.allowed || c.cost < d.cost || (c.cost == d.cost && h.idx < mt.idx)))
+    push(h, c, false);
+  else if (d.allowed)
+    push(mt, d, false);
+}
+
+// Every edge at v.
 void Simplifier::push_around(VertexId v) {
   HalfEdgeId last;
   m_.for_each_outgoing(v, [&](HalfEdgeId g) {
-    push(g);
-    if (m_.mate(g).is_valid()) push(m_.mate(g));
+    push_edge(g);
     last = g;
   });
-  if (last.is_valid() && m_.is_border(m_.halfedge(v))) push(m_.prev(last));
+  if (last.is_valid() && m_.is_border(m_.halfedge(v))) push_edge(m_.prev(last));
 }
 
 void Simplifier::fill_queue() {
   queue_ = {};
-  for (std::uint32_t i = 0; i < m_.halfedge_slots(); ++i)
-    if (m_.is_live(HalfEdgeId(i))) push(HalfEdgeId(i));
+  for (std::uint32_t i = 0; i < m_.halfedge_slots(); ++i) {
+    const HalfEdgeId h(i);
+    if (m_.is_live(h) && (!m_.mate(h).is_valid() || h.idx < m_.mate(h).idx)) push_edge(h);
+  }
 }
 
 // Applies an entry if it still describes the mesh (its vertices unchanged since it
@@ -363,7 +383,8 @@ bool Simplifier::collapse(const Entry& e) {
   if (!m_.is_live(h)) return false;
   const VertexId a = m_.origin(h), b = m_.target(h);
   if (stamp_[a.idx] != e.stamp_a || stamp_[b.idx] != e.stamp_b) return false;
-  const Candidate c = evaluate(h);
+  const Quadric q = edge_quadric(h);
+  const Candidate c = evaluate(h, q);
   const glm::dvec3 world = c.position + centre_;
   const glm::vec3 p(static_cast<float>(world.x), static_cast<float>(world.y),
                     static_cast<float>(world.z));
@@ -371,6 +392,11 @@ bool Simplifier::collapse(const Entry& e) {
   const glm::vec3 target = c.position == rel(b) ? m_.position(b) : p;
   if (collapse_edge(m_, h, target, collapse_options_) != OpStatus::ok) {
     ++stats_.refused;
+    const HalfEdgeId mt = m_.mate(h);
+    if (!e.is_fallback && mt.is_valid()) {
+      const Candidate d = evaluate(mt, q);
+      if (d.allowed) push(mt, d, true);
+    }
     return false;
   }
   m_.set_color(b, c.color);

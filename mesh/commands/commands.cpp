@@ -185,6 +185,7 @@ base::Result<Output> simplify_file(const SimplifyFileOptions& o) {
   r.add_raw("target_reached", st->target_reached ? "true" : "false");
   r.add("collapses", st->collapses);
   r.add("refused", st->refused);
+  r.add("passes", st->passes);
   r.add_raw("hausdorff", printed("%.4g", cmp.hausdorff));
   r.add_raw("hausdorff_of_diagonal", printed("%.4g", cmp.hausdorff_of_diagonal));
   r.add_raw("color_rms", printed("%.4g", cmp.color_rms));

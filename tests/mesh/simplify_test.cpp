@@ -192,12 +192,12 @@ TEST_CASE("simplify: deterministic, the same bytes twice and a golden hash") {
   simplify_to(a, 500);
   simplify_to(b, 500);
   CHECK(bytes_of(a, "a.ply") == bytes_of(b, "b.ply"));
-  CHECK(full_state_hash(a) == 17346941120853062635ull);
+  CHECK(full_state_hash(a) == 15848692330440432830ull);
   Mesh plain = primitive(Shape::sphere, 0.03f);
   roughen(plain);
   paint_stripes(plain);
   simplify_to(plain, 500, false);
-  CHECK(full_state_hash(plain) == 2968196729599746705ull);
+  CHECK(full_state_hash(plain) == 18314285037338242681ull);
 }
 
 TEST_CASE("simplify: colour quadrics keep colour stripes better than the plain quadric") {
