@@ -168,6 +168,7 @@ class Simplifier {
     return q;
   }
   [[nodiscard]] glm::vec4 color_of(const std::array<double, kChannels>& s) const;
+  [[nodiscard]] bool keeps_input_orientation(HalfEdgeId h, glm::vec3 p) const;
   void push(HalfEdgeId h, const Candidate& c, bool is_fallback);
   void push_edge(HalfEdgeId h);
   void push_around(VertexId v);
@@ -179,7 +180,14 @@ class Simplifier {
   glm::dvec3 centre_{0.0};
   double color_scale_ = 1.0;  // s = color_scale_ * colour
   std::vector<Quadric> q_;
+  // A vertex's stamp changes with every collapse into it, to a value no vertex had
+  // before, so an entry names its two vertices as they were when it was pushed even
+  // after its half-edge's origin moved to another vertex.
   std::vector<std::uint32_t> stamp_;
+  std::uint32_t clock_ = 0;
+  // Per face slot: the input face's normal. A collapse may turn each face only so far
+  // (collapse_edge's one-ring check); this bounds the sum of those turns.
+  std::vector<glm::dvec3> input_normal_;
   std::priority_queue<Entry> queue_;
   SimplifyStats stats_;
   CollapseOptions collapse_options_;
@@ -201,6 +209,12 @@ void Simplifier::setup() {
   color_scale_ = o_.color_weight * (diag > 0.0 ? diag : 1.0);
   q_.assign(m_.vertex_slots(), Quadric{});
   stamp_.assign(m_.vertex_slots(), 0);
+  input_normal_.assign(m_.face_slots(), glm::dvec3(0.0));
+  for (std::uint32_t i = 0; i < m_.face_slots(); ++i) {
+    if (!m_.is_live(FaceId(i))) continue;
+    const auto v = m_.face_vertices(FaceId(i));
+    input_normal_[i] = glm::cross(rel(v[1]) - rel(v[0]), rel(v[2]) - rel(v[0]));
+  }
   for (std::uint32_t i = 0; i < m_.face_slots(); ++i)
     if (m_.is_live(FaceId(i))) add_face_quadric(FaceId(i));
   for (std::uint32_t i = 0; i < m_.halfedge_slots(); ++i) {
@@ -338,6 +352,27 @@ Candidate Simplifier::evaluate(HalfEdgeId h, const Quadric& q) const {
   return out;
 }
 
+// Every face that survives the collapse of h with the merged vertex at p still faces
+// the way its input face did, within min_input_normal_cos, so no sequence of
+// collapses turns a face over or up on edge against the input surface.
+bool Simplifier::keeps_input_orientation(HalfEdgeId h, glm::vec3 p) const {
+  const FaceId f0 = m_.face(h), f1 = m_.is_border(h) ? FaceId{} : m_.face(m_.mate(h));
+  const glm::dvec3 pd = glm::dvec3(p) - centre_;
+  const double min_cos2 = static_cast<double>(o_.min_input_normal_cos) * o_.min_input_normal_cos;
+  bool ok = true;
+  for (const VertexId v : {m_.origin(h), m_.target(h)}) {
+    m_.for_each_outgoing(v, [&](HalfEdgeId g) {
+      const FaceId f = m_.face(g);
+      if (!ok || f == f0 || f == f1) return;
+      const glm::dvec3 x = rel(m_.target(g)), y = rel(m_.origin(m_.prev(g)));
+      const glm::dvec3 n = glm::cross(x - pd, y - pd), n0 = input_normal_[f.idx];
+      const double d = glm::dot(n, n0);
+      ok = d > 0.0 && d * d >= min_cos2 * glm::dot(n, n) * glm::dot(n0, n0);
+    });
+  }
+  return ok;
+}
+
 void Simplifier::push(HalfEdgeId h, const Candidate& c, bool is_fallback) {
   queue_.push({c.cost, h.idx, stamp_[m_.origin(h).idx], stamp_[m_.target(h).idx], is_fallback});
 }
@@ -390,7 +425,8 @@ bool Simplifier::collapse(const Entry& e) {
                     static_cast<float>(world.z));
   // Pinned positions are b's own bits (collapse_edge compares them exactly).
   const glm::vec3 target = c.position == rel(b) ? m_.position(b) : p;
-  if (collapse_edge(m_, h, target, collapse_options_) != OpStatus::ok) {
+  if (!keeps_input_orientation(h, target) ||
+      collapse_edge(m_, h, target, collapse_options_) != OpStatus::ok) {
     ++stats_.refused;
     const HalfEdgeId mt = m_.mate(h);
     if (!e.is_fallback && mt.is_valid()) {
@@ -402,8 +438,8 @@ bool Simplifier::collapse(const Entry& e) {
   m_.set_color(b, c.color);
   m_.set_uv(b, c.uv);
   q_[b.idx].add(q_[a.idx]);
-  ++stamp_[b.idx];
-  ++stamp_[a.idx];
+  stamp_[b.idx] = ++clock_;
+  stamp_[a.idx] = ++clock_;
   ++stats_.collapses;
   stats_.max_cost = std::max(stats_.max_cost, c.cost);
   push_around(b);
@@ -450,6 +486,8 @@ base::Result<SimplifyStats> simplify(Mesh& mesh, const SimplifyOptions& options)
     return refused("feature_weight must be finite and >= 0");
   if (!(options.min_normal_cos >= -1.0f) || !(options.min_normal_cos <= 1.0f))
     return refused("min_normal_cos must be in [-1, 1]");
+  if (!(options.min_input_normal_cos >= 0.0f) || !(options.min_input_normal_cos <= 1.0f))
+    return refused("min_input_normal_cos must be in [0, 1]");
   Simplifier s(mesh, options);
   return s.run();
 }

@@ -37,6 +37,9 @@ struct SimplifyOptions {
   // Every face of the one-ring keeps its normal within this cosine of the one it had
   // before the collapse (0.2: at most ~78 degrees per collapse; never a flip).
   float min_normal_cos = 0.2f;
+  // And within this cosine of the normal its input face had (0.5: 60 degrees), which
+  // bounds the sum of the turns: no face ends up on edge or turned over.
+  float min_input_normal_cos = 0.5f;
 };
 
 struct SimplifyStats {
@@ -52,7 +55,8 @@ struct SimplifyStats {
 // Simplifies `mesh` in place. Errors: target_faces 0 or above the face count
 // ("simplify: target of 0 faces (must be at least 1)", "simplify: target of 900
 // faces exceeds the mesh's 800"), a colour weight that is not finite and > 0, a
-// negative or non-finite feature weight, min_normal_cos outside [-1, 1]. When no further
+// negative or non-finite feature weight, min_normal_cos outside [-1, 1],
+// min_input_normal_cos outside [0, 1]. When no further
 // collapse is allowed before the target the mesh stays valid and the stats say
 // target_reached = false.
 base::Result<SimplifyStats> simplify(Mesh& mesh, const SimplifyOptions& options);

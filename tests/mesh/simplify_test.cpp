@@ -85,7 +85,12 @@ std::uint32_t flipped_or_degenerate(const Mesh& input, const Mesh& out) {
     const auto t = proj.triangle(proj.closest(centroid).triangle);
     const glm::dvec3 n_in = glm::cross(t[1] - t[0], t[2] - t[0]);
     const glm::dvec3 n_out = face_normal(out, f);
-    if (!(glm::dot(n_in, n_out) > 0.0) || !(glm::length(n_out) > 1e-12)) ++bad;
+    if (!(glm::dot(n_in, n_out) > 0.0) || !(glm::length(n_out) > 1e-12)) {
+      ++bad;
+      MESSAGE("face " << i << " centroid " << centroid.x << " " << centroid.y << " " << centroid.z
+                      << " n_out " << n_out.x << " " << n_out.y << " " << n_out.z << " n_in "
+                      << n_in.x << " " << n_in.y << " " << n_in.z);
+    }
   }
   return bad;
 }
@@ -124,7 +129,7 @@ TEST_CASE("simplify: no face of a rough sphere or a cylinder turns over or degen
   for (Mesh* input : {&sphere, &cylinder}) {
     for (bool color : {true, false}) {
       Mesh m = *input;
-      simplify_to(m, m.face_count() / 20, color);
+      CHECK(simplify_to(m, m.face_count() / 20, color).target_reached);
       CHECK(validate(m).text() == "ok");
       CHECK(flipped_or_degenerate(*input, m) == 0);
     }
@@ -192,12 +197,12 @@ TEST_CASE("simplify: deterministic, the same bytes twice and a golden hash") {
   simplify_to(a, 500);
   simplify_to(b, 500);
   CHECK(bytes_of(a, "a.ply") == bytes_of(b, "b.ply"));
-  CHECK(full_state_hash(a) == 15848692330440432830ull);
+  CHECK(full_state_hash(a) == 17531243954528670765ull);
   Mesh plain = primitive(Shape::sphere, 0.03f);
   roughen(plain);
   paint_stripes(plain);
   simplify_to(plain, 500, false);
-  CHECK(full_state_hash(plain) == 18314285037338242681ull);
+  CHECK(full_state_hash(plain) == 12745029066843879047ull);
 }
 
 TEST_CASE("simplify: colour quadrics keep colour stripes better than the plain quadric") {
