@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -150,7 +149,7 @@ class Simplifier {
     std::uint32_t halfedge;
     std::uint32_t stamp_a, stamp_b;
     bool is_fallback;  // the other direction, pushed after this edge's best was refused
-    // priority_queue pops the largest: the largest is the smallest cost, then id.
+    // The heap's top is the largest: the largest is the smallest cost, then id.
     bool operator<(const Entry& e) const {
       if (cost != e.cost) return cost > e.cost;
       return halfedge > e.halfedge;
@@ -188,7 +187,8 @@ class Simplifier {
   // Per face slot: the input face's normal. A collapse may turn each face only so far
   // (collapse_edge's one-ring check); this bounds the sum of those turns.
   std::vector<glm::dvec3> input_normal_;
-  std::priority_queue<Entry> queue_;
+  // A binary heap (std::push_heap / pop_heap, as std::priority_queue would do it).
+  std::vector<Entry> queue_;
   SimplifyStats stats_;
   CollapseOptions collapse_options_;
 };
@@ -374,7 +374,9 @@ bool Simplifier::keeps_input_orientation(HalfEdgeId h, glm::vec3 p) const {
 }
 
 void Simplifier::push(HalfEdgeId h, const Candidate& c, bool is_fallback) {
-  queue_.push({c.cost, h.idx, stamp_[m_.origin(h).idx], stamp_[m_.target(h).idx], is_fallback});
+  queue_.push_back(
+      {c.cost, h.idx, stamp_[m_.origin(h).idx], stamp_[m_.target(h).idx], is_fallback});
+  std::push_heap(queue_.begin(), queue_.end());
 }
 
 // One entry per edge: its cheaper allowed direction (ties to the lower half-edge id).
@@ -404,7 +406,7 @@ void Simplifier::push_around(VertexId v) {
 }
 
 void Simplifier::fill_queue() {
-  queue_ = {};
+  queue_.clear();
   for (std::uint32_t i = 0; i < m_.halfedge_slots(); ++i) {
     const HalfEdgeId h(i);
     if (m_.is_live(h) && (!m_.mate(h).is_valid() || h.idx < m_.mate(h).idx)) push_edge(h);
@@ -458,8 +460,9 @@ SimplifyStats Simplifier::run() {
     ++stats_.passes;
     fill_queue();
     while (!queue_.empty() && m_.face_count() > o_.target_faces) {
-      const Entry e = queue_.top();
-      queue_.pop();
+      std::pop_heap(queue_.begin(), queue_.end());
+      const Entry e = queue_.back();
+      queue_.pop_back();
       if (collapse(e)) progress = true;
     }
   }

@@ -149,10 +149,11 @@ TEST_CASE("mesh commands: simplify writes the mesh and reports the counts and er
   const auto done = simplify_file(s);
   REQUIRE(done.ok());
   CHECK(done->valid);
-  CHECK(done->text.rfind("file: " + s.io.out_path +
-                             "\nmetric: quadric+color\nfaces_before: 12\ntarget_faces: 12\n"
-                             "target_reached: true\ncollapses: 0\nrefused: 0\npasses: 0\nhausdorff: ",
-                         0) == 0);
+  CHECK(
+      done->text.rfind("file: " + s.io.out_path +
+                           "\nmetric: quadric+color\nfaces_before: 12\ntarget_faces: 12\n"
+                           "target_reached: true\ncollapses: 0\nrefused: 0\npasses: 0\nhausdorff: ",
+                       0) == 0);
   // A cube of 12 faces has no collapse that keeps its sharp edges.
   s.faces = 10;
   s.no_color = true;
