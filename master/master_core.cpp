@@ -8,8 +8,10 @@
 #include "mesh/import.h"
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
+#include "mesh/ply_meta.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/scene_objects.h"
+#include "room/palette.h"
 
 namespace imc::master {
 namespace {
@@ -70,6 +72,33 @@ std::string tool_word(ModellerKind k) {
       return "blob";
   }
   return "blob";
+}
+
+// The saved file: a standard PLY with IMC's object comments (mesh/ply_meta.h): the
+// modeller kind, the transform (the one object stands at the room origin, unscaled,
+// until scene mode gives objects their own), exact colours and the pipe skeleton.
+std::string object_file(const replica::Scene& scene) {
+  mesh::ImcObjectMeta meta;
+  switch (scene.creation().kind) {
+    case ModellerKind::landscape:
+      meta.kind = mesh::ObjectKind::landscape;
+      break;
+    case ModellerKind::pipes:
+      meta.kind = mesh::ObjectKind::pipes;
+      meta.pipes = scene.state().pipes.set;
+      break;
+    case ModellerKind::blob:
+      meta.kind = scene.creation().shape == protocol::BlobShape::imported
+                      ? mesh::ObjectKind::imported
+                      : mesh::ObjectKind::blob;
+      break;
+  }
+  mesh::ImcPlyWriteOptions options;
+  for (std::size_t m = 0; m < room::kMaterials; ++m) {
+    const room::Rgba& c = room::kPalette[m].rgb;
+    options.material_rgb[m] = {c[0], c[1], c[2]};
+  }
+  return mesh::write_imc_ply(scene.mesh(), meta, options);
 }
 
 }  // namespace
@@ -208,7 +237,7 @@ protocol::Bytes MasterCore::snapshot() const {
   snapshot_raw_.state_hash = scene_.hash();
   scene_.to_bytes_into(snapshot_raw_.raw);
   return snapshot_encoder_.encode(snapshot_raw_,
-                                  replica::Scene::section_offsets(snapshot_raw_.raw));
+                                  replica::Scene::snapshot_sections(snapshot_raw_.raw));
 }
 
 std::vector<protocol::Command> MasterCore::on_input(const InputFrame& raw) {
@@ -388,7 +417,7 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::save: {
       SaveRequest r;
       r.tool = tool_word(scene_.creation().kind);
-      r.ply_bytes = mesh::write_ply(mesh::mesh_to_data(scene_.mesh()));
+      r.ply_bytes = object_file(scene_);
       // The gallery's entry on every instance (no mesh bytes: each renders its own).
       // The name is a function of the input, never of the clock the file name uses.
       const std::string name = r.tool + " " + std::to_string(++saves_made_);
@@ -426,6 +455,10 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     case room::ToolId::redo:
       select();
       return emit(protocol::Redo{}, out);
+    case room::ToolId::colour_previous:
+      return step_colour(false, raw, out);
+    case room::ToolId::colour_next:
+      return step_colour(true, raw, out);
     case room::ToolId::grab_object:
       if (!options_.scene_mode) return;
       object_mode_ = true;
@@ -471,6 +504,20 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
   select();
 }
 
+// The palette entry after (or before) the Scene's colour; from a colour off the palette
+// (the GUI's picker) the first (or last) entry. Painting is what it is for.
+void MasterCore::step_colour(bool forward, std::uint32_t tool_id,
+                             std::vector<protocol::Command>& out) {
+  const auto palette = room::palette();
+  const std::size_t n = palette.size();
+  const std::optional<std::size_t> at = room::palette_index(scene_.state().color);
+  const std::size_t next = at ? (forward ? *at + 1 : *at + n - 1) % n : (forward ? 0 : n - 1);
+  emit(protocol::SetColor{.color = palette[next].rgb}, out);
+  emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
+  emit(protocol::ToolSelect{.tool_id = tool_id}, out);
+  message("Colour: " + std::string(palette[next].name), kToolMessageMs, out);
+}
+
 void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out) {
   const Buttons& b = frame.buttons;
   const Buttons p = have_previous_ ? previous_.buttons : Buttons{};
@@ -511,7 +558,11 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   a.radius = scale == 1.0f ? scene_.state().cursor_radius_m : scene_.state().cursor_radius_m / scale;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
-  a.color = scene_.state().color;
+  // The Scene's colour is RGB; a landscape paints the material nearest to it (its
+  // vertex colours are sand/grass/rock/snow weights, thesis §2.4.3).
+  a.color = scene_.creation().kind == ModellerKind::landscape
+                ? room::landscape_weights(scene_.state().color)
+                : scene_.state().color;
   return a;
 }
 

@@ -63,6 +63,10 @@ render::ToolModel model_of(room::ToolId id) {
       return M::undo;
     case room::ToolId::redo:
       return M::redo;
+    case room::ToolId::colour_previous:  // minus and plus in the colour tools' tint
+      return M::minus;
+    case room::ToolId::colour_next:
+      return M::plus;
     case room::ToolId::grab_object:
       return M::grab;
     case room::ToolId::duplicate_object:
@@ -77,24 +81,6 @@ render::ToolModel model_of(room::ToolId id) {
       n < static_cast<std::uint32_t>(room::ToolId::load_0))
     return M::palette;
   return M::saved_mesh;
-}
-
-// What a palette tool looks like: the landscape colours are texture-blend weights
-// (sand, grass, rock, snow), shown as the material they select; others as themselves.
-glm::vec4 palette_display(const room::ShelfTool& t) {
-  static constexpr render::Material kMaterials[4] = {
-      render::Material::sand, render::Material::grass, render::Material::rock,
-      render::Material::snow};
-  const protocol::Rgba& c = t.color;
-  int ones = 0, which = 0;
-  for (int k = 0; k < 4; ++k) {
-    if (c[k] == 1.0f)
-      ++ones, which = k;
-    else if (c[k] != 0.0f)
-      ones = 99;
-  }
-  if (ones == 1) return glm::vec4(render::material_colour(kMaterials[which]), 1.0f);
-  return {c[0], c[1], c[2], 1.0f};
 }
 
 }  // namespace
@@ -112,7 +98,9 @@ render::ToolShelfState shelf_tools(std::optional<std::uint32_t> selected,
     const auto id = static_cast<std::uint32_t>(t.id);
     st.selected = selected && *selected == id;
     st.highlighted = highlighted && *highlighted == id;
-    if (st.model == render::ToolModel::palette) st.color = palette_display(t);
+    // The palette tools in the colour they paint (real RGB since issue 14; a landscape
+    // paints the material nearest to it), the colour steps in their tint.
+    if (t.color[3] > 0.0f) st.color = {t.color[0], t.color[1], t.color[2], 1.0f};
     s.tools.push_back(std::move(st));
   }
   return s;
@@ -211,6 +199,9 @@ void SceneDrawer::thumbnail_newest_save(const replica::Scene& scene) {
       f.eye = framing.eye;
       f.options.draw_environment = false;
       f.options.draw_shadows = false;
+      // A landscape's vertex colours are material weights: blend them as the views do.
+      f.options.multi_texture =
+          options_.multi_texture && scene.creation().kind == protocol::ModellerKind::landscape;
       f.mesh = &buffers;
       fb.value()->bind();
       renderer_->draw(f);

@@ -9,10 +9,12 @@
 #include <random>
 
 #include "master/master_replay.h"
+#include "mesh/ply_meta.h"
 #include "mesh/validate.h"
 #include "protocol/frame.h"
 #include "replica/corruption.h"
 #include "replica/replica_core.h"
+#include "room/palette.h"
 #include "tests/master/input_script.h"
 
 namespace imc::master {
@@ -137,6 +139,80 @@ TEST_CASE("master core: the undo and redo tools send UNDO and REDO; the Scene sa
   CHECK(sphere.size() >= 2);
 }
 
+TEST_CASE(
+    "colours: the start landscape is grass; blobs paint RGB, landscapes the nearest material") {
+  MasterCore m;
+  (void)m.start();
+  const mesh::Mesh& land = m.scene().mesh();
+  for (std::uint32_t i = 0; i < land.vertex_slots(); ++i)
+    if (!land.is_deleted(mesh::VertexId(i)))
+      REQUIRE(land.color(mesh::VertexId(i)) == glm::vec4(0, 1, 0, 0));  // grass weights
+  CHECK(m.scene().state().color == room::kPalette[1].rgb);              // grass, as RGB
+
+  const DVec3 blob_eyes{0.0, 1.5, 0.7}, blob_hand{0.0, 1.3, 0.3};
+  testing::InputScript s(blob_eyes, blob_hand);
+  s.hold(0.2).click_tool(room::ToolId::blob_sphere, blob_hand);
+  std::vector<Command> sent;
+  auto feed = [&](const std::vector<InputFrame>& frames) {
+    for (const InputFrame& f : frames)
+      for (Command& c : m.on_input(f)) sent.push_back(std::move(c));
+  };
+  feed(s.frames());
+  (void)m.use_tool(static_cast<room::ToolId>(18));  // colour red: paint mode too
+  CHECK(m.scene().state().color == room::kPalette[4].rgb);
+  CHECK(m.scene().state().edit_mode == EditMode::paint);
+  testing::InputScript press({0.0, 1.5, 0.7}, blob_hand);
+  press.hold(0.1).trigger(true).move({-0.05, 1.3, 0.3}, 0.3).trigger(false);
+  sent.clear();
+  feed(press.frames());
+  int painted = 0;
+  for (const Command& c : sent)
+    if (const auto* a = std::get_if<Action>(&c); a != nullptr && a->strength > 0) {
+      CHECK(a->color == room::kPalette[4].rgb);
+      ++painted;
+    }
+  CHECK(painted > 0);
+
+  (void)m.use_tool(room::ToolId::landscape);
+  CHECK(m.scene().state().color == room::kPalette[4].rgb);  // the choice outlives the modeller
+  (void)m.use_tool(room::ToolId::paint_mode);
+  const DVec3 land_eyes{0.2, 1.7, 0.8}, land_hand{0.2, 1.0, 0.2};
+  testing::InputScript lpress(land_eyes, land_hand);
+  lpress.hold(0.1).trigger(true).move({0.25, 1.0, 0.2}, 0.3).trigger(false);
+  sent.clear();
+  feed(lpress.frames());
+  painted = 0;
+  for (const Command& c : sent)
+    if (const auto* a = std::get_if<Action>(&c); a != nullptr && a->strength > 0) {
+      CHECK(a->color == Rgba{0, 0, 1, 0});  // red is nearest to rock
+      ++painted;
+    }
+  CHECK(painted > 0);
+}
+
+TEST_CASE("colours: the previous and next colour tools step through the sixteen, wrapping") {
+  MasterCore m;
+  (void)m.start();  // grass (palette 1)
+  auto next = m.use_tool(room::ToolId::colour_next);
+  REQUIRE(next.size() == 4);
+  REQUIRE(std::holds_alternative<SetColor>(next[0]));
+  CHECK(std::get<SetColor>(next[0]).color == room::kPalette[2].rgb);
+  CHECK(std::holds_alternative<SetEditMode>(next[1]));
+  CHECK(std::get<ToolSelect>(next[2]).tool_id == std::uint32_t(room::ToolId::colour_next));
+  CHECK(m.scene().state().info.text == "Colour: rock");
+  (void)m.use_tool(room::ToolId::colour_previous);
+  (void)m.use_tool(room::ToolId::colour_previous);
+  CHECK(m.scene().state().info.text == "Colour: sand");
+  (void)m.use_tool(room::ToolId::colour_previous);  // wraps to the last
+  CHECK(m.scene().state().color == room::kPalette[15].rgb);
+  CHECK(m.scene().state().info.text == "Colour: white");
+  (void)m.use_tool(room::ToolId::colour_next);
+  CHECK(m.scene().state().color == room::kPalette[0].rgb);
+  // The undo history takes a step back like any colour.
+  (void)m.use_tool(room::ToolId::undo);
+  CHECK(m.scene().state().color == room::kPalette[15].rgb);
+}
+
 TEST_CASE("master core: the same input frames give the identical command log") {
   const Run& a = run();
   Run b;
@@ -243,6 +319,36 @@ TEST_CASE(
   auto bad = m.submit(Hello{});
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().message() == "submit: command: expected a replicated command, got HELLO");
+}
+
+TEST_CASE("master core: a save is an IMC object PLY: kind, exact colours, the pipe skeleton") {
+  MasterCore m;
+  (void)m.start();
+  m.use_tool(room::ToolId::save);  // the start landscape: grass weights, exactly
+  auto land = mesh::read_imc_ply(m.take_save_requests().at(0).ply_bytes, "land.ply");
+  REQUIRE_MESSAGE(land.ok(), land.error().message());
+  REQUIRE(land.value().meta.has_value());
+  CHECK(land.value().meta->kind == mesh::ObjectKind::landscape);
+  CHECK(land.value().meta->transform == mesh::ObjectTransform{});
+  CHECK(land.value().data.colors.front() == glm::vec4(0, 1, 0, 0));
+  CHECK(land.value().data.positions == mesh::mesh_to_data(m.scene().mesh()).positions);
+
+  // Pipes: a stroke, then a save; the skeleton comes back with the file's vertex indices.
+  (void)m.use_tool(room::ToolId::pipes);
+  testing::InputScript s({0.0, 1.5, 0.7}, {0.0, 1.3, 0.3});
+  s.hold(0.1).trigger(true).move({0.3, 1.3, -0.2}, 0.6).trigger(false).hold(0.1);
+  for (const InputFrame& f : s.frames()) (void)m.on_input(f);
+  REQUIRE_FALSE(m.scene().state().pipes.set.pipes.empty());
+  m.use_tool(room::ToolId::save);
+  auto pipes = mesh::read_imc_ply(m.take_save_requests().at(0).ply_bytes, "pipes.ply");
+  REQUIRE_MESSAGE(pipes.ok(), pipes.error().message());
+  CHECK(pipes.value().meta->kind == mesh::ObjectKind::pipes);
+  const auto& want = m.scene().state().pipes.set.pipes;
+  const auto& got = pipes.value().meta->pipes.pipes;
+  REQUIRE(got.size() == want.size());
+  CHECK(got[0].centreline == want[0].centreline);
+  CHECK(got[0].color == want[0].color);
+  CHECK(got[0].back.ring.size() == want[0].back.ring.size());
 }
 
 TEST_CASE("master core: saving and loading one of the recent saves") {
