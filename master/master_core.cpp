@@ -75,8 +75,8 @@ std::string tool_word(ModellerKind k) {
 }
 
 // The saved file: a standard PLY with IMC's object comments (mesh/ply_meta.h): the
-// modeller kind, the transform (the one object stands at the room origin, unscaled,
-// until scene mode gives objects their own), exact colours and the pipe skeleton.
+// modeller kind, the active object's transform (scene mode), exact colours and the pipe
+// skeleton.
 std::string object_file(const replica::Scene& scene) {
   mesh::ImcObjectMeta meta;
   switch (scene.creation().kind) {
@@ -93,6 +93,11 @@ std::string object_file(const replica::Scene& scene) {
                       : mesh::ObjectKind::blob;
       break;
   }
+  // Scene mode: the active object's place in the room.
+  const protocol::Transform& t = scene.objects().active_transform;
+  meta.transform.position_m = {t.position[0], t.position[1], t.position[2]};
+  meta.transform.rotation_wxyz = {t.rotation[0], t.rotation[1], t.rotation[2], t.rotation[3]};
+  meta.transform.scale = t.scale;
   mesh::ImcPlyWriteOptions options;
   for (std::size_t m = 0; m < room::kMaterials; ++m) {
     const room::Rgba& c = room::kPalette[m].rgb;
