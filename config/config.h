@@ -125,6 +125,9 @@ struct Config {
   // tick's commands are written before they are sent and fdatasync'd right after;
   // "off": written in batches, never synced), keyframe cadence and the rotation.
   std::string session_dir;
+  // [session] mesh_dir: the mesh library (empty: $XDG_DATA_HOME/imc/meshes, else
+  // ~/.local/share/imc/meshes; master/net/mesh_library.h).
+  std::string session_mesh_dir;
   std::string session_wal_flush = "tick";
   int session_wal_sync_interval_ms = 0;  // "tick": at most one fdatasync per this (0: each tick)
   double session_keyframe_interval_s = 5.0;

@@ -296,6 +296,7 @@ void read_publish_and_session(const toml::node_view<const toml::node>& top, Conf
   r.read(top["publish"]["keyframe_interval_s"], "publish.keyframe_interval_s",
          c.publish_keyframe_interval_s);
   r.read(top["session"]["dir"], "session.dir", c.session_dir);
+  r.read(top["session"]["mesh_dir"], "session.mesh_dir", c.session_mesh_dir);
   r.read(top["session"]["wal_flush"], "session.wal_flush", c.session_wal_flush);
   r.read(top["session"]["wal_sync_interval_ms"], "session.wal_sync_interval_ms",
          c.session_wal_sync_interval_ms);

@@ -361,7 +361,9 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
       // The gallery's entry on every instance (no mesh bytes: each renders its own).
       // The name is a function of the input, never of the clock the file name uses.
       const std::string name = r.tool + " " + std::to_string(++saves_made_);
+      r.gallery_name = name;
       save_requests_.push_back(std::move(r));
+      if (options_.gallery_after_write) return;  // the program says how the write went
       emit(protocol::MeshSaved{.name = name}, out);
       return message("Mesh saved", kToolMessageMs, out);
     }

@@ -65,6 +65,12 @@ struct MasterOptions {
   // Show a fixed "press a button" message and ignore input until a button is pressed
   // (thesis Figure 4.7; the program sets it when a real joystick must be adopted).
   bool await_button = false;
+  // The mesh library (issue 12 item 5): the save tool only asks for the save
+  // (SaveRequest); the program sends MESH_SAVED and the info screen's "Saved ..." once the
+  // file is durably written, or the reason it failed, as operator commands (recorded, so
+  // the replay makes them too). Off here (older captures: the save tool itself sent
+  // MESH_SAVED and "Mesh saved"); imc-master turns it on and records it (capture v5).
+  bool gallery_after_write = false;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -76,8 +82,9 @@ struct SavedMesh {
 
 // The user asked to save: the program writes `ply_bytes` to save_file_name(date, tool).
 struct SaveRequest {
-  std::string tool;       // "blob", "landscape", "pipes"
-  std::string ply_bytes;  // binary little-endian PLY of the live mesh
+  std::string tool;          // "blob", "landscape", "pipes"
+  std::string ply_bytes;     // binary little-endian PLY of the live mesh
+  std::string gallery_name;  // MESH_SAVED's name, e.g. "blob 2" (a function of the input)
 };
 
 // The smallest landscape cursor radius: 1.1 x the longest edge the tessellation keeps
@@ -132,6 +139,7 @@ class MasterCore {
   [[nodiscard]] std::vector<std::string> take_log();
 
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
+  [[nodiscard]] const MasterOptions& options() const { return options_; }
   [[nodiscard]] const record::CommandLog& log() const { return log_; }
   [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
   // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late

@@ -17,6 +17,7 @@ MasterOptions master_options_for(const record::CaptureInfo& info) {
   o.tool_selection = info.tool_selection == 1 ? ToolSelection::point : ToolSelection::touch;
   o.landscape_cover_min = info.landscape_cover_min;
   o.cursor_mode = info.cursor_mode == 1 ? CursorMode::joystick_rotation : CursorMode::eye_line;
+  o.gallery_after_write = info.gallery_after_write;
   return o;
 }
 
@@ -30,6 +31,7 @@ void record_input_settings(const MasterOptions& o, record::CaptureInfo& info) {
   info.tool_selection = o.tool_selection == ToolSelection::point ? 1 : 0;
   info.cursor_mode = o.cursor_mode == CursorMode::joystick_rotation ? 1 : 0;
   info.landscape_cover_min = o.landscape_cover_min;
+  info.gallery_after_write = o.gallery_after_write;
 }
 
 MasterReplay::MasterReplay(const record::CaptureInfo& info)
@@ -50,6 +52,12 @@ std::vector<protocol::Command> MasterReplay::feed(const record::InputEvent& even
 // frame (for a frame's own saves its capture time; for an operator's save from the GUI
 // the frame before it, as imc-master stamps it).
 void MasterReplay::take_saves(std::uint64_t time_us) {
+  // With the mesh library the slots are the capture's library_mesh events (the files
+  // the live master read or wrote); its save requests went to the disk, not here.
+  if (core_.options().gallery_after_write) {
+    (void)core_.take_save_requests();
+    return;
+  }
   for (SaveRequest& r : core_.take_save_requests()) {
     SavedMesh saved;
     saved.name = save_file_name(record::civil_plus(start_, time_us), r.tool);
@@ -81,6 +89,13 @@ std::vector<protocol::Command> MasterReplay::feed_input(const record::InputEvent
         return {};
       }
       return {std::move(done.value())};
+    }
+    case record::EventKind::library_mesh: {
+      const auto& load = std::get<protocol::LoadMesh>(event.command);
+      saves_.insert(saves_.begin(), SavedMesh{load.name, load.format, load.bytes});
+      if (saves_.size() > 5) saves_.resize(5);
+      core_.set_recent_saves(saves_);
+      return {};
     }
     case record::EventKind::tracking_timeout:
       return {};

@@ -21,7 +21,7 @@ protocol::Limits payload_limits() {
 }
 
 std::uint8_t last_kind(std::uint32_t version) {
-  return version >= 3 ? kLastEventKind : 3;
+  return version >= 5 ? kLastEventKind : version >= 3 ? 5 : 3;
 }
 
 void write_event(protocol::Writer& w, const InputEvent& e) {
@@ -42,6 +42,7 @@ void write_event(protocol::Writer& w, const InputEvent& e) {
       w.u32("tool", e.tool);
       break;
     case EventKind::operator_command:
+    case EventKind::library_mesh:
       w.blob("command", protocol::encode(e.command));
       break;
   }
@@ -89,6 +90,12 @@ bool read_event(protocol::Reader& r, InputEvent& e, std::uint32_t version) {
       return r.u32("tool", e.tool);
     case EventKind::operator_command:
       return read_command(r, e.command);
+    case EventKind::library_mesh:
+      if (!read_command(r, e.command)) return false;
+      if (!std::holds_alternative<protocol::LoadMesh>(e.command))
+        return r.fail_at(at, ErrorKind::bad_value, "command", "a LOAD_MESH",
+                         std::string(protocol::command_name(e.command)));
+      return true;
   }
   return false;
 }
@@ -100,6 +107,16 @@ InputEvent operator_tool_event(std::uint64_t time_us, std::uint32_t tool) {
   e.time_us = time_us;
   e.kind = EventKind::operator_tool;
   e.tool = tool;
+  return e;
+}
+
+InputEvent library_mesh_event(std::uint64_t time_us, protocol::MeshFormat format, std::string name,
+                              protocol::Bytes bytes) {
+  InputEvent e;
+  e.time_us = time_us;
+  e.kind = EventKind::library_mesh;
+  e.command =
+      protocol::LoadMesh{.format = format, .name = std::move(name), .bytes = std::move(bytes)};
   return e;
 }
 
@@ -163,6 +180,7 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.u8("tool_selection", info.tool_selection);
   w.u8("cursor_mode", info.cursor_mode);
   w.boolean("landscape_cover_min", info.landscape_cover_min);
+  w.boolean("gallery_after_write", info.gallery_after_write);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -187,6 +205,10 @@ base::Status CaptureWriter::add(const InputEvent& event) {
   if (event.kind == EventKind::operator_command && !protocol::is_replicated(event.command)) {
     return refuse("command", "a replicated command",
                   std::string(protocol::command_name(event.command)));
+  }
+  if (event.kind == EventKind::library_mesh &&
+      !std::holds_alternative<protocol::LoadMesh>(event.command)) {
+    return refuse("command", "a LOAD_MESH", std::string(protocol::command_name(event.command)));
   }
   if (event.kind == EventKind::tracking_reply &&
       (event.reply.empty() || event.reply.back() != '\n')) {
@@ -262,6 +284,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       if (chunks.file_version() >= 2) r.string("start_utc", info.start_utc);
       if (chunks.file_version() >= 3) r.boolean("await_button", info.await_button);
       if (chunks.file_version() >= 4) read_input_settings(r, info);
+      if (chunks.file_version() >= 5) r.boolean("gallery_after_write", info.gallery_after_write);
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;

@@ -23,7 +23,9 @@ inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // operator events (kinds 4 and 5); version 4 the master's input settings ([input],
 // [tools] selection, [joystick] cursor_mode; docs/controls.md). Versions 1 to 3 still read
 // (start_utc empty, await_button false, no operator events, no input filter, touch selection).
-inline constexpr std::uint32_t kCaptureVersion = 4;
+// Version 5 (the mesh library, issue 12 item 5): CaptureInfo::gallery_after_write and the
+// library_mesh events (kind 6); versions 1 to 4 read with neither.
+inline constexpr std::uint32_t kCaptureVersion = 5;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -53,6 +55,7 @@ struct CaptureInfo {
   std::uint8_t tool_selection = 0;   // 0 touch, 1 point (look-and-point)
   std::uint8_t cursor_mode = 0;      // 0 eye line, 1 joystick rotation ([joystick] cursor_mode)
   bool landscape_cover_min = false;  // MasterOptions::landscape_cover_min
+  bool gallery_after_write = false;  // MasterOptions::gallery_after_write (version 5)
   bool operator==(const CaptureInfo&) const = default;
 };
 
@@ -65,8 +68,13 @@ enum class EventKind : std::uint8_t {
   // applied them, each right after the event before it:
   operator_tool = 4,     // MasterCore::use_tool(tool)
   operator_command = 5,  // MasterCore::submit(command); a replicated command
+  // A mesh of the library became the newest load slot (version 5): read from the
+  // library at the start, or just written by a save. `command` is a LOAD_MESH (its check
+  // data zero) with the file's name, format and bytes; the master offers it, sends
+  // nothing for it (MasterCore::set_recent_saves).
+  library_mesh = 6,
 };
-inline constexpr std::uint8_t kLastEventKind = 5;
+inline constexpr std::uint8_t kLastEventKind = 6;
 
 struct JoystickEvent {
   std::uint8_t device = 0;  // which connected joystick (DESIGN.md §6: several may be)
@@ -81,7 +89,7 @@ struct InputEvent {
   std::string reply;          // tracking_reply only
   JoystickEvent joystick;     // joystick only
   std::uint32_t tool = 0;     // operator_tool only: room::ToolId's value
-  protocol::Command command;  // operator_command only, its check data zero
+  protocol::Command command;  // operator_command and library_mesh only, its check data zero
   bool operator==(const InputEvent&) const = default;
 };
 
@@ -89,6 +97,9 @@ struct InputEvent {
 // The command as submitted; its check data (seq, pre-state hash) is cleared, since the
 // master fills it in at submit.
 [[nodiscard]] InputEvent operator_command_event(std::uint64_t time_us, protocol::Command command);
+// A library_mesh event for this file.
+[[nodiscard]] InputEvent library_mesh_event(std::uint64_t time_us, protocol::MeshFormat format,
+                                            std::string name, protocol::Bytes bytes);
 [[nodiscard]] inline bool is_operator_event(const InputEvent& e) {
   return e.kind == EventKind::operator_tool || e.kind == EventKind::operator_command;
 }

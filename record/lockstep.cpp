@@ -91,8 +91,8 @@ std::vector<LockstepOperator> lockstep_operators(const Capture& capture) {
   for (const InputEvent& e : capture.events) {
     if (e.kind == EventKind::tracking_reply) {
       frames += protocol::parse_reply(e.reply).ok() ? 1 : 0;
-    } else if (is_operator_event(e)) {
-      out.push_back({frames, e});
+    } else if (is_operator_event(e) || e.kind == EventKind::library_mesh) {
+      out.push_back({frames, e});  // library_mesh: the load slots the live master had
     }
   }
   return out;

@@ -54,7 +54,8 @@ std::vector<InputLink> input_chain(const record::Capture& capture) {
       protocol::put_u32(b, std::bit_cast<std::uint32_t>(e.joystick.value));
     } else if (e.kind == record::EventKind::operator_tool) {
       protocol::put_u32(b, e.tool);
-    } else if (e.kind == record::EventKind::operator_command) {
+    } else if (e.kind == record::EventKind::operator_command ||
+               e.kind == record::EventKind::library_mesh) {
       protocol::encode_into(e.command, b);
     }
     h = XXH3_64bits_withSeed(b.data(), b.size(), h);

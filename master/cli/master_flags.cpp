@@ -1,9 +1,12 @@
 #include "master/cli/master_flags.h"
 
+#include "master/net/mesh_library.h"
+
 #include <sstream>
 
 #include "imc/version.h"
 #include "master/cli/dtrack_options.h"
+#include "master/net/mesh_library.h"
 #include "protocol/net/session_key.h"
 
 namespace imc::master::cli {
@@ -38,8 +41,9 @@ void add_session_flags(CLI::App& cli, MasterFlags& f) {
                      "continue the session of folder DIR (no DIR: the newest under the sessions "
                      "root) from its keyframe and write-ahead log")
           ->expected(0, 1);
-  cli.add_option("--save-dir", f.save_dir,
-                 "directory for meshes saved with the save tool (default: not written)");
+  cli.add_option("--mesh-dir", f.mesh_dir,
+                 "the mesh library: the save tool writes there, the load slots offer its newest "
+                 "five meshes (default: [session] mesh_dir, else $XDG_DATA_HOME/imc/meshes)");
   cli.add_option("--sync", f.sync,
                  "UDP sync buffer target HOST:PORT, repeatable (default: [network] sync_udp)");
   cli.add_flag("--no-sync", f.no_sync, "send no UDP sync buffer");
@@ -166,7 +170,12 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
   o.replica_queue_limit_bytes =
       f.queue_limit > 0 ? f.queue_limit : config.replica_queue_limit_bytes;
   o.build_id = std::string("imc-") + IMC_VERSION_STRING + " " + __VERSION__;
-  o.save_dir = f.save_dir;
+  // The mesh library; a replay of a capture (--operator-events) writes only to --mesh-dir.
+  o.mesh_dir = !f.mesh_dir.empty()                ? f.mesh_dir
+               : !f.operator_events.empty()       ? std::string()
+               : !config.session_mesh_dir.empty() ? config.session_mesh_dir
+                                                  : net::default_mesh_dir();
+  o.core.gallery_after_write = true;  // new sessions (recorded; --operator-events: the capture's)
   o.core.quality_edge_length_m = static_cast<float>(config.quality_edge_length_m);
   o.core.input_filter = {.enabled = config.input.filter,
                          .min_cutoff_hz = config.input.min_cutoff_hz,

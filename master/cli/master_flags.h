@@ -23,7 +23,7 @@ struct MasterFlags {
   bool headless = false;
   bool json = false;
   bool no_sync = false;
-  std::string tracking, listen, record_path, log_path, save_dir;
+  std::string tracking, listen, record_path, log_path, mesh_dir;
   std::string dtrack;  // --dtrack [HOST:]PORT (docs/dtrack.md)
   std::vector<std::string> sync;
   double rate_hz = 0.0;         // 0: [tracking] rate_hz

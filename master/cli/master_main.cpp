@@ -73,6 +73,8 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   o.core.tool_selection = recorded.tool_selection;
   o.core.cursor_mode = recorded.cursor_mode;
   o.core.landscape_cover_min = recorded.landscape_cover_min;
+  // A mesh-library capture (version 5): its events hold the saves' outcome and slots.
+  o.core.gallery_after_write = recorded.gallery_after_write;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");

@@ -15,6 +15,8 @@
 
 #include "base/json.h"
 #include "master/master_replay.h"
+#include "master/net/library_save.h"
+#include "master/net/mesh_library.h"
 #include "protocol/bytes.h"
 #include "protocol/net/clock.h"
 #include "protocol/net/shared_bytes.h"
@@ -137,6 +139,7 @@ class LiveMaster {
     } else {
       send_all(core_.start());
     }
+    offer_library();
     if (o_.operator_events.empty() && !o_.resume) {
       for (const protocol::Command& c : o_.start_commands)
         operator_input(record::operator_command_event(0, c));
@@ -255,6 +258,11 @@ class LiveMaster {
   // An operator input from outside the tracking stream: recorded (its place in the
   // capture is right after the last tracking event), then applied.
   void operator_input(const record::InputEvent& e) {
+    if (e.kind == record::EventKind::library_mesh) {  // --operator-events: a load slot
+      const auto& load = std::get<protocol::LoadMesh>(e.command);
+      offer(SavedMesh{load.name, load.format, load.bytes});  // recorded there
+      return;
+    }
     if (hooks_.on_operator) {
       record::InputEvent stamped = e;
       stamped.time_us = last_event_us_;
@@ -264,6 +272,7 @@ class LiveMaster {
       send_all(core_.use_tool(static_cast<room::ToolId>(e.tool)));
       return;
     }
+
     auto done = core_.submit(e.command);
     if (done) {
       send_all({done.value()});
@@ -312,26 +321,69 @@ class LiveMaster {
     // replay of this session's capture offers the save under the same name.
     const std::string name =
         save_file_name(record::civil_plus(o_.session_start, last_frame_.timestamp_us), save.tool);
-    if (!o_.save_dir.empty()) {
-      const std::string path = o_.save_dir + "/" + name;
-      std::ofstream out(path, std::ios::binary);
-      out.write(save.ply_bytes.data(), static_cast<std::streamsize>(save.ply_bytes.size()));
-      if (!out) {
-        spdlog::warn("save: cannot write {}", path);
+    if (o_.core.gallery_after_write) {
+      // Replaying a library capture (--operator-events): its events say how it went.
+      if (!o_.operator_events.empty()) return;
+      const SaveOutcome outcome = save_to_library(o_.mesh_dir, name, save);
+      if (!outcome.saved) {
+        spdlog::error("save: {}", outcome.log_line);
       } else {
-        spdlog::info("save: wrote {} ({} bytes)", path, save.ply_bytes.size());
-        out.close();
-        if (hooks_.on_saved) hooks_.on_saved(path, core_.scene());
+        spdlog::info("save: {}", outcome.log_line);
+        offer(outcome.slot);
+      }
+      for (const protocol::Command& c : outcome.commands)
+        operator_input(record::operator_command_event(0, c));
+      if (outcome.saved && hooks_.on_saved) hooks_.on_saved(outcome.path, core_.scene());
+      return;
+    }
+    // Older captures through --operator-events: the save tool sent MESH_SAVED already.
+    if (!o_.mesh_dir.empty()) {
+      const auto* data = reinterpret_cast<const std::uint8_t*>(save.ply_bytes.data());
+      if (auto written = write_library_file(o_.mesh_dir, name, {data, save.ply_bytes.size()});
+          !written) {
+        spdlog::warn("save: {}", written.error().message());
+      } else if (hooks_.on_saved) {
+        hooks_.on_saved(o_.mesh_dir + "/" + name, core_.scene());
       }
     } else {
-      spdlog::info("save: {} requested ({} bytes); no --save-dir, not written", name,
-                   save.ply_bytes.size());
+      spdlog::info("save: {} not written (a capture replayed without --mesh-dir)", name);
     }
     saves_.insert(saves_.begin(),
                   SavedMesh{name, protocol::MeshFormat::ply,
                             protocol::Bytes(save.ply_bytes.begin(), save.ply_bytes.end())});
     if (saves_.size() > 5) saves_.resize(5);
     core_.set_recent_saves(saves_);
+  }
+
+  // A mesh of the library becomes the newest load slot; recorded (a library_mesh event)
+  // so that the replay of the capture offers the same slots.
+  void offer(const SavedMesh& mesh) {
+    if (hooks_.on_operator) {
+      hooks_.on_operator(
+          record::library_mesh_event(last_event_us_, mesh.format, mesh.name, mesh.bytes));
+    }
+    saves_.insert(saves_.begin(), mesh);
+    if (saves_.size() > 5) saves_.resize(5);
+    core_.set_recent_saves(saves_);
+  }
+
+  // At the start, with the mesh library: its newest five files (earlier sessions' too)
+  // become the load slots and, in a new session, the gallery on every replica (MESH_SAVED
+  // each, oldest first, so that the gallery and the slots agree, newest first). A
+  // resumed session's gallery is in its Scene already.
+  void offer_library() {
+    if (!o_.core.gallery_after_write || !o_.operator_events.empty()) return;
+    LibraryListing listing = newest_library_meshes(o_.mesh_dir, 5);
+    for (const auto& e : listing.skipped) spdlog::warn("mesh library: {}", e.message());
+    spdlog::info("mesh library {}: {} mesh(es) in the load slots", o_.mesh_dir,
+                 listing.meshes.size());
+    for (auto it = listing.meshes.rbegin(); it != listing.meshes.rend(); ++it) {
+      offer(*it);
+      if (!o_.resume) {
+        operator_input(
+            record::operator_command_event(0, protocol::MeshSaved{.name = gallery_name(it->name)}));
+      }
+    }
   }
 
   // The tracking input from now on: the DTrack socket (open already) or the server.

@@ -54,7 +54,11 @@ struct LiveMasterOptions {
   int send_buffer_bytes = 0;    // SO_SNDBUF per replica; 0: the OS default (autotuned)
   int shutdown_wait_ms = 3000;  // how long replicas get to leave after SERVER_SHUTDOWN
   std::string build_id;
-  std::string save_dir;        // empty: save requests are logged, not written
+  // The mesh library (master/net/mesh_library.h): with core.gallery_after_write, saves
+  // are written here durably before MESH_SAVED is sent, and its newest five files are the
+  // load slots and (in a new session) the gallery at start. Empty: saves are not
+  // written (a replay with --operator-events of an older capture and no --mesh-dir).
+  std::string mesh_dir;
   int frame_interval_ms = 16;  // how often hooks.on_frame runs (when set)
   bool lockstep = false;  // tracking in lockstep (TrackingClientOptions::lockstep); ends with it
   std::uint32_t wait_replicas = 0;  // start the tracking once this many replicas were admitted
@@ -123,7 +127,8 @@ struct LiveMasterHooks {
   // The program's frame (window, GUI, audio), every frame_interval_ms between input
   // ticks and once more with `last` after the session ended. False: stop ("window closed").
   std::function<bool(const LiveFrame&, LiveRequests&)> on_frame;
-  // A mesh saved to `path` (the file is complete), with the Scene it was saved from.
+  // A mesh saved to `path` (the file is complete, its MESH_SAVED applied), with the
+  // Scene it was saved from.
   std::function<void(const std::string& path, const replica::Scene& scene)> on_saved;
   // Keyframes of the session log: the snapshot blob the replicas would get, at `seq`.
   std::function<void(const protocol::Bytes& snapshot, std::uint64_t seq)> on_keyframe;

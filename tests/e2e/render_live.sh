@@ -146,7 +146,7 @@ case "$SCENARIO" in
     start_tracksim "$HERE/save.track" 40
     mkdir -p "$WORK/saves"
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
-      --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
+      --window 640x480 --mesh-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
       >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
