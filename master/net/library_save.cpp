@@ -23,7 +23,8 @@ SaveOutcome save_to_library(const std::string& dir, const std::string& name,
   }
   out.saved = true;
   out.log_line = "wrote " + out.path + " (" + std::to_string(bytes.size()) + " bytes)";
-  out.slot = SavedMesh{name, protocol::MeshFormat::ply, protocol::Bytes(bytes.begin(), bytes.end())};
+  out.slot =
+      SavedMesh{name, protocol::MeshFormat::ply, protocol::Bytes(bytes.begin(), bytes.end())};
   out.commands.emplace_back(protocol::MeshSaved{.name = save.gallery_name});
   out.commands.emplace_back(protocol::InfoMessage{
       .text = "Saved " + name, .color = {1.0f, 1.0f, 1.0f, 1.0f}, .duration_ms = 3000});

@@ -16,10 +16,10 @@ namespace imc::master::net {
 
 struct SaveOutcome {
   bool saved = false;
-  std::string path;                        // dir/name
-  SavedMesh slot;                          // with saved: the newest load slot
+  std::string path;                         // dir/name
+  SavedMesh slot;                           // with saved: the newest load slot
   std::vector<protocol::Command> commands;  // to submit, in order
-  std::string log_line;                    // "wrote PATH (N bytes)" or the error's message
+  std::string log_line;                     // "wrote PATH (N bytes)" or the error's message
 };
 
 inline constexpr std::uint32_t kSaveFailedMessageMs = 8000;

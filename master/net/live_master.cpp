@@ -15,6 +15,7 @@
 
 #include "base/json.h"
 #include "master/master_replay.h"
+#include "master/net/library_import.h"
 #include "master/net/library_save.h"
 #include "master/net/mesh_library.h"
 #include "protocol/bytes.h"
@@ -378,7 +379,22 @@ class LiveMaster {
     spdlog::info("mesh library {}: {} mesh(es) in the load slots", o_.mesh_dir,
                  listing.meshes.size());
     for (auto it = listing.meshes.rbegin(); it != listing.meshes.rend(); ++it) {
-      offer(*it);
+      // A mesh from elsewhere is re-tessellated to the session's quality (once, here);
+      // the slot and its recorded event hold the result.
+      const auto t0 = std::chrono::steady_clock::now();
+      auto prepared = prepare_library_mesh(*it, o_.core.quality_edge_length_m);
+      if (!prepared) {
+        spdlog::warn("mesh library: {} left out: {}", it->name, prepared.error().message());
+        continue;
+      }
+      if (prepared->retessellated) {
+        spdlog::info(
+            "mesh library: {} re-tessellated to {} m: {} -> {} faces in {:.0f} ms", it->name,
+            o_.core.quality_edge_length_m, prepared->faces_in, prepared->faces_out,
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+      }
+      offer(prepared->mesh);
       if (!o_.resume) {
         operator_input(
             record::operator_command_event(0, protocol::MeshSaved{.name = gallery_name(it->name)}));

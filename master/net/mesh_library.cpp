@@ -88,8 +88,8 @@ base::Status write_library_file(const std::string& dir, const std::string& name,
   if (wrote && synced && !closed) e = errno;
   if (!wrote || !synced || !closed) {
     ::unlink(tmp.c_str());
-    return io_error(tmp, "cannot write " + std::to_string(bytes.size()) +
-                             " bytes: " + errno_text(e));
+    return io_error(tmp,
+                    "cannot write " + std::to_string(bytes.size()) + " bytes: " + errno_text(e));
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     e = errno;

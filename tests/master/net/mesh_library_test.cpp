@@ -11,9 +11,12 @@
 
 #include "master/master_core.h"
 #include "master/master_replay.h"
+#include "master/net/library_import.h"
 #include "master/net/library_save.h"
 #include "master/net/mesh_library.h"
 #include "mesh/import.h"
+#include "mesh/io_ply.h"
+#include "mesh/primitives.h"
 #include "record/file_io.h"
 #include "replica/scene.h"
 #include "tests/master/input_script.h"
@@ -123,7 +126,9 @@ TEST_CASE("mesh library: a save is on disk before MESH_SAVED, and no temporary f
   CHECK(files == 1);
 }
 
-TEST_CASE("mesh library: the next session's load slots and gallery hold the save; LOAD_MESH has its bytes") {
+TEST_CASE(
+    "mesh library: the next session's load slots and gallery hold the save; LOAD_MESH has its "
+    "bytes") {
   const fs::path d = fresh_dir("next-session");
   const std::string dir = d.string();
   // Session 1 saves a blob.
@@ -152,8 +157,7 @@ TEST_CASE("mesh library: the next session's load slots and gallery hold the save
   for (auto it = listing.meshes.rbegin(); it != listing.meshes.rend(); ++it) {
     slots.insert(slots.begin(), *it);
     second.set_recent_saves(slots);
-    sent.push_back(
-        second.submit(protocol::MeshSaved{.name = net::gallery_name(it->name)}).value());
+    sent.push_back(second.submit(protocol::MeshSaved{.name = net::gallery_name(it->name)}).value());
   }
   replicas.apply(sent);
   for (const auto& s : replicas.scenes) {
@@ -206,10 +210,9 @@ TEST_CASE("mesh library: the replay of a library capture offers the recorded slo
   MasterReplay replay(info);
   (void)replay.start();
   const protocol::Bytes bytes{'p', 'l', 'y'};
-  CHECK(replay
-            .feed(record::library_mesh_event(0, protocol::MeshFormat::ply, "imc-1-blob.ply",
-                                             bytes))
-            .empty());
+  CHECK(
+      replay.feed(record::library_mesh_event(0, protocol::MeshFormat::ply, "imc-1-blob.ply", bytes))
+          .empty());
   REQUIRE(replay.recent_saves().size() == 1);
   CHECK(replay.recent_saves()[0].name == "imc-1-blob.ply");
   CHECK(replay.recent_saves()[0].bytes == bytes);
@@ -222,4 +225,99 @@ TEST_CASE("mesh library: the replay of a library capture offers the recorded slo
   REQUIRE(read.complete());
   CHECK(read.version == 5);
   CHECK(read.capture == c);
+}
+
+namespace {
+
+// A mesh "from elsewhere": IMC's PLY writer without its header comment.
+protocol::Bytes foreign_ply(const mesh::MeshData& data) {
+  std::string ply = mesh::write_ply(data);
+  const std::string comment = "comment IMC mesh\n";
+  ply.erase(ply.find(comment), comment.size());
+  return protocol::Bytes(ply.begin(), ply.end());
+}
+
+std::uint32_t sharp_edge_count(const mesh::Mesh& m) {
+  std::uint32_t n = 0;
+  for (std::uint32_t i = 0; i < m.halfedge_slots(); ++i) {
+    const mesh::HalfEdgeId h(i);
+    if (m.is_live(h) && m.is_sharp(h)) ++n;
+  }
+  return n / 2;
+}
+
+}  // namespace
+
+TEST_CASE("library import: an IMC save at the session's quality stays byte for byte") {
+  MasterCore m(library_options());
+  const SavedRun run = save_blob(m, fresh_dir("imc-save").string());
+  const SavedMesh file{
+      "imc-20261217-080102-blob.ply", protocol::MeshFormat::ply,
+      protocol::Bytes(run.requests[0].ply_bytes.begin(), run.requests[0].ply_bytes.end())};
+  REQUIRE(net::is_imc_save(file.bytes));
+  const auto prepared = net::prepare_library_mesh(file, 0.04f);
+  REQUIRE(prepared.ok());
+  CHECK_FALSE(prepared->retessellated);
+  CHECK(prepared->mesh.bytes == file.bytes);
+  // At another quality the same save is re-tessellated.
+  const auto finer = net::prepare_library_mesh(file, 0.01f);
+  REQUIRE(finer.ok());
+  CHECK(finer->retessellated);
+  CHECK(finer->faces_out > 4 * m.scene().mesh().face_count());
+}
+
+TEST_CASE("library import: a fine coloured mesh from elsewhere comes at the session's quality") {
+  mesh::TessellationParams fine;
+  fine.edge_length = 0.01f;
+  auto sphere = mesh::make_primitive(mesh::Shape::sphere, 0.3f, {0, 0, 0}, fine);
+  REQUIRE(sphere.ok());
+  for (std::uint32_t i = 0; i < sphere->vertex_slots(); ++i) {
+    const mesh::VertexId v(i);
+    if (sphere->is_live(v))
+      sphere->set_color(v,
+                        sphere->position(v).x < 0 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 0, 1, 1));
+  }
+  const SavedMesh file{"scan.ply", protocol::MeshFormat::ply,
+                       foreign_ply(mesh::mesh_to_data(sphere.value()))};
+  REQUIRE_FALSE(net::is_imc_save(file.bytes));
+  const auto prepared = net::prepare_library_mesh(file, 0.04f);
+  REQUIRE(prepared.ok());
+  CHECK(prepared->retessellated);
+  CHECK(prepared->faces_in == sphere->face_count());
+  CHECK(prepared->faces_out * 8 < prepared->faces_in);  // about (0.04 / 0.01)^2 fewer
+  // Every replica builds it from LOAD_MESH's bytes, identically, with both colours.
+  MasterCore master(library_options());
+  Replicas replicas;
+  std::vector<protocol::Command> sent = master.start();
+  master.set_recent_saves({prepared->mesh});
+  for (auto& c : master.use_tool(room::ToolId::load_0)) sent.push_back(std::move(c));
+  replicas.apply(sent);
+  const mesh::MeshData got = mesh::mesh_to_data(master.scene().mesh());
+  CHECK(got.triangle_count() == prepared->faces_out);
+  REQUIRE(got.colors.size() == got.positions.size());
+  const auto red = std::count(got.colors.begin(), got.colors.end(), glm::vec4(1, 0, 0, 1));
+  const auto blue = std::count(got.colors.begin(), got.colors.end(), glm::vec4(0, 0, 1, 1));
+  CHECK(red > 0);
+  CHECK(blue > 0);
+  for (const auto& s : replicas.scenes) CHECK(s.hash() == master.scene().hash());
+}
+
+TEST_CASE("library import: a coarse cube from elsewhere is split to the quality, edges sharp") {
+  const std::string obj =
+      "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const SavedMesh file{"cube.obj", protocol::MeshFormat::obj,
+                       protocol::Bytes(obj.begin(), obj.end())};
+  const auto prepared = net::prepare_library_mesh(file, 0.04f);
+  REQUIRE(prepared.ok());
+  CHECK(prepared->retessellated);
+  CHECK(prepared->faces_in == 12);
+  CHECK(prepared->sharp_edges == 12);
+  CHECK(prepared->faces_out > 500);
+  MasterCore master(library_options());
+  (void)master.start();
+  master.set_recent_saves({prepared->mesh});
+  (void)master.use_tool(room::ToolId::load_0);
+  // The cube's 12 edges, split along their length, are still sharp after the load.
+  CHECK(sharp_edge_count(master.scene().mesh()) > 12);
 }
