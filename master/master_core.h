@@ -140,6 +140,8 @@ class MasterCore {
 
   [[nodiscard]] const replica::Scene& scene() const { return scene_; }
   [[nodiscard]] const MasterOptions& options() const { return options_; }
+  // The load slots (set_recent_saves), newest first.
+  [[nodiscard]] const std::vector<SavedMesh>& recent_saves() const { return saves_; }
   [[nodiscard]] const record::CommandLog& log() const { return log_; }
   [[nodiscard]] std::uint64_t last_seq() const { return scene_.last_seq(); }
   // Snapshot blob (protocol/snapshot_blob) of the current Scene, for resyncs and late

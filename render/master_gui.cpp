@@ -70,6 +70,9 @@ std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s)
       return GuiCommand{GuiAction::undo};
     case GuiButton::redo:
       return GuiCommand{GuiAction::redo};
+    case GuiButton::library:
+      page_ = MenuPage::library;
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -143,6 +146,7 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
       button("Redo", GuiButton::redo, s, out);
       button("Reset Mesh", GuiButton::reset_mesh, s, out);
       button("Save Mesh", GuiButton::save_mesh, s, out);
+      button("Library", GuiButton::library, s, out);
       button("Settings", GuiButton::settings, s, out);
       button("Quit", GuiButton::quit, s, out);
       break;
@@ -150,6 +154,17 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
       button("Pipes", GuiButton::pipes, s, out);
       button("Landscape", GuiButton::landscape, s, out);
       button("Blob", GuiButton::blob, s, out);
+      button("Back", GuiButton::back, s, out);
+      break;
+    case MenuPage::library:
+      // The load slots: a click loads that mesh on every replica (the load tool's path).
+      if (s.library.empty()) ImGui::TextUnformatted("(the mesh library is empty)");
+      for (std::size_t i = 0; i < s.library.size(); ++i) {
+        const std::string label = s.library[i] + "##library" + std::to_string(i);
+        const bool clicked = ImGui::Button(label.c_str(), ImVec2(320.0f, 0.0f));
+        remember(s.library[i]);
+        if (clicked) out.push_back(GuiCommand{GuiAction::load_mesh, static_cast<float>(i)});
+      }
       button("Back", GuiButton::back, s, out);
       break;
     case MenuPage::settings: {

@@ -34,6 +34,7 @@ enum class GuiAction : std::uint8_t {
   screenshot,  // of the scene, without the GUI
   undo,        // Undo (Ctrl+Z): the undo tool
   redo,        // Redo (Ctrl+Y): the redo tool
+  load_mesh,   // Library > a mesh: value = its load slot (0 = the newest)
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -67,6 +68,8 @@ struct MasterGuiState {
   std::vector<LoadSample> history;  // oldest first
   float load_threshold = 1.0f;      // the load graph turns red above this
   float fps_threshold = 30.0f;      // the frame-rate graph turns red below this
+  // The mesh library's load slots, newest first (file names; the Library page).
+  std::vector<std::string> library;
 };
 
 // The info bar's warnings: the load graph past its threshold, the frame rate below it.
@@ -75,7 +78,7 @@ bool fps_alarm(const MasterGuiState& state);
 // Grey inactive, green online, red offline or diverged (RGBA 0..1).
 glm::vec4 light_color(ReplicaLight light);
 
-enum class MenuPage : std::uint8_t { main, modeller, settings };
+enum class MenuPage : std::uint8_t { main, modeller, settings, library };
 
 // What the buttons are.
 enum class GuiButton : std::uint8_t {
@@ -94,6 +97,7 @@ enum class GuiButton : std::uint8_t {
   chat_clear,
   undo,
   redo,
+  library,  // the Library page: the mesh library's load slots
 };
 
 // Keys the master's window maps to (the window owns the real key codes).

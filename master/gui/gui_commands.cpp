@@ -26,6 +26,13 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
     case GuiAction::save_mesh:
       e.tools.push_back(room::ToolId::save);
       break;
+    case GuiAction::load_mesh:  // Library > a mesh: the load tool of that slot
+      if (c.value >= 0.0f && c.value < 5.0f) {
+        e.tools.push_back(
+            static_cast<room::ToolId>(static_cast<std::uint32_t>(room::ToolId::load_0) +
+                                      static_cast<std::uint32_t>(c.value)));
+      }
+      break;
     case GuiAction::set_volume:
       e.volume = c.value;
       break;

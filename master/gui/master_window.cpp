@@ -341,6 +341,8 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   }
   m.state.replicas = in.replicas;
   m.state.debug_mesh = in.core->scene().state().debug_mesh;
+  m.state.library.clear();
+  for (const auto& saved : in.core->recent_saves()) m.state.library.push_back(saved.name);
 
   draw_scene(in);
   if (m.screenshot_pending) {

@@ -33,8 +33,8 @@ bool is_imc_save(std::span<const std::uint8_t> bytes) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()),
                               std::min<std::size_t>(bytes.size(), 512));
   const std::size_t end = text.find("end_header");
-  return text.rfind("ply\n", 0) == 0 && text.substr(0, end).find("\ncomment IMC mesh\n") !=
-                                            std::string_view::npos;
+  return text.rfind("ply\n", 0) == 0 &&
+         text.substr(0, end).find("\ncomment IMC mesh\n") != std::string_view::npos;
 }
 
 base::Result<PreparedMesh> prepare_library_mesh(const SavedMesh& file, float edge_length_m,

@@ -19,6 +19,7 @@ ROOT=$1
 BIN=$2
 VIEWS=${3:-4}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch.XXXXXX")  # kept on failure
+export XDG_DATA_HOME="$WORK/data"  # the mesh library of this run only (README "The mesh library")
 # shellcheck source=../../scripts/lib/processes.sh
 source "$ROOT/scripts/lib/processes.sh"
 trap proc_stop_all EXIT

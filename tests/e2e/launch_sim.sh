@@ -10,6 +10,7 @@ set -u
 ROOT=$1
 BIN=$2
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-launch-sim.XXXXXX")  # kept on failure
+export XDG_DATA_HOME="$WORK/data"  # the mesh library of this run only (README "The mesh library")
 # shellcheck source=../../scripts/lib/processes.sh
 source "$ROOT/scripts/lib/processes.sh"
 trap proc_stop_all EXIT

@@ -21,6 +21,7 @@ BIN=$2
 LOGCHECK=$3
 HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-nats-$SCENARIO.XXXXXX")
+export XDG_DATA_HOME="$WORK/data"  # the mesh library of this run only (README "The mesh library")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
 SESSION=$HERE/session.track

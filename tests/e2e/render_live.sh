@@ -26,6 +26,7 @@ LOGCHECK=$3
 IMAGECHECK=$4
 HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
+export XDG_DATA_HOME="$WORK/data"  # the mesh library of this run only (README "The mesh library")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
 declare -a REPLICA_PID

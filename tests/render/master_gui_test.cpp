@@ -157,4 +157,18 @@ TEST_CASE("clicking Settings then Mute in ImGui requests mute; hotkeys pass thro
   CHECK_FALSE(gui.item_rect("replica 0").has_value());
 }
 
+TEST_CASE("clicking Library then a mesh in ImGui requests that load slot") {
+  ImGuiFrame imgui;
+  MasterGui gui;
+  MasterGuiState s;
+  s.library = {"imc-20261217-080102-blob.ply", "scan.ply"};
+  CHECK(imgui.click(gui, s, "Library").empty());
+  CHECK(gui.page() == MenuPage::library);
+  const std::vector<GuiCommand> got = imgui.click(gui, s, "scan.ply");
+  REQUIRE(got.size() == 1);
+  CHECK(got[0] == GuiCommand{GuiAction::load_mesh, 1.0f});
+  CHECK(gui.press(GuiButton::back, s) == std::nullopt);
+  CHECK(gui.page() == MenuPage::main);
+}
+
 }  // namespace imc::render

@@ -39,6 +39,16 @@ TEST_CASE("GUI commands: menu entries go through the tools, settings stay in the
   CHECK(e.commands.empty());
 }
 
+TEST_CASE("GUI commands: Library > a mesh is the load tool of its slot") {
+  const replica::Scene scene;
+  GuiEffects e;
+  map_gui_command(GuiCommand{GuiAction::load_mesh, 0.0f}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::load_mesh, 4.0f}, scene, e);
+  map_gui_command(GuiCommand{GuiAction::load_mesh, 5.0f}, scene, e);  // no such slot
+  CHECK(e.tools == std::vector<room::ToolId>{room::ToolId::load_0, static_cast<room::ToolId>(23)});
+  CHECK(e.commands.empty());
+}
+
 TEST_CASE(
     "GUI commands: debug mesh toggles the Scene's flag only when it differs; chat is an info "
     "line") {
