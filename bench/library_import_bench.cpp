@@ -72,7 +72,8 @@ void BM_ImportToAllReplicas(benchmark::State& state) {
   for (auto _ : state) {
     const std::int64_t t0 = now_ns();
     const protocol::Command c = bench::stamp(
-        cluster.scene, protocol::LoadMesh{.format = file.format, .name = file.name, .bytes = file.bytes});
+        cluster.scene,
+        protocol::LoadMesh{.format = file.format, .name = file.name, .bytes = file.bytes});
     const std::int64_t applied = cluster.send_and_wait(c, 60000);
     if (applied < 0) {
       state.SkipWithError("not every replica applied the LOAD_MESH");

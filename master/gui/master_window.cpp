@@ -172,9 +172,10 @@ void MasterWindow::draw_scene(const MasterFrame& in) {
   view.cursor.position = {c[0], c[1], c[2]};
   const auto now_ms = static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m.start).count());
-  // The newest save's gallery picture when no file was written (no --save-dir, so no
-  // saved() call): the live mesh is still the saved one while only commands that leave
-  // the mesh alone (info screen, tool selector, colour, another save) followed it.
+  // The newest save's gallery picture when no file was written (an older capture
+  // replayed with --operator-events and no --mesh-dir, so no saved() call): the live mesh
+  // is still the saved one while only commands that leave the mesh alone (info screen,
+  // tool selector, colour, another save) followed it.
   const replica::Scene& scene = in.core->scene();
   if (const auto& g = scene.state().gallery; !g.empty() && g.front().seq != m.no_picture_seq &&
                                              m.drawer->thumbnails().count(g.front().seq) == 0) {
@@ -412,7 +413,7 @@ base::Status MasterWindow::finish(const MasterFrame& in) {
 void MasterWindow::saved(const std::string& path, const replica::Scene& scene) {
   Impl& m = *impl_;
   // The gallery on the front wall, from the Scene's MESH_SAVED entry: the mesh is still
-  // the one just saved (the save and its MESH_SAVED came from the same input frame).
+  // the one just saved (only its MESH_SAVED and "Saved NAME" followed the save request).
   m.context->make_current();
   m.drawer->thumbnail_newest_save(scene);
   // The save tool selects nothing in the Scene: its chime comes with the saved file.

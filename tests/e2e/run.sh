@@ -2,7 +2,7 @@
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
 # nine | rejoin | corrupt | stuck | server_only | version | signal | dtrack | resume | resume_torn |
-# dtrack_multicast. Bounded: every wait has a
+# dtrack_multicast | library. Bounded: every wait has a
 # timeout, and each one waits on what the programs print (never a fixed sleep): the
 # `listening on` lines for the ports, the replicas' `admitted as client C` and
 # `snapshot restored at seq N` lines for "joined", the master's `client C: offline:` line,
@@ -27,6 +27,42 @@ json_at_least() {  # json_at_least FILE FIELD MIN
 }
 
 case "$SCENARIO" in
+  library)
+    # The mesh library (README "The mesh library"). Session 1 saves (save.track) into a
+    # directory that cannot be made: the log names the reason and no MESH_SAVED is sent.
+    # Session 2 saves into a real one. Session 3, with eight replicas, starts with that
+    # save in its load slots and in the gallery of every replica (the Scene hash).
+    echo x >"$WORK/file"
+    start_tracksim "$HERE/save.track" 40
+    start_master 12 --mesh-dir "$WORK/file/meshes"
+    finish_cluster
+    kill "$TRACKSIM_PID" 2>/dev/null
+    grep -q "save: not saved: $WORK/file/meshes: cannot create the directory: Not a directory" \
+      "$WORK/master.err" || fail "the failed save's reason is not in the log"
+    "$LOGCHECK" "$WORK/master.clog" >"$WORK/logcheck.out" 2>"$WORK/logcheck.err" || fail "command log check failed"
+    commands=$(grep '^commands' "$WORK/logcheck.out")
+    [[ "$commands" != *" MESH_SAVED="* ]] || fail "a failed save reached the gallery: $commands"
+    [[ "$commands" == *" MESSAGE="* ]] || fail "no info screen message: $commands"
+    check_session "$(find "$WORK/sessions" -mindepth 1 -maxdepth 1 -type d | sort | tail -1)"
+    start_tracksim "$HERE/save.track" 40
+    start_master 12 --mesh-dir "$WORK/meshes"
+    finish_cluster
+    kill "$TRACKSIM_PID" 2>/dev/null
+    grep -qE "save: wrote $WORK/meshes/imc-[0-9]{8}-[0-9]{6}-landscape.ply" "$WORK/master.err" ||
+      fail "the save was not written"
+    saved=$(find "$WORK/meshes" -name 'imc-*.ply' | wc -l)
+    [ "$saved" -eq 1 ] || fail "expected one saved mesh in $WORK/meshes, found $saved"
+    start_tracksim "$HERE/still.track" 40
+    start_master 8 --mesh-dir "$WORK/meshes"
+    for i in "${ALL[@]}"; do start_replica "$i"; done
+    finish_cluster "${ALL[@]}"
+    grep -q "mesh library $WORK/meshes: 1 mesh(es) in the load slots" "$WORK/master.err" ||
+      fail "session 3 did not offer the library's mesh"
+    check_identical "${ALL[@]}"
+    commands=$(grep '^commands' "$WORK/logcheck.out")
+    [[ "$commands" == *" MESH_SAVED=1"* ]] || fail "session 3's gallery: $commands"
+    check_session "$(find "$WORK/sessions" -mindepth 1 -maxdepth 1 -type d | sort | tail -1)"
+    ;;
   nine)
     start_tracksim "$SESSION" 40
     # The UDP sync buffer goes to replica 0, on the UDP port numbered like tracksim's TCP one.
