@@ -26,6 +26,7 @@ LOGCHECK=$3
 IMAGECHECK=$4
 HERE=$(cd "$(dirname "$0")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/imc-e2e-render-$SCENARIO.XXXXXX")
+export XDG_DATA_HOME="$WORK/data"  # the mesh library of this run only (README "The mesh library")
 # shellcheck source=cluster.sh
 source "$HERE/cluster.sh"
 declare -a REPLICA_PID
@@ -146,7 +147,7 @@ case "$SCENARIO" in
     start_tracksim "$HERE/save.track" 40
     mkdir -p "$WORK/saves"
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
-      --window 640x480 --save-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
+      --window 640x480 --mesh-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
       >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
