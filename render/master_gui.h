@@ -36,6 +36,7 @@ enum class GuiAction : std::uint8_t {
   undo,        // Undo (Ctrl+Z): the undo tool
   redo,        // Redo (Ctrl+Y): the redo tool
   set_colour,  // colour = the RGB to paint with (Colour page: a swatch or the picker)
+  load_mesh,   // Library > a mesh: value = its load slot (0 = the newest)
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -70,6 +71,8 @@ struct MasterGuiState {
   std::vector<LoadSample> history;  // oldest first
   float load_threshold = 1.0f;      // the load graph turns red above this
   float fps_threshold = 30.0f;      // the frame-rate graph turns red below this
+  // The mesh library's load slots, newest first (file names; the Library page).
+  std::vector<std::string> library;
 };
 
 // The info bar's warnings: the load graph past its threshold, the frame rate below it.
@@ -78,7 +81,7 @@ bool fps_alarm(const MasterGuiState& state);
 // Grey inactive, green online, red offline or diverged (RGBA 0..1).
 glm::vec4 light_color(ReplicaLight light);
 
-enum class MenuPage : std::uint8_t { main, modeller, settings, colour };
+enum class MenuPage : std::uint8_t { main, modeller, settings, colour, library };
 
 // What the buttons are.
 enum class GuiButton : std::uint8_t {
@@ -99,6 +102,7 @@ enum class GuiButton : std::uint8_t {
   redo,
   colour,      // main page: the Colour page
   use_picked,  // Colour page: send the picker's colour
+  library,  // the Library page: the mesh library's load slots
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
