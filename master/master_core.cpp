@@ -471,8 +471,7 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
       object_mode_ = true;
       grabbing_ = false;
       select();
-      return message("Grab: point at an object, hold the trigger to move it", kToolMessageMs,
-                     out);
+      return message("Grab: point at an object, hold the trigger to move it", kToolMessageMs, out);
     case room::ToolId::duplicate_object: {
       if (!options_.scene_mode) return;
       protocol::Transform t = scene_.objects().active_transform;
@@ -562,7 +561,8 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   // The cursor's radius in the active object's frame (a scaled object is edited at the
   // size the user sees).
   const float scale = scene_.objects().active_transform.scale;
-  a.radius = scale == 1.0f ? scene_.state().cursor_radius_m : scene_.state().cursor_radius_m / scale;
+  a.radius =
+      scale == 1.0f ? scene_.state().cursor_radius_m : scene_.state().cursor_radius_m / scale;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
   // The Scene's colour is RGB; a landscape paints the material nearest to it (its

@@ -218,7 +218,7 @@ class MasterCore {
   InputFrame previous_;
   protocol::Vec3 cursor_{};
   protocol::Vec3 shown_cursor_{};
-  DVec3 pointing_{0.0, 0.0, -1.0};  // the picking ray's unit direction (update_cursor), local
+  DVec3 pointing_{0.0, 0.0, -1.0};        // the picking ray's unit direction (update_cursor), local
   DVec3 pointing_world_{0.0, 0.0, -1.0};  // the same in the room frame
   // Scene mode, input side: the grab tool is on; a grab in progress, from where.
   bool object_mode_ = false;

@@ -38,17 +38,15 @@ ObjectFrame ObjectFrame::of(const protocol::Transform& t) {
 
 protocol::Transform ObjectFrame::transform() const {
   const DQuat q = normalised(rotation);
-  return protocol::Transform{
-      {static_cast<float>(position[0]), static_cast<float>(position[1]),
-       static_cast<float>(position[2])},
-      {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]),
-       static_cast<float>(q[3])},
-      static_cast<float>(scale)};
+  return protocol::Transform{{static_cast<float>(position[0]), static_cast<float>(position[1]),
+                              static_cast<float>(position[2])},
+                             {static_cast<float>(q[0]), static_cast<float>(q[1]),
+                              static_cast<float>(q[2]), static_cast<float>(q[3])},
+                             static_cast<float>(scale)};
 }
 
 bool ObjectFrame::is_identity() const {
-  return position == DVec3{0.0, 0.0, 0.0} && rotation == DQuat{1.0, 0.0, 0.0, 0.0} &&
-         scale == 1.0;
+  return position == DVec3{0.0, 0.0, 0.0} && rotation == DQuat{1.0, 0.0, 0.0, 0.0} && scale == 1.0;
 }
 
 DVec3 ObjectFrame::to_local(const DVec3& w) const {
@@ -87,9 +85,9 @@ InputFrame ObjectFrame::to_local(const InputFrame& f) const {
 ObjectFrame grabbed(const ObjectFrame& object_start, const Pose& wand_start, const Pose& wand_now) {
   const DQuat delta = normalised(quat_mul(wand_now.rotation, quat_conj(wand_start.rotation)));
   const DVec3& s = wand_start.position;
-  const DVec3 offset = quat_rotate(
-      delta, DVec3{object_start.position[0] - s[0], object_start.position[1] - s[1],
-                   object_start.position[2] - s[2]});
+  const DVec3 offset =
+      quat_rotate(delta, DVec3{object_start.position[0] - s[0], object_start.position[1] - s[1],
+                               object_start.position[2] - s[2]});
   ObjectFrame out = object_start;
   out.rotation = normalised(quat_mul(delta, object_start.rotation));
   out.position = {wand_now.position[0] + offset[0], wand_now.position[1] + offset[1],

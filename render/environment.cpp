@@ -133,8 +133,7 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
       break;
     case ToolModel::duplicate:
       add_box(out, at(c + glm::vec3(-s * 0.18f, -s * 0.15f, 0), glm::vec3(s * 0.55f)), color);
-      add_box(out, at(c + glm::vec3(s * 0.22f, s * 0.22f, -s * 0.1f), glm::vec3(s * 0.45f)),
-              metal);
+      add_box(out, at(c + glm::vec3(s * 0.22f, s * 0.22f, -s * 0.1f), glm::vec3(s * 0.45f)), metal);
       break;
     case ToolModel::remove:
       for (float a : {45.0f, -45.0f}) {

@@ -102,7 +102,7 @@ enum class GuiButton : std::uint8_t {
   redo,
   colour,      // main page: the Colour page
   use_picked,  // Colour page: send the picker's colour
-  library,  // the Library page: the mesh library's load slots
+  library,     // the Library page: the mesh library's load slots
 };
 
 // Keys the master's window maps to (the window owns the real key codes).

@@ -54,8 +54,8 @@ enum class ToolModel {
   saved_mesh,
   reset,
   drag,
-  undo,  // an arrow bent back to the left
-  redo,  // the same, to the right
+  undo,       // an arrow bent back to the left
+  redo,       // the same, to the right
   grab,       // scene mode: an open hand (a palm and three fingers)
   duplicate,  // two cubes, one behind the other
   remove,     // a cross

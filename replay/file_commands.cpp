@@ -452,8 +452,8 @@ int scene(const std::string& path, bool json, std::FILE* out) {
   std::vector<std::string> objects;
   bool active_done = false;
   auto active = [&] {
-    objects.push_back(object_text(t.active_id, true, s.creation(), t.active_transform, s.mesh(),
-                                  json));
+    objects.push_back(
+        object_text(t.active_id, true, s.creation(), t.active_transform, s.mesh(), json));
     active_done = true;
   };
   for (const replica::SceneObject& o : t.parked) {

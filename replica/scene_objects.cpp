@@ -188,8 +188,7 @@ std::string SceneObjects::check_transform(const Transform& t) {
     n2 += v * v;
   }
   if (!(n2 > 0.999f && n2 < 1.001f)) return "a unit quaternion";
-  if (!(t.scale >= kMinObjectScale && t.scale <= kMaxObjectScale))
-    return "a scale in [1/64, 64]";
+  if (!(t.scale >= kMinObjectScale && t.scale <= kMaxObjectScale)) return "a scale in [1/64, 64]";
   return {};
 }
 
@@ -200,13 +199,13 @@ std::vector<protocol::Difference> SceneObjects::check(const Scene& s,
   const bool exists = mesh_of(s, c.object_id) != nullptr;
   if (c.op == ObjectOp::add) {
     if (c.object_id != t.next_id)
-      out.push_back({"object_id", std::to_string(t.next_id) + " (the next id)",
-                     std::to_string(c.object_id)});
+      out.push_back(
+          {"object_id", std::to_string(t.next_id) + " (the next id)", std::to_string(c.object_id)});
   } else if (!exists) {
     out.push_back({"object_id", "an object of the scene", std::to_string(c.object_id)});
   } else if (c.op == ObjectOp::select && c.object_id == t.active_id) {
-    out.push_back({"object_id", "an object that is not the active one",
-                   std::to_string(c.object_id)});
+    out.push_back(
+        {"object_id", "an object that is not the active one", std::to_string(c.object_id)});
   }
   const bool moves = c.op == ObjectOp::add || c.op == ObjectOp::transform ||
                      c.op == ObjectOp::grab || c.op == ObjectOp::duplicate;
@@ -227,14 +226,14 @@ std::vector<protocol::Difference> SceneObjects::check(const Scene& s,
       for (int i = 0; i < 3; ++i) {
         if (std::bit_cast<std::uint32_t>(found[i]) !=
             std::bit_cast<std::uint32_t>(c.vertex_position[i])) {
-          out.push_back({"vertex_position", float_text(c.vertex_position[i]),
-                         float_text(found[i])});
+          out.push_back(
+              {"vertex_position", float_text(c.vertex_position[i]), float_text(found[i])});
           break;
         }
       }
       if (m.degree(v) != c.vertex_degree)
-        out.push_back({"vertex_degree", std::to_string(c.vertex_degree),
-                       std::to_string(m.degree(v))});
+        out.push_back(
+            {"vertex_degree", std::to_string(c.vertex_degree), std::to_string(m.degree(v))});
     }
   }
   return out;
@@ -422,8 +421,7 @@ std::vector<std::size_t> SceneObjects::entry_offsets(std::span<const std::uint8_
   return cuts;
 }
 
-base::Status SceneObjects::decode(std::span<const std::uint8_t> b, std::uint64_t base,
-                                  Scene& s) {
+base::Status SceneObjects::decode(std::span<const std::uint8_t> b, std::uint64_t base, Scene& s) {
   protocol::Reader r(b.first(std::min(b.size(), kObjectsHeaderBytes)), "scene", base,
                      section_limits());
   ObjectTable t;

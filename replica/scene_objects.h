@@ -49,8 +49,7 @@ struct SceneObjects {
   // transform, creation, document and the mesh's canonical bytes.
   static void encode_object(const SceneObject& o, std::vector<std::uint8_t>& out);
   [[nodiscard]] static base::Result<SceneObject> decode_object(std::span<const std::uint8_t> b,
-                                                               std::uint64_t at,
-                                                               std::size_t& used);
+                                                               std::uint64_t at, std::size_t& used);
   [[nodiscard]] static std::uint64_t object_digest(const SceneObject& o, bool cached);
   [[nodiscard]] static std::uint64_t object_size(const SceneObject& o);
 };

@@ -282,8 +282,8 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   // A capture from the session log on NATS JetStream (nats://HOST:PORT/SESSION).
-  for (std::string* path :
-       {&info_path, &scene_path, &ch.path, &ver.capture_path, &run_o.capture_path, &fz.capture_path}) {
+  for (std::string* path : {&info_path, &scene_path, &ch.path, &ver.capture_path,
+                            &run_o.capture_path, &fz.capture_path}) {
     if (auto resolved = imc::replay::cli::resolve_nats_path(*path); !resolved) {
       log(Level::error, resolved.error().message());
       return kExitUsage;
