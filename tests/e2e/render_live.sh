@@ -104,7 +104,10 @@ case "$SCENARIO" in
     grep -q ' MESH_SAVED=1' "$WORK/logcheck.out" || fail "the session saved nothing: $(cat "$WORK/logcheck.out")"
     grep -q "gallery thumbnail of 'landscape 1'" "$WORK/window.err" || fail "the replica rendered no thumbnail"
     # Gallery slot 0 on the 3.3 x 2.475 m front wall: x -1.04..-0.72 m, y 1.12..1.44 m.
-    "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.42 0.54 0.80 0.19 0.28 ||
+    # The picture is the (grass-green, thesis Fig 4.7) landscape on its dark board; where
+    # the landscape fills it, it is close to the grass behind the empty wall, so about
+    # 79 % of the slot's pixels differ (was over 80 % with the white landscape).
+    "$IMAGECHECK" differ "$WORK/window.png" "$WORK/empty.png" 0.42 0.54 0.65 0.19 0.28 ||
       fail "no gallery picture in the replica's window"
     ;;
   master)

@@ -195,7 +195,8 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.u8("tool_selection", 0);
   iw.u8("cursor_mode", 0);
   iw.u8("landscape_cover_min", 0);
-  iw.u8("gallery_after_write", 0);
+  iw.u8("gallery_after_write", 0);  // version 5
+  iw.u8("scene_mode", 0);
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;

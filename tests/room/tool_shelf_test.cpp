@@ -56,7 +56,13 @@ TEST_CASE("tool shelf: the palette holds its colours, the colour steps a tint, t
   CHECK(static_cast<std::uint32_t>(ToolId::load_0) + kLoadSlots ==
         static_cast<std::uint32_t>(ToolId::undo));
   CHECK(static_cast<std::uint32_t>(ToolId::colour_next) + 1 ==
+        static_cast<std::uint32_t>(ToolId::grab_object));
+  CHECK(static_cast<std::uint32_t>(ToolId::delete_object) + 1 ==
         static_cast<std::uint32_t>(ToolId::count));
+  // Scene mode's object tools on the right shelf's bottom board.
+  CHECK(tool(ToolId::grab_object).position == tool_centre(ShelfSide::right, 0, 2));
+  CHECK(tool(ToolId::duplicate_object).position == tool_centre(ShelfSide::right, 1, 2));
+  CHECK(tool(ToolId::delete_object).position == tool_centre(ShelfSide::right, 2, 2));
   // Undo and redo on the bottom board, below sculpt and paint mode.
   CHECK(tool(ToolId::undo).position == tool_centre(ShelfSide::left, 1, 2));
   CHECK(tool(ToolId::redo).position[1] == 0.47);
