@@ -323,19 +323,8 @@ base::Status draw_views(imc::render::Offscreen& offscreen, const ReplayedScene& 
   surface.sync(mesh, buffers);
   SceneFrame sf = scene_frame(r);
   sf.frame.mesh = &buffers;
-  // Scene mode: the other objects, each with its transform (as view::SceneDrawer draws).
-  sf.frame.mesh_model = imc::view::object_model(r.scene.objects().active_transform);
   std::vector<std::unique_ptr<imc::render::SurfaceBuffers>> object_buffers;
-  for (const replica::SceneObject& o : r.scene.objects().parked) {
-    mesh::Mesh m = o.mesh;
-    mesh::compute_normals(m);
-    imc::render::MeshSurface object_surface;
-    object_buffers.push_back(std::make_unique<imc::render::SurfaceBuffers>());
-    object_surface.sync(m, *object_buffers.back());
-    sf.frame.objects.push_back(imc::render::ObjectDraw{
-        object_buffers.back().get(), imc::view::object_model(o.transform),
-        o.creation.kind == protocol::ModellerKind::landscape && r.config.multi_texture});
-  }
+  add_scene_objects(r, sf.frame, object_buffers);
   offscreen.renderer().set_tools(sf.tools);
   offscreen.renderer().set_info_screen(sf.info);
   std::vector<std::string> warnings;
@@ -401,6 +390,21 @@ int render(const RenderCommandOptions& o) {
     return kExitUsage;
   }
   return loaded.damaged ? kExitDamaged : kExitOk;
+}
+
+void add_scene_objects(const ReplayedScene& r, imc::render::FrameInput& frame,
+                       std::vector<std::unique_ptr<imc::render::SurfaceBuffers>>& buffers) {
+  frame.mesh_model = imc::view::object_model(r.scene.objects().active_transform);
+  for (const replica::SceneObject& o : r.scene.objects().parked) {
+    mesh::Mesh m = o.mesh;
+    mesh::compute_normals(m);
+    imc::render::MeshSurface surface;
+    buffers.push_back(std::make_unique<imc::render::SurfaceBuffers>());
+    surface.sync(m, *buffers.back());
+    frame.objects.push_back(imc::render::ObjectDraw{
+        buffers.back().get(), imc::view::object_model(o.transform),
+        o.creation.kind == protocol::ModellerKind::landscape && r.config.multi_texture});
+  }
 }
 
 }  // namespace imc::replay::render

@@ -96,6 +96,12 @@ struct SceneFrame {
 };
 SceneFrame scene_frame(const ReplayedScene& r);
 
+// Scene mode: the active object's model matrix and the other objects into `frame`, each
+// with its transform (as view::SceneDrawer draws them); their GPU buffers are appended
+// to `buffers`, which must outlive the drawing. Needs a current GL context.
+void add_scene_objects(const ReplayedScene& r, imc::render::FrameInput& frame,
+                       std::vector<std::unique_ptr<imc::render::SurfaceBuffers>>& buffers);
+
 // The gallery of the saved meshes: each PLY imported and drawn as a thumbnail (as
 // imc-master writes them next to its saves). A save that cannot be read is left out,
 // with a line in `warnings`. Needs the Offscreen's context.

@@ -58,6 +58,8 @@ Screenshots shoot(const replay::render::ReplayedScene& r, const std::vector<std:
   surface.sync(mesh, buffers);
   replay::render::SceneFrame sf = replay::render::scene_frame(r);
   sf.frame.mesh = &buffers;
+  std::vector<std::unique_ptr<SurfaceBuffers>> object_buffers;  // scene mode's other objects
+  replay::render::add_scene_objects(r, sf.frame, object_buffers);
   o.renderer().set_tools(sf.tools);
   o.renderer().set_info_screen(sf.info);
   std::vector<std::string> warnings;
@@ -127,6 +129,19 @@ TEST_CASE(
   // From above: the raised hills, rock on their tops, grass on the slopes, sand on the
   // low ground, and the cursor disk where the wand points.
   test::check_golden(s.images[1].image, "capture_landscape_paint_floor_left", kGolden);
+}
+
+TEST_CASE("scene_session's five objects, each where it was put: front:left, floor:left golden") {
+  const replay::render::ReplayedScene& r = replayed("scene_session");
+  REQUIRE(r.scene.objects().parked.size() == 4);
+  CHECK(r.scene.objects().active_id == 5);
+  const Screenshots s = shoot(r, {"front:left", "floor:left"});
+  REQUIRE(s.images.size() == 2);
+  // From the front: the grass cube in the middle, the red sphere moved left and turned,
+  // the loaded copy of the sphere front right, the pipe low in front of the cube.
+  test::check_golden(s.images[0].image, "capture_scene_session_front_left", kGolden);
+  // From above: the landscape under them and the five objects' places.
+  test::check_golden(s.images[1].image, "capture_scene_session_floor_left", kGolden);
 }
 
 TEST_CASE(
