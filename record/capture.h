@@ -23,8 +23,9 @@ inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // operator events (kinds 4 and 5); version 4 the master's input settings ([input],
 // [tools] selection, [joystick] cursor_mode; docs/controls.md). Versions 1 to 3 still read
 // (start_utc empty, await_button false, no operator events, no input filter, touch selection).
-// Version 5 (the mesh library, issue 12 item 5): CaptureInfo::gallery_after_write and the
-// library_mesh events (kind 6); versions 1 to 4 read with neither.
+// Version 5 (the mesh library, issue 12 item 5; scene mode, issue 14):
+// CaptureInfo::gallery_after_write, the library_mesh events (kind 6) and
+// CaptureInfo::scene_mode; versions 1 to 4 read with none of them.
 inline constexpr std::uint32_t kCaptureVersion = 5;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
@@ -56,6 +57,7 @@ struct CaptureInfo {
   std::uint8_t cursor_mode = 0;      // 0 eye line, 1 joystick rotation ([joystick] cursor_mode)
   bool landscape_cover_min = false;  // MasterOptions::landscape_cover_min
   bool gallery_after_write = false;  // MasterOptions::gallery_after_write (version 5)
+  bool scene_mode = false;           // MasterOptions::scene_mode (version 5)
   bool operator==(const CaptureInfo&) const = default;
 };
 

@@ -50,6 +50,9 @@ constexpr std::array<ShelfTool, static_cast<std::size_t>(ToolId::count)> kTools 
     at(ToolId::redo, "redo", L, 2, 2),
     at(ToolId::colour_previous, "previous colour", L, 3, 2, kStepTint),
     at(ToolId::colour_next, "next colour", L, 4, 2, kStepTint),
+    at(ToolId::grab_object, "grab object", R, 0, 2),
+    at(ToolId::duplicate_object, "duplicate object", R, 1, 2),
+    at(ToolId::delete_object, "delete object", R, 2, 2),
 }};
 
 }  // namespace

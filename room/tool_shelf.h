@@ -3,7 +3,8 @@
 // right (x = +1.35 m), six slots 0.45 m apart from z = -1.05 m on two tiers; palette,
 // reset, pyramid and the five saved meshes on the upper tier; undo and redo on the
 // bottom board (tier 2), below sculpt and paint mode, and the previous / next colour
-// of the 16-colour palette beside them. The master picks a tool
+// of the 16-colour palette beside them; the object tools of scene mode on the right
+// shelf's bottom board. The master picks a tool
 // by the distance of the joystick to its position (master/tool_selection.h), render
 // draws each model at its slot and tier on the boards (render/environment.h), the live
 // views mark the selected one (view/live_view.h). Constant data and pure functions;
@@ -57,7 +58,13 @@ enum class ToolId : std::uint32_t {
   redo = 25,
   colour_previous = 26,  // step through the 16-colour palette (room/palette.h)
   colour_next = 27,
-  count = 28,
+  // Scene mode, on the right shelf's bottom board: grab (pick an object by pointing,
+  // move / rotate it with the wand, scale it with the cursor buttons), duplicate and
+  // delete the active object.
+  grab_object = 28,
+  duplicate_object = 29,
+  delete_object = 30,
+  count = 31,
 };
 inline constexpr std::size_t kPaletteSize = 5;
 inline constexpr std::size_t kLoadSlots = 5;
