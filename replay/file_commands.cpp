@@ -410,29 +410,21 @@ std::size_t distinct_colours(const mesh::Mesh& m) {
 
 std::string object_text(std::uint32_t id, bool active, const replica::CreationRecord& c,
                         const protocol::Transform& t, const mesh::Mesh& m, bool json) {
+  // One argument list, two layouts.
+  const char* format =
+      json ? "{\"id\":%u,\"active\":%s,\"kind\":\"%s\",\"shape\":%d,\"faces\":%zu,"
+             "\"vertices\":%zu,\"position\":[%.9g,%.9g,%.9g],\"rotation\":[%.9g,%.9g,%.9g,"
+             "%.9g],\"scale\":%.9g,\"colours\":%zu}"
+           : "object %u%s %s shape=%d faces=%zu vertices=%zu at (%.3f, %.3f, %.3f) "
+             "rotation (%.3f, %.3f, %.3f, %.3f) scale %.3f colours=%zu";
+  const char* active_text = json ? (active ? "true" : "false") : (active ? " (active)" : "");
   char buf[512];
-  if (json) {
-    std::snprintf(buf, sizeof buf,
-                  "{\"id\":%u,\"active\":%s,\"kind\":\"%s\",\"shape\":%d,\"faces\":%zu,"
-                  "\"vertices\":%zu,\"position\":[%.9g,%.9g,%.9g],\"rotation\":[%.9g,%.9g,%.9g,"
-                  "%.9g],\"scale\":%.9g,\"colours\":%zu}",
-                  id, active ? "true" : "false", kind_word(c.kind), static_cast<int>(c.shape),
-                  static_cast<std::size_t>(m.face_count()),
-                  static_cast<std::size_t>(m.vertex_count()), double(t.position[0]),
-                  double(t.position[1]), double(t.position[2]), double(t.rotation[0]),
-                  double(t.rotation[1]), double(t.rotation[2]), double(t.rotation[3]),
-                  double(t.scale), distinct_colours(m));
-  } else {
-    std::snprintf(buf, sizeof buf,
-                  "object %u%s %s shape=%d faces=%zu vertices=%zu at (%.3f, %.3f, %.3f) "
-                  "rotation (%.3f, %.3f, %.3f, %.3f) scale %.3f colours=%zu",
-                  id, active ? " (active)" : "", kind_word(c.kind), static_cast<int>(c.shape),
-                  static_cast<std::size_t>(m.face_count()),
-                  static_cast<std::size_t>(m.vertex_count()), double(t.position[0]),
-                  double(t.position[1]), double(t.position[2]), double(t.rotation[0]),
-                  double(t.rotation[1]), double(t.rotation[2]), double(t.rotation[3]),
-                  double(t.scale), distinct_colours(m));
-  }
+  std::snprintf(buf, sizeof buf, format, id, active_text, kind_word(c.kind),
+                static_cast<int>(c.shape), static_cast<std::size_t>(m.face_count()),
+                static_cast<std::size_t>(m.vertex_count()), double(t.position[0]),
+                double(t.position[1]), double(t.position[2]), double(t.rotation[0]),
+                double(t.rotation[1]), double(t.rotation[2]), double(t.rotation[3]),
+                double(t.scale), distinct_colours(m));
   return buf;
 }
 

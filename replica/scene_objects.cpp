@@ -375,16 +375,24 @@ std::uint64_t SceneObjects::object_digest(const SceneObject& o, bool cached) {
   return w.digest();
 }
 
-std::uint64_t SceneObjects::digest(const Scene& s, bool cached) {
-  if (cached && s.objects_digest_) return *s.objects_digest_;
-  const ObjectTable& t = s.objects_;
-  fields::HashWriter w;
+namespace {
+// The table's header (§8.1), for protocol::Writer and HashWriter.
+template <class S>
+void table_header(S& w, const ObjectTable& t) {
   std::uint32_t active = t.active_id, next = t.next_id;
   Transform at = t.active_transform;
   w.u32("active_id", active);
   fields::transform_fields(w, at);
   w.u32("next_id", next);
   w.u32("parked", static_cast<std::uint32_t>(t.parked.size()));
+}
+}  // namespace
+
+std::uint64_t SceneObjects::digest(const Scene& s, bool cached) {
+  if (cached && s.objects_digest_) return *s.objects_digest_;
+  const ObjectTable& t = s.objects_;
+  fields::HashWriter w;
+  table_header(w, t);
   for (const SceneObject& o : t.parked) w.u64("object", object_digest(o, cached));
   const std::uint64_t d = w.digest();
   if (cached) s.objects_digest_ = d;
@@ -394,12 +402,7 @@ std::uint64_t SceneObjects::digest(const Scene& s, bool cached) {
 void SceneObjects::encode(const Scene& s, Bytes& out) {
   const ObjectTable& t = s.objects_;
   protocol::Writer w(out);
-  std::uint32_t active = t.active_id, next = t.next_id;
-  Transform at = t.active_transform;
-  w.u32("active_id", active);
-  fields::transform_fields(w, at);
-  w.u32("next_id", next);
-  w.u32("parked", static_cast<std::uint32_t>(t.parked.size()));
+  table_header(w, t);
   for (const SceneObject& o : t.parked) encode_object(o, out);
 }
 
