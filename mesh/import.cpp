@@ -371,6 +371,8 @@ std::uint32_t detect_sharp_edges(Mesh& mesh, float angle_deg) {
   // The same predicate and limit as exceeds_dihedral in mesh/normals.h (used by
   // mark_sharp_edges_around), so a local re-detection after an edit never disagrees with
   // the import; each face's normal is computed once here.
+  // base::det::sin/cos: base/det_math.h's own polynomials, bit-identical on every
+  // compiler and OS (DESIGN.md §4), not libm.
   const float cos_limit =
       base::det::cos(static_cast<float>(static_cast<double>(angle_deg) * (base::det::kPi / 180.0)));
   std::vector<glm::vec3> normal(mesh.face_slots());

@@ -36,6 +36,8 @@ bool exceeds_dihedral(const Mesh& mesh, HalfEdgeId h, float cos_limit) {
 
 std::uint32_t mark_sharp_edges_around(Mesh& mesh, std::span<const VertexId> vertices,
                                       float angle_deg) {
+  // base::det::sin/cos: base/det_math.h's own polynomials, bit-identical on every
+  // compiler and OS (DESIGN.md §4), not libm.
   const float cos_limit =
       base::det::cos(static_cast<float>(static_cast<double>(angle_deg) * (base::det::kPi / 180.0)));
   std::vector<HalfEdgeId> edges;  // one half-edge per edge, the smaller id

@@ -266,6 +266,8 @@ base::Result<std::uint32_t> extend_pipe(PipeSet& set, Mesh& mesh, PipeEndRef end
     return bad_argument("pipe", "pipe " + std::to_string(end.pipe) + " is empty");
   const bool back = end.side == PipeSide::back;
   const float seg = params.segment_length_m;
+  // base::det::sin/cos: base/det_math.h's own polynomials, bit-identical on every
+  // compiler and OS (DESIGN.md §4), not libm.
   const float cos_max = base::det::cos(params.max_turn_rad),
               sin_max = base::det::sin(params.max_turn_rad);
   // Nothing changes unless at least one segment fits.

@@ -325,6 +325,7 @@ base::Result<Mesh> make_primitive(Shape shape, float size_m, glm::vec3 centre,
     case Shape::cone: {
       RingMesh rm;
       const std::uint32_t m = std::max(3u, steps_for(base::det::kTwoPi * r, L));
+      // base::det::sin: base/det_math.h's own, bit-identical everywhere (not libm).
       const double chord = 2.0 * r * base::det::sin(base::det::kPi / m);
       const double row = chord * 0.8660254037844386;  // equilateral row height
       const bool cone = shape == Shape::cone;

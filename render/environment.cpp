@@ -20,6 +20,33 @@ glm::mat4 at(glm::vec3 p, glm::vec3 size) {
   return glm::scale(glm::translate(glm::mat4(1.0f), p), size);
 }
 
+// Scene mode's object tools: grab (an open hand: a palm and three fingers), duplicate
+// (two cubes, one behind the other), remove (a cross).
+void add_object_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::vec4 color,
+                           glm::vec4 metal) {
+  if (model == ToolModel::grab) {
+    add_box(out, at(c - glm::vec3(0, s * 0.2f, 0), glm::vec3(s * 0.7f, s * 0.35f, s * 0.25f)),
+            color);
+    for (int i = -1; i <= 1; ++i) {
+      add_box(out,
+              at(c + glm::vec3(s * 0.24f * float(i), s * 0.22f, 0),
+                 glm::vec3(s * 0.14f, s * 0.5f, s * 0.14f)),
+              color);
+    }
+  } else if (model == ToolModel::duplicate) {
+    add_box(out, at(c + glm::vec3(-s * 0.18f, -s * 0.15f, 0), glm::vec3(s * 0.55f)), color);
+    add_box(out, at(c + glm::vec3(s * 0.22f, s * 0.22f, -s * 0.1f), glm::vec3(s * 0.45f)), metal);
+  } else {  // remove
+    for (float a : {45.0f, -45.0f}) {
+      add_box(out,
+              glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(a),
+                                     glm::vec3(1, 0, 0)),
+                         glm::vec3(s * 0.2f, s, s * 0.2f)),
+              color);
+    }
+  }
+}
+
 void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::vec4 color) {
   const glm::vec4 metal(0.75f, 0.75f, 0.78f, 1.0f);
   switch (model) {
@@ -122,27 +149,9 @@ void add_tool_model(Triangles& out, ToolModel model, glm::vec3 c, float s, glm::
               color);
       break;
     case ToolModel::grab:
-      add_box(out, at(c - glm::vec3(0, s * 0.2f, 0), glm::vec3(s * 0.7f, s * 0.35f, s * 0.25f)),
-              color);
-      for (int i = -1; i <= 1; ++i) {
-        add_box(out,
-                at(c + glm::vec3(s * 0.24f * float(i), s * 0.22f, 0),
-                   glm::vec3(s * 0.14f, s * 0.5f, s * 0.14f)),
-                color);
-      }
-      break;
     case ToolModel::duplicate:
-      add_box(out, at(c + glm::vec3(-s * 0.18f, -s * 0.15f, 0), glm::vec3(s * 0.55f)), color);
-      add_box(out, at(c + glm::vec3(s * 0.22f, s * 0.22f, -s * 0.1f), glm::vec3(s * 0.45f)), metal);
-      break;
     case ToolModel::remove:
-      for (float a : {45.0f, -45.0f}) {
-        add_box(out,
-                glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), c), glm::radians(a),
-                                       glm::vec3(1, 0, 0)),
-                           glm::vec3(s * 0.2f, s, s * 0.2f)),
-                color);
-      }
+      add_object_tool_model(out, model, c, s, color, metal);
       break;
     case ToolModel::disk:
       add_box(out, at(c, glm::vec3(s, s, s * 0.15f)), color);

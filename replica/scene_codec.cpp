@@ -57,14 +57,6 @@ std::uint64_t manifest_hash(const std::uint8_t* header, std::uint64_t creation_h
   return XXH3_64bits(m.data(), m.size());
 }
 
-protocol::Limits section_limits() {
-  protocol::Limits l;
-  l.max_list_items = 0xFFFFFFFFu;  // bounded by the bytes left (count's min_item_bytes)
-  l.max_string_bytes = 1u << 20;
-  l.max_blob_bytes = 0xFFFFFFFFu;
-  return l;
-}
-
 base::Error scene_error(base::ErrorKind kind, std::uint64_t offset, std::string field,
                         std::string expected, std::string got) {
   return base::Error{
@@ -441,13 +433,13 @@ base::Result<Scene> Scene::from_bytes(std::span<const std::uint8_t> bytes, Scene
   scene.last_seq_ = s.seq;
   scene.shut_down_ = s.shut_down;
   {
-    protocol::Reader r(s.creation, "scene", s.creation_at, section_limits());
+    protocol::Reader r(s.creation, "scene", s.creation_at, fields::section_limits());
     creation_fields(r, scene.creation_);
     if (r.ok()) r.expect_end("creation section");
     if (!r.ok()) return r.error();
   }
   {
-    protocol::Reader r(s.modeller, "scene", s.modeller_at, section_limits());
+    protocol::Reader r(s.modeller, "scene", s.modeller_at, fields::section_limits());
     modeller_fields(r, scene.state_);
     if (r.ok()) r.expect_end("modeller section");
     if (!r.ok()) return r.error();

@@ -18,6 +18,16 @@
 
 namespace imc::replica::fields {
 
+// The Reader limits of every section: lists are bounded by the bytes left (a count's
+// min_item_bytes), strings by 1 MiB, blobs by the section.
+inline protocol::Limits section_limits() {
+  protocol::Limits l;
+  l.max_list_items = 0xFFFFFFFFu;
+  l.max_string_bytes = 1u << 20;
+  l.max_blob_bytes = 0xFFFFFFFFu;
+  return l;
+}
+
 template <class S, class A>
 void floats(S& s, const char* field, A& v) {
   for (float& x : v) s.f32(field, x);

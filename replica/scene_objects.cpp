@@ -25,14 +25,6 @@ void put_u64_at(std::uint8_t* p, std::uint64_t v) {
   for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
-protocol::Limits section_limits() {
-  protocol::Limits l;
-  l.max_list_items = 0xFFFFFFFFu;
-  l.max_string_bytes = 1u << 20;
-  l.max_blob_bytes = 0xFFFFFFFFu;
-  return l;
-}
-
 base::Error objects_error(base::ErrorKind kind, std::uint64_t offset, std::string field,
                           std::string expected, std::string got) {
   return base::Error{
@@ -341,7 +333,7 @@ base::Result<SceneObject> SceneObjects::decode_object(std::span<const std::uint8
     return objects_error(base::ErrorKind::truncated_body, at, "object", std::to_string(len),
                          std::to_string(b.size() - 8));
   const auto body = b.subspan(8, static_cast<std::size_t>(len));
-  protocol::Reader r(body, "scene", at + 8, section_limits());
+  protocol::Reader r(body, "scene", at + 8, fields::section_limits());
   SceneObject o;
   r.u32("object_id", o.id);
   fields::transform_fields(r, o.transform);
@@ -426,7 +418,7 @@ std::vector<std::size_t> SceneObjects::entry_offsets(std::span<const std::uint8_
 
 base::Status SceneObjects::decode(std::span<const std::uint8_t> b, std::uint64_t base, Scene& s) {
   protocol::Reader r(b.first(std::min(b.size(), kObjectsHeaderBytes)), "scene", base,
-                     section_limits());
+                     fields::section_limits());
   ObjectTable t;
   std::uint32_t n = 0;
   r.u32("active_id", t.active_id);

@@ -197,17 +197,9 @@ base::Status check_document(const DocumentState& d, std::uint32_t slots, std::ui
   return base::Ok{};
 }
 
-protocol::Limits section_limits() {
-  protocol::Limits l;
-  l.max_list_items = 0xFFFFFFFFu;
-  l.max_string_bytes = 1u << 20;
-  l.max_blob_bytes = 0xFFFFFFFFu;
-  return l;
-}
-
 // One entry (its `len` bytes at `at`): header, document, creation, then the mesh part.
 base::Result<Edit> decode_entry(std::span<const std::uint8_t> b, std::uint64_t at) {
-  protocol::Reader r(b, "scene", at, section_limits());
+  protocol::Reader r(b, "scene", at, fields::section_limits());
   Edit e;
   std::uint8_t kind = 0, flags = 0;
   r.u8("edit kind", kind);
@@ -356,7 +348,7 @@ std::vector<std::size_t> UndoHistory::entry_offsets(std::span<const std::uint8_t
 base::Status UndoHistory::decode(std::span<const std::uint8_t> b, std::uint64_t base,
                                  Scene& scene) {
   UndoHistory h;
-  protocol::Reader r(b, "scene", base, section_limits());
+  protocol::Reader r(b, "scene", base, fields::section_limits());
   std::uint8_t open = 0;
   std::uint32_t undo_count = 0, redo_count = 0;
   r.u32("undo max_edits", h.limits_.max_edits);
