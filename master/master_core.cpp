@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "mesh/import.h"
+#include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
 #include "mesh/ply_meta.h"
@@ -497,6 +498,7 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
     if (slot >= saves_.size())
       return message("No saved mesh in slot " + std::to_string(slot + 1), kToolMessageMs, out);
     const SavedMesh& s = saves_[slot];
+    if (options_.load_as_saved) return load_saved(s, raw, out);
     // An imported mesh is centred on its own origin: in scene mode its object stands
     // within reach, beside where new blobs appear.
     new_object_for_tool(out, kLoadPlace);
@@ -508,6 +510,43 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
   emit(protocol::SetColor{.color = room::tool(id).color}, out);
   emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
   select();
+}
+
+// A load tool, as saved (MasterOptions::load_as_saved): the master reads the file first.
+// One that does not parse is a message and changes nothing. A file with IMC's object
+// comments comes back as it was (LOAD_MESH ply_object, its object at the file's
+// transform; ply_room in a one-object session, which has no object transforms); any
+// other file loads as before, a new blob of the standard size beside the blobs.
+void MasterCore::load_saved(const SavedMesh& s, std::uint32_t tool_id,
+                            std::vector<protocol::Command>& out) {
+  const std::string_view text(reinterpret_cast<const char*>(s.bytes.data()), s.bytes.size());
+  protocol::LoadMesh load{.format = s.format, .name = s.name, .bytes = s.bytes};
+  protocol::Transform place = kLoadPlace;
+  base::Status readable = base::Ok{};
+  if (s.format == protocol::MeshFormat::obj) {
+    if (auto data = mesh::parse_obj(text, s.name); !data) readable = std::move(data).error();
+  } else if (auto file = mesh::read_imc_ply(text, s.name); !file) {
+    readable = std::move(file).error();
+  } else if (file->meta) {
+    const mesh::ObjectTransform& t = file->meta->transform;
+    load.format =
+        options_.scene_mode ? protocol::MeshFormat::ply_object : protocol::MeshFormat::ply_room;
+    place = protocol::Transform{
+        {t.position_m.x, t.position_m.y, t.position_m.z},
+        {t.rotation_wxyz[0], t.rotation_wxyz[1], t.rotation_wxyz[2], t.rotation_wxyz[3]},
+        t.scale};
+  }
+  if (!readable) {
+    emit(protocol::InfoMessage{.text = "Cannot load " + readable.error().message(),
+                               .color = {1.0f, 0.3f, 0.3f, 1.0f},
+                               .duration_ms = 2 * kToolMessageMs},
+         out);
+    return;
+  }
+  new_object_for_tool(out, place);
+  emit(std::move(load), out);
+  emit(protocol::ToolSelect{.tool_id = tool_id}, out);
+  message("Loaded " + s.name, kToolMessageMs, out);
 }
 
 // The palette entry after (or before) the Scene's colour; from a colour off the palette

@@ -77,6 +77,14 @@ struct MasterOptions {
   // the replay makes them too). Off here (older captures: the save tool itself sent
   // MESH_SAVED and "Mesh saved"); imc-master turns it on and records it (capture v5).
   bool gallery_after_write = false;
+  // Load tools load an object as it was saved (issue 14 item 3): a file with IMC's
+  // object comments (mesh/ply_meta.h) comes back as its modeller, at its place, size and
+  // orientation, with its exact colours and, for pipes, its skeleton (LOAD_MESH format
+  // ply_object, or ply_room in a one-object session); a file that does not parse is an
+  // error on the info screen and changes nothing. Off here (older captures: every load
+  // was a blob of radius 0.3 m at the load place); imc-master turns it on and records
+  // it (capture version 6).
+  bool load_as_saved = false;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -183,6 +191,7 @@ class MasterCore {
   [[nodiscard]] std::optional<ObjectHit> object_pointed(const InputFrame& frame);
   // A modeller or load tool in scene mode: OBJECT add first when the active object has
   // a mesh (or pipes), so what the tool builds is a new object.
+  void load_saved(const SavedMesh& s, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void new_object_for_tool(std::vector<protocol::Command>& out,
                            const protocol::Transform& place = {});
   void object_command(protocol::ObjectOp op, std::uint32_t id, const protocol::Transform& t,

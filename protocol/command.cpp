@@ -104,7 +104,7 @@ template <class S>
 void fields(S& s, LoadMesh& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
-  s.enumeration("format", c.format, MeshFormat::ply);
+  s.enumeration("format", c.format, MeshFormat::ply_room);
   s.string("name", c.name);
   s.blob("bytes", c.bytes);
 }

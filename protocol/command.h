@@ -84,7 +84,12 @@ enum class BlobShape : std::uint8_t {
   pyramid = 5,
   imported = 6,  // mesh_bytes inline, or mesh_reference naming a bundled mesh
 };
-enum class MeshFormat : std::uint8_t { none = 0, obj = 1, ply = 2 };
+// ply_object and ply_room (LOAD_MESH only, protocol version 4): an IMC PLY loaded as it
+// was saved (mesh/ply_meta.h): its modeller kind, exact colours, coordinates and, for
+// pipes, the editable skeleton. ply_object keeps the file's coordinates as the object's
+// own (scene mode: OBJECT add carries the file's transform); ply_room applies the file's
+// transform to them (a one-object session has no object transforms).
+enum class MeshFormat : std::uint8_t { none = 0, obj = 1, ply = 2, ply_object = 3, ply_room = 4 };
 enum class EditMode : std::uint8_t { drag = 0, sculpt = 1, paint = 2 };
 enum class DragPhase : std::uint8_t { none = 0, begin = 1, move = 2, end = 3 };  // move = continue
 // Sculpt mode's fixed displacement: outward (pull out) or inward (push in).

@@ -116,8 +116,10 @@ struct SceneApplier {
   }
 
   // CREATE, LOAD_MESH and RESET: a new modeller from `rec` (the scene is replaced,
-  // thesis: switching tools erases it). Colour, radius, quality, tools and the info
-  // screen stay; a mesh that cannot be built leaves the mesh empty and says why.
+  // thesis: switching tools erases it; scene mode makes a new object first). A load as
+  // saved (MeshFormat ply_object / ply_room) becomes the modeller its file names. Colour, radius,
+  // quality, tools and the info screen stay; a mesh that cannot be built leaves the mesh empty and
+  // says why.
   static void rebuild(Scene& s, CreationRecord rec) {
     ModellerState& m = s.state_;
     end_drag(m);
@@ -125,14 +127,14 @@ struct SceneApplier {
     m.pipes = PipeState{};
     m.selected_piece = 0;
     m.in_use = false;
-    const bool landscape = rec.kind == protocol::ModellerKind::landscape;
-    m.drag.constrained = landscape;
-    m.drag.direction = {0, 1, 0};
-    m.drag.falloff_m = 0;
-    auto built = build_modeller_mesh(rec, m.quality_edge_length_m);
+    auto built = build_modeller(rec, m.quality_edge_length_m);
     const mesh::Mesh* kept = s.history_.keep_rebuilt(s);  // the edit keeps the old mesh
     if (built) {
-      s.mesh_ = std::move(built.value());
+      ModellerBuild& b = built.value();
+      s.mesh_ = std::move(b.mesh);
+      rec.kind = b.kind;  // an object loaded as saved is what its file says
+      rec.shape = b.shape;
+      m.pipes.set = std::move(b.pipes);
     } else {
       s.mesh_ = mesh::Mesh{};
       set_quality(s.mesh_, m.quality_edge_length_m);
@@ -141,6 +143,9 @@ struct SceneApplier {
                      s.last_seq_ + 1);
     }
     if (kept) s.mesh_.continue_journal_from(*kept);
+    m.drag.constrained = rec.kind == protocol::ModellerKind::landscape;
+    m.drag.direction = {0, 1, 0};
+    m.drag.falloff_m = 0;
     s.creation_ = std::move(rec);
     s.creation_hash_.reset();
   }

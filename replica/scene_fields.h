@@ -123,7 +123,7 @@ void creation_fields(S& s, CreationRecord& c) {
   s.enumeration("shape", c.shape, protocol::BlobShape::imported);
   floats(s, "centre", c.centre);
   s.f32("size_m", c.size_m);
-  s.enumeration("mesh_format", c.mesh_format, protocol::MeshFormat::ply);
+  s.enumeration("mesh_format", c.mesh_format, protocol::MeshFormat::ply_room);
   s.blob("mesh_bytes", c.mesh_bytes);
   s.string("mesh_name", c.mesh_name);
 }

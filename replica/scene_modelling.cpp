@@ -10,6 +10,7 @@
 #include "mesh/io_ply.h"
 #include "mesh/modelling.h"
 #include "mesh/pipes.h"
+#include "mesh/ply_meta.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
 
@@ -68,6 +69,88 @@ base::Result<mesh::Mesh> import_bytes(const CreationRecord& rec,
   return std::move(imported.value().mesh);
 }
 
+// A unit quaternion (w, x, y, z) applied to v: v + 2 w (q x v) + 2 q x (q x v), with q the
+// vector part; double, + - * only (docs/architecture.md §4).
+glm::dvec3 rotate(const glm::vec4& wxyz, const glm::dvec3& v) {
+  const glm::dvec3 q(wxyz[1], wxyz[2], wxyz[3]);
+  const double w = wxyz[0];
+  const glm::dvec3 c(q.y * v.z - q.z * v.y, q.z * v.x - q.x * v.z, q.x * v.y - q.y * v.x);
+  const glm::dvec3 d(q.y * c.z - q.z * c.y, q.z * c.x - q.x * c.z, q.x * c.y - q.y * c.x);
+  return v + 2.0 * (w * c + d);
+}
+
+// ply_room: the file's transform (p_room = position + rotation * (scale * p)) applied to
+// the positions, the pipe centrelines, ring frames and radii.
+void bake_transform(const mesh::ObjectTransform& t, mesh::MeshData& data, mesh::PipeSet& pipes) {
+  const auto place = [&](glm::vec3 p) {
+    return glm::vec3(glm::dvec3(t.position_m) +
+                     rotate(t.rotation_wxyz, static_cast<double>(t.scale) * glm::dvec3(p)));
+  };
+  for (glm::vec3& p : data.positions) p = place(p);
+  data.normals.clear();  // the Mesh derives its own
+  for (mesh::Pipe& pipe : pipes.pipes) {
+    for (glm::vec3& c : pipe.centreline) c = place(c);
+    pipe.front.frame_x = glm::vec3(rotate(t.rotation_wxyz, glm::dvec3(pipe.front.frame_x)));
+    pipe.back.frame_x = glm::vec3(rotate(t.rotation_wxyz, glm::dvec3(pipe.back.frame_x)));
+    pipe.radius_m *= t.scale;
+  }
+}
+
+protocol::ModellerKind modeller_of(mesh::ObjectKind k) {
+  switch (k) {
+    case mesh::ObjectKind::landscape:
+      return protocol::ModellerKind::landscape;
+    case mesh::ObjectKind::pipes:
+      return protocol::ModellerKind::pipes;
+    case mesh::ObjectKind::blob:
+    case mesh::ObjectKind::imported:
+      break;
+  }
+  return protocol::ModellerKind::blob;
+}
+
+// LOAD_MESH ply_object / ply_room (docs/mesh_files.md §3.1): the file's coordinates and
+// exact colours as they are (no centring, no rescaling), its modeller kind, and for pipes
+// the skeleton, whose ring ids are the file's vertex indices. A plain PLY (no IMC
+// comments) loads as an imported blob in its own coordinates. Sharp edges are re-detected
+// on blobs and imports only (landscapes and pipes have none).
+base::Result<ModellerBuild> build_saved(const CreationRecord& rec,
+                                        const mesh::TessellationParams& params) {
+  const std::string name = rec.mesh_name.empty() ? "saved mesh" : rec.mesh_name;
+  const std::string_view text(reinterpret_cast<const char*>(rec.mesh_bytes.data()),
+                              rec.mesh_bytes.size());
+  auto file = mesh::read_imc_ply(text, name);
+  if (!file) return file.error();
+  mesh::ImcPly& f = file.value();
+  mesh::ImcObjectMeta meta = f.meta.value_or(mesh::ImcObjectMeta{});
+  if (rec.mesh_format == protocol::MeshFormat::ply_room)
+    bake_transform(meta.transform, f.data, meta.pipes);
+  const bool pipes = meta.kind == mesh::ObjectKind::pipes;
+  const bool smooth = pipes || meta.kind == mesh::ObjectKind::landscape;
+  mesh::ImportOptions options;
+  options.params = params;
+  options.target_radius = 0.0f;
+  options.repair = !pipes;  // the skeleton names the file's vertices as they are
+  if (smooth) options.sharp_angle_deg = 180.0f;
+  auto imported = mesh::build_mesh(f.data, name, options);
+  if (!imported) return imported.error();
+  const mesh::ImportReport& report = imported.value().report;
+  if (pipes && (report.merged_vertices != 0 || report.removed_vertices != 0)) {
+    return base::Error{base::ErrorKind::bad_value,
+                       name,
+                       {},
+                       "pipe skeleton",
+                       "the file's vertices as they are",
+                       std::to_string(report.merged_vertices) + " merged, " +
+                           std::to_string(report.removed_vertices) + " unused"};
+  }
+  ModellerBuild out{std::move(imported.value().mesh), modeller_of(meta.kind),
+                    meta.kind == mesh::ObjectKind::imported ? protocol::BlobShape::imported
+                                                            : protocol::BlobShape::none,
+                    std::move(meta.pipes)};
+  return out;
+}
+
 }  // namespace
 
 void set_quality(mesh::Mesh& mesh, float edge_length_m) {
@@ -76,7 +159,9 @@ void set_quality(mesh::Mesh& mesh, float edge_length_m) {
   mesh.set_params(p);
 }
 
-base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float edge_length_m) {
+namespace {
+
+base::Result<mesh::Mesh> build_record_mesh(const CreationRecord& rec, float edge_length_m) {
   const mesh::TessellationParams params = params_for(edge_length_m);
   const glm::vec3 centre = to_glm(rec.centre);
   switch (rec.kind) {
@@ -118,6 +203,15 @@ base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec, float ed
       break;
   }
   return base::Error{base::ErrorKind::invalid_argument, "blob modeller", {}, "shape none"};
+}
+
+}  // namespace
+
+base::Result<ModellerBuild> build_modeller(const CreationRecord& rec, float edge_length_m) {
+  if (loads_as_saved(rec.mesh_format)) return build_saved(rec, params_for(edge_length_m));
+  auto built = build_record_mesh(rec, edge_length_m);
+  if (!built) return built.error();
+  return ModellerBuild{std::move(built.value()), rec.kind, rec.shape, {}};
 }
 
 void end_drag(ModellerState& state) {

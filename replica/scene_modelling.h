@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "mesh/mesh.h"
+#include "mesh/pipes.h"
 #include "protocol/command.h"
 #include "replica/scene_state.h"
 
@@ -21,10 +22,25 @@ inline constexpr glm::vec4 kLandscapeStartWeights{0.0f, 1.0f, 0.0f, 0.0f};
 inline constexpr float kMinEdgeLengthM = 0.002f;
 inline constexpr float kMaxEdgeLengthM = 1.0f;
 
-// The mesh `rec` describes at the preferred edge length; the error names the shape
+// What a creation record builds: the mesh, and the modeller it belongs to. For CREATE,
+// RESET and plain LOAD_MESH that is the record's own kind and shape; an object loaded as
+// saved (MeshFormat ply_object / ply_room) takes its kind from the file, and a pipe set
+// its skeleton.
+struct ModellerBuild {
+  mesh::Mesh mesh;
+  protocol::ModellerKind kind = protocol::ModellerKind::blob;
+  protocol::BlobShape shape = protocol::BlobShape::none;
+  mesh::PipeSet pipes;
+};
+
+// The modeller `rec` describes at the preferred edge length; the error names the shape
 // or the file and what was wrong (e.g. "cube.ply:3: ...").
-[[nodiscard]] base::Result<mesh::Mesh> build_modeller_mesh(const CreationRecord& rec,
-                                                           float edge_length_m);
+[[nodiscard]] base::Result<ModellerBuild> build_modeller(const CreationRecord& rec,
+                                                         float edge_length_m);
+// MeshFormat ply_object and ply_room: a file IMC saved, as it was saved.
+[[nodiscard]] constexpr bool loads_as_saved(protocol::MeshFormat f) {
+  return f == protocol::MeshFormat::ply_object || f == protocol::MeshFormat::ply_room;
+}
 // Sets the preferred edge length L (other tessellation parameters keep their defaults).
 void set_quality(mesh::Mesh& mesh, float edge_length_m);
 // Forgets the current drag selection (the mesh keeps where the drag left it).

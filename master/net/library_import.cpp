@@ -6,6 +6,7 @@
 #include "mesh/import.h"
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
+#include "mesh/ply_meta.h"
 #include "mesh/remesh.h"
 #include "mesh/surface_projector.h"
 
@@ -27,6 +28,11 @@ double mean_edge_length(const mesh::MeshData& d) {
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
 }
 
+bool has_object_comments(std::string_view text) {
+  const std::string_view head = text.substr(0, text.find("end_header"));
+  return head.find("\ncomment IMC object ") != std::string_view::npos;
+}
+
 }  // namespace
 
 bool is_imc_save(std::span<const std::uint8_t> bytes) {
@@ -45,6 +51,15 @@ base::Result<PreparedMesh> prepare_library_mesh(const SavedMesh& file, float edg
                                           : mesh::parse_ply(text, file.name);
   if (!data) return std::move(data).error();
   const double file_edge = mean_edge_length(data.value());
+  if (file.format == protocol::MeshFormat::ply && has_object_comments(text)) {
+    // An IMC object (mesh/ply_meta.h) loads as it was saved, at its own tessellation
+    // (issue 14 item 3): kept byte for byte once its comments read.
+    if (auto meta = mesh::read_imc_ply(text, file.name); !meta) return std::move(meta).error();
+    PreparedMesh same;
+    same.mesh = file;
+    same.mean_edge_m = file_edge;
+    return same;
+  }
   const double l = edge_length_m;
   if (is_imc_save(file.bytes) && file_edge >= 0.75 * l && file_edge <= 1.33 * l) {
     PreparedMesh same;

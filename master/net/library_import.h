@@ -3,9 +3,9 @@
 // is re-tessellated to the session's quality edge length on the master, once, and the
 // slot holds the result as a binary PLY, so every replica's LOAD_MESH apply is the plain
 // parse and build it always was. An IMC save already at the session's quality stays
-// byte for byte what was saved. The re-tessellation runs here, off the replicated path:
-// its output bytes are an input of the session (recorded as the capture's library_mesh
-// event), so a replay on any build uses the bytes and never re-runs it.
+// byte for byte what was saved, and so does every IMC object file. The re-tessellation runs here,
+// off the replicated path: its output bytes are an input of the session (recorded as the capture's
+// library_mesh event), so a replay on any build uses the bytes and never re-runs it.
 // Single-threaded.
 #pragma once
 
@@ -29,10 +29,11 @@ struct PreparedMesh {
 // The first lines of a PLY that IMC wrote ("comment IMC mesh" in its header).
 [[nodiscard]] bool is_imc_save(std::span<const std::uint8_t> bytes);
 
-// An IMC save whose mean edge length (in the file's units: IMC saves are in room metres)
-// lies in [0.75 L, 1.33 L] is left as it is. Anything else is built as LOAD_MESH builds
-// it (centred, farthest vertex at mesh::kStandardRadius, sharp edges by ImportOptions'
-// dihedral angle), remeshed (mesh/remesh.h, `iterations` rounds, projected onto the
+// An IMC object file (`comment IMC object`, mesh/ply_meta.h) is left as it is, once its
+// comments read: it loads as it was saved. An older IMC save whose mean edge length (in
+// the file's units: IMC saves are in room metres) lies in [0.75 L, 1.33 L] too. Anything else is
+// built as LOAD_MESH builds it (centred, farthest vertex at mesh::kStandardRadius, sharp edges by
+// ImportOptions' dihedral angle), remeshed (mesh/remesh.h, `iterations` rounds, projected onto the
 // input; colours interpolated, sharp edges split but kept) to L = edge_length_m and
 // written as binary PLY. Errors: the file's parse or build error.
 [[nodiscard]] base::Result<PreparedMesh> prepare_library_mesh(const SavedMesh& file,

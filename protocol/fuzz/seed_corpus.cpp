@@ -47,6 +47,7 @@ std::vector<Command> samples() {
           SetInUse{7, true},
           SetColor{8, {1, 0, 0, 1}},
           LoadMesh{9, MeshFormat::obj, "cube", Bytes(700, 'v')},
+          LoadMesh{9, MeshFormat::ply_object, "saved", Bytes(300, 'p')},
           SetQuality{10, 0.02f},
           Reset{11},
           SetCursorRadius{12, 0.1f},

@@ -587,6 +587,8 @@ TEST_CASE("the input settings travel through the capture info") {
   o.surface_cursor = true;
   o.tool_selection = ToolSelection::point;
   o.cursor_mode = CursorMode::joystick_rotation;
+  o.scene_mode = true;
+  o.load_as_saved = true;
   record::CaptureInfo info;
   record_input_settings(o, info);
   const MasterOptions back = master_options_for(info);
@@ -594,11 +596,14 @@ TEST_CASE("the input settings travel through the capture info") {
   CHECK(back.surface_cursor);
   CHECK(back.tool_selection == ToolSelection::point);
   CHECK(back.cursor_mode == CursorMode::joystick_rotation);
+  CHECK(back.scene_mode);
+  CHECK(back.load_as_saved);
   // A capture without them (older than version 4) replays unfiltered, by touch.
   const MasterOptions old = master_options_for(record::CaptureInfo{});
   CHECK_FALSE(old.input_filter.enabled);
   CHECK_FALSE(old.surface_cursor);
   CHECK(old.tool_selection == ToolSelection::touch);
+  CHECK_FALSE(old.load_as_saved);
 }
 
 TEST_CASE("the filter runs before the picking: tremor does not make the vertex jump") {

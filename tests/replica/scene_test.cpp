@@ -419,6 +419,34 @@ TEST_CASE(
   CHECK(replica.creation().shape == BlobShape::imported);
 }
 
+TEST_CASE("scene: LOAD_MESH as saved (ply_object) with a broken file or pipes it cannot keep") {
+  // A file that does not parse: an empty mesh and the reason, as for a plain load.
+  Scene master, replica;
+  LoadMesh bad{.format = MeshFormat::ply_object, .name = "broken.ply", .bytes = {'p', 'l', 'y'}};
+  const Command c = stamp(master, bad);
+  REQUIRE(replica.apply(c).ok());
+  CHECK(replica.hash() == master.hash());
+  CHECK(replica.mesh().vertex_count() == 0);
+  CHECK(replica.state().info.text.rfind("broken.ply", 0) == 0);
+  // A pipe skeleton over two coinciding vertices, which the load would merge.
+  const std::string pipes =
+      "ply\nformat ascii 1.0\ncomment IMC mesh\ncomment IMC object 1\ncomment IMC kind pipes\n"
+      "comment IMC position 0 0 0\ncomment IMC rotation 1 0 0 0\ncomment IMC scale 1\n"
+      "comment IMC colours rgba\ncomment IMC pipes 0\n"
+      "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 1 0\n3 0 1 2\n";
+  const Command p = stamp(master, LoadMesh{.format = MeshFormat::ply_object,
+                                           .name = "pipes.ply",
+                                           .bytes = Bytes(pipes.begin(), pipes.end())});
+  REQUIRE(replica.apply(p).ok());
+  CHECK(replica.hash() == master.hash());
+  CHECK(replica.mesh().vertex_count() == 0);
+  CHECK(
+      replica.state().info.text ==
+      "pipes.ply: pipe skeleton: expected the file's vertices as they are, got 1 merged, 0 unused");
+}
+
 }  // namespace
 }  // namespace imc::replica
 

@@ -223,7 +223,7 @@ TEST_CASE("mesh library: the replay of a library capture offers the recorded slo
       record::library_mesh_event(5, protocol::MeshFormat::ply, "imc-1-blob.ply", bytes));
   const auto read = record::read_capture(record::encode_capture(c));
   REQUIRE(read.complete());
-  CHECK(read.version == 5);
+  CHECK(read.version == record::kCaptureVersion);
   CHECK(read.capture == c);
 }
 
@@ -259,8 +259,20 @@ TEST_CASE("library import: an IMC save at the session's quality stays byte for b
   REQUIRE(prepared.ok());
   CHECK_FALSE(prepared->retessellated);
   CHECK(prepared->mesh.bytes == file.bytes);
-  // At another quality the same save is re-tessellated.
-  const auto finer = net::prepare_library_mesh(file, 0.01f);
+  // An IMC object file loads as it was saved, so it stays as it is at another quality...
+  const auto object = net::prepare_library_mesh(file, 0.01f);
+  REQUIRE(object.ok());
+  CHECK_FALSE(object->retessellated);
+  CHECK(object->mesh.bytes == file.bytes);
+  // ... and an older IMC save (no object comments) is re-tessellated.
+  std::string old(file.bytes.begin(), file.bytes.end());
+  for (std::size_t at; (at = old.find("comment IMC ", old.find("comment IMC mesh\n") + 1)) <
+                       old.find("end_header");)
+    old.erase(at, old.find('\n', at) + 1 - at);
+  const SavedMesh older{file.name, protocol::MeshFormat::ply,
+                        protocol::Bytes(old.begin(), old.end())};
+  REQUIRE(net::is_imc_save(older.bytes));
+  const auto finer = net::prepare_library_mesh(older, 0.01f);
   REQUIRE(finer.ok());
   CHECK(finer->retessellated);
   CHECK(finer->faces_out > 4 * m.scene().mesh().face_count());
