@@ -10,6 +10,7 @@
 #include "mesh/io_ply.h"
 #include "mesh/picking.h"
 #include "mesh/ply_meta.h"
+#include "mesh/simplify.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/scene_objects.h"
 #include "room/palette.h"
@@ -75,10 +76,10 @@ std::string tool_word(ModellerKind k) {
   return "blob";
 }
 
-// The saved file: a standard PLY with IMC's object comments (mesh/ply_meta.h): the
-// modeller kind, the active object's transform (scene mode), exact colours and the pipe
-// skeleton.
-std::string object_file(const replica::Scene& scene) {
+// The saved file of `mesh` (the Scene's own, or a simplified copy): a standard PLY with
+// IMC's object comments (mesh/ply_meta.h): the modeller kind, the active object's transform (scene
+// mode), exact colours and the pipe skeleton.
+std::string object_file(const mesh::Mesh& mesh, const replica::Scene& scene) {
   mesh::ImcObjectMeta meta;
   switch (scene.creation().kind) {
     case ModellerKind::landscape:
@@ -104,7 +105,7 @@ std::string object_file(const replica::Scene& scene) {
     const room::Rgba& c = room::kPalette[m].rgb;
     options.material_rgb[m] = {c[0], c[1], c[2]};
   }
-  return mesh::write_imc_ply(scene.mesh(), meta, options);
+  return mesh::write_imc_ply(mesh, meta, options);
 }
 
 }  // namespace
@@ -420,19 +421,8 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
       return mode(EditMode::paint, "Paint mode");
     case room::ToolId::drag_mode:
       return mode(EditMode::drag, "Drag mode");
-    case room::ToolId::save: {
-      SaveRequest r;
-      r.tool = tool_word(scene_.creation().kind);
-      r.ply_bytes = object_file(scene_);
-      // The gallery's entry on every instance (no mesh bytes: each renders its own).
-      // The name is a function of the input, never of the clock the file name uses.
-      const std::string name = r.tool + " " + std::to_string(++saves_made_);
-      r.gallery_name = name;
-      save_requests_.push_back(std::move(r));
-      if (options_.gallery_after_write) return;  // the program says how the write went
-      emit(protocol::MeshSaved{.name = name}, out);
-      return message("Mesh saved", kToolMessageMs, out);
-    }
+    case room::ToolId::save:
+      return request_save(object_file(scene_.mesh(), scene_), out);
     case room::ToolId::pipes:
       select();
       return create(ModellerKind::pipes, protocol::BlobShape::none, out);
@@ -510,6 +500,50 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
   emit(protocol::SetColor{.color = room::tool(id).color}, out);
   emit(protocol::SetEditMode{.mode = EditMode::paint}, out);
   select();
+}
+
+void MasterCore::request_save(std::string ply_bytes, std::vector<protocol::Command>& out,
+                              std::string_view suffix) {
+  SaveRequest r;
+  r.tool = tool_word(scene_.creation().kind).append(suffix);
+  r.ply_bytes = std::move(ply_bytes);
+  // The gallery's entry on every instance (no mesh bytes: each renders its own).
+  // The name is a function of the input, never of the clock the file name uses.
+  const std::string name = r.tool + " " + std::to_string(++saves_made_);
+  r.gallery_name = name;
+  save_requests_.push_back(std::move(r));
+  if (options_.gallery_after_write) return;  // the program says how the write went
+  emit(protocol::MeshSaved{.name = name}, out);
+  message("Mesh saved", kToolMessageMs, out);
+}
+
+base::Status MasterCore::save_reduced(float keep_fraction) {
+  const auto refuse = [](std::string why) {
+    return base::Error{
+        base::ErrorKind::invalid_argument, "save at reduced quality", {}, std::move(why)};
+  };
+  if (!options_.gallery_after_write)
+    return refuse("needs the mesh library (the program reports the write)");
+  if (!(keep_fraction > 0.0f && keep_fraction < 1.0f)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", static_cast<double>(keep_fraction) * 100.0);
+    return refuse(std::string("keep between 0 and 100 % of the faces, got ") + got + " %");
+  }
+  // A pipe's skeleton names every ring vertex: pipes are saved whole.
+  if (scene_.creation().kind == ModellerKind::pipes) return refuse("pipes are saved whole");
+  mesh::Mesh reduced = scene_.mesh();
+  const std::uint32_t faces = reduced.face_count();
+  mesh::SimplifyOptions o;
+  o.target_faces = std::max<std::uint32_t>(
+      4, static_cast<std::uint32_t>(static_cast<double>(faces) * keep_fraction));
+  if (o.target_faces >= faces)
+    return refuse("the mesh has only " + std::to_string(faces) + " faces");
+  auto stats = mesh::simplify(reduced, o);
+  if (!stats) return std::move(stats).error();
+  std::vector<protocol::Command> none;  // gallery_after_write: request_save sends nothing
+  const auto percent = static_cast<int>(keep_fraction * 100.0f + 0.5f);
+  request_save(object_file(reduced, scene_), none, "-" + std::to_string(percent) + "pct");
+  return base::Ok{};
 }
 
 // A load tool, as saved (MasterOptions::load_as_saved): the master reads the file first.

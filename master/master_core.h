@@ -146,6 +146,14 @@ class MasterCore {
   // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.
   std::vector<protocol::Command> use_tool(room::ToolId id);
 
+  // Save at reduced quality (the GUI's "Save at N %"): the active object simplified to
+  // about `keep_fraction` of its faces (mesh/simplify: colour quadrics, sharp edges
+  // kept) and saved like the save tool's file (a SaveRequest). It makes no command: what
+  // the save changes in the Scene (MESH_SAVED, the info line) comes from the program as
+  // operator commands once the file is written, so it needs gallery_after_write. Errors:
+  // no gallery_after_write, a fraction outside (0, 1), pipes (saved whole), a mesh too
+  // small to reduce.
+  [[nodiscard]] base::Status save_reduced(float keep_fraction);
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
   [[nodiscard]] std::vector<SaveRequest> take_save_requests();
@@ -191,6 +199,8 @@ class MasterCore {
   [[nodiscard]] std::optional<ObjectHit> object_pointed(const InputFrame& frame);
   // A modeller or load tool in scene mode: OBJECT add first when the active object has
   // a mesh (or pipes), so what the tool builds is a new object.
+  void request_save(std::string ply_bytes, std::vector<protocol::Command>& out,
+                    std::string_view suffix = {});
   void load_saved(const SavedMesh& s, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void new_object_for_tool(std::vector<protocol::Command>& out,
                            const protocol::Transform& place = {});

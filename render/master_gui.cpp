@@ -58,6 +58,8 @@ std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s)
       return GuiCommand{GuiAction::reset_mesh};
     case GuiButton::save_mesh:
       return GuiCommand{GuiAction::save_mesh};
+    case GuiButton::save_reduced:
+      return GuiCommand{GuiAction::save_reduced, static_cast<float>(reduced_percent_) / 100.0f};
     case GuiButton::quit:
       return GuiCommand{GuiAction::quit};
     case GuiButton::mute:
@@ -207,6 +209,13 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
         remember(s.library[i]);
         if (clicked) out.push_back(GuiCommand{GuiAction::load_mesh, static_cast<float>(i)});
       }
+      // Save at reduced quality (mesh/simplify, colours kept): the active object with
+      // this share of its faces, as a new library file.
+      ImGui::SetNextItemWidth(160.0f);
+      ImGui::SliderInt("Faces kept", &reduced_percent_, 5, 95, "%d %%");
+      remember("Faces kept");
+      button(("Save at " + std::to_string(reduced_percent_) + " %").c_str(),
+             GuiButton::save_reduced, s, out);
       button("Back", GuiButton::back, s, out);
       break;
     case MenuPage::settings: {

@@ -7,6 +7,7 @@
 // ImGui::NewFrame and ImGui::Render. Not on the replicated path.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -31,12 +32,13 @@ enum class GuiAction : std::uint8_t {
   set_info_bar,    // value = 0/1
   set_debug_mesh,  // value = 0/1
   quit,
-  send_chat,   // text = the message
-  screenshot,  // of the scene, without the GUI
-  undo,        // Undo (Ctrl+Z): the undo tool
-  redo,        // Redo (Ctrl+Y): the redo tool
-  set_colour,  // colour = the RGB to paint with (Colour page: a swatch or the picker)
-  load_mesh,   // Library > a mesh: value = its load slot (0 = the newest)
+  send_chat,     // text = the message
+  screenshot,    // of the scene, without the GUI
+  undo,          // Undo (Ctrl+Z): the undo tool
+  redo,          // Redo (Ctrl+Y): the redo tool
+  set_colour,    // colour = the RGB to paint with (Colour page: a swatch or the picker)
+  load_mesh,     // Library > a mesh: value = its load slot (0 = the newest)
+  save_reduced,  // Library > Save at N %: value = the fraction of faces kept, (0, 1)
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -100,9 +102,10 @@ enum class GuiButton : std::uint8_t {
   chat_clear,
   undo,
   redo,
-  colour,      // main page: the Colour page
-  use_picked,  // Colour page: send the picker's colour
-  library,     // the Library page: the mesh library's load slots
+  colour,        // main page: the Colour page
+  use_picked,    // Colour page: send the picker's colour
+  library,       // the Library page: the mesh library's load slots
+  save_reduced,  // Library page: save the active object at reduced quality
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
@@ -138,6 +141,9 @@ class MasterGui {
   // A palette swatch (room/palette.h index) as the Colour page's buttons send it.
   static GuiCommand palette_command(std::size_t index);
   const std::string& chat_text() const { return chat_; }
+  // The Library page's reduced quality: the percentage of faces "Save at N %" keeps.
+  int reduced_percent() const { return reduced_percent_; }
+  void set_reduced_percent(int percent) { reduced_percent_ = std::clamp(percent, 5, 95); }
   void set_chat_text(std::string text) { chat_ = std::move(text); }
   // Screen rectangle (min, max) of a button label drawn in the last frame, for tests.
   std::optional<std::pair<glm::vec2, glm::vec2>> item_rect(const std::string& label) const;
@@ -153,6 +159,7 @@ class MasterGui {
 
   MenuPage page_ = MenuPage::main;
   bool chat_open_ = false;
+  int reduced_percent_ = 25;
   std::array<float, 3> picked_{1.0f, 1.0f, 1.0f};
   bool focus_chat_ = false;
   std::string chat_;

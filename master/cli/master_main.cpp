@@ -218,6 +218,7 @@ void attach_window(master::gui::MasterWindow& window, std::size_t replicas,
     flush_log(window);
     req.tools = std::move(out.effects.tools);
     req.commands = std::move(out.effects.commands);
+    req.save_reduced = out.effects.save_reduced;
     req.quit = out.effects.quit;
     req.joystick = out.joystick;
     return !out.closed;

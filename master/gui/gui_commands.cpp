@@ -33,6 +33,9 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
                                       static_cast<std::uint32_t>(c.value)));
       }
       break;
+    case GuiAction::save_reduced:
+      if (c.value > 0.0f && c.value < 1.0f) e.save_reduced = c.value;
+      break;
     case GuiAction::set_volume:
       e.volume = c.value;
       break;

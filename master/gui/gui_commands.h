@@ -25,7 +25,8 @@ struct GuiEffects {
   std::optional<float> volume;              // Audio::set_volume
   std::optional<bool> muted;                // Audio::set_muted
   std::optional<bool> info_bar;
-  bool screenshot = false;  // of the scene, without the GUI
+  std::optional<float> save_reduced;  // MasterCore::save_reduced, the fraction kept
+  bool screenshot = false;            // of the scene, without the GUI
   bool quit = false;
 };
 

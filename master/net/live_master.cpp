@@ -303,6 +303,7 @@ class LiveMaster {
     for (const room::ToolId id : req.tools)
       operator_input(record::operator_tool_event(0, static_cast<std::uint32_t>(id)));
     for (auto& c : req.commands) operator_input(record::operator_command_event(0, std::move(c)));
+    if (req.save_reduced) save_reduced(*req.save_reduced);
     if (!keep || req.quit) {
       stop(req.quit ? "quit" : "window closed");
       return;
@@ -315,6 +316,20 @@ class LiveMaster {
     frame_timer_.async_wait([this](const boost::system::error_code& ec) {
       if (!ec) frame_tick();
     });
+  }
+
+  // The file is written as the save tool's is; a refusal is the info screen's line, sent
+  // as an operator command (recorded, so the replay shows it too).
+  void save_reduced(float keep_fraction) {
+    if (auto saved = core_.save_reduced(keep_fraction); !saved) {
+      spdlog::warn("save: {}", saved.error().message());
+      operator_input(record::operator_command_event(
+          0, protocol::InfoMessage{.text = "Not saved: " + saved.error().message(),
+                                   .color = {1.0f, 0.3f, 0.3f, 1.0f},
+                                   .duration_ms = 6000}));
+      return;
+    }
+    for (auto& save : core_.take_save_requests()) write_save(save);
   }
 
   void write_save(const SaveRequest& save) {

@@ -100,6 +100,8 @@ struct LiveFrame {
 struct LiveRequests {
   std::vector<room::ToolId> tools;
   std::vector<protocol::Command> commands;
+  // The GUI's "Save at N %": MasterCore::save_reduced with this fraction of the faces.
+  std::optional<float> save_reduced;
   bool quit = false;
   // The adopted real joystick's buttons (nullopt: the emulation markers): from the next
   // tracking reply on they replace its joystick markers, in the recorded line too.

@@ -190,8 +190,9 @@ TEST_CASE("load as saved: files from elsewhere load as new blobs, with their col
   CHECK(m.scene().creation().mesh_format == MeshFormat::ply);
   CHECK(m.scene().mesh().face_count() == 4);
   CHECK(mesh::mesh_to_data(m.scene().mesh()).colors.front() == glm::vec4(1, 0, 0, 1));
-  const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-                          "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
   (void)load(m, SavedMesh{"box.obj", MeshFormat::obj, Bytes(obj.begin(), obj.end())});
   CHECK(m.scene().creation().mesh_format == MeshFormat::obj);
   CHECK(m.scene().mesh().face_count() == 12);  // six quads, two triangles each
@@ -239,6 +240,44 @@ TEST_CASE("load as saved is off for older captures: a load is a blob of the stan
   CHECK(m.scene().creation().kind == ModellerKind::blob);
   CHECK(m.scene().creation().shape == BlobShape::imported);
   CHECK(m.scene().creation().mesh_format == MeshFormat::ply);
+}
+
+TEST_CASE("save at reduced quality: a simplified copy of the active object, colours kept") {
+  MasterOptions o = as_saved();
+  o.gallery_after_write = true;
+  MasterCore m(o);
+  (void)m.start();
+  (void)m.use_tool(room::ToolId::blob_sphere);
+  (void)m.take_save_requests();
+  const std::uint64_t hash = m.scene().hash();
+  const std::uint32_t faces = m.scene().mesh().face_count();
+  REQUIRE(m.save_reduced(0.25f).ok());
+  CHECK(m.scene().hash() == hash);  // the program reports the write, as for the save tool
+  auto requests = m.take_save_requests();
+  REQUIRE(requests.size() == 1);
+  CHECK(requests[0].tool == "blob-25pct");
+  auto file = mesh::read_imc_ply(requests[0].ply_bytes, "reduced.ply");
+  REQUIRE_MESSAGE(file.ok(), file.error().message());
+  CHECK(file->meta->kind == mesh::ObjectKind::blob);
+  const std::size_t kept = file->data.triangle_count();
+  CHECK(kept <= faces / 4);
+  CHECK(kept + 2 >= faces / 4);
+  CHECK(file->data.colors.size() == file->data.positions.size());
+  // It loads as it was saved, like any save.
+  (void)load(m, SavedMesh{"reduced.ply", MeshFormat::ply,
+                          Bytes(requests[0].ply_bytes.begin(), requests[0].ply_bytes.end())});
+  CHECK(m.scene().mesh().face_count() == kept);
+  CHECK(mesh::validate(m.scene().mesh()).ok());
+
+  CHECK(m.save_reduced(1.0f).error().message() ==
+        "save at reduced quality: keep between 0 and 100 % of the faces, got 100 %");
+  (void)m.use_tool(room::ToolId::pipes);
+  CHECK(m.save_reduced(0.5f).error().message() == "save at reduced quality: pipes are saved whole");
+  MasterCore plain(as_saved());
+  (void)plain.start();
+  CHECK(plain.save_reduced(0.5f).error().message() ==
+        "save at reduced quality: needs the mesh library (the program reports the write)");
+  CHECK(m.take_save_requests().empty());
 }
 
 }  // namespace

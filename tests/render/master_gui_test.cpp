@@ -201,6 +201,12 @@ TEST_CASE("clicking Library then a mesh in ImGui requests that load slot") {
   const std::vector<GuiCommand> got = imgui.click(gui, s, "scan.ply");
   REQUIRE(got.size() == 1);
   CHECK(got[0] == GuiCommand{GuiAction::load_mesh, 1.0f});
+  // Save at reduced quality: the page's percentage, 25 % unless moved (5..95).
+  const std::vector<GuiCommand> reduced = imgui.click(gui, s, "Save at 25 %");
+  REQUIRE(reduced.size() == 1);
+  CHECK(reduced[0] == GuiCommand{GuiAction::save_reduced, 0.25f});
+  gui.set_reduced_percent(200);
+  CHECK(gui.press(GuiButton::save_reduced, s) == GuiCommand{GuiAction::save_reduced, 0.95f});
   CHECK(gui.press(GuiButton::back, s) == std::nullopt);
   CHECK(gui.page() == MenuPage::main);
 }

@@ -48,6 +48,11 @@ TEST_CASE("GUI commands: Library > a mesh is the load tool of its slot") {
   map_gui_command(GuiCommand{GuiAction::load_mesh, 5.0f}, scene, e);  // no such slot
   CHECK(e.tools == std::vector<room::ToolId>{room::ToolId::load_0, static_cast<room::ToolId>(23)});
   CHECK(e.commands.empty());
+  // Library > Save at N %: the program's reduced save, a fraction strictly inside (0, 1).
+  map_gui_command(GuiCommand{GuiAction::save_reduced, 1.5f}, scene, e);
+  CHECK_FALSE(e.save_reduced.has_value());
+  map_gui_command(GuiCommand{GuiAction::save_reduced, 0.25f}, scene, e);
+  CHECK(e.save_reduced == 0.25f);
 }
 
 TEST_CASE(
