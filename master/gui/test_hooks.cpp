@@ -37,8 +37,8 @@ int key_code(const std::string& key) {
 
 bool known_action(const std::string& action) {
   return action == "pipes" || action == "landscape" || action == "blob" || action == "save" ||
-         action == "reset" || action == "undo" || action == "redo" || action == "debug" ||
-         (action.rfind("chat=", 0) == 0 && action.size() > 5);
+         action == "save_reduced" || action == "reset" || action == "undo" || action == "redo" ||
+         action == "debug" || (action.rfind("chat=", 0) == 0 && action.size() > 5);
 }
 
 base::Error bad_item(const std::string& item, const char* expected) {
@@ -72,8 +72,8 @@ base::Result<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     auto parsed = frame_item(item);
     if (!parsed || !known_action(parsed->second)) {
       return bad_item(item,
-                      "expected FRAME:ACTION with ACTION one of pipes landscape blob save reset "
-                      "undo redo debug chat=TEXT");
+                      "expected FRAME:ACTION with ACTION one of pipes landscape blob save "
+                      "save_reduced reset undo redo debug chat=TEXT");
     }
     out.push_back(std::move(*parsed));
   }
@@ -134,14 +134,15 @@ std::optional<render::GuiCommand> play_test_gui(const std::string& action, rende
     return gui.submit_chat();
   }
   using render::GuiButton;
-  const GuiButton b = action == "pipes"       ? GuiButton::pipes
-                      : action == "landscape" ? GuiButton::landscape
-                      : action == "blob"      ? GuiButton::blob
-                      : action == "save"      ? GuiButton::save_mesh
-                      : action == "reset"     ? GuiButton::reset_mesh
-                      : action == "undo"      ? GuiButton::undo
-                      : action == "redo"      ? GuiButton::redo
-                                              : GuiButton::debug_mesh;
+  const GuiButton b = action == "pipes"          ? GuiButton::pipes
+                      : action == "landscape"    ? GuiButton::landscape
+                      : action == "blob"         ? GuiButton::blob
+                      : action == "save"         ? GuiButton::save_mesh
+                      : action == "save_reduced" ? GuiButton::save_reduced
+                      : action == "reset"        ? GuiButton::reset_mesh
+                      : action == "undo"         ? GuiButton::undo
+                      : action == "redo"         ? GuiButton::redo
+                                                 : GuiButton::debug_mesh;
   return gui.press(b, state);
 }
 

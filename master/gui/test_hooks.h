@@ -39,7 +39,8 @@ struct TestInput {
 [[nodiscard]] base::Result<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(
     const std::string& text);
 
-// "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset undo redo debug
+// "FRAME:ACTION,..." with ACTION one of pipes landscape blob save save_reduced
+// reset undo redo debug
 // or chat=TEXT (TEXT without commas); the error names the item.
 [[nodiscard]] base::Result<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     const std::string& text);

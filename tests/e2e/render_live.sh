@@ -151,15 +151,25 @@ case "$SCENARIO" in
     mkdir -p "$WORK/saves"
     "$BIN/imc-master" --tracking "127.0.0.1:$TRACK_PORT" --listen 127.0.0.1:0 --no-sync --exit-after 90 \
       --window 640x480 --mesh-dir "$WORK/saves" --command-log "$WORK/master.clog" --json \
-      >"$WORK/master.out" 2>"$WORK/master.err" &
+      --test-gui "3:save_reduced" >"$WORK/master.out" 2>"$WORK/master.err" &
     MASTER_PID=$!
     proc_track "$MASTER_PID"
     wait_master_port
+    # The GUI's Save at 25 % of the start landscape (frame 3), then the save tool.
+    wait_for_line "$WORK/master.err" 'save: wrote .*-landscape-25pct\.ply' 80 "$MASTER_PID" ||
+      fail "no reduced save: $(grep 'save' "$WORK/master.err" | head -3)"
     wait_for_line "$WORK/master.err" 'save: wrote .*-landscape\.ply' 80 "$MASTER_PID" || fail "the master saved nothing"
     kill -TERM "$MASTER_PID"
     wait_pid "$MASTER_PID" 60 imc-master || fail "imc-master exited with $?"
     ply=$(ls "$WORK"/saves/imc-*-landscape.ply 2>/dev/null | head -1)
     [ -n "$ply" ] || fail "no landscape PLY saved: $(ls "$WORK/saves")"
+    small=$(ls "$WORK"/saves/imc-*-landscape-25pct.ply | head -1)
+    faces=$(grep -a -m1 '^element face' "$ply" | cut -d' ' -f3)
+    small_faces=$(grep -a -m1 '^element face' "$small" | cut -d' ' -f3)
+    # About a quarter of the start landscape's faces (the later save has the drags too).
+    [ "$small_faces" -gt 0 ] && [ $((small_faces * 3)) -le "$faces" ] ||
+      fail "the reduced save has $small_faces faces, the save $faces"
+    echo "reduced save: $small_faces of $faces faces"
     [ -s "${ply%.ply}.png" ] || fail "no thumbnail next to $ply"
     "$IMAGECHECK" varied "${ply%.ply}.png" 0.05 || fail "the thumbnail is blank"
     grep -qE ' [1-9][0-9]* clicks, [1-9][0-9]* chimes' "$WORK/master.err" || fail "no click or chime asked for"
