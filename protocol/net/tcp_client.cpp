@@ -54,6 +54,16 @@ struct TcpClient::Impl : std::enable_shared_from_this<TcpClient::Impl> {
 void TcpClient::Impl::connect() {
   const std::uint64_t gen = ++generation;
   socket = tcp::socket(io);
+  // SO_RCVBUF goes on before connect(): Linux picks the window scale and the first
+  // advertised window from it at the SYN (man 7 tcp). Set after the handshake, the peer
+  // keeps the default buffer's window (and segments of half of it) in mind against the
+  // small buffer: it overruns it, backs off its retransmissions, and then moves data
+  // only by zero-window probes, one window each (a resync stalled for seconds; issue 16).
+  // If open() fails here, async_connect opens again and reports the error.
+  boost::system::error_code opened;
+  socket.open(endpoint.protocol(), opened);
+  if (!opened && options.receive_buffer_bytes > 0)
+    socket.set_option(asio::socket_base::receive_buffer_size(options.receive_buffer_bytes), opened);
   socket.async_connect(endpoint, [self = shared_from_this(), gen](boost::system::error_code ec) {
     if (!self->running || gen != self->generation) return;
     if (ec) {
@@ -63,9 +73,6 @@ void TcpClient::Impl::connect() {
     }
     boost::system::error_code ignored;
     if (self->options.no_delay) self->socket.set_option(tcp::no_delay(true), ignored);
-    if (self->options.receive_buffer_bytes > 0)
-      self->socket.set_option(
-          asio::socket_base::receive_buffer_size(self->options.receive_buffer_bytes), ignored);
     self->connected = true;
     self->attempt = 0;
     ++self->connections;

@@ -25,7 +25,7 @@ namespace imc::protocol::net {
 struct ClientOptions {
   BackoffPolicy backoff;
   std::size_t write_queue_limit_bytes = 1u << 20;
-  int receive_buffer_bytes = 0;  // SO_RCVBUF; 0: the OS default
+  int receive_buffer_bytes = 0;  // SO_RCVBUF, set before each connect(); 0: the OS default
   std::size_t read_chunk_bytes = 16384;
   bool no_delay = true;
 };
