@@ -34,14 +34,8 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_resume.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE_DIR:imc-master>)
   set_tests_properties(e2e_launch_resume PROPERTIES LABELS e2e TIMEOUT 150)
-  # Its 2.5 s stall timeout applies to every replica: keep other CPU-heavy tests away.
+  # Its 4 s stall timeout applies to every replica: keep other CPU-heavy tests away.
   set_tests_properties(e2e_stuck PROPERTIES RUN_SERIAL TRUE)
-  # Quarantined (label quarantine: scripts/test leaves it out unless IMC_QUARANTINE=1):
-  # since the merges of 2026-12-17 the stalled replica, admitted again after the master
-  # dropped it, sends SNAPSHOT_REQUEST and the master logs "snapshot sent", but the
-  # replica neither restores nor refuses it before the master stops (about half the
-  # runs; scene mode on or off). Open bug, README "Tests".
-  set_tests_properties(e2e_stuck PROPERTIES LABELS "e2e;quarantine")
 endif()
 
 # The programs with their windows (replica view, master GUI) under Xvfb + llvmpipe.

@@ -190,10 +190,14 @@ TOML
     [ "$(grep -c 'divergence at seq' "$WORK/master.err")" -ge 5 ] || fail "the master logged fewer than 5 divergences"
     ;;
   stuck)
+    # Replica 5 stops reading for 10 s; the master drops it once bytes waited 4 s in its
+    # queue. The 1 KB socket buffers (the kernel's minimum: ~4 KB held between the two
+    # sockets, 4 KB buffers held ~12 KB) fill ~3 s into the stall with this session's
+    # traffic, so the drop comes ~7 s in, not at the stall's end.
     start_tracksim "$SESSION" 40
-    start_master 18 --stall-timeout-ms 4000 --send-buffer 4096
+    start_master 18 --stall-timeout-ms 4000 --send-buffer 1024
     for i in "${ALL[@]}"; do
-      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 10 --receive-buffer 4096; else start_replica "$i"; fi
+      if [ "$i" = 5 ]; then start_replica 5 --stall-at 3 --stall-for 10 --receive-buffer 1024; else start_replica "$i"; fi
     done
     finish_cluster "${ALL[@]}"
     check_identical "${ALL[@]}"
