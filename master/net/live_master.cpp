@@ -32,6 +32,12 @@ namespace {
 protocol::Vec3 to_f(const DVec3& v) {
   return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
+// Tracking loss (issue 16): no input frame this long, after frames came, is "lost".
+constexpr auto kTrackingLost = std::chrono::milliseconds(1000);
+constexpr auto kTrackingWatchPeriod = std::chrono::milliseconds(100);
+constexpr const char* kTrackingLostText = "Tracking lost: holding the last pose";
+constexpr const char* kTrackingBackText = "Tracking is back";
+
 protocol::Quat to_f(const DQuat& q) {
   return {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]),
           static_cast<float>(q[3])};
@@ -73,6 +79,7 @@ class LiveMaster {
         sync_timer_(io_),
         stop_timer_(io_),
         frame_timer_(io_),
+        tracking_watch_timer_(io_),
         wait_timer_(io_),
         keyframe_timer_(io_),
         sync_(io_),
@@ -164,6 +171,7 @@ class LiveMaster {
       });
     }
     if (hooks_.on_frame) frame_tick();
+    if (!o_.lockstep) tracking_watch();
     io_.run();
     if (tracking_failed_) return *tracking_failed_;
     if (hooks_.on_frame) {
@@ -244,6 +252,8 @@ class LiveMaster {
   }
 
   void input(std::uint64_t tick_us, const std::string& line, const protocol::TrackingFrame& frame) {
+    tracking_back();
+    last_input_at_ = std::chrono::steady_clock::now();
     last_event_us_ = std::max(last_event_us_, tick_us);
     if (hooks_.on_input) hooks_.on_input(tick_us, false, line);
     last_frame_ = assembler_.from_tracking(frame, tick_us);
@@ -280,6 +290,48 @@ class LiveMaster {
     } else {
       spdlog::error("imc-master: operator command refused: {}", done.error().message());
     }
+  }
+
+  // Tracking loss: no input frame for kTrackingLost after frames came (the server gone,
+  // stalled or unreachable). The master holds the last pose: without frames it makes no
+  // edit. Every replica's info screen says so until the next frame, which says it is
+  // back. Both messages are operator inputs (recorded), so a replay of the capture makes
+  // the same commands; the wall clock only decides when, off the replicated path.
+  void tracking_watch() {
+    tracking_watch_timer_.expires_after(kTrackingWatchPeriod);
+    tracking_watch_timer_.async_wait([this](const boost::system::error_code& ec) {
+      if (ec || stopping_) return;
+      const auto now = std::chrono::steady_clock::now();
+      // A late tick means this loop stood still (a slow frame, a loaded machine): replies
+      // may be waiting in the socket, so judge at the next, timely one.
+      const bool on_time = now - last_watch_at_ <= 3 * kTrackingWatchPeriod;
+      last_watch_at_ = now;
+      if (on_time && !tracking_lost_ && last_input_at_ && now - *last_input_at_ >= kTrackingLost) {
+        tracking_lost_ = true;
+        operator_input(record::operator_command_event(
+            0, protocol::InfoMessage{
+                   .text = kTrackingLostText, .color = {1, 0.4f, 0.3f, 1}, .duration_ms = 0}));
+        spdlog::warn(
+            "imc-master: tracking lost: no input for {} ms; holding the last pose (info "
+            "screen message at seq {})",
+            std::chrono::duration_cast<std::chrono::milliseconds>(now - *last_input_at_).count(),
+            core_.last_seq());
+      }
+      tracking_watch();
+    });
+  }
+
+  void tracking_back() {
+    if (!tracking_lost_ || stopping_) return;
+    tracking_lost_ = false;
+    const auto gone = std::chrono::steady_clock::now() - *last_input_at_;
+    operator_input(record::operator_command_event(
+        0, protocol::InfoMessage{
+               .text = kTrackingBackText, .color = {1, 1, 1, 1}, .duration_ms = 3000}));
+    spdlog::info(
+        "imc-master: tracking back after {} ms without input (info screen message at seq "
+        "{})",
+        std::chrono::duration_cast<std::chrono::milliseconds>(gone).count(), core_.last_seq());
   }
 
   // --operator-events: those due after the input frames made so far.
@@ -468,6 +520,7 @@ class LiveMaster {
     exit_timer_.cancel();
     sync_timer_.cancel();
     frame_timer_.cancel();
+    tracking_watch_timer_.cancel();
     wait_timer_.cancel();
     keyframe_timer_.cancel();
     signals_.cancel();
@@ -517,6 +570,10 @@ class LiveMaster {
   asio::steady_timer sync_timer_;
   asio::steady_timer stop_timer_;
   asio::steady_timer frame_timer_;
+  asio::steady_timer tracking_watch_timer_;
+  std::optional<std::chrono::steady_clock::time_point> last_input_at_;  // the last input frame
+  std::chrono::steady_clock::time_point last_watch_at_{};
+  bool tracking_lost_ = false;  // "Tracking lost" is on the info screen
   std::optional<protocol::JoystickButtons> joystick_;
   double calc_ms_ = 0.0;
   std::uint64_t last_event_us_ = 0;  // the last recorded tracking event's tick time

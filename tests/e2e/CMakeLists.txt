@@ -5,7 +5,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim)
   imc_program(imc-e2e-logcheck SOURCES log_check.cpp DEPS imc_record imc_replica)
   set_target_properties(imc-e2e-logcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   foreach(scenario nine rejoin corrupt stuck server_only version signal dtrack dtrack_multicast
-                   resume resume_torn library)
+                   resume resume_torn library tracking)
     add_test(NAME e2e_${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${scenario} $<TARGET_FILE_DIR:imc-master>
                      $<TARGET_FILE:imc-e2e-logcheck>)

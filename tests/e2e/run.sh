@@ -2,7 +2,7 @@
 # One end-to-end scenario over loopback (tests/e2e/CMakeLists.txt registers each):
 #   run.sh SCENARIO BIN_DIR LOGCHECK
 # nine | rejoin | corrupt | stuck | server_only | version | signal | dtrack | resume | resume_torn |
-# dtrack_multicast | library. Bounded: every wait has a
+# dtrack_multicast | library | tracking. Bounded: every wait has a
 # timeout, and each one waits on what the programs print (never a fixed sleep): the
 # `listening on` lines for the ports, the replicas' `admitted as client C` and
 # `snapshot restored at seq N` lines for "joined", the master's `client C: offline:` line,
@@ -285,6 +285,39 @@ TOML
     for i in "${ALL[@]}"; do
       [ "$(json_field "$WORK/replica$i.out" rejected)" = 0 ] || fail "replica $i rejected commands"
     done
+    ;;
+  tracking)
+    # The tracking server gone and back (issue 16). While it is gone the master holds the
+    # last pose and makes no edit: the "Tracking lost" info screen message (after 1 s
+    # without input) and the "Tracking is back" one (at the first frame again) are
+    # consecutive commands. It reconnects by itself.
+    start_tracksim "$SESSION" 40
+    start_master 12
+    start_replica 0
+    start_replica 1
+    wait_joined 0 1
+    wait_for_line "$WORK/tracksim.err" 'tracking: session 1 from' 20 "$TRACKSIM_PID" || fail "the master did not connect to the tracking server"
+    kill "$TRACKSIM_PID"
+    wait_pid "$TRACKSIM_PID" 10 imc-tracksim
+    wait_for_line "$WORK/master.err" 'tracking lost: .*at seq [0-9]+' 10 "$MASTER_PID" || fail "the master did not say tracking is lost"
+    lost_seq=$(sed -nE 's/.*at seq ([0-9]+)\).*/\1/p' <<<"$LINE")
+    "$BIN/imc-tracksim" --port "$TRACK_PORT" --bind 127.0.0.1 --script "$SESSION" --exit-after 30 --from-first-request \
+      >"$WORK/tracksim2.out" 2>"$WORK/tracksim2.err" &
+    TRACKSIM_PID=$!
+    proc_track "$TRACKSIM_PID"
+    wait_for_line "$WORK/master.err" 'tracking back after .*at seq [0-9]+' 15 "$MASTER_PID" || fail "tracking did not come back"
+    back_seq=$(sed -nE 's/.*at seq ([0-9]+)\).*/\1/p' <<<"$LINE")
+    [ "$back_seq" = $((lost_seq + 1)) ] || fail "commands were made while tracking was lost: seq $lost_seq .. $back_seq"
+    finish_cluster 0 1
+    kill "$TRACKSIM_PID" 2>/dev/null
+    check_identical 0 1
+    [ -x "$BIN/imc-replay" ] || fail "imc-replay is not built"
+    "$BIN/imc-replay" chain "$WORK/master.clog" >"$WORK/chain.out" || fail "imc-replay chain failed"
+    for s in "$lost_seq" "$back_seq"; do
+      grep -qE "^seq $s MESSAGE " "$WORK/chain.out" || fail "seq $s is not the info screen message: $(grep -E "^seq $s " "$WORK/chain.out")"
+    done
+    [ "$(grep -cE '^seq [0-9]+ ' "$WORK/chain.out")" -gt "$back_seq" ] || fail "no command after tracking came back"
+    json_at_least "$WORK/master.out" tracking_connections 2
     ;;
   signal)
     # No --exit-after: SIGTERM ends the master, which still sends SERVER_SHUTDOWN last.
