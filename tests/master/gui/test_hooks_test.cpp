@@ -32,7 +32,8 @@ TEST_CASE("test hooks: --test-gui parses FRAME:ACTION lists and names a bad item
   CHECK(ok->front() == std::pair<std::uint64_t, std::string>{2, "chat=hello there"});
   CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
   const char* expected =
-      "expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo redo debug "
+      "expected FRAME:ACTION with ACTION one of pipes landscape blob save save_reduced reset undo "
+      "redo debug "
       "chat=TEXT";
   CHECK(parse_test_gui("3:blob,x:pipes").error().message() ==
         std::string("'x:pipes': ") + expected);
