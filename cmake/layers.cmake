@@ -95,6 +95,8 @@ imc_layer(tests/e2e        USES record replica render)
 # The network lab's fault proxy and its schedule (tests/lab/, issue 16).
 imc_layer(tests/lab        USES base SYSTEM asio)
 imc_layer(protocol/fuzz    USES protocol)
+# The file readers' libFuzzer targets (issue 16 item 6), built in protocol/fuzz's tree.
+imc_layer(tests/fuzz       USES mesh record config)
 
 # System header groups (regular expressions on the include's name).
 set(IMC_SYSTEM_gl        "^(GL/|GLES|GLFW/|epoxy/|imgui|backends/imgui|AL/|stb_|stb/)")

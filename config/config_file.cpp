@@ -459,7 +459,56 @@ bool is_multicast_address(const std::string& text) {
          (text[1] == 'f' || text[1] == 'F') && text.find(':') != std::string::npos;
 }
 
+namespace {
+
+// A byte outside ASCII where TOML allows none: outside comments and strings. toml++ 3.3
+// (Debian 12) reaches __builtin_unreachable() in is_non_ascii_horizontal_whitespace for
+// most such characters (found by tests/fuzz/config_fuzz.cpp), so they are refused here,
+// before it sees them. TOML 1.0 allows none there either (bare keys are ASCII).
+std::optional<base::Error> non_ascii_outside_strings(std::string_view t,
+                                                     const std::string& source_name) {
+  std::uint32_t line = 1, column = 0;
+  std::string_view quote;  // the open string's delimiter: " ' """ '''
+  bool comment = false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;
+      if (quote.size() == 1) quote = {};  // a one-line string ends at the line (an error)
+      continue;
+    }
+    if (comment) continue;
+    if (!quote.empty()) {
+      if (c == '\\' && quote[0] == '"') {
+        ++i;  // an escape: the next byte belongs to the string
+        ++column;
+      } else if (t.substr(i, quote.size()) == quote) {
+        i += quote.size() - 1;
+        quote = {};
+      }
+      continue;
+    }
+    if (c == '#') {
+      comment = true;
+    } else if (c == '"' || c == '\'') {
+      const std::string_view triple = c == '"' ? std::string_view(R"(""")") : "'''";
+      quote = t.substr(i, 3) == triple ? triple : t.substr(i, 1);
+      i += quote.size() - 1;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      return base::Error{base::ErrorKind::syntax, source_name, base::at_line(line, column),
+                         "a non-ASCII character outside a string or comment"};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 base::Result<Config> load_string(const std::string& toml_text, const std::string& source_name) {
+  if (auto bad = non_ascii_outside_strings(toml_text, source_name)) return std::move(*bad);
   toml::parse_result parsed = toml::parse(toml_text, source_name);
   if (!parsed) {
     const auto& err = parsed.error();

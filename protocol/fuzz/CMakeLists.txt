@@ -70,3 +70,7 @@ foreach(source ${imc_fuzz_targets})
   set_tests_properties(protocol_fuzz_${name} PROPERTIES FIXTURES_REQUIRED protocol_fuzz_seeds
                        LABELS fuzz TIMEOUT 600)
 endforeach()
+
+# The file readers' targets (PLY, OBJ, IMC PLY, capture, command log, config) build in the
+# same tree, on the same sanitizers.
+add_subdirectory(${imc_fuzz_root}/tests/fuzz ${CMAKE_CURRENT_BINARY_DIR}/files)

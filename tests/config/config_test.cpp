@@ -41,6 +41,21 @@ TEST_CASE("TOML syntax errors carry line and column") {
   CHECK(loaded.error().message().rfind("bad.toml:1:", 0) == 0);
 }
 
+TEST_CASE("a non-ASCII character outside strings and comments is refused before toml++ sees it") {
+  // toml++ 3.3 reaches __builtin_unreachable() on most of these (tests/fuzz/config_fuzz.cpp).
+  auto bare = load_string("[modeller]\nquality_edge_length_m = 0.04\xC2\xA1\n", "room.toml");
+  REQUIRE_FALSE(bare.ok());
+  CHECK(bare.error().message() ==
+        "room.toml:2:29: a non-ASCII character outside a string or comment");
+  // In comments and every kind of string they are text like any other.
+  auto fine = load_string(
+      "# \xC2\xA7 5.1\n[session]\nname = \"caf\xC3\xA9 \\\" \xC2\xA1\"\n"
+      "[tracking]\nserver = '127.0.0.1:7000' # \xC2\xA1\n"
+      "[network]\nkey_file = \"\"\"\xC2\xA1\"\"\"\n",
+      "room.toml");
+  CHECK_MESSAGE(fine.ok(), fine.error().message());
+}
+
 TEST_CASE("endpoints parse host:port and refuse garbage") {
   CHECK(parse_endpoint("127.0.0.1:7000")->port == 7000);
   CHECK(parse_endpoint("localhost:65535")->host == "localhost");
