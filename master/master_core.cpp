@@ -11,6 +11,7 @@
 #include "mesh/ply_meta.h"
 #include "protocol/snapshot_blob.h"
 #include "replica/scene_objects.h"
+#include "room/help_images.h"
 #include "room/palette.h"
 
 namespace imc::master {
@@ -394,6 +395,28 @@ std::optional<room::ToolId> MasterCore::tool_pointed(const InputFrame& frame) {
 }
 
 void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& out) {
+  const std::size_t first = out.size();
+  run_tool(id, out);
+  if (options_.help_images) show_help(id, first, out);
+}
+
+// The image travels inline (image_bytes), so a replica needs no asset files; it is not
+// sent again while the info screen already shows it.
+void MasterCore::show_help(room::ToolId id, std::size_t first,
+                           std::vector<protocol::Command>& out) {
+  const bool selected = std::any_of(
+      out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+      [](const protocol::Command& c) { return std::holds_alternative<protocol::ToolSelect>(c); });
+  const std::optional<room::HelpImage> help = room::help_image(id);
+  if (!selected || !help) return;
+  const replica::InfoScreenState& info = scene_.state().info;
+  if (info.texture_id == help->image_id && !info.texture_bytes.empty()) return;
+  emit(protocol::InfoTexture{.image_id = help->image_id,
+                             .image_bytes = protocol::Bytes(help->png.begin(), help->png.end())},
+       out);
+}
+
+void MasterCore::run_tool(room::ToolId id, std::vector<protocol::Command>& out) {
   const auto raw = static_cast<std::uint32_t>(id);
   auto select = [&] { emit(protocol::ToolSelect{.tool_id = raw}, out); };
   // Every tool but the object tools (and the cursor size) leaves the grab tool.

@@ -77,6 +77,10 @@ struct MasterOptions {
   // the replay makes them too). Off here (older captures: the save tool itself sent
   // MESH_SAVED and "Mesh saved"); imc-master turns it on and records it (capture v5).
   bool gallery_after_write = false;
+  // Help images (thesis §2.3.2, issue 15 item 6): selecting a tool also sends its help
+  // image (room/help_images.h) as INFO TEXTURE, beside the tool's message. Off here
+  // (older captures); imc-master turns it on and records it (capture version 6).
+  bool help_images = false;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -170,6 +174,9 @@ class MasterCore {
   void handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out);
   [[nodiscard]] std::optional<room::ToolId> tool_pointed(const InputFrame& frame);
   void activate_tool(room::ToolId id, std::vector<protocol::Command>& out);
+  void run_tool(room::ToolId id, std::vector<protocol::Command>& out);
+  // After a tool's commands (from out[first]): its help image when it selected the tool.
+  void show_help(room::ToolId id, std::size_t first, std::vector<protocol::Command>& out);
   void step_colour(bool forward, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void handle_modelling(const InputFrame& frame, double dt_s, std::vector<protocol::Command>& out);
   void handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out);

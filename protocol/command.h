@@ -306,6 +306,10 @@ struct InfoMessage {
   std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
   bool operator==(const InfoMessage&) const = default;
 };
+// INFO TEXTURE's inline image: a PNG of at most kMaxInfoImageBytes, at most
+// kMaxInfoImageSide pixels each way (replica/validation.h rejects anything else).
+inline constexpr std::size_t kMaxInfoImageBytes = 256u << 10;
+inline constexpr std::uint32_t kMaxInfoImageSide = 1024;
 struct InfoTexture {
   std::uint64_t seq = 0;
   std::uint32_t image_id = 0;        // a bundled image when image_bytes is empty

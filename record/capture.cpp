@@ -182,6 +182,7 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.boolean("landscape_cover_min", info.landscape_cover_min);
   w.boolean("gallery_after_write", info.gallery_after_write);
   w.boolean("scene_mode", info.scene_mode);
+  w.boolean("help_images", info.help_images);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -289,6 +290,7 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
         r.boolean("gallery_after_write", info.gallery_after_write);
         r.boolean("scene_mode", info.scene_mode);
       }
+      if (chunks.file_version() >= 6) r.boolean("help_images", info.help_images);
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;

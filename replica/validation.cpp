@@ -1,8 +1,10 @@
 // Command validation before apply (DESIGN.md §5); see validation.h.
 #include "replica/validation.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdio>
+#include <functional>
 
 #include "protocol/bytes.h"
 #include "replica/scene.h"
@@ -23,6 +25,39 @@ std::string vec_bits(const protocol::Vec3& v) {
   out.append("(").append(float_bits(v[0])).append(", ").append(float_bits(v[1]));
   out.append(", ").append(float_bits(v[2])).append(")");
   return out;
+}
+
+std::uint32_t be32(const protocol::Bytes& b, std::size_t at) {
+  return (std::uint32_t{b[at]} << 24) | (std::uint32_t{b[at + 1]} << 16) |
+         (std::uint32_t{b[at + 2]} << 8) | std::uint32_t{b[at + 3]};
+}
+
+// INFO TEXTURE's inline image: empty (a bundled image id) or a PNG within the bounds of
+// protocol/command.h, judged by its signature and IHDR chunk (the pixels are decoded
+// where they are drawn, view/scene_view.h, which shows nothing and keeps the reason if
+// they are broken).
+void check_info_image(const protocol::Bytes& b,
+                      const std::function<void(std::string, std::string, std::string)>& differ) {
+  if (b.empty()) return;
+  if (b.size() > protocol::kMaxInfoImageBytes) {
+    differ("image_bytes", "at most " + std::to_string(protocol::kMaxInfoImageBytes) + " bytes",
+           std::to_string(b.size()) + " bytes");
+    return;
+  }
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  // signature, IHDR's length and type, width, height: 24 bytes at least
+  if (b.size() < 24 || !std::equal(kSignature, kSignature + 8, b.begin()) || be32(b, 8) != 13 ||
+      b[12] != 'I' || b[13] != 'H' || b[14] != 'D' || b[15] != 'R') {
+    differ("image_bytes", "a PNG (signature and IHDR)",
+           std::to_string(b.size()) + " bytes that are not");
+    return;
+  }
+  const std::uint32_t w = be32(b, 16), h = be32(b, 20);
+  const std::uint32_t side = protocol::kMaxInfoImageSide;
+  if (w == 0 || h == 0 || w > side || h > side) {
+    differ("image_size", "1x1 to " + std::to_string(side) + "x" + std::to_string(side),
+           std::to_string(w) + "x" + std::to_string(h));
+  }
 }
 
 }  // namespace
@@ -91,6 +126,8 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
       }
     }
   }
+  if (const auto* t = std::get_if<protocol::InfoTexture>(&command))
+    check_info_image(t->image_bytes, differ);
   if (const auto* o = std::get_if<protocol::ObjectCommand>(&command)) {
     for (protocol::Difference& d : SceneObjects::check(scene, *o))
       r.differences.push_back(std::move(d));

@@ -1,6 +1,7 @@
 // Validation of a replicated command against a Scene before it is applied (DESIGN.md
 // §5): the next sequence number, the master's pre-state hash and, for ACTION, the
-// picked vertex (exists, same position bits, same degree). A Rejection lists every
+// picked vertex (exists, same position bits, same degree); for INFO TEXTURE an inline
+// image within protocol/command.h's bounds (a PNG, its IHDR). A Rejection lists every
 // field that differed, expected (the command's / the replica's next seq) and found.
 // Plain values, single-threaded; on the replicated path (reads the Scene only).
 #pragma once

@@ -20,6 +20,15 @@ using namespace protocol;
 using testing::make_create;
 using testing::stamp;
 
+// A PNG's signature and IHDR chunk (what validation reads), pixels not included.
+Bytes png_header(std::uint32_t w, std::uint32_t h) {
+  Bytes b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  for (const std::uint32_t v : {w, h})
+    for (int shift = 24; shift >= 0; shift -= 8) b.push_back(static_cast<std::uint8_t>(v >> shift));
+  for (const std::uint8_t v : {8, 2, 0, 0, 0, 0, 0, 0, 0}) b.push_back(v);  // depth..., CRC
+  return b;
+}
+
 void check_hashes(const Scene& s) {
   const auto bytes = s.to_bytes();
   const auto from_bytes = Scene::hash_of_bytes(bytes);
@@ -83,11 +92,11 @@ TEST_CASE("scene: every non-mesh command changes the state it names, and the has
   apply(InfoFixed{.fixed = true});
   apply(InfoMessage{.text = "ignored while fixed"});  // only the seq changes
   CHECK(master.state().info.text == "hello");
-  apply(InfoTexture{.image_id = 4, .image_bytes = {1, 2, 3}});
+  apply(InfoTexture{.image_id = 4, .image_bytes = png_header(2, 2)});
   CHECK(master.state().info.texture_id == 0);
   apply(InfoFixed{.fixed = false});
-  apply(InfoTexture{.image_id = 4, .image_bytes = {1, 2, 3}});
-  CHECK(master.state().info.texture_bytes == Bytes{1, 2, 3});
+  apply(InfoTexture{.image_id = 4, .image_bytes = png_header(2, 2)});
+  CHECK(master.state().info.texture_bytes == png_header(2, 2));
   apply(ToggleDebugMesh{});
   CHECK(master.state().debug_mesh);
   apply(ServerShutdown{});
@@ -115,6 +124,48 @@ TEST_CASE("scene: validation names the seq, the command and each differing field
   REQUIRE_FALSE(s.ok());
   CHECK(s.rejection().message() ==
         "seq 0 HELLO rejected: command expected a replicated command found HELLO");
+}
+
+TEST_CASE("scene: INFO TEXTURE takes a bounded PNG only; anything else changes nothing") {
+  Scene scene;
+  auto apply = [&](Bytes bytes, std::uint32_t id) {
+    Command c = InfoTexture{.image_id = id, .image_bytes = std::move(bytes)};
+    set_check_data(c, scene.last_seq() + 1, scene.hash());
+    return scene.apply(c);
+  };
+  REQUIRE(apply(png_header(64, 32), 3).ok());
+  const std::uint64_t before = scene.hash();
+  const Bytes shown = scene.state().info.texture_bytes;
+  auto refused = [&](Bytes bytes) {
+    const ApplyResult r = apply(std::move(bytes), 9);
+    CHECK(scene.hash() == before);
+    CHECK(scene.last_seq() == 1);
+    CHECK(scene.state().info.texture_id == 3);
+    CHECK(scene.state().info.texture_bytes == shown);
+    REQUIRE_FALSE(r.ok());
+    return r.rejection().message();
+  };
+  CHECK(refused({1, 2, 3}) ==
+        "seq 2 TEXTURE rejected: image_bytes expected a PNG (signature and IHDR) found 3 "
+        "bytes that are not");
+  Bytes jpeg = png_header(8, 8);
+  jpeg[1] = 'J';
+  CHECK(refused(jpeg) ==
+        "seq 2 TEXTURE rejected: image_bytes expected a PNG (signature and IHDR) found 33 "
+        "bytes that are not");
+  CHECK(refused(png_header(2048, 16)) ==
+        "seq 2 TEXTURE rejected: image_size expected 1x1 to 1024x1024 found 2048x16");
+  CHECK(refused(png_header(0, 16)) ==
+        "seq 2 TEXTURE rejected: image_size expected 1x1 to 1024x1024 found 0x16");
+  Bytes big = png_header(16, 16);
+  big.resize(kMaxInfoImageBytes + 1);
+  CHECK(refused(big) ==
+        "seq 2 TEXTURE rejected: image_bytes expected at most 262144 bytes found 262145 bytes");
+  // The bound itself and no bytes (a bundled image id) are fine.
+  big.resize(kMaxInfoImageBytes);
+  CHECK(apply(big, 5).ok());
+  CHECK(apply({}, 6).ok());
+  CHECK(scene.state().info.texture_id == 6);
 }
 
 TEST_CASE("scene: ACTION checks the vertex id, position bits and degree") {
