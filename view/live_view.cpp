@@ -222,6 +222,7 @@ render::FrameInput SceneDrawer::prepare(const replica::Scene& scene, const rende
                                         std::uint64_t now_ms) {
   stats_.mesh = surface_.sync(scene.mesh(), *buffers_);
   const view::SceneView sv = reader_.read(scene, now_ms);
+  stats_.info_image_error = reader_.image_error() ? reader_.image_error()->message() : "";
   const auto tools = std::make_pair(sv.selected_tool, sv.highlighted_tool);
   stats_.tools_changed = !shown_tools_ || *shown_tools_ != tools;
   if (stats_.tools_changed) {

@@ -48,6 +48,9 @@ render::Image read_window_pixels(int width, int height);
 struct DrawStats {
   render::SyncStats mesh;  // the last MeshSurface::sync
   bool tools_changed = false;
+  // Why the info screen's INFO TEXTURE image could not be decoded (nothing is drawn for
+  // it); empty when it decoded or there is none.
+  std::string info_image_error;
 };
 
 // The model matrix of an object's transform (scene mode): translate * rotate * scale.

@@ -24,6 +24,7 @@ struct ReplicaWindow::Impl {
   std::unique_ptr<view::SceneDrawer> drawer;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   bool warned_eye = false;
+  std::string image_error;  // the last info screen image error logged
 };
 
 ReplicaWindow::ReplicaWindow(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -95,6 +96,11 @@ void ReplicaWindow::draw(const Scene& scene, const protocol::SyncBuffer* sync) {
     m.warned_eye = true;
     spdlog::warn("imc-replica: the eye is behind screen '{}'; nothing drawn", m.screen.name);
   }
+  const std::string& image_error = m.drawer->stats().info_image_error;
+  if (image_error != m.image_error && !image_error.empty())
+    spdlog::warn("imc-replica {}: info screen image not drawn: {}",
+                 render::view_name(m.options.screen, m.options.eye), image_error);
+  m.image_error = image_error;
   const auto& ms = m.drawer->stats().mesh;
   stats_.mesh_rebuilds += ms.rebuilt ? 1 : 0;
   stats_.faces_changed += ms.faces_changed;

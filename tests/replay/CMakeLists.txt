@@ -77,6 +77,12 @@ set_tests_properties(replay_run_nine_scene PROPERTIES LABELS replay TIMEOUT 300
 add_test(NAME replay_fuzz_scene COMMAND imc-replay fuzz --capture ${replay_scene_capture} --seeds 20 --inject 0.0003 --min-injections 20 --json)
 set_tests_properties(replay_fuzz_scene PROPERTIES LABELS replay TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
+# Help images (issue 15 item 6): the version-6 capture whose tools send INFO TEXTURE, 9/9
+# identical under jitter.
+set(replay_help_capture ${PROJECT_SOURCE_DIR}/captures/help_images.capture)
+add_test(NAME replay_run_nine_help COMMAND imc-replay run ${replay_help_capture} --replicas 8 --jitter-seed 6)
+set_tests_properties(replay_run_nine_help PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
 add_test(NAME replay_scene_objects COMMAND imc-replay scene ${replay_scene_capture} --json)
 set_tests_properties(replay_scene_objects PROPERTIES LABELS replay TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "\"id\":0,\"active\":false,\"kind\":\"landscape\".*\"id\":1,\"active\":false,\"kind\":\"blob\",\"shape\":1.*\"id\":2,\"active\":false,\"kind\":\"blob\",\"shape\":2.*\"id\":3,\"active\":false,\"kind\":\"pipes\".*\"id\":5,\"active\":true,\"kind\":\"blob\",\"shape\":6")
@@ -115,6 +121,10 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   add_test(NAME e2e_replay_processes_scene
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_scene_capture} --processes --timeout 200)
+  # A version-6 capture: imc-master sends the help images the replay sends.
+  add_test(NAME e2e_replay_processes_help
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${replay_help_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes_dtrack
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_dtrack_capture} --processes --timeout 200)
@@ -155,7 +165,7 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   set_tests_properties(e2e_replay_processes_gui PROPERTIES FIXTURES_REQUIRED replay_gui_capture)
   set_tests_properties(e2e_replay_processes_gui_setup e2e_replay_processes_gui PROPERTIES LABELS e2e TIMEOUT 240)
   set_tests_properties(e2e_replay_processes e2e_replay_processes_save_load e2e_replay_processes_undo
-                       e2e_replay_processes_dtrack e2e_replay_processes_point
+                       e2e_replay_processes_dtrack e2e_replay_processes_point e2e_replay_processes_help
                        e2e_replay_processes_wrong_hash
                        e2e_replay_processes_joystick_setup e2e_replay_processes_joystick
                        e2e_replay_processes_replica_refused e2e_replay_processes_timeout

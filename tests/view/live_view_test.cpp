@@ -10,6 +10,7 @@
 #include "render/environment.h"
 #include "render/framebuffer.h"
 #include "render/view_layout.h"
+#include "room/help_images.h"
 #include "room/tool_shelf.h"
 #include "tests/render/gl_fixture.h"
 
@@ -253,6 +254,33 @@ TEST_CASE(
   CHECK(outside == 0);
   CHECK(inside > 0.15 * slot_pixels);      // measured: 167 of ~736 (the flat default landscape)
   CHECK(replica.hash() == master.hash());  // drawing read the Scene only
+}
+
+TEST_CASE("live view: a help image is drawn; a broken one is not, and the drawer says why") {
+  auto& off = render::test::offscreen();
+  off.context().make_current();
+  auto created = SceneDrawer::create(bundled());
+  REQUIRE_MESSAGE(created.ok(), created.error());
+  SceneDrawer& drawer = *created.value();
+  replica::Scene scene;
+  auto show = [&](protocol::Bytes bytes) {
+    protocol::Command c = protocol::InfoTexture{.image_id = 7, .image_bytes = std::move(bytes)};
+    protocol::set_check_data(c, scene.last_seq() + 1, scene.hash());
+    REQUIRE(scene.apply(c).ok());
+    (void)drawer.prepare(scene, render::ViewState{}, 0);
+  };
+  const auto help = room::help_image(room::ToolId::sculpt_mode);
+  REQUIRE(help.has_value());
+  show(protocol::Bytes(help->png.begin(), help->png.end()));
+  CHECK(drawer.stats().info_image_error.empty());
+  // A PNG's signature and IHDR (what every instance validates) with broken pixels: the
+  // Scene holds it, every drawer draws no image and says why.
+  protocol::Bytes broken(help->png.begin(), help->png.begin() + 33);
+  broken.insert(broken.end(), 40, 0xab);
+  show(broken);
+  CHECK(drawer.stats().info_image_error.rfind("image: ", 0) == 0);
+  show({});
+  CHECK(drawer.stats().info_image_error.empty());
 }
 
 }  // namespace imc::view

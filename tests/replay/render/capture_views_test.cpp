@@ -15,6 +15,7 @@
 #include "render/screenshots.h"
 #include "render/surface_buffers.h"
 #include "replay/render/render_command.h"
+#include "room/help_images.h"
 #include "room/tool_shelf.h"
 #include "tests/render/gl_fixture.h"
 #include "view/live_view.h"
@@ -142,6 +143,24 @@ TEST_CASE("scene_session's five objects, each where it was put: front:left, floo
   test::check_golden(s.images[0].image, "capture_scene_session_front_left", kGolden);
   // From above: the landscape under them and the five objects' places.
   test::check_golden(s.images[1].image, "capture_scene_session_floor_left", kGolden);
+}
+
+TEST_CASE("help_images: the info screen shows the cone's help image beside its message") {
+  const replay::render::ReplayedScene& r = replayed("help_images");
+  const replica::InfoScreenState& info = r.scene.state().info;
+  const auto cone = room::help_image(room::ToolId::blob_cone);
+  REQUIRE(cone.has_value());
+  CHECK(info.texture_id == cone->image_id);
+  CHECK(info.texture_bytes == protocol::Bytes(cone->png.begin(), cone->png.end()));
+  const replay::render::SceneFrame sf = replay::render::scene_frame(r);
+  CHECK(sf.info.layout == InfoLayout::image_left);
+  CHECK(sf.info.image.width == 128);
+  CHECK(sf.info.opacity == 1.0f);
+  const Screenshots s = shoot(r, {"front:left"});
+  REQUIRE(s.images.size() == 1);
+  // The info screen above the front wall: the cone, "CONE" and its gesture on the left,
+  // "Blob modeller" beside it.
+  test::check_golden(s.images[0].image, "capture_help_images_front_left", kGolden);
 }
 
 TEST_CASE(
