@@ -10,32 +10,32 @@ namespace {
 #include "help_images.inc"
 
 constexpr std::string_view kToolHelp[static_cast<std::size_t>(ToolId::count)] = {
-    "",            // cursor_bigger
-    "sculpt",      // sculpt_mode
-    "paint",       // paint_mode
-    "",            // save
-    "",            // cursor_smaller
-    "drag",        // drag_mode
-    "pipes",       // pipes
-    "landscape",   // landscape
-    "cube",        // blob_cube
-    "sphere",      // blob_sphere
-    "cylinder",    // blob_cylinder
-    "cone",        // blob_cone
-    "pyramid",     // blob_pyramid
-    "",            // reset
-    "colour",      // color_0
-    "colour",      // color_1
-    "colour",      // color_2
-    "colour",      // color_3
-    "colour",      // color_4
-    "load",        // load_0
-    "load",        // load_1
-    "load",        // load_2
-    "load",        // load_3
-    "load",        // load_4
-    "undo",        // undo
-    "redo",        // redo
+    "",           // cursor_bigger
+    "sculpt",     // sculpt_mode
+    "paint",      // paint_mode
+    "",           // save
+    "",           // cursor_smaller
+    "drag",       // drag_mode
+    "pipes",      // pipes
+    "landscape",  // landscape
+    "cube",       // blob_cube
+    "sphere",     // blob_sphere
+    "cylinder",   // blob_cylinder
+    "cone",       // blob_cone
+    "pyramid",    // blob_pyramid
+    "",           // reset
+    "colour",     // color_0
+    "colour",     // color_1
+    "colour",     // color_2
+    "colour",     // color_3
+    "colour",     // color_4
+    "load",       // load_0
+    "load",       // load_1
+    "load",       // load_2
+    "load",       // load_3
+    "load",       // load_4
+    "undo",       // undo
+    "redo",       // redo
     "colour_previous",
     "colour_next",
     "grab",       // grab_object
