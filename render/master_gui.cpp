@@ -85,8 +85,35 @@ std::optional<GuiCommand> MasterGui::press(GuiButton b, const MasterGuiState& s)
     case GuiButton::library:
       page_ = MenuPage::library;
       return std::nullopt;
+    case GuiButton::objects:
+      page_ = MenuPage::objects;
+      return std::nullopt;
   }
   return std::nullopt;
+}
+
+std::optional<GuiCommand> MasterGui::select_command(const MasterGuiState::ObjectRow& row) {
+  if (row.active) return std::nullopt;
+  GuiCommand c{GuiAction::select_object};
+  c.object_id = row.id;
+  return c;
+}
+
+// One line per object: a Select button (the active object's says "Active" and does
+// nothing) and what the object is.
+void MasterGui::draw_objects_page(const MasterGuiState& s, std::vector<GuiCommand>& out) {
+  for (const MasterGuiState::ObjectRow& row : s.objects) {
+    const std::string label =
+        std::string(row.active ? "Active" : "Select") + "##object" + std::to_string(row.id);
+    const bool clicked = ImGui::Button(label.c_str(), ImVec2(70.0f, 0.0f));
+    remember("object " + std::to_string(row.id));
+    if (clicked) {
+      if (auto c = select_command(row)) out.push_back(*c);
+    }
+    ImGui::SameLine();
+    ImGui::TextUnformatted(row.text.c_str());
+  }
+  button("Back", GuiButton::back, s, out);
 }
 
 GuiCommand MasterGui::palette_command(std::size_t index) {
@@ -189,6 +216,7 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
       button("Reset Mesh", GuiButton::reset_mesh, s, out);
       button("Save Mesh", GuiButton::save_mesh, s, out);
       button("Library", GuiButton::library, s, out);
+      button("Objects", GuiButton::objects, s, out);
       button("Settings", GuiButton::settings, s, out);
       button("Quit", GuiButton::quit, s, out);
       break;
@@ -224,6 +252,9 @@ void MasterGui::draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out)
     }
     case MenuPage::colour:
       draw_colour_page(s, out);
+      break;
+    case MenuPage::objects:
+      draw_objects_page(s, out);
       break;
   }
   ImGui::End();

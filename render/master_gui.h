@@ -31,12 +31,13 @@ enum class GuiAction : std::uint8_t {
   set_info_bar,    // value = 0/1
   set_debug_mesh,  // value = 0/1
   quit,
-  send_chat,   // text = the message
-  screenshot,  // of the scene, without the GUI
-  undo,        // Undo (Ctrl+Z): the undo tool
-  redo,        // Redo (Ctrl+Y): the redo tool
-  set_colour,  // colour = the RGB to paint with (Colour page: a swatch or the picker)
-  load_mesh,   // Library > a mesh: value = its load slot (0 = the newest)
+  send_chat,      // text = the message
+  screenshot,     // of the scene, without the GUI
+  undo,           // Undo (Ctrl+Z): the undo tool
+  redo,           // Redo (Ctrl+Y): the redo tool
+  set_colour,     // colour = the RGB to paint with (Colour page: a swatch or the picker)
+  load_mesh,      // Library > a mesh: value = its load slot (0 = the newest)
+  select_object,  // Objects > Select: object_id = the object to make active
 };
 
 // Chat lines go to the info screen in this colour, apart from the modeller's messages.
@@ -50,6 +51,7 @@ struct GuiCommand {
   float value = 0.0f;
   std::string text;
   std::array<float, 4> colour{};  // set_colour: linear RGBA, alpha 1
+  std::uint32_t object_id = 0;    // select_object
   bool operator==(const GuiCommand&) const = default;
 };
 
@@ -73,6 +75,14 @@ struct MasterGuiState {
   float fps_threshold = 30.0f;      // the frame-rate graph turns red below this
   // The mesh library's load slots, newest first (file names; the Library page).
   std::vector<std::string> library;
+  // The Scene's objects by id (the Objects page; master/gui/object_list.h fills it).
+  struct ObjectRow {
+    std::uint32_t id = 0;
+    bool active = false;  // the one every tool edits
+    std::string text;     // "2  blob cube  1620 faces  at (...)  rotation (...)  scale 1.00"
+    bool operator==(const ObjectRow&) const = default;
+  };
+  std::vector<ObjectRow> objects;
 };
 
 // The info bar's warnings: the load graph past its threshold, the frame rate below it.
@@ -81,7 +91,7 @@ bool fps_alarm(const MasterGuiState& state);
 // Grey inactive, green online, red offline or diverged (RGBA 0..1).
 glm::vec4 light_color(ReplicaLight light);
 
-enum class MenuPage : std::uint8_t { main, modeller, settings, colour, library };
+enum class MenuPage : std::uint8_t { main, modeller, settings, colour, library, objects };
 
 // What the buttons are.
 enum class GuiButton : std::uint8_t {
@@ -103,6 +113,7 @@ enum class GuiButton : std::uint8_t {
   colour,      // main page: the Colour page
   use_picked,  // Colour page: send the picker's colour
   library,     // the Library page: the mesh library's load slots
+  objects,     // the Objects page: the Scene's objects, a Select button each
 };
 
 // Keys the master's window maps to (the window owns the real key codes).
@@ -137,6 +148,8 @@ class MasterGui {
   void set_picked(std::array<float, 3> rgb) { picked_ = rgb; }
   // A palette swatch (room/palette.h index) as the Colour page's buttons send it.
   static GuiCommand palette_command(std::size_t index);
+  // An Objects page row's Select button (none for the active object, already selected).
+  static std::optional<GuiCommand> select_command(const MasterGuiState::ObjectRow& row);
   const std::string& chat_text() const { return chat_; }
   void set_chat_text(std::string text) { chat_ = std::move(text); }
   // Screen rectangle (min, max) of a button label drawn in the last frame, for tests.
@@ -148,6 +161,7 @@ class MasterGui {
   void draw_menu(const MasterGuiState& s, std::vector<GuiCommand>& out);
   void draw_chat(std::vector<GuiCommand>& out);
   void draw_colour_page(const MasterGuiState& s, std::vector<GuiCommand>& out);
+  void draw_objects_page(const MasterGuiState& s, std::vector<GuiCommand>& out);
   void draw_info_bar(const MasterGuiState& s);
   void remember(const std::string& label);
 

@@ -89,7 +89,7 @@ void add_window_flags(CLI::App& cli, MasterFlags& f) {
   test->add_option(
       "--test-gui", f.test_gui,
       "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
-      "reset undo redo debug chat=TEXT)");
+      "reset undo redo debug objects select=ID chat=TEXT)");
   cli.add_flag("--full-layout", f.full_layout,
                "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", f.eight_views, "with --full-layout: the layout of eight views");

@@ -64,6 +64,13 @@ void map_gui_command(const render::GuiCommand& c, const replica::Scene& scene, G
       e.commands.emplace_back(protocol::SetColor{.color = c.colour});
       e.commands.emplace_back(protocol::SetEditMode{.mode = protocol::EditMode::paint});
       break;
+    case GuiAction::select_object:  // what the grab tool sends on pointing at an object
+      if (c.object_id != scene.objects().active_id &&
+          scene.objects().find(c.object_id) != nullptr) {
+        e.commands.emplace_back(protocol::ObjectCommand{
+            .op = protocol::ObjectOp::select, .object_id = c.object_id, .transform = {}});
+      }
+      break;
     case GuiAction::screenshot:
       e.screenshot = true;
       break;

@@ -2,7 +2,8 @@
 // (docs/render.md "How the programs use it"): modeller, undo/redo and reset/save go
 // through the same tool path as pointing at the tool model (MasterCore::use_tool), debug mesh and
 // chat become replicated commands (TOGGLE_DEBUG_MESH, an INFO_MESSAGE in the chat
-// colour), volume/mute/info bar/screenshot/quit stay in the program. A pure function of
+// colour), an Objects page Select becomes OBJECT select (as the grab tool's pick),
+// volume/mute/info bar/screenshot/quit stay in the program. A pure function of
 // the command and the Scene, so tests check the mapping without a window.
 // Not on the replicated path (its commands enter it through MasterCore::submit).
 #pragma once

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "master/gui/joystick.h"
+#include "master/gui/object_list.h"
 #include "render/audio.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
@@ -344,6 +345,7 @@ void MasterWindow::frame(const MasterFrame& in, MasterFrameResult& out) {
   m.state.debug_mesh = in.core->scene().state().debug_mesh;
   m.state.library.clear();
   for (const auto& saved : in.core->recent_saves()) m.state.library.push_back(saved.name);
+  m.state.objects = object_rows(in.core->scene());
 
   draw_scene(in);
   if (m.screenshot_pending) {

@@ -38,7 +38,9 @@ int key_code(const std::string& key) {
 bool known_action(const std::string& action) {
   return action == "pipes" || action == "landscape" || action == "blob" || action == "save" ||
          action == "reset" || action == "undo" || action == "redo" || action == "debug" ||
-         (action.rfind("chat=", 0) == 0 && action.size() > 5);
+         action == "objects" || (action.rfind("chat=", 0) == 0 && action.size() > 5) ||
+         (action.rfind("select=", 0) == 0 && action.size() > 7 &&
+          action.find_first_not_of("0123456789", 7) == std::string::npos && action.size() <= 16);
 }
 
 base::Error bad_item(const std::string& item, const char* expected) {
@@ -73,7 +75,7 @@ base::Result<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     if (!parsed || !known_action(parsed->second)) {
       return bad_item(item,
                       "expected FRAME:ACTION with ACTION one of pipes landscape blob save reset "
-                      "undo redo debug chat=TEXT");
+                      "undo redo debug objects select=ID chat=TEXT");
     }
     out.push_back(std::move(*parsed));
   }
@@ -133,6 +135,12 @@ std::optional<render::GuiCommand> play_test_gui(const std::string& action, rende
     gui.set_chat_text(action.substr(5));
     return gui.submit_chat();
   }
+  if (action.rfind("select=", 0) == 0) {  // the Objects page row of that id
+    const auto id = static_cast<std::uint32_t>(std::stoul(action.substr(7)));
+    for (const render::MasterGuiState::ObjectRow& row : state.objects)
+      if (row.id == id) return render::MasterGui::select_command(row);
+    return std::nullopt;
+  }
   using render::GuiButton;
   const GuiButton b = action == "pipes"       ? GuiButton::pipes
                       : action == "landscape" ? GuiButton::landscape
@@ -141,6 +149,7 @@ std::optional<render::GuiCommand> play_test_gui(const std::string& action, rende
                       : action == "reset"     ? GuiButton::reset_mesh
                       : action == "undo"      ? GuiButton::undo
                       : action == "redo"      ? GuiButton::redo
+                      : action == "objects"   ? GuiButton::objects
                                               : GuiButton::debug_mesh;
   return gui.press(b, state);
 }

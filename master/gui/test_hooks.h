@@ -40,7 +40,8 @@ struct TestInput {
     const std::string& text);
 
 // "FRAME:ACTION,..." with ACTION one of pipes landscape blob save reset undo redo debug
-// or chat=TEXT (TEXT without commas); the error names the item.
+// objects (the Objects page), select=ID (its row's Select button; nothing when the row
+// is missing or active) or chat=TEXT (TEXT without commas); the error names the item.
 [[nodiscard]] base::Result<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     const std::string& text);
 

@@ -33,12 +33,15 @@ TEST_CASE("test hooks: --test-gui parses FRAME:ACTION lists and names a bad item
   CHECK(ok->back() == std::pair<std::uint64_t, std::string>{40, "debug"});
   const char* expected =
       "expected FRAME:ACTION with ACTION one of pipes landscape blob save reset undo redo debug "
-      "chat=TEXT";
+      "objects select=ID chat=TEXT";
   CHECK(parse_test_gui("3:blob,x:pipes").error().message() ==
         std::string("'x:pipes': ") + expected);
   CHECK(parse_test_gui("4:chat=").error().message() == std::string("'4:chat=': ") + expected);
   CHECK(parse_test_gui("5:quit").error().message() == std::string("'5:quit': ") + expected);
   CHECK(parse_test_gui("").value().empty());
+  CHECK(parse_test_gui("6:select=").error().message() == std::string("'6:select=': ") + expected);
+  CHECK(parse_test_gui("6:select=x").error().message() == std::string("'6:select=x': ") + expected);
+  REQUIRE(parse_test_gui("6:objects,7:select=2"));
   auto undo = parse_test_gui("6:undo,7:redo");
   REQUIRE(undo);
   CHECK(undo->back() == std::pair<std::uint64_t, std::string>{7, "redo"});
@@ -46,6 +49,16 @@ TEST_CASE("test hooks: --test-gui parses FRAME:ACTION lists and names a bad item
   const render::MasterGuiState state;
   CHECK(play_test_gui("undo", gui, state) == render::GuiCommand{render::GuiAction::undo});
   CHECK(play_test_gui("redo", gui, state) == render::GuiCommand{render::GuiAction::redo});
+  CHECK_FALSE(play_test_gui("objects", gui, state).has_value());
+  CHECK(gui.page() == render::MenuPage::objects);
+  render::MasterGuiState listed;
+  listed.objects = {{0, false, "0  landscape"}, {2, true, "2  blob cube"}};
+  const auto select = play_test_gui("select=0", gui, listed);
+  REQUIRE(select.has_value());
+  CHECK(select->action == render::GuiAction::select_object);
+  CHECK(select->object_id == 0);
+  CHECK_FALSE(play_test_gui("select=2", gui, listed).has_value());  // the active one
+  CHECK_FALSE(play_test_gui("select=7", gui, listed).has_value());  // no such row
   auto ctrl = parse_test_keys("3:ctrl+z,4:ctrl+y");
   REQUIRE(ctrl);
   CHECK(*ctrl == std::vector<std::pair<std::uint64_t, int>>{{3, GLFW_KEY_Z | kCtrlKey},
