@@ -89,7 +89,7 @@ void add_window_flags(CLI::App& cli, MasterFlags& f) {
   test->add_option(
       "--test-gui", f.test_gui,
       "FRAME:ACTION,... GUI buttons pressed / chat sent at those frames (pipes landscape blob save "
-      "reset undo redo debug chat=TEXT)");
+      "reset undo redo debug objects select=ID chat=TEXT)");
   cli.add_flag("--full-layout", f.full_layout,
                "an undecorated window beside the floor's in the layout of scripts/launch full");
   cli.add_flag("--eight-views", f.eight_views, "with --full-layout: the layout of eight views");
@@ -185,6 +185,7 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
   o.core.surface_cursor = config.input.surface_cursor;
   o.core.landscape_cover_min = true;  // new sessions (recorded in the capture)
   o.core.scene_mode = config.scene_mode;
+  o.core.help_images = true;  // new sessions (recorded in the capture, version 6)
   o.core.load_as_saved = true;  // new sessions (recorded in the capture)
   o.core.cursor_mode =
       config.joystick_cursor_rotation ? CursorMode::joystick_rotation : CursorMode::eye_line;

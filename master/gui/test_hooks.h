@@ -39,9 +39,10 @@ struct TestInput {
 [[nodiscard]] base::Result<std::vector<std::pair<std::uint64_t, int>>> parse_test_keys(
     const std::string& text);
 
-// "FRAME:ACTION,..." with ACTION one of pipes landscape blob save save_reduced
-// reset undo redo debug
-// or chat=TEXT (TEXT without commas); the error names the item.
+// "FRAME:ACTION,..." with ACTION one of pipes landscape blob save save_reduced reset
+// undo redo debug objects (the Objects page), select=ID (its row's Select button;
+// nothing when the row is missing or active) or chat=TEXT (TEXT without commas); the
+// error names the item.
 [[nodiscard]] base::Result<std::vector<std::pair<std::uint64_t, std::string>>> parse_test_gui(
     const std::string& text);
 
