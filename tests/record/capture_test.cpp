@@ -148,9 +148,9 @@ TEST_CASE("capture: bad magic and bad version name the field") {
         "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 7;
+  bad[8] = 8;
   CHECK(read_capture(bad).error->message() ==
-        "capture at offset 8: unsupported version: expected 1..6, got 7");
+        "capture at offset 8: unsupported version: expected 1..7, got 8");
 }
 
 TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
@@ -197,7 +197,8 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.u8("landscape_cover_min", 0);
   iw.u8("gallery_after_write", 0);  // version 5
   iw.u8("scene_mode", 0);
-  iw.u8("load_as_saved", 0);  // version 6
+  iw.u8("help_images", 0);  // version 6
+  iw.u8("load_as_saved", 0);  // version 7
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
@@ -366,7 +367,8 @@ TEST_CASE("capture: version 4 records the input settings; older files read witho
   c.info.landscape_cover_min = true;
   c.info.gallery_after_write = true;  // version 5
   c.info.scene_mode = true;
-  c.info.load_as_saved = true;  // version 6
+  c.info.help_images = true;    // version 6
+  c.info.load_as_saved = true;  // version 7
   const CaptureRead r = read_capture(encode_capture(c, 50));
   REQUIRE(r.complete());
   CHECK(r.version == kCaptureVersion);
