@@ -112,10 +112,10 @@ enum class GuiButton : std::uint8_t {
   chat_clear,
   undo,
   redo,
-  colour,      // main page: the Colour page
-  use_picked,  // Colour page: send the picker's colour
-  library,     // the Library page: the mesh library's load slots
-  objects,     // the Objects page: the Scene's objects, a Select button each
+  colour,        // main page: the Colour page
+  use_picked,    // Colour page: send the picker's colour
+  library,       // the Library page: the mesh library's load slots
+  objects,       // the Objects page: the Scene's objects, a Select button each
   save_reduced,  // Library page: save the active object at reduced quality
 };
 

@@ -185,7 +185,7 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
   o.core.surface_cursor = config.input.surface_cursor;
   o.core.landscape_cover_min = true;  // new sessions (recorded in the capture)
   o.core.scene_mode = config.scene_mode;
-  o.core.help_images = true;  // new sessions (recorded in the capture, version 6)
+  o.core.help_images = true;    // new sessions (recorded in the capture, version 6)
   o.core.load_as_saved = true;  // new sessions (recorded in the capture)
   o.core.cursor_mode =
       config.joystick_cursor_rotation ? CursorMode::joystick_rotation : CursorMode::eye_line;

@@ -198,7 +198,7 @@ int record_script_with_config(RecordFlags f, const std::string& config_path) {
   info.cursor_mode = config->joystick_cursor_rotation ? 1 : 0;
   info.landscape_cover_min = true;  // as imc-master records new sessions
   info.scene_mode = config->scene_mode;
-  info.help_images = true;  // as imc-master records new sessions
+  info.help_images = true;    // as imc-master records new sessions
   info.load_as_saved = true;  // as imc-master records new sessions
   info.tool_selection = config->tool_selection == imc::config::ToolSelectionMode::point ? 1 : 0;
   info.session_name = f.name;

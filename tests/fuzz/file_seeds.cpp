@@ -17,7 +17,8 @@ namespace {
 void write(const std::filesystem::path& dir, int n, const protocol::Bytes& bytes) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / ("seed-" + std::to_string(n)), std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 record::Capture capture(int events) {
@@ -52,9 +53,9 @@ record::Capture capture(int events) {
     }
     c.events.push_back(std::move(e));
   }
-  c.events.push_back(record::library_mesh_event(
-      20'000u * static_cast<std::uint64_t>(events), protocol::MeshFormat::ply, "cube.ply",
-      protocol::Bytes{'p', 'l', 'y', '\n'}));
+  c.events.push_back(record::library_mesh_event(20'000u * static_cast<std::uint64_t>(events),
+                                                protocol::MeshFormat::ply, "cube.ply",
+                                                protocol::Bytes{'p', 'l', 'y', '\n'}));
   return c;
 }
 
@@ -83,7 +84,8 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path out = argv[1];
   int n = 0;
-  for (int events : {0, 3, 12}) write(out / "capture", n++, record::encode_capture(capture(events), 4));
+  for (int events : {0, 3, 12})
+    write(out / "capture", n++, record::encode_capture(capture(events), 4));
   n = 0;
   for (int commands : {0, 2, 9}) {
     const record::CommandLog log = command_log(commands);
