@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "base/det_math.h"
+#include "mesh/pipes_detail.h"
 
 namespace imc::mesh {
 namespace {
@@ -59,6 +60,10 @@ std::optional<base::Error> check_params(const PipeParams& p) {
   return std::nullopt;
 }
 
+}  // namespace
+
+namespace pipe_detail {
+
 // A unit vector perpendicular to unit t: the axis t is least aligned with (ties: the
 // lower axis), made orthogonal.
 glm::vec3 any_perpendicular(glm::vec3 t) {
@@ -74,6 +79,12 @@ glm::vec3 transport(glm::vec3 x, glm::vec3 t) {
   const float len = glm::length(p);
   return len > 1e-6f ? p / len : any_perpendicular(t);
 }
+
+}  // namespace pipe_detail
+
+namespace {
+using pipe_detail::any_perpendicular;
+using pipe_detail::transport;
 
 // `want` if within the turn limit of `u`, else u turned by exactly the limit towards it.
 glm::vec3 clamp_turn(glm::vec3 u, glm::vec3 want, float cos_max, float sin_max) {
@@ -92,6 +103,10 @@ std::uint32_t sides_for(float radius, const PipeParams& p) {
   return static_cast<std::uint32_t>(n);
 }
 
+}  // namespace
+
+namespace pipe_detail {
+
 std::vector<VertexId> make_ring(Mesh& mesh, const Pipe& pipe, glm::vec3 c, glm::vec3 x, glm::vec3 t,
                                 std::int32_t index, float segment_m) {
   const glm::vec3 y = glm::cross(t, x);
@@ -107,6 +122,11 @@ std::vector<VertexId> make_ring(Mesh& mesh, const Pipe& pipe, glm::vec3 c, glm::
   }
   return ring;
 }
+
+}  // namespace pipe_detail
+
+namespace {
+using pipe_detail::make_ring;
 
 base::Result<std::uint32_t> add(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
   auto r = mesh.add_face(a, b, c);
@@ -132,6 +152,10 @@ base::Result<std::uint32_t> connect(Mesh& mesh, const std::vector<VertexId>& a,
   }
   return static_cast<std::uint32_t>(2 * n);
 }
+
+}  // namespace
+
+namespace pipe_detail {
 
 // Closes an end ring with a fan around a new vertex at c: (cap, r_j+1, r_j) at the
 // front, (cap, r_j, r_j+1) at the back, so the cap faces away from the pipe.
@@ -190,7 +214,11 @@ void remove_cap(Mesh& mesh, const PipeEnd& end, VertexId cap, PipeSide side) {
   for (std::size_t j = 0; j < n; ++j) mesh.adjust_outgoing(end.ring[j], border[j]);
 }
 
-}  // namespace
+}  // namespace pipe_detail
+
+using pipe_detail::add_cap;
+using pipe_detail::intact_cap;
+using pipe_detail::remove_cap;
 
 glm::vec3 end_point(const Pipe& pipe, PipeSide side) {
   if (pipe.centreline.empty()) return glm::vec3(0.0f);
