@@ -42,7 +42,8 @@ base::Result<const Pipe*> find(const PipeSet& set, std::uint32_t pipe) {
 }
 
 base::Error broken(std::uint32_t pipe, std::size_t ring) {
-  return refuse(who(pipe), "its mesh is no longer an intact tube (ring " + std::to_string(ring) + ")");
+  return refuse(who(pipe),
+                "its mesh is no longer an intact tube (ring " + std::to_string(ring) + ")");
 }
 
 // Ring b after ring a: b_j+1 is the third vertex of face (a_j, a_j+1, b_j+1), and
@@ -77,8 +78,8 @@ void cap_faces(const Mesh& mesh, const std::vector<VertexId>& ring, PipeSide sid
   const std::size_t n = ring.size();
   for (std::size_t j = 0; j < n; ++j) {
     const VertexId p = ring[j], q = ring[(j + 1) % n];
-    out.push_back(mesh.face(side == PipeSide::front ? mesh.find_halfedge(q, p)
-                                                    : mesh.find_halfedge(p, q)));
+    out.push_back(
+        mesh.face(side == PipeSide::front ? mesh.find_halfedge(q, p) : mesh.find_halfedge(p, q)));
   }
 }
 
@@ -123,8 +124,9 @@ glm::vec3 unit(glm::vec3 d) {
 base::Status cap_end(Pipe& pipe, Mesh& mesh, const std::vector<VertexId>& ring, PipeSide side) {
   const std::size_t n = pipe.centreline.size();
   const glm::vec3 c = side == PipeSide::front ? pipe.centreline[0] : pipe.centreline[n - 1];
-  const glm::vec3 t = side == PipeSide::front ? unit(pipe.centreline[1] - pipe.centreline[0])
-                                              : unit(pipe.centreline[n - 1] - pipe.centreline[n - 2]);
+  const glm::vec3 t = side == PipeSide::front
+                          ? unit(pipe.centreline[1] - pipe.centreline[0])
+                          : unit(pipe.centreline[n - 1] - pipe.centreline[n - 2]);
   auto cap = add_cap(mesh, pipe, ring, c, side);
   if (!cap) return std::move(cap).error();
   (side == PipeSide::front ? pipe.front : pipe.back) = PipeEnd{ring, frame_of(mesh, ring, c, t)};
@@ -188,8 +190,8 @@ base::Result<std::uint32_t> cut_pipe(PipeSet& set, Mesh& mesh, std::uint32_t pip
   if (!rings) return std::move(rings).error();
   const std::uint32_t segments = segment_count(set.pipes[pipe]);
   if (segments < 3)
-    return refuse(who(pipe), "too short to cut (" + std::to_string(segments) +
-                                 " segments, a cut needs 3)");
+    return refuse(who(pipe),
+                  "too short to cut (" + std::to_string(segments) + " segments, a cut needs 3)");
   if (segment < 1 || segment > segments - 2)
     return refuse(who(pipe), "cut segment must be in 1.." + std::to_string(segments - 2) +
                                  ", got " + std::to_string(segment));
@@ -249,8 +251,8 @@ base::Status shorten_pipe(PipeSet& set, Mesh& mesh, std::uint32_t pipe, PipeSide
 base::Status set_pipe_radius(PipeSet& set, Mesh& mesh, std::uint32_t pipe, std::uint32_t first,
                              std::uint32_t last, float radius_m) {
   if (!(radius_m > 0.0f && radius_m <= kMaxPipeRadiusM))
-    return refuse("pipe edit", "radius_m must be in (0, " + num(kMaxPipeRadiusM) + "], got " +
-                                   num(radius_m));
+    return refuse("pipe edit",
+                  "radius_m must be in (0, " + num(kMaxPipeRadiusM) + "], got " + num(radius_m));
   auto rings = pipe_rings(set, mesh, pipe);
   if (!rings) return std::move(rings).error();
   Pipe& p = set.pipes[pipe];

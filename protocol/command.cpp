@@ -162,6 +162,20 @@ void fields(S& s, ObjectCommand& c) {
   s.u32("vertex_degree", c.vertex_degree);
 }
 template <class S>
+void fields(S& s, PipeEdit& c) {
+  s.u64("seq", c.seq);
+  s.u64("pre_state_hash", c.pre_state_hash);
+  s.enumeration("op", c.op, PipeEditOp::radius);
+  s.u32("pipe_id", c.pipe_id);
+  s.u32("first", c.first);
+  s.u32("last", c.last);
+  s.boolean("from_front", c.from_front);
+  s.f32("radius_m", c.radius_m);
+  s.u32("vertex_id", c.vertex_id);
+  vec3(s, "vertex_position", c.vertex_position);
+  s.u32("vertex_degree", c.vertex_degree);
+}
+template <class S>
 void fields(S& s, ToolMode& c) {
   s.u64("seq", c.seq);
   s.u64("pre_state_hash", c.pre_state_hash);
@@ -287,6 +301,7 @@ constexpr std::array<Descriptor, std::variant_size_v<Command>> kTable{{
     row(Category::modeller, ModellerCommand::redo, "REDO", true, true),
     row(Category::modeller, ModellerCommand::set_undo_limits, "SET_UNDO_LIMITS", true, true),
     row(Category::modeller, ModellerCommand::object, "OBJECT", true, true),
+    row(Category::modeller, ModellerCommand::pipe_edit, "PIPE_EDIT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::mode, "MODE", true, true),
     row(Category::tool_selector, ToolSelectorCommand::select, "SELECT", true, true),
     row(Category::tool_selector, ToolSelectorCommand::highlight, "HIGHLIGHT", true, true),

@@ -54,6 +54,7 @@ enum class ModellerCommand : std::uint8_t {
   redo = 15,
   set_undo_limits = 16,
   object = 17,
+  pipe_edit = 18,
 };
 enum class ToolSelectorCommand : std::uint8_t { mode = 1, select = 2, highlight = 3 };
 enum class InfoScreenCommand : std::uint8_t { message = 1, texture = 2, fixed = 3 };
@@ -275,6 +276,31 @@ struct ObjectCommand {
   bool operator==(const ObjectCommand&) const = default;
 };
 
+// Pipe editing (mesh/pipe_edit.h, docs/architecture.md §5 "Pipe editing"): one edit of
+// pipe `pipe_id` of the active object's pipe modeller, with ACTION's check data (a
+// vertex of that pipe, its exact position and degree; kNoVertex: none). Each PIPE_EDIT
+// is one undoable edit. The arguments by op:
+enum class PipeEditOp : std::uint8_t {
+  remove = 0,   // delete the pipe (its entry stays, empty: ids never move)
+  cut = 1,      // take out segment `first` and cap both parts; the back part is a new pipe
+  shorten = 2,  // remove `first` segments at the front (from_front) or back end
+  radius = 3,   // rings first..last (inclusive) to radius_m; all rings: the pipe's radius
+};
+struct PipeEdit {
+  std::uint64_t seq = 0;
+  PipeEditOp op = PipeEditOp::remove;
+  std::uint32_t pipe_id = 0;
+  std::uint32_t first = 0;              // cut: segment; shorten: count; radius: first ring
+  std::uint32_t last = 0;               // radius: last ring; others 0
+  bool from_front = false;              // shorten: at the front end instead of the back
+  float radius_m = 0;                   // radius: the new radius, metres; others 0
+  std::uint32_t vertex_id = kNoVertex;  // check data: a vertex of the pipe, pre-state
+  Vec3 vertex_position{};
+  std::uint32_t vertex_degree = 0;
+  std::uint64_t pre_state_hash = 0;  // Scene hash before this command (wire: after seq)
+  bool operator==(const PipeEdit&) const = default;
+};
+
 // ---- TOOL_SELECTOR -------------------------------------------------------------
 struct ToolMode {
   std::uint64_t seq = 0;
@@ -370,6 +396,7 @@ using Command = std::variant<ServerShutdown, ToggleDebugMesh,                   
                              SetDragging, SetDraggingParams, SetInUse, SetColor,   //
                              LoadMesh, SetQuality, Reset, SetCursorRadius,         //
                              MeshSaved, Undo, Redo, SetUndoLimits, ObjectCommand,  //
+                             PipeEdit,                                             //
                              ToolMode, ToolSelect, ToolHighlight,                  //
                              InfoMessage, InfoTexture, InfoFixed,                  //
                              Hello, Welcome, Reject, SnapshotRequest, Snapshot,    //

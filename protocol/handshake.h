@@ -14,7 +14,8 @@
 namespace imc::protocol {
 
 inline constexpr std::uint32_t kApplicationId = 0x494d4331;  // "IMC1"
-inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: UNDO, REDO, SET_UNDO_LIMITS; 3: OBJECT
+inline constexpr std::uint16_t kProtocolVersion =
+    4;  // 2: UNDO, REDO, SET_UNDO_LIMITS; 3: OBJECT; 4: PIPE_EDIT
 
 struct HandshakePolicy {
   std::uint32_t application_id = kApplicationId;

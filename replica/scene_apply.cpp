@@ -87,6 +87,11 @@ struct SceneApplier {
     } else if constexpr (std::is_same_v<C, ObjectCommand>) {
       ObjectsChange prior = SceneObjects::apply(s, c);
       s.history_.keep_objects(s, std::move(prior));
+    } else if constexpr (std::is_same_v<C, PipeEdit>) {
+      // Refused edits change nothing but the info screen (the same text everywhere).
+      const base::Status done = apply_pipe_edit(s.mesh_, m, s.creation_.kind, c);
+      if (!done && !m.info.fixed)
+        show_message(m.info, done.error().message(), Rgba{1, 0.3f, 0.3f, 1}, 5000, c.seq);
     } else if constexpr (std::is_same_v<C, MeshSaved>) {
       m.gallery.insert(m.gallery.begin(), GalleryEntry{c.name, c.seq});
       if (m.gallery.size() > kGallerySaves) m.gallery.resize(kGallerySaves);

@@ -9,6 +9,7 @@
 #include "mesh/io_obj.h"
 #include "mesh/io_ply.h"
 #include "mesh/modelling.h"
+#include "mesh/pipe_edit.h"
 #include "mesh/pipes.h"
 #include "mesh/primitives.h"
 #include "mesh/remesh.h"
@@ -219,6 +220,33 @@ void apply_action(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind, con
   } else {
     drag(mesh, state, kind, a);
   }
+}
+
+base::Status apply_pipe_edit(mesh::Mesh& mesh, ModellerState& state, ModellerKind kind,
+                             const protocol::PipeEdit& e) {
+  if (kind != ModellerKind::pipes)
+    return base::Error{base::ErrorKind::invalid_argument,
+                       "PIPE_EDIT",
+                       {},
+                       "the active modeller is not the pipe modeller"};
+  PipeState& p = state.pipes;
+  p.drawing = false;
+  switch (e.op) {
+    case protocol::PipeEditOp::remove:
+      return mesh::delete_pipe(p.set, mesh, e.pipe_id);
+    case protocol::PipeEditOp::cut: {
+      auto cut = mesh::cut_pipe(p.set, mesh, e.pipe_id, e.first);
+      if (!cut) return std::move(cut).error();
+      return base::Ok{};
+    }
+    case protocol::PipeEditOp::shorten:
+      return mesh::shorten_pipe(p.set, mesh, e.pipe_id,
+                                e.from_front ? mesh::PipeSide::front : mesh::PipeSide::back,
+                                e.first);
+    case protocol::PipeEditOp::radius:
+      return mesh::set_pipe_radius(p.set, mesh, e.pipe_id, e.first, e.last, e.radius_m);
+  }
+  return base::Ok{};
 }
 
 }  // namespace imc::replica

@@ -31,6 +31,11 @@ void set_quality(mesh::Mesh& mesh, float edge_length_m);
 void end_drag(ModellerState& state);
 // Ends a drag: the tessellation clean-up over the selection, then end_drag.
 void finish_drag(mesh::Mesh& mesh, ModellerState& state);
+// One PIPE_EDIT (mesh/pipe_edit.h) on the pipe modeller: ends a stroke being drawn
+// (refused or not), then the edit; the error (the mesh and pipes unchanged) when the
+// modeller is not the pipe one or the edit is refused.
+base::Status apply_pipe_edit(mesh::Mesh& mesh, ModellerState& state, protocol::ModellerKind kind,
+                             const protocol::PipeEdit& e);
 // One ACTION on the current modeller.
 void apply_action(mesh::Mesh& mesh, ModellerState& state, protocol::ModellerKind kind,
                   const protocol::Action& action);

@@ -69,6 +69,20 @@ EditKind object_kind(protocol::ObjectOp op) {
   return EditKind::edit;
 }
 
+EditKind pipe_edit_kind(protocol::PipeEditOp op) {
+  switch (op) {
+    case protocol::PipeEditOp::remove:
+      return EditKind::delete_pipe;
+    case protocol::PipeEditOp::cut:
+      return EditKind::cut_pipe;
+    case protocol::PipeEditOp::shorten:
+      return EditKind::shorten_pipe;
+    case protocol::PipeEditOp::radius:
+      return EditKind::pipe_radius;
+  }
+  return EditKind::edit;
+}
+
 // The open edit a command joins instead of opening its own: a grab's later moves of the
 // same object, and the CREATE or LOAD_MESH right after a new object (one edit: undo
 // removes the object it built).
@@ -135,6 +149,14 @@ std::string_view edit_name(EditKind kind) {
       return "duplicate";
     case EditKind::delete_object:
       return "delete object";
+    case EditKind::delete_pipe:
+      return "delete pipe";
+    case EditKind::cut_pipe:
+      return "cut pipe";
+    case EditKind::shorten_pipe:
+      return "shorten pipe";
+    case EditKind::pipe_radius:
+      return "pipe radius";
   }
   return "edit";
 }
@@ -147,6 +169,7 @@ UndoLimits clamp_limits(std::uint32_t max_edits, std::uint64_t max_bytes) {
 std::optional<EditKind> opener_kind(const Scene& scene, const Command& c) {
   if (joins_open_edit(scene, c)) return std::nullopt;
   if (const auto* o = std::get_if<protocol::ObjectCommand>(&c)) return object_kind(o->op);
+  if (const auto* e = std::get_if<protocol::PipeEdit>(&c)) return pipe_edit_kind(e->op);
   if (const auto* a = std::get_if<Action>(&c)) {
     if (a->phase == DragPhase::begin) return action_kind(scene, *a);
     return std::nullopt;

@@ -44,8 +44,13 @@ enum class EditKind : std::uint8_t {
   move_object = 12,
   duplicate_object = 13,
   delete_object = 14,
+  // PIPE_EDIT, one edit per command.
+  delete_pipe = 15,
+  cut_pipe = 16,
+  shorten_pipe = 17,
+  pipe_radius = 18,
 };
-inline constexpr EditKind kLastEditKind = EditKind::delete_object;
+inline constexpr EditKind kLastEditKind = EditKind::pipe_radius;
 [[nodiscard]] std::string_view edit_name(EditKind kind);
 
 // The bounds of the history (config [undo], SET_UNDO_LIMITS). Sizes are the bytes the

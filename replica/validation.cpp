@@ -65,32 +65,36 @@ std::optional<Rejection> validate_command(const Scene& scene, const protocol::Co
   const std::uint64_t own = scene.hash();
   const std::uint64_t theirs = protocol::pre_state_hash(command);
   if (own != theirs) differ("pre_state_hash", protocol::hex64(theirs), protocol::hex64(own));
-  if (const auto* a = std::get_if<protocol::Action>(&command);
-      a != nullptr && a->vertex_id != protocol::kNoVertex) {
+  // ACTION's and PIPE_EDIT's check data: the master's pre-state vertex, bit-exact.
+  auto check_vertex = [&](std::uint32_t id, const protocol::Vec3& position, std::uint32_t degree) {
+    if (id == protocol::kNoVertex) return;
     const mesh::Mesh& m = scene.mesh();
-    const mesh::VertexId v(a->vertex_id);
+    const mesh::VertexId v(id);
     if (!m.is_live(v)) {
       std::string found = "deleted";
-      if (a->vertex_id >= m.vertex_slots()) {
+      if (id >= m.vertex_slots()) {
         found = "absent (";
         found.append(std::to_string(m.vertex_slots())).append(" slots)");
       }
-      differ("vertex_id", std::to_string(a->vertex_id).append(" live"), found);
-    } else {
-      const glm::vec3 p = m.position(v);
-      const protocol::Vec3 found{p.x, p.y, p.z};
-      bool same = true;
-      for (int i = 0; i < 3; ++i) {
-        same = same && std::bit_cast<std::uint32_t>(found[i]) ==
-                           std::bit_cast<std::uint32_t>(a->vertex_position[i]);
-      }
-      if (!same) differ("vertex_position", vec_bits(a->vertex_position), vec_bits(found));
-      const std::uint32_t degree = m.degree(v);
-      if (degree != a->vertex_degree) {
-        differ("vertex_degree", std::to_string(a->vertex_degree), std::to_string(degree));
-      }
+      differ("vertex_id", std::to_string(id).append(" live"), found);
+      return;
     }
-  }
+    const glm::vec3 p = m.position(v);
+    const protocol::Vec3 found{p.x, p.y, p.z};
+    bool same = true;
+    for (int i = 0; i < 3; ++i) {
+      same = same &&
+             std::bit_cast<std::uint32_t>(found[i]) == std::bit_cast<std::uint32_t>(position[i]);
+    }
+    if (!same) differ("vertex_position", vec_bits(position), vec_bits(found));
+    const std::uint32_t own_degree = m.degree(v);
+    if (own_degree != degree)
+      differ("vertex_degree", std::to_string(degree), std::to_string(own_degree));
+  };
+  if (const auto* a = std::get_if<protocol::Action>(&command))
+    check_vertex(a->vertex_id, a->vertex_position, a->vertex_degree);
+  if (const auto* e = std::get_if<protocol::PipeEdit>(&command))
+    check_vertex(e->vertex_id, e->vertex_position, e->vertex_degree);
   if (const auto* o = std::get_if<protocol::ObjectCommand>(&command)) {
     for (protocol::Difference& d : SceneObjects::check(scene, *o))
       r.differences.push_back(std::move(d));

@@ -51,6 +51,8 @@ std::vector<Command> samples() {
           Reset{11},
           SetCursorRadius{12, 0.1f},
           MeshSaved{12, "landscape 1"},
+          PipeEdit{12, PipeEditOp::cut, 1, 3, 0, false, 0, 40, {0.1f, 1.2f, -0.3f}, 6, 0x77},
+          PipeEdit{12, PipeEditOp::radius, 0, 0, 9, false, 0.02f, 7, {0.f, 1.f, 0.f}, 6, 0x78},
           ToolMode{13, 1},
           ToolSelect{14, 2},
           ToolHighlight{15, 2, true, {}},

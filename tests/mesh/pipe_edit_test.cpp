@@ -92,8 +92,8 @@ TEST_CASE("pipe edit: cut takes out a segment and caps both parts; both still ex
   CHECK(pipe_rings(set, m, 0).ok());
   CHECK(pipe_rings(set, m, 1).ok());
   CHECK(cut_pipe(set, m, 1, 0).error().message() ==
-        "pipe 1: cut segment must be in 1.." +
-            std::to_string(segment_count(set.pipes[1]) - 2) + ", got 0");
+        "pipe 1: cut segment must be in 1.." + std::to_string(segment_count(set.pipes[1]) - 2) +
+            ", got 0");
   PipeSet short_set;
   Mesh s;
   straight(short_set, s, {0, 0, 0}, 2);
@@ -171,7 +171,8 @@ TEST_CASE("pipe edit: a tube a tool changed is refused, and a pipe without segme
   CollapseOptions opt;
   opt.min_normal_cos = -1.0f;
   REQUIRE(collapse_edge(m, h, m.position(ring[0]), opt) == OpStatus::ok);
-  CHECK(error_of(delete_pipe(set, m, 0)) == "pipe 0: its mesh is no longer an intact tube (ring 4)");
+  CHECK(error_of(delete_pipe(set, m, 0)) ==
+        "pipe 0: its mesh is no longer an intact tube (ring 4)");
   CHECK(error_of(shorten_pipe(set, m, 0, PipeSide::front, 1)) ==
         "pipe 0: its mesh is no longer an intact tube (ring 4)");
   REQUIRE(start_pipe(set, {1, 1, 1}, 0.05f, kBlue, PipeParams{}).ok());
@@ -192,8 +193,7 @@ TEST_CASE("pipe edit: seeded edit sequences stay valid and are bit-identical") {
           if (rng.next64() % 4 == 0) (void)delete_pipe(set, m, pipe);
           break;
         case 1:
-          (void)cut_pipe(set, m, pipe,
-                         segments < 3 ? 1u : 1u + rng.below(segments - 2));
+          (void)cut_pipe(set, m, pipe, segments < 3 ? 1u : 1u + rng.below(segments - 2));
           break;
         case 2:
           (void)shorten_pipe(set, m, pipe, rng.next64() % 2 ? PipeSide::back : PipeSide::front, 1);

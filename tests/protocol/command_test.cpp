@@ -63,6 +63,7 @@ std::vector<Command> one_of_each() {
                         {0.1f, 0.2f, 0.3f},
                         6,
                         0x59},
+          PipeEdit{18, PipeEditOp::radius, 2, 1, 4, false, 0.025f, 40, {0.1f, 0.2f, 0.3f}, 6, 0x5a},
           ToolMode{19, 2},
           ToolSelect{20, 5},
           ToolHighlight{21, 5, true, {1, 0, 0, 1}},
@@ -289,4 +290,23 @@ TEST_CASE(
   cut.resize(20);  // inside the length itself
   CHECK(decode_error(cut) ==
         "MESH_SAVED at offset 18: truncated body: need 4 bytes for name, 2 left");
+}
+
+TEST_CASE("PIPE_EDIT: layout, and an op or flag outside its set is named") {
+  const PipeEdit e{7, PipeEditOp::shorten, 3, 2, 0, true, 0, kNoVertex, {}, 0, 0x11};
+  const Bytes bytes = encode(e);
+  REQUIRE(bytes.size() == 2 + 8 + 8 + 1 + 4 + 4 + 4 + 1 + 4 + 4 + 12 + 4);
+  CHECK(bytes[0] == 2);
+  CHECK(bytes[1] == 18);
+  CHECK(bytes[18] == 2);  // op after seq and pre_state_hash
+  CHECK(std::get<PipeEdit>(decode(bytes, Limits{}).value()) == e);
+  Bytes bad_op = bytes;
+  bad_op[18] = 4;
+  CHECK(decode_error(bad_op) == "PIPE_EDIT at offset 18: op: expected 0..3, got 4");
+  Bytes bad_flag = bytes;
+  bad_flag[31] = 2;
+  CHECK(decode_error(bad_flag) == "PIPE_EDIT at offset 31: from_front: expected 0 or 1, got 2");
+  const Bytes cut(bytes.begin(), bytes.end() - 1);
+  CHECK(decode_error(cut) ==
+        "PIPE_EDIT at offset 52: truncated body: need 4 bytes for vertex_degree, 3 left");
 }

@@ -39,6 +39,16 @@ inline void fill_vertex(const Scene& s, protocol::Action& a) {
 inline protocol::Command stamp(Scene& master, protocol::Command c) {
   protocol::set_check_data(c, master.last_seq() + 1, master.hash());
   if (auto* a = std::get_if<protocol::Action>(&c)) fill_vertex(master, *a);
+  if (auto* e = std::get_if<protocol::PipeEdit>(&c)) {
+    const mesh::VertexId v(e->vertex_id);
+    if (e->vertex_id != protocol::kNoVertex && master.mesh().is_live(v)) {
+      const glm::vec3 p = master.mesh().position(v);
+      e->vertex_position = {p.x, p.y, p.z};
+      e->vertex_degree = master.mesh().degree(v);
+    } else {
+      e->vertex_id = protocol::kNoVertex;
+    }
+  }
   const ApplyResult r = master.apply(c);
   REQUIRE_MESSAGE(r.ok(), (r.ok() ? std::string() : r.rejection().message()));
   return c;
