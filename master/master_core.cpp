@@ -121,7 +121,8 @@ MasterCore::MasterCore(MasterOptions options)
           options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)),
       filter_(options_.input_filter),
       face_grid_(mesh::SpatialGrid::cell_size_for(
-          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)) {
+          options_.quality_edge_length_m > 0 ? options_.quality_edge_length_m : 0.04f)),
+      pipe_radius_(options_.pipe_radius_m) {
   log_.initial_hash = scene_.hash();
 }
 
@@ -348,10 +349,13 @@ void MasterCore::place_shown_cursor(const mesh::Spotlight& s) {
 }
 
 void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
-  const std::optional<room::ToolId> near = stroke_ ? std::nullopt
+  const std::optional<room::ToolId> near_any = stroke_ ? std::nullopt
                                            : options_.tool_selection == ToolSelection::point
                                                ? tool_pointed(frame)
                                                : tool_near(frame.joystick.position);
+  // Without pipe editing its tools are not there (older captures never met them).
+  const std::optional<room::ToolId> near =
+      near_any && !options_.pipe_edit && is_pipe_tool(*near_any) ? std::nullopt : near_any;
   if (near != highlighted_) {
     if (highlighted_)
       emit(protocol::ToolHighlight{.tool_id = static_cast<std::uint32_t>(*highlighted_),
@@ -401,6 +405,8 @@ void MasterCore::activate_tool(room::ToolId id, std::vector<protocol::Command>& 
       id != room::ToolId::delete_object && id != room::ToolId::cursor_bigger &&
       id != room::ToolId::cursor_smaller && id != room::ToolId::undo && id != room::ToolId::redo)
     object_mode_ = false;
+  if (is_pipe_tool(id)) return arm_pipe_tool(id, out);
+  if (id != room::ToolId::cursor_bigger && id != room::ToolId::cursor_smaller) pipe_tool_.reset();
   auto mode = [&](EditMode m, const char* text) {
     emit(protocol::SetEditMode{.mode = m}, out);
     select();
@@ -527,6 +533,11 @@ void MasterCore::step_colour(bool forward, std::uint32_t tool_id,
 void MasterCore::handle_cursor_size(const InputFrame& frame, std::vector<protocol::Command>& out) {
   const Buttons& b = frame.buttons;
   const Buttons p = have_previous_ ? previous_.buttons : Buttons{};
+  if (options_.pipe_edit && scene_.creation().kind == ModellerKind::pipes) {
+    if (pressed(b.cursor_up, p.cursor_up)) step_pipe_radius(true, out);
+    if (pressed(b.cursor_down, p.cursor_down)) step_pipe_radius(false, out);
+    return;
+  }
   if (pressed(b.cursor_up, p.cursor_up))
     set_radius(scene_.state().cursor_radius_m * options_.radius_step, out);
   if (pressed(b.cursor_down, p.cursor_down))
@@ -561,8 +572,11 @@ Action MasterCore::make_action(std::uint8_t button, const InputFrame& frame) con
   // The cursor's radius in the active object's frame (a scaled object is edited at the
   // size the user sees).
   const float scale = scene_.objects().active_transform.scale;
-  a.radius =
-      scale == 1.0f ? scene_.state().cursor_radius_m : scene_.state().cursor_radius_m / scale;
+  // Pipe editing: a pipe stroke's radius is the drawing radius.
+  const float radius = options_.pipe_edit && scene_.creation().kind == ModellerKind::pipes
+                           ? pipe_radius_
+                           : scene_.state().cursor_radius_m;
+  a.radius = scale == 1.0f ? radius : radius / scale;
   a.vertex_id = picked_;
   a.piece_id = scene_.state().selected_piece;
   // The Scene's colour is RGB; a landscape paints the material nearest to it (its
@@ -590,6 +604,7 @@ void MasterCore::handle_modelling(const InputFrame& frame, double dt_s,
   if (!painting || stroke_mode) paint_press_ = false;
   if (sculpting != sculpt_press_) sculpt_press_started_ = false;
   sculpt_press_ = sculpting;
+  if (pipes && handle_pipe_tool(frame, out)) return;
   if (stroke_mode && (trigger || stroke_)) {
     Action a = make_action(kButtonTrigger, frame);
     if (!stroke_) {
@@ -657,6 +672,7 @@ void MasterCore::create(ModellerKind kind, protocol::BlobShape shape,
   if (scene_.state().edit_mode != EditMode::drag)
     emit(protocol::SetEditMode{.mode = EditMode::drag}, out);
   stroke_ = false;
+  pipe_tool_.reset();
   message(kind == ModellerKind::pipes       ? "Pipe modeller"
           : kind == ModellerKind::landscape ? "Landscape modeller"
                                             : "Blob modeller",

@@ -77,6 +77,16 @@ struct MasterOptions {
   // the replay makes them too). Off here (older captures: the save tool itself sent
   // MESH_SAVED and "Mesh saved"); imc-master turns it on and records it (capture v5).
   bool gallery_after_write = false;
+  // Pipe editing (docs/controls.md "Pipe editing"): the pipe tools on the shelves (delete,
+  // cut, shorten, pipe radius, segment radius) and the drawing radius, the radius new
+  // pipes get (ACTION's radius in the pipe modeller) instead of the cursor radius, set
+  // with cursor up / down while the pipe modeller is active. Off here (older captures:
+  // pipes followed the cursor radius, the pipe tools do nothing); imc-master turns it on
+  // and records it with the drawing radius (capture version 6).
+  bool pipe_edit = false;
+  float pipe_radius_m = 0.025f;
+  float min_pipe_radius_m = 0.005f;
+  float max_pipe_radius_m = 0.3f;
 };
 
 // A saved mesh the program offers for loading (the five most recent).
@@ -161,6 +171,10 @@ class MasterCore {
   [[nodiscard]] const protocol::Vec3& cursor_position() const { return shown_cursor_; }
   [[nodiscard]] std::uint32_t picked_vertex() const { return picked_; }
   [[nodiscard]] std::optional<room::ToolId> highlighted_tool() const { return highlighted_; }
+  // Pipe editing: the drawing radius (options().pipe_radius_m at start) and the pipe
+  // tool the next trigger press uses, if one is armed.
+  [[nodiscard]] float pipe_radius() const { return pipe_radius_; }
+  [[nodiscard]] std::optional<room::ToolId> armed_pipe_tool() const { return pipe_tool_; }
 
  private:
   void emit(protocol::Command command, std::vector<protocol::Command>& out);
@@ -197,6 +211,14 @@ class MasterCore {
   void set_radius(float radius_m, std::vector<protocol::Command>& out);
   [[nodiscard]] float min_radius() const;
   void fill_vertex_check(protocol::Action& action) const;
+  // Pipe editing (master/pipe_tools.cpp).
+  [[nodiscard]] static bool is_pipe_tool(room::ToolId id);
+  void arm_pipe_tool(room::ToolId id, std::vector<protocol::Command>& out);
+  // The armed tool's edit at `hand` (active object's frame) on a new trigger press;
+  // true when the press went to it (no stroke then).
+  bool handle_pipe_tool(const InputFrame& frame, std::vector<protocol::Command>& out);
+  void pipe_edit_at(room::ToolId tool, glm::vec3 hand, std::vector<protocol::Command>& out);
+  void step_pipe_radius(bool up, std::vector<protocol::Command>& out);
 
   MasterOptions options_;
   replica::Scene scene_;
@@ -232,6 +254,9 @@ class MasterCore {
   std::uint32_t picked_ = protocol::kNoVertex;
   std::optional<room::ToolId> highlighted_;
   bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
+  float pipe_radius_ = 0.025f;    // pipe editing: the drawing radius
+  std::optional<room::ToolId> pipe_tool_;  // the armed pipe tool
+  bool pipe_tool_press_ = false;           // this trigger press went to the armed pipe tool
   bool stroke_ = false;           // a drag or pipe stroke is in progress
   bool paint_press_ = false;      // this trigger press has painted (later ACTIONs: move)
   protocol::SculptDirection sculpt_press_ = protocol::SculptDirection::none;

@@ -19,6 +19,8 @@ MasterOptions master_options_for(const record::CaptureInfo& info) {
   o.scene_mode = info.scene_mode;
   o.cursor_mode = info.cursor_mode == 1 ? CursorMode::joystick_rotation : CursorMode::eye_line;
   o.gallery_after_write = info.gallery_after_write;
+  o.pipe_edit = info.pipe_edit;
+  o.pipe_radius_m = info.pipe_radius_m;
   return o;
 }
 
@@ -34,6 +36,8 @@ void record_input_settings(const MasterOptions& o, record::CaptureInfo& info) {
   info.landscape_cover_min = o.landscape_cover_min;
   info.gallery_after_write = o.gallery_after_write;
   info.scene_mode = o.scene_mode;
+  info.pipe_edit = o.pipe_edit;
+  info.pipe_radius_m = o.pipe_radius_m;
 }
 
 MasterReplay::MasterReplay(const record::CaptureInfo& info)

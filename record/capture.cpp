@@ -182,6 +182,8 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.boolean("landscape_cover_min", info.landscape_cover_min);
   w.boolean("gallery_after_write", info.gallery_after_write);
   w.boolean("scene_mode", info.scene_mode);
+  w.boolean("pipe_edit", info.pipe_edit);
+  w.f32("pipe_radius_m", info.pipe_radius_m);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -288,6 +290,10 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       if (chunks.file_version() >= 5) {
         r.boolean("gallery_after_write", info.gallery_after_write);
         r.boolean("scene_mode", info.scene_mode);
+      }
+      if (chunks.file_version() >= 6) {
+        r.boolean("pipe_edit", info.pipe_edit);
+        r.f32("pipe_radius_m", info.pipe_radius_m);
       }
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {

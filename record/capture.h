@@ -26,7 +26,9 @@ inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // Version 5 (the mesh library, issue 12 item 5; scene mode, issue 14):
 // CaptureInfo::gallery_after_write, the library_mesh events (kind 6) and
 // CaptureInfo::scene_mode; versions 1 to 4 read with none of them.
-inline constexpr std::uint32_t kCaptureVersion = 5;
+// Version 6 (pipe editing, issue 15 item 4): CaptureInfo::pipe_edit and pipe_radius_m;
+// versions 1 to 5 read with pipe editing off.
+inline constexpr std::uint32_t kCaptureVersion = 6;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -58,6 +60,8 @@ struct CaptureInfo {
   bool landscape_cover_min = false;  // MasterOptions::landscape_cover_min
   bool gallery_after_write = false;  // MasterOptions::gallery_after_write (version 5)
   bool scene_mode = false;           // MasterOptions::scene_mode (version 5)
+  bool pipe_edit = false;            // MasterOptions::pipe_edit (version 6)
+  float pipe_radius_m = 0.025f;      // MasterOptions::pipe_radius_m (version 6)
   bool operator==(const CaptureInfo&) const = default;
 };
 

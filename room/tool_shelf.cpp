@@ -53,6 +53,11 @@ constexpr std::array<ShelfTool, static_cast<std::size_t>(ToolId::count)> kTools 
     at(ToolId::grab_object, "grab object", R, 0, 2),
     at(ToolId::duplicate_object, "duplicate object", R, 1, 2),
     at(ToolId::delete_object, "delete object", R, 2, 2),
+    at(ToolId::delete_pipe, "delete pipe", R, 3, 2),
+    at(ToolId::cut_pipe, "cut pipe", R, 4, 2),
+    at(ToolId::shorten_pipe, "shorten pipe", R, 5, 2),
+    at(ToolId::pipe_radius, "pipe radius", L, 0, 2),
+    at(ToolId::segment_radius, "segment radius", L, 5, 2),
 }};
 
 }  // namespace

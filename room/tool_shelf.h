@@ -64,7 +64,15 @@ enum class ToolId : std::uint32_t {
   grab_object = 28,
   duplicate_object = 29,
   delete_object = 30,
-  count = 31,
+  // Pipe editing (pipe modeller, docs/controls.md "Pipe editing"): each arms one edit of
+  // the pipe the next trigger press is at; the right shelf's bottom board and the left
+  // one's free ends.
+  delete_pipe = 31,
+  cut_pipe = 32,
+  shorten_pipe = 33,
+  pipe_radius = 34,     // the whole pipe gets the drawing radius
+  segment_radius = 35,  // the rings within the cursor get the drawing radius
+  count = 36,
 };
 inline constexpr std::size_t kPaletteSize = 5;
 inline constexpr std::size_t kLoadSlots = 5;

@@ -72,7 +72,15 @@ render::ToolModel model_of(room::ToolId id) {
     case room::ToolId::duplicate_object:
       return M::duplicate;
     case room::ToolId::delete_object:
+    case room::ToolId::delete_pipe:
       return M::remove;
+    case room::ToolId::cut_pipe:
+    case room::ToolId::shorten_pipe:
+      return M::pipe;
+    case room::ToolId::pipe_radius:
+      return M::plus;
+    case room::ToolId::segment_radius:
+      return M::minus;
     default:
       break;
   }

@@ -76,6 +76,8 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   // A mesh-library capture (version 5): its events hold the saves' outcome and slots.
   o.core.gallery_after_write = recorded.gallery_after_write;
   o.core.scene_mode = recorded.scene_mode;
+  o.core.pipe_edit = recorded.pipe_edit;  // version 6
+  o.core.pipe_radius_m = recorded.pipe_radius_m;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");

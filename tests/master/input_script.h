@@ -48,6 +48,12 @@ class InputScript {
     frame_.buttons.push_in = on;
     return push();
   }
+  InputScript& cursor_up() {
+    frame_.buttons.cursor_up = true;
+    push();
+    frame_.buttons.cursor_up = false;
+    return push();
+  }
   InputScript& cursor_down() {
     frame_.buttons.cursor_down = true;
     push();

@@ -80,6 +80,15 @@ set_tests_properties(replay_fuzz_scene PROPERTIES LABELS replay TIMEOUT 600
 add_test(NAME replay_scene_objects COMMAND imc-replay scene ${replay_scene_capture} --json)
 set_tests_properties(replay_scene_objects PROPERTIES LABELS replay TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "\"id\":0,\"active\":false,\"kind\":\"landscape\".*\"id\":1,\"active\":false,\"kind\":\"blob\",\"shape\":1.*\"id\":2,\"active\":false,\"kind\":\"blob\",\"shape\":2.*\"id\":3,\"active\":false,\"kind\":\"pipes\".*\"id\":5,\"active\":true,\"kind\":\"blob\",\"shape\":6")
+# Pipe editing (docs/controls.md §9): the version-6 capture that draws three pipes and
+# uses every pipe tool, undo and redo, 9/9 identical under jitter, fuzzed.
+set(replay_pipe_edit_capture ${PROJECT_SOURCE_DIR}/captures/pipe_edit.capture)
+add_test(NAME replay_run_nine_pipe_edit COMMAND imc-replay run ${replay_pipe_edit_capture} --replicas 8 --jitter-seed 6)
+set_tests_properties(replay_run_nine_pipe_edit PROPERTIES LABELS replay TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical: yes \\(9/9 instances\\)")
+add_test(NAME replay_fuzz_pipe_edit COMMAND imc-replay fuzz --capture ${replay_pipe_edit_capture} --seeds 20 --inject 0.0003 --min-injections 20 --json)
+set_tests_properties(replay_fuzz_pipe_edit PROPERTIES LABELS replay TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\"misses\":0,\"false_alarms\":0,\"failed_seeds\":0")
 find_program(IMC_PYTHON3 python3)
 if(IMC_PYTHON3 AND IMC_BASH)
   add_test(NAME replay_undo_chain
@@ -115,6 +124,9 @@ if(TARGET imc-master AND TARGET imc-replica AND TARGET imc-tracksim AND NOT WIN3
   add_test(NAME e2e_replay_processes_scene
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_scene_capture} --processes --timeout 200)
+  add_test(NAME e2e_replay_processes_pipe_edit
+           COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
+                   $<TARGET_FILE:imc-replay> run ${replay_pipe_edit_capture} --processes --timeout 200)
   add_test(NAME e2e_replay_processes_dtrack
            COMMAND ${processes_check} 0 "^identical: yes \\(9/9 instances\\)"
                    $<TARGET_FILE:imc-replay> run ${replay_dtrack_capture} --processes --timeout 200)
