@@ -350,9 +350,9 @@ void MasterCore::place_shown_cursor(const mesh::Spotlight& s) {
 
 void MasterCore::handle_tools(const InputFrame& frame, std::vector<protocol::Command>& out) {
   const std::optional<room::ToolId> near_any = stroke_ ? std::nullopt
-                                           : options_.tool_selection == ToolSelection::point
-                                               ? tool_pointed(frame)
-                                               : tool_near(frame.joystick.position);
+                                               : options_.tool_selection == ToolSelection::point
+                                                   ? tool_pointed(frame)
+                                                   : tool_near(frame.joystick.position);
   // Without pipe editing its tools are not there (older captures never met them).
   const std::optional<room::ToolId> near =
       near_any && !options_.pipe_edit && is_pipe_tool(*near_any) ? std::nullopt : near_any;

@@ -253,12 +253,12 @@ class MasterCore {
   mesh::ChangeCursor face_cursor_;
   std::uint32_t picked_ = protocol::kNoVertex;
   std::optional<room::ToolId> highlighted_;
-  bool trigger_on_tool_ = false;  // this trigger press went to a tool, not the mesh
-  float pipe_radius_ = 0.025f;    // pipe editing: the drawing radius
+  bool trigger_on_tool_ = false;           // this trigger press went to a tool, not the mesh
+  float pipe_radius_ = 0.025f;             // pipe editing: the drawing radius
   std::optional<room::ToolId> pipe_tool_;  // the armed pipe tool
   bool pipe_tool_press_ = false;           // this trigger press went to the armed pipe tool
-  bool stroke_ = false;           // a drag or pipe stroke is in progress
-  bool paint_press_ = false;      // this trigger press has painted (later ACTIONs: move)
+  bool stroke_ = false;                    // a drag or pipe stroke is in progress
+  bool paint_press_ = false;               // this trigger press has painted (later ACTIONs: move)
   protocol::SculptDirection sculpt_press_ = protocol::SculptDirection::none;
   bool sculpt_press_started_ = false;  // this sculpt press has sculpted
   DVec3 drag_hand_start_{};            // joystick position at drag begin

@@ -64,10 +64,9 @@ bool MasterCore::handle_pipe_tool(const InputFrame& frame, std::vector<protocol:
   pipe_tool_.reset();
   pipe_tool_press_ = true;
   const DVec3& h = frame.joystick.position;
-  pipe_edit_at(tool,
-               glm::vec3(static_cast<float>(h[0]), static_cast<float>(h[1]),
-                         static_cast<float>(h[2])),
-               out);
+  pipe_edit_at(
+      tool, glm::vec3(static_cast<float>(h[0]), static_cast<float>(h[1]), static_cast<float>(h[2])),
+      out);
   return true;
 }
 

@@ -4,11 +4,16 @@
 // it off without MasterOptions::pipe_edit (older captures).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "master/master_core.h"
+#include "master/master_replay.h"
 #include "mesh/pipe_edit.h"
 #include "mesh/validate.h"
+#include "record/capture.h"
+#include "record/file_io.h"
 #include "replica/scene.h"
 #include "tests/master/input_script.h"
 
@@ -155,3 +160,44 @@ TEST_CASE("pipe tools: outside the pipe modeller the tools only say where they w
   CHECK(s.core.scene().state().info.text == "The pipe tools work in the pipe modeller");
   CHECK_FALSE(s.core.armed_pipe_tool().has_value());
 }
+
+TEST_CASE("pipe tools: captures/pipe_edit makes every edit, none refused") {
+  auto bytes = record::read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_edit.capture");
+  REQUIRE(bytes.ok());
+  const record::CaptureRead r = record::read_capture(bytes.value());
+  REQUIRE(r.complete());
+  CHECK(r.capture.info.pipe_edit);
+  MasterReplay replay(r.capture.info);
+  std::vector<protocol::Command> all = replay.start();
+  for (const record::InputEvent& e : r.capture.events)
+    for (protocol::Command& c : replay.feed(e)) all.push_back(std::move(c));
+  std::vector<protocol::PipeEditOp> ops;
+  std::vector<std::string> texts;
+  int undos = 0, redos = 0;
+  for (const protocol::Command& c : all) {
+    undos += std::holds_alternative<protocol::Undo>(c);
+    redos += std::holds_alternative<protocol::Redo>(c);
+    if (const auto* e = std::get_if<protocol::PipeEdit>(&c)) ops.push_back(e->op);
+    if (const auto* m = std::get_if<protocol::InfoMessage>(&c)) texts.push_back(m->text);
+  }
+  using Op = protocol::PipeEditOp;
+  CHECK(ops == std::vector<Op>{Op::cut, Op::shorten, Op::radius, Op::radius, Op::remove});
+  for (const char* done : {"Pipe cut", "Pipe shortened", "Segment radius 3.9 cm",
+                           "Pipe radius 1.6 cm", "Pipe deleted"}) {
+    CAPTURE(done);
+    CHECK(std::find(texts.begin(), texts.end(), done) != texts.end());
+  }
+  CHECK(undos == 1);  // the delete undone and redone: the top pipe ends deleted
+  CHECK(redos == 1);
+  const replica::Scene& s = replay.core().scene();
+  const mesh::PipeSet& set = s.state().pipes.set;
+  REQUIRE(set.pipes.size() == 4);  // low, middle (cut), top (deleted), the cut's back part
+  CHECK(set.pipes[2] == mesh::Pipe{});
+  CHECK(set.pipes[0].radius_m == 0.025f);
+  CHECK(set.pipes[0].centreline.back().x < 0.2f);  // shortened
+  for (std::uint32_t p : {0u, 1u, 3u}) CHECK(mesh::pipe_rings(set, s.mesh(), p).ok());
+  const auto report = mesh::validate(s.mesh());
+  CHECK_MESSAGE(report.ok(), report.text());
+}
+
+}  // namespace imc::master

@@ -148,9 +148,9 @@ TEST_CASE("capture: bad magic and bad version name the field") {
         "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 6;
+  bad[8] = 7;
   CHECK(read_capture(bad).error->message() ==
-        "capture at offset 8: unsupported version: expected 1..5, got 6");
+        "capture at offset 8: unsupported version: expected 1..6, got 7");
 }
 
 TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
@@ -158,7 +158,7 @@ TEST_CASE("capture: the session's start time round-trips; version 1 files still 
   c.info.start_utc = "2026-12-12T09:30:05Z";
   const CaptureRead r = read_capture(encode_capture(c, 50));
   CHECK(r.complete());
-  CHECK(r.version == 5);
+  CHECK(r.version == 6);
   CHECK(r.capture == c);
   // The bundled captures were written as version 1 (no start time).
   auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/pipe_sketch.capture");
@@ -197,6 +197,8 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.u8("landscape_cover_min", 0);
   iw.u8("gallery_after_write", 0);  // version 5
   iw.u8("scene_mode", 0);
+  iw.u8("pipe_edit", 0);  // version 6
+  iw.f32("pipe_radius_m", 0.025f);
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
@@ -277,7 +279,7 @@ TEST_CASE("capture: operator events (GUI tools and commands) and the joystick pr
   for (const std::uint32_t per_chunk : {1u, 7u, 50u}) {
     const CaptureRead r = read_capture(encode_capture(c, per_chunk));
     REQUIRE(r.complete());
-    CHECK(r.version == 5);
+    CHECK(r.version == 6);
     CHECK(r.capture == c);
   }
   // The streaming writer refuses a command the master does not submit.
@@ -352,6 +354,22 @@ TEST_CASE("capture: a corrupt operator command names the chunk and the payload o
         "SNAPSHOT_REQUEST");
 }
 
+TEST_CASE("capture: version 6 records pipe editing; older files read with it off") {
+  Capture c = sample_capture(5);
+  c.info.pipe_edit = true;
+  c.info.pipe_radius_m = 0.03125f;
+  const CaptureRead r = read_capture(encode_capture(c, 50));
+  REQUIRE(r.complete());
+  CHECK(r.version == 6);
+  CHECK(r.capture == c);
+  auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/scene_session.capture");
+  REQUIRE(old.ok());
+  const CaptureRead o = read_capture(old.value());
+  CHECK(o.version == 5);
+  CHECK_FALSE(o.capture.info.pipe_edit);
+  CHECK(o.capture.info.pipe_radius_m == 0.025f);
+}
+
 TEST_CASE("capture: version 4 records the input settings; older files read without the filter") {
   Capture c = sample_capture(5);
   c.info.input_filter = true;
@@ -365,7 +383,7 @@ TEST_CASE("capture: version 4 records the input settings; older files read witho
   c.info.landscape_cover_min = true;
   const CaptureRead r = read_capture(encode_capture(c, 50));
   REQUIRE(r.complete());
-  CHECK(r.version == 5);
+  CHECK(r.version == 6);
   CHECK(r.capture == c);
   // Every bundled capture predates version 4: no filter, no surface cursor, touch.
   for (const char* name : {"pipe_sketch", "blob_animal", "undo_session", "dtrack_pipes"}) {

@@ -67,8 +67,10 @@ TEST_CASE("PIPE_EDIT: the replica follows every edit bit for bit") {
   p.send(PipeEdit{.op = PipeEditOp::cut, .pipe_id = 0, .first = 5, .vertex_id = p.ring_vertex(0)});
   CHECK(p.master.state().pipes.set.pipes.size() == 3);
   p.send(PipeEdit{.op = PipeEditOp::shorten, .pipe_id = 2, .first = 3, .from_front = true});
-  p.send(PipeEdit{.op = PipeEditOp::radius, .pipe_id = 1, .first = 2, .last = 5, .radius_m = 0.01f});
-  p.send(PipeEdit{.op = PipeEditOp::radius, .pipe_id = 0, .first = 0, .last = 5, .radius_m = 0.03f});
+  p.send(
+      PipeEdit{.op = PipeEditOp::radius, .pipe_id = 1, .first = 2, .last = 5, .radius_m = 0.01f});
+  p.send(
+      PipeEdit{.op = PipeEditOp::radius, .pipe_id = 0, .first = 0, .last = 5, .radius_m = 0.03f});
   CHECK(p.master.state().pipes.set.pipes[0].radius_m == 0.03f);
   p.send(PipeEdit{.op = PipeEditOp::remove, .pipe_id = 1, .vertex_id = p.ring_vertex(1)});
   CHECK(p.master.state().pipes.set.pipes[1] == mesh::Pipe{});
@@ -77,9 +79,11 @@ TEST_CASE("PIPE_EDIT: the replica follows every edit bit for bit") {
   CHECK(p.replica.state().pipes == p.master.state().pipes);
   // A stroke after the edits still extends the cut part's new end.
   const glm::vec3 end = mesh::end_point(p.master.state().pipes.set.pipes[0], mesh::PipeSide::back);
-  p.send(Action{.button = 1, .position = {end.x, end.y, end.z}, .radius = 0.02f,
-                .phase = DragPhase::begin});
-  p.send(Action{.button = 1, .position = {end.x, end.y + 0.3f, end.z}, .radius = 0.02f,
+  p.send(Action{
+      .button = 1, .position = {end.x, end.y, end.z}, .radius = 0.02f, .phase = DragPhase::begin});
+  p.send(Action{.button = 1,
+                .position = {end.x, end.y + 0.3f, end.z},
+                .radius = 0.02f,
                 .phase = DragPhase::end});
   check_closed(p.master);
   CHECK(mesh::pipe_rings(p.master.state().pipes.set, p.master.mesh(), 0).ok());
@@ -97,10 +101,9 @@ TEST_CASE("PIPE_EDIT: a replica whose check data or pre-state differ rejects it"
   const std::uint64_t before = p.replica.hash();
   const ApplyResult r = p.replica.apply(c);
   REQUIRE_FALSE(r.ok());
-  CHECK(r.rejection().message() == "seq " + std::to_string(e.seq) +
-                                       " PIPE_EDIT rejected: vertex_degree expected " +
-                                       std::to_string(e.vertex_degree) + " found " +
-                                       std::to_string(e.vertex_degree - 1));
+  CHECK(r.rejection().message() ==
+        "seq " + std::to_string(e.seq) + " PIPE_EDIT rejected: vertex_degree expected " +
+            std::to_string(e.vertex_degree) + " found " + std::to_string(e.vertex_degree - 1));
   CHECK(p.replica.hash() == before);
   e.vertex_degree -= 1;
   e.pre_state_hash ^= 1;
@@ -138,8 +141,7 @@ TEST_CASE("PIPE_EDIT: each edit is one undo step, restored bit for bit, bytes in
       PipeEdit{.op = PipeEditOp::radius, .pipe_id = 2, .first = 0, .last = 7, .radius_m = 0.04f},
       PipeEdit{.op = PipeEditOp::remove, .pipe_id = 0},
   };
-  const std::vector<std::string> names = {"cut pipe", "shorten pipe", "pipe radius",
-                                          "delete pipe"};
+  const std::vector<std::string> names = {"cut pipe", "shorten pipe", "pipe radius", "delete pipe"};
   std::vector<std::uint64_t> docs{p.master.document_hash()};
   for (const Command& c : edits) {
     p.send(c);
