@@ -9,6 +9,7 @@
 #include "mesh/operations.h"
 #include "mesh/pipe_edit.h"
 #include "mesh/pipes.h"
+#include "mesh/ply_meta.h"
 #include "mesh/state_hash.h"
 #include "mesh/validate.h"
 
@@ -242,4 +243,25 @@ TEST_CASE("pipe edit: nearest_segment takes the nearest centreline, ties to the 
   CHECK_FALSE(nearest_segment(set, {0.12f, 1.0f, 0}, 0.1f).has_value());
   REQUIRE(delete_pipe(set, m, 0).ok());
   CHECK(nearest_segment(set, {0.12f, 0.05f, 0}, 0.1f)->pipe == 1);
+}
+
+TEST_CASE("pipe edit: a saved object keeps a deleted pipe's empty entry and a cut's parts") {
+  PipeSet set;
+  Mesh m;
+  straight(set, m, {0, 0, 0}, 4);
+  straight(set, m, {0, 0.5f, 0}, 6);
+  REQUIRE(delete_pipe(set, m, 0).ok());
+  REQUIRE(cut_pipe(set, m, 1, 2).ok());
+  ImcObjectMeta meta;
+  meta.kind = ObjectKind::pipes;
+  meta.pipes = set;
+  auto back = read_imc_ply(write_imc_ply(m, meta), "pipes.ply");
+  REQUIRE_MESSAGE(back.ok(), (back.ok() ? std::string() : back.error().message()));
+  REQUIRE(back->meta.has_value());
+  const PipeSet& read = back->meta->pipes;
+  REQUIRE(read.pipes.size() == 3);
+  CHECK(read.pipes[0] == Pipe{});
+  CHECK(read.pipes[1].centreline == set.pipes[1].centreline);
+  CHECK(read.pipes[2].centreline == set.pipes[2].centreline);
+  CHECK(read.pipes[2].front.ring.size() == 6);
 }
