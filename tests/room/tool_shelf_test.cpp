@@ -58,7 +58,16 @@ TEST_CASE("tool shelf: the palette holds its colours, the colour steps a tint, t
   CHECK(static_cast<std::uint32_t>(ToolId::colour_next) + 1 ==
         static_cast<std::uint32_t>(ToolId::grab_object));
   CHECK(static_cast<std::uint32_t>(ToolId::delete_object) + 1 ==
+        static_cast<std::uint32_t>(ToolId::delete_pipe));
+  CHECK(static_cast<std::uint32_t>(ToolId::segment_radius) + 1 ==
         static_cast<std::uint32_t>(ToolId::count));
+  // Pipe editing: the right shelf's bottom board after the object tools, and the left
+  // one's free ends.
+  CHECK(tool(ToolId::delete_pipe).position == tool_centre(ShelfSide::right, 3, 2));
+  CHECK(tool(ToolId::cut_pipe).position == tool_centre(ShelfSide::right, 4, 2));
+  CHECK(tool(ToolId::shorten_pipe).position == tool_centre(ShelfSide::right, 5, 2));
+  CHECK(tool(ToolId::pipe_radius).position == tool_centre(ShelfSide::left, 0, 2));
+  CHECK(tool(ToolId::segment_radius).position == tool_centre(ShelfSide::left, 5, 2));
   // Scene mode's object tools on the right shelf's bottom board.
   CHECK(tool(ToolId::grab_object).position == tool_centre(ShelfSide::right, 0, 2));
   CHECK(tool(ToolId::duplicate_object).position == tool_centre(ShelfSide::right, 1, 2));

@@ -223,7 +223,7 @@ TEST_CASE("mesh library: the replay of a library capture offers the recorded slo
       record::library_mesh_event(5, protocol::MeshFormat::ply, "imc-1-blob.ply", bytes));
   const auto read = record::read_capture(record::encode_capture(c));
   REQUIRE(read.complete());
-  CHECK(read.version == 5);
+  CHECK(read.version == record::kCaptureVersion);
   CHECK(read.capture == c);
 }
 
