@@ -77,12 +77,20 @@ struct MasterOptions {
   // the replay makes them too). Off here (older captures: the save tool itself sent
   // MESH_SAVED and "Mesh saved"); imc-master turns it on and records it (capture v5).
   bool gallery_after_write = false;
+  // Load tools load an object as it was saved (issue 14 item 3): a file with IMC's
+  // object comments (mesh/ply_meta.h) comes back as its modeller, at its place, size and
+  // orientation, with its exact colours and, for pipes, its skeleton (LOAD_MESH format
+  // ply_object, or ply_room in a one-object session); a file that does not parse is an
+  // error on the info screen and changes nothing. Off here (older captures: every load
+  // was a blob of radius 0.3 m at the load place); imc-master turns it on and records
+  // it (capture version 6).
+  bool load_as_saved = false;
   // Pipe editing (docs/controls.md "Pipe editing"): the pipe tools on the shelves (delete,
   // cut, shorten, pipe radius, segment radius) and the drawing radius, the radius new
   // pipes get (ACTION's radius in the pipe modeller) instead of the cursor radius, set
   // with cursor up / down while the pipe modeller is active. Off here (older captures:
   // pipes followed the cursor radius, the pipe tools do nothing); imc-master turns it on
-  // and records it with the drawing radius (capture version 6).
+  // and records it with the drawing radius (capture version 7).
   bool pipe_edit = false;
   float pipe_radius_m = 0.025f;
   float min_pipe_radius_m = 0.005f;
@@ -148,6 +156,14 @@ class MasterCore {
   // Blob shapes, reset, save, load slot, modes, palette): the commands it caused.
   std::vector<protocol::Command> use_tool(room::ToolId id);
 
+  // Save at reduced quality (the GUI's "Save at N %"): the active object simplified to
+  // about `keep_fraction` of its faces (mesh/simplify: colour quadrics, sharp edges
+  // kept) and saved like the save tool's file (a SaveRequest). It makes no command: what
+  // the save changes in the Scene (MESH_SAVED, the info line) comes from the program as
+  // operator commands once the file is written, so it needs gallery_after_write. Errors:
+  // no gallery_after_write, a fraction outside (0, 1), pipes (saved whole), a mesh too
+  // small to reduce.
+  [[nodiscard]] base::Status save_reduced(float keep_fraction);
   // The program's list of recent saves (at most five are offered, newest first).
   void set_recent_saves(std::vector<SavedMesh> saves);
   [[nodiscard]] std::vector<SaveRequest> take_save_requests();
@@ -197,6 +213,9 @@ class MasterCore {
   [[nodiscard]] std::optional<ObjectHit> object_pointed(const InputFrame& frame);
   // A modeller or load tool in scene mode: OBJECT add first when the active object has
   // a mesh (or pipes), so what the tool builds is a new object.
+  void request_save(std::string ply_bytes, std::vector<protocol::Command>& out,
+                    std::string_view suffix = {});
+  void load_saved(const SavedMesh& s, std::uint32_t tool_id, std::vector<protocol::Command>& out);
   void new_object_for_tool(std::vector<protocol::Command>& out,
                            const protocol::Transform& place = {});
   void object_command(protocol::ObjectOp op, std::uint32_t id, const protocol::Transform& t,

@@ -182,6 +182,7 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.boolean("landscape_cover_min", info.landscape_cover_min);
   w.boolean("gallery_after_write", info.gallery_after_write);
   w.boolean("scene_mode", info.scene_mode);
+  w.boolean("load_as_saved", info.load_as_saved);
   w.boolean("pipe_edit", info.pipe_edit);
   w.f32("pipe_radius_m", info.pipe_radius_m);
   chunks_.add(kInfoChunk, payload);
@@ -291,7 +292,8 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
         r.boolean("gallery_after_write", info.gallery_after_write);
         r.boolean("scene_mode", info.scene_mode);
       }
-      if (chunks.file_version() >= 6) {
+      if (chunks.file_version() >= 6) r.boolean("load_as_saved", info.load_as_saved);
+      if (chunks.file_version() >= 7) {
         r.boolean("pipe_edit", info.pipe_edit);
         r.f32("pipe_radius_m", info.pipe_radius_m);
       }

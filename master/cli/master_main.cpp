@@ -76,7 +76,8 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   // A mesh-library capture (version 5): its events hold the saves' outcome and slots.
   o.core.gallery_after_write = recorded.gallery_after_write;
   o.core.scene_mode = recorded.scene_mode;
-  o.core.pipe_edit = recorded.pipe_edit;  // version 6
+  o.core.load_as_saved = recorded.load_as_saved;
+  o.core.pipe_edit = recorded.pipe_edit;  // version 7
   o.core.pipe_radius_m = recorded.pipe_radius_m;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
@@ -219,6 +220,7 @@ void attach_window(master::gui::MasterWindow& window, std::size_t replicas,
     flush_log(window);
     req.tools = std::move(out.effects.tools);
     req.commands = std::move(out.effects.commands);
+    req.save_reduced = out.effects.save_reduced;
     req.quit = out.effects.quit;
     req.joystick = out.joystick;
     return !out.closed;
