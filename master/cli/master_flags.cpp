@@ -186,7 +186,7 @@ base::Result<net::LiveMasterOptions> live_options(const MasterFlags& f,
   o.core.landscape_cover_min = true;  // new sessions (recorded in the capture)
   o.core.scene_mode = config.scene_mode;
   o.core.load_as_saved = true;  // new sessions (recorded in the capture)
-  o.core.pipe_edit = true;  // new sessions (recorded with the drawing radius, 2.5 cm)
+  o.core.pipe_edit = true;      // new sessions (recorded with the drawing radius, 2.5 cm)
   o.core.cursor_mode =
       config.joystick_cursor_rotation ? CursorMode::joystick_rotation : CursorMode::eye_line;
   o.core.tool_selection = config.tool_selection == config::ToolSelectionMode::point

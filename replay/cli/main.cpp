@@ -199,7 +199,7 @@ int record_script_with_config(RecordFlags f, const std::string& config_path) {
   info.landscape_cover_min = true;  // as imc-master records new sessions
   info.scene_mode = config->scene_mode;
   info.load_as_saved = true;  // as imc-master records new sessions
-  info.pipe_edit = true;  // as imc-master records new sessions (drawing radius 2.5 cm)
+  info.pipe_edit = true;      // as imc-master records new sessions (drawing radius 2.5 cm)
   info.tool_selection = config->tool_selection == imc::config::ToolSelectionMode::point ? 1 : 0;
   info.session_name = f.name;
   if (f.dtrack) f.options.dtrack = dtrack_stream(config->dtrack, f.faults);

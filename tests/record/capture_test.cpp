@@ -198,7 +198,7 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.u8("gallery_after_write", 0);  // version 5
   iw.u8("scene_mode", 0);
   iw.u8("load_as_saved", 0);  // version 6
-  iw.u8("pipe_edit", 0);  // version 7
+  iw.u8("pipe_edit", 0);      // version 7
   iw.f32("pipe_radius_m", 0.025f);
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
