@@ -21,6 +21,8 @@ MasterOptions master_options_for(const record::CaptureInfo& info) {
   o.gallery_after_write = info.gallery_after_write;
   o.help_images = info.help_images;
   o.load_as_saved = info.load_as_saved;
+  o.pipe_edit = info.pipe_edit;
+  o.pipe_radius_m = info.pipe_radius_m;
   return o;
 }
 
@@ -38,6 +40,8 @@ void record_input_settings(const MasterOptions& o, record::CaptureInfo& info) {
   info.scene_mode = o.scene_mode;
   info.help_images = o.help_images;
   info.load_as_saved = o.load_as_saved;
+  info.pipe_edit = o.pipe_edit;
+  info.pipe_radius_m = o.pipe_radius_m;
 }
 
 MasterReplay::MasterReplay(const record::CaptureInfo& info)

@@ -184,6 +184,8 @@ CaptureWriter::CaptureWriter(const CaptureInfo& info, std::span<const std::uint8
   w.boolean("scene_mode", info.scene_mode);
   w.boolean("help_images", info.help_images);
   w.boolean("load_as_saved", info.load_as_saved);
+  w.boolean("pipe_edit", info.pipe_edit);
+  w.f32("pipe_radius_m", info.pipe_radius_m);
   chunks_.add(kInfoChunk, payload);
   chunks_.add(kSceneChunk, initial_scene);
 }
@@ -293,6 +295,10 @@ CaptureRead read_capture(std::span<const std::uint8_t> file) {
       }
       if (chunks.file_version() >= 6) r.boolean("help_images", info.help_images);
       if (chunks.file_version() >= 7) r.boolean("load_as_saved", info.load_as_saved);
+      if (chunks.file_version() >= 8) {
+        r.boolean("pipe_edit", info.pipe_edit);
+        r.f32("pipe_radius_m", info.pipe_radius_m);
+      }
       if (r.ok()) r.expect_end("info");
     } else if (c.type == kSceneChunk) {
       out.capture.initial_scene = c.payload;

@@ -29,7 +29,9 @@ inline constexpr Magic kCaptureMagic = {'I', 'M', 'C', '-', 'C', 'A', 'P', 'T'};
 // Version 6 (help images, issue 15 item 6): CaptureInfo::help_images; older versions
 // read with it off.
 // Version 7: CaptureInfo::load_as_saved (issue 14 item 3); versions 1 to 6 read it false.
-inline constexpr std::uint32_t kCaptureVersion = 7;
+// Version 8 (pipe editing, issue 15 item 4): CaptureInfo::pipe_edit and pipe_radius_m;
+// versions 1 to 7 read with pipe editing off.
+inline constexpr std::uint32_t kCaptureVersion = 8;
 inline constexpr std::uint32_t kOldestCaptureVersion = 1;
 inline constexpr std::uint32_t kInfoChunk = chunk_type("INFO");
 inline constexpr std::uint32_t kSceneChunk = chunk_type("SCEN");
@@ -63,6 +65,8 @@ struct CaptureInfo {
   bool scene_mode = false;           // MasterOptions::scene_mode (version 5)
   bool help_images = false;          // MasterOptions::help_images (version 6)
   bool load_as_saved = false;        // MasterOptions::load_as_saved (version 7)
+  bool pipe_edit = false;            // MasterOptions::pipe_edit (version 8)
+  float pipe_radius_m = 0.025f;      // MasterOptions::pipe_radius_m (version 8)
   bool operator==(const CaptureInfo&) const = default;
 };
 

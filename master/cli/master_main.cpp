@@ -78,6 +78,8 @@ base::Status add_operator_events(const std::string& path, master::net::LiveMaste
   o.core.scene_mode = recorded.scene_mode;
   o.core.help_images = recorded.help_images;  // version 6
   o.core.load_as_saved = recorded.load_as_saved;
+  o.core.pipe_edit = recorded.pipe_edit;  // version 8
+  o.core.pipe_radius_m = recorded.pipe_radius_m;
   o.operator_events = std::move(input->events);
   spdlog::info("imc-master: {} operator event(s){}", o.operator_events.size(),
                o.core.await_button ? ", the joystick prompt at start" : "");

@@ -148,9 +148,9 @@ TEST_CASE("capture: bad magic and bad version name the field") {
         "capture at offset 0: magic: expected \"IMC-CAPT\", got \"IMC-CLPT\"");
   CHECK_FALSE(read_capture(bad).has_header);
   bad = file;
-  bad[8] = 8;
+  bad[8] = 9;
   CHECK(read_capture(bad).error->message() ==
-        "capture at offset 8: unsupported version: expected 1..7, got 8");
+        "capture at offset 8: unsupported version: expected 1..8, got 9");
 }
 
 TEST_CASE("capture: the session's start time round-trips; version 1 files still read") {
@@ -199,6 +199,8 @@ TEST_CASE("capture: an event kind outside the format is named with its payload o
   iw.u8("scene_mode", 0);
   iw.u8("help_images", 0);    // version 6
   iw.u8("load_as_saved", 0);  // version 7
+  iw.u8("pipe_edit", 0);      // version 8
+  iw.f32("pipe_radius_m", 0.025f);
   w.add(kInfoChunk, info);
   w.add(kSceneChunk, Bytes{});
   Bytes events;
@@ -352,6 +354,22 @@ TEST_CASE("capture: a corrupt operator command names the chunk and the payload o
   CHECK(r.error->message() ==
         "capture chunk 2 payload at offset 17: command: expected a replicated command, got "
         "SNAPSHOT_REQUEST");
+}
+
+TEST_CASE("capture: version 8 records pipe editing; older files read with it off") {
+  Capture c = sample_capture(5);
+  c.info.pipe_edit = true;
+  c.info.pipe_radius_m = 0.03125f;
+  const CaptureRead r = read_capture(encode_capture(c, 50));
+  REQUIRE(r.complete());
+  CHECK(r.version == kCaptureVersion);
+  CHECK(r.capture == c);
+  auto old = read_file(std::string(IMC_SOURCE_DIR) + "/captures/scene_session.capture");
+  REQUIRE(old.ok());
+  const CaptureRead o = read_capture(old.value());
+  CHECK(o.version == 5);
+  CHECK_FALSE(o.capture.info.pipe_edit);
+  CHECK(o.capture.info.pipe_radius_m == 0.025f);
 }
 
 TEST_CASE("capture: version 4 records the input settings; older files read without the filter") {
