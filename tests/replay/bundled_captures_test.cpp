@@ -21,9 +21,9 @@ struct Bundled {
   double seconds;
 };
 constexpr Bundled kBundled[] = {
-    {"blob_animal", 119}, {"landscape_paint", 62}, {"pipe_sketch", 62},   {"mixed_session", 68},
-    {"undo_session", 83}, {"point_select", 62},    {"scene_session", 90}, {"help_images", 60},
-    {"pipe_edit", 76}};
+    {"blob_animal", 119},  {"landscape_paint", 62}, {"pipe_sketch", 62},
+    {"mixed_session", 68}, {"undo_session", 83},    {"point_select", 62},
+    {"scene_session", 90}, {"help_images", 60},     {"pipe_edit", 76}};
 
 std::string path_of(const char* name, const char* ext) {
   return std::string(IMC_SOURCE_DIR) + "/captures/" + name + ext;
