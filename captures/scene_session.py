@@ -21,57 +21,10 @@ The session ends with the landscape, two painted blobs, the pipes and the loaded
 
 import math
 
-EYE = (0.0, 1.7, 0.3)
-SHELF_X = 1.35
-TIER_Y = (1.07, 1.45, 0.47)
-REACH = 0.45  # the hand on the eye line, this far from the eyes
+from look_and_point import Script, on_line, tool
 
-
-def tool(side, slot, tier):
-    x = -SHELF_X if side == "L" else SHELF_X
-    return (x, TIER_Y[tier], -1.05 + 0.45 * slot)
-
-
-def on_line(target, reach=REACH):
-    d = [t - e for t, e in zip(target, EYE)]
-    n = math.sqrt(sum(c * c for c in d))
-    return tuple(e + reach * c / n for e, c in zip(EYE, d))
-
-
-lines = []
-triggers = []
-t = [0.0]
-hand = [(0.15, 1.3, 0.1)]
-
-
-def move(to, dur=1.8, ypr=(0.0, -20.0, 0.0)):
-    t[0] += dur
-    hand[0] = to
-    lines.append((t[0], to, ypr, True))
-
-
-def hold(dur, ypr=(0.0, -20.0, 0.0)):
-    t[0] += dur
-    lines.append((t[0], hand[0], ypr, False))
-
-
-def click(target, ypr=(0.0, -20.0, 0.0)):
-    """Points at `target` along the eye line and pulls the trigger once."""
-    move(on_line(target), 1.8, ypr)
-    start = t[0]
-    hold(1.6, ypr)
-    triggers.extend([(start + 0.9, 0), (start + 1.0, 1), (start + 1.3, 1), (start + 1.4, 0)])
-
-
-def stroke(points, value=1.0, ypr=(0.0, -30.0, 0.0), step=1.0):
-    """Goes to points[0], presses, moves through the rest, releases."""
-    move(points[0], 1.8, ypr)
-    hold(0.6, ypr)
-    press = t[0] - 0.1
-    for p in points[1:]:
-        move(p, step, ypr)
-    hold(0.6, ypr)
-    triggers.extend([(press - 0.1, 0), (press, value), (t[0] - 0.4, value), (t[0] - 0.3, 0)])
+s = Script()
+move, hold, click, stroke = s.move, s.hold, s.click, s.stroke
 
 
 def grab(target, offset, reach, end_ypr, ypr=(0.0, -20.0, 0.0)):
@@ -80,11 +33,11 @@ def grab(target, offset, reach, end_ypr, ypr=(0.0, -20.0, 0.0)):
     start = on_line(target, reach)
     move(start, 1.8, ypr)
     hold(0.8, ypr)
-    press = t[0] - 0.2
+    press = s.t - 0.2
     end = tuple(s + o for s, o in zip(start, offset))
     move(end, 2.0, end_ypr)
     hold(0.6, end_ypr)
-    triggers.extend([(press - 0.1, 0), (press, 1), (t[0] - 0.4, 1), (t[0] - 0.3, 0)])
+    s.triggers.extend([(press - 0.1, 0), (press, 1), (s.t - 0.4, 1), (s.t - 0.3, 0)])
 
 
 # 1. the sphere
@@ -131,23 +84,4 @@ grab((0.55, 1.2, -0.9), (0.1, 0.1, 0.15), 0.45, (-20.0, -20.0, 0.0))
 move((0.15, 1.3, 0.1), 1.8)
 hold(3.0)
 
-print("imc-tracksim-script 1")
-for line in __doc__.strip().splitlines()[2:]:
-    print(("# " + line).rstrip())
-print(f"# Written by captures/scene_session.py. {t[0]:.0f} s.")
-print("seed 20261218")
-print("noise tremor 2 tracking 1.5")
-print("drop glasses 0.01")
-print("drop joystick 0.005")
-print("drop reply 0.004")
-print()
-print("glasses   0.00 pos  0.000  1.700  0.300 ypr    0.0 -15.0 0 smooth")
-print(f"glasses {t[0]:6.2f} pos  0.000  1.700  0.300 ypr    0.0 -15.0 0 smooth")
-print()
-print("joystick   0.00 pos  0.150  1.300  0.100 ypr    0.0 -20.0 0 smooth")
-for when, p, ypr, smooth in lines:
-    print(f"joystick {when:6.2f} pos {p[0]:6.3f} {p[1]:6.3f} {p[2]:6.3f} "
-          f"ypr {ypr[0]:6.1f} {ypr[1]:6.1f} {ypr[2]:.0f}" + (" smooth" if smooth else ""))
-print()
-for when, v in triggers:
-    print(f"trigger {when:6.2f} {v:g}")
+s.write(__doc__, "scene_session.py", 20261218)
