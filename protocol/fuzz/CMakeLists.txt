@@ -54,22 +54,29 @@ set(imc_fuzz_seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_test(NAME protocol_fuzz_seeds COMMAND imc-fuzz-seeds ${imc_fuzz_seed_dir})
 set_tests_properties(protocol_fuzz_seeds PROPERTIES FIXTURES_SETUP protocol_fuzz_seeds LABELS fuzz)
 
-file(GLOB imc_fuzz_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
-foreach(source ${imc_fuzz_targets})
-  get_filename_component(name ${source} NAME_WE)
-  string(REGEX REPLACE "_fuzz$" "" name ${name})
-  string(REPLACE "_" "-" target_name ${name})
-  add_executable(imc-fuzz-${target_name} ${source})
-  target_compile_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
-  target_link_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(imc-fuzz-${target_name} PRIVATE imc_protocol_fuzzlib)
-  add_test(NAME protocol_fuzz_${name}
-           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:imc-fuzz-${target_name}>
-                   -DSEEDS=${imc_fuzz_seed_dir}/${name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
-  set_tests_properties(protocol_fuzz_${name} PROPERTIES FIXTURES_REQUIRED protocol_fuzz_seeds
-                       LABELS fuzz TIMEOUT 600)
-endforeach()
+# One libFuzzer binary imc-fuzz-<name> per <dir>/<name>_fuzz.cpp, linked with `lib`, and
+# its ctest <prefix>_fuzz_<name>, run on <seeds>/<name> once the fixture `fixture` wrote them.
+function(imc_fuzz_targets dir lib seeds prefix fixture)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_fuzz.cpp)
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    string(REGEX REPLACE "_fuzz$" "" name ${name})
+    string(REPLACE "_" "-" target_name ${name})
+    add_executable(imc-fuzz-${target_name} ${source})
+    target_compile_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(imc-fuzz-${target_name} PRIVATE ${lib})
+    add_test(NAME ${prefix}_fuzz_${name}
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:imc-fuzz-${target_name}>
+                     -DSEEDS=${seeds}/${name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                     -P ${imc_fuzz_root}/protocol/fuzz/run_fuzzer.cmake)
+    set_tests_properties(${prefix}_fuzz_${name} PROPERTIES FIXTURES_REQUIRED ${fixture}
+                         LABELS fuzz TIMEOUT 600)
+  endforeach()
+endfunction()
+
+imc_fuzz_targets(${CMAKE_CURRENT_SOURCE_DIR} imc_protocol_fuzzlib ${imc_fuzz_seed_dir} protocol
+                 protocol_fuzz_seeds)
 
 # The file readers' targets (PLY, OBJ, IMC PLY, capture, command log, config) build in the
 # same tree, on the same sanitizers.

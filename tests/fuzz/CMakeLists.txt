@@ -24,19 +24,5 @@ target_link_libraries(imc-fuzz-file-seeds PRIVATE imc_files_fuzzlib)
 add_test(NAME file_fuzz_seeds COMMAND imc-fuzz-file-seeds ${imc_file_seed_dir})
 set_tests_properties(file_fuzz_seeds PROPERTIES FIXTURES_SETUP file_fuzz_seeds LABELS fuzz)
 
-file(GLOB imc_file_fuzz_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
-foreach(source ${imc_file_fuzz_targets})
-  get_filename_component(name ${source} NAME_WE)
-  string(REGEX REPLACE "_fuzz$" "" name ${name})
-  string(REPLACE "_" "-" target_name ${name})
-  add_executable(imc-fuzz-${target_name} ${source})
-  target_compile_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
-  target_link_options(imc-fuzz-${target_name} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(imc-fuzz-${target_name} PRIVATE imc_files_fuzzlib)
-  add_test(NAME file_fuzz_${name}
-           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:imc-fuzz-${target_name}>
-                   -DSEEDS=${imc_file_seed_dir}/${name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                   -P ${imc_fuzz_root}/protocol/fuzz/run_fuzzer.cmake)
-  set_tests_properties(file_fuzz_${name} PROPERTIES FIXTURES_REQUIRED file_fuzz_seeds
-                       LABELS fuzz TIMEOUT 600)
-endforeach()
+imc_fuzz_targets(${CMAKE_CURRENT_SOURCE_DIR} imc_files_fuzzlib ${imc_file_seed_dir} file
+                 file_fuzz_seeds)
