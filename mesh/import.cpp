@@ -98,8 +98,9 @@ std::vector<std::uint32_t> merge_positions(const std::vector<glm::vec3>& p, floa
       return static_cast<std::size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
     }
   };
-  // Lookups and appends only, never iterated, so its order cannot reach the result; and
-  // import is not on the replicated path (the master imports, the replicas get the state).
+  // Lookups and appends only, never iterated, so its order cannot reach the result. That
+  // matters: build_mesh is on the replicated path (every replica's LOAD_MESH apply builds
+  // the file's bytes, replica/scene_modelling.cpp), and its result is the same everywhere.
   std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> cells;
   const double cell = distance;
   const double d2 = static_cast<double>(distance) * distance;
